@@ -1,0 +1,41 @@
+"""The names a goal may use: objects, sites and tags."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+__all__ = ["GoalVocabulary"]
+
+
+@dataclass(frozen=True)
+class GoalVocabulary:
+    """The namespaces that resolve the names of a goal.
+
+    Parameters
+    ----------
+    objects
+        The object ids, in instance order (the domain of the quantifiers).
+    sites
+        The site ids a goal may name: the object sites (site id = object id)
+        and the goal sites. Robot start sites hold no bundle and are not
+        valid sites in goals.
+    tags
+        The known tags: every tag some object carries, and those the instance
+        lists under ``tags:``.
+
+    Any iterables are accepted and stored as tuples (a frozenset for
+    ``tags``).
+    """
+
+    objects: tuple[str, ...]
+    sites: tuple[str, ...]
+    tags: frozenset[str]
+
+    def __init__(self, objects: Iterable[str], sites: Iterable[str], tags: Iterable[str]):
+        object.__setattr__(self, "objects", tuple(objects))
+        object.__setattr__(self, "sites", tuple(sites))
+        object.__setattr__(self, "tags", frozenset(tags))
+        for field, names in (("objects", self.objects), ("sites", self.sites)):
+            if len(set(names)) != len(names):
+                raise ValueError(f"{field} must be unique.")

@@ -1,0 +1,1 @@
+"""Tests of the goal language (mocct_smt.goals)."""
