@@ -1,0 +1,22 @@
+# The paper's physical experiment (Section 6.2.4, Figures 8-11), in the pair-only setting:
+# seven pink cylinders towed to the centre of a 5 m x 5 m room by two robots,
+# C1 = 1, C2 = 5, mass 1 each, L = 100 cm. The paper reports plans of 4 (single-only),
+# 3 (pair-only) and 2 (both) steps; the layout follows Figure 9: one object upper-left,
+# one lower-left, five clustered on the right.
+name: physical-pair-only
+mode: pair-only
+combine: max
+capacity: {solo: 1, pair: 5}
+tail_length: 100
+goals: [{id: G1, at: [250, 250]}]
+robots: [{id: r1, at: G1}, {id: r2, at: G1}]
+pairs: [[r1, r2]]
+objects:
+  - {id: o1, at: [70, 430], tags: [pink, cylinder]}
+  - {id: o2, at: [70, 70], tags: [pink, cylinder]}
+  - {id: o3, at: [390, 250], tags: [pink, cylinder]}
+  - {id: o4, at: [430, 300], tags: [pink, cylinder]}
+  - {id: o5, at: [430, 200], tags: [pink, cylinder]}
+  - {id: o6, at: [460, 260], tags: [pink, cylinder]}
+  - {id: o7, at: [420, 250], tags: [pink, cylinder]}
+goal: "forall o. pink(o) & cylinder(o) -> at(o, G1)"

@@ -1,0 +1,66 @@
+"""The Python API that the command line wraps."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any
+
+from .engines import EngineOptions, get_engine
+from .errors import MocctError, PlanError
+from .model import Instance
+from .plan import SolveResult
+from .validate import validate_steps
+
+__all__ = ["solve"]
+
+
+def solve(
+    instance: Instance,
+    engine: str = "exact",
+    *,
+    time_limit: float | None = None,
+    max_expanded: int | None = None,
+    **extra: Any,
+) -> SolveResult:
+    """Solve an instance with the named engine.
+
+    Every plan an engine returns is replayed by the independent validator,
+    and the result carries the validator's cost.
+
+    Parameters
+    ----------
+    instance
+        The instance.
+    engine
+        An engine name (see :func:`mocct_smt.engines.engine_names`).
+    time_limit
+        Wall-clock seconds; at the limit the best plan so far comes back as
+        ``feasible`` (or ``unknown``).
+    max_expanded
+        For search engines, a limit on expanded states.
+    **extra
+        Engine-specific options.
+
+    Returns
+    -------
+    SolveResult
+
+    Raises
+    ------
+    EngineUnavailableError
+        The engine is unknown, not built yet, or misses a dependency.
+    MocctError
+        The engine returned a plan the validator rejects (a bug).
+    """
+    fn = get_engine(engine)
+    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+    if result.steps is not None:
+        try:
+            checked = validate_steps(instance, result.steps)
+        except PlanError as exc:
+            raise MocctError(f"engine '{engine}' returned an invalid plan: {exc}") from None
+        lower = result.lower_bound
+        if lower is not None and lower > checked.cost:
+            lower = checked.cost
+        result = dataclasses.replace(result, cost=checked.cost, lower_bound=lower)
+    return result

@@ -1,0 +1,332 @@
+"""The ``mocct-smt`` command line (SPEC Section 7).
+
+A thin layer: argparse parses, one library function does the work, and every
+:class:`~mocct_smt.errors.MocctError` becomes one line on stderr with exit
+code 1 (2 for usage errors). Exit codes: 0 a plan (or a valid plan), 1 invalid
+input or plan, 2 usage, 3 proven infeasible, 4 no plan within the limits.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+from .errors import EngineUnavailableError, InstanceError, MocctError, PlanError, UsageError
+
+EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
+
+# Commands of the SPEC not built yet: asked for, they say so. Remove a name
+# here when its sub-parser is added in build_parser().
+NOT_YET: tuple[str, ...] = ("export-pddl", "export-smt", "plot")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> Any:  # argparse prints usage and exits 2 itself
+        self.print_usage(sys.stderr)
+        print(f"mocct-smt: error: {message}", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE)
+
+
+def write_atomic(path: str | Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file, so a failure writes nothing."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _horizon(value: str) -> int | str:
+    if value == "auto":
+        return value
+    try:
+        h = int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be 'auto' or a positive integer, got {value!r}") from None
+    if h < 1:
+        raise argparse.ArgumentTypeError(f"must be 'auto' or a positive integer, got {value!r}")
+    return h
+
+
+def _positive_float(value: str) -> float:
+    try:
+        x = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of seconds, got {value!r}") from None
+    if not x > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {value!r}")
+    return x
+
+
+def _load(args: argparse.Namespace) -> Any:
+    from .model import load_instance
+
+    return load_instance(
+        args.instance,
+        mode=getattr(args, "mode", None),
+        combine=getattr(args, "combine", None),
+        horizon=getattr(args, "horizon", None),
+    )
+
+
+# ---------------------------------------------------------------------- solve
+
+
+def format_result(inst: Any, result: Any) -> str:
+    """A human-readable plan: a header, then each step as a short table."""
+    from .plan import plan_steps_to_ids
+    from .steps import apply_step, initial_state, step_cost
+
+    lines = [f"{inst.name}: {result.status.value} (engine {result.engine})"]
+    if result.cost is not None:
+        head = f"cost {result.cost:.3f} in {len(result.steps)} step(s), horizon {result.horizon}"
+        if result.lower_bound is not None and result.status.value != "optimal":
+            head += f", lower bound {result.lower_bound:.3f}"
+        lines.append(head)
+    elif result.lower_bound is not None:
+        lines.append(f"no plan; lower bound {result.lower_bound:.3f}")
+    if result.steps:
+        state = initial_state(inst)
+        for t, (step, ops) in enumerate(
+            zip(result.steps, plan_steps_to_ids(inst, result.steps), strict=True), start=1
+        ):
+            lines.append(f"step {t}  (cost {step_cost(inst, state, step):.3f})")
+            rows = [("unit", "from", "to", "cost")]
+            for op in ops:
+                unit = "+".join(op["robots"])
+                flags = " dock" if op.get("dock") else (" split" if op.get("split") else "")
+                rows.append(
+                    (
+                        unit + flags,
+                        ",".join(op["from"]),
+                        op["to"],
+                        " / ".join(f"{x:.3f}" for x in op["lengths"].values()),
+                    )
+                )
+            widths = [max(len(r[i]) for r in rows) for i in range(4)]
+            for row in rows:
+                lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
+            state = apply_step(inst, state, step)
+    stats = result.stats
+    parts = [f"{k} {v}" for k, v in stats.items() if isinstance(v, int | float | str)]
+    if parts:
+        lines.append("stats: " + ", ".join(parts))
+    return "\n".join(lines)
+
+
+def cmd_solve(args: argparse.Namespace) -> int:
+    from .api import solve
+    from .plan import result_to_json
+
+    inst = _load(args)
+    extra: dict[str, Any] = {}
+    result = solve(inst, args.engine, time_limit=args.time_limit, **extra)
+    doc = result_to_json(inst, result)
+    text = json.dumps(doc, indent=1) + "\n"
+    if args.output:
+        write_atomic(args.output, text)
+    if args.json:
+        sys.stdout.write(text)
+    else:
+        print(format_result(inst, result))
+    code: int = result.status.exit_code
+    return code
+
+
+# ---------------------------------------------------------------------- verify
+
+
+def cmd_verify(args: argparse.Namespace) -> int:
+    from .plan import load_plan
+    from .validate import validate_plan
+
+    inst = _load(args)
+    plan = load_plan(args.plan)
+    try:
+        checked = validate_plan(inst, plan)
+    except PlanError as exc:
+        if args.json:
+            sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
+        print(f"mocct-smt: {args.plan}: invalid plan: {exc.message}", file=sys.stderr)
+        return EXIT_INVALID
+    doc: dict[str, Any] = {
+        "valid": True,
+        "cost": round(checked.cost, 9),
+        "steps": len(checked.steps),
+        "step_costs": [round(c, 9) for c in checked.step_costs],
+    }
+    if args.against:
+        from .api import solve
+
+        ref = solve(inst, args.against, time_limit=args.time_limit)
+        doc["against"] = args.against
+        doc["reference_status"] = ref.status.value
+        doc["reference_cost"] = None if ref.cost is None else round(ref.cost, 9)
+        doc["lower_bound"] = None if ref.lower_bound is None else round(ref.lower_bound, 9)
+        if ref.status.value == "optimal" and ref.cost is not None:
+            gap = 0.0 if ref.cost == 0 else 100.0 * (checked.cost - ref.cost) / ref.cost
+            doc["gap_percent"] = round(gap, 6)
+    if args.json:
+        sys.stdout.write(json.dumps(doc) + "\n")
+    else:
+        print(f"valid plan: cost {checked.cost:.3f} in {len(checked.steps)} step(s)")
+        if "against" in doc:
+            if "gap_percent" in doc:
+                print(
+                    f"optimum ({args.against}): {doc['reference_cost']:.3f}; gap {doc['gap_percent']:.3f}%"
+                )
+            else:
+                print(f"reference ({args.against}): {doc['reference_status']}, no proven optimum")
+    return EXIT_OK
+
+
+# ---------------------------------------------------------------------- generate
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    from .generate import generate_instance, instance_to_yaml
+    from .model import Instance
+
+    tags = [t.strip() for t in args.tags.split(",") if t.strip()] if args.tags else None
+    data = generate_instance(
+        args.objects,
+        args.robots,
+        args.seed,
+        side=args.side,
+        goals=args.goals,
+        goal_at=args.goal_at,
+        solo_capacity=args.solo_capacity,
+        pair_capacity=args.pair_capacity,
+        tail_length=args.tail_length,
+        mode=args.mode,
+        combine=args.combine,
+        goal=args.goal,
+        tags=tags,
+    )
+    # validate before writing anything
+    Instance.from_dict(data, source=args.output or "<generated>")
+    text = instance_to_yaml(
+        data,
+        comment=(
+            f"mocct-smt generate --objects {args.objects} --robots {args.robots} --seed {args.seed}"
+            f" (paper Section 6.1 setting: {args.side:g} x {args.side:g} arena)"
+        ),
+    )
+    if args.output:
+        write_atomic(args.output, text)
+    else:
+        sys.stdout.write(text)
+    return EXIT_OK
+
+
+# ---------------------------------------------------------------------- parser
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="mocct-smt", description="Plan multi-object collection by cooperative towing.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def add_overrides(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--horizon", type=_horizon, help="auto (number of objects) or N steps")
+        sp.add_argument("--combine", choices=["max", "sum"], help="override the instance's combine")
+        sp.add_argument("--mode", choices=["both", "single-only", "pair-only"], help="override the instance's mode")
+
+    s = sub.add_parser("solve", help="solve an instance")
+    s.add_argument("instance")
+    s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
+    add_overrides(s)
+    s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
+    s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
+    s.add_argument("-o", "--output", metavar="PLAN.json", help="write the plan here")
+    s.set_defaults(func=cmd_solve)
+
+    v = sub.add_parser("verify", help="check a plan and recompute its cost")
+    v.add_argument("instance")
+    v.add_argument("plan")
+    v.add_argument("--json", action="store_true")
+    v.add_argument("--against", metavar="ENGINE", help="also solve with an optimal engine and report the gap")
+    v.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
+    add_overrides(v)
+    v.set_defaults(func=cmd_verify)
+
+    g = sub.add_parser("generate", help="a random instance (paper Section 6.1)")
+    g.add_argument("--objects", type=int, required=True, metavar="N")
+    g.add_argument("--robots", type=int, default=2, metavar="M")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--side", type=float, default=300.0, help="arena side in cm (default 300)")
+    g.add_argument("--goals", type=int, default=1)
+    g.add_argument("--goal-at", choices=["center", "random"], default="center")
+    g.add_argument("--solo-capacity", type=float, default=1)
+    g.add_argument("--pair-capacity", type=float, default=3)
+    g.add_argument("--tail-length", type=float, default=100)
+    g.add_argument("--mode", choices=["both", "single-only", "pair-only"], default="both")
+    g.add_argument("--combine", choices=["max", "sum"], default="max")
+    g.add_argument("--goal", help="goal formula (default F1)")
+    g.add_argument("--tags", help="comma-separated tags to draw from, e.g. pink,yellow")
+    g.add_argument("-o", "--output", metavar="FILE")
+    g.set_defaults(func=cmd_generate)
+
+    for name, helptext in (
+        ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),
+        ("export-smt", "write the SMT encoding as SMT-LIB 2"),
+        ("plot", "draw an instance and a plan"),
+    ):
+        if name not in NOT_YET:
+            continue
+        x = sub.add_parser(name, help=helptext + " (not available yet)")
+        x.add_argument("rest", nargs=argparse.REMAINDER)
+        x.set_defaults(func=_not_yet(name))
+    return p
+
+
+def _not_yet(name: str) -> Callable[[argparse.Namespace], int]:
+    def run(args: argparse.Namespace) -> int:
+        raise EngineUnavailableError(f"command '{name}' is not available yet")
+
+    return run
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        code: int = args.func(args)
+        return code
+    except EngineUnavailableError as exc:
+        print(f"mocct-smt: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except UsageError as exc:
+        print(f"mocct-smt: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except InstanceError as exc:
+        print(f"mocct-smt: {exc}", file=sys.stderr)
+        if exc.detail:
+            print(exc.detail, file=sys.stderr)
+        return EXIT_INVALID
+    except PlanError as exc:
+        print(f"mocct-smt: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    except MocctError as exc:
+        print(f"mocct-smt: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    except KeyboardInterrupt:
+        print("mocct-smt: interrupted", file=sys.stderr)
+        return EXIT_NO_PLAN
+    except BrokenPipeError:
+        return EXIT_OK
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())

@@ -1,0 +1,63 @@
+"""The engine registry: every way mocct-smt solves an instance.
+
+Engines are looked up by name (``exact``, ``smt``, ``astar``, ``basic``,
+``ons``, ``pddl:PLANNER``). Each entry imports its module on first use, so an
+engine whose optional dependencies are missing fails only when asked for,
+with a clear :class:`~mocct_smt.errors.EngineUnavailableError`.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+
+from ..errors import EngineUnavailableError
+from ..model import Instance
+from ..plan import SolveResult
+from .base import EngineOptions
+
+__all__ = ["ENGINES", "PLANNED_ENGINES", "EngineOptions", "get_engine", "engine_names"]
+
+
+EngineFn = Callable[[Instance, EngineOptions], SolveResult]
+
+# name -> "module:function"; the function takes (Instance, EngineOptions).
+ENGINES: dict[str, str] = {
+    "exact": "mocct_smt.engines.exact:run",
+}
+
+# Engines of the SPEC that are not built yet: asked for, they say so.
+PLANNED_ENGINES: tuple[str, ...] = ("smt", "astar", "basic", "ons", "pddl:PLANNER")
+
+
+def engine_names() -> list[str]:
+    """The engines that can be asked for."""
+    return sorted(ENGINES)
+
+
+def get_engine(name: str) -> EngineFn:
+    """The engine function for ``name``.
+
+    Raises
+    ------
+    EngineUnavailableError
+        For an unknown engine, one not built yet, or one whose optional
+        dependencies are not installed.
+    """
+    target = ENGINES.get(name)
+    if target is None:
+        planned = name in PLANNED_ENGINES or (name.startswith("pddl:") and "pddl:PLANNER" in PLANNED_ENGINES)
+        if planned:
+            raise EngineUnavailableError(f"engine '{name}' is not available yet")
+        raise EngineUnavailableError(
+            f"unknown engine '{name}' (choose from {', '.join(engine_names())})"
+        )
+    module_name, fn_name = target.split(":")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise EngineUnavailableError(
+            f"engine '{name}' needs a package that is not installed: {exc.name}"
+        ) from None
+    fn: EngineFn = getattr(module, fn_name)
+    return fn

@@ -1,0 +1,49 @@
+"""The ``exact`` engine: the paper's uninformed "Exact" search.
+
+Uniform-cost search (best-first with h = 0) over ``(state, steps used)`` on the
+full step model of :mod:`mocct_smt.steps`: every unit, every skim set, every
+destination. Optimal within the horizon; exponential, and meant as the
+reference the other engines are checked against.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from ..model import Instance
+from ..plan import SolveResult
+from ..steps import State, Step, successors
+from .base import EngineOptions
+from .search import SearchLimits, best_first
+
+__all__ = ["run", "solve_exact"]
+
+
+def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResult:
+    """Solve ``inst`` optimally by uniform-cost search.
+
+    Parameters
+    ----------
+    inst
+        The instance (its horizon bounds the steps).
+    limits
+        Time and node limits.
+
+    Returns
+    -------
+    SolveResult
+        ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``.
+    """
+
+    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
+        for nxt, (cost, step) in successors(inst, state).items():
+            yield nxt, cost, step
+
+    return best_first(
+        inst, succ, lambda s: 0.0, engine="exact", proves_optimality=True, limits=limits
+    )
+
+
+def run(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry: :func:`solve_exact` with the common options."""
+    return solve_exact(inst, SearchLimits(opts.time_limit, opts.max_expanded))

@@ -1,0 +1,183 @@
+"""The search core shared by every state-space engine (exact, astar, basic, ons).
+
+Best-first search over nodes ``(state, steps used)``: a node is expanded at
+most once per state unless it is reached again with fewer steps, which is the
+only way a later visit can do better when the heuristic is consistent (a
+state reached first with cost g and t steps dominates any later visit with
+cost ≥ g and ≥ t steps). The goal is tested when a node is popped, so with an
+admissible, consistent heuristic the first goal popped is optimal; goal states
+met earlier, when generated, are kept as an incumbent for time limits.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from ..model import Instance
+from ..plan import SolveResult, Status
+from ..steps import State, Step, initial_state, is_goal
+
+__all__ = ["SearchLimits", "best_first"]
+
+Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
+Heuristic = Callable[[State], float]
+
+
+@dataclass(frozen=True, slots=True)
+class SearchLimits:
+    """Limits of one search run: wall-clock seconds and expanded nodes."""
+
+    time_limit: float | None = None
+    max_expanded: int | None = None
+
+
+def best_first(
+    inst: Instance,
+    successors: Successors,
+    heuristic: Heuristic,
+    *,
+    engine: str,
+    proves_optimality: bool,
+    limits: SearchLimits | None = None,
+    extra_stats: Callable[[], dict[str, Any]] | None = None,
+) -> SolveResult:
+    """Run best-first search on ``f = g + h`` within the instance's horizon.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    successors
+        ``successors(state)`` yields ``(next_state, step_cost, step)``.
+    heuristic
+        ``h(state)``; admissible and consistent when ``proves_optimality``.
+    engine
+        The engine name recorded in the result.
+    proves_optimality
+        Whether the first goal popped is proven optimal (``optimal``) or only
+        a plan (``feasible``).
+    limits
+        Time and node limits; at a limit the best plan met so far is returned
+        as ``feasible`` (or ``unknown`` if none), with the smallest open ``f``
+        as lower bound when the heuristic is admissible.
+
+    Returns
+    -------
+    SolveResult
+    """
+    limits = limits or SearchLimits()
+    start_time = time.perf_counter()
+    deadline = None if limits.time_limit is None else start_time + limits.time_limit
+    horizon = inst.horizon
+
+    states: list[State] = []
+    parents: list[int] = []
+    steps_of: list[Step | None] = []
+    depth: list[int] = []
+    gs: list[float] = []
+
+    def new_node(s: State, parent: int, step: Step | None, t: int, g: float) -> int:
+        states.append(s)
+        parents.append(parent)
+        steps_of.append(step)
+        depth.append(t)
+        gs.append(g)
+        return len(states) - 1
+
+    def plan_of(node: int) -> tuple[Step, ...]:
+        out: list[Step] = []
+        while node > 0:
+            step = steps_of[node]
+            assert step is not None
+            out.append(step)
+            node = parents[node]
+        return tuple(reversed(out))
+
+    s0 = initial_state(inst)
+    root = new_node(s0, -1, None, 0, 0.0)
+    heap: list[tuple[float, int, int, int]] = [(heuristic(s0), 0, 0, root)]
+    best_t: dict[State, int] = {}
+    best_g: dict[tuple[State, int], float] = {(s0, 0): 0.0}
+    incumbent: tuple[float, int] | None = (0.0, root) if is_goal(inst, s0) else None
+    expanded = generated = 0
+    stopped: str | None = None
+    counter = 1
+
+    def stats() -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "time_s": round(time.perf_counter() - start_time, 6),
+            "expanded": expanded,
+            "generated": generated,
+            "stored": len(states),
+        }
+        if stopped:
+            out["stopped"] = stopped
+        if extra_stats is not None:
+            out.update(extra_stats())
+        return out
+
+    try:
+        while heap:
+            f, _, _, node = heapq.heappop(heap)
+            s, t, g = states[node], depth[node], gs[node]
+            if best_g.get((s, t), float("inf")) < g:
+                continue
+            prev_t = best_t.get(s)
+            if prev_t is not None and prev_t <= t:
+                continue
+            best_t[s] = t
+            if is_goal(inst, s):
+                status = Status.OPTIMAL if proves_optimality else Status.FEASIBLE
+                return SolveResult(
+                    status, plan_of(node), g, g if proves_optimality else None, engine, horizon, stats()
+                )
+            if t >= horizon:
+                continue
+            expanded += 1
+            if deadline is not None and expanded % 64 == 0 and time.perf_counter() > deadline:
+                stopped = "time limit"
+                heapq.heappush(heap, (f, t, 0, node))
+                break
+            if limits.max_expanded is not None and expanded > limits.max_expanded:
+                stopped = "node limit"
+                heapq.heappush(heap, (f, t, 0, node))
+                break
+            for nxt, cost, step in successors(s):
+                generated += 1
+                g2 = g + cost
+                key = (nxt, t + 1)
+                if best_g.get(key, float("inf")) <= g2:
+                    continue
+                pt = best_t.get(nxt)
+                if pt is not None and pt <= t + 1:
+                    continue
+                best_g[key] = g2
+                child = new_node(nxt, node, step, t + 1, g2)
+                if (incumbent is None or g2 < incumbent[0]) and is_goal(inst, nxt):
+                    incumbent = (g2, child)
+                counter += 1
+                heapq.heappush(heap, (g2 + heuristic(nxt), t + 1, counter, child))
+    except KeyboardInterrupt:
+        stopped = "interrupted"
+    except MemoryError:
+        stopped = "memory"
+
+    if stopped is None:
+        # the open list ran dry: every plan within the horizon was explored
+        if proves_optimality or incumbent is None:
+            return SolveResult(Status.INFEASIBLE, None, None, None, engine, horizon, stats())
+        return SolveResult(
+            Status.FEASIBLE, plan_of(incumbent[1]), incumbent[0], None, engine, horizon, stats()
+        )
+    lower = heap[0][0] if (proves_optimality and heap) else None
+    if incumbent is not None:
+        if lower is not None:
+            lower = min(lower, incumbent[0])
+        return SolveResult(
+            Status.FEASIBLE, plan_of(incumbent[1]), incumbent[0], lower, engine, horizon, stats()
+        )
+    return SolveResult(Status.UNKNOWN, None, None, lower, engine, horizon, stats())

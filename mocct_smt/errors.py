@@ -1,0 +1,73 @@
+"""Exceptions of mocct-smt.
+
+Every error the toolkit raises on purpose derives from :class:`MocctError`, so
+that the command line can turn it into one clear line and exit code 1. Where a
+built-in exception fits, the subclass inherits it too.
+"""
+
+from __future__ import annotations
+
+
+class MocctError(Exception):
+    """Root of every error raised by mocct-smt on purpose."""
+
+
+class InstanceError(MocctError, ValueError):
+    """An instance file breaks a rule of SPEC Section 1.
+
+    Parameters
+    ----------
+    source
+        The file name (or ``"<dict>"`` for instances built in Python).
+    field
+        The field that is wrong, as a dotted path (``"objects[2].mass"``).
+    message
+        What is wrong, stated as the rule.
+    line
+        The line in the file, where the parser knows it.
+    detail
+        Extra lines shown under the message (the caret under a goal's
+        syntax error); not part of ``str()``.
+    """
+
+    def __init__(
+        self,
+        source: str,
+        field: str,
+        message: str,
+        line: int | None = None,
+        detail: str | None = None,
+    ):
+        self.source = source
+        self.detail = detail
+        self.field = field
+        self.message = message
+        self.line = line
+        where = f"{source}:{line}" if line is not None else source
+        super().__init__(f"{where}: {field}: {message}" if field else f"{where}: {message}")
+
+
+class PlanError(MocctError, ValueError):
+    """A plan file is malformed, or a plan breaks a rule of the step model.
+
+    Parameters
+    ----------
+    message
+        The rule that is broken, e.g.
+        ``"step 2, unit r1+r2: mass 4 exceeds pair capacity 3"``.
+    step
+        The 1-based step where the rule is broken, if any.
+    """
+
+    def __init__(self, message: str, step: int | None = None):
+        self.message = message
+        self.step = step
+        super().__init__(message)
+
+
+class EngineUnavailableError(MocctError):
+    """The requested engine does not exist or cannot run on this machine."""
+
+
+class UsageError(MocctError):
+    """A command was called with arguments that do not fit together."""

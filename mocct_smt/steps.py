@@ -1,0 +1,315 @@
+"""States, unit operations, steps and their costs: SPEC Sections 2 and 3.
+
+This module is the one definition of the step model that every engine shares:
+
+* :class:`State` — where every object and robot is, and who is docked to whom;
+* :class:`Operation` — what one unit (a solo robot or a pair) does in a step;
+* :func:`unit_lengths` — each robot's path length ℓ(ρ) for an operation;
+* :func:`step_cost` — the step's cost under ``combine: max`` or ``sum``;
+* :func:`apply_step` — the next state;
+* :func:`unit_options` / :func:`successors` — every valid operation and step.
+
+The validator (:mod:`mocct_smt.validate`) checks the rules on its own, with its
+own messages; it shares only the cost formula (:func:`unit_lengths`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from itertools import combinations
+from typing import NamedTuple
+
+from .model import Combine, Instance
+
+__all__ = [
+    "Operation",
+    "State",
+    "Step",
+    "UnitOption",
+    "apply_step",
+    "bundle_masses",
+    "initial_state",
+    "is_goal",
+    "step_cost",
+    "step_lengths",
+    "successors",
+    "unit_lengths",
+    "unit_options",
+]
+
+
+class State(NamedTuple):
+    """A world configuration (SPEC Section 2).
+
+    Attributes
+    ----------
+    obj_site
+        ``obj_site[i]``: the site index of object ``i``.
+    robot_pos
+        ``robot_pos[r]``: the site index where robot ``r`` stands.
+    partner
+        ``partner[r]``: the robot docked to ``r`` (``r`` itself when solo).
+    """
+
+    obj_site: tuple[int, ...]
+    robot_pos: tuple[int, ...]
+    partner: tuple[int, ...]
+
+
+class Operation(NamedTuple):
+    """What one unit does in a step.
+
+    Attributes
+    ----------
+    robots
+        One robot index (solo unit) or two, ascending (pair unit).
+    sources
+        The sites whose bundles move, ascending; one site for a solo unit.
+    anchor
+        The site the unit goes to first (``sources[0]``-like for solo units).
+    dest
+        The destination site, where the moved bundles merge.
+    """
+
+    robots: tuple[int, ...]
+    sources: tuple[int, ...]
+    anchor: int
+    dest: int
+
+
+Step = tuple[Operation, ...]
+
+
+def initial_state(inst: Instance) -> State:
+    """The state before the first step."""
+    return State(
+        tuple(o.site for o in inst.objects),
+        tuple(r.start for r in inst.robots),
+        inst.initial_partner,
+    )
+
+
+def is_goal(inst: Instance, state: State) -> bool:
+    """Whether the goal formula holds in ``state``."""
+    return bool(inst.goal_test(state.obj_site))
+
+
+def bundle_masses(inst: Instance, obj_site: Sequence[int]) -> dict[int, float]:
+    """Mass of the bundle at every non-empty site."""
+    masses: dict[int, float] = {}
+    for o, s in enumerate(obj_site):
+        masses[s] = masses.get(s, 0.0) + inst.objects[o].mass
+    return masses
+
+
+def unit_lengths(inst: Instance, state: State, op: Operation) -> tuple[float, ...]:
+    """Path length ℓ(ρ) of every robot of the unit, in ``op.robots`` order.
+
+    ``ℓ(ρ) = dist(pos(ρ), a) + g(S) + dist(a, d) + overheads`` (SPEC Section 3):
+    ``hook`` (+ ``split`` if the robot was docked) for a solo unit, ``dock``
+    for a pair that docks in this step.
+    """
+    d = inst.dist
+    transfer = d[op.anchor][op.dest]
+    if len(op.robots) == 1:
+        (r,) = op.robots
+        over = inst.costs.hook + (inst.costs.split if state.partner[r] != r else 0.0)
+        return (d[state.robot_pos[r]][op.anchor] + transfer + over,)
+    r, q = op.robots
+    g = inst.perimeter(op.sources)
+    over = inst.costs.dock if state.partner[r] != q else 0.0
+    return (
+        d[state.robot_pos[r]][op.anchor] + g + transfer + over,
+        d[state.robot_pos[q]][op.anchor] + g + transfer + over,
+    )
+
+
+def step_lengths(inst: Instance, state: State, step: Step) -> list[tuple[float, ...]]:
+    """:func:`unit_lengths` of every unit of a step."""
+    return [unit_lengths(inst, state, op) for op in step]
+
+
+def combine_lengths(inst: Instance, lengths: Sequence[float]) -> float:
+    """The step cost from the path lengths of all acting robots."""
+    if not lengths:
+        return 0.0
+    return max(lengths) if inst.combine is Combine.MAX else sum(lengths)
+
+
+def step_cost(inst: Instance, state: State, step: Step) -> float:
+    """The cost of ``step`` taken in ``state`` (SPEC Section 3)."""
+    return combine_lengths(inst, [x for ls in step_lengths(inst, state, step) for x in ls])
+
+
+def apply_step(inst: Instance, state: State, step: Step) -> State:
+    """The state after ``step``; the step is assumed valid."""
+    moved: dict[int, int] = {}
+    pos = list(state.robot_pos)
+    partner = list(state.partner)
+    for op in step:
+        for s in op.sources:
+            moved[s] = op.dest
+        for r in op.robots:
+            pos[r] = op.dest
+        if len(op.robots) == 1:
+            (r,) = op.robots
+            p = partner[r]
+            if p != r:
+                # the pair splits; the partner stays where it is, solo
+                partner[p] = p
+                partner[r] = r
+        else:
+            r, q = op.robots
+            partner[r], partner[q] = q, r
+    obj_site = tuple(moved.get(s, s) for s in state.obj_site)
+    return State(obj_site, tuple(pos), tuple(partner))
+
+
+class UnitOption(NamedTuple):
+    """A valid operation of one unit in a state, with its robots' path lengths."""
+
+    op: Operation
+    lengths: tuple[float, ...]
+
+
+def _nonempty(state: State) -> list[int]:
+    return sorted(set(state.obj_site))
+
+
+def pair_units(inst: Instance, state: State) -> list[tuple[int, int]]:
+    """Robot pairs that may act as a unit: docked to each other, or both solo."""
+    if not inst.mode.allows_pairs:
+        return []
+    out = []
+    p = state.partner
+    for r in range(inst.n_robots):
+        if p[r] != r:
+            if p[r] > r:
+                out.append((r, p[r]))
+            continue
+        for q in range(r + 1, inst.n_robots):
+            if p[q] == q:
+                out.append((r, q))
+    return out
+
+
+def skim_sets(
+    inst: Instance, state: State, r: int, q: int, masses: dict[int, float]
+) -> Iterator[tuple[int, tuple[int, ...]]]:
+    """Every (anchor, skim set) a pair may gather, within capacity.
+
+    The skim set holds the anchor and any subset of the non-empty sites within
+    the pair's reach of the anchor; singletons only without coordinates.
+    """
+    reach = inst.reach(r, q)
+    nonempty = sorted(masses)
+    cap = inst.pair_capacity
+    for a in nonempty:
+        if masses[a] > cap:
+            continue
+        if not inst.can_skim:
+            yield a, (a,)
+            continue
+        row = inst.dist[a]
+        near = [s for s in nonempty if s != a and row[s] <= reach and masses[s] + masses[a] <= cap]
+        for k in range(len(near) + 1):
+            for combo in combinations(near, k):
+                total = masses[a] + sum(masses[s] for s in combo)
+                if total <= cap:
+                    yield a, tuple(sorted((a, *combo)))
+
+
+def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[UnitOption]]:
+    """Every valid operation of every unit that may act in ``state``.
+
+    Returns
+    -------
+    dict
+        Maps the unit (robot tuple) to its options; units with no option are
+        left out. The step constraints between units (disjoint sources, no
+        chaining) are not applied here.
+    """
+    masses = bundle_masses(inst, state.obj_site)
+    dests = inst.bundle_sites
+    d = inst.dist
+    out: dict[tuple[int, ...], list[UnitOption]] = {}
+    if inst.mode.allows_solo:
+        for r in range(inst.n_robots):
+            cap = inst.robots[r].solo_capacity
+            opts: list[UnitOption] = []
+            for s, m in sorted(masses.items()):
+                if m > cap:
+                    continue
+                for t in dests:
+                    if t == s or d[s][t] == float("inf"):
+                        continue
+                    op = Operation((r,), (s,), s, t)
+                    ls = unit_lengths(inst, state, op)
+                    if ls[0] != float("inf"):
+                        opts.append(UnitOption(op, ls))
+            if opts:
+                out[(r,)] = opts
+    for r, q in pair_units(inst, state):
+        opts = []
+        for a, S in skim_sets(inst, state, r, q, masses):
+            for t in dests:
+                if t in S or d[a][t] == float("inf"):
+                    continue
+                op = Operation((r, q), S, a, t)
+                ls = unit_lengths(inst, state, op)
+                if max(ls) != float("inf"):
+                    opts.append(UnitOption(op, ls))
+        if opts:
+            out[(r, q)] = opts
+    return out
+
+
+def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
+    """Every state one step away, with the cheapest step that reaches it.
+
+    A step is a set of units with disjoint robots, each with one option, whose
+    source sets are disjoint and none of whose destinations is a source of the
+    step (SPEC Section 3). Steps where no unit acts are not steps.
+    """
+    options = unit_options(inst, state)
+    units = sorted(options, key=lambda u: (u[0], len(u)))
+    by_first: dict[int, list[tuple[int, ...]]] = {}
+    for u in units:
+        by_first.setdefault(u[0], []).append(u)
+    n = inst.n_robots
+    combine_max = inst.combine is Combine.MAX
+    best: dict[State, tuple[float, Step]] = {}
+    chosen: list[UnitOption] = []
+
+    def emit() -> None:
+        step = tuple(c.op for c in chosen)
+        lengths = [x for c in chosen for x in c.lengths]
+        cost = max(lengths) if combine_max else sum(lengths)
+        nxt = apply_step(inst, state, step)
+        prev = best.get(nxt)
+        if prev is None or cost < prev[0]:
+            best[nxt] = (cost, step)
+
+    def rec(r: int, used: int, sources: frozenset[int], dests: frozenset[int]) -> None:
+        # robots are decided in index order; 'used' is a bitmask of robots in a unit
+        while r < n and used >> r & 1:
+            r += 1
+        if r == n:
+            if chosen:
+                emit()
+            return
+        rec(r + 1, used, sources, dests)  # r idles
+        for unit in by_first.get(r, ()):
+            if len(unit) == 2 and used >> unit[1] & 1:
+                continue
+            mask = used | (1 << r) | ((1 << unit[1]) if len(unit) == 2 else 0)
+            for opt in options[unit]:
+                op = opt.op
+                if op.dest in sources or any(s in sources or s in dests for s in op.sources):
+                    continue
+                chosen.append(opt)
+                rec(r + 1, mask, sources.union(op.sources), dests | {op.dest})
+                chosen.pop()
+
+    rec(0, 0, frozenset(), frozenset())
+    return best

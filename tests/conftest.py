@@ -1,0 +1,40 @@
+"""Shared fixtures and options of the test suite."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = Path(__file__).resolve().parent / "data"
+SPEC_EXAMPLES = DATA / "spec_examples"
+DOMAINS = ROOT / "domains"
+BAD = Path(__file__).resolve().parent / "fixtures" / "bad"
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--runslow", action="store_true", default=False, help="run the larger suites")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line("markers", "slow: larger suites, run with --runslow")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    if config.getoption("--runslow"):
+        return
+    skip_slow = pytest.mark.skip(reason="larger suite: run with --runslow")
+    for item in items:
+        if "slow" in item.keywords:
+            item.add_marker(skip_slow)
+
+
+def spec_expected() -> dict[str, dict]:
+    """The optima of the SPEC's worked examples (computed by an independent implementation)."""
+    return json.loads((SPEC_EXAMPLES / "expected.json").read_text())
+
+
+def spec_example_names() -> list[str]:
+    return sorted(spec_expected())

@@ -1,0 +1,118 @@
+"""Tests of the command line: outputs, exit codes, and one-line errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from mocct_smt.cli import main
+
+from .conftest import BAD, DOMAINS, SPEC_EXAMPLES
+from .test_model import BROKEN
+
+
+def run(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    code = main(args)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_solve_json_then_verify(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that solve --json prints one plan document that verify accepts at the same cost."""
+    inst = str(SPEC_EXAMPLES / "ex02-merge-then-tow.yaml")
+    code, out, _ = run(["solve", inst, "--engine", "exact", "--json"], capsys)
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["status"] == "optimal" and doc["engine"] == "exact"
+    assert doc["cost"] == pytest.approx(642.6549190084311)
+    plan = tmp_path / "plan.json"
+    plan.write_text(out)
+    code, out, _ = run(["verify", inst, str(plan), "--json"], capsys)
+    assert code == 0
+    assert json.loads(out)["cost"] == pytest.approx(doc["cost"])
+
+
+def test_solve_human_output_has_step_tables(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that the human-readable plan shows each step as a table of unit, from, to, cost."""
+    code, out, _ = run(["solve", str(SPEC_EXAMPLES / "ex11-split.yaml")], capsys)
+    assert code == 0
+    assert "optimal" in out and "step 1" in out
+    assert "unit" in out and "from" in out and "to" in out
+    assert "r1 split" in out
+
+
+def test_infeasible_exit_code(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a proven infeasible instance exits 3."""
+    code, out, _ = run(["solve", str(SPEC_EXAMPLES / "ex07-infeasible.yaml"), "--json"], capsys)
+    assert code == 3
+    assert json.loads(out)["status"] == "infeasible"
+
+
+def test_invalid_plan_exit_code(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that verify reports an invalid plan in one line with exit code 1."""
+    plan = tmp_path / "bad.json"
+    plan.write_text(json.dumps({"steps": [[{"robots": ["r1"], "from": ["o1", "o2"], "anchor": "o1", "to": "G1"}]]}))
+    code, _, err = run(["verify", str(SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"), str(plan)], capsys)
+    assert code == 1
+    assert err.strip().count("\n") == 0
+    assert "invalid plan: step 1, unit r1: a solo unit moves one bundle, got 2 sources" in err
+
+
+@pytest.mark.parametrize("name", sorted(BROKEN))
+def test_bad_instance_one_line(name: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that each broken instance gives exactly one line naming file, line, field; exit 1; nothing written."""
+    line, field, message = BROKEN[name]
+    out_file = tmp_path / "plan.json"
+    code, out, err = run(["solve", str(BAD / name), "-o", str(out_file)], capsys)
+    assert code == 1
+    assert out == ""
+    assert not out_file.exists()
+    lines = err.rstrip("\n").split("\n")
+    assert len(lines) == 1
+    where = f"{BAD / name}:{line}"
+    assert lines[0].startswith(f"mocct-smt: {where}: {field + ': ' if field else ''}")
+    assert message in lines[0]
+    assert "Traceback" not in err
+
+
+def test_unavailable_engine(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that an engine not built yet is a usage error with a clear message, not a traceback."""
+    code, _, err = run(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--engine", "nosuch"], capsys)
+    assert code == 2
+    assert "unknown engine 'nosuch'" in err
+
+
+def test_usage_error_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a malformed command line exits 2."""
+    with pytest.raises(SystemExit) as info:
+        main(["solve"])
+    assert info.value.code == 2
+
+
+def test_generate_reproducible(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that generate with a seed writes the same instance twice, which loads and solves."""
+    a, b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    assert run(["generate", "--objects", "3", "--robots", "2", "--seed", "7", "-o", str(a)], capsys)[0] == 0
+    assert run(["generate", "--objects", "3", "--robots", "2", "--seed", "7", "-o", str(b)], capsys)[0] == 0
+    assert a.read_text() == b.read_text()
+    code, out, _ = run(["solve", str(a), "--json"], capsys)
+    assert code == 0 and json.loads(out)["status"] == "optimal"
+    text = a.read_text()
+    assert "capacity: {solo: 1, pair: 3}" in text and "tail_length: 100" in text
+
+
+def test_console_script_runs() -> None:
+    """Tests the installed entry point end to end in a subprocess (no traceback on bad input)."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "mocct_smt.cli", "solve", str(BAD / "malformed.yaml")],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 1
+    assert "Traceback" not in proc.stderr
+    assert proc.stderr.count("\n") == 1
