@@ -20,7 +20,7 @@ demo: $(STAMP)
 	$(BIN)/mocct-smt solve $(DEMO) --engine $(DEMO_ENGINE)
 
 lint: $(STAMP)
-	$(BIN)/ruff check mocct_smt tests bench
+	$(BIN)/ruff check .
 
 typecheck: $(STAMP)
 	$(BIN)/mypy
