@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
-DEMO   ?= domains/paper/physical-both.yaml
+DEMO   ?= domains/paper/fig1.yaml
 DEMO_ENGINE ?= exact
 
 .PHONY: demo test install lint typecheck unit bench clean

@@ -116,3 +116,17 @@ def test_console_script_runs() -> None:
     assert proc.returncode == 1
     assert "Traceback" not in proc.stderr
     assert proc.stderr.count("\n") == 1
+
+
+def test_fig1_solve_json_verifies(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests the foundation's 'done means': solve the Figure 1 scenario with exact --json, and verify accepts it."""
+    inst = str(DOMAINS / "paper" / "fig1.yaml")
+    plan = tmp_path / "fig1.json"
+    code, out, _ = run(["solve", inst, "--engine", "exact", "--json", "-o", str(plan)], capsys)
+    assert code == 0
+    doc = json.loads(out)
+    assert doc["status"] == "optimal"
+    assert json.loads(plan.read_text()) == doc
+    code, out, _ = run(["verify", inst, str(plan), "--json"], capsys)
+    assert code == 0
+    assert json.loads(out)["cost"] == pytest.approx(doc["cost"])
