@@ -281,11 +281,38 @@ def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
     best: dict[State, tuple[float, Step]] = {}
     chosen: list[UnitOption] = []
 
+    objs_at: dict[int, list[int]] = {}
+    for o, site in enumerate(state.obj_site):
+        objs_at.setdefault(site, []).append(o)
+
     def emit() -> None:
-        step = tuple(c.op for c in chosen)
-        lengths = [x for c in chosen for x in c.lengths]
+        # the next state, built directly (the hot path of every search engine;
+        # apply_step gives the same result, as tests/test_steps.py checks)
+        obj = list(state.obj_site)
+        pos = list(state.robot_pos)
+        partner = list(state.partner)
+        lengths: list[float] = []
+        for c in chosen:
+            op = c.op
+            lengths.extend(c.lengths)
+            for src in op.sources:
+                for o in objs_at[src]:
+                    obj[o] = op.dest
+            rs = op.robots
+            if len(rs) == 1:
+                r = rs[0]
+                pos[r] = op.dest
+                p = partner[r]
+                if p != r:
+                    partner[p] = p
+                    partner[r] = r
+            else:
+                r, q = rs
+                pos[r] = pos[q] = op.dest
+                partner[r], partner[q] = q, r
         cost = max(lengths) if combine_max else sum(lengths)
-        nxt = apply_step(inst, state, step)
+        nxt = State(tuple(obj), tuple(pos), tuple(partner))
+        step = tuple(c.op for c in chosen)
         prev = best.get(nxt)
         if prev is None or cost < prev[0]:
             best[nxt] = (cost, step)

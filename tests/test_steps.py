@@ -65,3 +65,19 @@ def test_max_and_sum_step_costs() -> None:
     assert math.isclose(step_cost(inst, s0, step), 600 + far)
     inst_max = inst.with_overrides(combine="max")
     assert math.isclose(step_cost(inst_max, s0, step), far)
+
+
+def test_successor_states_match_apply_step() -> None:
+    """Tests that the successor generator's next states equal apply_step's, on a docked start with skims."""
+    for name in ("ex11-split", "ex08-f2", "ex02-merge-then-tow"):
+        inst = load_instance(SPEC_EXAMPLES / f"{name}.yaml")
+        s0 = initial_state(inst)
+        frontier = [s0]
+        for _ in range(2):
+            nxt_frontier = []
+            for state in frontier[:20]:
+                for nxt, (cost, step) in successors(inst, state).items():
+                    assert apply_step(inst, state, step) == nxt
+                    assert math.isclose(cost, step_cost(inst, state, step))
+                    nxt_frontier.append(nxt)
+            frontier = nxt_frontier
