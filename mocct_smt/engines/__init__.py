@@ -24,10 +24,14 @@ EngineFn = Callable[[Instance, EngineOptions], SolveResult]
 # name -> "module:function"; the function takes (Instance, EngineOptions).
 ENGINES: dict[str, str] = {
     "exact": "mocct_smt.engines.exact:run",
+    "smt": "mocct_smt.engines.smt:run",
+    "astar": "mocct_smt.engines.astar:run",
+    "basic": "mocct_smt.engines.paper:run_basic",
+    "ons": "mocct_smt.engines.paper:run_ons",
 }
 
 # Engines of the SPEC that are not built yet: asked for, they say so.
-PLANNED_ENGINES: tuple[str, ...] = ("smt", "astar", "basic", "ons", "pddl:PLANNER")
+PLANNED_ENGINES: tuple[str, ...] = ("pddl:PLANNER",)
 
 
 def engine_names() -> list[str]:

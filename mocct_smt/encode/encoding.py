@@ -1,0 +1,422 @@
+"""The step model of SPEC Section 3 as a bounded-horizon SMT encoding.
+
+See ``encodings/README.md`` for the variables and constraints in prose. In
+short, for every step ``t`` (from state ``t`` to state ``t + 1``):
+
+* state ``t``: ``x[t][o, s]`` (object ``o`` at bundle site ``s``, one-hot per
+  object), ``pos[t][r, p]`` (robot ``r`` at site ``p``, one-hot) and
+  ``dock[t][r, q]`` (robots ``r < q`` docked);
+* one Boolean per *action* of every unit — a solo robot, or a pair — where an
+  action is a skim set ``S``, an anchor ``a`` and a destination ``d``,
+  enumerated once from the instance (reach, capacity with the lightest
+  object, finite distances) so that most options never reach the solver;
+* the rules: a robot in at most one action; sources of a step pairwise
+  disjoint (at most one action per source site); no destination is a source;
+  every source non-empty; the moved mass within C1 (solo) or C2 (pair); a pair
+  acts only when docked or both partners are solo; the mode;
+* the next state, as Boolean definitions (bundles move whole and merge);
+* the cost: each robot's path is ``app + rest`` where ``app >= dist(p, a)``
+  whenever the robot stands at ``p`` and its action anchors at ``a``, and
+  ``rest >= g(S) + dist(a, d) + overheads`` of its action; the step cost
+  ``c[t]`` bounds every robot's path from above (``combine: max``) or their
+  sum (``combine: sum``). Costs are *lower-bounded* implications; a minimum
+  makes them tight.
+
+Distances are integers: every term is scaled by :attr:`Encoding.scale` and
+rounded *down*, so the scaled cost of any plan is at most its true cost times
+the scale. Hence the scaled optimum divided by the scale is a proven lower
+bound on the true optimum, and the plan found is within ``terms / scale`` of
+it (reported in the engine's statistics).
+
+Steps may be idle (no unit acts); idle steps come last (``active[t]`` implies
+``active[t - 1]``), so the encoding with horizon ``T`` holds every plan of at
+most ``T`` steps exactly once, and the optimum is monotone in ``T``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from fractions import Fraction
+from itertools import combinations
+from math import floor, inf
+
+from ..goals.ground import ground
+from ..model import Combine, Instance
+from ..steps import Operation, State, Step, apply_step, initial_state
+from .goal import GoalCompiler
+from .terms import Term, Terms
+
+__all__ = ["Action", "Encoding", "DEFAULT_SCALE"]
+
+#: Scaled integer units per distance unit. With ``floor`` rounding, a plan's
+#: scaled cost undershoots its true cost by less than one unit per rounded term.
+DEFAULT_SCALE = 10**6
+
+
+@dataclass(frozen=True)
+class Action:
+    """One static option of a unit: skim set, anchor, destination.
+
+    ``base`` is the scaled ``g(S) + dist(a, d) (+ hook for solo)``, without
+    the approach to the anchor and without dock/split overheads.
+    """
+
+    unit: tuple[int, ...]
+    sources: tuple[int, ...]
+    anchor: int
+    dest: int
+    base: int
+
+
+@dataclass
+class StepVars:
+    """The variables of one step (from state t to t + 1)."""
+
+    acts: dict[int, Term]  # action index -> Boolean (absent: impossible)
+    active: Term
+    cost: Term  # integer step cost c[t]
+    app: dict[int, Term] = field(default_factory=dict)
+    rest: dict[int, Term] = field(default_factory=dict)
+
+
+class Encoding:
+    """The encoding of ``inst`` grown one step at a time.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    terms
+        The term builder (z3 or pysmt).
+    scale
+        Scaled units per distance unit.
+
+    Attributes
+    ----------
+    assertions
+        Every constraint made so far, in order; :meth:`take_new` hands out the
+        ones not taken yet (for incremental solving).
+    """
+
+    def __init__(self, inst: Instance, terms: Terms, scale: int = DEFAULT_SCALE) -> None:
+        self.inst = inst
+        self.t = terms
+        self.scale = scale
+        self.assertions: list[Term] = []
+        self._taken = 0
+        self.bsites: tuple[int, ...] = inst.bundle_sites
+        self.actions: list[Action] = self._enumerate_actions()
+        self.min_step = min((a.base for a in self.actions), default=0)
+        self.by_robot: dict[int, list[int]] = {r: [] for r in range(inst.n_robots)}
+        for i, a in enumerate(self.actions):
+            for r in a.unit:
+                self.by_robot[r].append(i)
+        self.pairs = [(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots)]
+        self._masses = [Fraction(m) for m in inst.masses]
+        self._goal_node = ground(
+            inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects}
+        )
+        s0 = initial_state(inst)
+        # state 0 is decided: Python booleans
+        self.x: list[dict[tuple[int, int], Term]] = [
+            {(o, s): s0.obj_site[o] == s for o in range(inst.n_objects) for s in self.bsites}
+        ]
+        self.pos: list[dict[tuple[int, int], Term]] = [
+            {(r, p): s0.robot_pos[r] == p for r in range(inst.n_robots) for p in self._robot_sites(r)}
+        ]
+        self.dock: list[dict[tuple[int, int], Term]] = [
+            {(r, q): s0.partner[r] == q for r, q in self.pairs}
+        ]
+        self.steps: list[StepVars] = []
+        self.goal_lits: list[Term] = []
+
+    # ------------------------------------------------------------ static data
+    def scaled(self, length: float) -> int:
+        """A distance in scaled units, rounded down."""
+        return floor(length * self.scale)
+
+    def _robot_sites(self, r: int) -> list[int]:
+        start = self.inst.robots[r].start
+        return sorted({start, *self.bsites})
+
+    def _enumerate_actions(self) -> list[Action]:
+        inst = self.inst
+        d = inst.dist
+        lightest = min(inst.masses) if inst.masses else inf
+        out: list[Action] = []
+        if inst.mode.allows_solo:
+            for r, robot in enumerate(inst.robots):
+                if lightest > robot.solo_capacity:
+                    continue
+                for a in self.bsites:
+                    for t in self.bsites:
+                        if t != a and d[a][t] != inf:
+                            out.append(Action((r,), (a,), a, t, self.scaled(d[a][t] + inst.costs.hook)))
+        if inst.mode.allows_pairs and lightest <= inst.pair_capacity:
+            # every non-empty site holds at least the lightest object
+            kmax = int(inst.pair_capacity // lightest) if lightest > 0 else len(self.bsites)
+            for r in range(inst.n_robots):
+                for q in range(r + 1, inst.n_robots):
+                    reach = inst.reach(r, q)
+                    for a in self.bsites:
+                        near = (
+                            [s for s in self.bsites if s != a and d[a][s] <= reach]
+                            if inst.can_skim
+                            else []
+                        )
+                        for k in range(min(len(near), kmax - 1) + 1):
+                            for combo in combinations(near, k):
+                                S = tuple(sorted((a, *combo)))
+                                g = inst.perimeter(S)
+                                for t in self.bsites:
+                                    if t not in S and d[a][t] != inf:
+                                        out.append(Action((r, q), S, a, t, self.scaled(g + d[a][t])))
+        return out
+
+    # ------------------------------------------------------------ growth
+    @property
+    def horizon(self) -> int:
+        """Steps encoded so far."""
+        return len(self.steps)
+
+    def take_new(self) -> list[Term]:
+        """Constraints added since the last call."""
+        out = self.assertions[self._taken :]
+        self._taken = len(self.assertions)
+        return out
+
+    def _assert(self, f: Term) -> None:
+        if f is True:
+            return
+        self.assertions.append(self.t.lit(f))
+
+    def _define(self, name: str, expr: Term) -> Term:
+        """A fresh Boolean equal to ``expr`` (decided expressions stay Python bools)."""
+        if isinstance(expr, bool):
+            return expr
+        v = self.t.bool_var(name)
+        self._assert(self.t.iff(v, expr))
+        return v
+
+    def add_step(self) -> None:
+        """Encode one more step and the state after it."""
+        inst, T = self.inst, self.t
+        t = len(self.steps)
+        x, pos, dock = self.x[t], self.pos[t], self.dock[t]
+        nonempty = {s: T.or_(*(x[o, s] for o in range(inst.n_objects))) for s in self.bsites}
+        solo = {
+            r: T.and_(*(T.not_(dock[min(r, q), max(r, q)]) for q in range(inst.n_robots) if q != r))
+            for r in range(inst.n_robots)
+        }
+
+        # which actions can happen at all in this step
+        acts: dict[int, Term] = {}
+        for i, a in enumerate(self.actions):
+            if any(nonempty[s] is False for s in a.sources):
+                continue
+            if len(a.unit) == 2:
+                r, q = a.unit
+                if T.or_(dock[r, q], T.and_(solo[r], solo[q])) is False:
+                    continue
+            if any(
+                all(pos[rr, p] is False for p in self._robot_sites(rr) if inst.dist[p][a.anchor] != inf)
+                for rr in a.unit
+            ):
+                continue
+            acts[i] = T.bool_var(f"act_{t}_{i}")
+
+        # each robot in at most one unit
+        for r in range(inst.n_robots):
+            self._assert(T.at_most_one(acts[i] for i in self.by_robot[r] if i in acts))
+        # disjoint sources; no chaining; non-empty sources; capacity; pairs' docking rule
+        src: dict[int, list[int]] = {s: [] for s in self.bsites}
+        dst: dict[int, list[int]] = {s: [] for s in self.bsites}
+        for i in acts:
+            a = self.actions[i]
+            for s in a.sources:
+                src[s].append(i)
+            dst[a.dest].append(i)
+        src_lit = {s: self._define(f"src_{t}_{s}", T.or_(*(acts[i] for i in src[s]))) for s in self.bsites}
+        for s in self.bsites:
+            self._assert(T.at_most_one(acts[i] for i in src[s]))
+            self._assert(T.implies(T.or_(*(acts[i] for i in dst[s])), T.not_(src_lit[s])))
+        for i, v in acts.items():
+            a = self.actions[i]
+            for s in a.sources:
+                self._assert(T.implies(v, nonempty[s]))
+            cap = (
+                Fraction(inst.robots[a.unit[0]].solo_capacity)
+                if len(a.unit) == 1
+                else Fraction(inst.pair_capacity)
+            )
+            lits = [x[o, s] for s in a.sources for o in range(inst.n_objects)]
+            ws = [self._masses[o] for s in a.sources for o in range(inst.n_objects)]
+            self._assert(T.implies(v, T.weighted_le(lits, ws, cap)))
+            if len(a.unit) == 2:
+                r, q = a.unit
+                self._assert(T.implies(v, T.or_(dock[r, q], T.and_(solo[r], solo[q]))))
+
+        active = self._define(f"active_{t}", T.or_(*acts.values()))
+        if self.steps:
+            # idle steps come last: a plan is found once, not once per idle padding
+            self._assert(T.implies(active, self.steps[-1].active))
+
+        # the next state
+        mv: dict[tuple[int, int], list[int]] = {}
+        for i in acts:
+            a = self.actions[i]
+            for s in a.sources:
+                mv.setdefault((s, a.dest), []).append(i)
+        x2: dict[tuple[int, int], Term] = {}
+        for o in range(inst.n_objects):
+            for d in self.bsites:
+                stay = T.and_(x[o, d], T.not_(src_lit[d]))
+                arrive = [
+                    T.and_(x[o, s], T.or_(*(acts[i] for i in mv.get((s, d), ()))))
+                    for s in self.bsites
+                    if (s, d) in mv
+                ]
+                x2[o, d] = self._define(f"x_{t + 1}_{o}_{d}", T.or_(stay, *arrive))
+        pos2: dict[tuple[int, int], Term] = {}
+        acts_of = {r: [i for i in self.by_robot[r] if i in acts] for r in range(inst.n_robots)}
+        for r in range(inst.n_robots):
+            idle = T.not_(T.or_(*(acts[i] for i in acts_of[r])))
+            for p in self._robot_sites(r):
+                arrive = T.or_(*(acts[i] for i in acts_of[r] if self.actions[i].dest == p))
+                pos2[r, p] = self._define(f"pos_{t + 1}_{r}_{p}", T.or_(T.and_(pos[r, p], idle), arrive))
+        solo_act = {
+            r: T.or_(*(acts[i] for i in acts_of[r] if len(self.actions[i].unit) == 1))
+            for r in range(inst.n_robots)
+        }
+        dock2: dict[tuple[int, int], Term] = {}
+        for r, q in self.pairs:
+            pair_act = T.or_(*(acts[i] for i in acts_of[r] if self.actions[i].unit == (r, q)))
+            keep = T.and_(dock[r, q], T.not_(solo_act[r]), T.not_(solo_act[q]))
+            dock2[r, q] = self._define(f"dock_{t + 1}_{r}_{q}", T.or_(pair_act, keep))
+
+        # costs
+        costs = inst.costs
+        sv = StepVars(acts, active, T.int_var(f"c_{t}"))
+        lengths: list[Term] = []
+        for r in range(inst.n_robots):
+            if not acts_of[r]:
+                continue
+            app = T.int_var(f"app_{t}_{r}")
+            rest = T.int_var(f"rest_{t}_{r}")
+            sv.app[r], sv.rest[r] = app, rest
+            self._assert(T.ge_const(app, 0))
+            self._assert(T.ge_const(rest, 0))
+            anchors: dict[int, list[int]] = {}
+            for i in acts_of[r]:
+                a = self.actions[i]
+                anchors.setdefault(a.anchor, []).append(i)
+                v = acts[i]
+                self._assert(T.implies(v, T.ge_const(rest, a.base)))
+                if len(a.unit) == 1 and costs.split > 0:
+                    self._assert(
+                        T.implies(T.and_(v, T.not_(solo[r])), T.ge_const(rest, a.base + self.scaled(costs.split)))
+                    )
+                if len(a.unit) == 2 and costs.dock > 0:
+                    rr, qq = a.unit
+                    self._assert(
+                        T.implies(T.and_(v, T.not_(dock[rr, qq])), T.ge_const(rest, a.base + self.scaled(costs.dock)))
+                    )
+            for anchor, ids in anchors.items():
+                anc = T.or_(*(acts[i] for i in ids))
+                lows = []
+                for p in self._robot_sites(r):
+                    if pos[r, p] is False:
+                        continue
+                    dpa = inst.dist[p][anchor]
+                    if dpa == inf:
+                        self._assert(T.not_(T.and_(pos[r, p], anc)))
+                        continue
+                    lows.append(self.scaled(dpa))
+                    if dpa > 0:
+                        self._assert(T.implies(T.and_(pos[r, p], anc), T.ge_const(app, self.scaled(dpa))))
+                # cheap propagation: the approach is at least the nearest possible start
+                if lows and min(lows) > 0:
+                    self._assert(T.implies(anc, T.ge_const(app, min(lows))))
+            lengths.append(T.add([app, rest]))
+        if inst.combine is Combine.MAX:
+            for ln in lengths:
+                self._assert(T.cmp("ge", sv.cost, ln))
+        else:
+            self._assert(T.cmp("ge", sv.cost, T.add(lengths)))
+        self._assert(T.ge_const(sv.cost, 0))
+        # a step that acts costs at least the cheapest action
+        if self.min_step > 0:
+            self._assert(T.implies(active, T.ge_const(sv.cost, self.min_step)))
+        self.steps.append(sv)
+        self.x.append(x2)
+        self.pos.append(pos2)
+        self.dock.append(dock2)
+
+    # ------------------------------------------------------------ goal, objective
+    def goal(self, t: int) -> Term:
+        """The goal formula over state ``t`` (a Python bool when decided)."""
+        x = self.x[t]
+        bs = set(self.bsites)
+
+        def at(o: int, s: int) -> Term:
+            return x[o, s] if s in bs else False
+
+        comp = GoalCompiler(self.t, at, self.inst.object_index, self.inst.site_index, self.inst.masses)
+        return comp.formula(self._goal_node)
+
+    def goal_literal(self) -> Term:
+        """A literal that, assumed, makes the goal hold after the last step."""
+        t = self.horizon
+        lit = self.t.bool_var(f"goal_{t}")
+        self._assert(self.t.implies(lit, self.goal(t)))
+        self.goal_lits.append(lit)
+        return lit
+
+    def total(self) -> Term:
+        """The scaled plan cost over the steps encoded so far."""
+        return self.t.add([s.cost for s in self.steps])
+
+    # ------------------------------------------------------------ decoding
+    def decode(self, is_true: Callable[[Term], bool]) -> tuple[Step, ...]:
+        """The plan (idle steps dropped) of a model, given its truth test."""
+        plan: list[Step] = []
+        for sv in self.steps:
+            ops = [
+                Operation(a.unit, a.sources, a.anchor, a.dest)
+                for i, v in sv.acts.items()
+                if is_true(v)
+                for a in (self.actions[i],)
+            ]
+            if ops:
+                plan.append(tuple(sorted(ops)))
+        return tuple(plan)
+
+    def scaled_cost(self, plan: Sequence[Step]) -> int:
+        """The encoding's (scaled, rounded-down) cost of a plan: its tight minimum."""
+        inst = self.inst
+        state: State = initial_state(inst)
+        total = 0
+        for step in plan:
+            lens: list[int] = []
+            for op in step:
+                base = inst.dist[op.anchor][op.dest]
+                if len(op.robots) == 1:
+                    b = self.scaled(base + inst.costs.hook)
+                    (r,) = op.robots
+                    over = self.scaled(inst.costs.split) if state.partner[r] != r and inst.costs.split > 0 else 0
+                else:
+                    b = self.scaled(inst.perimeter(op.sources) + base)
+                    r, q = op.robots
+                    over = self.scaled(inst.costs.dock) if state.partner[r] != q and inst.costs.dock > 0 else 0
+                for rr in op.robots:
+                    lens.append(self.scaled(inst.dist[state.robot_pos[rr]][op.anchor]) + b + over)
+            total += max(lens) if inst.combine is Combine.MAX else sum(lens)
+            state = apply_step(inst, state, step)
+        return total
+
+    def rounding_slack(self, horizon: int) -> float:
+        """An upper bound on (true cost − scaled cost / scale) of any plan, in distance units."""
+        per_robot = 2 + (1 if (self.inst.costs.dock > 0 or self.inst.costs.split > 0) else 0)
+        robots = self.inst.n_robots if self.inst.combine is Combine.SUM else 1
+        return horizon * robots * per_robot / self.scale

@@ -1,0 +1,187 @@
+"""The ``smt`` engine: bounded-horizon optimization in z3, incremental over horizons.
+
+One z3 ``Solver`` holds the encoding of :mod:`mocct_smt.encode`, grown one
+step at a time. The goal is attached to the last step by an assumption
+literal, so everything z3 learns at horizon ``T`` (except what depends on
+the goal there) is kept at ``T + 1``. The objective is minimised by bound
+tightening: each plan found adds ``cost <= found - 1`` (scaled units) for
+good, and the horizon is exhausted when that is unsatisfiable. A ``Solver``
+with bounds is used rather than ``Optimize`` because the bounds, unlike
+``Optimize``'s objectives, stay valid when the horizon grows (a bound on the
+cost of every plan of at most ``T`` steps is a bound on their prefixes), and
+every unsatisfiable check is exactly the question the SMT-LIB export asks
+another solver.
+
+Why ``--horizon auto`` is optimal over every horizon up to ``n``: idle steps
+are allowed (and sorted last), so horizon ``T`` holds every plan of at most
+``T`` steps. After horizon ``T`` is exhausted with incumbent ``U``, every plan
+not yet seen has at least ``T + 1`` acting steps, and every acting step costs
+at least ``m`` (the cheapest action's ``g(S) + dist(a, d)``, scaled down), so
+such a plan costs at least ``(T + 1) m``. If ``(T + 1) m >= U``, no horizon
+up to ``n`` can do better and the search stops early; otherwise it goes on
+to ``T + 1``, up to the horizon bound itself.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
+from ..model import Instance
+from ..plan import SolveResult, Status, plan_cost
+from ..steps import Step, initial_state, is_goal
+from .base import EngineOptions
+
+__all__ = ["run", "solve_smt"]
+
+
+def _z3_stats(solver: Any) -> dict[str, Any]:
+    keep = ("conflicts", "decisions", "propagations", "memory", "max memory", "restarts")
+    st = solver.statistics()
+    names = set(st.keys())
+    return {f"z3_{k.replace(' ', '_')}": st.get_key_value(k) for k in keep if k in names}
+
+
+def solve_smt(
+    inst: Instance,
+    time_limit: float | None = None,
+    *,
+    scale: int = DEFAULT_SCALE,
+    params: dict[str, Any] | None = None,
+) -> SolveResult:
+    """Solve ``inst`` optimally within its horizon with z3.
+
+    Parameters
+    ----------
+    inst
+        The instance; ``inst.horizon`` bounds the steps.
+    time_limit
+        Wall-clock seconds; at the limit (or on Ctrl-C) the best plan so far
+        is returned as ``feasible`` with a proven lower bound, or ``unknown``.
+    scale
+        Scaled integer units per distance unit.
+    params
+        Extra z3 solver parameters.
+
+    Returns
+    -------
+    SolveResult
+        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``.
+    """
+    import z3
+
+    start = time.perf_counter()
+    deadline = None if time_limit is None else start + time_limit
+    H = inst.horizon
+    stats: dict[str, Any] = {"scale": scale}
+    if is_goal(inst, initial_state(inst)):
+        stats["time_s"] = round(time.perf_counter() - start, 6)
+        return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
+
+    ctx = z3.Context()
+    enc = Encoding(inst, Z3Terms(ctx), scale)
+    solver = z3.SolverFor("QF_LIA", ctx=ctx) if not _has_mass(inst) else z3.Solver(ctx=ctx)
+    for k, v in (params or {}).items():
+        solver.set(k, v)
+    stats["actions"] = len(enc.actions)
+    best: tuple[int, tuple[Step, ...]] | None = None
+    per_horizon: list[dict[str, Any]] = []
+    done = 0  # horizons exhausted: every plan of at most `done` steps is known
+    stopped: str | None = None
+    proven_early = False
+    try:
+        for T in range(1, H + 1):
+            t0 = time.perf_counter()
+            enc.add_step()
+            lit = enc.goal_literal()
+            for f in enc.take_new():
+                solver.add(f)
+            total = enc.total()
+            if best is not None:
+                solver.add(total <= best[0] - 1)
+            improved = 0
+            while True:
+                if deadline is not None:
+                    left = deadline - time.perf_counter()
+                    if left <= 0:
+                        stopped = "time limit"
+                        break
+                    solver.set("timeout", max(1, int(left * 1000)))
+                res = solver.check(lit)
+                if res == z3.sat:
+                    model = solver.model()
+
+                    def holds(v: Any, m: Any = model) -> bool:
+                        return bool(z3.is_true(m.eval(v, model_completion=True)))
+
+                    plan = enc.decode(holds)
+                    cost = enc.scaled_cost(plan)
+                    best = (cost, plan)
+                    improved += 1
+                    solver.add(total <= cost - 1)
+                elif res == z3.unsat:
+                    break
+                else:
+                    reason = solver.reason_unknown()
+                    stopped = "time limit" if ("timeout" in reason or "canceled" in reason) else reason
+                    if "interrupted" in reason:
+                        stopped = "interrupted"
+                    break
+            per_horizon.append(
+                {"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved}
+            )
+            if stopped:
+                break
+            done = T
+            if best is not None and (T + 1) * enc.min_step >= best[0]:
+                proven_early = T < H
+                break
+    except KeyboardInterrupt:
+        stopped = "interrupted"
+
+    stats["horizon_reached"] = enc.horizon
+    stats["horizons"] = per_horizon
+    stats["proof_stopped_early"] = proven_early
+    stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
+    stats.update(_z3_stats(solver))
+    stats["time_s"] = round(time.perf_counter() - start, 6)
+    if stopped:
+        stats["stopped"] = stopped
+    if stopped is None:
+        if best is None:
+            return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
+        return SolveResult(
+            Status.OPTIMAL, best[1], plan_cost(inst, best[1]), best[0] / scale, "smt", H, stats
+        )
+    # every unseen plan has more than `done` acting steps
+    lower = (done + 1) * enc.min_step
+    if best is not None:
+        lower = min(lower, best[0])
+        return SolveResult(
+            Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower / scale, "smt", H, stats
+        )
+    return SolveResult(Status.UNKNOWN, None, None, lower / scale, "smt", H, stats)
+
+
+def _has_mass(inst: Instance) -> bool:
+    from ..goals.ast import Op
+
+    stack = [inst.goal]
+    while stack:
+        n = stack.pop()
+        if n.op is Op.MASS:
+            return True
+        stack.extend(n.args)
+    return False
+
+
+def run(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry: :func:`solve_smt` with the common options."""
+    extra = dict(opts.extra)
+    return solve_smt(
+        inst,
+        opts.time_limit,
+        scale=int(extra.pop("scale", DEFAULT_SCALE)),
+        params=extra.pop("z3_params", None),
+    )
