@@ -3,7 +3,8 @@
 Uniform-cost search (best-first with h = 0) over ``(state, steps used)`` on the
 full step model of :mod:`mocct_smt.steps`: every unit, every skim set, every
 destination. Optimal within the horizon; exponential, and meant as the
-reference the other engines are checked against.
+reference the other engines are checked against. Interchangeable robots are
+collapsed by the shared core's canonical key (:func:`.search.canonical_key`).
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from ..model import Instance
 from ..plan import SolveResult
 from ..steps import State, Step, successors
 from .base import EngineOptions
-from .search import SearchLimits, best_first
+from .search import SearchLimits, best_first, canonical_key
 
 __all__ = ["run", "solve_exact"]
 
@@ -40,7 +41,13 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
             yield nxt, cost, step
 
     return best_first(
-        inst, succ, lambda s: 0.0, engine="exact", proves_optimality=True, limits=limits
+        inst,
+        succ,
+        lambda s: 0.0,
+        engine="exact",
+        proves_optimality=True,
+        limits=limits,
+        key=canonical_key(inst),
     )
 
 

@@ -7,13 +7,26 @@ state reached first with cost g and t steps dominates any later visit with
 cost ≥ g and ≥ t steps). The goal is tested when a node is popped, so with an
 admissible, consistent heuristic the first goal popped is optimal; goal states
 met earlier, when generated, are kept as an incumbent for time limits.
+
+States are :class:`mocct_smt.steps.State` tuples of small ints. Duplicate
+detection goes through a *canonical key* (:func:`canonical_key`): robots with
+the same tail length and solo capacity are interchangeable, so two states
+that differ only by a permutation of such robots (with their positions and
+partners) share one key and are expanded once. This is sound because every
+cost of the step model depends on a robot only through its position, its
+partner and those two attributes: a permutation within a class maps every
+plan from one state to a plan of the same cost from the other. Nodes still
+hold the concrete state, so the plan returned is a plan of the real robots.
+
+A heuristic may return ``inf`` for a state from which the goal is provably
+unreachable; such states are never queued.
 """
 
 from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -21,10 +34,58 @@ from ..model import Instance
 from ..plan import SolveResult, Status
 from ..steps import State, Step, initial_state, is_goal
 
-__all__ = ["SearchLimits", "best_first"]
+__all__ = ["SearchLimits", "best_first", "canonical_key"]
 
 Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
 Heuristic = Callable[[State], float]
+KeyFn = Callable[[State], Hashable]
+INF = float("inf")
+
+
+def canonical_key(inst: Instance) -> KeyFn:
+    """The canonical key of states of ``inst``, collapsing interchangeable robots.
+
+    Robots are interchangeable when they have the same tail length and solo
+    capacity. The key is the objects' sites plus the sorted multiset of units
+    at rest: ``(class, position)`` for a solo robot, the sorted pair of those
+    for a docked pair. When no two robots are interchangeable the state itself
+    is its key.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+
+    Returns
+    -------
+    Callable
+        ``key(state)``, hashable; equal keys mean states equivalent under a
+        class-preserving permutation of the robots.
+    """
+    classes: dict[tuple[float, float], int] = {}
+    cls = tuple(
+        classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots
+    )
+    if len(classes) == inst.n_robots:
+        return lambda s: s
+    m = inst.n_robots
+
+    def key(s: State) -> Hashable:
+        pos, partner = s.robot_pos, s.partner
+        units = []
+        for r in range(m):
+            p = partner[r]
+            if p == r:
+                units.append((cls[r], pos[r], -1, -1))
+            elif r < p:
+                a, b = (cls[r], pos[r]), (cls[p], pos[p])
+                if b < a:
+                    a, b = b, a
+                units.append((a[0], a[1], b[0], b[1]))
+        units.sort()
+        return (s.obj_site, tuple(units))
+
+    return key
 
 
 @dataclass(frozen=True, slots=True)
@@ -44,6 +105,9 @@ def best_first(
     proves_optimality: bool,
     limits: SearchLimits | None = None,
     extra_stats: Callable[[], dict[str, Any]] | None = None,
+    key: KeyFn | None = None,
+    complete: bool = True,
+    steps_needed: Callable[[State], int] | None = None,
 ) -> SolveResult:
     """Run best-first search on ``f = g + h`` within the instance's horizon.
 
@@ -64,12 +128,26 @@ def best_first(
         Time and node limits; at a limit the best plan met so far is returned
         as ``feasible`` (or ``unknown`` if none), with the smallest open ``f``
         as lower bound when the heuristic is admissible.
+    extra_stats
+        Called at the end; its entries are added to the result's stats.
+    key
+        The duplicate-detection key of a state (default: the state itself;
+        see :func:`canonical_key`).
+    complete
+        Whether ``successors`` yields every step of the step model, so that an
+        exhausted open list proves infeasibility. Engines that prune steps
+        (basic, ons) pass ``False`` and report ``unknown`` instead.
+    steps_needed
+        A lower bound on the number of steps any plan from a state still
+        takes; nodes that cannot reach the goal within the horizon are
+        dropped (sound for every engine).
 
     Returns
     -------
     SolveResult
     """
     limits = limits or SearchLimits()
+    keyf: KeyFn = key if key is not None else (lambda s: s)
     start_time = time.perf_counter()
     deadline = None if limits.time_limit is None else start_time + limits.time_limit
     horizon = inst.horizon
@@ -99,9 +177,11 @@ def best_first(
 
     s0 = initial_state(inst)
     root = new_node(s0, -1, None, 0, 0.0)
-    heap: list[tuple[float, int, int, int]] = [(heuristic(s0), 0, 0, root)]
-    best_t: dict[State, int] = {}
-    best_g: dict[tuple[State, int], float] = {(s0, 0): 0.0}
+    h0 = heuristic(s0)
+    alive = h0 < INF and (steps_needed is None or steps_needed(s0) <= horizon)
+    heap: list[tuple[float, int, int, int]] = [(h0, 0, 0, root)] if alive or is_goal(inst, s0) else []
+    best_t: dict[Hashable, int] = {}
+    best_g: dict[tuple[Hashable, int], float] = {(keyf(s0), 0): 0.0}
     incumbent: tuple[float, int] | None = (0.0, root) if is_goal(inst, s0) else None
     expanded = generated = 0
     stopped: str | None = None
@@ -124,12 +204,13 @@ def best_first(
         while heap:
             f, _, _, node = heapq.heappop(heap)
             s, t, g = states[node], depth[node], gs[node]
-            if best_g.get((s, t), float("inf")) < g:
+            k = keyf(s)
+            if best_g.get((k, t), INF) < g:
                 continue
-            prev_t = best_t.get(s)
+            prev_t = best_t.get(k)
             if prev_t is not None and prev_t <= t:
                 continue
-            best_t[s] = t
+            best_t[k] = t
             if is_goal(inst, s):
                 status = Status.OPTIMAL if proves_optimality else Status.FEASIBLE
                 return SolveResult(
@@ -149,18 +230,24 @@ def best_first(
             for nxt, cost, step in successors(s):
                 generated += 1
                 g2 = g + cost
-                key = (nxt, t + 1)
-                if best_g.get(key, float("inf")) <= g2:
+                k2 = keyf(nxt)
+                bkey = (k2, t + 1)
+                if best_g.get(bkey, INF) <= g2:
                     continue
-                pt = best_t.get(nxt)
+                pt = best_t.get(k2)
                 if pt is not None and pt <= t + 1:
                     continue
-                best_g[key] = g2
+                h2 = heuristic(nxt)
+                if h2 == INF:
+                    continue
+                if steps_needed is not None and t + 1 + steps_needed(nxt) > horizon:
+                    continue
+                best_g[bkey] = g2
                 child = new_node(nxt, node, step, t + 1, g2)
                 if (incumbent is None or g2 < incumbent[0]) and is_goal(inst, nxt):
                     incumbent = (g2, child)
                 counter += 1
-                heapq.heappush(heap, (g2 + heuristic(nxt), t + 1, counter, child))
+                heapq.heappush(heap, (g2 + h2, t + 1, counter, child))
     except KeyboardInterrupt:
         stopped = "interrupted"
     except MemoryError:
@@ -168,8 +255,10 @@ def best_first(
 
     if stopped is None:
         # the open list ran dry: every plan within the horizon was explored
-        if proves_optimality or incumbent is None:
-            return SolveResult(Status.INFEASIBLE, None, None, None, engine, horizon, stats())
+        # (of the step model when 'complete', else only of the pruned space)
+        if incumbent is None:
+            status = Status.INFEASIBLE if complete else Status.UNKNOWN
+            return SolveResult(status, None, None, None, engine, horizon, stats())
         return SolveResult(
             Status.FEASIBLE, plan_of(incumbent[1]), incumbent[0], None, engine, horizon, stats()
         )

@@ -1,0 +1,421 @@
+"""The paper's planners: ``basic`` (Algorithm 1) and ``ons`` (Section 5.2).
+
+Both are best-first (A*-style) searches on the shared core
+(:func:`.search.best_first`, canonical states collapsing interchangeable
+robots) with the paper's heuristic and a pruned successor function; neither
+proves optimality, so their plans come back ``feasible``.
+
+Successors (Algorithm 1, lines 12-20)
+-------------------------------------
+* **Robot settings** (line 12): which pair units act — a set of disjoint pair
+  units (pairs already docked, or two solo robots that dock), each of which
+  acts — and how many solo operations there are (from 0 to the number of the
+  other robots; none in ``pair-only`` mode, no pairs in ``single-only``).
+* **Motions** (line 13): a solo motion moves the bundle of one site (mass
+  within the largest solo capacity) to a destination; a pair motion moves a
+  skim set from an anchor to a destination (mass within C2).
+* **Skim sets** (line 14, Figure 4): the in-reach non-empty sites of the
+  anchor, in ascending order of distance (ties by site index), are added one
+  by one to the basis set ``{anchor}`` *until the capacity C2 is exceeded*
+  (the first neighbour that does not fit ends the list; we do not skip it to
+  try farther ones — the paper's "until the maximum capacity is exceeded").
+  ``basic`` keeps every such prefix; ``ons`` keeps only the largest one
+  ("the maximum sized set of objects satisfying constraints").
+* **Assignment** (line 15): for each combination of motions (disjoint
+  sources, no destination that is a source), robots are matched to motions by
+  the Hungarian method (:func:`scipy.optimize.linear_sum_assignment`): solo
+  robots to solo motions (a rectangular matrix: the assignment also picks
+  which solo robots act), pair units to pair motions. The matrix entry is the
+  unit's path length ℓ (for a pair, ``max`` of its two robots' paths under
+  ``combine: max``, their sum under ``sum``); the Hungarian method minimises
+  the sum of the entries, as in the paper. A 1-row or 1-column matrix is
+  solved by its minimum, which is what the Hungarian method returns. A
+  robot that cannot tow a motion's mass gets an infinite entry; an assignment
+  using one is dropped.
+* **Step cost** (line 16): the SPEC's step cost (:func:`mocct_smt.steps.step_cost`:
+  the maximum path under ``combine: max``, as in the paper, or the sum).
+
+Heuristic (Section 5.1, end): ``h(s) = Σ_i min_j dist(pos(o_i), X_j^G)``, the
+total distance of every object to its nearest goal site. Not admissible.
+
+Choices where the paper is silent
+---------------------------------
+* **Destinations.** The paper's search trees (Figures 2 and 3) move bundles
+  to goals. A motion's destination is a goal site or a site the goal formula
+  names (``at(o, X)``, ``num(X)``, ``mass(X)``). If that space is exhausted
+  without a plan, the search runs again with every bundle site as a
+  destination, and, if that fails too, on the full step model with the same
+  heuristic (so that ``basic`` and ``ons`` find a plan whenever one exists
+  within the horizon); ``stats.tier`` says which space produced the plan
+  (1, 2 or 3).
+* **Idle robots** are allowed (a setting need not use every robot).
+* **Exhaustion** of a pruned space proves nothing (``unknown``); exhaustion
+  of the full step model proves infeasibility.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Hashable, Iterator
+from typing import Any, NamedTuple
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ..goals import Node, Op, ground
+from ..model import Combine, Instance
+from ..plan import SolveResult, Status
+from ..steps import (
+    Operation,
+    State,
+    Step,
+    apply_step,
+    bundle_masses,
+    pair_units,
+    step_cost,
+    successors,
+)
+from .base import EngineOptions
+from .search import SearchLimits, best_first, canonical_key
+
+__all__ = [
+    "goal_named_sites",
+    "paper_heuristic",
+    "paper_successors",
+    "run_basic",
+    "run_ons",
+    "solve_paper",
+]
+
+INF = math.inf
+
+
+class _Motion(NamedTuple):
+    sources: tuple[int, ...]
+    anchor: int
+    dest: int
+    mass: float
+
+
+def goal_named_sites(inst: Instance) -> frozenset[int]:
+    """The sites the grounded goal names (in ``at``, ``num`` and ``mass``)."""
+    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    out: set[int] = set()
+    seen: set[int] = set()
+
+    def walk(node: Node) -> None:
+        if id(node) in seen:
+            return
+        seen.add(id(node))
+        if node.op in (Op.AT, Op.NUM, Op.MASS):
+            out.add(inst.site_index[node.name])
+        for a in node.args:
+            walk(a)
+
+    walk(grounded)
+    return frozenset(out)
+
+
+def paper_heuristic(inst: Instance) -> Callable[[State], float]:
+    """The paper's heuristic: the sum over objects of the distance to the nearest goal."""
+    d = inst.dist
+    nearest = tuple(min(d[x][g] for g in inst.goal_sites) for x in range(inst.n_sites))
+
+    def h(s: State) -> float:
+        return float(sum(nearest[x] for x in s.obj_site))
+
+    return h
+
+
+def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int, float], reach: float) -> list[tuple[int, ...]]:
+    """Skim sets from ``anchor``: prefixes of its in-reach neighbours by distance (Figure 4)."""
+    cap = inst.pair_capacity
+    total = masses[anchor]
+    if total > cap:
+        return []
+    out: list[tuple[int, ...]] = [(anchor,)]
+    if not inst.can_skim:
+        return out
+    row = inst.dist[anchor]
+    near = sorted((row[s], s) for s in nonempty if s != anchor and row[s] <= reach)
+    cur = [anchor]
+    for _, s in near:
+        total += masses[s]
+        if total > cap:
+            break
+        cur.append(s)
+        out.append(tuple(sorted(cur)))
+    return out
+
+
+def _matchings(units: list[tuple[int, int]]) -> Iterator[tuple[tuple[int, int], ...]]:
+    """Every set of robot-disjoint pair units (including the empty set)."""
+
+    def rec(i: int, used: int, chosen: list[tuple[int, int]]) -> Iterator[tuple[tuple[int, int], ...]]:
+        if i == len(units):
+            yield tuple(chosen)
+            return
+        yield from rec(i + 1, used, chosen)
+        r, q = units[i]
+        if not (used >> r & 1 or used >> q & 1):
+            chosen.append(units[i])
+            yield from rec(i + 1, used | 1 << r | 1 << q, chosen)
+            chosen.pop()
+
+    yield from rec(0, 0, [])
+
+
+def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
+    """Hungarian assignment of rows to every column; None if it needs an infinite entry."""
+    n_rows, n_cols = cost.shape
+    if n_cols == 0:
+        return []
+    if n_cols == 1:
+        r = int(np.argmin(cost[:, 0]))
+        pairs = [(r, 0)]
+    elif n_rows == 1:
+        c = int(np.argmin(cost[0]))
+        pairs = [(0, c)]
+    else:
+        rows, cols = linear_sum_assignment(cost)
+        pairs = [(int(r), int(c)) for r, c in zip(rows, cols, strict=True)]
+    if any(not math.isfinite(cost[r, c]) for r, c in pairs):
+        return None
+    return pairs
+
+
+def paper_successors(
+    inst: Instance, *, largest_only: bool, all_dests: bool
+) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
+    """The successor function of Algorithm 1 (``largest_only`` for ONS).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    largest_only
+        Keep only the largest capacity-feasible skim prefix (ONS).
+    all_dests
+        Every bundle site is a destination (else goal sites and the sites the
+        goal names).
+
+    Returns
+    -------
+    Callable
+        ``succ(state)`` yielding ``(next_state, step_cost, step)``, the
+        cheapest step to each canonical next state.
+    """
+    d = inst.dist
+    if all_dests:
+        dest_sites = tuple(inst.bundle_sites)
+    else:
+        named = goal_named_sites(inst) | frozenset(inst.goal_sites)
+        dest_sites = tuple(s for s in inst.bundle_sites if s in named)
+    key = canonical_key(inst)
+    combine_max = inst.combine is Combine.MAX
+    costs = inst.costs
+    solo_caps = [r.solo_capacity for r in inst.robots]
+    max_solo = max(solo_caps)
+
+    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
+        masses = bundle_masses(inst, state.obj_site)
+        nonempty = sorted(masses)
+        pos, partner = state.robot_pos, state.partner
+        solo_motions: list[_Motion] = []
+        if inst.mode.allows_solo:
+            for x in nonempty:
+                if masses[x] > max_solo:
+                    continue
+                for t in dest_sites:
+                    if t != x and d[x][t] < INF:
+                        solo_motions.append(_Motion((x,), x, t, masses[x]))
+        units = pair_units(inst, state)
+        pair_motions: dict[float, list[_Motion]] = {}
+        for r, q in units:
+            reach = inst.reach(r, q)
+            if reach in pair_motions:
+                continue
+            ms: list[_Motion] = []
+            for a in nonempty:
+                pres = _prefixes(inst, a, nonempty, masses, reach)
+                if largest_only:
+                    pres = pres[-1:]
+                for S in pres:
+                    m = sum(masses[s] for s in S)
+                    for t in dest_sites:
+                        if t not in S and d[a][t] < INF:
+                            ms.append(_Motion(S, a, t, m))
+            pair_motions[reach] = ms
+
+        best: dict[Hashable, tuple[float, Step, State]] = {}
+
+        def solo_len(r: int, mo: _Motion) -> float:
+            if mo.mass > solo_caps[r]:
+                return INF
+            over = costs.hook + (costs.split if partner[r] != r else 0.0)
+            return d[pos[r]][mo.anchor] + d[mo.anchor][mo.dest] + over
+
+        def pair_len(r: int, q: int, mo: _Motion) -> float:
+            reach = inst.reach(r, q)
+            if any(d[mo.anchor][s] > reach for s in mo.sources):
+                return INF  # a motion of a longer-tailed pair
+            g = inst.perimeter(mo.sources)
+            over = costs.dock if partner[r] != q else 0.0
+            lr = d[pos[r]][mo.anchor] + g + d[mo.anchor][mo.dest] + over
+            lq = d[pos[q]][mo.anchor] + g + d[mo.anchor][mo.dest] + over
+            return max(lr, lq) if combine_max else lr + lq
+
+        def compatible(chosen: list[_Motion], mo: _Motion) -> bool:
+            for c in chosen:
+                if mo.dest in c.sources or c.dest in mo.sources:
+                    return False
+                if any(s in c.sources for s in mo.sources):
+                    return False
+            return True
+
+        def combos(motions: list[_Motion], k: int, start: int, chosen: list[_Motion]) -> Iterator[list[_Motion]]:
+            if k == 0:
+                yield chosen
+                return
+            for i in range(start, len(motions) - k + 1):
+                mo = motions[i]
+                if compatible(chosen, mo):
+                    chosen.append(mo)
+                    yield from combos(motions, k - 1, i + 1, chosen)
+                    chosen.pop()
+
+        def emit(ops: list[Operation]) -> None:
+            step = tuple(sorted(ops))
+            cost = step_cost(inst, state, step)
+            nxt = apply_step(inst, state, step)
+            k = key(nxt)
+            prev = best.get(k)
+            if prev is None or cost < prev[0]:
+                best[k] = (cost, step, nxt)
+
+        for matching in _matchings(units):
+            in_pair = {r for u in matching for r in u}
+            solos = [r for r in range(inst.n_robots) if r not in in_pair] if inst.mode.allows_solo else []
+            p_lists = [pair_motions[inst.reach(r, q)] for r, q in matching]
+            # pair motions: every pair of the setting acts
+            if matching:
+                reach_all = p_lists[0]
+                same_reach = all(pl is reach_all for pl in p_lists)
+                pool = reach_all if same_reach else sorted({m for pl in p_lists for m in pl})
+                pair_choices = list(combos(pool, len(matching), 0, []))
+            else:
+                pair_choices = [[]]
+            for pc in pair_choices:
+                pc = list(pc)
+                if matching:
+                    pm = np.array([[pair_len(r, q, mo) for mo in pc] for r, q in matching])
+                    pa = _assign(pm)
+                    if pa is None:
+                        continue
+                    pair_ops = [
+                        Operation(matching[i], pc[j].sources, pc[j].anchor, pc[j].dest) for i, j in pa
+                    ]
+                else:
+                    pair_ops = []
+                free = [m for m in solo_motions if compatible(pc, m)]
+                for k in range(0, len(solos) + 1):
+                    if k == 0:
+                        if pair_ops:
+                            emit(pair_ops)
+                        continue
+                    for sc in combos(free, k, 0, []):
+                        sm = np.array([[solo_len(r, mo) for mo in sc] for r in solos])
+                        sa = _assign(sm)
+                        if sa is None:
+                            continue
+                        ops = pair_ops + [
+                            Operation((solos[i],), sc[j].sources, sc[j].anchor, sc[j].dest) for i, j in sa
+                        ]
+                        emit(ops)
+        for cost, step, nxt in best.values():
+            yield nxt, cost, step
+
+    return succ
+
+
+def _full_successors(inst: Instance) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
+    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
+        for nxt, (cost, step) in successors(inst, state).items():
+            yield nxt, cost, step
+
+    return succ
+
+
+def solve_paper(inst: Instance, *, largest_only: bool, limits: SearchLimits | None = None) -> SolveResult:
+    """Run ``basic`` (``largest_only=False``) or ``ons`` (``largest_only=True``).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    largest_only
+        ONS: only the largest capacity-feasible skim prefix.
+    limits
+        Time and node limits, shared by the fallback tiers.
+
+    Returns
+    -------
+    SolveResult
+        ``feasible`` with a plan; ``infeasible`` only when the full step model
+        was exhausted; ``unknown`` at a limit without a plan.
+    """
+    engine = "ons" if largest_only else "basic"
+    limits = limits or SearchLimits()
+    start = time.perf_counter()
+    h = paper_heuristic(inst)
+    key = canonical_key(inst)
+    tiers: list[tuple[Callable[[State], Iterator[tuple[State, float, Step]]], bool]] = [
+        (paper_successors(inst, largest_only=largest_only, all_dests=False), False),
+        (paper_successors(inst, largest_only=largest_only, all_dests=True), False),
+        (_full_successors(inst), True),
+    ]
+    totals: dict[str, Any] = {"expanded": 0, "generated": 0, "stored": 0}
+    result: SolveResult | None = None
+    for tier, (succ, complete) in enumerate(tiers, start=1):
+        remaining = None
+        if limits.time_limit is not None:
+            remaining = limits.time_limit - (time.perf_counter() - start)
+            if remaining <= 0:
+                break
+        max_exp = None
+        if limits.max_expanded is not None:
+            max_exp = limits.max_expanded - totals["expanded"]
+            if max_exp <= 0:
+                break
+        result = best_first(
+            inst,
+            succ,
+            h,
+            engine=engine,
+            proves_optimality=False,
+            limits=SearchLimits(remaining, max_exp),
+            key=key,
+            complete=complete,
+        )
+        for k in ("expanded", "generated", "stored"):
+            totals[k] += int(result.stats.get(k, 0))
+        totals["tier"] = tier
+        if "stopped" in result.stats:
+            totals["stopped"] = result.stats["stopped"]
+        if result.status is not Status.UNKNOWN or "stopped" in result.stats:
+            break
+    totals["time_s"] = round(time.perf_counter() - start, 6)
+    if result is None:
+        return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, totals)
+    return SolveResult(result.status, result.steps, result.cost, None, engine, inst.horizon, totals)
+
+
+def run_basic(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry of ``basic``."""
+    return solve_paper(inst, largest_only=False, limits=SearchLimits(opts.time_limit, opts.max_expanded))
+
+
+def run_ons(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry of ``ons``."""
+    return solve_paper(inst, largest_only=True, limits=SearchLimits(opts.time_limit, opts.max_expanded))
