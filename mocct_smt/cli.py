@@ -23,7 +23,7 @@ EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
-NOT_YET: tuple[str, ...] = ("export-pddl", "export-smt", "plot")
+NOT_YET: tuple[str, ...] = ("export-pddl", "plot")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -230,6 +230,21 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ---------------------------------------------------------------------- export-smt
+
+
+def cmd_export_smt(args: argparse.Namespace) -> int:
+    from .encode.smtlib import export_smtlib, scaled_bound
+
+    inst = _load(args)
+    bound = args.bound_scaled if args.bound_scaled is not None else (
+        None if args.bound is None else scaled_bound(args.bound)
+    )
+    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound))
+    print(f"wrote {args.output} (horizon {inst.horizon})", file=sys.stderr)
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------------- parser
 
 
@@ -276,6 +291,15 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--tags", help="comma-separated tags to draw from, e.g. pink,yellow")
     g.add_argument("-o", "--output", metavar="FILE")
     g.set_defaults(func=cmd_generate)
+
+    xs = sub.add_parser("export-smt", help="write the SMT encoding as SMT-LIB 2")
+    xs.add_argument("instance")
+    xs.add_argument("-o", "--output", metavar="FILE.smt2", required=True)
+    xb = xs.add_mutually_exclusive_group()
+    xb.add_argument("--bound", type=float, metavar="COST", help="ask for a plan costing at most COST")
+    xb.add_argument("--bound-scaled", type=int, metavar="K", help="the same bound in the encoding's integer units")
+    add_overrides(xs)
+    xs.set_defaults(func=cmd_export_smt)
 
     for name, helptext in (
         ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),

@@ -146,6 +146,8 @@ def solve_smt(
     stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
     stats.update(_z3_stats(solver))
     stats["time_s"] = round(time.perf_counter() - start, 6)
+    if best is not None:
+        stats["scaled_cost"] = best[0]
     if stopped:
         stats["stopped"] = stopped
     if stopped is None:

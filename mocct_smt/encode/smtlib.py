@@ -1,0 +1,90 @@
+"""SMT-LIB 2 export of the encoding, through pysmt, for re-checking by any solver.
+
+The file asks one question: "is there a plan of at most ``N`` steps reaching
+the goal, of scaled cost at most ``B``?" (``B`` omitted: of any cost). With
+``B`` the ``smt`` engine's scaled optimum the answer must be ``sat``; with
+``B - 1`` it must be ``unsat`` — the optimality proof, checked by a second
+solver.
+"""
+
+from __future__ import annotations
+
+import io
+from math import floor
+
+from ..goals.ast import Op
+from ..model import Instance
+from .encoding import DEFAULT_SCALE, Encoding
+from .terms import PysmtTerms
+
+__all__ = ["export_smtlib", "scaled_bound"]
+
+
+def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
+    """A cost in distance units as an encoding bound: every plan costing at most ``cost`` fits."""
+    # scaled plan costs round down, so floor keeps every plan of true cost <= cost
+    return floor(cost * scale + 1e-9 * max(1.0, abs(cost) * scale))
+
+
+def _uses_mass(inst: Instance) -> bool:
+    stack = [inst.goal]
+    while stack:
+        n = stack.pop()
+        if n.op is Op.MASS:
+            return True
+        stack.extend(n.args)
+    return False
+
+
+def export_smtlib(
+    inst: Instance, horizon: int, bound: int | None = None, *, scale: int = DEFAULT_SCALE
+) -> str:
+    """The encoding of ``inst`` over ``horizon`` steps as an SMT-LIB 2 script.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    horizon
+        Number of steps (plans may use fewer: idle steps come last).
+    bound
+        Upper bound on the scaled plan cost (see :func:`scaled_bound`), or
+        ``None`` for a pure reachability question.
+    scale
+        Scaled units per distance unit.
+
+    Returns
+    -------
+    str
+        The script, ending in ``(check-sat)``.
+    """
+    from pysmt.smtlib.printers import SmtPrinter
+
+    terms = PysmtTerms()
+    enc = Encoding(inst, terms, scale)
+    for _ in range(horizon):
+        enc.add_step()
+    goal = terms.lit(enc.goal(horizon))
+    mgr = terms.mgr
+    out = io.StringIO()
+    logic = "QF_LIRA" if _uses_mass(inst) else "QF_LIA"
+    out.write(f"; mocct-smt encoding of '{inst.name}', horizon {horizon}, scale {scale}\n")
+    if bound is not None:
+        out.write(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?\n")
+    out.write(f"(set-logic {logic})\n")
+    for name, sort in terms.declared:
+        out.write(f"(declare-fun {name} () {sort})\n")
+    printer = SmtPrinter(out)
+
+    def emit(f: object) -> None:
+        out.write("(assert ")
+        printer.printer(f)
+        out.write(")\n")
+
+    for f in enc.assertions:
+        emit(f)
+    emit(goal)
+    if bound is not None:
+        emit(mgr.LE(enc.total(), mgr.Int(bound)))
+    out.write("(check-sat)\n(exit)\n")
+    return out.getvalue()
