@@ -23,7 +23,7 @@ EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
-NOT_YET: tuple[str, ...] = ("export-pddl", "plot")
+NOT_YET: tuple[str, ...] = ("plot",)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -230,6 +230,20 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ---------------------------------------------------------------------- export-pddl
+
+
+def cmd_export_pddl(args: argparse.Namespace) -> int:
+    from .pddl import export_pddl
+
+    inst = _load(args)
+    domain, problem = export_pddl(
+        inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
+    )
+    print(f"wrote {domain} and {problem}", file=sys.stderr)
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------------- export-smt
 
 
@@ -300,6 +314,13 @@ def build_parser() -> argparse.ArgumentParser:
     xb.add_argument("--bound-scaled", type=int, metavar="K", help="the same bound in the encoding's integer units")
     add_overrides(xs)
     xs.set_defaults(func=cmd_export_smt)
+
+    xp = sub.add_parser("export-pddl", help="write DIR/domain.pddl and DIR/problem.pddl")
+    xp.add_argument("instance")
+    xp.add_argument("-o", "--output", metavar="DIR", required=True, help="directory for the two files")
+    xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
+    add_overrides(xp)
+    xp.set_defaults(func=cmd_export_pddl)
 
     for name, helptext in (
         ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),

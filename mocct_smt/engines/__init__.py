@@ -28,10 +28,14 @@ ENGINES: dict[str, str] = {
     "astar": "mocct_smt.engines.astar:run",
     "basic": "mocct_smt.engines.paper:run_basic",
     "ons": "mocct_smt.engines.paper:run_ons",
+    "pddl:symk-opt": "mocct_smt.engines.pddl:run_symk_opt",
+    "pddl:fast-downward": "mocct_smt.engines.pddl:run_fast_downward",
+    "pddl:fast-downward-opt": "mocct_smt.engines.pddl:run_fast_downward_opt",
+    "pddl:enhsp": "mocct_smt.engines.pddl:run_enhsp",
 }
 
 # Engines of the SPEC that are not built yet: asked for, they say so.
-PLANNED_ENGINES: tuple[str, ...] = ("pddl:PLANNER",)
+PLANNED_ENGINES: tuple[str, ...] = ()
 
 
 def engine_names() -> list[str]:

@@ -1,0 +1,27 @@
+"""PDDL export through unified-planning, and the map from sequential plans back.
+
+* :mod:`~mocct_smt.pddl.problem` builds the sequential UP problem
+  (:func:`build_task`), classical or numeric;
+* :mod:`~mocct_smt.pddl.goal` compiles the goal with a walker;
+* :mod:`~mocct_smt.pddl.writer` writes ``domain.pddl`` and ``problem.pddl``;
+* :mod:`~mocct_smt.pddl.plans` turns a sequential plan back into a step plan.
+"""
+
+from .errors import GroundingCapError, PddlExportError
+from .names import NameMap
+from .plans import group_steps, sequential_to_ops
+from .problem import ActionInfo, PddlTask, build_task
+from .writer import export_pddl, pddl_texts
+
+__all__ = [
+    "ActionInfo",
+    "GroundingCapError",
+    "NameMap",
+    "PddlExportError",
+    "PddlTask",
+    "build_task",
+    "export_pddl",
+    "group_steps",
+    "pddl_texts",
+    "sequential_to_ops",
+]

@@ -1,0 +1,151 @@
+"""Sequential plans back to step plans.
+
+:func:`sequential_to_ops` replays the planner's actions: the drives
+(``approach``, ``approachleft``, ``approachpair``, ``leave``) only commit
+robots, the step boundaries (``next-k``) are skipped, and each transfer
+becomes one :class:`~mocct_smt.steps.Operation`, taken with the robots at the
+positions they drove from (a committed robot cannot act in between, so its
+position in the step model has not changed). Each operation carries what the
+planner paid for it (its drives plus its transfer). A drive never followed by
+its transfer is dropped: that robot simply does not act.
+
+:func:`group_steps` then puts consecutive operations into one step while the
+step rules allow it against the state at the start of the step, and the
+step-model path lengths there equal what the planner paid: the robots are
+disjoint and have not moved since the step began, no source is a source or
+destination of the step so far, the destination is not one of its sources
+(bundles do not chain inside a step), and a pair that docks was solo at the
+step's start. The export's own step boundaries (``next-k``, at most
+``horizon`` steps) follow the same rules, so they give a grouping too:
+:func:`group_steps` returns the greedy grouping, or the planner's when that
+has fewer steps (greedy is minimal except when a robot acts in the step in
+which its partner left it, where a later block start changes its split
+overhead).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+from ..errors import MocctError
+from ..model import Instance
+from ..steps import Operation, State, Step, apply_step, initial_state, unit_lengths
+from .problem import ActionInfo
+
+__all__ = ["PlanMappingError", "group_steps", "sequential_to_ops"]
+
+
+class PlanMappingError(MocctError):
+    """A sequential plan does not replay in the step model (an exporter bug)."""
+
+
+def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple[Operation, float, int]]:
+    """The unit operations of a sequential plan, in plan order, with their charge.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    infos
+        The meaning of each plan action (:attr:`PddlTask.actions` of its name).
+
+    Returns
+    -------
+    list of (Operation, float, int)
+        Each operation, the sum of path lengths the planner paid for it, and
+        the planner's step (1-based) it happened in.
+
+    Raises
+    ------
+    PlanMappingError
+        If a transfer happens without its drive (not a plan of the export).
+    """
+    state = initial_state(inst)
+    committed: dict[int, tuple[int, float]] = {}
+    ops: list[tuple[Operation, float, int]] = []
+    pddl_step = 1
+    for info in infos:
+        if info.is_drive:
+            for r in info.robots:
+                if state.robot_pos[r] != info.pos:
+                    raise PlanMappingError(
+                        f"robot {inst.robots[r].id} drives from site index {info.pos} but is not there"
+                    )
+            share = info.length / len(info.robots)
+            for r in info.robots:
+                committed[r] = (info.anchor, share)
+            continue
+        if not info.is_transfer:
+            pddl_step += info.kind == "next"
+            continue
+        paid = info.length
+        for r in info.robots:
+            got = committed.pop(r, None)
+            if got is None or got[0] != info.anchor:
+                raise PlanMappingError(
+                    f"robot {inst.robots[r].id} transfers without driving to the anchor"
+                )
+            paid += got[1]
+        assert info.dest is not None
+        op = Operation(tuple(sorted(info.robots)), tuple(sorted(info.sources)), info.anchor, info.dest)
+        ops.append((op, paid, pddl_step))
+        state = apply_step(inst, state, (op,))
+    return ops
+
+
+def _fits(inst: Instance, start: State, now: State, step: list[Operation], op: Operation, paid: float) -> bool:
+    used = {r for o in step for r in o.robots}
+    if used & set(op.robots):
+        return False
+    sources = {s for o in step for s in o.sources}
+    dests = {o.dest for o in step}
+    if op.dest in sources or any(s in sources or s in dests for s in op.sources):
+        return False
+    for r in op.robots:
+        if start.robot_pos[r] != now.robot_pos[r]:
+            return False
+    if len(op.robots) == 2:
+        r, q = op.robots
+        docked = start.partner[r] == q
+        if not docked and (start.partner[r] != r or start.partner[q] != q):
+            return False
+        if docked != (now.partner[r] == q):
+            return False
+    return abs(sum(unit_lengths(inst, start, op)) - paid) <= 1e-9 * max(1.0, paid)
+
+
+def group_steps(inst: Instance, ops: Sequence[tuple[Operation, float, int]]) -> tuple[Step, ...]:
+    """Group consecutive operations into steps (see the module docstring).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    ops
+        Unit operations in sequential order, each valid after the previous,
+        with what the planner paid for each and the planner's step.
+
+    Returns
+    -------
+    tuple of Step
+        Each step's operations sorted by robots.
+    """
+    steps: list[Step] = []
+    start = initial_state(inst)
+    now = start
+    current: list[Operation] = []
+    for op, paid, _ in ops:
+        if current and not _fits(inst, start, now, current, op, paid):
+            steps.append(tuple(sorted(current)))
+            start = now
+            current = []
+        current.append(op)
+        now = apply_step(inst, now, (op,))
+    if current:
+        steps.append(tuple(sorted(current)))
+    by_planner: dict[int, list[Operation]] = {}
+    for op, _, k in ops:
+        by_planner.setdefault(k, []).append(op)
+    if len(by_planner) < len(steps):
+        return tuple(tuple(sorted(by_planner[k])) for k in sorted(by_planner))
+    return tuple(steps)

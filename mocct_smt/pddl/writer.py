@@ -1,0 +1,108 @@
+"""Writing the UP problem as PDDL (``domain.pddl``, ``problem.pddl``).
+
+UP's :class:`~unified_planning.io.PDDLWriter` writes the problem; the names
+are the deterministic ones of :mod:`mocct_smt.pddl.names`, so the same
+instance gives the same bytes on every run. The classical variant uses
+``:conditional-effects`` and ``:action-costs`` and no numeric fluents (for
+Fast Downward and SymK); the numeric variant (for ENHSP) keeps masses and
+counts as numeric fluents.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from ..model import Instance
+from .problem import PddlTask, build_task
+
+__all__ = ["export_pddl", "pddl_texts"]
+
+
+def pddl_texts(task: PddlTask) -> tuple[str, str]:
+    """The domain and problem texts of a task.
+
+    Parameters
+    ----------
+    task
+        The task from :func:`~mocct_smt.pddl.problem.build_task`.
+
+    Returns
+    -------
+    tuple of str
+        ``(domain, problem)``.
+    """
+    writer = _writer_class()(task.problem)
+    return writer.get_domain(), writer.get_problem()
+
+
+def _writer_class() -> type:
+    from unified_planning.io import PDDLWriter
+
+    class _OrderedWriter(PDDLWriter):
+        """UP's writer keeps the domain constants in sets, whose order changes
+        from run to run (string hashing is salted); list them in the
+        problem's object order instead, so the bytes are reproducible."""
+
+        def _populate_domain_objects(self, obe: Any) -> None:
+            super()._populate_domain_objects(obe)
+            used: Any = getattr(self, "domain_objects")  # noqa: B009 - UP sets it untyped
+            ordered: dict[Any, list[Any]] = {}
+            for ut in sorted(used, key=lambda t: str(t.name)):
+                members = used[ut]
+                ordered[ut] = [o for o in self.problem.all_objects if o in members]
+            self.domain_objects = ordered
+
+    return _OrderedWriter
+
+
+def export_pddl(
+    inst: Instance,
+    out_dir: str | Path,
+    *,
+    numeric: bool = False,
+    warn: Callable[[str], None] | None = None,
+) -> tuple[Path, Path]:
+    """Write ``out_dir/domain.pddl`` and ``out_dir/problem.pddl``.
+
+    Under ``combine: max`` a :class:`UserWarning` says that sequential PDDL
+    optimises the ``sum`` cost.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    out_dir
+        The directory (created if missing).
+    numeric
+        Write the numeric-fluent variant (ENHSP) instead of the classical one.
+    warn
+        Receives each warning; by default :func:`warnings.warn`.
+
+    Returns
+    -------
+    tuple of Path
+        The two files written.
+
+    Raises
+    ------
+    GroundingCapError, PddlExportError
+        When the instance cannot be written; nothing is written then.
+    """
+    task = build_task(inst, numeric=numeric)
+    for w in task.warnings:
+        if warn is None:
+            warnings.warn(w, UserWarning, stacklevel=2)
+        else:
+            warn(w)
+    domain, problem = pddl_texts(task)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = (out / "domain.pddl", out / "problem.pddl")
+    from ..cli import write_atomic
+
+    write_atomic(paths[0], domain)
+    write_atomic(paths[1], problem)
+    return paths
