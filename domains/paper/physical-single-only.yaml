@@ -2,7 +2,14 @@
 # seven pink cylinders towed to the centre of a 5 m x 5 m room by two robots,
 # C1 = 1, C2 = 5, mass 1 each, L = 100 cm. The paper reports plans of 4 (single-only),
 # 3 (pair-only) and 2 (both) steps; the layout follows Figure 9: one object upper-left,
-# one lower-left, five clustered on the right.
+# one lower-left, five clustered on the right (all five within L of o7).
+# Under the SPEC step model the fewest steps of any plan are 2 (both), 3 (pair-only)
+# and 4 (single-only): astar proves no plan within one step less and finds the
+# cheapest plan with that many steps (tests/engines/test_physical.py); ons, the
+# paper's planner, returns plans of exactly 2, 3 and 4 steps. With the default
+# horizon (7) the cost-optimal plans use more, cheaper steps, because towing a
+# bundle onto its neighbour and on costs less than skimming the hull
+# (both: 5 steps, cost 974.2; pair-only: 7 steps, cost 1394.0).
 name: physical-single-only
 mode: single-only
 combine: max

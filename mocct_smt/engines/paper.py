@@ -276,7 +276,7 @@ def paper_successors(
 
         def combos(motions: list[_Motion], k: int, start: int, chosen: list[_Motion]) -> Iterator[list[_Motion]]:
             if k == 0:
-                yield chosen
+                yield list(chosen)
                 return
             for i in range(start, len(motions) - k + 1):
                 mo = motions[i]

@@ -1,0 +1,138 @@
+"""Tests of the paper's planners ``basic`` (Algorithm 1) and ``ons`` (Section 5.2)."""
+
+from __future__ import annotations
+
+import pytest
+
+from mocct_smt import Instance, Status, load_instance, solve, validate_steps
+from mocct_smt.engines.paper import _prefixes, goal_named_sites, paper_heuristic, paper_successors
+from mocct_smt.generate import generate_instance
+from mocct_smt.steps import bundle_masses, initial_state, step_cost, successors
+
+from ..conftest import DOMAINS
+
+# Figure 4 of the paper: o1 is the anchor; o5, o4, o3, o2 are ever farther.
+FIG4 = {
+    "capacity": {"solo": 1, "pair": 5},
+    "tail_length": 100,
+    "goals": [{"id": "G1", "at": [0, 0]}],
+    "robots": [{"id": "r1", "at": "G1"}, {"id": "r2", "at": "G1"}],
+    "objects": [
+        {"id": "o1", "at": [300, 300]},
+        {"id": "o2", "at": [380, 300]},
+        {"id": "o3", "at": [360, 340]},
+        {"id": "o4", "at": [330, 310]},
+        {"id": "o5", "at": [310, 300]},
+    ],
+    "goal": "forall o. at(o, G1)",
+}
+
+
+def test_skim_prefixes_follow_figure4() -> None:
+    """Tests that skim sets are the distance-ordered prefixes [o1], [o1,o5], [o1,o5,o4], ... of Figure 4."""
+    inst = Instance.from_dict(FIG4)
+    s = initial_state(inst)
+    masses = bundle_masses(inst, s.obj_site)
+    ix = inst.site_index
+    pres = _prefixes(inst, ix["o1"], sorted(masses), masses, 100.0)
+    names = [sorted(inst.site_ids[x] for x in p) for p in pres]
+    assert names == [
+        ["o1"],
+        ["o1", "o5"],
+        ["o1", "o4", "o5"],
+        ["o1", "o3", "o4", "o5"],
+        ["o1", "o2", "o3", "o4", "o5"],
+    ]
+
+
+def test_prefixes_stop_at_capacity() -> None:
+    """Tests that the prefix stops at the first neighbour exceeding C2 (here C2 = 3: three sites)."""
+    inst = Instance.from_dict({**FIG4, "capacity": {"solo": 1, "pair": 3}})
+    s = initial_state(inst)
+    masses = bundle_masses(inst, s.obj_site)
+    pres = _prefixes(inst, inst.site_index["o1"], sorted(masses), masses, 100.0)
+    assert [len(p) for p in pres] == [1, 2, 3]
+
+
+def test_ons_keeps_only_the_largest_prefix() -> None:
+    """Tests that ons's pair steps gather the largest prefix while basic's also include the smaller ones."""
+    inst = Instance.from_dict(FIG4).with_overrides(mode="pair-only")
+    s = initial_state(inst)
+    o1 = inst.site_index["o1"]
+
+    def skims(largest: bool) -> set[tuple[int, ...]]:
+        out = set()
+        for _, _, step in paper_successors(inst, largest_only=largest, all_dests=False)(s):
+            for op in step:
+                if op.anchor == o1:
+                    out.add(op.sources)
+        return out
+
+    assert {len(x) for x in skims(True)} == {5}
+    assert {len(x) for x in skims(False)} == {1, 2, 3, 4, 5}
+
+
+def test_paper_steps_are_steps_of_the_model() -> None:
+    """Tests that every step basic generates is a valid step of the full model, at its cheapest-or-higher cost."""
+    inst = Instance.from_dict(generate_instance(4, 3, seed=5, side=200))
+    s = initial_state(inst)
+    full = successors(inst, s)
+    full_steps = {step for _, step in full.values()}
+    n = 0
+    for nxt, cost, step in paper_successors(inst, largest_only=False, all_dests=True)(s):
+        n += 1
+        assert step_cost(inst, s, step) == pytest.approx(cost)
+        # the full model reaches the same objects' state no more expensively
+        assert min(c for m, (c, _) in full.items() if m.obj_site == nxt.obj_site) <= cost + 1e-9
+        assert step in full_steps or any(
+            m.obj_site == nxt.obj_site for m in full
+        )
+    assert n > 0
+
+
+def test_paper_heuristic_is_the_sum_of_goal_distances() -> None:
+    """Tests that the heuristic is the sum over objects of the distance to the nearest goal (Section 5.1)."""
+    inst = Instance.from_dict(FIG4)
+    s = initial_state(inst)
+    want = sum(inst.dist[x][inst.site_index["G1"]] for x in s.obj_site)
+    assert paper_heuristic(inst)(s) == pytest.approx(want)
+
+
+@pytest.mark.parametrize("engine", ["ons", "basic"])
+def test_ten_objects_four_robots(engine: str) -> None:
+    """Tests that ons and basic plan n = 10 objects with 4 robots (paper Section 6.3 size) and the plan validates."""
+    inst = Instance.from_dict(generate_instance(10, 4, seed=3))
+    result = solve(inst, engine, time_limit=60)
+    assert result.status is Status.FEASIBLE
+    assert result.steps is not None
+    assert validate_steps(inst, result.steps).cost == pytest.approx(result.cost)
+
+
+def test_fallback_to_every_destination() -> None:
+    """Tests that when the goal needs a destination that is neither a goal nor named, ons still finds a plan (tier 2)."""
+    data = {
+        "goals": [{"id": "G1", "at": [0, 0]}],
+        "robots": [{"id": "r1", "at": "G1"}],
+        "capacity": {"solo": 2, "pair": 3},
+        "objects": [{"id": "o1", "at": [100, 0]}, {"id": "o2", "at": [200, 0]}],
+        "goal": "num(o1) == 0 & num(G1) == 0",
+    }
+    inst = Instance.from_dict(data)
+    assert goal_named_sites(inst) == frozenset({inst.site_index["o1"], inst.site_index["G1"]})
+    result = solve(inst, "ons")
+    assert result.status is Status.FEASIBLE
+    assert result.stats["tier"] == 2
+    assert result.steps is not None
+    assert validate_steps(inst, result.steps).cost == pytest.approx(200.0)
+
+
+def test_infeasible_is_proven_only_on_the_full_model() -> None:
+    """Tests that ons reports infeasible (tier 3, the full model exhausted) for a goal no plan reaches."""
+    inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml").with_overrides(mode="single-only")
+    from mocct_smt.goals import parse_goal
+
+    text = "num(G1) == 2"
+    goal = parse_goal(text, inst.goal_vocabulary)
+    result = solve(inst.replace(goal=goal, goal_text=text), "ons")
+    assert result.status is Status.INFEASIBLE
+    assert result.stats["tier"] == 3

@@ -1,0 +1,43 @@
+"""Tests of ``mocct-smt verify --against``: the plan's cost, the proven optimum and the gap."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from mocct_smt import load_instance, solve
+from mocct_smt.cli import main
+
+from .conftest import DOMAINS
+
+
+def test_verify_against_astar_reports_gap(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that verifying an ons plan against astar reports its cost, the proven optimum and the gap in percent."""
+    instance = DOMAINS / "paper" / "physical-pair-only.yaml"
+    plan = tmp_path / "plan.json"
+    assert main(["solve", str(instance), "--engine", "ons", "-o", str(plan)]) == 0
+    capsys.readouterr()
+    assert main(["verify", str(instance), str(plan), "--against", "astar", "--horizon", "3", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    inst = load_instance(instance, horizon=3)
+    opt = solve(inst, "astar")
+    assert opt.cost is not None
+    assert doc["valid"] is True
+    assert doc["reference_status"] == "optimal"
+    assert doc["reference_cost"] == pytest.approx(opt.cost)
+    assert doc["gap_percent"] == pytest.approx(100 * (doc["cost"] - opt.cost) / opt.cost, abs=1e-5)
+    assert doc["gap_percent"] > 0  # ons skims the whole cluster; the optimum does not
+
+
+def test_verify_against_human_output(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that the human form prints the optimum and a 0% gap for an optimal plan."""
+    instance = DOMAINS / "tiny" / "two-solos-max.yaml"
+    plan = tmp_path / "plan.json"
+    assert main(["solve", str(instance), "--engine", "astar", "-o", str(plan)]) == 0
+    capsys.readouterr()
+    assert main(["verify", str(instance), str(plan), "--against", "astar"]) == 0
+    out = capsys.readouterr().out
+    assert "valid plan: cost 120.000 in 1 step(s)" in out
+    assert "optimum (astar): 120.000; gap 0.000%" in out
