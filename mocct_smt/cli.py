@@ -23,7 +23,7 @@ EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
-NOT_YET: tuple[str, ...] = ("plot",)
+NOT_YET: tuple[str, ...] = ()
 
 
 class _Parser(argparse.ArgumentParser):
@@ -259,6 +259,20 @@ def cmd_export_smt(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ---------------------------------------------------------------------- plot
+
+
+def cmd_plot(args: argparse.Namespace) -> int:
+    from .plot import plot_file
+
+    info = plot_file(
+        args.instance, args.plan, args.output, mode=args.mode, combine=args.combine, horizon=args.horizon
+    )
+    what = f"{info.panels} step panel(s), cost {info.cost:.3f}" if info.cost is not None else "the instance"
+    print(f"wrote {info.path} ({info.width_px}x{info.height_px} px, {what})", file=sys.stderr)
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------------- parser
 
 
@@ -321,6 +335,13 @@ def build_parser() -> argparse.ArgumentParser:
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
+
+    pl = sub.add_parser("plot", help="draw an instance, or a plan as one panel per step")
+    pl.add_argument("instance")
+    pl.add_argument("plan", nargs="?", metavar="PLAN.json", help="a plan to draw (checked by the validator)")
+    pl.add_argument("-o", "--output", metavar="FIGURE.png", required=True)
+    add_overrides(pl)
+    pl.set_defaults(func=cmd_plot)
 
     for name, helptext in (
         ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),
