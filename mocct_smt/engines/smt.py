@@ -76,6 +76,7 @@ def solve_smt(
     H = inst.horizon
     stats: dict[str, Any] = {"scale": scale}
     if is_goal(inst, initial_state(inst)):
+        stats.update(horizon_reached=0, horizons=[], rounding_slack=0.0, scaled_cost=0)
         stats["time_s"] = round(time.perf_counter() - start, 6)
         return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
 

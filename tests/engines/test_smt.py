@@ -1,0 +1,181 @@
+"""Tests of the ``smt`` engine: optima equal to ``exact``'s, horizons, statuses."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import pytest
+
+from mocct_smt import solve
+from mocct_smt.cli import main
+from mocct_smt.generate import F1, F2, F3, generate_instance
+from mocct_smt.model import Instance, load_instance
+from mocct_smt.plan import Status
+from mocct_smt.validate import validate_steps
+from tests.conftest import SPEC_EXAMPLES, spec_expected
+
+MODES = ("both", "single-only", "pair-only")
+COMBINES = ("max", "sum")
+
+
+def random_case(seed: int, large: bool = False) -> dict[str, Any]:
+    """A seeded small instance; the goal form, mode and combine cycle with the seed."""
+    mode = MODES[seed % 3]
+    combine = COMBINES[(seed // 3) % 2]
+    form = ("F1", "F2", "F3")[(seed // 6) % 3]
+    robots = 3 if (mode != "pair-only" and seed % 4 == 1) else 2
+    if form == "F1":
+        objects = (2 + seed % 3) if not large else 5
+        goal, goals, tags = F1, 1, ["pink", "yellow"]
+    elif form == "F2":
+        objects = 4 if not large else 5
+        goal, goals, tags = F2, 1, ["pink", "yellow"]
+    else:
+        # with at most five objects F3 (which needs 1 + 2 + 3 objects) is infeasible:
+        # the engines must agree on that too
+        objects = 3 if not large else 5
+        goal, goals, tags = F3, 3, None
+    if large:
+        robots = 3 if mode != "pair-only" else 2
+    elif objects >= 4:
+        robots = 2
+    return generate_instance(
+        objects, robots, seed, goals=goals, mode=mode, combine=combine, goal=goal, tags=tags
+    )
+
+
+def assert_same_optimum(data: dict[str, Any]) -> None:
+    inst = Instance.from_dict(data)
+    smt = solve(inst, "smt")
+    exact = solve(inst, "exact")
+    assert smt.status == exact.status
+    assert smt.status in (Status.OPTIMAL, Status.INFEASIBLE)
+    if smt.status is Status.OPTIMAL:
+        assert smt.steps is not None and exact.steps is not None
+        assert smt.cost is not None and exact.cost is not None
+        assert math.isclose(smt.cost, exact.cost, rel_tol=1e-6, abs_tol=1e-9)
+        assert validate_steps(inst, smt.steps).cost == pytest.approx(smt.cost, rel=1e-9)
+        validate_steps(inst, exact.steps)
+        # the proven lower bound is below the plan, by at most the rounding slack
+        assert smt.lower_bound is not None
+        assert smt.cost - smt.stats["rounding_slack"] <= smt.lower_bound <= smt.cost
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_same_optimum_as_exact(seed: int) -> None:
+    """Tests that smt and exact report the same optimum (or both infeasible) on random cases."""
+    assert_same_optimum(random_case(seed))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(60, 78))
+def test_same_optimum_as_exact_larger(seed: int) -> None:
+    """Tests that smt and exact agree on five-object cases with up to three robots."""
+    assert_same_optimum(random_case(seed, large=True))
+
+
+CHEAP_SPEC = [n for n in sorted(spec_expected()) if n != "ex09-f3"]
+
+
+@pytest.mark.parametrize("name", CHEAP_SPEC)
+def test_spec_examples(name: str) -> None:
+    """Tests that smt reproduces the SPEC's worked examples."""
+    expected = spec_expected()[name]
+    inst = load_instance(SPEC_EXAMPLES / f"{name}.yaml")
+    result = solve(inst, "smt")
+    assert result.status.value == expected["status"]
+    if expected.get("cost") is not None:
+        assert result.cost == pytest.approx(expected["cost"], rel=1e-6)
+        assert result.steps is not None
+        validate_steps(inst, result.steps)
+
+
+@pytest.mark.slow
+def test_spec_example_f3() -> None:
+    """Tests that smt proves the F3 example's optimum."""
+    expected = spec_expected()["ex09-f3"]
+    result = solve(load_instance(SPEC_EXAMPLES / "ex09-f3.yaml"), "smt")
+    assert result.status is Status.OPTIMAL
+    assert result.cost == pytest.approx(expected["cost"], rel=1e-6)
+
+
+def test_auto_goes_past_first_satisfiable_horizon() -> None:
+    """Tests that horizon auto finds a 2-step optimum cheaper than the 1-step plan."""
+    path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
+    one = solve(load_instance(path, horizon=1), "smt")
+    auto = solve(load_instance(path), "smt")
+    assert one.status is Status.OPTIMAL and one.cost == pytest.approx(760.0)
+    assert auto.status is Status.OPTIMAL and auto.cost == pytest.approx(642.6549190084311)
+    assert auto.steps is not None and len(auto.steps) == 2
+    # horizon 1 was satisfiable, yet the search went on and improved at horizon 2
+    horizons = auto.stats["horizons"]
+    assert horizons[0]["plans"] >= 1 and horizons[1]["plans"] >= 1
+
+
+def solo_three() -> dict[str, Any]:
+    return {
+        "name": "solo-three",
+        "mode": "single-only",
+        "goals": [{"id": "G1", "at": [0, 0]}],
+        "robots": [{"id": "r1", "at": "G1"}, {"id": "r2", "at": "G1"}],
+        "objects": [
+            {"id": "o1", "at": [100, 0]},
+            {"id": "o2", "at": [0, 100]},
+            {"id": "o3", "at": [-100, 0]},
+        ],
+        "goal": "forall o. at(o, G1)",
+    }
+
+
+def test_horizon_one_infeasible_auto_not() -> None:
+    """Tests that two solo robots cannot gather three objects in one step, but can in two."""
+    one = solve(Instance.from_dict({**solo_three(), "horizon": 1}), "smt")
+    auto = solve(Instance.from_dict(solo_three()), "smt")
+    exact = solve(Instance.from_dict(solo_three()), "exact")
+    assert one.status is Status.INFEASIBLE
+    assert auto.status is Status.OPTIMAL
+    assert auto.cost == pytest.approx(exact.cost, rel=1e-6)
+    assert auto.steps is not None and len(auto.steps) == 2
+
+
+def write(tmp_path: Any, data: dict[str, Any]) -> str:
+    import json
+
+    p = tmp_path / "inst.json"
+    p.write_text(json.dumps(data))
+    return str(p)
+
+
+def test_heavy_bundle_is_infeasible(tmp_path: Any, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a bundle heavier than every capacity gives infeasible and exit code 3."""
+    data = solo_three()
+    data["mode"] = "both"
+    data["objects"][1]["mass"] = 5
+    code = main(["solve", write(tmp_path, data), "--engine", "smt", "--json"])
+    assert code == 3
+    assert '"status": "infeasible"' in capsys.readouterr().out
+
+
+def test_unsatisfiable_goal_is_infeasible(tmp_path: Any) -> None:
+    """Tests that a goal no arrangement satisfies gives infeasible and exit code 3."""
+    data = {**solo_three(), "mode": "both", "goal": "num(G1) == 2 & num(o1) == 2"}
+    assert main(["solve", write(tmp_path, data), "--engine", "smt"]) == 3
+
+
+def test_time_limit_is_honest() -> None:
+    """Tests that at a time limit the result is feasible with a lower bound, or unknown."""
+    inst = Instance.from_dict(generate_instance(7, 2, 3))
+    result = solve(inst, "smt", time_limit=1.5)
+    assert result.status in (Status.FEASIBLE, Status.UNKNOWN, Status.OPTIMAL)
+    if result.status is Status.FEASIBLE:
+        assert result.steps is not None and result.cost is not None
+        validate_steps(inst, result.steps)
+        assert result.lower_bound is not None and result.lower_bound <= result.cost
+        assert result.stats["stopped"] == "time limit"
+
+
+def test_goal_true_initially() -> None:
+    """Tests that a goal that already holds gives the empty plan at cost 0."""
+    result = solve(Instance.from_dict({**solo_three(), "goal": "num(o1) == 1"}), "smt")
+    assert result.status is Status.OPTIMAL and result.cost == 0.0 and result.steps == ()
