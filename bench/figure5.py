@@ -1,0 +1,198 @@
+"""Figure 5 of the paper on its Section 6.1 setting: exact, basic, ons and astar.
+
+n = 4..8 objects, m = 2 robots, C1 = 1, C2 = 3, L = 100 cm, a 3 m x 3 m arena,
+one goal at the centre, goal F1, 10 seeds per n (``mocct-smt generate``).
+Every engine runs on every instance in this one process, one after the other,
+with a per-run time limit; a run stopped by the limit is counted with the
+states it expanded so far (a lower bound on what it needs) and flagged.
+
+Writes ``bench/results/figure5.csv`` (one row per run),
+``bench/results/figure5.md`` (the table) and ``bench/results/figure5.png``
+(three panels like Figure 5: states expanded, time, cost relative to the
+optimum).
+
+Usage::
+
+    .venv/bin/python bench/figure5.py [--sizes 4 5 6 7 8] [--seeds 10] [--time-limit 4]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import statistics
+import time
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from mocct_smt import Instance, Status, solve
+from mocct_smt.generate import generate_instance
+
+ENGINES = ("exact", "basic", "ons", "astar")
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+def run(sizes: list[int], seeds: int, time_limit: float) -> list[dict[str, Any]]:
+    """Solve every instance with every engine; one row per run."""
+    rows: list[dict[str, Any]] = []
+    for n in sizes:
+        for seed in range(seeds):
+            inst = Instance.from_dict(generate_instance(n, 2, seed), source=f"n{n}-s{seed}")
+            for engine in ENGINES:
+                t0 = time.perf_counter()
+                res = solve(inst, engine, time_limit=time_limit)
+                wall = time.perf_counter() - t0
+                rows.append(
+                    {
+                        "n": n,
+                        "seed": seed,
+                        "engine": engine,
+                        "status": res.status.value,
+                        "cost": "" if res.cost is None else round(res.cost, 6),
+                        "lower_bound": "" if res.lower_bound is None else round(res.lower_bound, 6),
+                        "expanded": res.stats.get("expanded", 0),
+                        "generated": res.stats.get("generated", 0),
+                        "time_s": round(wall, 4),
+                        "stopped": res.stats.get("stopped", ""),
+                    }
+                )
+                print(
+                    f"n={n} seed={seed} {engine:6s} {res.status.value:9s} "
+                    f"cost={rows[-1]['cost']} expanded={rows[-1]['expanded']} t={wall:.3f}s",
+                    flush=True,
+                )
+    return rows
+
+
+def optimum(rows: list[dict[str, Any]], n: int, seed: int) -> float | None:
+    """The proven optimum of one instance (exact or astar), if any engine proved it."""
+    for r in rows:
+        if r["n"] == n and r["seed"] == seed and r["status"] == Status.OPTIMAL.value:
+            return float(r["cost"])
+    return None
+
+
+def summarise(rows: list[dict[str, Any]], sizes: list[int], seeds: int) -> list[dict[str, Any]]:
+    """Per (n, engine): median expanded and time, mean cost / optimum, runs stopped."""
+    out = []
+    for n in sizes:
+        for engine in ENGINES:
+            rs = [r for r in rows if r["n"] == n and r["engine"] == engine]
+            ratios = []
+            for r in rs:
+                opt = optimum(rows, n, r["seed"])
+                if opt is not None and r["cost"] != "" and opt > 0:
+                    ratios.append(float(r["cost"]) / opt)
+            out.append(
+                {
+                    "n": n,
+                    "engine": engine,
+                    "median_expanded": statistics.median(r["expanded"] for r in rs),
+                    "median_time_s": statistics.median(r["time_s"] for r in rs),
+                    "mean_cost_ratio": statistics.mean(ratios) if ratios else None,
+                    "ratio_over": len(ratios),
+                    "stopped": sum(1 for r in rs if r["stopped"]),
+                    "runs": len(rs),
+                }
+            )
+    return out
+
+
+def table(summary: list[dict[str, Any]], time_limit: float) -> str:
+    lines = [
+        f"Per-run time limit {time_limit:g} s; 'stopped' runs count the states expanded up to the limit "
+        "(a lower bound). Cost / optimum is averaged over the instances whose optimum was proven (count in brackets).",
+        "",
+        "| n | engine | median states expanded | median time (s) | mean cost / optimum | stopped at limit |",
+        "|---|---|---|---|---|---|",
+    ]
+    for s in summary:
+        ratio = "n/a" if s["mean_cost_ratio"] is None else f"{s['mean_cost_ratio']:.4f} ({s['ratio_over']})"
+        lines.append(
+            f"| {s['n']} | {s['engine']} | {s['median_expanded']:g} | {s['median_time_s']:.4f} | {ratio} | "
+            f"{s['stopped']}/{s['runs']} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def targets(summary: list[dict[str, Any]]) -> str:
+    """The issue's targets, checked against the medians."""
+
+    def get(n: int, engine: str) -> dict[str, Any] | None:
+        return next((s for s in summary if s["n"] == n and s["engine"] == engine), None)
+
+    lines = ["", "Targets:", ""]
+    ex, a6 = get(6, "exact"), get(6, "astar")
+    if ex and a6:
+        ratio = ex["median_expanded"] / max(a6["median_expanded"], 1)
+        bound = " (a lower bound: exact was stopped)" if ex["stopped"] else ""
+        lines.append(
+            f"- n = 6: exact / astar median states expanded = {ratio:.1f}x{bound} (target >= 10x: "
+            f"{'met' if ratio >= 10 else 'MISSED'})"
+        )
+    ons = [s for s in summary if s["engine"] == "ons" and s["mean_cost_ratio"] is not None]
+    if ons:
+        worst = max(s["mean_cost_ratio"] for s in ons)
+        lines.append(
+            f"- ons mean cost / optimum, worst over n: {worst:.4f} (target <= 1.05: "
+            f"{'met' if worst <= 1.05 else 'MISSED'})"
+        )
+    o8, a8 = get(8, "ons"), get(8, "astar")
+    if o8 and a8:
+        ratio = a8["median_time_s"] / max(o8["median_time_s"], 1e-9)
+        bound = " (a lower bound: astar was stopped)" if a8["stopped"] else ""
+        lines.append(
+            f"- n = 8: astar / ons median time = {ratio:.1f}x{bound} (target >= 10x: "
+            f"{'met' if ratio >= 10 else 'MISSED'})"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def plot(summary: list[dict[str, Any]], sizes: list[int], path: Path) -> None:
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for engine, marker in zip(ENGINES, "osd^", strict=True):
+        ss = [s for s in summary if s["engine"] == engine]
+        axes[0].plot(sizes, [max(s["median_expanded"], 1) for s in ss], marker=marker, label=engine)
+        axes[1].plot(sizes, [s["median_time_s"] for s in ss], marker=marker, label=engine)
+        xs = [s["n"] for s in ss if s["mean_cost_ratio"] is not None]
+        axes[2].plot(xs, [s["mean_cost_ratio"] for s in ss if s["mean_cost_ratio"] is not None], marker=marker, label=engine)
+    axes[0].set(yscale="log", xlabel="objects n", ylabel="median states expanded", title="(a) search effort")
+    axes[1].set(yscale="log", xlabel="objects n", ylabel="median time (s)", title="(b) running time")
+    axes[2].set(xlabel="objects n", ylabel="mean cost / optimum", title="(c) solution cost")
+    for ax in axes:
+        ax.set_xticks(sizes)
+        ax.grid(alpha=0.3)
+    axes[0].legend()
+    fig.suptitle("Figure 5 setting: m = 2, C1 = 1, C2 = 3, L = 100 cm, 3 m x 3 m, F1 (stopped runs at their limit)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the benchmark; ``argv`` as on the command line."""
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--sizes", type=int, nargs="+", default=[4, 5, 6, 7, 8])
+    p.add_argument("--seeds", type=int, default=10)
+    p.add_argument("--time-limit", type=float, default=4.0)
+    args = p.parse_args(argv)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    rows = run(args.sizes, args.seeds, args.time_limit)
+    with (RESULTS / "figure5.csv").open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    summary = summarise(rows, args.sizes, args.seeds)
+    text = table(summary, args.time_limit) + targets(summary)
+    (RESULTS / "figure5.md").write_text(text)
+    plot(summary, args.sizes, RESULTS / "figure5.png")
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
