@@ -1,0 +1,54 @@
+"""Tests of the SMT-LIB 2 export: a second solver (cvc5) confirms the smt engine's optima."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from mocct_smt import solve
+from mocct_smt.cli import main
+from mocct_smt.encode.recheck import check_cvc5
+from mocct_smt.encode.smtlib import export_smtlib, scaled_bound
+from mocct_smt.model import load_instance
+from mocct_smt.plan import Status
+from tests.conftest import DOMAINS, SPEC_EXAMPLES
+
+CASES = [
+    SPEC_EXAMPLES / "ex02-merge-then-tow.yaml",
+    SPEC_EXAMPLES / "ex03-dock-cost.yaml",
+    SPEC_EXAMPLES / "ex11-split.yaml",
+    DOMAINS / "tiny" / "skim-line.yaml",
+]
+
+
+@pytest.mark.parametrize("path", CASES, ids=lambda p: p.stem)
+def test_cvc5_confirms_optimum(path: Path) -> None:
+    """Tests that cvc5 finds the export sat at the smt optimum and unsat one unit below."""
+    inst = load_instance(path)
+    result = solve(inst, "smt")
+    assert result.status is Status.OPTIMAL
+    best = result.stats["scaled_cost"]
+    assert check_cvc5(export_smtlib(inst, inst.horizon, best)) == "sat"
+    assert check_cvc5(export_smtlib(inst, inst.horizon, best - 1)) == "unsat"
+    # the bound in distance units admits the optimal plan
+    assert result.cost is not None and scaled_bound(result.cost) >= best
+
+
+def test_cvc5_confirms_infeasible() -> None:
+    """Tests that cvc5 finds no plan for the SPEC's infeasible example."""
+    inst = load_instance(SPEC_EXAMPLES / "ex07-infeasible.yaml")
+    assert solve(inst, "smt").status is Status.INFEASIBLE
+    assert check_cvc5(export_smtlib(inst, inst.horizon)) == "unsat"
+
+
+def test_export_smt_command(tmp_path: Path) -> None:
+    """Tests that the export-smt command writes a script cvc5 answers."""
+    out = tmp_path / "e.smt2"
+    path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
+    assert main(["export-smt", str(path), "--horizon", "2", "--bound", "642.655", "-o", str(out)]) == 0
+    text = out.read_text()
+    assert text.startswith("; mocct-smt encoding of 'ex02-merge-then-tow', horizon 2")
+    assert check_cvc5(text) == "sat"
+    assert main(["export-smt", str(path), "--horizon", "2", "--bound", "642.65", "-o", str(out)]) == 0
+    assert check_cvc5(out.read_text()) == "unsat"
