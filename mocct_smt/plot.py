@@ -178,8 +178,9 @@ def _draw_state(
     kinds = inst.site_kinds
     for g in inst.goal_sites:
         ax.scatter(*pos[g], marker="*", s=420, c="gold", edgecolors="black", linewidths=1.0, zorder=3)
-        ax.annotate(inst.site_ids[g], pos[g], xytext=(9, 9), textcoords="offset points",
-                    fontsize=9, fontweight="bold", zorder=6)
+        # right of the star: robots gather up-left of their site, objects' labels go below
+        ax.annotate(inst.site_ids[g], pos[g], xytext=(11, -4), textcoords="offset points",
+                    fontsize=9, fontweight="bold", zorder=6, va="center")
     # Object sites that are empty now are drawn as faint dots: the paper's graphs
     # keep every site X_i, and arrows may point at them.
     occupied = {s for s in state.obj_site}

@@ -1,0 +1,57 @@
+"""Tests of the paper-experiment runner (bench/paper.py): resumable runs, CSV and Markdown output."""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import sys
+from pathlib import Path
+
+import pytest
+
+from .conftest import ROOT
+
+
+def _paper_module():  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location("bench_paper", ROOT / "bench" / "paper.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["bench_paper"] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_runs_are_stored_and_resumed(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that each run is written as it completes, a rerun skips stored runs, and the report lists them."""
+    paper = _paper_module()
+    args = ["--out", str(tmp_path), "--benches", "fig5", "--sizes", "4", "--seeds", "2",
+            "--engines", "ons", "exact", "--time-limit", "20", "--workers", "2"]
+    assert paper.main(args) == 0
+    runs = sorted(p.name for p in (tmp_path / "runs").glob("*.json"))
+    assert runs == sorted(f"fig5-n4-s{s}-{e}.json" for e in ("exact", "ons") for s in (0, 1))
+    err = capsys.readouterr().err
+    assert "4 to run" in err and "[4/4]" in err
+    # a finished run is not run again
+    (tmp_path / "runs" / "fig5-n4-s1-ons.json").unlink()
+    assert paper.main(args) == 0
+    err = capsys.readouterr().err
+    assert "3 already stored, 1 to run" in err
+    with (tmp_path / "paper_runs.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 4
+    by = {(r["engine"], r["seed"]): r for r in rows}
+    for seed in ("0", "1"):
+        assert by[("exact", seed)]["status"] == "optimal"
+        # ons is not guaranteed optimal, but never beats the proven optimum
+        assert float(by[("ons", seed)]["cost"]) >= float(by[("exact", seed)]["cost"]) - 1e-6
+    md = (tmp_path / "paper.md").read_text()
+    assert "## Figure 5" in md and "| 4 | exact | 2/2/2 |" in md
+    assert (tmp_path / "fig5.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_unregistered_engine_is_skipped(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that an engine that is not registered is skipped with a message, not an error."""
+    paper = _paper_module()
+    assert paper.main(["--out", str(tmp_path), "--benches", "fig5", "--sizes", "4", "--seeds", "1",
+                       "--engines", "ons", "no-such-engine"]) == 0
+    assert "not registered, skipped: no-such-engine" in capsys.readouterr().err
