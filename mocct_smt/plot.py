@@ -210,13 +210,19 @@ def _draw_state(
         by_pos.setdefault((round(float(pos[s][0]), 6), round(float(pos[s][1]), 6)), []).append(r)
     rpt: dict[int, np.ndarray] = {}
     for xy, robots in by_pos.items():
+        # partners side by side, so that their link is short and unambiguous
+        robots.sort(key=lambda r: (min(r, state.partner[r]), r))
         base = np.asarray(xy) + np.array([-0.05 - 0.0175 * (len(robots) - 1), 0.05]) * scale
         for k, r in enumerate(robots):
             rpt[r] = base + np.array([0.035 * scale * k, 0.0])
+    # The link is drawn over the two triangles: partners stand side by side,
+    # and a link under them would be hidden.
     for r, q in enumerate(state.partner):
         if q > r:
-            ax.plot(*zip(rpt[r], rpt[q], strict=True), color="0.25", linewidth=3.2,
-                    solid_capstyle="round", zorder=4.5)
+            ends = np.array([rpt[r], rpt[q]])
+            span = ends[1] - ends[0]
+            ends = ends + np.array([-0.35, 0.35])[:, None] * span  # beyond both centres
+            ax.plot(*ends.T, color="0.15", linewidth=3.0, solid_capstyle="round", zorder=5.5)
     for p in rpt.values():
         ax.scatter(*p, marker="^", s=110, c="lightsteelblue", edgecolors="navy", linewidths=1.0, zorder=5)
     for robots in by_pos.values():
@@ -242,7 +248,7 @@ def _draw_step(ax: Any, inst: Instance, pos: np.ndarray, state: State, step: Ste
                 ax.add_patch(Polygon(hull, closed=True, facecolor=colour, alpha=0.15,
                                      edgecolor=colour, linewidth=1.5, zorder=1.5))
             else:
-                ax.plot(*hull.T, color=colour, linewidth=6, alpha=0.25, solid_capstyle="round", zorder=1.5)
+                ax.plot(*hull.T, color=colour, linewidth=11, alpha=0.25, solid_capstyle="round", zorder=1.5)
         ax.add_patch(FancyArrowPatch(
             tuple(pos[op.anchor]), tuple(pos[op.dest]), arrowstyle="-|>", mutation_scale=16,
             color=colour, linewidth=3.0 if pair else 1.8, shrinkA=6, shrinkB=10, zorder=3.5,
