@@ -214,7 +214,7 @@ def make_jobs(args: argparse.Namespace) -> list[Job]:
                 continue
             for e in for_bench("fig11"):
                 jobs.append(Job(f"fig11-{mode}-{e.replace(':', '_')}", "fig11", e, str(path.relative_to(ROOT)),
-                                args.time_limit, {"mode": mode}))
+                                args.fig11_time_limit, {"mode": mode}))
     if "sec63" in args.benches:
         for name in SEC63:
             path = PAPER_DIR / f"{name}.yaml"
@@ -564,6 +564,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--sizes", nargs="+", type=int, default=[4, 5, 6], help="n for Figure 5 (paper: 4..8)")
     p.add_argument("--seeds", type=int, default=3, help="random instances per n (paper: 10)")
     p.add_argument("--time-limit", type=float, default=20.0, help="seconds per run (default 20)")
+    p.add_argument("--fig11-time-limit", type=float, default=60.0,
+                   help="seconds per Figure 11 run (default 60: astar proves two of the settings in about that)")
     p.add_argument("--f3-time-limit", type=float, default=300.0,
                    help="seconds for the F3 runs of --f3-long-engines (default 300)")
     p.add_argument("--f3-long-engines", nargs="+", default=["smt"],
