@@ -91,6 +91,10 @@ class Encoding:
         The term builder (z3 or pysmt).
     scale
         Scaled units per distance unit.
+    symmetry
+        Break the symmetry of interchangeable robots in the first step.
+    cost_to_go
+        Add admissible bounds on the remaining cost (see :meth:`cost_to_go`).
 
     Attributes
     ----------
@@ -99,7 +103,15 @@ class Encoding:
         ones not taken yet (for incremental solving).
     """
 
-    def __init__(self, inst: Instance, terms: Terms, scale: int = DEFAULT_SCALE) -> None:
+    def __init__(
+        self,
+        inst: Instance,
+        terms: Terms,
+        scale: int = DEFAULT_SCALE,
+        *,
+        symmetry: bool = True,
+        cost_to_go: bool = True,
+    ) -> None:
         self.inst = inst
         self.t = terms
         self.scale = scale
@@ -117,6 +129,8 @@ class Encoding:
         self._goal_node = ground(
             inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects}
         )
+        self.forced = self._forced_atoms() if cost_to_go else []
+        self.symmetric = self._interchangeable_robots() if symmetry else []
         s0 = initial_state(inst)
         # state 0 is decided: Python booleans
         self.x: list[dict[tuple[int, int], Term]] = [
@@ -135,6 +149,44 @@ class Encoding:
     def scaled(self, length: float) -> int:
         """A distance in scaled units, rounded down."""
         return floor(length * self.scale)
+
+    def _forced_atoms(self) -> list[tuple[int, int]]:
+        """``(object, site)`` of every ``at`` atom the goal requires outright (a top-level conjunct)."""
+        from ..goals.ast import Op
+
+        inst = self.inst
+        if inst.can_skim and inst.coords is not None:
+            # the bound needs dist(s, d) <= g(S) + dist(a, d) for every skimmed s: true
+            # for Euclidean distances, not for a road matrix with coordinates
+            for a in self.bsites:
+                for b in self.bsites:
+                    (xa, ya), (xb, yb) = inst.coords[a], inst.coords[b]
+                    if abs(inst.dist[a][b] - ((xa - xb) ** 2 + (ya - yb) ** 2) ** 0.5) > 1e-9:
+                        return []
+        node = self._goal_node
+        parts = node.args if node.op is Op.AND else (node,)
+        out = []
+        for p in parts:
+            if p.op is Op.AT:
+                out.append((inst.object_index[p.args[0].name], inst.site_index[p.name]))
+        return out
+
+    def _interchangeable_robots(self) -> list[tuple[int, int]]:
+        """Robot pairs ``r < q`` that a plan may swap: same start, tail, capacity, both solo."""
+        inst = self.inst
+        out = []
+        for r in range(inst.n_robots):
+            for q in range(r + 1, inst.n_robots):
+                a, b = inst.robots[r], inst.robots[q]
+                if (
+                    a.start == b.start
+                    and a.tail_length == b.tail_length
+                    and a.solo_capacity == b.solo_capacity
+                    and inst.initial_partner[r] == r
+                    and inst.initial_partner[q] == q
+                ):
+                    out.append((r, q))
+        return out
 
     def _robot_sites(self, r: int) -> list[int]:
         start = self.inst.robots[r].start
@@ -257,6 +309,8 @@ class Encoding:
                 r, q = a.unit
                 self._assert(T.implies(v, T.or_(dock[r, q], T.and_(solo[r], solo[q]))))
 
+        if t == 0 and self.symmetric:
+            self._break_symmetry(acts)
         active = self._define(f"active_{t}", T.or_(*acts.values()))
         if self.steps:
             # idle steps come last: a plan is found once, not once per idle padding
@@ -353,6 +407,65 @@ class Encoding:
         self.pos.append(pos2)
         self.dock.append(dock2)
 
+    def _break_symmetry(self, acts: dict[int, Term]) -> None:
+        """In the first step, the lower of two interchangeable robots acts "first".
+
+        Swapping two interchangeable robots throughout a plan gives a plan of
+        the same cost, so one of each mirrored pair suffices: if the lower
+        robot idles, so does the higher; if both act solo, the lower takes
+        the action that comes first in a fixed order (they differ: sources
+        are disjoint).
+        """
+        T = self.t
+        key = {
+            opt: k for k, opt in enumerate(sorted({(a.sources, a.anchor, a.dest) for a in self.actions}))
+        }
+        for r, q in self.symmetric:
+            of_r = [i for i in self.by_robot[r] if i in acts]
+            of_q = [i for i in self.by_robot[q] if i in acts]
+            self._assert(T.implies(T.not_(T.or_(*(acts[i] for i in of_r))), T.not_(T.or_(*(acts[i] for i in of_q)))))
+            solo_r = [i for i in of_r if len(self.actions[i].unit) == 1]
+            solo_q = [i for i in of_q if len(self.actions[i].unit) == 1]
+            if not solo_r or not solo_q:
+                continue
+
+            def rank(ids: list[int]) -> Term:
+                return T.add(
+                    [T.b2i(acts[i], key[a.sources, a.anchor, a.dest] + 1) for i in ids for a in (self.actions[i],)]
+                )
+
+            both = T.and_(T.or_(*(acts[i] for i in solo_r)), T.or_(*(acts[i] for i in solo_q)))
+            self._assert(T.implies(both, T.cmp("lt", rank(solo_r), rank(solo_q))))
+
+    def cost_to_go(self, lit: Term) -> None:
+        """Admissible bounds on the remaining cost, under the goal literal of the last step.
+
+        An object the goal requires at site ``g`` that stands at ``s`` after
+        step ``t`` must still travel to ``g``: through a chain of transfers,
+        each paid in full by the step that makes it, whose lengths add up to
+        at least ``dist(s, g)`` (distances are metric). So the steps after
+        ``t`` cost at least ``dist(s, g)``, whatever the combine.
+        """
+        T, inst = self.t, self.inst
+        H = self.horizon
+        for t in range(H):
+            suffix = T.add([sv.cost for sv in self.steps[t:]])
+            for o, g in self.forced:
+                lows: dict[int, list[Term]] = {}
+                for s in self.bsites:
+                    xs = self.x[t][o, s]
+                    if xs is False or s == g:
+                        continue
+                    # each later step rounds its own terms down: allow one unit per step
+                    need = self.scaled(inst.dist[s][g]) - (H - t) if inst.dist[s][g] != inf else None
+                    if need is None:
+                        self._assert(T.implies(lit, T.not_(xs)))
+                        continue
+                    if need > 0:
+                        lows.setdefault(need, []).append(xs)
+                for need, xs_list in lows.items():
+                    self._assert(T.implies(T.and_(lit, T.or_(*xs_list)), T.ge_const(suffix, need)))
+
     # ------------------------------------------------------------ goal, objective
     def goal(self, t: int) -> Term:
         """The goal formula over state ``t`` (a Python bool when decided)."""
@@ -371,6 +484,8 @@ class Encoding:
         lit = self.t.bool_var(f"goal_{t}")
         self._assert(self.t.implies(lit, self.goal(t)))
         self.goal_lits.append(lit)
+        if self.forced:
+            self.cost_to_go(lit)
         return lit
 
     def total(self) -> Term:

@@ -49,6 +49,8 @@ def solve_smt(
     *,
     scale: int = DEFAULT_SCALE,
     params: dict[str, Any] | None = None,
+    symmetry: bool = True,
+    cost_to_go: bool = False,
 ) -> SolveResult:
     """Solve ``inst`` optimally within its horizon with z3.
 
@@ -63,6 +65,10 @@ def solve_smt(
         Scaled integer units per distance unit.
     params
         Extra z3 solver parameters.
+    symmetry, cost_to_go
+        Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
+        for the benchmark; ``bench/README.md`` has the measurements behind the
+        defaults (symmetry on, cost-to-go off).
 
     Returns
     -------
@@ -81,7 +87,7 @@ def solve_smt(
         return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
 
     ctx = z3.Context()
-    enc = Encoding(inst, Z3Terms(ctx), scale)
+    enc = Encoding(inst, Z3Terms(ctx), scale, symmetry=symmetry, cost_to_go=cost_to_go)
     solver = z3.SolverFor("QF_LIA", ctx=ctx) if not _has_mass(inst) else z3.Solver(ctx=ctx)
     for k, v in (params or {}).items():
         solver.set(k, v)
@@ -187,4 +193,6 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         opts.time_limit,
         scale=int(extra.pop("scale", DEFAULT_SCALE)),
         params=extra.pop("z3_params", None),
+        symmetry=bool(extra.pop("symmetry", True)),
+        cost_to_go=bool(extra.pop("cost_to_go", False)),
     )

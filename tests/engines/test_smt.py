@@ -25,17 +25,21 @@ def random_case(seed: int, large: bool = False) -> dict[str, Any]:
     combine = COMBINES[(seed // 3) % 2]
     form = ("F1", "F2", "F3")[(seed // 6) % 3]
     robots = 3 if (mode != "pair-only" and seed % 4 == 1) else 2
+    # The fast suite keeps the paper's forms with counts that fit 2-4 objects
+    # (F2 itself needs four objects at G1; F3 needs six objects); the larger
+    # suite uses the paper's formulas verbatim.
     if form == "F1":
         objects = (2 + seed % 3) if not large else 5
         goal, goals, tags = F1, 1, ["pink", "yellow"]
     elif form == "F2":
-        objects = 4 if not large else 5
-        goal, goals, tags = F2, 1, ["pink", "yellow"]
-    else:
-        # with at most five objects F3 (which needs 1 + 2 + 3 objects) is infeasible:
-        # the engines must agree on that too
         objects = 3 if not large else 5
-        goal, goals, tags = F3, 3, None
+        goal = F2 if large else "count(o. pink(o) & at(o, G1)) >= 1 & num(G1) == 2"
+        goals, tags = 1, ["pink", "yellow"]
+    else:
+        # with five objects F3 (1 + 2 + 3) is infeasible: the engines must agree on that too
+        objects = 4 if not large else 5
+        goal = F3 if large else "0 < num(G2) < num(G1) & num(G3) == num(G1) - num(G2)"
+        goals, tags = 3, None
     if large:
         robots = 3 if mode != "pair-only" else 2
     elif objects >= 4:

@@ -1,0 +1,71 @@
+"""Rebuild encodings/corpus: SMT-LIB exports of shipped scenarios with known answers.
+
+For each scenario the ``smt`` engine proves the optimum (scaled units ``K``);
+two files are written: ``<name>.opt.smt2`` (cost <= K: ``sat``) and
+``<name>.below.smt2`` (cost <= K - 1: ``unsat``, the optimality proof), and for
+infeasible scenarios one ``<name>.none.smt2`` (any cost: ``unsat``).
+``expected.json`` records the answers and the optimum.
+
+    .venv/bin/python encodings/build_corpus.py [--time-limit 60]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from mocct_smt import load_instance, solve
+from mocct_smt.encode.smtlib import export_smtlib
+from mocct_smt.plan import Status
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = Path(__file__).resolve().parent / "corpus"
+SCENARIOS = [
+    "domains/tiny/one-solo.yaml",
+    "domains/tiny/two-solos-max.yaml",
+    "domains/tiny/two-solos-sum.yaml",
+    "domains/tiny/two-goals.yaml",
+    "domains/tiny/heavy-pair.yaml",
+    "domains/tiny/pink-only.yaml",
+    "domains/tiny/skim-line.yaml",
+    "domains/paper/fig1.yaml",
+    "tests/data/spec_examples/ex02-merge-then-tow.yaml",
+    "tests/data/spec_examples/ex03-dock-cost.yaml",
+    "tests/data/spec_examples/ex07-infeasible.yaml",
+    "tests/data/spec_examples/ex11-split.yaml",
+]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--time-limit", type=float, default=60.0)
+    args = ap.parse_args()
+    OUT.mkdir(exist_ok=True)
+    expected: dict[str, dict[str, object]] = {}
+    for rel in SCENARIOS:
+        inst = load_instance(ROOT / rel)
+        res = solve(inst, "smt", time_limit=args.time_limit)
+        name = Path(rel).stem
+        if res.status is Status.OPTIMAL:
+            k = int(res.stats["scaled_cost"])
+            for tag, bound, answer in (("opt", k, "sat"), ("below", k - 1, "unsat")):
+                (OUT / f"{name}.{tag}.smt2").write_text(export_smtlib(inst, inst.horizon, bound))
+                expected[f"{name}.{tag}.smt2"] = {
+                    "answer": answer, "instance": rel, "horizon": inst.horizon,
+                    "bound_scaled": bound, "optimum": res.cost,
+                }
+        elif res.status is Status.INFEASIBLE:
+            (OUT / f"{name}.none.smt2").write_text(export_smtlib(inst, inst.horizon))
+            expected[f"{name}.none.smt2"] = {
+                "answer": "unsat", "instance": rel, "horizon": inst.horizon, "bound_scaled": None,
+            }
+        else:
+            print(f"skipped {rel}: {res.status.value} within {args.time_limit:g} s")
+            continue
+        print(f"{rel}: {res.status.value} {res.cost}")
+    (OUT / "expected.json").write_text(json.dumps(expected, indent=1, sort_keys=True) + "\n")
+
+
+if __name__ == "__main__":
+    main()
