@@ -15,7 +15,11 @@ more steps than the horizon, the result is ``unknown`` (its cost is still a
 lower bound on any step plan within the horizon, recorded in ``stats``).
 Under ``max`` the planner optimises the sum of path lengths, so its plans are
 ``feasible``. A planner's "unsolvable" is ``infeasible`` (no sequential plan,
-hence no step plan for any horizon); a timeout is ``unknown``.
+hence no step plan within the horizon, which the export counts); so is
+"no plan" from the complete searches of ``symk-opt`` and
+``fast-downward-opt`` (an exhausted search space; UP reports it as
+``UNSOLVABLE_INCOMPLETELY`` because Fast Downward's exit code does not
+distinguish it); a timeout is ``unknown``.
 
 ``fast-downward-opt``: UP's ``fast-downward-opt`` runs A* with LM-cut, which
 does not support conditional effects, and the export needs them; this engine
@@ -89,6 +93,9 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         )
     up_name, params, numeric, optimal_planner = PLANNERS[planner]
     t0 = time.perf_counter()
+    if _goal_decided_false(inst):
+        # no state satisfies the goal: nothing for a planner to search
+        return SolveResult(Status.INFEASIBLE, None, None, None, engine, inst.horizon, {"time_s": 0.0})
     task = build_task(inst, numeric=numeric)
     t_build = time.perf_counter() - t0
     stats: dict[str, Any] = {
@@ -119,7 +126,9 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     stats["planner_s"] = round(time.perf_counter() - t1, 3)
     stats["planner_status"] = res.status.name
     stats["time_s"] = round(time.perf_counter() - t0, 3)
-    if res.status in (PS.UNSOLVABLE_PROVEN,):
+    # SymK and A* are complete: when they stop without a plan (UP's
+    # UNSOLVABLE_INCOMPLETELY, Fast Downward's exit code 12), the space is exhausted
+    if res.status is PS.UNSOLVABLE_PROVEN or (optimal_planner and res.status is PS.UNSOLVABLE_INCOMPLETELY):
         return SolveResult(Status.INFEASIBLE, None, None, None, engine, inst.horizon, stats)
     if res.plan is None or res.status not in (PS.SOLVED_OPTIMALLY, PS.SOLVED_SATISFICING):
         if res.status in (PS.INTERNAL_ERROR, PS.UNSUPPORTED_PROBLEM):
@@ -154,6 +163,13 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         # the optimum of the rounded costs: the plan is within the rounding of every plan
         return SolveResult(Status.OPTIMAL, steps, cost, cost, engine, inst.horizon, stats)
     return SolveResult(Status.FEASIBLE, steps, cost, None, engine, inst.horizon, stats)
+
+
+def _goal_decided_false(inst: Instance) -> bool:
+    from ..goals import Op, ground
+
+    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    return grounded.op is Op.FALSE
 
 
 def run(inst: Instance, opts: EngineOptions, planner: str = "symk-opt") -> SolveResult:

@@ -159,7 +159,7 @@ def _levels(inst: Instance, top: float) -> list[float]:
     return sorted(sums)
 
 
-def build_task(inst: Instance, *, numeric: bool = False) -> PddlTask:
+def build_task(inst: Instance, *, numeric: bool = False, scale: int | None = None) -> PddlTask:
     """Build the sequential UP problem of an instance.
 
     Parameters
@@ -168,6 +168,9 @@ def build_task(inst: Instance, *, numeric: bool = False) -> PddlTask:
         The instance.
     numeric
         Numeric-fluent variant (for ENHSP) instead of the classical one.
+    scale
+        Action cost = round(length × scale); by default the largest power of
+        ten up to 10⁶ that keeps every action cost below 2·10⁸.
 
     Returns
     -------
@@ -181,13 +184,14 @@ def build_task(inst: Instance, *, numeric: bool = False) -> PddlTask:
     PddlExportError
         When the goal cannot be written in the variant.
     """
-    return _Builder(inst, numeric).build()
+    return _Builder(inst, numeric, scale).build()
 
 
 class _Builder:
-    def __init__(self, inst: Instance, numeric: bool) -> None:
+    def __init__(self, inst: Instance, numeric: bool, scale: int | None = None) -> None:
         from unified_planning.environment import Environment
 
+        self.scale = scale
         self.inst = inst
         self.numeric = numeric
         self.env = Environment()
@@ -271,8 +275,8 @@ class _Builder:
             self.robots + self.sites + self.items + ([] if self.numeric else self.levels) + self.stepnos
         )
         self._initial_state()
+        self._goal()  # first: a goal past its cap fails before any grounding
         self._actions()
-        self._goal()
         return self._finish()
 
     def _initial_state(self) -> None:
@@ -611,6 +615,8 @@ class _Builder:
         scale = 1
         while scale < 10**6 and longest * scale * 10 <= MAX_SCALED_COST:
             scale *= 10
+        if self.scale is not None:
+            scale = self.scale
         costs = {}
         for act, length in self.pending_actions:
             self.problem.add_action(act)

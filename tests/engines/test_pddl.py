@@ -1,0 +1,139 @@
+"""Tests of the external-planner engines ``pddl:*`` (SymK, Fast Downward, ENHSP)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from mocct_smt import Instance, Status, load_instance, solve, validate_steps
+from mocct_smt.engines import ENGINES, PLANNED_ENGINES
+from mocct_smt.errors import EngineUnavailableError
+from mocct_smt.generate import F1, generate_instance
+
+from ..conftest import DOMAINS
+
+MODES = ("both", "single-only", "pair-only")
+F2_SMALL = "count(o. pink(o) & at(o, G1)) >= 1 & num(G1) == {k}"
+
+
+def cross_check_instance(i: int) -> Instance:
+    """The ``i``-th seeded small ``combine: sum`` instance: 2-3 objects, 2 robots.
+
+    Modes cycle (3 objects, or 2 in mode both, whose docking pairs ground the
+    most actions); odd seeds have an F2-form goal (a count of pink objects and a
+    site count), even ones F1; every fourth has hook/dock/split overheads,
+    every fifth starts docked, every sixth has a binding horizon of 1 or 2.
+    """
+    mode = MODES[i % 3]
+    n = 2 if mode == "both" else 3
+    f2 = i % 2 == 1
+    data = generate_instance(
+        n, 2, seed=100 + i, side=200, mode=mode, combine="sum",
+        goal=F2_SMALL.format(k=n - 1) if f2 else F1, tags=["pink", "yellow"] if f2 else None,
+    )
+    if f2:  # the count needs a pink object
+        data["objects"][0]["tags"] = ["pink", "cylinder"]
+    if i % 4 == 1:
+        data["costs"] = {"hook": 5, "dock": 7, "split": 3}
+    if i % 5 == 2 and mode == "both":
+        data["pairs"] = [["r1", "r2"]]
+    if i % 6 == 3:
+        data["horizon"] = 1 + i % 2
+    return Instance.from_dict(data, source=f"<cross-check {i}>")
+
+
+def _reference_engines() -> list[str]:
+    return [e for e in ("exact", "astar") if e in ENGINES]
+
+
+@pytest.mark.parametrize("i", range(30))
+def test_symk_reaches_the_exact_optimum_under_sum(i: int) -> None:
+    """Tests that pddl:symk-opt proves the same optimum as exact (and astar) on a seeded small sum instance, with a valid plan."""
+    inst = cross_check_instance(i)
+    got = solve(inst, "pddl:symk-opt", time_limit=120)
+    for ref_name in _reference_engines():
+        ref = solve(inst, ref_name)
+        assert got.status is ref.status, (ref_name, got.stats)
+        if ref.cost is None:
+            assert got.cost is None
+            continue
+        assert got.cost is not None and got.steps is not None
+        assert math.isclose(got.cost, ref.cost, rel_tol=1e-6), ref_name
+    if got.steps is not None:
+        assert math.isclose(validate_steps(inst, got.steps).cost, got.cost or 0.0, rel_tol=1e-9, abs_tol=1e-9)
+        assert len(got.steps) <= inst.horizon
+
+
+TINY = sorted(p.stem for p in (DOMAINS / "tiny").glob("*.yaml"))
+PAPER = sorted(p.stem for p in (DOMAINS / "paper").glob("*.yaml"))
+
+
+@pytest.mark.parametrize(
+    "path",
+    [f"tiny/{n}" for n in TINY] + [pytest.param(f"paper/{n}", marks=pytest.mark.slow) for n in PAPER],
+)
+def test_enhsp_on_the_numeric_variant_solves_the_shipped_scenarios(path: str) -> None:
+    """Tests that pddl:enhsp (numeric variant) solves each shipped scenario with a plan the validator accepts."""
+    inst = load_instance(DOMAINS / f"{path}.yaml")
+    got = solve(inst, "pddl:enhsp", time_limit=240)
+    assert got.status is Status.FEASIBLE, got.stats
+    assert got.steps is not None and got.cost is not None
+    assert math.isclose(validate_steps(inst, got.steps).cost, got.cost, rel_tol=1e-9)
+    assert got.stats["planner_status"] == "SOLVED_SATISFICING"
+
+
+def test_max_instances_get_feasible_not_optimal() -> None:
+    """Tests that an optimal planner's plan for a combine: max instance is only feasible, and says why."""
+    inst = load_instance(DOMAINS / "tiny" / "two-solos-max.yaml")
+    got = solve(inst, "pddl:symk-opt", time_limit=120)
+    assert got.status is Status.FEASIBLE
+    assert got.stats["planner_status"] == "SOLVED_OPTIMALLY"
+    assert "sequential PDDL optimises the sum" in got.stats["warning"]
+    assert got.steps is not None
+    validate_steps(inst, got.steps)
+
+
+@pytest.mark.parametrize("engine", ["pddl:fast-downward", "pddl:fast-downward-opt"])
+def test_fast_downward_engines(engine: str) -> None:
+    """Tests that Fast Downward's plans validate, and that its optimal configuration matches exact under sum."""
+    inst = load_instance(DOMAINS / "tiny" / "two-solos-sum.yaml")
+    got = solve(inst, engine, time_limit=120)
+    assert got.steps is not None and got.cost is not None
+    validate_steps(inst, got.steps)
+    ref = solve(inst, "exact")
+    assert ref.cost is not None
+    if engine.endswith("-opt"):
+        assert got.status is Status.OPTIMAL
+        assert math.isclose(got.cost, ref.cost, rel_tol=1e-6)
+    else:
+        assert got.status is Status.FEASIBLE
+        assert got.cost >= ref.cost * (1 - 1e-9)
+
+
+def test_unsatisfiable_goal_is_infeasible() -> None:
+    """Tests that a goal false in every state (decided by tags) is reported infeasible, as exact does."""
+    data = generate_instance(2, 2, seed=1, combine="sum", goal="exists o. yellow(o)", tags=["pink"])
+    data["tags"] = ["cylinder", "pink", "yellow"]
+    inst = Instance.from_dict(data)
+    assert solve(inst, "pddl:symk-opt").status is Status.INFEASIBLE
+    assert solve(inst, "exact").status is Status.INFEASIBLE
+
+
+def test_planner_proven_unsolvable_is_infeasible() -> None:
+    """Tests that SymK's proof of unsolvability (mass above every capacity) maps to infeasible."""
+    data = generate_instance(1, 2, seed=2, combine="sum")
+    data["objects"][0]["mass"] = 9
+    inst = Instance.from_dict(data)
+    got = solve(inst, "pddl:symk-opt", time_limit=60)
+    assert got.status is Status.INFEASIBLE
+    assert got.stats["planner_status"] in ("UNSOLVABLE_PROVEN", "UNSOLVABLE_INCOMPLETELY")
+
+
+def test_registry_names_the_planners() -> None:
+    """Tests that the four planner engines are registered and pddl:PLANNER is no longer planned."""
+    for name in ("pddl:symk-opt", "pddl:fast-downward", "pddl:fast-downward-opt", "pddl:enhsp"):
+        assert name in ENGINES
+    assert "pddl:PLANNER" not in PLANNED_ENGINES
+    with pytest.raises(EngineUnavailableError, match="unknown engine 'pddl:lama'"):
+        solve(load_instance(DOMAINS / "tiny" / "one-solo.yaml"), "pddl:lama")
