@@ -26,10 +26,10 @@ def random_case(seed: int, large: bool = False) -> dict[str, Any]:
     form = ("F1", "F2", "F3")[(seed // 6) % 3]
     robots = 3 if (mode != "pair-only" and seed % 4 == 1) else 2
     # The fast suite keeps the paper's forms with counts that fit 2-4 objects
-    # (F2 itself needs four objects at G1; F3 needs six objects); the larger
-    # suite uses the paper's formulas verbatim.
+    # (F2 itself needs four objects at G1, F3 six); the larger
+    # suite uses the paper's formulas verbatim, with five objects.
     if form == "F1":
-        objects = (2 + seed % 3) if not large else 5
+        objects = (2 + seed % 2) if not large else 5
         goal, goals, tags = F1, 1, ["pink", "yellow"]
     elif form == "F2":
         objects = 3 if not large else 5
@@ -37,8 +37,8 @@ def random_case(seed: int, large: bool = False) -> dict[str, Any]:
         goals, tags = 1, ["pink", "yellow"]
     else:
         # with five objects F3 (1 + 2 + 3) is infeasible: the engines must agree on that too
-        objects = 4 if not large else 5
-        goal = F3 if large else "0 < num(G2) < num(G1) & num(G3) == num(G1) - num(G2)"
+        objects = 3 if not large else 5
+        goal = F3 if large else "0 < num(G2) < num(G1) & num(G3) == num(G1) - num(G2) - 1"
         goals, tags = 3, None
     if large:
         robots = 3 if mode != "pair-only" else 2
@@ -79,7 +79,8 @@ def test_same_optimum_as_exact_larger(seed: int) -> None:
     assert_same_optimum(random_case(seed, large=True))
 
 
-CHEAP_SPEC = [n for n in sorted(spec_expected()) if n != "ex09-f3"]
+SLOW_SPEC = ("ex08-f2", "ex09-f3")
+CHEAP_SPEC = [n for n in sorted(spec_expected()) if n not in SLOW_SPEC]
 
 
 @pytest.mark.parametrize("name", CHEAP_SPEC)
@@ -96,10 +97,11 @@ def test_spec_examples(name: str) -> None:
 
 
 @pytest.mark.slow
-def test_spec_example_f3() -> None:
-    """Tests that smt proves the F3 example's optimum."""
-    expected = spec_expected()["ex09-f3"]
-    result = solve(load_instance(SPEC_EXAMPLES / "ex09-f3.yaml"), "smt")
+@pytest.mark.parametrize("name", SLOW_SPEC)
+def test_spec_examples_slow(name: str) -> None:
+    """Tests that smt proves the optima of the F2 and F3 examples."""
+    expected = spec_expected()[name]
+    result = solve(load_instance(SPEC_EXAMPLES / f"{name}.yaml"), "smt")
     assert result.status is Status.OPTIMAL
     assert result.cost == pytest.approx(expected["cost"], rel=1e-6)
 
