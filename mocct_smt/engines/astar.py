@@ -8,7 +8,9 @@ heuristic below, so the first goal popped is optimal within the horizon.
 
 The heuristic
 -------------
-``h(s) = max(h_req(s), h_step(s))``, or ``inf`` for a provable dead end.
+``h(s) = max(k · max(h_req(s), h_step(s)), h_pair(s), h_walk(s))``, or ``inf``
+for a provable dead end. A maximum of admissible, consistent functions is
+admissible and consistent, so each term is argued on its own below.
 
 *Requirements from the goal.* The grounded goal
 (:func:`mocct_smt.goals.ground`) is read, with polarity, for necessary
@@ -63,6 +65,45 @@ non-empty sites ``a`` some unit could move. Since ``h_step(s) ≤ c`` for every
 step leaving ``s``, it is admissible and consistent. ``h_step`` is ``0`` at a
 goal state, so is ``h``: the fallback where the goal gives nothing.
 
+*Bundles only a pair can move* (``h_pair``). A bundle heavier than every
+solo capacity (every bundle in ``pair-only`` mode) moves only with a pair,
+on every hop it makes: bundles never split and only gain mass. If it holds
+an object ``o`` outside ``A_o`` at site ``x``, the pair ``{ρ, ρ'}`` of its
+first hop pays ``ℓ ≥ dist(pos, x) + dist(x, d)`` for *both* robots (as
+above), each after travelling from where it is now to ``x``, and the later
+hops are again pairs. Hence ``combine: max`` costs at least
+``d₂ + dist(x, A_o)``, with ``d₂`` the second-smallest robot distance to
+``x`` (the farther robot of the pair is at least that far), and ``sum`` at
+least ``d₁ + d₂ + 2·dist(x, A_o)``. Consistent as ``h_o``: a step where the
+bundle stays moves each robot by at most ``c`` (order statistics are
+1-Lipschitz), and a hop ``x → y`` costs at least ``d₂ + dist(x, y)``.
+
+*Robots' walks* (``h_walk``, :func:`walk_bound`). ``X(s)``: the sites
+holding an object outside its ``A_o``; each must be a source of some later
+operation. A robot's path ℓ in a step is at least a walk, in the metric
+closure ``D`` of ``dist`` (``D ≤ dist``), from its position through every
+source it moves to the destination: ``pos → s → d`` for a solo unit;
+``pos → a → (tour of S) → a → d`` for a pair, because a skim set of at most
+three sites lies on its hull, so ``g(S)`` is a closed tour through ``S``
+(hence ``h_walk`` is used only when no four sites fit in ``C2``, i.e. every
+object is heavier than ``C2/4``, and ``dist`` is Euclidean, or nobody
+skims). Over the plan, robot ρ's walks chain into one walk ``W_ρ`` from
+``pos(ρ)``, whose length is at most the total ``L_ρ`` of its paths. Every
+site of ``X(s)`` lies on some ``W_ρ``; with two robots, a site only a pair
+can move lies on both. When every object is constrained, every robot
+acting in the last step ends in ``E = ∪ A_o``. Under ``combine: max`` every
+step costs at least each acting robot's path, so the plan costs at least
+``max_ρ L_ρ``; under ``sum``, exactly ``Σ_ρ L_ρ``. So ``h_walk`` is the
+minimum, over the ways to split ``X(s)`` among the robots (and to choose one
+robot that ends in ``E``), of ``max`` (or ``Σ``) of the shortest walks
+(Held-Karp over the sites, memoised) from each robot through its share,
+shortcut by the triangle inequality of ``D``. Consistent: after a step of
+cost ``c``, a split for ``s'`` extends to one for ``s`` by giving each
+source moved in the step to a robot of its unit; that robot's walk in the
+step (``≤ ℓ_ρ ≤ c``, or its share of ``c`` under ``sum``) followed by its
+walk for ``s'`` visits its share for ``s``. Only used with at most three
+robots (the splits number ``m^|X|``).
+
 *Steps still needed* (:func:`steps_lower_bound`, used to drop nodes that
 cannot finish within the horizon). Take sites holding objects that must
 still move, pairwise farther apart than twice the largest pair reach (any two
@@ -97,6 +138,7 @@ __all__ = [
     "site_requirements",
     "solve_astar",
     "steps_lower_bound",
+    "walk_bound",
 ]
 
 INF = math.inf
@@ -258,6 +300,11 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     )
     goal_test = inst.goal_test
     masses = inst.masses
+    walk = walk_bound(inst)
+    combine_max = inst.combine is Combine.MAX
+    two_robots = inst.mode.allows_pairs and inst.n_robots >= 2
+    # heaviest bundle a solo robot can tow (none in pair-only mode)
+    max_solo = max(r.solo_capacity for r in inst.robots) if inst.mode.allows_solo else -INF
 
     def h(s: State) -> float:
         if req.impossible:
@@ -269,6 +316,7 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         for o, x in enumerate(obj_site):
             load[x] = load.get(x, 0.0) + masses[o]
         best = 0.0
+        pair_best = 0.0
         robot_pos = s.robot_pos
         for o, sites in allowed.items():
             x = obj_site[o]
@@ -277,7 +325,16 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
             if load[x] > max_cap:
                 return INF
             if use_req:
-                approach = min(d[p][x] for p in robot_pos)
+                if two_robots and load[x] > max_solo:
+                    # only a pair can move this bundle, on every hop it makes
+                    d1, d2 = sorted(d[p][x] for p in robot_pos)[:2]
+                    w = to_allowed[o][x]
+                    v = d2 + w if combine_max else d1 + d2 + 2.0 * w
+                    if v > pair_best:
+                        pair_best = v
+                    approach = d1
+                else:
+                    approach = min(d[p][x] for p in robot_pos)
                 v = approach + to_allowed[o][x]
                 if v > best:
                     best = v
@@ -292,9 +349,153 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
                     step = v
         if step == INF:
             return INF  # nothing can move and the goal is false
-        return k * max(best, step)
+        v = max(k * max(best, step), pair_best)
+        if walk is not None:
+            w = walk(s)
+            if w > v:
+                return w
+        return v
 
     return h
+
+
+def _metric_closure(dist: tuple[tuple[float, ...], ...]) -> list[list[float]]:
+    """Shortest-path distances over ``dist`` (Floyd-Warshall): never above ``dist``."""
+    n = len(dist)
+    d = [list(row) for row in dist]
+    for k in range(n):
+        dk = d[k]
+        for i in range(n):
+            dik = d[i][k]
+            if dik == INF:
+                continue
+            di = d[i]
+            for j in range(n):
+                v = dik + dk[j]
+                if v < di[j]:
+                    di[j] = v
+    return d
+
+
+def walk_bound(inst: Instance) -> Callable[[State], float] | None:
+    """The robots' walks bound ``h_walk`` of the module docstring, or None where it does not apply.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+
+    Returns
+    -------
+    Callable or None
+        ``h_walk(state)``; None when a skim set may hold four or more sites
+        (its hull need not pass through them), when hull perimeters and
+        ``dist`` disagree, or when the robots' partitions would be too many
+        to enumerate (more than 3 robots).
+    """
+    req = site_requirements(inst)
+    if req.impossible or not req.allowed:
+        return None
+    m = inst.n_robots
+    if m == 0 or m > 3:
+        return None
+    if inst.mode.allows_pairs and inst.can_skim and m >= 2:
+        # a skim set of at most three sites lies on its hull, so g(S) is a
+        # closed tour through S; that needs every site to hold mass > C2 / 4
+        min_mass = min(inst.masses)
+        if not (4 * min_mass > inst.pair_capacity and _euclidean(inst)):
+            return None
+    D = _metric_closure(inst.dist)
+    allowed = req.allowed
+    # every object constrained: the plan's last step ends in the union of the A_o
+    if len(allowed) == inst.n_objects:
+        ends = frozenset().union(*allowed.values())
+        to_end: tuple[float, ...] | None = tuple(min(D[x][e] for e in ends) for x in range(inst.n_sites))
+    else:
+        to_end = None
+    combine_max = inst.combine is Combine.MAX
+    # with two robots the only pair is both of them: a bundle no solo robot
+    # can tow is visited by both
+    max_solo = max(r.solo_capacity for r in inst.robots) if inst.mode.allows_solo else -INF
+    both_heavy = m == 2
+    masses = inst.masses
+    paths: dict[tuple[int, int, bool], float] = {}
+
+    def path(cur: int, mask: int, end: bool) -> float:
+        """Shortest walk from ``cur`` through the sites of ``mask`` (then to an end site)."""
+        if mask == 0:
+            return to_end[cur] if (end and to_end is not None) else 0.0
+        key = (cur, mask, end)
+        v = paths.get(key)
+        if v is None:
+            v = INF
+            row = D[cur]
+            rest = mask
+            while rest:
+                bit = rest & -rest
+                rest ^= bit
+                x = bit.bit_length() - 1
+                c = row[x] + path(x, mask ^ bit, end)
+                if c < v:
+                    v = c
+            paths[key] = v
+        return v
+
+    def split(pos: tuple[int, ...], j: int, mask: int, need_end: bool, shared: int) -> float:
+        """Best split of ``mask`` among robots ``j..``, one of them ending (if ``need_end``).
+
+        Every robot also visits the sites of ``shared``.
+        """
+        p = pos[j]
+        if j == len(pos) - 1:
+            return path(p, mask | shared, need_end)
+        best = INF
+        sub = mask
+        while True:
+            rest = mask ^ sub
+            ends = (True, False) if need_end else (False,)
+            for e in ends:
+                a = path(p, sub | shared, e)
+                if a >= best and combine_max:
+                    continue
+                b = split(pos, j + 1, rest, need_end and not e, shared)
+                v = max(a, b) if combine_max else a + b
+                if v < best:
+                    best = v
+            if sub == 0:
+                break
+            sub = (sub - 1) & mask
+        return best
+
+    memo: dict[tuple[int, int, tuple[int, ...]], float] = {}
+
+    def h_walk(s: State) -> float:
+        obj_site = s.obj_site
+        mask = 0
+        for o, sites in allowed.items():
+            x = obj_site[o]
+            if x not in sites:
+                mask |= 1 << x
+        if mask == 0:
+            return 0.0
+        shared = 0
+        if both_heavy:
+            load: dict[int, float] = {}
+            for o, x in enumerate(obj_site):
+                load[x] = load.get(x, 0.0) + masses[o]
+            for x, w in load.items():
+                if w > max_solo and mask >> x & 1:
+                    shared |= 1 << x
+        # the bound is symmetric in the robots: key on the sorted positions
+        pos = tuple(sorted(s.robot_pos))
+        key = (mask, shared, pos)
+        v = memo.get(key)
+        if v is None:
+            v = split(pos, 0, mask & ~shared, to_end is not None, shared)
+            memo[key] = v
+        return v
+
+    return h_walk
 
 
 def steps_lower_bound(inst: Instance) -> Callable[[State], int]:

@@ -165,3 +165,28 @@ def test_short_horizons_agree_with_exact(i: int, horizon: int) -> None:
     assert got.status is ref.status
     if ref.cost is not None:
         assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-9, abs_tol=1e-9)
+
+
+@pytest.mark.parametrize("combine", ["max", "sum"])
+@pytest.mark.parametrize("mode", ["both", "pair-only"])
+def test_walk_and_pair_bounds_admissible_on_figure5_setting(combine: str, mode: str) -> None:
+    """Tests that in the Figure 5 setting (where the walk bound applies) h(s) <= the optimal cost-to-go from random states, h(s) <= c + h(s') on every step, and h is tight enough to be positive at the start."""
+    from mocct_smt.engines.astar import walk_bound
+    from mocct_smt.generate import generate_instance
+
+    for seed in range(2):
+        inst = Instance.from_dict(generate_instance(3, 2, seed, combine=combine, mode=mode))
+        assert walk_bound(inst) is not None
+        h = astar_heuristic(inst)
+        assert h(initial_state(inst)) > 0
+        rng = random.Random(seed)
+        for s, t in _random_states(inst, rng, 3):
+            left = inst.horizon - t
+            if left < 1:
+                continue
+            true = solve_exact(_from_state(inst, s, left))
+            if true.status is Status.OPTIMAL:
+                assert true.cost is not None
+                assert h(s) <= true.cost + 1e-9
+            for nxt, (cost, _) in successors(inst, s).items():
+                assert h(s) <= cost + h(nxt) + 1e-9
