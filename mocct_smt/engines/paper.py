@@ -42,7 +42,16 @@ Choices where the paper is silent
 ---------------------------------
 * **Destinations.** The paper's search trees (Figures 2 and 3) move bundles
   to goals. A motion's destination is a goal site or a site the goal formula
-  names (``at(o, X)``, ``num(X)``, ``mass(X)``). If that space is exhausted
+  names (``at(o, X)``, ``num(X)``, ``mass(X)``), or a **merge**: the
+  nearest non-empty bundle site (to the motion's anchor) that is strictly
+  nearer to a goal than the anchor and whose bundle, merged with the moved
+  one, some unit can still tow. The paper's model allows merging
+  (Section 3.2, ``b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)``; Algorithm 1's motions are
+  between sites), and optimal plans of the Figure 5 setting often merge two
+  single objects for a pair to carry; the restriction to one merge site
+  towards the goal keeps the branching near the goal-only space's (every
+  non-empty site as a merge target made ``ons`` at n = 10, m = 4 about 40x
+  slower for the same plan). If that space is exhausted
   without a plan, the search runs again with every bundle site as a
   destination, and, if that fails too, on the full step model with the same
   heuristic (so that ``basic`` and ``ons`` find a plan whenever one exists
@@ -217,17 +226,42 @@ def paper_successors(
     costs = inst.costs
     solo_caps = [r.solo_capacity for r in inst.robots]
     max_solo = max(solo_caps)
+    dest_set = frozenset(dest_sites)
+    near_goal = tuple(min(d[x][g] for g in inst.goal_sites) for x in range(inst.n_sites))
+    unit_caps = [max_solo] if inst.mode.allows_solo else []
+    if inst.mode.allows_pairs and inst.n_robots >= 2:
+        unit_caps.append(inst.pair_capacity)
+    max_unit = max(unit_caps, default=-INF)
 
     def succ(state: State) -> Iterator[tuple[State, float, Step]]:
         masses = bundle_masses(inst, state.obj_site)
         nonempty = sorted(masses)
         pos, partner = state.robot_pos, state.partner
+        # merges (Section 3.2: b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)): a bundle may
+        # also go onto a non-empty site nearer to a goal, if the merged
+        # bundle can still be moved by some unit
+        merge_sites = [] if all_dests else [y for y in nonempty if y not in dest_set]
+
+        def dests(anchor: int, mass: float) -> list[int]:
+            # only the nearest such site: merging anywhere multiplies the
+            # motion combinations (m = 4, n = 10 would take seconds per node)
+            row = d[anchor]
+            best = None
+            for y in merge_sites:
+                if (
+                    near_goal[y] < near_goal[anchor]
+                    and masses[y] + mass <= max_unit
+                    and (best is None or row[y] < row[best])
+                ):
+                    best = y
+            return [*dest_sites, best] if best is not None else list(dest_sites)
+
         solo_motions: list[_Motion] = []
         if inst.mode.allows_solo:
             for x in nonempty:
                 if masses[x] > max_solo:
                     continue
-                for t in dest_sites:
+                for t in dests(x, masses[x]):
                     if t != x and d[x][t] < INF:
                         solo_motions.append(_Motion((x,), x, t, masses[x]))
         units = pair_units(inst, state)
@@ -243,7 +277,7 @@ def paper_successors(
                     pres = pres[-1:]
                 for S in pres:
                     m = sum(masses[s] for s in S)
-                    for t in dest_sites:
+                    for t in dests(a, m):
                         if t not in S and d[a][t] < INF:
                             ms.append(_Motion(S, a, t, m))
             pair_motions[reach] = ms

@@ -136,3 +136,46 @@ def test_infeasible_is_proven_only_on_the_full_model() -> None:
     result = solve(inst.replace(goal=goal, goal_text=text), "ons")
     assert result.status is Status.INFEASIBLE
     assert result.stats["tier"] == 3
+
+
+def test_motions_merge_onto_the_nearest_site_towards_the_goal() -> None:
+    """Tests that ons/basic motions may merge a bundle onto the nearest non-empty site nearer to the goal, never onto a farther one, and that such steps are steps of the model."""
+    data = {
+        "capacity": {"solo": 1, "pair": 3},
+        "tail_length": 10,
+        "goals": [{"id": "G1", "at": [0, 0]}],
+        "robots": [{"id": "r1", "at": "G1"}, {"id": "r2", "at": "G1"}],
+        "objects": [{"id": "o1", "at": [100, 0]}, {"id": "o2", "at": [200, 0]}, {"id": "o3", "at": [300, 0]}],
+        "goal": "forall o. at(o, G1)",
+    }
+    inst = Instance.from_dict(data)
+    o1, o2, o3, g1 = (inst.site_index[k] for k in ("o1", "o2", "o3", "G1"))
+    s = initial_state(inst)
+    full = successors(inst, s)
+    for largest_only in (False, True):
+        moves = {
+            (src, op.dest)
+            for _, _, step in paper_successors(inst, largest_only=largest_only, all_dests=False)(s)
+            for op in step
+            for src in op.sources
+        }
+        assert (o3, o2) in moves and (o2, o1) in moves  # merges towards the goal
+        assert (o3, o1) not in moves  # o2 is the nearest such site from o3
+        assert (o1, o2) not in moves and (o2, o3) not in moves  # never away from the goal
+        assert (o1, g1) in moves
+        for nxt, cost, step in paper_successors(inst, largest_only=largest_only, all_dests=False)(s):
+            assert nxt in full and cost == pytest.approx(step_cost(inst, s, step))
+
+
+def test_ons_near_optimal_on_figure5_setting_with_merges() -> None:
+    """Tests that on the Figure 5 setting at n = 4 (seeds 0-9) ons plans validate and cost on average within 3% of astar's optimum (merges; goal-only destinations gave 4.5%)."""
+    ratios = []
+    for seed in range(10):
+        inst = Instance.from_dict(generate_instance(4, 2, seed))
+        opt, got = solve(inst, "astar"), solve(inst, "ons")
+        assert opt.status is Status.OPTIMAL and opt.cost is not None
+        assert got.status is Status.FEASIBLE and got.steps is not None and got.cost is not None
+        assert validate_steps(inst, got.steps).cost == pytest.approx(got.cost)
+        assert got.cost >= opt.cost - 1e-9
+        ratios.append(got.cost / opt.cost)
+    assert sum(ratios) / len(ratios) <= 1.03
