@@ -28,9 +28,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from mocct_smt import solve  # noqa: E402
 from mocct_smt.engines import ENGINES  # noqa: E402
+from mocct_smt.errors import MocctError  # noqa: E402
 from mocct_smt.generate import generate_instance  # noqa: E402
 from mocct_smt.model import Instance  # noqa: E402
-from mocct_smt.pddl import build_task  # noqa: E402
+from mocct_smt.pddl import GroundingCapError, build_task  # noqa: E402
 from mocct_smt.plan import Status  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -64,14 +65,22 @@ def main(argv: list[str]) -> int:
         for seed in range(args.seeds):
             inst = Instance.from_dict(generate_instance(n, 2, seed, combine="sum"))
             t = time.perf_counter()
-            actions.append(build_task(inst).n_actions)
+            try:
+                actions.append(build_task(inst).n_actions)
+            except GroundingCapError as exc:
+                actions.append(exc.size)
             t_build = time.perf_counter() - t
             costs: dict[str, float] = {}
             for e in engines:
                 if e in dropped:
                     continue
                 t = time.perf_counter()
-                r = solve(inst, e, time_limit=limit)
+                try:
+                    r = solve(inst, e, time_limit=limit)
+                except MocctError as exc:  # recorded, not fatal: one failed run must not lose the table
+                    print(f"n={n} seed={seed} {e}: error {exc}", flush=True)
+                    stopped[e] += 1
+                    continue
                 dt = min(time.perf_counter() - t, limit)
                 times[e].append(dt)
                 if r.status is Status.OPTIMAL and r.cost is not None:

@@ -29,8 +29,12 @@ conditional effects), so a plan it finds is optimal.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
+import tempfile
 import time
+from collections.abc import Iterator
 from typing import Any
 
 from ..errors import EngineUnavailableError, MocctError
@@ -117,7 +121,10 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         ) from None
     t1 = time.perf_counter()
     try:
-        with planner_obj:
+        # Fast Downward and SymK write their translation to ./output.sas: runs
+        # started from the same directory (test workers, parallel jobs) would
+        # overwrite each other's task, so each planner runs in its own directory
+        with planner_obj, tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work, _chdir(work):
             res = planner_obj.solve(task.problem, timeout=time_limit)
     except KeyboardInterrupt:
         # Ctrl-C behaves like the time limit
@@ -163,6 +170,16 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         # the optimum of the rounded costs: the plan is within the rounding of every plan
         return SolveResult(Status.OPTIMAL, steps, cost, cost, engine, inst.horizon, stats)
     return SolveResult(Status.FEASIBLE, steps, cost, None, engine, inst.horizon, stats)
+
+
+@contextlib.contextmanager
+def _chdir(path: str) -> Iterator[None]:
+    old = os.getcwd()
+    os.chdir(path)
+    try:
+        yield
+    finally:
+        os.chdir(old)
 
 
 def _goal_decided_false(inst: Instance) -> bool:

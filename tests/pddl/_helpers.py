@@ -38,7 +38,9 @@ def round_trip(inst: Instance, directory: Path, planner: str = "symk-opt") -> tu
     """
     export_quietly(inst, directory)
     problem, env = read_back(directory)
-    with env.factory.OneshotPlanner(name=planner) as planner_obj:
+    from mocct_smt.engines.pddl import _chdir
+
+    with env.factory.OneshotPlanner(name=planner) as planner_obj, _chdir(str(directory)):
         res = planner_obj.solve(problem, timeout=120)
     assert res.plan is not None, res.status
     task = build_task(inst)
