@@ -115,7 +115,7 @@ def solve_smt(
                         stopped = "time limit"
                         break
                     solver.set("timeout", max(1, int(left * 1000)))
-                res = solver.check(lit)
+                res = _check(solver, ctx, lit)
                 if res == z3.sat:
                     model = solver.model()
 
@@ -131,9 +131,14 @@ def solve_smt(
                     break
                 else:
                     reason = solver.reason_unknown()
-                    stopped = "time limit" if ("timeout" in reason or "canceled" in reason) else reason
-                    if "interrupted" in reason:
+                    late = deadline is not None and time.perf_counter() >= deadline - 0.01
+                    if "timeout" in reason or late:
+                        stopped = "time limit"
+                    elif "cancel" in reason or "interrupt" in reason:
+                        # z3 catches Ctrl-C itself during a check and cancels it
                         stopped = "interrupted"
+                    else:
+                        stopped = reason
                     break
             per_horizon.append(
                 {"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved}
@@ -171,6 +176,39 @@ def solve_smt(
             Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower / scale, "smt", H, stats
         )
     return SolveResult(Status.UNKNOWN, None, None, lower / scale, "smt", H, stats)
+
+
+def _check(solver: Any, ctx: Any, lit: Any) -> Any:
+    """``solver.check(lit)``, interruptible by Ctrl-C.
+
+    Python runs its SIGINT handler only between bytecodes, so a check in the
+    main thread would finish before Ctrl-C is seen. The check runs in a
+    thread (ctypes releases the GIL); Ctrl-C in the main thread interrupts the
+    z3 context, and the check returns ``unknown`` at once.
+    """
+    import threading
+
+    out: list[Any] = []
+    err: list[BaseException] = []
+
+    def work() -> None:
+        try:
+            out.append(solver.check(lit))
+        except BaseException as exc:  # re-raised in the caller's thread
+            err.append(exc)
+
+    th = threading.Thread(target=work, daemon=True)
+    th.start()
+    try:
+        while th.is_alive():
+            th.join(0.05)
+    except KeyboardInterrupt:
+        ctx.interrupt()
+        th.join()
+        raise
+    if err:
+        raise err[0]
+    return out[0]
 
 
 def _has_mass(inst: Instance) -> bool:

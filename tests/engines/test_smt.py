@@ -181,6 +181,25 @@ def test_time_limit_is_honest() -> None:
         assert result.stats["stopped"] == "time limit"
 
 
+def test_ctrl_c_is_like_the_time_limit() -> None:
+    """Tests that Ctrl-C stops the search promptly with an honest status."""
+    import os
+    import signal
+    import threading
+    import time
+
+    inst = Instance.from_dict(generate_instance(7, 2, 3))
+    timer = threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    result = solve(inst, "smt")
+    assert time.perf_counter() - start < 20
+    assert result.stats["stopped"] == "interrupted"
+    assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
+    if result.steps is not None:
+        validate_steps(inst, result.steps)
+
+
 def test_goal_true_initially() -> None:
     """Tests that a goal that already holds gives the empty plan at cost 0."""
     result = solve(Instance.from_dict({**solo_three(), "goal": "num(o1) == 1"}), "smt")
