@@ -279,11 +279,25 @@ def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
     n = inst.n_robots
     combine_max = inst.combine is Combine.MAX
     best: dict[State, tuple[float, Step]] = {}
-    chosen: list[UnitOption] = []
 
     objs_at: dict[int, list[int]] = {}
     for o, site in enumerate(state.obj_site):
         objs_at.setdefault(site, []).append(o)
+
+    # per option, precomputed once per state: source and destination bitmasks
+    # (for the step constraints) and the objects it moves
+    prepared: dict[tuple[int, ...], list[tuple[UnitOption, int, int, tuple[int, ...]]]] = {}
+    for unit, opts in options.items():
+        rows = []
+        for opt in opts:
+            src = 0
+            moved: list[int] = []
+            for x in opt.op.sources:
+                src |= 1 << x
+                moved.extend(objs_at[x])
+            rows.append((opt, src, 1 << opt.op.dest, tuple(moved)))
+        prepared[unit] = rows
+    chosen: list[tuple[UnitOption, int, int, tuple[int, ...]]] = []
 
     def emit() -> None:
         # the next state, built directly (the hot path of every search engine;
@@ -292,33 +306,33 @@ def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
         pos = list(state.robot_pos)
         partner = list(state.partner)
         lengths: list[float] = []
-        for c in chosen:
+        for c, _, _, moved in chosen:
             op = c.op
             lengths.extend(c.lengths)
-            for src in op.sources:
-                for o in objs_at[src]:
-                    obj[o] = op.dest
+            dest = op.dest
+            for o in moved:
+                obj[o] = dest
             rs = op.robots
             if len(rs) == 1:
                 r = rs[0]
-                pos[r] = op.dest
+                pos[r] = dest
                 p = partner[r]
                 if p != r:
                     partner[p] = p
                     partner[r] = r
             else:
                 r, q = rs
-                pos[r] = pos[q] = op.dest
+                pos[r] = pos[q] = dest
                 partner[r], partner[q] = q, r
         cost = max(lengths) if combine_max else sum(lengths)
         nxt = State(tuple(obj), tuple(pos), tuple(partner))
-        step = tuple(c.op for c in chosen)
         prev = best.get(nxt)
         if prev is None or cost < prev[0]:
-            best[nxt] = (cost, step)
+            best[nxt] = (cost, tuple(c[0].op for c in chosen))
 
-    def rec(r: int, used: int, sources: frozenset[int], dests: frozenset[int]) -> None:
-        # robots are decided in index order; 'used' is a bitmask of robots in a unit
+    def rec(r: int, used: int, sources: int, dests: int) -> None:
+        # robots are decided in index order; 'used' is a bitmask of robots in
+        # a unit, 'sources' and 'dests' bitmasks of the step's sites so far
         while r < n and used >> r & 1:
             r += 1
         if r == n:
@@ -330,13 +344,15 @@ def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
             if len(unit) == 2 and used >> unit[1] & 1:
                 continue
             mask = used | (1 << r) | ((1 << unit[1]) if len(unit) == 2 else 0)
-            for opt in options[unit]:
-                op = opt.op
-                if op.dest in sources or any(s in sources or s in dests for s in op.sources):
+            blocked = sources | dests
+            for row in prepared[unit]:
+                # no destination is a source, sources are disjoint and none
+                # is a destination (SPEC Section 3)
+                if row[2] & sources or row[1] & blocked:
                     continue
-                chosen.append(opt)
-                rec(r + 1, mask, sources.union(op.sources), dests | {op.dest})
+                chosen.append(row)
+                rec(r + 1, mask, sources | row[1], dests | row[2])
                 chosen.pop()
 
-    rec(0, 0, frozenset(), frozenset())
+    rec(0, 0, 0, 0)
     return best
