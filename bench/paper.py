@@ -361,8 +361,22 @@ def fig5_figure(runs: Sequence[dict[str, Any]], path: Path) -> None:
     panels = (
         ("expanded", "states expanded (log)", True),
         ("time_s", "wall time, s (log)", True),
-        ("cost", "plan cost, cm (median)", False),
+        ("gap", "cost over the best plan found, %", False),
     )
+    # the best plan any engine found on each instance: costs of different
+    # random instances differ more than engines do, so panel (c) compares to it
+    best_found: dict[str, float] = {}
+    for r in rows:
+        if isinstance(r.get("cost"), int | float):
+            best_found[r["instance"]] = min(best_found.get(r["instance"], math.inf), r["cost"])
+
+    def value(r: dict[str, Any], key: str) -> float | None:
+        if key == "gap":
+            c, b = r.get("cost"), best_found.get(r["instance"])
+            return None if not isinstance(c, int | float) or not b else 100.0 * (c - b) / b
+        v = r.get(key)
+        return float(v) if isinstance(v, int | float) else None
+
     markers = "osD^vP*X"
     colours = {e: plt.get_cmap("tab10")(i % 10) for i, e in enumerate(engines)}
     for k, (key, label, log) in enumerate(panels):
@@ -370,11 +384,8 @@ def fig5_figure(runs: Sequence[dict[str, Any]], path: Path) -> None:
         for i, e in enumerate(engines):
             xs, med, lo, hi = [], [], [], []
             for n in sizes:
-                vals = [r[key] for r in rows if r["engine"] == e and r["n"] == n and isinstance(r.get(key), int | float)]
-                if key != "time_s":
-                    vals = [v for v, r in zip(vals, [r for r in rows if r["engine"] == e and r["n"] == n
-                                                     and isinstance(r.get(key), int | float)], strict=True)
-                            if r.get("status") in ("optimal", "feasible")]
+                vals = [v for r in rows if r["engine"] == e and r["n"] == n
+                        and (v := value(r, key)) is not None]
                 if not vals:
                     continue
                 xs.append(n + (i - (len(engines) - 1) / 2) * 0.06)
@@ -396,9 +407,9 @@ def fig5_figure(runs: Sequence[dict[str, Any]], path: Path) -> None:
     axes[1].axhline(limit, color="0.5", linestyle=":", linewidth=1)
     axes[1].annotate("time limit", (sizes[0], limit), xytext=(2, 3), textcoords="offset points", fontsize=8,
                      color="0.4")
-    axes[0].set_title("(a) search effort (engines that report states)")
+    axes[0].set_title("(a) states expanded (at a time limit: so far)", fontsize=11)
     axes[1].set_title("(b) running time")
-    axes[2].set_title("(c) solution cost")
+    axes[2].set_title("(c) solution cost (runs with a plan)", fontsize=11)
     axes[2].legend(fontsize=9)
     seeds = len({r["seed"] for r in rows})
     fig.suptitle(f"Figure 5 setting (Section 6.1): m = 2, C1 = 1, C2 = 3, L = 100 cm, 3 m x 3 m, F1; "
@@ -522,7 +533,7 @@ def write_markdown(runs: Sequence[dict[str, Any]], path: Path, info: dict[str, A
         for name in SEC63:
             p = PAPER_SEC63[name]
             lines.append(f"| {p['label']} | **paper** (ONS) | – | – | {p['steps']} | {p['time_s']:g} | "
-                         f"{p['states']} | {p['plan']} |")
+                         f"{p['states']} | {p['plan'].replace('|', chr(92) + '|')} |")
             for e in _ordered(r["engine"] for r in s63):
                 r = next((r for r in s63 if r["scenario"] == name and r["engine"] == e), None)
                 if r is None:
