@@ -20,24 +20,30 @@ from ._helpers import export_quietly, read_back
 
 FIG1 = DOMAINS / "paper" / "fig1.yaml"
 SMALL = DOMAINS / "tiny" / "two-goals.yaml"
-PAIRS = ROOT / "tests" / "data" / "spec_examples" / "ex02-merge-then-tow.yaml"
+TWO_ROBOTS = DOMAINS / "tiny" / "two-solos-sum.yaml"
 
 
-def _export_in_fresh_process(out: Path, seed: str, numeric: bool) -> None:
+def _export_in_fresh_process(out: Path, seed: str) -> None:
+    """Both variants of a two-robot instance (pairs, mass levels), in a new interpreter."""
+    code = (
+        "import sys, warnings; warnings.simplefilter('ignore');"
+        "from mocct_smt import load_instance; from mocct_smt.pddl import export_pddl;"
+        "inst = load_instance(sys.argv[1]);"
+        "export_pddl(inst, sys.argv[2] + '/classical'); export_pddl(inst, sys.argv[2] + '/numeric', numeric=True)"
+    )
     env = dict(os.environ, PYTHONHASHSEED=seed)
-    args = [sys.executable, "-m", "mocct_smt.cli", "export-pddl", str(PAIRS), "-o", str(out), "--combine", "sum"]
-    subprocess.run(args + (["--numeric"] if numeric else []), check=True, env=env, cwd=ROOT, capture_output=True)
+    subprocess.run([sys.executable, "-c", code, str(TWO_ROBOTS), str(out)], check=True, env=env, cwd=ROOT)
 
 
-@pytest.mark.parametrize("numeric", [False, True], ids=["classical", "numeric"])
-def test_export_is_byte_identical_across_runs(tmp_path: Path, numeric: bool) -> None:
-    """Tests that two runs (in processes with different hash seeds) write the same bytes."""
-    _export_in_fresh_process(tmp_path / "a", "1", numeric)
-    _export_in_fresh_process(tmp_path / "b", "2", numeric)
-    for name in ("domain.pddl", "problem.pddl"):
-        a = (tmp_path / "a" / name).read_bytes()
-        assert a == (tmp_path / "b" / name).read_bytes()
-        assert len(a) > 100
+def test_export_is_byte_identical_across_runs(tmp_path: Path) -> None:
+    """Tests that two runs (in processes with different hash seeds) write the same bytes, in both variants."""
+    _export_in_fresh_process(tmp_path / "a", "1")
+    _export_in_fresh_process(tmp_path / "b", "2")
+    for variant in ("classical", "numeric"):
+        for name in ("domain.pddl", "problem.pddl"):
+            a = (tmp_path / "a" / variant / name).read_bytes()
+            assert a == (tmp_path / "b" / variant / name).read_bytes()
+            assert len(a) > 100
 
 
 def test_classical_variant_is_read_back_without_numeric_fluents(tmp_path: Path) -> None:
