@@ -113,6 +113,15 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     from unified_planning.engines import ValidationResultStatus
 
     factory = task.env.factory
+    remaining = None if time_limit is None else max(1.0, time_limit - t_build)
+    params = dict(params)
+    if remaining is not None:
+        # UP's timeout starts only once it has written the PDDL; the planner's
+        # own search limit keeps the whole run nearer the time limit
+        if up_name == "symk-opt":
+            params["symk_search_time_limit"] = f"{int(remaining)}s"
+        elif up_name == "fast-downward":
+            params["fast_downward_search_time_limit"] = f"{int(remaining)}s"
     try:
         planner_obj = factory.OneshotPlanner(name=up_name, params=params)
     except Exception as exc:  # UP raises its own errors for missing engines
@@ -125,7 +134,7 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         # started from the same directory (test workers, parallel jobs) would
         # overwrite each other's task, so each planner runs in its own directory
         with planner_obj, tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work, _chdir(work):
-            res = planner_obj.solve(task.problem, timeout=time_limit)
+            res = planner_obj.solve(task.problem, timeout=remaining)
     except KeyboardInterrupt:
         # Ctrl-C behaves like the time limit
         stats["planner_status"] = "interrupted"
