@@ -11,7 +11,7 @@
 #   the pair's skim of o3+o9, 8.5 cm apart, on the way to G3); o6 on the segment G1-G2, too
 #   long a trip to fit in step 1 with a hook; o7 75 cm from G3, so that two solos from G3
 #   (o7 and o9 in step 2) would cost more than the pair.
-# `smt` proves the paper's plan optimal, cost 335.322 (about 100 s of CPU on this machine);
+# `smt` proves the paper's plan optimal, cost 335.322 (217 s alone, 352 s in the loaded bench);
 # `exact` and `astar` do not finish in minutes (4 robots make every step a large product).
 name: paper-f3
 combine: max
