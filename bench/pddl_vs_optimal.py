@@ -5,7 +5,8 @@ centre of a 300 × 300 arena, C1 = 1, C2 = 3, L = 100, goal F1, horizon auto;
 n objects, seeds 0..S-1 (``mocct-smt generate``). Every engine runs in this
 one process, one after the other, on the same instance, with the same time
 limit; a run that hits the limit counts as the limit (so medians of stopped
-runs are lower bounds). An engine stopped on ``--give-up`` seeds of one n is
+runs are lower bounds), a solved run counts its real time (UP writes the PDDL
+before its timeout starts, so a planner may finish a little past the limit). An engine stopped on ``--give-up`` seeds of one n is
 not run on the rest of that n nor on larger n (the machine is shared).
 Also records the ground actions of the classical PDDL export.
 
@@ -81,7 +82,9 @@ def main(argv: list[str]) -> int:
                     print(f"n={n} seed={seed} {e}: error {exc}", flush=True)
                     stopped[e] += 1
                     continue
-                dt = min(time.perf_counter() - t, limit)
+                dt = time.perf_counter() - t
+                if not r.status.has_plan or r.status is Status.FEASIBLE:
+                    dt = min(dt, limit)  # stopped: counts as the limit
                 times[e].append(dt)
                 if r.status is Status.OPTIMAL and r.cost is not None:
                     optimal[e] += 1

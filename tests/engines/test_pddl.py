@@ -44,12 +44,12 @@ def cross_check_instance(i: int) -> Instance:
 
 
 def _reference_engines() -> list[str]:
-    return [e for e in ("exact", "astar") if e in ENGINES]
+    return [e for e in ("exact", "astar", "smt") if e in ENGINES]
 
 
 @pytest.mark.parametrize("i", range(30))
 def test_symk_reaches_the_exact_optimum_under_sum(i: int) -> None:
-    """Tests that pddl:symk-opt proves the same optimum as exact (and astar) on a seeded small sum instance, with a valid plan."""
+    """Tests that pddl:symk-opt proves the same optimum as exact, astar and smt on a seeded small sum instance, with a valid plan."""
     inst = cross_check_instance(i)
     got = solve(inst, "pddl:symk-opt", time_limit=120)
     for ref_name in _reference_engines():
