@@ -3,8 +3,10 @@
 n = 4..8 objects, m = 2 robots, C1 = 1, C2 = 3, L = 100 cm, a 3 m x 3 m arena,
 one goal at the centre, goal F1, 10 seeds per n (``mocct-smt generate``).
 Every engine runs on every instance in this one process, one after the other,
-with a per-run time limit; a run stopped by the limit is counted with the
-states it expanded so far (a lower bound on what it needs) and flagged.
+with a per-run time limit (``--time-limit``, overridden per engine and n by
+``--engine-limit ENGINE N SECONDS``); a run stopped by the limit is counted
+with the states it expanded so far (a lower bound on what it needs) and
+flagged.
 
 Writes ``bench/results/figure5.csv`` (one row per run),
 ``bench/results/figure5.md`` (the table) and ``bench/results/figure5.png``
@@ -14,6 +16,7 @@ optimum).
 Usage::
 
     .venv/bin/python bench/figure5.py [--sizes 4 5 6 7 8] [--seeds 10] [--time-limit 4]
+        [--engine-limit exact 6 30 --engine-limit astar 6 30 ...]
 """
 
 from __future__ import annotations
@@ -37,15 +40,24 @@ ENGINES = ("exact", "basic", "ons", "astar")
 RESULTS = Path(__file__).resolve().parent / "results"
 
 
-def run(sizes: list[int], seeds: int, time_limit: float) -> list[dict[str, Any]]:
+Limits = dict[tuple[str, int], float]
+
+
+def limit_of(limits: Limits, default: float, engine: str, n: int) -> float:
+    """The per-run time limit of ``engine`` at ``n`` objects."""
+    return limits.get((engine, n), default)
+
+
+def run(sizes: list[int], seeds: int, time_limit: float, limits: Limits | None = None) -> list[dict[str, Any]]:
     """Solve every instance with every engine; one row per run."""
+    limits = limits or {}
     rows: list[dict[str, Any]] = []
     for n in sizes:
         for seed in range(seeds):
             inst = Instance.from_dict(generate_instance(n, 2, seed), source=f"n{n}-s{seed}")
             for engine in ENGINES:
                 t0 = time.perf_counter()
-                res = solve(inst, engine, time_limit=time_limit)
+                res = solve(inst, engine, time_limit=limit_of(limits, time_limit, engine, n))
                 wall = time.perf_counter() - t0
                 rows.append(
                     {
@@ -59,6 +71,7 @@ def run(sizes: list[int], seeds: int, time_limit: float) -> list[dict[str, Any]]
                         "generated": res.stats.get("generated", 0),
                         "time_s": round(wall, 4),
                         "stopped": res.stats.get("stopped", ""),
+                        "time_limit_s": limit_of(limits, time_limit, engine, n),
                     }
                 )
                 print(
@@ -98,6 +111,7 @@ def summarise(rows: list[dict[str, Any]], sizes: list[int], seeds: int) -> list[
                     "ratio_over": len(ratios),
                     "stopped": sum(1 for r in rs if r["stopped"]),
                     "runs": len(rs),
+                    "time_limit_s": max(float(r["time_limit_s"]) for r in rs),
                 }
             )
     return out
@@ -105,35 +119,58 @@ def summarise(rows: list[dict[str, Any]], sizes: list[int], seeds: int) -> list[
 
 def table(summary: list[dict[str, Any]], time_limit: float) -> str:
     lines = [
-        f"Per-run time limit {time_limit:g} s; 'stopped' runs count the states expanded up to the limit "
-        "(a lower bound). Cost / optimum is averaged over the instances whose optimum was proven (count in brackets).",
+        f"Per-run time limit {time_limit:g} s unless the 'limit' column says otherwise; 'stopped' runs count "
+        "the states expanded up to the limit (a lower bound). Cost / optimum is averaged over the instances "
+        "whose optimum was proven (count in brackets).",
         "",
-        "| n | engine | median states expanded | median time (s) | mean cost / optimum | stopped at limit |",
-        "|---|---|---|---|---|---|",
+        "| n | engine | limit (s) | median states expanded | median time (s) | mean cost / optimum | stopped at limit |",
+        "|---|---|---|---|---|---|---|",
     ]
     for s in summary:
         ratio = "n/a" if s["mean_cost_ratio"] is None else f"{s['mean_cost_ratio']:.4f} ({s['ratio_over']})"
         lines.append(
-            f"| {s['n']} | {s['engine']} | {s['median_expanded']:g} | {s['median_time_s']:.4f} | {ratio} | "
+            f"| {s['n']} | {s['engine']} | {s['time_limit_s']:g} | {s['median_expanded']:g} | {s['median_time_s']:.4f} | {ratio} | "
             f"{s['stopped']}/{s['runs']} |"
         )
     return "\n".join(lines) + "\n"
 
 
-def targets(summary: list[dict[str, Any]]) -> str:
+def expansion_ratios(rows: list[dict[str, Any]], n: int) -> tuple[list[float], int]:
+    """Per-instance exact / astar states expanded at ``n``, over instances astar solved.
+
+    Returns the ratios and how many of them are lower bounds (exact stopped).
+    """
+    out, bounds = [], 0
+    for r in rows:
+        if r["n"] != n or r["engine"] != "astar" or r["status"] != Status.OPTIMAL.value:
+            continue
+        ex = next(x for x in rows if x["n"] == n and x["seed"] == r["seed"] and x["engine"] == "exact")
+        out.append(ex["expanded"] / max(r["expanded"], 1))
+        bounds += bool(ex["stopped"])
+    return out, bounds
+
+
+def targets(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
     """The issue's targets, checked against the medians."""
 
     def get(n: int, engine: str) -> dict[str, Any] | None:
         return next((s for s in summary if s["n"] == n and s["engine"] == engine), None)
 
     lines = ["", "Targets:", ""]
-    ex, a6 = get(6, "exact"), get(6, "astar")
-    if ex and a6:
-        ratio = ex["median_expanded"] / max(a6["median_expanded"], 1)
-        bound = " (a lower bound: exact was stopped)" if ex["stopped"] else ""
+    for n in sorted({s["n"] for s in summary}):
+        ratios, bounds = expansion_ratios(rows, n)
+        runs = sum(1 for r in rows if r["n"] == n and r["engine"] == "astar")
+        if n > 6 or not runs:
+            continue
+        if not ratios:
+            lines.append(f"- n = {n}: astar proved no optimum within its limit (exact / astar not measurable)")
+            continue
+        med = statistics.median(ratios)
+        note = f"; {bounds} of them lower bounds (exact stopped at its limit)" if bounds else ""
+        verdict = f" (target at n = 6 >= 10x: {'met' if med >= 10 else 'MISSED'})" if n == 6 else ""
         lines.append(
-            f"- n = 6: exact / astar median states expanded = {ratio:.1f}x{bound} (target >= 10x: "
-            f"{'met' if ratio >= 10 else 'MISSED'})"
+            f"- n = {n}: exact / astar states expanded, median per instance = {med:.1f}x "
+            f"(min {min(ratios):.1f}x) over the {len(ratios)}/{runs} instances astar solved{note}{verdict}"
         )
     ons = [s for s in summary if s["engine"] == "ons" and s["mean_cost_ratio"] is not None]
     if ons:
@@ -179,15 +216,28 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--sizes", type=int, nargs="+", default=[4, 5, 6, 7, 8])
     p.add_argument("--seeds", type=int, default=10)
     p.add_argument("--time-limit", type=float, default=4.0)
+    p.add_argument(
+        "--engine-limit",
+        nargs=3,
+        action="append",
+        default=[],
+        metavar=("ENGINE", "N", "SECONDS"),
+        help="per-run time limit of ENGINE at N objects (repeatable)",
+    )
     args = p.parse_args(argv)
+    limits: Limits = {}
+    for engine, n, sec in args.engine_limit:
+        if engine not in ENGINES:
+            p.error(f"--engine-limit: unknown engine {engine!r} (one of {', '.join(ENGINES)})")
+        limits[(engine, int(n))] = float(sec)
     RESULTS.mkdir(parents=True, exist_ok=True)
-    rows = run(args.sizes, args.seeds, args.time_limit)
+    rows = run(args.sizes, args.seeds, args.time_limit, limits)
     with (RESULTS / "figure5.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
     summary = summarise(rows, args.sizes, args.seeds)
-    text = table(summary, args.time_limit) + targets(summary)
+    text = table(summary, args.time_limit) + targets(summary, rows)
     (RESULTS / "figure5.md").write_text(text)
     plot(summary, args.sizes, RESULTS / "figure5.png")
     print(text)
