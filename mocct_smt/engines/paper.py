@@ -49,9 +49,11 @@ Choices where the paper is silent
   (Section 3.2, ``b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)``; Algorithm 1's motions are
   between sites), and optimal plans of the Figure 5 setting often merge two
   single objects for a pair to carry; the restriction to one merge site
-  towards the goal keeps the branching near the goal-only space's (every
-  non-empty site as a merge target made ``ons`` at n = 10, m = 4 about 40x
-  slower for the same plan). If that space is exhausted
+  towards the goal keeps the branching near the goal-only space's (on the
+  n = 10, m = 4 test instance ``ons`` searches 0.27 s with this rule, 11 s
+  with every non-empty site as a merge target, 0.08 s without merges, all
+  finding the same plan; on the Figure 5 setting the mean cost over the
+  optimum is the same with either merge rule at n = 5). If that space is exhausted
   without a plan, the search runs again with every bundle site as a
   destination, and, if that fails too, on the full step model with the same
   heuristic (so that ``basic`` and ``ons`` find a plan whenever one exists
