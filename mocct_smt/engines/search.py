@@ -219,7 +219,9 @@ def best_first(
             if t >= horizon:
                 continue
             expanded += 1
-            if deadline is not None and expanded % 64 == 0 and time.perf_counter() > deadline:
+            # checked at every expansion: one expansion of a large state can take tens
+            # of milliseconds, so checking every N would overrun --time-limit by seconds
+            if deadline is not None and time.perf_counter() > deadline:
                 stopped = "time limit"
                 heapq.heappush(heap, (f, t, 0, node))
                 break
