@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 DEMO   ?= domains/paper/fig1.yaml
-DEMO_ENGINE ?= exact
+DEMO_ENGINE ?= smt
 
 .PHONY: demo test install lint typecheck unit bench clean
 
