@@ -43,6 +43,7 @@ __all__ = [
     "ObjectSpec",
     "RobotSpec",
     "SiteKind",
+    "convex_hull",
     "hull_perimeter",
     "load_instance",
 ]
@@ -105,11 +106,37 @@ class RobotSpec:
     solo_capacity: float
 
 
+def convex_hull(points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Vertices of the convex hull of ``points``, counter-clockwise.
+
+    Andrew's monotone chain; exact for degenerate inputs, where scipy's Qhull
+    refuses: one vertex for coincident points, two for collinear points.
+    """
+    pts = sorted({(float(x), float(y)) for x, y in points})
+    if len(pts) <= 2:
+        return pts
+
+    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list[tuple[float, float]] = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    upper: list[tuple[float, float]] = []
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
 def hull_perimeter(points: Sequence[tuple[float, float]]) -> float:
     """Perimeter of the convex hull of ``points``.
 
-    Exact for degenerate inputs, where scipy's Qhull refuses: 0 for one point
-    (or coincident points), twice the extent for collinear points.
+    0 for one point (or coincident points), twice the extent for collinear
+    points (the hull is then a segment, walked there and back).
 
     Parameters
     ----------
@@ -121,25 +148,9 @@ def hull_perimeter(points: Sequence[tuple[float, float]]) -> float:
     float
         The hull's perimeter.
     """
-    pts = sorted(set(points))
-    if len(pts) <= 1:
+    hull = convex_hull(points)
+    if len(hull) <= 1:
         return 0.0
-
-    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    # Andrew's monotone chain.
-    lower: list[tuple[float, float]] = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    upper: list[tuple[float, float]] = []
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    hull = lower[:-1] + upper[:-1]
     return sum(math.dist(hull[i], hull[(i + 1) % len(hull)]) for i in range(len(hull)))
 
 

@@ -35,7 +35,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import FancyArrowPatch, Patch, Polygon  # noqa: E402
 
 from .errors import UsageError  # noqa: E402
-from .model import Instance, SiteKind, load_instance  # noqa: E402
+from .model import Instance, SiteKind, convex_hull, load_instance  # noqa: E402
 from .steps import State, Step, apply_step, initial_state, step_cost  # noqa: E402
 
 __all__ = ["PANEL_INCHES", "DPI", "PlotInfo", "figure_size", "plot_file", "plot_plan", "site_positions"]
@@ -144,25 +144,8 @@ def _ring(centre: np.ndarray, k: int, n: int, radius: float) -> np.ndarray:
 
 
 def _hull(points: np.ndarray) -> np.ndarray:
-    """Convex hull vertices (monotone chain), in order."""
-    pts = sorted({(float(x), float(y)) for x, y in points})
-    if len(pts) <= 2:
-        return np.asarray(pts)
-
-    def cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower: list[tuple[float, float]] = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    upper: list[tuple[float, float]] = []
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.asarray(lower[:-1] + upper[:-1])
+    """Convex hull vertices, in order (the same hull whose perimeter g(S) costs)."""
+    return np.asarray(convex_hull([(float(x), float(y)) for x, y in points]))
 
 
 def _draw_state(
