@@ -11,6 +11,7 @@ keeps them out of the solver.
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from collections.abc import Iterable, Sequence
 from fractions import Fraction
 from math import lcm
@@ -29,7 +30,7 @@ def _integral(weights: Sequence[Fraction], bound: Fraction) -> tuple[list[int], 
     return [int(w * den) for w in weights], int(bound * den)
 
 
-class Terms:
+class Terms(ABC):
     """Builder base class: folds Python booleans; subclasses make solver terms.
 
     Subclasses implement the ``_``-prefixed primitives on solver terms only.
@@ -153,69 +154,86 @@ class Terms:
         """``x >= k`` for an integer term and constant."""
         return self._cmp("ge", x, self._int(k))
 
-    # subclasses: _bool_var _int_var _true _false _and _or _not _iff
-    # _at_most_one _pb_le _int _real _ite _cmp add sub mul to_real
+    # what each back end provides
+    @abstractmethod
     def _bool_var(self, name: str) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _int_var(self, name: str) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _true(self) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _false(self) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _and(self, xs: list[Term]) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _or(self, xs: list[Term]) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _not(self, x: Term) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _iff(self, a: Term, b: Term) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _at_most_one(self, xs: list[Term]) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _pb_le(self, xs: list[Term], weights: list[int], bound: int) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _int(self, k: int) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _real(self, k: Fraction) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _ite(self, c: Term, a: Term, b: Term) -> Term:
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def _cmp(self, op: str, a: Term, b: Term) -> Term:
-        raise NotImplementedError
+        ...
 
     def cmp(self, op: str, a: Term, b: Term) -> Term:
         """Comparison ``op`` in eq ne lt le gt ge of two numeric terms."""
         return self._cmp(op, a, b)
 
+    @abstractmethod
     def add(self, xs: Sequence[Term]) -> Term:
         """Sum of numeric terms (0 for none)."""
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def sub(self, a: Term, b: Term) -> Term:
         """Difference of numeric terms."""
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def mul(self, k: int, a: Term) -> Term:
         """``k * a`` for an integer constant."""
-        raise NotImplementedError
+        ...
 
+    @abstractmethod
     def to_real(self, a: Term) -> Term:
         """An integer term as a real term."""
-        raise NotImplementedError
+        ...
 
 
 class Z3Terms(Terms):
