@@ -10,7 +10,7 @@ from mocct_smt import load_instance, solve, validate_steps
 from mocct_smt.pddl.plans import group_steps
 from mocct_smt.steps import Operation, apply_step, initial_state, unit_lengths
 
-from ..conftest import SPEC_EXAMPLES, spec_example_names
+from ..conftest import SPEC_EXAMPLES, spec_example_names, spec_expected
 
 
 def _serialise(inst, steps):  # type: ignore[no-untyped-def]
@@ -26,7 +26,9 @@ def _serialise(inst, steps):  # type: ignore[no-untyped-def]
 
 # exact takes 10-25 s on the F2/F3 examples: those run with --runslow
 EXAMPLES = [
-    pytest.param(n, marks=pytest.mark.slow) if n in ("ex08-f2", "ex09-f3") else n for n in spec_example_names()
+    pytest.param(n, marks=pytest.mark.slow) if n in ("ex08-f2", "ex09-f3") else n
+    for n in spec_example_names()
+    if spec_expected()[n]["status"] != "infeasible"  # no plan to serialise
 ]
 
 
@@ -35,8 +37,7 @@ def test_every_step_plan_serialises_and_groups_back_at_the_same_cost(name: str) 
     """Tests that exact's plan, serialised unit by unit, groups back into a valid plan of equal sum cost and no more steps."""
     inst = load_instance(SPEC_EXAMPLES / f"{name}.yaml")
     result = solve(inst, "exact")
-    if result.steps is None:
-        pytest.skip("no plan")
+    assert result.steps is not None
     # under combine: sum a plan costs the sum of its units' path lengths, however grouped
     inst_sum = inst.with_overrides(combine="sum")
     grouped = group_steps(inst_sum, _serialise(inst_sum, result.steps))
