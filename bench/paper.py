@@ -27,7 +27,6 @@ import shutil
 import signal
 import statistics
 import sys
-import tempfile
 import time
 from collections.abc import Iterable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -44,6 +43,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from mocct_smt.engines import engine_names  # noqa: E402
+from mocct_smt.io import write_atomic  # noqa: E402
 
 RESULTS = ROOT / "bench" / "results"
 PAPER_DIR = ROOT / "domains" / "paper"
@@ -169,18 +169,6 @@ def run_job(job: Job) -> dict[str, Any]:
     return rec
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 # ---------------------------------------------------------------------- the job list
 
 
@@ -257,7 +245,7 @@ def run_jobs(jobs: Sequence[Job], runs_dir: Path, workers: int) -> None:
                     rec = {"id": job.id, "bench": job.bench, "engine": job.engine, "instance": job.instance,
                            "time_limit": job.time_limit, **job.params, "status": "error",
                            "error": f"worker died: {type(exc).__name__}: {exc}"}
-                _write_atomic(runs_dir / f"{job.id}.json", json.dumps(rec, indent=1) + "\n")
+                write_atomic(runs_dir / f"{job.id}.json", json.dumps(rec, indent=1) + "\n")
                 finished += 1
                 cost = rec.get("cost")
                 cost_s = f" cost {cost:.1f}" if isinstance(cost, int | float) else ""
@@ -470,7 +458,7 @@ def scenario_figures(runs: Sequence[dict[str, Any]], out_dir: Path) -> list[str]
                "steps": best["plan"]}
         load_instance(ROOT / best["instance"])
         plan_from_json(doc)
-        _write_atomic(plan_path, json.dumps(doc, indent=1) + "\n")
+        write_atomic(plan_path, json.dumps(doc, indent=1) + "\n")
         png = out_dir / f"sec63_{name}.png"
         plot_file(ROOT / best["instance"], plan_path, png)
         written.append(png.name)
@@ -550,13 +538,13 @@ def write_markdown(runs: Sequence[dict[str, Any]], path: Path, info: dict[str, A
         lines += ["## Runs that failed", "", "| run | status | error |", "|---|---|---|"]
         lines += [f"| {r['id']} | {r['status']} | {str(r.get('error', '')).replace('|', '/')[:160]} |" for r in errs]
         lines.append("")
-    _write_atomic(path, "\n".join(lines))
+    write_atomic(path, "\n".join(lines))
 
 
 def report(jobs: Sequence[Job], out: Path) -> None:
     runs = load_runs(jobs, out / "runs")
     info = machine()
-    _write_atomic(out / "machine.json", json.dumps(info, indent=1) + "\n")
+    write_atomic(out / "machine.json", json.dumps(info, indent=1) + "\n")
     write_csv(runs, out / "paper_runs.csv")
     fig5_figure(runs, out / "fig5.png")
     fig11_figure(runs, out / "fig11.png")

@@ -10,14 +10,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
-import tempfile
 from collections.abc import Callable, Sequence
-from pathlib import Path
 from typing import Any
 
 from .errors import EngineUnavailableError, InstanceError, MocctError, PlanError, UsageError
+from .io import write_atomic
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
@@ -31,20 +29,6 @@ class _Parser(argparse.ArgumentParser):
         self.print_usage(sys.stderr)
         print(f"mocct-smt: error: {message}", file=sys.stderr)
         raise SystemExit(EXIT_USAGE)
-
-
-def write_atomic(path: str | Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file, so a failure writes nothing."""
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, p)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def _horizon(value: str) -> int | str:
@@ -370,22 +354,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         code: int = args.func(args)
         return code
-    except EngineUnavailableError as exc:
+    except (EngineUnavailableError, UsageError) as exc:
         print(f"mocct-smt: {exc}", file=sys.stderr)
         return EXIT_USAGE
-    except UsageError as exc:
+    except MocctError as exc:  # invalid instance, goal or plan
         print(f"mocct-smt: {exc}", file=sys.stderr)
-        return EXIT_USAGE
-    except InstanceError as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
-        if exc.detail:
+        if isinstance(exc, InstanceError) and exc.detail:
             print(exc.detail, file=sys.stderr)
-        return EXIT_INVALID
-    except PlanError as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
-        return EXIT_INVALID
-    except MocctError as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
         return EXIT_INVALID
     except KeyboardInterrupt:
         print("mocct-smt: interrupted", file=sys.stderr)

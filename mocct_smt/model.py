@@ -395,6 +395,19 @@ class Instance:
         return _vocabulary(self.objects, self.site_ids, self.site_kinds, self.tags)
 
     @cached_property
+    def goal_uses_mass(self) -> bool:
+        """Whether the goal mentions ``mass(...)``: real arithmetic, not only integers."""
+        from .goals import Op
+
+        stack = [self.goal]
+        while stack:
+            node = stack.pop()
+            if node.op is Op.MASS:
+                return True
+            stack.extend(node.args)
+        return False
+
+    @cached_property
     def goal_test(self) -> Any:
         """A fast test of the goal on a tuple of object site indices."""
         return compile_goal(

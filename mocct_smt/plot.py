@@ -16,8 +16,6 @@ from __future__ import annotations
 
 import io
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +33,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import FancyArrowPatch, Patch, Polygon  # noqa: E402
 
 from .errors import UsageError  # noqa: E402
+from .io import write_atomic  # noqa: E402
 from .model import Instance, SiteKind, convex_hull, load_instance  # noqa: E402
 from .steps import State, Step, apply_step, initial_state, step_cost  # noqa: E402
 
@@ -343,15 +342,7 @@ def _save_atomic(fig: Figure, path: Path) -> None:
         raise UsageError(f"{path}: unknown figure format '.{fmt}' (use .png, .pdf or .svg)")
     buf = io.BytesIO()
     fig.savefig(buf, format=fmt, dpi=DPI)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(buf.getvalue())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, buf.getvalue())
 
 
 def plot_file(

@@ -12,7 +12,6 @@ from __future__ import annotations
 import io
 from math import floor
 
-from ..goals.ast import Op
 from ..model import Instance
 from .encoding import DEFAULT_SCALE, Encoding
 from .terms import PysmtTerms
@@ -24,16 +23,6 @@ def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
     """A cost in distance units as an encoding bound: every plan costing at most ``cost`` fits."""
     # scaled plan costs round down, so floor keeps every plan of true cost <= cost
     return floor(cost * scale + 1e-9 * max(1.0, abs(cost) * scale))
-
-
-def _uses_mass(inst: Instance) -> bool:
-    stack = [inst.goal]
-    while stack:
-        n = stack.pop()
-        if n.op is Op.MASS:
-            return True
-        stack.extend(n.args)
-    return False
 
 
 def export_smtlib(
@@ -67,7 +56,7 @@ def export_smtlib(
     goal = terms.lit(enc.goal(horizon))
     mgr = terms.mgr
     out = io.StringIO()
-    logic = "QF_LIRA" if _uses_mass(inst) else "QF_LIA"
+    logic = "QF_LIRA" if inst.goal_uses_mass else "QF_LIA"
     out.write(f"; mocct-smt encoding of '{inst.name}', horizon {horizon}, scale {scale}\n")
     if bound is not None:
         out.write(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?\n")

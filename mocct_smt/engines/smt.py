@@ -88,7 +88,7 @@ def solve_smt(
 
     ctx = z3.Context()
     enc = Encoding(inst, Z3Terms(ctx), scale, symmetry=symmetry, cost_to_go=cost_to_go)
-    solver = z3.SolverFor("QF_LIA", ctx=ctx) if not _has_mass(inst) else z3.Solver(ctx=ctx)
+    solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
     for k, v in (params or {}).items():
         solver.set(k, v)
     stats["actions"] = len(enc.actions)
@@ -209,18 +209,6 @@ def _check(solver: Any, ctx: Any, lit: Any) -> Any:
     if err:
         raise err[0]
     return out[0]
-
-
-def _has_mass(inst: Instance) -> bool:
-    from ..goals.ast import Op
-
-    stack = [inst.goal]
-    while stack:
-        n = stack.pop()
-        if n.op is Op.MASS:
-            return True
-        stack.extend(n.args)
-    return False
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:

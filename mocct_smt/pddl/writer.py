@@ -101,7 +101,7 @@ def export_pddl(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = (out / "domain.pddl", out / "problem.pddl")
-    from ..cli import write_atomic
+    from ..io import write_atomic
 
     write_atomic(paths[0], domain)
     write_atomic(paths[1], problem)

@@ -1,0 +1,34 @@
+"""Writing files so that a failure leaves nothing behind."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+__all__ = ["write_atomic"]
+
+
+def write_atomic(path: str | Path, data: str | bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same folder.
+
+    The file appears whole or not at all (``os.replace``), so an error or an
+    interrupt never leaves a partial plan, figure or benchmark record.
+
+    Parameters
+    ----------
+    path
+        The file to write; its folder is created if needed.
+    data
+        Text (written as UTF-8) or bytes.
+    """
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
