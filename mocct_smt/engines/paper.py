@@ -35,30 +35,42 @@ Successors (Algorithm 1, lines 12-20)
 * **Step cost** (line 16): the SPEC's step cost (:func:`mocct_smt.steps.step_cost`:
   the maximum path under ``combine: max``, as in the paper, or the sum).
 
-Heuristic (Section 5.1, end): ``h(s) = Σ_i min_j dist(pos(o_i), X_j^G)``, the
-total distance of every object to its nearest goal site. Not admissible.
+Heuristic (Section 5.1, end): "the total distance between X_i and goals",
+``Σ_i min_j dist(pos(o_i), X_j^G)``. Not admissible.
 
 Choices where the paper is silent
 ---------------------------------
 * **Destinations.** The paper's search trees (Figures 2 and 3) move bundles
   to goals. A motion's destination is a goal site or a site the goal formula
-  names (``at(o, X)``, ``num(X)``, ``mass(X)``), or a **merge**: the
-  nearest non-empty bundle site (to the motion's anchor) that is strictly
-  nearer to a goal than the anchor and whose bundle, merged with the moved
-  one, some unit can still tow. The paper's model allows merging
-  (Section 3.2, ``b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)``; Algorithm 1's motions are
-  between sites), and optimal plans of the Figure 5 setting often merge two
-  single objects for a pair to carry; the restriction to one merge site
-  towards the goal keeps the branching near the goal-only space's (on the
-  n = 10, m = 4 test instance ``ons`` searches 0.27 s with this rule, 11 s
-  with every non-empty site as a merge target, 0.08 s without merges, all
-  finding the same plan; on the Figure 5 setting the mean cost over the
-  optimum is the same with either merge rule at n = 5). If that space is exhausted
-  without a plan, the search runs again with every bundle site as a
-  destination, and, if that fails too, on the full step model with the same
-  heuristic (so that ``basic`` and ``ons`` find a plan whenever one exists
-  within the horizon); ``stats.tier`` says which space produced the plan
-  (1, 2 or 3).
+  names (``at(o, X)``, ``num(X)``, ``mass(X)``), or a **merge**: one of the
+  two (:data:`MERGE_SITES`) non-empty sites nearest to the motion's anchor
+  whose bundle, merged with the moved one, some unit can still tow. The
+  paper's model allows merging (Section 3.2,
+  ``b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)``; Algorithm 1's motions are between
+  sites), and the optimal plans of the Figure 5 setting often have two solo
+  robots gather single objects onto a third for the pair to carry in the
+  next step. Measured on the Figure 5 setting (n = 4, 5, 6; 10 seeds each;
+  mean ons cost over astar's optimum), with the per-site heuristic below:
+  goal-only destinations 1.045 at n = 4; the one nearest site strictly nearer
+  to a goal 1.028 / 1.028 / 1.046; the nearest site 1.011 / 1.008 / 1.031;
+  the two nearest 1.000 / 1.000 / 1.007; every non-empty site 1.000 / 1.000 /
+  1.002 but 30 s per plan at n = 10, m = 4, where two take 0.7 s.
+  If that space is exhausted without a plan, the search runs again with every
+  bundle site as a destination, and, if that fails too, on the full step
+  model with the same heuristic (so that ``basic`` and ``ons`` find a plan
+  whenever one exists within the horizon); ``stats.tier`` says which space
+  produced the plan (1, 2 or 3).
+* **The heuristic counts sites, not objects.** The paper's formula sums over
+  objects, but on the paper's own search space (distinct initial positions,
+  bundles moved only to goals) every non-goal site holds at most one object,
+  so it equals the sum over the non-empty sites — the text's "total distance
+  between X_i and goals". Once bundles merge off the goals the two differ:
+  the per-object sum charges a bundle of k objects k times, so the search
+  sees a merge as k times farther from done than it is and steers away from
+  exactly the plans that merging is for (with merges and the per-object sum,
+  mean cost over the optimum is 1.098 at n = 5 and 1.085 at n = 6, against
+  1.000 and 1.007 per site). The per-object reading stays available:
+  ``solve(inst, "ons", heuristic="objects")``.
 * **Idle robots** are allowed (a setting need not use every robot).
 * **Exhaustion** of a pruned space proves nothing (``unknown``); exhaustion
   of the full step model proves infeasibility.
@@ -84,11 +96,10 @@ from ..steps import (
     apply_step,
     bundle_masses,
     pair_units,
-    step_cost,
     successors,
 )
 from .base import EngineOptions
-from .search import SearchLimits, best_first, canonical_key
+from .search import DeadlineReached, SearchLimits, best_first, canonical_key
 
 __all__ = [
     "goal_named_sites",
@@ -100,6 +111,10 @@ __all__ = [
 ]
 
 INF = math.inf
+
+#: How many merge destinations a motion has besides the goal sites (see the
+#: module docstring, "Destinations").
+MERGE_SITES = 2
 
 
 class _Motion(NamedTuple):
@@ -128,15 +143,44 @@ def goal_named_sites(inst: Instance) -> frozenset[int]:
     return frozenset(out)
 
 
-def paper_heuristic(inst: Instance) -> Callable[[State], float]:
-    """The paper's heuristic: the sum over objects of the distance to the nearest goal."""
+def paper_heuristic(inst: Instance, count: str = "sites") -> Callable[[State], float]:
+    """The paper's heuristic: the total distance of the bundles to their nearest goals.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    count
+        ``"sites"`` (the default): each non-empty site counts once,
+        ``Σ_X min_j dist(X, X_j^G)`` over the sites that hold objects;
+        ``"objects"``: each object counts, ``Σ_i min_j dist(pos(o_i), X_j^G)``
+        (the formula of Section 5.1 read literally). The two agree on every
+        state of the paper's own search space (objects on distinct sites,
+        moved to goals only); they differ once bundles merge off the goals,
+        where the per-object sum charges a merged bundle once per object
+        (see the module docstring).
+
+    Returns
+    -------
+    Callable
+        ``h(state)``.
+    """
+    if count not in ("sites", "objects"):
+        raise ValueError(f"heuristic count must be 'sites' or 'objects', not {count!r}")
     d = inst.dist
     nearest = tuple(min(d[x][g] for g in inst.goal_sites) for x in range(inst.n_sites))
 
-    def h(s: State) -> float:
-        return float(sum(nearest[x] for x in s.obj_site))
+    if count == "objects":
 
-    return h
+        def h_objects(s: State) -> float:
+            return float(sum(nearest[x] for x in s.obj_site))
+
+        return h_objects
+
+    def h_sites(s: State) -> float:
+        return float(sum(nearest[x] for x in set(s.obj_site)))
+
+    return h_sites
 
 
 def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int, float], reach: float) -> list[tuple[int, ...]]:
@@ -197,7 +241,12 @@ def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
 
 
 def paper_successors(
-    inst: Instance, *, largest_only: bool, all_dests: bool
+    inst: Instance,
+    *,
+    largest_only: bool,
+    all_dests: bool,
+    merge_sites: int | None = MERGE_SITES,
+    deadline: float | None = None,
 ) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
     """The successor function of Algorithm 1 (``largest_only`` for ONS).
 
@@ -209,7 +258,14 @@ def paper_successors(
         Keep only the largest capacity-feasible skim prefix (ONS).
     all_dests
         Every bundle site is a destination (else goal sites and the sites the
-        goal names).
+        goal names, plus merges).
+    merge_sites
+        How many of the nearest non-empty sites a motion may merge onto
+        (``None``: every one; ``0``: no merges).
+    deadline
+        A :func:`time.perf_counter` instant; past it, ``succ`` raises
+        :class:`.search.DeadlineReached` (one expansion can enumerate
+        hundreds of thousands of steps).
 
     Returns
     -------
@@ -229,7 +285,6 @@ def paper_successors(
     solo_caps = [r.solo_capacity for r in inst.robots]
     max_solo = max(solo_caps)
     dest_set = frozenset(dest_sites)
-    near_goal = tuple(min(d[x][g] for g in inst.goal_sites) for x in range(inst.n_sites))
     unit_caps = [max_solo] if inst.mode.allows_solo else []
     if inst.mode.allows_pairs and inst.n_robots >= 2:
         unit_caps.append(inst.pair_capacity)
@@ -240,23 +295,19 @@ def paper_successors(
         nonempty = sorted(masses)
         pos, partner = state.robot_pos, state.partner
         # merges (Section 3.2: b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)): a bundle may
-        # also go onto a non-empty site nearer to a goal, if the merged
-        # bundle can still be moved by some unit
-        merge_sites = [] if all_dests else [y for y in nonempty if y not in dest_set]
+        # also go onto a nearby non-empty site, if some unit can still move
+        # the merged bundle
+        merge_cands = [] if all_dests else [y for y in nonempty if y not in dest_set]
 
         def dests(anchor: int, mass: float) -> list[int]:
-            # only the nearest such site: merging anywhere multiplies the
-            # motion combinations (m = 4, n = 10 would take seconds per node)
+            # the merge_sites nearest (to the anchor) bundles the merged mass
+            # still fits a unit: more multiply the motion combinations
+            # (every one: m = 4, n = 10 takes seconds per node)
             row = d[anchor]
-            best = None
-            for y in merge_sites:
-                if (
-                    near_goal[y] < near_goal[anchor]
-                    and masses[y] + mass <= max_unit
-                    and (best is None or row[y] < row[best])
-                ):
-                    best = y
-            return [*dest_sites, best] if best is not None else list(dest_sites)
+            near = sorted(
+                (row[y], y) for y in merge_cands if y != anchor and masses[y] + mass <= max_unit
+            )
+            return [*dest_sites, *(y for _, y in near[:merge_sites])]
 
         solo_motions: list[_Motion] = []
         if inst.mode.allows_solo:
@@ -285,6 +336,7 @@ def paper_successors(
             pair_motions[reach] = ms
 
         best: dict[Hashable, tuple[float, Step, State]] = {}
+        emitted = 0
 
         def solo_len(r: int, mo: _Motion) -> float:
             if mo.mass > solo_caps[r]:
@@ -321,9 +373,15 @@ def paper_successors(
                     yield from combos(motions, k - 1, i + 1, chosen)
                     chosen.pop()
 
-        def emit(ops: list[Operation]) -> None:
+        def emit(ops: list[Operation], lengths: list[float]) -> None:
+            # the matrix entries are the units' lengths, so combining them is
+            # step_cost(inst, state, step) without recomputing every path
+            nonlocal emitted
+            emitted += 1
+            if deadline is not None and emitted % 256 == 0 and time.perf_counter() > deadline:
+                raise DeadlineReached
             step = tuple(sorted(ops))
-            cost = step_cost(inst, state, step)
+            cost = (max(lengths) if combine_max else sum(lengths)) if lengths else 0.0
             nxt = apply_step(inst, state, step)
             k = key(nxt)
             prev = best.get(k)
@@ -352,13 +410,14 @@ def paper_successors(
                     pair_ops = [
                         Operation(matching[i], pc[j].sources, pc[j].anchor, pc[j].dest) for i, j in pa
                     ]
+                    pair_lengths = [float(pm[i, j]) for i, j in pa]
                 else:
-                    pair_ops = []
+                    pair_ops, pair_lengths = [], []
                 free = [m for m in solo_motions if compatible(pc, m)]
                 for k in range(0, len(solos) + 1):
                     if k == 0:
                         if pair_ops:
-                            emit(pair_ops)
+                            emit(pair_ops, pair_lengths)
                         continue
                     for sc in combos(free, k, 0, []):
                         sm = np.array([[solo_len(r, mo) for mo in sc] for r in solos])
@@ -368,7 +427,7 @@ def paper_successors(
                         ops = pair_ops + [
                             Operation((solos[i],), sc[j].sources, sc[j].anchor, sc[j].dest) for i, j in sa
                         ]
-                        emit(ops)
+                        emit(ops, pair_lengths + [float(sm[i, j]) for i, j in sa])
         for cost, step, nxt in best.values():
             yield nxt, cost, step
 
@@ -383,7 +442,14 @@ def _full_successors(inst: Instance) -> Callable[[State], Iterator[tuple[State, 
     return succ
 
 
-def solve_paper(inst: Instance, *, largest_only: bool, limits: SearchLimits | None = None) -> SolveResult:
+def solve_paper(
+    inst: Instance,
+    *,
+    largest_only: bool,
+    limits: SearchLimits | None = None,
+    heuristic: str = "sites",
+    merge_sites: int | None = MERGE_SITES,
+) -> SolveResult:
     """Run ``basic`` (``largest_only=False``) or ``ons`` (``largest_only=True``).
 
     Parameters
@@ -394,6 +460,10 @@ def solve_paper(inst: Instance, *, largest_only: bool, limits: SearchLimits | No
         ONS: only the largest capacity-feasible skim prefix.
     limits
         Time and node limits, shared by the fallback tiers.
+    heuristic
+        How :func:`paper_heuristic` counts: ``"sites"`` or ``"objects"``.
+    merge_sites
+        Merge destinations per motion (see :func:`paper_successors`).
 
     Returns
     -------
@@ -404,11 +474,17 @@ def solve_paper(inst: Instance, *, largest_only: bool, limits: SearchLimits | No
     engine = "ons" if largest_only else "basic"
     limits = limits or SearchLimits()
     start = time.perf_counter()
-    h = paper_heuristic(inst)
+    h = paper_heuristic(inst, heuristic)
     key = canonical_key(inst)
+    deadline = None if limits.time_limit is None else start + limits.time_limit
     tiers: list[tuple[Callable[[State], Iterator[tuple[State, float, Step]]], bool]] = [
-        (paper_successors(inst, largest_only=largest_only, all_dests=False), False),
-        (paper_successors(inst, largest_only=largest_only, all_dests=True), False),
+        (
+            paper_successors(
+                inst, largest_only=largest_only, all_dests=False, merge_sites=merge_sites, deadline=deadline
+            ),
+            False,
+        ),
+        (paper_successors(inst, largest_only=largest_only, all_dests=True, deadline=deadline), False),
         (_full_successors(inst), True),
     ]
     totals: dict[str, Any] = {"expanded": 0, "generated": 0, "stored": 0}
@@ -447,11 +523,24 @@ def solve_paper(inst: Instance, *, largest_only: bool, limits: SearchLimits | No
     return SolveResult(result.status, result.steps, result.cost, None, engine, inst.horizon, totals)
 
 
+def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
+    unknown = sorted(set(opts.extra) - {"heuristic", "merge_sites"})
+    if unknown:
+        raise ValueError(f"unknown option(s) of the paper engines: {', '.join(unknown)}")
+    return solve_paper(
+        inst,
+        largest_only=largest_only,
+        limits=SearchLimits(opts.time_limit, opts.max_expanded),
+        heuristic=str(opts.extra.get("heuristic", "sites")),
+        merge_sites=opts.extra.get("merge_sites", MERGE_SITES),
+    )
+
+
 def run_basic(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``basic``."""
-    return solve_paper(inst, largest_only=False, limits=SearchLimits(opts.time_limit, opts.max_expanded))
+    """Registry entry of ``basic`` (options ``heuristic``, ``merge_sites`` of :func:`solve_paper`)."""
+    return _run(inst, opts, largest_only=False)
 
 
 def run_ons(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``ons``."""
-    return solve_paper(inst, largest_only=True, limits=SearchLimits(opts.time_limit, opts.max_expanded))
+    """Registry entry of ``ons`` (options ``heuristic``, ``merge_sites`` of :func:`solve_paper`)."""
+    return _run(inst, opts, largest_only=True)

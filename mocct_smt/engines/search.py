@@ -34,7 +34,7 @@ from ..model import Instance
 from ..plan import SolveResult, Status
 from ..steps import State, Step, initial_state, is_goal
 
-__all__ = ["SearchLimits", "best_first", "canonical_key"]
+__all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key"]
 
 Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
 Heuristic = Callable[[State], float]
@@ -86,6 +86,16 @@ def canonical_key(inst: Instance) -> KeyFn:
         return (s.obj_site, tuple(units))
 
     return key
+
+
+class DeadlineReached(Exception):
+    """Raised by a successor function that ran past the search's deadline.
+
+    One expansion can enumerate many thousands of steps (four robots, many
+    destinations); a successor function that checks the clock raises this so
+    that :func:`best_first` stops at the time limit instead of after the
+    expansion, and returns its best plan so far as usual.
+    """
 
 
 @dataclass(frozen=True, slots=True)
@@ -229,7 +239,13 @@ def best_first(
                 stopped = "node limit"
                 heapq.heappush(heap, (f, t, 0, node))
                 break
-            for nxt, cost, step in successors(s):
+            try:
+                children = list(successors(s))
+            except DeadlineReached:
+                stopped = "time limit"
+                heapq.heappush(heap, (f, t, 0, node))
+                break
+            for nxt, cost, step in children:
                 generated += 1
                 g2 = g + cost
                 k2 = keyf(nxt)

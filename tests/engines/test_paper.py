@@ -91,11 +91,29 @@ def test_paper_steps_are_steps_of_the_model() -> None:
 
 
 def test_paper_heuristic_is_the_sum_of_goal_distances() -> None:
-    """Tests that the heuristic is the sum over objects of the distance to the nearest goal (Section 5.1)."""
+    """Tests that on objects at distinct sites both counts give the paper's sum of distances to the nearest goal (Section 5.1)."""
     inst = Instance.from_dict(FIG4)
     s = initial_state(inst)
     want = sum(inst.dist[x][inst.site_index["G1"]] for x in s.obj_site)
     assert paper_heuristic(inst)(s) == pytest.approx(want)
+    assert paper_heuristic(inst, "objects")(s) == pytest.approx(want)
+
+
+def test_paper_heuristic_counts_a_merged_bundle_once_per_site() -> None:
+    """Tests that after a merge the site count charges the bundle once and the object count once per object."""
+    inst = Instance.from_dict(FIG4)
+    s = initial_state(inst)
+    ix = inst.site_index
+    o1, o2 = ix["o1"], ix["o2"]
+    # o2's object merged onto o1's site
+    merged = s._replace(obj_site=tuple(o1 if x == o2 else x for x in s.obj_site))
+    dist = inst.dist
+    g = ix["G1"]
+    by_site = sum(dist[x][g] for x in set(merged.obj_site))
+    assert paper_heuristic(inst)(merged) == pytest.approx(by_site)
+    assert paper_heuristic(inst, "objects")(merged) == pytest.approx(by_site + dist[o1][g])
+    with pytest.raises(ValueError, match="heuristic count must be 'sites' or 'objects', not 'bundles'"):
+        paper_heuristic(inst, "bundles")
 
 
 @pytest.mark.parametrize("engine", ["ons", "basic"])
@@ -109,7 +127,7 @@ def test_ten_objects_four_robots(engine: str) -> None:
 
 
 def test_fallback_to_every_destination() -> None:
-    """Tests that when the goal needs a destination that is neither a goal nor named, ons still finds a plan (tier 2)."""
+    """Tests that when the goal needs a destination that is neither a goal, nor named, nor a merge, ons still finds a plan (tier 2)."""
     data = {
         "goals": [{"id": "G1", "at": [0, 0]}],
         "robots": [{"id": "r1", "at": "G1"}],
@@ -119,11 +137,23 @@ def test_fallback_to_every_destination() -> None:
     }
     inst = Instance.from_dict(data)
     assert goal_named_sites(inst) == frozenset({inst.site_index["o1"], inst.site_index["G1"]})
-    result = solve(inst, "ons")
+    # with merges, tier 1 already moves o1 onto o2
+    merged = solve(inst, "ons")
+    assert merged.status is Status.FEASIBLE and merged.stats["tier"] == 1
+    assert merged.steps is not None
+    assert validate_steps(inst, merged.steps).cost == pytest.approx(200.0)
+    result = solve(inst, "ons", merge_sites=0)
     assert result.status is Status.FEASIBLE
     assert result.stats["tier"] == 2
     assert result.steps is not None
     assert validate_steps(inst, result.steps).cost == pytest.approx(200.0)
+
+
+def test_paper_engines_reject_unknown_options() -> None:
+    """Tests that a misspelt engine option is an error naming it, not silently ignored."""
+    inst = Instance.from_dict(FIG4)
+    with pytest.raises(ValueError, match="unknown option\\(s\\) of the paper engines: merge"):
+        solve(inst, "ons", merge=1)
 
 
 def test_infeasible_is_proven_only_on_the_full_model() -> None:
@@ -138,18 +168,25 @@ def test_infeasible_is_proven_only_on_the_full_model() -> None:
     assert result.stats["tier"] == 3
 
 
-def test_motions_merge_onto_the_nearest_site_towards_the_goal() -> None:
-    """Tests that ons/basic motions may merge a bundle onto the nearest non-empty site nearer to the goal, never onto a farther one, and that such steps are steps of the model."""
+def test_motions_merge_onto_the_two_nearest_sites() -> None:
+    """Tests that ons/basic motions may merge a bundle onto the two nearest non-empty sites (either direction) that some unit can still tow from, no others, and that such steps are steps of the model."""
     data = {
         "capacity": {"solo": 1, "pair": 3},
         "tail_length": 10,
         "goals": [{"id": "G1", "at": [0, 0]}],
         "robots": [{"id": "r1", "at": "G1"}, {"id": "r2", "at": "G1"}],
-        "objects": [{"id": "o1", "at": [100, 0]}, {"id": "o2", "at": [200, 0]}, {"id": "o3", "at": [300, 0]}],
+        "objects": [
+            {"id": "o1", "at": [100, 0]},
+            {"id": "o2", "at": [200, 0]},
+            {"id": "o3", "at": [300, 0]},
+            {"id": "o4", "at": [400, 0]},
+            {"id": "o5", "at": [530, 0], "mass": 3},
+        ],
         "goal": "forall o. at(o, G1)",
     }
     inst = Instance.from_dict(data)
-    o1, o2, o3, g1 = (inst.site_index[k] for k in ("o1", "o2", "o3", "G1"))
+    ix = inst.site_index
+    o1, o2, o3, o4, o5, g1 = (ix[k] for k in ("o1", "o2", "o3", "o4", "o5", "G1"))
     s = initial_state(inst)
     full = successors(inst, s)
     for largest_only in (False, True):
@@ -159,23 +196,33 @@ def test_motions_merge_onto_the_nearest_site_towards_the_goal() -> None:
             for op in step
             for src in op.sources
         }
-        assert (o3, o2) in moves and (o2, o1) in moves  # merges towards the goal
-        assert (o3, o1) not in moves  # o2 is the nearest such site from o3
-        assert (o1, o2) not in moves and (o2, o3) not in moves  # never away from the goal
-        assert (o1, g1) in moves
+        merges = {(src, dest) for src, dest in moves if dest != g1}
+        # o4: o3 and o2 (o5 is nearer than o2, but o5 + o4 = 4 exceeds C2 = 3)
+        assert merges == {(o1, o2), (o1, o3), (o2, o1), (o2, o3), (o3, o2), (o3, o4), (o4, o3), (o4, o2)}
+        assert {(x, g1) for x in (o1, o2, o3, o4, o5)} <= moves
         for nxt, cost, step in paper_successors(inst, largest_only=largest_only, all_dests=False)(s):
             assert nxt in full and cost == pytest.approx(step_cost(inst, s, step))
 
 
-def test_ons_near_optimal_on_figure5_setting_with_merges() -> None:
-    """Tests that on the Figure 5 setting at n = 4 (seeds 0-9) ons plans validate and cost on average within 3% of astar's optimum (merges; goal-only destinations gave 4.5%)."""
+@pytest.mark.parametrize("n", [4, 5])
+def test_ons_near_optimal_on_figure5_setting(n: int) -> None:
+    """Tests that on the Figure 5 setting (seeds 0-9) ons plans validate and cost on average within 2% of astar's optimum (measured: 1.0003 at n = 4, 1.0000 at n = 5; the per-object heuristic gave 1.098 at n = 5)."""
     ratios = []
     for seed in range(10):
-        inst = Instance.from_dict(generate_instance(4, 2, seed))
+        inst = Instance.from_dict(generate_instance(n, 2, seed))
         opt, got = solve(inst, "astar"), solve(inst, "ons")
         assert opt.status is Status.OPTIMAL and opt.cost is not None
         assert got.status is Status.FEASIBLE and got.steps is not None and got.cost is not None
         assert validate_steps(inst, got.steps).cost == pytest.approx(got.cost)
         assert got.cost >= opt.cost - 1e-9
         ratios.append(got.cost / opt.cost)
-    assert sum(ratios) / len(ratios) <= 1.03
+    assert sum(ratios) / len(ratios) <= 1.02
+
+
+def test_time_limit_stops_inside_one_huge_expansion() -> None:
+    """Tests that --time-limit ends ons even while one expansion enumerates for much longer (every merge site, m = 4: about 30 s per node), honestly reported."""
+    inst = Instance.from_dict(generate_instance(10, 4, seed=0))
+    result = solve(inst, "ons", time_limit=0.5, merge_sites=None)
+    assert result.status is Status.UNKNOWN and result.steps is None
+    assert result.stats["stopped"] == "time limit"
+    assert result.stats["time_s"] < 5.0
