@@ -48,6 +48,24 @@ def test_s2_optimum_is_the_papers_plan() -> None:
     assert result.cost == pytest.approx(495.0)
 
 
+@pytest.mark.parametrize("engine", ["ons", "basic"])
+@pytest.mark.parametrize(
+    ("scenario", "plan"),
+    [
+        ("fig1", [[(1, ("o1",), "G1"), (1, ("o4",), "G1")], [(2, ("o2", "o3"), "G1")]]),
+        ("s2", [[(2, ("o1", "o5"), "G1")], [(2, ("o2", "o3"), "G1")]]),
+    ],
+)
+def test_paper_planners_find_the_papers_s1_and_s2_plans(engine: str, scenario: str, plan: list) -> None:
+    """Tests that ons and basic, like the paper's planner, return the paper's plans for S1 and S2 (F2 asks for four of six objects, so the heuristic must be 0 at goal nodes, and a pair's largest prefix must leave out the goal's own bundle)."""
+    inst = load_instance(PAPER / f"{scenario}.yaml")
+    result = solve(inst, engine)
+    assert result.status is Status.FEASIBLE and result.steps is not None
+    validate_steps(inst, result.steps)
+    assert _shape(inst, result.steps) == plan
+    assert result.cost == pytest.approx(solve(inst, "astar").cost)
+
+
 def test_s1_and_s2_differ_only_in_o4_and_o5() -> None:
     """Tests that S2 is S1 with only o4 and o5 moved, as the paper describes."""
     s1, s2 = load_instance(PAPER / "fig1.yaml"), load_instance(PAPER / "s2.yaml")

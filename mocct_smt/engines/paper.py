@@ -170,14 +170,22 @@ def paper_heuristic(inst: Instance, count: str = "sites") -> Callable[[State], f
     d = inst.dist
     nearest = tuple(min(d[x][g] for g in inst.goal_sites) for x in range(inst.n_sites))
 
+    goal_test = inst.goal_test
+    # zero at a configuration satisfying F, as an estimate of the cost still
+    # to go must be: F need not ask for every object (F2: four of six), and
+    # the bare sum would rank goal nodes by the objects they leave behind
     if count == "objects":
 
         def h_objects(s: State) -> float:
+            if goal_test(s.obj_site):
+                return 0.0
             return float(sum(nearest[x] for x in s.obj_site))
 
         return h_objects
 
     def h_sites(s: State) -> float:
+        if goal_test(s.obj_site):
+            return 0.0
         return float(sum(nearest[x] for x in set(s.obj_site)))
 
     return h_sites
@@ -326,13 +334,18 @@ def paper_successors(
             ms: list[_Motion] = []
             for a in nonempty:
                 pres = _prefixes(inst, a, nonempty, masses, reach)
-                if largest_only:
-                    pres = pres[-1:]
-                for S in pres:
+                # ons: per destination, the largest prefix that can go there
+                # (one that holds the destination's bundle, or whose merge
+                # would exceed every capacity, cannot)
+                served: set[int] = set()
+                for S in reversed(pres) if largest_only else pres:
                     m = sum(masses[s] for s in S)
                     for t in dests(a, m):
-                        if t not in S and d[a][t] < INF:
-                            ms.append(_Motion(S, a, t, m))
+                        if t in S or d[a][t] == INF or t in served:
+                            continue
+                        if largest_only:
+                            served.add(t)
+                        ms.append(_Motion(S, a, t, m))
             pair_motions[reach] = ms
 
         best: dict[Hashable, tuple[float, Step, State]] = {}

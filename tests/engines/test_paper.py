@@ -55,21 +55,31 @@ def test_prefixes_stop_at_capacity() -> None:
 
 
 def test_ons_keeps_only_the_largest_prefix() -> None:
-    """Tests that ons's pair steps gather the largest prefix while basic's also include the smaller ones."""
+    """Tests that ons's pair steps gather, per destination, the largest prefix that can go there, while basic's also include the smaller ones."""
     inst = Instance.from_dict(FIG4).with_overrides(mode="pair-only")
     s = initial_state(inst)
-    o1 = inst.site_index["o1"]
+    ix = inst.site_index
+    o1, g1 = ix["o1"], ix["G1"]
+    masses = bundle_masses(inst, s.obj_site)
+    prefixes = _prefixes(inst, o1, sorted(masses), masses, 100.0)
 
-    def skims(largest: bool) -> set[tuple[int, ...]]:
-        out = set()
+    def skims(largest: bool) -> dict[int, set[tuple[int, ...]]]:
+        out: dict[int, set[tuple[int, ...]]] = {}
         for _, _, step in paper_successors(inst, largest_only=largest, all_dests=False)(s):
             for op in step:
                 if op.anchor == o1:
-                    out.add(op.sources)
+                    out.setdefault(op.dest, set()).add(op.sources)
         return out
 
-    assert {len(x) for x in skims(True)} == {5}
-    assert {len(x) for x in skims(False)} == {1, 2, 3, 4, 5}
+    ons, basic = skims(True), skims(False)
+    assert ons[g1] == {prefixes[-1]}  # all five to the goal
+    assert {len(x) for x in basic[g1]} == {1, 2, 3, 4, 5}
+    for dest, sets in ons.items():
+        # a skim set cannot hold its destination: the largest prefix before it
+        want = next(p for p in reversed(prefixes) if dest not in p)
+        assert sets == {want}, inst.site_ids[dest]
+        assert want in basic[dest]
+    assert len(ons) > 1  # merges too, onto sites outside the prefix
 
 
 def test_paper_steps_are_steps_of_the_model() -> None:
@@ -226,3 +236,15 @@ def test_time_limit_stops_inside_one_huge_expansion() -> None:
     assert result.status is Status.UNKNOWN and result.steps is None
     assert result.stats["stopped"] == "time limit"
     assert result.stats["time_s"] < 5.0
+
+
+def test_paper_heuristic_is_zero_where_the_goal_holds() -> None:
+    """Tests that h is 0 on a configuration satisfying F even with objects left away from the goal (F2-like goals)."""
+    inst = Instance.from_dict({**FIG4, "goal": "num(G1) >= 1"})
+    s = initial_state(inst)
+    g1, o1 = inst.site_index["G1"], inst.site_index["o1"]
+    done = s._replace(obj_site=tuple(g1 if x == o1 else x for x in s.obj_site))
+    for count in ("sites", "objects"):
+        h = paper_heuristic(inst, count)
+        assert h(done) == 0.0
+        assert h(s) > 0.0
