@@ -367,24 +367,38 @@ def paper_successors(
             lq = d[pos[q]][mo.anchor] + g + d[mo.anchor][mo.dest] + over
             return max(lr, lq) if combine_max else lr + lq
 
+        def masks(mo: _Motion) -> tuple[int, int]:
+            src = 0
+            for x in mo.sources:
+                src |= 1 << x
+            return src, 1 << mo.dest
+
         def compatible(chosen: list[_Motion], mo: _Motion) -> bool:
+            src, dst = masks(mo)
             for c in chosen:
-                if mo.dest in c.sources or c.dest in mo.sources:
-                    return False
-                if any(s in c.sources for s in mo.sources):
+                c_src, c_dst = masks(c)
+                if src & c_src or src & c_dst or dst & c_src:
                     return False
             return True
 
-        def combos(motions: list[_Motion], k: int, start: int, chosen: list[_Motion]) -> Iterator[list[_Motion]]:
-            if k == 0:
-                yield list(chosen)
-                return
-            for i in range(start, len(motions) - k + 1):
-                mo = motions[i]
-                if compatible(chosen, mo):
-                    chosen.append(mo)
-                    yield from combos(motions, k - 1, i + 1, chosen)
+        def combos(motions: list[_Motion], k: int) -> Iterator[list[int]]:
+            """Index lists of k motions with disjoint sources, no destination a source."""
+            mk = [masks(mo) for mo in motions]
+            chosen: list[int] = []
+
+            def rec(k: int, start: int, used_src: int, used_dst: int) -> Iterator[list[int]]:
+                if k == 0:
+                    yield list(chosen)
+                    return
+                for i in range(start, len(motions) - k + 1):
+                    src, dst = mk[i]
+                    if src & used_src or src & used_dst or dst & used_src:
+                        continue
+                    chosen.append(i)
+                    yield from rec(k - 1, i + 1, used_src | src, used_dst | dst)
                     chosen.pop()
+
+            yield from rec(k, 0, 0, 0)
 
         def emit(ops: list[Operation], lengths: list[float]) -> None:
             # the matrix entries are the units' lengths, so combining them is
@@ -401,6 +415,7 @@ def paper_successors(
             if prev is None or cost < prev[0]:
                 best[k] = (cost, step, nxt)
 
+        solo_table = [[solo_len(r, mo) for mo in solo_motions] for r in range(inst.n_robots)]
         for matching in _matchings(units):
             in_pair = {r for u in matching for r in u}
             solos = [r for r in range(inst.n_robots) if r not in in_pair] if inst.mode.allows_solo else []
@@ -410,11 +425,10 @@ def paper_successors(
                 reach_all = p_lists[0]
                 same_reach = all(pl is reach_all for pl in p_lists)
                 pool = reach_all if same_reach else sorted({m for pl in p_lists for m in pl})
-                pair_choices = list(combos(pool, len(matching), 0, []))
+                pair_choices = [[pool[i] for i in ix] for ix in combos(pool, len(matching))]
             else:
                 pair_choices = [[]]
             for pc in pair_choices:
-                pc = list(pc)
                 if matching:
                     pm = np.array([[pair_len(r, q, mo) for mo in pc] for r, q in matching])
                     pa = _assign(pm)
@@ -426,21 +440,34 @@ def paper_successors(
                     pair_lengths = [float(pm[i, j]) for i, j in pa]
                 else:
                     pair_ops, pair_lengths = [], []
-                free = [m for m in solo_motions if compatible(pc, m)]
-                for k in range(0, len(solos) + 1):
-                    if k == 0:
-                        if pair_ops:
-                            emit(pair_ops, pair_lengths)
-                        continue
-                    for sc in combos(free, k, 0, []):
-                        sm = np.array([[solo_len(r, mo) for mo in sc] for r in solos])
-                        sa = _assign(sm)
-                        if sa is None:
-                            continue
-                        ops = pair_ops + [
-                            Operation((solos[i],), sc[j].sources, sc[j].anchor, sc[j].dest) for i, j in sa
-                        ]
-                        emit(ops, pair_lengths + [float(sm[i, j]) for i, j in sa])
+                free = [j for j, m in enumerate(solo_motions) if compatible(pc, m)]
+                free_motions = [solo_motions[j] for j in free]
+                # each solo robot's length for each motion, once per setting
+                lengths = [[solo_table[r][j] for j in free] for r in solos]
+                # robots with equal rows (same place, same partner state and
+                # capacity) are interchangeable: the first k rows are optimal
+                same_rows = all(row == lengths[0] for row in lengths)
+                if pair_ops:
+                    emit(pair_ops, pair_lengths)
+                for k in range(1, len(solos) + 1):
+                    for ix in combos(free_motions, k):
+                        sm = np.array([[row[j] for j in ix] for row in lengths])
+                        if same_rows:
+                            sa = [(i, i) for i in range(k)]
+                            if not all(math.isfinite(sm[0, j]) for j in range(k)):
+                                continue
+                        else:
+                            found = _assign(sm)
+                            if found is None:
+                                continue
+                            sa = found
+                        ops = pair_ops.copy()
+                        lens = pair_lengths.copy()
+                        for i, j in sa:
+                            mo = free_motions[ix[j]]
+                            ops.append(Operation((solos[i],), mo.sources, mo.anchor, mo.dest))
+                            lens.append(float(sm[i, j]))
+                        emit(ops, lens)
         for cost, step, nxt in best.values():
             yield nxt, cost, step
 
