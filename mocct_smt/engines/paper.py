@@ -255,6 +255,7 @@ def paper_successors(
     all_dests: bool,
     merge_sites: int | None = MERGE_SITES,
     deadline: float | None = None,
+    collapse_settings: bool = True,
 ) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
     """The successor function of Algorithm 1 (``largest_only`` for ONS).
 
@@ -274,6 +275,10 @@ def paper_successors(
         A :func:`time.perf_counter` instant; past it, ``succ`` raises
         :class:`.search.DeadlineReached` (one expansion can enumerate
         hundreds of thousands of steps).
+    collapse_settings
+        Enumerate robot settings that differ only by swapping interchangeable
+        solo robots once (the successors are the same up to the canonical
+        key; ``False`` is for the test that checks this).
 
     Returns
     -------
@@ -288,6 +293,8 @@ def paper_successors(
         named = goal_named_sites(inst) | frozenset(inst.goal_sites)
         dest_sites = tuple(s for s in inst.bundle_sites if s in named)
     key = canonical_key(inst)
+    classes: dict[tuple[float, float], int] = {}
+    robot_class = [classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots]
     combine_max = inst.combine is Combine.MAX
     costs = inst.costs
     solo_caps = [r.solo_capacity for r in inst.robots]
@@ -416,8 +423,21 @@ def paper_successors(
                 best[k] = (cost, step, nxt)
 
         solo_table = [[solo_len(r, mo) for mo in solo_motions] for r in range(inst.n_robots)]
+        # solo robots of one class at one place are interchangeable: settings
+        # equal up to swapping them give the same successors up to the
+        # canonical key, so each is enumerated once (docked robots keep their
+        # identity: which pair a leaving robot splits matters)
+        sig = [(robot_class[r], pos[r]) if partner[r] == r else (-1, r) for r in range(inst.n_robots)]
+        seen_settings: set[Hashable] = set()
         for matching in _matchings(units):
             in_pair = {r for u in matching for r in u}
+            setting = (
+                tuple(sorted(tuple(sorted((sig[r], sig[q]))) for r, q in matching)),
+                tuple(sorted(sig[r] for r in range(inst.n_robots) if r not in in_pair)),
+            )
+            if collapse_settings and setting in seen_settings:
+                continue
+            seen_settings.add(setting)
             solos = [r for r in range(inst.n_robots) if r not in in_pair] if inst.mode.allows_solo else []
             p_lists = [pair_motions[inst.reach(r, q)] for r, q in matching]
             # pair motions: every pair of the setting acts

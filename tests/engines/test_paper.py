@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
@@ -248,3 +250,33 @@ def test_paper_heuristic_is_zero_where_the_goal_holds() -> None:
         h = paper_heuristic(inst, count)
         assert h(done) == 0.0
         assert h(s) > 0.0
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_collapsed_robot_settings_lose_no_successor(seed: int) -> None:
+    """Tests that enumerating settings once per swap of interchangeable solo robots yields the same successors (canonical key and cost) as enumerating them all, along random walks with 3-4 robots, docked pairs included."""
+    import random
+
+    from mocct_smt.engines.search import canonical_key
+
+    rng = random.Random(seed)
+    data = generate_instance(5, 3 + seed % 2, seed)
+    if seed % 3 == 0:
+        data["pairs"] = [["r1", "r2"]]
+    inst = Instance.from_dict(data)
+    key = canonical_key(inst)
+    s = initial_state(inst)
+    for _ in range(3):
+        got: dict[object, float] = {}
+        want: dict[object, float] = {}
+        for collapse, out in ((True, got), (False, want)):
+            succ = paper_successors(inst, largest_only=seed % 2 == 0, all_dests=False, collapse_settings=collapse)
+            for nxt, cost, _ in succ(s):
+                out[key(nxt)] = min(cost, out.get(key(nxt), math.inf))
+        assert got.keys() == want.keys()
+        for k, c in want.items():
+            assert got[k] == pytest.approx(c)
+        nexts = sorted(successors(inst, s))
+        if not nexts:
+            break
+        s = rng.choice(nexts)  # a random next state of the full model
