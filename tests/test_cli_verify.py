@@ -15,20 +15,22 @@ from .conftest import DOMAINS
 
 def test_verify_against_astar_reports_gap(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """Tests that verifying an ons plan against astar reports its cost, the proven optimum and the gap in percent."""
-    instance = DOMAINS / "paper" / "physical-pair-only.yaml"
+    # Figure 5 setting, n = 5, seed 31: one of the few small instances where ons is not optimal (2.4%)
+    instance = tmp_path / "n5-s31.yaml"
+    assert main(["generate", "--objects", "5", "--robots", "2", "--seed", "31", "-o", str(instance)]) == 0
     plan = tmp_path / "plan.json"
     assert main(["solve", str(instance), "--engine", "ons", "-o", str(plan)]) == 0
     capsys.readouterr()
-    assert main(["verify", str(instance), str(plan), "--against", "astar", "--horizon", "3", "--json"]) == 0
+    assert main(["verify", str(instance), str(plan), "--against", "astar", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
-    inst = load_instance(instance, horizon=3)
+    inst = load_instance(instance)
     opt = solve(inst, "astar")
     assert opt.cost is not None
     assert doc["valid"] is True
     assert doc["reference_status"] == "optimal"
     assert doc["reference_cost"] == pytest.approx(opt.cost)
     assert doc["gap_percent"] == pytest.approx(100 * (doc["cost"] - opt.cost) / opt.cost, abs=1e-5)
-    assert doc["gap_percent"] > 0  # ons skims the whole cluster; the optimum does not
+    assert doc["gap_percent"] > 1.0
 
 
 def test_verify_against_human_output(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
