@@ -131,12 +131,36 @@ def cmd_solve(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- verify
 
 
+def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
+    """The plan file as a :class:`~mocct_smt.plan.PlanFile`, and its format (``json`` or ``pddl``).
+
+    A PDDL plan (a planner's ``sas_plan``: ``(action)`` lines) is mapped back
+    to steps through the export of this instance (``numeric``: the
+    ``--numeric`` variant); the steps are then validated like any plan.
+    """
+    from pathlib import Path
+
+    from .plan import load_plan, plan_from_json, plan_steps_to_ids
+
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError:
+        return load_plan(path), "json"  # its own one-line error
+    from .pddl import looks_like_pddl_plan
+
+    if not looks_like_pddl_plan(text):
+        return load_plan(path), "json"
+    from .pddl import build_task, read_pddl_plan
+
+    steps = read_pddl_plan(build_task(inst, numeric=numeric), text, path)
+    return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
+
+
 def cmd_verify(args: argparse.Namespace) -> int:
-    from .plan import load_plan
     from .validate import validate_plan
 
     inst = _load(args)
-    plan = load_plan(args.plan)
+    plan, fmt = _read_plan(inst, args.plan, args.numeric)
     try:
         checked = validate_plan(inst, plan)
     except PlanError as exc:
@@ -144,8 +168,21 @@ def cmd_verify(args: argparse.Namespace) -> int:
             sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
         print(f"mocct-smt: {args.plan}: invalid plan: {exc.message}", file=sys.stderr)
         return EXIT_INVALID
+    if args.output:
+        from .plan import plan_steps_to_ids
+
+        out = {
+            "instance": inst.name,
+            "engine": (plan.engine or "unknown") if fmt == "json" else "pddl-plan",
+            "status": "feasible",
+            "cost": round(checked.cost, 9),
+            "horizon": inst.horizon,
+            "steps": plan_steps_to_ids(inst, checked.steps),
+        }
+        write_atomic(args.output, json.dumps(out, indent=2) + "\n")
     doc: dict[str, Any] = {
         "valid": True,
+        "format": fmt,
         "cost": round(checked.cost, 9),
         "steps": len(checked.steps),
         "step_costs": [round(c, 9) for c in checked.step_costs],
@@ -284,6 +321,10 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--json", action="store_true")
     v.add_argument("--against", metavar="ENGINE", help="also solve with an optimal engine and report the gap")
     v.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
+    v.add_argument(
+        "--numeric", action="store_true", help="PLAN is a planner's plan for the --numeric PDDL export"
+    )
+    v.add_argument("-o", "--output", metavar="PLAN.json", help="write the checked plan in the JSON plan format")
     add_overrides(v)
     v.set_defaults(func=cmd_verify)
 

@@ -9,7 +9,7 @@
 
 from .errors import GroundingCapError, PddlExportError
 from .names import NameMap
-from .plans import group_steps, sequential_to_ops
+from .plans import group_steps, looks_like_pddl_plan, read_pddl_plan, sequential_to_ops
 from .problem import ActionInfo, PddlTask, build_task
 from .writer import export_pddl, pddl_texts
 
@@ -22,6 +22,8 @@ __all__ = [
     "build_task",
     "export_pddl",
     "group_steps",
+    "looks_like_pddl_plan",
     "pddl_texts",
+    "read_pddl_plan",
     "sequential_to_ops",
 ]

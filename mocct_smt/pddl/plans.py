@@ -25,14 +25,15 @@ overhead).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Sequence
 
-from ..errors import MocctError
+from ..errors import MocctError, PlanError
 from ..model import Instance
 from ..steps import Operation, State, Step, apply_step, initial_state, unit_lengths
-from .problem import ActionInfo
+from .problem import ActionInfo, PddlTask
 
-__all__ = ["PlanMappingError", "group_steps", "sequential_to_ops"]
+__all__ = ["PlanMappingError", "group_steps", "looks_like_pddl_plan", "read_pddl_plan", "sequential_to_ops"]
 
 
 class PlanMappingError(MocctError):
@@ -149,3 +150,74 @@ def group_steps(inst: Instance, ops: Sequence[tuple[Operation, float, int]]) -> 
     if len(by_planner) < len(steps):
         return tuple(tuple(sorted(by_planner[k])) for k in sorted(by_planner))
     return tuple(steps)
+
+
+_PLAN_LINE = re.compile(r"^(?:\d+(?:\.\d+)?\s*:\s*)?\(\s*([^()\s]+)((?:\s+[^()\s]+)*)\s*\)\s*(?:\[[^\]]*\])?$")
+
+
+def looks_like_pddl_plan(text: str) -> bool:
+    """Whether a plan file's text is a PDDL plan (``(action)`` lines) rather than JSON."""
+    for line in text.splitlines():
+        line = line.strip()
+        if not line:
+            continue
+        return line.startswith(";") or line.startswith("(") or bool(re.match(r"\d+(\.\d+)?\s*:", line))
+    return False
+
+
+def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[Step, ...]:
+    """The step plan of a planner's plan file for the export of ``task``.
+
+    Reads what planners write (``sas_plan`` of Fast Downward and SymK, ENHSP's
+    and Optic-style ``0.000: (action) [1]`` lines): one ground action per
+    line, ``;`` comments; names are matched case-insensitively, as PDDL
+    does. The actions are replayed (:func:`sequential_to_ops`) and grouped
+    into steps (:func:`group_steps`); the caller validates the steps.
+
+    Parameters
+    ----------
+    task
+        The export the plan was made for (:func:`~mocct_smt.pddl.build_task`
+        of the same instance and variant: the names are deterministic).
+    text
+        The plan file's text.
+    source
+        The file name, for messages.
+
+    Returns
+    -------
+    tuple of Step
+
+    Raises
+    ------
+    PlanError
+        For a line that is not an action, an action the export does not have,
+        or actions that do not replay (a transfer without its drive).
+    """
+    by_name = {name.lower(): info for name, info in task.actions.items()}
+    infos: list[ActionInfo] = []
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split(";", 1)[0].strip()
+        if not line:
+            continue
+        m = _PLAN_LINE.match(line)
+        if m is None:
+            raise PlanError(f"{source}:{lineno}: not a PDDL plan action: {line!r}")
+        name, args = m.group(1).lower(), m.group(2).split()
+        info = by_name.get(name)
+        if info is None:
+            variant = "numeric" if task.numeric else "classical"
+            raise PlanError(
+                f"{source}:{lineno}: action '{name}' is not in the {variant} PDDL export of this instance"
+                + ("" if task.numeric else " (a plan for the --numeric export? pass --numeric)")
+            )
+        if args:
+            raise PlanError(f"{source}:{lineno}: action '{name}' is ground and takes no arguments")
+        infos.append(info)
+    if not infos:
+        raise PlanError(f"{source}: the PDDL plan has no actions")
+    try:
+        ops = sequential_to_ops(task.inst, infos)
+    except PlanMappingError as exc:
+        raise PlanError(f"{source}: the PDDL plan does not replay: {exc}") from None
+    return group_steps(task.inst, ops)
