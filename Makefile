@@ -6,7 +6,7 @@ STAMP   = $(VENV)/.installed
 DEMO   ?= domains/paper/fig1.yaml
 DEMO_ENGINE ?= smt
 
-.PHONY: demo test install lint typecheck unit bench clean
+.PHONY: demo test install lint typecheck unit bench pddl clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,12 @@ test: lint typecheck unit
 
 bench: $(STAMP)
 	$(BIN)/python bench/run_all.py $(BENCH_ARGS)
+
+# the shipped PDDL of the tiny instances (tests/pddl/test_shipped.py keeps them current)
+pddl: $(STAMP)
+	for f in domains/tiny/*.yaml; do \
+		$(BIN)/mocct-smt export-pddl $$f -o domains/pddl/tiny/$$(basename $$f .yaml) || exit 1; \
+	done
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .mypy_cache .ruff_cache

@@ -1,0 +1,24 @@
+(define (problem mocct-heavy-pair-problem)
+ (:domain mocct-heavy-pair-domain)
+ (:objects
+   k1 - stepno
+ )
+ (:init
+              (in o0-o1 s0-o1)
+              (rat r0-r1 s1-g1)
+              (free r0-r1)
+              (solo r0-r1)
+              (rat r1-r2 s1-g1)
+              (free r1-r2)
+              (solo r1-r2)
+              (step k1)
+              (lev s0-o1 l1-2)
+              (lev s1-g1 l0-0)
+              (= (total-cost) 0)
+ )
+ (:goal (and 
+           (in o0-o1 s1-g1)
+        )
+ )
+ (:metric minimize (total-cost))
+)

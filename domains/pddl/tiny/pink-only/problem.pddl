@@ -1,0 +1,22 @@
+(define (problem mocct-pink-only-problem)
+ (:domain mocct-pink-only-domain)
+ (:objects
+ )
+ (:init
+              (in o0-o1 s0-o1)
+              (in o1-o2 s1-o2)
+              (rat r0-r1 s2-g1)
+              (free r0-r1)
+              (solo r0-r1)
+              (step k1)
+              (lev s0-o1 l1-1)
+              (lev s1-o2 l1-1)
+              (lev s2-g1 l0-0)
+              (= (total-cost) 0)
+ )
+ (:goal (and 
+           (in o0-o1 s2-g1)
+        )
+ )
+ (:metric minimize (total-cost))
+)

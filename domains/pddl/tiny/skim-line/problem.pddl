@@ -1,0 +1,27 @@
+(define (problem mocct-skim-line-problem)
+ (:domain mocct-skim-line-domain)
+ (:objects
+   k1 - stepno
+ )
+ (:init
+              (in o0-o1 s0-o1)
+              (in o1-o2 s1-o2)
+              (rat r0-r1 s2-g1)
+              (free r0-r1)
+              (docked r0-r1 r1-r2)
+              (rat r1-r2 s2-g1)
+              (free r1-r2)
+              (docked r1-r2 r0-r1)
+              (step k1)
+              (lev s0-o1 l1-1)
+              (lev s1-o2 l1-1)
+              (lev s2-g1 l0-0)
+              (= (total-cost) 0)
+ )
+ (:goal (and 
+           (in o0-o1 s2-g1)
+           (in o1-o2 s2-g1)
+        )
+ )
+ (:metric minimize (total-cost))
+)
