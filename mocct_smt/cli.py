@@ -138,18 +138,18 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     to steps through the export of this instance (``numeric``: the
     ``--numeric`` variant); the steps are then validated like any plan.
     """
-    from pathlib import Path
-
-    from .plan import load_plan, plan_from_json, plan_steps_to_ids
-
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError:
-        return load_plan(path), "json"  # its own one-line error
     from .pddl import looks_like_pddl_plan
+    from .plan import load_plan, plan_from_json, plan_steps_to_ids, read_plan_text
 
-    if not looks_like_pddl_plan(text):
+    text = read_plan_text(path)
+    head = text.lstrip()
+    if not head:
+        raise PlanError(f"{path}: the plan file is empty")
+    if head[0] in "{[":
         return load_plan(path), "json"
+    if not looks_like_pddl_plan(text):
+        lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
+        raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")
     from .pddl import build_task, read_pddl_plan
 
     steps = read_pddl_plan(build_task(inst, numeric=numeric), text, path)

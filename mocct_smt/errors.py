@@ -71,3 +71,7 @@ class EngineUnavailableError(MocctError):
 
 class UsageError(MocctError):
     """A command was called with arguments that do not fit together."""
+
+
+class OutputError(MocctError):
+    """An output file (plan, PDDL, SMT-LIB, figure) cannot be written."""

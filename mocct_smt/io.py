@@ -6,6 +6,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from .errors import OutputError
+
 __all__ = ["write_atomic"]
 
 
@@ -21,14 +23,28 @@ def write_atomic(path: str | Path, data: str | bytes) -> None:
         The file to write; its folder is created if needed.
     data
         Text (written as UTF-8) or bytes.
+
+    Raises
+    ------
+    OutputError
+        When the folder cannot be made or the file cannot be written (a
+        directory in the way, no permission, a full disk), naming the path.
     """
     p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        if p.is_dir():
+            raise IsADirectoryError(21, "Is a directory")
+        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write the file ({exc.strerror or exc.__class__.__name__})") from None
     try:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data.encode("utf-8") if isinstance(data, str) else data)
         os.replace(tmp, p)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise OutputError(f"{path}: cannot write the file ({exc.strerror or exc.__class__.__name__})") from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

@@ -240,14 +240,21 @@ def plan_from_json(doc: Any, source: str = "<plan>") -> PlanFile:
     )
 
 
-def load_plan(path: str | Path) -> PlanFile:
-    """Read a plan file; a malformed file raises :class:`PlanError`."""
+def read_plan_text(path: str | Path) -> str:
+    """A plan file's text (UTF-8, a byte-order mark allowed); unreadable raises :class:`PlanError`."""
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        return Path(path).read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise PlanError(f"{path}: no such file") from None
+    except UnicodeDecodeError as exc:
+        raise PlanError(f"{path}: not a text file (byte {exc.start} is not UTF-8)") from None
     except OSError as exc:
         raise PlanError(f"{path}: cannot read the file ({exc.__class__.__name__})") from None
+
+
+def load_plan(path: str | Path) -> PlanFile:
+    """Read a plan file; a malformed file raises :class:`PlanError`."""
+    text = read_plan_text(path)
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:

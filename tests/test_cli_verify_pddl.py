@@ -107,3 +107,30 @@ def test_pddl_plan_that_misses_the_goal_is_invalid(tmp_path: Path, capsys: pytes
     assert main(["verify", str(TINY), str(plan)]) == 1
     err = capsys.readouterr().err
     assert "invalid plan" in err and "goal" in err
+
+
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        (b"\xff\xfe(", "plan: not a text file (byte 0 is not UTF-8)"),
+        (b"  \n\n", "plan: the plan file is empty"),
+        (b"Found Plan:\n0.0: (approach-0-2-0)\n", "plan:1: neither a JSON plan nor a PDDL plan: 'Found Plan:'"),
+        (b"\xef\xbb\xbf{\"steps\": 3}", "plan: 'steps' must be a list of steps"),
+    ],
+)
+def test_unreadable_plan_file_is_one_line_exit_1(tmp_path: Path, capsys: pytest.CaptureFixture[str], data: bytes, message: str) -> None:
+    """Tests that a binary, empty, unrecognised or BOM-prefixed plan file gives one line naming the file and the rule, exit 1, never a traceback."""
+    plan = tmp_path / "plan"
+    plan.write_bytes(data)
+    assert main(["verify", str(TINY), str(plan)]) == 1
+    assert capsys.readouterr().err.strip() == f"mocct-smt: {tmp_path}/{message}"
+
+
+def test_unwritable_output_is_one_line_exit_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that -o naming a directory gives one line naming the path, exit 1, for verify and solve alike."""
+    plan = tmp_path / "sas_plan"
+    plan.write_text(_hand_plan(False))
+    assert main(["verify", str(TINY), str(plan), "-o", str(tmp_path)]) == 1
+    assert capsys.readouterr().err.strip() == f"mocct-smt: {tmp_path}: cannot write the file (Is a directory)"
+    assert main(["solve", str(TINY), "--engine", "exact", "-o", str(tmp_path)]) == 1
+    assert capsys.readouterr().err.strip() == f"mocct-smt: {tmp_path}: cannot write the file (Is a directory)"

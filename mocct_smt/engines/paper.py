@@ -19,8 +19,10 @@ Successors (Algorithm 1, lines 12-20)
   by one to the basis set ``{anchor}`` *until the capacity C2 is exceeded*
   (the first neighbour that does not fit ends the list; we do not skip it to
   try farther ones — the paper's "until the maximum capacity is exceeded").
-  ``basic`` keeps every such prefix; ``ons`` keeps only the largest one
-  ("the maximum sized set of objects satisfying constraints").
+  ``basic`` keeps every such prefix; ``ons`` keeps, for each destination,
+  only the largest one that can go there ("the maximum sized set of objects
+  satisfying constraints": a skim set cannot hold its own destination, and a
+  merge must leave a bundle some unit can tow).
 * **Assignment** (line 15): for each combination of motions (disjoint
   sources, no destination that is a source), robots are matched to motions by
   the Hungarian method (:func:`scipy.optimize.linear_sum_assignment`): solo
@@ -36,7 +38,8 @@ Successors (Algorithm 1, lines 12-20)
   the maximum path under ``combine: max``, as in the paper, or the sum).
 
 Heuristic (Section 5.1, end): "the total distance between X_i and goals",
-``Σ_i min_j dist(pos(o_i), X_j^G)``. Not admissible.
+``Σ_i min_j dist(pos(o_i), X_j^G)``; not admissible. Used here counting each
+non-empty site once, and 0 where the goal holds (see below).
 
 Choices where the paper is silent
 ---------------------------------
@@ -50,11 +53,11 @@ Choices where the paper is silent
   sites), and the optimal plans of the Figure 5 setting often have two solo
   robots gather single objects onto a third for the pair to carry in the
   next step. Measured on the Figure 5 setting (n = 4, 5, 6; 10 seeds each;
-  mean ons cost over astar's optimum), with the per-site heuristic below:
-  goal-only destinations 1.045 at n = 4; the one nearest site strictly nearer
-  to a goal 1.028 / 1.028 / 1.046; the nearest site 1.011 / 1.008 / 1.031;
-  the two nearest 1.000 / 1.000 / 1.007; every non-empty site 1.000 / 1.000 /
-  1.002 but 30 s per plan at n = 10, m = 4, where two take 0.7 s.
+  mean ons cost over astar's optimum; ``bench/ons_choices.py``), with the
+  per-site heuristic below: no merges 1.045 / 1.143 / 1.105; the nearest
+  site 1.011 / 1.008 / 1.031; the two nearest 1.000 / 1.000 / 1.007; every
+  non-empty site 1.000 / 1.000 / 1.002, but at n = 10, m = 4 no plan within
+  10 s, where two take 0.44 s (median of 4).
   If that space is exhausted without a plan, the search runs again with every
   bundle site as a destination, and, if that fails too, on the full step
   model with the same heuristic (so that ``basic`` and ``ons`` find a plan
@@ -68,9 +71,14 @@ Choices where the paper is silent
   the per-object sum charges a bundle of k objects k times, so the search
   sees a merge as k times farther from done than it is and steers away from
   exactly the plans that merging is for (with merges and the per-object sum,
-  mean cost over the optimum is 1.098 at n = 5 and 1.085 at n = 6, against
+  mean cost over the optimum is 1.098 at n = 5 and 1.091 at n = 6, against
   1.000 and 1.007 per site). The per-object reading stays available:
   ``solve(inst, "ons", heuristic="objects")``.
+* **The heuristic is 0 where F holds.** F need not ask for every object (F2:
+  four of six at the goal), and the bare sum would rank goal nodes by the
+  objects they leave behind: on S1 and S2 (``domains/paper/``) that returned
+  plans 30% above the optimum; with h = 0 at goal nodes (and, for ons, the
+  per-destination prefix) both planners return the paper's plans.
 * **Idle robots** are allowed (a setting need not use every robot).
 * **Exhaustion** of a pruned space proves nothing (``unknown``); exhaustion
   of the full step model proves infeasibility.
@@ -241,7 +249,11 @@ def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
         c = int(np.argmin(cost[0]))
         pairs = [(0, c)]
     else:
-        rows, cols = linear_sum_assignment(cost)
+        # scipy refuses a matrix with no all-finite assignment; an entry above
+        # the sum of all finite ones is never chosen while one exists
+        finite = np.isfinite(cost)
+        big = float(cost[finite].sum()) + 1.0 if finite.any() else 1.0
+        rows, cols = linear_sum_assignment(np.where(finite, cost, big))
         pairs = [(int(r), int(c)) for r, c in zip(rows, cols, strict=True)]
     if any(not math.isfinite(cost[r, c]) for r, c in pairs):
         return None
@@ -264,7 +276,8 @@ def paper_successors(
     inst
         The instance.
     largest_only
-        Keep only the largest capacity-feasible skim prefix (ONS).
+        ONS: per destination, keep only the largest skim prefix that can go
+        there.
     all_dests
         Every bundle site is a destination (else goal sites and the sites the
         goal names, plus merges).
@@ -431,9 +444,12 @@ def paper_successors(
         seen_settings: set[Hashable] = set()
         for matching in _matchings(units):
             in_pair = {r for u in matching for r in u}
+            # in robot order, not sorted: ties (equal rows, equal Hungarian
+            # costs) are broken by row order, so only settings whose robots
+            # match one for one, in order, give the same successors
             setting = (
-                tuple(sorted(tuple(sorted((sig[r], sig[q]))) for r, q in matching)),
-                tuple(sorted(sig[r] for r in range(inst.n_robots) if r not in in_pair)),
+                tuple((sig[r], sig[q]) for r, q in matching),
+                tuple(sig[r] for r in range(inst.n_robots) if r not in in_pair),
             )
             if collapse_settings and setting in seen_settings:
                 continue
@@ -517,7 +533,7 @@ def solve_paper(
     inst
         The instance.
     largest_only
-        ONS: only the largest capacity-feasible skim prefix.
+        ONS: per destination, only the largest skim prefix that can go there.
     limits
         Time and node limits, shared by the fallback tiers.
     heuristic
@@ -532,6 +548,8 @@ def solve_paper(
         was exhausted; ``unknown`` at a limit without a plan.
     """
     engine = "ons" if largest_only else "basic"
+    if merge_sites is not None and (isinstance(merge_sites, bool) or not isinstance(merge_sites, int) or merge_sites < 0):
+        raise ValueError(f"merge_sites must be a whole number >= 0 or None (every site), not {merge_sites!r}")
     limits = limits or SearchLimits()
     start = time.perf_counter()
     h = paper_heuristic(inst, heuristic)

@@ -207,9 +207,10 @@ def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[S
         info = by_name.get(name)
         if info is None:
             variant = "numeric" if task.numeric else "classical"
+            hint = "drop --numeric" if task.numeric else "pass --numeric"
             raise PlanError(
                 f"{source}:{lineno}: action '{name}' is not in the {variant} PDDL export of this instance"
-                + ("" if task.numeric else " (a plan for the --numeric export? pass --numeric)")
+                f" (a plan for the {'classical' if task.numeric else '--numeric'} export? {hint})"
             )
         if args:
             raise PlanError(f"{source}:{lineno}: action '{name}' is ground and takes no arguments")

@@ -252,18 +252,37 @@ def test_paper_heuristic_is_zero_where_the_goal_holds() -> None:
         assert h(s) > 0.0
 
 
-@pytest.mark.parametrize("seed", range(6))
+def _mixed_team(seed: int) -> dict:  # type: ignore[type-arg]
+    """A random instance with robots of mixed tail lengths and capacities sharing sites, ties on a grid, overheads, maybe a docked start."""
+    import random
+
+    rng = random.Random(seed)
+    data = generate_instance(rng.randint(3, 5), rng.randint(3, 4), seed)
+    data["combine"] = rng.choice(["max", "sum"])
+    spots = [[x, y] for x in range(0, 400, 100) for y in range(0, 400, 100) if [x, y] != [150, 150]]
+    for o, at in zip(data["objects"], rng.sample(spots, len(data["objects"])), strict=False):
+        o["at"] = at
+    for r in data["robots"]:
+        if rng.random() < 0.5:
+            r["tail_length"] = rng.choice([50, 100, 200])
+        if rng.random() < 0.3:
+            r["solo_capacity"] = rng.choice([1, 2])
+    if rng.random() < 0.5:
+        data["costs"] = {"hook": rng.choice([0, 5]), "dock": rng.choice([0, 7]), "split": rng.choice([0, 3])}
+    if rng.random() < 0.4:
+        data["pairs"] = [["r1", "r2"]]
+    return data
+
+
+@pytest.mark.parametrize("seed", range(24))
 def test_collapsed_robot_settings_lose_no_successor(seed: int) -> None:
-    """Tests that enumerating settings once per swap of interchangeable solo robots yields the same successors (canonical key and cost) as enumerating them all, along random walks with 3-4 robots, docked pairs included."""
+    """Tests that enumerating settings once per swap of interchangeable solo robots yields the same successors (canonical key and cost) as enumerating them all, along random walks: mixed robot classes on one site, grid ties, overheads, docked pairs (seeds 4, 17, 38, 54 of the review's generator broke a sorted setting key)."""
     import random
 
     from mocct_smt.engines.search import canonical_key
 
-    rng = random.Random(seed)
-    data = generate_instance(5, 3 + seed % 2, seed)
-    if seed % 3 == 0:
-        data["pairs"] = [["r1", "r2"]]
-    inst = Instance.from_dict(data)
+    rng = random.Random(seed + 1000)
+    inst = Instance.from_dict(_mixed_team(seed))
     key = canonical_key(inst)
     s = initial_state(inst)
     for _ in range(3):
@@ -271,7 +290,8 @@ def test_collapsed_robot_settings_lose_no_successor(seed: int) -> None:
         want: dict[object, float] = {}
         for collapse, out in ((True, got), (False, want)):
             succ = paper_successors(inst, largest_only=seed % 2 == 0, all_dests=False, collapse_settings=collapse)
-            for nxt, cost, _ in succ(s):
+            for nxt, cost, step in succ(s):
+                assert cost == pytest.approx(step_cost(inst, s, step))
                 out[key(nxt)] = min(cost, out.get(key(nxt), math.inf))
         assert got.keys() == want.keys()
         for k, c in want.items():
@@ -280,3 +300,26 @@ def test_collapsed_robot_settings_lose_no_successor(seed: int) -> None:
         if not nexts:
             break
         s = rng.choice(nexts)  # a random next state of the full model
+
+
+def test_assignment_without_an_all_finite_matching_is_dropped_not_a_crash() -> None:
+    """Tests that ons plans when no solo robot can take every motion (scipy refuses such matrices): r1 alone can tow mass 2."""
+    data = {
+        "goals": [{"id": "G1", "at": [0, 0]}],
+        "robots": [{"id": "r1", "at": "G1", "solo_capacity": 2}, {"id": "r2", "at": [5, 5]}],
+        "objects": [{"id": "o1", "at": [0, 100], "mass": 2}, {"id": "o2", "at": [100, 0], "mass": 2}],
+        "goal": "forall o. at(o, G1)",
+        "mode": "single-only",
+    }
+    inst = Instance.from_dict(data)
+    for engine in ("ons", "basic"):
+        got = solve(inst, engine)
+        assert got.status is Status.FEASIBLE and got.steps is not None
+        assert validate_steps(inst, got.steps).cost == pytest.approx(solve(inst, "astar").cost)
+
+
+def test_merge_sites_must_be_a_count() -> None:
+    """Tests that merge_sites other than a whole number >= 0 or None is refused with the rule."""
+    inst = Instance.from_dict(FIG4)
+    with pytest.raises(ValueError, match="merge_sites must be a whole number >= 0 or None"):
+        solve(inst, "ons", merge_sites=-1)
