@@ -75,3 +75,14 @@ class UsageError(MocctError):
 
 class OutputError(MocctError):
     """An output file (plan, PDDL, SMT-LIB, figure) cannot be written."""
+
+
+class DeadlineReached(Exception):
+    """Raised by a successor function that ran past the search's deadline.
+
+    One expansion can enumerate many thousands of steps (four robots, many
+    destinations); a successor function that checks the clock raises this so
+    that :func:`mocct_smt.engines.search.best_first` stops at the time limit
+    instead of after the expansion, and returns its best plan so far as usual.
+    Not a :class:`MocctError`: it never reaches the user.
+    """

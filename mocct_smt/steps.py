@@ -15,10 +15,12 @@ own messages; it shares only the cost formula (:func:`unit_lengths`).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator, Sequence
 from itertools import combinations
 from typing import NamedTuple
 
+from .errors import DeadlineReached
 from .model import Combine, Instance
 
 __all__ = [
@@ -264,12 +266,18 @@ def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[Uni
     return out
 
 
-def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
+def successors(
+    inst: Instance, state: State, deadline: float | None = None
+) -> dict[State, tuple[float, Step]]:
     """Every state one step away, with the cheapest step that reaches it.
 
     A step is a set of units with disjoint robots, each with one option, whose
     source sets are disjoint and none of whose destinations is a source of the
     step (SPEC Section 3). Steps where no unit acts are not steps.
+
+    ``deadline`` (a :func:`time.perf_counter` instant): past it, raise
+    :class:`~mocct_smt.errors.DeadlineReached` (with four robots one state
+    can have millions of steps).
     """
     options = unit_options(inst, state)
     units = sorted(options, key=lambda u: (u[0], len(u)))
@@ -298,10 +306,15 @@ def successors(inst: Instance, state: State) -> dict[State, tuple[float, Step]]:
             rows.append((opt, src, 1 << opt.op.dest, tuple(moved)))
         prepared[unit] = rows
     chosen: list[tuple[UnitOption, int, int, tuple[int, ...]]] = []
+    emitted = 0
 
     def emit() -> None:
         # the next state, built directly (the hot path of every search engine;
         # apply_step gives the same result, as tests/test_steps.py checks)
+        nonlocal emitted
+        emitted += 1
+        if deadline is not None and not emitted & 1023 and time.perf_counter() > deadline:
+            raise DeadlineReached
         obj = list(state.obj_site)
         pos = list(state.robot_pos)
         partner = list(state.partner)

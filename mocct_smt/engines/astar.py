@@ -121,6 +121,7 @@ move, or the goal is false and no bundle can move at all, no plan exists.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
@@ -555,9 +556,11 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
         ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``
         (with the smallest open ``f`` as lower bound).
     """
+    limits = limits or SearchLimits()
+    deadline = None if limits.time_limit is None else time.perf_counter() + limits.time_limit
 
     def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        for nxt, (cost, step) in successors(inst, state).items():
+        for nxt, (cost, step) in successors(inst, state, deadline).items():
             yield nxt, cost, step
 
     return best_first(

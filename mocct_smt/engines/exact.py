@@ -9,6 +9,7 @@ collapsed by the shared core's canonical key (:func:`.search.canonical_key`).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator
 
 from ..model import Instance
@@ -36,8 +37,11 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
         ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``.
     """
 
+    limits = limits or SearchLimits()
+    deadline = None if limits.time_limit is None else time.perf_counter() + limits.time_limit
+
     def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        for nxt, (cost, step) in successors(inst, state).items():
+        for nxt, (cost, step) in successors(inst, state, deadline).items():
             yield nxt, cost, step
 
     return best_first(

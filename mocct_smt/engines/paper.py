@@ -510,9 +510,11 @@ def paper_successors(
     return succ
 
 
-def _full_successors(inst: Instance) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
+def _full_successors(
+    inst: Instance, deadline: float | None
+) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
     def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        for nxt, (cost, step) in successors(inst, state).items():
+        for nxt, (cost, step) in successors(inst, state, deadline).items():
             yield nxt, cost, step
 
     return succ
@@ -563,7 +565,7 @@ def solve_paper(
             False,
         ),
         (paper_successors(inst, largest_only=largest_only, all_dests=True, deadline=deadline), False),
-        (_full_successors(inst), True),
+        (_full_successors(inst, deadline), True),
     ]
     totals: dict[str, Any] = {"expanded": 0, "generated": 0, "stored": 0}
     result: SolveResult | None = None

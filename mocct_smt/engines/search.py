@@ -30,6 +30,7 @@ from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
+from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
 from ..steps import State, Step, initial_state, is_goal
@@ -86,16 +87,6 @@ def canonical_key(inst: Instance) -> KeyFn:
         return (s.obj_site, tuple(units))
 
     return key
-
-
-class DeadlineReached(Exception):
-    """Raised by a successor function that ran past the search's deadline.
-
-    One expansion can enumerate many thousands of steps (four robots, many
-    destinations); a successor function that checks the clock raises this so
-    that :func:`best_first` stops at the time limit instead of after the
-    expansion, and returns its best plan so far as usual.
-    """
 
 
 @dataclass(frozen=True, slots=True)
