@@ -33,7 +33,10 @@ Successors (Algorithm 1, lines 12-20)
   the sum of the entries, as in the paper. A 1-row or 1-column matrix is
   solved by its minimum, which is what the Hungarian method returns. A
   robot that cannot tow a motion's mass gets an infinite entry; an assignment
-  using one is dropped.
+  using one is dropped. Solo robots of one class at one site are
+  interchangeable: settings that differ only by swapping them are enumerated
+  once, and where all rows are equal the first k robots take the k motions
+  (what any optimal assignment gives, up to the canonical key).
 * **Step cost** (line 16): the SPEC's step cost (:func:`mocct_smt.steps.step_cost`:
   the maximum path under ``combine: max``, as in the paper, or the sum).
 
