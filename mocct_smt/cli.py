@@ -43,6 +43,36 @@ def _horizon(value: str) -> int | str:
     return h
 
 
+def _number(value: str, *, positive: bool) -> float:
+    import math
+
+    try:
+        x = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {value!r}") from None
+    if not math.isfinite(x) or x < 0 or (positive and x == 0):
+        raise argparse.ArgumentTypeError(f"must be a finite number {'> 0' if positive else '>= 0'}, got {value!r}")
+    return x
+
+
+def _positive_number(value: str) -> float:
+    return _number(value, positive=True)
+
+
+def _nonnegative_number(value: str) -> float:
+    return _number(value, positive=False)
+
+
+def _nonnegative_int(value: str) -> int:
+    try:
+        k = int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {value!r}") from None
+    if k < 0:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {value!r}")
+    return k
+
+
 def _positive_float(value: str) -> float:
     try:
         x = float(value)
@@ -215,6 +245,26 @@ def cmd_verify(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- generate
 
 
+_GENERATE_FLAGS = (
+    "--side", "--goals", "--goal-at", "--solo-capacity", "--pair-capacity",
+    "--tail-length", "--mode", "--combine", "--goal", "--tags",
+)
+
+
+def _generate_argv(args: argparse.Namespace) -> list[str]:
+    """The options of ``generate`` that reproduce this instance (defaults left out)."""
+    import shlex
+
+    defaults = build_parser().parse_args(["generate", "--objects", "1"])
+    out = ["--objects", str(args.objects), "--robots", str(args.robots), "--seed", str(args.seed)]
+    for flag in _GENERATE_FLAGS:
+        dest = flag[2:].replace("-", "_")
+        value = getattr(args, dest)
+        if value != getattr(defaults, dest):
+            out += [flag, shlex.quote(f"{value:g}" if isinstance(value, float) else str(value))]
+    return out
+
+
 def cmd_generate(args: argparse.Namespace) -> int:
     from .generate import generate_instance, instance_to_yaml
     from .model import Instance
@@ -240,8 +290,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
     text = instance_to_yaml(
         data,
         comment=(
-            f"mocct-smt generate --objects {args.objects} --robots {args.robots} --seed {args.seed}"
-            f" (paper Section 6.1 setting: {args.side:g} x {args.side:g} arena)"
+            "mocct-smt generate " + " ".join(_generate_argv(args))
+            + f" (paper Section 6.1 setting: {args.side:g} x {args.side:g} arena)"
         ),
     )
     if args.output:
@@ -332,12 +382,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--objects", type=int, required=True, metavar="N")
     g.add_argument("--robots", type=int, default=2, metavar="M")
     g.add_argument("--seed", type=int, default=0)
-    g.add_argument("--side", type=float, default=300.0, help="arena side in cm (default 300)")
+    g.add_argument("--side", type=_positive_number, default=300.0, help="arena side in cm (default 300)")
     g.add_argument("--goals", type=int, default=1)
     g.add_argument("--goal-at", choices=["center", "random"], default="center")
-    g.add_argument("--solo-capacity", type=float, default=1)
-    g.add_argument("--pair-capacity", type=float, default=3)
-    g.add_argument("--tail-length", type=float, default=100)
+    g.add_argument("--solo-capacity", type=_nonnegative_number, default=1)
+    g.add_argument("--pair-capacity", type=_nonnegative_number, default=3)
+    g.add_argument("--tail-length", type=_nonnegative_number, default=100)
     g.add_argument("--mode", choices=["both", "single-only", "pair-only"], default="both")
     g.add_argument("--combine", choices=["max", "sum"], default="max")
     g.add_argument("--goal", help="goal formula (default F1)")
@@ -349,8 +399,12 @@ def build_parser() -> argparse.ArgumentParser:
     xs.add_argument("instance")
     xs.add_argument("-o", "--output", metavar="FILE.smt2", required=True)
     xb = xs.add_mutually_exclusive_group()
-    xb.add_argument("--bound", type=float, metavar="COST", help="ask for a plan costing at most COST")
-    xb.add_argument("--bound-scaled", type=int, metavar="K", help="the same bound in the encoding's integer units")
+    xb.add_argument(
+        "--bound", type=_nonnegative_number, metavar="COST", help="ask for a plan costing at most COST"
+    )
+    xb.add_argument(
+        "--bound-scaled", type=_nonnegative_int, metavar="K", help="the same bound in the encoding's integer units"
+    )
     add_overrides(xs)
     xs.set_defaults(func=cmd_export_smt)
 

@@ -774,6 +774,8 @@ class _Builder:
             raise self.fail("horizon", f"must be 'auto' or a positive integer, got {horizon_raw!r}")
 
         goal_text = data.get("goal")
+        if goal_text is not None and not isinstance(goal_text, str):
+            raise self.fail("goal", f"must be a formula in a string (SPEC Section 4), got {goal_text!r}")
         if not isinstance(goal_text, str) or not goal_text.strip():
             raise self.fail("goal", "is required: a formula over the final state (SPEC Section 4)")
         vocab = _vocabulary(objects, site_ids, kinds, frozenset(tags_known))

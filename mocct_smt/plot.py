@@ -378,6 +378,7 @@ def plot_file(
     InstanceError, PlanError
         On a bad instance or an invalid plan.
     """
+    from .errors import PlanError
     from .plan import load_plan
     from .validate import validate_plan
 
@@ -387,7 +388,11 @@ def plot_file(
     title = None
     if plan is not None:
         pf = load_plan(plan)
-        checked = validate_plan(inst, pf)
+        try:
+            checked = validate_plan(inst, pf)
+        except PlanError as exc:
+            # as verify says it: which file, then the rule
+            raise PlanError(f"{plan}: invalid plan: {exc.message}", exc.step) from None
         steps, cost = checked.steps, checked.cost
         if pf.engine:
             title = f"{inst.name} [{pf.engine}, {pf.status or 'plan'}]"

@@ -130,3 +130,72 @@ def test_fig1_solve_json_verifies(tmp_path: Path, capsys: pytest.CaptureFixture[
     code, out, _ = run(["verify", inst, str(plan), "--json"], capsys)
     assert code == 0
     assert json.loads(out)["cost"] == pytest.approx(doc["cost"])
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["generate", "--objects", "2", "--side", "nan"], "argument --side: must be a finite number > 0, got 'nan'"),
+        (["generate", "--objects", "2", "--tail-length", "-1"], "argument --tail-length: must be a finite number >= 0, got '-1'"),
+        (["export-smt", str(DOMAINS / "tiny" / "one-solo.yaml"), "--bound", "inf", "-o", "x.smt2"], "argument --bound: must be a finite number >= 0, got 'inf'"),
+        (["export-smt", str(DOMAINS / "tiny" / "one-solo.yaml"), "--bound-scaled", "-5", "-o", "x.smt2"], "argument --bound-scaled: must be a whole number >= 0, got '-5'"),
+    ],
+)
+def test_bad_numbers_are_usage_errors(args: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that non-finite or negative numbers on the command line are usage errors (exit 2) naming the option, not tracebacks."""
+    with pytest.raises(SystemExit) as exc:
+        main(args)
+    assert exc.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == f"mocct-smt: error: {message}"
+
+
+def test_generate_header_reproduces_the_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that the command quoted in a generated file's first line writes the same instance again."""
+    first = tmp_path / "a.yaml"
+    assert main(["generate", "--objects", "3", "--seed", "1", "--tags", "pink,yellow", "--side", "200", "-o", str(first)]) == 0
+    header = first.read_text().splitlines()[0]
+    argv = header.removeprefix("# mocct-smt ").split(" (paper Section")[0].split()
+    assert "--tags" in argv and "--side" in argv
+    second = tmp_path / "b.yaml"
+    assert main([*argv, "-o", str(second)]) == 0
+    assert second.read_text() == first.read_text()
+
+
+def test_output_into_a_file_path_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that export-pddl -o naming an existing file gives one line naming it, exit 1, never a traceback."""
+    blocker = tmp_path / "p.json"
+    blocker.write_text("{}")
+    code, _, err = run(["export-pddl", str(DOMAINS / "tiny" / "one-solo.yaml"), "-o", str(blocker)], capsys)
+    assert code == 1
+    assert err.strip().splitlines()[-1] == f"mocct-smt: {blocker}: cannot make the directory (File exists)"
+
+
+def test_written_files_follow_the_umask(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that plans are written with the mode a plain open() gives (0644 under umask 022), not mkstemp's private 0600."""
+    import os
+
+    old = os.umask(0o022)
+    try:
+        plan = tmp_path / "plan.json"
+        assert main(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--engine", "exact", "-o", str(plan)]) == 0
+    finally:
+        os.umask(old)
+    assert plan.stat().st_mode & 0o777 == 0o644
+
+
+def test_plot_names_the_invalid_plan_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that plot, like verify, names the plan file when the plan is invalid."""
+    plan = tmp_path / "plan.json"
+    assert main(["solve", str(DOMAINS / "tiny" / "two-solos-sum.yaml"), "--engine", "exact", "-o", str(plan)]) == 0
+    capsys.readouterr()
+    code, _, err = run(["plot", str(DOMAINS / "tiny" / "one-solo.yaml"), str(plan), "-o", str(tmp_path / "f.png")], capsys)
+    assert code == 1
+    assert err.strip() == f"mocct-smt: {plan}: invalid plan: step 1, unit r2: unknown robot 'r2'"
+    assert not (tmp_path / "f.png").exists()
+
+
+def test_misspelt_engine_gets_a_suggestion(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a misspelt engine name is answered with the closest engine."""
+    code, _, err = run(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--engine", "astr"], capsys)
+    assert code == 2
+    assert "unknown engine 'astr'; did you mean 'astar'?" in err

@@ -35,6 +35,7 @@ BROKEN = {
     ),
     "malformed.yaml": (3, "", "malformed YAML: expected ',' or ']', but got a value"),
     "unknown-tag.yaml": (4, "goal", "unknown tag 'pnk'; did you mean 'pink'?"),
+    "goal-not-a-string.yaml": (5, "goal", "must be a formula in a string (SPEC Section 4), got 5"),
 }
 
 

@@ -43,6 +43,13 @@ def engine_names() -> list[str]:
     return sorted(ENGINES)
 
 
+def _did_you_mean(name: str) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(name, engine_names(), n=1, cutoff=0.6)
+    return f"; did you mean '{close[0]}'?" if close else ""
+
+
 def get_engine(name: str) -> EngineFn:
     """The engine function for ``name``.
 
@@ -58,7 +65,7 @@ def get_engine(name: str) -> EngineFn:
         if planned:
             raise EngineUnavailableError(f"engine '{name}' is not available yet")
         raise EngineUnavailableError(
-            f"unknown engine '{name}' (choose from {', '.join(engine_names())})"
+            f"unknown engine '{name}'{_did_you_mean(name)} (choose from {', '.join(engine_names())})"
         )
     module_name, fn_name = target.split(":")
     try:

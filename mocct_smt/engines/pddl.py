@@ -147,9 +147,15 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     if res.status is PS.UNSOLVABLE_PROVEN or (optimal_planner and res.status is PS.UNSOLVABLE_INCOMPLETELY):
         return SolveResult(Status.INFEASIBLE, None, None, None, engine, inst.horizon, stats)
     if res.plan is None or res.status not in (PS.SOLVED_OPTIMALLY, PS.SOLVED_SATISFICING):
+        log = " ".join(m.message for m in res.log_messages or [])
+        if res.status is PS.INTERNAL_ERROR and remaining is not None and "time limit" in log.lower():
+            # the planner's own search limit (set above): SymK exits with code
+            # 23, which UP reports as an internal error
+            stats["planner_status"] = "TIMEOUT (the planner's own search limit)"
+            return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
         if res.status in (PS.INTERNAL_ERROR, PS.UNSUPPORTED_PROBLEM):
-            log = " ".join(m.message for m in res.log_messages or [])[-400:]
-            raise PlannerError(f"engine '{engine}': planner status {res.status.name}: {log}")
+            last = " ".join(log.split())[-300:]  # one line
+            raise PlannerError(f"engine '{engine}': planner status {res.status.name}: ...{last}")
         return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
     plan = res.plan
     with factory.PlanValidator(problem_kind=task.problem.kind, plan_kind=plan.kind) as validator:

@@ -69,9 +69,8 @@ def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple
         if info.is_drive:
             for r in info.robots:
                 if state.robot_pos[r] != info.pos:
-                    raise PlanMappingError(
-                        f"robot {inst.robots[r].id} drives from site index {info.pos} but is not there"
-                    )
+                    where = "its start" if info.pos is None else inst.site_ids[info.pos]
+                    raise PlanMappingError(f"robot {inst.robots[r].id} drives from {where} but is not there")
             share = info.length / len(info.robots)
             for r in info.robots:
                 committed[r] = (info.anchor, share)
@@ -207,10 +206,10 @@ def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[S
         info = by_name.get(name)
         if info is None:
             variant = "numeric" if task.numeric else "classical"
-            hint = "drop --numeric" if task.numeric else "pass --numeric"
+            other = "the classical export (drop --numeric)" if task.numeric else "the --numeric export (pass --numeric)"
             raise PlanError(
                 f"{source}:{lineno}: action '{name}' is not in the {variant} PDDL export of this instance"
-                f" (a plan for the {'classical' if task.numeric else '--numeric'} export? {hint})"
+                f" (a plan for another instance, or for {other}?)"
             )
         if args:
             raise PlanError(f"{source}:{lineno}: action '{name}' is ground and takes no arguments")

@@ -99,9 +99,14 @@ def export_pddl(
             warn(w)
     domain, problem = pddl_texts(task)
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = (out / "domain.pddl", out / "problem.pddl")
+    from ..errors import OutputError
     from ..io import write_atomic
+
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"{out_dir}: cannot make the directory ({exc.strerror or exc.__class__.__name__})") from None
+    paths = (out / "domain.pddl", out / "problem.pddl")
 
     write_atomic(paths[0], domain)
     write_atomic(paths[1], problem)
