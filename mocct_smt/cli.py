@@ -191,6 +191,11 @@ def cmd_verify(args: argparse.Namespace) -> int:
 
     inst = _load(args)
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
+    if plan.instance and plan.instance != inst.name:
+        print(
+            f"mocct-smt: warning: {args.plan} was written for instance '{plan.instance}', not '{inst.name}'",
+            file=sys.stderr,
+        )
     try:
         checked = validate_plan(inst, plan)
     except PlanError as exc:

@@ -461,9 +461,18 @@ def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
     def walk(node: yaml.Node, path: str) -> None:
         lines.setdefault(path, node.start_mark.line + 1)
         if isinstance(node, yaml.MappingNode):
+            seen: dict[str, int] = {}
             for key, value in node.value:
                 k = key.value if isinstance(key, yaml.ScalarNode) else "?"
-                walk(value, f"{path}.{k}" if path else str(k))
+                here = f"{path}.{k}" if path else str(k)
+                if k in seen:
+                    # YAML keeps the last silently: a file saying two things is refused
+                    raise InstanceError(
+                        source, here, f"given twice (lines {seen[k]} and {key.start_mark.line + 1})",
+                        key.start_mark.line + 1,
+                    )
+                seen[k] = key.start_mark.line + 1
+                walk(value, here)
                 lines.setdefault(f"{path}.{k}" if path else str(k), key.start_mark.line + 1)
         elif isinstance(node, yaml.SequenceNode):
             for i, item in enumerate(node.value):

@@ -43,3 +43,17 @@ def test_verify_against_human_output(tmp_path: Path, capsys: pytest.CaptureFixtu
     out = capsys.readouterr().out
     assert "valid plan: cost 120.000 in 1 step(s)" in out
     assert "optimum (astar): 120.000; gap 0.000%" in out
+
+
+def test_verify_warns_when_the_plan_names_another_instance(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a plan whose 'instance' is another instance's name is still checked, with a warning naming both."""
+    plan = tmp_path / "plan.json"
+    src = DOMAINS / "tiny" / "two-solos-sum.yaml"
+    assert main(["solve", str(src), "--engine", "exact", "-o", str(plan)]) == 0
+    doc = json.loads(plan.read_text())
+    doc["instance"] = "elsewhere"
+    plan.write_text(json.dumps(doc))
+    capsys.readouterr()
+    assert main(["verify", str(src), str(plan)]) == 0
+    err = capsys.readouterr().err
+    assert f"mocct-smt: warning: {plan} was written for instance 'elsewhere', not 'two-solos-sum'" in err

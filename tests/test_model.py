@@ -36,6 +36,7 @@ BROKEN = {
     "malformed.yaml": (3, "", "malformed YAML: expected ',' or ']', but got a value"),
     "unknown-tag.yaml": (4, "goal", "unknown tag 'pnk'; did you mean 'pink'?"),
     "goal-not-a-string.yaml": (5, "goal", "must be a formula in a string (SPEC Section 4), got 5"),
+    "duplicate-key.yaml": (6, "combine", "given twice (lines 3 and 6)"),
 }
 
 
