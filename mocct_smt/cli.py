@@ -103,6 +103,8 @@ def format_result(inst: Any, result: Any) -> str:
     from .steps import apply_step, initial_state, step_cost
 
     lines = [f"{inst.name}: {result.status.value} (engine {result.engine})"]
+    if result.status.value == "infeasible":
+        lines[0] += f": no plan of at most {result.horizon} step(s) reaches the goal"
     if result.cost is not None:
         head = f"cost {result.cost:.3f} in {len(result.steps)} step(s), horizon {result.horizon}"
         if result.lower_bound is not None and result.status.value != "optimal":
