@@ -191,23 +191,47 @@ def targets(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
 
 
 def plot(summary: list[dict[str, Any]], sizes: list[int], path: Path) -> None:
+    """Three panels like Figure 5; a point where most runs were stopped is hollow (a lower bound)."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
     for engine, marker in zip(ENGINES, "osd^", strict=True):
         ss = [s for s in summary if s["engine"] == engine]
-        axes[0].plot(sizes, [max(s["median_expanded"], 1) for s in ss], marker=marker, label=engine)
-        axes[1].plot(sizes, [s["median_time_s"] for s in ss], marker=marker, label=engine)
-        xs = [s["n"] for s in ss if s["mean_cost_ratio"] is not None]
-        axes[2].plot(xs, [s["mean_cost_ratio"] for s in ss if s["mean_cost_ratio"] is not None], marker=marker, label=engine)
+        for ax, field in ((axes[0], "median_expanded"), (axes[1], "median_time_s"), (axes[2], "mean_cost_ratio")):
+            pts = [(s["n"], s[field], 2 * s["stopped"] >= s["runs"]) for s in ss if s[field] is not None]
+            if field == "median_expanded":
+                pts = [(n, max(v, 1), st) for n, v, st in pts]
+            (line,) = ax.plot([n for n, _, _ in pts], [v for _, v, _ in pts], linestyle=":", alpha=0.5)
+            color = line.get_color()
+            # solid where the median is a measurement, hollow where it is a lower bound
+            done = [(n, v) for n, v, st in pts if not st]
+            stop = [(n, v) for n, v, st in pts if st]
+            ax.plot([n for n, _ in done], [v for _, v in done], marker=marker, linestyle="", color=color,
+                    label=engine)
+            ax.plot([n for n, _ in stop], [v for _, v in stop], marker=marker, linestyle="", color=color,
+                    markerfacecolor="white")
     axes[0].set(yscale="log", xlabel="objects n", ylabel="median states expanded", title="(a) search effort")
     axes[1].set(yscale="log", xlabel="objects n", ylabel="median time (s)", title="(b) running time")
-    axes[2].set(xlabel="objects n", ylabel="mean cost / optimum", title="(c) solution cost")
+    axes[2].set(xlabel="objects n", ylabel="mean cost / proven optimum", title="(c) solution cost")
     for ax in axes:
         ax.set_xticks(sizes)
         ax.grid(alpha=0.3)
     axes[0].legend()
-    fig.suptitle("Figure 5 setting: m = 2, C1 = 1, C2 = 3, L = 100 cm, 3 m x 3 m, F1 (stopped runs at their limit)")
+    fig.suptitle(
+        "Figure 5 setting: m = 2, C1 = 1, C2 = 3, L = 100 cm, 3 m x 3 m, F1 "
+        "(hollow: most runs stopped at their time limit, so a lower bound or the best plan so far)"
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=120)
+
+
+def read_rows(path: Path) -> list[dict[str, Any]]:
+    """The runs of a previous ``figure5.csv``, typed as :func:`run` makes them."""
+    with path.open(newline="") as fh:
+        rows: list[dict[str, Any]] = list(csv.DictReader(fh))
+    for r in rows:
+        r["n"], r["seed"] = int(r["n"]), int(r["seed"])
+        r["expanded"], r["generated"] = int(r["expanded"]), int(r["generated"])
+        r["time_s"] = float(r["time_s"])
+    return rows
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -224,7 +248,18 @@ def main(argv: list[str] | None = None) -> int:
         metavar=("ENGINE", "N", "SECONDS"),
         help="per-run time limit of ENGINE at N objects (repeatable)",
     )
+    p.add_argument(
+        "--replot", action="store_true", help="redraw the table and figure from bench/results/figure5.csv, run nothing"
+    )
     args = p.parse_args(argv)
+    if args.replot:
+        rows = read_rows(RESULTS / "figure5.csv")
+        sizes = sorted({r["n"] for r in rows})
+        seeds = len({r["seed"] for r in rows})
+        summary = summarise(rows, sizes, seeds)
+        (RESULTS / "figure5.md").write_text(table(summary, args.time_limit) + targets(summary, rows))
+        plot(summary, sizes, RESULTS / "figure5.png")
+        return 0
     limits: Limits = {}
     for engine, n, sec in args.engine_limit:
         if engine not in ENGINES:
