@@ -257,7 +257,9 @@ def main(argv: list[str] | None = None) -> int:
         sizes = sorted({r["n"] for r in rows})
         seeds = len({r["seed"] for r in rows})
         summary = summarise(rows, sizes, seeds)
-        (RESULTS / "figure5.md").write_text(table(summary, args.time_limit) + targets(summary, rows))
+        # the default limit of those runs: the most common one in the CSV
+        used = statistics.mode(float(r["time_limit_s"]) for r in rows)
+        (RESULTS / "figure5.md").write_text(table(summary, used) + targets(summary, rows))
         plot(summary, sizes, RESULTS / "figure5.png")
         return 0
     limits: Limits = {}

@@ -74,12 +74,14 @@ def _nonnegative_int(value: str) -> int:
 
 
 def _positive_float(value: str) -> float:
+    import math
+
     try:
         x = float(value)
     except ValueError:
         raise argparse.ArgumentTypeError(f"must be a number of seconds, got {value!r}") from None
-    if not x > 0:
-        raise argparse.ArgumentTypeError(f"must be positive, got {value!r}")
+    if not (x > 0 and math.isfinite(x)):
+        raise argparse.ArgumentTypeError(f"must be a finite number of seconds > 0, got {value!r}")
     return x
 
 
@@ -192,10 +194,14 @@ def cmd_verify(args: argparse.Namespace) -> int:
     from .validate import validate_plan
 
     inst = _load(args)
+    if args.against:
+        from .engines import get_engine
+
+        get_engine(args.against)  # an unknown engine is a usage error before anything is written
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
-    if plan.instance and plan.instance != inst.name:
+    if isinstance(plan.instance, str) and plan.instance != inst.name:
         print(
-            f"mocct-smt: warning: {args.plan} was written for instance '{plan.instance}', not '{inst.name}'",
+            f"mocct-smt: warning: {args.plan} was written for instance {plan.instance!r}, not {inst.name!r}",
             file=sys.stderr,
         )
     try:
@@ -268,7 +274,8 @@ def _generate_argv(args: argparse.Namespace) -> list[str]:
         dest = flag[2:].replace("-", "_")
         value = getattr(args, dest)
         if value != getattr(defaults, dest):
-            out += [flag, shlex.quote(f"{value:g}" if isinstance(value, float) else str(value))]
+            # repr: the shortest text that parses back to the same float
+            out += [flag, shlex.quote(repr(value) if isinstance(value, float) else str(value))]
     return out
 
 
@@ -388,7 +395,7 @@ def build_parser() -> argparse.ArgumentParser:
     g = sub.add_parser("generate", help="a random instance (paper Section 6.1)")
     g.add_argument("--objects", type=int, required=True, metavar="N")
     g.add_argument("--robots", type=int, default=2, metavar="M")
-    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--seed", type=_nonnegative_int, default=0)
     g.add_argument("--side", type=_positive_number, default=300.0, help="arena side in cm (default 300)")
     g.add_argument("--goals", type=int, default=1)
     g.add_argument("--goal-at", choices=["center", "random"], default="center")

@@ -443,11 +443,35 @@ def _vocabulary(
 # ---------------------------------------------------------------------- loading
 
 
+def _json_instance(text: str, source: str) -> Any:
+    """``text`` read as JSON (duplicate keys refused), or ``None`` if it is not JSON."""
+    import json
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for k, v in items:
+            if k in out:
+                raise InstanceError(source, k, "given twice")
+            out[k] = v
+        return out
+
+    try:
+        return json.loads(text, object_pairs_hook=pairs)
+    except json.JSONDecodeError:
+        return None
+
+
 def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
     """Parse YAML and remember the line of every field path."""
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError as exc:
+        if text.lstrip().startswith("{"):
+            # JSON that YAML refuses (tabs for indentation): read it as JSON,
+            # without line numbers in later messages
+            data = _json_instance(text, source)
+            if data is not None:
+                return data, {}
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         for token, words in (("'<scalar>'", "a value"), ("'<block end>'", "the end of a block")):
@@ -478,7 +502,10 @@ def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
             for i, item in enumerate(node.value):
                 walk(item, f"{path}[{i}]")
 
-    walk(root, "")
+    try:
+        walk(root, "")
+    except RecursionError:
+        raise InstanceError(source, "", "malformed YAML: an alias refers to itself") from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:  # pragma: no cover - compose already parsed it

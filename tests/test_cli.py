@@ -137,25 +137,36 @@ def test_fig1_solve_json_verifies(tmp_path: Path, capsys: pytest.CaptureFixture[
     [
         (["generate", "--objects", "2", "--side", "nan"], "argument --side: must be a finite number > 0, got 'nan'"),
         (["generate", "--objects", "2", "--tail-length", "-1"], "argument --tail-length: must be a finite number >= 0, got '-1'"),
-        (["export-smt", str(DOMAINS / "tiny" / "one-solo.yaml"), "--bound", "inf", "-o", "x.smt2"], "argument --bound: must be a finite number >= 0, got 'inf'"),
-        (["export-smt", str(DOMAINS / "tiny" / "one-solo.yaml"), "--bound-scaled", "-5", "-o", "x.smt2"], "argument --bound-scaled: must be a whole number >= 0, got '-5'"),
+        (["generate", "--objects", "2", "--seed", "-3"], "argument --seed: must be a whole number >= 0, got '-3'"),
+        (["export-smt", "{inst}", "--bound", "inf", "-o", "{tmp}/x.smt2"], "argument --bound: must be a finite number >= 0, got 'inf'"),
+        (["export-smt", "{inst}", "--bound-scaled", "-5", "-o", "{tmp}/x.smt2"], "argument --bound-scaled: must be a whole number >= 0, got '-5'"),
+        (["solve", "{inst}", "--engine", "smt", "--time-limit", "inf"], "argument --time-limit: must be a finite number of seconds > 0, got 'inf'"),
     ],
 )
-def test_bad_numbers_are_usage_errors(args: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
-    """Tests that non-finite or negative numbers on the command line are usage errors (exit 2) naming the option, not tracebacks."""
+def test_bad_numbers_are_usage_errors(args: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that non-finite or negative numbers on the command line are usage errors (exit 2) naming the option, not tracebacks, and nothing is written."""
+    inst = str(DOMAINS / "tiny" / "one-solo.yaml")
     with pytest.raises(SystemExit) as exc:
-        main(args)
+        main([a.format(inst=inst, tmp=tmp_path) for a in args])
     assert exc.value.code == 2
     assert capsys.readouterr().err.strip().splitlines()[-1] == f"mocct-smt: error: {message}"
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_generate_header_reproduces_the_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Tests that the command quoted in a generated file's first line writes the same instance again."""
+    """Tests that the command quoted in a generated file's first line (shell-split) writes the same instance again, with every option and inexact decimals."""
+    import shlex
+
     first = tmp_path / "a.yaml"
-    assert main(["generate", "--objects", "3", "--seed", "1", "--tags", "pink,yellow", "--side", "200", "-o", str(first)]) == 0
+    opts = [
+        "--objects", "4", "--robots", "4", "--seed", "7", "--side", "123.4567", "--goals", "2",
+        "--goal-at", "random", "--solo-capacity", "1.0000001", "--pair-capacity", "4",
+        "--tail-length", "1234567", "--mode", "pair-only", "--combine", "sum", "--tags", "pink,yellow",
+        "--goal", "forall o. pink(o) -> at(o, G1)",
+    ]
+    assert main(["generate", *opts, "-o", str(first)]) == 0
     header = first.read_text().splitlines()[0]
-    argv = header.removeprefix("# mocct-smt ").split(" (paper Section")[0].split()
-    assert "--tags" in argv and "--side" in argv
+    argv = shlex.split(header.removeprefix("# mocct-smt ").split(" (paper Section")[0])
     second = tmp_path / "b.yaml"
     assert main([*argv, "-o", str(second)]) == 0
     assert second.read_text() == first.read_text()
@@ -192,6 +203,36 @@ def test_plot_names_the_invalid_plan_file(tmp_path: Path, capsys: pytest.Capture
     assert code == 1
     assert err.strip() == f"mocct-smt: {plan}: invalid plan: step 1, unit r2: unknown robot 'r2'"
     assert not (tmp_path / "f.png").exists()
+
+
+def test_existing_file_keeps_its_mode(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that overwriting a private plan keeps it private, as open() would."""
+    plan = tmp_path / "plan.json"
+    plan.write_text("{}")
+    plan.chmod(0o600)
+    assert main(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--engine", "exact", "-o", str(plan)]) == 0
+    assert plan.stat().st_mode & 0o777 == 0o600
+
+
+def test_export_pddl_writes_both_files_or_neither(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that when problem.pddl cannot be written, domain.pddl is not written either (one line, exit 1)."""
+    (tmp_path / "problem.pddl").mkdir()
+    code, _, err = run(["export-pddl", str(DOMAINS / "tiny" / "two-solos-sum.yaml"), "-o", str(tmp_path)], capsys)
+    assert code == 1
+    assert err.strip() == f"mocct-smt: {tmp_path}/problem.pddl: cannot write the file (Is a directory)"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["problem.pddl"]
+
+
+def test_verify_against_unknown_engine_writes_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that verify --against with a misspelt engine is a usage error before -o writes anything."""
+    plan = tmp_path / "plan.json"
+    assert main(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--engine", "exact", "-o", str(plan)]) == 0
+    capsys.readouterr()
+    out = tmp_path / "out.json"
+    code, _, err = run(["verify", str(DOMAINS / "tiny" / "one-solo.yaml"), str(plan), "--against", "SMT", "-o", str(out)], capsys)
+    assert code == 2
+    assert "unknown engine 'SMT'; did you mean 'smt'?" in err
+    assert not out.exists()
 
 
 def test_misspelt_engine_gets_a_suggestion(capsys: pytest.CaptureFixture[str]) -> None:

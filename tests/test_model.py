@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -170,3 +171,23 @@ def test_shipped_domains_load(path) -> None:
     """Tests that every instance shipped in domains/ loads."""
     inst = load_instance(path)
     assert inst.n_objects >= 1
+
+
+def test_json_with_tabs_and_its_duplicate_keys(tmp_path: Path) -> None:
+    """Tests that a tab-indented JSON instance (which YAML refuses) loads as JSON, and that a key given twice there is refused too."""
+    body = '{\n\t"goals": [{"id": "G1", "at": [0, 0]}],\n\t"robots": [{"id": "r1", "at": "G1"}],\n\t"objects": [{"id": "o1", "at": [10, 0]}],\n\t"goal": "forall o. at(o, G1)"%s\n}\n'
+    good = tmp_path / "tabs.json"
+    good.write_text(body % "")
+    assert load_instance(good).n_sites == 2
+    bad = tmp_path / "dup.json"
+    bad.write_text(body % ',\n\t"goal": "num(G1) == 1"')
+    with pytest.raises(InstanceError, match="goal: given twice"):
+        load_instance(bad)
+
+
+def test_recursive_alias_is_one_error(tmp_path: Path) -> None:
+    """Tests that a YAML alias that contains itself is a one-line error, not a RecursionError."""
+    path = tmp_path / "rec.yaml"
+    path.write_text("objects: &a [*a]\n")
+    with pytest.raises(InstanceError, match="malformed YAML: an alias refers to itself"):
+        load_instance(path)

@@ -46,7 +46,7 @@ def engine_names() -> list[str]:
 def _did_you_mean(name: str) -> str:
     import difflib
 
-    close = difflib.get_close_matches(name, engine_names(), n=1, cutoff=0.6)
+    close = difflib.get_close_matches(name.lower(), engine_names(), n=1, cutoff=0.6)
     return f"; did you mean '{close[0]}'?" if close else ""
 
 

@@ -148,9 +148,10 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         return SolveResult(Status.INFEASIBLE, None, None, None, engine, inst.horizon, stats)
     if res.plan is None or res.status not in (PS.SOLVED_OPTIMALLY, PS.SOLVED_SATISFICING):
         log = " ".join(m.message for m in res.log_messages or [])
-        if res.status is PS.INTERNAL_ERROR and remaining is not None and "time limit" in log.lower():
-            # the planner's own search limit (set above): SymK exits with code
-            # 23, which UP reports as an internal error
+        stopped_by_limit = "time limit has been reached" in log.lower() or "search exit code: 23" in log
+        if res.status is PS.INTERNAL_ERROR and remaining is not None and stopped_by_limit:
+            # the planner's own search limit (set above): SymK says so and
+            # exits with code 23, which UP reports as an internal error
             stats["planner_status"] = "TIMEOUT (the planner's own search limit)"
             return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
         if res.status in (PS.INTERNAL_ERROR, PS.UNSUPPORTED_PROBLEM):

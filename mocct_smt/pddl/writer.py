@@ -100,14 +100,13 @@ def export_pddl(
     domain, problem = pddl_texts(task)
     out = Path(out_dir)
     from ..errors import OutputError
-    from ..io import write_atomic
+    from ..io import write_atomic_many
 
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise OutputError(f"{out_dir}: cannot make the directory ({exc.strerror or exc.__class__.__name__})") from None
     paths = (out / "domain.pddl", out / "problem.pddl")
-
-    write_atomic(paths[0], domain)
-    write_atomic(paths[1], problem)
+    # both staged before either is replaced: never a new domain with an old problem
+    write_atomic_many([(paths[0], domain), (paths[1], problem)])
     return paths
