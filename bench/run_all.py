@@ -8,6 +8,8 @@ and figure under bench/results/ from scratch):
   registered engine (about 15 minutes);
 - ``figure5``: bench/figure5.py — issue 4's Figure 5 (exact, basic, ons,
   astar; about 10 minutes);
+- ``ons``: bench/ons_choices.py — the merge rule and heuristic count inside
+  ons against astar's optimum (about 5 minutes);
 - ``smt``: bench/smt_vs_exact.py — smt against exact, Section 6.1 setting;
 - ``pddl``: bench/pddl_vs_optimal.py — SymK against the project's optimal engines.
 
@@ -27,6 +29,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import figure5  # noqa: E402
+import ons_choices  # noqa: E402
 import paper  # noqa: E402
 import pddl_vs_optimal  # noqa: E402
 import smt_vs_exact  # noqa: E402
@@ -58,6 +61,7 @@ BENCHMARKS: dict[str, tuple[Callable[[list[str]], int], list[str]]] = {
             "4",
         ],
     ),
+    "ons": (ons_choices.main, []),
     "smt": (
         smt_vs_exact.main,
         [
