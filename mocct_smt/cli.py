@@ -31,27 +31,33 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_USAGE)
 
 
-def _horizon(value: str) -> int | str:
-    if value == "auto":
-        return value
+def _whole(value: str, least: int, expected: str) -> int:
     try:
-        h = int(value)
+        k = int(value)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be 'auto' or a positive integer, got {value!r}") from None
-    if h < 1:
-        raise argparse.ArgumentTypeError(f"must be 'auto' or a positive integer, got {value!r}")
-    return h
+        raise argparse.ArgumentTypeError(f"must be {expected}, got {value!r}") from None
+    if k < least:
+        raise argparse.ArgumentTypeError(f"must be {expected}, got {value!r}")
+    return k
 
 
-def _number(value: str, *, positive: bool) -> float:
+def _horizon(value: str) -> int | str:
+    return value if value == "auto" else _whole(value, 1, "'auto' or a positive integer")
+
+
+def _nonnegative_int(value: str) -> int:
+    return _whole(value, 0, "a whole number >= 0")
+
+
+def _number(value: str, *, positive: bool, what: str = "number") -> float:
     import math
 
     try:
         x = float(value)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a number, got {value!r}") from None
+        raise argparse.ArgumentTypeError(f"must be a {what}, got {value!r}") from None
     if not math.isfinite(x) or x < 0 or (positive and x == 0):
-        raise argparse.ArgumentTypeError(f"must be a finite number {'> 0' if positive else '>= 0'}, got {value!r}")
+        raise argparse.ArgumentTypeError(f"must be a finite {what} {'> 0' if positive else '>= 0'}, got {value!r}")
     return x
 
 
@@ -63,26 +69,9 @@ def _nonnegative_number(value: str) -> float:
     return _number(value, positive=False)
 
 
-def _nonnegative_int(value: str) -> int:
-    try:
-        k = int(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {value!r}") from None
-    if k < 0:
-        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {value!r}")
-    return k
-
-
 def _positive_float(value: str) -> float:
-    import math
-
-    try:
-        x = float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a number of seconds, got {value!r}") from None
-    if not (x > 0 and math.isfinite(x)):
-        raise argparse.ArgumentTypeError(f"must be a finite number of seconds > 0, got {value!r}")
-    return x
+    """Seconds (``--time-limit``)."""
+    return _number(value, positive=True, what="number of seconds")
 
 
 def _load(args: argparse.Namespace) -> Any:
