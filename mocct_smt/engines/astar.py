@@ -121,16 +121,15 @@ move, or the goal is false and no bundle can move at all, no plan exists.
 from __future__ import annotations
 
 import math
-import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..goals import Node, Op, ground
 from ..model import Combine, Instance, Mode
 from ..plan import SolveResult
-from ..steps import State, Step, successors
+from ..steps import State
 from .base import EngineOptions
-from .search import SearchLimits, best_first, canonical_key
+from .search import SearchLimits, best_first, canonical_key, full_successors
 
 __all__ = [
     "SiteRequirements",
@@ -557,15 +556,9 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
         (with the smallest open ``f`` as lower bound).
     """
     limits = limits or SearchLimits()
-    deadline = None if limits.time_limit is None else time.perf_counter() + limits.time_limit
-
-    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        for nxt, (cost, step) in successors(inst, state, deadline).items():
-            yield nxt, cost, step
-
     return best_first(
         inst,
-        succ,
+        full_successors(inst, limits.deadline()),
         astar_heuristic(inst),
         engine="astar",
         proves_optimality=True,

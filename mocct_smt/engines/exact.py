@@ -9,14 +9,10 @@ collapsed by the shared core's canonical key (:func:`.search.canonical_key`).
 
 from __future__ import annotations
 
-import time
-from collections.abc import Iterator
-
 from ..model import Instance
 from ..plan import SolveResult
-from ..steps import State, Step, successors
 from .base import EngineOptions
-from .search import SearchLimits, best_first, canonical_key
+from .search import SearchLimits, best_first, canonical_key, full_successors
 
 __all__ = ["run", "solve_exact"]
 
@@ -38,15 +34,9 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
     """
 
     limits = limits or SearchLimits()
-    deadline = None if limits.time_limit is None else time.perf_counter() + limits.time_limit
-
-    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        for nxt, (cost, step) in successors(inst, state, deadline).items():
-            yield nxt, cost, step
-
     return best_first(
         inst,
-        succ,
+        full_successors(inst, limits.deadline()),
         lambda s: 0.0,
         engine="exact",
         proves_optimality=True,

@@ -107,10 +107,16 @@ from ..steps import (
     apply_step,
     bundle_masses,
     pair_units,
-    successors,
 )
 from .base import EngineOptions
-from .search import DeadlineReached, SearchLimits, best_first, canonical_key
+from .search import (
+    DeadlineReached,
+    SearchLimits,
+    Successors,
+    best_first,
+    canonical_key,
+    full_successors,
+)
 
 __all__ = [
     "goal_named_sites",
@@ -513,16 +519,6 @@ def paper_successors(
     return succ
 
 
-def _full_successors(
-    inst: Instance, deadline: float | None
-) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
-    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        for nxt, (cost, step) in successors(inst, state, deadline).items():
-            yield nxt, cost, step
-
-    return succ
-
-
 def solve_paper(
     inst: Instance,
     *,
@@ -560,7 +556,7 @@ def solve_paper(
     h = paper_heuristic(inst, heuristic)
     key = canonical_key(inst)
     deadline = None if limits.time_limit is None else start + limits.time_limit
-    tiers: list[tuple[Callable[[State], Iterator[tuple[State, float, Step]]], bool]] = [
+    tiers: list[tuple[Successors, bool]] = [
         (
             paper_successors(
                 inst, largest_only=largest_only, all_dests=False, merge_sites=merge_sites, deadline=deadline
@@ -568,7 +564,7 @@ def solve_paper(
             False,
         ),
         (paper_successors(inst, largest_only=largest_only, all_dests=True, deadline=deadline), False),
-        (_full_successors(inst, deadline), True),
+        (full_successors(inst, deadline), True),
     ]
     totals: dict[str, Any] = {"expanded": 0, "generated": 0, "stored": 0}
     result: SolveResult | None = None

@@ -33,9 +33,9 @@ from typing import Any
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
-from ..steps import State, Step, initial_state, is_goal
+from ..steps import State, Step, initial_state, is_goal, successors
 
-__all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key"]
+__all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key", "full_successors"]
 
 Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
 Heuristic = Callable[[State], float]
@@ -95,6 +95,24 @@ class SearchLimits:
 
     time_limit: float | None = None
     max_expanded: int | None = None
+
+    def deadline(self) -> float | None:
+        """The :func:`time.perf_counter` instant of the time limit, counted from now."""
+        return None if self.time_limit is None else time.perf_counter() + self.time_limit
+
+
+def full_successors(inst: Instance, deadline: float | None = None) -> Successors:
+    """Every step of the step model (:func:`mocct_smt.steps.successors`) as a search successor function.
+
+    Past ``deadline`` the enumeration raises :class:`DeadlineReached`, which
+    :func:`best_first` turns into a stop at the time limit.
+    """
+
+    def succ(state: State) -> Iterable[tuple[State, float, Step]]:
+        for nxt, (cost, step) in successors(inst, state, deadline).items():
+            yield nxt, cost, step
+
+    return succ
 
 
 def best_first(
