@@ -43,9 +43,8 @@ def _hand_plan(numeric: bool) -> str:
 
 def test_fast_downward_run_by_hand_is_verified_and_mapped_back(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """Tests the external path: export-pddl, Fast Downward's own driver on the files, then verify maps its sas_plan back to an optimal step plan and writes it with -o."""
-    spec = importlib.util.find_spec("up_fast_downward")
-    if spec is None or not spec.submodule_search_locations:
-        pytest.skip("up-fast-downward is not installed")
+    spec = importlib.util.find_spec("up_fast_downward")  # a pinned dependency (make install)
+    assert spec is not None and spec.submodule_search_locations
     driver = Path(next(iter(spec.submodule_search_locations))) / "downward" / "fast-downward.py"
     assert main(["export-pddl", str(TINY), "-o", str(tmp_path)]) == 0
     subprocess.run(
