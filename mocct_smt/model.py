@@ -556,7 +556,17 @@ def load_instance(
             data["combine"] = Combine(combine).value
         if horizon is not None:
             overrides["horizon"] = horizon
-    inst = Instance.from_dict(data, source=source, lines=lines, name=p.stem)
+    try:
+        inst = Instance.from_dict(data, source=source, lines=lines, name=p.stem)
+    except InstanceError as exc:
+        given = [f"--mode {Mode(mode).value}"] if mode is not None else []
+        given += [f"--combine {Combine(combine).value}"] if combine is not None else []
+        if not given:
+            raise
+        # the rule may be broken by the override, not by the file: say so
+        raise InstanceError(
+            exc.source, exc.field, f"{exc.message} (with {' '.join(given)})", exc.line, exc.detail
+        ) from None
     return inst.with_overrides(**overrides) if overrides else inst
 
 

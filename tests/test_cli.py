@@ -240,3 +240,11 @@ def test_misspelt_engine_gets_a_suggestion(capsys: pytest.CaptureFixture[str]) -
     code, _, err = run(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--engine", "astr"], capsys)
     assert code == 2
     assert "unknown engine 'astr'; did you mean 'astar'?" in err
+
+
+def test_an_override_that_breaks_a_rule_is_named(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that when --mode makes the file break a rule, the one-line error says the override was given."""
+    code, _, err = run(["solve", str(DOMAINS / "tiny" / "one-solo.yaml"), "--mode", "pair-only"], capsys)
+    assert code == 1
+    assert err.strip().endswith("(robots pair in file order when 'pairs' is absent) (with --mode pair-only)")
+    assert len(err.strip().splitlines()) == 1
