@@ -162,14 +162,14 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     ``--numeric`` variant); the steps are then validated like any plan.
     """
     from .pddl import looks_like_pddl_plan
-    from .plan import load_plan, plan_from_json, plan_steps_to_ids, read_plan_text
+    from .plan import plan_from_json, plan_from_text, plan_steps_to_ids, read_plan_text
 
     text = read_plan_text(path)
     head = text.lstrip()
     if not head:
         raise PlanError(f"{path}: the plan file is empty")
     if head[0] in "{[":
-        return load_plan(path), "json"
+        return plan_from_text(text, path), "json"
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
         raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")

@@ -252,14 +252,18 @@ def read_plan_text(path: str | Path) -> str:
         raise PlanError(f"{path}: cannot read the file ({exc.__class__.__name__})") from None
 
 
-def load_plan(path: str | Path) -> PlanFile:
-    """Read a plan file; a malformed file raises :class:`PlanError`."""
-    text = read_plan_text(path)
+def plan_from_text(text: str, source: str = "<plan>") -> PlanFile:
+    """A JSON plan's text as a :class:`PlanFile`; malformed JSON raises :class:`PlanError`."""
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise PlanError(f"{path}:{exc.lineno}: malformed JSON: {exc.msg}") from None
-    return plan_from_json(doc, str(path))
+        raise PlanError(f"{source}:{exc.lineno}: malformed JSON: {exc.msg}") from None
+    return plan_from_json(doc, source)
+
+
+def load_plan(path: str | Path) -> PlanFile:
+    """Read a plan file; a malformed file raises :class:`PlanError`."""
+    return plan_from_text(read_plan_text(path), str(path))
 
 
 def ops_from_ids(inst: Instance, steps: Sequence[Sequence[PlanOp]]) -> tuple[Step, ...]:

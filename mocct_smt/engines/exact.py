@@ -32,7 +32,6 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
     SolveResult
         ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``.
     """
-
     limits = limits or SearchLimits()
     return best_first(
         inst,

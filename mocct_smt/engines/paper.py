@@ -116,6 +116,7 @@ from .search import (
     best_first,
     canonical_key,
     full_successors,
+    robot_classes,
 )
 
 __all__ = [
@@ -315,8 +316,7 @@ def paper_successors(
         named = goal_named_sites(inst) | frozenset(inst.goal_sites)
         dest_sites = tuple(s for s in inst.bundle_sites if s in named)
     key = canonical_key(inst)
-    classes: dict[tuple[float, float], int] = {}
-    robot_class = [classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots]
+    robot_class = robot_classes(inst)
     combine_max = inst.combine is Combine.MAX
     costs = inst.costs
     solo_caps = [r.solo_capacity for r in inst.robots]
@@ -555,7 +555,7 @@ def solve_paper(
     start = time.perf_counter()
     h = paper_heuristic(inst, heuristic)
     key = canonical_key(inst)
-    deadline = None if limits.time_limit is None else start + limits.time_limit
+    deadline = limits.deadline()
     tiers: list[tuple[Successors, bool]] = [
         (
             paper_successors(

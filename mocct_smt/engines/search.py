@@ -35,12 +35,18 @@ from ..model import Instance
 from ..plan import SolveResult, Status
 from ..steps import State, Step, initial_state, is_goal, successors
 
-__all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key", "full_successors"]
+__all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key", "full_successors", "robot_classes"]
 
 Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
 Heuristic = Callable[[State], float]
 KeyFn = Callable[[State], Hashable]
 INF = float("inf")
+
+
+def robot_classes(inst: Instance) -> tuple[int, ...]:
+    """Each robot's class: robots of one class (same tail length and solo capacity) are interchangeable."""
+    classes: dict[tuple[float, float], int] = {}
+    return tuple(classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots)
 
 
 def canonical_key(inst: Instance) -> KeyFn:
@@ -63,11 +69,8 @@ def canonical_key(inst: Instance) -> KeyFn:
         ``key(state)``, hashable; equal keys mean states equivalent under a
         class-preserving permutation of the robots.
     """
-    classes: dict[tuple[float, float], int] = {}
-    cls = tuple(
-        classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots
-    )
-    if len(classes) == inst.n_robots:
+    cls = robot_classes(inst)
+    if len(set(cls)) == inst.n_robots:
         return lambda s: s
     m = inst.n_robots
 
