@@ -116,7 +116,6 @@ from .search import (
     best_first,
     canonical_key,
     full_successors,
-    robot_classes,
 )
 
 __all__ = [
@@ -133,6 +132,9 @@ INF = math.inf
 #: How many merge destinations a motion has besides the goal sites (see the
 #: module docstring, "Destinations").
 MERGE_SITES = 2
+
+#: About how many steps one expansion builds (see the module docstring).
+STEP_BUDGET = 2000
 
 
 class _Motion(NamedTuple):
@@ -230,23 +232,6 @@ def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int
     return out
 
 
-def _matchings(units: list[tuple[int, int]]) -> Iterator[tuple[tuple[int, int], ...]]:
-    """Every set of robot-disjoint pair units (including the empty set)."""
-
-    def rec(i: int, used: int, chosen: list[tuple[int, int]]) -> Iterator[tuple[tuple[int, int], ...]]:
-        if i == len(units):
-            yield tuple(chosen)
-            return
-        yield from rec(i + 1, used, chosen)
-        r, q = units[i]
-        if not (used >> r & 1 or used >> q & 1):
-            chosen.append(units[i])
-            yield from rec(i + 1, used | 1 << r | 1 << q, chosen)
-            chosen.pop()
-
-    yield from rec(0, 0, [])
-
-
 def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
     """Hungarian assignment of rows to every column; None if it needs an infinite entry."""
     n_rows, n_cols = cost.shape
@@ -270,6 +255,20 @@ def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
     return pairs
 
 
+def _branching(budget: int, n_seeds: int, levels: int) -> int:
+    """Extensions per partial step so that about ``budget`` partial steps are built.
+
+    ``n_seeds`` single-unit steps, each extended to ``w`` others per level over
+    ``levels - 1`` more levels: ``n_seeds · w^(levels-1) ≈ budget``.
+    """
+    if levels <= 1 or n_seeds == 0:
+        return 1
+    ratio = budget / n_seeds
+    if ratio <= 1:
+        return 1
+    return max(1, int(ratio ** (1.0 / (levels - 1)) + 1e-9))
+
+
 def paper_successors(
     inst: Instance,
     *,
@@ -277,9 +276,9 @@ def paper_successors(
     all_dests: bool,
     merge_sites: int | None = MERGE_SITES,
     deadline: float | None = None,
-    collapse_settings: bool = True,
+    step_budget: int = STEP_BUDGET,
 ) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
-    """The successor function of Algorithm 1 (``largest_only`` for ONS).
+    """The successor function of Algorithm 1 (``largest_only`` for ONS), built unit by unit.
 
     Parameters
     ----------
@@ -296,223 +295,258 @@ def paper_successors(
         (``None``: every one; ``0``: no merges).
     deadline
         A :func:`time.perf_counter` instant; past it, ``succ`` raises
-        :class:`.search.DeadlineReached` (one expansion can enumerate
-        hundreds of thousands of steps).
-    collapse_settings
-        Enumerate robot settings that differ only by swapping interchangeable
-        solo robots once (the successors are the same up to the canonical
-        key; ``False`` is for the test that checks this).
+        :class:`.search.DeadlineReached`.
+    step_budget
+        About how many steps one expansion builds (see the module docstring,
+        "Building a step unit by unit"); at least every single-unit step.
 
     Returns
     -------
     Callable
         ``succ(state)`` yielding ``(next_state, step_cost, step)``, the
-        cheapest step to each canonical next state.
+        cheapest step built to each canonical next state.
     """
+    if step_budget < 1:
+        raise ValueError(f"step_budget must be a whole number >= 1, not {step_budget!r}")
     d = inst.dist
+    dist = np.array(d, dtype=float)
+    n_sites = inst.n_sites
     if all_dests:
         dest_sites = tuple(inst.bundle_sites)
     else:
         named = goal_named_sites(inst) | frozenset(inst.goal_sites)
         dest_sites = tuple(s for s in inst.bundle_sites if s in named)
     key = canonical_key(inst)
-    robot_class = robot_classes(inst)
     combine_max = inst.combine is Combine.MAX
     costs = inst.costs
-    solo_caps = [r.solo_capacity for r in inst.robots]
-    max_solo = max(solo_caps)
+    m = inst.n_robots
+    solo_caps = np.array([r.solo_capacity for r in inst.robots], dtype=float)
+    max_solo = float(solo_caps.max())
     dest_set = frozenset(dest_sites)
     unit_caps = [max_solo] if inst.mode.allows_solo else []
-    if inst.mode.allows_pairs and inst.n_robots >= 2:
+    if inst.mode.allows_pairs and m >= 2:
         unit_caps.append(inst.pair_capacity)
     max_unit = max(unit_caps, default=-INF)
+    # the scoring weight of a site: its distance to the nearest goal (the
+    # paper's heuristic, per site)
+    nearest = np.array([min(d[x][g] for g in inst.goal_sites) for x in range(n_sites)])
+    nearest = np.where(np.isfinite(nearest), nearest, 0.0)
 
     def succ(state: State) -> Iterator[tuple[State, float, Step]]:
         masses = bundle_masses(inst, state.obj_site)
         nonempty = sorted(masses)
         pos, partner = state.robot_pos, state.partner
-        # merges (Section 3.2: b_Xj(t+1) = b_Xi(t) ∪ b_Xj(t)): a bundle may
-        # also go onto a nearby non-empty site, if some unit can still move
-        # the merged bundle
         merge_cands = [] if all_dests else [y for y in nonempty if y not in dest_set]
 
         def dests(anchor: int, mass: float) -> list[int]:
             # the merge_sites nearest (to the anchor) bundles the merged mass
-            # still fits a unit: more multiply the motion combinations
-            # (every one: m = 4, n = 10 takes seconds per node)
+            # still fits a unit: more multiply the motions
             row = d[anchor]
             near = sorted(
                 (row[y], y) for y in merge_cands if y != anchor and masses[y] + mass <= max_unit
             )
             return [*dest_sites, *(y for _, y in near[:merge_sites])]
 
-        solo_motions: list[_Motion] = []
+        # motions (line 13-14): solo, then pair (one list per distinct reach)
+        motions: list[_Motion] = []
+        n_solo = 0
         if inst.mode.allows_solo:
             for x in nonempty:
                 if masses[x] > max_solo:
                     continue
                 for t in dests(x, masses[x]):
                     if t != x and d[x][t] < INF:
-                        solo_motions.append(_Motion((x,), x, t, masses[x]))
+                        motions.append(_Motion((x,), x, t, masses[x]))
+            n_solo = len(motions)
         units = pair_units(inst, state)
-        pair_motions: dict[float, list[_Motion]] = {}
-        for r, q in units:
-            reach = inst.reach(r, q)
-            if reach in pair_motions:
-                continue
-            ms: list[_Motion] = []
+        seen_pm: set[_Motion] = set()
+        for reach in sorted({inst.reach(r, q) for r, q in units}):
             for a in nonempty:
                 pres = _prefixes(inst, a, nonempty, masses, reach)
                 # ons: per destination, the largest prefix that can go there
-                # (one that holds the destination's bundle, or whose merge
-                # would exceed every capacity, cannot)
                 served: set[int] = set()
                 for S in reversed(pres) if largest_only else pres:
-                    m = sum(masses[s] for s in S)
-                    for t in dests(a, m):
+                    mass = sum(masses[s] for s in S)
+                    for t in dests(a, mass):
                         if t in S or d[a][t] == INF or t in served:
                             continue
                         if largest_only:
                             served.add(t)
-                        ms.append(_Motion(S, a, t, m))
-            pair_motions[reach] = ms
+                        mo = _Motion(S, a, t, mass)
+                        if mo not in seen_pm:
+                            seen_pm.add(mo)
+                            motions.append(mo)
+        n_mo = len(motions)
+        if n_mo == 0:
+            return
+        anchor = np.array([mo.anchor for mo in motions], dtype=int)
+        dest = np.array([mo.dest for mo in motions], dtype=int)
+        transfer = dist[anchor, dest]
+        src_mat = np.zeros((n_mo, n_sites), dtype=bool)
+        for j, mo in enumerate(motions):
+            src_mat[j, list(mo.sources)] = True
+        # the score of a motion: its change of the paper's per-site heuristic
+        empty = np.ones(n_sites, dtype=bool)
+        empty[nonempty] = False
+        dh = -(src_mat * nearest).sum(axis=1) + np.where(empty[dest], nearest[dest], 0.0)
+
+        # entries of the assignment (line 15): each unit's path length for
+        # each motion, inf where it cannot tow it
+        rpos = np.array(pos, dtype=int)
+        solo_len = np.full((m, n_mo), INF)
+        if n_solo:
+            sm = slice(0, n_solo)
+            split = np.array([costs.split if partner[r] != r else 0.0 for r in range(m)])
+            solo_len[:, sm] = dist[rpos][:, anchor[sm]] + transfer[sm] + costs.hook + split[:, None]
+            heavy = np.array([mo.mass for mo in motions[:n_solo]])[None, :] > solo_caps[:, None]
+            solo_len[:, sm] = np.where(heavy, INF, solo_len[:, sm])
+        n_units = len(units)
+        pair_len = np.full((n_units, n_mo), INF)
+        if n_units and n_mo > n_solo:
+            pm = slice(n_solo, n_mo)
+            pmo = motions[n_solo:]
+            g = np.array([inst.perimeter(mo.sources) for mo in pmo])
+            spread = np.array([max(d[mo.anchor][s] for s in mo.sources) for mo in pmo])
+            ur = np.array([u[0] for u in units], dtype=int)
+            uq = np.array([u[1] for u in units], dtype=int)
+            over = np.array([costs.dock if partner[r] != q else 0.0 for r, q in units])
+            base = g + transfer[pm]
+            lr = dist[rpos[ur]][:, anchor[pm]] + base + over[:, None]
+            lq = dist[rpos[uq]][:, anchor[pm]] + base + over[:, None]
+            ln = np.maximum(lr, lq) if combine_max else lr + lq
+            unit_reach = np.array([inst.reach(r, q) for r, q in units])
+            ln = np.where(spread[None, :] > unit_reach[:, None], INF, ln)  # a longer-tailed pair's motion
+            pair_len[:, pm] = ln
+        unit_robots = np.zeros((n_units, m), dtype=bool)
+        for i, (r, q) in enumerate(units):
+            unit_robots[i, r] = unit_robots[i, q] = True
 
         best: dict[Hashable, tuple[float, Step, State]] = {}
-        emitted = 0
+        built = 0
 
-        def solo_len(r: int, mo: _Motion) -> float:
-            if mo.mass > solo_caps[r]:
-                return INF
-            over = costs.hook + (costs.split if partner[r] != r else 0.0)
-            return d[pos[r]][mo.anchor] + d[mo.anchor][mo.dest] + over
+        def best_units(free: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            """Each motion's cheapest free unit and its length (solo robot index, or pair unit index)."""
+            sl = np.where(free[:, None], solo_len, INF)
+            who = sl.argmin(axis=0)
+            length = sl[who, np.arange(n_mo)]
+            if n_units:
+                ok = ~(unit_robots & ~free[None, :]).any(axis=1)
+                pl = np.where(ok[:, None], pair_len, INF)
+                pw = pl.argmin(axis=0)
+                plen = pl[pw, np.arange(n_mo)]
+                length = np.where(np.arange(n_mo) < n_solo, length, plen)
+                who = np.where(np.arange(n_mo) < n_solo, who, pw)
+            return who, length
 
-        def pair_len(r: int, q: int, mo: _Motion) -> float:
-            reach = inst.reach(r, q)
-            if any(d[mo.anchor][s] > reach for s in mo.sources):
-                return INF  # a motion of a longer-tailed pair
-            g = inst.perimeter(mo.sources)
-            over = costs.dock if partner[r] != q else 0.0
-            lr = d[pos[r]][mo.anchor] + g + d[mo.anchor][mo.dest] + over
-            lq = d[pos[q]][mo.anchor] + g + d[mo.anchor][mo.dest] + over
-            return max(lr, lq) if combine_max else lr + lq
-
-        def masks(mo: _Motion) -> tuple[int, int]:
-            src = 0
-            for x in mo.sources:
-                src |= 1 << x
-            return src, 1 << mo.dest
-
-        def compatible(chosen: list[_Motion], mo: _Motion) -> bool:
-            src, dst = masks(mo)
-            for c in chosen:
-                c_src, c_dst = masks(c)
-                if src & c_src or src & c_dst or dst & c_src:
-                    return False
-            return True
-
-        def combos(motions: list[_Motion], k: int) -> Iterator[list[int]]:
-            """Index lists of k motions with disjoint sources, no destination a source."""
-            mk = [masks(mo) for mo in motions]
-            chosen: list[int] = []
-
-            def rec(k: int, start: int, used_src: int, used_dst: int) -> Iterator[list[int]]:
-                if k == 0:
-                    yield list(chosen)
-                    return
-                for i in range(start, len(motions) - k + 1):
-                    src, dst = mk[i]
-                    if src & used_src or src & used_dst or dst & used_src:
-                        continue
-                    chosen.append(i)
-                    yield from rec(k - 1, i + 1, used_src | src, used_dst | dst)
-                    chosen.pop()
-
-            yield from rec(k, 0, 0, 0)
-
-        def emit(ops: list[Operation], lengths: list[float]) -> None:
-            # the matrix entries are the units' lengths, so combining them is
-            # step_cost(inst, state, step) without recomputing every path
-            nonlocal emitted
-            emitted += 1
-            if deadline is not None and emitted % 256 == 0 and time.perf_counter() > deadline:
+        def emit(chosen: list[tuple[int, int]]) -> None:
+            # the assignment of line 15 on the motions chosen: pair units to
+            # pair motions, then the robots left to the solo motions (a
+            # rectangular matrix: it also picks which solo robots act); the
+            # Hungarian method minimises the sum of the entries, as in the paper
+            nonlocal built
+            built += 1
+            if deadline is not None and built % 64 == 0 and time.perf_counter() > deadline:
                 raise DeadlineReached
+            solo_js = [j for j, _ in chosen if j < n_solo]
+            pair_js = [j for j, _ in chosen if j >= n_solo]
+            pair_us = [u for j, u in chosen if j >= n_solo]
+            ops: list[Operation] = []
+            lengths: list[float] = []
+            used = np.zeros(m, dtype=bool)
+            if pair_js:
+                sub = pair_len[np.ix_(pair_us, pair_js)]
+                pa = _assign(sub) if len(pair_js) > 1 else [(0, 0)]
+                assert pa is not None  # the greedy choice is a finite assignment
+                for i, j in pa:
+                    r, q = units[pair_us[i]]
+                    mo = motions[pair_js[j]]
+                    ops.append(Operation((r, q), mo.sources, mo.anchor, mo.dest))
+                    lengths.append(float(sub[i, j]))
+                    used[r] = used[q] = True
+            if solo_js:
+                rows = [r for r in range(m) if not used[r]]
+                sub = solo_len[np.ix_(rows, solo_js)]
+                sa = _assign(sub)
+                if sa is None:
+                    return
+                for i, j in sa:
+                    mo = motions[solo_js[j]]
+                    ops.append(Operation((rows[i],), mo.sources, mo.anchor, mo.dest))
+                    lengths.append(float(sub[i, j]))
             step = tuple(sorted(ops))
-            cost = (max(lengths) if combine_max else sum(lengths)) if lengths else 0.0
+            cost = max(lengths) if combine_max else sum(lengths)
             nxt = apply_step(inst, state, step)
             k = key(nxt)
             prev = best.get(k)
             if prev is None or cost < prev[0]:
                 best[k] = (cost, step, nxt)
 
-        solo_table = [[solo_len(r, mo) for mo in solo_motions] for r in range(inst.n_robots)]
-        # solo robots of one class at one place are interchangeable: settings
-        # equal up to swapping them give the same successors up to the
-        # canonical key, so each is enumerated once (docked robots keep their
-        # identity: which pair a leaving robot splits matters)
-        sig = [(robot_class[r], pos[r]) if partner[r] == r else (-1, r) for r in range(inst.n_robots)]
-        seen_settings: set[Hashable] = set()
-        for matching in _matchings(units):
-            in_pair = {r for u in matching for r in u}
-            # in robot order, not sorted: ties (equal rows, equal Hungarian
-            # costs) are broken by row order, so only settings whose robots
-            # match one for one, in order, give the same successors
-            setting = (
-                tuple((sig[r], sig[q]) for r, q in matching),
-                tuple(sig[r] for r in range(inst.n_robots) if r not in in_pair),
-            )
-            if collapse_settings and setting in seen_settings:
-                continue
-            seen_settings.add(setting)
-            solos = [r for r in range(inst.n_robots) if r not in in_pair] if inst.mode.allows_solo else []
-            p_lists = [pair_motions[inst.reach(r, q)] for r, q in matching]
-            # pair motions: every pair of the setting acts
-            if matching:
-                reach_all = p_lists[0]
-                same_reach = all(pl is reach_all for pl in p_lists)
-                pool = reach_all if same_reach else sorted({m for pl in p_lists for m in pl})
-                pair_choices = [[pool[i] for i in ix] for ix in combos(pool, len(matching))]
-            else:
-                pair_choices = [[]]
-            for pc in pair_choices:
-                if matching:
-                    pm = np.array([[pair_len(r, q, mo) for mo in pc] for r, q in matching])
-                    pa = _assign(pm)
-                    if pa is None:
-                        continue
-                    pair_ops = [
-                        Operation(matching[i], pc[j].sources, pc[j].anchor, pc[j].dest) for i, j in pa
-                    ]
-                    pair_lengths = [float(pm[i, j]) for i, j in pa]
+        free0 = np.ones(m, dtype=bool)
+        who0, len0 = best_units(free0)
+        seeds = [j for j in range(n_mo) if math.isfinite(len0[j])]
+        # line 12's settings become the order of the units' decisions: each
+        # step starts from one motion (every motion is a seed), and further
+        # units join one by one
+        seeds.sort(key=lambda j: (len0[j] + dh[j], j))
+        max_units = m if inst.mode.allows_solo else m // 2
+        width = _branching(step_budget, len(seeds), max_units)
+        for j in seeds:
+            emit([(j, int(who0[j]))])
+        if max_units <= 1:
+            yield from ((nxt, c, s) for c, s, nxt in best.values())
+            return
+
+        budget_left = 0
+
+        def extend(chosen: list[tuple[int, int]], free: np.ndarray, blocked: np.ndarray,
+                   used_src: np.ndarray, cur: float) -> None:
+            nonlocal budget_left
+            who, length = best_units(free)
+            ok = np.isfinite(length) & ~(src_mat & blocked[None, :]).any(axis=1) & ~used_src[dest]
+            if not ok.any():
+                return
+            new_cost = np.maximum(cur, length) if combine_max else cur + length
+            score = np.where(ok, new_cost - cur + dh, INF)
+            # only units that make the step better by the paper's own measure
+            # (g + h falls) join it
+            cand = np.flatnonzero(score < 0)
+            if cand.size == 0:
+                return
+            if cand.size > width:
+                cand = cand[np.argpartition(score[cand], width - 1)[:width]]
+            cand = cand[np.argsort(score[cand], kind="stable")]
+            for jj in cand:
+                if budget_left <= 0:
+                    return
+                j = int(jj)
+                u = int(who[j])
+                mo = motions[j]
+                nfree = free.copy()
+                if j < n_solo:
+                    nfree[u] = False
                 else:
-                    pair_ops, pair_lengths = [], []
-                free = [j for j, m in enumerate(solo_motions) if compatible(pc, m)]
-                free_motions = [solo_motions[j] for j in free]
-                # each solo robot's length for each motion, once per setting
-                lengths = [[solo_table[r][j] for j in free] for r in solos]
-                # robots with equal rows (same place, same partner state and
-                # capacity) are interchangeable: the first k rows are optimal
-                same_rows = all(row == lengths[0] for row in lengths)
-                if pair_ops:
-                    emit(pair_ops, pair_lengths)
-                for k in range(1, len(solos) + 1):
-                    for ix in combos(free_motions, k):
-                        sm = np.array([[row[j] for j in ix] for row in lengths])
-                        if same_rows:
-                            sa = [(i, i) for i in range(k)]
-                            if not all(math.isfinite(sm[0, j]) for j in range(k)):
-                                continue
-                        else:
-                            found = _assign(sm)
-                            if found is None:
-                                continue
-                            sa = found
-                        ops = pair_ops.copy()
-                        lens = pair_lengths.copy()
-                        for i, j in sa:
-                            mo = free_motions[ix[j]]
-                            ops.append(Operation((solos[i],), mo.sources, mo.anchor, mo.dest))
-                            lens.append(float(sm[i, j]))
-                        emit(ops, lens)
+                    nfree[units[u][0]] = nfree[units[u][1]] = False
+                nchosen = [*chosen, (j, u)]
+                budget_left -= 1
+                emit(nchosen)
+                nblocked = blocked | src_mat[j]
+                nblocked[mo.dest] = True
+                nsrc = used_src | src_mat[j]
+                extend(nchosen, nfree, nblocked, nsrc, float(new_cost[j]))
+
+        # each seed's share of the budget, enough for one whole chain
+        share = max(max_units - 1, (step_budget - len(seeds)) // max(1, len(seeds)))
+        for j in seeds:
+            budget_left = share
+            u = int(who0[j])
+            free = free0.copy()
+            if j < n_solo:
+                free[u] = False
+            else:
+                free[units[u][0]] = free[units[u][1]] = False
+            blocked = src_mat[j].copy()
+            blocked[motions[j].dest] = True
+            extend([(j, u)], free, blocked, src_mat[j].copy(), float(len0[j]))
         for cost, step, nxt in best.values():
             yield nxt, cost, step
 
@@ -526,6 +560,8 @@ def solve_paper(
     limits: SearchLimits | None = None,
     heuristic: str = "sites",
     merge_sites: int | None = MERGE_SITES,
+    step_budget: int = STEP_BUDGET,
+    start: State | None = None,
 ) -> SolveResult:
     """Run ``basic`` (``largest_only=False``) or ``ons`` (``largest_only=True``).
 
@@ -541,6 +577,11 @@ def solve_paper(
         How :func:`paper_heuristic` counts: ``"sites"`` or ``"objects"``.
     merge_sites
         Merge destinations per motion (see :func:`paper_successors`).
+    step_budget
+        About how many steps one expansion builds (see :func:`paper_successors`).
+    start
+        Plan from this state instead of the initial one (``lns`` re-plans
+        the rest of a plan from one of its states).
 
     Returns
     -------
@@ -551,19 +592,31 @@ def solve_paper(
     engine = "ons" if largest_only else "basic"
     if merge_sites is not None and (isinstance(merge_sites, bool) or not isinstance(merge_sites, int) or merge_sites < 0):
         raise ValueError(f"merge_sites must be a whole number >= 0 or None (every site), not {merge_sites!r}")
+    if isinstance(step_budget, bool) or not isinstance(step_budget, int) or step_budget < 1:
+        raise ValueError(f"step_budget must be a whole number >= 1, not {step_budget!r}")
     limits = limits or SearchLimits()
-    start = time.perf_counter()
+    t0 = time.perf_counter()
     h = paper_heuristic(inst, heuristic)
     key = canonical_key(inst)
     deadline = limits.deadline()
     tiers: list[tuple[Successors, bool]] = [
         (
             paper_successors(
-                inst, largest_only=largest_only, all_dests=False, merge_sites=merge_sites, deadline=deadline
+                inst,
+                largest_only=largest_only,
+                all_dests=False,
+                merge_sites=merge_sites,
+                deadline=deadline,
+                step_budget=step_budget,
             ),
             False,
         ),
-        (paper_successors(inst, largest_only=largest_only, all_dests=True, deadline=deadline), False),
+        (
+            paper_successors(
+                inst, largest_only=largest_only, all_dests=True, deadline=deadline, step_budget=step_budget
+            ),
+            False,
+        ),
         (full_successors(inst, deadline), True),
     ]
     totals: dict[str, Any] = {"expanded": 0, "generated": 0, "stored": 0}
@@ -571,7 +624,7 @@ def solve_paper(
     for tier, (succ, complete) in enumerate(tiers, start=1):
         remaining = None
         if limits.time_limit is not None:
-            remaining = limits.time_limit - (time.perf_counter() - start)
+            remaining = limits.time_limit - (time.perf_counter() - t0)
             if remaining <= 0:
                 break
         max_exp = None
@@ -588,6 +641,7 @@ def solve_paper(
             limits=SearchLimits(remaining, max_exp),
             key=key,
             complete=complete,
+            start=start,
         )
         for k in ("expanded", "generated", "stored"):
             totals[k] += int(result.stats.get(k, 0))
@@ -596,14 +650,14 @@ def solve_paper(
             totals["stopped"] = result.stats["stopped"]
         if result.status is not Status.UNKNOWN or "stopped" in result.stats:
             break
-    totals["time_s"] = round(time.perf_counter() - start, 6)
+    totals["time_s"] = round(time.perf_counter() - t0, 6)
     if result is None:
         return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, totals)
     return SolveResult(result.status, result.steps, result.cost, None, engine, inst.horizon, totals)
 
 
 def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
-    unknown = sorted(set(opts.extra) - {"heuristic", "merge_sites"})
+    unknown = sorted(set(opts.extra) - {"heuristic", "merge_sites", "step_budget"})
     if unknown:
         raise ValueError(f"unknown option(s) of the paper engines: {', '.join(unknown)}")
     return solve_paper(
@@ -612,6 +666,7 @@ def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveRes
         limits=SearchLimits(opts.time_limit, opts.max_expanded),
         heuristic=str(opts.extra.get("heuristic", "sites")),
         merge_sites=opts.extra.get("merge_sites", MERGE_SITES),
+        step_budget=opts.extra.get("step_budget", STEP_BUDGET),
     )
 
 

@@ -130,6 +130,9 @@ def best_first(
     key: KeyFn | None = None,
     complete: bool = True,
     steps_needed: Callable[[State], int] | None = None,
+    start: State | None = None,
+    goal: Callable[[State], bool] | None = None,
+    upper_bound: float | None = None,
 ) -> SolveResult:
     """Run best-first search on ``f = g + h`` within the instance's horizon.
 
@@ -163,6 +166,16 @@ def best_first(
         A lower bound on the number of steps any plan from a state still
         takes; nodes that cannot reach the goal within the horizon are
         dropped (sound for every engine).
+    start
+        Search from this state instead of the instance's initial state (the
+        plan returned starts there; the horizon counts from it).
+    goal
+        The goal test instead of the instance's goal formula.
+    upper_bound
+        The cost of a plan known from elsewhere (an incumbent): nodes with
+        ``f >= upper_bound`` are pruned, so with an admissible heuristic only
+        strictly cheaper plans are searched for. An exhausted open list then
+        proves nothing about the instance (``unknown``, not ``infeasible``).
 
     Returns
     -------
@@ -197,14 +210,18 @@ def best_first(
             node = parents[node]
         return tuple(reversed(out))
 
-    s0 = initial_state(inst)
+    goal_test: Callable[[State], bool] = goal if goal is not None else (lambda s: is_goal(inst, s))
+    bound = INF if upper_bound is None else upper_bound
+    if upper_bound is not None:
+        complete = False
+    s0 = initial_state(inst) if start is None else start
     root = new_node(s0, -1, None, 0, 0.0)
     h0 = heuristic(s0)
-    alive = h0 < INF and (steps_needed is None or steps_needed(s0) <= horizon)
-    heap: list[tuple[float, int, int, int]] = [(h0, 0, 0, root)] if alive or is_goal(inst, s0) else []
+    alive = h0 < min(INF, bound) and (steps_needed is None or steps_needed(s0) <= horizon)
+    heap: list[tuple[float, int, int, int]] = [(h0, 0, 0, root)] if alive or goal_test(s0) else []
     best_t: dict[Hashable, int] = {}
     best_g: dict[tuple[Hashable, int], float] = {(keyf(s0), 0): 0.0}
-    incumbent: tuple[float, int] | None = (0.0, root) if is_goal(inst, s0) else None
+    incumbent: tuple[float, int] | None = (0.0, root) if goal_test(s0) else None
     expanded = generated = 0
     stopped: str | None = None
     counter = 1
@@ -233,7 +250,7 @@ def best_first(
             if prev_t is not None and prev_t <= t:
                 continue
             best_t[k] = t
-            if is_goal(inst, s):
+            if goal_test(s):
                 status = Status.OPTIMAL if proves_optimality else Status.FEASIBLE
                 return SolveResult(
                     status, plan_of(node), g, g if proves_optimality else None, engine, horizon, stats()
@@ -268,13 +285,13 @@ def best_first(
                 if pt is not None and pt <= t + 1:
                     continue
                 h2 = heuristic(nxt)
-                if h2 == INF:
+                if h2 == INF or g2 + h2 >= bound:
                     continue
                 if steps_needed is not None and t + 1 + steps_needed(nxt) > horizon:
                     continue
                 best_g[bkey] = g2
                 child = new_node(nxt, node, step, t + 1, g2)
-                if (incumbent is None or g2 < incumbent[0]) and is_goal(inst, nxt):
+                if (incumbent is None or g2 < incumbent[0]) and goal_test(nxt):
                     incumbent = (g2, child)
                 counter += 1
                 heapq.heappush(heap, (g2 + h2, t + 1, counter, child))

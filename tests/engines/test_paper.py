@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import math
-
 import pytest
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
 from mocct_smt.engines.paper import _prefixes, goal_named_sites, paper_heuristic, paper_successors
 from mocct_smt.generate import generate_instance
-from mocct_smt.steps import bundle_masses, initial_state, step_cost, successors
+from mocct_smt.steps import apply_step, bundle_masses, initial_state, step_cost, successors
 
 from ..conftest import DOMAINS
 
@@ -232,9 +230,9 @@ def test_ons_near_optimal_on_figure5_setting(n: int) -> None:
 
 
 def test_time_limit_stops_inside_one_huge_expansion() -> None:
-    """Tests that --time-limit ends ons even while one expansion enumerates for much longer (every merge site, m = 4: about 30 s per node), honestly reported."""
-    inst = Instance.from_dict(generate_instance(10, 4, seed=0))
-    result = solve(inst, "ons", time_limit=0.5, merge_sites=None)
+    """Tests that --time-limit ends ons even while one expansion builds for much longer (50 objects, 10 robots, every merge site, a budget of a million steps per expansion), honestly reported."""
+    inst = Instance.from_dict(generate_instance(50, 10, seed=0))
+    result = solve(inst, "ons", time_limit=0.5, merge_sites=None, step_budget=10**6)
     assert result.status is Status.UNKNOWN and result.steps is None
     assert result.stats["stopped"] == "time limit"
     assert result.stats["time_s"] < 5.0
@@ -275,31 +273,42 @@ def _mixed_team(seed: int) -> dict:  # type: ignore[type-arg]
 
 
 @pytest.mark.parametrize("seed", range(24))
-def test_collapsed_robot_settings_lose_no_successor(seed: int) -> None:
-    """Tests that enumerating settings once per swap of interchangeable solo robots yields the same successors (canonical key and cost) as enumerating them all, along random walks: mixed robot classes on one site, grid ties, overheads, docked pairs (seeds 4, 17, 38, 54 of the review's generator broke a sorted setting key)."""
+def test_steps_built_unit_by_unit_are_steps_of_the_model(seed: int) -> None:
+    """Tests that every step ons/basic build unit by unit is a step of the full model at the model's cost, along random walks: mixed robot classes on one site, grid ties, overheads, docked pairs, both combines."""
     import random
-
-    from mocct_smt.engines.search import canonical_key
 
     rng = random.Random(seed + 1000)
     inst = Instance.from_dict(_mixed_team(seed))
-    key = canonical_key(inst)
     s = initial_state(inst)
     for _ in range(3):
-        got: dict[object, float] = {}
-        want: dict[object, float] = {}
-        for collapse, out in ((True, got), (False, want)):
-            succ = paper_successors(inst, largest_only=seed % 2 == 0, all_dests=False, collapse_settings=collapse)
+        full = successors(inst, s)
+        for all_dests in (False, True):
+            succ = paper_successors(inst, largest_only=seed % 2 == 0, all_dests=all_dests)
+            n = 0
             for nxt, cost, step in succ(s):
+                n += 1
+                assert nxt in full
                 assert cost == pytest.approx(step_cost(inst, s, step))
-                out[key(nxt)] = min(cost, out.get(key(nxt), math.inf))
-        assert got.keys() == want.keys()
-        for k, c in want.items():
-            assert got[k] == pytest.approx(c)
-        nexts = sorted(successors(inst, s))
+                assert cost >= full[nxt][0] - 1e-9
+            # every single-unit motion is a step of its own (the seeds)
+            assert n > 0 or not full
+        nexts = sorted(full)
         if not nexts:
             break
         s = rng.choice(nexts)  # a random next state of the full model
+
+
+def test_steps_use_many_robots_at_once() -> None:
+    """Tests that with 10 robots at the goal and 50 objects, one expansion builds steps where every robot acts (five pairs), never the joint product, and its cheapest step to each state is the model's."""
+    inst = Instance.from_dict(generate_instance(50, 10, seed=2))
+    s = initial_state(inst)
+    out = list(paper_successors(inst, largest_only=True, all_dests=False)(s))
+    assert 0 < len(out) <= 4000
+    most = max(sum(len(op.robots) for op in step) for _, _, step in out)
+    assert most == 10
+    for nxt, cost, step in out:
+        assert cost == pytest.approx(step_cost(inst, s, step))
+        assert apply_step(inst, s, step) == nxt
 
 
 def test_assignment_without_an_all_finite_matching_is_dropped_not_a_crash() -> None:
