@@ -361,7 +361,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
-    s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
+    s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|lns|pddl:PLANNER (default exact)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")

@@ -1,7 +1,7 @@
 """The engine registry: every way mocct-smt solves an instance.
 
 Engines are looked up by name (``exact``, ``smt``, ``astar``, ``basic``,
-``ons``, ``pddl:PLANNER``). Each entry imports its module on first use, so an
+``ons``, ``lns``, ``pddl:PLANNER``). Each entry imports its module on first use, so an
 engine whose optional dependencies are missing fails only when asked for,
 with a clear :class:`~mocct_smt.errors.EngineUnavailableError`.
 """
@@ -28,6 +28,7 @@ ENGINES: dict[str, str] = {
     "astar": "mocct_smt.engines.astar:run",
     "basic": "mocct_smt.engines.paper:run_basic",
     "ons": "mocct_smt.engines.paper:run_ons",
+    "lns": "mocct_smt.engines.lns:run",
     "pddl:symk-opt": "mocct_smt.engines.pddl:run_symk_opt",
     "pddl:fast-downward": "mocct_smt.engines.pddl:run_fast_downward",
     "pddl:fast-downward-opt": "mocct_smt.engines.pddl:run_fast_downward_opt",

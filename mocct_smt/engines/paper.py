@@ -562,6 +562,7 @@ def solve_paper(
     merge_sites: int | None = MERGE_SITES,
     step_budget: int = STEP_BUDGET,
     start: State | None = None,
+    weight: float = 1.0,
 ) -> SolveResult:
     """Run ``basic`` (``largest_only=False``) or ``ons`` (``largest_only=True``).
 
@@ -582,6 +583,9 @@ def solve_paper(
     start
         Plan from this state instead of the initial one (``lns`` re-plans
         the rest of a plan from one of its states).
+    weight
+        Search on ``g + weight · h`` (``lns`` varies it: below 1 the search
+        trades expansions for cheaper plans).
 
     Returns
     -------
@@ -597,6 +601,14 @@ def solve_paper(
     limits = limits or SearchLimits()
     t0 = time.perf_counter()
     h = paper_heuristic(inst, heuristic)
+    if weight != 1.0:
+        if not (weight > 0 and math.isfinite(weight)):
+            raise ValueError(f"weight must be a positive number, not {weight!r}")
+        h_paper = h
+
+        def h(s: State) -> float:
+            return weight * h_paper(s)
+
     key = canonical_key(inst)
     deadline = limits.deadline()
     tiers: list[tuple[Successors, bool]] = [
