@@ -42,14 +42,17 @@ Neighbourhoods (destroy) and repairs
       balance the steps better); with at most three robots, also
       ``astar`` from that state (the full step model with the admissible
       heuristic of :mod:`.astar`, pruned at the current tail's cost): an
-      optimal repair of the tail, and, from step 0, of the whole plan.
+      optimal repair of the tail. With at most three robots the first
+      neighbourhood is the whole plan (step 0); an astar run from there
+      that ends within its limit proves the plan it leaves optimal, and
+      ``lns`` stops with ``optimal``.
 
     Each neighbourhood kind is drawn with a probability proportional to its
     score, which grows with its improvements (ALNS's adaptive weights).
 
 Result
     ``feasible`` with the best plan (``optimal`` if its cost meets the lower
-    bound), and as lower bound the root value of ``astar``'s admissible
+    bound or astar proved it), and as lower bound the root value of ``astar``'s admissible
     heuristic (:func:`.astar.astar_heuristic`), so that the gap is visible.
 
 Time limit
@@ -386,7 +389,11 @@ def solve_lns(
     h_astar = astar_heuristic(inst)
     lower = h_astar(initial_state(inst))
     first = solve_paper(inst, largest_only=True, limits=SearchLimits(max(limit / 2, 0.01)))
-    stats: dict[str, Any] = {"start_cost": first.cost, "start_stats": first.stats, "lower_bound_kind": "astar root heuristic"}
+    stats: dict[str, Any] = {
+        "start_cost": first.cost,
+        "start_stats": first.stats,
+        "lower_bound_kind": "astar root heuristic",
+    }
     if first.steps is None:
         stats["time_s"] = round(time.perf_counter() - t0, 6)
         stats["history"] = []
@@ -402,6 +409,7 @@ def solve_lns(
     improvements = {k: 0 for k in kinds}
     tries = {k: 0 for k in kinds}
     iterations = 0
+    tried_whole = False
     key = canonical_key(inst)
     while time.perf_counter() < deadline and cost > lower + EPS and plan:
         if max_iterations is not None and iterations >= max_iterations:
@@ -409,12 +417,17 @@ def solve_lns(
         iterations += 1
         total = sum(score.values())
         kind = kinds[0] if rng.random() * total < score[kinds[0]] else kinds[1]
+        if inst.n_robots <= ASTAR_ROBOTS and not tried_whole:
+            kind = "tail"  # with few robots, first try to solve (and prove) the whole instance
         tries[kind] += 1
         found: list[Step] | None = None
+        proven = False
         if kind == "window":
             found = _window_move(inst, plan, states, costs, rng, deadline)
         else:
-            found = _tail_move(inst, plan, states, rng, deadline, h_astar, key)
+            whole = inst.n_robots <= ASTAR_ROBOTS and not tried_whole
+            tried_whole = tried_whole or whole
+            found, proven = _tail_move(inst, plan, states, rng, deadline, h_astar, key, whole)
         if found is not None:
             new_states, new_costs = _replay(inst, found)
             new_cost = sum(new_costs)
@@ -423,6 +436,10 @@ def solve_lns(
                 history.append([round(time.perf_counter() - t0, 4), cost])
                 improvements[kind] += 1
                 score[kind] += 1.0
+        if proven:
+            lower = cost
+            stats["lower_bound_kind"] = "astar search from the initial state"
+            break
         score[kind] = max(0.2, score[kind] * 0.98)
     stats.update(
         {
@@ -481,13 +498,20 @@ def _tail_move(
     deadline: float,
     h_astar: Any,
     key: Any,
-) -> list[Step] | None:
-    """Destroy the plan from a random step on; repair with weighted ons (and astar with few robots)."""
+    whole: bool,
+) -> tuple[list[Step] | None, bool]:
+    """Destroy the plan from a random step on (from step 0 if ``whole``); repair with weighted ons (and astar with few robots).
+
+    Returns the new plan if cheaper, and whether astar proved the returned
+    (or, without one, the current) plan optimal: a search from the initial
+    state, pruned at the current cost, that ran to the end.
+    """
     n = len(plan)
-    i = rng.randrange(n)
+    i = 0 if whole else rng.randrange(n)
     remaining = deadline - time.perf_counter()
     if remaining <= 0:
-        return None
+        return None, False
+    proven = False
     sub = inst.replace(horizon=inst.horizon - i)
     tail_cost = sum(_step_cost(inst, states[t], plan[t]) for t in range(i, n))
     best_tail: tuple[Step, ...] | None = None
@@ -506,8 +530,12 @@ def _tail_move(
         )
         if res.steps is not None and res.cost is not None and res.cost < tail_cost - EPS:
             best_tail, tail_cost = res.steps, res.cost
+        # from the initial state, an A* search that was not stopped is a
+        # proof: its first goal is optimal, and with none no plan is cheaper
+        # than the current one
+        proven = i == 0 and "stopped" not in res.stats
     remaining = deadline - time.perf_counter()
-    if remaining > 0:
+    if remaining > 0 and not proven:
         weight = rng.uniform(0.3, 1.0)
         budget = rng.choice([500, 1000, 2000, 4000])
         res = solve_paper(
@@ -521,8 +549,8 @@ def _tail_move(
         if res.steps is not None and res.cost is not None and res.cost < tail_cost - EPS:
             best_tail = res.steps
     if best_tail is None:
-        return None
-    return plan[:i] + list(best_tail)
+        return None, proven
+    return plan[:i] + list(best_tail), proven
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:

@@ -332,3 +332,24 @@ def test_merge_sites_must_be_a_count() -> None:
     inst = Instance.from_dict(FIG4)
     with pytest.raises(ValueError, match="merge_sites must be a whole number >= 0 or None"):
         solve(inst, "ons", merge_sites=-1)
+
+
+@pytest.mark.parametrize("engine", ["ons", "basic"])
+def test_twenty_objects_six_robots(engine: str) -> None:
+    """Tests that ons and basic plan 20 objects with 6 robots (issue 11; the joint-product expansion never finished one state) within a 10 s backstop, and the plan validates."""
+    inst = Instance.from_dict(generate_instance(20, 6, seed=1))
+    result = solve(inst, engine, time_limit=10)
+    assert result.status is Status.FEASIBLE and result.steps is not None
+    assert validate_steps(inst, result.steps).cost == pytest.approx(result.cost)
+    assert "stopped" not in result.stats
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("engine", ["ons", "basic"])
+def test_fifty_objects_ten_robots(engine: str, seed: int) -> None:
+    """Tests that ons and basic plan 50 objects with 10 robots within --time-limit 10 (issue 11's target), and the plan validates."""
+    inst = Instance.from_dict(generate_instance(50, 10, seed=seed))
+    result = solve(inst, engine, time_limit=10)
+    assert result.status is Status.FEASIBLE and result.steps is not None
+    assert validate_steps(inst, result.steps).cost == pytest.approx(result.cost)
