@@ -16,6 +16,7 @@ from typing import Any
 
 from .errors import EngineUnavailableError, InstanceError, MocctError, PlanError, UsageError
 from .io import write_atomic
+from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
@@ -59,6 +60,30 @@ def _number(value: str, *, positive: bool, what: str = "number") -> float:
     if not math.isfinite(x) or x < 0 or (positive and x == 0):
         raise argparse.ArgumentTypeError(f"must be a finite {what} {'> 0' if positive else '>= 0'}, got {value!r}")
     return x
+
+
+def _count(top: int) -> Callable[[str], int]:
+    """An argparse type: a whole number from 1 to ``top`` (generate's sizes, mocct_smt.limits)."""
+
+    def parse(value: str) -> int:
+        k = _whole(value, 1, f"a whole number from 1 to {top}")
+        if k > top:
+            raise argparse.ArgumentTypeError(f"must be a whole number from 1 to {top}, got {value!r}")
+        return k
+
+    return parse
+
+
+def _bounded_number(top: float, *, positive: bool) -> Callable[[str], float]:
+    """An argparse type: a finite number up to ``top`` (generate's lengths and capacities)."""
+
+    def parse(value: str) -> float:
+        x = _number(value, positive=positive)
+        if x > top:
+            raise argparse.ArgumentTypeError(f"must be at most {top:.0e}, got {value!r}")
+        return x
+
+    return parse
 
 
 def _positive_number(value: str) -> float:
@@ -382,15 +407,18 @@ def build_parser() -> argparse.ArgumentParser:
     v.set_defaults(func=cmd_verify)
 
     g = sub.add_parser("generate", help="a random instance (paper Section 6.1)")
-    g.add_argument("--objects", type=int, required=True, metavar="N")
-    g.add_argument("--robots", type=int, default=2, metavar="M")
+    # sizes within mocct_smt.limits: larger ones cannot be built, or their path lengths overflow
+    g.add_argument("--objects", type=_count(MAX_OBJECTS), required=True, metavar="N")
+    g.add_argument("--robots", type=_count(MAX_ROBOTS), default=2, metavar="M")
     g.add_argument("--seed", type=_nonnegative_int, default=0)
-    g.add_argument("--side", type=_positive_number, default=300.0, help="arena side in cm (default 300)")
-    g.add_argument("--goals", type=int, default=1)
+    g.add_argument(
+        "--side", type=_bounded_number(MAX_LENGTH, positive=True), default=300.0, help="arena side in cm (default 300)"
+    )
+    g.add_argument("--goals", type=_count(MAX_OBJECTS), default=1)
     g.add_argument("--goal-at", choices=["center", "random"], default="center")
-    g.add_argument("--solo-capacity", type=_nonnegative_number, default=1)
-    g.add_argument("--pair-capacity", type=_nonnegative_number, default=3)
-    g.add_argument("--tail-length", type=_nonnegative_number, default=100)
+    g.add_argument("--solo-capacity", type=_bounded_number(MAX_MASS, positive=False), default=1)
+    g.add_argument("--pair-capacity", type=_bounded_number(MAX_MASS, positive=False), default=3)
+    g.add_argument("--tail-length", type=_bounded_number(MAX_LENGTH, positive=False), default=100)
     g.add_argument("--mode", choices=["both", "single-only", "pair-only"], default="both")
     g.add_argument("--combine", choices=["max", "sum"], default="max")
     g.add_argument("--goal", help="goal formula (default F1)")

@@ -15,6 +15,7 @@ import numpy as np
 import yaml
 
 from .errors import UsageError
+from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 __all__ = ["F1", "F2", "F3", "generate_instance", "instance_to_yaml"]
 
@@ -74,14 +75,23 @@ def generate_instance(
     -------
     dict
     """
-    if objects < 1:
-        raise UsageError("--objects must be at least 1")
-    if robots < 1:
-        raise UsageError("--robots must be at least 1")
-    if goals < 1:
-        raise UsageError("--goals must be at least 1")
-    if side <= 0:
-        raise UsageError("--side must be positive")
+    for flag, count, top in (
+        ("--objects", objects, MAX_OBJECTS),
+        ("--robots", robots, MAX_ROBOTS),
+        ("--goals", goals, MAX_OBJECTS),
+    ):
+        if not 1 <= count <= top:
+            raise UsageError(f"{flag} must be a whole number from 1 to {top}, got {count}")
+    if not 0 < side <= MAX_LENGTH:
+        # larger arenas let path lengths overflow; the loader refuses such coordinates
+        raise UsageError(f"--side must be positive and at most {MAX_LENGTH:.0e}, got {side:g}")
+    for flag, value, top in (
+        ("--solo-capacity", solo_capacity, MAX_MASS),
+        ("--pair-capacity", pair_capacity, MAX_MASS),
+        ("--tail-length", tail_length, MAX_LENGTH),
+    ):
+        if not 0 <= value <= top:
+            raise UsageError(f"{flag} must be from 0 to {top:.0e}, got {value:g}")
     if goal_at not in ("center", "random"):
         raise UsageError("--goal-at must be 'center' or 'random'")
     rng = np.random.default_rng(seed)

@@ -17,23 +17,19 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
+from fractions import Fraction
 from functools import cached_property
 from itertools import combinations
-from pathlib import Path
 from typing import Any
 
-import networkx as nx
-import yaml
-
 from .errors import InstanceError
+from .exact import as_fraction, format_exact, integer_grid
 from .goals import (
-    GoalError,
-    GoalSyntaxError,
     GoalVocabulary,
     Node,
     compile_goal,
-    parse_goal,
 )
+from .limits import MAX_MASS_DECIMALS
 
 __all__ = [
     "Combine",
@@ -90,20 +86,50 @@ class Costs:
     split: float = 0.0
 
 
+def _exact_field(value: float, exact: Fraction | None, what: str) -> Fraction:
+    """The exact value behind the float ``value``: ``exact`` when given, else ``value`` as written."""
+    if exact is None:
+        return as_fraction(value)
+    if float(exact) != float(value):
+        raise ValueError(f"{what} {value!r} and its exact value {exact} disagree")
+    return exact
+
+
 @dataclass(frozen=True, slots=True)
 class ObjectSpec:
+    """An object: its site, its mass and its tags.
+
+    ``mass`` is the float for display and heuristics; ``exact_mass`` is the
+    mass as written (derived from ``mass`` when not given), and the only one
+    any capacity comparison uses (through :attr:`Instance.mass_units`).
+    """
+
     id: str
     site: int
     mass: float
     tags: frozenset[str]
+    exact_mass: Fraction = field(default=None)  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "exact_mass", _exact_field(self.mass, self.exact_mass, "mass"))
 
 
 @dataclass(frozen=True, slots=True)
 class RobotSpec:
+    """A robot: its start site, tail length and solo capacity C1 (exact as written)."""
+
     id: str
     start: int
     tail_length: float
     solo_capacity: float
+    exact_solo_capacity: Fraction = field(default=None)  # type: ignore[assignment]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(
+            self,
+            "exact_solo_capacity",
+            _exact_field(self.solo_capacity, self.exact_solo_capacity, "solo_capacity"),
+        )
 
 
 def convex_hull(points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
@@ -214,8 +240,14 @@ class Instance:
     goal: Node = field(compare=False)
     tags: frozenset[str]
     source: str = field(default="<dict>", compare=False)
+    exact_pair_capacity: Fraction = field(default=None)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
+        try:
+            exact = _exact_field(self.pair_capacity, self.exact_pair_capacity, "pair_capacity")
+        except ValueError as exc:
+            raise InstanceError(self.source, "capacity.pair", str(exc)) from None
+        object.__setattr__(self, "exact_pair_capacity", exact)
         err = self._invariant_error()
         if err is not None:
             raise InstanceError(self.source, err[0], err[1])
@@ -226,6 +258,21 @@ class Instance:
             return "horizon", "must be a positive integer"
         if len(self.dist) != n_sites or any(len(row) != n_sites for row in self.dist):
             return "distances", "matrix does not match the sites"
+        if self.mass_scale > 10**MAX_MASS_DECIMALS:
+            return "objects", (
+                "masses and capacities together need a grid finer than "
+                f"1e-{MAX_MASS_DECIMALS} (at most {MAX_MASS_DECIMALS} decimal places)"
+            )
+        if (
+            self.skim_radius is not None
+            and self.skim_radius > 0
+            and self.coords is None
+            and self.mode.allows_pairs
+        ):
+            return "skim_radius", (
+                "skimming (gathering more than one site) needs coordinates; give the sites "
+                "'at' coordinates or set skim_radius: 0"
+            )
         partner = self.initial_partner
         for r, p in enumerate(partner):
             if partner[p] != r:
@@ -278,10 +325,17 @@ class Instance:
         InstanceError
             Naming the file, the field (and line) and the rule broken.
         """
-        return _Builder(data, source, lines or {}, name).build()
+        from .loader import build_instance
+
+        return build_instance(data, source=source, lines=lines, name=name)
 
     def replace(self, **changes: Any) -> Instance:
-        """A copy with some fields changed, validated again."""
+        """A copy with some fields changed, validated again.
+
+        A new ``pair_capacity`` without ``exact_pair_capacity`` is taken as written.
+        """
+        if "pair_capacity" in changes and "exact_pair_capacity" not in changes:
+            changes["exact_pair_capacity"] = None
         return dataclasses.replace(self, **changes)
 
     def with_overrides(
@@ -357,7 +411,53 @@ class Instance:
 
     @cached_property
     def masses(self) -> tuple[float, ...]:
+        """The objects' masses as floats: for display and distance heuristics, never for capacity."""
         return tuple(o.mass for o in self.objects)
+
+    @cached_property
+    def exact_masses(self) -> tuple[Fraction, ...]:
+        """The objects' masses exactly as written."""
+        return tuple(o.exact_mass for o in self.objects)
+
+    @cached_property
+    def _mass_grid(self) -> tuple[int, tuple[int, ...]]:
+        values = [
+            *self.exact_masses,
+            *(r.exact_solo_capacity for r in self.robots),
+            self.exact_pair_capacity,
+        ]
+        return integer_grid(values)
+
+    @property
+    def mass_scale(self) -> int:
+        """The integer grid of masses and capacities: a mass is ``units / mass_scale`` exactly.
+
+        The least common multiple of the denominators of every mass and
+        capacity as written (10 for ``0.1`` and ``0.25``... 100): every
+        capacity comparison of every engine and the validator compares the
+        integers :attr:`mass_units`, :attr:`solo_capacity_units` and
+        :attr:`pair_capacity_units`, so ``0.1 + 0.2 <= 0.3`` holds.
+        """
+        return self._mass_grid[0]
+
+    @property
+    def mass_units(self) -> tuple[int, ...]:
+        """Each object's mass on the grid (``mass * mass_scale``, an exact integer)."""
+        return self._mass_grid[1][: self.n_objects]
+
+    @property
+    def solo_capacity_units(self) -> tuple[int, ...]:
+        """Each robot's solo capacity C1 on the grid."""
+        return self._mass_grid[1][self.n_objects : self.n_objects + self.n_robots]
+
+    @property
+    def pair_capacity_units(self) -> int:
+        """The pair capacity C2 on the grid."""
+        return self._mass_grid[1][-1]
+
+    def format_mass(self, units: int) -> str:
+        """A mass given in grid units, written exactly as a user writes it (``"0.3"``)."""
+        return format_exact(Fraction(units, self.mass_scale))
 
     def reach(self, r: int, q: int) -> float:
         """The gathering radius of the pair ``{r, q}`` (SPEC Section 3)."""
@@ -415,7 +515,7 @@ class Instance:
             [o.id for o in self.objects],
             list(self.site_ids),
             {o.id: o.tags for o in self.objects},
-            {o.id: o.mass for o in self.objects},
+            {o.id: o.exact_mass for o in self.objects},
         )
 
     def describe(self) -> str:
@@ -437,531 +537,8 @@ def _vocabulary(
         objects=tuple(o.id for o in objects),
         sites=tuple(s for s, k in zip(site_ids, kinds, strict=True) if k is not SiteKind.ROBOT_START),
         tags=tags,
+        robot_sites=tuple(s for s, k in zip(site_ids, kinds, strict=True) if k is SiteKind.ROBOT_START),
     )
-
-
-# ---------------------------------------------------------------------- loading
-
-
-def _json_instance(text: str, source: str) -> Any:
-    """``text`` read as JSON (duplicate keys refused), or ``None`` if it is not JSON."""
-    import json
-
-    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
-        out: dict[str, Any] = {}
-        for k, v in items:
-            if k in out:
-                raise InstanceError(source, k, "given twice")
-            out[k] = v
-        return out
-
-    try:
-        return json.loads(text, object_pairs_hook=pairs)
-    except json.JSONDecodeError:
-        return None
-
-
-def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
-    """Parse YAML and remember the line of every field path."""
-    try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.YAMLError as exc:
-        if text.lstrip().startswith("{"):
-            # JSON that YAML refuses (tabs for indentation): read it as JSON,
-            # without line numbers in later messages
-            data = _json_instance(text, source)
-            if data is not None:
-                return data, {}
-        mark = getattr(exc, "problem_mark", None)
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        for token, words in (("'<scalar>'", "a value"), ("'<block end>'", "the end of a block")):
-            problem = problem.replace(token, words)
-        line = mark.line + 1 if mark is not None else None
-        raise InstanceError(source, "", f"malformed YAML: {problem}", line) from None
-    lines: dict[str, int] = {}
-    if root is None:
-        return None, lines
-
-    def walk(node: yaml.Node, path: str) -> None:
-        lines.setdefault(path, node.start_mark.line + 1)
-        if isinstance(node, yaml.MappingNode):
-            seen: dict[str, int] = {}
-            for key, value in node.value:
-                k = key.value if isinstance(key, yaml.ScalarNode) else "?"
-                here = f"{path}.{k}" if path else str(k)
-                if k in seen:
-                    # YAML keeps the last silently: a file saying two things is refused
-                    raise InstanceError(
-                        source, here, f"given twice (lines {seen[k]} and {key.start_mark.line + 1})",
-                        key.start_mark.line + 1,
-                    )
-                seen[k] = key.start_mark.line + 1
-                walk(value, here)
-                lines.setdefault(f"{path}.{k}" if path else str(k), key.start_mark.line + 1)
-        elif isinstance(node, yaml.SequenceNode):
-            for i, item in enumerate(node.value):
-                walk(item, f"{path}[{i}]")
-
-    try:
-        walk(root, "")
-    except RecursionError:
-        raise InstanceError(source, "", "malformed YAML: an alias refers to itself") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:  # pragma: no cover - compose already parsed it
-        raise InstanceError(source, "", f"malformed YAML: {exc}") from None
-    return data, lines
-
-
-def load_instance(
-    path: str | Path,
-    *,
-    mode: Mode | str | None = None,
-    combine: Combine | str | None = None,
-    horizon: int | str | None = None,
-) -> Instance:
-    """Load and validate an instance file (YAML or JSON).
-
-    Parameters
-    ----------
-    path
-        The instance file.
-    mode, combine, horizon
-        Overrides of the file's values, as the command line's options.
-
-    Returns
-    -------
-    Instance
-
-    Raises
-    ------
-    InstanceError
-        For a missing or unreadable file, malformed YAML, or any broken rule.
-    """
-    p = Path(path)
-    source = str(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InstanceError(source, "", "no such file") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InstanceError(source, "", f"cannot read the file ({exc.__class__.__name__})") from None
-    data, lines = _compose(text, source)
-    overrides: dict[str, Any] = {}
-    if isinstance(data, dict):
-        data = dict(data)
-        if mode is not None:
-            data["mode"] = Mode(mode).value
-        if combine is not None:
-            data["combine"] = Combine(combine).value
-        if horizon is not None:
-            overrides["horizon"] = horizon
-    try:
-        inst = Instance.from_dict(data, source=source, lines=lines, name=p.stem)
-    except InstanceError as exc:
-        given = [f"--mode {Mode(mode).value}"] if mode is not None else []
-        given += [f"--combine {Combine(combine).value}"] if combine is not None else []
-        if not given:
-            raise
-        # the rule may be broken by the override, not by the file: say so
-        raise InstanceError(
-            exc.source, exc.field, f"{exc.message} (with {' '.join(given)})", exc.line, exc.detail
-        ) from None
-    return inst.with_overrides(**overrides) if overrides else inst
-
-
-class _Builder:
-    """Turns the file's mapping into an :class:`Instance`, one rule at a time."""
-
-    KNOWN_TOP = {
-        "name", "mode", "combine", "horizon", "tail_length", "capacity", "skim_radius",
-        "costs", "goals", "robots", "pairs", "objects", "distances", "goal", "tags",
-    }
-
-    def __init__(
-        self, data: Any, source: str, lines: Mapping[str, int], name: str | None
-    ) -> None:
-        self.data = data
-        self.source = source
-        self.lines = lines
-        self.default_name = name or "instance"
-
-    def fail(self, fieldpath: str, message: str) -> InstanceError:
-        line = self.lines.get(fieldpath)
-        if line is None and fieldpath:
-            # fall back to the nearest enclosing field the parser saw
-            parent = fieldpath
-            while line is None and parent:
-                shorter = re.sub(r"(\.[^.\[]*|\[\d+\])$", "", parent)
-                parent = "" if shorter == parent else shorter
-                line = self.lines.get(parent) if parent else None
-        return InstanceError(self.source, fieldpath, message, line)
-
-    # -- scalar helpers
-
-    def number(self, value: Any, fieldpath: str, *, positive: bool = False) -> float:
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.fail(fieldpath, f"must be a number, got {value!r}")
-        x = float(value)
-        if not math.isfinite(x):
-            raise self.fail(fieldpath, "must be finite")
-        if positive and x <= 0:
-            raise self.fail(fieldpath, f"must be > 0, got {value!r}")
-        if x < 0:
-            raise self.fail(fieldpath, f"must be >= 0, got {value!r}")
-        return x
-
-    def ident(self, value: Any, fieldpath: str) -> str:
-        if not isinstance(value, str) or not IDENTIFIER.match(value):
-            raise self.fail(fieldpath, f"must be an identifier [A-Za-z_][A-Za-z0-9_-]*, got {value!r}")
-        return value
-
-    def point(self, value: Any, fieldpath: str) -> tuple[float, float]:
-        if (
-            not isinstance(value, list)
-            or len(value) != 2
-            or any(isinstance(v, bool) or not isinstance(v, int | float) for v in value)
-        ):
-            raise self.fail(fieldpath, f"must be [x, y] coordinates, got {value!r}")
-        x, y = float(value[0]), float(value[1])
-        if not (math.isfinite(x) and math.isfinite(y)):
-            raise self.fail(fieldpath, "coordinates must be finite")
-        return (x, y)
-
-    def listing(self, key: str) -> list[Any]:
-        value = self.data.get(key)
-        if value is None:
-            raise self.fail(key, "is required")
-        if not isinstance(value, list):
-            raise self.fail(key, "must be a list")
-        for i, item in enumerate(value):
-            if not isinstance(item, dict):
-                raise self.fail(f"{key}[{i}]", "must be a mapping")
-        return value
-
-    def enum(self, key: str, cls: type[Enum], default: Enum) -> Any:
-        value = self.data.get(key, default.value)
-        try:
-            return cls(value)
-        except ValueError:
-            choices = " | ".join(str(m.value) for m in cls)
-            raise self.fail(key, f"must be one of {choices}, got {value!r}") from None
-
-    # -- the build
-
-    def build(self) -> Instance:
-        data = self.data
-        if not isinstance(data, dict):
-            raise self.fail("", "the instance must be a mapping of fields")
-        for key in data:
-            if key not in self.KNOWN_TOP:
-                close = _closest(str(key), sorted(self.KNOWN_TOP))
-                hint = f"; did you mean '{close}'?" if close else ""
-                raise self.fail(str(key), f"unknown field{hint}")
-
-        name = data.get("name", self.default_name)
-        if not isinstance(name, str) or not name:
-            raise self.fail("name", "must be a non-empty string")
-        mode: Mode = self.enum("mode", Mode, Mode.BOTH)
-        combine: Combine = self.enum("combine", Combine, Combine.MAX)
-        tail_default = self.number(data.get("tail_length", 100), "tail_length")
-
-        cap = data.get("capacity", {}) or {}
-        if not isinstance(cap, dict):
-            raise self.fail("capacity", "must be a mapping {solo: C1, pair: C2}")
-        for key in cap:
-            if key not in ("solo", "pair"):
-                raise self.fail(f"capacity.{key}", "unknown field (solo | pair)")
-        solo_cap = self.number(cap.get("solo", 1), "capacity.solo")
-        pair_cap = self.number(cap.get("pair", 3), "capacity.pair")
-
-        costs_raw = data.get("costs", {}) or {}
-        if not isinstance(costs_raw, dict):
-            raise self.fail("costs", "must be a mapping {hook, dock, split}")
-        for key in costs_raw:
-            if key not in ("hook", "dock", "split"):
-                raise self.fail(f"costs.{key}", "unknown field (hook | dock | split)")
-        costs = Costs(
-            hook=self.number(costs_raw.get("hook", 0), "costs.hook"),
-            dock=self.number(costs_raw.get("dock", 0), "costs.dock"),
-            split=self.number(costs_raw.get("split", 0), "costs.split"),
-        )
-
-        skim_raw = data.get("skim_radius")
-        skim_radius = None if skim_raw is None else self.number(skim_raw, "skim_radius")
-
-        goals_raw = self.listing("goals")
-        objects_raw = self.listing("objects")
-        robots_raw = self.listing("robots")
-        if not goals_raw:
-            raise self.fail("goals", "needs at least one goal")
-        if not robots_raw:
-            raise self.fail("robots", "needs at least one robot")
-
-        # ids: unique across objects, goals and robots
-        seen: dict[str, str] = {}
-        for key, items in (("objects", objects_raw), ("goals", goals_raw), ("robots", robots_raw)):
-            for i, item in enumerate(items):
-                fp = f"{key}[{i}].id"
-                if "id" not in item:
-                    raise self.fail(f"{key}[{i}]", "needs an id")
-                ident = self.ident(item["id"], fp)
-                if ident in seen:
-                    raise self.fail(fp, f"duplicate id '{ident}' (already used in {seen[ident]})")
-                seen[ident] = key
-        for key, items, allowed in (
-            ("objects", objects_raw, {"id", "at", "mass", "tags"}),
-            ("goals", goals_raw, {"id", "at"}),
-            ("robots", robots_raw, {"id", "at", "tail_length", "solo_capacity"}),
-        ):
-            for i, item in enumerate(items):
-                for k in item:
-                    if k not in allowed:
-                        raise self.fail(
-                            f"{key}[{i}].{k}", f"unknown field ({' | '.join(sorted(allowed))})"
-                        )
-
-        distances = data.get("distances")
-        site_ids: list[str] = [o["id"] for o in objects_raw] + [g["id"] for g in goals_raw]
-        kinds: list[SiteKind] = [SiteKind.OBJECT] * len(objects_raw) + [SiteKind.GOAL] * len(goals_raw)
-        coords: list[tuple[float, float] | None] = []
-        for key, items in (("objects", objects_raw), ("goals", goals_raw)):
-            for i, item in enumerate(items):
-                if "at" in item and item["at"] is not None:
-                    coords.append(self.point(item["at"], f"{key}[{i}].at"))
-                elif distances is None:
-                    raise self.fail(f"{key}[{i}].at", "needs [x, y] coordinates (or give a distances matrix)")
-                else:
-                    coords.append(None)
-        has_coords = all(c is not None for c in coords)
-        if distances is not None and not has_coords and any(c is not None for c in coords):
-            first = next(i for i, c in enumerate(coords) if c is None)
-            raise self.fail(
-                self._site_field(first, len(objects_raw)) + ".at",
-                "either every object and goal has coordinates or none does",
-            )
-
-        # robots: start site, either a site id or coordinates (a new site)
-        robot_start: list[int] = []
-        robot_specs_raw: list[tuple[str, float, float]] = []
-        object_goal_ids = {s: i for i, s in enumerate(site_ids)}
-        for i, item in enumerate(robots_raw):
-            fp = f"robots[{i}].at"
-            at = item.get("at")
-            if at is None:
-                raise self.fail(fp, "is required: [x, y] or the id of a goal or object site")
-            if isinstance(at, str):
-                if at not in object_goal_ids:
-                    close = _closest(at, list(object_goal_ids))
-                    hint = f"; did you mean '{close}'?" if close else ""
-                    raise self.fail(fp, f"unknown site '{at}'{hint}")
-                robot_start.append(object_goal_ids[at])
-            else:
-                if distances is not None:
-                    raise self.fail(fp, "with a distances matrix, robots start at a site id")
-                coords.append(self.point(at, fp))
-                site_ids.append(item["id"])
-                kinds.append(SiteKind.ROBOT_START)
-                robot_start.append(len(site_ids) - 1)
-            tail = self.number(item.get("tail_length", tail_default), f"robots[{i}].tail_length")
-            c1 = self.number(item.get("solo_capacity", solo_cap), f"robots[{i}].solo_capacity")
-            robot_specs_raw.append((item["id"], tail, c1))
-
-        objects: list[ObjectSpec] = []
-        tags_known: set[str] = set()
-        for i, item in enumerate(objects_raw):
-            mass = self.number(item.get("mass", 1), f"objects[{i}].mass", positive=True)
-            tags_raw = item.get("tags", []) or []
-            if not isinstance(tags_raw, list):
-                raise self.fail(f"objects[{i}].tags", "must be a list of tags")
-            tags = frozenset(self.ident(t, f"objects[{i}].tags") for t in tags_raw)
-            tags_known |= tags
-            objects.append(ObjectSpec(item["id"], i, mass, tags))
-        extra_tags = data.get("tags", []) or []
-        if not isinstance(extra_tags, list):
-            raise self.fail("tags", "must be a list of tags")
-        tags_known |= {self.ident(t, "tags") for t in extra_tags}
-        reserved = {"forall", "exists", "not", "and", "or", "true", "false", "at", "num", "mass", "count"}
-        for t in sorted(tags_known & reserved):
-            raise self.fail("tags", f"'{t}' is a keyword of the goal language, not a tag")
-
-        n_sites = len(site_ids)
-        final_coords: tuple[tuple[float, float], ...] | None = None
-        if has_coords:
-            final_coords = tuple(c for c in coords if c is not None)
-            assert len(final_coords) == n_sites
-        if distances is None:
-            assert final_coords is not None
-            dist = tuple(
-                tuple(math.dist(final_coords[a], final_coords[b]) for b in range(n_sites))
-                for a in range(n_sites)
-            )
-        else:
-            dist = self.distance_closure(distances, site_ids)
-
-        if skim_radius is not None and skim_radius > 0 and final_coords is None:
-            raise self.fail(
-                "skim_radius",
-                "skimming (gathering more than one site) needs coordinates; give the sites "
-                "'at' coordinates or set skim_radius: 0",
-            )
-
-        robots = tuple(
-            RobotSpec(rid, robot_start[i], tail, c1)
-            for i, (rid, tail, c1) in enumerate(robot_specs_raw)
-        )
-        partner = self.initial_pairs(robots, mode)
-        horizon_raw = data.get("horizon", "auto")
-        if horizon_raw == "auto":
-            horizon, horizon_auto = max(1, len(objects)), True
-        elif isinstance(horizon_raw, int) and not isinstance(horizon_raw, bool) and horizon_raw >= 1:
-            horizon, horizon_auto = horizon_raw, False
-        else:
-            raise self.fail("horizon", f"must be 'auto' or a positive integer, got {horizon_raw!r}")
-
-        goal_text = data.get("goal")
-        if goal_text is not None and not isinstance(goal_text, str):
-            raise self.fail("goal", f"must be a formula in a string (SPEC Section 4), got {goal_text!r}")
-        if not isinstance(goal_text, str) or not goal_text.strip():
-            raise self.fail("goal", "is required: a formula over the final state (SPEC Section 4)")
-        vocab = _vocabulary(objects, site_ids, kinds, frozenset(tags_known))
-        try:
-            goal = parse_goal(goal_text, vocab)
-        except GoalError as exc:
-            detail = None
-            if isinstance(exc, GoalSyntaxError):
-                detail = str(exc).partition("\n")[2] or None
-            raise InstanceError(
-                self.source, "goal", exc.short.removeprefix("goal: "), self.lines.get("goal"), detail
-            ) from None
-
-        try:
-            return Instance(
-                name=name,
-                mode=mode,
-                combine=combine,
-                horizon=horizon,
-                horizon_auto=horizon_auto,
-                site_ids=tuple(site_ids),
-                site_kinds=tuple(kinds),
-                coords=final_coords,
-                dist=dist,
-                objects=tuple(objects),
-                goal_sites=tuple(i for i, k in enumerate(kinds) if k is SiteKind.GOAL),
-                robots=robots,
-                pair_capacity=pair_cap,
-                skim_radius=skim_radius,
-                costs=costs,
-                initial_partner=partner,
-                goal_text=goal_text,
-                goal=goal,
-                tags=frozenset(tags_known),
-                source=self.source,
-            )
-        except InstanceError as exc:
-            raise self.fail(exc.field, exc.message) from None
-
-    def _site_field(self, site: int, n_objects: int) -> str:
-        return f"objects[{site}]" if site < n_objects else f"goals[{site - n_objects}]"
-
-    def distance_closure(self, distances: Any, site_ids: list[str]) -> tuple[tuple[float, ...], ...]:
-        if not isinstance(distances, dict):
-            raise self.fail("distances", "must be a mapping {sites: [...], matrix: [[...]]}")
-        for key in distances:
-            if key not in ("sites", "matrix"):
-                raise self.fail(f"distances.{key}", "unknown field (sites | matrix)")
-        listed = distances.get("sites")
-        matrix = distances.get("matrix")
-        if not isinstance(listed, list):
-            raise self.fail("distances.sites", "must list every object and goal site once")
-        known = set(site_ids)
-        seen: set[str] = set()
-        for i, s in enumerate(listed):
-            fp = f"distances.sites[{i}]"
-            if not isinstance(s, str) or s not in known:
-                close = _closest(str(s), site_ids)
-                hint = f"; did you mean '{close}'?" if close else ""
-                raise self.fail(fp, f"unknown site {s!r}{hint}")
-            if s in seen:
-                raise self.fail(fp, f"site '{s}' is listed twice")
-            seen.add(s)
-        for s in site_ids:
-            if s not in seen:
-                raise self.fail(
-                    "distances.sites",
-                    f"site '{s}' is unreachable: it is missing from distances.sites, so no "
-                    "travel cost reaches it (list every object and goal site once)",
-                )
-        k = len(listed)
-        if not isinstance(matrix, list) or len(matrix) != k:
-            raise self.fail("distances.matrix", f"must be a {k} x {k} matrix (one row per listed site)")
-        graph = nx.DiGraph()
-        graph.add_nodes_from(range(k))
-        for i, row in enumerate(matrix):
-            if not isinstance(row, list) or len(row) != k:
-                raise self.fail(f"distances.matrix[{i}]", f"must have {k} entries")
-            for j, v in enumerate(row):
-                if v is None or i == j:
-                    if i == j and v not in (None, 0, 0.0):
-                        raise self.fail(f"distances.matrix[{i}]", f"the diagonal entry must be 0, got {v!r}")
-                    continue
-                w = self.number(v, f"distances.matrix[{i}]")
-                graph.add_edge(i, j, weight=w)
-        lengths = dict(nx.all_pairs_dijkstra_path_length(graph, weight="weight"))
-        order = [listed.index(s) for s in site_ids]
-        return tuple(
-            tuple(float(lengths[a].get(b, INF)) for b in order) for a in order
-        )
-
-    def initial_pairs(self, robots: tuple[RobotSpec, ...], mode: Mode) -> tuple[int, ...]:
-        index = {r.id: i for i, r in enumerate(robots)}
-        partner = list(range(len(robots)))
-        pairs = self.data.get("pairs")
-        if pairs is None:
-            if mode is Mode.PAIR_ONLY:
-                if len(robots) % 2:
-                    raise self.fail(
-                        "robots",
-                        f"pair-only mode needs every robot in one pair; robot {robots[-1].id} "
-                        "is left unpaired (robots pair in file order when 'pairs' is absent)",
-                    )
-                for a in range(0, len(robots), 2):
-                    partner[a], partner[a + 1] = a + 1, a
-            return tuple(partner)
-        if not isinstance(pairs, list):
-            raise self.fail("pairs", "must be a list of [robot, robot] pairs")
-        for i, pair in enumerate(pairs):
-            fp = f"pairs[{i}]"
-            if not isinstance(pair, list) or len(pair) != 2:
-                raise self.fail(fp, f"must be a pair [robot, robot], got {pair!r}")
-            for rid in pair:
-                if rid not in index:
-                    close = _closest(str(rid), list(index))
-                    hint = f"; did you mean '{close}'?" if close else ""
-                    raise self.fail(fp, f"unknown robot {rid!r}{hint}")
-            a, b = index[pair[0]], index[pair[1]]
-            if a == b:
-                raise self.fail(fp, f"a robot cannot pair with itself ({pair[0]})")
-            for r in (a, b):
-                if partner[r] != r:
-                    raise self.fail(fp, f"robot {robots[r].id} is already in a pair")
-            partner[a], partner[b] = b, a
-        if mode is Mode.PAIR_ONLY:
-            for r, p in enumerate(partner):
-                if p == r:
-                    raise self.fail(
-                        "pairs",
-                        f"robot {robots[r].id} is in no pair; in pair-only mode every robot "
-                        "starts in exactly one pair",
-                    )
-        return tuple(partner)
-
-
-def _closest(name: str, candidates: Sequence[str]) -> str | None:
-    import difflib
-
-    found = difflib.get_close_matches(name, list(candidates), n=1)
-    return found[0] if found else None
 
 
 def skim_candidates(inst: Instance, anchor: int, nonempty: Sequence[int], reach: float) -> list[int]:
@@ -977,3 +554,7 @@ def subsets_with(anchor: int, others: Sequence[int]) -> list[tuple[int, ...]]:
         for combo in combinations(others, k):
             out.append(tuple(sorted((anchor, *combo))))
     return out
+
+
+# Reading files lives in mocct_smt.loader; ``from mocct_smt.model import load_instance`` keeps working.
+from .loader import load_instance  # noqa: E402

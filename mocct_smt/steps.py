@@ -96,11 +96,17 @@ def is_goal(inst: Instance, state: State) -> bool:
     return bool(inst.goal_test(state.obj_site))
 
 
-def bundle_masses(inst: Instance, obj_site: Sequence[int]) -> dict[int, float]:
-    """Mass of the bundle at every non-empty site."""
-    masses: dict[int, float] = {}
+def bundle_masses(inst: Instance, obj_site: Sequence[int]) -> dict[int, int]:
+    """Mass of the bundle at every non-empty site, in the instance's exact integer units.
+
+    Compare it only with :attr:`~mocct_smt.model.Instance.solo_capacity_units`
+    and :attr:`~mocct_smt.model.Instance.pair_capacity_units` (SPEC Section 1:
+    masses are compared exactly as written).
+    """
+    units = inst.mass_units
+    masses: dict[int, int] = {}
     for o, s in enumerate(obj_site):
-        masses[s] = masses.get(s, 0.0) + inst.objects[o].mass
+        masses[s] = masses.get(s, 0) + units[o]
     return masses
 
 
@@ -196,7 +202,7 @@ def pair_units(inst: Instance, state: State) -> list[tuple[int, int]]:
 
 
 def skim_sets(
-    inst: Instance, state: State, r: int, q: int, masses: dict[int, float]
+    inst: Instance, state: State, r: int, q: int, masses: dict[int, int]
 ) -> Iterator[tuple[int, tuple[int, ...]]]:
     """Every (anchor, skim set) a pair may gather, within capacity.
 
@@ -205,7 +211,7 @@ def skim_sets(
     """
     reach = inst.reach(r, q)
     nonempty = sorted(masses)
-    cap = inst.pair_capacity
+    cap = inst.pair_capacity_units
     for a in nonempty:
         if masses[a] > cap:
             continue
@@ -237,7 +243,7 @@ def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[Uni
     out: dict[tuple[int, ...], list[UnitOption]] = {}
     if inst.mode.allows_solo:
         for r in range(inst.n_robots):
-            cap = inst.robots[r].solo_capacity
+            cap = inst.solo_capacity_units[r]
             opts: list[UnitOption] = []
             for s, m in sorted(masses.items()):
                 if m > cap:

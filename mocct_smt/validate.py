@@ -120,9 +120,10 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
     ri, si = inst.robot_index, inst.site_index
     used_by: dict[str, str] = {}
     source_of: dict[str, str] = {}
-    masses: dict[int, float] = {}
+    # exact integer units of the instance's mass grid (SPEC Section 1: compared as written)
+    masses: dict[int, int] = {}
     for o, site in enumerate(state.obj_site):
-        masses[site] = masses.get(site, 0.0) + inst.objects[o].mass
+        masses[site] = masses.get(site, 0) + inst.mass_units[o]
 
     for op in step:
         unit = "+".join(op.robots) if op.robots else "?"
@@ -150,7 +151,7 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
         if op.anchor not in op.sources:
             raise PlanError(f"{where}: anchor {op.anchor} is not among its sources", t)
         for s in op.sources:
-            if masses.get(si[s], 0.0) == 0.0:
+            if masses.get(si[s], 0) == 0:
                 raise PlanError(f"{where}: source {s} holds no bundle", t)
         if op.dest in op.sources:
             raise PlanError(f"{where}: destination {op.dest} is one of its own sources", t)
@@ -168,10 +169,12 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
                 raise PlanError(f"{where}: solo units are not allowed in pair-only mode", t)
             if len(op.sources) != 1:
                 raise PlanError(f"{where}: a solo unit moves one bundle, got {len(op.sources)} sources", t)
-            cap = inst.robots[r].solo_capacity
+            cap = inst.solo_capacity_units[r]
             if mass > cap:
                 raise PlanError(
-                    f"{where}: mass {_fmt(mass)} exceeds solo capacity {_fmt(cap)} of {op.robots[0]}", t
+                    f"{where}: mass {inst.format_mass(mass)} exceeds solo capacity "
+                    f"{inst.format_mass(cap)} of {op.robots[0]}",
+                    t,
                 )
             was_docked = state.partner[r] != r
             if op.split is not None and op.split != was_docked:
@@ -201,9 +204,11 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
                     f"{'already' if docked else 'not'} docked",
                     t,
                 )
-            cap = inst.pair_capacity
+            cap = inst.pair_capacity_units
             if mass > cap:
-                raise PlanError(f"{where}: mass {_fmt(mass)} exceeds pair capacity {_fmt(cap)}", t)
+                raise PlanError(
+                    f"{where}: mass {inst.format_mass(mass)} exceeds pair capacity {inst.format_mass(cap)}", t
+                )
             if len(op.sources) > 1 and not inst.can_skim:
                 raise PlanError(
                     f"{where}: skimming more than one site needs coordinates, and this instance has none",

@@ -16,7 +16,7 @@ from .conftest import BAD, DOMAINS, SPEC_EXAMPLES
 BROKEN = {
     "duplicate-id.yaml": (5, "objects[1].id", "duplicate id 'o1' (already used in objects)"),
     "negative-mass.yaml": (5, "objects[1].mass", "must be > 0, got -1"),
-    "unknown-pair-robot.yaml": (3, "pairs[0]", "unknown robot 'r3'"),
+    "unknown-pair-robot.yaml": (3, "pairs[0]", "unknown robot 'r3'; did you mean 'r1'?"),
     "pair-only-unpaired.yaml": (
         4,
         "pairs",

@@ -125,7 +125,8 @@ class Encoding:
             for r in a.unit:
                 self.by_robot[r].append(i)
         self.pairs = [(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots)]
-        self._masses = [Fraction(m) for m in inst.masses]
+        # exact integer mass units (Instance.mass_units): capacities are PB constraints over ints
+        self._masses = [Fraction(u) for u in inst.mass_units]
         self._goal_node = ground(
             inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects}
         )
@@ -195,19 +196,20 @@ class Encoding:
     def _enumerate_actions(self) -> list[Action]:
         inst = self.inst
         d = inst.dist
-        lightest = min(inst.masses) if inst.masses else inf
+        # masses and capacities in exact integer units
+        lightest = min(inst.mass_units) if inst.mass_units else None
         out: list[Action] = []
         if inst.mode.allows_solo:
-            for r, robot in enumerate(inst.robots):
-                if lightest > robot.solo_capacity:
+            for r in range(inst.n_robots):
+                if lightest is None or lightest > inst.solo_capacity_units[r]:
                     continue
                 for a in self.bsites:
                     for t in self.bsites:
                         if t != a and d[a][t] != inf:
                             out.append(Action((r,), (a,), a, t, self.scaled(d[a][t] + inst.costs.hook)))
-        if inst.mode.allows_pairs and lightest <= inst.pair_capacity:
-            # every non-empty site holds at least the lightest object
-            kmax = int(inst.pair_capacity // lightest) if lightest > 0 else len(self.bsites)
+        if inst.mode.allows_pairs and lightest is not None and lightest <= inst.pair_capacity_units:
+            # every non-empty site holds at least the lightest object (masses are > 0)
+            kmax = inst.pair_capacity_units // lightest
             for r in range(inst.n_robots):
                 for q in range(r + 1, inst.n_robots):
                     reach = inst.reach(r, q)
@@ -297,10 +299,8 @@ class Encoding:
             a = self.actions[i]
             for s in a.sources:
                 self._assert(T.implies(v, nonempty[s]))
-            cap = (
-                Fraction(inst.robots[a.unit[0]].solo_capacity)
-                if len(a.unit) == 1
-                else Fraction(inst.pair_capacity)
+            cap = Fraction(
+                inst.solo_capacity_units[a.unit[0]] if len(a.unit) == 1 else inst.pair_capacity_units
             )
             lits = [x[o, s] for s in a.sources for o in range(inst.n_objects)]
             ws = [self._masses[o] for s in a.sources for o in range(inst.n_objects)]
@@ -475,7 +475,7 @@ class Encoding:
         def at(o: int, s: int) -> Term:
             return x[o, s] if s in bs else False
 
-        comp = GoalCompiler(self.t, at, self.inst.object_index, self.inst.site_index, self.inst.masses)
+        comp = GoalCompiler(self.t, at, self.inst.object_index, self.inst.site_index, self.inst.exact_masses)
         return comp.formula(self._goal_node)
 
     def goal_literal(self) -> Term:

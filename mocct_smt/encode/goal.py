@@ -4,7 +4,7 @@ A :class:`~mocct_smt.goals.walker.Walker` over the grounded goal
 (:func:`~mocct_smt.goals.ground.ground`): ``at(o, s)`` is the encoding's
 Boolean "object o is at site s", ``num(s)`` and the sums that ``count``
 grounds to are pseudo-Boolean sums of 0/1 terms, and ``mass(s)`` a weighted
-sum, kept real (masses are floats) so that comparisons stay exact.
+sum of the exact masses as written (rationals), kept real so that comparisons stay exact.
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ class GoalCompiler(Walker[Value]):
         at: Callable[[int, int], Term],
         object_index: dict[str, int],
         site_index: dict[str, int],
-        masses: Sequence[float],
+        masses: Sequence[float | Fraction],
     ) -> None:
         super().__init__()
         self.t = terms
@@ -93,7 +93,8 @@ class GoalCompiler(Walker[Value]):
             x = self.at(o, s)
             if x is False:
                 continue
-            w = t.num(Fraction(m)) if Fraction(m).denominator != 1 else t.to_real(t.num(int(m)))
+            exact = Fraction(m)  # the instance passes masses exactly as written
+            w = t.num(exact) if exact.denominator != 1 else t.to_real(t.num(exact.numerator))
             zero = t.to_real(t.num(0))
             parts.append(w if x is True else t._ite(x, w, zero))
         return Value(t.add(parts) if parts else t.to_real(t.num(0)), number=True, real=True)

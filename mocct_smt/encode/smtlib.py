@@ -12,6 +12,8 @@ from __future__ import annotations
 import io
 from math import floor
 
+from ..errors import InstanceError
+from ..limits import MAX_SMT_HORIZON, MAX_SMT_SIZE
 from ..model import Instance
 from .encoding import DEFAULT_SCALE, Encoding
 from .terms import PysmtTerms
@@ -46,11 +48,31 @@ def export_smtlib(
     -------
     str
         The script, ending in ``(check-sat)``.
+
+    Raises
+    ------
+    InstanceError
+        When the horizon exceeds :data:`~mocct_smt.limits.MAX_SMT_HORIZON`, or
+        horizon × actions exceeds :data:`~mocct_smt.limits.MAX_SMT_SIZE`: such
+        a file cannot be built in memory.
     """
     from pysmt.smtlib.printers import SmtPrinter
 
+    if horizon > MAX_SMT_HORIZON:
+        raise InstanceError(
+            inst.source, "horizon",
+            f"the SMT-LIB export unrolls at most {MAX_SMT_HORIZON} steps, got {horizon} "
+            "(give a smaller horizon, or --horizon)",
+        )
     terms = PysmtTerms()
     enc = Encoding(inst, terms, scale)
+    size = horizon * max(1, len(enc.actions))
+    if size > MAX_SMT_SIZE:
+        raise InstanceError(
+            inst.source, "horizon",
+            f"the SMT-LIB export would write {horizon} steps x {len(enc.actions)} actions = {size} "
+            f"action terms, more than its limit {MAX_SMT_SIZE} (give a smaller horizon, or --horizon)",
+        )
     for _ in range(horizon):
         enc.add_step()
     goal = terms.lit(enc.goal(horizon))

@@ -14,7 +14,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Sequence
 from fractions import Fraction
-from math import lcm
+from math import gcd, lcm
 from typing import Any
 
 __all__ = ["PysmtTerms", "Terms", "Z3Terms"]
@@ -22,12 +22,27 @@ __all__ = ["PysmtTerms", "Terms", "Z3Terms"]
 Term = Any  # a solver term, or a Python bool for a decided formula
 
 
+#: Largest coefficient or bound z3's ``PbLe`` takes (it refuses larger ones: "k is too large").
+PB_MAX = 2**31 - 1
+
+
 def _integral(weights: Sequence[Fraction], bound: Fraction) -> tuple[list[int], int]:
-    """Scale rational weights and bound to integers by their common denominator."""
+    """Rational weights ``w ≥ 0`` and bound ``b ≥ 0`` as the smallest equivalent integers.
+
+    Scaled by the common denominator, then divided by the weights' gcd ``g``
+    with the bound rounded down: for 0/1 terms ``Σ w·x ≤ b`` iff
+    ``Σ (w/g)·x ≤ ⌊b/g⌋``, since the left side is a multiple of ``g``.
+    """
     den = 1
     for w in (*weights, bound):
         den = lcm(den, w.denominator)
-    return [int(w * den) for w in weights], int(bound * den)
+    iw = [int(w * den) for w in weights]
+    ib = int(bound * den)
+    g = gcd(*iw)
+    if g > 1:
+        iw = [w // g for w in iw]
+        ib //= g
+    return iw, ib
 
 
 class Terms(ABC):
@@ -274,6 +289,11 @@ class Z3Terms(Terms):
         return self.z3.AtMost(*xs, 1)
 
     def _pb_le(self, xs: list[Term], weights: list[int], bound: int) -> Term:
+        if bound > PB_MAX or any(w > PB_MAX for w in weights):
+            # beyond PbLe's range: the same constraint as an integer sum
+            z3 = self.z3
+            terms = [z3.If(x, z3.IntVal(w, self.ctx), z3.IntVal(0, self.ctx)) for x, w in zip(xs, weights, strict=True)]
+            return z3.Sum(terms) <= z3.IntVal(bound, self.ctx)
         return self.z3.PbLe(list(zip(xs, weights, strict=True)), bound)
 
     def _int(self, k: int) -> Term:

@@ -281,12 +281,13 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     n_sites = inst.n_sites
     bundle_sites = inst.bundle_sites
     k = 2.0 if (inst.combine is Combine.SUM and inst.mode is Mode.PAIR_ONLY) else 1.0
-    caps = []
+    # capacities and loads in the instance's exact integer mass units
+    caps: list[int] = []
     if inst.mode.allows_solo:
-        caps += [r.solo_capacity for r in inst.robots]
+        caps += inst.solo_capacity_units
     if inst.mode.allows_pairs and inst.n_robots >= 2:
-        caps.append(inst.pair_capacity)
-    max_cap = max(caps) if caps else -INF
+        caps.append(inst.pair_capacity_units)
+    max_cap = max(caps) if caps else -1
     # cheapest way from each site to each object's allowed sites
     to_allowed: dict[int, tuple[float, ...]] = {
         o: tuple(min(d[x][a] for a in sites) for x in range(n_sites))
@@ -299,12 +300,12 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(n_sites)
     )
     goal_test = inst.goal_test
-    masses = inst.masses
+    masses = inst.mass_units
     walk = walk_bound(inst)
     combine_max = inst.combine is Combine.MAX
     two_robots = inst.mode.allows_pairs and inst.n_robots >= 2
     # heaviest bundle a solo robot can tow (none in pair-only mode)
-    max_solo = max(r.solo_capacity for r in inst.robots) if inst.mode.allows_solo else -INF
+    max_solo = max(inst.solo_capacity_units) if inst.mode.allows_solo else -1
 
     def h(s: State) -> float:
         if req.impossible:
@@ -312,9 +313,9 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         obj_site = s.obj_site
         if goal_test(obj_site):
             return 0.0
-        load: dict[int, float] = {}
+        load: dict[int, int] = {}
         for o, x in enumerate(obj_site):
-            load[x] = load.get(x, 0.0) + masses[o]
+            load[x] = load.get(x, 0) + masses[o]
         best = 0.0
         pair_best = 0.0
         robot_pos = s.robot_pos
@@ -402,8 +403,8 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
     if inst.mode.allows_pairs and inst.can_skim and m >= 2:
         # a skim set of at most three sites lies on its hull, so g(S) is a
         # closed tour through S; that needs every site to hold mass > C2 / 4
-        min_mass = min(inst.masses)
-        if not (4 * min_mass > inst.pair_capacity and _euclidean(inst)):
+        min_mass = min(inst.mass_units)
+        if not (4 * min_mass > inst.pair_capacity_units and _euclidean(inst)):
             return None
     D = _metric_closure(inst.dist)
     allowed = req.allowed
@@ -416,9 +417,9 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
     combine_max = inst.combine is Combine.MAX
     # with two robots the only pair is both of them: a bundle no solo robot
     # can tow is visited by both
-    max_solo = max(r.solo_capacity for r in inst.robots) if inst.mode.allows_solo else -INF
+    max_solo = max(inst.solo_capacity_units) if inst.mode.allows_solo else -1
     both_heavy = m == 2
-    masses = inst.masses
+    masses = inst.mass_units
     paths: dict[tuple[int, int, bool], float] = {}
 
     def path(cur: int, mask: int, end: bool) -> float:
@@ -480,9 +481,9 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
             return 0.0
         shared = 0
         if both_heavy:
-            load: dict[int, float] = {}
+            load: dict[int, int] = {}
             for o, x in enumerate(obj_site):
-                load[x] = load.get(x, 0.0) + masses[o]
+                load[x] = load.get(x, 0) + masses[o]
             for x, w in load.items():
                 if w > max_solo and mask >> x & 1:
                     shared |= 1 << x

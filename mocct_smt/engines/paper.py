@@ -139,7 +139,7 @@ class _Motion(NamedTuple):
     sources: tuple[int, ...]
     anchor: int
     dest: int
-    mass: float
+    mass: int  # exact integer mass units (Instance.mass_units)
 
 
 def goal_named_sites(inst: Instance) -> frozenset[int]:
@@ -209,9 +209,12 @@ def paper_heuristic(inst: Instance, count: str = "sites") -> Callable[[State], f
     return h_sites
 
 
-def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int, float], reach: float) -> list[tuple[int, ...]]:
-    """Skim sets from ``anchor``: prefixes of its in-reach neighbours by distance (Figure 4)."""
-    cap = inst.pair_capacity
+def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int, int], reach: float) -> list[tuple[int, ...]]:
+    """Skim sets from ``anchor``: prefixes of its in-reach neighbours by distance (Figure 4).
+
+    ``masses`` in exact integer units, compared with ``pair_capacity_units``.
+    """
+    cap = inst.pair_capacity_units
     total = masses[anchor]
     if total > cap:
         return []
@@ -319,13 +322,14 @@ def paper_successors(
     robot_class = robot_classes(inst)
     combine_max = inst.combine is Combine.MAX
     costs = inst.costs
-    solo_caps = [r.solo_capacity for r in inst.robots]
+    # capacities in exact integer mass units, as bundle_masses gives masses
+    solo_caps = inst.solo_capacity_units
     max_solo = max(solo_caps)
     dest_set = frozenset(dest_sites)
     unit_caps = [max_solo] if inst.mode.allows_solo else []
     if inst.mode.allows_pairs and inst.n_robots >= 2:
-        unit_caps.append(inst.pair_capacity)
-    max_unit = max(unit_caps, default=-INF)
+        unit_caps.append(inst.pair_capacity_units)
+    max_unit = max(unit_caps, default=-1)
 
     def succ(state: State) -> Iterator[tuple[State, float, Step]]:
         masses = bundle_masses(inst, state.obj_site)
@@ -336,7 +340,7 @@ def paper_successors(
         # the merged bundle
         merge_cands = [] if all_dests else [y for y in nonempty if y not in dest_set]
 
-        def dests(anchor: int, mass: float) -> list[int]:
+        def dests(anchor: int, mass: int) -> list[int]:
             # the merge_sites nearest (to the anchor) bundles the merged mass
             # still fits a unit: more multiply the motion combinations
             # (every one: m = 4, n = 10 takes seconds per node)

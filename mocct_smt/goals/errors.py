@@ -37,6 +37,25 @@ def _locate(source: str, offset: int) -> tuple[int, int, str]:
     return line, offset - start + 1, source[start:end].rstrip("\r")
 
 
+#: Width of the source excerpt shown above the caret.
+WINDOW = 60
+
+
+def _window(text: str, column: int, width: int = WINDOW) -> tuple[str, int]:
+    """About ``width`` characters of ``text`` around ``column``, and the column within them.
+
+    A long goal is cut around the error, with ``...`` marking what is left
+    out, so that the caret line stays readable.
+    """
+    if len(text) <= width:
+        return text, column
+    start = max(0, min(column - 1 - width // 2, len(text) - width))
+    end = start + width
+    head = "..." if start > 0 else ""
+    tail = "..." if end < len(text) else ""
+    return head + text[start:end] + tail, column - start + len(head)
+
+
 class GoalError(MocctError):
     """Root of every error about a goal formula.
 
@@ -79,9 +98,10 @@ class GoalError(MocctError):
     def __str__(self) -> str:
         if self.text is None or self.column is None:
             return self.short
+        text, column = _window(self.text, self.column)
         # Keep tabs in the caret line so that the caret lines up under them.
-        pad = "".join(c if c == "\t" else " " for c in self.text[: self.column - 1])
-        return f"{self.short}\n  {self.text}\n  {pad}^"
+        pad = "".join(c if c == "\t" else " " for c in text[: column - 1])
+        return f"{self.short}\n  {text}\n  {pad}^"
 
 
 class GoalSyntaxError(GoalError, SyntaxError):

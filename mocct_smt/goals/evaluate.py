@@ -7,18 +7,19 @@ Python lambda over a tuple of site indices (with closures as a fallback for
 formulas too large to compile).
 
 Numbers are Python ints, except ``mass(SITE)`` and sums, differences and
-products that involve it, which are floats. Masses are summed with
-:func:`math.fsum` and every REAL sum is an ``fsum`` of its terms, so that the
-result does not depend on the order of the objects nor on how grounding
-regroups sums.
+products that involve it, which are exact fractions: each mass is taken as a
+:class:`~fractions.Fraction` (an instance passes its masses exactly as
+written), so ``mass(G1) == 1`` holds for masses 0.1, 0.2 and 0.7 and no
+result depends on the order of the objects nor on how grounding regroups sums.
 """
 
 from __future__ import annotations
 
-import math
 import operator
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
+from math import lcm
 from typing import Any
 
 from mocct_smt.goals.ast import Node, NodeFactory, Op
@@ -55,7 +56,7 @@ class World:
 
     site_of: Mapping[str, str]
     tags_of: Mapping[str, frozenset[str]]
-    mass_of: Mapping[str, float]
+    mass_of: Mapping[str, float | Fraction]
 
 
 class _Interpreter:
@@ -73,14 +74,15 @@ class _Interpreter:
             raise GoalNameError("unknown object", name)
         return name
 
-    def mass(self, site: str) -> float:
+    def mass(self, site: str) -> Fraction:
+        # exact: a Fraction of each mass (floats are exact binary fractions), summed exactly
         w = self.world
         try:
-            return math.fsum(w.mass_of[o] for o, s in w.site_of.items() if s == site)
+            return sum((Fraction(w.mass_of[o]) for o, s in w.site_of.items() if s == site), Fraction(0))
         except KeyError as error:
             raise GoalError(f"no mass given for object {error}") from None
 
-    def run(self, node: Node, env: Mapping[str, str]) -> bool | int | float:
+    def run(self, node: Node, env: Mapping[str, str]) -> bool | int | Fraction:
         op, args = node.op, node.args
         if op is Op.AND:
             return all(self.run(a, env) for a in args)
@@ -107,8 +109,7 @@ class _Interpreter:
         if op is Op.MASS:
             return self.mass(node.name)
         if op is Op.ADD:
-            values = [self.run(a, env) for a in args]
-            return math.fsum(values) if node.is_real else sum(values)
+            return sum(self.run(a, env) for a in args)
         if op is Op.SUB:
             return self.run(args[0], env) - self.run(args[1], env)
         if op is Op.MUL:
@@ -124,7 +125,7 @@ class _Interpreter:
         raise GoalError(f"{op.name} is not a formula")
 
 
-def evaluate(node: Node, world: World) -> bool | int | float:
+def evaluate(node: Node, world: World) -> bool | int | Fraction:
     """Evaluate a formula (or number) in a final state.
 
     Parameters
@@ -137,8 +138,8 @@ def evaluate(node: Node, world: World) -> bool | int | float:
 
     Returns
     -------
-    bool | int | float
-        A bool for formulas; an int for numbers, a float for numbers
+    bool | int | Fraction
+        A bool for formulas; an int for numbers, an exact Fraction for numbers
         involving ``mass``.
 
     Raises
@@ -236,7 +237,7 @@ class _CodeGenerator(Walker[str]):
 
     def walk_add(self, node: Node, args: Sequence[str]) -> str:
         if node.is_real:
-            return "_fsum((" + ", ".join(args) + ",))"
+            return "_sum((" + ", ".join(args) + ",))"
         if len(args) > _LONG_SUM:
             return "_sum((" + ", ".join(args) + ",))"
         return "(" + " + ".join(args) + ")"
@@ -254,7 +255,7 @@ _Fn = Callable[[Sequence[int]], Any]
 class _ClosureBuilder(Walker[_Fn]):
     """The same evaluator as closures, for formulas too large to compile."""
 
-    def __init__(self, indices: _Indices, mass: Callable[[Sequence[int], int], float]):
+    def __init__(self, indices: _Indices, mass: Callable[[Sequence[int], int], int | Fraction]):
         super().__init__()
         self.ix = indices
         self.mass = mass
@@ -314,8 +315,6 @@ class _ClosureBuilder(Walker[_Fn]):
 
     def walk_add(self, node: Node, args: Sequence[_Fn]) -> _Fn:
         parts = tuple(args)
-        if node.is_real:
-            return lambda s: math.fsum(p(s) for p in parts)
         return lambda s: sum(p(s) for p in parts)
 
     def walk_sub(self, node: Node, args: Sequence[_Fn]) -> _Fn:
@@ -328,17 +327,26 @@ class _ClosureBuilder(Walker[_Fn]):
 
 
 def _mass_function(
-    objects: Sequence[str], mass_of: Mapping[str, float]
-) -> Callable[[Sequence[int], int], float]:
-    masses: list[float] = []
+    objects: Sequence[str], mass_of: Mapping[str, float | Fraction]
+) -> Callable[[Sequence[int], int], int | Fraction]:
+    """``mass(s, k)``: the exact total mass at site ``k``, summed on one integer grid."""
+    exact: list[Fraction] = []
     for o in objects:
         if o not in mass_of:
             raise GoalError(f"no mass given for object '{o}'")
-        masses.append(float(mass_of[o]))
-    fsum = math.fsum
+        exact.append(Fraction(mass_of[o]))
+    scale = lcm(1, *(m.denominator for m in exact))
+    units = [m.numerator * (scale // m.denominator) for m in exact]
 
-    def mass(s: Sequence[int], k: int) -> float:
-        return fsum([m for m, x in zip(masses, s, strict=True) if x == k])
+    if scale == 1:
+
+        def mass(s: Sequence[int], k: int) -> int | Fraction:
+            return sum([u for u, x in zip(units, s, strict=True) if x == k])
+
+    else:
+
+        def mass(s: Sequence[int], k: int) -> int | Fraction:
+            return Fraction(sum([u for u, x in zip(units, s, strict=True) if x == k]), scale)
 
     return mass
 
@@ -361,7 +369,7 @@ def compile_goal(
     objects: Sequence[str],
     sites: Sequence[str],
     tags_of: Mapping[str, frozenset[str]],
-    mass_of: Mapping[str, float],
+    mass_of: Mapping[str, float | Fraction],
 ) -> Callable[[Sequence[int]], bool]:
     """Compile a goal into a fast test on site indices.
 
@@ -404,7 +412,6 @@ def compile_goal(
         namespace: dict[str, Any] = {
             "__builtins__": {},
             "_mass": mass,
-            "_fsum": math.fsum,
             "_sum": sum,
         }
         try:
@@ -417,5 +424,5 @@ def compile_goal(
     return _ClosureBuilder(indices, mass).walk(grounded)
 
 
-def _no_mass(s: Sequence[int], k: int) -> float:  # pragma: no cover - never called
+def _no_mass(s: Sequence[int], k: int) -> int:  # pragma: no cover - never called
     raise GoalError("goal uses no mass")

@@ -37,14 +37,15 @@ shadow it). Every error carries line and column.
 
 from __future__ import annotations
 
-import difflib
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
 from mocct_smt.goals.ast import Node, NodeFactory, Op, describe, need_bool, need_number
 from mocct_smt.goals.errors import GoalNameError, GoalSyntaxError, GoalTypeError
+from mocct_smt.goals.suggest import closest_name
 from mocct_smt.goals.vocab import GoalVocabulary
+from mocct_smt.limits import MAX_GOAL_DIGITS
 
 __all__ = ["KEYWORDS", "parse_goal"]
 
@@ -100,8 +101,7 @@ def _tokenize(text: str) -> list[_Token]:
 
 
 def _closest(name: str, candidates: Iterable[str]) -> str | None:
-    matches = difflib.get_close_matches(name, list(candidates), n=1)
-    return matches[0] if matches else None
+    return closest_name(name, list(candidates))
 
 
 # A parsed subformula and the offset where its text starts.
@@ -279,12 +279,13 @@ class _Parser:
     def term(self) -> _Parsed:
         tok = self.tok
         if tok.kind == "int":
+            value = self.integer(tok)
             self.advance()
             if self.at("*"):
                 self.advance()
                 factor = self.need_number(self.term(), "*")
-                return self.f.Mul(int(tok.text), factor), tok.offset
-            return self.f.Int(int(tok.text)), tok.offset
+                return self.f.Mul(value, factor), tok.offset
+            return self.f.Int(value), tok.offset
         if tok.kind == "ident":
             self.advance()
             if not self.at("("):
@@ -325,6 +326,16 @@ class _Parser:
         self.expect(")")
         return node, tok.offset
 
+    def integer(self, tok: _Token) -> int:
+        """An integer literal, refused past MAX_GOAL_DIGITS digits (Python would refuse 4300)."""
+        if len(tok.text) > MAX_GOAL_DIGITS:
+            raise GoalSyntaxError(
+                f"integer of {len(tok.text)} digits is out of range (at most {MAX_GOAL_DIGITS} digits)",
+                self.text,
+                tok.offset,
+            )
+        return int(tok.text)
+
     # Names ------------------------------------------------------------------
 
     def ref(self) -> Node:
@@ -355,6 +366,17 @@ class _Parser:
 
     def site(self) -> str:
         tok = self.name("a site", keywords=True)
+        if tok.text not in self.sites and tok.text in self.vocab.robot_sites:
+            raise GoalNameError(
+                "robot start site",
+                tok.text,
+                message=(
+                    f"'{tok.text}' is a robot start site; goals name object and goal sites "
+                    "(bundles never rest on a robot's start site)"
+                ),
+                source=self.text,
+                offset=tok.offset,
+            )
         if tok.text not in self.sites:
             suggestion = _closest(tok.text, self.vocab.sites)
             raise GoalNameError(

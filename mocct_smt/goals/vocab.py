@@ -23,6 +23,9 @@ class GoalVocabulary:
     tags
         The known tags: every tag some object carries, and those the instance
         lists under ``tags:``.
+    robot_sites
+        The start sites of robots given by coordinates (site id = robot id):
+        not valid in goals, but known, so that naming one is explained.
 
     Any iterables are accepted and stored as tuples (a frozenset for
     ``tags``).
@@ -31,11 +34,19 @@ class GoalVocabulary:
     objects: tuple[str, ...]
     sites: tuple[str, ...]
     tags: frozenset[str]
+    robot_sites: tuple[str, ...] = ()
 
-    def __init__(self, objects: Iterable[str], sites: Iterable[str], tags: Iterable[str]):
+    def __init__(
+        self,
+        objects: Iterable[str],
+        sites: Iterable[str],
+        tags: Iterable[str],
+        robot_sites: Iterable[str] = (),
+    ):
         object.__setattr__(self, "objects", tuple(objects))
         object.__setattr__(self, "sites", tuple(sites))
         object.__setattr__(self, "tags", frozenset(tags))
+        object.__setattr__(self, "robot_sites", tuple(robot_sites))
         for field, names in (("objects", self.objects), ("sites", self.sites)):
             if len(set(names)) != len(names):
                 raise ValueError(f"{field} must be unique.")

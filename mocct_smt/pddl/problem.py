@@ -48,6 +48,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
 from ..goals import ground
@@ -144,11 +145,15 @@ class PddlTask:
         return len(self.actions)
 
 
-def _levels(inst: Instance, top: float) -> list[float]:
-    """Subset sums of the object masses up to ``top``, ascending (0 first)."""
-    sums = {0.0}
-    for m in inst.masses:
-        sums |= {round(s + m, 9) for s in sums if s + m <= top + 1e-9}
+def _levels(inst: Instance, top: int) -> list[int]:
+    """Subset sums of the object masses up to ``top``, ascending (0 first).
+
+    In the instance's exact integer mass units (SPEC Section 1: masses are
+    compared exactly as written), so no tolerance decides a level.
+    """
+    sums = {0}
+    for m in inst.mass_units:
+        sums |= {s + m for s in sums if s + m <= top}
         if len(sums) > MAX_LEVELS:
             raise GroundingCapError(
                 "mass levels (distinct sums of object masses up to the largest capacity)",
@@ -248,22 +253,22 @@ class _Builder:
         for f in (f_in, f_rat, f_docked, f_solo, f_free, f_comm, f_pend,
                   self.f_step, self.f_acted, self.f_left, self.f_src, self.f_dst):
             p.add_fluent(f, default_initial_value=False)
-        max_cap = max((r.solo_capacity for r in inst.robots), default=0.0) if inst.mode.allows_solo else 0.0
+        max_cap = max(inst.solo_capacity_units, default=0) if inst.mode.allows_solo else 0
         if inst.mode.allows_pairs:
-            max_cap = max(max_cap, inst.pair_capacity)
+            max_cap = max(max_cap, inst.pair_capacity_units)
         if self.numeric:
             R = tm.RealType()
             self.f_mass = Fluent("mass", R, s=t_site, environment=env)
             self.f_num = Fluent("num", tm.IntType(), s=t_site, environment=env)
             p.add_fluent(self.f_mass, default_initial_value=self.em.Real(_frac(0)))
             p.add_fluent(self.f_num, default_initial_value=self.em.Int(0))
-            self.level_values: list[float] = []
+            self.level_values: list[int] = []
         else:
             t_level = tm.UserType("level")
             self.level_values = _levels(inst, max_cap)
             self.heavy = len(self.level_values)
             self.levels = [
-                Object(self.names.add("level", k, pddl_name("l", k, _fmt(v))), t_level, env)
+                Object(self.names.add("level", k, pddl_name("l", k, _fmt(inst.format_mass(v)))), t_level, env)
                 for k, v in enumerate(self.level_values)
             ]
             self.levels.append(
@@ -292,23 +297,27 @@ class _Builder:
             else:
                 p.set_initial_value(self.f_docked(self.robots[r], self.robots[q]), True)
         p.set_initial_value(self.f_step(self.stepnos[0]), True)
-        mass_at = {s: 0.0 for s in inst.bundle_sites}
-        for o in inst.objects:
-            mass_at[o.site] += o.mass
+        mass_at = {s: 0 for s in inst.bundle_sites}
+        for o, units in zip(inst.objects, inst.mass_units, strict=True):
+            mass_at[o.site] += units
         for s in inst.bundle_sites:
             if self.numeric:
-                p.set_initial_value(self.f_mass(self.sites[s]), em.Real(_frac(mass_at[s])))
+                p.set_initial_value(self.f_mass(self.sites[s]), em.Real(self._exact(mass_at[s])))
                 count = sum(1 for o in inst.objects if o.site == s)
                 p.set_initial_value(self.f_num(self.sites[s]), em.Int(count))
             else:
                 p.set_initial_value(self.f_lev(self.sites[s], self.levels[self._level_of(mass_at[s])]), True)
 
-    def _level_of(self, mass: float) -> int:
-        key = round(mass, 9)
+    def _level_of(self, mass: int) -> int:
+        """The level of a bundle of ``mass`` units ("heavy" above every capacity)."""
         for k, v in enumerate(self.level_values):
-            if abs(v - key) <= 1e-9:
+            if v == mass:
                 return k
         return self.heavy
+
+    def _exact(self, units: int) -> Fraction:
+        """A mass or capacity in grid units as the exact number it is."""
+        return Fraction(units, self.inst.mass_scale)
 
     # ------------------------------------------------------------------ actions
 
@@ -388,7 +397,7 @@ class _Builder:
                                 act.add_effect(self.f_free(R[q]), False)
                                 act.add_effect(self.f_comm(R[r], S[a]), True)
                                 self._move_robot(act, r, pos, a)
-                cap = inst.robots[r].solo_capacity
+                cap = inst.solo_capacity_units[r]
                 for a in bundle:
                     for lev in self._source_levels(cap):
                         for d in bundle:
@@ -447,10 +456,10 @@ class _Builder:
         # in pair-only mode robots never become solo, so they keep their partners
         return inst.mode is not Mode.PAIR_ONLY
 
-    def _source_levels(self, cap: float) -> list[int]:
+    def _source_levels(self, cap: int) -> list[int]:
         if self.numeric:
             return [0]  # one action; the capacity is a numeric precondition
-        return [k for k, v in enumerate(self.level_values) if 0 < v <= cap + 1e-9]
+        return [k for k, v in enumerate(self.level_values) if 0 < v <= cap]
 
     def _finish_unit(self, act: Any, robots: Sequence[int], a: int, d: int) -> None:
         for r in robots:
@@ -461,7 +470,7 @@ class _Builder:
             self._move_robot(act, r, a, d)
 
     def _transfer(
-        self, act: Any, sources: Sequence[int], levels: Sequence[int], d: int, cap: float
+        self, act: Any, sources: Sequence[int], levels: Sequence[int], d: int, cap: int
     ) -> None:
         """Preconditions and effects of moving the bundles of ``sources`` to ``d``."""
         em, S = self.em, self.sites
@@ -481,7 +490,7 @@ class _Builder:
         if self.numeric:
             total = em.Plus(*(self.f_mass(S[s]) for s in sources)) if len(sources) > 1 else self.f_mass(S[sources[0]])
             count = em.Plus(*(self.f_num(S[s]) for s in sources)) if len(sources) > 1 else self.f_num(S[sources[0]])
-            act.add_precondition(em.LE(total, em.Real(_frac(cap))))
+            act.add_precondition(em.LE(total, em.Real(self._exact(cap))))
             for s in sources:
                 act.add_precondition(em.GT(self.f_num(S[s]), em.Int(0)))
             act.add_increase_effect(self.f_mass(S[d]), total)
@@ -491,7 +500,7 @@ class _Builder:
                 act.add_effect(self.f_num(S[s]), em.Int(0))
             return
         L = self.levels
-        total_mass = 0.0
+        total_mass = 0
         for s, k in zip(sources, levels, strict=True):
             act.add_precondition(self.f_lev(S[s], L[k]))
             act.add_effect(self.f_lev(S[s], L[k]), False)
@@ -509,8 +518,8 @@ class _Builder:
         bundle = inst.bundle_sites
         out: list[tuple[int, tuple[int, ...]]] = []
         reach = inst.reach(r, q)
-        min_mass = min(inst.masses, default=1.0)
-        max_size = max(1, int(math.floor(inst.pair_capacity / min_mass + 1e-9))) if min_mass > 0 else 1
+        min_mass = min(inst.mass_units, default=1)  # masses are > 0
+        max_size = max(1, inst.pair_capacity_units // min_mass)
         for a in bundle:
             if not inst.can_skim:
                 out.append((a, (a,)))
@@ -566,17 +575,17 @@ class _Builder:
                         for x in (r, q):
                             act.add_precondition(self.f_comm(R[x], S[a]))
                         self._finish_unit(act, (r, q), a, d)
-                        self._transfer(act, skim, levs, d, inst.pair_capacity)
+                        self._transfer(act, skim, levs, d, inst.pair_capacity_units)
 
     def _pair_levels(self, size: int) -> list[tuple[int, ...]]:
         if self.numeric:
             return [(0,) * size]
-        cap = self.inst.pair_capacity
-        ok = [k for k, v in enumerate(self.level_values) if 0 < v <= cap + 1e-9]
+        cap = self.inst.pair_capacity_units
+        ok = [k for k, v in enumerate(self.level_values) if 0 < v <= cap]
         return [
             combo
             for combo in itertools.product(ok, repeat=size)
-            if sum(self.level_values[k] for k in combo) <= cap + 1e-9
+            if sum(self.level_values[k] for k in combo) <= cap
         ]
 
     # ------------------------------------------------------------------ goal, metric
@@ -635,8 +644,8 @@ def _problem_name(name: str) -> str:
     return "mocct-" + "".join(c if c.isalnum() or c == "-" else "-" for c in name.lower())
 
 
-def _fmt(x: float) -> str:
-    return f"{x:g}".replace(".", "p")
+def _fmt(x: float | str) -> str:
+    return (x if isinstance(x, str) else f"{x:g}").replace(".", "p").replace("/", "_")
 
 
 def _frac(x: float) -> Any:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+from fractions import Fraction
 from unittest import mock
 
 import pytest
@@ -95,12 +96,12 @@ def test_evaluate_hand_made_states(text: str, site_of: dict[str, str], expected:
     assert test(state) is expected
 
 
-def test_mass_is_a_float_and_counts_are_ints() -> None:
-    """Tests that mass sums to a float while num and count stay ints."""
+def test_mass_is_an_exact_fraction_and_counts_are_ints() -> None:
+    """Tests that mass sums to an exact Fraction while num and count stay ints."""
     f = FACTORY
     world = world_of(at(o1="G1", o2="G1"))
     mass = evaluate(f.Mass("G1"), world)
-    assert mass == 1.5 and isinstance(mass, float)
+    assert mass == Fraction(3, 2) and isinstance(mass, Fraction)
     num = evaluate(f.Num("G1"), world)
     assert num == 2 and type(num) is int
     count = evaluate(parse_goal("count(o. pink(o)) == 3", VOCAB, f).args[0], world)
