@@ -7,6 +7,7 @@ from typing import Any
 
 from .engines import EngineOptions, get_engine
 from .errors import MocctError, PlanError
+from .interrupt import acknowledge, sigint_guard
 from .model import Instance
 from .plan import SolveResult
 from .validate import validate_steps
@@ -53,7 +54,12 @@ def solve(
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
+    with sigint_guard():
+        try:
+            result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+        finally:
+            acknowledge()
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)

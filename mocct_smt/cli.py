@@ -447,6 +447,14 @@ def _not_yet(name: str) -> Callable[[argparse.Namespace], int]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code."""
+    from .interrupt import sigint_guard
+
+    # the first Ctrl-C stops the engine like the time limit; a second one ends the process
+    with sigint_guard(hard_exit=True):
+        return _run(argv)
+
+
+def _run(argv: Sequence[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

@@ -38,3 +38,31 @@ def spec_expected() -> dict[str, dict]:
 
 def spec_example_names() -> list[str]:
     return sorted(spec_expected())
+
+
+# Every solve started by a test has a time limit: a solve that would run for
+# ever ends at this backstop (below pytest-timeout's 300 s per test) and the
+# test fails on its result instead of hanging. Tests that pass their own
+# time limit keep it.
+SOLVE_BACKSTOP_S = 240.0
+
+
+@pytest.fixture(autouse=True)
+def _solve_time_limit_backstop(monkeypatch: pytest.MonkeyPatch) -> None:
+    import dataclasses
+
+    import mocct_smt.api as api
+
+    real_get_engine = api.get_engine
+
+    def get_engine_with_backstop(name: str):  # type: ignore[no-untyped-def]
+        engine = real_get_engine(name)
+
+        def run(inst, opts):  # type: ignore[no-untyped-def]
+            if opts.time_limit is None:
+                opts = dataclasses.replace(opts, time_limit=SOLVE_BACKSTOP_S)
+            return engine(inst, opts)
+
+        return run
+
+    monkeypatch.setattr(api, "get_engine", get_engine_with_backstop)

@@ -27,6 +27,7 @@ from __future__ import annotations
 import time
 from typing import Any
 
+from .. import interrupt
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..model import Instance
 from ..plan import SolveResult, Status, plan_cost
@@ -202,6 +203,12 @@ def _check(solver: Any, ctx: Any, lit: Any) -> Any:
     try:
         while th.is_alive():
             th.join(0.05)
+            if interrupt.requested():
+                # the flag survives a KeyboardInterrupt lost in a finalizer
+                interrupt.acknowledge()
+                ctx.interrupt()
+                th.join()
+                raise KeyboardInterrupt
     except KeyboardInterrupt:
         ctx.interrupt()
         th.join()

@@ -192,7 +192,11 @@ def test_ctrl_c_is_like_the_time_limit() -> None:
     timer = threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
-    result = solve(inst, "smt")
+    try:
+        # the time limit is a backstop: Ctrl-C must stop the solve long before it
+        result = solve(inst, "smt", time_limit=120)
+    finally:
+        timer.cancel()
     assert time.perf_counter() - start < 20
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
