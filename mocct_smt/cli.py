@@ -14,8 +14,15 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from .errors import EngineUnavailableError, InstanceError, MocctError, PlanError, UsageError
-from .io import write_atomic
+from .errors import (
+    EngineUnavailableError,
+    InstanceError,
+    MocctError,
+    OutputError,
+    PlanError,
+    UsageError,
+)
+from .io import check_output, write_atomic
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
@@ -72,6 +79,13 @@ def _nonnegative_number(value: str) -> float:
 def _positive_float(value: str) -> float:
     """Seconds (``--time-limit``)."""
     return _number(value, positive=True, what="number of seconds")
+
+
+def _output_path(value: str) -> str:
+    """``-o``: a path; the empty one is a usage error (it would name the current folder's nothing)."""
+    if value == "":
+        raise argparse.ArgumentTypeError("must name a file, got ''")
+    return value
 
 
 def _load(args: argparse.Namespace) -> Any:
@@ -136,13 +150,15 @@ def cmd_solve(args: argparse.Namespace) -> int:
     from .api import solve
     from .plan import result_to_json
 
+    if args.output:
+        check_output(args.output, [args.instance])  # before the solve, not after it
     inst = _load(args)
     extra: dict[str, Any] = {}
     result = solve(inst, args.engine, time_limit=args.time_limit, **extra)
     doc = result_to_json(inst, result)
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
-        write_atomic(args.output, text)
+        write_atomic(args.output, text, [args.instance])
     if args.json:
         sys.stdout.write(text)
     else:
@@ -182,6 +198,8 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
 def cmd_verify(args: argparse.Namespace) -> int:
     from .validate import validate_plan
 
+    if args.output:
+        check_output(args.output, [args.instance, args.plan])
     inst = _load(args)
     if args.against:
         from .engines import get_engine
@@ -211,7 +229,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
             "horizon": inst.horizon,
             "steps": plan_steps_to_ids(inst, checked.steps),
         }
-        write_atomic(args.output, json.dumps(out, indent=2) + "\n")
+        write_atomic(args.output, json.dumps(out, indent=2) + "\n", [args.instance, args.plan])
     doc: dict[str, Any] = {
         "valid": True,
         "format": fmt,
@@ -272,6 +290,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from .generate import generate_instance, instance_to_yaml
     from .model import Instance
 
+    if args.output:
+        check_output(args.output)
     tags = [t.strip() for t in args.tags.split(",") if t.strip()] if args.tags else None
     data = generate_instance(
         args.objects,
@@ -308,8 +328,21 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_export_pddl(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
     from .pddl import export_pddl
 
+    # DIR itself is made if missing, never its parents; neither file may be an input
+    out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{args.output}: is not a directory (export-pddl writes DIR/domain.pddl and DIR/problem.pddl)")
+    if not out.exists() and not out.absolute().parent.is_dir():
+        raise OutputError(
+            f"{args.output}: the folder {out.absolute().parent} does not exist; mocct-smt does not create folders"
+        )
+    if out.exists():
+        for name in ("domain.pddl", "problem.pddl"):
+            check_output(out / name, [args.instance])
     inst = _load(args)
     domain, problem = export_pddl(
         inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
@@ -324,11 +357,12 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
 def cmd_export_smt(args: argparse.Namespace) -> int:
     from .encode.smtlib import export_smtlib, scaled_bound
 
+    check_output(args.output, [args.instance])
     inst = _load(args)
     bound = args.bound_scaled if args.bound_scaled is not None else (
         None if args.bound is None else scaled_bound(args.bound)
     )
-    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound))
+    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound), [args.instance])
     print(f"wrote {args.output} (horizon {inst.horizon})", file=sys.stderr)
     return EXIT_OK
 
@@ -339,6 +373,7 @@ def cmd_export_smt(args: argparse.Namespace) -> int:
 def cmd_plot(args: argparse.Namespace) -> int:
     from .plot import plot_file
 
+    check_output(args.output, [args.instance] + ([args.plan] if args.plan else []))
     info = plot_file(
         args.instance, args.plan, args.output, mode=args.mode, combine=args.combine, horizon=args.horizon
     )
@@ -365,7 +400,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
-    s.add_argument("-o", "--output", metavar="PLAN.json", help="write the plan here")
+    s.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the plan here")
     s.set_defaults(func=cmd_solve)
 
     v = sub.add_parser("verify", help="check a plan and recompute its cost")
@@ -377,7 +412,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument(
         "--numeric", action="store_true", help="PLAN is a planner's plan for the --numeric PDDL export"
     )
-    v.add_argument("-o", "--output", metavar="PLAN.json", help="write the checked plan in the JSON plan format")
+    v.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the checked plan in the JSON plan format")
     add_overrides(v)
     v.set_defaults(func=cmd_verify)
 
@@ -395,12 +430,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--combine", choices=["max", "sum"], default="max")
     g.add_argument("--goal", help="goal formula (default F1)")
     g.add_argument("--tags", help="comma-separated tags to draw from, e.g. pink,yellow")
-    g.add_argument("-o", "--output", metavar="FILE")
+    g.add_argument("-o", "--output", type=_output_path, metavar="FILE")
     g.set_defaults(func=cmd_generate)
 
     xs = sub.add_parser("export-smt", help="write the SMT encoding as SMT-LIB 2")
     xs.add_argument("instance")
-    xs.add_argument("-o", "--output", metavar="FILE.smt2", required=True)
+    xs.add_argument("-o", "--output", type=_output_path, metavar="FILE.smt2", required=True)
     xb = xs.add_mutually_exclusive_group()
     xb.add_argument(
         "--bound", type=_nonnegative_number, metavar="COST", help="ask for a plan costing at most COST"
@@ -413,7 +448,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     xp = sub.add_parser("export-pddl", help="write DIR/domain.pddl and DIR/problem.pddl")
     xp.add_argument("instance")
-    xp.add_argument("-o", "--output", metavar="DIR", required=True, help="directory for the two files")
+    xp.add_argument("-o", "--output", type=_output_path, metavar="DIR", required=True, help="directory for the two files")
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
@@ -421,7 +456,7 @@ def build_parser() -> argparse.ArgumentParser:
     pl = sub.add_parser("plot", help="draw an instance, or a plan as one panel per step")
     pl.add_argument("instance")
     pl.add_argument("plan", nargs="?", metavar="PLAN.json", help="a plan to draw (checked by the validator)")
-    pl.add_argument("-o", "--output", metavar="FIGURE.png", required=True)
+    pl.add_argument("-o", "--output", type=_output_path, metavar="FIGURE.png", required=True)
     add_overrides(pl)
     pl.set_defaults(func=cmd_plot)
 

@@ -1,16 +1,35 @@
-"""Writing files so that a failure leaves nothing behind."""
+"""Writing output files: whole or not at all, and never over what must not be replaced.
+
+Every ``-o`` of the command line goes through :func:`write_atomic` (or
+:func:`write_atomic_many`), which applies one set of rules (SPEC Section 7):
+
+* a regular file is written through a temporary file in its folder and
+  renamed over it, so it appears whole or not at all, and keeps its mode;
+* a symlink is followed: its target is written, the link stays a link;
+* a character device or a FIFO (``/dev/null``, ``/dev/stdout``, a named pipe)
+  is written through, opened as it is: it is never replaced by a regular
+  file (a FIFO waits for its reader, as with ``cat > fifo``);
+* any other special file (a block device, a socket) is refused;
+* a folder that does not exist is refused, never created;
+* a path that is one of the command's input files (the same file, through
+  any link) is refused, and so is the empty path.
+"""
 
 from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tempfile
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
-from .errors import OutputError
+from .errors import OutputError, UsageError
 
-__all__ = ["write_atomic", "write_atomic_many"]
+__all__ = ["check_output", "write_atomic", "write_atomic_many"]
+
+PathLike = str | Path
 
 
 def _umask() -> int:
@@ -23,22 +42,88 @@ def _fail(path: str | Path, exc: OSError) -> OutputError:
     return OutputError(f"{path}: cannot write the file ({exc.strerror or exc.__class__.__name__})")
 
 
-def _stage(path: str | Path, data: str | bytes) -> str:
-    """Write ``data`` to a temporary file beside ``path``; return its name."""
+@dataclass(frozen=True)
+class _Target:
+    """Where an output goes: ``file`` is replaced (a regular or a new file), or written through."""
+
+    file: Path
+    through: bool
+
+
+def _same_file(a: os.stat_result, b: os.stat_result) -> bool:
+    return (a.st_dev, a.st_ino) == (b.st_dev, b.st_ino)
+
+
+def check_output(path: PathLike, inputs: Sequence[PathLike] = ()) -> None:
+    """Check that ``path`` may be written by the rules of the module docstring, before any work is done.
+
+    Parameters
+    ----------
+    path
+        The output path (``-o``).
+    inputs
+        The command's input files (instance, plan): the output may not be one of them.
+
+    Raises
+    ------
+    UsageError
+        The path is empty, or is one of the inputs.
+    OutputError
+        The path cannot be written: a directory, a missing folder, a block device or socket.
+    """
+    _target(path, inputs)
+
+
+def _target(path: PathLike, inputs: Sequence[PathLike] = ()) -> _Target:
+    if str(path) == "":
+        raise UsageError("-o: the output path is empty")
     p = Path(path)
     try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-        if p.is_dir():
-            raise IsADirectoryError(21, "Is a directory")
+        st: os.stat_result | None = p.stat()  # follows symlinks
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise _fail(path, exc) from None
+    if st is not None:
+        for inp in inputs:
+            try:
+                same = _same_file(st, Path(inp).stat())
+            except OSError:
+                same = False
+            if same:
+                raise UsageError(f"{path}: is the input file {inp}; mocct-smt never writes over an input")
+        if stat.S_ISDIR(st.st_mode):
+            raise OutputError(f"{path}: cannot write the file (Is a directory)")
+        if stat.S_ISCHR(st.st_mode) or stat.S_ISFIFO(st.st_mode):
+            return _Target(p, through=True)
+        if not stat.S_ISREG(st.st_mode):
+            kind = "a block device" if stat.S_ISBLK(st.st_mode) else "a socket" if stat.S_ISSOCK(st.st_mode) else "a special file"
+            raise OutputError(
+                f"{path}: is {kind}; mocct-smt writes regular files, character devices and FIFOs only"
+            )
+    # a regular file or a new one: a symlink's target is what gets replaced
+    real = Path(os.path.realpath(p))
+    folder = real.parent
+    if not folder.is_dir():
+        where = "" if real == p.absolute() else f" (the target of {path} is {real})"
+        raise OutputError(
+            f"{path}: the folder {folder} does not exist{where}; mocct-smt does not create folders"
+        )
+    return _Target(real, through=False)
+
+
+def _stage(path: Path, data: str | bytes) -> str:
+    """Write ``data`` to a temporary file beside ``path``; return its name."""
+    try:
         # mkstemp makes the file private (0600); give it the mode a plain
         # open() would: the existing file's, else the umask's default
-        mode = p.stat().st_mode & 0o7777 if p.exists() else 0o666 & ~_umask()
-        fd, tmp = tempfile.mkstemp(dir=p.parent, prefix=f".{p.name}.", suffix=".tmp")
+        mode = path.stat().st_mode & 0o7777 if path.exists() else 0o666 & ~_umask()
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     except OSError as exc:
         raise _fail(path, exc) from None
     try:
         with os.fdopen(fd, "wb") as fh:
-            fh.write(data.encode("utf-8") if isinstance(data, str) else data)
+            fh.write(_bytes(data))
             # file systems without modes (vfat, some mounts): keep mkstemp's
             with contextlib.suppress(OSError):
                 os.fchmod(fh.fileno(), mode)
@@ -51,27 +136,50 @@ def _stage(path: str | Path, data: str | bytes) -> str:
     return tmp
 
 
-def write_atomic_many(files: Sequence[tuple[str | Path, str | bytes]]) -> None:
-    """Write several files, each through a temporary file in its folder.
+def _bytes(data: str | bytes) -> bytes:
+    return data.encode("utf-8") if isinstance(data, str) else data
 
-    Every file is staged before any is put in place, so a file that cannot be
-    written (a directory in the way, no permission, a full disk) leaves all of
-    them as they were.
+
+def _write_through(path: Path, data: str | bytes) -> None:
+    try:
+        with open(path, "wb") as fh:
+            fh.write(_bytes(data))
+    except OSError as exc:
+        raise _fail(path, exc) from None
+
+
+def write_atomic_many(
+    files: Sequence[tuple[PathLike, str | bytes]], inputs: Sequence[PathLike] = ()
+) -> None:
+    """Write several files by the rules of the module docstring.
+
+    Every regular file is staged before any is put in place, so a file that
+    cannot be written (a directory in the way, no permission, a full disk)
+    leaves all of them as they were.
 
     Parameters
     ----------
     files
         ``(path, data)`` pairs; data is text (written as UTF-8) or bytes.
+    inputs
+        The command's input files: no output may be one of them.
 
     Raises
     ------
+    UsageError
+        An output path is empty or one of the inputs.
     OutputError
         Naming the path that cannot be written.
     """
+    targets = [(_target(path, inputs), path, data) for path, data in files]
     staged: list[tuple[str, Path]] = []
     try:
-        for path, data in files:
-            staged.append((_stage(path, data), Path(path)))
+        for target, _, data in targets:
+            if not target.through:
+                staged.append((_stage(target.file, data), target.file))
+        for target, _, data in targets:
+            if target.through:
+                _write_through(target.file, data)
         for tmp, p in staged:
             try:
                 os.replace(tmp, p)
@@ -82,24 +190,28 @@ def write_atomic_many(files: Sequence[tuple[str | Path, str | bytes]]) -> None:
             Path(tmp).unlink(missing_ok=True)
 
 
-def write_atomic(path: str | Path, data: str | bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder.
+def write_atomic(path: PathLike, data: str | bytes, inputs: Sequence[PathLike] = ()) -> None:
+    """Write ``data`` to ``path`` by the rules of the module docstring.
 
-    The file appears whole or not at all (``os.replace``), so an error or an
-    interrupt never leaves a partial plan, figure or benchmark record. A new
-    file gets the mode ``open()`` would give it; an existing one keeps its.
+    A regular file appears whole or not at all (``os.replace``), so an error
+    or an interrupt never leaves a partial plan, figure or benchmark record. A
+    new file gets the mode ``open()`` would give it; an existing one keeps its.
 
     Parameters
     ----------
     path
-        The file to write; its folder is created if needed.
+        The file to write; its folder must exist.
     data
         Text (written as UTF-8) or bytes.
+    inputs
+        The command's input files: ``path`` may not be one of them.
 
     Raises
     ------
+    UsageError
+        The path is empty or one of the inputs.
     OutputError
-        When the folder cannot be made or the file cannot be written (a
-        directory in the way, no permission, a full disk), naming the path.
+        When the file cannot be written (a directory in the way, a missing
+        folder, a block device, no permission, a full disk), naming the path.
     """
-    write_atomic_many([(path, data)])
+    write_atomic_many([(path, data)], inputs)

@@ -178,7 +178,9 @@ def test_output_into_a_file_path_is_one_line(tmp_path: Path, capsys: pytest.Capt
     blocker.write_text("{}")
     code, _, err = run(["export-pddl", str(DOMAINS / "tiny" / "one-solo.yaml"), "-o", str(blocker)], capsys)
     assert code == 1
-    assert err.strip().splitlines()[-1] == f"mocct-smt: {blocker}: cannot make the directory (File exists)"
+    assert err.strip().splitlines()[-1] == (
+        f"mocct-smt: {blocker}: is not a directory (export-pddl writes DIR/domain.pddl and DIR/problem.pddl)"
+    )
 
 
 def test_written_files_follow_the_umask(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
