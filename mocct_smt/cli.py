@@ -26,6 +26,10 @@ from .io import check_output, write_atomic
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
 
+# Engines whose results are never 'optimal' (heuristics, satisficing planners):
+# verify --against refuses them, a gap to them proves nothing.
+NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
+
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
 NOT_YET: tuple[str, ...] = ()
@@ -185,6 +189,8 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     if not head:
         raise PlanError(f"{path}: the plan file is empty")
     if head[0] in "{[":
+        if numeric:
+            raise UsageError(f"--numeric applies to PDDL plans (a planner's sas_plan) only; {path} is a JSON plan")
         return plan_from_text(text, path), "json"
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
@@ -205,6 +211,11 @@ def cmd_verify(args: argparse.Namespace) -> int:
         from .engines import get_engine
 
         get_engine(args.against)  # an unknown engine is a usage error before anything is written
+        if args.against in NEVER_PROVE:
+            raise UsageError(
+                f"--against {args.against}: '{args.against}' never proves an optimum, so it cannot measure "
+                "a gap; use an optimal engine (exact, astar, smt, pddl:symk-opt)"
+            )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
     if isinstance(plan.instance, str) and plan.instance != inst.name:
         print(

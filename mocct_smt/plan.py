@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
@@ -163,6 +164,21 @@ class PlanOp:
     dest: str
     dock: bool | None = None
     split: bool | None = None
+    lengths: tuple[float, ...] | None = None  # each robot's path length as written, in ``robots`` order
+
+
+STATUSES = tuple(s.value for s in Status)
+
+
+def _number(value: Any) -> float | None:
+    """A JSON number as a finite float, else ``None`` (a bool, a string, an overflowing integer)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    try:
+        x = float(value)
+    except OverflowError:
+        return None
+    return x if math.isfinite(x) else None
 
 
 def _op_from_json(item: Any, where: str) -> PlanOp:
@@ -183,16 +199,26 @@ def _op_from_json(item: Any, where: str) -> PlanOp:
     dest = item["to"]
     if not isinstance(dest, str):
         raise PlanError(f"{where}: 'to' must be a site id")
-    dock = item.get("dock")
-    split = item.get("split")
-    return PlanOp(
-        tuple(robots),
-        tuple(sources),
-        anchor,
-        dest,
-        dock if isinstance(dock, bool) else None,
-        split if isinstance(split, bool) else None,
-    )
+    unit = "+".join(robots) or "?"
+    flags: dict[str, bool | None] = {}
+    for key, applies in (("dock", 2), ("split", 1)):
+        value = item.get(key)
+        if value is not None and not isinstance(value, bool):
+            raise PlanError(f"{where}, unit {unit}: '{key}' must be true or false, got {value!r}")
+        if value is not None and len(robots) != applies:
+            kind = "pair" if applies == 2 else "solo"
+            raise PlanError(f"{where}, unit {unit}: '{key}' is a flag of {kind} units only")
+        flags[key] = value
+    lengths = None
+    if item.get("lengths") is not None:
+        raw = item["lengths"]
+        if not isinstance(raw, dict) or sorted(raw) != sorted(robots):
+            raise PlanError(f"{where}, unit {unit}: 'lengths' must map each of the unit's robots to its path length")
+        values = [_number(raw[r]) for r in robots]
+        if any(x is None or x < 0 for x in values):
+            raise PlanError(f"{where}, unit {unit}: 'lengths' must be finite numbers >= 0")
+        lengths = tuple(float(x) for x in values if x is not None)
+    return PlanOp(tuple(robots), tuple(sources), anchor, dest, flags["dock"], flags["split"], lengths)
 
 
 @dataclass(frozen=True)
@@ -205,6 +231,8 @@ class PlanFile:
     instance: str | None
     engine: str | None
     raw: Mapping[str, Any]
+    declared_lower_bound: float | None = None
+    declared_horizon: int | None = None
 
 
 def plan_from_json(doc: Any, source: str = "<plan>") -> PlanFile:
@@ -217,27 +245,61 @@ def plan_from_json(doc: Any, source: str = "<plan>") -> PlanFile:
     """
     if not isinstance(doc, dict):
         raise PlanError(f"{source}: a plan must be a JSON object with 'steps'")
+    # the fields of SPEC Section 5, each checked for its type and range
+    for key in ("instance", "engine"):
+        if doc.get(key) is not None and not isinstance(doc[key], str):
+            raise PlanError(f"{source}: '{key}' must be a string, got {_short(doc[key])}")
+    status = doc.get("status")
+    if status is not None and status not in STATUSES:
+        raise PlanError(f"{source}: 'status' must be one of {', '.join(STATUSES)}, got {_short(status)}")
+    numbers: dict[str, float | None] = {}
+    for key in ("cost", "lower_bound"):
+        value = doc.get(key)
+        x = _number(value)
+        if value is not None and (x is None or x < 0):
+            raise PlanError(f"{source}: '{key}' must be a finite number >= 0, got {_short(value)}")
+        numbers[key] = x
+    horizon = doc.get("horizon")
+    if horizon is not None and (isinstance(horizon, bool) or not isinstance(horizon, int) or horizon < 1):
+        raise PlanError(f"{source}: 'horizon' must be a positive integer, got {_short(horizon)}")
+    if doc.get("stats") is not None and not isinstance(doc["stats"], dict):
+        raise PlanError(f"{source}: 'stats' must be a mapping, got {_short(doc['stats'])}")
     steps_raw = doc.get("steps")
+    if status in ("infeasible", "unknown") and steps_raw is not None:
+        raise PlanError(f"{source}: 'status' is {status!r}, which has no plan, but 'steps' holds one")
     if steps_raw is None:
-        raise PlanError(f"{source}: the plan has no steps (status {doc.get('status')!r})")
+        raise PlanError(f"{source}: the plan has no steps (status {status!r})")
     if not isinstance(steps_raw, list):
         raise PlanError(f"{source}: 'steps' must be a list of steps")
+    if horizon is not None and len(steps_raw) > horizon:
+        raise PlanError(f"{source}: 'steps' has {len(steps_raw)} steps, more than the plan's 'horizon' {horizon}")
+    cost, lower = numbers["cost"], numbers["lower_bound"]
+    if cost is not None and lower is not None and lower > cost * (1 + 1e-9) + 1e-9:
+        raise PlanError(f"{source}: 'lower_bound' {lower:g} is above the plan's 'cost' {cost:g}")
     steps = []
     for i, step in enumerate(steps_raw, start=1):
         if not isinstance(step, list):
             raise PlanError(f"{source}: step {i} must be a list of operations")
         steps.append(tuple(_op_from_json(op, f"{source}: step {i}") for op in step))
-    cost = doc.get("cost")
-    if cost is not None and (isinstance(cost, bool) or not isinstance(cost, int | float)):
-        raise PlanError(f"{source}: 'cost' must be a number")
     return PlanFile(
         tuple(steps),
-        float(cost) if cost is not None else None,
-        doc.get("status"),
+        cost,
+        status,
         doc.get("instance"),
         doc.get("engine"),
         doc,
+        lower,
+        horizon,
     )
+
+
+def _short(value: Any) -> str:
+    """A value for an error message: its repr, cut to one short line (a 5000-digit number stays readable)."""
+    try:
+        text = repr(value)
+    except ValueError:  # an int too long for str() (sys.get_int_max_str_digits)
+        return f"an integer of about {int(value.bit_length() * 0.30103)} digits"
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def read_plan_text(path: str | Path) -> str:
@@ -258,6 +320,12 @@ def plan_from_text(text: str, source: str = "<plan>") -> PlanFile:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:
         raise PlanError(f"{source}:{exc.lineno}: malformed JSON: {exc.msg}") from None
+    except RecursionError:
+        raise PlanError(f"{source}: the JSON is nested too deeply to be a plan") from None
+    except ValueError:  # an integer of more digits than Python converts
+        raise PlanError(
+            f"{source}: malformed JSON: a number has more than {sys.get_int_max_str_digits()} digits"
+        ) from None
     return plan_from_json(doc, source)
 
 

@@ -83,6 +83,7 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
     index_steps: list[Step] = []
     for t, step in enumerate(steps, start=1):
         idx_step = _check_step(inst, state, step, t)
+        _check_lengths(inst, state, step, idx_step, t)
         lengths = [x for op in idx_step for x in unit_lengths(inst, state, op)]
         costs.append(combine_lengths(inst, lengths))
         index_steps.append(idx_step)
@@ -94,7 +95,25 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
         raise PlanError(
             f"the plan declares cost {declared:.6f}, but its steps cost {total:.6f}"
         )
+    lower = plan.declared_lower_bound if isinstance(plan, PlanFile) else None
+    if lower is not None and lower > total * (1 + REL_TOL) + 1e-6:
+        raise PlanError(f"the plan declares lower bound {lower:.6f}, above its cost {total:.6f}")
     return Validation(total, tuple(costs), tuple(index_steps), state)
+
+
+def _check_lengths(inst: Instance, state: State, step: Sequence[PlanOp], idx_step: Step, t: int) -> None:
+    """Each path length a plan writes down (``lengths``) must be the one the instance gives."""
+    for op, iop in zip(step, idx_step, strict=True):
+        if op.lengths is None:
+            continue
+        real = dict(zip((inst.robots[r].id for r in iop.robots), unit_lengths(inst, state, iop), strict=True))
+        for rid, written in zip(op.robots, op.lengths, strict=True):
+            if not math.isclose(written, real[rid], rel_tol=REL_TOL, abs_tol=1e-6):
+                raise PlanError(
+                    f"step {t}, unit {'+'.join(op.robots)}: 'lengths' gives {rid} a path of {written:g}, "
+                    f"but its path is {real[rid]:.6g}",
+                    t,
+                )
 
 
 def validate_steps(inst: Instance, steps: Sequence[Step]) -> Validation:
