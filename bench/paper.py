@@ -454,9 +454,10 @@ def scenario_figures(runs: Sequence[dict[str, Any]], out_dir: Path) -> list[str]
         cands.sort(key=lambda r: (r["status"] != "optimal", r["cost"], rank.get(r["engine"], 99), r["engine"]))
         best = cands[0]
         plan_path = out_dir / f"sec63_{name}_plan.json"
-        doc = {"instance": name, "engine": best["engine"], "status": best["status"], "cost": best["cost"],
+        # named as the instance names itself, so that verify has nothing to warn about
+        inst = load_instance(ROOT / best["instance"])
+        doc = {"instance": inst.name, "engine": best["engine"], "status": best["status"], "cost": best["cost"],
                "steps": best["plan"]}
-        load_instance(ROOT / best["instance"])
         plan_from_json(doc)
         write_atomic(plan_path, json.dumps(doc, indent=1) + "\n")
         png = out_dir / f"sec63_{name}.png"

@@ -55,3 +55,36 @@ def test_unregistered_engine_is_skipped(tmp_path: Path, capsys: pytest.CaptureFi
     assert paper.main(["--out", str(tmp_path), "--benches", "fig5", "--sizes", "4", "--seeds", "1",
                        "--engines", "ons", "no-such-engine"]) == 0
     assert "not registered, skipped: no-such-engine" in capsys.readouterr().err
+
+
+SHIPPED_PLANS = sorted((ROOT / "bench" / "results").glob("sec63_*_plan.json"))
+
+
+@pytest.mark.parametrize("plan", SHIPPED_PLANS, ids=[p.stem for p in SHIPPED_PLANS])
+def test_shipped_scenario_plans_verify_without_a_warning(plan: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that each shipped Section 6.3 plan verifies against its instance, and names it as it names itself."""
+    from mocct_smt.cli import main
+
+    name = plan.stem.removeprefix("sec63_").removesuffix("_plan")
+    assert main(["verify", str(ROOT / "domains" / "paper" / f"{name}.yaml"), str(plan)]) == 0
+    out, err = capsys.readouterr()
+    assert err == ""
+    assert out.startswith("valid plan: cost ")
+
+
+def test_scenario_plans_are_written_with_the_instance_name(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that the writer of the shipped plans (scenario_figures) names the instance as its file does."""
+    import json
+
+    from mocct_smt.cli import main
+    from mocct_smt.model import load_instance
+
+    paper = _paper_module()
+    shipped = json.loads((ROOT / "bench" / "results" / "sec63_fig1_plan.json").read_text())
+    run = {"bench": "sec63", "scenario": "fig1", "plan": shipped["steps"], "status": shipped["status"],
+           "cost": shipped["cost"], "engine": shipped["engine"], "instance": "domains/paper/fig1.yaml"}
+    assert paper.scenario_figures([run], tmp_path) == ["sec63_fig1.png"]
+    written = tmp_path / "sec63_fig1_plan.json"
+    assert json.loads(written.read_text())["instance"] == load_instance(ROOT / "domains/paper/fig1.yaml").name
+    assert main(["verify", str(ROOT / "domains/paper/fig1.yaml"), str(written)]) == 0
+    assert capsys.readouterr().err == ""
