@@ -20,6 +20,7 @@ def solve(
     *,
     time_limit: float | None = None,
     max_expanded: int | None = None,
+    memory_limit: float | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -38,6 +39,10 @@ def solve(
         ``feasible`` (or ``unknown``).
     max_expanded
         For search engines, a limit on expanded states.
+    memory_limit
+        For search engines, a limit on the process's resident memory in MB
+        (default: half the machine's RAM; ``math.inf`` for none); at the limit
+        the best plan so far comes back as ``feasible`` (or ``unknown``).
     **extra
         Engine-specific options.
 
@@ -53,7 +58,7 @@ def solve(
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit))
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)

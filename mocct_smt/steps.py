@@ -369,3 +369,291 @@ def successors(
 
     rec(0, 0, 0, 0)
     return best
+
+
+# --- Operator decomposition: a step built robot by robot -------------------------
+
+IDLE_LABEL: tuple[int, ...] = (0,)
+
+
+class UnitRow(NamedTuple):
+    """One valid operation of one unit, prepared for building steps incrementally.
+
+    Attributes
+    ----------
+    op
+        The operation.
+    cost
+        Its share of the step cost: the maximum of its robots' path lengths
+        under ``combine: max``, their sum under ``sum``.
+    src
+        Bitmask of its source sites.
+    dst
+        Bitmask of its destination site.
+    moved
+        The objects it moves (those at its sources).
+    label
+        Its symmetry-breaking label (see :class:`StepDecomposition`).
+    """
+
+    op: Operation
+    cost: float
+    src: int
+    dst: int
+    moved: tuple[int, ...]
+    label: tuple[int, ...]
+
+
+class PartialStep(NamedTuple):
+    """A step under construction: the operations of the robots decided so far.
+
+    Attributes
+    ----------
+    decided
+        Bitmask of the robots decided so far (idle, or in a unit).
+    src
+        Bitmask of the step's source sites so far.
+    dst
+        Bitmask of the step's destination sites so far.
+    cost
+        The step cost so far: the maximum of the committed units' costs under
+        ``combine: max`` (a lower bound of the final step cost), their sum
+        under ``sum``; 0 when nobody acts yet.
+    ops
+        The committed operations, in the order they were decided.
+    labels
+        Per group of twin robots (:class:`StepDecomposition`), the label of its
+        last decision taken by one of its own members.
+    state
+        The state with the committed operations applied (the undecided robots
+        idle); the successor state itself once every robot is decided.
+    """
+
+    decided: int
+    src: int
+    dst: int
+    cost: float
+    ops: Step
+    labels: tuple[tuple[int, ...], ...]
+    state: State
+
+
+class StepDecomposition:
+    """The steps leaving one state, generated robot by robot (operator decomposition).
+
+    Robots are decided in index order. Deciding the smallest undecided robot
+    ``r``: it idles, takes a solo operation, or forms a pair with a later
+    undecided robot ``q`` (deciding both). The rules between units of one step
+    (SPEC Section 3) are checked as each unit joins, exactly as in
+    :func:`successors`: sources disjoint from the step's sources and
+    destinations so far, destination not a source so far. The rules of one
+    unit (capacity through :func:`bundle_masses` and the capacity fields,
+    docking, split, skim sets) are those of :func:`unit_options`, which
+    provides the units' operations. So the complete partial steps are exactly
+    the steps of :func:`successors` (with ``symmetry=False``; tests/test_steps.py
+    checks it), and a robot may stay idle while later robots act, so every
+    step is reached once, in one order.
+
+    *Twin robots* (``symmetry=True``). Solo robots of one class
+    (:func:`mocct_smt.engines.search.robot_classes`) standing at one site form
+    a twin group: permuting their roles in a step gives a successor equal up
+    to the canonical key, at the same cost. Only one order of their roles is
+    generated: each operation has a label (``(0,)`` idle, ``(1, i)`` the i-th
+    solo operation, ``(2, g, i)`` the i-th operation of a pair with group
+    ``g``; twins have identical option lists, so labels mean the same for all
+    members), the labels of a group's *own* decisions (taken when the member
+    is the smallest undecided robot) never decrease, and a robot picked as a
+    partner from a twin group is the group's smallest undecided member.
+    Completeness: take any step and simulate; when a member of group G is the
+    smallest undecided robot, give it the role of least label among G's roles
+    not yet assigned (all its partners are later robots, so it can take any);
+    a partner picked from a group takes one of that group's roles. The labels
+    of G's own decisions are then successive minima of a shrinking multiset:
+    non-decreasing. The simulated step permutes roles within twin groups only,
+    so it reaches a successor with the same canonical key at the same cost.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    state
+        The state the steps leave.
+    classes
+        Each robot's interchangeability class (``None``: no two robots are
+        twins).
+    symmetry
+        Generate one order of twin robots' roles only (see above).
+    """
+
+    def __init__(
+        self,
+        inst: Instance,
+        state: State,
+        classes: Sequence[int] | None = None,
+        symmetry: bool = True,
+    ) -> None:
+        self.inst = inst
+        self.state = state
+        self.combine_max = inst.combine is Combine.MAX
+        n = inst.n_robots
+        self.n = n
+        objs_at: dict[int, list[int]] = {}
+        for o, site in enumerate(state.obj_site):
+            objs_at.setdefault(site, []).append(o)
+        # twin groups: solo robots of one class at one site
+        slot = [-1] * n
+        if symmetry and classes is not None:
+            members: dict[tuple[int, int], list[int]] = {}
+            for r in range(n):
+                if state.partner[r] == r:
+                    members.setdefault((classes[r], state.robot_pos[r]), []).append(r)
+            groups = [g for g in members.values() if len(g) > 1]
+            for i, g in enumerate(groups):
+                for r in g:
+                    slot[r] = i
+            self.n_groups = len(groups)
+        else:
+            self.n_groups = 0
+        self.slot = tuple(slot)
+        combine_max = self.combine_max
+
+        def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
+            out = []
+            for i, opt in enumerate(opts):
+                src = 0
+                moved: list[int] = []
+                for x in opt.op.sources:
+                    src |= 1 << x
+                    moved.extend(objs_at[x])
+                cost = max(opt.lengths) if combine_max else sum(opt.lengths)
+                out.append(UnitRow(opt.op, cost, src, 1 << opt.op.dest, tuple(moved), (*kind, i)))
+            return out
+
+        options = unit_options(inst, state)
+        self.solo: list[list[UnitRow]] = [rows(options.get((r,), []), (1,)) for r in range(n)]
+        # pairs[r]: (q, rows) for every pair unit (r, q), q > r
+        self.pairs: list[list[tuple[int, list[UnitRow]]]] = [[] for _ in range(n)]
+        for unit, opts in sorted(options.items()):
+            if len(unit) == 2:
+                r, q = unit
+                self.pairs[r].append((q, rows(opts, (2, slot[q]))))
+
+    def root(self) -> PartialStep:
+        """The empty partial step: nobody decided yet."""
+        return PartialStep(0, 0, 0, 0.0, (), (IDLE_LABEL,) * self.n_groups, self.state)
+
+    def _join(self, p: PartialStep, decided: int, row: UnitRow, labels: tuple[tuple[int, ...], ...]) -> PartialStep:
+        """``p`` with the unit of ``row`` committed (its robots now decided)."""
+        s = p.state
+        op = row.op
+        dest = op.dest
+        obj = list(s.obj_site)
+        for o in row.moved:
+            obj[o] = dest
+        pos = list(s.robot_pos)
+        partner = list(s.partner)
+        rs = op.robots
+        if len(rs) == 1:
+            r = rs[0]
+            pos[r] = dest
+            q = partner[r]
+            if q != r:
+                # the pair splits; the partner stays where it is, solo
+                partner[q] = q
+                partner[r] = r
+        else:
+            r, q = rs
+            pos[r] = pos[q] = dest
+            partner[r], partner[q] = q, r
+        cost = (row.cost if row.cost > p.cost else p.cost) if self.combine_max else p.cost + row.cost
+        return PartialStep(
+            decided,
+            p.src | row.src,
+            p.dst | row.dst,
+            cost,
+            (*p.ops, op),
+            labels,
+            State(tuple(obj), tuple(pos), tuple(partner)),
+        )
+
+    def children(self, p: PartialStep) -> Iterator[PartialStep]:
+        """The partial steps one decision after ``p``.
+
+        The next undecided robot takes a solo operation or joins a pair; runs
+        of robots staying idle are decided inline (an idle decision changes
+        neither the state nor the cost). A child may have every robot decided
+        (test with :meth:`complete`); the partial step where every remaining
+        robot idles is yielded too when ``p`` already has an operation.
+        """
+        n = self.n
+        full = (1 << n) - 1
+        decided = p.decided
+        slot = self.slot
+        src, dst = p.src, p.dst
+        blocked = src | dst
+        r = 0
+        while r < n:
+            if decided >> r & 1:
+                r += 1
+                continue
+            g = slot[r]
+            last = p.labels[g] if g >= 0 else IDLE_LABEL
+            mine = decided | (1 << r)
+            for row in self.solo[r]:
+                if row.dst & src or row.src & blocked:
+                    continue
+                if g >= 0 and row.label < last:
+                    continue
+                labels = p.labels if g < 0 else (*p.labels[:g], row.label, *p.labels[g + 1:])
+                yield self._join(p, mine, row, labels)
+            picked: set[int] = set()
+            for q, prow in self.pairs[r]:
+                if decided >> q & 1:
+                    continue
+                gq = slot[q]
+                if gq >= 0:
+                    # a partner from a twin group: its smallest undecided member
+                    if gq in picked:
+                        continue
+                    picked.add(gq)
+                both = mine | (1 << q)
+                for row in prow:
+                    if row.dst & src or row.src & blocked:
+                        continue
+                    if g >= 0 and row.label < last:
+                        continue
+                    labels = p.labels if g < 0 else (*p.labels[:g], row.label, *p.labels[g + 1:])
+                    yield self._join(p, both, row, labels)
+            if last != IDLE_LABEL:
+                return  # a twin idles only before its group's first operation
+            decided = mine  # r idles
+            r += 1
+        if decided == full and p.ops:
+            yield PartialStep(decided, src, dst, p.cost, p.ops, p.labels, p.state)
+
+    def complete(self, p: PartialStep) -> bool:
+        """Whether every robot of ``p`` is decided (its state is a successor)."""
+        return p.decided == (1 << self.n) - 1
+
+
+def decomposed_successors(
+    inst: Instance, state: State, classes: Sequence[int] | None = None, symmetry: bool = False
+) -> dict[State, tuple[float, Step]]:
+    """Every state one step away, by :class:`StepDecomposition` (depth first).
+
+    The same mapping as :func:`successors` when ``symmetry`` is off; with it,
+    one successor per canonical class (and cost) of twin roles.
+    """
+    dec = StepDecomposition(inst, state, classes, symmetry)
+    best: dict[State, tuple[float, Step]] = {}
+    stack = [dec.root()]
+    while stack:
+        p = stack.pop()
+        for c in dec.children(p):
+            if dec.complete(c):
+                prev = best.get(c.state)
+                if prev is None or c.cost < prev[0]:
+                    best[c.state] = (c.cost, c.ops)
+            else:
+                stack.append(c)
+    return best

@@ -129,7 +129,15 @@ from ..model import Combine, Instance, Mode
 from ..plan import SolveResult
 from ..steps import State
 from .base import EngineOptions
-from .search import SearchLimits, best_first, canonical_key, full_successors
+from .search import (
+    SearchLimits,
+    best_first,
+    canonical_key,
+    decompose_option,
+    decomposed,
+    full_successors,
+    search_limits,
+)
 
 __all__ = [
     "SiteRequirements",
@@ -539,7 +547,7 @@ def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
     return need
 
 
-def solve_astar(inst: Instance, limits: SearchLimits | None = None) -> SolveResult:
+def solve_astar(inst: Instance, limits: SearchLimits | None = None, decompose: bool = True) -> SolveResult:
     """Solve ``inst`` optimally by A* with :func:`astar_heuristic`.
 
     Parameters
@@ -547,7 +555,11 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
     inst
         The instance (its horizon bounds the steps).
     limits
-        Time and node limits.
+        Time, node and memory limits.
+    decompose
+        Build steps robot by robot (operator decomposition, with the
+        intermediate-node f of :mod:`.search`); ``False``: the joint product
+        of the units' options.
 
     Returns
     -------
@@ -558,7 +570,7 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
     limits = limits or SearchLimits()
     return best_first(
         inst,
-        full_successors(inst, limits.deadline()),
+        decomposed(inst) if decompose else full_successors(inst, limits.deadline()),
         astar_heuristic(inst),
         engine="astar",
         proves_optimality=True,
@@ -569,5 +581,5 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_astar` with the common options."""
-    return solve_astar(inst, SearchLimits(opts.time_limit, opts.max_expanded))
+    """Registry entry: :func:`solve_astar` with the common options (and ``decompose``)."""
+    return solve_astar(inst, search_limits(opts), decompose=decompose_option(opts))

@@ -18,6 +18,10 @@ class EngineOptions:
         Wall-clock seconds; at the limit the best plan so far is returned.
     max_expanded
         For search engines, a limit on expanded states.
+    memory_limit
+        For search engines, a limit on the process's resident memory in MB
+        (``None``: half the machine's RAM; ``math.inf``: none); at the limit
+        the best plan so far is returned.
     extra
         Engine-specific options.
     """
@@ -25,3 +29,4 @@ class EngineOptions:
     time_limit: float | None = None
     max_expanded: int | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    memory_limit: float | None = None

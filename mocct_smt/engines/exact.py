@@ -5,6 +5,8 @@ full step model of :mod:`mocct_smt.steps`: every unit, every skim set, every
 destination. Optimal within the horizon; exponential, and meant as the
 reference the other engines are checked against. Interchangeable robots are
 collapsed by the shared core's canonical key (:func:`.search.canonical_key`).
+Steps are built robot by robot (operator decomposition, :func:`.search.decomposed`)
+unless ``decompose=False``, which enumerates every joint step of a state at once.
 """
 
 from __future__ import annotations
@@ -12,12 +14,20 @@ from __future__ import annotations
 from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
-from .search import SearchLimits, best_first, canonical_key, full_successors
+from .search import (
+    SearchLimits,
+    best_first,
+    canonical_key,
+    decompose_option,
+    decomposed,
+    full_successors,
+    search_limits,
+)
 
 __all__ = ["run", "solve_exact"]
 
 
-def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResult:
+def solve_exact(inst: Instance, limits: SearchLimits | None = None, decompose: bool = True) -> SolveResult:
     """Solve ``inst`` optimally by uniform-cost search.
 
     Parameters
@@ -25,7 +35,10 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
     inst
         The instance (its horizon bounds the steps).
     limits
-        Time and node limits.
+        Time, node and memory limits.
+    decompose
+        Build steps robot by robot (operator decomposition); ``False``: the
+        joint product of the units' options.
 
     Returns
     -------
@@ -35,7 +48,7 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
     limits = limits or SearchLimits()
     return best_first(
         inst,
-        full_successors(inst, limits.deadline()),
+        decomposed(inst) if decompose else full_successors(inst, limits.deadline()),
         lambda s: 0.0,
         engine="exact",
         proves_optimality=True,
@@ -45,5 +58,5 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None) -> SolveResu
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_exact` with the common options."""
-    return solve_exact(inst, SearchLimits(opts.time_limit, opts.max_expanded))
+    """Registry entry: :func:`solve_exact` with the common options (and ``decompose``)."""
+    return solve_exact(inst, search_limits(opts), decompose=decompose_option(opts))

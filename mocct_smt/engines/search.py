@@ -20,22 +20,79 @@ hold the concrete state, so the plan returned is a plan of the real robots.
 
 A heuristic may return ``inf`` for a state from which the goal is provably
 unreachable; such states are never queued.
+
+Operator decomposition
+----------------------
+With a :class:`Decomposed` successor description (:func:`decomposed`), a
+step is built robot by robot, as in Standley's operator decomposition (2010):
+an *intermediate node* is a full state ``s`` (reached with cost ``g`` in
+``t`` steps) plus a partial step ``p`` (:class:`mocct_smt.steps.PartialStep`:
+the committed units, the step's source and destination masks, the step cost
+so far ``c_p``, and the state ``s_p`` with the committed units applied).
+Expanding it decides the next robot (:class:`mocct_smt.steps.StepDecomposition`);
+once every robot is decided the node is the full state ``s_p`` at ``t + 1``
+steps and cost ``g + c_p``. Its f value is
+
+* ``combine: max``: ``g + max(c_p, h(s_p), h(s))``;
+* ``combine: sum``: ``g + max(c_p + h(s_p), h(s))``.
+
+*Why it is admissible* (given an admissible, consistent ``h``). Take any
+completion of ``p`` into a step ``σ`` reaching ``s'``, then a plan of cost
+``C`` from ``s'``; the path costs ``g + c(σ) + C``. (i) ``c(σ) + C ≥ h(s)``
+because ``h`` is admissible at ``s``. (ii) ``c(σ) ≥ c_p``: a maximum over
+more units, or a sum of more non-negative terms. (iii) The units not yet
+committed, ``ρ``, form a valid step from ``s_p`` (when any acts): their
+sources are neither sources nor destinations of the committed units, so
+their bundles, masses and skim sets are unchanged in ``s_p``; their robots
+are undecided, so their positions are unchanged; their docking is unchanged
+except that a robot whose partner split away is solo in ``s_p``, which only
+removes a split overhead. So in ``s_p`` the step ``ρ`` costs
+``c' ≤ c(ρ)`` and reaches ``s'``, and consistency gives
+``h(s_p) ≤ c' + h(s') ≤ c(ρ) + C`` (with no unit left, ``s' = s_p`` and
+``h(s_p) ≤ C``). Under ``max``, ``c(σ) = max(c_p, c(ρ)) ≥ c(ρ)``, so
+``c(σ) + C ≥ max(c_p, h(s_p))``; under ``sum``, ``c(σ) = c_p + c(ρ)``, so
+``c(σ) + C ≥ c_p + h(s_p)``. tests/engines/test_decomposition.py checks it by
+brute force on random partial steps. f does not decrease from a node to its
+children (the completions of a child are completions of its parent, and f
+is monotone in the partial step: ``c_p`` and ``h(s_p)`` are argued above as
+lower bounds of the same quantity), so the first goal popped is optimal.
+
+*Duplicates.* Full states are keyed as above. An intermediate node is keyed
+by its base node (one per canonical key and step count is expanded), the set
+of decided robots, the twin groups' labels and ``s_p``: these determine the
+remaining units' options (sources and destinations so far are the sites
+whose objects moved and where they are now), hence the same completions and
+successors; of two such nodes the one with the smaller ``c_p`` dominates.
 """
 
 from __future__ import annotations
 
 import heapq
+import os
 import time
 from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
 from ..errors import DeadlineReached
-from ..model import Instance
+from ..model import Combine, Instance
 from ..plan import SolveResult, Status
-from ..steps import State, Step, initial_state, is_goal, successors
+from .base import EngineOptions
+from ..steps import PartialStep, State, Step, StepDecomposition, initial_state, is_goal, successors
 
-__all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key", "full_successors", "robot_classes"]
+__all__ = [
+    "Decomposed",
+    "DeadlineReached",
+    "SearchLimits",
+    "best_first",
+    "canonical_key",
+    "decompose_option",
+    "decomposed",
+    "default_memory_limit",
+    "full_successors",
+    "robot_classes",
+    "search_limits",
+]
 
 Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
 Heuristic = Callable[[State], float]
@@ -92,16 +149,45 @@ def canonical_key(inst: Instance) -> KeyFn:
     return key
 
 
+def default_memory_limit() -> float:
+    """Half the machine's RAM, in MB: the memory limit when none is given."""
+    import psutil
+
+    return float(psutil.virtual_memory().total) / 2.0 / (1024 * 1024)
+
+
+def _rss_mb() -> float:
+    import psutil
+
+    return float(psutil.Process(os.getpid()).memory_info().rss) / (1024 * 1024)
+
+
 @dataclass(frozen=True, slots=True)
 class SearchLimits:
-    """Limits of one search run: wall-clock seconds and expanded nodes."""
+    """Limits of one search run.
+
+    Attributes
+    ----------
+    time_limit
+        Wall-clock seconds.
+    max_expanded
+        Expanded nodes.
+    memory_limit
+        Resident memory of the process, in MB; ``None`` means
+        :func:`default_memory_limit`, ``math.inf`` no limit.
+    """
 
     time_limit: float | None = None
     max_expanded: int | None = None
+    memory_limit: float | None = None
 
     def deadline(self) -> float | None:
         """The :func:`time.perf_counter` instant of the time limit, counted from now."""
         return None if self.time_limit is None else time.perf_counter() + self.time_limit
+
+    def memory_mb(self) -> float:
+        """The memory limit in MB (the default when none was given)."""
+        return default_memory_limit() if self.memory_limit is None else float(self.memory_limit)
 
 
 def full_successors(inst: Instance, deadline: float | None = None) -> Successors:
@@ -118,9 +204,64 @@ def full_successors(inst: Instance, deadline: float | None = None) -> Successors
     return succ
 
 
+@dataclass(frozen=True)
+class Decomposed:
+    """Successors by operator decomposition (see the module docstring): every step of the step model.
+
+    Attributes
+    ----------
+    classes
+        Each robot's interchangeability class, for the twin rule of
+        :class:`mocct_smt.steps.StepDecomposition`; ``None`` turns it off.
+    """
+
+    classes: tuple[int, ...] | None
+
+
+def decomposed(inst: Instance, symmetry: bool = True) -> Decomposed:
+    """The operator-decomposition successors of ``inst`` for :func:`best_first`.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    symmetry
+        Generate one order of interchangeable robots' roles (sound with the
+        canonical key of :func:`canonical_key`).
+    """
+    cls = robot_classes(inst)
+    return Decomposed(cls if symmetry and len(set(cls)) < inst.n_robots else None)
+
+
+def search_limits(opts: EngineOptions) -> SearchLimits:
+    """The search limits of an engine's common options."""
+    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit)
+
+
+def decompose_option(opts: EngineOptions) -> bool:
+    """The ``decompose`` engine option of ``exact`` and ``astar`` (default on), checked.
+
+    Raises
+    ------
+    ValueError
+        An unknown option, or ``decompose`` not a boolean.
+    """
+    unknown = sorted(set(opts.extra) - {"decompose"})
+    if unknown:
+        raise ValueError(f"unknown option(s) of this engine: {', '.join(unknown)}")
+    value = opts.extra.get("decompose", True)
+    if not isinstance(value, bool):
+        raise ValueError(f"decompose must be true or false, not {value!r}")
+    return value
+
+
+# how often the resident memory is read (psutil costs a few microseconds)
+_MEMORY_EVERY = 512
+
+
 def best_first(
     inst: Instance,
-    successors: Successors,
+    successors: Successors | Decomposed,
     heuristic: Heuristic,
     *,
     engine: str,
@@ -130,6 +271,9 @@ def best_first(
     key: KeyFn | None = None,
     complete: bool = True,
     steps_needed: Callable[[State], int] | None = None,
+    start: State | None = None,
+    goal: Callable[[State], bool] | None = None,
+    upper_bound: float | None = None,
 ) -> SolveResult:
     """Run best-first search on ``f = g + h`` within the instance's horizon.
 
@@ -138,7 +282,9 @@ def best_first(
     inst
         The instance.
     successors
-        ``successors(state)`` yields ``(next_state, step_cost, step)``.
+        ``successors(state)`` yields ``(next_state, step_cost, step)``; or a
+        :class:`Decomposed` (from :func:`decomposed`): every step of the step
+        model, built robot by robot on intermediate nodes.
     heuristic
         ``h(state)``; admissible and consistent when ``proves_optimality``.
     engine
@@ -147,9 +293,9 @@ def best_first(
         Whether the first goal popped is proven optimal (``optimal``) or only
         a plan (``feasible``).
     limits
-        Time and node limits; at a limit the best plan met so far is returned
-        as ``feasible`` (or ``unknown`` if none), with the smallest open ``f``
-        as lower bound when the heuristic is admissible.
+        Time, node and memory limits; at a limit the best plan met so far is
+        returned as ``feasible`` (or ``unknown`` if none), with the smallest
+        open ``f`` as lower bound when the heuristic is admissible.
     extra_stats
         Called at the end; its entries are added to the result's stats.
     key
@@ -163,6 +309,15 @@ def best_first(
         A lower bound on the number of steps any plan from a state still
         takes; nodes that cannot reach the goal within the horizon are
         dropped (sound for every engine).
+    start
+        Search from this state instead of the instance's initial state.
+    goal
+        The goal test instead of the instance's goal.
+    upper_bound
+        An incumbent cost known from elsewhere: nodes with ``f >= upper_bound``
+        are dropped. An exhausted open list then proves only that no plan
+        cheaper than ``upper_bound`` exists (``unknown``, lower bound
+        ``upper_bound``).
 
     Returns
     -------
@@ -170,22 +325,34 @@ def best_first(
     """
     limits = limits or SearchLimits()
     keyf: KeyFn = key if key is not None else (lambda s: s)
+    is_goal_state: Callable[[State], bool] = goal if goal is not None else (lambda s: is_goal(inst, s))
     start_time = time.perf_counter()
     deadline = None if limits.time_limit is None else start_time + limits.time_limit
+    memory_mb = limits.memory_mb()
     horizon = inst.horizon
+    bound = INF if upper_bound is None else upper_bound
+    od = successors if isinstance(successors, Decomposed) else None
+    succ_fn: Successors | None = None if isinstance(successors, Decomposed) else successors
+    combine_max = inst.combine is Combine.MAX
 
+    # nodes: full states (partial None) and intermediate nodes (partial set;
+    # states[i] is then the base state, and base[i] the base node)
     states: list[State] = []
     parents: list[int] = []
     steps_of: list[Step | None] = []
     depth: list[int] = []
     gs: list[float] = []
+    partials: list[PartialStep | None] = []
+    hs: list[float] = []
 
-    def new_node(s: State, parent: int, step: Step | None, t: int, g: float) -> int:
+    def new_node(s: State, parent: int, step: Step | None, t: int, g: float, h: float) -> int:
         states.append(s)
         parents.append(parent)
         steps_of.append(step)
         depth.append(t)
         gs.append(g)
+        partials.append(None)
+        hs.append(h)
         return len(states) - 1
 
     def plan_of(node: int) -> tuple[Step, ...]:
@@ -197,17 +364,32 @@ def best_first(
             node = parents[node]
         return tuple(reversed(out))
 
-    s0 = initial_state(inst)
-    root = new_node(s0, -1, None, 0, 0.0)
+    hcache: dict[State, float] = {}
+
+    def h_of(s: State) -> float:
+        v = hcache.get(s)
+        if v is None:
+            if len(hcache) > 2_000_000:
+                hcache.clear()
+            v = hcache[s] = heuristic(s)
+        return v
+
+    s0 = start if start is not None else initial_state(inst)
     h0 = heuristic(s0)
+    root = new_node(s0, -1, None, 0, 0.0, h0)
+    goal0 = is_goal_state(s0)
     alive = h0 < INF and (steps_needed is None or steps_needed(s0) <= horizon)
-    heap: list[tuple[float, int, int, int]] = [(h0, 0, 0, root)] if alive or is_goal(inst, s0) else []
+    heap: list[tuple[float, int, int, int]] = [(h0, 0, 0, root)] if (alive or goal0) and h0 < bound else []
     best_t: dict[Hashable, int] = {}
     best_g: dict[tuple[Hashable, int], float] = {(keyf(s0), 0): 0.0}
-    incumbent: tuple[float, int] | None = (0.0, root) if is_goal(inst, s0) else None
-    expanded = generated = 0
+    best_partial: dict[Hashable, float] = {}
+    decomps: dict[int, StepDecomposition] = {}
+    incumbent: tuple[float, int] | None = (0.0, root) if goal0 else None
+    expanded = generated = intermediate = 0
     stopped: str | None = None
     counter = 1
+    next_memory_check = _MEMORY_EVERY
+    peak_mb = 0.0
 
     def stats() -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -216,83 +398,148 @@ def best_first(
             "generated": generated,
             "stored": len(states),
         }
+        if od is not None:
+            out["intermediate"] = intermediate
+        if peak_mb:
+            out["peak_rss_mb"] = round(peak_mb, 1)
         if stopped:
             out["stopped"] = stopped
         if extra_stats is not None:
             out.update(extra_stats())
         return out
 
+    def push_full(nxt: State, cost: float, step: Step, node: int, t: int, g: float) -> None:
+        """Queue the successor ``nxt`` of full node ``node`` (reached by ``step``)."""
+        nonlocal counter, incumbent
+        g2 = g + cost
+        k2 = keyf(nxt)
+        bkey = (k2, t + 1)
+        if best_g.get(bkey, INF) <= g2:
+            return
+        pt = best_t.get(k2)
+        if pt is not None and pt <= t + 1:
+            return
+        h2 = h_of(nxt)
+        if h2 == INF or g2 + h2 >= bound:
+            return
+        if steps_needed is not None and t + 1 + steps_needed(nxt) > horizon:
+            return
+        if incumbent is not None and g2 + h2 > incumbent[0]:
+            return
+        best_g[bkey] = g2
+        child = new_node(nxt, node, step, t + 1, g2, h2)
+        if (incumbent is None or g2 < incumbent[0]) and is_goal_state(nxt):
+            incumbent = (g2, child)
+        counter += 1
+        heapq.heappush(heap, (g2 + h2, t + 1, counter, child))
+
     try:
         while heap:
-            f, _, _, node = heapq.heappop(heap)
+            f, tie, _, node = heapq.heappop(heap)
             s, t, g = states[node], depth[node], gs[node]
-            k = keyf(s)
-            if best_g.get((k, t), INF) < g:
-                continue
-            prev_t = best_t.get(k)
-            if prev_t is not None and prev_t <= t:
-                continue
-            best_t[k] = t
-            if is_goal(inst, s):
-                status = Status.OPTIMAL if proves_optimality else Status.FEASIBLE
-                return SolveResult(
-                    status, plan_of(node), g, g if proves_optimality else None, engine, horizon, stats()
-                )
-            if t >= horizon:
-                continue
+            part = partials[node]
+            if part is None:
+                k = keyf(s)
+                if best_g.get((k, t), INF) < g:
+                    continue
+                prev_t = best_t.get(k)
+                if prev_t is not None and prev_t <= t:
+                    continue
+                best_t[k] = t
+                if is_goal_state(s):
+                    status = Status.OPTIMAL if proves_optimality else Status.FEASIBLE
+                    return SolveResult(
+                        status, plan_of(node), g, g if proves_optimality else None, engine, horizon, stats()
+                    )
+                if t >= horizon:
+                    continue
             expanded += 1
             # checked at every expansion: one expansion of a large state can take tens
             # of milliseconds, so checking every N would overrun --time-limit by seconds
             if deadline is not None and time.perf_counter() > deadline:
                 stopped = "time limit"
-                heapq.heappush(heap, (f, t, 0, node))
+                heapq.heappush(heap, (f, tie, 0, node))
                 break
             if limits.max_expanded is not None and expanded > limits.max_expanded:
                 stopped = "node limit"
-                heapq.heappush(heap, (f, t, 0, node))
+                heapq.heappush(heap, (f, tie, 0, node))
                 break
-            try:
-                children = list(successors(s))
-            except DeadlineReached:
-                stopped = "time limit"
-                heapq.heappush(heap, (f, t, 0, node))
-                break
-            for nxt, cost, step in children:
+            if expanded + generated >= next_memory_check or od is None:
+                next_memory_check = expanded + generated + _MEMORY_EVERY
+                rss = _rss_mb()
+                peak_mb = max(peak_mb, rss)
+                if rss > memory_mb:
+                    stopped = "memory limit"
+                    heapq.heappush(heap, (f, tie, 0, node))
+                    break
+            if od is None:
+                assert succ_fn is not None
+                try:
+                    children = list(succ_fn(s))
+                except DeadlineReached:
+                    stopped = "time limit"
+                    heapq.heappush(heap, (f, tie, 0, node))
+                    break
+                for nxt, cost, step in children:
+                    generated += 1
+                    push_full(nxt, cost, step, node, t, g)
+                continue
+            # operator decomposition: expand the partial step of the node
+            if part is None:
+                dec = decomps.get(node)
+                if dec is None:
+                    dec = decomps[node] = StepDecomposition(inst, s, od.classes, od.classes is not None)
+                base, part, hb = node, dec.root(), hs[node]
+            else:
+                base = parents[node]
+                dec = decomps[base]
+                hb = hs[base]
+            for c in dec.children(part):
                 generated += 1
-                g2 = g + cost
-                k2 = keyf(nxt)
-                bkey = (k2, t + 1)
-                if best_g.get(bkey, INF) <= g2:
+                if dec.complete(c):
+                    push_full(c.state, c.cost, c.ops, base, t, g)
                     continue
-                pt = best_t.get(k2)
-                if pt is not None and pt <= t + 1:
+                hp = h_of(c.state)
+                if hp == INF:
                     continue
-                h2 = heuristic(nxt)
-                if h2 == INF:
+                if combine_max:
+                    fp = c.cost if c.cost > hp else hp
+                else:
+                    fp = c.cost + hp
+                if hb > fp:
+                    fp = hb
+                f2 = g + fp
+                if f2 >= bound or (incumbent is not None and f2 > incumbent[0]):
                     continue
-                if steps_needed is not None and t + 1 + steps_needed(nxt) > horizon:
+                ikey = (base, c.decided, c.labels, c.state)
+                if best_partial.get(ikey, INF) <= c.cost:
                     continue
-                best_g[bkey] = g2
-                child = new_node(nxt, node, step, t + 1, g2)
-                if (incumbent is None or g2 < incumbent[0]) and is_goal(inst, nxt):
-                    incumbent = (g2, child)
+                best_partial[ikey] = c.cost
+                intermediate += 1
+                child = new_node(s, base, None, t, g, fp)
+                partials[child] = c
                 counter += 1
-                heapq.heappush(heap, (g2 + h2, t + 1, counter, child))
+                heapq.heappush(heap, (f2, t, counter, child))
     except KeyboardInterrupt:
         stopped = "interrupted"
     except MemoryError:
-        stopped = "memory"
+        stopped = "memory limit"
 
     if stopped is None:
         # the open list ran dry: every plan within the horizon was explored
         # (of the step model when 'complete', else only of the pruned space)
         if incumbent is None:
+            if upper_bound is not None:
+                lower = upper_bound if proves_optimality and complete else None
+                return SolveResult(Status.UNKNOWN, None, None, lower, engine, horizon, stats())
             status = Status.INFEASIBLE if complete else Status.UNKNOWN
             return SolveResult(status, None, None, None, engine, horizon, stats())
         return SolveResult(
             Status.FEASIBLE, plan_of(incumbent[1]), incumbent[0], None, engine, horizon, stats()
         )
     lower = heap[0][0] if (proves_optimality and heap) else None
+    if proves_optimality and not heap and upper_bound is not None:
+        lower = upper_bound
     if incumbent is not None:
         if lower is not None:
             lower = min(lower, incumbent[0])
