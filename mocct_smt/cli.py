@@ -138,7 +138,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
 
     inst = _load(args)
     extra: dict[str, Any] = {}
-    result = solve(inst, args.engine, time_limit=args.time_limit, **extra)
+    result = solve(inst, args.engine, time_limit=args.time_limit, memory_limit=args.memory_limit, **extra)
     doc = result_to_json(inst, result)
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
@@ -364,6 +364,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
+    s.add_argument(
+        "--memory-limit",
+        type=_positive_number,
+        metavar="MB",
+        help="search engines stop with their best plan at this resident memory (default: half the RAM)",
+    )
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
     s.add_argument("-o", "--output", metavar="PLAN.json", help="write the plan here")
     s.set_defaults(func=cmd_solve)

@@ -90,6 +90,7 @@ __all__ = [
     "decomposed",
     "default_memory_limit",
     "full_successors",
+    "partial_h",
     "robot_classes",
     "search_limits",
 ]
@@ -255,6 +256,31 @@ def decompose_option(opts: EngineOptions) -> bool:
     return value
 
 
+def partial_h(combine_max: bool, cost: float, h_applied: float, h_base: float) -> float:
+    """The cost-to-go bound of an intermediate node, from its base's g (module docstring).
+
+    Parameters
+    ----------
+    combine_max
+        Whether the instance combines step costs by ``max``.
+    cost
+        The partial step's cost so far ``c_p``.
+    h_applied
+        ``h(s_p)``, the heuristic of the state with the committed units applied.
+    h_base
+        ``h(s)``, the heuristic of the base state.
+
+    Returns
+    -------
+    float
+        ``max(c_p, h(s_p), h(s))`` under ``max``, ``max(c_p + h(s_p), h(s))``
+        under ``sum``: at most the cost of any completion of the step plus any
+        plan after it.
+    """
+    v = (cost if cost > h_applied else h_applied) if combine_max else cost + h_applied
+    return v if v > h_base else h_base
+
+
 # how often the resident memory is read (psutil costs a few microseconds)
 _MEMORY_EVERY = 512
 
@@ -388,7 +414,7 @@ def best_first(
     expanded = generated = intermediate = 0
     stopped: str | None = None
     counter = 1
-    next_memory_check = _MEMORY_EVERY
+    next_memory_check = 0  # read at the first expansion, then every _MEMORY_EVERY nodes
     peak_mb = 0.0
 
     def stats() -> dict[str, Any]:
@@ -502,12 +528,7 @@ def best_first(
                 hp = h_of(c.state)
                 if hp == INF:
                     continue
-                if combine_max:
-                    fp = c.cost if c.cost > hp else hp
-                else:
-                    fp = c.cost + hp
-                if hb > fp:
-                    fp = hb
+                fp = partial_h(combine_max, c.cost, hp, hb)
                 f2 = g + fp
                 if f2 >= bound or (incumbent is not None and f2 > incumbent[0]):
                     continue
