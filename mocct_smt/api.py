@@ -21,6 +21,7 @@ def solve(
     *,
     time_limit: float | None = None,
     max_expanded: int | None = None,
+    memory_limit: float | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -39,6 +40,10 @@ def solve(
         ``feasible`` (or ``unknown``).
     max_expanded
         For search engines, a limit on expanded states.
+    memory_limit
+        For search engines, a limit on the process's resident memory in MB
+        (default: half the machine's RAM; ``math.inf`` for none); at the limit
+        the best plan so far comes back as ``feasible`` (or ``unknown``).
     **extra
         Engine-specific options.
 
@@ -57,7 +62,7 @@ def solve(
     # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
     with sigint_guard():
         try:
-            result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+            result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit))
         finally:
             acknowledge()
     if result.steps is not None:
