@@ -6,7 +6,7 @@ import dataclasses
 from typing import Any
 
 from .engines import EngineOptions, get_engine
-from .errors import MocctError, PlanError
+from .errors import InvalidPlanError, PlanError
 from .model import Instance
 from .plan import SolveResult
 from .validate import validate_steps
@@ -49,7 +49,7 @@ def solve(
     ------
     EngineUnavailableError
         The engine is unknown, not built yet, or misses a dependency.
-    MocctError
+    InvalidPlanError
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
@@ -58,7 +58,7 @@ def solve(
         try:
             checked = validate_steps(instance, result.steps)
         except PlanError as exc:
-            raise MocctError(f"engine '{engine}' returned an invalid plan: {exc}") from None
+            raise InvalidPlanError(f"engine '{engine}' returned an invalid plan: {exc}") from None
         lower = result.lower_bound
         if lower is not None and lower > checked.cost:
             lower = checked.cost

@@ -347,6 +347,53 @@ def cmd_plot(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ---------------------------------------------------------------------- batch
+
+
+def cmd_batch(args: argparse.Namespace) -> int:
+    from .batch import batch
+
+    try:
+        summary = batch(
+            args.instances,
+            args.engine.split(","),
+            args.output,
+            against=args.against,
+            time_limit=args.time_limit,
+            memory_limit=args.memory_limit,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            resume=args.resume,
+        )
+    except KeyboardInterrupt:
+        print(f"mocct-smt: interrupted; the finished rows are in {args.output}: run again to resume",
+              file=sys.stderr)
+        return EXIT_NO_PLAN
+    counts = ", ".join(f"{n} {s}" for s, n in sorted(summary.counts().items()))
+    resumed = f" ({summary.resumed} from before)" if summary.resumed else ""
+    print(f"mocct-smt: batch: {len(summary.rows)} row(s){resumed}: {counts or 'none'}; wrote {args.output}",
+          file=sys.stderr)
+    return summary.exit_code
+
+
+def add_batch_parser(sub: Any) -> None:
+    b = sub.add_parser("batch", help="solve many instances with several engines, on a Dask cluster")
+    b.add_argument("instances", nargs="+", metavar="INSTANCES", help="files, directories or globs")
+    b.add_argument("--engine", required=True, metavar="E[,E2...]", help="comma-separated engines")
+    b.add_argument("--against", metavar="ENGINE", help="an optimal engine: add its proven optimum and the gap")
+    b.add_argument("--time-limit", type=_positive_float, metavar="SECONDS", help="per run")
+    b.add_argument("--memory-limit", type=_positive_number, metavar="MB",
+                   help="per run (default: half the worker's share of memory)")
+    where = b.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=lambda v: _whole(v, 1, "a whole number >= 1"), metavar="N",
+                       help="processes of the local Dask cluster (default: the cores)")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
+    b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
+                   help="keep the finished rows of RESULTS and run the rest (default)")
+    b.add_argument("-o", "--output", required=True, metavar="RESULTS.csv|.jsonl")
+    b.set_defaults(func=cmd_batch)
+
+
 # ---------------------------------------------------------------------- parser
 
 
@@ -424,6 +471,8 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("-o", "--output", metavar="FIGURE.png", required=True)
     add_overrides(pl)
     pl.set_defaults(func=cmd_plot)
+
+    add_batch_parser(sub)
 
     for name, helptext in (
         ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),

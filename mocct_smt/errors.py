@@ -65,6 +65,10 @@ class PlanError(MocctError, ValueError):
         super().__init__(message)
 
 
+class InvalidPlanError(MocctError):
+    """An engine returned a plan that the validator rejects (a bug in the engine)."""
+
+
 class EngineUnavailableError(MocctError):
     """The requested engine does not exist or cannot run on this machine."""
 
