@@ -2,8 +2,10 @@
 
 n = 4..8 objects, m = 2 robots, C1 = 1, C2 = 3, L = 100 cm, a 3 m x 3 m arena,
 one goal at the centre, goal F1, 10 seeds per n (``mocct-smt generate``).
-Every engine runs on every instance in this one process, one after the other,
-with a per-run time limit (``--time-limit``, overridden per engine and n by
+Every engine runs on every instance, each run in its own process through the
+executor of ``mocct-smt batch``, one after the other by default
+(``--workers``, or ``--scheduler ADDRESS`` for a Dask cluster), with a
+per-run time limit (``--time-limit``, overridden per engine and n by
 ``--engine-limit ENGINE N SECONDS``); a run stopped by the limit is counted
 with the states it expanded so far (a lower bound on what it needs) and
 flagged.
@@ -23,8 +25,8 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import statistics
-import time
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +35,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from mocct_smt import Instance, Status, solve
+from mocct_smt import Status
+from mocct_smt.batch import Run, RunResult, execute
 from mocct_smt.generate import generate_instance
 
 ENGINES = ("exact", "basic", "ons", "astar")
@@ -48,38 +51,58 @@ def limit_of(limits: Limits, default: float, engine: str, n: int) -> float:
     return limits.get((engine, n), default)
 
 
-def run(sizes: list[int], seeds: int, time_limit: float, limits: Limits | None = None) -> list[dict[str, Any]]:
-    """Solve every instance with every engine; one row per run."""
+def run(
+    sizes: list[int],
+    seeds: int,
+    time_limit: float,
+    limits: Limits | None = None,
+    *,
+    workers: int = 1,
+    scheduler: str | None = None,
+) -> list[dict[str, Any]]:
+    """Solve every instance with every engine; one row per run.
+
+    The runs go through the shared executor of ``mocct-smt batch``
+    (:func:`mocct_smt.batch.execute`), each in its own process: one at a time
+    by default (``workers=1``, so that the engines' times are measured alike),
+    or on the Dask cluster of ``scheduler``. The rows come back in the order
+    n, seed, engine whatever order the runs finish in.
+    """
     limits = limits or {}
-    rows: list[dict[str, Any]] = []
+    runs = []
     for n in sizes:
         for seed in range(seeds):
-            inst = Instance.from_dict(generate_instance(n, 2, seed), source=f"n{n}-s{seed}")
+            text = json.dumps(generate_instance(n, 2, seed))
             for engine in ENGINES:
-                t0 = time.perf_counter()
-                res = solve(inst, engine, time_limit=limit_of(limits, time_limit, engine, n))
-                wall = time.perf_counter() - t0
-                rows.append(
-                    {
-                        "n": n,
-                        "seed": seed,
-                        "engine": engine,
-                        "status": res.status.value,
-                        "cost": "" if res.cost is None else round(res.cost, 6),
-                        "lower_bound": "" if res.lower_bound is None else round(res.lower_bound, 6),
-                        "expanded": res.stats.get("expanded", 0),
-                        "generated": res.stats.get("generated", 0),
-                        "time_s": round(wall, 4),
-                        "stopped": res.stats.get("stopped", ""),
-                        "time_limit_s": limit_of(limits, time_limit, engine, n),
-                    }
-                )
-                print(
-                    f"n={n} seed={seed} {engine:6s} {res.status.value:9s} "
-                    f"cost={rows[-1]['cost']} expanded={rows[-1]['expanded']} t={wall:.3f}s",
-                    flush=True,
-                )
-    return rows
+                runs.append(Run(key=f"{n}:{seed}:{engine}", engine=engine, source=f"n{n}-s{seed}", text=text,
+                                time_limit=limit_of(limits, time_limit, engine, n)))
+    got: dict[str, dict[str, Any]] = {}
+
+    def keep(r: Run, res: RunResult) -> None:
+        n, seed, engine = r.key.split(":")
+        row = {
+            "n": int(n),
+            "seed": int(seed),
+            "engine": engine,
+            "status": res.status,
+            "cost": "" if res.cost is None else round(res.cost, 6),
+            "lower_bound": "" if res.lower_bound is None else round(res.lower_bound, 6),
+            "expanded": res.stats.get("expanded", 0),
+            "generated": res.stats.get("generated", 0),
+            "time_s": res.time_s if res.time_s is not None else 0.0,
+            "stopped": res.stats.get("stopped", ""),
+            "time_limit_s": r.time_limit,
+        }
+        got[r.key] = row
+        note = f" ({res.message})" if res.message else ""
+        print(
+            f"n={n} seed={seed} {engine:6s} {res.status:9s} "
+            f"cost={row['cost']} expanded={row['expanded']} t={row['time_s']:.3f}s{note}",
+            flush=True,
+        )
+
+    execute(runs, keep, workers=workers, scheduler=scheduler, label="figure5", progress=False)
+    return [got[r.key] for r in runs]
 
 
 def optimum(rows: list[dict[str, Any]], n: int, seed: int) -> float | None:
@@ -248,6 +271,8 @@ def main(argv: list[str] | None = None) -> int:
         metavar=("ENGINE", "N", "SECONDS"),
         help="per-run time limit of ENGINE at N objects (repeatable)",
     )
+    p.add_argument("--workers", type=int, default=1, help="runs at a time on a local Dask cluster (default 1)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask cluster instead (tcp://HOST:PORT)")
     p.add_argument(
         "--replot", action="store_true", help="redraw the table and figure from bench/results/figure5.csv, run nothing"
     )
@@ -268,7 +293,7 @@ def main(argv: list[str] | None = None) -> int:
             p.error(f"--engine-limit: unknown engine {engine!r} (one of {', '.join(ENGINES)})")
         limits[(engine, int(n))] = float(sec)
     RESULTS.mkdir(parents=True, exist_ok=True)
-    rows = run(args.sizes, args.seeds, args.time_limit, limits)
+    rows = run(args.sizes, args.seeds, args.time_limit, limits, workers=args.workers, scheduler=args.scheduler)
     with (RESULTS / "figure5.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()

@@ -1,7 +1,9 @@
 """Reproduce the experiments of the paper's Section 6: Figure 5, Figure 11 and Section 6.3.
 
 Every independent run (one engine on one instance) is a *job*. Jobs run in
-parallel in a process pool; each finished job is written at once, atomically,
+parallel on the shared executor of ``mocct-smt batch`` (mocct_smt.batch: a
+local Dask cluster of ``--workers`` processes, or ``--scheduler ADDRESS``),
+each in its own child process; each finished job is written at once, atomically,
 to ``bench/results/runs/<job>.json``, and a job whose file exists is not run
 again, so an interrupted bench resumes where it stopped. When the runs are
 done, the raw results go to ``bench/results/paper_runs.csv``, the tables to
@@ -24,12 +26,10 @@ import math
 import os
 import platform
 import shutil
-import signal
 import statistics
 import sys
 import time
 from collections.abc import Iterable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -42,6 +42,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from mocct_smt.batch import Run, RunResult, execute  # noqa: E402
 from mocct_smt.engines import engine_names  # noqa: E402
 from mocct_smt.io import write_atomic  # noqa: E402
 
@@ -97,32 +98,32 @@ class Job:
 # ---------------------------------------------------------------------- running one job
 
 
-def _load(spec: str) -> Any:
+def _instance_text(spec: str) -> tuple[str, str]:
+    """The instance's text and its name for messages."""
     from mocct_smt.generate import generate_instance
-    from mocct_smt.model import Instance, load_instance
 
     if spec.startswith("gen:"):
         _, n, seed = spec.split(":")
         # Section 6.1: 2 robots at the goal, C1 = 1, C2 = 3, L = 100, 3 m x 3 m, goal F1
-        return Instance.from_dict(generate_instance(int(n), 2, int(seed)), source=spec)
-    return load_instance(ROOT / spec)
+        return json.dumps(generate_instance(int(n), 2, int(seed))), spec
+    return (ROOT / spec).read_text(encoding="utf-8"), spec
 
 
-class _HardTimeout(Exception):
-    pass
+def job_run(job: Job) -> Run:
+    """The job as a run of the shared executor (mocct_smt.batch).
+
+    A safety net for an engine that overruns its own time limit: the run is
+    killed 25% (at least 15 s) after its limit and recorded as a timeout,
+    instead of stalling the whole bench. Longest first, so that the cluster
+    is not left waiting on one long run at the end.
+    """
+    text, source = _instance_text(job.instance)
+    return Run(key=job.id, engine=job.engine, source=source, text=text, time_limit=job.time_limit,
+               kill_after=job.time_limit + max(15.0, 0.25 * job.time_limit), priority=int(job.time_limit))
 
 
-def _alarm(signum: int, frame: Any) -> None:
-    raise _HardTimeout
-
-
-def run_job(job: Job) -> dict[str, Any]:
-    """Run one job in this process and return its record (never raises)."""
-    from mocct_smt.api import solve
-    from mocct_smt.engines import get_engine
-    from mocct_smt.errors import EngineUnavailableError
-    from mocct_smt.plan import plan_steps_to_ids
-
+def job_record(job: Job, res: RunResult) -> dict[str, Any]:
+    """The stored record of a finished job."""
     rec: dict[str, Any] = {
         "id": job.id,
         "bench": job.bench,
@@ -131,41 +132,29 @@ def run_job(job: Job) -> dict[str, Any]:
         "time_limit": job.time_limit,
         **job.params,
     }
-    # A safety net for an engine that overruns its own time limit: the run is
-    # recorded as a timeout instead of stalling the whole bench.
-    signal.signal(signal.SIGALRM, _alarm)
-    signal.alarm(int(job.time_limit + max(15.0, 0.25 * job.time_limit)))
-    t0 = time.perf_counter()
-    try:
-        inst = _load(job.instance)
-        rec["n_objects"] = inst.n_objects
-        rec["n_robots"] = inst.n_robots
-        rec["horizon"] = inst.horizon
-        # Import the engine (z3, unified-planning, ...) before the clock starts:
-        # the time measured is the solve, not the first import in a worker.
-        get_engine(job.engine)
-        t0 = time.perf_counter()
-        result = solve(inst, job.engine, time_limit=job.time_limit)
-        wall = time.perf_counter() - t0
-        stats = dict(result.stats)
+    if res.n_objects is not None:
+        rec.update(n_objects=res.n_objects, n_robots=res.n_robots, horizon=res.horizon)
+    if res.reason == "unavailable":
+        rec.update(status="unavailable", error=res.message, time_s=res.time_s or 0.0)
+    elif res.reason == "killed-time":
+        rec.update(status="timeout", error="overran its time limit by 25% (at least 15 s) and was stopped",
+                   time_s=res.time_s)
+    elif res.status in ("error", "invalid") or res.reason:
+        # a crashing engine (or an invalid plan) is a result too; the bench goes on
+        rec.update(status="error", error=res.message, time_s=res.time_s)
+    else:
+        stats = res.stats
+        steps = res.plan["steps"] if res.plan is not None else None
         rec.update(
-            status=result.status.value,
-            cost=result.cost,
-            lower_bound=result.lower_bound,
-            steps=len(result.steps) if result.steps is not None else None,
-            time_s=round(wall, 4),
+            status=res.status,
+            cost=res.cost,
+            lower_bound=res.lower_bound,
+            steps=len(steps) if steps is not None else None,
+            time_s=res.time_s,
             expanded=stats.get("expanded"),
             stored=stats.get("stored", stats.get("generated")),
-            plan=plan_steps_to_ids(inst, result.steps) if result.steps is not None else None,
+            plan=steps,
         )
-    except EngineUnavailableError as exc:
-        rec.update(status="unavailable", error=str(exc), time_s=round(time.perf_counter() - t0, 4))
-    except _HardTimeout:
-        rec.update(status="timeout", error="overran its time limit by 25% (at least 15 s) and was stopped", time_s=round(time.perf_counter() - t0, 4))
-    except Exception as exc:  # a crashing engine is a result too; the bench goes on
-        rec.update(status="error", error=f"{type(exc).__name__}: {exc}", time_s=round(time.perf_counter() - t0, 4))
-    finally:
-        signal.alarm(0)
     return rec
 
 
@@ -215,52 +204,41 @@ def make_jobs(args: argparse.Namespace) -> list[Job]:
     return jobs
 
 
-def run_jobs(jobs: Sequence[Job], runs_dir: Path, workers: int) -> None:
-    """Run the jobs without a stored result, ``workers`` at a time, writing each as it completes."""
+def run_jobs(jobs: Sequence[Job], runs_dir: Path, workers: int, scheduler: str | None = None) -> None:
+    """Run the jobs without a stored result on the shared executor, writing each as it completes.
+
+    ``workers`` processes of a local Dask cluster, or the cluster of ``scheduler``.
+    """
     todo = [j for j in jobs if not (runs_dir / f"{j.id}.json").exists()]
     done0 = len(jobs) - len(todo)
-    print(f"paper.py: {len(jobs)} runs, {done0} already stored, {len(todo)} to run on {workers} worker(s)",
+    where = scheduler or f"{workers} worker(s)"
+    print(f"paper.py: {len(jobs)} runs, {done0} already stored, {len(todo)} to run on {where}",
           file=sys.stderr)
     if not todo:
         return
     t0 = time.perf_counter()
     finished = 0
-    # longest first, so that the pool is not left waiting on one long run at the end
-    todo.sort(key=lambda j: -j.time_limit)
-    pool = ProcessPoolExecutor(max_workers=workers)
-    pending: dict[Future[dict[str, Any]], Job] = {}
-    it = iter(todo)
+    by_id = {j.id: j for j in todo}
+
+    def store(run: Run, res: RunResult) -> None:
+        nonlocal finished
+        job = by_id[run.key]
+        rec = job_record(job, res)
+        write_atomic(runs_dir / f"{job.id}.json", json.dumps(rec, indent=1) + "\n")
+        finished += 1
+        cost = rec.get("cost")
+        cost_s = f" cost {cost:.1f}" if isinstance(cost, int | float) else ""
+        el = time.perf_counter() - t0
+        print(f"[{done0 + finished}/{len(jobs)}] {job.id}: {rec.get('status')}{cost_s} "
+              f"in {rec.get('time_s') or 0:.1f}s (elapsed {el:.0f}s)", file=sys.stderr, flush=True)
+
     try:
-        for job in it:
-            pending[pool.submit(run_job, job)] = job
-            if len(pending) >= workers:
-                break
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in done:
-                job = pending.pop(fut)
-                try:
-                    rec = fut.result()
-                except Exception as exc:  # the worker process died
-                    rec = {"id": job.id, "bench": job.bench, "engine": job.engine, "instance": job.instance,
-                           "time_limit": job.time_limit, **job.params, "status": "error",
-                           "error": f"worker died: {type(exc).__name__}: {exc}"}
-                write_atomic(runs_dir / f"{job.id}.json", json.dumps(rec, indent=1) + "\n")
-                finished += 1
-                cost = rec.get("cost")
-                cost_s = f" cost {cost:.1f}" if isinstance(cost, int | float) else ""
-                el = time.perf_counter() - t0
-                print(f"[{done0 + finished}/{len(jobs)}] {job.id}: {rec.get('status')}{cost_s} "
-                      f"in {rec.get('time_s', 0):.1f}s (elapsed {el:.0f}s)", file=sys.stderr, flush=True)
-                nxt = next(it, None)
-                if nxt is not None:
-                    pending[pool.submit(run_job, nxt)] = nxt
+        execute([job_run(j) for j in todo], store, scheduler=scheduler, workers=workers, label="paper.py",
+                progress=False)
     except KeyboardInterrupt:
         print(f"\npaper.py: interrupted; {done0 + finished} finished runs are kept in {runs_dir}; "
               "run again to resume", file=sys.stderr)
-        pool.shutdown(wait=False, cancel_futures=True)
         raise SystemExit(130) from None
-    pool.shutdown()
 
 
 # ---------------------------------------------------------------------- reporting
@@ -569,7 +547,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="seconds for the F3 runs of --f3-long-engines (default 300)")
     p.add_argument("--f3-long-engines", nargs="+", default=["smt"],
                    help="engines given --f3-time-limit on F3 (default: smt, the one that proves it in minutes)")
-    p.add_argument("--workers", type=int, default=2, help="parallel runs (default 2)")
+    p.add_argument("--workers", type=int, default=2, help="parallel runs on a local Dask cluster (default 2)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run on this Dask cluster instead (tcp://HOST:PORT; see README, Sweeps)")
     p.add_argument("--out", type=Path, default=RESULTS)
     p.add_argument("--fresh", action="store_true", help="delete the stored runs first")
     p.add_argument("--report-only", action="store_true", help="only rebuild tables and figures")
@@ -584,7 +564,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     runs_dir.mkdir(parents=True, exist_ok=True)
     jobs = make_jobs(args)
     if not args.report_only:
-        run_jobs(jobs, runs_dir, max(1, args.workers))
+        run_jobs(jobs, runs_dir, max(1, args.workers), args.scheduler)
     report(jobs, args.out)
     return 0
 

@@ -127,6 +127,8 @@ class Run:
         :func:`kill_deadline` of the time limit.
     priority
         Higher runs are started first.
+    options
+        Engine options (``solve(..., **options)``), JSON values.
     """
 
     key: str
@@ -137,6 +139,7 @@ class Run:
     memory_limit: float | None = None
     kill_after: float | None = None
     priority: int = 0
+    options: Mapping[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -261,7 +264,7 @@ def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
         get_engine(engine)
     except EngineUnavailableError as exc:
         return {"status": "error", "reason": "unavailable", "message": _one_line(str(exc)), **sizes}
-    kwargs: dict[str, Any] = {}
+    kwargs: dict[str, Any] = dict(spec.get("options") or {})
     if spec.get("memory_limit") is not None and "memory_limit" in inspect.signature(solve).parameters:
         kwargs["memory_limit"] = spec["memory_limit"]
     t0 = time.perf_counter()
@@ -365,6 +368,7 @@ def run_isolated(run: Run) -> RunResult:
         "source": run.source,
         "text": run.text,
         "engine": run.engine,
+        "options": dict(run.options),
         "time_limit": run.time_limit,
         "memory_limit": memory_mb,
         "cpu_limit": None if kill_at is None else kill_at + 5.0,
@@ -372,6 +376,15 @@ def run_isolated(run: Run) -> RunResult:
     }
     # one core per run: the worker thread is one slot
     env = {**os.environ, "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+    # A JVM (ENHSP) reserves its heap, a 1 GB class space and a malloc arena
+    # per GC thread up front, which RLIMIT_AS refuses: size them to the run
+    # (a serial collector, two arenas), so that a 1 GB limit still starts it.
+    env["MALLOC_ARENA_MAX"] = "2"
+    env["JAVA_TOOL_OPTIONS"] = " ".join(filter(None, (
+        os.environ.get("JAVA_TOOL_OPTIONS", ""),
+        f"-Xmx{max(64, int(memory_mb / 2))}m -XX:+UseSerialGC -XX:CompressedClassSpaceSize=64m",
+        "-XX:ReservedCodeCacheSize=64m -XX:MaxMetaspaceSize=256m",
+    )))
     killed = ""
     peak = 0
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
