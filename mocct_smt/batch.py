@@ -86,6 +86,9 @@ ADDRESS_SPACE_HEADROOM_MB = 1024
 
 INSTANCE_SUFFIXES = (".yaml", ".yml", ".json")
 
+#: Seconds to wait for ``--scheduler`` to answer.
+SCHEDULER_TIMEOUT_S = 20.0
+
 
 def kill_deadline(time_limit: float | None) -> float | None:
     """Seconds after its start at which a run is killed (``None``: never).
@@ -488,7 +491,7 @@ def _dask_client(scheduler: str | None, workers: int | None, n_runs: int) -> Ite
 
     if scheduler:
         try:
-            client = Client(scheduler, timeout="20s")
+            client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
         except (OSError, TimeoutError, ValueError) as exc:
             raise MocctError(f"--scheduler {scheduler}: cannot connect ({_one_line(str(exc), 160)})") from None
         try:
@@ -547,6 +550,7 @@ def execute(
     workers: int | None = None,
     label: str = "runs",
     progress: bool = True,
+    client: Any = None,
 ) -> None:
     """Run every run on a Dask cluster; call ``on_result`` in this process as each finishes.
 
@@ -567,12 +571,19 @@ def execute(
         The progress bar's label.
     progress
         Show a progress bar (done/total, failures, time left) on stderr.
+    client
+        A connected :class:`distributed.Client` to use instead (``scheduler``
+        and ``workers`` are then ignored).
     """
     if not runs:
         return
+    if client is None:
+        with _dask_client(scheduler, workers, len(runs)) as own:
+            execute(runs, on_result, label=label, progress=progress, client=own)
+        return
     from distributed import as_completed
 
-    with _dask_client(scheduler, workers, len(runs)) as client, _progress(len(runs), label, progress) as bar:
+    with _progress(len(runs), label, progress) as bar:
         task = bar.add_task(label, total=len(runs), failed=0)
         failed = 0
         tag = hashlib.sha1(f"{os.getpid()}-{time.time()}".encode()).hexdigest()[:8]
@@ -948,17 +959,19 @@ def batch(
         else:
             held.setdefault(instance, []).append(row)
 
-    results.start(fresh=not resume)
-    try:
-        for b in bad_rows:
-            record(b["instance"], b["engine"], b["res"])
-        if todo:
-            what = f"{len(todo)} run(s)" + (f", {len(previous)} resumed" if previous else "")
-            print(f"mocct-smt: batch: {what} -> {out}", file=sys.stderr)
-            execute(todo, lambda run, res: record(run.source, run.engine, res), scheduler=scheduler,
-                    workers=workers, label="batch", progress=progress)
-    finally:
-        results.close()
+    # connect first: a scheduler that does not answer leaves the results as they were
+    with _dask_client(scheduler, workers, len(todo)) if todo else contextlib.nullcontext() as client:
+        results.start(fresh=not resume)
+        try:
+            for b in bad_rows:
+                record(b["instance"], b["engine"], b["res"])
+            if todo:
+                what = f"{len(todo)} run(s)" + (f", {len(previous)} resumed" if previous else "")
+                print(f"mocct-smt: batch: {what} -> {out}", file=sys.stderr)
+                execute(todo, lambda run, res: record(run.source, run.engine, res), label="batch",
+                        progress=progress, client=client)
+        finally:
+            results.close()
     failed = any(r["status"] in FAILED_STATUSES or "below the proven optimum" in str(r.get("message", ""))
                  for r in rows)
     return BatchSummary(rows=rows, ran=len(todo) + len(bad_rows), resumed=len(previous), exit_code=int(failed))
