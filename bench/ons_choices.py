@@ -6,7 +6,9 @@ nearest non-empty sites a motion may merge onto; ``all`` = every one) and
 both heuristic counts (``sites``: each non-empty site once; ``objects``: the
 paper's per-object sum), runs ``ons`` on seeds 0..S-1 and reports the mean
 cost over ``astar``'s proven optimum of the same instance, and the median
-``ons`` time beside the median ``astar`` time, all in this one process. A
+``ons`` time beside the median ``astar`` time, each run in its own process
+through the executor of ``mocct-smt batch``, one at a time (``--workers``,
+``--scheduler``). A
 second table times each variant on the paper's Section 6.3 size (n = 10,
 m = 4, no optimum known), where the merge choice costs the most time.
 
@@ -20,14 +22,17 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import sys
-import time
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mocct_smt import Instance, Status, solve  # noqa: E402
+from mocct_smt import Status  # noqa: E402
+from mocct_smt.batch import Run, RunResult, dask_client, execute  # noqa: E402
 from mocct_smt.generate import generate_instance  # noqa: E402
 from mocct_smt.io import write_atomic  # noqa: E402
 
@@ -40,55 +45,60 @@ def label(merge: int | None) -> str:
     return "all" if merge is None else str(merge)
 
 
-def quality_table(sizes: list[int], seeds: int, limit: float) -> list[str]:
+def _solve_all(client: Any, runs: Sequence[Run]) -> list[RunResult]:
+    """The runs' results, in the runs' order (each run in its own process)."""
+    got: dict[str, RunResult] = {}
+    execute(runs, lambda run, res: got.__setitem__(run.key, res), client=client, progress=False)
+    return [got[r.key] for r in runs]
+
+
+def _wall(res: RunResult, limit: float) -> float:
+    return res.time_s if res.time_s is not None else limit
+
+
+def quality_table(client: Any, sizes: list[int], seeds: int, limit: float) -> list[str]:
     rows = [
         "| n | merge_sites | heuristic | mean ons cost / optimum | worst | ons median s | astar median s | instances |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for n in sizes:
-        insts, optima, t_astar = [], [], []
-        for seed in range(seeds):
-            inst = Instance.from_dict(generate_instance(n, 2, seed), source=f"n{n}-s{seed}")
-            t = time.perf_counter()
-            opt = solve(inst, "astar", time_limit=limit)
-            t_astar.append(time.perf_counter() - t)
-            if opt.status is Status.OPTIMAL and opt.cost:
-                insts.append(inst)
-                optima.append(opt.cost)
+        texts = [json.dumps(generate_instance(n, 2, seed)) for seed in range(seeds)]
+        opts = _solve_all(client, [Run(f"astar:{seed}", "astar", f"n{n}-s{seed}", text, time_limit=limit)
+                                   for seed, text in enumerate(texts)])
+        t_astar = [_wall(o, limit) for o in opts]
+        solved = [(seed, o.cost) for seed, o in enumerate(opts) if o.status == Status.OPTIMAL.value and o.cost]
         for count in COUNTS:
             for merge in MERGES:
-                ratios, times = [], []
-                for inst, best in zip(insts, optima, strict=True):
-                    t = time.perf_counter()
-                    got = solve(inst, "ons", time_limit=limit, heuristic=count, merge_sites=merge)
-                    times.append(time.perf_counter() - t)
-                    if got.cost is not None:
-                        ratios.append(got.cost / best)
+                runs = [Run(f"ons:{seed}", "ons", f"n{n}-s{seed}", texts[seed], time_limit=limit,
+                            options={"heuristic": count, "merge_sites": merge}) for seed, _ in solved]
+                got = _solve_all(client, runs)
+                times = [_wall(g, limit) for g in got]
+                ratios = [g.cost / best for g, (_, best) in zip(got, solved, strict=True)
+                          if g.cost is not None and best]
                 mean = f"{statistics.mean(ratios):.4f}" if ratios else "n/a"
                 worst = f"{max(ratios):.3f}" if ratios else "n/a"
                 rows.append(
                     f"| {n} | {label(merge)} | {count} | {mean} | {worst} | "
-                    f"{statistics.median(times):.3f} | {statistics.median(t_astar):.3f} | "
+                    f"{statistics.median(times) if times else float('nan'):.3f} | {statistics.median(t_astar):.3f} | "
                     f"{len(ratios)}/{seeds} |"
                 )
                 print(rows[-1], flush=True)
     return rows
 
 
-def speed_table(seeds: int, limit: float) -> list[str]:
+def speed_table(client: Any, seeds: int, limit: float) -> list[str]:
     rows = [
         "| n | m | merge_sites | heuristic | ons median s | ons max s | plans |",
         "|---|---|---|---|---|---|---|",
     ]
-    insts = [Instance.from_dict(generate_instance(10, 4, seed)) for seed in range(seeds)]
+    texts = [json.dumps(generate_instance(10, 4, seed)) for seed in range(seeds)]
     for count in COUNTS:
         for merge in MERGES:
-            times, plans = [], 0
-            for inst in insts:
-                t = time.perf_counter()
-                got = solve(inst, "ons", time_limit=limit, heuristic=count, merge_sites=merge)
-                times.append(time.perf_counter() - t)
-                plans += got.steps is not None
+            got = _solve_all(client, [Run(f"ons:{seed}", "ons", f"n10-m4-s{seed}", text, time_limit=limit,
+                                          options={"heuristic": count, "merge_sites": merge})
+                                      for seed, text in enumerate(texts)])
+            times = [_wall(g, limit) for g in got]
+            plans = sum(g.plan is not None for g in got)
             rows.append(
                 f"| 10 | 4 | {label(merge)} | {count} | {statistics.median(times):.3f} | "
                 f"{max(times):.3f} | {plans}/{seeds} |"
@@ -104,18 +114,23 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--time-limit", type=float, default=30.0, help="per run (astar and ons)")
     ap.add_argument("--speed-seeds", type=int, default=4, help="instances of n = 10, m = 4")
     ap.add_argument("--speed-limit", type=float, default=10.0, help="per ons run at n = 10, m = 4")
+    ap.add_argument("--workers", type=int, default=1, help="runs at a time on a local Dask cluster (default 1)")
+    ap.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask cluster instead (tcp://HOST:PORT)")
     args = ap.parse_args(argv)
+    with dask_client(args.scheduler, args.workers) as client:
+        quality = quality_table(client, args.sizes, args.seeds, args.time_limit)
+        speed = speed_table(client, args.speed_seeds, args.speed_limit)
     lines = [
         "# ons: merge destinations and heuristic count",
         "",
         f"Figure 5 setting, seeds 0..{args.seeds - 1}; cost over astar's proven optimum "
         f"(instances astar proved within {args.time_limit:g} s). Default ons: merge_sites = 2, heuristic = sites.",
         "",
-        *quality_table(args.sizes, args.seeds, args.time_limit),
+        *quality,
         "",
         f"Section 6.3 size (n = 10, m = 4, seeds 0..{args.speed_seeds - 1}), ons time limit {args.speed_limit:g} s:",
         "",
-        *speed_table(args.speed_seeds, args.speed_limit),
+        *speed,
         "",
     ]
     RESULTS.mkdir(exist_ok=True)

@@ -2,9 +2,10 @@
 
 The paper's Section 6.1 setting with ``combine: sum``: two robots at the
 centre of a 300 × 300 arena, C1 = 1, C2 = 3, L = 100, goal F1, horizon auto;
-n objects, seeds 0..S-1 (``mocct-smt generate``). Every engine runs in this
-one process, one after the other, on the same instance, with the same time
-limit; a run that hits the limit counts as the limit (so medians of stopped
+n objects, seeds 0..S-1 (``mocct-smt generate``). Every engine runs one
+after the other on the same instance, each in its own process through the
+executor of ``mocct-smt batch`` (``--workers``, default 1, or ``--scheduler``
+for a Dask cluster), with the same time limit; a run that hits the limit counts as the limit (so medians of stopped
 runs are lower bounds), a solved run counts its real time (UP writes the PDDL
 before its timeout starts, so a planner may finish a little past the limit). An engine stopped on ``--give-up`` seeds of one n is
 not run on the rest of that n nor on larger n (the machine is shared).
@@ -20,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import statistics
 import sys
 import time
@@ -27,9 +29,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mocct_smt import solve  # noqa: E402
+from mocct_smt.batch import Run, RunResult, dask_client, execute  # noqa: E402
 from mocct_smt.engines import ENGINES  # noqa: E402
-from mocct_smt.errors import MocctError  # noqa: E402
 from mocct_smt.generate import generate_instance  # noqa: E402
 from mocct_smt.model import Instance  # noqa: E402
 from mocct_smt.pddl import GroundingCapError, build_task  # noqa: E402
@@ -45,7 +46,15 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--time-limit", type=float, default=20.0)
     ap.add_argument("--give-up", type=int, default=3)
     ap.add_argument("--engines", nargs="+", default=["pddl:symk-opt", "exact", "astar", "smt"])
+    ap.add_argument("--workers", type=int, default=1, help="runs at a time on a local Dask cluster (default 1)")
+    ap.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask cluster instead (tcp://HOST:PORT)")
     args = ap.parse_args(argv)
+    with dask_client(args.scheduler, args.workers) as client:
+        return sweep(args, client)
+
+
+def sweep(args: argparse.Namespace, client: object) -> int:
+    """The benchmark, one instance at a time (the engines dropped so far are not run)."""
     engines = [e for e in args.engines if e in ENGINES]
     limit = args.time_limit
     RESULTS.mkdir(parents=True, exist_ok=True)
@@ -64,7 +73,8 @@ def main(argv: list[str]) -> int:
         actions: list[int] = []
         same = compared = 0
         for seed in range(args.seeds):
-            inst = Instance.from_dict(generate_instance(n, 2, seed, combine="sum"))
+            data = generate_instance(n, 2, seed, combine="sum")
+            inst = Instance.from_dict(data)
             t = time.perf_counter()
             try:
                 actions.append(build_task(inst).n_actions)
@@ -72,30 +82,33 @@ def main(argv: list[str]) -> int:
                 actions.append(exc.size)
             t_build = time.perf_counter() - t
             costs: dict[str, float] = {}
-            for e in engines:
-                if e in dropped:
-                    continue
-                t = time.perf_counter()
-                try:
-                    r = solve(inst, e, time_limit=limit)
-                except MocctError as exc:  # recorded, not fatal: one failed run must not lose the table
-                    print(f"n={n} seed={seed} {e}: error {exc}", flush=True)
+            text = json.dumps(data)
+            runs = [Run(key=e, engine=e, source=f"n{n}-s{seed}", text=text, time_limit=limit)
+                    for e in engines if e not in dropped]
+            got: dict[str, RunResult] = {}
+            execute(runs, lambda run, res, into=got: into.__setitem__(run.engine, res), client=client,
+                    progress=False)
+            for run in runs:
+                e, r = run.engine, got[run.engine]
+                if r.failed or r.reason:  # recorded, not fatal: one failed run must not lose the table
+                    print(f"n={n} seed={seed} {e}: error {r.message}", flush=True)
                     stopped[e] += 1
                     continue
-                dt = time.perf_counter() - t
-                if not r.status.has_plan or r.status is Status.FEASIBLE:
+                dt = r.time_s if r.time_s is not None else limit
+                status = Status(r.status)
+                if not status.has_plan or status is Status.FEASIBLE:
                     dt = min(dt, limit)  # stopped: counts as the limit
                 times[e].append(dt)
-                if r.status is Status.OPTIMAL and r.cost is not None:
+                if status is Status.OPTIMAL and r.cost is not None:
                     optimal[e] += 1
                     costs[e] = r.cost
-                elif r.status is Status.UNKNOWN or r.status is Status.FEASIBLE:
+                elif status is Status.UNKNOWN or status is Status.FEASIBLE:
                     stopped[e] += 1
                 rows.append(
-                    {"n": n, "seed": seed, "engine": e, "status": r.status.value, "cost": r.cost,
+                    {"n": n, "seed": seed, "engine": e, "status": status.value, "cost": r.cost,
                      "time_s": round(dt, 3), "ground_actions": actions[-1], "build_s": round(t_build, 3)}
                 )
-                print(f"n={n} seed={seed} {e}: {r.status.value} {dt:.2f}s cost {r.cost}", flush=True)
+                print(f"n={n} seed={seed} {e}: {status.value} {dt:.2f}s cost {r.cost}", flush=True)
             if len(costs) >= 2:
                 compared += 1
                 ref = next(iter(costs.values()))

@@ -56,6 +56,7 @@ __all__ = [
     "RunResult",
     "BatchSummary",
     "batch",
+    "dask_client",
     "execute",
     "expand_instances",
     "kill_deadline",
@@ -485,8 +486,25 @@ def _checked(run: Run, result: RunResult) -> RunResult:
 
 
 @contextlib.contextmanager
-def _dask_client(scheduler: str | None, workers: int | None, n_runs: int) -> Iterator[Any]:
-    """A Dask client: on a running cluster (``scheduler``), or on a LocalCluster."""
+def dask_client(scheduler: str | None, workers: int | None = None, n_runs: int | None = None) -> Iterator[Any]:
+    """A Dask client for :func:`execute` (``client=``): on a running cluster, or on a LocalCluster.
+
+    Parameters
+    ----------
+    scheduler
+        A scheduler's address (``tcp://host:8786``), or ``None`` for a
+        :class:`distributed.LocalCluster` of single-threaded worker
+        processes on 127.0.0.1, closed when the block ends.
+    workers
+        The local cluster's processes (default: the cores).
+    n_runs
+        Runs to come: the local cluster starts no more workers than this.
+
+    Raises
+    ------
+    MocctError
+        When the scheduler does not answer within :data:`SCHEDULER_TIMEOUT_S`.
+    """
     from distributed import Client, LocalCluster
 
     if scheduler:
@@ -502,7 +520,9 @@ def _dask_client(scheduler: str | None, workers: int | None, n_runs: int) -> Ite
         finally:
             client.close()
         return
-    n = max(1, min(workers or os.cpu_count() or 1, n_runs))
+    n = max(1, workers or os.cpu_count() or 1)
+    if n_runs is not None:
+        n = max(1, min(n, n_runs))
     cluster = LocalCluster(
         n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
         dashboard_address=None, silence_logs=logging.ERROR,
@@ -578,7 +598,7 @@ def execute(
     if not runs:
         return
     if client is None:
-        with _dask_client(scheduler, workers, len(runs)) as own:
+        with dask_client(scheduler, workers, len(runs)) as own:
             execute(runs, on_result, label=label, progress=progress, client=own)
         return
     from distributed import as_completed
@@ -960,7 +980,7 @@ def batch(
             held.setdefault(instance, []).append(row)
 
     # connect first: a scheduler that does not answer leaves the results as they were
-    with _dask_client(scheduler, workers, len(todo)) if todo else contextlib.nullcontext() as client:
+    with dask_client(scheduler, workers, len(todo)) if todo else contextlib.nullcontext() as client:
         results.start(fresh=not resume)
         try:
             for b in bad_rows:
