@@ -1,40 +1,56 @@
 """External planners as engines: ``pddl:symk-opt``, ``pddl:fast-downward``,
 ``pddl:fast-downward-opt``, ``pddl:enhsp``.
 
-The instance is built as a sequential UP problem (:mod:`mocct_smt.pddl`),
-solved by unified-planning's ``OneshotPlanner``, checked by UP's own plan
-validator, mapped back to a step plan (drives commit robots, transfers become
-unit operations, consecutive independent operations are grouped into steps)
-and returned; :func:`mocct_smt.api.solve` then replays it in the validator.
+The instance is written as the lifted export (:mod:`mocct_smt.pddl.lifted`:
+the fixed domain, the instance in the problem file), the planner runs on the
+files in its own session (process group), the plan is mapped back from the
+lifted action names to a step plan, checked by unified-planning's plan
+validator on the same files, and returned; :func:`mocct_smt.api.solve` then
+replays it in the project's validator.
 
-Statuses. Every step plan serialises into a sequential plan of no greater
-cost (``combine: sum``), and every sequential plan groups back into a step
-plan of the same cost. So, under ``sum``, a plan proven optimal by an optimal
-planner is ``optimal`` when its grouping fits in the horizon. When it needs
-more steps than the horizon, the result is ``unknown`` (its cost is still a
-lower bound on any step plan within the horizon, recorded in ``stats``).
-Under ``max`` the planner optimises the sum of path lengths, so its plans are
-``feasible``. A planner's "unsolvable" is ``infeasible`` (no sequential plan,
-hence no step plan within the horizon, which the export counts); so is
-"no plan" from the complete searches of ``symk-opt`` and
-``fast-downward-opt`` (an exhausted search space; UP reports it as
-``UNSOLVABLE_INCOMPLETELY`` because Fast Downward's exit code does not
-distinguish it); a timeout is ``unknown``.
+Deadline. The time limit covers everything the engine does: the export, the
+planner's own translation and grounding, its search, and the checks. The
+planner runs with ``start_new_session``; at the deadline (or on Ctrl-C) its
+whole process group is killed, so no translator or search process outlives
+the call.
 
-``fast-downward-opt``: UP's ``fast-downward-opt`` runs A* with LM-cut, which
-does not support conditional effects, and the export needs them; this engine
-runs Fast Downward with A* and h^max instead (admissible, and supported with
-conditional effects), so a plan it finds is optimal.
+Statuses (the planner's exit code as unified-planning names it, then ours):
+
+============================ ==========================================
+planner status               result
+============================ ==========================================
+``SOLVED_OPTIMALLY``         ``optimal`` (SymK, A*/h^max, ``combine: sum``)
+                             ``feasible`` under ``combine: max`` (the
+                             classical export optimises the sum)
+``SOLVED_SATISFICING``       ``feasible`` (LAMA, ENHSP)
+``UNSOLVABLE_PROVEN``        ``infeasible`` (the translator or a
+                             complete search proved it)
+``UNSOLVABLE_INCOMPLETELY``  ``unknown`` (no proof)
+``TIMEOUT``, ``MEMOUT``      ``unknown``
+``INTERNAL_ERROR``           an error (one line, exit 1)
+============================ ==========================================
+
+A goal that simplifies to ``false`` is ``infeasible`` without a planner (a
+proof); a plan that groups into more steps than the horizon is ``unknown``.
+
+``fast-downward-opt``: A* with LM-cut does not support conditional effects,
+and the export needs them; this engine runs A* with h^max (admissible, and
+supported with conditional effects), so a plan it finds is optimal.
 """
 
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import math
 import os
+import signal
+import subprocess
+import sys
 import tempfile
 import time
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 from ..errors import EngineUnavailableError, MocctError
@@ -44,20 +60,23 @@ from .base import EngineOptions
 
 __all__ = [
     "PLANNERS",
+    "PlannerError",
+    "planner_command",
     "run",
     "run_enhsp",
     "run_fast_downward",
     "run_fast_downward_opt",
     "run_symk_opt",
     "solve_pddl",
+    "validate_with_up",
 ]
 
-#: engine suffix -> (UP engine name, UP params, numeric variant, proves optimality)
-PLANNERS: dict[str, tuple[str, dict[str, Any], bool, bool]] = {
-    "symk-opt": ("symk-opt", {}, False, True),
-    "fast-downward": ("fast-downward", {}, False, False),
-    "fast-downward-opt": ("fast-downward", {"fast_downward_search_config": "astar(hmax())"}, False, True),
-    "enhsp": ("enhsp", {}, True, False),
+#: engine suffix -> (numeric variant, optimal when solved)
+PLANNERS: dict[str, tuple[bool, bool]] = {
+    "symk-opt": (False, True),
+    "fast-downward": (False, False),
+    "fast-downward-opt": (False, True),
+    "enhsp": (True, False),
 }
 
 
@@ -65,8 +84,119 @@ class PlannerError(MocctError):
     """The external planner failed, or returned a plan UP's validator rejects."""
 
 
+def _package_dir(name: str) -> Path:
+    """Where an installed planner package lives (found without importing it:
+    importing the unified-planning integrations costs seconds)."""
+    spec = importlib.util.find_spec(name)
+    if spec is None or not spec.submodule_search_locations:
+        raise EngineUnavailableError(f"the planner package '{name}' is not installed (pip install {name.replace('_', '-')})")
+    return Path(list(spec.submodule_search_locations)[0])
+
+
+def planner_command(planner: str, domain: str, problem: str, plan: str) -> list[str]:
+    """The command line of a planner, as its unified-planning integration builds it.
+
+    ``symk-opt``: SymK's ``sym_bd`` (UP's ``symk-opt`` default);
+    ``fast-downward``: the ``lama-first`` alias (UP's default);
+    ``fast-downward-opt``: A* with h^max; ``enhsp``: greedy best-first with
+    h^add (UP's ``enhsp`` default).
+    """
+    py = sys.executable
+    if planner == "symk-opt":
+        fd = _package_dir("up_symk") / "symk" / "fast-downward.py"
+        return [py, str(fd), "--plan-file", plan, domain, problem, "--search-options", "--search", "sym_bd()"]
+    if planner in ("fast-downward", "fast-downward-opt"):
+        fd = _package_dir("up_fast_downward") / "downward" / "fast-downward.py"
+        if planner == "fast-downward":
+            return [py, str(fd), "--plan-file", plan, "--alias", "lama-first", domain, problem]
+        return [py, str(fd), "--plan-file", plan, domain, problem, "--search-options", "--search", "astar(hmax())"]
+    if planner == "enhsp":
+        jar = _package_dir("up_enhsp") / "ENHSP" / "enhsp.jar"
+        return ["java", "-jar", str(jar), "-o", domain, "-f", problem, "-sp", plan, "-npm", "-h", "hadd", "-s", "gbfs"]
+    raise EngineUnavailableError(
+        f"unknown planner '{planner}' (choose from {', '.join('pddl:' + p for p in PLANNERS)})"
+    )
+
+
+def _up_status(planner: str, code: int | None, has_plan: bool, optimal: bool) -> str:
+    """The unified-planning status of a finished run (its integrations' mapping
+    of Fast Downward's exit codes; ENHSP's "no plan" is no proof here)."""
+    if code is None:
+        return "TIMEOUT"
+    if planner == "enhsp":
+        if code != 0:
+            return "INTERNAL_ERROR"
+        return "SOLVED_SATISFICING" if has_plan else "UNSOLVABLE_INCOMPLETELY"
+    if code in (0, 1, 2, 3) and has_plan:
+        return "SOLVED_OPTIMALLY" if optimal and code == 0 else "SOLVED_SATISFICING"
+    if code in (10, 11):
+        return "UNSOLVABLE_PROVEN"
+    if code == 12:
+        return "UNSOLVABLE_INCOMPLETELY"
+    if code in (20, 22, 24):
+        return "MEMOUT"
+    if code in (21, 23):
+        return "TIMEOUT"
+    return "INTERNAL_ERROR"
+
+
+def _kill_group(proc: subprocess.Popen[Any]) -> None:
+    """Kill the planner's whole process group (driver, translator, search)."""
+    with contextlib.suppress(ProcessLookupError, PermissionError):
+        os.killpg(proc.pid, signal.SIGKILL)
+    with contextlib.suppress(Exception):
+        proc.wait(timeout=5)
+
+
+def _run_planner(cmd: list[str], work: str, deadline: float | None) -> tuple[int | None, str, str]:
+    """Run a planner in its own session until it ends or the deadline.
+
+    Returns the exit code (``None`` when killed at the deadline), the log and
+    the plan text (empty when there is none).
+    """
+    log_path = Path(work) / "planner.log"
+    with open(log_path, "wb") as log:
+        proc = subprocess.Popen(
+            cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            start_new_session=True,
+        )
+        code: int | None
+        try:
+            remaining = None if deadline is None else max(0.0, deadline - time.perf_counter())
+            code = proc.wait(timeout=remaining)
+        except subprocess.TimeoutExpired:
+            code = None
+        finally:
+            # also on Ctrl-C: nothing of the planner outlives the call
+            _kill_group(proc)
+    log_text = log_path.read_text(errors="replace")
+    plan = ""
+    for name in ("plan", "plan.1", "sas_plan"):
+        f = Path(work) / name
+        if f.exists():
+            plan = f.read_text(errors="replace")
+            break
+    return code, log_text, plan
+
+
+def validate_with_up(domain: str, problem: str, plan: str) -> bool:
+    """Whether unified-planning's plan validator accepts ``plan`` for the files' texts."""
+    from unified_planning.environment import get_environment
+    from unified_planning.engines import ValidationResultStatus
+    from unified_planning.io import PDDLReader
+
+    env = get_environment()
+    env.credits_stream = None
+    reader = PDDLReader(env)
+    up_problem = reader.parse_problem_string(domain, problem)
+    text = "\n".join(line.split(";", 1)[0] for line in plan.splitlines() if line.split(";", 1)[0].strip())
+    up_plan = reader.parse_plan_string(up_problem, text)
+    with env.factory.PlanValidator(problem_kind=up_problem.kind, plan_kind=up_plan.kind) as validator:
+        return validator.validate(up_problem, up_plan).status is ValidationResultStatus.VALID
+
+
 def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) -> SolveResult:
-    """Solve ``inst`` with an external planner through unified-planning.
+    """Solve ``inst`` with an external planner on the lifted export.
 
     Parameters
     ----------
@@ -75,7 +205,7 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     planner
         ``symk-opt``, ``fast-downward``, ``fast-downward-opt`` or ``enhsp``.
     time_limit
-        Wall-clock seconds for the planner.
+        Wall-clock seconds for everything (export, planner, checks).
 
     Returns
     -------
@@ -87,122 +217,84 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         For an unknown planner, or one that is not installed.
     PlannerError
         When the planner fails or UP's validator rejects its plan.
+    GroundingCapError
+        When the instance is past a size cap of the export.
     """
-    from ..pddl import build_task, group_steps, sequential_to_ops
+    from ..pddl import GoalFalseError, build_lifted, read_lifted_plan
 
     engine = f"pddl:{planner}"
     if planner not in PLANNERS:
         raise EngineUnavailableError(
             f"unknown planner '{planner}' (choose from {', '.join('pddl:' + p for p in PLANNERS)})"
         )
-    up_name, params, numeric, optimal_planner = PLANNERS[planner]
+    numeric, optimal_planner = PLANNERS[planner]
     t0 = time.perf_counter()
-    if _goal_decided_false(inst):
-        # no state satisfies the goal: nothing for a planner to search
-        return SolveResult(Status.INFEASIBLE, None, None, None, engine, inst.horizon, {"time_s": 0.0})
-    task = build_task(inst, numeric=numeric)
-    t_build = time.perf_counter() - t0
-    stats: dict[str, Any] = {
-        "ground_actions": task.n_actions,
-        "cost_scale": task.scale,
-        "build_s": round(t_build, 3),
-    }
+    deadline = None if time_limit is None else t0 + time_limit
+    stats: dict[str, Any] = {}
+
+    def done(status: Status, steps: Any = None, cost: float | None = None, lb: float | None = None) -> SolveResult:
+        stats["time_s"] = round(time.perf_counter() - t0, 3)
+        return SolveResult(status, steps, cost, lb, engine, inst.horizon, stats)
+
+    try:
+        task = build_lifted(inst, numeric=numeric)
+    except GoalFalseError:
+        # no state satisfies the goal: a proof, nothing for a planner to search
+        stats["planner_status"] = "not run (the goal simplifies to false)"
+        return done(Status.INFEASIBLE)
+    stats["export_s"] = round(time.perf_counter() - t0, 3)
+    stats["problem_bytes"] = len(task.problem)
+    stats["cost_scale"] = task.scale
     if task.warnings:
         stats["warning"] = task.warnings[0]
-    from unified_planning.engines import PlanGenerationResultStatus as PS
-    from unified_planning.engines import ValidationResultStatus
-
-    factory = task.env.factory
-    remaining = None if time_limit is None else max(1.0, time_limit - t_build)
-    params = dict(params)
-    if remaining is not None:
-        # UP's timeout starts only once it has written the PDDL; the planner's
-        # own search limit keeps the whole run nearer the time limit
-        if up_name == "symk-opt":
-            params["symk_search_time_limit"] = f"{int(remaining)}s"
-        elif up_name == "fast-downward":
-            params["fast_downward_search_time_limit"] = f"{int(remaining)}s"
-    try:
-        planner_obj = factory.OneshotPlanner(name=up_name, params=params)
-    except Exception as exc:  # UP raises its own errors for missing engines
-        raise EngineUnavailableError(
-            f"engine '{engine}' needs the planner '{up_name}', which unified-planning cannot load: {exc}"
-        ) from None
-    t1 = time.perf_counter()
-    try:
-        # Fast Downward and SymK write their translation to ./output.sas: runs
-        # started from the same directory (test workers, parallel jobs) would
-        # overwrite each other's task, so each planner runs in its own directory
-        with planner_obj, tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work, _chdir(work):
-            res = planner_obj.solve(task.problem, timeout=remaining)
-    except KeyboardInterrupt:
-        # Ctrl-C behaves like the time limit
-        stats["planner_status"] = "interrupted"
-        return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
+    if deadline is not None and time.perf_counter() >= deadline:
+        stats["planner_status"] = "not run (time limit reached during the export)"
+        stats["stopped"] = "time limit"
+        return done(Status.UNKNOWN)
+    with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
+        (Path(work) / "domain.pddl").write_text(task.domain)
+        (Path(work) / "problem.pddl").write_text(task.problem)
+        cmd = planner_command(planner, "domain.pddl", "problem.pddl", "plan")
+        t1 = time.perf_counter()
+        try:
+            code, log, plan_text = _run_planner(cmd, work, deadline)
+        except KeyboardInterrupt:
+            # Ctrl-C behaves like the time limit (the planner's group is killed)
+            stats["planner_status"] = "interrupted"
+            return done(Status.UNKNOWN)
+        except FileNotFoundError as exc:
+            raise EngineUnavailableError(f"engine '{engine}' cannot start its planner: {exc}") from None
     stats["planner_s"] = round(time.perf_counter() - t1, 3)
-    stats["planner_status"] = res.status.name
-    stats["time_s"] = round(time.perf_counter() - t0, 3)
-    # SymK and A* are complete: when they stop without a plan (UP's
-    # UNSOLVABLE_INCOMPLETELY, Fast Downward's exit code 12), the space is exhausted
-    if res.status is PS.UNSOLVABLE_PROVEN or (optimal_planner and res.status is PS.UNSOLVABLE_INCOMPLETELY):
-        return SolveResult(Status.INFEASIBLE, None, None, None, engine, inst.horizon, stats)
-    if res.plan is None or res.status not in (PS.SOLVED_OPTIMALLY, PS.SOLVED_SATISFICING):
-        log = " ".join(m.message for m in res.log_messages or [])
-        stopped_by_limit = "time limit has been reached" in log.lower() or "search exit code: 23" in log
-        if res.status is PS.INTERNAL_ERROR and remaining is not None and stopped_by_limit:
-            # the planner's own search limit (set above): SymK says so and
-            # exits with code 23, which UP reports as an internal error
-            stats["planner_status"] = "TIMEOUT (the planner's own search limit)"
-            return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
-        if res.status in (PS.INTERNAL_ERROR, PS.UNSUPPORTED_PROBLEM):
-            last = " ".join(log.split())[-300:]  # one line
-            raise PlannerError(f"engine '{engine}': planner status {res.status.name}: ...{last}")
-        return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
-    plan = res.plan
-    with factory.PlanValidator(problem_kind=task.problem.kind, plan_kind=plan.kind) as validator:
-        check = validator.validate(task.problem, plan)
-    if check.status is not ValidationResultStatus.VALID:
-        raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
-    infos = [task.actions[ai.action.name] for ai in plan.actions]
-    stats["planner_steps"] = 1 + sum(1 for i in infos if i.kind == "next")
-    ops = sequential_to_ops(inst, infos)
-    steps = group_steps(inst, ops)
-    stats["plan_actions"] = len(infos)
-    stats["plan_steps"] = len(steps)
-    seq_cost = sum(i.length for i in infos if i.is_drive or i.is_transfer)
-    stats["sequential_cost"] = round(seq_cost, 9)
-    if len(steps) > inst.horizon:
-        stats["note"] = (
-            f"the planner's plan groups into {len(steps)} steps, more than the horizon {inst.horizon}"
-        )
-        return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
-    cost = plan_cost(inst, steps)
-    proven = (
-        optimal_planner
-        and inst.combine is Combine.SUM
-        and (res.status is PS.SOLVED_OPTIMALLY or planner == "fast-downward-opt")
-    )
-    if proven:
-        # the optimum of the rounded costs: the plan is within the rounding of every plan
-        return SolveResult(Status.OPTIMAL, steps, cost, cost, engine, inst.horizon, stats)
-    return SolveResult(Status.FEASIBLE, steps, cost, None, engine, inst.horizon, stats)
-
-
-@contextlib.contextmanager
-def _chdir(path: str) -> Iterator[None]:
-    old = os.getcwd()
-    os.chdir(path)
+    stats["planner_exit"] = code
+    up_status = _up_status(planner, code, bool(plan_text.strip()), optimal_planner)
+    stats["planner_status"] = up_status
+    if code is None:
+        stats["stopped"] = "time limit"
+    if up_status == "UNSOLVABLE_PROVEN":
+        return done(Status.INFEASIBLE)
+    if up_status == "INTERNAL_ERROR":
+        last = " ".join(log.split())[-300:]  # one line
+        raise PlannerError(f"engine '{engine}': planner exit code {code}: ...{last}")
+    if up_status not in ("SOLVED_OPTIMALLY", "SOLVED_SATISFICING"):
+        return done(Status.UNKNOWN)
+    t2 = time.perf_counter()
     try:
-        yield
-    finally:
-        os.chdir(old)
-
-
-def _goal_decided_false(inst: Instance) -> bool:
-    from ..goals import Op, ground
-
-    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
-    return grounded.op is Op.FALSE
+        steps = read_lifted_plan(task, plan_text, f"{engine} plan")
+    except MocctError as exc:
+        raise PlannerError(f"engine '{engine}': the planner's plan does not map back: {exc}") from None
+    if not validate_with_up(task.domain, task.problem, plan_text):
+        raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
+    stats["validate_s"] = round(time.perf_counter() - t2, 3)
+    stats["plan_steps"] = len(steps)
+    if len(steps) > inst.horizon:
+        stats["note"] = f"the planner's plan groups into {len(steps)} steps, more than the horizon {inst.horizon}"
+        return done(Status.UNKNOWN)
+    cost = plan_cost(inst, steps)
+    max_ok = numeric or inst.combine is Combine.SUM
+    if up_status == "SOLVED_OPTIMALLY" and max_ok:
+        # the optimum of the rounded costs: the plan is within the rounding of every plan
+        return done(Status.OPTIMAL, steps, cost, cost)
+    return done(Status.FEASIBLE, steps, cost)
 
 
 def run(inst: Instance, opts: EngineOptions, planner: str = "symk-opt") -> SolveResult:

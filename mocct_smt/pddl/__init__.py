@@ -1,20 +1,38 @@
 """PDDL export through unified-planning, and the map from sequential plans back.
 
-* :mod:`~mocct_smt.pddl.problem` builds the sequential UP problem
-  (:func:`build_task`), classical or numeric;
+* :mod:`~mocct_smt.pddl.domains` holds the lifted domains (the same for
+  every instance) and :mod:`~mocct_smt.pddl.lifted` writes an instance's
+  problem for them (:func:`build_lifted`, the default export);
+* :mod:`~mocct_smt.pddl.problem` builds the ground sequential UP problem
+  (:func:`build_task`, ``export-pddl --ground``), classical or numeric;
 * :mod:`~mocct_smt.pddl.goal` compiles the goal with a walker;
 * :mod:`~mocct_smt.pddl.writer` writes ``domain.pddl`` and ``problem.pddl``;
 * :mod:`~mocct_smt.pddl.plans` turns a sequential plan back into a step plan.
 """
 
-from .errors import GroundingCapError, PddlExportError
+from .errors import GoalFalseError, GroundingCapError, PddlExportError
 from .names import NameMap
-from .plans import group_steps, looks_like_pddl_plan, read_pddl_plan, sequential_to_ops
+from .lifted import LiftedTask, build_lifted
+from .plans import (
+    group_steps,
+    looks_like_pddl_plan,
+    parse_plan_lines,
+    read_lifted_plan,
+    read_pddl_plan,
+    read_plan_for_instance,
+    sequential_to_ops,
+)
 from .problem import ActionInfo, PddlTask, build_task
 from .writer import export_pddl, pddl_texts
 
 __all__ = [
     "ActionInfo",
+    "LiftedTask",
+    "build_lifted",
+    "parse_plan_lines",
+    "read_lifted_plan",
+    "read_plan_for_instance",
+    "GoalFalseError",
     "GroundingCapError",
     "NameMap",
     "PddlExportError",

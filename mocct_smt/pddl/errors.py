@@ -4,11 +4,15 @@ from __future__ import annotations
 
 from ..errors import MocctError
 
-__all__ = ["GroundingCapError", "PddlExportError"]
+__all__ = ["GoalFalseError", "GroundingCapError", "PddlExportError"]
 
 
 class PddlExportError(MocctError):
     """The instance (or its goal) cannot be written in the requested PDDL variant."""
+
+
+class GoalFalseError(PddlExportError):
+    """The goal simplifies to ``false``: no state satisfies it (a proof of infeasibility)."""
 
 
 class GroundingCapError(PddlExportError):

@@ -27,13 +27,26 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING
 
 from ..errors import MocctError, PlanError
 from ..model import Instance
 from ..steps import Operation, State, Step, apply_step, initial_state, unit_lengths
 from .problem import ActionInfo, PddlTask
 
-__all__ = ["PlanMappingError", "group_steps", "looks_like_pddl_plan", "read_pddl_plan", "sequential_to_ops"]
+if TYPE_CHECKING:
+    from .lifted import LiftedTask
+
+__all__ = [
+    "PlanMappingError",
+    "group_steps",
+    "looks_like_pddl_plan",
+    "parse_plan_lines",
+    "read_lifted_plan",
+    "read_pddl_plan",
+    "read_plan_for_instance",
+    "sequential_to_ops",
+]
 
 
 class PlanMappingError(MocctError):
@@ -68,8 +81,9 @@ def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple
     for info in infos:
         if info.is_drive:
             for r in info.robots:
-                if state.robot_pos[r] != info.pos:
-                    where = "its start" if info.pos is None else inst.site_ids[info.pos]
+                pos = info.pos_of(r)
+                if state.robot_pos[r] != pos:
+                    where = "its start" if pos is None else inst.site_ids[pos]
                     raise PlanMappingError(f"robot {inst.robots[r].id} drives from {where} but is not there")
             share = info.length / len(info.robots)
             for r in info.robots:
@@ -162,6 +176,67 @@ def looks_like_pddl_plan(text: str) -> bool:
             continue
         return line.startswith(";") or line.startswith("(") or bool(re.match(r"\d+(\.\d+)?\s*:", line))
     return False
+
+
+def parse_plan_lines(text: str, source: str = "<plan>") -> list[tuple[str, list[str]]]:
+    """``(action, arguments)`` of every action line of a planner's plan, lower case.
+
+    Reads ``sas_plan`` of Fast Downward and SymK and ENHSP's and Optic-style
+    ``0.000: (action args) [1]`` lines; ``;`` starts a comment.
+
+    Raises
+    ------
+    PlanError
+        For a line that is not an action, or a plan without actions.
+    """
+    out: list[tuple[str, list[str]]] = []
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split(";", 1)[0].strip()
+        if not line:
+            continue
+        m = _PLAN_LINE.match(line)
+        if m is None:
+            raise PlanError(f"{source}:{lineno}: not a PDDL plan action: {line!r}")
+        out.append((m.group(1).lower(), [a.lower() for a in m.group(2).split()]))
+    if not out:
+        raise PlanError(f"{source}: the PDDL plan has no actions")
+    return out
+
+
+def read_lifted_plan(task: LiftedTask, text: str, source: str = "<plan>") -> tuple[Step, ...]:
+    """The step plan of a planner's plan for the lifted export of ``task``.
+
+    Raises
+    ------
+    PlanError
+        For a line that is not an action, an action or object the export
+        does not have (a plan for another problem), or actions that do not
+        replay.
+    """
+    from .lifted import lifted_plan_infos
+
+    infos = lifted_plan_infos(task, parse_plan_lines(text, source), source)
+    try:
+        ops = sequential_to_ops(task.inst, infos)
+    except PlanMappingError as exc:
+        raise PlanError(f"{source}: the PDDL plan does not replay: {exc}") from None
+    return group_steps(task.inst, ops)
+
+
+def read_plan_for_instance(inst: Instance, text: str, source: str, numeric: bool = False) -> tuple[Step, ...]:
+    """The step plan of a planner's plan for either export of ``inst``.
+
+    A plan whose actions take arguments is for the lifted export (the
+    default of ``export-pddl``); one of ground actions only, for ``--ground``.
+    """
+    lines = parse_plan_lines(text, source)
+    if any(args for _, args in lines):
+        from .lifted import build_lifted
+
+        return read_lifted_plan(build_lifted(inst, numeric=numeric), text, source)
+    from .problem import build_task
+
+    return read_pddl_plan(build_task(inst, numeric=numeric), text, source)
 
 
 def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[Step, ...]:

@@ -52,16 +52,18 @@ from typing import Any
 
 from ..goals import ground
 from ..model import Instance, Mode
-from .errors import GroundingCapError, PddlExportError
+from .errors import GoalFalseError, GroundingCapError
 from .goal import Linear, UPGoalWalker
 from .names import NameMap, pddl_name
 
-__all__ = ["ActionInfo", "PddlTask", "MAX_ACTIONS", "MAX_LEVELS", "build_task"]
+__all__ = ["ActionInfo", "PddlTask", "MAX_ACTIONS", "MAX_LEVELS", "MAX_STEPS", "build_task", "check_horizon"]
 
 #: Cap on the number of ground actions.
 MAX_ACTIONS = 60_000
 #: Cap on the number of mass levels of the classical variant.
 MAX_LEVELS = 64
+#: Cap on the horizon (one PDDL object per step).
+MAX_STEPS = 10_000
 #: Action costs (scaled) stay below this.
 MAX_SCALED_COST = 2e8
 
@@ -97,6 +99,15 @@ class ActionInfo:
     sources: tuple[int, ...] = ()
     dest: int | None = None
     length: float = 0.0
+    #: where the second robot drives from, when it differs from ``pos`` (a
+    #: pair docked at the start on two start sites at the same point)
+    pos2: int | None = None
+
+    def pos_of(self, r: int) -> int | None:
+        """Where robot ``r`` of this drive drives from."""
+        if self.pos2 is not None and len(self.robots) == 2 and r == self.robots[1]:
+            return self.pos2
+        return self.pos
 
     @property
     def is_transfer(self) -> bool:
@@ -184,7 +195,23 @@ def build_task(inst: Instance, *, numeric: bool = False, scale: int | None = Non
     PddlExportError
         When the goal cannot be written in the variant.
     """
+    check_horizon(inst)
     return _Builder(inst, numeric, scale).build()
+
+
+def check_horizon(inst: Instance) -> None:
+    """Refuse a horizon above :data:`MAX_STEPS`: the export has one object per step.
+
+    Raises
+    ------
+    GroundingCapError
+        Naming the limit.
+    """
+    if inst.horizon > MAX_STEPS:
+        raise GroundingCapError(
+            "step objects (one per step of the horizon)", inst.horizon, MAX_STEPS,
+            "give a smaller horizon (--horizon N)",
+        )
 
 
 class _Builder:
@@ -333,6 +360,16 @@ class _Builder:
         inst = self.inst
         return sorted({inst.robots[r].start, *inst.bundle_sites})
 
+    def _colocated(self, r: int, q: int) -> list[int]:
+        """Positions where ``r`` can stand docked to ``q``: the bundle sites
+        (where units end), and ``r``'s start when they start docked (the
+        pair's two start sites are then at the same point, on two sites)."""
+        inst = self.inst
+        out = set(inst.bundle_sites)
+        if inst.initial_partner[r] == q:
+            out.add(inst.robots[r].start)
+        return sorted(out)
+
     def _actions(self) -> None:
         inst = self.inst
         dist = inst.dist
@@ -368,9 +405,7 @@ class _Builder:
                     for q in range(n):
                         if q == r or not self._may_dock(r, q):
                             continue
-                        for pos in self._positions(r):
-                            if pos not in self._positions(q):
-                                continue
+                        for pos in self._colocated(r, q):
                             for a in bundle:
                                 if math.isinf(dist[pos][a]):
                                     continue
@@ -526,20 +561,28 @@ class _Builder:
         dist = inst.dist
         R, S = self.robots, self.sites
         costs = inst.costs
-        common = [p for p in self._positions(r) if p in self._positions(q)]
-        for pos in common:
+        common = [(p, p) for p in self._positions(r) if p in self._positions(q)]
+        start_r, start_q = inst.robots[r].start, inst.robots[q].start
+        if inst.initial_partner[r] == q and start_r != start_q:
+            # docked at the start on two start sites (at the same point)
+            common.append((start_r, start_q))
+        for pos, pos_q in common:
             for a in inst.bundle_sites:
-                if math.isinf(dist[pos][a]):
+                if math.isinf(dist[pos][a]) or math.isinf(dist[pos_q][a]):
                     continue
-                name = f"approachpair-{r}-{q}-{pos}-{a}"
-                act = self._action(name, ActionInfo("approachpair", (r, q), pos, a, length=2 * dist[pos][a]))
+                name = f"approachpair-{r}-{q}-{pos}-{a}" + (f"-{pos_q}" if pos_q != pos else "")
+                info = ActionInfo(
+                    "approachpair", (r, q), pos, a, length=dist[pos][a] + dist[pos_q][a],
+                    pos2=pos_q if pos_q != pos else None,
+                )
+                act = self._action(name, info)
                 act.add_precondition(self.f_docked(R[r], R[q]))
-                for x in (r, q):
+                for x, px in ((r, pos), (q, pos_q)):
                     act.add_precondition(self.f_free(R[x]))
-                    act.add_precondition(self.f_rat(R[x], S[pos]))
+                    act.add_precondition(self.f_rat(R[x], S[px]))
                     act.add_effect(self.f_free(R[x]), False)
                     act.add_effect(self.f_comm(R[x], S[a]), True)
-                    self._move_robot(act, x, pos, a)
+                    self._move_robot(act, x, px, a)
         docking = inst.mode is not Mode.PAIR_ONLY
         for a, skim in self._skim_sets(r, q):
             g = inst.perimeter(skim) if len(skim) > 1 else 0.0
@@ -600,12 +643,13 @@ class _Builder:
             return Linear(atoms=tuple((at(o.id, site), o.mass) for o in inst.objects))
 
         walker = UPGoalWalker(em, at, num, mass, "numeric" if self.numeric else "classical")
-        goal = walker.walk(grounded)
+        goal = self.env.simplifier.simplify(walker.walk(grounded))
         if goal.is_false():
-            raise PddlExportError(
-                "PDDL export: the goal is false in every state (decided by the tags alone)"
+            raise GoalFalseError(
+                "PDDL export: the goal is false in every state (it simplifies to false)"
             )
-        self.problem.add_goal(goal)
+        if not goal.is_true():  # an empty goal: the start state reaches it
+            self.problem.add_goal(goal)
 
     def _finish(self) -> PddlTask:
         from unified_planning.model.metrics import MinimizeActionCosts

@@ -63,12 +63,16 @@ def export_pddl(
     out_dir: str | Path,
     *,
     numeric: bool = False,
+    ground: bool = False,
     warn: Callable[[str], None] | None = None,
 ) -> tuple[Path, Path]:
     """Write ``out_dir/domain.pddl`` and ``out_dir/problem.pddl``.
 
-    Under ``combine: max`` a :class:`UserWarning` says that sequential PDDL
-    optimises the ``sum`` cost.
+    By default the lifted export (:mod:`~mocct_smt.pddl.lifted`: the fixed
+    domain, the instance in the problem); ``ground=True`` writes the ground
+    export (:mod:`~mocct_smt.pddl.problem`). Under ``combine: max`` a
+    :class:`UserWarning` says that the classical variants optimise the
+    ``sum`` cost (the lifted numeric variant optimises ``max``).
 
     Parameters
     ----------
@@ -78,6 +82,8 @@ def export_pddl(
         The directory (created if missing).
     numeric
         Write the numeric-fluent variant (ENHSP) instead of the classical one.
+    ground
+        Write the ground export instead of the lifted one.
     warn
         Receives each warning; by default :func:`warnings.warn`.
 
@@ -91,13 +97,21 @@ def export_pddl(
     GroundingCapError, PddlExportError
         When the instance cannot be written; nothing is written then.
     """
-    task = build_task(inst, numeric=numeric)
-    for w in task.warnings:
+    if ground:
+        task = build_task(inst, numeric=numeric)
+        notes = task.warnings
+        domain, problem = pddl_texts(task)
+    else:
+        from .lifted import build_lifted
+
+        lifted = build_lifted(inst, numeric=numeric)
+        notes = lifted.warnings
+        domain, problem = lifted.domain, lifted.problem
+    for w in notes:
         if warn is None:
             warnings.warn(w, UserWarning, stacklevel=2)
         else:
             warn(w)
-    domain, problem = pddl_texts(task)
     out = Path(out_dir)
     from ..errors import OutputError
     from ..io import write_atomic_many
