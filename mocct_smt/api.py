@@ -6,7 +6,8 @@ import dataclasses
 from typing import Any
 
 from .engines import EngineOptions, get_engine
-from .errors import MocctError, PlanError
+from .errors import InvalidPlanError, PlanError
+from .interrupt import acknowledge, sigint_guard
 from .model import Instance
 from .plan import SolveResult
 from .validate import validate_steps
@@ -20,6 +21,7 @@ def solve(
     *,
     time_limit: float | None = None,
     max_expanded: int | None = None,
+    memory_limit: float | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -38,6 +40,10 @@ def solve(
         ``feasible`` (or ``unknown``).
     max_expanded
         For search engines, a limit on expanded states.
+    memory_limit
+        For search engines, a limit on the process's resident memory in MB
+        (default: half the machine's RAM; ``math.inf`` for none); at the limit
+        the best plan so far comes back as ``feasible`` (or ``unknown``).
     **extra
         Engine-specific options.
 
@@ -49,16 +55,21 @@ def solve(
     ------
     EngineUnavailableError
         The engine is unknown, not built yet, or misses a dependency.
-    MocctError
+    InvalidPlanError
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
+    with sigint_guard():
+        try:
+            result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit))
+        finally:
+            acknowledge()
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)
         except PlanError as exc:
-            raise MocctError(f"engine '{engine}' returned an invalid plan: {exc}") from None
+            raise InvalidPlanError(f"engine '{engine}' returned an invalid plan: {exc}") from None
         lower = result.lower_bound
         if lower is not None and lower > checked.cost:
             lower = checked.cost

@@ -14,11 +14,22 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from .errors import EngineUnavailableError, InstanceError, MocctError, PlanError, UsageError
-from .io import write_atomic
+from .errors import (
+    EngineUnavailableError,
+    InstanceError,
+    MocctError,
+    OutputError,
+    PlanError,
+    UsageError,
+)
+from .io import check_output, write_atomic
 from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
+
+# Engines whose results are never 'optimal' (heuristics, satisficing planners):
+# verify --against refuses them, a gap to them proves nothing.
+NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
@@ -99,6 +110,13 @@ def _positive_float(value: str) -> float:
     return _number(value, positive=True, what="number of seconds")
 
 
+def _output_path(value: str) -> str:
+    """``-o``: a path; the empty one is a usage error (it would name the current folder's nothing)."""
+    if value == "":
+        raise argparse.ArgumentTypeError("must name a file, got ''")
+    return value
+
+
 def _load(args: argparse.Namespace) -> Any:
     from .model import load_instance
 
@@ -161,13 +179,15 @@ def cmd_solve(args: argparse.Namespace) -> int:
     from .api import solve
     from .plan import result_to_json
 
+    if args.output:
+        check_output(args.output, [args.instance])  # before the solve, not after it
     inst = _load(args)
     extra: dict[str, Any] = {}
-    result = solve(inst, args.engine, time_limit=args.time_limit, **extra)
+    result = solve(inst, args.engine, time_limit=args.time_limit, memory_limit=args.memory_limit, **extra)
     doc = result_to_json(inst, result)
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
-        write_atomic(args.output, text)
+        write_atomic(args.output, text, [args.instance])
     if args.json:
         sys.stdout.write(text)
     else:
@@ -194,6 +214,8 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     if not head:
         raise PlanError(f"{path}: the plan file is empty")
     if head[0] in "{[":
+        if numeric:
+            raise UsageError(f"--numeric applies to PDDL plans (a planner's sas_plan) only; {path} is a JSON plan")
         return plan_from_text(text, path), "json"
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
@@ -207,11 +229,18 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
 def cmd_verify(args: argparse.Namespace) -> int:
     from .validate import validate_plan
 
+    if args.output:
+        check_output(args.output, [args.instance, args.plan])
     inst = _load(args)
     if args.against:
         from .engines import get_engine
 
         get_engine(args.against)  # an unknown engine is a usage error before anything is written
+        if args.against in NEVER_PROVE:
+            raise UsageError(
+                f"--against {args.against}: '{args.against}' never proves an optimum, so it cannot measure "
+                "a gap; use an optimal engine (exact, astar, smt, pddl:symk-opt)"
+            )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
     if isinstance(plan.instance, str) and plan.instance != inst.name:
         print(
@@ -236,7 +265,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
             "horizon": inst.horizon,
             "steps": plan_steps_to_ids(inst, checked.steps),
         }
-        write_atomic(args.output, json.dumps(out, indent=2) + "\n")
+        write_atomic(args.output, json.dumps(out, indent=2) + "\n", [args.instance, args.plan])
     doc: dict[str, Any] = {
         "valid": True,
         "format": fmt,
@@ -297,6 +326,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from .generate import generate_instance, instance_to_yaml
     from .model import Instance
 
+    if args.output:
+        check_output(args.output)
     tags = [t.strip() for t in args.tags.split(",") if t.strip()] if args.tags else None
     data = generate_instance(
         args.objects,
@@ -333,8 +364,21 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_export_pddl(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
     from .pddl import export_pddl
 
+    # DIR itself is made if missing, never its parents; neither file may be an input
+    out = Path(args.output)
+    if out.exists() and not out.is_dir():
+        raise OutputError(f"{args.output}: is not a directory (export-pddl writes DIR/domain.pddl and DIR/problem.pddl)")
+    if not out.exists() and not out.absolute().parent.is_dir():
+        raise OutputError(
+            f"{args.output}: the folder {out.absolute().parent} does not exist; mocct-smt does not create folders"
+        )
+    if out.exists():
+        for name in ("domain.pddl", "problem.pddl"):
+            check_output(out / name, [args.instance])
     inst = _load(args)
     domain, problem = export_pddl(
         inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
@@ -349,11 +393,12 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
 def cmd_export_smt(args: argparse.Namespace) -> int:
     from .encode.smtlib import export_smtlib, scaled_bound
 
+    check_output(args.output, [args.instance])
     inst = _load(args)
     bound = args.bound_scaled if args.bound_scaled is not None else (
         None if args.bound is None else scaled_bound(args.bound)
     )
-    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound))
+    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound), [args.instance])
     print(f"wrote {args.output} (horizon {inst.horizon})", file=sys.stderr)
     return EXIT_OK
 
@@ -364,12 +409,60 @@ def cmd_export_smt(args: argparse.Namespace) -> int:
 def cmd_plot(args: argparse.Namespace) -> int:
     from .plot import plot_file
 
+    check_output(args.output, [args.instance] + ([args.plan] if args.plan else []))
     info = plot_file(
         args.instance, args.plan, args.output, mode=args.mode, combine=args.combine, horizon=args.horizon
     )
     what = f"{info.panels} step panel(s), cost {info.cost:.3f}" if info.cost is not None else "the instance"
     print(f"wrote {info.path} ({info.width_px}x{info.height_px} px, {what})", file=sys.stderr)
     return EXIT_OK
+
+
+# ---------------------------------------------------------------------- batch
+
+
+def cmd_batch(args: argparse.Namespace) -> int:
+    from .batch import batch
+
+    try:
+        summary = batch(
+            args.instances,
+            args.engine.split(","),
+            args.output,
+            against=args.against,
+            time_limit=args.time_limit,
+            memory_limit=args.memory_limit,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            resume=args.resume,
+        )
+    except KeyboardInterrupt:
+        print(f"mocct-smt: interrupted; the finished rows are in {args.output}: run again to resume",
+              file=sys.stderr)
+        return EXIT_NO_PLAN
+    counts = ", ".join(f"{n} {s}" for s, n in sorted(summary.counts().items()))
+    resumed = f" ({summary.resumed} from before)" if summary.resumed else ""
+    print(f"mocct-smt: batch: {len(summary.rows)} row(s){resumed}: {counts or 'none'}; wrote {args.output}",
+          file=sys.stderr)
+    return summary.exit_code
+
+
+def add_batch_parser(sub: Any) -> None:
+    b = sub.add_parser("batch", help="solve many instances with several engines, on a Dask cluster")
+    b.add_argument("instances", nargs="+", metavar="INSTANCES", help="files, directories or globs")
+    b.add_argument("--engine", required=True, metavar="E[,E2...]", help="comma-separated engines")
+    b.add_argument("--against", metavar="ENGINE", help="an optimal engine: add its proven optimum and the gap")
+    b.add_argument("--time-limit", type=_positive_float, metavar="SECONDS", help="per run")
+    b.add_argument("--memory-limit", type=_positive_number, metavar="MB",
+                   help="per run (default: half the worker's share of memory)")
+    where = b.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=lambda v: _whole(v, 1, "a whole number >= 1"), metavar="N",
+                       help="processes of the local Dask cluster (default: the cores)")
+    where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
+    b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
+                   help="keep the finished rows of RESULTS and run the rest (default)")
+    b.add_argument("-o", "--output", required=True, metavar="RESULTS.csv|.jsonl")
+    b.set_defaults(func=cmd_batch)
 
 
 # ---------------------------------------------------------------------- parser
@@ -389,8 +482,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
+    s.add_argument(
+        "--memory-limit",
+        type=_positive_number,
+        metavar="MB",
+        help="search engines stop with their best plan at this resident memory (default: half the RAM)",
+    )
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
-    s.add_argument("-o", "--output", metavar="PLAN.json", help="write the plan here")
+    s.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the plan here")
     s.set_defaults(func=cmd_solve)
 
     v = sub.add_parser("verify", help="check a plan and recompute its cost")
@@ -402,7 +501,7 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument(
         "--numeric", action="store_true", help="PLAN is a planner's plan for the --numeric PDDL export"
     )
-    v.add_argument("-o", "--output", metavar="PLAN.json", help="write the checked plan in the JSON plan format")
+    v.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the checked plan in the JSON plan format")
     add_overrides(v)
     v.set_defaults(func=cmd_verify)
 
@@ -423,12 +522,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--combine", choices=["max", "sum"], default="max")
     g.add_argument("--goal", help="goal formula (default F1)")
     g.add_argument("--tags", help="comma-separated tags to draw from, e.g. pink,yellow")
-    g.add_argument("-o", "--output", metavar="FILE")
+    g.add_argument("-o", "--output", type=_output_path, metavar="FILE")
     g.set_defaults(func=cmd_generate)
 
     xs = sub.add_parser("export-smt", help="write the SMT encoding as SMT-LIB 2")
     xs.add_argument("instance")
-    xs.add_argument("-o", "--output", metavar="FILE.smt2", required=True)
+    xs.add_argument("-o", "--output", type=_output_path, metavar="FILE.smt2", required=True)
     xb = xs.add_mutually_exclusive_group()
     xb.add_argument(
         "--bound", type=_nonnegative_number, metavar="COST", help="ask for a plan costing at most COST"
@@ -441,7 +540,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     xp = sub.add_parser("export-pddl", help="write DIR/domain.pddl and DIR/problem.pddl")
     xp.add_argument("instance")
-    xp.add_argument("-o", "--output", metavar="DIR", required=True, help="directory for the two files")
+    xp.add_argument("-o", "--output", type=_output_path, metavar="DIR", required=True, help="directory for the two files")
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
@@ -449,9 +548,11 @@ def build_parser() -> argparse.ArgumentParser:
     pl = sub.add_parser("plot", help="draw an instance, or a plan as one panel per step")
     pl.add_argument("instance")
     pl.add_argument("plan", nargs="?", metavar="PLAN.json", help="a plan to draw (checked by the validator)")
-    pl.add_argument("-o", "--output", metavar="FIGURE.png", required=True)
+    pl.add_argument("-o", "--output", type=_output_path, metavar="FIGURE.png", required=True)
     add_overrides(pl)
     pl.set_defaults(func=cmd_plot)
+
+    add_batch_parser(sub)
 
     for name, helptext in (
         ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),
@@ -475,6 +576,14 @@ def _not_yet(name: str) -> Callable[[argparse.Namespace], int]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code."""
+    from .interrupt import sigint_guard
+
+    # the first Ctrl-C stops the engine like the time limit; a second one ends the process
+    with sigint_guard(hard_exit=True):
+        return _run(argv)
+
+
+def _run(argv: Sequence[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

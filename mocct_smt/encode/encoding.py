@@ -182,7 +182,7 @@ class Encoding:
                 if (
                     a.start == b.start
                     and a.tail_length == b.tail_length
-                    and a.solo_capacity == b.solo_capacity
+                    and inst.solo_capacity_units[r] == inst.solo_capacity_units[q]
                     and inst.initial_partner[r] == r
                     and inst.initial_partner[q] == q
                 ):
