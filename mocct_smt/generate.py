@@ -15,7 +15,7 @@ import numpy as np
 import yaml
 
 from .errors import UsageError
-from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
+from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS, MAX_SITES
 
 __all__ = ["F1", "F2", "F3", "generate_instance", "instance_to_yaml"]
 
@@ -82,6 +82,8 @@ def generate_instance(
     ):
         if not 1 <= count <= top:
             raise UsageError(f"{flag} must be a whole number from 1 to {top}, got {count}")
+    if objects + goals > MAX_SITES:
+        raise UsageError(f"--objects plus --goals must be at most {MAX_SITES} sites, got {objects + goals}")
     if not 0 < side <= MAX_LENGTH:
         # larger arenas let path lengths overflow; the loader refuses such coordinates
         raise UsageError(f"--side must be positive and at most {MAX_LENGTH:.0e}, got {side:g}")

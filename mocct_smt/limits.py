@@ -29,6 +29,7 @@ __all__ = [
     "MAX_NESTING",
     "MAX_OBJECTS",
     "MAX_ROBOTS",
+    "MAX_SITES",
     "MAX_SMT_HORIZON",
     "MAX_SMT_SIZE",
 ]
@@ -46,8 +47,11 @@ MAX_DIGITS = 60
 MAX_GOAL_DIGITS = 30
 #: Deepest nesting of lists and mappings in an instance file (a valid one nests 4 deep).
 MAX_NESTING = 32
-#: Most objects and robots ``generate`` builds.
-MAX_OBJECTS = 100_000
+#: Most sites (objects, goals, robot start sites) an instance may have: the
+#: distance table holds MAX_SITES² entries (16 million, about half a gigabyte).
+MAX_SITES = 4_000
+#: Most objects (and goals) and robots ``generate`` builds (its robots start at G1: no new sites).
+MAX_OBJECTS = 2_000
 MAX_ROBOTS = 1_000
 #: Most steps the SMT-LIB export unrolls, and most step × action terms it writes.
 MAX_SMT_HORIZON = 10_000

@@ -34,7 +34,7 @@ from .errors import InstanceError
 from .exact import as_fraction
 from .goals import GoalError, GoalSyntaxError, parse_goal
 from .goals.suggest import closest_name
-from .limits import MAX_DIGITS, MAX_LENGTH, MAX_MASS, MAX_MASS_DECIMALS, MAX_NESTING
+from .limits import MAX_DIGITS, MAX_LENGTH, MAX_MASS, MAX_MASS_DECIMALS, MAX_NESTING, MAX_SITES
 from .model import (
     Combine,
     Costs,
@@ -92,6 +92,19 @@ def _shown(value: Any, width: int = 60) -> str:
 class _Text(str):
     def __repr__(self) -> str:
         return str(self)
+
+
+def _magnitude(value: Any) -> Any:
+    """``|value|``, exactly; a decimal without its context (which overflows past 1e999999)."""
+    return value.copy_abs() if isinstance(value, Decimal) else abs(value)
+
+
+def _decimal_places(d: Decimal) -> int:
+    """Places after the point that ``d`` needs (trailing zeros do not count), without arithmetic."""
+    _, digits, exponent = d.as_tuple()
+    assert isinstance(exponent, int)  # finite: checked before
+    zeros = len(digits) - len("".join(map(str, digits)).rstrip("0"))
+    return max(0, -(exponent + zeros)) if any(digits) else 0
 
 
 def _looks_numeric(text: str) -> bool:
@@ -384,7 +397,7 @@ class _Builder:
         finite = value.is_finite() if isinstance(value, Decimal) else math.isfinite(value)
         if not finite:
             raise self.fail(fieldpath, f"must be finite, got {_shown(value)}")
-        if abs(value) > limit:  # type: ignore[operator]
+        if _magnitude(value) > limit:
             raise self.fail(
                 fieldpath, f"is out of range: {_shown(value)} exceeds the limit {limit:.0e} in absolute value"
             )
@@ -400,7 +413,13 @@ class _Builder:
 
     def exact(self, value: Any, fieldpath: str, *, positive: bool = False) -> Fraction:
         """A mass or capacity, exactly as written (SPEC Section 1), within MAX_MASS."""
-        x = as_fraction(self._checked(value, fieldpath, positive, MAX_MASS))
+        checked = self._checked(value, fieldpath, positive, MAX_MASS)
+        if isinstance(checked, Decimal) and _decimal_places(checked) > MAX_MASS_DECIMALS:
+            # before any conversion: Fraction(Decimal("1e-999999999")) would build 10**999999999
+            raise self.fail(
+                fieldpath, f"has more than {MAX_MASS_DECIMALS} decimal places, got {_shown(value)}"
+            )
+        x = as_fraction(checked)
         if x.denominator > 10**MAX_MASS_DECIMALS:
             raise self.fail(
                 fieldpath, f"has more than {MAX_MASS_DECIMALS} decimal places, got {_shown(value)}"
@@ -424,7 +443,7 @@ class _Builder:
             raise self.fail(fieldpath, f"must be [x, y] coordinates, got {_shown(value)}")
         if isinstance(value, OversizedNumber) or (
             (value.is_finite() if isinstance(value, Decimal) else math.isfinite(value))
-            and abs(value) > MAX_LENGTH  # type: ignore[operator]
+            and _magnitude(value) > MAX_LENGTH
         ):
             raise self.fail(
                 fieldpath,
@@ -594,6 +613,12 @@ class _Builder:
             raise self.fail("tags", f"'{t}' is a keyword of the goal language, not a tag")
 
         n_sites = len(site_ids)
+        if n_sites > MAX_SITES:
+            raise self.fail(
+                "objects",
+                f"the instance has {n_sites} sites (objects, goals, robot starts), more than the "
+                f"limit {MAX_SITES}: its distance table of {n_sites}² entries cannot be built",
+            )
         final_coords: tuple[tuple[float, float], ...] | None = None
         if has_coords:
             final_coords = tuple(c for c in coords if c is not None)

@@ -19,7 +19,14 @@ from mocct_smt.cli import main
 from mocct_smt.errors import MocctError
 from mocct_smt.goals import GoalError, GoalVocabulary, parse_goal
 from mocct_smt.goals.suggest import closest_name, edit_distance
-from mocct_smt.limits import MAX_LENGTH, MAX_NESTING, MAX_OBJECTS, MAX_ROBOTS, MAX_SMT_HORIZON
+from mocct_smt.limits import (
+    MAX_LENGTH,
+    MAX_NESTING,
+    MAX_OBJECTS,
+    MAX_ROBOTS,
+    MAX_SITES,
+    MAX_SMT_HORIZON,
+)
 from mocct_smt.loader import read_instance_text
 from mocct_smt.model import Instance, load_instance
 
@@ -182,6 +189,18 @@ def test_generate_refuses_unbuildable_sizes(
     assert not out.exists()
 
 
+def test_too_many_sites_are_refused_before_the_distance_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that an instance with more sites than MAX_SITES is refused in one line, before its n² distance table is built."""
+    n = MAX_SITES + 1
+    objects = "".join(f"  - {{id: o{i}, at: [{i}, 0]}}\n" for i in range(n))
+    inst = write(tmp_path, "goals: [{id: G1, at: [0, 0]}]\nrobots: [{id: r1, at: G1}]\nobjects:\n" + objects + "goal: at(o1, G1)\n")
+    line = cli_refuses(["solve", str(inst)], capsys)
+    assert line == (
+        f"mocct-smt: {inst}:3: objects: the instance has {n + 1} sites (objects, goals, robot starts), more "
+        f"than the limit {MAX_SITES}: its distance table of {n + 1}² entries cannot be built"
+    )
+
+
 def test_export_smt_refuses_a_huge_horizon(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """Tests that export-smt refuses horizon 100000000000 in one line stating the limit, and writes nothing (issue 10 item 8)."""
     inst = write(tmp_path, "horizon: 100000000000\n" + BASE)
@@ -297,6 +316,24 @@ def test_yaml_exponent_numbers(value: str, message: str | None, tmp_path: Path) 
     assert str(info.value) == f"{path}:4: {message}"
 
 
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("1e-999999999", "has more than 30 decimal places, got 1E-999999999"),
+        ("0.0000000000000000000000000000001", "has more than 30 decimal places, got 1E-31"),
+        ("1e+999999999", "is out of range: 1E+999999999 exceeds the limit 1e+15 in absolute value"),
+    ],
+)
+def test_extreme_exponents_are_refused_without_arithmetic(value: str, message: str, tmp_path: Path) -> None:
+    """Tests that a mass with a huge exponent is refused at once (no 10**999999999 is ever built)."""
+    path = write(tmp_path, BASE.replace("mass: 1}", f"mass: {value}}}", 1))
+    with pytest.raises(MocctError) as info:
+        load_instance(path)
+    assert str(info.value) == f"{path}:4: objects[0].mass: {message}"
+    ok = write(tmp_path, BASE.replace("mass: 1}", "mass: 0.500000000000000000000000000000000000000}", 1), "ok.yaml")
+    assert load_instance(ok).mass_units[0] * 2 == load_instance(ok).mass_scale
+
+
 def test_json_numbers_are_read_exactly(tmp_path: Path) -> None:
     """Tests that JSON read by the JSON reader (tabs) keeps masses as written and refuses NaN."""
     data = {
@@ -320,7 +357,7 @@ def test_json_numbers_are_read_exactly(tmp_path: Path) -> None:
 
 _VALID = [p.read_text() for p in sorted(SPEC_EXAMPLES.glob("*.yaml"))]
 _HOSTILE_PIECES = [
-    "1" * 5000, "1e400", "-1e400", ".inf", ".nan", "0x" + "f" * 80, "1_000", "1:30", "~", "null",
+    "1" * 5000, "1e400", "-1e400", "1e-999999999", "1e+999999999", "1.5e-40", ".inf", ".nan", "0x" + "f" * 80, "1_000", "1:30", "~", "null",
     "[" * 300, "{" * 300, "]", "}", "&a [*a]", "*a", "!!python/object:os.system", "!!binary aGVsbG8=",
     "\u202e", "\u00e9", "\U0001f600", "\x00", "\ufeff", "\t", "'", '"', ": ", "- ", "\n", "#",
     "mass: ", "at: ", "goal: ", "num(", "G1", "o1", "r1",
