@@ -218,3 +218,32 @@ def test_smt_equals_exact_on_fractional_instances(masses: list[Decimal], solo: D
     assert got.status == ref.status
     if ref.cost is not None:
         assert got.cost == pytest.approx(ref.cost)
+
+
+def test_goal_mass_terms_are_exact(tmp_path: Path) -> None:
+    """Tests that mass(SITE) compares exact sums: mass(G1) == mass(o3) holds for 0.1 + 0.2 against 0.3 in the evaluator, exact, astar and smt alike (binary floats say 0.30000000000000004)."""
+    text = (
+        "goals: [{id: G1, at: [0, 0]}]\n"
+        "robots: [{id: r1, at: G1}, {id: r2, at: G1}]\n"
+        "objects:\n"
+        "  - {id: o1, at: [10, 0], mass: 0.1}\n"
+        "  - {id: o2, at: [0, 10], mass: 0.2}\n"
+        "  - {id: o3, at: [50, 50], mass: 0.3}\n"
+        'goal: "mass(G1) == mass(o3)"\n'
+    )
+    inst = load_instance(write_instance(tmp_path, text))
+    g1, o3 = inst.site_index["G1"], inst.site_index["o3"]
+    assert inst.goal_test((g1, g1, o3)) is True
+    assert inst.goal_test((g1, inst.site_index["o2"], o3)) is False
+    ref = solve(inst, "exact", time_limit=60)
+    assert ref.status.value == "optimal"
+    for engine in ("astar", "smt"):
+        got = solve(inst, engine, time_limit=60)
+        assert got.status.value == "optimal"
+        assert got.cost == pytest.approx(ref.cost)
+
+
+def write_instance(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "inst.yaml"
+    path.write_text(text)
+    return path
