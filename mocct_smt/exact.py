@@ -29,8 +29,8 @@ def as_fraction(value: int | float | Decimal | Fraction) -> Fraction:
 
     Raises
     ------
-    ValueError
-        For an infinite or NaN value.
+    ValueError, OverflowError
+        For a NaN or an infinite value (the loader refuses both before).
     """
     if isinstance(value, Fraction):
         return value

@@ -7,13 +7,18 @@ on first use: the site list, the distance closure, reaches, hull perimeters.
 Sites are numbered in one fixed order — objects (in file order), then goals,
 then the start sites of robots given by coordinates — and every engine works on
 those integer indices; ids appear again only in plans.
+
+Masses and capacities are exact (SPEC Section 1): each carries its value as
+written (a :class:`~fractions.Fraction`), and the instance puts them all on one
+integer grid (:attr:`Instance.mass_scale`, :attr:`Instance.mass_units`, ...),
+which every capacity comparison uses. Reading files is :mod:`mocct_smt.loader`'s
+job; :func:`load_instance` is re-exported here.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
@@ -44,7 +49,6 @@ __all__ = [
     "load_instance",
 ]
 
-IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*\Z")
 INF = math.inf
 
 
