@@ -927,6 +927,9 @@ def batch(
             from .io import write_atomic
 
             name = _plan_name(instance, engine)
+            # the plans' folder is batch's own (beside RESULTS); -o's rule against
+            # creating missing folders is about the user's path, not this one
+            plan_dir.mkdir(parents=True, exist_ok=True)
             write_atomic(plan_dir / name, json.dumps(res.plan, indent=1) + "\n")
             plan_rel = os.path.join(plan_dir.name, name)
         return {

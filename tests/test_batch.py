@@ -138,7 +138,9 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
     assert (timed.status, timed.reason) == ("unknown", "killed-time")
     assert timed.stats["stopped"] == "killed at the wall-clock limit"
     assert timed.time_s is not None and 1.5 <= timed.time_s < 10
-    assert (mem.status, mem.reason) in {("unknown", "killed-memory"), ("unknown", "memory")}
+    # killed by the watchdog, by RLIMIT_AS, or stopped by the search core's own memory limit
+    assert mem.status == "unknown"
+    assert mem.reason in {"killed-memory", "memory"} or mem.stats.get("stopped") == "memory limit", mem
     assert ok.status == "optimal" and ok.plan is not None
     with Client(cluster) as client:
         assert len(client.scheduler_info()["workers"]) == 2  # no worker died
