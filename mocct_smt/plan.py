@@ -204,7 +204,7 @@ def _op_from_json(item: Any, where: str) -> PlanOp:
     for key, applies in (("dock", 2), ("split", 1)):
         value = item.get(key)
         if value is not None and not isinstance(value, bool):
-            raise PlanError(f"{where}, unit {unit}: '{key}' must be true or false, got {value!r}")
+            raise PlanError(f"{where}, unit {unit}: '{key}' must be true or false, got {_short(value)}")
         if value is not None and len(robots) != applies:
             kind = "pair" if applies == 2 else "solo"
             raise PlanError(f"{where}, unit {unit}: '{key}' is a flag of {kind} units only")
