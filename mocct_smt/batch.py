@@ -927,6 +927,7 @@ def batch(
             from .io import write_atomic
 
             name = _plan_name(instance, engine)
+            plan_dir.mkdir(exist_ok=True)  # write_atomic makes no folders
             write_atomic(plan_dir / name, json.dumps(res.plan, indent=1) + "\n")
             plan_rel = os.path.join(plan_dir.name, name)
         return {

@@ -195,9 +195,10 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
         raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")
-    from .pddl import build_task, read_pddl_plan
+    from .pddl import read_plan_for_instance
 
-    steps = read_pddl_plan(build_task(inst, numeric=numeric), text, path)
+    # a lifted plan (actions with arguments) or a ground one (--ground export)
+    steps = read_plan_for_instance(inst, text, path, numeric)
     return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
 
 
@@ -397,8 +398,11 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 
 def cmd_batch(args: argparse.Namespace) -> int:
+    import os
+
     from .batch import batch
 
+    check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
     try:
         summary = batch(
             args.instances,
@@ -436,7 +440,7 @@ def add_batch_parser(sub: Any) -> None:
     where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
     b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
                    help="keep the finished rows of RESULTS and run the rest (default)")
-    b.add_argument("-o", "--output", required=True, metavar="RESULTS.csv|.jsonl")
+    b.add_argument("-o", "--output", type=_output_path, required=True, metavar="RESULTS.csv|.jsonl")
     b.set_defaults(func=cmd_batch)
 
 

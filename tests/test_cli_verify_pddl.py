@@ -82,7 +82,8 @@ def test_hand_written_pddl_plan_in_either_variant(tmp_path: Path, capsys: pytest
     ("text", "message"),
     [
         ("(approach-0-2-0)\n(fly-away)\n", "sas_plan:2: action 'fly-away' is not in the classical PDDL export of this instance (a plan for another instance, or for the --numeric export (pass --numeric)?)"),
-        ("(approach-0-2-0 r1 o1)\n", "sas_plan:1: action 'approach-0-2-0' is ground and takes no arguments"),
+        # actions with arguments are read as a plan for the lifted export (the default of export-pddl)
+        ("(approach-0-2-0 r1 o1)\n", "sas_plan: action 1: action 'approach-0-2-0' is not in the lifted classical PDDL export of this instance (a plan for another instance or variant?)"),
         ("(approach-0-2-0)\nmove r1\n", "sas_plan:2: not a PDDL plan action: 'move r1'"),
         ("(solo-0-0-2-1)\n", "sas_plan: the PDDL plan does not replay: robot r1 transfers without driving to the anchor"),
         ("; only a comment\n", "sas_plan: the PDDL plan has no actions"),

@@ -140,23 +140,45 @@ def test_a_truncated_or_corrupted_plan_is_one_line(folder: Path, valid_json: dic
 
 @pytest.fixture(scope="module", autouse=True)
 def one_export() -> Iterator[None]:
-    """verify builds the PDDL export of the instance for each PDDL plan; here it is built once."""
-    import mocct_smt.pddl as pddl
+    """verify builds the PDDL export of the instance for each PDDL plan; here each is built once."""
+    import mocct_smt.pddl.lifted as lifted
+    import mocct_smt.pddl.problem as problem
 
-    task = build_task(load_instance(INST), numeric=False)
+    inst = load_instance(INST)
+    ground, lifted_task = problem.build_task(inst, numeric=False), lifted.build_lifted(inst, numeric=False)
 
-    def cached(inst: Any, numeric: bool = False) -> Any:
-        assert inst.name == task.inst.name and not numeric
-        return task
+    def cached_ground(inst: Any, numeric: bool = False) -> Any:
+        assert inst.name == ground.inst.name and not numeric
+        return ground
+
+    def cached_lifted(inst: Any, numeric: bool = False) -> Any:
+        assert inst.name == lifted_task.inst.name and not numeric
+        return lifted_task
 
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(pddl, "build_task", cached)
+        mp.setattr(problem, "build_task", cached_ground)
+        mp.setattr(lifted, "build_lifted", cached_lifted)
         yield
 
 
 @pytest.fixture(scope="module")
 def action_names() -> list[str]:
     return sorted(build_task(load_instance(INST), numeric=False).actions)
+
+
+@pytest.fixture(scope="module")
+def lifted_vocabulary() -> tuple[list[str], list[str]]:
+    """The lifted domain's action names and the problem's object names."""
+    import re
+
+    from mocct_smt.pddl.lifted import build_lifted
+
+    task = build_lifted(load_instance(INST), numeric=False)
+    actions = re.findall(r"\(:action (\S+)", task.domain)
+    objects_block = re.search(r"\(:objects(.*?)\)", task.problem, re.S)
+    assert actions and objects_block is not None
+    objects = [w for w in objects_block.group(1).split() if w != "-"]
+    return actions, objects
 
 
 def _pddl_line(name: str, prefix: str, suffix: str) -> str:
@@ -180,6 +202,22 @@ def test_any_sequence_of_export_actions_is_a_result_or_one_line(folder: Path, ac
     if not names:
         text = "; " + text  # still a PDDL plan, with no actions
     verify(folder, text)
+
+
+@HOSTILE
+@given(data=st.data())
+def test_any_lifted_action_sequence_is_a_result_or_one_line(
+    folder: Path, lifted_vocabulary: tuple[list[str], list[str]], data: Any
+) -> None:
+    """Tests that random lifted actions with random arguments (the default export's plans) give a result or one line."""
+    actions, objects = lifted_vocabulary
+    words = st.sampled_from(objects) | st.sampled_from(actions) | odd_text.filter(lambda t: t.strip() and "(" not in t and ")" not in t and ";" not in t and "\n" not in t and "\r" not in t)
+    lines = []
+    for _ in range(data.draw(st.integers(min_value=1, max_value=10))):
+        name = data.draw(st.sampled_from(actions))
+        args = data.draw(st.lists(words, min_size=1, max_size=7))
+        lines.append(_pddl_line(" ".join([name, *args]), data.draw(pddl_prefix), data.draw(pddl_suffix)))
+    verify(folder, "\n".join(lines) + "\n")
 
 
 @HOSTILE

@@ -27,6 +27,11 @@ ROOT = Path(__file__).resolve().parents[1]
 CLI = [sys.executable, "-m", "mocct_smt.cli"]
 
 
+def _sigint_default() -> None:
+    """In the child: SIGINT as an interactive shell leaves it (a background job inherits it ignored)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _sigint_inside_a_finalizer() -> None:
     """Ctrl-C arriving while the main thread runs a finalizer: its KeyboardInterrupt is swallowed."""
 
@@ -99,10 +104,13 @@ def test_a_second_ctrl_c_ends_the_process() -> None:
         import time
         from mocct_smt.interrupt import sigint_guard
         with sigint_guard(hard_exit=True):
-            print("ready", flush=True)
             end = time.time() + 60
+            ready = False
             while time.time() < end:
                 try:
+                    if not ready:  # inside the try: a Ctrl-C right after it is caught
+                        ready = True
+                        print("ready", flush=True)
                     time.sleep(0.01)
                 except KeyboardInterrupt:
                     print("first", flush=True)  # an engine that carries on
@@ -110,7 +118,12 @@ def test_a_second_ctrl_c_ends_the_process() -> None:
         """
     )
     proc = subprocess.Popen(
-        [sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT
+        [sys.executable, "-c", script],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=ROOT,
+        preexec_fn=_sigint_default,
     )
     assert proc.stdout is not None
     assert proc.stdout.readline().strip() == "ready"
@@ -134,6 +147,7 @@ def test_cli_ctrl_c_prints_the_best_plan_so_far(tmp_path: Path) -> None:
         stderr=subprocess.PIPE,
         text=True,
         cwd=ROOT,
+        preexec_fn=_sigint_default,
     )
     time.sleep(4)  # the imports and the load are done; the search runs
     proc.send_signal(signal.SIGINT)

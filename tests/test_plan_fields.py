@@ -163,7 +163,7 @@ def test_never_prove_matches_the_planners() -> None:
     from mocct_smt.engines import engine_names
     from mocct_smt.engines.pddl import PLANNERS
 
-    for name, (_, _, _, optimal) in PLANNERS.items():
+    for name, (_, optimal) in PLANNERS.items():
         assert (f"pddl:{name}" in NEVER_PROVE) is (not optimal), name
     # every name is a registered engine (or one the SPEC announces: lns)
     assert set(NEVER_PROVE) - set(engine_names()) <= {"lns"}

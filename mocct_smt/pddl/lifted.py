@@ -550,7 +550,7 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
     }
     for i, (name, args) in enumerate(actions):
         if name not in arity or (name == "end" and not task.numeric):
-            raise fail(i, "action 'end' is not")
+            raise fail(i, f"action '{name}' is not")
         if len(args) < arity[name]:
             raise fail(i, f"action '{name}' has {len(args)} arguments, fewer than")
         kinds = []
