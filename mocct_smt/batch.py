@@ -704,7 +704,8 @@ class ResultsFile:
         suffix = path.suffix.lower()
         if suffix not in (".csv", ".jsonl"):
             raise UsageError(f"-o {path}: the results file must end in .csv or .jsonl")
-        self.path = path
+        # a symlink is written through, to its target
+        self.path = Path(os.path.realpath(path)) if path.is_symlink() else path
         self.columns = tuple(columns)
         self.csv = suffix == ".csv"
         self._fd: int | None = None
@@ -746,6 +747,11 @@ class ResultsFile:
                 raise UsageError(f"{self.path}:{lineno}: not a JSON row; use --no-resume or another -o") from None
             if not isinstance(row, dict) or "instance" not in row or "engine" not in row:
                 raise UsageError(f"{self.path}:{lineno}: not a results row; use --no-resume or another -o")
+            if tuple(row) != self.columns:
+                raise UsageError(
+                    f"{self.path}:{lineno}: its columns are not this batch's ({', '.join(row)}); "
+                    "use --no-resume to start it over, or another -o"
+                )
             rows.append(row)
         return rows
 

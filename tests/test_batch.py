@@ -200,6 +200,10 @@ def test_interrupted_batch_resumes_without_redoing_rows(cluster: str, tmp_path: 
     rows = _csv_rows(out)
     assert len(rows) == total and len({(r["instance"], r["engine"]) for r in rows}) == total
     assert summary.resumed == len(kept) and summary.ran == total - len(kept)
+    for r in rows:  # the rows of both clusters are solve()'s, smt's included
+        ref = solve(load_instance(r["instance"]), r["engine"], time_limit=30)
+        assert r["status"] == ref.status.value and ref.cost is not None
+        assert float(r["cost"]) == pytest.approx(ref.cost, rel=1e-9)
     # nothing left to do: a third run writes nothing
     again = batch([str(d)], ["astar", "smt"], out, scheduler=cluster, progress=False)
     assert again.ran == 0 and out.read_text() == after
