@@ -50,7 +50,6 @@ from typing import Any
 from .errors import InstanceError, MocctError, OutputError, UsageError
 
 __all__ = [
-    "OPTIMAL_ENGINES",
     "RESULT_COLUMNS",
     "Run",
     "RunResult",
@@ -62,12 +61,6 @@ __all__ = [
     "kill_deadline",
     "run_isolated",
 ]
-
-#: Engines whose ``optimal`` is a proof: the only ones ``--against`` accepts.
-#: (``pddl:symk-opt`` and ``pddl:fast-downward-opt`` prove it under
-#: ``combine: sum`` only; on other instances they answer ``feasible`` and the
-#: row has no optimum.) ``auto`` is listed for when it is registered.
-OPTIMAL_ENGINES: tuple[str, ...] = ("exact", "astar", "smt", "auto", "pddl:symk-opt", "pddl:fast-downward-opt")
 
 #: The columns of a results file, in order; ``--against`` adds AGAINST_COLUMNS.
 RESULT_COLUMNS: tuple[str, ...] = (
@@ -250,8 +243,6 @@ def _limit_self(memory_mb: float | None, cpu_s: float | None, parent: int) -> No
 
 def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
     """Load, solve and report; every failure becomes a record."""
-    import inspect
-
     from .api import solve
     from .engines import get_engine
     from .errors import EngineUnavailableError, InvalidPlanError
@@ -269,8 +260,8 @@ def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
     except EngineUnavailableError as exc:
         return {"status": "error", "reason": "unavailable", "message": _one_line(str(exc)), **sizes}
     kwargs: dict[str, Any] = dict(spec.get("options") or {})
-    if spec.get("memory_limit") is not None and "memory_limit" in inspect.signature(solve).parameters:
-        kwargs["memory_limit"] = spec["memory_limit"]
+    # the engine's own limit: it stops with its best plan; the worker kills it above
+    kwargs["memory_limit"] = spec.get("memory_limit")
     t0 = time.perf_counter()
     try:
         result = solve(inst, engine, time_limit=spec.get("time_limit"), **kwargs)
@@ -852,8 +843,11 @@ def batch(
     output
         ``RESULTS.csv`` or ``RESULTS.jsonl``; plans go to ``RESULTS.plans/``.
     against
-        An optimal engine (:data:`OPTIMAL_ENGINES`); it runs on every
-        instance too, and every row gets its proven optimum and the gap.
+        An engine that can prove optimality (not one of
+        :data:`mocct_smt.engines.NEVER_PROVE`); it runs on every instance
+        too, and every row gets its proven optimum (where the reference
+        proved one: ``pddl:symk-opt`` proves only under ``combine: sum``)
+        and the gap.
     time_limit, memory_limit
         Per run (seconds, MB); see :class:`Run`.
     workers, scheduler
@@ -874,26 +868,27 @@ def batch(
         Unknown engine, a non-proving ``against``, instances that do not
         exist, a results file of another kind.
     """
-    from .engines import get_engine
+    from .engines import NEVER_PROVE, get_engine
 
     out = Path(output)
     engines = list(dict.fromkeys(e.strip() for e in engines if e.strip()))
     if not engines:
         raise UsageError("--engine: give at least one engine")
     if against is not None:
-        if against not in OPTIMAL_ENGINES:
+        get_engine(against)
+        if against in NEVER_PROVE:
             raise UsageError(
-                f"--against {against}: not an engine that proves optimality "
-                f"(one of {', '.join(e for e in OPTIMAL_ENGINES if e != 'auto')})"
+                f"--against {against}: not an engine that proves optimality; "
+                "use an optimal engine (exact, astar, smt, pddl:symk-opt)"
             )
         if against not in engines:
             engines.append(against)
     for e in engines:
         get_engine(e)  # an unknown engine is a usage error before anything runs
     paths = expand_instances(instances)
-    for p in paths:
-        if out.exists() and os.path.exists(p) and os.path.samefile(out, p):
-            raise UsageError(f"-o {out}: is one of the instances")
+    from .io import check_output
+
+    check_output(out, paths)  # the rules of every -o: not an input, a folder that exists, ...
     columns = RESULT_COLUMNS + (AGAINST_COLUMNS if against else ())
     results = ResultsFile(out, columns)
     previous = results.read() if resume else []
@@ -933,6 +928,10 @@ def batch(
             from .io import write_atomic
 
             name = _plan_name(instance, engine)
+            try:
+                plan_dir.mkdir(exist_ok=True)  # the batch's own folder, beside the results
+            except OSError as exc:
+                raise OutputError(f"{plan_dir}: cannot make the plans folder ({exc.strerror})") from None
             write_atomic(plan_dir / name, json.dumps(res.plan, indent=1) + "\n")
             plan_rel = os.path.join(plan_dir.name, name)
         return {

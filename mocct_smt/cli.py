@@ -14,6 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from .engines import NEVER_PROVE  # verify --against refuses them
 from .errors import (
     EngineUnavailableError,
     InstanceError,
@@ -25,10 +26,6 @@ from .errors import (
 from .io import check_output, write_atomic
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
-
-# Engines whose results are never 'optimal' (heuristics, satisficing planners):
-# verify --against refuses them, a gap to them proves nothing.
-NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().

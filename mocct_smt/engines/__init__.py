@@ -16,7 +16,7 @@ from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
 
-__all__ = ["ENGINES", "PLANNED_ENGINES", "EngineOptions", "get_engine", "engine_names"]
+__all__ = ["ENGINES", "NEVER_PROVE", "PLANNED_ENGINES", "EngineOptions", "get_engine", "engine_names"]
 
 
 EngineFn = Callable[[Instance, EngineOptions], SolveResult]
@@ -33,6 +33,10 @@ ENGINES: dict[str, str] = {
     "pddl:fast-downward-opt": "mocct_smt.engines.pddl:run_fast_downward_opt",
     "pddl:enhsp": "mocct_smt.engines.pddl:run_enhsp",
 }
+
+# Engines whose results are never 'optimal' (heuristics, satisficing planners):
+# verify --against and batch --against refuse them, a gap to them proves nothing.
+NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
 
 # Engines of the SPEC that are not built yet: asked for, they say so.
 PLANNED_ENGINES: tuple[str, ...] = ()
