@@ -80,6 +80,11 @@ ADDRESS_SPACE_HEADROOM_MB = 1024
 
 INSTANCE_SUFFIXES = (".yaml", ".yml", ".json")
 
+#: A run is killed when its resident memory passes this times its limit: the
+#: engine watches the limit itself and stops at it with its best plan, so the
+#: kill is for a run that does not (a planner, one huge allocation).
+MEMORY_KILL_FACTOR = 1.2
+
 #: Seconds to wait for ``--scheduler`` to answer.
 SCHEDULER_TIMEOUT_S = 20.0
 
@@ -403,7 +408,7 @@ def run_isolated(run: Run) -> RunResult:
             peak = max(peak, rss)
             if kill_at is not None and elapsed > kill_at:
                 killed = "time"
-            elif rss > memory_mb * 2**20:
+            elif rss > MEMORY_KILL_FACTOR * memory_mb * 2**20:
                 killed = "memory"
             if killed:
                 _killpg(proc.pid)
@@ -425,7 +430,8 @@ def run_isolated(run: Run) -> RunResult:
                          reason="killed-time", **base)
     if killed == "memory":
         return RunResult("unknown", time_s=round(elapsed, 4), stats={"stopped": "killed at the memory limit"},
-                         message=f"killed: resident memory above the limit of {memory_mb:g} MB",
+                         message=f"killed: resident memory {peak_mb:g} MB, over {MEMORY_KILL_FACTOR:g} x "
+                                 f"the limit of {memory_mb:g} MB",
                          reason="killed-memory", **base)
     try:
         rec = json.loads(stdout.decode("utf-8").strip().splitlines()[-1])
