@@ -393,9 +393,18 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- batch
 
 
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
 def cmd_batch(args: argparse.Namespace) -> int:
+    import signal
+
     from .batch import batch
 
+    # a job scheduler stops a job with SIGTERM (Slurm's scancel): end like Ctrl-C,
+    # closing the Dask cluster and keeping every finished row
+    signal.signal(signal.SIGTERM, _interrupt)
     try:
         summary = batch(
             args.instances,
