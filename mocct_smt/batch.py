@@ -349,6 +349,24 @@ def _killpg(pid: int) -> None:
         os.killpg(pid, signal.SIGKILL)
 
 
+def _kill_tree(pid: int) -> None:
+    """Kill the child's process group and every descendant, also those in groups of their own.
+
+    (The pddl engines start each planner in a process group of its own, so
+    the child's group alone would leave a planner running.)
+    """
+    import psutil
+
+    try:
+        below = psutil.Process(pid).children(recursive=True)
+    except psutil.Error:
+        below = []
+    _killpg(pid)
+    for q in below:
+        with contextlib.suppress(psutil.Error):
+            q.kill()
+
+
 def _last_line(data: bytes) -> str:
     lines = [ln for ln in data.decode("utf-8", "replace").splitlines() if ln.strip()]
     return _one_line(lines[-1]) if lines else ""
@@ -411,7 +429,7 @@ def run_isolated(run: Run) -> RunResult:
             elif rss > MEMORY_KILL_FACTOR * memory_mb * 2**20:
                 killed = "memory"
             if killed:
-                _killpg(proc.pid)
+                _kill_tree(proc.pid)
                 pid, wstatus, usage = os.wait4(proc.pid, 0)
                 break
             time.sleep(pause)
@@ -437,7 +455,10 @@ def run_isolated(run: Run) -> RunResult:
         rec = json.loads(stdout.decode("utf-8").strip().splitlines()[-1])
     except (ValueError, IndexError):
         code = proc.returncode
-        how = f"died with signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+        try:
+            how = f"died with signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+        except ValueError:
+            how = f"died with signal {-code}"
         tail = _last_line(stderr)
         return RunResult("error", time_s=round(elapsed, 4), message=f"the run {how}" + (f": {tail}" if tail else ""),
                          reason="crash", **base)
