@@ -786,12 +786,16 @@ class ResultsFile:
 
     def _line(self, row: Mapping[str, Any]) -> str:
         if self.csv:
+            def cell(v: Any) -> Any:
+                if v is None:
+                    return ""
+                if isinstance(v, dict):
+                    return json.dumps(v, separators=(",", ":"))
+                # one row, one line: the torn-row repair in read() cuts at a newline
+                return " ".join(v.splitlines()) if isinstance(v, str) else v
+
             buf = io.StringIO()
-            csv.writer(buf, lineterminator="\n").writerow(
-                ["" if row.get(c) is None else (json.dumps(row[c], separators=(",", ":"))
-                                                  if isinstance(row.get(c), dict) else row[c])
-                 for c in self.columns]
-            )
+            csv.writer(buf, lineterminator="\n").writerow([cell(row.get(c)) for c in self.columns])
             return buf.getvalue()
         return json.dumps({c: row.get(c) for c in self.columns}, separators=(",", ":")) + "\n"
 

@@ -342,3 +342,28 @@ def test_torn_last_row_is_dropped(tmp_path: Path, suffix: str) -> None:
     assert path.read_bytes() == whole
     with pytest.raises(UsageError, match=r"\.csv or \.jsonl"):
         ResultsFile(tmp_path / "out.txt", RESULT_COLUMNS)
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".jsonl"])
+def test_rows_read_back_as_written(tmp_path_factory: pytest.TempPathFactory, suffix: str) -> None:
+    """Tests that any text in a row (commas, quotes, newlines, unicode) reads back, each row on one line."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    @settings(max_examples=20, deadline=None)
+    @given(st.lists(st.tuples(st.text(max_size=30), st.text(max_size=40)), min_size=1, max_size=5))
+    def check(items: list[tuple[str, str]]) -> None:
+        path = tmp_path_factory.mktemp("rows") / f"out{suffix}"
+        f = ResultsFile(path, RESULT_COLUMNS)
+        f.start(fresh=True)
+        for name, message in items:
+            f.append({"instance": name, "engine": "astar", "status": "error", "message": message,
+                      "stats": {"note": message}})
+        f.close()
+        lines = path.read_text(encoding="utf-8").split("\n")
+        assert len(lines) == len(items) + (2 if suffix == ".csv" else 1) and lines[-1] == ""
+        rows = ResultsFile(path, RESULT_COLUMNS).read()
+        one = (lambda t: " ".join(t.splitlines())) if suffix == ".csv" else (lambda t: t)
+        assert [(r["instance"], r["message"]) for r in rows] == [(one(n), one(m)) for n, m in items]
+
+    check()
