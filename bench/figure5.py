@@ -27,6 +27,7 @@ import argparse
 import csv
 import json
 import statistics
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -59,6 +60,7 @@ def run(
     *,
     workers: int = 1,
     scheduler: str | None = None,
+    engines: Sequence[str] = ENGINES,
 ) -> list[dict[str, Any]]:
     """Solve every instance with every engine; one row per run.
 
@@ -73,7 +75,7 @@ def run(
     for n in sizes:
         for seed in range(seeds):
             text = json.dumps(generate_instance(n, 2, seed))
-            for engine in ENGINES:
+            for engine in engines:
                 runs.append(Run(key=f"{n}:{seed}:{engine}", engine=engine, source=f"n{n}-s{seed}", text=text,
                                 time_limit=limit_of(limits, time_limit, engine, n)))
     got: dict[str, dict[str, Any]] = {}
@@ -113,11 +115,13 @@ def optimum(rows: list[dict[str, Any]], n: int, seed: int) -> float | None:
     return None
 
 
-def summarise(rows: list[dict[str, Any]], sizes: list[int], seeds: int) -> list[dict[str, Any]]:
+def summarise(
+    rows: list[dict[str, Any]], sizes: list[int], seeds: int, engines: Sequence[str] = ENGINES
+) -> list[dict[str, Any]]:
     """Per (n, engine): median expanded and time, mean cost / optimum, runs stopped."""
     out = []
     for n in sizes:
-        for engine in ENGINES:
+        for engine in engines:
             rs = [r for r in rows if r["n"] == n and r["engine"] == engine]
             ratios = []
             for r in rs:
@@ -167,7 +171,9 @@ def expansion_ratios(rows: list[dict[str, Any]], n: int) -> tuple[list[float], i
     for r in rows:
         if r["n"] != n or r["engine"] != "astar" or r["status"] != Status.OPTIMAL.value:
             continue
-        ex = next(x for x in rows if x["n"] == n and x["seed"] == r["seed"] and x["engine"] == "exact")
+        ex = next((x for x in rows if x["n"] == n and x["seed"] == r["seed"] and x["engine"] == "exact"), None)
+        if ex is None:  # exact not among --engines
+            continue
         out.append(ex["expanded"] / max(r["expanded"], 1))
         bounds += bool(ex["stopped"])
     return out, bounds
@@ -183,7 +189,7 @@ def targets(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
     for n in sorted({s["n"] for s in summary}):
         ratios, bounds = expansion_ratios(rows, n)
         runs = sum(1 for r in rows if r["n"] == n and r["engine"] == "astar")
-        if n > 6 or not runs:
+        if n > 6 or not runs or not any(r["engine"] == "exact" for r in rows):
             continue
         if not ratios:
             lines.append(f"- n = {n}: astar proved no optimum within its limit (exact / astar not measurable)")
@@ -216,7 +222,8 @@ def targets(summary: list[dict[str, Any]], rows: list[dict[str, Any]]) -> str:
 def plot(summary: list[dict[str, Any]], sizes: list[int], path: Path) -> None:
     """Three panels like Figure 5; a point where most runs were stopped is hollow (a lower bound)."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-    for engine, marker in zip(ENGINES, "osd^", strict=True):
+    engines = list(dict.fromkeys(s["engine"] for s in summary))
+    for engine, marker in zip(engines, "osd^vPX*", strict=False):
         ss = [s for s in summary if s["engine"] == engine]
         for ax, field in ((axes[0], "median_expanded"), (axes[1], "median_time_s"), (axes[2], "mean_cost_ratio")):
             pts = [(s["n"], s[field], 2 * s["stopped"] >= s["runs"]) for s in ss if s[field] is not None]
@@ -271,6 +278,8 @@ def main(argv: list[str] | None = None) -> int:
         metavar=("ENGINE", "N", "SECONDS"),
         help="per-run time limit of ENGINE at N objects (repeatable)",
     )
+    p.add_argument("--engines", nargs="+", default=list(ENGINES), help="default: " + " ".join(ENGINES))
+    p.add_argument("--name", default="figure5", help="output files bench/results/NAME.{csv,md,png}")
     p.add_argument("--workers", type=int, default=1, help="runs at a time on a local Dask cluster (default 1)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask cluster instead (tcp://HOST:PORT)")
     p.add_argument(
@@ -278,30 +287,31 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = p.parse_args(argv)
     if args.replot:
-        rows = read_rows(RESULTS / "figure5.csv")
+        rows = read_rows(RESULTS / f"{args.name}.csv")
         sizes = sorted({r["n"] for r in rows})
         seeds = len({r["seed"] for r in rows})
-        summary = summarise(rows, sizes, seeds)
+        summary = summarise(rows, sizes, seeds, list(dict.fromkeys(r["engine"] for r in rows)))
         # the default limit of those runs: the most common one in the CSV
         used = statistics.mode(float(r["time_limit_s"]) for r in rows)
-        (RESULTS / "figure5.md").write_text(table(summary, used) + targets(summary, rows))
-        plot(summary, sizes, RESULTS / "figure5.png")
+        (RESULTS / f"{args.name}.md").write_text(table(summary, used) + targets(summary, rows))
+        plot(summary, sizes, RESULTS / f"{args.name}.png")
         return 0
     limits: Limits = {}
     for engine, n, sec in args.engine_limit:
-        if engine not in ENGINES:
-            p.error(f"--engine-limit: unknown engine {engine!r} (one of {', '.join(ENGINES)})")
+        if engine not in args.engines:
+            p.error(f"--engine-limit: unknown engine {engine!r} (one of {', '.join(args.engines)})")
         limits[(engine, int(n))] = float(sec)
     RESULTS.mkdir(parents=True, exist_ok=True)
-    rows = run(args.sizes, args.seeds, args.time_limit, limits, workers=args.workers, scheduler=args.scheduler)
-    with (RESULTS / "figure5.csv").open("w", newline="") as fh:
+    rows = run(args.sizes, args.seeds, args.time_limit, limits, workers=args.workers, scheduler=args.scheduler,
+               engines=args.engines)
+    with (RESULTS / f"{args.name}.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    summary = summarise(rows, args.sizes, args.seeds)
+    summary = summarise(rows, args.sizes, args.seeds, args.engines)
     text = table(summary, args.time_limit) + targets(summary, rows)
-    (RESULTS / "figure5.md").write_text(text)
-    plot(summary, args.sizes, RESULTS / "figure5.png")
+    (RESULTS / f"{args.name}.md").write_text(text)
+    plot(summary, args.sizes, RESULTS / f"{args.name}.png")
     print(text)
     return 0
 
