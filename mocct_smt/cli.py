@@ -14,6 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from .engines import NEVER_PROVE  # verify --against refuses them
 from .errors import (
     EngineUnavailableError,
     InstanceError,
@@ -26,10 +27,6 @@ from .io import check_output, write_atomic
 from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
-
-# Engines whose results are never 'optimal' (heuristics, satisficing planners):
-# verify --against refuses them, a gap to them proves nothing.
-NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
@@ -422,12 +419,20 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- batch
 
 
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
 def cmd_batch(args: argparse.Namespace) -> int:
     import os
+    import signal
 
     from .batch import batch
 
     check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
+    # a job scheduler stops a job with SIGTERM (Slurm's scancel): end like Ctrl-C,
+    # closing the Dask cluster and keeping every finished row
+    signal.signal(signal.SIGTERM, _interrupt)
     try:
         summary = batch(
             args.instances,
