@@ -6,6 +6,7 @@ import dataclasses
 from typing import Any
 
 from .engines import EngineOptions, get_engine
+from .engines.base import ProgressFn
 from .errors import MocctError, PlanError
 from .model import Instance
 from .plan import SolveResult
@@ -20,6 +21,7 @@ def solve(
     *,
     time_limit: float | None = None,
     max_expanded: int | None = None,
+    progress: ProgressFn | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -38,6 +40,9 @@ def solve(
         ``feasible`` (or ``unknown``).
     max_expanded
         For search engines, a limit on expanded states.
+    progress
+        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` as the
+        incumbent, the lower bound or the horizon/f-bound changes.
     **extra
         Engine-specific options.
 
@@ -53,7 +58,7 @@ def solve(
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), progress))
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)

@@ -530,8 +530,17 @@ class Encoding:
             state = apply_step(inst, state, step)
         return total
 
-    def rounding_slack(self, horizon: int) -> float:
-        """An upper bound on (true cost − scaled cost / scale) of any plan, in distance units."""
+    def rounding_units(self, horizon: int) -> int:
+        """An upper bound on (true cost × scale − scaled cost) of any plan of ``horizon`` steps.
+
+        A robot's scaled path is the sum of at most three terms each rounded
+        down (approach, base, overhead), so it undershoots by less than one
+        unit per term; a step's cost is the maximum or the sum of those paths.
+        """
         per_robot = 2 + (1 if (self.inst.costs.dock > 0 or self.inst.costs.split > 0) else 0)
         robots = self.inst.n_robots if self.inst.combine is Combine.SUM else 1
-        return horizon * robots * per_robot / self.scale
+        return horizon * robots * per_robot
+
+    def rounding_slack(self, horizon: int) -> float:
+        """An upper bound on (true cost − scaled cost / scale) of any plan, in distance units."""
+        return self.rounding_units(horizon) / self.scale

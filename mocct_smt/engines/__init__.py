@@ -1,6 +1,6 @@
 """The engine registry: every way mocct-smt solves an instance.
 
-Engines are looked up by name (``exact``, ``smt``, ``astar``, ``basic``,
+Engines are looked up by name (``auto``, ``exact``, ``smt``, ``astar``, ``basic``,
 ``ons``, ``pddl:PLANNER``). Each entry imports its module on first use, so an
 engine whose optional dependencies are missing fails only when asked for,
 with a clear :class:`~mocct_smt.errors.EngineUnavailableError`.
@@ -14,15 +14,16 @@ from collections.abc import Callable
 from ..errors import EngineUnavailableError
 from ..model import Instance
 from ..plan import SolveResult
-from .base import EngineOptions
+from .base import EngineOptions, ProgressEvent
 
-__all__ = ["ENGINES", "PLANNED_ENGINES", "EngineOptions", "get_engine", "engine_names"]
+__all__ = ["ENGINES", "PLANNED_ENGINES", "EngineOptions", "ProgressEvent", "get_engine", "engine_names"]
 
 
 EngineFn = Callable[[Instance, EngineOptions], SolveResult]
 
 # name -> "module:function"; the function takes (Instance, EngineOptions).
 ENGINES: dict[str, str] = {
+    "auto": "mocct_smt.engines.auto:run",
     "exact": "mocct_smt.engines.exact:run",
     "smt": "mocct_smt.engines.smt:run",
     "astar": "mocct_smt.engines.astar:run",

@@ -1,11 +1,53 @@
-"""What every engine is called with."""
+"""What every engine is called with, and what it reports while it runs."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal
 
-__all__ = ["EngineOptions"]
+__all__ = ["EngineOptions", "ProgressEvent", "ProgressFn"]
+
+
+@dataclass(frozen=True)
+class ProgressEvent:
+    """A snapshot of a long solve, sent whenever one of its numbers changes.
+
+    Attributes
+    ----------
+    engine
+        The engine reporting (under ``auto``, the engine that runs inside it).
+    incumbent
+        The cost of the best plan so far, or ``None``.
+    lower_bound
+        The best proven lower bound on the optimum so far, or ``None``.
+    bound_kind
+        ``"horizon"`` (``bound_value`` is the horizon being solved, smt) or
+        ``"f"`` (``bound_value`` is the smallest open ``f``, best-first search).
+    bound_value
+        The horizon or the f-bound.
+    expanded
+        States expanded (search) or conflicts (smt) so far, or ``None``.
+    """
+
+    engine: str
+    incumbent: float | None = None
+    lower_bound: float | None = None
+    bound_kind: Literal["horizon", "f"] = "f"
+    bound_value: float | None = None
+    expanded: int | None = None
+
+    @property
+    def gap(self) -> float | None:
+        """Relative gap ``(incumbent − lower bound) / incumbent``, when both are known."""
+        if self.incumbent is None or self.lower_bound is None:
+            return None
+        if self.incumbent <= 0:
+            return 0.0
+        return max(0.0, (self.incumbent - self.lower_bound) / self.incumbent)
+
+
+ProgressFn = Callable[[ProgressEvent], None]
 
 
 @dataclass(frozen=True)
@@ -20,8 +62,13 @@ class EngineOptions:
         For search engines, a limit on expanded states.
     extra
         Engine-specific options.
+    progress
+        Called with a :class:`ProgressEvent` whenever the incumbent, the lower
+        bound or the horizon/f-bound changes (engines that report: smt, the
+        search core's engines, auto). It must return quickly.
     """
 
     time_limit: float | None = None
     max_expanded: int | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    progress: ProgressFn | None = None

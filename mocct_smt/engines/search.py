@@ -34,6 +34,7 @@ from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
 from ..steps import State, Step, initial_state, is_goal, successors
+from .base import ProgressEvent
 
 __all__ = ["DeadlineReached", "SearchLimits", "best_first", "canonical_key", "full_successors", "robot_classes"]
 
@@ -94,10 +95,16 @@ def canonical_key(inst: Instance) -> KeyFn:
 
 @dataclass(frozen=True, slots=True)
 class SearchLimits:
-    """Limits of one search run: wall-clock seconds and expanded nodes."""
+    """Limits of one search run: wall-clock seconds and expanded nodes.
+
+    ``progress`` (not a limit, but carried with them to every search) is
+    called with a :class:`~mocct_smt.engines.base.ProgressEvent` when the
+    popped ``f`` rises or a better plan is met.
+    """
 
     time_limit: float | None = None
     max_expanded: int | None = None
+    progress: Callable[[ProgressEvent], None] | None = None
 
     def deadline(self) -> float | None:
         """The :func:`time.perf_counter` instant of the time limit, counted from now."""
@@ -222,10 +229,16 @@ def best_first(
             out.update(extra_stats())
         return out
 
+    progress, shown = limits.progress, (-INF, INF)
     try:
         while heap:
             f, _, _, node = heapq.heappop(heap)
             s, t, g = states[node], depth[node], gs[node]
+            inc = incumbent[0] if incumbent is not None else INF
+            if progress is not None and (f > shown[0] or inc < shown[1]):
+                shown = (f, inc)
+                lb = min(f, inc) if proves_optimality else None
+                progress(ProgressEvent(engine, inc if inc < INF else None, lb, "f", f, expanded))
             k = keyf(s)
             if best_g.get((k, t), INF) < g:
                 continue

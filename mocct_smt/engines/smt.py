@@ -25,13 +25,14 @@ to ``T + 1``, up to the horizon bound itself.
 from __future__ import annotations
 
 import time
+from math import floor
 from typing import Any
 
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..model import Instance
 from ..plan import SolveResult, Status, plan_cost
 from ..steps import Step, initial_state, is_goal
-from .base import EngineOptions
+from .base import EngineOptions, ProgressEvent, ProgressFn
 
 __all__ = ["run", "solve_smt"]
 
@@ -51,6 +52,11 @@ def solve_smt(
     params: dict[str, Any] | None = None,
     symmetry: bool = True,
     cost_to_go: bool = False,
+    bounds: bool = True,
+    lookahead: bool = True,
+    steer: bool = False,
+    upper_bound: float | None = None,
+    progress: ProgressFn | None = None,
 ) -> SolveResult:
     """Solve ``inst`` optimally within its horizon with z3.
 
@@ -69,6 +75,18 @@ def solve_smt(
         Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
         for the benchmark; ``bench/README.md`` has the measurements behind the
         defaults (symmetry on, cost-to-go off).
+    upper_bound
+        The cost of a known plan (from another engine): only plans at most
+        this expensive are searched for. With it, ``infeasible`` means no plan
+        within the horizon costs at most ``upper_bound``, so the caller that
+        holds that plan has proven it optimal.
+    progress
+        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` at each
+        horizon and each better plan.
+    bounds
+        Give z3 the ``astar`` engine's admissible bounds on the cost to go of
+        every encoded state, through a user propagator
+        (:mod:`mocct_smt.engines.smt_bounds`; engine-only, not exported).
 
     Returns
     -------
@@ -92,6 +110,35 @@ def solve_smt(
     for k, v in (params or {}).items():
         solver.set(k, v)
     stats["actions"] = len(enc.actions)
+    prop = None
+    root_units = 0
+    if bounds:
+        from .astar import astar_heuristic, steps_lower_bound
+        from .smt_bounds import lookahead_bound, make_propagator
+
+        h = astar_heuristic(inst)
+        need = steps_lower_bound(inst)
+        deep = lookahead_bound(inst, h, need) if lookahead else None
+        prop = make_propagator(
+            solver, inst, h, deep, need, scale, enc.rounding_units(1), steer=steer
+        )
+        # the initial state is decided: its bound is a plain constraint (per horizon, below)
+        h0 = h(initial_state(inst))
+        root_units = -1 if h0 == float("inf") else floor(h0 * scale) - 1
+    root_lower = max(0, root_units) / scale  # a lower bound on the true optimum
+
+    # a plan's scaled cost is at most its true cost times the scale (one unit for float error)
+    ub_units = None if upper_bound is None else floor(upper_bound * scale) + 1
+
+    def lower_now() -> float:
+        """The proven lower bound: unseen plans have more than ``done`` acting steps."""
+        lower = max((done + 1) * enc.min_step / scale, root_lower)
+        return lower if best is None else min(lower, best[0] / scale)
+
+    def report(T: int) -> None:
+        if progress is not None:
+            incumbent = plan_cost(inst, best[1]) if best is not None else upper_bound
+            progress(ProgressEvent("smt", incumbent, lower_now(), "horizon", T, _conflicts(solver)))
     best: tuple[int, tuple[Step, ...]] | None = None
     per_horizon: list[dict[str, Any]] = []
     done = 0  # horizons exhausted: every plan of at most `done` steps is known
@@ -105,8 +152,22 @@ def solve_smt(
             for f in enc.take_new():
                 solver.add(f)
             total = enc.total()
+            if prop is not None:
+                prop.watch_state(T, enc.x[T], enc.pos[T], enc.dock[T])
+                step = enc.steps[T - 1]
+                prop.watch_actions(
+                    T - 1, [step.acts[i] for i in sorted(step.acts, key=lambda i: enc.actions[i].base)]
+                )
+                prop.set_horizon([sv.cost for sv in enc.steps], lit)
+                if root_units < 0:
+                    solver.add(z3.Not(lit))
+                elif root_units - enc.rounding_units(T) > 0:
+                    solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
             if best is not None:
                 solver.add(total <= best[0] - 1)
+            elif ub_units is not None:
+                solver.add(total <= ub_units)
+            report(T)
             improved = 0
             while True:
                 if deadline is not None:
@@ -127,6 +188,7 @@ def solve_smt(
                     best = (cost, plan)
                     improved += 1
                     solver.add(total <= cost - 1)
+                    report(T)
                 elif res == z3.unsat:
                     break
                 else:
@@ -157,6 +219,9 @@ def solve_smt(
     stats["proof_stopped_early"] = proven_early
     stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
     stats.update(_z3_stats(solver))
+    if prop is not None:
+        stats["bound_propagations"] = prop.propagations
+        stats["bound_prunes"] = prop.pruned
     stats["time_s"] = round(time.perf_counter() - start, 6)
     if best is not None:
         stats["scaled_cost"] = best[0]
@@ -168,14 +233,16 @@ def solve_smt(
         return SolveResult(
             Status.OPTIMAL, best[1], plan_cost(inst, best[1]), best[0] / scale, "smt", H, stats
         )
-    # every unseen plan has more than `done` acting steps
-    lower = (done + 1) * enc.min_step
+    lower = lower_now()
     if best is not None:
-        lower = min(lower, best[0])
-        return SolveResult(
-            Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower / scale, "smt", H, stats
-        )
-    return SolveResult(Status.UNKNOWN, None, None, lower / scale, "smt", H, stats)
+        return SolveResult(Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower, "smt", H, stats)
+    return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, stats)
+
+
+def _conflicts(solver: Any) -> int | None:
+    st = solver.statistics()
+    names = set(st.keys())
+    return int(st.get_key_value("conflicts")) if "conflicts" in names else None
 
 
 def _check(solver: Any, ctx: Any, lit: Any) -> Any:
@@ -221,4 +288,9 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         params=extra.pop("z3_params", None),
         symmetry=bool(extra.pop("symmetry", True)),
         cost_to_go=bool(extra.pop("cost_to_go", False)),
+        bounds=bool(extra.pop("bounds", True)),
+        lookahead=bool(extra.pop("lookahead", True)),
+        steer=bool(extra.pop("steer", False)),
+        upper_bound=extra.pop("upper_bound", None),
+        progress=opts.progress,
     )

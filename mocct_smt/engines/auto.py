@@ -1,0 +1,246 @@
+"""The ``auto`` engine (the command line's default): the fastest proof this project gives.
+
+How it chooses
+--------------
+1. **A short astar pass in this process.** Most instances of a few objects
+   are proven by ``astar`` in well under a second, faster than starting a
+   second process. ``astar`` runs here for :data:`QUICK_SECONDS` (or the
+   whole time limit, if shorter); a proof ends the solve.
+2. **A race, when there are two or more cores.** ``astar`` and ``smt`` run
+   side by side in child processes (``multiprocessing``, *spawn*, so that
+   nothing of this process — z3 contexts, threads — is inherited). The
+   first proof (``optimal`` or ``infeasible``) wins and the other child is
+   killed. The quick pass's plan, if any, is handed to ``smt`` as its
+   ``upper_bound``, so ``smt`` only looks for plans at least as good; its
+   ``infeasible`` then proves that plan optimal. On one core, ``astar`` runs
+   alone.
+
+What it returns
+---------------
+The winner's result, with ``engine: "auto"`` and ``stats["proved_by"]`` naming
+the engine that proved it. Without a proof (time limit, Ctrl-C) it returns the
+cheapest plan any engine found, with the best (largest) proven lower bound any
+of them reported: each is a valid lower bound on the optimum within the
+horizon, so their maximum is too. ``stats["engines"]`` gives each engine's
+status and time.
+
+Limits: the children get the time limit left; the parent waits a few seconds
+more for their answers (start-up, the transfer of the result), then kills
+them. Ctrl-C reaches the children too (same process group): each returns its
+best plan, which the parent collects briefly before killing any that linger.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import multiprocessing as mp
+import os
+import queue
+import time
+from typing import Any
+
+from ..model import Instance
+from ..plan import SolveResult, Status
+from .base import EngineOptions, ProgressEvent
+
+__all__ = ["QUICK_SECONDS", "RACE_ENGINES", "available_cores", "run"]
+
+#: Seconds of the in-process astar pass before the race starts.
+QUICK_SECONDS = 1.0
+#: The engines raced on two or more cores.
+RACE_ENGINES: tuple[str, ...] = ("astar", "smt")
+#: Seconds the parent waits past the time limit for the children's answers.
+GRACE_SECONDS = 5.0
+
+
+def available_cores() -> int:
+    """The cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
+    """Run one engine and put ``("result", engine, SolveResult)`` (or an error) on ``out``."""
+
+    def progress(ev: ProgressEvent) -> None:
+        out.put(("progress", engine, ev))
+
+    try:
+        # the time limit counts from the race's start, not from this process's start-up
+        left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time())
+        res = _run_engine(engine, inst, left, opts["max_expanded"], dict(opts["extra"]),
+                          progress if opts["progress"] else None)
+        out.put(("result", engine, res))
+    except KeyboardInterrupt:
+        out.put(("error", engine, "interrupted"))
+    except Exception as exc:  # reported by the parent, never silently lost
+        out.put(("error", engine, f"{type(exc).__name__}: {exc}"))
+
+
+def _run_engine(
+    engine: str,
+    inst: Instance,
+    time_limit: float | None,
+    max_expanded: int | None,
+    extra: dict[str, Any],
+    progress: Any,
+) -> SolveResult:
+    """One engine, with the progress callback reaching astar's search core too."""
+    if engine == "astar":
+        from .astar import solve_astar
+        from .search import SearchLimits
+
+        return solve_astar(inst, SearchLimits(time_limit, max_expanded, progress))
+    from . import get_engine
+
+    return get_engine(engine)(inst, EngineOptions(time_limit, max_expanded, extra, progress))
+
+
+def _is_proof(res: SolveResult) -> bool:
+    return res.status in (Status.OPTIMAL, Status.INFEASIBLE)
+
+
+def _finish(
+    res: SolveResult, proved_by: str | None, start: float, engines: dict[str, Any], **more: Any
+) -> SolveResult:
+    stats = dict(res.stats)
+    stats["proved_by"] = proved_by
+    stats["engines"] = engines
+    stats.update(more)
+    stats["time_s"] = round(time.perf_counter() - start, 6)
+    return dataclasses.replace(res, engine="auto", stats=stats)
+
+
+def run(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry: the strategy of the module docstring.
+
+    Extra options: ``cores`` (how many to assume; default: those available),
+    ``quick`` (seconds of the in-process astar pass), ``race`` (the engines
+    raced, a tuple of names).
+    """
+    start = time.perf_counter()
+    extra = dict(opts.extra)
+    cores = int(extra.pop("cores", available_cores()))
+    quick = float(extra.pop("quick", QUICK_SECONDS))
+    race = tuple(extra.pop("race", RACE_ENGINES))
+    limit = opts.time_limit
+    engines: dict[str, Any] = {}
+
+    alone = cores < 2 or len(race) < 2
+    first_limit = limit if alone else (quick if limit is None else min(quick, limit))
+    first = _run_engine("astar", inst, first_limit, opts.max_expanded, {}, opts.progress)
+    engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
+    if _is_proof(first) or alone or first.stats.get("stopped") == "interrupted":
+        return _finish(first, "astar" if _is_proof(first) else None, start, engines)
+    left = None if limit is None else limit - (time.perf_counter() - start)
+    if left is not None and left <= 0:
+        return _finish(first, None, start, engines)
+
+    results = _race(inst, race, left, opts, first, engines)
+    results.append(("astar (quick)", first))
+    for name, res in results:
+        if _is_proof(res):
+            if name == "smt" and res.status is Status.INFEASIBLE and first.steps is not None:
+                # smt searched only plans as cheap as the quick pass's: none cheaper exists
+                proof = dataclasses.replace(
+                    first, status=Status.OPTIMAL, lower_bound=first.cost, engine="auto"
+                )
+                return _finish(proof, "smt", start, engines, upper_bound_from="astar (quick)")
+            return _finish(res, name, start, engines)
+    # no proof: the cheapest plan, with the best lower bound anyone proved
+    with_plan = [r for _, r in results if r.steps is not None]
+    lowers = [r.lower_bound for _, r in results if r.lower_bound is not None]
+    best = min(with_plan, key=lambda r: r.cost if r.cost is not None else float("inf")) if with_plan else first
+    lower = max(lowers) if lowers else None
+    if lower is not None and best.cost is not None:
+        lower = min(lower, best.cost)
+    status = Status.FEASIBLE if best.steps is not None else Status.UNKNOWN
+    return _finish(dataclasses.replace(best, status=status, lower_bound=lower), None, start, engines)
+
+
+def _race(
+    inst: Instance,
+    race: tuple[str, ...],
+    left: float | None,
+    opts: EngineOptions,
+    first: SolveResult,
+    engines: dict[str, Any],
+) -> list[tuple[str, SolveResult]]:
+    """Run ``race`` in child processes until the first proof; the results that came back."""
+    ctx = mp.get_context("spawn")
+    out = ctx.Queue()
+    # a fresh copy: cached compiled goal tests do not pickle
+    clean = dataclasses.replace(inst)
+    procs: dict[str, Any] = {}
+    for name in race:
+        extra: dict[str, Any] = {}
+        if name == "smt" and first.cost is not None:
+            extra["upper_bound"] = first.cost
+        child_opts = {
+            "deadline": None if left is None else time.time() + left,
+            "max_expanded": opts.max_expanded,
+            "extra": extra,
+            "progress": opts.progress is not None,
+        }
+        p = ctx.Process(target=_child, args=(name, clean, child_opts, out), daemon=True)
+        p.start()
+        procs[name] = p
+    results: list[tuple[str, SolveResult]] = []
+    pending = set(procs)
+    deadline = None if left is None else time.perf_counter() + left + GRACE_SECONDS
+    interrupted = False
+    try:
+        while pending:
+            wait = 0.2 if deadline is None else max(0.0, min(0.2, deadline - time.perf_counter()))
+            if deadline is not None and time.perf_counter() >= deadline:
+                break
+            try:
+                kind, name, payload = out.get(timeout=wait)
+            except queue.Empty:
+                for name in list(pending):
+                    if not procs[name].is_alive() and out.empty():
+                        pending.discard(name)
+                        engines[name] = {"status": "died", "exitcode": procs[name].exitcode}
+                continue
+            if kind == "progress":
+                if opts.progress is not None:
+                    opts.progress(payload)
+                continue
+            pending.discard(name)
+            if kind == "error":
+                engines[name] = {"status": "error", "error": payload}
+                continue
+            res: SolveResult = payload
+            engines[name] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+            results.append((name, res))
+            if _is_proof(res):
+                break
+    except KeyboardInterrupt:
+        interrupted = True
+        # the children got the same Ctrl-C: collect what they return, briefly
+        until = time.perf_counter() + 2.0
+        while pending and time.perf_counter() < until:
+            try:
+                kind, name, payload = out.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            if kind == "result":
+                pending.discard(name)
+                results.append((name, payload))
+                engines[name] = {"status": payload.status.value, "time_s": payload.stats.get("time_s")}
+            elif kind == "error":
+                pending.discard(name)
+    finally:
+        for name, p in procs.items():
+            if p.is_alive():
+                p.kill()
+                engines.setdefault(name, {"status": "stopped"})
+            p.join(1.0)
+        out.close()
+        out.join_thread()
+    if interrupted:
+        for name in engines:
+            engines[name].setdefault("stopped", "interrupted")
+    return results
