@@ -93,7 +93,9 @@ def format_result(inst: Any, result: Any) -> str:
     from .plan import plan_steps_to_ids
     from .steps import apply_step, initial_state, step_cost
 
-    lines = [f"{inst.name}: {result.status.value} (engine {result.engine})"]
+    proved_by = result.stats.get("proved_by")
+    engine = f"engine {result.engine}" + (f", proved by {proved_by}" if proved_by else "")
+    lines = [f"{inst.name}: {result.status.value} ({engine})"]
     if result.status.value == "infeasible":
         lines[0] += f": no plan of at most {result.horizon} step(s) reaches the goal"
     if result.cost is not None:
@@ -138,7 +140,13 @@ def cmd_solve(args: argparse.Namespace) -> int:
 
     inst = _load(args)
     extra: dict[str, Any] = {}
-    result = solve(inst, args.engine, time_limit=args.time_limit, **extra)
+    if args.progress or sys.stderr.isatty():
+        from .progress import ProgressDisplay
+
+        with ProgressDisplay() as display:
+            result = solve(inst, args.engine, time_limit=args.time_limit, progress=display.update, **extra)
+    else:
+        result = solve(inst, args.engine, time_limit=args.time_limit, **extra)
     doc = result_to_json(inst, result)
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
@@ -361,10 +369,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
-    s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
+    s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|pddl:PLANNER (default auto)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
+    s.add_argument(
+        "--progress", action="store_true", help="show the incumbent, lower bound and gap on stderr (default on a terminal)"
+    )
     s.add_argument("-o", "--output", metavar="PLAN.json", help="write the plan here")
     s.set_defaults(func=cmd_solve)
 

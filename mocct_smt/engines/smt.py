@@ -54,7 +54,7 @@ def solve_smt(
     cost_to_go: bool = False,
     bounds: bool = True,
     lookahead: bool = True,
-    steer: bool = False,
+    steer: bool = True,
     upper_bound: float | None = None,
     progress: ProgressFn | None = None,
 ) -> SolveResult:
@@ -87,6 +87,13 @@ def solve_smt(
         Give z3 the ``astar`` engine's admissible bounds on the cost to go of
         every encoded state, through a user propagator
         (:mod:`mocct_smt.engines.smt_bounds`; engine-only, not exported).
+    lookahead
+        From the second time a state is fixed, bound it by its cheapest
+        step plus the heuristic of where that leads (stronger, dearer).
+    steer
+        Make z3 decide the actions step by step, earliest first (a
+        depth-first search whose dead ends the bounds cut). Both measured in
+        ``bench/proofs.py --variants``.
 
     Returns
     -------
@@ -290,7 +297,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         cost_to_go=bool(extra.pop("cost_to_go", False)),
         bounds=bool(extra.pop("bounds", True)),
         lookahead=bool(extra.pop("lookahead", True)),
-        steer=bool(extra.pop("steer", False)),
+        steer=bool(extra.pop("steer", True)),
         upper_bound=extra.pop("upper_bound", None),
         progress=opts.progress,
     )

@@ -1,0 +1,106 @@
+"""The smt engine's bounds (mocct_smt.engines.smt_bounds): sound on random states, same optima."""
+
+from __future__ import annotations
+
+import heapq
+import math
+import random
+
+import pytest
+
+from mocct_smt import solve
+from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
+from mocct_smt.engines.smt import solve_smt
+from mocct_smt.engines.smt_bounds import lookahead_bound
+from mocct_smt.model import Instance
+from mocct_smt.steps import State, initial_state, is_goal, successors
+from tests.engines._random import random_instance
+
+
+def cost_to_go(inst: Instance, start: State, steps: int) -> float:
+    """The optimal cost of a plan of at most ``steps`` steps from ``start`` (uniform-cost search)."""
+    heap: list[tuple[float, int, State]] = [(0.0, 0, start)]
+    seen: dict[tuple[State, int], float] = {}
+    while heap:
+        g, t, s = heapq.heappop(heap)
+        if is_goal(inst, s):
+            return g
+        if t >= steps or seen.get((s, t), math.inf) < g:
+            continue
+        for nxt, (c, _) in successors(inst, s).items():
+            g2 = g + c
+            if g2 < seen.get((nxt, t + 1), math.inf):
+                seen[nxt, t + 1] = g2
+                heapq.heappush(heap, (g2, t + 1, nxt))
+    return math.inf
+
+
+def random_states(inst: Instance, rng: random.Random, count: int) -> list[tuple[State, int]]:
+    """States met on random walks from the initial state, with the steps taken to reach them."""
+    out = []
+    for _ in range(count):
+        s, t = initial_state(inst), 0
+        for _ in range(rng.randrange(inst.horizon + 1)):
+            nxt = list(successors(inst, s))
+            if not nxt:
+                break
+            s, t = rng.choice(nxt), t + 1
+        out.append((s, t))
+    return out
+
+
+@pytest.mark.parametrize("i", range(24))
+def test_bounds_at_most_cost_to_go_on_random_states(i: int) -> None:
+    """Tests that the propagator's bounds (h, the lookahead, the steps bound) never exceed the optimal cost-to-go."""
+    inst = random_instance(i)
+    h = astar_heuristic(inst)
+    need = steps_lower_bound(inst)
+    h1 = lookahead_bound(inst, h, need)
+    rng = random.Random(i)
+    for s, t in random_states(inst, rng, 6):
+        for left in range(0, inst.horizon - t + 1):
+            best = cost_to_go(inst, s, left)
+            assert h1(s, left) <= best + 1e-9, (s, left)
+            assert h(s) <= best + 1e-9, (s, left)
+            if best < math.inf:
+                assert need(s) <= left, (s, left)
+
+
+@pytest.mark.parametrize("i", range(0, 36, 3))
+def test_bound_options_keep_the_optimum(i: int) -> None:
+    """Tests that smt finds exact's optimum with the bounds off, on, and on with steering."""
+    inst = random_instance(i)
+    exact = solve(inst, "exact")
+    for opts in ({"bounds": False}, {"steer": False}, {"lookahead": False}, {}):
+        r = solve(inst, "smt", time_limit=120, **opts)
+        assert r.status is exact.status, opts
+        if exact.cost is not None:
+            assert r.cost is not None and math.isclose(r.cost, exact.cost, rel_tol=1e-6, abs_tol=1e-9), opts
+
+
+@pytest.mark.parametrize(("seed", "combine"), [(0, "max"), (1, "sum"), (2, "max")])
+def test_upper_bound_at_the_optimum_and_below(seed: int, combine: str) -> None:
+    """Tests smt's upper_bound: at the optimum it proves it, one unit below there is no plan."""
+    from mocct_smt.generate import generate_instance
+
+    inst = Instance.from_dict(generate_instance(3, 2, seed, combine=combine))
+    exact = solve(inst, "exact")
+    assert exact.cost is not None and exact.cost > 1
+    at = solve_smt(inst, 120, upper_bound=exact.cost)
+    assert at.status.value == "optimal" and at.cost is not None
+    assert math.isclose(at.cost, exact.cost, rel_tol=1e-6)
+    below = solve_smt(inst, 120, upper_bound=exact.cost - 1)
+    assert below.status.value == "infeasible"
+
+
+def test_propagator_fires_and_records_it() -> None:
+    """Tests that on a Figure 5 instance the propagator adds bounds (the statistics count them)."""
+    from mocct_smt.generate import generate_instance
+
+    inst = Instance.from_dict(generate_instance(4, 2, 0))
+    r = solve(inst, "smt", time_limit=120)
+    assert r.status.value == "optimal"
+    assert r.stats["bound_propagations"] > 0
+    astar = solve(inst, "astar")
+    assert astar.cost is not None and r.cost is not None
+    assert math.isclose(r.cost, astar.cost, rel_tol=1e-6)
