@@ -128,7 +128,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     limit = opts.time_limit
     engines: dict[str, Any] = {}
 
-    alone = cores < 2 or len(race) < 2
+    alone = cores < 2 or not race
     first_limit = limit if alone else (quick if limit is None else min(quick, limit))
     first = _run_engine("astar", inst, first_limit, opts.max_expanded, {}, opts.progress)
     engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
@@ -138,7 +138,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if left is not None and left <= 0:
         return _finish(first, None, start, engines)
 
-    results = _race(inst, race, left, opts, first, engines)
+    results, interrupted = _race(inst, race, left, opts, first, engines)
     results.append(("astar (quick)", first))
     for name, res in results:
         if _is_proof(res):
@@ -157,7 +157,8 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if lower is not None and best.cost is not None:
         lower = min(lower, best.cost)
     status = Status.FEASIBLE if best.steps is not None else Status.UNKNOWN
-    return _finish(dataclasses.replace(best, status=status, lower_bound=lower), None, start, engines)
+    more = {"stopped": "interrupted"} if interrupted else {}
+    return _finish(dataclasses.replace(best, status=status, lower_bound=lower), None, start, engines, **more)
 
 
 def _race(
@@ -167,8 +168,8 @@ def _race(
     opts: EngineOptions,
     first: SolveResult,
     engines: dict[str, Any],
-) -> list[tuple[str, SolveResult]]:
-    """Run ``race`` in child processes until the first proof; the results that came back."""
+) -> tuple[list[tuple[str, SolveResult]], bool]:
+    """Run ``race`` in child processes until the first proof: the results that came back, and whether Ctrl-C stopped it."""
     ctx = mp.get_context("spawn")
     out = ctx.Queue()
     # a fresh copy: cached compiled goal tests do not pickle
@@ -240,7 +241,4 @@ def _race(
             p.join(1.0)
         out.close()
         out.join_thread()
-    if interrupted:
-        for name in engines:
-            engines[name].setdefault("stopped", "interrupted")
-    return results
+    return results, interrupted

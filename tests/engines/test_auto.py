@@ -1,0 +1,112 @@
+"""The ``auto`` engine: the same optimum as astar, says which engine proved it, kills its children."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+
+import psutil
+import pytest
+
+from mocct_smt import solve
+from mocct_smt.cli import main
+from mocct_smt.engines.auto import GRACE_SECONDS
+from mocct_smt.generate import generate_instance
+from mocct_smt.model import Instance
+from tests.engines._random import random_instance
+
+
+@pytest.mark.parametrize("i", range(36))
+def test_auto_equals_astar_on_random_suite(i: int) -> None:
+    """Tests that auto proves astar's optimum (or infeasibility) and names the engine that proved it."""
+    inst = random_instance(i)
+    astar = solve(inst, "astar")
+    auto = solve(inst, "auto", time_limit=120)
+    assert auto.engine == "auto"
+    assert auto.status is astar.status
+    assert auto.stats["proved_by"] in ("astar", "smt")
+    if astar.cost is not None:
+        assert auto.cost is not None and math.isclose(auto.cost, astar.cost, rel_tol=1e-6, abs_tol=1e-9)
+
+
+@pytest.mark.parametrize(("seed", "combine"), [(0, "max"), (3, "sum")])
+def test_race_of_astar_and_smt(seed: int, combine: str) -> None:
+    """Tests the race itself (no in-process pass): the first proof wins, with the same optimum."""
+    inst = Instance.from_dict(generate_instance(3, 2, seed, combine=combine))
+    astar = solve(inst, "astar")
+    auto = solve(inst, "auto", time_limit=120, quick=0.0, cores=2)
+    assert auto.status.value == "optimal"
+    assert auto.stats["proved_by"] in ("astar", "smt")
+    assert set(auto.stats["engines"]) >= {"astar", "smt"} - {auto.stats["proved_by"]} | {auto.stats["proved_by"]}
+    assert auto.cost is not None and astar.cost is not None
+    assert math.isclose(auto.cost, astar.cost, rel_tol=1e-6)
+
+
+def test_smt_alone_proves_the_quick_plan_optimal() -> None:
+    """Tests that smt, given the quick pass's plan as upper bound, proves that plan optimal."""
+    inst = Instance.from_dict(generate_instance(3, 2, 1))
+    astar = solve(inst, "astar")
+    # one expansion gives astar no proof; smt, started with its plan's cost (if any), finishes
+    auto = solve(inst, "auto", time_limit=120, race=("smt",), cores=2, quick=0.0)
+    assert auto.status.value == "optimal"
+    assert auto.stats["proved_by"] == "smt"
+    assert auto.cost is not None and astar.cost is not None
+    assert math.isclose(auto.cost, astar.cost, rel_tol=1e-6)
+
+
+def test_time_limit_kills_the_children() -> None:
+    """Tests that at the time limit auto returns the best plan honestly and leaves no child running."""
+    inst = Instance.from_dict(generate_instance(8, 2, 0))
+    t = time.perf_counter()
+    r = solve(inst, "auto", time_limit=4.0, quick=0.5, cores=2)
+    took = time.perf_counter() - t
+    assert took < 4.0 + GRACE_SECONDS + 3.0
+    assert r.status.value in ("feasible", "unknown")
+    assert r.stats["proved_by"] is None
+    if r.cost is not None:
+        assert r.lower_bound is not None and r.lower_bound <= r.cost
+    time.sleep(0.5)
+    # multiprocessing's own resource tracker may stay; no engine may
+    left = [
+        c
+        for c in psutil.Process().children(recursive=True)
+        if c.is_running() and c.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(c.cmdline())
+    ]
+    assert left == []
+
+
+def test_cli_default_engine_is_auto(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that solve without --engine runs auto and prints which engine proved the result."""
+    path = tmp_path / "i.json"
+    path.write_text(json.dumps(generate_instance(3, 2, 0)))
+    assert main(["solve", str(path), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["engine"] == "auto" and doc["status"] == "optimal"
+    assert doc["stats"]["proved_by"] == "astar"
+    assert main(["solve", str(path)]) == 0
+    assert "(engine auto, proved by astar)" in capsys.readouterr().out
+
+
+def test_ctrl_c_stops_the_race() -> None:
+    """Tests that Ctrl-C during the race returns promptly, honestly, with no engine left running."""
+    import os
+    import signal
+    import threading
+
+    inst = Instance.from_dict(generate_instance(8, 2, 1))
+    timer = threading.Timer(4.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    r = solve(inst, "auto", time_limit=120, quick=0.5, cores=2)
+    assert time.perf_counter() - start < 4.0 + 10.0
+    assert r.stats["stopped"] == "interrupted"
+    assert r.status.value in ("feasible", "unknown")
+    time.sleep(0.5)
+    left = [
+        c
+        for c in psutil.Process().children(recursive=True)
+        if c.is_running() and c.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(c.cmdline())
+    ]
+    assert left == []
