@@ -28,7 +28,7 @@ def instance_file(tmp_path: Path, n: int = 4) -> str:
     return str(path)
 
 
-@pytest.mark.parametrize("engine", ["smt", "auto"])
+@pytest.mark.parametrize("engine", ["smt", "astar", "auto"])
 def test_progress_flag_reports_on_stderr_only(
     engine: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

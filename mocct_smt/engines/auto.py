@@ -70,8 +70,8 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
     try:
         # the time limit counts from the race's start, not from this process's start-up
         left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time())
-        res = _run_engine(engine, inst, left, opts["max_expanded"], dict(opts["extra"]),
-                          progress if opts["progress"] else None)
+        common = EngineOptions(max_expanded=opts["max_expanded"], memory_limit=opts["memory_limit"])
+        res = _run_engine(engine, inst, left, common, dict(opts["extra"]), progress if opts["progress"] else None)
         out.put(("result", engine, res))
     except KeyboardInterrupt:
         out.put(("error", engine, "interrupted"))
@@ -83,19 +83,17 @@ def _run_engine(
     engine: str,
     inst: Instance,
     time_limit: float | None,
-    max_expanded: int | None,
+    opts: EngineOptions,
     extra: dict[str, Any],
     progress: Any,
 ) -> SolveResult:
-    """One engine, with the progress callback reaching astar's search core too."""
-    if engine == "astar":
-        from .astar import solve_astar
-        from .search import SearchLimits
-
-        return solve_astar(inst, SearchLimits(time_limit, max_expanded, progress))
+    """One engine from the registry, with the common limits of ``opts``."""
     from . import get_engine
 
-    return get_engine(engine)(inst, EngineOptions(time_limit, max_expanded, extra, progress))
+    sub = EngineOptions(
+        time_limit, opts.max_expanded, extra, memory_limit=opts.memory_limit, progress=progress
+    )
+    return get_engine(engine)(inst, sub)
 
 
 def _is_proof(res: SolveResult) -> bool:
@@ -130,7 +128,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
 
     alone = cores < 2 or not race
     first_limit = limit if alone else (quick if limit is None else min(quick, limit))
-    first = _run_engine("astar", inst, first_limit, opts.max_expanded, {}, opts.progress)
+    first = _run_engine("astar", inst, first_limit, opts, {}, opts.progress)
     engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
     if _is_proof(first) or alone or first.stats.get("stopped") == "interrupted":
         return _finish(first, "astar" if _is_proof(first) else None, start, engines)
@@ -182,6 +180,7 @@ def _race(
         child_opts = {
             "deadline": None if left is None else time.time() + left,
             "max_expanded": opts.max_expanded,
+            "memory_limit": opts.memory_limit,
             "extra": extra,
             "progress": opts.progress is not None,
         }

@@ -28,6 +28,7 @@ import time
 from math import floor
 from typing import Any
 
+from .. import interrupt
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..model import Instance
 from ..plan import SolveResult, Status, plan_cost
@@ -276,6 +277,12 @@ def _check(solver: Any, ctx: Any, lit: Any) -> Any:
     try:
         while th.is_alive():
             th.join(0.05)
+            if interrupt.requested():
+                # the flag survives a KeyboardInterrupt lost in a finalizer
+                interrupt.acknowledge()
+                ctx.interrupt()
+                th.join()
+                raise KeyboardInterrupt
     except KeyboardInterrupt:
         ctx.interrupt()
         th.join()
