@@ -77,8 +77,8 @@ from typing import Any
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
-from .base import EngineOptions
 from ..steps import PartialStep, State, Step, StepDecomposition, initial_state, is_goal, successors
+from .base import EngineOptions, ProgressEvent
 
 __all__ = [
     "Decomposed",
@@ -176,11 +176,16 @@ class SearchLimits:
     memory_limit
         Resident memory of the process, in MB; ``None`` means
         :func:`default_memory_limit`, ``math.inf`` no limit.
+    progress
+        Not a limit, but carried with them to every search: called with a
+        :class:`~mocct_smt.engines.base.ProgressEvent` when the popped ``f``
+        rises or a better plan is met.
     """
 
     time_limit: float | None = None
     max_expanded: int | None = None
     memory_limit: float | None = None
+    progress: Callable[[ProgressEvent], None] | None = None
 
     def deadline(self) -> float | None:
         """The :func:`time.perf_counter` instant of the time limit, counted from now."""
@@ -236,7 +241,7 @@ def decomposed(inst: Instance, symmetry: bool = True) -> Decomposed:
 
 def search_limits(opts: EngineOptions) -> SearchLimits:
     """The search limits of an engine's common options."""
-    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit)
+    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit, opts.progress)
 
 
 def decompose_option(opts: EngineOptions) -> bool:
@@ -459,10 +464,16 @@ def best_first(
         counter += 1
         heapq.heappush(heap, (g2 + h2, t + 1, counter, child))
 
+    progress, shown = limits.progress, (-INF, INF)
     try:
         while heap:
             f, tie, _, node = heapq.heappop(heap)
             s, t, g = states[node], depth[node], gs[node]
+            inc = incumbent[0] if incumbent is not None else INF
+            if progress is not None and (f > shown[0] or inc < shown[1]):
+                shown = (f, inc)
+                lb = min(f, inc) if proves_optimality else None
+                progress(ProgressEvent(engine, inc if inc < INF else None, lb, "f", f, expanded))
             part = partials[node]
             if part is None:
                 k = keyf(s)
