@@ -173,9 +173,9 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
         raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")
-    from .pddl import build_task, read_pddl_plan
+    from .pddl import read_plan_for_instance
 
-    steps = read_pddl_plan(build_task(inst, numeric=numeric), text, path)
+    steps = read_plan_for_instance(inst, text, path, numeric=numeric)
     return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
 
 
@@ -312,7 +312,8 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
 
     inst = _load(args)
     domain, problem = export_pddl(
-        inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
+        inst, args.output, numeric=args.numeric, ground=args.ground,
+        warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr),
     )
     print(f"wrote {domain} and {problem}", file=sys.stderr)
     return EXIT_OK
@@ -415,6 +416,10 @@ def build_parser() -> argparse.ArgumentParser:
     xp.add_argument("instance")
     xp.add_argument("-o", "--output", metavar="DIR", required=True, help="directory for the two files")
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
+    xp.add_argument(
+        "--ground", action="store_true",
+        help="the ground export (one domain per instance) instead of the lifted one (domains/pddl/mocct/)",
+    )
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
 

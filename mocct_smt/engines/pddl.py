@@ -66,6 +66,7 @@ __all__ = [
     "run_enhsp",
     "run_fast_downward",
     "run_fast_downward_opt",
+    "run_planner_on_texts",
     "run_symk_opt",
     "solve_pddl",
     "validate_with_up",
@@ -177,6 +178,28 @@ def _run_planner(cmd: list[str], work: str, deadline: float | None) -> tuple[int
             plan = f.read_text(errors="replace")
             break
     return code, log_text, plan
+
+
+def run_planner_on_texts(
+    planner: str, domain: str, problem: str, time_limit: float | None = None
+) -> tuple[str, str, float]:
+    """Run a planner on PDDL texts (either export), in its own process group.
+
+    Returns
+    -------
+    tuple
+        The unified-planning status name, the plan text ("" when none) and
+        the planner's wall-clock seconds.
+    """
+    if planner not in PLANNERS:
+        raise EngineUnavailableError(f"unknown planner '{planner}'")
+    t = time.perf_counter()
+    deadline = None if time_limit is None else t + time_limit
+    with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
+        (Path(work) / "domain.pddl").write_text(domain)
+        (Path(work) / "problem.pddl").write_text(problem)
+        code, _, plan = _run_planner(planner_command(planner, "domain.pddl", "problem.pddl", "plan"), work, deadline)
+    return _up_status(planner, code, bool(plan.strip()), PLANNERS[planner][1]), plan, time.perf_counter() - t
 
 
 def validate_with_up(domain: str, problem: str, plan: str) -> bool:
@@ -323,3 +346,14 @@ def run_fast_downward_opt(inst: Instance, opts: EngineOptions) -> SolveResult:
 def run_enhsp(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry of ``pddl:enhsp``."""
     return run(inst, opts, "enhsp")
+
+
+@contextlib.contextmanager
+def _chdir(path: str) -> Iterator[None]:
+    """Run in ``path`` (Fast Downward writes ``output.sas`` to the working directory)."""
+    old = os.getcwd()
+    os.chdir(path)
+    try:
+        yield
+    finally:
+        os.chdir(old)

@@ -11,8 +11,9 @@ step. A robot has no position while it is committed (``rat`` is deleted by the
 drive and set at the destination by the transfer), so nothing can move it in
 between; in the step model the unit happens with the robot where it was.
 
-Inequalities (``:equality``) between parameters of one type let the
-planners' invariant synthesis find the mutex groups (a robot is at one site
+Inequalities (``:equality``) between parameters of one type, and every
+deleted atom also in the precondition, let the planners' invariant synthesis
+find the mutex groups (a robot is at one site
 or committed to one anchor, a site has one level, an object is at one site).
 
 Instance data is static: ``road p a`` (a robot at ``p`` may drive to the
@@ -61,6 +62,7 @@ CLASSICAL_DOMAIN = f"""\
     (free ?r - robot)
     (committed ?r - robot ?a - site)
     (pending ?r - robot ?q - robot)
+    (waiting ?q - robot)
     (acted ?r - robot)
     (leftalone ?r - robot)
     (srcused ?s - site)
@@ -110,8 +112,8 @@ CLASSICAL_DOMAIN = f"""\
   ; r leaves its partner q for a solo unit; q waits until r's unit is done
   (:action leave
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
-    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q)
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
+    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
                  (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
 
@@ -138,11 +140,11 @@ CLASSICAL_DOMAIN = f"""\
   ; the same for a robot that left its partner q in this step (q becomes solo)
   (:action tow-split
     :parameters (?r - robot ?q - robot ?a - site ?d - site ?la - level ?ld - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (pending ?r ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (pending ?r ?q) (waiting ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
                        (lev ?a ?la) (nonzero ?la) (solofits ?r ?la) (zero ?lz)
                        (lev ?d ?ld) (plus ?la ?ld ?ln)
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (pending ?r ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
+    :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
                  (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
                  (srcused ?a) (dstused ?d)
                  (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
@@ -191,6 +193,7 @@ CLASSICAL_DOMAIN = f"""\
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
                  ?lc - level ?ld - level ?ln - level)
     :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
+                       (committed ?r ?a) (committed ?q ?a)
                        (carry ?r ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
     :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d)) (not (carry ?r ?lc))
                  (not (lev ?d ?ld)) (lev ?d ?ln)
@@ -230,6 +233,7 @@ NUMERIC_DOMAIN = f"""\
     (free ?r - robot)
     (committed ?r - robot ?a - site)
     (pending ?r - robot ?q - robot)
+    (waiting ?q - robot)
     (acted ?r - robot)
     (leftalone ?r - robot)
     (srcused ?s - site)
@@ -279,8 +283,8 @@ NUMERIC_DOMAIN = f"""\
 
   (:action leave
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (running) (docked ?r ?q) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
-    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q)
+    :precondition (and (not (= ?r ?q)) (running) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
+    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
                  (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
                  (assign (plen ?r) (splitdist ?p ?a))
                  (increase (total-cost) (* (wsum) (splitdist ?p ?a)))))
@@ -306,10 +310,10 @@ NUMERIC_DOMAIN = f"""\
 
   (:action tow-split
     :parameters (?r - robot ?q - robot ?a - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (running) (pending ?r ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (running) (pending ?r ?q) (waiting ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
                        (> (num ?a) 0) (<= (mass ?a) (solocap ?r))
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (pending ?r ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
+    :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
                  (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
                  (srcused ?a) (dstused ?d)
                  (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
@@ -361,7 +365,8 @@ NUMERIC_DOMAIN = f"""\
 
   (:action pair-finish
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a))
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
+                       (committed ?r ?a) (committed ?q ?a))
     :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d))
                  (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
                  (free ?r) (free ?q)

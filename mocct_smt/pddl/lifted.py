@@ -313,8 +313,9 @@ class _LiftedBuilder:
                     self.value("paircost", (self.M[j], self.S[d]), c(2 * (g + dist[a][d])) if ok else 0)
         if inst.combine is Combine.MAX and not self.numeric:
             self.warnings.append(
-                f"{inst.name}: combine is max, but the classical PDDL export optimises the sum of the "
-                "path lengths (combine: sum); plans are valid but not max-optimal (--numeric tracks max)"
+                f"{inst.name}: combine is max, but sequential PDDL optimises the sum of the path lengths "
+                "(combine: sum) in the classical variant; plans are valid but not max-optimal "
+                "(the --numeric variant optimises max)"
             )
         problem = self._problem_text(goal)
         return LiftedTask(inst, self.numeric, domain_text(self.numeric), problem, self.names, skim, scale,

@@ -25,10 +25,11 @@ def read_back(directory: Path) -> tuple[Any, Any]:
     return problem, env
 
 
-def export_quietly(inst: Instance, directory: Path, numeric: bool = False) -> None:
+def export_quietly(inst: Instance, directory: Path, numeric: bool = False, ground: bool = True) -> None:
+    """Export without the max->sum warning; the ground export unless ``ground=False``."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
-        export_pddl(inst, directory, numeric=numeric)
+        export_pddl(inst, directory, numeric=numeric, ground=ground)
 
 
 def round_trip(inst: Instance, directory: Path, planner: str = "symk-opt") -> tuple[tuple[Step, ...], Any]:

@@ -1,0 +1,293 @@
+"""Tests of the lifted PDDL export (issue 13) and the planner engines' edges (issue 10)."""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from mocct_smt import Instance, Status, load_instance, solve, validate_steps
+from mocct_smt.cli import main
+from mocct_smt.engines import pddl as engine
+from mocct_smt.errors import PlanError
+from mocct_smt.generate import generate_instance
+from mocct_smt.pddl import GroundingCapError, build_lifted, read_lifted_plan
+from mocct_smt.pddl.domains import CLASSICAL_DOMAIN, NUMERIC_DOMAIN
+from mocct_smt.pddl.problem import MAX_STEPS
+
+from ..conftest import DOMAINS
+from ._helpers import export_quietly, read_back
+
+MOCCT = DOMAINS / "pddl" / "mocct"
+
+DOCKED = {
+    "mode": "pair-only",
+    "combine": "sum",
+    "goals": [{"id": "G1", "at": [0, 0]}],
+    "robots": [{"id": "r1", "at": [0, 0]}, {"id": "r2", "at": [0, 0]}],
+    "objects": [{"id": "o1", "at": [100, 0], "mass": 1}],
+    "goal": "forall o. at(o, G1)",
+    "pairs": [["r1", "r2"]],
+}
+
+
+def _docked(mode: str, at: list[float]) -> Instance:
+    data = dict(DOCKED, mode=mode, robots=[{"id": "r1", "at": at}, {"id": "r2", "at": at}])
+    return Instance.from_dict(data, source=f"<docked {mode} {at}>")
+
+
+def _various() -> list[Instance]:
+    """Instances of every mode and combine, docked starts, a road matrix-free skim, tags."""
+    out = [load_instance(p) for p in sorted((DOMAINS / "tiny").glob("*.yaml"))]
+    out.append(load_instance(DOMAINS / "paper" / "fig1.yaml"))
+    for mode in ("both", "single-only", "pair-only"):
+        out.append(Instance.from_dict(generate_instance(3, 2, seed=5, mode=mode, combine="max")))
+    out.append(_docked("both", [5, 5]))
+    return out
+
+
+# ------------------------------------------------------------------ the domain
+
+
+@pytest.mark.parametrize("numeric", [False, True])
+def test_domain_is_the_same_file_for_every_instance(numeric: bool, tmp_path: Path) -> None:
+    """Tests that exporting many different instances writes one and the same domain, the shipped one."""
+    shipped = (MOCCT / ("domain-numeric.pddl" if numeric else "domain.pddl")).read_text()
+    assert shipped == (NUMERIC_DOMAIN if numeric else CLASSICAL_DOMAIN)
+    problems = set()
+    for k, inst in enumerate(_various()):
+        export_quietly(inst, tmp_path / str(k), numeric=numeric, ground=False)
+        assert (tmp_path / str(k) / "domain.pddl").read_text() == shipped
+        problems.add((tmp_path / str(k) / "problem.pddl").read_text())
+    assert len(problems) == len(_various())  # the instances differ, only in the problem
+
+
+def test_lifted_files_are_read_back_by_up_with_action_costs(tmp_path: Path) -> None:
+    """Tests that UP reads a lifted export back as a classical problem with static action costs."""
+    inst = load_instance(DOMAINS / "tiny" / "two-solos-sum.yaml")
+    export_quietly(inst, tmp_path, ground=False)
+    problem, _ = read_back(tmp_path)
+    kind = problem.kind
+    assert kind.has_conditional_effects() and kind.has_static_fluents_in_actions_cost()
+    assert {a.name for a in problem.actions} >= {"approach", "tow", "pair-begin", "gather", "pair-finish", "next"}
+
+
+def test_cli_writes_lifted_by_default_and_ground_on_request(tmp_path: Path) -> None:
+    """Tests that export-pddl writes the lifted domain by default and a parameter-free ground domain with --ground."""
+    src = str(DOMAINS / "tiny" / "two-solos-sum.yaml")
+    assert main(["export-pddl", src, "-o", str(tmp_path / "l")]) == 0
+    assert (tmp_path / "l" / "domain.pddl").read_text() == CLASSICAL_DOMAIN
+    assert main(["export-pddl", src, "-o", str(tmp_path / "g"), "--ground"]) == 0
+    ground = (tmp_path / "g" / "domain.pddl").read_text()
+    assert ground != CLASSICAL_DOMAIN and ":parameters ()" in ground
+    assert main(["export-pddl", src, "-o", str(tmp_path / "n"), "--numeric"]) == 0
+    assert (tmp_path / "n" / "domain.pddl").read_text() == NUMERIC_DOMAIN
+
+
+# ------------------------------------------------------------------ issue 10, item 1
+
+
+@pytest.mark.parametrize(
+    ("mode", "at"),
+    [("pair-only", [0, 0]), ("both", [0, 0]), ("single-only", [0, 0]), ("pair-only", [5, 5]), ("both", [5, 5])],
+)
+def test_pair_docked_at_the_start_is_solved_like_astar(mode: str, at: list[float], tmp_path: Path) -> None:
+    """Tests that a pair docked at the start on two start sites gets astar's optimum from SymK, lifted and ground."""
+    inst = _docked(mode, at)
+    ref = solve(inst, "astar")
+    assert ref.status is Status.OPTIMAL and ref.cost is not None
+    got = solve(inst, "pddl:symk-opt", time_limit=120)
+    assert got.status is Status.OPTIMAL, got.stats
+    assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6)
+    from ._helpers import round_trip
+
+    steps, status = round_trip(inst, tmp_path)  # the ground export, read back by UP
+    assert status.name == "SOLVED_OPTIMALLY"
+    assert math.isclose(validate_steps(inst, steps).cost, ref.cost, rel_tol=1e-6)
+
+
+# ------------------------------------------------------------------ issue 10, item 2
+
+
+@pytest.mark.parametrize(
+    ("planner", "code", "plan", "expected"),
+    [
+        ("symk-opt", 12, False, Status.UNKNOWN),  # UNSOLVABLE_INCOMPLETELY: no proof
+        ("fast-downward", 12, False, Status.UNKNOWN),
+        ("symk-opt", 11, False, Status.INFEASIBLE),  # UNSOLVABLE_PROVEN
+        ("symk-opt", 10, False, Status.INFEASIBLE),
+        ("symk-opt", 23, False, Status.UNKNOWN),  # TIMEOUT
+        ("symk-opt", 22, False, Status.UNKNOWN),  # MEMOUT
+        ("enhsp", 0, False, Status.UNKNOWN),  # ENHSP's "no plan" is no proof
+    ],
+)
+def test_planner_status_maps_to_an_honest_result(
+    planner: str, code: int, plan: bool, expected: Status, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that only a proof of unsolvability gives infeasible; every other planner outcome without a plan is unknown."""
+    monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", f"raise SystemExit({code})"])
+    inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
+    got = solve(inst, f"pddl:{planner}", time_limit=30)
+    assert got.status is expected, got.stats
+    assert got.steps is None
+
+
+def test_incomplete_no_plan_is_exit_4_on_the_command_line(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that UNSOLVABLE_INCOMPLETELY ends the CLI with exit 4 (unknown), not 3 (infeasible)."""
+    monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", "raise SystemExit(12)"])
+    path = str(DOMAINS / "tiny" / "one-solo.yaml")
+    assert main(["solve", path, "--engine", "pddl:symk-opt", "--time-limit", "30"]) == 4
+
+
+# ------------------------------------------------------------------ issue 10, item 7
+
+
+def test_goal_false_after_simplification_is_infeasible(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a goal that simplifies to false is infeasible under pddl:* (as exact says), and export-pddl says why."""
+    data = dict(DOCKED, mode="both", goal="0 < num(G1) < num(G1)")
+    data.pop("pairs")
+    inst = Instance.from_dict(data)
+    assert solve(inst, "exact").status is Status.INFEASIBLE
+    for planner in engine.PLANNERS:
+        assert solve(inst, f"pddl:{planner}", time_limit=30).status is Status.INFEASIBLE
+    path = tmp_path / "false.yaml"
+    import yaml
+
+    path.write_text(yaml.safe_dump(data))
+    assert main(["solve", str(path), "--engine", "pddl:symk-opt"]) == 3
+    for extra in ([], ["--ground"]):
+        assert main(["export-pddl", str(path), "-o", str(tmp_path / "out"), *extra]) == 1
+        assert capsys.readouterr().err.strip().splitlines()[-1].endswith(
+            "PDDL export: the goal is false in every state (it simplifies to false)"
+        )
+
+
+# ------------------------------------------------------------------ issue 10, item 8
+
+
+@pytest.mark.timeout(60)
+def test_huge_horizon_is_refused_with_the_limit(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that horizon 10^11 is refused at once by export-pddl (both exports) and pddl:*, naming the limit."""
+    data = dict(DOCKED, horizon=100_000_000_000)
+    path = tmp_path / "h.yaml"
+    import yaml
+
+    path.write_text(yaml.safe_dump(data))
+    want = (
+        f"PDDL export: step objects (one per step of the horizon) would need 100000000000, above the cap of "
+        f"{MAX_STEPS}; give a smaller horizon (--horizon N)"
+    )
+    for argv in (
+        ["export-pddl", str(path), "-o", str(tmp_path / "a")],
+        ["export-pddl", str(path), "-o", str(tmp_path / "b"), "--ground"],
+        ["solve", str(path), "--engine", "pddl:symk-opt"],
+    ):
+        t = time.perf_counter()
+        assert main(argv) == 1
+        assert time.perf_counter() - t < 10
+        assert capsys.readouterr().err.strip().splitlines()[-1] == f"mocct-smt: {want}"
+    assert not (tmp_path / "a").exists()
+
+
+# ------------------------------------------------------------------ issue 10, item 17
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+@pytest.mark.timeout(60)
+def test_deadline_kills_the_planners_process_group(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that at the time limit the planner and the process it started are killed, and solve returns unknown at once."""
+    pidfile = tmp_path / "child.pid"
+    script = (
+        "import subprocess, sys, time;"
+        f"p = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(120)']);"
+        f"open({str(pidfile)!r}, 'w').write(str(p.pid)); time.sleep(120)"
+    )
+    monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", script])
+    inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
+    t = time.perf_counter()
+    got = solve(inst, "pddl:symk-opt", time_limit=1.5)
+    assert time.perf_counter() - t < 4.0
+    assert got.status is Status.UNKNOWN and got.stats["stopped"] == "time limit"
+    child = int(pidfile.read_text())
+    for _ in range(50):
+        if not _alive(child):
+            break
+        time.sleep(0.1)
+    assert not _alive(child)
+
+
+@pytest.mark.timeout(120)
+def test_fig1_with_a_one_second_limit_ends_within_about_a_second() -> None:
+    """Tests that pddl:symk-opt on fig1 with --time-limit 1 returns within 2.5 s (the export and grounding count)."""
+    inst = load_instance(DOMAINS / "paper" / "fig1.yaml")
+    t = time.perf_counter()
+    got = solve(inst, "pddl:symk-opt", time_limit=1)
+    assert time.perf_counter() - t < 2.5
+    assert got.status is Status.UNKNOWN
+
+
+# ------------------------------------------------------------------ plans back
+
+
+def _planner_plan(inst: Instance, planner: str) -> str:
+    numeric = engine.PLANNERS[planner][0]
+    task = build_lifted(inst, numeric=numeric)
+    status, plan, _ = engine.run_planner_on_texts(planner, task.domain, task.problem, time_limit=120)
+    assert plan.strip(), status
+    return plan
+
+
+@pytest.mark.parametrize("planner", sorted(engine.PLANNERS))
+def test_plan_mapping_accepts_every_planners_plan(planner: str) -> None:
+    """Tests that each planner's plan for the lifted export maps back to a step plan both validators accept."""
+    inst = load_instance(DOMAINS / "tiny" / "two-solos-sum.yaml")
+    numeric = engine.PLANNERS[planner][0]
+    task = build_lifted(inst, numeric=numeric)
+    plan = _planner_plan(inst, planner)
+    steps = read_lifted_plan(task, plan, "sas_plan")
+    checked = validate_steps(inst, steps)
+    assert engine.validate_with_up(task.domain, task.problem, plan)
+    ref = solve(inst, "exact")
+    assert ref.cost is not None and checked.cost >= ref.cost - 1e-6
+    if engine.PLANNERS[planner][1]:
+        assert math.isclose(checked.cost, ref.cost, rel_tol=1e-6)
+
+
+def test_plan_for_another_problem_is_refused_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a lifted plan made for another instance is refused with one line naming the foreign object."""
+    other = load_instance(DOMAINS / "tiny" / "two-goals.yaml")
+    plan = _planner_plan(other, "symk-opt")
+    inst = load_instance(DOMAINS / "tiny" / "two-solos-sum.yaml")
+    with pytest.raises(PlanError, match=r"sas_plan: action \d+: .* is not in the lifted classical PDDL export"):
+        read_lifted_plan(build_lifted(inst), plan, "sas_plan")
+    (tmp_path / "sas_plan").write_text(plan)
+    assert main(["verify", str(DOMAINS / "tiny" / "two-solos-sum.yaml"), str(tmp_path / "sas_plan")]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "is not in the lifted classical PDDL export of this instance" in err[0]
+
+
+def test_verify_reads_a_lifted_plan(tmp_path: Path) -> None:
+    """Tests that verify maps a planner's lifted plan back and accepts it."""
+    path = DOMAINS / "tiny" / "two-solos-sum.yaml"
+    (tmp_path / "sas_plan").write_text(_planner_plan(load_instance(path), "symk-opt"))
+    assert main(["verify", str(path), str(tmp_path / "sas_plan")]) == 0
+
+
+def test_cap_on_skim_sets(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that too many skim sets are refused by the cap, naming it."""
+    from mocct_smt.pddl import lifted
+
+    monkeypatch.setattr(lifted, "MAX_SKIM_SETS", 3)
+    with pytest.raises(GroundingCapError, match="skim sets would need 4, above the cap of 3"):
+        build_lifted(load_instance(DOMAINS / "paper" / "fig1.yaml"))
