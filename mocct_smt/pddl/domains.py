@@ -36,10 +36,10 @@ integer units of the instance's mass grid), ``carried`` the pair's load, the
 capacities ``solocap``/``paircap``. It also tracks, for ``combine: max``,
 each robot's path length in the step (``plen``) and the step's largest
 (``stepmax``), raised by conditional effects when a unit finishes; ``next``
-and ``end`` add the weighted step maximum to the total:
+and ``finish`` add the weighted step maximum to the total:
 ``total-cost`` grows by ``wsum`` × every path length and ``wmax`` × every
 step's maximum, with ``wsum, wmax`` = 1, 0 under ``sum`` and 0, 1 under
-``max`` (static functions in the problem). A plan ends with ``end``.
+``max`` (static functions in the problem). A plan ends with ``finish``.
 """
 
 from __future__ import annotations
@@ -385,7 +385,7 @@ NUMERIC_DOMAIN = f"""\
                  (increase (total-cost) (* (wmax) (stepmax))) (assign (stepmax) 0)))
 
   ; the plan's last action: adds the last step's maximum
-  (:action end
+  (:action finish
     :parameters ()
     :precondition (and (running) (idle))
     :effect (and (not (running))

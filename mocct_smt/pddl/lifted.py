@@ -237,9 +237,9 @@ class _LiftedBuilder:
             self.fact("succ", self.K[k], self.K[k + 1])
         if self.numeric:
             self.fact("running")
-            for s in bundle:
-                self.value("mass", (self.S[s],), unit_at[s])
-                self.value("num", (self.S[s],), count_at[s])
+            for s in range(inst.n_sites):  # robot starts too: every fluent has a value
+                self.value("mass", (self.S[s],), unit_at.get(s, 0))
+                self.value("num", (self.S[s],), count_at.get(s, 0))
             for r in range(n):
                 self.value("carried", (self.R[r],), 0)
                 self.value("plen", (self.R[r],), 0)
@@ -547,10 +547,10 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
 
     arity = {
         "approach": 3, "approach-left": 3, "leave": 4, "approach-docked": 4, "tow": 3, "tow-split": 4,
-        "pair-begin": 5, "dock-begin": 5, "gather": 6, "pair-finish": 6, "next": 2, "end": 0,
+        "pair-begin": 5, "dock-begin": 5, "gather": 6, "pair-finish": 6, "next": 2, "finish": 0,
     }
     for i, (name, args) in enumerate(actions):
-        if name not in arity or (name == "end" and not task.numeric):
+        if name not in arity or (name == "finish" and not task.numeric):
             raise fail(i, "action 'end' is not")
         if len(args) < arity[name]:
             raise fail(i, f"action '{name}' has {len(args)} arguments, fewer than")

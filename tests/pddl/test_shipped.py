@@ -7,7 +7,7 @@ import warnings
 import pytest
 
 from mocct_smt import load_instance
-from mocct_smt.pddl import build_task, pddl_texts
+from mocct_smt.pddl import build_lifted
 
 from ..conftest import DOMAINS
 
@@ -22,10 +22,11 @@ def test_every_tiny_instance_is_shipped() -> None:
 
 @pytest.mark.parametrize("path", TINY, ids=lambda p: p.stem)
 def test_shipped_pddl_is_current(path) -> None:  # type: ignore[no-untyped-def]
-    """Tests that the shipped domain.pddl and problem.pddl are byte-identical to a fresh export (run `make pddl` after changing the exporter)."""
+    """Tests that the shipped domain.pddl and problem.pddl are byte-identical to a fresh lifted export (run `make pddl` after changing the exporter)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # max -> sum, said at export time
-        domain, problem = pddl_texts(build_task(load_instance(path)))
+        task = build_lifted(load_instance(path))
+        domain, problem = task.domain, task.problem
     folder = DOMAINS / "pddl" / "tiny" / path.stem
     assert (folder / "domain.pddl").read_text() == domain
     assert (folder / "problem.pddl").read_text() == problem

@@ -93,7 +93,7 @@ def test_cli_grounding_cap_is_one_clear_line(
     """Tests that passing the ground-action cap is one line naming the cap, exit 1, and nothing is written."""
     monkeypatch.setattr(problem_module, "MAX_ACTIONS", 50)
     out = tmp_path / "out"
-    assert main(["export-pddl", str(FIG1), "-o", str(out)]) == 1
+    assert main(["export-pddl", str(FIG1), "-o", str(out), "--ground"]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert err[-1] == "mocct-smt: PDDL export: ground actions would need 51, above the cap of 50; use fewer objects or robots"
     assert not out.exists()

@@ -164,7 +164,7 @@
                  (increase (total-cost) (* (wmax) (stepmax))) (assign (stepmax) 0)))
 
   ; the plan's last action: adds the last step's maximum
-  (:action end
+  (:action finish
     :parameters ()
     :precondition (and (running) (idle))
     :effect (and (not (running))

@@ -1,136 +1,160 @@
-(define (domain mocct-skim-line-domain)
- (:requirements :strips :typing :negative-preconditions :conditional-effects :action-costs)
- (:types item site robot stepno level)
- (:constants
-   o0-o1 o1-o2 - item
-   l0-0 l1-1 l2-2 l3-heavy - level
-   r0-r1 r1-r2 - robot
-   s0-o1 s1-o2 s2-g1 - site
- )
- (:predicates 
-             (in ?o - item ?s - site)
-             (rat ?r - robot ?s - site)
-             (docked ?r - robot ?q - robot)
-             (solo ?r - robot)
-             (free ?r - robot)
-             (committed ?r - robot ?s - site)
-             (pending ?r - robot ?q - robot)
-             (step ?k - stepno)
-             (acted ?r - robot)
-             (leftalone ?r - robot)
-             (srcused ?s - site)
-             (dstused ?s - site)
-             (lev ?s - site ?l - level)
- )
- (:functions 
-             (total-cost)
- )
- (:action approachpair-0-1-0-0
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s0-o1) (free r1-r2) (rat r1-r2 s0-o1))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s0-o1) (not (free r1-r2)) (committed r1-r2 s0-o1) (increase (total-cost) 0)))
- (:action approachpair-0-1-0-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s0-o1) (free r1-r2) (rat r1-r2 s0-o1))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s1-o2) (not (rat r0-r1 s0-o1)) (rat r0-r1 s1-o2) (not (free r1-r2)) (committed r1-r2 s1-o2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s1-o2) (increase (total-cost) 12000000)))
- (:action approachpair-0-1-0-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s0-o1) (free r1-r2) (rat r1-r2 s0-o1))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s2-g1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s2-g1) (not (free r1-r2)) (committed r1-r2 s2-g1) (not (rat r1-r2 s0-o1)) (rat r1-r2 s2-g1) (increase (total-cost) 40000000)))
- (:action approachpair-0-1-1-0
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s1-o2) (free r1-r2) (rat r1-r2 s1-o2))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s0-o1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s0-o1) (not (free r1-r2)) (committed r1-r2 s0-o1) (not (rat r1-r2 s1-o2)) (rat r1-r2 s0-o1) (increase (total-cost) 12000000)))
- (:action approachpair-0-1-1-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s1-o2) (free r1-r2) (rat r1-r2 s1-o2))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s1-o2) (not (free r1-r2)) (committed r1-r2 s1-o2) (increase (total-cost) 0)))
- (:action approachpair-0-1-1-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s1-o2) (free r1-r2) (rat r1-r2 s1-o2))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s2-g1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s2-g1) (not (free r1-r2)) (committed r1-r2 s2-g1) (not (rat r1-r2 s1-o2)) (rat r1-r2 s2-g1) (increase (total-cost) 41761226)))
- (:action approachpair-0-1-2-0
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s2-g1) (free r1-r2) (rat r1-r2 s2-g1))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s0-o1) (not (rat r0-r1 s2-g1)) (rat r0-r1 s0-o1) (not (free r1-r2)) (committed r1-r2 s0-o1) (not (rat r1-r2 s2-g1)) (rat r1-r2 s0-o1) (increase (total-cost) 40000000)))
- (:action approachpair-0-1-2-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s2-g1) (free r1-r2) (rat r1-r2 s2-g1))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s1-o2) (not (rat r0-r1 s2-g1)) (rat r0-r1 s1-o2) (not (free r1-r2)) (committed r1-r2 s1-o2) (not (rat r1-r2 s2-g1)) (rat r1-r2 s1-o2) (increase (total-cost) 41761226)))
- (:action approachpair-0-1-2-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (free r0-r1) (rat r0-r1 s2-g1) (free r1-r2) (rat r1-r2 s2-g1))
-  :effect (and (not (free r0-r1)) (committed r0-r1 s2-g1) (not (free r1-r2)) (committed r1-r2 s2-g1) (increase (total-cost) 0)))
- (:action pair-0-1-0-0-1-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (lev s0-o1 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s1-o2) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s1-o2) (srcused s0-o1) (dstused s1-o2) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s1-o2)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s1-o2)) (not (lev s0-o1 l1-1)) (lev s0-o1 l0-0) (when (lev s1-o2 l0-0) (not (lev s1-o2 l0-0))) (when (lev s1-o2 l0-0) (lev s1-o2 l1-1)) (when (lev s1-o2 l1-1) (not (lev s1-o2 l1-1))) (when (lev s1-o2 l1-1) (lev s1-o2 l2-2)) (when (lev s1-o2 l2-2) (not (lev s1-o2 l2-2))) (when (lev s1-o2 l2-2) (lev s1-o2 l3-heavy)) (increase (total-cost) 12000000)))
- (:action pair-0-1-0-0-2-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s2-g1)) (lev s0-o1 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s2-g1) (srcused s0-o1) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (not (lev s0-o1 l1-1)) (lev s0-o1 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l1-1)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l2-2)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 40000000)))
- (:action pair-0-1-0-0-1-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (lev s0-o1 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s1-o2) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s1-o2) (srcused s0-o1) (dstused s1-o2) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s1-o2)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s1-o2)) (not (lev s0-o1 l2-2)) (lev s0-o1 l0-0) (when (lev s1-o2 l0-0) (not (lev s1-o2 l0-0))) (when (lev s1-o2 l0-0) (lev s1-o2 l2-2)) (when (lev s1-o2 l1-1) (not (lev s1-o2 l1-1))) (when (lev s1-o2 l1-1) (lev s1-o2 l3-heavy)) (when (lev s1-o2 l2-2) (not (lev s1-o2 l2-2))) (when (lev s1-o2 l2-2) (lev s1-o2 l3-heavy)) (increase (total-cost) 12000000)))
- (:action pair-0-1-0-0-2-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s2-g1)) (lev s0-o1 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s2-g1) (srcused s0-o1) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (not (lev s0-o1 l2-2)) (lev s0-o1 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l2-2)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 40000000)))
- (:action pair-0-1-0-0_1-2-1_1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s0-o1 l1-1) (lev s1-o2 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s2-g1) (srcused s0-o1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s0-o1 l1-1)) (lev s0-o1 l0-0) (not (lev s1-o2 l1-1)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l2-2)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 64000000)))
- (:action pair-0-1-0-0_1-2-1_2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s0-o1 l1-1) (lev s1-o2 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s2-g1) (srcused s0-o1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s0-o1 l1-1)) (lev s0-o1 l0-0) (not (lev s1-o2 l2-2)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 64000000)))
- (:action pair-0-1-0-0_1-2-2_1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s0-o1) (committed r1-r2 s0-o1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s0-o1 l2-2) (lev s1-o2 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s0-o1)) (free r0-r1) (not (rat r0-r1 s0-o1)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s0-o1)) (free r1-r2) (not (rat r1-r2 s0-o1)) (rat r1-r2 s2-g1) (srcused s0-o1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s0-o1 l2-2)) (lev s0-o1 l0-0) (not (lev s1-o2 l1-1)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 64000000)))
- (:action pair-0-1-1-1-0-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s0-o1)) (lev s1-o2 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s0-o1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s0-o1) (srcused s1-o2) (dstused s0-o1) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s0-o1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s0-o1)) (not (lev s1-o2 l1-1)) (lev s1-o2 l0-0) (when (lev s0-o1 l0-0) (not (lev s0-o1 l0-0))) (when (lev s0-o1 l0-0) (lev s0-o1 l1-1)) (when (lev s0-o1 l1-1) (not (lev s0-o1 l1-1))) (when (lev s0-o1 l1-1) (lev s0-o1 l2-2)) (when (lev s0-o1 l2-2) (not (lev s0-o1 l2-2))) (when (lev s0-o1 l2-2) (lev s0-o1 l3-heavy)) (increase (total-cost) 12000000)))
- (:action pair-0-1-1-1-2-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s1-o2 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s2-g1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s1-o2 l1-1)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l1-1)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l2-2)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 41761226)))
- (:action pair-0-1-1-1-0-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s0-o1)) (lev s1-o2 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s0-o1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s0-o1) (srcused s1-o2) (dstused s0-o1) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s0-o1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s0-o1)) (not (lev s1-o2 l2-2)) (lev s1-o2 l0-0) (when (lev s0-o1 l0-0) (not (lev s0-o1 l0-0))) (when (lev s0-o1 l0-0) (lev s0-o1 l2-2)) (when (lev s0-o1 l1-1) (not (lev s0-o1 l1-1))) (when (lev s0-o1 l1-1) (lev s0-o1 l3-heavy)) (when (lev s0-o1 l2-2) (not (lev s0-o1 l2-2))) (when (lev s0-o1 l2-2) (lev s0-o1 l3-heavy)) (increase (total-cost) 12000000)))
- (:action pair-0-1-1-1-2-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s1-o2 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s2-g1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s1-o2 l2-2)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l2-2)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 41761226)))
- (:action pair-0-1-1-0_1-2-1_1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s0-o1 l1-1) (lev s1-o2 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s2-g1) (srcused s0-o1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s0-o1 l1-1)) (lev s0-o1 l0-0) (not (lev s1-o2 l1-1)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l2-2)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 65761226)))
- (:action pair-0-1-1-0_1-2-1_2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s0-o1 l1-1) (lev s1-o2 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s2-g1) (srcused s0-o1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s0-o1 l1-1)) (lev s0-o1 l0-0) (not (lev s1-o2 l2-2)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 65761226)))
- (:action pair-0-1-1-0_1-2-2_1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s1-o2) (committed r1-r2 s1-o2) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s0-o1)) (not (dstused s0-o1)) (not (srcused s1-o2)) (not (dstused s1-o2)) (not (srcused s2-g1)) (lev s0-o1 l2-2) (lev s1-o2 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s1-o2)) (free r0-r1) (not (rat r0-r1 s1-o2)) (rat r0-r1 s2-g1) (acted r1-r2) (not (committed r1-r2 s1-o2)) (free r1-r2) (not (rat r1-r2 s1-o2)) (rat r1-r2 s2-g1) (srcused s0-o1) (srcused s1-o2) (dstused s2-g1) (when (in o0-o1 s0-o1) (not (in o0-o1 s0-o1))) (when (in o0-o1 s0-o1) (in o0-o1 s2-g1)) (when (in o1-o2 s0-o1) (not (in o1-o2 s0-o1))) (when (in o1-o2 s0-o1) (in o1-o2 s2-g1)) (when (in o0-o1 s1-o2) (not (in o0-o1 s1-o2))) (when (in o0-o1 s1-o2) (in o0-o1 s2-g1)) (when (in o1-o2 s1-o2) (not (in o1-o2 s1-o2))) (when (in o1-o2 s1-o2) (in o1-o2 s2-g1)) (not (lev s0-o1 l2-2)) (lev s0-o1 l0-0) (not (lev s1-o2 l1-1)) (lev s1-o2 l0-0) (when (lev s2-g1 l0-0) (not (lev s2-g1 l0-0))) (when (lev s2-g1 l0-0) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l1-1) (not (lev s2-g1 l1-1))) (when (lev s2-g1 l1-1) (lev s2-g1 l3-heavy)) (when (lev s2-g1 l2-2) (not (lev s2-g1 l2-2))) (when (lev s2-g1 l2-2) (lev s2-g1 l3-heavy)) (increase (total-cost) 65761226)))
- (:action pair-0-1-2-2-0-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s2-g1) (committed r1-r2 s2-g1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s2-g1)) (not (dstused s2-g1)) (not (srcused s0-o1)) (lev s2-g1 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s2-g1)) (free r0-r1) (not (rat r0-r1 s2-g1)) (rat r0-r1 s0-o1) (acted r1-r2) (not (committed r1-r2 s2-g1)) (free r1-r2) (not (rat r1-r2 s2-g1)) (rat r1-r2 s0-o1) (srcused s2-g1) (dstused s0-o1) (when (in o0-o1 s2-g1) (not (in o0-o1 s2-g1))) (when (in o0-o1 s2-g1) (in o0-o1 s0-o1)) (when (in o1-o2 s2-g1) (not (in o1-o2 s2-g1))) (when (in o1-o2 s2-g1) (in o1-o2 s0-o1)) (not (lev s2-g1 l1-1)) (lev s2-g1 l0-0) (when (lev s0-o1 l0-0) (not (lev s0-o1 l0-0))) (when (lev s0-o1 l0-0) (lev s0-o1 l1-1)) (when (lev s0-o1 l1-1) (not (lev s0-o1 l1-1))) (when (lev s0-o1 l1-1) (lev s0-o1 l2-2)) (when (lev s0-o1 l2-2) (not (lev s0-o1 l2-2))) (when (lev s0-o1 l2-2) (lev s0-o1 l3-heavy)) (increase (total-cost) 40000000)))
- (:action pair-0-1-2-2-1-1
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s2-g1) (committed r1-r2 s2-g1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s2-g1)) (not (dstused s2-g1)) (not (srcused s1-o2)) (lev s2-g1 l1-1))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s2-g1)) (free r0-r1) (not (rat r0-r1 s2-g1)) (rat r0-r1 s1-o2) (acted r1-r2) (not (committed r1-r2 s2-g1)) (free r1-r2) (not (rat r1-r2 s2-g1)) (rat r1-r2 s1-o2) (srcused s2-g1) (dstused s1-o2) (when (in o0-o1 s2-g1) (not (in o0-o1 s2-g1))) (when (in o0-o1 s2-g1) (in o0-o1 s1-o2)) (when (in o1-o2 s2-g1) (not (in o1-o2 s2-g1))) (when (in o1-o2 s2-g1) (in o1-o2 s1-o2)) (not (lev s2-g1 l1-1)) (lev s2-g1 l0-0) (when (lev s1-o2 l0-0) (not (lev s1-o2 l0-0))) (when (lev s1-o2 l0-0) (lev s1-o2 l1-1)) (when (lev s1-o2 l1-1) (not (lev s1-o2 l1-1))) (when (lev s1-o2 l1-1) (lev s1-o2 l2-2)) (when (lev s1-o2 l2-2) (not (lev s1-o2 l2-2))) (when (lev s1-o2 l2-2) (lev s1-o2 l3-heavy)) (increase (total-cost) 41761226)))
- (:action pair-0-1-2-2-0-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s2-g1) (committed r1-r2 s2-g1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s2-g1)) (not (dstused s2-g1)) (not (srcused s0-o1)) (lev s2-g1 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s2-g1)) (free r0-r1) (not (rat r0-r1 s2-g1)) (rat r0-r1 s0-o1) (acted r1-r2) (not (committed r1-r2 s2-g1)) (free r1-r2) (not (rat r1-r2 s2-g1)) (rat r1-r2 s0-o1) (srcused s2-g1) (dstused s0-o1) (when (in o0-o1 s2-g1) (not (in o0-o1 s2-g1))) (when (in o0-o1 s2-g1) (in o0-o1 s0-o1)) (when (in o1-o2 s2-g1) (not (in o1-o2 s2-g1))) (when (in o1-o2 s2-g1) (in o1-o2 s0-o1)) (not (lev s2-g1 l2-2)) (lev s2-g1 l0-0) (when (lev s0-o1 l0-0) (not (lev s0-o1 l0-0))) (when (lev s0-o1 l0-0) (lev s0-o1 l2-2)) (when (lev s0-o1 l1-1) (not (lev s0-o1 l1-1))) (when (lev s0-o1 l1-1) (lev s0-o1 l3-heavy)) (when (lev s0-o1 l2-2) (not (lev s0-o1 l2-2))) (when (lev s0-o1 l2-2) (lev s0-o1 l3-heavy)) (increase (total-cost) 40000000)))
- (:action pair-0-1-2-2-1-2
-  :parameters ()
-  :precondition (and (docked r0-r1 r1-r2) (committed r0-r1 s2-g1) (committed r1-r2 s2-g1) (not (acted r0-r1)) (not (acted r1-r2)) (not (srcused s2-g1)) (not (dstused s2-g1)) (not (srcused s1-o2)) (lev s2-g1 l2-2))
-  :effect (and (acted r0-r1) (not (committed r0-r1 s2-g1)) (free r0-r1) (not (rat r0-r1 s2-g1)) (rat r0-r1 s1-o2) (acted r1-r2) (not (committed r1-r2 s2-g1)) (free r1-r2) (not (rat r1-r2 s2-g1)) (rat r1-r2 s1-o2) (srcused s2-g1) (dstused s1-o2) (when (in o0-o1 s2-g1) (not (in o0-o1 s2-g1))) (when (in o0-o1 s2-g1) (in o0-o1 s1-o2)) (when (in o1-o2 s2-g1) (not (in o1-o2 s2-g1))) (when (in o1-o2 s2-g1) (in o1-o2 s1-o2)) (not (lev s2-g1 l2-2)) (lev s2-g1 l0-0) (when (lev s1-o2 l0-0) (not (lev s1-o2 l0-0))) (when (lev s1-o2 l0-0) (lev s1-o2 l2-2)) (when (lev s1-o2 l1-1) (not (lev s1-o2 l1-1))) (when (lev s1-o2 l1-1) (lev s1-o2 l3-heavy)) (when (lev s1-o2 l2-2) (not (lev s1-o2 l2-2))) (when (lev s1-o2 l2-2) (lev s1-o2 l3-heavy)) (increase (total-cost) 41761226)))
+; MOCCT (multi-object collection via cooperative towing), lifted, classical.
+; The same file for every instance; the instance is in the problem's :init.
+(define (domain mocct)
+  (:requirements :typing :negative-preconditions :equality :conditional-effects :action-costs)
+  (:types robot site item level stepno skimset - object)
+  (:predicates
+    (in ?o - item ?s - site)
+    (rat ?r - robot ?s - site)
+    (docked ?r - robot ?q - robot)
+    (solo ?r - robot)
+    (free ?r - robot)
+    (committed ?r - robot ?a - site)
+    (pending ?r - robot ?q - robot)
+    (waiting ?q - robot)
+    (acted ?r - robot)
+    (leftalone ?r - robot)
+    (srcused ?s - site)
+    (dstused ?s - site)
+    (lev ?s - site ?l - level)
+    (carry ?r - robot ?l - level)
+    (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
+    (idle)
+    (step ?k - stepno)
+    (succ ?k - stepno ?k2 - stepno)
+    (road ?p - site ?a - site)
+    (link ?a - site ?d - site)
+    (zero ?l - level)
+    (nonzero ?l - level)
+    (plus ?a - level ?b - level ?c - level)
+    (solofits ?r - robot ?l - level)
+    (pairfits ?l - level)
+    (maysolo ?r - robot)
+    (pairunit ?r - robot ?q - robot)
+    (maydock ?r - robot ?q - robot)
+    (canskim ?r - robot ?q - robot ?m - skimset)
+    (anchor ?m - skimset ?a - site)
+    (nextmember ?m - skimset ?s - site ?t - site)
+    (lastmember ?m - skimset ?s - site))
+  (:functions
+    (total-cost) - number
+    (dist ?p - site ?a - site) - number
+    (splitdist ?p - site ?a - site) - number
+    (solocost ?a - site ?d - site) - number
+    (paircost ?m - skimset ?d - site) - number
+    (dockcost) - number)
+
+  ; a solo robot drives to the anchor a (commits to a unit there)
+  (:action approach
+    :parameters (?r - robot ?p - site ?a - site)
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r)))
+    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
+                 (increase (total-cost) (dist ?p ?a))))
+
+  ; a robot whose partner left it in this step (it splits too: split overhead)
+  (:action approach-left
+    :parameters (?r - robot ?p - site ?a - site)
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r))
+    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
+                 (increase (total-cost) (splitdist ?p ?a))))
+
+  ; r leaves its partner q for a solo unit; q waits until r's unit is done
+  (:action leave
+    :parameters (?r - robot ?q - robot ?p - site ?a - site)
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
+    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
+                 (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
+                 (increase (total-cost) (splitdist ?p ?a))))
+
+  ; one robot of a docked pair drives to the pair unit's anchor
+  (:action approach-docked
+    :parameters (?r - robot ?q - robot ?p - site ?a - site)
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a))
+    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
+                 (increase (total-cost) (dist ?p ?a))))
+
+  ; a solo robot tows the bundle at a to d
+  (:action tow
+    :parameters (?r - robot ?a - site ?d - site ?la - level ?ld - level ?ln - level ?lz - level)
+    :precondition (and (not (= ?a ?d)) (solo ?r) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
+                       (lev ?a ?la) (nonzero ?la) (solofits ?r ?la) (zero ?lz)
+                       (lev ?d ?ld) (plus ?la ?ld ?ln)
+                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
+    :effect (and (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
+                 (srcused ?a) (dstused ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
+                 (forall (?o - item) (when (in ?o ?a) (and (not (in ?o ?a)) (in ?o ?d))))
+                 (increase (total-cost) (solocost ?a ?d))))
+
+  ; the same for a robot that left its partner q in this step (q becomes solo)
+  (:action tow-split
+    :parameters (?r - robot ?q - robot ?a - site ?d - site ?la - level ?ld - level ?ln - level ?lz - level)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (pending ?r ?q) (waiting ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
+                       (lev ?a ?la) (nonzero ?la) (solofits ?r ?la) (zero ?lz)
+                       (lev ?d ?ld) (plus ?la ?ld ?ln)
+                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
+    :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
+                 (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
+                 (srcused ?a) (dstused ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
+                 (forall (?o - item) (when (in ?o ?a) (and (not (in ?o ?a)) (in ?o ?d))))
+                 (increase (total-cost) (solocost ?a ?d))))
+
+  ; a docked pair starts skimming the skim set m (anchor a) towards d
+  (:action pair-begin
+    :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site ?la - level ?lz - level)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (idle) (docked ?r ?q) (pairunit ?r ?q) (canskim ?r ?q ?m) (anchor ?m ?a)
+                       (committed ?r ?a) (committed ?q ?a) (not (acted ?r)) (not (acted ?q))
+                       (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
+                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
+    :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (forall (?o - item) (when (in ?o ?a) (and (not (in ?o ?a)) (in ?o ?d))))))
+
+  ; two solo robots dock and start skimming (not if a partner left them this step)
+  (:action dock-begin
+    :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site ?la - level ?lz - level)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (idle) (solo ?r) (solo ?q) (maydock ?r ?q) (canskim ?r ?q ?m) (anchor ?m ?a)
+                       (not (leftalone ?r)) (not (leftalone ?q))
+                       (committed ?r ?a) (committed ?q ?a) (not (acted ?r)) (not (acted ?q))
+                       (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
+                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
+    :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
+                 (not (solo ?r)) (not (solo ?q)) (docked ?r ?q) (docked ?q ?r)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (forall (?o - item) (when (in ?o ?a) (and (not (in ?o ?a)) (in ?o ?d))))
+                 (increase (total-cost) (dockcost))))
+
+  ; the skimming pair gathers the next member t of its skim set
+  (:action gather
+    :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?t - site ?d - site
+                 ?lc - level ?lt - level ?ln - level ?lz - level)
+    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) (gathering ?r ?q ?m ?s ?d) (nextmember ?m ?s ?t) (carry ?r ?lc)
+                       (lev ?t ?lt) (nonzero ?lt) (plus ?lc ?lt ?ln) (pairfits ?ln) (zero ?lz)
+                       (not (srcused ?t)) (not (dstused ?t)))
+    :effect (and (not (gathering ?r ?q ?m ?s ?d)) (gathering ?r ?q ?m ?t ?d)
+                 (not (carry ?r ?lc)) (carry ?r ?ln) (srcused ?t)
+                 (not (lev ?t ?lt)) (lev ?t ?lz)
+                 (forall (?o - item) (when (in ?o ?t) (and (not (in ?o ?t)) (in ?o ?d))))))
+
+  ; the pair has gathered its last member: it arrives at d with the bundle
+  (:action pair-finish
+    :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
+                 ?lc - level ?ld - level ?ln - level)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
+                       (committed ?r ?a) (committed ?q ?a)
+                       (carry ?r ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
+    :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d)) (not (carry ?r ?lc))
+                 (not (lev ?d ?ld)) (lev ?d ?ln)
+                 (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
+                 (free ?r) (free ?q)
+                 (increase (total-cost) (paircost ?m ?d))))
+
+  ; close step k, open step k2 (at most the horizon's steps)
+  (:action next
+    :parameters (?k - stepno ?k2 - stepno)
+    :precondition (and (not (= ?k ?k2)) (idle) (step ?k) (succ ?k ?k2))
+    :effect (and (not (step ?k)) (step ?k2)
+                 (forall (?r - robot) (and (not (acted ?r)) (not (leftalone ?r))))
+                 (forall (?s - site) (and (not (srcused ?s)) (not (dstused ?s))))))
 )
