@@ -204,8 +204,8 @@ def run_planner_on_texts(
 
 def validate_with_up(domain: str, problem: str, plan: str) -> bool:
     """Whether unified-planning's plan validator accepts ``plan`` for the files' texts."""
-    from unified_planning.environment import get_environment
     from unified_planning.engines import ValidationResultStatus
+    from unified_planning.environment import get_environment
     from unified_planning.io import PDDLReader
 
     env = get_environment()

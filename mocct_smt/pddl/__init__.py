@@ -11,8 +11,8 @@
 """
 
 from .errors import GoalFalseError, GroundingCapError, PddlExportError
-from .names import NameMap
 from .lifted import LiftedTask, build_lifted
+from .names import NameMap
 from .plans import (
     group_steps,
     looks_like_pddl_plan,

@@ -51,12 +51,13 @@ def mass_grid(inst: Instance) -> tuple[int, tuple[int, ...], tuple[int, ...], in
     tuple
         ``(scale, object mass units, solo capacity units per robot, pair capacity units)``.
     """
-    if hasattr(inst, "mass_units"):
+    exact: Any = inst  # the exact grid of branch model, when present
+    if hasattr(exact, "mass_units"):
         return (
-            int(inst.mass_scale),  # type: ignore[attr-defined]
-            tuple(int(u) for u in inst.mass_units),  # type: ignore[attr-defined]
-            tuple(int(u) for u in inst.solo_capacity_units),  # type: ignore[attr-defined]
-            int(inst.pair_capacity_units),  # type: ignore[attr-defined]
+            int(exact.mass_scale),
+            tuple(int(u) for u in exact.mass_units),
+            tuple(int(u) for u in exact.solo_capacity_units),
+            int(exact.pair_capacity_units),
         )
 
     def dec(x: float) -> Fraction:
@@ -325,7 +326,7 @@ class _LiftedBuilder:
     def _pair_units(self) -> list[tuple[int, int]]:
         """Robot pairs ``r < q`` that can ever act as a pair unit."""
         inst = self.inst
-        out = []
+        out: list[tuple[int, int]] = []
         if not inst.mode.allows_pairs:
             return out
         for r in range(inst.n_robots):
@@ -555,13 +556,16 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
         if len(args) < arity[name]:
             raise fail(i, f"action '{name}' has {len(args)} arguments, fewer than")
         kinds = []
-        for a in args:
+        for arg in args:
             try:
-                kinds.append(names.element(a))
+                kinds.append(names.element(arg))
             except KeyError:
-                raise fail(i, f"object '{a}' is not") from None
+                raise fail(i, f"object '{arg}' is not") from None
 
-        def idx(k: int, kind: str) -> int:
+        def idx(
+            k: int, kind: str, kinds: list[tuple[str, int]] = kinds, i: int = i, name: str = name,
+            args: list[str] = args,
+        ) -> int:
             got_kind, index = kinds[k]
             if got_kind != kind:
                 raise fail(i, f"argument {k + 1} of '{name}' ({args[k]}) is a {got_kind}, not a {kind},")

@@ -23,7 +23,9 @@ def cross_check_instance(i: int) -> Instance:
     Modes cycle (3 objects, or 2 in mode both, whose docking pairs ground the
     most actions); odd seeds have an F2-form goal (a count of pink objects and a
     site count), even ones F1; every fourth has hook/dock/split overheads,
-    every fifth starts docked, every sixth has a binding horizon of 1 or 2.
+    every fifth starts docked (robots at coordinates, on two start sites),
+    every sixth has a binding horizon of 1 or 2, every seventh has
+    heterogeneous robots (tail lengths, solo capacities).
     """
     mode = MODES[i % 3]
     n = 2 if mode == "both" else 3
@@ -38,8 +40,13 @@ def cross_check_instance(i: int) -> Instance:
         data["costs"] = {"hook": 5, "dock": 7, "split": 3}
     if i % 5 == 2 and mode == "both":
         data["pairs"] = [["r1", "r2"]]
+    if i % 5 == 2 and mode == "pair-only":
+        data["robots"] = [{"id": "r1", "at": [20.0, 30.0]}, {"id": "r2", "at": [20.0, 30.0]}]
     if i % 6 == 3:
         data["horizon"] = 1 + i % 2
+    if i % 7 == 4:
+        data["robots"][0]["tail_length"] = 60
+        data["robots"][1]["solo_capacity"] = 2
     return Instance.from_dict(data, source=f"<cross-check {i}>")
 
 
@@ -47,6 +54,43 @@ def _reference_engines() -> list[str]:
     return [e for e in ("exact", "astar", "smt") if e in ENGINES]
 
 
+def _ground_symk_cost(inst: Instance) -> float | None:
+    """SymK on the ground export (``--ground``), its plan mapped back and validated; None when no plan."""
+    import warnings
+
+    from mocct_smt.engines.pddl import run_planner_on_texts
+    from mocct_smt.pddl import build_task, pddl_texts, read_pddl_plan
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        task = build_task(inst)
+    status, plan, _ = run_planner_on_texts("symk-opt", *pddl_texts(task), time_limit=120)
+    if not plan.strip():
+        assert status in ("UNSOLVABLE_PROVEN", "UNSOLVABLE_INCOMPLETELY"), status
+        return None
+    assert status == "SOLVED_OPTIMALLY"
+    return validate_steps(inst, read_pddl_plan(task, plan)).cost
+
+
+@pytest.mark.parametrize("i", range(30))
+def test_lifted_symk_equals_ground_symk_equals_astar_under_sum(i: int) -> None:
+    """Tests that SymK on the lifted export, SymK on the ground export and astar prove the same optimum on a seeded small sum instance."""
+    inst = cross_check_instance(i)
+    got = solve(inst, "pddl:symk-opt", time_limit=120)
+    ground_cost = _ground_symk_cost(inst)
+    ref = solve(inst, "astar", time_limit=120)
+    assert got.status is ref.status, got.stats
+    if ref.cost is None:
+        assert got.cost is None and ground_cost is None
+    else:
+        assert got.cost is not None and ground_cost is not None
+        assert math.isclose(got.cost, ref.cost, rel_tol=1e-6)
+        assert math.isclose(ground_cost, ref.cost, rel_tol=1e-6)
+    if got.steps is not None:
+        assert math.isclose(validate_steps(inst, got.steps).cost, got.cost or 0.0, rel_tol=1e-9, abs_tol=1e-9)
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("i", range(30))
 def test_symk_reaches_the_exact_optimum_under_sum(i: int) -> None:
     """Tests that pddl:symk-opt proves the same optimum as exact, astar and smt on a seeded small sum instance, with a valid plan."""
@@ -81,6 +125,16 @@ def test_enhsp_on_the_numeric_variant_solves_the_shipped_scenarios(path: str) ->
     assert got.steps is not None and got.cost is not None
     assert math.isclose(validate_steps(inst, got.steps).cost, got.cost, rel_tol=1e-9)
     assert got.stats["planner_status"] == "SOLVED_SATISFICING"
+
+
+def test_enhsp_optimises_combine_max_on_the_numeric_export() -> None:
+    """Tests that ENHSP's plan for a max instance is valid and its cost is the step-model max cost (feasible: ENHSP proves nothing)."""
+    inst = load_instance(DOMAINS / "tiny" / "two-solos-max.yaml")
+    got = solve(inst, "pddl:enhsp", time_limit=120)
+    assert got.status is Status.FEASIBLE and got.steps is not None and got.cost is not None
+    ref = solve(inst, "astar")
+    assert ref.cost is not None and got.cost >= ref.cost - 1e-6
+    assert "warning" not in got.stats  # the numeric variant tracks max
 
 
 def test_max_instances_get_feasible_not_optimal() -> None:
@@ -121,13 +175,13 @@ def test_unsatisfiable_goal_is_infeasible() -> None:
 
 
 def test_planner_proven_unsolvable_is_infeasible() -> None:
-    """Tests that SymK's proof of unsolvability (mass above every capacity) maps to infeasible."""
+    """Tests that SymK's proof of unsolvability (mass above every capacity: the translator proves it) maps to infeasible."""
     data = generate_instance(1, 2, seed=2, combine="sum")
     data["objects"][0]["mass"] = 9
     inst = Instance.from_dict(data)
     got = solve(inst, "pddl:symk-opt", time_limit=60)
     assert got.status is Status.INFEASIBLE
-    assert got.stats["planner_status"] in ("UNSOLVABLE_PROVEN", "UNSOLVABLE_INCOMPLETELY")
+    assert got.stats["planner_status"] == "UNSOLVABLE_PROVEN"
 
 
 def test_registry_names_the_planners() -> None:
