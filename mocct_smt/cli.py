@@ -229,7 +229,7 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     from .pddl import read_plan_for_instance
 
     # a lifted plan (actions with arguments) or a ground one (--ground export)
-    steps = read_plan_for_instance(inst, text, path, numeric)
+    steps = read_plan_for_instance(inst, text, path, numeric=numeric)
     return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
 
 
@@ -388,7 +388,8 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
             check_output(out / name, [args.instance])
     inst = _load(args)
     domain, problem = export_pddl(
-        inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
+        inst, args.output, numeric=args.numeric, ground=args.ground,
+        warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr),
     )
     print(f"wrote {domain} and {problem}", file=sys.stderr)
     return EXIT_OK
@@ -563,6 +564,10 @@ def build_parser() -> argparse.ArgumentParser:
     xp.add_argument("instance")
     xp.add_argument("-o", "--output", type=_output_path, metavar="DIR", required=True, help="directory for the two files")
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
+    xp.add_argument(
+        "--ground", action="store_true",
+        help="the ground export (one domain per instance) instead of the lifted one (domains/pddl/mocct/)",
+    )
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
 
