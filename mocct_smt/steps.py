@@ -526,8 +526,11 @@ class StepDecomposition:
                     src |= 1 << x
                     moved.extend(objs_at[x])
                 cost = max(opt.lengths) if combine_max else sum(opt.lengths)
-                out.append(UnitRow(opt.op, cost, src, 1 << opt.op.dest, tuple(moved), (*kind, i)))
-            return out
+                out.append(UnitRow(opt.op, cost, src, 1 << opt.op.dest, tuple(moved), kind))
+            # cheapest first, so that children() stops at its cost limit; the
+            # label is the rank (twins have the same list in the same order)
+            out.sort(key=lambda row: row.cost)
+            return [row._replace(label=(*kind, i)) for i, row in enumerate(out)]
 
         options = unit_options(inst, state)
         self.solo: list[list[UnitRow]] = [rows(options.get((r,), []), (1,)) for r in range(n)]
@@ -576,7 +579,7 @@ class StepDecomposition:
             State(tuple(obj), tuple(pos), tuple(partner)),
         )
 
-    def children(self, p: PartialStep) -> Iterator[PartialStep]:
+    def children(self, p: PartialStep, max_unit_cost: float = float("inf")) -> Iterator[PartialStep]:
         """The partial steps one decision after ``p``.
 
         The next undecided robot takes a solo operation or joins a pair; runs
@@ -584,6 +587,8 @@ class StepDecomposition:
         neither the state nor the cost). A child may have every robot decided
         (test with :meth:`complete`); the partial step where every remaining
         robot idles is yielded too when ``p`` already has an operation.
+        Units whose own cost is ``max_unit_cost`` or more are left out (a
+        search passes the cost beyond which no child can beat its cutoff).
         """
         n = self.n
         full = (1 << n) - 1
@@ -600,6 +605,8 @@ class StepDecomposition:
             last = p.labels[g] if g >= 0 else IDLE_LABEL
             mine = decided | (1 << r)
             for row in self.solo[r]:
+                if row.cost >= max_unit_cost:
+                    break
                 if row.dst & src or row.src & blocked:
                     continue
                 if g >= 0 and row.label < last:
@@ -618,6 +625,8 @@ class StepDecomposition:
                     picked.add(gq)
                 both = mine | (1 << q)
                 for row in prow:
+                    if row.cost >= max_unit_cost:
+                        break
                     if row.dst & src or row.src & blocked:
                         continue
                     if g >= 0 and row.label < last:

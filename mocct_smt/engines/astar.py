@@ -123,6 +123,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from ..goals import Node, Op, ground
 from ..model import Combine, Instance, Mode
@@ -314,6 +315,9 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     # heaviest bundle a solo robot can tow (none in pair-only mode)
     max_solo = max(r.solo_capacity for r in inst.robots) if inst.mode.allows_solo else -INF
 
+    counts = count_bound(inst)
+    h_count = counts.h if counts is not None else None
+
     def h(s: State) -> float:
         if req.impossible:
             return INF
@@ -358,6 +362,10 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         if step == INF:
             return INF  # nothing can move and the goal is false
         v = max(k * max(best, step), pair_best)
+        if h_count is not None:
+            w = h_count(s)
+            if w > v:
+                v = w
         if walk is not None:
             w = walk(s)
             if w > v:
@@ -365,6 +373,188 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         return v
 
     return h
+
+
+class CountBound:
+    """The goal-count bound ``h_count`` of the module docstring, and its last-step form.
+
+    Built by :func:`count_bound`. The goal is read as a function of the
+    *count matrix* ``v[k, x]``: how many objects of class ``k`` stand at each
+    site ``x`` the goal names (objects of one class, same tags and mass and
+    never named by the goal, are interchangeable for it; sites it never names
+    are interchangeable too). ``V``, the matrices where the goal holds, is
+    enumerated once. For a state and a matrix ``v``: at a named site ``x``, at
+    least ``d = v[k, x] - cur[k, x]`` objects of class ``k`` must arrive and at
+    least ``e = cur[k, x] - v[k, x]`` must leave. An object ``o`` at ``y``
+    arriving at ``x`` costs every plan at least
+    ``c_o(x) = min_ρ dist(pos(ρ), y) + dist(y, x)`` (the argument of ``h_o``);
+    one leaving ``y`` at least ``min_ρ dist(pos(ρ), y) + leave(y)`` (that of
+    ``h_step``). So the plan costs at least the ``d``-th smallest ``c_o(x)``
+    over class-``k`` objects not at ``x``, and the ``e``-th smallest leave cost
+    over those at ``x`` (``inf`` when too few exist); ``cost(s, v)`` is the
+    largest of these over ``(k, x)``, and ``h_count(s) = min_{v ∈ V} cost(s, v)``.
+    """
+
+    def __init__(
+        self,
+        inst: Instance,
+        classes: list[int],
+        named: list[int],
+        matrices: list[tuple[int, ...]],
+    ) -> None:
+        self.inst = inst
+        self.cls = tuple(classes)
+        self.n_classes = max(classes) + 1
+        self.named = tuple(named)
+        self.V = matrices
+        d = inst.dist
+        bundle_sites = inst.bundle_sites
+        self.leave = tuple(min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(inst.n_sites))
+        self.d = d
+        # per site y: its column offset and distance to each named site
+        self.to_named = tuple(tuple(d[y][x] for x in named) for y in range(inst.n_sites))
+        self.named_col = tuple(named.index(y) if y in named else -1 for y in range(inst.n_sites))
+
+    def _cost(self, s: State, robots: list[int], blocked: int) -> float:
+        """``min_v cost(s, v)``, the approaching robots being ``robots``; objects at ``blocked`` sites cannot move."""
+        d = self.d
+        pos = [s.robot_pos[r] for r in robots]
+        nn = len(self.named)
+        ncol = self.n_classes * nn
+        arrive: list[list[float]] = [[] for _ in range(ncol)]
+        leave_c: list[list[float]] = [[] for _ in range(ncol)]
+        cur = [0] * ncol
+        approach: dict[int, float] = {}
+        cls = self.cls
+        to_named = self.to_named
+        named_col = self.named_col
+        leave = self.leave
+        for o, y in enumerate(s.obj_site):
+            a = approach.get(y)
+            if a is None:
+                a = INF if (blocked >> y & 1 or not pos) else min([d[p][y] for p in pos])
+                approach[y] = a
+            base = cls[o] * nn
+            here = named_col[y]
+            for j, dist_x in enumerate(to_named[y]):
+                if j == here:
+                    cur[base + j] += 1
+                    leave_c[base + j].append(a + leave[y])
+                else:
+                    arrive[base + j].append(a + dist_x)
+        for lst in arrive:
+            lst.sort()
+        for lst in leave_c:
+            lst.sort()
+        best = INF
+        for v in self.V:
+            worst = 0.0
+            for c in range(ncol):
+                diff = v[c] - cur[c]
+                if diff > 0:
+                    lst = arrive[c]
+                    val = lst[diff - 1] if diff <= len(lst) else INF
+                elif diff < 0:
+                    lst = leave_c[c]
+                    val = lst[-diff - 1] if -diff <= len(lst) else INF
+                else:
+                    continue
+                if val > worst:
+                    worst = val
+                    if worst >= best:
+                        break
+            if worst < best:
+                best = worst
+                if best == 0.0:
+                    break
+        return best
+
+    def h(self, s: State) -> float:
+        """``h_count(s)`` (every robot may approach)."""
+        return self._cost(s, list(range(self.inst.n_robots)), 0)
+
+    def last_step(self, s: State, undecided: int, blocked: int) -> float:
+        """A bound on any completion of a partial step that must reach the goal.
+
+        ``s`` is the state with the committed units applied, ``undecided`` the
+        robots still to decide, ``blocked`` the step's destinations so far.
+        Every object that must still arrive at or leave a named site moves in
+        this step, in one hop, by an undecided robot, and not from a
+        destination of the step (a destination is never a source): so the
+        same bound with only the undecided robots approaching and objects at
+        ``blocked`` sites fixed bounds the remaining units' largest path
+        (``inf``: no completion reaches the goal).
+        """
+        robots = [r for r in range(self.inst.n_robots) if undecided >> r & 1]
+        return self._cost(s, robots, blocked)
+
+
+def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: int = 2000) -> CountBound | None:
+    """The :class:`CountBound` of ``inst``, or None where it does not apply.
+
+    It applies when hull perimeters and ``dist`` obey the triangle inequality
+    together (as ``h_req``), the count matrices number at most
+    ``max_matrices`` and those satisfying the goal at most
+    ``max_goal_matrices`` (each state scans them).
+    """
+    from itertools import product
+
+    if not _euclidean(inst):
+        return None
+    named_ids: set[str] = set()
+    named_objects: set[str] = set()
+    stack = [inst.goal]
+    while stack:
+        node = stack.pop()
+        if node.op in (Op.AT, Op.NUM, Op.MASS):
+            named_ids.add(str(node.name))
+        if node.op is Op.OBJ:
+            named_objects.add(str(node.name))
+        stack.extend(node.args)
+    site_index = inst.site_index
+    named = sorted(site_index[x] for x in named_ids if x in site_index)
+    if not named:
+        return None
+    keys: dict[tuple[Any, ...], int] = {}
+    classes = []
+    for o in inst.objects:
+        k = (tuple(sorted(o.tags)), o.mass, o.id if o.id in named_objects else None)
+        classes.append(keys.setdefault(k, len(keys)))
+    K = len(keys)
+    sizes = [classes.count(k) for k in range(K)]
+    spare = [x for x in inst.bundle_sites if x not in named]
+    nn = len(named)
+
+    def splits(total: int) -> list[tuple[int, ...]]:
+        """Ways to put ``total`` objects on the named sites (the rest elsewhere, if a spare site exists)."""
+        out = []
+        for combo in product(range(total + 1), repeat=nn):
+            t = sum(combo)
+            if t == total or (t < total and spare):
+                out.append(combo)
+        return out
+
+    per_class = [splits(n) for n in sizes]
+    count = 1
+    for p in per_class:
+        count *= len(p)
+        if count > max_matrices:
+            return None
+    members = [[o for o in range(inst.n_objects) if classes[o] == k] for k in range(K)]
+    goal_test = inst.goal_test
+    matrices = []
+    for choice in product(*per_class):
+        sites = [spare[0] if spare else named[0]] * inst.n_objects
+        for k, combo in enumerate(choice):
+            it = iter(members[k])
+            for j, c in enumerate(combo):
+                for _ in range(c):
+                    sites[next(it)] = named[j]
+        if goal_test(tuple(sites)):
+            matrices.append(tuple(c for combo in choice for c in combo))
+            if len(matrices) > max_goal_matrices:
+                return None
+    return CountBound(inst, classes, named, matrices)
 
 
 def _metric_closure(dist: tuple[tuple[float, ...], ...]) -> list[list[float]]:
@@ -547,6 +737,14 @@ def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
     return need
 
 
+def last_step_bound(inst: Instance) -> Callable[[State, int, int], float] | None:
+    """The bound on intermediate nodes of a plan's last step (:meth:`CountBound.last_step`), if it applies."""
+    counts = count_bound(inst)
+    if counts is None or site_requirements(inst).impossible:
+        return None
+    return counts.last_step
+
+
 def solve_astar(inst: Instance, limits: SearchLimits | None = None, decompose: bool = True) -> SolveResult:
     """Solve ``inst`` optimally by A* with :func:`astar_heuristic`.
 
@@ -570,7 +768,7 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None, decompose: b
     limits = limits or SearchLimits()
     return best_first(
         inst,
-        decomposed(inst) if decompose else full_successors(inst, limits.deadline()),
+        decomposed(inst, last_step=last_step_bound(inst)) if decompose else full_successors(inst, limits.deadline()),
         astar_heuristic(inst),
         engine="astar",
         proves_optimality=True,
