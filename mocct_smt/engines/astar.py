@@ -8,7 +8,7 @@ heuristic below, so the first goal popped is optimal within the horizon.
 
 The heuristic
 -------------
-``h(s) = max(k · max(h_req(s), h_step(s)), h_pair(s), h_walk(s))``, or ``inf``
+``h(s) = max(k · max(h_req(s), h_step(s)), h_pair(s), h_walk(s), h_count(s))``, or ``inf``
 for a provable dead end. A maximum of admissible, consistent functions is
 admissible and consistent, so each term is argued on its own below.
 
@@ -103,6 +103,40 @@ source moved in the step to a robot of its unit; that robot's walk in the
 step (``≤ ℓ_ρ ≤ c``, or its share of ``c`` under ``sum``) followed by its
 walk for ``s'`` visits its share for ``s``. Only used with at most three
 robots (the splits number ``m^|X|``).
+
+*Goal counts* (``h_count``, :class:`CountBound`). Goals such as F3
+(``0 < num(G2) < num(G1) & ...``) give ``h_req`` nothing. The goal is a
+function of the count matrix ``v[k, x]`` (objects of class ``k`` at each site
+``x`` the goal names): objects of one tag set and mass that the goal never
+names are interchangeable for it (quantifiers, ``count`` and ``num`` are
+symmetric in them), and so are the sites it never names. ``V``, the
+matrices where the goal holds, is enumerated once on representatives.
+Every goal state has some ``v ∈ V``; reaching it from ``s`` takes at least
+``d = v[k, x] − cur[k, x]`` distinct class-``k`` objects arriving at ``x`` and
+``e = cur[k, x] − v[k, x]`` leaving it. An object arriving at ``x`` from ``y``
+costs the plan at least ``c_o(x) = min_ρ dist(pos(ρ), y) + dist(y, x)``
+(the argument of ``h_o``: its hops chain from ``y`` to ``x`` after its first
+robot reaches ``y``); one leaving ``y`` at least ``min_ρ dist(pos(ρ), y) +
+leave(y)`` (the argument of ``h_step``). So the plan costs at least the
+``d``-th smallest arrival cost and the ``e``-th smallest leave cost of every
+``(k, x)``, and ``h_count(s) = min_{v ∈ V} max_{(k, x)}`` of those.
+Consistent: after a step of cost ``c`` from ``s`` to ``s'``, for the same
+``v`` the objects counted at ``s'`` cost at most ``c`` more at ``s``
+(consistency of ``c_o`` and of the leave cost), and the objects that arrive
+at (leave) ``x`` in the step, which make up the difference between the
+demands at ``s`` and ``s'``, cost at most ``c`` at ``s``. Used when ``h_req`` is
+(the triangle inequality) and ``V`` is small.
+
+*The last step* (:meth:`CountBound.last_step`, on intermediate nodes of a
+plan's last step, :func:`last_step_bound`). The goal must hold after the
+step, so every arrival and departure above happens in this step, in one
+hop, by a unit still to commit (committed robots act once per step), and
+not from a destination of the step (a destination is never a source). The
+same bound with only the undecided robots approaching, and objects at the
+step's destinations fixed, bounds the largest path of the remaining units
+(``inf``: no completion reaches the goal); the shared core combines it with
+the partial step's cost as it does ``h(s_p)`` (:mod:`.search`).
+tests/engines/test_decomposition.py checks it by brute force.
 
 *Steps still needed* (:func:`steps_lower_bound`, used to drop nodes that
 cannot finish within the horizon). Take sites holding objects that must

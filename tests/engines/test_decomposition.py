@@ -20,7 +20,7 @@ from typing import Any
 import pytest
 
 from mocct_smt import Instance, Status, solve, validate_steps
-from mocct_smt.engines.astar import astar_heuristic
+from mocct_smt.engines.astar import astar_heuristic, last_step_bound
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.engines.search import SearchLimits, canonical_key, partial_h, robot_classes
 from mocct_smt.generate import F1, generate_instance
@@ -150,6 +150,7 @@ def test_intermediate_nodes_admissible(i: int) -> None:
     h = astar_heuristic(inst)
     combine_max = inst.combine is Combine.MAX
     classes = robot_classes(inst)
+    last = last_step_bound(inst)
     memo: dict[tuple[State, int], float] = {}
 
     def optimum_from(s: State, steps_left: int) -> float:
@@ -186,6 +187,11 @@ def test_intermediate_nodes_admissible(i: int) -> None:
                 )
                 bound = partial_h(combine_max, p.cost, h(p.state), hb)
                 assert bound <= best + 1e-6, (p, bound, best)
+                if last is not None and left == 1:
+                    # the plan's last step: the bound on the units still to commit
+                    undecided = ((1 << inst.n_robots) - 1) & ~p.decided
+                    lb = last(p.state, undecided, p.dst)
+                    assert partial_h(combine_max, p.cost, lb, hb) <= best + 1e-6, (p, lb, best)
                 checked += 1
     # (two robots in pair-only mode decide in one move: no intermediate node)
     assert checked > 0 or not (inst.mode.allows_solo or inst.n_robots >= 4)
@@ -228,13 +234,18 @@ def test_many_robots_decomposed_astar_equals_smt_and_joint_slow(i: int) -> None:
 
 
 def test_memory_limit_stops_with_honest_status() -> None:
-    """Tests that a memory limit below the process's size stops astar at once: unknown, no plan, 'memory limit'."""
+    """Tests that a memory limit below the process's size stops the search at its first expansion: 'memory limit', with the dive's plan (feasible, valid) or none (unknown), never 'optimal'."""
     inst = many_robots_case(6)
     res = solve(inst, "astar", memory_limit=1.0, time_limit=60)
-    assert res.status is Status.UNKNOWN
-    assert res.steps is None
     assert res.stats["stopped"] == "memory limit"
+    assert res.stats["expanded"] == 1
+    if res.steps is None:
+        assert res.status is Status.UNKNOWN
+    else:
+        assert res.status is Status.FEASIBLE
+        assert res.cost is not None and res.lower_bound is not None and res.lower_bound <= res.cost
     joint = solve(inst, "exact", memory_limit=1.0, decompose=False, time_limit=60)
+    assert joint.status is Status.UNKNOWN and joint.steps is None
     assert joint.stats["stopped"] == "memory limit"
     free = solve(inst, "astar", memory_limit=math.inf, time_limit=60)
     assert "stopped" not in free.stats
