@@ -6,7 +6,8 @@ import dataclasses
 from typing import Any
 
 from .engines import EngineOptions, get_engine
-from .errors import MocctError, PlanError
+from .errors import InvalidPlanError, PlanError
+from .interrupt import acknowledge, sigint_guard
 from .model import Instance
 from .plan import SolveResult
 from .validate import validate_steps
@@ -54,16 +55,21 @@ def solve(
     ------
     EngineUnavailableError
         The engine is unknown, not built yet, or misses a dependency.
-    MocctError
+    InvalidPlanError
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit))
+    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
+    with sigint_guard():
+        try:
+            result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit))
+        finally:
+            acknowledge()
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)
         except PlanError as exc:
-            raise MocctError(f"engine '{engine}' returned an invalid plan: {exc}") from None
+            raise InvalidPlanError(f"engine '{engine}' returned an invalid plan: {exc}") from None
         lower = result.lower_bound
         if lower is not None and lower > checked.cost:
             lower = checked.cost
