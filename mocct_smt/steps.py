@@ -519,7 +519,7 @@ class StepDecomposition:
 
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
-            for i, opt in enumerate(opts):
+            for opt in opts:
                 src = 0
                 moved: list[int] = []
                 for x in opt.op.sources:

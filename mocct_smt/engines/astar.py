@@ -552,8 +552,8 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
     keys: dict[tuple[Any, ...], int] = {}
     classes = []
     for o in inst.objects:
-        k = (tuple(sorted(o.tags)), o.mass, o.id if o.id in named_objects else None)
-        classes.append(keys.setdefault(k, len(keys)))
+        kind = (tuple(sorted(o.tags)), o.mass, o.id if o.id in named_objects else None)
+        classes.append(keys.setdefault(kind, len(keys)))
     K = len(keys)
     sizes = [classes.count(k) for k in range(K)]
     spare = [x for x in inst.bundle_sites if x not in named]

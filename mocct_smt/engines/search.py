@@ -67,6 +67,7 @@ successors; of two such nodes the one with the smaller ``c_p`` dominates.
 
 from __future__ import annotations
 
+import contextlib
 import heapq
 import os
 import time
@@ -77,8 +78,8 @@ from typing import Any
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
-from .base import EngineOptions
 from ..steps import PartialStep, State, Step, StepDecomposition, initial_state, is_goal, successors
+from .base import EngineOptions
 
 __all__ = [
     "Decomposed",
@@ -579,10 +580,8 @@ def best_first(
                     return False
             return True
 
-        try:
+        with contextlib.suppress(RecursionError):
             full(s0, 0, 0.0)
-        except RecursionError:
-            pass
 
     try:
         if od is not None and prune_incumbent and incumbent is None and heap:
