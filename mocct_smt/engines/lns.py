@@ -39,10 +39,12 @@ Neighbourhoods (destroy) and repairs
       plan's ``i``-th state, on ``g + w·h`` with a random weight
       ``w`` in [0.3, 1] and a random step budget (a heuristic repair: below
       1 the search weighs the cost so far more and finds plans that
-      balance the steps better); with at most three robots, also
-      ``astar`` from that state (the full step model with the admissible
-      heuristic of :mod:`.astar`, pruned at the current tail's cost): an
-      optimal repair of the tail. With at most three robots the first
+      balance the steps better); with at most three robots, or when at most
+      :data:`ASTAR_SITES` non-goal sites still hold objects, first
+      ``astar`` from that state (5 s, or 1 s with more robots; the full step model, built robot by robot
+      by operator decomposition, with the admissible heuristic of
+      :mod:`.astar`, pruned at the current tail's cost): an optimal repair
+      of the tail. With at most three robots the first
       neighbourhood is the whole plan (step 0); an astar run from there
       that ends within its limit proves the plan it leaves optimal, and
       ``lns`` stops with ``optimal``.
@@ -73,10 +75,10 @@ from typing import Any
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
-from .astar import astar_heuristic
+from .astar import astar_heuristic, last_step_bound, steps_lower_bound
 from .base import EngineOptions
 from .paper import goal_named_sites, solve_paper
-from .search import SearchLimits, best_first, canonical_key, full_successors
+from .search import SearchLimits, best_first, canonical_key, decomposed
 
 __all__ = ["DEFAULT_TIME_LIMIT", "MAX_FREE", "WINDOW_NODES", "run", "solve_lns"]
 
@@ -88,8 +90,12 @@ MAX_FREE = 4
 WINDOW_NODES = 100_000
 #: Most seconds one window repair may take.
 WINDOW_SECONDS = 2.0
-#: Most robots for which the ``tail`` repair also runs astar (joint steps).
+#: Most robots for which the ``tail`` repair always runs astar, and the first
+#: neighbourhood is the whole plan.
 ASTAR_ROBOTS = 3
+#: With more robots, the ``tail`` repair runs astar when at most this many
+#: non-goal sites still hold objects.
+ASTAR_SITES = 3
 EPS = 1e-9
 INF = math.inf
 
@@ -192,8 +198,8 @@ def _solve_window(
     bundle = set(inst.bundle_sites)
     free_list = sorted(free)
     d = inst.dist
-    cap2 = inst.pair_capacity
-    masses_of = inst.masses
+    cap2 = inst.pair_capacity_units  # exact integer mass units
+    masses_of = inst.mass_units
     goal_test = inst.goal_test
     best: list[Any] = [original - EPS, None]
     nodes = [0]
@@ -226,7 +232,7 @@ def _solve_window(
         unit_ops: dict[tuple[int, ...], list[tuple[Operation, tuple[float, ...], int, int]]] = {}
         if inst.mode.allows_solo:
             for r in free_list:
-                cap = inst.robots[r].solo_capacity
+                cap = inst.solo_capacity_units[r]
                 ops = []
                 for x in sources:
                     if mass[x] > cap:
@@ -360,6 +366,7 @@ def solve_lns(
     time_limit: float | None = None,
     seed: int = 0,
     max_iterations: int | None = None,
+    memory_limit: float | None = None,
 ) -> SolveResult:
     """Improve ``ons``'s plan by large-neighbourhood search until the time limit.
 
@@ -374,6 +381,8 @@ def solve_lns(
         number of iterations give the same plan).
     max_iterations
         Stop after this many neighbourhoods (for tests); default: only the time.
+    memory_limit
+        MB, for ons's start (see :class:`.search.SearchLimits`).
 
     Returns
     -------
@@ -388,7 +397,9 @@ def solve_lns(
     rng = random.Random(seed)
     h_astar = astar_heuristic(inst)
     lower = h_astar(initial_state(inst))
-    first = solve_paper(inst, largest_only=True, limits=SearchLimits(max(limit / 2, 0.01)))
+    first = solve_paper(
+        inst, largest_only=True, limits=SearchLimits(max(limit / 2, 0.01), memory_limit=memory_limit)
+    )
     stats: dict[str, Any] = {
         "start_cost": first.cost,
         "start_stats": first.stats,
@@ -508,6 +519,7 @@ def _tail_move(
     """
     n = len(plan)
     i = 0 if whole else rng.randrange(n)
+    goal_sites = set(inst.goal_sites)
     remaining = deadline - time.perf_counter()
     if remaining <= 0:
         return None, False
@@ -515,16 +527,18 @@ def _tail_move(
     sub = inst.replace(horizon=inst.horizon - i)
     tail_cost = sum(_step_cost(inst, states[t], plan[t]) for t in range(i, n))
     best_tail: tuple[Step, ...] | None = None
-    if inst.n_robots <= ASTAR_ROBOTS:
-        limit = min(remaining, 5.0)
+    loose = len({x for x in states[i].obj_site if x not in goal_sites})
+    if inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES:
+        limit = min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0)
         res = best_first(
             sub,
-            full_successors(sub, time.perf_counter() + limit),
-            h_astar,
+            decomposed(sub, last_step=last_step_bound(sub)),
+            astar_heuristic(sub),
             engine="astar",
             proves_optimality=True,
             limits=SearchLimits(limit),
             key=key,
+            steps_needed=steps_lower_bound(sub),
             start=states[i],
             upper_bound=tail_cost - EPS,
         )
@@ -563,4 +577,5 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         time_limit=opts.time_limit,
         seed=int(opts.extra.get("seed", 0)),
         max_iterations=opts.extra.get("max_iterations"),
+        memory_limit=opts.memory_limit,
     )

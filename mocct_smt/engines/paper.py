@@ -116,6 +116,7 @@ from .search import (
     best_first,
     canonical_key,
     full_successors,
+    search_limits,
 )
 
 __all__ = [
@@ -141,7 +142,7 @@ class _Motion(NamedTuple):
     sources: tuple[int, ...]
     anchor: int
     dest: int
-    mass: float
+    mass: int  # exact integer mass units (Instance.mass_units)
 
 
 def goal_named_sites(inst: Instance) -> frozenset[int]:
@@ -211,9 +212,12 @@ def paper_heuristic(inst: Instance, count: str = "sites") -> Callable[[State], f
     return h_sites
 
 
-def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int, float], reach: float) -> list[tuple[int, ...]]:
-    """Skim sets from ``anchor``: prefixes of its in-reach neighbours by distance (Figure 4)."""
-    cap = inst.pair_capacity
+def _prefixes(inst: Instance, anchor: int, nonempty: list[int], masses: dict[int, int], reach: float) -> list[tuple[int, ...]]:
+    """Skim sets from ``anchor``: prefixes of its in-reach neighbours by distance (Figure 4).
+
+    ``masses`` in exact integer units, compared with ``pair_capacity_units``.
+    """
+    cap = inst.pair_capacity_units
     total = masses[anchor]
     if total > cap:
         return []
@@ -320,13 +324,13 @@ def paper_successors(
     combine_max = inst.combine is Combine.MAX
     costs = inst.costs
     m = inst.n_robots
-    solo_caps = np.array([r.solo_capacity for r in inst.robots], dtype=float)
-    max_solo = float(solo_caps.max())
+    # capacities in exact integer mass units, as bundle_masses gives masses
+    max_solo = max(inst.solo_capacity_units)
     dest_set = frozenset(dest_sites)
     unit_caps = [max_solo] if inst.mode.allows_solo else []
     if inst.mode.allows_pairs and m >= 2:
-        unit_caps.append(inst.pair_capacity)
-    max_unit = max(unit_caps, default=-INF)
+        unit_caps.append(inst.pair_capacity_units)
+    max_unit = max(unit_caps, default=-1)
     # the scoring weight of a site: its distance to the nearest goal (the
     # paper's heuristic, per site)
     nearest = np.array([min(d[x][g] for g in inst.goal_sites) for x in range(n_sites)])
@@ -338,7 +342,7 @@ def paper_successors(
         pos, partner = state.robot_pos, state.partner
         merge_cands = [] if all_dests else [y for y in nonempty if y not in dest_set]
 
-        def dests(anchor: int, mass: float) -> list[int]:
+        def dests(anchor: int, mass: int) -> list[int]:
             # the merge_sites nearest (to the anchor) bundles the merged mass
             # still fits a unit: more multiply the motions
             row = d[anchor]
@@ -398,7 +402,7 @@ def paper_successors(
             sm = slice(0, n_solo)
             split = np.array([costs.split if partner[r] != r else 0.0 for r in range(m)])
             solo_len[:, sm] = dist[rpos][:, anchor[sm]] + transfer[sm] + costs.hook + split[:, None]
-            heavy = np.array([mo.mass for mo in motions[:n_solo]])[None, :] > solo_caps[:, None]
+            heavy = np.array([[mo.mass > c for mo in motions[:n_solo]] for c in inst.solo_capacity_units], dtype=bool)
             solo_len[:, sm] = np.where(heavy, INF, solo_len[:, sm])
         n_units = len(units)
         pair_len = np.full((n_units, n_mo), INF)
@@ -650,7 +654,7 @@ def solve_paper(
             h,
             engine=engine,
             proves_optimality=False,
-            limits=SearchLimits(remaining, max_exp),
+            limits=SearchLimits(remaining, max_exp, limits.memory_limit, limits.progress),
             key=key,
             complete=complete,
             start=start,
@@ -675,7 +679,7 @@ def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveRes
     return solve_paper(
         inst,
         largest_only=largest_only,
-        limits=SearchLimits(opts.time_limit, opts.max_expanded),
+        limits=search_limits(opts),
         heuristic=str(opts.extra.get("heuristic", "sites")),
         merge_sites=opts.extra.get("merge_sites", MERGE_SITES),
         step_budget=opts.extra.get("step_budget", STEP_BUDGET),
