@@ -7,10 +7,6 @@ proves optimality, so their plans come back ``feasible``.
 
 Successors (Algorithm 1, lines 12-20)
 -------------------------------------
-* **Robot settings** (line 12): which pair units act — a set of disjoint pair
-  units (pairs already docked, or two solo robots that dock), each of which
-  acts — and how many solo operations there are (from 0 to the number of the
-  other robots; none in ``pair-only`` mode, no pairs in ``single-only``).
 * **Motions** (line 13): a solo motion moves the bundle of one site (mass
   within the largest solo capacity) to a destination; a pair motion moves a
   skim set from an anchor to a destination (mass within C2).
@@ -23,20 +19,47 @@ Successors (Algorithm 1, lines 12-20)
   only the largest one that can go there ("the maximum sized set of objects
   satisfying constraints": a skim set cannot hold its own destination, and a
   merge must leave a bundle some unit can tow).
-* **Assignment** (line 15): for each combination of motions (disjoint
-  sources, no destination that is a source), robots are matched to motions by
-  the Hungarian method (:func:`scipy.optimize.linear_sum_assignment`): solo
-  robots to solo motions (a rectangular matrix: the assignment also picks
-  which solo robots act), pair units to pair motions. The matrix entry is the
-  unit's path length ℓ (for a pair, ``max`` of its two robots' paths under
-  ``combine: max``, their sum under ``sum``); the Hungarian method minimises
-  the sum of the entries, as in the paper. A 1-row or 1-column matrix is
-  solved by its minimum, which is what the Hungarian method returns. A
-  robot that cannot tow a motion's mass gets an infinite entry; an assignment
-  using one is dropped. Solo robots of one class at one site are
-  interchangeable: settings that differ only by swapping them are enumerated
-  once, and where all rows are equal the first k robots take the k motions
-  (what any optimal assignment gives, up to the canonical key).
+* **Building a step unit by unit** (replaces line 12's enumeration of robot
+  settings and every combination of motions, issue 11). The paper takes,
+  for each setting (which pairs act, how many solo robots), every
+  combination of motions and assigns robots to each by the Hungarian
+  method; that product grows exponentially with the robots (20 objects and
+  4 robots: 417 000 steps for 11 states; 6 or 10 robots: not one state
+  expanded). Here a step is built one unit at a time:
+
+  - every motion, with its cheapest unit (the solo robot, or the pair unit
+    — docked, or two solo robots that dock — with the shortest path ℓ), is
+    a one-unit step of its own (the *seeds*; ``basic`` and ``ons`` keep
+    every single-unit step the paper's enumeration has);
+  - a step is extended by one more motion at a time, each time choosing
+    among the motions compatible with it (disjoint sources, no destination
+    that is a source) with the cheapest still-free unit, ranked by how much
+    they lower the paper's own measure ``g + h`` of the next state (the
+    step's cost after adding it — under ``max`` only what exceeds the
+    step's longest path so far — plus the change of the per-site
+    heuristic). Only motions that lower it join. Each extension is a
+    successor too;
+  - how many extensions of a step are tried is set so that one expansion
+    builds about ``step_budget`` (:data:`STEP_BUDGET`, 2000) steps: with few
+    robots and objects (Figure 5: m = 2) every compatible pair of motions
+    is tried, as the paper's enumeration does; with many, the single best
+    one (a greedy chain from every seed). Each seed gets an equal share of
+    the budget, at least one whole chain.
+
+  No product over robots or motions is ever formed: the work per
+  expansion is about ``step_budget`` times a vectorised scan of the
+  motions (numpy).
+* **Assignment** (line 15): for the motions of each step built, robots are
+  matched to motions by the Hungarian method
+  (:func:`scipy.optimize.linear_sum_assignment`), as in the paper: the pair
+  units chosen to the pair motions, then the robots left to the solo
+  motions (a rectangular matrix: the assignment also picks which solo
+  robots act). The matrix entry is the unit's path length ℓ (for a pair,
+  ``max`` of its two robots' paths under ``combine: max``, their sum under
+  ``sum``); the Hungarian method minimises the sum of the entries, as in the
+  paper. A robot that cannot tow a motion's mass gets an infinite entry; an
+  assignment using one is dropped. Interchangeable robots need no special
+  care: no setting is enumerated per robot.
 * **Step cost** (line 16): the SPEC's step cost (:func:`mocct_smt.steps.step_cost`:
   the maximum path under ``combine: max``, as in the paper, or the sum).
 
@@ -60,7 +83,8 @@ Choices where the paper is silent
   per-site heuristic below: no merges 1.045 / 1.143 / 1.105; the nearest
   site 1.011 / 1.008 / 1.031; the two nearest 1.000 / 1.000 / 1.007; every
   non-empty site 1.000 / 1.000 / 1.002, but at n = 10, m = 4 no plan within
-  10 s, where two take 0.44 s (median of 4).
+  10 s, where two take 0.44 s (median of 4) (measured with the
+  enumeration of every setting; see "Building a step unit by unit").
   If that space is exhausted without a plan, the search runs again with every
   bundle site as a destination, and, if that fails too, on the full step
   model with the same heuristic (so that ``basic`` and ``ons`` find a plan
@@ -82,7 +106,7 @@ Choices where the paper is silent
   objects they leave behind: on S1 and S2 (``domains/paper/``) that returned
   plans 30% above the optimum; with h = 0 at goal nodes (and, for ons, the
   per-destination prefix) both planners return the paper's plans.
-* **Idle robots** are allowed (a setting need not use every robot).
+* **Idle robots** are allowed (a step need not use every robot: a motion joins only when it lowers g + h).
 * **Exhaustion** of a pruned space proves nothing (``unknown``); exhaustion
   of the full step model proves infeasibility.
 """
