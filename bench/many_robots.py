@@ -27,6 +27,12 @@ Usage::
 
     .venv/bin/python bench/many_robots.py [--robots 2 3 4 6 8 10] [--objects 10 20 50]
         [--seeds 10] [--time-limit 10] [--engines ons basic lns astar] [--no-decomposition]
+    .venv/bin/python bench/many_robots.py --targets [--seeds 10] [--lns-limit 60]
+
+``--targets`` measures only issue 11's targets (ons and basic on 50 objects
+and 10 robots within 10 s, on 20 and 6 within 2 s, time and peak memory; lns
+within ``--lns-limit`` against ons's first plan) and writes
+``bench/results/many_robots_targets.md``.
 """
 
 from __future__ import annotations
@@ -65,22 +71,25 @@ print(json.dumps({"status": res.status.value, "cost": res.cost, "lower_bound": r
 
 def run_child(n: int, m: int, seed: int, engine: str, limit: float) -> dict[str, Any]:
     """One solve in a fresh interpreter: its result, time and peak memory."""
-    proc = subprocess.run(
-        [sys.executable, "-c", CHILD, str(n), str(m), str(seed), engine, str(limit)],
-        capture_output=True,
-        text=True,
-        cwd=ROOT,
-        timeout=limit * 3 + 120,
-    )
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-c", CHILD, str(n), str(m), str(seed), engine, str(limit)],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            timeout=limit * 3 + 60,
+        )
+    except subprocess.TimeoutExpired:
+        return {"status": "error", "error": f"no answer within {limit * 3 + 60:g} s"}
     if proc.returncode != 0:
         return {"status": "error", "error": proc.stderr.strip().splitlines()[-1:]}
     out: dict[str, Any] = json.loads(proc.stdout.strip().splitlines()[-1])
     return out
 
 
-def median(xs: list[float]) -> float | None:
-    xs = [x for x in xs if x is not None and math.isfinite(x)]
-    return statistics.median(xs) if xs else None
+def median(xs: list[Any]) -> float | None:
+    vals = [float(x) for x in xs if x is not None and math.isfinite(x)]
+    return statistics.median(vals) if vals else None
 
 
 def fmt(x: float | None, spec: str = ".2f") -> str:
@@ -104,7 +113,7 @@ def summarise(rows: list[dict[str, Any]], engines: list[str]) -> list[dict[str, 
                 ons = v.get("ons", {}).get("cost")
                 if ons:
                     ratios.append(v[e]["cost"] / ons)
-                bounds = [x.get("lower_bound") for x in v.values() if x.get("lower_bound") is not None]
+                bounds = [float(x["lower_bound"]) for x in v.values() if x.get("lower_bound") is not None]
                 if bounds and max(bounds) > 0:
                     gaps.append(v[e]["cost"] / max(bounds) - 1)
             out.append(
@@ -207,6 +216,52 @@ def plot(summary: list[dict[str, Any]], path: Path) -> None:
     fig.savefig(path, dpi=120)
 
 
+def targets(seeds: int, lns_limit: float | None) -> str:
+    """Issue 11's targets: ons/basic on 50x10 (10 s) and 20x6 (2 s); lns on 50x10 against ons's first plan."""
+    lines = ["# Many robots: issue 11's targets", ""]
+    for n, m, limit in ((50, 10, 10.0), (20, 6, 2.0)):
+        lines += [
+            f"## {n} objects, {m} robots, --time-limit {limit:g} (seeds 0-{seeds - 1})",
+            "",
+            "| engine | valid plans | median time s | max time s | median peak MB | max peak MB |",
+            "|---|---|---|---|---|---|",
+        ]
+        for e in ("ons", "basic"):
+            rs = [run_child(n, m, seed, e, limit) for seed in range(seeds)]
+            ok = [r for r in rs if r.get("cost") is not None]
+            times = [r["time_s"] for r in rs if "time_s" in r]
+            peaks = [r["peak_mb"] for r in rs if "peak_mb" in r]
+            lines.append(
+                f"| {e} | {len(ok)}/{len(rs)} | {fmt(median(times))} | {fmt(max(times, default=None))} | "
+                f"{fmt(median(peaks), '.0f')} | {fmt(max(peaks, default=None), '.0f')} |"
+            )
+            print(lines[-1], flush=True)
+        lines.append("")
+    if lns_limit is not None:
+        lines += [
+            f"## lns, 50 objects, 10 robots, --time-limit {lns_limit:g}",
+            "",
+            "| seed | ons's first plan | lns | improvement | lower bound | peak MB |",
+            "|---|---|---|---|---|---|",
+        ]
+        gains = []
+        for seed in range(seeds):
+            r = run_child(50, 10, seed, "lns", lns_limit)
+            if r.get("cost") is None or not r.get("start_cost"):
+                lines.append(f"| {seed} | – | {r.get('status')} | – | – | – |")
+                continue
+            gain = 1 - r["cost"] / r["start_cost"]
+            gains.append(gain)
+            lines.append(
+                f"| {seed} | {r['start_cost']:.1f} | {r['cost']:.1f} | {100 * gain:.1f}% | "
+                f"{fmt(r.get('lower_bound'), '.1f')} | {r['peak_mb']:.0f} |"
+            )
+            print(lines[-1], flush=True)
+        if gains:
+            lines += ["", f"Median improvement over ons's first plan: {100 * statistics.median(gains):.1f}%."]
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", type=int, nargs="+", default=[2, 3, 4, 6, 8, 10])
@@ -215,7 +270,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--engines", nargs="+", default=list(ENGINES), choices=ENGINES)
     ap.add_argument("--no-decomposition", action="store_true")
+    ap.add_argument(
+        "--targets", action="store_true", help="only issue 11's targets (writes many_robots_targets.md)"
+    )
+    ap.add_argument("--lns-limit", type=float, default=60.0, help="lns's limit in --targets (0: skip lns)")
     args = ap.parse_args(argv)
+    if args.targets:
+        RESULTS.mkdir(exist_ok=True)
+        text = targets(args.seeds, args.lns_limit or None)
+        (RESULTS / "many_robots_targets.md").write_text(text)
+        print(text)
+        return 0
     command = "python bench/many_robots.py " + " ".join(sys.argv[1:] if argv is None else argv)
     rows: list[dict[str, Any]] = []
     for m in args.robots:

@@ -55,7 +55,9 @@ Neighbourhoods (destroy) and repairs
 Result
     ``feasible`` with the best plan (``optimal`` if its cost meets the lower
     bound or astar proved it), and as lower bound the root value of ``astar``'s admissible
-    heuristic (:func:`.astar.astar_heuristic`), so that the gap is visible.
+    heuristic (:func:`.astar.astar_heuristic`), so that the gap is visible
+    (with at most three robots and more than :data:`ASTAR_OBJECTS` objects,
+    where that heuristic's walk bound is exponential, its per-object part).
 
 Time limit
     ``--time-limit`` seconds; without one, :data:`DEFAULT_TIME_LIMIT` (30 s):
@@ -69,13 +71,12 @@ import math
 import random
 import time
 from collections.abc import Iterator
-from itertools import combinations
 from typing import Any
 
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
-from .astar import astar_heuristic, last_step_bound, steps_lower_bound
+from .astar import astar_heuristic, last_step_bound, site_requirements, steps_lower_bound
 from .base import EngineOptions
 from .paper import goal_named_sites, solve_paper
 from .search import SearchLimits, best_first, canonical_key, decomposed
@@ -96,6 +97,9 @@ ASTAR_ROBOTS = 3
 #: With more robots, the ``tail`` repair runs astar when at most this many
 #: non-goal sites still hold objects.
 ASTAR_SITES = 3
+#: With at most three robots, astar's heuristic adds a walk bound exponential
+#: in the objects: astar runs (and gives the root bound) only up to this many.
+ASTAR_OBJECTS = 12
 EPS = 1e-9
 INF = math.inf
 
@@ -252,20 +256,26 @@ def _solve_window(
                 if mass[a] > cap2:
                     continue
                 near = [x for x in sources if x != a and d[a][x] <= reach] if inst.can_skim else []
-                for k in range(len(near) + 1):
-                    for combo in combinations(near, k):
-                        S = tuple(sorted((a, *combo)))
-                        if sum(mass[x] for x in S) > cap2:
+                # skim sets grown site by site while the mass fits C2 (never
+                # every subset of the neighbours)
+                stack: list[tuple[tuple[int, ...], int, int]] = [((a,), mass[a], 0)]
+                while stack:
+                    S0, m0, nxt = stack.pop()
+                    for k in range(nxt, len(near)):
+                        if m0 + mass[near[k]] <= cap2:
+                            stack.append(((*S0, near[k]), m0 + mass[near[k]], k + 1))
+                    if time.perf_counter() > deadline:
+                        raise _TooBig
+                    S = tuple(sorted(S0))
+                    src = 0
+                    for x in S:
+                        src |= 1 << x
+                    for y in dests:
+                        if y in S or d[a][y] == INF:
                             continue
-                        src = 0
-                        for x in S:
-                            src |= 1 << x
-                        for y in dests:
-                            if y in S or d[a][y] == INF:
-                                continue
-                            op = Operation((r, q), S, a, y)
-                            if fits(op):
-                                ops.append((op, unit_lengths(inst, s, op), src, 1 << y))
+                        op = Operation((r, q), S, a, y)
+                        if fits(op):
+                            ops.append((op, unit_lengths(inst, s, op), src, 1 << y))
             unit_ops[(r, q)] = ops
         chosen: list[Operation] = []
         base = combine(fixed_len[t], [])
@@ -360,6 +370,38 @@ def _solve_window(
     return new_steps, float(best[0])
 
 
+def _astar_affordable(inst: Instance, loose: int) -> bool:
+    """Whether astar's heuristic is cheap enough here: with at most three robots it adds a walk bound exponential in the objects."""
+    return inst.n_robots > ASTAR_ROBOTS or loose <= ASTAR_OBJECTS
+
+
+def _root_bound(inst: Instance, h_astar: Any) -> float:
+    """A lower bound on the optimum: astar's heuristic at the initial state, or, where that is too expensive, its per-object part.
+
+    The per-object part (admissible under both combines): an object that the
+    goal requires elsewhere must be reached by some robot and carried to an
+    allowed site, over one or more steps, so the plan costs at least the
+    nearest robot's distance to it plus its distance to the nearest allowed
+    site.
+    """
+    s0 = initial_state(inst)
+    if inst.goal_test(s0.obj_site):
+        return 0.0
+    if _astar_affordable(inst, inst.n_objects):
+        return float(h_astar(s0))
+    req = site_requirements(inst)
+    if req.impossible:
+        return INF
+    d = inst.dist
+    out = 0.0
+    for o, sites in req.allowed.items():
+        x = s0.obj_site[o]
+        if x in sites:
+            continue
+        out = max(out, min(d[p][x] for p in s0.robot_pos) + min(d[x][a] for a in sites))
+    return out
+
+
 def solve_lns(
     inst: Instance,
     *,
@@ -396,7 +438,7 @@ def solve_lns(
     deadline = t0 + limit
     rng = random.Random(seed)
     h_astar = astar_heuristic(inst)
-    lower = h_astar(initial_state(inst))
+    lower = _root_bound(inst, h_astar)
     first = solve_paper(
         inst, largest_only=True, limits=SearchLimits(max(limit / 2, 0.01), memory_limit=memory_limit)
     )
@@ -428,7 +470,7 @@ def solve_lns(
         iterations += 1
         total = sum(score.values())
         kind = kinds[0] if rng.random() * total < score[kinds[0]] else kinds[1]
-        if inst.n_robots <= ASTAR_ROBOTS and not tried_whole:
+        if inst.n_robots <= ASTAR_ROBOTS and not tried_whole and _astar_affordable(inst, inst.n_objects):
             kind = "tail"  # with few robots, first try to solve (and prove) the whole instance
         tries[kind] += 1
         found: list[Step] | None = None
@@ -436,7 +478,7 @@ def solve_lns(
         if kind == "window":
             found = _window_move(inst, plan, states, costs, rng, deadline)
         else:
-            whole = inst.n_robots <= ASTAR_ROBOTS and not tried_whole
+            whole = inst.n_robots <= ASTAR_ROBOTS and not tried_whole and _astar_affordable(inst, inst.n_objects)
             tried_whole = tried_whole or whole
             found, proven = _tail_move(inst, plan, states, rng, deadline, h_astar, key, whole)
         if found is not None:
@@ -528,7 +570,7 @@ def _tail_move(
     tail_cost = sum(_step_cost(inst, states[t], plan[t]) for t in range(i, n))
     best_tail: tuple[Step, ...] | None = None
     loose = len({x for x in states[i].obj_site if x not in goal_sites})
-    if inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES:
+    if (inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES) and _astar_affordable(inst, loose):
         limit = min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0)
         res = best_first(
             sub,
