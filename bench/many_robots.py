@@ -14,6 +14,10 @@ and the median gap of each engine's cost to the best lower bound known for
 the instance (the largest of astar's and lns's bounds: astar's smallest open
 f at its limit, or its optimum; lns's root heuristic): ``cost / bound - 1``.
 
+astar is not run with m <= 3 and n > 12: its heuristic then adds a walk
+bound (Held-Karp over the objects) whose root value alone does not return
+within minutes at n = 20 (a child stopped at 75 s for a 5 s limit).
+
 Operator decomposition: on instances with m <= 4 and n = 10 it also runs
 ``bench/decomposition.py``'s :func:`compare` (decomposed astar against the
 joint-product ``decompose=False``, in one process, one after the other) and
@@ -105,7 +109,7 @@ def summarise(rows: list[dict[str, Any]], engines: list[str]) -> list[dict[str, 
     for m, n in sorted({(k[0], k[1]) for k in by_inst}):
         insts = [v for k, v in by_inst.items() if k[:2] == (m, n)]
         for e in engines:
-            runs = [v[e] for v in insts if e in v]
+            runs = [v[e] for v in insts if e in v and v[e].get("status") != "not run"]
             ratios, gaps = [], []
             for v in insts:
                 if e not in v or v[e].get("cost") is None:
@@ -287,6 +291,11 @@ def main(argv: list[str] | None = None) -> int:
         for n in args.objects:
             for seed in range(args.seeds):
                 for e in args.engines:
+                    if e == "astar" and m <= 3 and n > 12:
+                        # astar's walk bound (m <= 3) is a Held-Karp walk over the
+                        # objects: its root value alone does not return at n = 20
+                        rows.append({"robots": m, "objects": n, "seed": seed, "engine": e, "status": "not run"})
+                        continue
                     r = run_child(n, m, seed, e, args.time_limit)
                     r.update(robots=m, objects=n, seed=seed, engine=e)
                     rows.append(r)
