@@ -22,6 +22,7 @@ from .errors import (
     OutputError,
     PlanError,
     UsageError,
+    one_line,
 )
 from .io import check_output, write_atomic
 from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
@@ -36,7 +37,7 @@ NOT_YET: tuple[str, ...] = ()
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> Any:  # argparse prints usage and exits 2 itself
         self.print_usage(sys.stderr)
-        print(f"mocct-smt: error: {message}", file=sys.stderr)
+        print(f"mocct-smt: error: {one_line(message)}", file=sys.stderr)
         raise SystemExit(EXIT_USAGE)
 
 
@@ -259,7 +260,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     except PlanError as exc:
         if args.json:
             sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
-        print(f"mocct-smt: {args.plan}: invalid plan: {exc.message}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(args.plan)}: invalid plan: {one_line(exc.message)}", file=sys.stderr)
         return EXIT_INVALID
     if args.output:
         from .plan import plan_steps_to_ids
@@ -616,10 +617,10 @@ def _run(argv: Sequence[str] | None) -> int:
         code: int = args.func(args)
         return code
     except (EngineUnavailableError, UsageError) as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except MocctError as exc:  # invalid instance, goal or plan
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(exc)}", file=sys.stderr)
         if isinstance(exc, InstanceError) and exc.detail:
             print(exc.detail, file=sys.stderr)
         return EXIT_INVALID

@@ -90,3 +90,16 @@ class DeadlineReached(Exception):
     instead of after the expansion, and returns its best plan so far as usual.
     Not a :class:`MocctError`: it never reaches the user.
     """
+
+
+def one_line(message: object) -> str:
+    """``message`` as one printable line: control characters (a newline in a user's id) escaped.
+
+    Error messages quote what the user wrote; a name or field holding a
+    newline or an escape sequence must not break the one-line rule of the
+    command line, nor drive the terminal.
+    """
+    text = str(message)
+    if text.isprintable():
+        return text
+    return "".join(ch if ch.isprintable() else ascii(ch)[1:-1] for ch in text)

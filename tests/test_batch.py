@@ -95,7 +95,7 @@ def test_same_rows_as_solve_one_by_one(cluster: str, tmp_path: Path) -> None:
             # the plan file beside the results is a plan the validator accepts, at the row's cost
             plan = load_plan(out.parent / row["plan"])
             assert validate_plan(inst, plan).cost == pytest.approx(float(row["cost"]), rel=1e-9)
-            assert json.loads(row["stats"]).get("expanded", 1) >= 1
+            assert "expanded" in json.loads(row["stats"])  # the engine's own statistics came through
             assert float(row["peak_memory_mb"]) > 10 and row["message"] == ""
 
 

@@ -243,3 +243,15 @@ def test_the_untouched_plans_are_valid(folder: Path, valid_json: dict[str, Any],
     """Tests the premise: the plans the strategies start from verify (exit 0, nothing on stderr)."""
     assert verify(folder, json.dumps(valid_json)) == (0, "")
     assert verify(folder, sas_plan) == (0, "")
+
+
+@pytest.mark.parametrize("bad", ["G\n1", "o\x1b[2J", "r\r1", "x\u2028y"])
+def test_control_characters_in_a_name_stay_on_one_line(
+    bad: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that an unknown name holding control characters is quoted escaped, on one line."""
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps({"steps": [[{"robots": ["r1"], "from": [bad], "anchor": bad, "to": "G1"}]]}))
+    assert main(["verify", str(INST), str(plan)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("mocct-smt: ") and err[:-1].isprintable(), err
