@@ -102,7 +102,14 @@ def test_file_text_beyond_float_precision_is_kept(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     ("masses", "solo", "pair"),
-    [((0.1, 1), 1, 3), ((1, 1), 1.3, 3), ((0.7, 0.6), 1.3, 1.3), ((0.000000001, 1), 1, 1.000000001)],
+    [
+        ((0.1, 1), 1, 3),
+        ((1, 1), 1.3, 3),
+        ((0.7, 0.6), 1.3, 1.3),
+        ((0.000000001, 1), 1, 1.000000001),
+        # a grid of 1e12: coefficients past PbLe's range, encoded as an integer sum
+        ((0.000000000001, 1), 1, 1.000000000001),
+    ],
 )
 def test_smt_accepts_non_binary_masses(masses: tuple[float, ...], solo: float, pair: float) -> None:
     """Tests that smt solves masses and capacities that are not binary fractions (no "k is too large") to exact's optimum (issue 10 item 4)."""
