@@ -14,6 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from .engines import NEVER_PROVE  # verify --against refuses them
 from .errors import (
     EngineUnavailableError,
     InstanceError,
@@ -26,10 +27,6 @@ from .io import check_output, write_atomic
 from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
-
-# Engines whose results are never 'optimal' (heuristics, satisficing planners):
-# verify --against refuses them, a gap to them proves nothing.
-NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
@@ -136,7 +133,9 @@ def format_result(inst: Any, result: Any) -> str:
     from .plan import plan_steps_to_ids
     from .steps import apply_step, initial_state, step_cost
 
-    lines = [f"{inst.name}: {result.status.value} (engine {result.engine})"]
+    proved_by = result.stats.get("proved_by")
+    engine = f"engine {result.engine}" + (f", proved by {proved_by}" if proved_by else "")
+    lines = [f"{inst.name}: {result.status.value} ({engine})"]
     if result.status.value == "infeasible":
         lines[0] += f": no plan of at most {result.horizon} step(s) reaches the goal"
     if result.cost is not None:
@@ -183,7 +182,14 @@ def cmd_solve(args: argparse.Namespace) -> int:
         check_output(args.output, [args.instance])  # before the solve, not after it
     inst = _load(args)
     extra: dict[str, Any] = {}
-    result = solve(inst, args.engine, time_limit=args.time_limit, memory_limit=args.memory_limit, **extra)
+    limits = {"time_limit": args.time_limit, "memory_limit": args.memory_limit}
+    if args.progress or sys.stderr.isatty():
+        from .progress import ProgressDisplay
+
+        with ProgressDisplay() as display:
+            result = solve(inst, args.engine, **limits, progress=display.update, **extra)
+    else:
+        result = solve(inst, args.engine, **limits, **extra)
     doc = result_to_json(inst, result)
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
@@ -220,9 +226,10 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
         raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")
-    from .pddl import build_task, read_pddl_plan
+    from .pddl import read_plan_for_instance
 
-    steps = read_pddl_plan(build_task(inst, numeric=numeric), text, path)
+    # a lifted plan (actions with arguments) or a ground one (--ground export)
+    steps = read_plan_for_instance(inst, text, path, numeric=numeric)
     return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
 
 
@@ -381,7 +388,8 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
             check_output(out / name, [args.instance])
     inst = _load(args)
     domain, problem = export_pddl(
-        inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
+        inst, args.output, numeric=args.numeric, ground=args.ground,
+        warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr),
     )
     print(f"wrote {domain} and {problem}", file=sys.stderr)
     return EXIT_OK
@@ -421,9 +429,20 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- batch
 
 
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
 def cmd_batch(args: argparse.Namespace) -> int:
+    import os
+    import signal
+
     from .batch import batch
 
+    check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
+    # a job scheduler stops a job with SIGTERM (Slurm's scancel): end like Ctrl-C,
+    # closing the Dask cluster and keeping every finished row
+    signal.signal(signal.SIGTERM, _interrupt)
     try:
         summary = batch(
             args.instances,
@@ -461,7 +480,7 @@ def add_batch_parser(sub: Any) -> None:
     where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
     b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
                    help="keep the finished rows of RESULTS and run the rest (default)")
-    b.add_argument("-o", "--output", required=True, metavar="RESULTS.csv|.jsonl")
+    b.add_argument("-o", "--output", type=_output_path, required=True, metavar="RESULTS.csv|.jsonl")
     b.set_defaults(func=cmd_batch)
 
 
@@ -479,7 +498,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
-    s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
+    s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|pddl:PLANNER (default auto)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument(
@@ -489,6 +508,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="search engines stop with their best plan at this resident memory (default: half the RAM)",
     )
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
+    s.add_argument(
+        "--progress", action="store_true", help="show the incumbent, lower bound and gap on stderr (default on a terminal)"
+    )
     s.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the plan here")
     s.set_defaults(func=cmd_solve)
 
@@ -542,6 +564,10 @@ def build_parser() -> argparse.ArgumentParser:
     xp.add_argument("instance")
     xp.add_argument("-o", "--output", type=_output_path, metavar="DIR", required=True, help="directory for the two files")
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
+    xp.add_argument(
+        "--ground", action="store_true",
+        help="the ground export (one domain per instance) instead of the lifted one (domains/pddl/mocct/)",
+    )
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
 
