@@ -553,7 +553,7 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
     keys: dict[tuple[Any, ...], int] = {}
     classes = []
     for o in inst.objects:
-        kind = (tuple(sorted(o.tags)), o.mass, o.id if o.id in named_objects else None)
+        kind = (tuple(sorted(o.tags)), o.exact_mass, o.id if o.id in named_objects else None)
         classes.append(keys.setdefault(kind, len(keys)))
     K = len(keys)
     sizes = [classes.count(k) for k in range(K)]
