@@ -42,6 +42,17 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_USAGE)
 
 
+# what str.splitlines() breaks a line at, besides \n and \r
+_LINE_BREAKS = "\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029"
+
+
+def one_line(message: str) -> str:
+    """The message with line breaks shown as escapes: an error is one line, whatever a file's ids hold."""
+    if not any(c in message for c in _LINE_BREAKS):
+        return message
+    return "".join(c.encode("unicode_escape").decode("ascii") if c in _LINE_BREAKS else c for c in message)
+
+
 def _whole(value: str, least: int, expected: str) -> int:
     try:
         k = int(value)
@@ -228,7 +239,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     except PlanError as exc:
         if args.json:
             sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
-        print(f"mocct-smt: {args.plan}: invalid plan: {exc.message}", file=sys.stderr)
+        print(one_line(f"mocct-smt: {args.plan}: invalid plan: {exc.message}"), file=sys.stderr)
         return EXIT_INVALID
     if args.output:
         from .plan import plan_steps_to_ids
@@ -566,10 +577,10 @@ def _run(argv: Sequence[str] | None) -> int:
         code: int = args.func(args)
         return code
     except (EngineUnavailableError, UsageError) as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(one_line(f"mocct-smt: {exc}"), file=sys.stderr)
         return EXIT_USAGE
     except MocctError as exc:  # invalid instance, goal or plan
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(one_line(f"mocct-smt: {exc}"), file=sys.stderr)
         if isinstance(exc, InstanceError) and exc.detail:
             print(exc.detail, file=sys.stderr)
         return EXIT_INVALID

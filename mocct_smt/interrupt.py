@@ -54,7 +54,6 @@ class _State:
         self.pending = False
         self.redelivery = False
         self.event = threading.Event()
-        self.previous_handler: Any = None
         self.previous_hook: Any = None
 
 
@@ -138,23 +137,38 @@ def sigint_guard(*, hard_exit: bool = False) -> Iterator[None]:
         finally:
             _st.depth -= 1
         return
-    if (
-        threading.current_thread() is not threading.main_thread()
-        or signal.getsignal(signal.SIGINT) is not signal.default_int_handler
+    current = signal.getsignal(signal.SIGINT)
+    if threading.current_thread() is not threading.main_thread() or current not in (
+        signal.default_int_handler,
+        _handler,  # left behind by a guard that could not finish its exit: taken over
     ):
         yield
         return
     _st.count = 0
     _st.hard_exit = hard_exit
     acknowledge()
-    _st.previous_hook = sys.unraisablehook
-    _st.previous_handler = signal.signal(signal.SIGINT, _handler)
+    _st.previous_hook = sys.unraisablehook if sys.unraisablehook is not _unraisable else sys.__unraisablehook__
+    signal.signal(signal.SIGINT, _handler)
     sys.unraisablehook = _unraisable
     _st.depth = 1
     try:
         yield
     finally:
-        _st.depth = 0
-        signal.signal(signal.SIGINT, _st.previous_handler)
-        sys.unraisablehook = _st.previous_hook
-        acknowledge()
+        _uninstall()
+
+
+def _uninstall() -> None:
+    """Put Python's own handling back, even if a Ctrl-C arrives meanwhile (it is raised afterwards)."""
+    late = False
+    while True:
+        try:
+            # the handler first: from here on a Ctrl-C is Python's plain KeyboardInterrupt
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+            sys.unraisablehook = _st.previous_hook
+            _st.depth = 0
+            acknowledge()
+            break
+        except KeyboardInterrupt:
+            late = True
+    if late and sys.exc_info()[0] is None:
+        raise KeyboardInterrupt

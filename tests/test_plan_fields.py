@@ -176,3 +176,16 @@ def test_against_a_proving_engine_still_works(tmp_path: Path, capsys: pytest.Cap
     assert main(["verify", str(SOLO), str(plan), "--against", "astar", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["gap_percent"] == 0.0 and doc["reference_status"] == "optimal"
+
+
+@pytest.mark.parametrize("rid", ["\x1e", "r\n1", "r\u20281"])
+def test_an_id_holding_a_line_break_stays_one_line(rid: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a plan's robot id with a line break (any str.splitlines() splits at) gives one error line."""
+    doc = _plan(SOLO, tmp_path, capsys)
+    _op(doc)["robots"] = [rid]
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps(doc))
+    assert main(["verify", str(SOLO), str(plan)]) == 1
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and err.endswith("\n")
+    assert rid.encode("unicode_escape").decode() in err
