@@ -50,7 +50,6 @@ from typing import Any
 from .errors import InstanceError, MocctError, OutputError, UsageError
 
 __all__ = [
-    "OPTIMAL_ENGINES",
     "RESULT_COLUMNS",
     "Run",
     "RunResult",
@@ -62,12 +61,6 @@ __all__ = [
     "kill_deadline",
     "run_isolated",
 ]
-
-#: Engines whose ``optimal`` is a proof: the only ones ``--against`` accepts.
-#: (``pddl:symk-opt`` and ``pddl:fast-downward-opt`` prove it under
-#: ``combine: sum`` only; on other instances they answer ``feasible`` and the
-#: row has no optimum.) ``auto`` is listed for when it is registered.
-OPTIMAL_ENGINES: tuple[str, ...] = ("exact", "astar", "smt", "auto", "pddl:symk-opt", "pddl:fast-downward-opt")
 
 #: The columns of a results file, in order; ``--against`` adds AGAINST_COLUMNS.
 RESULT_COLUMNS: tuple[str, ...] = (
@@ -86,6 +79,11 @@ FAILED_STATUSES = ("invalid", "error")
 ADDRESS_SPACE_HEADROOM_MB = 1024
 
 INSTANCE_SUFFIXES = (".yaml", ".yml", ".json")
+
+#: A run is killed when its resident memory passes this times its limit: the
+#: engine watches the limit itself and stops at it with its best plan, so the
+#: kill is for a run that does not (a planner, one huge allocation).
+MEMORY_KILL_FACTOR = 1.2
 
 #: Seconds to wait for ``--scheduler`` to answer.
 SCHEDULER_TIMEOUT_S = 20.0
@@ -250,8 +248,6 @@ def _limit_self(memory_mb: float | None, cpu_s: float | None, parent: int) -> No
 
 def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
     """Load, solve and report; every failure becomes a record."""
-    import inspect
-
     from .api import solve
     from .engines import get_engine
     from .errors import EngineUnavailableError, InvalidPlanError
@@ -269,8 +265,8 @@ def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
     except EngineUnavailableError as exc:
         return {"status": "error", "reason": "unavailable", "message": _one_line(str(exc)), **sizes}
     kwargs: dict[str, Any] = dict(spec.get("options") or {})
-    if spec.get("memory_limit") is not None and "memory_limit" in inspect.signature(solve).parameters:
-        kwargs["memory_limit"] = spec["memory_limit"]
+    # the engine's own limit: it stops with its best plan; the worker kills it above
+    kwargs["memory_limit"] = spec.get("memory_limit")
     t0 = time.perf_counter()
     try:
         result = solve(inst, engine, time_limit=spec.get("time_limit"), **kwargs)
@@ -353,6 +349,24 @@ def _killpg(pid: int) -> None:
         os.killpg(pid, signal.SIGKILL)
 
 
+def _kill_tree(pid: int) -> None:
+    """Kill the child's process group and every descendant, also those in groups of their own.
+
+    (The pddl engines start each planner in a process group of its own, so
+    the child's group alone would leave a planner running.)
+    """
+    import psutil
+
+    try:
+        below = psutil.Process(pid).children(recursive=True)
+    except psutil.Error:
+        below = []
+    _killpg(pid)
+    for q in below:
+        with contextlib.suppress(psutil.Error):
+            q.kill()
+
+
 def _last_line(data: bytes) -> str:
     lines = [ln for ln in data.decode("utf-8", "replace").splitlines() if ln.strip()]
     return _one_line(lines[-1]) if lines else ""
@@ -412,10 +426,10 @@ def run_isolated(run: Run) -> RunResult:
             peak = max(peak, rss)
             if kill_at is not None and elapsed > kill_at:
                 killed = "time"
-            elif rss > memory_mb * 2**20:
+            elif rss > MEMORY_KILL_FACTOR * memory_mb * 2**20:
                 killed = "memory"
             if killed:
-                _killpg(proc.pid)
+                _kill_tree(proc.pid)
                 pid, wstatus, usage = os.wait4(proc.pid, 0)
                 break
             time.sleep(pause)
@@ -434,13 +448,17 @@ def run_isolated(run: Run) -> RunResult:
                          reason="killed-time", **base)
     if killed == "memory":
         return RunResult("unknown", time_s=round(elapsed, 4), stats={"stopped": "killed at the memory limit"},
-                         message=f"killed: resident memory above the limit of {memory_mb:g} MB",
+                         message=f"killed: resident memory {peak_mb:g} MB, over {MEMORY_KILL_FACTOR:g} x "
+                                 f"the limit of {memory_mb:g} MB",
                          reason="killed-memory", **base)
     try:
         rec = json.loads(stdout.decode("utf-8").strip().splitlines()[-1])
     except (ValueError, IndexError):
         code = proc.returncode
-        how = f"died with signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+        try:
+            how = f"died with signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+        except ValueError:
+            how = f"died with signal {-code}"
         tail = _last_line(stderr)
         return RunResult("error", time_s=round(elapsed, 4), message=f"the run {how}" + (f": {tail}" if tail else ""),
                          reason="crash", **base)
@@ -704,7 +722,8 @@ class ResultsFile:
         suffix = path.suffix.lower()
         if suffix not in (".csv", ".jsonl"):
             raise UsageError(f"-o {path}: the results file must end in .csv or .jsonl")
-        self.path = path
+        # a symlink is written through, to its target
+        self.path = Path(os.path.realpath(path)) if path.is_symlink() else path
         self.columns = tuple(columns)
         self.csv = suffix == ".csv"
         self._fd: int | None = None
@@ -746,6 +765,11 @@ class ResultsFile:
                 raise UsageError(f"{self.path}:{lineno}: not a JSON row; use --no-resume or another -o") from None
             if not isinstance(row, dict) or "instance" not in row or "engine" not in row:
                 raise UsageError(f"{self.path}:{lineno}: not a results row; use --no-resume or another -o")
+            if tuple(row) != self.columns:
+                raise UsageError(
+                    f"{self.path}:{lineno}: its columns are not this batch's ({', '.join(row)}); "
+                    "use --no-resume to start it over, or another -o"
+                )
             rows.append(row)
         return rows
 
@@ -762,12 +786,16 @@ class ResultsFile:
 
     def _line(self, row: Mapping[str, Any]) -> str:
         if self.csv:
+            def cell(v: Any) -> Any:
+                if v is None:
+                    return ""
+                if isinstance(v, dict):
+                    return json.dumps(v, separators=(",", ":"))
+                # one row, one line: the torn-row repair in read() cuts at a newline
+                return " ".join(v.splitlines()) if isinstance(v, str) else v
+
             buf = io.StringIO()
-            csv.writer(buf, lineterminator="\n").writerow(
-                ["" if row.get(c) is None else (json.dumps(row[c], separators=(",", ":"))
-                                                  if isinstance(row.get(c), dict) else row[c])
-                 for c in self.columns]
-            )
+            csv.writer(buf, lineterminator="\n").writerow([cell(row.get(c)) for c in self.columns])
             return buf.getvalue()
         return json.dumps({c: row.get(c) for c in self.columns}, separators=(",", ":")) + "\n"
 
@@ -846,8 +874,11 @@ def batch(
     output
         ``RESULTS.csv`` or ``RESULTS.jsonl``; plans go to ``RESULTS.plans/``.
     against
-        An optimal engine (:data:`OPTIMAL_ENGINES`); it runs on every
-        instance too, and every row gets its proven optimum and the gap.
+        An engine that can prove optimality (not one of
+        :data:`mocct_smt.engines.NEVER_PROVE`); it runs on every instance
+        too, and every row gets its proven optimum (where the reference
+        proved one: ``pddl:symk-opt`` proves only under ``combine: sum``)
+        and the gap.
     time_limit, memory_limit
         Per run (seconds, MB); see :class:`Run`.
     workers, scheduler
@@ -868,26 +899,27 @@ def batch(
         Unknown engine, a non-proving ``against``, instances that do not
         exist, a results file of another kind.
     """
-    from .engines import get_engine
+    from .engines import NEVER_PROVE, get_engine
 
     out = Path(output)
     engines = list(dict.fromkeys(e.strip() for e in engines if e.strip()))
     if not engines:
         raise UsageError("--engine: give at least one engine")
     if against is not None:
-        if against not in OPTIMAL_ENGINES:
+        get_engine(against)
+        if against in NEVER_PROVE:
             raise UsageError(
-                f"--against {against}: not an engine that proves optimality "
-                f"(one of {', '.join(e for e in OPTIMAL_ENGINES if e != 'auto')})"
+                f"--against {against}: not an engine that proves optimality; "
+                "use an optimal engine (exact, astar, smt, pddl:symk-opt)"
             )
         if against not in engines:
             engines.append(against)
     for e in engines:
         get_engine(e)  # an unknown engine is a usage error before anything runs
     paths = expand_instances(instances)
-    for p in paths:
-        if out.exists() and os.path.exists(p) and os.path.samefile(out, p):
-            raise UsageError(f"-o {out}: is one of the instances")
+    from .io import check_output
+
+    check_output(out, paths)  # the rules of every -o: not an input, a folder that exists, ...
     columns = RESULT_COLUMNS + (AGAINST_COLUMNS if against else ())
     results = ResultsFile(out, columns)
     previous = results.read() if resume else []
@@ -927,9 +959,10 @@ def batch(
             from .io import write_atomic
 
             name = _plan_name(instance, engine)
-            # the plans' folder is batch's own (beside RESULTS); -o's rule against
-            # creating missing folders is about the user's path, not this one
-            plan_dir.mkdir(parents=True, exist_ok=True)
+            try:
+                plan_dir.mkdir(exist_ok=True)  # the batch's own folder, beside the results
+            except OSError as exc:
+                raise OutputError(f"{plan_dir}: cannot make the plans folder ({exc.strerror})") from None
             write_atomic(plan_dir / name, json.dumps(res.plan, indent=1) + "\n")
             plan_rel = os.path.join(plan_dir.name, name)
         return {
