@@ -72,7 +72,9 @@ def _ground_symk_cost(inst: Instance) -> float | None:
     return validate_steps(inst, read_pddl_plan(task, plan)).cost
 
 
-@pytest.mark.parametrize("i", range(30))
+# about 15 s each (most of it UP reading the files back to validate): the
+# first 12 run by default, the rest with --runslow
+@pytest.mark.parametrize("i", [i if i < 12 else pytest.param(i, marks=pytest.mark.slow) for i in range(30)])
 def test_lifted_symk_equals_ground_symk_equals_astar_under_sum(i: int) -> None:
     """Tests that SymK on the lifted export, SymK on the ground export and astar prove the same optimum on a seeded small sum instance."""
     inst = cross_check_instance(i)
