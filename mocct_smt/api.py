@@ -6,7 +6,9 @@ import dataclasses
 from typing import Any
 
 from .engines import EngineOptions, get_engine
-from .errors import MocctError, PlanError
+from .engines.base import ProgressFn
+from .errors import InvalidPlanError, PlanError
+from .interrupt import acknowledge, sigint_guard
 from .model import Instance
 from .plan import SolveResult
 from .validate import validate_steps
@@ -20,6 +22,8 @@ def solve(
     *,
     time_limit: float | None = None,
     max_expanded: int | None = None,
+    memory_limit: float | None = None,
+    progress: ProgressFn | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -38,6 +42,13 @@ def solve(
         ``feasible`` (or ``unknown``).
     max_expanded
         For search engines, a limit on expanded states.
+    memory_limit
+        For search engines, a limit on the process's resident memory in MB
+        (default: half the machine's RAM; ``math.inf`` for none); at the limit
+        the best plan so far comes back as ``feasible`` (or ``unknown``).
+    progress
+        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` as the
+        incumbent, the lower bound or the horizon/f-bound changes.
     **extra
         Engine-specific options.
 
@@ -49,16 +60,22 @@ def solve(
     ------
     EngineUnavailableError
         The engine is unknown, not built yet, or misses a dependency.
-    MocctError
+    InvalidPlanError
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra)))
+    options = EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit, progress=progress)
+    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
+    with sigint_guard():
+        try:
+            result = fn(instance, options)
+        finally:
+            acknowledge()
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)
         except PlanError as exc:
-            raise MocctError(f"engine '{engine}' returned an invalid plan: {exc}") from None
+            raise InvalidPlanError(f"engine '{engine}' returned an invalid plan: {exc}") from None
         lower = result.lower_bound
         if lower is not None and lower > checked.cost:
             lower = checked.cost

@@ -83,6 +83,7 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
     index_steps: list[Step] = []
     for t, step in enumerate(steps, start=1):
         idx_step = _check_step(inst, state, step, t)
+        _check_lengths(inst, state, step, idx_step, t)
         lengths = [x for op in idx_step for x in unit_lengths(inst, state, op)]
         costs.append(combine_lengths(inst, lengths))
         index_steps.append(idx_step)
@@ -94,7 +95,25 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
         raise PlanError(
             f"the plan declares cost {declared:.6f}, but its steps cost {total:.6f}"
         )
+    lower = plan.declared_lower_bound if isinstance(plan, PlanFile) else None
+    if lower is not None and lower > total * (1 + REL_TOL) + 1e-6:
+        raise PlanError(f"the plan declares lower bound {lower:.6f}, above its cost {total:.6f}")
     return Validation(total, tuple(costs), tuple(index_steps), state)
+
+
+def _check_lengths(inst: Instance, state: State, step: Sequence[PlanOp], idx_step: Step, t: int) -> None:
+    """Each path length a plan writes down (``lengths``) must be the one the instance gives."""
+    for op, iop in zip(step, idx_step, strict=True):
+        if op.lengths is None:
+            continue
+        real = dict(zip((inst.robots[r].id for r in iop.robots), unit_lengths(inst, state, iop), strict=True))
+        for rid, written in zip(op.robots, op.lengths, strict=True):
+            if not math.isclose(written, real[rid], rel_tol=REL_TOL, abs_tol=1e-6):
+                raise PlanError(
+                    f"step {t}, unit {'+'.join(op.robots)}: 'lengths' gives {rid} a path of {written:g}, "
+                    f"but its path is {real[rid]:.6g}",
+                    t,
+                )
 
 
 def validate_steps(inst: Instance, steps: Sequence[Step]) -> Validation:
@@ -120,9 +139,10 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
     ri, si = inst.robot_index, inst.site_index
     used_by: dict[str, str] = {}
     source_of: dict[str, str] = {}
-    masses: dict[int, float] = {}
+    # exact integer units of the instance's mass grid (SPEC Section 1: compared as written)
+    masses: dict[int, int] = {}
     for o, site in enumerate(state.obj_site):
-        masses[site] = masses.get(site, 0.0) + inst.objects[o].mass
+        masses[site] = masses.get(site, 0) + inst.mass_units[o]
 
     for op in step:
         unit = "+".join(op.robots) if op.robots else "?"
@@ -150,7 +170,7 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
         if op.anchor not in op.sources:
             raise PlanError(f"{where}: anchor {op.anchor} is not among its sources", t)
         for s in op.sources:
-            if masses.get(si[s], 0.0) == 0.0:
+            if masses.get(si[s], 0) == 0:
                 raise PlanError(f"{where}: source {s} holds no bundle", t)
         if op.dest in op.sources:
             raise PlanError(f"{where}: destination {op.dest} is one of its own sources", t)
@@ -168,10 +188,12 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
                 raise PlanError(f"{where}: solo units are not allowed in pair-only mode", t)
             if len(op.sources) != 1:
                 raise PlanError(f"{where}: a solo unit moves one bundle, got {len(op.sources)} sources", t)
-            cap = inst.robots[r].solo_capacity
+            cap = inst.solo_capacity_units[r]
             if mass > cap:
                 raise PlanError(
-                    f"{where}: mass {_fmt(mass)} exceeds solo capacity {_fmt(cap)} of {op.robots[0]}", t
+                    f"{where}: mass {inst.format_mass(mass)} exceeds solo capacity "
+                    f"{inst.format_mass(cap)} of {op.robots[0]}",
+                    t,
                 )
             was_docked = state.partner[r] != r
             if op.split is not None and op.split != was_docked:
@@ -201,9 +223,11 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
                     f"{'already' if docked else 'not'} docked",
                     t,
                 )
-            cap = inst.pair_capacity
+            cap = inst.pair_capacity_units
             if mass > cap:
-                raise PlanError(f"{where}: mass {_fmt(mass)} exceeds pair capacity {_fmt(cap)}", t)
+                raise PlanError(
+                    f"{where}: mass {inst.format_mass(mass)} exceeds pair capacity {inst.format_mass(cap)}", t
+                )
             if len(op.sources) > 1 and not inst.can_skim:
                 raise PlanError(
                     f"{where}: skimming more than one site needs coordinates, and this instance has none",
