@@ -376,12 +376,15 @@ NUMERIC_DOMAIN = f"""\
                        (assign (stepmax) (+ (plen ?q) (unitcost ?m ?d))))
                  (increase (total-cost) (* (wsum) (* 2 (unitcost ?m ?d))))))
 
+  ; resets as conditional effects: ENHSP ignores unconditional forall effects
   (:action next
     :parameters (?k - stepno ?k2 - stepno)
     :precondition (and (not (= ?k ?k2)) (running) (idle) (step ?k) (succ ?k ?k2))
     :effect (and (not (step ?k)) (step ?k2)
-                 (forall (?r - robot) (and (not (acted ?r)) (not (leftalone ?r))))
-                 (forall (?s - site) (and (not (srcused ?s)) (not (dstused ?s))))
+                 (forall (?r - robot) (when (acted ?r) (not (acted ?r))))
+                 (forall (?r - robot) (when (leftalone ?r) (not (leftalone ?r))))
+                 (forall (?s - site) (when (srcused ?s) (not (srcused ?s))))
+                 (forall (?s - site) (when (dstused ?s) (not (dstused ?s))))
                  (increase (total-cost) (* (wmax) (stepmax))) (assign (stepmax) 0)))
 
   ; the plan's last action: adds the last step's maximum

@@ -176,14 +176,17 @@ def test_unsatisfiable_goal_is_infeasible() -> None:
     assert solve(inst, "exact").status is Status.INFEASIBLE
 
 
-def test_planner_proven_unsolvable_is_infeasible() -> None:
-    """Tests that SymK's proof of unsolvability (mass above every capacity: the translator proves it) maps to infeasible."""
+def test_planner_proven_unsolvable_is_infeasible_and_incomplete_no_plan_unknown() -> None:
+    """Tests that Fast Downward's proof (mass above every capacity: exit 11) is infeasible, and SymK's exhausted search (exit 12, UNSOLVABLE_INCOMPLETELY) only unknown."""
     data = generate_instance(1, 2, seed=2, combine="sum")
     data["objects"][0]["mass"] = 9
     inst = Instance.from_dict(data)
-    got = solve(inst, "pddl:symk-opt", time_limit=60)
+    got = solve(inst, "pddl:fast-downward-opt", time_limit=60)
     assert got.status is Status.INFEASIBLE
     assert got.stats["planner_status"] == "UNSOLVABLE_PROVEN"
+    got = solve(inst, "pddl:symk-opt", time_limit=60)
+    assert got.status is Status.UNKNOWN
+    assert got.stats["planner_status"] == "UNSOLVABLE_INCOMPLETELY"
 
 
 def test_registry_names_the_planners() -> None:
