@@ -106,6 +106,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--time-limit", type=float, default=30.0)
     ap.add_argument("--no-sizes", action="store_true")
+    ap.add_argument("--tag", default="", help="suffix of the result files (pddl_vs_optimal<TAG>.csv/.md)")
     args = ap.parse_args(argv)
     limit = args.time_limit
     RESULTS.mkdir(parents=True, exist_ok=True)
@@ -130,9 +131,8 @@ def main(argv: list[str]) -> int:
             gd, gp = ground_texts(inst)
             tr_l = translate_time(lifted.domain, lifted.problem, limit)
             tr_g = translate_time(gd, gp, limit)
-            t = time.perf_counter()
             got = solve(inst, "pddl:symk-opt", time_limit=limit)
-            t_l = time.perf_counter() - t
+            t_l = float(got.stats.get("planner_s", limit))  # the planner's run only, as for the ground export
             status_g, plan_g, t_g = run_planner_on_texts("symk-opt", gd, gp, time_limit=limit)
             cost_g = None
             if plan_g.strip():
@@ -168,7 +168,7 @@ def main(argv: list[str]) -> int:
             f"{statistics.median(tr_ratio):.2f} | {statistics.median(pl_ratio):.2f} | "
             f"{statistics.median(tl):.1f} | {statistics.median(tg):.1f} | {statistics.median(ta):.3f} |"
         )
-        with open(RESULTS / "pddl_vs_optimal.csv", "w", newline="") as fh:
+        with open(RESULTS / f"pddl_vs_optimal{args.tag}.csv", "w", newline="") as fh:
             w = csv.DictWriter(fh, fieldnames=list(rows[0]))
             w.writeheader()
             w.writerows(rows)
@@ -176,7 +176,7 @@ def main(argv: list[str]) -> int:
             f"Lifted vs ground PDDL export; SymK (sym_bd) vs astar, Figure 5 setting, combine: sum, "
             f"seeds 0..{args.seeds - 1}, time limit {limit:g} s (a stopped run counts as the limit)\n\n"
         )
-        (RESULTS / "pddl_vs_optimal.md").write_text(head + "\n".join(lines) + "\n")
+        (RESULTS / f"pddl_vs_optimal{args.tag}.md").write_text(head + "\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0
 

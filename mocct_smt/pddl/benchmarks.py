@@ -72,7 +72,9 @@ def _gen(n: int, seed: int, **kw: Any) -> str:
 
 
 BENCHMARKS: list[Benchmark] = [
-    *(Benchmark(f"p{n - 1:02d}-f5-n{n}", _gen(n, 0, combine="sum"), _f5(n)) for n in range(2, 9)),
+    *(Benchmark(f"p{n - 1:02d}-f5-n{n}", _gen(n, 0, combine="sum"), _f5(n)) for n in range(2, 7)),
+    Benchmark("p06-f5-n6-s1", _gen(6, 1, combine="sum"), _f5(6, 1)),
+    Benchmark("p07-f5-n6-s2", _gen(6, 2, combine="sum"), _f5(6, 2)),
     Benchmark("p08-f5-n4-s1", _gen(4, 1, combine="sum"), _f5(4, 1)),
     Benchmark("p09-f5-n5-s1", _gen(5, 1, combine="sum"), _f5(5, 1)),
     Benchmark("p10-single-n4", _gen(4, 0, mode="single-only", combine="sum"), _f5(4, 0, mode="single-only")),
@@ -86,12 +88,11 @@ BENCHMARKS: list[Benchmark] = [
     Benchmark("p16-max-n3", _gen(3, 0, combine="max"), _f5(3, 0, combine="max")),
     Benchmark("p17-max-n4", _gen(4, 0, combine="max"), _f5(4, 0, combine="max")),
     Benchmark("p18-fig1-sum", "domains/paper/fig1.yaml, combine: sum", _paper("fig1", "sum")),
-    Benchmark("p19-physical-single-sum", "domains/paper/physical-single-only.yaml, combine: sum",
-              _paper("physical-single-only", "sum")),
+    Benchmark("p19-s2-sum", "domains/paper/s2.yaml, combine: sum", _paper("s2", "sum")),
     Benchmark("p20-physical-pair-sum", "domains/paper/physical-pair-only.yaml, combine: sum",
               _paper("physical-pair-only", "sum")),
-    Benchmark("p21-physical-both-sum", "domains/paper/physical-both.yaml, combine: sum",
-              _paper("physical-both", "sum")),
+    Benchmark("p21-physical-single-max", "domains/paper/physical-single-only.yaml (combine: max)",
+              _paper("physical-single-only", "max")),
 ]
 
 
@@ -167,10 +168,23 @@ def read_optima(readme: Path) -> dict[str, str]:
 
 
 def _main(argv: list[str]) -> int:
-    out = Path(argv[0]) if argv else PAPER.parent / "pddl" / "benchmarks"
-    for name, opt in write_benchmarks(out).items():
+    argv = [a for a in argv if a != "--keep"] + (["--keep"] if "--keep" in argv else [])
+    out = Path(argv[0]) if argv and argv[0] != "--keep" else PAPER.parent / "pddl" / "benchmarks"
+    # --keep: reuse the README's proven optima (astar solves only the new problems)
+    known = read_optima(out / "README.md") if "--keep" in argv and (out / "README.md").exists() else None
+    if known is not None:
+        known = {k: v for k, v in known.items() if _is_number(v)}
+    for name, opt in write_benchmarks(out, known).items():
         print(name, opt, flush=True)
     return 0
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 if __name__ == "__main__":

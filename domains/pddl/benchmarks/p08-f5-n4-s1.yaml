@@ -1,0 +1,53 @@
+# mocct-smt generate --objects 4 --robots 2 --seed 1 --combine sum
+name: f5-n4-s1
+mode: both
+combine: sum
+horizon: auto
+tail_length: 100
+capacity:
+  solo: 1
+  pair: 3
+goals:
+- id: G1
+  at:
+  - 150.0
+  - 150.0
+robots:
+- id: r1
+  at: G1
+- id: r2
+  at: G1
+objects:
+- id: o1
+  at:
+  - 153.5
+  - 285.1
+  mass: 1
+  tags:
+  - pink
+  - cylinder
+- id: o2
+  at:
+  - 43.2
+  - 284.6
+  mass: 1
+  tags:
+  - pink
+  - cylinder
+- id: o3
+  at:
+  - 93.5
+  - 127.0
+  mass: 1
+  tags:
+  - pink
+  - cylinder
+- id: o4
+  at:
+  - 248.3
+  - 122.8
+  mass: 1
+  tags:
+  - pink
+  - cylinder
+goal: forall o. pink(o) & cylinder(o) -> at(o, G1)
