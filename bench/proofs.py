@@ -13,7 +13,7 @@ the run with exit code 1.
     .venv/bin/python bench/proofs.py --n 5 --seeds 5 --variants    # smt's bound options A/B
 
 Writes ``bench/results/proofs.md`` (the table), ``proofs.csv`` (every run) and
-``proofs.png`` (median times against n).
+``proofs.png`` (median times against n); ``--tag T`` names them ``T.*``.
 """
 
 from __future__ import annotations
@@ -44,7 +44,7 @@ VARIANTS = {
 }
 
 
-def run(ns: list[int], seeds: int, limit: float, engines: dict[str, tuple[str, dict]]) -> int:
+def run(ns: list[int], seeds: int, limit: float, engines: dict[str, tuple[str, dict]], tag: str | None = None) -> int:
     rows: list[dict] = []
     table = [
         "| n | combine | " + " | ".join(f"{k} median s | {k} proven" for k in engines) + " | smt / astar |",
@@ -87,7 +87,7 @@ def run(ns: list[int], seeds: int, limit: float, engines: dict[str, tuple[str, d
             )
             print(table[-1], flush=True)
     RESULTS.mkdir(exist_ok=True)
-    tag = "proofs" if engines is ENGINES else "proofs_variants"
+    tag = tag or ("proofs" if engines is ENGINES else "proofs_variants")
     with open(RESULTS / f"{tag}.csv", "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
@@ -134,8 +134,9 @@ def main() -> int:
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--variants", action="store_true", help="astar and smt's bound options")
+    ap.add_argument("--tag", help="output file names bench/results/TAG.{md,csv,png} (default proofs)")
     a = ap.parse_args()
-    return run(a.n, a.seeds, a.time_limit, VARIANTS if a.variants else ENGINES)
+    return run(a.n, a.seeds, a.time_limit, VARIANTS if a.variants else ENGINES, a.tag)
 
 
 if __name__ == "__main__":

@@ -12,6 +12,13 @@ cost of every plan of at most ``T`` steps is a bound on their prefixes), and
 every unsatisfiable check is exactly the question the SMT-LIB export asks
 another solver.
 
+Bounds: a user propagator (:mod:`mocct_smt.engines.smt_bounds`) gives z3
+the ``astar`` engine's admissible bound on the cost to go of every encoded
+state as soon as the trail fixes that state, and steers z3 to decide the
+steps in order; the bound of the initial state is a plain constraint. They
+are engine-only (the export is the encoding alone) and remove no plan; the
+argument is in ``encodings/README.md``.
+
 Why ``--horizon auto`` is optimal over every horizon up to ``n``: idle steps
 are allowed (and sorted last), so horizon ``T`` holds every plan of at most
 ``T`` steps. After horizon ``T`` is exhausted with incumbent ``U``, every plan
