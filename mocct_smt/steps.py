@@ -96,11 +96,17 @@ def is_goal(inst: Instance, state: State) -> bool:
     return bool(inst.goal_test(state.obj_site))
 
 
-def bundle_masses(inst: Instance, obj_site: Sequence[int]) -> dict[int, float]:
-    """Mass of the bundle at every non-empty site."""
-    masses: dict[int, float] = {}
+def bundle_masses(inst: Instance, obj_site: Sequence[int]) -> dict[int, int]:
+    """Mass of the bundle at every non-empty site, in the instance's exact integer units.
+
+    Compare it only with :attr:`~mocct_smt.model.Instance.solo_capacity_units`
+    and :attr:`~mocct_smt.model.Instance.pair_capacity_units` (SPEC Section 1:
+    masses are compared exactly as written).
+    """
+    units = inst.mass_units
+    masses: dict[int, int] = {}
     for o, s in enumerate(obj_site):
-        masses[s] = masses.get(s, 0.0) + inst.objects[o].mass
+        masses[s] = masses.get(s, 0) + units[o]
     return masses
 
 
@@ -196,7 +202,7 @@ def pair_units(inst: Instance, state: State) -> list[tuple[int, int]]:
 
 
 def skim_sets(
-    inst: Instance, state: State, r: int, q: int, masses: dict[int, float]
+    inst: Instance, state: State, r: int, q: int, masses: dict[int, int]
 ) -> Iterator[tuple[int, tuple[int, ...]]]:
     """Every (anchor, skim set) a pair may gather, within capacity.
 
@@ -205,7 +211,7 @@ def skim_sets(
     """
     reach = inst.reach(r, q)
     nonempty = sorted(masses)
-    cap = inst.pair_capacity
+    cap = inst.pair_capacity_units
     for a in nonempty:
         if masses[a] > cap:
             continue
@@ -237,7 +243,7 @@ def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[Uni
     out: dict[tuple[int, ...], list[UnitOption]] = {}
     if inst.mode.allows_solo:
         for r in range(inst.n_robots):
-            cap = inst.robots[r].solo_capacity
+            cap = inst.solo_capacity_units[r]
             opts: list[UnitOption] = []
             for s, m in sorted(masses.items()):
                 if m > cap:
@@ -519,15 +525,18 @@ class StepDecomposition:
 
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
-            for i, opt in enumerate(opts):
+            for opt in opts:
                 src = 0
                 moved: list[int] = []
                 for x in opt.op.sources:
                     src |= 1 << x
                     moved.extend(objs_at[x])
                 cost = max(opt.lengths) if combine_max else sum(opt.lengths)
-                out.append(UnitRow(opt.op, cost, src, 1 << opt.op.dest, tuple(moved), (*kind, i)))
-            return out
+                out.append(UnitRow(opt.op, cost, src, 1 << opt.op.dest, tuple(moved), kind))
+            # cheapest first, so that children() stops at its cost limit; the
+            # label is the rank (twins have the same list in the same order)
+            out.sort(key=lambda row: row.cost)
+            return [row._replace(label=(*kind, i)) for i, row in enumerate(out)]
 
         options = unit_options(inst, state)
         self.solo: list[list[UnitRow]] = [rows(options.get((r,), []), (1,)) for r in range(n)]
@@ -576,7 +585,7 @@ class StepDecomposition:
             State(tuple(obj), tuple(pos), tuple(partner)),
         )
 
-    def children(self, p: PartialStep) -> Iterator[PartialStep]:
+    def children(self, p: PartialStep, max_unit_cost: float = float("inf")) -> Iterator[PartialStep]:
         """The partial steps one decision after ``p``.
 
         The next undecided robot takes a solo operation or joins a pair; runs
@@ -584,6 +593,8 @@ class StepDecomposition:
         neither the state nor the cost). A child may have every robot decided
         (test with :meth:`complete`); the partial step where every remaining
         robot idles is yielded too when ``p`` already has an operation.
+        Units whose own cost is ``max_unit_cost`` or more are left out (a
+        search passes the cost beyond which no child can beat its cutoff).
         """
         n = self.n
         full = (1 << n) - 1
@@ -600,6 +611,8 @@ class StepDecomposition:
             last = p.labels[g] if g >= 0 else IDLE_LABEL
             mine = decided | (1 << r)
             for row in self.solo[r]:
+                if row.cost >= max_unit_cost:
+                    break
                 if row.dst & src or row.src & blocked:
                     continue
                 if g >= 0 and row.label < last:
@@ -618,6 +631,8 @@ class StepDecomposition:
                     picked.add(gq)
                 both = mine | (1 << q)
                 for row in prow:
+                    if row.cost >= max_unit_cost:
+                        break
                     if row.dst & src or row.src & blocked:
                         continue
                     if g >= 0 and row.label < last:

@@ -95,7 +95,7 @@ def test_same_rows_as_solve_one_by_one(cluster: str, tmp_path: Path) -> None:
             # the plan file beside the results is a plan the validator accepts, at the row's cost
             plan = load_plan(out.parent / row["plan"])
             assert validate_plan(inst, plan).cost == pytest.approx(float(row["cost"]), rel=1e-9)
-            assert json.loads(row["stats"]).get("expanded", 1) >= 1
+            assert "expanded" in json.loads(row["stats"])  # the engine's own statistics came through
             assert float(row["peak_memory_mb"]) > 10 and row["message"] == ""
 
 
@@ -127,7 +127,9 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
 
     runs = [
         _run(F3, "exact", time_limit=60, kill_after=1.5),  # its own limit is far: only the kill stops it
-        _run(F3, "exact", time_limit=60, memory_limit=120),
+        # Python is resident above 1.2 x 20 MB within its imports: killed before the engine
+        # could watch its own limit
+        _run(F3, "exact", time_limit=60, memory_limit=20),
         _run(TINY / "two-goals.yaml", "astar", time_limit=30),
     ]
     got: dict[str, RunResult] = {}
@@ -138,9 +140,9 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
     assert (timed.status, timed.reason) == ("unknown", "killed-time")
     assert timed.stats["stopped"] == "killed at the wall-clock limit"
     assert timed.time_s is not None and 1.5 <= timed.time_s < 10
-    # killed by the watchdog, by RLIMIT_AS, or stopped by the search core's own memory limit
-    assert mem.status == "unknown"
-    assert mem.reason in {"killed-memory", "memory"} or mem.stats.get("stopped") == "memory limit", mem
+    assert (mem.status, mem.reason) == ("unknown", "killed-memory")
+    assert mem.peak_memory_mb is not None and mem.peak_memory_mb > 1.2 * 20
+    assert mem.message.startswith("killed: resident memory ")
     assert ok.status == "optimal" and ok.plan is not None
     with Client(cluster) as client:
         assert len(client.scheduler_info()["workers"]) == 2  # no worker died
@@ -202,6 +204,10 @@ def test_interrupted_batch_resumes_without_redoing_rows(cluster: str, tmp_path: 
     rows = _csv_rows(out)
     assert len(rows) == total and len({(r["instance"], r["engine"]) for r in rows}) == total
     assert summary.resumed == len(kept) and summary.ran == total - len(kept)
+    for r in rows:  # the rows of both clusters are solve()'s, smt's included
+        ref = solve(load_instance(r["instance"]), r["engine"], time_limit=30)
+        assert r["status"] == ref.status.value and ref.cost is not None
+        assert float(r["cost"]) == pytest.approx(ref.cost, rel=1e-9)
     # nothing left to do: a third run writes nothing
     again = batch([str(d)], ["astar", "smt"], out, scheduler=cluster, progress=False)
     assert again.ran == 0 and out.read_text() == after
@@ -336,3 +342,28 @@ def test_torn_last_row_is_dropped(tmp_path: Path, suffix: str) -> None:
     assert path.read_bytes() == whole
     with pytest.raises(UsageError, match=r"\.csv or \.jsonl"):
         ResultsFile(tmp_path / "out.txt", RESULT_COLUMNS)
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".jsonl"])
+def test_rows_read_back_as_written(tmp_path_factory: pytest.TempPathFactory, suffix: str) -> None:
+    """Tests that any text in a row (commas, quotes, newlines, unicode) reads back, each row on one line."""
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    @settings(max_examples=20, deadline=None)
+    @given(st.lists(st.tuples(st.text(max_size=30), st.text(max_size=40)), min_size=1, max_size=5))
+    def check(items: list[tuple[str, str]]) -> None:
+        path = tmp_path_factory.mktemp("rows") / f"out{suffix}"
+        f = ResultsFile(path, RESULT_COLUMNS)
+        f.start(fresh=True)
+        for name, message in items:
+            f.append({"instance": name, "engine": "astar", "status": "error", "message": message,
+                      "stats": {"note": message}})
+        f.close()
+        lines = path.read_text(encoding="utf-8").split("\n")
+        assert len(lines) == len(items) + (2 if suffix == ".csv" else 1) and lines[-1] == ""
+        rows = ResultsFile(path, RESULT_COLUMNS).read()
+        one = (lambda t: " ".join(t.splitlines())) if suffix == ".csv" else (lambda t: t)
+        assert [(r["instance"], r["message"]) for r in rows] == [(one(n), one(m)) for n, m in items]
+
+    check()

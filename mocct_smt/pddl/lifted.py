@@ -51,12 +51,13 @@ def mass_grid(inst: Instance) -> tuple[int, tuple[int, ...], tuple[int, ...], in
     tuple
         ``(scale, object mass units, solo capacity units per robot, pair capacity units)``.
     """
-    if hasattr(inst, "mass_units"):
+    exact: Any = inst  # the exact grid of branch model, when present
+    if hasattr(exact, "mass_units"):
         return (
-            int(inst.mass_scale),  # type: ignore[attr-defined]
-            tuple(int(u) for u in inst.mass_units),  # type: ignore[attr-defined]
-            tuple(int(u) for u in inst.solo_capacity_units),  # type: ignore[attr-defined]
-            int(inst.pair_capacity_units),  # type: ignore[attr-defined]
+            int(exact.mass_scale),
+            tuple(int(u) for u in exact.mass_units),
+            tuple(int(u) for u in exact.solo_capacity_units),
+            int(exact.pair_capacity_units),
         )
 
     def dec(x: float) -> Fraction:
@@ -237,9 +238,9 @@ class _LiftedBuilder:
             self.fact("succ", self.K[k], self.K[k + 1])
         if self.numeric:
             self.fact("running")
-            for s in bundle:
-                self.value("mass", (self.S[s],), unit_at[s])
-                self.value("num", (self.S[s],), count_at[s])
+            for s in range(inst.n_sites):  # robot starts too: every fluent has a value
+                self.value("mass", (self.S[s],), unit_at.get(s, 0))
+                self.value("num", (self.S[s],), count_at.get(s, 0))
             for r in range(n):
                 self.value("carried", (self.R[r],), 0)
                 self.value("plen", (self.R[r],), 0)
@@ -313,8 +314,9 @@ class _LiftedBuilder:
                     self.value("paircost", (self.M[j], self.S[d]), c(2 * (g + dist[a][d])) if ok else 0)
         if inst.combine is Combine.MAX and not self.numeric:
             self.warnings.append(
-                f"{inst.name}: combine is max, but the classical PDDL export optimises the sum of the "
-                "path lengths (combine: sum); plans are valid but not max-optimal (--numeric tracks max)"
+                f"{inst.name}: combine is max, but sequential PDDL optimises the sum of the path lengths "
+                "(combine: sum) in the classical variant; plans are valid but not max-optimal "
+                "(the --numeric variant optimises max)"
             )
         problem = self._problem_text(goal)
         return LiftedTask(inst, self.numeric, domain_text(self.numeric), problem, self.names, skim, scale,
@@ -324,7 +326,7 @@ class _LiftedBuilder:
     def _pair_units(self) -> list[tuple[int, int]]:
         """Robot pairs ``r < q`` that can ever act as a pair unit."""
         inst = self.inst
-        out = []
+        out: list[tuple[int, int]] = []
         if not inst.mode.allows_pairs:
             return out
         for r in range(inst.n_robots):
@@ -546,21 +548,24 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
 
     arity = {
         "approach": 3, "approach-left": 3, "leave": 4, "approach-docked": 4, "tow": 3, "tow-split": 4,
-        "pair-begin": 5, "dock-begin": 5, "gather": 6, "pair-finish": 6, "next": 2, "end": 0,
+        "pair-begin": 5, "dock-begin": 5, "gather": 6, "pair-finish": 6, "next": 2, "finish": 0,
     }
     for i, (name, args) in enumerate(actions):
-        if name not in arity or (name == "end" and not task.numeric):
-            raise fail(i, "action 'end' is not")
+        if name not in arity or (name == "finish" and not task.numeric):
+            raise fail(i, f"action '{name}' is not")
         if len(args) < arity[name]:
             raise fail(i, f"action '{name}' has {len(args)} arguments, fewer than")
         kinds = []
-        for a in args:
+        for arg in args:
             try:
-                kinds.append(names.element(a))
+                kinds.append(names.element(arg))
             except KeyError:
-                raise fail(i, f"object '{a}' is not") from None
+                raise fail(i, f"object '{arg}' is not") from None
 
-        def idx(k: int, kind: str) -> int:
+        def idx(
+            k: int, kind: str, kinds: list[tuple[str, int]] = kinds, i: int = i, name: str = name,
+            args: list[str] = args,
+        ) -> int:
             got_kind, index = kinds[k]
             if got_kind != kind:
                 raise fail(i, f"argument {k + 1} of '{name}' ({args[k]}) is a {got_kind}, not a {kind},")
