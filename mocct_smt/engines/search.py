@@ -449,7 +449,7 @@ def best_first(
     cutoff = bound
     if incumbent is not None and prune_incumbent:
         cutoff = min(cutoff, 0.0)
-    expanded = generated = intermediate = 0
+    expanded = generated = intermediate = dive_expanded = 0
     stopped: str | None = None
     counter = 1
     next_memory_check = 0  # read at the first expansion, then every _MEMORY_EVERY nodes
@@ -464,6 +464,7 @@ def best_first(
         }
         if od is not None:
             out["intermediate"] = intermediate
+            out["dive_expanded"] = dive_expanded
         if peak_mb:
             out["peak_rss_mb"] = round(peak_mb, 1)
         if stopped:
@@ -550,9 +551,13 @@ def best_first(
             return partial(s, t, g, dec, dec.root(), h_of(s))
 
         def partial(s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
-            nonlocal left
+            nonlocal left, expanded, generated
+            if limits.max_expanded is not None and expanded >= limits.max_expanded:
+                return False
+            expanded += 1
             kids = []
             for c in dec.children(part, unit_limit(part, g)):
+                generated += 1
                 left -= 1
                 if left < 0 or (deadline is not None and not left & 255 and time.perf_counter() > deadline):
                     return False
@@ -586,6 +591,7 @@ def best_first(
     try:
         if od is not None and prune_incumbent and incumbent is None and heap:
             dive(_DIVE_BUDGET)
+            dive_expanded = expanded
         while heap:
             f, tie, _, node = heapq.heappop(heap)
             part = partials[node]
