@@ -238,7 +238,8 @@ def test_memory_limit_stops_with_honest_status() -> None:
     inst = many_robots_case(6)
     res = solve(inst, "astar", memory_limit=1.0, time_limit=60)
     assert res.stats["stopped"] == "memory limit"
-    assert res.stats["expanded"] == 1
+    # the bounded dive for an early incumbent, then the first expansion of the search
+    assert res.stats["expanded"] == res.stats["dive_expanded"] + 1
     if res.steps is None:
         assert res.status is Status.UNKNOWN
     else:
