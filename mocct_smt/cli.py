@@ -499,7 +499,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
-    s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|pddl:PLANNER (default auto)")
+    s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|lns|pddl:PLANNER (default auto)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument(
