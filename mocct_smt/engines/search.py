@@ -104,8 +104,12 @@ INF = float("inf")
 
 def robot_classes(inst: Instance) -> tuple[int, ...]:
     """Each robot's class: robots of one class (same tail length and solo capacity) are interchangeable."""
-    classes: dict[tuple[float, float], int] = {}
-    return tuple(classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots)
+    # the solo capacity on the exact mass grid: 0.1 and 0.1000000000000000001 differ
+    classes: dict[tuple[float, int], int] = {}
+    return tuple(
+        classes.setdefault((r.tail_length, inst.solo_capacity_units[i]), len(classes))
+        for i, r in enumerate(inst.robots)
+    )
 
 
 def canonical_key(inst: Instance) -> KeyFn:

@@ -26,6 +26,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any
 
 from ..goals.ast import Node
@@ -43,11 +44,13 @@ MAX_COMPARISON_ATOMS = 12
 class Linear:
     """A number as ``Σ w·[atom] + Σ c·fluent + const`` (see the module docstring)."""
 
-    atoms: tuple[tuple[Any, float], ...] = ()
-    fluents: tuple[tuple[Any, float], ...] = ()
-    const: float = 0.0
+    # exact weights (masses as written, integers of the goal): a comparison of
+    # sums of masses is decided exactly, as the validator and the engines decide it
+    atoms: tuple[tuple[Any, Fraction], ...] = ()
+    fluents: tuple[tuple[Any, Fraction], ...] = ()
+    const: Fraction = Fraction(0)
 
-    def scaled(self, k: float) -> Linear:
+    def scaled(self, k: Fraction) -> Linear:
         return Linear(
             tuple((a, w * k) for a, w in self.atoms),
             tuple((f, c * k) for f, c in self.fluents),
@@ -58,21 +61,22 @@ class Linear:
         return Linear(self.atoms + other.atoms, self.fluents + other.fluents, self.const + other.const)
 
 
-def _merge(pairs: Sequence[tuple[Any, float]]) -> list[tuple[Any, float]]:
+def _merge(pairs: Sequence[tuple[Any, Fraction]]) -> list[tuple[Any, Fraction]]:
     """Sum the weights of equal terms, keeping first-seen order (deterministic)."""
-    acc: dict[Any, float] = {}
+    acc: dict[Any, Fraction] = {}
     for t, w in pairs:
-        acc[t] = acc.get(t, 0.0) + w
-    return [(t, w) for t, w in acc.items() if w != 0.0]
+        acc[t] = acc.get(t, Fraction(0)) + w
+    return [(t, w) for t, w in acc.items() if w != 0]
 
 
-_CMP: dict[str, Callable[[float, float], bool]] = {
-    "EQ": lambda a, b: abs(a - b) <= 1e-9,
-    "NE": lambda a, b: abs(a - b) > 1e-9,
-    "LT": lambda a, b: a < b - 1e-9,
-    "LE": lambda a, b: a <= b + 1e-9,
-    "GT": lambda a, b: a > b + 1e-9,
-    "GE": lambda a, b: a >= b - 1e-9,
+# exact comparisons: the weights are Fractions, never binary floats
+_CMP: dict[str, Callable[[Fraction, Fraction], bool]] = {
+    "EQ": lambda a, b: a == b,
+    "NE": lambda a, b: a != b,
+    "LT": lambda a, b: a < b,
+    "LE": lambda a, b: a <= b,
+    "GT": lambda a, b: a > b,
+    "GE": lambda a, b: a >= b,
 }
 
 
@@ -135,7 +139,7 @@ class UPGoalWalker(Walker[Any]):
 
     # numbers
     def walk_int(self, node: Node, args: Sequence[Any]) -> Any:
-        return Linear(const=float(node.value))
+        return Linear(const=Fraction(node.value))
 
     def walk_num(self, node: Node, args: Sequence[Any]) -> Any:
         return self.num_of(node.name)
@@ -144,7 +148,7 @@ class UPGoalWalker(Walker[Any]):
         return self.mass_of(node.name)
 
     def walk_b2i(self, node: Node, args: Sequence[Any]) -> Any:
-        return Linear(atoms=((args[0], 1.0),))
+        return Linear(atoms=((args[0], Fraction(1)),))
 
     def walk_add(self, node: Node, args: Sequence[Any]) -> Any:
         out = Linear()
@@ -153,7 +157,7 @@ class UPGoalWalker(Walker[Any]):
         return out
 
     def walk_sub(self, node: Node, args: Sequence[Any]) -> Any:
-        return args[0].plus(args[1].scaled(-1.0))
+        return args[0].plus(args[1].scaled(Fraction(-1)))
 
     def walk_mul(self, node: Node, args: Sequence[Any]) -> Any:
         return args[1].scaled(args[0].const)
@@ -161,7 +165,7 @@ class UPGoalWalker(Walker[Any]):
     # comparisons
     def _compare(self, node: Node, args: Sequence[Any]) -> Any:
         em = self.em
-        diff: Linear = args[0].plus(args[1].scaled(-1.0))
+        diff: Linear = args[0].plus(args[1].scaled(Fraction(-1)))
         atoms = _merge(diff.atoms)
         fluents = _merge(diff.fluents)
         if len(atoms) > MAX_COMPARISON_ATOMS:
@@ -182,7 +186,7 @@ class UPGoalWalker(Walker[Any]):
             rest = diff.const + sum(w for (_, w), v in zip(atoms, values, strict=True) if v)
             lits = [a if v else em.Not(a) for (a, _), v in zip(atoms, values, strict=True)]
             if num_expr is None:
-                if holds(rest, 0.0):
+                if holds(rest, Fraction(0)):
                     cases.append(em.And(*lits) if lits else em.TRUE())
                 continue
             cmp = _numeric_compare(em, node.op.name, num_expr, em.Real(_frac(-rest)))
@@ -204,7 +208,5 @@ def _numeric_compare(em: Any, op: str, lhs: Any, rhs: Any) -> Any:
     return {"LT": em.LT, "LE": em.LE, "GT": em.GT, "GE": em.GE}[op](lhs, rhs)
 
 
-def _frac(x: float) -> Any:
-    from fractions import Fraction
-
-    return Fraction(x).limit_denominator(10**9)
+def _frac(x: Fraction) -> Fraction:
+    return Fraction(x)

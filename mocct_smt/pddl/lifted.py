@@ -375,13 +375,13 @@ class _LiftedBuilder:
 
         def num(site: str) -> Linear:
             if self.numeric:
-                return Linear(fluents=((_T(f"(num {self.S[si[site]]})"), 1.0),))
-            return Linear(atoms=tuple((at(o.id, site), 1.0) for o in inst.objects))
+                return Linear(fluents=((_T(f"(num {self.S[si[site]]})"), Fraction(1)),))
+            return Linear(atoms=tuple((at(o.id, site), Fraction(1)) for o in inst.objects))
 
         def mass(site: str) -> Linear:
             if self.numeric:  # the fluent holds mass units
-                return Linear(fluents=((_T(f"(mass {self.S[si[site]]})"), 1.0 / grid),))
-            return Linear(atoms=tuple((at(o.id, site), o.mass) for o in inst.objects))
+                return Linear(fluents=((_T(f"(mass {self.S[si[site]]})"), Fraction(1, grid)),))
+            return Linear(atoms=tuple((at(o.id, site), o.exact_mass) for o in inst.objects))
 
         grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
         walker = UPGoalWalker(em, at, num, mass, "numeric" if self.numeric else "classical")

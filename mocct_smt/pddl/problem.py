@@ -643,13 +643,13 @@ class _Builder:
 
         def num(site: str) -> Linear:
             if self.numeric:
-                return Linear(fluents=((self.f_num(self.sites[si[site]]), 1.0),))
-            return Linear(atoms=tuple((at(o.id, site), 1.0) for o in inst.objects))
+                return Linear(fluents=((self.f_num(self.sites[si[site]]), Fraction(1)),))
+            return Linear(atoms=tuple((at(o.id, site), Fraction(1)) for o in inst.objects))
 
         def mass(site: str) -> Linear:
             if self.numeric:
-                return Linear(fluents=((self.f_mass(self.sites[si[site]]), 1.0),))
-            return Linear(atoms=tuple((at(o.id, site), o.mass) for o in inst.objects))
+                return Linear(fluents=((self.f_mass(self.sites[si[site]]), Fraction(1)),))
+            return Linear(atoms=tuple((at(o.id, site), o.exact_mass) for o in inst.objects))
 
         walker = UPGoalWalker(em, at, num, mass, "numeric" if self.numeric else "classical")
         goal = self.env.simplifier.simplify(walker.walk(grounded))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+from decimal import Decimal
 from typing import Any
 
 import pytest
@@ -10,6 +11,7 @@ import pytest
 from mocct_smt import Instance
 from mocct_smt.generate import F1, generate_instance
 from mocct_smt.pddl import GroundingCapError, build_task
+from mocct_smt.pddl.errors import GoalFalseError
 from mocct_smt.pddl.goal import MAX_COMPARISON_ATOMS
 
 GOALS = [
@@ -44,7 +46,7 @@ def _truth(task: Any, obj_site: tuple[int, ...]) -> bool:
             here = [i for i in range(inst.n_objects) if obj_site[i] == s]
             subst[problem.fluent("num")(sites[s])] = em.Int(len(here))
             subst[problem.fluent("mass")(sites[s])] = em.Real(
-                __import__("fractions").Fraction(sum(inst.objects[i].mass for i in here))
+                sum((inst.objects[i].exact_mass for i in here), __import__("fractions").Fraction(0))
             )
     (goal,) = problem.goals
     value = task.env.simplifier.simplify(goal.substitute(subst))
@@ -79,3 +81,29 @@ def test_comparison_over_too_many_atoms_names_the_comparison() -> None:
     assert "--numeric keeps num and mass as fluents" in msg
     # the numeric variant keeps num(G1) as a fluent and needs no enumeration
     build_task(inst, numeric=True)
+
+
+@pytest.mark.parametrize("numeric", [False, True], ids=["classical", "numeric"])
+def test_mass_comparisons_are_exact(numeric: bool) -> None:
+    """Tests that a mass sum 1e-10 short of the goal's integer does not reach it (no float tolerance).
+
+    Three objects of mass 0.3333333333 weigh 0.9999999999 < 1 together; a
+    float comparison with a tolerance (as the walker once had) calls that 1.
+    """
+    data = generate_instance(3, 1, seed=3, goals=1, mode="single-only", goal="mass(G1) >= 1")
+    for o in data["objects"]:
+        o["mass"] = Decimal("0.3333333333")
+    data["objects"][0]["mass"] = Decimal("0.3333333334")  # with it, the three weigh exactly 1
+    inst = Instance.from_dict(data)
+    task = build_task(inst, numeric=numeric)
+    g1 = inst.site_index["G1"]
+    for obj_site in itertools.product(inst.bundle_sites, repeat=inst.n_objects):
+        assert _truth(task, obj_site) == bool(inst.goal_test(obj_site)), obj_site
+    assert _truth(task, (g1, g1, g1))
+    data["objects"][0]["mass"] = Decimal("0.3333333333")
+    inst = Instance.from_dict(data)
+    if numeric:  # mass stays a fluent: false in the one state that comes closest
+        assert not _truth(build_task(inst, numeric=True), (g1, g1, g1))
+    else:  # no state reaches 1: the goal simplifies to false, a proof of infeasibility
+        with pytest.raises(GoalFalseError):
+            build_task(inst)
