@@ -122,6 +122,10 @@ def solve_smt(
     ctx = z3.Context()
     enc = Encoding(inst, Z3Terms(ctx), scale, symmetry=symmetry, cost_to_go=cost_to_go)
     solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
+    # z3 must not take SIGINT over during a check: a Ctrl-C arriving as a check
+    # ends is consumed by z3 and lost. Python's handler sees every one and
+    # interrupts the context instead (mocct_smt.interrupt, _check below).
+    solver.set("ctrl_c", False)
     for k, v in (params or {}).items():
         solver.set(k, v)
     stats["actions"] = len(enc.actions)
