@@ -6,6 +6,7 @@ import dataclasses
 from typing import Any
 
 from .engines import EngineOptions, get_engine
+from .engines.base import ProgressFn
 from .errors import InvalidPlanError, PlanError
 from .interrupt import acknowledge, sigint_guard
 from .model import Instance
@@ -22,6 +23,7 @@ def solve(
     time_limit: float | None = None,
     max_expanded: int | None = None,
     memory_limit: float | None = None,
+    progress: ProgressFn | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -44,6 +46,9 @@ def solve(
         For search engines, a limit on the process's resident memory in MB
         (default: half the machine's RAM; ``math.inf`` for none); at the limit
         the best plan so far comes back as ``feasible`` (or ``unknown``).
+    progress
+        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` as the
+        incumbent, the lower bound or the horizon/f-bound changes.
     **extra
         Engine-specific options.
 
@@ -59,10 +64,11 @@ def solve(
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
+    options = EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit, progress=progress)
     # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
     with sigint_guard():
         try:
-            result = fn(instance, EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit))
+            result = fn(instance, options)
         finally:
             acknowledge()
     if result.steps is not None:

@@ -14,6 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from .engines import NEVER_PROVE  # verify --against refuses them
 from .errors import (
     EngineUnavailableError,
     InstanceError,
@@ -21,14 +22,12 @@ from .errors import (
     OutputError,
     PlanError,
     UsageError,
+    one_line,
 )
 from .io import check_output, write_atomic
+from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
-
-# Engines whose results are never 'optimal' (heuristics, satisficing planners):
-# verify --against refuses them, a gap to them proves nothing.
-NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
 
 # Commands of the SPEC not built yet: asked for, they say so. Remove a name
 # here when its sub-parser is added in build_parser().
@@ -38,7 +37,7 @@ NOT_YET: tuple[str, ...] = ()
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> Any:  # argparse prints usage and exits 2 itself
         self.print_usage(sys.stderr)
-        print(f"mocct-smt: error: {message}", file=sys.stderr)
+        print(f"mocct-smt: error: {one_line(message)}", file=sys.stderr)
         raise SystemExit(EXIT_USAGE)
 
 
@@ -70,6 +69,30 @@ def _number(value: str, *, positive: bool, what: str = "number") -> float:
     if not math.isfinite(x) or x < 0 or (positive and x == 0):
         raise argparse.ArgumentTypeError(f"must be a finite {what} {'> 0' if positive else '>= 0'}, got {value!r}")
     return x
+
+
+def _count(top: int) -> Callable[[str], int]:
+    """An argparse type: a whole number from 1 to ``top`` (generate's sizes, mocct_smt.limits)."""
+
+    def parse(value: str) -> int:
+        k = _whole(value, 1, f"a whole number from 1 to {top}")
+        if k > top:
+            raise argparse.ArgumentTypeError(f"must be a whole number from 1 to {top}, got {value!r}")
+        return k
+
+    return parse
+
+
+def _bounded_number(top: float, *, positive: bool) -> Callable[[str], float]:
+    """An argparse type: a finite number up to ``top`` (generate's lengths and capacities)."""
+
+    def parse(value: str) -> float:
+        x = _number(value, positive=positive)
+        if x > top:
+            raise argparse.ArgumentTypeError(f"must be at most {top:.0e}, got {value!r}")
+        return x
+
+    return parse
 
 
 def _positive_number(value: str) -> float:
@@ -111,7 +134,9 @@ def format_result(inst: Any, result: Any) -> str:
     from .plan import plan_steps_to_ids
     from .steps import apply_step, initial_state, step_cost
 
-    lines = [f"{inst.name}: {result.status.value} (engine {result.engine})"]
+    proved_by = result.stats.get("proved_by")
+    engine = f"engine {result.engine}" + (f", proved by {proved_by}" if proved_by else "")
+    lines = [f"{inst.name}: {result.status.value} ({engine})"]
     if result.status.value == "infeasible":
         lines[0] += f": no plan of at most {result.horizon} step(s) reaches the goal"
     if result.cost is not None:
@@ -158,7 +183,14 @@ def cmd_solve(args: argparse.Namespace) -> int:
         check_output(args.output, [args.instance])  # before the solve, not after it
     inst = _load(args)
     extra: dict[str, Any] = {}
-    result = solve(inst, args.engine, time_limit=args.time_limit, memory_limit=args.memory_limit, **extra)
+    limits = {"time_limit": args.time_limit, "memory_limit": args.memory_limit}
+    if args.progress or sys.stderr.isatty():
+        from .progress import ProgressDisplay
+
+        with ProgressDisplay() as display:
+            result = solve(inst, args.engine, **limits, progress=display.update, **extra)
+    else:
+        result = solve(inst, args.engine, **limits, **extra)
     doc = result_to_json(inst, result)
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
@@ -195,9 +227,10 @@ def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
     if not looks_like_pddl_plan(text):
         lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
         raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")
-    from .pddl import build_task, read_pddl_plan
+    from .pddl import read_plan_for_instance
 
-    steps = read_pddl_plan(build_task(inst, numeric=numeric), text, path)
+    # a lifted plan (actions with arguments) or a ground one (--ground export)
+    steps = read_plan_for_instance(inst, text, path, numeric=numeric)
     return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
 
 
@@ -227,7 +260,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     except PlanError as exc:
         if args.json:
             sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
-        print(f"mocct-smt: {args.plan}: invalid plan: {exc.message}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(args.plan)}: invalid plan: {one_line(exc.message)}", file=sys.stderr)
         return EXIT_INVALID
     if args.output:
         from .plan import plan_steps_to_ids
@@ -356,7 +389,8 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
             check_output(out / name, [args.instance])
     inst = _load(args)
     domain, problem = export_pddl(
-        inst, args.output, numeric=args.numeric, warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr)
+        inst, args.output, numeric=args.numeric, ground=args.ground,
+        warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr),
     )
     print(f"wrote {domain} and {problem}", file=sys.stderr)
     return EXIT_OK
@@ -396,9 +430,20 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- batch
 
 
+def _interrupt(signum: int, frame: Any) -> None:
+    raise KeyboardInterrupt
+
+
 def cmd_batch(args: argparse.Namespace) -> int:
+    import os
+    import signal
+
     from .batch import batch
 
+    check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
+    # a job scheduler stops a job with SIGTERM (Slurm's scancel): end like Ctrl-C,
+    # closing the Dask cluster and keeping every finished row
+    signal.signal(signal.SIGTERM, _interrupt)
     try:
         summary = batch(
             args.instances,
@@ -436,7 +481,7 @@ def add_batch_parser(sub: Any) -> None:
     where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
     b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
                    help="keep the finished rows of RESULTS and run the rest (default)")
-    b.add_argument("-o", "--output", required=True, metavar="RESULTS.csv|.jsonl")
+    b.add_argument("-o", "--output", type=_output_path, required=True, metavar="RESULTS.csv|.jsonl")
     b.set_defaults(func=cmd_batch)
 
 
@@ -454,7 +499,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
-    s.add_argument("--engine", default="exact", help="smt|astar|exact|basic|ons|pddl:PLANNER (default exact)")
+    s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|pddl:PLANNER (default auto)")
     add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument(
@@ -464,6 +509,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="search engines stop with their best plan at this resident memory (default: half the RAM)",
     )
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
+    s.add_argument(
+        "--progress", action="store_true", help="show the incumbent, lower bound and gap on stderr (default on a terminal)"
+    )
     s.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the plan here")
     s.set_defaults(func=cmd_solve)
 
@@ -481,15 +529,18 @@ def build_parser() -> argparse.ArgumentParser:
     v.set_defaults(func=cmd_verify)
 
     g = sub.add_parser("generate", help="a random instance (paper Section 6.1)")
-    g.add_argument("--objects", type=int, required=True, metavar="N")
-    g.add_argument("--robots", type=int, default=2, metavar="M")
+    # sizes within mocct_smt.limits: larger ones cannot be built, or their path lengths overflow
+    g.add_argument("--objects", type=_count(MAX_OBJECTS), required=True, metavar="N")
+    g.add_argument("--robots", type=_count(MAX_ROBOTS), default=2, metavar="M")
     g.add_argument("--seed", type=_nonnegative_int, default=0)
-    g.add_argument("--side", type=_positive_number, default=300.0, help="arena side in cm (default 300)")
-    g.add_argument("--goals", type=int, default=1)
+    g.add_argument(
+        "--side", type=_bounded_number(MAX_LENGTH, positive=True), default=300.0, help="arena side in cm (default 300)"
+    )
+    g.add_argument("--goals", type=_count(MAX_OBJECTS), default=1)
     g.add_argument("--goal-at", choices=["center", "random"], default="center")
-    g.add_argument("--solo-capacity", type=_nonnegative_number, default=1)
-    g.add_argument("--pair-capacity", type=_nonnegative_number, default=3)
-    g.add_argument("--tail-length", type=_nonnegative_number, default=100)
+    g.add_argument("--solo-capacity", type=_bounded_number(MAX_MASS, positive=False), default=1)
+    g.add_argument("--pair-capacity", type=_bounded_number(MAX_MASS, positive=False), default=3)
+    g.add_argument("--tail-length", type=_bounded_number(MAX_LENGTH, positive=False), default=100)
     g.add_argument("--mode", choices=["both", "single-only", "pair-only"], default="both")
     g.add_argument("--combine", choices=["max", "sum"], default="max")
     g.add_argument("--goal", help="goal formula (default F1)")
@@ -514,6 +565,10 @@ def build_parser() -> argparse.ArgumentParser:
     xp.add_argument("instance")
     xp.add_argument("-o", "--output", type=_output_path, metavar="DIR", required=True, help="directory for the two files")
     xp.add_argument("--numeric", action="store_true", help="numeric-fluent variant (for ENHSP)")
+    xp.add_argument(
+        "--ground", action="store_true",
+        help="the ground export (one domain per instance) instead of the lifted one (domains/pddl/mocct/)",
+    )
     add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
 
@@ -562,10 +617,10 @@ def _run(argv: Sequence[str] | None) -> int:
         code: int = args.func(args)
         return code
     except (EngineUnavailableError, UsageError) as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except MocctError as exc:  # invalid instance, goal or plan
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(exc)}", file=sys.stderr)
         if isinstance(exc, InstanceError) and exc.detail:
             print(exc.detail, file=sys.stderr)
         return EXIT_INVALID

@@ -79,7 +79,7 @@ from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..steps import PartialStep, State, Step, StepDecomposition, initial_state, is_goal, successors
-from .base import EngineOptions
+from .base import EngineOptions, ProgressEvent
 
 __all__ = [
     "Decomposed",
@@ -177,11 +177,16 @@ class SearchLimits:
     memory_limit
         Resident memory of the process, in MB; ``None`` means
         :func:`default_memory_limit`, ``math.inf`` no limit.
+    progress
+        Not a limit, but carried with them to every search: called with a
+        :class:`~mocct_smt.engines.base.ProgressEvent` when the popped ``f``
+        rises or a better plan is met.
     """
 
     time_limit: float | None = None
     max_expanded: int | None = None
     memory_limit: float | None = None
+    progress: Callable[[ProgressEvent], None] | None = None
 
     def deadline(self) -> float | None:
         """The :func:`time.perf_counter` instant of the time limit, counted from now."""
@@ -250,7 +255,7 @@ def decomposed(
 
 def search_limits(opts: EngineOptions) -> SearchLimits:
     """The search limits of an engine's common options."""
-    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit)
+    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit, opts.progress)
 
 
 def decompose_option(opts: EngineOptions) -> bool:
@@ -588,12 +593,18 @@ def best_first(
         with contextlib.suppress(RecursionError):
             full(s0, 0, 0.0)
 
+    progress, shown = limits.progress, (-INF, INF)
     try:
         if od is not None and prune_incumbent and incumbent is None and heap:
             dive(_DIVE_BUDGET)
             dive_expanded = expanded
         while heap:
             f, tie, _, node = heapq.heappop(heap)
+            inc = incumbent[0] if incumbent is not None else INF
+            if progress is not None and (f > shown[0] or inc < shown[1]):
+                shown = (f, inc)
+                lb = min(f, inc) if proves_optimality else None
+                progress(ProgressEvent(engine, inc if inc < INF else None, lb, "f", f, expanded))
             part = partials[node]
             if f >= cutoff and (incumbent is None or node != incumbent[1]):
                 if part is not None:
