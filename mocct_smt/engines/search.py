@@ -261,14 +261,14 @@ def search_limits(opts: EngineOptions) -> SearchLimits:
 def decompose_option(opts: EngineOptions) -> bool:
     """The ``decompose`` engine option of ``exact`` and ``astar`` (default on), checked.
 
+    Other options are left to the engines they belong to (``auto`` hands the
+    same options to every engine it runs, as ``smt`` ignores ``decompose``).
+
     Raises
     ------
     ValueError
-        An unknown option, or ``decompose`` not a boolean.
+        ``decompose`` is not a boolean.
     """
-    unknown = sorted(set(opts.extra) - {"decompose"})
-    if unknown:
-        raise ValueError(f"unknown option(s) of this engine: {', '.join(unknown)}")
     value = opts.extra.get("decompose", True)
     if not isinstance(value, bool):
         raise ValueError(f"decompose must be true or false, not {value!r}")

@@ -252,10 +252,8 @@ def test_memory_limit_stops_with_honest_status() -> None:
     assert "stopped" not in free.stats
 
 
-def test_unknown_engine_option_is_refused() -> None:
-    """Tests that astar names an option it does not know, and refuses a non-boolean decompose."""
+def test_non_boolean_decompose_is_refused() -> None:
+    """Tests that exact refuses a decompose option that is not a boolean, naming it."""
     inst = random_instance(0)
-    with pytest.raises(ValueError, match="unknown option\\(s\\) of this engine: decomposed"):
-        solve(inst, "astar", decomposed=False)
     with pytest.raises(ValueError, match="decompose must be true or false"):
         solve(inst, "exact", decompose="no")
