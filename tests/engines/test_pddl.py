@@ -72,7 +72,9 @@ def _ground_symk_cost(inst: Instance) -> float | None:
     return validate_steps(inst, read_pddl_plan(task, plan)).cost
 
 
-@pytest.mark.parametrize("i", range(30))
+# about 15 s each (most of it UP reading the files back to validate): the
+# first 12 run by default, the rest with --runslow
+@pytest.mark.parametrize("i", [i if i < 12 else pytest.param(i, marks=pytest.mark.slow) for i in range(30)])
 def test_lifted_symk_equals_ground_symk_equals_astar_under_sum(i: int) -> None:
     """Tests that SymK on the lifted export, SymK on the ground export and astar prove the same optimum on a seeded small sum instance."""
     inst = cross_check_instance(i)
@@ -174,14 +176,17 @@ def test_unsatisfiable_goal_is_infeasible() -> None:
     assert solve(inst, "exact").status is Status.INFEASIBLE
 
 
-def test_planner_proven_unsolvable_is_infeasible() -> None:
-    """Tests that SymK's proof of unsolvability (mass above every capacity: the translator proves it) maps to infeasible."""
+def test_planner_proven_unsolvable_is_infeasible_and_incomplete_no_plan_unknown() -> None:
+    """Tests that Fast Downward's proof (mass above every capacity: exit 11) is infeasible, and SymK's exhausted search (exit 12, UNSOLVABLE_INCOMPLETELY) only unknown."""
     data = generate_instance(1, 2, seed=2, combine="sum")
     data["objects"][0]["mass"] = 9
     inst = Instance.from_dict(data)
-    got = solve(inst, "pddl:symk-opt", time_limit=60)
+    got = solve(inst, "pddl:fast-downward-opt", time_limit=60)
     assert got.status is Status.INFEASIBLE
     assert got.stats["planner_status"] == "UNSOLVABLE_PROVEN"
+    got = solve(inst, "pddl:symk-opt", time_limit=60)
+    assert got.status is Status.UNKNOWN
+    assert got.stats["planner_status"] == "UNSOLVABLE_INCOMPLETELY"
 
 
 def test_registry_names_the_planners() -> None:
