@@ -54,5 +54,8 @@ MAX_SITES = 4_000
 MAX_OBJECTS = 2_000
 MAX_ROBOTS = 1_000
 #: Most steps the SMT-LIB export unrolls, and most step × action terms it writes.
+#: Measured: 9 steps × 1218 actions (11 000 terms) take about 20 s and a 14 MB
+#: file through pysmt, so 100 000 terms are minutes and over 100 MB: beyond
+#: that an export does not finish in any reasonable time.
 MAX_SMT_HORIZON = 10_000
-MAX_SMT_SIZE = 50_000_000
+MAX_SMT_SIZE = 100_000

@@ -421,3 +421,19 @@ def test_hostile_goal_ends_in_a_formula_or_a_goal_error(pieces: list[str]) -> No
         parse_goal(text, _VOCAB)
     except GoalError as exc:
         assert exc.short.count("\n") == 0
+
+
+def test_export_smt_refuses_a_horizon_within_the_step_cap_but_too_large_to_build(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that horizon x actions over MAX_SMT_SIZE is refused at once, stating the limit (the review's 9 x 3 case at 10000 steps)."""
+    from mocct_smt.generate import generate_instance
+    from mocct_smt.limits import MAX_SMT_SIZE
+
+    inst = tmp_path / "g.yaml"
+    inst.write_text(__import__("json").dumps(generate_instance(9, 3, 5)))
+    out = tmp_path / "x.smt2"
+    line = cli_refuses(["export-smt", str(inst), "--horizon", "10000", "-o", str(out)], capsys)
+    assert line.startswith(f"mocct-smt: {inst}: horizon: the SMT-LIB export would write 10000 steps x ")
+    assert line.endswith(f"more than its limit {MAX_SMT_SIZE} (give a smaller horizon, or --horizon)")
+    assert not out.exists()

@@ -35,12 +35,14 @@ most ``T`` steps exactly once, and the optimum is monotone in ``T``.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from itertools import combinations
 from math import floor, inf
 
+from ..errors import DeadlineReached
 from ..goals.ground import ground
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state
@@ -253,8 +255,25 @@ class Encoding:
         self._assert(self.t.iff(v, expr))
         return v
 
+    #: a :func:`time.perf_counter` instant: past it, :meth:`add_step` raises
+    #: :class:`~mocct_smt.errors.DeadlineReached` (one step of a large instance
+    #: takes seconds to encode, so a time limit must reach inside it)
+    deadline: float | None = None
+    _ticks = 0
+
+    def _tick(self) -> None:
+        self._ticks += 1
+        if self.deadline is not None and not self._ticks & 63 and time.perf_counter() > self.deadline:
+            raise DeadlineReached
+
     def add_step(self) -> None:
-        """Encode one more step and the state after it."""
+        """Encode one more step and the state after it.
+
+        Raises
+        ------
+        DeadlineReached
+            Past :attr:`deadline`; the encoding is then incomplete and must not be used.
+        """
         inst, T = self.inst, self.t
         t = len(self.steps)
         x, pos, dock = self.x[t], self.pos[t], self.dock[t]
@@ -267,6 +286,7 @@ class Encoding:
         # which actions can happen at all in this step
         acts: dict[int, Term] = {}
         for i, a in enumerate(self.actions):
+            self._tick()
             if any(nonempty[s] is False for s in a.sources):
                 continue
             if len(a.unit) == 2:
@@ -287,6 +307,7 @@ class Encoding:
         src: dict[int, list[int]] = {s: [] for s in self.bsites}
         dst: dict[int, list[int]] = {s: [] for s in self.bsites}
         for i in acts:
+            self._tick()
             a = self.actions[i]
             for s in a.sources:
                 src[s].append(i)
@@ -296,6 +317,7 @@ class Encoding:
             self._assert(T.at_most_one(acts[i] for i in src[s]))
             self._assert(T.implies(T.or_(*(acts[i] for i in dst[s])), T.not_(src_lit[s])))
         for i, v in acts.items():
+            self._tick()
             a = self.actions[i]
             for s in a.sources:
                 self._assert(T.implies(v, nonempty[s]))
@@ -319,6 +341,7 @@ class Encoding:
         # the next state
         mv: dict[tuple[int, int], list[int]] = {}
         for i in acts:
+            self._tick()
             a = self.actions[i]
             for s in a.sources:
                 mv.setdefault((s, a.dest), []).append(i)

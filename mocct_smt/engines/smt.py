@@ -31,12 +31,14 @@ to ``T + 1``, up to the horizon bound itself.
 
 from __future__ import annotations
 
+import threading
 import time
 from math import floor
 from typing import Any
 
 from .. import interrupt
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
+from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status, plan_cost
 from ..steps import Step, initial_state, is_goal
@@ -121,6 +123,7 @@ def solve_smt(
 
     ctx = z3.Context()
     enc = Encoding(inst, Z3Terms(ctx), scale, symmetry=symmetry, cost_to_go=cost_to_go)
+    enc.deadline = deadline
     solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
     # z3 must not take SIGINT over during a check: a Ctrl-C arriving as a check
     # ends is consumed by z3 and lost. Python's handler sees every one and
@@ -163,8 +166,19 @@ def solve_smt(
     done = 0  # horizons exhausted: every plan of at most `done` steps is known
     stopped: str | None = None
     proven_early = False
+    # z3 honours its 'timeout' only at its own check points, and not while the
+    # bounds' Python callbacks run: a watchdog interrupts the context at the
+    # deadline, so the time limit holds (the result then says 'time limit')
+    watchdog = None
+    if deadline is not None:
+        watchdog = threading.Timer(max(0.0, deadline - time.perf_counter()), ctx.interrupt)
+        watchdog.daemon = True
+        watchdog.start()
     try:
         for T in range(1, H + 1):
+            if deadline is not None and time.perf_counter() >= deadline:
+                stopped = "time limit"  # before building the next horizon's encoding
+                break
             t0 = time.perf_counter()
             enc.add_step()
             lit = enc.goal_literal()
@@ -232,6 +246,11 @@ def solve_smt(
                 break
     except KeyboardInterrupt:
         stopped = "interrupted"
+    except DeadlineReached:
+        stopped = "time limit"  # inside the next horizon's encoding: that horizon is not counted
+    finally:
+        if watchdog is not None:
+            watchdog.cancel()
 
     stats["horizon_reached"] = enc.horizon
     stats["horizons"] = per_horizon

@@ -208,3 +208,15 @@ def test_goal_true_initially() -> None:
     """Tests that a goal that already holds gives the empty plan at cost 0."""
     result = solve(Instance.from_dict({**solo_three(), "goal": "num(o1) == 1"}), "smt")
     assert result.status is Status.OPTIMAL and result.cost == 0.0 and result.steps == ()
+
+
+def test_time_limit_reaches_inside_the_encoding_of_a_horizon() -> None:
+    """Tests that the time limit holds while a large step is encoded (seconds of Python for 9 objects, 3 robots).
+
+    Before, the deadline was only seen between z3 checks: a 5 s limit ran 10 s.
+    """
+    inst = Instance.from_dict(generate_instance(9, 3, 5))
+    result = solve(inst, "smt", time_limit=0.5)
+    assert result.status is Status.UNKNOWN
+    assert result.stats["stopped"] == "time limit"
+    assert result.stats["time_s"] < 0.5 + 0.75, result.stats["time_s"]
