@@ -658,7 +658,7 @@ class _Builder:
             raise self.fail("goal", f"must be a formula in a string (SPEC Section 4), got {_shown(goal_text)}")
         if not isinstance(goal_text, str) or not goal_text.strip():
             raise self.fail("goal", "is required: a formula over the final state (SPEC Section 4)")
-        vocab = _vocabulary(objects, site_ids, kinds, frozenset(tags_known))
+        vocab = _vocabulary(objects, site_ids, kinds, frozenset(tags_known), tuple(r.id for r in robots))
         try:
             goal = parse_goal(goal_text, vocab)
         except GoalError as exc:

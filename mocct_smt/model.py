@@ -496,7 +496,7 @@ class Instance:
 
     @cached_property
     def goal_vocabulary(self) -> GoalVocabulary:
-        return _vocabulary(self.objects, self.site_ids, self.site_kinds, self.tags)
+        return _vocabulary(self.objects, self.site_ids, self.site_kinds, self.tags, tuple(r.id for r in self.robots))
 
     @cached_property
     def goal_uses_mass(self) -> bool:
@@ -536,12 +536,14 @@ def _vocabulary(
     site_ids: Sequence[str],
     kinds: Sequence[SiteKind],
     tags: frozenset[str],
+    robots: Sequence[str] = (),
 ) -> GoalVocabulary:
     return GoalVocabulary(
         objects=tuple(o.id for o in objects),
         sites=tuple(s for s, k in zip(site_ids, kinds, strict=True) if k is not SiteKind.ROBOT_START),
         tags=tags,
         robot_sites=tuple(s for s, k in zip(site_ids, kinds, strict=True) if k is SiteKind.ROBOT_START),
+        robots=tuple(robots),
     )
 
 

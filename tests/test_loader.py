@@ -247,6 +247,7 @@ def test_edit_distance_and_closest_name() -> None:
     assert closest_name("x", ["G1", "o1"]) is None
     assert closest_name("zz", ["G1", "o1"]) is None
     assert closest_name("box", ["o1", "G1"]) is None
+    assert closest_name("g1", ["o1", "G1"]) == "G1"  # case decides the tie
     assert closest_name("pnk", ["yellow", "pink"]) == "pink"
     assert closest_name("pinkk", ["pink", "yellow"]) == "pink"
 
@@ -259,6 +260,26 @@ def test_robot_start_site_in_a_goal_is_explained(tmp_path: Path, capsys: pytest.
         f"mocct-smt: {inst}:6: goal: line 1, column 5: 'r1' is a robot start site; goals name object "
         "and goal sites (bundles never rest on a robot's start site)"
     )
+
+
+@pytest.mark.parametrize(
+    ("goal", "column", "message"),
+    [
+        # r2 starts on G1 (a site given by id): it has no start site of its own
+        ("num(r2) == 0", 5, "'r2' is a robot, not a site; goals name object and goal sites "
+         "(this robot starts on a site given by id)"),
+        ("at(r1, G1)", 4, "'r1' is a robot; goals speak of objects (at(OBJECT, SITE)) and of sites, not robots"),
+        ("count(o. at(r2, G1)) >= 1", 13,
+         "'r2' is a robot; goals speak of objects (at(OBJECT, SITE)) and of sites, not robots"),
+    ],
+)
+def test_a_robot_named_in_a_goal_is_explained(
+    goal: str, column: int, message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that a robot id where a goal wants an object or a site says it is a robot (no did-you-mean 'o1')."""
+    inst = write(tmp_path, BASE.replace("forall o. at(o, G1)", f'"{goal}"'))
+    line = cli_refuses(["solve", str(inst)], capsys)
+    assert line == f"mocct-smt: {inst}:6: goal: line 1, column {column}: {message}"
 
 
 def test_single_only_skim_radius_without_coordinates_is_accepted() -> None:

@@ -346,6 +346,14 @@ class _Parser:
         if name in self.objects:
             return self.f.Obj(name)
         in_scope = list(dict.fromkeys(reversed(self.scope)))
+        if name in self.vocab.robots and name not in self.quantified_names():
+            raise GoalNameError(
+                "robot",
+                name,
+                message=f"'{name}' is a robot; goals speak of objects (at(OBJECT, SITE)) and of sites, not robots",
+                source=self.text,
+                offset=tok.offset,
+            )
         if name in self.quantified_names():
             kind, suggestion = "unbound variable", _closest(name, in_scope)
         else:
@@ -373,6 +381,17 @@ class _Parser:
                 message=(
                     f"'{tok.text}' is a robot start site; goals name object and goal sites "
                     "(bundles never rest on a robot's start site)"
+                ),
+                source=self.text,
+                offset=tok.offset,
+            )
+        if tok.text not in self.sites and tok.text in self.vocab.robots:
+            raise GoalNameError(
+                "robot",
+                tok.text,
+                message=(
+                    f"'{tok.text}' is a robot, not a site; goals name object and goal sites "
+                    "(this robot starts on a site given by id)"
                 ),
                 source=self.text,
                 offset=tok.offset,

@@ -4,8 +4,9 @@ One rule for every unknown name (instance fields, site, robot, object and tag
 names, in instance files and goals): suggest the known name at the smallest
 Levenshtein distance when that distance is at most 2 and changes at most half
 of the longer name's characters (``G2`` → ``G1``, ``o3`` → ``o1``, ``pnk`` →
-``pink``; but ``box`` does not become ``o1``, nor ``x`` anything), ties going to
-the longest shared prefix; otherwise the closest name by :mod:`difflib`'s similarity,
+``pink``; but ``box`` does not become ``o1``, nor ``x`` anything: a suggestion
+that rewrites most of a name is noise), ties going to the name nearest when
+case is ignored (``g1`` → ``G1``, not ``o1``), then to the longest shared prefix; otherwise the closest name by :mod:`difflib`'s similarity,
 which catches longer names with more typos.
 """
 
@@ -57,7 +58,7 @@ def closest_name(name: str, candidates: Iterable[str]) -> str | None:
     known = [c for c in candidates if c != name]
     if not known or len(name) > _MAX_COMPARED:
         return None
-    best: tuple[int, int] | None = None
+    best: tuple[int, int, int] | None = None
     choice: str | None = None
     for c in known:
         if abs(len(c) - len(name)) > MAX_EDITS:
@@ -65,8 +66,9 @@ def closest_name(name: str, candidates: Iterable[str]) -> str | None:
         d = edit_distance(name, c)
         if d > MAX_EDITS or 2 * d > max(len(name), len(c)):
             continue
-        # ties go to the name sharing the longest prefix (G2 -> G1, not o2)
-        key = (d, -_common_prefix(name, c))
+        # ties go to the name nearest ignoring case (g1 -> G1, not o1), then to
+        # the one sharing the longest prefix (G2 -> G1, not o2)
+        key = (d, edit_distance(name.casefold(), c.casefold()), -_common_prefix(name, c))
         if best is None or key < best:
             best, choice = key, c
     if choice is not None:

@@ -26,6 +26,9 @@ class GoalVocabulary:
     robot_sites
         The start sites of robots given by coordinates (site id = robot id):
         not valid in goals, but known, so that naming one is explained.
+    robots
+        Every robot id: not valid in goals either (goals speak of objects and
+        sites), known so that naming one is explained.
 
     Any iterables are accepted and stored as tuples (a frozenset for
     ``tags``).
@@ -35,6 +38,7 @@ class GoalVocabulary:
     sites: tuple[str, ...]
     tags: frozenset[str]
     robot_sites: tuple[str, ...] = ()
+    robots: tuple[str, ...] = ()
 
     def __init__(
         self,
@@ -42,11 +46,13 @@ class GoalVocabulary:
         sites: Iterable[str],
         tags: Iterable[str],
         robot_sites: Iterable[str] = (),
+        robots: Iterable[str] = (),
     ):
         object.__setattr__(self, "objects", tuple(objects))
         object.__setattr__(self, "sites", tuple(sites))
         object.__setattr__(self, "tags", frozenset(tags))
         object.__setattr__(self, "robot_sites", tuple(robot_sites))
+        object.__setattr__(self, "robots", tuple(robots))
         for field, names in (("objects", self.objects), ("sites", self.sites)):
             if len(set(names)) != len(names):
                 raise ValueError(f"{field} must be unique.")
