@@ -250,6 +250,12 @@ def cmd_verify(args: argparse.Namespace) -> int:
                 "a gap; use an optimal engine (exact, astar, smt, pddl:symk-opt)"
             )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
+    if plan.status == "optimal" and plan.engine in NEVER_PROVE:
+        # SPEC Section 5: 'optimal' is a proof, which these engines never give
+        raise PlanError(
+            f"{args.plan}: 'status' is 'optimal', but engine '{plan.engine}' never proves an optimum "
+            "(its plans are 'feasible')"
+        )
     if isinstance(plan.instance, str) and plan.instance != inst.name:
         print(
             f"mocct-smt: warning: {args.plan} was written for instance {plan.instance!r}, not {inst.name!r}",
