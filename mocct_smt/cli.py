@@ -22,6 +22,7 @@ from .errors import (
     OutputError,
     PlanError,
     UsageError,
+    one_line,
 )
 from .io import check_output, write_atomic
 from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
@@ -36,7 +37,7 @@ NOT_YET: tuple[str, ...] = ()
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> Any:  # argparse prints usage and exits 2 itself
         self.print_usage(sys.stderr)
-        print(f"mocct-smt: error: {message}", file=sys.stderr)
+        print(f"mocct-smt: error: {one_line(message)}", file=sys.stderr)
         raise SystemExit(EXIT_USAGE)
 
 
@@ -249,6 +250,12 @@ def cmd_verify(args: argparse.Namespace) -> int:
                 "a gap; use an optimal engine (exact, astar, smt, pddl:symk-opt)"
             )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
+    if plan.status == "optimal" and plan.engine in NEVER_PROVE:
+        # SPEC Section 5: 'optimal' is a proof, which these engines never give
+        raise PlanError(
+            f"{args.plan}: 'status' is 'optimal', but engine '{plan.engine}' never proves an optimum "
+            "(its plans are 'feasible')"
+        )
     if isinstance(plan.instance, str) and plan.instance != inst.name:
         print(
             f"mocct-smt: warning: {args.plan} was written for instance {plan.instance!r}, not {inst.name!r}",
@@ -259,7 +266,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
     except PlanError as exc:
         if args.json:
             sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
-        print(f"mocct-smt: {args.plan}: invalid plan: {exc.message}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(args.plan)}: invalid plan: {one_line(exc.message)}", file=sys.stderr)
         return EXIT_INVALID
     if args.output:
         from .plan import plan_steps_to_ids
@@ -616,10 +623,10 @@ def _run(argv: Sequence[str] | None) -> int:
         code: int = args.func(args)
         return code
     except (EngineUnavailableError, UsageError) as exc:
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except MocctError as exc:  # invalid instance, goal or plan
-        print(f"mocct-smt: {exc}", file=sys.stderr)
+        print(f"mocct-smt: {one_line(exc)}", file=sys.stderr)
         if isinstance(exc, InstanceError) and exc.detail:
             print(exc.detail, file=sys.stderr)
         return EXIT_INVALID

@@ -55,6 +55,10 @@ TAMPERED = [
     ("dock on solo", SOLO, _set(_op, "dock", True), ": step 1, unit r1: 'dock' is a flag of pair units only"),
     ("dock 1", PAIR, _set(_op, "dock", 1), ": step 1, unit r1+r2: 'dock' must be true or false, got 1"),
     ("split on pair", PAIR, _set(_op, "split", False), ": step 1, unit r1+r2: 'split' is a flag of solo units only"),
+    ("optimal from basic", SOLO, lambda d: d.update(engine="basic", status="optimal"),
+     ": 'status' is 'optimal', but engine 'basic' never proves an optimum (its plans are 'feasible')"),
+    ("optimal from lns", SOLO, lambda d: d.update(engine="lns", status="optimal"),
+     ": 'status' is 'optimal', but engine 'lns' never proves an optimum (its plans are 'feasible')"),
     ("status bogus", SOLO, _set(_top, "status", "bogus"),
      ": 'status' must be one of optimal, feasible, infeasible, unknown, got 'bogus'"),
     ("infeasible with steps", SOLO, _set(_top, "status", "infeasible"),
@@ -176,3 +180,16 @@ def test_against_a_proving_engine_still_works(tmp_path: Path, capsys: pytest.Cap
     assert main(["verify", str(SOLO), str(plan), "--against", "astar", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["gap_percent"] == 0.0 and doc["reference_status"] == "optimal"
+
+
+@pytest.mark.parametrize("rid", ["\x1e", "r\n1", "r\u20281"])
+def test_an_id_holding_a_line_break_stays_one_line(rid: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a plan's robot id with a line break (any str.splitlines() splits at) gives one error line."""
+    doc = _plan(SOLO, tmp_path, capsys)
+    _op(doc)["robots"] = [rid]
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps(doc))
+    assert main(["verify", str(SOLO), str(plan)]) == 1
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and err.endswith("\n")
+    assert rid.encode("unicode_escape").decode() in err

@@ -104,8 +104,12 @@ INF = float("inf")
 
 def robot_classes(inst: Instance) -> tuple[int, ...]:
     """Each robot's class: robots of one class (same tail length and solo capacity) are interchangeable."""
-    classes: dict[tuple[float, float], int] = {}
-    return tuple(classes.setdefault((r.tail_length, r.solo_capacity), len(classes)) for r in inst.robots)
+    # the solo capacity on the exact mass grid: 0.1 and 0.1000000000000000001 differ
+    classes: dict[tuple[float, int], int] = {}
+    return tuple(
+        classes.setdefault((r.tail_length, inst.solo_capacity_units[i]), len(classes))
+        for i, r in enumerate(inst.robots)
+    )
 
 
 def canonical_key(inst: Instance) -> KeyFn:
@@ -261,14 +265,14 @@ def search_limits(opts: EngineOptions) -> SearchLimits:
 def decompose_option(opts: EngineOptions) -> bool:
     """The ``decompose`` engine option of ``exact`` and ``astar`` (default on), checked.
 
+    Other options are left to the engines they belong to (``auto`` hands the
+    same options to every engine it runs, as ``smt`` ignores ``decompose``).
+
     Raises
     ------
     ValueError
-        An unknown option, or ``decompose`` not a boolean.
+        ``decompose`` is not a boolean.
     """
-    unknown = sorted(set(opts.extra) - {"decompose"})
-    if unknown:
-        raise ValueError(f"unknown option(s) of this engine: {', '.join(unknown)}")
     value = opts.extra.get("decompose", True)
     if not isinstance(value, bool):
         raise ValueError(f"decompose must be true or false, not {value!r}")
@@ -454,7 +458,7 @@ def best_first(
     cutoff = bound
     if incumbent is not None and prune_incumbent:
         cutoff = min(cutoff, 0.0)
-    expanded = generated = intermediate = 0
+    expanded = generated = intermediate = dive_expanded = 0
     stopped: str | None = None
     counter = 1
     next_memory_check = 0  # read at the first expansion, then every _MEMORY_EVERY nodes
@@ -469,6 +473,7 @@ def best_first(
         }
         if od is not None:
             out["intermediate"] = intermediate
+            out["dive_expanded"] = dive_expanded
         if peak_mb:
             out["peak_rss_mb"] = round(peak_mb, 1)
         if stopped:
@@ -555,9 +560,13 @@ def best_first(
             return partial(s, t, g, dec, dec.root(), h_of(s))
 
         def partial(s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
-            nonlocal left
+            nonlocal left, expanded, generated
+            if limits.max_expanded is not None and expanded >= limits.max_expanded:
+                return False
+            expanded += 1
             kids = []
             for c in dec.children(part, unit_limit(part, g)):
+                generated += 1
                 left -= 1
                 if left < 0 or (deadline is not None and not left & 255 and time.perf_counter() > deadline):
                     return False
@@ -592,6 +601,7 @@ def best_first(
     try:
         if od is not None and prune_incumbent and incumbent is None and heap:
             dive(_DIVE_BUDGET)
+            dive_expanded = expanded
         while heap:
             f, tie, _, node = heapq.heappop(heap)
             inc = incumbent[0] if incumbent is not None else INF
