@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterator, Sequence
-from itertools import combinations
 from typing import NamedTuple
 
 from .errors import DeadlineReached
@@ -220,15 +219,50 @@ def skim_sets(
             continue
         row = inst.dist[a]
         near = [s for s in nonempty if s != a and row[s] <= reach and masses[s] + masses[a] <= cap]
+        smallest = sorted(masses[s] for s in near)
         for k in range(len(near) + 1):
-            for combo in combinations(near, k):
-                total = masses[a] + sum(masses[s] for s in combo)
-                if total <= cap:
-                    yield a, tuple(sorted((a, *combo)))
+            if masses[a] + sum(smallest[:k]) > cap:
+                break  # no k sites fit, nor more
+            for combo in _combinations_within(near, masses, k, cap - masses[a]):
+                yield a, tuple(sorted((a, *combo)))
 
 
-def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[UnitOption]]:
+def _combinations_within(
+    sites: Sequence[int], masses: dict[int, int], k: int, room: int
+) -> Iterator[tuple[int, ...]]:
+    """The ``k``-subsets of ``sites`` whose masses sum to at most ``room``, in :func:`itertools.combinations` order.
+
+    Masses are positive, so a prefix already over ``room`` is cut with all its
+    extensions: the work is proportional to the subsets that fit (with tens of
+    sites in reach, plain ``combinations`` visits millions that do not).
+    """
+    n = len(sites)
+    chosen: list[int] = []
+
+    def rec(start: int, left: int) -> Iterator[tuple[int, ...]]:
+        if len(chosen) == k:
+            yield tuple(chosen)
+            return
+        for i in range(start, n - (k - len(chosen)) + 1):
+            m = masses[sites[i]]
+            if m > left:
+                continue
+            chosen.append(sites[i])
+            yield from rec(i + 1, left - m)
+            chosen.pop()
+
+    yield from rec(0, room)
+
+
+def unit_options(
+    inst: Instance, state: State, deadline: float | None = None
+) -> dict[tuple[int, ...], list[UnitOption]]:
     """Every valid operation of every unit that may act in ``state``.
+
+    ``deadline`` (a :func:`time.perf_counter` instant): past it, raise
+    :class:`~mocct_smt.errors.DeadlineReached`. With tens of objects within a
+    pair's reach the skim sets alone number millions, so a time limit must
+    reach inside this enumeration too.
 
     Returns
     -------
@@ -257,9 +291,13 @@ def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[Uni
                         opts.append(UnitOption(op, ls))
             if opts:
                 out[(r,)] = opts
+    seen = 0
     for r, q in pair_units(inst, state):
         opts = []
         for a, S in skim_sets(inst, state, r, q, masses):
+            seen += 1
+            if deadline is not None and not seen & 1023 and time.perf_counter() > deadline:
+                raise DeadlineReached
             for t in dests:
                 if t in S or d[a][t] == float("inf"):
                     continue
@@ -285,7 +323,7 @@ def successors(
     :class:`~mocct_smt.errors.DeadlineReached` (with four robots one state
     can have millions of steps).
     """
-    options = unit_options(inst, state)
+    options = unit_options(inst, state, deadline)
     units = sorted(options, key=lambda u: (u[0], len(u)))
     by_first: dict[int, list[tuple[int, ...]]] = {}
     for u in units:
@@ -497,6 +535,7 @@ class StepDecomposition:
         state: State,
         classes: Sequence[int] | None = None,
         symmetry: bool = True,
+        deadline: float | None = None,
     ) -> None:
         self.inst = inst
         self.state = state
@@ -538,7 +577,7 @@ class StepDecomposition:
             out.sort(key=lambda row: row.cost)
             return [row._replace(label=(*kind, i)) for i, row in enumerate(out)]
 
-        options = unit_options(inst, state)
+        options = unit_options(inst, state, deadline)
         self.solo: list[list[UnitRow]] = [rows(options.get((r,), []), (1,)) for r in range(n)]
         # pairs[r]: (q, rows) for every pair unit (r, q), q > r
         self.pairs: list[list[tuple[int, list[UnitRow]]]] = [[] for _ in range(n)]

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import math
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from mocct_smt.model import load_instance
 from mocct_smt.steps import (
     Operation,
@@ -81,3 +84,35 @@ def test_successor_states_match_apply_step() -> None:
                     assert math.isclose(cost, step_cost(inst, state, step))
                     nxt_frontier.append(nxt)
             frontier = nxt_frontier
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(st.integers(1, 9), min_size=0, max_size=9),
+    st.integers(0, 9),
+    st.integers(0, 30),
+)
+def test_combinations_within_are_the_fitting_combinations_in_order(
+    ms: list[int], k: int, room: int
+) -> None:
+    """Tests that the pruned enumeration of skim sets yields exactly the fitting k-subsets, in combinations() order."""
+    from itertools import combinations
+
+    from mocct_smt.steps import _combinations_within
+
+    sites = list(range(len(ms)))
+    masses = dict(enumerate(ms))
+    want = [c for c in combinations(sites, k) if sum(masses[s] for s in c) <= room]
+    assert list(_combinations_within(sites, masses, k, room)) == want
+
+
+def test_a_time_limit_reaches_inside_one_state_with_many_skim_sets() -> None:
+    """Tests that astar stops near its time limit on 50 objects and 10 robots (one expansion enumerates millions of options)."""
+    from mocct_smt import solve
+    from mocct_smt.generate import generate_instance
+    from mocct_smt.model import Instance
+
+    inst = Instance.from_dict(generate_instance(50, 10, 3))
+    result = solve(inst, "astar", time_limit=1.0)
+    assert result.stats["stopped"] == "time limit"
+    assert result.stats["time_s"] < 1.0 + 1.5, result.stats["time_s"]

@@ -556,7 +556,7 @@ def best_first(
                 return True
             if t >= horizon:
                 return True
-            dec = StepDecomposition(inst, s, od.classes, od.classes is not None)
+            dec = StepDecomposition(inst, s, od.classes, od.classes is not None, deadline)
             return partial(s, t, g, dec, dec.root(), h_of(s))
 
         def partial(s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
@@ -594,7 +594,9 @@ def best_first(
                     return False
             return True
 
-        with contextlib.suppress(RecursionError):
+        # the dive only looks for an early incumbent: at its depth limit or the
+        # deadline (inside a large expansion) it simply ends
+        with contextlib.suppress(RecursionError, DeadlineReached):
             full(s0, 0, 0.0)
 
     progress, shown = limits.progress, (-INF, INF)
@@ -665,7 +667,13 @@ def best_first(
             if part is None:
                 dec = decomps.get(node)
                 if dec is None:
-                    dec = decomps[node] = StepDecomposition(inst, s, od.classes, od.classes is not None)
+                    try:
+                        dec = StepDecomposition(inst, s, od.classes, od.classes is not None, deadline)
+                    except DeadlineReached:
+                        stopped = "time limit"
+                        heapq.heappush(heap, (f, tie, 0, node))
+                        break
+                    decomps[node] = dec
                 base, part, hb = node, dec.root(), hs[node]
             else:
                 base = parents[node]
