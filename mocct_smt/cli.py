@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from .engines import NEVER_PROVE  # verify --against refuses them
+from .engines import NEVER_OPTIMAL, NEVER_PROVE  # verify refuses them as --against; the first never say optimal
 from .errors import (
     EngineUnavailableError,
     InstanceError,
@@ -250,7 +250,7 @@ def cmd_verify(args: argparse.Namespace) -> int:
                 "a gap; use an optimal engine (exact, astar, smt, pddl:symk-opt)"
             )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
-    if plan.status == "optimal" and plan.engine in NEVER_PROVE:
+    if plan.status == "optimal" and plan.engine in NEVER_OPTIMAL:
         # SPEC Section 5: 'optimal' is a proof, which these engines never give
         raise PlanError(
             f"{args.plan}: 'status' is 'optimal', but engine '{plan.engine}' never proves an optimum "

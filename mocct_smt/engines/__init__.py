@@ -18,6 +18,7 @@ from .base import EngineOptions, ProgressEvent
 
 __all__ = [
     "ENGINES",
+    "NEVER_OPTIMAL",
     "NEVER_PROVE",
     "PLANNED_ENGINES",
     "EngineOptions",
@@ -44,9 +45,13 @@ ENGINES: dict[str, str] = {
     "pddl:enhsp": "mocct_smt.engines.pddl:run_enhsp",
 }
 
-# Engines whose results are never 'optimal' (heuristics, satisficing planners):
-# verify --against and batch --against refuse them, a gap to them proves nothing.
+# Engines that do not prove optima (heuristics, satisficing planners): verify
+# --against and batch --against refuse them, a gap to them proves nothing.
 NEVER_PROVE: tuple[str, ...] = ("basic", "ons", "lns", "pddl:fast-downward", "pddl:enhsp")
+# Of those, the ones whose results are never 'optimal' (lns says 'optimal' when
+# its plan's cost meets its admissible lower bound, which is a proof): a plan
+# file claiming 'optimal' from one of these is inconsistent.
+NEVER_OPTIMAL: tuple[str, ...] = tuple(e for e in NEVER_PROVE if e != "lns")
 
 # Engines of the SPEC that are not built yet: asked for, they say so.
 PLANNED_ENGINES: tuple[str, ...] = ()
