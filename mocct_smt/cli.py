@@ -14,7 +14,10 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from .engines import NEVER_OPTIMAL, NEVER_PROVE  # verify refuses them as --against; the first never say optimal
+from .engines import (  # verify refuses them as --against; the first never say optimal
+    NEVER_OPTIMAL,
+    NEVER_PROVE,
+)
 from .errors import (
     EngineUnavailableError,
     InstanceError,
