@@ -16,7 +16,7 @@ own messages; it shares only the cost formula (:func:`unit_lengths`).
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from itertools import combinations
 from typing import NamedTuple
 
@@ -272,6 +272,49 @@ def unit_options(inst: Instance, state: State) -> dict[tuple[int, ...], list[Uni
     return out
 
 
+def _objects_at(state: State) -> dict[int, list[int]]:
+    """The objects standing at each site (sites without objects are absent)."""
+    objs_at: dict[int, list[int]] = {}
+    for o, site in enumerate(state.obj_site):
+        objs_at.setdefault(site, []).append(o)
+    return objs_at
+
+
+def _option_masks(opt: UnitOption, objs_at: Mapping[int, list[int]]) -> tuple[int, int, tuple[int, ...]]:
+    """An option's source and destination site bitmasks (for the rules between
+    the units of a step) and the objects it moves."""
+    src = 0
+    moved: list[int] = []
+    for x in opt.op.sources:
+        src |= 1 << x
+        moved.extend(objs_at[x])
+    return src, 1 << opt.op.dest, tuple(moved)
+
+
+def _apply_unit(op: Operation, moved: Sequence[int], obj: list[int], pos: list[int], partner: list[int]) -> None:
+    """Apply one unit's operation, in place, to the lists of a state being built.
+
+    The fast path of :func:`successors` and :class:`StepDecomposition`;
+    :func:`apply_step` is the independent reference they are tested against.
+    """
+    dest = op.dest
+    for o in moved:
+        obj[o] = dest
+    rs = op.robots
+    if len(rs) == 1:
+        r = rs[0]
+        pos[r] = dest
+        q = partner[r]
+        if q != r:
+            # the pair splits; the partner stays where it is, solo
+            partner[q] = q
+            partner[r] = r
+    else:
+        r, q = rs
+        pos[r] = pos[q] = dest
+        partner[r], partner[q] = q, r
+
+
 def successors(
     inst: Instance, state: State, deadline: float | None = None
 ) -> dict[State, tuple[float, Step]]:
@@ -294,23 +337,13 @@ def successors(
     combine_max = inst.combine is Combine.MAX
     best: dict[State, tuple[float, Step]] = {}
 
-    objs_at: dict[int, list[int]] = {}
-    for o, site in enumerate(state.obj_site):
-        objs_at.setdefault(site, []).append(o)
+    objs_at = _objects_at(state)
 
     # per option, precomputed once per state: source and destination bitmasks
     # (for the step constraints) and the objects it moves
-    prepared: dict[tuple[int, ...], list[tuple[UnitOption, int, int, tuple[int, ...]]]] = {}
-    for unit, opts in options.items():
-        rows = []
-        for opt in opts:
-            src = 0
-            moved: list[int] = []
-            for x in opt.op.sources:
-                src |= 1 << x
-                moved.extend(objs_at[x])
-            rows.append((opt, src, 1 << opt.op.dest, tuple(moved)))
-        prepared[unit] = rows
+    prepared: dict[tuple[int, ...], list[tuple[UnitOption, int, int, tuple[int, ...]]]] = {
+        unit: [(opt, *_option_masks(opt, objs_at)) for opt in opts] for unit, opts in options.items()
+    }
     chosen: list[tuple[UnitOption, int, int, tuple[int, ...]]] = []
     emitted = 0
 
@@ -326,23 +359,8 @@ def successors(
         partner = list(state.partner)
         lengths: list[float] = []
         for c, _, _, moved in chosen:
-            op = c.op
             lengths.extend(c.lengths)
-            dest = op.dest
-            for o in moved:
-                obj[o] = dest
-            rs = op.robots
-            if len(rs) == 1:
-                r = rs[0]
-                pos[r] = dest
-                p = partner[r]
-                if p != r:
-                    partner[p] = p
-                    partner[r] = r
-            else:
-                r, q = rs
-                pos[r] = pos[q] = dest
-                partner[r], partner[q] = q, r
+            _apply_unit(c.op, moved, obj, pos, partner)
         cost = max(lengths) if combine_max else sum(lengths)
         nxt = State(tuple(obj), tuple(pos), tuple(partner))
         prev = best.get(nxt)
@@ -503,9 +521,7 @@ class StepDecomposition:
         self.combine_max = inst.combine is Combine.MAX
         n = inst.n_robots
         self.n = n
-        objs_at: dict[int, list[int]] = {}
-        for o, site in enumerate(state.obj_site):
-            objs_at.setdefault(site, []).append(o)
+        objs_at = _objects_at(state)
         # twin groups: solo robots of one class at one site
         slot = [-1] * n
         if symmetry and classes is not None:
@@ -526,13 +542,9 @@ class StepDecomposition:
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
             for opt in opts:
-                src = 0
-                moved: list[int] = []
-                for x in opt.op.sources:
-                    src |= 1 << x
-                    moved.extend(objs_at[x])
+                src, dst, moved = _option_masks(opt, objs_at)
                 cost = max(opt.lengths) if combine_max else sum(opt.lengths)
-                out.append(UnitRow(opt.op, cost, src, 1 << opt.op.dest, tuple(moved), kind))
+                out.append(UnitRow(opt.op, cost, src, dst, moved, kind))
             # cheapest first, so that children() stops at its cost limit; the
             # label is the rank (twins have the same list in the same order)
             out.sort(key=lambda row: row.cost)
@@ -555,25 +567,10 @@ class StepDecomposition:
         """``p`` with the unit of ``row`` committed (its robots now decided)."""
         s = p.state
         op = row.op
-        dest = op.dest
         obj = list(s.obj_site)
-        for o in row.moved:
-            obj[o] = dest
         pos = list(s.robot_pos)
         partner = list(s.partner)
-        rs = op.robots
-        if len(rs) == 1:
-            r = rs[0]
-            pos[r] = dest
-            q = partner[r]
-            if q != r:
-                # the pair splits; the partner stays where it is, solo
-                partner[q] = q
-                partner[r] = r
-        else:
-            r, q = rs
-            pos[r] = pos[q] = dest
-            partner[r], partner[q] = q, r
+        _apply_unit(op, row.moved, obj, pos, partner)
         cost = (row.cost if row.cost > p.cost else p.cost) if self.combine_max else p.cost + row.cost
         return PartialStep(
             decided,
