@@ -48,13 +48,9 @@ __all__ = ["CLASSICAL_DOMAIN", "NUMERIC_DOMAIN", "domain_text"]
 
 _MOVE = """(forall (?o - item) (when (in ?o {src}) (and (not (in ?o {src})) (in ?o {dst}))))"""
 
-CLASSICAL_DOMAIN = f"""\
-; MOCCT (multi-object collection via cooperative towing), lifted, classical.
-; The same file for every instance; the instance is in the problem's :init.
-(define (domain mocct)
-  (:requirements :typing :negative-preconditions :equality :conditional-effects :action-costs)
-  (:types robot site item level stepno skimset - object)
-  (:predicates
+# predicates both variants declare word for word: where robots and objects are
+# and the step bookkeeping; then which units, skim sets and members exist
+_STATE_PREDICATES = """\
     (in ?o - item ?s - site)
     (rat ?r - robot ?s - site)
     (docked ?r - robot ?q - robot)
@@ -66,7 +62,35 @@ CLASSICAL_DOMAIN = f"""\
     (acted ?r - robot)
     (leftalone ?r - robot)
     (srcused ?s - site)
-    (dstused ?s - site)
+    (dstused ?s - site)"""
+
+_UNIT_PREDICATES = """\
+    (maysolo ?r - robot)
+    (pairunit ?r - robot ?q - robot)
+    (maydock ?r - robot ?q - robot)
+    (canskim ?r - robot ?q - robot ?m - skimset)
+    (anchor ?m - skimset ?a - site)
+    (nextmember ?m - skimset ?s - site ?t - site)
+    (lastmember ?m - skimset ?s - site)"""
+
+# the effects of a solo tow, shared by ``tow`` and ``tow-split`` (which adds the
+# split's bookkeeping); the first line follows ``(and `` and the next ones are
+# indented to line up under it
+_CLASSICAL_TOW_EFFECT = f"""\
+(not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
+                 (srcused ?a) (dstused ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
+                 {_MOVE.format(src="?a", dst="?d")}
+                 (increase (total-cost) (solocost ?a ?d))"""
+
+CLASSICAL_DOMAIN = f"""\
+; MOCCT (multi-object collection via cooperative towing), lifted, classical.
+; The same file for every instance; the instance is in the problem's :init.
+(define (domain mocct)
+  (:requirements :typing :negative-preconditions :equality :conditional-effects :action-costs)
+  (:types robot site item level stepno skimset - object)
+  (:predicates
+{_STATE_PREDICATES}
     (lev ?s - site ?l - level)
     (carry ?r - robot ?l - level)
     (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
@@ -80,13 +104,7 @@ CLASSICAL_DOMAIN = f"""\
     (plus ?a - level ?b - level ?c - level)
     (solofits ?r - robot ?l - level)
     (pairfits ?l - level)
-    (maysolo ?r - robot)
-    (pairunit ?r - robot ?q - robot)
-    (maydock ?r - robot ?q - robot)
-    (canskim ?r - robot ?q - robot ?m - skimset)
-    (anchor ?m - skimset ?a - site)
-    (nextmember ?m - skimset ?s - site ?t - site)
-    (lastmember ?m - skimset ?s - site))
+{_UNIT_PREDICATES})
   (:functions
     (total-cost) - number
     (dist ?p - site ?a - site) - number
@@ -131,11 +149,7 @@ CLASSICAL_DOMAIN = f"""\
                        (lev ?a ?la) (nonzero ?la) (solofits ?r ?la) (zero ?lz)
                        (lev ?d ?ld) (plus ?la ?ld ?ln)
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
-                 (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
-                 {_MOVE.format(src="?a", dst="?d")}
-                 (increase (total-cost) (solocost ?a ?d))))
+    :effect (and {_CLASSICAL_TOW_EFFECT}))
 
   ; the same for a robot that left its partner q in this step (q becomes solo)
   (:action tow-split
@@ -145,11 +159,7 @@ CLASSICAL_DOMAIN = f"""\
                        (lev ?d ?ld) (plus ?la ?ld ?ln)
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
-                 (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
-                 (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
-                 {_MOVE.format(src="?a", dst="?d")}
-                 (increase (total-cost) (solocost ?a ?d))))
+                 {_CLASSICAL_TOW_EFFECT}))
 
   ; a docked pair starts skimming the skim set m (anchor a) towards d
   (:action pair-begin
@@ -218,6 +228,15 @@ def _numeric_max(robot: str, extra: str) -> str:
     return f"(when (> {total} (stepmax)) (assign (stepmax) {total}))"
 
 
+_NUMERIC_TOW_EFFECT = f"""\
+(not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
+                 (srcused ?a) (dstused ?d)
+                 (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
+                 (assign (mass ?a) 0) (assign (num ?a) 0)
+                 {_MOVE.format(src="?a", dst="?d")}
+                 {_numeric_max("?r", "(solocost ?a ?d)")}
+                 (increase (total-cost) (* (wsum) (solocost ?a ?d)))"""
+
 NUMERIC_DOMAIN = f"""\
 ; MOCCT (multi-object collection via cooperative towing), lifted, numeric.
 ; The same file for every instance; the instance is in the problem's :init.
@@ -226,18 +245,7 @@ NUMERIC_DOMAIN = f"""\
   (:requirements :typing :negative-preconditions :equality :conditional-effects :numeric-fluents :action-costs)
   (:types robot site item stepno skimset - object)
   (:predicates
-    (in ?o - item ?s - site)
-    (rat ?r - robot ?s - site)
-    (docked ?r - robot ?q - robot)
-    (solo ?r - robot)
-    (free ?r - robot)
-    (committed ?r - robot ?a - site)
-    (pending ?r - robot ?q - robot)
-    (waiting ?q - robot)
-    (acted ?r - robot)
-    (leftalone ?r - robot)
-    (srcused ?s - site)
-    (dstused ?s - site)
+{_STATE_PREDICATES}
     (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
     (idle)
     (running)
@@ -245,13 +253,7 @@ NUMERIC_DOMAIN = f"""\
     (succ ?k - stepno ?k2 - stepno)
     (road ?p - site ?a - site)
     (link ?a - site ?d - site)
-    (maysolo ?r - robot)
-    (pairunit ?r - robot ?q - robot)
-    (maydock ?r - robot ?q - robot)
-    (canskim ?r - robot ?q - robot ?m - skimset)
-    (anchor ?m - skimset ?a - site)
-    (nextmember ?m - skimset ?s - site ?t - site)
-    (lastmember ?m - skimset ?s - site))
+{_UNIT_PREDICATES})
   (:functions
     (total-cost) - number
     (mass ?s - site) - number
@@ -300,13 +302,7 @@ NUMERIC_DOMAIN = f"""\
     :precondition (and (not (= ?a ?d)) (running) (solo ?r) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
                        (> (num ?a) 0) (<= (mass ?a) (solocap ?r))
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
-                 (srcused ?a) (dstused ?d)
-                 (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
-                 (assign (mass ?a) 0) (assign (num ?a) 0)
-                 {_MOVE.format(src="?a", dst="?d")}
-                 {_numeric_max("?r", "(solocost ?a ?d)")}
-                 (increase (total-cost) (* (wsum) (solocost ?a ?d)))))
+    :effect (and {_NUMERIC_TOW_EFFECT}))
 
   (:action tow-split
     :parameters (?r - robot ?q - robot ?a - site ?d - site)
@@ -314,13 +310,7 @@ NUMERIC_DOMAIN = f"""\
                        (> (num ?a) 0) (<= (mass ?a) (solocap ?r))
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
-                 (not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
-                 (srcused ?a) (dstused ?d)
-                 (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
-                 (assign (mass ?a) 0) (assign (num ?a) 0)
-                 {_MOVE.format(src="?a", dst="?d")}
-                 {_numeric_max("?r", "(solocost ?a ?d)")}
-                 (increase (total-cost) (* (wsum) (solocost ?a ?d)))))
+                 {_NUMERIC_TOW_EFFECT}))
 
   (:action pair-begin
     :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site)
