@@ -454,26 +454,24 @@ class _TextEM:
         return _T(f"(not {x.text})")
 
     def And(self, *xs: _T) -> _T:  # noqa: N802
-        keep = []
-        for x in xs:
-            if x.value is False:
-                return _FALSE
-            if x.value is None and x not in keep:
-                keep.append(x)
-        if not keep:
-            return _TRUE
-        return keep[0] if len(keep) == 1 else _T("(and " + " ".join(x.text for x in keep) + ")")
+        return self._junction("and", False, xs)
 
     def Or(self, *xs: _T) -> _T:  # noqa: N802
-        keep = []
+        return self._junction("or", True, xs)
+
+    @staticmethod
+    def _junction(op: str, absorbing: bool, xs: tuple[_T, ...]) -> _T:
+        """``(op x…)`` folding constants: ``absorbing`` (false for ``and``, true
+        for ``or``) decides it, the other constant and repeats drop out."""
+        keep: list[_T] = []
         for x in xs:
-            if x.value is True:
-                return _TRUE
+            if x.value is absorbing:
+                return _TRUE if absorbing else _FALSE
             if x.value is None and x not in keep:
                 keep.append(x)
         if not keep:
-            return _FALSE
-        return keep[0] if len(keep) == 1 else _T("(or " + " ".join(x.text for x in keep) + ")")
+            return _FALSE if absorbing else _TRUE
+        return keep[0] if len(keep) == 1 else _T(f"({op} " + " ".join(x.text for x in keep) + ")")
 
     def Implies(self, a: _T, b: _T) -> _T:  # noqa: N802
         return self.Or(self.Not(a), b)
