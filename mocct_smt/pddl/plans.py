@@ -26,7 +26,7 @@ overhead).
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING
 
 from ..errors import MocctError, PlanError
@@ -178,6 +178,24 @@ def looks_like_pddl_plan(text: str) -> bool:
     return False
 
 
+def _action_lines(text: str, source: str) -> Iterator[tuple[int, str, list[str]]]:
+    """``(line number, action, arguments)`` of every action line, lower case, lazily.
+
+    Raises
+    ------
+    PlanError
+        For a line that is not an action.
+    """
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = raw.split(";", 1)[0].strip()
+        if not line:
+            continue
+        m = _PLAN_LINE.match(line)
+        if m is None:
+            raise PlanError(f"{source}:{lineno}: not a PDDL plan action: {line!r}")
+        yield lineno, m.group(1).lower(), [a.lower() for a in m.group(2).split()]
+
+
 def parse_plan_lines(text: str, source: str = "<plan>") -> list[tuple[str, list[str]]]:
     """``(action, arguments)`` of every action line of a planner's plan, lower case.
 
@@ -189,15 +207,7 @@ def parse_plan_lines(text: str, source: str = "<plan>") -> list[tuple[str, list[
     PlanError
         For a line that is not an action, or a plan without actions.
     """
-    out: list[tuple[str, list[str]]] = []
-    for lineno, raw in enumerate(text.splitlines(), start=1):
-        line = raw.split(";", 1)[0].strip()
-        if not line:
-            continue
-        m = _PLAN_LINE.match(line)
-        if m is None:
-            raise PlanError(f"{source}:{lineno}: not a PDDL plan action: {line!r}")
-        out.append((m.group(1).lower(), [a.lower() for a in m.group(2).split()]))
+    out = [(name, args) for _, name, args in _action_lines(text, source)]
     if not out:
         raise PlanError(f"{source}: the PDDL plan has no actions")
     return out
@@ -270,14 +280,7 @@ def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[S
     """
     by_name = {name.lower(): info for name, info in task.actions.items()}
     infos: list[ActionInfo] = []
-    for lineno, raw in enumerate(text.splitlines(), start=1):
-        line = raw.split(";", 1)[0].strip()
-        if not line:
-            continue
-        m = _PLAN_LINE.match(line)
-        if m is None:
-            raise PlanError(f"{source}:{lineno}: not a PDDL plan action: {line!r}")
-        name, args = m.group(1).lower(), m.group(2).split()
+    for lineno, name, args in _action_lines(text, source):
         info = by_name.get(name)
         if info is None:
             variant = "numeric" if task.numeric else "classical"
