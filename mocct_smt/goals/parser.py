@@ -234,13 +234,7 @@ class _Parser:
         tok = self.name("a variable", keywords=False)
         var = tok.text
         if var in self.objects:
-            raise GoalNameError(
-                "shadowing",
-                var,
-                message=f"variable '{var}' shadows object '{var}'",
-                source=self.text,
-                offset=tok.offset,
-            )
+            raise self.misnamed("shadowing", tok, f"variable '{var}' shadows object '{var}'")
         if var in self.scope:
             raise GoalNameError(
                 "shadowing",
@@ -347,12 +341,8 @@ class _Parser:
             return self.f.Obj(name)
         in_scope = list(dict.fromkeys(reversed(self.scope)))
         if name in self.vocab.robots and name not in self.quantified_names():
-            raise GoalNameError(
-                "robot",
-                name,
-                message=f"'{name}' is a robot; goals speak of objects (at(OBJECT, SITE)) and of sites, not robots",
-                source=self.text,
-                offset=tok.offset,
+            raise self.misnamed(
+                "robot", tok, f"'{name}' is a robot; goals speak of objects (at(OBJECT, SITE)) and of sites, not robots"
             )
         if name in self.quantified_names():
             kind, suggestion = "unbound variable", _closest(name, in_scope)
@@ -360,6 +350,10 @@ class _Parser:
             suggestion = _closest(name, in_scope + list(self.vocab.objects))
             kind = "unbound variable" if suggestion in in_scope else "unknown object"
         raise GoalNameError(kind, name, suggestion, source=self.text, offset=tok.offset)
+
+    def misnamed(self, kind: str, tok: _Token, message: str) -> GoalNameError:
+        """The error for a known name used where it does not belong (``tok`` locates it)."""
+        return GoalNameError(kind, tok.text, message=message, source=self.text, offset=tok.offset)
 
     def quantified_names(self) -> set[str]:
         """Names bound by some quantifier anywhere in the goal."""
@@ -375,26 +369,18 @@ class _Parser:
     def site(self) -> str:
         tok = self.name("a site", keywords=True)
         if tok.text not in self.sites and tok.text in self.vocab.robot_sites:
-            raise GoalNameError(
+            raise self.misnamed(
                 "robot start site",
-                tok.text,
-                message=(
-                    f"'{tok.text}' is a robot start site; goals name object and goal sites "
-                    "(bundles never rest on a robot's start site)"
-                ),
-                source=self.text,
-                offset=tok.offset,
+                tok,
+                f"'{tok.text}' is a robot start site; goals name object and goal sites "
+                "(bundles never rest on a robot's start site)",
             )
         if tok.text not in self.sites and tok.text in self.vocab.robots:
-            raise GoalNameError(
+            raise self.misnamed(
                 "robot",
-                tok.text,
-                message=(
-                    f"'{tok.text}' is a robot, not a site; goals name object and goal sites "
-                    "(this robot starts on a site given by id)"
-                ),
-                source=self.text,
-                offset=tok.offset,
+                tok,
+                f"'{tok.text}' is a robot, not a site; goals name object and goal sites "
+                "(this robot starts on a site given by id)",
             )
         if tok.text not in self.sites:
             suggestion = _closest(tok.text, self.vocab.sites)
