@@ -48,7 +48,7 @@ def test_a_hanging_test_fails_under_xdist(tmp_path: Path) -> None:
                     time.sleep(0.1)
 
             def test_passes():
-                assert True
+                assert sum(range(4)) == 6  # a quick test after the hang: the run goes on
             """
         )
     )

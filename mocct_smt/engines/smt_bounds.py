@@ -147,6 +147,21 @@ def make_propagator(
     """
     import z3
 
+    class InertPropagator(z3.UserPropagateBase):
+        """What a clone of the solver gets: no bounds (they only prune, so the clone is still sound)."""
+
+        def __init__(self, ctx: Any) -> None:
+            super().__init__(None, ctx)
+
+        def push(self) -> None:
+            pass  # nothing to undo: this propagator watches no term
+
+        def pop(self, num_scopes: int) -> None:
+            pass
+
+        def fresh(self, new_ctx: Any) -> Any:
+            return InertPropagator(new_ctx)
+
     class StateBoundPropagator(z3.UserPropagateBase):
         """The propagator of the module docstring (z3's ``UserPropagateBase``)."""
 
@@ -247,7 +262,9 @@ def make_propagator(
                     self.states[t].unset(kind, a, b)
 
         def fresh(self, new_ctx: Any) -> Any:
-            raise NotImplementedError("the state-bound propagator is not cloned")
+            # z3 clones the solver for some tactics; the clone searches the plain
+            # encoding (the bounds only prune, so leaving them out stays sound)
+            return InertPropagator(new_ctx)
 
         def _on_fixed(self, _ctx: Any, cb: Any, eid: int, value: int) -> None:
             old: Any = getattr(self, "cb")  # noqa: B009 (set by z3's base class)

@@ -180,7 +180,7 @@ class UPGoalWalker(Walker[Any]):
         holds = _CMP[node.op.name]
         num_expr = None
         if fluents:
-            num_expr = em.Plus(*(em.Times(em.Real(_frac(c)), f) for f, c in fluents))
+            num_expr = em.Plus(*(em.Times(em.Real(c), f) for f, c in fluents))
         cases = []
         for values in itertools.product((False, True), repeat=len(atoms)):
             rest = diff.const + sum(w for (_, w), v in zip(atoms, values, strict=True) if v)
@@ -189,7 +189,7 @@ class UPGoalWalker(Walker[Any]):
                 if holds(rest, Fraction(0)):
                     cases.append(em.And(*lits) if lits else em.TRUE())
                 continue
-            cmp = _numeric_compare(em, node.op.name, num_expr, em.Real(_frac(-rest)))
+            cmp = _numeric_compare(em, node.op.name, num_expr, em.Real(-rest))
             cases.append(em.And(*lits, cmp) if lits else cmp)
         if not cases:
             return em.FALSE()
@@ -206,7 +206,3 @@ def _numeric_compare(em: Any, op: str, lhs: Any, rhs: Any) -> Any:
     if op == "NE":
         return em.Not(em.Equals(lhs, rhs))
     return {"LT": em.LT, "LE": em.LE, "GT": em.GT, "GE": em.GE}[op](lhs, rhs)
-
-
-def _frac(x: Fraction) -> Fraction:
-    return Fraction(x)

@@ -38,43 +38,14 @@ MAX_SKIM_SETS = 20_000
 
 
 def mass_grid(inst: Instance) -> tuple[int, tuple[int, ...], tuple[int, ...], int]:
-    """Masses and capacities as integers on one grid.
-
-    Uses the loader's exact grid (``Instance.mass_scale``, ``mass_units``,
-    ``solo_capacity_units``, ``pair_capacity_units``) when the model has it;
-    otherwise reads each number as the shortest decimal that prints as it
-    (what the user wrote, for numbers read from YAML) and puts all of them on
-    the least common denominator.
+    """Masses and capacities as integers on the loader's exact grid (:mod:`mocct_smt.exact`).
 
     Returns
     -------
     tuple
         ``(scale, object mass units, solo capacity units per robot, pair capacity units)``.
     """
-    exact: Any = inst  # the exact grid of branch model, when present
-    if hasattr(exact, "mass_units"):
-        return (
-            int(exact.mass_scale),
-            tuple(int(u) for u in exact.mass_units),
-            tuple(int(u) for u in exact.solo_capacity_units),
-            int(exact.pair_capacity_units),
-        )
-
-    def dec(x: float) -> Fraction:
-        return Fraction(repr(float(x))) if math.isfinite(x) else Fraction(0)
-
-    masses = [dec(m) for m in inst.masses]
-    solo = [dec(r.solo_capacity) for r in inst.robots]
-    pair = dec(inst.pair_capacity)
-    scale = 1
-    for f in (*masses, *solo, pair):
-        scale = math.lcm(scale, f.denominator)
-    return (
-        scale,
-        tuple(int(m * scale) for m in masses),
-        tuple(int(c * scale) for c in solo),
-        int(pair * scale),
-    )
+    return inst.mass_scale, inst.mass_units, inst.solo_capacity_units, inst.pair_capacity_units
 
 
 @dataclass
