@@ -164,6 +164,7 @@ from ..model import Combine, Instance, Mode
 from ..plan import SolveResult
 from ..steps import State
 from .base import EngineOptions
+from .delivery import delivery_bound
 from .search import (
     SearchLimits,
     best_first,
@@ -345,6 +346,7 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     goal_test = inst.goal_test
     masses = inst.mass_units
     walk = walk_bound(inst)
+    deliver = delivery_bound(inst)
     combine_max = inst.combine is Combine.MAX
     two_robots = inst.mode.allows_pairs and inst.n_robots >= 2
     # heaviest bundle a solo robot can tow (none in pair-only mode)
@@ -404,7 +406,11 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         if walk is not None:
             w = walk(s)
             if w > v:
-                return w
+                v = w
+        if deliver is not None:
+            w = deliver(s)
+            if w > v:
+                v = w
         return v
 
     return h
