@@ -8,8 +8,12 @@ heuristic below, so the first goal popped is optimal within the horizon.
 
 The heuristic
 -------------
-``h(s) = max(k · max(h_req(s), h_step(s)), h_pair(s), h_walk(s), h_count(s))``, or ``inf``
-for a provable dead end. A maximum of admissible, consistent functions is
+``h(s) = max(k · max(h_req(s), h_step(s)), h_pair(s), h_walk(s), h_count(s), h_del(s))``,
+or ``inf`` for a provable dead end. ``h_del`` is the delivery-group bound of
+:mod:`.delivery` (capacities, merges and the way back), argued there; it is
+the strongest term on the paper's Figure 5 setting. ``h`` is cached on the
+objects' sites and the multiset of the robots' positions, the only parts of
+a state any term reads. A maximum of admissible, consistent functions is
 admissible and consistent, so each term is argued on its own below.
 
 *Requirements from the goal.* The grounded goal
@@ -125,7 +129,9 @@ Consistent: after a step of cost ``c`` from ``s`` to ``s'``, for the same
 (consistency of ``c_o`` and of the leave cost), and the objects that arrive
 at (leave) ``x`` in the step, which make up the difference between the
 demands at ``s`` and ``s'``, cost at most ``c`` at ``s``. Used when ``h_req`` is
-(the triangle inequality) and ``V`` is small.
+(the triangle inequality) and ``V`` is small, and not when the grounded goal
+is a conjunction of ``at(o, X)`` atoms: then every demand is one object's
+arrival at its one allowed site, which ``h_req`` already charges.
 
 *The last step* (:meth:`CountBound.last_step`, on intermediate nodes of a
 plan's last step, :func:`last_step_bound`). The goal must hold after the
@@ -294,6 +300,13 @@ def site_requirements(inst: Instance) -> SiteRequirements:
     return SiteRequirements(False, {o: s for o, s in cond.items() if s != universe})
 
 
+def _only_at_atoms(inst: Instance) -> bool:
+    """Whether the grounded goal is ``at(o, X)`` or a conjunction of such atoms."""
+    g = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    atoms = g.args if g.op is Op.AND else (g,)
+    return all(a.op is Op.AT for a in atoms)
+
+
 def _euclidean(inst: Instance) -> bool:
     """Whether hull perimeters and ``dist`` obey the triangle inequality together."""
     if inst.coords is None:
@@ -354,8 +367,22 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
 
     counts = count_bound(inst)
     h_count = counts.h if counts is not None else None
+    if h_count is not None and use_req and _only_at_atoms(inst):
+        # a conjunction of at(o, X): every count bound is an arrival at the
+        # object's one allowed site, which h_req already charges
+        h_count = None
+    # h reads the robots' positions only as a multiset (every term takes a
+    # minimum, a sorted order or a sum over them), and never their partners
+    cache: dict[tuple[tuple[int, ...], tuple[int, ...]], float] = {}
 
     def h(s: State) -> float:
+        key = (s.obj_site, tuple(sorted(s.robot_pos)))
+        v = cache.get(key)
+        if v is None:
+            v = cache[key] = h_uncached(s)
+        return v
+
+    def h_uncached(s: State) -> float:
         if req.impossible:
             return INF
         obj_site = s.obj_site

@@ -6,7 +6,7 @@ expensive: a solo robot tows one bundle at a time (``C1``), so every far
 object costs a trip out *and* back, and a pair only saves when it skims a
 bundle of several objects, which first have to be gathered. On the paper's
 Figure 5 instances the old heuristic gave 40–50 % of the optimum at the
-root. This bound gives about 90 %.
+root. This bound gives 85–90 %, and makes ``astar`` prove n = 8 in seconds.
 
 Notation
 --------
@@ -22,7 +22,8 @@ The bound
 ``h_del(s) = max(0, F(s) − a_s · Σ_ρ φ(pos(ρ)))``, where ``F`` is the
 cheapest partition of the *required* bundles (sites outside ``E`` holding a
 constrained object) into *delivery groups* of total mass at most a capacity,
-each priced by ``LB(G)`` below.
+each priced by ``LB(G)`` below (and a second weighting of the robots under
+``combine: max`` with two robots, below).
 
 *Step costs as charges.* A robot ρ of a unit ``u`` (anchor ``a``, skim set
 ``S``, destination ``d``; ``S = {a}`` and ``g = 0`` for a solo unit) pays
@@ -44,48 +45,61 @@ each. The entry unit carries the whole group: its mass is at most a unit's
 capacity, and since every object weighs more than a quarter of every
 capacity (the bound is used only then), a group has at most three bundles.
 
-*A group's price* ``LB(G)``. Before the entry, the group's bundles travel
-and merge along a tree. A solo move ``x → y`` is charged ``a_s w(x, y)``; a
+*A group's price* ``LB(G)``. Before its entry, the group's bundles travel
+and merge along a tree. A solo move ``x → y`` is charged ``a_s w(x, y)``. A
 pair move is charged ``a_p κ ≥ a_p w(x, y)`` for every ``x ∈ S`` (the hull
-of ``S`` has perimeter ``g ≥ 2 dist(a, x)``, Euclidean), hence at least
-``a_s (w(x₁, y) + w(x₂, y))`` when it carries two bundles; a move carrying
-all of the group's bundles is priced below as an entry. So the moves before
-the entry cost at least ``a_s`` times the cheapest Steiner arborescence in
-``w`` from the group's sites to the bundles' last sites (merges at bundle
-sites outside ``E``, exact Dreyfus–Wagner over at most three leaves). The
-entry from anchor ``a`` costs ``a_s κ ≥ a_s · 2 φ(a)`` (solo: the group is
-one bundle at ``a``) or ``a_p (g + 2 φ(a))`` (pair). For a pair, the at most
-three last sites ``s_f`` of ``S`` satisfy ``Σ_f dist(s_f, a) ≤ g`` and
-``w(y, s_f) ≥ w(y, a) − 2 dist(s_f, a)``, so ``a_p g`` pays for extending
-every branch to ``a``. Hence::
+of ``S`` has perimeter ``g ≥ 2 dist(a, x)``, Euclidean, and the triangle
+inequality), hence at least ``a_s (w(x₁, y) + w(x₂, y))`` when it carries two
+bundles. The first unit that carries *all* of the group's bundles is priced
+as its entry: if its destination ``d`` is not in ``E``, the group still has
+to go from ``d`` to ``E``, at least ``a_p · 2 φ(d)`` more (or, if a solo robot
+can tow it, the tree through ``a`` and ``d`` below covers it), and
+``a_p (g + w(a, d)) + a_p 2 φ(d) ≥ a_p (g + 2 φ(a))``. A bundle no solo robot
+can tow moves only with pairs: alone (or with bundles of no group) at
+``a_p w``; with another bundle of its group at ``a_s w`` each (in groups of
+three, the only case where that is not the entry). So the moves before the
+entry cost at least the cheapest *forest* (:func:`tree`, exact
+Dreyfus–Wagner over at most three leaves, merges at bundle sites outside
+``E``) from the group's sites to the sites of the entry's skim set ``S``,
+with those charges, and the entry from anchor ``a`` costs at least
+``a_p (g(S ∪ {a}) + 2 φ(a))`` for a pair (``S`` within the largest reach of
+``a``) or ``a_s · 2 φ(a)`` for a solo robot (the group merged at ``a``), since
+``dist(a, e) ≥ φ(a)`` for ``e ∈ E``. ``LB(G)`` is the least over anchors,
+skim sets and forests, enumerated exactly.
 
-    LB(G) = min_a  a_s · T(G, a) + c(G) · 2 φ(a)
+*Monotone.* Dropping a bundle from a group's plan leaves a plan for the
+smaller group that costs no more (its moves carry less; a skim set loses a
+site, which is why the anchor may be any hub within reach and the hull is
+taken with it). So the least cost of a group is at least that of each of
+its sub-groups, and the price used, ``max(LB(G), max_b price(G − b))``, is
+still a lower bound; it is monotone in the group and in its bundles' masses
+(heavier bundles only raise the charges and shrink the choices).
 
-with ``T(G, a)`` the tree from ``G``'s sites to root ``a`` and ``c(G) = a_s``
-when a solo robot can tow the group's mass, else ``a_p``. A single bundle
-no solo robot can tow moves only with pairs, each charged ``a_p w``, so its
-price is ``a_p · 2 φ(x)``. Any plan from ``s`` costs at least
-``Σ_G LB(G) − a_s Σ_ρ φ(pos(ρ))`` for its own grouping, hence at least
-``h_del(s)``.
+*Weights of the robots.* Under ``combine: max`` with two robots, a step also
+costs at least the path of one chosen robot (weight 1, the other 0): then
+solo moves may be charged 0 (``a_s = 0``, the other robot's), a pair
+``a_p = 1``, and the robots' term is ``φ`` of the chosen robot, taken as the
+one nearest ``E``. ``h_del`` is the larger of the two weightings; each is an
+admissible, consistent bound by the same argument, and so is their maximum.
 
 *Consistent.* A step of cost ``c`` from ``s`` to ``s'``: take the best
-grouping of ``s'`` and its trees. An entry unit of the step is a group of
-``s`` whose price is at most its charge (anchor ``a``, star tree). A unit
-moving bundles to ``d ∉ E`` extends the tree of the group holding ``d`` in
-``s'`` by its moved bundles' edges into ``d``, each within the unit's
-charge as above (a unit moving three bundles: the tree through ``a`` and
-``d``, within ``a_p (g + w(a, d))``). Bundles that became required in the
-step only raise ``F(s')`` (``F`` is monotone in the set of bundles). The
-robots' term changes by exactly the telescoping part of the step's charges.
-So ``h_del(s) ≤ c + h_del(s')``.
+grouping of ``s'`` and its forests. An entry unit of the step is a group of
+``s`` whose price is at most its charge (anchor ``a``, no forest). A unit
+moving bundles to ``d ∉ E`` extends the forest of the group holding ``d`` in
+``s'`` by its moved bundles' edges into ``d``, each within the unit's charge
+as above. Bundles that became required in the step only raise the prices
+of ``s'`` (monotone). The robots' term changes by exactly the telescoping
+part of the step's charges. So ``h_del(s) ≤ c + h_del(s')``.
+tests/engines/test_delivery.py checks both properties by brute force on
+random tiny instances (every mode and combine, 2–3 robots, mixed masses and
+capacities, two goals, docked pairs, a robot started off the goal).
 
 Where it applies: some object is constrained, ``dist`` is symmetric, hull
 perimeters obey the triangle inequality with ``dist`` (Euclidean, or no two
 sites can be skimmed together), every object weighs more than a quarter of
-every capacity, and at most :data:`MAX_HUBS` sites lie outside ``E``
-(the trees cost ``O(sites²)`` per group). With more than :data:`MAX_EXACT`
-required bundles the partition is bounded from below by pricing each bundle
-at its cheapest share ``LB(G) / |G|`` of a group containing it.
+every capacity, at most :data:`MAX_HUBS` sites lie outside ``E`` (the
+forests cost ``O(sites²)`` per group) and at most :data:`MAX_EXACT` objects are
+constrained (the partition is exact over subsets of the required bundles).
 """
 
 from __future__ import annotations
@@ -103,7 +117,7 @@ INF = math.inf
 
 #: most sites outside ``E`` for which the bound is built
 MAX_HUBS = 40
-#: most required bundles for which the partition is exact
+#: most constrained objects for which the bound is built
 MAX_EXACT = 12
 
 
@@ -148,157 +162,161 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
     n = inst.n_sites
     phi = [min(d[x][e] for e in ends) for x in range(n)]
     hubs = [x for x in inst.bundle_sites if x not in ends]
-    if len(hubs) > MAX_HUBS:
+    if len(hubs) > MAX_HUBS or len(req.allowed) > MAX_EXACT:
         return None
     w = [[d[x][y] + phi[x] - phi[y] for y in range(n)] for x in range(n)]
-    a_s = 1.0 / inst.n_robots if inst.combine is Combine.MAX else 1.0
-    a_p = 2.0 * a_s
+    mean = 1.0 / inst.n_robots if inst.combine is Combine.MAX else 1.0
     allowed = req.allowed
     n_obj = len(masses)
 
     Leaves = tuple[tuple[int, int], ...]  # (site, mass) of a group's bundles, sorted
-    trees: dict[Leaves, list[float]] = {}
 
-    def tree(leaves: Leaves) -> list[float]:
-        """The charged cost of the cheapest arborescence from ``leaves`` to each hub (index in ``hubs``).
-
-        A leaf's moves are charged ``a_s w``; a merged bundle no solo robot can
-        tow moves alone with a pair (with the rest of its group it would be
-        the group's entry unit), charged ``a_p w``.
-        """
-        got = trees.get(leaves)
-        if got is not None:
-            return got
-        if len(leaves) == 1:
-            row = w[leaves[0][0]]
-            got = [a_s * row[v] for v in hubs]
-        else:
-            # merge[u]: the leaves split in two subtrees meeting at hub u
-            merge = [INF] * len(hubs)
-            first, rest = leaves[0], leaves[1:]
-            for r in range(len(rest)):
-                for part in itertools.combinations(rest, r):
-                    left_t = tree((first, *part))
-                    right_t = tree(tuple(x for x in rest if x not in part))
-                    for i in range(len(hubs)):
-                        v = left_t[i] + right_t[i]
-                        if v < merge[i]:
-                            merge[i] = v
-            coef = a_s if sum(m for _, m in leaves) <= c1 else a_p
-            got = [min(merge[i] + coef * w[u][v] for i, u in enumerate(hubs)) for v in hubs]
-        trees[leaves] = got
-        return got
-
-    # the hubs within a pair's reach of each hub (the candidates for a skim set with that anchor)
+    # the hubs within a pair's reach of each hub: the sites a skim set anchored there may hold
     reach = 0.0
-    if pairs_ok:
+    if pairs_ok and inst.can_skim:
         reach = max(inst.reach(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots))
     hub_index = {v: i for i, v in enumerate(hubs)}
-    near = {
-        a: [b for b in hubs if b != a and inst.can_skim and d[a][b] <= reach] for a in hubs
-    }
-    prices: dict[Leaves, float] = {}
+    near = {a: [b for b in hubs if b != a and d[a][b] <= reach] for a in hubs} if reach > 0 else {a: [] for a in hubs}
 
     def blocks(leaves: Leaves, k: int) -> list[list[Leaves]]:
-        """The partitions of ``leaves`` into ``k`` non-empty blocks (each block sorted)."""
-        if k == 1:
-            return [[leaves]]
-        out: list[list[tuple[int, ...]]] = []
+        """The partitions of ``leaves`` into ``k`` non-empty blocks (blocks keep the leaves' order)."""
+        out: list[list[Leaves]] = []
         for labels in itertools.product(range(k), repeat=len(leaves)):
-            if len(set(labels)) != k or labels[0] != 0:
+            # canonical labelling: block i first appears before block i + 1
+            firsts = [labels.index(i) if i in labels else -1 for i in range(k)]
+            if -1 in firsts or firsts != sorted(firsts):
                 continue
-            # canonical: block i first appears before block i + 1
-            firsts = [labels.index(i) for i in range(k)]
-            if firsts != sorted(firsts):
-                continue
-            out.append([tuple(x for x, lab in zip(leaves, labels) if lab == i) for i in range(k)])
+            out.append([tuple(x for x, lab in zip(leaves, labels, strict=True) if lab == i) for i in range(k)])
         return out
 
-    def pair_entry(leaves: Leaves) -> float:
-        """Cheapest forest into a skim set ``S`` (anchor ``a``) plus the pair's entry from ``S``."""
-        best_v = INF
-        for a in hubs:
-            base = a_p * 2.0 * phi[a]
-            if base >= best_v:
-                continue
-            others = near[a]
-            for k in range(1, len(leaves) + 1):
-                for extra in itertools.combinations(others, k - 1):
-                    S = (a, *extra)
-                    entry = base + a_p * inst.perimeter(S)
-                    if entry >= best_v:
-                        continue
-                    for part in blocks(leaves, k):
-                        for order in itertools.permutations(S):
-                            v = entry + sum(
-                                tree(block)[hub_index[f]] for block, f in zip(part, order)
-                            )
-                            if v < best_v:
-                                best_v = v
-        return best_v
+    def grouping(a_s: float, a_p: float) -> Callable[[Leaves], float]:
+        """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables)."""
+        trees: dict[tuple[Leaves, bool], list[float]] = {}
 
-    def price(leaves: Leaves) -> float:
-        """``LB(G)`` of a group of bundles ``leaves``."""
-        got = prices.get(leaves)
-        if got is not None:
+        def tree(leaves: Leaves, heavy_alone: bool) -> list[float]:
+            """The charged cost of the cheapest arborescence from ``leaves`` to each hub (index in ``hubs``).
+
+            A leaf's moves are charged ``a_s w``, or ``a_p w`` for a leaf no solo
+            robot can tow when ``heavy_alone`` (its group has at most two bundles,
+            so a pair carrying it with another of them is the group's entry
+            unit). A merged bundle no solo robot can tow moves alone with a pair
+            (with the rest of its group it would be the entry unit): ``a_p w``.
+            """
+            key = (leaves, heavy_alone)
+            got = trees.get(key)
+            if got is not None:
+                return got
+            if len(leaves) == 1:
+                x, mass = leaves[0]
+                coef = a_p if (heavy_alone and mass > c1) else a_s
+                row = w[x]
+                got = [coef * row[v] for v in hubs]
+            else:
+                # merge[u]: the leaves split in two subtrees meeting at hub u
+                merge = [INF] * len(hubs)
+                first, rest = leaves[0], leaves[1:]
+                for r in range(len(rest)):
+                    for part in itertools.combinations(rest, r):
+                        left_t = tree((first, *part), heavy_alone)
+                        right_t = tree(tuple(x for x in rest if x not in part), heavy_alone)
+                        for i in range(len(hubs)):
+                            v = left_t[i] + right_t[i]
+                            if v < merge[i]:
+                                merge[i] = v
+                coef = a_s if sum(m for _, m in leaves) <= c1 else a_p
+                got = [min(merge[i] + coef * w[u][v] for i, u in enumerate(hubs)) for v in hubs]
+            trees[key] = got
             return got
-        mass = sum(m for _, m in leaves)
-        got = INF
-        if mass <= c1:
-            # a solo robot tows the group, merged into one bundle at a
-            t = tree(leaves)
-            got = min(t[i] + a_s * 2.0 * phi[v] for i, v in enumerate(hubs))
-        if mass <= c2:
-            if len(leaves) == 1 and mass > c1:
-                # every move of this bundle is a pair's, charged a_p w
-                got = a_p * 2.0 * phi[leaves[0][0]]
-            elif got > 0.0:
-                got = min(got, pair_entry(leaves))
-        prices[leaves] = got
-        return got
 
-    best: dict[tuple[tuple[int, int], ...], float] = {}
+        def pair_entry(leaves: Leaves) -> float:
+            """Cheapest forest into the sites ``S`` of a pair's entry unit (anchor ``a``) plus that unit's charge.
 
-    def partition(bundles: tuple[tuple[int, int], ...]) -> float:
-        """``F``: the cheapest grouping of ``bundles`` ((site, mass), sorted by site)."""
-        if not bundles:
-            return 0.0
-        got = best.get(bundles)
-        if got is not None:
+            The anchor is any hub with ``S`` within reach, the hull taken over
+            ``S ∪ {a}``: the entry of a larger group this one is part of (the
+            bound is made monotone in the group, :func:`price`) also fits.
+            """
+            heavy_alone = len(leaves) <= 2
+            best_v = INF
+            for a in hubs:
+                base = a_p * 2.0 * phi[a]
+                if base >= best_v:
+                    continue
+                spots = [a, *near[a]]
+                for k in range(1, len(leaves) + 1):
+                    parts = blocks(leaves, k)
+                    for S in itertools.combinations(spots, k):
+                        hull = inst.perimeter(S if a in S else (a, *S)) if k > 1 or S[0] != a else 0.0
+                        entry = base + a_p * hull
+                        if entry >= best_v:
+                            continue
+                        for part in parts:
+                            for order in itertools.permutations(S):
+                                v = entry + sum(
+                                    tree(block, heavy_alone)[hub_index[f]] for block, f in zip(part, order, strict=True)
+                                )
+                                if v < best_v:
+                                    best_v = v
+            return best_v
+
+        prices: dict[Leaves, float] = {}
+
+        def price(leaves: Leaves) -> float:
+            """``LB(G)`` of a group of bundles ``leaves``, made monotone: at least every sub-group's."""
+            got = prices.get(leaves)
+            if got is not None:
+                return got
+            mass = sum(m for _, m in leaves)
+            got = INF
+            if mass <= c1:
+                # a solo robot can tow the group, merged into one bundle at a hub
+                t = tree(leaves, len(leaves) <= 2)
+                got = min(t[i] + a_s * 2.0 * phi[v] for i, v in enumerate(hubs))
+            if mass <= c2:
+                if len(leaves) == 1 and mass > c1:
+                    # every move of this bundle is a pair's, charged a_p w
+                    got = a_p * 2.0 * phi[leaves[0][0]]
+                else:
+                    got = min(got, pair_entry(leaves))
+            if len(leaves) > 1 and got < INF:
+                for j in range(len(leaves)):
+                    sub = price(leaves[:j] + leaves[j + 1 :])
+                    if sub > got:
+                        got = sub
+            prices[leaves] = got
             return got
-        (x, mx), rest = bundles[0], bundles[1:]
-        got = INF
-        for r in range(3):
-            for part in itertools.combinations(range(len(rest)), r):
-                mass = mx + sum(rest[i][1] for i in part)
-                if mass > cmax:
-                    continue
-                p = price(((x, mx), *(rest[i] for i in part)))
-                if p >= got:
-                    continue
-                left = tuple(b for i, b in enumerate(rest) if i not in part)
-                v = p + partition(left)
-                if v < got:
-                    got = v
-        best[bundles] = got
-        return got
 
-    def shares(bundles: tuple[tuple[int, int], ...]) -> float:
-        """A lower bound on ``F``: each bundle at its cheapest share of a group."""
-        total = 0.0
-        for j, (x, mx) in enumerate(bundles):
-            others = bundles[:j] + bundles[j + 1 :]
-            cheapest = INF
+        best: dict[Leaves, float] = {}
+
+        def partition(bundles: Leaves) -> float:
+            """``F``: the cheapest grouping of ``bundles`` ((site, mass), sorted by site)."""
+            if not bundles:
+                return 0.0
+            got = best.get(bundles)
+            if got is not None:
+                return got
+            first, rest = bundles[0], bundles[1:]
+            got = INF
             for r in range(3):
-                for part in itertools.combinations(others, r):
-                    mass = mx + sum(b[1] for b in part)
+                for part in itertools.combinations(range(len(rest)), r):
+                    mass = first[1] + sum(rest[i][1] for i in part)
                     if mass > cmax:
                         continue
-                    v = price(tuple(sorted(((x, mx), *part)))) / (r + 1)
-                    if v < cheapest:
-                        cheapest = v
-            total += cheapest
-        return total
+                    p = price((first, *(rest[i] for i in part)))
+                    if p >= got:
+                        continue
+                    v = p + partition(tuple(b for i, b in enumerate(rest) if i not in part))
+                    if v < got:
+                        got = v
+            best[bundles] = got
+            return got
+
+        return partition
+
+    by_mean = grouping(mean, 2.0 * mean)
+    # combine max with two robots: a step costs at least either robot's path,
+    # so weight one robot 1 and the other 0 (solo moves of the other are free)
+    two = inst.combine is Combine.MAX and inst.n_robots == 2 and pairs_ok
+    by_one = grouping(0.0, 1.0) if two else None
 
     def h_del(s: State) -> float:
         obj_site = s.obj_site
@@ -312,10 +330,15 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         if not required:
             return 0.0
         bundles = tuple((x, load[x]) for x in sorted(required))
-        f = partition(bundles) if len(bundles) <= MAX_EXACT else shares(bundles)
+        f = by_mean(bundles)
         if f == INF:
             return INF
-        v = f - a_s * sum(phi[p] for p in s.robot_pos)
+        v = f - mean * sum(phi[p] for p in s.robot_pos)
+        if by_one is not None:
+            # the plan costs at least the path of the robot nearest E (weight 1)
+            u = by_one(bundles) - min(phi[p] for p in s.robot_pos)
+            if u > v:
+                v = u
         return v if v > 0.0 else 0.0
 
     return h_del

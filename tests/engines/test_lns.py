@@ -65,7 +65,8 @@ def test_lns_reaches_astars_optimum_on_tiny_instances(seed: int) -> None:
     _check_history(got.stats, got.cost)
     if got.status is Status.OPTIMAL:
         assert got.lower_bound == pytest.approx(opt.cost)
-        assert got.stats["lower_bound_kind"] == "astar search from the initial state"
+        # the proof is the search's, or the root heuristic when it is tight
+        assert got.stats["lower_bound_kind"] in ("astar search from the initial state", "astar root heuristic")
 
 
 def test_lns_improves_ons_on_many_robots() -> None:
