@@ -2,18 +2,25 @@
 
 How it chooses
 --------------
-1. **A short astar pass in this process.** Most instances of a few objects
-   are proven by ``astar`` in well under a second, faster than starting a
-   second process. ``astar`` runs here for :data:`QUICK_SECONDS` (or the
-   whole time limit, if shorter); a proof ends the solve.
-2. **A race, when there are two or more cores.** ``astar`` and ``smt`` run
-   side by side in child processes (``multiprocessing``, *spawn*, so that
-   nothing of this process — z3 contexts, threads — is inherited). The
-   first proof (``optimal`` or ``infeasible``) wins and the other child is
-   killed. The quick pass's plan, if any, is handed to ``smt`` as its
-   ``upper_bound``, so ``smt`` only looks for plans at least as good; its
-   ``infeasible`` then proves that plan optimal. On one core, ``astar`` runs
-   alone.
+1. **astar in this process, for the whole time limit.** With its
+   delivery-group bound it proves most instances of the paper's settings in
+   seconds, faster than starting a second process.
+2. **Helpers, when there are two or more cores.** If astar has not finished
+   after :data:`QUICK_SECONDS`, the other engines of the race (``smt``) start
+   in child processes (``multiprocessing``, *spawn*, so that nothing of this
+   process — z3 contexts, threads — is inherited), watched by a thread. The
+   first proof wins: a helper's proof stops astar at its next expansion
+   (:attr:`EngineOptions.stop`), and astar's proof kills the helpers. astar
+   is never restarted, so the race costs it nothing but the core the helper
+   takes. On one core, astar runs alone. With ``race`` not naming astar (a
+   test of the helpers), astar runs only ``quick`` seconds first, and hands
+   its plan to the helpers as ``upper_bound``: ``smt`` then looks only for
+   plans at least as good, and its ``infeasible`` proves that plan optimal.
+
+Why wait before the helpers start: on the Figure 5 setting (n = 8) astar
+alone proves the median instance in about 6 s; a helper started at once
+takes the second core (on a shared machine, astar's share of the first) and
+had not once proven an instance first (bench/proofs.py).
 
 What it returns
 ---------------
@@ -33,9 +40,11 @@ best plan, which the parent collects briefly before killing any that linger.
 from __future__ import annotations
 
 import dataclasses
+import math
 import multiprocessing as mp
 import os
 import queue
+import threading
 import time
 from typing import Any
 
@@ -45,8 +54,8 @@ from .base import EngineOptions, ProgressEvent
 
 __all__ = ["QUICK_SECONDS", "RACE_ENGINES", "available_cores", "run"]
 
-#: Seconds of the in-process astar pass before the race starts.
-QUICK_SECONDS = 1.0
+#: Seconds astar runs alone before the helpers start.
+QUICK_SECONDS = 5.0
 #: The engines raced on two or more cores.
 RACE_ENGINES: tuple[str, ...] = ("astar", "smt")
 #: Seconds the parent waits past the time limit for the children's answers.
@@ -115,48 +124,189 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry: the strategy of the module docstring.
 
     Extra options: ``cores`` (how many to assume; default: those available),
-    ``quick`` (seconds of the in-process astar pass), ``race`` (the engines
-    raced, a tuple of names).
+    ``quick`` (seconds astar runs alone), ``race`` (the engines raced, a
+    tuple of names; astar among them runs in this process).
     """
     start = time.perf_counter()
     extra = dict(opts.extra)
     cores = int(extra.pop("cores", available_cores()))
     quick = float(extra.pop("quick", QUICK_SECONDS))
     race = tuple(extra.pop("race", RACE_ENGINES))
+    helpers = tuple(e for e in race if e != "astar")
     limit = opts.time_limit
     engines: dict[str, Any] = {}
 
-    alone = cores < 2 or not race
-    first_limit = limit if alone else (quick if limit is None else min(quick, limit))
-    first = _run_engine("astar", inst, first_limit, opts, {}, opts.progress)
-    engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
-    if _is_proof(first) or alone or first.stats.get("stopped") == "interrupted":
-        return _finish(first, "astar" if _is_proof(first) else None, start, engines)
-    left = None if limit is None else limit - (time.perf_counter() - start)
-    if left is not None and left <= 0:
-        return _finish(first, None, start, engines)
+    if cores < 2 or not helpers:
+        res = _run_engine("astar", inst, limit, opts, {}, opts.progress)
+        engines["astar"] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+        return _finish(res, "astar" if _is_proof(res) else None, start, engines)
+    if "astar" not in race:
+        return _quick_then_helpers(inst, helpers, quick, opts, start, engines)
 
-    results, interrupted = _race(inst, race, left, opts, first, engines)
-    results.append(("astar (quick)", first))
-    for name, res in results:
-        if _is_proof(res):
-            if name == "smt" and res.status is Status.INFEASIBLE and first.steps is not None:
-                # smt searched only plans as cheap as the quick pass's: none cheaper exists
-                proof = dataclasses.replace(
-                    first, status=Status.OPTIMAL, lower_bound=first.cost, engine="auto"
-                )
-                return _finish(proof, "smt", start, engines, upper_bound_from="astar (quick)")
-            return _finish(res, name, start, engines)
-    # no proof: the cheapest plan, with the best lower bound anyone proved
+    deadline = None if limit is None else time.time() + limit
+    lock = threading.Lock()
+
+    def progress(ev: ProgressEvent) -> None:
+        if opts.progress is not None:
+            with lock:
+                opts.progress(ev)
+
+    watch = _Helpers(inst, helpers, quick, deadline, opts, progress, engines)
+    thread = threading.Thread(target=watch.run, name="auto-helpers", daemon=True)
+    thread.start()
+    outcome = "interrupted"
+    try:
+        sub = dataclasses.replace(opts, progress=progress if opts.progress is not None else None, stop=watch.proved.is_set)
+        res = _run_engine("astar", inst, limit, sub, {}, sub.progress)
+        outcome = "proof" if _is_proof(res) else ("interrupted" if res.stats.get("stopped") == "interrupted" else "limit")
+    finally:
+        watch.astar_done(outcome)
+        thread.join()
+    engines["astar"] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+    if _is_proof(res):
+        return _finish(res, "astar", start, engines)
+    results = [*watch.results, ("astar", res)]
+    for name, r in results:
+        if _is_proof(r):
+            return _finish(r, name, start, engines)
+    return _no_proof(results, res, start, engines, outcome == "interrupted")
+
+
+def _no_proof(
+    results: list[tuple[str, SolveResult]],
+    fallback: SolveResult,
+    start: float,
+    engines: dict[str, Any],
+    interrupted: bool,
+) -> SolveResult:
+    """No engine proved anything: the cheapest plan, with the best lower bound any engine proved."""
     with_plan = [r for _, r in results if r.steps is not None]
     lowers = [r.lower_bound for _, r in results if r.lower_bound is not None]
-    best = min(with_plan, key=lambda r: r.cost if r.cost is not None else float("inf")) if with_plan else first
+    best = min(with_plan, key=lambda r: r.cost if r.cost is not None else float("inf")) if with_plan else fallback
     lower = max(lowers) if lowers else None
     if lower is not None and best.cost is not None:
         lower = min(lower, best.cost)
     status = Status.FEASIBLE if best.steps is not None else Status.UNKNOWN
     more = {"stopped": "interrupted"} if interrupted else {}
     return _finish(dataclasses.replace(best, status=status, lower_bound=lower), None, start, engines, **more)
+
+
+class _Helpers:
+    """The helper engines in child processes, started after ``quick`` seconds, watched by a thread."""
+
+    def __init__(
+        self,
+        inst: Instance,
+        names: tuple[str, ...],
+        quick: float,
+        deadline: float | None,
+        opts: EngineOptions,
+        progress: Any,
+        engines: dict[str, Any],
+    ) -> None:
+        self.inst, self.names, self.quick, self.deadline = inst, names, quick, deadline
+        self.opts, self.progress, self.engines = opts, progress, engines
+        self.proved = threading.Event()  # a helper proved the result: astar stops
+        self._done = threading.Event()
+        self._outcome = ""
+        self.results: list[tuple[str, SolveResult]] = []
+
+    def astar_done(self, outcome: str) -> None:
+        """astar returned: ``proof`` (kill the helpers), ``limit`` (wait for them) or ``interrupted``."""
+        self._outcome = outcome
+        self._done.set()
+
+    def run(self) -> None:
+        if self._done.wait(self.quick):
+            return
+        left = None if self.deadline is None else self.deadline - time.time()
+        if left is not None and left <= 0:
+            return
+        ctx = mp.get_context("spawn")
+        out = ctx.Queue()
+        clean = dataclasses.replace(self.inst)  # cached compiled goal tests do not pickle
+        procs: dict[str, Any] = {}
+        child_opts: dict[str, Any] = {
+            "deadline": self.deadline,
+            "max_expanded": self.opts.max_expanded,
+            "memory_limit": self.opts.memory_limit,
+            "extra": {},
+            "progress": self.opts.progress is not None,
+        }
+        try:
+            for name in self.names:
+                p = ctx.Process(target=_child, args=(name, clean, child_opts, out), daemon=True)
+                p.start()
+                procs[name] = p
+            pending = set(procs)
+            # once astar is done without a proof: until when the helpers' answers are awaited
+            until: float | None = None
+            while pending:
+                if self._done.is_set():
+                    if self._outcome == "proof":
+                        break
+                    if until is None:
+                        if self._outcome == "interrupted":
+                            until = time.time() + 2.0  # they got the Ctrl-C too
+                        elif self.deadline is not None:
+                            until = self.deadline + GRACE_SECONDS
+                        else:
+                            until = math.inf  # no time limit: they may still prove it
+                    if time.time() >= until:
+                        break
+                try:
+                    kind, name, payload = out.get(timeout=0.1)
+                except queue.Empty:
+                    for name in list(pending):
+                        if not procs[name].is_alive() and out.empty():
+                            pending.discard(name)
+                            self.engines[name] = {"status": "died", "exitcode": procs[name].exitcode}
+                    continue
+                if kind == "progress":
+                    self.progress(payload)
+                    continue
+                pending.discard(name)
+                if kind == "error":
+                    self.engines[name] = {"status": "error", "error": payload}
+                    continue
+                res: SolveResult = payload
+                self.engines[name] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+                self.results.append((name, res))
+                if _is_proof(res):
+                    self.proved.set()
+                    break
+        finally:
+            for name, p in procs.items():
+                if p.is_alive():
+                    p.kill()
+                    self.engines.setdefault(name, {"status": "stopped"})
+                p.join(1.0)
+            out.close()
+            out.join_thread()
+
+
+def _quick_then_helpers(
+    inst: Instance, helpers: tuple[str, ...], quick: float, opts: EngineOptions, start: float, engines: dict[str, Any]
+) -> SolveResult:
+    """astar for ``quick`` seconds, then the helpers alone, handed its plan as their upper bound."""
+    limit = opts.time_limit
+    first = _run_engine("astar", inst, quick if limit is None else min(quick, limit), opts, {}, opts.progress)
+    engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
+    if _is_proof(first) or first.stats.get("stopped") == "interrupted":
+        return _finish(first, "astar" if _is_proof(first) else None, start, engines)
+    left = None if limit is None else limit - (time.perf_counter() - start)
+    if left is not None and left <= 0:
+        return _finish(first, None, start, engines)
+    results, interrupted = _race(inst, helpers, left, opts, first, engines)
+    results.append(("astar (quick)", first))
+    for name, res in results:
+        if _is_proof(res):
+            if name == "smt" and res.status is Status.INFEASIBLE and first.steps is not None:
+                # smt searched only plans as cheap as the quick pass's: none cheaper exists
+                proof = dataclasses.replace(first, status=Status.OPTIMAL, lower_bound=first.cost, engine="auto")
+                return _finish(proof, "smt", start, engines, upper_bound_from="astar (quick)")
+            return _finish(res, name, start, engines)
+    return _no_proof(results, first, start, engines, interrupted)
 
 
 def _race(

@@ -70,6 +70,10 @@ class EngineOptions:
         Called with a :class:`ProgressEvent` whenever the incumbent, the lower
         bound or the horizon/f-bound changes (engines that report: smt, the
         search core's engines, auto). It must return quickly.
+    stop
+        Asked at every expansion by the search core's engines: ``True`` ends
+        the run as a time limit would, with the best plan so far (``auto``
+        uses it to stop ``astar`` when another engine has proven the result).
     """
 
     time_limit: float | None = None
@@ -77,3 +81,4 @@ class EngineOptions:
     extra: dict[str, Any] = field(default_factory=dict)
     memory_limit: float | None = None
     progress: ProgressFn | None = None
+    stop: Callable[[], bool] | None = None

@@ -185,12 +185,16 @@ class SearchLimits:
         Not a limit, but carried with them to every search: called with a
         :class:`~mocct_smt.engines.base.ProgressEvent` when the popped ``f``
         rises or a better plan is met.
+    stop
+        Asked at every expansion: ``True`` stops the search as a time limit
+        does (``stopped: "stop requested"``).
     """
 
     time_limit: float | None = None
     max_expanded: int | None = None
     memory_limit: float | None = None
     progress: Callable[[ProgressEvent], None] | None = None
+    stop: Callable[[], bool] | None = None
 
     def deadline(self) -> float | None:
         """The :func:`time.perf_counter` instant of the time limit, counted from now."""
@@ -259,7 +263,7 @@ def decomposed(
 
 def search_limits(opts: EngineOptions) -> SearchLimits:
     """The search limits of an engine's common options."""
-    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit, opts.progress)
+    return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit, opts.progress, opts.stop)
 
 
 def decompose_option(opts: EngineOptions) -> bool:
@@ -600,6 +604,7 @@ def best_first(
             full(s0, 0, 0.0)
 
     progress, shown = limits.progress, (-INF, INF)
+    stop = limits.stop
     try:
         if od is not None and prune_incumbent and incumbent is None and heap:
             dive(_DIVE_BUDGET)
@@ -641,6 +646,10 @@ def best_first(
                 break
             if limits.max_expanded is not None and expanded > limits.max_expanded:
                 stopped = "node limit"
+                heapq.heappush(heap, (f, tie, 0, node))
+                break
+            if stop is not None and stop():
+                stopped = "stop requested"
                 heapq.heappush(heap, (f, tie, 0, node))
                 break
             if expanded + generated >= next_memory_check or od is None:

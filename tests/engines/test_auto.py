@@ -110,3 +110,27 @@ def test_ctrl_c_stops_the_race() -> None:
         if c.is_running() and c.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(c.cmdline())
     ]
     assert left == []
+
+
+def test_stop_request_ends_astar_like_a_time_limit() -> None:
+    """Tests that EngineOptions.stop, asked at every expansion, ends astar with its best plan and no proof (how auto stops it)."""
+    from mocct_smt.engines import get_engine
+    from mocct_smt.engines.base import EngineOptions
+    from mocct_smt.validate import validate_steps
+
+    inst = Instance.from_dict(generate_instance(6, 2, 0))
+    asked = []
+
+    def stop() -> bool:
+        asked.append(1)
+        return len(asked) > 50
+
+    r = get_engine("astar")(inst, EngineOptions(time_limit=60, stop=stop))
+    assert r.stats["stopped"] == "stop requested"
+    assert r.status.value in ("feasible", "unknown")
+    full = get_engine("astar")(inst, EngineOptions(time_limit=60))
+    assert full.status.value == "optimal"
+    # the stop came early: far fewer expansions than the proof needs (the dive for a first plan does not ask)
+    assert len(asked) == 51 and r.stats["expanded"] < full.stats["expanded"] / 3
+    if r.steps is not None:
+        assert r.cost is not None and math.isclose(validate_steps(inst, r.steps).cost, r.cost, rel_tol=1e-9)
