@@ -1,19 +1,32 @@
-"""Proofs side by side: smt against astar on the paper's Section 6.1 setting (issue 12).
+"""Proofs side by side (issue 12): the default engine, astar and smt, with every proven optimum cross-checked.
 
-Two robots at the centre of a 300 × 300 arena, C1 = 1, C2 = 3, L = 100, goal
-F1 (``mocct-smt generate --objects N --robots 2 --seed S``), horizon auto,
-``combine: max`` and ``sum``. For every instance both engines run in this
-one process, one after the other, with the same time limit; a run that hits
-the limit counts as the limit in the medians (so a median at the limit means
-at most half the seeds were proven). Wherever both prove optimality their
-costs must agree (within the encoding's rounding): any disagreement stops
-the run with exit code 1.
+Three parts, every run through the executor of ``mocct-smt batch`` (each run
+in its own process with its own limits; one run at a time by default, so the
+engines are measured side by side on the same machine in the same session):
 
-    .venv/bin/python bench/proofs.py --n 4 5 6 --seeds 10 --time-limit 60
-    .venv/bin/python bench/proofs.py --n 5 --seeds 5 --variants    # smt's bound options A/B
+* ``figure5``: the paper's Section 6.1 setting (two robots at the centre of a
+  300 × 300 arena, C1 = 1, C2 = 3, L = 100, goal F1, ``combine: max``:
+  ``mocct-smt generate --objects N --robots 2 --seed S``), n = 4..8, with
+  ``auto`` (the default engine), ``astar``, and ``smt`` up to ``--smt-max-n``.
+* ``sum``: the same instances with ``combine: sum`` for n = ``--sum-n``
+  (``astar``, ``smt``, ``auto``), so that smt's proofs are measured under both
+  combines.
+* ``scenarios``: the paper's physical scenarios and ``f3.yaml`` with ``auto``,
+  and ``smt`` beside it as a cross-check (its plan may not be cheaper than a
+  proven optimum, nor its lower bound above it).
 
-Writes ``bench/results/proofs.md`` (the table), ``proofs.csv`` (every run) and
-``proofs.png`` (median times against n); ``--tag T`` names them ``T.*``.
+A run that hits the limit counts as the limit in the medians (a median at
+the limit means at most half the seeds were proven). Every instance is
+cross-checked: proven optima agree (relative 1e-6), no plan is cheaper than a
+proven optimum, no proven lower bound is above it. Any disagreement is
+printed and the script exits 1.
+
+    .venv/bin/python bench/proofs.py                          # everything, 10 seeds, 60 s
+    .venv/bin/python bench/proofs.py --parts figure5 --n 8 --seeds 3 --tag quick
+
+Writes ``bench/results/proofs.md`` (tables), ``proofs.csv`` (every run, kept:
+a rerun resumes, skipping finished runs) and ``proofs.png`` (median time to
+proof against n); ``--tag T`` names them ``T.*``.
 """
 
 from __future__ import annotations
@@ -22,121 +35,213 @@ import argparse
 import csv
 import statistics
 import sys
-import time
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from mocct_smt import solve  # noqa: E402
-from mocct_smt.generate import generate_instance  # noqa: E402
-from mocct_smt.model import Instance  # noqa: E402
-from mocct_smt.plan import Status  # noqa: E402
+from mocct_smt.batch import Run, RunResult, execute  # noqa: E402
+from mocct_smt.generate import generate_instance, instance_to_yaml  # noqa: E402
 
-RESULTS = Path(__file__).resolve().parent / "results"
-
-# engine label -> (engine, extra options)
-ENGINES = {"astar": ("astar", {}), "smt": ("smt", {})}
-VARIANTS = {
-    "astar": ("astar", {}),
-    "smt-plain": ("smt", {"bounds": False}),
-    "smt-bounds": ("smt", {"steer": False}),
-    "smt-bounds-steer": ("smt", {}),
-}
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "bench" / "results"
+SCENARIOS = ("physical-single-only", "physical-pair-only", "physical-both", "f3")
+FIELDS = ["part", "instance", "n", "combine", "seed", "engine", "status", "cost", "lower_bound", "time_s",
+          "proved_by", "expanded"]
+REL = 1e-6
 
 
-def run(ns: list[int], seeds: int, limit: float, engines: dict[str, tuple[str, dict]], tag: str | None = None) -> int:
-    rows: list[dict] = []
-    table = [
-        "| n | combine | " + " | ".join(f"{k} median s | {k} proven" for k in engines) + " | smt / astar |",
-        "|---|---|" + "---|---|" * len(engines) + "---|",
-    ]
-    failures = 0
-    for n in ns:
-        for combine in ("max", "sum"):
-            times: dict[str, list[float]] = {k: [] for k in engines}
-            proven: dict[str, int] = dict.fromkeys(engines, 0)
+def _runs(parts: list[str], ns: list[int], sum_ns: list[int], seeds: int, smt_max_n: int, limit: float) -> list[Run]:
+    runs: list[Run] = []
+
+    def gen(part: str, n: int, combine: str, seed: int, engines: list[str]) -> None:
+        data = generate_instance(n, 2, seed, combine=combine)
+        text = instance_to_yaml(data)
+        for e in engines:
+            runs.append(Run(f"{part}|n{n}-{combine}-s{seed}|{n}|{combine}|{seed}|{e}", e,
+                            f"gen:{n}:{seed}:{combine}", text, limit))
+
+    if "figure5" in parts:
+        for n in ns:
             for seed in range(seeds):
-                d = generate_instance(n, 2, seed)
-                d["combine"] = combine
-                inst = Instance.from_dict(d)
-                costs = {}
-                for label, (engine, extra) in engines.items():
-                    t = time.perf_counter()
-                    r = solve(inst, engine, time_limit=limit, **extra)
-                    dt = min(time.perf_counter() - t, limit)
-                    times[label].append(dt)
-                    ok = r.status is Status.OPTIMAL
-                    proven[label] += ok
-                    if ok:
-                        costs[label] = r.cost
-                    rows.append(
-                        {"n": n, "combine": combine, "seed": seed, "engine": label, "status": r.status.value,
-                         "cost": r.cost, "lower_bound": r.lower_bound, "time_s": round(dt, 4)}
-                    )
-                vals = list(costs.values())
-                if vals and max(vals) - min(vals) > 1e-4 * max(1.0, max(vals)):
-                    print(f"DISAGREEMENT n={n} {combine} seed={seed}: {costs}", flush=True)
-                    failures += 1
-                print(f"n={n} {combine} seed={seed} " + "  ".join(
-                    f"{k} {times[k][-1]:.2f}s" for k in engines), flush=True)
-            med = {k: statistics.median(v) for k, v in times.items()}
-            ratio = med["smt"] / med["astar"] if "smt" in med else med["smt-bounds-steer"] / med["astar"]
-            table.append(
-                f"| {n} | {combine} | " + " | ".join(f"{med[k]:.2f} | {proven[k]}/{seeds}" for k in engines)
-                + f" | {ratio:.1f} |"
+                gen("figure5", n, "max", seed, ["auto", "astar"] + (["smt"] if n <= smt_max_n else []))
+    if "sum" in parts:
+        for n in sum_ns:
+            for seed in range(seeds):
+                gen("sum", n, "sum", seed, ["auto", "astar"] + (["smt"] if n <= smt_max_n else []))
+    if "scenarios" in parts:
+        for name in SCENARIOS:
+            path = ROOT / "domains" / "paper" / f"{name}.yaml"
+            for e in ("auto", "smt"):
+                runs.append(Run(f"scenarios|{name}|||" + f"|{e}", e, str(path), path.read_text(), limit))
+    return runs
+
+
+def _row(run: Run, res: RunResult) -> dict[str, Any]:
+    part, instance, n, combine, seed, engine = run.key.split("|")
+    return {
+        "part": part, "instance": instance, "n": n, "combine": combine, "seed": seed, "engine": engine,
+        "status": res.status, "cost": res.cost, "lower_bound": res.lower_bound, "time_s": round(res.time_s, 4),
+        "proved_by": res.stats.get("proved_by", ""), "expanded": res.stats.get("expanded", ""),
+    }
+
+
+def _num(v: Any) -> float | None:
+    return None if v in (None, "") else float(v)
+
+
+def cross_check(rows: list[dict[str, Any]]) -> list[str]:
+    """Every disagreement between the rows of one instance (empty: none)."""
+    problems: list[str] = []
+    by_inst: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for r in rows:
+        by_inst.setdefault((r["part"], r["instance"]), []).append(r)
+    for (part, inst), rs in sorted(by_inst.items()):
+        optima = {r["engine"]: _num(r["cost"]) for r in rs if r["status"] == "optimal"}
+        vals = [v for v in optima.values() if v is not None]
+        if not vals:
+            continue
+        opt = min(vals)
+        tol = REL * max(1.0, abs(opt))
+        if max(vals) - opt > tol:
+            problems.append(f"{part} {inst}: proven optima differ: {optima}")
+        for r in rs:
+            cost, lb = _num(r["cost"]), _num(r["lower_bound"])
+            if cost is not None and cost < opt - tol:
+                problems.append(f"{part} {inst}: {r['engine']}'s plan ({cost}) is cheaper than the optimum {opt}")
+            if lb is not None and lb > opt + tol:
+                problems.append(f"{part} {inst}: {r['engine']}'s lower bound ({lb}) is above the optimum {opt}")
+    return problems
+
+
+def _median_time(rs: list[dict[str, Any]], limit: float) -> float:
+    return statistics.median(float(r["time_s"]) if r["status"] in ("optimal", "infeasible") else limit for r in rs)
+
+
+def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
+    """The markdown tables of the three parts."""
+    out: list[str] = []
+    for part, combine in (("figure5", "max"), ("sum", "sum")):
+        rs = [r for r in rows if r["part"] == part]
+        if not rs:
+            continue
+        engines = [e for e in ("auto", "astar", "smt") if any(r["engine"] == e for r in rs)]
+        out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
+        out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines) + " | smt / astar |")
+        out.append("|---|" + "---|---|" * len(engines) + "---|")
+        for n in sorted({int(r["n"]) for r in rs}):
+            cells, med = [], {}
+            for e in engines:
+                er = [r for r in rs if int(r["n"]) == n and r["engine"] == e]
+                if not er:
+                    cells.append("– | –")
+                    continue
+                med[e] = _median_time(er, limit)
+                proven = sum(r["status"] == "optimal" for r in er)
+                cells.append(f"{med[e]:.2f} | {proven}/{len(er)}")
+            ratio = f"{med['smt'] / med['astar']:.1f}" if "smt" in med and med.get("astar") else "–"
+            out.append(f"| {n} | " + " | ".join(cells) + f" | {ratio} |")
+        out.append("")
+    rs = [r for r in rows if r["part"] == "scenarios"]
+    if rs:
+        out.append(f"### scenarios: the paper's physical scenarios and f3, limit {limit:g} s\n")
+        out.append("| scenario | auto | auto s | proved by | smt | smt s | smt lower bound |")
+        out.append("|---|---|---|---|---|---|---|")
+        for name in SCENARIOS:
+            a = next((r for r in rs if r["instance"] == name and r["engine"] == "auto"), None)
+            s = next((r for r in rs if r["instance"] == name and r["engine"] == "smt"), None)
+            if a is None:
+                continue
+
+            def fmt(v: Any) -> str:
+                return "–" if v in (None, "") else f"{float(v):.3f}"
+
+            out.append(
+                f"| {name} | {a['status']} {fmt(a['cost'])} | {float(a['time_s']):.1f} | {a['proved_by'] or '–'} | "
+                + (f"{s['status']} {fmt(s['cost'])} | {float(s['time_s']):.1f} | {fmt(s['lower_bound'])} |" if s else "– | – | – |")
             )
-            print(table[-1], flush=True)
-    RESULTS.mkdir(exist_ok=True)
-    tag = tag or ("proofs" if engines is ENGINES else "proofs_variants")
-    with open(RESULTS / f"{tag}.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    head = (
-        f"Section 6.1 setting, F1, horizon auto, {seeds} seeds, time limit {limit:g} s "
-        "(a run at the limit counts as the limit).\n\n"
-    )
-    (RESULTS / f"{tag}.md").write_text(head + "\n".join(table) + "\n")
-    _figure(rows, engines, RESULTS / f"{tag}.png", limit)
-    print("\n".join(table))
-    if failures:
-        print(f"{failures} disagreement(s) between proven optima", file=sys.stderr)
-        return 1
-    return 0
+        out.append("")
+    return "\n".join(out)
 
 
-def _figure(rows: list[dict], engines: dict, path: Path, limit: float) -> None:
+def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
+    """Median time to proof against n, one panel per combine."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.5), sharey=True)
-    for ax, combine in zip(axes, ("max", "sum"), strict=True):
-        for label in engines:
-            ns = sorted({r["n"] for r in rows})
-            med = [statistics.median(r["time_s"] for r in rows if r["n"] == n and r["engine"] == label
-                                     and r["combine"] == combine) for n in ns]
-            ax.plot(ns, med, marker="o", label=label)
+    parts = [p for p in ("figure5", "sum") if any(r["part"] == p for r in rows)]
+    if not parts:
+        return
+    fig, axes = plt.subplots(1, len(parts), figsize=(4.5 * len(parts), 3.5), squeeze=False)
+    for ax, part in zip(axes[0], parts, strict=True):
+        rs = [r for r in rows if r["part"] == part]
+        for e in ("auto", "astar", "smt"):
+            ns = sorted({int(r["n"]) for r in rs if r["engine"] == e})
+            if not ns:
+                continue
+            med = [_median_time([r for r in rs if int(r["n"]) == n and r["engine"] == e], limit) for n in ns]
+            ax.plot(ns, med, marker="o", label=e)
         ax.axhline(limit, color="grey", ls=":", lw=1)
         ax.set_yscale("log")
         ax.set_xlabel("objects n")
-        ax.set_title(f"combine: {combine}")
-    axes[0].set_ylabel("median time to proof, s")
-    axes[0].legend()
+        ax.set_title("combine: max (Figure 5)" if part == "figure5" else "combine: sum")
+    axes[0][0].set_ylabel("median time to proof, s")
+    axes[0][0].legend()
     fig.tight_layout()
     fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, nargs="+", default=[4, 5, 6])
+    ap.add_argument("--parts", nargs="+", default=["figure5", "sum", "scenarios"],
+                    choices=["figure5", "sum", "scenarios"])
+    ap.add_argument("--n", type=int, nargs="+", default=[4, 5, 6, 7, 8])
+    ap.add_argument("--sum-n", type=int, nargs="+", default=[4, 5, 6])
     ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--smt-max-n", type=int, default=6, help="largest n smt runs at (default 6)")
     ap.add_argument("--time-limit", type=float, default=60.0)
-    ap.add_argument("--variants", action="store_true", help="astar and smt's bound options")
-    ap.add_argument("--tag", help="output file names bench/results/TAG.{md,csv,png} (default proofs)")
-    a = ap.parse_args()
-    return run(a.n, a.seeds, a.time_limit, VARIANTS if a.variants else ENGINES, a.tag)
+    ap.add_argument("--workers", type=int, default=1, help="runs at a time (default 1: side by side)")
+    ap.add_argument("--scheduler", help="a Dask scheduler's address, to run on a cluster")
+    ap.add_argument("--tag", default="proofs", help="output names bench/results/TAG.{md,csv,png}")
+    a = ap.parse_args(argv)
+
+    RESULTS.mkdir(exist_ok=True)
+    csv_path = RESULTS / f"{a.tag}.csv"
+    rows: list[dict[str, Any]] = []
+    if csv_path.exists():
+        with open(csv_path, newline="") as fh:
+            rows = list(csv.DictReader(fh))
+    done = {"|".join([r["part"], r["instance"], r["n"], r["combine"], r["seed"], r["engine"]]) for r in rows}
+    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit) if r.key not in done]
+    new = not csv_path.exists()
+    with open(csv_path, "a", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=FIELDS)
+        if new:
+            writer.writeheader()
+
+        def on_result(run: Run, res: RunResult) -> None:
+            row = _row(run, res)
+            rows.append(row)
+            writer.writerow(row)
+            fh.flush()
+            print(f"{row['part']} {row['instance']} {row['engine']}: {row['status']} {row['cost']} "
+                  f"in {row['time_s']} s", flush=True)
+
+        if runs:
+            execute(runs, on_result, scheduler=a.scheduler, workers=a.workers, label="proofs")
+    for r in rows:
+        r["time_s"] = float(r["time_s"])
+    text = tables(rows, a.time_limit, a.seeds)
+    (RESULTS / f"{a.tag}.md").write_text(text)
+    figure(rows, RESULTS / f"{a.tag}.png", a.time_limit)
+    print(text)
+    problems = cross_check(rows)
+    for p in problems:
+        print("DISAGREEMENT", p, file=sys.stderr)
+    return 1 if problems else 0
 
 
 if __name__ == "__main__":
