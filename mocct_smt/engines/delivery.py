@@ -65,7 +65,12 @@ with those charges, and the entry from anchor ``a`` costs at least
 ``a_p (g(S ∪ {a}) + 2 φ(a))`` for a pair (``S`` within the largest reach of
 ``a``) or ``a_s · 2 φ(a)`` for a solo robot (the group merged at ``a``), since
 ``dist(a, e) ≥ φ(a)`` for ``e ∈ E``. ``LB(G)`` is the least over anchors,
-skim sets and forests, enumerated exactly.
+skim sets and forests, enumerated exactly. (An entry anchored at a site
+``a ∈ E`` also moves a bundle already there, so it holds at most two of the
+group's bundles; it is charged at least ``a_p g(S ∪ {a})``, and the forest
+merging them at one of their sites ``s₁`` costs at most
+``a_p (dist(s₂, s₁) + φ(s₂) − φ(s₁)) + a_p 2 φ(s₁) ≤ a_p g({a, s₁, s₂})``,
+as ``φ(x) ≤ dist(x, a)``.)
 
 *Monotone.* Dropping a bundle from a group's plan leaves a plan for the
 smaller group that costs no more (its moves carry less; a skim set loses a

@@ -1,0 +1,56 @@
+"""Tests of bench/proofs.py (issue 12's benchmark): the cross-check fails loudly, runs resume, the tables say what ran."""
+
+from __future__ import annotations
+
+import csv
+import importlib.util
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from .conftest import ROOT
+
+
+def _proofs_module():  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location("bench_proofs", ROOT / "bench" / "proofs.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["bench_proofs"] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _row(engine: str, status: str, cost: float | None, lb: float | None = None) -> dict[str, Any]:
+    return {"part": "figure5", "instance": "n4-max-s0", "n": "4", "combine": "max", "seed": "0", "engine": engine,
+            "status": status, "cost": cost, "lower_bound": lb, "time_s": 1.0, "proved_by": "", "expanded": ""}
+
+
+def test_cross_check_catches_every_kind_of_disagreement() -> None:
+    """Tests that differing optima, a plan cheaper than an optimum and a lower bound above it are each reported, and agreement is not."""
+    proofs = _proofs_module()
+    assert proofs.cross_check([_row("astar", "optimal", 100.0), _row("smt", "optimal", 100.00001)]) == []
+    assert proofs.cross_check([_row("astar", "optimal", 100.0), _row("smt", "optimal", 101.0)])
+    assert proofs.cross_check([_row("astar", "optimal", 100.0), _row("ons", "feasible", 99.0)])
+    assert proofs.cross_check([_row("astar", "optimal", 100.0), _row("smt", "feasible", 120.0, 100.5)])
+    assert proofs.cross_check([_row("astar", "feasible", 100.0, 90.0), _row("smt", "unknown", None, 95.0)]) == []
+
+
+def test_a_small_run_writes_its_table_and_resumes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a run of n = 3 (2 seeds, auto and astar and smt) proves every instance with agreeing optima, and a rerun adds no row."""
+    proofs = _proofs_module()
+    tag = str(tmp_path / "p")
+    args = ["--parts", "figure5", "--n", "3", "--seeds", "2", "--time-limit", "60", "--tag", tag]
+    assert proofs.main(args) == 0
+    with open(f"{tag}.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert sorted((r["seed"], r["engine"]) for r in rows) == [
+        (s, e) for s in ("0", "1") for e in ("astar", "auto", "smt")
+    ]
+    assert all(r["status"] == "optimal" for r in rows)
+    table = Path(f"{tag}.md").read_text()
+    assert "| 3 | " in table and "2/2" in table
+    assert proofs.main(args) == 0
+    with open(f"{tag}.csv", newline="") as fh:
+        assert len(list(csv.DictReader(fh))) == len(rows)
