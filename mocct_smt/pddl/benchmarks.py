@@ -93,6 +93,8 @@ BENCHMARKS: list[Benchmark] = [
               _paper("physical-pair-only", "sum")),
     Benchmark("p21-physical-single-max", "domains/paper/physical-single-only.yaml (combine: max)",
               _paper("physical-single-only", "max")),
+    Benchmark("p22-f5-n7", _gen(7, 0, combine="sum"), _f5(7)),
+    Benchmark("p23-f5-n8", _gen(8, 0, combine="sum"), _f5(8)),
 ]
 
 
