@@ -84,7 +84,9 @@ def test_ctrl_c_lost_in_garbage_collection_still_stops_the_search(
     engine: str, sigint_in_gc_after: threading.Event
 ) -> None:
     """Tests that a search stops as interrupted when the SIGINT lands in a gc callback."""
-    inst = Instance.from_dict(generate_instance(7, 2, 3))
+    # an instance neither engine can finish in the second before the SIGINT
+    # (astar proves n = 7 of this setting in about a second)
+    inst = Instance.from_dict(generate_instance(12 if engine == "astar" else 7, 2, 3))
     timer = threading.Timer(1.0, sigint_in_gc_after.set)
     timer.start()
     try:

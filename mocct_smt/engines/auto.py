@@ -236,7 +236,11 @@ class _Helpers:
         try:
             for name in self.names:
                 p = ctx.Process(target=_child, args=(name, clean, child_opts, out), daemon=True)
-                p.start()
+                try:
+                    p.start()
+                except Exception as exc:  # no helper then; astar goes on alone
+                    self.engines[name] = {"status": "error", "error": f"{type(exc).__name__}: {exc}"}
+                    continue
                 procs[name] = p
             pending = set(procs)
             # once astar is done without a proof: until when the helpers' answers are awaited

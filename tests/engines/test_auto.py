@@ -58,7 +58,8 @@ def test_smt_alone_proves_the_quick_plan_optimal() -> None:
 
 def test_time_limit_kills_the_children() -> None:
     """Tests that at the time limit auto returns the best plan honestly and leaves no child running."""
-    inst = Instance.from_dict(generate_instance(8, 2, 0))
+    # far from provable in 4 s (astar proves n = 8 of this setting in seconds)
+    inst = Instance.from_dict(generate_instance(12, 2, 0))
     t = time.perf_counter()
     r = solve(inst, "auto", time_limit=4.0, quick=0.5, cores=2)
     took = time.perf_counter() - t
@@ -95,7 +96,7 @@ def test_ctrl_c_stops_the_race() -> None:
     import signal
     import threading
 
-    inst = Instance.from_dict(generate_instance(8, 2, 1))
+    inst = Instance.from_dict(generate_instance(12, 2, 1))
     timer = threading.Timer(4.0, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
