@@ -41,6 +41,7 @@ BENCHMARKS: dict[str, tuple[Callable[[list[str]], int], list[str]]] = {
     "figure5": (
         figure5.main,
         [
+            "--fresh",  # figure5.py resumes its CSV; make bench recomputes every run, as before
             "--time-limit",
             "2",
             "--engine-limit",
