@@ -56,7 +56,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from mocct_smt import Status
-from mocct_smt.batch import ResultsFile, Run, RunResult, execute
+from mocct_smt.batch import ResultsFile, Run, RunResult, execute, kill_deadline
 from mocct_smt.engines import NEVER_PROVE, get_engine
 from mocct_smt.errors import MocctError, UsageError
 from mocct_smt.generate import generate_instance
@@ -221,6 +221,7 @@ def sweep(
     scheduler: str | None = None,
     memory_limit: float | None = None,
     fresh: bool = False,
+    dry_run: bool = False,
 ) -> list[dict[str, Any]]:
     """Run every engine on every instance not already in ``path``; every row of ``path`` after.
 
@@ -266,6 +267,13 @@ def sweep(
                 todo.append(Run(key=key, engine=engine, source=f"n{n}-s{seed}.json",
                                 text=text, time_limit=limit, memory_limit=memory_limit, priority=-n))
     print(f"figure5: {len(todo)} run(s) to do, {resumed} already in {path}", file=sys.stderr, flush=True)
+    if dry_run:
+        # every run at its limit, plus the kill's grace (the worst case, never reached by a run that stops itself)
+        worst = sum(kill_deadline(r.time_limit) or 0.0 for r in todo) / max(1, workers)
+        limit_sum = sum(r.time_limit or 0.0 for r in todo) / max(1, workers)
+        print(f"figure5: dry run; at most {limit_sum / 3600:.2f} h of limits on {max(1, workers)} worker(s) "
+              f"({worst / 3600:.2f} h with every run killed at its deadline)", file=sys.stderr)
+        return ordered(latest.values())
 
     def keep(r: Run, res: RunResult) -> None:
         n, seed, engine, sha = what[r.key]
@@ -679,6 +687,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=1, help="runs at a time on a local Dask cluster (default 1)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask cluster instead (tcp://HOST:PORT)")
     p.add_argument("--fresh", action="store_true", help="start NAME.csv over instead of resuming it")
+    p.add_argument("--dry-run", action="store_true",
+                   help="say how many runs are left and the most time they can take; run nothing, write nothing")
     p.add_argument("--replot", action="store_true",
                    help="redraw the table and figure from bench/results/NAME.csv, run nothing")
     return p
@@ -717,10 +727,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         rows = sweep(args.sizes, args.seeds, args.time_limit, limits, engines=engines, path=csv_path,
                      workers=args.workers, scheduler=args.scheduler, memory_limit=args.memory_limit,
-                     fresh=args.fresh)
+                     fresh=args.fresh, dry_run=args.dry_run)
     except MocctError as exc:
         print(f"figure5: {exc}", file=sys.stderr)
         return 1
+    if args.dry_run:
+        return 0
     return report(rows, args.name, out_dir)
 
 

@@ -191,3 +191,20 @@ def test_agreement_property(opt: float, wiggles: list[float], off: float, where:
     problems = f5.optima(rows).problems
     assert problems and all(p.startswith("n=4 seed=7: ") for p in problems)
     assert any("proved the optimum" in p for p in problems)
+
+
+def test_dry_run_counts_and_writes_nothing(tiny: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that --dry-run counts the runs left and their limits, and writes no file (even with --fresh)."""
+    csv_path = _copy(tiny, tmp_path)
+    before = csv_path.read_bytes()
+    f5 = _figure5()
+    args = ["--sizes", "3", "4", "--seeds", "2", "--engines", "astar", "ons", "--time-limit", "20", "--name", "tiny",
+            "--out", str(tmp_path), "--workers", "2", "--dry-run"]
+    assert f5.main(args) == 0
+    err = capsys.readouterr().err
+    # 8 runs planned, astar and ons of n = 3 seed 0 already done: 6 x 20 s on 2 workers = 60 s
+    assert "6 run(s) to do, 2 already in" in err and "at most 0.02 h of limits on 2 worker(s)" in err
+    assert f5.main([*args, "--fresh"]) == 0
+    assert "8 run(s) to do, 0 already in" in capsys.readouterr().err
+    assert csv_path.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["tiny.csv"]
