@@ -731,6 +731,10 @@ def main(argv: list[str] | None = None) -> int:
     except MocctError as exc:
         print(f"figure5: {exc}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        print(f"figure5: interrupted; the finished runs are in {csv_path}: the same command resumes",
+              file=sys.stderr)
+        return 130
     if args.dry_run:
         return 0
     return report(rows, args.name, out_dir)
