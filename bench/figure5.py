@@ -415,6 +415,7 @@ def summarise(rows: Sequence[Mapping[str, Any]], opt: Optima) -> list[dict[str, 
                 "median_time_s": _median([float(r["time_s"]) for r in tim]),
                 "time_bound": any(r["stopped"] for r in tim),
                 "median_cost_ratio": _median(ratios),
+                "mean_cost_ratio": statistics.fmean(ratios) if ratios else None,
                 "max_cost_ratio": max(ratios) if ratios else None,
                 "ratio_over": len(ratios),
                 "time_limit_s": max((r["time_limit_s"] or 0.0) for r in rs),
@@ -506,23 +507,56 @@ def table(rows: Sequence[Mapping[str, Any]], opt: Optima, summary: Sequence[Mapp
         ) + ".",
         "",
         "| n | engine | limit (s) | proven | stopped | median states expanded | median time (s) "
-        "| median cost / optimum | worst cost / optimum | paper (text) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| median cost / optimum | mean | worst | paper (text) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for s in summary:
         ratio = "-" if s["median_cost_ratio"] is None else f"{s['median_cost_ratio']:.4f} ({s['ratio_over']})"
         worst = "-" if s["max_cost_ratio"] is None else f"{s['max_cost_ratio']:.4f}"
+        mean = "-" if s["mean_cost_ratio"] is None else f"{s['mean_cost_ratio']:.4f}"
         proven = f"{s['proven']}/{s['runs']}" if proves(s["engine"]) else "- (heuristic)"
         stopped = f"{s['stopped']}/{s['runs']}" + (f", {s['errors']} error(s)" if s["errors"] else "")
         exp = _fmt(s["median_expanded"], s["expanded_bound"], 1)
         lines.append(
             f"| {s['n']} | {s['engine']} | {s['time_limit_s']:g} | {proven} | {stopped} | {exp} | "
-            f"{_fmt(s['median_time_s'], s['time_bound'])} | {ratio} | {worst} | "
+            f"{_fmt(s['median_time_s'], s['time_bound'])} | {ratio} | {mean} | {worst} | "
             f"{PAPER_CELLS.get((s['n'], s['engine']), '')} |"
         )
     lines += ["", PAPER_QUOTES, "Ours beside those claims (per-instance ratios, both engines in the same sweep):", ""]
     lines += claims(rows, summary)
+    lines += ["", "Side by side, per instance (median over the instances of the ratio of the two engines' "
+              "values on it; ≥ where the first engine stopped on some, so that its value is a lower bound; "
+              "instances where the second stopped are left out):", ""]
+    lines += side_by_side(rows)
     return "\n".join(lines) + "\n"
+
+
+#: The pairs of :func:`side_by_side`: (slower, faster, field, what).
+PAIRS: tuple[tuple[str, str, str, str], ...] = (
+    ("exact", "astar", "expanded", "states expanded"),
+    ("exact", "astar", "time_s", "time"),
+    ("smt", "astar", "time_s", "time"),
+    ("auto", "astar", "time_s", "time"),
+    ("astar", "ons", "time_s", "time"),
+    ("basic", "ons", "time_s", "time"),
+)
+
+
+def side_by_side(rows: Sequence[Mapping[str, Any]]) -> list[str]:
+    """One table row per n: the per-instance ratios of :data:`PAIRS` (the engines of the sweep only)."""
+    engines = {r["engine"] for r in rows}
+    pairs = [p for p in PAIRS if p[0] in engines and p[1] in engines]
+    if not pairs:
+        return ["- (no pair of these engines in the sweep)"]
+    out = ["| n | " + " | ".join(f"{a} / {b} {what}" for a, b, _f, what in pairs) + " |",
+           "|---|" + "---|" * len(pairs)]
+    for n in sorted({r["n"] for r in rows}):
+        cells = []
+        for a, b, field, _what in pairs:
+            med, over, bound = per_instance_ratio(rows, n, a, b, field)
+            cells.append("-" if med is None else f"{_fmt(med, bound, 2)}x ({over})")
+        out.append(f"| {n} | " + " | ".join(cells) + " |")
+    return out
 
 
 def claims(rows: Sequence[Mapping[str, Any]], summary: Sequence[Mapping[str, Any]]) -> list[str]:
