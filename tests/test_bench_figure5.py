@@ -72,6 +72,8 @@ def test_tiny_sweep_writes_rows_table_and_figure(tiny: Path) -> None:
     ratio = float(rows["ons"]["cost"]) / opt
     assert "| 3 | ons | 20 | - (heuristic) | 0/1 |" in md and f"{ratio:.4f} (1)" in md
     assert (tiny / "tiny.png").read_bytes()[:4] == b"\x89PNG"
+    side = float(rows["astar"]["time_s"]) / float(rows["ons"]["time_s"])
+    assert "| n | astar / ons time |" in md and f"| 3 | {side:.2f}x (1) |" in md
 
 
 def test_rerun_skips_finished_rows_and_retries_errors(
@@ -208,3 +210,17 @@ def test_dry_run_counts_and_writes_nothing(tiny: Path, tmp_path: Path, capsys: p
     assert "8 run(s) to do, 0 already in" in capsys.readouterr().err
     assert csv_path.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["tiny.csv"]
+
+
+def test_side_by_side_ratios_are_per_instance_and_marked_when_a_bound() -> None:
+    """Tests the per-instance ratio: its median, ≥ when the slower engine stopped, instances without the faster left out."""
+    f5 = _figure5() if "bench_figure5" not in sys.modules else sys.modules["bench_figure5"]
+    rows = []
+    for seed, (slow, fast, stopped) in enumerate([(10.0, 1.0, ""), (30.0, 1.0, "time limit"), (4.0, 2.0, "")]):
+        rows.append(dict(_row(5, seed, "exact", "optimal", 1.0), time_s=slow, stopped=stopped))
+        rows.append(dict(_row(5, seed, "astar", "optimal", 1.0), time_s=fast))
+    rows.append(dict(_row(5, 3, "exact", "optimal", 1.0), time_s=99.0))  # no astar row: left out
+    assert f5.per_instance_ratio(rows, 5, "exact", "astar") == (10.0, 3, True)
+    assert f5.per_instance_ratio(rows[:2] + rows[4:6], 5, "exact", "astar") == (6.0, 2, False)
+    rows[1]["stopped"] = "time limit"  # the faster one stopped on seed 0: that instance says nothing
+    assert f5.per_instance_ratio(rows, 5, "exact", "astar") == (16.0, 2, True)
