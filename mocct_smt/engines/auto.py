@@ -12,7 +12,8 @@ How it chooses
    first proof wins: a helper's proof stops astar at its next expansion
    (:attr:`EngineOptions.stop`), and astar's proof kills the helpers. astar
    is never restarted, so the race costs it nothing but the core the helper
-   takes. On one core, astar runs alone. With ``race`` not naming astar (a
+   takes (helpers run at a lower priority, :data:`HELPER_NICE`, so that on a
+   busy machine they take idle time first). On one core, astar runs alone. With ``race`` not naming astar (a
    test of the helpers), astar runs only ``quick`` seconds first, and hands
    its plan to the helpers as ``upper_bound``: ``smt`` then looks only for
    plans at least as good, and its ``infeasible`` proves that plan optimal.
@@ -39,6 +40,7 @@ best plan, which the parent collects briefly before killing any that linger.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import multiprocessing as mp
@@ -52,12 +54,14 @@ from ..model import Instance
 from ..plan import SolveResult, Status
 from .base import EngineOptions, ProgressEvent
 
-__all__ = ["QUICK_SECONDS", "RACE_ENGINES", "available_cores", "run"]
+__all__ = ["HELPER_NICE", "QUICK_SECONDS", "RACE_ENGINES", "available_cores", "run"]
 
 #: Seconds astar runs alone before the helpers start.
 QUICK_SECONDS = 5.0
 #: The engines raced on two or more cores.
 RACE_ENGINES: tuple[str, ...] = ("astar", "smt")
+#: Niceness added to the helpers' processes (astar, in this process, keeps its priority).
+HELPER_NICE = 5
 #: Seconds the parent waits past the time limit for the children's answers.
 GRACE_SECONDS = 5.0
 
@@ -76,6 +80,10 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
     def progress(ev: ProgressEvent) -> None:
         out.put(("progress", engine, ev))
 
+    if opts.get("nice"):
+        # a helper is a backstop: on a busy machine astar keeps its core
+        with contextlib.suppress(OSError, AttributeError):
+            os.nice(opts["nice"])
     try:
         # the time limit counts from the race's start, not from this process's start-up
         left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time())
@@ -232,6 +240,7 @@ class _Helpers:
             "memory_limit": self.opts.memory_limit,
             "extra": {},
             "progress": self.opts.progress is not None,
+            "nice": HELPER_NICE,
         }
         try:
             for name in self.names:
