@@ -184,6 +184,7 @@ def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
             med = [_median_time([r for r in rs if int(r["n"]) == n and r["engine"] == e], limit) for n in ns]
             ax.plot(ns, med, marker="o", label=e)
         ax.axhline(limit, color="grey", ls=":", lw=1)
+        ax.set_xticks(sorted({int(r["n"]) for r in rs}))
         ax.set_yscale("log")
         ax.set_xlabel("objects n")
         ax.set_title("combine: max (Figure 5)" if part == "figure5" else "combine: sum")
