@@ -192,6 +192,8 @@ __all__ = [
 ]
 
 INF = math.inf
+#: Most heuristic values kept (about 200 bytes each); the cache starts over when full.
+_H_CACHE_SIZE = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -379,6 +381,8 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         key = (s.obj_site, tuple(sorted(s.robot_pos)))
         v = cache.get(key)
         if v is None:
+            if len(cache) >= _H_CACHE_SIZE:
+                cache.clear()  # bounded: smt's propagator asks for states without end
             v = cache[key] = h_uncached(s)
         return v
 
@@ -757,6 +761,8 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
         key = (mask, shared, pos)
         v = memo.get(key)
         if v is None:
+            if len(memo) >= _H_CACHE_SIZE:
+                memo.clear()
             v = split(pos, 0, mask & ~shared, to_end is not None, shared)
             memo[key] = v
         return v

@@ -124,6 +124,8 @@ INF = math.inf
 MAX_HUBS = 40
 #: most constrained objects for which the bound is built
 MAX_EXACT = 12
+#: most groupings kept in memory; the memo starts over when full
+MAX_MEMO = 1_000_000
 
 
 def _symmetric(d: tuple[tuple[float, ...], ...]) -> bool:
@@ -312,6 +314,8 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
                     v = p + partition(tuple(b for i, b in enumerate(rest) if i not in part))
                     if v < got:
                         got = v
+            if len(best) >= MAX_MEMO:
+                best.clear()  # bounded: a long solve meets configurations without end
             best[bundles] = got
             return got
 
