@@ -73,6 +73,13 @@ _UNIT_PREDICATES = """\
     (nextmember ?m - skimset ?s - site ?t - site)
     (lastmember ?m - skimset ?s - site)"""
 
+# Drives that cannot lead to a transfer in the step are dropped: to an anchor
+# already used in the step (its unit could not act there), and by a robot that
+# acted in the step (it could act only in a later step, where the same drive
+# costs the same). Every step still serialises (each unit's drives right before
+# its transfer), so no optimum is lost; the planner sees fewer interleavings.
+_DRIVE_OK = "(not (acted ?r)) (not (srcused ?a)) (not (dstused ?a))"
+
 # the effects of a solo tow, shared by ``tow`` and ``tow-split`` (which adds the
 # split's bookkeeping); the first line follows ``(and `` and the next ones are
 # indented to line up under it
@@ -116,21 +123,24 @@ CLASSICAL_DOMAIN = f"""\
   ; a solo robot drives to the anchor a (commits to a unit there)
   (:action approach
     :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r)))
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r))
+                       {_DRIVE_OK})
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (dist ?p ?a))))
 
   ; a robot whose partner left it in this step (it splits too: split overhead)
   (:action approach-left
     :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r))
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r)
+                       {_DRIVE_OK})
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
 
   ; r leaves its partner q for a solo unit; q waits until r's unit is done
   (:action leave
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q)
+                       (rat ?r ?p) (road ?p ?a) {_DRIVE_OK})
     :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
                  (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
@@ -138,7 +148,7 @@ CLASSICAL_DOMAIN = f"""\
   ; one robot of a docked pair drives to the pair unit's anchor
   (:action approach-docked
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a))
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a) {_DRIVE_OK})
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (dist ?p ?a))))
 

@@ -47,21 +47,24 @@
   ; a solo robot drives to the anchor a (commits to a unit there)
   (:action approach
     :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r)))
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r))
+                       (not (acted ?r)) (not (srcused ?a)) (not (dstused ?a)))
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (dist ?p ?a))))
 
   ; a robot whose partner left it in this step (it splits too: split overhead)
   (:action approach-left
     :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r))
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r)
+                       (not (acted ?r)) (not (srcused ?a)) (not (dstused ?a)))
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
 
   ; r leaves its partner q for a solo unit; q waits until r's unit is done
   (:action leave
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q)
+                       (rat ?r ?p) (road ?p ?a) (not (acted ?r)) (not (srcused ?a)) (not (dstused ?a)))
     :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
                  (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
@@ -69,7 +72,7 @@
   ; one robot of a docked pair drives to the pair unit's anchor
   (:action approach-docked
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a))
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a) (not (acted ?r)) (not (srcused ?a)) (not (dstused ?a)))
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (dist ?p ?a))))
 
