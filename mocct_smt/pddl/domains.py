@@ -80,6 +80,18 @@ _UNIT_PREDICATES = """\
 # its transfer), so no optimum is lost; the planner sees fewer interleavings.
 _DRIVE_OK = "(not (acted ?r)) (not (srcused ?a)) (not (dstused ?a))"
 
+# The pair unit being gathered, as one atom per role (the robots, the skim
+# set, the member reached, the destination, the carried level) rather than one
+# atom over all five: at most one pair gathers at a time (``idle``), and with one
+# role per atom the translator finds the invariants {idle, gset(m)},
+# {idle, gat(s)}, {idle, gdest(d)}, {idle, carry(l)} and encodes each as one
+# finite-domain variable; a five-place atom is not an invariant it can
+# express, and each of its groundings became a binary variable of its own
+# (188 of 210 variables on a four-object instance, which made SymK's BDDs slow).
+_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d)"
+_BEGIN_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?a) (gdest ?d)"
+_END_GATHERING = "(not (skimming ?r)) (not (skimming ?q)) (not (gset ?m)) (not (gat ?s)) (not (gdest ?d))"
+
 # the effects of a solo tow, shared by ``tow`` and ``tow-split`` (which adds the
 # split's bookkeeping); the first line follows ``(and `` and the next ones are
 # indented to line up under it
@@ -99,8 +111,11 @@ CLASSICAL_DOMAIN = f"""\
   (:predicates
 {_STATE_PREDICATES}
     (lev ?s - site ?l - level)
-    (carry ?r - robot ?l - level)
-    (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
+    (carry ?l - level)
+    (skimming ?r - robot)
+    (gset ?m - skimset)
+    (gat ?s - site)
+    (gdest ?d - site)
     (idle)
     (step ?k - stepno)
     (succ ?k - stepno ?k2 - stepno)
@@ -179,7 +194,7 @@ CLASSICAL_DOMAIN = f"""\
                        (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) {_BEGIN_GATHERING}
                  {_MOVE.format(src="?a", dst="?d")}))
 
   ; two solo robots dock and start skimming (not if a partner left them this step)
@@ -192,7 +207,7 @@ CLASSICAL_DOMAIN = f"""\
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
                  (not (solo ?r)) (not (solo ?q)) (docked ?r ?q) (docked ?q ?r)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) {_BEGIN_GATHERING}
                  {_MOVE.format(src="?a", dst="?d")}
                  (increase (total-cost) (dockcost))))
 
@@ -200,11 +215,12 @@ CLASSICAL_DOMAIN = f"""\
   (:action gather
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?t - site ?d - site
                  ?lc - level ?lt - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) (gathering ?r ?q ?m ?s ?d) (nextmember ?m ?s ?t) (carry ?r ?lc)
+    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) {_GATHERING} (canskim ?r ?q ?m)
+                       (nextmember ?m ?s ?t) (carry ?lc)
                        (lev ?t ?lt) (nonzero ?lt) (plus ?lc ?lt ?ln) (pairfits ?ln) (zero ?lz)
                        (not (srcused ?t)) (not (dstused ?t)))
-    :effect (and (not (gathering ?r ?q ?m ?s ?d)) (gathering ?r ?q ?m ?t ?d)
-                 (not (carry ?r ?lc)) (carry ?r ?ln) (srcused ?t)
+    :effect (and (not (gat ?s)) (gat ?t)
+                 (not (carry ?lc)) (carry ?ln) (srcused ?t)
                  (not (lev ?t ?lt)) (lev ?t ?lz)
                  {_MOVE.format(src="?t", dst="?d")}))
 
@@ -212,10 +228,10 @@ CLASSICAL_DOMAIN = f"""\
   (:action pair-finish
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
                  ?lc - level ?ld - level ?ln - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) {_GATHERING} (lastmember ?m ?s) (anchor ?m ?a)
                        (committed ?r ?a) (committed ?q ?a)
-                       (carry ?r ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
-    :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d)) (not (carry ?r ?lc))
+                       (carry ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
+    :effect (and (idle) {_END_GATHERING} (not (carry ?lc))
                  (not (lev ?d ?ld)) (lev ?d ?ln)
                  (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
                  (free ?r) (free ?q)

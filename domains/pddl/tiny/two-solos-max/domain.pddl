@@ -17,8 +17,11 @@
     (srcused ?s - site)
     (dstused ?s - site)
     (lev ?s - site ?l - level)
-    (carry ?r - robot ?l - level)
-    (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
+    (carry ?l - level)
+    (skimming ?r - robot)
+    (gset ?m - skimset)
+    (gat ?s - site)
+    (gdest ?d - site)
     (idle)
     (step ?k - stepno)
     (succ ?k - stepno ?k2 - stepno)
@@ -111,7 +114,7 @@
                        (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) (skimming ?r) (skimming ?q) (gset ?m) (gat ?a) (gdest ?d)
                  (forall (?o - item) (when (in ?o ?a) (and (not (in ?o ?a)) (in ?o ?d))))))
 
   ; two solo robots dock and start skimming (not if a partner left them this step)
@@ -124,7 +127,7 @@
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
                  (not (solo ?r)) (not (solo ?q)) (docked ?r ?q) (docked ?q ?r)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) (skimming ?r) (skimming ?q) (gset ?m) (gat ?a) (gdest ?d)
                  (forall (?o - item) (when (in ?o ?a) (and (not (in ?o ?a)) (in ?o ?d))))
                  (increase (total-cost) (dockcost))))
 
@@ -132,11 +135,12 @@
   (:action gather
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?t - site ?d - site
                  ?lc - level ?lt - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) (gathering ?r ?q ?m ?s ?d) (nextmember ?m ?s ?t) (carry ?r ?lc)
+    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) (skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d) (canskim ?r ?q ?m)
+                       (nextmember ?m ?s ?t) (carry ?lc)
                        (lev ?t ?lt) (nonzero ?lt) (plus ?lc ?lt ?ln) (pairfits ?ln) (zero ?lz)
                        (not (srcused ?t)) (not (dstused ?t)))
-    :effect (and (not (gathering ?r ?q ?m ?s ?d)) (gathering ?r ?q ?m ?t ?d)
-                 (not (carry ?r ?lc)) (carry ?r ?ln) (srcused ?t)
+    :effect (and (not (gat ?s)) (gat ?t)
+                 (not (carry ?lc)) (carry ?ln) (srcused ?t)
                  (not (lev ?t ?lt)) (lev ?t ?lz)
                  (forall (?o - item) (when (in ?o ?t) (and (not (in ?o ?t)) (in ?o ?d))))))
 
@@ -144,10 +148,10 @@
   (:action pair-finish
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
                  ?lc - level ?ld - level ?ln - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d) (lastmember ?m ?s) (anchor ?m ?a)
                        (committed ?r ?a) (committed ?q ?a)
-                       (carry ?r ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
-    :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d)) (not (carry ?r ?lc))
+                       (carry ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
+    :effect (and (idle) (not (skimming ?r)) (not (skimming ?q)) (not (gset ?m)) (not (gat ?s)) (not (gdest ?d)) (not (carry ?lc))
                  (not (lev ?d ?ld)) (lev ?d ?ln)
                  (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
                  (free ?r) (free ?q)
