@@ -88,6 +88,9 @@ _DRIVE_OK = "(not (acted ?r)) (not (srcused ?a)) (not (dstused ?a))"
 # finite-domain variable; a five-place atom is not an invariant it can
 # express, and each of its groundings became a binary variable of its own
 # (188 of 210 variables on a four-object instance, which made SymK's BDDs slow).
+# ``gather`` and ``pair-finish`` also need ``canskim ?r ?q ?m`` (held for r < q
+# only): the robots in the order ``pair-begin``/``dock-begin`` used, so the
+# plan names the unit the same way throughout (and no mirrored groundings).
 _GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d)"
 _BEGIN_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?a) (gdest ?d)"
 _END_GATHERING = "(not (skimming ?r)) (not (skimming ?q)) (not (gset ?m)) (not (gat ?s)) (not (gdest ?d))"
@@ -228,7 +231,7 @@ CLASSICAL_DOMAIN = f"""\
   (:action pair-finish
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
                  ?lc - level ?ld - level ?ln - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) {_GATHERING} (lastmember ?m ?s) (anchor ?m ?a)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) {_GATHERING} (canskim ?r ?q ?m) (lastmember ?m ?s) (anchor ?m ?a)
                        (committed ?r ?a) (committed ?q ?a)
                        (carry ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
     :effect (and (idle) {_END_GATHERING} (not (carry ?lc))

@@ -291,3 +291,41 @@ def test_cap_on_skim_sets(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(lifted, "MAX_SKIM_SETS", 3)
     with pytest.raises(GroundingCapError, match="skim sets would need 4, above the cap of 3"):
         build_lifted(load_instance(DOMAINS / "paper" / "fig1.yaml"))
+
+
+def _translated_variables(domain: str, problem: str, work: Path) -> tuple[list[list[str]], list[str]]:
+    """The finite-domain variables of SymK's translator, each as the predicate names of its (positive) atoms,
+    and the names of its ground operators."""
+    import re
+    import subprocess
+
+    (work / "domain.pddl").write_text(domain)
+    (work / "problem.pddl").write_text(problem)
+    fd = engine._package_dir("up_symk") / "symk" / "fast-downward.py"
+    subprocess.run(
+        [sys.executable, str(fd), "--translate", "domain.pddl", "problem.pddl"],
+        cwd=work, check=True, capture_output=True, timeout=120,
+    )
+    sas = (work / "output.sas").read_text()
+    blocks = re.findall(r"begin_variable\n.*?end_variable", sas, re.S)
+    return [re.findall(r"\bAtom ([\w-]+)\(", b) for b in blocks], re.findall(r"begin_operator\n(.*)\n", sas)
+
+
+@pytest.mark.parametrize("seed", [0, 6])
+def test_translator_finds_one_variable_per_gathering_role(seed: int, tmp_path: Path) -> None:
+    """Tests that SymK's translator encodes the gathering pair's skim set, member, destination and load each as one
+    finite-domain variable, and that the only binary variables are the step's per-robot and per-site flags
+    (a state atom the invariant synthesis cannot group costs one BDD variable per grounding)."""
+    inst = Instance.from_dict(generate_instance(4, 2, seed, combine="sum"))
+    task = build_lifted(inst)
+    variables, operators = _translated_variables(task.domain, task.problem, tmp_path)
+    for role in ("gset", "gat", "gdest", "carry"):
+        holding = [v for v in variables if role in v]
+        assert len(holding) == 1 and len(holding[0]) > 1, (role, holding)
+    flags = {"srcused", "dstused", "acted", "leftalone", "skimming", "free", "idle"}
+    binary = [v[0] for v in variables if len(v) == 1]
+    assert set(binary) <= flags, sorted(set(binary) - flags)
+    # gather and pair-finish name the pair in the order its begin did (the plan mapping pairs them up by it)
+    begun = {tuple(op.split()[1:3]) for op in operators if op.split()[0] in ("pair-begin", "dock-begin")}
+    rest = {tuple(op.split()[1:3]) for op in operators if op.split()[0] in ("gather", "pair-finish")}
+    assert begun and rest <= begun, sorted(rest - begun)

@@ -148,7 +148,7 @@
   (:action pair-finish
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
                  ?lc - level ?ld - level ?ln - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d) (lastmember ?m ?s) (anchor ?m ?a)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d) (canskim ?r ?q ?m) (lastmember ?m ?s) (anchor ?m ?a)
                        (committed ?r ?a) (committed ?q ?a)
                        (carry ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
     :effect (and (idle) (not (skimming ?r)) (not (skimming ?q)) (not (gset ?m)) (not (gat ?s)) (not (gdest ?d)) (not (carry ?lc))
