@@ -73,6 +73,28 @@ _UNIT_PREDICATES = """\
     (nextmember ?m - skimset ?s - site ?t - site)
     (lastmember ?m - skimset ?s - site)"""
 
+# Drives that cannot lead to a transfer in the step are dropped: to an anchor
+# already used in the step (its unit could not act there), and by a robot that
+# acted in the step (it could act only in a later step, where the same drive
+# costs the same). Every step still serialises (each unit's drives right before
+# its transfer), so no optimum is lost; the planner sees fewer interleavings.
+_DRIVE_OK = "(not (acted ?r)) (not (srcused ?a)) (not (dstused ?a))"
+
+# The pair unit being gathered, as one atom per role (the robots, the skim
+# set, the member reached, the destination, the carried level) rather than one
+# atom over all five: at most one pair gathers at a time (``idle``), and with one
+# role per atom the translator finds the invariants {idle, gset(m)},
+# {idle, gat(s)}, {idle, gdest(d)}, {idle, carry(l)} and encodes each as one
+# finite-domain variable; a five-place atom is not an invariant it can
+# express, and each of its groundings became a binary variable of its own
+# (188 of 210 variables on a four-object instance, which made SymK's BDDs slow).
+# ``gather`` and ``pair-finish`` also need ``canskim ?r ?q ?m`` (held for r < q
+# only): the robots in the order ``pair-begin``/``dock-begin`` used, so the
+# plan names the unit the same way throughout (and no mirrored groundings).
+_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d)"
+_BEGIN_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?a) (gdest ?d)"
+_END_GATHERING = "(not (skimming ?r)) (not (skimming ?q)) (not (gset ?m)) (not (gat ?s)) (not (gdest ?d))"
+
 # the effects of a solo tow, shared by ``tow`` and ``tow-split`` (which adds the
 # split's bookkeeping); the first line follows ``(and `` and the next ones are
 # indented to line up under it
@@ -92,8 +114,11 @@ CLASSICAL_DOMAIN = f"""\
   (:predicates
 {_STATE_PREDICATES}
     (lev ?s - site ?l - level)
-    (carry ?r - robot ?l - level)
-    (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
+    (carry ?l - level)
+    (skimming ?r - robot)
+    (gset ?m - skimset)
+    (gat ?s - site)
+    (gdest ?d - site)
     (idle)
     (step ?k - stepno)
     (succ ?k - stepno ?k2 - stepno)
@@ -116,21 +141,24 @@ CLASSICAL_DOMAIN = f"""\
   ; a solo robot drives to the anchor a (commits to a unit there)
   (:action approach
     :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r)))
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r))
+                       {_DRIVE_OK})
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (dist ?p ?a))))
 
   ; a robot whose partner left it in this step (it splits too: split overhead)
   (:action approach-left
     :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r))
+    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r)
+                       {_DRIVE_OK})
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
 
   ; r leaves its partner q for a solo unit; q waits until r's unit is done
   (:action leave
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q)
+                       (rat ?r ?p) (road ?p ?a) {_DRIVE_OK})
     :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
                  (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (splitdist ?p ?a))))
@@ -138,7 +166,7 @@ CLASSICAL_DOMAIN = f"""\
   ; one robot of a docked pair drives to the pair unit's anchor
   (:action approach-docked
     :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a))
+    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a) {_DRIVE_OK})
     :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
                  (increase (total-cost) (dist ?p ?a))))
 
@@ -169,7 +197,7 @@ CLASSICAL_DOMAIN = f"""\
                        (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) {_BEGIN_GATHERING}
                  {_MOVE.format(src="?a", dst="?d")}))
 
   ; two solo robots dock and start skimming (not if a partner left them this step)
@@ -182,7 +210,7 @@ CLASSICAL_DOMAIN = f"""\
                        (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
     :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
                  (not (solo ?r)) (not (solo ?q)) (docked ?r ?q) (docked ?q ?r)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?r ?la) (gathering ?r ?q ?m ?a ?d)
+                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) {_BEGIN_GATHERING}
                  {_MOVE.format(src="?a", dst="?d")}
                  (increase (total-cost) (dockcost))))
 
@@ -190,11 +218,12 @@ CLASSICAL_DOMAIN = f"""\
   (:action gather
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?t - site ?d - site
                  ?lc - level ?lt - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) (gathering ?r ?q ?m ?s ?d) (nextmember ?m ?s ?t) (carry ?r ?lc)
+    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) {_GATHERING} (canskim ?r ?q ?m)
+                       (nextmember ?m ?s ?t) (carry ?lc)
                        (lev ?t ?lt) (nonzero ?lt) (plus ?lc ?lt ?ln) (pairfits ?ln) (zero ?lz)
                        (not (srcused ?t)) (not (dstused ?t)))
-    :effect (and (not (gathering ?r ?q ?m ?s ?d)) (gathering ?r ?q ?m ?t ?d)
-                 (not (carry ?r ?lc)) (carry ?r ?ln) (srcused ?t)
+    :effect (and (not (gat ?s)) (gat ?t)
+                 (not (carry ?lc)) (carry ?ln) (srcused ?t)
                  (not (lev ?t ?lt)) (lev ?t ?lz)
                  {_MOVE.format(src="?t", dst="?d")}))
 
@@ -202,10 +231,10 @@ CLASSICAL_DOMAIN = f"""\
   (:action pair-finish
     :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
                  ?lc - level ?ld - level ?ln - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
+    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) {_GATHERING} (canskim ?r ?q ?m) (lastmember ?m ?s) (anchor ?m ?a)
                        (committed ?r ?a) (committed ?q ?a)
-                       (carry ?r ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
-    :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d)) (not (carry ?r ?lc))
+                       (carry ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
+    :effect (and (idle) {_END_GATHERING} (not (carry ?lc))
                  (not (lev ?d ?ld)) (lev ?d ?ln)
                  (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
                  (free ?r) (free ?q)
