@@ -102,3 +102,43 @@ def test_astar_with_the_bound_equals_exact_on_tiny_variants() -> None:
         assert a.status is e.status
         if e.cost is not None:
             assert a.cost is not None and math.isclose(a.cost, e.cost, rel_tol=1e-9, abs_tol=1e-9)
+
+
+def _wide(i: int) -> Instance:
+    """A random tiny instance mixing every feature the bound must survive (overheads, radius, tails, goals)."""
+    rng = random.Random(7000 + i)
+    n = rng.choice([3, 3, 4])
+    mode = rng.choice(["both", "single-only", "pair-only"])
+    m = 2 if mode == "pair-only" else rng.choice([2, 2, 3])
+    goals = rng.choice([1, 1, 2])
+    data: dict[str, Any] = generate_instance(
+        n, m, seed=i, side=rng.choice([120.0, 200.0, 300.0]), goals=goals,
+        goal_at="random" if goals > 1 else "center", mode=mode, combine=rng.choice(["max", "sum"]),
+    )
+    if goals > 1 and rng.random() < 0.5:
+        data["goal"] = "forall o. pink(o) & cylinder(o) -> (at(o, G1) | at(o, G2))"
+    data["capacity"] = {"solo": rng.choice([1, 1, 2, 1.5]), "pair": rng.choice([2, 3, 3, 3.5])}
+    if rng.random() < 0.3:
+        for o in data["objects"]:
+            o["mass"] = rng.choice([1, 1.2, 1.5, 0.9])
+    if rng.random() < 0.3:
+        data["costs"] = {"hook": rng.choice([0, 10, 30]), "dock": rng.choice([0, 15]), "split": rng.choice([0, 5])}
+    if rng.random() < 0.2:
+        data["skim_radius"] = rng.choice([30, 80, 150])
+    if rng.random() < 0.25 and mode != "pair-only":  # pair-only robots start docked, side by side
+        data["robots"][0]["at"] = [rng.uniform(0, 100), rng.uniform(0, 100)]
+    if rng.random() < 0.2:
+        data["robots"][0]["tail_length"] = rng.choice([50, 120])
+    return Instance.from_dict(data, source=f"<wide {i}>")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("i", range(120))
+def test_astar_equals_exact_on_wide_variants(i: int) -> None:
+    """Tests that astar (with the bound) proves exact's optimum on random instances with overheads, radii, tails and two goals."""
+    inst = _wide(i)
+    a = solve(inst, "astar", time_limit=60)
+    e = solve(inst, "exact", time_limit=60)
+    assert a.status is e.status
+    if e.cost is not None:
+        assert a.cost is not None and math.isclose(a.cost, e.cost, rel_tol=1e-9, abs_tol=1e-9)
