@@ -23,6 +23,7 @@ printed and the script exits 1.
 
     .venv/bin/python bench/proofs.py                          # everything, 10 seeds, 60 s
     .venv/bin/python bench/proofs.py --parts figure5 --n 8 --seeds 3 --tag quick
+    .venv/bin/python bench/proofs.py --variants --parts figure5 --n 4 5   # smt's bound options A/B
 
 Writes ``bench/results/proofs.md`` (tables), ``proofs.csv`` (every run, kept:
 a rerun resumes, skipping finished runs) and ``proofs.png`` (median time to
@@ -51,25 +52,41 @@ FIELDS = ["part", "instance", "n", "combine", "seed", "engine", "status", "cost"
 REL = 1e-6
 
 
-def _runs(parts: list[str], ns: list[int], sum_ns: list[int], seeds: int, smt_max_n: int, limit: float) -> list[Run]:
+#: ``--variants``: smt's bound options side by side with astar (label -> engine, options)
+VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
+    "astar": ("astar", {}),
+    "smt-plain": ("smt", {"bounds": False}),
+    "smt-bounds": ("smt", {"steer": False}),
+    "smt": ("smt", {}),
+}
+
+
+def _runs(
+    parts: list[str], ns: list[int], sum_ns: list[int], seeds: int, smt_max_n: int, limit: float,
+    variants: bool = False,
+) -> list[Run]:
     runs: list[Run] = []
 
-    def gen(part: str, n: int, combine: str, seed: int, engines: list[str]) -> None:
+    def gen(part: str, n: int, combine: str, seed: int) -> None:
         data = generate_instance(n, 2, seed, combine=combine)
         text = instance_to_yaml(data)
-        for e in engines:
-            runs.append(Run(f"{part}|n{n}-{combine}-s{seed}|{n}|{combine}|{seed}|{e}", e,
-                            f"gen:{n}:{seed}:{combine}", text, limit))
+        if variants:
+            labels = {k: v for k, v in VARIANTS.items() if k == "astar" or n <= smt_max_n}
+        else:
+            labels = {e: (e, {}) for e in ["auto", "astar"] + (["smt"] if n <= smt_max_n else [])}
+        for label, (engine, options) in labels.items():
+            runs.append(Run(f"{part}|n{n}-{combine}-s{seed}|{n}|{combine}|{seed}|{label}", engine,
+                            f"gen:{n}:{seed}:{combine}", text, limit, options=options))
 
     if "figure5" in parts:
         for n in ns:
             for seed in range(seeds):
-                gen("figure5", n, "max", seed, ["auto", "astar"] + (["smt"] if n <= smt_max_n else []))
+                gen("figure5", n, "max", seed)
     if "sum" in parts:
         for n in sum_ns:
             for seed in range(seeds):
-                gen("sum", n, "sum", seed, ["auto", "astar"] + (["smt"] if n <= smt_max_n else []))
-    if "scenarios" in parts:
+                gen("sum", n, "sum", seed)
+    if "scenarios" in parts and not variants:
         for name in SCENARIOS:
             path = ROOT / "domains" / "paper" / f"{name}.yaml"
             for e in ("auto", "smt"):
@@ -125,7 +142,7 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
         rs = [r for r in rows if r["part"] == part]
         if not rs:
             continue
-        engines = [e for e in ("auto", "astar", "smt") if any(r["engine"] == e for r in rs)]
+        engines = [e for e in ("auto", "astar", "smt-plain", "smt-bounds", "smt") if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
         out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines) + " | smt / astar |")
         out.append("|---|" + "---|---|" * len(engines) + "---|")
@@ -177,7 +194,7 @@ def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
     fig, axes = plt.subplots(1, len(parts), figsize=(4.5 * len(parts), 3.5), squeeze=False)
     for ax, part in zip(axes[0], parts, strict=True):
         rs = [r for r in rows if r["part"] == part]
-        for e in ("auto", "astar", "smt"):
+        for e in ("auto", "astar", "smt-plain", "smt-bounds", "smt"):
             ns = sorted({int(r["n"]) for r in rs if r["engine"] == e})
             if not ns:
                 continue
@@ -206,8 +223,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1, help="runs at a time (default 1: side by side)")
     ap.add_argument("--scheduler", help="a Dask scheduler's address, to run on a cluster")
-    ap.add_argument("--tag", default="proofs", help="output names bench/results/TAG.{md,csv,png}")
+    ap.add_argument("--tag", help="output names bench/results/TAG.{md,csv,png} (default proofs, or proofs_variants)")
+    ap.add_argument("--variants", action="store_true",
+                    help="smt without bounds, with bounds, with bounds and steering, beside astar (no scenarios)")
     a = ap.parse_args(argv)
+    a.tag = a.tag or ("proofs_variants" if a.variants else "proofs")
 
     RESULTS.mkdir(exist_ok=True)
     csv_path = RESULTS / f"{a.tag}.csv"
@@ -216,7 +236,8 @@ def main(argv: list[str] | None = None) -> int:
         with open(csv_path, newline="") as fh:
             rows = list(csv.DictReader(fh))
     done = {"|".join([r["part"], r["instance"], r["n"], r["combine"], r["seed"], r["engine"]]) for r in rows}
-    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit) if r.key not in done]
+    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants)
+            if r.key not in done]
     new = not csv_path.exists()
     with open(csv_path, "a", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=FIELDS)
