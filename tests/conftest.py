@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import sys
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
@@ -12,6 +15,16 @@ DATA = Path(__file__).resolve().parent / "data"
 SPEC_EXAMPLES = DATA / "spec_examples"
 DOMAINS = ROOT / "domains"
 BAD = Path(__file__).resolve().parent / "fixtures" / "bad"
+
+
+def load_bench_script(name: str) -> ModuleType:
+    """The script ``bench/NAME.py`` as a module (``bench/`` is not a package), registered as ``bench_NAME``."""
+    spec = importlib.util.spec_from_file_location(f"bench_{name}", ROOT / "bench" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[f"bench_{name}"] = mod
+    spec.loader.exec_module(mod)
+    return mod
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import importlib.util
 import shutil
 import sys
 from pathlib import Path
@@ -14,18 +13,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from .conftest import ROOT
+from .conftest import load_bench_script
 
 pytestmark = pytest.mark.timeout(120)
 
 
 def _figure5() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("bench_figure5", ROOT / "bench" / "figure5.py")
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["bench_figure5"] = mod
-    spec.loader.exec_module(mod)
-    return mod
+    return load_bench_script("figure5")
 
 
 ARGS = ["--sizes", "3", "--seeds", "1", "--engines", "astar", "ons", "--time-limit", "20", "--name", "tiny"]

@@ -3,22 +3,16 @@
 from __future__ import annotations
 
 import csv
-import importlib.util
-import sys
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 
-from .conftest import ROOT
+from .conftest import ROOT, load_bench_script
 
 
-def _paper_module():  # type: ignore[no-untyped-def]
-    spec = importlib.util.spec_from_file_location("bench_paper", ROOT / "bench" / "paper.py")
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["bench_paper"] = mod
-    spec.loader.exec_module(mod)
-    return mod
+def _paper_module() -> ModuleType:
+    return load_bench_script("paper")
 
 
 def test_runs_are_stored_and_resumed(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -3,23 +3,17 @@
 from __future__ import annotations
 
 import csv
-import importlib.util
-import sys
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import pytest
 
-from .conftest import ROOT
+from .conftest import load_bench_script
 
 
-def _proofs_module():  # type: ignore[no-untyped-def]
-    spec = importlib.util.spec_from_file_location("bench_proofs", ROOT / "bench" / "proofs.py")
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["bench_proofs"] = mod
-    spec.loader.exec_module(mod)
-    return mod
+def _proofs_module() -> ModuleType:
+    return load_bench_script("proofs")
 
 
 def _row(engine: str, status: str, cost: float | None, lb: float | None = None) -> dict[str, Any]:

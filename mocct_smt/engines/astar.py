@@ -162,15 +162,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
-from ..goals import Node, Op, ground
+from ..goals import Op
 from ..model import Combine, Instance, Mode
 from ..plan import SolveResult
 from ..steps import State
 from .base import EngineOptions
 from .delivery import delivery_bound
+from .requirements import SiteRequirements, euclidean, only_at_atoms, site_requirements
 from .search import (
     SearchLimits,
     best_first,
@@ -194,131 +194,6 @@ __all__ = [
 INF = math.inf
 #: Most heuristic values kept (about 200 bytes each); the cache starts over when full.
 _H_CACHE_SIZE = 1_000_000
-
-
-@dataclass(frozen=True)
-class SiteRequirements:
-    """Necessary conditions of a goal on where objects end.
-
-    Attributes
-    ----------
-    impossible
-        The goal is unsatisfiable (its necessary conditions contradict).
-    allowed
-        ``allowed[o]``: the sites object ``o`` may end at in any goal state;
-        objects not listed are unconstrained.
-    """
-
-    impossible: bool
-    allowed: dict[int, frozenset[int]]
-
-
-# A condition: None = impossible; else a mapping object -> allowed sites
-# (objects absent are unconstrained).
-_Cond = dict[int, frozenset[int]] | None
-
-
-def _and(conds: list[_Cond]) -> _Cond:
-    out: dict[int, frozenset[int]] = {}
-    for c in conds:
-        if c is None:
-            return None
-        for o, sites in c.items():
-            out[o] = out[o] & sites if o in out else sites
-    if any(not sites for sites in out.values()):
-        return None
-    return out
-
-
-def _or(conds: list[_Cond]) -> _Cond:
-    live = [c for c in conds if c is not None]
-    if not live:
-        return None
-    out = dict(live[0])
-    for c in live[1:]:
-        out = {o: out[o] | c[o] for o in out if o in c}
-    return out
-
-
-def site_requirements(inst: Instance) -> SiteRequirements:
-    """Read the grounded goal of ``inst`` for per-object site requirements.
-
-    Parameters
-    ----------
-    inst
-        The instance.
-
-    Returns
-    -------
-    SiteRequirements
-        Sound necessary conditions (see the module docstring).
-    """
-    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
-    universe = frozenset(inst.bundle_sites)
-    obj_index = inst.object_index
-    site_index = inst.site_index
-
-    def pos(node: Node) -> _Cond:
-        """Necessary conditions of ``node`` holding."""
-        op = node.op
-        if op is Op.TRUE:
-            return {}
-        if op is Op.FALSE:
-            return None
-        if op is Op.AT:
-            return {obj_index[node.args[0].name]: frozenset({site_index[node.name]})}
-        if op is Op.AND:
-            return _and([pos(a) for a in node.args])
-        if op is Op.OR:
-            return _or([pos(a) for a in node.args])
-        if op is Op.NOT:
-            return neg(node.args[0])
-        if op is Op.IMPLIES:
-            return _or([neg(node.args[0]), pos(node.args[1])])
-        return {}  # comparisons and the rest: no per-object information
-
-    def neg(node: Node) -> _Cond:
-        """Necessary conditions of ``node`` failing."""
-        op = node.op
-        if op is Op.TRUE:
-            return None
-        if op is Op.FALSE:
-            return {}
-        if op is Op.AT:
-            return {obj_index[node.args[0].name]: universe - {site_index[node.name]}}
-        if op is Op.AND:
-            return _or([neg(a) for a in node.args])
-        if op is Op.OR:
-            return _and([neg(a) for a in node.args])
-        if op is Op.NOT:
-            return pos(node.args[0])
-        if op is Op.IMPLIES:
-            return _and([pos(node.args[0]), neg(node.args[1])])
-        return {}
-
-    cond = pos(grounded)
-    if cond is None:
-        return SiteRequirements(True, {})
-    return SiteRequirements(False, {o: s for o, s in cond.items() if s != universe})
-
-
-def _only_at_atoms(inst: Instance) -> bool:
-    """Whether the grounded goal is ``at(o, X)`` or a conjunction of such atoms."""
-    g = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
-    atoms = g.args if g.op is Op.AND else (g,)
-    return all(a.op is Op.AT for a in atoms)
-
-
-def _euclidean(inst: Instance) -> bool:
-    """Whether hull perimeters and ``dist`` obey the triangle inequality together."""
-    if inst.coords is None:
-        return True  # no skim set has two sites
-    c = inst.coords
-    return all(
-        math.isclose(inst.dist[a][b], math.dist(c[a], c[b]), rel_tol=1e-9, abs_tol=1e-9)
-        for a in range(inst.n_sites)
-        for b in range(inst.n_sites)
-    )
 
 
 def astar_heuristic(inst: Instance) -> Callable[[State], float]:
@@ -353,7 +228,7 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         for o, sites in req.allowed.items()
     }
     allowed = {o: req.allowed[o] for o in to_allowed}
-    use_req = _euclidean(inst)
+    use_req = euclidean(inst)
     # cheapest first move out of each site
     leave = tuple(
         min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(n_sites)
@@ -369,7 +244,7 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
 
     counts = count_bound(inst)
     h_count = counts.h if counts is not None else None
-    if h_count is not None and use_req and _only_at_atoms(inst):
+    if h_count is not None and use_req and only_at_atoms(inst):
         # a conjunction of at(o, X): every count bound is an arrival at the
         # object's one allowed site, which h_req already charges
         h_count = None
@@ -571,7 +446,7 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
     """
     from itertools import product
 
-    if not _euclidean(inst):
+    if not euclidean(inst):
         return None
     named_ids: set[str] = set()
     named_objects: set[str] = set()
@@ -673,7 +548,7 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
         # a skim set of at most three sites lies on its hull, so g(S) is a
         # closed tour through S; that needs every site to hold mass > C2 / 4
         min_mass = min(inst.mass_units)
-        if not (4 * min_mass > inst.pair_capacity_units and _euclidean(inst)):
+        if not (4 * min_mass > inst.pair_capacity_units and euclidean(inst)):
             return None
     D = _metric_closure(inst.dist)
     allowed = req.allowed
@@ -791,7 +666,7 @@ def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
         sep = 2.0 * max(
             inst.reach(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots)
         )
-        if not _euclidean(inst):
+        if not euclidean(inst):
             sep = INF  # reach and dist need not obey one triangle inequality
     allowed = req.allowed
     goal_test = inst.goal_test

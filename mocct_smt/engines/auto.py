@@ -200,7 +200,12 @@ def _no_proof(
 
 
 class _Helpers:
-    """The helper engines in child processes, started after ``quick`` seconds, watched by a thread."""
+    """The helper engines in child processes, started after ``quick`` seconds.
+
+    Watched by a thread while astar runs (:func:`run`), or run in this thread
+    once astar is done (:func:`_quick_then_helpers`): then a Ctrl-C ends the
+    wait, and their answers are collected briefly (they got it too).
+    """
 
     def __init__(
         self,
@@ -211,12 +216,15 @@ class _Helpers:
         opts: EngineOptions,
         progress: Any,
         engines: dict[str, Any],
+        extra: dict[str, dict[str, Any]] | None = None,
     ) -> None:
         self.inst, self.names, self.quick, self.deadline = inst, names, quick, deadline
         self.opts, self.progress, self.engines = opts, progress, engines
+        self.extra = extra or {}  # per helper: its engine options
         self.proved = threading.Event()  # a helper proved the result: astar stops
         self._done = threading.Event()
         self._outcome = ""
+        self.interrupted = False
         self.results: list[tuple[str, SolveResult]] = []
 
     def astar_done(self, outcome: str) -> None:
@@ -225,7 +233,7 @@ class _Helpers:
         self._done.set()
 
     def run(self) -> None:
-        if self._done.wait(self.quick):
+        if self.quick > 0 and self._done.wait(self.quick):
             return
         left = None if self.deadline is None else self.deadline - time.time()
         if left is not None and left <= 0:
@@ -234,16 +242,16 @@ class _Helpers:
         out = ctx.Queue()
         clean = dataclasses.replace(self.inst)  # cached compiled goal tests do not pickle
         procs: dict[str, Any] = {}
-        child_opts: dict[str, Any] = {
+        common: dict[str, Any] = {
             "deadline": self.deadline,
             "max_expanded": self.opts.max_expanded,
             "memory_limit": self.opts.memory_limit,
-            "extra": {},
             "progress": self.opts.progress is not None,
             "nice": HELPER_NICE,
         }
         try:
             for name in self.names:
+                child_opts = {**common, "extra": dict(self.extra.get(name, {}))}
                 p = ctx.Process(target=_child, args=(name, clean, child_opts, out), daemon=True)
                 try:
                     p.start()
@@ -274,6 +282,11 @@ class _Helpers:
                         if not procs[name].is_alive() and out.empty():
                             pending.discard(name)
                             self.engines[name] = {"status": "died", "exitcode": procs[name].exitcode}
+                    continue
+                except KeyboardInterrupt:  # only when run in the main thread
+                    self.interrupted = True
+                    self._outcome = "interrupted"
+                    until = time.time() + 2.0  # the helpers got the Ctrl-C too
                     continue
                 if kind == "progress":
                     self.progress(payload)
@@ -310,8 +323,12 @@ def _quick_then_helpers(
     left = None if limit is None else limit - (time.perf_counter() - start)
     if left is not None and left <= 0:
         return _finish(first, None, start, engines)
-    results, interrupted = _race(inst, helpers, left, opts, first, engines)
-    results.append(("astar (quick)", first))
+    extra = {"smt": {"upper_bound": first.cost}} if first.cost is not None else {}
+    deadline = None if left is None else time.time() + left
+    watch = _Helpers(inst, helpers, 0.0, deadline, opts, opts.progress or (lambda ev: None), engines, extra)
+    watch.astar_done("limit")  # astar is done: wait for the helpers until the limit
+    watch.run()
+    results, interrupted = [*watch.results, ("astar (quick)", first)], watch.interrupted
     for name, res in results:
         if _is_proof(res):
             if name == "smt" and res.status is Status.INFEASIBLE and first.steps is not None:
@@ -320,87 +337,3 @@ def _quick_then_helpers(
                 return _finish(proof, "smt", start, engines, upper_bound_from="astar (quick)")
             return _finish(res, name, start, engines)
     return _no_proof(results, first, start, engines, interrupted)
-
-
-def _race(
-    inst: Instance,
-    race: tuple[str, ...],
-    left: float | None,
-    opts: EngineOptions,
-    first: SolveResult,
-    engines: dict[str, Any],
-) -> tuple[list[tuple[str, SolveResult]], bool]:
-    """Run ``race`` in child processes until the first proof: the results that came back, and whether Ctrl-C stopped it."""
-    ctx = mp.get_context("spawn")
-    out = ctx.Queue()
-    # a fresh copy: cached compiled goal tests do not pickle
-    clean = dataclasses.replace(inst)
-    procs: dict[str, Any] = {}
-    for name in race:
-        extra: dict[str, Any] = {}
-        if name == "smt" and first.cost is not None:
-            extra["upper_bound"] = first.cost
-        child_opts = {
-            "deadline": None if left is None else time.time() + left,
-            "max_expanded": opts.max_expanded,
-            "memory_limit": opts.memory_limit,
-            "extra": extra,
-            "progress": opts.progress is not None,
-        }
-        p = ctx.Process(target=_child, args=(name, clean, child_opts, out), daemon=True)
-        p.start()
-        procs[name] = p
-    results: list[tuple[str, SolveResult]] = []
-    pending = set(procs)
-    deadline = None if left is None else time.perf_counter() + left + GRACE_SECONDS
-    interrupted = False
-    try:
-        while pending:
-            wait = 0.2 if deadline is None else max(0.0, min(0.2, deadline - time.perf_counter()))
-            if deadline is not None and time.perf_counter() >= deadline:
-                break
-            try:
-                kind, name, payload = out.get(timeout=wait)
-            except queue.Empty:
-                for name in list(pending):
-                    if not procs[name].is_alive() and out.empty():
-                        pending.discard(name)
-                        engines[name] = {"status": "died", "exitcode": procs[name].exitcode}
-                continue
-            if kind == "progress":
-                if opts.progress is not None:
-                    opts.progress(payload)
-                continue
-            pending.discard(name)
-            if kind == "error":
-                engines[name] = {"status": "error", "error": payload}
-                continue
-            res: SolveResult = payload
-            engines[name] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
-            results.append((name, res))
-            if _is_proof(res):
-                break
-    except KeyboardInterrupt:
-        interrupted = True
-        # the children got the same Ctrl-C: collect what they return, briefly
-        until = time.perf_counter() + 2.0
-        while pending and time.perf_counter() < until:
-            try:
-                kind, name, payload = out.get(timeout=0.1)
-            except queue.Empty:
-                continue
-            if kind == "result":
-                pending.discard(name)
-                results.append((name, payload))
-                engines[name] = {"status": payload.status.value, "time_s": payload.stats.get("time_s")}
-            elif kind == "error":
-                pending.discard(name)
-    finally:
-        for name, p in procs.items():
-            if p.is_alive():
-                p.kill()
-                engines.setdefault(name, {"status": "stopped"})
-            p.join(1.0)
-        out.close()
-        out.join_thread()
-    return results, interrupted

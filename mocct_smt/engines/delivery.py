@@ -11,7 +11,7 @@ root. This bound gives 85–90 %, and makes ``astar`` prove n = 8 in seconds.
 Notation
 --------
 ``E`` is the union of the sites the goal allows the constrained objects
-(:func:`.astar.site_requirements`), ``φ(x) = dist(x, E)``, and
+(:func:`.requirements.site_requirements`), ``φ(x) = dist(x, E)``, and
 ``w(x, y) = dist(x, y) + φ(x) − φ(y) ≥ 0`` the *reduced length* of a move
 from ``x`` to ``y``. ``w`` obeys the triangle inequality (it is ``dist``
 plus a telescoping term). ``a_s = 1/m`` under ``combine: max`` with ``m``
@@ -115,6 +115,7 @@ from collections.abc import Callable
 
 from ..model import Combine, Instance
 from ..steps import State
+from .requirements import euclidean, site_requirements
 
 __all__ = ["MAX_EXACT", "MAX_HUBS", "delivery_bound"]
 
@@ -147,8 +148,6 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         ``h_del(state)``: an admissible, consistent lower bound on the cost
         of any plan from ``state`` to a goal.
     """
-    from .astar import _euclidean, site_requirements  # the shared goal reading
-
     req = site_requirements(inst)
     if req.impossible or not req.allowed or inst.n_robots == 0:
         return None
@@ -157,7 +156,7 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         return None
     pairs_ok = inst.mode.allows_pairs and inst.n_robots >= 2
     solo_ok = inst.mode.allows_solo
-    if pairs_ok and inst.can_skim and not _euclidean(inst):
+    if pairs_ok and inst.can_skim and not euclidean(inst):
         return None
     c1 = max(inst.solo_capacity_units) if solo_ok else -1
     c2 = inst.pair_capacity_units if pairs_ok else -1

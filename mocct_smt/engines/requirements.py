@@ -1,0 +1,141 @@
+"""What the goal requires of where objects end, and when hull perimeters obey ``dist``'s triangle inequality.
+
+Read once by the heuristics that need it (:mod:`.astar`, :mod:`.delivery`,
+:mod:`.lns`); the argument for each reading is in the docstring of
+:mod:`.astar` (*Requirements from the goal*).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..goals import Node, Op, ground
+from ..model import Instance
+
+__all__ = ["SiteRequirements", "euclidean", "only_at_atoms", "site_requirements"]
+
+
+@dataclass(frozen=True)
+class SiteRequirements:
+    """Necessary conditions of a goal on where objects end.
+
+    Attributes
+    ----------
+    impossible
+        The goal is unsatisfiable (its necessary conditions contradict).
+    allowed
+        ``allowed[o]``: the sites object ``o`` may end at in any goal state;
+        objects not listed are unconstrained.
+    """
+
+    impossible: bool
+    allowed: dict[int, frozenset[int]]
+
+
+# A condition: None = impossible; else a mapping object -> allowed sites
+# (objects absent are unconstrained).
+_Cond = dict[int, frozenset[int]] | None
+
+
+def _and(conds: list[_Cond]) -> _Cond:
+    out: dict[int, frozenset[int]] = {}
+    for c in conds:
+        if c is None:
+            return None
+        for o, sites in c.items():
+            out[o] = out[o] & sites if o in out else sites
+    if any(not sites for sites in out.values()):
+        return None
+    return out
+
+
+def _or(conds: list[_Cond]) -> _Cond:
+    live = [c for c in conds if c is not None]
+    if not live:
+        return None
+    out = dict(live[0])
+    for c in live[1:]:
+        out = {o: out[o] | c[o] for o in out if o in c}
+    return out
+
+
+def site_requirements(inst: Instance) -> SiteRequirements:
+    """Read the grounded goal of ``inst`` for per-object site requirements.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+
+    Returns
+    -------
+    SiteRequirements
+        Sound necessary conditions (see the module docstring).
+    """
+    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    universe = frozenset(inst.bundle_sites)
+    obj_index = inst.object_index
+    site_index = inst.site_index
+
+    def pos(node: Node) -> _Cond:
+        """Necessary conditions of ``node`` holding."""
+        op = node.op
+        if op is Op.TRUE:
+            return {}
+        if op is Op.FALSE:
+            return None
+        if op is Op.AT:
+            return {obj_index[node.args[0].name]: frozenset({site_index[node.name]})}
+        if op is Op.AND:
+            return _and([pos(a) for a in node.args])
+        if op is Op.OR:
+            return _or([pos(a) for a in node.args])
+        if op is Op.NOT:
+            return neg(node.args[0])
+        if op is Op.IMPLIES:
+            return _or([neg(node.args[0]), pos(node.args[1])])
+        return {}  # comparisons and the rest: no per-object information
+
+    def neg(node: Node) -> _Cond:
+        """Necessary conditions of ``node`` failing."""
+        op = node.op
+        if op is Op.TRUE:
+            return None
+        if op is Op.FALSE:
+            return {}
+        if op is Op.AT:
+            return {obj_index[node.args[0].name]: universe - {site_index[node.name]}}
+        if op is Op.AND:
+            return _or([neg(a) for a in node.args])
+        if op is Op.OR:
+            return _and([neg(a) for a in node.args])
+        if op is Op.NOT:
+            return pos(node.args[0])
+        if op is Op.IMPLIES:
+            return _and([pos(node.args[0]), neg(node.args[1])])
+        return {}
+
+    cond = pos(grounded)
+    if cond is None:
+        return SiteRequirements(True, {})
+    return SiteRequirements(False, {o: s for o, s in cond.items() if s != universe})
+
+
+def only_at_atoms(inst: Instance) -> bool:
+    """Whether the grounded goal is ``at(o, X)`` or a conjunction of such atoms."""
+    g = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    atoms = g.args if g.op is Op.AND else (g,)
+    return all(a.op is Op.AT for a in atoms)
+
+
+def euclidean(inst: Instance) -> bool:
+    """Whether hull perimeters and ``dist`` obey the triangle inequality together."""
+    if inst.coords is None:
+        return True  # no skim set has two sites
+    c = inst.coords
+    return all(
+        math.isclose(inst.dist[a][b], math.dist(c[a], c[b]), rel_tol=1e-9, abs_tol=1e-9)
+        for a in range(inst.n_sites)
+        for b in range(inst.n_sites)
+    )
