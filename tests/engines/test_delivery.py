@@ -49,8 +49,8 @@ def test_bound_admissible_and_consistent(i: int) -> None:
     """Tests that h_del(s) <= the optimal cost-to-go (exact) on random states and h_del(s) <= c + h_del(s') on every step."""
     inst = _variant(i)
     h = delivery_bound(inst)
-    if h is None:
-        pytest.skip("the bound does not apply (masses at most a quarter of a capacity)")
+    # every variant weighs more than a quarter of each capacity: the bound must apply
+    assert h is not None
     rng = random.Random(i)
     checked = 0
     for s, t in _random_states(inst, rng, 4):
@@ -59,12 +59,10 @@ def test_bound_admissible_and_consistent(i: int) -> None:
             continue
         hs = h(s)
         true = solve_exact(_from_state(inst, s, left))
-        if true.status is Status.OPTIMAL:
+        if true.status is Status.OPTIMAL:  # (from an infeasible state any value is admissible)
             assert true.cost is not None
             assert hs <= true.cost + 1e-9
             checked += 1
-        elif true.status is Status.INFEASIBLE:
-            pass  # any value is admissible
         for nxt, (cost, _) in successors(inst, s).items():
             assert hs <= cost + h(nxt) + 1e-9
             checked += 1
@@ -93,15 +91,18 @@ def test_bound_does_not_apply_where_four_objects_fit() -> None:
     assert delivery_bound(Instance.from_dict(data)) is None
 
 
+def _assert_astar_equals_exact(inst: Instance) -> None:
+    a = solve(inst, "astar", time_limit=60)
+    e = solve(inst, "exact", time_limit=60)
+    assert a.status is e.status
+    if e.cost is not None:
+        assert a.cost is not None and math.isclose(a.cost, e.cost, rel_tol=1e-9, abs_tol=1e-9)
+
+
 def test_astar_with_the_bound_equals_exact_on_tiny_variants() -> None:
     """Tests that astar (whose heuristic includes the bound) returns exact's optimum on the variants."""
     for i in range(0, 36, 5):
-        inst = _variant(i)
-        a = solve(inst, "astar", time_limit=60)
-        e = solve(inst, "exact", time_limit=60)
-        assert a.status is e.status
-        if e.cost is not None:
-            assert a.cost is not None and math.isclose(a.cost, e.cost, rel_tol=1e-9, abs_tol=1e-9)
+        _assert_astar_equals_exact(_variant(i))
 
 
 def _wide(i: int) -> Instance:
@@ -136,9 +137,4 @@ def _wide(i: int) -> Instance:
 @pytest.mark.parametrize("i", range(120))
 def test_astar_equals_exact_on_wide_variants(i: int) -> None:
     """Tests that astar (with the bound) proves exact's optimum on random instances with overheads, radii, tails and two goals."""
-    inst = _wide(i)
-    a = solve(inst, "astar", time_limit=60)
-    e = solve(inst, "exact", time_limit=60)
-    assert a.status is e.status
-    if e.cost is not None:
-        assert a.cost is not None and math.isclose(a.cost, e.cost, rel_tol=1e-9, abs_tol=1e-9)
+    _assert_astar_equals_exact(_wide(i))
