@@ -16,7 +16,7 @@ own messages; it shares only the cost formula (:func:`unit_lengths`).
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import NamedTuple
 
 from .errors import DeadlineReached
@@ -354,7 +354,10 @@ def _apply_unit(op: Operation, moved: Sequence[int], obj: list[int], pos: list[i
 
 
 def successors(
-    inst: Instance, state: State, deadline: float | None = None
+    inst: Instance,
+    state: State,
+    deadline: float | None = None,
+    every_step: Callable[[State, float, Step], None] | None = None,
 ) -> dict[State, tuple[float, Step]]:
     """Every state one step away, with the cheapest step that reaches it.
 
@@ -365,6 +368,10 @@ def successors(
     ``deadline`` (a :func:`time.perf_counter` instant): past it, raise
     :class:`~mocct_smt.errors.DeadlineReached` (with four robots one state
     can have millions of steps).
+
+    ``every_step(next_state, cost, step)``, when given, is called with every
+    step, not only the cheapest to each next state (the smt engine's bounds
+    price each action by the cheapest step that contains it).
     """
     options = unit_options(inst, state, deadline)
     units = sorted(options, key=lambda u: (u[0], len(u)))
@@ -404,6 +411,8 @@ def successors(
         prev = best.get(nxt)
         if prev is None or cost < prev[0]:
             best[nxt] = (cost, tuple(c[0].op for c in chosen))
+        if every_step is not None:
+            every_step(nxt, cost, tuple(c[0].op for c in chosen))
 
     def rec(r: int, used: int, sources: int, dests: int) -> None:
         # robots are decided in index order; 'used' is a bitmask of robots in

@@ -516,16 +516,16 @@ class Encoding:
         return self.t.add([s.cost for s in self.steps])
 
     # ------------------------------------------------------------ decoding
+    def operation(self, i: int) -> Operation:
+        """Action ``i`` as the step model's :class:`~mocct_smt.steps.Operation`."""
+        a = self.actions[i]
+        return Operation(a.unit, a.sources, a.anchor, a.dest)
+
     def decode(self, is_true: Callable[[Term], bool]) -> tuple[Step, ...]:
         """The plan (idle steps dropped) of a model, given its truth test."""
         plan: list[Step] = []
         for sv in self.steps:
-            ops = [
-                Operation(a.unit, a.sources, a.anchor, a.dest)
-                for i, v in sv.acts.items()
-                if is_true(v)
-                for a in (self.actions[i],)
-            ]
+            ops = [self.operation(i) for i, v in sv.acts.items() if is_true(v)]
             if ops:
                 plan.append(tuple(sorted(ops)))
         return tuple(plan)

@@ -252,7 +252,13 @@ class Terms(ABC):
 
 
 class Z3Terms(Terms):
-    """Terms as z3 expressions (pseudo-Boolean constraints stay native)."""
+    """Terms as z3 expressions (pseudo-Boolean constraints stay native).
+
+    The Boolean connectives, which are most of the encoding, go through z3's
+    C API directly: the Python API's coercions and sort checks took more
+    time than z3 itself on the Figure 5 instances (the arguments here are
+    Boolean terms by construction, and z3 still checks every call).
+    """
 
     def __init__(self, ctx: Any = None) -> None:
         super().__init__()
@@ -260,6 +266,15 @@ class Z3Terms(Terms):
 
         self.z3 = z3
         self.ctx = ctx if ctx is not None else z3.main_ctx()
+        self._ref = self.ctx.ref()
+        self._core = z3.z3core
+        self._Ast = z3.Ast
+
+    def _bool(self, ast: Any) -> Term:
+        return self.z3.BoolRef(ast, self.ctx)
+
+    def _array(self, xs: Sequence[Term]) -> Any:
+        return (self._Ast * len(xs))(*[x.ast for x in xs])
 
     def _bool_var(self, name: str) -> Term:
         return self.z3.Bool(name, self.ctx)
@@ -274,19 +289,19 @@ class Z3Terms(Terms):
         return self.z3.BoolVal(False, self.ctx)
 
     def _and(self, xs: list[Term]) -> Term:
-        return self.z3.And(xs)
+        return self._bool(self._core.Z3_mk_and(self._ref, len(xs), self._array(xs)))
 
     def _or(self, xs: list[Term]) -> Term:
-        return self.z3.Or(xs)
+        return self._bool(self._core.Z3_mk_or(self._ref, len(xs), self._array(xs)))
 
     def _not(self, x: Term) -> Term:
-        return self.z3.Not(x)
+        return self._bool(self._core.Z3_mk_not(self._ref, x.ast))
 
     def _iff(self, a: Term, b: Term) -> Term:
-        return a == b
+        return self._bool(self._core.Z3_mk_eq(self._ref, a.ast, b.ast))
 
     def _at_most_one(self, xs: list[Term]) -> Term:
-        return self.z3.AtMost(*xs, 1)
+        return self._bool(self._core.Z3_mk_atmost(self._ref, len(xs), self._array(xs), 1))
 
     def _pb_le(self, xs: list[Term], weights: list[int], bound: int) -> Term:
         if bound > PB_MAX or any(w > PB_MAX for w in weights):
@@ -294,7 +309,17 @@ class Z3Terms(Terms):
             z3 = self.z3
             terms = [z3.If(x, z3.IntVal(w, self.ctx), z3.IntVal(0, self.ctx)) for x, w in zip(xs, weights, strict=True)]
             return z3.Sum(terms) <= z3.IntVal(bound, self.ctx)
-        return self.z3.PbLe(list(zip(xs, weights, strict=True)), bound)
+        import ctypes
+
+        coeffs = (ctypes.c_int * len(weights))(*weights)
+        return self._bool(self._core.Z3_mk_pble(self._ref, len(xs), self._array(xs), coeffs, bound))
+
+    def assert_into(self, solver: Any, f: Term) -> None:
+        """Assert ``f`` (a Boolean term or a Python bool) into a z3 solver."""
+        if isinstance(f, bool):
+            solver.add(f)
+        else:
+            self._core.Z3_solver_assert(self._ref, solver.solver, f.ast)
 
     def _int(self, k: int) -> Term:
         return self.z3.IntVal(k, self.ctx)

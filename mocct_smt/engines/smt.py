@@ -65,6 +65,8 @@ def solve_smt(
     bounds: bool = True,
     lookahead: bool = True,
     steer: bool = True,
+    cut: bool = True,
+    incremental: bool = False,
     upper_bound: float | None = None,
     progress: ProgressFn | None = None,
 ) -> SolveResult:
@@ -122,7 +124,8 @@ def solve_smt(
         return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
 
     ctx = z3.Context()
-    enc = Encoding(inst, Z3Terms(ctx), scale, symmetry=symmetry, cost_to_go=cost_to_go)
+    terms = Z3Terms(ctx)
+    enc = Encoding(inst, terms, scale, symmetry=symmetry, cost_to_go=cost_to_go)
     enc.deadline = deadline
     solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
     # z3 must not take SIGINT over during a check: a Ctrl-C arriving as a check
@@ -136,13 +139,15 @@ def solve_smt(
     root_units = 0
     if bounds:
         from .astar import astar_heuristic, steps_lower_bound
-        from .smt_bounds import lookahead_bound, make_propagator
+        from .smt_bounds import StepPrices, lookahead_bound, make_propagator
 
         h = astar_heuristic(inst)
         need = steps_lower_bound(inst)
-        deep = lookahead_bound(inst, h, need) if lookahead else None
+        # the budget's prices give the lookahead bound on every state they price
+        deep = lookahead_bound(inst, h, need) if lookahead and not cut else None
         prop = make_propagator(
-            solver, inst, h, deep, need, scale, enc.rounding_units(1), steer=steer
+            solver, inst, h, deep, need, scale, enc.rounding_units(1), steer=steer,
+            prices=StepPrices(inst, h, need, deadline=deadline) if cut else None,
         )
         # the initial state is decided: its bound is a plain constraint (per horizon, below)
         h0 = h(initial_state(inst))
@@ -161,6 +166,13 @@ def solve_smt(
         if progress is not None:
             incumbent = plan_cost(inst, best[1]) if best is not None else upper_bound
             progress(ProgressEvent("smt", incumbent, lower_now(), "horizon", T, _conflicts(solver)))
+    def tighten(units: int) -> None:
+        """Only plans of scaled cost at most ``units`` from now on."""
+        solver.add(total <= units)
+        if prop is not None:
+            for f in prop.set_budget(units):
+                solver.add(f)
+
     best: tuple[int, tuple[Step, ...]] | None = None
     per_horizon: list[dict[str, Any]] = []
     done = 0  # horizons exhausted: every plan of at most `done` steps is known
@@ -183,23 +195,24 @@ def solve_smt(
             enc.add_step()
             lit = enc.goal_literal()
             for f in enc.take_new():
-                solver.add(f)
+                terms.assert_into(solver, f)
             total = enc.total()
             if prop is not None:
                 prop.watch_state(T, enc.x[T], enc.pos[T], enc.dock[T])
                 step = enc.steps[T - 1]
-                prop.watch_actions(
-                    T - 1, [step.acts[i] for i in sorted(step.acts, key=lambda i: enc.actions[i].base)]
-                )
+                ordered = sorted(step.acts, key=lambda i: enc.actions[i].base)
+                prop.watch_actions(T - 1, [(enc.operation(i), step.acts[i]) for i in ordered])
                 prop.set_horizon([sv.cost for sv in enc.steps], lit)
                 if root_units < 0:
                     solver.add(z3.Not(lit))
                 elif root_units - enc.rounding_units(T) > 0:
                     solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
+            if not incremental and T < H:
+                continue  # one check at the full horizon: the bounds' consequences all name its goal
             if best is not None:
-                solver.add(total <= best[0] - 1)
+                tighten(best[0] - 1)
             elif ub_units is not None:
-                solver.add(total <= ub_units)
+                tighten(ub_units)
             report(T)
             improved = 0
             while True:
@@ -210,6 +223,8 @@ def solve_smt(
                         break
                     solver.set("timeout", max(1, int(left * 1000)))
                 res = _check(solver, ctx, lit)
+                if prop is not None and prop.error is not None:
+                    raise prop.error  # a bug in a callback: never a silent loss of bounds
                 if res == z3.sat:
                     model = solver.model()
 
@@ -220,7 +235,7 @@ def solve_smt(
                     cost = enc.scaled_cost(plan)
                     best = (cost, plan)
                     improved += 1
-                    solver.add(total <= cost - 1)
+                    tighten(cost - 1)
                     report(T)
                 elif res == z3.unsat:
                     break
@@ -260,6 +275,7 @@ def solve_smt(
     if prop is not None:
         stats["bound_propagations"] = prop.propagations
         stats["bound_prunes"] = prop.pruned
+        stats["bound_cuts"] = prop.cuts
     stats["time_s"] = round(time.perf_counter() - start, 6)
     if best is not None:
         stats["scaled_cost"] = best[0]
@@ -335,6 +351,8 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         bounds=bool(extra.pop("bounds", True)),
         lookahead=bool(extra.pop("lookahead", True)),
         steer=bool(extra.pop("steer", True)),
+        cut=bool(extra.pop("cut", True)),
+        incremental=bool(extra.pop("incremental", False)),
         upper_bound=extra.pop("upper_bound", None),
         progress=opts.progress,
     )

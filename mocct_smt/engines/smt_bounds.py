@@ -51,9 +51,162 @@ from math import floor, inf
 from typing import Any
 
 from ..model import Instance
-from ..steps import State
+from ..steps import Operation, State, Step, initial_state
 
-__all__ = ["lookahead_bound", "make_propagator"]
+__all__ = ["StepPrices", "lookahead_bound", "make_propagator"]
+
+
+class StepPrices:
+    """Every step out of a state, priced: its cost plus the heuristic of where it leads.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    h
+        An admissible lower bound on the cost from a state to a goal state.
+    steps_needed
+        A lower bound on the steps still needed from a state, or None.
+
+    Notes
+    -----
+    For a state ``s`` and a number of steps ``L`` still allowed,
+    :meth:`prices` gives
+
+    * ``h1(s, L)``: the minimum over the steps ``s → s'`` of
+      ``cost(step) + h(s')``, over the ``s'`` that can still finish in
+      ``L − 1`` steps; and
+    * for every operation ``op`` (a unit's skim set, anchor and destination)
+      that some step out of ``s`` contains, the same minimum over the steps
+      that contain ``op``.
+
+    Admissible: a plan of at most ``L`` steps from a non-goal state ``s``
+    starts with an acting step (idle steps come last and cost 0) to some
+    ``s'``; the rest, at most ``L − 1`` steps from ``s'``, costs at least
+    ``h(s')`` and exists only if ``steps_needed(s') ≤ L − 1``. So the plan
+    costs at least the first step's price, which is at least ``h1(s, L)``, and
+    at least the price of every operation the first step contains. Every step
+    of the step model is enumerated (:func:`mocct_smt.steps.successors` with
+    ``every_step``), not only the cheapest one to each ``s'``: a step that
+    contains ``op`` may not be the cheapest way to its ``s'``.
+
+    :meth:`step_cost` is the cheapest step from ``s`` to ``s'`` (0 when
+    ``s' = s``, an idle step): every step between them costs at least that.
+    """
+
+    def __init__(
+        self,
+        inst: Instance,
+        h: Callable[[State], float],
+        steps_needed: Callable[[State], int] | None,
+        *,
+        deadline: float | None = None,
+        max_steps: int = 50_000,
+        per_operation: bool = True,
+    ) -> None:
+        self.inst = inst
+        self.per_operation = per_operation
+        self.deadline = deadline
+        self.max_steps = max_steps
+        self.h = h
+        self.steps_needed = steps_needed
+        # per state: the cheapest step cost to each next state, and every step's
+        # (price, steps still needed after it, operations)
+        self._expanded: dict[State, tuple[dict[State, float], list[tuple[float, int, Step]]] | None] = {}
+        self._prices: dict[tuple[State, int], tuple[float, dict[Operation, float]]] = {}
+        self._needs: dict[State, int] = {}
+
+    def _expand(self, s: State) -> tuple[dict[State, float], list[tuple[float, int, Step]]] | None:
+        """The steps out of ``s``, priced; None when there are more than ``max_steps``."""
+        if s in self._expanded:
+            return self._expanded[s]
+        from ..steps import successors
+
+        steps: list[tuple[State, float, Step]] = []
+
+        def keep(nxt: State, cost: float, step: Step) -> None:
+            steps.append((nxt, cost, step))
+            if len(steps) > self.max_steps:
+                raise _TooManySteps
+
+        got: tuple[dict[State, float], list[tuple[float, int, Step]]] | None
+        try:
+            if self.per_operation:
+                best = successors(self.inst, s, self.deadline, every_step=keep)
+            else:  # h1 alone: the cheapest step to each next state is enough
+                best = successors(self.inst, s, self.deadline)
+                steps = [(nxt, c, step) for nxt, (c, step) in best.items()]
+        except _TooManySteps:
+            got = None
+        else:
+            h_next = {nxt: self.h(nxt) for nxt in best}
+            need_next = {nxt: self._need(nxt) for nxt in best}
+            rows = [(cost + h_next[nxt], need_next[nxt], step) for nxt, cost, step in steps if h_next[nxt] < inf]
+            got = ({nxt: c for nxt, (c, _) in best.items()}, rows)
+        if len(self._expanded) >= _MAX_MEMO:
+            self._expanded.clear()
+            self._prices.clear()
+            self._needs.clear()
+        self._expanded[s] = got
+        return got
+
+    def _need(self, s: State) -> int:
+        if self.steps_needed is None:
+            return 0
+        got = self._needs.get(s)
+        if got is None:
+            got = self._needs[s] = self.steps_needed(s)
+        return got
+
+    def step_cost(self, s: State, nxt: State) -> float | None:
+        """The cheapest step from ``s`` to ``nxt`` (0 for ``nxt == s``); None if there is none."""
+        if nxt == s:
+            return 0.0
+        got = self._expand(s)
+        return None if got is None else got[0].get(nxt)
+
+    def prices(self, s: State, left: int) -> tuple[float, dict[Operation, float]] | None:
+        """``(h1(s, left), {op: price})`` of the class docstring (``inf``: no plan).
+
+        None when ``s`` has more than ``max_steps`` steps (not priced).
+        """
+        from ..steps import is_goal
+
+        if is_goal(self.inst, s):
+            return 0.0, {}
+        if left <= 0:
+            return inf, {}
+        key = (s, left)
+        got = self._prices.get(key)
+        if got is not None:
+            return got
+        expanded = self._expand(s)
+        if expanded is None:
+            return None
+        rows = expanded[1]
+        h1 = inf
+        per_op: dict[Operation, float] = {}
+        for w, need, step in rows:
+            if need > left - 1:
+                w = inf
+            elif w < h1:
+                h1 = w
+            if not self.per_operation:
+                continue
+            for op in step:
+                if w < per_op.get(op, inf) or op not in per_op:
+                    per_op[op] = w
+        got = (h1, per_op)
+        self._prices[key] = got
+        return got
+
+
+class _TooManySteps(Exception):
+    """A state with more steps than :class:`StepPrices` prices."""
+
+
+#: Memo entries (states) kept before the tables are cleared: the propagator asks for states without end.
+_MAX_MEMO = 200_000
 
 
 def lookahead_bound(
@@ -74,42 +227,17 @@ def lookahead_bound(
     -------
     Callable
         ``h1(s, L)``, a lower bound on the cost of every plan of at most ``L``
-        steps from ``s`` to a goal state (``inf``: none exists).
-
-    Notes
-    -----
-    Admissible: a plan from a non-goal state ``s`` starts with an acting step
-    (idle steps come last and cost 0) to some ``s'``; that step costs at least
-    the cheapest step from ``s`` to ``s'`` (what :func:`mocct_smt.steps.successors`
-    returns), and the rest of the plan, at most ``L − 1`` steps from ``s'``,
-    costs at least ``h(s')``; it exists only if ``steps_needed(s') ≤ L − 1``.
-    The minimum over all ``s'`` is therefore at most the plan's cost. It is at
-    least ``h(s)`` when ``h`` is consistent, so it is never weaker than ``h``,
-    and one conflict on ``s`` refutes every step out of ``s`` at once.
+        steps from ``s`` to a goal state (``inf``: none exists); the argument
+        is :class:`StepPrices`'. It is at least ``h(s)`` when ``h`` is
+        consistent, so it is never weaker than ``h``, and one conflict on
+        ``s`` refutes every step out of ``s`` at once.
     """
-    from ..steps import is_goal, successors
-
-    # per state: its successors' (cost + h, steps they still need), cheapest first
-    memo: dict[State, list[tuple[float, int]]] = {}
+    prices = StepPrices(inst, h, steps_needed, max_steps=10**12, per_operation=False)
 
     def h1(s: State, left: int) -> float:
-        if is_goal(inst, s):
-            return 0.0
-        if left <= 0:
-            return inf
-        options = memo.get(s)
-        if options is None:
-            options = []
-            for nxt, (cost, _) in successors(inst, s).items():
-                w = cost + h(nxt)
-                if w < inf:
-                    options.append((w, steps_needed(nxt) if steps_needed is not None else 0))
-            options.sort()
-            memo[s] = options
-        for w, need in options:
-            if need <= left - 1:
-                return w
-        return inf
+        got = prices.prices(s, left)
+        assert got is not None  # no cap on the steps
+        return got[0]
 
     return h1
 
@@ -123,6 +251,7 @@ def make_propagator(
     scale: int,
     slack_per_step: int,
     steer: bool = False,
+    prices: StepPrices | None = None,
 ) -> Any:
     """A :class:`StateBoundPropagator` on ``solver`` (built here so that z3 is imported lazily).
 
@@ -144,6 +273,12 @@ def make_propagator(
         Scaled units per distance unit.
     slack_per_step
         Scaled units the encoding's rounding may undershoot one step's true cost by.
+    steer
+        Decide the action literals step by step, earliest step first.
+    prices
+        With it, and a budget (:meth:`StateBoundPropagator.set_budget`), the
+        propagator also cuts like a branch and bound (the module docstring's
+        "Cutting by the budget").
     """
     import z3
 
@@ -190,7 +325,17 @@ def make_propagator(
             # steering: each step's action literals, cheapest first, and which are fixed
             self.step_acts: list[list[Any]] = []
             self.act_step: dict[int, int] = {}
-            self.act_fixed: set[int] = set()
+            self.act_fixed: dict[int, bool] = {}  # fixed action literals (ast id) and their values
+            # branch and bound: each step's operation -> action literal, the budget
+            self.step_ops: list[dict[Operation, tuple[int, Any]]] = []
+            self.budget: int | None = None
+            self.s0 = initial_state(inst)
+            self.goal_key: int | None = None
+            self.goal_fixed = False
+            self.cuts = 0
+            self.error: BaseException | None = None  # raised inside a callback
+            # per step: its action literals (ast id, literal) in price order, while its state is fixed
+            self.order: list[list[tuple[int, Any]] | None] = []
             if steer:
                 self.add_decide(self._decide)
 
@@ -214,13 +359,21 @@ def make_propagator(
                     self.exprs[key] = v
                     self.add(v)
 
-        def watch_actions(self, t: int, acts: list[Any]) -> None:
-            """Steer z3's decisions to step ``t``'s actions (in this order) before later steps'."""
-            if not steer:
+        def watch_actions(self, t: int, acts: list[tuple[Operation, Any]]) -> None:
+            """Step ``t``'s action literals with their operations, in the order to steer z3 in.
+
+            With ``steer``, z3 decides them before later steps'; with ``prices``,
+            they are the literals the budget cuts.
+            """
+            while len(self.step_ops) <= t:
+                self.step_ops.append({})
+            if prices is not None:
+                self.step_ops[t] = {op: (v.as_ast().value, v) for op, v in acts if not isinstance(v, bool)}
+            if not steer and prices is None:
                 return
             while len(self.step_acts) <= t:
                 self.step_acts.append([])
-            for v in acts:
+            for _, v in acts:
                 if isinstance(v, bool):
                     continue
                 key = v.as_ast().value
@@ -230,10 +383,25 @@ def make_propagator(
                 self.add(v)
 
         def _decide(self, e: Any, idx: int, phase: int) -> None:
+            try:
+                self._steer(e)
+            except BaseException as exc:  # as in _on_fixed
+                if self.error is None:
+                    self.error = exc
+                z3.z3core.Z3_interrupt(self.ctx_ref())
+
+        def _steer(self, e: Any) -> None:
             for t, acts in enumerate(self.step_acts):
                 nxt = t + 1
                 if nxt < len(self.states) and self.states[nxt].complete():
                     continue
+                order = self.order[t] if t < len(self.order) else None
+                if order is not None:
+                    for key, v in order:
+                        if key not in self.act_fixed:
+                            if not v.eq(e):
+                                self.next_split(v, 0, 1)
+                            return
                 for v in acts:
                     if v.as_ast().value not in self.act_fixed:
                         if not v.eq(e):
@@ -246,6 +414,42 @@ def make_propagator(
             self.costs = list(costs)
             self.goal = goal
             self.horizon = len(costs)
+            self.suffix = [z3.Sum(self.costs[t:]) if t < len(costs) - 1 else self.costs[t]
+                           for t in range(len(costs))]
+            if prices is not None and not isinstance(goal, bool):
+                key = goal.as_ast().value
+                if key not in self.exprs:
+                    self.exprs[key] = goal
+                    self.add(goal)
+                self.goal_key = key
+                self.goal_fixed = False
+                root = prices.prices(self.s0, self.horizon)
+                if root is not None:
+                    self._rank(0, root[1])
+
+        def set_budget(self, units: int | None) -> list[Any]:
+            """Every model from now on has a scaled total cost of at most ``units`` (asserted).
+
+            Returns the cuts of the first step's actions (the initial state is
+            decided, so they are plain constraints for the caller to assert).
+            """
+            self.budget = units
+            if prices is None or units is None or not self.step_ops or self.goal is None:
+                return []
+            root = prices.prices(self.s0, self.horizon)
+            if root is None:
+                return []
+            h1, per_op = root
+            slack = self.horizon * slack_per_step + 1
+            if h1 == inf or floor(h1 * scale) - slack > units:
+                return [z3.Not(self.goal)]
+            out = []
+            for op, (_, v) in self.step_ops[0].items():
+                w = per_op.get(op)
+                if w is not None and (w == inf or floor(w * scale) - slack > units):
+                    out.append(z3.Implies(self.goal, z3.Not(v)))
+            self.cuts += len(out)
+            return out
 
         # -------------------------------------------------- z3 callbacks
         def push(self) -> None:
@@ -256,10 +460,14 @@ def make_propagator(
             del self.limits[len(self.limits) - num_scopes :]
             while len(self.trail) > target:
                 t, kind, a, b, _ = self.trail.pop()
-                if t < 0:
-                    self.act_fixed.discard(kind)
+                if t == -2:
+                    self.goal_fixed = False
+                elif t < 0:
+                    self.act_fixed.pop(kind, None)
                 else:
                     self.states[t].unset(kind, a, b)
+                    if t < len(self.order):
+                        self.order[t] = None
 
         def fresh(self, new_ctx: Any) -> Any:
             # z3 clones the solver for some tactics; the clone searches the plain
@@ -271,14 +479,24 @@ def make_propagator(
             self.cb = cb
             try:
                 self._fixed(eid, value == self._true_ptr)
+            except BaseException as exc:
+                # ctypes would print and drop it: keep it, stop the check, re-raise after it
+                if self.error is None:
+                    self.error = exc
+                z3.z3core.Z3_interrupt(self.ctx_ref())
             finally:
                 self.cb = old
 
         def _fixed(self, eid: int, is_true: bool) -> None:
             info = self.watch.get(eid)
             if info is None:
+                if eid == self.goal_key:
+                    if is_true and not self.goal_fixed:
+                        self.goal_fixed = True
+                        self.trail.append((-2, 0, 0, 0, None))
+                    return
                 if eid in self.act_step and eid not in self.act_fixed:
-                    self.act_fixed.add(eid)
+                    self.act_fixed[eid] = is_true
                     self.trail.append((-1, eid, 0, 0, None))
                 return
             t, kind, a, b = info
@@ -309,12 +527,97 @@ def make_propagator(
                 self.pruned += 1
                 self.propagate(z3.Not(self.goal), ids)
                 return
+            if prices is not None:
+                h1 = self._cut(t, state, h)
+                if h1 is None:
+                    return
+                if h1 == inf:  # no step out of here can still finish: a dead end
+                    self.pruned += 1
+                    self.propagate(z3.Not(self.goal), ids)
+                    return
+                h = max(h, h1)
             units = floor(h * scale) - left * slack_per_step - 1
             if units <= 0:
                 return
             self.propagations += 1
-            suffix = z3.Sum(self.costs[t:]) if left > 1 else self.costs[t]
-            self.propagate(z3.Implies(self.goal, suffix >= units), ids)
+            self.propagate(z3.Implies(self.goal, self.suffix[t] >= units), ids)
+
+        def _rank(self, t: int, per_op: dict[Operation, float]) -> None:
+            """Steer step ``t`` by the prices: its cheapest actions first (best-first children)."""
+            if not steer or t >= len(self.step_ops):
+                return
+            ranked = sorted(
+                (w, key, v) for op, (key, v) in self.step_ops[t].items()
+                if (w := per_op.get(op)) is not None and w < inf
+            )
+            while len(self.order) <= t:
+                self.order.append(None)
+            self.order[t] = [(key, v) for _, key, v in ranked]
+
+        def _cut(self, t: int, state: State, h: float) -> float | None:
+            """Branch and bound on the budget (module docstring, "Cutting by the budget").
+
+            ``h`` is the heuristic of ``state``. Returns None when ``state`` is
+            refuted, else ``h1(state)`` (the state is expanded only when
+            ``h`` does not refute it, as a forward search would).
+            """
+            assert prices is not None
+            g = self._path_cost(t, state) if self.budget is not None and self.goal_fixed else None
+            if g is not None and self.budget is not None:
+                slack = self.horizon * slack_per_step + 1
+                if floor((g + h) * scale) - slack > self.budget:
+                    self._refute(t)
+                    return None
+            priced = prices.prices(state, self.horizon - t)
+            if priced is None:
+                return h  # too many steps to price: the heuristic alone
+            h1, per_op = priced
+            self._rank(t, per_op)
+            if g is None or self.budget is None:
+                return h1
+            if h1 == inf or floor((g + h1) * scale) - slack > self.budget:
+                self._refute(t)
+                return None
+            if t >= len(self.step_ops):
+                return h1
+            ids = self._path_reasons(t)
+            fixed = self.act_fixed
+            for op, (key, v) in self.step_ops[t].items():
+                w = per_op.get(op)
+                if w is None or fixed.get(key) is False:
+                    continue  # no step from here contains it (the encoding refutes it), or refuted
+                if w == inf or floor((g + w) * scale) - slack > self.budget:
+                    self.cuts += 1
+                    self.propagate(z3.Not(v), ids)
+            return h1
+
+        def _path_cost(self, t: int, state: State) -> float | None:
+            """The cheapest cost of steps through the fixed states ``0 .. t`` (None: not all fixed)."""
+            assert prices is not None
+            g = 0.0
+            prev = self.s0
+            for k in range(1, t + 1):
+                st = self.states[k]
+                if not st.complete():
+                    return None
+                cur = st.state() if k < t else state
+                c = prices.step_cost(prev, cur)
+                if c is None:
+                    return None  # not a step: the encoding refutes it itself
+                g += c
+                prev = cur
+            return g
+
+        def _path_reasons(self, t: int) -> list[Any]:
+            """The literals that fix states ``1 .. t``, and the goal literal."""
+            ids = [self.exprs[self.goal_key]]
+            for k in range(1, t + 1):
+                ids.extend(self.exprs[eid] for eid in self.states[k].reasons())
+            return ids
+
+        def _refute(self, t: int) -> None:
+            self.cuts += 1
+            self.conflict(self._path_reasons(t))
 
     return StateBoundPropagator()
 

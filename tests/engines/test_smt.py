@@ -110,13 +110,17 @@ def test_auto_goes_past_first_satisfiable_horizon() -> None:
     """Tests that horizon auto finds a 2-step optimum cheaper than the 1-step plan."""
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     one = solve(load_instance(path, horizon=1), "smt")
-    auto = solve(load_instance(path), "smt")
+    auto = solve(load_instance(path), "smt", incremental=True)
+    direct = solve(load_instance(path), "smt")
     assert one.status is Status.OPTIMAL and one.cost == pytest.approx(760.0)
-    assert auto.status is Status.OPTIMAL and auto.cost == pytest.approx(642.6549190084311)
-    assert auto.steps is not None and len(auto.steps) == 2
+    for res in (auto, direct):
+        assert res.status is Status.OPTIMAL and res.cost == pytest.approx(642.6549190084311)
+        assert res.steps is not None and len(res.steps) == 2
     # horizon 1 was satisfiable, yet the search went on and improved at horizon 2
     horizons = auto.stats["horizons"]
     assert horizons[0]["plans"] >= 1 and horizons[1]["plans"] >= 1
+    # the default checks the full horizon once
+    assert [h["horizon"] for h in direct.stats["horizons"]] == [direct.stats["horizon_reached"]]
 
 
 def solo_three() -> dict[str, Any]:
