@@ -610,6 +610,7 @@ def make_propagator(
 
         def _path_reasons(self, t: int) -> list[Any]:
             """The literals that fix states ``1 .. t``, and the goal literal."""
+            assert self.goal_key is not None  # cuts only run once the goal literal is fixed
             ids = [self.exprs[self.goal_key]]
             for k in range(1, t + 1):
                 ids.extend(self.exprs[eid] for eid in self.states[k].reasons())
