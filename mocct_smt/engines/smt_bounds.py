@@ -111,42 +111,44 @@ class StepPrices:
         self.h = h
         self.steps_needed = steps_needed
         # per state: the cheapest step cost to each next state, and every step's
-        # (price, steps still needed after it, operations)
-        self._expanded: dict[State, tuple[dict[State, float], list[tuple[float, int, Step]]] | None] = {}
+        # (cost, next state, operations)
+        self._expanded: dict[State, tuple[dict[State, float], list[tuple[float, State, Step]]] | None] = {}
         self._prices: dict[tuple[State, int], tuple[float, dict[Operation, float]]] = {}
         self._needs: dict[State, int] = {}
+        # learned bounds: (state, steps allowed) -> a bound above h (class docstring)
+        self._learned: dict[tuple[State, int], float] = {}
+        self._parents: dict[tuple[State, int], set[tuple[State, int]]] = {}
 
-    def _expand(self, s: State) -> tuple[dict[State, float], list[tuple[float, int, Step]]] | None:
-        """The steps out of ``s``, priced; None when there are more than ``max_steps``."""
+    def _expand(self, s: State) -> tuple[dict[State, float], list[tuple[float, State, Step]]] | None:
+        """The steps out of ``s``; None when there are more than ``max_steps``."""
         if s in self._expanded:
             return self._expanded[s]
         from ..steps import successors
 
-        steps: list[tuple[State, float, Step]] = []
+        steps: list[tuple[float, State, Step]] = []
 
         def keep(nxt: State, cost: float, step: Step) -> None:
-            steps.append((nxt, cost, step))
+            steps.append((cost, nxt, step))
             if len(steps) > self.max_steps:
                 raise _TooManySteps
 
-        got: tuple[dict[State, float], list[tuple[float, int, Step]]] | None
+        got: tuple[dict[State, float], list[tuple[float, State, Step]]] | None
         try:
             if self.per_operation:
                 best = successors(self.inst, s, self.deadline, every_step=keep)
             else:  # h1 alone: the cheapest step to each next state is enough
                 best = successors(self.inst, s, self.deadline)
-                steps = [(nxt, c, step) for nxt, (c, step) in best.items()]
+                steps = [(c, nxt, step) for nxt, (c, step) in best.items()]
         except _TooManySteps:
             got = None
         else:
-            h_next = {nxt: self.h(nxt) for nxt in best}
-            need_next = {nxt: self._need(nxt) for nxt in best}
-            rows = [(cost + h_next[nxt], need_next[nxt], step) for nxt, cost, step in steps if h_next[nxt] < inf]
-            got = ({nxt: c for nxt, (c, _) in best.items()}, rows)
+            got = ({nxt: c for nxt, (c, _) in best.items()}, steps)
         if len(self._expanded) >= _MAX_MEMO:
             self._expanded.clear()
             self._prices.clear()
             self._needs.clear()
+            self._learned.clear()
+            self._parents.clear()
         self._expanded[s] = got
         return got
 
@@ -157,6 +159,14 @@ class StepPrices:
         if got is None:
             got = self._needs[s] = self.steps_needed(s)
         return got
+
+    def value(self, s: State, left: int) -> float:
+        """A lower bound on every plan of at most ``left`` steps from ``s``: ``h`` or better, if learned."""
+        if left < 0 or self._need(s) > left:
+            return inf
+        v = self.h(s)
+        learned = self._learned.get((s, left))
+        return v if learned is None or learned < v else learned
 
     def step_cost(self, s: State, nxt: State) -> float | None:
         """The cheapest step from ``s`` to ``nxt`` (0 for ``nxt == s``); None if there is none."""
@@ -183,22 +193,31 @@ class StepPrices:
         expanded = self._expand(s)
         if expanded is None:
             return None
-        rows = expanded[1]
-        h1 = inf
+        cheapest, rows = expanded
+        values = {nxt: self.value(nxt, left - 1) for nxt in cheapest}
+        h1 = min((c + values[nxt] for nxt, c in cheapest.items()), default=inf)
         per_op: dict[Operation, float] = {}
-        for w, need, step in rows:
-            if need > left - 1:
-                w = inf
-            elif w < h1:
-                h1 = w
-            if not self.per_operation:
-                continue
-            for op in step:
-                if w < per_op.get(op, inf) or op not in per_op:
-                    per_op[op] = w
+        if self.per_operation:
+            for c, nxt, step in rows:
+                w = c + values[nxt]
+                for op in step:
+                    if w < per_op.get(op, inf) or op not in per_op:
+                        per_op[op] = w
         got = (h1, per_op)
         self._prices[key] = got
+        for nxt in cheapest:
+            self._parents.setdefault((nxt, left - 1), set()).add(key)
+        self._learn(s, left, h1)
         return got
+
+    def _learn(self, s: State, left: int, bound: float) -> None:
+        """Keep ``bound`` for ``(s, left)`` if it beats what is known; the parents' prices are then stale."""
+        key = (s, left)
+        if bound <= self._learned.get(key, 0.0) or bound <= self.h(s):
+            return
+        self._learned[key] = bound
+        for parent in self._parents.get(key, ()):
+            self._prices.pop(parent, None)
 
 
 class _TooManySteps(Exception):
@@ -280,7 +299,13 @@ def make_propagator(
         propagator also cuts like a branch and bound (the module docstring's
         "Cutting by the budget").
     """
+    import ctypes
+
     import z3
+
+    core = z3.z3core
+    ref = solver.ctx.ref()
+    _NO_ASTS = (z3.Ast * 0)()
 
     class InertPropagator(z3.UserPropagateBase):
         """What a clone of the solver gets: no bounds (they only prune, so the clone is still sound)."""
@@ -327,7 +352,8 @@ def make_propagator(
             self.act_step: dict[int, int] = {}
             self.act_fixed: dict[int, bool] = {}  # fixed action literals (ast id) and their values
             # branch and bound: each step's operation -> action literal, the budget
-            self.step_ops: list[dict[Operation, tuple[int, Any]]] = []
+            # per step: operation -> (ast id, literal, its negation)
+            self.step_ops: list[dict[Operation, tuple[int, Any, Any]]] = []
             self.budget: int | None = None
             self.s0 = initial_state(inst)
             self.goal_key: int | None = None
@@ -368,7 +394,11 @@ def make_propagator(
             while len(self.step_ops) <= t:
                 self.step_ops.append({})
             if prices is not None:
-                self.step_ops[t] = {op: (v.as_ast().value, v) for op, v in acts if not isinstance(v, bool)}
+                self.step_ops[t] = {
+                    op: (v.as_ast().value, v, z3.BoolRef(core.Z3_mk_not(ref, v.ast), solver.ctx))
+                    for op, v in acts
+                    if not isinstance(v, bool)
+                }
             if not steer and prices is None:
                 return
             while len(self.step_acts) <= t:
@@ -444,7 +474,7 @@ def make_propagator(
             if h1 == inf or floor(h1 * scale) - slack > units:
                 return [z3.Not(self.goal)]
             out = []
-            for op, (_, v) in self.step_ops[0].items():
+            for op, (_, v, _) in self.step_ops[0].items():
                 w = per_op.get(op)
                 if w is not None and (w == inf or floor(w * scale) - slack > units):
                     out.append(z3.Implies(self.goal, z3.Not(v)))
@@ -547,7 +577,7 @@ def make_propagator(
             if not steer or t >= len(self.step_ops):
                 return
             ranked = sorted(
-                (w, key, v) for op, (key, v) in self.step_ops[t].items()
+                (w, key, v) for op, (key, v, _) in self.step_ops[t].items()
                 if (w := per_op.get(op)) is not None and w < inf
             )
             while len(self.order) <= t:
@@ -580,15 +610,22 @@ def make_propagator(
                 return None
             if t >= len(self.step_ops):
                 return h1
-            ids = self._path_reasons(t)
             fixed = self.act_fixed
-            for op, (key, v) in self.step_ops[t].items():
+            limit = (self.budget + slack + 1) / scale - g  # a price at or above it is cut
+            arr: Any = None
+            cb = None
+            for op, (key, _, neg) in self.step_ops[t].items():
                 w = per_op.get(op)
                 if w is None or fixed.get(key) is False:
                     continue  # no step from here contains it (the encoding refutes it), or refuted
-                if w == inf or floor((g + w) * scale) - slack > self.budget:
+                if w >= limit and (w == inf or floor((g + w) * scale) - slack > self.budget):
+                    if arr is None:
+                        ids = self._path_reasons(t)
+                        arr = (z3.Ast * len(ids))(*[x.ast for x in ids])
+                        cb = ctypes.c_void_p(self.cb)
                     self.cuts += 1
-                    self.propagate(z3.Not(v), ids)
+                    # self.propagate(neg, ids) without its per-call conversions
+                    core.Z3_solver_propagate_consequence(ref, cb, len(ids), arr, 0, _NO_ASTS, _NO_ASTS, neg.ast)
             return h1
 
         def _path_cost(self, t: int, state: State) -> float | None:

@@ -11,7 +11,7 @@ import pytest
 from mocct_smt import solve
 from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
 from mocct_smt.engines.smt import solve_smt
-from mocct_smt.engines.smt_bounds import lookahead_bound
+from mocct_smt.engines.smt_bounds import StepPrices, lookahead_bound
 from mocct_smt.model import Instance
 from mocct_smt.steps import State, initial_state, is_goal, successors
 from tests.engines._random import random_instance
@@ -66,12 +66,58 @@ def test_bounds_at_most_cost_to_go_on_random_states(i: int) -> None:
                 assert need(s) <= left, (s, left)
 
 
+@pytest.mark.parametrize("i", range(24))
+def test_step_prices_at_most_the_best_plan_through_each_operation(i: int) -> None:
+    """Tests StepPrices on random states: h1 and every operation's price (with learned bounds) are admissible.
+
+    The price of an operation is at most the cheapest plan of at most ``left``
+    steps whose first step contains it, computed by brute force over every step
+    (not only the cheapest per next state). The children are priced first, so
+    that the parents' prices use learned bounds, and those are checked too.
+    """
+    inst = random_instance(i)
+    h = astar_heuristic(inst)
+    need = steps_lower_bound(inst)
+    prices = StepPrices(inst, h, need)
+    rng = random.Random(1000 + i)
+    for s, t in random_states(inst, rng, 4):
+        if is_goal(inst, s):
+            continue
+        for left in range(1, inst.horizon - t + 1):
+            steps: list[tuple[State, float, tuple]] = []
+
+            def keep(nxt: State, c: float, step: tuple, out: list = steps) -> None:
+                out.append((nxt, c, step))
+
+            successors(inst, s, every_step=keep)
+            for nxt in {n for n, _, _ in steps}:
+                prices.prices(nxt, left - 1)  # learn the children's bounds first
+            got = prices.prices(s, left)
+            assert got is not None
+            h1, per_op = got
+            best_op: dict = {}
+            for nxt, c, step in steps:
+                w = c + cost_to_go(inst, nxt, left - 1)
+                for op in step:
+                    best_op[op] = min(best_op.get(op, math.inf), w)
+            assert set(per_op) == set(best_op)
+            for op, w in per_op.items():
+                assert w <= best_op[op] + 1e-9, (s, left, op)
+            best = cost_to_go(inst, s, left)
+            assert h1 <= best + 1e-9 and prices.value(s, left) <= best + 1e-9, (s, left)
+            assert h1 == pytest.approx(min(per_op.values(), default=math.inf))
+
+
 @pytest.mark.parametrize("i", range(0, 36, 3))
 def test_bound_options_keep_the_optimum(i: int) -> None:
     """Tests that smt finds exact's optimum with the bounds off, on, and on with steering."""
     inst = random_instance(i)
     exact = solve(inst, "exact")
-    for opts in ({"bounds": False}, {"steer": False}, {"lookahead": False}, {}):
+    options = (
+        {"bounds": False}, {"steer": False}, {"lookahead": False, "cut": False}, {"cut": False},
+        {"incremental": True}, {},
+    )
+    for opts in options:
         r = solve(inst, "smt", time_limit=120, **opts)
         assert r.status is exact.status, opts
         if exact.cost is not None:
