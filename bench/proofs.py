@@ -55,8 +55,9 @@ REL = 1e-6
 #: ``--variants``: smt's bound options side by side with astar (label -> engine, options)
 VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "astar": ("astar", {}),
-    "smt-plain": ("smt", {"bounds": False}),
-    "smt-bounds": ("smt", {"steer": False}),
+    "smt-s4": ("smt", {"cut": False, "incremental": True}),  # session 4's defaults
+    "smt-nocut": ("smt", {"cut": False}),
+    "smt-incremental": ("smt", {"incremental": True}),
     "smt": ("smt", {}),
 }
 

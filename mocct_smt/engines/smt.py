@@ -1,32 +1,36 @@
-"""The ``smt`` engine: bounded-horizon optimization in z3, incremental over horizons.
+"""The ``smt`` engine: bounded-horizon optimization in z3.
 
-One z3 ``Solver`` holds the encoding of :mod:`mocct_smt.encode`, grown one
+One z3 ``Solver`` holds the encoding of :mod:`mocct_smt.encode`, built one
 step at a time. The goal is attached to the last step by an assumption
-literal, so everything z3 learns at horizon ``T`` (except what depends on
-the goal there) is kept at ``T + 1``. The objective is minimised by bound
-tightening: each plan found adds ``cost <= found - 1`` (scaled units) for
-good, and the horizon is exhausted when that is unsatisfiable. A ``Solver``
-with bounds is used rather than ``Optimize`` because the bounds, unlike
-``Optimize``'s objectives, stay valid when the horizon grows (a bound on the
-cost of every plan of at most ``T`` steps is a bound on their prefixes), and
-every unsatisfiable check is exactly the question the SMT-LIB export asks
-another solver.
+literal. The objective is minimised by bound tightening: each plan found
+adds ``cost <= found - 1`` (scaled units) for good, and the search is done
+when that is unsatisfiable. A ``Solver`` with bounds is used rather than
+``Optimize`` because every unsatisfiable check is then exactly the question
+the SMT-LIB export asks another solver, and because the bounds below prune
+with the asserted budget.
+
+By default the encoding is built up to the horizon bound ``n`` and checked
+once there: idle steps are allowed (and sorted last), so horizon ``n`` holds
+every plan of at most ``n`` steps, and the propagator's consequences, which
+all name the goal literal of the horizon being solved, stay useful for the
+whole search. With ``incremental=True`` the horizons ``1, 2, …`` are solved in
+turn, as before, and the search stops early once no longer plan can be
+cheaper: after horizon ``T`` is exhausted with incumbent ``U``, every plan not
+yet seen has at least ``T + 1`` acting steps, each costing at least ``m``
+(the cheapest action's ``g(S) + dist(a, d)``, scaled down), so if
+``(T + 1) m >= U`` no horizon up to ``n`` can do better. Measured in
+``bench/proofs.py --variants``: on the Figure 5 instances the single check
+is the faster proof; the incremental loop finds its first plans sooner on
+instances too big to prove.
 
 Bounds: a user propagator (:mod:`mocct_smt.engines.smt_bounds`) gives z3
 the ``astar`` engine's admissible bound on the cost to go of every encoded
-state as soon as the trail fixes that state, and steers z3 to decide the
-steps in order; the bound of the initial state is a plain constraint. They
-are engine-only (the export is the encoding alone) and remove no plan; the
+state as soon as the trail fixes that state, prices every action by the
+cheapest step that contains it, cuts the actions and states the budget
+excludes, and steers z3 to decide the steps in order, cheapest first; the
+bound of the initial state is a plain constraint. They are engine-only (the
+export is the encoding alone) and remove no plan within the budget; the
 argument is in ``encodings/README.md``.
-
-Why ``--horizon auto`` is optimal over every horizon up to ``n``: idle steps
-are allowed (and sorted last), so horizon ``T`` holds every plan of at most
-``T`` steps. After horizon ``T`` is exhausted with incumbent ``U``, every plan
-not yet seen has at least ``T + 1`` acting steps, and every acting step costs
-at least ``m`` (the cheapest action's ``g(S) + dist(a, d)``, scaled down), so
-such a plan costs at least ``(T + 1) m``. If ``(T + 1) m >= U``, no horizon
-up to ``n`` can do better and the search stops early; otherwise it goes on
-to ``T + 1``, up to the horizon bound itself.
 """
 
 from __future__ import annotations
@@ -104,7 +108,15 @@ def solve_smt(
         step plus the heuristic of where that leads (stronger, dearer).
     steer
         Make z3 decide the actions step by step, earliest first (a
-        depth-first search whose dead ends the bounds cut). Both measured in
+        depth-first search whose dead ends the bounds cut), cheapest price
+        first when ``cut`` is on.
+    cut
+        Branch and bound inside the propagator: price every action by the
+        cheapest step containing it, and cut the actions and states the
+        budget excludes (:class:`~mocct_smt.engines.smt_bounds.StepPrices`).
+    incremental
+        Solve the horizons 1, 2, … in turn instead of one check at the
+        horizon bound. The options are measured side by side in
         ``bench/proofs.py --variants``.
 
     Returns

@@ -37,11 +37,45 @@ literal of its horizon, so it stays true when the horizon grows and the goal
 moves to a later step. The steps bound is sound the same way: a plan from
 ``s_t`` needs at least that many more steps.
 
+Cutting by the budget
+---------------------
+The engine minimises by asserting ``Σ c ≤ B`` for good (``B``: one unit
+below the best plan found, or the caller's upper bound) and asking again, so
+every later model costs at most ``B``. With :class:`StepPrices` the
+propagator uses that budget as a branch and bound does:
+
+* ``g``, the path cost of the fixed states ``s_0 … s_t``, is the sum of the
+  cheapest steps between consecutive states (0 for an idle step). Every step
+  of the step model between two states costs at least that, so every model
+  with those states has a true prefix cost of at least ``g``;
+* if ``g + h(s_t)``, or ``g + h1(s_t)`` (every step out of ``s_t`` priced:
+  its cost plus the bound of where it leads), exceeds ``B`` once rounding is
+  allowed for, the state is refuted: a conflict explained by the literals that
+  fix ``s_1 … s_t`` and the goal literal;
+* otherwise every action of step ``t`` whose operation's price (the cheapest
+  step out of ``s_t`` that contains it, plus the bound of where that step
+  leads) exceeds ``B − g`` is propagated false, with the same explanation;
+* the prices also steer: step ``t``'s actions are decided cheapest price
+  first, so the first plans z3 finds are the greedy ones.
+
+Sound: in a model with those literals, the plan's true cost is at least ``g``
+plus the true cost of the rest, which is at least the price (the proof of
+:class:`StepPrices`); its encoded cost is at least the true cost times the
+scale less ``T·u`` (one unit per rounded term) and one more unit for the float
+evaluation; so the encoded cost exceeds ``B``, and no model of the solver
+(which asserts ``Σ c ≤ B``) is lost. The cuts are implied by the encoding, the
+goal and the budget: they remove no plan the budget allows. The bounds that
+prices use are :class:`StepPrices`' learned ones, which are admissible by the
+same induction. An action whose operation the step model does not know from
+``s_t`` is left to the encoding (it refutes it itself), so any mismatch
+between the two descriptions can only lose a cut, never a plan.
+
 These consequences are engine-only: the SMT-LIB export
 (:mod:`mocct_smt.encode.smtlib`) is the encoding without them, and a
 consequence is implied by the encoding (it removes no model with the goal),
-so the exported question — ``sat`` at the optimum, ``unsat`` one unit below —
-has the same answer with or without them.
+or by the encoding and the budget, which the exported question states as its
+bound, so the exported question — ``sat`` at the optimum, ``unsat`` one unit
+below — has the same answer with or without them.
 """
 
 from __future__ import annotations
@@ -57,7 +91,7 @@ __all__ = ["StepPrices", "lookahead_bound", "make_propagator"]
 
 
 class StepPrices:
-    """Every step out of a state, priced: its cost plus the heuristic of where it leads.
+    """Every step out of a state, priced: its cost plus a bound of where it leads.
 
     Parameters
     ----------
@@ -74,24 +108,38 @@ class StepPrices:
     :meth:`prices` gives
 
     * ``h1(s, L)``: the minimum over the steps ``s → s'`` of
-      ``cost(step) + h(s')``, over the ``s'`` that can still finish in
-      ``L − 1`` steps; and
+      ``cost(step) + V(s', L − 1)``; and
     * for every operation ``op`` (a unit's skim set, anchor and destination)
       that some step out of ``s`` contains, the same minimum over the steps
       that contain ``op``.
 
-    Admissible: a plan of at most ``L`` steps from a non-goal state ``s``
-    starts with an acting step (idle steps come last and cost 0) to some
-    ``s'``; the rest, at most ``L − 1`` steps from ``s'``, costs at least
-    ``h(s')`` and exists only if ``steps_needed(s') ≤ L − 1``. So the plan
-    costs at least the first step's price, which is at least ``h1(s, L)``, and
-    at least the price of every operation the first step contains. Every step
-    of the step model is enumerated (:func:`mocct_smt.steps.successors` with
-    ``every_step``), not only the cheapest one to each ``s'``: a step that
-    contains ``op`` may not be the cheapest way to its ``s'``.
+    ``V(s', L')`` (:meth:`value`) is ``inf`` when ``steps_needed(s') > L'``,
+    else the larger of ``h(s')`` and the ``h1(s', L')`` learned when
+    ``(s', L')`` was last priced. Learned bounds only grow; when one grows,
+    the prices of the states that lead to it are recomputed on their next
+    call, so a bound learned deep in z3's search backs up to the states before
+    it (as a transposition table's values do), for every path that meets them.
+
+    Admissible, by induction over the pricing calls: ``V(s', L')`` is at most
+    the cost of every plan of at most ``L'`` steps from ``s'`` (true of ``h``
+    and of ``steps_needed``, and of every learned value by this argument). A
+    plan of at most ``L`` steps from a non-goal state ``s`` starts with an
+    acting step (idle steps come last and cost 0) to some ``s'``, and the
+    rest is a plan of at most ``L − 1`` steps from ``s'``, which costs at
+    least ``V(s', L − 1)``. So the plan costs at least its first step's price,
+    which is at least ``h1(s, L)`` and at least the price of every operation
+    the first step contains. Every step of the step model is enumerated
+    (:func:`mocct_smt.steps.successors` with ``every_step``), not only the
+    cheapest one to each ``s'``: a step that contains ``op`` may not be the
+    cheapest way to its ``s'``. Clearing the tables (past ``_MAX_MEMO``
+    states) forgets learned bounds, which only weakens them.
 
     :meth:`step_cost` is the cheapest step from ``s`` to ``s'`` (0 when
     ``s' = s``, an idle step): every step between them costs at least that.
+
+    A state with more than ``max_steps`` steps is not priced (:meth:`prices`
+    returns None): with many robots one state has millions of steps, and the
+    propagator then falls back to ``h`` alone.
     """
 
     def __init__(
@@ -110,16 +158,16 @@ class StepPrices:
         self.max_steps = max_steps
         self.h = h
         self.steps_needed = steps_needed
-        # per state: the cheapest step cost to each next state, and every step's
-        # (cost, next state, operations)
-        self._expanded: dict[State, tuple[dict[State, float], list[tuple[float, State, Step]]] | None] = {}
+        # per state: the cheapest step cost to each next state, every step's
+        # (cost, next state, operations), and each next state's (h, steps needed)
+        self._expanded: dict[State, _Expansion | None] = {}
         self._prices: dict[tuple[State, int], tuple[float, dict[Operation, float]]] = {}
         self._needs: dict[State, int] = {}
         # learned bounds: (state, steps allowed) -> a bound above h (class docstring)
         self._learned: dict[tuple[State, int], float] = {}
         self._parents: dict[tuple[State, int], set[tuple[State, int]]] = {}
 
-    def _expand(self, s: State) -> tuple[dict[State, float], list[tuple[float, State, Step]]] | None:
+    def _expand(self, s: State) -> _Expansion | None:
         """The steps out of ``s``; None when there are more than ``max_steps``."""
         if s in self._expanded:
             return self._expanded[s]
@@ -132,7 +180,7 @@ class StepPrices:
             if len(steps) > self.max_steps:
                 raise _TooManySteps
 
-        got: tuple[dict[State, float], list[tuple[float, State, Step]]] | None
+        got: _Expansion | None
         try:
             if self.per_operation:
                 best = successors(self.inst, s, self.deadline, every_step=keep)
@@ -142,7 +190,8 @@ class StepPrices:
         except _TooManySteps:
             got = None
         else:
-            got = ({nxt: c for nxt, (c, _) in best.items()}, steps)
+            cheapest = {nxt: c for nxt, (c, _) in best.items()}
+            got = (cheapest, steps, {nxt: (self.h(nxt), self._need(nxt)) for nxt in cheapest})
         if len(self._expanded) >= _MAX_MEMO:
             self._expanded.clear()
             self._prices.clear()
@@ -193,8 +242,15 @@ class StepPrices:
         expanded = self._expand(s)
         if expanded is None:
             return None
-        cheapest, rows = expanded
-        values = {nxt: self.value(nxt, left - 1) for nxt in cheapest}
+        cheapest, rows, known = expanded
+        learned = self._learned
+        values: dict[State, float] = {}
+        for nxt, (h, need) in known.items():
+            if need > left - 1:
+                values[nxt] = inf
+            else:
+                v = learned.get((nxt, left - 1))
+                values[nxt] = h if v is None or v < h else v
         h1 = min((c + values[nxt] for nxt, c in cheapest.items()), default=inf)
         per_op: dict[Operation, float] = {}
         if self.per_operation:
@@ -218,6 +274,12 @@ class StepPrices:
         self._learned[key] = bound
         for parent in self._parents.get(key, ()):
             self._prices.pop(parent, None)
+
+
+#: What :class:`StepPrices` keeps of one state: the cheapest step cost to each
+#: next state, every step (cost, next state, operations), and each next
+#: state's heuristic and steps needed.
+_Expansion = tuple[dict[State, float], list[tuple[float, State, Step]], dict[State, tuple[float, int]]]
 
 
 class _TooManySteps(Exception):
