@@ -305,8 +305,14 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         steps = read_lifted_plan(task, plan_text, f"{engine} plan")
     except MocctError as exc:
         raise PlannerError(f"engine '{engine}': the planner's plan does not map back: {exc}") from None
-    if not validate_with_up(task.domain, task.problem, plan_text):
+    if deadline is not None and time.perf_counter() >= deadline:
+        # the planner finished in time; UP's second opinion on the PDDL files would
+        # run past the limit (the project's validator still replays the plan in api.solve)
+        stats["up_validation"] = "skipped (time limit reached)"
+    elif not validate_with_up(task.domain, task.problem, plan_text):
         raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
+    else:
+        stats["up_validation"] = "valid"
     stats["validate_s"] = round(time.perf_counter() - t2, 3)
     stats["plan_steps"] = len(steps)
     if len(steps) > inst.horizon:

@@ -136,6 +136,31 @@ def test_planner_status_maps_to_an_honest_result(
     assert got.steps is None
 
 
+def test_up_validation_is_skipped_past_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a planner finishing at the limit is not followed by UP's validator (the project's still replays)."""
+    import time
+
+    inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
+    in_time = solve(inst, "pddl:symk-opt", time_limit=60)
+    assert in_time.stats["up_validation"] == "valid"
+    real = engine._run_planner
+
+    def late(cmd: list[str], work: str, deadline: float | None) -> tuple[int | None, str, str]:
+        out = real(cmd, work, deadline)
+        assert deadline is not None
+        time.sleep(max(0.0, deadline - time.perf_counter()) + 0.05)  # the planner "finished" at the limit
+        return out
+
+    called: list[object] = []
+    monkeypatch.setattr(engine, "_run_planner", late)
+    monkeypatch.setattr(engine, "validate_with_up", lambda *a: called.append(a) or True)
+    got = solve(inst, "pddl:symk-opt", time_limit=3)
+    assert got.stats["up_validation"] == "skipped (time limit reached)"
+    assert not called
+    assert got.status is in_time.status and got.cost == in_time.cost  # api.solve validated the plan
+    assert got.stats["time_s"] < 3 + 1
+
+
 def test_incomplete_no_plan_is_exit_4_on_the_command_line(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that UNSOLVABLE_INCOMPLETELY ends the CLI with exit 4 (unknown), not 3 (infeasible)."""
     monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", "raise SystemExit(12)"])
