@@ -42,10 +42,11 @@ from typing import Any
 
 from .. import interrupt
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
-from ..errors import DeadlineReached
-from ..model import Instance
+from ..errors import DeadlineReached, MocctError
+from ..model import Combine, Instance
 from ..plan import SolveResult, Status, plan_cost
 from ..steps import Step, initial_state, is_goal
+from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent, ProgressFn
 
 __all__ = ["run", "solve_smt"]
@@ -71,6 +72,7 @@ def solve_smt(
     steer: bool = True,
     cut: bool = True,
     incremental: bool = False,
+    warm_start: bool | None = None,
     upper_bound: float | None = None,
     progress: ProgressFn | None = None,
 ) -> SolveResult:
@@ -91,6 +93,16 @@ def solve_smt(
         Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
         for the benchmark; ``bench/README.md`` has the measurements behind the
         defaults (symmetry on, cost-to-go off).
+    warm_start
+        Without ``upper_bound``, first run the paper's Opportunistic
+        Neighbourhood Search (``ons``, at most :data:`WARM_SECONDS` or a tenth
+        of the limit) and take its plan as the first incumbent: z3 then only
+        looks for cheaper plans, and a proof that none exists proves that plan
+        optimal. Its time is the engine's time (``stats.warm_start``).
+        ``None`` (the default): on under ``combine: max``, the paper's
+        objective, where ons takes a fraction of the proof's time; off under
+        ``sum``, where ons alone took longer than smt's whole proof on the
+        Figure 5 instances (``bench/README.md``).
     upper_bound
         The cost of a known plan (from another engine): only plans at most
         this expensive are searched for. With it, ``infeasible`` means no plan
@@ -199,6 +211,10 @@ def solve_smt(
         watchdog.daemon = True
         watchdog.start()
     try:
+        if warm_start is None:
+            warm_start = inst.combine is Combine.MAX
+        if warm_start and upper_bound is None:
+            best, stats["warm_start"] = _warm_start(inst, enc, deadline)
         for T in range(1, H + 1):
             if deadline is not None and time.perf_counter() >= deadline:
                 stopped = "time limit"  # before building the next horizon's encoding
@@ -305,6 +321,40 @@ def solve_smt(
     return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, stats)
 
 
+#: At most this many seconds (and a tenth of the time limit) for the warm start's ons run.
+WARM_SECONDS = 5.0
+
+
+def _warm_start(
+    inst: Instance, enc: Encoding, deadline: float | None
+) -> tuple[tuple[int, tuple[Step, ...]] | None, dict[str, Any]]:
+    """A first incumbent from ``ons`` (the paper's heuristic), in the encoding's scaled cost.
+
+    Its plan is a plan of the step model; if it has at most ``horizon``
+    steps, the encoding holds it or a symmetric twin of the same cost (the
+    symmetry breaking keeps one of each pair of interchangeable robots), so
+    its scaled cost is an upper bound on the encoding's optimum, as any plan
+    z3 finds would be.
+    """
+    from .paper import run_ons
+
+    t = time.perf_counter()
+    limit = WARM_SECONDS if deadline is None else min(WARM_SECONDS, max(0.0, (deadline - t) / 10))
+    info: dict[str, Any] = {"engine": "ons"}
+    try:
+        res = run_ons(inst, EngineOptions(time_limit=limit))
+    except (DeadlineReached, MocctError) as exc:
+        info.update(status="failed", reason=str(exc), time_s=round(time.perf_counter() - t, 6))
+        return None, info
+    info.update(status=res.status.value, time_s=round(time.perf_counter() - t, 6))
+    if res.steps is None or len(res.steps) > inst.horizon:
+        return None, info
+    plan = tuple(res.steps)
+    validate_steps(inst, plan)  # a plan of the step model, or an error here rather than a wrong bound
+    info["cost"] = plan_cost(inst, plan)
+    return (enc.scaled_cost(plan), plan), info
+
+
 def _conflicts(solver: Any) -> int | None:
     st = solver.statistics()
     names = set(st.keys())
@@ -365,6 +415,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         steer=bool(extra.pop("steer", True)),
         cut=bool(extra.pop("cut", True)),
         incremental=bool(extra.pop("incremental", False)),
+        warm_start=extra.pop("warm_start", None),
         upper_bound=extra.pop("upper_bound", None),
         progress=opts.progress,
     )

@@ -110,7 +110,7 @@ def test_auto_goes_past_first_satisfiable_horizon() -> None:
     """Tests that horizon auto finds a 2-step optimum cheaper than the 1-step plan."""
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     one = solve(load_instance(path, horizon=1), "smt")
-    auto = solve(load_instance(path), "smt", incremental=True)
+    auto = solve(load_instance(path), "smt", incremental=True, warm_start=False)
     direct = solve(load_instance(path), "smt")
     assert one.status is Status.OPTIMAL and one.cost == pytest.approx(760.0)
     for res in (auto, direct):
@@ -121,6 +121,40 @@ def test_auto_goes_past_first_satisfiable_horizon() -> None:
     assert horizons[0]["plans"] >= 1 and horizons[1]["plans"] >= 1
     # the default checks the full horizon once
     assert [h["horizon"] for h in direct.stats["horizons"]] == [direct.stats["horizon_reached"]]
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_warm_start_keeps_the_optimum_and_says_where_the_incumbent_came_from(seed: int) -> None:
+    """Tests smt's warm start from ons: same optimum as without it and as astar, and its statistics."""
+    from mocct_smt.generate import generate_instance
+
+    inst = Instance.from_dict(generate_instance(4, 2, seed))  # combine: max, where it is on by default
+    warm = solve(inst, "smt", time_limit=120)
+    cold = solve(inst, "smt", time_limit=120, warm_start=False)
+    ref = solve(inst, "astar", time_limit=120)
+    assert warm.status is cold.status is ref.status is Status.OPTIMAL
+    assert warm.cost == pytest.approx(ref.cost, rel=1e-6) and cold.cost == pytest.approx(ref.cost, rel=1e-6)
+    info = warm.stats["warm_start"]
+    assert info["engine"] == "ons" and info["cost"] >= ref.cost - 1e-6
+    assert "warm_start" not in cold.stats
+    assert "warm_start" not in solve(inst.with_overrides(combine="sum"), "smt", time_limit=120).stats
+
+
+def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a warm-start plan is no incumbent when it has more steps than the horizon allows.
+
+    Its cost (642.65, two steps) is below the optimum within one step (760):
+    taken as the budget, it would make horizon 1 look infeasible.
+    """
+    import mocct_smt.engines.paper as paper
+
+    path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
+    two_steps = solve(load_instance(path), "smt")
+    assert two_steps.steps is not None and len(two_steps.steps) == 2
+    monkeypatch.setattr(paper, "run_ons", lambda inst, opts: two_steps)
+    got = solve(load_instance(path, horizon=1), "smt", warm_start=True)
+    assert "cost" not in got.stats["warm_start"]
+    assert got.status is Status.OPTIMAL and got.cost == pytest.approx(760.0)
 
 
 def solo_three() -> dict[str, Any]:
