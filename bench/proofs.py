@@ -58,6 +58,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-s4": ("smt", {"cut": False, "incremental": True}),  # session 4's defaults
     "smt-nocut": ("smt", {"cut": False}),
     "smt-incremental": ("smt", {"incremental": True}),
+    "smt-nowarm": ("smt", {"warm_start": False}),
     "smt": ("smt", {}),
 }
 
@@ -226,7 +227,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scheduler", help="a Dask scheduler's address, to run on a cluster")
     ap.add_argument("--tag", help="output names bench/results/TAG.{md,csv,png} (default proofs, or proofs_variants)")
     ap.add_argument("--variants", action="store_true",
-                    help="smt without bounds, with bounds, with bounds and steering, beside astar (no scenarios)")
+                    help="smt's options side by side beside astar (VARIANTS; no scenarios)")
     a = ap.parse_args(argv)
     a.tag = a.tag or ("proofs_variants" if a.variants else "proofs")
 

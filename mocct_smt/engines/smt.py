@@ -40,6 +40,10 @@ import time
 from math import floor
 from typing import Any
 
+# z3 and ons are imported with the engine (the registry loads it on first use),
+# as astar's modules are, so that the engine's time is the solve's
+import z3
+
 from .. import interrupt
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..errors import DeadlineReached, MocctError
@@ -48,6 +52,7 @@ from ..plan import SolveResult, Status, plan_cost
 from ..steps import Step, initial_state, is_goal
 from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent, ProgressFn
+from .paper import run_ons  # the warm start
 
 __all__ = ["run", "solve_smt"]
 
@@ -136,8 +141,6 @@ def solve_smt(
     SolveResult
         ``optimal``, ``infeasible``, ``feasible`` or ``unknown``.
     """
-    import z3
-
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
     H = inst.horizon
@@ -336,8 +339,6 @@ def _warm_start(
     its scaled cost is an upper bound on the encoding's optimum, as any plan
     z3 finds would be.
     """
-    from .paper import run_ons
-
     t = time.perf_counter()
     limit = WARM_SECONDS if deadline is None else min(WARM_SECONDS, max(0.0, (deadline - t) / 10))
     info: dict[str, Any] = {"engine": "ons"}

@@ -146,12 +146,12 @@ def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest
     Its cost (642.65, two steps) is below the optimum within one step (760):
     taken as the budget, it would make horizon 1 look infeasible.
     """
-    import mocct_smt.engines.paper as paper
+    import mocct_smt.engines.smt as smt
 
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     two_steps = solve(load_instance(path), "smt")
     assert two_steps.steps is not None and len(two_steps.steps) == 2
-    monkeypatch.setattr(paper, "run_ons", lambda inst, opts: two_steps)
+    monkeypatch.setattr(smt, "run_ons", lambda inst, opts: two_steps)
     got = solve(load_instance(path, horizon=1), "smt", warm_start=True)
     assert "cost" not in got.stats["warm_start"]
     assert got.status is Status.OPTIMAL and got.cost == pytest.approx(760.0)
