@@ -532,26 +532,32 @@ class Encoding:
 
     def scaled_cost(self, plan: Sequence[Step]) -> int:
         """The encoding's (scaled, rounded-down) cost of a plan: its tight minimum."""
-        inst = self.inst
-        state: State = initial_state(inst)
+        state: State = initial_state(self.inst)
         total = 0
         for step in plan:
-            lens: list[int] = []
-            for op in step:
-                base = inst.dist[op.anchor][op.dest]
-                if len(op.robots) == 1:
-                    b = self.scaled(base + inst.costs.hook)
-                    (r,) = op.robots
-                    over = self.scaled(inst.costs.split) if state.partner[r] != r and inst.costs.split > 0 else 0
-                else:
-                    b = self.scaled(inst.perimeter(op.sources) + base)
-                    r, q = op.robots
-                    over = self.scaled(inst.costs.dock) if state.partner[r] != q and inst.costs.dock > 0 else 0
-                for rr in op.robots:
-                    lens.append(self.scaled(inst.dist[state.robot_pos[rr]][op.anchor]) + b + over)
-            total += max(lens) if inst.combine is Combine.MAX else sum(lens)
-            state = apply_step(inst, state, step)
+            total += self.scaled_step_cost(state, step)
+            state = apply_step(self.inst, state, step)
         return total
+
+    def scaled_step_cost(self, state: State, step: Step) -> int:
+        """The least value the encoding allows ``c[t]`` for ``step`` taken from ``state``."""
+        inst = self.inst
+        lens: list[int] = []
+        for op in step:
+            base = inst.dist[op.anchor][op.dest]
+            if len(op.robots) == 1:
+                b = self.scaled(base + inst.costs.hook)
+                (r,) = op.robots
+                over = self.scaled(inst.costs.split) if state.partner[r] != r and inst.costs.split > 0 else 0
+            else:
+                b = self.scaled(inst.perimeter(op.sources) + base)
+                r, q = op.robots
+                over = self.scaled(inst.costs.dock) if state.partner[r] != q and inst.costs.dock > 0 else 0
+            for rr in op.robots:
+                lens.append(self.scaled(inst.dist[state.robot_pos[rr]][op.anchor]) + b + over)
+        if not lens:
+            return 0
+        return max(lens) if inst.combine is Combine.MAX else sum(lens)
 
     def rounding_units(self, horizon: int) -> int:
         """An upper bound on (true cost × scale − scaled cost) of any plan of ``horizon`` steps.

@@ -78,6 +78,7 @@ def solve_smt(
     cut: bool = True,
     incremental: bool = False,
     warm_start: bool | None = None,
+    merge: bool = True,
     upper_bound: float | None = None,
     progress: ProgressFn | None = None,
 ) -> SolveResult:
@@ -175,6 +176,7 @@ def solve_smt(
         prop = make_propagator(
             solver, inst, h, deep, need, scale, enc.rounding_units(1), steer=steer,
             prices=StepPrices(inst, h, need, deadline=deadline) if cut else None,
+            step_units=enc.scaled_step_cost if merge else None,
         )
         # the initial state is decided: its bound is a plain constraint (per horizon, below)
         h0 = h(initial_state(inst))
@@ -307,6 +309,7 @@ def solve_smt(
         stats["bound_propagations"] = prop.propagations
         stats["bound_prunes"] = prop.pruned
         stats["bound_cuts"] = prop.cuts
+        stats["merge_cuts"] = prop.merges
     stats["time_s"] = round(time.perf_counter() - start, 6)
     if best is not None:
         stats["scaled_cost"] = best[0]
@@ -417,6 +420,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         cut=bool(extra.pop("cut", True)),
         incremental=bool(extra.pop("incremental", False)),
         warm_start=extra.pop("warm_start", None),
+        merge=bool(extra.pop("merge", True)),
         upper_bound=extra.pop("upper_bound", None),
         progress=opts.progress,
     )

@@ -70,6 +70,29 @@ same induction. An action whose operation the step model does not know from
 ``s_t`` is left to the encoding (it refutes it itself), so any mismatch
 between the two descriptions can only lose a cut, never a plan.
 
+Two steps where one would do
+----------------------------
+With ``step_units`` (the encoding's least scaled cost of a step from a
+state), the propagator refutes three consecutive fixed states
+``s_{t−2} → s_{t−1} → s_t`` of two acting steps when one step of the step
+model goes from ``s_{t−2}`` to ``s_t`` at a scaled cost no greater than the
+two cheapest steps between them: the explanation is the literals that fix
+the three states. Under ``combine: sum`` this removes every order of the
+same independent actions (A then B, B then A) but the one where they share
+a step, and under either combine a bundle carried twice where once would do.
+
+Sound, though it removes plans: replacing the two steps of such a plan by
+that one step (and an idle step at the end) gives a plan of the step model
+with the same final state, one acting step fewer, and a scaled total no
+greater (the model's step costs are at least the cheapest, the replacement
+takes the cheapest). If the encoding's symmetry breaking excludes the new
+plan, it holds its twin with the two interchangeable robots swapped, of the
+same cost. Repeating on the fewer acting steps ends at a plan no such cut
+removes, and the budget cuts only remove plans above the budget. So the
+encoding's optimum in scaled units is unchanged — the ``K`` the exported
+question is asked with — as is every bound the engine reports. The cut names
+neither the goal nor the budget: it holds at every horizon.
+
 These consequences are engine-only: the SMT-LIB export
 (:mod:`mocct_smt.encode.smtlib`) is the encoding without them, and a
 consequence is implied by the encoding (it removes no model with the goal),
@@ -167,8 +190,8 @@ class StepPrices:
         self._learned: dict[tuple[State, int], float] = {}
         self._parents: dict[tuple[State, int], set[tuple[State, int]]] = {}
 
-    def _expand(self, s: State) -> _Expansion | None:
-        """The steps out of ``s``; None when there are more than ``max_steps``."""
+    def expand(self, s: State) -> _Expansion | None:
+        """Every step out of ``s`` (see ``_Expansion``); None when there are more than ``max_steps``."""
         if s in self._expanded:
             return self._expanded[s]
         from ..steps import successors
@@ -221,7 +244,7 @@ class StepPrices:
         """The cheapest step from ``s`` to ``nxt`` (0 for ``nxt == s``); None if there is none."""
         if nxt == s:
             return 0.0
-        got = self._expand(s)
+        got = self.expand(s)
         return None if got is None else got[0].get(nxt)
 
     def prices(self, s: State, left: int) -> tuple[float, dict[Operation, float]] | None:
@@ -239,7 +262,7 @@ class StepPrices:
         got = self._prices.get(key)
         if got is not None:
             return got
-        expanded = self._expand(s)
+        expanded = self.expand(s)
         if expanded is None:
             return None
         cheapest, rows, known = expanded
@@ -333,6 +356,7 @@ def make_propagator(
     slack_per_step: int,
     steer: bool = False,
     prices: StepPrices | None = None,
+    step_units: Callable[[State, Step], int] | None = None,
 ) -> Any:
     """A :class:`StateBoundPropagator` on ``solver`` (built here so that z3 is imported lazily).
 
@@ -360,6 +384,11 @@ def make_propagator(
         With it, and a budget (:meth:`StateBoundPropagator.set_budget`), the
         propagator also cuts like a branch and bound (the module docstring's
         "Cutting by the budget").
+    step_units
+        ``step_units(s, step)``: the least scaled cost the encoding allows
+        ``step`` from ``s``. With it (and ``prices``), two acting steps that
+        one step of no greater cost can replace are cut (the module
+        docstring's "Two steps where one would do").
     """
     import ctypes
 
@@ -422,6 +451,8 @@ def make_propagator(
             self.goal_fixed = False
             self.cuts = 0
             self.error: BaseException | None = None  # raised inside a callback
+            self.merges = 0
+            self.scaled_memo: dict[tuple[State, State], int | None] = {}
             # per step: its action literals (ast id, literal) in price order, while its state is fixed
             self.order: list[list[tuple[int, Any]] | None] = []
             if steer:
@@ -619,6 +650,8 @@ def make_propagator(
                 self.pruned += 1
                 self.propagate(z3.Not(self.goal), ids)
                 return
+            if step_units is not None and prices is not None and self._merge_cut(t, state):
+                return
             if prices is not None:
                 h1 = self._cut(t, state, h)
                 if h1 is None:
@@ -689,6 +722,49 @@ def make_propagator(
                     # self.propagate(neg, ids) without its per-call conversions
                     core.Z3_solver_propagate_consequence(ref, cb, len(ids), arr, 0, _NO_ASTS, _NO_ASTS, neg.ast)
             return h1
+
+        def _merge_cut(self, t: int, state: State) -> bool:
+            """Refute states ``t−2, t−1, t`` when one step from ``t−2`` to ``t`` costs no more than the two."""
+            if t < 2:
+                return False
+            a = self._fixed_state(t - 2)
+            b = self._fixed_state(t - 1)
+            if a is None or b is None or a == b or b == state:
+                return False  # not known yet, or an idle step (nothing to merge)
+            direct = self._scaled_min(a, state)
+            if direct is None:
+                return False
+            first = self._scaled_min(a, b)
+            second = self._scaled_min(b, state)
+            if first is None or second is None or direct > first + second:
+                return False
+            ids: list[Any] = []
+            for k in range(max(1, t - 2), t + 1):
+                ids.extend(self.exprs[eid] for eid in self.states[k].reasons())
+            self.merges += 1
+            self.conflict(ids)
+            return True
+
+        def _fixed_state(self, k: int) -> State | None:
+            if k == 0:
+                return self.s0
+            st = self.states[k]
+            return st.state() if st.complete() else None
+
+        def _scaled_min(self, a: State, c: State) -> int | None:
+            """The least scaled cost of a step from ``a`` to ``c`` (None: there is none, or not known)."""
+            key = (a, c)
+            if key in self.scaled_memo:
+                return self.scaled_memo[key]
+            assert prices is not None and step_units is not None
+            expanded = prices.expand(a)
+            got: int | None = None
+            if expanded is not None and c in expanded[0]:
+                got = min(step_units(a, step) for _, nxt, step in expanded[1] if nxt == c)
+            if len(self.scaled_memo) >= _MAX_MEMO:
+                self.scaled_memo.clear()
+            self.scaled_memo[key] = got
+            return got
 
         def _path_cost(self, t: int, state: State) -> float | None:
             """The cheapest cost of steps through the fixed states ``0 .. t`` (None: not all fixed)."""

@@ -115,7 +115,7 @@ def test_bound_options_keep_the_optimum(i: int) -> None:
     exact = solve(inst, "exact")
     options = (
         {"bounds": False}, {"steer": False}, {"lookahead": False, "cut": False}, {"cut": False},
-        {"incremental": True}, {},
+        {"incremental": True}, {"merge": False}, {},
     )
     for opts in options:
         r = solve(inst, "smt", time_limit=120, **opts)
@@ -150,3 +150,28 @@ def test_propagator_fires_and_records_it() -> None:
     astar = solve(inst, "astar")
     assert astar.cost is not None and r.cost is not None
     assert math.isclose(r.cost, astar.cost, rel_tol=1e-6)
+
+
+@pytest.mark.parametrize("i", range(24))
+def test_merge_cut_keeps_the_scaled_optimum(i: int) -> None:
+    """Tests that cutting two steps one step can replace leaves the encoding's optimum, in scaled units, as it was.
+
+    The exported question (sat at the scaled optimum K, unsat at K - 1) is
+    asked with the engine's K, so K itself must not move, not only the cost.
+    """
+    inst = random_instance(i)
+    on = solve(inst, "smt", time_limit=120)
+    off = solve(inst, "smt", time_limit=120, merge=False)
+    assert on.status is off.status
+    assert on.stats.get("scaled_cost") == off.stats.get("scaled_cost")
+
+
+def test_merge_cut_fires_under_sum() -> None:
+    """Tests that on a Figure 5 instance under sum the merge cut refutes orders of the same actions."""
+    from mocct_smt.generate import generate_instance
+
+    inst = Instance.from_dict(generate_instance(5, 2, 0, combine="sum"))
+    r = solve(inst, "smt", time_limit=120)
+    astar = solve(inst, "astar", time_limit=120)
+    assert r.status.value == "optimal" and r.stats["merge_cuts"] > 0
+    assert r.cost is not None and astar.cost is not None and math.isclose(r.cost, astar.cost, rel_tol=1e-6)
