@@ -59,6 +59,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-nocut": ("smt", {"cut": False}),
     "smt-incremental": ("smt", {"incremental": True}),
     "smt-nowarm": ("smt", {"warm_start": False}),
+    "smt-nomerge": ("smt", {"merge": False}),
     "smt": ("smt", {}),
 }
 
