@@ -64,6 +64,10 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
 }
 
 
+#: every engine label a table or figure shows, in order
+LABELS = ("auto", *VARIANTS)
+
+
 def _runs(
     parts: list[str], ns: list[int], sum_ns: list[int], seeds: int, smt_max_n: int, limit: float,
     variants: bool = False,
@@ -145,7 +149,7 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
         rs = [r for r in rows if r["part"] == part]
         if not rs:
             continue
-        engines = [e for e in ("auto", "astar", "smt-plain", "smt-bounds", "smt") if any(r["engine"] == e for r in rs)]
+        engines = [e for e in LABELS if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
         out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines) + " | smt / astar |")
         out.append("|---|" + "---|---|" * len(engines) + "---|")
@@ -197,7 +201,7 @@ def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
     fig, axes = plt.subplots(1, len(parts), figsize=(4.5 * len(parts), 3.5), squeeze=False)
     for ax, part in zip(axes[0], parts, strict=True):
         rs = [r for r in rows if r["part"] == part]
-        for e in ("auto", "astar", "smt-plain", "smt-bounds", "smt"):
+        for e in LABELS:
             ns = sorted({int(r["n"]) for r in rs if r["engine"] == e})
             if not ns:
                 continue
