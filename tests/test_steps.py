@@ -116,5 +116,5 @@ def test_a_time_limit_reaches_inside_one_state_with_many_skim_sets() -> None:
     result = solve(inst, "astar", time_limit=1.0)
     assert result.stats["stopped"] == "time limit"
     # without the check inside the expansion it takes minutes; the margin is for a loaded machine
-    # (it once took 2.6 s with the whole suite on both cores and a reviewer's job beside it)
+    # (it once took over 2.5 s with the whole suite on both cores and a reviewer's job beside it)
     assert result.stats["time_s"] < 1.0 + 5.0, result.stats["time_s"]
