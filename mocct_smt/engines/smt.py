@@ -211,6 +211,7 @@ def solve_smt(
     # bounds' Python callbacks run: a watchdog interrupts the context at the
     # deadline, so the time limit holds (the result then says 'time limit')
     watchdog = None
+    checks: list[threading.Event] = []  # set when each check's thread is done (_check)
     if deadline is not None:
         watchdog = threading.Timer(max(0.0, deadline - time.perf_counter()), ctx.interrupt)
         watchdog.daemon = True
@@ -255,7 +256,7 @@ def solve_smt(
                         stopped = "time limit"
                         break
                     solver.set("timeout", max(1, int(left * 1000)))
-                res = _check(solver, ctx, lit)
+                res = _check(solver, ctx, lit, checks)
                 if prop is not None and prop.error is not None:
                     raise prop.error  # a bug in a callback: never a silent loss of bounds
                 if res == z3.sat:
@@ -299,12 +300,18 @@ def solve_smt(
     finally:
         if watchdog is not None:
             watchdog.cancel()
+        z3_stats = _z3_stats(solver)
+        if prop is not None and all(done.is_set() for done in checks):
+            # else z3's global table of propagators keeps this solve alive for good
+            from .smt_bounds import release_propagators
+
+            release_propagators(solver)
 
     stats["horizon_reached"] = enc.horizon
     stats["horizons"] = per_horizon
     stats["proof_stopped_early"] = proven_early
     stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
-    stats.update(_z3_stats(solver))
+    stats.update(z3_stats)
     if prop is not None:
         stats["bound_propagations"] = prop.propagations
         stats["bound_prunes"] = prop.pruned
@@ -365,39 +372,57 @@ def _conflicts(solver: Any) -> int | None:
     return int(st.get_key_value("conflicts")) if "conflicts" in names else None
 
 
-def _check(solver: Any, ctx: Any, lit: Any) -> Any:
+def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event]) -> Any:
     """``solver.check(lit)``, interruptible by Ctrl-C.
 
     Python runs its SIGINT handler only between bytecodes, so a check in the
     main thread would finish before Ctrl-C is seen. The check runs in a
     thread (ctypes releases the GIL); Ctrl-C in the main thread interrupts the
     z3 context, and the check returns ``unknown`` at once.
-    """
-    import threading
 
+    The thread's end is an :class:`threading.Event` (appended to
+    ``finished``), not ``Thread.join``: in CPython 3.11 a join interrupted by
+    Ctrl-C marks the thread as stopped while it still runs (its lock is
+    released on the way out), so a later ``join`` returned at once and the
+    solve went on, or the process exited, with z3 still searching; that
+    aborted the process ("FATAL: exception not rethrown") or crashed it when
+    the solver was freed. The caller must not free the solver before every
+    event is set.
+    """
     out: list[Any] = []
     err: list[BaseException] = []
+    done = threading.Event()
+    finished.append(done)
 
     def work() -> None:
         try:
             out.append(solver.check(lit))
         except BaseException as exc:  # re-raised in the caller's thread
             err.append(exc)
+        finally:
+            done.set()
+
+    def stop() -> None:
+        """Interrupt the check and wait until z3 has returned (further Ctrl-C: keep waiting)."""
+        while True:
+            try:
+                ctx.interrupt()
+                done.wait()
+                return
+            except KeyboardInterrupt:
+                continue
 
     th = threading.Thread(target=work, daemon=True)
     th.start()
     try:
-        while th.is_alive():
-            th.join(0.05)
+        while not done.wait(0.05):
             if interrupt.requested():
                 # the flag survives a KeyboardInterrupt lost in a finalizer
                 interrupt.acknowledge()
-                ctx.interrupt()
-                th.join()
+                stop()
                 raise KeyboardInterrupt
     except KeyboardInterrupt:
-        ctx.interrupt()
-        th.join()
+        stop()
         raise
     if err:
         raise err[0]

@@ -110,7 +110,7 @@ from typing import Any
 from ..model import Instance
 from ..steps import Operation, State, Step, initial_state
 
-__all__ = ["StepPrices", "lookahead_bound", "make_propagator"]
+__all__ = ["StepPrices", "lookahead_bound", "make_propagator", "release_propagators"]
 
 
 class StepPrices:
@@ -796,6 +796,57 @@ def make_propagator(
             self.conflict(self._path_reasons(t))
 
     return StateBoundPropagator()
+
+
+def release_propagators(solver: Any) -> None:
+    """Let go of the user propagators z3's Python API holds for ``solver``, once it is done.
+
+    ``z3.UserPropagateBase`` registers every propagator in a module-global
+    table (``z3.z3._prop_closures``) that nothing ever empties, so each
+    propagator, and through it the solver, its context and every term and
+    memo table of a solve, stayed alive for the life of the process: about
+    25 MB per small solve, gigabytes over a test session or a long-lived
+    caller.
+
+    The solver is reset first, while its propagator still answers z3's
+    ``pop`` callbacks (z3 pops the search's scopes then, or when the solver
+    is freed, possibly after an interrupted check); the table entry is then
+    replaced by :class:`_Released`, which answers any late ``push``/``pop``.
+    Entries are replaced rather than deleted: z3 numbers a new entry
+    ``len(table) + 3``, so a deletion would hand a live propagator's number
+    to the next one.
+
+    Parameters
+    ----------
+    solver
+        The z3 solver the propagators were made for; no check on it may be
+        running (the caller joins the check's thread first). It is empty
+        afterwards (read its statistics before).
+    """
+    import z3
+
+    table = getattr(z3.z3, "_prop_closures", None)
+    if table is None:
+        return
+    keys = [k for k, p in list(table.bases.items()) if getattr(p, "solver", None) is solver]
+    if not keys:
+        return
+    solver.reset()
+    for key in keys:
+        table.bases[key] = _Released()
+
+
+class _Released:
+    """What z3's table of propagators holds for a finished solve: late ``push``/``pop`` do nothing."""
+
+    solver = None
+    cb: Any = None
+
+    def push(self) -> None:
+        pass
+
+    def pop(self, num_scopes: int) -> None:
+        pass
 
 
 class _PartialState:

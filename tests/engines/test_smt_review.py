@@ -1,0 +1,108 @@
+"""Review of the smt engine's branch and bound: its optima on instances mixing every feature, its resources."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from mocct_smt import solve
+from mocct_smt.generate import generate_instance
+from mocct_smt.model import Instance
+from mocct_smt.plan import Status
+from tests.engines._fuzz_smt import fuzz_instance
+
+
+def _live_propagators() -> int:
+    """User propagators of a solver that z3's Python API still holds (its module-global table)."""
+    import z3
+
+    table = getattr(z3.z3, "_prop_closures", None)
+    return 0 if table is None else sum(1 for p in table.bases.values() if getattr(p, "solver", None) is not None)
+
+
+@pytest.mark.parametrize("opts", [{}, {"incremental": True}, {"cut": False}])
+def test_a_solve_leaves_no_propagator_behind(opts: dict) -> None:
+    """Tests that z3 holds no propagator of a finished solve (each kept its solver and memo alive, ~25 MB)."""
+    inst = Instance.from_dict(generate_instance(3, 2, 5))
+    before = _live_propagators()
+    r = solve(inst, "smt", time_limit=60, **opts)
+    assert r.status is Status.OPTIMAL
+    assert _live_propagators() == before
+
+
+def test_a_solve_stopped_by_its_time_limit_leaves_no_propagator_behind() -> None:
+    """Tests the same when the time limit ends the check (the watchdog interrupts z3)."""
+    inst = Instance.from_dict(generate_instance(9, 3, 1))
+    before = _live_propagators()
+    r = solve(inst, "smt", time_limit=1.5)
+    assert r.status in (Status.FEASIBLE, Status.UNKNOWN)
+    assert _live_propagators() == before
+
+
+def _same_as_exact(i: int, *, drawn: bool = False, **opts: object) -> None:
+    """smt with ``opts`` ends as exact does on instance ``i`` (a drawn ``i`` that exact cannot finish is discarded)."""
+    inst = fuzz_instance(i)
+    ref = solve(inst, "exact", time_limit=30)
+    if drawn:
+        assume(ref.status in (Status.OPTIMAL, Status.INFEASIBLE))
+    assert ref.status in (Status.OPTIMAL, Status.INFEASIBLE), i
+    got = solve(inst, "smt", time_limit=120, **opts)
+    assert got.status is ref.status, (i, opts)
+    if ref.cost is not None:
+        assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6, abs_tol=1e-6), (i, opts)
+
+
+# docked at the start with a short horizon and a count goal (1), three robots with overheads, a radius and a
+# mass goal (15), pair-only infeasible within a short horizon (21), docked with a disjunctive goal (27),
+# docked with overheads, a radius and fractional masses (40), docked with a short horizon (47), infeasible (58)
+@pytest.mark.parametrize("i", [1, 15, 21, 27, 40, 47, 58])
+def test_smt_equals_exact_on_mixed_instances(i: int) -> None:
+    """Tests smt's optimum (or infeasible) against exact's on instances mixing modes, goals, overheads, docks, horizons."""
+    _same_as_exact(i)
+
+
+@pytest.mark.slow
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(i=st.integers(0, 100_000), variant=st.sampled_from(["default", "incremental", "nocut"]))
+def test_smt_equals_exact_on_random_mixed_instances(i: int, variant: str) -> None:
+    """Tests, on random instances of tests/engines/_fuzz_smt.py, that every smt variant proves exact's answer."""
+    opts = {"default": {}, "incremental": {"incremental": True}, "nocut": {"cut": False}}[variant]
+    _same_as_exact(i, drawn=True, **opts)
+
+
+def _running_checks() -> list[str]:
+    """The smt engine's check threads still alive (named after their target, ``work``)."""
+    import threading
+
+    return [t.name for t in threading.enumerate() if t.name.endswith("(work)")]
+
+
+@pytest.mark.parametrize("delay", [2.5, 3.0, 3.5])
+def test_ctrl_c_returns_only_once_z3_has_stopped(delay: float) -> None:
+    """Tests that after Ctrl-C the solve returns its best plan with z3's check ended, not still running.
+
+    In CPython 3.11 a ``Thread.join`` interrupted by Ctrl-C marks the thread
+    as stopped while it runs on; the engine then returned (or the process
+    exited) with z3 searching: 'FATAL: exception not rethrown' at exit, or a
+    crash once the solver was freed.
+    """
+    import os
+    import signal
+    import threading
+    import time
+
+    inst = Instance.from_dict(generate_instance(7, 3, 2))
+    timer = threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.perf_counter()
+    timer.start()
+    try:
+        result = solve(inst, "smt", time_limit=120)  # the limit is a backstop
+    finally:
+        timer.cancel()
+    assert _running_checks() == []
+    assert time.perf_counter() - start < 30
+    assert result.stats["stopped"] == "interrupted"
+    assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
