@@ -1,6 +1,6 @@
 """Differential run of the smt engine's variants against exact (and astar) on random tiny instances.
 
-Usage: ``python bench/fuzz_smt.py START COUNT [--time-limit S]``. Each instance of
+Usage: ``python bench/fuzz_smt.py START COUNT [--time-limit S] [--roads]``. Each instance of
 :func:`tests.engines._fuzz_smt.fuzz_instance` is solved by ``exact``; when exact
 ends (optimal or infeasible) within the limit, ``astar`` and the smt variants
 (default options, ``incremental=True``, ``cut=False``) must end with the same
@@ -41,6 +41,8 @@ def features(data: dict) -> list[str]:
         out.append("docked-at-start")
     if any(v for v in data.get("costs", {}).values()):
         out.append("overheads")
+    if "distances" in data:
+        out.append("roads" + ("+coords" if "at" in data["goals"][0] else ""))
     if "skim_radius" in data:
         out.append("skim_radius")
     if data.get("horizon", "auto") != "auto":
@@ -56,9 +58,9 @@ def features(data: dict) -> list[str]:
     return out
 
 
-def check(i: int, time_limit: float) -> tuple[str, list[str]]:
+def check(i: int, time_limit: float, roads: bool = False) -> tuple[str, list[str]]:
     """``(verdict, messages)`` for instance ``i``: 'ok', 'skip' or 'DISAGREE'."""
-    inst = fuzz_instance(i)
+    inst = fuzz_instance(i, roads)
     ref = solve(inst, "exact", time_limit=time_limit)
     if ref.status not in (Status.OPTIMAL, Status.INFEASIBLE):
         return "skip", [f"exact {ref.status.value}"]
@@ -88,16 +90,17 @@ def main() -> int:
     ap.add_argument("start", type=int)
     ap.add_argument("count", type=int)
     ap.add_argument("--time-limit", type=float, default=20.0)
+    ap.add_argument("--roads", action="store_true", help="travel costs from a distances matrix")
     a = ap.parse_args()
     tally: Counter[str] = Counter()
     verdicts: Counter[str] = Counter()
     bad = []
     t0 = time.perf_counter()
     for i in range(a.start, a.start + a.count):
-        verdict, msgs = check(i, a.time_limit)
+        verdict, msgs = check(i, a.time_limit, a.roads)
         verdicts[verdict] += 1
         if verdict != "skip":
-            tally.update(features(fuzz_data(i)))
+            tally.update(features(fuzz_data(i, a.roads)))
             tally["infeasible" if "(infeasible)" in msgs else "optimal"] += 1
         if verdict == "DISAGREE":
             bad.append(i)

@@ -32,9 +32,9 @@ GOALS_MANY = [
 ]
 
 
-def fuzz_data(i: int) -> dict[str, Any]:
-    """The ``i``-th random instance as a mapping (seeded by ``i``)."""
-    rng = random.Random(91_000 + i)
+def fuzz_data(i: int, roads: bool = False) -> dict[str, Any]:
+    """The ``i``-th random instance as a mapping (seeded by ``i``); ``roads``: with a distances matrix."""
+    rng = random.Random(91_000 + i + (500_000 if roads else 0))
     n = rng.choice([3, 3, 4, 4, 5])
     mode = rng.choice(["both", "both", "single-only", "pair-only"])
     m = rng.choice([2, 2, 3]) if mode != "pair-only" else 2
@@ -73,9 +73,39 @@ def fuzz_data(i: int) -> dict[str, Any]:
             data["pairs"] = [[a["id"], b["id"]]]
     if rng.random() < 0.25:
         data["horizon"] = rng.choice([1, 2, max(1, n - 1)])
+    if roads:
+        _add_roads(data, rng)
     return data
 
 
-def fuzz_instance(i: int) -> Instance:
-    """The ``i``-th random instance."""
-    return Instance.from_dict(fuzz_data(i), source=f"<fuzz {i}>")
+def _add_roads(data: dict[str, Any], rng: random.Random) -> None:
+    """Travel costs from a road matrix: detours (up to 1.6 × Euclidean), some missing roads,
+    coordinates kept (so pairs still skim, with perimeters from coordinates) or dropped."""
+    sites = [o["id"] for o in data["objects"]] + [g["id"] for g in data["goals"]]
+    at = {o["id"]: o["at"] for o in data["objects"]} | {g["id"]: g["at"] for g in data["goals"]}
+    k = len(sites)
+    matrix: list[list[float | None]] = [[0.0] * k for _ in range(k)]
+    for a in range(k):
+        for b in range(a + 1, k):
+            (xa, ya), (xb, yb) = at[sites[a]], at[sites[b]]
+            d = ((xa - xb) ** 2 + (ya - yb) ** 2) ** 0.5
+            v = None if rng.random() < 0.2 else round(d * rng.uniform(1.0, 1.6), 1)
+            matrix[a][b] = matrix[b][a] = v
+    data["distances"] = {"sites": sites, "matrix": matrix}
+    for r in data["robots"]:
+        if not isinstance(r["at"], str):
+            r["at"] = rng.choice(sites)
+    if rng.random() < 0.5:  # no coordinates: no skimming
+        for item in (*data["objects"], *data["goals"]):
+            del item["at"]
+        data.pop("skim_radius", None)
+    if "pairs" in data:  # docked robots must share their start
+        a, b = data["pairs"][0]
+        ra = next(r for r in data["robots"] if r["id"] == a)
+        rb = next(r for r in data["robots"] if r["id"] == b)
+        rb["at"] = ra["at"]
+
+
+def fuzz_instance(i: int, roads: bool = False) -> Instance:
+    """The ``i``-th random instance (``roads``: travel costs from a matrix)."""
+    return Instance.from_dict(fuzz_data(i, roads), source=f"<fuzz {i}{' roads' if roads else ''}>")
