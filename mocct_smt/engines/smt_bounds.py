@@ -155,7 +155,8 @@ class StepPrices:
     (:func:`mocct_smt.steps.successors` with ``every_step``), not only the
     cheapest one to each ``s'``: a step that contains ``op`` may not be the
     cheapest way to its ``s'``. Clearing the tables (past ``_MAX_MEMO``
-    states) forgets learned bounds, which only weakens them.
+    states or ``_MAX_ENTRIES`` entries) forgets learned bounds, which only
+    weakens them.
 
     :meth:`step_cost` is the cheapest step from ``s`` to ``s'`` (0 when
     ``s' = s``, an idle step): every step between them costs at least that.
@@ -189,6 +190,7 @@ class StepPrices:
         # learned bounds: (state, steps allowed) -> a bound above h (class docstring)
         self._learned: dict[tuple[State, int], float] = {}
         self._parents: dict[tuple[State, int], set[tuple[State, int]]] = {}
+        self._entries = 0  # steps, next states, parent links and step counts held (_account)
 
     def expand(self, s: State) -> _Expansion | None:
         """Every step out of ``s`` (see ``_Expansion``); None when there are more than ``max_steps``."""
@@ -197,9 +199,11 @@ class StepPrices:
         from ..steps import successors
 
         steps: list[tuple[float, State, Step]] = []
+        # one object per next state: successors() builds a new one for every step
+        canon: dict[State, State] = {}
 
         def keep(nxt: State, cost: float, step: Step) -> None:
-            steps.append((cost, nxt, step))
+            steps.append((cost, canon.setdefault(nxt, nxt), step))
             if len(steps) > self.max_steps:
                 raise _TooManySteps
 
@@ -215,21 +219,29 @@ class StepPrices:
         else:
             cheapest = {nxt: c for nxt, (c, _) in best.items()}
             got = (cheapest, steps, {nxt: (self.h(nxt), self._need(nxt)) for nxt in cheapest})
-        if len(self._expanded) >= _MAX_MEMO:
+        self._account(1 + (0 if got is None else 2 * len(got[0]) + len(got[1])))
+        self._expanded[s] = got
+        return got
+
+    def _account(self, entries: int) -> None:
+        """Count memo entries about to be added; past the cap, forget everything (sound: bounds only weaken)."""
+        self._entries += entries
+        if len(self._expanded) >= _MAX_MEMO or self._entries > _MAX_ENTRIES:
             self._expanded.clear()
             self._prices.clear()
             self._needs.clear()
             self._learned.clear()
             self._parents.clear()
-        self._expanded[s] = got
-        return got
+            self._entries = entries
 
     def _need(self, s: State) -> int:
         if self.steps_needed is None:
             return 0
         got = self._needs.get(s)
         if got is None:
-            got = self._needs[s] = self.steps_needed(s)
+            got = self.steps_needed(s)
+            self._account(1)
+            self._needs[s] = got
         return got
 
     def value(self, s: State, left: int) -> float:
@@ -284,6 +296,7 @@ class StepPrices:
                         per_op[op] = w
         got = (h1, per_op)
         self._prices[key] = got
+        self._account(len(cheapest) + len(per_op))
         for nxt in cheapest:
             self._parents.setdefault((nxt, left - 1), set()).add(key)
         self._learn(s, left, h1)
@@ -311,6 +324,11 @@ class _TooManySteps(Exception):
 
 #: Memo entries (states) kept before the tables are cleared: the propagator asks for states without end.
 _MAX_MEMO = 200_000
+#: Memo entries (steps, next states, parent links, step counts; about 250 bytes each) kept before
+#: the tables are cleared: with three robots a state has thousands of steps and successors, and
+#: without a cap the memo grew by ~30 MB/s (a 77 s proof of 7 objects, 3 robots peaked at 2.3 GB;
+#: with this cap 1.0 GB, same time; with 2M, 0.6 GB but the proof took over 90 s).
+_MAX_ENTRIES = 4_000_000
 
 
 def lookahead_bound(

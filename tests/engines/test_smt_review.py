@@ -42,9 +42,9 @@ def test_a_solve_stopped_by_its_time_limit_leaves_no_propagator_behind() -> None
     assert _live_propagators() == before
 
 
-def _same_as_exact(i: int, *, drawn: bool = False, **opts: object) -> None:
+def _same_as_exact(i: int, *, roads: bool = False, drawn: bool = False, **opts: object) -> None:
     """smt with ``opts`` ends as exact does on instance ``i`` (a drawn ``i`` that exact cannot finish is discarded)."""
-    inst = fuzz_instance(i)
+    inst = fuzz_instance(i, roads)
     ref = solve(inst, "exact", time_limit=30)
     if drawn:
         assume(ref.status in (Status.OPTIMAL, Status.INFEASIBLE))
@@ -66,11 +66,13 @@ def test_smt_equals_exact_on_mixed_instances(i: int) -> None:
 
 @pytest.mark.slow
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(i=st.integers(0, 100_000), variant=st.sampled_from(["default", "incremental", "nocut"]))
-def test_smt_equals_exact_on_random_mixed_instances(i: int, variant: str) -> None:
-    """Tests, on random instances of tests/engines/_fuzz_smt.py, that every smt variant proves exact's answer."""
+@given(
+    i=st.integers(0, 100_000), roads=st.booleans(), variant=st.sampled_from(["default", "incremental", "nocut"])
+)
+def test_smt_equals_exact_on_random_mixed_instances(i: int, roads: bool, variant: str) -> None:
+    """Tests, on random instances of tests/engines/_fuzz_smt.py (with road matrices too), that every smt variant proves exact's answer."""
     opts = {"default": {}, "incremental": {"incremental": True}, "nocut": {"cut": False}}[variant]
-    _same_as_exact(i, drawn=True, **opts)
+    _same_as_exact(i, roads=roads, drawn=True, **opts)
 
 
 def _running_checks() -> list[str]:
@@ -106,3 +108,45 @@ def test_ctrl_c_returns_only_once_z3_has_stopped(delay: float) -> None:
     assert time.perf_counter() - start < 30
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
+
+
+@pytest.mark.parametrize("i", range(1, 12, 2))
+def test_step_prices_stay_admissible_when_the_memo_is_cleared(i: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests StepPrices with a tiny memory cap (the memo is cleared again and again): every price stays admissible."""
+    import random
+
+    from mocct_smt.engines import smt_bounds
+    from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
+    from mocct_smt.steps import is_goal, successors
+    from tests.engines._random import random_instance
+    from tests.engines.test_smt_bounds import cost_to_go, random_states
+
+    monkeypatch.setattr(smt_bounds, "_MAX_ENTRIES", 40)
+    clears = []
+    account = smt_bounds.StepPrices._account
+
+    def counting(self: smt_bounds.StepPrices, entries: int) -> None:
+        before = self._entries
+        account(self, entries)
+        if self._entries < before + entries:
+            clears.append(entries)
+
+    monkeypatch.setattr(smt_bounds.StepPrices, "_account", counting)
+    inst = random_instance(i)
+    prices = smt_bounds.StepPrices(inst, astar_heuristic(inst), steps_lower_bound(inst))
+    for s, t in random_states(inst, random.Random(i), 4):
+        if is_goal(inst, s):
+            continue
+        for left in range(1, inst.horizon - t + 1):
+            steps: list[tuple] = []
+            successors(inst, s, every_step=lambda nxt, c, step, out=steps: out.append((nxt, c, step)))
+            for nxt in {n for n, _, _ in steps}:
+                prices.prices(nxt, left - 1)
+            got = prices.prices(s, left)
+            assert got is not None
+            h1, per_op = got
+            for op, w in per_op.items():
+                best = min(c + cost_to_go(inst, nxt, left - 1) for nxt, c, step in steps if op in step)
+                assert w <= best + 1e-9, (s, left, op)
+            assert h1 <= cost_to_go(inst, s, left) + 1e-9
+    assert clears  # the cap was reached: the memo was cleared while pricing
