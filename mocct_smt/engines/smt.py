@@ -18,7 +18,10 @@ turn, as before, and the search stops early once no longer plan can be
 cheaper: after horizon ``T`` is exhausted with incumbent ``U``, every plan not
 yet seen has at least ``T + 1`` acting steps, each costing at least ``m``
 (the cheapest action's ``g(S) + dist(a, d)``, scaled down), so if
-``(T + 1) m >= U`` no horizon up to ``n`` can do better. Measured in
+``(T + 1) m >= U`` no horizon up to ``n`` can do better. The single check
+falls back to that loop when it has found no plan after
+:data:`FIRST_PLAN_SECONDS` (count goals and three robots, where a first plan
+at the full horizon can take minutes and small horizons find one at once). Measured in
 ``bench/proofs.py --variants``: on the Figure 5 instances the single check
 is the faster proof; the incremental loop finds its first plans sooner on
 instances too big to prove.
@@ -221,45 +224,70 @@ def solve_smt(
             warm_start = inst.combine is Combine.MAX
         if warm_start and upper_bound is None:
             best, stats["warm_start"] = _warm_start(inst, enc, deadline)
-        for T in range(1, H + 1):
-            if deadline is not None and time.perf_counter() >= deadline:
-                stopped = "time limit"  # before building the next horizon's encoding
-                break
-            t0 = time.perf_counter()
+        lits: dict[int, Any] = {}
+        totals: dict[int, Any] = {}
+
+        def build_next() -> None:
+            """Encode one more step, its goal literal, and the bounds' registrations."""
             enc.add_step()
-            lit = enc.goal_literal()
+            T = enc.horizon
+            lit = lits[T] = enc.goal_literal()
             for f in enc.take_new():
                 terms.assert_into(solver, f)
-            total = enc.total()
+            total = totals[T] = enc.total()
             if prop is not None:
                 prop.watch_state(T, enc.x[T], enc.pos[T], enc.dock[T])
                 step = enc.steps[T - 1]
                 ordered = sorted(step.acts, key=lambda i: enc.actions[i].base)
                 prop.watch_actions(T - 1, [(enc.operation(i), step.acts[i]) for i in ordered])
-                prop.set_horizon([sv.cost for sv in enc.steps], lit)
                 if root_units < 0:
                     solver.add(z3.Not(lit))
                 elif root_units - enc.rounding_units(T) > 0:
                     solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
-            if not incremental and T < H:
-                continue  # one check at the full horizon: the bounds' consequences all name its goal
+
+        # the horizons to solve: all of them in turn, or the bound alone (module docstring)
+        schedule = list(range(1, H + 1)) if incremental else [H]
+        fell_back = False
+        at = 0
+        while at < len(schedule):
+            T = schedule[at]
+            at += 1
+            if deadline is not None and time.perf_counter() >= deadline:
+                stopped = "time limit"  # before building the next horizon's encoding
+                break
+            t0 = time.perf_counter()
+            while enc.horizon < T:
+                build_next()
+            lit = lits[T]
+            total = totals[T]
+            if prop is not None:
+                prop.set_horizon([sv.cost for sv in enc.steps[:T]], lit)
             if best is not None:
                 tighten(best[0] - 1)
             elif ub_units is not None:
                 tighten(ub_units)
             report(T)
             improved = 0
-            while True:
+            # a single check at the bound with no plan yet: if z3 finds none soon, fall
+            # back to the horizons in turn, which find plans early (stats.first_plan_fallback)
+            first_limit = None
+            if T == H and not incremental and best is None and ub_units is None and not fell_back:
+                first_limit = FIRST_PLAN_SECONDS
                 if deadline is not None:
-                    left = deadline - time.perf_counter()
-                    if left <= 0:
-                        stopped = "time limit"
-                        break
-                    solver.set("timeout", max(1, int(left * 1000)))
+                    first_limit = min(first_limit, (deadline - time.perf_counter()) / 4)
+            fall_back = False
+            while True:
+                left = None if deadline is None else deadline - time.perf_counter()
+                if left is not None and left <= 0:
+                    stopped = "time limit"
+                    break
+                wait = left if first_limit is None else (first_limit if left is None else min(left, first_limit))
+                solver.set("timeout", 4294967295 if wait is None else max(1, int(wait * 1000)))
                 res = _check(solver, ctx, lit, checks)
                 if prop is not None and prop.error is not None:
                     raise prop.error  # a bug in a callback: never a silent loss of bounds
                 if res == z3.sat:
+                    first_limit = None
                     model = solver.model()
 
                     def holds(v: Any, m: Any = model) -> bool:
@@ -276,6 +304,10 @@ def solve_smt(
                 else:
                     reason = solver.reason_unknown()
                     late = deadline is not None and time.perf_counter() >= deadline - 0.01
+                    if first_limit is not None and not late and ("timeout" in reason or "cancel" in reason):
+                        fall_back = not interrupt.requested()
+                        if fall_back:
+                            break
                     if "timeout" in reason or late:
                         stopped = "time limit"
                     elif "cancel" in reason or "interrupt" in reason:
@@ -287,6 +319,11 @@ def solve_smt(
             per_horizon.append(
                 {"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved}
             )
+            if fall_back:
+                fell_back = incremental = True
+                stats["first_plan_fallback"] = round(time.perf_counter() - t0, 3)
+                schedule, at = list(range(1, H + 1)), 0
+                continue
             if stopped:
                 break
             done = T
@@ -333,6 +370,10 @@ def solve_smt(
         return SolveResult(Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower, "smt", H, stats)
     return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, stats)
 
+
+#: Seconds (at most a quarter of the time left) the single check at the horizon bound
+#: may take to find a first plan before the horizons are solved in turn instead.
+FIRST_PLAN_SECONDS = 5.0
 
 #: At most this many seconds (and a tenth of the time limit) for the warm start's ons run.
 WARM_SECONDS = 5.0

@@ -157,6 +157,24 @@ def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest
     assert got.status is Status.OPTIMAL and got.cost == pytest.approx(760.0)
 
 
+@pytest.mark.parametrize(("seed", "combine"), [(0, "max"), (1, "sum"), (2, "sum")])
+def test_no_first_plan_at_the_bound_falls_back_to_the_horizons_in_turn(
+    seed: int, combine: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that when the single check finds no plan in its first seconds, the horizons in turn prove the optimum."""
+    import mocct_smt.engines.smt as smt
+    from mocct_smt.generate import generate_instance
+
+    monkeypatch.setattr(smt, "FIRST_PLAN_SECONDS", 0.001)  # every first check "finds no plan in time"
+    inst = Instance.from_dict(generate_instance(4, 2, seed, combine=combine))
+    got = solve(inst, "smt", time_limit=120, warm_start=False)
+    ref = solve(inst, "astar", time_limit=120)
+    assert "first_plan_fallback" in got.stats
+    assert [h["horizon"] for h in got.stats["horizons"]][:2] == [4, 1]  # the bound, then from 1
+    assert got.status is ref.status is Status.OPTIMAL
+    assert got.cost == pytest.approx(ref.cost, rel=1e-6)
+
+
 def solo_three() -> dict[str, Any]:
     return {
         "name": "solo-three",
