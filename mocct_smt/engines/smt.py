@@ -38,6 +38,7 @@ argument is in ``encodings/README.md``.
 
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
 from math import floor
@@ -210,6 +211,7 @@ def solve_smt(
     done = 0  # horizons exhausted: every plan of at most `done` steps is known
     stopped: str | None = None
     proven_early = False
+    fell_back = False  # the single check found no first plan in time (FIRST_PLAN_SECONDS)
     # z3 honours its 'timeout' only at its own check points, and not while the
     # bounds' Python callbacks run: a watchdog interrupts the context at the
     # deadline, so the time limit holds (the result then says 'time limit')
@@ -246,12 +248,7 @@ def solve_smt(
                     solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
 
         # the horizons to solve: all of them in turn, or the bound alone (module docstring)
-        schedule = list(range(1, H + 1)) if incremental else [H]
-        fell_back = False
-        at = 0
-        while at < len(schedule):
-            T = schedule[at]
-            at += 1
+        for T in range(1, H + 1) if incremental else [H]:
             if deadline is not None and time.perf_counter() >= deadline:
                 stopped = "time limit"  # before building the next horizon's encoding
                 break
@@ -271,7 +268,7 @@ def solve_smt(
             # a single check at the bound with no plan yet: if z3 finds none soon, fall
             # back to the horizons in turn, which find plans early (stats.first_plan_fallback)
             first_limit = None
-            if T == H and not incremental and best is None and ub_units is None and not fell_back:
+            if T == H and not incremental and best is None and ub_units is None:
                 first_limit = FIRST_PLAN_SECONDS
                 if deadline is not None:
                     first_limit = min(first_limit, (deadline - time.perf_counter()) / 4)
@@ -288,12 +285,23 @@ def solve_smt(
                     raise prop.error  # a bug in a callback: never a silent loss of bounds
                 if res == z3.sat:
                     first_limit = None
-                    model = solver.model()
+                    try:
+                        model = solver.model()
 
-                    def holds(v: Any, m: Any = model) -> bool:
-                        return bool(z3.is_true(m.eval(v, model_completion=True)))
+                        def holds(v: Any, m: Any = model) -> bool:
+                            return bool(z3.is_true(m.eval(v, model_completion=True)))
 
-                    plan = enc.decode(holds)
+                        plan = enc.decode(holds)
+                    except z3.Z3Exception:
+                        # the watchdog (deadline) or Ctrl-C interrupted the context just
+                        # as the check ended: z3 cancels the model's evaluation too
+                        if interrupt.requested():
+                            stopped = "interrupted"
+                        elif deadline is not None and time.perf_counter() >= deadline - 0.01:
+                            stopped = "time limit"
+                        else:
+                            raise
+                        break
                     cost = enc.scaled_cost(plan)
                     best = (cost, plan)
                     improved += 1
@@ -320,10 +328,8 @@ def solve_smt(
                 {"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved}
             )
             if fall_back:
-                fell_back = incremental = True
-                stats["first_plan_fallback"] = round(time.perf_counter() - t0, 3)
-                schedule, at = list(range(1, H + 1)), 0
-                continue
+                fell_back = True
+                break
             if stopped:
                 break
             done = T
@@ -344,6 +350,18 @@ def solve_smt(
 
             release_propagators(solver)
 
+    if fell_back:
+        # a fresh solver for the horizons in turn: measured, the loop on the solver the
+        # single check left behind was far slower than on a new one (5.4 s against > 60 s)
+        spent = time.perf_counter() - start
+        again = solve_smt(
+            inst, None if time_limit is None else max(0.0, time_limit - spent), scale=scale, params=params,
+            symmetry=symmetry, cost_to_go=cost_to_go, bounds=bounds, lookahead=lookahead, steer=steer,
+            cut=cut, incremental=True, warm_start=False, merge=merge, upper_bound=upper_bound, progress=progress,
+        )
+        merged = {**again.stats, "first_plan_fallback": round(spent, 3)}
+        merged["time_s"] = round(time.perf_counter() - start, 6)
+        return dataclasses.replace(again, stats=merged)
     stats["horizon_reached"] = enc.horizon
     stats["horizons"] = per_horizon
     stats["proof_stopped_early"] = proven_early

@@ -170,9 +170,40 @@ def test_no_first_plan_at_the_bound_falls_back_to_the_horizons_in_turn(
     got = solve(inst, "smt", time_limit=120, warm_start=False)
     ref = solve(inst, "astar", time_limit=120)
     assert "first_plan_fallback" in got.stats
-    assert [h["horizon"] for h in got.stats["horizons"]][:2] == [4, 1]  # the bound, then from 1
+    assert [h["horizon"] for h in got.stats["horizons"]][:1] == [1]  # a fresh solve from horizon 1
     assert got.status is ref.status is Status.OPTIMAL
     assert got.cost == pytest.approx(ref.cost, rel=1e-6)
+
+
+def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a model whose evaluation z3 cancels (the watchdog fired as the check ended) ends as a time limit.
+
+    Found by running a fuzz instance with a 60 s limit: a traceback from
+    ``model.eval`` ("canceled") instead of the best plan so far.
+    """
+    import time
+
+    import z3
+
+    from mocct_smt.encode import Encoding
+    from mocct_smt.generate import generate_instance
+
+    real = Encoding.decode
+    calls = {"n": 0}
+
+    def late_decode(self: Encoding, is_true: Any) -> Any:
+        calls["n"] += 1
+        if calls["n"] == 1:
+            return real(self, is_true)  # the first plan is kept
+        time.sleep(1.2)  # past the limit: the watchdog has interrupted the context
+        raise z3.Z3Exception(b"canceled")
+
+    monkeypatch.setattr(Encoding, "decode", late_decode)
+    inst = Instance.from_dict(generate_instance(5, 2, 1))
+    got = solve(inst, "smt", time_limit=1.0, warm_start=False)
+    assert calls["n"] >= 2
+    assert got.stats["stopped"] == "time limit"
+    assert got.status is Status.FEASIBLE and got.steps is not None  # the first plan, validated
 
 
 def solo_three() -> dict[str, Any]:
