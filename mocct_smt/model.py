@@ -512,6 +512,13 @@ class Instance:
         return False
 
     @cached_property
+    def grounded_goal(self) -> Node:
+        """The goal with its quantifiers expanded over the objects (:func:`mocct_smt.goals.ground`)."""
+        from .goals import ground
+
+        return ground(self.goal, [o.id for o in self.objects], {o.id: o.tags for o in self.objects})
+
+    @cached_property
     def goal_test(self) -> Any:
         """A fast test of the goal on a tuple of object site indices."""
         return compile_goal(

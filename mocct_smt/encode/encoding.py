@@ -43,7 +43,6 @@ from itertools import combinations
 from math import floor, inf
 
 from ..errors import DeadlineReached
-from ..goals.ground import ground
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state
 from .goal import GoalCompiler
@@ -129,9 +128,7 @@ class Encoding:
         self.pairs = [(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots)]
         # exact integer mass units (Instance.mass_units): capacities are PB constraints over ints
         self._masses = [Fraction(u) for u in inst.mass_units]
-        self._goal_node = ground(
-            inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects}
-        )
+        self._goal_node = inst.grounded_goal
         self.forced = self._forced_atoms() if cost_to_go else []
         self.symmetric = self._interchangeable_robots() if symmetry else []
         s0 = initial_state(inst)

@@ -121,7 +121,7 @@ from typing import Any, NamedTuple
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ..goals import Node, Op, ground
+from ..goals import Node, Op
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..steps import (
@@ -171,7 +171,7 @@ class _Motion(NamedTuple):
 
 def goal_named_sites(inst: Instance) -> frozenset[int]:
     """The sites the grounded goal names (in ``at``, ``num`` and ``mass``)."""
-    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    grounded = inst.grounded_goal
     out: set[int] = set()
     seen: set[int] = set()
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..goals import Node, Op, ground
+from ..goals import Node, Op
 from ..model import Instance
 
 __all__ = ["SiteRequirements", "euclidean", "only_at_atoms", "site_requirements"]
@@ -73,7 +73,7 @@ def site_requirements(inst: Instance) -> SiteRequirements:
     SiteRequirements
         Sound necessary conditions (see the module docstring).
     """
-    grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    grounded = inst.grounded_goal
     universe = frozenset(inst.bundle_sites)
     obj_index = inst.object_index
     site_index = inst.site_index
@@ -124,7 +124,7 @@ def site_requirements(inst: Instance) -> SiteRequirements:
 
 def only_at_atoms(inst: Instance) -> bool:
     """Whether the grounded goal is ``at(o, X)`` or a conjunction of such atoms."""
-    g = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+    g = inst.grounded_goal
     atoms = g.args if g.op is Op.AND else (g,)
     return all(a.op is Op.AT for a in atoms)
 

@@ -246,11 +246,14 @@ class StepPrices:
 
     def value(self, s: State, left: int) -> float:
         """A lower bound on every plan of at most ``left`` steps from ``s``: ``h`` or better, if learned."""
-        if left < 0 or self._need(s) > left:
+        return inf if left < 0 else self._value(s, left, self.h(s), self._need(s))
+
+    def _value(self, s: State, left: int, h: float, need: int) -> float:
+        """:meth:`value`, given ``h(s)`` and the steps ``s`` needs."""
+        if need > left:
             return inf
-        v = self.h(s)
         learned = self._learned.get((s, left))
-        return v if learned is None or learned < v else learned
+        return h if learned is None or learned < h else learned
 
     def step_cost(self, s: State, nxt: State) -> float | None:
         """The cheapest step from ``s`` to ``nxt`` (0 for ``nxt == s``); None if there is none."""
@@ -278,21 +281,15 @@ class StepPrices:
         if expanded is None:
             return None
         cheapest, rows, known = expanded
-        learned = self._learned
-        values: dict[State, float] = {}
-        for nxt, (h, need) in known.items():
-            if need > left - 1:
-                values[nxt] = inf
-            else:
-                v = learned.get((nxt, left - 1))
-                values[nxt] = h if v is None or v < h else v
+        values = {nxt: self._value(nxt, left - 1, h, need) for nxt, (h, need) in known.items()}
         h1 = min((c + values[nxt] for nxt, c in cheapest.items()), default=inf)
         per_op: dict[Operation, float] = {}
         if self.per_operation:
             for c, nxt, step in rows:
                 w = c + values[nxt]
                 for op in step:
-                    if w < per_op.get(op, inf) or op not in per_op:
+                    old = per_op.get(op)
+                    if old is None or w < old:
                         per_op[op] = w
         got = (h1, per_op)
         self._prices[key] = got
@@ -790,10 +787,9 @@ def make_propagator(
             g = 0.0
             prev = self.s0
             for k in range(1, t + 1):
-                st = self.states[k]
-                if not st.complete():
+                cur = self._fixed_state(k) if k < t else state
+                if cur is None:
                     return None
-                cur = st.state() if k < t else state
                 c = prices.step_cost(prev, cur)
                 if c is None:
                     return None  # not a step: the encoding refutes it itself
@@ -879,9 +875,11 @@ class _PartialState:
         # the literal (ast id; None when decided) behind each known part
         self.why: dict[tuple[int, int, int], int | None] = {}
         self.total = inst.n_objects + self.n_rob + len(pairs)
+        self._built: State | None = None  # state(), kept until a literal changes
 
     def set(self, kind: int, a: int, b: int, value: bool, eid: int | None) -> bool:
         """Record a fixed literal; False when it adds nothing (already known)."""
+        self._built = None
         if kind == 0:
             if self.obj[a] != -1:
                 return False
@@ -900,6 +898,7 @@ class _PartialState:
         return True
 
     def unset(self, kind: int, a: int, b: int) -> None:
+        self._built = None
         if kind == 0:
             self.obj[a] = -1
             del self.why[0, a, 0]
@@ -914,11 +913,13 @@ class _PartialState:
         return len(self.why) == self.total
 
     def state(self) -> State:
-        partner = list(range(self.n_rob))
-        for (r, q), v in self.dock.items():
-            if v:
-                partner[r], partner[q] = q, r
-        return State(tuple(self.obj), tuple(self.rob), tuple(partner))
+        if self._built is None:
+            partner = list(range(self.n_rob))
+            for (r, q), v in self.dock.items():
+                if v:
+                    partner[r], partner[q] = q, r
+            self._built = State(tuple(self.obj), tuple(self.rob), tuple(partner))
+        return self._built
 
     def reasons(self) -> list[int]:
         """The ast ids of the literals that fix this state."""

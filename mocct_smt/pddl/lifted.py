@@ -23,7 +23,6 @@ from fractions import Fraction
 from typing import Any
 
 from ..errors import PlanError
-from ..goals import ground
 from ..model import Combine, Instance, Mode
 from .domains import domain_text
 from .errors import GoalFalseError, GroundingCapError
@@ -354,7 +353,7 @@ class _LiftedBuilder:
                 return Linear(fluents=((_T(f"(mass {self.S[si[site]]})"), Fraction(1, grid)),))
             return Linear(atoms=tuple((at(o.id, site), o.exact_mass) for o in inst.objects))
 
-        grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+        grounded = inst.grounded_goal
         walker = UPGoalWalker(em, at, num, mass, "numeric" if self.numeric else "classical")
         goal = walker.walk(grounded)
         if goal.value is False:

@@ -51,7 +51,6 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
 
-from ..goals import ground
 from ..model import Instance, Mode
 from .errors import GoalFalseError, GroundingCapError
 from .goal import Linear, UPGoalWalker
@@ -635,7 +634,7 @@ class _Builder:
 
     def _goal(self) -> None:
         inst, em = self.inst, self.em
-        grounded = ground(inst.goal, [o.id for o in inst.objects], {o.id: o.tags for o in inst.objects})
+        grounded = inst.grounded_goal
         oi, si = inst.object_index, inst.site_index
 
         def at(obj: str, site: str) -> Any:
