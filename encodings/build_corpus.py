@@ -45,7 +45,7 @@ def main() -> None:
     expected: dict[str, dict[str, object]] = {}
     for rel in SCENARIOS:
         inst = load_instance(ROOT / rel)
-        res = solve(inst, "smt", time_limit=args.time_limit)
+        res = solve(inst, "smt", time_limit=args.time_limit, close_gap=False)  # z3 proves K itself
         name = Path(rel).stem
         if res.status is Status.OPTIMAL:
             k = int(res.stats["scaled_cost"])

@@ -14,6 +14,7 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Sequence
 from fractions import Fraction
+from functools import lru_cache
 from math import gcd, lcm
 from typing import Any
 
@@ -26,21 +27,23 @@ Term = Any  # a solver term, or a Python bool for a decided formula
 PB_MAX = 2**31 - 1
 
 
-def _integral(weights: Sequence[Fraction], bound: Fraction) -> tuple[list[int], int]:
+@lru_cache(maxsize=4096)
+def _integral(weights: tuple[Fraction, ...], bound: Fraction) -> tuple[tuple[int, ...], int]:
     """Rational weights ``w ≥ 0`` and bound ``b ≥ 0`` as the smallest equivalent integers.
 
     Scaled by the common denominator, then divided by the weights' gcd ``g``
     with the bound rounded down: for 0/1 terms ``Σ w·x ≤ b`` iff
     ``Σ (w/g)·x ≤ ⌊b/g⌋``, since the left side is a multiple of ``g``.
+    Cached: every step repeats each action's capacity constraint.
     """
     den = 1
     for w in (*weights, bound):
         den = lcm(den, w.denominator)
-    iw = [int(w * den) for w in weights]
+    iw = tuple(int(w * den) for w in weights)
     ib = int(bound * den)
     g = gcd(*iw)
     if g > 1:
-        iw = [w // g for w in iw]
+        iw = tuple(w // g for w in iw)
         ib //= g
     return iw, ib
 
@@ -147,7 +150,7 @@ class Terms(ABC):
             return False
         if sum(ws) <= bound:
             return True
-        iw, ib = _integral(ws, bound)
+        iw, ib = _integral(tuple(ws), bound)
         return self._pb_le(lits, iw, ib)
 
     # ------------------------------------------------------------ arithmetic
@@ -207,7 +210,7 @@ class Terms(ABC):
         ...
 
     @abstractmethod
-    def _pb_le(self, xs: list[Term], weights: list[int], bound: int) -> Term:
+    def _pb_le(self, xs: list[Term], weights: Sequence[int], bound: int) -> Term:
         ...
 
     @abstractmethod
@@ -303,7 +306,7 @@ class Z3Terms(Terms):
     def _at_most_one(self, xs: list[Term]) -> Term:
         return self._bool(self._core.Z3_mk_atmost(self._ref, len(xs), self._array(xs), 1))
 
-    def _pb_le(self, xs: list[Term], weights: list[int], bound: int) -> Term:
+    def _pb_le(self, xs: list[Term], weights: Sequence[int], bound: int) -> Term:
         if bound > PB_MAX or any(w > PB_MAX for w in weights):
             # beyond PbLe's range: the same constraint as an integer sum
             z3 = self.z3
@@ -396,7 +399,7 @@ class PysmtTerms(Terms):
         # a cardinality sum: the pairwise expansion is quadratic in the options
         return self._pb_le(xs, [1] * len(xs), 1)
 
-    def _pb_le(self, xs: list[Term], weights: list[int], bound: int) -> Term:
+    def _pb_le(self, xs: list[Term], weights: Sequence[int], bound: int) -> Term:
         m = self.mgr
         terms = [m.Ite(x, m.Int(w), m.Int(0)) for x, w in zip(xs, weights, strict=True)]
         return m.LE(m.Plus(terms), m.Int(bound))

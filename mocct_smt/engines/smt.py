@@ -41,7 +41,8 @@ from __future__ import annotations
 import dataclasses
 import threading
 import time
-from math import floor
+from collections.abc import Callable
+from math import floor, inf
 from typing import Any
 
 # z3 and ons are imported with the engine (the registry loads it on first use),
@@ -59,6 +60,10 @@ from .base import EngineOptions, ProgressEvent, ProgressFn
 from .paper import run_ons  # the warm start
 
 __all__ = ["run", "solve_smt"]
+
+#: At most this many seconds (and a tenth of the time limit) of dives before z3 is asked.
+DIVE_SECONDS = 1.0
+
 
 
 def _z3_stats(solver: Any) -> dict[str, Any]:
@@ -83,6 +88,8 @@ def solve_smt(
     incremental: bool = False,
     warm_start: bool | None = None,
     merge: bool = True,
+    dive_seconds: float = DIVE_SECONDS,
+    close_gap: bool = True,
     upper_bound: float | None = None,
     progress: ProgressFn | None = None,
 ) -> SolveResult:
@@ -140,6 +147,23 @@ def solve_smt(
         Solve the horizons 1, 2, … in turn instead of one check at the
         horizon bound. The options are measured side by side in
         ``bench/proofs.py --variants``.
+    dive_seconds
+        With ``cut``: before encoding, for at most this many seconds (and a
+        tenth of the limit), dive from the initial state along the cheapest
+        prices (:meth:`~mocct_smt.engines.smt_bounds.StepPrices.dive`, trials
+        of Learning Real-Time A*) for a first incumbent and a higher bound
+        (``stats.dive``); stops at the first dive that meets the bound
+        (``close_gap``). The best plan is kept if cheaper than the warm
+        start's; the learned bounds stay with the propagator. 0: no dive.
+    close_gap
+        Stop, ``optimal``, as soon as the incumbent's true cost meets the
+        proven lower bound: the heuristic of the initial state, or its price,
+        which rises with the bounds learned during the search (up to the
+        float tolerance :data:`CLOSE_TOLERANCE`, far below the encoding's
+        rounding slack). Then ``stats.proof`` is ``"bound"``, and z3 has not
+        proven the encoding's scaled optimum: ``stats.scaled_cost`` (the
+        ``K`` of the SMT-LIB export) is only given when ``stats.proof`` is
+        ``"search"``. Off, every proof is z3's ``unsat`` below the incumbent.
 
     Returns
     -------
@@ -150,10 +174,41 @@ def solve_smt(
     deadline = None if time_limit is None else start + time_limit
     H = inst.horizon
     stats: dict[str, Any] = {"scale": scale}
+    # wall seconds per phase (stats.phases_s): where a solve's time goes
+    phases = {"setup": 0.0, "dive": 0.0, "warm_start": 0.0, "encode": 0.0, "check": 0.0, "decode": 0.0, "budget": 0.0}
     if is_goal(inst, initial_state(inst)):
-        stats.update(horizon_reached=0, horizons=[], rounding_slack=0.0, scaled_cost=0)
+        # K = 0 is proven too: no plan costs less than nothing
+        stats.update(horizon_reached=0, horizons=[], rounding_slack=0.0, scaled_cost=0, proof="bound")
         stats["time_s"] = round(time.perf_counter() - start, 6)
         return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
+
+    h: Any = None
+    need: Any = None
+    prices = None
+    h0 = 0.0
+    if bounds:
+        from .astar import astar_heuristic, steps_lower_bound
+        from .smt_bounds import StepPrices
+
+        h = astar_heuristic(inst)
+        need = steps_lower_bound(inst)
+        h0 = h(initial_state(inst))
+        if cut:
+            prices = StepPrices(inst, h, need, deadline=deadline)
+    # a first plan from the prices, and (close_gap) the proof when it meets the bound
+    dived: tuple[tuple[Step, ...], float] | None = None
+    proven_lower = h0 if h0 < inf else 0.0  # true-cost lower bound on every plan in the horizon
+    if prices is not None and dive_seconds > 0 and h0 < inf:
+        dived, proven_lower, stats["dive"] = _dive(
+            inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound
+        )
+        phases["dive"] = stats["dive"]["time_s"]
+        if dived is not None and close_gap and _meets(dived[1], proven_lower):
+            stats.update(proof="bound", lower_bound=proven_lower, horizon_reached=0, horizons=[])
+            phases["setup"] = time.perf_counter() - start - phases["dive"]
+            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
+            stats["time_s"] = round(time.perf_counter() - start, 6)
+            return SolveResult(Status.OPTIMAL, dived[0], dived[1], min(dived[1], proven_lower), "smt", H, stats)
 
     ctx = z3.Context()
     terms = Z3Terms(ctx)
@@ -170,21 +225,16 @@ def solve_smt(
     prop = None
     root_units = 0
     if bounds:
-        from .astar import astar_heuristic, steps_lower_bound
-        from .smt_bounds import StepPrices, lookahead_bound, make_propagator
+        from .smt_bounds import lookahead_bound, make_propagator
 
-        h = astar_heuristic(inst)
-        need = steps_lower_bound(inst)
         # the budget's prices give the lookahead bound on every state they price
         deep = lookahead_bound(inst, h, need) if lookahead and not cut else None
         prop = make_propagator(
             solver, inst, h, deep, need, scale, enc.rounding_units(1), steer=steer,
-            prices=StepPrices(inst, h, need, deadline=deadline) if cut else None,
-            step_units=enc.scaled_step_cost if merge else None,
+            prices=prices, step_units=enc.scaled_step_cost if merge else None,
         )
         # the initial state is decided: its bound is a plain constraint (per horizon, below)
-        h0 = h(initial_state(inst))
-        root_units = -1 if h0 == float("inf") else floor(h0 * scale) - 1
+        root_units = -1 if h0 == inf else floor(h0 * scale) - 1
     root_lower = max(0, root_units) / scale  # a lower bound on the true optimum
 
     # a plan's scaled cost is at most its true cost times the scale (one unit for float error)
@@ -192,8 +242,27 @@ def solve_smt(
 
     def lower_now() -> float:
         """The proven lower bound: unseen plans have more than ``done`` acting steps."""
-        lower = max((done + 1) * enc.min_step / scale, root_lower)
+        lower = max((done + 1) * enc.min_step / scale, root_lower, proven_lower)
         return lower if best is None else min(lower, best[0] / scale)
+
+    def closes() -> bool:
+        """With ``close_gap``: the incumbent's true cost meets the proven lower bound.
+
+        The bound is the heuristic of the initial state or its price, which
+        rises as z3's search teaches :class:`StepPrices` bounds (admissible:
+        see there), so every plan within the horizon costs at least it.
+        """
+        nonlocal proven_lower
+        if not close_gap or best is None:
+            return False
+        if prices is not None:
+            try:
+                root = prices.prices(initial_state(inst), H)
+            except DeadlineReached:
+                root = None
+            if root is not None:
+                proven_lower = max(proven_lower, root[0])
+        return _meets(plan_cost(inst, best[1]), proven_lower)
 
     def report(T: int) -> None:
         if progress is not None:
@@ -201,10 +270,12 @@ def solve_smt(
             progress(ProgressEvent("smt", incumbent, lower_now(), "horizon", T, _conflicts(solver)))
     def tighten(units: int) -> None:
         """Only plans of scaled cost at most ``units`` from now on."""
+        t_budget = time.perf_counter()
         solver.add(total <= units)
         if prop is not None:
             for f in prop.set_budget(units):
                 solver.add(f)
+        phases["budget"] += time.perf_counter() - t_budget
 
     best: tuple[int, tuple[Step, ...]] | None = None
     per_horizon: list[dict[str, Any]] = []
@@ -212,6 +283,7 @@ def solve_smt(
     stopped: str | None = None
     proven_early = False
     fell_back = False  # the single check found no first plan in time (FIRST_PLAN_SECONDS)
+    closed = False  # the incumbent met the proven lower bound (close_gap)
     # z3 honours its 'timeout' only at its own check points, and not while the
     # bounds' Python callbacks run: a watchdog interrupts the context at the
     # deadline, so the time limit holds (the result then says 'time limit')
@@ -226,11 +298,17 @@ def solve_smt(
             warm_start = inst.combine is Combine.MAX
         if warm_start and upper_bound is None:
             best, stats["warm_start"] = _warm_start(inst, enc, deadline)
+        if dived is not None:
+            scaled = enc.scaled_cost(dived[0])
+            if best is None or scaled < best[0]:
+                best = (scaled, dived[0])
+        closed = closes()
         lits: dict[int, Any] = {}
         totals: dict[int, Any] = {}
 
         def build_next() -> None:
             """Encode one more step, its goal literal, and the bounds' registrations."""
+            t_enc = time.perf_counter()
             enc.add_step()
             T = enc.horizon
             lit = lits[T] = enc.goal_literal()
@@ -246,9 +324,12 @@ def solve_smt(
                     solver.add(z3.Not(lit))
                 elif root_units - enc.rounding_units(T) > 0:
                     solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
+            phases["encode"] += time.perf_counter() - t_enc
 
         # the horizons to solve: all of them in turn, or the bound alone (module docstring)
         for T in range(1, H + 1) if incremental else [H]:
+            if closed:
+                break
             if deadline is not None and time.perf_counter() >= deadline:
                 stopped = "time limit"  # before building the next horizon's encoding
                 break
@@ -280,18 +361,16 @@ def solve_smt(
                     break
                 wait = left if first_limit is None else (first_limit if left is None else min(left, first_limit))
                 solver.set("timeout", 4294967295 if wait is None else max(1, int(wait * 1000)))
+                t_check = time.perf_counter()
                 res = _check(solver, ctx, lit, checks)
+                phases["check"] += time.perf_counter() - t_check
                 if prop is not None and prop.error is not None:
                     raise prop.error  # a bug in a callback: never a silent loss of bounds
                 if res == z3.sat:
                     first_limit = None
+                    t_decode = time.perf_counter()
                     try:
-                        model = solver.model()
-
-                        def holds(v: Any, m: Any = model) -> bool:
-                            return bool(z3.is_true(m.eval(v, model_completion=True)))
-
-                        plan = enc.decode(holds)
+                        plan = enc.decode(_model_truth(solver.model()))
                     except z3.Z3Exception:
                         # the watchdog (deadline) or Ctrl-C interrupted the context just
                         # as the check ended: z3 cancels the model's evaluation too
@@ -303,8 +382,12 @@ def solve_smt(
                             raise
                         break
                     cost = enc.scaled_cost(plan)
+                    phases["decode"] += time.perf_counter() - t_decode
                     best = (cost, plan)
                     improved += 1
+                    if closes():
+                        closed = True
+                        break
                     tighten(cost - 1)
                     report(T)
                 elif res == z3.unsat:
@@ -330,7 +413,7 @@ def solve_smt(
             if fall_back:
                 fell_back = True
                 break
-            if stopped:
+            if stopped or closed:
                 break
             done = T
             if best is not None and (T + 1) * enc.min_step >= best[0]:
@@ -357,7 +440,8 @@ def solve_smt(
         again = solve_smt(
             inst, None if time_limit is None else max(0.0, time_limit - spent), scale=scale, params=params,
             symmetry=symmetry, cost_to_go=cost_to_go, bounds=bounds, lookahead=lookahead, steer=steer,
-            cut=cut, incremental=True, warm_start=False, merge=merge, upper_bound=upper_bound, progress=progress,
+            cut=cut, incremental=True, warm_start=False, merge=merge, dive_seconds=0.0, close_gap=close_gap,
+            upper_bound=upper_bound, progress=progress,
         )
         merged = {**again.stats, "first_plan_fallback": round(spent, 3)}
         merged["time_s"] = round(time.perf_counter() - start, 6)
@@ -367,17 +451,27 @@ def solve_smt(
     stats["proof_stopped_early"] = proven_early
     stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
     stats.update(z3_stats)
+    phases["warm_start"] = stats.get("warm_start", {}).get("time_s", 0.0)
+    phases["setup"] = 0.0
+    phases["setup"] = (time.perf_counter() - start) - sum(phases.values())
+    stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
     if prop is not None:
         stats["bound_propagations"] = prop.propagations
         stats["bound_prunes"] = prop.pruned
         stats["bound_cuts"] = prop.cuts
         stats["merge_cuts"] = prop.merges
     stats["time_s"] = round(time.perf_counter() - start, 6)
+    if closed and best is not None:
+        # proven by the bound: the encoding's own optimum K was not asked for
+        stats.update(proof="bound", lower_bound=proven_lower)
+        true_cost = plan_cost(inst, best[1])
+        return SolveResult(Status.OPTIMAL, best[1], true_cost, min(true_cost, proven_lower), "smt", H, stats)
     if best is not None:
         stats["scaled_cost"] = best[0]
     if stopped:
         stats["stopped"] = stopped
     if stopped is None:
+        stats["proof"] = "search"
         if best is None:
             return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
         return SolveResult(
@@ -387,6 +481,62 @@ def solve_smt(
     if best is not None:
         return SolveResult(Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower, "smt", H, stats)
     return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, stats)
+
+
+#: Relative tolerance of ``close_gap``: a plan within it of the proven lower bound is optimal.
+#: The costs and bounds are floats; 1e-9 is the tolerance the results' own check uses
+#: (:class:`~mocct_smt.plan.SolveResult`), and far below the encoding's rounding slack.
+CLOSE_TOLERANCE = 1e-9
+
+
+def _dive(
+    inst: Instance,
+    prices: Any,
+    lower: float,
+    seconds: float,
+    deadline: float | None,
+    close_gap: bool,
+    upper_bound: float | None,
+) -> tuple[tuple[tuple[Step, ...], float] | None, float, dict[str, Any]]:
+    """Dives from the initial state (``dive_seconds`` of :func:`solve_smt`).
+
+    Returns the cheapest plan found with its cost (None if none, or none
+    cheaper than ``upper_bound``), the proven lower bound (``lower`` raised
+    to the initial state's price, admissible: :class:`~mocct_smt.engines.smt_bounds.StepPrices`),
+    and the statistics.
+    """
+    t = time.perf_counter()
+    stop = t + seconds if deadline is None else min(t + seconds, t + max(0.0, deadline - t) / 10)
+    s0 = initial_state(inst)
+    best: tuple[tuple[Step, ...], float] | None = None
+    trials = 0
+    try:
+        while True:
+            trials += 1
+            got = prices.dive(s0, inst.horizon)
+            root = prices.prices(s0, inst.horizon)
+            if root is not None:
+                lower = max(lower, root[0])
+            if got is not None:
+                cost = plan_cost(inst, got[0])
+                if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
+                    validate_steps(inst, got[0])  # a plan of the step model, or an error here, not a wrong bound
+                    best = (got[0], cost)
+            if root is None or root[0] == inf or (close_gap and best is not None and _meets(best[1], lower)):
+                break
+            if time.perf_counter() >= stop:
+                break
+    except DeadlineReached:
+        pass
+    info: dict[str, Any] = {"time_s": round(time.perf_counter() - t, 6), "trials": trials, "lower_bound": lower}
+    if best is not None:
+        info["cost"] = best[1]
+    return best, lower, info
+
+
+def _meets(cost: float, lower: float) -> bool:
+    """``cost`` is at most ``lower`` up to :data:`CLOSE_TOLERANCE` (so the plan is optimal)."""
+    return cost <= lower + CLOSE_TOLERANCE * max(1.0, abs(cost))
 
 
 #: Seconds (at most a quarter of the time left) the single check at the horizon bound
@@ -423,6 +573,29 @@ def _warm_start(
     validate_steps(inst, plan)  # a plan of the step model, or an error here rather than a wrong bound
     info["cost"] = plan_cost(inst, plan)
     return (enc.scaled_cost(plan), plan), info
+
+
+def _model_truth(model: Any) -> Callable[[Any], bool]:
+    """The truth test of ``model``, completed (an unassigned Boolean is false).
+
+    Each term is evaluated by one call of z3's C API, without building Python
+    expressions: ``model.eval`` on every action literal took a tenth of a
+    proof's time. z3 hash-conses terms, so a true value is z3's ``true``.
+    """
+    core = z3.z3core
+    ctx = model.ctx
+    ref = ctx.ref()
+    true = z3.BoolVal(True, ctx)  # kept alive while the test is
+    true_ptr = true.as_ast().value
+    m = model.model
+    out = (z3.Ast * 1)()
+
+    def holds(v: Any) -> bool:
+        if not core.Z3_model_eval(ref, m, v.as_ast(), True, out):
+            raise z3.Z3Exception("failed to evaluate expression in the model")
+        return bool(out[0].value == true_ptr)
+
+    return holds
 
 
 def _conflicts(solver: Any) -> int | None:
@@ -505,6 +678,8 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         incremental=bool(extra.pop("incremental", False)),
         warm_start=extra.pop("warm_start", None),
         merge=bool(extra.pop("merge", True)),
+        dive_seconds=float(extra.pop("dive_seconds", DIVE_SECONDS)),
+        close_gap=bool(extra.pop("close_gap", True)),
         upper_bound=extra.pop("upper_bound", None),
         progress=opts.progress,
     )

@@ -299,6 +299,54 @@ class StepPrices:
         self._learn(s, left, h1)
         return got
 
+    def dive(self, s: State, left: int) -> tuple[tuple[Step, ...], float] | None:
+        """A plan of at most ``left`` steps from ``s``, greedy on the prices, and its cost.
+
+        From each state it takes the step of the least price (its cost plus
+        :meth:`value` of where it leads, the first such step on a tie) until a
+        goal state; None at a dead end, at a state with more than
+        ``max_steps`` steps, or when no step is left. Every state on the way
+        is priced, and then priced again from the last back to ``s``, so what
+        the dive learned (a state dearer than its bound said) backs up to
+        ``s`` at once: a trial of Korf's Learning Real-Time A*. Repeated
+        dives raise ``h1(s, left)`` towards the optimum and their plans fall
+        towards it; where the bound is exact along the way, the first dive
+        is optimal. The plan is one of the step model (its steps come from
+        :func:`~mocct_smt.steps.successors`).
+        """
+        from ..steps import is_goal
+
+        plan: list[Step] = []
+        path: list[tuple[State, int]] = []
+        cost = 0.0
+        found = True
+        while not is_goal(self.inst, s):
+            if left <= 0:
+                self._learn(s, 0, inf)  # no step left and not a goal: a dead end, so the last choice was wrong
+                found = False
+                break
+            if self.prices(s, left) is None:
+                found = False
+                break
+            path.append((s, left))
+            _, rows, known = self._expanded[s]  # type: ignore[misc]  # priced: expanded
+            values = {nxt: self._value(nxt, left - 1, h, need) for nxt, (h, need) in known.items()}
+            best: tuple[float, float, State, Step] | None = None
+            for c, nxt, step in rows:
+                w = c + values[nxt]
+                if w < inf and (best is None or w < best[0]):
+                    best = (w, c, nxt, step)
+            if best is None:
+                found = False
+                break
+            _, c, s, step = best
+            plan.append(step)
+            cost += c
+            left -= 1
+        for state, steps_left in reversed(path):
+            self.prices(state, steps_left)  # back up what the later states learned
+        return (tuple(plan), cost) if found else None
+
     def _learn(self, s: State, left: int, bound: float) -> None:
         """Keep ``bound`` for ``(s, left)`` if it beats what is known; the parents' prices are then stale."""
         key = (s, left)

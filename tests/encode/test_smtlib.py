@@ -26,8 +26,9 @@ CASES = [
 def test_cvc5_confirms_optimum(path: Path) -> None:
     """Tests that cvc5 finds the export sat at the smt optimum and unsat one unit below."""
     inst = load_instance(path)
-    result = solve(inst, "smt")
-    assert result.status is Status.OPTIMAL
+    # z3's own proof of the scaled optimum K (a plan meeting the bound proves the true one only)
+    result = solve(inst, "smt", close_gap=False)
+    assert result.status is Status.OPTIMAL and result.stats["proof"] == "search"
     best = result.stats["scaled_cost"]
     assert check_cvc5(export_smtlib(inst, inst.horizon, best)) == "sat"
     assert check_cvc5(export_smtlib(inst, inst.horizon, best - 1)) == "unsat"

@@ -9,11 +9,15 @@ import pytest
 
 from mocct_smt import solve
 from mocct_smt.cli import main
+from mocct_smt.engines.smt import CLOSE_TOLERANCE
 from mocct_smt.generate import F1, F2, F3, generate_instance
 from mocct_smt.model import Instance, load_instance
 from mocct_smt.plan import Status
 from mocct_smt.validate import validate_steps
 from tests.conftest import SPEC_EXAMPLES, spec_expected
+
+#: smt's options for z3's own search: no dive for a first plan, no proof by the bound
+Z3_ONLY: dict[str, Any] = {"dive_seconds": 0, "close_gap": False}
 
 MODES = ("both", "single-only", "pair-only")
 COMBINES = ("max", "sum")
@@ -62,8 +66,10 @@ def assert_same_optimum(data: dict[str, Any]) -> None:
         assert validate_steps(inst, smt.steps).cost == pytest.approx(smt.cost, rel=1e-9)
         validate_steps(inst, exact.steps)
         # the proven lower bound is below the plan, by at most the rounding slack
+        # (z3's proof) or the float tolerance (a plan that met the bound)
         assert smt.lower_bound is not None
-        assert smt.cost - smt.stats["rounding_slack"] <= smt.lower_bound <= smt.cost
+        slack = smt.stats["rounding_slack"] if smt.stats["proof"] == "search" else CLOSE_TOLERANCE * max(1.0, smt.cost)
+        assert smt.cost - slack <= smt.lower_bound <= smt.cost
 
 
 @pytest.mark.parametrize("seed", range(60))
@@ -110,8 +116,9 @@ def test_auto_goes_past_first_satisfiable_horizon() -> None:
     """Tests that horizon auto finds a 2-step optimum cheaper than the 1-step plan."""
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     one = solve(load_instance(path, horizon=1), "smt")
-    auto = solve(load_instance(path), "smt", incremental=True, warm_start=False)
-    direct = solve(load_instance(path), "smt")
+    # z3's own search (no dive, no proof by the bound): what this test is about
+    auto = solve(load_instance(path), "smt", incremental=True, warm_start=False, **Z3_ONLY)
+    direct = solve(load_instance(path), "smt", **Z3_ONLY)
     assert one.status is Status.OPTIMAL and one.cost == pytest.approx(760.0)
     for res in (auto, direct):
         assert res.status is Status.OPTIMAL and res.cost == pytest.approx(642.6549190084311)
@@ -129,15 +136,15 @@ def test_warm_start_keeps_the_optimum_and_says_where_the_incumbent_came_from(see
     from mocct_smt.generate import generate_instance
 
     inst = Instance.from_dict(generate_instance(4, 2, seed))  # combine: max, where it is on by default
-    warm = solve(inst, "smt", time_limit=120)
-    cold = solve(inst, "smt", time_limit=120, warm_start=False)
+    warm = solve(inst, "smt", time_limit=120, **Z3_ONLY)
+    cold = solve(inst, "smt", time_limit=120, warm_start=False, **Z3_ONLY)
     ref = solve(inst, "astar", time_limit=120)
     assert warm.status is cold.status is ref.status is Status.OPTIMAL
     assert warm.cost == pytest.approx(ref.cost, rel=1e-6) and cold.cost == pytest.approx(ref.cost, rel=1e-6)
     info = warm.stats["warm_start"]
     assert info["engine"] == "ons" and info["cost"] >= ref.cost - 1e-6
     assert "warm_start" not in cold.stats
-    assert "warm_start" not in solve(inst.with_overrides(combine="sum"), "smt", time_limit=120).stats
+    assert "warm_start" not in solve(inst.with_overrides(combine="sum"), "smt", time_limit=120, **Z3_ONLY).stats
 
 
 def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -152,7 +159,7 @@ def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest
     two_steps = solve(load_instance(path), "smt")
     assert two_steps.steps is not None and len(two_steps.steps) == 2
     monkeypatch.setattr(smt, "run_ons", lambda inst, opts: two_steps)
-    got = solve(load_instance(path, horizon=1), "smt", warm_start=True)
+    got = solve(load_instance(path, horizon=1), "smt", warm_start=True, **Z3_ONLY)
     assert "cost" not in got.stats["warm_start"]
     assert got.status is Status.OPTIMAL and got.cost == pytest.approx(760.0)
 
@@ -167,7 +174,7 @@ def test_no_first_plan_at_the_bound_falls_back_to_the_horizons_in_turn(
 
     monkeypatch.setattr(smt, "FIRST_PLAN_SECONDS", 0.001)  # every first check "finds no plan in time"
     inst = Instance.from_dict(generate_instance(4, 2, seed, combine=combine))
-    got = solve(inst, "smt", time_limit=120, warm_start=False)
+    got = solve(inst, "smt", time_limit=120, warm_start=False, **Z3_ONLY)
     ref = solve(inst, "astar", time_limit=120)
     assert "first_plan_fallback" in got.stats
     assert [h["horizon"] for h in got.stats["horizons"]][:1] == [1]  # a fresh solve from horizon 1
@@ -200,7 +207,7 @@ def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.Mon
 
     monkeypatch.setattr(Encoding, "decode", late_decode)
     inst = Instance.from_dict(generate_instance(5, 2, 1))
-    got = solve(inst, "smt", time_limit=1.0, warm_start=False)
+    got = solve(inst, "smt", time_limit=1.0, warm_start=False, **Z3_ONLY)
     assert calls["n"] >= 2
     assert got.stats["stopped"] == "time limit"
     assert got.status is Status.FEASIBLE and got.steps is not None  # the first plan, validated

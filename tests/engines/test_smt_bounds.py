@@ -13,7 +13,9 @@ from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
 from mocct_smt.engines.smt import solve_smt
 from mocct_smt.engines.smt_bounds import StepPrices, lookahead_bound
 from mocct_smt.model import Instance
+from mocct_smt.plan import Status
 from mocct_smt.steps import State, initial_state, is_goal, successors
+from mocct_smt.validate import validate_steps
 from tests.engines._random import random_instance
 
 
@@ -108,6 +110,60 @@ def test_step_prices_at_most_the_best_plan_through_each_operation(i: int) -> Non
             assert h1 == pytest.approx(min(per_op.values(), default=math.inf))
 
 
+@pytest.mark.parametrize("i", range(24))
+def test_dives_give_valid_plans_and_admissible_bounds(i: int) -> None:
+    """Tests StepPrices.dive: every plan is valid, within the horizon and at least the optimum,
+    and the bounds the dives teach (the initial state's price, and every state's value) stay admissible.
+    """
+    inst = random_instance(i)
+    s0 = initial_state(inst)
+    best = cost_to_go(inst, s0, inst.horizon)
+    prices = StepPrices(inst, astar_heuristic(inst), steps_lower_bound(inst))
+    plans = 0
+    last = 0.0
+    for _ in range(12):
+        got = prices.dive(s0, inst.horizon)
+        if got is not None:
+            plans += 1
+            plan, cost = got
+            assert len(plan) <= inst.horizon
+            assert validate_steps(inst, plan).cost == pytest.approx(cost, rel=1e-9)
+            assert cost >= best - 1e-9
+        root = prices.prices(s0, inst.horizon)
+        assert root is not None and last <= root[0] <= best + 1e-9  # the bound only rises, and stays below
+        last = root[0]
+    assert plans == 0 or best < math.inf
+    for s, t in random_states(inst, random.Random(2000 + i), 6):
+        for left in range(inst.horizon - t + 1):
+            assert prices.value(s, left) <= cost_to_go(inst, s, left) + 1e-9, (s, left)
+
+
+def test_a_plan_meets_the_bound_only_within_the_float_tolerance() -> None:
+    """Tests close_gap's test: a plan 1e-6 above the bound is not proven optimal, one 1e-8 above it is."""
+    from mocct_smt.engines.smt import _meets
+
+    assert _meets(1000.0, 1000.0) and _meets(1000.0, 1000.0 - 1e-8)
+    assert not _meets(1000.0, 1000.0 - 1e-3) and not _meets(1.0, 1.0 - 1e-6)
+
+
+def test_a_bound_proof_skips_z3_and_agrees_with_astar() -> None:
+    """Tests that where the heuristic is exact at the root (Figure 5 under sum), the first dive proves the optimum.
+
+    No horizon is encoded (z3 is not asked), the proof says so, and the cost is astar's.
+    """
+    from mocct_smt.generate import generate_instance
+
+    inst = Instance.from_dict(generate_instance(5, 2, 1, combine="sum"))
+    r = solve(inst, "smt", time_limit=120)
+    ref = solve(inst, "astar", time_limit=120)
+    assert r.status is ref.status is Status.OPTIMAL
+    assert r.stats["proof"] == "bound" and r.stats["horizons"] == [] and "scaled_cost" not in r.stats
+    assert r.cost is not None and ref.cost is not None and math.isclose(r.cost, ref.cost, rel_tol=1e-9)
+    off = solve(inst, "smt", time_limit=120, close_gap=False)
+    assert off.stats["proof"] == "search" and off.stats["horizons"] and "scaled_cost" in off.stats
+    assert off.cost is not None and math.isclose(off.cost, ref.cost, rel_tol=1e-6)
+
+
 @pytest.mark.parametrize("i", range(0, 36, 3))
 def test_bound_options_keep_the_optimum(i: int) -> None:
     """Tests that smt finds exact's optimum with the bounds off, on, and on with steering."""
@@ -115,7 +171,8 @@ def test_bound_options_keep_the_optimum(i: int) -> None:
     exact = solve(inst, "exact")
     options = (
         {"bounds": False}, {"steer": False}, {"lookahead": False, "cut": False}, {"cut": False},
-        {"incremental": True}, {"merge": False}, {},
+        {"incremental": True}, {"merge": False}, {"dive_seconds": 0}, {"close_gap": False},
+        {"dive_seconds": 0, "close_gap": False}, {},
     )
     for opts in options:
         r = solve(inst, "smt", time_limit=120, **opts)
@@ -144,7 +201,7 @@ def test_propagator_fires_and_records_it() -> None:
     from mocct_smt.generate import generate_instance
 
     inst = Instance.from_dict(generate_instance(4, 2, 0))
-    r = solve(inst, "smt", time_limit=120)
+    r = solve(inst, "smt", time_limit=120, dive_seconds=0, close_gap=False)
     assert r.status.value == "optimal"
     assert r.stats["bound_propagations"] > 0
     astar = solve(inst, "astar")
@@ -160,8 +217,8 @@ def test_merge_cut_keeps_the_scaled_optimum(i: int) -> None:
     asked with the engine's K, so K itself must not move, not only the cost.
     """
     inst = random_instance(i)
-    on = solve(inst, "smt", time_limit=120)
-    off = solve(inst, "smt", time_limit=120, merge=False)
+    on = solve(inst, "smt", time_limit=120, close_gap=False)
+    off = solve(inst, "smt", time_limit=120, merge=False, close_gap=False)
     assert on.status is off.status
     assert on.stats.get("scaled_cost") == off.stats.get("scaled_cost")
 
@@ -171,7 +228,7 @@ def test_merge_cut_fires_under_sum() -> None:
     from mocct_smt.generate import generate_instance
 
     inst = Instance.from_dict(generate_instance(5, 2, 0, combine="sum"))
-    r = solve(inst, "smt", time_limit=120)
+    r = solve(inst, "smt", time_limit=120, dive_seconds=0, close_gap=False)
     astar = solve(inst, "astar", time_limit=120)
     assert r.status.value == "optimal" and r.stats["merge_cuts"] > 0
     assert r.cost is not None and astar.cost is not None and math.isclose(r.cost, astar.cost, rel_tol=1e-6)
