@@ -4,6 +4,12 @@ Three parts, every run through the executor of ``mocct-smt batch`` (each run
 in its own process with its own limits; one run at a time by default, so the
 engines are measured side by side on the same machine in the same session):
 
+smt runs twice up to ``--z3-max-n``: as it is by default, where an optimum
+may be proven by a plan that meets the bound (``proof`` = ``bound``: the
+dives before z3 found it, no z3 search), and as ``smt-z3``, whose every
+optimum is z3's ``unsat`` below the incumbent. The tables count the proofs by
+the bound.
+
 * ``figure5``: the paper's Section 6.1 setting (two robots at the centre of a
   300 × 300 arena, C1 = 1, C2 = 3, L = 100, goal F1, ``combine: max``:
   ``mocct-smt generate --objects N --robots 2 --seed S``), n = 4..8, with
@@ -48,9 +54,13 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 SCENARIOS = ("physical-single-only", "physical-pair-only", "physical-both", "f3")
 FIELDS = ["part", "instance", "n", "combine", "seed", "engine", "status", "cost", "lower_bound", "time_s",
-          "proved_by", "expanded"]
+          "proved_by", "expanded", "proof"]
 REL = 1e-6
 
+
+#: smt with z3's proof alone: no dives before the check, no proof by the bound (every
+#: optimum is z3's ``unsat`` below the incumbent)
+SMT_Z3: dict[str, Any] = {"dive_seconds": 0, "close_gap": False}
 
 #: ``--variants``: smt's bound options side by side with astar (label -> engine, options)
 VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
@@ -60,6 +70,8 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-incremental": ("smt", {"incremental": True}),
     "smt-nowarm": ("smt", {"warm_start": False}),
     "smt-nomerge": ("smt", {"merge": False}),
+    "smt-nodive": ("smt", {"dive_seconds": 0}),
+    "smt-z3": ("smt", SMT_Z3),
     "smt": ("smt", {}),
 }
 
@@ -70,7 +82,7 @@ LABELS = ("auto", *VARIANTS)
 
 def _runs(
     parts: list[str], ns: list[int], sum_ns: list[int], seeds: int, smt_max_n: int, limit: float,
-    variants: bool = False,
+    variants: bool = False, z3_max_n: int = 6,
 ) -> list[Run]:
     runs: list[Run] = []
 
@@ -81,6 +93,8 @@ def _runs(
             labels = {k: v for k, v in VARIANTS.items() if k == "astar" or n <= smt_max_n}
         else:
             labels = {e: (e, {}) for e in ["auto", "astar"] + (["smt"] if n <= smt_max_n else [])}
+            if n <= min(smt_max_n, z3_max_n):
+                labels["smt-z3"] = ("smt", SMT_Z3)
         for label, (engine, options) in labels.items():
             runs.append(Run(f"{part}|n{n}-{combine}-s{seed}|{n}|{combine}|{seed}|{label}", engine,
                             f"gen:{n}:{seed}:{combine}", text, limit, options=options))
@@ -107,6 +121,7 @@ def _row(run: Run, res: RunResult) -> dict[str, Any]:
         "part": part, "instance": instance, "n": n, "combine": combine, "seed": seed, "engine": engine,
         "status": res.status, "cost": res.cost, "lower_bound": res.lower_bound, "time_s": round(res.time_s, 4),
         "proved_by": res.stats.get("proved_by", ""), "expanded": res.stats.get("expanded", ""),
+        "proof": res.stats.get("proof", ""),
     }
 
 
@@ -151,8 +166,10 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             continue
         engines = [e for e in LABELS if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
-        out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines) + " | smt / astar |")
-        out.append("|---|" + "---|---|" * len(engines) + "---|")
+        ratios = [e for e in ("smt", "smt-z3") if e in engines and "astar" in engines]
+        out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines)
+                   + "".join(f" | {e} / astar" for e in ratios) + " |")
+        out.append("|---|" + "---|---|" * len(engines) + "---|" * len(ratios))
         for n in sorted({int(r["n"]) for r in rs}):
             cells, med = [], {}
             for e in engines:
@@ -162,9 +179,12 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
                     continue
                 med[e] = _median_time(er, limit)
                 proven = sum(r["status"] == "optimal" for r in er)
-                cells.append(f"{med[e]:.2f} | {proven}/{len(er)}")
-            ratio = f"{med['smt'] / med['astar']:.1f}" if "smt" in med and med.get("astar") else "–"
-            out.append(f"| {n} | " + " | ".join(cells) + f" | {ratio} |")
+                # smt's optima met by its bound (no z3 search), as opposed to z3's unsat
+                by_bound = sum(r["status"] == "optimal" and r.get("proof") == "bound" for r in er)
+                note = f" ({by_bound} by the bound)" if e.startswith("smt") and by_bound else ""
+                cells.append(f"{med[e]:.2f} | {proven}/{len(er)}{note}")
+            cols = [f"{med[e] / med['astar']:.1f}" if e in med and med.get("astar") else "–" for e in ratios]
+            out.append(f"| {n} | " + " | ".join(cells) + "".join(f" | {c}" for c in cols) + " |")
         out.append("")
     rs = [r for r in rows if r["part"] == "scenarios"]
     if rs:
@@ -227,6 +247,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sum-n", type=int, nargs="+", default=[4, 5, 6])
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--smt-max-n", type=int, default=6, help="largest n smt runs at (default 6)")
+    ap.add_argument("--z3-max-n", type=int, default=6,
+                    help="largest n smt-z3 (z3's proof alone: no dives, no proof by the bound) runs at (default 6)")
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--workers", type=int, default=1, help="runs at a time (default 1: side by side)")
     ap.add_argument("--scheduler", help="a Dask scheduler's address, to run on a cluster")
@@ -243,7 +265,7 @@ def main(argv: list[str] | None = None) -> int:
         with open(csv_path, newline="") as fh:
             rows = list(csv.DictReader(fh))
     done = {"|".join([r["part"], r["instance"], r["n"], r["combine"], r["seed"], r["engine"]]) for r in rows}
-    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants)
+    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants, a.z3_max_n)
             if r.key not in done]
     new = not csv_path.exists()
     with open(csv_path, "a", newline="") as fh:

@@ -34,6 +34,15 @@ excludes, and steers z3 to decide the steps in order, cheapest first; the
 bound of the initial state is a plain constraint. They are engine-only (the
 export is the encoding alone) and remove no plan within the budget; the
 argument is in ``encodings/README.md``.
+
+Before the encoding, the engine dives from the initial state along those
+prices (``dive_seconds``: trials of Learning Real-Time A*, whose learned
+bounds the propagator keeps) for a first incumbent and a higher bound of the
+initial state. With ``close_gap``, an incumbent whose true cost meets that
+bound is optimal and the engine stops (``stats.proof`` is ``"bound"``; z3's
+own ``unsat`` proofs say ``"search"``, and only they prove the scaled
+optimum ``K`` that ``stats.scaled_cost`` gives and the SMT-LIB export is
+asked with). ``stats.phases_s`` says where the time went.
 """
 
 from __future__ import annotations
@@ -200,7 +209,7 @@ def solve_smt(
     proven_lower = h0 if h0 < inf else 0.0  # true-cost lower bound on every plan in the horizon
     if prices is not None and dive_seconds > 0 and h0 < inf:
         dived, proven_lower, stats["dive"] = _dive(
-            inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound
+            inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
         )
         phases["dive"] = stats["dive"]["time_s"]
         if dived is not None and close_gap and _meets(dived[1], proven_lower):
@@ -243,7 +252,7 @@ def solve_smt(
     def lower_now() -> float:
         """The proven lower bound: unseen plans have more than ``done`` acting steps."""
         lower = max((done + 1) * enc.min_step / scale, root_lower, proven_lower)
-        return lower if best is None else min(lower, best[0] / scale)
+        return lower if best is None else min(lower, plan_cost(inst, best[1]))
 
     def closes() -> bool:
         """With ``close_gap``: the incumbent's true cost meets the proven lower bound.
@@ -497,6 +506,7 @@ def _dive(
     deadline: float | None,
     close_gap: bool,
     upper_bound: float | None,
+    progress: ProgressFn | None = None,
 ) -> tuple[tuple[tuple[Step, ...], float] | None, float, dict[str, Any]]:
     """Dives from the initial state (``dive_seconds`` of :func:`solve_smt`).
 
@@ -512,6 +522,7 @@ def _dive(
     trials = 0
     try:
         while True:
+            shown = (best[1] if best is not None else None, lower)
             trials += 1
             got = prices.dive(s0, inst.horizon)
             root = prices.prices(s0, inst.horizon)
@@ -522,6 +533,9 @@ def _dive(
                 if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
                     validate_steps(inst, got[0])  # a plan of the step model, or an error here, not a wrong bound
                     best = (got[0], cost)
+            if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
+                # the horizon being searched; the incumbent and the bound as they change
+                progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
             if root is None or root[0] == inf or (close_gap and best is not None and _meets(best[1], lower)):
                 break
             if time.perf_counter() >= stop:
