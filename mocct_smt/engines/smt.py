@@ -126,9 +126,10 @@ def solve_smt(
         looks for cheaper plans, and a proof that none exists proves that plan
         optimal. Its time is the engine's time (``stats.warm_start``).
         ``None`` (the default): on under ``combine: max``, the paper's
-        objective, where ons takes a fraction of the proof's time; off under
-        ``sum``, where ons alone took longer than smt's whole proof on the
-        Figure 5 instances (``bench/README.md``).
+        objective, where ons takes a fraction of the proof's time, unless the
+        dives (``dive_seconds``) found a plan; off under ``sum``, where ons
+        alone took longer than smt's whole proof on the Figure 5 instances
+        (``bench/README.md``).
     upper_bound
         The cost of a known plan (from another engine): only plans at most
         this expensive are searched for. With it, ``infeasible`` means no plan
@@ -304,7 +305,8 @@ def solve_smt(
         watchdog.start()
     try:
         if warm_start is None:
-            warm_start = inst.combine is Combine.MAX
+            # the dives' plan is a better start when they found one (measured, bench/README.md)
+            warm_start = inst.combine is Combine.MAX and dived is None
         if warm_start and upper_bound is None:
             best, stats["warm_start"] = _warm_start(inst, enc, deadline)
         if dived is not None:
@@ -524,7 +526,7 @@ def _dive(
         while True:
             shown = (best[1] if best is not None else None, lower)
             trials += 1
-            got = prices.dive(s0, inst.horizon)
+            got = prices.dive(s0, inst.horizon, inf if best is None else best[1])
             root = prices.prices(s0, inst.horizon)
             if root is not None:
                 lower = max(lower, root[0])

@@ -217,8 +217,7 @@ class StepPrices:
         except _TooManySteps:
             got = None
         else:
-            cheapest = {nxt: c for nxt, (c, _) in best.items()}
-            got = (cheapest, steps, {nxt: (self.h(nxt), self._need(nxt)) for nxt in cheapest})
+            got = (best, steps, {nxt: (self.h(nxt), self._need(nxt)) for nxt in best})
         self._account(1 + (0 if got is None else 2 * len(got[0]) + len(got[1])))
         self._expanded[s] = got
         return got
@@ -260,7 +259,10 @@ class StepPrices:
         if nxt == s:
             return 0.0
         got = self.expand(s)
-        return None if got is None else got[0].get(nxt)
+        if got is None:
+            return None
+        cheapest = got[0].get(nxt)
+        return None if cheapest is None else cheapest[0]
 
     def prices(self, s: State, left: int) -> tuple[float, dict[Operation, float]] | None:
         """``(h1(s, left), {op: price})`` of the class docstring (``inf``: no plan).
@@ -282,7 +284,7 @@ class StepPrices:
             return None
         cheapest, rows, known = expanded
         values = {nxt: self._value(nxt, left - 1, h, need) for nxt, (h, need) in known.items()}
-        h1 = min((c + values[nxt] for nxt, c in cheapest.items()), default=inf)
+        h1 = min((c + values[nxt] for nxt, (c, _) in cheapest.items()), default=inf)
         per_op: dict[Operation, float] = {}
         if self.per_operation:
             for c, nxt, step in rows:
@@ -299,20 +301,24 @@ class StepPrices:
         self._learn(s, left, h1)
         return got
 
-    def dive(self, s: State, left: int) -> tuple[tuple[Step, ...], float] | None:
+    def dive(
+        self, s: State, left: int, cutoff: float = inf
+    ) -> tuple[tuple[Step, ...], float] | None:
         """A plan of at most ``left`` steps from ``s``, greedy on the prices, and its cost.
 
         From each state it takes the step of the least price (its cost plus
         :meth:`value` of where it leads, the first such step on a tie) until a
         goal state; None at a dead end, at a state with more than
-        ``max_steps`` steps, or when no step is left. Every state on the way
-        is priced, and then priced again from the last back to ``s``, so what
-        the dive learned (a state dearer than its bound said) backs up to
-        ``s`` at once: a trial of Korf's Learning Real-Time A*. Repeated
-        dives raise ``h1(s, left)`` towards the optimum and their plans fall
-        towards it; where the bound is exact along the way, the first dive
-        is optimal. The plan is one of the step model (its steps come from
-        :func:`~mocct_smt.steps.successors`).
+        ``max_steps`` steps, when no step is left, or once the cost so far
+        plus the bound of the state reached is at least ``cutoff`` (a plan
+        through there cannot beat an incumbent of that cost). Every state on
+        the way is priced, and then priced again from the last back to ``s``,
+        so what the dive learned (a dead end, a state dearer than its bound
+        said) backs up to ``s`` at once: a trial of Korf's Learning Real-Time
+        A*. Repeated dives raise ``h1(s, left)`` towards the optimum and their
+        plans fall towards it; where the bound is exact along the way, the
+        first dive is optimal. The plan is one of the step model (its steps
+        come from :func:`~mocct_smt.steps.successors`).
         """
         from ..steps import is_goal
 
@@ -325,15 +331,19 @@ class StepPrices:
                 self._learn(s, 0, inf)  # no step left and not a goal: a dead end, so the last choice was wrong
                 found = False
                 break
-            if self.prices(s, left) is None:
+            priced = self.prices(s, left)
+            if priced is None:
                 found = False
                 break
             path.append((s, left))
-            _, rows, known = self._expanded[s]  # type: ignore[misc]  # priced: expanded
-            values = {nxt: self._value(nxt, left - 1, h, need) for nxt, (h, need) in known.items()}
+            if cost + priced[0] >= cutoff:
+                found = False
+                break
+            cheapest, _, known = self._expanded[s]  # type: ignore[misc]  # priced: expanded
             best: tuple[float, float, State, Step] | None = None
-            for c, nxt, step in rows:
-                w = c + values[nxt]
+            for nxt, (c, step) in cheapest.items():
+                h, need = known[nxt]
+                w = c + self._value(nxt, left - 1, h, need)
                 if w < inf and (best is None or w < best[0]):
                     best = (w, c, nxt, step)
             if best is None:
@@ -357,10 +367,12 @@ class StepPrices:
             self._prices.pop(parent, None)
 
 
-#: What :class:`StepPrices` keeps of one state: the cheapest step cost to each
+#: What :class:`StepPrices` keeps of one state: the cheapest step (cost, step) to each
 #: next state, every step (cost, next state, operations), and each next
 #: state's heuristic and steps needed.
-_Expansion = tuple[dict[State, float], list[tuple[float, State, Step]], dict[State, tuple[float, int]]]
+_Expansion = tuple[
+    dict[State, tuple[float, Step]], list[tuple[float, State, Step]], dict[State, tuple[float, int]]
+]
 
 
 class _TooManySteps(Exception):
