@@ -267,11 +267,11 @@ def solve_smt(
             return False
         if prices is not None:
             try:
-                root = prices.prices(initial_state(inst), H)
+                root = prices.h1(initial_state(inst), H)
             except DeadlineReached:
                 root = None
             if root is not None:
-                proven_lower = max(proven_lower, root[0])
+                proven_lower = max(proven_lower, root)
         return _meets(plan_cost(inst, best[1]), proven_lower)
 
     def report(T: int) -> None:
@@ -527,9 +527,9 @@ def _dive(
             shown = (best[1] if best is not None else None, lower)
             trials += 1
             got = prices.dive(s0, inst.horizon, inf if best is None else best[1])
-            root = prices.prices(s0, inst.horizon)
+            root = prices.h1(s0, inst.horizon)
             if root is not None:
-                lower = max(lower, root[0])
+                lower = max(lower, root)
             if got is not None:
                 cost = plan_cost(inst, got[0])
                 if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
@@ -538,7 +538,7 @@ def _dive(
             if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
                 # the horizon being searched; the incumbent and the bound as they change
                 progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
-            if root is None or root[0] == inf or (close_gap and best is not None and _meets(best[1], lower)):
+            if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
                 break
             if time.perf_counter() >= stop:
                 break

@@ -185,7 +185,10 @@ class StepPrices:
         # per state: the cheapest step cost to each next state, every step's
         # (cost, next state, operations), and each next state's (h, steps needed)
         self._expanded: dict[State, _Expansion | None] = {}
-        self._prices: dict[tuple[State, int], tuple[float, dict[Operation, float]]] = {}
+        # (state, steps allowed) -> (h1, every operation's price or None until asked for,
+        # the step that gives h1); dropped when a next state's learned bound grows
+        self._prices: dict[tuple[State, int], _Priced] = {}
+        self._linked: set[tuple[State, int]] = set()  # priced keys already in their next states' _parents
         self._needs: dict[State, int] = {}
         # learned bounds: (state, steps allowed) -> a bound above h (class docstring)
         self._learned: dict[tuple[State, int], float] = {}
@@ -231,6 +234,7 @@ class StepPrices:
             self._needs.clear()
             self._learned.clear()
             self._parents.clear()
+            self._linked.clear()
             self._entries = entries
 
     def _need(self, s: State) -> int:
@@ -269,35 +273,71 @@ class StepPrices:
 
         None when ``s`` has more than ``max_steps`` steps (not priced).
         """
+        got = self._price(s, left, True)
+        if got is None:
+            return None
+        assert got[1] is not None
+        return got[0], got[1]
+
+    def h1(self, s: State, left: int) -> float | None:
+        """``h1(s, left)`` alone (learned as :meth:`prices` would); None when ``s`` is not priced."""
+        got = self._price(s, left, False)
+        return None if got is None else got[0]
+
+    def _price(self, s: State, left: int, with_ops: bool) -> _Priced | None:
+        """:meth:`prices` with the cheapest step (cost, next state, step) that gives ``h1``.
+
+        With ``with_ops=False`` the operations' prices may be left out (None):
+        the dives need ``h1`` and its step alone, and the operations' prices
+        are made when the propagator first asks for them.
+        """
         from ..steps import is_goal
 
         if is_goal(self.inst, s):
-            return 0.0, {}
+            return 0.0, {}, None
         if left <= 0:
-            return inf, {}
+            return inf, {}, None
         key = (s, left)
         got = self._prices.get(key)
-        if got is not None:
+        if got is not None and (got[1] is not None or not with_ops):
             return got
         expanded = self.expand(s)
         if expanded is None:
             return None
         cheapest, rows, known = expanded
-        values = {nxt: self._value(nxt, left - 1, h, need) for nxt, (h, need) in known.items()}
-        h1 = min((c + values[nxt] for nxt, (c, _) in cheapest.items()), default=inf)
-        per_op: dict[Operation, float] = {}
-        if self.per_operation:
-            for c, nxt, step in rows:
-                w = c + values[nxt]
-                for op in step:
-                    old = per_op.get(op)
-                    if old is None or w < old:
-                        per_op[op] = w
-        got = (h1, per_op)
+        learned = self._learned
+        below = left - 1
+        values: dict[State, float] = {}
+        h1 = inf
+        arg: tuple[float, State, Step] | None = None
+        for nxt, (c, step) in cheapest.items():  # _value, inlined: the dives' hot loop
+            h, need = known[nxt]
+            if need > below:
+                v = inf
+            else:
+                bound = learned.get((nxt, below))
+                v = h if bound is None or bound < h else bound
+            values[nxt] = v
+            if c + v < h1:
+                h1 = c + v
+                arg = (c, nxt, step)
+        per_op: dict[Operation, float] | None = None
+        if with_ops:
+            per_op = {}
+            if self.per_operation:
+                for c, nxt, step in rows:
+                    w = c + values[nxt]
+                    for op in step:
+                        old = per_op.get(op)
+                        if old is None or w < old:
+                            per_op[op] = w
+        got = (h1, per_op, arg)
         self._prices[key] = got
-        self._account(len(cheapest) + len(per_op))
-        for nxt in cheapest:
-            self._parents.setdefault((nxt, left - 1), set()).add(key)
+        self._account(len(cheapest) + (0 if per_op is None else len(per_op)))
+        if key not in self._linked:
+            self._linked.add(key)
+            for nxt in cheapest:
+                self._parents.setdefault((nxt, below), set()).add(key)
         self._learn(s, left, h1)
         return got
 
@@ -331,30 +371,21 @@ class StepPrices:
                 self._learn(s, 0, inf)  # no step left and not a goal: a dead end, so the last choice was wrong
                 found = False
                 break
-            priced = self.prices(s, left)
+            priced = self._price(s, left, False)
             if priced is None:
                 found = False
                 break
             path.append((s, left))
-            if cost + priced[0] >= cutoff:
-                found = False
+            h1, _, best = priced
+            if best is None or cost + h1 >= cutoff:
+                found = False  # a dead end, or nothing cheaper than the incumbent through here
                 break
-            cheapest, _, known = self._expanded[s]  # type: ignore[misc]  # priced: expanded
-            best: tuple[float, float, State, Step] | None = None
-            for nxt, (c, step) in cheapest.items():
-                h, need = known[nxt]
-                w = c + self._value(nxt, left - 1, h, need)
-                if w < inf and (best is None or w < best[0]):
-                    best = (w, c, nxt, step)
-            if best is None:
-                found = False
-                break
-            _, c, s, step = best
+            c, s, step = best
             plan.append(step)
             cost += c
             left -= 1
         for state, steps_left in reversed(path):
-            self.prices(state, steps_left)  # back up what the later states learned
+            self.h1(state, steps_left)  # back up what the later states learned
         return (tuple(plan), cost) if found else None
 
     def _learn(self, s: State, left: int, bound: float) -> None:
@@ -373,6 +404,11 @@ class StepPrices:
 _Expansion = tuple[
     dict[State, tuple[float, Step]], list[tuple[float, State, Step]], dict[State, tuple[float, int]]
 ]
+
+
+#: What :meth:`StepPrices._price` keeps per (state, steps allowed): ``h1``, the
+#: operations' prices (None until asked for), and the step (cost, next state, step) of ``h1``.
+_Priced = tuple[float, dict[Operation, float] | None, tuple[float, State, Step] | None]
 
 
 class _TooManySteps(Exception):
