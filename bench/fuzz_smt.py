@@ -3,7 +3,8 @@
 Usage: ``python bench/fuzz_smt.py START COUNT [--time-limit S] [--roads]``. Each instance of
 :func:`tests.engines._fuzz_smt.fuzz_instance` is solved by ``exact``; when exact
 ends (optimal or infeasible) within the limit, ``astar`` and the smt variants
-(default options, ``incremental=True``, ``cut=False``) must end with the same
+(default options, ``incremental=True``, ``cut=False``, and z3's proof alone:
+no dives, no proof by the bound) must end with the same
 status and the same optimum (relative 1e-6). Every plan is validated by
 ``mocct_smt.api.solve``. Disagreements are printed with the seed; the summary
 counts the instances checked by mode, combine, goal and feature.
@@ -30,6 +31,7 @@ VARIANTS: dict[str, dict[str, object]] = {
     "smt": {},
     "smt-incremental": {"incremental": True},
     "smt-nocut": {"cut": False},
+    "smt-z3": {"dive_seconds": 0, "close_gap": False},  # z3's proof alone
 }
 
 
