@@ -213,6 +213,13 @@ def solve_smt(
             inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
         )
         phases["dive"] = stats["dive"]["time_s"]
+        if "stopped" in stats["dive"] and not (dived is not None and close_gap and _meets(dived[1], proven_lower)):
+            # Ctrl-C during the dives: the best plan so far, as at the time limit
+            stats.update(stopped=stats["dive"]["stopped"], horizon_reached=0, horizons=[])
+            stats["time_s"] = round(time.perf_counter() - start, 6)
+            if dived is None:
+                return SolveResult(Status.UNKNOWN, None, None, proven_lower, "smt", H, stats)
+            return SolveResult(Status.FEASIBLE, dived[0], dived[1], min(dived[1], proven_lower), "smt", H, stats)
         if dived is not None and close_gap and _meets(dived[1], proven_lower):
             stats.update(proof="bound", lower_bound=proven_lower, horizon_reached=0, horizons=[])
             phases["setup"] = time.perf_counter() - start - phases["dive"]
@@ -522,11 +529,14 @@ def _dive(
     s0 = initial_state(inst)
     best: tuple[tuple[Step, ...], float] | None = None
     trials = 0
+    stopped: str | None = None
+    # with the caller's plan, only plans up to its cost are of use (one at its cost too)
+    ceiling = inf if upper_bound is None else upper_bound + CLOSE_TOLERANCE * max(1.0, abs(upper_bound))
     try:
         while True:
             shown = (best[1] if best is not None else None, lower)
             trials += 1
-            got = prices.dive(s0, inst.horizon, inf if best is None else best[1])
+            got = prices.dive(s0, inst.horizon, best[1] if best is not None else ceiling)
             root = prices.h1(s0, inst.horizon)
             if root is not None:
                 lower = max(lower, root)
@@ -543,8 +553,12 @@ def _dive(
             if time.perf_counter() >= stop:
                 break
     except DeadlineReached:
-        pass
+        pass  # the caller sees the deadline and stops before z3
+    except KeyboardInterrupt:
+        stopped = "interrupted"
     info: dict[str, Any] = {"time_s": round(time.perf_counter() - t, 6), "trials": trials, "lower_bound": lower}
+    if stopped is not None:
+        info["stopped"] = stopped
     if best is not None:
         info["cost"] = best[1]
     return best, lower, info

@@ -282,7 +282,8 @@ def test_ctrl_c_is_like_the_time_limit() -> None:
     import threading
     import time
 
-    inst = Instance.from_dict(generate_instance(7, 2, 3))
+    # n = 8, seed 0: smt's proof takes about a minute (the dives prove n = 7, seed 3 in a second)
+    inst = Instance.from_dict(generate_instance(8, 2, 0))
     timer = threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
@@ -314,3 +315,27 @@ def test_time_limit_reaches_inside_the_encoding_of_a_horizon() -> None:
     assert result.status is Status.UNKNOWN
     assert result.stats["stopped"] == "time limit"
     assert result.stats["time_s"] < 0.5 + 0.75, result.stats["time_s"]
+
+
+def test_ctrl_c_during_the_dives_returns_the_best_plan_so_far(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a Ctrl-C during the dives ends the solve as the time limit would: the dives' plan, feasible."""
+    from mocct_smt.engines.smt_bounds import StepPrices
+    from mocct_smt.generate import generate_instance
+
+    real = StepPrices.dive
+    calls = {"n": 0}
+
+    def interrupted(self: StepPrices, *args: Any, **kwargs: Any) -> Any:
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise KeyboardInterrupt
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(StepPrices, "dive", interrupted)
+    inst = Instance.from_dict(generate_instance(6, 2, 0))  # combine max: the first dive finds a plan, not the optimum
+    got = solve(inst, "smt", time_limit=120)
+    ref = solve(inst, "astar", time_limit=120)
+    assert calls["n"] == 2 and got.stats["stopped"] == "interrupted"
+    assert got.status is Status.FEASIBLE and got.steps is not None and got.cost is not None
+    assert ref.cost is not None and got.cost >= ref.cost - 1e-6
+    assert got.lower_bound is not None and got.lower_bound <= ref.cost + 1e-6
