@@ -53,9 +53,9 @@ def random_case(seed: int, large: bool = False) -> dict[str, Any]:
     )
 
 
-def assert_same_optimum(data: dict[str, Any]) -> None:
+def assert_same_optimum(data: dict[str, Any], **options: Any) -> None:
     inst = Instance.from_dict(data)
-    smt = solve(inst, "smt")
+    smt = solve(inst, "smt", **options)
     exact = solve(inst, "exact")
     assert smt.status == exact.status
     assert smt.status in (Status.OPTIMAL, Status.INFEASIBLE)
@@ -76,6 +76,12 @@ def assert_same_optimum(data: dict[str, Any]) -> None:
 def test_same_optimum_as_exact(seed: int) -> None:
     """Tests that smt and exact report the same optimum (or both infeasible) on random cases."""
     assert_same_optimum(random_case(seed))
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_same_optimum_as_exact_by_z3_alone(seed: int) -> None:
+    """Tests the same with z3's proof alone (no dives, no proof by the bound): every optimum is z3's unsat."""
+    assert_same_optimum(random_case(seed), **Z3_ONLY)
 
 
 @pytest.mark.slow
