@@ -533,27 +533,29 @@ def _dive(
     # with the caller's plan, only plans up to its cost are of use (one at its cost too)
     ceiling = inf if upper_bound is None else upper_bound + CLOSE_TOLERANCE * max(1.0, abs(upper_bound))
     try:
-        while True:
-            shown = (best[1] if best is not None else None, lower)
-            trials += 1
-            got = prices.dive(s0, inst.horizon, best[1] if best is not None else ceiling)
-            root = prices.h1(s0, inst.horizon)
-            if root is not None:
-                lower = max(lower, root)
-            if got is not None:
-                cost = plan_cost(inst, got[0])
-                if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
-                    validate_steps(inst, got[0])  # a plan of the step model, or an error here, not a wrong bound
-                    best = (got[0], cost)
-            if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
-                # the horizon being searched; the incumbent and the bound as they change
-                progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
-            if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
-                break
-            if time.perf_counter() >= stop:
-                break
+        # a dive's expansions stop at the dives' own time too, not only at the deadline
+        with prices.until(stop):
+            while True:
+                shown = (best[1] if best is not None else None, lower)
+                trials += 1
+                got = prices.dive(s0, inst.horizon, best[1] if best is not None else ceiling)
+                root = prices.h1(s0, inst.horizon)
+                if root is not None:
+                    lower = max(lower, root)
+                if got is not None:
+                    cost = plan_cost(inst, got[0])
+                    if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
+                        validate_steps(inst, got[0])  # a plan of the step model, or an error here, not a wrong bound
+                        best = (got[0], cost)
+                if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
+                    # the horizon being searched; the incumbent and the bound as they change
+                    progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
+                if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
+                    break
+                if time.perf_counter() >= stop:
+                    break
     except DeadlineReached:
-        pass  # the caller sees the deadline and stops before z3
+        pass  # the dives' time is up (at the deadline, the caller stops before z3)
     except KeyboardInterrupt:
         stopped = "interrupted"
     info: dict[str, Any] = {"time_s": round(time.perf_counter() - t, 6), "trials": trials, "lower_bound": lower}

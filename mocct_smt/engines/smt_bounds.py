@@ -103,10 +103,13 @@ below — has the same answer with or without them.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from math import floor, inf
 from typing import Any
 
+from ..errors import DeadlineReached
 from ..model import Instance
 from ..steps import Operation, State, Step, initial_state
 
@@ -220,10 +223,34 @@ class StepPrices:
         except _TooManySteps:
             got = None
         else:
-            got = (best, steps, {nxt: (self.h(nxt), self._need(nxt)) for nxt in best})
+            # the heuristic of every next state: with 15 objects and 2 robots, 40,000 of
+            # them took 70 s, far more than the steps, so the deadline is checked here too
+            deadline = self.deadline
+            known: dict[State, tuple[float, int]] = {}
+            for nxt in best:
+                if deadline is not None and time.perf_counter() >= deadline:
+                    raise DeadlineReached
+                known[nxt] = (self.h(nxt), self._need(nxt))
+            got = (best, steps, known)
         self._account(1 + (0 if got is None else 2 * len(got[0]) + len(got[1])))
         self._expanded[s] = got
         return got
+
+    @contextmanager
+    def until(self, deadline: float | None) -> Iterator[None]:
+        """Within the block, expansions also end (:class:`~mocct_smt.errors.DeadlineReached`) at ``deadline``.
+
+        The dives' own time (``dive_seconds``) is far shorter than the solve's:
+        one expansion can take longer than all of it. An expansion cut short
+        keeps nothing, so no bound is lost or weakened beyond forgetting it.
+        """
+        saved = self.deadline
+        if deadline is not None:
+            self.deadline = deadline if saved is None else min(saved, deadline)
+        try:
+            yield
+        finally:
+            self.deadline = saved
 
     def _account(self, entries: int) -> None:
         """Count memo entries about to be added; past the cap, forget everything (sound: bounds only weaken)."""

@@ -1,0 +1,161 @@
+"""Review of the smt engine's dives and proof by the bound: their time, their soundness, their statistics."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+
+import pytest
+
+from mocct_smt import solve
+from mocct_smt.engines import smt_bounds
+from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
+from mocct_smt.engines.smt import _dive
+from mocct_smt.engines.smt_bounds import StepPrices
+from mocct_smt.errors import DeadlineReached
+from mocct_smt.generate import generate_instance
+from mocct_smt.model import Instance
+from mocct_smt.plan import Status
+from mocct_smt.steps import State, initial_state, is_goal
+from tests.engines._fuzz_smt import fuzz_instance
+
+#: seconds each heuristic call sleeps in the slow-heuristic tests: the initial state of
+#: generate_instance(6, 2, 1) has 782 next states, so one expansion takes about 4 s
+SLOW_H = 0.005
+
+
+def _slow(h: Callable[[State], float]) -> Callable[[State], float]:
+    """``h``, each call taking SLOW_H seconds (as the walk bound does on 15 objects: 40,000 next states, 70 s)."""
+
+    def slow(s: State) -> float:
+        time.sleep(SLOW_H)
+        return h(s)
+
+    return slow
+
+
+def _six_objects() -> Instance:
+    return Instance.from_dict(generate_instance(6, 2, 1))
+
+
+def test_an_expansion_stops_at_the_deadline_while_it_prices_the_next_states() -> None:
+    """Tests that StepPrices.expand raises DeadlineReached at its deadline inside the heuristic's loop, not after it."""
+    inst = _six_objects()
+    prices = StepPrices(inst, _slow(astar_heuristic(inst)), steps_lower_bound(inst), deadline=time.perf_counter() + 0.3)
+    start = time.perf_counter()
+    with pytest.raises(DeadlineReached):
+        prices.expand(initial_state(inst))
+    assert time.perf_counter() - start < 1.5
+    assert initial_state(inst) not in prices._expanded  # an expansion cut short keeps nothing
+
+
+def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
+    """Tests that the dives end near dive_seconds with no time limit, even inside one expansion
+    (a dive on 15 objects and 2 robots took 70 s, and with --time-limit 5 the solve took 38 s)."""
+    inst = _six_objects()
+    h = _slow(astar_heuristic(inst))
+    prices = StepPrices(inst, h, steps_lower_bound(inst))
+    start = time.perf_counter()
+    best, lower, info = _dive(inst, prices, 0.0, 0.3, None, True, None)
+    assert time.perf_counter() - start < 1.5
+    assert best is None and info["trials"] == 1
+    assert prices.deadline is None  # the dives' time does not outlive them: the propagator has none
+
+
+def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests solve(..., 'smt', time_limit) through the dives with a slow heuristic: it ends on time, honestly."""
+    import mocct_smt.engines.astar as astar
+
+    fast = astar.astar_heuristic
+    monkeypatch.setattr(astar, "astar_heuristic", lambda inst: _slow(fast(inst)))
+    start = time.perf_counter()
+    r = solve(_six_objects(), "smt", time_limit=1.5)
+    assert time.perf_counter() - start < 3.5
+    assert r.status in (Status.FEASIBLE, Status.UNKNOWN) and r.stats["stopped"] == "time limit"
+
+
+def _count_clears(monkeypatch: pytest.MonkeyPatch, memo: int, entries: int) -> list[int]:
+    """Caps StepPrices' memo at ``memo`` states and ``entries`` entries; the list grows at every clear."""
+    monkeypatch.setattr(smt_bounds, "_MAX_MEMO", memo)
+    monkeypatch.setattr(smt_bounds, "_MAX_ENTRIES", entries)
+    clears: list[int] = []
+    account = StepPrices._account
+
+    def counting(self: StepPrices, added: int) -> None:
+        before = self._entries
+        account(self, added)
+        if self._entries < before + added:
+            clears.append(added)
+
+    monkeypatch.setattr(StepPrices, "_account", counting)
+    return clears
+
+
+def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
+    """smt (dives, proof by the bound) against exact: the same status and optimum, a lower bound at most
+    the optimum, and a proof by the bound that claims no scaled optimum. False when exact cannot finish."""
+    ref = solve(inst, "exact", time_limit=30)
+    if ref.status not in (Status.OPTIMAL, Status.INFEASIBLE):
+        return False
+    got = solve(inst, "smt", time_limit=120, **opts)
+    assert got.status is ref.status, (inst.source, opts)
+    if ref.cost is not None:
+        assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6, abs_tol=1e-6), (inst.source, opts)
+        assert got.lower_bound is not None and got.lower_bound <= ref.cost * (1 + 1e-9) + 1e-9, (inst.source, opts)
+        assert got.stats["proof"] in ("bound", "search")
+        assert ("scaled_cost" in got.stats) == (got.stats["proof"] == "search"), (inst.source, opts)
+        if "dive" in got.stats:
+            assert got.stats["dive"]["lower_bound"] <= ref.cost * (1 + 1e-9) + 1e-9
+            assert got.stats["dive"].get("cost", math.inf) >= ref.cost * (1 - 1e-9) - 1e-9
+    return True
+
+
+# seeds of tests/engines/_fuzz_smt.py: count and mass goals, short horizons, docked starts, overheads,
+# zero-cost steps (robots starting on sites), roads; the first ones met every rule of the dives
+FUZZ_SEEDS = [0, 1, 2, 5, 9, 15, 21, 27, 40, 47, 58]
+
+
+@pytest.mark.parametrize("i", FUZZ_SEEDS)
+def test_dives_and_the_bound_proof_agree_with_exact(i: int) -> None:
+    """Tests smt with its dives and close_gap against exact on mixed random instances (optimum, bound, proof)."""
+    assert _agrees_with_exact(fuzz_instance(i)), i
+
+
+@pytest.mark.parametrize("i", FUZZ_SEEDS[::2])
+def test_dives_agree_with_exact_when_the_memo_is_cleared_mid_dive(i: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests the same with a memo of 7 states and 60 entries: the learned bounds are forgotten during every dive."""
+    clears = _count_clears(monkeypatch, 7, 60)
+    assert _agrees_with_exact(fuzz_instance(i, roads=i % 4 == 0))
+    assert clears
+
+
+@pytest.mark.parametrize("i", range(0, 24, 2))
+def test_dives_with_a_tiny_memo_give_plans_and_bounds_on_either_side_of_the_optimum(
+    i: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests StepPrices.dive with the memo cleared mid-dive: each plan costs at least the optimum (by brute
+    force), the initial state's price stays at most it, and a trial that meets the bound is optimal."""
+    from mocct_smt.engines.smt import _meets
+    from mocct_smt.validate import validate_steps
+    from tests.engines._random import random_instance
+    from tests.engines.test_smt_bounds import cost_to_go
+
+    clears = _count_clears(monkeypatch, 5, 40)
+    inst = random_instance(i)
+    s0 = initial_state(inst)
+    best = cost_to_go(inst, s0, inst.horizon)
+    prices = StepPrices(inst, astar_heuristic(inst), steps_lower_bound(inst))
+    incumbent = math.inf
+    for _ in range(30):
+        got = prices.dive(s0, inst.horizon, incumbent)
+        if got is not None:
+            plan, cost = got
+            assert validate_steps(inst, plan).cost == pytest.approx(cost, rel=1e-9)
+            assert cost >= best * (1 - 1e-9) - 1e-9 and cost <= incumbent  # equal: the initial state is a goal
+            incumbent = cost
+        root = prices.h1(s0, inst.horizon)
+        assert root is not None and root <= best * (1 + 1e-9) + 1e-9
+        if incumbent < math.inf and _meets(incumbent, root):
+            assert math.isclose(incumbent, best, rel_tol=1e-6, abs_tol=1e-9)
+    assert clears or is_goal(inst, s0)  # a goal from the start: nothing to price
