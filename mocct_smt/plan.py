@@ -150,8 +150,19 @@ def result_to_json(inst: Instance, result: SolveResult) -> dict[str, Any]:
         "lower_bound": _num(result.lower_bound),
         "horizon": result.horizon,
         "steps": plan_steps_to_ids(inst, result.steps) if result.steps is not None else None,
-        "stats": dict(result.stats),
+        "stats": _finite(dict(result.stats)),
     }
+
+
+def _finite(value: Any) -> Any:
+    """``value`` with every non-finite float (a bound of ``inf``) as None: JSON has no Infinity or NaN."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(v) for v in value]
+    return value
 
 
 @dataclass(frozen=True, slots=True)

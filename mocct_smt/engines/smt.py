@@ -173,7 +173,9 @@ def solve_smt(
         rounding slack). Then ``stats.proof`` is ``"bound"``, and z3 has not
         proven the encoding's scaled optimum: ``stats.scaled_cost`` (the
         ``K`` of the SMT-LIB export) is only given when ``stats.proof`` is
-        ``"search"``. Off, every proof is z3's ``unsat`` below the incumbent.
+        ``"search"``. When the dives price the initial state ``inf`` (no plan
+        within the horizon), the result is ``infeasible`` with proof
+        ``"bound"``. Off, every proof is z3's ``unsat``.
 
     Returns
     -------
@@ -213,6 +215,13 @@ def solve_smt(
             inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
         )
         phases["dive"] = stats["dive"]["time_s"]
+        if close_gap and proven_lower == inf:
+            # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
+            stats.update(proof="bound", horizon_reached=0, horizons=[])
+            phases["setup"] = time.perf_counter() - start - phases["dive"]
+            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
+            stats["time_s"] = round(time.perf_counter() - start, 6)
+            return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
         if "stopped" in stats["dive"] and not (dived is not None and close_gap and _meets(dived[1], proven_lower)):
             # Ctrl-C during the dives: the best plan so far, as at the time limit
             stats.update(stopped=stats["dive"]["stopped"], horizon_reached=0, horizons=[])

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 import pytest
 
@@ -159,3 +160,52 @@ def test_dives_with_a_tiny_memo_give_plans_and_bounds_on_either_side_of_the_opti
         if incumbent < math.inf and _meets(incumbent, root):
             assert math.isclose(incumbent, best, rel_tol=1e-6, abs_tol=1e-9)
     assert clears or is_goal(inst, s0)  # a goal from the start: nothing to price
+
+
+def _one_step_of_eight() -> Instance:
+    """Eight objects, two robots, one step: the initial state's price is inf (no plan within the horizon)."""
+    return Instance.from_dict({**generate_instance(8, 2, 1), "horizon": 1})
+
+
+def test_an_initial_state_priced_inf_is_infeasible_by_the_bound() -> None:
+    """Tests that when the dives price the initial state inf, smt says infeasible at once (as exact does),
+    rather than encoding it (and, at a time limit, an unknown with a lower bound of inf)."""
+    inst = _one_step_of_eight()
+    ref = solve(inst, "exact", time_limit=60)
+    got = solve(inst, "smt", time_limit=60)
+    assert ref.status is got.status is Status.INFEASIBLE
+    assert got.stats["proof"] == "bound" and got.stats["horizons"] == [] and "actions" not in got.stats
+    off = solve(inst, "smt", time_limit=60, close_gap=False)
+    assert off.status is Status.INFEASIBLE and off.stats["proof"] == "search"
+
+
+def test_the_json_result_has_no_infinity(tmp_path: pytest.TempPathFactory) -> None:
+    """Tests that `mocct-smt solve --json` writes strict JSON when a bound in the statistics is inf
+    (the dives' lower bound was written as `Infinity`, which JSON parsers other than Python's reject)."""
+    import json
+    import subprocess
+    import sys
+
+    from mocct_smt.plan import result_to_json
+
+    inst = _one_step_of_eight()
+    r = solve(inst, "smt", time_limit=60)
+    assert r.stats["dive"]["lower_bound"] == math.inf
+    doc = result_to_json(inst, r)
+    assert doc["stats"]["dive"]["lower_bound"] is None
+    json.dumps(doc, allow_nan=False)
+    path = tmp_path / "one-step.yaml"  # type: ignore[operator]
+    import yaml
+
+    path.write_text(yaml.safe_dump({**generate_instance(8, 2, 1), "horizon": 1}))
+    out = subprocess.run(
+        [str(Path(sys.executable).parent / "mocct-smt"), "solve", str(path), "--engine", "smt", "--time-limit", "60", "--json"],
+        capture_output=True, text=True, timeout=120,
+    )
+    assert out.returncode == 3, out.stderr
+    assert "Infinity" not in out.stdout
+
+    def strict(name: str) -> None:
+        raise ValueError(f"not JSON: {name}")
+
+    assert json.loads(out.stdout, parse_constant=strict)["status"] == "infeasible"
