@@ -105,7 +105,8 @@ def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
         assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6, abs_tol=1e-6), (inst.source, opts)
         assert got.lower_bound is not None and got.lower_bound <= ref.cost * (1 + 1e-9) + 1e-9, (inst.source, opts)
         assert got.stats["proof"] in ("bound", "search")
-        assert ("scaled_cost" in got.stats) == (got.stats["proof"] == "search"), (inst.source, opts)
+        # K is z3's (or 0, for an initial state that is a goal), never the bound's
+        assert ("scaled_cost" in got.stats) == (got.stats["proof"] == "search" or got.steps == ()), (inst.source, opts)
         if "dive" in got.stats:
             assert got.stats["dive"]["lower_bound"] <= ref.cost * (1 + 1e-9) + 1e-9
             assert got.stats["dive"].get("cost", math.inf) >= ref.cost * (1 - 1e-9) - 1e-9
@@ -113,8 +114,8 @@ def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
 
 
 # seeds of tests/engines/_fuzz_smt.py: count and mass goals, short horizons, docked starts, overheads,
-# zero-cost steps (robots starting on sites), roads; the first ones met every rule of the dives
-FUZZ_SEEDS = [0, 1, 2, 5, 9, 15, 21, 27, 40, 47, 58]
+# zero-cost steps (robots starting on sites), a goal from the start (31), roads
+FUZZ_SEEDS = [0, 1, 2, 5, 9, 15, 21, 27, 31, 40, 47, 58]
 
 
 @pytest.mark.parametrize("i", FUZZ_SEEDS)
@@ -127,8 +128,9 @@ def test_dives_and_the_bound_proof_agree_with_exact(i: int) -> None:
 def test_dives_agree_with_exact_when_the_memo_is_cleared_mid_dive(i: int, monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests the same with a memo of 7 states and 60 entries: the learned bounds are forgotten during every dive."""
     clears = _count_clears(monkeypatch, 7, 60)
-    assert _agrees_with_exact(fuzz_instance(i, roads=i % 4 == 0))
-    assert clears
+    inst = fuzz_instance(i, roads=i % 4 == 0)
+    assert _agrees_with_exact(inst)
+    assert clears or is_goal(inst, initial_state(inst))  # a goal from the start: nothing to price
 
 
 @pytest.mark.parametrize("i", range(0, 24, 2))
