@@ -8,6 +8,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
 
 from mocct_smt import solve
 from mocct_smt.engines import smt_bounds
@@ -211,3 +213,18 @@ def test_the_json_result_has_no_infinity(tmp_path: pytest.TempPathFactory) -> No
         raise ValueError(f"not JSON: {name}")
 
     assert json.loads(out.stdout, parse_constant=strict)["status"] == "infeasible"
+
+
+@pytest.mark.slow
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@given(i=st.integers(0, 100_000), roads=st.booleans(), memo=st.sampled_from([None, (7, 60), (3, 20), (50, 400)]))
+def test_dives_and_the_bound_proof_agree_with_exact_on_random_instances(
+    i: int, roads: bool, memo: tuple[int, int] | None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests, on random instances of tests/engines/_fuzz_smt.py, the dives and close_gap against exact,
+    with the memo capped (cleared mid-dive) or not; an instance exact cannot finish is discarded."""
+    with monkeypatch.context() as m:
+        if memo is not None:
+            m.setattr(smt_bounds, "_MAX_MEMO", memo[0])
+            m.setattr(smt_bounds, "_MAX_ENTRIES", memo[1])
+        assume(_agrees_with_exact(fuzz_instance(i, roads)))
