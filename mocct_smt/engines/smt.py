@@ -471,6 +471,8 @@ def solve_smt(
             upper_bound=upper_bound, progress=progress,
         )
         merged = {**again.stats, "first_plan_fallback": round(spent, 3)}
+        if "dive" in stats:
+            merged["dive"] = stats["dive"]  # the fresh solve does not dive again: these are this solve's
         merged["time_s"] = round(time.perf_counter() - start, 6)
         return dataclasses.replace(again, stats=merged)
     stats["horizon_reached"] = enc.horizon

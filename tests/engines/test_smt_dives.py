@@ -228,3 +228,19 @@ def test_dives_and_the_bound_proof_agree_with_exact_on_random_instances(
             m.setattr(smt_bounds, "_MAX_MEMO", memo[0])
             m.setattr(smt_bounds, "_MAX_ENTRIES", memo[1])
         assume(_agrees_with_exact(fuzz_instance(i, roads)))
+
+
+def test_the_fallback_to_the_horizons_in_turn_keeps_the_dives_statistics(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that when the single check falls back to a fresh solve of the horizons in turn (which does not
+    dive), the result still says the dives ran (stats.dive), and still proves exact's optimum."""
+    import mocct_smt.engines.smt as smt
+
+    monkeypatch.setattr(smt, "FIRST_PLAN_SECONDS", 0.001)  # every first check "finds no plan in time"
+    monkeypatch.setattr(StepPrices, "dive", lambda self, s, left, cutoff=math.inf: None)  # dives find no plan
+    inst = Instance.from_dict(generate_instance(4, 2, 0, combine="sum"))
+    got = solve(inst, "smt", time_limit=120, warm_start=False, close_gap=False)
+    ref = solve(inst, "exact", time_limit=120)
+    assert "first_plan_fallback" in got.stats
+    assert got.stats["dive"]["trials"] >= 1 and "cost" not in got.stats["dive"]
+    assert got.status is ref.status is Status.OPTIMAL
+    assert got.cost is not None and ref.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6)
