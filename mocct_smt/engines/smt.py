@@ -173,7 +173,9 @@ def solve_smt(
         rounding slack). Then ``stats.proof`` is ``"bound"``, and z3 has not
         proven the encoding's scaled optimum: ``stats.scaled_cost`` (the
         ``K`` of the SMT-LIB export) is only given when ``stats.proof`` is
-        ``"search"``. Off, every proof is z3's ``unsat`` below the incumbent.
+        ``"search"``. When the dives price the initial state ``inf`` (no plan
+        within the horizon), the result is ``infeasible`` with proof
+        ``"bound"``. Off, every proof is z3's ``unsat``.
 
     Returns
     -------
@@ -213,6 +215,13 @@ def solve_smt(
             inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
         )
         phases["dive"] = stats["dive"]["time_s"]
+        if close_gap and proven_lower == inf:
+            # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
+            stats.update(proof="bound", horizon_reached=0, horizons=[])
+            phases["setup"] = time.perf_counter() - start - phases["dive"]
+            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
+            stats["time_s"] = round(time.perf_counter() - start, 6)
+            return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
         if "stopped" in stats["dive"] and not (dived is not None and close_gap and _meets(dived[1], proven_lower)):
             # Ctrl-C during the dives: the best plan so far, as at the time limit
             stats.update(stopped=stats["dive"]["stopped"], horizon_reached=0, horizons=[])
@@ -462,6 +471,8 @@ def solve_smt(
             upper_bound=upper_bound, progress=progress,
         )
         merged = {**again.stats, "first_plan_fallback": round(spent, 3)}
+        if "dive" in stats:
+            merged["dive"] = stats["dive"]  # the fresh solve does not dive again: these are this solve's
         merged["time_s"] = round(time.perf_counter() - start, 6)
         return dataclasses.replace(again, stats=merged)
     stats["horizon_reached"] = enc.horizon
@@ -533,27 +544,29 @@ def _dive(
     # with the caller's plan, only plans up to its cost are of use (one at its cost too)
     ceiling = inf if upper_bound is None else upper_bound + CLOSE_TOLERANCE * max(1.0, abs(upper_bound))
     try:
-        while True:
-            shown = (best[1] if best is not None else None, lower)
-            trials += 1
-            got = prices.dive(s0, inst.horizon, best[1] if best is not None else ceiling)
-            root = prices.h1(s0, inst.horizon)
-            if root is not None:
-                lower = max(lower, root)
-            if got is not None:
-                cost = plan_cost(inst, got[0])
-                if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
-                    validate_steps(inst, got[0])  # a plan of the step model, or an error here, not a wrong bound
-                    best = (got[0], cost)
-            if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
-                # the horizon being searched; the incumbent and the bound as they change
-                progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
-            if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
-                break
-            if time.perf_counter() >= stop:
-                break
+        # a dive's expansions stop at the dives' own time too, not only at the deadline
+        with prices.until(stop):
+            while True:
+                shown = (best[1] if best is not None else None, lower)
+                trials += 1
+                got = prices.dive(s0, inst.horizon, best[1] if best is not None else ceiling)
+                root = prices.h1(s0, inst.horizon)
+                if root is not None:
+                    lower = max(lower, root)
+                if got is not None:
+                    cost = plan_cost(inst, got[0])
+                    if (best is None or cost < best[1]) and (upper_bound is None or cost <= upper_bound):
+                        validate_steps(inst, got[0])  # a plan of the step model, or an error here, not a wrong bound
+                        best = (got[0], cost)
+                if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
+                    # the horizon being searched; the incumbent and the bound as they change
+                    progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
+                if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
+                    break
+                if time.perf_counter() >= stop:
+                    break
     except DeadlineReached:
-        pass  # the caller sees the deadline and stops before z3
+        pass  # the dives' time is up (at the deadline, the caller stops before z3)
     except KeyboardInterrupt:
         stopped = "interrupted"
     info: dict[str, Any] = {"time_s": round(time.perf_counter() - t, 6), "trials": trials, "lower_bound": lower}
