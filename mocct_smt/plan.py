@@ -150,7 +150,7 @@ def result_to_json(inst: Instance, result: SolveResult) -> dict[str, Any]:
         "lower_bound": _num(result.lower_bound),
         "horizon": result.horizon,
         "steps": plan_steps_to_ids(inst, result.steps) if result.steps is not None else None,
-        "stats": _finite(dict(result.stats)),
+        "stats": _finite(result.stats),
     }
 
 

@@ -215,26 +215,27 @@ def solve_smt(
             inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
         )
         phases["dive"] = stats["dive"]["time_s"]
+
+        def before_z3(status: Status, lower: float | None, **extra: Any) -> SolveResult:
+            """The result of a solve the dives end, with its statistics (no horizon encoded)."""
+            plan, cost = dived if dived is not None and status in (Status.OPTIMAL, Status.FEASIBLE) else (None, None)
+            stats.update(extra, horizon_reached=0, horizons=[])
+            phases["setup"] = time.perf_counter() - start - phases["dive"]
+            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
+            stats["time_s"] = round(time.perf_counter() - start, 6)
+            if cost is not None and lower is not None:
+                lower = min(cost, lower)
+            return SolveResult(status, plan, cost, lower, "smt", H, stats)
+
         if close_gap and proven_lower == inf:
             # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
-            stats.update(proof="bound", horizon_reached=0, horizons=[])
-            phases["setup"] = time.perf_counter() - start - phases["dive"]
-            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
-            stats["time_s"] = round(time.perf_counter() - start, 6)
-            return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
-        if "stopped" in stats["dive"] and not (dived is not None and close_gap and _meets(dived[1], proven_lower)):
-            # Ctrl-C during the dives: the best plan so far, as at the time limit
-            stats.update(stopped=stats["dive"]["stopped"], horizon_reached=0, horizons=[])
-            stats["time_s"] = round(time.perf_counter() - start, 6)
-            if dived is None:
-                return SolveResult(Status.UNKNOWN, None, None, proven_lower, "smt", H, stats)
-            return SolveResult(Status.FEASIBLE, dived[0], dived[1], min(dived[1], proven_lower), "smt", H, stats)
+            return before_z3(Status.INFEASIBLE, None, proof="bound")
         if dived is not None and close_gap and _meets(dived[1], proven_lower):
-            stats.update(proof="bound", lower_bound=proven_lower, horizon_reached=0, horizons=[])
-            phases["setup"] = time.perf_counter() - start - phases["dive"]
-            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
-            stats["time_s"] = round(time.perf_counter() - start, 6)
-            return SolveResult(Status.OPTIMAL, dived[0], dived[1], min(dived[1], proven_lower), "smt", H, stats)
+            return before_z3(Status.OPTIMAL, proven_lower, proof="bound", lower_bound=proven_lower)
+        if "stopped" in stats["dive"]:
+            # Ctrl-C during the dives: the best plan so far, as at the time limit
+            return before_z3(Status.FEASIBLE if dived is not None else Status.UNKNOWN, proven_lower,
+                             stopped=stats["dive"]["stopped"])
 
     ctx = z3.Context()
     terms = Z3Terms(ctx)
@@ -482,8 +483,7 @@ def solve_smt(
     stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
     stats.update(z3_stats)
     phases["warm_start"] = stats.get("warm_start", {}).get("time_s", 0.0)
-    phases["setup"] = 0.0
-    phases["setup"] = (time.perf_counter() - start) - sum(phases.values())
+    phases["setup"] = (time.perf_counter() - start) - sum(phases.values())  # setup is still 0 here
     stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
     if prop is not None:
         stats["bound_propagations"] = prop.propagations
