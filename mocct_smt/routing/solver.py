@@ -1,0 +1,180 @@
+"""Routes from PyVRP, realised as a MOCCT plan.
+
+Why PyVRP (pinned in ``pyproject.toml``): it is a well-kept, state-of-the-art
+routing solver (hybrid genetic search, Wouda et al. 2024) that reaches the
+best known costs of the CVRPLIB and TSPLIB instances this project meets in
+a fraction of a second to a few seconds; a hand-written route search would be
+far behind it. PyVRP only proposes routes: they are realised as MOCCT steps
+(:mod:`.realise`) and every plan is replayed by the validator, so a route
+that the MOCCT model does not allow can never reach a user.
+
+The routing problem handed to PyVRP
+    One depot, the view's depot. One client per customer, its demand the
+    customer's mass in exact integer units. Robots at the depot form one
+    vehicle type per capacity with as many vehicles as customers (a robot may
+    serve several trips one after the other, so the number of trips is not
+    bounded; :func:`~.realise.assign_trips` hands them out). A robot that
+    starts elsewhere is one vehicle that starts at its own site, ends at the
+    depot and may reload there (its trips in order). Distances are the
+    instance's closed distances, scaled to integers when they are not.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Sequence
+
+from ..errors import PlanError
+from ..model import Instance
+from ..steps import Step
+from ..validate import validate_steps
+from .realise import assign_trips, routes_to_steps
+from .view import RoutingView, routing_view
+
+__all__ = ["direct_trips", "route_plan", "pyvrp_trips"]
+
+#: Largest integer PyVRP's sums may reach safely (its costs are 64-bit integers).
+_INT_ROOM = 2**52
+
+
+def route_plan(
+    inst: Instance, view: RoutingView | None = None, *, time_limit: float = 1.0, seed: int = 0
+) -> tuple[tuple[Step, ...], float] | None:
+    """A valid plan of solo chains, and its validated cost, or ``None``.
+
+    PyVRP's routes when it finds them within ``time_limit`` seconds, else one
+    trip per customer; either is replayed by the validator.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    view
+        Its route view (default: :func:`routing_view`).
+    time_limit
+        Seconds PyVRP may search.
+    seed
+        PyVRP's seed.
+
+    Returns
+    -------
+    tuple or None
+        ``(steps, cost)``; ``None`` when the instance has no route view or
+        no route plan fits its horizon.
+    """
+    view = view if view is not None else routing_view(inst)
+    if view is None:
+        return None
+    candidates = []
+    got = pyvrp_trips(inst, view, time_limit, seed)
+    if got is not None:
+        candidates.append(got)
+    candidates.append(direct_trips(inst, view))
+    best: tuple[tuple[Step, ...], float] | None = None
+    for per_robot in candidates:
+        if per_robot is None:
+            continue
+        steps = routes_to_steps(inst, view, per_robot)
+        try:
+            cost = validate_steps(inst, steps).cost
+        except PlanError:
+            continue
+        if best is None or cost < best[1]:
+            best = (steps, cost)
+    return best
+
+
+def direct_trips(inst: Instance, view: RoutingView) -> list[list[list[int]]] | None:
+    """One trip per customer, handed out to the robots (a plan that exists whenever the view does)."""
+    return assign_trips(inst, view, [[c] for c in view.customers])
+
+
+def _scale(inst: Instance, sites: Sequence[int]) -> float | None:
+    """The factor that makes the distances between ``sites`` integers PyVRP can sum, or ``None``."""
+    d = inst.dist
+    finite = [d[a][b] for a in sites for b in sites if math.isfinite(d[a][b])]
+    top = max(finite, default=0.0)
+    if top <= 0:
+        return 1.0
+    room = _INT_ROOM / (top * (len(sites) + 2))
+    integral = all(float(v).is_integer() for v in finite)
+    factor = 1.0 if integral else 1000.0
+    return min(factor, room) if room >= 1e-6 else None
+
+
+def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int = 0) -> list[list[list[int]]] | None:
+    """PyVRP's routes as trips per robot, or ``None`` (no solution, or numbers PyVRP cannot hold)."""
+    if view.n == 0:
+        return [[] for _ in inst.robots]
+    if max(view.demand) * view.n >= _INT_ROOM or max(view.capacity) >= _INT_ROOM:
+        return None
+    from pyvrp import Model
+    from pyvrp.stop import MaxRuntime
+
+    at_depot = [r for r, spec in enumerate(inst.robots) if spec.start == view.depot]
+    away = [r for r, spec in enumerate(inst.robots) if spec.start != view.depot]
+    starts = sorted({inst.robots[r].start for r in away})
+    sites = [view.depot, *view.customers, *starts]
+    scale = _scale(inst, sites)
+    if scale is None:
+        return None
+    model = Model()
+    xy = inst.coords
+    locs = {s: model.add_location(x=xy[s][0] if xy else 0.0, y=xy[s][1] if xy else 0.0) for s in sites}
+    depot = model.add_depot(locs[view.depot])
+    start_depots = {s: model.add_depot(locs[s]) for s in starts}
+    for c, dem in zip(view.customers, view.demand, strict=True):
+        model.add_client(locs[c], delivery=dem)
+    kinds: list[tuple[str, int]] = []  # per vehicle type: ("pool", capacity) or ("robot", r)
+    for cap in sorted({view.capacity[r] for r in at_depot}):
+        if cap >= min(view.demand):
+            model.add_vehicle_type(num_available=view.n, capacity=cap, start_depot=depot, end_depot=depot)
+            kinds.append(("pool", cap))
+    for r in away:
+        if view.capacity[r] >= min(view.demand):
+            model.add_vehicle_type(
+                capacity=view.capacity[r],
+                start_depot=start_depots[inst.robots[r].start],
+                end_depot=depot,
+                reload_depots=[depot],
+            )
+            kinds.append(("robot", r))
+    if not kinds:
+        return None
+    d = inst.dist
+    for a in sites:
+        for b in sites:
+            if a != b and math.isfinite(d[a][b]):
+                model.add_edge(locs[a], locs[b], distance=round(d[a][b] * scale))
+    with warnings.catch_warnings():
+        # PyVRP warns when its penalties saturate on a hard instance; the result says so too
+        warnings.simplefilter("ignore")
+        result = model.solve(stop=MaxRuntime(max(time_limit, 0.01)), seed=seed, display=False)
+    if not result.is_feasible():
+        return None
+    return _trips_of(inst, view, result.best.routes(), kinds, at_depot)
+
+
+def _trips_of(
+    inst: Instance, view: RoutingView, routes: Sequence[object], kinds: list[tuple[str, int]], at_depot: list[int]
+) -> list[list[list[int]]] | None:
+    """PyVRP's routes as trips: the pool's trips handed out, each away robot's own in order."""
+    from pyvrp import ActivityType
+
+    given: list[list[list[int]]] = [[] for _ in inst.robots]
+    pool: list[list[int]] = []
+    for route in routes:
+        kind, who = kinds[route.vehicle_type()]  # type: ignore[attr-defined]
+        trips: list[list[int]] = [[]]
+        for act in route.schedule():  # type: ignore[attr-defined]
+            if act.type == ActivityType.CLIENT:
+                trips[-1].append(view.customers[act.idx])
+            elif trips[-1]:
+                trips.append([])
+        trips = [t for t in trips if t]
+        if kind == "pool":
+            pool.extend(trips)
+        else:
+            given[who].extend(trips)
+    return assign_trips(inst, view, pool, robots=at_depot, given=given)
