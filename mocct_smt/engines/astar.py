@@ -694,7 +694,9 @@ def last_step_bound(inst: Instance) -> Callable[[State, int, int], float] | None
     return counts.last_step
 
 
-def solve_astar(inst: Instance, limits: SearchLimits | None = None, decompose: bool = True) -> SolveResult:
+def solve_astar(
+    inst: Instance, limits: SearchLimits | None = None, decompose: bool = True, upper_bound: float | None = None
+) -> SolveResult:
     """Solve ``inst`` optimally by A* with :func:`astar_heuristic`.
 
     Parameters
@@ -724,9 +726,13 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None, decompose: b
         limits=limits,
         key=canonical_key(inst),
         steps_needed=steps_lower_bound(inst),
+        upper_bound=upper_bound,
     )
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_astar` with the common options (and ``decompose``)."""
-    return solve_astar(inst, search_limits(opts), decompose=decompose_option(opts))
+    """Registry entry: :func:`solve_astar` with the common options (``decompose``, ``upper_bound``)."""
+    ub = opts.extra.get("upper_bound")
+    return solve_astar(
+        inst, search_limits(opts), decompose=decompose_option(opts), upper_bound=None if ub is None else float(ub)
+    )

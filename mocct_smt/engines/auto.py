@@ -1,8 +1,18 @@
-"""The ``auto`` engine (the command line's default): the fastest proof this project gives.
+"""The ``auto`` engine (the command line's default): anytime, and the fastest proof this project gives.
 
 How it chooses
 --------------
-1. **astar in this process, for the whole time limit.** With its
+0. **A first plan, at once.** The cheapest of a plan the caller gives
+   (``initial``), the direct plan (every loose object towed straight to a
+   goal site, :func:`~mocct_smt.routing.trivial_plan`) and, on instances with
+   a route view of more than :data:`SMALL_ROUTING` customers, PyVRP's routes
+   realised as solo chains (:func:`~mocct_smt.routing.route_plan`; half the
+   time limit on a pure routing instance, a tenth elsewhere). It is the
+   incumbent from then on: astar and smt search only below its cost (an
+   astar or smt search that ends without a cheaper plan proves it optimal),
+   and on instances of more than :data:`SMT_OBJECTS` objects, where smt has
+   no chance, the helper is ``lns`` started from it.
+1. **astar in this process, for the rest of the time limit.** With its
    delivery-group bound it proves most instances of the paper's settings in
    seconds, faster than starting a second process.
 2. **Helpers, when there are two or more cores.** If astar has not finished
@@ -50,8 +60,13 @@ import threading
 import time
 from typing import Any
 
+from .. import interrupt
 from ..model import Instance
 from ..plan import SolveResult, Status
+from ..routing import route_plan, routing_view, trivial_plan
+from ..routing.view import RoutingView
+from ..steps import Step
+from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent
 
 __all__ = ["HELPER_NICE", "QUICK_SECONDS", "RACE_ENGINES", "available_cores", "run"]
@@ -62,8 +77,22 @@ QUICK_SECONDS = 5.0
 RACE_ENGINES: tuple[str, ...] = ("astar", "smt")
 #: Niceness added to the helpers' processes (astar, in this process, keeps its priority).
 HELPER_NICE = 5
-#: Seconds the parent waits past the time limit for the children's answers.
-GRACE_SECONDS = 5.0
+#: Seconds the parent waits past the time limit for the children's answers
+#: (SPEC Section 7: a run ends within max(1 s, 5%) of its limit).
+GRACE_SECONDS = 0.5
+#: Seconds before the race's deadline at which the children stop, to hand over their answers in time.
+CHILD_MARGIN = 0.5
+#: Instances with at most this many customers get no PyVRP first plan (astar proves them at once).
+SMALL_ROUTING = 8
+#: PyVRP's share of the time limit for the first plan: a pure routing instance, any other route view.
+ROUTE_SHARE_PURE = 0.5
+ROUTE_SHARE_MIXED = 0.1
+#: ... and at most this many seconds on an instance that is not pure routing.
+ROUTE_SECONDS_MIXED = 1.0
+#: Without a time limit, PyVRP's seconds for the first plan on a pure routing instance (at most).
+FIRST_PLAN_SECONDS = 5.0
+#: Above this many objects with a first plan, the helper is lns (improving it) instead of smt.
+SMT_OBJECTS = 12
 
 
 def available_cores() -> int:
@@ -86,7 +115,7 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
             os.nice(opts["nice"])
     try:
         # the time limit counts from the race's start, not from this process's start-up
-        left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time())
+        left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time() - CHILD_MARGIN)
         common = EngineOptions(max_expanded=opts["max_expanded"], memory_limit=opts["memory_limit"])
         res = _run_engine(engine, inst, left, common, dict(opts["extra"]), progress if opts["progress"] else None)
         out.put(("result", engine, res))
@@ -133,24 +162,140 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
 
     Extra options: ``cores`` (how many to assume; default: those available),
     ``quick`` (seconds astar runs alone), ``race`` (the engines raced, a
-    tuple of names; astar among them runs in this process).
+    tuple of names; astar among them runs in this process), ``initial`` (a
+    valid plan to start from), ``first_plan`` (``False``: no first-plan phase).
     """
     start = time.perf_counter()
     extra = dict(opts.extra)
     cores = int(extra.pop("cores", available_cores()))
     quick = float(extra.pop("quick", QUICK_SECONDS))
     race = tuple(extra.pop("race", RACE_ENGINES))
-    helpers = tuple(e for e in race if e != "astar")
+    initial = extra.pop("initial", None)
+    want_first = bool(extra.pop("first_plan", True))
     limit = opts.time_limit
     engines: dict[str, Any] = {}
-
+    first = _first_plan(inst, limit, initial) if want_first else None
+    if first is not None:
+        engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
+        if opts.progress is not None:
+            opts.progress(ProgressEvent("auto", incumbent=first.cost))
+    left = None if limit is None else max(0.0, limit - (time.perf_counter() - start))
+    if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
+        # smt has no chance at this size: the helper improves the first plan instead
+        race = tuple("lns" if e == "smt" else e for e in race)
+        quick = 0.0
+    if first is not None and interrupt.requested():
+        engines["first plan"]["stopped"] = "interrupted"
+        return _finish(first, None, start, engines, stopped="interrupted")
+    ub = first.cost if first is not None else None
+    helper_extra = _helper_extra(ub, first)
+    sub = dataclasses.replace(opts, time_limit=left, extra={})
+    helpers = tuple(e for e in race if e != "astar")
     if cores < 2 or not helpers:
-        res = _run_engine("astar", inst, limit, opts, {}, opts.progress)
+        res = _run_engine("astar", inst, left, sub, {} if ub is None else {"upper_bound": ub}, opts.progress)
         engines["astar"] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
-        return _finish(res, "astar" if _is_proof(res) else None, start, engines)
+        return _settle([("astar", res)], first, res, start, engines, _stopped(res) == "interrupted")
     if "astar" not in race:
-        return _quick_then_helpers(inst, helpers, quick, opts, start, engines)
+        return _quick_then_helpers(inst, helpers, quick, sub, start, engines)
+    return _race(inst, helpers, quick, sub, start, engines, first, helper_extra)
 
+
+def _stopped(res: SolveResult) -> str | None:
+    stopped = res.stats.get("stopped")
+    return None if stopped is None else str(stopped)
+
+
+def _helper_extra(ub: float | None, first: SolveResult | None) -> dict[str, dict[str, Any]]:
+    """Each helper's options: smt searches below the first plan, lns starts from it."""
+    if ub is None or first is None:
+        return {}
+    return {"smt": {"upper_bound": ub}, "lns": {"initial": first.steps}}
+
+
+def _route_seconds(view: RoutingView | None, limit: float | None) -> float:
+    """PyVRP's share of the time for the first plan (none on small instances, which astar proves at once)."""
+    if view is None or view.n <= SMALL_ROUTING:
+        return 0.0
+    if limit is None:
+        return min(FIRST_PLAN_SECONDS, 0.1 * view.n) if view.pure else min(1.0, 0.05 * view.n)
+    return limit * ROUTE_SHARE_PURE if view.pure else min(ROUTE_SECONDS_MIXED, limit * ROUTE_SHARE_MIXED)
+
+
+def _first_plan(inst: Instance, limit: float | None, initial: Any) -> SolveResult | None:
+    """The cheapest of a given plan, the direct plan and (where the instance has a route view) PyVRP's routes.
+
+    ``None`` also when the goal holds at the start (astar proves that at once).
+    """
+    t0 = time.perf_counter()
+    found: list[tuple[float, tuple[Step, ...], str]] = []
+    if initial is not None:
+        found.append((validate_steps(inst, initial).cost, tuple(initial), "initial"))
+    direct = trivial_plan(inst)
+    if direct is not None:
+        found.append((direct[1], direct[0], "direct"))
+    view = routing_view(inst)
+    seconds = _route_seconds(view, limit)
+    if seconds > 0 and not interrupt.requested():
+        routes = route_plan(inst, view, time_limit=seconds)
+        if routes is not None:
+            found.append((routes[1], routes[0], "routes"))
+    if not found:
+        return None
+    cost, steps, kind = min(found, key=lambda f: f[0])
+    if not steps:
+        return None
+    stats = {"kind": kind, "time_s": round(time.perf_counter() - t0, 6)}
+    return SolveResult(Status.FEASIBLE, steps, cost, None, "auto", inst.horizon, stats)
+
+
+def _settle(
+    results: list[tuple[str, SolveResult]],
+    first: SolveResult | None,
+    fallback: SolveResult,
+    start: float,
+    engines: dict[str, Any],
+    interrupted: bool,
+) -> SolveResult:
+    """The outcome of the race, with the first plan as one more candidate.
+
+    A prover that searched below the first plan's cost (``upper_bound``) and
+    ran to the end without a cheaper plan proved the first plan optimal:
+    astar says so with ``unknown`` and the first plan's cost as lower bound,
+    smt with ``infeasible``.
+    """
+    for name, r in results:
+        if r.status is Status.OPTIMAL:
+            return _finish(r, name, start, engines)
+        if first is not None and first.cost is not None and _proves_first(r, first.cost):
+            proof = dataclasses.replace(first, status=Status.OPTIMAL, lower_bound=first.cost)
+            return _finish(proof, name, start, engines, upper_bound_from="first plan")
+        if first is None and r.status is Status.INFEASIBLE:
+            return _finish(r, name, start, engines)
+    candidates = [*results, ("first plan", first)] if first is not None else results
+    return _no_proof(candidates, fallback, start, engines, interrupted)
+
+
+def _proves_first(res: SolveResult, cost: float) -> bool:
+    """Whether ``res``, a search below ``cost``, ended without a cheaper plan and unstopped."""
+    if res.steps is not None or "stopped" in res.stats:
+        return False
+    if res.status is Status.INFEASIBLE:
+        return True
+    return res.status is Status.UNKNOWN and res.lower_bound is not None and res.lower_bound >= cost
+
+
+def _race(
+    inst: Instance,
+    helpers: tuple[str, ...],
+    quick: float,
+    opts: EngineOptions,
+    start: float,
+    engines: dict[str, Any],
+    first: SolveResult | None,
+    helper_extra: dict[str, dict[str, Any]],
+) -> SolveResult:
+    """astar in this process, the helpers in child processes after ``quick`` seconds."""
+    limit = opts.time_limit
     deadline = None if limit is None else time.time() + limit
     lock = threading.Lock()
 
@@ -159,25 +304,22 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
             with lock:
                 opts.progress(ev)
 
-    watch = _Helpers(inst, helpers, quick, deadline, opts, progress, engines)
+    watch = _Helpers(inst, helpers, quick, deadline, opts, progress, engines, helper_extra)
     thread = threading.Thread(target=watch.run, name="auto-helpers", daemon=True)
     thread.start()
     outcome = "interrupted"
+    ub = {} if first is None or first.cost is None else {"upper_bound": first.cost}
     try:
         sub = dataclasses.replace(opts, progress=progress if opts.progress is not None else None, stop=watch.proved.is_set)
-        res = _run_engine("astar", inst, limit, sub, {}, sub.progress)
-        outcome = "proof" if _is_proof(res) else ("interrupted" if res.stats.get("stopped") == "interrupted" else "limit")
+        res = _run_engine("astar", inst, limit, sub, ub, sub.progress)
+        proof = _is_proof(res) or (first is not None and first.cost is not None and _proves_first(res, first.cost))
+        outcome = "proof" if proof else ("interrupted" if _stopped(res) == "interrupted" else "limit")
     finally:
         watch.astar_done(outcome)
         thread.join()
     engines["astar"] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
-    if _is_proof(res):
-        return _finish(res, "astar", start, engines)
-    results = [*watch.results, ("astar", res)]
-    for name, r in results:
-        if _is_proof(r):
-            return _finish(r, name, start, engines)
-    return _no_proof(results, res, start, engines, outcome == "interrupted")
+    results = [("astar", res), *watch.results]
+    return _settle(results, first, res, start, engines, outcome == "interrupted")
 
 
 def _no_proof(

@@ -67,15 +67,21 @@ Time limit
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import random
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from typing import Any
 
+from .. import interrupt
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
+from ..routing import route_plan, routing_view, trivial_plan
+from ..routing.view import RoutingView
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
+from ..validate import validate_steps
 from .astar import astar_heuristic, last_step_bound, site_requirements, steps_lower_bound
 from .base import EngineOptions
 from .paper import goal_named_sites, solve_paper
@@ -100,6 +106,13 @@ ASTAR_SITES = 3
 #: With at most three robots, astar's heuristic adds a walk bound exponential
 #: in the objects: astar runs (and gives the root bound) only up to this many.
 ASTAR_OBJECTS = 12
+#: Share of the time limit PyVRP gets for the starting routes on a pure routing instance.
+ROUTE_SHARE_PURE = 0.6
+#: Elsewhere (a route view that is not pure): this share, at most ROUTE_SECONDS_MIXED seconds.
+ROUTE_SHARE_MIXED = 0.15
+ROUTE_SECONDS_MIXED = 3.0
+#: Share of the time limit ons gets when another start exists already.
+ONS_SHARE = 0.3
 EPS = 1e-9
 INF = math.inf
 
@@ -402,6 +415,69 @@ def _root_bound(inst: Instance, h_astar: Any) -> float:
     return out
 
 
+@dataclass(frozen=True)
+class _Start:
+    """The plan ``lns`` starts from, and where it came from."""
+
+    steps: tuple[Step, ...] | None
+    cost: float | None
+    kind: str
+    status: Status = Status.FEASIBLE
+    ons_stats: Any = None
+
+
+def _interrupted() -> bool:
+    return interrupt.requested()
+
+
+def _route_seconds(view: RoutingView | None, limit: float) -> float:
+    """PyVRP's share of the time: most of it where the instance is a routing problem, a little elsewhere."""
+    if view is None or view.n == 0:
+        return 0.0
+    return limit * ROUTE_SHARE_PURE if view.pure else min(ROUTE_SECONDS_MIXED, limit * ROUTE_SHARE_MIXED)
+
+
+def _start_plan(
+    inst: Instance,
+    limit: float,
+    deadline: float,
+    memory_limit: float | None,
+    initial: Sequence[Step] | None,
+    seed: int,
+) -> _Start:
+    """The cheapest of the given plan, the route plan, the direct plan and ons's plan.
+
+    The route plan (PyVRP's routes as solo chains) comes first where the
+    instance has a route view; ons then gets at most :data:`ONS_SHARE` of the
+    time, or all of what is left when nothing else found a plan (so ``lns``
+    never has less of a start than ``ons``'s at a fraction of its limit).
+    """
+    found: list[_Start] = []
+    if initial is not None:
+        found.append(_Start(tuple(initial), validate_steps(inst, initial).cost, "initial"))
+    view = routing_view(inst)
+    routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
+    if routes is not None:
+        found.append(_Start(routes[0], routes[1], "routes"))
+    direct = trivial_plan(inst)
+    if direct is not None:
+        found.append(_Start(direct[0], direct[1], "direct"))
+    left = deadline - time.perf_counter()
+    ons_seconds = left if not found else min(left, limit * ONS_SHARE)
+    status = Status.UNKNOWN
+    ons_stats: Any = None
+    if ons_seconds > 0 and not _interrupted():
+        first = solve_paper(inst, largest_only=True, limits=SearchLimits(max(ons_seconds, 0.01), memory_limit=memory_limit))
+        status, ons_stats = first.status, first.stats
+        if first.steps is not None and first.cost is not None:
+            found.append(_Start(first.steps, first.cost, "ons"))
+    if not found:
+        # ons's infeasible is a proof only when no plan exists at all (none was found above)
+        return _Start(None, None, "none", status if status is Status.INFEASIBLE else Status.UNKNOWN, ons_stats)
+    best = min(found, key=lambda st: st.cost if st.cost is not None else INF)
+    return dataclasses.replace(best, ons_stats=ons_stats)
+
+
 def solve_lns(
     inst: Instance,
     *,
@@ -409,6 +485,7 @@ def solve_lns(
     seed: int = 0,
     max_iterations: int | None = None,
     memory_limit: float | None = None,
+    initial: Sequence[Step] | None = None,
 ) -> SolveResult:
     """Improve ``ons``'s plan by large-neighbourhood search until the time limit.
 
@@ -425,13 +502,17 @@ def solve_lns(
         Stop after this many neighbourhoods (for tests); default: only the time.
     memory_limit
         MB, for ons's start (see :class:`.search.SearchLimits`).
+    initial
+        A valid plan to start from (one of the candidates for the start).
 
     Returns
     -------
     SolveResult
         ``feasible`` (``optimal`` when the cost meets the lower bound) with
         stats ``history``, ``iterations``, ``improvements`` per neighbourhood
-        kind, ``start_cost`` (ons's) and ``lower_bound_kind``.
+        kind, ``start_cost`` and ``start_kind`` (``initial``, ``routes``,
+        ``direct`` or ``ons``), ``lower_bound_kind``, and ``stopped``
+        (``time limit`` or ``interrupted``) when the search was cut short.
     """
     limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
     t0 = time.perf_counter()
@@ -439,21 +520,23 @@ def solve_lns(
     rng = random.Random(seed)
     h_astar = astar_heuristic(inst)
     lower = _root_bound(inst, h_astar)
-    first = solve_paper(
-        inst, largest_only=True, limits=SearchLimits(max(limit / 2, 0.01), memory_limit=memory_limit)
-    )
+    start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
     stats: dict[str, Any] = {
-        "start_cost": first.cost,
-        "start_stats": first.stats,
+        "start_cost": start.cost,
+        "start_kind": start.kind,
+        "start_stats": start.ons_stats,
         "lower_bound_kind": "astar root heuristic",
     }
-    if first.steps is None:
+    if start.steps is None:
         stats["time_s"] = round(time.perf_counter() - t0, 6)
         stats["history"] = []
+        if start.status is Status.INFEASIBLE:
+            return SolveResult(Status.INFEASIBLE, None, None, None, "lns", inst.horizon, stats)
         lb = None if lower == INF else lower
-        status = first.status
-        return SolveResult(status, None, None, lb, "lns", inst.horizon, stats)
-    plan = list(first.steps)
+        if _interrupted():
+            stats["stopped"] = "interrupted"
+        return SolveResult(Status.UNKNOWN, None, None, lb, "lns", inst.horizon, stats)
+    plan = list(start.steps)
     states, costs = _replay(inst, plan)
     cost = sum(costs)
     history: list[list[float]] = [[round(time.perf_counter() - t0, 4), cost]]
@@ -464,7 +547,14 @@ def solve_lns(
     iterations = 0
     tried_whole = False
     key = canonical_key(inst)
-    while time.perf_counter() < deadline and cost > lower + EPS and plan:
+    stopped: str | None = None
+    while cost > lower + EPS and plan:
+        if _interrupted():
+            stopped = "interrupted"
+            break
+        if time.perf_counter() >= deadline:
+            stopped = "time limit"
+            break
         if max_iterations is not None and iterations >= max_iterations:
             break
         iterations += 1
@@ -503,6 +593,8 @@ def solve_lns(
             "improvements": improvements,
         }
     )
+    if stopped is not None:
+        stats["stopped"] = stopped
     status = Status.OPTIMAL if cost <= lower + EPS else Status.FEASIBLE
     return SolveResult(status, tuple(plan), cost, min(lower, cost), "lns", inst.horizon, stats)
 
@@ -611,7 +703,7 @@ def _tail_move(
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry of ``lns`` (options ``seed``, ``max_iterations`` of :func:`solve_lns`)."""
-    unknown = sorted(set(opts.extra) - {"seed", "max_iterations"})
+    unknown = sorted(set(opts.extra) - {"seed", "max_iterations", "initial"})
     if unknown:
         raise ValueError(f"unknown option(s) of the lns engine: {', '.join(unknown)}")
     return solve_lns(
@@ -620,4 +712,5 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         seed=int(opts.extra.get("seed", 0)),
         max_iterations=opts.extra.get("max_iterations"),
         memory_limit=opts.memory_limit,
+        initial=opts.extra.get("initial"),
     )

@@ -66,7 +66,7 @@ def route_plan(
     view = view if view is not None else routing_view(inst)
     if view is None:
         return None
-    candidates = []
+    candidates: list[list[list[list[int]]] | None] = []
     got = pyvrp_trips(inst, view, time_limit, seed)
     if got is not None:
         candidates.append(got)
@@ -150,7 +150,12 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
     with warnings.catch_warnings():
         # PyVRP warns when its penalties saturate on a hard instance; the result says so too
         warnings.simplefilter("ignore")
-        result = model.solve(stop=MaxRuntime(max(time_limit, 0.01)), seed=seed, display=False)
+        try:
+            result = model.solve(stop=MaxRuntime(max(time_limit, 0.01)), seed=seed, display=False)
+        except KeyboardInterrupt:
+            # Ctrl-C ends the routes' search like its time limit, without routes;
+            # the caller sees it through mocct_smt.interrupt.requested()
+            return None
     if not result.is_feasible():
         return None
     return _trips_of(inst, view, result.best.routes(), kinds, at_depot)

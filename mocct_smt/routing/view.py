@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..model import Combine, Instance, Mode, SiteKind
 from ..engines.requirements import site_requirements
+from ..model import Combine, Instance, Mode, SiteKind
 
 __all__ = ["RoutingView", "routing_view"]
 
