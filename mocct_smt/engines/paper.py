@@ -700,7 +700,7 @@ def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveRes
     unknown = sorted(set(opts.extra) - {"heuristic", "merge_sites", "step_budget"})
     if unknown:
         raise ValueError(f"unknown option(s) of the paper engines: {', '.join(unknown)}")
-    return solve_paper(
+    res = solve_paper(
         inst,
         largest_only=largest_only,
         limits=search_limits(opts),
@@ -708,6 +708,26 @@ def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveRes
         merge_sites=opts.extra.get("merge_sites", MERGE_SITES),
         step_budget=opts.extra.get("step_budget", STEP_BUDGET),
     )
+    return _with_direct_fallback(inst, res)
+
+
+def _with_direct_fallback(inst: Instance, res: SolveResult) -> SolveResult:
+    """The search's result, or, when it ended at a limit without a plan, the direct plan (if one exists).
+
+    The paper's searches can spend their whole limit without a plan where
+    many robots multiply the steps; the direct plan (every loose object towed
+    straight to a goal site) needs no search, so a user still gets a valid
+    plan (``stats["fallback"] == "direct"``).
+    """
+    if res.steps is not None or res.status is not Status.UNKNOWN:
+        return res
+    from ..routing import trivial_plan
+
+    direct = trivial_plan(inst)
+    if direct is None:
+        return res
+    stats = {**res.stats, "fallback": "direct"}
+    return SolveResult(Status.FEASIBLE, direct[0], direct[1], None, res.engine, inst.horizon, stats)
 
 
 def run_basic(inst: Instance, opts: EngineOptions) -> SolveResult:
