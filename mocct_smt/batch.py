@@ -917,7 +917,7 @@ def batch(
     for e in engines:
         get_engine(e)  # an unknown engine is a usage error before anything runs
     paths = expand_instances(instances)
-    from .io import check_output
+    from .io import InputTooLarge, check_output, read_input
 
     check_output(out, paths)  # the rules of every -o: not an input, a folder that exists, ...
     columns = RESULT_COLUMNS + (AGAINST_COLUMNS if against else ())
@@ -941,9 +941,12 @@ def batch(
         if not pending:
             continue
         try:
-            text = Path(p).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            msg = f"{p}: cannot read the file ({getattr(exc, 'strerror', None) or type(exc).__name__})"
+            text = read_input(p).decode("utf-8")
+        except (OSError, UnicodeDecodeError, InputTooLarge) as exc:
+            if isinstance(exc, InputTooLarge):
+                msg = f"{p}: {exc.rule}"
+            else:
+                msg = f"{p}: cannot read the file ({getattr(exc, 'strerror', None) or type(exc).__name__})"
             bad_rows += [{"engine": e, "instance": p, "res": RunResult("error", reason="instance", message=msg)}
                          for e in pending]
             continue

@@ -1,4 +1,9 @@
-"""Writing output files: whole or not at all, and never over what must not be replaced.
+"""Reading input files within a size limit, and writing output files whole, never over what must not be replaced.
+
+Every input file (instance, JSON plan, PDDL plan) is read by
+:func:`read_input`: at most :data:`~mocct_smt.limits.MAX_INPUT_BYTES` plus one
+byte, so ``/dev/zero``, ``/dev/urandom`` or a huge file is refused at once,
+never read whole (SPEC Section 7).
 
 Every ``-o`` of the command line goes through :func:`write_atomic` (or
 :func:`write_atomic_many`), which applies one set of rules (SPEC Section 7):
@@ -26,10 +31,69 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import OutputError, UsageError
+from .limits import MAX_INPUT_BYTES
 
-__all__ = ["check_output", "write_atomic", "write_atomic_many"]
+__all__ = ["InputTooLarge", "check_output", "read_input", "write_atomic", "write_atomic_many"]
 
 PathLike = str | Path
+
+_CHUNK = 2**20
+
+
+class InputTooLarge(Exception):
+    """An input file is larger than the limit; the readers turn it into their own error.
+
+    Attributes
+    ----------
+    rule
+        The rule as a message: ``the file is larger than 256 MiB, ...``.
+    """
+
+    def __init__(self, limit: int) -> None:
+        self.limit = limit
+        self.rule = f"the file is larger than {_size(limit)}, the limit on input files (mocct_smt/limits.py)"
+        super().__init__(self.rule)
+
+
+def _size(n: int) -> str:
+    return f"{n // 2**20} MiB" if n % 2**20 == 0 else f"{n} bytes"
+
+
+def read_input(path: PathLike, limit: int | None = None) -> bytes:
+    """The bytes of an input file, read within the size limit.
+
+    A regular file larger than the limit is refused from its size, unread; a
+    device, FIFO or pipe is read in chunks up to ``limit + 1`` bytes, so an
+    endless stream costs at most that much time and memory.
+
+    Parameters
+    ----------
+    path
+        The file.
+    limit
+        The most bytes accepted (default :data:`~mocct_smt.limits.MAX_INPUT_BYTES`).
+
+    Raises
+    ------
+    InputTooLarge
+        The file holds more than ``limit`` bytes.
+    OSError
+        The file cannot be opened or read (``FileNotFoundError`` when missing).
+    """
+    top = MAX_INPUT_BYTES if limit is None else limit
+    with open(path, "rb", buffering=0) as fh:
+        st = os.fstat(fh.fileno())
+        if stat.S_ISREG(st.st_mode) and st.st_size > top:
+            raise InputTooLarge(top)
+        data = bytearray()
+        while len(data) <= top:
+            chunk = fh.read(min(_CHUNK, top + 1 - len(data)))
+            if not chunk:
+                break
+            data += chunk
+    if len(data) > top:
+        raise InputTooLarge(top)
+    return bytes(data)
 
 
 def _umask() -> int:

@@ -2,8 +2,9 @@
 
 Every number an instance gives, and every size the toolkit builds, is bounded
 here, so that no computation can overflow a float or grow without end. The
-loader (:mod:`mocct_smt.loader`), the goal parser, ``generate`` and the SMT
-export refuse what is larger, with a message that states the limit.
+readers (:func:`mocct_smt.io.read_input`), the loader
+(:mod:`mocct_smt.loader`), the goal parser, ``generate`` and the SMT export
+refuse what is larger, with a message that states the limit.
 
 Why these bounds make overflow impossible: every length an instance gives
 (coordinate, travel cost, tail length, skim radius, overhead) is at most
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 __all__ = [
     "MAX_DIGITS",
+    "MAX_INPUT_BYTES",
     "MAX_GOAL_DIGITS",
     "MAX_LENGTH",
     "MAX_MASS",
@@ -34,6 +36,12 @@ __all__ = [
     "MAX_SMT_SIZE",
 ]
 
+#: Largest input file (instance, JSON plan, PDDL plan) any reader accepts; a
+#: reader never reads more than this plus one byte, so ``/dev/zero`` or a huge
+#: file is refused at once. Measured: a 4000-site (MAX_SITES) distances matrix
+#: written in YAML flow style is 72 MiB with integer costs and 132 MiB with
+#: three decimals (a 17-digit ``repr`` of every float would be 298 MiB).
+MAX_INPUT_BYTES = 256 * 2**20
 #: Largest absolute value of a coordinate, travel cost, tail length, skim radius or overhead.
 MAX_LENGTH = 10**15
 #: Largest mass or capacity.

@@ -9,8 +9,9 @@ Numbers are read exactly as written. PyYAML's own constructors turn ``0.1``
 into a binary float and a 5000-digit integer into a ``ValueError``; here every
 float scalar becomes a :class:`~decimal.Decimal` of its text, an over-long
 number an :class:`OversizedNumber` (refused with the field's name and line),
-and an unquoted YAML 1.2 number such as ``1e3`` (a string to YAML 1.1) a
-number. JSON goes through :func:`json.loads` with ``parse_float=Decimal``. The
+and plain scalars are numbers exactly when YAML 1.2's core schema says so:
+``1e3`` is a number (a string to YAML 1.1), ``1_000``, ``0b101`` and ``1:30``
+are text (numbers to YAML 1.1), and the builder says so in its message. JSON goes through :func:`json.loads` with ``parse_float=Decimal``. The
 builder then checks every number against :mod:`mocct_smt.limits` and keeps
 masses and capacities as exact fractions.
 """
@@ -34,6 +35,7 @@ from .errors import InstanceError
 from .exact import as_fraction
 from .goals import GoalError, GoalSyntaxError, parse_goal
 from .goals.suggest import closest_name
+from .io import InputTooLarge, read_input
 from .limits import MAX_DIGITS, MAX_LENGTH, MAX_MASS, MAX_MASS_DECIMALS, MAX_NESTING, MAX_SITES
 from .model import (
     Combine,
@@ -50,8 +52,13 @@ __all__ = ["OversizedNumber", "build_instance", "load_instance", "read_instance_
 
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*\Z")
 INF = math.inf
-# YAML 1.2 (and JSON) numbers that YAML 1.1 reads as strings: 1e3, 1E-5, 2.5e10
-_YAML12_FLOAT = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)[eE][-+]?[0-9]+\Z")
+# The numbers of YAML 1.2's core schema (a superset of JSON's). YAML 1.1, which
+# PyYAML implements, also reads 1_000, 0b101, 017 (octal) and 1:30 (base 60) as
+# numbers and 1e3 as text; YAML 1.2 reads the former as text, the latter as a number.
+_YAML12_INT = re.compile(r"(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)\Z")
+_YAML12_FLOAT = re.compile(
+    r"(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))\Z"
+)
 _NUMERIC = re.compile(r"\s*[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?\s*\Z")
 
 
@@ -107,6 +114,14 @@ def _decimal_places(d: Decimal) -> int:
     return max(0, -(exponent + zeros)) if any(digits) else 0
 
 
+def _yaml11_only_number(text: str) -> bool:
+    """Whether ``text`` is a number to YAML 1.1 (``1_000``, ``0b101``, ``1:30``) but text to YAML 1.2."""
+    if len(text) >= 400 or _YAML12_INT.match(text) or _YAML12_FLOAT.match(text) or not text:
+        return False
+    rules = yaml.SafeLoader.yaml_implicit_resolvers.get(text[0], [])
+    return any(tag in ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float") and rx.match(text) for tag, rx in rules)
+
+
 def _looks_numeric(text: str) -> bool:
     return len(text) < 400 and bool(_NUMERIC.match(text))
 
@@ -118,25 +133,42 @@ class _ExactLoader(yaml.SafeLoader):
     """PyYAML's safe loader, reading numbers exactly (see the module docstring)."""
 
     def construct_yaml_float(self, node: yaml.ScalarNode) -> Any:
-        text = str(node.value).replace("_", "")
+        text = str(node.value)
         if sum(ch.isdigit() for ch in text) > MAX_DIGITS:
             return OversizedNumber(text)
         try:
             return Decimal(text)
         except InvalidOperation:
-            # .inf, .nan and sexagesimal 1:30.5: PyYAML's reading (the builder refuses non-finite)
+            # .inf, .nan (the builder refuses non-finite); an explicit !!float of other text
             return super().construct_yaml_float(node)
 
     def construct_yaml_int(self, node: yaml.ScalarNode) -> Any:
         text = str(node.value)
         if sum(ch.isalnum() for ch in text) > MAX_DIGITS:
             return OversizedNumber(text)
-        return super().construct_yaml_int(node)
+        if _YAML12_INT.match(text):
+            base = {"0o": 8, "0x": 16}.get(text[:2], 10)
+            return int(text[2:] if base != 10 else text, base)
+        return super().construct_yaml_int(node)  # an explicit !!int of YAML 1.1 text
 
 
+def _yaml12_resolvers() -> dict[Any, list[tuple[str, re.Pattern[str]]]]:
+    """SafeLoader's implicit resolvers with YAML 1.2 core numbers instead of YAML 1.1's."""
+    numbers = ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+    out = {
+        ch: [(tag, rx) for tag, rx in rules if tag not in numbers]
+        for ch, rules in yaml.SafeLoader.yaml_implicit_resolvers.items()
+    }
+    for ch in "-+0123456789":  # an int before a float: 12 is an int
+        out.setdefault(ch, []).append((numbers[0], _YAML12_INT))
+    for ch in "-+0123456789.":
+        out.setdefault(ch, []).append((numbers[1], _YAML12_FLOAT))
+    return out
+
+
+_ExactLoader.yaml_implicit_resolvers = _yaml12_resolvers()
 _ExactLoader.add_constructor("tag:yaml.org,2002:float", _ExactLoader.construct_yaml_float)
 _ExactLoader.add_constructor("tag:yaml.org,2002:int", _ExactLoader.construct_yaml_int)
-_ExactLoader.add_implicit_resolver("tag:yaml.org,2002:float", _YAML12_FLOAT, list("-+0123456789."))
 
 
 def _too_deep(source: str, line: int | None = None, kind: str = "YAML") -> InstanceError:
@@ -314,9 +346,11 @@ def load_instance(
     p = Path(path)
     source = str(path)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = read_input(p).decode("utf-8")
     except FileNotFoundError:
         raise InstanceError(source, "", "no such file") from None
+    except InputTooLarge as exc:
+        raise InstanceError(source, "", exc.rule) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise InstanceError(source, "", f"cannot read the file ({exc.__class__.__name__})") from None
     data, lines = read_instance_text(text, source)
@@ -391,7 +425,11 @@ class _Builder:
             )
         if isinstance(value, bool) or not isinstance(value, int | float | Decimal | Fraction):
             hint = ""
-            if isinstance(value, str) and _looks_numeric(value):
+            if isinstance(value, str) and _yaml11_only_number(value):
+                plain = value.replace("_", "")
+                fix = f"write {plain}" if "_" in value and _YAML12_INT.match(plain) else "write a decimal number"
+                hint = f" (text in YAML 1.2, which mocct-smt follows; {fix})"
+            elif isinstance(value, str) and _looks_numeric(value):
                 hint = " (a number in quotes is text; write it without quotes)"
             raise self.fail(fieldpath, f"must be a number, got {_shown(value)}{hint}")
         finite = value.is_finite() if isinstance(value, Decimal) else math.isfinite(value)

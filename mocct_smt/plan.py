@@ -314,11 +314,22 @@ def _short(value: Any) -> str:
 
 
 def read_plan_text(path: str | Path) -> str:
-    """A plan file's text (UTF-8, a byte-order mark allowed); unreadable raises :class:`PlanError`."""
+    """A plan file's text (UTF-8, a byte-order mark allowed), within the input size limit.
+
+    Raises
+    ------
+    PlanError
+        The file is missing, unreadable, not UTF-8, or larger than
+        :data:`~mocct_smt.limits.MAX_INPUT_BYTES`.
+    """
+    from .io import InputTooLarge, read_input
+
     try:
-        return Path(path).read_text(encoding="utf-8-sig")
+        return read_input(path).decode("utf-8-sig")
     except FileNotFoundError:
         raise PlanError(f"{path}: no such file") from None
+    except InputTooLarge as exc:
+        raise PlanError(f"{path}: {exc.rule}") from None
     except UnicodeDecodeError as exc:
         raise PlanError(f"{path}: not a text file (byte {exc.start} is not UTF-8)") from None
     except OSError as exc:
