@@ -31,7 +31,7 @@ from typing import Any
 import networkx as nx
 import yaml
 
-from .errors import InstanceError
+from .errors import InstanceError, one_line
 from .exact import as_fraction
 from .goals import GoalError, GoalSyntaxError, parse_goal
 from .goals.suggest import closest_name
@@ -401,7 +401,8 @@ class _Builder:
         self.data = data
         self.source = source
         self.lines = lines
-        self.default_name = name or "instance"
+        # the file stem, when the file has no name: escaped, never refused (the user did not write it)
+        self.default_name = one_line(name) if name else "instance"
 
     def fail(self, fieldpath: str, message: str) -> InstanceError:
         line = self.lines.get(fieldpath)
@@ -527,6 +528,14 @@ class _Builder:
         name = data.get("name", self.default_name)
         if not isinstance(name, str) or not name:
             raise self.fail("name", "must be a non-empty string")
+        if not name.isprintable():
+            # as ids are checked at load time: a name is printed raw in every report
+            bad = next(ch for ch in name if not ch.isprintable())
+            raise self.fail(
+                "name",
+                f"must be printable text (no control or format character such as NUL or a right-to-left "
+                f"override), got {_shown(name)} with {ascii(bad)[1:-1]}",
+            )
         mode: Mode = self.enum("mode", Mode, Mode.BOTH)
         combine: Combine = self.enum("combine", Combine, Combine.MAX)
         tail_default = self.number(data.get("tail_length", 100), "tail_length")
