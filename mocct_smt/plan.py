@@ -175,7 +175,7 @@ class PlanOp:
     dest: str
     dock: bool | None = None
     split: bool | None = None
-    lengths: tuple[float, ...] | None = None  # each robot's path length as written, in ``robots`` order
+    lengths: tuple[tuple[str, float], ...] | None = None  # (robot, path length) as written, in the file's order
 
 
 STATUSES = tuple(s.value for s in Status)
@@ -211,24 +211,25 @@ def _op_from_json(item: Any, where: str) -> PlanOp:
     if not isinstance(dest, str):
         raise PlanError(f"{where}: 'to' must be a site id")
     unit = "+".join(robots) or "?"
+    twice = next((r for i, r in enumerate(robots) if r in robots[:i]), None)
+    if twice is not None:
+        raise PlanError(f"{where}, unit {unit}: robot {twice} is listed twice (a unit is one robot or two different ones)")
     flags: dict[str, bool | None] = {}
-    for key, applies in (("dock", 2), ("split", 1)):
+    for key in ("dock", "split"):  # which units they apply to: the validator, after the robots
         value = item.get(key)
         if value is not None and not isinstance(value, bool):
             raise PlanError(f"{where}, unit {unit}: '{key}' must be true or false, got {_short(value)}")
-        if value is not None and len(robots) != applies:
-            kind = "pair" if applies == 2 else "solo"
-            raise PlanError(f"{where}, unit {unit}: '{key}' is a flag of {kind} units only")
         flags[key] = value
     lengths = None
     if item.get("lengths") is not None:
         raw = item["lengths"]
-        if not isinstance(raw, dict) or sorted(raw) != sorted(robots):
+        if not isinstance(raw, dict):
             raise PlanError(f"{where}, unit {unit}: 'lengths' must map each of the unit's robots to its path length")
-        values = [_number(raw[r]) for r in robots]
-        if any(x is None or x < 0 for x in values):
+        values = {r: _number(x) for r, x in raw.items()}
+        if any(x is None or x < 0 for x in values.values()):
             raise PlanError(f"{where}, unit {unit}: 'lengths' must be finite numbers >= 0")
-        lengths = tuple(float(x) for x in values if x is not None)
+        # which robots it names is checked by the validator, after the robots themselves
+        lengths = tuple((r, float(x)) for r, x in values.items() if x is not None)
     return PlanOp(tuple(robots), tuple(sources), anchor, dest, flags["dock"], flags["split"], lengths)
 
 
@@ -284,9 +285,9 @@ def plan_from_json(doc: Any, source: str = "<plan>") -> PlanFile:
         raise PlanError(f"{source}: 'steps' must be a list of steps")
     if horizon is not None and len(steps_raw) > horizon:
         raise PlanError(f"{source}: 'steps' has {len(steps_raw)} steps, more than the plan's 'horizon' {horizon}")
+    # the lower bound is checked against the recomputed cost by the validator, after
+    # the declared cost: a lowered 'cost' is a wrong cost, not a wrong lower bound
     cost, lower = numbers["cost"], numbers["lower_bound"]
-    if cost is not None and lower is not None and lower > cost * (1 + 1e-9) + 1e-9:
-        raise PlanError(f"{source}: 'lower_bound' {lower:g} is above the plan's 'cost' {cost:g}")
     steps = []
     for i, step in enumerate(steps_raw, start=1):
         if not isinstance(step, list):

@@ -25,6 +25,9 @@ from .steps import State, Step, apply_step, combine_lengths, initial_state, unit
 __all__ = ["Validation", "validate_plan", "validate_steps"]
 
 REL_TOL = 1e-6
+#: How far a declared lower bound may exceed the recomputed cost: what a plan
+#: file's 9 decimals round, no more (solve never returns a bound above its cost).
+LOWER_TOL = 1e-9
 
 
 @dataclass(frozen=True)
@@ -47,6 +50,19 @@ class Validation:
     step_costs: tuple[float, ...]
     steps: tuple[Step, ...]
     final: State
+
+
+def shown_apart(a: float, b: float) -> tuple[str, str]:
+    """``a`` and ``b`` for a message, with enough digits that two different numbers look different.
+
+    Six decimals as a rule; 12 significant digits, then the shortest exact
+    ``repr``, when six decimals print them alike (``961.386`` and ``961.3860001``).
+    """
+    for spec in (".6f", ".12g"):
+        sa, sb = format(a, spec), format(b, spec)
+        if sa != sb or a == b:
+            return sa, sb
+    return repr(a), repr(b)
 
 
 def _fmt(x: float) -> str:
@@ -92,12 +108,12 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
         raise PlanError(f"the goal is not satisfied after the last step: {inst.goal_text}")
     total = sum(costs)
     if declared is not None and not math.isclose(declared, total, rel_tol=REL_TOL, abs_tol=1e-6):
-        raise PlanError(
-            f"the plan declares cost {declared:.6f}, but its steps cost {total:.6f}"
-        )
+        shown, real = shown_apart(declared, total)
+        raise PlanError(f"the plan declares cost {shown}, but its steps cost {real}")
     lower = plan.declared_lower_bound if isinstance(plan, PlanFile) else None
-    if lower is not None and lower > total * (1 + REL_TOL) + 1e-6:
-        raise PlanError(f"the plan declares lower bound {lower:.6f}, above its cost {total:.6f}")
+    if lower is not None and lower > total * (1 + 1e-12) + LOWER_TOL:
+        shown, real = shown_apart(lower, total)
+        raise PlanError(f"the plan declares lower bound {shown}, above its cost {real}")
     return Validation(total, tuple(costs), tuple(index_steps), state)
 
 
@@ -106,8 +122,15 @@ def _check_lengths(inst: Instance, state: State, step: Sequence[PlanOp], idx_ste
     for op, iop in zip(step, idx_step, strict=True):
         if op.lengths is None:
             continue
+        named = [rid for rid, _ in op.lengths]
+        if sorted(named) != sorted(op.robots):
+            raise PlanError(
+                f"step {t}, unit {'+'.join(op.robots)}: 'lengths' must map each of the unit's robots to its "
+                f"path length, got {', '.join(named) or 'none'}",
+                t,
+            )
         real = dict(zip((inst.robots[r].id for r in iop.robots), unit_lengths(inst, state, iop), strict=True))
-        for rid, written in zip(op.robots, op.lengths, strict=True):
+        for rid, written in op.lengths:
             if not math.isclose(written, real[rid], rel_tol=REL_TOL, abs_tol=1e-6):
                 raise PlanError(
                     f"step {t}, unit {'+'.join(op.robots)}: 'lengths' gives {rid} a path of {written:g}, "
@@ -159,6 +182,9 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
             if rid in used_by:
                 raise PlanError(f"step {t}: robot {rid} is in two units ({used_by[rid]} and {unit})", t)
             used_by[rid] = unit
+        for key, value, applies in (("dock", op.dock, 2), ("split", op.split, 1)):
+            if value is not None and len(op.robots) != applies:
+                raise PlanError(f"{where}: '{key}' is a flag of {'pair' if applies == 2 else 'solo'} units only", t)
         # -- sites
         for s in (*op.sources, op.anchor, op.dest):
             if s not in si:

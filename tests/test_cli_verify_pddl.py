@@ -134,3 +134,76 @@ def test_unwritable_output_is_one_line_exit_1(tmp_path: Path, capsys: pytest.Cap
     assert capsys.readouterr().err.strip() == f"mocct-smt: {tmp_path}: cannot write the file (Is a directory)"
     assert main(["solve", str(TINY), "--engine", "exact", "-o", str(tmp_path)]) == 1
     assert capsys.readouterr().err.strip() == f"mocct-smt: {tmp_path}: cannot write the file (Is a directory)"
+
+
+# Fast Downward's plan (lazy_greedy ff) for the lifted export of Figure 1, as it wrote it
+FIG1 = DOMAINS / "paper" / "fig1.yaml"
+FIG1_LIFTED_PLAN = """\
+(approach r0-r1 s7-r1 s0-o1)
+(tow r0-r1 s0-o1 s2-o3 l1-1 l1-1 l2-2 l0-0)
+(approach r1-r2 s8-r2 s5-o6)
+(tow r1-r2 s5-o6 s2-o3 l1-1 l2-2 l3-3 l0-0)
+(next k1 k2)
+(approach r0-r1 s2-o3 s1-o2)
+(approach r1-r2 s2-o3 s1-o2)
+(dock-begin r0-r1 r1-r2 m2-1-2 s1-o2 s6-g1 l1-1 l0-0)
+(gather r0-r1 r1-r2 m2-1-2 s1-o2 s2-o3 s6-g1 l1-1 l3-3 l4-4 l0-0)
+(pair-finish r0-r1 r1-r2 m2-1-2 s2-o3 s1-o2 s6-g1 l4-4 l0-0 l4-4)
+; cost = 119380726 (general cost)
+"""
+
+
+def _repeat_line(text: str, n: int) -> str:
+    lines = text.splitlines()
+    return "\n".join(lines[:n] + [lines[n - 1]] + lines[n:]) + "\n"
+
+
+def test_the_lifted_fig1_plan_verifies(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests the premise of the tampered plans below: Fast Downward's plan for Figure 1 verifies, cost comment included."""
+    plan = tmp_path / "sas_plan"
+    plan.write_text(FIG1_LIFTED_PLAN)
+    assert main(["verify", str(FIG1), str(plan)]) == 0
+    assert capsys.readouterr().out == "valid plan: cost 605.000 in 2 step(s)\n"
+
+
+@pytest.mark.parametrize(
+    ("instance", "text", "numeric", "message"),
+    [
+        (FIG1, _repeat_line(FIG1_LIFTED_PLAN, 1), False,
+         "the PDDL plan does not replay: robot r1 drives again (approach) before its transfer (a repeated action?)"),
+        (FIG1, _repeat_line(FIG1_LIFTED_PLAN, 5), False,
+         "the PDDL plan does not replay: a step boundary closes step 1 in step 2 (a repeated or misplaced 'next')"),
+        (FIG1, _repeat_line(FIG1_LIFTED_PLAN, 8), False,
+         "action 9: 'dock-begin' of r0-r1 r1-r2 again before their 'pair-finish' (a repeated action)"),
+        (FIG1, FIG1_LIFTED_PLAN.replace("(next k1 k2)", "(next k1 k1)"), False,
+         "action 5: 'next k1 k1' does not go to the following step, which is not valid in the lifted classical "
+         "PDDL export of this instance (a plan for another instance or variant?)"),
+        (FIG1, FIG1_LIFTED_PLAN.replace("119380726", "1"), False,
+         "sas_plan:11: the plan says '; cost = 1', but its actions cost 119380726 in the export's units "
+         "(path lengths × 100000)"),
+        (TINY, _repeat_line(_hand_plan(False), 1), False,
+         "the PDDL plan does not replay: robot r1 drives again (approach) before its transfer (a repeated action?)"),
+        (TINY, _hand_plan(False).replace("22000000", "21000000"), False,
+         "sas_plan:5: the plan says '; cost = 21000000', but its actions cost 22000000 in the export's units "
+         "(path lengths × 100000)"),
+        (TINY, _hand_plan(True).replace("22000000", "1"), True,
+         "sas_plan:5: the plan says '; cost = 1', but its actions cost 22000000 in the export's units "
+         "(path lengths × 100000)"),
+    ],
+    ids=["repeated drive", "repeated next", "repeated dock-begin", "next to itself", "false cost", "ground repeated drive",
+         "ground false cost", "numeric false cost"],
+)
+def test_a_tampered_pddl_plan_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], instance: Path, text: str, numeric: bool, message: str
+) -> None:
+    """Tests that a PDDL plan with a repeated action or a false '; cost = N' comment is refused like a JSON plan: one line, exit 1, nothing written."""
+    plan = tmp_path / "sas_plan"
+    plan.write_text(text)
+    out = tmp_path / "mapped.json"
+    flags = ["--numeric"] if numeric else []
+    assert main(["verify", str(instance), str(plan), "-o", str(out), *flags]) == 1
+    err = capsys.readouterr().err
+    prefix = f"mocct-smt: {plan}" + ("" if message.startswith("sas_plan") else ": ")
+    expected = message[len("sas_plan"):] if message.startswith("sas_plan") else message
+    assert err == f"{prefix}{expected}\n"
+    assert not out.exists()

@@ -563,6 +563,11 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
             a, dst = idx(3, "site"), idx(4, "site")
             if task.skim_sets[m][0] != a:
                 raise fail(i, f"site {args[3]} is not the anchor of {args[2]}")
+            if (r, q) in open_units:
+                raise PlanError(
+                    f"{source}: action {i + 1}: '{name}' of {args[0]} {args[1]} again before their "
+                    "'pair-finish' (a repeated action)"
+                )
             open_units[(r, q)] = {"kind": "pair" if name == "pair-begin" else "dock", "m": m,
                                   "a": a, "d": dst, "got": [a]}
         elif name == "gather":
@@ -584,5 +589,8 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
             length = 2 * (g + d[a][dst]) + (2 * costs.dock if unit["kind"] == "dock" else 0.0)
             out.append(ActionInfo(unit["kind"], (r, q), None, a, tuple(sorted(members)), dst, length))
         elif name == "next":
-            out.append(ActionInfo("next", (), None, -1))
+            k, k2 = idx(0, "step"), idx(1, "step")
+            if k2 != k + 1:
+                raise fail(i, f"'next {args[0]} {args[1]}' does not go to the following step, which is not valid")
+            out.append(ActionInfo("next", (), None, -1, step=k))
     return out

@@ -7,7 +7,11 @@ becomes one :class:`~mocct_smt.steps.Operation`, taken with the robots at the
 positions they drove from (a committed robot cannot act in between, so its
 position in the step model has not changed). Each operation carries what the
 planner paid for it (its drives plus its transfer). A drive never followed by
-its transfer is dropped: that robot simply does not act.
+its transfer is dropped: that robot simply does not act. The replay is as
+strict as the export: a robot that drives again before its transfer, or a step
+boundary out of order (a repeated action), is refused, and so is a
+``; cost = N`` comment that is not what the actions cost
+(:func:`check_cost_comment`).
 
 :func:`group_steps` then puts consecutive operations into one step while the
 step rules allow it against the state at the start of the step, and the
@@ -30,7 +34,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING
 
 from ..errors import MocctError, PlanError
-from ..model import Instance
+from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state, unit_lengths
 from .problem import ActionInfo, PddlTask
 
@@ -39,6 +43,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "PlanMappingError",
+    "check_cost_comment",
     "group_steps",
     "looks_like_pddl_plan",
     "parse_plan_lines",
@@ -81,6 +86,12 @@ def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple
     for info in infos:
         if info.is_drive:
             for r in info.robots:
+                if r in committed:
+                    # the export's drive needs a free robot: a repeated action
+                    raise PlanMappingError(
+                        f"robot {inst.robots[r].id} drives again ({info.kind}) before its transfer"
+                        " (a repeated action?)"
+                    )
                 pos = info.pos_of(r)
                 if state.robot_pos[r] != pos:
                     where = "its start" if pos is None else inst.site_ids[pos]
@@ -90,7 +101,13 @@ def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple
                 committed[r] = (info.anchor, share)
             continue
         if not info.is_transfer:
-            pddl_step += info.kind == "next"
+            if info.kind == "next":
+                if info.step is not None and info.step != pddl_step:
+                    raise PlanMappingError(
+                        f"a step boundary closes step {info.step} in step {pddl_step}"
+                        " (a repeated or misplaced 'next')"
+                    )
+                pddl_step += 1
             continue
         paid = info.length
         for r in info.robots:
@@ -165,6 +182,64 @@ def group_steps(inst: Instance, ops: Sequence[tuple[Operation, float, int]]) -> 
     return tuple(steps)
 
 
+_COST_LINE = re.compile(r"^\s*;\s*cost\s*=\s*([0-9]+(?:\.[0-9]+)?)(?![0-9.])", re.IGNORECASE)
+
+
+def _cost_comment(text: str) -> tuple[int, float] | None:
+    """``(line number, N)`` of the plan's ``; cost = N`` comment (Fast Downward, SymK), if any."""
+    found = None
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        m = _COST_LINE.match(raw)
+        if m is not None:
+            found = (lineno, float(m.group(1)))
+    return found
+
+
+def _planner_cost(inst: Instance, ops: Sequence[tuple[Operation, float, int]], numeric: bool) -> float:
+    """What the export charges for these operations, unscaled.
+
+    The sum of the robots' path lengths, except in the numeric variant under
+    ``combine: max``, where each of the planner's steps adds its longest path.
+    """
+    if not (numeric and inst.combine is Combine.MAX):
+        return sum(paid for _, paid, _ in ops)
+    total, state, k_now, longest = 0.0, initial_state(inst), 0, 0.0
+    start = state
+    for op, _, k in ops:
+        if k != k_now:
+            total, longest, start, k_now = total + longest, 0.0, state, k
+        longest = max(longest, *unit_lengths(inst, start, op))
+        state = apply_step(inst, state, (op,))
+    return total + longest
+
+
+def check_cost_comment(
+    inst: Instance, text: str, source: str, ops: Sequence[tuple[Operation, float, int]], scale: int,
+    numeric: bool,
+) -> None:
+    """Refuse a plan whose ``; cost = N`` comment is not what its actions cost in the export.
+
+    Each action's cost is rounded to an integer (``round(length × scale)``),
+    so ``N`` may differ from the exact cost by half a unit per action.
+
+    Raises
+    ------
+    PlanError
+        Naming the line, the declared and the actual cost.
+    """
+    found = _cost_comment(text)
+    if found is None:
+        return
+    lineno, declared = found
+    actual = _planner_cost(inst, ops, numeric) * scale
+    n_actions = sum(1 for _ in _action_lines(text, source))
+    if abs(declared - actual) > 0.5 * n_actions + 1e-9 * max(1.0, actual):
+        raise PlanError(
+            f"{source}:{lineno}: the plan says '; cost = {declared:.15g}', but its actions cost "
+            f"{actual:.0f} in the export's units (path lengths × {scale})"
+        )
+
+
 _PLAN_LINE = re.compile(r"^(?:\d+(?:\.\d+)?\s*:\s*)?\(\s*([^()\s]+)((?:\s+[^()\s]+)*)\s*\)\s*(?:\[[^\]]*\])?$")
 
 
@@ -230,6 +305,7 @@ def read_lifted_plan(task: LiftedTask, text: str, source: str = "<plan>") -> tup
         ops = sequential_to_ops(task.inst, infos)
     except PlanMappingError as exc:
         raise PlanError(f"{source}: the PDDL plan does not replay: {exc}") from None
+    check_cost_comment(task.inst, text, source, ops, task.scale, task.numeric)
     return group_steps(task.inst, ops)
 
 
@@ -276,7 +352,9 @@ def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[S
     ------
     PlanError
         For a line that is not an action, an action the export does not have,
-        or actions that do not replay (a transfer without its drive).
+        actions that do not replay (a transfer without its drive, a repeated
+        drive or step boundary), or a ``; cost = N`` comment that is not what
+        the actions cost.
     """
     by_name = {name.lower(): info for name, info in task.actions.items()}
     infos: list[ActionInfo] = []
@@ -298,4 +376,5 @@ def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[S
         ops = sequential_to_ops(task.inst, infos)
     except PlanMappingError as exc:
         raise PlanError(f"{source}: the PDDL plan does not replay: {exc}") from None
+    check_cost_comment(task.inst, text, source, ops, task.scale, task.numeric)
     return group_steps(task.inst, ops)

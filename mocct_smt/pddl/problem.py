@@ -102,6 +102,8 @@ class ActionInfo:
     #: where the second robot drives from, when it differs from ``pos`` (a
     #: pair docked at the start on two start sites at the same point)
     pos2: int | None = None
+    #: the step (1-based) a ``next`` action closes
+    step: int | None = None
 
     def pos_of(self, r: int) -> int | None:
         """Where robot ``r`` of this drive drives from."""
@@ -470,7 +472,7 @@ class _Builder:
         """``next-k``: close step k and open step k+1 (at most ``horizon`` steps)."""
         inst = self.inst
         for k in range(1, inst.horizon):
-            act = self._action(f"next-{k}", ActionInfo("next", (), None, -1))
+            act = self._action(f"next-{k}", ActionInfo("next", (), None, -1, step=k))
             act.add_precondition(self.f_step(self.stepnos[k - 1]))
             act.add_effect(self.f_step(self.stepnos[k - 1]), False)
             act.add_effect(self.f_step(self.stepnos[k]), True)
