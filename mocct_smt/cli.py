@@ -248,9 +248,12 @@ def cmd_verify(args: argparse.Namespace) -> int:
 
         get_engine(args.against)  # an unknown engine is a usage error before anything is written
         if args.against in NEVER_PROVE:
+            from .engines import engine_names
+
+            proving = ", ".join(e for e in engine_names() if e not in NEVER_PROVE)
             raise UsageError(
                 f"--against {args.against}: '{args.against}' never proves an optimum, so it cannot measure "
-                "a gap; use an optimal engine (exact, astar, smt, pddl:symk-opt)"
+                f"a gap; use an optimal engine ({proving})"
             )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
     if plan.status == "optimal" and plan.engine in NEVER_OPTIMAL:
@@ -388,6 +391,7 @@ def cmd_export_pddl(args: argparse.Namespace) -> int:
     # DIR itself is made if missing, never its parents; neither file may be an input
     out = Path(args.output)
     if out.exists() and not out.is_dir():
+        check_output(out, [args.instance])  # the instance named as -o: a usage error (exit 2), as everywhere
         raise OutputError(f"{args.output}: is not a directory (export-pddl writes DIR/domain.pddl and DIR/problem.pddl)")
     if not out.exists() and not out.absolute().parent.is_dir():
         raise OutputError(

@@ -625,6 +625,11 @@ class _Builder:
             if at is None:
                 raise self.fail(fp, "is required: [x, y] or the id of a goal or object site")
             if isinstance(at, str):
+                if at not in object_goal_ids and any(r.get("id") == at for r in robots_raw):
+                    raise self.fail(
+                        fp, f"'{at}' is a robot, not a site: a robot starts at [x, y] or at the id of a goal "
+                        "or object site",
+                    )
                 if at not in object_goal_ids:
                     close = _closest(at, list(object_goal_ids))
                     hint = f"; did you mean '{close}'?" if close else ""

@@ -458,3 +458,66 @@ def test_export_smt_refuses_a_horizon_within_the_step_cap_but_too_large_to_build
     assert line.startswith(f"mocct-smt: {inst}: horizon: the SMT-LIB export would write 10000 steps x ")
     assert line.endswith(f"more than its limit {MAX_SMT_SIZE} (give a smaller horizon, or --horizon)")
     assert not out.exists()
+
+
+# ---------------------------------------------------------------------- issue 23, items 9, 10 and 13
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("1_000", "must be a number, got '1_000' (text in YAML 1.2, which mocct-smt follows; write 1000)"),
+        ("0b11", "must be a number, got '0b11' (text in YAML 1.2, which mocct-smt follows; write a decimal number)"),
+        ("1:30", "must be a number, got '1:30' (text in YAML 1.2, which mocct-smt follows; write a decimal number)"),
+        ("'12'", "must be a number, got '12' (a number in quotes is text; write it without quotes)"),
+    ],
+)
+def test_yaml_1_1_numbers_are_text(value: str, message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a mass written as a YAML 1.1-only number (1_000, 0b11, 1:30) is text, as YAML 1.2 says, refused naming the field (issue 23 item 10)."""
+    path = write(tmp_path, BASE.replace("mass: 1}", f"mass: {value}}}", 1))
+    assert cli_refuses(["solve", str(path)], capsys) == f"mocct-smt: {path}:4: objects[0].mass: {message}"
+
+
+@pytest.mark.parametrize(("value", "mass"), [("1000", 1000), ("0o17", 15), ("0x1F", 31), ("012", 12), ("+2", 2), ("1e1", 10)])
+def test_yaml_1_2_numbers_are_numbers(value: str, mass: int, tmp_path: Path) -> None:
+    """Tests that YAML 1.2 core integers (decimal with leading zeros, 0o, 0x) and exponents read as YAML 1.2 says: 012 is twelve, not octal."""
+    path = write(tmp_path, BASE.replace("mass: 1}", f"mass: {value}}}", 1).replace("goals:", "capacity: {solo: 100, pair: 300}\ngoals:"))
+    assert load_instance(path).objects[0].mass == mass
+
+
+@pytest.mark.parametrize(
+    ("raw", "shown", "char"),
+    [("a\\x00b", "a\\x00b", "\\x00"), ("fig\\u202e1", "fig\\u202e1", "\\u202e"), ("x\\ty", "x\\ty", "\\t")],
+)
+def test_an_unprintable_name_is_refused(
+    raw: str, shown: str, char: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that an instance name holding NUL, a right-to-left override or a tab is refused at load time, as ids are, escaped in one line (issue 23 item 9)."""
+    path = write(tmp_path, f'name: "{raw}"\n' + BASE)
+    line = cli_refuses(["solve", str(path)], capsys)
+    assert line == (
+        f"mocct-smt: {path}:1: name: must be printable text (no control or format character such as NUL or a "
+        f"right-to-left override), got '{shown}' with {char}"
+    )
+    assert line.isprintable()
+
+
+def test_a_printable_name_with_spaces_and_accents_is_kept(tmp_path: Path) -> None:
+    """Tests that a name of printable text (spaces, accents) is accepted as written."""
+    path = write(tmp_path, 'name: "Fig. 1, café"\n' + BASE)
+    assert load_instance(path).name == "Fig. 1, café"
+
+
+def test_an_unprintable_file_stem_is_escaped_as_the_name(tmp_path: Path) -> None:
+    """Tests that a file without a name whose stem holds an escape character gets the escaped stem as its name, not a refusal."""
+    path = write(tmp_path, BASE, "x\x1by.yaml")
+    assert load_instance(path).name == "x\\x1by"
+
+
+def test_a_robot_starting_at_a_robot_says_so(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that robots: - {at: r2} with r2 a robot id says r2 is a robot, not "did you mean" a site (issue 23 item 13)."""
+    path = write(tmp_path, BASE.replace("{id: r1, at: [5, 5]}", "{id: r1, at: r2}"))
+    assert cli_refuses(["solve", str(path)], capsys) == (
+        f"mocct-smt: {path}:2: robots[0].at: 'r2' is a robot, not a site: a robot starts at [x, y] or at the id "
+        "of a goal or object site"
+    )

@@ -89,6 +89,7 @@ INPUT_CASES = [
     ("verify", "instance"),
     ("verify", "plan"),
     ("export-smt", "instance"),
+    ("export-pddl", "instance"),
     ("plot", "instance"),
     ("plot", "plan"),
 ]

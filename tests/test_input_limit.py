@@ -1,0 +1,180 @@
+"""Every reader refuses an input larger than MAX_INPUT_BYTES (issue 23, item 2; SPEC Section 7).
+
+Instance files (``solve``, ``plot``, ``batch``), JSON plans and PDDL plans
+(``verify``, ``plot``): a file or stream over the limit exits 1 with one line
+naming the file and the limit, writes nothing, and is never read past the
+limit plus one byte. Most tests lower the limit (``MAX_INPUT_BYTES`` is read
+at call time), so that ``/dev/zero`` and ``/dev/urandom`` cost a few MiB; one
+reads ``/dev/zero`` at the real limit.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from mocct_smt import io as mio
+from mocct_smt.batch import batch
+from mocct_smt.cli import main
+from mocct_smt.errors import InstanceError, PlanError
+from mocct_smt.limits import MAX_INPUT_BYTES, MAX_SITES
+from mocct_smt.loader import load_instance
+from mocct_smt.plan import load_plan
+
+from .conftest import DOMAINS
+
+TINY = DOMAINS / "tiny" / "one-solo.yaml"
+SMALL = 2**20  # the lowered limit: 1 MiB
+RULE = "the file is larger than 1 MiB, the limit on input files (mocct_smt/limits.py)"
+
+needs_devices = pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="no /dev/zero")
+
+
+@pytest.fixture
+def small_limit(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(mio, "MAX_INPUT_BYTES", SMALL)
+
+
+def _run(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    code = main(args)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def _sparse(path: Path, size: int) -> Path:
+    """A regular file of ``size`` bytes that takes no disk space."""
+    with open(path, "wb") as fh:
+        fh.truncate(size)
+    return path
+
+
+def test_the_limit_fits_a_4000_site_matrix() -> None:
+    """Tests that the limit holds a MAX_SITES distances matrix written with three decimals (about 132 MiB measured)."""
+    entry = len("212.132, ")
+    assert MAX_SITES**2 * entry < MAX_INPUT_BYTES
+    assert MAX_INPUT_BYTES == 256 * 2**20
+
+
+@needs_devices
+def test_solve_dev_zero_at_the_real_limit(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that solve /dev/zero exits 1 naming the file and the 256 MiB limit, and -o writes nothing."""
+    out = tmp_path / "plan.json"
+    code, stdout, err = _run(["solve", "/dev/zero", "-o", str(out)], capsys)
+    assert code == 1 and stdout == ""
+    assert err == "mocct-smt: /dev/zero: the file is larger than 256 MiB, the limit on input files (mocct_smt/limits.py)\n"
+    assert not out.exists()
+
+
+@needs_devices
+@pytest.mark.parametrize("device", ["/dev/zero", "/dev/urandom"])
+def test_solve_refuses_an_endless_device(device: str, small_limit: None, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that an endless stream as the instance is refused with one line, exit 1."""
+    code, _, err = _run(["solve", device], capsys)
+    assert (code, err) == (1, f"mocct-smt: {device}: {RULE}\n")
+
+
+@needs_devices
+@pytest.mark.parametrize("device", ["/dev/zero", "/dev/urandom"])
+def test_verify_refuses_an_endless_plan(
+    device: str, small_limit: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that verify INSTANCE /dev/zero (or /dev/urandom) is refused with one line, exit 1, nothing written."""
+    out = tmp_path / "checked.json"
+    code, _, err = _run(["verify", str(TINY), device, "-o", str(out)], capsys)
+    assert (code, err) == (1, f"mocct-smt: {device}: {RULE}\n")
+    assert not out.exists()
+
+
+def test_a_large_regular_instance_is_refused_unread(small_limit: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that an instance file one byte over the limit is refused (from its size), and one at the limit is read."""
+    big = _sparse(tmp_path / "big.yaml", SMALL + 1)
+    code, _, err = _run(["solve", str(big)], capsys)
+    assert (code, err) == (1, f"mocct-smt: {big}: {RULE}\n")
+    at = tmp_path / "at.yaml"
+    at.write_bytes(TINY.read_bytes())
+    mio.read_input(at, limit=at.stat().st_size)  # exactly at the limit: read whole
+
+
+def test_a_large_json_plan_is_refused(small_limit: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a JSON plan file over the limit is refused by verify and by plot, with one line naming it."""
+    plan = tmp_path / "plan.json"
+    plan.write_text(json.dumps({"steps": [], "pad": "x" * SMALL}))
+    out = tmp_path / "fig.png"
+    for args in (["verify", str(TINY), str(plan)], ["plot", str(TINY), str(plan), "-o", str(out)]):
+        code, _, err = _run(args, capsys)
+        assert (code, err) == (1, f"mocct-smt: {plan}: {RULE}\n")
+    assert not out.exists()
+    with pytest.raises(PlanError, match="larger than 1 MiB"):
+        load_plan(plan)
+
+
+def test_a_large_pddl_plan_is_refused(small_limit: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a planner's plan file over the limit is refused before it is parsed."""
+    plan = tmp_path / "sas_plan"
+    plan.write_text("(approach r0-r1 s7-r1 s0-o1)\n" * (SMALL // 20))
+    code, _, err = _run(["verify", str(TINY), str(plan)], capsys)
+    assert (code, err) == (1, f"mocct-smt: {plan}: {RULE}\n")
+
+
+def test_plot_and_export_refuse_a_large_instance(small_limit: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that every command reading an instance refuses one over the limit, and writes nothing."""
+    big = _sparse(tmp_path / "big.yaml", SMALL + 1)
+    for args in (
+        ["plot", str(big), "-o", str(tmp_path / "fig.png")],
+        ["export-smt", str(big), "-o", str(tmp_path / "x.smt2")],
+        ["export-pddl", str(big), "-o", str(tmp_path / "pddl")],
+    ):
+        code, _, err = _run(args, capsys)
+        assert (code, err) == (1, f"mocct-smt: {big}: {RULE}\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["big.yaml"]
+
+
+def test_batch_gives_an_error_row_for_a_large_instance(small_limit: None, tmp_path: Path) -> None:
+    """Tests that batch records an instance over the limit as an error row naming the limit (no run is started)."""
+    big = _sparse(tmp_path / "big.yaml", SMALL + 1)
+    out = tmp_path / "out.jsonl"
+    summary = batch([str(big)], ["astar"], out, progress=False)
+    assert summary.exit_code == 1
+    (row,) = map(json.loads, out.read_text().splitlines())
+    assert (row["status"], row["message"]) == ("error", f"{big}: {RULE}")
+
+
+@needs_devices
+def test_read_input_reads_at_most_the_limit_plus_one_byte(tmp_path: Path) -> None:
+    """Tests the reader itself: a FIFO fed more than the limit is refused after limit + 1 bytes, the writer left blocked, not drained."""
+    import threading
+
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    written = 0
+
+    def feed() -> None:
+        nonlocal written
+        try:
+            with open(fifo, "wb", buffering=0) as fh:
+                for _ in range(64):
+                    written += fh.write(b"x" * 4096)
+        except BrokenPipeError:
+            pass
+
+    t = threading.Thread(target=feed, daemon=True)
+    t.start()
+    with pytest.raises(mio.InputTooLarge) as info:
+        mio.read_input(fifo, limit=10_000)
+    t.join(timeout=10)
+    assert info.value.limit == 10_000
+    assert written < 64 * 4096  # the reader stopped; the writer got a broken pipe
+    assert mio.read_input(TINY, limit=TINY.stat().st_size) == TINY.read_bytes()
+    with pytest.raises(mio.InputTooLarge):
+        mio.read_input(TINY, limit=TINY.stat().st_size - 1)
+
+
+def test_load_instance_error_names_the_file(small_limit: None, tmp_path: Path) -> None:
+    """Tests the Python API: load_instance raises InstanceError naming the file and the limit."""
+    big = _sparse(tmp_path / "big.json", SMALL + 1)
+    with pytest.raises(InstanceError) as info:
+        load_instance(big)
+    assert str(info.value) == f"{big}: {RULE}"
