@@ -18,7 +18,7 @@ __all__ = ["solve"]
 
 def solve(
     instance: Instance,
-    engine: str = "exact",
+    engine: str = "auto",
     *,
     time_limit: float | None = None,
     max_expanded: int | None = None,
@@ -36,7 +36,8 @@ def solve(
     instance
         The instance.
     engine
-        An engine name (see :func:`mocct_smt.engines.engine_names`).
+        An engine name (see :func:`mocct_smt.engines.engine_names`); ``auto``
+        by default, as on the command line.
     time_limit
         Wall-clock seconds; at the limit the best plan so far comes back as
         ``feasible`` (or ``unknown``).

@@ -132,8 +132,39 @@ def _load(args: argparse.Namespace) -> Any:
 # ---------------------------------------------------------------------- solve
 
 
-def format_result(inst: Any, result: Any) -> str:
-    """A human-readable plan: a header, then each step as a short table."""
+def version() -> str:
+    """The installed distribution's version, else the package's own (a source tree on ``PYTHONPATH``)."""
+    from importlib.metadata import PackageNotFoundError
+    from importlib.metadata import version as installed
+
+    try:
+        return installed("mocct-smt")
+    except PackageNotFoundError:
+        from . import __version__
+
+        return __version__
+
+
+def _flat_stats(stats: Any, prefix: str = "") -> list[str]:
+    """Every statistic as ``name value``, nested ones as ``engines.astar.time_s 0.05``."""
+    parts: list[str] = []
+    for k, v in stats.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, dict):
+            parts += _flat_stats(v, name + ".")
+        elif isinstance(v, list | tuple):
+            parts.append(f"{name} [{', '.join(map(str, v))}]")
+        else:
+            parts.append(f"{name} {v}")
+    return parts
+
+
+def format_result(inst: Any, result: Any, verbose: bool = False) -> str:
+    """A human-readable plan: a header, then each step as a short table.
+
+    ``verbose`` adds the lower bound of an optimal result and every statistic,
+    nested ones (each engine of ``auto``) included, one per line.
+    """
     from .plan import plan_steps_to_ids
     from .steps import apply_step, initial_state, step_cost
 
@@ -144,7 +175,7 @@ def format_result(inst: Any, result: Any) -> str:
         lines[0] += f": no plan of at most {result.horizon} step(s) reaches the goal"
     if result.cost is not None:
         head = f"cost {result.cost:.3f} in {len(result.steps)} step(s), horizon {result.horizon}"
-        if result.lower_bound is not None and result.status.value != "optimal":
+        if result.lower_bound is not None and (verbose or result.status.value != "optimal"):
             head += f", lower bound {result.lower_bound:.3f}"
         lines.append(head)
     elif result.lower_bound is not None:
@@ -172,6 +203,9 @@ def format_result(inst: Any, result: Any) -> str:
                 lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
             state = apply_step(inst, state, step)
     stats = result.stats
+    if verbose:
+        lines += ["stats:"] + [f"  {part}" for part in _flat_stats(stats)]
+        return "\n".join(lines)
     parts = [f"{k} {v}" for k, v in stats.items() if isinstance(v, int | float | str)]
     if parts:
         lines.append("stats: " + ", ".join(parts))
@@ -182,12 +216,14 @@ def cmd_solve(args: argparse.Namespace) -> int:
     from .api import solve
     from .plan import result_to_json
 
+    if args.quiet and args.progress:
+        raise UsageError("--quiet and --progress do not go together (--quiet hides the progress)")
     if args.output:
         check_output(args.output, [args.instance])  # before the solve, not after it
     inst = _load(args)
     extra: dict[str, Any] = {}
     limits = {"time_limit": args.time_limit, "memory_limit": args.memory_limit}
-    if args.progress or sys.stderr.isatty():
+    if args.progress or (sys.stderr.isatty() and not args.quiet):
         from .progress import ProgressDisplay
 
         with ProgressDisplay() as display:
@@ -198,10 +234,11 @@ def cmd_solve(args: argparse.Namespace) -> int:
     text = json.dumps(doc, indent=1) + "\n"
     if args.output:
         write_atomic(args.output, text, [args.instance])
+    # --quiet hides the report, not what was asked for by name: --json's document, -o's file
     if args.json:
         sys.stdout.write(text)
-    else:
-        print(format_result(inst, result))
+    elif not args.quiet:
+        print(format_result(inst, result, verbose=args.verbose))
     code: int = result.status.exit_code
     return code
 
@@ -503,6 +540,7 @@ def add_batch_parser(sub: Any) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     p = _Parser(prog="mocct-smt", description="Plan multi-object collection by cooperative towing.")
+    p.add_argument("--version", action="version", version=f"mocct-smt {version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     def add_overrides(sp: argparse.ArgumentParser) -> None:
@@ -526,6 +564,15 @@ def build_parser() -> argparse.ArgumentParser:
         "--progress", action="store_true", help="show the incumbent, lower bound and gap on stderr (default on a terminal)"
     )
     s.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the plan here")
+    talk = s.add_mutually_exclusive_group()
+    talk.add_argument(
+        "-q", "--quiet", action="store_true",
+        help="print nothing but errors: no report, no progress (--json and -o still give the plan)",
+    )
+    talk.add_argument(
+        "-v", "--verbose", action="store_true",
+        help="report every statistic (each engine of auto too) and the lower bound of an optimal plan",
+    )
     s.set_defaults(func=cmd_solve)
 
     v = sub.add_parser("verify", help="check a plan and recompute its cost")

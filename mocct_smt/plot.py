@@ -307,6 +307,8 @@ def plot_plan(
         ax.set_ylabel("y (cm)" if own else "y", fontsize=8.5)
         ax.tick_params(labelsize=7.5)
         ax.grid(True, linewidth=0.4, alpha=0.4)
+    for ax in fig.axes:
+        _fit_labels(fig, ax)
     head = title if title is not None else inst.name
     if steps:
         head += f": {len(steps)} step(s), cost {total:.1f} ({inst.combine.value} combine, {inst.mode.value})"
@@ -330,9 +332,44 @@ def plot_plan(
             Line2D([], [], color="tab:blue", linewidth=3.0, marker=">", label="pair transfer"),
             Patch(facecolor="tab:blue", alpha=0.2, edgecolor="tab:blue", label="skim set (hull)"),
         ]
-    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 4 if cols == 1 else 6),
-               fontsize=8, frameon=False, bbox_to_anchor=(0.5, 0.005))
+    ncol = min(len(handles), 4 if cols == 1 else 6)
+    while True:
+        legend = fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize=8, frameon=False,
+                            bbox_to_anchor=(0.5, 0.005))
+        box = legend.get_window_extent(fig.canvas.get_renderer())  # type: ignore[attr-defined]
+        if ncol <= 2 or (box.x0 >= 4 and box.x1 <= fig.bbox.width - 4):
+            break
+        legend.remove()  # wider than the figure (long tag names): one column fewer
+        ncol -= 1
     return fig
+
+
+def _fit_labels(fig: Figure, ax: Any, margin_pt: float = 4.0) -> None:
+    """Widen the axes' limits until every label lies inside them (a goal's name right of its star).
+
+    A label's size is in points and the limits are in data units, so the
+    limits are widened a few times: each widening shrinks the data's scale a
+    little, and the labels' extent with it. The result is deterministic.
+    """
+    renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]
+    for _ in range(4):
+        ax.apply_aspect()
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+        inv = ax.transData.inverted()
+        # the margin in data units: points to pixels, pixels to data
+        px = margin_pt * fig.dpi / 72.0
+        (mx0, my0), (mx1, my1) = inv.transform([[0.0, 0.0], [px, px]])
+        mx, my = abs(mx1 - mx0), abs(my1 - my0)
+        nx0, nx1, ny0, ny1 = x0, x1, y0, y1
+        for text in ax.texts:
+            box = text.get_window_extent(renderer)
+            (a, b), (c, d) = inv.transform([[box.x0, box.y0], [box.x1, box.y1]])
+            nx0, nx1 = min(nx0, a - mx), max(nx1, c + mx)
+            ny0, ny1 = min(ny0, b - my), max(ny1, d + my)
+        if (nx0, nx1, ny0, ny1) == (x0, x1, y0, y1):
+            return
+        ax.set_xlim(nx0, nx1)
+        ax.set_ylim(ny0, ny1)
 
 
 def _save_atomic(fig: Figure, path: Path) -> None:

@@ -250,3 +250,92 @@ def test_an_override_that_breaks_a_rule_is_named(capsys: pytest.CaptureFixture[s
     assert code == 1
     assert err.strip().endswith("(robots pair in file order when 'pairs' is absent) (with --mode pair-only)")
     assert len(err.strip().splitlines()) == 1
+
+
+# ---------------------------------------------------------------------- issue 23: --version, --quiet, --verbose, the API default
+
+ONE_SOLO = str(DOMAINS / "tiny" / "one-solo.yaml")
+
+
+def test_version(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that mocct-smt --version prints 'mocct-smt 0.1.0' on stdout and exits 0."""
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code == 0
+    assert capsys.readouterr().out == "mocct-smt 0.1.0\n"
+
+
+def test_version_falls_back_to_the_package(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that without an installed distribution (a source tree on PYTHONPATH) the version is mocct_smt.__version__."""
+    import importlib.metadata
+
+    import mocct_smt
+    from mocct_smt.cli import version
+
+    def missing(name: str) -> str:
+        raise importlib.metadata.PackageNotFoundError(name)
+
+    monkeypatch.setattr(importlib.metadata, "version", missing)
+    monkeypatch.setattr(mocct_smt, "__version__", "9.9.9")
+    assert version() == "9.9.9"
+
+
+def test_quiet_prints_nothing_but_keeps_json_and_output(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that solve --quiet prints nothing on stdout or stderr, still writes -o, and still prints --json's document; the exit code is the status's."""
+    plan = tmp_path / "plan.json"
+    assert run(["solve", ONE_SOLO, "--engine", "exact", "--quiet", "-o", str(plan)], capsys) == (0, "", "")
+    assert json.loads(plan.read_text())["cost"] == 100.0
+    code, out, err = run(["solve", ONE_SOLO, "--engine", "exact", "-q", "--json"], capsys)
+    assert (code, err) == (0, "") and json.loads(out)["status"] == "optimal"
+    assert run(["solve", str(SPEC_EXAMPLES / "ex07-infeasible.yaml"), "--quiet"], capsys) == (3, "", "")
+
+
+def test_quiet_still_reports_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that --quiet does not hide an error: one line on stderr, exit 1."""
+    code, out, err = run(["solve", str(tmp_path / "missing.yaml"), "--quiet"], capsys)
+    assert (code, out) == (1, "")
+    assert err == f"mocct-smt: {tmp_path / 'missing.yaml'}: no such file\n"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--quiet", "--verbose"], "mocct-smt: error: argument -v/--verbose: not allowed with argument -q/--quiet"),
+        (["--quiet", "--progress"], "mocct-smt: --quiet and --progress do not go together (--quiet hides the progress)"),
+    ],
+)
+def test_quiet_conflicts_are_usage_errors(args: list[str], message: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that --quiet with --verbose or --progress exits 2 with one line, before any solve."""
+    try:
+        code = main(["solve", ONE_SOLO, *args])
+    except SystemExit as exc:
+        code = int(exc.code or 0)
+    assert code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == message
+
+
+def test_verbose_reports_every_statistic(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that solve --verbose adds the lower bound of an optimal plan and every statistic, nested ones flattened."""
+    code, out, _ = run(["solve", ONE_SOLO, "--engine", "auto", "--verbose"], capsys)
+    assert code == 0
+    lines = out.splitlines()
+    assert lines[1] == "cost 100.000 in 1 step(s), horizon 1, lower bound 100.000"
+    stats = lines[lines.index("stats:") + 1:]
+    assert "  proved_by astar" in stats
+    assert "  engines.astar.status optimal" in stats
+    # without it: one stats line of the top-level numbers, no lower bound of an optimal plan
+    code, out, _ = run(["solve", ONE_SOLO, "--engine", "auto"], capsys)
+    assert out.splitlines()[1] == "cost 100.000 in 1 step(s), horizon 1"
+    assert "engines.astar" not in out
+
+
+def test_api_solve_defaults_to_auto() -> None:
+    """Tests that mocct_smt.solve defaults to the engine the command line defaults to: auto."""
+    import inspect
+
+    from mocct_smt import load_instance, solve
+    from mocct_smt.cli import build_parser
+
+    assert inspect.signature(solve).parameters["engine"].default == "auto"
+    assert build_parser().parse_args(["solve", "x.yaml"]).engine == "auto"
+    assert solve(load_instance(ONE_SOLO)).engine == "auto"

@@ -122,3 +122,34 @@ def test_cli_plot_unknown_format(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert code == 2
     assert "unknown figure format '.txt'" in capsys.readouterr().err
     assert not out.exists()
+
+
+_DEPOT_RIGHT = {
+    "name": "depot-right",
+    "goals": [{"id": "DEPOT", "at": [300, 150]}],
+    "robots": [{"id": "r1", "at": "DEPOT"}, {"id": "r2", "at": "DEPOT"}],
+    "objects": [{"id": "o1", "at": [0, 0]}, {"id": "o2", "at": [0, 300]}, {"id": "o3", "at": [150, 150]}],
+    "goal": "forall o. at(o, DEPOT)",
+}
+
+
+@pytest.mark.parametrize("which", ["depot at the right edge", "fig1", "fig1 plan"])
+def test_every_label_fits_inside_its_axes(which: str) -> None:
+    """Tests that no label is clipped: every text of every panel lies inside its axes (a DEPOT goal at the right edge included), and the legend inside the figure (issue 23 item 15)."""
+    if which.startswith("depot"):
+        inst, steps = Instance.from_dict(_DEPOT_RIGHT), None
+    else:
+        inst = load_instance(DOMAINS / "paper" / "fig1.yaml")
+        steps = solve(inst, "astar").steps if which == "fig1 plan" else None
+    fig = plot_plan(inst, steps)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]
+    for ax in fig.axes:
+        frame = ax.get_window_extent(renderer)
+        for text in ax.texts:
+            box = text.get_window_extent(renderer)
+            inside = frame.x0 <= box.x0 and box.x1 <= frame.x1 and frame.y0 <= box.y0 and box.y1 <= frame.y1
+            assert inside, f"label {text.get_text()!r} at {box} is outside its axes {frame}"
+    (legend,) = fig.legends
+    box = legend.get_window_extent(renderer)
+    assert 0 <= box.x0 and box.x1 <= fig.bbox.width
