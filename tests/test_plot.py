@@ -152,4 +152,4 @@ def test_every_label_fits_inside_its_axes(which: str) -> None:
             assert inside, f"label {text.get_text()!r} at {box} is outside its axes {frame}"
     (legend,) = fig.legends
     box = legend.get_window_extent(renderer)
-    assert 0 <= box.x0 and box.x1 <= fig.bbox.width
+    assert box.x0 >= 0 and box.x1 <= fig.bbox.width
