@@ -48,13 +48,24 @@ TAMPERED = [
     ("lengths wrong", SOLO, _set(_op, "lengths", {"r1": 50.0}),
      ": invalid plan: step 1, unit r1: 'lengths' gives r1 a path of 50, but its path is 100"),
     ("lengths other robot", SOLO, _set(_op, "lengths", {"r2": 100.0}),
-     ": step 1, unit r1: 'lengths' must map each of the unit's robots to its path length"),
+     ": invalid plan: step 1, unit r1: 'lengths' must map each of the unit's robots to its path length, got r2"),
+    ("unknown robot", SOLO, _set(_op, "robots", ["r9"]), ": invalid plan: step 1, unit r9: unknown robot 'r9'"),
+    ("unknown robot in a pair", PAIR, _set(_op, "robots", ["r1", "r9"]),
+     ": invalid plan: step 1, unit r1+r9: unknown robot 'r9'"),
+    ("robot twice in a unit", SOLO, _set(_op, "robots", ["r1", "r1"]),
+     ": step 1, unit r1+r1: robot r1 is listed twice (a unit is one robot or two different ones)"),
+    ("robot in two units", PAIR, lambda d: d["steps"][0].append({**_op(d), "robots": ["r2"], "lengths": None}),
+     ": invalid plan: step 1: robot r2 is in two units (r1+r2 and r2)"),
+    ("lowered cost", SOLO, lambda d: d.update(cost=99.0),
+     ": invalid plan: the plan declares cost 99.000000, but its steps cost 100.000000"),
+    ("lower bound 1e-7 above", SOLO, _set(_top, "lower_bound", 100.0000001),
+     ": invalid plan: the plan declares lower bound 100.0000001, above its cost 100"),
     ("lengths not a number", SOLO, _set(_op, "lengths", {"r1": "100"}),
      ": step 1, unit r1: 'lengths' must be finite numbers >= 0"),
     ("split yes", SOLO, _set(_op, "split", "yes"), ": step 1, unit r1: 'split' must be true or false, got 'yes'"),
-    ("dock on solo", SOLO, _set(_op, "dock", True), ": step 1, unit r1: 'dock' is a flag of pair units only"),
+    ("dock on solo", SOLO, _set(_op, "dock", True), ": invalid plan: step 1, unit r1: 'dock' is a flag of pair units only"),
     ("dock 1", PAIR, _set(_op, "dock", 1), ": step 1, unit r1+r2: 'dock' must be true or false, got 1"),
-    ("split on pair", PAIR, _set(_op, "split", False), ": step 1, unit r1+r2: 'split' is a flag of solo units only"),
+    ("split on pair", PAIR, _set(_op, "split", False), ": invalid plan: step 1, unit r1+r2: 'split' is a flag of solo units only"),
     ("optimal from basic", SOLO, lambda d: d.update(engine="basic", status="optimal"),
      ": 'status' is 'optimal', but engine 'basic' never proves an optimum (its plans are 'feasible')"),
     ("optimal from fast-downward", SOLO, lambda d: d.update(engine="pddl:fast-downward", status="optimal"),
@@ -70,7 +81,7 @@ TAMPERED = [
     ("horizon below steps", PAIR, lambda d: d.update(horizon=1, steps=d["steps"] * 2),
      ": 'steps' has 2 steps, more than the plan's 'horizon' 1"),
     ("lower bound above cost", SOLO, _set(_top, "lower_bound", 150.0),
-     ": 'lower_bound' 150 is above the plan's 'cost' 100"),
+     ": invalid plan: the plan declares lower bound 150.000000, above its cost 100.000000"),
     ("lower bound above steps' cost", SOLO, lambda d: d.update(cost=None, lower_bound=150.0),
      ": invalid plan: the plan declares lower bound 150.000000, above its cost 100.000000"),
     ("lower bound negative", SOLO, _set(_top, "lower_bound", -1), ": 'lower_bound' must be a finite number >= 0, got -1"),
@@ -157,7 +168,7 @@ def test_against_an_engine_that_proves_nothing_is_refused(
     assert main(["verify", str(SOLO), str(plan), "--against", engine, "-o", str(out)]) == 2
     assert capsys.readouterr().err == (
         f"mocct-smt: --against {engine}: '{engine}' never proves an optimum, so it cannot measure a gap; "
-        "use an optimal engine (exact, astar, smt, pddl:symk-opt)\n"
+        "use an optimal engine (astar, auto, exact, pddl:fast-downward-opt, pddl:symk-opt, smt)\n"
     )
     assert not out.exists()
 
