@@ -3,17 +3,50 @@
 from __future__ import annotations
 
 import dataclasses
+import threading
+from collections.abc import Sequence
 from typing import Any
 
 from .engines import EngineOptions, get_engine
-from .engines.base import ProgressFn
+from .engines.base import ProgressEvent, ProgressFn
 from .errors import InvalidPlanError, PlanError
 from .interrupt import acknowledge, sigint_guard
 from .model import Instance
-from .plan import SolveResult
+from .plan import SolveResult, Status
+from .steps import Step
 from .validate import validate_steps
 
-__all__ = ["solve"]
+__all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "solve"]
+
+#: The engines that randomise (``--seed`` goes to them).
+SEEDED_ENGINES = ("lns", "auto")
+#: The engines that start from a given plan (``--initial``); the others only compare with it.
+WARM_STARTED_ENGINES = ("lns", "auto")
+
+
+class _GapWatch:
+    """Passes progress on, and notices when the gap it reports is small enough to stop."""
+
+    def __init__(self, gap: float | None, progress: ProgressFn | None) -> None:
+        self.gap, self.inner = gap, progress
+        self.reached = threading.Event()
+
+    def progress(self, ev: ProgressEvent) -> None:
+        if self.gap is not None and ev.gap is not None and ev.gap <= self.gap:
+            self.reached.set()
+        if self.inner is not None:
+            self.inner(ev)
+
+
+def _at_least_the_initial(inst: Instance, result: SolveResult, initial: Sequence[Step]) -> SolveResult:
+    """The engine's result, or the given plan where the engine found nothing cheaper."""
+    cost = validate_steps(inst, initial).cost
+    if result.steps is not None and result.cost is not None and result.cost <= cost:
+        return result
+    lower = result.lower_bound if result.lower_bound is None else min(result.lower_bound, cost)
+    status = Status.OPTIMAL if lower is not None and lower >= cost else Status.FEASIBLE
+    stats = {**result.stats, "from_initial": True}
+    return dataclasses.replace(result, status=status, steps=tuple(initial), cost=cost, lower_bound=lower, stats=stats)
 
 
 def solve(
@@ -24,6 +57,9 @@ def solve(
     max_expanded: int | None = None,
     memory_limit: float | None = None,
     progress: ProgressFn | None = None,
+    seed: int | None = None,
+    initial: Sequence[Step] | None = None,
+    gap: float | None = None,
     **extra: Any,
 ) -> SolveResult:
     """Solve an instance with the named engine.
@@ -50,6 +86,16 @@ def solve(
     progress
         Called with a :class:`~mocct_smt.engines.base.ProgressEvent` as the
         incumbent, the lower bound or the horizon/f-bound changes.
+    seed
+        The seed of the engines that randomise (``lns``, ``auto``); the
+        others are deterministic and ignore it.
+    initial
+        A plan to start from (index form; validate it first, e.g. with
+        :func:`~mocct_smt.validate.validate_plan`). ``lns`` and ``auto``
+        start from it; every engine returns it when it finds nothing cheaper.
+    gap
+        Stop once (cost − lower bound) / cost ≤ ``gap`` (engines that report
+        progress), with status ``feasible`` and ``stats["stopped"] == "gap"``.
     **extra
         Engine-specific options.
 
@@ -65,13 +111,30 @@ def solve(
         The engine returned a plan the validator rejects (a bug).
     """
     fn = get_engine(engine)
-    options = EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit, progress=progress)
+    extra = dict(extra)
+    if seed is not None and engine in SEEDED_ENGINES:
+        extra["seed"] = int(seed)
+    if initial is not None and engine in WARM_STARTED_ENGINES:
+        extra["initial"] = tuple(initial)
+    watch = _GapWatch(gap, progress)
+    options = EngineOptions(
+        time_limit,
+        max_expanded,
+        extra,
+        memory_limit=memory_limit,
+        progress=watch.progress if (gap is not None or progress is not None) else None,
+        stop=watch.reached.is_set if gap is not None else None,
+    )
     # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
     with sigint_guard():
         try:
             result = fn(instance, options)
         finally:
             acknowledge()
+    if initial is not None:
+        result = _at_least_the_initial(instance, result, initial)
+    if watch.reached.is_set() and result.status is not Status.OPTIMAL:
+        result = dataclasses.replace(result, stats={**result.stats, "stopped": "gap"})
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)

@@ -163,7 +163,8 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     Extra options: ``cores`` (how many to assume; default: those available),
     ``quick`` (seconds astar runs alone), ``race`` (the engines raced, a
     tuple of names; astar among them runs in this process), ``initial`` (a
-    valid plan to start from), ``first_plan`` (``False``: no first-plan phase).
+    valid plan to start from), ``first_plan`` (``False``: no first-plan phase),
+    ``seed`` (of PyVRP's routes and of the lns helper).
     """
     start = time.perf_counter()
     extra = dict(opts.extra)
@@ -172,9 +173,10 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     race = tuple(extra.pop("race", RACE_ENGINES))
     initial = extra.pop("initial", None)
     want_first = bool(extra.pop("first_plan", True))
+    seed = int(extra.pop("seed", 0))
     limit = opts.time_limit
     engines: dict[str, Any] = {}
-    first = _first_plan(inst, limit, initial) if want_first else None
+    first = _first_plan(inst, limit, initial, seed) if want_first else None
     if first is not None:
         engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
         if opts.progress is not None:
@@ -189,6 +191,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         return _finish(first, None, start, engines, stopped="interrupted")
     ub = first.cost if first is not None else None
     helper_extra = _helper_extra(ub, first)
+    helper_extra.setdefault("lns", {})["seed"] = seed
     sub = dataclasses.replace(opts, time_limit=left, extra={})
     helpers = tuple(e for e in race if e != "astar")
     if cores < 2 or not helpers:
@@ -221,7 +224,7 @@ def _route_seconds(view: RoutingView | None, limit: float | None) -> float:
     return limit * ROUTE_SHARE_PURE if view.pure else min(ROUTE_SECONDS_MIXED, limit * ROUTE_SHARE_MIXED)
 
 
-def _first_plan(inst: Instance, limit: float | None, initial: Any) -> SolveResult | None:
+def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0) -> SolveResult | None:
     """The cheapest of a given plan, the direct plan and (where the instance has a route view) PyVRP's routes.
 
     ``None`` also when the goal holds at the start (astar proves that at once).
@@ -236,7 +239,7 @@ def _first_plan(inst: Instance, limit: float | None, initial: Any) -> SolveResul
     view = routing_view(inst)
     seconds = _route_seconds(view, limit)
     if seconds > 0 and not interrupt.requested():
-        routes = route_plan(inst, view, time_limit=seconds)
+        routes = route_plan(inst, view, time_limit=seconds, seed=seed)
         if routes is not None:
             found.append((routes[1], routes[0], "routes"))
     if not found:
@@ -310,7 +313,12 @@ def _race(
     outcome = "interrupted"
     ub = {} if first is None or first.cost is None else {"upper_bound": first.cost}
     try:
-        sub = dataclasses.replace(opts, progress=progress if opts.progress is not None else None, stop=watch.proved.is_set)
+        outer = opts.stop
+
+        def stop() -> bool:
+            return watch.proved.is_set() or (outer is not None and outer())
+
+        sub = dataclasses.replace(opts, progress=progress if opts.progress is not None else None, stop=stop)
         res = _run_engine("astar", inst, limit, sub, ub, sub.progress)
         proof = _is_proof(res) or (first is not None and first.cost is not None and _proves_first(res, first.cost))
         outcome = "proof" if proof else ("interrupted" if _stopped(res) == "interrupted" else "limit")
