@@ -6,7 +6,7 @@ STAMP   = $(VENV)/.installed
 DEMO   ?= domains/paper/fig1.yaml
 DEMO_ENGINE ?= smt
 
-.PHONY: demo test install lint typecheck unit bench pddl clean
+.PHONY: demo test install lint typecheck unit bench pddl routing clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,12 @@ test: lint typecheck unit
 
 bench: $(STAMP)
 	$(BIN)/python bench/run_all.py $(BENCH_ARGS)
+
+# the instances of the shipped routing files (tests/test_import.py keeps them current)
+routing: $(STAMP)
+	for f in domains/routing/cvrp/*.vrp domains/routing/tsp/*.tsp; do \
+		$(BIN)/mocct-smt import $$f -o $${f%.*}.yaml || exit 1; \
+	done
 
 # the shipped PDDL of the tiny instances (tests/pddl/test_shipped.py keeps them current)
 pddl: $(STAMP)

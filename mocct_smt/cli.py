@@ -377,6 +377,23 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ---------------------------------------------------------------------- import
+
+
+def cmd_import(args: argparse.Namespace) -> int:
+    from .routing_io import import_routing
+
+    if args.output:
+        check_output(args.output, [args.file])
+    text = import_routing(args.file, warn=lambda m: print(f"mocct-smt: warning: {one_line(m)}", file=sys.stderr))
+    if args.output:
+        write_atomic(args.output, text, [args.file])
+        print(f"wrote {args.output}", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------------- export-pddl
 
 
@@ -556,6 +573,11 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--tags", help="comma-separated tags to draw from, e.g. pink,yellow")
     g.add_argument("-o", "--output", type=_output_path, metavar="FILE")
     g.set_defaults(func=cmd_generate)
+
+    im = sub.add_parser("import", help="a CVRPLIB/TSPLIB file as an instance (the paper's reduction of routing)")
+    im.add_argument("file", metavar="FILE.vrp|FILE.tsp")
+    im.add_argument("-o", "--output", type=_output_path, metavar="INSTANCE.yaml", help="default: stdout")
+    im.set_defaults(func=cmd_import)
 
     xs = sub.add_parser("export-smt", help="write the SMT encoding as SMT-LIB 2")
     xs.add_argument("instance")

@@ -1,0 +1,674 @@
+"""CVRPLIB and TSPLIB files as MOCCT instances: the paper's reduction of routing.
+
+``mocct-smt import FILE.vrp|FILE.tsp`` reads a routing file and writes an
+instance (SPEC Section 1) whose optimal plans are the routing problem's
+optimal routes:
+
+* the depot is the one goal site ``depot``; every customer is an object of
+  its own site, named after the file's node number (``c2`` is node 2), with
+  its demand as mass (1 for a TSP);
+* every vehicle is a robot starting at the depot, towing up to the vehicle
+  CAPACITY alone (a TSP has one robot that can tow every customer);
+* ``mode: single-only``, ``combine: sum``, ``goal: forall o. at(o, depot)``:
+  a robot drives to a customer, tows what it carries there to the next
+  customer (the bundles merge), and at last to the depot, so a plan's cost is
+  the total length of its routes;
+* travel costs are the file's integer distances, given as a ``distances``
+  matrix and no coordinates (coordinates would make them Euclidean).
+
+The file is parsed by ``vrplib``, but vrplib 2.2.0 does not compute the
+distances the TSPLIB standard defines, so this module computes them (from
+the coordinates, or from the explicit section) by the TSPLIB95 formulas:
+
+* EUC_2D: vrplib returns the unrounded Euclidean distance, where TSPLIB (and
+  CVRPLIB's A, B, E, P sets, whose published optima use them) round to the
+  nearest integer, ``nint(x) = int(x + 0.5)``;
+* CEIL_2D: vrplib takes the ceiling of a distance computed through
+  ``|a|² + |b|² − 2a·b``, whose rounding error can turn an exact integer
+  distance into the next integer; here ``ceil(sqrt(dx² + dy²))``;
+* ATT and GEO: vrplib refuses them ("Edge weight type or format unknown");
+* EXPLICIT: vrplib reads FULL_MATRIX (only when every line is one row) and
+  LOWER_ROW; it refuses UPPER_ROW, UPPER_DIAG_ROW, LOWER_DIAG_ROW and the
+  column formats, and it refuses the whole file before any other section is
+  read. The edge-weight section is therefore cut out of the text before
+  vrplib parses the rest, and read here as one stream of integers in any
+  of the nine TSPLIB formats.
+
+The loader closes the matrix under shortest paths (SPEC Section 1), so where
+the file's matrix is not metric (E-n13-k4's is not, nor are rounded
+Euclidean distances always) the instance's optimum can be below the routing
+optimum; the written file says whether the matrix is metric.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from .errors import InstanceError, one_line
+from .limits import MAX_LENGTH, MAX_MASS, MAX_ROBOTS, MAX_SITES
+
+__all__ = [
+    "DEPOT",
+    "MAX_ROUTING_BYTES",
+    "RoutingFile",
+    "import_routing",
+    "read_routing",
+    "routing_to_yaml",
+    "tsplib_distances",
+]
+
+#: The site id of the depot in the written instance.
+DEPOT = "depot"
+#: Largest routing file ``import`` reads, in bytes: a FULL_MATRIX of
+#: MAX_SITES nodes with six-digit entries is about 110 MB.
+MAX_ROUTING_BYTES = 128 * 2**20
+#: Largest matrix that is checked for the triangle inequality (the check is
+#: cubic; 1000 nodes take about two seconds). Larger ones are written with
+#: ``metric: not checked``.
+METRIC_CHECK_NODES = 1000
+
+COORDINATE_TYPES = ("EUC_2D", "CEIL_2D", "ATT", "GEO")
+EDGE_WEIGHT_TYPES = (*COORDINATE_TYPES, "EXPLICIT")
+# each TSPLIB format as (the row-wise format it equals, for a symmetric matrix)
+_FORMATS = {
+    "FULL_MATRIX": "FULL_MATRIX",
+    "UPPER_ROW": "UPPER_ROW",
+    "LOWER_ROW": "LOWER_ROW",
+    "UPPER_DIAG_ROW": "UPPER_DIAG_ROW",
+    "LOWER_DIAG_ROW": "LOWER_DIAG_ROW",
+    # column-wise upper triangle = row-wise lower triangle, and so on
+    "UPPER_COL": "LOWER_ROW",
+    "LOWER_COL": "UPPER_ROW",
+    "UPPER_DIAG_COL": "LOWER_DIAG_ROW",
+    "LOWER_DIAG_COL": "UPPER_DIAG_ROW",
+}
+_TYPES = {"CVRP": "CVRP", "TSP": "TSP", "ATSP": "TSP"}
+_OPTIMAL_VALUE = re.compile(r"optimal\s+value\s*:?\s*(\d+)", re.IGNORECASE)
+_FLEET = re.compile(r"-k(\d+)(?![0-9])")
+
+IntMatrix = npt.NDArray[np.int64]
+Warn = Callable[[str], None]
+
+
+@dataclass(frozen=True)
+class RoutingFile:
+    """A CVRPLIB or TSPLIB file, read and checked: what the reduction needs.
+
+    Attributes
+    ----------
+    source
+        The file name as given.
+    kind
+        ``"CVRP"`` or ``"TSP"`` (an ATSP file is a TSP with a directed matrix).
+    name, type, comment, edge_weight_type, edge_weight_format
+        The file's specification fields as written (``""`` where absent).
+    depot
+        The index of the depot node (node number ``depot + 1``); node 1 for a TSP.
+    demands
+        The demand of every node, the depot's 0 (a TSP: 1 for every customer).
+    capacity
+        The vehicle capacity (a TSP: the number of customers).
+    vehicles
+        The number of vehicles: VEHICLES, else the ``-kN`` of NAME or of the
+        file name, else 1 (a TSP: 1).
+    distances
+        The n × n integer travel costs as the file defines them, diagonal 0.
+    optimum
+        The published optimum, where known.
+    optimum_source
+        Where the optimum was found (``"COMMENT"`` or a bestSolutions.txt).
+    """
+
+    source: str
+    kind: str
+    name: str
+    type: str
+    comment: str
+    edge_weight_type: str
+    edge_weight_format: str
+    depot: int
+    demands: tuple[int, ...]
+    capacity: int
+    vehicles: int
+    distances: IntMatrix
+    optimum: int | None
+    optimum_source: str | None
+
+    @property
+    def dimension(self) -> int:
+        """The number of nodes (the depot and the customers)."""
+        return len(self.demands)
+
+    def site_id(self, node: int) -> str:
+        """The site id of node index ``node`` (0-based): ``depot`` or ``c`` + its node number."""
+        return DEPOT if node == self.depot else f"c{node + 1}"
+
+
+# ---------------------------------------------------------------------- distances
+
+
+def _nint(x: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    # TSPLIB's nint(x) = (int)(x + 0.5), for x >= 0
+    return np.floor(x + 0.5)
+
+
+def tsplib_distances(edge_weight_type: str, coords: npt.NDArray[np.float64]) -> IntMatrix:
+    """The integer distance matrix of TSPLIB95's ``edge_weight_type`` for ``coords``.
+
+    The formulas of the TSPLIB95 documentation (Reinelt 1995), in IEEE double
+    arithmetic as its reference code: EUC_2D ``nint(sqrt(dx² + dy²))``, CEIL_2D
+    its ceiling, ATT the pseudo-Euclidean ``r = sqrt((dx² + dy²) / 10)``,
+    ``t = nint(r)``, ``t + 1`` if ``t < r`` else ``t``, and GEO the distance on
+    the idealised sphere (RRR = 6378.388 km) between latitude and longitude
+    written as DDD.MM (degrees and minutes, PI = 3.141592).
+
+    Parameters
+    ----------
+    edge_weight_type
+        One of ``EUC_2D``, ``CEIL_2D``, ``ATT``, ``GEO``.
+    coords
+        An n × 2 array of node coordinates (x, y); for GEO latitude, longitude.
+
+    Returns
+    -------
+    numpy.ndarray
+        The n × n matrix, int64, diagonal 0.
+    """
+    x, y = coords[:, 0], coords[:, 1]
+    if edge_weight_type == "GEO":
+        return _geo(x, y)
+    # dx² + dy² directly: vrplib's |a|² + |b|² − 2a·b loses the last bits
+    sq = (x[:, None] - x[None, :]) ** 2 + (y[:, None] - y[None, :]) ** 2
+    if edge_weight_type == "EUC_2D":
+        d = _nint(np.sqrt(sq))
+    elif edge_weight_type == "CEIL_2D":
+        d = np.ceil(np.sqrt(sq))
+    elif edge_weight_type == "ATT":
+        r = np.sqrt(sq / 10.0)
+        t = _nint(r)
+        d = np.where(t < r, t + 1, t)
+    else:
+        raise ValueError(f"not a coordinate EDGE_WEIGHT_TYPE: {edge_weight_type}")
+    out = d.astype(np.int64)
+    np.fill_diagonal(out, 0)
+    return out
+
+
+def _geo(x: npt.NDArray[np.float64], y: npt.NDArray[np.float64]) -> IntMatrix:
+    pi, rrr = 3.141592, 6378.388
+
+    def radians(v: float) -> float:
+        # int() truncates, as TSPLIB's reference code and Concorde do (the
+        # documentation writes nint, which reads 26.55 as 27 degrees minus 45
+        # minutes and misses the published optima)
+        deg = int(v)
+        return pi * (deg + 5.0 * (v - deg) / 3.0) / 180.0
+
+    lat = [radians(float(v)) for v in x]
+    lon = [radians(float(v)) for v in y]
+    n = len(lat)
+    out = np.zeros((n, n), dtype=np.int64)
+    # math's cos and acos (the C library's), pair by pair: numpy's vectorised
+    # ones may differ in the last bit, and the truncation below would show it
+    for i in range(n):
+        for j in range(i + 1, n):
+            q1 = math.cos(lon[i] - lon[j])
+            q2 = math.cos(lat[i] - lat[j])
+            q3 = math.cos(lat[i] + lat[j])
+            arg = max(-1.0, min(1.0, 0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3)))
+            out[i, j] = out[j, i] = int(rrr * math.acos(arg) + 1.0)
+    return out
+
+
+def _explicit(tokens: list[str], n: int, fmt: str, source: str) -> IntMatrix:
+    """The n × n matrix of an EDGE_WEIGHT_SECTION, read as one stream of integers."""
+    try:
+        values = np.array(tokens, dtype=np.int64)
+    except (ValueError, OverflowError):
+        k, bad = next((k, t) for k, t in enumerate(tokens, 1) if not _is_int(t))
+        raise InstanceError(
+            source, "EDGE_WEIGHT_SECTION", f"entry {k} is {bad!r}; import reads integer distances only"
+        ) from None
+    row_wise = _FORMATS[fmt]
+    if row_wise == "FULL_MATRIX":
+        rows, cols = np.indices((n, n))
+        keep = np.ones((n, n), dtype=bool)
+    else:
+        rows, cols = np.indices((n, n))
+        keep = {
+            "UPPER_ROW": cols > rows,
+            "LOWER_ROW": cols < rows,
+            "UPPER_DIAG_ROW": cols >= rows,
+            "LOWER_DIAG_ROW": cols <= rows,
+        }[row_wise]
+    need = int(keep.sum())
+    if values.size != need:
+        raise InstanceError(
+            source,
+            "EDGE_WEIGHT_SECTION",
+            f"has {values.size} entries; EDGE_WEIGHT_FORMAT {fmt} of DIMENSION {n} needs {need}",
+        )
+    out = np.zeros((n, n), dtype=np.int64)
+    out[rows[keep], cols[keep]] = values  # row-major order: the stream's order
+    if row_wise != "FULL_MATRIX":
+        out = np.where(keep, out, out.T)
+    return out
+
+
+def _is_int(token: str) -> bool:
+    try:
+        int(token)
+    except ValueError:
+        return False
+    return True
+
+
+# ---------------------------------------------------------------------- reading
+
+
+def _read_text(path: str | Path) -> str:
+    source = str(path)
+    p = Path(path)
+    try:
+        size = p.stat().st_size
+        if size > MAX_ROUTING_BYTES:
+            raise InstanceError(
+                source, "", f"the file has {size} bytes, more than the limit {MAX_ROUTING_BYTES} of import"
+            )
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise InstanceError(source, "", "no such file") from None
+    except OSError as exc:
+        raise InstanceError(source, "", f"cannot read the file ({exc.__class__.__name__})") from None
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError:
+        # old TSPLIB comments are Latin-1 ("Städte")
+        return raw.decode("latin-1")
+
+
+def _cut_edge_weights(text: str, source: str) -> tuple[str, list[str] | None]:
+    """The text without its EDGE_WEIGHT_SECTION, and that section's numbers.
+
+    A section runs, as vrplib reads it, from its ``_SECTION`` line to the next
+    line holding ``_SECTION`` or ``EOF``; ``#`` lines are comments.
+    """
+    lines = text.splitlines()
+    kept: list[str] = []
+    tokens: list[str] | None = None
+    i = 0
+    while i < len(lines):
+        line = lines[i].strip()
+        if "EOF" in line:
+            kept.extend(lines[i:])
+            break
+        if line.startswith("EDGE_WEIGHT_SECTION"):
+            if tokens is not None:
+                raise InstanceError(source, "EDGE_WEIGHT_SECTION", "is given twice")
+            tokens = []
+            i += 1
+            while i < len(lines) and "_SECTION" not in lines[i] and "EOF" not in lines[i]:
+                if not lines[i].strip().startswith("#"):
+                    tokens.extend(lines[i].split())
+                i += 1
+            continue
+        kept.append(lines[i])
+        i += 1
+    return "\n".join(kept), tokens
+
+
+def _parse(text: str, source: str) -> dict[str, Any]:
+    from vrplib.parse import parse_vrplib
+
+    try:
+        data: dict[str, Any] = parse_vrplib(text, compute_edge_weights=False)
+    except (ValueError, RuntimeError, IndexError, TypeError, KeyError) as exc:
+        raise InstanceError(
+            source, "", f"cannot parse the file as CVRPLIB/TSPLIB (vrplib: {one_line(exc)})"
+        ) from None
+    return data
+
+
+def _spec(data: dict[str, Any], key: str) -> str:
+    value = data.get(key)
+    return "" if value is None else one_line(value).strip()
+
+
+def _whole(data: dict[str, Any], key: str, source: str, least: int, top: int) -> int | None:
+    """A whole-number specification field (``None`` where absent)."""
+    value = data.get(key)
+    if value is None:
+        return None
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    if not isinstance(value, int) or not least <= value <= top:
+        raise InstanceError(
+            source, key.upper(), f"must be a whole number from {least} to {top}, got {one_line(value)!r}"
+        )
+    return value
+
+
+def _array(data: dict[str, Any], key: str, source: str, shape: tuple[int, ...], what: str) -> npt.NDArray[Any]:
+    field = f"{key.upper()}_SECTION"
+    value = data.get(key)
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (ValueError, TypeError):
+        raise InstanceError(source, field, f"must give {what}, numbers only") from None
+    if arr.shape != shape:
+        raise InstanceError(source, field, f"must give {what} (DIMENSION {shape[0]}), got shape {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise InstanceError(source, field, "must hold finite numbers")
+    return arr
+
+
+def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) -> RoutingFile:
+    """Read and check a CVRPLIB (``.vrp``) or TSPLIB (``.tsp``) file.
+
+    Parameters
+    ----------
+    path
+        The file. Its TYPE decides the problem (CVRP, TSP or ATSP), not its suffix.
+    best_solutions
+        A TSPLIB ``bestSolutions.txt`` (lines ``name : value``) to take a
+        TSP's published optimum from; default: the one beside ``path``, if any.
+        A CVRP's optimum comes from the ``Optimal value: N`` of its COMMENT.
+
+    Returns
+    -------
+    RoutingFile
+
+    Raises
+    ------
+    InstanceError
+        For a missing, unreadable or unparsable file, a missing or invalid
+        field, an unsupported EDGE_WEIGHT_TYPE or format, or more nodes than
+        :data:`~mocct_smt.limits.MAX_SITES`; naming the file and the field.
+    """
+    source = str(path)
+    text = _read_text(path)
+    dim = re.search(r"^\s*DIMENSION\s*:\s*(\d+)\s*$", text, re.MULTILINE)
+    if dim and int(dim.group(1)) > MAX_SITES:
+        # refused before vrplib reads a matrix the loader could not hold
+        raise InstanceError(
+            source, "DIMENSION", f"{dim.group(1)} nodes are more sites than the loader's limit {MAX_SITES}"
+        )
+    rest, tokens = _cut_edge_weights(text, source)
+    data = _parse(rest, source)
+
+    type_written = _spec(data, "type")
+    if not type_written:
+        raise InstanceError(source, "TYPE", "is required (CVRP, TSP or ATSP)")
+    kind = _TYPES.get(type_written.upper())
+    if kind is None:
+        raise InstanceError(source, "TYPE", f"{type_written!r} is not supported (CVRP, TSP or ATSP)")
+    n = _whole(data, "dimension", source, 2, MAX_SITES)
+    if n is None:
+        raise InstanceError(source, "DIMENSION", "is required (the number of nodes)")
+
+    ewt = _spec(data, "edge_weight_type")
+    fmt = _spec(data, "edge_weight_format")
+    if not ewt:
+        raise InstanceError(source, "EDGE_WEIGHT_TYPE", f"is required ({' | '.join(EDGE_WEIGHT_TYPES)})")
+    if ewt not in EDGE_WEIGHT_TYPES:
+        raise InstanceError(
+            source, "EDGE_WEIGHT_TYPE", f"{ewt!r} is not supported ({' | '.join(EDGE_WEIGHT_TYPES)})"
+        )
+    if ewt == "EXPLICIT":
+        if fmt not in _FORMATS:
+            what = f"{fmt!r} is not supported" if fmt else "is required"
+            raise InstanceError(
+                source, "EDGE_WEIGHT_FORMAT", f"{what} with EDGE_WEIGHT_TYPE EXPLICIT ({' | '.join(_FORMATS)})"
+            )
+        if tokens is None:
+            raise InstanceError(source, "EDGE_WEIGHT_SECTION", "is required with EDGE_WEIGHT_TYPE EXPLICIT")
+        dist = _explicit(tokens, n, fmt, source)
+        if type_written.upper() != "ATSP" and (dist != dist.T).any():
+            i, j = (int(v) for v in np.argwhere(dist != dist.T)[0])
+            raise InstanceError(
+                source,
+                "EDGE_WEIGHT_SECTION",
+                f"the matrix of a {type_written} is symmetric, but node {i + 1} to {j + 1} is "
+                f"{dist[i, j]} and back {dist[j, i]}",
+            )
+    else:
+        if "node_coord" not in data:
+            raise InstanceError(source, "NODE_COORD_SECTION", f"is required with EDGE_WEIGHT_TYPE {ewt}")
+        coords = _array(data, "node_coord", source, (n, 2), "x and y of every node")
+        if (np.abs(coords) > MAX_LENGTH).any():
+            raise InstanceError(source, "NODE_COORD_SECTION", f"coordinates must be at most {MAX_LENGTH:.0e}")
+        dist = tsplib_distances(ewt, coords)
+    np.fill_diagonal(dist, 0)  # ATSP files put a large "forbidden" number there
+    if (dist < 0).any():
+        i, j = (int(v) for v in np.argwhere(dist < 0)[0])
+        raise InstanceError(source, "EDGE_WEIGHT_SECTION", f"node {i + 1} to {j + 1} is {dist[i, j]}; distances must be >= 0")
+    if (dist > MAX_LENGTH).any():
+        raise InstanceError(source, "EDGE_WEIGHT_SECTION", f"distances must be at most {MAX_LENGTH:.0e}")
+
+    name = _spec(data, "name")
+    comment = _spec(data, "comment")
+    if kind == "TSP":
+        depot = 0
+        demands = tuple([0] + [1] * (n - 1))
+        capacity, vehicles = n - 1, 1
+        optimum, where = _best_solution(path, name, best_solutions)
+    else:
+        depot = _depot(data, n, source)
+        demands = _demands(data, n, depot, source)
+        cap = _whole(data, "capacity", source, 1, MAX_MASS)
+        if cap is None:
+            raise InstanceError(source, "CAPACITY", "is required in a CVRP file (the vehicle capacity)")
+        capacity = cap
+        vehicles = _whole(data, "vehicles", source, 1, MAX_ROBOTS) or _fleet(name, Path(path).stem)
+        found = _OPTIMAL_VALUE.search(comment)
+        optimum, where = (int(found.group(1)), "COMMENT") if found else (None, None)
+    return RoutingFile(
+        source=source,
+        kind=kind,
+        name=name,
+        type=type_written,
+        comment=comment,
+        edge_weight_type=ewt,
+        edge_weight_format=fmt,
+        depot=depot,
+        demands=demands,
+        capacity=capacity,
+        vehicles=vehicles,
+        distances=dist,
+        optimum=optimum,
+        optimum_source=where,
+    )
+
+
+def _depot(data: dict[str, Any], n: int, source: str) -> int:
+    if "depot" not in data:
+        raise InstanceError(source, "DEPOT_SECTION", "is required in a CVRP file (the depot's node, then -1)")
+    depots = [int(v) for v in np.asarray(data["depot"]).ravel()]
+    if len(depots) != 1:
+        raise InstanceError(
+            source, "DEPOT_SECTION", f"gives {len(depots)} depots; import reduces single-depot files only"
+        )
+    if not 0 <= depots[0] < n:
+        raise InstanceError(source, "DEPOT_SECTION", f"node {depots[0] + 1} is not a node from 1 to {n}")
+    return depots[0]
+
+
+def _demands(data: dict[str, Any], n: int, depot: int, source: str) -> tuple[int, ...]:
+    if "demand" not in data:
+        raise InstanceError(source, "DEMAND_SECTION", "is required in a CVRP file (node and demand, per line)")
+    arr = _array(data, "demand", source, (n,), "one demand per node")
+    for i, d in enumerate(arr):
+        if i == depot:
+            if d != 0:
+                raise InstanceError(source, "DEMAND_SECTION", f"the depot (node {i + 1}) has demand {d:g}; it must be 0")
+        elif not (d.is_integer() and 1 <= d <= MAX_MASS):
+            # masses are > 0 (SPEC Section 1): a customer of demand 0 has no object to tow
+            raise InstanceError(
+                source, "DEMAND_SECTION", f"node {i + 1} has demand {d:g}; demands must be whole numbers from 1 to {MAX_MASS:.0e}"
+            )
+    return tuple(int(d) for d in arr)
+
+
+def _fleet(name: str, stem: str) -> int:
+    """The ``k`` of a CVRPLIB name (``A-n32-k5``: 5 vehicles), from NAME, else the file name; else 1."""
+    for text in (name, stem):
+        found = _FLEET.search(text)
+        if found and 1 <= int(found.group(1)) <= MAX_ROBOTS:
+            return int(found.group(1))
+    return 1
+
+
+def _best_solution(
+    path: str | Path, name: str, best_solutions: str | Path | None
+) -> tuple[int | None, str | None]:
+    """A TSP's optimum from a bestSolutions.txt (``name : value`` lines), by NAME, else the file name."""
+    table = Path(best_solutions) if best_solutions is not None else Path(path).parent / "bestSolutions.txt"
+    try:
+        text = table.read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return None, None
+    values: dict[str, int] = {}
+    for line in text.splitlines():
+        found = re.fullmatch(r"\s*([^\s:]+)\s*:\s*(\d+)\s*", line)
+        if found:
+            values[found.group(1)] = int(found.group(2))
+    for key in (name.removesuffix(".tsp"), Path(path).stem):
+        if key in values:
+            return values[key], table.name
+    return None, None
+
+
+# ---------------------------------------------------------------------- writing
+
+
+def _metric_violations(dist: IntMatrix) -> int | None:
+    """How many entries a path through other nodes beats (``None``: too large to check)."""
+    n = len(dist)
+    if n > METRIC_CHECK_NODES:
+        return None
+    closed = dist.copy()
+    for k in range(n):  # Floyd-Warshall, one row-and-column sweep per node
+        np.minimum(closed, closed[:, k, None] + closed[None, k, :], out=closed)
+    return int((closed < dist).sum())
+
+
+def routing_to_yaml(problem: RoutingFile, *, warn: Warn | None = None) -> str:
+    """The MOCCT instance of the module docstring's reduction, as YAML text.
+
+    The text starts with comment lines: the input file's name, NAME, TYPE and
+    COMMENT, whether the matrix is metric, and a line ``# published optimum:
+    N`` (or ``unknown``) that a script can read.
+
+    Parameters
+    ----------
+    problem
+        The routing file, as :func:`read_routing` returns it.
+    warn
+        Called with a message when a customer is heavier than a vehicle: a
+        valid routing file, but an infeasible instance (written anyway, with
+        a ``# infeasible:`` line).
+
+    Returns
+    -------
+    str
+        Deterministic text: the same file gives the same bytes.
+    """
+    n = problem.dimension
+    fname = Path(problem.source).name
+    ids = [problem.site_id(i) for i in range(n)]
+    customers = [i for i in range(n) if i != problem.depot]
+    fmt = f" ({problem.edge_weight_format})" if problem.edge_weight_type == "EXPLICIT" else ""
+    k = problem.vehicles
+    lines = [
+        f"# mocct-smt import {one_line(fname)}: the paper's reduction of routing to MOCCT",
+        f"# NAME: {problem.name}",
+        f"# TYPE: {problem.type}",
+        f"# COMMENT: {problem.comment}",
+        f"# EDGE_WEIGHT_TYPE: {problem.edge_weight_type}{fmt}; the file's integer distances, kept exactly",
+        f"# depot: node {problem.depot + 1}; {len(customers)} customer(s) as objects c<node> "
+        f"(mass = {'demand' if problem.kind == 'CVRP' else '1'}); "
+        f"{k} robot(s) at the depot, capacity {problem.capacity}",
+    ]
+    violations = _metric_violations(problem.distances)
+    if violations is None:
+        lines.append(f"# metric: not checked (more than {METRIC_CHECK_NODES} nodes)")
+    elif violations == 0:
+        lines.append("# metric: yes (the loader's shortest-path closure changes nothing)")
+    else:
+        # common: rounding to integers breaks the triangle inequality here and there;
+        # said in the file, not warned about
+        lines.append(
+            f"# metric: no: the loader's shortest-path closure shortens {violations} of {n * (n - 1)} "
+            "entries, so the optimum here can be below the published one"
+        )
+    heavy = [i for i in customers if problem.demands[i] > problem.capacity]
+    if heavy:
+        i = heavy[0]
+        more = f" (and {len(heavy) - 1} more)" if len(heavy) > 1 else ""
+        lines.append(f"# infeasible: node {i + 1} has demand {problem.demands[i]} > capacity {problem.capacity}{more}")
+        if warn:
+            warn(
+                f"{problem.source}: DEMAND_SECTION: node {i + 1} has demand {problem.demands[i]}, more than "
+                f"the vehicle capacity {problem.capacity}{more}: the instance is infeasible (written anyway)"
+            )
+    if problem.optimum is not None:
+        lines.append(f"# published optimum source: {problem.optimum_source}")
+    lines.append(f"# published optimum: {problem.optimum if problem.optimum is not None else 'unknown'}")
+    stem = one_line(Path(problem.source).stem)
+    lines += [
+        f"name: {_quoted(stem)}",
+        "mode: single-only",
+        "combine: sum",
+        "horizon: auto",
+        f"capacity: {{solo: {problem.capacity}}}",
+        "goals:",
+        f"  - {{id: {DEPOT}}}",
+        "robots:",
+        *(f"  - {{id: r{j + 1}, at: {DEPOT}}}" for j in range(k)),
+        "objects:" if customers else "objects: []",
+        *(f"  - {{id: {ids[i]}, mass: {problem.demands[i]}}}" for i in customers),
+        "distances:",
+        f"  sites: [{', '.join(ids)}]",
+        "  matrix:",
+        *("    - [" + ", ".join(map(str, row.tolist())) + "]" for row in problem.distances),
+        f'goal: "forall o. at(o, {DEPOT})"',
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _quoted(text: str) -> str:
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def import_routing(
+    path: str | Path, *, best_solutions: str | Path | None = None, warn: Warn | None = None
+) -> str:
+    """Read a CVRPLIB/TSPLIB file and return its MOCCT instance as YAML text.
+
+    Parameters
+    ----------
+    path
+        The ``.vrp`` or ``.tsp`` file.
+    best_solutions
+        As in :func:`read_routing`.
+    warn
+        As in :func:`routing_to_yaml`.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InstanceError
+        As :func:`read_routing`.
+    """
+    return routing_to_yaml(read_routing(path, best_solutions=best_solutions), warn=warn)
