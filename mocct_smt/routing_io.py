@@ -622,6 +622,7 @@ def routing_to_yaml(problem: RoutingFile, *, warn: Warn | None = None) -> str:
     if problem.optimum is not None:
         lines.append(f"# published optimum source: {problem.optimum_source}")
     lines.append(f"# published optimum: {problem.optimum if problem.optimum is not None else 'unknown'}")
+    lines = [line.rstrip() for line in lines]  # an empty COMMENT leaves no trailing blank
     stem = one_line(Path(problem.source).stem)
     lines += [
         f"name: {_quoted(stem)}",

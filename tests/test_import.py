@@ -135,7 +135,8 @@ def test_round_trip(path: Path) -> None:
     assert inst.coords is None  # the matrix is the travel cost, never Euclidean distance
     assert inst.mode.value == "single-only" and inst.combine.value == "sum"
     assert inst.horizon == n - 1
-    k = 1 if tsp else int(specs.get("VEHICLES") or re.search(r"-k(\d+)", path.stem).group(1))  # type: ignore[union-attr]
+    fleet = re.search(r"-k(\d+)", path.stem)
+    k = 1 if tsp else int(specs.get("VEHICLES") or (fleet.group(1) if fleet else 1))
     assert len(inst.robots) == k
     depot = inst.site_index["depot"]
     assert all(r.start == depot for r in inst.robots)
@@ -320,6 +321,21 @@ def test_tiny_cvrp_solves_to_the_brute_force_routes(tmp_path: Path, engine: str)
     assert result.status.value == "optimal"
     assert result.steps is not None
     assert validate_steps(inst, result.steps).cost == pytest.approx(best)
+
+
+def test_atsp_keeps_the_direction(tmp_path: Path) -> None:
+    """Tests that an ATSP's directed matrix is kept: the robot drives the cheaper direction of the tour."""
+    src = tmp_path / "a3.atsp"
+    # 1 -> 2 -> 3 -> 1 costs 1 + 1 + 1; 1 -> 3 -> 2 -> 1 costs 9 + 9 + 9; the diagonal is "forbidden"
+    src.write_text(
+        "NAME: a3\nTYPE: ATSP\nDIMENSION: 3\nEDGE_WEIGHT_TYPE: EXPLICIT\nEDGE_WEIGHT_FORMAT: FULL_MATRIX\n"
+        "EDGE_WEIGHT_SECTION\n9999 1 9\n9 9999 1\n1 9 9999\nEOF\n"
+    )
+    out = tmp_path / "a3.yaml"
+    assert main(["import", str(src), "-o", str(out)]) == 0
+    assert yaml.safe_load(out.read_text())["distances"]["matrix"] == [[0, 1, 9], [9, 0, 1], [1, 9, 0]]
+    result = solve(load_instance(out), "exact", time_limit=120)
+    assert result.status.value == "optimal" and result.cost == 3
 
 
 # ---------------------------------------------------------------------- the command line
