@@ -102,6 +102,38 @@ def _positive_number(value: str) -> float:
     return _number(value, positive=True)
 
 
+def _gap(value: str) -> float:
+    """``--gap``: a fraction in [0, 1]."""
+    x = _number(value, positive=False)
+    if x > 1:
+        raise argparse.ArgumentTypeError(f"must be a fraction between 0 and 1, got {value!r}")
+    return x
+
+
+def _seed(value: str) -> int:
+    """``--seed``: a whole number >= 0."""
+    try:
+        n = int(value, 10)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {value!r}") from None
+    if n < 0 or n >= 2**63:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0 (below 2**63), got {value!r}")
+    return n
+
+
+def _initial_plan(inst: Any, path: str) -> Any:
+    """The ``--initial`` plan in index form, validated against the instance (an invalid one is an input error)."""
+    from .plan import load_plan, ops_from_ids
+    from .validate import validate_plan
+
+    plan = load_plan(path)
+    try:
+        validate_plan(inst, plan)
+    except PlanError as exc:
+        raise PlanError(f"{path}: --initial: {exc}") from None
+    return ops_from_ids(inst, plan.steps)
+
+
 def _nonnegative_number(value: str) -> float:
     return _number(value, positive=False)
 
@@ -219,9 +251,12 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if args.quiet and args.progress:
         raise UsageError("--quiet and --progress do not go together (--quiet hides the progress)")
     if args.output:
-        check_output(args.output, [args.instance])  # before the solve, not after it
+        inputs = [args.instance, *([args.initial] if args.initial else [])]
+        check_output(args.output, inputs)  # before the solve, not after it
     inst = _load(args)
-    extra: dict[str, Any] = {}
+    extra: dict[str, Any] = {"seed": args.seed, "gap": args.gap}
+    if args.initial is not None:
+        extra["initial"] = _initial_plan(inst, args.initial)
     limits = {"time_limit": args.time_limit, "memory_limit": args.memory_limit}
     if args.progress or (sys.stderr.isatty() and not args.quiet):
         from .progress import ProgressDisplay
@@ -575,6 +610,13 @@ def build_parser() -> argparse.ArgumentParser:
         type=_positive_number,
         metavar="MB",
         help="search engines stop with their best plan at this resident memory (default: half the RAM)",
+    )
+    s.add_argument(
+        "--gap", type=_gap, metavar="FRACTION", help="stop once (cost - lower bound) / cost is at most this (status feasible)"
+    )
+    s.add_argument("--seed", type=_seed, metavar="N", help="seed of the engines that randomise (lns, auto)")
+    s.add_argument(
+        "--initial", metavar="PLAN.json", help="start from this plan (validated first); no engine returns worse"
     )
     s.add_argument("--json", action="store_true", help="print the plan as one JSON document")
     s.add_argument(

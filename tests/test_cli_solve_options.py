@@ -1,0 +1,83 @@
+"""Tests of solve's --seed, --initial and --gap (SPEC Section 7)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from mocct_smt.cli import main
+from mocct_smt.generate import generate_instance
+
+ROUTING = Path(__file__).resolve().parents[1] / "domains" / "routing"
+
+
+def _instance(tmp_path: Path, n: int = 3) -> Path:
+    path = tmp_path / "i.json"
+    path.write_text(json.dumps(generate_instance(n, 2, 0)))
+    return path
+
+
+def test_initial_plan_is_kept_when_nothing_cheaper_is_found(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that --initial with a plan of ons is never returned worse, and that the result validates."""
+    inst = _instance(tmp_path)
+    plan = tmp_path / "p.json"
+    assert main(["solve", str(inst), "--engine", "ons", "-o", str(plan), "--quiet"]) == 0
+    start = json.loads(plan.read_text())["cost"]
+    for engine in ("lns", "auto", "ons", "astar"):
+        assert main(["solve", str(inst), "--engine", engine, "--initial", str(plan), "--json", "--time-limit", "2"]) == 0
+        doc = json.loads(capsys.readouterr().out)
+        assert doc["cost"] <= start + 1e-9
+        out = tmp_path / f"{engine}.json"
+        out.write_text(json.dumps(doc))
+        assert main(["verify", str(inst), str(out)]) == 0
+        capsys.readouterr()
+
+
+def test_an_invalid_initial_plan_is_an_input_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that an --initial plan the validator rejects ends with exit 1, one line naming the file, nothing written."""
+    inst = _instance(tmp_path)
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"steps": [[{"robots": ["r1"], "from": ["o1"], "anchor": "o1", "to": "nowhere"}]]}))
+    out = tmp_path / "out.json"
+    assert main(["solve", str(inst), "--initial", str(bad), "-o", str(out)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(bad) in err[0] and "--initial" in err[0]
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(("flag", "value"), [("--gap", "-0.1"), ("--gap", "1.5"), ("--seed", "-1"), ("--seed", "x")])
+def test_bad_option_values_are_usage_errors(tmp_path: Path, flag: str, value: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that a gap outside [0, 1] or a seed that is not a whole number >= 0 is a usage error (exit 2)."""
+    with pytest.raises(SystemExit) as exc:
+        main(["solve", str(_instance(tmp_path)), flag, value])
+    assert exc.value.code == 2
+    assert flag in capsys.readouterr().err
+
+
+def test_seed_makes_lns_repeatable(capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that lns with the same seed and the same iterations gives the same cost.
+
+    PyVRP's share of the start is time-bound, so plans may differ in a tie;
+    on this 12-customer instance it reaches its routes in a few hundredths of
+    its 1.8 s (the issue's measurement: 0.04 s), far from the limit.
+    """
+    from mocct_smt.api import solve
+    from mocct_smt.model import load_instance
+
+    inst = load_instance(ROUTING / "cvrp" / "E-n13-k4.yaml")
+    a = solve(inst, "lns", time_limit=3, seed=3, max_iterations=3)
+    b = solve(inst, "lns", time_limit=3, seed=3, max_iterations=3)
+    assert a.cost == b.cost
+
+
+def test_gap_one_stops_at_the_first_plan_with_a_bound(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that --gap 1 ends astar once it has a plan and a bound, as feasible (or optimal) with both numbers."""
+    inst = _instance(tmp_path, 6)
+    assert main(["solve", str(inst), "--engine", "astar", "--gap", "1", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["status"] in ("feasible", "optimal")
+    assert doc["lower_bound"] is not None and doc["lower_bound"] <= doc["cost"]
+    if doc["status"] == "feasible":
+        assert doc["stats"]["stopped"] == "gap"
