@@ -207,3 +207,34 @@ def test_a_tampered_pddl_plan_is_refused(
     expected = message[len("sas_plan"):] if message.startswith("sas_plan") else message
     assert err == f"{prefix}{expected}\n"
     assert not out.exists()
+
+
+# ENHSP's plan for the lifted --numeric export of Figure 1 (combine: max): its metric, by
+# unified-planning's plan validator, is 62612698 (the step maxima), not the sum of the paths
+FIG1_NUMERIC_PLAN = """\
+(approach r0-r1 s7-r1 s2-o3)
+(approach r1-r2 s8-r2 s0-o1)
+(tow r1-r2 s0-o1 s6-g1)
+(approach r1-r2 s6-g1 s4-o5)
+(tow r0-r1 s2-o3 s6-g1)
+(approach r0-r1 s6-g1 s3-o4)
+(next k1 k2)
+(tow r1-r2 s4-o5 s6-g1)
+(approach r1-r2 s6-g1 s4-o5)
+(tow r0-r1 s3-o4 s6-g1)
+(finish)
+"""
+
+
+def test_the_cost_comment_of_a_numeric_max_plan_is_its_step_maxima(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that under combine: max the lifted numeric export's cost (each step's longest path) is what a '; cost = N' comment is checked against."""
+    plan = tmp_path / "sas_plan"
+    plan.write_text(FIG1_NUMERIC_PLAN + "; cost = 62612698 (general cost)\n")
+    assert main(["verify", str(FIG1), str(plan), "--numeric"]) == 0
+    capsys.readouterr()
+    plan.write_text(FIG1_NUMERIC_PLAN + "; cost = 100000000 (general cost)\n")
+    assert main(["verify", str(FIG1), str(plan), "--numeric"]) == 1
+    assert capsys.readouterr().err == (
+        f"mocct-smt: {plan}:12: the plan says '; cost = 100000000', but its actions cost 62612698 in the "
+        "export's units (path lengths × 100000)\n"
+    )

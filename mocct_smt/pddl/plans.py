@@ -77,7 +77,9 @@ def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple
     Raises
     ------
     PlanMappingError
-        If a transfer happens without its drive (not a plan of the export).
+        If a transfer happens without its drive, a robot drives again before
+        its transfer, or a step boundary closes another step than the
+        current one (not a plan of the export: a repeated action).
     """
     state = initial_state(inst)
     committed: dict[int, tuple[int, float]] = {}
@@ -195,13 +197,14 @@ def _cost_comment(text: str) -> tuple[int, float] | None:
     return found
 
 
-def _planner_cost(inst: Instance, ops: Sequence[tuple[Operation, float, int]], numeric: bool) -> float:
+def _planner_cost(inst: Instance, ops: Sequence[tuple[Operation, float, int]], step_max: bool) -> float:
     """What the export charges for these operations, unscaled.
 
-    The sum of the robots' path lengths, except in the numeric variant under
-    ``combine: max``, where each of the planner's steps adds its longest path.
+    The sum of the robots' path lengths, except when ``step_max`` (the lifted
+    numeric export under ``combine: max``): each of the planner's steps then
+    adds its longest path.
     """
-    if not (numeric and inst.combine is Combine.MAX):
+    if not step_max:
         return sum(paid for _, paid, _ in ops)
     total, state, k_now, longest = 0.0, initial_state(inst), 0, 0.0
     start = state
@@ -215,7 +218,7 @@ def _planner_cost(inst: Instance, ops: Sequence[tuple[Operation, float, int]], n
 
 def check_cost_comment(
     inst: Instance, text: str, source: str, ops: Sequence[tuple[Operation, float, int]], scale: int,
-    numeric: bool,
+    step_max: bool = False,
 ) -> None:
     """Refuse a plan whose ``; cost = N`` comment is not what its actions cost in the export.
 
@@ -231,7 +234,7 @@ def check_cost_comment(
     if found is None:
         return
     lineno, declared = found
-    actual = _planner_cost(inst, ops, numeric) * scale
+    actual = _planner_cost(inst, ops, step_max) * scale
     n_actions = sum(1 for _ in _action_lines(text, source))
     if abs(declared - actual) > 0.5 * n_actions + 1e-9 * max(1.0, actual):
         raise PlanError(
@@ -305,7 +308,9 @@ def read_lifted_plan(task: LiftedTask, text: str, source: str = "<plan>") -> tup
         ops = sequential_to_ops(task.inst, infos)
     except PlanMappingError as exc:
         raise PlanError(f"{source}: the PDDL plan does not replay: {exc}") from None
-    check_cost_comment(task.inst, text, source, ops, task.scale, task.numeric)
+    # the lifted numeric export charges the step maximum under max; every other export the sum
+    step_max = task.numeric and task.inst.combine is Combine.MAX
+    check_cost_comment(task.inst, text, source, ops, task.scale, step_max)
     return group_steps(task.inst, ops)
 
 
@@ -376,5 +381,5 @@ def read_pddl_plan(task: PddlTask, text: str, source: str = "<plan>") -> tuple[S
         ops = sequential_to_ops(task.inst, infos)
     except PlanMappingError as exc:
         raise PlanError(f"{source}: the PDDL plan does not replay: {exc}") from None
-    check_cost_comment(task.inst, text, source, ops, task.scale, task.numeric)
+    check_cost_comment(task.inst, text, source, ops, task.scale)  # the ground exports charge the sum
     return group_steps(task.inst, ops)
