@@ -1,0 +1,308 @@
+"""Lower bounds of routing on the MOCCT optimum of a pure route view.
+
+A pure view (:attr:`~mocct_smt.routing.view.RoutingView.pure`) is a routing
+problem in MOCCT's clothes: ``combine: sum``, solo units only, every robot
+solo at the depot, no ``split`` overhead. A plan's cost is then the total
+length of the robots' *walks* (the sequence of sites each robot stands on:
+its start, then for each of its tows the source and the destination) plus
+one ``hook`` per tow. Every bound here is ``hook·n`` plus a lower bound on
+the walks' length, where ``n`` is the number of customers.
+
+The arguments
+-------------
+**Tows.** Every customer's object starts on its own site, away from the
+depot, and must leave it: some tow has each customer site as its source, so
+a plan makes at least ``n`` tows and pays ``hook·n`` at least.
+
+**Moves.** A walk's length is the sum of its moves, each along one edge of
+the complete graph on the bundle sites (the closure's costs); a move from a
+site to itself costs nothing and is dropped. ``x_e`` counts the moves of all
+walks along edge ``e`` (undirected, costed as the cheaper direction, see
+:mod:`.network`). So walks' length ≥ Σ c_e x_e, and it remains to say which
+``x`` a plan can give.
+
+**Cuts (any number of robots).** Let ``U`` be a set of sites without the
+depot and ``m(U)`` its customers' mass. Each of those objects ends at the
+depot, so the last time it leaves ``U`` it rides a tow whose source is in
+``U`` and whose destination is not. Such a tow carries at most ``C`` (the
+largest solo capacity), so there are at least ``⌈m(U)/C⌉`` of them. Each is
+a move out of ``U``; the robot making it started at the depot, outside
+``U``, so that move is preceded in its walk by a move into ``U`` that is
+matched to no earlier move out. Hence x(δ(U)) ≥ 2⌈m(U)/C⌉: the rounded
+capacity inequality. With ``U`` one customer's site it says x(δ({i})) ≥ 2;
+a site may be entered and left many times (several robots, several trips),
+so degrees are bounded below, never fixed. ``U`` may hold empty goal sites
+and sites of objects that stay put: bundles may be parked there, which is
+why those sites are nodes of the graph.
+
+**Integrality and parity.** ``x`` counts moves, so it is integer. Cut the
+plan just after the last tow of customers by each robot, dropping the rest
+of its walk (this drops cost only, and the tows that the cuts count and the
+``n`` first tows from customer sites are all kept). Each truncated walk is a
+walk from the depot: its moves form a multigraph in which only the depot and
+the walk's end have odd degree. In the union of ``k`` robots' walks, at most
+``k`` sites other than the depot have odd degree.
+
+**One robot.** Its last tow of customers ends at the depot (after it every
+customer is where it stays), so its truncated walk is closed: every degree
+is even and the support is connected through the depot (which the cuts
+already imply). When its capacity holds every customer at once, the cuts
+say only x(δ(U)) ≥ 2, and a closed walk through the depot and the customers
+in a metric can be shortcut (skipping repeated sites and other sites) to a
+Hamiltonian cycle on them of no greater length. So the walk is at least the
+shortest tour of the depot and the customers: the TSP, solved exactly as a
+MILP of 0/1 edges with degree 2 and lazily added subtour cuts. Each MILP
+optimum with a subset of those cuts is a lower bound too, and the last, a
+tour, is the optimum itself: the plan that tows along the tour, merging the
+customers into one bundle, costs exactly the tour plus ``hook·n`` (when the
+horizon allows ``n`` steps and the closure is symmetric).
+
+**Farthest customer.** Before any model is solved: some robot walks from
+the depot to customer ``i`` before its object leaves, and that object then
+rides tows whose lengths add up to at least dist(i, depot), in later parts
+of the walks. So the walks are at least max_i dist(depot, i) + dist(i, depot).
+
+Numerics: HiGHS's values carry its tolerances, so a solved value ``v`` is
+lowered by 1e-6·max(1, |v|); when every edge costs a whole number, so does
+every plan's walks, and the bound is then rounded up.
+
+Deadline: a :func:`time.perf_counter` instant, as in :mod:`mocct_smt.steps`.
+Every HiGHS call gets the time left as its ``time_limit``; when it runs out,
+the best bound proven so far comes back, with ``exact`` false.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from ..model import Instance
+from ..routing.view import RoutingView, routing_view
+from .cuts import violated_capacity_cuts, violated_subtour_cuts
+from .network import RouteNetwork, route_network
+from .relaxation import Outcome, Relaxation, Shape
+
+__all__ = [
+    "RoutingBound",
+    "capacity_cut_bound",
+    "farthest_customer_bound",
+    "routing_lower_bound",
+    "tsp_tour_bound",
+]
+
+#: Relative allowance for HiGHS's tolerances on a solved value.
+_SLACK = 1e-6
+
+
+@dataclass(frozen=True)
+class RoutingBound:
+    """A lower bound on the MOCCT optimum.
+
+    Attributes
+    ----------
+    value
+        The bound, hooks included (0.0 when no bound applies; ``inf`` when
+        the relaxation proves that no plan exists).
+    kind
+        Which bound: ``"tsp-milp"``, ``"rci-lp"``, ``"rci-milp"``,
+        ``"farthest"`` (no model solved in time), ``"empty"`` (no customer)
+        or ``"none"`` (not a pure route view).
+    exact
+        The value is the optimum of its relaxation, solved to the end (for the
+        cut bounds: with every cut the separators found).
+    """
+
+    value: float
+    kind: str
+    exact: bool
+
+
+NO_BOUND = RoutingBound(0.0, "none", False)
+
+
+class _Clock:
+    """Time left before a :func:`time.perf_counter` deadline (``None``: no deadline)."""
+
+    def __init__(self, deadline: float | None) -> None:
+        self.deadline = deadline
+
+    def left(self) -> float | None:
+        return None if self.deadline is None else self.deadline - time.perf_counter()
+
+    def expired(self) -> bool:
+        left = self.left()
+        return left is not None and left <= 0
+
+
+def routing_lower_bound(
+    inst: Instance, view: RoutingView | None = None, *, deadline: float | None = None, integral: bool = True
+) -> RoutingBound:
+    """The strongest routing bound on ``inst``'s optimum proven by ``deadline``.
+
+    One robot whose capacity holds every customer: the exact TSP
+    (:func:`tsp_tour_bound`). Otherwise the rounded capacity cut bound
+    (:func:`capacity_cut_bound`): its LP, then (with ``integral``) its MILP
+    with parity (closed walk for one robot, at most one odd site per robot
+    for several).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    view
+        Its route view (default: :func:`~mocct_smt.routing.view.routing_view`).
+    deadline
+        A :func:`time.perf_counter` instant, or ``None`` for no limit.
+    integral
+        Go on from the LP to the MILP (for the cut bound).
+
+    Returns
+    -------
+    RoutingBound
+        ``NO_BOUND`` (value 0, kind ``"none"``) when ``inst`` has no pure route view.
+    """
+    view = view if view is not None else routing_view(inst)
+    if view is None or not view.pure:
+        return NO_BOUND
+    if view.n == 0:
+        return RoutingBound(0.0, "empty", True)
+    hooks = inst.costs.hook * view.n
+    start = RoutingBound(hooks + farthest_customer_bound(inst, view), "farthest", False)
+    if inst.n_robots == 1 and sum(view.demand) <= view.capacity[0]:
+        found = tsp_tour_bound(route_network(inst, view, other_sites=False), deadline=deadline)
+    else:
+        net = route_network(inst, view, other_sites=True)
+        parity = 0 if inst.n_robots == 1 else inst.n_robots
+        found = capacity_cut_bound(net, deadline=deadline, odd_limit=parity if integral else None)
+    if found is None:
+        return start
+    value = _certified(found.value, hooks, integral_costs=_whole(inst, view))
+    return RoutingBound(value, found.kind, found.exact) if value >= start.value else start
+
+
+def farthest_customer_bound(inst: Instance, view: RoutingView) -> float:
+    """max over customers ``i`` of dist(depot, i) + dist(i, depot): see the module's argument.
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    view
+        Its pure route view.
+
+    Returns
+    -------
+    float
+        The bound on the walks' length, hooks not included.
+    """
+    d = inst.dist
+    return max((d[view.depot][i] + d[i][view.depot] for i in view.customers), default=0.0)
+
+
+def tsp_tour_bound(net: RouteNetwork, *, deadline: float | None = None) -> RoutingBound | None:
+    """The shortest tour through every node of ``net``, by MILP with lazy subtour cuts.
+
+    Parameters
+    ----------
+    net
+        The depot and the customers (no other sites).
+    deadline
+        A :func:`time.perf_counter` instant, or ``None``.
+
+    Returns
+    -------
+    RoutingBound or None
+        The walks' length bound (hooks not included), kind ``"tsp-milp"``;
+        ``exact`` when the last MILP ended with a tour; ``None`` when no
+        MILP ended or gave a dual bound in time.
+    """
+    if net.n_nodes == 2:
+        return RoutingBound(2 * float(net.cost[0]) if net.n_edges else math.inf, "tsp-milp", True)
+    clock = _Clock(deadline)
+    model = Relaxation(net, Shape.TOUR)
+    best: float | None = None
+    while True:
+        solved = model.solve(clock.left())
+        if solved.bound is not None:
+            best = solved.bound if best is None else max(best, solved.bound)
+        if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
+            return _bound_or_none(best, "tsp-milp", solved.outcome is Outcome.INFEASIBLE)
+        if not model.add(violated_subtour_cuts(net, solved.x)):
+            return _bound_or_none(best, "tsp-milp", True)
+
+
+def capacity_cut_bound(
+    net: RouteNetwork, *, deadline: float | None = None, odd_limit: int | None = None
+) -> RoutingBound | None:
+    """The two-index relaxation with rounded capacity cuts: the LP, then optionally the MILP.
+
+    Parameters
+    ----------
+    net
+        The depot, the customers and the other bundle sites.
+    deadline
+        A :func:`time.perf_counter` instant, or ``None``.
+    odd_limit
+        ``None``: stop after the LP. Otherwise go on to the MILP of integer
+        ``x`` whose degrees are all even (``0``, one robot) or odd at no
+        more than ``odd_limit`` sites besides the depot.
+
+    Returns
+    -------
+    RoutingBound or None
+        The walks' length bound (hooks not included), kind ``"rci-lp"`` or
+        ``"rci-milp"``; ``None`` when no model ended in time.
+    """
+    clock = _Clock(deadline)
+    model = Relaxation(net, Shape.WALKS)
+    customers = [frozenset({v}) for v, m in enumerate(net.demand) if m]
+    model.add([*customers, frozenset(range(1, net.n_nodes))])
+    lp = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired))
+    if lp is None or odd_limit is None or not lp.exact or math.isinf(lp.value):
+        return lp
+    model.integral, model.odd_limit = True, odd_limit
+    mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired), kind="rci-milp")
+    return mip if mip is not None and mip.value >= lp.value else lp
+
+
+def _cut_loop(
+    model: Relaxation,
+    clock: _Clock,
+    separate: Callable[..., list[frozenset[int]]],
+    kind: str = "rci-lp",
+) -> RoutingBound | None:
+    """Solve, add the violated cuts, solve again, until none is found or time is up."""
+    best: float | None = None
+    while True:
+        solved = model.solve(clock.left())
+        if solved.bound is not None:
+            best = solved.bound if best is None else max(best, solved.bound)
+        if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
+            return _bound_or_none(best, kind, solved.outcome is Outcome.INFEASIBLE)
+        cuts = separate(solved.x)
+        if clock.expired():
+            return _bound_or_none(best, kind, False)
+        if not model.add(cuts):
+            return _bound_or_none(best, kind, True)
+
+
+def _bound_or_none(best: float | None, kind: str, exact: bool) -> RoutingBound | None:
+    return None if best is None else RoutingBound(best, kind, exact)
+
+
+def _whole(inst: Instance, view: RoutingView) -> bool:
+    """Every move and every hook costs a whole number, so every plan does too."""
+    d, sites = inst.dist, inst.bundle_sites
+    moves = all(d[a][b].is_integer() for a in sites for b in sites if math.isfinite(d[a][b]))
+    return moves and float(inst.costs.hook).is_integer()
+
+
+def _certified(walks: float, hooks: float, *, integral_costs: bool) -> float:
+    """The solved walks' bound plus the hooks, lowered by HiGHS's tolerance, rounded up on whole costs."""
+    if math.isinf(walks):
+        return walks
+    total = walks + hooks
+    total -= _SLACK * max(1.0, abs(total))
+    return float(math.ceil(total)) if integral_costs else total
