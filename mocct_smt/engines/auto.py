@@ -61,6 +61,7 @@ import time
 from typing import Any
 
 from .. import interrupt
+from ..bounds.routing import routing_lower_bound
 from ..model import Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
@@ -91,6 +92,9 @@ ROUTE_SHARE_MIXED = 0.1
 ROUTE_SECONDS_MIXED = 1.0
 #: Without a time limit, PyVRP's seconds for the first plan on a pure routing instance (at most).
 FIRST_PLAN_SECONDS = 5.0
+#: Share of the time limit the routing lower bound gets on a pure routing instance, and its seconds without a limit.
+BOUND_SHARE = 0.3
+BOUND_SECONDS = 60.0
 #: Above this many objects with a first plan, the helper is lns (improving it) instead of smt.
 SMT_OBJECTS = 12
 
@@ -186,6 +190,11 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         # smt has no chance at this size: the helper improves the first plan instead
         race = tuple("lns" if e == "smt" else e for e in race)
         quick = 0.0
+    if first is not None:
+        first = _with_routing_bound(inst, first, limit, start)
+        if first.status is Status.OPTIMAL:
+            engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
+            return _finish(first, "routing bound", start, engines)
     if first is not None and interrupt.requested():
         engines["first plan"]["stopped"] = "interrupted"
         return _finish(first, None, start, engines, stopped="interrupted")
@@ -249,6 +258,26 @@ def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0
         return None
     stats = {"kind": kind, "time_s": round(time.perf_counter() - t0, 6)}
     return SolveResult(Status.FEASIBLE, steps, cost, None, "auto", inst.horizon, stats)
+
+
+def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None, start: float) -> SolveResult:
+    """The first plan with the routing lower bound of a pure routing instance: ``optimal`` when they meet.
+
+    The bound (:func:`~mocct_smt.bounds.routing_lower_bound`) gets
+    :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one).
+    """
+    view = routing_view(inst)
+    if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
+        return first
+    seconds = BOUND_SECONDS if limit is None else BOUND_SHARE * limit
+    bound = routing_lower_bound(inst, view, deadline=time.perf_counter() + seconds)
+    if interrupt.requested() or bound.value <= 0:
+        return first
+    stats = {**first.stats, "bound_kind": bound.kind}
+    cost = first.cost
+    if bound.value >= cost - 1e-9 * max(1.0, abs(cost)):
+        return dataclasses.replace(first, status=Status.OPTIMAL, lower_bound=cost, stats=stats)
+    return dataclasses.replace(first, lower_bound=min(bound.value, cost), stats=stats)
 
 
 def _settle(

@@ -76,6 +76,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .. import interrupt
+from ..bounds.routing import routing_lower_bound
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
@@ -111,6 +112,8 @@ ROUTE_SHARE_PURE = 0.6
 #: Elsewhere (a route view that is not pure): this share, at most ROUTE_SECONDS_MIXED seconds.
 ROUTE_SHARE_MIXED = 0.15
 ROUTE_SECONDS_MIXED = 3.0
+#: Share of the time limit the routing lower bound gets on a pure routing instance.
+BOUND_SHARE = 0.2
 #: Share of the time limit ons gets when another start exists already.
 ONS_SHARE = 0.3
 EPS = 1e-9
@@ -478,6 +481,14 @@ def _start_plan(
     return dataclasses.replace(best, ons_stats=ons_stats)
 
 
+def _routing_bound(inst: Instance, limit: float) -> Any:
+    """The routing lower bound of a pure routing instance, with :data:`BOUND_SHARE` of the time (else ``None``)."""
+    view = routing_view(inst)
+    if view is None or not view.pure:
+        return None
+    return routing_lower_bound(inst, view, deadline=time.perf_counter() + BOUND_SHARE * limit)
+
+
 def solve_lns(
     inst: Instance,
     *,
@@ -537,6 +548,10 @@ def solve_lns(
             stats["stopped"] = "interrupted"
         return SolveResult(Status.UNKNOWN, None, None, lb, "lns", inst.horizon, stats)
     plan = list(start.steps)
+    routing = _routing_bound(inst, limit)
+    if routing is not None and routing.value > lower:
+        lower = routing.value
+        stats["lower_bound_kind"] = f"routing bound ({routing.kind})"
     states, costs = _replay(inst, plan)
     cost = sum(costs)
     history: list[list[float]] = [[round(time.perf_counter() - t0, 4), cost]]
