@@ -3,17 +3,35 @@
 from __future__ import annotations
 
 import dataclasses
+import time
 from typing import Any
 
+from .deadline import Deadline, active
 from .engines import EngineOptions, get_engine
 from .engines.base import ProgressFn
-from .errors import InvalidPlanError, PlanError
+from .errors import DeadlineReached, InvalidPlanError, PlanError
 from .interrupt import acknowledge, sigint_guard
 from .model import Instance
-from .plan import SolveResult
+from .plan import SolveResult, Status
 from .validate import validate_steps
 
-__all__ = ["solve"]
+__all__ = ["backstop", "solve"]
+
+
+def backstop(time_limit: float | None, memory_limit: float | None = None) -> Deadline:
+    """The deadline of a whole solve: the time limit plus a third of the overrun the SPEC allows, and the memory limit.
+
+    Engines stop themselves at the time limit; this deadline, active around
+    the engine (:func:`mocct_smt.deadline.active`), stops whatever long
+    computation of the shared core (a bound, a successor enumeration) an
+    engine runs past it, so that a solve ends within ``max(1 s, 5 %)`` of
+    its limit (SPEC Section 7) even where the engine does not look at the clock.
+    """
+    from .engines.search import default_memory_limit
+
+    memory = default_memory_limit() if memory_limit is None else float(memory_limit)
+    seconds = None if time_limit is None else time_limit + max(1.0, 0.05 * time_limit) / 3
+    return Deadline.after(seconds, memory_mb=memory)
 
 
 def solve(
@@ -65,10 +83,16 @@ def solve(
     """
     fn = get_engine(engine)
     options = EngineOptions(time_limit, max_expanded, dict(extra), memory_limit=memory_limit, progress=progress)
-    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it
-    with sigint_guard():
+    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it;
+    # the solve's deadline is active for everything the engine runs (mocct_smt.deadline)
+    start = time.perf_counter()
+    with sigint_guard(), active(backstop(time_limit, memory_limit)):
         try:
             result = fn(instance, options)
+        except DeadlineReached as exc:
+            # an engine that does not catch the deadline itself: no plan it can vouch for
+            stats = {"time_s": round(time.perf_counter() - start, 6), "stopped": exc.reason}
+            result = SolveResult(Status.UNKNOWN, None, None, None, engine, instance.horizon, stats)
         finally:
             acknowledge()
     if result.steps is not None:

@@ -89,7 +89,21 @@ class DeadlineReached(Exception):
     that :func:`mocct_smt.engines.search.best_first` stops at the time limit
     instead of after the expansion, and returns its best plan so far as usual.
     Not a :class:`MocctError`: it never reaches the user.
+
+    Raised by :meth:`mocct_smt.deadline.Deadline.check` for every limit of a
+    solve, not only its time.
+
+    Parameters
+    ----------
+    reason
+        Why the solve stops: ``"time limit"``, ``"interrupted"``,
+        ``"memory limit"`` or ``"stop requested"`` (the result's
+        ``stats["stopped"]``).
     """
+
+    def __init__(self, reason: str = "time limit") -> None:
+        self.reason = reason
+        super().__init__(reason)
 
 
 def one_line(message: object) -> str:

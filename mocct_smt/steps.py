@@ -15,11 +15,10 @@ own messages; it shares only the cost formula (:func:`unit_lengths`).
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import NamedTuple
 
-from .errors import DeadlineReached
+from .deadline import Deadline, current
 from .model import Combine, Instance
 
 __all__ = [
@@ -254,15 +253,23 @@ def _combinations_within(
     yield from rec(0, room)
 
 
+def _guard(deadline: float | None) -> Deadline:
+    """The active deadline (:mod:`mocct_smt.deadline`), stopping at ``deadline`` too if one is given."""
+    active = current()
+    return active if deadline is None else active.tighter(Deadline(deadline, interruptible=False))
+
+
 def unit_options(
     inst: Instance, state: State, deadline: float | None = None
 ) -> dict[tuple[int, ...], list[UnitOption]]:
     """Every valid operation of every unit that may act in ``state``.
 
-    ``deadline`` (a :func:`time.perf_counter` instant): past it, raise
+    ``deadline`` (a :func:`time.perf_counter` instant): past it, or when the
+    active deadline (:mod:`mocct_smt.deadline`) says stop, raise
     :class:`~mocct_smt.errors.DeadlineReached`. With tens of objects within a
-    pair's reach the skim sets alone number millions, so a time limit must
-    reach inside this enumeration too.
+    pair's reach the skim sets alone number millions, and with hundreds of
+    sites the solo moves alone take seconds, so a time limit must reach
+    inside this enumeration too.
 
     Returns
     -------
@@ -275,6 +282,7 @@ def unit_options(
     dests = inst.bundle_sites
     d = inst.dist
     out: dict[tuple[int, ...], list[UnitOption]] = {}
+    guard = _guard(deadline)
     if inst.mode.allows_solo:
         for r in range(inst.n_robots):
             cap = inst.solo_capacity_units[r]
@@ -282,6 +290,7 @@ def unit_options(
             for s, m in sorted(masses.items()):
                 if m > cap:
                     continue
+                guard.check()
                 for t in dests:
                     if t == s or d[s][t] == float("inf"):
                         continue
@@ -295,9 +304,11 @@ def unit_options(
     for r, q in pair_units(inst, state):
         opts = []
         for a, S in skim_sets(inst, state, r, q, masses):
-            seen += 1
-            if deadline is not None and not seen & 1023 and time.perf_counter() > deadline:
-                raise DeadlineReached
+            # one skim set has a move to every destination: about 100 per check
+            seen += len(dests)
+            if seen > 100:
+                seen = 0
+                guard.check()
             for t in dests:
                 if t in S or d[a][t] == float("inf"):
                     continue
@@ -374,6 +385,7 @@ def successors(
     price each action by the cheapest step that contains it).
     """
     options = unit_options(inst, state, deadline)
+    guard = _guard(deadline)
     units = sorted(options, key=lambda u: (u[0], len(u)))
     by_first: dict[int, list[tuple[int, ...]]] = {}
     for u in units:
@@ -397,8 +409,8 @@ def successors(
         # apply_step gives the same result, as tests/test_steps.py checks)
         nonlocal emitted
         emitted += 1
-        if deadline is not None and not emitted & 1023 and time.perf_counter() > deadline:
-            raise DeadlineReached
+        if not emitted & 1023:
+            guard.check()
         obj = list(state.obj_site)
         pos = list(state.robot_pos)
         partner = list(state.partner)
@@ -587,15 +599,20 @@ class StepDecomposition:
         self.slot = tuple(slot)
         combine_max = self.combine_max
 
+        guard = _guard(deadline)
+
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
-            for opt in opts:
+            for i, opt in enumerate(opts):
+                if not i & 1023:
+                    guard.check()
                 src, dst, moved = _option_masks(opt, objs_at)
                 cost = max(opt.lengths) if combine_max else sum(opt.lengths)
                 out.append(UnitRow(opt.op, cost, src, dst, moved, kind))
             # cheapest first, so that children() stops at its cost limit; the
             # label is the rank (twins have the same list in the same order)
             out.sort(key=lambda row: row.cost)
+            guard.check()
             return [row._replace(label=(*kind, i)) for i, row in enumerate(out)]
 
         options = unit_options(inst, state, deadline)

@@ -42,6 +42,7 @@ from fractions import Fraction
 from itertools import combinations
 from math import floor, inf
 
+from ..deadline import check
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state
@@ -193,6 +194,12 @@ class Encoding:
         return sorted({start, *self.bsites})
 
     def _enumerate_actions(self) -> list[Action]:
+        """Every action of the step model; asks the active deadline (:mod:`mocct_smt.deadline`) as it goes.
+
+        With 100 objects and 10 robots the actions number tens of millions
+        (minutes, gigabytes), so the time limit, the memory limit and Ctrl-C
+        must reach inside this enumeration.
+        """
         inst = self.inst
         d = inst.dist
         # masses and capacities in exact integer units
@@ -203,6 +210,7 @@ class Encoding:
                 if lightest is None or lightest > inst.solo_capacity_units[r]:
                     continue
                 for a in self.bsites:
+                    check()
                     for t in self.bsites:
                         if t != a and d[a][t] != inf:
                             out.append(Action((r,), (a,), a, t, self.scaled(d[a][t] + inst.costs.hook)))
@@ -220,6 +228,7 @@ class Encoding:
                         )
                         for k in range(min(len(near), kmax - 1) + 1):
                             for combo in combinations(near, k):
+                                check()
                                 S = tuple(sorted((a, *combo)))
                                 g = inst.perimeter(S)
                                 for t in self.bsites:
@@ -260,8 +269,10 @@ class Encoding:
 
     def _tick(self) -> None:
         self._ticks += 1
-        if self.deadline is not None and not self._ticks & 63 and time.perf_counter() > self.deadline:
-            raise DeadlineReached
+        if not self._ticks & 63:
+            check()  # the active deadline: its time, memory and Ctrl-C
+            if self.deadline is not None and time.perf_counter() > self.deadline:
+                raise DeadlineReached
 
     def add_step(self) -> None:
         """Encode one more step and the state after it.

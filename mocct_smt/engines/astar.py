@@ -106,7 +106,11 @@ cost ``c``, a split for ``s'`` extends to one for ``s`` by giving each
 source moved in the step to a robot of its unit; that robot's walk in the
 step (``≤ ℓ_ρ ≤ c``, or its share of ``c`` under ``sum``) followed by its
 walk for ``s'`` visits its share for ``s``. Only used with at most three
-robots (the splits number ``m^|X|``).
+robots (the splits number ``m^|X|``). Its cost is exponential in ``|X|``:
+it gets a budget (a cap on the subsets, a share of the time left at its
+first state) and beyond it a polynomial fallback, the same bound over a
+fixed family of small site groups, admissible and consistent too
+(:class:`WalkBound`).
 
 *Goal counts* (``h_count``, :class:`CountBound`). Goals such as F3
 (``0 < num(G2) < num(G1) & ...``) give ``h_req`` nothing. The goal is a
@@ -161,9 +165,12 @@ move, or the goal is false and no bundle can move at all, no plan exists.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from typing import Any
 
+from ..deadline import active, check, current
+from ..errors import DeadlineReached
 from ..goals import Op
 from ..model import Combine, Instance, Mode
 from ..plan import SolveResult
@@ -179,6 +186,7 @@ from .search import (
     decomposed,
     full_successors,
     search_limits,
+    stopped_early,
 )
 
 __all__ = [
@@ -189,6 +197,7 @@ __all__ = [
     "solve_astar",
     "steps_lower_bound",
     "walk_bound",
+    "WalkBound",
 ]
 
 INF = math.inf
@@ -364,6 +373,7 @@ class CountBound:
 
     def _cost(self, s: State, robots: list[int], blocked: int) -> float:
         """``min_v cost(s, v)``, the approaching robots being ``robots``; objects at ``blocked`` sites cannot move."""
+        check()
         d = self.d
         pos = [s.robot_pos[r] for r in robots]
         nn = len(self.named)
@@ -491,6 +501,7 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
     goal_test = inst.goal_test
     matrices = []
     for choice in product(*per_class):
+        check()
         sites = [spare[0] if spare else named[0]] * inst.n_objects
         for k, combo in enumerate(choice):
             it = iter(members[k])
@@ -505,21 +516,14 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
 
 
 def _metric_closure(dist: tuple[tuple[float, ...], ...]) -> list[list[float]]:
-    """Shortest-path distances over ``dist`` (Floyd-Warshall): never above ``dist``."""
-    n = len(dist)
-    d = [list(row) for row in dist]
-    for k in range(n):
-        dk = d[k]
-        for i in range(n):
-            dik = d[i][k]
-            if dik == INF:
-                continue
-            di = d[i]
-            for j in range(n):
-                v = dik + dk[j]
-                if v < di[j]:
-                    di[j] = v
-    return d
+    """Shortest-path distances over ``dist`` (Floyd-Warshall, one site at a time under the deadline): never above ``dist``."""
+    import numpy as np
+
+    d = np.array(dist, dtype=float)
+    for k in range(len(d)):
+        check()
+        np.minimum(d, d[:, k, None] + d[None, k, :], out=d)
+    return [list(map(float, row)) for row in d]
 
 
 def walk_bound(inst: Instance) -> Callable[[State], float] | None:
@@ -533,10 +537,10 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
     Returns
     -------
     Callable or None
-        ``h_walk(state)``; None when a skim set may hold four or more sites
-        (its hull need not pass through them), when hull perimeters and
-        ``dist`` disagree, or when the robots' partitions would be too many
-        to enumerate (more than 3 robots).
+        ``h_walk(state)`` (a :class:`WalkBound`); None when a skim set may
+        hold four or more sites (its hull need not pass through them), when
+        hull perimeters and ``dist`` disagree, or when the robots' partitions
+        would be too many to enumerate (more than 3 robots).
     """
     req = site_requirements(inst)
     if req.impossible or not req.allowed:
@@ -550,61 +554,160 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
         min_mass = min(inst.mass_units)
         if not (4 * min_mass > inst.pair_capacity_units and euclidean(inst)):
             return None
-    D = _metric_closure(inst.dist)
-    allowed = req.allowed
-    # every object constrained: the plan's last step ends in the union of the A_o
-    if len(allowed) == inst.n_objects:
-        ends = frozenset().union(*allowed.values())
-        to_end: tuple[float, ...] | None = tuple(min(D[x][e] for e in ends) for x in range(inst.n_sites))
-    else:
-        to_end = None
-    combine_max = inst.combine is Combine.MAX
-    # with two robots the only pair is both of them: a bundle no solo robot
-    # can tow is visited by both
-    max_solo = max(inst.solo_capacity_units) if inst.mode.allows_solo else -1
-    both_heavy = m == 2
-    masses = inst.mass_units
-    paths: dict[tuple[int, int, bool], float] = {}
+    return WalkBound(inst, req.allowed)
 
-    def path(cur: int, mask: int, end: bool) -> float:
+
+#: The exact walk bound is used only if a state's walks through ``q`` sites
+#: (``q`` the constrained objects, the most sites a state can have to visit)
+#: need at most this many Held-Karp entries (``q · 2^q``) and robot splits (``m^q``).
+WALK_MAX_SUBSETS = 200_000
+#: Share of the time left (at most :data:`WALK_SHARE_CAP` seconds) that the
+#: exact bound may take at its first state; past it, the fallback is used.
+WALK_SHARE = 0.1
+WALK_SHARE_CAP = 5.0
+#: Sites per group of the fallback, by number of robots (a group costs ``k · 2^k`` entries and ``m^k`` splits).
+WALK_GROUP = {1: 10, 2: 8, 3: 6}
+#: Most groups of the fallback (the farthest clusters first).
+WALK_MAX_GROUPS = 24
+
+
+class _OverBudget(Exception):
+    """The exact walk bound's first state took more than its budget."""
+
+
+class WalkBound:
+    """``h_walk`` (module docstring): exact Held-Karp within a budget, else a fixed family of site groups.
+
+    *Exact.* ``h_walk(s)`` is the least, over the splits of ``X(s)`` among
+    the robots, of the ``max`` (or ``Σ``) of their shortest walks. Its cost
+    is exponential in ``|X(s)|``, so it is used only when
+    :data:`WALK_MAX_SUBSETS` allows it for every state (``|X(s)|`` is at most
+    the number of constrained objects) and its first state is computed within
+    :data:`WALK_SHARE` of the time left (and at most
+    :data:`WALK_MAX_SUBSETS` entries).
+
+    *Fallback* (otherwise, decided before any value is returned, so the
+    search sees one function). A family ``Y_1, …, Y_r`` of site groups of at
+    most ``k`` sites (:data:`WALK_GROUP`), fixed when the bound is built
+    (farthest-first clusters of the bundle sites, :meth:`_groups`), and
+    ``h_fb(s) = max_i W_s(Y_i ∩ X(s))``, where ``W_s(Z)`` is the exact bound
+    with ``Z`` as the sites to visit (and the sites of ``Z`` only a pair can
+    move as the shared ones). Each term costs ``O(k · 2^k + m^k)`` per
+    state, so ``h_fb`` is linear in the sites.
+
+    *Admissible.* Walks that visit every site of ``X(s)`` visit every site
+    of ``Y_i ∩ X(s)``, and a walk through a superset is at least as long as
+    the shortest walk through the subset (shortcut it, triangle inequality
+    of ``D``); so ``W_s(Y_i ∩ X(s)) ≤ W_s(X(s)) ≤`` the cost of every plan.
+
+    *Consistent.* Take a step of cost ``c`` from ``s`` to ``s'``. A site of
+    ``X(s)`` that is not a source of the step keeps its misplaced object, so
+    ``Y_i ∩ X(s) ⊆ (Y_i ∩ X(s')) ∪ M`` with ``M`` the step's sources; a
+    shared site that does not move stays shared (bundles only gain mass).
+    The exact bound's consistency argument (module docstring) extends a
+    split for ``s'`` of ``Z' = Y_i ∩ X(s')`` into one for ``s`` of
+    ``Z' ∪ M`` within ``c``, so
+    ``W_s(Y_i ∩ X(s)) ≤ W_s(Z' ∪ M) ≤ c + W_{s'}(Z') ≤ c + h_fb(s')``, and a
+    maximum of consistent functions is consistent. The family is fixed:
+    choosing it by state would break this. tests/engines/test_walk_bound.py
+    checks ``h_fb ≤ h_walk`` exactly, ``h_fb ≤`` the optimum from ``exact``,
+    and consistency on every step, on random small instances.
+    """
+
+    def __init__(self, inst: Instance, allowed: dict[int, frozenset[int]], *, exact: bool | None = None) -> None:
+        self.allowed = allowed
+        m = inst.n_robots
+        q = len(allowed)
+        fits = q * 2**q <= WALK_MAX_SUBSETS and m**q <= WALK_MAX_SUBSETS
+        #: None: undecided (exact, on trial at the first state); True: exact; False: the fallback
+        self.exact: bool | None = (None if fits else False) if exact is None else exact
+        self.D = _metric_closure(inst.dist) if not (inst.coords is not None and euclidean(inst)) else [
+            list(row) for row in inst.dist
+        ]
+        D = self.D
+        # every object constrained: the plan's last step ends in the union of the A_o
+        self.to_end: tuple[float, ...] | None = None
+        if len(allowed) == inst.n_objects:
+            ends = frozenset().union(*allowed.values())
+            self.to_end = tuple(min(D[x][e] for e in ends) for x in range(inst.n_sites))
+        self.combine_max = inst.combine is Combine.MAX
+        # with two robots the only pair is both of them: a bundle no solo
+        # robot can tow is visited by both
+        self.max_solo = max(inst.solo_capacity_units) if inst.mode.allows_solo else -1
+        self.both_heavy = m == 2
+        self.masses = inst.mass_units
+        self.groups = self._groups(inst, WALK_GROUP[m])
+        self.paths: dict[tuple[int, int, bool], float] = {}
+        self.memo: dict[tuple[int, int, tuple[int, ...]], float] = {}
+        self._budget: tuple[int, float] | None = None  # (entries left, perf_counter instant) on trial
+
+    def _groups(self, inst: Instance, k: int) -> tuple[int, ...]:
+        """The fallback's fixed family: farthest-first clusters of ``k`` bundle sites, as bitmasks."""
+        D = self.D
+        sites = list(inst.bundle_sites)
+        starts = {r.start for r in inst.robots}
+        far = self.to_end or tuple(min(D[p][x] for p in starts) for x in range(inst.n_sites))
+        left = sorted(sites, key=lambda x: (-far[x], x))
+        out: list[int] = []
+        while left and len(out) < WALK_MAX_GROUPS:
+            check()
+            seed = left[0]
+            near = sorted(left, key=lambda y: (D[seed][y], y))[:k]
+            out.append(sum(1 << x for x in near))
+            left = [x for x in left if x not in near]
+        return tuple(out)
+
+    def _spend(self) -> None:
+        """Count one new entry of the exact bound's trial; past its budget, raise :class:`_OverBudget`."""
+        if self._budget is None:
+            return
+        n, until = self._budget
+        self._budget = (n - 1, until)
+        if n <= 0 or (not n & 255 and time.perf_counter() > until):
+            raise _OverBudget
+
+    def path(self, cur: int, mask: int, end: bool) -> float:
         """Shortest walk from ``cur`` through the sites of ``mask`` (then to an end site)."""
         if mask == 0:
-            return to_end[cur] if (end and to_end is not None) else 0.0
+            return self.to_end[cur] if (end and self.to_end is not None) else 0.0
         key = (cur, mask, end)
-        v = paths.get(key)
+        v = self.paths.get(key)
         if v is None:
+            if not len(self.paths) & 1023:
+                check()
+            self._spend()
             v = INF
-            row = D[cur]
+            row = self.D[cur]
             rest = mask
             while rest:
                 bit = rest & -rest
                 rest ^= bit
                 x = bit.bit_length() - 1
-                c = row[x] + path(x, mask ^ bit, end)
+                c = row[x] + self.path(x, mask ^ bit, end)
                 if c < v:
                     v = c
-            paths[key] = v
+            self.paths[key] = v
         return v
 
-    def split(pos: tuple[int, ...], j: int, mask: int, need_end: bool, shared: int) -> float:
+    def split(self, pos: tuple[int, ...], j: int, mask: int, need_end: bool, shared: int) -> float:
         """Best split of ``mask`` among robots ``j..``, one of them ending (if ``need_end``).
 
         Every robot also visits the sites of ``shared``.
         """
         p = pos[j]
         if j == len(pos) - 1:
-            return path(p, mask | shared, need_end)
+            return self.path(p, mask | shared, need_end)
         best = INF
         sub = mask
         while True:
+            self._spend()
             rest = mask ^ sub
-            ends = (True, False) if need_end else (False,)
-            for e in ends:
-                a = path(p, sub | shared, e)
-                if a >= best and combine_max:
+            for e in (True, False) if need_end else (False,):
+                a = self.path(p, sub | shared, e)
+                if a >= best and self.combine_max:
                     continue
-                b = split(pos, j + 1, rest, need_end and not e, shared)
-                v = max(a, b) if combine_max else a + b
+                b = self.split(pos, j + 1, rest, need_end and not e, shared)
+                v = max(a, b) if self.combine_max else a + b
                 if v < best:
                     best = v
             if sub == 0:
@@ -612,37 +715,64 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
             sub = (sub - 1) & mask
         return best
 
-    memo: dict[tuple[int, int, tuple[int, ...]], float] = {}
+    def _walks(self, mask: int, shared: int, pos: tuple[int, ...]) -> float:
+        """The exact bound with ``mask`` the sites to visit, ``shared`` those both robots visit."""
+        if mask == 0:
+            return 0.0
+        return self.split(pos, 0, mask & ~shared, self.to_end is not None, shared)
 
-    def h_walk(s: State) -> float:
+    def value(self, mask: int, shared: int, pos: tuple[int, ...]) -> float:
+        """``h_walk`` of the sites ``mask`` (exact or fallback, as decided)."""
+        if self.exact is None:
+            share = current().share(WALK_SHARE, WALK_SHARE_CAP).at
+            self._budget = (WALK_MAX_SUBSETS, INF if share is None else share)
+            try:
+                v = self._walks(mask, shared, pos)
+            except _OverBudget:
+                self.exact = False
+                self.paths.clear()
+            else:
+                self.exact = True
+                return v
+            finally:
+                self._budget = None
+        if self.exact:
+            return self._walks(mask, shared, pos)
+        best = 0.0
+        for g in self.groups:
+            v = self._walks(mask & g, shared & g, pos)
+            if v > best:
+                best = v
+        return best
+
+    def __call__(self, s: State) -> float:
         obj_site = s.obj_site
         mask = 0
-        for o, sites in allowed.items():
+        for o, sites in self.allowed.items():
             x = obj_site[o]
             if x not in sites:
                 mask |= 1 << x
         if mask == 0:
             return 0.0
         shared = 0
-        if both_heavy:
+        if self.both_heavy:
             load: dict[int, int] = {}
             for o, x in enumerate(obj_site):
-                load[x] = load.get(x, 0) + masses[o]
+                load[x] = load.get(x, 0) + self.masses[o]
             for x, w in load.items():
-                if w > max_solo and mask >> x & 1:
+                if w > self.max_solo and mask >> x & 1:
                     shared |= 1 << x
         # the bound is symmetric in the robots: key on the sorted positions
         pos = tuple(sorted(s.robot_pos))
         key = (mask, shared, pos)
-        v = memo.get(key)
+        v = self.memo.get(key)
         if v is None:
-            if len(memo) >= _H_CACHE_SIZE:
-                memo.clear()
-            v = split(pos, 0, mask & ~shared, to_end is not None, shared)
-            memo[key] = v
+            if len(self.memo) >= _H_CACHE_SIZE:
+                self.memo.clear()
+            if len(self.paths) >= _H_CACHE_SIZE:
+                self.paths.clear()
+            v = self.memo[key] = self.value(mask, shared, pos)
         return v
-
-    return h_walk
 
 
 def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
@@ -715,16 +845,23 @@ def solve_astar(inst: Instance, limits: SearchLimits | None = None, decompose: b
         (with the smallest open ``f`` as lower bound).
     """
     limits = limits or SearchLimits()
-    return best_first(
-        inst,
-        decomposed(inst, last_step=last_step_bound(inst)) if decompose else full_successors(inst, limits.deadline()),
-        astar_heuristic(inst),
-        engine="astar",
-        proves_optimality=True,
-        limits=limits,
-        key=canonical_key(inst),
-        steps_needed=steps_lower_bound(inst),
-    )
+    start = time.perf_counter()
+    # building the heuristic (a metric closure, count matrices) is under the deadline too
+    with active(limits.guard()):
+        try:
+            succ = decomposed(inst, last_step=last_step_bound(inst)) if decompose else full_successors(
+                inst, limits.deadline()
+            )
+            h = astar_heuristic(inst)
+            need = steps_lower_bound(inst)
+        except DeadlineReached as exc:
+            return stopped_early(inst, "astar", exc.reason, start)
+        except KeyboardInterrupt:
+            return stopped_early(inst, "astar", "interrupted", start)
+        return best_first(
+            inst, succ, h, engine="astar", proves_optimality=True, limits=limits,
+            key=canonical_key(inst), steps_needed=need,
+        )
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:

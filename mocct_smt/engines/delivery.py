@@ -113,6 +113,7 @@ import itertools
 import math
 from collections.abc import Callable
 
+from ..deadline import check
 from ..model import Combine, Instance
 from ..steps import State
 from .requirements import euclidean, site_requirements
@@ -166,6 +167,7 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         return None
     ends = frozenset().union(*req.allowed.values())
     n = inst.n_sites
+    check()
     phi = [min(d[x][e] for e in ends) for x in range(n)]
     hubs = [x for x in inst.bundle_sites if x not in ends]
     if len(hubs) > MAX_HUBS or len(req.allowed) > MAX_EXACT:
@@ -244,6 +246,7 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
             heavy_alone = len(leaves) <= 2
             best_v = INF
             for a in hubs:
+                check()
                 base = a_p * 2.0 * phi[a]
                 if base >= best_v:
                     continue
@@ -300,6 +303,7 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
             got = best.get(bundles)
             if got is not None:
                 return got
+            check()
             first, rest = bundles[0], bundles[1:]
             got = INF
             for r in range(3):

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..deadline import check
 from ..goals import Node, Op
 from ..model import Instance
 
@@ -80,6 +81,7 @@ def site_requirements(inst: Instance) -> SiteRequirements:
 
     def pos(node: Node) -> _Cond:
         """Necessary conditions of ``node`` holding."""
+        check()
         op = node.op
         if op is Op.TRUE:
             return {}
@@ -134,8 +136,9 @@ def euclidean(inst: Instance) -> bool:
     if inst.coords is None:
         return True  # no skim set has two sites
     c = inst.coords
-    return all(
-        math.isclose(inst.dist[a][b], math.dist(c[a], c[b]), rel_tol=1e-9, abs_tol=1e-9)
-        for a in range(inst.n_sites)
-        for b in range(inst.n_sites)
-    )
+    for a in range(inst.n_sites):
+        check()
+        row = inst.dist[a]
+        if not all(math.isclose(row[b], math.dist(c[a], c[b]), rel_tol=1e-9, abs_tol=1e-9) for b in range(inst.n_sites)):
+            return False
+    return True

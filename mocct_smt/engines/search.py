@@ -69,12 +69,12 @@ from __future__ import annotations
 
 import contextlib
 import heapq
-import os
 import time
 from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
+from ..deadline import Deadline, active
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -94,6 +94,7 @@ __all__ = [
     "partial_h",
     "robot_classes",
     "search_limits",
+    "stopped_early",
 ]
 
 Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
@@ -162,12 +163,6 @@ def default_memory_limit() -> float:
     return float(psutil.virtual_memory().total) / 2.0 / (1024 * 1024)
 
 
-def _rss_mb() -> float:
-    import psutil
-
-    return float(psutil.Process(os.getpid()).memory_info().rss) / (1024 * 1024)
-
-
 @dataclass(frozen=True, slots=True)
 class SearchLimits:
     """Limits of one search run.
@@ -203,6 +198,20 @@ class SearchLimits:
     def memory_mb(self) -> float:
         """The memory limit in MB (the default when none was given)."""
         return default_memory_limit() if self.memory_limit is None else float(self.memory_limit)
+
+    def guard(self) -> Deadline:
+        """The :class:`~mocct_smt.deadline.Deadline` of these limits, counted from now (time, memory, stop)."""
+        return Deadline.after(self.time_limit, memory_mb=self.memory_mb(), stop=self.stop)
+
+
+def stopped_early(inst: Instance, engine: str, reason: str, start_time: float) -> SolveResult:
+    """The result of a search stopped before its first expansion (in the root heuristic, or building it).
+
+    No plan and no lower bound are known yet: ``unknown``, with
+    ``stats["stopped"]`` giving the reason (time limit, Ctrl-C, memory).
+    """
+    stats = {"time_s": round(time.perf_counter() - start_time, 6), "expanded": 0, "stopped": reason}
+    return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
 
 
 def full_successors(inst: Instance, deadline: float | None = None) -> Successors:
@@ -313,14 +322,45 @@ _DIVE_BUDGET = 20000
 # children tried per node of the dive
 _DIVE_WIDTH = 3
 
-# how often the resident memory is read (psutil costs a few microseconds)
-_MEMORY_EVERY = 512
-
 
 def best_first(
     inst: Instance,
     successors: Successors | Decomposed,
     heuristic: Heuristic,
+    *,
+    engine: str,
+    proves_optimality: bool,
+    limits: SearchLimits | None = None,
+    **options: Any,
+) -> SolveResult:
+    """Run best-first search on ``f = g + h`` within the instance's horizon, under the solve's deadline.
+
+    Every computation of the search, the root heuristic ``h(s0)`` included,
+    runs with the limits' :class:`~mocct_smt.deadline.Deadline` active
+    (tightened by any deadline already active, :func:`mocct_smt.deadline.active`):
+    at the time or memory limit, a stop request or Ctrl-C, wherever it falls,
+    the best plan so far comes back (``feasible``, or ``unknown``), never an
+    exception. The parameters are those of :func:`_best_first`.
+    """
+    limits = limits or SearchLimits()
+    start_time = time.perf_counter()
+    with active(limits.guard()) as guard:
+        try:
+            return _best_first(
+                inst, successors, heuristic, guard, engine=engine,
+                proves_optimality=proves_optimality, limits=limits, **options,
+            )
+        except DeadlineReached as exc:
+            return stopped_early(inst, engine, exc.reason, start_time)
+        except KeyboardInterrupt:
+            return stopped_early(inst, engine, "interrupted", start_time)
+
+
+def _best_first(
+    inst: Instance,
+    successors: Successors | Decomposed,
+    heuristic: Heuristic,
+    guard: Deadline,
     *,
     engine: str,
     proves_optimality: bool,
@@ -345,6 +385,9 @@ def best_first(
         model, built robot by robot on intermediate nodes.
     heuristic
         ``h(state)``; admissible and consistent when ``proves_optimality``.
+    guard
+        The deadline in force (active while the search runs): asked at every
+        expansion, and by every long computation inside one.
     engine
         The engine name recorded in the result.
     proves_optimality
@@ -385,8 +428,7 @@ def best_first(
     keyf: KeyFn = key if key is not None else (lambda s: s)
     is_goal_state: Callable[[State], bool] = goal if goal is not None else (lambda s: is_goal(inst, s))
     start_time = time.perf_counter()
-    deadline = None if limits.time_limit is None else start_time + limits.time_limit
-    memory_mb = limits.memory_mb()
+    deadline = guard.at
     horizon = inst.horizon
     bound = INF if upper_bound is None else upper_bound
     od = successors if isinstance(successors, Decomposed) else None
@@ -465,8 +507,8 @@ def best_first(
     expanded = generated = intermediate = dive_expanded = 0
     stopped: str | None = None
     counter = 1
-    next_memory_check = 0  # read at the first expansion, then every _MEMORY_EVERY nodes
-    peak_mb = 0.0
+    # the entry being expanded: put back on the heap if a limit stops its expansion
+    expanding: tuple[float, int, int, int] | None = None
 
     def stats() -> dict[str, Any]:
         out: dict[str, Any] = {
@@ -478,8 +520,8 @@ def best_first(
         if od is not None:
             out["intermediate"] = intermediate
             out["dive_expanded"] = dive_expanded
-        if peak_mb:
-            out["peak_rss_mb"] = round(peak_mb, 1)
+        if guard.peak_mb:
+            out["peak_rss_mb"] = round(guard.peak_mb, 1)
         if stopped:
             out["stopped"] = stopped
         if extra_stats is not None:
@@ -572,7 +614,7 @@ def best_first(
             for c in dec.children(part, unit_limit(part, g)):
                 generated += 1
                 left -= 1
-                if left < 0 or (deadline is not None and not left & 255 and time.perf_counter() > deadline):
+                if left < 0 or (not left & 255 and guard.reason() is not None):
                     return False
                 done = dec.complete(c)
                 if done:
@@ -604,7 +646,6 @@ def best_first(
             full(s0, 0, 0.0)
 
     progress, shown = limits.progress, (-INF, INF)
-    stop = limits.stop
     try:
         if od is not None and prune_incumbent and incumbent is None and heap:
             dive(_DIVE_BUDGET)
@@ -639,49 +680,27 @@ def best_first(
                     continue
             expanded += 1
             # checked at every expansion: one expansion of a large state can take tens
-            # of milliseconds, so checking every N would overrun --time-limit by seconds
-            if deadline is not None and time.perf_counter() > deadline:
-                stopped = "time limit"
-                heapq.heappush(heap, (f, tie, 0, node))
-                break
-            if limits.max_expanded is not None and expanded > limits.max_expanded:
+            # of milliseconds, so checking every N would overrun --time-limit by seconds;
+            # inside an expansion the successors and the heuristic ask the guard too
+            stopped = guard.reason()
+            if stopped is None and limits.max_expanded is not None and expanded > limits.max_expanded:
                 stopped = "node limit"
+            if stopped is not None:
                 heapq.heappush(heap, (f, tie, 0, node))
                 break
-            if stop is not None and stop():
-                stopped = "stop requested"
-                heapq.heappush(heap, (f, tie, 0, node))
-                break
-            if expanded + generated >= next_memory_check or od is None:
-                next_memory_check = expanded + generated + _MEMORY_EVERY
-                rss = _rss_mb()
-                peak_mb = max(peak_mb, rss)
-                if rss > memory_mb:
-                    stopped = "memory limit"
-                    heapq.heappush(heap, (f, tie, 0, node))
-                    break
+            expanding = (f, tie, 0, node)
             if od is None:
                 assert succ_fn is not None
-                try:
-                    children = list(succ_fn(s))
-                except DeadlineReached:
-                    stopped = "time limit"
-                    heapq.heappush(heap, (f, tie, 0, node))
-                    break
-                for nxt, cost, step in children:
+                for nxt, cost, step in list(succ_fn(s)):
                     generated += 1
                     push_full(nxt, cost, step, node, t, g)
+                expanding = None
                 continue
             # operator decomposition: expand the partial step of the node
             if part is None:
                 dec = decomps.get(node)
                 if dec is None:
-                    try:
-                        dec = StepDecomposition(inst, s, od.classes, od.classes is not None, deadline)
-                    except DeadlineReached:
-                        stopped = "time limit"
-                        heapq.heappush(heap, (f, tie, 0, node))
-                        break
+                    dec = StepDecomposition(inst, s, od.classes, od.classes is not None, deadline)
                     decomps[node] = dec
                 base, part, hb = node, dec.root(), hs[node]
             else:
@@ -712,10 +731,17 @@ def best_first(
                 release(base)
             elif base not in live:
                 decomps.pop(base, None)
+            expanding = None
+    except DeadlineReached as exc:
+        stopped = exc.reason
     except KeyboardInterrupt:
         stopped = "interrupted"
     except MemoryError:
         stopped = "memory limit"
+    if stopped is not None and expanding is not None:
+        # stopped inside an expansion: its children queued so far have f at least
+        # the node's, so with the node back the smallest open f is still a lower bound
+        heapq.heappush(heap, expanding)
 
     if stopped is None:
         # the open list ran dry: every plan within the horizon was explored

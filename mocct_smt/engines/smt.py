@@ -59,6 +59,7 @@ from typing import Any
 import z3
 
 from .. import interrupt
+from ..deadline import Deadline, active
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..errors import DeadlineReached, MocctError
 from ..model import Combine, Instance
@@ -67,6 +68,7 @@ from ..steps import Step, initial_state, is_goal
 from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent, ProgressFn
 from .paper import run_ons  # the warm start
+from .search import default_memory_limit
 
 __all__ = ["run", "solve_smt"]
 
@@ -86,6 +88,7 @@ def solve_smt(
     inst: Instance,
     time_limit: float | None = None,
     *,
+    memory_limit: float | None = None,
     scale: int = DEFAULT_SCALE,
     params: dict[str, Any] | None = None,
     symmetry: bool = True,
@@ -177,11 +180,63 @@ def solve_smt(
         within the horizon), the result is ``infeasible`` with proof
         ``"bound"``. Off, every proof is z3's ``unsat``.
 
+    memory_limit
+        Resident memory limit in MB (default: half the machine's RAM,
+        ``math.inf``: none), checked while the encoding is built and while z3
+        runs; at the limit the best plan so far comes back.
+
     Returns
     -------
     SolveResult
-        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``.
+        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``. Every phase
+        (the root heuristic, the dives, the encoding, z3) runs under one
+        :class:`~mocct_smt.deadline.Deadline`: at the time or memory limit, or
+        on Ctrl-C, the best plan so far comes back with ``stats["stopped"]``.
     """
+    start = time.perf_counter()
+    memory = default_memory_limit() if memory_limit is None else float(memory_limit)
+    with active(Deadline.after(time_limit, memory_mb=memory)) as guard:
+        try:
+            return _solve_smt(
+                inst, time_limit, guard, scale=scale, params=params, symmetry=symmetry, cost_to_go=cost_to_go,
+                bounds=bounds, lookahead=lookahead, steer=steer, cut=cut, incremental=incremental,
+                warm_start=warm_start, merge=merge, dive_seconds=dive_seconds, close_gap=close_gap,
+                upper_bound=upper_bound, progress=progress,
+            )
+        except DeadlineReached as exc:
+            return _stopped(inst, start, exc.reason)
+        except KeyboardInterrupt:
+            return _stopped(inst, start, "interrupted")
+
+
+def _stopped(inst: Instance, start: float, reason: str) -> SolveResult:
+    """The result of a solve stopped before it had a plan or a bound (in the root heuristic, say)."""
+    stats = {"time_s": round(time.perf_counter() - start, 6), "horizon_reached": 0, "horizons": [], "stopped": reason}
+    return SolveResult(Status.UNKNOWN, None, None, None, "smt", inst.horizon, stats)
+
+
+def _solve_smt(
+    inst: Instance,
+    time_limit: float | None,
+    guard: Deadline,
+    *,
+    scale: int,
+    params: dict[str, Any] | None,
+    symmetry: bool,
+    cost_to_go: bool,
+    bounds: bool,
+    lookahead: bool,
+    steer: bool,
+    cut: bool,
+    incremental: bool,
+    warm_start: bool | None,
+    merge: bool,
+    dive_seconds: float,
+    close_gap: bool,
+    upper_bound: float | None,
+    progress: ProgressFn | None,
+) -> SolveResult:
+    """:func:`solve_smt` with its deadline active (``guard``); a limit outside z3 raises :class:`DeadlineReached`."""
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
     H = inst.horizon
@@ -210,22 +265,23 @@ def solve_smt(
     # a first plan from the prices, and (close_gap) the proof when it meets the bound
     dived: tuple[tuple[Step, ...], float] | None = None
     proven_lower = h0 if h0 < inf else 0.0  # true-cost lower bound on every plan in the horizon
+
+    def before_z3(status: Status, lower: float | None, **extra: Any) -> SolveResult:
+        """The result of a solve that ends before z3 (the dives, or a limit in the encoding), with its statistics."""
+        plan, cost = dived if dived is not None and status in (Status.OPTIMAL, Status.FEASIBLE) else (None, None)
+        stats.update(extra, horizon_reached=0, horizons=[])
+        phases["setup"] = time.perf_counter() - start - phases["dive"] - phases["encode"]
+        stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
+        stats["time_s"] = round(time.perf_counter() - start, 6)
+        if cost is not None and lower is not None:
+            lower = min(cost, lower)
+        return SolveResult(status, plan, cost, lower, "smt", H, stats)
+
     if prices is not None and dive_seconds > 0 and h0 < inf:
         dived, proven_lower, stats["dive"] = _dive(
             inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
         )
         phases["dive"] = stats["dive"]["time_s"]
-
-        def before_z3(status: Status, lower: float | None, **extra: Any) -> SolveResult:
-            """The result of a solve the dives end, with its statistics (no horizon encoded)."""
-            plan, cost = dived if dived is not None and status in (Status.OPTIMAL, Status.FEASIBLE) else (None, None)
-            stats.update(extra, horizon_reached=0, horizons=[])
-            phases["setup"] = time.perf_counter() - start - phases["dive"]
-            stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
-            stats["time_s"] = round(time.perf_counter() - start, 6)
-            if cost is not None and lower is not None:
-                lower = min(cost, lower)
-            return SolveResult(status, plan, cost, lower, "smt", H, stats)
 
         if close_gap and proven_lower == inf:
             # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
@@ -239,7 +295,17 @@ def solve_smt(
 
     ctx = z3.Context()
     terms = Z3Terms(ctx)
-    enc = Encoding(inst, terms, scale, symmetry=symmetry, cost_to_go=cost_to_go)
+    if progress is not None:
+        progress(ProgressEvent("smt (encoding)", dived[1] if dived is not None else None, proven_lower, "horizon", 0))
+    t_enc = time.perf_counter()
+    try:
+        # the action enumeration asks the active deadline (time, memory, Ctrl-C)
+        enc = Encoding(inst, terms, scale, symmetry=symmetry, cost_to_go=cost_to_go)
+    except (DeadlineReached, KeyboardInterrupt) as exc:
+        phases["encode"] = time.perf_counter() - t_enc
+        reason = exc.reason if isinstance(exc, DeadlineReached) else "interrupted"
+        return before_z3(Status.FEASIBLE if dived is not None else Status.UNKNOWN, proven_lower, stopped=reason)
+    phases["encode"] = time.perf_counter() - t_enc
     enc.deadline = deadline
     solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
     # z3 must not take SIGINT over during a check: a Ctrl-C arriving as a check
@@ -336,12 +402,23 @@ def solve_smt(
         totals: dict[int, Any] = {}
 
         def build_next() -> None:
-            """Encode one more step, its goal literal, and the bounds' registrations."""
+            """Encode one more step, its goal literal, and the bounds' registrations (under the deadline)."""
             t_enc = time.perf_counter()
+            try:
+                encode_step()
+            finally:
+                phases["encode"] += time.perf_counter() - t_enc
+            if progress is not None:
+                incumbent = plan_cost(inst, best[1]) if best is not None else upper_bound
+                progress(ProgressEvent("smt (encoding)", incumbent, lower_now(), "horizon", enc.horizon))
+
+        def encode_step() -> None:
             enc.add_step()
             T = enc.horizon
             lit = lits[T] = enc.goal_literal()
-            for f in enc.take_new():
+            for i, f in enumerate(enc.take_new()):
+                if not i & 1023:
+                    guard.check()
                 terms.assert_into(solver, f)
             total = totals[T] = enc.total()
             if prop is not None:
@@ -353,7 +430,6 @@ def solve_smt(
                     solver.add(z3.Not(lit))
                 elif root_units - enc.rounding_units(T) > 0:
                     solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
-            phases["encode"] += time.perf_counter() - t_enc
 
         # the horizons to solve: all of them in turn, or the bound alone (module docstring)
         for T in range(1, H + 1) if incremental else [H]:
@@ -391,7 +467,7 @@ def solve_smt(
                 wait = left if first_limit is None else (first_limit if left is None else min(left, first_limit))
                 solver.set("timeout", 4294967295 if wait is None else max(1, int(wait * 1000)))
                 t_check = time.perf_counter()
-                res = _check(solver, ctx, lit, checks)
+                res = _check(solver, ctx, lit, checks, guard)
                 phases["check"] += time.perf_counter() - t_check
                 if prop is not None and prop.error is not None:
                     raise prop.error  # a bug in a callback: never a silent loss of bounds
@@ -450,8 +526,8 @@ def solve_smt(
                 break
     except KeyboardInterrupt:
         stopped = "interrupted"
-    except DeadlineReached:
-        stopped = "time limit"  # inside the next horizon's encoding: that horizon is not counted
+    except DeadlineReached as exc:
+        stopped = exc.reason  # inside the next horizon's encoding: that horizon is not counted
     finally:
         if watchdog is not None:
             watchdog.cancel()
@@ -648,8 +724,8 @@ def _conflicts(solver: Any) -> int | None:
     return int(st.get_key_value("conflicts")) if "conflicts" in names else None
 
 
-def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event]) -> Any:
-    """``solver.check(lit)``, interruptible by Ctrl-C.
+def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], guard: Deadline | None = None) -> Any:
+    """``solver.check(lit)``, interruptible by Ctrl-C and, through ``guard``, by the memory limit.
 
     Python runs its SIGINT handler only between bytecodes, so a check in the
     main thread would finish before Ctrl-C is seen. The check runs in a
@@ -697,6 +773,9 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event]) -> 
                 interrupt.acknowledge()
                 stop()
                 raise KeyboardInterrupt
+            if guard is not None and guard.reason() == "memory limit":
+                stop()  # the time limit has its watchdog; z3's memory has no other check
+                raise DeadlineReached("memory limit")
     except KeyboardInterrupt:
         stop()
         raise
@@ -726,4 +805,5 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         close_gap=bool(extra.pop("close_gap", True)),
         upper_bound=extra.pop("upper_bound", None),
         progress=opts.progress,
+        memory_limit=opts.memory_limit,
     )

@@ -109,6 +109,7 @@ from contextlib import contextmanager
 from math import floor, inf
 from typing import Any
 
+from ..deadline import current
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..steps import Operation, State, Step, initial_state
@@ -182,6 +183,9 @@ class StepPrices:
         self.inst = inst
         self.per_operation = per_operation
         self.deadline = deadline
+        # the solve's deadline (time, memory, Ctrl-C), held here because the
+        # propagator's callbacks run in z3's thread, where no deadline is active
+        self.guard = current()
         self.max_steps = max_steps
         self.h = h
         self.steps_needed = steps_needed
@@ -230,6 +234,7 @@ class StepPrices:
             for nxt in best:
                 if deadline is not None and time.perf_counter() >= deadline:
                     raise DeadlineReached
+                self.guard.check()
                 known[nxt] = (self.h(nxt), self._need(nxt))
             got = (best, steps, known)
         self._account(1 + (0 if got is None else 2 * len(got[0]) + len(got[1])))

@@ -1,0 +1,199 @@
+"""One place that decides "stop now": the time limit, the memory limit, Ctrl-C and a stop request.
+
+A solve makes one :class:`Deadline` from its options and makes it *active*
+(:func:`active`) for everything it runs. Every long computation — the search
+loops, the root heuristic and each bound inside it, the SMT encoding's
+action enumeration — asks the active deadline (:func:`check`, or
+``current().check()`` in a hot loop), which raises
+:class:`~mocct_smt.errors.DeadlineReached` with the reason. The engine that
+made the deadline catches it and returns its best plan so far with an honest
+status (``feasible`` with a plan, ``unknown`` without) and
+``stats["stopped"]`` set to the reason.
+
+Why a context variable and not an argument: a bound is built by a function
+of the instance alone (``walk_bound(inst)``) and called from several engines
+(astar, smt's propagator, lns, ons); threading a deadline by hand through
+each of them is what let the root heuristic run outside every limit. An
+activated deadline is never looser than the one around it (:func:`active`
+takes the earlier instant), so an engine run inside another (lns's repair by
+astar) stops at whichever limit comes first.
+
+Ctrl-C: :mod:`mocct_smt.interrupt` records every SIGINT in a flag even when
+its :class:`KeyboardInterrupt` is lost in a finalizer; an activated deadline
+reads that flag, so a computation that never sees the exception still stops
+(reason ``"interrupted"``). Threads start with no active deadline (Python
+copies no context into a new thread); code run in another thread (z3's
+callbacks) is handed the :class:`Deadline` object itself.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import contextvars
+import math
+import os
+import time
+from collections.abc import Callable, Iterator
+
+from . import interrupt
+from .errors import DeadlineReached
+
+__all__ = ["Deadline", "active", "check", "current", "rss_mb"]
+
+#: Seconds between two readings of the resident memory (psutil costs a few microseconds).
+MEMORY_EVERY_S = 0.05
+
+
+def rss_mb() -> float:
+    """The resident memory of this process, in MB."""
+    import psutil
+
+    return float(psutil.Process(os.getpid()).memory_info().rss) / (1024 * 1024)
+
+
+class Deadline:
+    """When a solve must stop: an instant, a memory limit, Ctrl-C, a stop request.
+
+    Parameters
+    ----------
+    at
+        A :func:`time.perf_counter` instant, or ``None`` (no time limit).
+    memory_mb
+        Resident memory limit in MB (``math.inf``: none).
+    stop
+        Asked at every check: ``True`` stops as a time limit does
+        (reason ``"stop requested"``).
+    interruptible
+        Whether a recorded Ctrl-C stops it (every solve's deadline is; the
+        inactive default is not, so that code run outside a solve is left to
+        Python's own :class:`KeyboardInterrupt`).
+
+    Attributes
+    ----------
+    peak_mb
+        The largest resident memory read so far (0 before the first reading).
+    """
+
+    __slots__ = ("_next_memory", "at", "interruptible", "memory_mb", "peak_mb", "stop")
+
+    def __init__(
+        self,
+        at: float | None = None,
+        *,
+        memory_mb: float = math.inf,
+        stop: Callable[[], bool] | None = None,
+        interruptible: bool = True,
+    ) -> None:
+        self.at = at
+        self.memory_mb = memory_mb
+        self.stop = stop
+        self.interruptible = interruptible
+        self.peak_mb = 0.0
+        self._next_memory = 0.0
+
+    @classmethod
+    def after(
+        cls, seconds: float | None, *, memory_mb: float = math.inf, stop: Callable[[], bool] | None = None
+    ) -> Deadline:
+        """A deadline ``seconds`` from now (``None``: no time limit)."""
+        at = None if seconds is None else time.perf_counter() + max(0.0, seconds)
+        return cls(at, memory_mb=memory_mb, stop=stop)
+
+    def remaining(self) -> float | None:
+        """Seconds left (``None``: no time limit; never negative)."""
+        return None if self.at is None else max(0.0, self.at - time.perf_counter())
+
+    def within(self, seconds: float | None) -> Deadline:
+        """A deadline ending ``seconds`` from now or at this one, whichever is earlier (same other limits)."""
+        at = self.at
+        if seconds is not None:
+            mine = time.perf_counter() + max(0.0, seconds)
+            at = mine if at is None else min(at, mine)
+        return self._with_at(at)
+
+    def share(self, fraction: float, cap: float | None = None) -> Deadline:
+        """A sub-budget: ``fraction`` of the time left (at most ``cap`` seconds; ``cap`` alone without a limit)."""
+        left = self.remaining()
+        seconds = cap if left is None else (left * fraction if cap is None else min(cap, left * fraction))
+        return self.within(seconds)
+
+    def tighter(self, other: Deadline) -> Deadline:
+        """The deadline that stops at the first limit of either."""
+        if self is NEVER or other is self:
+            return other
+        at = other.at if self.at is None else (self.at if other.at is None else min(self.at, other.at))
+        stops = list(dict.fromkeys(f for f in (self.stop, other.stop) if f is not None))
+        stop = stops[0] if len(stops) == 1 else ((lambda: any(f() for f in stops)) if stops else None)
+        return Deadline(
+            at,
+            memory_mb=min(self.memory_mb, other.memory_mb),
+            stop=stop,
+            interruptible=self.interruptible or other.interruptible,
+        )
+
+    def _with_at(self, at: float | None, interruptible: bool | None = None) -> Deadline:
+        out = Deadline(
+            at,
+            memory_mb=self.memory_mb,
+            stop=self.stop,
+            interruptible=self.interruptible if interruptible is None else interruptible,
+        )
+        out._next_memory = self._next_memory
+        return out
+
+    def reason(self) -> str | None:
+        """Why the solve must stop now (``"interrupted"``, ``"time limit"``, ``"stop requested"``, ``"memory limit"``), or None."""
+        if self.interruptible and interrupt.requested():
+            return "interrupted"
+        now = time.perf_counter()
+        if self.at is not None and now >= self.at:
+            return "time limit"
+        if self.stop is not None and self.stop():
+            return "stop requested"
+        if now >= self._next_memory and not math.isinf(self.memory_mb):
+            self._next_memory = now + MEMORY_EVERY_S
+            mb = rss_mb()
+            if mb > self.peak_mb:
+                self.peak_mb = mb
+            if mb > self.memory_mb:
+                return "memory limit"
+        return None
+
+    def check(self) -> None:
+        """Raise :class:`~mocct_smt.errors.DeadlineReached` (with the reason) if the solve must stop."""
+        why = self.reason()
+        if why is not None:
+            raise DeadlineReached(why)
+
+
+#: The deadline that never stops (outside every solve).
+NEVER = Deadline(interruptible=False)
+
+_current: contextvars.ContextVar[Deadline] = contextvars.ContextVar("mocct_smt_deadline", default=NEVER)
+
+
+def current() -> Deadline:
+    """The active deadline (:data:`NEVER` outside every solve)."""
+    return _current.get()
+
+
+def check() -> None:
+    """``current().check()``: raise :class:`~mocct_smt.errors.DeadlineReached` if the active solve must stop."""
+    _current.get().check()
+
+
+@contextlib.contextmanager
+def active(deadline: Deadline) -> Iterator[Deadline]:
+    """Make ``deadline`` (tightened by the one already active) the active deadline in the block.
+
+    Yields
+    ------
+    Deadline
+        The deadline in force: never looser than the enclosing one.
+    """
+    effective = _current.get().tighter(deadline)
+    token = _current.set(effective)
+    try:
+        yield effective
+    finally:
+        _current.reset(token)
