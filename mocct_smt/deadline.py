@@ -18,12 +18,16 @@ activated deadline is never looser than the one around it (:func:`active`
 takes the earlier instant), so an engine run inside another (lns's repair by
 astar) stops at whichever limit comes first.
 
-Ctrl-C: :mod:`mocct_smt.interrupt` records every SIGINT in a flag even when
-its :class:`KeyboardInterrupt` is lost in a finalizer; an activated deadline
-reads that flag, so a computation that never sees the exception still stops
-(reason ``"interrupted"``). Threads start with no active deadline (Python
-copies no context into a new thread); code run in another thread (z3's
-callbacks) is handed the :class:`Deadline` object itself.
+Ctrl-C: in the main thread it is the :class:`KeyboardInterrupt` itself,
+which :mod:`mocct_smt.interrupt` raises again when a finalizer swallows it;
+every engine catches it as ``"interrupted"``. Other threads never see that
+exception (z3's callbacks run in the thread of its check), so there an
+activated deadline reads the flag in which the guard records every SIGINT,
+and stops with reason ``"interrupted"``. (Not in the main thread: stopping
+there on the flag, before a re-raised interrupt arrives, let that interrupt
+land after the solve, outside every handler.) Threads start with no active
+deadline (Python copies no context into a new thread); code run in another
+thread is handed the :class:`Deadline` object itself.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ import contextlib
 import contextvars
 import math
 import os
+import threading
 import time
 from collections.abc import Callable, Iterator
 
@@ -39,6 +44,8 @@ from . import interrupt
 from .errors import DeadlineReached
 
 __all__ = ["Deadline", "active", "check", "current", "rss_mb"]
+
+_MAIN = threading.main_thread()
 
 #: Seconds between two readings of the resident memory (psutil costs a few microseconds).
 MEMORY_EVERY_S = 0.05
@@ -64,8 +71,9 @@ class Deadline:
         Asked at every check: ``True`` stops as a time limit does
         (reason ``"stop requested"``).
     interruptible
-        Whether a recorded Ctrl-C stops it (every solve's deadline is; the
-        inactive default is not, so that code run outside a solve is left to
+        Whether a Ctrl-C recorded by :mod:`mocct_smt.interrupt` stops it
+        outside the main thread (every solve's deadline does; the inactive
+        default does not, so that code run outside a solve is left to
         Python's own :class:`KeyboardInterrupt`).
 
     Attributes
@@ -143,7 +151,7 @@ class Deadline:
 
     def reason(self) -> str | None:
         """Why the solve must stop now (``"interrupted"``, ``"time limit"``, ``"stop requested"``, ``"memory limit"``), or None."""
-        if self.interruptible and interrupt.requested():
+        if self.interruptible and interrupt.requested() and threading.current_thread() is not _MAIN:
             return "interrupted"
         now = time.perf_counter()
         if self.at is not None and now >= self.at:

@@ -31,3 +31,26 @@ def random_instance(i: int) -> Instance:
     if i % 4 == 1:
         data["capacity"] = {"solo": 2, "pair": 3}
     return Instance.from_dict(data, source=f"<random {i}>")
+
+
+def routing_instance(customers: int, robots: int, seed: int = 0) -> Instance:
+    """A routing-shaped instance: one depot, ``customers`` objects of mass 1, robots at the depot, single-only, sum, an integer distance matrix."""
+    import math
+    import random
+
+    rng = random.Random(seed)
+    pts = [(50.0, 50.0)] + [(rng.uniform(0, 100), rng.uniform(0, 100)) for _ in range(customers)]
+    matrix = [[round(math.dist(a, b)) for b in pts] for a in pts]
+    names = ["D"] + [f"o{i}" for i in range(1, customers + 1)]
+    data = {
+        "name": f"routing-{customers}-{robots}",
+        "mode": "single-only",
+        "combine": "sum",
+        "capacity": {"solo": customers, "pair": customers},
+        "distances": {"sites": names, "matrix": matrix},
+        "goals": [{"id": "D"}],
+        "objects": [{"id": f"o{i}", "mass": 1} for i in range(1, customers + 1)],
+        "robots": [{"id": f"r{j}", "at": "D"} for j in range(1, robots + 1)],
+        "goal": "forall o. at(o, D)",
+    }
+    return Instance.from_dict(data, source=f"<routing {customers}x{robots}>")

@@ -234,12 +234,12 @@ def test_many_robots_decomposed_astar_equals_smt_and_joint_slow(i: int) -> None:
 
 
 def test_memory_limit_stops_with_honest_status() -> None:
-    """Tests that a memory limit below the process's size stops the search at its first expansion: 'memory limit', with the dive's plan (feasible, valid) or none (unknown), never 'optimal'."""
+    """Tests that a memory limit below the process's size stops the solve at once (the heuristic's construction is under the limit too), or at the latest at the search's first expansion: 'memory limit', with the dive's plan (feasible, valid) or none (unknown), never 'optimal'."""
     inst = many_robots_case(6)
     res = solve(inst, "astar", memory_limit=1.0, time_limit=60)
     assert res.stats["stopped"] == "memory limit"
-    # the bounded dive for an early incumbent, then the first expansion of the search
-    assert res.stats["expanded"] == res.stats["dive_expanded"] + 1
+    # at most the bounded dive for an early incumbent, then the first expansion of the search
+    assert res.stats["expanded"] <= res.stats.get("dive_expanded", 0) + 1
     if res.steps is None:
         assert res.status is Status.UNKNOWN
     else:

@@ -1,0 +1,145 @@
+"""Tests of the shared deadline (mocct_smt.deadline): one object decides "stop now" for every computation of a solve."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+from mocct_smt import deadline as dl
+from mocct_smt.api import solve
+from mocct_smt.deadline import Deadline, active, current
+from mocct_smt.engines import astar
+from mocct_smt.errors import DeadlineReached
+from mocct_smt.generate import generate_instance
+from mocct_smt.interrupt import _st, sigint_guard
+from mocct_smt.model import Instance
+from mocct_smt.plan import Status
+
+from .engines._random import routing_instance
+
+
+def test_each_limit_raises_with_its_reason() -> None:
+    """Tests that check() raises DeadlineReached naming the limit: a past instant, a stop request, a memory limit below the process's size."""
+    with pytest.raises(DeadlineReached) as exc:
+        Deadline(time.perf_counter() - 1).check()
+    assert exc.value.reason == "time limit"
+    with pytest.raises(DeadlineReached) as exc:
+        Deadline(stop=lambda: True).check()
+    assert exc.value.reason == "stop requested"
+    with pytest.raises(DeadlineReached) as exc:
+        Deadline(memory_mb=1.0).check()
+    assert exc.value.reason == "memory limit"
+    Deadline().check()  # no limit: never raises
+    Deadline.after(3600).check()
+
+
+def test_a_recorded_ctrl_c_stops_a_solve_deadline_in_other_threads() -> None:
+    """Tests that a Ctrl-C recorded by the guard makes a solve's deadline say 'interrupted' in a thread that never sees the KeyboardInterrupt (z3's callbacks), while in the main thread (where the exception itself arrives) and outside a solve it says nothing."""
+    solve_deadline = Deadline()
+    seen: list[str | None] = []
+    with sigint_guard():
+        _st.event.set()  # as after a KeyboardInterrupt swallowed by a finalizer
+        try:
+            worker = threading.Thread(target=lambda: seen.extend([solve_deadline.reason(), dl.NEVER.reason()]))
+            worker.start()
+            worker.join()
+            main = solve_deadline.reason()
+        finally:
+            _st.event.clear()
+    assert seen == ["interrupted", None]
+    assert main is None
+
+
+def test_an_active_deadline_is_never_looser_than_the_enclosing_one() -> None:
+    """Tests that activating a later deadline inside an earlier one keeps the earlier instant, the smaller memory limit and both stop requests, and that the block's end restores the outer one."""
+    outer = Deadline.after(10, memory_mb=500)
+    with active(outer) as a:
+        assert current() is a
+        with active(Deadline.after(100, memory_mb=900, stop=lambda: False)) as b:
+            assert b.at == a.at and b.memory_mb == 500 and b.stop is not None
+        with active(Deadline.after(1)) as c:
+            assert c.at is not None and a.at is not None and c.at < a.at
+        assert current() is a
+    assert current() is dl.NEVER
+
+
+def test_a_share_is_a_fraction_of_the_time_left() -> None:
+    """Tests that share(f, cap) ends within f of the time left, at most cap seconds, and that without a time limit it is the cap."""
+    d = Deadline.after(100)
+    s = d.share(0.1)
+    assert s.at is not None and d.at is not None and s.at <= d.at - 80
+    assert d.share(0.5, cap=1.0).at is not None
+    assert Deadline().share(0.1, cap=2.0).at is not None
+    assert Deadline().share(0.1).at is None
+
+
+def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
+    """Tests that api.solve makes a deadline active for the engine (the bounds ask it) and removes it afterwards."""
+    seen: list[Deadline] = []
+    inst = Instance.from_dict(generate_instance(2, 1, 0))
+    real = astar.astar_heuristic
+
+    def spy(i: Instance):  # type: ignore[no-untyped-def]
+        seen.append(current())
+        return real(i)
+
+    mp = pytest.MonkeyPatch()
+    mp.setattr(astar, "astar_heuristic", spy)
+    try:
+        res = solve(inst, "astar", time_limit=60)
+    finally:
+        mp.undo()
+    assert res.status is Status.OPTIMAL
+    assert seen and seen[0].at is not None and seen[0].interruptible
+    assert current() is dl.NEVER
+
+
+def _sigint_on_first_call(real: astar.Callable) -> astar.Callable:  # type: ignore[name-defined]
+    """``real``'s heuristic, except that its first call (the root) receives a Ctrl-C and keeps computing."""
+    calls = [0]
+
+    def wrap(inst: Instance):  # type: ignore[no-untyped-def]
+        h = real(inst)
+
+        def h2(s):  # type: ignore[no-untyped-def]
+            calls[0] += 1
+            if calls[0] == 1:
+                os.kill(os.getpid(), signal.SIGINT)
+                end = time.perf_counter() + 30
+                while time.perf_counter() < end:  # a root heuristic that would run on
+                    time.sleep(0.001)
+            return h(s)
+
+        return h2
+
+    return wrap
+
+
+@pytest.mark.parametrize("engine", ["astar", "smt"])
+def test_ctrl_c_in_the_root_heuristic_returns_a_result(engine: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a SIGINT while the root heuristic h(s0) runs ends the solve with a result ('unknown', stopped: interrupted), never a KeyboardInterrupt out of api.solve."""
+    monkeypatch.setattr(astar, "astar_heuristic", _sigint_on_first_call(astar.astar_heuristic))
+    inst = Instance.from_dict(generate_instance(4, 2, 0))
+    t = time.perf_counter()
+    res = solve(inst, engine)
+    assert time.perf_counter() - t < 25  # not the 30 s the heuristic would take
+    assert res.status is Status.UNKNOWN and res.steps is None
+    assert res.stats["stopped"] == "interrupted"
+
+
+@pytest.mark.slow
+def test_ctrl_c_during_a_real_root_heuristic_on_many_sites() -> None:
+    """Tests that a SIGINT half a second into astar on a 20-customer routing instance (no time limit: the root's bound is the long part) returns a result, not a KeyboardInterrupt."""
+    inst = routing_instance(20, 1)
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        res = solve(inst, "astar")
+    finally:
+        timer.cancel()
+    assert res.stats["stopped"] == "interrupted"
+    assert res.status in (Status.UNKNOWN, Status.FEASIBLE)
