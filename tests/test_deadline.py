@@ -6,6 +6,7 @@ import os
 import signal
 import threading
 import time
+from collections.abc import Callable
 
 import pytest
 
@@ -18,8 +19,11 @@ from mocct_smt.generate import generate_instance
 from mocct_smt.interrupt import _st, sigint_guard
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
+from mocct_smt.steps import State
 
 from .engines._random import routing_instance
+
+Heuristic = Callable[[State], float]
 
 
 def test_each_limit_raises_with_its_reason() -> None:
@@ -83,7 +87,7 @@ def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
     inst = Instance.from_dict(generate_instance(2, 1, 0))
     real = astar.astar_heuristic
 
-    def spy(i: Instance):  # type: ignore[no-untyped-def]
+    def spy(i: Instance) -> Heuristic:
         seen.append(current())
         return real(i)
 
@@ -98,14 +102,14 @@ def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
     assert current() is dl.NEVER
 
 
-def _sigint_on_first_call(real: astar.Callable) -> astar.Callable:  # type: ignore[name-defined]
+def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[Instance], Heuristic]:
     """``real``'s heuristic, except that its first call (the root) receives a Ctrl-C and keeps computing."""
     calls = [0]
 
-    def wrap(inst: Instance):  # type: ignore[no-untyped-def]
+    def wrap(inst: Instance) -> Heuristic:
         h = real(inst)
 
-        def h2(s):  # type: ignore[no-untyped-def]
+        def h2(s: State) -> float:
             calls[0] += 1
             if calls[0] == 1:
                 os.kill(os.getpid(), signal.SIGINT)
@@ -142,4 +146,25 @@ def test_ctrl_c_during_a_real_root_heuristic_on_many_sites() -> None:
     finally:
         timer.cancel()
     assert res.stats["stopped"] == "interrupted"
+    assert res.status in (Status.UNKNOWN, Status.FEASIBLE)
+
+
+def test_ctrl_c_while_smt_builds_a_large_encoding_returns_a_result() -> None:
+    """Tests that a SIGINT while smt enumerates the actions of 100 objects and 10 robots (once minutes and gigabytes before any check) returns a result with stopped 'interrupted', not only the word."""
+    inst = Instance.from_dict(generate_instance(100, 10, 0))
+    timer = threading.Timer(1.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        res = solve(inst, "smt")
+    finally:
+        timer.cancel()
+    assert res.stats["stopped"] == "interrupted"
+    assert res.status in (Status.UNKNOWN, Status.FEASIBLE)
+
+
+def test_smt_encoding_stops_at_the_memory_limit() -> None:
+    """Tests that smt's encoding of 100 objects and 10 robots stops at a memory limit 30 MB above the process's size, with stopped 'memory limit' and an honest status."""
+    inst = Instance.from_dict(generate_instance(100, 10, 0))
+    res = solve(inst, "smt", memory_limit=dl.rss_mb() + 30, time_limit=120)
+    assert res.stats["stopped"] == "memory limit"
     assert res.status in (Status.UNKNOWN, Status.FEASIBLE)

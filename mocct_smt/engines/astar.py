@@ -566,9 +566,9 @@ WALK_MAX_SUBSETS = 200_000
 WALK_SHARE = 0.1
 WALK_SHARE_CAP = 5.0
 #: Sites per group of the fallback, by number of robots (a group costs ``k · 2^k`` entries and ``m^k`` splits).
-WALK_GROUP = {1: 10, 2: 8, 3: 6}
+WALK_GROUP = {1: 10, 2: 8, 3: 5}
 #: Most groups of the fallback (the farthest clusters first).
-WALK_MAX_GROUPS = 24
+WALK_MAX_GROUPS = 16
 
 
 class _OverBudget(Exception):
@@ -640,6 +640,7 @@ class WalkBound:
         self.paths: dict[tuple[int, int, bool], float] = {}
         self.memo: dict[tuple[int, int, tuple[int, ...]], float] = {}
         self._budget: tuple[int, float] | None = None  # (entries left, perf_counter instant) on trial
+        self._ticks = 0
 
     def _groups(self, inst: Instance, k: int) -> tuple[int, ...]:
         """The fallback's fixed family: farthest-first clusters of ``k`` bundle sites, as bitmasks."""
@@ -658,7 +659,10 @@ class WalkBound:
         return tuple(out)
 
     def _spend(self) -> None:
-        """Count one new entry of the exact bound's trial; past its budget, raise :class:`_OverBudget`."""
+        """Count one unit of work: ask the deadline now and then; on trial, past its budget, raise :class:`_OverBudget`."""
+        self._ticks += 1
+        if not self._ticks & 1023:
+            check()
         if self._budget is None:
             return
         n, until = self._budget
@@ -673,8 +677,6 @@ class WalkBound:
         key = (cur, mask, end)
         v = self.paths.get(key)
         if v is None:
-            if not len(self.paths) & 1023:
-                check()
             self._spend()
             v = INF
             row = self.D[cur]
