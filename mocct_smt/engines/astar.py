@@ -621,9 +621,8 @@ class WalkBound:
         fits = q * 2**q <= WALK_MAX_SUBSETS and m**q <= WALK_MAX_SUBSETS
         #: None: undecided (exact, on trial at the first state); True: exact; False: the fallback
         self.exact: bool | None = (None if fits else False) if exact is None else exact
-        self.D = _metric_closure(inst.dist) if not (inst.coords is not None and euclidean(inst)) else [
-            list(row) for row in inst.dist
-        ]
+        # the closure even of Euclidean distances: a sum of two legs may round below the direct one
+        self.D = _metric_closure(inst.dist)
         D = self.D
         # every object constrained: the plan's last step ends in the union of the A_o
         self.to_end: tuple[float, ...] | None = None

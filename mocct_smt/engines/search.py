@@ -331,7 +331,13 @@ def best_first(
     engine: str,
     proves_optimality: bool,
     limits: SearchLimits | None = None,
-    **options: Any,
+    extra_stats: Callable[[], dict[str, Any]] | None = None,
+    key: KeyFn | None = None,
+    complete: bool = True,
+    steps_needed: Callable[[State], int] | None = None,
+    start: State | None = None,
+    goal: Callable[[State], bool] | None = None,
+    upper_bound: float | None = None,
 ) -> SolveResult:
     """Run best-first search on ``f = g + h`` within the instance's horizon, under the solve's deadline.
 
@@ -347,8 +353,9 @@ def best_first(
     with active(limits.guard()) as guard:
         try:
             return _best_first(
-                inst, successors, heuristic, guard, engine=engine,
-                proves_optimality=proves_optimality, limits=limits, **options,
+                inst, successors, heuristic, guard, engine=engine, proves_optimality=proves_optimality,
+                limits=limits, extra_stats=extra_stats, key=key, complete=complete,
+                steps_needed=steps_needed, start=start, goal=goal, upper_bound=upper_bound,
             )
         except DeadlineReached as exc:
             return stopped_early(inst, engine, exc.reason, start_time)
