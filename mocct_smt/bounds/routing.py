@@ -264,7 +264,8 @@ def capacity_cut_bound(
         return lp
     model.integral, model.odd_limit = True, odd_limit
     mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired), kind="rci-milp")
-    return mip if mip is not None and mip.value >= lp.value else lp
+    # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
+    return mip if mip is not None and mip.value >= lp.value - _SLACK * max(1.0, abs(lp.value)) else lp
 
 
 def _cut_loop(
