@@ -322,7 +322,9 @@ def test_verbose_reports_every_statistic(capsys: pytest.CaptureFixture[str]) -> 
     assert lines[1] == "cost 100.000 in 1 step(s), horizon 1, lower bound 100.000"
     stats = lines[lines.index("stats:") + 1:]
     assert "  proved_by astar" in stats
-    assert "  engines.astar.status optimal" in stats
+    # astar searched below auto's first plan (the direct one) and found nothing cheaper: that plan is optimal
+    assert "  engines.first plan.kind direct" in stats
+    assert "  engines.astar.status unknown" in stats
     # without it: one stats line of the top-level numbers, no lower bound of an optimal plan
     code, out, _ = run(["solve", ONE_SOLO, "--engine", "auto"], capsys)
     assert out.splitlines()[1] == "cost 100.000 in 1 step(s), horizon 1"
