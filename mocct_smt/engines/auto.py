@@ -118,6 +118,9 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
         with contextlib.suppress(OSError, AttributeError):
             os.nice(opts["nice"])
     try:
+        from . import get_engine
+
+        get_engine(engine)  # its imports (z3, scipy) before the clock is read: they take seconds under load
         # the time limit counts from the race's start, not from this process's start-up
         left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time() - CHILD_MARGIN)
         common = EngineOptions(max_expanded=opts["max_expanded"], memory_limit=opts["memory_limit"])
