@@ -318,7 +318,8 @@ def test_time_limit_reaches_inside_the_encoding_of_a_horizon() -> None:
     """
     inst = Instance.from_dict(generate_instance(9, 3, 5))
     result = solve(inst, "smt", time_limit=0.5)
-    assert result.status is Status.UNKNOWN
+    # no plan of z3 by then; a plan of the dives (before the encoding) may come back as feasible
+    assert result.status in (Status.UNKNOWN, Status.FEASIBLE)
     assert result.stats["stopped"] == "time limit"
     assert result.stats["time_s"] < 0.5 + 0.75, result.stats["time_s"]
 
