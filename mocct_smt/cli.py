@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -244,6 +245,32 @@ def format_result(inst: Any, result: Any, verbose: bool = False) -> str:
     return "\n".join(lines)
 
 
+#: Seconds kept back from ``--time-limit`` for what follows the solve (validation, the report, -o).
+REPORT_SECONDS = 0.1
+#: Whether this process is the command itself (``main()`` without argv): then its start-up
+#: counts against ``--time-limit``; a caller of ``main(argv)`` in a longer-lived process
+#: (a test, a notebook) gets the whole limit for the solve.
+_STARTUP_COUNTS = False
+
+
+def _left_of_limit(limit: float | None) -> float | None:
+    """The engines' share of ``--time-limit``: it bounds the whole run (SPEC Section 7), so the
+    seconds this process has lived already (start-up, imports, reading the instance) and a
+    little for the report are taken off.
+    """
+    if limit is None:
+        return None
+    if not _STARTUP_COUNTS:
+        return limit
+    try:
+        import psutil
+
+        lived = max(0.0, time.time() - psutil.Process().create_time())
+    except Exception:  # no process table: count from here
+        lived = 0.0
+    return max(0.01, limit - lived - REPORT_SECONDS)
+
+
 def cmd_solve(args: argparse.Namespace) -> int:
     from .api import solve
     from .plan import result_to_json
@@ -257,7 +284,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     extra: dict[str, Any] = {"seed": args.seed, "gap": args.gap}
     if args.initial is not None:
         extra["initial"] = _initial_plan(inst, args.initial)
-    limits = {"time_limit": args.time_limit, "memory_limit": args.memory_limit}
+    limits = {"time_limit": _left_of_limit(args.time_limit), "memory_limit": args.memory_limit}
     if args.progress or (sys.stderr.isatty() and not args.quiet):
         from .progress import ProgressDisplay
 
@@ -727,6 +754,8 @@ def _not_yet(name: str) -> Callable[[argparse.Namespace], int]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code."""
+    global _STARTUP_COUNTS
+    _STARTUP_COUNTS = argv is None
     from .interrupt import sigint_guard
 
     # the first Ctrl-C stops the engine like the time limit; a second one ends the process

@@ -188,16 +188,21 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
         if opts.progress is not None:
             opts.progress(ProgressEvent("auto", incumbent=first.cost))
-    left = None if limit is None else max(0.0, limit - (time.perf_counter() - start))
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
-        # smt has no chance at this size: the helper improves the first plan instead
-        race = tuple("lns" if e == "smt" else e for e in race)
-        quick = 0.0
+        if first.stats["kind"] == "routes" and _pure(inst):
+            # PyVRP's routes on a routing problem: lns would only run PyVRP again; astar alone
+            race = tuple(e for e in race if e == "astar")
+        else:
+            # smt has no chance at this size: the helper improves the first plan instead
+            race = tuple("lns" if e == "smt" else e for e in race)
+            quick = 0.0
     if first is not None:
         first = _with_routing_bound(inst, first, limit, start)
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
             return _finish(first, "routing bound", start, engines)
+    # what the provers get: the limit less the first plan's and the bound's time
+    left = None if limit is None else max(0.0, limit - (time.perf_counter() - start))
     if first is not None and interrupt.requested():
         engines["first plan"]["stopped"] = "interrupted"
         return _finish(first, None, start, engines, stopped="interrupted")
@@ -263,6 +268,11 @@ def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0
     return SolveResult(Status.FEASIBLE, steps, cost, None, "auto", inst.horizon, stats)
 
 
+def _pure(inst: Instance) -> bool:
+    view = routing_view(inst)
+    return view is not None and view.pure
+
+
 def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None, start: float) -> SolveResult:
     """The first plan with the routing lower bound of a pure routing instance: ``optimal`` when they meet.
 
@@ -272,7 +282,9 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
     view = routing_view(inst)
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
         return first
-    seconds = BOUND_SECONDS if limit is None else BOUND_SHARE * limit
+    seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (time.perf_counter() - start))
+    if seconds <= 0:
+        return first
     bound = routing_lower_bound(inst, view, deadline=time.perf_counter() + seconds)
     if interrupt.requested() or bound.value <= 0:
         return first
