@@ -34,6 +34,9 @@ from .view import RoutingView, routing_view
 
 __all__ = ["direct_trips", "route_plan", "pyvrp_trips"]
 
+#: Iterations without improvement after which PyVRP stops before its time (at least, and per customer).
+PATIENCE_MIN = 2_000
+PATIENCE_PER_CUSTOMER = 200
 #: Largest integer PyVRP's sums may reach safely (its costs are 64-bit integers).
 _INT_ROOM = 2**52
 
@@ -90,6 +93,12 @@ def direct_trips(inst: Instance, view: RoutingView) -> list[list[list[int]]] | N
     return assign_trips(inst, view, [[c] for c in view.customers])
 
 
+def patience(n: int) -> int:
+    """PyVRP's iterations without improvement before it stops early: small instances converge in a
+    fraction of their share (a 14-city TSP in hundredths of a second), large ones run to their time."""
+    return max(PATIENCE_MIN, PATIENCE_PER_CUSTOMER * n)
+
+
 def _scale(inst: Instance, sites: Sequence[int]) -> float | None:
     """The factor that makes the distances between ``sites`` integers PyVRP can sum, or ``None``."""
     d = inst.dist
@@ -110,7 +119,7 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
     if max(view.demand) * view.n >= _INT_ROOM or max(view.capacity) >= _INT_ROOM:
         return None
     from pyvrp import Model
-    from pyvrp.stop import MaxRuntime
+    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
 
     at_depot = [r for r, spec in enumerate(inst.robots) if spec.start == view.depot]
     away = [r for r, spec in enumerate(inst.robots) if spec.start != view.depot]
@@ -151,7 +160,8 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
         # PyVRP warns when its penalties saturate on a hard instance; the result says so too
         warnings.simplefilter("ignore")
         try:
-            result = model.solve(stop=MaxRuntime(max(time_limit, 0.01)), seed=seed, display=False)
+            stop = MultipleCriteria([MaxRuntime(max(time_limit, 0.01)), NoImprovement(patience(view.n))])
+            result = model.solve(stop=stop, seed=seed, display=False)
         except KeyboardInterrupt:
             # Ctrl-C ends the routes' search like its time limit, without routes;
             # the caller sees it through mocct_smt.interrupt.requested()
