@@ -145,7 +145,12 @@ def table(rows: list[dict[str, Any]], engines: list[str], limits: list[float]) -
                 if q is not None:
                     per[s].append(q)
                 mark = "*" if r and r["status"] == "optimal" else ""
-                cells.append("-" if q is None else f"{q:.3f}{mark} ({r['time_s']} s)")
+                if q is not None:
+                    cells.append(f"{q:.3f}{mark} ({r['time_s']} s)")
+                elif r and r["cost"] not in (None, ""):  # no PyVRP row (--no-peers): the cost itself
+                    cells.append(f"{float(r['cost']):g}{mark} ({r['time_s']} s)")
+                else:
+                    cells.append("-")
             out.append(f"| {name} | {first['customers']} | {first['robots']} | {first['published']} | {ref} | " + " | ".join(cells) + " |")
         out += ["", "| solver | median cost / PyVRP | worst | proven | runs with a plan |", "|---|---|---|---|---|"]
         for s in solvers:
@@ -190,6 +195,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--engines", default="auto,lns,ons,astar,smt")
     ap.add_argument("--out", default="routing")
     ap.add_argument("--replot", action="store_true", help="redraw the table and figure from the CSV")
+    ap.add_argument("--no-peers", action="store_true", help="only the engines (PyVRP and OR-Tools not run: a proof table)")
     args = ap.parse_args(argv)
     limits = [float(x) for x in args.limits.split(",")]
     engines = [e for e in args.engines.split(",") if e]
@@ -207,7 +213,7 @@ def main(argv: list[str] | None = None) -> int:
                 inst = load_instance(f)
                 base = {"instance": inst.name, "customers": inst.n_objects, "robots": inst.n_robots, "published": published_optimum(f)}
                 for limit in limits:
-                    for solver in ["pyvrp", "ortools", *engines]:
+                    for solver in ([] if args.no_peers else ["pyvrp", "ortools"]) + engines:
                         if solver == "pyvrp":
                             got = run_pyvrp(inst, limit)
                         elif solver == "ortools":
