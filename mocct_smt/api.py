@@ -128,7 +128,11 @@ def solve(
     InvalidPlanError
         The engine returned a plan the validator rejects (a bug).
     """
+    entered = time.perf_counter()
     fn = get_engine(engine)
+    if time_limit is not None:
+        # the engine's imports (z3, scipy, PyVRP: seconds on a loaded machine) are part of the run
+        time_limit = max(0.01, time_limit - (time.perf_counter() - entered))
     extra = dict(extra)
     if seed is not None and engine in SEEDED_ENGINES:
         extra["seed"] = int(seed)
