@@ -12,7 +12,7 @@ from .deadline import Deadline, active
 from .engines import EngineOptions, get_engine
 from .engines.base import ProgressEvent, ProgressFn
 from .errors import DeadlineReached, InvalidPlanError, PlanError
-from .interrupt import acknowledge, sigint_guard
+from .interrupt import acknowledge, received, sigint_guard
 from .model import Instance
 from .plan import SolveResult, Status
 from .steps import Step
@@ -155,6 +155,9 @@ def solve(
             result = SolveResult(Status.UNKNOWN, None, None, None, engine, instance.horizon, stats)
         finally:
             acknowledge()
+    if result.stats.get("stopped") == "interrupted" and received() is not None:
+        # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
+        result = dataclasses.replace(result, stats={**result.stats, "signal": received()})
     if initial is not None:
         result = _at_least_the_initial(instance, result, initial)
     if watch.reached.is_set() and result.status is not Status.OPTIMAL:

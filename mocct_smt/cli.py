@@ -532,20 +532,14 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- batch
 
 
-def _interrupt(signum: int, frame: Any) -> None:
-    raise KeyboardInterrupt
-
-
 def cmd_batch(args: argparse.Namespace) -> int:
     import os
-    import signal
 
     from .batch import batch
 
     check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
-    # a job scheduler stops a job with SIGTERM (Slurm's scancel): end like Ctrl-C,
-    # closing the Dask cluster and keeping every finished row
-    signal.signal(signal.SIGTERM, _interrupt)
+    # a job scheduler stops a job with SIGTERM (Slurm's scancel), a closed terminal with SIGHUP:
+    # main()'s guard makes both end like Ctrl-C, closing the Dask cluster and keeping every finished row
     try:
         summary = batch(
             args.instances,
@@ -729,8 +723,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit code."""
     from .interrupt import sigint_guard
 
-    # the first Ctrl-C stops the engine like the time limit; a second one ends the process
-    with sigint_guard(hard_exit=True):
+    # the first Ctrl-C (SIGTERM, SIGHUP) stops the engine like the time limit; a second one ends the process
+    with sigint_guard(hard_exit=True, terminate=True):
         return _run(argv)
 
 

@@ -19,11 +19,21 @@ on when garbage collection runs.
   thread via :func:`_thread.interrupt_main`, once the finalizer has returned;
   this repeats until an engine (or the command line) gets it;
 * with ``hard_exit`` (the command line), a second Ctrl-C ends the process at
-  once, killed by SIGINT as if no handler were installed.
+  once, killed by SIGINT as if no handler were installed;
+* with ``terminate`` (the command line), SIGTERM and SIGHUP (what ``timeout``,
+  job schedulers and a closed terminal send) act like Ctrl-C: a
+  :class:`KeyboardInterrupt` in the main thread and :func:`requested`. A
+  SIGHUP that was ignored when the guard was installed (``nohup``) stays
+  ignored. The signal is forwarded to the child processes registered with
+  :func:`forward_to` as SIGINT (a terminal's Ctrl-C reaches them through the
+  process group, ``kill -TERM PID`` only this process), and :func:`received`
+  names it.
 
-The first Ctrl-C therefore behaves like the time limit (the engine returns
+The first signal therefore behaves like the time limit (the engine returns
 its best plan so far, ``stats["stopped"] == "interrupted"``) and the second
-one stops everything.
+one stops everything (the registered children first, with SIGKILL). A child
+started by an engine calls :func:`exit_with_parent` so that it never outlives
+a parent killed by SIGKILL.
 """
 
 from __future__ import annotations
@@ -34,14 +44,22 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Iterator
 from types import FrameType
 from typing import Any
 
-__all__ = ["acknowledge", "requested", "sigint_guard"]
+__all__ = [
+    "acknowledge", "exit_with_parent", "forward_to", "received", "requested", "sigint_blocked", "sigint_guard",
+    "unblock_sigint",
+]
 
 # how long after a swallowed interrupt it is raised again (seconds)
 REDELIVERY_DELAY = 0.01
+#: Seconds between two looks of :func:`exit_with_parent` at the parent's pid.
+PARENT_POLL_S = 0.5
+#: The signals that ``terminate`` makes act like Ctrl-C.
+TERMINATING = tuple(getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n))
 
 
 class _State:
@@ -55,6 +73,15 @@ class _State:
         self.redelivery = False
         self.event = threading.Event()
         self.previous_hook: Any = None
+        self.previous_handlers: dict[int, Any] = {}  # SIGTERM, SIGHUP: put back on exit
+        self.signal: str | None = None  # the name of the first signal received
+        self.children: set[int] = set()  # pids that get the terminating signals as SIGINT
+
+
+def _fresh_state() -> None:
+    """The state of a newly installed guard."""
+    _st.count = 0
+    _st.signal = None
 
 
 _st = _State()
@@ -63,6 +90,93 @@ _st = _State()
 def requested() -> bool:
     """Whether Ctrl-C was pressed since the guard was installed (or last acknowledged)."""
     return _st.event.is_set()
+
+
+def received() -> str | None:
+    """The name of the first signal the guard received (``"SIGINT"``, ``"SIGTERM"``, ``"SIGHUP"``), or ``None``.
+
+    Unlike :func:`requested`, not cleared by :func:`acknowledge`: it says why
+    a solve stopped (``stats["signal"]``) after the engine has returned.
+    """
+    return _st.signal
+
+
+def forward_to(pid: int | None, add: bool = True) -> None:
+    """Register (``add``) or unregister a child process: SIGTERM and SIGHUP reach it as SIGINT.
+
+    An engine's child processes are killed by their parent once it has their
+    answers; this only lets them answer (their best plan) first. ``None``
+    (a process that has not started) is ignored.
+    """
+    if pid is None:
+        return
+    if add:
+        _st.children.add(pid)
+    else:
+        _st.children.discard(pid)
+
+
+def exit_with_parent(poll: float = PARENT_POLL_S, parent: int | None = None) -> threading.Thread:
+    """In a child process: a daemon thread that ends the process at once when its parent has died.
+
+    A parent killed by SIGKILL runs no cleanup; its children would run on
+    under PID 1, holding a core and memory. The thread notices that the
+    parent pid changed within ``poll`` seconds.
+
+    Parameters
+    ----------
+    poll
+        Seconds between two looks.
+    parent
+        The parent's pid; default: the process that started this one with
+        :mod:`multiprocessing`, else the current parent. (A parent that died
+        before this call is noticed only if named here or by multiprocessing.)
+    """
+    if parent is None:
+        import multiprocessing
+
+        started_by = multiprocessing.parent_process()
+        parent = started_by.pid if started_by is not None and started_by.pid is not None else os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(poll)
+        os._exit(1)
+
+    thread = threading.Thread(target=watch, name="exit-with-parent", daemon=True)
+    thread.start()
+    return thread
+
+
+@contextlib.contextmanager
+def sigint_blocked() -> Iterator[None]:
+    """SIGINT blocked in this thread for the block: a child process started here inherits it blocked.
+
+    A Ctrl-C (or a forwarded SIGTERM) that reaches a child while it imports
+    its modules would end it with a traceback; blocked, it waits until the
+    child calls :func:`unblock_sigint`, where it is handled. (This thread's
+    process still gets it: another thread receives it.)
+    """
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+def unblock_sigint() -> None:
+    """In a child started under :func:`sigint_blocked`: deliver SIGINT from here on (a pending one at once)."""
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+def _signal_children(sig: int) -> None:
+    for pid in list(_st.children):
+        with contextlib.suppress(OSError):
+            os.kill(pid, sig)
 
 
 def acknowledge() -> None:
@@ -76,16 +190,23 @@ def acknowledge() -> None:
     _st.event.clear()
 
 
-def _stop_now() -> None:
-    """End the process as SIGINT's default action does (the shell sees 'killed by SIGINT')."""
-    print("mocct-smt: interrupted again, stopping at once", file=sys.stderr, flush=True)
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
-    os.kill(os.getpid(), signal.SIGINT)
-    os._exit(130)  # pragma: no cover - only if SIGINT did not end the process
+def _stop_now(signum: int = signal.SIGINT) -> None:
+    """End the process as the signal's default action does (the shell sees 'killed by SIGINT'), its children first."""
+    with contextlib.suppress(OSError, ValueError):
+        print("mocct-smt: interrupted again, stopping at once", file=sys.stderr, flush=True)
+    _signal_children(signal.SIGKILL)
+    signal.signal(signum, signal.SIG_DFL)
+    os.kill(os.getpid(), signum)
+    os._exit(128 + signum)  # pragma: no cover - only if the signal did not end the process
 
 
 def _handler(signum: int, frame: FrameType | None) -> None:
-    if _st.redelivery:
+    if _st.signal is None:
+        _st.signal = signal.Signals(signum).name
+    if signum != signal.SIGINT:
+        # kill -TERM reaches this process only: the children answer as to Ctrl-C
+        _signal_children(signal.SIGINT)
+    if signum == signal.SIGINT and _st.redelivery:
         # raised again by _redeliver(): not a new Ctrl-C
         _st.redelivery = False
         if not _st.pending:
@@ -95,7 +216,7 @@ def _handler(signum: int, frame: FrameType | None) -> None:
     _st.pending = True
     _st.event.set()
     if _st.count > 1 and _st.hard_exit:
-        _stop_now()
+        _stop_now(signum)
     raise KeyboardInterrupt
 
 
@@ -118,7 +239,7 @@ def _unraisable(unraisable: Any) -> None:
 
 
 @contextlib.contextmanager
-def sigint_guard(*, hard_exit: bool = False) -> Iterator[None]:
+def sigint_guard(*, hard_exit: bool = False, terminate: bool = False) -> Iterator[None]:
     """Install the Ctrl-C handling described in the module docstring for the ``with`` block.
 
     Nested guards share the outermost one. Outside the main thread (where
@@ -129,6 +250,9 @@ def sigint_guard(*, hard_exit: bool = False) -> Iterator[None]:
     ----------
     hard_exit
         A second Ctrl-C ends the process at once (the command line).
+    terminate
+        SIGTERM and SIGHUP act like Ctrl-C (the command line); each only if
+        it has its default action (an ignored or handled one is left alone).
     """
     if _st.depth > 0:
         _st.depth += 1
@@ -144,10 +268,16 @@ def sigint_guard(*, hard_exit: bool = False) -> Iterator[None]:
     ):
         yield
         return
-    _st.count = 0
+    _fresh_state()
     _st.hard_exit = hard_exit
     acknowledge()
     _st.previous_hook = sys.unraisablehook if sys.unraisablehook is not _unraisable else sys.__unraisablehook__
+    _st.previous_handlers = {}
+    if terminate:
+        for sig in TERMINATING:
+            if signal.getsignal(sig) in (signal.SIG_DFL, _handler):
+                _st.previous_handlers[sig] = signal.SIG_DFL
+                signal.signal(sig, _handler)
     signal.signal(signal.SIGINT, _handler)
     sys.unraisablehook = _unraisable
     _st.depth = 1
@@ -164,6 +294,8 @@ def _uninstall() -> None:
         try:
             # the handler first: from here on a Ctrl-C is Python's plain KeyboardInterrupt
             signal.signal(signal.SIGINT, signal.default_int_handler)
+            for sig in list(_st.previous_handlers):
+                signal.signal(sig, _st.previous_handlers.pop(sig))
             sys.unraisablehook = _st.previous_hook
             _st.depth = 0
             acknowledge()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gc
+import json
 import os
 import signal
 import subprocess
@@ -13,6 +14,7 @@ import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import psutil
 import pytest
 import yaml
 
@@ -22,6 +24,14 @@ from mocct_smt.interrupt import requested, sigint_guard
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.validate import validate_steps
+from tests.isolated import (
+    child_env,
+    kill_session,
+    left_behind,
+    run_in_child,
+    tree_of,
+    wait_for_children,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 CLI = [sys.executable, "-m", "mocct_smt.cli"]
@@ -161,3 +171,176 @@ def test_cli_ctrl_c_prints_the_best_plan_so_far(tmp_path: Path) -> None:
     assert doc["stats"]["stopped"] == "interrupted"
     assert proc.returncode == (0 if doc["status"] == "feasible" else 4)
     assert json.loads(out.read_text()) == doc
+
+
+# ---------------------------------------------------------------------- SIGTERM and SIGHUP (issue 23, item 6)
+
+
+def _big_instance(tmp_path: Path) -> Path:
+    """An instance that no engine solves in seconds (auto starts its smt helper on it)."""
+    path = tmp_path / "twelve.yaml"
+    path.write_text(yaml.safe_dump(generate_instance(12, 2, 0)))
+    return path
+
+
+def _has_engine_child(procs: list[psutil.Process]) -> bool:
+    """Whether a child that runs an engine (multiprocessing's or the batch's) is among ``procs``."""
+    for p in procs:
+        try:
+            line = " ".join(p.cmdline())
+        except psutil.Error:
+            continue
+        if "spawn_main" in line or "mocct_smt.batch" in line:
+            return True
+    return False
+
+
+def _signal_the_cli(argv: list[str], sig: signal.Signals, settle: float = 1.0) -> tuple[int, str, str, list[psutil.Process]]:
+    """Run the command line, send ``sig`` once an engine runs in a child process; its exit code, output and tree."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "mocct_smt", *argv], cwd=ROOT, env=child_env(),
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    )
+    try:
+        wait_for_children(proc.pid, _has_engine_child)
+        time.sleep(settle)  # the child is past its imports
+        tree = tree_of(proc.pid)
+        assert _has_engine_child(tree), "no engine ran in a child process"
+        proc.send_signal(sig)  # to this process only, as kill -TERM PID does
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            kill_session(proc)
+    return proc.returncode, out, err, tree
+
+
+def _check_the_honest_result(code: int, out: str, err: str, tree: list[psutil.Process], sig: signal.Signals) -> None:
+    assert "Traceback (most recent call last)" not in err.split("Exception ignored")[0], err
+    doc = json.loads(out)
+    assert doc["status"] in ("feasible", "unknown")
+    assert doc["stats"]["stopped"] == "interrupted" and doc["stats"]["signal"] == sig.name
+    assert code == (0 if doc["status"] == "feasible" else 4)
+    assert left_behind(tree) == [], "a process of the solve's tree outlived it"
+
+
+def test_sigterm_stops_auto_and_its_helpers(tmp_path: Path) -> None:
+    """Tests that SIGTERM to ``solve --engine auto`` ends it like Ctrl-C (best plan, stopped, exit 0/4) with no process of its tree left."""
+    argv = ["solve", str(_big_instance(tmp_path)), "--engine", "auto", "--time-limit", "120", "--json"]
+    _check_the_honest_result(*_signal_the_cli(argv, signal.SIGTERM), signal.SIGTERM)
+
+
+@pytest.mark.slow
+def test_sighup_stops_auto_and_its_helpers(tmp_path: Path) -> None:
+    """Tests that SIGHUP (a closed terminal) to ``solve --engine auto`` ends it like Ctrl-C, writing -o, with no process left."""
+    plan = tmp_path / "plan.json"
+    argv = ["solve", str(_big_instance(tmp_path)), "--engine", "auto", "--time-limit", "120", "--json", "-o", str(plan)]
+    code, out, err, tree = _signal_the_cli(argv, signal.SIGHUP)
+    _check_the_honest_result(code, out, err, tree, signal.SIGHUP)
+    assert json.loads(plan.read_text()) == json.loads(out)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGHUP])
+def test_a_signal_stops_a_batch_and_its_worker(tmp_path: Path, sig: signal.Signals) -> None:
+    """Tests that SIGTERM or SIGHUP to ``batch --workers 1`` ends it like Ctrl-C (exit 4, a resumable file) with no worker or run left."""
+    out = tmp_path / "out.csv"
+    argv = ["batch", str(_big_instance(tmp_path)), "--engine", "auto", "--workers", "1",
+            "--time-limit", "120", "-o", str(out)]
+    code, _, err, tree = _signal_the_cli(argv, sig, settle=2.0)
+    assert code == 4, err
+    assert "run again to resume" in err
+    assert out.read_text().startswith("instance,engine,status")
+    assert left_behind(tree) == [], "a worker or a run outlived the batch"
+
+
+@pytest.mark.slow
+def test_a_second_sigterm_ends_auto_at_once_with_its_helpers(tmp_path: Path) -> None:
+    """Tests that a second SIGTERM ends the process killed by SIGTERM, and its helpers with it."""
+    argv = ["solve", str(_big_instance(tmp_path)), "--engine", "auto", "--time-limit", "120", "--json"]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "mocct_smt", *argv], cwd=ROOT, env=child_env(),
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    )
+    try:
+        wait_for_children(proc.pid, _has_engine_child)
+        time.sleep(1.0)
+        tree = tree_of(proc.pid)
+        proc.send_signal(signal.SIGTERM)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            kill_session(proc)
+    # the second signal may land while the first is still being raised: then the first one's result comes
+    assert proc.returncode in (-signal.SIGTERM, 0, 4), err
+    assert left_behind(tree) == []
+
+
+def _orphan_helper_script() -> str:
+    return textwrap.dedent(
+        """
+        import multiprocessing as mp, sys, time
+
+        def helper():
+            from mocct_smt.interrupt import exit_with_parent
+            exit_with_parent(poll=0.05)
+            time.sleep(120)
+
+        if __name__ == "__main__":
+            p = mp.get_context("spawn").Process(target=helper, daemon=True)
+            p.start()
+            print(p.pid, flush=True)
+            time.sleep(120)
+        """
+    )
+
+
+def test_a_helper_exits_when_its_parent_is_killed(tmp_path: Path) -> None:
+    """Tests exit_with_parent: a child process ends by itself once its parent died of SIGKILL (no cleanup ran)."""
+    script = tmp_path / "parent.py"
+    script.write_text(_orphan_helper_script())
+    proc = subprocess.Popen([sys.executable, str(script)], cwd=ROOT, env=child_env(),
+                            stdout=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        assert proc.stdout is not None
+        helper = psutil.Process(int(proc.stdout.readline()))
+        proc.kill()
+        proc.wait(timeout=30)
+        assert left_behind([helper]) == []
+    finally:
+        kill_session(proc)
+
+
+def _guard_handlers(sighup_ignored: bool) -> dict[str, str]:
+    """In a child: the SIGTERM and SIGHUP handlers inside and after a terminating guard."""
+    from mocct_smt import interrupt
+
+    if sighup_ignored:
+        signal.signal(signal.SIGHUP, signal.SIG_IGN)  # as nohup leaves it
+
+    def name(h: object) -> str:
+        return {signal.SIG_DFL: "default", signal.SIG_IGN: "ignored"}.get(h, "guard")  # type: ignore[call-overload]
+
+    seen = {}
+    with interrupt.sigint_guard(hard_exit=True, terminate=True):
+        seen["inside"] = f"{name(signal.getsignal(signal.SIGTERM))},{name(signal.getsignal(signal.SIGHUP))}"
+        try:
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(5)
+            seen["raised"] = "no"
+        except KeyboardInterrupt:
+            seen["raised"] = "yes"
+        seen["requested"] = str(interrupt.requested())
+        seen["received"] = str(interrupt.received())
+    seen["after"] = f"{name(signal.getsignal(signal.SIGTERM))},{name(signal.getsignal(signal.SIGHUP))}"
+    return seen
+
+
+@pytest.mark.parametrize("sighup_ignored", [False, True])
+def test_the_guard_makes_sigterm_a_ctrl_c_and_leaves_an_ignored_sighup(sighup_ignored: bool) -> None:
+    """Tests that the terminating guard turns SIGTERM into a KeyboardInterrupt, keeps an ignored SIGHUP (nohup) ignored, and puts both back."""
+    seen = run_in_child(_guard_handlers, sighup_ignored)
+    hup = "ignored" if sighup_ignored else "guard"
+    assert seen["inside"] == f"guard,{hup}"
+    assert seen["raised"] == "yes" and seen["requested"] == "True" and seen["received"] == "SIGTERM"
+    assert seen["after"] == f"default,{'ignored' if sighup_ignored else 'default'}"

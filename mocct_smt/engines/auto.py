@@ -113,18 +113,21 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
     def progress(ev: ProgressEvent) -> None:
         out.put(("progress", engine, ev))
 
+    interrupt.exit_with_parent()  # a parent killed by SIGKILL kills no helper: they go by themselves
     if opts.get("nice"):
         # a helper is a backstop: on a busy machine astar keeps its core
         with contextlib.suppress(OSError, AttributeError):
             os.nice(opts["nice"])
     try:
+        interrupt.unblock_sigint()  # blocked while this process imported its modules (_Helpers.run)
         from . import get_engine
 
         get_engine(engine)  # its imports (z3, scipy) before the clock is read: they take seconds under load
         # the time limit counts from the race's start, not from this process's start-up
         left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time() - CHILD_MARGIN)
         common = EngineOptions(max_expanded=opts["max_expanded"], memory_limit=opts["memory_limit"])
-        res = _run_engine(engine, inst, left, common, dict(opts["extra"]), progress if opts["progress"] else None)
+        with interrupt.sigint_guard():  # a Ctrl-C that a z3 finalizer swallows still stops the engine
+            res = _run_engine(engine, inst, left, common, dict(opts["extra"]), progress if opts["progress"] else None)
         out.put(("result", engine, res))
     except KeyboardInterrupt:
         out.put(("error", engine, "interrupted"))
@@ -436,11 +439,13 @@ class _Helpers:
                 child_opts = {**common, "extra": dict(self.extra.get(name, {}))}
                 p = ctx.Process(target=_child, args=(name, clean, child_opts, out), daemon=True)
                 try:
-                    p.start()
+                    with interrupt.sigint_blocked():  # until the child runs _child
+                        p.start()
                 except Exception as exc:  # no helper then; astar goes on alone
                     self.engines[name] = {"status": "error", "error": f"{type(exc).__name__}: {exc}"}
                     continue
                 procs[name] = p
+                interrupt.forward_to(p.pid)  # SIGTERM/SIGHUP to the parent reach it as Ctrl-C
             pending = set(procs)
             # once astar is done without a proof: until when the helpers' answers are awaited
             until: float | None = None
@@ -485,6 +490,7 @@ class _Helpers:
                     break
         finally:
             for name, p in procs.items():
+                interrupt.forward_to(p.pid, add=False)
                 if p.is_alive():
                     p.kill()
                     self.engines.setdefault(name, {"status": "stopped"})
