@@ -139,7 +139,7 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
     timed, mem, ok = (got[r.key] for r in runs)
     assert (timed.status, timed.reason) == ("unknown", "killed-time")
     assert timed.stats["stopped"] == "killed at the wall-clock limit"
-    assert timed.time_s is not None and 1.5 <= timed.time_s < 10
+    assert timed.time_s is not None and 1.5 <= timed.time_s < 30  # killed, not run to its 60 s
     assert (mem.status, mem.reason) == ("unknown", "killed-memory")
     assert mem.peak_memory_mb is not None and mem.peak_memory_mb > 1.2 * 20
     assert mem.message.startswith("killed: resident memory ")

@@ -22,6 +22,7 @@ from mocct_smt.plan import Status
 from mocct_smt.steps import State
 
 from .engines._random import routing_instance
+from .isolated import run_in_child
 
 Heuristic = Callable[[State], float]
 
@@ -123,28 +124,38 @@ def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[In
     return wrap
 
 
-@pytest.mark.parametrize("engine", ["astar", "smt"])
-def test_ctrl_c_in_the_root_heuristic_returns_a_result(engine: str, monkeypatch: pytest.MonkeyPatch) -> None:
-    """Tests that a SIGINT while the root heuristic h(s0) runs ends the solve with a result ('unknown', stopped: interrupted), never a KeyboardInterrupt out of api.solve."""
-    monkeypatch.setattr(astar, "astar_heuristic", _sigint_on_first_call(astar.astar_heuristic))
+def _child_ctrl_c_in_the_root_heuristic(engine: str) -> tuple[float, object]:
+    """In a child: ``engine`` with a root heuristic that receives a Ctrl-C and would run on 30 s; seconds taken, result."""
+    astar.astar_heuristic = _sigint_on_first_call(astar.astar_heuristic)  # type: ignore[assignment]
     inst = Instance.from_dict(generate_instance(4, 2, 0))
     t = time.perf_counter()
     res = solve(inst, engine)
-    assert time.perf_counter() - t < 25  # not the 30 s the heuristic would take
+    return time.perf_counter() - t, res
+
+
+@pytest.mark.parametrize("engine", ["astar", "smt"])
+def test_ctrl_c_in_the_root_heuristic_returns_a_result(engine: str) -> None:
+    """Tests that a SIGINT while the root heuristic h(s0) runs ends the solve with a result ('unknown', stopped: interrupted), never a KeyboardInterrupt out of api.solve (in a child process)."""
+    took, res = run_in_child(_child_ctrl_c_in_the_root_heuristic, engine)
+    assert took < 29  # not the 30 s the heuristic would take
     assert res.status is Status.UNKNOWN and res.steps is None
     assert res.stats["stopped"] == "interrupted"
+
+
+def _child_solve_with_ctrl_c(inst: Instance, engine: str, delay: float) -> object:
+    """In a child: ``engine`` on ``inst`` (no time limit), a Ctrl-C ``delay`` seconds in."""
+    timer = threading.Timer(delay, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        return solve(inst, engine)
+    finally:
+        timer.cancel()
 
 
 @pytest.mark.slow
 def test_ctrl_c_during_a_real_root_heuristic_on_many_sites() -> None:
     """Tests that a SIGINT half a second into astar on a 20-customer routing instance (no time limit: the root's bound is the long part) returns a result, not a KeyboardInterrupt."""
-    inst = routing_instance(20, 1)
-    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        res = solve(inst, "astar")
-    finally:
-        timer.cancel()
+    res = run_in_child(_child_solve_with_ctrl_c, routing_instance(20, 1), "astar", 0.5)
     assert res.stats["stopped"] == "interrupted"
     assert res.status in (Status.UNKNOWN, Status.FEASIBLE)
 
@@ -152,12 +163,7 @@ def test_ctrl_c_during_a_real_root_heuristic_on_many_sites() -> None:
 def test_ctrl_c_while_smt_builds_a_large_encoding_returns_a_result() -> None:
     """Tests that a SIGINT while smt enumerates the actions of 100 objects and 10 robots (once minutes and gigabytes before any check) returns a result with stopped 'interrupted', not only the word."""
     inst = Instance.from_dict(generate_instance(100, 10, 0))
-    timer = threading.Timer(1.5, os.kill, (os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        res = solve(inst, "smt")
-    finally:
-        timer.cancel()
+    res = run_in_child(_child_solve_with_ctrl_c, inst, "smt", 1.5)
     assert res.stats["stopped"] == "interrupted"
     assert res.status in (Status.UNKNOWN, Status.FEASIBLE)
 

@@ -11,7 +11,6 @@ import sys
 import textwrap
 import threading
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import psutil
@@ -53,27 +52,47 @@ def _sigint_inside_a_finalizer() -> None:
     Finalized()  # dropped at once: __del__ runs now
 
 
+def _child_finalizer_with_guard() -> dict[str, bool]:
+    """In a child: a Ctrl-C lost in ``__del__`` under the guard; whether it came back, and the flag around it."""
+    seen = {"raised": False, "requested": False}
+    try:
+        with sigint_guard():
+            _sigint_inside_a_finalizer()
+            seen["requested"] = requested()
+            deadline = time.perf_counter() + 10
+            while time.perf_counter() < deadline:  # without the guard, this loop runs to the end
+                time.sleep(0.01)
+    except KeyboardInterrupt:
+        seen["raised"] = True
+    seen["requested_after"] = requested()
+    return seen
+
+
 def test_an_interrupt_swallowed_by_a_finalizer_is_raised_again() -> None:
-    """Tests that a KeyboardInterrupt lost in ``__del__`` reaches the code that runs next."""
-    with sigint_guard(), pytest.raises(KeyboardInterrupt):
+    """Tests that a KeyboardInterrupt lost in ``__del__`` reaches the code that runs next (in a child process)."""
+    assert run_in_child(_child_finalizer_with_guard) == {"raised": True, "requested": True, "requested_after": False}
+
+
+def _child_finalizer_without_guard() -> dict[str, object]:
+    """In a child: a Ctrl-C lost in ``__del__`` with Python's own handler; whether it came back, and what was dropped."""
+    dropped: list[str] = []
+    sys.unraisablehook = lambda u: dropped.append(getattr(u.exc_type, "__name__", "?"))
+    raised = False
+    try:
         _sigint_inside_a_finalizer()
-        assert requested()
-        deadline = time.perf_counter() + 10
-        while time.perf_counter() < deadline:  # without the guard, this loop runs to the end
-            time.sleep(0.01)
-    assert not requested()
+        time.sleep(0.1)
+    except KeyboardInterrupt:
+        raised = True
+    return {"raised": raised, "dropped": dropped}
 
 
-@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
 def test_without_the_guard_the_finalizer_swallows_it() -> None:
-    """Tests the premise of the test above: Python's own handler loses this interrupt."""
-    _sigint_inside_a_finalizer()
-    time.sleep(0.1)  # no KeyboardInterrupt: it was printed as 'Exception ignored' and dropped
+    """Tests the premise of the test above: Python's own handler loses this interrupt (dropped as unraisable, never raised)."""
+    assert run_in_child(_child_finalizer_without_guard) == {"raised": False, "dropped": ["KeyboardInterrupt"]}
 
 
-@pytest.fixture
-def sigint_in_gc_after() -> Iterator[threading.Event]:
-    """After the returned event is set, the next garbage collection sends SIGINT and swallows its exception."""
+def _child_search_with_ctrl_c_in_gc(engine: str, n: int) -> tuple[dict, object]:
+    """In a child: ``engine`` on an instance it cannot finish at once, a Ctrl-C landing in a gc callback a second in."""
     armed = threading.Event()
 
     def callback(phase: str, info: dict) -> None:
@@ -82,31 +101,28 @@ def sigint_in_gc_after() -> Iterator[threading.Event]:
             os.kill(os.getpid(), signal.SIGINT)
             time.sleep(0.05)  # KeyboardInterrupt raised in the gc callback: printed and dropped
 
+    data = generate_instance(n, 2, 3)
     gc.callbacks.append(callback)
+    timer = threading.Timer(1.0, armed.set)
+    timer.start()
     try:
-        yield armed
+        result = solve(Instance.from_dict(data), engine, time_limit=60)  # the backstop: without the fix it ends here
     finally:
+        timer.cancel()
         gc.callbacks.remove(callback)
+    return data, result
 
 
 @pytest.mark.parametrize("engine", ["astar", "exact"])
-def test_ctrl_c_lost_in_garbage_collection_still_stops_the_search(
-    engine: str, sigint_in_gc_after: threading.Event
-) -> None:
-    """Tests that a search stops as interrupted when the SIGINT lands in a gc callback."""
+def test_ctrl_c_lost_in_garbage_collection_still_stops_the_search(engine: str) -> None:
+    """Tests that a search stops as interrupted when the SIGINT lands in a gc callback (in a child process)."""
     # an instance neither engine can finish in the second before the SIGINT
     # (astar proves n = 7 of this setting in about a second)
-    inst = Instance.from_dict(generate_instance(12 if engine == "astar" else 7, 2, 3))
-    timer = threading.Timer(1.0, sigint_in_gc_after.set)
-    timer.start()
-    try:
-        result = solve(inst, engine, time_limit=60)  # the backstop: without the fix it ends here
-    finally:
-        timer.cancel()
+    data, result = run_in_child(_child_search_with_ctrl_c_in_gc, engine, 12 if engine == "astar" else 7)
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
     if result.steps is not None:
-        validate_steps(inst, result.steps)
+        validate_steps(Instance.from_dict(data), result.steps)
 
 
 def test_a_second_ctrl_c_ends_the_process() -> None:
@@ -154,18 +170,26 @@ def test_cli_ctrl_c_prints_the_best_plan_so_far(tmp_path: Path) -> None:
     inst.write_text(yaml.safe_dump(generate_instance(7, 2, 3)))
     out = tmp_path / "plan.json"
     proc = subprocess.Popen(
-        [*CLI, "solve", str(inst), "--engine", "exact", "--time-limit", "60", "--json", "-o", str(out)],
+        [*CLI, "solve", str(inst), "--engine", "exact", "--time-limit", "120", "--json", "--progress", "-o", str(out)],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
         cwd=ROOT,
         preexec_fn=_sigint_default,
     )
-    time.sleep(4)  # the imports and the load are done; the search runs
-    proc.send_signal(signal.SIGINT)
-    stdout, stderr = proc.communicate(timeout=60)
+    try:
+        assert proc.stderr is not None
+        # the first progress line: the imports and the load are done, the search runs (no guess at how long that takes)
+        first = proc.stderr.readline()
+        assert "exact" in first, first
+        proc.send_signal(signal.SIGINT)
+        stdout, rest = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    stderr = first + rest
     assert "Traceback" not in stderr
-    import json
 
     doc = json.loads(stdout)
     assert doc["stats"]["stopped"] == "interrupted"

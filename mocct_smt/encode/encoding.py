@@ -49,11 +49,59 @@ from ..steps import Operation, State, Step, apply_step, initial_state
 from .goal import GoalCompiler
 from .terms import Term, Terms
 
-__all__ = ["Action", "Encoding", "DEFAULT_SCALE"]
+__all__ = ["Action", "Encoding", "DEFAULT_SCALE", "rounding_units", "scaled_plan_cost"]
 
 #: Scaled integer units per distance unit. With ``floor`` rounding, a plan's
 #: scaled cost undershoots its true cost by less than one unit per rounded term.
 DEFAULT_SCALE = 10**6
+
+
+def scaled_plan_cost(inst: Instance, plan: Sequence[Step], scale: int = DEFAULT_SCALE) -> int:
+    """A plan's cost in the encoding's scaled units (each term rounded down): the least total the encoding allows it.
+
+    Needs no encoding (no action enumeration): the export asked with this
+    bound (``--bound-scaled``) has this plan as a model, if it fits the horizon.
+    """
+    state: State = initial_state(inst)
+    total = 0
+    for step in plan:
+        total += _scaled_step_cost(inst, state, step, scale)
+        state = apply_step(inst, state, step)
+    return total
+
+
+def _scaled_step_cost(inst: Instance, state: State, step: Step, scale: int) -> int:
+    def scaled(length: float) -> int:
+        return floor(length * scale)
+
+    lens: list[int] = []
+    for op in step:
+        base = inst.dist[op.anchor][op.dest]
+        if len(op.robots) == 1:
+            b = scaled(base + inst.costs.hook)
+            (r,) = op.robots
+            over = scaled(inst.costs.split) if state.partner[r] != r and inst.costs.split > 0 else 0
+        else:
+            b = scaled(inst.perimeter(op.sources) + base)
+            r, q = op.robots
+            over = scaled(inst.costs.dock) if state.partner[r] != q and inst.costs.dock > 0 else 0
+        for rr in op.robots:
+            lens.append(scaled(inst.dist[state.robot_pos[rr]][op.anchor]) + b + over)
+    if not lens:
+        return 0
+    return max(lens) if inst.combine is Combine.MAX else sum(lens)
+
+
+def rounding_units(inst: Instance, horizon: int) -> int:
+    """An upper bound on (true cost × scale − scaled cost) of any plan of ``horizon`` steps.
+
+    A robot's scaled path is the sum of at most three terms each rounded
+    down (approach, base, overhead), so it undershoots by less than one
+    unit per term; a step's cost is the maximum or the sum of those paths.
+    """
+    per_robot = 2 + (1 if (inst.costs.dock > 0 or inst.costs.split > 0) else 0)
+    robots = inst.n_robots if inst.combine is Combine.SUM else 1
+    return horizon * robots * per_robot
 
 
 @dataclass(frozen=True)
@@ -540,43 +588,15 @@ class Encoding:
 
     def scaled_cost(self, plan: Sequence[Step]) -> int:
         """The encoding's (scaled, rounded-down) cost of a plan: its tight minimum."""
-        state: State = initial_state(self.inst)
-        total = 0
-        for step in plan:
-            total += self.scaled_step_cost(state, step)
-            state = apply_step(self.inst, state, step)
-        return total
+        return scaled_plan_cost(self.inst, plan, self.scale)
 
     def scaled_step_cost(self, state: State, step: Step) -> int:
         """The least value the encoding allows ``c[t]`` for ``step`` taken from ``state``."""
-        inst = self.inst
-        lens: list[int] = []
-        for op in step:
-            base = inst.dist[op.anchor][op.dest]
-            if len(op.robots) == 1:
-                b = self.scaled(base + inst.costs.hook)
-                (r,) = op.robots
-                over = self.scaled(inst.costs.split) if state.partner[r] != r and inst.costs.split > 0 else 0
-            else:
-                b = self.scaled(inst.perimeter(op.sources) + base)
-                r, q = op.robots
-                over = self.scaled(inst.costs.dock) if state.partner[r] != q and inst.costs.dock > 0 else 0
-            for rr in op.robots:
-                lens.append(self.scaled(inst.dist[state.robot_pos[rr]][op.anchor]) + b + over)
-        if not lens:
-            return 0
-        return max(lens) if inst.combine is Combine.MAX else sum(lens)
+        return _scaled_step_cost(self.inst, state, step, self.scale)
 
     def rounding_units(self, horizon: int) -> int:
-        """An upper bound on (true cost × scale − scaled cost) of any plan of ``horizon`` steps.
-
-        A robot's scaled path is the sum of at most three terms each rounded
-        down (approach, base, overhead), so it undershoots by less than one
-        unit per term; a step's cost is the maximum or the sum of those paths.
-        """
-        per_robot = 2 + (1 if (self.inst.costs.dock > 0 or self.inst.costs.split > 0) else 0)
-        robots = self.inst.n_robots if self.inst.combine is Combine.SUM else 1
-        return horizon * robots * per_robot
+        """An upper bound on (true cost × scale − scaled cost) of any plan of ``horizon`` steps (:func:`rounding_units`)."""
+        return rounding_units(self.inst, horizon)
 
     def rounding_slack(self, horizon: int) -> float:
         """An upper bound on (true cost − scaled cost / scale) of any plan, in distance units."""

@@ -41,8 +41,11 @@ bounds the propagator keeps) for a first incumbent and a higher bound of the
 initial state. With ``close_gap``, an incumbent whose true cost meets that
 bound is optimal and the engine stops (``stats.proof`` is ``"bound"``; z3's
 own ``unsat`` proofs say ``"search"``, and only they prove the scaled
-optimum ``K`` that ``stats.scaled_cost`` gives and the SMT-LIB export is
-asked with). ``stats.phases_s`` says where the time went.
+optimum ``K``). Every optimal result gives the SMT-LIB export's two
+questions: ``stats.scaled_cost`` (the plan's scaled cost: sat at it) and
+``stats.scaled_lower_bound`` (unsat one below it; equal to ``scaled_cost``
+after a search proof, up to the rounding units below it after a bound
+proof). ``stats.phases_s`` says where the time went.
 """
 
 from __future__ import annotations
@@ -61,6 +64,7 @@ import z3
 from .. import interrupt
 from ..deadline import Deadline, active
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
+from ..encode.encoding import rounding_units, scaled_plan_cost
 from ..errors import DeadlineReached, MocctError
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status, plan_cost
@@ -174,9 +178,10 @@ def solve_smt(
         which rises with the bounds learned during the search (up to the
         float tolerance :data:`CLOSE_TOLERANCE`, far below the encoding's
         rounding slack). Then ``stats.proof`` is ``"bound"``, and z3 has not
-        proven the encoding's scaled optimum: ``stats.scaled_cost`` (the
-        ``K`` of the SMT-LIB export) is only given when ``stats.proof`` is
-        ``"search"``. When the dives price the initial state ``inf`` (no plan
+        proven the encoding's scaled optimum: ``stats.scaled_cost`` is the
+        plan's scaled cost, and ``stats.scaled_lower_bound`` what the bound
+        proves in scaled units (the SMT-LIB export one below it is unsat).
+        When the dives price the initial state ``inf`` (no plan
         within the horizon), the result is ``infeasible`` with proof
         ``"bound"``. Off, every proof is z3's ``unsat``.
 
@@ -245,7 +250,7 @@ def _solve_smt(
     phases = {"setup": 0.0, "dive": 0.0, "warm_start": 0.0, "encode": 0.0, "check": 0.0, "decode": 0.0, "budget": 0.0}
     if is_goal(inst, initial_state(inst)):
         # K = 0 is proven too: no plan costs less than nothing
-        stats.update(horizon_reached=0, horizons=[], rounding_slack=0.0, scaled_cost=0, proof="bound")
+        stats.update(horizon_reached=0, horizons=[], rounding_slack=0.0, scaled_cost=0, scaled_lower_bound=0, proof="bound")
         stats["time_s"] = round(time.perf_counter() - start, 6)
         return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
 
@@ -287,7 +292,8 @@ def _solve_smt(
             # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
             return before_z3(Status.INFEASIBLE, None, proof="bound")
         if dived is not None and close_gap and _meets(dived[1], proven_lower):
-            return before_z3(Status.OPTIMAL, proven_lower, proof="bound", lower_bound=proven_lower)
+            proven = _scaled_by_the_bound(inst, dived[0], proven_lower, scale)
+            return before_z3(Status.OPTIMAL, proven_lower, proof="bound", lower_bound=proven_lower, **proven)
         if "stopped" in stats["dive"]:
             # Ctrl-C during the dives: the best plan so far, as at the time limit
             return before_z3(Status.FEASIBLE if dived is not None else Status.UNKNOWN, proven_lower,
@@ -569,7 +575,7 @@ def _solve_smt(
     stats["time_s"] = round(time.perf_counter() - start, 6)
     if closed and best is not None:
         # proven by the bound: the encoding's own optimum K was not asked for
-        stats.update(proof="bound", lower_bound=proven_lower)
+        stats.update(proof="bound", lower_bound=proven_lower, **_scaled_by_the_bound(inst, best[1], proven_lower, scale))
         true_cost = plan_cost(inst, best[1])
         return SolveResult(Status.OPTIMAL, best[1], true_cost, min(true_cost, proven_lower), "smt", H, stats)
     if best is not None:
@@ -578,6 +584,8 @@ def _solve_smt(
         stats["stopped"] = stopped
     if stopped is None:
         stats["proof"] = "search"
+        if best is not None:
+            stats["scaled_lower_bound"] = best[0]  # z3's unsat below it: the scaled optimum
         if best is None:
             return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
         return SolveResult(
@@ -587,6 +595,22 @@ def _solve_smt(
     if best is not None:
         return SolveResult(Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower, "smt", H, stats)
     return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, stats)
+
+
+def _scaled_by_the_bound(inst: Instance, plan: tuple[Step, ...], lower: float, scale: int) -> dict[str, int]:
+    """The export's two questions for a plan proven optimal by a true-cost bound (``stats.proof == "bound"``).
+
+    ``scaled_cost`` is the plan's scaled cost ``K`` (the export at ``K`` has it
+    as a model). z3 did not prove ``K`` minimal: another plan of the same true
+    cost may round down to less. ``scaled_lower_bound`` is what the bound
+    proves in scaled units: every plan within the horizon costs at least
+    ``lower``, so at least ``lower * scale`` minus the rounding units, and the
+    export at ``scaled_lower_bound - 1`` is unsat (a relative 1e-9 covers the
+    floats' error).
+    """
+    cost = scaled_plan_cost(inst, plan, scale)
+    proven = floor(lower * scale * (1 - 1e-9)) - rounding_units(inst, inst.horizon)
+    return {"scaled_cost": cost, "scaled_lower_bound": max(0, min(cost, proven))}
 
 
 #: Relative tolerance of ``close_gap``: a plan within it of the proven lower bound is optimal.

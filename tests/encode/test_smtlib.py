@@ -53,3 +53,37 @@ def test_export_smt_command(tmp_path: Path) -> None:
     assert check_cvc5(text) == "sat"
     assert main(["export-smt", str(path), "--horizon", "2", "--bound", "642.65", "-o", str(out)]) == 0
     assert check_cvc5(out.read_text()) == "unsat"
+
+
+def _z3_answer(path: Path) -> str:
+    import z3
+
+    solver = z3.Solver()
+    solver.from_file(str(path))
+    return str(solver.check())
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_recipe_works_after_a_proof_by_the_bound(tmp_path: Path, seed: int) -> None:
+    """Tests README's export-smt recipe on an optimum that smt proved by the bound: sat at stats.scaled_cost, unsat at stats.scaled_lower_bound - 1 (z3)."""
+    from mocct_smt.generate import generate_instance, instance_to_yaml
+
+    path = tmp_path / "two.yaml"
+    path.write_text(instance_to_yaml(generate_instance(2, 2, seed)))
+    result = solve(load_instance(path), "smt", time_limit=120)
+    assert result.status is Status.OPTIMAL and result.stats["proof"] == "bound"
+    k, low = result.stats["scaled_cost"], result.stats["scaled_lower_bound"]
+    assert 0 < low <= k
+    out = tmp_path / "q.smt2"
+    assert main(["export-smt", str(path), "--bound-scaled", str(k), "-o", str(out)]) == 0
+    assert _z3_answer(out) == "sat"
+    assert main(["export-smt", str(path), "--bound-scaled", str(low - 1), "-o", str(out)]) == 0
+    assert _z3_answer(out) == "unsat"
+
+
+def test_a_search_proof_gives_one_k(tmp_path: Path) -> None:
+    """Tests that after z3's own proof the two numbers are one: the scaled optimum K."""
+    inst = load_instance(CASES[0])
+    result = solve(inst, "smt", close_gap=False)
+    assert result.stats["proof"] == "search"
+    assert result.stats["scaled_lower_bound"] == result.stats["scaled_cost"]

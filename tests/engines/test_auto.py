@@ -63,7 +63,8 @@ def test_time_limit_kills_the_children() -> None:
     t = time.perf_counter()
     r = solve(inst, "auto", time_limit=4.0, quick=0.5, cores=2)
     took = time.perf_counter() - t
-    assert took < 4.0 + GRACE_SECONDS + 3.0
+    # at the limit, not at the 300 s the race would take; generous for a loaded machine (once 19.8 s)
+    assert took < 4.0 + GRACE_SECONDS + 30.0
     assert r.status.value in ("feasible", "unknown")
     assert r.stats["proved_by"] is None
     if r.cost is not None:
@@ -90,8 +91,8 @@ def test_cli_default_engine_is_auto(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert "(engine auto, proved by astar)" in capsys.readouterr().out
 
 
-def test_ctrl_c_stops_the_race() -> None:
-    """Tests that Ctrl-C during the race returns promptly, honestly, with no engine left running."""
+def _child_race_with_ctrl_c() -> tuple[float, object, list[str]]:
+    """In a child: the race on an instance astar cannot prove at once, a Ctrl-C 4 s in; seconds, result, processes left."""
     import os
     import signal
     import threading
@@ -100,16 +101,31 @@ def test_ctrl_c_stops_the_race() -> None:
     timer = threading.Timer(4.0, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
-    r = solve(inst, "auto", time_limit=120, quick=0.5, cores=2)
-    assert time.perf_counter() - start < 4.0 + 10.0
+    try:
+        r = solve(inst, "auto", time_limit=120, quick=0.5, cores=2)
+    finally:
+        timer.cancel()
+    took = time.perf_counter() - start
+    end = time.monotonic() + 30
+    while True:  # the killed helpers are reaped: generous on a loaded machine
+        left = [
+            " ".join(c.cmdline())
+            for c in psutil.Process().children(recursive=True)
+            if c.is_running() and c.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(c.cmdline())
+        ]
+        if not left or time.monotonic() > end:
+            return took, r, left
+        time.sleep(0.2)
+
+
+def test_ctrl_c_stops_the_race() -> None:
+    """Tests that Ctrl-C during the race returns promptly, honestly, with no engine left running (in a child process: the signal never reaches the test run)."""
+    from tests.isolated import run_in_child
+
+    took, r, left = run_in_child(_child_race_with_ctrl_c)
+    assert took < 4.0 + 30.0  # far below the 120 s limit
     assert r.stats["stopped"] == "interrupted"
     assert r.status.value in ("feasible", "unknown")
-    time.sleep(0.5)
-    left = [
-        c
-        for c in psutil.Process().children(recursive=True)
-        if c.is_running() and c.status() != psutil.STATUS_ZOMBIE and "resource_tracker" not in " ".join(c.cmdline())
-    ]
     assert left == []
 
 

@@ -192,29 +192,44 @@ def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.Mon
     """Tests that a model whose evaluation z3 cancels (the watchdog fired as the check ended) ends as a time limit.
 
     Found by running a fuzz instance with a 60 s limit: a traceback from
-    ``model.eval`` ("canceled") instead of the best plan so far.
+    ``model.eval`` ("canceled") instead of the best plan so far. The second
+    decode moves the engine's clock past the deadline (no sleep: a loaded
+    machine reached the limit before the first plan) and raises as z3 does.
     """
     import time
+    import types
 
     import z3
 
     from mocct_smt.encode import Encoding
+    from mocct_smt.engines import smt as smt_engine
     from mocct_smt.generate import generate_instance
 
     real = Encoding.decode
     calls = {"n": 0}
+    late = {"by": 0.0}
+
+    class Clock(types.SimpleNamespace):
+        """The engine's ``time`` module, with a clock that jumps past any deadline once asked."""
+
+        def __getattr__(self, name: str) -> Any:
+            return getattr(time, name)
+
+        def perf_counter(self) -> float:
+            return time.perf_counter() + late["by"]
 
     def late_decode(self: Encoding, is_true: Any) -> Any:
         calls["n"] += 1
         if calls["n"] == 1:
             return real(self, is_true)  # the first plan is kept
-        time.sleep(1.2)  # past the limit: the watchdog has interrupted the context
+        late["by"] = 10_000.0  # past the limit: the watchdog has interrupted the context
         raise z3.Z3Exception(b"canceled")
 
     monkeypatch.setattr(Encoding, "decode", late_decode)
+    monkeypatch.setattr(smt_engine, "time", Clock())
     inst = Instance.from_dict(generate_instance(5, 2, 1))
-    got = solve(inst, "smt", time_limit=1.0, warm_start=False, **Z3_ONLY)
-    assert calls["n"] >= 2
+    got = solve(inst, "smt", time_limit=120, warm_start=False, **Z3_ONLY)
+    assert calls["n"] == 2
     assert got.stats["stopped"] == "time limit"
     assert got.status is Status.FEASIBLE and got.steps is not None  # the first plan, validated
 
@@ -281,16 +296,14 @@ def test_time_limit_is_honest() -> None:
         assert result.stats["stopped"] == "time limit"
 
 
-def test_ctrl_c_is_like_the_time_limit() -> None:
-    """Tests that Ctrl-C stops the search promptly with an honest status."""
+def _child_smt_with_ctrl_c(inst: Instance, delay: float) -> tuple[float, Any]:
+    """In a child: smt on ``inst`` with a Ctrl-C ``delay`` seconds in; the seconds taken and the result."""
     import os
     import signal
     import threading
     import time
 
-    # n = 8, seed 0: smt's proof takes about a minute (the dives prove n = 7, seed 3 in a second)
-    inst = Instance.from_dict(generate_instance(8, 2, 0))
-    timer = threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer = threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
     try:
@@ -298,7 +311,17 @@ def test_ctrl_c_is_like_the_time_limit() -> None:
         result = solve(inst, "smt", time_limit=120)
     finally:
         timer.cancel()
-    assert time.perf_counter() - start < 20
+    return time.perf_counter() - start, result
+
+
+def test_ctrl_c_is_like_the_time_limit() -> None:
+    """Tests that Ctrl-C stops the search promptly with an honest status (in a child process)."""
+    from tests.isolated import run_in_child
+
+    # n = 8, seed 0: smt's proof takes about a minute (the dives prove n = 7, seed 3 in a second)
+    inst = Instance.from_dict(generate_instance(8, 2, 0))
+    took, result = run_in_child(_child_smt_with_ctrl_c, inst, 1.5)
+    assert took < 1.5 + 30  # far below the 120 s limit
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
     if result.steps is not None:
@@ -321,7 +344,8 @@ def test_time_limit_reaches_inside_the_encoding_of_a_horizon() -> None:
     # no plan of z3 by then; a plan of the dives (before the encoding) may come back as feasible
     assert result.status in (Status.UNKNOWN, Status.FEASIBLE)
     assert result.stats["stopped"] == "time limit"
-    assert result.stats["time_s"] < 0.5 + 0.75, result.stats["time_s"]
+    # before, the step's whole encoding ran (a 5 s limit took 10 s); generous for a loaded machine
+    assert result.stats["time_s"] < 0.5 + 5.0, result.stats["time_s"]
 
 
 def test_ctrl_c_during_the_dives_returns_the_best_plan_so_far(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -157,7 +157,8 @@ def test_a_bound_proof_skips_z3_and_agrees_with_astar() -> None:
     r = solve(inst, "smt", time_limit=120)
     ref = solve(inst, "astar", time_limit=120)
     assert r.status is ref.status is Status.OPTIMAL
-    assert r.stats["proof"] == "bound" and r.stats["horizons"] == [] and "scaled_cost" not in r.stats
+    assert r.stats["proof"] == "bound" and r.stats["horizons"] == []
+    assert r.stats["scaled_lower_bound"] <= r.stats["scaled_cost"]  # the bound proves less than z3's K
     assert r.cost is not None and ref.cost is not None and math.isclose(r.cost, ref.cost, rel_tol=1e-9)
     off = solve(inst, "smt", time_limit=120, close_gap=False)
     assert off.stats["proof"] == "search" and off.stats["horizons"] and "scaled_cost" in off.stats

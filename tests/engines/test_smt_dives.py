@@ -26,12 +26,16 @@ from tests.engines._fuzz_smt import fuzz_instance
 #: seconds each heuristic call sleeps in the slow-heuristic tests: the initial state of
 #: generate_instance(6, 2, 1) has 782 next states, so one expansion takes about 4 s
 SLOW_H = 0.005
+#: the next states of that initial state: an expansion that ran to its end priced them all
+NEXT_STATES = 782
 
 
-def _slow(h: Callable[[State], float]) -> Callable[[State], float]:
-    """``h``, each call taking SLOW_H seconds (as the walk bound does on 15 objects: 40,000 next states, 70 s)."""
+def _slow(h: Callable[[State], float], calls: list[int] | None = None) -> Callable[[State], float]:
+    """``h``, each call taking SLOW_H seconds (as the walk bound does on 15 objects: 40,000 next states, 70 s), counted in ``calls``."""
 
     def slow(s: State) -> float:
+        if calls is not None:
+            calls.append(1)
         time.sleep(SLOW_H)
         return h(s)
 
@@ -45,11 +49,13 @@ def _six_objects() -> Instance:
 def test_an_expansion_stops_at_the_deadline_while_it_prices_the_next_states() -> None:
     """Tests that StepPrices.expand raises DeadlineReached at its deadline inside the heuristic's loop, not after it."""
     inst = _six_objects()
-    prices = StepPrices(inst, _slow(astar_heuristic(inst)), steps_lower_bound(inst), deadline=time.perf_counter() + 0.3)
+    calls: list[int] = []
+    prices = StepPrices(inst, _slow(astar_heuristic(inst), calls), steps_lower_bound(inst), deadline=time.perf_counter() + 0.3)
     start = time.perf_counter()
     with pytest.raises(DeadlineReached):
         prices.expand(initial_state(inst))
-    assert time.perf_counter() - start < 1.5
+    assert len(calls) < NEXT_STATES  # cut short inside the loop, not after pricing every next state
+    assert time.perf_counter() - start < 30
     assert initial_state(inst) not in prices._expanded  # an expansion cut short keeps nothing
 
 
@@ -57,11 +63,13 @@ def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
     """Tests that the dives end near dive_seconds with no time limit, even inside one expansion
     (a dive on 15 objects and 2 robots took 70 s, and with --time-limit 5 the solve took 38 s)."""
     inst = _six_objects()
-    h = _slow(astar_heuristic(inst))
+    calls: list[int] = []
+    h = _slow(astar_heuristic(inst), calls)
     prices = StepPrices(inst, h, steps_lower_bound(inst))
     start = time.perf_counter()
     best, lower, info = _dive(inst, prices, 0.0, 0.3, None, True, None)
-    assert time.perf_counter() - start < 1.5
+    assert len(calls) < NEXT_STATES  # the first expansion was cut short at dive_seconds
+    assert time.perf_counter() - start < 30
     assert best is None and info["trials"] == 1
     assert prices.deadline is None  # the dives' time does not outlive them: the propagator has none
 
@@ -71,10 +79,12 @@ def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: py
     import mocct_smt.engines.astar as astar
 
     fast = astar.astar_heuristic
-    monkeypatch.setattr(astar, "astar_heuristic", lambda inst: _slow(fast(inst)))
+    calls: list[int] = []
+    monkeypatch.setattr(astar, "astar_heuristic", lambda inst: _slow(fast(inst), calls))
     start = time.perf_counter()
     r = solve(_six_objects(), "smt", time_limit=1.5)
-    assert time.perf_counter() - start < 3.5
+    assert len(calls) < 2 * NEXT_STATES  # not two whole expansions: each stopped at the limit
+    assert time.perf_counter() - start < 30
     assert r.status in (Status.FEASIBLE, Status.UNKNOWN) and r.stats["stopped"] == "time limit"
 
 
@@ -98,7 +108,7 @@ def _count_clears(monkeypatch: pytest.MonkeyPatch, memo: int, entries: int) -> l
 def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
     """smt (dives, proof by the bound) against exact: the same status and optimum, a lower bound at most
     the optimum, and a proof by the bound that claims no scaled optimum. False when exact cannot finish."""
-    ref = solve(inst, "exact", time_limit=30)
+    ref = solve(inst, "exact", time_limit=120)
     if ref.status not in (Status.OPTIMAL, Status.INFEASIBLE):
         return False
     got = solve(inst, "smt", time_limit=120, **opts)
@@ -107,8 +117,11 @@ def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
         assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6, abs_tol=1e-6), (inst.source, opts)
         assert got.lower_bound is not None and got.lower_bound <= ref.cost * (1 + 1e-9) + 1e-9, (inst.source, opts)
         assert got.stats["proof"] in ("bound", "search")
-        # K is z3's (or 0, for an initial state that is a goal), never the bound's
-        assert ("scaled_cost" in got.stats) == (got.stats["proof"] == "search" or got.steps == ()), (inst.source, opts)
+        # both questions of the export in every optimal result; equal only where z3 proved K (or K = 0)
+        low, k = got.stats["scaled_lower_bound"], got.stats["scaled_cost"]
+        assert 0 <= low <= k, (inst.source, opts)
+        if got.stats["proof"] == "search" or got.steps == ():
+            assert low == k, (inst.source, opts)
         if "dive" in got.stats:
             assert got.stats["dive"]["lower_bound"] <= ref.cost * (1 + 1e-9) + 1e-9
             assert got.stats["dive"].get("cost", math.inf) >= ref.cost * (1 - 1e-9) - 1e-9

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
@@ -45,7 +46,7 @@ def test_a_solve_stopped_by_its_time_limit_leaves_no_propagator_behind() -> None
 def _same_as_exact(i: int, *, roads: bool = False, drawn: bool = False, **opts: object) -> None:
     """smt with ``opts`` ends as exact does on instance ``i`` (a drawn ``i`` that exact cannot finish is discarded)."""
     inst = fuzz_instance(i, roads)
-    ref = solve(inst, "exact", time_limit=30)
+    ref = solve(inst, "exact", time_limit=120)  # generous: a loaded machine once ran out of 30 s
     if drawn:
         assume(ref.status in (Status.OPTIMAL, Status.INFEASIBLE))
     assert ref.status in (Status.OPTIMAL, Status.INFEASIBLE), i
@@ -82,15 +83,8 @@ def _running_checks() -> list[str]:
     return [t.name for t in threading.enumerate() if t.name.endswith("(work)")]
 
 
-@pytest.mark.parametrize("delay", [2.5, 3.0, 3.5])
-def test_ctrl_c_returns_only_once_z3_has_stopped(delay: float) -> None:
-    """Tests that after Ctrl-C the solve returns its best plan with z3's check ended, not still running.
-
-    In CPython 3.11 a ``Thread.join`` interrupted by Ctrl-C marks the thread
-    as stopped while it runs on; the engine then returned (or the process
-    exited) with z3 searching: 'FATAL: exception not rethrown' at exit, or a
-    crash once the solver was freed.
-    """
+def _child_ctrl_c_then_checks(delay: float) -> tuple[float, list[str], Any]:
+    """In a child: smt with a Ctrl-C ``delay`` seconds in; seconds taken, z3 checks still running at return, result."""
     import os
     import signal
     import threading
@@ -104,8 +98,24 @@ def test_ctrl_c_returns_only_once_z3_has_stopped(delay: float) -> None:
         result = solve(inst, "smt", time_limit=120)  # the limit is a backstop
     finally:
         timer.cancel()
-    assert _running_checks() == []
-    assert time.perf_counter() - start < 30
+    running = _running_checks()
+    return time.perf_counter() - start, running, result
+
+
+@pytest.mark.parametrize("delay", [2.5, 3.0, 3.5])
+def test_ctrl_c_returns_only_once_z3_has_stopped(delay: float) -> None:
+    """Tests that after Ctrl-C the solve returns its best plan with z3's check ended, not still running (in a child process).
+
+    In CPython 3.11 a ``Thread.join`` interrupted by Ctrl-C marks the thread
+    as stopped while it runs on; the engine then returned (or the process
+    exited) with z3 searching: 'FATAL: exception not rethrown' at exit, or a
+    crash once the solver was freed.
+    """
+    from tests.isolated import run_in_child
+
+    took, running, result = run_in_child(_child_ctrl_c_then_checks, delay)
+    assert running == []
+    assert took < delay + 30
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
 
