@@ -18,7 +18,7 @@ from .plan import SolveResult, Status
 from .steps import Step
 from .validate import validate_steps
 
-__all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "solve"]
+__all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state", "solve"]
 
 #: The engines that randomise (``--seed`` goes to them).
 SEEDED_ENGINES = ("lns", "auto")
@@ -49,6 +49,18 @@ def _at_least_the_initial(inst: Instance, result: SolveResult, initial: Sequence
     status = Status.OPTIMAL if lower is not None and lower >= cost else Status.FEASIBLE
     stats = {**result.stats, "from_initial": True}
     return dataclasses.replace(result, status=status, steps=tuple(initial), cost=cost, lower_bound=lower, stats=stats)
+
+
+def no_goal_state(inst: Instance) -> bool:
+    """Whether no state satisfies the goal at all: it simplifies to false, or its necessary conditions contradict.
+
+    A proof of ``infeasible`` at any horizon, which every engine then gives
+    at once (:func:`solve`) instead of searching to its limit.
+    """
+    from .engines.requirements import site_requirements
+    from .goals import Op
+
+    return inst.grounded_goal.op is Op.FALSE or site_requirements(inst).impossible
 
 
 def backstop(time_limit: float | None, memory_limit: float | None = None) -> Deadline:
@@ -120,6 +132,9 @@ def solve(
     Returns
     -------
     SolveResult
+        ``infeasible`` at once, from every engine, with ``stats["proof"] ==
+        "no goal state"``, when no state satisfies the goal at all
+        (:func:`no_goal_state`).
 
     Raises
     ------
@@ -148,7 +163,12 @@ def solve(
     start = time.perf_counter()
     with sigint_guard(), active(backstop(time_limit, memory_limit)):
         try:
-            result = fn(instance, options)
+            if no_goal_state(instance):
+                # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
+                stats = {"time_s": round(time.perf_counter() - start, 6), "proof": "no goal state"}
+                result = SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
+            else:
+                result = fn(instance, options)
         except DeadlineReached as exc:
             # an engine that does not catch the deadline itself: no plan it can vouch for
             stats = {"time_s": round(time.perf_counter() - start, 6), "stopped": exc.reason}

@@ -137,12 +137,17 @@ def test_site_requirements_read_with_polarity() -> None:
 def test_unsatisfiable_goal_is_infeasible_without_search() -> None:
     """Tests that a goal whose necessary sites contradict is proven infeasible with no expansion."""
     inst = random_instance(0)
+    from mocct_smt.engines import get_engine
+    from mocct_smt.engines.base import EngineOptions
     from mocct_smt.goals import parse_goal
 
     goal = parse_goal("at(o1, G1) & at(o1, o2)", inst.goal_vocabulary)
-    result = solve(inst.replace(goal=goal, goal_text="at(o1, G1) & at(o1, o2)"), "astar")
+    false = inst.replace(goal=goal, goal_text="at(o1, G1) & at(o1, o2)")
+    # the engine itself (api.solve answers such a goal before any engine: tests/test_api.py)
+    result = get_engine("astar")(false, EngineOptions(time_limit=60))
     assert result.status is Status.INFEASIBLE
     assert result.stats["expanded"] == 0
+    assert solve(false, "astar").stats["proof"] == "no goal state"
 
 
 def test_time_limit_returns_honest_status() -> None:

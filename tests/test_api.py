@@ -1,0 +1,65 @@
+"""The Python API's shared core (mocct_smt/api.py): what every engine gets before it runs."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from mocct_smt import solve
+from mocct_smt.api import no_goal_state
+from mocct_smt.generate import generate_instance
+from mocct_smt.model import Instance
+from mocct_smt.plan import Status
+from tests.engines._random import random_instance
+
+#: Every engine of this project (the pddl engines hand the goal to an outside planner, and get the same core).
+ENGINES = ("exact", "astar", "smt", "basic", "ons", "lns", "auto")
+
+#: Goals with no goal state: false outright, an atom and its negation, an object at two sites at once.
+FALSE_GOALS = ("false", "at(o1, G1) & !at(o1, G1)", "at(o1, G1) & at(o1, o2)", "exists o. false")
+
+
+def _with_goal(data: dict, goal: str) -> Instance:
+    return Instance.from_dict({**data, "goal": goal})
+
+
+@pytest.mark.parametrize("goal", FALSE_GOALS)
+@pytest.mark.parametrize("engine", ENGINES)
+def test_every_engine_proves_a_false_goal_infeasible_at_once(engine: str, goal: str) -> None:
+    """Tests that a goal no state satisfies is 'infeasible' (a proof) from every engine, at once, not 'unknown' at the limit."""
+    inst = _with_goal(generate_instance(8, 2, 0), goal)
+    got = solve(inst, engine, time_limit=60)
+    assert got.status is Status.INFEASIBLE, (engine, goal, got.status)
+    assert got.stats["proof"] == "no goal state"
+    assert got.steps is None and got.lower_bound is None
+    assert "stopped" not in got.stats
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    i=st.integers(0, 10_000), engine=st.sampled_from(ENGINES), goal=st.sampled_from(FALSE_GOALS),
+    mode=st.sampled_from(["both", "single-only", "pair-only"]), combine=st.sampled_from(["max", "sum"]),
+)
+def test_false_goals_on_random_instances(i: int, engine: str, goal: str, mode: str, combine: str) -> None:
+    """Tests, on random instances of every mode and combine, that a false goal is infeasible for every engine."""
+    robots = 2 * (1 + i % 2) if mode == "pair-only" else 1 + i % 3  # pair-only: every robot in a pair
+    data = generate_instance(2 + i % 4, robots, i, mode=mode, combine=combine)
+    assert solve(_with_goal(data, goal), engine, time_limit=60).status is Status.INFEASIBLE
+
+
+@pytest.mark.parametrize("i", range(0, 36, 5))
+def test_the_check_never_refuses_a_goal_with_a_plan(i: int) -> None:
+    """Tests soundness: where exact finds a plan (or the goal holds at the start), the core does not call the goal impossible."""
+    inst = random_instance(i)
+    ref = solve(inst, "exact", time_limit=60)
+    assert ref.steps is not None, i
+    assert not no_goal_state(inst)
+
+
+def test_a_goal_that_holds_somewhere_is_not_refused() -> None:
+    """Tests that an ordinary goal, and one that is false only within the horizon, are left to the engine."""
+    inst = Instance.from_dict(generate_instance(3, 2, 0))
+    assert not no_goal_state(inst)
+    short = Instance.from_dict({**generate_instance(3, 2, 0), "horizon": 1, "mode": "single-only"})
+    assert not no_goal_state(short)  # infeasible within one step, maybe: the engine proves that, not the core
