@@ -544,6 +544,9 @@ def dask_client(scheduler: str | None, workers: int | None = None, n_runs: int |
     cluster = LocalCluster(
         n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
         dashboard_address=None, silence_logs=logging.ERROR,
+        # no dashboard, but the scheduler's HTTP server still binds 8787 by default, and warns
+        # ("Port 8787 is already in use") into the output when another cluster holds it
+        scheduler_kwargs={"dashboard_address": ":0"},
     )
     try:
         client = Client(cluster)
@@ -773,12 +776,19 @@ class ResultsFile:
             rows.append(row)
         return rows
 
-    def start(self, fresh: bool) -> None:
-        """Open for appending; ``fresh`` (or a new file) starts with just the header."""
+    def start(self, fresh: bool, keep: Sequence[Mapping[str, Any]] | None = None) -> None:
+        """Open for appending; ``fresh`` (or a new file) starts with just the header, ``keep`` with these rows only.
+
+        ``keep`` rewrites the file at once (:func:`~mocct_smt.io.write_atomic`):
+        the rows of an earlier batch that are kept, as they were.
+        """
         from .io import write_atomic
 
-        if fresh or not self.path.exists() or self.path.stat().st_size == 0:
-            write_atomic(self.path, self._line(dict(zip(self.columns, self.columns, strict=True))) if self.csv else "")
+        header = self._line(dict(zip(self.columns, self.columns, strict=True))) if self.csv else ""
+        if keep is not None:
+            write_atomic(self.path, header + "".join(self._line(r) for r in keep))
+        elif fresh or not self.path.exists() or self.path.stat().st_size == 0:
+            write_atomic(self.path, header)
         try:
             self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND)
         except OSError as exc:
@@ -885,7 +895,9 @@ def batch(
         Where the runs go; see :func:`execute`.
     resume
         Keep the rows already in ``output`` and run only the missing
-        (instance, engine) pairs; ``False`` starts the file over.
+        (instance, engine) pairs and those whose row is an ``error`` (the
+        file may have been fixed; the old row is dropped); ``False`` starts
+        the file over.
     progress
         A progress bar on stderr.
 
@@ -923,6 +935,9 @@ def batch(
     columns = RESULT_COLUMNS + (AGAINST_COLUMNS if against else ())
     results = ResultsFile(out, columns)
     previous = results.read() if resume else []
+    # an error row (a file that could not be read, a crash) is run again: the file may have been fixed
+    retried = [r for r in previous if r["status"] == "error"]
+    previous = [r for r in previous if r["status"] != "error"]
     done = {(r["instance"], r["engine"]) for r in previous}
     rows: list[dict[str, Any]] = list(previous)
     plan_dir = _plan_dir(out)
@@ -1020,7 +1035,7 @@ def batch(
 
     # connect first: a scheduler that does not answer leaves the results as they were
     with dask_client(scheduler, workers, len(todo)) if todo else contextlib.nullcontext() as client:
-        results.start(fresh=not resume)
+        results.start(fresh=not resume, keep=previous if retried else None)
         try:
             for b in bad_rows:
                 record(b["instance"], b["engine"], b["res"])

@@ -576,7 +576,7 @@ def add_batch_parser(sub: Any) -> None:
                        help="processes of the local Dask cluster (default: the cores)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
     b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
-                   help="keep the finished rows of RESULTS and run the rest (default)")
+                   help="keep the finished rows of RESULTS and run the rest, error rows again (default)")
     b.add_argument("-o", "--output", type=_output_path, required=True, metavar="RESULTS.csv|.jsonl")
     b.set_defaults(func=cmd_batch)
 

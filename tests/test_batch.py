@@ -53,7 +53,7 @@ def cluster() -> Iterator[str]:
 
     with LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-        dashboard_address=None, silence_logs=logging.ERROR,
+        dashboard_address=None, silence_logs=logging.ERROR, scheduler_kwargs={"dashboard_address": ":0"},
     ) as c:
         yield c.scheduler_address
 
@@ -367,3 +367,51 @@ def test_rows_read_back_as_written(tmp_path_factory: pytest.TempPathFactory, suf
         assert [(r["instance"], r["message"]) for r in rows] == [(one(n), one(m)) for n, m in items]
 
     check()
+
+
+# ---------------------------------------------------------------------- issue 23, item 14
+
+
+@pytest.mark.timeout(180)
+@pytest.mark.parametrize("suffix", [".csv", ".jsonl"])
+def test_a_rerun_retries_the_error_rows(cluster: str, tmp_path: Path, suffix: str) -> None:
+    """Tests that a rerun after fixing a file that gave an ``error`` row replaces that row; the other rows stay as they were."""
+    good, broken = tmp_path / "good.yaml", tmp_path / "broken.yaml"
+    shutil.copy(TINY / "one-solo.yaml", good)
+    broken.write_text("robots: [\n")  # not YAML
+    out = tmp_path / f"out{suffix}"
+    first = batch([str(good), str(broken)], ["astar"], out, scheduler=cluster, time_limit=30, progress=False)
+    by_file = {Path(r["instance"]).name: r for r in first.rows}
+    assert by_file["broken.yaml"]["status"] == "error" and by_file["good.yaml"]["status"] == "optimal"
+    kept = next(line for line in out.read_text().splitlines() if "good.yaml" in line)
+    shutil.copy(TINY / "one-solo.yaml", broken)  # fixed
+    again = batch([str(good), str(broken)], ["astar"], out, scheduler=cluster, time_limit=30, progress=False)
+    assert again.resumed == 1 and again.ran == 1 and again.exit_code == 0
+    lines = out.read_text().splitlines()
+    assert kept in lines  # the good row untouched, its timestamp included
+    rows = [json.loads(line) for line in lines] if suffix == ".jsonl" else _csv_rows(out)
+    assert sorted((Path(r["instance"]).name, r["status"]) for r in rows) == [
+        ("broken.yaml", "optimal"), ("good.yaml", "optimal"),
+    ]
+
+
+def test_a_busy_dashboard_port_gives_no_warning() -> None:
+    """Tests that the local cluster warns nothing when another process holds Dask's port 8787."""
+    import warnings
+
+    from mocct_smt.batch import dask_client
+
+    holder = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    try:
+        holder.bind(("127.0.0.1", 8787))
+        holder.listen()
+    except OSError:
+        pass  # already held by another process: just as good
+    try:
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            with dask_client(None, workers=1):
+                pass
+    finally:
+        holder.close()
+    assert [str(w.message) for w in seen if "already in use" in str(w.message)] == []
