@@ -166,6 +166,8 @@ def solve(
             if no_goal_state(instance):
                 # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
                 stats = {"time_s": round(time.perf_counter() - start, 6), "proof": "no goal state"}
+                if engine == "auto":
+                    stats["proved_by"] = "no goal state"  # auto's results always name their prover
                 result = SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
             else:
                 result = fn(instance, options)

@@ -34,6 +34,8 @@ def test_every_engine_proves_a_false_goal_infeasible_at_once(engine: str, goal: 
     assert got.stats["proof"] == "no goal state"
     assert got.steps is None and got.lower_bound is None
     assert "stopped" not in got.stats
+    if engine == "auto":
+        assert got.stats["proved_by"] == "no goal state"
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])

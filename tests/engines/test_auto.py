@@ -26,7 +26,8 @@ def test_auto_equals_astar_on_random_suite(i: int) -> None:
     auto = solve(inst, "auto", time_limit=120)
     assert auto.engine == "auto"
     assert auto.status is astar.status
-    assert auto.stats["proved_by"] in ("astar", "smt")
+    # a goal with no goal state is answered before any engine runs (mocct_smt/api.py)
+    assert auto.stats["proved_by"] in ("astar", "smt", "no goal state")
     if astar.cost is not None:
         assert auto.cost is not None and math.isclose(auto.cost, astar.cost, rel_tol=1e-6, abs_tol=1e-9)
 
