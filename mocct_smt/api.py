@@ -163,7 +163,11 @@ def solve(
     start = time.perf_counter()
     with sigint_guard(), active(backstop(time_limit, memory_limit)):
         try:
-            if no_goal_state(instance):
+            try:
+                impossible = no_goal_state(instance)
+            except DeadlineReached:
+                impossible = False  # a limit already reached: the engine stops at it, with its own statistics
+            if impossible:
                 # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
                 stats = {"time_s": round(time.perf_counter() - start, 6), "proof": "no goal state"}
                 if engine == "auto":
