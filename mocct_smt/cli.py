@@ -559,20 +559,14 @@ def cmd_plot(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- batch
 
 
-def _interrupt(signum: int, frame: Any) -> None:
-    raise KeyboardInterrupt
-
-
 def cmd_batch(args: argparse.Namespace) -> int:
     import os
-    import signal
 
     from .batch import batch
 
     check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
-    # a job scheduler stops a job with SIGTERM (Slurm's scancel): end like Ctrl-C,
-    # closing the Dask cluster and keeping every finished row
-    signal.signal(signal.SIGTERM, _interrupt)
+    # a job scheduler stops a job with SIGTERM (Slurm's scancel), a closed terminal with SIGHUP:
+    # main()'s guard makes both end like Ctrl-C, closing the Dask cluster and keeping every finished row
     try:
         summary = batch(
             args.instances,
@@ -609,7 +603,7 @@ def add_batch_parser(sub: Any) -> None:
                        help="processes of the local Dask cluster (default: the cores)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://HOST:PORT")
     b.add_argument("--resume", action=argparse.BooleanOptionalAction, default=True,
-                   help="keep the finished rows of RESULTS and run the rest (default)")
+                   help="keep the finished rows of RESULTS and run the rest, error rows again (default)")
     b.add_argument("-o", "--output", type=_output_path, required=True, metavar="RESULTS.csv|.jsonl")
     b.set_defaults(func=cmd_batch)
 
@@ -758,8 +752,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     _STARTUP_COUNTS = argv is None
     from .interrupt import sigint_guard
 
-    # the first Ctrl-C stops the engine like the time limit; a second one ends the process
-    with sigint_guard(hard_exit=True):
+    # the first Ctrl-C (SIGTERM, SIGHUP) stops the engine like the time limit; a second one ends the process
+    with sigint_guard(hard_exit=True, terminate=True):
         return _run(argv)
 
 
