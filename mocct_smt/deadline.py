@@ -205,3 +205,18 @@ def active(deadline: Deadline) -> Iterator[Deadline]:
         yield effective
     finally:
         _current.reset(token)
+
+
+@contextlib.contextmanager
+def exempt() -> Iterator[None]:
+    """Run the block with no active deadline.
+
+    Only for a short, polynomial computation whose result an engine needs to
+    answer honestly at its limit (the direct plan: the plan that is always
+    there); everything else stays under the solve's deadline.
+    """
+    token = _current.set(NEVER)
+    try:
+        yield
+    finally:
+        _current.reset(token)

@@ -62,6 +62,7 @@ from typing import Any
 
 from .. import interrupt
 from ..bounds.routing import routing_lower_bound
+from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
@@ -256,12 +257,13 @@ def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0
     direct = trivial_plan(inst)
     if direct is not None:
         found.append((direct[1], direct[0], "direct"))
-    view = routing_view(inst)
-    seconds = _route_seconds(view, limit)
-    if seconds > 0 and not interrupt.requested():
-        routes = route_plan(inst, view, time_limit=seconds, seed=seed)
-        if routes is not None:
-            found.append((routes[1], routes[0], "routes"))
+    with contextlib.suppress(DeadlineReached):
+        view = routing_view(inst)
+        seconds = _route_seconds(view, limit)
+        if seconds > 0 and not interrupt.requested():
+            routes = route_plan(inst, view, time_limit=seconds, seed=seed)
+            if routes is not None:
+                found.append((routes[1], routes[0], "routes"))
     if not found:
         return None
     cost, steps, kind = min(found, key=lambda f: f[0])
@@ -272,7 +274,10 @@ def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0
 
 
 def _pure(inst: Instance) -> bool:
-    view = routing_view(inst)
+    try:
+        view = routing_view(inst)
+    except DeadlineReached:
+        return False
     return view is not None and view.pure
 
 
@@ -282,7 +287,10 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
     The bound (:func:`~mocct_smt.bounds.routing_lower_bound`) gets
     :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one).
     """
-    view = routing_view(inst)
+    try:
+        view = routing_view(inst)
+    except DeadlineReached:
+        return first
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
         return first
     seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (time.perf_counter() - start))

@@ -77,6 +77,7 @@ from typing import Any
 
 from .. import interrupt
 from ..bounds.routing import routing_lower_bound
+from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
@@ -114,8 +115,9 @@ ROUTE_SHARE_MIXED = 0.15
 ROUTE_SECONDS_MIXED = 3.0
 #: Share of the time limit the routing lower bound gets on a pure routing instance.
 BOUND_SHARE = 0.2
-#: Share of the time limit ons gets when another start exists already.
+#: Share of the time limit ons gets beside PyVRP's routes, and beside only the direct (or a given) plan.
 ONS_SHARE = 0.3
+ONS_SHARE_NO_ROUTES = 0.5
 EPS = 1e-9
 INF = math.inf
 
@@ -458,22 +460,29 @@ def _start_plan(
     found: list[_Start] = []
     if initial is not None:
         found.append(_Start(tuple(initial), validate_steps(inst, initial).cost, "initial"))
-    view = routing_view(inst)
-    routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
-    if routes is not None:
-        found.append(_Start(routes[0], routes[1], "routes"))
-    direct = trivial_plan(inst)
+    direct = trivial_plan(inst)  # first: it needs no search and is there even past the deadline
     if direct is not None:
         found.append(_Start(direct[0], direct[1], "direct"))
+    with contextlib.suppress(DeadlineReached):
+        view = routing_view(inst)
+        routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
+        if routes is not None:
+            found.append(_Start(routes[0], routes[1], "routes"))
     left = deadline - time.perf_counter()
-    ons_seconds = left if not found else min(left, limit * ONS_SHARE)
+    # with PyVRP's routes in hand ons is one more candidate; beside the direct plan alone, the main one
+    share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
+    ons_seconds = left if not found else min(left, limit * share)
     status = Status.UNKNOWN
     ons_stats: Any = None
     if ons_seconds > 0 and not _interrupted():
-        first = solve_paper(inst, largest_only=True, limits=SearchLimits(max(ons_seconds, 0.01), memory_limit=memory_limit))
-        status, ons_stats = first.status, first.stats
-        if first.steps is not None and first.cost is not None:
-            found.append(_Start(first.steps, first.cost, "ons"))
+        try:
+            first = solve_paper(inst, largest_only=True, limits=SearchLimits(max(ons_seconds, 0.01), memory_limit=memory_limit))
+        except DeadlineReached:
+            first = None
+        if first is not None:
+            status, ons_stats = first.status, first.stats
+            if first.steps is not None and first.cost is not None:
+                found.append(_Start(first.steps, first.cost, "ons"))
     if not found:
         # ons's infeasible is a proof only when no plan exists at all (none was found above)
         return _Start(None, None, "none", status if status is Status.INFEASIBLE else Status.UNKNOWN, ons_stats)
@@ -483,7 +492,10 @@ def _start_plan(
 
 def _routing_bound(inst: Instance, limit: float) -> Any:
     """The routing lower bound of a pure routing instance, with :data:`BOUND_SHARE` of the time (else ``None``)."""
-    view = routing_view(inst)
+    try:
+        view = routing_view(inst)
+    except DeadlineReached:
+        return None
     if view is None or not view.pure:
         return None
     return routing_lower_bound(inst, view, deadline=time.perf_counter() + BOUND_SHARE * limit)
@@ -529,14 +541,20 @@ def solve_lns(
     t0 = time.perf_counter()
     deadline = t0 + limit
     rng = random.Random(seed)
-    h_astar = astar_heuristic(inst)
-    lower = _root_bound(inst, h_astar)
+    # the start first: a plan must not wait for a bound that may not finish in time
     start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
+    try:
+        h_astar: Any = astar_heuristic(inst)
+        lower = _root_bound(inst, h_astar)
+    except DeadlineReached:
+        h_astar, lower, bound_kind = None, 0.0, "none (the deadline came first)"
+    else:
+        bound_kind = "astar root heuristic"
     stats: dict[str, Any] = {
         "start_cost": start.cost,
         "start_kind": start.kind,
         "start_stats": start.ons_stats,
-        "lower_bound_kind": "astar root heuristic",
+        "lower_bound_kind": bound_kind,
     }
     if start.steps is None:
         stats["time_s"] = round(time.perf_counter() - t0, 6)
@@ -581,11 +599,19 @@ def solve_lns(
         found: list[Step] | None = None
         proven = False
         if kind == "window":
-            found = _window_move(inst, plan, states, costs, rng, deadline)
+            try:
+                found = _window_move(inst, plan, states, costs, rng, deadline)
+            except DeadlineReached:
+                stopped = "time limit"
+                break
         else:
             whole = inst.n_robots <= ASTAR_ROBOTS and not tried_whole and _astar_affordable(inst, inst.n_objects)
             tried_whole = tried_whole or whole
-            found, proven = _tail_move(inst, plan, states, rng, deadline, h_astar, key, whole)
+            try:
+                found, proven = _tail_move(inst, plan, states, rng, deadline, h_astar, key, whole)
+            except DeadlineReached:
+                stopped = "time limit"
+                break
         if found is not None:
             new_states, new_costs = _replay(inst, found)
             new_cost = sum(new_costs)

@@ -14,6 +14,7 @@ sites, which are never sources, so every step's units are independent.
 
 from __future__ import annotations
 
+from ..deadline import exempt
 from ..engines.requirements import site_requirements
 from ..errors import PlanError
 from ..model import Instance, SiteKind
@@ -36,6 +37,11 @@ def trivial_plan(inst: Instance) -> tuple[tuple[Step, ...], float] | None:
     tuple or None
         ``(steps, cost)``.
     """
+    with exempt():  # the safety net of every engine at its limit: polynomial, and needed then
+        return _trivial_plan(inst)
+
+
+def _trivial_plan(inst: Instance) -> tuple[tuple[Step, ...], float] | None:
     targets = _targets(inst)
     if targets is None:
         return None

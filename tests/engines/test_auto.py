@@ -68,8 +68,9 @@ def test_time_limit_kills_the_children() -> None:
     assert took < 4.0 + GRACE_SECONDS + 30.0
     assert r.status.value in ("feasible", "unknown")
     assert r.stats["proved_by"] is None
-    if r.cost is not None:
-        assert r.lower_bound is not None and r.lower_bound <= r.cost
+    if r.cost is not None and r.lower_bound is not None:
+        # a bound only where one was proven (astar's root heuristic may not finish in time)
+        assert r.lower_bound <= r.cost
     time.sleep(0.5)
     # multiprocessing's own resource tracker may stay; no engine may
     left = [
