@@ -163,3 +163,20 @@ def test_no_direct_plan_when_the_goal_needs_counts() -> None:
     data = generate_instance(3, 2, 0)
     data["goal"] = "num(G1) == 2"
     assert trivial_plan(Instance.from_dict(data)) is None
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_every_heuristic_engine_returns_a_plan_with_many_robots(seed: int) -> None:
+    """Tests that ons, basic (their search cut at one expansion), lns and auto return a valid plan on
+    5-10 robots with capacities just above the largest mass: the direct plan is their floor."""
+    rng = random.Random(100 + seed)
+    robots = rng.randint(5, 10)
+    mode = ("both", "single-only", "pair-only")[seed % 3]
+    data = generate_instance(rng.randint(5, 20), robots - robots % 2, seed, mode=mode)
+    heaviest = max(o["mass"] for o in data["objects"])
+    data["capacity"] = {"solo": heaviest, "pair": heaviest} if mode != "pair-only" else {"solo": 0.5, "pair": heaviest}
+    inst = Instance.from_dict(data)
+    for engine, limits in (("ons", {"max_expanded": 1}), ("basic", {"max_expanded": 1}), ("lns", {"time_limit": 1}), ("auto", {"time_limit": 1})):
+        res = solve(inst, engine, **limits)
+        assert res.steps is not None, (engine, res.status, res.stats)
+        assert validate_steps(inst, res.steps).cost == pytest.approx(res.cost)
