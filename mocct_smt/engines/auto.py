@@ -187,7 +187,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     seed = int(extra.pop("seed", 0))
     limit = opts.time_limit
     engines: dict[str, Any] = {}
-    first = _first_plan(inst, limit, initial, seed) if want_first else None
+    first = _first_plan(inst, limit, initial, seed, opts.progress) if want_first else None
     if first is not None:
         engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
         if opts.progress is not None:
@@ -245,7 +245,9 @@ def _route_seconds(view: RoutingView | None, limit: float | None) -> float:
     return limit * ROUTE_SHARE_PURE if view.pure else min(ROUTE_SECONDS_MIXED, limit * ROUTE_SHARE_MIXED)
 
 
-def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0) -> SolveResult | None:
+def _first_plan(
+    inst: Instance, limit: float | None, initial: Any, seed: int = 0, progress: Any = None
+) -> SolveResult | None:
     """The cheapest of a given plan, the direct plan and (where the instance has a route view) PyVRP's routes.
 
     ``None`` also when the goal holds at the start (astar proves that at once).
@@ -257,6 +259,9 @@ def _first_plan(inst: Instance, limit: float | None, initial: Any, seed: int = 0
     direct = trivial_plan(inst)
     if direct is not None:
         found.append((direct[1], direct[0], "direct"))
+    if found and progress is not None:
+        # the first incumbent at once, before PyVRP's routes (which take their share of the time)
+        progress(ProgressEvent("auto", incumbent=min(f[0] for f in found)))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
         seconds = _route_seconds(view, limit)

@@ -61,3 +61,16 @@ def test_auto_and_lns_always_have_a_plan_with_many_objects(seed: int) -> None:
         validate_steps(inst, res.steps)
         if res.lower_bound is not None:
             assert res.lower_bound <= res.cost + 1e-9
+
+
+def test_auto_reports_its_first_plan_before_anything_else() -> None:
+    """Tests that auto's first progress event is an incumbent (the direct plan), before PyVRP's routes and the provers."""
+    from mocct_smt.routing import trivial_plan
+
+    inst = Instance.from_dict(routing_data(12, 2, 8, 5))
+    events = []
+    res = solve(inst, "auto", time_limit=3, progress=events.append)
+    direct = trivial_plan(inst)
+    assert direct is not None and events
+    assert events[0].engine == "auto" and events[0].incumbent == pytest.approx(direct[1])
+    assert res.cost is not None and res.cost <= direct[1] + 1e-9
