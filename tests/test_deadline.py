@@ -12,6 +12,7 @@ import pytest
 
 from mocct_smt import deadline as dl
 from mocct_smt.api import solve
+from mocct_smt.bounds import heuristic
 from mocct_smt.deadline import Deadline, active, current
 from mocct_smt.engines import astar
 from mocct_smt.errors import DeadlineReached
@@ -92,7 +93,7 @@ def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
         return real(i)
 
     mp = pytest.MonkeyPatch()
-    mp.setattr(astar, "astar_heuristic", spy)
+    mp.setattr(astar, "astar_heuristic", spy)  # the engine's own name for it
     try:
         res = solve(inst, "astar", time_limit=60)
     finally:
@@ -126,7 +127,9 @@ def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[In
 @pytest.mark.parametrize("engine", ["astar", "smt"])
 def test_ctrl_c_in_the_root_heuristic_returns_a_result(engine: str, monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that a SIGINT while the root heuristic h(s0) runs ends the solve with a result ('unknown', stopped: interrupted), never a KeyboardInterrupt out of api.solve."""
-    monkeypatch.setattr(astar, "astar_heuristic", _sigint_on_first_call(astar.astar_heuristic))
+    wrapped = _sigint_on_first_call(heuristic.astar_heuristic)
+    monkeypatch.setattr(heuristic, "astar_heuristic", wrapped)  # smt's
+    monkeypatch.setattr(astar, "astar_heuristic", wrapped)  # astar's
     inst = Instance.from_dict(generate_instance(4, 2, 0))
     t = time.perf_counter()
     res = solve(inst, engine)

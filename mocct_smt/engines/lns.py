@@ -76,14 +76,17 @@ from dataclasses import dataclass
 from typing import Any
 
 from .. import interrupt
+from ..bounds.count import last_step_bound
+from ..bounds.heuristic import astar_heuristic
+from ..bounds.requirements import site_requirements
 from ..bounds.routing import routing_lower_bound
+from ..bounds.steps_needed import steps_lower_bound
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
 from ..routing.view import RoutingView
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
 from ..validate import validate_steps
-from .astar import astar_heuristic, last_step_bound, site_requirements, steps_lower_bound
 from .base import EngineOptions
 from .paper import goal_named_sites, solve_paper
 from .search import SearchLimits, best_first, canonical_key, decomposed

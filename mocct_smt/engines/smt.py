@@ -254,8 +254,9 @@ def _solve_smt(
     prices = None
     h0 = 0.0
     if bounds:
-        from .astar import astar_heuristic, steps_lower_bound
-        from .smt_bounds import StepPrices
+        from ..bounds.heuristic import astar_heuristic
+        from ..bounds.prices import StepPrices
+        from ..bounds.steps_needed import steps_lower_bound
 
         h = astar_heuristic(inst)
         need = steps_lower_bound(inst)
@@ -318,7 +319,8 @@ def _solve_smt(
     prop = None
     root_units = 0
     if bounds:
-        from .smt_bounds import lookahead_bound, make_propagator
+        from ..bounds.prices import lookahead_bound
+        from .smt_bounds import make_propagator
 
         # the budget's prices give the lookahead bound on every state they price
         deep = lookahead_bound(inst, h, need) if lookahead and not cut else None

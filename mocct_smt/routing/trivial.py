@@ -14,7 +14,7 @@ sites, which are never sources, so every step's units are independent.
 
 from __future__ import annotations
 
-from ..engines.requirements import site_requirements
+from ..bounds.requirements import site_requirements
 from ..errors import PlanError
 from ..model import Instance, SiteKind
 from ..steps import Operation, State, Step, apply_step, initial_state

@@ -5,7 +5,7 @@ solo units are allowed, the goal is met once every object that the goal
 requires to move (a *customer*) is at one goal site (the *depot*) and every
 other object stays where it is, and every customer's mass fits some robot
 alone. The view is read from the goal's necessary conditions
-(:func:`~mocct_smt.engines.requirements.site_requirements`) and then checked
+(:func:`~mocct_smt.bounds.requirements.site_requirements`) and then checked
 on the final configuration itself with the goal test, so a goal with counts
 or tags is accepted exactly when that configuration meets it.
 """
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..engines.requirements import site_requirements
+from ..bounds.requirements import site_requirements
 from ..model import Combine, Instance, Mode, SiteKind
 
 __all__ = ["RoutingView", "routing_view"]

@@ -9,7 +9,9 @@ import random
 import pytest
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
-from mocct_smt.engines.astar import astar_heuristic, site_requirements, steps_lower_bound
+from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.bounds.requirements import site_requirements
+from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.steps import State, initial_state, successors
 
@@ -171,7 +173,7 @@ def test_short_horizons_agree_with_exact(i: int, horizon: int) -> None:
 @pytest.mark.parametrize("mode", ["both", "pair-only"])
 def test_walk_and_pair_bounds_admissible_on_figure5_setting(combine: str, mode: str) -> None:
     """Tests that in the Figure 5 setting (where the walk bound applies) h(s) <= the optimal cost-to-go from random states, h(s) <= c + h(s') on every step, and h is tight enough to be positive at the start."""
-    from mocct_smt.engines.astar import walk_bound
+    from mocct_smt.bounds.walk import walk_bound
     from mocct_smt.generate import generate_instance
 
     for seed in range(2):

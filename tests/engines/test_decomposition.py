@@ -20,7 +20,8 @@ from typing import Any
 import pytest
 
 from mocct_smt import Instance, Status, solve, validate_steps
-from mocct_smt.engines.astar import astar_heuristic, last_step_bound
+from mocct_smt.bounds.count import last_step_bound
+from mocct_smt.bounds.heuristic import astar_heuristic
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.engines.search import SearchLimits, canonical_key, partial_h, robot_classes
 from mocct_smt.generate import F1, generate_instance

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from mocct_smt import Instance, Status, solve, validate_steps
-from mocct_smt.engines.astar import astar_heuristic
+from mocct_smt.bounds.heuristic import astar_heuristic
 from mocct_smt.engines.lns import _free_set, _replay, _solve_window
 from mocct_smt.engines.paper import solve_paper
 from mocct_smt.engines.search import SearchLimits

@@ -326,7 +326,7 @@ def test_time_limit_reaches_inside_the_encoding_of_a_horizon() -> None:
 
 def test_ctrl_c_during_the_dives_returns_the_best_plan_so_far(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that a Ctrl-C during the dives ends the solve as the time limit would: the dives' plan, feasible."""
-    from mocct_smt.engines.smt_bounds import StepPrices
+    from mocct_smt.bounds.prices import StepPrices
     from mocct_smt.generate import generate_instance
 
     real = StepPrices.dive

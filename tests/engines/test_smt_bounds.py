@@ -9,9 +9,10 @@ import random
 import pytest
 
 from mocct_smt import solve
-from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
+from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.bounds.prices import StepPrices, lookahead_bound
+from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.engines.smt import solve_smt
-from mocct_smt.engines.smt_bounds import StepPrices, lookahead_bound
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import State, initial_state, is_goal, successors

@@ -12,10 +12,13 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from mocct_smt import solve
+from mocct_smt.bounds import heuristic
+from mocct_smt.bounds import prices as step_prices
+from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.bounds.prices import StepPrices
+from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.engines import smt_bounds
-from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
 from mocct_smt.engines.smt import _dive
-from mocct_smt.engines.smt_bounds import StepPrices
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.generate import generate_instance
 from mocct_smt.model import Instance
@@ -68,10 +71,8 @@ def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
 
 def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests solve(..., 'smt', time_limit) through the dives with a slow heuristic: it ends on time, honestly."""
-    import mocct_smt.engines.astar as astar
-
-    fast = astar.astar_heuristic
-    monkeypatch.setattr(astar, "astar_heuristic", lambda inst: _slow(fast(inst)))
+    fast = heuristic.astar_heuristic
+    monkeypatch.setattr(heuristic, "astar_heuristic", lambda inst: _slow(fast(inst)))
     start = time.perf_counter()
     r = solve(_six_objects(), "smt", time_limit=1.5)
     assert time.perf_counter() - start < 3.5
@@ -80,8 +81,9 @@ def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: py
 
 def _count_clears(monkeypatch: pytest.MonkeyPatch, memo: int, entries: int) -> list[int]:
     """Caps StepPrices' memo at ``memo`` states and ``entries`` entries; the list grows at every clear."""
+    monkeypatch.setattr(step_prices, "_MAX_MEMO", memo)
     monkeypatch.setattr(smt_bounds, "_MAX_MEMO", memo)
-    monkeypatch.setattr(smt_bounds, "_MAX_ENTRIES", entries)
+    monkeypatch.setattr(step_prices, "_MAX_ENTRIES", entries)
     clears: list[int] = []
     account = StepPrices._account
 
@@ -225,8 +227,9 @@ def test_dives_and_the_bound_proof_agree_with_exact_on_random_instances(
     with the memo capped (cleared mid-dive) or not; an instance exact cannot finish is discarded."""
     with monkeypatch.context() as m:
         if memo is not None:
+            m.setattr(step_prices, "_MAX_MEMO", memo[0])
             m.setattr(smt_bounds, "_MAX_MEMO", memo[0])
-            m.setattr(smt_bounds, "_MAX_ENTRIES", memo[1])
+            m.setattr(step_prices, "_MAX_ENTRIES", memo[1])
         assume(_agrees_with_exact(fuzz_instance(i, roads)))
 
 

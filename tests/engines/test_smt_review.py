@@ -115,8 +115,9 @@ def test_step_prices_stay_admissible_when_the_memo_is_cleared(i: int, monkeypatc
     """Tests StepPrices with a tiny memory cap (the memo is cleared again and again): every price stays admissible."""
     import random
 
-    from mocct_smt.engines import smt_bounds
-    from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
+    from mocct_smt.bounds import prices as smt_bounds
+    from mocct_smt.bounds.heuristic import astar_heuristic
+    from mocct_smt.bounds.steps_needed import steps_lower_bound
     from mocct_smt.steps import is_goal, successors
     from tests.engines._random import random_instance
     from tests.engines.test_smt_bounds import cost_to_go, random_states

@@ -8,14 +8,14 @@ import random
 import pytest
 
 from mocct_smt import Instance, Status, solve
-from mocct_smt.engines import astar
-from mocct_smt.engines.astar import WalkBound, site_requirements, walk_bound
+from mocct_smt.bounds import walk
+from mocct_smt.bounds.requirements import site_requirements
+from mocct_smt.bounds.walk import WalkBound, walk_bound
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, successors
-
-from ._random import routing_instance
-from .test_astar import _from_state, _random_states
+from tests.engines._random import routing_instance
+from tests.engines.test_astar import _from_state, _random_states
 
 EPS = 1e-9
 
@@ -31,7 +31,7 @@ def _small(seed: int) -> Instance:
 def _pair(inst: Instance, k: int, monkeypatch: pytest.MonkeyPatch) -> tuple[WalkBound, WalkBound]:
     """The exact bound and the fallback with groups of ``k`` sites (strict subsets of the sites)."""
     for m in (1, 2, 3):
-        monkeypatch.setitem(astar.WALK_GROUP, m, k)
+        monkeypatch.setitem(walk.WALK_GROUP, m, k)
     allowed = site_requirements(inst).allowed
     return WalkBound(inst, allowed, exact=True), WalkBound(inst, allowed, exact=False)
 
@@ -70,8 +70,8 @@ def test_fallback_is_consistent_on_every_step(seed: int, monkeypatch: pytest.Mon
 @pytest.mark.parametrize("seed", range(6))
 def test_astar_with_the_fallback_is_still_optimal(seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that with the exact bound over budget (fallback everywhere) astar still finds exact's optimum: the combined heuristic stays admissible and consistent."""
-    monkeypatch.setattr(astar, "WALK_MAX_SUBSETS", 0)
-    monkeypatch.setitem(astar.WALK_GROUP, 1 + seed % 3, 2)
+    monkeypatch.setattr(walk, "WALK_MAX_SUBSETS", 0)
+    monkeypatch.setitem(walk.WALK_GROUP, 1 + seed % 3, 2)
     inst = _small(seed)
     ref, got = solve(inst, "exact"), solve(inst, "astar")
     assert got.status is ref.status is Status.OPTIMAL
@@ -92,7 +92,7 @@ def test_a_first_state_over_its_budget_switches_to_the_fallback(monkeypatch: pyt
     inst = routing_instance(9, 1)
     h = walk_bound(inst)
     assert isinstance(h, WalkBound) and h.exact is None
-    monkeypatch.setattr(astar, "WALK_MAX_SUBSETS", 10)  # the trial's entry budget
+    monkeypatch.setattr(walk, "WALK_MAX_SUBSETS", 10)  # the trial's entry budget
     s0 = initial_state(inst)
     got = h(s0)
     assert h.exact is False

@@ -1,4 +1,4 @@
-"""The delivery-group bound (mocct_smt/engines/delivery.py): admissible and consistent, by brute force."""
+"""The delivery-group bound (mocct_smt/bounds/delivery.py): admissible and consistent, by brute force."""
 
 from __future__ import annotations
 
@@ -9,12 +9,11 @@ from typing import Any
 import pytest
 
 from mocct_smt import Instance, Status, solve
-from mocct_smt.engines.delivery import delivery_bound
+from mocct_smt.bounds.delivery import delivery_bound
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, successors
-
-from .test_astar import _from_state, _random_states
+from tests.engines.test_astar import _from_state, _random_states
 
 
 def _variant(i: int) -> Instance:
