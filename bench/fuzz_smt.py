@@ -1,7 +1,7 @@
 """Differential run of the smt engine's variants against exact (and astar) on random tiny instances.
 
 Usage: ``python bench/fuzz_smt.py START COUNT [--time-limit S] [--roads]``. Each instance of
-:func:`tests.engines._fuzz_smt.fuzz_instance` is solved by ``exact``; when exact
+:func:`mocct_smt.generate.fuzz_instance` is solved by ``exact``; when exact
 ends (optimal or infeasible) within the limit, ``astar`` and the smt variants
 (default options, ``incremental=True``, ``cut=False``, and z3's proof alone:
 no dives, no proof by the bound) must end with the same
@@ -23,8 +23,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from mocct_smt import solve  # noqa: E402
+from mocct_smt.generate import fuzz_data, fuzz_instance  # noqa: E402
 from mocct_smt.plan import Status  # noqa: E402
-from tests.engines._fuzz_smt import fuzz_data, fuzz_instance  # noqa: E402
 
 VARIANTS: dict[str, dict[str, object]] = {
     "astar": {},

@@ -419,7 +419,7 @@ def fig11_figure(runs: Sequence[dict[str, Any]], path: Path) -> None:
 
 def scenario_figures(runs: Sequence[dict[str, Any]], out_dir: Path) -> list[str]:
     """The best plan found for each Section 6.3 scenario, one panel per step."""
-    from mocct_smt.model import load_instance
+    from mocct_smt.loader import load_instance
     from mocct_smt.plan import plan_from_json
     from mocct_smt.plot import plot_file
 

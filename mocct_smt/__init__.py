@@ -5,9 +5,11 @@ exact, heuristic, SMT and PDDL engines (:func:`solve`), and checks every plan
 with an independent validator (:func:`validate_plan`).
 """
 
+from . import model as _model
 from .api import solve
 from .errors import InstanceError, MocctError, PlanError
-from .model import Combine, Instance, Mode, load_instance
+from .loader import load_instance
+from .model import Combine, Instance, Mode
 from .plan import SolveResult, Status
 from .validate import validate_plan, validate_steps
 
@@ -27,3 +29,7 @@ __all__ = [
 ]
 
 __version__ = "0.1.0"
+
+# ``mocct_smt.model.load_instance`` keeps working for one release: set here, where the
+# loader may be imported, since the model may not import it (the loader builds on the model)
+_model.load_instance = load_instance  # type: ignore[attr-defined]

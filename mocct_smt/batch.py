@@ -208,7 +208,7 @@ def _one_line(text: str, limit: int = 300) -> str:
 
 def _load_text(text: str, source: str) -> Any:
     """The instance in ``text``, with messages naming ``source`` as the file."""
-    from .model import load_instance
+    from .loader import load_instance
 
     with tempfile.TemporaryDirectory(prefix="mocct-run-") as d:
         p = Path(d) / (Path(source).name or "instance")

@@ -152,7 +152,7 @@ def _output_path(value: str) -> str:
 
 
 def _load(args: argparse.Namespace) -> Any:
-    from .model import load_instance
+    from .loader import load_instance
 
     return load_instance(
         args.instance,

@@ -11,8 +11,11 @@ those integer indices; ids appear again only in plans.
 Masses and capacities are exact (SPEC Section 1): each carries its value as
 written (a :class:`~fractions.Fraction`), and the instance puts them all on one
 integer grid (:attr:`Instance.mass_scale`, :attr:`Instance.mass_units`, ...),
-which every capacity comparison uses. Reading files is :mod:`mocct_smt.loader`'s
-job; :func:`load_instance` is re-exported here.
+which every capacity comparison uses. The parts (modes, costs, objects,
+robots) are :mod:`mocct_smt.parts`', re-exported here; the rules of SPEC
+Section 1 that :meth:`Instance.from_dict` applies to a mapping are
+:mod:`mocct_smt.build`'s, and reading files is :mod:`mocct_smt.loader`'s
+(``mocct_smt.load_instance``).
 """
 
 from __future__ import annotations
@@ -21,20 +24,30 @@ import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from enum import Enum
 from fractions import Fraction
 from functools import cached_property
 from itertools import combinations
 from typing import Any
 
+from .build import InstanceBuilder
 from .errors import InstanceError
-from .exact import as_fraction, format_exact, integer_grid
+from .exact import format_exact, integer_grid
 from .goals import (
     GoalVocabulary,
     Node,
     compile_goal,
 )
 from .limits import MAX_MASS_DECIMALS
+from .parts import (
+    Combine,
+    Costs,
+    Mode,
+    ObjectSpec,
+    RobotSpec,
+    SiteKind,
+    _exact_field,
+    goal_vocabulary,
+)
 
 __all__ = [
     "Combine",
@@ -46,94 +59,9 @@ __all__ = [
     "SiteKind",
     "convex_hull",
     "hull_perimeter",
-    "load_instance",
 ]
 
 INF = math.inf
-
-
-class Mode(Enum):
-    """Which units may act (paper, Section 6.2.3)."""
-
-    BOTH = "both"
-    SINGLE_ONLY = "single-only"
-    PAIR_ONLY = "pair-only"
-
-    @property
-    def allows_solo(self) -> bool:
-        return self is not Mode.PAIR_ONLY
-
-    @property
-    def allows_pairs(self) -> bool:
-        return self is not Mode.SINGLE_ONLY
-
-
-class Combine(Enum):
-    """How the path lengths of the robots acting in one step make its cost."""
-
-    MAX = "max"
-    SUM = "sum"
-
-
-class SiteKind(Enum):
-    OBJECT = "object"
-    GOAL = "goal"
-    ROBOT_START = "robot"
-
-
-@dataclass(frozen=True, slots=True)
-class Costs:
-    """Constant overheads added to a robot's path, in distance units."""
-
-    hook: float = 0.0
-    dock: float = 0.0
-    split: float = 0.0
-
-
-def _exact_field(value: float, exact: Fraction | None, what: str) -> Fraction:
-    """The exact value behind the float ``value``: ``exact`` when given, else ``value`` as written."""
-    if exact is None:
-        return as_fraction(value)
-    if float(exact) != float(value):
-        raise ValueError(f"{what} {value!r} and its exact value {exact} disagree")
-    return exact
-
-
-@dataclass(frozen=True, slots=True)
-class ObjectSpec:
-    """An object: its site, its mass and its tags.
-
-    ``mass`` is the float for display and heuristics; ``exact_mass`` is the
-    mass as written (derived from ``mass`` when not given), and the only one
-    any capacity comparison uses (through :attr:`Instance.mass_units`).
-    """
-
-    id: str
-    site: int
-    mass: float
-    tags: frozenset[str]
-    exact_mass: Fraction = field(default=None)  # type: ignore[assignment]
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "exact_mass", _exact_field(self.mass, self.exact_mass, "mass"))
-
-
-@dataclass(frozen=True, slots=True)
-class RobotSpec:
-    """A robot: its start site, tail length and solo capacity C1 (exact as written)."""
-
-    id: str
-    start: int
-    tail_length: float
-    solo_capacity: float
-    exact_solo_capacity: Fraction = field(default=None)  # type: ignore[assignment]
-
-    def __post_init__(self) -> None:
-        object.__setattr__(
-            self,
-            "exact_solo_capacity",
-            _exact_field(self.solo_capacity, self.exact_solo_capacity, "solo_capacity"),
-        )
 
 
 def convex_hull(points: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
@@ -329,9 +257,12 @@ class Instance:
         InstanceError
             Naming the file, the field (and line) and the rule broken.
         """
-        from .loader import build_instance
-
-        return build_instance(data, source=source, lines=lines, name=name)
+        builder = InstanceBuilder(data, source, lines or {}, name)
+        fields = builder.fields()
+        try:
+            return cls(**fields)
+        except InstanceError as exc:
+            raise builder.fail(exc.field, exc.message) from None
 
     def replace(self, **changes: Any) -> Instance:
         """A copy with some fields changed, validated again.
@@ -496,7 +427,7 @@ class Instance:
 
     @cached_property
     def goal_vocabulary(self) -> GoalVocabulary:
-        return _vocabulary(self.objects, self.site_ids, self.site_kinds, self.tags, tuple(r.id for r in self.robots))
+        return goal_vocabulary(self.objects, self.site_ids, self.site_kinds, self.tags, tuple(r.id for r in self.robots))
 
     @cached_property
     def goal_uses_mass(self) -> bool:
@@ -567,7 +498,3 @@ def subsets_with(anchor: int, others: Sequence[int]) -> list[tuple[int, ...]]:
         for combo in combinations(others, k):
             out.append(tuple(sorted((anchor, *combo))))
     return out
-
-
-# Reading files lives in mocct_smt.loader; ``from mocct_smt.model import load_instance`` keeps working.
-from .loader import load_instance  # noqa: E402

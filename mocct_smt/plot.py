@@ -34,7 +34,8 @@ from matplotlib.patches import FancyArrowPatch, Patch, Polygon  # noqa: E402
 
 from .errors import UsageError  # noqa: E402
 from .io import write_atomic  # noqa: E402
-from .model import Instance, SiteKind, convex_hull, load_instance  # noqa: E402
+from .loader import load_instance  # noqa: E402
+from .model import Instance, SiteKind, convex_hull  # noqa: E402
 from .steps import State, Step, apply_step, initial_state, step_cost  # noqa: E402
 
 __all__ = ["PANEL_INCHES", "DPI", "PlotInfo", "figure_size", "plot_file", "plot_plan", "site_positions"]

@@ -36,7 +36,7 @@ from mocct_smt.batch import (
 )
 from mocct_smt.cli import main
 from mocct_smt.errors import InstanceError, UsageError
-from mocct_smt.model import load_instance
+from mocct_smt.loader import load_instance
 from mocct_smt.plan import load_plan
 from mocct_smt.validate import validate_plan
 

@@ -71,7 +71,7 @@ def test_scenario_plans_are_written_with_the_instance_name(tmp_path: Path, capsy
     import json
 
     from mocct_smt.cli import main
-    from mocct_smt.model import load_instance
+    from mocct_smt.loader import load_instance
 
     paper = _paper_module()
     shipped = json.loads((ROOT / "bench" / "results" / "sec63_fig1_plan.json").read_text())

@@ -64,7 +64,7 @@ def test_seed_makes_lns_repeatable(capsys: pytest.CaptureFixture[str]) -> None:
     its 1.8 s (the issue's measurement: 0.04 s), far from the limit.
     """
     from mocct_smt.api import solve
-    from mocct_smt.model import load_instance
+    from mocct_smt.loader import load_instance
 
     inst = load_instance(ROUTING / "cvrp" / "E-n13-k4.yaml")
     a = solve(inst, "lns", time_limit=3, seed=3, max_iterations=3)

@@ -18,7 +18,8 @@ from mocct_smt.cli import main
 from mocct_smt.encode.terms import PB_MAX, Z3Terms
 from mocct_smt.errors import PlanError
 from mocct_smt.exact import format_exact, integer_grid
-from mocct_smt.model import Instance, load_instance
+from mocct_smt.loader import load_instance
+from mocct_smt.model import Instance
 from mocct_smt.plan import PlanOp
 from mocct_smt.steps import bundle_masses, initial_state, skim_sets, unit_options
 from mocct_smt.validate import validate_plan

@@ -27,8 +27,8 @@ from mocct_smt.limits import (
     MAX_SITES,
     MAX_SMT_HORIZON,
 )
-from mocct_smt.loader import read_instance_text
-from mocct_smt.model import Instance, load_instance
+from mocct_smt.loader import load_instance, read_instance_text
+from mocct_smt.model import Instance
 
 from .conftest import SPEC_EXAMPLES
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from mocct_smt.errors import InstanceError
-from mocct_smt.model import Combine, Instance, Mode, hull_perimeter, load_instance
+from mocct_smt.loader import load_instance
+from mocct_smt.model import Combine, Instance, Mode, hull_perimeter
 
 from .conftest import BAD, DOMAINS, SPEC_EXAMPLES
 

@@ -5,7 +5,8 @@ from __future__ import annotations
 import pytest
 
 from mocct_smt.api import solve
-from mocct_smt.model import Instance, load_instance
+from mocct_smt.loader import load_instance
+from mocct_smt.model import Instance
 from mocct_smt.plan import PlanOp, Status
 from mocct_smt.validate import validate_plan, validate_steps
 

@@ -11,7 +11,8 @@ import pytest
 
 from mocct_smt.api import solve
 from mocct_smt.cli import main
-from mocct_smt.model import Instance, load_instance
+from mocct_smt.loader import load_instance
+from mocct_smt.model import Instance
 from mocct_smt.plan import result_to_json
 from mocct_smt.plot import DPI, figure_size, plot_file, plot_plan, site_positions
 from mocct_smt.validate import validate_steps

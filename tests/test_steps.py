@@ -7,7 +7,7 @@ import math
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mocct_smt.model import load_instance
+from mocct_smt.loader import load_instance
 from mocct_smt.steps import (
     Operation,
     apply_step,

@@ -46,39 +46,9 @@ from enum import Enum
 from typing import Any
 
 from mocct_smt.goals.errors import GoalTypeError
+from mocct_smt.goals.ops import Op
 
 __all__ = ["Node", "NodeFactory", "Op", "Type"]
-
-
-class Op(Enum):
-    """The kinds of formula nodes."""
-
-    TRUE = "true"
-    FALSE = "false"
-    INT = "int"
-    OBJ = "obj"
-    VAR = "var"
-    AT = "at"
-    TAG = "tag"
-    NUM = "num"
-    MASS = "mass"
-    COUNT = "count"
-    B2I = "b2i"
-    NOT = "!"
-    AND = "&"
-    OR = "|"
-    IMPLIES = "->"
-    FORALL = "forall"
-    EXISTS = "exists"
-    EQ = "=="
-    NE = "!="
-    LT = "<"
-    LE = "<="
-    GT = ">"
-    GE = ">="
-    ADD = "+"
-    SUB = "-"
-    MUL = "*"
 
 
 #: The comparison kinds, in the order of the grammar's CMP.

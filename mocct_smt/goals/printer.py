@@ -15,9 +15,12 @@ B2I nodes, which appear only in grounded formulas, print as ``[phi]``
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-from mocct_smt.goals.ast import Node
 from mocct_smt.goals.walker import Walker
+
+if TYPE_CHECKING:  # Node.__str__ prints through this module: no import of ast at run time
+    from mocct_smt.goals.ast import Node
 
 __all__ = ["format_goal"]
 

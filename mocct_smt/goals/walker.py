@@ -18,10 +18,13 @@ formulas (:func:`~mocct_smt.goals.ground.ground`) instead.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Generic, NoReturn, TypeVar
+from typing import TYPE_CHECKING, Generic, NoReturn, TypeVar
 
-from mocct_smt.goals.ast import Node, Op
 from mocct_smt.goals.errors import UnsupportedGoalError
+from mocct_smt.goals.ops import Op
+
+if TYPE_CHECKING:  # the nodes print through a walker (printer.py): no import of ast at run time
+    from mocct_smt.goals.ast import Node
 
 __all__ = ["Walker"]
 

@@ -20,7 +20,7 @@ from typing import Any
 import yaml
 
 from ..generate import generate_instance
-from ..model import load_instance
+from ..loader import load_instance
 from .domains import CLASSICAL_DOMAIN, NUMERIC_DOMAIN
 from .lifted import build_lifted
 

@@ -10,7 +10,7 @@ from mocct_smt import solve
 from mocct_smt.cli import main
 from mocct_smt.encode.recheck import check_cvc5
 from mocct_smt.encode.smtlib import export_smtlib, scaled_bound
-from mocct_smt.model import load_instance
+from mocct_smt.loader import load_instance
 from mocct_smt.plan import Status
 from tests.conftest import DOMAINS, SPEC_EXAMPLES
 

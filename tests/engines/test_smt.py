@@ -11,7 +11,8 @@ from mocct_smt import solve
 from mocct_smt.cli import main
 from mocct_smt.engines.smt import CLOSE_TOLERANCE
 from mocct_smt.generate import F1, F2, F3, generate_instance
-from mocct_smt.model import Instance, load_instance
+from mocct_smt.loader import load_instance
+from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.validate import validate_steps
 from tests.conftest import SPEC_EXAMPLES, spec_expected

@@ -20,11 +20,10 @@ from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.engines import smt_bounds
 from mocct_smt.engines.smt import _dive
 from mocct_smt.errors import DeadlineReached
-from mocct_smt.generate import generate_instance
+from mocct_smt.generate import fuzz_instance, generate_instance
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import State, initial_state, is_goal
-from tests.engines._fuzz_smt import fuzz_instance
 
 #: seconds each heuristic call sleeps in the slow-heuristic tests: the initial state of
 #: generate_instance(6, 2, 1) has 782 next states, so one expansion takes about 4 s
@@ -117,7 +116,7 @@ def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
     return True
 
 
-# seeds of tests/engines/_fuzz_smt.py: count and mass goals, short horizons, docked starts, overheads,
+# seeds of mocct_smt.generate.fuzz_instance: count and mass goals, short horizons, docked starts, overheads,
 # zero-cost steps (robots starting on sites), a goal from the start (31), roads
 FUZZ_SEEDS = [0, 1, 2, 5, 9, 15, 21, 27, 31, 40, 47, 58]
 
@@ -223,7 +222,7 @@ def test_the_json_result_has_no_infinity(tmp_path: pytest.TempPathFactory) -> No
 def test_dives_and_the_bound_proof_agree_with_exact_on_random_instances(
     i: int, roads: bool, memo: tuple[int, int] | None, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """Tests, on random instances of tests/engines/_fuzz_smt.py, the dives and close_gap against exact,
+    """Tests, on random instances of mocct_smt.generate.fuzz_instance, the dives and close_gap against exact,
     with the memo capped (cleared mid-dive) or not; an instance exact cannot finish is discarded."""
     with monkeypatch.context() as m:
         if memo is not None:

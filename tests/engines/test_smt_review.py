@@ -9,10 +9,9 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from mocct_smt import solve
-from mocct_smt.generate import generate_instance
+from mocct_smt.generate import fuzz_instance, generate_instance
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
-from tests.engines._fuzz_smt import fuzz_instance
 
 
 def _live_propagators() -> int:
@@ -70,7 +69,7 @@ def test_smt_equals_exact_on_mixed_instances(i: int) -> None:
     i=st.integers(0, 100_000), roads=st.booleans(), variant=st.sampled_from(["default", "incremental", "nocut"])
 )
 def test_smt_equals_exact_on_random_mixed_instances(i: int, roads: bool, variant: str) -> None:
-    """Tests, on random instances of tests/engines/_fuzz_smt.py (with road matrices too), that every smt variant proves exact's answer."""
+    """Tests, on random instances of mocct_smt.generate.fuzz_instance (with road matrices too), that every smt variant proves exact's answer."""
     opts = {"default": {}, "incremental": {"incremental": True}, "nocut": {"cut": False}}[variant]
     _same_as_exact(i, roads=roads, drawn=True, **opts)
 

@@ -1,0 +1,573 @@
+"""From a file's mapping to a valid instance's fields: every rule of SPEC Section 1.
+
+The rules as a user breaks them: each refusal names the file, the field (and
+its line, when the mapping came from a file) and the rule. What a number is
+follows YAML 1.2 (:mod:`mocct_smt.loader` reads the text; a number too long
+to convert arrives as an :class:`OversizedNumber`). Masses and capacities are
+kept as exact fractions; the distances are closed under shortest paths.
+:meth:`mocct_smt.model.Instance.from_dict` applies these rules; this module
+knows the instance's parts (:mod:`mocct_smt.parts`), not the instance.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping
+from decimal import Decimal
+from enum import Enum
+from fractions import Fraction
+from typing import Any
+
+import networkx as nx
+import yaml
+
+from .errors import InstanceError, one_line
+from .exact import as_fraction
+from .goals import GoalError, GoalSyntaxError, parse_goal
+from .goals.suggest import closest_name
+from .limits import MAX_LENGTH, MAX_MASS, MAX_MASS_DECIMALS, MAX_SITES
+from .parts import Combine, Costs, Mode, ObjectSpec, RobotSpec, SiteKind, goal_vocabulary
+
+__all__ = ["InstanceBuilder", "OversizedNumber"]
+
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*\Z")
+INF = math.inf
+# The numbers of YAML 1.2's core schema (a superset of JSON's). YAML 1.1, which
+# PyYAML implements, also reads 1_000, 0b101, 017 (octal) and 1:30 (base 60) as
+# numbers and 1e3 as text; YAML 1.2 reads the former as text, the latter as a number.
+_YAML12_INT = re.compile(r"(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)\Z")
+_YAML12_FLOAT = re.compile(
+    r"(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))\Z"
+)
+_NUMERIC = re.compile(r"\s*[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?\s*\Z")
+
+
+class OversizedNumber:
+    """A number too long to convert (more than ``MAX_DIGITS`` digits), kept as its length.
+
+    The builder refuses it with the field's name; nothing converts it, so a
+    5000-digit integer costs no time and raises no ``ValueError``.
+    """
+
+    __slots__ = ("digits",)
+
+    def __init__(self, text: str) -> None:
+        self.digits = sum(ch.isdigit() for ch in text)
+
+    def __repr__(self) -> str:
+        return f"<a number of {self.digits} digits>"
+
+
+def _shown(value: Any, width: int = 60) -> str:
+    """``value`` for a message: decimals as written, long texts cut to ``width``."""
+
+    def plain(v: Any, depth: int = 0) -> Any:
+        if depth > 3:
+            return ...
+        if isinstance(v, Decimal | Fraction):
+            return _Text(str(v))
+        if isinstance(v, list):
+            return [plain(x, depth + 1) for x in v[:10]]
+        if isinstance(v, dict):
+            return {k: plain(x, depth + 1) for k, x in list(v.items())[:10]}
+        return v
+
+    text = repr(plain(value))
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
+class _Text(str):
+    def __repr__(self) -> str:
+        return str(self)
+
+
+def _magnitude(value: Any) -> Any:
+    """``|value|``, exactly; a decimal without its context (which overflows past 1e999999)."""
+    return value.copy_abs() if isinstance(value, Decimal) else abs(value)
+
+
+def _decimal_places(d: Decimal) -> int:
+    """Places after the point that ``d`` needs (trailing zeros do not count), without arithmetic."""
+    _, digits, exponent = d.as_tuple()
+    assert isinstance(exponent, int)  # finite: checked before
+    zeros = len(digits) - len("".join(map(str, digits)).rstrip("0"))
+    return max(0, -(exponent + zeros)) if any(digits) else 0
+
+
+def _yaml11_only_number(text: str) -> bool:
+    """Whether ``text`` is a number to YAML 1.1 (``1_000``, ``0b101``, ``1:30``) but text to YAML 1.2."""
+    if len(text) >= 400 or _YAML12_INT.match(text) or _YAML12_FLOAT.match(text) or not text:
+        return False
+    rules = yaml.SafeLoader.yaml_implicit_resolvers.get(text[0], [])
+    return any(tag in ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float") and rx.match(text) for tag, rx in rules)
+
+
+def _looks_numeric(text: str) -> bool:
+    return len(text) < 400 and bool(_NUMERIC.match(text))
+
+
+# ---------------------------------------------------------------------- the rules
+
+
+class InstanceBuilder:
+    """Turns a file's mapping into the fields of an :class:`~mocct_smt.model.Instance`, one rule at a time.
+
+    :meth:`fields` applies every rule; :meth:`~mocct_smt.model.Instance.from_dict`
+    builds the instance from them and reports its invariants' errors through
+    :meth:`fail`, with the field's line.
+    """
+
+    KNOWN_TOP = {
+        "name", "mode", "combine", "horizon", "tail_length", "capacity", "skim_radius",
+        "costs", "goals", "robots", "pairs", "objects", "distances", "goal", "tags",
+    }
+
+    def __init__(
+        self, data: Any, source: str, lines: Mapping[str, int], name: str | None
+    ) -> None:
+        self.data = data
+        self.source = source
+        self.lines = lines
+        # the file stem, when the file has no name: escaped, never refused (the user did not write it)
+        self.default_name = one_line(name) if name else "instance"
+
+    def fail(self, fieldpath: str, message: str) -> InstanceError:
+        line = self.lines.get(fieldpath)
+        if line is None and fieldpath:
+            # fall back to the nearest enclosing field the parser saw
+            parent = fieldpath
+            while line is None and parent:
+                shorter = re.sub(r"(\.[^.\[]*|\[\d+\])$", "", parent)
+                parent = "" if shorter == parent else shorter
+                line = self.lines.get(parent) if parent else None
+        return InstanceError(self.source, fieldpath, message, line)
+
+    # -- scalar helpers
+
+    def _checked(self, value: Any, fieldpath: str, positive: bool, limit: int) -> Any:
+        """``value`` if it is a finite number in ``[0, limit]`` (``> 0`` if ``positive``)."""
+        if isinstance(value, OversizedNumber):
+            raise self.fail(
+                fieldpath,
+                f"is out of range: a number of {value.digits} digits (at most {limit:.0e} in absolute value)",
+            )
+        if isinstance(value, bool) or not isinstance(value, int | float | Decimal | Fraction):
+            hint = ""
+            if isinstance(value, str) and _yaml11_only_number(value):
+                plain = value.replace("_", "")
+                fix = f"write {plain}" if "_" in value and _YAML12_INT.match(plain) else "write a decimal number"
+                hint = f" (text in YAML 1.2, which mocct-smt follows; {fix})"
+            elif isinstance(value, str) and _looks_numeric(value):
+                hint = " (a number in quotes is text; write it without quotes)"
+            raise self.fail(fieldpath, f"must be a number, got {_shown(value)}{hint}")
+        finite = value.is_finite() if isinstance(value, Decimal) else math.isfinite(value)
+        if not finite:
+            raise self.fail(fieldpath, f"must be finite, got {_shown(value)}")
+        if _magnitude(value) > limit:
+            raise self.fail(
+                fieldpath, f"is out of range: {_shown(value)} exceeds the limit {limit:.0e} in absolute value"
+            )
+        if positive and value <= 0:
+            raise self.fail(fieldpath, f"must be > 0, got {_shown(value)}")
+        if value < 0:
+            raise self.fail(fieldpath, f"must be >= 0, got {_shown(value)}")
+        return value
+
+    def number(self, value: Any, fieldpath: str, *, positive: bool = False) -> float:
+        """A length (coordinate part, travel cost, tail, radius, overhead) as a float, within MAX_LENGTH."""
+        return float(self._checked(value, fieldpath, positive, MAX_LENGTH))
+
+    def exact(self, value: Any, fieldpath: str, *, positive: bool = False) -> Fraction:
+        """A mass or capacity, exactly as written (SPEC Section 1), within MAX_MASS."""
+        checked = self._checked(value, fieldpath, positive, MAX_MASS)
+        if isinstance(checked, Decimal) and _decimal_places(checked) > MAX_MASS_DECIMALS:
+            # before any conversion: Fraction(Decimal("1e-999999999")) would build 10**999999999
+            raise self.fail(
+                fieldpath, f"has more than {MAX_MASS_DECIMALS} decimal places, got {_shown(value)}"
+            )
+        x = as_fraction(checked)
+        if x.denominator > 10**MAX_MASS_DECIMALS:
+            raise self.fail(
+                fieldpath, f"has more than {MAX_MASS_DECIMALS} decimal places, got {_shown(value)}"
+            )
+        return x
+
+    def ident(self, value: Any, fieldpath: str) -> str:
+        if not isinstance(value, str) or not IDENTIFIER.match(value):
+            raise self.fail(fieldpath, f"must be an identifier [A-Za-z_][A-Za-z0-9_-]*, got {_shown(value)}")
+        return value
+
+    def point(self, value: Any, fieldpath: str) -> tuple[float, float]:
+        if not isinstance(value, list) or len(value) != 2:
+            raise self.fail(fieldpath, f"must be [x, y] coordinates, got {_shown(value)}")
+        x = self._checked_coordinate(value[0], fieldpath)
+        y = self._checked_coordinate(value[1], fieldpath)
+        return (x, y)
+
+    def _checked_coordinate(self, value: Any, fieldpath: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float | Decimal | Fraction | OversizedNumber):
+            raise self.fail(fieldpath, f"must be [x, y] coordinates, got {_shown(value)}")
+        if isinstance(value, OversizedNumber) or (
+            (value.is_finite() if isinstance(value, Decimal) else math.isfinite(value))
+            and _magnitude(value) > MAX_LENGTH
+        ):
+            raise self.fail(
+                fieldpath,
+                f"coordinate {_shown(value)} is out of range (at most {MAX_LENGTH:.0e} in absolute "
+                "value, so that no path length can overflow)",
+            )
+        x = float(value)
+        if not math.isfinite(x):
+            raise self.fail(fieldpath, "coordinates must be finite")
+        return x
+
+    def listing(self, key: str) -> list[Any]:
+        value = self.data.get(key)
+        if value is None:
+            raise self.fail(key, "is required")
+        if not isinstance(value, list):
+            raise self.fail(key, "must be a list")
+        for i, item in enumerate(value):
+            if not isinstance(item, dict):
+                raise self.fail(f"{key}[{i}]", "must be a mapping")
+        return value
+
+    def enum(self, key: str, cls: type[Enum], default: Enum) -> Any:
+        value = self.data.get(key, default.value)
+        try:
+            return cls(value)
+        except ValueError:
+            choices = " | ".join(str(m.value) for m in cls)
+            raise self.fail(key, f"must be one of {choices}, got {_shown(value)}") from None
+
+    # -- the build
+
+    def fields(self) -> dict[str, Any]:
+        data = self.data
+        if not isinstance(data, dict):
+            raise self.fail("", "the instance must be a mapping of fields")
+        for key in data:
+            if key not in self.KNOWN_TOP:
+                close = _closest(str(key), sorted(self.KNOWN_TOP))
+                hint = f"; did you mean '{close}'?" if close else ""
+                raise self.fail(str(key), f"unknown field{hint}")
+
+        name = data.get("name", self.default_name)
+        if not isinstance(name, str) or not name:
+            raise self.fail("name", "must be a non-empty string")
+        if not name.isprintable():
+            # as ids are checked at load time: a name is printed raw in every report
+            bad = next(ch for ch in name if not ch.isprintable())
+            raise self.fail(
+                "name",
+                f"must be printable text (no control or format character such as NUL or a right-to-left "
+                f"override), got {_shown(name)} with {ascii(bad)[1:-1]}",
+            )
+        mode: Mode = self.enum("mode", Mode, Mode.BOTH)
+        combine: Combine = self.enum("combine", Combine, Combine.MAX)
+        tail_default = self.number(data.get("tail_length", 100), "tail_length")
+
+        cap = data.get("capacity", {}) or {}
+        if not isinstance(cap, dict):
+            raise self.fail("capacity", "must be a mapping {solo: C1, pair: C2}")
+        for key in cap:
+            if key not in ("solo", "pair"):
+                raise self.fail(f"capacity.{key}", "unknown field (solo | pair)")
+        solo_cap = self.exact(cap.get("solo", 1), "capacity.solo")
+        pair_cap = self.exact(cap.get("pair", 3), "capacity.pair")
+
+        costs_raw = data.get("costs", {}) or {}
+        if not isinstance(costs_raw, dict):
+            raise self.fail("costs", "must be a mapping {hook, dock, split}")
+        for key in costs_raw:
+            if key not in ("hook", "dock", "split"):
+                raise self.fail(f"costs.{key}", "unknown field (hook | dock | split)")
+        costs = Costs(
+            hook=self.number(costs_raw.get("hook", 0), "costs.hook"),
+            dock=self.number(costs_raw.get("dock", 0), "costs.dock"),
+            split=self.number(costs_raw.get("split", 0), "costs.split"),
+        )
+
+        skim_raw = data.get("skim_radius")
+        skim_radius = None if skim_raw is None else self.number(skim_raw, "skim_radius")
+
+        goals_raw = self.listing("goals")
+        objects_raw = self.listing("objects")
+        robots_raw = self.listing("robots")
+        if not goals_raw:
+            raise self.fail("goals", "needs at least one goal")
+        if not robots_raw:
+            raise self.fail("robots", "needs at least one robot")
+
+        # ids: unique across objects, goals and robots
+        seen: dict[str, str] = {}
+        for key, items in (("objects", objects_raw), ("goals", goals_raw), ("robots", robots_raw)):
+            for i, item in enumerate(items):
+                fp = f"{key}[{i}].id"
+                if "id" not in item:
+                    raise self.fail(f"{key}[{i}]", "needs an id")
+                ident = self.ident(item["id"], fp)
+                if ident in seen:
+                    raise self.fail(fp, f"duplicate id '{ident}' (already used in {seen[ident]})")
+                seen[ident] = key
+        for key, items, allowed in (
+            ("objects", objects_raw, {"id", "at", "mass", "tags"}),
+            ("goals", goals_raw, {"id", "at"}),
+            ("robots", robots_raw, {"id", "at", "tail_length", "solo_capacity"}),
+        ):
+            for i, item in enumerate(items):
+                for k in item:
+                    if k not in allowed:
+                        raise self.fail(
+                            f"{key}[{i}].{k}", f"unknown field ({' | '.join(sorted(allowed))})"
+                        )
+
+        distances = data.get("distances")
+        site_ids: list[str] = [o["id"] for o in objects_raw] + [g["id"] for g in goals_raw]
+        kinds: list[SiteKind] = [SiteKind.OBJECT] * len(objects_raw) + [SiteKind.GOAL] * len(goals_raw)
+        coords: list[tuple[float, float] | None] = []
+        for key, items in (("objects", objects_raw), ("goals", goals_raw)):
+            for i, item in enumerate(items):
+                if "at" in item and item["at"] is not None:
+                    coords.append(self.point(item["at"], f"{key}[{i}].at"))
+                elif distances is None:
+                    raise self.fail(f"{key}[{i}].at", "needs [x, y] coordinates (or give a distances matrix)")
+                else:
+                    coords.append(None)
+        has_coords = all(c is not None for c in coords)
+        if distances is not None and not has_coords and any(c is not None for c in coords):
+            first = next(i for i, c in enumerate(coords) if c is None)
+            raise self.fail(
+                self._site_field(first, len(objects_raw)) + ".at",
+                "either every object and goal has coordinates or none does",
+            )
+
+        # robots: start site, either a site id or coordinates (a new site)
+        robot_start: list[int] = []
+        robot_specs_raw: list[tuple[str, float, Fraction]] = []
+        object_goal_ids = {s: i for i, s in enumerate(site_ids)}
+        for i, item in enumerate(robots_raw):
+            fp = f"robots[{i}].at"
+            at = item.get("at")
+            if at is None:
+                raise self.fail(fp, "is required: [x, y] or the id of a goal or object site")
+            if isinstance(at, str):
+                if at not in object_goal_ids and any(r.get("id") == at for r in robots_raw):
+                    raise self.fail(
+                        fp, f"'{at}' is a robot, not a site: a robot starts at [x, y] or at the id of a goal "
+                        "or object site",
+                    )
+                if at not in object_goal_ids:
+                    close = _closest(at, list(object_goal_ids))
+                    hint = f"; did you mean '{close}'?" if close else ""
+                    raise self.fail(fp, f"unknown site '{at}'{hint}")
+                robot_start.append(object_goal_ids[at])
+            else:
+                if distances is not None:
+                    raise self.fail(fp, "with a distances matrix, robots start at a site id")
+                coords.append(self.point(at, fp))
+                site_ids.append(item["id"])
+                kinds.append(SiteKind.ROBOT_START)
+                robot_start.append(len(site_ids) - 1)
+            tail = self.number(item.get("tail_length", tail_default), f"robots[{i}].tail_length")
+            c1 = self.exact(item.get("solo_capacity", solo_cap), f"robots[{i}].solo_capacity")
+            robot_specs_raw.append((item["id"], tail, c1))
+
+        objects: list[ObjectSpec] = []
+        tags_known: set[str] = set()
+        for i, item in enumerate(objects_raw):
+            mass = self.exact(item.get("mass", 1), f"objects[{i}].mass", positive=True)
+            tags_raw = item.get("tags", []) or []
+            if not isinstance(tags_raw, list):
+                raise self.fail(f"objects[{i}].tags", "must be a list of tags")
+            tags = frozenset(self.ident(t, f"objects[{i}].tags") for t in tags_raw)
+            tags_known |= tags
+            objects.append(ObjectSpec(item["id"], i, float(mass), tags, mass))
+        extra_tags = data.get("tags", []) or []
+        if not isinstance(extra_tags, list):
+            raise self.fail("tags", "must be a list of tags")
+        tags_known |= {self.ident(t, "tags") for t in extra_tags}
+        reserved = {"forall", "exists", "not", "and", "or", "true", "false", "at", "num", "mass", "count"}
+        for t in sorted(tags_known & reserved):
+            raise self.fail("tags", f"'{t}' is a keyword of the goal language, not a tag")
+
+        n_sites = len(site_ids)
+        if n_sites > MAX_SITES:
+            raise self.fail(
+                "objects",
+                f"the instance has {n_sites} sites (objects, goals, robot starts), more than the "
+                f"limit {MAX_SITES}: its distance table of {n_sites}² entries cannot be built",
+            )
+        final_coords: tuple[tuple[float, float], ...] | None = None
+        if has_coords:
+            final_coords = tuple(c for c in coords if c is not None)
+            assert len(final_coords) == n_sites
+        if distances is None:
+            assert final_coords is not None
+            dist = tuple(
+                tuple(math.dist(final_coords[a], final_coords[b]) for b in range(n_sites))
+                for a in range(n_sites)
+            )
+        else:
+            dist = self.distance_closure(distances, site_ids)
+
+        # nobody skims in single-only mode, so there a radius needs no coordinates
+        if skim_radius is not None and skim_radius > 0 and final_coords is None and mode.allows_pairs:
+            raise self.fail(
+                "skim_radius",
+                "skimming (gathering more than one site) needs coordinates; give the sites "
+                "'at' coordinates or set skim_radius: 0",
+            )
+
+        robots = tuple(
+            RobotSpec(rid, robot_start[i], tail, float(c1), c1)
+            for i, (rid, tail, c1) in enumerate(robot_specs_raw)
+        )
+        partner = self.initial_pairs(robots, mode)
+        horizon_raw = data.get("horizon", "auto")
+        if horizon_raw == "auto":
+            horizon, horizon_auto = max(1, len(objects)), True
+        elif isinstance(horizon_raw, int) and not isinstance(horizon_raw, bool) and horizon_raw >= 1:
+            horizon, horizon_auto = horizon_raw, False
+        else:
+            raise self.fail("horizon", f"must be 'auto' or a positive integer, got {_shown(horizon_raw)}")
+
+        goal_text = data.get("goal")
+        if goal_text is not None and not isinstance(goal_text, str):
+            raise self.fail("goal", f"must be a formula in a string (SPEC Section 4), got {_shown(goal_text)}")
+        if not isinstance(goal_text, str) or not goal_text.strip():
+            raise self.fail("goal", "is required: a formula over the final state (SPEC Section 4)")
+        vocab = goal_vocabulary(objects, site_ids, kinds, frozenset(tags_known), tuple(r.id for r in robots))
+        try:
+            goal = parse_goal(goal_text, vocab)
+        except GoalError as exc:
+            detail = None
+            if isinstance(exc, GoalSyntaxError):
+                detail = str(exc).partition("\n")[2] or None
+            raise InstanceError(
+                self.source, "goal", exc.short.removeprefix("goal: "), self.lines.get("goal"), detail
+            ) from None
+
+        return dict(
+            name=name,
+            mode=mode,
+            combine=combine,
+            horizon=horizon,
+            horizon_auto=horizon_auto,
+            site_ids=tuple(site_ids),
+            site_kinds=tuple(kinds),
+            coords=final_coords,
+            dist=dist,
+            objects=tuple(objects),
+            goal_sites=tuple(i for i, k in enumerate(kinds) if k is SiteKind.GOAL),
+            robots=robots,
+            pair_capacity=float(pair_cap),
+            exact_pair_capacity=pair_cap,
+            skim_radius=skim_radius,
+            costs=costs,
+            initial_partner=partner,
+            goal_text=goal_text,
+            goal=goal,
+            tags=frozenset(tags_known),
+            source=self.source,
+        )
+
+    def _site_field(self, site: int, n_objects: int) -> str:
+        return f"objects[{site}]" if site < n_objects else f"goals[{site - n_objects}]"
+
+    def distance_closure(self, distances: Any, site_ids: list[str]) -> tuple[tuple[float, ...], ...]:
+        if not isinstance(distances, dict):
+            raise self.fail("distances", "must be a mapping {sites: [...], matrix: [[...]]}")
+        for key in distances:
+            if key not in ("sites", "matrix"):
+                raise self.fail(f"distances.{key}", "unknown field (sites | matrix)")
+        listed = distances.get("sites")
+        matrix = distances.get("matrix")
+        if not isinstance(listed, list):
+            raise self.fail("distances.sites", "must list every object and goal site once")
+        known = set(site_ids)
+        seen: set[str] = set()
+        for i, s in enumerate(listed):
+            fp = f"distances.sites[{i}]"
+            if not isinstance(s, str) or s not in known:
+                close = _closest(str(s), site_ids)
+                hint = f"; did you mean '{close}'?" if close else ""
+                raise self.fail(fp, f"unknown site {_shown(s)}{hint}")
+            if s in seen:
+                raise self.fail(fp, f"site '{s}' is listed twice")
+            seen.add(s)
+        for s in site_ids:
+            if s not in seen:
+                raise self.fail(
+                    "distances.sites",
+                    f"site '{s}' is unreachable: it is missing from distances.sites, so no "
+                    "travel cost reaches it (list every object and goal site once)",
+                )
+        k = len(listed)
+        if not isinstance(matrix, list) or len(matrix) != k:
+            raise self.fail("distances.matrix", f"must be a {k} x {k} matrix (one row per listed site)")
+        graph = nx.DiGraph()
+        graph.add_nodes_from(range(k))
+        for i, row in enumerate(matrix):
+            if not isinstance(row, list) or len(row) != k:
+                raise self.fail(f"distances.matrix[{i}]", f"must have {k} entries")
+            for j, v in enumerate(row):
+                if v is None or i == j:
+                    if i == j and v not in (None, 0, 0.0):
+                        raise self.fail(f"distances.matrix[{i}]", f"the diagonal entry must be 0, got {_shown(v)}")
+                    continue
+                w = self.number(v, f"distances.matrix[{i}]")
+                graph.add_edge(i, j, weight=w)
+        lengths = dict(nx.all_pairs_dijkstra_path_length(graph, weight="weight"))
+        order = [listed.index(s) for s in site_ids]
+        return tuple(
+            tuple(float(lengths[a].get(b, INF)) for b in order) for a in order
+        )
+
+    def initial_pairs(self, robots: tuple[RobotSpec, ...], mode: Mode) -> tuple[int, ...]:
+        index = {r.id: i for i, r in enumerate(robots)}
+        partner = list(range(len(robots)))
+        pairs = self.data.get("pairs")
+        if pairs is None:
+            if mode is Mode.PAIR_ONLY:
+                if len(robots) % 2:
+                    raise self.fail(
+                        "robots",
+                        f"pair-only mode needs every robot in one pair; robot {robots[-1].id} "
+                        "is left unpaired (robots pair in file order when 'pairs' is absent)",
+                    )
+                for a in range(0, len(robots), 2):
+                    partner[a], partner[a + 1] = a + 1, a
+            return tuple(partner)
+        if not isinstance(pairs, list):
+            raise self.fail("pairs", "must be a list of [robot, robot] pairs")
+        for i, pair in enumerate(pairs):
+            fp = f"pairs[{i}]"
+            if not isinstance(pair, list) or len(pair) != 2:
+                raise self.fail(fp, f"must be a pair [robot, robot], got {_shown(pair)}")
+            for rid in pair:
+                if rid not in index:
+                    close = _closest(str(rid), list(index))
+                    hint = f"; did you mean '{close}'?" if close else ""
+                    raise self.fail(fp, f"unknown robot {_shown(rid)}{hint}")
+            a, b = index[pair[0]], index[pair[1]]
+            if a == b:
+                raise self.fail(fp, f"a robot cannot pair with itself ({pair[0]})")
+            for r in (a, b):
+                if partner[r] != r:
+                    raise self.fail(fp, f"robot {robots[r].id} is already in a pair")
+            partner[a], partner[b] = b, a
+        if mode is Mode.PAIR_ONLY:
+            for r, p in enumerate(partner):
+                if p == r:
+                    raise self.fail(
+                        "pairs",
+                        f"robot {robots[r].id} is in no pair; in pair-only mode every robot "
+                        "starts in exactly one pair",
+                    )
+        return tuple(partner)
+
+
+def _closest(name: str, candidates: list[str]) -> str | None:
+    return closest_name(name, candidates)
