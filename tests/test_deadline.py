@@ -12,6 +12,7 @@ import pytest
 
 from mocct_smt import deadline as dl
 from mocct_smt.api import solve
+from mocct_smt.bounds import heuristic
 from mocct_smt.deadline import Deadline, active, current
 from mocct_smt.engines import astar
 from mocct_smt.errors import DeadlineReached
@@ -93,7 +94,7 @@ def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
         return real(i)
 
     mp = pytest.MonkeyPatch()
-    mp.setattr(astar, "astar_heuristic", spy)
+    mp.setattr(astar, "astar_heuristic", spy)  # the engine's own name for it
     try:
         res = solve(inst, "astar", time_limit=60)
     finally:
@@ -126,7 +127,9 @@ def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[In
 
 def _child_ctrl_c_in_the_root_heuristic(engine: str) -> tuple[float, object]:
     """In a child: ``engine`` with a root heuristic that receives a Ctrl-C and would run on 30 s; seconds taken, result."""
-    astar.astar_heuristic = _sigint_on_first_call(astar.astar_heuristic)  # type: ignore[assignment]
+    wrapped = _sigint_on_first_call(heuristic.astar_heuristic)
+    heuristic.astar_heuristic = wrapped  # type: ignore[assignment]  # smt's
+    astar.astar_heuristic = wrapped  # type: ignore[assignment]  # astar's
     inst = Instance.from_dict(generate_instance(4, 2, 0))
     t = time.perf_counter()
     res = solve(inst, engine)

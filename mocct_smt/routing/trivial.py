@@ -14,8 +14,8 @@ sites, which are never sources, so every step's units are independent.
 
 from __future__ import annotations
 
+from ..bounds.requirements import site_requirements
 from ..deadline import exempt
-from ..engines.requirements import site_requirements
 from ..errors import PlanError
 from ..model import Instance, SiteKind
 from ..steps import Operation, State, Step, apply_step, initial_state

@@ -11,7 +11,8 @@ from mocct_smt import solve
 from mocct_smt.cli import main
 from mocct_smt.engines.smt import CLOSE_TOLERANCE
 from mocct_smt.generate import F1, F2, F3, generate_instance
-from mocct_smt.model import Instance, load_instance
+from mocct_smt.loader import load_instance
+from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.validate import validate_steps
 from tests.conftest import SPEC_EXAMPLES, spec_expected
@@ -350,7 +351,7 @@ def test_time_limit_reaches_inside_the_encoding_of_a_horizon() -> None:
 
 def test_ctrl_c_during_the_dives_returns_the_best_plan_so_far(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that a Ctrl-C during the dives ends the solve as the time limit would: the dives' plan, feasible."""
-    from mocct_smt.engines.smt_bounds import StepPrices
+    from mocct_smt.bounds.prices import StepPrices
     from mocct_smt.generate import generate_instance
 
     real = StepPrices.dive

@@ -12,16 +12,18 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from mocct_smt import solve
+from mocct_smt.bounds import heuristic
+from mocct_smt.bounds import prices as step_prices
+from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.bounds.prices import StepPrices
+from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.engines import smt_bounds
-from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
 from mocct_smt.engines.smt import _dive
-from mocct_smt.engines.smt_bounds import StepPrices
 from mocct_smt.errors import DeadlineReached
-from mocct_smt.generate import generate_instance
+from mocct_smt.generate import fuzz_instance, generate_instance
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import State, initial_state, is_goal
-from tests.engines._fuzz_smt import fuzz_instance
 
 #: seconds each heuristic call sleeps in the slow-heuristic tests: the initial state of
 #: generate_instance(6, 2, 1) has 782 next states, so one expansion takes about 4 s
@@ -76,11 +78,9 @@ def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
 
 def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests solve(..., 'smt', time_limit) through the dives with a slow heuristic: it ends on time, honestly."""
-    import mocct_smt.engines.astar as astar
-
-    fast = astar.astar_heuristic
+    fast = heuristic.astar_heuristic
     calls: list[int] = []
-    monkeypatch.setattr(astar, "astar_heuristic", lambda inst: _slow(fast(inst), calls))
+    monkeypatch.setattr(heuristic, "astar_heuristic", lambda inst: _slow(fast(inst), calls))
     start = time.perf_counter()
     r = solve(_six_objects(), "smt", time_limit=1.5)
     assert len(calls) < 2 * NEXT_STATES  # not two whole expansions: each stopped at the limit
@@ -90,8 +90,9 @@ def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: py
 
 def _count_clears(monkeypatch: pytest.MonkeyPatch, memo: int, entries: int) -> list[int]:
     """Caps StepPrices' memo at ``memo`` states and ``entries`` entries; the list grows at every clear."""
+    monkeypatch.setattr(step_prices, "_MAX_MEMO", memo)
     monkeypatch.setattr(smt_bounds, "_MAX_MEMO", memo)
-    monkeypatch.setattr(smt_bounds, "_MAX_ENTRIES", entries)
+    monkeypatch.setattr(step_prices, "_MAX_ENTRIES", entries)
     clears: list[int] = []
     account = StepPrices._account
 
@@ -128,7 +129,7 @@ def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
     return True
 
 
-# seeds of tests/engines/_fuzz_smt.py: count and mass goals, short horizons, docked starts, overheads,
+# seeds of mocct_smt.generate.fuzz_instance: count and mass goals, short horizons, docked starts, overheads,
 # zero-cost steps (robots starting on sites), a goal from the start (31), roads
 FUZZ_SEEDS = [0, 1, 2, 5, 9, 15, 21, 27, 31, 40, 47, 58]
 
@@ -189,7 +190,9 @@ def test_an_initial_state_priced_inf_is_infeasible_by_the_bound() -> None:
     rather than encoding it (and, at a time limit, an unknown with a lower bound of inf)."""
     inst = _one_step_of_eight()
     ref = solve(inst, "exact", time_limit=60)
-    got = solve(inst, "smt", time_limit=60)
+    # the dives' own budget (1 s by default) is time: on a loaded machine it may end before they
+    # price the root inf, so they get ample time here (they stop at once when they do)
+    got = solve(inst, "smt", time_limit=60, dive_seconds=30)
     assert ref.status is got.status is Status.INFEASIBLE
     assert got.stats["proof"] == "bound" and got.stats["horizons"] == [] and "actions" not in got.stats
     off = solve(inst, "smt", time_limit=60, close_gap=False)
@@ -206,7 +209,7 @@ def test_the_json_result_has_no_infinity(tmp_path: pytest.TempPathFactory) -> No
     from mocct_smt.plan import result_to_json
 
     inst = _one_step_of_eight()
-    r = solve(inst, "smt", time_limit=60)
+    r = solve(inst, "smt", time_limit=60, dive_seconds=30)  # ample: see the test above
     assert r.stats["dive"]["lower_bound"] == math.inf
     doc = result_to_json(inst, r)
     assert doc["stats"]["dive"]["lower_bound"] is None
@@ -234,12 +237,13 @@ def test_the_json_result_has_no_infinity(tmp_path: pytest.TempPathFactory) -> No
 def test_dives_and_the_bound_proof_agree_with_exact_on_random_instances(
     i: int, roads: bool, memo: tuple[int, int] | None, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """Tests, on random instances of tests/engines/_fuzz_smt.py, the dives and close_gap against exact,
+    """Tests, on random instances of mocct_smt.generate.fuzz_instance, the dives and close_gap against exact,
     with the memo capped (cleared mid-dive) or not; an instance exact cannot finish is discarded."""
     with monkeypatch.context() as m:
         if memo is not None:
+            m.setattr(step_prices, "_MAX_MEMO", memo[0])
             m.setattr(smt_bounds, "_MAX_MEMO", memo[0])
-            m.setattr(smt_bounds, "_MAX_ENTRIES", memo[1])
+            m.setattr(step_prices, "_MAX_ENTRIES", memo[1])
         assume(_agrees_with_exact(fuzz_instance(i, roads)))
 
 

@@ -10,10 +10,9 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from mocct_smt import solve
-from mocct_smt.generate import generate_instance
+from mocct_smt.generate import fuzz_instance, generate_instance
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
-from tests.engines._fuzz_smt import fuzz_instance
 
 
 def _live_propagators() -> int:
@@ -71,7 +70,7 @@ def test_smt_equals_exact_on_mixed_instances(i: int) -> None:
     i=st.integers(0, 100_000), roads=st.booleans(), variant=st.sampled_from(["default", "incremental", "nocut"])
 )
 def test_smt_equals_exact_on_random_mixed_instances(i: int, roads: bool, variant: str) -> None:
-    """Tests, on random instances of tests/engines/_fuzz_smt.py (with road matrices too), that every smt variant proves exact's answer."""
+    """Tests, on random instances of mocct_smt.generate.fuzz_instance (with road matrices too), that every smt variant proves exact's answer."""
     opts = {"default": {}, "incremental": {"incremental": True}, "nocut": {"cut": False}}[variant]
     _same_as_exact(i, roads=roads, drawn=True, **opts)
 
@@ -125,8 +124,9 @@ def test_step_prices_stay_admissible_when_the_memo_is_cleared(i: int, monkeypatc
     """Tests StepPrices with a tiny memory cap (the memo is cleared again and again): every price stays admissible."""
     import random
 
-    from mocct_smt.engines import smt_bounds
-    from mocct_smt.engines.astar import astar_heuristic, steps_lower_bound
+    from mocct_smt.bounds import prices as smt_bounds
+    from mocct_smt.bounds.heuristic import astar_heuristic
+    from mocct_smt.bounds.steps_needed import steps_lower_bound
     from mocct_smt.steps import is_goal, successors
     from tests.engines._random import random_instance
     from tests.engines.test_smt_bounds import cost_to_go, random_states
