@@ -536,7 +536,7 @@ def cmd_export_smt(args: argparse.Namespace) -> int:
     bound = args.bound_scaled if args.bound_scaled is not None else (
         None if args.bound is None else scaled_bound(args.bound)
     )
-    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound), [args.instance])
+    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound, bounds=args.bounds), [args.instance])
     print(f"wrote {args.output} (horizon {inst.horizon})", file=sys.stderr)
     return EXIT_OK
 
@@ -708,6 +708,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     xb.add_argument(
         "--bound-scaled", type=_nonnegative_int, metavar="K", help="the same bound in the encoding's integer units"
+    )
+    xs.add_argument(
+        "--bounds", choices=("static", "none"), default="static",
+        help="state the encoding's implied lower bounds on the costs in the file (default static), or none",
     )
     add_overrides(xs)
     xs.set_defaults(func=cmd_export_smt)

@@ -46,7 +46,7 @@ from ..deadline import check
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state
-from .goal import GoalCompiler
+from .goal import GoalCompiler, required_sites
 from .terms import Term, Terms
 
 __all__ = ["Action", "Encoding", "DEFAULT_SCALE"]
@@ -97,6 +97,11 @@ class Encoding:
         Break the symmetry of interchangeable robots in the first step.
     cost_to_go
         Add admissible bounds on the remaining cost (see :meth:`cost_to_go`).
+    static_bounds
+        State admissible lower bounds on step costs and on the remaining
+        cost in the formula itself, over the encoding's own variables
+        (:meth:`_step_bounds`, :meth:`remaining_bounds`; implied constraints:
+        the plans and their scaled costs are unchanged).
 
     Attributes
     ----------
@@ -113,6 +118,7 @@ class Encoding:
         *,
         symmetry: bool = True,
         cost_to_go: bool = True,
+        static_bounds: bool = False,
     ) -> None:
         self.inst = inst
         self.t = terms
@@ -131,6 +137,13 @@ class Encoding:
         self._masses = [Fraction(u) for u in inst.mass_units]
         self._goal_node = inst.grounded_goal
         self.forced = self._forced_atoms() if cost_to_go else []
+        self.static_bounds = static_bounds
+        #: where the goal lets each object end (static bounds), read from the goal alone
+        self.allowed: dict[int, frozenset[int]] = {}
+        if static_bounds:
+            req = required_sites(inst.grounded_goal, inst.object_index, inst.site_index, frozenset(self.bsites))
+            self.allowed = req or {}
+        self._approach: dict[tuple[int, int], Term] = {}
         self.symmetric = self._interchangeable_robots() if symmetry else []
         s0 = initial_state(inst)
         # state 0 is decided: Python booleans
@@ -156,14 +169,8 @@ class Encoding:
         from ..goals.ast import Op
 
         inst = self.inst
-        if inst.can_skim and inst.coords is not None:
-            # the bound needs dist(s, d) <= g(S) + dist(a, d) for every skimmed s: true
-            # for Euclidean distances, not for a road matrix with coordinates
-            for a in self.bsites:
-                for b in self.bsites:
-                    (xa, ya), (xb, yb) = inst.coords[a], inst.coords[b]
-                    if abs(inst.dist[a][b] - ((xa - xb) ** 2 + (ya - yb) ** 2) ** 0.5) > 1e-9:
-                        return []
+        if not self._hulls_metric():
+            return []
         node = self._goal_node
         parts = node.args if node.op is Op.AND else (node,)
         out = []
@@ -171,6 +178,21 @@ class Encoding:
             if p.op is Op.AT:
                 out.append((inst.object_index[p.args[0].name], inst.site_index[p.name]))
         return out
+
+    def _hulls_metric(self) -> bool:
+        """Whether ``dist(s, d) <= g(S) + dist(a, d)`` for every skimmed ``s`` (so a tow moves no bundle farther than its path).
+
+        True for Euclidean distances, and when no skim set has two sites;
+        not for a road matrix with coordinates.
+        """
+        inst = self.inst
+        if inst.can_skim and inst.coords is not None:
+            for a in self.bsites:
+                for b in self.bsites:
+                    (xa, ya), (xb, yb) = inst.coords[a], inst.coords[b]
+                    if abs(inst.dist[a][b] - ((xa - xb) ** 2 + (ya - yb) ** 2) ** 0.5) > 1e-9:
+                        return False
+        return True
 
     def _interchangeable_robots(self) -> list[tuple[int, int]]:
         """Robot pairs ``r < q`` that a plan may swap: same start, tail, capacity, both solo."""
@@ -433,6 +455,8 @@ class Encoding:
         # a step that acts costs at least the cheapest action
         if self.min_step > 0:
             self._assert(T.implies(active, T.ge_const(sv.cost, self.min_step)))
+        if self.static_bounds:
+            self._step_bounds(acts, src, src_lit, sv.cost)
         self.steps.append(sv)
         self.x.append(x2)
         self.pos.append(pos2)
@@ -467,6 +491,193 @@ class Encoding:
 
             both = T.and_(T.or_(*(acts[i] for i in solo_r)), T.or_(*(acts[i] for i in solo_q)))
             self._assert(T.implies(both, T.cmp("lt", rank(solo_r), rank(solo_q))))
+
+    # ------------------------------------------------------------ static bounds
+    def _step_bounds(self, acts: dict[int, Term], src: dict[int, list[int]], src_lit: dict[int, Term], cost: Term) -> None:
+        """Lower bounds on one step's cost from the sites it moves (``static_bounds``).
+
+        Every chosen action ``i`` makes each robot of its unit pay
+        ``app + rest >= base_i`` (``rest >= base_i``, ``app >= 0``, encoded),
+        and ``c`` is at least each robot's path (``max``) or their sum (``sum``).
+
+        * *Per source* (``max``): a source ``s`` of the step is a source of
+          one chosen action, so ``src_s -> c >= leave(s)``, the least ``base``
+          of the step's actions that move ``s``.
+        * *Shares* (both combines): give each source ``s`` the share
+          ``share(s) = min_i floor(|unit_i| · base_i / |S_i|)`` over the
+          actions moving it. The sources of a step are partitioned among the
+          chosen actions (each site is a source of at most one), so
+          ``Σ_s share(s)·src_s <= Σ_i |unit_i|·base_i <= Σ_r (app_r + rest_r)``,
+          which is at most ``c`` under ``sum`` and at most ``m·c`` under
+          ``max`` (``m`` robots, each acting robot's path at most ``c``).
+
+        Every term is an integer the encoding itself bounds (no rounding
+        argument needed): both are implied by the constraints of the step.
+        """
+        T = self.t
+        lits: list[Term] = []
+        shares: list[int] = []
+        for s in self.bsites:
+            ids = src[s]
+            if not ids or src_lit[s] is False:
+                continue
+            low = min(self.actions[i].base for i in ids)
+            if low > 0 and self.inst.combine is Combine.MAX:
+                self._assert(T.implies(src_lit[s], T.ge_const(cost, low)))
+            share = min(len(a.unit) * a.base // len(a.sources) for i in ids for a in (self.actions[i],))
+            if share > 0:
+                lits.append(src_lit[s])
+                shares.append(share)
+        if len(lits) < 2 and self.inst.combine is Combine.MAX:
+            return  # one source: the per-source bound says as much
+        moved = T.add([T.b2i(v, w) for v, w in zip(lits, shares, strict=True)])
+        if not lits:
+            return
+        if self.inst.combine is Combine.MAX:
+            self._assert(T.cmp("ge", T.mul(self.inst.n_robots, cost), moved))
+        else:
+            self._assert(T.cmp("ge", cost, moved))
+
+    def _slack(self, steps: int) -> int:
+        """Scaled units a bound on ``steps`` steps gives up: every robot's rounding, and float error.
+
+        The encoded cost of a robot's path undershoots its true length by
+        less than one unit per rounded term (``rounding_units``), so the
+        encoded sum of all robots' paths over ``steps`` steps is at least the
+        true sum × scale less ``steps · robots · terms``; under ``max`` the
+        encoded step cost is at least each path, so this also covers one
+        robot's rounding. Two more units cover the float evaluation of
+        ``dist`` (its triangle inequality holds to within far less).
+        """
+        per_robot = 2 + (1 if (self.inst.costs.dock > 0 or self.inst.costs.split > 0) else 0)
+        return steps * self.inst.n_robots * per_robot + 2
+
+    def _approach_var(self, t: int, s: int) -> Term:
+        """``ap_t_s``: a lower bound on the distance from the nearest robot to site ``s`` in state ``t``.
+
+        Order encoding over the robots' one-hot positions: for each distance
+        ``v`` from a robot site to ``s``, if no robot stands at a site closer
+        than ``v``, then ``ap >= floor(v · scale)``. ``ap`` is bounded from
+        below only, so every model of the rest extends (``ap`` at the scaled
+        distance of the nearest robot, rounded down, satisfies every
+        constraint), and any value a model gives it is at least that.
+        """
+        key = (t, s)
+        if key in self._approach:
+            return self._approach[key]
+        T, inst = self.t, self.inst
+        pos = self.pos[t]
+        sites = {p for r in range(inst.n_robots) for p in self._robot_sites(r)}
+        levels = sorted({inst.dist[p][s] for p in sites if 0 < inst.dist[p][s] < inf})
+        ap = T.int_var(f"ap_{t}_{s}")
+        self._assert(T.ge_const(ap, 0))
+        for v in levels:
+            near = T.or_(
+                *(pos[r, p] for r in range(inst.n_robots) for p in self._robot_sites(r) if inst.dist[p][s] < v)
+            )
+            if near is True:
+                break
+            self._assert(T.implies(T.not_(near), T.ge_const(ap, self.scaled(v))))
+        self._approach[key] = ap
+        return ap
+
+    def remaining_bounds(self, lit: Term) -> None:
+        """Admissible bounds on the cost of the steps left, under the goal literal ``lit`` of the last step.
+
+        ``rem_H_t`` (``H`` the horizon) is the scaled cost of steps
+        ``t .. H-1``, defined by ``rem_t = c_t + rem_{t+1}`` (``rem_0`` is the
+        plan's total). Let ``A_o`` be the sites the goal lets object ``o`` end
+        at (:func:`~mocct_smt.encode.goal.required_sites`), ``w_o(s)`` the
+        distance from ``s`` to the nearest of them. With the hulls metric
+        (:meth:`_hulls_metric`), a tow moves each bundle of its skim set no
+        farther than each robot's path (``dist(s, d) <= g(S)/2 + dist(a, d)``
+        for ``s ∈ S``, as ``g(S) >= 2·dist(a, s)``). Two bounds:
+
+        * *Delivery* (both combines): an object ``o`` at ``s ∉ A_o`` in state
+          ``t`` still travels, in hops of distinct later steps (no chaining
+          within a step), at least ``w_o(s)``; the robot of its first hop
+          first gets from where it stands to ``s``, in the steps where it
+          acts up to that hop. Every step costs at least each acting robot's
+          path, and the legs chain by the triangle inequality, so
+          ``rem_t >= ap_t_s + w_o(s)`` (:meth:`_approach_var`: the nearest
+          robot's distance). An object with ``w_o(s) = inf`` is never at ``s``.
+        * *Transport work*: a unit ``u`` that moves bundles of mass at most
+          ``cap_u`` (exact mass units) pays ``|u|·(g(S) + dist(a, d))`` in
+          all its robots' paths, and moves each of its bundles at most
+          ``g(S) + dist(a, d)``: so ``Σ_o m_o·(distance o moves) <=
+          (cap_u / |u|)·(its robots' paths)``. Over the steps left every
+          ``o`` moves at least ``w_o(x_t(o))``, hence the sum of all robots'
+          paths is at least ``ρ·Σ_o m_o·w_o(x_t(o))``, ``ρ = min_u |u|/cap_u``
+          over the unit kinds that can move something. That sum is the
+          remaining cost under ``sum``, and at most ``m`` times it under
+          ``max`` (``m`` robots).
+
+        Each bound is a true lower bound in distance units, scaled and
+        rounded down term by term, less :meth:`_slack` (the encoding's own
+        rounding over the steps left): so it stays below the encoded cost of
+        every plan, and the bounds are implied: a plan of the horizon
+        satisfies them, the question's answer does not change.
+        """
+        T, inst = self.t, self.inst
+        H = self.horizon
+        if H == 0:
+            return
+        rem = [T.int_var(f"rem_{H}_{t}") for t in range(H)]
+        for t in range(H):
+            rest = [self.steps[t].cost] + ([rem[t + 1]] if t + 1 < H else [])
+            self._assert(T.cmp("eq", rem[t], T.add(rest)))
+        if not self.allowed:
+            return
+        d = inst.dist
+        to_allowed = {o: {s: min(d[s][a] for a in A) for s in self.bsites if s not in A} for o, A in self.allowed.items()}
+        metric = self._hulls_metric()
+        rho = self._transport_rate()
+        for t in range(H):
+            self._tick()
+            slack = self._slack(H - t)
+            x = self.x[t]
+            work: list[Term] = []
+            for s in self.bsites:
+                needs: dict[int, list[Term]] = {}
+                for o, ws in to_allowed.items():
+                    if s not in ws or x[o, s] is False:
+                        continue
+                    w = ws[s]
+                    if w == inf:
+                        self._assert(T.implies(lit, T.not_(x[o, s])))
+                        continue
+                    if not metric:
+                        continue
+                    needs.setdefault(self.scaled(w), []).append(x[o, s])
+                    if rho is not None:
+                        k = floor(float(rho * inst.mass_units[o]) * w * self.scale) - 1
+                        if k > 0:
+                            work.append(T.b2i(x[o, s], k))
+                if not needs:
+                    continue
+                ap = self._approach_var(t, s)
+                for need, xs in needs.items():
+                    cond = T.and_(lit, T.or_(*xs))
+                    if cond is False:
+                        continue
+                    self._assert(T.implies(cond, T.cmp("ge", T.sub(rem[t], ap), T.num(need - slack))))
+            if work:
+                lhs = rem[t] if inst.combine is Combine.SUM else T.mul(inst.n_robots, rem[t])
+                total = T.add(work)
+                self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack)]), total)))
+
+    def _transport_rate(self) -> Fraction | None:
+        """``ρ = min_u |u| / cap_u`` over the unit kinds that can move an object (per exact mass unit), or None."""
+        inst = self.inst
+        lightest = min(inst.mass_units) if inst.mass_units else None
+        if lightest is None:
+            return None
+        rates: list[Fraction] = []
+        if inst.mode.allows_solo:
+            rates += [Fraction(1, c) for c in inst.solo_capacity_units if c >= lightest]
+        if inst.mode.allows_pairs and inst.n_robots >= 2 and inst.pair_capacity_units >= lightest:
+            rates.append(Fraction(2, inst.pair_capacity_units))
+        return min(rates) if rates else None
 
     def cost_to_go(self, lit: Term) -> None:
         """Admissible bounds on the remaining cost, under the goal literal of the last step.
@@ -517,6 +728,8 @@ class Encoding:
         self.goal_lits.append(lit)
         if self.forced:
             self.cost_to_go(lit)
+        if self.static_bounds:
+            self.remaining_bounds(lit)
         return lit
 
     def total(self) -> Term:

@@ -17,7 +17,7 @@ from ..goals.ast import Node
 from ..goals.walker import Walker
 from .terms import Term, Terms
 
-__all__ = ["GoalCompiler", "Value"]
+__all__ = ["GoalCompiler", "Value", "required_sites"]
 
 
 class Value(NamedTuple):
@@ -152,3 +152,77 @@ class GoalCompiler(Walker[Value]):
 
     def walk_mul(self, node: Node, args: Sequence[Value]) -> Value:
         return Value(self.t.mul(node.args[0].value, args[1].term), number=True, real=args[1].real)
+
+
+def required_sites(
+    node: Node, object_index: dict[str, int], site_index: dict[str, int], universe: frozenset[int]
+) -> dict[int, frozenset[int]] | None:
+    """Where the goal lets each object end: ``{o: allowed sites}``, or ``None`` if it is unsatisfiable.
+
+    Necessary conditions only, read with polarity: ``at(o, X)`` allows
+    ``{X}``, ``!at(o, X)`` every other bundle site, a conjunction intersects,
+    a disjunction unites (an object one branch leaves free is free), ``->`` is
+    ``!a | b``; counts, masses and comparisons say nothing. So in every state
+    where the goal holds, each listed object stands on one of its sites.
+    Objects free to end anywhere are left out. The encoding's static bounds
+    (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`) read the goal
+    here, on their own, rather than through a search engine's reading.
+    """
+    from ..goals.ast import Op
+
+    Cond = dict[int, frozenset[int]] | None
+
+    def conj(cs: list[Cond]) -> Cond:
+        out: dict[int, frozenset[int]] = {}
+        for c in cs:
+            if c is None:
+                return None
+            for o, sites in c.items():
+                out[o] = out[o] & sites if o in out else sites
+        return None if any(not s for s in out.values()) else out
+
+    def disj(cs: list[Cond]) -> Cond:
+        live = [c for c in cs if c is not None]
+        if not live:
+            return None
+        out = dict(live[0])
+        for c in live[1:]:
+            out = {o: out[o] | c[o] for o in out if o in c}
+        return out
+
+    def holds(n: Node) -> Cond:
+        op = n.op
+        if op is Op.FALSE:
+            return None
+        if op is Op.AT:
+            return {object_index[n.args[0].name]: frozenset({site_index[n.name]})}
+        if op is Op.AND:
+            return conj([holds(a) for a in n.args])
+        if op is Op.OR:
+            return disj([holds(a) for a in n.args])
+        if op is Op.NOT:
+            return fails(n.args[0])
+        if op is Op.IMPLIES:
+            return disj([fails(n.args[0]), holds(n.args[1])])
+        return {}
+
+    def fails(n: Node) -> Cond:
+        op = n.op
+        if op is Op.TRUE:
+            return None
+        if op is Op.AT:
+            return {object_index[n.args[0].name]: universe - {site_index[n.name]}}
+        if op is Op.AND:
+            return disj([fails(a) for a in n.args])
+        if op is Op.OR:
+            return conj([fails(a) for a in n.args])
+        if op is Op.NOT:
+            return holds(n.args[0])
+        if op is Op.IMPLIES:
+            return conj([holds(n.args[0]), fails(n.args[1])])
+        return {}
+
+    cond = holds(node)
+    if cond is None:
+        return None
+    return {o: s for o, s in cond.items() if s != universe}

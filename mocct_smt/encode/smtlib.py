@@ -18,7 +18,7 @@ from ..model import Instance
 from .encoding import DEFAULT_SCALE, Encoding
 from .terms import PysmtTerms
 
-__all__ = ["export_smtlib", "scaled_bound"]
+__all__ = ["BOUNDS", "export_smtlib", "scaled_bound"]
 
 
 def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
@@ -27,8 +27,12 @@ def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
     return floor(cost * scale + 1e-9 * max(1.0, abs(cost) * scale))
 
 
+#: the ``bounds`` of :func:`export_smtlib`: implied bounds stated in the file, or none
+BOUNDS = ("static", "none")
+
+
 def export_smtlib(
-    inst: Instance, horizon: int, bound: int | None = None, *, scale: int = DEFAULT_SCALE
+    inst: Instance, horizon: int, bound: int | None = None, *, scale: int = DEFAULT_SCALE, bounds: str = "static"
 ) -> str:
     """The encoding of ``inst`` over ``horizon`` steps as an SMT-LIB 2 script.
 
@@ -43,6 +47,12 @@ def export_smtlib(
         ``None`` for a pure reachability question.
     scale
         Scaled units per distance unit.
+    bounds
+        ``"static"`` (the default): the file also states the encoding's
+        admissible lower bounds on step costs and on the remaining cost
+        (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`), implied
+        constraints that leave the answer unchanged and give every solver's
+        arithmetic something to prune with; ``"none"``: the encoding alone.
 
     Returns
     -------
@@ -64,8 +74,10 @@ def export_smtlib(
             f"the SMT-LIB export unrolls at most {MAX_SMT_HORIZON} steps, got {horizon} "
             "(give a smaller horizon, or --horizon)",
         )
+    if bounds not in BOUNDS:
+        raise ValueError(f"bounds must be one of {', '.join(BOUNDS)}, got {bounds!r}")
     terms = PysmtTerms()
-    enc = Encoding(inst, terms, scale)
+    enc = Encoding(inst, terms, scale, static_bounds=bounds == "static")
     size = horizon * max(1, len(enc.actions))
     if size > MAX_SMT_SIZE:
         raise InstanceError(
@@ -76,12 +88,15 @@ def export_smtlib(
     for _ in range(horizon):
         enc.add_step()
     goal = terms.lit(enc.goal(horizon))
+    if bounds == "static":
+        enc.remaining_bounds(True)  # the goal is asserted: the bounds need no literal
     mgr = terms.mgr
     out = io.StringIO()
     logic = "QF_LIRA" if inst.goal_uses_mass else "QF_LIA"
     out.write(f"; mocct-smt encoding of '{inst.name}', horizon {horizon}, scale {scale}\n")
     if bound is not None:
         out.write(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?\n")
+    out.write(f"; bounds: {bounds}" + (" (implied lower bounds on step and remaining costs)" if bounds == "static" else "") + "\n")
     out.write(f"(set-logic {logic})\n")
     for name, sort in terms.declared:
         out.write(f"(declare-fun {name} () {sort})\n")

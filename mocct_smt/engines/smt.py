@@ -61,7 +61,7 @@ import z3
 from .. import interrupt
 from ..deadline import Deadline, active
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
-from ..errors import DeadlineReached, MocctError
+from ..errors import DeadlineReached, MocctError, UsageError
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status, plan_cost
 from ..steps import Step, initial_state, is_goal
@@ -93,7 +93,7 @@ def solve_smt(
     params: dict[str, Any] | None = None,
     symmetry: bool = True,
     cost_to_go: bool = False,
-    bounds: bool = True,
+    bounds: bool | str = True,
     lookahead: bool = True,
     steer: bool = True,
     cut: bool = True,
@@ -142,9 +142,15 @@ def solve_smt(
         Called with a :class:`~mocct_smt.engines.base.ProgressEvent` at each
         horizon and each better plan.
     bounds
-        Give z3 the ``astar`` engine's admissible bounds on the cost to go of
-        every encoded state, through a user propagator
-        (:mod:`mocct_smt.engines.smt_bounds`; engine-only, not exported).
+        ``True`` or ``"propagator"`` (the default): give z3 the ``astar``
+        engine's admissible bounds on the cost to go of every encoded state,
+        through a user propagator (:mod:`mocct_smt.engines.smt_bounds`;
+        engine-only, not exported). ``"static"``: no propagator (nor dives,
+        which need its prices); the bounds are the encoding's own implied
+        constraints (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`,
+        argued in ``encodings/README.md``, the ones the SMT-LIB export
+        states), and no search heuristic is imported: an ``smt``
+        independent of ``astar``'s. ``False`` or ``"none"``: no bounds.
     lookahead
         From the second time a state is fixed, bound it by its cheapest
         step plus the heuristic of where that leads (stronger, dearer).
@@ -194,12 +200,13 @@ def solve_smt(
         on Ctrl-C, the best plan so far comes back with ``stats["stopped"]``.
     """
     start = time.perf_counter()
+    static = _bounds_mode(bounds) == "static"
     memory = default_memory_limit() if memory_limit is None else float(memory_limit)
     with active(Deadline.after(time_limit, memory_mb=memory)) as guard:
         try:
             return _solve_smt(
                 inst, time_limit, guard, scale=scale, params=params, symmetry=symmetry, cost_to_go=cost_to_go,
-                bounds=bounds, lookahead=lookahead, steer=steer, cut=cut, incremental=incremental,
+                bounds=_bounds_mode(bounds) == "propagator", static=static, lookahead=lookahead, steer=steer, cut=cut, incremental=incremental,
                 warm_start=warm_start, merge=merge, dive_seconds=dive_seconds, close_gap=close_gap,
                 upper_bound=upper_bound, progress=progress,
             )
@@ -207,6 +214,19 @@ def solve_smt(
             return _stopped(inst, start, exc.reason)
         except KeyboardInterrupt:
             return _stopped(inst, start, "interrupted")
+
+
+#: the values of :func:`solve_smt`'s ``bounds`` (besides ``True``, the propagator, and ``False``, none)
+BOUNDS = ("propagator", "static", "none")
+
+
+def _bounds_mode(bounds: bool | str) -> str:
+    """``bounds`` as one of :data:`BOUNDS`."""
+    if bounds is True or bounds is False:
+        return "propagator" if bounds else "none"
+    if bounds not in BOUNDS:
+        raise UsageError(f"smt's option bounds must be one of {', '.join(BOUNDS)} (or true/false), got {bounds!r}")
+    return str(bounds)
 
 
 def _stopped(inst: Instance, start: float, reason: str) -> SolveResult:
@@ -225,6 +245,7 @@ def _solve_smt(
     symmetry: bool,
     cost_to_go: bool,
     bounds: bool,
+    static: bool,
     lookahead: bool,
     steer: bool,
     cut: bool,
@@ -240,7 +261,7 @@ def _solve_smt(
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
     H = inst.horizon
-    stats: dict[str, Any] = {"scale": scale}
+    stats: dict[str, Any] = {"scale": scale, "bounds": "static" if static else ("propagator" if bounds else "none")}
     # wall seconds per phase (stats.phases_s): where a solve's time goes
     phases = {"setup": 0.0, "dive": 0.0, "warm_start": 0.0, "encode": 0.0, "check": 0.0, "decode": 0.0, "budget": 0.0}
     if is_goal(inst, initial_state(inst)):
@@ -300,7 +321,7 @@ def _solve_smt(
     t_enc = time.perf_counter()
     try:
         # the action enumeration asks the active deadline (time, memory, Ctrl-C)
-        enc = Encoding(inst, terms, scale, symmetry=symmetry, cost_to_go=cost_to_go)
+        enc = Encoding(inst, terms, scale, symmetry=symmetry, cost_to_go=cost_to_go, static_bounds=static)
     except (DeadlineReached, KeyboardInterrupt) as exc:
         phases["encode"] = time.perf_counter() - t_enc
         reason = exc.reason if isinstance(exc, DeadlineReached) else "interrupted"
@@ -544,7 +565,7 @@ def _solve_smt(
         spent = time.perf_counter() - start
         again = solve_smt(
             inst, None if time_limit is None else max(0.0, time_limit - spent), scale=scale, params=params,
-            symmetry=symmetry, cost_to_go=cost_to_go, bounds=bounds, lookahead=lookahead, steer=steer,
+            symmetry=symmetry, cost_to_go=cost_to_go, bounds="static" if static else bounds, lookahead=lookahead, steer=steer,
             cut=cut, incremental=True, warm_start=False, merge=merge, dive_seconds=0.0, close_gap=close_gap,
             upper_bound=upper_bound, progress=progress,
         )
@@ -784,6 +805,16 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], gua
     return out[0]
 
 
+def _bounds_option(value: Any) -> bool | str:
+    """The ``bounds`` option as given (a bool, or a name of :data:`BOUNDS`; ``"true"``/``"false"`` from the command line)."""
+    if isinstance(value, str) and value.lower() in ("true", "false"):
+        return value.lower() == "true"
+    if isinstance(value, str):
+        _bounds_mode(value)
+        return value
+    return bool(value)
+
+
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry: :func:`solve_smt` with the common options."""
     extra = dict(opts.extra)
@@ -794,7 +825,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         params=extra.pop("z3_params", None),
         symmetry=bool(extra.pop("symmetry", True)),
         cost_to_go=bool(extra.pop("cost_to_go", False)),
-        bounds=bool(extra.pop("bounds", True)),
+        bounds=_bounds_option(extra.pop("bounds", True)),
         lookahead=bool(extra.pop("lookahead", True)),
         steer=bool(extra.pop("steer", True)),
         cut=bool(extra.pop("cut", True)),
