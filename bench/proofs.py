@@ -30,6 +30,12 @@ printed and the script exits 1.
     .venv/bin/python bench/proofs.py                          # everything, 10 seeds, 60 s
     .venv/bin/python bench/proofs.py --parts figure5 --n 8 --seeds 3 --tag quick
     .venv/bin/python bench/proofs.py --variants --parts figure5 --n 4 5   # smt's bound options A/B
+    .venv/bin/python bench/proofs.py --static --n 4 5 6                  # static bounds vs none vs astar
+
+``smt-static`` is smt with the encoding's static bounds and z3's proof alone
+(``bounds="static"``: no propagator, no dives, no proof by the bound, no
+search heuristic imported), the ``smt`` independent of astar's heuristic;
+``smt-plain`` the same encoding without any bound.
 
 Writes ``bench/results/proofs.md`` (tables), ``proofs.csv`` (every run, kept:
 a rerun resumes, skipping finished runs) and ``proofs.png`` (median time to
@@ -62,6 +68,20 @@ REL = 1e-6
 #: optimum is z3's ``unsat`` below the incumbent)
 SMT_Z3: dict[str, Any] = {"dive_seconds": 0, "close_gap": False}
 
+#: smt with the encoding's static bounds (issue 22) and z3's proof alone: no propagator, no
+#: dives, no proof by the bound, no search heuristic imported (an smt independent of astar's)
+SMT_STATIC: dict[str, Any] = {"bounds": "static", "dive_seconds": 0, "close_gap": False}
+
+#: the same without any bound: the encoding alone
+SMT_PLAIN: dict[str, Any] = {"bounds": False, "dive_seconds": 0, "close_gap": False}
+
+#: ``--static``: the static bounds beside no bounds and astar (label -> engine, options)
+STATIC: dict[str, tuple[str, dict[str, Any]]] = {
+    "astar": ("astar", {}),
+    "smt-plain": ("smt", SMT_PLAIN),
+    "smt-static": ("smt", SMT_STATIC),
+}
+
 #: ``--variants``: smt's bound options side by side with astar (label -> engine, options)
 VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "astar": ("astar", {}),
@@ -72,29 +92,33 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-nomerge": ("smt", {"merge": False}),
     "smt-nodive": ("smt", {"dive_seconds": 0}),
     "smt-z3": ("smt", SMT_Z3),
+    "smt-static": ("smt", SMT_STATIC),
     "smt": ("smt", {}),
 }
 
 
 #: every engine label a table or figure shows, in order
-LABELS = ("auto", *VARIANTS)
+LABELS = ("auto", *VARIANTS, "smt-plain")
 
 
 def _runs(
     parts: list[str], ns: list[int], sum_ns: list[int], seeds: int, smt_max_n: int, limit: float,
-    variants: bool = False, z3_max_n: int = 6,
+    variants: bool = False, z3_max_n: int = 6, static: bool = False,
 ) -> list[Run]:
     runs: list[Run] = []
 
     def gen(part: str, n: int, combine: str, seed: int) -> None:
         data = generate_instance(n, 2, seed, combine=combine)
         text = instance_to_yaml(data)
-        if variants:
+        if static:
+            labels = {k: v for k, v in STATIC.items() if k == "astar" or n <= smt_max_n}
+        elif variants:
             labels = {k: v for k, v in VARIANTS.items() if k == "astar" or n <= smt_max_n}
         else:
             labels = {e: (e, {}) for e in ["auto", "astar"] + (["smt"] if n <= smt_max_n else [])}
             if n <= min(smt_max_n, z3_max_n):
                 labels["smt-z3"] = ("smt", SMT_Z3)
+                labels["smt-static"] = ("smt", SMT_STATIC)
         for label, (engine, options) in labels.items():
             runs.append(Run(f"{part}|n{n}-{combine}-s{seed}|{n}|{combine}|{seed}|{label}", engine,
                             f"gen:{n}:{seed}:{combine}", text, limit, options=options))
@@ -107,7 +131,7 @@ def _runs(
         for n in sum_ns:
             for seed in range(seeds):
                 gen("sum", n, "sum", seed)
-    if "scenarios" in parts and not variants:
+    if "scenarios" in parts and not variants and not static:
         for name in SCENARIOS:
             path = ROOT / "domains" / "paper" / f"{name}.yaml"
             for e in ("auto", "smt"):
@@ -166,7 +190,7 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             continue
         engines = [e for e in LABELS if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
-        ratios = [e for e in ("smt", "smt-z3") if e in engines and "astar" in engines]
+        ratios = [e for e in ("smt", "smt-z3", "smt-static", "smt-plain") if e in engines and "astar" in engines]
         out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines)
                    + "".join(f" | {e} / astar" for e in ratios) + " |")
         out.append("|---|" + "---|---|" * len(engines) + "---|" * len(ratios))
@@ -255,8 +279,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tag", help="output names bench/results/TAG.{md,csv,png} (default proofs, or proofs_variants)")
     ap.add_argument("--variants", action="store_true",
                     help="smt's options side by side beside astar (VARIANTS; no scenarios)")
+    ap.add_argument("--static", action="store_true",
+                    help="the static bounds (smt-static) beside no bounds (smt-plain) and astar (STATIC; no scenarios)")
     a = ap.parse_args(argv)
-    a.tag = a.tag or ("proofs_variants" if a.variants else "proofs")
+    a.tag = a.tag or ("proofs_variants" if a.variants else "proofs_static" if a.static else "proofs")
 
     RESULTS.mkdir(exist_ok=True)
     csv_path = RESULTS / f"{a.tag}.csv"
@@ -265,7 +291,7 @@ def main(argv: list[str] | None = None) -> int:
         with open(csv_path, newline="") as fh:
             rows = list(csv.DictReader(fh))
     done = {"|".join([r["part"], r["instance"], r["n"], r["combine"], r["seed"], r["engine"]]) for r in rows}
-    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants, a.z3_max_n)
+    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants, a.z3_max_n, a.static)
             if r.key not in done]
     new = not csv_path.exists()
     with open(csv_path, "a", newline="") as fh:

@@ -12,17 +12,20 @@ from __future__ import annotations
 import random
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import z3
 
 from mocct_smt import Instance, solve
+from mocct_smt.cli import main
 from mocct_smt.encode import Encoding, Z3Terms
 from mocct_smt.encode.recheck import check_cvc5
 from mocct_smt.encode.smtlib import export_smtlib
 from mocct_smt.generate import generate_instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import Step, apply_step, initial_state, is_goal, successors
+from tests.conftest import SPEC_EXAMPLES
 from tests.engines._random import random_instance
 
 SEEDS = range(12)
@@ -123,7 +126,7 @@ def test_static_smt_imports_no_heuristic() -> None:
         "from mocct_smt import Instance, solve\n"
         "from mocct_smt.generate import generate_instance\n"
         "inst = Instance.from_dict(generate_instance(4, 2, 1))\n"
-        "r = solve(inst, 'smt', bounds='static', dive_seconds=0, close_gap=False, warm_start=False)\n"
+        "r = solve(inst, 'smt', bounds='static', dive_seconds=0, close_gap=False)\n"
         "assert r.status.value == 'optimal' and r.stats['proof'] == 'search' and r.stats['bounds'] == 'static'\n"
         "bad = [m for m in sys.modules if m.startswith(('mocct_smt.bounds', 'mocct_smt.engines.astar',\n"
         "       'mocct_smt.engines.smt_bounds', 'mocct_smt.engines.delivery', 'mocct_smt.engines.requirements'))]\n"
@@ -134,3 +137,14 @@ def test_static_smt_imports_no_heuristic() -> None:
     assert proc.returncode == 0, proc.stderr
     astar = solve(Instance.from_dict(generate_instance(4, 2, 1)), "astar")
     assert astar.cost is not None and abs(float(proc.stdout.split()[0]) - astar.cost) < 1e-6
+
+
+def test_export_smt_bounds_flag(tmp_path: Path) -> None:
+    """Tests that export-smt states the bounds by default and leaves them out with --bounds none."""
+    out = tmp_path / "e.smt2"
+    path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
+    for flag, present in (([], True), (["--bounds", "none"], False), (["--bounds", "static"], True)):
+        assert main(["export-smt", str(path), "--horizon", "2", "--bound", "642.65", "-o", str(out), *flag]) == 0
+        text = out.read_text()
+        assert ("rem_2_0" in text) is present
+        assert check_cvc5(text) == "unsat"
