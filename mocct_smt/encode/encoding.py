@@ -631,7 +631,8 @@ class Encoding:
         d = inst.dist
         to_allowed = {o: {s: min(d[s][a] for a in A) for s in self.bsites if s not in A} for o, A in self.allowed.items()}
         metric = self._hulls_metric()
-        rho = self._transport_rate()
+        rho = self._transport_rate() if metric else None
+        phi = self._distance_to_ends() if metric else None
         for t in range(H):
             self._tick()
             slack = self._slack(H - t)
@@ -661,10 +662,62 @@ class Encoding:
                     if cond is False:
                         continue
                     self._assert(T.implies(cond, T.cmp("ge", T.sub(rem[t], ap), T.num(need - slack))))
+            lhs = rem[t] if inst.combine is Combine.SUM else T.mul(inst.n_robots, rem[t])
             if work:
-                lhs = rem[t] if inst.combine is Combine.SUM else T.mul(inst.n_robots, rem[t])
-                total = T.add(work)
-                self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack)]), total)))
+                self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack)]), T.add(work))))
+            if rho is not None and phi is not None:
+                self._return_trips(t, lit, lhs, slack, rho, phi, to_allowed)
+
+    def _distance_to_ends(self) -> dict[int, float] | None:
+        """``φ(p) = dist(p, E)``, ``E`` the union of the allowed sites, for every robot site; None if ``dist`` is not symmetric."""
+        inst = self.inst
+        ends = set().union(*self.allowed.values())
+        sites = sorted({p for r in range(inst.n_robots) for p in self._robot_sites(r)} | set(self.bsites))
+        d = inst.dist
+        if any(d[a][b] != d[b][a] for a in sites for b in sites):
+            return None
+        return {p: min(d[p][e] for e in ends) for p in sites}
+
+    def _return_trips(
+        self, t: int, lit: Term, lhs: Term, slack: int, rho: Fraction, phi: dict[int, float],
+        to_allowed: dict[int, dict[int, float]],
+    ) -> None:
+        """Transport work with the way back: ``lhs + slack + Σ_r ⌈φ(pos_r)⌉ ≥ Σ_o ⌊ρ·m_o·(w_o + φ)(x_t(o))⌋``.
+
+        ``lhs`` is ``rem_t`` (``sum``) or ``m·rem_t`` (``max``), at least the
+        robots' paths over the steps left. Reduced lengths (the telescoping
+        argument of the delivery-group bound, re-made here for a linear
+        form): with ``φ = dist(·, E)`` and ``dist`` symmetric, a robot of a
+        unit with anchor ``a``, skim set ``S`` and destination ``d`` pays
+        ``ℓ ≥ dist(pos, a) + κ_u - φ(a) + φ(d)`` hence ``ℓ ≥ κ_u + φ(d) - φ(pos)``,
+        where ``κ_u = g(S) + dist(a, d) + φ(a) - φ(d)``. Over the steps left
+        each robot's ``φ`` terms telescope to at least ``-φ(pos_t)``, so
+        the robots' paths are at least ``Σ_u |u|·κ_u - Σ_r φ(pos_t(r))``.
+        Each bundle ``x ∈ S`` moves by a reduced length ``dist(x, d) + φ(x)
+        - φ(d) <= κ_u`` (``dist(x, a) <= g(S)/2``, so ``dist(x, d) <= g/2 +
+        dist(a, d)`` and ``φ(x) <= φ(a) + g/2``), so ``|u|·κ_u >= ρ·Σ (mass ×
+        reduced length moved)`` as in the transport bound, and the reduced
+        lengths along an object's hops add up (they telescope) to at least
+        ``dist(x_t(o), e) + φ(x_t(o)) >= w_o + φ`` at its end ``e ∈ A_o ⊆ E``.
+        Idle robots and unconstrained objects add terms ``>= 0``.
+        """
+        T, inst = self.t, self.inst
+        x, pos = self.x[t], self.pos[t]
+        work: list[Term] = []
+        for o, ws in to_allowed.items():
+            for s, w in ws.items():
+                if x[o, s] is False or w == inf:
+                    continue
+                k = floor(float(rho * inst.mass_units[o]) * (w + phi[s]) * self.scale) - 1
+                if k > 0:
+                    work.append(T.b2i(x[o, s], k))
+        if not work:
+            return
+        stands = [(r, p) for r in range(inst.n_robots) for p in self._robot_sites(r) if pos[r, p] is not False]
+        if any(phi[p] == inf for _, p in stands):
+            return  # a robot may stand where E is out of reach: the telescoping gives nothing
+        back = [T.b2i(pos[r, p], self.scaled(phi[p]) + 1) for r, p in stands if phi[p] > 0]
+        self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack), *back]), T.add(work))))
 
     def _transport_rate(self) -> Fraction | None:
         """``ρ = min_u |u| / cap_u`` over the unit kinds that can move an object (per exact mass unit), or None."""
