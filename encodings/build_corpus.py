@@ -4,7 +4,10 @@ For each scenario the ``smt`` engine proves the optimum (scaled units ``K``);
 two files are written: ``<name>.opt.smt2`` (cost <= K: ``sat``) and
 ``<name>.below.smt2`` (cost <= K - 1: ``unsat``, the optimality proof), and for
 infeasible scenarios one ``<name>.none.smt2`` (any cost: ``unsat``).
-``expected.json`` records the answers and the optimum.
+``expected.json`` records the answers and the optimum. Every file states the
+encoding's static bounds (``export-smt``'s default ``--bounds static``;
+``encodings/README.md``): implied constraints, the answers are those of the
+encoding alone.
 
     .venv/bin/python encodings/build_corpus.py [--time-limit 60]
 """
@@ -53,12 +56,13 @@ def main() -> None:
                 (OUT / f"{name}.{tag}.smt2").write_text(export_smtlib(inst, inst.horizon, bound))
                 expected[f"{name}.{tag}.smt2"] = {
                     "answer": answer, "instance": rel, "horizon": inst.horizon,
-                    "bound_scaled": bound, "optimum": res.cost,
+                    "bound_scaled": bound, "optimum": res.cost, "bounds": "static",
                 }
         elif res.status is Status.INFEASIBLE:
             (OUT / f"{name}.none.smt2").write_text(export_smtlib(inst, inst.horizon))
             expected[f"{name}.none.smt2"] = {
                 "answer": "unsat", "instance": rel, "horizon": inst.horizon, "bound_scaled": None,
+                "bounds": "static",
             }
         else:
             print(f"skipped {rel}: {res.status.value} within {args.time_limit:g} s")

@@ -33,7 +33,10 @@ cheapest step that contains it, cuts the actions and states the budget
 excludes, and steers z3 to decide the steps in order, cheapest first; the
 bound of the initial state is a plain constraint. They are engine-only (the
 export is the encoding alone) and remove no plan within the budget; the
-argument is in ``encodings/README.md``.
+argument is in ``encodings/README.md``. With ``bounds="static"`` there is no
+propagator: the bounds are the encoding's own implied constraints (the ones
+the SMT-LIB export states), no search heuristic is imported, and the proofs
+are z3's alone: an ``smt`` independent of ``astar``'s heuristic.
 
 Before the encoding, the engine dives from the initial state along those
 prices (``dive_seconds``: trials of Learning Real-Time A*, whose learned
