@@ -1,5 +1,6 @@
 ; mocct-smt encoding of 'two-goals', horizon 2, scale 1000000
 ; question: a plan of scaled cost <= 236012814 (= 236.012814 distance units)?
+; bounds: static (implied lower bounds on step and remaining costs)
 (set-logic QF_LIA)
 (declare-fun act_0_0 () Bool)
 (declare-fun act_0_1 () Bool)
@@ -59,6 +60,8 @@
 (declare-fun c_1 () Int)
 (declare-fun app_1_0 () Int)
 (declare-fun rest_1_0 () Int)
+(declare-fun rem_2_0 () Int)
+(declare-fun rem_2_1 () Int)
 (assert (<= (+ (ite act_0_0 1 0) (ite act_0_1 1 0) (ite act_0_2 1 0) (ite act_0_3 1 0) (ite act_0_4 1 0) (ite act_0_5 1 0)) 1))
 (assert (= src_0_0 (or act_0_0 act_0_1 act_0_2)))
 (assert (= src_0_1 (or act_0_3 act_0_4 act_0_5)))
@@ -95,6 +98,7 @@
 (assert (<= (+ app_0_0 rest_0_0) c_0))
 (assert (<= 0 c_0))
 (assert (or (not active_0) (<= 30000000 c_0)))
+(assert (<= (+ (ite src_0_0 30000000 0) (ite src_0_1 40000000 0)) c_0))
 (assert (<= (+ (ite act_1_0 1 0) (ite act_1_1 1 0) (ite act_1_2 1 0) (ite act_1_3 1 0) (ite act_1_4 1 0) (ite act_1_5 1 0) (ite act_1_6 1 0) (ite act_1_7 1 0) (ite act_1_8 1 0) (ite act_1_9 1 0) (ite act_1_10 1 0) (ite act_1_11 1 0)) 1))
 (assert (= src_1_0 (or act_1_0 act_1_1 act_1_2)))
 (assert (= src_1_1 (or act_1_3 act_1_4 act_1_5)))
@@ -180,6 +184,9 @@
 (assert (<= (+ app_1_0 rest_1_0) c_1))
 (assert (<= 0 c_1))
 (assert (or (not active_1) (<= 30000000 c_1)))
+(assert (<= (+ (ite src_1_0 30000000 0) (ite src_1_1 40000000 0) (ite src_1_2 30000000 0) (ite src_1_3 40000000 0)) c_1))
+(assert (= rem_2_0 (+ c_0 rem_2_1)))
+(assert (= rem_2_1 c_1))
 (assert (and (= (+ (ite x_2_0_2 1 0) (ite x_2_1_2 1 0)) 1) (= (+ (ite x_2_0_3 1 0) (ite x_2_1_3 1 0)) 1)))
 (assert (<= (+ c_0 c_1) 236012814))
 (check-sat)
