@@ -11,7 +11,7 @@ DEMO_ENGINE ?= smt
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev,planners]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,planners,bench]'
 	touch $(STAMP)
 
 install: $(STAMP)
