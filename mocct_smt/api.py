@@ -20,6 +20,9 @@ from .validate import validate_steps
 
 __all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state", "solve"]
 
+#: An engine's import that took longer than this counts against the time limit (a module
+#: already imported takes microseconds, and the limit is then passed on as given).
+IMPORT_SECONDS = 0.05
 #: The engines that randomise (``--seed`` goes to them).
 SEEDED_ENGINES = ("lns", "auto")
 #: The engines that start from a given plan (``--initial``); the others only compare with it.
@@ -145,9 +148,10 @@ def solve(
     """
     entered = time.perf_counter()
     fn = get_engine(engine)
-    if time_limit is not None:
-        # the engine's imports (z3, scipy, PyVRP: seconds on a loaded machine) are part of the run
-        time_limit = max(0.01, time_limit - (time.perf_counter() - entered))
+    imported = time.perf_counter() - entered
+    if time_limit is not None and imported > IMPORT_SECONDS:
+        # the engine's first import (z3, scipy, PyVRP: seconds on a loaded machine) is part of the run
+        time_limit = max(0.01, time_limit - imported)
     extra = dict(extra)
     if seed is not None and engine in SEEDED_ENGINES:
         extra["seed"] = int(seed)

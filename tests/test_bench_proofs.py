@@ -32,7 +32,7 @@ def test_cross_check_catches_every_kind_of_disagreement() -> None:
 
 
 def test_a_small_run_writes_its_table_and_resumes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Tests that a run of n = 3 (2 seeds, auto, astar, smt and smt-z3) proves every instance with agreeing optima, and a rerun adds no row."""
+    """Tests that a run of n = 3 (2 seeds, auto, astar, smt, smt-static and smt-z3) proves every instance with agreeing optima, and a rerun adds no row."""
     proofs = _proofs_module()
     tag = str(tmp_path / "p")
     args = ["--parts", "figure5", "--n", "3", "--seeds", "2", "--time-limit", "60", "--tag", tag]
@@ -40,7 +40,7 @@ def test_a_small_run_writes_its_table_and_resumes(tmp_path: Path, capsys: pytest
     with open(f"{tag}.csv", newline="") as fh:
         rows = list(csv.DictReader(fh))
     assert sorted((r["seed"], r["engine"]) for r in rows) == [
-        (s, e) for s in ("0", "1") for e in ("astar", "auto", "smt", "smt-z3")
+        (s, e) for s in ("0", "1") for e in ("astar", "auto", "smt", "smt-static", "smt-z3")
     ]
     assert all(r["status"] == "optimal" for r in rows)
     # smt-z3's every optimum is z3's unsat; the column of smt says how it proved its own
