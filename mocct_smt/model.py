@@ -469,22 +469,6 @@ class Instance:
         )
 
 
-def _vocabulary(
-    objects: Sequence[ObjectSpec],
-    site_ids: Sequence[str],
-    kinds: Sequence[SiteKind],
-    tags: frozenset[str],
-    robots: Sequence[str] = (),
-) -> GoalVocabulary:
-    return GoalVocabulary(
-        objects=tuple(o.id for o in objects),
-        sites=tuple(s for s, k in zip(site_ids, kinds, strict=True) if k is not SiteKind.ROBOT_START),
-        tags=tags,
-        robot_sites=tuple(s for s, k in zip(site_ids, kinds, strict=True) if k is SiteKind.ROBOT_START),
-        robots=tuple(robots),
-    )
-
-
 def skim_candidates(inst: Instance, anchor: int, nonempty: Sequence[int], reach: float) -> list[int]:
     """Non-empty sites (other than ``anchor``) within ``reach`` of ``anchor``."""
     row = inst.dist[anchor]
