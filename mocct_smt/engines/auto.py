@@ -96,6 +96,9 @@ FIRST_PLAN_SECONDS = 5.0
 #: Share of the time limit the routing lower bound gets on a pure routing instance, and its seconds without a limit.
 BOUND_SHARE = 0.3
 BOUND_SECONDS = 60.0
+#: Share of the time limit kept back for the end of the run (freeing the search), and its cap in seconds.
+TEARDOWN_SHARE = 0.03
+TEARDOWN_SECONDS = 2.0
 #: Above this many objects with a first plan, the helper is lns (improving it) instead of smt.
 SMT_OBJECTS = 12
 
@@ -205,8 +208,9 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
             return _finish(first, "routing bound", start, engines)
-    # what the provers get: the limit less the first plan's and the bound's time
-    left = None if limit is None else max(0.0, limit - (time.perf_counter() - start))
+    # what the provers get: the limit less the first plan's and the bound's time, and a margin for
+    # freeing a large search (astar's open list of millions of states takes seconds to free)
+    left = None if limit is None else max(0.0, limit - (time.perf_counter() - start) - _teardown(limit))
     if first is not None and interrupt.requested():
         engines["first plan"]["stopped"] = "interrupted"
         return _finish(first, None, start, engines, stopped="interrupted")
@@ -222,6 +226,11 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if "astar" not in race:
         return _quick_then_helpers(inst, helpers, quick, sub, start, engines)
     return _race(inst, helpers, quick, sub, start, engines, first, helper_extra)
+
+
+def _teardown(limit: float) -> float:
+    """Seconds kept back from the provers at the end of a run of ``limit`` seconds: :data:`TEARDOWN_SHARE`, at most :data:`TEARDOWN_SECONDS`."""
+    return min(TEARDOWN_SHARE * limit, TEARDOWN_SECONDS)
 
 
 def _stopped(res: SolveResult) -> str | None:
