@@ -13,10 +13,6 @@ from mocct_smt.bounds.requirements import site_requirements
 from mocct_smt.bounds.walk import WalkBound
 
 ROOT = Path(__file__).resolve().parents[2]
-#: Most sites checked per instance (the check is cubic in them).
-MAX_SITES = 400
-
-
 def _shipped() -> list[Path]:
     return sorted((ROOT / "domains").rglob("*.yaml")) + sorted((ROOT / "tests" / "data").rglob("*.yaml"))
 
@@ -36,9 +32,7 @@ def _violation(dist: tuple[tuple[float, ...], ...]) -> float:
 @pytest.mark.parametrize("path", _shipped(), ids=lambda p: str(p.relative_to(ROOT)))
 def test_shipped_instances_have_metric_distances(path: Path) -> None:
     """Tests the triangle inequality of every shipped instance's distances (to rounding: 1e-12 relative)."""
-    inst = load_instance(path)
-    if inst.n_sites > MAX_SITES:
-        pytest.skip(f"more than {MAX_SITES} sites")
+    inst = load_instance(path)  # at most 52 sites today: the cubic check takes milliseconds
     assert _violation(inst.dist) <= 1e-12
 
 
