@@ -9,12 +9,13 @@ from collections.abc import Sequence
 from typing import Any
 
 from .deadline import Deadline, active
-from .engines import EngineOptions, get_engine
+from .engines import ENGINE_SPECS, EngineOptions, engine_spec, get_engine
 from .engines.base import ProgressEvent, ProgressFn
 from .errors import DeadlineReached, InvalidPlanError, PlanError
 from .interrupt import acknowledge, received, sigint_guard
 from .model import Instance
 from .plan import SolveResult, Status
+from .stats import Stats, with_stats
 from .steps import Step
 from .validate import validate_steps
 
@@ -23,10 +24,10 @@ __all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state"
 #: An engine's import that took longer than this counts against the time limit (a module
 #: already imported takes microseconds, and the limit is then passed on as given).
 IMPORT_SECONDS = 0.05
-#: The engines that randomise (``--seed`` goes to them).
-SEEDED_ENGINES = ("lns", "auto")
+#: The engines that randomise (``--seed`` goes to them): those whose capabilities say so.
+SEEDED_ENGINES = tuple(n for n, s in ENGINE_SPECS.items() if s.capabilities.randomised)
 #: The engines that start from a given plan (``--initial``); the others only compare with it.
-WARM_STARTED_ENGINES = ("lns", "auto")
+WARM_STARTED_ENGINES = tuple(n for n, s in ENGINE_SPECS.items() if s.capabilities.warm_start)
 
 
 class _GapWatch:
@@ -50,7 +51,7 @@ def _at_least_the_initial(inst: Instance, result: SolveResult, initial: Sequence
         return result
     lower = result.lower_bound if result.lower_bound is None else min(result.lower_bound, cost)
     status = Status.OPTIMAL if lower is not None and lower >= cost else Status.FEASIBLE
-    stats = {**result.stats, "from_initial": True}
+    stats = with_stats(result.stats, from_initial=True)
     return dataclasses.replace(result, status=status, steps=tuple(initial), cost=cost, lower_bound=lower, stats=stats)
 
 
@@ -143,6 +144,9 @@ def solve(
     ------
     EngineUnavailableError
         The engine is unknown, not built yet, or misses a dependency.
+    EngineOptionError
+        An option the engine does not have, or a value of the wrong kind
+        (:mod:`mocct_smt.engines.options`).
     InvalidPlanError
         The engine returned a plan the validator rejects (a bug).
     """
@@ -157,6 +161,7 @@ def solve(
         extra["seed"] = int(seed)
     if initial is not None and engine in WARM_STARTED_ENGINES:
         extra["initial"] = tuple(initial)
+    engine_spec(engine).options_class().parse(extra)  # a misspelt option is a usage error before any work
     watch = _GapWatch(gap, progress)
     options = EngineOptions(
         time_limit,
@@ -177,7 +182,7 @@ def solve(
                 impossible = False  # a limit already reached: the engine stops at it, with its own statistics
             if impossible:
                 # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
-                stats = {"time_s": round(time.perf_counter() - start, 6), "proof": "no goal state"}
+                stats = Stats(time_s=round(time.perf_counter() - start, 6), proof="no goal state")
                 if engine == "auto":
                     stats["proved_by"] = "no goal state"  # auto's results always name their prover
                 result = SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
@@ -185,17 +190,17 @@ def solve(
                 result = fn(instance, options)
         except DeadlineReached as exc:
             # an engine that does not catch the deadline itself: no plan it can vouch for
-            stats = {"time_s": round(time.perf_counter() - start, 6), "stopped": exc.reason}
+            stats = Stats(time_s=round(time.perf_counter() - start, 6), stopped=exc.reason)
             result = SolveResult(Status.UNKNOWN, None, None, None, engine, instance.horizon, stats)
         finally:
             acknowledge()
     if result.stats.get("stopped") == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
-        result = dataclasses.replace(result, stats={**result.stats, "signal": received()})
+        result = dataclasses.replace(result, stats=with_stats(result.stats, signal=received()))
     if initial is not None:
         result = _at_least_the_initial(instance, result, initial)
     if watch.reached.is_set() and result.status is not Status.OPTIMAL:
-        result = dataclasses.replace(result, stats={**result.stats, "stopped": "gap"})
+        result = dataclasses.replace(result, stats=with_stats(result.stats, stopped="gap"))
     if result.steps is not None:
         try:
             checked = validate_steps(instance, result.steps)

@@ -77,6 +77,10 @@ class UsageError(MocctError):
     """A command was called with arguments that do not fit together."""
 
 
+class EngineOptionError(UsageError, ValueError):
+    """An engine was given an option it does not have, or a value of the wrong kind."""
+
+
 class OutputError(MocctError):
     """An output file (plan, PDDL, SMT-LIB, figure) cannot be written."""
 

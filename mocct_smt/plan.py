@@ -158,7 +158,7 @@ def _finite(value: Any) -> Any:
     """``value`` with every non-finite float (a bound of ``inf``) as None: JSON has no Infinity or NaN."""
     if isinstance(value, float):
         return value if math.isfinite(value) else None
-    if isinstance(value, dict):
+    if isinstance(value, Mapping):
         return {k: _finite(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
         return [_finite(v) for v in value]

@@ -18,6 +18,8 @@ The bounds used to live here; their names are re-exported for one release
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
+from typing import ClassVar
 
 from ..bounds.count import CountBound, count_bound, last_step_bound
 from ..bounds.heuristic import astar_heuristic
@@ -37,11 +39,11 @@ from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
+from .options import Options
 from .search import (
     SearchLimits,
     best_first,
     canonical_key,
-    decompose_option,
     decomposed,
     full_successors,
     search_limits,
@@ -110,9 +112,26 @@ def solve_astar(
         )
 
 
+@dataclass(frozen=True)
+class AstarOptions(Options):
+    """The options of ``astar``.
+
+    Attributes
+    ----------
+    decompose
+        Build steps robot by robot (operator decomposition); ``False``: the
+        joint product of the units' options.
+    upper_bound
+        Search only for plans cheaper than this (``auto`` passes its first
+        plan's cost); ending without one proves that cost optimal.
+    """
+
+    engine: ClassVar[str] = "astar"
+    decompose: bool = True
+    upper_bound: float | None = None
+
+
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_astar` with the common options (``decompose``, ``upper_bound``)."""
-    ub = opts.extra.get("upper_bound")
-    return solve_astar(
-        inst, search_limits(opts), decompose=decompose_option(opts), upper_bound=None if ub is None else float(ub)
-    )
+    """Registry entry: :func:`solve_astar` with :class:`AstarOptions`."""
+    options = AstarOptions.parse(opts.extra)
+    return solve_astar(inst, search_limits(opts), decompose=options.decompose, upper_bound=options.upper_bound)

@@ -58,7 +58,8 @@ import os
 import queue
 import threading
 import time
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds.routing import routing_lower_bound
@@ -70,6 +71,7 @@ from ..routing.view import RoutingView
 from ..steps import Step
 from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent
+from .options import Options
 
 __all__ = ["HELPER_NICE", "QUICK_SECONDS", "RACE_ENGINES", "available_cores", "run"]
 
@@ -171,23 +173,58 @@ def _finish(
     return dataclasses.replace(res, engine="auto", stats=stats)
 
 
-def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: the strategy of the module docstring.
+@dataclass(frozen=True)
+class AutoOptions(Options):
+    """The options of ``auto``.
 
-    Extra options: ``cores`` (how many to assume; default: those available),
-    ``quick`` (seconds astar runs alone), ``race`` (the engines raced, a
-    tuple of names; astar among them runs in this process), ``initial`` (a
-    valid plan to start from), ``first_plan`` (``False``: no first-plan phase),
-    ``seed`` (of PyVRP's routes and of the lns helper).
+    Attributes
+    ----------
+    cores
+        How many cores to assume (``None``: those available).
+    quick
+        Seconds astar runs alone before the race.
+    race
+        The engines raced (astar among them runs in this process).
+    initial
+        A valid plan (index form) to start from (``--initial``).
+    first_plan
+        ``False``: no first-plan phase.
+    seed
+        The seed of PyVRP's routes and of the lns helper (``--seed``).
     """
+
+    engine: ClassVar[str] = "auto"
+    cores: int | None = None
+    quick: float = QUICK_SECONDS
+    race: tuple[str, ...] = RACE_ENGINES
+    initial: Any = None
+    first_plan: bool = True
+    seed: int = 0
+
+    def check(self) -> None:
+        """``race`` names engines ``auto`` can run; ``cores`` >= 1, ``quick`` >= 0."""
+        from . import engine_names
+
+        raceable = [e for e in engine_names() if e != "auto"]
+        unknown = [e for e in self.race if e not in raceable]
+        if unknown:
+            self.fail("race", f"a list of {', '.join(raceable)}", unknown[0])
+        if self.cores is not None and self.cores < 1:
+            self.fail("cores", "a whole number >= 1", self.cores)
+        if self.quick < 0:
+            self.fail("quick", "a number >= 0", self.quick)
+
+
+def run(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry: the strategy of the module docstring, with :class:`AutoOptions`."""
     start = time.perf_counter()
-    extra = dict(opts.extra)
-    cores = int(extra.pop("cores", available_cores()))
-    quick = float(extra.pop("quick", QUICK_SECONDS))
-    race = tuple(extra.pop("race", RACE_ENGINES))
-    initial = extra.pop("initial", None)
-    want_first = bool(extra.pop("first_plan", True))
-    seed = int(extra.pop("seed", 0))
+    options = AutoOptions.parse(opts.extra)
+    cores = options.cores if options.cores is not None else available_cores()
+    quick = options.quick
+    race = options.race
+    initial = options.initial
+    want_first = options.first_plan
+    seed = options.seed
     limit = opts.time_limit
     engines: dict[str, Any] = {}
     first = _first_plan(inst, limit, initial, seed, opts.progress) if want_first else None

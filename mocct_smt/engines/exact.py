@@ -11,14 +11,17 @@ unless ``decompose=False``, which enumerates every joint step of a state at once
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import ClassVar
+
 from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
+from .options import Options
 from .search import (
     SearchLimits,
     best_first,
     canonical_key,
-    decompose_option,
     decomposed,
     full_successors,
     search_limits,
@@ -57,6 +60,21 @@ def solve_exact(inst: Instance, limits: SearchLimits | None = None, decompose: b
     )
 
 
+@dataclass(frozen=True)
+class ExactOptions(Options):
+    """The options of ``exact``.
+
+    Attributes
+    ----------
+    decompose
+        Build steps robot by robot (operator decomposition); ``False``: the
+        joint product of the units' options.
+    """
+
+    engine: ClassVar[str] = "exact"
+    decompose: bool = True
+
+
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_exact` with the common options (and ``decompose``)."""
-    return solve_exact(inst, search_limits(opts), decompose=decompose_option(opts))
+    """Registry entry: :func:`solve_exact` with :class:`ExactOptions`."""
+    return solve_exact(inst, search_limits(opts), decompose=ExactOptions.parse(opts.extra).decompose)

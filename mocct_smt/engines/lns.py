@@ -73,7 +73,7 @@ import random
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds.count import last_step_bound
@@ -89,6 +89,7 @@ from ..routing.view import RoutingView
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
 from ..validate import validate_steps
 from .base import EngineOptions
+from .options import Options
 from .paper import goal_named_sites, solve_paper
 from .search import SearchLimits, best_first, canonical_key, decomposed
 
@@ -745,16 +746,39 @@ def _tail_move(
     return plan[:i] + list(best_tail), proven
 
 
+@dataclass(frozen=True)
+class LnsOptions(Options):
+    """The options of ``lns`` (see :func:`solve_lns`).
+
+    Attributes
+    ----------
+    seed
+        The seed of the window choice (``--seed``).
+    max_iterations
+        Stop after this many windows (``None``: at the time limit).
+    initial
+        A valid plan (index form) to start from (``--initial``).
+    """
+
+    engine: ClassVar[str] = "lns"
+    seed: int = 0
+    max_iterations: int | None = None
+    initial: Any = None
+
+    def check(self) -> None:
+        """``max_iterations`` is at least 1."""
+        if self.max_iterations is not None and self.max_iterations < 1:
+            self.fail("max_iterations", "a whole number >= 1 or none", self.max_iterations)
+
+
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``lns`` (options ``seed``, ``max_iterations`` of :func:`solve_lns`)."""
-    unknown = sorted(set(opts.extra) - {"seed", "max_iterations", "initial"})
-    if unknown:
-        raise ValueError(f"unknown option(s) of the lns engine: {', '.join(unknown)}")
+    """Registry entry of ``lns``: :func:`solve_lns` with :class:`LnsOptions`."""
+    options = LnsOptions.parse(opts.extra)
     return solve_lns(
         inst,
         time_limit=opts.time_limit,
-        seed=int(opts.extra.get("seed", 0)),
-        max_iterations=opts.extra.get("max_iterations"),
+        seed=options.seed,
+        max_iterations=options.max_iterations,
         memory_limit=opts.memory_limit,
-        initial=opts.extra.get("initial"),
+        initial=options.initial,
     )

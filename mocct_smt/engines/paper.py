@@ -116,7 +116,8 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Hashable, Iterator
-from typing import Any, NamedTuple
+from dataclasses import dataclass
+from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -133,6 +134,7 @@ from ..steps import (
     pair_units,
 )
 from .base import EngineOptions
+from .options import Options
 from .search import (
     DeadlineReached,
     SearchLimits,
@@ -696,17 +698,51 @@ def solve_paper(
     return SolveResult(result.status, result.steps, result.cost, None, engine, inst.horizon, totals)
 
 
+@dataclass(frozen=True)
+class BasicOptions(Options):
+    """The options of ``basic`` (see :func:`solve_paper`).
+
+    Attributes
+    ----------
+    heuristic
+        ``"sites"`` (the paper's count by site) or ``"objects"`` (by object).
+    merge_sites
+        How many of the nearest sites a merge may go to (``None``: every site).
+    step_budget
+        At most this many steps built per expansion.
+    """
+
+    engine: ClassVar[str] = "basic"
+    heuristic: str = "sites"
+    merge_sites: int | None = MERGE_SITES
+    step_budget: int = STEP_BUDGET
+
+    def check(self) -> None:
+        """The rules of :func:`solve_paper` and :func:`paper_heuristic`, as usage errors."""
+        if self.heuristic not in ("sites", "objects"):
+            self.fail("heuristic", "'sites' or 'objects'", self.heuristic)
+        if self.merge_sites is not None and self.merge_sites < 0:
+            self.fail("merge_sites", "a whole number >= 0 or None (every site)", self.merge_sites)
+        if self.step_budget < 1:
+            self.fail("step_budget", "a whole number >= 1", self.step_budget)
+
+
+@dataclass(frozen=True)
+class OnsOptions(BasicOptions):
+    """The options of ``ons``: those of ``basic`` (:class:`BasicOptions`)."""
+
+    engine: ClassVar[str] = "ons"
+
+
 def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
-    unknown = sorted(set(opts.extra) - {"heuristic", "merge_sites", "step_budget"})
-    if unknown:
-        raise ValueError(f"unknown option(s) of the paper engines: {', '.join(unknown)}")
+    options = (OnsOptions if largest_only else BasicOptions).parse(opts.extra)
     res = solve_paper(
         inst,
         largest_only=largest_only,
         limits=search_limits(opts),
-        heuristic=str(opts.extra.get("heuristic", "sites")),
-        merge_sites=opts.extra.get("merge_sites", MERGE_SITES),
-        step_budget=opts.extra.get("step_budget", STEP_BUDGET),
+        heuristic=options.heuristic,
+        merge_sites=options.merge_sites,
+        step_budget=options.step_budget,
     )
     return _with_direct_fallback(inst, res)
 

@@ -50,13 +50,15 @@ import sys
 import tempfile
 import time
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from ..errors import EngineUnavailableError, MocctError
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status, plan_cost
 from .base import EngineOptions
+from .options import Options
 
 __all__ = [
     "PLANNERS",
@@ -326,8 +328,16 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     return done(Status.FEASIBLE, steps, cost)
 
 
+@dataclass(frozen=True)
+class PddlOptions(Options):
+    """The options of the ``pddl:*`` engines: none (the planner's own configuration is fixed)."""
+
+    engine: ClassVar[str] = "pddl:PLANNER"
+
+
 def run(inst: Instance, opts: EngineOptions, planner: str = "symk-opt") -> SolveResult:
     """Registry entry shared by the planners (the registry names one per planner)."""
+    PddlOptions.parse(opts.extra)
     limit = opts.time_limit
     if limit is not None and not math.isfinite(limit):
         limit = None

@@ -87,7 +87,6 @@ __all__ = [
     "SearchLimits",
     "best_first",
     "canonical_key",
-    "decompose_option",
     "decomposed",
     "default_memory_limit",
     "full_successors",
@@ -273,23 +272,6 @@ def decomposed(
 def search_limits(opts: EngineOptions) -> SearchLimits:
     """The search limits of an engine's common options."""
     return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit, opts.progress, opts.stop)
-
-
-def decompose_option(opts: EngineOptions) -> bool:
-    """The ``decompose`` engine option of ``exact`` and ``astar`` (default on), checked.
-
-    Other options are left to the engines they belong to (``auto`` hands the
-    same options to every engine it runs, as ``smt`` ignores ``decompose``).
-
-    Raises
-    ------
-    ValueError
-        ``decompose`` is not a boolean.
-    """
-    value = opts.extra.get("decompose", True)
-    if not isinstance(value, bool):
-        raise ValueError(f"decompose must be true or false, not {value!r}")
-    return value
 
 
 def partial_h(combine_max: bool, cost: float, h_applied: float, h_base: float) -> float:

@@ -57,8 +57,9 @@ import dataclasses
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from math import floor, inf
-from typing import Any
+from typing import Any, ClassVar
 
 # z3 and ons are imported with the engine (the registry loads it on first use),
 # as astar's modules are, so that the engine's time is the solve's
@@ -74,6 +75,7 @@ from ..plan import SolveResult, Status, plan_cost
 from ..steps import Step, initial_state, is_goal
 from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent, ProgressFn
+from .options import Options
 from .paper import run_ons  # the warm start
 from .search import default_memory_limit
 
@@ -834,36 +836,62 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], gua
     return out[0]
 
 
-def _bounds_option(value: Any) -> bool | str:
-    """The ``bounds`` option as given (a bool, or a name of :data:`BOUNDS`; ``"true"``/``"false"`` from the command line)."""
-    if isinstance(value, str) and value.lower() in ("true", "false"):
-        return value.lower() == "true"
-    if isinstance(value, str):
-        _bounds_mode(value)
-        return value
-    return bool(value)
+@dataclass(frozen=True)
+class SmtOptions(Options):
+    """The options of ``smt``: the keyword arguments of :func:`solve_smt` (see there).
+
+    ``z3_params`` is :func:`solve_smt`'s ``params``; ``bounds`` is ``True``,
+    ``False`` or a name of :data:`BOUNDS`.
+    """
+
+    engine: ClassVar[str] = "smt"
+    scale: int = DEFAULT_SCALE
+    z3_params: Any = None
+    symmetry: bool = True
+    cost_to_go: bool = False
+    bounds: bool | str = True
+    lookahead: bool = True
+    steer: bool = True
+    cut: bool = True
+    incremental: bool = False
+    warm_start: bool | None = None
+    merge: bool = True
+    dive_seconds: float = DIVE_SECONDS
+    close_gap: bool = True
+    upper_bound: float | None = None
+
+    def check(self) -> None:
+        """``bounds`` names a mode; ``scale`` and ``dive_seconds`` are positive."""
+        if isinstance(self.bounds, str) and self.bounds not in BOUNDS:
+            self.fail("bounds", f"one of {', '.join(BOUNDS)} (or true/false)", self.bounds)
+        if self.scale < 1:
+            self.fail("scale", "a whole number >= 1", self.scale)
+        if self.dive_seconds < 0:
+            self.fail("dive_seconds", "a number >= 0", self.dive_seconds)
+        if self.z3_params is not None and not isinstance(self.z3_params, dict):
+            self.fail("z3_params", "a mapping of z3 parameters", self.z3_params)
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_smt` with the common options."""
-    extra = dict(opts.extra)
+    """Registry entry: :func:`solve_smt` with :class:`SmtOptions`."""
+    o = SmtOptions.parse(opts.extra)
     return solve_smt(
         inst,
         opts.time_limit,
-        scale=int(extra.pop("scale", DEFAULT_SCALE)),
-        params=extra.pop("z3_params", None),
-        symmetry=bool(extra.pop("symmetry", True)),
-        cost_to_go=bool(extra.pop("cost_to_go", False)),
-        bounds=_bounds_option(extra.pop("bounds", True)),
-        lookahead=bool(extra.pop("lookahead", True)),
-        steer=bool(extra.pop("steer", True)),
-        cut=bool(extra.pop("cut", True)),
-        incremental=bool(extra.pop("incremental", False)),
-        warm_start=extra.pop("warm_start", None),
-        merge=bool(extra.pop("merge", True)),
-        dive_seconds=float(extra.pop("dive_seconds", DIVE_SECONDS)),
-        close_gap=bool(extra.pop("close_gap", True)),
-        upper_bound=extra.pop("upper_bound", None),
+        scale=o.scale,
+        params=o.z3_params,
+        symmetry=o.symmetry,
+        cost_to_go=o.cost_to_go,
+        bounds=o.bounds,
+        lookahead=o.lookahead,
+        steer=o.steer,
+        cut=o.cut,
+        incremental=o.incremental,
+        warm_start=o.warm_start,
+        merge=o.merge,
+        dive_seconds=o.dive_seconds,
+        close_gap=o.close_gap,
+        upper_bound=o.upper_bound,
         progress=opts.progress,
         memory_limit=opts.memory_limit,
     )

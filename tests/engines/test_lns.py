@@ -137,7 +137,7 @@ def test_window_repair_finds_a_cheaper_skim_set() -> None:
 def test_lns_rejects_unknown_options() -> None:
     """Tests that a misspelt lns option is an error naming it."""
     inst = Instance.from_dict(generate_instance(3, 2, 0))
-    with pytest.raises(ValueError, match="unknown option\\(s\\) of the lns engine: seeds"):
+    with pytest.raises(ValueError, match="engine .lns. has no option .seeds.; did you mean .seed."):
         solve(inst, "lns", seeds=1)
 
 

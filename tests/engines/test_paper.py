@@ -162,7 +162,7 @@ def test_fallback_to_every_destination() -> None:
 def test_paper_engines_reject_unknown_options() -> None:
     """Tests that a misspelt engine option is an error naming it, not silently ignored."""
     inst = Instance.from_dict(FIG4)
-    with pytest.raises(ValueError, match="unknown option\\(s\\) of the paper engines: merge"):
+    with pytest.raises(ValueError, match="engine .ons. has no option .merge."):
         solve(inst, "ons", merge=1)
 
 
