@@ -15,10 +15,6 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from .engines import (  # verify refuses them as --against; the first never say optimal
-    NEVER_OPTIMAL,
-    NEVER_PROVE,
-)
 from .errors import (
     EngineUnavailableError,
     InstanceError,
@@ -176,6 +172,14 @@ def version() -> str:
         from . import __version__
 
         return __version__
+
+
+def _never_optimal(engine: str) -> bool:
+    """``engine`` is registered and never reports ``optimal`` (its capabilities say so)."""
+    from .engines import ENGINE_SPECS
+
+    spec = ENGINE_SPECS.get(engine)
+    return spec is not None and not spec.capabilities.reports_optimal
 
 
 def _flat_stats(stats: Any, prefix: str = "") -> list[str]:
@@ -343,19 +347,17 @@ def cmd_verify(args: argparse.Namespace) -> int:
         check_output(args.output, [args.instance, args.plan])
     inst = _load(args)
     if args.against:
-        from .engines import get_engine
+        from .engines import ENGINE_SPECS, engine_spec, get_engine
 
         get_engine(args.against)  # an unknown engine is a usage error before anything is written
-        if args.against in NEVER_PROVE:
-            from .engines import engine_names
-
-            proving = ", ".join(e for e in engine_names() if e not in NEVER_PROVE)
+        if not engine_spec(args.against).capabilities.proves_optimality:
+            proving = ", ".join(sorted(n for n, s in ENGINE_SPECS.items() if s.capabilities.proves_optimality))
             raise UsageError(
                 f"--against {args.against}: '{args.against}' never proves an optimum, so it cannot measure "
                 f"a gap; use an optimal engine ({proving})"
             )
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
-    if plan.status == "optimal" and plan.engine in NEVER_OPTIMAL:
+    if plan.status == "optimal" and _never_optimal(plan.engine):
         # SPEC Section 5: 'optimal' is a proof, which these engines never give
         raise PlanError(
             f"{args.plan}: 'status' is 'optimal', but engine '{plan.engine}' never proves an optimum "

@@ -13,7 +13,8 @@ from typing import Any
 
 import pytest
 
-from mocct_smt.cli import NEVER_PROVE, main
+from mocct_smt.cli import main
+from mocct_smt.engines import NEVER_PROVE
 
 from .conftest import DOMAINS
 

@@ -6,7 +6,7 @@ its options as a mapping of names to JSON-like values. Each engine declares
 what it accepts as a subclass of :class:`Options`; :meth:`Options.parse` turns
 the mapping into that class, so that an unknown name or a value of the wrong
 kind is one clear :class:`~mocct_smt.errors.EngineOptionError` (a usage error,
-exit code 1 on the command line) in every engine, before any work is done.
+exit code 2 on the command line) in every engine, before any work is done.
 
 Values are taken as written (``True``, ``3``, ``0.5``, ``"sites"``) or as the
 text a command line or a CSV cell gives (``"true"``, ``"3"``, ``"0.5"``).
