@@ -1,0 +1,55 @@
+"""Tests of the typed statistics (mocct_smt/stats.py): a mapping of the fields that are set, with SPEC Section 5's names."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from mocct_smt import Instance, solve
+from mocct_smt.plan import result_to_json
+from mocct_smt.stats import Stats, with_stats
+
+from .engines.test_options import NO_GOAL
+
+
+def test_stats_are_a_mapping_of_the_fields_that_are_set() -> None:
+    """Tests that unset (None) fields are absent, set ones read as in a dict, and equality is a dict's."""
+    stats = Stats(time_s=0.5, stopped="time limit")
+    assert dict(stats) == {"time_s": 0.5, "stopped": "time limit"}
+    assert stats == {"time_s": 0.5, "stopped": "time limit"}
+    assert "proof" not in stats and stats.get("proof") is None and len(stats) == 2
+    stats["proof"] = "no goal state"
+    assert stats.proof == "no goal state" and list(stats) == ["time_s", "stopped", "proof"]
+    del stats["stopped"]
+    assert "stopped" not in stats and stats.stopped is None
+    with pytest.raises(KeyError):
+        del stats["stopped"]
+
+
+def test_a_misspelt_statistic_is_refused() -> None:
+    """Tests that writing a field the family does not declare is a KeyError naming it, and reading one is absent."""
+    stats = Stats(time_s=1.0)
+    with pytest.raises(KeyError, match="Stats has no statistic 'time'"):
+        stats["time"] = 2.0
+    with pytest.raises(KeyError):
+        stats["time"]  # noqa: B018 (the lookup is the test)
+    assert "time" not in stats
+
+
+def test_updated_copies_and_keeps_the_family() -> None:
+    """Tests that updated() leaves the original as it was, and with_stats() works on typed stats and plain dicts."""
+    stats = Stats(time_s=1.0)
+    other = stats.updated(stopped="gap")
+    assert type(other) is Stats and other == {"time_s": 1.0, "stopped": "gap"} and stats == {"time_s": 1.0}
+    assert with_stats({"time_s": 1.0, "tier": 2}, stopped="gap") == {"time_s": 1.0, "tier": 2, "stopped": "gap"}
+    assert isinstance(with_stats(stats, signal="SIGTERM"), Stats)
+
+
+def test_a_results_typed_stats_write_as_a_json_mapping() -> None:
+    """Tests that the JSON plan of an engine's result (typed stats) has its stats as a JSON object of the set fields."""
+    inst = Instance.from_dict(NO_GOAL)
+    result = solve(inst, "exact")
+    assert isinstance(result.stats, Stats)
+    doc = json.loads(json.dumps(result_to_json(inst, result)))
+    assert doc["stats"] == dict(result.stats) and doc["stats"]["proof"] == "no goal state"
