@@ -24,7 +24,7 @@ import yaml
 
 from .errors import InstanceError, one_line
 from .exact import as_fraction
-from .goals import GoalError, GoalSyntaxError, parse_goal
+from .goals import GoalError, GoalSyntaxError, Node, parse_goal
 from .goals.suggest import closest_name
 from .limits import MAX_LENGTH, MAX_MASS, MAX_MASS_DECIMALS, MAX_SITES
 from .parts import Combine, Costs, Mode, ObjectSpec, RobotSpec, SiteKind, goal_vocabulary
@@ -244,50 +244,15 @@ class InstanceBuilder:
     # -- the build
 
     def fields(self) -> dict[str, Any]:
+        """Every rule of SPEC Section 1, in the order they are checked: the instance's fields."""
         data = self.data
-        if not isinstance(data, dict):
-            raise self.fail("", "the instance must be a mapping of fields")
-        for key in data:
-            if key not in self.KNOWN_TOP:
-                close = _closest(str(key), sorted(self.KNOWN_TOP))
-                hint = f"; did you mean '{close}'?" if close else ""
-                raise self.fail(str(key), f"unknown field{hint}")
-
-        name = data.get("name", self.default_name)
-        if not isinstance(name, str) or not name:
-            raise self.fail("name", "must be a non-empty string")
-        if not name.isprintable():
-            # as ids are checked at load time: a name is printed raw in every report
-            bad = next(ch for ch in name if not ch.isprintable())
-            raise self.fail(
-                "name",
-                f"must be printable text (no control or format character such as NUL or a right-to-left "
-                f"override), got {_shown(name)} with {ascii(bad)[1:-1]}",
-            )
+        self._check_top_level()
+        name = self._name()
         mode: Mode = self.enum("mode", Mode, Mode.BOTH)
         combine: Combine = self.enum("combine", Combine, Combine.MAX)
         tail_default = self.number(data.get("tail_length", 100), "tail_length")
-
-        cap = data.get("capacity", {}) or {}
-        if not isinstance(cap, dict):
-            raise self.fail("capacity", "must be a mapping {solo: C1, pair: C2}")
-        for key in cap:
-            if key not in ("solo", "pair"):
-                raise self.fail(f"capacity.{key}", "unknown field (solo | pair)")
-        solo_cap = self.exact(cap.get("solo", 1), "capacity.solo")
-        pair_cap = self.exact(cap.get("pair", 3), "capacity.pair")
-
-        costs_raw = data.get("costs", {}) or {}
-        if not isinstance(costs_raw, dict):
-            raise self.fail("costs", "must be a mapping {hook, dock, split}")
-        for key in costs_raw:
-            if key not in ("hook", "dock", "split"):
-                raise self.fail(f"costs.{key}", "unknown field (hook | dock | split)")
-        costs = Costs(
-            hook=self.number(costs_raw.get("hook", 0), "costs.hook"),
-            dock=self.number(costs_raw.get("dock", 0), "costs.dock"),
-            split=self.number(costs_raw.get("split", 0), "costs.split"),
-        )
+        solo_cap, pair_cap = self._capacities()
+        costs = self._costs()
 
         skim_raw = data.get("skim_radius")
         skim_radius = None if skim_raw is None else self.number(skim_raw, "skim_radius")
@@ -299,8 +264,110 @@ class InstanceBuilder:
             raise self.fail("goals", "needs at least one goal")
         if not robots_raw:
             raise self.fail("robots", "needs at least one robot")
+        self._check_ids(objects_raw, goals_raw, robots_raw)
 
-        # ids: unique across objects, goals and robots
+        distances = data.get("distances")
+        site_ids, kinds, coords, has_coords = self._sites(objects_raw, goals_raw, distances)
+        robot_start, robot_specs_raw = self._robot_starts(
+            robots_raw, distances, site_ids, kinds, coords, tail_default, solo_cap
+        )
+        objects, tags_known = self._objects(objects_raw)
+        final_coords, dist = self._distances(site_ids, coords, has_coords, distances)
+
+        # nobody skims in single-only mode, so there a radius needs no coordinates
+        if skim_radius is not None and skim_radius > 0 and final_coords is None and mode.allows_pairs:
+            raise self.fail(
+                "skim_radius",
+                "skimming (gathering more than one site) needs coordinates; give the sites "
+                "'at' coordinates or set skim_radius: 0",
+            )
+
+        robots = tuple(
+            RobotSpec(rid, robot_start[i], tail, float(c1), c1)
+            for i, (rid, tail, c1) in enumerate(robot_specs_raw)
+        )
+        partner = self.initial_pairs(robots, mode)
+        horizon, horizon_auto = self._horizon(len(objects))
+        goal_text, goal = self._goal(objects, site_ids, kinds, tags_known, robots)
+
+        return dict(
+            name=name,
+            mode=mode,
+            combine=combine,
+            horizon=horizon,
+            horizon_auto=horizon_auto,
+            site_ids=tuple(site_ids),
+            site_kinds=tuple(kinds),
+            coords=final_coords,
+            dist=dist,
+            objects=tuple(objects),
+            goal_sites=tuple(i for i, k in enumerate(kinds) if k is SiteKind.GOAL),
+            robots=robots,
+            pair_capacity=float(pair_cap),
+            exact_pair_capacity=pair_cap,
+            skim_radius=skim_radius,
+            costs=costs,
+            initial_partner=partner,
+            goal_text=goal_text,
+            goal=goal,
+            tags=frozenset(tags_known),
+            source=self.source,
+        )
+
+    def _check_top_level(self) -> None:
+        """The instance is a mapping and every top-level field is known."""
+        data = self.data
+        if not isinstance(data, dict):
+            raise self.fail("", "the instance must be a mapping of fields")
+        for key in data:
+            if key not in self.KNOWN_TOP:
+                close = _closest(str(key), sorted(self.KNOWN_TOP))
+                hint = f"; did you mean '{close}'?" if close else ""
+                raise self.fail(str(key), f"unknown field{hint}")
+
+    def _name(self) -> str:
+        """The instance's name: non-empty printable text (the file stem by default)."""
+        name = self.data.get("name", self.default_name)
+        if not isinstance(name, str) or not name:
+            raise self.fail("name", "must be a non-empty string")
+        if not name.isprintable():
+            # as ids are checked at load time: a name is printed raw in every report
+            bad = next(ch for ch in name if not ch.isprintable())
+            raise self.fail(
+                "name",
+                f"must be printable text (no control or format character such as NUL or a right-to-left "
+                f"override), got {_shown(name)} with {ascii(bad)[1:-1]}",
+            )
+        return name
+
+    def _capacities(self) -> tuple[Fraction, Fraction]:
+        """The default solo capacity and the pair capacity, exactly as written."""
+        cap = self.data.get("capacity", {}) or {}
+        if not isinstance(cap, dict):
+            raise self.fail("capacity", "must be a mapping {solo: C1, pair: C2}")
+        for key in cap:
+            if key not in ("solo", "pair"):
+                raise self.fail(f"capacity.{key}", "unknown field (solo | pair)")
+        solo_cap = self.exact(cap.get("solo", 1), "capacity.solo")
+        pair_cap = self.exact(cap.get("pair", 3), "capacity.pair")
+        return solo_cap, pair_cap
+
+    def _costs(self) -> Costs:
+        """The overheads: hook, dock and split."""
+        costs_raw = self.data.get("costs", {}) or {}
+        if not isinstance(costs_raw, dict):
+            raise self.fail("costs", "must be a mapping {hook, dock, split}")
+        for key in costs_raw:
+            if key not in ("hook", "dock", "split"):
+                raise self.fail(f"costs.{key}", "unknown field (hook | dock | split)")
+        return Costs(
+            hook=self.number(costs_raw.get("hook", 0), "costs.hook"),
+            dock=self.number(costs_raw.get("dock", 0), "costs.dock"),
+            split=self.number(costs_raw.get("split", 0), "costs.split"),
+        )
+
+    def _check_ids(self, objects_raw: list[Any], goals_raw: list[Any], robots_raw: list[Any]) -> None:
+        """Ids unique across objects, goals and robots; no unknown field in any item."""
         seen: dict[str, str] = {}
         for key, items in (("objects", objects_raw), ("goals", goals_raw), ("robots", robots_raw)):
             for i, item in enumerate(items):
@@ -323,7 +390,10 @@ class InstanceBuilder:
                             f"{key}[{i}].{k}", f"unknown field ({' | '.join(sorted(allowed))})"
                         )
 
-        distances = data.get("distances")
+    def _sites(
+        self, objects_raw: list[Any], goals_raw: list[Any], distances: Any
+    ) -> tuple[list[str], list[SiteKind], list[tuple[float, float] | None], bool]:
+        """The object and goal sites: ids, kinds, coordinates (all or none), and whether all have them."""
         site_ids: list[str] = [o["id"] for o in objects_raw] + [g["id"] for g in goals_raw]
         kinds: list[SiteKind] = [SiteKind.OBJECT] * len(objects_raw) + [SiteKind.GOAL] * len(goals_raw)
         coords: list[tuple[float, float] | None] = []
@@ -342,8 +412,19 @@ class InstanceBuilder:
                 self._site_field(first, len(objects_raw)) + ".at",
                 "either every object and goal has coordinates or none does",
             )
+        return site_ids, kinds, coords, has_coords
 
-        # robots: start site, either a site id or coordinates (a new site)
+    def _robot_starts(
+        self,
+        robots_raw: list[Any],
+        distances: Any,
+        site_ids: list[str],
+        kinds: list[SiteKind],
+        coords: list[tuple[float, float] | None],
+        tail_default: float,
+        solo_cap: Fraction,
+    ) -> tuple[list[int], list[tuple[str, float, Fraction]]]:
+        """Each robot's start site (a site id, or coordinates: a new site appended) and its tail and capacity."""
         robot_start: list[int] = []
         robot_specs_raw: list[tuple[str, float, Fraction]] = []
         object_goal_ids = {s: i for i, s in enumerate(site_ids)}
@@ -373,7 +454,10 @@ class InstanceBuilder:
             tail = self.number(item.get("tail_length", tail_default), f"robots[{i}].tail_length")
             c1 = self.exact(item.get("solo_capacity", solo_cap), f"robots[{i}].solo_capacity")
             robot_specs_raw.append((item["id"], tail, c1))
+        return robot_start, robot_specs_raw
 
+    def _objects(self, objects_raw: list[Any]) -> tuple[list[ObjectSpec], set[str]]:
+        """The objects (masses exactly as written, tags) and every tag known, none a goal keyword."""
         objects: list[ObjectSpec] = []
         tags_known: set[str] = set()
         for i, item in enumerate(objects_raw):
@@ -384,14 +468,23 @@ class InstanceBuilder:
             tags = frozenset(self.ident(t, f"objects[{i}].tags") for t in tags_raw)
             tags_known |= tags
             objects.append(ObjectSpec(item["id"], i, float(mass), tags, mass))
-        extra_tags = data.get("tags", []) or []
+        extra_tags = self.data.get("tags", []) or []
         if not isinstance(extra_tags, list):
             raise self.fail("tags", "must be a list of tags")
         tags_known |= {self.ident(t, "tags") for t in extra_tags}
         reserved = {"forall", "exists", "not", "and", "or", "true", "false", "at", "num", "mass", "count"}
         for t in sorted(tags_known & reserved):
             raise self.fail("tags", f"'{t}' is a keyword of the goal language, not a tag")
+        return objects, tags_known
 
+    def _distances(
+        self,
+        site_ids: list[str],
+        coords: list[tuple[float, float] | None],
+        has_coords: bool,
+        distances: Any,
+    ) -> tuple[tuple[tuple[float, float], ...] | None, tuple[tuple[float, ...], ...]]:
+        """The final coordinates (if every site has them) and the distance table, within MAX_SITES."""
         n_sites = len(site_ids)
         if n_sites > MAX_SITES:
             raise self.fail(
@@ -411,29 +504,27 @@ class InstanceBuilder:
             )
         else:
             dist = self.distance_closure(distances, site_ids)
+        return final_coords, dist
 
-        # nobody skims in single-only mode, so there a radius needs no coordinates
-        if skim_radius is not None and skim_radius > 0 and final_coords is None and mode.allows_pairs:
-            raise self.fail(
-                "skim_radius",
-                "skimming (gathering more than one site) needs coordinates; give the sites "
-                "'at' coordinates or set skim_radius: 0",
-            )
-
-        robots = tuple(
-            RobotSpec(rid, robot_start[i], tail, float(c1), c1)
-            for i, (rid, tail, c1) in enumerate(robot_specs_raw)
-        )
-        partner = self.initial_pairs(robots, mode)
-        horizon_raw = data.get("horizon", "auto")
+    def _horizon(self, n_objects: int) -> tuple[int, bool]:
+        """The horizon and whether it was 'auto' (one step per object, at least one)."""
+        horizon_raw = self.data.get("horizon", "auto")
         if horizon_raw == "auto":
-            horizon, horizon_auto = max(1, len(objects)), True
-        elif isinstance(horizon_raw, int) and not isinstance(horizon_raw, bool) and horizon_raw >= 1:
-            horizon, horizon_auto = horizon_raw, False
-        else:
-            raise self.fail("horizon", f"must be 'auto' or a positive integer, got {_shown(horizon_raw)}")
+            return max(1, n_objects), True
+        if isinstance(horizon_raw, int) and not isinstance(horizon_raw, bool) and horizon_raw >= 1:
+            return horizon_raw, False
+        raise self.fail("horizon", f"must be 'auto' or a positive integer, got {_shown(horizon_raw)}")
 
-        goal_text = data.get("goal")
+    def _goal(
+        self,
+        objects: list[ObjectSpec],
+        site_ids: list[str],
+        kinds: list[SiteKind],
+        tags_known: set[str],
+        robots: tuple[RobotSpec, ...],
+    ) -> tuple[str, Node]:
+        """The goal's text and its parse over the instance's vocabulary (SPEC Section 4)."""
+        goal_text = self.data.get("goal")
         if goal_text is not None and not isinstance(goal_text, str):
             raise self.fail("goal", f"must be a formula in a string (SPEC Section 4), got {_shown(goal_text)}")
         if not isinstance(goal_text, str) or not goal_text.strip():
@@ -448,30 +539,7 @@ class InstanceBuilder:
             raise InstanceError(
                 self.source, "goal", exc.short.removeprefix("goal: "), self.lines.get("goal"), detail
             ) from None
-
-        return dict(
-            name=name,
-            mode=mode,
-            combine=combine,
-            horizon=horizon,
-            horizon_auto=horizon_auto,
-            site_ids=tuple(site_ids),
-            site_kinds=tuple(kinds),
-            coords=final_coords,
-            dist=dist,
-            objects=tuple(objects),
-            goal_sites=tuple(i for i, k in enumerate(kinds) if k is SiteKind.GOAL),
-            robots=robots,
-            pair_capacity=float(pair_cap),
-            exact_pair_capacity=pair_cap,
-            skim_radius=skim_radius,
-            costs=costs,
-            initial_partner=partner,
-            goal_text=goal_text,
-            goal=goal,
-            tags=frozenset(tags_known),
-            source=self.source,
-        )
+        return goal_text, goal
 
     def _site_field(self, site: int, n_objects: int) -> str:
         return f"objects[{site}]" if site < n_objects else f"goals[{site - n_objects}]"
