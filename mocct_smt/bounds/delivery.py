@@ -112,6 +112,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from ..deadline import check
 from ..model import Combine, Instance
@@ -135,20 +136,36 @@ def _symmetric(d: tuple[tuple[float, ...], ...]) -> bool:
     return all(math.isclose(d[i][j], d[j][i], rel_tol=1e-9, abs_tol=1e-9) for i in range(n) for j in range(i))
 
 
-def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
-    """The delivery-group bound ``h_del`` of the module docstring, or None where it does not apply.
+Leaves = tuple[tuple[int, int], ...]  # (site, mass) of a group's bundles, sorted
 
-    Parameters
-    ----------
-    inst
-        The instance.
 
-    Returns
-    -------
-    Callable or None
-        ``h_del(state)``: an admissible, consistent lower bound on the cost
-        of any plan from ``state`` to a goal.
-    """
+@dataclass(frozen=True)
+class _Setting:
+    """What every grouping reads: the instance, ``φ``, ``w``, the hubs, the capacities and the weights."""
+
+    inst: Instance
+    #: ``φ(x) = dist(x, E)``
+    phi: list[float]
+    #: the reduced lengths ``w(x, y)``
+    w: list[list[float]]
+    #: the bundle sites outside ``E``
+    hubs: list[int]
+    hub_index: dict[int, int]
+    #: the hubs within a pair's reach of each hub: the sites a skim set anchored there may hold
+    near: dict[int, list[int]]
+    c1: int
+    c2: int
+    cmax: int
+    ends: frozenset[int]
+    #: the sites the goal allows each constrained object
+    allowed: dict[int, frozenset[int]]
+    #: ``a_s`` of the robots' mean weighting
+    mean: float
+    pairs_ok: bool
+
+
+def _setting(inst: Instance) -> _Setting | None:
+    """The bound's setting for ``inst``, or None where the bound does not apply (module docstring)."""
     req = site_requirements(inst)
     if req.impossible or not req.allowed or inst.n_robots == 0:
         return None
@@ -174,10 +191,6 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         return None
     w = [[d[x][y] + phi[x] - phi[y] for y in range(n)] for x in range(n)]
     mean = 1.0 / inst.n_robots if inst.combine is Combine.MAX else 1.0
-    allowed = req.allowed
-    n_obj = len(masses)
-
-    Leaves = tuple[tuple[int, int], ...]  # (site, mass) of a group's bundles, sorted
 
     # the hubs within a pair's reach of each hub: the sites a skim set anchored there may hold
     reach = 0.0
@@ -185,152 +198,39 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         reach = max(inst.reach(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots))
     hub_index = {v: i for i, v in enumerate(hubs)}
     near = {a: [b for b in hubs if b != a and d[a][b] <= reach] for a in hubs} if reach > 0 else {a: [] for a in hubs}
+    return _Setting(inst, phi, w, hubs, hub_index, near, c1, c2, cmax, ends, req.allowed, mean, pairs_ok)
 
-    def blocks(leaves: Leaves, k: int) -> list[list[Leaves]]:
-        """The partitions of ``leaves`` into ``k`` non-empty blocks (blocks keep the leaves' order)."""
-        out: list[list[Leaves]] = []
-        for labels in itertools.product(range(k), repeat=len(leaves)):
-            # canonical labelling: block i first appears before block i + 1
-            firsts = [labels.index(i) if i in labels else -1 for i in range(k)]
-            if -1 in firsts or firsts != sorted(firsts):
-                continue
-            out.append([tuple(x for x, lab in zip(leaves, labels, strict=True) if lab == i) for i in range(k)])
-        return out
 
-    def grouping(a_s: float, a_p: float) -> Callable[[Leaves], float]:
-        """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables)."""
-        trees: dict[tuple[Leaves, bool], list[float]] = {}
+def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
+    """The delivery-group bound ``h_del`` of the module docstring, or None where it does not apply.
 
-        def tree(leaves: Leaves, heavy_alone: bool) -> list[float]:
-            """The charged cost of the cheapest arborescence from ``leaves`` to each hub (index in ``hubs``).
+    Parameters
+    ----------
+    inst
+        The instance.
 
-            A leaf's moves are charged ``a_s w``, or ``a_p w`` for a leaf no solo
-            robot can tow when ``heavy_alone`` (its group has at most two bundles,
-            so a pair carrying it with another of them is the group's entry
-            unit). A merged bundle no solo robot can tow moves alone with a pair
-            (with the rest of its group it would be the entry unit): ``a_p w``.
-            """
-            key = (leaves, heavy_alone)
-            got = trees.get(key)
-            if got is not None:
-                return got
-            if len(leaves) == 1:
-                x, mass = leaves[0]
-                coef = a_p if (heavy_alone and mass > c1) else a_s
-                row = w[x]
-                got = [coef * row[v] for v in hubs]
-            else:
-                # merge[u]: the leaves split in two subtrees meeting at hub u
-                merge = [INF] * len(hubs)
-                first, rest = leaves[0], leaves[1:]
-                for r in range(len(rest)):
-                    for part in itertools.combinations(rest, r):
-                        left_t = tree((first, *part), heavy_alone)
-                        right_t = tree(tuple(x for x in rest if x not in part), heavy_alone)
-                        for i in range(len(hubs)):
-                            v = left_t[i] + right_t[i]
-                            if v < merge[i]:
-                                merge[i] = v
-                coef = a_s if sum(m for _, m in leaves) <= c1 else a_p
-                got = [min(merge[i] + coef * w[u][v] for i, u in enumerate(hubs)) for v in hubs]
-            trees[key] = got
-            return got
+    Returns
+    -------
+    Callable or None
+        ``h_del(state)``: an admissible, consistent lower bound on the cost
+        of any plan from ``state`` to a goal.
+    """
+    st = _setting(inst)
+    if st is None:
+        return None
+    allowed = st.allowed
+    masses = inst.mass_units
+    n_obj = len(masses)
+    phi, ends, mean = st.phi, st.ends, st.mean
 
-        def pair_entry(leaves: Leaves) -> float:
-            """Cheapest forest into the sites ``S`` of a pair's entry unit (anchor ``a``) plus that unit's charge.
-
-            The anchor is any hub with ``S`` within reach, the hull taken over
-            ``S ∪ {a}``: the entry of a larger group this one is part of (the
-            bound is made monotone in the group, :func:`price`) also fits.
-            """
-            heavy_alone = len(leaves) <= 2
-            best_v = INF
-            for a in hubs:
-                check()
-                base = a_p * 2.0 * phi[a]
-                if base >= best_v:
-                    continue
-                spots = [a, *near[a]]
-                for k in range(1, len(leaves) + 1):
-                    parts = blocks(leaves, k)
-                    for S in itertools.combinations(spots, k):
-                        hull = inst.perimeter(S if a in S else (a, *S)) if k > 1 or S[0] != a else 0.0
-                        entry = base + a_p * hull
-                        if entry >= best_v:
-                            continue
-                        for part in parts:
-                            for order in itertools.permutations(S):
-                                v = entry + sum(
-                                    tree(block, heavy_alone)[hub_index[f]] for block, f in zip(part, order, strict=True)
-                                )
-                                if v < best_v:
-                                    best_v = v
-            return best_v
-
-        prices: dict[Leaves, float] = {}
-
-        def price(leaves: Leaves) -> float:
-            """``LB(G)`` of a group of bundles ``leaves``, made monotone: at least every sub-group's."""
-            got = prices.get(leaves)
-            if got is not None:
-                return got
-            mass = sum(m for _, m in leaves)
-            got = INF
-            if mass <= c1:
-                # a solo robot can tow the group, merged into one bundle at a hub
-                t = tree(leaves, len(leaves) <= 2)
-                got = min(t[i] + a_s * 2.0 * phi[v] for i, v in enumerate(hubs))
-            if mass <= c2:
-                if len(leaves) == 1 and mass > c1:
-                    # every move of this bundle is a pair's, charged a_p w
-                    got = a_p * 2.0 * phi[leaves[0][0]]
-                else:
-                    got = min(got, pair_entry(leaves))
-            if len(leaves) > 1 and got < INF:
-                for j in range(len(leaves)):
-                    sub = price(leaves[:j] + leaves[j + 1 :])
-                    if sub > got:
-                        got = sub
-            prices[leaves] = got
-            return got
-
-        best: dict[Leaves, float] = {}
-
-        def partition(bundles: Leaves) -> float:
-            """``F``: the cheapest grouping of ``bundles`` ((site, mass), sorted by site)."""
-            if not bundles:
-                return 0.0
-            got = best.get(bundles)
-            if got is not None:
-                return got
-            check()
-            first, rest = bundles[0], bundles[1:]
-            got = INF
-            for r in range(3):
-                for part in itertools.combinations(range(len(rest)), r):
-                    mass = first[1] + sum(rest[i][1] for i in part)
-                    if mass > cmax:
-                        continue
-                    p = price((first, *(rest[i] for i in part)))
-                    if p >= got:
-                        continue
-                    v = p + partition(tuple(b for i, b in enumerate(rest) if i not in part))
-                    if v < got:
-                        got = v
-            if len(best) >= MAX_MEMO:
-                best.clear()  # bounded: a long solve meets configurations without end
-            best[bundles] = got
-            return got
-
-        return partition
-
-    by_mean = grouping(mean, 2.0 * mean)
+    by_mean = _Grouping(st, mean, 2.0 * mean).partition
     # combine max with two robots: a step costs at least either robot's path,
     # so weight one robot 1 and the other 0 (solo moves of the other are free)
-    two = inst.combine is Combine.MAX and inst.n_robots == 2 and pairs_ok
-    by_one = grouping(0.0, 1.0) if two else None
+    two = inst.combine is Combine.MAX and inst.n_robots == 2 and st.pairs_ok
+    by_one = _Grouping(st, 0.0, 1.0).partition if two else None
 
     def h_del(s: State) -> float:
+        """``h_del(s)``: the larger of the two weightings of the robots, at least 0."""
         obj_site = s.obj_site
         load: dict[int, int] = {}
         required: set[int] = set()
@@ -354,3 +254,155 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
         return v if v > 0.0 else 0.0
 
     return h_del
+
+
+def _blocks(leaves: Leaves, k: int) -> list[list[Leaves]]:
+    """The partitions of ``leaves`` into ``k`` non-empty blocks (blocks keep the leaves' order)."""
+    out: list[list[Leaves]] = []
+    for labels in itertools.product(range(k), repeat=len(leaves)):
+        # canonical labelling: block i first appears before block i + 1
+        firsts = [labels.index(i) if i in labels else -1 for i in range(k)]
+        if -1 in firsts or firsts != sorted(firsts):
+            continue
+        out.append([tuple(x for x, lab in zip(leaves, labels, strict=True) if lab == i) for i in range(k)])
+    return out
+
+
+class _Grouping:
+    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables)."""
+
+    def __init__(self, st: _Setting, a_s: float, a_p: float) -> None:
+        self.st = st
+        self.a_s = a_s
+        self.a_p = a_p
+        self.trees: dict[tuple[Leaves, bool], list[float]] = {}
+        self.prices: dict[Leaves, float] = {}
+        self.best: dict[Leaves, float] = {}
+
+    def tree(self, leaves: Leaves, heavy_alone: bool) -> list[float]:
+        """The charged cost of the cheapest arborescence from ``leaves`` to each hub (index in ``hubs``).
+
+        A leaf's moves are charged ``a_s w``, or ``a_p w`` for a leaf no solo
+        robot can tow when ``heavy_alone`` (its group has at most two bundles,
+        so a pair carrying it with another of them is the group's entry
+        unit). A merged bundle no solo robot can tow moves alone with a pair
+        (with the rest of its group it would be the entry unit): ``a_p w``.
+        """
+        key = (leaves, heavy_alone)
+        got = self.trees.get(key)
+        if got is not None:
+            return got
+        st = self.st
+        hubs, w, c1 = st.hubs, st.w, st.c1
+        a_s, a_p = self.a_s, self.a_p
+        if len(leaves) == 1:
+            x, mass = leaves[0]
+            coef = a_p if (heavy_alone and mass > c1) else a_s
+            row = w[x]
+            got = [coef * row[v] for v in hubs]
+        else:
+            # merge[u]: the leaves split in two subtrees meeting at hub u
+            merge = [INF] * len(hubs)
+            first, rest = leaves[0], leaves[1:]
+            for r in range(len(rest)):
+                for part in itertools.combinations(rest, r):
+                    left_t = self.tree((first, *part), heavy_alone)
+                    right_t = self.tree(tuple(x for x in rest if x not in part), heavy_alone)
+                    for i in range(len(hubs)):
+                        v = left_t[i] + right_t[i]
+                        if v < merge[i]:
+                            merge[i] = v
+            coef = a_s if sum(m for _, m in leaves) <= c1 else a_p
+            got = [min(merge[i] + coef * w[u][v] for i, u in enumerate(hubs)) for v in hubs]
+        self.trees[key] = got
+        return got
+
+    def pair_entry(self, leaves: Leaves) -> float:
+        """Cheapest forest into the sites ``S`` of a pair's entry unit (anchor ``a``) plus that unit's charge.
+
+        The anchor is any hub with ``S`` within reach, the hull taken over
+        ``S ∪ {a}``: the entry of a larger group this one is part of (the
+        bound is made monotone in the group, :meth:`price`) also fits.
+        """
+        st = self.st
+        inst, phi, near, hub_index = st.inst, st.phi, st.near, st.hub_index
+        a_p = self.a_p
+        tree = self.tree
+        heavy_alone = len(leaves) <= 2
+        best_v = INF
+        for a in st.hubs:
+            check()
+            base = a_p * 2.0 * phi[a]
+            if base >= best_v:
+                continue
+            spots = [a, *near[a]]
+            for k in range(1, len(leaves) + 1):
+                parts = _blocks(leaves, k)
+                for S in itertools.combinations(spots, k):
+                    hull = inst.perimeter(S if a in S else (a, *S)) if k > 1 or S[0] != a else 0.0
+                    entry = base + a_p * hull
+                    if entry >= best_v:
+                        continue
+                    for part in parts:
+                        for order in itertools.permutations(S):
+                            v = entry + sum(
+                                tree(block, heavy_alone)[hub_index[f]] for block, f in zip(part, order, strict=True)
+                            )
+                            if v < best_v:
+                                best_v = v
+        return best_v
+
+    def price(self, leaves: Leaves) -> float:
+        """``LB(G)`` of a group of bundles ``leaves``, made monotone: at least every sub-group's."""
+        got = self.prices.get(leaves)
+        if got is not None:
+            return got
+        st = self.st
+        phi, hubs = st.phi, st.hubs
+        mass = sum(m for _, m in leaves)
+        got = INF
+        if mass <= st.c1:
+            # a solo robot can tow the group, merged into one bundle at a hub
+            t = self.tree(leaves, len(leaves) <= 2)
+            got = min(t[i] + self.a_s * 2.0 * phi[v] for i, v in enumerate(hubs))
+        if mass <= st.c2:
+            if len(leaves) == 1 and mass > st.c1:
+                # every move of this bundle is a pair's, charged a_p w
+                got = self.a_p * 2.0 * phi[leaves[0][0]]
+            else:
+                got = min(got, self.pair_entry(leaves))
+        if len(leaves) > 1 and got < INF:
+            for j in range(len(leaves)):
+                sub = self.price(leaves[:j] + leaves[j + 1 :])
+                if sub > got:
+                    got = sub
+        self.prices[leaves] = got
+        return got
+
+    def partition(self, bundles: Leaves) -> float:
+        """``F``: the cheapest grouping of ``bundles`` ((site, mass), sorted by site)."""
+        if not bundles:
+            return 0.0
+        best = self.best
+        got = best.get(bundles)
+        if got is not None:
+            return got
+        check()
+        first, rest = bundles[0], bundles[1:]
+        cmax = self.st.cmax
+        got = INF
+        for r in range(3):
+            for part in itertools.combinations(range(len(rest)), r):
+                mass = first[1] + sum(rest[i][1] for i in part)
+                if mass > cmax:
+                    continue
+                p = self.price((first, *(rest[i] for i in part)))
+                if p >= got:
+                    continue
+                v = p + self.partition(tuple(b for i, b in enumerate(rest) if i not in part))
+                if v < got:
+                    got = v
+        if len(best) >= MAX_MEMO:
+            best.clear()  # bounded: a long solve meets configurations without end
+        best[bundles] = got
+        return got
