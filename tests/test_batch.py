@@ -1,4 +1,4 @@
-"""Tests of ``mocct-smt batch`` and its executor (mocct_smt/batch.py) on real Dask clusters.
+"""Tests of ``mocct-smt batch`` and its executor (mocct_smt/batch/) on real Dask clusters.
 
 One :class:`distributed.LocalCluster` serves the module (its address is given
 as ``scheduler``); the command's own LocalCluster (no ``--scheduler``) and a
@@ -296,12 +296,12 @@ def test_unreachable_scheduler_is_one_line(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """Tests that a scheduler nobody listens on is a one-line error, with nothing written."""
-    from mocct_smt import batch as batch_mod
+    from mocct_smt.batch import cluster
 
     port = _free_port()
     out = tmp_path / "out.csv"
     # a short connect timeout keeps the test fast; the message is the same
-    monkeypatch.setattr(batch_mod, "SCHEDULER_TIMEOUT_S", 2.0)
+    monkeypatch.setattr(cluster, "SCHEDULER_TIMEOUT_S", 2.0)
     code = main(["batch", str(TINY / "one-solo.yaml"), "--engine", "astar",
                  "--scheduler", f"tcp://127.0.0.1:{port}", "-o", str(out)])
     err = capsys.readouterr().err.strip().splitlines()
