@@ -360,8 +360,36 @@ class Encoding:
             r: T.and_(*(T.not_(dock[min(r, q), max(r, q)]) for q in range(inst.n_robots) if q != r))
             for r in range(inst.n_robots)
         }
+        acts = self._possible_actions(t, pos, dock, nonempty, solo)
+        src, src_lit = self._step_rules(t, acts, x, dock, nonempty, solo)
 
-        # which actions can happen at all in this step
+        if t == 0 and self.symmetric:
+            self._break_symmetry(acts)
+        active = self._define(f"active_{t}", T.or_(*acts.values()))
+        if self.steps:
+            # idle steps come last: a plan is found once, not once per idle padding
+            self._assert(T.implies(active, self.steps[-1].active))
+
+        acts_of = {r: [i for i in self.by_robot[r] if i in acts] for r in range(inst.n_robots)}
+        x2, pos2, dock2 = self._next_state(t, acts, acts_of, x, pos, dock, src_lit)
+        sv = self._step_cost(t, acts, acts_of, active, pos, dock, solo)
+        if self.static_bounds:
+            self._step_bounds(acts, src, src_lit, sv.cost)
+        self.steps.append(sv)
+        self.x.append(x2)
+        self.pos.append(pos2)
+        self.dock.append(dock2)
+
+    def _possible_actions(
+        self,
+        t: int,
+        pos: dict[tuple[int, int], Term],
+        dock: dict[tuple[int, int], Term],
+        nonempty: dict[int, Term],
+        solo: dict[int, Term],
+    ) -> dict[int, Term]:
+        """The actions that can happen at all in step ``t``, each with its Boolean ``act_t_i``."""
+        inst, T = self.inst, self.t
         acts: dict[int, Term] = {}
         for i, a in enumerate(self.actions):
             self._tick()
@@ -377,7 +405,23 @@ class Encoding:
             ):
                 continue
             acts[i] = T.bool_var(f"act_{t}_{i}")
+        return acts
 
+    def _step_rules(
+        self,
+        t: int,
+        acts: dict[int, Term],
+        x: dict[tuple[int, int], Term],
+        dock: dict[tuple[int, int], Term],
+        nonempty: dict[int, Term],
+        solo: dict[int, Term],
+    ) -> tuple[dict[int, list[int]], dict[int, Term]]:
+        """The step's rules: robot use, disjoint and non-empty sources, no chaining, capacity, docking.
+
+        Returns each site's actions with it as a source, and the literal
+        ``src_t_s`` (some action takes site ``s`` as a source).
+        """
+        inst, T = self.inst, self.t
         # each robot in at most one unit
         for r in range(inst.n_robots):
             self._assert(T.at_most_one(acts[i] for i in self.by_robot[r] if i in acts))
@@ -408,15 +452,20 @@ class Encoding:
             if len(a.unit) == 2:
                 r, q = a.unit
                 self._assert(T.implies(v, T.or_(dock[r, q], T.and_(solo[r], solo[q]))))
+        return src, src_lit
 
-        if t == 0 and self.symmetric:
-            self._break_symmetry(acts)
-        active = self._define(f"active_{t}", T.or_(*acts.values()))
-        if self.steps:
-            # idle steps come last: a plan is found once, not once per idle padding
-            self._assert(T.implies(active, self.steps[-1].active))
-
-        # the next state
+    def _next_state(
+        self,
+        t: int,
+        acts: dict[int, Term],
+        acts_of: dict[int, list[int]],
+        x: dict[tuple[int, int], Term],
+        pos: dict[tuple[int, int], Term],
+        dock: dict[tuple[int, int], Term],
+        src_lit: dict[int, Term],
+    ) -> tuple[dict[tuple[int, int], Term], dict[tuple[int, int], Term], dict[tuple[int, int], Term]]:
+        """The state after step ``t``: where each object is, where each robot is, which pairs are docked."""
+        inst, T = self.inst, self.t
         mv: dict[tuple[int, int], list[int]] = {}
         for i in acts:
             self._tick()
@@ -434,12 +483,11 @@ class Encoding:
                 ]
                 x2[o, d] = self._define(f"x_{t + 1}_{o}_{d}", T.or_(stay, *arrive))
         pos2: dict[tuple[int, int], Term] = {}
-        acts_of = {r: [i for i in self.by_robot[r] if i in acts] for r in range(inst.n_robots)}
         for r in range(inst.n_robots):
             idle = T.not_(T.or_(*(acts[i] for i in acts_of[r])))
             for p in self._robot_sites(r):
-                arrive = T.or_(*(acts[i] for i in acts_of[r] if self.actions[i].dest == p))
-                pos2[r, p] = self._define(f"pos_{t + 1}_{r}_{p}", T.or_(T.and_(pos[r, p], idle), arrive))
+                arrive_r = T.or_(*(acts[i] for i in acts_of[r] if self.actions[i].dest == p))
+                pos2[r, p] = self._define(f"pos_{t + 1}_{r}_{p}", T.or_(T.and_(pos[r, p], idle), arrive_r))
         solo_act = {
             r: T.or_(*(acts[i] for i in acts_of[r] if len(self.actions[i].unit) == 1))
             for r in range(inst.n_robots)
@@ -449,9 +497,20 @@ class Encoding:
             pair_act = T.or_(*(acts[i] for i in acts_of[r] if self.actions[i].unit == (r, q)))
             keep = T.and_(dock[r, q], T.not_(solo_act[r]), T.not_(solo_act[q]))
             dock2[r, q] = self._define(f"dock_{t + 1}_{r}_{q}", T.or_(pair_act, keep))
+        return x2, pos2, dock2
 
-        # costs
-        costs = inst.costs
+    def _step_cost(
+        self,
+        t: int,
+        acts: dict[int, Term],
+        acts_of: dict[int, list[int]],
+        active: Term,
+        pos: dict[tuple[int, int], Term],
+        dock: dict[tuple[int, int], Term],
+        solo: dict[int, Term],
+    ) -> StepVars:
+        """The step's variables with its cost ``c_t``: each robot's approach and rest, combined by max or sum."""
+        inst, T = self.inst, self.t
         sv = StepVars(acts, active, T.int_var(f"c_{t}"))
         lengths: list[Term] = []
         for r in range(inst.n_robots):
@@ -460,39 +519,7 @@ class Encoding:
             app = T.int_var(f"app_{t}_{r}")
             rest = T.int_var(f"rest_{t}_{r}")
             sv.app[r], sv.rest[r] = app, rest
-            self._assert(T.ge_const(app, 0))
-            self._assert(T.ge_const(rest, 0))
-            anchors: dict[int, list[int]] = {}
-            for i in acts_of[r]:
-                a = self.actions[i]
-                anchors.setdefault(a.anchor, []).append(i)
-                v = acts[i]
-                self._assert(T.implies(v, T.ge_const(rest, a.base)))
-                if len(a.unit) == 1 and costs.split > 0:
-                    self._assert(
-                        T.implies(T.and_(v, T.not_(solo[r])), T.ge_const(rest, a.base + self.scaled(costs.split)))
-                    )
-                if len(a.unit) == 2 and costs.dock > 0:
-                    rr, qq = a.unit
-                    self._assert(
-                        T.implies(T.and_(v, T.not_(dock[rr, qq])), T.ge_const(rest, a.base + self.scaled(costs.dock)))
-                    )
-            for anchor, ids in anchors.items():
-                anc = T.or_(*(acts[i] for i in ids))
-                lows = []
-                for p in self._robot_sites(r):
-                    if pos[r, p] is False:
-                        continue
-                    dpa = inst.dist[p][anchor]
-                    if dpa == inf:
-                        self._assert(T.not_(T.and_(pos[r, p], anc)))
-                        continue
-                    lows.append(self.scaled(dpa))
-                    if dpa > 0:
-                        self._assert(T.implies(T.and_(pos[r, p], anc), T.ge_const(app, self.scaled(dpa))))
-                # cheap propagation: the approach is at least the nearest possible start
-                if lows and min(lows) > 0:
-                    self._assert(T.implies(anc, T.ge_const(app, min(lows))))
+            self._robot_length(r, app, rest, acts, acts_of[r], pos, dock, solo)
             lengths.append(T.add([app, rest]))
         if inst.combine is Combine.MAX:
             for ln in lengths:
@@ -503,12 +530,55 @@ class Encoding:
         # a step that acts costs at least the cheapest action
         if self.min_step > 0:
             self._assert(T.implies(active, T.ge_const(sv.cost, self.min_step)))
-        if self.static_bounds:
-            self._step_bounds(acts, src, src_lit, sv.cost)
-        self.steps.append(sv)
-        self.x.append(x2)
-        self.pos.append(pos2)
-        self.dock.append(dock2)
+        return sv
+
+    def _robot_length(
+        self,
+        r: int,
+        app: Term,
+        rest: Term,
+        acts: dict[int, Term],
+        mine: list[int],
+        pos: dict[tuple[int, int], Term],
+        dock: dict[tuple[int, int], Term],
+        solo: dict[int, Term],
+    ) -> None:
+        """Robot ``r``'s path in the step: ``rest`` at least its action's base (and overheads), ``app`` its approach."""
+        inst, T = self.inst, self.t
+        costs = inst.costs
+        self._assert(T.ge_const(app, 0))
+        self._assert(T.ge_const(rest, 0))
+        anchors: dict[int, list[int]] = {}
+        for i in mine:
+            a = self.actions[i]
+            anchors.setdefault(a.anchor, []).append(i)
+            v = acts[i]
+            self._assert(T.implies(v, T.ge_const(rest, a.base)))
+            if len(a.unit) == 1 and costs.split > 0:
+                self._assert(
+                    T.implies(T.and_(v, T.not_(solo[r])), T.ge_const(rest, a.base + self.scaled(costs.split)))
+                )
+            if len(a.unit) == 2 and costs.dock > 0:
+                rr, qq = a.unit
+                self._assert(
+                    T.implies(T.and_(v, T.not_(dock[rr, qq])), T.ge_const(rest, a.base + self.scaled(costs.dock)))
+                )
+        for anchor, ids in anchors.items():
+            anc = T.or_(*(acts[i] for i in ids))
+            lows = []
+            for p in self._robot_sites(r):
+                if pos[r, p] is False:
+                    continue
+                dpa = inst.dist[p][anchor]
+                if dpa == inf:
+                    self._assert(T.not_(T.and_(pos[r, p], anc)))
+                    continue
+                lows.append(self.scaled(dpa))
+                if dpa > 0:
+                    self._assert(T.implies(T.and_(pos[r, p], anc), T.ge_const(app, self.scaled(dpa))))
+            # cheap propagation: the approach is at least the nearest possible start
+            if lows and min(lows) > 0:
+                self._assert(T.implies(anc, T.ge_const(app, min(lows))))
 
     def _break_symmetry(self, acts: dict[int, Term]) -> None:
         """In the first step, the lower of two interchangeable robots acts "first".
