@@ -157,9 +157,10 @@ def validate_steps(inst: Instance, steps: Sequence[Step]) -> Validation:
 
 
 def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) -> Step:
+    """Every rule of one step of a plan, in ``state``: the step, or a :class:`PlanError` naming the rule."""
     if not step:
         raise PlanError(f"step {t}: no unit acts (a step needs at least one unit)", t)
-    ri, si = inst.robot_index, inst.site_index
+    ri = inst.robot_index
     used_by: dict[str, str] = {}
     source_of: dict[str, str] = {}
     # exact integer units of the instance's mass grid (SPEC Section 1: compared as written)
@@ -170,104 +171,14 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
     for op in step:
         unit = "+".join(op.robots) if op.robots else "?"
         where = f"step {t}, unit {unit}"
-        # -- robots
-        if len(op.robots) not in (1, 2):
-            raise PlanError(f"{where}: a unit is one robot or a pair, got {len(op.robots)} robots", t)
-        for rid in op.robots:
-            if rid not in ri:
-                raise PlanError(f"{where}: unknown robot '{rid}'", t)
-        if len(op.robots) == 2 and op.robots[0] == op.robots[1]:
-            raise PlanError(f"{where}: a pair needs two different robots", t)
-        for rid in op.robots:
-            if rid in used_by:
-                raise PlanError(f"step {t}: robot {rid} is in two units ({used_by[rid]} and {unit})", t)
-            used_by[rid] = unit
-        for key, value, applies in (("dock", op.dock, 2), ("split", op.split, 1)):
-            if value is not None and len(op.robots) != applies:
-                raise PlanError(f"{where}: '{key}' is a flag of {'pair' if applies == 2 else 'solo'} units only", t)
-        # -- sites
-        for s in (*op.sources, op.anchor, op.dest):
-            if s not in si:
-                raise PlanError(f"{where}: unknown site '{s}'", t)
-        if not op.sources:
-            raise PlanError(f"{where}: 'from' names no source", t)
-        if len(set(op.sources)) != len(op.sources):
-            raise PlanError(f"{where}: a source is listed twice", t)
-        if op.anchor not in op.sources:
-            raise PlanError(f"{where}: anchor {op.anchor} is not among its sources", t)
-        for s in op.sources:
-            if masses.get(si[s], 0) == 0:
-                raise PlanError(f"{where}: source {s} holds no bundle", t)
-        if op.dest in op.sources:
-            raise PlanError(f"{where}: destination {op.dest} is one of its own sources", t)
-        if inst.site_kinds[si[op.dest]] is SiteKind.ROBOT_START:
-            raise PlanError(
-                f"{where}: destination {op.dest} is a robot start site; bundles go to object or goal sites",
-                t,
-            )
-        mass = sum(masses[si[s]] for s in op.sources)
-        a, dest = si[op.anchor], si[op.dest]
-
+        _check_robots(inst, op, t, where, unit, used_by)
+        mass = _check_sites(inst, op, t, where, masses)
         if len(op.robots) == 1:
-            r = ri[op.robots[0]]
-            if not inst.mode.allows_solo:
-                raise PlanError(f"{where}: solo units are not allowed in pair-only mode", t)
-            if len(op.sources) != 1:
-                raise PlanError(f"{where}: a solo unit moves one bundle, got {len(op.sources)} sources", t)
-            cap = inst.solo_capacity_units[r]
-            if mass > cap:
-                raise PlanError(
-                    f"{where}: mass {inst.format_mass(mass)} exceeds solo capacity "
-                    f"{inst.format_mass(cap)} of {op.robots[0]}",
-                    t,
-                )
-            was_docked = state.partner[r] != r
-            if op.split is not None and op.split != was_docked:
-                raise PlanError(
-                    f"{where}: marked split: {str(op.split).lower()}, but {op.robots[0]} was "
-                    f"{'docked' if was_docked else 'solo'}",
-                    t,
-                )
+            _check_solo(inst, state, op, t, where, mass)
         else:
-            r, q = ri[op.robots[0]], ri[op.robots[1]]
-            if not inst.mode.allows_pairs:
-                raise PlanError(f"{where}: pair units are not allowed in single-only mode", t)
-            pr, pq = state.partner[r], state.partner[q]
-            docked = pr == q
-            if not docked and not (pr == r and pq == q):
-                busy = op.robots[0] if pr != r else op.robots[1]
-                other = inst.robots[state.partner[ri[busy]]].id
-                raise PlanError(
-                    f"{where}: {op.robots[0]} and {op.robots[1]} were never docked to each other, "
-                    f"and {busy} is docked to {other} (a pair unit needs robots docked to each "
-                    "other, or both solo to dock)",
-                    t,
-                )
-            if op.dock is not None and op.dock == docked:
-                raise PlanError(
-                    f"{where}: marked dock: {str(op.dock).lower()}, but the robots were "
-                    f"{'already' if docked else 'not'} docked",
-                    t,
-                )
-            cap = inst.pair_capacity_units
-            if mass > cap:
-                raise PlanError(
-                    f"{where}: mass {inst.format_mass(mass)} exceeds pair capacity {inst.format_mass(cap)}", t
-                )
-            if len(op.sources) > 1 and not inst.can_skim:
-                raise PlanError(
-                    f"{where}: skimming more than one site needs coordinates, and this instance has none",
-                    t,
-                )
-            reach = inst.reach(r, q)
-            for s in op.sources:
-                dd = inst.dist[a][si[s]]
-                if dd > reach:
-                    raise PlanError(
-                        f"{where}: source {s} is {_fmt(dd)} from anchor {op.anchor}, beyond reach {_fmt(reach)}",
-                        t,
-                    )
+            _check_pair(inst, state, op, t, where, mass)
         # -- travel
+        a, dest = inst.site_index[op.anchor], inst.site_index[op.dest]
         for rid in op.robots:
             pos = state.robot_pos[ri[rid]]
             if inst.dist[pos][a] == math.inf:
@@ -292,3 +203,114 @@ def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) ->
                 t,
             )
     return ops_from_ids(inst, [step])[0]
+
+
+def _check_robots(inst: Instance, op: PlanOp, t: int, where: str, unit: str, used_by: dict[str, str]) -> None:
+    """A unit's robots: one or a pair of two known, different robots, none in two units; its flags fit it."""
+    ri = inst.robot_index
+    if len(op.robots) not in (1, 2):
+        raise PlanError(f"{where}: a unit is one robot or a pair, got {len(op.robots)} robots", t)
+    for rid in op.robots:
+        if rid not in ri:
+            raise PlanError(f"{where}: unknown robot '{rid}'", t)
+    if len(op.robots) == 2 and op.robots[0] == op.robots[1]:
+        raise PlanError(f"{where}: a pair needs two different robots", t)
+    for rid in op.robots:
+        if rid in used_by:
+            raise PlanError(f"step {t}: robot {rid} is in two units ({used_by[rid]} and {unit})", t)
+        used_by[rid] = unit
+    for key, value, applies in (("dock", op.dock, 2), ("split", op.split, 1)):
+        if value is not None and len(op.robots) != applies:
+            raise PlanError(f"{where}: '{key}' is a flag of {'pair' if applies == 2 else 'solo'} units only", t)
+
+
+def _check_sites(inst: Instance, op: PlanOp, t: int, where: str, masses: dict[int, int]) -> int:
+    """A unit's sites: known, its sources distinct and holding bundles, anchor among them, a fit destination; its mass."""
+    si = inst.site_index
+    for s in (*op.sources, op.anchor, op.dest):
+        if s not in si:
+            raise PlanError(f"{where}: unknown site '{s}'", t)
+    if not op.sources:
+        raise PlanError(f"{where}: 'from' names no source", t)
+    if len(set(op.sources)) != len(op.sources):
+        raise PlanError(f"{where}: a source is listed twice", t)
+    if op.anchor not in op.sources:
+        raise PlanError(f"{where}: anchor {op.anchor} is not among its sources", t)
+    for s in op.sources:
+        if masses.get(si[s], 0) == 0:
+            raise PlanError(f"{where}: source {s} holds no bundle", t)
+    if op.dest in op.sources:
+        raise PlanError(f"{where}: destination {op.dest} is one of its own sources", t)
+    if inst.site_kinds[si[op.dest]] is SiteKind.ROBOT_START:
+        raise PlanError(
+            f"{where}: destination {op.dest} is a robot start site; bundles go to object or goal sites",
+            t,
+        )
+    return sum(masses[si[s]] for s in op.sources)
+
+
+def _check_solo(inst: Instance, state: State, op: PlanOp, t: int, where: str, mass: int) -> None:
+    """A solo unit: the mode allows it, one source, within the robot's capacity, its split flag true."""
+    r = inst.robot_index[op.robots[0]]
+    if not inst.mode.allows_solo:
+        raise PlanError(f"{where}: solo units are not allowed in pair-only mode", t)
+    if len(op.sources) != 1:
+        raise PlanError(f"{where}: a solo unit moves one bundle, got {len(op.sources)} sources", t)
+    cap = inst.solo_capacity_units[r]
+    if mass > cap:
+        raise PlanError(
+            f"{where}: mass {inst.format_mass(mass)} exceeds solo capacity "
+            f"{inst.format_mass(cap)} of {op.robots[0]}",
+            t,
+        )
+    was_docked = state.partner[r] != r
+    if op.split is not None and op.split != was_docked:
+        raise PlanError(
+            f"{where}: marked split: {str(op.split).lower()}, but {op.robots[0]} was "
+            f"{'docked' if was_docked else 'solo'}",
+            t,
+        )
+
+
+def _check_pair(inst: Instance, state: State, op: PlanOp, t: int, where: str, mass: int) -> None:
+    """A pair unit: the mode allows it, docked (or both solo), its dock flag true, within capacity and reach."""
+    ri, si = inst.robot_index, inst.site_index
+    a = si[op.anchor]
+    r, q = ri[op.robots[0]], ri[op.robots[1]]
+    if not inst.mode.allows_pairs:
+        raise PlanError(f"{where}: pair units are not allowed in single-only mode", t)
+    pr, pq = state.partner[r], state.partner[q]
+    docked = pr == q
+    if not docked and not (pr == r and pq == q):
+        busy = op.robots[0] if pr != r else op.robots[1]
+        other = inst.robots[state.partner[ri[busy]]].id
+        raise PlanError(
+            f"{where}: {op.robots[0]} and {op.robots[1]} were never docked to each other, "
+            f"and {busy} is docked to {other} (a pair unit needs robots docked to each "
+            "other, or both solo to dock)",
+            t,
+        )
+    if op.dock is not None and op.dock == docked:
+        raise PlanError(
+            f"{where}: marked dock: {str(op.dock).lower()}, but the robots were "
+            f"{'already' if docked else 'not'} docked",
+            t,
+        )
+    cap = inst.pair_capacity_units
+    if mass > cap:
+        raise PlanError(
+            f"{where}: mass {inst.format_mass(mass)} exceeds pair capacity {inst.format_mass(cap)}", t
+        )
+    if len(op.sources) > 1 and not inst.can_skim:
+        raise PlanError(
+            f"{where}: skimming more than one site needs coordinates, and this instance has none",
+            t,
+        )
+    reach = inst.reach(r, q)
+    for s in op.sources:
+        dd = inst.dist[a][si[s]]
+        if dd > reach:
+            raise PlanError(
+                f"{where}: source {s} is {_fmt(dd)} from anchor {op.anchor}, beyond reach {_fmt(reach)}",
+                t,
+            )
