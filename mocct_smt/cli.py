@@ -612,19 +612,45 @@ def add_batch_parser(sub: Any) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The command line's parser: one subcommand each (SPEC Section 7)."""
     p = _Parser(prog="mocct-smt", description="Plan multi-object collection by cooperative towing.")
     p.add_argument("--version", action="version", version=f"mocct-smt {version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_solve_parser(sub)
+    _add_verify_parser(sub)
+    _add_generate_parser(sub)
+    _add_import_parser(sub)
+    _add_export_smt_parser(sub)
+    _add_export_pddl_parser(sub)
+    _add_plot_parser(sub)
+    add_batch_parser(sub)
 
-    def add_overrides(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--horizon", type=_horizon, help="auto (number of objects) or N steps")
-        sp.add_argument("--combine", choices=["max", "sum"], help="override the instance's combine")
-        sp.add_argument("--mode", choices=["both", "single-only", "pair-only"], help="override the instance's mode")
+    for name, helptext in (
+        ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),
+        ("export-smt", "write the SMT encoding as SMT-LIB 2"),
+        ("plot", "draw an instance and a plan"),
+    ):
+        if name not in NOT_YET:
+            continue
+        x = sub.add_parser(name, help=helptext + " (not available yet)")
+        x.add_argument("rest", nargs=argparse.REMAINDER)
+        x.set_defaults(func=_not_yet(name))
+    return p
 
+
+def _add_overrides(sp: argparse.ArgumentParser) -> None:
+    """The options that override the instance's horizon, combine and mode."""
+    sp.add_argument("--horizon", type=_horizon, help="auto (number of objects) or N steps")
+    sp.add_argument("--combine", choices=["max", "sum"], help="override the instance's combine")
+    sp.add_argument("--mode", choices=["both", "single-only", "pair-only"], help="override the instance's mode")
+
+
+def _add_solve_parser(sub: Any) -> None:
+    """``solve``: an instance, its engine, limits and reports."""
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
     s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|lns|pddl:PLANNER (default auto)")
-    add_overrides(s)
+    _add_overrides(s)
     s.add_argument("--time-limit", type=_positive_float, metavar="SECONDS")
     s.add_argument(
         "--memory-limit",
@@ -655,6 +681,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.set_defaults(func=cmd_solve)
 
+
+def _add_verify_parser(sub: Any) -> None:
+    """``verify``: a plan checked and its cost recomputed."""
     v = sub.add_parser("verify", help="check a plan and recompute its cost")
     v.add_argument("instance")
     v.add_argument("plan")
@@ -665,9 +694,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--numeric", action="store_true", help="PLAN is a planner's plan for the --numeric PDDL export"
     )
     v.add_argument("-o", "--output", type=_output_path, metavar="PLAN.json", help="write the checked plan in the JSON plan format")
-    add_overrides(v)
+    _add_overrides(v)
     v.set_defaults(func=cmd_verify)
 
+
+def _add_generate_parser(sub: Any) -> None:
+    """``generate``: a random instance (paper Section 6.1)."""
     g = sub.add_parser("generate", help="a random instance (paper Section 6.1)")
     # sizes within mocct_smt.limits: larger ones cannot be built, or their path lengths overflow
     g.add_argument("--objects", type=_count(MAX_OBJECTS), required=True, metavar="N")
@@ -688,11 +720,17 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("-o", "--output", type=_output_path, metavar="FILE")
     g.set_defaults(func=cmd_generate)
 
+
+def _add_import_parser(sub: Any) -> None:
+    """``import``: a CVRPLIB/TSPLIB file as an instance."""
     im = sub.add_parser("import", help="a CVRPLIB/TSPLIB file as an instance (the paper's reduction of routing)")
     im.add_argument("file", metavar="FILE.vrp|FILE.tsp")
     im.add_argument("-o", "--output", type=_output_path, metavar="INSTANCE.yaml", help="default: stdout")
     im.set_defaults(func=cmd_import)
 
+
+def _add_export_smt_parser(sub: Any) -> None:
+    """``export-smt``: the SMT encoding as SMT-LIB 2."""
     xs = sub.add_parser("export-smt", help="write the SMT encoding as SMT-LIB 2")
     xs.add_argument("instance")
     xs.add_argument("-o", "--output", type=_output_path, metavar="FILE.smt2", required=True)
@@ -707,9 +745,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--bounds", choices=("static", "none"), default="static",
         help="state the encoding's implied lower bounds on the costs in the file (default static), or none",
     )
-    add_overrides(xs)
+    _add_overrides(xs)
     xs.set_defaults(func=cmd_export_smt)
 
+
+def _add_export_pddl_parser(sub: Any) -> None:
+    """``export-pddl``: the PDDL domain and problem."""
     xp = sub.add_parser("export-pddl", help="write DIR/domain.pddl and DIR/problem.pddl")
     xp.add_argument("instance")
     xp.add_argument("-o", "--output", type=_output_path, metavar="DIR", required=True, help="directory for the two files")
@@ -718,29 +759,18 @@ def build_parser() -> argparse.ArgumentParser:
         "--ground", action="store_true",
         help="the ground export (one domain per instance) instead of the lifted one (domains/pddl/mocct/)",
     )
-    add_overrides(xp)
+    _add_overrides(xp)
     xp.set_defaults(func=cmd_export_pddl)
 
+
+def _add_plot_parser(sub: Any) -> None:
+    """``plot``: a figure of an instance or a plan."""
     pl = sub.add_parser("plot", help="draw an instance, or a plan as one panel per step")
     pl.add_argument("instance")
     pl.add_argument("plan", nargs="?", metavar="PLAN.json", help="a plan to draw (checked by the validator)")
     pl.add_argument("-o", "--output", type=_output_path, metavar="FIGURE.png", required=True)
-    add_overrides(pl)
+    _add_overrides(pl)
     pl.set_defaults(func=cmd_plot)
-
-    add_batch_parser(sub)
-
-    for name, helptext in (
-        ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),
-        ("export-smt", "write the SMT encoding as SMT-LIB 2"),
-        ("plot", "draw an instance and a plan"),
-    ):
-        if name not in NOT_YET:
-            continue
-        x = sub.add_parser(name, help=helptext + " (not available yet)")
-        x.add_argument("rest", nargs=argparse.REMAINDER)
-        x.set_defaults(func=_not_yet(name))
-    return p
 
 
 def _not_yet(name: str) -> Callable[[argparse.Namespace], int]:
