@@ -116,10 +116,29 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
         ``h(state)``: a lower bound on the optimal cost from ``state`` to a
         goal (``inf`` when no plan exists from it).
     """
+    h_uncached = _uncached_heuristic(inst)
+    # h reads the robots' positions only as a multiset (every term takes a
+    # minimum, a sorted order or a sum over them), and never their partners
+    cache: dict[tuple[tuple[int, ...], tuple[int, ...]], float] = {}
+
+    def h(s: State) -> float:
+        """``h(s)``, cached on the objects' sites and the multiset of the robots' positions."""
+        key = (s.obj_site, tuple(sorted(s.robot_pos)))
+        v = cache.get(key)
+        if v is None:
+            if len(cache) >= _H_CACHE_SIZE:
+                cache.clear()  # bounded: smt's propagator asks for states without end
+            v = cache[key] = h_uncached(s)
+        return v
+
+    return h
+
+
+def _uncached_heuristic(inst: Instance) -> Callable[[State], float]:
+    """``h`` without its cache: ``max(k · max(h_req, h_step), h_pair, h_walk, h_count, h_del)``, or inf at a dead end."""
     req = site_requirements(inst)
     d = inst.dist
     n_sites = inst.n_sites
-    bundle_sites = inst.bundle_sites
     k = 2.0 if (inst.combine is Combine.SUM and inst.mode is Mode.PAIR_ONLY) else 1.0
     # capacities and loads in the instance's exact integer mass units
     caps: list[int] = []
@@ -135,10 +154,7 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     }
     allowed = {o: req.allowed[o] for o in to_allowed}
     use_req = euclidean(inst)
-    # cheapest first move out of each site
-    leave = tuple(
-        min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(n_sites)
-    )
+    step_term = _step_term(inst, max_cap)
     goal_test = inst.goal_test
     masses = inst.mass_units
     walk = walk_bound(inst)
@@ -147,27 +163,10 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     two_robots = inst.mode.allows_pairs and inst.n_robots >= 2
     # heaviest bundle a solo robot can tow (none in pair-only mode)
     max_solo = max(inst.solo_capacity_units) if inst.mode.allows_solo else -1
-
-    counts = count_bound(inst)
-    h_count = counts.h if counts is not None else None
-    if h_count is not None and use_req and only_at_atoms(inst):
-        # a conjunction of at(o, X): every count bound is an arrival at the
-        # object's one allowed site, which h_req already charges
-        h_count = None
-    # h reads the robots' positions only as a multiset (every term takes a
-    # minimum, a sorted order or a sum over them), and never their partners
-    cache: dict[tuple[tuple[int, ...], tuple[int, ...]], float] = {}
-
-    def h(s: State) -> float:
-        key = (s.obj_site, tuple(sorted(s.robot_pos)))
-        v = cache.get(key)
-        if v is None:
-            if len(cache) >= _H_CACHE_SIZE:
-                cache.clear()  # bounded: smt's propagator asks for states without end
-            v = cache[key] = h_uncached(s)
-        return v
+    h_count = _count_term(inst, use_req)
 
     def h_uncached(s: State) -> float:
+        """The maximum of every term at ``s`` (``h_req`` and ``h_pair`` computed here)."""
         if req.impossible:
             return INF
         obj_site = s.obj_site
@@ -199,15 +198,7 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
                 v = approach + to_allowed[o][x]
                 if v > best:
                     best = v
-        step = INF
-        for a, m in load.items():
-            if m > max_cap:
-                continue
-            la = leave[a]
-            for p in robot_pos:
-                v = d[p][a] + la
-                if v < step:
-                    step = v
+        step = step_term(load, robot_pos)
         if step == INF:
             return INF  # nothing can move and the goal is false
         v = max(k * max(best, step), pair_best)
@@ -225,4 +216,40 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
                 v = w
         return v
 
-    return h
+    return h_uncached
+
+
+def _step_term(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[int, ...]], float]:
+    """``h_step / k``: the cheapest approach and first move out of a site some unit could move (inf: none)."""
+    d = inst.dist
+    bundle_sites = inst.bundle_sites
+    # cheapest first move out of each site
+    leave = tuple(
+        min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(inst.n_sites)
+    )
+
+    def step_term(load: dict[int, int], robot_pos: tuple[int, ...]) -> float:
+        """The least ``dist(pos(ρ), a) + leave(a)`` over the robots and the movable bundles' sites ``a``."""
+        step = INF
+        for a, m in load.items():
+            if m > max_cap:
+                continue
+            la = leave[a]
+            for p in robot_pos:
+                v = d[p][a] + la
+                if v < step:
+                    step = v
+        return step
+
+    return step_term
+
+
+def _count_term(inst: Instance, use_req: bool) -> Callable[[State], float] | None:
+    """``h_count``, or None where it does not apply or adds nothing to ``h_req``."""
+    counts = count_bound(inst)
+    h_count = counts.h if counts is not None else None
+    if h_count is not None and use_req and only_at_atoms(inst):
+        # a conjunction of at(o, X): every count bound is an arrival at the
+        # object's one allowed site, which h_req already charges
+        h_count = None
+    return h_count
