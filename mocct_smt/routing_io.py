@@ -416,6 +416,35 @@ def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) 
 
     ewt = _spec(data, "edge_weight_type")
     fmt = _spec(data, "edge_weight_format")
+    dist = _distance_matrix(data, tokens, n, type_written, ewt, fmt, source)
+
+    name = _spec(data, "name")
+    comment = _spec(data, "comment")
+    depot, demands, capacity, vehicles, optimum, where = _fleet_and_optimum(
+        data, kind, n, path, name, comment, best_solutions, source
+    )
+    return RoutingFile(
+        source=source,
+        kind=kind,
+        name=name,
+        type=type_written,
+        comment=comment,
+        edge_weight_type=ewt,
+        edge_weight_format=fmt,
+        depot=depot,
+        demands=demands,
+        capacity=capacity,
+        vehicles=vehicles,
+        distances=dist,
+        optimum=optimum,
+        optimum_source=where,
+    )
+
+
+def _distance_matrix(
+    data: dict[str, Any], tokens: list[str] | None, n: int, type_written: str, ewt: str, fmt: str, source: str
+) -> np.ndarray:
+    """The file's distances, explicit or from coordinates: non-negative, within MAX_LENGTH, 0 on the diagonal."""
     if not ewt:
         raise InstanceError(source, "EDGE_WEIGHT_TYPE", f"is required ({' | '.join(EDGE_WEIGHT_TYPES)})")
     if ewt not in EDGE_WEIGHT_TYPES:
@@ -452,9 +481,20 @@ def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) 
         raise InstanceError(source, "EDGE_WEIGHT_SECTION", f"node {i + 1} to {j + 1} is {dist[i, j]}; distances must be >= 0")
     if (dist > MAX_LENGTH).any():
         raise InstanceError(source, "EDGE_WEIGHT_SECTION", f"distances must be at most {MAX_LENGTH:.0e}")
+    return dist
 
-    name = _spec(data, "name")
-    comment = _spec(data, "comment")
+
+def _fleet_and_optimum(
+    data: dict[str, Any],
+    kind: str,
+    n: int,
+    path: str | Path,
+    name: str,
+    comment: str,
+    best_solutions: str | Path | None,
+    source: str,
+) -> tuple[int, tuple[int, ...], int, int, int | None, str | None]:
+    """The depot, demands, capacity and vehicles (a TSP: one vehicle for every node), and the published optimum."""
     if kind == "TSP":
         depot = 0
         demands = tuple([0] + [1] * (n - 1))
@@ -470,22 +510,7 @@ def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) 
         vehicles = _whole(data, "vehicles", source, 1, MAX_ROBOTS) or _fleet(name, Path(path).stem)
         found = _OPTIMAL_VALUE.search(comment)
         optimum, where = (int(found.group(1)), "COMMENT") if found else (None, None)
-    return RoutingFile(
-        source=source,
-        kind=kind,
-        name=name,
-        type=type_written,
-        comment=comment,
-        edge_weight_type=ewt,
-        edge_weight_format=fmt,
-        depot=depot,
-        demands=demands,
-        capacity=capacity,
-        vehicles=vehicles,
-        distances=dist,
-        optimum=optimum,
-        optimum_source=where,
-    )
+    return depot, demands, capacity, vehicles, optimum, where
 
 
 def _depot(data: dict[str, Any], n: int, source: str) -> int:
