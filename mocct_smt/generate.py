@@ -84,6 +84,39 @@ def generate_instance(
     -------
     dict
     """
+    _check_options(objects, robots, goals, side, solo_capacity, pair_capacity, tail_length, goal_at)
+    rng = np.random.default_rng(seed)
+    goal_list, object_list = _layout(rng, objects, goals, side, goal_at, tags, decimals)
+    data: dict[str, Any] = {
+        "name": name or f"rand-n{objects}-m{robots}-s{seed}",
+        "mode": mode,
+        "combine": combine,
+        "horizon": "auto",
+        "tail_length": tail_length,
+        "capacity": {"solo": solo_capacity, "pair": pair_capacity},
+        "goals": goal_list,
+        "robots": [{"id": f"r{j + 1}", "at": "G1"} for j in range(robots)],
+        "objects": object_list,
+        "goal": goal or F1,
+    }
+    if mode == "pair-only":
+        data["pairs"] = [[f"r{j + 1}", f"r{j + 2}"] for j in range(0, robots - 1, 2)]
+    if tags:
+        data["tags"] = sorted({*tags, "cylinder", "pink"})
+    return data
+
+
+def _check_options(
+    objects: int,
+    robots: int,
+    goals: int,
+    side: float,
+    solo_capacity: float,
+    pair_capacity: float,
+    tail_length: float,
+    goal_at: str,
+) -> None:
+    """The sizes and numbers within :mod:`mocct_smt.limits`, and a known ``goal_at``: a UsageError otherwise."""
     for flag, count, top in (
         ("--objects", objects, MAX_OBJECTS),
         ("--robots", robots, MAX_ROBOTS),
@@ -105,9 +138,21 @@ def generate_instance(
             raise UsageError(f"{flag} must be from 0 to {top:.0e}, got {value:g}")
     if goal_at not in ("center", "random"):
         raise UsageError("--goal-at must be 'center' or 'random'")
-    rng = np.random.default_rng(seed)
+
+
+def _layout(
+    rng: np.random.Generator,
+    objects: int,
+    goals: int,
+    side: float,
+    goal_at: str,
+    tags: Sequence[str] | None,
+    decimals: int,
+) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """The goals (G1 at the centre with ``goal_at='center'``), then the objects, at random points of the arena."""
 
     def point() -> list[float]:
+        """A random point of the arena, rounded."""
         xy = rng.uniform(0.0, side, size=2)
         return [round(float(xy[0]), decimals), round(float(xy[1]), decimals)]
 
@@ -119,23 +164,7 @@ def generate_instance(
     for i in range(objects):
         obj_tags = ["pink", "cylinder"] if not tags else [str(rng.choice(list(tags))), "cylinder"]
         object_list.append({"id": f"o{i + 1}", "at": point(), "mass": 1, "tags": obj_tags})
-    data: dict[str, Any] = {
-        "name": name or f"rand-n{objects}-m{robots}-s{seed}",
-        "mode": mode,
-        "combine": combine,
-        "horizon": "auto",
-        "tail_length": tail_length,
-        "capacity": {"solo": solo_capacity, "pair": pair_capacity},
-        "goals": goal_list,
-        "robots": [{"id": f"r{j + 1}", "at": "G1"} for j in range(robots)],
-        "objects": object_list,
-        "goal": goal or F1,
-    }
-    if mode == "pair-only":
-        data["pairs"] = [[f"r{j + 1}", f"r{j + 2}"] for j in range(0, robots - 1, 2)]
-    if tags:
-        data["tags"] = sorted({*tags, "cylinder", "pink"})
-    return data
+    return goal_list, object_list
 
 
 def instance_to_yaml(data: dict[str, Any], comment: str | None = None) -> str:
