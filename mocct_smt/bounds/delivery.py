@@ -223,11 +223,11 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
     n_obj = len(masses)
     phi, ends, mean = st.phi, st.ends, st.mean
 
-    by_mean = _Grouping(st, mean, 2.0 * mean).partition
+    by_mean = _grouping(st, mean, 2.0 * mean)
     # combine max with two robots: a step costs at least either robot's path,
     # so weight one robot 1 and the other 0 (solo moves of the other are free)
     two = inst.combine is Combine.MAX and inst.n_robots == 2 and st.pairs_ok
-    by_one = _Grouping(st, 0.0, 1.0).partition if two else None
+    by_one = _grouping(st, 0.0, 1.0) if two else None
 
     def h_del(s: State) -> float:
         """``h_del(s)``: the larger of the two weightings of the robots, at least 0."""
@@ -268,18 +268,19 @@ def _blocks(leaves: Leaves, k: int) -> list[list[Leaves]]:
     return out
 
 
-class _Grouping:
+def _grouping(st: _Setting, a_s: float, a_p: float) -> Callable[[Leaves], float]:
     """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables)."""
+    tree = _tree_costs(st, a_s, a_p)
+    price = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))
+    return _partition(st, price)
 
-    def __init__(self, st: _Setting, a_s: float, a_p: float) -> None:
-        self.st = st
-        self.a_s = a_s
-        self.a_p = a_p
-        self.trees: dict[tuple[Leaves, bool], list[float]] = {}
-        self.prices: dict[Leaves, float] = {}
-        self.best: dict[Leaves, float] = {}
 
-    def tree(self, leaves: Leaves, heavy_alone: bool) -> list[float]:
+def _tree_costs(st: _Setting, a_s: float, a_p: float) -> Callable[[Leaves, bool], list[float]]:
+    """:func:`tree` under the charges ``a_s``, ``a_p``, with its memo table."""
+    hubs, w, c1 = st.hubs, st.w, st.c1
+    trees: dict[tuple[Leaves, bool], list[float]] = {}
+
+    def tree(leaves: Leaves, heavy_alone: bool) -> list[float]:
         """The charged cost of the cheapest arborescence from ``leaves`` to each hub (index in ``hubs``).
 
         A leaf's moves are charged ``a_s w``, or ``a_p w`` for a leaf no solo
@@ -289,12 +290,9 @@ class _Grouping:
         (with the rest of its group it would be the entry unit): ``a_p w``.
         """
         key = (leaves, heavy_alone)
-        got = self.trees.get(key)
+        got = trees.get(key)
         if got is not None:
             return got
-        st = self.st
-        hubs, w, c1 = st.hubs, st.w, st.c1
-        a_s, a_p = self.a_s, self.a_p
         if len(leaves) == 1:
             x, mass = leaves[0]
             coef = a_p if (heavy_alone and mass > c1) else a_s
@@ -306,31 +304,36 @@ class _Grouping:
             first, rest = leaves[0], leaves[1:]
             for r in range(len(rest)):
                 for part in itertools.combinations(rest, r):
-                    left_t = self.tree((first, *part), heavy_alone)
-                    right_t = self.tree(tuple(x for x in rest if x not in part), heavy_alone)
+                    left_t = tree((first, *part), heavy_alone)
+                    right_t = tree(tuple(x for x in rest if x not in part), heavy_alone)
                     for i in range(len(hubs)):
                         v = left_t[i] + right_t[i]
                         if v < merge[i]:
                             merge[i] = v
             coef = a_s if sum(m for _, m in leaves) <= c1 else a_p
             got = [min(merge[i] + coef * w[u][v] for i, u in enumerate(hubs)) for v in hubs]
-        self.trees[key] = got
+        trees[key] = got
         return got
 
-    def pair_entry(self, leaves: Leaves) -> float:
+    return tree
+
+
+def _pair_entry(
+    st: _Setting, a_p: float, tree: Callable[[Leaves, bool], list[float]]
+) -> Callable[[Leaves], float]:
+    """:func:`pair_entry` under the pair charge ``a_p``, over the forests of ``tree``."""
+    inst, phi, near, hub_index, hubs = st.inst, st.phi, st.near, st.hub_index, st.hubs
+
+    def pair_entry(leaves: Leaves) -> float:
         """Cheapest forest into the sites ``S`` of a pair's entry unit (anchor ``a``) plus that unit's charge.
 
         The anchor is any hub with ``S`` within reach, the hull taken over
         ``S ∪ {a}``: the entry of a larger group this one is part of (the
-        bound is made monotone in the group, :meth:`price`) also fits.
+        bound is made monotone in the group, :func:`price`) also fits.
         """
-        st = self.st
-        inst, phi, near, hub_index = st.inst, st.phi, st.near, st.hub_index
-        a_p = self.a_p
-        tree = self.tree
         heavy_alone = len(leaves) <= 2
         best_v = INF
-        for a in st.hubs:
+        for a in hubs:
             check()
             base = a_p * 2.0 * phi[a]
             if base >= best_v:
@@ -352,57 +355,77 @@ class _Grouping:
                                 best_v = v
         return best_v
 
-    def price(self, leaves: Leaves) -> float:
+    return pair_entry
+
+
+def _group_price(
+    st: _Setting,
+    a_s: float,
+    a_p: float,
+    tree: Callable[[Leaves, bool], list[float]],
+    pair_entry: Callable[[Leaves], float],
+) -> Callable[[Leaves], float]:
+    """:func:`price` under the charges ``a_s``, ``a_p``, with its memo table."""
+    phi, hubs, c1, c2 = st.phi, st.hubs, st.c1, st.c2
+    prices: dict[Leaves, float] = {}
+
+    def price(leaves: Leaves) -> float:
         """``LB(G)`` of a group of bundles ``leaves``, made monotone: at least every sub-group's."""
-        got = self.prices.get(leaves)
+        got = prices.get(leaves)
         if got is not None:
             return got
-        st = self.st
-        phi, hubs = st.phi, st.hubs
         mass = sum(m for _, m in leaves)
         got = INF
-        if mass <= st.c1:
+        if mass <= c1:
             # a solo robot can tow the group, merged into one bundle at a hub
-            t = self.tree(leaves, len(leaves) <= 2)
-            got = min(t[i] + self.a_s * 2.0 * phi[v] for i, v in enumerate(hubs))
-        if mass <= st.c2:
-            if len(leaves) == 1 and mass > st.c1:
+            t = tree(leaves, len(leaves) <= 2)
+            got = min(t[i] + a_s * 2.0 * phi[v] for i, v in enumerate(hubs))
+        if mass <= c2:
+            if len(leaves) == 1 and mass > c1:
                 # every move of this bundle is a pair's, charged a_p w
-                got = self.a_p * 2.0 * phi[leaves[0][0]]
+                got = a_p * 2.0 * phi[leaves[0][0]]
             else:
-                got = min(got, self.pair_entry(leaves))
+                got = min(got, pair_entry(leaves))
         if len(leaves) > 1 and got < INF:
             for j in range(len(leaves)):
-                sub = self.price(leaves[:j] + leaves[j + 1 :])
+                sub = price(leaves[:j] + leaves[j + 1 :])
                 if sub > got:
                     got = sub
-        self.prices[leaves] = got
+        prices[leaves] = got
         return got
 
-    def partition(self, bundles: Leaves) -> float:
+    return price
+
+
+def _partition(st: _Setting, price: Callable[[Leaves], float]) -> Callable[[Leaves], float]:
+    """:func:`partition` over the group prices ``price``, with its bounded memo table."""
+    cmax = st.cmax
+    best: dict[Leaves, float] = {}
+
+    def partition(bundles: Leaves) -> float:
         """``F``: the cheapest grouping of ``bundles`` ((site, mass), sorted by site)."""
         if not bundles:
             return 0.0
-        best = self.best
         got = best.get(bundles)
         if got is not None:
             return got
         check()
         first, rest = bundles[0], bundles[1:]
-        cmax = self.st.cmax
         got = INF
         for r in range(3):
             for part in itertools.combinations(range(len(rest)), r):
                 mass = first[1] + sum(rest[i][1] for i in part)
                 if mass > cmax:
                     continue
-                p = self.price((first, *(rest[i] for i in part)))
+                p = price((first, *(rest[i] for i in part)))
                 if p >= got:
                     continue
-                v = p + self.partition(tuple(b for i, b in enumerate(rest) if i not in part))
+                v = p + partition(tuple(b for i, b in enumerate(rest) if i not in part))
                 if v < got:
                     got = v
         if len(best) >= MAX_MEMO:
             best.clear()  # bounded: a long solve meets configurations without end
         best[bundles] = got
         return got
+
+    return partition
