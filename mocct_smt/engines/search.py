@@ -21,48 +21,8 @@ hold the concrete state, so the plan returned is a plan of the real robots.
 A heuristic may return ``inf`` for a state from which the goal is provably
 unreachable; such states are never queued.
 
-Operator decomposition
-----------------------
-With a :class:`Decomposed` successor description (:func:`decomposed`), a
-step is built robot by robot, as in Standley's operator decomposition (2010):
-an *intermediate node* is a full state ``s`` (reached with cost ``g`` in
-``t`` steps) plus a partial step ``p`` (:class:`mocct_smt.steps.PartialStep`:
-the committed units, the step's source and destination masks, the step cost
-so far ``c_p``, and the state ``s_p`` with the committed units applied).
-Expanding it decides the next robot (:class:`mocct_smt.steps.StepDecomposition`);
-once every robot is decided the node is the full state ``s_p`` at ``t + 1``
-steps and cost ``g + c_p``. Its f value is
-
-* ``combine: max``: ``g + max(c_p, h(s_p), h(s))``;
-* ``combine: sum``: ``g + max(c_p + h(s_p), h(s))``.
-
-*Why it is admissible* (given an admissible, consistent ``h``). Take any
-completion of ``p`` into a step ``σ`` reaching ``s'``, then a plan of cost
-``C`` from ``s'``; the path costs ``g + c(σ) + C``. (i) ``c(σ) + C ≥ h(s)``
-because ``h`` is admissible at ``s``. (ii) ``c(σ) ≥ c_p``: a maximum over
-more units, or a sum of more non-negative terms. (iii) The units not yet
-committed, ``ρ``, form a valid step from ``s_p`` (when any acts): their
-sources are neither sources nor destinations of the committed units, so
-their bundles, masses and skim sets are unchanged in ``s_p``; their robots
-are undecided, so their positions are unchanged; their docking is unchanged
-except that a robot whose partner split away is solo in ``s_p``, which only
-removes a split overhead. So in ``s_p`` the step ``ρ`` costs
-``c' ≤ c(ρ)`` and reaches ``s'``, and consistency gives
-``h(s_p) ≤ c' + h(s') ≤ c(ρ) + C`` (with no unit left, ``s' = s_p`` and
-``h(s_p) ≤ C``). Under ``max``, ``c(σ) = max(c_p, c(ρ)) ≥ c(ρ)``, so
-``c(σ) + C ≥ max(c_p, h(s_p))``; under ``sum``, ``c(σ) = c_p + c(ρ)``, so
-``c(σ) + C ≥ c_p + h(s_p)``. tests/engines/test_decomposition.py checks it by
-brute force on random partial steps. f does not decrease from a node to its
-children (the completions of a child are completions of its parent, and f
-is monotone in the partial step: ``c_p`` and ``h(s_p)`` are argued above as
-lower bounds of the same quantity), so the first goal popped is optimal.
-
-*Duplicates.* Full states are keyed as above. An intermediate node is keyed
-by its base node (one per canonical key and step count is expanded), the set
-of decided robots, the twin groups' labels and ``s_p``: these determine the
-remaining units' options (sources and destinations so far are the sites
-whose objects moved and where they are now), hence the same completions and
-successors; of two such nodes the one with the smaller ``c_p`` dominates.
+Operator decomposition (steps built robot by robot, intermediate nodes, their f
+and why it is admissible) is :mod:`.decompose`; this module searches with it.
 """
 
 from __future__ import annotations
@@ -78,8 +38,16 @@ from ..deadline import Deadline, active
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
-from ..steps import PartialStep, State, Step, StepDecomposition, initial_state, is_goal, successors
+from ..steps import State, Step, initial_state, is_goal, successors
 from .base import EngineOptions, ProgressEvent
+from .decompose import (
+    Decomposed,
+    PartialStep,
+    StepDecomposition,
+    decomposed,
+    partial_h,
+    robot_classes,
+)
 
 __all__ = [
     "Decomposed",
@@ -100,16 +68,6 @@ Successors = Callable[[State], Iterable[tuple[State, float, Step]]]
 Heuristic = Callable[[State], float]
 KeyFn = Callable[[State], Hashable]
 INF = float("inf")
-
-
-def robot_classes(inst: Instance) -> tuple[int, ...]:
-    """Each robot's class: robots of one class (same tail length and solo capacity) are interchangeable."""
-    # the solo capacity on the exact mass grid: 0.1 and 0.1000000000000000001 differ
-    classes: dict[tuple[float, int], int] = {}
-    return tuple(
-        classes.setdefault((r.tail_length, inst.solo_capacity_units[i]), len(classes))
-        for i, r in enumerate(inst.robots)
-    )
 
 
 def canonical_key(inst: Instance) -> KeyFn:
@@ -227,76 +185,9 @@ def full_successors(inst: Instance, deadline: float | None = None) -> Successors
     return succ
 
 
-@dataclass(frozen=True)
-class Decomposed:
-    """Successors by operator decomposition (see the module docstring): every step of the step model.
-
-    Attributes
-    ----------
-    classes
-        Each robot's interchangeability class, for the twin rule of
-        :class:`mocct_smt.steps.StepDecomposition`; ``None`` turns it off.
-    """
-
-    classes: tuple[int, ...] | None
-    last_step: Callable[[State, int, int], float] | None = None
-
-
-def decomposed(
-    inst: Instance,
-    symmetry: bool = True,
-    last_step: Callable[[State, int, int], float] | None = None,
-) -> Decomposed:
-    """The operator-decomposition successors of ``inst`` for :func:`best_first`.
-
-    Parameters
-    ----------
-    inst
-        The instance.
-    symmetry
-        Generate one order of interchangeable robots' roles (sound with the
-        canonical key of :func:`canonical_key`).
-    last_step
-        ``last_step(s_p, undecided, blocked)``: for an intermediate node of
-        the plan's last step (its base at depth ``horizon - 1``, so the step
-        must reach the instance's goal), a lower bound on the largest path of
-        the units still to commit (their sum under ``combine: sum``), ``inf``
-        when no completion reaches the goal; ``undecided`` is the bitmask of
-        undecided robots, ``blocked`` of the step's destinations so far. Not
-        used with a ``goal`` other than the instance's.
-    """
-    cls = robot_classes(inst)
-    return Decomposed(cls if symmetry and len(set(cls)) < inst.n_robots else None, last_step)
-
-
 def search_limits(opts: EngineOptions) -> SearchLimits:
     """The search limits of an engine's common options."""
     return SearchLimits(opts.time_limit, opts.max_expanded, opts.memory_limit, opts.progress, opts.stop)
-
-
-def partial_h(combine_max: bool, cost: float, h_applied: float, h_base: float) -> float:
-    """The cost-to-go bound of an intermediate node, from its base's g (module docstring).
-
-    Parameters
-    ----------
-    combine_max
-        Whether the instance combines step costs by ``max``.
-    cost
-        The partial step's cost so far ``c_p``.
-    h_applied
-        ``h(s_p)``, the heuristic of the state with the committed units applied.
-    h_base
-        ``h(s)``, the heuristic of the base state.
-
-    Returns
-    -------
-    float
-        ``max(c_p, h(s_p), h(s))`` under ``max``, ``max(c_p + h(s_p), h(s))``
-        under ``sum``: at most the cost of any completion of the step plus any
-        plan after it.
-    """
-    v = (cost if cost > h_applied else h_applied) if combine_max else cost + h_applied
-    return v if v > h_base else h_base
 
 
 # nodes generated by the dive for an early incumbent (decomposed search)

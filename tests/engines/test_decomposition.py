@@ -22,18 +22,18 @@ import pytest
 from mocct_smt import Instance, Status, solve, validate_steps
 from mocct_smt.bounds.count import last_step_bound
 from mocct_smt.bounds.heuristic import astar_heuristic
-from mocct_smt.engines.exact import solve_exact
-from mocct_smt.engines.search import SearchLimits, canonical_key, partial_h, robot_classes
-from mocct_smt.generate import F1, generate_instance
-from mocct_smt.model import Combine
-from mocct_smt.steps import (
+from mocct_smt.engines.decompose import (
     PartialStep,
-    State,
     StepDecomposition,
     decomposed_successors,
-    initial_state,
-    successors,
+    partial_h,
+    robot_classes,
 )
+from mocct_smt.engines.exact import solve_exact
+from mocct_smt.engines.search import SearchLimits, canonical_key
+from mocct_smt.generate import F1, generate_instance
+from mocct_smt.model import Combine
+from mocct_smt.steps import State, initial_state, successors
 
 from ._random import random_instance
 
