@@ -113,3 +113,60 @@ def with_stats(stats: Mapping[str, Any], **values: Any) -> Mapping[str, Any]:
     if isinstance(stats, Stats):
         return stats.updated(**values)
     return {**stats, **values}
+
+
+# --- search (exact, astar) ---
+
+# the JSON order the search has always written: the time, the counters, then the rest
+_SEARCH_FIRST = ("time_s", "expanded", "generated", "stored", "intermediate", "dive_expanded", "peak_rss_mb")
+
+
+@dataclass(eq=False)
+class SearchStats(Stats):
+    """What the shared search core (:func:`mocct_smt.engines.search.best_first`) reports: ``exact``, ``astar``.
+
+    (``basic``, ``ons`` and ``lns`` run the same core inside, and report
+    their own totals.)
+
+    The base's ``time_s`` is the search's own time (from the root node on)
+    and ``stopped`` the limit that ended it (``"time limit"``,
+    ``"memory limit"``, ``"node limit"``, ``"interrupted"``, ``"stop
+    requested"``). The fields are reported in the order the search has
+    always written them: ``time_s``, the counters below, then the base's.
+
+    Attributes
+    ----------
+    expanded
+        Nodes expanded (full states and intermediate nodes, the opening
+        dive's included).
+    generated
+        Children generated: successor states (joint steps), or with operator
+        decomposition the partial steps that expansions yield (complete ones
+        included), before the duplicate and cutoff rules.
+    stored
+        Nodes kept in the node table (the root, queued children, and the
+        opening dive's plan).
+    intermediate
+        Operator decomposition only: intermediate nodes (partial steps) queued.
+    dive_expanded
+        Operator decomposition only: of ``expanded``, those of the opening
+        depth-first dive for an early incumbent (0 when there was none).
+    peak_rss_mb
+        The largest resident memory the memory limit's checks saw, in MB
+        (absent when none was taken).
+    """
+
+    expanded: int | None = None
+    generated: int | None = None
+    stored: int | None = None
+    intermediate: int | None = None
+    dive_expanded: int | None = None
+    peak_rss_mb: float | None = None
+
+    @classmethod
+    def field_names(cls) -> tuple[str, ...]:
+        """Every field: ``time_s``, the search's counters, then the rest of the base's (the JSON order)."""
+        return _SEARCH_FIRST + tuple(n for n in super().field_names() if n not in _SEARCH_FIRST)
+
+
+__all__ += ["SearchStats"]

@@ -30,7 +30,7 @@ from __future__ import annotations
 import contextlib
 import heapq
 import time
-from collections.abc import Callable, Hashable, Iterable
+from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -38,6 +38,7 @@ from ..deadline import Deadline, active
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
+from ..stats import SearchStats
 from ..steps import State, Step, initial_state, is_goal, successors
 from .base import EngineOptions, ProgressEvent
 from .decompose import (
@@ -167,7 +168,7 @@ def stopped_early(inst: Instance, engine: str, reason: str, start_time: float) -
     No plan and no lower bound are known yet: ``unknown``, with
     ``stats["stopped"]`` giving the reason (time limit, Ctrl-C, memory).
     """
-    stats = {"time_s": round(time.perf_counter() - start_time, 6), "expanded": 0, "stopped": reason}
+    stats = SearchStats(time_s=round(time.perf_counter() - start_time, 6), expanded=0, stopped=reason)
     return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
 
 
@@ -204,7 +205,7 @@ def best_first(
     engine: str,
     proves_optimality: bool,
     limits: SearchLimits | None = None,
-    extra_stats: Callable[[], dict[str, Any]] | None = None,
+    extra_stats: Callable[[], Mapping[str, Any]] | None = None,
     key: KeyFn | None = None,
     complete: bool = True,
     steps_needed: Callable[[State], int] | None = None,
@@ -219,41 +220,7 @@ def best_first(
     (tightened by any deadline already active, :func:`mocct_smt.deadline.active`):
     at the time or memory limit, a stop request or Ctrl-C, wherever it falls,
     the best plan so far comes back (``feasible``, or ``unknown``), never an
-    exception. The parameters are those of :func:`_best_first`.
-    """
-    limits = limits or SearchLimits()
-    start_time = time.perf_counter()
-    with active(limits.guard()) as guard:
-        try:
-            return _best_first(
-                inst, successors, heuristic, guard, engine=engine, proves_optimality=proves_optimality,
-                limits=limits, extra_stats=extra_stats, key=key, complete=complete,
-                steps_needed=steps_needed, start=start, goal=goal, upper_bound=upper_bound,
-            )
-        except DeadlineReached as exc:
-            return stopped_early(inst, engine, exc.reason, start_time)
-        except KeyboardInterrupt:
-            return stopped_early(inst, engine, "interrupted", start_time)
-
-
-def _best_first(
-    inst: Instance,
-    successors: Successors | Decomposed,
-    heuristic: Heuristic,
-    guard: Deadline,
-    *,
-    engine: str,
-    proves_optimality: bool,
-    limits: SearchLimits | None = None,
-    extra_stats: Callable[[], dict[str, Any]] | None = None,
-    key: KeyFn | None = None,
-    complete: bool = True,
-    steps_needed: Callable[[State], int] | None = None,
-    start: State | None = None,
-    goal: Callable[[State], bool] | None = None,
-    upper_bound: float | None = None,
-) -> SolveResult:
-    """Run best-first search on ``f = g + h`` within the instance's horizon.
+    exception. The search itself is :class:`_BestFirst`.
 
     Parameters
     ----------
@@ -265,9 +232,6 @@ def _best_first(
         model, built robot by robot on intermediate nodes.
     heuristic
         ``h(state)``; admissible and consistent when ``proves_optimality``.
-    guard
-        The deadline in force (active while the search runs): asked at every
-        expansion, and by every long computation inside one.
     engine
         The engine name recorded in the result.
     proves_optimality
@@ -278,7 +242,8 @@ def _best_first(
         returned as ``feasible`` (or ``unknown`` if none), with the smallest
         open ``f`` as lower bound when the heuristic is admissible.
     extra_stats
-        Called at the end; its entries are added to the result's stats.
+        Called at the end; its entries are set in the result's stats (each
+        must be a field of :class:`~mocct_smt.stats.SearchStats`).
     key
         The duplicate-detection key of a state (default: the state itself;
         see :func:`canonical_key`).
@@ -303,350 +268,547 @@ def _best_first(
     Returns
     -------
     SolveResult
+        Its ``stats`` are a :class:`~mocct_smt.stats.SearchStats`.
     """
     limits = limits or SearchLimits()
-    keyf: KeyFn = key if key is not None else (lambda s: s)
-    is_goal_state: Callable[[State], bool] = goal if goal is not None else (lambda s: is_goal(inst, s))
     start_time = time.perf_counter()
-    deadline = guard.at
-    horizon = inst.horizon
-    bound = INF if upper_bound is None else upper_bound
-    od = successors if isinstance(successors, Decomposed) else None
-    succ_fn: Successors | None = None if isinstance(successors, Decomposed) else successors
-    combine_max = inst.combine is Combine.MAX
-    last_step = od.last_step if (od is not None and goal is None) else None
-    full_mask = (1 << inst.n_robots) - 1
+    with active(limits.guard()) as guard:
+        try:
+            return _BestFirst(
+                inst, successors, heuristic, guard, engine=engine, proves_optimality=proves_optimality,
+                limits=limits, extra_stats=extra_stats, key=key, complete=complete,
+                steps_needed=steps_needed, start=start, goal=goal, upper_bound=upper_bound,
+            ).run()
+        except DeadlineReached as exc:
+            return stopped_early(inst, engine, exc.reason, start_time)
+        except KeyboardInterrupt:
+            return stopped_early(inst, engine, "interrupted", start_time)
 
-    # nodes: full states (partial None) and intermediate nodes (partial set;
-    # states[i] is then the base state, and base[i] the base node)
-    states: list[State] = []
-    parents: list[int] = []
-    steps_of: list[Step | None] = []
-    depth: list[int] = []
-    gs: list[float] = []
-    partials: list[PartialStep | None] = []
-    hs: list[float] = []
 
-    def new_node(s: State, parent: int, step: Step | None, t: int, g: float, h: float) -> int:
-        states.append(s)
-        parents.append(parent)
-        steps_of.append(step)
-        depth.append(t)
-        gs.append(g)
-        partials.append(None)
-        hs.append(h)
-        return len(states) - 1
+def _same(s: State) -> Hashable:
+    """The default duplicate-detection key: the state itself."""
+    return s
 
-    def plan_of(node: int) -> tuple[Step, ...]:
+
+# an open-list entry: (f, steps used, insertion counter, node); a node put back
+# after a limit gets counter 0, so it comes out first among its equals
+_Entry = tuple[float, int, int, int]
+
+
+class _BestFirst:
+    """One run of :func:`best_first`: the open list, the node table, the duplicate tables, the incumbent, the limits.
+
+    Nodes are indices into parallel lists (state, parent, step, steps used,
+    g, partial step, h). A *full node* has no partial step; an *intermediate
+    node* (operator decomposition, :mod:`.decompose`) holds a partial step,
+    its state is its base's state and its parent is its base node.
+
+    What may be dropped is decided by the rules below, one method each, each
+    stating why dropping is sound: at generation (:meth:`_push_full`,
+    :meth:`_push_partial`) and when popped (:meth:`_loop`). They keep two
+    tables: ``best_g[(key, t)]``, the least g queued per canonical key and
+    steps used, and ``best_t[key]``, the fewest steps a key was expanded
+    with. The cutoff is the upper bound, lowered to the incumbent's cost when
+    the search proves optimality over the whole step model.
+    """
+
+    def __init__(
+        self,
+        inst: Instance,
+        successors: Successors | Decomposed,
+        heuristic: Heuristic,
+        guard: Deadline,
+        *,
+        engine: str,
+        proves_optimality: bool,
+        limits: SearchLimits,
+        extra_stats: Callable[[], Mapping[str, Any]] | None,
+        key: KeyFn | None,
+        complete: bool,
+        steps_needed: Callable[[State], int] | None,
+        start: State | None,
+        goal: Callable[[State], bool] | None,
+        upper_bound: float | None,
+    ) -> None:
+        self.inst, self.heuristic, self.guard, self.engine = inst, heuristic, guard, engine
+        self.proves_optimality, self.limits, self.extra_stats = proves_optimality, limits, extra_stats
+        self.complete, self.steps_needed, self.upper_bound = complete, steps_needed, upper_bound
+        self.keyf: KeyFn = key if key is not None else _same
+        self.is_goal_state: Callable[[State], bool] = goal if goal is not None else (lambda s: is_goal(inst, s))
+        self.start_time = time.perf_counter()
+        self.deadline = guard.at
+        self.horizon = inst.horizon
+        self.od = successors if isinstance(successors, Decomposed) else None
+        self.succ_fn: Successors | None = None if isinstance(successors, Decomposed) else successors
+        self.combine_max = inst.combine is Combine.MAX
+        self.last_step = self.od.last_step if (self.od is not None and goal is None) else None
+        self.full_mask = (1 << inst.n_robots) - 1
+        # the node table
+        self.states: list[State] = []
+        self.parents: list[int] = []
+        self.steps_of: list[Step | None] = []
+        self.depth: list[int] = []
+        self.gs: list[float] = []
+        self.partials: list[PartialStep | None] = []
+        self.hs: list[float] = []
+        self.hcache: dict[State, float] = {}
+        # the duplicate tables (class docstring) and, per intermediate node's
+        # (base, decided robots, twin labels, state), the least partial cost
+        self.best_t: dict[Hashable, int] = {}
+        self.best_g: dict[tuple[Hashable, int], float] = {}
+        self.best_partial: dict[Hashable, float] = {}
+        # per base node, its StepDecomposition (the options of every unit, the
+        # bulk of the memory) and its intermediate nodes still queued: freed at zero
+        self.decomps: dict[int, StepDecomposition] = {}
+        self.live: dict[int, int] = {}
+        self.heap: list[_Entry] = []
+        self.incumbent: tuple[float, int] | None = None
+        self.prune_incumbent = proves_optimality and complete
+        # nodes with f >= cutoff are dropped: the upper bound, and (when proving
+        # optimality) the incumbent's cost
+        self.cutoff = INF if upper_bound is None else upper_bound
+        self.expanded = self.generated = self.intermediate = self.dive_expanded = 0
+        self.stopped: str | None = None
+        self.counter = 1
+        # the entry being expanded: put back on the heap if a limit stops its expansion
+        self.expanding: _Entry | None = None
+        self.shown = (-INF, INF)
+        self._dive_left = 0
+        self._dive_path: list[tuple[State, Step, float]] = []
+        self._push_root(start if start is not None else initial_state(inst))
+
+    # --- the node table ---------------------------------------------------------
+
+    def _new_node(self, s: State, parent: int, step: Step | None, t: int, g: float, h: float) -> int:
+        """A new full node (its partial step unset), by index."""
+        self.states.append(s)
+        self.parents.append(parent)
+        self.steps_of.append(step)
+        self.depth.append(t)
+        self.gs.append(g)
+        self.partials.append(None)
+        self.hs.append(h)
+        return len(self.states) - 1
+
+    def _plan_of(self, node: int) -> tuple[Step, ...]:
+        """The steps from the root to full node ``node``."""
         out: list[Step] = []
         while node > 0:
-            step = steps_of[node]
+            step = self.steps_of[node]
             assert step is not None
             out.append(step)
-            node = parents[node]
+            node = self.parents[node]
         return tuple(reversed(out))
 
-    hcache: dict[State, float] = {}
-
-    def h_of(s: State) -> float:
-        v = hcache.get(s)
+    def _h(self, s: State) -> float:
+        """``h(s)``, cached (the cache is emptied past two million states)."""
+        v = self.hcache.get(s)
         if v is None:
-            if len(hcache) > 2_000_000:
-                hcache.clear()
-            v = hcache[s] = heuristic(s)
+            if len(self.hcache) > 2_000_000:
+                self.hcache.clear()
+            v = self.hcache[s] = self.heuristic(s)
         return v
 
-    s0 = start if start is not None else initial_state(inst)
-    h0 = heuristic(s0)
-    root = new_node(s0, -1, None, 0, 0.0, h0)
-    goal0 = is_goal_state(s0)
-    alive = h0 < INF and (steps_needed is None or steps_needed(s0) <= horizon)
-    heap: list[tuple[float, int, int, int]] = [(h0, 0, 0, root)] if (alive or goal0) and h0 < bound else []
-    best_t: dict[Hashable, int] = {}
-    best_g: dict[tuple[Hashable, int], float] = {(keyf(s0), 0): 0.0}
-    best_partial: dict[Hashable, float] = {}
-    decomps: dict[int, StepDecomposition] = {}
-    # intermediate nodes still queued per base node: its StepDecomposition
-    # (the options of every unit, the bulk of the memory) is freed at zero
-    live: dict[int, int] = {}
-
-    def release(base: int) -> None:
-        n = live.get(base, 0) - 1
+    def _release(self, base: int) -> None:
+        """One intermediate node of ``base`` left the open list: free its decomposition after the last."""
+        n = self.live.get(base, 0) - 1
         if n > 0:
-            live[base] = n
+            self.live[base] = n
         else:
-            live.pop(base, None)
-            decomps.pop(base, None)
-    incumbent: tuple[float, int] | None = (0.0, root) if goal0 else None
-    # nodes with f >= cutoff are dropped: the upper bound, and (when proving
-    # optimality) the incumbent's cost
-    prune_incumbent = proves_optimality and complete
-    cutoff = bound
-    if incumbent is not None and prune_incumbent:
-        cutoff = min(cutoff, 0.0)
-    expanded = generated = intermediate = dive_expanded = 0
-    stopped: str | None = None
-    counter = 1
-    # the entry being expanded: put back on the heap if a limit stops its expansion
-    expanding: tuple[float, int, int, int] | None = None
+            self.live.pop(base, None)
+            self.decomps.pop(base, None)
 
-    def stats() -> dict[str, Any]:
-        out: dict[str, Any] = {
-            "time_s": round(time.perf_counter() - start_time, 6),
-            "expanded": expanded,
-            "generated": generated,
-            "stored": len(states),
-        }
-        if od is not None:
-            out["intermediate"] = intermediate
-            out["dive_expanded"] = dive_expanded
-        if guard.peak_mb:
-            out["peak_rss_mb"] = round(guard.peak_mb, 1)
-        if stopped:
-            out["stopped"] = stopped
-        if extra_stats is not None:
-            out.update(extra_stats())
-        return out
+    def _push_root(self, s0: State) -> None:
+        """The root node; queued unless it is hopeless (and not a goal) or above the upper bound."""
+        h0 = self.heuristic(s0)
+        root = self._new_node(s0, -1, None, 0, 0.0, h0)
+        goal0 = self.is_goal_state(s0)
+        alive = h0 < INF and (self.steps_needed is None or self.steps_needed(s0) <= self.horizon)
+        if (alive or goal0) and h0 < self.cutoff:
+            self.heap.append((h0, 0, 0, root))
+        self.best_g[(self.keyf(s0), 0)] = 0.0
+        if goal0:
+            self._set_incumbent(0.0, root)
 
-    def push_full(nxt: State, cost: float, step: Step, node: int, t: int, g: float) -> None:
-        """Queue the successor ``nxt`` of full node ``node`` (reached by ``step``)."""
-        nonlocal counter, incumbent
+    def _set_incumbent(self, cost: float, node: int) -> None:
+        """A plan of ``cost`` ends at ``node``: keep it, and lower the cutoff when proving optimality."""
+        self.incumbent = (cost, node)
+        if self.prune_incumbent and cost < self.cutoff:
+            # no node with f >= the incumbent's cost can lead to a cheaper plan
+            self.cutoff = cost
+
+    # --- the rules: what is dropped, and why that is sound --------------------
+
+    def _hopeless(self, f: float) -> bool:
+        """Drop a node whose ``f`` (or ``g``, a smaller bound) reaches the cutoff.
+
+        ``f`` is at most the cost of every plan through the node (``h`` is
+        admissible), and the cutoff is a plan's cost (the incumbent's, when
+        proving optimality) or the upper bound the caller asks to beat; so no
+        plan through it is cheaper. ``h = inf`` (goal provably unreachable)
+        gives ``f = inf``, always dropped.
+        """
+        return f >= self.cutoff
+
+    def _no_step_left(self, t: int, s: State) -> bool:
+        """Drop a node at the horizon (``t`` steps used) that is not a goal: no plan can extend it."""
+        return t >= self.horizon and not self.is_goal_state(s)
+
+    def _cannot_finish(self, t: int, s: State) -> bool:
+        """Drop a node from which every plan takes more steps than the horizon leaves (``steps_needed``, a lower bound)."""
+        return self.steps_needed is not None and t + self.steps_needed(s) > self.horizon
+
+    def _queued_no_worse(self, k: Hashable, t: int, g: float) -> bool:
+        """At generation, drop a node when one of its key and step count was queued with ``g`` at most its own.
+
+        The same key means a class-preserving permutation of the robots
+        (:func:`canonical_key`) maps every plan from one to a plan of the same
+        cost from the other, and the same step count leaves the same steps;
+        so the queued node reaches every completion at most as cheaply.
+        """
+        return self.best_g.get((k, t), INF) <= g
+
+    def _superseded(self, k: Hashable, t: int, g: float) -> bool:
+        """When popped, drop a full node whose key and step count were queued later with a smaller ``g``.
+
+        The cheaper copy (:meth:`_queued_no_worse`'s argument) covers every
+        plan this one has; it is expanded instead.
+        """
+        return self.best_g.get((k, t), INF) < g
+
+    def _expanded_within(self, k: Hashable, t: int) -> bool:
+        """Drop a full node (generated, or popped) whose key was already expanded with at most ``t`` steps.
+
+        Nodes are expanded in order of non-decreasing ``f``, and with a
+        consistent heuristic (equal on states of one key) ``f`` does not
+        decrease along a path; so the earlier expansion had ``g`` at most this
+        node's, with at least as many steps left: it dominates. (A key
+        reached again with *fewer* steps is expanded again: more steps left
+        may allow a cheaper plan.)
+        """
+        prev = self.best_t.get(k)
+        return prev is not None and prev <= t
+
+    def _dominated_partial(self, ikey: Hashable, cost: float) -> bool:
+        """Drop an intermediate node when an equal one was queued with a partial cost at most its own.
+
+        Equal: the same base node, decided robots, twin labels and state
+        (``ikey``). These determine the remaining units' options and hence the same
+        completions (the :mod:`.decompose` docstring, *Duplicates*), each
+        completing to the same successor for at most the same step cost.
+        """
+        return self.best_partial.get(ikey, INF) <= cost
+
+    def _above_cutoff(self, f: float, node: int) -> bool:
+        """When popped, drop a node whose ``f`` reached the cutoff since it was queued (:meth:`_hopeless`).
+
+        The incumbent's own node is kept: popping it returns its plan (proven
+        optimal when proving, as every node of smaller ``f`` was expanded).
+        """
+        return f >= self.cutoff and (self.incumbent is None or node != self.incumbent[1])
+
+    # --- generating children ------------------------------------------------------
+
+    def _push_full(self, nxt: State, cost: float, step: Step, node: int, t: int, g: float) -> None:
+        """Queue the successor ``nxt`` of full node ``node`` (at ``t`` steps, cost ``g``), reached by ``step``, unless a rule drops it."""
         g2 = g + cost
-        k2 = keyf(nxt)
-        bkey = (k2, t + 1)
-        if best_g.get(bkey, INF) <= g2:
+        t2 = t + 1
+        k2 = self.keyf(nxt)
+        if (
+            self._queued_no_worse(k2, t2, g2)
+            or self._expanded_within(k2, t2)
+            or self._hopeless(g2)
+            or self._no_step_left(t2, nxt)  # only a goal state is of use
+        ):
             return
-        pt = best_t.get(k2)
-        if pt is not None and pt <= t + 1:
+        h2 = self._h(nxt)
+        if self._hopeless(g2 + h2) or self._cannot_finish(t2, nxt):
             return
-        if g2 >= cutoff:
-            return
-        if t + 1 >= horizon and not is_goal_state(nxt):
-            return  # no step left: only a goal state is of use
-        h2 = h_of(nxt)
-        if h2 == INF or g2 + h2 >= cutoff:
-            return
-        if steps_needed is not None and t + 1 + steps_needed(nxt) > horizon:
-            return
-        best_g[bkey] = g2
-        child = new_node(nxt, node, step, t + 1, g2, h2)
-        counter += 1
-        heapq.heappush(heap, (g2 + h2, t + 1, counter, child))
-        if (incumbent is None or g2 < incumbent[0]) and is_goal_state(nxt):
-            set_incumbent(g2, child)
+        self.best_g[(k2, t2)] = g2
+        child = self._new_node(nxt, node, step, t2, g2, h2)
+        self.counter += 1
+        heapq.heappush(self.heap, (g2 + h2, t2, self.counter, child))
+        inc = self.incumbent
+        if (inc is None or g2 < inc[0]) and self.is_goal_state(nxt):
+            self._set_incumbent(g2, child)
 
-    def unit_limit(part: PartialStep, g: float) -> float:
+    def _unit_limit(self, part: PartialStep, g: float) -> float:
         """The unit cost at which a child of ``part`` reaches the cutoff (its f is at least g + its step cost)."""
-        return cutoff - g if combine_max else cutoff - g - part.cost
+        return self.cutoff - g if self.combine_max else self.cutoff - g - part.cost
 
-    def intermediate_f(c: PartialStep, t: int, g: float, hb: float) -> float:
+    def _intermediate_f(self, c: PartialStep, t: int, g: float, hb: float) -> float:
         """f of the intermediate node of partial step ``c`` on a base at depth ``t`` (``inf``: dropped)."""
         # the cheap part of f first: most children fall above the cutoff
-        if g + (c.cost if c.cost > hb else hb) >= cutoff:
+        if self._hopeless(g + (c.cost if c.cost > hb else hb)):
             return INF
-        if last_step is not None and t == horizon - 1:
+        if self.last_step is not None and t == self.horizon - 1:
             # the plan's last step: the goal must hold after it, and the bound
             # on the remaining units replaces h(s_p) (both bound their cost, as
             # the goal state at the end has h = 0)
-            hp = last_step(c.state, full_mask & ~c.decided, c.dst)
+            hp = self.last_step(c.state, self.full_mask & ~c.decided, c.dst)
         else:
-            hp = h_of(c.state)
+            hp = self._h(c.state)
         if hp == INF:
             return INF
-        return g + partial_h(combine_max, c.cost, hp, hb)
+        return g + partial_h(self.combine_max, c.cost, hp, hb)
 
-    def set_incumbent(cost: float, node: int) -> None:
-        nonlocal incumbent, cutoff
-        incumbent = (cost, node)
-        if prune_incumbent and cost < cutoff:
-            # no node with f >= the incumbent's cost can lead to a cheaper plan
-            cutoff = cost
+    def _push_partial(self, c: PartialStep, base: int, t: int, g: float, f: float) -> None:
+        """Queue the intermediate node of partial step ``c`` on full node ``base`` with ``f`` below the cutoff, unless dominated."""
+        ikey = (base, c.decided, c.labels, c.state)
+        if self._dominated_partial(ikey, c.cost):
+            return
+        self.best_partial[ikey] = c.cost
+        self.intermediate += 1
+        child = self._new_node(self.states[base], base, None, t, g, f - g)
+        self.partials[child] = c
+        self.live[base] = self.live.get(base, 0) + 1
+        self.counter += 1
+        heapq.heappush(self.heap, (f, t, self.counter, child))
 
-    def dive(budget: int) -> None:
+    def _expand_joint(self, node: int, s: State, t: int, g: float) -> None:
+        """Expand full node ``node``: every successor of the successor function."""
+        assert self.succ_fn is not None
+        push = self._push_full
+        for nxt, cost, step in list(self.succ_fn(s)):
+            self.generated += 1
+            push(nxt, cost, step, node, t, g)
+
+    def _expand_decomposed(self, node: int, part: PartialStep | None, s: State, t: int, g: float) -> None:
+        """Expand ``node`` by operator decomposition: decide its next robot (a full node: its first)."""
+        if part is None:
+            dec = self.decomps.get(node)
+            if dec is None:
+                od = self.od
+                assert od is not None
+                dec = StepDecomposition(self.inst, s, od.classes, od.classes is not None, self.deadline)
+                self.decomps[node] = dec
+            base, part, hb = node, dec.root(), self.hs[node]
+        else:
+            base = self.parents[node]
+            dec = self.decomps[base]
+            hb = self.hs[base]
+        for c in dec.children(part, self._unit_limit(part, g)):
+            self.generated += 1
+            if dec.complete(c):
+                self._push_full(c.state, c.cost, c.ops, base, t, g)
+                continue
+            f2 = self._intermediate_f(c, t, g, hb)
+            if not self._hopeless(f2):
+                self._push_partial(c, base, t, g, f2)
+        if self.partials[node] is not None:
+            self.partials[node] = None
+            self._release(base)
+        elif base not in self.live:
+            self.decomps.pop(base, None)
+
+    # --- the dive: an early incumbent --------------------------------------------
+
+    def _dive(self, budget: int) -> None:
         """A depth-first dive along the smallest f (decomposed search only), for an early incumbent.
 
         Its plan only tightens the cutoff; the best-first search proves (or
-        improves) it. At most ``budget`` nodes are generated.
+        improves) it. At most ``budget`` nodes are generated; at its depth
+        limit or the deadline (inside a large expansion) it simply ends.
         """
-        assert od is not None
-        left = budget
-        path: list[tuple[State, Step, float]] = []
-
-        def full(s: State, t: int, g: float) -> bool:
-            if is_goal_state(s):
-                if incumbent is None or g < incumbent[0]:
-                    node = root
-                    for st, step, gg in path:
-                        node = new_node(st, node, step, depth[node] + 1, gg, 0.0)
-                    set_incumbent(g, node)
-                return True
-            if t >= horizon:
-                return True
-            dec = StepDecomposition(inst, s, od.classes, od.classes is not None, deadline)
-            return partial(s, t, g, dec, dec.root(), h_of(s))
-
-        def partial(s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
-            nonlocal left, expanded, generated
-            if limits.max_expanded is not None and expanded >= limits.max_expanded:
-                return False
-            expanded += 1
-            kids = []
-            for c in dec.children(part, unit_limit(part, g)):
-                generated += 1
-                left -= 1
-                if left < 0 or (not left & 255 and guard.reason() is not None):
-                    return False
-                done = dec.complete(c)
-                if done:
-                    if t + 1 >= horizon and not is_goal_state(c.state):
-                        continue
-                    f2 = g + c.cost + h_of(c.state)
-                else:
-                    f2 = intermediate_f(c, t, g, hb)
-                if f2 < cutoff:
-                    # greedy on the cost still to go (progress), then on f
-                    kids.append((h_of(c.state), f2, done, c))
-            kids.sort(key=lambda x: (x[0], x[1]))
-            for _, f2, done, c in kids[:_DIVE_WIDTH]:
-                if f2 >= cutoff:
-                    continue
-                if done:
-                    path.append((c.state, c.ops, g + c.cost))
-                    ok = full(c.state, t + 1, g + c.cost)
-                    path.pop()
-                else:
-                    ok = partial(s, t, g, dec, c, hb)
-                if not ok:
-                    return False
-            return True
-
-        # the dive only looks for an early incumbent: at its depth limit or the
-        # deadline (inside a large expansion) it simply ends
+        self._dive_left = budget
+        self._dive_path = []
         with contextlib.suppress(RecursionError, DeadlineReached):
-            full(s0, 0, 0.0)
+            self._dive_full(self.states[0], 0, 0.0)
 
-    progress, shown = limits.progress, (-INF, INF)
-    try:
-        if od is not None and prune_incumbent and incumbent is None and heap:
-            dive(_DIVE_BUDGET)
-            dive_expanded = expanded
+    def _dive_full(self, s: State, t: int, g: float) -> bool:
+        """The dive at full state ``s``: a goal becomes the incumbent; else dive into its first robot's decisions."""
+        if self.is_goal_state(s):
+            if self.incumbent is None or g < self.incumbent[0]:
+                node = 0
+                for st, step, gg in self._dive_path:
+                    node = self._new_node(st, node, step, self.depth[node] + 1, gg, 0.0)
+                self._set_incumbent(g, node)
+            return True
+        if t >= self.horizon:
+            return True
+        od = self.od
+        assert od is not None
+        dec = StepDecomposition(self.inst, s, od.classes, od.classes is not None, self.deadline)
+        return self._dive_partial(s, t, g, dec, dec.root(), self._h(s))
+
+    def _dive_partial(self, s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
+        """The dive at partial step ``part`` of ``s``: its best few children, greedy on h then f. False: stop the dive."""
+        max_expanded = self.limits.max_expanded
+        if max_expanded is not None and self.expanded >= max_expanded:
+            return False
+        self.expanded += 1
+        kids = []
+        for c in dec.children(part, self._unit_limit(part, g)):
+            self.generated += 1
+            self._dive_left -= 1
+            left = self._dive_left
+            if left < 0 or (not left & 255 and self.guard.reason() is not None):
+                return False
+            done = dec.complete(c)
+            if done:
+                if self._no_step_left(t + 1, c.state):
+                    continue
+                f2 = g + c.cost + self._h(c.state)
+            else:
+                f2 = self._intermediate_f(c, t, g, hb)
+            if not self._hopeless(f2):
+                # greedy on the cost still to go (progress), then on f
+                kids.append((self._h(c.state), f2, done, c))
+        kids.sort(key=lambda x: (x[0], x[1]))
+        for _, f2, done, c in kids[:_DIVE_WIDTH]:
+            if self._hopeless(f2):
+                continue
+            if done:
+                self._dive_path.append((c.state, c.ops, g + c.cost))
+                ok = self._dive_full(c.state, t + 1, g + c.cost)
+                self._dive_path.pop()
+            else:
+                ok = self._dive_partial(s, t, g, dec, c, hb)
+            if not ok:
+                return False
+        return True
+
+    # --- the main loop and the limits ---------------------------------------------
+
+    def run(self) -> SolveResult:
+        """Search until a goal is popped, the open list runs dry or a limit stops it; the result."""
+        try:
+            if self.od is not None and self.prune_incumbent and self.incumbent is None and self.heap:
+                self._dive(_DIVE_BUDGET)
+                self.dive_expanded = self.expanded
+            found = self._loop()
+            if found is not None:
+                return found
+        except DeadlineReached as exc:
+            self.stopped = exc.reason
+        except KeyboardInterrupt:
+            self.stopped = "interrupted"
+        except MemoryError:
+            self.stopped = "memory limit"
+        if self.stopped is not None and self.expanding is not None:
+            # stopped inside an expansion: its children queued so far have f at least
+            # the node's, so with the node back the smallest open f is still a lower bound
+            self._put_back(self.expanding)
+        return self._exhausted() if self.stopped is None else self._stopped()
+
+    def _loop(self) -> SolveResult | None:
+        """Pop and expand: the result when a goal is popped, ``None`` when the open list runs dry or a limit stops it."""
+        heap, partials, states, depth, gs = self.heap, self.partials, self.states, self.depth, self.gs
+        progress = self.limits.progress
+        decompose = self.od is not None
         while heap:
             f, tie, _, node = heapq.heappop(heap)
-            inc = incumbent[0] if incumbent is not None else INF
-            if progress is not None and (f > shown[0] or inc < shown[1]):
-                shown = (f, inc)
-                lb = min(f, inc) if proves_optimality else None
-                progress(ProgressEvent(engine, inc if inc < INF else None, lb, "f", f, expanded))
+            if progress is not None:
+                self._report(f)
             part = partials[node]
-            if f >= cutoff and (incumbent is None or node != incumbent[1]):
+            if self._above_cutoff(f, node):
                 if part is not None:
-                    release(parents[node])
+                    self._release(self.parents[node])
                 continue
             s, t, g = states[node], depth[node], gs[node]
             if part is None:
-                k = keyf(s)
-                if best_g.get((k, t), INF) < g:
+                k = self.keyf(s)
+                if self._superseded(k, t, g) or self._expanded_within(k, t):
                     continue
-                prev_t = best_t.get(k)
-                if prev_t is not None and prev_t <= t:
-                    continue
-                best_t[k] = t
-                if is_goal_state(s):
-                    status = Status.OPTIMAL if proves_optimality else Status.FEASIBLE
-                    return SolveResult(
-                        status, plan_of(node), g, g if proves_optimality else None, engine, horizon, stats()
-                    )
-                if t >= horizon:
-                    continue
-            expanded += 1
-            # checked at every expansion: one expansion of a large state can take tens
-            # of milliseconds, so checking every N would overrun --time-limit by seconds;
-            # inside an expansion the successors and the heuristic ask the guard too
-            stopped = guard.reason()
-            if stopped is None and limits.max_expanded is not None and expanded > limits.max_expanded:
-                stopped = "node limit"
-            if stopped is not None:
-                heapq.heappush(heap, (f, tie, 0, node))
-                break
-            expanding = (f, tie, 0, node)
-            if od is None:
-                assert succ_fn is not None
-                for nxt, cost, step in list(succ_fn(s)):
-                    generated += 1
-                    push_full(nxt, cost, step, node, t, g)
-                expanding = None
-                continue
-            # operator decomposition: expand the partial step of the node
-            if part is None:
-                dec = decomps.get(node)
-                if dec is None:
-                    dec = StepDecomposition(inst, s, od.classes, od.classes is not None, deadline)
-                    decomps[node] = dec
-                base, part, hb = node, dec.root(), hs[node]
+                self.best_t[k] = t
+                if self.is_goal_state(s):
+                    return self._goal(node, g)
+                if t >= self.horizon:
+                    continue  # no step left (a goal would have been returned)
+            self.expanded += 1
+            if self._limit_reached():
+                self._put_back((f, tie, 0, node))
+                return None
+            self.expanding = (f, tie, 0, node)
+            if decompose:
+                self._expand_decomposed(node, part, s, t, g)
             else:
-                base = parents[node]
-                dec = decomps[base]
-                hb = hs[base]
-            for c in dec.children(part, unit_limit(part, g)):
-                generated += 1
-                if dec.complete(c):
-                    push_full(c.state, c.cost, c.ops, base, t, g)
-                    continue
-                f2 = intermediate_f(c, t, g, hb)
-                if f2 >= cutoff:
-                    continue
-                fp = f2 - g
-                ikey = (base, c.decided, c.labels, c.state)
-                if best_partial.get(ikey, INF) <= c.cost:
-                    continue
-                best_partial[ikey] = c.cost
-                intermediate += 1
-                child = new_node(s, base, None, t, g, fp)
-                partials[child] = c
-                live[base] = live.get(base, 0) + 1
-                counter += 1
-                heapq.heappush(heap, (f2, t, counter, child))
-            if partials[node] is not None:
-                partials[node] = None
-                release(base)
-            elif base not in live:
-                decomps.pop(base, None)
-            expanding = None
-    except DeadlineReached as exc:
-        stopped = exc.reason
-    except KeyboardInterrupt:
-        stopped = "interrupted"
-    except MemoryError:
-        stopped = "memory limit"
-    if stopped is not None and expanding is not None:
-        # stopped inside an expansion: its children queued so far have f at least
-        # the node's, so with the node back the smallest open f is still a lower bound
-        heapq.heappush(heap, expanding)
+                self._expand_joint(node, s, t, g)
+            self.expanding = None
+        return None
 
-    if stopped is None:
-        # the open list ran dry: every plan within the horizon was explored
-        # (of the step model when 'complete', else only of the pruned space)
-        if incumbent is not None and prune_incumbent:
+    def _limit_reached(self) -> bool:
+        """Whether a limit stops the search now (``stopped`` set to why): the guard's, or the node limit.
+
+        Checked at every expansion: one expansion of a large state can take
+        tens of milliseconds, so checking every N would overrun
+        ``--time-limit`` by seconds; inside an expansion the successors and
+        the heuristic ask the guard too.
+        """
+        self.stopped = self.guard.reason()
+        max_expanded = self.limits.max_expanded
+        if self.stopped is None and max_expanded is not None and self.expanded > max_expanded:
+            self.stopped = "node limit"
+        return self.stopped is not None
+
+    def _put_back(self, entry: _Entry) -> None:
+        """Re-push the entry a limit stopped the expansion of, so the smallest open f stays a lower bound."""
+        heapq.heappush(self.heap, entry)
+
+    def _report(self, f: float) -> None:
+        """A progress event when the popped ``f`` rises or the incumbent improves."""
+        inc = self.incumbent[0] if self.incumbent is not None else INF
+        if f > self.shown[0] or inc < self.shown[1]:
+            self.shown = (f, inc)
+            lb = min(f, inc) if self.proves_optimality else None
+            assert self.limits.progress is not None
+            self.limits.progress(ProgressEvent(self.engine, inc if inc < INF else None, lb, "f", f, self.expanded))
+
+    # --- the result ---------------------------------------------------------------
+
+    def _stats(self) -> SearchStats:
+        """The statistics of the run so far."""
+        out = SearchStats(
+            time_s=round(time.perf_counter() - self.start_time, 6),
+            expanded=self.expanded,
+            generated=self.generated,
+            stored=len(self.states),
+        )
+        if self.od is not None:
+            out.intermediate = self.intermediate
+            out.dive_expanded = self.dive_expanded
+        if self.guard.peak_mb:
+            out.peak_rss_mb = round(self.guard.peak_mb, 1)
+        if self.stopped:
+            out.stopped = self.stopped
+        if self.extra_stats is not None:
+            for name, value in self.extra_stats().items():
+                out[name] = value
+        return out
+
+    def _result(self, status: Status, node: int | None, cost: float | None, lower: float | None) -> SolveResult:
+        """A result with the plan to ``node`` (``None``: no plan) and the statistics."""
+        steps = None if node is None else self._plan_of(node)
+        return SolveResult(status, steps, cost, lower, self.engine, self.horizon, self._stats())
+
+    def _goal(self, node: int, g: float) -> SolveResult:
+        """A goal was popped: the first, so optimal when the heuristic is admissible and consistent."""
+        if self.proves_optimality:
+            return self._result(Status.OPTIMAL, node, g, g)
+        return self._result(Status.FEASIBLE, node, g, None)
+
+    def _exhausted(self) -> SolveResult:
+        """The open list ran dry: every plan within the horizon was explored (of the step model when
+        ``complete``, else only of the pruned space)."""
+        if self.incumbent is not None and self.prune_incumbent:
             # every node with f below the incumbent's cost was expanded
-            status = Status.OPTIMAL
-            cost = incumbent[0]
-            return SolveResult(status, plan_of(incumbent[1]), cost, cost, engine, horizon, stats())
-        if incumbent is None:
-            if upper_bound is not None:
-                lower = upper_bound if proves_optimality and complete else None
-                return SolveResult(Status.UNKNOWN, None, None, lower, engine, horizon, stats())
-            status = Status.INFEASIBLE if complete else Status.UNKNOWN
-            return SolveResult(status, None, None, None, engine, horizon, stats())
-        return SolveResult(
-            Status.FEASIBLE, plan_of(incumbent[1]), incumbent[0], None, engine, horizon, stats()
-        )
-    lower = heap[0][0] if (proves_optimality and heap) else None
-    if proves_optimality and not heap and upper_bound is not None:
-        lower = upper_bound
-    if incumbent is not None:
-        if lower is not None:
-            lower = min(lower, incumbent[0])
-        return SolveResult(
-            Status.FEASIBLE, plan_of(incumbent[1]), incumbent[0], lower, engine, horizon, stats()
-        )
-    return SolveResult(Status.UNKNOWN, None, None, lower, engine, horizon, stats())
+            cost = self.incumbent[0]
+            return self._result(Status.OPTIMAL, self.incumbent[1], cost, cost)
+        if self.incumbent is None:
+            if self.upper_bound is not None:
+                lower = self.upper_bound if self.prune_incumbent else None
+                return self._result(Status.UNKNOWN, None, None, lower)
+            return self._result(Status.INFEASIBLE if self.complete else Status.UNKNOWN, None, None, None)
+        return self._result(Status.FEASIBLE, self.incumbent[1], self.incumbent[0], None)
+
+    def _stopped(self) -> SolveResult:
+        """A limit stopped the search: the incumbent (``feasible``) or ``unknown``, with the smallest open f as lower bound."""
+        heap = self.heap
+        lower = heap[0][0] if (self.proves_optimality and heap) else None
+        if self.proves_optimality and not heap and self.upper_bound is not None:
+            lower = self.upper_bound
+        if self.incumbent is not None:
+            if lower is not None:
+                lower = min(lower, self.incumbent[0])
+            return self._result(Status.FEASIBLE, self.incumbent[1], self.incumbent[0], lower)
+        return self._result(Status.UNKNOWN, None, None, lower)
