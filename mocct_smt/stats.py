@@ -113,3 +113,91 @@ def with_stats(stats: Mapping[str, Any], **values: Any) -> Mapping[str, Any]:
     if isinstance(stats, Stats):
         return stats.updated(**values)
     return {**stats, **values}
+
+
+# --- smt ---
+
+
+@dataclass(eq=False)
+class SmtStats(Stats):
+    """The statistics of ``smt`` (:mod:`mocct_smt.engines.smt`).
+
+    Attributes
+    ----------
+    scale
+        Scaled integer units per distance unit of the encoding.
+    bounds
+        The bounds used: ``"propagator"``, ``"static"`` or ``"none"``.
+    dive
+        The dives before z3: ``time_s``, ``trials``, ``lower_bound``, and ``cost`` (a plan found) or ``stopped``.
+    actions
+        Actions of the encoding (per step).
+    warm_start
+        The warm start's ons run: ``engine``, ``status``, ``time_s``, and ``cost`` (its plan) or ``reason``.
+    horizon_reached
+        The largest horizon encoded (0: the solve ended before z3).
+    horizons
+        Per horizon solved: ``horizon``, ``time_s`` and ``plans`` (the better plans z3 found there).
+    proof_stopped_early
+        The horizons in turn stopped before the bound: no longer plan can be cheaper.
+    rounding_slack
+        Distance units the encoding's rounding may undershoot a plan's cost by.
+    scaled_cost
+        The plan's scaled cost ``K`` (the SMT-LIB export at ``K`` is sat).
+    scaled_lower_bound
+        A proven scaled lower bound (the SMT-LIB export one below it is unsat).
+    lower_bound
+        With ``proof == "bound"``: the true-cost lower bound that the plan meets.
+    first_plan_fallback
+        Seconds the single check at the bound ran without a first plan before the horizons in turn took over.
+    phases_s
+        Wall seconds per phase: ``setup``, ``dive``, ``warm_start``, ``encode``, ``check``, ``decode``, ``budget``.
+    bound_propagations
+        The propagator's bounds on the cost to go, propagated.
+    bound_prunes
+        States the propagator refuted (no plan from them within the horizon).
+    bound_cuts
+        States and actions the propagator cut by the budget.
+    merge_cuts
+        Two-step paths the propagator cut (one step of no greater cost does the same).
+    z3_conflicts
+        z3's conflicts.
+    z3_decisions
+        z3's decisions.
+    z3_propagations
+        z3's propagations.
+    z3_memory
+        z3's memory in MB at the end.
+    z3_max_memory
+        z3's peak memory in MB.
+    z3_restarts
+        z3's restarts.
+    """
+
+    scale: int | None = None
+    bounds: str | None = None
+    dive: dict[str, Any] | None = None
+    actions: int | None = None
+    warm_start: dict[str, Any] | None = None
+    horizon_reached: int | None = None
+    horizons: list[dict[str, Any]] | None = None
+    proof_stopped_early: bool | None = None
+    rounding_slack: float | None = None
+    scaled_cost: int | None = None
+    scaled_lower_bound: int | None = None
+    lower_bound: float | None = None
+    first_plan_fallback: float | None = None
+    phases_s: dict[str, float] | None = None
+    bound_propagations: int | None = None
+    bound_prunes: int | None = None
+    bound_cuts: int | None = None
+    merge_cuts: int | None = None
+    z3_conflicts: int | None = None
+    z3_decisions: int | None = None
+    z3_propagations: int | None = None
+    z3_memory: float | None = None
+    z3_max_memory: float | None = None
+    z3_restarts: int | None = None
+
+
+__all__ += ["SmtStats"]

@@ -56,13 +56,12 @@ from __future__ import annotations
 import dataclasses
 import threading
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from math import floor, inf
 from typing import Any, ClassVar
 
-# z3 and ons are imported with the engine (the registry loads it on first use),
-# as astar's modules are, so that the engine's time is the solve's
+# z3 and ons are loaded with the engine (the registry imports it on first use),
+# as astar's modules are, so that their imports are not the solve's time
 import z3
 
 from .. import interrupt
@@ -72,25 +71,37 @@ from ..encode.encoding import rounding_units, scaled_plan_cost
 from ..errors import DeadlineReached, MocctError, UsageError
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status, plan_cost
+from ..stats import SmtStats
 from ..steps import Step, initial_state, is_goal
 from ..validate import validate_steps
+from . import get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
 from .options import Options
-from .paper import run_ons  # the warm start
 from .search import default_memory_limit
+from .z3compat import model_truth
 
-__all__ = ["run", "solve_smt"]
+__all__ = ["run", "solve_smt", "SmtOptions", "SmtRun"]
+
+get_engine("ons")  # the warm start's engine, run through the registry (_warm_start)
 
 #: At most this many seconds (and a tenth of the time limit) of dives before z3 is asked.
 DIVE_SECONDS = 1.0
 
 
-
-def _z3_stats(solver: Any) -> dict[str, Any]:
-    keep = ("conflicts", "decisions", "propagations", "memory", "max memory", "restarts")
+def _z3_stats(solver: Any, stats: SmtStats) -> None:
+    """z3's own counters of ``solver`` into ``stats`` (those z3 reports)."""
     st = solver.statistics()
     names = set(st.keys())
-    return {f"z3_{k.replace(' ', '_')}": st.get_key_value(k) for k in keep if k in names}
+
+    def get(key: str) -> Any:
+        return st.get_key_value(key) if key in names else None
+
+    stats.z3_conflicts = get("conflicts")
+    stats.z3_decisions = get("decisions")
+    stats.z3_propagations = get("propagations")
+    stats.z3_memory = get("memory")
+    stats.z3_max_memory = get("max memory")
+    stats.z3_restarts = get("restarts")
 
 
 def solve_smt(
@@ -204,26 +215,18 @@ def solve_smt(
     Returns
     -------
     SolveResult
-        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``. Every phase
-        (the root heuristic, the dives, the encoding, z3) runs under one
+        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``, with
+        :class:`~mocct_smt.stats.SmtStats`. Every phase (the root heuristic,
+        the dives, the encoding, z3) runs under one
         :class:`~mocct_smt.deadline.Deadline`: at the time or memory limit, or
         on Ctrl-C, the best plan so far comes back with ``stats["stopped"]``.
     """
-    start = time.perf_counter()
-    static = _bounds_mode(bounds) == "static"
-    memory = default_memory_limit() if memory_limit is None else float(memory_limit)
-    with active(Deadline.after(time_limit, memory_mb=memory)) as guard:
-        try:
-            return _solve_smt(
-                inst, time_limit, guard, scale=scale, params=params, symmetry=symmetry, cost_to_go=cost_to_go,
-                bounds=_bounds_mode(bounds) == "propagator", static=static, lookahead=lookahead, steer=steer, cut=cut, incremental=incremental,
-                warm_start=warm_start, merge=merge, dive_seconds=dive_seconds, close_gap=close_gap,
-                upper_bound=upper_bound, progress=progress,
-            )
-        except DeadlineReached as exc:
-            return _stopped(inst, start, exc.reason)
-        except KeyboardInterrupt:
-            return _stopped(inst, start, "interrupted")
+    options = SmtOptions(
+        scale=scale, z3_params=params, symmetry=symmetry, cost_to_go=cost_to_go, bounds=bounds,
+        lookahead=lookahead, steer=steer, cut=cut, incremental=incremental, warm_start=warm_start,
+        merge=merge, dive_seconds=dive_seconds, close_gap=close_gap, upper_bound=upper_bound,
+    )
+    return SmtRun(inst, options, time_limit, memory_limit=memory_limit, progress=progress).solve()
 
 
 #: the values of :func:`solve_smt`'s ``bounds`` (besides ``True``, the propagator, and ``False``, none)
@@ -241,391 +244,523 @@ def _bounds_mode(bounds: bool | str) -> str:
 
 def _stopped(inst: Instance, start: float, reason: str) -> SolveResult:
     """The result of a solve stopped before it had a plan or a bound (in the root heuristic, say)."""
-    stats = {"time_s": round(time.perf_counter() - start, 6), "horizon_reached": 0, "horizons": [], "stopped": reason}
+    stats = SmtStats(time_s=round(time.perf_counter() - start, 6), horizon_reached=0, horizons=[], stopped=reason)
     return SolveResult(Status.UNKNOWN, None, None, None, "smt", inst.horizon, stats)
 
 
-def _solve_smt(
-    inst: Instance,
-    time_limit: float | None,
-    guard: Deadline,
-    *,
-    scale: int,
-    params: dict[str, Any] | None,
-    symmetry: bool,
-    cost_to_go: bool,
-    bounds: bool,
-    static: bool,
-    lookahead: bool,
-    steer: bool,
-    cut: bool,
-    incremental: bool,
-    warm_start: bool | None,
-    merge: bool,
-    dive_seconds: float,
-    close_gap: bool,
-    upper_bound: float | None,
-    progress: ProgressFn | None,
-) -> SolveResult:
-    """:func:`solve_smt` with its deadline active (``guard``); a limit outside z3 raises :class:`DeadlineReached`."""
-    start = time.perf_counter()
-    deadline = None if time_limit is None else start + time_limit
-    H = inst.horizon
-    stats: dict[str, Any] = {"scale": scale, "bounds": "static" if static else ("propagator" if bounds else "none")}
-    # wall seconds per phase (stats.phases_s): where a solve's time goes
-    phases = {"setup": 0.0, "dive": 0.0, "warm_start": 0.0, "encode": 0.0, "check": 0.0, "decode": 0.0, "budget": 0.0}
-    if is_goal(inst, initial_state(inst)):
-        # K = 0 is proven too: no plan costs less than nothing
-        stats.update(horizon_reached=0, horizons=[], rounding_slack=0.0, scaled_cost=0, scaled_lower_bound=0, proof="bound")
-        stats["time_s"] = round(time.perf_counter() - start, 6)
-        return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", H, stats)
+class SmtRun:
+    """One solve of :func:`solve_smt`, phase by phase (the module docstring's order).
 
-    h: Any = None
-    need: Any = None
-    prices = None
-    h0 = 0.0
-    if bounds:
-        from ..bounds.heuristic import astar_heuristic
-        from ..bounds.prices import StepPrices
-        from ..bounds.steps_needed import steps_lower_bound
+    :meth:`solve` runs the phases under one deadline: the bounds
+    (:meth:`_prepare_bounds`), the dives (:meth:`_run_dives`), the encoding and
+    the solver (:meth:`_build_encoding`, :meth:`_build_solver`), the warm
+    start and the horizon loop (:meth:`_search`, :meth:`_solve_horizon`,
+    :meth:`_minimise`), the fallback to the horizons in turn
+    (:meth:`_fall_back`) and the result (:meth:`_result`). The state of the
+    search (the incumbent, the proven bound, the horizons done, why it
+    stopped) is this object's.
+    """
 
-        h = astar_heuristic(inst)
-        need = steps_lower_bound(inst)
-        h0 = h(initial_state(inst))
-        if cut:
-            prices = StepPrices(inst, h, need, deadline=deadline)
-    # a first plan from the prices, and (close_gap) the proof when it meets the bound
-    dived: tuple[tuple[Step, ...], float] | None = None
-    proven_lower = h0 if h0 < inf else 0.0  # true-cost lower bound on every plan in the horizon
+    def __init__(
+        self,
+        inst: Instance,
+        options: SmtOptions,
+        time_limit: float | None = None,
+        *,
+        memory_limit: float | None = None,
+        progress: ProgressFn | None = None,
+    ) -> None:
+        self.inst = inst
+        self.options = options
+        self.time_limit = time_limit
+        self.memory_limit = memory_limit
+        self.progress = progress
+        self.mode = _bounds_mode(options.bounds)  # a usage error before any work
+        self.H = inst.horizon
+        self.start = 0.0
+        self.deadline: float | None = None
+        self.guard: Deadline | None = None
+        self.stats = SmtStats(scale=options.scale, bounds=self.mode)
+        # wall seconds per phase (stats.phases_s): where a solve's time goes
+        self.phases = {"setup": 0.0, "dive": 0.0, "warm_start": 0.0, "encode": 0.0, "check": 0.0, "decode": 0.0,
+                       "budget": 0.0}
+        # the bounds (bounds="propagator")
+        self.h: Any = None
+        self.need: Any = None
+        self.prices: Any = None
+        self.h0 = 0.0
+        # a first plan from the prices, and the true-cost lower bound on every plan in the horizon
+        self.dived: tuple[tuple[Step, ...], float] | None = None
+        self.proven_lower = 0.0
+        # z3
+        self.ctx: Any = None
+        self.terms: Any = None
+        self.enc: Any = None
+        self.solver: Any = None
+        self.prop: Any = None
+        self.root_units = 0
+        self.root_lower = 0.0
+        self.ub_units: int | None = None
+        self.lits: dict[int, Any] = {}
+        self.totals: dict[int, Any] = {}
+        self.total: Any = None  # the total cost term of the horizon being solved
+        # the search
+        self.best: tuple[int, tuple[Step, ...]] | None = None  # scaled cost, plan
+        self.per_horizon: list[dict[str, Any]] = []
+        self.done = 0  # horizons exhausted: every plan of at most `done` steps is known
+        self.stopped: str | None = None
+        self.proven_early = False
+        self.fell_back = False  # the single check found no first plan in time (FIRST_PLAN_SECONDS)
+        self.closed = False  # the incumbent met the proven lower bound (close_gap)
+        self.checks: list[threading.Event] = []  # set when each check's thread is done (_check)
 
-    def before_z3(status: Status, lower: float | None, **extra: Any) -> SolveResult:
+    # -------------------------------------------------- the run
+    def solve(self) -> SolveResult:
+        """The result, every phase under the run's deadline; a limit outside z3 gives the best so far."""
+        self.start = time.perf_counter()
+        memory = default_memory_limit() if self.memory_limit is None else float(self.memory_limit)
+        with active(Deadline.after(self.time_limit, memory_mb=memory)) as guard:
+            self.guard = guard
+            try:
+                return self._run()
+            except DeadlineReached as exc:
+                return _stopped(self.inst, self.start, exc.reason)
+            except KeyboardInterrupt:
+                return _stopped(self.inst, self.start, "interrupted")
+
+    def _run(self) -> SolveResult:
+        """The phases in turn (a limit outside z3 raises :class:`DeadlineReached`)."""
+        self.deadline = None if self.time_limit is None else self.start + self.time_limit
+        if is_goal(self.inst, initial_state(self.inst)):
+            return self._goal_at_start()
+        self._prepare_bounds()
+        early = self._run_dives()
+        if early is None:
+            early = self._build_encoding()
+        if early is not None:
+            return early
+        self._build_solver()
+        self._search()
+        if self.fell_back:
+            return self._fall_back()
+        return self._result()
+
+    def _goal_at_start(self) -> SolveResult:
+        """The initial state is a goal state: the empty plan (K = 0 is proven too: no plan costs less)."""
+        st = self.stats
+        st.horizon_reached, st.horizons, st.rounding_slack = 0, [], 0.0
+        st.scaled_cost, st.scaled_lower_bound, st.proof = 0, 0, "bound"
+        st.time_s = round(time.perf_counter() - self.start, 6)
+        return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", self.H, st)
+
+    def _prepare_bounds(self) -> None:
+        """The heuristic, the steps bound and the step prices (the propagator's; none without it)."""
+        if self.mode == "propagator":
+            from ..bounds.heuristic import astar_heuristic
+            from ..bounds.prices import StepPrices
+            from ..bounds.steps_needed import steps_lower_bound
+
+            self.h = astar_heuristic(self.inst)
+            self.need = steps_lower_bound(self.inst)
+            self.h0 = self.h(initial_state(self.inst))
+            if self.options.cut:
+                self.prices = StepPrices(self.inst, self.h, self.need, deadline=self.deadline)
+        self.proven_lower = self.h0 if self.h0 < inf else 0.0
+
+    # -------------------------------------------------- before z3
+    def _run_dives(self) -> SolveResult | None:
+        """The dives (``dive_seconds``); the result when they end the solve (a proof, or Ctrl-C)."""
+        o = self.options
+        if self.prices is None or o.dive_seconds <= 0 or self.h0 == inf:
+            return None
+        self.dived, self.proven_lower, info = _dive(
+            self.inst, self.prices, self.proven_lower, o.dive_seconds, self.deadline, o.close_gap,
+            o.upper_bound, self.progress,
+        )
+        self.stats.dive = info
+        self.phases["dive"] = info["time_s"]
+        if o.close_gap and self.proven_lower == inf:
+            # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
+            return self._before_z3(Status.INFEASIBLE, None, proof="bound")
+        if self.dived is not None and o.close_gap and _meets(self.dived[1], self.proven_lower):
+            self.stats.lower_bound = self.proven_lower
+            self._scaled_by_the_bound(self.dived[0])
+            return self._before_z3(Status.OPTIMAL, self.proven_lower, proof="bound")
+        if "stopped" in info:
+            # Ctrl-C during the dives: the best plan so far, as at the time limit
+            return self._before_z3(self._plan_status(self.dived), self.proven_lower, stopped=info["stopped"])
+        return None
+
+    @staticmethod
+    def _plan_status(plan: Any) -> Status:
+        """``feasible`` with a plan, ``unknown`` without."""
+        return Status.FEASIBLE if plan is not None else Status.UNKNOWN
+
+    def _before_z3(
+        self, status: Status, lower: float | None, *, proof: str | None = None, stopped: str | None = None
+    ) -> SolveResult:
         """The result of a solve that ends before z3 (the dives, or a limit in the encoding), with its statistics."""
-        plan, cost = dived if dived is not None and status in (Status.OPTIMAL, Status.FEASIBLE) else (None, None)
-        stats.update(extra, horizon_reached=0, horizons=[])
-        phases["setup"] = time.perf_counter() - start - phases["dive"] - phases["encode"]
-        stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
-        stats["time_s"] = round(time.perf_counter() - start, 6)
+        with_plan = self.dived is not None and status in (Status.OPTIMAL, Status.FEASIBLE)
+        plan, cost = self.dived if with_plan and self.dived is not None else (None, None)
+        st = self.stats
+        if proof is not None:
+            st.proof = proof
+        if stopped is not None:
+            st.stopped = stopped
+        st.horizon_reached, st.horizons = 0, []
+        self.phases["setup"] = time.perf_counter() - self.start - self.phases["dive"] - self.phases["encode"]
+        st.phases_s = {k: round(v, 6) for k, v in self.phases.items()}
+        st.time_s = round(time.perf_counter() - self.start, 6)
         if cost is not None and lower is not None:
             lower = min(cost, lower)
-        return SolveResult(status, plan, cost, lower, "smt", H, stats)
+        return SolveResult(status, plan, cost, lower, "smt", self.H, st)
 
-    if prices is not None and dive_seconds > 0 and h0 < inf:
-        dived, proven_lower, stats["dive"] = _dive(
-            inst, prices, proven_lower, dive_seconds, deadline, close_gap, upper_bound, progress
-        )
-        phases["dive"] = stats["dive"]["time_s"]
+    def _build_encoding(self) -> SolveResult | None:
+        """The encoding (its actions; no step yet); the result when a limit stops it."""
+        o = self.options
+        self.ctx = z3.Context()
+        self.terms = Z3Terms(self.ctx)
+        if self.progress is not None:
+            incumbent = self.dived[1] if self.dived is not None else None
+            self.progress(ProgressEvent("smt (encoding)", incumbent, self.proven_lower, "horizon", 0))
+        t_enc = time.perf_counter()
+        try:
+            # the action enumeration asks the active deadline (time, memory, Ctrl-C)
+            self.enc = Encoding(self.inst, self.terms, o.scale, symmetry=o.symmetry, cost_to_go=o.cost_to_go,
+                                static_bounds=self.mode == "static")
+        except (DeadlineReached, KeyboardInterrupt) as exc:
+            self.phases["encode"] = time.perf_counter() - t_enc
+            reason = exc.reason if isinstance(exc, DeadlineReached) else "interrupted"
+            return self._before_z3(self._plan_status(self.dived), self.proven_lower, stopped=reason)
+        self.phases["encode"] = time.perf_counter() - t_enc
+        self.enc.deadline = self.deadline
+        return None
 
-        if close_gap and proven_lower == inf:
-            # the initial state's price is inf: no plan within the horizon (a proof, as z3's unsat is)
-            return before_z3(Status.INFEASIBLE, None, proof="bound")
-        if dived is not None and close_gap and _meets(dived[1], proven_lower):
-            proven = _scaled_by_the_bound(inst, dived[0], proven_lower, scale)
-            return before_z3(Status.OPTIMAL, proven_lower, proof="bound", lower_bound=proven_lower, **proven)
-        if "stopped" in stats["dive"]:
-            # Ctrl-C during the dives: the best plan so far, as at the time limit
-            return before_z3(Status.FEASIBLE if dived is not None else Status.UNKNOWN, proven_lower,
-                             stopped=stats["dive"]["stopped"])
+    def _build_solver(self) -> None:
+        """The z3 solver, and the propagator with the bounds (``bounds="propagator"``)."""
+        o, inst = self.options, self.inst
+        ctx = self.ctx
+        self.solver = solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
+        # z3 must not take SIGINT over during a check: a Ctrl-C arriving as a check
+        # ends is consumed by z3 and lost. Python's handler sees every one and
+        # interrupts the context instead (mocct_smt.interrupt, _check below).
+        solver.set("ctrl_c", False)
+        for k, v in (o.z3_params or {}).items():
+            solver.set(k, v)
+        self.stats.actions = len(self.enc.actions)
+        if self.mode == "propagator":
+            from ..bounds.prices import lookahead_bound
+            from .smt_bounds import StateBoundPropagator
 
-    ctx = z3.Context()
-    terms = Z3Terms(ctx)
-    if progress is not None:
-        progress(ProgressEvent("smt (encoding)", dived[1] if dived is not None else None, proven_lower, "horizon", 0))
-    t_enc = time.perf_counter()
-    try:
-        # the action enumeration asks the active deadline (time, memory, Ctrl-C)
-        enc = Encoding(inst, terms, scale, symmetry=symmetry, cost_to_go=cost_to_go, static_bounds=static)
-    except (DeadlineReached, KeyboardInterrupt) as exc:
-        phases["encode"] = time.perf_counter() - t_enc
-        reason = exc.reason if isinstance(exc, DeadlineReached) else "interrupted"
-        return before_z3(Status.FEASIBLE if dived is not None else Status.UNKNOWN, proven_lower, stopped=reason)
-    phases["encode"] = time.perf_counter() - t_enc
-    enc.deadline = deadline
-    solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
-    # z3 must not take SIGINT over during a check: a Ctrl-C arriving as a check
-    # ends is consumed by z3 and lost. Python's handler sees every one and
-    # interrupts the context instead (mocct_smt.interrupt, _check below).
-    solver.set("ctrl_c", False)
-    for k, v in (params or {}).items():
-        solver.set(k, v)
-    stats["actions"] = len(enc.actions)
-    prop = None
-    root_units = 0
-    if bounds:
-        from ..bounds.prices import lookahead_bound
-        from .smt_bounds import make_propagator
+            # the budget's prices give the lookahead bound on every state they price
+            deep = lookahead_bound(inst, self.h, self.need) if o.lookahead and not o.cut else None
+            self.prop = StateBoundPropagator(
+                solver, inst, self.h, deep, self.need, o.scale, self.enc.rounding_units(1), steer=o.steer,
+                prices=self.prices, step_units=self.enc.scaled_step_cost if o.merge else None,
+            )
+            # the initial state is decided: its bound is a plain constraint (per horizon, _encode_step)
+            self.root_units = -1 if self.h0 == inf else floor(self.h0 * o.scale) - 1
+        self.root_lower = max(0, self.root_units) / o.scale  # a lower bound on the true optimum
+        # a plan's scaled cost is at most its true cost times the scale (one unit for float error)
+        self.ub_units = None if o.upper_bound is None else floor(o.upper_bound * o.scale) + 1
 
-        # the budget's prices give the lookahead bound on every state they price
-        deep = lookahead_bound(inst, h, need) if lookahead and not cut else None
-        prop = make_propagator(
-            solver, inst, h, deep, need, scale, enc.rounding_units(1), steer=steer,
-            prices=prices, step_units=enc.scaled_step_cost if merge else None,
-        )
-        # the initial state is decided: its bound is a plain constraint (per horizon, below)
-        root_units = -1 if h0 == inf else floor(h0 * scale) - 1
-    root_lower = max(0, root_units) / scale  # a lower bound on the true optimum
-
-    # a plan's scaled cost is at most its true cost times the scale (one unit for float error)
-    ub_units = None if upper_bound is None else floor(upper_bound * scale) + 1
-
-    def lower_now() -> float:
+    # -------------------------------------------------- what the search knows
+    def _lower_now(self) -> float:
         """The proven lower bound: unseen plans have more than ``done`` acting steps."""
-        lower = max((done + 1) * enc.min_step / scale, root_lower, proven_lower)
-        return lower if best is None else min(lower, plan_cost(inst, best[1]))
+        lower = max((self.done + 1) * self.enc.min_step / self.options.scale, self.root_lower, self.proven_lower)
+        return lower if self.best is None else min(lower, plan_cost(self.inst, self.best[1]))
 
-    def closes() -> bool:
+    def _closes(self) -> bool:
         """With ``close_gap``: the incumbent's true cost meets the proven lower bound.
 
         The bound is the heuristic of the initial state or its price, which
         rises as z3's search teaches :class:`StepPrices` bounds (admissible:
         see there), so every plan within the horizon costs at least it.
         """
-        nonlocal proven_lower
-        if not close_gap or best is None:
+        if not self.options.close_gap or self.best is None:
             return False
-        if prices is not None:
+        if self.prices is not None:
             try:
-                root = prices.h1(initial_state(inst), H)
+                root = self.prices.h1(initial_state(self.inst), self.H)
             except DeadlineReached:
                 root = None
             if root is not None:
-                proven_lower = max(proven_lower, root)
-        return _meets(plan_cost(inst, best[1]), proven_lower)
+                self.proven_lower = max(self.proven_lower, root)
+        return _meets(plan_cost(self.inst, self.best[1]), self.proven_lower)
 
-    def report(T: int) -> None:
-        if progress is not None:
-            incumbent = plan_cost(inst, best[1]) if best is not None else upper_bound
-            progress(ProgressEvent("smt", incumbent, lower_now(), "horizon", T, _conflicts(solver)))
-    def tighten(units: int) -> None:
+    def _incumbent_cost(self) -> float | None:
+        """The incumbent's true cost, else the caller's upper bound (what progress shows)."""
+        return plan_cost(self.inst, self.best[1]) if self.best is not None else self.options.upper_bound
+
+    def _report(self, T: int) -> None:
+        if self.progress is not None:
+            self.progress(ProgressEvent("smt", self._incumbent_cost(), self._lower_now(), "horizon", T,
+                                        _conflicts(self.solver)))
+
+    def _tighten(self, units: int) -> None:
         """Only plans of scaled cost at most ``units`` from now on."""
         t_budget = time.perf_counter()
-        solver.add(total <= units)
-        if prop is not None:
-            for f in prop.set_budget(units):
-                solver.add(f)
-        phases["budget"] += time.perf_counter() - t_budget
+        self.solver.add(self.total <= units)
+        if self.prop is not None:
+            for f in self.prop.set_budget(units):
+                self.solver.add(f)
+        self.phases["budget"] += time.perf_counter() - t_budget
 
-    best: tuple[int, tuple[Step, ...]] | None = None
-    per_horizon: list[dict[str, Any]] = []
-    done = 0  # horizons exhausted: every plan of at most `done` steps is known
-    stopped: str | None = None
-    proven_early = False
-    fell_back = False  # the single check found no first plan in time (FIRST_PLAN_SECONDS)
-    closed = False  # the incumbent met the proven lower bound (close_gap)
-    # z3 honours its 'timeout' only at its own check points, and not while the
-    # bounds' Python callbacks run: a watchdog interrupts the context at the
-    # deadline, so the time limit holds (the result then says 'time limit')
-    watchdog = None
-    checks: list[threading.Event] = []  # set when each check's thread is done (_check)
-    if deadline is not None:
-        watchdog = threading.Timer(max(0.0, deadline - time.perf_counter()), ctx.interrupt)
-        watchdog.daemon = True
-        watchdog.start()
-    try:
-        if warm_start is None:
+    # -------------------------------------------------- the search
+    def _search(self) -> None:
+        """The warm start and the horizons, under the watchdog; z3's statistics, the propagator released."""
+        # z3 honours its 'timeout' only at its own check points, and not while the
+        # bounds' Python callbacks run: a watchdog interrupts the context at the
+        # deadline, so the time limit holds (the result then says 'time limit')
+        watchdog = None
+        if self.deadline is not None:
+            watchdog = threading.Timer(max(0.0, self.deadline - time.perf_counter()), self.ctx.interrupt)
+            watchdog.daemon = True
+            watchdog.start()
+        try:
+            self._first_incumbent()
+            # the horizons to solve: all of them in turn, or the bound alone (module docstring)
+            for T in range(1, self.H + 1) if self.options.incremental else [self.H]:
+                if self.closed:
+                    break
+                if self.deadline is not None and time.perf_counter() >= self.deadline:
+                    self.stopped = "time limit"  # before building the next horizon's encoding
+                    break
+                if self._solve_horizon(T):
+                    break
+        except KeyboardInterrupt:
+            self.stopped = "interrupted"
+        except DeadlineReached as exc:
+            self.stopped = exc.reason  # inside the next horizon's encoding: that horizon is not counted
+        finally:
+            if watchdog is not None:
+                watchdog.cancel()
+            _z3_stats(self.solver, self.stats)
+            if self.prop is not None and all(done.is_set() for done in self.checks):
+                # else z3's global table of propagators keeps this solve alive for good
+                from .z3compat import release_propagators
+
+                release_propagators(self.solver)
+
+    def _first_incumbent(self) -> None:
+        """The warm start's plan and the dives', the cheaper; the gap closed already, perhaps."""
+        warm = self.options.warm_start
+        if warm is None:
             # the cheaper of ons's and the dives' plans is kept: on Figure 5, n = 8, seed 0,
             # ons found the optimum and the dives did not (proof 37 s with it, 61 s without)
-            warm_start = inst.combine is Combine.MAX
-        if warm_start and upper_bound is None:
-            best, stats["warm_start"] = _warm_start(inst, enc, deadline)
-        if dived is not None:
-            scaled = enc.scaled_cost(dived[0])
-            if best is None or scaled < best[0]:
-                best = (scaled, dived[0])
-        closed = closes()
-        lits: dict[int, Any] = {}
-        totals: dict[int, Any] = {}
+            warm = self.inst.combine is Combine.MAX
+        if warm and self.options.upper_bound is None:
+            self.best, self.stats.warm_start = _warm_start(self.inst, self.enc, self.deadline)
+        if self.dived is not None:
+            scaled = self.enc.scaled_cost(self.dived[0])
+            if self.best is None or scaled < self.best[0]:
+                self.best = (scaled, self.dived[0])
+        self.closed = self._closes()
 
-        def build_next() -> None:
-            """Encode one more step, its goal literal, and the bounds' registrations (under the deadline)."""
-            t_enc = time.perf_counter()
-            try:
-                encode_step()
-            finally:
-                phases["encode"] += time.perf_counter() - t_enc
-            if progress is not None:
-                incumbent = plan_cost(inst, best[1]) if best is not None else upper_bound
-                progress(ProgressEvent("smt (encoding)", incumbent, lower_now(), "horizon", enc.horizon))
+    def _build_next(self) -> None:
+        """Encode one more step, its goal literal, and the bounds' registrations (under the deadline)."""
+        t_enc = time.perf_counter()
+        try:
+            self._encode_step()
+        finally:
+            self.phases["encode"] += time.perf_counter() - t_enc
+        if self.progress is not None:
+            self.progress(ProgressEvent("smt (encoding)", self._incumbent_cost(), self._lower_now(), "horizon",
+                                        self.enc.horizon))
 
-        def encode_step() -> None:
-            enc.add_step()
-            T = enc.horizon
-            lit = lits[T] = enc.goal_literal()
-            for i, f in enumerate(enc.take_new()):
-                if not i & 1023:
-                    guard.check()
-                terms.assert_into(solver, f)
-            total = totals[T] = enc.total()
-            if prop is not None:
-                prop.watch_state(T, enc.x[T], enc.pos[T], enc.dock[T])
-                step = enc.steps[T - 1]
-                ordered = sorted(step.acts, key=lambda i: enc.actions[i].base)
-                prop.watch_actions(T - 1, [(enc.operation(i), step.acts[i]) for i in ordered])
-                if root_units < 0:
-                    solver.add(z3.Not(lit))
-                elif root_units - enc.rounding_units(T) > 0:
-                    solver.add(z3.Implies(lit, total >= root_units - enc.rounding_units(T)))
+    def _encode_step(self) -> None:
+        enc, solver, prop = self.enc, self.solver, self.prop
+        assert self.guard is not None
+        enc.add_step()
+        T = enc.horizon
+        lit = self.lits[T] = enc.goal_literal()
+        for i, f in enumerate(enc.take_new()):
+            if not i & 1023:
+                self.guard.check()
+            self.terms.assert_into(solver, f)
+        total = self.totals[T] = enc.total()
+        if prop is not None:
+            prop.watch_state(T, enc.x[T], enc.pos[T], enc.dock[T])
+            step = enc.steps[T - 1]
+            ordered = sorted(step.acts, key=lambda i: enc.actions[i].base)
+            prop.watch_actions(T - 1, [(enc.operation(i), step.acts[i]) for i in ordered])
+            if self.root_units < 0:
+                solver.add(z3.Not(lit))
+            elif self.root_units - enc.rounding_units(T) > 0:
+                solver.add(z3.Implies(lit, total >= self.root_units - enc.rounding_units(T)))
 
-        # the horizons to solve: all of them in turn, or the bound alone (module docstring)
-        for T in range(1, H + 1) if incremental else [H]:
-            if closed:
-                break
-            if deadline is not None and time.perf_counter() >= deadline:
-                stopped = "time limit"  # before building the next horizon's encoding
-                break
-            t0 = time.perf_counter()
-            while enc.horizon < T:
-                build_next()
-            lit = lits[T]
-            total = totals[T]
-            if prop is not None:
-                prop.set_horizon([sv.cost for sv in enc.steps[:T]], lit)
-            if best is not None:
-                tighten(best[0] - 1)
-            elif ub_units is not None:
-                tighten(ub_units)
-            report(T)
-            improved = 0
-            # a single check at the bound with no plan yet: if z3 finds none soon, fall
-            # back to the horizons in turn, which find plans early (stats.first_plan_fallback)
+    def _solve_horizon(self, T: int) -> bool:
+        """Minimise at horizon ``T`` (encoding it first); True when no later horizon is to be solved."""
+        t0 = time.perf_counter()
+        while self.enc.horizon < T:
+            self._build_next()
+        lit = self.lits[T]
+        self.total = self.totals[T]
+        if self.prop is not None:
+            self.prop.set_horizon([sv.cost for sv in self.enc.steps[:T]], lit)
+        if self.best is not None:
+            self._tighten(self.best[0] - 1)
+        elif self.ub_units is not None:
+            self._tighten(self.ub_units)
+        self._report(T)
+        improved, fall_back = self._minimise(T, lit)
+        self.per_horizon.append({"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved})
+        if fall_back:
+            self.fell_back = True
+            return True
+        if self.stopped or self.closed:
+            return True
+        self.done = T
+        if self.best is not None and (T + 1) * self.enc.min_step >= self.best[0]:
+            self.proven_early = T < self.H
+            return True
+        return False
+
+    def _first_plan_limit(self, T: int) -> float | None:
+        """A single check at the bound with no plan yet: seconds to find one before the fallback (else None)."""
+        o = self.options
+        if T != self.H or o.incremental or self.best is not None or self.ub_units is not None:
+            return None
+        limit = FIRST_PLAN_SECONDS
+        if self.deadline is not None:
+            limit = min(limit, (self.deadline - time.perf_counter()) / 4)
+        return limit
+
+    def _minimise(self, T: int, lit: Any) -> tuple[int, bool]:
+        """Check and tighten until unsat, a limit, or the closed gap: the plans found, and whether to fall back.
+
+        With no plan yet at the bound, if z3 finds none soon the caller falls
+        back to the horizons in turn, which find plans early
+        (``stats.first_plan_fallback``).
+        """
+        first_limit = self._first_plan_limit(T)
+        improved = 0
+        while True:
+            left = None if self.deadline is None else self.deadline - time.perf_counter()
+            if left is not None and left <= 0:
+                self.stopped = "time limit"
+                return improved, False
+            wait = left if first_limit is None else (first_limit if left is None else min(left, first_limit))
+            self.solver.set("timeout", 4294967295 if wait is None else max(1, int(wait * 1000)))
+            t_check = time.perf_counter()
+            res = _check(self.solver, self.ctx, lit, self.checks, self.guard)
+            self.phases["check"] += time.perf_counter() - t_check
+            if self.prop is not None and self.prop.error is not None:
+                raise self.prop.error  # a bug in a callback: never a silent loss of bounds
+            if res == z3.unsat:
+                return improved, False
+            if res != z3.sat:
+                return improved, self._unknown(first_limit)
             first_limit = None
-            if T == H and not incremental and best is None and ub_units is None:
-                first_limit = FIRST_PLAN_SECONDS
-                if deadline is not None:
-                    first_limit = min(first_limit, (deadline - time.perf_counter()) / 4)
-            fall_back = False
-            while True:
-                left = None if deadline is None else deadline - time.perf_counter()
-                if left is not None and left <= 0:
-                    stopped = "time limit"
-                    break
-                wait = left if first_limit is None else (first_limit if left is None else min(left, first_limit))
-                solver.set("timeout", 4294967295 if wait is None else max(1, int(wait * 1000)))
-                t_check = time.perf_counter()
-                res = _check(solver, ctx, lit, checks, guard)
-                phases["check"] += time.perf_counter() - t_check
-                if prop is not None and prop.error is not None:
-                    raise prop.error  # a bug in a callback: never a silent loss of bounds
-                if res == z3.sat:
-                    first_limit = None
-                    t_decode = time.perf_counter()
-                    try:
-                        plan = enc.decode(_model_truth(solver.model()))
-                    except z3.Z3Exception:
-                        # the watchdog (deadline) or Ctrl-C interrupted the context just
-                        # as the check ended: z3 cancels the model's evaluation too
-                        if interrupt.requested():
-                            stopped = "interrupted"
-                        elif deadline is not None and time.perf_counter() >= deadline - 0.01:
-                            stopped = "time limit"
-                        else:
-                            raise
-                        break
-                    cost = enc.scaled_cost(plan)
-                    phases["decode"] += time.perf_counter() - t_decode
-                    best = (cost, plan)
-                    improved += 1
-                    if closes():
-                        closed = True
-                        break
-                    tighten(cost - 1)
-                    report(T)
-                elif res == z3.unsat:
-                    break
-                else:
-                    reason = solver.reason_unknown()
-                    late = deadline is not None and time.perf_counter() >= deadline - 0.01
-                    if first_limit is not None and not late and ("timeout" in reason or "cancel" in reason):
-                        fall_back = not interrupt.requested()
-                        if fall_back:
-                            break
-                    if "timeout" in reason or late:
-                        stopped = "time limit"
-                    elif "cancel" in reason or "interrupt" in reason:
-                        # z3 catches Ctrl-C itself during a check and cancels it
-                        stopped = "interrupted"
-                    else:
-                        stopped = reason
-                    break
-            per_horizon.append(
-                {"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved}
-            )
-            if fall_back:
-                fell_back = True
-                break
-            if stopped or closed:
-                break
-            done = T
-            if best is not None and (T + 1) * enc.min_step >= best[0]:
-                proven_early = T < H
-                break
-    except KeyboardInterrupt:
-        stopped = "interrupted"
-    except DeadlineReached as exc:
-        stopped = exc.reason  # inside the next horizon's encoding: that horizon is not counted
-    finally:
-        if watchdog is not None:
-            watchdog.cancel()
-        z3_stats = _z3_stats(solver)
-        if prop is not None and all(done.is_set() for done in checks):
-            # else z3's global table of propagators keeps this solve alive for good
-            from .smt_bounds import release_propagators
+            if not self._take_model():
+                return improved, False
+            improved += 1
+            if self._closes():
+                self.closed = True
+                return improved, False
+            assert self.best is not None
+            self._tighten(self.best[0] - 1)
+            self._report(T)
 
-            release_propagators(solver)
+    def _take_model(self) -> bool:
+        """The model's plan as the incumbent; False when z3 cancelled its evaluation (``stopped`` says why)."""
+        t_decode = time.perf_counter()
+        try:
+            plan = self.enc.decode(model_truth(self.solver.model()))
+        except z3.Z3Exception:
+            # the watchdog (deadline) or Ctrl-C interrupted the context just
+            # as the check ended: z3 cancels the model's evaluation too
+            if interrupt.requested():
+                self.stopped = "interrupted"
+            elif self.deadline is not None and time.perf_counter() >= self.deadline - 0.01:
+                self.stopped = "time limit"
+            else:
+                raise
+            return False
+        cost = self.enc.scaled_cost(plan)
+        self.phases["decode"] += time.perf_counter() - t_decode
+        self.best = (cost, plan)
+        return True
 
-    if fell_back:
-        # a fresh solver for the horizons in turn: measured, the loop on the solver the
-        # single check left behind was far slower than on a new one (5.4 s against > 60 s)
-        spent = time.perf_counter() - start
-        again = solve_smt(
-            inst, None if time_limit is None else max(0.0, time_limit - spent), scale=scale, params=params,
-            symmetry=symmetry, cost_to_go=cost_to_go, bounds="static" if static else bounds, lookahead=lookahead, steer=steer,
-            cut=cut, incremental=True, warm_start=False, merge=merge, dive_seconds=0.0, close_gap=close_gap,
-            upper_bound=upper_bound, progress=progress,
-        )
-        merged = {**again.stats, "first_plan_fallback": round(spent, 3)}
-        if "dive" in stats:
-            merged["dive"] = stats["dive"]  # the fresh solve does not dive again: these are this solve's
-        merged["time_s"] = round(time.perf_counter() - start, 6)
+    def _unknown(self, first_limit: float | None) -> bool:
+        """z3 said ``unknown``: True to fall back (the first plan's time is up), else ``stopped`` says why."""
+        reason = self.solver.reason_unknown()
+        late = self.deadline is not None and time.perf_counter() >= self.deadline - 0.01
+        if first_limit is not None and not late and ("timeout" in reason or "cancel" in reason) \
+                and not interrupt.requested():
+            return True
+        if "timeout" in reason or late:
+            self.stopped = "time limit"
+        elif "cancel" in reason or "interrupt" in reason:
+            # z3 catches Ctrl-C itself during a check and cancels it
+            self.stopped = "interrupted"
+        else:
+            self.stopped = reason
+        return False
+
+    # -------------------------------------------------- the result
+    def _fall_back(self) -> SolveResult:
+        """A fresh solve of the horizons in turn (no dives, no warm start), with this solve's dives and time.
+
+        Measured, the loop on the solver the single check left behind was far
+        slower than on a new one (5.4 s against > 60 s).
+        """
+        spent = time.perf_counter() - self.start
+        options = dataclasses.replace(self.options, incremental=True, warm_start=False, dive_seconds=0.0)
+        limit = None if self.time_limit is None else max(0.0, self.time_limit - spent)
+        again = SmtRun(self.inst, options, limit, memory_limit=self.memory_limit, progress=self.progress).solve()
+        assert isinstance(again.stats, SmtStats)
+        # the fresh solve does not dive again: the dives' statistics are this solve's
+        merged = again.stats.updated(first_plan_fallback=round(spent, 3), dive=self.stats.dive)
+        merged.time_s = round(time.perf_counter() - self.start, 6)
         return dataclasses.replace(again, stats=merged)
-    stats["horizon_reached"] = enc.horizon
-    stats["horizons"] = per_horizon
-    stats["proof_stopped_early"] = proven_early
-    stats["rounding_slack"] = enc.rounding_slack(enc.horizon)
-    stats.update(z3_stats)
-    phases["warm_start"] = stats.get("warm_start", {}).get("time_s", 0.0)
-    phases["setup"] = (time.perf_counter() - start) - sum(phases.values())  # setup is still 0 here
-    stats["phases_s"] = {k: round(v, 6) for k, v in phases.items()}
-    if prop is not None:
-        stats["bound_propagations"] = prop.propagations
-        stats["bound_prunes"] = prop.pruned
-        stats["bound_cuts"] = prop.cuts
-        stats["merge_cuts"] = prop.merges
-    stats["time_s"] = round(time.perf_counter() - start, 6)
-    if closed and best is not None:
-        # proven by the bound: the encoding's own optimum K was not asked for
-        stats.update(proof="bound", lower_bound=proven_lower, **_scaled_by_the_bound(inst, best[1], proven_lower, scale))
-        true_cost = plan_cost(inst, best[1])
-        return SolveResult(Status.OPTIMAL, best[1], true_cost, min(true_cost, proven_lower), "smt", H, stats)
-    if best is not None:
-        stats["scaled_cost"] = best[0]
-    if stopped:
-        stats["stopped"] = stopped
-    if stopped is None:
-        stats["proof"] = "search"
+
+    def _result(self) -> SolveResult:
+        """The result of the search: its status, plan, bounds and statistics."""
+        inst, enc, st, best, H = self.inst, self.enc, self.stats, self.best, self.H
+        st.horizon_reached = enc.horizon
+        st.horizons = self.per_horizon
+        st.proof_stopped_early = self.proven_early
+        st.rounding_slack = enc.rounding_slack(enc.horizon)
+        self.phases["warm_start"] = st.warm_start.get("time_s", 0.0) if st.warm_start is not None else 0.0
+        self.phases["setup"] = (time.perf_counter() - self.start) - sum(self.phases.values())  # setup is still 0 here
+        st.phases_s = {k: round(v, 6) for k, v in self.phases.items()}
+        if self.prop is not None:
+            st.bound_propagations = self.prop.propagations
+            st.bound_prunes = self.prop.pruned
+            st.bound_cuts = self.prop.cuts
+            st.merge_cuts = self.prop.merges
+        st.time_s = round(time.perf_counter() - self.start, 6)
+        if self.closed and best is not None:
+            # proven by the bound: the encoding's own optimum K was not asked for
+            st.proof, st.lower_bound = "bound", self.proven_lower
+            self._scaled_by_the_bound(best[1])
+            true_cost = plan_cost(inst, best[1])
+            return SolveResult(Status.OPTIMAL, best[1], true_cost, min(true_cost, self.proven_lower), "smt", H, st)
         if best is not None:
-            stats["scaled_lower_bound"] = best[0]  # z3's unsat below it: the scaled optimum
-        if best is None:
-            return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, stats)
-        return SolveResult(
-            Status.OPTIMAL, best[1], plan_cost(inst, best[1]), best[0] / scale, "smt", H, stats
+            st.scaled_cost = best[0]
+        if self.stopped:
+            st.stopped = self.stopped
+        if self.stopped is None:
+            st.proof = "search"
+            if best is None:
+                return SolveResult(Status.INFEASIBLE, None, None, None, "smt", H, st)
+            st.scaled_lower_bound = best[0]  # z3's unsat below it: the scaled optimum
+            return SolveResult(Status.OPTIMAL, best[1], plan_cost(inst, best[1]), best[0] / self.options.scale,
+                               "smt", H, st)
+        lower = self._lower_now()
+        if best is not None:
+            return SolveResult(Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower, "smt", H, st)
+        return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, st)
+
+    def _scaled_by_the_bound(self, plan: tuple[Step, ...]) -> None:
+        """``stats.scaled_cost`` and ``stats.scaled_lower_bound`` of a plan proven optimal by the bound."""
+        self.stats.scaled_cost, self.stats.scaled_lower_bound = _scaled_by_the_bound(
+            self.inst, plan, self.proven_lower, self.options.scale
         )
-    lower = lower_now()
-    if best is not None:
-        return SolveResult(Status.FEASIBLE, best[1], plan_cost(inst, best[1]), lower, "smt", H, stats)
-    return SolveResult(Status.UNKNOWN, None, None, lower, "smt", H, stats)
 
 
-def _scaled_by_the_bound(inst: Instance, plan: tuple[Step, ...], lower: float, scale: int) -> dict[str, int]:
+def _scaled_by_the_bound(inst: Instance, plan: tuple[Step, ...], lower: float, scale: int) -> tuple[int, int]:
     """The export's two questions for a plan proven optimal by a true-cost bound (``stats.proof == "bound"``).
 
     ``scaled_cost`` is the plan's scaled cost ``K`` (the export at ``K`` has it
@@ -638,7 +773,7 @@ def _scaled_by_the_bound(inst: Instance, plan: tuple[Step, ...], lower: float, s
     """
     cost = scaled_plan_cost(inst, plan, scale)
     proven = floor(lower * scale * (1 - 1e-9)) - rounding_units(inst, inst.horizon)
-    return {"scaled_cost": cost, "scaled_lower_bound": max(0, min(cost, proven))}
+    return cost, max(0, min(cost, proven))
 
 
 #: Relative tolerance of ``close_gap``: a plan within it of the proven lower bound is optimal.
@@ -722,7 +857,7 @@ WARM_SECONDS = 5.0
 def _warm_start(
     inst: Instance, enc: Encoding, deadline: float | None
 ) -> tuple[tuple[int, tuple[Step, ...]] | None, dict[str, Any]]:
-    """A first incumbent from ``ons`` (the paper's heuristic), in the encoding's scaled cost.
+    """A first incumbent from ``ons`` (the paper's heuristic, through the registry), in the encoding's scaled cost.
 
     Its plan is a plan of the step model; if it has at most ``horizon``
     steps, the encoding holds it or a symmetric twin of the same cost (the
@@ -734,7 +869,7 @@ def _warm_start(
     limit = WARM_SECONDS if deadline is None else min(WARM_SECONDS, max(0.0, (deadline - t) / 10))
     info: dict[str, Any] = {"engine": "ons"}
     try:
-        res = run_ons(inst, EngineOptions(time_limit=limit))
+        res = get_engine("ons")(inst, EngineOptions(time_limit=limit))
     except (DeadlineReached, MocctError) as exc:
         info.update(status="failed", reason=str(exc), time_s=round(time.perf_counter() - t, 6))
         return None, info
@@ -745,29 +880,6 @@ def _warm_start(
     validate_steps(inst, plan)  # a plan of the step model, or an error here rather than a wrong bound
     info["cost"] = plan_cost(inst, plan)
     return (enc.scaled_cost(plan), plan), info
-
-
-def _model_truth(model: Any) -> Callable[[Any], bool]:
-    """The truth test of ``model``, completed (an unassigned Boolean is false).
-
-    Each term is evaluated by one call of z3's C API, without building Python
-    expressions: ``model.eval`` on every action literal took a tenth of a
-    proof's time. z3 hash-conses terms, so a true value is z3's ``true``.
-    """
-    core = z3.z3core
-    ctx = model.ctx
-    ref = ctx.ref()
-    true = z3.BoolVal(True, ctx)  # kept alive while the test is
-    true_ptr = true.as_ast().value
-    m = model.model
-    out = (z3.Ast * 1)()
-
-    def holds(v: Any) -> bool:
-        if not core.Z3_model_eval(ref, m, v.as_ast(), True, out):
-            raise z3.Z3Exception("failed to evaluate expression in the model")
-        return bool(out[0].value == true_ptr)
-
-    return holds
 
 
 def _conflicts(solver: Any) -> int | None:
@@ -873,25 +985,6 @@ class SmtOptions(Options):
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_smt` with :class:`SmtOptions`."""
-    o = SmtOptions.parse(opts.extra)
-    return solve_smt(
-        inst,
-        opts.time_limit,
-        scale=o.scale,
-        params=o.z3_params,
-        symmetry=o.symmetry,
-        cost_to_go=o.cost_to_go,
-        bounds=o.bounds,
-        lookahead=o.lookahead,
-        steer=o.steer,
-        cut=o.cut,
-        incremental=o.incremental,
-        warm_start=o.warm_start,
-        merge=o.merge,
-        dive_seconds=o.dive_seconds,
-        close_gap=o.close_gap,
-        upper_bound=o.upper_bound,
-        progress=opts.progress,
-        memory_limit=opts.memory_limit,
-    )
+    """Registry entry: one :class:`SmtRun` with :class:`SmtOptions` (as :func:`solve_smt`)."""
+    options = SmtOptions.parse(opts.extra)
+    return SmtRun(inst, options, opts.time_limit, memory_limit=opts.memory_limit, progress=opts.progress).solve()

@@ -108,17 +108,27 @@ from collections.abc import Callable
 from math import floor, inf
 from typing import Any
 
+import z3
+
 from ..bounds.prices import StepPrices, lookahead_bound
 from ..model import Instance
 from ..steps import Operation, State, Step, initial_state
+from . import z3compat
+from .z3compat import release_propagators
 
 # StepPrices and lookahead_bound live in mocct_smt.bounds.prices (they know nothing of z3);
-# they are re-exported here for one release.
-__all__ = ["StepPrices", "lookahead_bound", "make_propagator", "release_propagators"]
+# they are re-exported here for one release, as release_propagators (now in z3compat) is.
+__all__ = ["StateBoundPropagator", "StepPrices", "lookahead_bound", "make_propagator", "release_propagators"]
 
 #: States kept in the propagator's memo of scaled step costs before it is cleared
 #: (the same cap as the step prices' memo): the propagator asks for states without end.
 _MAX_MEMO = 200_000
+
+#: A trail entry: (step, kind, a, b) for a state literal; step -1 for an action literal
+#: (kind: its ast key), -2 for the goal literal.
+_Entry = tuple[int, int, int, int]
+_ACTION = -1
+_GOAL = -2
 
 
 def make_propagator(
@@ -132,8 +142,32 @@ def make_propagator(
     steer: bool = False,
     prices: StepPrices | None = None,
     step_units: Callable[[State, Step], int] | None = None,
-) -> Any:
-    """A :class:`StateBoundPropagator` on ``solver`` (built here so that z3 is imported lazily).
+) -> StateBoundPropagator:
+    """A :class:`StateBoundPropagator` on ``solver`` (the parameters are its own)."""
+    return StateBoundPropagator(
+        solver, inst, bound, deep_bound, steps_needed, scale, slack_per_step,
+        steer=steer, prices=prices, step_units=step_units,
+    )
+
+
+class InertPropagator(z3.UserPropagateBase):
+    """What a clone of the solver gets: no bounds (they only prune, so the clone is still sound)."""
+
+    def __init__(self, ctx: Any) -> None:
+        super().__init__(None, ctx)
+
+    def push(self) -> None:
+        pass  # nothing to undo: this propagator watches no term
+
+    def pop(self, num_scopes: int) -> None:
+        pass
+
+    def fresh(self, new_ctx: Any) -> Any:
+        return InertPropagator(new_ctx)
+
+
+class StateBoundPropagator(z3.UserPropagateBase):
+    """The propagator of the module docstring (z3's ``UserPropagateBase``).
 
     Parameters
     ----------
@@ -156,471 +190,422 @@ def make_propagator(
     steer
         Decide the action literals step by step, earliest step first.
     prices
-        With it, and a budget (:meth:`StateBoundPropagator.set_budget`), the
-        propagator also cuts like a branch and bound (the module docstring's
-        "Cutting by the budget").
+        With it, and a budget (:meth:`set_budget`), the propagator also cuts
+        like a branch and bound (the module docstring's "Cutting by the
+        budget").
     step_units
         ``step_units(s, step)``: the least scaled cost the encoding allows
         ``step`` from ``s``. With it (and ``prices``), two acting steps that
         one step of no greater cost can replace are cut (the module
         docstring's "Two steps where one would do").
+
+    The engine reads its counters ``propagations``, ``pruned``, ``cuts`` and
+    ``merges``, and re-raises ``error`` (an exception inside a callback) after
+    the check.
     """
-    import ctypes
 
-    import z3
+    def __init__(
+        self,
+        solver: Any,
+        inst: Instance,
+        bound: Callable[[State], float],
+        deep_bound: Callable[[State, int], float] | None,
+        steps_needed: Callable[[State], int] | None,
+        scale: int,
+        slack_per_step: int,
+        *,
+        steer: bool = False,
+        prices: StepPrices | None = None,
+        step_units: Callable[[State, Step], int] | None = None,
+    ) -> None:
+        super().__init__(solver)
+        self.inst = inst
+        self.bound = bound
+        self.deep_bound = deep_bound
+        self.steps_needed = steps_needed
+        self.scale = scale
+        self.slack_per_step = slack_per_step
+        self.steer = steer
+        self.prices = prices
+        self.step_units = step_units
+        self._raw_fixed = z3compat.add_raw_fixed(self, solver, self._on_fixed)
+        # ast key -> (step, kind, a, b): kind 0 object a at site b, 1 robot a at b, 2 dock a-b
+        self.watch: dict[int, tuple[int, int, int, int]] = {}
+        self.exprs: dict[int, Any] = {}  # every watched term, kept alive (its key is its address)
+        self.states: list[_PartialState] = []
+        self.trail: list[_Entry] = []
+        self.limits: list[int] = []
+        self.costs: list[Any] = []  # step cost terms c[t]
+        self.suffix: list[Any] = []  # c[t] + ... + c[T-1]
+        self.goal: Any = None
+        self.horizon = 0
+        self.memo: dict[State, tuple[float, int]] = {}
+        # steering: each step's action literals, cheapest first, and which are fixed
+        self.step_acts: list[list[Any]] = []
+        self.act_step: dict[int, int] = {}
+        self.act_fixed: dict[int, bool] = {}  # fixed action literals (ast key) and their values
+        # branch and bound, per step: operation -> (ast key, literal, its negation)
+        self.step_ops: list[dict[Operation, tuple[int, Any, Any]]] = []
+        self.budget: int | None = None
+        self.s0 = initial_state(inst)
+        self.goal_key: int | None = None
+        self.goal_fixed = False
+        self.scaled_memo: dict[tuple[State, State], int | None] = {}
+        # per step: its action literals (ast key, literal) in price order, while its state is fixed
+        self.order: list[list[tuple[int, Any]] | None] = []
+        self.propagations = 0
+        self.pruned = 0
+        self.cuts = 0
+        self.merges = 0
+        self.error: BaseException | None = None  # raised inside a callback
+        if steer:
+            self.add_decide(self._decide)
 
-    core = z3.z3core
-    ref = solver.ctx.ref()
-    _NO_ASTS = (z3.Ast * 0)()
-
-    class InertPropagator(z3.UserPropagateBase):
-        """What a clone of the solver gets: no bounds (they only prune, so the clone is still sound)."""
-
-        def __init__(self, ctx: Any) -> None:
-            super().__init__(None, ctx)
-
-        def push(self) -> None:
-            pass  # nothing to undo: this propagator watches no term
-
-        def pop(self, num_scopes: int) -> None:
-            pass
-
-        def fresh(self, new_ctx: Any) -> Any:
-            return InertPropagator(new_ctx)
-
-    class StateBoundPropagator(z3.UserPropagateBase):
-        """The propagator of the module docstring (z3's ``UserPropagateBase``)."""
-
-        def __init__(self) -> None:
-            super().__init__(solver)
-            # z3's Python wrapper builds two expression objects per fixed literal; with
-            # hundreds of thousands of them that overhead dominated. The raw callback
-            # gets the literal's and the value's addresses, which identify them (z3
-            # hash-conses terms, and every watched term is kept alive in ``exprs``).
-            self._true = z3.BoolVal(True, solver.ctx)
-            self._true_ptr = self._true.as_ast().value
-            self._raw_fixed = z3.z3core.Z3_fixed_eh(self._on_fixed)
-            z3.z3core.Z3_solver_propagate_fixed(self.ctx_ref(), solver.solver, self._raw_fixed)
-            # ast id -> (step, kind, a, b): kind 0 object a at site b, 1 robot a at b, 2 dock a-b
-            self.watch: dict[int, tuple[int, int, int, int]] = {}
-            self.exprs: dict[int, Any] = {}
-            self.states: list[_PartialState] = []
-            self.trail: list[tuple[int, int, int, int, Any]] = []
-            self.limits: list[int] = []
-            self.costs: list[Any] = []  # step cost terms c[t]
-            self.goal: Any = None
-            self.horizon = 0
-            self.memo: dict[State, tuple[float, int]] = {}
-            self.propagations = 0
-            self.pruned = 0
-            # steering: each step's action literals, cheapest first, and which are fixed
-            self.step_acts: list[list[Any]] = []
-            self.act_step: dict[int, int] = {}
-            self.act_fixed: dict[int, bool] = {}  # fixed action literals (ast id) and their values
-            # branch and bound: each step's operation -> action literal, the budget
-            # per step: operation -> (ast id, literal, its negation)
-            self.step_ops: list[dict[Operation, tuple[int, Any, Any]]] = []
-            self.budget: int | None = None
-            self.s0 = initial_state(inst)
-            self.goal_key: int | None = None
-            self.goal_fixed = False
-            self.cuts = 0
-            self.error: BaseException | None = None  # raised inside a callback
-            self.merges = 0
-            self.scaled_memo: dict[tuple[State, State], int | None] = {}
-            # per step: its action literals (ast id, literal) in price order, while its state is fixed
-            self.order: list[list[tuple[int, Any]] | None] = []
-            if steer:
-                self.add_decide(self._decide)
-
-        # -------------------------------------------------- registration
-        def watch_state(self, t: int, x: dict[tuple[int, int], Any], pos: dict[tuple[int, int], Any],
-                        dock: dict[tuple[int, int], Any]) -> None:
-            """Watch the state literals of step ``t`` (Python booleans are decided already)."""
-            while len(self.states) <= t:
-                self.states.append(_PartialState(inst))
-            st = self.states[t]
-            for kind, table in ((0, x), (1, pos), (2, dock)):
-                for (a, b), v in table.items():
-                    if isinstance(v, bool):
-                        if v or kind == 2:
-                            st.set(kind, a, b, v, None)
-                        continue
-                    key = v.as_ast().value
-                    if key in self.watch:
-                        continue
-                    self.watch[key] = (t, kind, a, b)
-                    self.exprs[key] = v
-                    self.add(v)
-
-        def watch_actions(self, t: int, acts: list[tuple[Operation, Any]]) -> None:
-            """Step ``t``'s action literals with their operations, in the order to steer z3 in.
-
-            With ``steer``, z3 decides them before later steps'; with ``prices``,
-            they are the literals the budget cuts.
-            """
-            while len(self.step_ops) <= t:
-                self.step_ops.append({})
-            if prices is not None:
-                self.step_ops[t] = {
-                    op: (v.as_ast().value, v, z3.BoolRef(core.Z3_mk_not(ref, v.ast), solver.ctx))
-                    for op, v in acts
-                    if not isinstance(v, bool)
-                }
-            if not steer and prices is None:
-                return
-            while len(self.step_acts) <= t:
-                self.step_acts.append([])
-            for _, v in acts:
+    # -------------------------------------------------- registration
+    def watch_state(self, t: int, x: dict[tuple[int, int], Any], pos: dict[tuple[int, int], Any],
+                    dock: dict[tuple[int, int], Any]) -> None:
+        """Watch the state literals of step ``t`` (Python booleans are decided already)."""
+        while len(self.states) <= t:
+            self.states.append(_PartialState(self.inst))
+        st = self.states[t]
+        for kind, table in ((0, x), (1, pos), (2, dock)):
+            for (a, b), v in table.items():
                 if isinstance(v, bool):
+                    if v or kind == 2:
+                        st.set(kind, a, b, v, None)
                     continue
-                key = v.as_ast().value
-                self.step_acts[t].append(v)
-                self.act_step[key] = t
+                key = z3compat.ast_key(v)
+                if key in self.watch:
+                    continue
+                self.watch[key] = (t, kind, a, b)
                 self.exprs[key] = v
                 self.add(v)
 
-        def _decide(self, e: Any, idx: int, phase: int) -> None:
-            try:
-                self._steer(e)
-            except BaseException as exc:  # as in _on_fixed
-                if self.error is None:
-                    self.error = exc
-                z3.z3core.Z3_interrupt(self.ctx_ref())
+    def watch_actions(self, t: int, acts: list[tuple[Operation, Any]]) -> None:
+        """Step ``t``'s action literals with their operations, in the order to steer z3 in.
 
-        def _steer(self, e: Any) -> None:
-            for t, acts in enumerate(self.step_acts):
-                nxt = t + 1
-                if nxt < len(self.states) and self.states[nxt].complete():
-                    continue
-                order = self.order[t] if t < len(self.order) else None
-                if order is not None:
-                    for key, v in order:
-                        if key not in self.act_fixed:
-                            if not v.eq(e):
-                                self.next_split(v, 0, 1)
-                            return
-                for v in acts:
-                    if v.as_ast().value not in self.act_fixed:
+        With ``steer``, z3 decides them before later steps'; with ``prices``,
+        they are the literals the budget cuts.
+        """
+        while len(self.step_ops) <= t:
+            self.step_ops.append({})
+        if self.prices is not None:
+            self.step_ops[t] = {
+                op: (z3compat.ast_key(v), v, z3compat.negation(v)) for op, v in acts if not isinstance(v, bool)
+            }
+        if not self.steer and self.prices is None:
+            return
+        while len(self.step_acts) <= t:
+            self.step_acts.append([])
+        for _, v in acts:
+            if isinstance(v, bool):
+                continue
+            key = z3compat.ast_key(v)
+            self.step_acts[t].append(v)
+            self.act_step[key] = t
+            self.exprs[key] = v
+            self.add(v)
+
+    def set_horizon(self, costs: list[Any], goal: Any) -> None:
+        """The step costs and the goal literal of the horizon about to be solved."""
+        self.costs = list(costs)
+        self.goal = goal
+        self.horizon = len(costs)
+        self.suffix = [z3.Sum(self.costs[t:]) if t < len(costs) - 1 else self.costs[t] for t in range(len(costs))]
+        if self.prices is not None and not isinstance(goal, bool):
+            key = z3compat.ast_key(goal)
+            if key not in self.exprs:
+                self.exprs[key] = goal
+                self.add(goal)
+            self.goal_key = key
+            self.goal_fixed = False
+            root = self.prices.prices(self.s0, self.horizon)
+            if root is not None:
+                self._rank(0, root[1])
+
+    def set_budget(self, units: int | None) -> list[Any]:
+        """Every model from now on has a scaled total cost of at most ``units`` (asserted).
+
+        Returns the cuts of the first step's actions (the initial state is
+        decided, so they are plain constraints for the caller to assert).
+        """
+        self.budget = units
+        if self.prices is None or units is None or not self.step_ops or self.goal is None:
+            return []
+        root = self.prices.prices(self.s0, self.horizon)
+        if root is None:
+            return []
+        h1, per_op = root
+        slack = self._slack()
+        if h1 == inf or floor(h1 * self.scale) - slack > units:
+            return [z3.Not(self.goal)]
+        out = []
+        for op, (_, v, _) in self.step_ops[0].items():
+            w = per_op.get(op)
+            if w is not None and (w == inf or floor(w * self.scale) - slack > units):
+                out.append(z3.Implies(self.goal, z3.Not(v)))
+        self.cuts += len(out)
+        return out
+
+    def _slack(self) -> int:
+        """Scaled units the rounding of the horizon's steps and the float evaluation may undershoot by."""
+        return self.horizon * self.slack_per_step + 1
+
+    # -------------------------------------------------- z3 callbacks
+    def push(self) -> None:
+        self.limits.append(len(self.trail))
+
+    def pop(self, num_scopes: int) -> None:
+        target = self.limits[len(self.limits) - num_scopes]
+        del self.limits[len(self.limits) - num_scopes :]
+        while len(self.trail) > target:
+            t, kind, a, b = self.trail.pop()
+            if t == _GOAL:
+                self.goal_fixed = False
+            elif t == _ACTION:
+                self.act_fixed.pop(kind, None)
+            else:
+                self.states[t].unset(kind, a, b)
+                if t < len(self.order):
+                    self.order[t] = None
+
+    def fresh(self, new_ctx: Any) -> Any:
+        # z3 clones the solver for some tactics; the clone searches the plain
+        # encoding (the bounds only prune, so leaving them out stays sound)
+        return InertPropagator(new_ctx)
+
+    def _on_fixed(self, key: int, is_true: bool) -> None:
+        try:
+            self._fixed(key, is_true)
+        except BaseException as exc:
+            # ctypes would print and drop it: keep it, stop the check, re-raise after it
+            self._fail(exc)
+
+    def _decide(self, e: Any, idx: int, phase: int) -> None:
+        try:
+            self._steer(e)
+        except BaseException as exc:  # as in _on_fixed
+            self._fail(exc)
+
+    def _fail(self, exc: BaseException) -> None:
+        if self.error is None:
+            self.error = exc
+        z3compat.interrupt_from_callback(self)
+
+    def _fixed(self, key: int, is_true: bool) -> None:
+        info = self.watch.get(key)
+        if info is None:
+            if key == self.goal_key:
+                if is_true and not self.goal_fixed:
+                    self.goal_fixed = True
+                    self.trail.append((_GOAL, 0, 0, 0))
+                return
+            if key in self.act_step and key not in self.act_fixed:
+                self.act_fixed[key] = is_true
+                self.trail.append((_ACTION, key, 0, 0))
+            return
+        t, kind, a, b = info
+        if kind != 2 and not is_true:
+            return  # one-hot: the true literal decides
+        st = self.states[t]
+        if not st.set(kind, a, b, is_true, key):
+            return
+        self.trail.append((t, kind, a, b))
+        if st.complete() and 0 < t < self.horizon:
+            self._bound(t, st)
+
+    # -------------------------------------------------- steering
+    def _steer(self, e: Any) -> None:
+        """Split on the first unfixed action literal of the first step whose next state is open."""
+        for t, acts in enumerate(self.step_acts):
+            nxt = t + 1
+            if nxt < len(self.states) and self.states[nxt].complete():
+                continue
+            order = self.order[t] if t < len(self.order) else None
+            if order is not None:
+                for key, v in order:
+                    if key not in self.act_fixed:
                         if not v.eq(e):
                             self.next_split(v, 0, 1)
                         return
-                return
-
-        def set_horizon(self, costs: list[Any], goal: Any) -> None:
-            """The step costs and the goal literal of the horizon about to be solved."""
-            self.costs = list(costs)
-            self.goal = goal
-            self.horizon = len(costs)
-            self.suffix = [z3.Sum(self.costs[t:]) if t < len(costs) - 1 else self.costs[t]
-                           for t in range(len(costs))]
-            if prices is not None and not isinstance(goal, bool):
-                key = goal.as_ast().value
-                if key not in self.exprs:
-                    self.exprs[key] = goal
-                    self.add(goal)
-                self.goal_key = key
-                self.goal_fixed = False
-                root = prices.prices(self.s0, self.horizon)
-                if root is not None:
-                    self._rank(0, root[1])
-
-        def set_budget(self, units: int | None) -> list[Any]:
-            """Every model from now on has a scaled total cost of at most ``units`` (asserted).
-
-            Returns the cuts of the first step's actions (the initial state is
-            decided, so they are plain constraints for the caller to assert).
-            """
-            self.budget = units
-            if prices is None or units is None or not self.step_ops or self.goal is None:
-                return []
-            root = prices.prices(self.s0, self.horizon)
-            if root is None:
-                return []
-            h1, per_op = root
-            slack = self.horizon * slack_per_step + 1
-            if h1 == inf or floor(h1 * scale) - slack > units:
-                return [z3.Not(self.goal)]
-            out = []
-            for op, (_, v, _) in self.step_ops[0].items():
-                w = per_op.get(op)
-                if w is not None and (w == inf or floor(w * scale) - slack > units):
-                    out.append(z3.Implies(self.goal, z3.Not(v)))
-            self.cuts += len(out)
-            return out
-
-        # -------------------------------------------------- z3 callbacks
-        def push(self) -> None:
-            self.limits.append(len(self.trail))
-
-        def pop(self, num_scopes: int) -> None:
-            target = self.limits[len(self.limits) - num_scopes]
-            del self.limits[len(self.limits) - num_scopes :]
-            while len(self.trail) > target:
-                t, kind, a, b, _ = self.trail.pop()
-                if t == -2:
-                    self.goal_fixed = False
-                elif t < 0:
-                    self.act_fixed.pop(kind, None)
-                else:
-                    self.states[t].unset(kind, a, b)
-                    if t < len(self.order):
-                        self.order[t] = None
-
-        def fresh(self, new_ctx: Any) -> Any:
-            # z3 clones the solver for some tactics; the clone searches the plain
-            # encoding (the bounds only prune, so leaving them out stays sound)
-            return InertPropagator(new_ctx)
-
-        def _on_fixed(self, _ctx: Any, cb: Any, eid: int, value: int) -> None:
-            old: Any = getattr(self, "cb")  # noqa: B009 (set by z3's base class)
-            self.cb = cb
-            try:
-                self._fixed(eid, value == self._true_ptr)
-            except BaseException as exc:
-                # ctypes would print and drop it: keep it, stop the check, re-raise after it
-                if self.error is None:
-                    self.error = exc
-                z3.z3core.Z3_interrupt(self.ctx_ref())
-            finally:
-                self.cb = old
-
-        def _fixed(self, eid: int, is_true: bool) -> None:
-            info = self.watch.get(eid)
-            if info is None:
-                if eid == self.goal_key:
-                    if is_true and not self.goal_fixed:
-                        self.goal_fixed = True
-                        self.trail.append((-2, 0, 0, 0, None))
+            for v in acts:
+                if z3compat.ast_key(v) not in self.act_fixed:
+                    if not v.eq(e):
+                        self.next_split(v, 0, 1)
                     return
-                if eid in self.act_step and eid not in self.act_fixed:
-                    self.act_fixed[eid] = is_true
-                    self.trail.append((-1, eid, 0, 0, None))
-                return
-            t, kind, a, b = info
-            if kind != 2 and not is_true:
-                return  # one-hot: the true literal decides
-            st = self.states[t]
-            if not st.set(kind, a, b, is_true, eid):
-                return
-            self.trail.append((t, kind, a, b, None))
-            if st.complete() and 0 < t < self.horizon:
-                self._bound(t, st)
+            return
 
-        # -------------------------------------------------- the bound
-        def _bound(self, t: int, st: _PartialState) -> None:
-            state = st.state()
-            left = self.horizon - t
-            got = self.memo.get(state)
-            if got is None:
-                h = bound(state)
-                need = steps_needed(state) if steps_needed is not None else 0
-                self.memo[state] = (h, need)
-            else:
-                h, need = got
-                if deep_bound is not None and h < inf:
-                    h = max(h, deep_bound(state, left))
-            ids = [self.exprs[eid] for eid in st.reasons()]
-            if h == inf or t + need > self.horizon:
+    def _rank(self, t: int, per_op: dict[Operation, float]) -> None:
+        """Steer step ``t`` by the prices: its cheapest actions first (best-first children)."""
+        if not self.steer or t >= len(self.step_ops):
+            return
+        ranked = sorted(
+            (w, key, v) for op, (key, v, _) in self.step_ops[t].items()
+            if (w := per_op.get(op)) is not None and w < inf
+        )
+        while len(self.order) <= t:
+            self.order.append(None)
+        self.order[t] = [(key, v) for _, key, v in ranked]
+
+    # -------------------------------------------------- the bound
+    def _bound(self, t: int, st: _PartialState) -> None:
+        """State ``t`` is fixed: propagate its bound, or refute it."""
+        state = st.state()
+        left = self.horizon - t
+        h, need = self._heuristic(state, left)
+        ids = [self.exprs[key] for key in st.reasons()]
+        if h == inf or t + need > self.horizon:
+            self.pruned += 1
+            self.propagate(z3.Not(self.goal), ids)
+            return
+        if self.step_units is not None and self.prices is not None and self._merge_cut(t, state):
+            return
+        if self.prices is not None:
+            h1 = self._cut(t, state, h)
+            if h1 is None:
+                return
+            if h1 == inf:  # no step out of here can still finish: a dead end
                 self.pruned += 1
                 self.propagate(z3.Not(self.goal), ids)
                 return
-            if step_units is not None and prices is not None and self._merge_cut(t, state):
-                return
-            if prices is not None:
-                h1 = self._cut(t, state, h)
-                if h1 is None:
-                    return
-                if h1 == inf:  # no step out of here can still finish: a dead end
-                    self.pruned += 1
-                    self.propagate(z3.Not(self.goal), ids)
-                    return
-                h = max(h, h1)
-            units = floor(h * scale) - left * slack_per_step - 1
-            if units <= 0:
-                return
-            self.propagations += 1
-            self.propagate(z3.Implies(self.goal, self.suffix[t] >= units), ids)
+            h = max(h, h1)
+        units = floor(h * self.scale) - left * self.slack_per_step - 1
+        if units <= 0:
+            return
+        self.propagations += 1
+        self.propagate(z3.Implies(self.goal, self.suffix[t] >= units), ids)
 
-        def _rank(self, t: int, per_op: dict[Operation, float]) -> None:
-            """Steer step ``t`` by the prices: its cheapest actions first (best-first children)."""
-            if not steer or t >= len(self.step_ops):
-                return
-            ranked = sorted(
-                (w, key, v) for op, (key, v, _) in self.step_ops[t].items()
-                if (w := per_op.get(op)) is not None and w < inf
-            )
-            while len(self.order) <= t:
-                self.order.append(None)
-            self.order[t] = [(key, v) for _, key, v in ranked]
+    def _heuristic(self, state: State, left: int) -> tuple[float, int]:
+        """The bound of ``state`` (the deep bound from its second time) and the steps it still needs."""
+        got = self.memo.get(state)
+        if got is None:
+            h = self.bound(state)
+            need = self.steps_needed(state) if self.steps_needed is not None else 0
+            self.memo[state] = (h, need)
+            return h, need
+        h, need = got
+        if self.deep_bound is not None and h < inf:
+            h = max(h, self.deep_bound(state, left))
+        return h, need
 
-        def _cut(self, t: int, state: State, h: float) -> float | None:
-            """Branch and bound on the budget (module docstring, "Cutting by the budget").
+    def _cut(self, t: int, state: State, h: float) -> float | None:
+        """Branch and bound on the budget (module docstring, "Cutting by the budget").
 
-            ``h`` is the heuristic of ``state``. Returns None when ``state`` is
-            refuted, else ``h1(state)`` (the state is expanded only when
-            ``h`` does not refute it, as a forward search would).
-            """
-            assert prices is not None
-            g = self._path_cost(t, state) if self.budget is not None and self.goal_fixed else None
-            if g is not None and self.budget is not None:
-                slack = self.horizon * slack_per_step + 1
-                if floor((g + h) * scale) - slack > self.budget:
-                    self._refute(t)
-                    return None
-            priced = prices.prices(state, self.horizon - t)
-            if priced is None:
-                return h  # too many steps to price: the heuristic alone
-            h1, per_op = priced
-            self._rank(t, per_op)
-            if g is None or self.budget is None:
-                return h1
-            if h1 == inf or floor((g + h1) * scale) - slack > self.budget:
-                self._refute(t)
-                return None
-            if t >= len(self.step_ops):
-                return h1
-            fixed = self.act_fixed
-            limit = (self.budget + slack + 1) / scale - g  # a price at or above it is cut
-            arr: Any = None
-            cb = None
-            for op, (key, _, neg) in self.step_ops[t].items():
-                w = per_op.get(op)
-                if w is None or fixed.get(key) is False:
-                    continue  # no step from here contains it (the encoding refutes it), or refuted
-                if w >= limit and (w == inf or floor((g + w) * scale) - slack > self.budget):
-                    if arr is None:
-                        ids = self._path_reasons(t)
-                        arr = (z3.Ast * len(ids))(*[x.ast for x in ids])
-                        cb = ctypes.c_void_p(self.cb)
-                    self.cuts += 1
-                    # self.propagate(neg, ids) without its per-call conversions
-                    core.Z3_solver_propagate_consequence(ref, cb, len(ids), arr, 0, _NO_ASTS, _NO_ASTS, neg.ast)
+        ``h`` is the heuristic of ``state``. Returns None when ``state`` is
+        refuted, else ``h1(state)`` (the state is expanded only when
+        ``h`` does not refute it, as a forward search would).
+        """
+        assert self.prices is not None
+        g = self._path_cost(t, state) if self.budget is not None and self.goal_fixed else None
+        if g is not None and self._over_budget(g + h):
+            self._refute(t)
+            return None
+        priced = self.prices.prices(state, self.horizon - t)
+        if priced is None:
+            return h  # too many steps to price: the heuristic alone
+        h1, per_op = priced
+        self._rank(t, per_op)
+        if g is None or self.budget is None:
             return h1
+        if h1 == inf or self._over_budget(g + h1):
+            self._refute(t)
+            return None
+        if t < len(self.step_ops):
+            self._cut_actions(t, g, per_op)
+        return h1
 
-        def _merge_cut(self, t: int, state: State) -> bool:
-            """Refute states ``t−2, t−1, t`` when one step from ``t−2`` to ``t`` costs no more than the two."""
-            if t < 2:
-                return False
-            a = self._fixed_state(t - 2)
-            b = self._fixed_state(t - 1)
-            if a is None or b is None or a == b or b == state:
-                return False  # not known yet, or an idle step (nothing to merge)
-            direct = self._scaled_min(a, state)
-            if direct is None:
-                return False
-            first = self._scaled_min(a, b)
-            second = self._scaled_min(b, state)
-            if first is None or second is None or direct > first + second:
-                return False
-            ids: list[Any] = []
-            for k in range(max(1, t - 2), t + 1):
-                ids.extend(self.exprs[eid] for eid in self.states[k].reasons())
-            self.merges += 1
-            self.conflict(ids)
-            return True
+    def _over_budget(self, cost: float) -> bool:
+        """A true cost of ``cost`` is above the budget in scaled units, rounding allowed for."""
+        assert self.budget is not None
+        return floor(cost * self.scale) - self._slack() > self.budget
 
-        def _fixed_state(self, k: int) -> State | None:
-            if k == 0:
-                return self.s0
-            st = self.states[k]
-            return st.state() if st.complete() else None
+    def _cut_actions(self, t: int, g: float, per_op: dict[Operation, float]) -> None:
+        """Propagate false every action of step ``t`` whose price exceeds the budget left after ``g``."""
+        assert self.budget is not None
+        fixed = self.act_fixed
+        limit = (self.budget + self._slack() + 1) / self.scale - g  # a price at or above it is cut
+        why: z3compat.Justification | None = None
+        for op, (key, _, neg) in self.step_ops[t].items():
+            w = per_op.get(op)
+            if w is None or fixed.get(key) is False:
+                continue  # no step from here contains it (the encoding refutes it), or refuted
+            if w >= limit and (w == inf or self._over_budget(g + w)):
+                if why is None:
+                    why = z3compat.Justification(self, self._path_reasons(t))
+                self.cuts += 1
+                why.propagate(neg)
 
-        def _scaled_min(self, a: State, c: State) -> int | None:
-            """The least scaled cost of a step from ``a`` to ``c`` (None: there is none, or not known)."""
-            key = (a, c)
-            if key in self.scaled_memo:
-                return self.scaled_memo[key]
-            assert prices is not None and step_units is not None
-            expanded = prices.expand(a)
-            got: int | None = None
-            if expanded is not None and c in expanded[0]:
-                got = min(step_units(a, step) for _, nxt, step in expanded[1] if nxt == c)
-            if len(self.scaled_memo) >= _MAX_MEMO:
-                self.scaled_memo.clear()
-            self.scaled_memo[key] = got
-            return got
+    def _merge_cut(self, t: int, state: State) -> bool:
+        """Refute states ``t−2, t−1, t`` when one step from ``t−2`` to ``t`` costs no more than the two."""
+        if t < 2:
+            return False
+        a = self._fixed_state(t - 2)
+        b = self._fixed_state(t - 1)
+        if a is None or b is None or a == b or b == state:
+            return False  # not known yet, or an idle step (nothing to merge)
+        direct = self._scaled_min(a, state)
+        if direct is None:
+            return False
+        first = self._scaled_min(a, b)
+        second = self._scaled_min(b, state)
+        if first is None or second is None or direct > first + second:
+            return False
+        ids: list[Any] = []
+        for k in range(max(1, t - 2), t + 1):
+            ids.extend(self.exprs[key] for key in self.states[k].reasons())
+        self.merges += 1
+        self.conflict(ids)
+        return True
 
-        def _path_cost(self, t: int, state: State) -> float | None:
-            """The cheapest cost of steps through the fixed states ``0 .. t`` (None: not all fixed)."""
-            assert prices is not None
-            g = 0.0
-            prev = self.s0
-            for k in range(1, t + 1):
-                cur = self._fixed_state(k) if k < t else state
-                if cur is None:
-                    return None
-                c = prices.step_cost(prev, cur)
-                if c is None:
-                    return None  # not a step: the encoding refutes it itself
-                g += c
-                prev = cur
-            return g
+    def _fixed_state(self, k: int) -> State | None:
+        if k == 0:
+            return self.s0
+        st = self.states[k]
+        return st.state() if st.complete() else None
 
-        def _path_reasons(self, t: int) -> list[Any]:
-            """The literals that fix states ``1 .. t``, and the goal literal."""
-            assert self.goal_key is not None  # cuts only run once the goal literal is fixed
-            ids = [self.exprs[self.goal_key]]
-            for k in range(1, t + 1):
-                ids.extend(self.exprs[eid] for eid in self.states[k].reasons())
-            return ids
+    def _scaled_min(self, a: State, c: State) -> int | None:
+        """The least scaled cost of a step from ``a`` to ``c`` (None: there is none, or not known)."""
+        key = (a, c)
+        if key in self.scaled_memo:
+            return self.scaled_memo[key]
+        assert self.prices is not None and self.step_units is not None
+        expanded = self.prices.expand(a)
+        got: int | None = None
+        if expanded is not None and c in expanded[0]:
+            step_units = self.step_units
+            got = min(step_units(a, step) for _, nxt, step in expanded[1] if nxt == c)
+        if len(self.scaled_memo) >= _MAX_MEMO:
+            self.scaled_memo.clear()
+        self.scaled_memo[key] = got
+        return got
 
-        def _refute(self, t: int) -> None:
-            self.cuts += 1
-            self.conflict(self._path_reasons(t))
+    def _path_cost(self, t: int, state: State) -> float | None:
+        """The cheapest cost of steps through the fixed states ``0 .. t`` (None: not all fixed)."""
+        assert self.prices is not None
+        g = 0.0
+        prev = self.s0
+        for k in range(1, t + 1):
+            cur = self._fixed_state(k) if k < t else state
+            if cur is None:
+                return None
+            c = self.prices.step_cost(prev, cur)
+            if c is None:
+                return None  # not a step: the encoding refutes it itself
+            g += c
+            prev = cur
+        return g
 
-    return StateBoundPropagator()
+    def _path_reasons(self, t: int) -> list[Any]:
+        """The literals that fix states ``1 .. t``, and the goal literal."""
+        assert self.goal_key is not None  # cuts only run once the goal literal is fixed
+        ids = [self.exprs[self.goal_key]]
+        for k in range(1, t + 1):
+            ids.extend(self.exprs[key] for key in self.states[k].reasons())
+        return ids
 
-
-def release_propagators(solver: Any) -> None:
-    """Let go of the user propagators z3's Python API holds for ``solver``, once it is done.
-
-    ``z3.UserPropagateBase`` registers every propagator in a module-global
-    table (``z3.z3._prop_closures``) that nothing ever empties, so each
-    propagator, and through it the solver, its context and every term and
-    memo table of a solve, stayed alive for the life of the process: about
-    25 MB per small solve, gigabytes over a test session or a long-lived
-    caller.
-
-    The solver is reset first, while its propagator still answers z3's
-    ``pop`` callbacks (z3 pops the search's scopes then, or when the solver
-    is freed, possibly after an interrupted check); the table entry is then
-    replaced by :class:`_Released`, which answers any late ``push``/``pop``.
-    Entries are replaced rather than deleted: z3 numbers a new entry
-    ``len(table) + 3``, so a deletion would hand a live propagator's number
-    to the next one.
-
-    Parameters
-    ----------
-    solver
-        The z3 solver the propagators were made for; no check on it may be
-        running (the caller joins the check's thread first). It is empty
-        afterwards (read its statistics before).
-    """
-    import z3
-
-    table = getattr(z3.z3, "_prop_closures", None)
-    if table is None:
-        return
-    keys = [k for k, p in list(table.bases.items()) if getattr(p, "solver", None) is solver]
-    if not keys:
-        return
-    solver.reset()
-    for key in keys:
-        table.bases[key] = _Released()
-
-
-class _Released:
-    """What z3's table of propagators holds for a finished solve: late ``push``/``pop`` do nothing."""
-
-    solver = None
-    cb: Any = None
-
-    def push(self) -> None:
-        pass
-
-    def pop(self, num_scopes: int) -> None:
-        pass
+    def _refute(self, t: int) -> None:
+        self.cuts += 1
+        self.conflict(self._path_reasons(t))
 
 
 class _PartialState:
