@@ -165,9 +165,17 @@ def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     two_steps = solve(load_instance(path), "smt")
     assert two_steps.steps is not None and len(two_steps.steps) == 2
-    monkeypatch.setattr(smt, "run_ons", lambda inst, opts: two_steps)
+    real = smt.get_engine
+    asked: list[str] = []
+
+    def lookup(name: str) -> Any:
+        """The registry, with ons answering the two-step plan."""
+        asked.append(name)
+        return (lambda inst, opts: two_steps) if name == "ons" else real(name)
+
+    monkeypatch.setattr(smt, "get_engine", lookup)  # smt runs ons through the registry lookup
     got = solve(load_instance(path, horizon=1), "smt", warm_start=True, **Z3_ONLY)
-    assert "cost" not in got.stats["warm_start"]
+    assert asked == ["ons"] and "cost" not in got.stats["warm_start"]
     assert got.status is Status.OPTIMAL and got.cost == pytest.approx(760.0)
 
 
