@@ -134,83 +134,16 @@ def solve_smt(
     time_limit
         Wall-clock seconds; at the limit (or on Ctrl-C) the best plan so far
         is returned as ``feasible`` with a proven lower bound, or ``unknown``.
-    scale
-        Scaled integer units per distance unit.
-    params
-        Extra z3 solver parameters.
-    symmetry, cost_to_go
-        Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
-        for the benchmark; ``bench/README.md`` has the measurements behind the
-        defaults (symmetry on, cost-to-go off).
-    warm_start
-        Without ``upper_bound``, first run the paper's Opportunistic
-        Neighbourhood Search (``ons``, at most :data:`WARM_SECONDS` or a tenth
-        of the limit) and take its plan as the first incumbent: z3 then only
-        looks for cheaper plans, and a proof that none exists proves that plan
-        optimal. Its time is the engine's time (``stats.warm_start``).
-        ``None`` (the default): on under ``combine: max``, the paper's
-        objective, where ons takes a fraction of the proof's time (it runs
-        only when the dives did not prove the optimum; the cheaper plan is
-        kept); off under ``sum``, where ons alone took longer than smt's
-        whole proof on the Figure 5 instances (``bench/README.md``).
-    upper_bound
-        The cost of a known plan (from another engine): only plans at most
-        this expensive are searched for. With it, ``infeasible`` means no plan
-        within the horizon costs at most ``upper_bound``, so the caller that
-        holds that plan has proven it optimal.
-    progress
-        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` at each
-        horizon and each better plan.
-    bounds
-        ``True`` or ``"propagator"`` (the default): give z3 the ``astar``
-        engine's admissible bounds on the cost to go of every encoded state,
-        through a user propagator (:mod:`mocct_smt.engines.smt_bounds`;
-        engine-only, not exported). ``"static"``: no propagator (nor dives,
-        which need its prices); the bounds are the encoding's own implied
-        constraints (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`,
-        argued in ``encodings/README.md``, the ones the SMT-LIB export
-        states), and no search heuristic is imported: an ``smt``
-        independent of ``astar``'s. ``False`` or ``"none"``: no bounds.
-    lookahead
-        From the second time a state is fixed, bound it by its cheapest
-        step plus the heuristic of where that leads (stronger, dearer).
-    steer
-        Make z3 decide the actions step by step, earliest first (a
-        depth-first search whose dead ends the bounds cut), cheapest price
-        first when ``cut`` is on.
-    cut
-        Branch and bound inside the propagator: price every action by the
-        cheapest step containing it, and cut the actions and states the
-        budget excludes (:class:`~mocct_smt.engines.smt_bounds.StepPrices`).
-    incremental
-        Solve the horizons 1, 2, … in turn instead of one check at the
-        horizon bound. The options are measured side by side in
-        ``bench/proofs.py --variants``.
-    dive_seconds
-        With ``cut``: before encoding, for at most this many seconds (and a
-        tenth of the limit), dive from the initial state along the cheapest
-        prices (:meth:`~mocct_smt.engines.smt_bounds.StepPrices.dive`, trials
-        of Learning Real-Time A*) for a first incumbent and a higher bound
-        (``stats.dive``); stops at the first dive that meets the bound
-        (``close_gap``). The best plan is kept if cheaper than the warm
-        start's; the learned bounds stay with the propagator. 0: no dive.
-    close_gap
-        Stop, ``optimal``, as soon as the incumbent's true cost meets the
-        proven lower bound: the heuristic of the initial state, or its price,
-        which rises with the bounds learned during the search (up to the
-        float tolerance :data:`CLOSE_TOLERANCE`, far below the encoding's
-        rounding slack). Then ``stats.proof`` is ``"bound"``, and z3 has not
-        proven the encoding's scaled optimum: ``stats.scaled_cost`` is the
-        plan's scaled cost, and ``stats.scaled_lower_bound`` what the bound
-        proves in scaled units (the SMT-LIB export one below it is unsat).
-        When the dives price the initial state ``inf`` (no plan
-        within the horizon), the result is ``infeasible`` with proof
-        ``"bound"``. Off, every proof is z3's ``unsat``.
-
     memory_limit
         Resident memory limit in MB (default: half the machine's RAM,
         ``math.inf``: none), checked while the encoding is built and while z3
         runs; at the limit the best plan so far comes back.
+    progress
+        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` at each
+        horizon and each better plan.
+    scale, params, symmetry, cost_to_go, bounds, lookahead, steer, cut, incremental, warm_start, merge, dive_seconds, close_gap, upper_bound
+        The engine's options: the fields of :class:`SmtOptions` (``params``
+        is its ``z3_params``), documented there.
 
     Returns
     -------
@@ -950,10 +883,83 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], gua
 
 @dataclass(frozen=True)
 class SmtOptions(Options):
-    """The options of ``smt``: the keyword arguments of :func:`solve_smt` (see there).
+    """The options of ``smt`` (:func:`solve_smt`'s keyword arguments, ``z3_params`` its ``params``).
 
-    ``z3_params`` is :func:`solve_smt`'s ``params``; ``bounds`` is ``True``,
-    ``False`` or a name of :data:`BOUNDS`.
+    Attributes
+    ----------
+    scale
+        Scaled integer units per distance unit.
+    z3_params
+        Extra z3 solver parameters (:func:`solve_smt`'s ``params``).
+    symmetry, cost_to_go
+        Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
+        for the benchmark; ``bench/README.md`` has the measurements behind the
+        defaults (symmetry on, cost-to-go off).
+    warm_start
+        Without ``upper_bound``, first run the paper's Opportunistic
+        Neighbourhood Search (``ons``, at most :data:`WARM_SECONDS` or a tenth
+        of the limit) and take its plan as the first incumbent: z3 then only
+        looks for cheaper plans, and a proof that none exists proves that plan
+        optimal. Its time is the engine's time (``stats.warm_start``).
+        ``None`` (the default): on under ``combine: max``, the paper's
+        objective, where ons takes a fraction of the proof's time (it runs
+        only when the dives did not prove the optimum; the cheaper plan is
+        kept); off under ``sum``, where ons alone took longer than smt's
+        whole proof on the Figure 5 instances (``bench/README.md``).
+    upper_bound
+        The cost of a known plan (from another engine): only plans at most
+        this expensive are searched for. With it, ``infeasible`` means no plan
+        within the horizon costs at most ``upper_bound``, so the caller that
+        holds that plan has proven it optimal.
+    bounds
+        ``True`` or ``"propagator"`` (the default): give z3 the ``astar``
+        engine's admissible bounds on the cost to go of every encoded state,
+        through a user propagator (:mod:`mocct_smt.engines.smt_bounds`;
+        engine-only, not exported). ``"static"``: no propagator (nor dives,
+        which need its prices); the bounds are the encoding's own implied
+        constraints (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`,
+        argued in ``encodings/README.md``, the ones the SMT-LIB export
+        states), and no search heuristic is imported: an ``smt``
+        independent of ``astar``'s. ``False`` or ``"none"``: no bounds.
+    lookahead
+        From the second time a state is fixed, bound it by its cheapest
+        step plus the heuristic of where that leads (stronger, dearer).
+    steer
+        Make z3 decide the actions step by step, earliest first (a
+        depth-first search whose dead ends the bounds cut), cheapest price
+        first when ``cut`` is on.
+    cut
+        Branch and bound inside the propagator: price every action by the
+        cheapest step containing it, and cut the actions and states the
+        budget excludes (:class:`~mocct_smt.engines.smt_bounds.StepPrices`).
+    incremental
+        Solve the horizons 1, 2, … in turn instead of one check at the
+        horizon bound. The options are measured side by side in
+        ``bench/proofs.py --variants``.
+    merge
+        With ``cut``: cut two acting steps that one step of no greater cost
+        can replace (:mod:`~mocct_smt.engines.smt_bounds`, "Two steps where
+        one would do").
+    dive_seconds
+        With ``cut``: before encoding, for at most this many seconds (and a
+        tenth of the limit), dive from the initial state along the cheapest
+        prices (:meth:`~mocct_smt.engines.smt_bounds.StepPrices.dive`, trials
+        of Learning Real-Time A*) for a first incumbent and a higher bound
+        (``stats.dive``); stops at the first dive that meets the bound
+        (``close_gap``). The best plan is kept if cheaper than the warm
+        start's; the learned bounds stay with the propagator. 0: no dive.
+    close_gap
+        Stop, ``optimal``, as soon as the incumbent's true cost meets the
+        proven lower bound: the heuristic of the initial state, or its price,
+        which rises with the bounds learned during the search (up to the
+        float tolerance :data:`CLOSE_TOLERANCE`, far below the encoding's
+        rounding slack). Then ``stats.proof`` is ``"bound"``, and z3 has not
+        proven the encoding's scaled optimum: ``stats.scaled_cost`` is the
+        plan's scaled cost, and ``stats.scaled_lower_bound`` what the bound
+        proves in scaled units (the SMT-LIB export one below it is unsat).
+        When the dives price the initial state ``inf`` (no plan
+        within the horizon), the result is ``infeasible`` with proof
+        ``"bound"``. Off, every proof is z3's ``unsat``.
     """
 
     engine: ClassVar[str] = "smt"
