@@ -113,3 +113,312 @@ def with_stats(stats: Mapping[str, Any], **values: Any) -> Mapping[str, Any]:
     if isinstance(stats, Stats):
         return stats.updated(**values)
     return {**stats, **values}
+
+
+# --- paper, lns, auto ---
+
+from typing import ClassVar  # noqa: E402  (this block's own import: the blocks above and below stay apart)
+
+__all__ += ["AutoStats", "LnsStats", "PaperStats"]
+
+
+@dataclass(eq=False, repr=False)
+class PaperStats(Stats):
+    """The statistics of ``basic`` and ``ons`` (:mod:`mocct_smt.engines.paper`).
+
+    Attributes
+    ----------
+    expanded
+        States expanded, summed over the tiers searched.
+    generated
+        Successors generated, summed over the tiers.
+    stored
+        States stored, summed over the tiers.
+    tier
+        The search space of the last search run: 1 (goal and goal-named sites
+        and merges), 2 (every bundle site), 3 (the full step model).
+    """
+
+    expanded: int | None = None
+    generated: int | None = None
+    stored: int | None = None
+    tier: int | None = None
+
+
+@dataclass(eq=False, repr=False)
+class _NullsReported(Stats):
+    """A family some of whose fields are reported even when None (JSON ``null``), as they were before the typed classes.
+
+    The fields of ``null_fields`` are reported on every instance, and those
+    :meth:`report_null` names on one; such a field stays reported while it is
+    None, until deleted (``del stats[name]`` makes it absent).
+    """
+
+    null_fields: ClassVar[frozenset[str]] = frozenset()
+
+    def __post_init__(self) -> None:
+        self._nulls: set[str] = set(self.null_fields)
+
+    def report_null(self, key: str) -> None:
+        """Report field ``key`` as null while it is None."""
+        if key not in self.field_names():
+            raise KeyError(f"{type(self).__name__} has no statistic {key!r}")
+        self._nulls.add(key)
+
+    def updated(self: NullsT, **values: Any) -> NullsT:
+        """A copy with ``values`` set (the fields reported as null too)."""
+        copy = dataclasses.replace(self)
+        copy._copy_extras(self)
+        for key, value in values.items():
+            copy[key] = value
+        return copy
+
+    def _copy_extras(self, other: _NullsReported) -> None:
+        """Take what ``other`` holds beyond its fields (the names reported as null)."""
+        self._nulls = set(other._nulls)
+
+    def __getitem__(self, key: str) -> Any:
+        if key in self._nulls and getattr(self, key) is None:
+            return None
+        return super().__getitem__(key)
+
+    def __delitem__(self, key: str) -> None:
+        if key not in self:
+            raise KeyError(key)
+        self._nulls.discard(key)
+        setattr(self, key, None)
+
+    def __iter__(self) -> Iterator[str]:
+        return (k for k in self.field_names() if getattr(self, k) is not None or k in self._nulls)
+
+
+NullsT = TypeVar("NullsT", bound=_NullsReported)
+
+
+@dataclass(eq=False, repr=False)
+class LnsStats(_NullsReported):
+    """The statistics of ``lns`` (:mod:`mocct_smt.engines.lns`).
+
+    ``start_cost`` and ``start_stats`` are always reported, as they were
+    before this class: null when there is no start plan, and when ``ons``
+    did not run for the start.
+
+    Attributes
+    ----------
+    start_cost
+        The cost of the plan the search started from (null: none).
+    start_kind
+        Where it came from: ``"initial"``, ``"direct"``, ``"routes"``, ``"ons"`` or ``"none"``.
+    start_stats
+        ``ons``'s statistics for the start (a plain mapping; null when ons did not run).
+    history
+        ``[[seconds, cost], ...]``: the cost of the best plan, each time it fell.
+    iterations
+        Neighbourhoods destroyed and repaired.
+    tries
+        Neighbourhoods tried, per kind (``window``, ``tail``).
+    improvements
+        Repairs accepted, per kind.
+    """
+
+    null_fields: ClassVar[frozenset[str]] = frozenset({"start_cost", "start_stats"})
+
+    start_cost: float | None = None
+    start_kind: str | None = None
+    start_stats: dict[str, Any] | None = None
+    history: list[list[float]] | None = None
+    iterations: int | None = None
+    tries: dict[str, int] | None = None
+    improvements: dict[str, int] | None = None
+
+
+@dataclass(eq=False, repr=False)
+class AutoStats(_NullsReported):
+    """The statistics of ``auto`` (:mod:`mocct_smt.engines.auto`): its own, and those of the result it returns.
+
+    ``auto`` returns one engine's result (the first plan, a prover's or a
+    helper's) with that engine's statistics and its own (:meth:`of`).
+    Declared here are the fields of the first plan, of the search core
+    (``astar``, ``exact``), of ``basic``/``ons``, of ``lns`` and of ``smt``.
+    A field a child reports that is not declared (from an engine raced
+    through the ``race`` option, or one a child gained later) is kept as it
+    is, reported after the declared ones and listed by :attr:`unlisted`: it
+    never fails the run. ``proved_by`` is always reported (null: no proof),
+    as it was before this class; a child's null fields stay null.
+
+    Attributes
+    ----------
+    engines
+        Per engine (and ``"first plan"``, ``"routing bound"``): its status and seconds.
+    upper_bound_from
+        The plan that a prover's search below its cost proved optimal (``"first plan"``, ``"astar (quick)"``).
+    kind
+        Where the first plan came from: ``"initial"``, ``"direct"`` or ``"routes"``.
+    bound_kind
+        The kind of the routing lower bound, on a pure routing instance.
+    expanded
+        astar, exact, basic, ons: states expanded.
+    generated
+        astar, exact, basic, ons: successors generated.
+    stored
+        astar, exact, basic, ons: states stored.
+    intermediate
+        astar: partial steps of the operator decomposition expanded.
+    dive_expanded
+        astar: states expanded by its dives.
+    peak_rss_mb
+        astar, exact: the search's peak resident memory in MB.
+    tier
+        basic, ons: the search space of the last search run.
+    start_cost
+        lns: the cost of the plan it started from.
+    start_kind
+        lns: where that plan came from.
+    start_stats
+        lns: ``ons``'s statistics for the start.
+    history
+        lns: ``[[seconds, cost], ...]`` of its best plan.
+    iterations
+        lns: neighbourhoods destroyed and repaired.
+    tries
+        lns: neighbourhoods tried, per kind.
+    improvements
+        lns: repairs accepted, per kind.
+    scale
+        smt: the encoding's cost scale.
+    bounds
+        smt: the bounds it used (``"propagator"``, ``"static"``, ``"none"``).
+    horizon_reached
+        smt: the last horizon encoded.
+    horizons
+        smt: per horizon, its seconds and plans.
+    rounding_slack
+        smt: the encoding's rounding slack at the last horizon.
+    scaled_cost
+        smt: the plan's cost in the encoding's scaled units.
+    scaled_lower_bound
+        smt: the proven lower bound in scaled units.
+    lower_bound
+        smt: the lower bound its bound proved.
+    actions
+        smt: the encoding's actions.
+    phases_s
+        smt: seconds per phase.
+    dive
+        smt: its dives' statistics.
+    warm_start
+        smt: its ons warm start's statistics.
+    proof_stopped_early
+        smt: the proof ended before the last horizon.
+    bound_propagations
+        smt: the bound propagator's propagations.
+    bound_prunes
+        smt: the bound propagator's prunes.
+    bound_cuts
+        smt: the bound propagator's cuts.
+    merge_cuts
+        smt: the bound propagator's merge cuts.
+    first_plan_fallback
+        smt: seconds spent before it fell back to a fresh solve.
+    z3_conflicts
+        smt: z3's conflicts.
+    z3_decisions
+        smt: z3's decisions.
+    z3_propagations
+        smt: z3's propagations.
+    z3_memory
+        smt: z3's memory in MB.
+    z3_max_memory
+        smt: z3's peak memory in MB.
+    z3_restarts
+        smt: z3's restarts.
+    """
+
+    null_fields: ClassVar[frozenset[str]] = frozenset({"proved_by"})
+
+    engines: dict[str, Any] | None = None
+    upper_bound_from: str | None = None
+    kind: str | None = None
+    bound_kind: str | None = None
+    expanded: int | None = None
+    generated: int | None = None
+    stored: int | None = None
+    intermediate: int | None = None
+    dive_expanded: int | None = None
+    peak_rss_mb: float | None = None
+    tier: int | None = None
+    start_cost: float | None = None
+    start_kind: str | None = None
+    start_stats: dict[str, Any] | None = None
+    history: list[list[float]] | None = None
+    iterations: int | None = None
+    tries: dict[str, int] | None = None
+    improvements: dict[str, int] | None = None
+    scale: int | None = None
+    bounds: str | None = None
+    horizon_reached: int | None = None
+    horizons: list[Any] | None = None
+    rounding_slack: float | None = None
+    scaled_cost: float | None = None
+    scaled_lower_bound: float | None = None
+    lower_bound: float | None = None
+    actions: int | None = None
+    phases_s: dict[str, float] | None = None
+    dive: dict[str, Any] | None = None
+    warm_start: dict[str, Any] | None = None
+    proof_stopped_early: bool | None = None
+    bound_propagations: int | None = None
+    bound_prunes: int | None = None
+    bound_cuts: int | None = None
+    merge_cuts: int | None = None
+    first_plan_fallback: float | None = None
+    z3_conflicts: int | None = None
+    z3_decisions: int | None = None
+    z3_propagations: int | None = None
+    z3_memory: float | None = None
+    z3_max_memory: float | None = None
+    z3_restarts: int | None = None
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self._unlisted: dict[str, Any] = {}
+
+    @classmethod
+    def of(cls, stats: Mapping[str, Any]) -> AutoStats:
+        """A child engine's statistics as auto's: every field it reports, as it reports it (null ones too)."""
+        out = cls()
+        names = cls.field_names()
+        for key, value in stats.items():
+            if key not in names:
+                out._unlisted[key] = value
+                continue
+            setattr(out, key, value)
+            if value is None:
+                out.report_null(key)
+        return out
+
+    @property
+    def unlisted(self) -> dict[str, Any]:
+        """The fields a child reported that this class does not declare (kept as they were)."""
+        return dict(self._unlisted)
+
+    def _copy_extras(self, other: _NullsReported) -> None:
+        """Take the null-reported names and the undeclared fields of ``other``."""
+        super()._copy_extras(other)
+        if isinstance(other, AutoStats):
+            self._unlisted = dict(other._unlisted)
+
+    def __getitem__(self, key: str) -> Any:
+        if key in self._unlisted:
+            return self._unlisted[key]
+        return super().__getitem__(key)
+
+    def __delitem__(self, key: str) -> None:
+        if key in self._unlisted:
+            del self._unlisted[key]
+            return
+        super().__delitem__(key)
+
+    def __iter__(self) -> Iterator[str]:
+        yield from super().__iter__()
+        yield from self._unlisted

@@ -1,4 +1,4 @@
-"""What the goal requires of where objects end, and when hull perimeters obey ``dist``'s triangle inequality.
+"""What the goal requires of where objects end, which sites it names, and when hull perimeters obey ``dist``'s triangle inequality.
 
 Read once by the bounds that need it (:mod:`.heuristic`, :mod:`.walk`,
 :mod:`.count`, :mod:`.steps_needed`, :mod:`.delivery`) and by the route view
@@ -17,6 +17,11 @@ conjunct's condition, hence their intersection; one where a disjunction holds
 satisfies one disjunct's, hence the union. So every goal state puts each
 constrained object at a site of its ``A_o``, which is all the bounds assume.
 
+*Sites the goal names* (:func:`goal_named_sites`): the sites of the grounded
+goal's ``at``, ``num`` and ``mass`` atoms, the destinations the paper's
+planners (:mod:`mocct_smt.engines.paper`) and ``lns``'s window repairs offer
+besides the goal sites.
+
 *Hull perimeters and* ``dist`` (:func:`euclidean`). The bounds that charge a
 pair's skim set through the triangle inequality (``g(S) ≥ 2·dist(a, x)`` for
 ``x ∈ S``) need ``dist`` to be the Euclidean distance of the coordinates the
@@ -32,7 +37,7 @@ from ..deadline import check
 from ..goals import Node, Op
 from ..model import Instance
 
-__all__ = ["SiteRequirements", "euclidean", "only_at_atoms", "site_requirements"]
+__all__ = ["SiteRequirements", "euclidean", "goal_named_sites", "only_at_atoms", "site_requirements"]
 
 
 @dataclass(frozen=True)
@@ -140,6 +145,25 @@ def site_requirements(inst: Instance) -> SiteRequirements:
     if cond is None:
         return SiteRequirements(True, {})
     return SiteRequirements(False, {o: s for o, s in cond.items() if s != universe})
+
+
+def goal_named_sites(inst: Instance) -> frozenset[int]:
+    """The sites the grounded goal names (in ``at``, ``num`` and ``mass``)."""
+    grounded = inst.grounded_goal
+    out: set[int] = set()
+    seen: set[int] = set()
+
+    def walk(node: Node) -> None:
+        if id(node) in seen:
+            return
+        seen.add(id(node))
+        if node.op in (Op.AT, Op.NUM, Op.MASS):
+            out.add(inst.site_index[node.name])
+        for a in node.args:
+            walk(a)
+
+    walk(grounded)
+    return frozenset(out)
 
 
 def only_at_atoms(inst: Instance) -> bool:

@@ -117,14 +117,15 @@ import math
 import time
 from collections.abc import Callable, Hashable, Iterator
 from dataclasses import dataclass
-from typing import Any, ClassVar, NamedTuple
+from typing import ClassVar, NamedTuple
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from ..goals import Node, Op
+from ..bounds.requirements import goal_named_sites
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
+from ..stats import PaperStats, with_stats
 from ..steps import (
     Operation,
     State,
@@ -169,25 +170,6 @@ class _Motion(NamedTuple):
     anchor: int
     dest: int
     mass: int  # exact integer mass units (Instance.mass_units)
-
-
-def goal_named_sites(inst: Instance) -> frozenset[int]:
-    """The sites the grounded goal names (in ``at``, ``num`` and ``mass``)."""
-    grounded = inst.grounded_goal
-    out: set[int] = set()
-    seen: set[int] = set()
-
-    def walk(node: Node) -> None:
-        if id(node) in seen:
-            return
-        seen.add(id(node))
-        if node.op in (Op.AT, Op.NUM, Op.MASS):
-            out.add(inst.site_index[node.name])
-        for a in node.args:
-            walk(a)
-
-    walk(grounded)
-    return frozenset(out)
 
 
 def paper_heuristic(inst: Instance, count: str = "sites") -> Callable[[State], float]:
@@ -338,57 +320,98 @@ def paper_successors(
     """
     if step_budget < 1:
         raise ValueError(f"step_budget must be a whole number >= 1, not {step_budget!r}")
-    d = inst.dist
-    dist = np.array(d, dtype=float)
-    n_sites = inst.n_sites
-    if all_dests:
-        dest_sites = tuple(inst.bundle_sites)
-    else:
-        named = goal_named_sites(inst) | frozenset(inst.goal_sites)
-        dest_sites = tuple(s for s in inst.bundle_sites if s in named)
-    key = canonical_key(inst)
-    combine_max = inst.combine is Combine.MAX
-    costs = inst.costs
-    m = inst.n_robots
-    # capacities in exact integer mass units, as bundle_masses gives masses
-    max_solo = max(inst.solo_capacity_units)
-    dest_set = frozenset(dest_sites)
-    unit_caps = [max_solo] if inst.mode.allows_solo else []
-    if inst.mode.allows_pairs and m >= 2:
-        unit_caps.append(inst.pair_capacity_units)
-    max_unit = max(unit_caps, default=-1)
-    # the scoring weight of a site: its distance to the nearest goal (the
-    # paper's heuristic, per site)
-    nearest = np.array([min(d[x][g] for g in inst.goal_sites) for x in range(n_sites)])
-    nearest = np.where(np.isfinite(nearest), nearest, 0.0)
+    space = _SuccessorSpace(
+        inst,
+        largest_only=largest_only,
+        all_dests=all_dests,
+        merge_sites=merge_sites,
+        deadline=deadline,
+        step_budget=step_budget,
+    )
+    return space.successors
 
-    def succ(state: State) -> Iterator[tuple[State, float, Step]]:
-        masses = bundle_masses(inst, state.obj_site)
+
+class _SuccessorSpace:
+    """What :func:`paper_successors` fixes once per instance, and the motions of a state (Algorithm 1, lines 13-14)."""
+
+    def __init__(
+        self,
+        inst: Instance,
+        *,
+        largest_only: bool,
+        all_dests: bool,
+        merge_sites: int | None,
+        deadline: float | None,
+        step_budget: int,
+    ) -> None:
+        """The destinations, capacities and distances of ``inst`` (arguments as :func:`paper_successors`'s)."""
+        d = inst.dist
+        self.inst, self.d = inst, d
+        self.largest_only, self.all_dests, self.merge_sites = largest_only, all_dests, merge_sites
+        self.deadline, self.step_budget = deadline, step_budget
+        self.dist = np.array(d, dtype=float)
+        self.n_sites = inst.n_sites
+        if all_dests:
+            self.dest_sites = tuple(inst.bundle_sites)
+        else:
+            named = goal_named_sites(inst) | frozenset(inst.goal_sites)
+            self.dest_sites = tuple(s for s in inst.bundle_sites if s in named)
+        self.key = canonical_key(inst)
+        self.combine_max = inst.combine is Combine.MAX
+        self.m = inst.n_robots
+        # capacities in exact integer mass units, as bundle_masses gives masses
+        self.max_solo = max(inst.solo_capacity_units)
+        self.dest_set = frozenset(self.dest_sites)
+        unit_caps = [self.max_solo] if inst.mode.allows_solo else []
+        if inst.mode.allows_pairs and self.m >= 2:
+            unit_caps.append(inst.pair_capacity_units)
+        self.max_unit = max(unit_caps, default=-1)
+        # the scoring weight of a site: its distance to the nearest goal (the
+        # paper's heuristic, per site)
+        nearest = np.array([min(d[x][g] for g in inst.goal_sites) for x in range(self.n_sites)])
+        self.nearest = np.where(np.isfinite(nearest), nearest, 0.0)
+
+    def successors(self, state: State) -> Iterator[tuple[State, float, Step]]:
+        """``succ(state)`` of :func:`paper_successors`: the cheapest step built to each canonical next state."""
+        masses = bundle_masses(self.inst, state.obj_site)
         nonempty = sorted(masses)
-        pos, partner = state.robot_pos, state.partner
-        merge_cands = [] if all_dests else [y for y in nonempty if y not in dest_set]
+        merge_cands = [] if self.all_dests else [y for y in nonempty if y not in self.dest_set]
+        motions = self._solo_motions(nonempty, masses, merge_cands)
+        n_solo = len(motions)
+        units = pair_units(self.inst, state)
+        motions += self._pair_motions(nonempty, masses, merge_cands, units)
+        if not motions:
+            return
+        yield from _StepBuilder(self, state, motions, n_solo, units, nonempty).steps()
 
-        def dests(anchor: int, mass: int) -> list[int]:
-            # the merge_sites nearest (to the anchor) bundles the merged mass
-            # still fits a unit: more multiply the motions
-            row = d[anchor]
-            near = sorted(
-                (row[y], y) for y in merge_cands if y != anchor and masses[y] + mass <= max_unit
-            )
-            return [*dest_sites, *(y for _, y in near[:merge_sites])]
+    def _destinations(self, anchor: int, mass: int, masses: dict[int, int], merge_cands: list[int]) -> list[int]:
+        """A motion's destinations: the goal (and goal-named) sites, then the nearest bundles it may merge onto."""
+        # the merge_sites nearest (to the anchor) bundles the merged mass
+        # still fits a unit: more multiply the motions
+        row = self.d[anchor]
+        near = sorted((row[y], y) for y in merge_cands if y != anchor and masses[y] + mass <= self.max_unit)
+        return [*self.dest_sites, *(y for _, y in near[: self.merge_sites])]
 
-        # motions (line 13-14): solo, then pair (one list per distinct reach)
+    def _solo_motions(self, nonempty: list[int], masses: dict[int, int], merge_cands: list[int]) -> list[_Motion]:
+        """Line 13's solo motions: one site's bundle (within the largest solo capacity) to a destination."""
         motions: list[_Motion] = []
-        n_solo = 0
-        if inst.mode.allows_solo:
-            for x in nonempty:
-                if masses[x] > max_solo:
-                    continue
-                for t in dests(x, masses[x]):
-                    if t != x and d[x][t] < INF:
-                        motions.append(_Motion((x,), x, t, masses[x]))
-            n_solo = len(motions)
-        units = pair_units(inst, state)
+        if not self.inst.mode.allows_solo:
+            return motions
+        d = self.d
+        for x in nonempty:
+            if masses[x] > self.max_solo:
+                continue
+            for t in self._destinations(x, masses[x], masses, merge_cands):
+                if t != x and d[x][t] < INF:
+                    motions.append(_Motion((x,), x, t, masses[x]))
+        return motions
+
+    def _pair_motions(
+        self, nonempty: list[int], masses: dict[int, int], merge_cands: list[int], units: list[tuple[int, int]]
+    ) -> list[_Motion]:
+        """Line 13-14's pair motions: a skim prefix (ons: the largest per destination) to a destination, per distinct reach."""
+        inst, d, largest_only = self.inst, self.d, self.largest_only
+        motions: list[_Motion] = []
         seen_pm: set[_Motion] = set()
         for reach in sorted({inst.reach(r, q) for r, q in units}):
             for a in nonempty:
@@ -397,7 +420,7 @@ def paper_successors(
                 served: set[int] = set()
                 for S in reversed(pres) if largest_only else pres:
                     mass = sum(masses[s] for s in S)
-                    for t in dests(a, mass):
+                    for t in self._destinations(a, mass, masses, merge_cands):
                         if t in S or d[a][t] == INF or t in served:
                             continue
                         if largest_only:
@@ -406,181 +429,225 @@ def paper_successors(
                         if mo not in seen_pm:
                             seen_pm.add(mo)
                             motions.append(mo)
-        n_mo = len(motions)
-        if n_mo == 0:
-            return
-        anchor = np.array([mo.anchor for mo in motions], dtype=int)
-        dest = np.array([mo.dest for mo in motions], dtype=int)
-        transfer = dist[anchor, dest]
-        src_mat = np.zeros((n_mo, n_sites), dtype=bool)
-        for j, mo in enumerate(motions):
-            src_mat[j, list(mo.sources)] = True
-        # the score of a motion: its change of the paper's per-site heuristic
-        empty = np.ones(n_sites, dtype=bool)
-        empty[nonempty] = False
-        dh = -(src_mat * nearest).sum(axis=1) + np.where(empty[dest], nearest[dest], 0.0)
+        return motions
 
-        # entries of the assignment (line 15): each unit's path length for
-        # each motion, inf where it cannot tow it
-        rpos = np.array(pos, dtype=int)
-        solo_len = np.full((m, n_mo), INF)
+
+class _StepBuilder:
+    """The steps of one expansion, built one unit at a time (module docstring); the cheapest to each canonical next state."""
+
+    def __init__(
+        self,
+        space: _SuccessorSpace,
+        state: State,
+        motions: list[_Motion],
+        n_solo: int,
+        units: list[tuple[int, int]],
+        nonempty: list[int],
+    ) -> None:
+        """The motions' arrays and every unit's path length for each motion (the entries of line 15's assignment)."""
+        self.space, self.inst, self.state = space, space.inst, state
+        self.motions, self.n_solo, self.n_mo = motions, n_solo, len(motions)
+        self.units, self.n_units, self.m = units, len(units), space.m
+        self._motion_arrays(nonempty)
+        self.solo_len = self._solo_lengths()
+        self.pair_len = self._pair_lengths()
+        self.unit_robots = np.zeros((self.n_units, self.m), dtype=bool)
+        for i, (r, q) in enumerate(units):
+            self.unit_robots[i, r] = self.unit_robots[i, q] = True
+        self.best: dict[Hashable, tuple[float, Step, State]] = {}
+        self.built = 0
+        self.budget_left = 0
+        self.width = 1
+
+    def _motion_arrays(self, nonempty: list[int]) -> None:
+        """Each motion's anchor, destination, transfer length, source sites and change of the per-site heuristic."""
+        space, motions, n_mo = self.space, self.motions, self.n_mo
+        self.anchor = np.array([mo.anchor for mo in motions], dtype=int)
+        self.dest = np.array([mo.dest for mo in motions], dtype=int)
+        self.transfer = space.dist[self.anchor, self.dest]
+        self.src_mat = np.zeros((n_mo, space.n_sites), dtype=bool)
+        for j, mo in enumerate(motions):
+            self.src_mat[j, list(mo.sources)] = True
+        # the score of a motion: its change of the paper's per-site heuristic
+        empty = np.ones(space.n_sites, dtype=bool)
+        empty[nonempty] = False
+        nearest, dest = space.nearest, self.dest
+        self.dh = -(self.src_mat * nearest).sum(axis=1) + np.where(empty[dest], nearest[dest], 0.0)
+
+    def _solo_lengths(self) -> np.ndarray:
+        """Each robot's path length for each solo motion (inf for a pair motion, or a mass it cannot tow)."""
+        inst, m, n_solo = self.inst, self.m, self.n_solo
+        costs, partner = inst.costs, self.state.partner
+        solo_len = np.full((m, self.n_mo), INF)
         if n_solo:
             sm = slice(0, n_solo)
+            rpos = np.array(self.state.robot_pos, dtype=int)
             split = np.array([costs.split if partner[r] != r else 0.0 for r in range(m)])
-            solo_len[:, sm] = dist[rpos][:, anchor[sm]] + transfer[sm] + costs.hook + split[:, None]
-            heavy = np.array([[mo.mass > c for mo in motions[:n_solo]] for c in inst.solo_capacity_units], dtype=bool)
+            solo_len[:, sm] = (
+                self.space.dist[rpos][:, self.anchor[sm]] + self.transfer[sm] + costs.hook + split[:, None]
+            )
+            heavy = np.array(
+                [[mo.mass > c for mo in self.motions[:n_solo]] for c in inst.solo_capacity_units], dtype=bool
+            )
             solo_len[:, sm] = np.where(heavy, INF, solo_len[:, sm])
-        n_units = len(units)
-        pair_len = np.full((n_units, n_mo), INF)
-        if n_units and n_mo > n_solo:
+        return solo_len
+
+    def _pair_lengths(self) -> np.ndarray:
+        """Each pair unit's length ℓ for each pair motion (inf for a solo motion, or a skim set beyond its reach)."""
+        inst, units, n_solo, n_mo = self.inst, self.units, self.n_solo, self.n_mo
+        d, dist, costs, partner = self.space.d, self.space.dist, inst.costs, self.state.partner
+        pair_len = np.full((self.n_units, n_mo), INF)
+        if self.n_units and n_mo > n_solo:
             pm = slice(n_solo, n_mo)
-            pmo = motions[n_solo:]
+            pmo = self.motions[n_solo:]
+            rpos = np.array(self.state.robot_pos, dtype=int)
             g = np.array([inst.perimeter(mo.sources) for mo in pmo])
             spread = np.array([max(d[mo.anchor][s] for s in mo.sources) for mo in pmo])
             ur = np.array([u[0] for u in units], dtype=int)
             uq = np.array([u[1] for u in units], dtype=int)
             over = np.array([costs.dock if partner[r] != q else 0.0 for r, q in units])
-            base = g + transfer[pm]
-            lr = dist[rpos[ur]][:, anchor[pm]] + base + over[:, None]
-            lq = dist[rpos[uq]][:, anchor[pm]] + base + over[:, None]
-            ln = np.maximum(lr, lq) if combine_max else lr + lq
+            base = g + self.transfer[pm]
+            lr = dist[rpos[ur]][:, self.anchor[pm]] + base + over[:, None]
+            lq = dist[rpos[uq]][:, self.anchor[pm]] + base + over[:, None]
+            ln = np.maximum(lr, lq) if self.space.combine_max else lr + lq
             unit_reach = np.array([inst.reach(r, q) for r, q in units])
             ln = np.where(spread[None, :] > unit_reach[:, None], INF, ln)  # a longer-tailed pair's motion
             pair_len[:, pm] = ln
-        unit_robots = np.zeros((n_units, m), dtype=bool)
-        for i, (r, q) in enumerate(units):
-            unit_robots[i, r] = unit_robots[i, q] = True
+        return pair_len
 
-        best: dict[Hashable, tuple[float, Step, State]] = {}
-        built = 0
+    def best_units(self, free: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Each motion's cheapest free unit and its length (solo robot index, or pair unit index)."""
+        n_mo, n_solo = self.n_mo, self.n_solo
+        sl = np.where(free[:, None], self.solo_len, INF)
+        who = sl.argmin(axis=0)
+        length = sl[who, np.arange(n_mo)]
+        if self.n_units:
+            ok = ~(self.unit_robots & ~free[None, :]).any(axis=1)
+            pl = np.where(ok[:, None], self.pair_len, INF)
+            pw = pl.argmin(axis=0)
+            plen = pl[pw, np.arange(n_mo)]
+            length = np.where(np.arange(n_mo) < n_solo, length, plen)
+            who = np.where(np.arange(n_mo) < n_solo, who, pw)
+        return who, length
 
-        def best_units(free: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            """Each motion's cheapest free unit and its length (solo robot index, or pair unit index)."""
-            sl = np.where(free[:, None], solo_len, INF)
-            who = sl.argmin(axis=0)
-            length = sl[who, np.arange(n_mo)]
-            if n_units:
-                ok = ~(unit_robots & ~free[None, :]).any(axis=1)
-                pl = np.where(ok[:, None], pair_len, INF)
-                pw = pl.argmin(axis=0)
-                plen = pl[pw, np.arange(n_mo)]
-                length = np.where(np.arange(n_mo) < n_solo, length, plen)
-                who = np.where(np.arange(n_mo) < n_solo, who, pw)
-            return who, length
+    def emit(self, chosen: list[tuple[int, int]]) -> None:
+        """Assign robots to the chosen motions (line 15) and keep the step if it is the cheapest to its next state."""
+        # the assignment of line 15 on the motions chosen: pair units to
+        # pair motions, then the robots left to the solo motions (a
+        # rectangular matrix: it also picks which solo robots act); the
+        # Hungarian method minimises the sum of the entries, as in the paper
+        self.built += 1
+        deadline = self.space.deadline
+        if deadline is not None and self.built % 64 == 0 and time.perf_counter() > deadline:
+            raise DeadlineReached
+        n_solo, motions, units = self.n_solo, self.motions, self.units
+        solo_js = [j for j, _ in chosen if j < n_solo]
+        pair_js = [j for j, _ in chosen if j >= n_solo]
+        pair_us = [u for j, u in chosen if j >= n_solo]
+        ops: list[Operation] = []
+        lengths: list[float] = []
+        used = np.zeros(self.m, dtype=bool)
+        if pair_js:
+            sub = self.pair_len[np.ix_(pair_us, pair_js)]
+            pa = _assign(sub) if len(pair_js) > 1 else [(0, 0)]
+            assert pa is not None  # the greedy choice is a finite assignment
+            for i, j in pa:
+                r, q = units[pair_us[i]]
+                mo = motions[pair_js[j]]
+                ops.append(Operation((r, q), mo.sources, mo.anchor, mo.dest))
+                lengths.append(float(sub[i, j]))
+                used[r] = used[q] = True
+        if solo_js:
+            rows = [r for r in range(self.m) if not used[r]]
+            sub = self.solo_len[np.ix_(rows, solo_js)]
+            sa = _assign(sub)
+            if sa is None:
+                return
+            for i, j in sa:
+                mo = motions[solo_js[j]]
+                ops.append(Operation((rows[i],), mo.sources, mo.anchor, mo.dest))
+                lengths.append(float(sub[i, j]))
+        step = tuple(sorted(ops))
+        cost = max(lengths) if self.space.combine_max else sum(lengths)
+        nxt = apply_step(self.inst, self.state, step)
+        k = self.space.key(nxt)
+        prev = self.best.get(k)
+        if prev is None or cost < prev[0]:
+            self.best[k] = (cost, step, nxt)
 
-        def emit(chosen: list[tuple[int, int]]) -> None:
-            # the assignment of line 15 on the motions chosen: pair units to
-            # pair motions, then the robots left to the solo motions (a
-            # rectangular matrix: it also picks which solo robots act); the
-            # Hungarian method minimises the sum of the entries, as in the paper
-            nonlocal built
-            built += 1
-            if deadline is not None and built % 64 == 0 and time.perf_counter() > deadline:
-                raise DeadlineReached
-            solo_js = [j for j, _ in chosen if j < n_solo]
-            pair_js = [j for j, _ in chosen if j >= n_solo]
-            pair_us = [u for j, u in chosen if j >= n_solo]
-            ops: list[Operation] = []
-            lengths: list[float] = []
-            used = np.zeros(m, dtype=bool)
-            if pair_js:
-                sub = pair_len[np.ix_(pair_us, pair_js)]
-                pa = _assign(sub) if len(pair_js) > 1 else [(0, 0)]
-                assert pa is not None  # the greedy choice is a finite assignment
-                for i, j in pa:
-                    r, q = units[pair_us[i]]
-                    mo = motions[pair_js[j]]
-                    ops.append(Operation((r, q), mo.sources, mo.anchor, mo.dest))
-                    lengths.append(float(sub[i, j]))
-                    used[r] = used[q] = True
-            if solo_js:
-                rows = [r for r in range(m) if not used[r]]
-                sub = solo_len[np.ix_(rows, solo_js)]
-                sa = _assign(sub)
-                if sa is None:
-                    return
-                for i, j in sa:
-                    mo = motions[solo_js[j]]
-                    ops.append(Operation((rows[i],), mo.sources, mo.anchor, mo.dest))
-                    lengths.append(float(sub[i, j]))
-            step = tuple(sorted(ops))
-            cost = max(lengths) if combine_max else sum(lengths)
-            nxt = apply_step(inst, state, step)
-            k = key(nxt)
-            prev = best.get(k)
-            if prev is None or cost < prev[0]:
-                best[k] = (cost, step, nxt)
-
-        free0 = np.ones(m, dtype=bool)
-        who0, len0 = best_units(free0)
-        seeds = [j for j in range(n_mo) if math.isfinite(len0[j])]
+    def steps(self) -> Iterator[tuple[State, float, Step]]:
+        """Every single-unit step, then each seed's chains of joining units; the cheapest step to each next state."""
+        free0 = np.ones(self.m, dtype=bool)
+        who0, len0 = self.best_units(free0)
+        seeds = [j for j in range(self.n_mo) if math.isfinite(len0[j])]
         # line 12's settings become the order of the units' decisions: each
         # step starts from one motion (every motion is a seed), and further
         # units join one by one
+        dh = self.dh
         seeds.sort(key=lambda j: (len0[j] + dh[j], j))
-        max_units = m if inst.mode.allows_solo else m // 2
-        width = _branching(step_budget, len(seeds), max_units)
+        max_units = self.m if self.inst.mode.allows_solo else self.m // 2
+        self.width = _branching(self.space.step_budget, len(seeds), max_units)
         for j in seeds:
-            emit([(j, int(who0[j]))])
-        if max_units <= 1:
-            yield from ((nxt, c, s) for c, s, nxt in best.values())
-            return
-
-        budget_left = 0
-
-        def extend(chosen: list[tuple[int, int]], free: np.ndarray, blocked: np.ndarray,
-                   used_src: np.ndarray, cur: float) -> None:
-            nonlocal budget_left
-            who, length = best_units(free)
-            ok = np.isfinite(length) & ~(src_mat & blocked[None, :]).any(axis=1) & ~used_src[dest]
-            if not ok.any():
-                return
-            new_cost = np.maximum(cur, length) if combine_max else cur + length
-            score = np.where(ok, new_cost - cur + dh, INF)
-            # only units that make the step better by the paper's own measure
-            # (g + h falls) join it
-            cand = np.flatnonzero(score < 0)
-            if cand.size == 0:
-                return
-            if cand.size > width:
-                cand = cand[np.argpartition(score[cand], width - 1)[:width]]
-            cand = cand[np.argsort(score[cand], kind="stable")]
-            for jj in cand:
-                if budget_left <= 0:
-                    return
-                j = int(jj)
-                u = int(who[j])
-                mo = motions[j]
-                nfree = free.copy()
-                if j < n_solo:
-                    nfree[u] = False
-                else:
-                    nfree[units[u][0]] = nfree[units[u][1]] = False
-                nchosen = [*chosen, (j, u)]
-                budget_left -= 1
-                emit(nchosen)
-                nblocked = blocked | src_mat[j]
-                nblocked[mo.dest] = True
-                nsrc = used_src | src_mat[j]
-                extend(nchosen, nfree, nblocked, nsrc, float(new_cost[j]))
-
-        # each seed's share of the budget, enough for one whole chain
-        share = max(max_units - 1, (step_budget - len(seeds)) // max(1, len(seeds)))
-        for j in seeds:
-            budget_left = share
-            u = int(who0[j])
-            free = free0.copy()
-            if j < n_solo:
-                free[u] = False
-            else:
-                free[units[u][0]] = free[units[u][1]] = False
-            blocked = src_mat[j].copy()
-            blocked[motions[j].dest] = True
-            extend([(j, u)], free, blocked, src_mat[j].copy(), float(len0[j]))
-        for cost, step, nxt in best.values():
+            self.emit([(j, int(who0[j]))])
+        if max_units > 1:
+            self._chains(seeds, who0, len0, max_units)
+        for cost, step, nxt in self.best.values():
             yield nxt, cost, step
 
-    return succ
+    def _chains(self, seeds: list[int], who0: np.ndarray, len0: np.ndarray, max_units: int) -> None:
+        """Extend every seed by joining units, within its equal share of the step budget."""
+        # each seed's share of the budget, enough for one whole chain
+        share = max(max_units - 1, (self.space.step_budget - len(seeds)) // max(1, len(seeds)))
+        free0 = np.ones(self.m, dtype=bool)
+        for j in seeds:
+            self.budget_left = share
+            u = int(who0[j])
+            free = self._without(free0, j, u)
+            blocked = self.src_mat[j].copy()
+            blocked[self.motions[j].dest] = True
+            self.extend([(j, u)], free, blocked, self.src_mat[j].copy(), float(len0[j]))
+
+    def _without(self, free: np.ndarray, j: int, u: int) -> np.ndarray:
+        """``free`` less the robots of unit ``u`` (a robot for a solo motion ``j``, else a pair unit)."""
+        nfree = free.copy()
+        if j < self.n_solo:
+            nfree[u] = False
+        else:
+            nfree[self.units[u][0]] = nfree[self.units[u][1]] = False
+        return nfree
+
+    def extend(
+        self, chosen: list[tuple[int, int]], free: np.ndarray, blocked: np.ndarray, used_src: np.ndarray, cur: float
+    ) -> None:
+        """Emit the step ``chosen`` plus each of the best compatible motions that lower ``g + h``, and extend those."""
+        who, length = self.best_units(free)
+        src_mat, dest = self.src_mat, self.dest
+        ok = np.isfinite(length) & ~(src_mat & blocked[None, :]).any(axis=1) & ~used_src[dest]
+        if not ok.any():
+            return
+        new_cost = np.maximum(cur, length) if self.space.combine_max else cur + length
+        score = np.where(ok, new_cost - cur + self.dh, INF)
+        # only units that make the step better by the paper's own measure
+        # (g + h falls) join it
+        cand = np.flatnonzero(score < 0)
+        if cand.size == 0:
+            return
+        width = self.width
+        if cand.size > width:
+            cand = cand[np.argpartition(score[cand], width - 1)[:width]]
+        cand = cand[np.argsort(score[cand], kind="stable")]
+        for jj in cand:
+            if self.budget_left <= 0:
+                return
+            j = int(jj)
+            u = int(who[j])
+            nchosen = [*chosen, (j, u)]
+            self.budget_left -= 1
+            self.emit(nchosen)
+            nblocked = blocked | src_mat[j]
+            nblocked[self.motions[j].dest] = True
+            nsrc = used_src | src_mat[j]
+            self.extend(nchosen, self._without(free, j, u), nblocked, nsrc, float(new_cost[j]))
 
 
 def solve_paper(
@@ -611,8 +678,7 @@ def solve_paper(
     step_budget
         About how many steps one expansion builds (see :func:`paper_successors`).
     start
-        Plan from this state instead of the initial one (``lns`` re-plans
-        the rest of a plan from one of its states).
+        Plan from this state instead of the initial one.
     weight
         Search on ``g + weight · h`` (``lns`` varies it: below 1 the search
         trades expansions for cheaper plans).
@@ -630,18 +696,30 @@ def solve_paper(
         raise ValueError(f"step_budget must be a whole number >= 1, not {step_budget!r}")
     limits = limits or SearchLimits()
     t0 = time.perf_counter()
-    h = paper_heuristic(inst, heuristic)
-    if weight != 1.0:
-        if not (weight > 0 and math.isfinite(weight)):
-            raise ValueError(f"weight must be a positive number, not {weight!r}")
-        h_paper = h
-
-        def h(s: State) -> float:
-            return weight * h_paper(s)
-
+    h = _weighted(paper_heuristic(inst, heuristic), weight)
     key = canonical_key(inst)
-    deadline = limits.deadline()
-    tiers: list[tuple[Successors, bool]] = [
+    tiers = _tiers(inst, largest_only, merge_sites, limits.deadline(), step_budget)
+    return _search_tiers(inst, engine, tiers, h, key, limits, start, t0)
+
+
+def _weighted(h: Callable[[State], float], weight: float) -> Callable[[State], float]:
+    """``h``, or ``weight · h`` (``weight`` a positive number)."""
+    if weight == 1.0:
+        return h
+    if not (weight > 0 and math.isfinite(weight)):
+        raise ValueError(f"weight must be a positive number, not {weight!r}")
+
+    def h_weighted(s: State) -> float:
+        return weight * h(s)
+
+    return h_weighted
+
+
+def _tiers(
+    inst: Instance, largest_only: bool, merge_sites: int | None, deadline: float | None, step_budget: int
+) -> list[tuple[Successors, bool]]:
+    """The three search spaces in turn (module docstring, "Destinations"), each with whether its exhaustion is a proof."""
+    return [
         (
             paper_successors(
                 inst,
@@ -661,7 +739,22 @@ def solve_paper(
         ),
         (full_successors(inst, deadline), True),
     ]
-    totals: dict[str, Any] = {"expanded": 0, "generated": 0, "stored": 0}
+
+
+def _search_tiers(
+    inst: Instance,
+    engine: str,
+    tiers: list[tuple[Successors, bool]],
+    h: Callable[[State], float],
+    key: Callable[[State], Hashable],
+    limits: SearchLimits,
+    start: State | None,
+    t0: float,
+) -> SolveResult:
+    """Best-first search on each tier in turn until one gives a plan or a proof, or a limit ends the run."""
+    expanded = generated = stored = 0
+    tier_reached: int | None = None
+    stopped: str | None = None
     result: SolveResult | None = None
     for tier, (succ, complete) in enumerate(tiers, start=1):
         remaining = None
@@ -671,7 +764,7 @@ def solve_paper(
                 break
         max_exp = None
         if limits.max_expanded is not None:
-            max_exp = limits.max_expanded - totals["expanded"]
+            max_exp = limits.max_expanded - expanded
             if max_exp <= 0:
                 break
         result = best_first(
@@ -685,17 +778,25 @@ def solve_paper(
             complete=complete,
             start=start,
         )
-        for k in ("expanded", "generated", "stored"):
-            totals[k] += int(result.stats.get(k, 0))
-        totals["tier"] = tier
+        expanded += int(result.stats.get("expanded", 0))
+        generated += int(result.stats.get("generated", 0))
+        stored += int(result.stats.get("stored", 0))
+        tier_reached = tier
         if "stopped" in result.stats:
-            totals["stopped"] = result.stats["stopped"]
+            stopped = result.stats["stopped"]
         if result.status is not Status.UNKNOWN or "stopped" in result.stats:
             break
-    totals["time_s"] = round(time.perf_counter() - t0, 6)
+    stats = PaperStats(
+        expanded=expanded,
+        generated=generated,
+        stored=stored,
+        tier=tier_reached,
+        stopped=stopped,
+        time_s=round(time.perf_counter() - t0, 6),
+    )
     if result is None:
-        return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, totals)
-    return SolveResult(result.status, result.steps, result.cost, None, engine, inst.horizon, totals)
+        return SolveResult(Status.UNKNOWN, None, None, None, engine, inst.horizon, stats)
+    return SolveResult(result.status, result.steps, result.cost, None, engine, inst.horizon, stats)
 
 
 @dataclass(frozen=True)
@@ -710,12 +811,15 @@ class BasicOptions(Options):
         How many of the nearest sites a merge may go to (``None``: every site).
     step_budget
         At most this many steps built per expansion.
+    weight
+        Search on ``g + weight · h`` (``lns``'s tail repairs vary it).
     """
 
     engine: ClassVar[str] = "basic"
     heuristic: str = "sites"
     merge_sites: int | None = MERGE_SITES
     step_budget: int = STEP_BUDGET
+    weight: float = 1.0
 
     def check(self) -> None:
         """The rules of :func:`solve_paper` and :func:`paper_heuristic`, as usage errors."""
@@ -725,6 +829,8 @@ class BasicOptions(Options):
             self.fail("merge_sites", "a whole number >= 0 or None (every site)", self.merge_sites)
         if self.step_budget < 1:
             self.fail("step_budget", "a whole number >= 1", self.step_budget)
+        if not (self.weight > 0 and math.isfinite(self.weight)):
+            self.fail("weight", "a positive number", self.weight)
 
 
 @dataclass(frozen=True)
@@ -735,6 +841,7 @@ class OnsOptions(BasicOptions):
 
 
 def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
+    """``basic`` or ``ons`` with the registry's options, and the direct plan where the search found none."""
     options = (OnsOptions if largest_only else BasicOptions).parse(opts.extra)
     res = solve_paper(
         inst,
@@ -743,6 +850,7 @@ def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveRes
         heuristic=options.heuristic,
         merge_sites=options.merge_sites,
         step_budget=options.step_budget,
+        weight=options.weight,
     )
     return _with_direct_fallback(inst, res)
 
@@ -762,15 +870,15 @@ def _with_direct_fallback(inst: Instance, res: SolveResult) -> SolveResult:
     direct = trivial_plan(inst)
     if direct is None:
         return res
-    stats = {**res.stats, "fallback": "direct"}
+    stats = with_stats(res.stats, fallback="direct")
     return SolveResult(Status.FEASIBLE, direct[0], direct[1], None, res.engine, inst.horizon, stats)
 
 
 def run_basic(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``basic`` (options ``heuristic``, ``merge_sites`` of :func:`solve_paper`)."""
+    """Registry entry of ``basic`` (the options of :class:`BasicOptions`, those of :func:`solve_paper`)."""
     return _run(inst, opts, largest_only=False)
 
 
 def run_ons(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``ons`` (options ``heuristic``, ``merge_sites`` of :func:`solve_paper`)."""
+    """Registry entry of ``ons`` (the options of :class:`OnsOptions`, those of :func:`solve_paper`)."""
     return _run(inst, opts, largest_only=True)
