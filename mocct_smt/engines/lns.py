@@ -7,8 +7,9 @@ The cost of the best plan therefore never rises; its history is returned in
 ``stats["history"]`` as ``[[seconds, cost], ...]``.
 
 Start
-    ``ons``'s plan (:func:`.paper.solve_paper` with ``largest_only=True``),
-    given at most half the time limit.
+    The cheapest of the given plan, the direct plan, PyVRP's routes (where
+    the instance has a route view) and ``ons``'s plan (the registry's
+    ``ons``, given at most half the time limit; :func:`_start_plan`).
 
 Neighbourhoods (destroy) and repairs
     * ``window`` — a window of ``w`` (1–3) consecutive steps and a few robots
@@ -71,14 +72,14 @@ import dataclasses
 import math
 import random
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds.count import last_step_bound
 from ..bounds.heuristic import astar_heuristic
-from ..bounds.requirements import site_requirements
+from ..bounds.requirements import goal_named_sites, site_requirements
 from ..bounds.routing import routing_lower_bound
 from ..bounds.steps_needed import steps_lower_bound
 from ..errors import DeadlineReached
@@ -86,11 +87,12 @@ from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
 from ..routing.view import RoutingView
+from ..stats import LnsStats, with_stats
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
 from ..validate import validate_steps
+from . import get_engine
 from .base import EngineOptions
 from .options import Options
-from .paper import goal_named_sites, solve_paper
 from .search import SearchLimits, best_first, canonical_key, decomposed
 
 __all__ = ["DEFAULT_TIME_LIMIT", "MAX_FREE", "WINDOW_NODES", "run", "solve_lns"]
@@ -181,6 +183,10 @@ def _free_set(
         free = grown
 
 
+#: A freed unit's operation: the operation, its robots' path lengths, its source sites and destination as bit masks.
+_UnitOp = tuple[Operation, tuple[float, ...], int, int]
+
+
 def _solve_window(
     inst: Instance,
     states: list[State],
@@ -193,61 +199,93 @@ def _solve_window(
     deadline: float,
 ) -> tuple[list[Step], float] | None:
     """The cheapest re-plan of the freed robots in the window, if cheaper than the plan's; see the module docstring."""
-    last = j == len(steps)
-    fixed = [tuple(op for op in steps[t] if not set(op.robots) & free) for t in range(i, j)]
-    fixed += [()] * extra_steps
-    n_win = len(fixed)
-    s_i, s_j = states[i], states[j]
-    # the fixed units' cost per window step, and their site sets
-    fixed_len: list[list[float]] = []
-    fixed_src: set[int] = set()
-    fixed_dst_at: list[set[int]] = []
-    for t, ops in enumerate(fixed):
-        st = states[i + t] if t < j - i else s_j
-        fixed_len.append([x for op in ops for x in unit_lengths(inst, st, op)])
-        for op in ops:
-            fixed_src.update(op.sources)
-        fixed_dst_at.append({op.dest for op in ops})
-    combine_max = inst.combine is Combine.MAX
+    return _WindowRepair(inst, states, steps, i, j, free, objs, extra_steps, deadline).solve()
 
-    def combine(base: list[float], extra: list[float]) -> float:
+
+class _WindowRepair:
+    """One ``window`` repair: a depth-first branch and bound over the freed robots' steps (module docstring)."""
+
+    def __init__(
+        self,
+        inst: Instance,
+        states: list[State],
+        steps: list[Step],
+        i: int,
+        j: int,
+        free: set[int],
+        objs: set[int],
+        extra_steps: int,
+        deadline: float,
+    ) -> None:
+        """The fixed units' operations, costs and sites per window step, and what the freed robots may use."""
+        self.inst, self.free, self.objs, self.deadline = inst, free, objs, deadline
+        self.last = j == len(steps)
+        fixed = [tuple(op for op in steps[t] if not set(op.robots) & free) for t in range(i, j)]
+        fixed += [()] * extra_steps
+        self.fixed, self.n_win = fixed, len(fixed)
+        self.s_i, self.s_j = states[i], states[j]
+        s_j = self.s_j
+        # the fixed units' cost per window step, and their site sets
+        self.fixed_len: list[list[float]] = []
+        self.fixed_src: set[int] = set()
+        self.fixed_dst_at: list[set[int]] = []
+        for t, ops in enumerate(fixed):
+            st = states[i + t] if t < j - i else s_j
+            self.fixed_len.append([x for op in ops for x in unit_lengths(inst, st, op)])
+            for op in ops:
+                self.fixed_src.update(op.sources)
+            self.fixed_dst_at.append({op.dest for op in ops})
+        self.combine_max = inst.combine is Combine.MAX
+        fixed_cost = [self.combine(ls, []) for ls in self.fixed_len]
+        self.rest_fixed = [sum(fixed_cost[t:]) for t in range(self.n_win + 1)]
+        original = sum(_step_cost(inst, states[t], steps[t]) for t in range(i, j))
+        self.targets = {s_j.obj_site[o] for o in objs}
+        self.named = goal_named_sites(inst) | frozenset(inst.goal_sites)
+        self.bundle = set(inst.bundle_sites)
+        self.free_list = sorted(free)
+        self.d = inst.dist
+        self.best: list[Any] = [original - EPS, None]
+        self.nodes = [0]
+        self.memo: dict[tuple[int, State], float] = {}
+        self.end_pos = {r: s_j.robot_pos[r] for r in free}
+        self.plan: list[Step] = []
+
+    def combine(self, base: list[float], extra: list[float]) -> float:
+        """A step's cost from its units' path lengths (``max`` or ``sum``; 0 for no unit)."""
         allv = base + extra
         if not allv:
             return 0.0
-        return max(allv) if combine_max else sum(allv)
+        return max(allv) if self.combine_max else sum(allv)
 
-    fixed_cost = [combine(ls, []) for ls in fixed_len]
-    rest_fixed = [sum(fixed_cost[t:]) for t in range(n_win + 1)]
-    original = sum(_step_cost(inst, states[t], steps[t]) for t in range(i, j))
-    targets = {s_j.obj_site[o] for o in objs}
-    named = goal_named_sites(inst) | frozenset(inst.goal_sites)
-    bundle = set(inst.bundle_sites)
-    free_list = sorted(free)
-    d = inst.dist
-    cap2 = inst.pair_capacity_units  # exact integer mass units
-    masses_of = inst.mass_units
-    goal_test = inst.goal_test
-    best: list[Any] = [original - EPS, None]
-    nodes = [0]
-    memo: dict[tuple[int, State], float] = {}
-    end_pos = {r: s_j.robot_pos[r] for r in free}
+    def solve(self) -> tuple[list[Step], float] | None:
+        """The best re-plan found (within the node and time budget), or None if none is cheaper than the plan's."""
+        # at the budget, the best re-plan found so far is still a valid improvement
+        with contextlib.suppress(_TooBig):
+            self.dfs(0, self.s_i, 0.0)
+        if self.best[1] is None:
+            return None
+        new_steps = [st for st in self.best[1] if st]
+        return new_steps, float(self.best[0])
 
-    def options(s: State, t: int, cutoff: float) -> Iterator[tuple[list[Operation], float]]:
-        """Every step of the freed robots at window step ``t`` whose step cost (with the fixed units) is below ``cutoff``: (ops, cost)."""
+    def _unit_operations(self, s: State, t: int) -> dict[tuple[int, ...], list[_UnitOp]]:
+        """Each freed unit's operations at window step ``t`` from ``s`` (solo robots, then pairs of freed robots)."""
+        objs, s_j = self.objs, self.s_j
         by_site: dict[int, list[int]] = {}
         for o, x in enumerate(s.obj_site):
             by_site.setdefault(x, []).append(o)
         pure = [x for x, os in sorted(by_site.items()) if all(o in objs for o in os)]
+        masses_of = self.inst.mass_units  # exact integer mass units
         mass = {x: sum(masses_of[o] for o in by_site[x]) for x in pure}
-        sources = [x for x in pure if x not in fixed_dst_at[t]]
-        dests = sorted(((named | targets | set(pure)) & bundle) - fixed_src)
+        sources = [x for x in pure if x not in self.fixed_dst_at[t]]
+        dests = sorted(((self.named | self.targets | set(pure)) & self.bundle) - self.fixed_src)
         # at the window's last step (not the plan's) every move must bring
         # its objects to their window-end site and its robots to theirs
-        final = t == n_win - 1 and not last
+        final = t == self.n_win - 1 and not self.last
         site_target: dict[int, int | None] = {}
         for x in pure:
             ys = {s_j.obj_site[o] for o in by_site[x]}
             site_target[x] = ys.pop() if len(ys) == 1 else None
+        end_pos = self.end_pos
 
         def fits(op: Operation) -> bool:
             if not final:
@@ -255,20 +293,40 @@ def _solve_window(
             if any(end_pos[r] != op.dest for r in op.robots):
                 return False
             return all(site_target[x] == op.dest for x in op.sources)
-        unit_ops: dict[tuple[int, ...], list[tuple[Operation, tuple[float, ...], int, int]]] = {}
-        if inst.mode.allows_solo:
-            for r in free_list:
-                cap = inst.solo_capacity_units[r]
-                ops = []
-                for x in sources:
-                    if mass[x] > cap:
-                        continue
-                    for y in dests:
-                        if y != x and d[x][y] < INF:
-                            op = Operation((r,), (x,), x, y)
-                            if fits(op):
-                                ops.append((op, unit_lengths(inst, s, op), 1 << x, 1 << y))
-                unit_ops[(r,)] = ops
+
+        unit_ops = self._solo_operations(s, sources, dests, mass, fits)
+        unit_ops.update(self._pair_operations(s, sources, dests, mass, fits))
+        return unit_ops
+
+    def _solo_operations(
+        self, s: State, sources: list[int], dests: list[int], mass: dict[int, int], fits: Callable[[Operation], bool]
+    ) -> dict[tuple[int, ...], list[_UnitOp]]:
+        """Each freed robot's solo operations: one source's bundle (within its capacity) to a destination."""
+        inst, d = self.inst, self.d
+        unit_ops: dict[tuple[int, ...], list[_UnitOp]] = {}
+        if not inst.mode.allows_solo:
+            return unit_ops
+        for r in self.free_list:
+            cap = inst.solo_capacity_units[r]
+            ops = []
+            for x in sources:
+                if mass[x] > cap:
+                    continue
+                for y in dests:
+                    if y != x and d[x][y] < INF:
+                        op = Operation((r,), (x,), x, y)
+                        if fits(op):
+                            ops.append((op, unit_lengths(inst, s, op), 1 << x, 1 << y))
+            unit_ops[(r,)] = ops
+        return unit_ops
+
+    def _pair_operations(
+        self, s: State, sources: list[int], dests: list[int], mass: dict[int, int], fits: Callable[[Operation], bool]
+    ) -> dict[tuple[int, ...], list[_UnitOp]]:
+        """Each pair of freed robots' operations: every skim set within reach and capacity to a destination."""
+        inst, d, free = self.inst, self.d, self.free
+        cap2 = inst.pair_capacity_units  # exact integer mass units
+        unit_ops: dict[tuple[int, ...], list[_UnitOp]] = {}
         for r, q in pair_units(inst, s):
             if r not in free or q not in free:
                 continue
@@ -286,7 +344,7 @@ def _solve_window(
                     for k in range(nxt, len(near)):
                         if m0 + mass[near[k]] <= cap2:
                             stack.append(((*S0, near[k]), m0 + mass[near[k]], k + 1))
-                    if time.perf_counter() > deadline:
+                    if time.perf_counter() > self.deadline:
                         raise _TooBig
                     S = tuple(sorted(S0))
                     src = 0
@@ -299,8 +357,16 @@ def _solve_window(
                         if fits(op):
                             ops.append((op, unit_lengths(inst, s, op), src, 1 << y))
             unit_ops[(r, q)] = ops
+        return unit_ops
+
+    def options(self, s: State, t: int, cutoff: float) -> Iterator[tuple[list[Operation], float]]:
+        """Every step of the freed robots at window step ``t`` whose step cost (with the fixed units) is below ``cutoff``: (ops, cost)."""
+        unit_ops = self._unit_operations(s, t)
+        final = t == self.n_win - 1 and not self.last
+        free_list, end_pos, nodes, deadline = self.free_list, self.end_pos, self.nodes, self.deadline
+        combine_max = self.combine_max
         chosen: list[Operation] = []
-        base = combine(fixed_len[t], [])
+        base = self.combine(self.fixed_len[t], [])
 
         def rec(k: int, used: int, srcs: int, dsts: int, cost: float) -> Iterator[tuple[list[Operation], float]]:
             # the cost of a partial step only grows as units join: prune it
@@ -332,64 +398,61 @@ def _solve_window(
 
         yield from rec(0, 0, 0, 0, base)
 
-    def done(s: State) -> bool:
-        if last:
-            return bool(goal_test(s.obj_site))
-        if any(s.obj_site[o] != s_j.obj_site[o] for o in objs):
+    def done(self, s: State) -> bool:
+        """Whether ``s`` ends the window: the goal (last window), or the freed objects and robots where the plan had them."""
+        if self.last:
+            return bool(self.inst.goal_test(s.obj_site))
+        s_j = self.s_j
+        if any(s.obj_site[o] != s_j.obj_site[o] for o in self.objs):
             return False
-        return all(s.robot_pos[r] == s_j.robot_pos[r] and s.partner[r] == s_j.partner[r] for r in free)
+        return all(s.robot_pos[r] == s_j.robot_pos[r] and s.partner[r] == s_j.partner[r] for r in self.free)
 
-    plan: list[Step] = []
-
-    def freed_bound(s: State) -> float:
+    def freed_bound(self, s: State) -> float:
         """A lower bound on the freed robots' remaining path (module docstring: admissible)."""
-        if last:
+        if self.last:
             return 0.0
+        d, s_j, free = self.d, self.s_j, self.free
         pos = s.robot_pos
         out = 0.0
-        for o in objs:
+        for o in self.objs:
             x, y = s.obj_site[o], s_j.obj_site[o]
             if x != y:
                 out = max(out, min(d[pos[r]][x] for r in free) + d[x][y])
         for r in free:
-            out = max(out, d[pos[r]][end_pos[r]])
+            out = max(out, d[pos[r]][self.end_pos[r]])
         return out
 
-    def bound(t: int, s: State, g: float) -> float:
-        fb = freed_bound(s)
-        return g + (max(rest_fixed[t], fb) if combine_max else rest_fixed[t] + fb)
+    def bound(self, t: int, s: State, g: float) -> float:
+        """The cost so far plus a lower bound on the window's rest (the fixed units' and the freed robots')."""
+        fb = self.freed_bound(s)
+        rest = self.rest_fixed[t]
+        return g + (max(rest, fb) if self.combine_max else rest + fb)
 
-    def dfs(t: int, s: State, g: float) -> None:
-        if t == n_win or not last:
+    def dfs(self, t: int, s: State, g: float) -> None:
+        """Branch and bound from window step ``t`` in state ``s`` at cost ``g``, keeping the best re-plan in ``best``."""
+        best, fixed, n_win, rest_fixed = self.best, self.fixed, self.n_win, self.rest_fixed
+        if t == n_win or not self.last:
             # before the window's end the freed robots may idle from here on:
             # the fixed units' steps leave the freed objects and robots alone
             total = g + rest_fixed[t]
-            if total < best[0] and done(s):
-                best[0], best[1] = total, list(plan) + [tuple(fixed[u]) for u in range(t, n_win)]
+            if total < best[0] and self.done(s):
+                best[0], best[1] = total, list(self.plan) + [tuple(fixed[u]) for u in range(t, n_win)]
         if t == n_win:
             return
-        if bound(t, s, g) >= best[0]:
+        if self.bound(t, s, g) >= best[0]:
             return
         key = (t, s)
-        if memo.get(key, INF) <= g:
+        if self.memo.get(key, INF) <= g:
             return
-        memo[key] = g
-        for ch, cost in options(s, t, best[0] - g - rest_fixed[t + 1]):
+        self.memo[key] = g
+        for ch, cost in self.options(s, t, best[0] - g - rest_fixed[t + 1]):
             step = tuple(sorted([*fixed[t], *ch]))
-            nxt = apply_step(inst, s, step) if step else s
-            if bound(t + 1, nxt, g + cost) >= best[0]:
+            nxt = apply_step(self.inst, s, step) if step else s
+            if self.bound(t + 1, nxt, g + cost) >= best[0]:
                 continue
-            plan.append(step)
-            dfs(t + 1, nxt, g + cost)
-            plan.pop()
-
-    # at the budget, the best re-plan found so far is still a valid improvement
-    with contextlib.suppress(_TooBig):
-        dfs(0, s_i, 0.0)
-    if best[1] is None:
-        return None
-    new_steps = [st for st in best[1] if st]
-    return new_steps, float(best[0])
+            self.plan.append(step)
+            self.dfs(t + 1, nxt, g + cost)
+            self.plan.pop()
 
 
 def _astar_affordable(inst: Instance, loose: int) -> bool:
@@ -432,7 +495,7 @@ class _Start:
     cost: float | None
     kind: str
     status: Status = Status.FEASIBLE
-    ons_stats: Any = None
+    ons_stats: dict[str, Any] | None = None
 
 
 def _interrupted() -> bool:
@@ -477,14 +540,14 @@ def _start_plan(
     share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
     ons_seconds = left if not found else min(left, limit * share)
     status = Status.UNKNOWN
-    ons_stats: Any = None
+    ons_stats: dict[str, Any] | None = None
     if ons_seconds > 0 and not _interrupted():
         try:
-            first = solve_paper(inst, largest_only=True, limits=SearchLimits(max(ons_seconds, 0.01), memory_limit=memory_limit))
+            first = _ons(inst, max(ons_seconds, 0.01), memory_limit=memory_limit)
         except DeadlineReached:
             first = None
         if first is not None:
-            status, ons_stats = first.status, first.stats
+            status, ons_stats = first.status, dict(first.stats)
             if first.steps is not None and first.cost is not None:
                 found.append(_Start(first.steps, first.cost, "ons"))
     if not found:
@@ -492,6 +555,22 @@ def _start_plan(
         return _Start(None, None, "none", status if status is Status.INFEASIBLE else Status.UNKNOWN, ons_stats)
     best = min(found, key=lambda st: st.cost if st.cost is not None else INF)
     return dataclasses.replace(best, ons_stats=ons_stats)
+
+
+def _ons(inst: Instance, time_limit: float, *, memory_limit: float | None = None, **extra: Any) -> SolveResult:
+    """``ons`` through the registry, without its entry's direct-plan fallback (``lns`` has the direct plan as a start of its own)."""
+    res = get_engine("ons")(inst, EngineOptions(time_limit=time_limit, memory_limit=memory_limit, extra=extra))
+    if res.stats.get("fallback") is None:
+        return res
+    # the search's own result: the entry replaced "unknown, no plan" by the direct plan
+    return SolveResult(Status.UNKNOWN, None, None, None, res.engine, res.horizon, with_stats(res.stats, fallback=None))
+
+
+def _instance_at(inst: Instance, state: State) -> Instance:
+    """``inst`` with ``state`` as its initial state (the objects' sites, the robots' positions and docking)."""
+    objects = tuple(dataclasses.replace(o, site=x) for o, x in zip(inst.objects, state.obj_site, strict=True))
+    robots = tuple(dataclasses.replace(r, start=p) for r, p in zip(inst.robots, state.robot_pos, strict=True))
+    return inst.replace(objects=objects, robots=robots, initial_partner=state.partner)
 
 
 def _routing_bound(inst: Instance, limit: float) -> Any:
@@ -539,7 +618,8 @@ def solve_lns(
         stats ``history``, ``iterations``, ``improvements`` per neighbourhood
         kind, ``start_cost`` and ``start_kind`` (``initial``, ``routes``,
         ``direct`` or ``ons``), ``lower_bound_kind``, and ``stopped``
-        (``time limit`` or ``interrupted``) when the search was cut short.
+        (``time limit`` or ``interrupted``) when the search was cut short
+        (:class:`~mocct_smt.stats.LnsStats`).
     """
     limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
     t0 = time.perf_counter()
@@ -547,101 +627,139 @@ def solve_lns(
     rng = random.Random(seed)
     # the start first: a plan must not wait for a bound that may not finish in time
     start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
+    h_astar, lower, bound_kind = _lower_bound(inst)
+    stats = LnsStats(
+        start_cost=start.cost, start_kind=start.kind, start_stats=start.ons_stats, lower_bound_kind=bound_kind
+    )
+    if start.steps is None:
+        return _without_start(inst, start, lower, stats, t0)
+    routing = _routing_bound(inst, limit)
+    if routing is not None and routing.value > lower:
+        lower = routing.value
+        stats.lower_bound_kind = f"routing bound ({routing.kind})"
+    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0)
+    stopped = search.run(max_iterations)
+    stats.time_s = round(time.perf_counter() - t0, 6)
+    stats.history = search.history
+    stats.iterations = search.iterations
+    stats.tries = search.tries
+    stats.improvements = search.improvements
+    if stopped is not None:
+        stats.stopped = stopped
+    cost, lower = search.cost, search.lower
+    status = Status.OPTIMAL if cost <= lower + EPS else Status.FEASIBLE
+    return SolveResult(status, tuple(search.plan), cost, min(lower, cost), "lns", inst.horizon, stats)
+
+
+def _lower_bound(inst: Instance) -> tuple[Any, float, str]:
+    """astar's heuristic, the root lower bound (:func:`_root_bound`) and its kind; none if the deadline comes first."""
     try:
         h_astar: Any = astar_heuristic(inst)
         lower = _root_bound(inst, h_astar)
     except DeadlineReached:
-        h_astar, lower, bound_kind = None, 0.0, "none (the deadline came first)"
-    else:
-        bound_kind = "astar root heuristic"
-    stats: dict[str, Any] = {
-        "start_cost": start.cost,
-        "start_kind": start.kind,
-        "start_stats": start.ons_stats,
-        "lower_bound_kind": bound_kind,
-    }
-    if start.steps is None:
-        stats["time_s"] = round(time.perf_counter() - t0, 6)
-        stats["history"] = []
-        if start.status is Status.INFEASIBLE:
-            return SolveResult(Status.INFEASIBLE, None, None, None, "lns", inst.horizon, stats)
-        lb = None if lower == INF else lower
-        if _interrupted():
-            stats["stopped"] = "interrupted"
-        return SolveResult(Status.UNKNOWN, None, None, lb, "lns", inst.horizon, stats)
-    plan = list(start.steps)
-    routing = _routing_bound(inst, limit)
-    if routing is not None and routing.value > lower:
-        lower = routing.value
-        stats["lower_bound_kind"] = f"routing bound ({routing.kind})"
-    states, costs = _replay(inst, plan)
-    cost = sum(costs)
-    history: list[list[float]] = [[round(time.perf_counter() - t0, 4), cost]]
-    kinds = ["window", "tail"]
-    score = {k: 1.0 for k in kinds}
-    improvements = {k: 0 for k in kinds}
-    tries = {k: 0 for k in kinds}
-    iterations = 0
-    tried_whole = False
-    key = canonical_key(inst)
-    stopped: str | None = None
-    while cost > lower + EPS and plan:
-        if _interrupted():
-            stopped = "interrupted"
-            break
-        if time.perf_counter() >= deadline:
-            stopped = "time limit"
-            break
-        if max_iterations is not None and iterations >= max_iterations:
-            break
-        iterations += 1
-        total = sum(score.values())
-        kind = kinds[0] if rng.random() * total < score[kinds[0]] else kinds[1]
-        if inst.n_robots <= ASTAR_ROBOTS and not tried_whole and _astar_affordable(inst, inst.n_objects):
+        return None, 0.0, "none (the deadline came first)"
+    return h_astar, lower, "astar root heuristic"
+
+
+def _without_start(inst: Instance, start: _Start, lower: float, stats: LnsStats, t0: float) -> SolveResult:
+    """The result when no start plan was found: ``infeasible`` on ons's proof, else ``unknown`` with the lower bound."""
+    stats.time_s = round(time.perf_counter() - t0, 6)
+    stats.history = []
+    if start.status is Status.INFEASIBLE:
+        return SolveResult(Status.INFEASIBLE, None, None, None, "lns", inst.horizon, stats)
+    lb = None if lower == INF else lower
+    if _interrupted():
+        stats.stopped = "interrupted"
+    return SolveResult(Status.UNKNOWN, None, None, lb, "lns", inst.horizon, stats)
+
+
+#: The neighbourhood kinds, in the order their weights are drawn.
+KINDS = ("window", "tail")
+
+
+class _Improvement:
+    """The anytime loop of :func:`solve_lns`: destroy and repair the best plan until the bound, the limit or ``max_iterations``."""
+
+    def __init__(
+        self,
+        inst: Instance,
+        plan: list[Step],
+        lower: float,
+        stats: LnsStats,
+        rng: random.Random,
+        deadline: float,
+        h_astar: Any,
+        t0: float,
+    ) -> None:
+        """The start plan, its states and cost, and ALNS's scores of the neighbourhood kinds."""
+        self.inst, self.plan, self.lower, self.stats = inst, plan, lower, stats
+        self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
+        self.states, self.costs = _replay(inst, plan)
+        self.cost = sum(self.costs)
+        self.history: list[list[float]] = [[round(time.perf_counter() - t0, 4), self.cost]]
+        self.score = {k: 1.0 for k in KINDS}
+        self.improvements = {k: 0 for k in KINDS}
+        self.tries = {k: 0 for k in KINDS}
+        self.iterations = 0
+        self.tried_whole = False
+        self.key = canonical_key(inst)
+
+    def run(self, max_iterations: int | None) -> str | None:
+        """Iterate; the reason the search was cut short (``"time limit"``, ``"interrupted"``), or None."""
+        while self.cost > self.lower + EPS and self.plan:
+            if _interrupted():
+                return "interrupted"
+            if time.perf_counter() >= self.deadline:
+                return "time limit"
+            if max_iterations is not None and self.iterations >= max_iterations:
+                return None
+            self.iterations += 1
+            kind = self._pick_kind()
+            self.tries[kind] += 1
+            try:
+                found, proven = self._repair(kind)
+            except DeadlineReached:
+                return "time limit"
+            if found is not None:
+                self._accept(kind, found)
+            if proven:
+                self.lower = self.cost
+                self.stats.lower_bound_kind = "astar search from the initial state"
+                return None
+            self.score[kind] = max(0.2, self.score[kind] * 0.98)
+        return None
+
+    def _whole_first(self) -> bool:
+        """Whether the next tail repair is the whole plan: few robots, not tried yet, and astar affordable."""
+        inst = self.inst
+        return inst.n_robots <= ASTAR_ROBOTS and not self.tried_whole and _astar_affordable(inst, inst.n_objects)
+
+    def _pick_kind(self) -> str:
+        """A neighbourhood kind drawn by score (ALNS), or ``tail`` while the whole plan is to be tried first."""
+        total = sum(self.score.values())
+        kind = KINDS[0] if self.rng.random() * total < self.score[KINDS[0]] else KINDS[1]
+        if self._whole_first():
             kind = "tail"  # with few robots, first try to solve (and prove) the whole instance
-        tries[kind] += 1
-        found: list[Step] | None = None
-        proven = False
+        return kind
+
+    def _repair(self, kind: str) -> tuple[list[Step] | None, bool]:
+        """Destroy and repair one neighbourhood of ``kind``: the new plan (or None) and whether astar proved optimality."""
         if kind == "window":
-            try:
-                found = _window_move(inst, plan, states, costs, rng, deadline)
-            except DeadlineReached:
-                stopped = "time limit"
-                break
-        else:
-            whole = inst.n_robots <= ASTAR_ROBOTS and not tried_whole and _astar_affordable(inst, inst.n_objects)
-            tried_whole = tried_whole or whole
-            try:
-                found, proven = _tail_move(inst, plan, states, rng, deadline, h_astar, key, whole)
-            except DeadlineReached:
-                stopped = "time limit"
-                break
-        if found is not None:
-            new_states, new_costs = _replay(inst, found)
-            new_cost = sum(new_costs)
-            if new_cost < cost - EPS and bool(inst.goal_test(new_states[-1].obj_site)) and len(found) <= inst.horizon:
-                plan, states, costs, cost = found, new_states, new_costs, new_cost
-                history.append([round(time.perf_counter() - t0, 4), cost])
-                improvements[kind] += 1
-                score[kind] += 1.0
-        if proven:
-            lower = cost
-            stats["lower_bound_kind"] = "astar search from the initial state"
-            break
-        score[kind] = max(0.2, score[kind] * 0.98)
-    stats.update(
-        {
-            "time_s": round(time.perf_counter() - t0, 6),
-            "history": history,
-            "iterations": iterations,
-            "tries": tries,
-            "improvements": improvements,
-        }
-    )
-    if stopped is not None:
-        stats["stopped"] = stopped
-    status = Status.OPTIMAL if cost <= lower + EPS else Status.FEASIBLE
-    return SolveResult(status, tuple(plan), cost, min(lower, cost), "lns", inst.horizon, stats)
+            return _window_move(self.inst, self.plan, self.states, self.costs, self.rng, self.deadline), False
+        whole = self._whole_first()
+        self.tried_whole = self.tried_whole or whole
+        return _tail_move(self.inst, self.plan, self.states, self.rng, self.deadline, self.h_astar, self.key, whole)
+
+    def _accept(self, kind: str, found: list[Step]) -> None:
+        """Keep ``found`` if it is a cheaper plan that reaches the goal within the horizon."""
+        inst = self.inst
+        new_states, new_costs = _replay(inst, found)
+        new_cost = sum(new_costs)
+        if new_cost < self.cost - EPS and bool(inst.goal_test(new_states[-1].obj_site)) and len(found) <= inst.horizon:
+            self.plan, self.states, self.costs, self.cost = found, new_states, new_costs, new_cost
+            self.history.append([round(time.perf_counter() - self.t0, 4), self.cost])
+            self.improvements[kind] += 1
+            self.score[kind] += 1.0
 
 
 def _window_move(
@@ -731,14 +849,7 @@ def _tail_move(
     if remaining > 0 and not proven:
         weight = rng.uniform(0.3, 1.0)
         budget = rng.choice([500, 1000, 2000, 4000])
-        res = solve_paper(
-            sub,
-            largest_only=True,
-            limits=SearchLimits(min(remaining, 10.0)),
-            start=states[i],
-            weight=weight,
-            step_budget=budget,
-        )
+        res = _ons(_instance_at(sub, states[i]), min(remaining, 10.0), weight=weight, step_budget=budget)
         if res.steps is not None and res.cost is not None and res.cost < tail_cost - EPS:
             best_tail = res.steps
     if best_tail is None:
