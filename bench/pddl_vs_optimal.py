@@ -35,7 +35,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from mocct_smt import load_instance, solve  # noqa: E402
-from mocct_smt.engines.pddl import _package_dir, _run_planner, run_planner_on_texts  # noqa: E402
+from mocct_smt.engines.pddl import run_planner_on_texts  # noqa: E402
+from mocct_smt.pddl.planners import driver_path, run_planner  # noqa: E402
 from mocct_smt.generate import generate_instance  # noqa: E402
 from mocct_smt.model import Instance  # noqa: E402
 from mocct_smt.pddl import build_lifted, build_task, pddl_texts  # noqa: E402
@@ -53,12 +54,12 @@ def ground_texts(inst: Instance) -> tuple[str, str]:
 
 def translate_time(domain: str, problem: str, limit: float) -> float:
     """Seconds Fast Downward's translator (its grounding) needs for the texts."""
-    fd = _package_dir("up_symk") / "symk" / "fast-downward.py"
+    fd = driver_path("symk-opt")
     with tempfile.TemporaryDirectory() as work:
         (Path(work) / "d.pddl").write_text(domain)
         (Path(work) / "p.pddl").write_text(problem)
         t = time.perf_counter()
-        code, _, _ = _run_planner(
+        code, _, _ = run_planner(
             [sys.executable, str(fd), "--translate", "d.pddl", "p.pddl"], work, time.perf_counter() + limit
         )
         return limit if code is None else time.perf_counter() - t

@@ -41,12 +41,8 @@ supported with conditional effects), so a plan it finds is optimal.
 from __future__ import annotations
 
 import contextlib
-import importlib.util
 import math
 import os
-import signal
-import subprocess
-import sys
 import tempfile
 import time
 from collections.abc import Iterator
@@ -55,6 +51,8 @@ from typing import Any
 
 from ..errors import EngineUnavailableError, MocctError
 from ..model import Combine, Instance
+from ..pddl import planners
+from ..pddl.planners import PLANNERS, planner_command
 from ..plan import SolveResult, Status, plan_cost
 from .base import EngineOptions
 
@@ -72,112 +70,8 @@ __all__ = [
     "validate_with_up",
 ]
 
-#: engine suffix -> (numeric variant, optimal when solved)
-PLANNERS: dict[str, tuple[bool, bool]] = {
-    "symk-opt": (False, True),
-    "fast-downward": (False, False),
-    "fast-downward-opt": (False, True),
-    "enhsp": (True, False),
-}
-
-
 class PlannerError(MocctError):
     """The external planner failed, or returned a plan UP's validator rejects."""
-
-
-def _package_dir(name: str) -> Path:
-    """Where an installed planner package lives (found without importing it:
-    importing the unified-planning integrations costs seconds)."""
-    spec = importlib.util.find_spec(name)
-    if spec is None or not spec.submodule_search_locations:
-        raise EngineUnavailableError(f"the planner package '{name}' is not installed (pip install {name.replace('_', '-')})")
-    return Path(list(spec.submodule_search_locations)[0])
-
-
-def planner_command(planner: str, domain: str, problem: str, plan: str) -> list[str]:
-    """The command line of a planner, as its unified-planning integration builds it.
-
-    ``symk-opt``: SymK's ``sym_bd`` (UP's ``symk-opt`` default);
-    ``fast-downward``: the ``lama-first`` alias (UP's default);
-    ``fast-downward-opt``: A* with h^max; ``enhsp``: greedy best-first with
-    h^add (UP's ``enhsp`` default).
-    """
-    py = sys.executable
-    if planner == "symk-opt":
-        fd = _package_dir("up_symk") / "symk" / "fast-downward.py"
-        return [py, str(fd), "--plan-file", plan, domain, problem, "--search-options", "--search", "sym_bd()"]
-    if planner in ("fast-downward", "fast-downward-opt"):
-        fd = _package_dir("up_fast_downward") / "downward" / "fast-downward.py"
-        if planner == "fast-downward":
-            return [py, str(fd), "--plan-file", plan, "--alias", "lama-first", domain, problem]
-        return [py, str(fd), "--plan-file", plan, domain, problem, "--search-options", "--search", "astar(hmax())"]
-    if planner == "enhsp":
-        jar = _package_dir("up_enhsp") / "ENHSP" / "enhsp.jar"
-        return ["java", "-jar", str(jar), "-o", domain, "-f", problem, "-sp", plan, "-npm", "-h", "hadd", "-s", "gbfs"]
-    raise EngineUnavailableError(
-        f"unknown planner '{planner}' (choose from {', '.join('pddl:' + p for p in PLANNERS)})"
-    )
-
-
-def _up_status(planner: str, code: int | None, has_plan: bool, optimal: bool) -> str:
-    """The unified-planning status of a finished run (its integrations' mapping
-    of Fast Downward's exit codes; ENHSP's "no plan" is no proof here)."""
-    if code is None:
-        return "TIMEOUT"
-    if planner == "enhsp":
-        if code != 0:
-            return "INTERNAL_ERROR"
-        return "SOLVED_SATISFICING" if has_plan else "UNSOLVABLE_INCOMPLETELY"
-    if code in (0, 1, 2, 3) and has_plan:
-        return "SOLVED_OPTIMALLY" if optimal and code == 0 else "SOLVED_SATISFICING"
-    if code in (10, 11):
-        return "UNSOLVABLE_PROVEN"
-    if code == 12:
-        return "UNSOLVABLE_INCOMPLETELY"
-    if code in (20, 22, 24):
-        return "MEMOUT"
-    if code in (21, 23):
-        return "TIMEOUT"
-    return "INTERNAL_ERROR"
-
-
-def _kill_group(proc: subprocess.Popen[Any]) -> None:
-    """Kill the planner's whole process group (driver, translator, search)."""
-    with contextlib.suppress(ProcessLookupError, PermissionError):
-        os.killpg(proc.pid, signal.SIGKILL)
-    with contextlib.suppress(Exception):
-        proc.wait(timeout=5)
-
-
-def _run_planner(cmd: list[str], work: str, deadline: float | None) -> tuple[int | None, str, str]:
-    """Run a planner in its own session until it ends or the deadline.
-
-    Returns the exit code (``None`` when killed at the deadline), the log and
-    the plan text (empty when there is none).
-    """
-    log_path = Path(work) / "planner.log"
-    with open(log_path, "wb") as log:
-        proc = subprocess.Popen(
-            cmd, cwd=work, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-            start_new_session=True,
-        )
-        code: int | None
-        try:
-            remaining = None if deadline is None else max(0.0, deadline - time.perf_counter())
-            code = proc.wait(timeout=remaining)
-        except subprocess.TimeoutExpired:
-            code = None
-        finally:
-            # also on Ctrl-C: nothing of the planner outlives the call
-            _kill_group(proc)
-    log_text = log_path.read_text(errors="replace")
-    plan = ""
-    for name in ("plan", "plan.1", "sas_plan"):
-        f = Path(work) / name
-        if f.exists():
-            plan = f.read_text(errors="replace")
-            break
-    return code, log_text, plan
 
 
 def run_planner_on_texts(
@@ -198,8 +92,9 @@ def run_planner_on_texts(
     with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
         (Path(work) / "domain.pddl").write_text(domain)
         (Path(work) / "problem.pddl").write_text(problem)
-        code, _, plan = _run_planner(planner_command(planner, "domain.pddl", "problem.pddl", "plan"), work, deadline)
-    return _up_status(planner, code, bool(plan.strip()), PLANNERS[planner][1]), plan, time.perf_counter() - t
+        cmd = planners.planner_command(planner, "domain.pddl", "problem.pddl", "plan")
+        code, _, plan = planners.run_planner(cmd, work, deadline)
+    return planners.up_status(planner, code, bool(plan.strip()), PLANNERS[planner][1]), plan, time.perf_counter() - t
 
 
 def validate_with_up(domain: str, problem: str, plan: str) -> bool:
@@ -277,19 +172,20 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
         (Path(work) / "domain.pddl").write_text(task.domain)
         (Path(work) / "problem.pddl").write_text(task.problem)
-        cmd = planner_command(planner, "domain.pddl", "problem.pddl", "plan")
+        cmd = planners.planner_command(planner, "domain.pddl", "problem.pddl", "plan")
         t1 = time.perf_counter()
         try:
-            code, log, plan_text = _run_planner(cmd, work, deadline)
+            code, log, plan_text = planners.run_planner(cmd, work, deadline)
         except KeyboardInterrupt:
             # Ctrl-C behaves like the time limit (the planner's group is killed)
             stats["planner_status"] = "interrupted"
+            stats["stopped"] = "interrupted"
             return done(Status.UNKNOWN)
         except FileNotFoundError as exc:
             raise EngineUnavailableError(f"engine '{engine}' cannot start its planner: {exc}") from None
     stats["planner_s"] = round(time.perf_counter() - t1, 3)
     stats["planner_exit"] = code
-    up_status = _up_status(planner, code, bool(plan_text.strip()), optimal_planner)
+    up_status = planners.up_status(planner, code, bool(plan_text.strip()), optimal_planner)
     stats["planner_status"] = up_status
     if code is None:
         stats["stopped"] = "time limit"

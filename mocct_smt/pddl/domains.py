@@ -1,6 +1,10 @@
 """The lifted MOCCT domains: one ``domain.pddl`` (classical) and one
 ``domain-numeric.pddl`` (numeric), the same for every instance.
 
+The domains are a unified-planning model (:func:`add_domain`: user types,
+fluents, lifted actions with parameters); unified-planning's ``PDDLWriter``
+writes them (:mod:`mocct_smt.pddl.lifted`, :func:`domain_text`).
+
 Both keep the step structure of the ground export (:mod:`.problem`): the
 units of a step are committed one after the other — a robot *drives* to the
 unit's anchor (``approach``, ``approach-left``, ``approach-docked``,
@@ -44,41 +48,241 @@ step's maximum, with ``wsum, wmax`` = 1, 0 under ``sum`` and 0, 1 under
 
 from __future__ import annotations
 
-__all__ = ["CLASSICAL_DOMAIN", "NUMERIC_DOMAIN", "domain_text"]
+from collections.abc import Iterable
+from typing import Any
 
-_MOVE = """(forall (?o - item) (when (in ?o {src}) (and (not (in ?o {src})) (in ?o {dst}))))"""
+__all__ = ["DOMAIN_NAMES", "LiftedDomain", "add_domain", "domain_text"]
 
-# predicates both variants declare word for word: where robots and objects are
-# and the step bookkeeping; then which units, skim sets and members exist
-_STATE_PREDICATES = """\
-    (in ?o - item ?s - site)
-    (rat ?r - robot ?s - site)
-    (docked ?r - robot ?q - robot)
-    (solo ?r - robot)
-    (free ?r - robot)
-    (committed ?r - robot ?a - site)
-    (pending ?r - robot ?q - robot)
-    (waiting ?q - robot)
-    (acted ?r - robot)
-    (leftalone ?r - robot)
-    (srcused ?s - site)
-    (dstused ?s - site)"""
+#: The PDDL domain name of each variant (``numeric`` → name).
+DOMAIN_NAMES = {False: "mocct", True: "mocct-numeric"}
 
-_UNIT_PREDICATES = """\
-    (maysolo ?r - robot)
-    (pairunit ?r - robot ?q - robot)
-    (maydock ?r - robot ?q - robot)
-    (canskim ?r - robot ?q - robot ?m - skimset)
-    (anchor ?m - skimset ?a - site)
-    (nextmember ?m - skimset ?s - site ?t - site)
-    (lastmember ?m - skimset ?s - site)"""
+# The two variants' fluents, in the order the domain file lists them:
+# (name, parameters as "name:type ...", value type "bool" or "int").
+# First the state both variants declare (where robots and objects are, the
+# step bookkeeping), then each variant's own, then which units, skim sets and
+# members exist (static), then the numbers.
+_STATE = [
+    ("in", "o:item s:site"), ("rat", "r:robot s:site"), ("docked", "r:robot q:robot"), ("solo", "r:robot"),
+    ("free", "r:robot"), ("committed", "r:robot a:site"), ("pending", "r:robot q:robot"), ("waiting", "q:robot"),
+    ("acted", "r:robot"), ("leftalone", "r:robot"), ("srcused", "s:site"), ("dstused", "s:site"),
+]
+_UNITS = [
+    ("maysolo", "r:robot"), ("pairunit", "r:robot q:robot"), ("maydock", "r:robot q:robot"),
+    ("canskim", "r:robot q:robot m:skimset"), ("anchor", "m:skimset a:site"),
+    ("nextmember", "m:skimset s:site t:site"), ("lastmember", "m:skimset s:site"),
+]
+_STEPS = [("step", "k:stepno"), ("succ", "k:stepno k2:stepno"), ("road", "p:site a:site"), ("link", "a:site d:site")]
+_CLASSICAL = [
+    ("lev", "s:site l:level"), ("carry", "l:level"), ("skimming", "r:robot"), ("gset", "m:skimset"),
+    ("gat", "s:site"), ("gdest", "d:site"), ("idle", ""), *_STEPS,
+    ("zero", "l:level"), ("nonzero", "l:level"), ("plus", "a:level b:level c:level"),
+    ("solofits", "r:robot l:level"), ("pairfits", "l:level"),
+]
+_NUMERIC = [("gathering", "r:robot q:robot m:skimset s:site d:site"), ("idle", ""), ("running", ""), *_STEPS]
+_CLASSICAL_FUNCTIONS = [
+    ("dist", "p:site a:site"), ("splitdist", "p:site a:site"), ("solocost", "a:site d:site"),
+    ("paircost", "m:skimset d:site"), ("dockcost", ""),
+]
+_NUMERIC_FUNCTIONS = [
+    ("total-cost", ""), ("mass", "s:site"), ("num", "s:site"), ("carried", "r:robot"), ("solocap", "r:robot"),
+    ("paircap", ""), ("plen", "r:robot"), ("stepmax", ""), ("wsum", ""), ("wmax", ""),
+    ("dist", "p:site a:site"), ("splitdist", "p:site a:site"), ("solocost", "a:site d:site"),
+    ("unitcost", "m:skimset d:site"), ("dock", ""),
+]
 
-# Drives that cannot lead to a transfer in the step are dropped: to an anchor
-# already used in the step (its unit could not act there), and by a robot that
-# acted in the step (it could act only in a later step, where the same drive
-# costs the same). Every step still serialises (each unit's drives right before
-# its transfer), so no optimum is lost; the planner sees fewer interleavings.
-_DRIVE_OK = "(not (acted ?r)) (not (srcused ?a)) (not (dstused ?a))"
+
+def _signature(spec: str) -> list[tuple[str, str]]:
+    return [tuple(x.split(":")) for x in spec.split()]  # type: ignore[misc]
+
+
+class LiftedDomain:
+    """The lifted domain's types, fluents and actions, added to a UP problem.
+
+    Attributes
+    ----------
+    numeric
+        Which variant.
+    types
+        Type name → UP user type.
+    fluents
+        Fluent name → UP fluent (predicates are Boolean, functions integer).
+    costs
+        Action → its cost expression (classical variant: the action costs of
+        the metric; empty in the numeric variant, which increases the
+        ``total-cost`` fluent in the effects).
+    """
+
+    def __init__(self, problem: Any, numeric: bool) -> None:
+        from unified_planning.model import Fluent
+
+        env = problem.environment
+        self.problem, self.numeric, self.env = problem, numeric, env
+        self.em, tm = env.expression_manager, env.type_manager
+        names = ["robot", "site", "item"] + ([] if numeric else ["level"]) + ["stepno", "skimset"]
+        self.types: dict[str, Any] = {t: tm.UserType(t) for t in names}
+        self.fluents: dict[str, Any] = {}
+        preds = _STATE + (_NUMERIC if numeric else _CLASSICAL) + _UNITS
+        funcs = _NUMERIC_FUNCTIONS if numeric else _CLASSICAL_FUNCTIONS
+        for kind, specs in ((tm.BoolType(), preds), (tm.IntType(), funcs)):
+            for name, spec in specs:
+                sig = {p: self.types[t] for p, t in _signature(spec)}
+                f = Fluent(name, kind, environment=env, **sig)
+                problem.add_fluent(f, default_initial_value=False if kind.is_bool_type() else 0)
+                self.fluents[name] = f
+        self.costs: dict[Any, Any] = {}
+        for name, build in (_NUMERIC_ACTIONS if numeric else _CLASSICAL_ACTIONS):
+            act = _Act(self, name, build[0])
+            build[1](act, self.f, self.em)
+            problem.add_action(act.action)
+            if not numeric:
+                self.costs[act.action] = act.cost if act.cost is not None else self.em.Int(0)
+
+    def f(self, name: str, *args: Any) -> Any:
+        """The fluent ``name`` applied to ``args`` (parameters, variables or objects)."""
+        return self.fluents[name](*args)
+
+
+class _Act:
+    """One lifted action being built: its parameters by name, and short ways
+    to add preconditions and effects."""
+
+    def __init__(self, dom: LiftedDomain, name: str, spec: str) -> None:
+        from unified_planning.model import InstantaneousAction
+
+        self.dom = dom
+        params = {p: dom.types[t] for p, t in _signature(spec)}
+        self.action = InstantaneousAction(name, _env=dom.env, **params)
+        self._params = {p: self.action.parameter(p) for p in params}
+        self.cost: Any = None
+
+    def __getattr__(self, name: str) -> Any:  # the parameters: act.r, act.a, ...
+        p = self.__dict__.get("_params", {})
+        if name in p:
+            return p[name]
+        raise AttributeError(name)
+
+    def pre(self, *conds: Any) -> None:
+        for c in conds:
+            self.action.add_precondition(c)
+
+    def distinct(self, *pairs: str) -> None:
+        """``(not (= ?x ?y))`` for each ``"x y"``."""
+        em = self.dom.em
+        for pair in pairs:
+            x, y = pair.split()
+            self.action.add_precondition(em.Not(em.Equals(self._params[x], self._params[y])))
+
+    def add(self, *atoms: Any) -> None:
+        for a in atoms:
+            self.action.add_effect(a, True)
+
+    def delete(self, *atoms: Any) -> None:
+        for a in atoms:
+            self.action.add_effect(a, False)
+
+    def when(self, cond: Any, fluent: Any, value: Any, forall: Iterable[Any] = ()) -> None:
+        self.action.add_effect(fluent, value, cond, forall=tuple(forall))
+
+    def assign(self, fluent: Any, value: Any) -> None:
+        self.action.add_effect(fluent, value)
+
+    def increase(self, fluent: Any, value: Any) -> None:
+        self.action.add_increase_effect(fluent, value)
+
+    def move(self, src: Any, dst: Any) -> None:
+        """Every object at ``src`` goes to ``dst``: ``(forall (?o - item) (when (in ?o src) ...))``."""
+        from unified_planning.model import Variable
+
+        o = Variable("o", self.dom.types["item"], self.dom.env)
+        f = self.dom.f
+        self.when(f("in", o, src), f("in", o, src), False, (o,))
+        self.when(f("in", o, src), f("in", o, dst), True, (o,))
+
+    def drive_ok(self) -> None:
+        """Drives that cannot lead to a transfer in the step are dropped (classical
+        variant): to an anchor already used in the step (its unit could not act
+        there), and by a robot that acted in the step (it could act only in a
+        later step, where the same drive costs the same). Every step still
+        serialises (each unit's drives right before its transfer), so no
+        optimum is lost; the planner sees fewer interleavings."""
+        em, f = self.dom.em, self.dom.f
+        self.pre(em.Not(f("acted", self.r)), em.Not(f("srcused", self.a)), em.Not(f("dstused", self.a)))
+
+    def step_rules(self, src: Any, dst: Any) -> None:
+        """The source is unused in the step, and neither source nor destination of
+        another unit's; the destination no other unit's source."""
+        em, f = self.dom.em, self.dom.f
+        self.pre(em.Not(f("srcused", src)), em.Not(f("dstused", src)), em.Not(f("srcused", dst)))
+
+
+# --------------------------------------------------------------------- classical
+
+Build = tuple[str, Any]
+
+
+def _c_approach(left: bool) -> Build:
+    def build(a: _Act, f: Any, em: Any) -> None:
+        lft = f("leftalone", a.r)
+        a.pre(f("solo", a.r), f("free", a.r), f("rat", a.r, a.p), f("road", a.p, a.a), lft if left else em.Not(lft))
+        a.drive_ok()
+        a.delete(f("free", a.r), f("rat", a.r, a.p))
+        a.add(f("committed", a.r, a.a))
+        a.cost = f("splitdist" if left else "dist", a.p, a.a)
+
+    return "r:robot p:site a:site", build
+
+
+def _c_leave(a: _Act, f: Any, em: Any) -> None:
+    a.distinct("r q")
+    a.pre(f("docked", a.r, a.q), f("docked", a.q, a.r), f("maysolo", a.r), f("free", a.r), f("free", a.q),
+          f("rat", a.r, a.p), f("road", a.p, a.a))
+    a.drive_ok()
+    a.delete(f("docked", a.r, a.q), f("docked", a.q, a.r))
+    a.add(f("pending", a.r, a.q), f("waiting", a.q))
+    a.delete(f("free", a.r), f("free", a.q), f("rat", a.r, a.p))
+    a.add(f("committed", a.r, a.a))
+    a.cost = f("splitdist", a.p, a.a)
+
+
+def _c_approach_docked(a: _Act, f: Any, em: Any) -> None:
+    a.distinct("r q")
+    a.pre(f("docked", a.r, a.q), f("free", a.r), f("rat", a.r, a.p), f("road", a.p, a.a))
+    a.drive_ok()
+    a.delete(f("free", a.r), f("rat", a.r, a.p))
+    a.add(f("committed", a.r, a.a))
+    a.cost = f("dist", a.p, a.a)
+
+
+def _c_tow(split: bool) -> Build:
+    """A solo robot tows the bundle at a to d; ``tow-split``: the robot left its
+    partner q in this step (q becomes solo)."""
+
+    def build(a: _Act, f: Any, em: Any) -> None:
+        if split:
+            a.distinct("r q", "a d")
+            a.pre(f("pending", a.r, a.q), f("waiting", a.q))
+        else:
+            a.distinct("a d")
+            a.pre(f("solo", a.r))
+        a.pre(f("committed", a.r, a.a), em.Not(f("acted", a.r)), f("link", a.a, a.d),
+              f("lev", a.a, a.la), f("nonzero", a.la), f("solofits", a.r, a.la), f("zero", a.lz),
+              f("lev", a.d, a.ld), f("plus", a.la, a.ld, a.ln))
+        a.step_rules(a.a, a.d)
+        if split:
+            a.delete(f("pending", a.r, a.q), f("waiting", a.q))
+            a.add(f("solo", a.r), f("solo", a.q), f("free", a.q), f("leftalone", a.q))
+        a.delete(f("committed", a.r, a.a))
+        a.add(f("rat", a.r, a.d), f("free", a.r), f("acted", a.r), f("srcused", a.a), f("dstused", a.d))
+        a.delete(f("lev", a.a, a.la))
+        a.add(f("lev", a.a, a.lz))
+        a.delete(f("lev", a.d, a.ld))
+        a.add(f("lev", a.d, a.ln))
+        a.move(a.a, a.d)
+        a.cost = f("solocost", a.a, a.d)
+
+    robots = "r:robot q:robot" if split else "r:robot"
+    return f"{robots} a:site d:site la:level ld:level ln:level lz:level", build
+
 
 # The pair unit being gathered, as one atom per role (the robots, the skim
 # set, the member reached, the destination, the carried level) rather than one
@@ -91,331 +295,291 @@ _DRIVE_OK = "(not (acted ?r)) (not (srcused ?a)) (not (dstused ?a))"
 # ``gather`` and ``pair-finish`` also need ``canskim ?r ?q ?m`` (held for r < q
 # only): the robots in the order ``pair-begin``/``dock-begin`` used, so the
 # plan names the unit the same way throughout (and no mirrored groundings).
-_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?s) (gdest ?d)"
-_BEGIN_GATHERING = "(skimming ?r) (skimming ?q) (gset ?m) (gat ?a) (gdest ?d)"
-_END_GATHERING = "(not (skimming ?r)) (not (skimming ?q)) (not (gset ?m)) (not (gat ?s)) (not (gdest ?d))"
-
-# the effects of a solo tow, shared by ``tow`` and ``tow-split`` (which adds the
-# split's bookkeeping); the first line follows ``(and `` and the next ones are
-# indented to line up under it
-_CLASSICAL_TOW_EFFECT = f"""\
-(not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
-                 (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (not (lev ?d ?ld)) (lev ?d ?ln)
-                 {_MOVE.format(src="?a", dst="?d")}
-                 (increase (total-cost) (solocost ?a ?d))"""
-
-CLASSICAL_DOMAIN = f"""\
-; MOCCT (multi-object collection via cooperative towing), lifted, classical.
-; The same file for every instance; the instance is in the problem's :init.
-(define (domain mocct)
-  (:requirements :typing :negative-preconditions :equality :conditional-effects :action-costs)
-  (:types robot site item level stepno skimset - object)
-  (:predicates
-{_STATE_PREDICATES}
-    (lev ?s - site ?l - level)
-    (carry ?l - level)
-    (skimming ?r - robot)
-    (gset ?m - skimset)
-    (gat ?s - site)
-    (gdest ?d - site)
-    (idle)
-    (step ?k - stepno)
-    (succ ?k - stepno ?k2 - stepno)
-    (road ?p - site ?a - site)
-    (link ?a - site ?d - site)
-    (zero ?l - level)
-    (nonzero ?l - level)
-    (plus ?a - level ?b - level ?c - level)
-    (solofits ?r - robot ?l - level)
-    (pairfits ?l - level)
-{_UNIT_PREDICATES})
-  (:functions
-    (total-cost) - number
-    (dist ?p - site ?a - site) - number
-    (splitdist ?p - site ?a - site) - number
-    (solocost ?a - site ?d - site) - number
-    (paircost ?m - skimset ?d - site) - number
-    (dockcost) - number)
-
-  ; a solo robot drives to the anchor a (commits to a unit there)
-  (:action approach
-    :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r))
-                       {_DRIVE_OK})
-    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
-                 (increase (total-cost) (dist ?p ?a))))
-
-  ; a robot whose partner left it in this step (it splits too: split overhead)
-  (:action approach-left
-    :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r)
-                       {_DRIVE_OK})
-    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
-                 (increase (total-cost) (splitdist ?p ?a))))
-
-  ; r leaves its partner q for a solo unit; q waits until r's unit is done
-  (:action leave
-    :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q)
-                       (rat ?r ?p) (road ?p ?a) {_DRIVE_OK})
-    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
-                 (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
-                 (increase (total-cost) (splitdist ?p ?a))))
-
-  ; one robot of a docked pair drives to the pair unit's anchor
-  (:action approach-docked
-    :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a) {_DRIVE_OK})
-    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a)
-                 (increase (total-cost) (dist ?p ?a))))
-
-  ; a solo robot tows the bundle at a to d
-  (:action tow
-    :parameters (?r - robot ?a - site ?d - site ?la - level ?ld - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?a ?d)) (solo ?r) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
-                       (lev ?a ?la) (nonzero ?la) (solofits ?r ?la) (zero ?lz)
-                       (lev ?d ?ld) (plus ?la ?ld ?ln)
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and {_CLASSICAL_TOW_EFFECT}))
-
-  ; the same for a robot that left its partner q in this step (q becomes solo)
-  (:action tow-split
-    :parameters (?r - robot ?q - robot ?a - site ?d - site ?la - level ?ld - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (pending ?r ?q) (waiting ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
-                       (lev ?a ?la) (nonzero ?la) (solofits ?r ?la) (zero ?lz)
-                       (lev ?d ?ld) (plus ?la ?ld ?ln)
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
-                 {_CLASSICAL_TOW_EFFECT}))
-
-  ; a docked pair starts skimming the skim set m (anchor a) towards d
-  (:action pair-begin
-    :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site ?la - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (idle) (docked ?r ?q) (pairunit ?r ?q) (canskim ?r ?q ?m) (anchor ?m ?a)
-                       (committed ?r ?a) (committed ?q ?a) (not (acted ?r)) (not (acted ?q))
-                       (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) {_BEGIN_GATHERING}
-                 {_MOVE.format(src="?a", dst="?d")}))
-
-  ; two solo robots dock and start skimming (not if a partner left them this step)
-  (:action dock-begin
-    :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site ?la - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (idle) (solo ?r) (solo ?q) (maydock ?r ?q) (canskim ?r ?q ?m) (anchor ?m ?a)
-                       (not (leftalone ?r)) (not (leftalone ?q))
-                       (committed ?r ?a) (committed ?q ?a) (not (acted ?r)) (not (acted ?q))
-                       (link ?a ?d) (lev ?a ?la) (nonzero ?la) (pairfits ?la) (zero ?lz)
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (not (solo ?r)) (not (solo ?q)) (docked ?r ?q) (docked ?q ?r)
-                 (not (lev ?a ?la)) (lev ?a ?lz) (carry ?la) {_BEGIN_GATHERING}
-                 {_MOVE.format(src="?a", dst="?d")}
-                 (increase (total-cost) (dockcost))))
-
-  ; the skimming pair gathers the next member t of its skim set
-  (:action gather
-    :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?t - site ?d - site
-                 ?lc - level ?lt - level ?ln - level ?lz - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) {_GATHERING} (canskim ?r ?q ?m)
-                       (nextmember ?m ?s ?t) (carry ?lc)
-                       (lev ?t ?lt) (nonzero ?lt) (plus ?lc ?lt ?ln) (pairfits ?ln) (zero ?lz)
-                       (not (srcused ?t)) (not (dstused ?t)))
-    :effect (and (not (gat ?s)) (gat ?t)
-                 (not (carry ?lc)) (carry ?ln) (srcused ?t)
-                 (not (lev ?t ?lt)) (lev ?t ?lz)
-                 {_MOVE.format(src="?t", dst="?d")}))
-
-  ; the pair has gathered its last member: it arrives at d with the bundle
-  (:action pair-finish
-    :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site
-                 ?lc - level ?ld - level ?ln - level)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) {_GATHERING} (canskim ?r ?q ?m) (lastmember ?m ?s) (anchor ?m ?a)
-                       (committed ?r ?a) (committed ?q ?a)
-                       (carry ?lc) (lev ?d ?ld) (plus ?lc ?ld ?ln))
-    :effect (and (idle) {_END_GATHERING} (not (carry ?lc))
-                 (not (lev ?d ?ld)) (lev ?d ?ln)
-                 (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
-                 (free ?r) (free ?q)
-                 (increase (total-cost) (paircost ?m ?d))))
-
-  ; close step k, open step k2 (at most the horizon's steps)
-  (:action next
-    :parameters (?k - stepno ?k2 - stepno)
-    :precondition (and (not (= ?k ?k2)) (idle) (step ?k) (succ ?k ?k2))
-    :effect (and (not (step ?k)) (step ?k2)
-                 (forall (?r - robot) (and (not (acted ?r)) (not (leftalone ?r))))
-                 (forall (?s - site) (and (not (srcused ?s)) (not (dstused ?s))))))
-)
-"""
+def _gathering(a: _Act, f: Any, at: Any) -> list[Any]:
+    return [f("skimming", a.r), f("skimming", a.q), f("gset", a.m), f("gat", at), f("gdest", a.d)]
 
 
-def _numeric_max(robot: str, extra: str) -> str:
-    """Conditional effect raising ``stepmax`` to the robot's path length."""
-    total = f"(+ (plen {robot}) {extra})"
-    return f"(when (> {total} (stepmax)) (assign (stepmax) {total}))"
+def _c_begin(dock: bool) -> Build:
+    """A docked pair (``pair-begin``), or two solo robots that dock
+    (``dock-begin``; not if a partner left them this step), start skimming
+    the skim set m (anchor a) towards d."""
+
+    def build(a: _Act, f: Any, em: Any) -> None:
+        a.distinct("r q", "a d")
+        a.pre(f("idle"))
+        if dock:
+            a.pre(f("solo", a.r), f("solo", a.q), f("maydock", a.r, a.q))
+        else:
+            a.pre(f("docked", a.r, a.q), f("pairunit", a.r, a.q))
+        a.pre(f("canskim", a.r, a.q, a.m), f("anchor", a.m, a.a))
+        if dock:
+            a.pre(em.Not(f("leftalone", a.r)), em.Not(f("leftalone", a.q)))
+        a.pre(f("committed", a.r, a.a), f("committed", a.q, a.a), em.Not(f("acted", a.r)), em.Not(f("acted", a.q)),
+              f("link", a.a, a.d), f("lev", a.a, a.la), f("nonzero", a.la), f("pairfits", a.la), f("zero", a.lz))
+        a.step_rules(a.a, a.d)
+        a.delete(f("idle"))
+        a.add(f("acted", a.r), f("acted", a.q), f("srcused", a.a), f("dstused", a.d))
+        if dock:
+            a.delete(f("solo", a.r), f("solo", a.q))
+            a.add(f("docked", a.r, a.q), f("docked", a.q, a.r))
+        a.delete(f("lev", a.a, a.la))
+        a.add(f("lev", a.a, a.lz), f("carry", a.la), *_gathering(a, f, a.a))
+        a.move(a.a, a.d)
+        if dock:
+            a.cost = f("dockcost")
+
+    return "r:robot q:robot m:skimset a:site d:site la:level lz:level", build
 
 
-_NUMERIC_TOW_EFFECT = f"""\
-(not (committed ?r ?a)) (rat ?r ?d) (free ?r) (acted ?r)
-                 (srcused ?a) (dstused ?d)
-                 (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
-                 (assign (mass ?a) 0) (assign (num ?a) 0)
-                 {_MOVE.format(src="?a", dst="?d")}
-                 {_numeric_max("?r", "(solocost ?a ?d)")}
-                 (increase (total-cost) (* (wsum) (solocost ?a ?d)))"""
+def _c_gather(a: _Act, f: Any, em: Any) -> None:
+    """The skimming pair gathers the next member t of its skim set."""
+    a.distinct("r q", "t d", "s t")
+    a.pre(*_gathering(a, f, a.s), f("canskim", a.r, a.q, a.m), f("nextmember", a.m, a.s, a.t), f("carry", a.lc),
+          f("lev", a.t, a.lt), f("nonzero", a.lt), f("plus", a.lc, a.lt, a.ln), f("pairfits", a.ln), f("zero", a.lz),
+          em.Not(f("srcused", a.t)), em.Not(f("dstused", a.t)))
+    a.delete(f("gat", a.s))
+    a.add(f("gat", a.t))
+    a.delete(f("carry", a.lc))
+    a.add(f("carry", a.ln), f("srcused", a.t))
+    a.delete(f("lev", a.t, a.lt))
+    a.add(f("lev", a.t, a.lz))
+    a.move(a.t, a.d)
 
-NUMERIC_DOMAIN = f"""\
-; MOCCT (multi-object collection via cooperative towing), lifted, numeric.
-; The same file for every instance; the instance is in the problem's :init.
-; total-cost = wsum * (sum of all path lengths) + wmax * (sum of the steps' largest path length).
-(define (domain mocct-numeric)
-  (:requirements :typing :negative-preconditions :equality :conditional-effects :numeric-fluents :action-costs)
-  (:types robot site item stepno skimset - object)
-  (:predicates
-{_STATE_PREDICATES}
-    (gathering ?r - robot ?q - robot ?m - skimset ?s - site ?d - site)
-    (idle)
-    (running)
-    (step ?k - stepno)
-    (succ ?k - stepno ?k2 - stepno)
-    (road ?p - site ?a - site)
-    (link ?a - site ?d - site)
-{_UNIT_PREDICATES})
-  (:functions
-    (total-cost) - number
-    (mass ?s - site) - number
-    (num ?s - site) - number
-    (carried ?r - robot) - number
-    (solocap ?r - robot) - number
-    (paircap) - number
-    (plen ?r - robot) - number
-    (stepmax) - number
-    (wsum) - number
-    (wmax) - number
-    (dist ?p - site ?a - site) - number
-    (splitdist ?p - site ?a - site) - number
-    (solocost ?a - site ?d - site) - number
-    (unitcost ?m - skimset ?d - site) - number
-    (dock) - number)
 
-  (:action approach
-    :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (running) (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (not (leftalone ?r)))
-    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a) (assign (plen ?r) (dist ?p ?a))
-                 (increase (total-cost) (* (wsum) (dist ?p ?a)))))
+def _c_finish(a: _Act, f: Any, em: Any) -> None:
+    """The pair has gathered its last member: it arrives at d with the bundle."""
+    a.distinct("r q", "a d")
+    a.pre(*_gathering(a, f, a.s), f("canskim", a.r, a.q, a.m), f("lastmember", a.m, a.s), f("anchor", a.m, a.a),
+          f("committed", a.r, a.a), f("committed", a.q, a.a), f("carry", a.lc), f("lev", a.d, a.ld),
+          f("plus", a.lc, a.ld, a.ln))
+    a.add(f("idle"))
+    a.delete(*_gathering(a, f, a.s), f("carry", a.lc), f("lev", a.d, a.ld))
+    a.add(f("lev", a.d, a.ln))
+    a.delete(f("committed", a.r, a.a), f("committed", a.q, a.a))
+    a.add(f("rat", a.r, a.d), f("rat", a.q, a.d), f("free", a.r), f("free", a.q))
+    a.cost = f("paircost", a.m, a.d)
 
-  (:action approach-left
-    :parameters (?r - robot ?p - site ?a - site)
-    :precondition (and (running) (solo ?r) (free ?r) (rat ?r ?p) (road ?p ?a) (leftalone ?r))
-    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a) (assign (plen ?r) (splitdist ?p ?a))
-                 (increase (total-cost) (* (wsum) (splitdist ?p ?a)))))
 
-  (:action leave
-    :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (running) (docked ?r ?q) (docked ?q ?r) (maysolo ?r) (free ?r) (free ?q) (rat ?r ?p) (road ?p ?a))
-    :effect (and (not (docked ?r ?q)) (not (docked ?q ?r)) (pending ?r ?q) (waiting ?q)
-                 (not (free ?r)) (not (free ?q)) (not (rat ?r ?p)) (committed ?r ?a)
-                 (assign (plen ?r) (splitdist ?p ?a))
-                 (increase (total-cost) (* (wsum) (splitdist ?p ?a)))))
+def _next(numeric: bool) -> Build:
+    """Close step k, open step k2 (at most the horizon's steps). The numeric
+    variant writes the resets as conditional effects (ENHSP ignores
+    unconditional forall effects) and adds the step's weighted maximum."""
 
-  (:action approach-docked
-    :parameters (?r - robot ?q - robot ?p - site ?a - site)
-    :precondition (and (not (= ?r ?q)) (running) (docked ?r ?q) (free ?r) (rat ?r ?p) (road ?p ?a))
-    :effect (and (not (free ?r)) (not (rat ?r ?p)) (committed ?r ?a) (assign (plen ?r) (dist ?p ?a))
-                 (increase (total-cost) (* (wsum) (dist ?p ?a)))))
+    def build(a: _Act, f: Any, em: Any) -> None:
+        from unified_planning.model import Variable
 
-  (:action tow
-    :parameters (?r - robot ?a - site ?d - site)
-    :precondition (and (not (= ?a ?d)) (running) (solo ?r) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
-                       (> (num ?a) 0) (<= (mass ?a) (solocap ?r))
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and {_NUMERIC_TOW_EFFECT}))
+        a.distinct("k k2")
+        a.pre(*([f("running")] if numeric else []), f("idle"), f("step", a.k), f("succ", a.k, a.k2))
+        a.delete(f("step", a.k))
+        a.add(f("step", a.k2))
+        r = Variable("r", a.dom.types["robot"], a.dom.env)
+        s = Variable("s", a.dom.types["site"], a.dom.env)
+        for var, names in ((r, ("acted", "leftalone")), (s, ("srcused", "dstused"))):
+            for name in names:
+                a.when(f(name, var) if numeric else em.TRUE(), f(name, var), False, (var,))
+        if numeric:
+            _add_step_max(a, f)
 
-  (:action tow-split
-    :parameters (?r - robot ?q - robot ?a - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (running) (pending ?r ?q) (waiting ?q) (committed ?r ?a) (not (acted ?r)) (link ?a ?d)
-                       (> (num ?a) 0) (<= (mass ?a) (solocap ?r))
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (pending ?r ?q)) (not (waiting ?q)) (solo ?r) (solo ?q) (free ?q) (leftalone ?q)
-                 {_NUMERIC_TOW_EFFECT}))
+    return "k:stepno k2:stepno", build
 
-  (:action pair-begin
-    :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (running) (idle) (docked ?r ?q) (pairunit ?r ?q) (canskim ?r ?q ?m) (anchor ?m ?a)
-                       (committed ?r ?a) (committed ?q ?a) (not (acted ?r)) (not (acted ?q))
-                       (link ?a ?d) (> (num ?a) 0) (<= (mass ?a) (paircap))
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (assign (carried ?r) (mass ?a))
-                 (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
-                 (assign (mass ?a) 0) (assign (num ?a) 0)
-                 (gathering ?r ?q ?m ?a ?d)
-                 {_MOVE.format(src="?a", dst="?d")}))
 
-  (:action dock-begin
-    :parameters (?r - robot ?q - robot ?m - skimset ?a - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (running) (idle) (solo ?r) (solo ?q) (maydock ?r ?q) (canskim ?r ?q ?m) (anchor ?m ?a)
-                       (not (leftalone ?r)) (not (leftalone ?q))
-                       (committed ?r ?a) (committed ?q ?a) (not (acted ?r)) (not (acted ?q))
-                       (link ?a ?d) (> (num ?a) 0) (<= (mass ?a) (paircap))
-                       (not (srcused ?a)) (not (dstused ?a)) (not (srcused ?d)))
-    :effect (and (not (idle)) (acted ?r) (acted ?q) (srcused ?a) (dstused ?d)
-                 (not (solo ?r)) (not (solo ?q)) (docked ?r ?q) (docked ?q ?r)
-                 (assign (carried ?r) (mass ?a))
-                 (increase (mass ?d) (mass ?a)) (increase (num ?d) (num ?a))
-                 (assign (mass ?a) 0) (assign (num ?a) 0)
-                 (gathering ?r ?q ?m ?a ?d)
-                 (increase (plen ?r) (dock)) (increase (plen ?q) (dock))
-                 {_MOVE.format(src="?a", dst="?d")}
-                 (increase (total-cost) (* (wsum) (* 2 (dock))))))
+_CLASSICAL_ACTIONS: list[tuple[str, Build]] = [
+    ("approach", _c_approach(False)), ("approach-left", _c_approach(True)),
+    ("leave", ("r:robot q:robot p:site a:site", _c_leave)),
+    ("approach-docked", ("r:robot q:robot p:site a:site", _c_approach_docked)),
+    ("tow", _c_tow(False)), ("tow-split", _c_tow(True)),
+    ("pair-begin", _c_begin(False)), ("dock-begin", _c_begin(True)),
+    ("gather", ("r:robot q:robot m:skimset s:site t:site d:site lc:level lt:level ln:level lz:level", _c_gather)),
+    ("pair-finish", ("r:robot q:robot m:skimset s:site a:site d:site lc:level ld:level ln:level", _c_finish)),
+    ("next", _next(False)),
+]
 
-  (:action gather
-    :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?t - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?t ?d)) (not (= ?s ?t)) (gathering ?r ?q ?m ?s ?d) (nextmember ?m ?s ?t)
-                       (> (num ?t) 0) (<= (+ (carried ?r) (mass ?t)) (paircap))
-                       (not (srcused ?t)) (not (dstused ?t)))
-    :effect (and (not (gathering ?r ?q ?m ?s ?d)) (gathering ?r ?q ?m ?t ?d) (srcused ?t)
-                 (increase (carried ?r) (mass ?t))
-                 (increase (mass ?d) (mass ?t)) (increase (num ?d) (num ?t))
-                 (assign (mass ?t) 0) (assign (num ?t) 0)
-                 {_MOVE.format(src="?t", dst="?d")}))
+# ----------------------------------------------------------------------- numeric
 
-  (:action pair-finish
-    :parameters (?r - robot ?q - robot ?m - skimset ?s - site ?a - site ?d - site)
-    :precondition (and (not (= ?r ?q)) (not (= ?a ?d)) (gathering ?r ?q ?m ?s ?d) (lastmember ?m ?s) (anchor ?m ?a)
-                       (committed ?r ?a) (committed ?q ?a))
-    :effect (and (idle) (not (gathering ?r ?q ?m ?s ?d))
-                 (not (committed ?r ?a)) (not (committed ?q ?a)) (rat ?r ?d) (rat ?q ?d)
-                 (free ?r) (free ?q)
-                 (when (and (>= (plen ?r) (plen ?q)) (> (+ (plen ?r) (unitcost ?m ?d)) (stepmax)))
-                       (assign (stepmax) (+ (plen ?r) (unitcost ?m ?d))))
-                 (when (and (< (plen ?r) (plen ?q)) (> (+ (plen ?q) (unitcost ?m ?d)) (stepmax)))
-                       (assign (stepmax) (+ (plen ?q) (unitcost ?m ?d))))
-                 (increase (total-cost) (* (wsum) (* 2 (unitcost ?m ?d))))))
 
-  ; resets as conditional effects: ENHSP ignores unconditional forall effects
-  (:action next
-    :parameters (?k - stepno ?k2 - stepno)
-    :precondition (and (not (= ?k ?k2)) (running) (idle) (step ?k) (succ ?k ?k2))
-    :effect (and (not (step ?k)) (step ?k2)
-                 (forall (?r - robot) (when (acted ?r) (not (acted ?r))))
-                 (forall (?r - robot) (when (leftalone ?r) (not (leftalone ?r))))
-                 (forall (?s - site) (when (srcused ?s) (not (srcused ?s))))
-                 (forall (?s - site) (when (dstused ?s) (not (dstused ?s))))
-                 (increase (total-cost) (* (wmax) (stepmax))) (assign (stepmax) 0)))
+def _cost(a: _Act, f: Any, em: Any, weight: str, x: Any) -> None:
+    """``(increase (total-cost) (* (weight) x))``."""
+    a.increase(f("total-cost"), em.Times(f(weight), x))
 
-  ; the plan's last action: adds the last step's maximum
-  (:action finish
-    :parameters ()
-    :precondition (and (running) (idle))
-    :effect (and (not (running))
-                 (increase (total-cost) (* (wmax) (stepmax))) (assign (stepmax) 0)))
-)
-"""
+
+def _add_step_max(a: _Act, f: Any) -> None:
+    """``next`` and ``finish``: the step's largest path length, weighted by ``wmax``, joins the total."""
+    em = a.dom.em
+    _cost(a, f, em, "wmax", f("stepmax"))
+    a.assign(f("stepmax"), 0)
+
+
+def _n_drive(kind: str) -> Build:
+    """``approach``, ``approach-left``, ``leave``, ``approach-docked``: the
+    robot's path length in the step starts with the drive."""
+
+    def build(a: _Act, f: Any, em: Any) -> None:
+        if kind in ("leave", "approach-docked"):
+            a.distinct("r q")
+        a.pre(f("running"))
+        if kind == "leave":
+            a.pre(f("docked", a.r, a.q), f("docked", a.q, a.r), f("maysolo", a.r), f("free", a.r), f("free", a.q))
+        elif kind == "approach-docked":
+            a.pre(f("docked", a.r, a.q), f("free", a.r))
+        else:
+            lft = f("leftalone", a.r)
+            a.pre(f("solo", a.r), f("free", a.r))
+        a.pre(f("rat", a.r, a.p), f("road", a.p, a.a))
+        if kind in ("approach", "approach-left"):
+            a.pre(lft if kind == "approach-left" else em.Not(lft))
+        if kind == "leave":
+            a.delete(f("docked", a.r, a.q), f("docked", a.q, a.r))
+            a.add(f("pending", a.r, a.q), f("waiting", a.q))
+            a.delete(f("free", a.q))
+        a.delete(f("free", a.r), f("rat", a.r, a.p))
+        a.add(f("committed", a.r, a.a))
+        length = f("splitdist" if kind in ("leave", "approach-left") else "dist", a.p, a.a)
+        a.assign(f("plen", a.r), length)
+        _cost(a, f, em, "wsum", length)
+
+    robots = "r:robot q:robot" if kind in ("leave", "approach-docked") else "r:robot"
+    return f"{robots} p:site a:site", build
+
+
+def _n_take(a: _Act, f: Any, em: Any, src: Any) -> None:
+    """The bundle at ``src`` joins the one at ``d``."""
+    a.increase(f("mass", a.d), f("mass", src))
+    a.increase(f("num", a.d), f("num", src))
+    a.assign(f("mass", src), 0)
+    a.assign(f("num", src), 0)
+
+
+def _raise_max(a: _Act, f: Any, em: Any, robot: Any, extra: Any, cond: Any = None) -> None:
+    """Raise ``stepmax`` to the robot's path length (a conditional effect)."""
+    total = em.Plus(f("plen", robot), extra)
+    test = em.GT(total, f("stepmax"))
+    a.when(test if cond is None else em.And(cond, test), f("stepmax"), total)
+
+
+def _n_tow(split: bool) -> Build:
+    def build(a: _Act, f: Any, em: Any) -> None:
+        if split:
+            a.distinct("r q", "a d")
+            a.pre(f("running"), f("pending", a.r, a.q), f("waiting", a.q))
+        else:
+            a.distinct("a d")
+            a.pre(f("running"), f("solo", a.r))
+        a.pre(f("committed", a.r, a.a), em.Not(f("acted", a.r)), f("link", a.a, a.d),
+              em.GT(f("num", a.a), 0), em.LE(f("mass", a.a), f("solocap", a.r)))
+        a.step_rules(a.a, a.d)
+        if split:
+            a.delete(f("pending", a.r, a.q), f("waiting", a.q))
+            a.add(f("solo", a.r), f("solo", a.q), f("free", a.q), f("leftalone", a.q))
+        a.delete(f("committed", a.r, a.a))
+        a.add(f("rat", a.r, a.d), f("free", a.r), f("acted", a.r), f("srcused", a.a), f("dstused", a.d))
+        _n_take(a, f, em, a.a)
+        a.move(a.a, a.d)
+        _raise_max(a, f, em, a.r, f("solocost", a.a, a.d))
+        _cost(a, f, em, "wsum", f("solocost", a.a, a.d))
+
+    return ("r:robot q:robot" if split else "r:robot") + " a:site d:site", build
+
+
+def _n_begin(dock: bool) -> Build:
+    def build(a: _Act, f: Any, em: Any) -> None:
+        a.distinct("r q", "a d")
+        a.pre(f("running"), f("idle"))
+        if dock:
+            a.pre(f("solo", a.r), f("solo", a.q), f("maydock", a.r, a.q))
+        else:
+            a.pre(f("docked", a.r, a.q), f("pairunit", a.r, a.q))
+        a.pre(f("canskim", a.r, a.q, a.m), f("anchor", a.m, a.a))
+        if dock:
+            a.pre(em.Not(f("leftalone", a.r)), em.Not(f("leftalone", a.q)))
+        a.pre(f("committed", a.r, a.a), f("committed", a.q, a.a), em.Not(f("acted", a.r)), em.Not(f("acted", a.q)),
+              f("link", a.a, a.d), em.GT(f("num", a.a), 0), em.LE(f("mass", a.a), f("paircap")))
+        a.step_rules(a.a, a.d)
+        a.delete(f("idle"))
+        a.add(f("acted", a.r), f("acted", a.q), f("srcused", a.a), f("dstused", a.d))
+        if dock:
+            a.delete(f("solo", a.r), f("solo", a.q))
+            a.add(f("docked", a.r, a.q), f("docked", a.q, a.r))
+        a.assign(f("carried", a.r), f("mass", a.a))
+        _n_take(a, f, em, a.a)
+        a.add(f("gathering", a.r, a.q, a.m, a.a, a.d))
+        if dock:
+            a.increase(f("plen", a.r), f("dock"))
+            a.increase(f("plen", a.q), f("dock"))
+        a.move(a.a, a.d)
+        if dock:
+            _cost(a, f, em, "wsum", em.Times(2, f("dock")))
+
+    return "r:robot q:robot m:skimset a:site d:site", build
+
+
+def _n_gather(a: _Act, f: Any, em: Any) -> None:
+    a.distinct("r q", "t d", "s t")
+    a.pre(f("gathering", a.r, a.q, a.m, a.s, a.d), f("nextmember", a.m, a.s, a.t), em.GT(f("num", a.t), 0),
+          em.LE(em.Plus(f("carried", a.r), f("mass", a.t)), f("paircap")),
+          em.Not(f("srcused", a.t)), em.Not(f("dstused", a.t)))
+    a.delete(f("gathering", a.r, a.q, a.m, a.s, a.d))
+    a.add(f("gathering", a.r, a.q, a.m, a.t, a.d), f("srcused", a.t))
+    a.increase(f("carried", a.r), f("mass", a.t))
+    _n_take(a, f, em, a.t)
+    a.move(a.t, a.d)
+
+
+def _n_finish(a: _Act, f: Any, em: Any) -> None:
+    a.distinct("r q", "a d")
+    a.pre(f("gathering", a.r, a.q, a.m, a.s, a.d), f("lastmember", a.m, a.s), f("anchor", a.m, a.a),
+          f("committed", a.r, a.a), f("committed", a.q, a.a))
+    a.add(f("idle"))
+    a.delete(f("gathering", a.r, a.q, a.m, a.s, a.d), f("committed", a.r, a.a), f("committed", a.q, a.a))
+    a.add(f("rat", a.r, a.d), f("rat", a.q, a.d), f("free", a.r), f("free", a.q))
+    unit = f("unitcost", a.m, a.d)
+    _raise_max(a, f, em, a.r, unit, em.GE(f("plen", a.r), f("plen", a.q)))
+    _raise_max(a, f, em, a.q, unit, em.LT(f("plen", a.r), f("plen", a.q)))
+    _cost(a, f, em, "wsum", em.Times(2, unit))
+
+
+def _n_end(a: _Act, f: Any, em: Any) -> None:
+    """The plan's last action: adds the last step's maximum."""
+    a.pre(f("running"), f("idle"))
+    a.delete(f("running"))
+    _add_step_max(a, f)
+
+
+_NUMERIC_ACTIONS: list[tuple[str, Build]] = [
+    ("approach", _n_drive("approach")), ("approach-left", _n_drive("approach-left")),
+    ("leave", _n_drive("leave")), ("approach-docked", _n_drive("approach-docked")),
+    ("tow", _n_tow(False)), ("tow-split", _n_tow(True)),
+    ("pair-begin", _n_begin(False)), ("dock-begin", _n_begin(True)),
+    ("gather", ("r:robot q:robot m:skimset s:site t:site d:site", _n_gather)),
+    ("pair-finish", ("r:robot q:robot m:skimset s:site a:site d:site", _n_finish)),
+    ("next", _next(True)), ("finish", ("", _n_end)),
+]
+
+
+def add_domain(problem: Any, numeric: bool) -> LiftedDomain:
+    """Add the lifted domain (types, fluents, actions) to a UP problem.
+
+    Parameters
+    ----------
+    problem
+        A :class:`unified_planning.model.Problem` without fluents or actions yet.
+    numeric
+        The numeric variant (ENHSP) instead of the classical one.
+
+    Returns
+    -------
+    LiftedDomain
+        Its types and fluents (to state the instance with) and, in the
+        classical variant, the action costs for the metric.
+    """
+    return LiftedDomain(problem, numeric)
 
 
 def domain_text(numeric: bool) -> str:
-    """The lifted domain (the same text for every instance)."""
-    return NUMERIC_DOMAIN if numeric else CLASSICAL_DOMAIN
+    """The lifted domain's PDDL text (the same for every instance).
+
+    Written by unified-planning's ``PDDLWriter`` from the model of
+    :func:`add_domain` (see :func:`mocct_smt.pddl.lifted.lifted_problem`).
+    """
+    from .lifted import shared_domain_text
+
+    return shared_domain_text(numeric)

@@ -24,6 +24,7 @@ the comparison. ``--numeric`` keeps ``num`` and ``mass`` as fluents, so only
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
@@ -95,6 +96,10 @@ class UPGoalWalker(Walker[Any]):
         numeric fluent in the numeric one).
     variant
         ``"classical"`` or ``"numeric"``, for error messages.
+    integral
+        Write each numeric comparison with integer coefficients (both sides
+        multiplied by the common denominator): unified-planning's PDDL writer
+        prints a rational constant as a decimal, inexact for ``1/3``.
     """
 
     def __init__(
@@ -104,8 +109,10 @@ class UPGoalWalker(Walker[Any]):
         num: Callable[[str], Linear],
         mass: Callable[[str], Linear],
         variant: str,
+        integral: bool = False,
     ) -> None:
         super().__init__()
+        self.integral = integral
         self.em = em
         self.at = at
         self.num_of = num
@@ -179,7 +186,12 @@ class UPGoalWalker(Walker[Any]):
             )
         holds = _CMP[node.op.name]
         num_expr = None
-        if fluents:
+        factor = Fraction(1)
+        if fluents and self.integral:
+            factor = Fraction(math.lcm(*(w.denominator for _, w in (*atoms, *fluents)), diff.const.denominator))
+        if fluents and self.integral:
+            num_expr = em.Plus(*(f if c * factor == 1 else em.Times(em.Int(int(c * factor)), f) for f, c in fluents))
+        elif fluents:
             num_expr = em.Plus(*(em.Times(em.Real(c), f) for f, c in fluents))
         cases = []
         for values in itertools.product((False, True), repeat=len(atoms)):
@@ -189,7 +201,8 @@ class UPGoalWalker(Walker[Any]):
                 if holds(rest, Fraction(0)):
                     cases.append(em.And(*lits) if lits else em.TRUE())
                 continue
-            cmp = _numeric_compare(em, node.op.name, num_expr, em.Real(-rest))
+            bound = em.Int(int(-rest * factor)) if self.integral else em.Real(-rest)
+            cmp = _numeric_compare(em, node.op.name, num_expr, bound)
             cases.append(em.And(*lits, cmp) if lits else cmp)
         if not cases:
             return em.FALSE()

@@ -1,8 +1,12 @@
-"""The lifted export: the instance as a problem file for the fixed domains of
-:mod:`mocct_smt.pddl.domains`, and lifted plans back to unit operations.
+"""The lifted export: the instance as a unified-planning problem over the fixed
+domains of :mod:`mocct_smt.pddl.domains`, and lifted plans back to unit
+operations.
 
-:func:`build_lifted` writes the problem text (objects, static facts and
-functions in ``:init``, the goal) and keeps what is needed to read a plan:
+:func:`lifted_problem` builds the UP problem (the domain's types, fluents and
+actions; the instance's objects, static facts and cost functions in the
+initial state, the goal, the metric); :func:`build_lifted` also writes it
+with UP's ``PDDLWriter`` (:mod:`mocct_smt.pddl.writer`) and keeps what is
+needed to read a plan:
 the names, the skim sets and the cost scale. :func:`lifted_plan_infos`
 turns a planner's plan (action name and arguments per line) into the
 :class:`~mocct_smt.pddl.problem.ActionInfo` sequence that
@@ -16,6 +20,7 @@ the ground export. Masses are integers on the instance's mass grid
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass, field
@@ -24,13 +29,16 @@ from typing import Any
 
 from ..errors import PlanError
 from ..model import Combine, Instance, Mode
-from .domains import domain_text
+from .domains import LiftedDomain, add_domain
 from .errors import GoalFalseError, GroundingCapError
 from .goal import Linear, UPGoalWalker
 from .names import NameMap, pddl_name
 from .problem import MAX_LEVELS, MAX_SCALED_COST, ActionInfo, check_horizon
 
-__all__ = ["LiftedTask", "MAX_SKIM_SETS", "build_lifted", "lifted_plan_infos", "mass_grid"]
+__all__ = [
+    "LiftedTask", "MAX_SKIM_SETS", "build_lifted", "lifted_plan_infos", "lifted_problem", "mass_grid",
+    "shared_domain_text",
+]
 
 #: Cap on the number of skim-set objects.
 MAX_SKIM_SETS = 20_000
@@ -58,7 +66,8 @@ class LiftedTask:
     numeric
         Whether this is the numeric variant.
     domain, problem
-        The PDDL texts.
+        The PDDL texts (written by unified-planning's ``PDDLWriter`` from
+        ``up_problem``).
     names
         PDDL object names (kinds ``robot``, ``site``, ``object``, ``level``,
         ``step``, ``skim``).
@@ -67,6 +76,8 @@ class LiftedTask:
         (the anchor first).
     scale
         Integer cost = round(length × scale).
+    up_problem
+        The unified-planning :class:`~unified_planning.model.Problem`.
     """
 
     inst: Instance
@@ -77,18 +88,36 @@ class LiftedTask:
     skim_sets: list[tuple[int, tuple[int, ...]]]
     scale: int
     warnings: list[str] = field(default_factory=list)
+    up_problem: Any = None
 
 
-def build_lifted(inst: Instance, *, numeric: bool = False, scale: int | None = None) -> LiftedTask:
-    """The lifted problem of an instance (the domain is fixed).
+def lifted_problem(inst: Instance, *, numeric: bool = False, scale: int | None = None) -> Any:
+    """The lifted export of an instance as a unified-planning problem.
+
+    The same task that ``mocct-smt export-pddl`` writes: the lifted domain of
+    :mod:`mocct_smt.pddl.domains` (types, fluents, actions with parameters),
+    the instance's objects, its initial state (with the static facts and cost
+    functions) and goal, and the metric (the action costs in the classical
+    variant; the final ``total-cost`` fluent in the numeric one). It can be
+    handed to any unified-planning engine without files; a plan's action
+    instances map back to steps with :func:`read_lifted_plan` on the
+    :class:`LiftedTask` of :func:`build_lifted`.
 
     Parameters
     ----------
     inst
         The instance.
     numeric
-        The numeric variant (ENHSP); also the only one that optimises
-        ``combine: max``.
+        The numeric variant (mass as numeric fluents; ENHSP), also the only
+        one that optimises ``combine: max``.
+    scale
+        Integer cost = round(length × scale); by default the largest power of
+        ten up to 10⁶ that keeps every cost below 2·10⁸.
+
+    Returns
+    -------
+    unified_planning.model.Problem
+        The problem, in its own unified-planning environment.
 
     Raises
     ------
@@ -97,100 +126,195 @@ def build_lifted(inst: Instance, *, numeric: bool = False, scale: int | None = N
     GroundingCapError
         Horizon, mass levels, skim sets or a goal comparison above their caps.
     """
+    return build_lifted(inst, numeric=numeric, scale=scale).up_problem
+
+
+def build_lifted(inst: Instance, *, numeric: bool = False, scale: int | None = None) -> LiftedTask:
+    """The lifted export of an instance: the UP problem, its PDDL texts and
+    what is needed to read plans (the domain text is the same for every
+    instance).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    numeric
+        The numeric variant (ENHSP); also the only one that optimises
+        ``combine: max``.
+    scale
+        Integer cost = round(length × scale); by default chosen from the
+        longest cost.
+
+    Returns
+    -------
+    LiftedTask
+
+    Raises
+    ------
+    GoalFalseError
+        When the goal simplifies to false (no state satisfies it).
+    GroundingCapError
+        Horizon, mass levels, skim sets or a goal comparison above their caps.
+    """
+    from .writer import lifted_texts
+
     check_horizon(inst)
-    return _LiftedBuilder(inst, numeric, scale).build()
+    task = _LiftedBuilder(inst, numeric, scale).build()
+    header = (
+        f"; {inst.name}: mode {inst.mode.value}, combine {inst.combine.value}, horizon {inst.horizon}; "
+        f"costs are path lengths x {task.scale}\n"
+    )
+    task.problem = header + lifted_texts(task.up_problem, numeric)[1]
+    task.domain = shared_domain_text(numeric)
+    return task
+
+
+@functools.cache
+def shared_domain_text(numeric: bool) -> str:
+    """The lifted domain's PDDL text, written by UP's writer from a problem
+    that holds only the domain (and, classical, its action costs), so that
+    the text is the same for every instance: the requirements of the domain
+    file do not depend on the goal."""
+    from unified_planning.environment import Environment
+    from unified_planning.model import Problem
+
+    from .writer import lifted_texts
+
+    env = Environment()
+    env.credits_stream = None
+    problem = Problem(_problem_name("domain"), environment=env)
+    _metric(problem, add_domain(problem, numeric))
+    return lifted_texts(problem, numeric)[0]
+
+
+def _metric(problem: Any, dom: LiftedDomain) -> None:
+    """Classical: the action costs of the domain; numeric: the final ``total-cost``."""
+    from unified_planning.model.metrics import MinimizeActionCosts, MinimizeExpressionOnFinalState
+
+    env = problem.environment
+    if dom.numeric:
+        problem.add_quality_metric(MinimizeExpressionOnFinalState(dom.f("total-cost"), environment=env))
+    else:
+        problem.add_quality_metric(MinimizeActionCosts(dom.costs, environment=env))
 
 
 class _LiftedBuilder:
     def __init__(self, inst: Instance, numeric: bool, scale: int | None) -> None:
+        from unified_planning.environment import Environment
+        from unified_planning.model import Problem
+
         self.fixed_scale = scale
         self.inst = inst
         self.numeric = numeric
         self.names = NameMap()
-        self.init: list[str] = []
         self.warnings: list[str] = []
+        self.env = Environment()
+        self.env.credits_stream = None
+        self.em = self.env.expression_manager
+        self.problem = Problem(_problem_name(inst.name), environment=self.env)
+        self.dom = add_domain(self.problem, numeric)
 
     # ----------------------------------------------------------------- helpers
-    def fact(self, *parts: str) -> None:
-        self.init.append("(" + " ".join(parts) + ")")
+    def objects(self, kind: str, type_name: str, names: list[tuple[int, str]]) -> list[Any]:
+        """UP objects of one type, named as the name map names them."""
+        from unified_planning.model import Object
 
-    def value(self, fn: str, args: tuple[str, ...], v: int | str) -> None:
-        inner = " ".join((fn, *args))
-        self.init.append(f"(= ({inner}) {v})")
+        t = self.dom.types[type_name]
+        out = [Object(self.names.add(kind, i, name), t, self.env) for i, name in names]
+        self.problem.add_objects(out)
+        return out
+
+    def fact(self, name: str, *args: Any) -> None:
+        self.problem.set_initial_value(self.dom.f(name, *args), True)
+
+    def value(self, fn: str, args: tuple[Any, ...], v: int) -> None:
+        self.problem.set_initial_value(self.dom.f(fn, *args), self.em.Int(v))
 
     def build(self) -> LiftedTask:
         inst = self.inst
-        n = inst.n_robots
-        self.R = [self.names.add("robot", i, pddl_name("r", i, r.id)) for i, r in enumerate(inst.robots)]
-        self.S = [self.names.add("site", i, pddl_name("s", i, s)) for i, s in enumerate(inst.site_ids)]
-        self.O = [self.names.add("object", i, pddl_name("o", i, o.id)) for i, o in enumerate(inst.objects)]
-        self.K = [self.names.add("step", k, f"k{k}") for k in range(1, inst.horizon + 1)]
+        self.R = self.objects("robot", "robot", [(i, pddl_name("r", i, r.id)) for i, r in enumerate(inst.robots)])
+        self.S = self.objects("site", "site", [(i, pddl_name("s", i, s)) for i, s in enumerate(inst.site_ids)])
+        self.O = self.objects("object", "item", [(i, pddl_name("o", i, o.id)) for i, o in enumerate(inst.objects)])
         goal = self._goal()  # first: a false goal or one past its cap fails before the rest
-        grid, units, solo_units, pair_units = mass_grid(inst)
-        self.units = units
-        bundle = inst.bundle_sites
-        unit_at = {s: 0 for s in bundle}
-        count_at = {s: 0 for s in bundle}
-        for i, o in enumerate(inst.objects):
-            unit_at[o.site] += units[i]
-            count_at[o.site] += 1
-        solo_ok = inst.mode.allows_solo
-        caps = [c for c in solo_units] if solo_ok else []
+        self.units = mass_grid(inst)[1]
+        caps = list(inst.solo_capacity_units) if inst.mode.allows_solo else []
         if inst.mode.allows_pairs:
-            caps.append(pair_units)
-        # levels (classical): subset sums up to the largest capacity, and heavy
-        levels: list[int] = []
-        if not self.numeric:
-            top = max(caps, default=0)
-            sums = {0}
-            for u in units:
-                sums |= {s + u for s in sums if s + u <= top}
-                if len(sums) > MAX_LEVELS:
-                    raise GroundingCapError(
-                        "mass levels (distinct sums of object masses up to the largest capacity)",
-                        len(sums), MAX_LEVELS, "use --numeric (mass as a numeric fluent)",
-                    )
-            levels = sorted(sums)
-            self.L = [
-                self.names.add("level", k, pddl_name("l", k, str(v))) for k, v in enumerate(levels)
-            ]
-            heavy = len(levels)
-            self.L.append(self.names.add("level", heavy, pddl_name("l", heavy, "heavy")))
-            index = {v: k for k, v in enumerate(levels)}
+            caps.append(inst.pair_capacity_units)
+        self.levels = [] if self.numeric else self._levels(max(caps, default=0))
+        self.K = self.objects("step", "stepno", [(k, f"k{k}") for k in range(1, inst.horizon + 1)])
+        self.pair_units = self._pair_units()
+        self.skim = self._skim_sets(self.pair_units, self.units, inst.pair_capacity_units)
+        self.M = self.objects("skim", "skimset", [
+            (j, f"m{j}-" + "-".join(str(s) for s in members)) for j, (_, members) in enumerate(self.skim)
+        ])
+        self.scale = self._scale()
+        self._dynamic_init()
+        if self.numeric:
+            self._numeric_init()
+        else:
+            self._classical_init(max(caps, default=0))
+        self._static_init()
+        self._cost_functions()
+        for g in [self.dom.f("idle")] + ([self.em.Not(self.dom.f("running"))] if self.numeric else []) + [goal]:
+            if not g.is_true():
+                self.problem.add_goal(g)
+        _metric(self.problem, self.dom)
+        if inst.combine is Combine.MAX and not self.numeric:
+            self.warnings.append(
+                f"{inst.name}: combine is max, but sequential PDDL optimises the sum of the path lengths "
+                "(combine: sum) in the classical variant; plans are valid but not max-optimal "
+                "(the --numeric variant optimises max)"
+            )
+        return LiftedTask(inst, self.numeric, "", "", self.names, self.skim, self.scale, self.warnings,
+                          self.problem)
 
-            def level_of(u: int) -> int:
-                return index.get(u, heavy)
+    # ----------------------------------------------------------------- parts
+    def _levels(self, top: int) -> list[int]:
+        """Classical variant: the level objects, the subset sums of the object
+        masses up to the largest capacity, and one "heavy" above."""
+        sums = {0}
+        for u in self.units:
+            sums |= {s + u for s in sums if s + u <= top}
+            if len(sums) > MAX_LEVELS:
+                raise GroundingCapError(
+                    "mass levels (distinct sums of object masses up to the largest capacity)",
+                    len(sums), MAX_LEVELS, "use --numeric (mass as a numeric fluent)",
+                )
+        levels = sorted(sums)
+        heavy = len(levels)
+        names = [(k, pddl_name("l", k, str(v))) for k, v in enumerate(levels)] + [(heavy, pddl_name("l", heavy, "heavy"))]
+        self.L = self.objects("level", "level", names)
+        self.heavy = heavy
+        self.level_index = {v: k for k, v in enumerate(levels)}
+        return levels
 
-        # skim sets (pairs)
-        pair_units_list = self._pair_units()
-        skim = self._skim_sets(pair_units_list, units, pair_units)
-        self.M = [
-            self.names.add("skim", j, f"m{j}-" + "-".join(str(s) for s in members))
-            for j, (_, members) in enumerate(skim)
-        ]
-        # ---- costs and their scale
-        dist = inst.dist
-        costs = inst.costs
+    def level_of(self, u: int) -> int:
+        return self.level_index.get(u, self.heavy)
+
+    def _scale(self) -> int:
+        """The largest power of ten up to 10⁶ that keeps every cost below the cap."""
+        inst = self.inst
+        dist, costs, bundle = inst.dist, inst.costs, inst.bundle_sites
         positions = sorted({*(r.start for r in inst.robots), *bundle})
-        roads = [(p, a) for p in positions for a in bundle if math.isfinite(dist[p][a])]
-        links = [(a, d) for a in bundle for d in bundle if a != d and math.isfinite(dist[a][d])]
-        perims = [inst.perimeter(members) if len(members) > 1 else 0.0 for _, members in skim]
-        lengths = [dist[p][a] + costs.split for p, a in roads] + [dist[a][d] + costs.hook for a, d in links]
-        lengths += [2 * (g + dist[a][d]) for (a, _), g in zip(skim, perims, strict=True) for d in bundle
+        self.roads = [(p, a) for p in positions for a in bundle if math.isfinite(dist[p][a])]
+        self.links = [(a, d) for a in bundle for d in bundle if a != d and math.isfinite(dist[a][d])]
+        self.perims = [inst.perimeter(members) if len(members) > 1 else 0.0 for _, members in self.skim]
+        lengths = [dist[p][a] + costs.split for p, a in self.roads]
+        lengths += [dist[a][d] + costs.hook for a, d in self.links]
+        lengths += [2 * (g + dist[a][d]) for (a, _), g in zip(self.skim, self.perims, strict=True) for d in bundle
                     if math.isfinite(dist[a][d])]
         lengths.append(2 * costs.dock)
         longest = max(lengths, default=1.0)
         scale = 1
         while scale < 10**6 and longest * scale * 10 <= MAX_SCALED_COST:
             scale *= 10
-        if self.fixed_scale is not None:
-            scale = self.fixed_scale
-        self.scale = scale
+        return self.fixed_scale if self.fixed_scale is not None else scale
 
-        def c(x: float) -> int:
-            return int(round(x * scale))
+    def c(self, x: float) -> int:
+        return int(round(x * self.scale))
 
-        # ---- dynamic initial state
+    def _dynamic_init(self) -> None:
+        inst = self.inst
         for i, o in enumerate(inst.objects):
             self.fact("in", self.O[i], self.S[o.site])
         for r, spec in enumerate(inst.robots):
@@ -202,97 +326,107 @@ class _LiftedBuilder:
             else:
                 self.fact("docked", self.R[r], self.R[q])
         self.fact("idle")
-        self.value("total-cost", (), 0)
         self.fact("step", self.K[0])
         for k in range(len(self.K) - 1):
             self.fact("succ", self.K[k], self.K[k + 1])
-        if self.numeric:
-            self.fact("running")
-            for s in range(inst.n_sites):  # robot starts too: every fluent has a value
-                self.value("mass", (self.S[s],), unit_at.get(s, 0))
-                self.value("num", (self.S[s],), count_at.get(s, 0))
-            for r in range(n):
-                self.value("carried", (self.R[r],), 0)
-                self.value("plen", (self.R[r],), 0)
-                self.value("solocap", (self.R[r],), solo_units[r])
-            self.value("paircap", (), pair_units)
-            self.value("stepmax", (), 0)
-            is_max = inst.combine is Combine.MAX
-            self.value("wsum", (), 0 if is_max else 1)
-            self.value("wmax", (), 1 if is_max else 0)
-            self.value("dock", (), c(costs.dock))
-        else:
-            for s in bundle:
-                self.fact("lev", self.S[s], self.L[level_of(unit_at[s])])
-            self.fact("zero", self.L[0])
-            for k in range(1, len(self.L)):
-                self.fact("nonzero", self.L[k])
-            top_cap = max(caps, default=0)
-            for a in range(1, len(levels)):
-                if levels[a] > top_cap:
-                    continue
-                for b in range(len(self.L)):
-                    total = levels[a] + levels[b] if b < len(levels) else None
-                    self.fact("plus", self.L[a], self.L[b], self.L[heavy if total is None else level_of(total)])
-            if solo_ok:
-                for r in range(n):
-                    for k in range(1, len(levels)):
-                        if levels[k] <= solo_units[r]:
-                            self.fact("solofits", self.R[r], self.L[k])
-            if inst.mode.allows_pairs:
+
+    def _bundles(self) -> tuple[dict[int, int], dict[int, int]]:
+        """Mass units and object count at each bundle site."""
+        unit_at = {s: 0 for s in self.inst.bundle_sites}
+        count_at = {s: 0 for s in self.inst.bundle_sites}
+        for i, o in enumerate(self.inst.objects):
+            unit_at[o.site] += self.units[i]
+            count_at[o.site] += 1
+        return unit_at, count_at
+
+    def _numeric_init(self) -> None:
+        inst = self.inst
+        unit_at, count_at = self._bundles()
+        self.fact("running")
+        self.value("total-cost", (), 0)
+        for s in range(inst.n_sites):  # robot starts too: every fluent has a value
+            self.value("mass", (self.S[s],), unit_at.get(s, 0))
+            self.value("num", (self.S[s],), count_at.get(s, 0))
+        for r in range(inst.n_robots):
+            self.value("carried", (self.R[r],), 0)
+            self.value("plen", (self.R[r],), 0)
+            self.value("solocap", (self.R[r],), inst.solo_capacity_units[r])
+        self.value("paircap", (), inst.pair_capacity_units)
+        self.value("stepmax", (), 0)
+        is_max = inst.combine is Combine.MAX
+        self.value("wsum", (), 0 if is_max else 1)
+        self.value("wmax", (), 1 if is_max else 0)
+        self.value("dock", (), self.c(inst.costs.dock))
+
+    def _classical_init(self, top_cap: int) -> None:
+        inst, levels, L = self.inst, self.levels, self.L
+        unit_at, _ = self._bundles()
+        for s in inst.bundle_sites:
+            self.fact("lev", self.S[s], L[self.level_of(unit_at[s])])
+        self.fact("zero", L[0])
+        for k in range(1, len(L)):
+            self.fact("nonzero", L[k])
+        for a in range(1, len(levels)):
+            if levels[a] > top_cap:
+                continue
+            for b in range(len(L)):
+                total = levels[a] + levels[b] if b < len(levels) else None
+                self.fact("plus", L[a], L[b], L[self.heavy if total is None else self.level_of(total)])
+        if inst.mode.allows_solo:
+            for r in range(inst.n_robots):
                 for k in range(1, len(levels)):
-                    if levels[k] <= pair_units:
-                        self.fact("pairfits", self.L[k])
-            self.value("dockcost", (), c(2 * costs.dock))
-        # ---- static structure
-        if solo_ok:
-            for r in range(n):
-                self.fact("maysolo", self.R[r])
-        for r, q in pair_units_list:
+                    if levels[k] <= inst.solo_capacity_units[r]:
+                        self.fact("solofits", self.R[r], L[k])
+        if inst.mode.allows_pairs:
+            for k in range(1, len(levels)):
+                if levels[k] <= inst.pair_capacity_units:
+                    self.fact("pairfits", L[k])
+        self.value("dockcost", (), self.c(2 * inst.costs.dock))
+
+    def _static_init(self) -> None:
+        inst, R, S = self.inst, self.R, self.S
+        if inst.mode.allows_solo:
+            for r in range(inst.n_robots):
+                self.fact("maysolo", R[r])
+        for r, q in self.pair_units:
             docked_now = inst.initial_partner[r] == q
             if docked_now or inst.mode is not Mode.PAIR_ONLY:
-                self.fact("pairunit", self.R[r], self.R[q])
+                self.fact("pairunit", R[r], R[q])
             if inst.mode is Mode.BOTH:
-                self.fact("maydock", self.R[r], self.R[q])
-        for p, a in roads:
-            self.fact("road", self.S[p], self.S[a])
-        for a, d in links:
-            self.fact("link", self.S[a], self.S[d])
-        reach = {(r, q): inst.reach(r, q) for r, q in pair_units_list}
-        for j, (a, members) in enumerate(skim):
-            self.fact("anchor", self.M[j], self.S[a])
+                self.fact("maydock", R[r], R[q])
+        for p, a in self.roads:
+            self.fact("road", S[p], S[a])
+        for a, d in self.links:
+            self.fact("link", S[a], S[d])
+        reach = {(r, q): inst.reach(r, q) for r, q in self.pair_units}
+        for j, (a, members) in enumerate(self.skim):
+            self.fact("anchor", self.M[j], S[a])
             for s, t in itertools.pairwise(members):
-                self.fact("nextmember", self.M[j], self.S[s], self.S[t])
-            self.fact("lastmember", self.M[j], self.S[members[-1]])
-            for r, q in pair_units_list:
-                if all(dist[a][s] <= reach[(r, q)] for s in members[1:]):
-                    self.fact("canskim", self.R[r], self.R[q], self.M[j])
-        # every cost function has a value for every argument (UP's reader needs
-        # them all); unreachable pairs (no road/link) get 0, never used
+                self.fact("nextmember", self.M[j], S[s], S[t])
+            self.fact("lastmember", self.M[j], S[members[-1]])
+            for r, q in self.pair_units:
+                if all(inst.dist[a][s] <= reach[(r, q)] for s in members[1:]):
+                    self.fact("canskim", R[r], R[q], self.M[j])
+
+    def _cost_functions(self) -> None:
+        """Every cost function has a value for every argument (as UP's reader
+        needs); unreachable pairs (no road/link) get 0, never used."""
+        inst, S, c = self.inst, self.S, self.c
+        dist, costs = inst.dist, inst.costs
         for p in range(inst.n_sites):
             for a in range(inst.n_sites):
                 ok = math.isfinite(dist[p][a])
-                self.value("dist", (self.S[p], self.S[a]), c(dist[p][a]) if ok else 0)
-                self.value("splitdist", (self.S[p], self.S[a]), c(dist[p][a] + costs.split) if ok else 0)
-                self.value("solocost", (self.S[p], self.S[a]), c(dist[p][a] + costs.hook) if ok else 0)
-        for j, ((a, _), g) in enumerate(zip(skim, perims, strict=True)):
+                self.value("dist", (S[p], S[a]), c(dist[p][a]) if ok else 0)
+                self.value("splitdist", (S[p], S[a]), c(dist[p][a] + costs.split) if ok else 0)
+                self.value("solocost", (S[p], S[a]), c(dist[p][a] + costs.hook) if ok else 0)
+        for j, ((a, _), g) in enumerate(zip(self.skim, self.perims, strict=True)):
             for d in range(inst.n_sites):
                 ok = math.isfinite(dist[a][d])
                 if self.numeric:
-                    self.value("unitcost", (self.M[j], self.S[d]), c(g + dist[a][d]) if ok else 0)
+                    self.value("unitcost", (self.M[j], S[d]), c(g + dist[a][d]) if ok else 0)
                 else:
-                    self.value("paircost", (self.M[j], self.S[d]), c(2 * (g + dist[a][d])) if ok else 0)
-        if inst.combine is Combine.MAX and not self.numeric:
-            self.warnings.append(
-                f"{inst.name}: combine is max, but sequential PDDL optimises the sum of the path lengths "
-                "(combine: sum) in the classical variant; plans are valid but not max-optimal "
-                "(the --numeric variant optimises max)"
-            )
-        problem = self._problem_text(goal)
-        return LiftedTask(inst, self.numeric, domain_text(self.numeric), problem, self.names, skim, scale,
-                          self.warnings)
+                    self.value("paircost", (self.M[j], S[d]), c(2 * (g + dist[a][d])) if ok else 0)
 
-    # ----------------------------------------------------------------- parts
     def _pair_units(self) -> list[tuple[int, int]]:
         """Robot pairs ``r < q`` that can ever act as a pair unit."""
         inst = self.inst
@@ -332,146 +466,36 @@ class _LiftedBuilder:
                         )
         return out
 
-    def _goal(self) -> str:
-        """The goal as PDDL text, compiled by the same walker as the ground
-        export, over a text expression manager (no unified-planning needed)."""
-        inst = self.inst
-        em = _TextEM()
+    def _goal(self) -> Any:
+        """The goal as a UP condition, compiled by the same walker as the ground
+        export (numeric comparisons with integer coefficients: the numeric
+        ``mass`` fluent holds mass units)."""
+        inst, em, f = self.inst, self.em, self.dom.f
         oi, si = inst.object_index, inst.site_index
         grid = mass_grid(inst)[0]
 
         def at(obj: str, site: str) -> Any:
-            return _T(f"(in {self.O[oi[obj]]} {self.S[si[site]]})")
+            return f("in", self.O[oi[obj]], self.S[si[site]])
 
         def num(site: str) -> Linear:
             if self.numeric:
-                return Linear(fluents=((_T(f"(num {self.S[si[site]]})"), Fraction(1)),))
+                return Linear(fluents=((f("num", self.S[si[site]]), Fraction(1)),))
             return Linear(atoms=tuple((at(o.id, site), Fraction(1)) for o in inst.objects))
 
         def mass(site: str) -> Linear:
             if self.numeric:  # the fluent holds mass units
-                return Linear(fluents=((_T(f"(mass {self.S[si[site]]})"), Fraction(1, grid)),))
+                return Linear(fluents=((f("mass", self.S[si[site]]), Fraction(1, grid)),))
             return Linear(atoms=tuple((at(o.id, site), o.exact_mass) for o in inst.objects))
 
-        grounded = inst.grounded_goal
-        walker = UPGoalWalker(em, at, num, mass, "numeric" if self.numeric else "classical")
-        goal = walker.walk(grounded)
-        if goal.value is False:
+        walker = UPGoalWalker(em, at, num, mass, "numeric" if self.numeric else "classical", integral=True)
+        goal = self.env.simplifier.simplify(walker.walk(inst.grounded_goal))
+        if goal.is_false():
             raise GoalFalseError("PDDL export: the goal is false in every state (it simplifies to false)")
-        return goal.text
-
-    def _problem_text(self, goal: str) -> str:
-        inst = self.inst
-        typed = [
-            (self.R, "robot"), (self.S, "site"), (self.O, "item"),
-            ([] if self.numeric else self.L, "level"), (self.K, "stepno"), (self.M, "skimset"),
-        ]
-        objects = "\n".join(f"    {' '.join(names)} - {t}" for names, t in typed if names)
-        init = "\n".join("    " + f for f in self.init)
-        domain = "mocct-numeric" if self.numeric else "mocct"
-        flags = ["(idle)"] + (["(not (running))"] if self.numeric else [])
-        return (
-            f"; {inst.name}: mode {inst.mode.value}, combine {inst.combine.value}, horizon {inst.horizon}; "
-            f"costs are path lengths x {self.scale}\n"
-            f"(define (problem {_problem_name(inst.name)})\n"
-            f"  (:domain {domain})\n"
-            f"  (:objects\n{objects})\n"
-            f"  (:init\n{init})\n"
-            f"  (:goal (and {' '.join(flags)} {goal}))\n"
-            f"  (:metric minimize (total-cost)))\n"
-        )
+        return goal
 
 
 def _problem_name(name: str) -> str:
     return "mocct-" + "".join(c if c.isalnum() or c == "-" else "-" for c in name.lower())
-
-
-@dataclass(frozen=True)
-class _T:
-    """A PDDL expression as text; ``value`` is its truth when constant."""
-
-    text: str
-    value: bool | None = None
-
-
-_TRUE = _T("(and)", True)
-_FALSE = _T("(or)", False)
-
-
-def _num(x: Any) -> str:
-    f = Fraction(x)
-    if f.denominator == 1:
-        return str(f.numerator)
-    return f"(/ {f.numerator} {f.denominator})"
-
-
-class _TextEM:
-    """The part of UP's expression manager that the goal walker calls, writing
-    PDDL text and folding the constants ``true``/``false`` away (so a goal
-    that simplifies to false is recognised as such)."""
-
-    def TRUE(self) -> _T:  # noqa: N802 - UP's names
-        return _TRUE
-
-    def FALSE(self) -> _T:  # noqa: N802
-        return _FALSE
-
-    def Not(self, x: _T) -> _T:  # noqa: N802
-        if x.value is not None:
-            return _FALSE if x.value else _TRUE
-        if x.text.startswith("(not "):
-            return _T(x.text[5:-1])
-        return _T(f"(not {x.text})")
-
-    def And(self, *xs: _T) -> _T:  # noqa: N802
-        return self._junction("and", False, xs)
-
-    def Or(self, *xs: _T) -> _T:  # noqa: N802
-        return self._junction("or", True, xs)
-
-    @staticmethod
-    def _junction(op: str, absorbing: bool, xs: tuple[_T, ...]) -> _T:
-        """``(op x…)`` folding constants: ``absorbing`` (false for ``and``, true
-        for ``or``) decides it, the other constant and repeats drop out."""
-        keep: list[_T] = []
-        for x in xs:
-            if x.value is absorbing:
-                return _TRUE if absorbing else _FALSE
-            if x.value is None and x not in keep:
-                keep.append(x)
-        if not keep:
-            return _FALSE if absorbing else _TRUE
-        return keep[0] if len(keep) == 1 else _T(f"({op} " + " ".join(x.text for x in keep) + ")")
-
-    def Implies(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return self.Or(self.Not(a), b)
-
-    def Real(self, f: Fraction) -> _T:  # noqa: N802
-        return _T(_num(f))
-
-    def Plus(self, *xs: _T) -> _T:  # noqa: N802
-        return xs[0] if len(xs) == 1 else _T("(+ " + " ".join(x.text for x in xs) + ")")
-
-    def Times(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return b if a.text == "1" else _T(f"(* {a.text} {b.text})")
-
-    def _cmp(self, op: str, a: _T, b: _T) -> _T:
-        return _T(f"({op} {a.text} {b.text})")
-
-    def Equals(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return self._cmp("=", a, b)
-
-    def LT(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return self._cmp("<", a, b)
-
-    def LE(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return self._cmp("<=", a, b)
-
-    def GT(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return self._cmp(">", a, b)
-
-    def GE(self, a: _T, b: _T) -> _T:  # noqa: N802
-        return self._cmp(">=", a, b)
 
 
 # --------------------------------------------------------------------- plans back

@@ -18,7 +18,7 @@ from typing import Any
 from ..model import Instance
 from .problem import PddlTask, build_task
 
-__all__ = ["export_pddl", "pddl_texts"]
+__all__ = ["export_pddl", "lifted_texts", "pddl_texts"]
 
 
 def pddl_texts(task: PddlTask) -> tuple[str, str]:
@@ -38,8 +38,61 @@ def pddl_texts(task: PddlTask) -> tuple[str, str]:
     return writer.get_domain(), writer.get_problem()
 
 
-def _writer_class() -> type:
+def lifted_texts(problem: Any, numeric: bool) -> tuple[str, str]:
+    """The domain and problem texts of a lifted UP problem (:mod:`~mocct_smt.pddl.lifted`).
+
+    UP's ``PDDLWriter`` writes both; the domain is named ``mocct`` (or
+    ``mocct-numeric``) whatever the problem's name, so that every
+    instance's problem names one and the same domain file.
+
+    Parameters
+    ----------
+    problem
+        The :class:`unified_planning.model.Problem` of
+        :func:`~mocct_smt.pddl.lifted.lifted_problem`.
+    numeric
+        Which variant it is.
+
+    Returns
+    -------
+    tuple of str
+        ``(domain, problem)``.
+    """
+    from .domains import DOMAIN_NAMES
+
+    writer = _writer_class(lifted=True)(problem)
+    auto = writer.auto_name()
+    name = DOMAIN_NAMES[numeric]
+    domain = writer.get_domain().replace(f"(domain {auto}-domain)", f"(domain {name})", 1)
+    text = writer.get_problem().replace(f" (:domain {auto}-domain)", f" (:domain {name})", 1)
+    return domain, text.replace(f"(problem {auto}-problem)", f"(problem {auto})", 1)
+
+
+class _ExplicitValues:
+    """The problem as the writer sees it, with ``initial_values`` being only
+    the values set explicitly.
+
+    UP's ``Problem.initial_values`` grounds every fluent over every tuple of
+    objects to fill in the defaults, and the writer prints only the true and
+    the numeric ones. The lifted export sets every numeric value and every
+    true atom explicitly (the defaults are only ``false``), so the explicit
+    values print the same text, without grounding ``nextmember`` over
+    skim sets × sites² (millions of tuples on the larger instances)."""
+
+    def __init__(self, problem: Any) -> None:
+        self._problem = problem
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._problem, name)
+
+    @property
+    def initial_values(self) -> Any:
+        return self._problem.explicit_initial_values
+
+
+def _writer_class(lifted: bool = False) -> type:
     from unified_planning.io import PDDLWriter
+    from unified_planning.io.pddl_writer import _get_pddl_name
 
     class _OrderedWriter(PDDLWriter):
         """UP's writer keeps the domain constants in sets, whose order changes
@@ -55,7 +108,20 @@ def _writer_class() -> type:
                 ordered[ut] = [o for o in self.problem.all_objects if o in members]
             self.domain_objects = ordered
 
-    return _OrderedWriter
+        def auto_name(self) -> str:
+            """The name UP's writer gives the problem (``NAME-problem``, ``NAME-domain``)."""
+            return str(_get_pddl_name(self.problem, self.pddl_keywords))
+
+    class _LiftedWriter(_OrderedWriter):
+        def _write_problem(self, out: Any) -> None:
+            real = self.problem
+            self.problem = _ExplicitValues(real)
+            try:
+                super()._write_problem(out)
+            finally:
+                self.problem = real
+
+    return _LiftedWriter if lifted else _OrderedWriter
 
 
 def export_pddl(

@@ -15,8 +15,8 @@ from mocct_smt.cli import main
 from mocct_smt.engines import pddl as engine
 from mocct_smt.errors import PlanError
 from mocct_smt.generate import generate_instance
-from mocct_smt.pddl import GroundingCapError, build_lifted, read_lifted_plan
-from mocct_smt.pddl.domains import CLASSICAL_DOMAIN, NUMERIC_DOMAIN
+from mocct_smt.pddl import GroundingCapError, build_lifted, planners, read_lifted_plan
+from mocct_smt.pddl.domains import domain_text
 from mocct_smt.pddl.problem import MAX_STEPS
 
 from ..conftest import DOMAINS
@@ -57,7 +57,7 @@ def _various() -> list[Instance]:
 def test_domain_is_the_same_file_for_every_instance(numeric: bool, tmp_path: Path) -> None:
     """Tests that exporting many different instances writes one and the same domain, the shipped one."""
     shipped = (MOCCT / ("domain-numeric.pddl" if numeric else "domain.pddl")).read_text()
-    assert shipped == (NUMERIC_DOMAIN if numeric else CLASSICAL_DOMAIN)
+    assert shipped == (domain_text(numeric))
     problems = set()
     for k, inst in enumerate(_various()):
         export_quietly(inst, tmp_path / str(k), numeric=numeric, ground=False)
@@ -80,12 +80,12 @@ def test_cli_writes_lifted_by_default_and_ground_on_request(tmp_path: Path) -> N
     """Tests that export-pddl writes the lifted domain by default and a parameter-free ground domain with --ground."""
     src = str(DOMAINS / "tiny" / "two-solos-sum.yaml")
     assert main(["export-pddl", src, "-o", str(tmp_path / "l")]) == 0
-    assert (tmp_path / "l" / "domain.pddl").read_text() == CLASSICAL_DOMAIN
+    assert (tmp_path / "l" / "domain.pddl").read_text() == domain_text(False)
     assert main(["export-pddl", src, "-o", str(tmp_path / "g"), "--ground"]) == 0
     ground = (tmp_path / "g" / "domain.pddl").read_text()
-    assert ground != CLASSICAL_DOMAIN and ":parameters ()" in ground
+    assert ground != domain_text(False) and ":parameters ()" in ground
     assert main(["export-pddl", src, "-o", str(tmp_path / "n"), "--numeric"]) == 0
-    assert (tmp_path / "n" / "domain.pddl").read_text() == NUMERIC_DOMAIN
+    assert (tmp_path / "n" / "domain.pddl").read_text() == domain_text(True)
 
 
 # ------------------------------------------------------------------ issue 10, item 1
@@ -129,7 +129,7 @@ def test_planner_status_maps_to_an_honest_result(
     planner: str, code: int, plan: bool, expected: Status, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """Tests that only a proof of unsolvability gives infeasible; every other planner outcome without a plan is unknown."""
-    monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", f"raise SystemExit({code})"])
+    monkeypatch.setattr(planners, "planner_command", lambda *a: [sys.executable, "-c", f"raise SystemExit({code})"])
     inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
     got = solve(inst, f"pddl:{planner}", time_limit=30)
     assert got.status is expected, got.stats
@@ -143,7 +143,7 @@ def test_up_validation_is_skipped_past_the_deadline(monkeypatch: pytest.MonkeyPa
     inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
     in_time = solve(inst, "pddl:symk-opt", time_limit=60)
     assert in_time.stats["up_validation"] == "valid"
-    real = engine._run_planner
+    real = planners.run_planner
 
     def late(cmd: list[str], work: str, deadline: float | None) -> tuple[int | None, str, str]:
         out = real(cmd, work, deadline)
@@ -152,7 +152,7 @@ def test_up_validation_is_skipped_past_the_deadline(monkeypatch: pytest.MonkeyPa
         return out
 
     called: list[object] = []
-    monkeypatch.setattr(engine, "_run_planner", late)
+    monkeypatch.setattr(planners, "run_planner", late)
     monkeypatch.setattr(engine, "validate_with_up", lambda *a: called.append(a) or True)
     got = solve(inst, "pddl:symk-opt", time_limit=3)
     assert got.stats["up_validation"] == "skipped (time limit reached)"
@@ -163,7 +163,7 @@ def test_up_validation_is_skipped_past_the_deadline(monkeypatch: pytest.MonkeyPa
 
 def test_incomplete_no_plan_is_exit_4_on_the_command_line(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that UNSOLVABLE_INCOMPLETELY ends the CLI with exit 4 (unknown), not 3 (infeasible)."""
-    monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", "raise SystemExit(12)"])
+    monkeypatch.setattr(planners, "planner_command", lambda *a: [sys.executable, "-c", "raise SystemExit(12)"])
     path = str(DOMAINS / "tiny" / "one-solo.yaml")
     assert main(["solve", path, "--engine", "pddl:symk-opt", "--time-limit", "30"]) == 4
 
@@ -238,7 +238,7 @@ def test_deadline_kills_the_planners_process_group(tmp_path: Path, monkeypatch: 
         f"p = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(120)']);"
         f"open({str(pidfile)!r}, 'w').write(str(p.pid)); time.sleep(120)"
     )
-    monkeypatch.setattr(engine, "planner_command", lambda *a: [sys.executable, "-c", script])
+    monkeypatch.setattr(planners, "planner_command", lambda *a: [sys.executable, "-c", script])
     inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
     t = time.perf_counter()
     got = solve(inst, "pddl:symk-opt", time_limit=1.5)
@@ -326,7 +326,7 @@ def _translated_variables(domain: str, problem: str, work: Path) -> tuple[list[l
 
     (work / "domain.pddl").write_text(domain)
     (work / "problem.pddl").write_text(problem)
-    fd = engine._package_dir("up_symk") / "symk" / "fast-downward.py"
+    fd = planners.driver_path("symk-opt")
     subprocess.run(
         [sys.executable, str(fd), "--translate", "domain.pddl", "problem.pddl"],
         cwd=work, check=True, capture_output=True, timeout=120,
