@@ -36,11 +36,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from mocct_smt import load_instance, solve  # noqa: E402
 from mocct_smt.engines.pddl import run_planner_on_texts  # noqa: E402
-from mocct_smt.pddl.planners import driver_path, run_planner  # noqa: E402
 from mocct_smt.generate import generate_instance  # noqa: E402
 from mocct_smt.model import Instance  # noqa: E402
 from mocct_smt.pddl import build_lifted, build_task, pddl_texts  # noqa: E402
 from mocct_smt.pddl.lifted import LiftedTask  # noqa: E402
+from mocct_smt.pddl.planners import driver_path, run_planner  # noqa: E402
 
 RESULTS = Path(__file__).resolve().parent / "results"
 PAPER = Path(__file__).resolve().parents[1] / "domains" / "paper"

@@ -19,7 +19,7 @@ integration builds, or changes its exit-code table):
 
 * where the driver is: ``up_symk/symk/fast-downward.py``,
   ``up_fast_downward/downward/fast-downward.py``, ``up_enhsp/ENHSP/enhsp.jar``;
-* the command lines of the integrations' defaults (SymK's ``sym_bd()``,
+* the command lines of the integrations' defaults (SymK's ``sym_bd(bound=infinity)``,
   Fast Downward's ``lama-first``, ENHSP's ``-h hadd -s gbfs``; and A* with
   h^max for ``fast-downward-opt``), without ``--log-level``;
 * the exit codes as unified-planning statuses (:func:`up_status`), with the
@@ -73,6 +73,9 @@ DRIVERS: dict[str, tuple[str, tuple[str, ...]]] = {
 #: * SymK's integration has no out-of-memory or time-out codes; its driver is
 #:   Fast Downward's, which uses 20-24 for them: ours names them (an
 #:   ``unknown`` result) where the package says INTERNAL_ERROR (an error).
+#: * Exit 1-3 with a plan (a plan, then out of memory or time) is a plan
+#:   without the proof of optimality here; the optimal integrations call it
+#:   optimal.
 #: * An exit code that says "solved" with no plan file, and the codes the
 #:   project does not expect (13: out of memory during search without a
 #:   complete search, 34: unsupported), are an error with the planner's log
@@ -82,6 +85,7 @@ DRIVERS: dict[str, tuple[str, tuple[str, ...]]] = {
 STATUS_DIFFERENCES: dict[str, dict[tuple[int, bool], tuple[str, str]]] = {
     "symk-opt": {
         **{(c, False): ("INTERNAL_ERROR", "UNSOLVABLE_PROVEN") for c in (0, 1, 2, 3)},
+        **{(c, True): ("SOLVED_SATISFICING", "SOLVED_OPTIMALLY") for c in (1, 2, 3)},
         **{(c, p): ("MEMOUT", "INTERNAL_ERROR") for c in (20, 22, 24) for p in (False, True)},
         **{(c, p): ("TIMEOUT", "INTERNAL_ERROR") for c in (21, 23) for p in (False, True)},
     },
@@ -92,7 +96,12 @@ STATUS_DIFFERENCES: dict[str, dict[tuple[int, bool], tuple[str, str]]] = {
     },
     "enhsp": {(0, False): ("UNSOLVABLE_INCOMPLETELY", "UNSOLVABLE_PROVEN")},
 }
-STATUS_DIFFERENCES["fast-downward-opt"] = STATUS_DIFFERENCES["fast-downward"]
+STATUS_DIFFERENCES["fast-downward-opt"] = {
+    **STATUS_DIFFERENCES["fast-downward"],
+    # the optimal integration reads a finished search without a plan as proven unsolvable
+    **{(c, False): ("INTERNAL_ERROR", "UNSOLVABLE_PROVEN") for c in (0, 1, 2, 3)},
+    **{(c, True): ("SOLVED_SATISFICING", "SOLVED_OPTIMALLY") for c in (1, 2, 3)},
+}
 
 
 def package_dir(name: str) -> Path:
@@ -131,7 +140,7 @@ def driver_path(planner: str) -> Path:
 def planner_command(planner: str, domain: str, problem: str, plan: str) -> list[str]:
     """The command line of a planner, as its unified-planning integration builds it.
 
-    ``symk-opt``: SymK's ``sym_bd`` (UP's ``symk-opt`` default);
+    ``symk-opt``: SymK's ``sym_bd`` without a cost bound (UP's ``symk-opt`` default);
     ``fast-downward``: the ``lama-first`` alias (UP's default);
     ``fast-downward-opt``: A* with h^max (LM-cut, UP's default, does not
     support conditional effects); ``enhsp``: greedy best-first with h^add
@@ -151,7 +160,7 @@ def planner_command(planner: str, domain: str, problem: str, plan: str) -> list[
     driver = str(driver_path(planner))
     py = sys.executable
     if planner == "symk-opt":
-        return [py, driver, "--plan-file", plan, domain, problem, "--search-options", "--search", "sym_bd()"]
+        return [py, driver, "--plan-file", plan, domain, problem, "--search-options", "--search", "sym_bd(bound=infinity)"]
     if planner == "fast-downward":
         return [py, driver, "--plan-file", plan, "--alias", "lama-first", domain, problem]
     if planner == "fast-downward-opt":
