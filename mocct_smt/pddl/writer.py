@@ -114,12 +114,12 @@ def _writer_class(lifted: bool = False) -> type:
 
     class _LiftedWriter(_OrderedWriter):
         def _write_problem(self, out: Any) -> None:
-            real = self.problem
-            self.problem = _ExplicitValues(real)
+            real: Any = getattr(self, "problem")  # noqa: B009 - UP sets it untyped
+            setattr(self, "problem", _ExplicitValues(real))  # noqa: B010
             try:
                 super()._write_problem(out)
             finally:
-                self.problem = real
+                setattr(self, "problem", real)  # noqa: B010
 
     return _LiftedWriter if lifted else _OrderedWriter
 
