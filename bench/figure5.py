@@ -64,7 +64,7 @@ from mocct_smt.io import write_atomic
 
 #: The engines of ``make bench`` (bench/run_all.py); the paper-scale sweep adds smt and auto.
 ENGINES = ("exact", "basic", "ons", "astar")
-#: Every engine of issue 14's Figure 5, in the order of the table.
+#: Every engine of the full-scale Figure 5, in the order of the table.
 ALL_ENGINES = ("exact", "basic", "ons", "astar", "smt", "auto")
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -168,7 +168,7 @@ def _opt_int(x: Any) -> int | None:
 def typed(row: Mapping[str, Any]) -> dict[str, Any]:
     """A row read back from the CSV, with the types :func:`row_of` gives.
 
-    Rows of the issue-4 version of this script (no ``instance_sha1``,
+    Rows of the first version of this script (2026-12-13) (no ``instance_sha1``,
     ``proved_by``, ...) read too, for ``--replot``.
     """
     out = {c: row.get(c, "") for c in COLUMNS}

@@ -1,4 +1,4 @@
-"""Many robots: ons, basic, lns and astar over m = 2..10 robots and n = 10..50 objects (issue 11).
+"""Many robots: ons, basic, lns and astar over m = 2..10 robots and n = 10..50 objects .
 
 For every instance ``mocct-smt generate --objects N --robots M --seed S``
 (Section 6.1 setting otherwise: C1 = 1, C2 = 3, L = 100 cm, one goal at the
@@ -33,7 +33,7 @@ Usage::
         [--seeds 10] [--time-limit 10] [--engines ons basic lns astar] [--no-decomposition]
     .venv/bin/python bench/many_robots.py --targets [--seeds 10] [--lns-limit 60]
 
-``--targets`` measures only issue 11's targets (ons and basic on 50 objects
+``--targets`` measures only the many-robot targets (ons and basic on 50 objects
 and 10 robots within 10 s, on 20 and 6 within 2 s, time and peak memory; lns
 within ``--lns-limit`` against ons's first plan) and writes
 ``bench/results/many_robots_targets.md``.
@@ -140,7 +140,7 @@ def summarise(rows: list[dict[str, Any]], engines: list[str]) -> list[dict[str, 
 
 def table(summary: list[dict[str, Any]], limit: float, command: str) -> str:
     lines = [
-        "# Many robots (issue 11)",
+        "# Many robots",
         "",
         f"Command: `{command}`",
         "",
@@ -221,8 +221,8 @@ def plot(summary: list[dict[str, Any]], path: Path) -> None:
 
 
 def targets(seeds: int, lns_limit: float | None) -> str:
-    """Issue 11's targets: ons/basic on 50x10 (10 s) and 20x6 (2 s); lns on 50x10 against ons's first plan."""
-    lines = ["# Many robots: issue 11's targets", ""]
+    """The many-robot targets: ons/basic on 50x10 (10 s) and 20x6 (2 s); lns on 50x10 against ons's first plan."""
+    lines = ["# Many robots: the targets", ""]
     for n, m, limit in ((50, 10, 10.0), (20, 6, 2.0)):
         lines += [
             f"## {n} objects, {m} robots, --time-limit {limit:g} (seeds 0-{seeds - 1})",
@@ -275,7 +275,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--engines", nargs="+", default=list(ENGINES), choices=ENGINES)
     ap.add_argument("--no-decomposition", action="store_true")
     ap.add_argument(
-        "--targets", action="store_true", help="only issue 11's targets (writes many_robots_targets.md)"
+        "--targets", action="store_true", help="only the many-robot targets (writes many_robots_targets.md)"
     )
     ap.add_argument("--lns-limit", type=float, default=60.0, help="lns's limit in --targets (0: skip lns)")
     args = ap.parse_args(argv)

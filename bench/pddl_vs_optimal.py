@@ -1,4 +1,4 @@
-"""The lifted PDDL export against the ground one, and SymK against astar (issue 13).
+"""The lifted PDDL export against the ground one, and SymK against astar.
 
 Part 1, sizes: the exports of the paper scenarios (fig1, physical-both, ...),
 lifted and ground, in bytes, and the time unified-planning's PDDLReader needs

@@ -1,4 +1,4 @@
-"""Proofs side by side (issue 12): the default engine, astar and smt, with every proven optimum cross-checked.
+"""Proofs side by side: the default engine, astar and smt, with every proven optimum cross-checked.
 
 Three parts, every run through the executor of ``mocct-smt batch`` (each run
 in its own process with its own limits; one run at a time by default, so the
@@ -68,7 +68,7 @@ REL = 1e-6
 #: optimum is z3's ``unsat`` below the incumbent)
 SMT_Z3: dict[str, Any] = {"dive_seconds": 0, "close_gap": False}
 
-#: smt with the encoding's static bounds (issue 22) and z3's proof alone: no propagator, no
+#: smt with the encoding's static bounds and z3's proof alone: no propagator, no
 #: dives, no proof by the bound, no search heuristic imported (an smt independent of astar's)
 SMT_STATIC: dict[str, Any] = {"bounds": "static", "dive_seconds": 0, "close_gap": False}
 

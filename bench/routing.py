@@ -16,7 +16,7 @@ of a matrix that is not metric can be below it).
 
 Output: ``bench/results/routing.csv`` (one row per run), ``routing.md`` (the
 table: cost / PyVRP per engine, time to the result, proven, peak MB, and the
-medians that the routing issue's targets name) and ``routing.png``.
+medians of the routing targets) and ``routing.png``.
 """
 
 from __future__ import annotations

@@ -6,12 +6,13 @@ and figure under bench/results/ from scratch):
 
 - ``paper``: bench/paper.py — Figure 5, Figure 11 and Section 6.3 with every
   registered engine (about 15 minutes);
-- ``figure5``: bench/figure5.py — issue 4's Figure 5 (exact, basic, ons,
-  astar; about 10 minutes);
+- ``figure5``: bench/figure5.py — Figure 5 with exact, basic, ons and
+  astar at short limits (about 10 minutes);
 - ``ons``: bench/ons_choices.py — the merge rule and heuristic count inside
   ons against astar's optimum (about 5 minutes);
 - ``smt``: bench/smt_vs_exact.py — smt against exact, Section 6.1 setting;
-- ``pddl``: bench/pddl_vs_optimal.py — SymK against the project's optimal engines.
+- ``pddl``: bench/pddl_vs_optimal.py — the lifted PDDL export against the ground
+  one, SymK against astar.
 
 ``--only paper,smt`` picks some; every other argument goes to bench/paper.py
 (``make bench BENCH_ARGS="--fresh"``). The machine has two cores, so the
@@ -80,20 +81,13 @@ BENCHMARKS: dict[str, tuple[Callable[[list[str]], int], list[str]]] = {
     "pddl": (
         pddl_vs_optimal.main,
         [
+            # bench/README.md's command (no --give-up since the lifted export)
             "--n",
-            "2",
-            "3",
             "4",
-            "5",
-            "6",
-            "7",
-            "8",
             "--seeds",
             "10",
             "--time-limit",
             "30",
-            "--give-up",
-            "2",
         ],
     ),
 }

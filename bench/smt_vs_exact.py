@@ -1,4 +1,4 @@
-"""smt against exact on the paper's Section 6.1 setting (issue 3's benchmark).
+"""smt against exact on the paper's Section 6.1 setting (the first benchmark of the smt engine).
 
 Two robots at the centre of a 300 × 300 arena, C1 = 1, C2 = 3, L = 100, goal
 F1, ``combine: max``, horizon auto (= n); n objects, seeds 0..S-1. Both

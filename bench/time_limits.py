@@ -1,4 +1,4 @@
-"""Does ``--time-limit T`` end the run within max(1 s, 5 % of T) of T? Every engine, every size (issues 20 and 23).
+"""Does ``--time-limit T`` end the run within max(1 s, 5 % of T) of T? Every engine, every size.
 
 For each engine and instance (``mocct-smt generate --objects N --robots M
 --seed 0``, and routing-shaped instances: one depot, customers of mass 1,
@@ -47,7 +47,7 @@ SIZES = ("10x1", "30x3", "100x6", "100x10", "400x6", "400x10", "r20x1", "r20x2")
 
 
 def routing(customers: int, robots: int, seed: int = 0) -> dict[str, Any]:
-    """A routing-shaped instance (the reduction of issue 20) as a mapping."""
+    """A routing-shaped instance (the paper's reduction of routing) as a mapping."""
     rng = random.Random(seed)
     pts = [(50.0, 50.0)] + [(rng.uniform(0, 100), rng.uniform(0, 100)) for _ in range(customers)]
     names = ["D"] + [f"o{i}" for i in range(1, customers + 1)]
