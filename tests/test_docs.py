@@ -155,6 +155,25 @@ def test_make_bench_gives_each_benchmark_only_options_its_script_has() -> None:
         assert isinstance(entry, ast.Tuple)
         script = ast.unparse(entry.elts[0]).split(".")[0]
         source = (BENCH / f"{script}.py").read_text(encoding="utf-8")
-        options = [c.value for c in ast.walk(entry.elts[1]) if isinstance(c, ast.Constant) and str(c.value).startswith("-")]
+        options = [c.value for c in ast.walk(entry.elts[1]) if isinstance(c, ast.Constant) and isinstance(c.value, str) and c.value.startswith("-")]
         unknown += [f"{script} {o}" for o in options if f'"{o}"' not in source]
     assert unknown == []
+
+
+def test_every_module_has_its_line_in_the_architecture() -> None:
+    """Tests that docs/ARCHITECTURE.md names every module: top-level ones in its table, a subpackage's in that package's paragraph."""
+    arch = (ROOT / "docs" / "ARCHITECTURE.md").read_text(encoding="utf-8")
+    table = arch[arch.index("Top level (`mocct_smt/`)") :]
+    table = table[: table.index("\n\n", table.index("| module |"))]
+    missing = []
+    for path in sorted((ROOT / "mocct_smt").rglob("*.py")):
+        rel = path.relative_to(ROOT / "mocct_smt")
+        if len(rel.parts) == 1:
+            if f"| `{rel.name}` |" not in table:
+                missing.append(str(rel))
+        elif rel.name != "__init__.py" or rel.parts[0] == "engines":  # engines/__init__.py is the registry
+            start = arch.index(f"`mocct_smt/{rel.parts[0]}/`")
+            paragraph = arch[start : arch.index("\n\n", start)]
+            if f"`{rel.name}`" not in paragraph:
+                missing.append(str(rel))
+    assert missing == []

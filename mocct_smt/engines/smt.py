@@ -127,8 +127,8 @@ def solve_smt(
         Extra z3 solver parameters.
     symmetry, cost_to_go
         Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
-        for the benchmark; ``bench/README.md`` has the measurements behind the
-        defaults (symmetry on, cost-to-go off).
+        for the benchmark; ``bench/results/notes/2026-12-13-smt-vs-exact.md``
+        has the measurements behind the defaults (symmetry on, cost-to-go off).
     warm_start
         Without ``upper_bound``, first run the paper's Opportunistic
         Neighbourhood Search (``ons``, at most :data:`WARM_SECONDS` or a tenth
@@ -139,7 +139,8 @@ def solve_smt(
         objective, where ons takes a fraction of the proof's time (it runs
         only when the dives did not prove the optimum; the cheaper plan is
         kept); off under ``sum``, where ons alone took longer than smt's
-        whole proof on the Figure 5 instances (``bench/README.md``).
+        whole proof on the Figure 5 instances
+        (``bench/results/notes/2026-12-15-proofs.md``).
     upper_bound
         The cost of a known plan (from another engine): only plans at most
         this expensive are searched for. With it, ``infeasible`` means no plan

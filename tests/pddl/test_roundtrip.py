@@ -15,7 +15,7 @@ from ._helpers import round_trip
 TINY = sorted(p.stem for p in (DOMAINS / "tiny").glob("*.yaml"))
 # UP's PDDLReader (pyparsing) needs 10-20 s for the ~120 kB domains of the
 # two-robot scenarios, and SymK does not finish the paper's 6-7 object
-# scenarios within two minutes here (bench/README.md): those run with
+# scenarios within two minutes here (bench/results/notes/): those run with
 # --runslow only.
 FAST = ("one-solo", "pink-only", "skim-line", "two-goals")
 PAPER = sorted(p.stem for p in (DOMAINS / "paper").glob("*.yaml"))
