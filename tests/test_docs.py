@@ -177,3 +177,12 @@ def test_every_module_has_its_line_in_the_architecture() -> None:
             if f"`{rel.name}`" not in paragraph:
                 missing.append(str(rel))
     assert missing == []
+
+
+def test_the_architecture_names_every_public_name() -> None:
+    """Tests that docs/ARCHITECTURE.md's row for mocct_smt/__init__.py names every name of mocct_smt.__all__."""
+    import mocct_smt
+
+    arch = (ROOT / "docs" / "ARCHITECTURE.md").read_text(encoding="utf-8")
+    (row,) = [line for line in arch.splitlines() if line.startswith("| `__init__.py` | the public API")]
+    assert sorted(n for n in mocct_smt.__all__ if f"`{n}`" not in row) == []

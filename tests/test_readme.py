@@ -202,3 +202,12 @@ def test_the_test_count_is_the_suites(request: pytest.FixtureRequest) -> None:
     (slow,) = _said(r"collected; the ~(\d+) marked `slow`")
     assert abs(len(items) - collected) <= 0.05 * collected
     assert abs(sum("slow" in i.keywords for i in items) - slow) <= 0.05 * slow
+
+
+def test_the_routing_file_counts_are_the_folders() -> None:
+    """Tests the README's count of shipped CVRPLIB and TSPLIB files, each with its instance and a SOURCES.md row."""
+    folder = ROOT / "domains" / "routing"
+    cvrp, tsp = sorted(folder.glob("cvrp/*.vrp")), sorted(folder.glob("tsp/*.tsp"))
+    assert _said(r"`domains/routing/` holds (\d+) CVRPLIB and (\d+) TSPLIB files") == [len(cvrp), len(tsp)]
+    sources = (folder / "SOURCES.md").read_text(encoding="utf-8")
+    assert [p.stem for p in cvrp + tsp if not p.with_suffix(".yaml").exists() or p.stem not in sources] == []
