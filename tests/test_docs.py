@@ -186,3 +186,10 @@ def test_the_architecture_names_every_public_name() -> None:
     arch = (ROOT / "docs" / "ARCHITECTURE.md").read_text(encoding="utf-8")
     (row,) = [line for line in arch.splitlines() if line.startswith("| `__init__.py` | the public API")]
     assert sorted(n for n in mocct_smt.__all__ if f"`{n}`" not in row) == []
+
+
+def test_every_make_target_a_document_names_is_the_makefiles() -> None:
+    """Tests that each ``make TARGET`` a document gives (``make bench``, ``make pddl``, ...) is a target of the Makefile."""
+    targets = set(re.findall(r"^([a-z][\w-]*):", (ROOT / "Makefile").read_text(encoding="utf-8"), flags=re.M))
+    named = {m for doc in DOCUMENTS for m in re.findall(r"(?:^|`|\$ )make ([a-z][\w-]*)", doc.read_text(encoding="utf-8"), flags=re.M)}
+    assert named and sorted(named - targets) == []
