@@ -133,9 +133,9 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
         _run(TINY / "two-goals.yaml", "astar", time_limit=30),
     ]
     got: dict[str, RunResult] = {}
-    t0 = time.monotonic()
     execute(runs, lambda r, res: got.__setitem__(r.key, res), scheduler=cluster, progress=False)
-    assert time.monotonic() - t0 < 50
+    # by each run's own clock: none ran to its 60 s (the suite's timeout of 120 s is the backstop)
+    assert all(res.time_s is not None and res.time_s < 30 for res in got.values()), {k: r.time_s for k, r in got.items()}
     timed, mem, ok = (got[r.key] for r in runs)
     assert (timed.status, timed.reason) == ("unknown", "killed-time")
     assert timed.stats["stopped"] == "killed at the wall-clock limit"

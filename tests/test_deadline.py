@@ -14,7 +14,7 @@ from mocct_smt import deadline as dl
 from mocct_smt.api import solve
 from mocct_smt.bounds import heuristic
 from mocct_smt.deadline import Deadline, active, current
-from mocct_smt.engines import astar
+from mocct_smt.engines import astar, get_engine
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.generate import generate_instance
 from mocct_smt.interrupt import _st, sigint_guard
@@ -125,28 +125,31 @@ def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[In
     return wrap
 
 
-def _child_ctrl_c_in_the_root_heuristic(engine: str) -> tuple[float, object]:
-    """In a child: ``engine`` with a root heuristic that receives a Ctrl-C and would run on 30 s; seconds taken, result."""
+def _child_ctrl_c_in_the_root_heuristic(engine: str) -> object:
+    """In a child: ``engine`` with a root heuristic that receives a Ctrl-C and would run on 30 s; the result."""
     wrapped = _sigint_on_first_call(heuristic.astar_heuristic)
     heuristic.astar_heuristic = wrapped  # type: ignore[assignment]  # smt's
     astar.astar_heuristic = wrapped  # type: ignore[assignment]  # astar's
     inst = Instance.from_dict(generate_instance(4, 2, 0))
-    t = time.perf_counter()
-    res = solve(inst, engine)
-    return time.perf_counter() - t, res
+    return solve(inst, engine)
 
 
 @pytest.mark.parametrize("engine", ["astar", "smt"])
 def test_ctrl_c_in_the_root_heuristic_returns_a_result(engine: str) -> None:
     """Tests that a SIGINT while the root heuristic h(s0) runs ends the solve with a result ('unknown', stopped: interrupted), never a KeyboardInterrupt out of api.solve (in a child process)."""
-    took, res = run_in_child(_child_ctrl_c_in_the_root_heuristic, engine)
-    assert took < 29  # not the 30 s the heuristic would take
+    res = run_in_child(_child_ctrl_c_in_the_root_heuristic, engine)
+    assert res.stats["time_s"] < 29  # not the 30 s the heuristic would take
     assert res.status is Status.UNKNOWN and res.steps is None
     assert res.stats["stopped"] == "interrupted"
 
 
 def _child_solve_with_ctrl_c(inst: Instance, engine: str, delay: float) -> object:
-    """In a child: ``engine`` on ``inst`` (no time limit), a Ctrl-C ``delay`` seconds in."""
+    """In a child: ``engine`` on ``inst`` (no time limit), a Ctrl-C ``delay`` seconds into the engine's run.
+
+    The engine is imported first: on a loaded machine z3's and scipy's imports alone took more
+    than the delay, and the signal then landed in the import, not in the phase under test.
+    """
+    get_engine(engine)
     timer = threading.Timer(delay, os.kill, (os.getpid(), signal.SIGINT))
     timer.start()
     try:

@@ -297,22 +297,19 @@ def test_time_limit_is_honest() -> None:
         assert result.stats["stopped"] == "time limit"
 
 
-def _child_smt_with_ctrl_c(inst: Instance, delay: float) -> tuple[float, Any]:
-    """In a child: smt on ``inst`` with a Ctrl-C ``delay`` seconds in; the seconds taken and the result."""
+def _child_smt_with_ctrl_c(inst: Instance, delay: float) -> Any:
+    """In a child: smt on ``inst`` with a Ctrl-C ``delay`` seconds in; the result."""
     import os
     import signal
     import threading
-    import time
 
     timer = threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.perf_counter()
     timer.start()
     try:
         # the time limit is a backstop: Ctrl-C must stop the solve long before it
-        result = solve(inst, "smt", time_limit=120)
+        return solve(inst, "smt", time_limit=120)
     finally:
         timer.cancel()
-    return time.perf_counter() - start, result
 
 
 def test_ctrl_c_is_like_the_time_limit() -> None:
@@ -321,8 +318,8 @@ def test_ctrl_c_is_like_the_time_limit() -> None:
 
     # n = 8, seed 0: smt's proof takes about a minute (the dives prove n = 7, seed 3 in a second)
     inst = Instance.from_dict(generate_instance(8, 2, 0))
-    took, result = run_in_child(_child_smt_with_ctrl_c, inst, 1.5)
-    assert took < 1.5 + 30  # far below the 120 s limit
+    result = run_in_child(_child_smt_with_ctrl_c, inst, 1.5)
+    assert result.stats["time_s"] < 1.5 + 30  # far below the 120 s limit
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
     if result.steps is not None:

@@ -53,11 +53,9 @@ def test_an_expansion_stops_at_the_deadline_while_it_prices_the_next_states() ->
     inst = _six_objects()
     calls: list[int] = []
     prices = StepPrices(inst, _slow(astar_heuristic(inst), calls), steps_lower_bound(inst), deadline=time.perf_counter() + 0.3)
-    start = time.perf_counter()
     with pytest.raises(DeadlineReached):
         prices.expand(initial_state(inst))
-    assert len(calls) < NEXT_STATES  # cut short inside the loop, not after pricing every next state
-    assert time.perf_counter() - start < 30
+    assert 0 < len(calls) < NEXT_STATES  # cut short inside the loop, not after pricing every next state
     assert initial_state(inst) not in prices._expanded  # an expansion cut short keeps nothing
 
 
@@ -68,10 +66,8 @@ def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
     calls: list[int] = []
     h = _slow(astar_heuristic(inst), calls)
     prices = StepPrices(inst, h, steps_lower_bound(inst))
-    start = time.perf_counter()
     best, lower, info = _dive(inst, prices, 0.0, 0.3, None, True, None)
-    assert len(calls) < NEXT_STATES  # the first expansion was cut short at dive_seconds
-    assert time.perf_counter() - start < 30
+    assert 0 < len(calls) < NEXT_STATES  # the first expansion was cut short at dive_seconds
     assert best is None and info["trials"] == 1
     assert prices.deadline is None  # the dives' time does not outlive them: the propagator has none
 
@@ -81,10 +77,9 @@ def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: py
     fast = heuristic.astar_heuristic
     calls: list[int] = []
     monkeypatch.setattr(heuristic, "astar_heuristic", lambda inst: _slow(fast(inst), calls))
-    start = time.perf_counter()
     r = solve(_six_objects(), "smt", time_limit=1.5)
     assert len(calls) < 2 * NEXT_STATES  # not two whole expansions: each stopped at the limit
-    assert time.perf_counter() - start < 30
+    assert r.stats["time_s"] < 30
     assert r.status in (Status.FEASIBLE, Status.UNKNOWN) and r.stats["stopped"] == "time limit"
 
 

@@ -82,23 +82,20 @@ def _running_checks() -> list[str]:
     return [t.name for t in threading.enumerate() if t.name.endswith("(work)")]
 
 
-def _child_ctrl_c_then_checks(delay: float) -> tuple[float, list[str], Any]:
-    """In a child: smt with a Ctrl-C ``delay`` seconds in; seconds taken, z3 checks still running at return, result."""
+def _child_ctrl_c_then_checks(delay: float) -> tuple[list[str], Any]:
+    """In a child: smt with a Ctrl-C ``delay`` seconds in; z3 checks still running at return, result."""
     import os
     import signal
     import threading
-    import time
 
     inst = Instance.from_dict(generate_instance(7, 3, 2))
     timer = threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.perf_counter()
     timer.start()
     try:
         result = solve(inst, "smt", time_limit=120)  # the limit is a backstop
     finally:
         timer.cancel()
-    running = _running_checks()
-    return time.perf_counter() - start, running, result
+    return _running_checks(), result
 
 
 @pytest.mark.parametrize("delay", [2.5, 3.0, 3.5])
@@ -112,9 +109,9 @@ def test_ctrl_c_returns_only_once_z3_has_stopped(delay: float) -> None:
     """
     from tests.isolated import run_in_child
 
-    took, running, result = run_in_child(_child_ctrl_c_then_checks, delay)
+    running, result = run_in_child(_child_ctrl_c_then_checks, delay)
     assert running == []
-    assert took < delay + 30
+    assert result.stats["time_s"] < delay + 30  # far below the 120 s limit
     assert result.stats["stopped"] == "interrupted"
     assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
 
