@@ -17,7 +17,7 @@ from mocct_smt.deadline import Deadline, active, current
 from mocct_smt.engines import astar, get_engine
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.generate import generate_instance
-from mocct_smt.interrupt import _st, sigint_guard
+from mocct_smt.interrupt import _st, acknowledge, sigint_guard
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import State
@@ -48,14 +48,14 @@ def test_a_recorded_ctrl_c_stops_a_solve_deadline_in_other_threads() -> None:
     solve_deadline = Deadline()
     seen: list[str | None] = []
     with sigint_guard():
-        _st.event.set()  # as after a KeyboardInterrupt swallowed by a finalizer
+        _st.event.set()  # as after a KeyboardInterrupt swallowed by a finalizer (no public setter: a real SIGINT would reach the test run)
         try:
             worker = threading.Thread(target=lambda: seen.extend([solve_deadline.reason(), dl.NEVER.reason()]))
             worker.start()
             worker.join()
             main = solve_deadline.reason()
         finally:
-            _st.event.clear()
+            acknowledge()  # the public way to clear it
     assert seen == ["interrupted", None]
     assert main is None
 

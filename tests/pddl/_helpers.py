@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import warnings
 from pathlib import Path
 from typing import Any
@@ -39,9 +40,8 @@ def round_trip(inst: Instance, directory: Path, planner: str = "symk-opt") -> tu
     """
     export_quietly(inst, directory)
     problem, env = read_back(directory)
-    from mocct_smt.engines.pddl import _chdir
-
-    with env.factory.OneshotPlanner(name=planner) as planner_obj, _chdir(str(directory)):
+    # the planner writes output.sas into the working directory, as the engine runs it
+    with env.factory.OneshotPlanner(name=planner) as planner_obj, contextlib.chdir(directory):
         res = planner_obj.solve(problem, timeout=120)
     assert res.plan is not None, res.status
     task = build_task(inst)
