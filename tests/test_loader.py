@@ -6,7 +6,6 @@ command-line option), one line on stderr, nothing written.
 
 from __future__ import annotations
 
-import contextlib
 import json
 from pathlib import Path
 
@@ -16,7 +15,7 @@ from hypothesis import strategies as st
 
 from mocct_smt.api import solve
 from mocct_smt.cli import main
-from mocct_smt.errors import MocctError
+from mocct_smt.errors import InstanceError, MocctError
 from mocct_smt.goals import GoalError, GoalVocabulary, parse_goal
 from mocct_smt.goals.suggest import closest_name, edit_distance
 from mocct_smt.limits import (
@@ -420,9 +419,14 @@ def test_hostile_instance_text_ends_in_a_result_or_our_error(text: str, suffix: 
 @settings(max_examples=200, deadline=None)
 @given(text=st.text(max_size=200))
 def test_hostile_text_in_the_reader(text: str) -> None:
-    """Tests that read_instance_text ends in data or an InstanceError for any text."""
-    with contextlib.suppress(MocctError):
-        read_instance_text(text, "<hostile>")
+    """Tests that read_instance_text ends in data with a line for every field, or a one-line InstanceError naming the source, for any text."""
+    try:
+        _, lines = read_instance_text(text, "<hostile>")
+    except InstanceError as exc:
+        assert "\n" not in str(exc) and str(exc).startswith("<hostile>")
+        return
+    assert isinstance(lines, dict)
+    assert all(isinstance(field, str) and isinstance(line, int) and line >= 1 for field, line in lines.items())
 
 
 _GOAL_PIECES = [
