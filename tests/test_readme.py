@@ -202,6 +202,20 @@ def test_the_test_count_is_the_suites(request: pytest.FixtureRequest) -> None:
     (slow,) = _said(r"collected; the ~(\d+) marked `slow`")
     assert abs(len(items) - collected) <= 0.05 * collected
     assert abs(sum("slow" in i.keywords for i in items) - slow) <= 0.05 * slow
+    (run,) = _said(r"about (\d[\d ]*\d) tests \(")
+    assert abs(len(items) - slow - run) <= 0.05 * run
+
+
+def test_the_suites_backstops_are_the_readmes() -> None:
+    """Tests the README's per-test timeout (pyproject's pytest-timeout setting) and per-solve limit (tests/conftest.py)."""
+    import tomllib
+
+    from tests import conftest
+
+    ini = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["tool"]["pytest"]["ini_options"]
+    assert _said(r"every test has pytest-timeout's (\d+) s limit") == [float(ini["timeout"])]
+    assert ini["timeout_method"] == "thread" and "s limit (the thread method" in re.sub(r"\s+", " ", README)
+    assert _said(r"has a (\d+) s time limit unless it sets its own \(`tests/conftest.py`\)") == [conftest.SOLVE_BACKSTOP_S]
 
 
 def test_the_routing_file_counts_are_the_folders() -> None:
