@@ -193,3 +193,21 @@ def test_every_make_target_a_document_names_is_the_makefiles() -> None:
     targets = set(re.findall(r"^([a-z][\w-]*):", (ROOT / "Makefile").read_text(encoding="utf-8"), flags=re.M))
     named = {m for doc in DOCUMENTS for m in re.findall(r"(?:^|`|\$ )make ([a-z][\w-]*)", doc.read_text(encoding="utf-8"), flags=re.M)}
     assert named and sorted(named - targets) == []
+
+
+#: ``name=value`` in the documents that are not this package's options (dask-jobqueue, open()).
+NOT_OUR_OPTIONS = {"jobs", "newline"}
+
+
+def test_every_engine_option_the_documents_name_is_an_option() -> None:
+    """Tests that each ``name=value`` option the documents give (``incremental=True``, ``close_gap=False``, ``step_budget=N``) is a parameter or an extra the package reads."""
+    source = "".join(p.read_text(encoding="utf-8") for p in (ROOT / "mocct_smt").rglob("*.py"))
+    docs = [ROOT / "README.md", ROOT / "encodings" / "README.md", ROOT / "docs" / "ARCHITECTURE.md", BENCH / "README.md"]
+    named = {
+        n for d in docs for n in re.findall(r"[`(, ](\w+)=(?:True|False|None|\"|'|\d|[A-Z]|k\b)", d.read_text(encoding="utf-8"))
+    }
+    assert {"incremental", "close_gap", "step_budget", "decompose"} <= named
+    unknown = sorted(
+        n for n in named - NOT_OUR_OPTIONS if not re.search(rf"\b{n}\s*:[^=\n]*=|\b{n}\s*=|[\"']{n}[\"']", source)
+    )
+    assert unknown == []
