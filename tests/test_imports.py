@@ -132,3 +132,22 @@ def test_bench_imports_nothing_from_tests() -> None:
                 assert not node.module.startswith("tests"), f"{path.name} imports {node.module}"
             elif isinstance(node, ast.Import):
                 assert not any(a.name.startswith("tests") for a in node.names), path.name
+
+
+def _engine_modules() -> set[str]:
+    """The modules that hold a registered engine (the registry's targets)."""
+    from mocct_smt.engines import ENGINE_SPECS
+
+    return {spec.target.split(":")[0] for spec in ENGINE_SPECS.values()}
+
+
+def test_no_engine_imports_another_engine() -> None:
+    """Tests that no engine module imports another engine's module, anywhere in it (engines compose through the
+    registry, and share bounds/, search.py and decompose.py), so one engine's flaw cannot fool the engine that
+    cross-checks it."""
+    engines = _engine_modules()
+    assert {"mocct_smt.engines.smt", "mocct_smt.engines.astar", "mocct_smt.engines.paper"} <= engines
+    graph = import_graph(module_level=False)
+    leaning = {m: sorted(graph[m] & (engines - {m})) for m in sorted(engines)}
+    assert {m: deps for m, deps in leaning.items() if deps} == {}
+

@@ -8,13 +8,15 @@
 * :mod:`~mocct_smt.pddl.problem` builds the ground sequential UP problem
   (:func:`build_task`, ``export-pddl --ground``), classical or numeric;
 * :mod:`~mocct_smt.pddl.goal` compiles the goal with a walker;
-* :mod:`~mocct_smt.pddl.writer` writes ``domain.pddl`` and ``problem.pddl``;
+* :mod:`~mocct_smt.pddl.writer` writes a problem's PDDL texts, and
+  :mod:`~mocct_smt.pddl.export` the files ``domain.pddl`` and ``problem.pddl``;
 * :mod:`~mocct_smt.pddl.plans` turns a sequential plan back into a step plan;
 * :mod:`~mocct_smt.pddl.planners` runs the planner packages (command lines,
   exit codes, the process group).
 """
 
 from .errors import GoalFalseError, GroundingCapError, PddlExportError
+from .export import export_pddl
 from .lifted import LiftedTask, build_lifted, lifted_problem
 from .names import NameMap
 from .plans import (
@@ -27,7 +29,7 @@ from .plans import (
     sequential_to_ops,
 )
 from .problem import ActionInfo, PddlTask, build_task
-from .writer import export_pddl, pddl_texts
+from .writer import pddl_texts
 
 __all__ = [
     "ActionInfo",

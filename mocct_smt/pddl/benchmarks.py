@@ -21,8 +21,7 @@ import yaml
 
 from ..generate import generate_instance
 from ..loader import load_instance
-from .domains import domain_text
-from .lifted import build_lifted
+from .lifted import build_lifted, shared_domain_text
 
 __all__ = ["BENCHMARKS", "Benchmark", "instance_data", "write_benchmarks"]
 
@@ -111,8 +110,8 @@ def write_benchmarks(out: Path, optima: dict[str, str] | None = None, time_limit
     from ..api import solve
 
     out.mkdir(parents=True, exist_ok=True)
-    (out / "domain.pddl").write_text(domain_text(False))
-    (out / "domain-numeric.pddl").write_text(domain_text(True))
+    (out / "domain.pddl").write_text(shared_domain_text(False))
+    (out / "domain-numeric.pddl").write_text(shared_domain_text(True))
     rows = []
     found: dict[str, str] = {}
     for b in BENCHMARKS:

@@ -3,7 +3,7 @@
 
 The domains are a unified-planning model (:func:`add_domain`: user types,
 fluents, lifted actions with parameters); unified-planning's ``PDDLWriter``
-writes them (:mod:`mocct_smt.pddl.lifted`, :func:`domain_text`).
+writes them (:mod:`mocct_smt.pddl.lifted`, :func:`~mocct_smt.pddl.lifted.shared_domain_text`).
 
 Both keep the step structure of the ground export (:mod:`.problem`): the
 units of a step are committed one after the other — a robot *drives* to the
@@ -51,7 +51,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-__all__ = ["DOMAIN_NAMES", "LiftedDomain", "add_domain", "domain_text"]
+__all__ = ["DOMAIN_NAMES", "LiftedDomain", "add_domain"]
 
 #: The PDDL domain name of each variant (``numeric`` → name).
 DOMAIN_NAMES = {False: "mocct", True: "mocct-numeric"}
@@ -573,13 +573,3 @@ def add_domain(problem: Any, numeric: bool) -> LiftedDomain:
     """
     return LiftedDomain(problem, numeric)
 
-
-def domain_text(numeric: bool) -> str:
-    """The lifted domain's PDDL text (the same for every instance).
-
-    Written by unified-planning's ``PDDLWriter`` from the model of
-    :func:`add_domain` (see :func:`mocct_smt.pddl.lifted.lifted_problem`).
-    """
-    from .lifted import shared_domain_text
-
-    return shared_domain_text(numeric)

@@ -10,15 +10,11 @@ counts as numeric fluents.
 
 from __future__ import annotations
 
-import warnings
-from collections.abc import Callable
-from pathlib import Path
 from typing import Any
 
-from ..model import Instance
-from .problem import PddlTask, build_task
+from .problem import PddlTask
 
-__all__ = ["export_pddl", "lifted_texts", "pddl_texts"]
+__all__ = ["lifted_texts", "pddl_texts"]
 
 
 def pddl_texts(task: PddlTask) -> tuple[str, str]:
@@ -122,71 +118,3 @@ def _writer_class(lifted: bool = False) -> type:
                 setattr(self, "problem", real)  # noqa: B010
 
     return _LiftedWriter if lifted else _OrderedWriter
-
-
-def export_pddl(
-    inst: Instance,
-    out_dir: str | Path,
-    *,
-    numeric: bool = False,
-    ground: bool = False,
-    warn: Callable[[str], None] | None = None,
-) -> tuple[Path, Path]:
-    """Write ``out_dir/domain.pddl`` and ``out_dir/problem.pddl``.
-
-    By default the lifted export (:mod:`~mocct_smt.pddl.lifted`: the fixed
-    domain, the instance in the problem); ``ground=True`` writes the ground
-    export (:mod:`~mocct_smt.pddl.problem`). Under ``combine: max`` a
-    :class:`UserWarning` says that the classical variants optimise the
-    ``sum`` cost (the lifted numeric variant optimises ``max``).
-
-    Parameters
-    ----------
-    inst
-        The instance.
-    out_dir
-        The directory (created if missing).
-    numeric
-        Write the numeric-fluent variant (ENHSP) instead of the classical one.
-    ground
-        Write the ground export instead of the lifted one.
-    warn
-        Receives each warning; by default :func:`warnings.warn`.
-
-    Returns
-    -------
-    tuple of Path
-        The two files written.
-
-    Raises
-    ------
-    GroundingCapError, PddlExportError
-        When the instance cannot be written; nothing is written then.
-    """
-    if ground:
-        task = build_task(inst, numeric=numeric)
-        notes = task.warnings
-        domain, problem = pddl_texts(task)
-    else:
-        from .lifted import build_lifted
-
-        lifted = build_lifted(inst, numeric=numeric)
-        notes = lifted.warnings
-        domain, problem = lifted.domain, lifted.problem
-    for w in notes:
-        if warn is None:
-            warnings.warn(w, UserWarning, stacklevel=2)
-        else:
-            warn(w)
-    out = Path(out_dir)
-    from ..errors import OutputError
-    from ..io import write_atomic_many
-
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise OutputError(f"{out_dir}: cannot make the directory ({exc.strerror or exc.__class__.__name__})") from None
-    paths = (out / "domain.pddl", out / "problem.pddl")
-    # both staged before either is replaced: never a new domain with an old problem
-    write_atomic_many([(paths[0], domain), (paths[1], problem)])
-    return paths

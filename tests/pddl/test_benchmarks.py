@@ -10,7 +10,7 @@ import pytest
 from mocct_smt import load_instance, solve
 from mocct_smt.pddl import build_lifted
 from mocct_smt.pddl.benchmarks import BENCHMARKS, read_optima
-from mocct_smt.pddl.domains import domain_text
+from mocct_smt.pddl.lifted import shared_domain_text
 
 from ..conftest import DOMAINS
 
@@ -19,8 +19,8 @@ SET = DOMAINS / "pddl" / "benchmarks"
 
 def test_the_set_is_complete_and_current() -> None:
     """Tests that every benchmark has its instance, its current lifted problem, the domains and a README optimum."""
-    assert (SET / "domain.pddl").read_text() == domain_text(False)
-    assert (SET / "domain-numeric.pddl").read_text() == domain_text(True)
+    assert (SET / "domain.pddl").read_text() == shared_domain_text(False)
+    assert (SET / "domain-numeric.pddl").read_text() == shared_domain_text(True)
     optima = read_optima(SET / "README.md")
     assert set(optima) == {b.name for b in BENCHMARKS}
     assert len(BENCHMARKS) >= 20

@@ -16,7 +16,7 @@ from mocct_smt.engines import pddl as engine
 from mocct_smt.errors import PlanError
 from mocct_smt.generate import generate_instance
 from mocct_smt.pddl import GroundingCapError, build_lifted, planners, read_lifted_plan
-from mocct_smt.pddl.domains import domain_text
+from mocct_smt.pddl.lifted import shared_domain_text
 from mocct_smt.pddl.problem import MAX_STEPS
 
 from ..conftest import DOMAINS
@@ -57,7 +57,7 @@ def _various() -> list[Instance]:
 def test_domain_is_the_same_file_for_every_instance(numeric: bool, tmp_path: Path) -> None:
     """Tests that exporting many different instances writes one and the same domain, the shipped one."""
     shipped = (MOCCT / ("domain-numeric.pddl" if numeric else "domain.pddl")).read_text()
-    assert shipped == (domain_text(numeric))
+    assert shipped == (shared_domain_text(numeric))
     problems = set()
     for k, inst in enumerate(_various()):
         export_quietly(inst, tmp_path / str(k), numeric=numeric, ground=False)
@@ -80,12 +80,12 @@ def test_cli_writes_lifted_by_default_and_ground_on_request(tmp_path: Path) -> N
     """Tests that export-pddl writes the lifted domain by default and a parameter-free ground domain with --ground."""
     src = str(DOMAINS / "tiny" / "two-solos-sum.yaml")
     assert main(["export-pddl", src, "-o", str(tmp_path / "l")]) == 0
-    assert (tmp_path / "l" / "domain.pddl").read_text() == domain_text(False)
+    assert (tmp_path / "l" / "domain.pddl").read_text() == shared_domain_text(False)
     assert main(["export-pddl", src, "-o", str(tmp_path / "g"), "--ground"]) == 0
     ground = (tmp_path / "g" / "domain.pddl").read_text()
-    assert ground != domain_text(False) and ":parameters ()" in ground
+    assert ground != shared_domain_text(False) and ":parameters ()" in ground
     assert main(["export-pddl", src, "-o", str(tmp_path / "n"), "--numeric"]) == 0
-    assert (tmp_path / "n" / "domain.pddl").read_text() == domain_text(True)
+    assert (tmp_path / "n" / "domain.pddl").read_text() == shared_domain_text(True)
 
 
 # ------------------------------------------------------------------ issue 10, item 1
