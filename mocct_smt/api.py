@@ -171,29 +171,7 @@ def solve(
         progress=watch.progress if (gap is not None or progress is not None) else None,
         stop=watch.reached.is_set if gap is not None else None,
     )
-    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it;
-    # the solve's deadline is active for everything the engine runs (mocct_smt.deadline)
-    start = time.perf_counter()
-    with sigint_guard(), active(backstop(time_limit, memory_limit)):
-        try:
-            try:
-                impossible = no_goal_state(instance)
-            except DeadlineReached:
-                impossible = False  # a limit already reached: the engine stops at it, with its own statistics
-            if impossible:
-                # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
-                stats = Stats(time_s=round(time.perf_counter() - start, 6), proof="no goal state")
-                if engine == "auto":
-                    stats["proved_by"] = "no goal state"  # auto's results always name their prover
-                result = SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
-            else:
-                result = fn(instance, options)
-        except DeadlineReached as exc:
-            # an engine that does not catch the deadline itself: no plan it can vouch for
-            stats = Stats(time_s=round(time.perf_counter() - start, 6), stopped=exc.reason)
-            result = SolveResult(Status.UNKNOWN, None, None, None, engine, instance.horizon, stats)
-        finally:
-            acknowledge()
+    result = _run_guarded(instance, engine, fn, options)
     if result.stats.get("stopped") == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
         result = dataclasses.replace(result, stats=with_stats(result.stats, signal=received()))
@@ -201,13 +179,44 @@ def solve(
         result = _at_least_the_initial(instance, result, initial)
     if watch.reached.is_set() and result.status is not Status.OPTIMAL:
         result = dataclasses.replace(result, stats=with_stats(result.stats, stopped="gap"))
-    if result.steps is not None:
+    return _validated(instance, engine, result)
+
+
+def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOptions) -> SolveResult:
+    """The engine's run under the Ctrl-C guard and the solve's deadline; ``infeasible`` at once with no goal state."""
+    # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it;
+    # the solve's deadline is active for everything the engine runs (mocct_smt.deadline)
+    start = time.perf_counter()
+    with sigint_guard(), active(backstop(options.time_limit, options.memory_limit)):
         try:
-            checked = validate_steps(instance, result.steps)
-        except PlanError as exc:
-            raise InvalidPlanError(f"engine '{engine}' returned an invalid plan: {exc}") from None
-        lower = result.lower_bound
-        if lower is not None and lower > checked.cost:
-            lower = checked.cost
-        result = dataclasses.replace(result, cost=checked.cost, lower_bound=lower)
-    return result
+            try:
+                impossible = no_goal_state(instance)
+            except DeadlineReached:
+                impossible = False  # a limit already reached: the engine stops at it, with its own statistics
+            if not impossible:
+                return fn(instance, options)
+            # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
+            stats = Stats(time_s=round(time.perf_counter() - start, 6), proof="no goal state")
+            if engine == "auto":
+                stats["proved_by"] = "no goal state"  # auto's results always name their prover
+            return SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
+        except DeadlineReached as exc:
+            # an engine that does not catch the deadline itself: no plan it can vouch for
+            stats = Stats(time_s=round(time.perf_counter() - start, 6), stopped=exc.reason)
+            return SolveResult(Status.UNKNOWN, None, None, None, engine, instance.horizon, stats)
+        finally:
+            acknowledge()
+
+
+def _validated(instance: Instance, engine: str, result: SolveResult) -> SolveResult:
+    """``result`` with the validator's cost of its plan (and a lower bound no higher), or InvalidPlanError."""
+    if result.steps is None:
+        return result
+    try:
+        checked = validate_steps(instance, result.steps)
+    except PlanError as exc:
+        raise InvalidPlanError(f"engine '{engine}' returned an invalid plan: {exc}") from None
+    lower = result.lower_bound
+    if lower is not None and lower > checked.cost:
+        lower = checked.cost
+    return dataclasses.replace(result, cost=checked.cost, lower_bound=lower)

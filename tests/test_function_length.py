@@ -1,4 +1,4 @@
-"""No function or method of ``mocct_smt`` is longer than 120 lines (issue 21), but those being split now.
+"""No function or method of ``mocct_smt`` is longer than 120 lines (none is listed as an exception now).
 
 A function's length is its ``def`` line to its last line, nested functions
 included (decorators not). Nested functions and methods are checked on their
@@ -18,21 +18,10 @@ PACKAGE = ROOT / "mocct_smt"
 #: Most lines of a function.
 LIMIT = 120
 
-#: The longer functions other work is splitting now: "path::qualified name" -> its length when listed.
+#: Exceptions while a long function is being split (none now): "path::qualified name" -> its length when listed.
 #: An entry fails once its function is at most LIMIT lines (or gone): then delete it, so the list only
 #: shrinks. It also fails if its function grows past the length listed.
-ALLOWED: dict[str, int] = {
-    "mocct_smt/api.py::solve": 124,
-    "mocct_smt/engines/lns.py::_solve_window": 209,
-    "mocct_smt/engines/lns.py::solve_lns": 137,
-    "mocct_smt/engines/paper.py::paper_successors": 282,
-    "mocct_smt/engines/paper.py::paper_successors.succ": 217,
-    "mocct_smt/engines/search.py::_best_first": 414,
-    "mocct_smt/engines/smt.py::_solve_smt": 378,
-    "mocct_smt/engines/smt.py::solve_smt": 131,
-    "mocct_smt/engines/smt_bounds.py::make_propagator": 449,
-    "mocct_smt/pddl/lifted.py::_LiftedBuilder.build": 173,
-}
+ALLOWED: dict[str, int] = {}
 
 
 def _functions(node: ast.AST, prefix: str = "") -> Iterator[tuple[str, int]]:
