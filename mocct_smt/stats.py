@@ -566,3 +566,47 @@ class AutoStats(_NullsReported):
     def __iter__(self) -> Iterator[str]:
         yield from super().__iter__()
         yield from self._unlisted
+
+
+# --- pddl ---
+
+__all__ += ["PddlStats"]
+
+
+@dataclass(eq=False, repr=False)
+class PddlStats(Stats):
+    """The statistics of the ``pddl:*`` engines (:mod:`mocct_smt.engines.pddl`).
+
+    Attributes
+    ----------
+    export_s
+        Seconds the lifted export took.
+    problem_bytes
+        The size of ``problem.pddl``.
+    cost_scale
+        Integer action-cost units per distance unit of the export.
+    planner_s
+        Seconds the planner ran.
+    planner_exit
+        The planner's exit code (absent when it was killed at the limit).
+    planner_status
+        The planner's result as a unified-planning status name
+        (``SOLVED_OPTIMALLY``, ...), or why it was not run.
+    up_validation
+        unified-planning's validator on the planner's plan: ``"valid"``, or
+        why it was skipped.
+    validate_s
+        Seconds mapping the plan back and validating it took.
+    plan_steps
+        Steps of the plan, once its actions are grouped.
+    """
+
+    export_s: float | None = None
+    problem_bytes: int | None = None
+    cost_scale: int | None = None
+    planner_s: float | None = None
+    planner_exit: int | None = None
+    planner_status: str | None = None
+    up_validation: str | None = None
+    validate_s: float | None = None
+    plan_steps: int | None = None

@@ -53,3 +53,36 @@ def test_a_results_typed_stats_write_as_a_json_mapping() -> None:
     assert isinstance(result.stats, Stats)
     doc = json.loads(json.dumps(result_to_json(inst, result)))
     assert doc["stats"] == dict(result.stats) and doc["stats"]["proof"] == "no goal state"
+
+
+#: The statistics family each engine reports (mocct_smt/stats.py's blocks).
+FAMILY = {
+    "exact": "SearchStats",
+    "astar": "SearchStats",
+    "basic": "PaperStats",
+    "ons": "PaperStats",
+    "lns": "LnsStats",
+    "auto": "AutoStats",
+    "smt": "SmtStats",
+    "pddl:symk-opt": "PddlStats",
+    "pddl:fast-downward": "PddlStats",
+    "pddl:fast-downward-opt": "PddlStats",
+    "pddl:enhsp": "PddlStats",
+}
+
+
+@pytest.mark.parametrize("engine", sorted(FAMILY))
+def test_every_engine_reports_its_typed_family(engine: str) -> None:
+    """Tests that each registered engine's result on a tiny instance carries its family's typed statistics, with a
+    time, and that the result's JSON has the same fields."""
+    from pathlib import Path
+
+    from mocct_smt import load_instance
+    from mocct_smt.engines import engine_names
+
+    assert set(FAMILY) == set(engine_names())
+    inst = load_instance(Path(__file__).resolve().parent.parent / "domains" / "tiny" / "one-solo.yaml")
+    got = solve(inst, engine, time_limit=120)
+    assert type(got.stats).__name__ == FAMILY[engine]
+    assert got.stats.get("time_s") is not None
+    assert set(json.loads(json.dumps(result_to_json(inst, got)))["stats"]) == set(got.stats)

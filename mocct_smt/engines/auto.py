@@ -68,6 +68,7 @@ from ..model import Instance
 from ..plan import SolveResult, Status
 from ..routing import route_plan, routing_view, trivial_plan
 from ..routing.view import RoutingView
+from ..stats import AutoStats
 from ..steps import Step
 from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent
@@ -165,11 +166,13 @@ def _is_proof(res: SolveResult) -> bool:
 def _finish(
     res: SolveResult, proved_by: str | None, start: float, engines: dict[str, Any], **more: Any
 ) -> SolveResult:
-    stats = dict(res.stats)
-    stats["proved_by"] = proved_by
-    stats["engines"] = engines
-    stats.update(more)
-    stats["time_s"] = round(time.perf_counter() - start, 6)
+    """The result as auto's: the engine's statistics and auto's own (:class:`~mocct_smt.stats.AutoStats`)."""
+    stats = AutoStats.of(res.stats)
+    stats.proved_by = proved_by
+    stats.engines = engines
+    for key, value in more.items():
+        stats[key] = value
+    stats.time_s = round(time.perf_counter() - start, 6)
     return dataclasses.replace(res, engine="auto", stats=stats)
 
 

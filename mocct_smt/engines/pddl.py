@@ -55,6 +55,7 @@ from ..model import Combine, Instance
 from ..pddl import planners
 from ..pddl.planners import PLANNERS, planner_command
 from ..plan import SolveResult, Status, plan_cost
+from ..stats import PddlStats
 from .base import EngineOptions
 from .options import Options
 
@@ -150,26 +151,26 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     numeric, optimal_planner = PLANNERS[planner]
     t0 = time.perf_counter()
     deadline = None if time_limit is None else t0 + time_limit
-    stats: dict[str, Any] = {}
+    stats = PddlStats()
 
     def done(status: Status, steps: Any = None, cost: float | None = None, lb: float | None = None) -> SolveResult:
-        stats["time_s"] = round(time.perf_counter() - t0, 3)
+        stats.time_s = round(time.perf_counter() - t0, 3)
         return SolveResult(status, steps, cost, lb, engine, inst.horizon, stats)
 
     try:
         task = build_lifted(inst, numeric=numeric)
     except GoalFalseError:
         # no state satisfies the goal: a proof, nothing for a planner to search
-        stats["planner_status"] = "not run (the goal simplifies to false)"
+        stats.planner_status = "not run (the goal simplifies to false)"
         return done(Status.INFEASIBLE)
-    stats["export_s"] = round(time.perf_counter() - t0, 3)
-    stats["problem_bytes"] = len(task.problem)
-    stats["cost_scale"] = task.scale
+    stats.export_s = round(time.perf_counter() - t0, 3)
+    stats.problem_bytes = len(task.problem)
+    stats.cost_scale = task.scale
     if task.warnings:
-        stats["warning"] = task.warnings[0]
+        stats.warning = task.warnings[0]
     if deadline is not None and time.perf_counter() >= deadline:
-        stats["planner_status"] = "not run (time limit reached during the export)"
-        stats["stopped"] = "time limit"
+        stats.planner_status = "not run (time limit reached during the export)"
+        stats.stopped = "time limit"
         return done(Status.UNKNOWN)
     with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
         (Path(work) / "domain.pddl").write_text(task.domain)
@@ -180,17 +181,17 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
             code, log, plan_text = planners.run_planner(cmd, work, deadline)
         except KeyboardInterrupt:
             # Ctrl-C behaves like the time limit (the planner's group is killed)
-            stats["planner_status"] = "interrupted"
-            stats["stopped"] = "interrupted"
+            stats.planner_status = "interrupted"
+            stats.stopped = "interrupted"
             return done(Status.UNKNOWN)
         except FileNotFoundError as exc:
             raise EngineUnavailableError(f"engine '{engine}' cannot start its planner: {exc}") from None
-    stats["planner_s"] = round(time.perf_counter() - t1, 3)
-    stats["planner_exit"] = code
+    stats.planner_s = round(time.perf_counter() - t1, 3)
+    stats.planner_exit = code
     up_status = planners.up_status(planner, code, bool(plan_text.strip()), optimal_planner)
-    stats["planner_status"] = up_status
+    stats.planner_status = up_status
     if code is None:
-        stats["stopped"] = "time limit"
+        stats.stopped = "time limit"
     if up_status == "UNSOLVABLE_PROVEN":
         return done(Status.INFEASIBLE)
     if up_status == "INTERNAL_ERROR":
@@ -206,15 +207,15 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     if deadline is not None and time.perf_counter() >= deadline:
         # the planner finished in time; UP's second opinion on the PDDL files would
         # run past the limit (the project's validator still replays the plan in api.solve)
-        stats["up_validation"] = "skipped (time limit reached)"
+        stats.up_validation = "skipped (time limit reached)"
     elif not validate_with_up(task.domain, task.problem, plan_text):
         raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
     else:
-        stats["up_validation"] = "valid"
-    stats["validate_s"] = round(time.perf_counter() - t2, 3)
-    stats["plan_steps"] = len(steps)
+        stats.up_validation = "valid"
+    stats.validate_s = round(time.perf_counter() - t2, 3)
+    stats.plan_steps = len(steps)
     if len(steps) > inst.horizon:
-        stats["note"] = f"the planner's plan groups into {len(steps)} steps, more than the horizon {inst.horizon}"
+        stats.note = f"the planner's plan groups into {len(steps)} steps, more than the horizon {inst.horizon}"
         return done(Status.UNKNOWN)
     cost = plan_cost(inst, steps)
     max_ok = numeric or inst.combine is Combine.SUM
