@@ -415,3 +415,18 @@ def test_a_busy_dashboard_port_gives_no_warning() -> None:
     finally:
         holder.close()
     assert [str(w.message) for w in seen if "already in use" in str(w.message)] == []
+
+
+def test_a_run_with_an_option_its_engine_lacks_is_refused_when_made() -> None:
+    """Tests that a Run's engine options are checked against the engine's options class when the Run is made (before
+    any worker starts), and that solve's own keywords (seed, initial, gap, ...) pass."""
+    from mocct_smt.errors import EngineOptionError, EngineUnavailableError
+
+    with pytest.raises(EngineOptionError, match="incremantal"):
+        Run(key="k", engine="smt", source="s", text="", options={"incremantal": True})
+    with pytest.raises(EngineOptionError):
+        Run(key="k", engine="astar", source="s", text="", options={"decompose": "perhaps"})
+    with pytest.raises(EngineUnavailableError, match="did you mean 'astar'"):
+        Run(key="k", engine="astra", source="s", text="")
+    run = Run(key="k", engine="lns", source="s", text="", options={"seed": 3, "gap": 0.1, "max_iterations": 5})
+    assert run.options["max_iterations"] == 5

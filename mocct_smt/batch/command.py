@@ -124,8 +124,8 @@ def batch(
     output
         ``RESULTS.csv`` or ``RESULTS.jsonl``; plans go to ``RESULTS.plans/``.
     against
-        An engine that can prove optimality (not one of
-        :data:`mocct_smt.engines.NEVER_PROVE`); it runs on every instance
+        An engine that can prove optimality (its
+        :class:`~mocct_smt.engines.Capabilities` say so); it runs on every instance
         too, and every row gets its proven optimum (where the reference
         proved one: ``pddl:symk-opt`` proves only under ``combine: sum``)
         and the gap.
@@ -188,17 +188,17 @@ def batch(
 
 def _engine_list(engines: Sequence[str], against: str | None) -> list[str]:
     """The engines, each once, ``against`` added: a usage error for an unknown or non-proving one."""
-    from ..engines import NEVER_PROVE, get_engine
+    from ..engines import ENGINE_SPECS, engine_spec, get_engine
 
     engines = list(dict.fromkeys(e.strip() for e in engines if e.strip()))
     if not engines:
         raise UsageError("--engine: give at least one engine")
     if against is not None:
         get_engine(against)
-        if against in NEVER_PROVE:
+        if not engine_spec(against).capabilities.proves_optimality:
+            proving = ", ".join(n for n, spec in ENGINE_SPECS.items() if spec.capabilities.proves_optimality)
             raise UsageError(
-                f"--against {against}: not an engine that proves optimality; "
-                "use an optimal engine (exact, astar, smt, pddl:symk-opt)"
+                f"--against {against}: not an engine that proves optimality; use an optimal engine ({proving})"
             )
         if against not in engines:
             engines.append(against)

@@ -10,6 +10,10 @@ from typing import Any
 
 from ..errors import InstanceError
 
+#: The options of a run that are :func:`mocct_smt.api.solve`'s own keywords (it hands seed and initial
+#: to the engines that take them), not the engine's.
+SOLVE_KEYWORDS = frozenset({"max_expanded", "memory_limit", "seed", "initial", "gap"})
+
 #: Statuses of a results row: the SPEC's four, and the batch's own two.
 FAILED_STATUSES = ("invalid", "error")
 
@@ -75,6 +79,20 @@ class Run:
     kill_after: float | None = None
     priority: int = 0
     options: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        """The engine is registered and its options are its own, checked here rather than in the worker.
+
+        Raises
+        ------
+        EngineUnavailableError
+            For an unknown engine.
+        EngineOptionError
+            For an option the engine does not have, or a value of the wrong kind.
+        """
+        from ..engines import engine_options
+
+        engine_options(self.engine, {k: v for k, v in self.options.items() if k not in SOLVE_KEYWORDS})
 
 
 @dataclass(frozen=True)
