@@ -368,3 +368,41 @@ def test_the_guard_makes_sigterm_a_ctrl_c_and_leaves_an_ignored_sighup(sighup_ig
     assert seen["inside"] == f"guard,{hup}"
     assert seen["raised"] == "yes" and seen["requested"] == "True" and seen["received"] == "SIGTERM"
     assert seen["after"] == f"default,{'ignored' if sighup_ignored else 'default'}"
+
+
+def _runs_a_planner(procs: list[psutil.Process]) -> bool:
+    """Whether a planner's search (the Fast Downward driver's ``downward`` binary) is among ``procs``."""
+    for p in procs:
+        try:
+            name = " ".join(p.cmdline())
+        except psutil.Error:
+            continue
+        if "downward" in name and "fast-downward.py" not in name:
+            return True
+    return False
+
+
+def test_ctrl_c_stops_a_pddl_planner_with_an_honest_result(tmp_path: Path) -> None:
+    """Tests that Ctrl-C to ``solve --engine pddl:symk-opt`` while SymK searches ends it like the time limit: stats
+    ``stopped: interrupted`` (and ``planner_status: interrupted``), exit 4, no planner process left."""
+    inst = tmp_path / "six.yaml"
+    inst.write_text(yaml.safe_dump(generate_instance(6, 2, 0, combine="sum")))
+    argv = ["solve", str(inst), "--engine", "pddl:symk-opt", "--time-limit", "300", "--json"]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "mocct_smt", *argv], cwd=ROOT, env=child_env(),
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    )
+    try:
+        below = wait_for_children(proc.pid, _runs_a_planner, within=120)
+        assert _runs_a_planner(below), "SymK's search never started"
+        tree = tree_of(proc.pid)
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            kill_session(proc)
+    assert "Traceback" not in err, err
+    doc = json.loads(out)
+    assert doc["status"] == "unknown" and proc.returncode == 4
+    assert doc["stats"]["stopped"] == "interrupted" and doc["stats"]["planner_status"] == "interrupted"
+    assert left_behind(tree) == [], "a planner process outlived the solve"
