@@ -574,7 +574,7 @@ __all__ += ["PddlStats"]
 
 
 @dataclass(eq=False, repr=False)
-class PddlStats(Stats):
+class PddlStats(_NullsReported):
     """The statistics of the ``pddl:*`` engines (:mod:`mocct_smt.engines.pddl`).
 
     Attributes
@@ -588,7 +588,7 @@ class PddlStats(Stats):
     planner_s
         Seconds the planner ran.
     planner_exit
-        The planner's exit code (absent when it was killed at the limit).
+        The planner's exit code (null when it was killed at the limit; absent when it did not run).
     planner_status
         The planner's result as a unified-planning status name
         (``SOLVED_OPTIMALLY``, ...), or why it was not run.

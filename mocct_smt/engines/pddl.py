@@ -50,6 +50,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
 
+# unified-planning's first import (a second or more) happens when the registry loads this engine, before its
+# clock starts (api.solve times get_engine apart): the export and the plan check use it
+import unified_planning.io  # noqa: F401
+import unified_planning.model  # noqa: F401
+
 from ..errors import EngineUnavailableError, MocctError
 from ..model import Combine, Instance
 from ..pddl import planners
@@ -188,6 +193,8 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
             raise EngineUnavailableError(f"engine '{engine}' cannot start its planner: {exc}") from None
     stats.planner_s = round(time.perf_counter() - t1, 3)
     stats.planner_exit = code
+    if code is None:
+        stats.report_null("planner_exit")  # killed at the limit: no exit code (JSON null, as ever)
     up_status = planners.up_status(planner, code, bool(plan_text.strip()), optimal_planner)
     stats.planner_status = up_status
     if code is None:

@@ -196,3 +196,31 @@ def test_registry_names_the_planners() -> None:
     assert "pddl:PLANNER" not in PLANNED_ENGINES
     with pytest.raises(EngineUnavailableError, match="unknown engine 'pddl:lama'"):
         solve(load_instance(DOMAINS / "tiny" / "one-solo.yaml"), "pddl:lama")
+
+
+def test_a_planner_killed_at_the_limit_reports_a_null_exit_code() -> None:
+    """Tests that SymK stopped by the time limit (n = 6 takes it far longer than 8 s) gives ``unknown`` with
+    ``stopped: time limit`` and ``planner_exit`` null in the JSON, as before the typed statistics."""
+    import json
+
+    from mocct_smt.plan import result_to_json
+
+    inst = Instance.from_dict(generate_instance(6, 2, 0, combine="sum"))
+    got = solve(inst, "pddl:symk-opt", time_limit=8)
+    assert got.status is Status.UNKNOWN and got.stats["stopped"] == "time limit"
+    stats = json.loads(json.dumps(result_to_json(inst, got)))["stats"]
+    assert "planner_exit" in stats and stats["planner_exit"] is None
+
+
+def test_the_registry_imports_unified_planning_before_the_clock() -> None:
+    """Tests that loading a pddl engine from the registry imports unified-planning (a second or more, which api.solve
+    keeps out of the time limit), so the export inside the limit does not pay for it (in a fresh interpreter)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; from mocct_smt.engines import get_engine; assert 'unified_planning.model' not in sys.modules; "
+        "get_engine('pddl:symk-opt'); print('unified_planning.model' in sys.modules, 'unified_planning.io' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["True", "True"]
