@@ -110,6 +110,7 @@ def test_f3_papers_plan_is_valid() -> None:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1200)  # its own 900 s limit, beyond the suite's per-test 300 s
 def test_f3_optimum_is_the_papers_plan() -> None:
     """Tests that smt proves the paper's F3 plan optimal (same cost and shape); takes minutes."""
     inst = load_instance(PAPER / "f3.yaml")

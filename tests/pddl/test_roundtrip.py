@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from mocct_smt import load_instance, solve, validate_steps
+from mocct_smt.pddl import GroundingCapError, build_lifted
 
 from ..conftest import DOMAINS
 from ._helpers import round_trip
@@ -24,10 +25,19 @@ CASES = [f"tiny/{n}" if n in FAST else pytest.param(f"tiny/{n}", marks=pytest.ma
 ]
 
 
+#: The shipped instances whose goal the classical export cannot state within its cap (README: use --numeric).
+CLASSICAL_PAST_THE_CAP = ("paper/f3",)
+
+
 @pytest.mark.parametrize("path", CASES)
 def test_round_trip_through_files_and_symk(path: str, tmp_path: Path) -> None:
     """Tests that the exported files, read back and solved by SymK, give a plan the validator accepts (optimal under sum)."""
     inst = load_instance(DOMAINS / f"{path}.yaml")
+    if path in CLASSICAL_PAST_THE_CAP:
+        # f3's counting goal is past the classical export's comparison cap: the export refuses and names --numeric
+        with pytest.raises(GroundingCapError, match="--numeric keeps num and mass as fluents"):
+            build_lifted(inst)
+        return
     steps, status = round_trip(inst, tmp_path)
     checked = validate_steps(inst, steps)
     assert status.name == "SOLVED_OPTIMALLY"
