@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import signal
 import sys
 from pathlib import Path
 from types import ModuleType
@@ -33,6 +34,24 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 def pytest_configure(config: pytest.Config) -> None:
     config.addinivalue_line("markers", "slow: larger suites, run with --runslow")
+    _signals_as_a_terminal_delivers_them()
+
+
+def _signals_as_a_terminal_delivers_them() -> None:
+    """Undo the ignored SIGINT and SIGHUP a suite can inherit, in this process (and each xdist worker).
+
+    The signal tests start the command line in a child and send it Ctrl-C,
+    SIGTERM or SIGHUP. A suite started in the background by a shell
+    (``make test &``: SIGINT ignored) or under ``nohup`` (SIGHUP ignored)
+    would hand those ignores on to every child, across ``exec``, and the
+    children would rightly keep them (the guard leaves an ignored SIGHUP
+    ignored). A Python handler is reset to the default at ``exec``, so the
+    children start as from a terminal.
+    """
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    if signal.getsignal(signal.SIGHUP) is signal.SIG_IGN:
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
