@@ -118,7 +118,7 @@ from .z3compat import release_propagators
 
 # StepPrices and lookahead_bound live in mocct_smt.bounds.prices (they know nothing of z3);
 # they are re-exported here for one release, as release_propagators (now in z3compat) is.
-__all__ = ["StateBoundPropagator", "StepPrices", "lookahead_bound", "make_propagator", "release_propagators"]
+__all__ = ["StateBoundPropagator", "StepPrices", "lookahead_bound", "release_propagators"]
 
 #: States kept in the propagator's memo of scaled step costs before it is cleared
 #: (the same cap as the step prices' memo): the propagator asks for states without end.
@@ -129,25 +129,6 @@ _MAX_MEMO = 200_000
 _Entry = tuple[int, int, int, int]
 _ACTION = -1
 _GOAL = -2
-
-
-def make_propagator(
-    solver: Any,
-    inst: Instance,
-    bound: Callable[[State], float],
-    deep_bound: Callable[[State, int], float] | None,
-    steps_needed: Callable[[State], int] | None,
-    scale: int,
-    slack_per_step: int,
-    steer: bool = False,
-    prices: StepPrices | None = None,
-    step_units: Callable[[State, Step], int] | None = None,
-) -> StateBoundPropagator:
-    """A :class:`StateBoundPropagator` on ``solver`` (the parameters are its own)."""
-    return StateBoundPropagator(
-        solver, inst, bound, deep_bound, steps_needed, scale, slack_per_step,
-        steer=steer, prices=prices, step_units=step_units,
-    )
 
 
 class InertPropagator(z3.UserPropagateBase):

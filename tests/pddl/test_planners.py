@@ -28,7 +28,7 @@ def _integration(planner: str) -> object:
     """The package's own unified-planning engine for ``planner``, configured as the adapter runs it."""
     package = PACKAGES[planner]
     if importlib.util.find_spec(package) is None:
-        pytest.skip(f"the planner package {package} is not installed")
+        pytest.fail(f"the planner package {package} is not installed (the planners extra pins it: make install)")
     if planner == "symk-opt":
         from up_symk import SymKOptimalPDDLPlanner
 
