@@ -72,6 +72,9 @@ SMT_Z3: dict[str, Any] = {"dive_seconds": 0, "close_gap": False}
 #: dives, no proof by the bound, no search heuristic imported (an smt independent of astar's)
 SMT_STATIC: dict[str, Any] = {"bounds": "static", "dive_seconds": 0, "close_gap": False}
 
+#: ``smt-static-0`` (in ``--static``) is smt-static as it was before the delivery
+#: groups' bound and the earliest order (issue 22, second round): the baseline rerun beside it
+
 #: the same without any bound: the encoding alone
 SMT_PLAIN: dict[str, Any] = {"bounds": False, "dive_seconds": 0, "close_gap": False}
 
@@ -79,6 +82,7 @@ SMT_PLAIN: dict[str, Any] = {"bounds": False, "dive_seconds": 0, "close_gap": Fa
 STATIC: dict[str, tuple[str, dict[str, Any]]] = {
     "astar": ("astar", {}),
     "smt-plain": ("smt", SMT_PLAIN),
+    "smt-static-0": ("smt", {**SMT_STATIC, "earliest": False, "groups": False}),
     "smt-static": ("smt", SMT_STATIC),
 }
 
@@ -98,7 +102,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
 
 
 #: every engine label a table or figure shows, in order
-LABELS = ("auto", *VARIANTS, "smt-plain")
+LABELS = ("auto", *VARIANTS, "smt-static-0", "smt-plain")
 
 
 def _runs(
@@ -190,7 +194,7 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             continue
         engines = [e for e in LABELS if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
-        ratios = [e for e in ("smt", "smt-z3", "smt-static", "smt-plain") if e in engines and "astar" in engines]
+        ratios = [e for e in ("smt", "smt-z3", "smt-static", "smt-static-0", "smt-plain") if e in engines and "astar" in engines]
         out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines)
                    + "".join(f" | {e} / astar" for e in ratios) + " |")
         out.append("|---|" + "---|---|" * len(engines) + "---|" * len(ratios))

@@ -40,13 +40,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from itertools import combinations
-from math import floor, inf
+from math import ceil, floor, inf
 
 from ..deadline import check
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state
 from .goal import GoalCompiler, required_sites
+from .groups import group_prices, load_potentials
 from .terms import Term, Terms
 
 __all__ = ["Action", "Encoding", "DEFAULT_SCALE", "rounding_units", "scaled_plan_cost"]
@@ -119,6 +120,16 @@ class Action:
     base: int
 
 
+@dataclass(frozen=True)
+class _OrderInfo:
+    """What the earliest-step order of step ``t + 1`` reads of step ``t``: literals by robot and site."""
+
+    busy: dict[int, Term]  # robot r acts in the step
+    src: dict[int, Term]  # site s is a source
+    dst: dict[int, Term]  # site s is a destination
+    unsettled: dict[int, Term]  # robot r is docked to a robot that acts solo (a split r does not make)
+
+
 @dataclass
 class StepVars:
     """The variables of one step (from state t to t + 1)."""
@@ -150,6 +161,11 @@ class Encoding:
         cost in the formula itself, over the encoding's own variables
         (:meth:`_step_bounds`, :meth:`remaining_bounds`; implied constraints:
         the plans and their scaled costs are unchanged).
+    earliest
+        Keep only plans whose actions happen as early as they can
+        (:meth:`_earliest_order`): removes plans, but never the scaled optimum.
+    group_bound
+        With ``static_bounds``: also the delivery groups' bound (:meth:`_group_bound`).
 
     Attributes
     ----------
@@ -167,6 +183,8 @@ class Encoding:
         symmetry: bool = True,
         cost_to_go: bool = True,
         static_bounds: bool = False,
+        earliest: bool = False,
+        group_bound: bool = True,
     ) -> None:
         self.inst = inst
         self.t = terms
@@ -186,12 +204,17 @@ class Encoding:
         self._goal_node = inst.grounded_goal
         self.forced = self._forced_atoms() if cost_to_go else []
         self.static_bounds = static_bounds
+        self.earliest = earliest
+        #: per encoded step, what the next step's order constraints read of it
+        self._order_info: list[_OrderInfo] = []
         #: where the goal lets each object end (static bounds), read from the goal alone
         self.allowed: dict[int, frozenset[int]] = {}
         if static_bounds:
             req = required_sites(inst.grounded_goal, inst.object_index, inst.site_index, frozenset(self.bsites))
             self.allowed = req or {}
         self._approach: dict[tuple[int, int], Term] = {}
+        self._potentials: dict[tuple[int, int], float] | None = None
+        self._potentials_made = not group_bound  # made (as None) when the bound is not wanted
         self.symmetric = self._interchangeable_robots() if symmetry else []
         s0 = initial_state(inst)
         # state 0 is decided: Python booleans
@@ -373,6 +396,11 @@ class Encoding:
         acts_of = {r: [i for i in self.by_robot[r] if i in acts] for r in range(inst.n_robots)}
         x2, pos2, dock2 = self._next_state(t, acts, acts_of, x, pos, dock, src_lit)
         sv = self._step_cost(t, acts, acts_of, active, pos, dock, solo)
+        if self.earliest:
+            info = self._order_of(acts, acts_of, src_lit, dock)
+            if self._order_info:
+                self._earliest_order(acts, active, info, self._order_info[-1])
+            self._order_info.append(info)
         if self.static_bounds:
             self._step_bounds(acts, src, src_lit, sv.cost)
         self.steps.append(sv)
@@ -610,6 +638,77 @@ class Encoding:
             both = T.and_(T.or_(*(acts[i] for i in solo_r)), T.or_(*(acts[i] for i in solo_q)))
             self._assert(T.implies(both, T.cmp("lt", rank(solo_r), rank(solo_q))))
 
+    # ------------------------------------------------------------ earliest order
+    def _order_of(
+        self,
+        acts: dict[int, Term],
+        acts_of: dict[int, list[int]],
+        src_lit: dict[int, Term],
+        dock: dict[tuple[int, int], Term],
+    ) -> _OrderInfo:
+        """The literals of one step that the next step's order constraints read."""
+        inst, T = self.inst, self.t
+        busy = {r: T.or_(*(acts[i] for i in acts_of[r])) for r in range(inst.n_robots)}
+        dst = {
+            s: T.or_(*(v for i, v in acts.items() if self.actions[i].dest == s)) for s in self.bsites
+        }
+        solo_act = {
+            r: T.or_(*(acts[i] for i in acts_of[r] if len(self.actions[i].unit) == 1)) for r in range(inst.n_robots)
+        }
+        unsettled = {
+            r: T.or_(*(T.and_(dock[min(r, q), max(r, q)], solo_act[q]) for q in range(inst.n_robots) if q != r))
+            for r in range(inst.n_robots)
+        }
+        return _OrderInfo(busy, dict(src_lit), dst, unsettled)
+
+    def _earliest_order(self, acts: dict[int, Term], active: Term, now: _OrderInfo, before: _OrderInfo) -> None:
+        """No action waits for a step it does not depend on (``earliest``).
+
+        An action ``i`` of step ``t`` (unit ``u``, sources ``S``, destination
+        ``d``) is *free* of step ``t − 1`` when no robot of ``u`` acts in it,
+        none is docked to a robot that splits off in it, no site of ``S`` is
+        a source or a destination of it, and ``d`` is none of its sources.
+        Then ``i`` can be taken in step ``t − 1`` instead, next to that
+        step's actions: its sources hold the same bundles (nothing touches
+        them), its robots stand where they stand and are docked as they are
+        (they and their partners did not act), step ``t − 1`` keeps its
+        rules (disjoint sources, no chaining, ``d`` may be a shared
+        destination), and so does what is left of step ``t`` (its sources
+        and destinations were apart from ``S`` and ``d`` already, and the
+        state after step ``t`` is the same). Each robot's path, with its
+        encoded terms, is unchanged, except that a partner left behind by a
+        split may pay no split later.
+
+        * Under ``sum`` a step costs the sum of its robots' paths, so the
+          moved plan costs no more: ``act_t_i -> ¬free(i)``.
+        * Under ``max`` moving the whole step ``t`` (every action free) makes
+          the two steps cost ``max(c_{t−1}, c_t) <= c_{t−1} + c_t``:
+          ``active_t -> some action of step t is not free``.
+
+        Moving shortens no plan's horizon, and an emptied step ``t`` lets
+        the later steps move down one (idle steps last). Each move lowers
+        the sum of the actions' step indices, so repeating ends at a plan
+        that satisfies every constraint here and costs no more; swapping two
+        interchangeable robots throughout keeps that (their actions mirror
+        each other), so the symmetry breaking of step 0 still finds it. The
+        scaled optimum is unchanged; the plans removed are reorderings.
+        """
+        T = self.t
+        terms: dict[int, Term] = {}
+        for i, v in acts.items():
+            self._tick()
+            a = self.actions[i]
+            tied = [before.busy[r] for r in a.unit] + [before.unsettled[r] for r in a.unit]
+            tied += [before.src[s] for s in a.sources] + [before.dst[s] for s in a.sources]
+            tied.append(before.src[a.dest])
+            bound = T.or_(*tied)
+            if self.inst.combine is Combine.SUM:
+                self._assert(T.implies(v, bound))
+            else:
+                terms[i] = T.and_(v, bound)
+        if terms:
+            self._assert(T.implies(active, T.or_(*terms.values())))
+
     # ------------------------------------------------------------ static bounds
     def _step_bounds(self, acts: dict[int, Term], src: dict[int, list[int]], src_lit: dict[int, Term], cost: Term) -> None:
         """Lower bounds on one step's cost from the sites it moves (``static_bounds``).
@@ -785,6 +884,8 @@ class Encoding:
                 self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack)]), T.add(work))))
             if rho is not None and phi is not None:
                 self._return_trips(t, lit, lhs, slack, rho, phi, to_allowed)
+            if phi is not None:
+                self._group_bound(t, lit, rem[t], slack, phi)
 
     def _distance_to_ends(self) -> dict[int, float] | None:
         """``φ(p) = dist(p, E)``, ``E`` the union of the allowed sites, for every robot site; None if ``dist`` is not symmetric."""
@@ -836,6 +937,61 @@ class Encoding:
             return  # a robot may stand where E is out of reach: the telescoping gives nothing
         back = [T.b2i(pos[r, p], self.scaled(phi[p]) + 1) for r, p in stands if phi[p] > 0]
         self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack), *back]), T.add(work))))
+
+    def _load_potentials(self, phi: dict[int, float]) -> dict[tuple[int, int], float] | None:
+        """The delivery groups' load potentials (:mod:`mocct_smt.encode.groups`), computed once; None where they do not apply."""
+        if self._potentials_made:
+            return self._potentials
+        self._potentials_made = True
+        ends = frozenset().union(*self.allowed.values())
+        prices = group_prices(self.inst, ends, phi)
+        if prices is not None:
+            s0 = initial_state(self.inst)
+            start: dict[int, int] = {}
+            for o in self.allowed:
+                start[s0.obj_site[o]] = start.get(s0.obj_site[o], 0) + self.inst.mass_units[o]
+            self._potentials = load_potentials(prices, sorted(self.allowed), start)
+        return self._potentials
+
+    def _group_bound(self, t: int, lit: Term, rem: Term, slack: int, phi: dict[int, float]) -> None:
+        """Delivery groups: ``rem_t + slack + Σ_r ⌈a_s φ(pos_r)⌉ ≥ Σ_x ⌊P(x, load_t(x))⌋``.
+
+        ``P`` are the load potentials of :mod:`mocct_smt.encode.groups`
+        (argued there): over any state, the sum of ``P`` over the hubs'
+        loads of constrained mass, less ``a_s Σ_r φ(pos_r)``, is at most the
+        cost of every plan from it. ``pot_t_x`` is bounded from below only,
+        by ``load ≥ λ -> pot ≥ ⌊P(x, λ)·scale⌋`` (``P`` non-decreasing in the
+        load), so every model of the rest extends, and the encoded ``rem_t``
+        is at least the true remaining cost × scale less ``slack``.
+        """
+        pot = self._load_potentials(phi)
+        if not pot:
+            return
+        T, inst = self.t, self.inst
+        x, pos = self.x[t], self.pos[t]
+        stands = [(r, p) for r in range(inst.n_robots) for p in self._robot_sites(r) if pos[r, p] is not False]
+        if any(phi[p] == inf for _, p in stands):
+            return
+        a_s = 1.0 / inst.n_robots if inst.combine is Combine.MAX else 1.0
+        levels: dict[int, list[tuple[int, int]]] = {}
+        for (h, load), v in pot.items():
+            if self.scaled(v) > 0:
+                levels.setdefault(h, []).append((load, self.scaled(v)))
+        parts: list[Term] = []
+        for h, steps in sorted(levels.items()):
+            here = [(x[o, h], inst.mass_units[o]) for o in sorted(self.allowed) if x[o, h] is not False]
+            if not here:
+                continue
+            v = T.int_var(f"pot_{self.horizon}_{t}_{h}")
+            self._assert(T.ge_const(v, 0))
+            load = T.add([T.b2i(b, m) for b, m in here])
+            for need, low in sorted(steps):
+                self._assert(T.implies(T.cmp("ge", load, T.num(need)), T.ge_const(v, low)))
+            parts.append(v)
+        if not parts:
+            return
+        back = [T.b2i(pos[r, p], ceil(a_s * phi[p] * self.scale)) for r, p in stands if phi[p] > 0]
+        self._assert(T.implies(lit, T.cmp("ge", T.add([rem, T.num(slack), *back]), T.add(parts))))
 
     def _transport_rate(self) -> Fraction | None:
         """``ρ = min_u |u| / cap_u`` over the unit kinds that can move an object (per exact mass unit), or None."""

@@ -77,7 +77,7 @@ def export_smtlib(
     if bounds not in BOUNDS:
         raise ValueError(f"bounds must be one of {', '.join(BOUNDS)}, got {bounds!r}")
     terms = PysmtTerms()
-    enc = Encoding(inst, terms, scale, static_bounds=bounds == "static")
+    enc = Encoding(inst, terms, scale, static_bounds=bounds == "static", earliest=bounds == "static")
     size = horizon * max(1, len(enc.actions))
     if size > MAX_SMT_SIZE:
         raise InstanceError(
@@ -96,7 +96,7 @@ def export_smtlib(
     out.write(f"; mocct-smt encoding of '{inst.name}', horizon {horizon}, scale {scale}\n")
     if bound is not None:
         out.write(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?\n")
-    out.write(f"; bounds: {bounds}" + (" (implied lower bounds on step and remaining costs)" if bounds == "static" else "") + "\n")
+    out.write(f"; bounds: {bounds}" + (" (implied lower bounds on step and remaining costs; actions as early as they can be)" if bounds == "static" else "") + "\n")
     out.write(f"(set-logic {logic})\n")
     for name, sort in terms.declared:
         out.write(f"(declare-fun {name} () {sort})\n")

@@ -360,7 +360,9 @@ class SmtRun:
         try:
             # the action enumeration asks the active deadline (time, memory, Ctrl-C)
             self.enc = Encoding(self.inst, self.terms, o.scale, symmetry=o.symmetry, cost_to_go=o.cost_to_go,
-                                static_bounds=self.mode == "static")
+                                static_bounds=self.mode == "static",
+                                earliest=self.mode == "static" and o.earliest,
+                                group_bound=o.groups)
         except (DeadlineReached, KeyboardInterrupt) as exc:
             self.phases["encode"] = time.perf_counter() - t_enc
             reason = exc.reason if isinstance(exc, DeadlineReached) else "interrupted"
@@ -922,6 +924,13 @@ class SmtOptions(Options):
         argued in ``encodings/README.md``, the ones the SMT-LIB export
         states), and no search heuristic is imported: an ``smt``
         independent of ``astar``'s. ``False`` or ``"none"``: no bounds.
+    earliest
+        With ``bounds="static"``: keep only the plans whose actions come as
+        early as they can (:meth:`~mocct_smt.encode.Encoding._earliest_order`;
+        reorderings go, the scaled optimum stays). The export states it too.
+    groups
+        With ``bounds="static"``: state the delivery groups' bound
+        (:mod:`mocct_smt.encode.groups`) among the static bounds.
     lookahead
         From the second time a state is fixed, bound it by its cheapest
         step plus the heuristic of where that leads (stronger, dearer).
@@ -975,6 +984,8 @@ class SmtOptions(Options):
     incremental: bool = False
     warm_start: bool | None = None
     merge: bool = True
+    earliest: bool = True
+    groups: bool = True
     dive_seconds: float = DIVE_SECONDS
     close_gap: bool = True
     upper_bound: float | None = None
