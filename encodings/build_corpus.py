@@ -9,7 +9,7 @@ encoding's static bounds (``export-smt``'s default ``--bounds static``;
 ``encodings/README.md``): implied constraints, the answers are those of the
 encoding alone.
 
-    .venv/bin/python encodings/build_corpus.py [--time-limit 60]
+    .venv/bin/python encodings/build_corpus.py [--time-limit 60] [--only NAME ...]
 """
 
 from __future__ import annotations
@@ -37,16 +37,29 @@ SCENARIOS = [
     "tests/data/spec_examples/ex03-dock-cost.yaml",
     "tests/data/spec_examples/ex07-infeasible.yaml",
     "tests/data/spec_examples/ex11-split.yaml",
+    # larger: Figure 5 at n = 6 (mocct-smt generate --objects 6 --robots 2 --seed S) and the
+    # paper's physical scenarios (seven objects; kept only when smt proves K within the limit)
+    "domains/figure5/fig5-n6-s0.yaml",
+    "domains/figure5/fig5-n6-s1.yaml",
+    "domains/figure5/fig5-n6-s2.yaml",
+    "domains/paper/physical-single-only.yaml",
+    "domains/paper/physical-pair-only.yaml",
+    "domains/paper/physical-both.yaml",
 ]
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--time-limit", type=float, default=60.0)
+    ap.add_argument("--only", nargs="+", help="rebuild these scenarios (file stems) and keep the others' entries")
     args = ap.parse_args()
     OUT.mkdir(exist_ok=True)
     expected: dict[str, dict[str, object]] = {}
+    if args.only:
+        expected = json.loads((OUT / "expected.json").read_text())
     for rel in SCENARIOS:
+        if args.only and Path(rel).stem not in args.only:
+            continue
         inst = load_instance(ROOT / rel)
         res = solve(inst, "smt", time_limit=args.time_limit, close_gap=False)  # z3 proves K itself
         name = Path(rel).stem

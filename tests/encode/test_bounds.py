@@ -152,3 +152,29 @@ def test_export_smt_bounds_flag(tmp_path: Path) -> None:
         text = out.read_text()
         assert ("rem_2_0" in text) is present
         assert check_cvc5(text) == "unsat"
+
+
+def test_group_bound_prices_the_start_near_the_optimum() -> None:
+    """Tests that with the delivery groups' bound the start alone proves 80 % of a Figure 5 optimum, and without it not.
+
+    The bounds are stated under a fresh literal instead of the goal's, so
+    only they stand between the total and 0 (idling is allowed): at state 0
+    each is a constant bound on the total. The other static bounds reach
+    58–64 % there.
+    """
+    inst = Instance.from_dict(generate_instance(5, 2, 0))
+    astar = solve(inst, "astar")
+    assert astar.status is Status.OPTIMAL and astar.cost is not None
+    below = int(0.8 * astar.cost * 10**6)
+    for groups, answer in ((True, "unsat"), (False, "sat")):
+        ctx = z3.Context()
+        terms = Z3Terms(ctx)
+        enc = Encoding(inst, terms, symmetry=False, cost_to_go=False, static_bounds=True, group_bound=groups)
+        for _ in range(inst.horizon):
+            enc.add_step()
+        lit = terms.bool_var("bounds_on")
+        enc.remaining_bounds(lit)
+        solver = z3.Solver(ctx=ctx)
+        for f in enc.take_new():
+            terms.assert_into(solver, f)
+        assert str(solver.check(lit, enc.total() <= below)) == answer, groups
