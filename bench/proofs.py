@@ -35,7 +35,11 @@ printed and the script exits 1.
 ``smt-static`` is smt with the encoding's static bounds and z3's proof alone
 (``bounds="static"``: no propagator, no dives, no proof by the bound, no
 search heuristic imported), the ``smt`` independent of astar's heuristic;
-``smt-plain`` the same encoding without any bound.
+``smt-static-0`` the same with the static bounds of 2026-12-19 only (no delivery
+groups' bound, no earliest order: the baseline, rerun beside it); ``smt-plain``
+the same encoding without any bound. ``--static`` also runs ``smt-z3`` (the
+propagator, z3's proof alone) and ``smt-z3-both`` (the propagator with the
+static constraints), to see where the propagator still pays.
 
 Writes ``bench/results/proofs.md`` (tables), ``proofs.csv`` (every run, kept:
 a rerun resumes, skipping finished runs) and ``proofs.png`` (median time to
@@ -84,6 +88,8 @@ STATIC: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-plain": ("smt", SMT_PLAIN),
     "smt-static-0": ("smt", {**SMT_STATIC, "earliest": False, "groups": False}),
     "smt-static": ("smt", SMT_STATIC),
+    "smt-z3": ("smt", SMT_Z3),
+    "smt-z3-both": ("smt", {**SMT_Z3, "bounds": "both"}),
 }
 
 #: ``--variants``: smt's bound options side by side with astar (label -> engine, options)
@@ -102,7 +108,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
 
 
 #: every engine label a table or figure shows, in order
-LABELS = ("auto", *VARIANTS, "smt-static-0", "smt-plain")
+LABELS = ("auto", *VARIANTS, "smt-z3-both", "smt-static-0", "smt-plain")
 
 
 def _runs(
@@ -194,7 +200,7 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             continue
         engines = [e for e in LABELS if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
-        ratios = [e for e in ("smt", "smt-z3", "smt-static", "smt-static-0", "smt-plain") if e in engines and "astar" in engines]
+        ratios = [e for e in ("smt", "smt-z3", "smt-z3-both", "smt-static", "smt-static-0", "smt-plain") if e in engines and "astar" in engines]
         out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines)
                    + "".join(f" | {e} / astar" for e in ratios) + " |")
         out.append("|---|" + "---|---|" * len(engines) + "---|" * len(ratios))

@@ -183,7 +183,7 @@ class SmtStats(Stats):
     scale
         Scaled integer units per distance unit of the encoding.
     bounds
-        The bounds used: ``"propagator"``, ``"static"`` or ``"none"``.
+        The bounds used: ``"propagator"``, ``"static"``, ``"both"`` or ``"none"``.
     dive
         The dives before z3: ``time_s``, ``trials``, ``lower_bound``, and ``cost`` (a plan found) or ``stopped``.
     actions
@@ -431,7 +431,7 @@ class AutoStats(_NullsReported):
     scale
         smt: the encoding's cost scale.
     bounds
-        smt: the bounds it used (``"propagator"``, ``"static"``, ``"none"``).
+        smt: the bounds it used (``"propagator"``, ``"static"``, ``"both"``, ``"none"``).
     horizon_reached
         smt: the last horizon encoded.
     horizons

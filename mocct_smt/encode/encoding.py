@@ -213,8 +213,8 @@ class Encoding:
             req = required_sites(inst.grounded_goal, inst.object_index, inst.site_index, frozenset(self.bsites))
             self.allowed = req or {}
         self._approach: dict[tuple[int, int], Term] = {}
-        self._potentials: dict[tuple[int, int], float] | None = None
-        self._potentials_made = not group_bound  # made (as None) when the bound is not wanted
+        self.group_bound = group_bound
+        self._potentials: list[dict[tuple[int, int], float]] | None = None  # None: not made yet
         self.symmetric = self._interchangeable_robots() if symmetry else []
         s0 = initial_state(inst)
         # state 0 is decided: Python booleans
@@ -938,23 +938,32 @@ class Encoding:
         back = [T.b2i(pos[r, p], self.scaled(phi[p]) + 1) for r, p in stands if phi[p] > 0]
         self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack), *back]), T.add(work))))
 
-    def _load_potentials(self, phi: dict[int, float]) -> dict[tuple[int, int], float] | None:
-        """The delivery groups' load potentials (:mod:`mocct_smt.encode.groups`), computed once; None where they do not apply."""
-        if self._potentials_made:
+    def _load_potentials(self, phi: dict[int, float]) -> list[dict[tuple[int, int], float]]:
+        """The delivery groups' load potentials (:mod:`mocct_smt.encode.groups`), computed once; [] where they do not apply.
+
+        Two families, each a valid bound on its own: one best at the initial
+        state, one best on every load alike (the bundles merged later).
+        """
+        if self._potentials is not None:
             return self._potentials
-        self._potentials_made = True
+        self._potentials = []
         ends = frozenset().union(*self.allowed.values())
-        prices = group_prices(self.inst, ends, phi)
-        if prices is not None:
-            s0 = initial_state(self.inst)
-            start: dict[int, int] = {}
-            for o in self.allowed:
-                start[s0.obj_site[o]] = start.get(s0.obj_site[o], 0) + self.inst.mass_units[o]
-            self._potentials = load_potentials(prices, sorted(self.allowed), start)
+        prices = group_prices(self.inst, ends, phi) if self.group_bound else None
+        if prices is None:
+            return self._potentials
+        s0 = initial_state(self.inst)
+        start: dict[int, int] = {}
+        for o in self.allowed:
+            start[s0.obj_site[o]] = start.get(s0.obj_site[o], 0) + self.inst.mass_units[o]
+        import os
+        for weights in ({(x, m): 1.0 for x, m in start.items()}, None)[: int(os.environ.get("FAM", "2"))]:
+            pot = load_potentials(prices, sorted(self.allowed), weights)
+            if pot:
+                self._potentials.append(pot)
         return self._potentials
 
     def _group_bound(self, t: int, lit: Term, rem: Term, slack: int, phi: dict[int, float]) -> None:
-        """Delivery groups: ``rem_t + slack + Σ_r ⌈a_s φ(pos_r)⌉ ≥ Σ_x ⌊P(x, load_t(x))⌋``.
+        """Delivery groups: ``rem_t + slack + Σ_r ⌈a_s φ(pos_r)⌉ ≥ Σ_x ⌊P(x, load_t(x))⌋``, for each family of ``P``.
 
         ``P`` are the load potentials of :mod:`mocct_smt.encode.groups`
         (argued there): over any state, the sum of ``P`` over the hubs'
@@ -964,15 +973,24 @@ class Encoding:
         load), so every model of the rest extends, and the encoded ``rem_t``
         is at least the true remaining cost × scale less ``slack``.
         """
-        pot = self._load_potentials(phi)
-        if not pot:
+        families = self._load_potentials(phi)
+        if not families:
             return
         T, inst = self.t, self.inst
-        x, pos = self.x[t], self.pos[t]
+        pos = self.pos[t]
         stands = [(r, p) for r in range(inst.n_robots) for p in self._robot_sites(r) if pos[r, p] is not False]
         if any(phi[p] == inf for _, p in stands):
             return
         a_s = 1.0 / inst.n_robots if inst.combine is Combine.MAX else 1.0
+        back = [T.b2i(pos[r, p], ceil(a_s * phi[p] * self.scale)) for r, p in stands if phi[p] > 0]
+        for k, pot in enumerate(families):
+            parts = self._potential_terms(t, pot, f"pot{k}")
+            if parts:
+                self._assert(T.implies(lit, T.cmp("ge", T.add([rem, T.num(slack), *back]), T.add(parts))))
+
+    def _potential_terms(self, t: int, pot: dict[tuple[int, int], float], name: str) -> list[Term]:
+        """One ``pot_t_x`` per hub: at least ``⌊P(x, λ)·scale⌋`` when the constrained mass at ``x`` is at least ``λ``."""
+        T, inst, x = self.t, self.inst, self.x[t]
         levels: dict[int, list[tuple[int, int]]] = {}
         for (h, load), v in pot.items():
             if self.scaled(v) > 0:
@@ -982,16 +1000,13 @@ class Encoding:
             here = [(x[o, h], inst.mass_units[o]) for o in sorted(self.allowed) if x[o, h] is not False]
             if not here:
                 continue
-            v = T.int_var(f"pot_{self.horizon}_{t}_{h}")
+            v = T.int_var(f"{name}_{self.horizon}_{t}_{h}")
             self._assert(T.ge_const(v, 0))
             load = T.add([T.b2i(b, m) for b, m in here])
             for need, low in sorted(steps):
                 self._assert(T.implies(T.cmp("ge", load, T.num(need)), T.ge_const(v, low)))
             parts.append(v)
-        if not parts:
-            return
-        back = [T.b2i(pos[r, p], ceil(a_s * phi[p] * self.scale)) for r, p in stands if phi[p] > 0]
-        self._assert(T.implies(lit, T.cmp("ge", T.add([rem, T.num(slack), *back]), T.add(parts))))
+        return parts
 
     def _transport_rate(self) -> Fraction | None:
         """``ρ = min_u |u| / cap_u`` over the unit kinds that can move an object (per exact mass unit), or None."""

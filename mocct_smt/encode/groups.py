@@ -234,7 +234,7 @@ def _loads(masses: list[int], cmax: int) -> list[int]:
 
 
 def load_potentials(
-    prices: GroupPrices, constrained: list[int], start_loads: Mapping[int, int]
+    prices: GroupPrices, constrained: list[int], weights: Mapping[tuple[int, int], float] | None
 ) -> dict[tuple[int, int], float] | None:
     """Potentials ``P(hub, load)`` whose sum over any grouping is at most the groups' prices (module docstring).
 
@@ -244,9 +244,10 @@ def load_potentials(
         The group prices.
     constrained
         The objects the goal constrains (their masses make the loads).
-    start_loads
-        The initial load (constrained mass) of each hub: the linear program
-        makes the potentials best there, and a little for every load.
+    weights
+        What the linear program maximises, by ``(hub, load)``, plus a little
+        for every pair (the initial loads, to make the potentials best at the
+        initial state); None: every pair alike.
 
     Returns
     -------
@@ -283,10 +284,10 @@ def load_potentials(
             row[col[x, lo]], row[col[x, hi]] = 1.0, -1.0
             a_ub.append(row)
             b_ub.append(0.0)
-    objective = [-0.01] * len(keys)
-    for x, m in start_loads.items():
-        if (x, m) in col:
-            objective[col[x, m]] -= 1.0
+    objective = [-0.01 if weights is not None else -1.0] * len(keys)
+    for key, weight in (weights or {}).items():
+        if key in col:
+            objective[col[key]] -= weight
     res = linprog(objective, A_ub=a_ub or None, b_ub=b_ub or None, bounds=[(0, None)] * len(keys), method="highs")
     if res.status != 0 or res.x is None:
         return None

@@ -163,7 +163,7 @@ def solve_smt(
 
 
 #: the values of :func:`solve_smt`'s ``bounds`` (besides ``True``, the propagator, and ``False``, none)
-BOUNDS = ("propagator", "static", "none")
+BOUNDS = ("propagator", "static", "both", "none")
 
 
 def _bounds_mode(bounds: bool | str) -> str:
@@ -288,7 +288,7 @@ class SmtRun:
 
     def _prepare_bounds(self) -> None:
         """The heuristic, the steps bound and the step prices (the propagator's; none without it)."""
-        if self.mode == "propagator":
+        if self.mode in ("propagator", "both"):
             from ..bounds.heuristic import astar_heuristic
             from ..bounds.prices import StepPrices
             from ..bounds.steps_needed import steps_lower_bound
@@ -360,8 +360,8 @@ class SmtRun:
         try:
             # the action enumeration asks the active deadline (time, memory, Ctrl-C)
             self.enc = Encoding(self.inst, self.terms, o.scale, symmetry=o.symmetry, cost_to_go=o.cost_to_go,
-                                static_bounds=self.mode == "static",
-                                earliest=self.mode == "static" and o.earliest,
+                                static_bounds=self.mode in ("static", "both"),
+                                earliest=self.mode in ("static", "both") and o.earliest,
                                 group_bound=o.groups)
         except (DeadlineReached, KeyboardInterrupt) as exc:
             self.phases["encode"] = time.perf_counter() - t_enc
@@ -383,7 +383,7 @@ class SmtRun:
         for k, v in (o.z3_params or {}).items():
             solver.set(k, v)
         self.stats.actions = len(self.enc.actions)
-        if self.mode == "propagator":
+        if self.mode in ("propagator", "both"):
             from ..bounds.prices import lookahead_bound
             from .smt_bounds import StateBoundPropagator
 
@@ -923,13 +923,16 @@ class SmtOptions(Options):
         constraints (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`,
         argued in ``encodings/README.md``, the ones the SMT-LIB export
         states), and no search heuristic is imported: an ``smt``
-        independent of ``astar``'s. ``False`` or ``"none"``: no bounds.
+        independent of ``astar``'s. ``"both"``: the propagator and the
+        static constraints together (measured: z3 needs a few fewer
+        conflicts and takes a little longer than with the propagator alone,
+        ``bench/proofs.py --static``). ``False`` or ``"none"``: no bounds.
     earliest
-        With ``bounds="static"``: keep only the plans whose actions come as
+        With ``bounds="static"`` or ``"both"``: keep only the plans whose actions come as
         early as they can (:meth:`~mocct_smt.encode.Encoding._earliest_order`;
         reorderings go, the scaled optimum stays). The export states it too.
     groups
-        With ``bounds="static"``: state the delivery groups' bound
+        With ``bounds="static"`` or ``"both"``: state the delivery groups' bound
         (:mod:`mocct_smt.encode.groups`) among the static bounds.
     lookahead
         From the second time a state is fixed, bound it by its cheapest

@@ -55,11 +55,17 @@ def _cases() -> list[Instance]:
     return out
 
 
+@pytest.mark.parametrize("mode", ["static", "both"])
 @pytest.mark.parametrize("inst", _cases(), ids=lambda i: i.name)
-def test_static_smt_keeps_the_optimum(inst: Instance) -> None:
-    """Tests that smt with the static bounds and the earliest order proves astar's optimum (or its infeasibility)."""
+def test_static_smt_keeps_the_optimum(inst: Instance, mode: str) -> None:
+    """Tests that smt with the static bounds and the earliest order (alone, or with the propagator) proves astar's optimum.
+
+    Or its infeasibility. ``both`` also puts the earliest order beside the
+    propagator's merge cut: the plans both keep include an optimal one.
+    """
     astar = solve(inst, "astar")
-    res = solve(inst, "smt", **STATIC)
+    res = solve(inst, "smt", **{**STATIC, "bounds": mode})
+    assert res.stats["bounds"] == mode
     assert res.status is astar.status
     if astar.cost is not None:
         assert res.cost == pytest.approx(astar.cost, rel=1e-6, abs=1e-4)
