@@ -955,8 +955,7 @@ class Encoding:
         start: dict[int, int] = {}
         for o in self.allowed:
             start[s0.obj_site[o]] = start.get(s0.obj_site[o], 0) + self.inst.mass_units[o]
-        import os
-        for weights in ({(x, m): 1.0 for x, m in start.items()}, None)[: int(os.environ.get("FAM", "2"))]:
+        for weights in ({(x, m): 1.0 for x, m in start.items()}, None):
             pot = load_potentials(prices, sorted(self.allowed), weights)
             if pot:
                 self._potentials.append(pot)
