@@ -15,6 +15,7 @@ encoding alone.
 from __future__ import annotations
 
 import argparse
+import gzip
 import json
 from pathlib import Path
 
@@ -24,6 +25,20 @@ from mocct_smt.plan import Status
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = Path(__file__).resolve().parent / "corpus"
+#: files longer than this are written gzipped (``NAME.smt2.gz``; recheck.py reads both)
+GZIP_ABOVE = 1_000_000
+
+
+def _write(name: str, text: str) -> str:
+    """Write ``name`` (gzipped past :data:`GZIP_ABOVE`, reproducibly), remove its other form; the name written."""
+    plain, packed = OUT / name, OUT / f"{name}.gz"
+    if len(text) > GZIP_ABOVE:
+        packed.write_bytes(gzip.compress(text.encode(), compresslevel=9, mtime=0))
+        plain.unlink(missing_ok=True)
+        return packed.name
+    plain.write_text(text)
+    packed.unlink(missing_ok=True)
+    return plain.name
 SCENARIOS = [
     "domains/tiny/one-solo.yaml",
     "domains/tiny/two-solos-max.yaml",
@@ -66,14 +81,16 @@ def main() -> None:
         if res.status is Status.OPTIMAL:
             k = int(res.stats["scaled_cost"])
             for tag, bound, answer in (("opt", k, "sat"), ("below", k - 1, "unsat")):
-                (OUT / f"{name}.{tag}.smt2").write_text(export_smtlib(inst, inst.horizon, bound))
-                expected[f"{name}.{tag}.smt2"] = {
+                for old in (f"{name}.{tag}.smt2", f"{name}.{tag}.smt2.gz"):
+                    expected.pop(old, None)
+                written = _write(f"{name}.{tag}.smt2", export_smtlib(inst, inst.horizon, bound))
+                expected[written] = {
                     "answer": answer, "instance": rel, "horizon": inst.horizon,
                     "bound_scaled": bound, "optimum": res.cost, "bounds": "static",
                 }
         elif res.status is Status.INFEASIBLE:
-            (OUT / f"{name}.none.smt2").write_text(export_smtlib(inst, inst.horizon))
-            expected[f"{name}.none.smt2"] = {
+            written = _write(f"{name}.none.smt2", export_smtlib(inst, inst.horizon))
+            expected[written] = {
                 "answer": "unsat", "instance": rel, "horizon": inst.horizon, "bound_scaled": None,
                 "bounds": "static",
             }

@@ -10,10 +10,13 @@ Exit code 0 when every answer matches, 1 otherwise.
 from __future__ import annotations
 
 import argparse
+import gzip
 import json
 import shlex
 import shutil
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -30,6 +33,7 @@ def main() -> int:
     ap.add_argument("--solver", action="append", help="a solver command line (repeatable)")
     ap.add_argument("--cvc5-python", action="store_true", help="also check with the cvc5 Python package")
     ap.add_argument("--time-limit", type=float, default=120.0)
+    ap.add_argument("--only", nargs="+", help="check only the files whose names contain one of these")
     args = ap.parse_args()
     expected = json.loads((HERE / "corpus" / "expected.json").read_text())
     solvers: list[tuple[str, list[str] | None]] = []
@@ -49,17 +53,37 @@ def main() -> int:
     bad = 0
     for label, cmd in solvers:
         for name, exp in sorted(expected.items()):
+            if args.only and not any(part in name for part in args.only):
+                continue
             path = HERE / "corpus" / name
             t = time.perf_counter()
-            if cmd is None:
-                got = check_cvc5(path.read_text(), args.time_limit)
-            else:
-                got = check_command(cmd, path, args.time_limit)
+            got = _answer(cmd, path, args.time_limit)
             ok = got == exp["answer"]
             bad += not ok
             print(f"{label:14s} {name:36s} {got:7s} expected {exp['answer']:5s} "
                   f"{'ok' if ok else 'MISMATCH'}  {time.perf_counter() - t:.2f}s")
     return 1 if bad else 0
+
+
+def _answer(cmd: list[str] | None, path: Path, time_limit: float) -> str:
+    """One solver's answer to one corpus file (a ``.gz`` file is unpacked first)."""
+    text = gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else None
+    if cmd is None:
+        return check_cvc5(text if text is not None else path.read_text(), time_limit)
+    if text is None:
+        return _command(cmd, path, time_limit)
+    with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:
+        tmp.write(text)
+        tmp.flush()
+        return _command(cmd, Path(tmp.name), time_limit)
+
+
+def _command(cmd: list[str], path: Path, time_limit: float) -> str:
+    """A solver command's answer, ``unknown`` when it runs past the limit."""
+    try:
+        return check_command(cmd, path, time_limit)
+    except subprocess.TimeoutExpired:
+        return "unknown"
 
 
 if __name__ == "__main__":
