@@ -1,5 +1,5 @@
 ; mocct-smt encoding of 'ex07-infeasible', horizon 1, scale 1000000
-; bounds: static (implied lower bounds on step and remaining costs)
+; bounds: static (implied lower bounds on step and remaining costs; actions as early as they can be)
 (set-logic QF_LIA)
 (declare-fun c_0 () Int)
 (declare-fun rem_1_0 () Int)
