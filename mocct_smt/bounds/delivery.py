@@ -116,6 +116,7 @@ from dataclasses import dataclass
 
 from ..deadline import check
 from ..model import Combine, Instance
+from ..partitions import set_partitions
 from ..steps import State
 from .requirements import euclidean, site_requirements
 
@@ -256,18 +257,6 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
     return h_del
 
 
-def _blocks(leaves: Leaves, k: int) -> list[list[Leaves]]:
-    """The partitions of ``leaves`` into ``k`` non-empty blocks (blocks keep the leaves' order)."""
-    out: list[list[Leaves]] = []
-    for labels in itertools.product(range(k), repeat=len(leaves)):
-        # canonical labelling: block i first appears before block i + 1
-        firsts = [labels.index(i) if i in labels else -1 for i in range(k)]
-        if -1 in firsts or firsts != sorted(firsts):
-            continue
-        out.append([tuple(x for x, lab in zip(leaves, labels, strict=True) if lab == i) for i in range(k)])
-    return out
-
-
 def _grouping(st: _Setting, a_s: float, a_p: float) -> Callable[[Leaves], float]:
     """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables)."""
     tree = _tree_costs(st, a_s, a_p)
@@ -340,7 +329,7 @@ def _pair_entry(
                 continue
             spots = [a, *near[a]]
             for k in range(1, len(leaves) + 1):
-                parts = _blocks(leaves, k)
+                parts = set_partitions(leaves, k)
                 for S in itertools.combinations(spots, k):
                     hull = inst.perimeter(S if a in S else (a, *S)) if k > 1 or S[0] != a else 0.0
                     entry = base + a_p * hull

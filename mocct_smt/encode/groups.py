@@ -77,6 +77,7 @@ from dataclasses import dataclass, field
 
 from ..deadline import check
 from ..model import Combine, Instance
+from ..partitions import set_partitions
 
 __all__ = ["GroupPrices", "group_prices", "load_potentials"]
 
@@ -159,7 +160,7 @@ class GroupPrices:
                     entry = base + self.a_p * hull
                     if entry >= best:
                         continue
-                    for blocks in _blocks(leaves, k):
+                    for blocks in set_partitions(leaves, k):
                         best = min(best, entry + self._forest_into(blocks, S))
         return best
 
@@ -183,17 +184,6 @@ class GroupPrices:
                 got = max(got, self.price(leaves[:j] + leaves[j + 1 :]))
         self._prices[leaves] = got
         return got
-
-
-def _blocks(leaves: Leaves, k: int) -> list[list[Leaves]]:
-    """The partitions of ``leaves`` into ``k`` non-empty blocks."""
-    out: list[list[Leaves]] = []
-    for labels in itertools.product(range(k), repeat=len(leaves)):
-        firsts = [labels.index(i) if i in labels else -1 for i in range(k)]
-        if -1 in firsts or firsts != sorted(firsts):
-            continue
-        out.append([tuple(b for b, lab in zip(leaves, labels, strict=True) if lab == i) for i in range(k)])
-    return out
 
 
 def group_prices(inst: Instance, ends: frozenset[int], phi: Mapping[int, float]) -> GroupPrices | None:
