@@ -77,7 +77,7 @@ SMT_Z3: dict[str, Any] = {"dive_seconds": 0, "close_gap": False}
 SMT_STATIC: dict[str, Any] = {"bounds": "static", "dive_seconds": 0, "close_gap": False}
 
 #: ``smt-static-0`` (in ``--static``) is smt-static as it was before the delivery
-#: groups' bound and the earliest order (issue 22, second round): the baseline rerun beside it
+#: groups' bound and the earliest order (2026-12-24): the baseline rerun beside it
 
 #: the same without any bound: the encoding alone
 SMT_PLAIN: dict[str, Any] = {"bounds": False, "dive_seconds": 0, "close_gap": False}

@@ -106,7 +106,7 @@ def test_options_are_read_from_command_line_text() -> None:
 @pytest.mark.parametrize(
     ("name", "values", "message"),
     [
-        ("smt", {"bounds": "linear"}, "engine 'smt': option bounds must be one of propagator, static, none (or true/false), not 'linear'"),
+        ("smt", {"bounds": "linear"}, "engine 'smt': option bounds must be one of propagator, static, both, none (or true/false), not 'linear'"),
         ("smt", {"scale": 0}, "engine 'smt': option scale must be a whole number >= 1, not 0"),
         ("auto", {"race": "astar,smtt"}, "engine 'auto': option race must be a list of "),
         ("auto", {"cores": 0}, "engine 'auto': option cores must be a whole number >= 1, not 0"),
