@@ -84,6 +84,8 @@ def _command(cmd: list[str], path: Path, time_limit: float) -> str:
         return check_command(cmd, path, time_limit)
     except subprocess.TimeoutExpired:
         return "unknown"
+    except OSError as exc:
+        raise SystemExit(f"recheck.py: cannot run {cmd[0]!r}: {exc.strerror}") from None
 
 
 if __name__ == "__main__":
