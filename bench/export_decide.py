@@ -42,10 +42,7 @@ FIELDS = ["n", "combine", "seed", "bounds", "solver", "answer", "time_s", "bound
 
 def _z3(path: Path, limit: float) -> str:
     z3 = Path(sys.executable).parent / "z3"
-    try:
-        return check_command([str(z3), f"-T:{int(limit)}"], path, limit + 10)
-    except Exception:  # noqa: BLE001 - a solver past the limit is undecided
-        return "unknown"
+    return check_command([str(z3), f"-T:{int(limit)}"], path, limit + 10)
 
 
 def _decide(solver: str, text: str, limit: float) -> tuple[str, float]:

@@ -14,7 +14,6 @@ import gzip
 import json
 import shlex
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -79,11 +78,9 @@ def _answer(cmd: list[str] | None, path: Path, time_limit: float) -> str:
 
 
 def _command(cmd: list[str], path: Path, time_limit: float) -> str:
-    """A solver command's answer, ``unknown`` when it runs past the limit."""
+    """A solver command's answer (``unknown`` past the limit); a command that cannot run ends the check."""
     try:
         return check_command(cmd, path, time_limit)
-    except subprocess.TimeoutExpired:
-        return "unknown"
     except OSError as exc:
         raise SystemExit(f"recheck.py: cannot run {cmd[0]!r}: {exc.strerror}") from None
 

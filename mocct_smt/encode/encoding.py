@@ -399,7 +399,7 @@ class Encoding:
         if self.earliest:
             info = self._order_of(acts, acts_of, src_lit, dock)
             if self._order_info:
-                self._earliest_order(acts, active, info, self._order_info[-1])
+                self._earliest_order(acts, active, self._order_info[-1])
             self._order_info.append(info)
         if self.static_bounds:
             self._step_bounds(acts, src, src_lit, sv.cost)
@@ -649,9 +649,10 @@ class Encoding:
         """The literals of one step that the next step's order constraints read."""
         inst, T = self.inst, self.t
         busy = {r: T.or_(*(acts[i] for i in acts_of[r])) for r in range(inst.n_robots)}
-        dst = {
-            s: T.or_(*(v for i, v in acts.items() if self.actions[i].dest == s)) for s in self.bsites
-        }
+        into: dict[int, list[Term]] = {s: [] for s in self.bsites}
+        for i, v in acts.items():  # one pass: steps of large instances hold millions of actions
+            into[self.actions[i].dest].append(v)
+        dst = {s: T.or_(*vs) for s, vs in into.items()}
         solo_act = {
             r: T.or_(*(acts[i] for i in acts_of[r] if len(self.actions[i].unit) == 1)) for r in range(inst.n_robots)
         }
@@ -661,7 +662,7 @@ class Encoding:
         }
         return _OrderInfo(busy, dict(src_lit), dst, unsettled)
 
-    def _earliest_order(self, acts: dict[int, Term], active: Term, now: _OrderInfo, before: _OrderInfo) -> None:
+    def _earliest_order(self, acts: dict[int, Term], active: Term, before: _OrderInfo) -> None:
         """No action waits for a step it does not depend on (``earliest``).
 
         An action ``i`` of step ``t`` (unit ``u``, sources ``S``, destination
@@ -932,11 +933,21 @@ class Encoding:
                     work.append(T.b2i(x[o, s], k))
         if not work:
             return
-        stands = [(r, p) for r in range(inst.n_robots) for p in self._robot_sites(r) if pos[r, p] is not False]
-        if any(phi[p] == inf for _, p in stands):
-            return  # a robot may stand where E is out of reach: the telescoping gives nothing
+        stands = self._standing(t, phi)
+        if stands is None:
+            return
         back = [T.b2i(pos[r, p], self.scaled(phi[p]) + 1) for r, p in stands if phi[p] > 0]
         self._assert(T.implies(lit, T.cmp("ge", T.add([lhs, T.num(slack), *back]), T.add(work))))
+
+    def _standing(self, t: int, phi: dict[int, float]) -> list[tuple[int, int]] | None:
+        """Where each robot may stand in state ``t`` (robot, site); None if one may stand where ``E`` is out of reach.
+
+        The bounds with the way back telescope ``φ`` over each robot's path:
+        from a site with ``φ = inf`` that gives nothing.
+        """
+        inst, pos = self.inst, self.pos[t]
+        stands = [(r, p) for r in range(inst.n_robots) for p in self._robot_sites(r) if pos[r, p] is not False]
+        return None if any(phi[p] == inf for _, p in stands) else stands
 
     def _load_potentials(self, phi: dict[int, float]) -> list[dict[tuple[int, int], float]]:
         """The delivery groups' load potentials (:mod:`mocct_smt.encode.groups`), computed once; [] where they do not apply.
@@ -977,8 +988,8 @@ class Encoding:
             return
         T, inst = self.t, self.inst
         pos = self.pos[t]
-        stands = [(r, p) for r in range(inst.n_robots) for p in self._robot_sites(r) if pos[r, p] is not False]
-        if any(phi[p] == inf for _, p in stands):
+        stands = self._standing(t, phi)
+        if stands is None:
             return
         a_s = 1.0 / inst.n_robots if inst.combine is Combine.MAX else 1.0
         back = [T.b2i(pos[r, p], ceil(a_s * phi[p] * self.scale)) for r, p in stands if phi[p] > 0]

@@ -101,8 +101,12 @@ class GroupPrices:
     c2: int
     cmax: int
     a_s: float
+    _hub_index: dict[int, int] = field(default_factory=dict)
     _trees: dict[Leaves, list[float]] = field(default_factory=dict)
     _prices: dict[Leaves, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self._hub_index = {v: i for i, v in enumerate(self.hubs)}
 
     @property
     def a_p(self) -> float:
@@ -138,7 +142,7 @@ class GroupPrices:
 
     def _forest_into(self, blocks: list[Leaves], spots: tuple[int, ...]) -> float:
         """The cheapest forest taking each block to a distinct spot of ``spots`` (all blocks, all spots)."""
-        index = {v: i for i, v in enumerate(self.hubs)}
+        index = self._hub_index
         best = INF
         for order in itertools.permutations(spots):
             v = sum(self.tree(b)[index[f]] for b, f in zip(blocks, order, strict=True))
@@ -148,6 +152,7 @@ class GroupPrices:
     def pair_entry(self, leaves: Leaves) -> float:
         """The cheapest pair entry of the group: forest into a skim set ``S`` anchored at a hub, plus its charge."""
         best = INF
+        partitions = {k: set_partitions(leaves, k) for k in range(1, len(leaves) + 1)}
         for a in self.hubs:
             check()
             base = self.a_p * 2.0 * self.phi[a]
@@ -160,7 +165,7 @@ class GroupPrices:
                     entry = base + self.a_p * hull
                     if entry >= best:
                         continue
-                    for blocks in set_partitions(leaves, k):
+                    for blocks in partitions[k]:
                         best = min(best, entry + self._forest_into(blocks, S))
         return best
 

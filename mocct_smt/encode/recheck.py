@@ -36,10 +36,13 @@ def check_cvc5(text: str, time_limit_s: float | None = None) -> str:
 
 
 def check_command(command: list[str], path: str | Path, time_limit_s: float | None = None) -> str:
-    """The first ``sat``/``unsat``/``unknown`` line a solver command prints for ``path``."""
-    proc = subprocess.run(
-        [*command, str(path)], capture_output=True, text=True, timeout=time_limit_s, check=False
-    )
+    """The first ``sat``/``unsat``/``unknown`` line a solver command prints for ``path``; ``unknown`` past the limit."""
+    try:
+        proc = subprocess.run(
+            [*command, str(path)], capture_output=True, text=True, timeout=time_limit_s, check=False
+        )
+    except subprocess.TimeoutExpired:
+        return "unknown"
     for line in proc.stdout.splitlines():
         if line.strip() in ("sat", "unsat", "unknown"):
             return line.strip()

@@ -286,9 +286,19 @@ class SmtRun:
         st.time_s = round(time.perf_counter() - self.start, 6)
         return SolveResult(Status.OPTIMAL, (), 0.0, 0.0, "smt", self.H, st)
 
+    @property
+    def uses_propagator(self) -> bool:
+        """Whether the astar-priced user propagator is attached (``bounds`` propagator or both)."""
+        return self.mode in ("propagator", "both")
+
+    @property
+    def states_static(self) -> bool:
+        """Whether the encoding states its static bounds and the earliest order (``bounds`` static or both)."""
+        return self.mode in ("static", "both")
+
     def _prepare_bounds(self) -> None:
         """The heuristic, the steps bound and the step prices (the propagator's; none without it)."""
-        if self.mode in ("propagator", "both"):
+        if self.uses_propagator:
             from ..bounds.heuristic import astar_heuristic
             from ..bounds.prices import StepPrices
             from ..bounds.steps_needed import steps_lower_bound
@@ -360,8 +370,8 @@ class SmtRun:
         try:
             # the action enumeration asks the active deadline (time, memory, Ctrl-C)
             self.enc = Encoding(self.inst, self.terms, o.scale, symmetry=o.symmetry, cost_to_go=o.cost_to_go,
-                                static_bounds=self.mode in ("static", "both"),
-                                earliest=self.mode in ("static", "both") and o.earliest,
+                                static_bounds=self.states_static,
+                                earliest=self.states_static and o.earliest,
                                 group_bound=o.groups)
         except (DeadlineReached, KeyboardInterrupt) as exc:
             self.phases["encode"] = time.perf_counter() - t_enc
@@ -383,7 +393,7 @@ class SmtRun:
         for k, v in (o.z3_params or {}).items():
             solver.set(k, v)
         self.stats.actions = len(self.enc.actions)
-        if self.mode in ("propagator", "both"):
+        if self.uses_propagator:
             from ..bounds.prices import lookahead_bound
             from .smt_bounds import StateBoundPropagator
 
