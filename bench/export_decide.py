@@ -6,12 +6,15 @@ encoding's scaled optimum ``K`` (``close_gap=False``: z3's own proof, so
 ``K`` is exact), and the SMT-LIB question ``cost <= K - 1`` is exported with
 the static bounds (the export's default) or without them. z3 (the command
 line, ``-T:LIMIT``) and cvc5 (the PyPI package, ``tlimit-per``) answer it from
-the file alone, one after the other, so they are measured side by side. The
+the file alone, one after the other, so they are measured side by side;
+``cvc5-hints`` is cvc5 on the same question exported with ``hints="cvc5"``
+(``export-smt --hints cvc5``: cvc5's justification decisions set in the file). The
 answer must be ``unsat`` or ``unknown``: a ``sat`` is a wrong answer, printed,
 and the script exits 1.
 
     .venv/bin/python bench/export_decide.py --n 6 --seeds 10 --time-limit 60
     .venv/bin/python bench/export_decide.py --n 6 --seeds 3 --bounds none --tag export_decide_none
+    .venv/bin/python bench/export_decide.py --n 6 --solvers z3 cvc5 cvc5-hints --tag export_decide_hints
 
 Writes ``bench/results/TAG.csv`` (every answer) and ``TAG.md`` (decided
 counts and median times per solver; an undecided file counts as the limit).
@@ -48,7 +51,7 @@ def _z3(path: Path, limit: float) -> str:
 def _decide(solver: str, text: str, limit: float) -> tuple[str, float]:
     """One solver's answer to ``text`` and its wall time."""
     start = time.perf_counter()
-    if solver == "cvc5":
+    if solver.startswith("cvc5"):
         answer = check_cvc5(text, limit)
     else:
         with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:
@@ -65,7 +68,7 @@ def main() -> int:
     ap.add_argument("--combine", default="max", choices=["max", "sum"])
     ap.add_argument("--bounds", default="static", choices=["static", "none"])
     ap.add_argument("--time-limit", type=float, default=60.0)
-    ap.add_argument("--solvers", nargs="+", default=["z3", "cvc5"], choices=["z3", "cvc5"])
+    ap.add_argument("--solvers", nargs="+", default=["z3", "cvc5"], choices=["z3", "cvc5", "cvc5-hints"])
     ap.add_argument("--tag", default="export_decide")
     args = ap.parse_args()
     rows: list[dict[str, object]] = []
@@ -77,8 +80,9 @@ def main() -> int:
             print(f"seed {seed}: smt {res.status.value}, skipped")
             continue
         k = int(res.stats["scaled_cost"])
-        text = export_smtlib(inst, inst.horizon, k - 1, bounds=args.bounds)
         for solver in args.solvers:
+            hints = "cvc5" if solver == "cvc5-hints" else None
+            text = export_smtlib(inst, inst.horizon, k - 1, bounds=args.bounds, hints=hints)
             answer, took = _decide(solver, text, args.time_limit)
             wrong += answer == "sat"
             rows.append({"n": args.n, "combine": args.combine, "seed": seed, "bounds": args.bounds,

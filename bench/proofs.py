@@ -31,6 +31,7 @@ printed and the script exits 1.
     .venv/bin/python bench/proofs.py --parts figure5 --n 8 --seeds 3 --tag quick
     .venv/bin/python bench/proofs.py --variants --parts figure5 --n 4 5   # smt's bound options A/B
     .venv/bin/python bench/proofs.py --static --n 4 5 6                  # static bounds vs none vs astar
+    .venv/bin/python bench/proofs.py --static --n 8 --smt-max-n 8 --engines astar smt-static smt-z3
 
 ``smt-static`` is smt with the encoding's static bounds and z3's proof alone
 (``bounds="static"``: no propagator, no dives, no proof by the bound, no
@@ -291,7 +292,12 @@ def main(argv: list[str] | None = None) -> int:
                     help="smt's options side by side beside astar (VARIANTS; no scenarios)")
     ap.add_argument("--static", action="store_true",
                     help="the static bounds (smt-static) beside no bounds (smt-plain) and astar (STATIC; no scenarios)")
+    ap.add_argument("--engines", nargs="+", metavar="LABEL",
+                    help="run only these columns (e.g. astar smt-static smt-z3); default all of the set")
     a = ap.parse_args(argv)
+    known = {*LABELS, "astar", "smt"}
+    if a.engines and not set(a.engines) <= known:
+        ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)}; known: {sorted(known)}")
     a.tag = a.tag or ("proofs_variants" if a.variants else "proofs_static" if a.static else "proofs")
 
     RESULTS.mkdir(exist_ok=True)
@@ -302,7 +308,7 @@ def main(argv: list[str] | None = None) -> int:
             rows = list(csv.DictReader(fh))
     done = {"|".join([r["part"], r["instance"], r["n"], r["combine"], r["seed"], r["engine"]]) for r in rows}
     runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants, a.z3_max_n, a.static)
-            if r.key not in done]
+            if r.key not in done and (not a.engines or r.key.rsplit("|", 1)[1] in a.engines)]
     new = not csv_path.exists()
     with open(csv_path, "a", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=FIELDS)

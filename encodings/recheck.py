@@ -3,6 +3,7 @@
     .venv/bin/python encodings/recheck.py                 # every solver found: z3, cvc5, yices-smt2, ...
     .venv/bin/python encodings/recheck.py --solver "z3 -T:60"
     .venv/bin/python encodings/recheck.py --cvc5-python   # cvc5 from PyPI, in process
+    .venv/bin/python encodings/recheck.py --cvc5-hints    # the same, with export-smt --hints cvc5's options
 
 Exit code 0 when every answer matches, 1 otherwise.
 """
@@ -23,6 +24,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
 from mocct_smt.encode.recheck import check_command, check_cvc5  # noqa: E402
+from mocct_smt.encode.smtlib import HINTS  # noqa: E402
 
 KNOWN = ["z3", "cvc5", "yices-smt2", "mathsat", "opensmt"]
 
@@ -31,32 +33,37 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--solver", action="append", help="a solver command line (repeatable)")
     ap.add_argument("--cvc5-python", action="store_true", help="also check with the cvc5 Python package")
+    ap.add_argument("--cvc5-hints", action="store_true",
+                    help="also check with the cvc5 Python package, the file led by export-smt --hints cvc5's options")
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="+", help="check only the files whose names contain one of these")
     args = ap.parse_args()
     expected = json.loads((HERE / "corpus" / "expected.json").read_text())
-    solvers: list[tuple[str, list[str] | None]] = []
+    # (label, command line, or None for cvc5 in process with the lines that lead its file)
+    solvers: list[tuple[str, list[str] | None, str]] = []
     for cmd in args.solver or []:
-        solvers.append((cmd, shlex.split(cmd)))
+        solvers.append((cmd, shlex.split(cmd), ""))
     if not args.solver:
         bindir = Path(sys.executable).parent
         for name in KNOWN:
             exe = shutil.which(name) or (str(bindir / name) if (bindir / name).exists() else None)
             if exe:
-                solvers.append((name, [exe]))
+                solvers.append((name, [exe], ""))
     if args.cvc5_python:
-        solvers.append(("cvc5 (python)", None))
+        solvers.append(("cvc5 (python)", None, ""))
+    if args.cvc5_hints:
+        solvers.append(("cvc5 (hints)", None, "".join(line + "\n" for line in HINTS["cvc5"])))
     if not solvers:
-        print("no solver found; pass --solver CMD or --cvc5-python")
+        print("no solver found; pass --solver CMD, --cvc5-python or --cvc5-hints")
         return 1
     bad = 0
-    for label, cmd in solvers:
+    for label, cmd, lead in solvers:
         for name, exp in sorted(expected.items()):
             if args.only and not any(part in name for part in args.only):
                 continue
             path = HERE / "corpus" / name
             t = time.perf_counter()
-            got = _answer(cmd, path, args.time_limit)
+            got = _answer(cmd, path, args.time_limit, lead)
             ok = got == exp["answer"]
             bad += not ok
             print(f"{label:14s} {name:36s} {got:7s} expected {exp['answer']:5s} "
@@ -64,11 +71,11 @@ def main() -> int:
     return 1 if bad else 0
 
 
-def _answer(cmd: list[str] | None, path: Path, time_limit: float) -> str:
-    """One solver's answer to one corpus file (a ``.gz`` file is unpacked first)."""
+def _answer(cmd: list[str] | None, path: Path, time_limit: float, lead: str = "") -> str:
+    """One solver's answer to one corpus file (a ``.gz`` file is unpacked first; ``lead`` leads cvc5's text)."""
     text = gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else None
     if cmd is None:
-        return check_cvc5(text if text is not None else path.read_text(), time_limit)
+        return check_cvc5(lead + (text if text is not None else path.read_text()), time_limit)
     if text is None:
         return _command(cmd, path, time_limit)
     with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:

@@ -538,7 +538,7 @@ def cmd_export_smt(args: argparse.Namespace) -> int:
     bound = args.bound_scaled if args.bound_scaled is not None else (
         None if args.bound is None else scaled_bound(args.bound)
     )
-    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound, bounds=args.bounds), [args.instance])
+    write_atomic(args.output, export_smtlib(inst, inst.horizon, bound, bounds=args.bounds, hints=args.hints), [args.instance])
     print(f"wrote {args.output} (horizon {inst.horizon})", file=sys.stderr)
     return EXIT_OK
 
@@ -746,6 +746,11 @@ def _add_export_smt_parser(sub: Any) -> None:
     xs.add_argument(
         "--bounds", choices=("static", "none"), default="static",
         help="state the encoding's implied lower bounds on the costs in the file (default static), or none",
+    )
+    xs.add_argument(
+        "--hints", choices=("cvc5",),
+        help="set this solver's own search options at the top of the file (cvc5: justification decisions); "
+        "default: none, a file for every solver",
     )
     _add_overrides(xs)
     xs.set_defaults(func=cmd_export_smt)

@@ -18,7 +18,7 @@ from ..model import Instance
 from .encoding import DEFAULT_SCALE, Encoding
 from .terms import PysmtTerms
 
-__all__ = ["BOUNDS", "export_smtlib", "scaled_bound"]
+__all__ = ["BOUNDS", "HINTS", "export_smtlib", "scaled_bound"]
 
 
 def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
@@ -30,9 +30,22 @@ def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
 #: the ``bounds`` of :func:`export_smtlib`: implied bounds stated in the file, or none
 BOUNDS = ("static", "none")
 
+#: the ``hints`` of :func:`export_smtlib`: a solver's own options, written at the top of the file.
+#:
+#: ``cvc5``: for ``QF_LIA`` cvc5 picks its SAT decisions by activity alone
+#: (``decision=internal``); ``justification`` decides what the file's
+#: assertions still need, so the goal and the frame axioms lead it to the
+#: actions. On the Figure 5 ``.below`` questions it is what lets cvc5 decide
+#: them at all (``bench/export_decide.py --solvers cvc5 cvc5-hints``). Other
+#: solvers do not know the option: SMT-LIB lets them answer ``unsupported``,
+#: z3 prints an error line and answers the question all the same. So the
+#: hint is asked for, never the default: the default file is for every solver.
+HINTS: dict[str, tuple[str, ...]] = {"cvc5": ("(set-option :decision justification)",)}
+
 
 def export_smtlib(
-    inst: Instance, horizon: int, bound: int | None = None, *, scale: int = DEFAULT_SCALE, bounds: str = "static"
+    inst: Instance, horizon: int, bound: int | None = None, *, scale: int = DEFAULT_SCALE, bounds: str = "static",
+    hints: str | None = None,
 ) -> str:
     """The encoding of ``inst`` over ``horizon`` steps as an SMT-LIB 2 script.
 
@@ -53,6 +66,10 @@ def export_smtlib(
         (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`), implied
         constraints that leave the answer unchanged and give every solver's
         arithmetic something to prune with; ``"none"``: the encoding alone.
+    hints
+        ``None`` (the default): a file for every solver; a key of
+        :data:`HINTS` (``"cvc5"``): that solver's options are set at the top
+        of the file. They change how it searches, never the question.
 
     Returns
     -------
@@ -76,6 +93,8 @@ def export_smtlib(
         )
     if bounds not in BOUNDS:
         raise ValueError(f"bounds must be one of {', '.join(BOUNDS)}, got {bounds!r}")
+    if hints is not None and hints not in HINTS:
+        raise ValueError(f"hints must be one of {', '.join(HINTS)}, got {hints!r}")
     terms = PysmtTerms()
     enc = Encoding(inst, terms, scale, static_bounds=bounds == "static", earliest=bounds == "static")
     size = horizon * max(1, len(enc.actions))
@@ -97,6 +116,10 @@ def export_smtlib(
     if bound is not None:
         out.write(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?\n")
     out.write(f"; bounds: {bounds}" + (" (implied lower bounds on step and remaining costs; actions as early as they can be)" if bounds == "static" else "") + "\n")
+    if hints is not None:
+        out.write(f"; hints: {hints}'s own options (other solvers may answer unsupported, or print an error, and go on)\n")
+    for option in HINTS.get(hints or "", ()):
+        out.write(option + "\n")  # before set-logic: some options may only be set in start mode
     out.write(f"(set-logic {logic})\n")
     for name, sort in terms.declared:
         out.write(f"(declare-fun {name} () {sort})\n")

@@ -87,3 +87,53 @@ def test_a_search_proof_gives_one_k(tmp_path: Path) -> None:
     result = solve(inst, "smt", close_gap=False)
     assert result.stats["proof"] == "search"
     assert result.stats["scaled_lower_bound"] == result.stats["scaled_cost"]
+
+
+def _cvc5_on(text: str) -> tuple[str, str]:
+    """cvc5's answer to a script and its ``decision`` option once the script has run."""
+    import cvc5
+
+    tm = cvc5.TermManager()
+    solver = cvc5.Solver(tm)
+    symbols = cvc5.SymbolManager(tm)
+    parser = cvc5.InputParser(solver, symbols)
+    parser.setStringInput(cvc5.InputLanguage.SMT_LIB_2_6, text, "q.smt2")
+    answer = ""
+    while not (cmd := parser.nextCommand()).isNull():
+        out = cmd.invoke(solver, symbols).strip()
+        answer = out or answer
+    return answer, solver.getOption("decision")
+
+
+@pytest.mark.parametrize("path", CASES[:3], ids=lambda p: p.stem)
+def test_cvc5_hints_change_the_search_not_the_question(path: Path) -> None:
+    """Tests that hints="cvc5" adds its option lines and a comment only, cvc5 takes them, and answers alike."""
+    inst = load_instance(path)
+    best = solve(inst, "smt", close_gap=False).stats["scaled_cost"]
+    for bound, answer in ((best, "sat"), (best - 1, "unsat")):
+        plain = export_smtlib(inst, inst.horizon, bound)
+        hinted = export_smtlib(inst, inst.horizon, bound, hints="cvc5")
+        added = [line for line in hinted.splitlines() if line not in plain.splitlines()]
+        assert added == ["; hints: cvc5's own options (other solvers may answer unsupported, or print an error, "
+                         "and go on)", "(set-option :decision justification)"]
+        assert [line for line in hinted.splitlines() if line not in added] == plain.splitlines()
+        assert _cvc5_on(plain) == (answer, "internal")
+        assert _cvc5_on(hinted) == (answer, "justification")
+
+
+def test_export_smt_hints_flag(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests export-smt --hints: cvc5's option at the top, none without it, and an unknown solver refused."""
+    out = tmp_path / "q.smt2"
+    path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
+    assert main(["export-smt", str(path), "--bound", "642.65", "-o", str(out), "--hints", "cvc5"]) == 0
+    assert "(set-option :decision justification)\n(set-logic QF_LIA)" in out.read_text()
+    assert check_cvc5(out.read_text()) == "unsat"
+    assert main(["export-smt", str(path), "--bound", "642.65", "-o", str(out)]) == 0
+    assert "set-option" not in out.read_text()
+    out.unlink()
+    with pytest.raises(SystemExit) as exc:
+        main(["export-smt", str(path), "-o", str(out), "--hints", "z3"])
+    assert exc.value.code == 2 and not out.exists()
+    assert "argument --hints: invalid choice: 'z3' (choose from 'cvc5')" in capsys.readouterr().err
+    with pytest.raises(ValueError, match="hints must be one of cvc5, got 'z3'"):
+        export_smtlib(load_instance(path), 2, hints="z3")
