@@ -548,7 +548,7 @@ class SmtRun:
         elif self.ub_units is not None:
             self._tighten(self.ub_units)
         self._report(T)
-        improved, fall_back = self._minimise(T, lit)
+        improved, fall_back = self._minimise(T, self._goal_for_checks(T, lit))
         self.per_horizon.append({"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved})
         if fall_back:
             self.fell_back = True
@@ -561,6 +561,23 @@ class SmtRun:
             return True
         return False
 
+    def _goal_for_checks(self, T: int, lit: Any) -> Any:
+        """The assumption of ``T``'s checks: its goal literal, or None once that literal is asserted.
+
+        At the last horizon (the only one unless ``incremental``) no later
+        check assumes another goal, so with ``goal_asserted`` the literal is
+        asserted and z3 checks without assumptions. z3's solver for QF_LIA
+        then solves each check with its preprocessing (the goal's units and
+        the budget at level 0); any assumption switches it to its
+        incremental core for good. Measured on Figure 5 n = 6, ``static``:
+        seed 8 proved in 19.0 s against 49.7 s
+        (``bench/results/notes/2026-12-24-goal-asserted.md``).
+        """
+        if T != self.H or not self.options.goal_asserted:
+            return lit
+        self.solver.add(lit)
+        return None
+
     def _first_plan_limit(self, T: int) -> float | None:
         """A single check at the bound with no plan yet: seconds to find one before the fallback (else None)."""
         o = self.options
@@ -572,7 +589,9 @@ class SmtRun:
         return limit
 
     def _minimise(self, T: int, lit: Any) -> tuple[int, bool]:
-        """Check and tighten until unsat, a limit, or the closed gap: the plans found, and whether to fall back.
+        """Check (assuming ``lit``, unless None) and tighten until unsat, a limit, or the closed gap.
+
+        Returns the plans found, and whether to fall back.
 
         With no plan yet at the bound, if z3 finds none soon the caller falls
         back to the horizons in turn, which find plans early
@@ -834,7 +853,7 @@ def _conflicts(solver: Any) -> int | None:
 
 
 def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], guard: Deadline | None = None) -> Any:
-    """``solver.check(lit)``, interruptible by Ctrl-C and, through ``guard``, by the memory limit.
+    """``solver.check(lit)`` (``lit`` None: no assumption), interruptible by Ctrl-C and, through ``guard``, by the memory limit.
 
     Python runs its SIGINT handler only between bytecodes, so a check in the
     main thread would finish before Ctrl-C is seen. The check runs in a
@@ -857,7 +876,7 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], gua
 
     def work() -> None:
         try:
-            out.append(solver.check(lit))
+            out.append(solver.check() if lit is None else solver.check(lit))
         except BaseException as exc:  # re-raised in the caller's thread
             err.append(exc)
         finally:
@@ -944,6 +963,10 @@ class SmtOptions(Options):
     groups
         With ``bounds="static"`` or ``"both"``: state the delivery groups' bound
         (:mod:`mocct_smt.encode.groups`) among the static bounds.
+    goal_asserted
+        At the last horizon (the only one unless ``incremental``), assert its
+        goal literal and check without assumptions (:meth:`SmtRun._goal_for_checks`).
+        Off: every check assumes the goal literal (the engine before 2026-12-24).
     lookahead
         From the second time a state is fixed, bound it by its cheapest
         step plus the heuristic of where that leads (stronger, dearer).
@@ -999,6 +1022,7 @@ class SmtOptions(Options):
     merge: bool = True
     earliest: bool = True
     groups: bool = True
+    goal_asserted: bool = True
     dive_seconds: float = DIVE_SECONDS
     close_gap: bool = True
     upper_bound: float | None = None

@@ -85,6 +85,22 @@ def test_same_optimum_as_exact_by_z3_alone(seed: int) -> None:
     assert_same_optimum(random_case(seed), **Z3_ONLY)
 
 
+#: option sets that reach the goal literal both ways: assumed at every check, asserted at the
+#: last horizon only after the earlier ones were assumed (incremental), with and without the propagator
+GOAL_WAYS: list[dict[str, Any]] = [
+    {"bounds": "static", "goal_asserted": False, **Z3_ONLY},
+    {"bounds": "static", "incremental": True, "warm_start": False, **Z3_ONLY},
+    {"incremental": True, "warm_start": False, **Z3_ONLY},
+    {"goal_asserted": False, **Z3_ONLY},
+]
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_same_optimum_as_exact_with_the_goal_assumed_or_asserted(seed: int) -> None:
+    """Tests that smt and exact agree whether the goal literal is assumed or, at the last horizon, asserted."""
+    assert_same_optimum(random_case(seed), **GOAL_WAYS[seed % len(GOAL_WAYS)])
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(60, 78))
 def test_same_optimum_as_exact_larger(seed: int) -> None:
