@@ -89,16 +89,25 @@ DIVE_SECONDS = 1.0
 
 
 def _z3_stats(solver: Any, stats: SmtStats) -> None:
-    """z3's own counters of ``solver`` into ``stats`` (those z3 reports)."""
+    """z3's own counters of ``solver`` into ``stats`` (those z3 reports).
+
+    z3 leaves out a search counter that stayed at zero: once it has checked,
+    a missing one is 0 (a proof at level 0, with the goal asserted, has no
+    conflict and no decision).
+    """
     st = solver.statistics()
     names = set(st.keys())
+    checked = "num checks" in names
 
     def get(key: str) -> Any:
         return st.get_key_value(key) if key in names else None
 
-    stats.z3_conflicts = get("conflicts")
-    stats.z3_decisions = get("decisions")
-    stats.z3_propagations = get("propagations")
+    def count(key: str) -> Any:
+        return st.get_key_value(key) if key in names else (0 if checked else None)
+
+    stats.z3_conflicts = count("conflicts")
+    stats.z3_decisions = count("decisions")
+    stats.z3_propagations = count("propagations")
     stats.z3_memory = get("memory")
     stats.z3_max_memory = get("max memory")
     stats.z3_restarts = get("restarts")
