@@ -51,3 +51,20 @@ def test_a_small_run_writes_its_table_and_resumes(tmp_path: Path, capsys: pytest
     assert proofs.main(args) == 0
     with open(f"{tag}.csv", newline="") as fh:
         assert len(list(csv.DictReader(fh))) == len(rows)
+
+
+def test_engines_runs_only_the_named_columns(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Tests that --engines keeps the named columns only (smt-static and its goal-assumed twin agree), and refuses an unknown label."""
+    proofs = _proofs_module()
+    tag = str(tmp_path / "q")
+    args = ["--static", "--parts", "figure5", "--n", "3", "--seeds", "1", "--tag", tag,
+            "--engines", "astar", "smt-static", "smt-static-assume"]
+    assert proofs.main(args) == 0
+    with open(f"{tag}.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert sorted(r["engine"] for r in rows) == ["astar", "smt-static", "smt-static-assume"]
+    assert all(r["status"] == "optimal" for r in rows)
+    with pytest.raises(SystemExit) as exc:
+        proofs.main(["--engines", "astar", "smt-statix", "--tag", str(tmp_path / "r")])
+    assert exc.value.code == 2 and not Path(f"{tmp_path / 'r'}.csv").exists()
+    assert "--engines: unknown label(s) ['smt-statix']" in capsys.readouterr().err
