@@ -80,10 +80,12 @@ def main() -> int:
             print(f"seed {seed}: smt {res.status.value}, skipped")
             continue
         k = int(res.stats["scaled_cost"])
+        texts: dict[str | None, str] = {}
         for solver in args.solvers:
             hints = "cvc5" if solver == "cvc5-hints" else None
-            text = export_smtlib(inst, inst.horizon, k - 1, bounds=args.bounds, hints=hints)
-            answer, took = _decide(solver, text, args.time_limit)
+            if hints not in texts:
+                texts[hints] = export_smtlib(inst, inst.horizon, k - 1, bounds=args.bounds, hints=hints)
+            answer, took = _decide(solver, texts[hints], args.time_limit)
             wrong += answer == "sat"
             rows.append({"n": args.n, "combine": args.combine, "seed": seed, "bounds": args.bounds,
                          "solver": solver, "answer": answer, "time_s": round(took, 2), "bound_scaled": k - 1})

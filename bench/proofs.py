@@ -298,9 +298,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--engines", nargs="+", metavar="LABEL",
                     help="run only these columns (e.g. astar smt-static smt-z3); default all of the set")
     a = ap.parse_args(argv)
-    known = {*LABELS, "astar", "smt"}
+    known = set(STATIC if a.static else VARIANTS if a.variants else ("auto", "astar", "smt", "smt-z3", "smt-static"))
     if a.engines and not set(a.engines) <= known:
-        ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)}; known: {sorted(known)}")
+        ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)} for this set; known: {sorted(known)}")
     a.tag = a.tag or ("proofs_variants" if a.variants else "proofs_static" if a.static else "proofs")
 
     RESULTS.mkdir(exist_ok=True)

@@ -24,7 +24,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
 from mocct_smt.encode.recheck import check_command, check_cvc5  # noqa: E402
-from mocct_smt.encode.smtlib import HINTS  # noqa: E402
+from mocct_smt.encode.smtlib import hint_lines  # noqa: E402
 
 KNOWN = ["z3", "cvc5", "yices-smt2", "mathsat", "opensmt"]
 
@@ -52,7 +52,7 @@ def main() -> int:
     if args.cvc5_python:
         solvers.append(("cvc5 (python)", None, ""))
     if args.cvc5_hints:
-        solvers.append(("cvc5 (hints)", None, "".join(line + "\n" for line in HINTS["cvc5"])))
+        solvers.append(("cvc5 (hints)", None, hint_lines("cvc5")))
     if not solvers:
         print("no solver found; pass --solver CMD, --cvc5-python or --cvc5-hints")
         return 1

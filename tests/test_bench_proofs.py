@@ -64,7 +64,8 @@ def test_engines_runs_only_the_named_columns(tmp_path: Path, capsys: pytest.Capt
         rows = list(csv.DictReader(fh))
     assert sorted(r["engine"] for r in rows) == ["astar", "smt-static", "smt-static-assume"]
     assert all(r["status"] == "optimal" for r in rows)
-    with pytest.raises(SystemExit) as exc:
-        proofs.main(["--engines", "astar", "smt-statix", "--tag", str(tmp_path / "r")])
-    assert exc.value.code == 2 and not Path(f"{tmp_path / 'r'}.csv").exists()
-    assert "--engines: unknown label(s) ['smt-statix']" in capsys.readouterr().err
+    for bad, wrong in ((["astar", "smt-statix"], "['smt-statix']"), (["smt-static-assume"], "['smt-static-assume']")):
+        with pytest.raises(SystemExit) as exc:
+            proofs.main(["--engines", *bad, "--tag", str(tmp_path / "r")])  # without --static
+        assert exc.value.code == 2 and not Path(f"{tmp_path / 'r'}.csv").exists()
+        assert f"--engines: unknown label(s) {wrong} for this set" in capsys.readouterr().err

@@ -18,7 +18,12 @@ from ..model import Instance
 from .encoding import DEFAULT_SCALE, Encoding
 from .terms import PysmtTerms
 
-__all__ = ["BOUNDS", "HINTS", "export_smtlib", "scaled_bound"]
+__all__ = ["BOUNDS", "HINTS", "export_smtlib", "hint_lines", "scaled_bound"]
+
+
+def hint_lines(hints: str | None) -> str:
+    """The option lines :func:`export_smtlib` writes for ``hints`` (a key of :data:`HINTS`, or None: none)."""
+    return "".join(line + "\n" for line in HINTS[hints]) if hints is not None else ""
 
 
 def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
@@ -35,11 +40,12 @@ BOUNDS = ("static", "none")
 #: ``cvc5``: for ``QF_LIA`` cvc5 picks its SAT decisions by activity alone
 #: (``decision=internal``); ``justification`` decides what the file's
 #: assertions still need, so the goal and the frame axioms lead it to the
-#: actions. On the Figure 5 ``.below`` questions it is what lets cvc5 decide
-#: them at all (``bench/export_decide.py --solvers cvc5 cvc5-hints``). Other
-#: solvers do not know the option: SMT-LIB lets them answer ``unsupported``,
-#: z3 prints an error line and answers the question all the same. So the
-#: hint is asked for, never the default: the default file is for every solver.
+#: actions. On the Figure 5 n = 6 ``.below`` questions cvc5 decided 6/10
+#: with it, 2/10 without (``bench/export_decide.py --solvers cvc5
+#: cvc5-hints``). Other solvers do not know the option: SMT-LIB lets them
+#: answer ``unsupported``; z3 prints an error (with the list of its
+#: parameters), answers the question all the same and exits 1. So the hint
+#: is asked for, never the default: the default file is for every solver.
 HINTS: dict[str, tuple[str, ...]] = {"cvc5": ("(set-option :decision justification)",)}
 
 
@@ -118,8 +124,7 @@ def export_smtlib(
     out.write(f"; bounds: {bounds}" + (" (implied lower bounds on step and remaining costs; actions as early as they can be)" if bounds == "static" else "") + "\n")
     if hints is not None:
         out.write(f"; hints: {hints}'s own options (other solvers may answer unsupported, or print an error, and go on)\n")
-    for option in HINTS.get(hints or "", ()):
-        out.write(option + "\n")  # before set-logic: some options may only be set in start mode
+    out.write(hint_lines(hints))  # before set-logic: some options may only be set in start mode
     out.write(f"(set-logic {logic})\n")
     for name, sort in terms.declared:
         out.write(f"(declare-fun {name} () {sort})\n")

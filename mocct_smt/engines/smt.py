@@ -1,8 +1,9 @@
 """The ``smt`` engine: bounded-horizon optimization in z3.
 
 One z3 ``Solver`` holds the encoding of :mod:`mocct_smt.encode`, built one
-step at a time. The goal is attached to the last step by an assumption
-literal. The objective is minimised by bound tightening: each plan found
+step at a time. The goal is attached to the last step by a literal, assumed
+while later horizons may follow and asserted at the last one
+(``goal_asserted``). The objective is minimised by bound tightening: each plan found
 adds ``cost <= found - 1`` (scaled units) for good, and the search is done
 when that is unsatisfiable. A ``Solver`` with bounds is used rather than
 ``Optimize`` because every unsatisfiable check is then exactly the question
@@ -88,29 +89,57 @@ get_engine("ons")  # the warm start's engine, run through the registry (_warm_st
 DIVE_SECONDS = 1.0
 
 
-def _z3_stats(solver: Any, stats: SmtStats) -> None:
-    """z3's own counters of ``solver`` into ``stats`` (those z3 reports).
+#: z3's search counters, summed over the checks of a solve (:class:`_Z3Counters`)
+_COUNTERS = ("conflicts", "decisions", "propagations", "restarts")
 
-    z3 leaves out a search counter that stayed at zero: once it has checked,
-    a missing one is 0 (a proof at level 0, with the goal asserted, has no
-    conflict and no decision).
+
+class _Z3Counters:
+    """z3's search counters summed over the checks of one solver.
+
+    ``SolverFor`` answers a first check without assumptions with its tactic
+    solver, and every check after a later assertion with its incremental
+    core; each keeps its own counters (the core's grow across its checks),
+    and ``statistics()`` shows the current one's only, leaving out those at
+    zero. A snapshot whose ``num checks`` did not grow is a new solver's: the
+    previous one's counts are kept as an offset.
     """
+
+    def __init__(self) -> None:
+        self.offset = dict.fromkeys(_COUNTERS, 0)
+        self.last: dict[str, int] = {}
+        self.seen = False
+
+    def after_check(self, solver: Any) -> None:
+        """Take the counters after a check of ``solver``."""
+        st = solver.statistics()
+        names = set(st.keys())
+        if "num checks" not in names:
+            return  # the tactic answered, or was stopped, before any search: no counters
+        snap = {k: st.get_key_value(k) for k in (*_COUNTERS, "num checks") if k in names}
+        if snap["num checks"] <= self.last.get("num checks", 0):
+            for k in _COUNTERS:
+                self.offset[k] += self.last.get(k, 0)
+        self.last, self.seen = snap, True
+
+    def total(self, key: str) -> int | None:
+        """The sum over the checks (None: no check searched)."""
+        return self.offset[key] + self.last.get(key, 0) if self.seen else None
+
+
+def _z3_stats(solver: Any, counters: _Z3Counters, stats: SmtStats) -> None:
+    """z3's own counters into ``stats``: the search's summed over its checks, memory from ``solver``."""
     st = solver.statistics()
     names = set(st.keys())
-    checked = "num checks" in names
 
     def get(key: str) -> Any:
         return st.get_key_value(key) if key in names else None
 
-    def count(key: str) -> Any:
-        return st.get_key_value(key) if key in names else (0 if checked else None)
-
-    stats.z3_conflicts = count("conflicts")
-    stats.z3_decisions = count("decisions")
-    stats.z3_propagations = count("propagations")
+    stats.z3_conflicts = counters.total("conflicts")
+    stats.z3_decisions = counters.total("decisions")
+    stats.z3_propagations = counters.total("propagations")
     stats.z3_memory = get("memory")
     stats.z3_max_memory = get("max memory")
-    stats.z3_restarts = get("restarts")
+    stats.z3_restarts = counters.total("restarts")
 
 
 def solve_smt(
@@ -129,6 +158,9 @@ def solve_smt(
     incremental: bool = False,
     warm_start: bool | None = None,
     merge: bool = True,
+    earliest: bool = True,
+    groups: bool = True,
+    goal_asserted: bool = True,
     dive_seconds: float = DIVE_SECONDS,
     close_gap: bool = True,
     upper_bound: float | None = None,
@@ -150,7 +182,7 @@ def solve_smt(
     progress
         Called with a :class:`~mocct_smt.engines.base.ProgressEvent` at each
         horizon and each better plan.
-    scale, params, symmetry, cost_to_go, bounds, lookahead, steer, cut, incremental, warm_start, merge, dive_seconds, close_gap, upper_bound
+    scale, params, symmetry, cost_to_go, bounds, lookahead, steer, cut, incremental, warm_start, merge, earliest, groups, goal_asserted, dive_seconds, close_gap, upper_bound
         The engine's options: the fields of :class:`SmtOptions` (``params``
         is its ``z3_params``), documented there.
 
@@ -166,7 +198,8 @@ def solve_smt(
     options = SmtOptions(
         scale=scale, z3_params=params, symmetry=symmetry, cost_to_go=cost_to_go, bounds=bounds,
         lookahead=lookahead, steer=steer, cut=cut, incremental=incremental, warm_start=warm_start,
-        merge=merge, dive_seconds=dive_seconds, close_gap=close_gap, upper_bound=upper_bound,
+        merge=merge, earliest=earliest, groups=groups, goal_asserted=goal_asserted,
+        dive_seconds=dive_seconds, close_gap=close_gap, upper_bound=upper_bound,
     )
     return SmtRun(inst, options, time_limit, memory_limit=memory_limit, progress=progress).solve()
 
@@ -255,6 +288,7 @@ class SmtRun:
         self.fell_back = False  # the single check found no first plan in time (FIRST_PLAN_SECONDS)
         self.closed = False  # the incumbent met the proven lower bound (close_gap)
         self.checks: list[threading.Event] = []  # set when each check's thread is done (_check)
+        self.counters = _Z3Counters()
 
     # -------------------------------------------------- the run
     def solve(self) -> SolveResult:
@@ -489,7 +523,7 @@ class SmtRun:
         finally:
             if watchdog is not None:
                 watchdog.cancel()
-            _z3_stats(self.solver, self.stats)
+            _z3_stats(self.solver, self.counters, self.stats)
             if self.prop is not None and all(done.is_set() for done in self.checks):
                 # else z3's global table of propagators keeps this solve alive for good
                 from .z3compat import release_propagators
@@ -557,7 +591,7 @@ class SmtRun:
         elif self.ub_units is not None:
             self._tighten(self.ub_units)
         self._report(T)
-        improved, fall_back = self._minimise(T, self._goal_for_checks(T, lit))
+        improved, fall_back = self._minimise(T, self._attach_goal(T, lit))
         self.per_horizon.append({"horizon": T, "time_s": round(time.perf_counter() - t0, 6), "plans": improved})
         if fall_back:
             self.fell_back = True
@@ -570,16 +604,19 @@ class SmtRun:
             return True
         return False
 
-    def _goal_for_checks(self, T: int, lit: Any) -> Any:
-        """The assumption of ``T``'s checks: its goal literal, or None once that literal is asserted.
+    def _attach_goal(self, T: int, lit: Any) -> Any:
+        """Assert ``T``'s goal literal if ``T`` is the last horizon; the assumption its checks need (None: none).
 
         At the last horizon (the only one unless ``incremental``) no later
         check assumes another goal, so with ``goal_asserted`` the literal is
-        asserted and z3 checks without assumptions. z3's solver for QF_LIA
-        then solves each check with its preprocessing (the goal's units and
-        the budget at level 0); any assumption switches it to its
-        incremental core for good. Measured on Figure 5 n = 6, ``static``:
-        seed 8 proved in 19.0 s against 49.7 s
+        asserted and z3 checks without assumptions. z3's ``SolverFor`` then
+        answers the first check with its QF_LIA tactic and preprocessing
+        (the goal's units and the budget at level 0); a check with
+        assumptions, and any check after a later assertion, goes to its
+        incremental core. The first check is often the proof itself (the
+        warm start's plan is optimal). On Figure 5 n = 6 (``max``,
+        ``bounds="static"``, 10 seeds) 8 were proven, median 19.3 s, against
+        7 and 37.3 s with the goal assumed
         (``bench/results/notes/2026-12-24-goal-asserted.md``).
         """
         if T != self.H or not self.options.goal_asserted:
@@ -617,6 +654,7 @@ class SmtRun:
             self.solver.set("timeout", 4294967295 if wait is None else max(1, int(wait * 1000)))
             t_check = time.perf_counter()
             res = _check(self.solver, self.ctx, lit, self.checks, self.guard)
+            self.counters.after_check(self.solver)
             self.phases["check"] += time.perf_counter() - t_check
             if self.prop is not None and self.prop.error is not None:
                 raise self.prop.error  # a bug in a callback: never a silent loss of bounds
@@ -974,7 +1012,7 @@ class SmtOptions(Options):
         (:mod:`mocct_smt.encode.groups`) among the static bounds.
     goal_asserted
         At the last horizon (the only one unless ``incremental``), assert its
-        goal literal and check without assumptions (:meth:`SmtRun._goal_for_checks`).
+        goal literal and check without assumptions (:meth:`SmtRun._attach_goal`).
         Off: every check assumes the goal literal (the engine before 2026-12-24).
     lookahead
         From the second time a state is fixed, bound it by its cheapest

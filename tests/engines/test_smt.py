@@ -101,6 +101,15 @@ def test_same_optimum_as_exact_with_the_goal_assumed_or_asserted(seed: int) -> N
     assert_same_optimum(random_case(seed), **GOAL_WAYS[seed % len(GOAL_WAYS)])
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_incremental_asserts_the_goal_of_the_last_horizon_only(seed: int) -> None:
+    """Tests the horizons in turn against exact on Figure 5 n = 3, whose optima take two or three acting steps."""
+    data = generate_instance(3, 2, seed, combine=COMBINES[seed % 2])
+    exact = solve(Instance.from_dict(data), "exact")
+    assert exact.steps is not None and len(exact.steps) >= 2
+    assert_same_optimum(data, incremental=True, warm_start=False, **({"bounds": "static"} if seed < 2 else {}), **Z3_ONLY)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(60, 78))
 def test_same_optimum_as_exact_larger(seed: int) -> None:

@@ -132,3 +132,59 @@ def test_the_fallback_keeps_smt_stats(dive: float, monkeypatch: pytest.MonkeyPat
     assert got.stats.first_plan_fallback is not None and got.stats.horizons[0]["horizon"] == 1
     written = {k for k in _plan_stats(inst, got.stats, got) if not k.startswith("z3_")}
     assert written == Z3_SEARCH | PROPAGATOR | {"first_plan_fallback"} | ({"dive"} if dive else set())
+
+
+class _Stats:
+    """A stand-in for z3's ``Statistics``: the counters a solver shows after a check."""
+
+    def __init__(self, shown: dict[str, int]) -> None:
+        self.shown = shown
+
+    def keys(self) -> list[str]:
+        return list(self.shown)
+
+    def get_key_value(self, key: str) -> int:
+        return self.shown[key]
+
+
+class _Solver:
+    def __init__(self, shown: dict[str, int]) -> None:
+        self.shown = shown
+
+    def statistics(self) -> _Stats:
+        return _Stats(self.shown)
+
+
+def test_z3_counters_sum_the_tactic_check_and_the_incremental_core() -> None:
+    """Tests that the counters of a first (tactic) check are kept when the core starts again at one check, zeros included."""
+    from mocct_smt.engines.smt import _Z3Counters
+
+    counters = _Z3Counters()
+    assert counters.total("decisions") is None  # no check yet
+    counters.after_check(_Solver({"memory": 3}))  # the tactic answered before any search: no counters
+    assert counters.total("decisions") is None
+    counters.after_check(_Solver({"num checks": 1, "decisions": 59, "conflicts": 7}))  # the tactic's core
+    counters.after_check(_Solver({"num checks": 1, "decisions": 16}))  # the incremental core, first check
+    counters.after_check(_Solver({"num checks": 2, "decisions": 30, "conflicts": 2}))  # its counters grow
+    assert (counters.total("decisions"), counters.total("conflicts"), counters.total("propagations")) == (89, 9, 0)
+
+
+def test_z3_counters_are_never_below_one_checks(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a static solve with the goal asserted counts the first (tactic) check's decisions and the core's."""
+    from mocct_smt.engines import smt
+
+    seen: list[int] = []
+    take = smt._Z3Counters.after_check
+
+    def spy(self: Any, solver: Any) -> None:
+        st = solver.statistics()
+        names = set(st.keys())
+        seen.append(st.get_key_value("decisions") if "decisions" in names else 0)
+        take(self, solver)
+
+    monkeypatch.setattr(smt._Z3Counters, "after_check", spy)
+    inst = Instance.from_dict(generate_instance(2, 2, 1, combine="max"))
+    got = solve(inst, "smt", bounds="static", dive_seconds=0, close_gap=False, warm_start=False)
+    # the first check is the tactic's, the next one starts the incremental core's counters again
+    assert got.status is Status.OPTIMAL and len(seen) >= 2 and seen[1] < seen[0]
+    assert got.stats["z3_decisions"] >= seen[0] + seen[-1]
