@@ -26,14 +26,13 @@ import argparse
 import csv
 import statistics
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from mocct_smt import Instance, solve  # noqa: E402
-from mocct_smt.encode.recheck import check_command, check_cvc5  # noqa: E402
+from mocct_smt.encode.recheck import check_command_text, check_cvc5  # noqa: E402
 from mocct_smt.encode.smtlib import export_smtlib  # noqa: E402
 from mocct_smt.generate import generate_instance  # noqa: E402
 from mocct_smt.plan import Status  # noqa: E402
@@ -43,21 +42,14 @@ RESULTS = ROOT / "bench" / "results"
 FIELDS = ["n", "combine", "seed", "bounds", "solver", "answer", "time_s", "bound_scaled"]
 
 
-def _z3(path: Path, limit: float) -> str:
-    z3 = Path(sys.executable).parent / "z3"
-    return check_command([str(z3), f"-T:{int(limit)}"], path, limit + 10)
-
-
 def _decide(solver: str, text: str, limit: float) -> tuple[str, float]:
     """One solver's answer to ``text`` and its wall time."""
     start = time.perf_counter()
     if solver.startswith("cvc5"):
         answer = check_cvc5(text, limit)
     else:
-        with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:
-            tmp.write(text)
-            tmp.flush()
-            answer = _z3(Path(tmp.name), limit)
+        z3 = Path(sys.executable).parent / "z3"
+        answer = check_command_text([str(z3), f"-T:{int(limit)}"], text, limit + 10)
     return answer, min(time.perf_counter() - start, limit)
 
 

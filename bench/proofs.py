@@ -298,9 +298,6 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--engines", nargs="+", metavar="LABEL",
                     help="run only these columns (e.g. astar smt-static smt-z3); default all of the set")
     a = ap.parse_args(argv)
-    known = set(STATIC if a.static else VARIANTS if a.variants else ("auto", "astar", "smt", "smt-z3", "smt-static"))
-    if a.engines and not set(a.engines) <= known:
-        ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)} for this set; known: {sorted(known)}")
     a.tag = a.tag or ("proofs_variants" if a.variants else "proofs_static" if a.static else "proofs")
 
     RESULTS.mkdir(exist_ok=True)
@@ -310,8 +307,11 @@ def main(argv: list[str] | None = None) -> int:
         with open(csv_path, newline="") as fh:
             rows = list(csv.DictReader(fh))
     done = {"|".join([r["part"], r["instance"], r["n"], r["combine"], r["seed"], r["engine"]]) for r in rows}
-    runs = [r for r in _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants, a.z3_max_n, a.static)
-            if r.key not in done and (not a.engines or r.key.rsplit("|", 1)[1] in a.engines)]
+    planned = _runs(a.parts, a.n, a.sum_n, a.seeds, a.smt_max_n, a.time_limit, a.variants, a.z3_max_n, a.static)
+    known = {r.key.rsplit("|", 1)[1] for r in planned}
+    if a.engines and not set(a.engines) <= known:
+        ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)} for this set; known: {sorted(known)}")
+    runs = [r for r in planned if r.key not in done and (not a.engines or r.key.rsplit("|", 1)[1] in a.engines)]
     new = not csv_path.exists()
     with open(csv_path, "a", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=FIELDS)

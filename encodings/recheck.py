@@ -16,14 +16,13 @@ import json
 import shlex
 import shutil
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from mocct_smt.encode.recheck import check_command, check_cvc5  # noqa: E402
+from mocct_smt.encode.recheck import check_command, check_command_text, check_cvc5  # noqa: E402
 from mocct_smt.encode.smtlib import hint_lines  # noqa: E402
 
 KNOWN = ["z3", "cvc5", "yices-smt2", "mathsat", "opensmt"]
@@ -76,19 +75,9 @@ def _answer(cmd: list[str] | None, path: Path, time_limit: float, lead: str = ""
     text = gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else None
     if cmd is None:
         return check_cvc5(lead + (text if text is not None else path.read_text()), time_limit)
-    if text is None:
-        return _command(cmd, path, time_limit)
-    with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:
-        tmp.write(text)
-        tmp.flush()
-        return _command(cmd, Path(tmp.name), time_limit)
-
-
-def _command(cmd: list[str], path: Path, time_limit: float) -> str:
-    """A solver command's answer (``unknown`` past the limit); a command that cannot run ends the check."""
     try:
-        return check_command(cmd, path, time_limit)
-    except OSError as exc:
+        return check_command(cmd, path, time_limit) if text is None else check_command_text(cmd, text, time_limit)
+    except OSError as exc:  # a command that cannot run ends the check
         raise SystemExit(f"recheck.py: cannot run {cmd[0]!r}: {exc.strerror}") from None
 
 

@@ -2,15 +2,17 @@
 
 :func:`check_cvc5` runs cvc5 (the PyPI package) in process through its
 SMT-LIB parser; :func:`check_command` runs any solver executable that reads
-an SMT-LIB file and prints ``sat``/``unsat`` (z3, cvc5, yices-smt2, ...).
+an SMT-LIB file and prints ``sat``/``unsat`` (z3, cvc5, yices-smt2, ...), and
+:func:`check_command_text` the same on a script held in memory.
 """
 
 from __future__ import annotations
 
 import subprocess
+import tempfile
 from pathlib import Path
 
-__all__ = ["check_command", "check_cvc5"]
+__all__ = ["check_command", "check_command_text", "check_cvc5"]
 
 
 def check_cvc5(text: str, time_limit_s: float | None = None) -> str:
@@ -47,3 +49,11 @@ def check_command(command: list[str], path: str | Path, time_limit_s: float | No
         if line.strip() in ("sat", "unsat", "unknown"):
             return line.strip()
     return "unknown"
+
+
+def check_command_text(command: list[str], text: str, time_limit_s: float | None = None) -> str:
+    """:func:`check_command` on the script ``text``, written to a temporary file for the solver."""
+    with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:
+        tmp.write(text)
+        tmp.flush()
+        return check_command(command, tmp.name, time_limit_s)

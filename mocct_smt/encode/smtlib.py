@@ -21,11 +21,6 @@ from .terms import PysmtTerms
 __all__ = ["BOUNDS", "HINTS", "export_smtlib", "hint_lines", "scaled_bound"]
 
 
-def hint_lines(hints: str | None) -> str:
-    """The option lines :func:`export_smtlib` writes for ``hints`` (a key of :data:`HINTS`, or None: none)."""
-    return "".join(line + "\n" for line in HINTS[hints]) if hints is not None else ""
-
-
 def scaled_bound(cost: float, scale: int = DEFAULT_SCALE) -> int:
     """A cost in distance units as an encoding bound: every plan costing at most ``cost`` fits."""
     # scaled plan costs round down, so floor keeps every plan of true cost <= cost
@@ -47,6 +42,11 @@ BOUNDS = ("static", "none")
 #: parameters), answers the question all the same and exits 1. So the hint
 #: is asked for, never the default: the default file is for every solver.
 HINTS: dict[str, tuple[str, ...]] = {"cvc5": ("(set-option :decision justification)",)}
+
+
+def hint_lines(hints: str | None) -> str:
+    """The option lines :func:`export_smtlib` writes for ``hints`` (a key of :data:`HINTS`, or None: none)."""
+    return "".join(line + "\n" for line in HINTS[hints]) if hints is not None else ""
 
 
 def export_smtlib(

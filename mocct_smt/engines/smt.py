@@ -483,7 +483,7 @@ class SmtRun:
     def _report(self, T: int) -> None:
         if self.progress is not None:
             self.progress(ProgressEvent("smt", self._incumbent_cost(), self._lower_now(), "horizon", T,
-                                        _conflicts(self.solver)))
+                                        self.counters.total("conflicts")))
 
     def _tighten(self, units: int) -> None:
         """Only plans of scaled cost at most ``units`` from now on."""
@@ -891,12 +891,6 @@ def _warm_start(
     validate_steps(inst, plan)  # a plan of the step model, or an error here rather than a wrong bound
     info["cost"] = plan_cost(inst, plan)
     return (enc.scaled_cost(plan), plan), info
-
-
-def _conflicts(solver: Any) -> int | None:
-    st = solver.statistics()
-    names = set(st.keys())
-    return int(st.get_key_value("conflicts")) if "conflicts" in names else None
 
 
 def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], guard: Deadline | None = None) -> Any:
