@@ -8,13 +8,15 @@ the static bounds (the export's default) or without them. z3 (the command
 line, ``-T:LIMIT``) and cvc5 (the PyPI package, ``tlimit-per``) answer it from
 the file alone, one after the other, so they are measured side by side;
 ``cvc5-hints`` is cvc5 on the same question exported with ``hints="cvc5"``
-(``export-smt --hints cvc5``: cvc5's justification decisions set in the file). The
+(``export-smt --hints cvc5``: cvc5's justification decisions set in the file), and
+``z3-hints`` z3 on it exported with ``hints="z3"`` (z3's SAT-based core). The
 answer must be ``unsat`` or ``unknown``: a ``sat`` is a wrong answer, printed,
 and the script exits 1.
 
     .venv/bin/python bench/export_decide.py --n 6 --seeds 10 --time-limit 60
     .venv/bin/python bench/export_decide.py --n 6 --seeds 3 --bounds none --tag export_decide_none
     .venv/bin/python bench/export_decide.py --n 6 --solvers z3 cvc5 cvc5-hints --tag export_decide_hints
+    .venv/bin/python bench/export_decide.py --n 6 --solvers z3 z3-hints --tag export_decide_z3hints
 
 Writes ``bench/results/TAG.csv`` (every answer) and ``TAG.md`` (decided
 counts and median times per solver; an undecided file counts as the limit).
@@ -40,6 +42,8 @@ from mocct_smt.plan import Status  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 FIELDS = ["n", "combine", "seed", "bounds", "solver", "answer", "time_s", "bound_scaled"]
+#: the solvers, each with the hints of the file it answers (export-smt --hints)
+SOLVER_HINTS: dict[str, str | None] = {"z3": None, "cvc5": None, "cvc5-hints": "cvc5", "z3-hints": "z3"}
 
 
 def _decide(solver: str, text: str, limit: float) -> tuple[str, float]:
@@ -60,7 +64,7 @@ def main() -> int:
     ap.add_argument("--combine", default="max", choices=["max", "sum"])
     ap.add_argument("--bounds", default="static", choices=["static", "none"])
     ap.add_argument("--time-limit", type=float, default=60.0)
-    ap.add_argument("--solvers", nargs="+", default=["z3", "cvc5"], choices=["z3", "cvc5", "cvc5-hints"])
+    ap.add_argument("--solvers", nargs="+", default=["z3", "cvc5"], choices=list(SOLVER_HINTS))
     ap.add_argument("--tag", default="export_decide")
     args = ap.parse_args()
     rows: list[dict[str, object]] = []
@@ -74,7 +78,7 @@ def main() -> int:
         k = int(res.stats["scaled_cost"])
         texts: dict[str | None, str] = {}
         for solver in args.solvers:
-            hints = "cvc5" if solver == "cvc5-hints" else None
+            hints = SOLVER_HINTS[solver]
             if hints not in texts:
                 texts[hints] = export_smtlib(inst, inst.horizon, k - 1, bounds=args.bounds, hints=hints)
             answer, took = _decide(solver, texts[hints], args.time_limit)

@@ -67,7 +67,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 SCENARIOS = ("physical-single-only", "physical-pair-only", "physical-both", "f3")
 FIELDS = ["part", "instance", "n", "combine", "seed", "engine", "status", "cost", "lower_bound", "time_s",
-          "proved_by", "expanded", "proof"]
+          "proved_by", "expanded", "proof", "encode_s", "check_s"]
 REL = 1e-6
 
 
@@ -160,7 +160,14 @@ def _row(run: Run, res: RunResult) -> dict[str, Any]:
         "status": res.status, "cost": res.cost, "lower_bound": res.lower_bound, "time_s": round(res.time_s, 4),
         "proved_by": res.stats.get("proved_by", ""), "expanded": res.stats.get("expanded", ""),
         "proof": res.stats.get("proof", ""),
+        # smt's own phases (stats.phases_s): building the formula, and z3's checks
+        "encode_s": _phase(res, "encode"), "check_s": _phase(res, "check"),
     }
+
+
+def _phase(res: RunResult, name: str) -> float | str:
+    phases = res.stats.get("phases_s") or {}
+    return round(float(phases[name]), 4) if name in phases else ""
 
 
 def _num(v: Any) -> float | None:
@@ -224,6 +231,7 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             cols = [f"{med[e] / med['astar']:.1f}" if e in med and med.get("astar") else "–" for e in ratios]
             out.append(f"| {n} | " + " | ".join(cells) + "".join(f" | {c}" for c in cols) + " |")
         out.append("")
+        out.extend(_time_split(rs, engines))
     rs = [r for r in rows if r["part"] == "scenarios"]
     if rs:
         out.append(f"### scenarios: the paper's physical scenarios and f3, limit {limit:g} s\n")
@@ -244,6 +252,32 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             )
         out.append("")
     return "\n".join(out)
+
+
+def _time_split(rs: list[dict[str, Any]], engines: list[str]) -> list[str]:
+    """Where smt's time goes: median seconds building the formula and in z3's checks, beside astar's whole solve.
+
+    Rows written before these columns existed (or by another engine) have no
+    phases and are left out; the table is empty when no smt row has them.
+    """
+    split = [e for e in engines if e.startswith("smt")
+             and any(r["engine"] == e and _num(r.get("encode_s")) is not None for r in rs)]
+    if not split:
+        return []
+    out = ["Where smt's time goes (median s over the seeds, every run; astar's whole solve beside it):\n",
+           "| n | astar s | " + " | ".join(f"{e} encode s | {e} check s" for e in split) + " |",
+           "|---|---|" + "---|---|" * len(split)]
+    for n in sorted({int(r["n"]) for r in rs}):
+        at_n = [r for r in rs if int(r["n"]) == n]
+        astar = [float(r["time_s"]) for r in at_n if r["engine"] == "astar"]
+        cells = [f"{statistics.median(astar):.2f}" if astar else "–"]
+        for e in split:
+            for field in ("encode_s", "check_s"):
+                vals = [v for r in at_n if r["engine"] == e and (v := _num(r.get(field))) is not None]
+                cells.append(f"{statistics.median(vals):.2f}" if vals else "–")
+        out.append(f"| {n} | " + " | ".join(cells) + " |")
+    out.append("")
+    return out
 
 
 def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
@@ -275,6 +309,11 @@ def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def _header(path: Path) -> list[str]:
+    with open(path, newline="") as fh:
+        return next(csv.reader(fh), FIELDS)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -313,13 +352,15 @@ def main(argv: list[str] | None = None) -> int:
         ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)} for this set; known: {sorted(known)}")
     runs = [r for r in planned if r.key not in done and (not a.engines or r.key.rsplit("|", 1)[1] in a.engines)]
     new = not csv_path.exists()
+    # a file from before a column was added keeps its own header (the new column is left out of it)
+    fields = FIELDS if new else _header(csv_path)
     with open(csv_path, "a", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=FIELDS)
+        writer = csv.DictWriter(fh, fieldnames=fields)
         if new:
             writer.writeheader()
 
         def on_result(run: Run, res: RunResult) -> None:
-            row = _row(run, res)
+            row = {k: v for k, v in _row(run, res).items() if k in fields}  # the table says what the file keeps
             rows.append(row)
             writer.writerow(row)
             fh.flush()

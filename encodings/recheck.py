@@ -4,6 +4,7 @@
     .venv/bin/python encodings/recheck.py --solver "z3 -T:60"
     .venv/bin/python encodings/recheck.py --cvc5-python   # cvc5 from PyPI, in process
     .venv/bin/python encodings/recheck.py --cvc5-hints    # the same, with export-smt --hints cvc5's options
+    .venv/bin/python encodings/recheck.py --z3-hints      # z3, with export-smt --hints z3's options
 
 Exit code 0 when every answer matches, 1 otherwise.
 """
@@ -34,6 +35,9 @@ def main() -> int:
     ap.add_argument("--cvc5-python", action="store_true", help="also check with the cvc5 Python package")
     ap.add_argument("--cvc5-hints", action="store_true",
                     help="also check with the cvc5 Python package, the file led by export-smt --hints cvc5's options")
+    ap.add_argument("--z3-hints", action="store_true",
+                    help="also check with z3 (the command the --solver list or the search found, or z3 "
+                    "beside Python), the file led by export-smt --hints z3's options")
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="+", help="check only the files whose names contain one of these")
     args = ap.parse_args()
@@ -43,17 +47,18 @@ def main() -> int:
     for cmd in args.solver or []:
         solvers.append((cmd, shlex.split(cmd), ""))
     if not args.solver:
-        bindir = Path(sys.executable).parent
         for name in KNOWN:
-            exe = shutil.which(name) or (str(bindir / name) if (bindir / name).exists() else None)
-            if exe:
+            if exe := _find(name):
                 solvers.append((name, [exe], ""))
     if args.cvc5_python:
         solvers.append(("cvc5 (python)", None, ""))
     if args.cvc5_hints:
         solvers.append(("cvc5 (hints)", None, hint_lines("cvc5")))
+    if args.z3_hints:
+        z3 = next((cmd for _, cmd, _ in solvers if cmd and Path(cmd[0]).name == "z3"), None) or [_find("z3") or "z3"]
+        solvers.append(("z3 (hints)", z3, hint_lines("z3")))
     if not solvers:
-        print("no solver found; pass --solver CMD, --cvc5-python or --cvc5-hints")
+        print("no solver found; pass --solver CMD, --cvc5-python, --cvc5-hints or --z3-hints")
         return 1
     bad = 0
     for label, cmd, lead in solvers:
@@ -70,11 +75,19 @@ def main() -> int:
     return 1 if bad else 0
 
 
+def _find(name: str) -> str | None:
+    """A solver executable on the PATH, or beside this Python (the virtual environment's z3)."""
+    beside = Path(sys.executable).parent / name
+    return shutil.which(name) or (str(beside) if beside.exists() else None)
+
+
 def _answer(cmd: list[str] | None, path: Path, time_limit: float, lead: str = "") -> str:
-    """One solver's answer to one corpus file (a ``.gz`` file is unpacked first; ``lead`` leads cvc5's text)."""
+    """One solver's answer to one corpus file (a ``.gz`` file is unpacked first; ``lead`` leads its text)."""
     text = gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else None
+    if lead or cmd is None:
+        text = lead + (text if text is not None else path.read_text())
     if cmd is None:
-        return check_cvc5(lead + (text if text is not None else path.read_text()), time_limit)
+        return check_cvc5(text or "", time_limit)
     try:
         return check_command(cmd, path, time_limit) if text is None else check_command_text(cmd, text, time_limit)
     except OSError as exc:  # a command that cannot run ends the check

@@ -748,8 +748,9 @@ def _add_export_smt_parser(sub: Any) -> None:
         help="state the encoding's implied lower bounds on the costs in the file (default static), or none",
     )
     xs.add_argument(
-        "--hints", choices=("cvc5",),
-        help="set this solver's own search options at the top of the file (cvc5: justification decisions); "
+        "--hints", choices=("cvc5", "z3"),
+        help="set this solver's own search options at the top of the file (cvc5: justification decisions; "
+        "z3: its SAT-based core, sat.smt); "
         "default: none, a file for every solver",
     )
     _add_overrides(xs)

@@ -48,6 +48,16 @@ def test_a_small_run_writes_its_table_and_resumes(tmp_path: Path, capsys: pytest
     assert all(r["proof"] in ("bound", "search") for r in rows if r["engine"] == "smt")
     table = Path(f"{tag}.md").read_text()
     assert "| 3 | " in table and "2/2" in table
+    # smt's rows say where its time went; astar's have no phases
+    for r in rows:
+        has_phases = r["encode_s"] != "" and r["check_s"] != ""
+        assert has_phases == r["engine"].startswith("smt"), r
+        if has_phases:
+            assert float(r["encode_s"]) + float(r["check_s"]) <= float(r["time_s"])
+            # z3's proof alone always builds and checks (smt may prove by the bound before either)
+            assert r["engine"] == "smt" or float(r["encode_s"]) > 0 < float(r["check_s"])
+    split = table.split("Where smt's time goes")[1]
+    assert all(f"| {e} encode s | {e} check s |" in split for e in ("smt-z3", "smt-static", "smt"))
     assert proofs.main(args) == 0
     with open(f"{tag}.csv", newline="") as fh:
         assert len(list(csv.DictReader(fh))) == len(rows)
@@ -69,3 +79,21 @@ def test_engines_runs_only_the_named_columns(tmp_path: Path, capsys: pytest.Capt
             proofs.main(["--engines", *bad, "--tag", str(tmp_path / "r")])  # without --static
         assert exc.value.code == 2 and not Path(f"{tmp_path / 'r'}.csv").exists()
         assert f"--engines: unknown label(s) {wrong} for this set" in capsys.readouterr().err
+
+
+def test_a_file_from_before_the_phase_columns_resumes_with_its_own_header(tmp_path: Path) -> None:
+    """Tests that rows appended to a results file without the phase columns keep its header, and its table has no split."""
+    proofs = _proofs_module()
+    tag = str(tmp_path / "old")
+    old = [f for f in proofs.FIELDS if f not in ("encode_s", "check_s")]
+    with open(f"{tag}.csv", "w", newline="") as fh:
+        csv.writer(fh).writerow(old)
+    assert proofs.main(["--static", "--parts", "figure5", "--n", "3", "--seeds", "1", "--tag", tag,
+                        "--engines", "astar", "smt-static"]) == 0
+    with open(f"{tag}.csv", newline="") as fh:
+        reader = csv.DictReader(fh)
+        rows = list(reader)
+        assert reader.fieldnames == old
+    assert sorted(r["engine"] for r in rows) == ["astar", "smt-static"]
+    assert all(None not in r for r in rows)  # no value beyond the header
+    assert "Where smt's time goes" not in Path(f"{tag}.md").read_text()

@@ -41,7 +41,21 @@ BOUNDS = ("static", "none")
 #: answer ``unsupported``; z3 prints an error (with the list of its
 #: parameters), answers the question all the same and exits 1. So the hint
 #: is asked for, never the default: the default file is for every solver.
-HINTS: dict[str, tuple[str, ...]] = {"cvc5": ("(set-option :decision justification)",)}
+#:
+#: ``z3``: ``sat.smt`` answers the file with z3's SAT-based SMT core (its
+#: SAT solver with the arithmetic and pseudo-Boolean theories inside it)
+#: instead of the classic core. On the Figure 5 n = 6 ``.below`` questions
+#: it decided the hardest seeds two to three times faster (seed 1: 20 s
+#: against 49 s) and seed 4, which the classic core leaves open at 60 s
+#: (``bench/export_decide.py --solvers z3 z3-hints``). It is opt-in because
+#: that core is the newer one: z3's issue 7990 reports a wrong ``sat`` of it
+#: after many incremental checks with inprocessing (an exported file has one
+#: ``check-sat``), and the engine keeps the classic core. cvc5 answers
+#: ``unsupported`` to the line and goes on.
+HINTS: dict[str, tuple[str, ...]] = {
+    "cvc5": ("(set-option :decision justification)",),
+    "z3": ("(set-option :sat.smt true)",),
+}
 
 
 def hint_lines(hints: str | None) -> str:
@@ -74,7 +88,7 @@ def export_smtlib(
         arithmetic something to prune with; ``"none"``: the encoding alone.
     hints
         ``None`` (the default): a file for every solver; a key of
-        :data:`HINTS` (``"cvc5"``): that solver's options are set at the top
+        :data:`HINTS` (``"cvc5"``, ``"z3"``): that solver's options are set at the top
         of the file. They change how it searches, never the question.
 
     Returns

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -9,7 +12,7 @@ import pytest
 from mocct_smt import solve
 from mocct_smt.cli import main
 from mocct_smt.encode.recheck import check_cvc5
-from mocct_smt.encode.smtlib import export_smtlib, scaled_bound
+from mocct_smt.encode.smtlib import HINTS, export_smtlib, scaled_bound
 from mocct_smt.loader import load_instance
 from mocct_smt.plan import Status
 from tests.conftest import DOMAINS, SPEC_EXAMPLES
@@ -122,7 +125,7 @@ def test_cvc5_hints_change_the_search_not_the_question(path: Path) -> None:
 
 
 def test_export_smt_hints_flag(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Tests export-smt --hints: cvc5's option at the top, none without it, and an unknown solver refused."""
+    """Tests export-smt --hints: cvc5's or z3's option at the top, none without it, and an unknown solver refused."""
     out = tmp_path / "q.smt2"
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     assert main(["export-smt", str(path), "--bound", "642.65", "-o", str(out), "--hints", "cvc5"]) == 0
@@ -130,10 +133,43 @@ def test_export_smt_hints_flag(tmp_path: Path, capsys: pytest.CaptureFixture[str
     assert check_cvc5(out.read_text()) == "unsat"
     assert main(["export-smt", str(path), "--bound", "642.65", "-o", str(out)]) == 0
     assert "set-option" not in out.read_text()
+    assert main(["export-smt", str(path), "--bound", "642.65", "-o", str(out), "--hints", "z3"]) == 0
+    assert "(set-option :sat.smt true)\n(set-logic QF_LIA)" in out.read_text()
+    assert check_cvc5(out.read_text()) == "unsat"  # cvc5 answers unsupported to z3's option, and goes on
     out.unlink()
     with pytest.raises(SystemExit) as exc:
-        main(["export-smt", str(path), "-o", str(out), "--hints", "z3"])
+        main(["export-smt", str(path), "-o", str(out), "--hints", "yices"])
     assert exc.value.code == 2 and not out.exists()
-    assert "argument --hints: invalid choice: 'z3' (choose from 'cvc5')" in capsys.readouterr().err
-    with pytest.raises(ValueError, match="hints must be one of cvc5, got 'z3'"):
-        export_smtlib(load_instance(path), 2, hints="z3")
+    # the command line's choices are the API's HINTS
+    assert "argument --hints: invalid choice: 'yices' (choose from 'cvc5', 'z3')" in capsys.readouterr().err
+    assert set(HINTS) == {"cvc5", "z3"}
+    with pytest.raises(ValueError, match="hints must be one of cvc5, z3, got 'yices'"):
+        export_smtlib(load_instance(path), 2, hints="yices")
+
+
+def _z3_command_on(text: str) -> tuple[str, str]:
+    """The z3 executable's answer to a script, and which core answered (its statistics' decision counter)."""
+    with tempfile.NamedTemporaryFile("w", suffix=".smt2") as tmp:
+        tmp.write(text)
+        tmp.flush()
+        out = subprocess.run([str(Path(sys.executable).parent / "z3"), "-st", tmp.name],
+                             capture_output=True, text=True, timeout=120, check=False).stdout
+    keys = {line.split()[0].strip("(") for line in out.splitlines()[1:] if line.strip()}
+    core = "sat" if ":sat-decisions" in keys else "classic" if ":decisions" in keys else "?"
+    return out.splitlines()[0], core
+
+
+@pytest.mark.parametrize("path", CASES[:3], ids=lambda p: p.stem)
+def test_z3_hints_change_the_search_not_the_question(path: Path) -> None:
+    """Tests that hints="z3" adds its option line and a comment only, z3's SAT-based core answers it, and alike."""
+    inst = load_instance(path)
+    best = solve(inst, "smt", close_gap=False).stats["scaled_cost"]
+    for bound, answer in ((best, "sat"), (best - 1, "unsat")):
+        plain = export_smtlib(inst, inst.horizon, bound)
+        hinted = export_smtlib(inst, inst.horizon, bound, hints="z3")
+        added = [line for line in hinted.splitlines() if line not in plain.splitlines()]
+        assert added == ["; hints: z3's own options (other solvers may answer unsupported, or print an error, "
+                         "and go on)", "(set-option :sat.smt true)"]
+        assert [line for line in hinted.splitlines() if line not in added] == plain.splitlines()
+        assert _z3_command_on(plain) == (answer, "classic")
+        assert _z3_command_on(hinted) == (answer, "sat")
