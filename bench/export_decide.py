@@ -57,7 +57,7 @@ def _decide(solver: str, text: str, limit: float) -> tuple[str, float]:
     return answer, min(time.perf_counter() - start, limit)
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=6)
     ap.add_argument("--seeds", type=int, default=10)
@@ -66,7 +66,7 @@ def main() -> int:
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--solvers", nargs="+", default=["z3", "cvc5"], choices=list(SOLVER_HINTS))
     ap.add_argument("--tag", default="export_decide")
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     rows: list[dict[str, object]] = []
     wrong = 0
     for seed in range(args.seeds):

@@ -44,6 +44,13 @@ the same encoding without any bound. ``--static`` also runs ``smt-z3`` (the
 propagator, z3's proof alone) and ``smt-z3-both`` (the propagator with the
 static constraints), to see where the propagator still pays.
 
+Every smt row also records two of the engine's phases (``stats.phases_s``):
+``encode_s``, building the formula (the encoding's action enumeration and its
+z3 terms), and ``check_s``, the checks (z3's search and, with the
+propagator, its Python callbacks); the tables add their medians beside
+astar's whole solve. A results file from before these columns keeps its own
+header on a rerun.
+
 Writes ``bench/results/proofs.md`` (tables), ``proofs.csv`` (every run, kept:
 a rerun resumes, skipping finished runs) and ``proofs.png`` (median time to
 proof against n); ``--tag T`` names them ``T.*``.
@@ -312,6 +319,7 @@ def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
 
 
 def _header(path: Path) -> list[str]:
+    """The columns of an existing results file (its first line)."""
     with open(path, newline="") as fh:
         return next(csv.reader(fh), FIELDS)
 
@@ -351,16 +359,19 @@ def main(argv: list[str] | None = None) -> int:
     if a.engines and not set(a.engines) <= known:
         ap.error(f"--engines: unknown label(s) {sorted(set(a.engines) - known)} for this set; known: {sorted(known)}")
     runs = [r for r in planned if r.key not in done and (not a.engines or r.key.rsplit("|", 1)[1] in a.engines)]
-    new = not csv_path.exists()
+    new = not csv_path.exists() or csv_path.stat().st_size == 0
     # a file from before a column was added keeps its own header (the new column is left out of it)
     fields = FIELDS if new else _header(csv_path)
-    with open(csv_path, "a", newline="") as fh:
+    if dropped := [f for f in FIELDS if f not in fields]:
+        print(f"{csv_path.name}: an older header; new rows leave out {', '.join(dropped)}", file=sys.stderr)
+    with open(csv_path, "w" if new else "a", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=fields)
         if new:
             writer.writeheader()
 
         def on_result(run: Run, res: RunResult) -> None:
-            row = {k: v for k, v in _row(run, res).items() if k in fields}  # the table says what the file keeps
+            # the tables are made from what the file keeps (its header's columns)
+            row = {k: v for k, v in _row(run, res).items() if k in fields}
             rows.append(row)
             writer.writerow(row)
             fh.flush()

@@ -36,8 +36,8 @@ def main() -> int:
     ap.add_argument("--cvc5-hints", action="store_true",
                     help="also check with the cvc5 Python package, the file led by export-smt --hints cvc5's options")
     ap.add_argument("--z3-hints", action="store_true",
-                    help="also check with z3 (the command the --solver list or the search found, or z3 "
-                    "beside Python), the file led by export-smt --hints z3's options")
+                    help="also check with z3, the file led by export-smt --hints z3's options: the first "
+                    "--solver command whose program is z3, else z3 on the PATH or beside this Python")
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="+", help="check only the files whose names contain one of these")
     args = ap.parse_args()
@@ -55,8 +55,14 @@ def main() -> int:
     if args.cvc5_hints:
         solvers.append(("cvc5 (hints)", None, hint_lines("cvc5")))
     if args.z3_hints:
-        z3 = next((cmd for _, cmd, _ in solvers if cmd and Path(cmd[0]).name == "z3"), None) or [_find("z3") or "z3"]
-        solvers.append(("z3 (hints)", z3, hint_lines("z3")))
+        z3 = next((cmd for _, cmd, _ in solvers if cmd and Path(cmd[0]).name == "z3"), None)
+        if z3 is None:
+            found = _find("z3")
+            if found is None:
+                print("recheck.py: --z3-hints: no z3 found; pass --solver 'PATH/z3 ...'")
+                return 1
+            z3 = [found]
+        solvers.append((f"{shlex.join(z3)} (hints)", z3, hint_lines("z3")))
     if not solvers:
         print("no solver found; pass --solver CMD, --cvc5-python, --cvc5-hints or --z3-hints")
         return 1
@@ -84,10 +90,10 @@ def _find(name: str) -> str | None:
 def _answer(cmd: list[str] | None, path: Path, time_limit: float, lead: str = "") -> str:
     """One solver's answer to one corpus file (a ``.gz`` file is unpacked first; ``lead`` leads its text)."""
     text = gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else None
-    if lead or cmd is None:
-        text = lead + (text if text is not None else path.read_text())
     if cmd is None:
-        return check_cvc5(text or "", time_limit)
+        return check_cvc5(lead + (text if text is not None else path.read_text()), time_limit)
+    if lead:
+        text = lead + (text if text is not None else path.read_text())
     try:
         return check_command(cmd, path, time_limit) if text is None else check_command_text(cmd, text, time_limit)
     except OSError as exc:  # a command that cannot run ends the check

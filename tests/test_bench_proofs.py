@@ -9,6 +9,8 @@ from typing import Any
 
 import pytest
 
+from mocct_smt.encode.smtlib import HINTS
+
 from .conftest import load_bench_script
 
 
@@ -55,7 +57,7 @@ def test_a_small_run_writes_its_table_and_resumes(tmp_path: Path, capsys: pytest
         if has_phases:
             assert float(r["encode_s"]) + float(r["check_s"]) <= float(r["time_s"])
             # z3's proof alone always builds and checks (smt may prove by the bound before either)
-            assert r["engine"] == "smt" or float(r["encode_s"]) > 0 < float(r["check_s"])
+            assert r["engine"] == "smt" or (float(r["encode_s"]) > 0 and float(r["check_s"]) > 0)
     split = table.split("Where smt's time goes")[1]
     assert all(f"| {e} encode s | {e} check s |" in split for e in ("smt-z3", "smt-static", "smt"))
     assert proofs.main(args) == 0
@@ -97,3 +99,43 @@ def test_a_file_from_before_the_phase_columns_resumes_with_its_own_header(tmp_pa
     assert sorted(r["engine"] for r in rows) == ["astar", "smt-static"]
     assert all(None not in r for r in rows)  # no value beyond the header
     assert "Where smt's time goes" not in Path(f"{tag}.md").read_text()
+
+
+def test_a_row_takes_the_encode_and_check_phases_by_name() -> None:
+    """Tests that _row's encode_s and check_s are the run's encode and check phases, and empty without phases."""
+    from mocct_smt.batch import Run, RunResult
+
+    proofs = _proofs_module()
+    run = Run("figure5|n3-max-s0|3|max|0|smt-static", "smt", "gen:3:0:max", "", 60.0)
+    phases = {"setup": 0.5, "encode": 1.25, "check": 2.5, "decode": 0.125}
+    row = proofs._row(run, RunResult("optimal", 1.0, 1.0, time_s=4.5, stats={"phases_s": phases}))
+    assert (row["encode_s"], row["check_s"]) == (1.25, 2.5)
+    row = proofs._row(run, RunResult("optimal", 1.0, 1.0, time_s=0.5, stats={"expanded": 12}))
+    assert (row["encode_s"], row["check_s"]) == ("", "")
+
+
+def test_an_empty_results_file_gets_a_header(tmp_path: Path) -> None:
+    """Tests that a results file that exists but is empty is written afresh, header first, and resumes after."""
+    proofs = _proofs_module()
+    tag = str(tmp_path / "empty")
+    Path(f"{tag}.csv").write_text("")
+    args = ["--static", "--parts", "figure5", "--n", "3", "--seeds", "1", "--tag", tag, "--engines", "astar"]
+    assert proofs.main(args) == 0
+    with open(f"{tag}.csv", newline="") as fh:
+        reader = csv.DictReader(fh)
+        assert reader.fieldnames == proofs.FIELDS and [r["engine"] for r in reader] == ["astar"]
+    assert proofs.main(args) == 0  # the rerun reads it back and adds nothing
+    with open(f"{tag}.csv", newline="") as fh:
+        assert len(list(csv.DictReader(fh))) == 1
+
+
+def test_export_decide_answers_with_each_solvers_hints(tmp_path: Path) -> None:
+    """Tests that bench/export_decide.py's z3-hints and cvc5-hints answer the .below question unsat, as z3 does."""
+    decide = load_bench_script("export_decide")
+    assert {h for h in decide.SOLVER_HINTS.values() if h is not None} == set(HINTS)
+    tag = str(tmp_path / "d")
+    assert decide.main(["--n", "3", "--seeds", "1", "--solvers", "z3", "z3-hints", "cvc5-hints", "--tag", tag]) == 0
+    with open(f"{tag}.csv", newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [(r["solver"], r["answer"]) for r in rows] == [("z3", "unsat"), ("z3-hints", "unsat"), ("cvc5-hints", "unsat")]
+    assert "| z3-hints | 1/1 |" in Path(f"{tag}.md").read_text()

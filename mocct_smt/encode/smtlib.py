@@ -45,13 +45,17 @@ BOUNDS = ("static", "none")
 #: ``z3``: ``sat.smt`` answers the file with z3's SAT-based SMT core (its
 #: SAT solver with the arithmetic and pseudo-Boolean theories inside it)
 #: instead of the classic core. On the Figure 5 n = 6 ``.below`` questions
-#: it decided the hardest seeds two to three times faster (seed 1: 20 s
-#: against 49 s) and seed 4, which the classic core leaves open at 60 s
-#: (``bench/export_decide.py --solvers z3 z3-hints``). It is opt-in because
-#: that core is the newer one: z3's issue 7990 reports a wrong ``sat`` of it
-#: after many incremental checks with inprocessing (an exported file has one
-#: ``check-sat``), and the engine keeps the classic core. cvc5 answers
-#: ``unsupported`` to the line and goes on.
+#: it was faster on the three seeds the classic core is slow on (seed 1:
+#: 15 s against 39 s; seeds 6 and 9: 16 s against 26 s), within two seconds
+#: on the others, slower on seed 0, and left seed 4 open at 60 s as the
+#: classic core does (``bench/export_decide.py --solvers z3 z3-hints``). On
+#: the physical scenarios' ``.below`` it was 4–9× slower
+#: (``encodings/README.md``). It is no general gain, and it
+#: is opt-in also because that core is the newer one: a z3 bug report
+#: (Z3Prover/z3#7990, an incremental script; closed as fixed in a later z3)
+#: tells of a wrong ``sat`` from it, and nothing here shows either way that
+#: a file with one ``check-sat`` is safe from such bugs. The engine keeps the
+#: classic core. cvc5 answers ``unsupported`` to the line and goes on.
 HINTS: dict[str, tuple[str, ...]] = {
     "cvc5": ("(set-option :decision justification)",),
     "z3": ("(set-option :sat.smt true)",),
