@@ -108,22 +108,6 @@ def _cvc5_on(text: str) -> tuple[str, str]:
     return answer, solver.getOption("decision")
 
 
-@pytest.mark.parametrize("path", CASES[:3], ids=lambda p: p.stem)
-def test_cvc5_hints_change_the_search_not_the_question(path: Path) -> None:
-    """Tests that hints="cvc5" adds its option lines and a comment only, cvc5 takes them, and answers alike."""
-    inst = load_instance(path)
-    best = solve(inst, "smt", close_gap=False).stats["scaled_cost"]
-    for bound, answer in ((best, "sat"), (best - 1, "unsat")):
-        plain = export_smtlib(inst, inst.horizon, bound)
-        hinted = export_smtlib(inst, inst.horizon, bound, hints="cvc5")
-        added = [line for line in hinted.splitlines() if line not in plain.splitlines()]
-        assert added == ["; hints: cvc5's own options (other solvers may answer unsupported, or print an error, "
-                         "and go on)", "(set-option :decision justification)"]
-        assert [line for line in hinted.splitlines() if line not in added] == plain.splitlines()
-        assert _cvc5_on(plain) == (answer, "internal")
-        assert _cvc5_on(hinted) == (answer, "justification")
-
-
 def test_export_smt_hints_flag(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """Tests export-smt --hints: cvc5's or z3's option at the top, none without it, and an unknown solver refused."""
     out = tmp_path / "q.smt2"
@@ -159,17 +143,23 @@ def _z3_command_on(text: str) -> tuple[str, str]:
     return out.splitlines()[0], core
 
 
+#: per solver of HINTS: how to ask it (its answer, and what it searched with), and that without and with the hint
+HINT_READERS = {"cvc5": (_cvc5_on, "internal", "justification"), "z3": (_z3_command_on, "classic", "sat")}
+
+
+@pytest.mark.parametrize("hints", sorted(HINTS))
 @pytest.mark.parametrize("path", CASES[:3], ids=lambda p: p.stem)
-def test_z3_hints_change_the_search_not_the_question(path: Path) -> None:
-    """Tests that hints="z3" adds its option line and a comment only, z3's SAT-based core answers it, and alike."""
+def test_hints_change_the_search_not_the_question(path: Path, hints: str) -> None:
+    """Tests that each solver's hints add its option lines and a comment only, it takes them, and it answers alike."""
+    ask, plain_search, hinted_search = HINT_READERS[hints]
     inst = load_instance(path)
     best = solve(inst, "smt", close_gap=False).stats["scaled_cost"]
     for bound, answer in ((best, "sat"), (best - 1, "unsat")):
         plain = export_smtlib(inst, inst.horizon, bound)
-        hinted = export_smtlib(inst, inst.horizon, bound, hints="z3")
+        hinted = export_smtlib(inst, inst.horizon, bound, hints=hints)
         added = [line for line in hinted.splitlines() if line not in plain.splitlines()]
-        assert added == ["; hints: z3's own options (other solvers may answer unsupported, or print an error, "
-                         "and go on)", "(set-option :sat.smt true)"]
+        assert added == [f"; hints: {hints}'s own options (other solvers may answer unsupported, or print an error, "
+                         "and go on)", *HINTS[hints]]
         assert [line for line in hinted.splitlines() if line not in added] == plain.splitlines()
-        assert _z3_command_on(plain) == (answer, "classic")
-        assert _z3_command_on(hinted) == (answer, "sat")
+        assert ask(plain) == (answer, plain_search)
+        assert ask(hinted) == (answer, hinted_search)
