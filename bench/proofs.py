@@ -39,7 +39,9 @@ search heuristic imported), the ``smt`` independent of astar's heuristic;
 ``smt-static-0`` the same with the static bounds of 2026-12-19 only (no delivery
 groups' bound, no earliest order: the baseline, rerun beside it);
 ``smt-static-assume`` smt-static with every check assuming the goal literal
-(``goal_asserted=False``, the engine before 2026-12-24); ``smt-plain``
+(``goal_asserted=False``, the engine before 2026-12-24); ``smt-static-cold``
+smt-static without the warm start (``warm_start=False``: under ``sum`` the
+engine before the warm start was on there without the propagator); ``smt-plain``
 the same encoding without any bound. ``--static`` also runs ``smt-z3`` (the
 propagator, z3's proof alone) and ``smt-z3-both`` (the propagator with the
 static constraints), to see where the propagator still pays.
@@ -99,6 +101,7 @@ STATIC: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-static-0": ("smt", {**SMT_STATIC, "earliest": False, "groups": False}),
     "smt-static": ("smt", SMT_STATIC),
     "smt-static-assume": ("smt", {**SMT_STATIC, "goal_asserted": False}),
+    "smt-static-cold": ("smt", {**SMT_STATIC, "warm_start": False}),
     "smt-z3": ("smt", SMT_Z3),
     "smt-z3-both": ("smt", {**SMT_Z3, "bounds": "both"}),
 }
@@ -119,7 +122,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
 
 
 #: every engine label a table or figure shows, in order
-LABELS = ("auto", *VARIANTS, "smt-z3-both", "smt-static-assume", "smt-static-0", "smt-plain")
+LABELS = ("auto", *VARIANTS, "smt-z3-both", "smt-static-assume", "smt-static-cold", "smt-static-0", "smt-plain")
 
 
 def _runs(
@@ -218,7 +221,8 @@ def tables(rows: list[dict[str, Any]], limit: float, seeds: int) -> str:
             continue
         engines = [e for e in LABELS if any(r["engine"] == e for r in rs)]
         out.append(f"### {part}: Section 6.1 setting, F1, combine {combine}, {seeds} seeds, limit {limit:g} s\n")
-        ratios = [e for e in ("smt", "smt-z3", "smt-z3-both", "smt-static", "smt-static-assume", "smt-static-0", "smt-plain") if e in engines and "astar" in engines]
+        ratios = [e for e in ("smt", "smt-z3", "smt-z3-both", "smt-static", "smt-static-assume", "smt-static-cold",
+                              "smt-static-0", "smt-plain") if e in engines and "astar" in engines]
         out.append("| n | " + " | ".join(f"{e} median s | {e} proven" for e in engines)
                    + "".join(f" | {e} / astar" for e in ratios) + " |")
         out.append("|---|" + "---|---|" * len(engines) + "---|" * len(ratios))

@@ -535,8 +535,10 @@ class SmtRun:
         warm = self.options.warm_start
         if warm is None:
             # the cheaper of ons's and the dives' plans is kept: on Figure 5, n = 8, seed 0,
-            # ons found the optimum and the dives did not (proof 37 s with it, 61 s without)
-            warm = self.inst.combine is Combine.MAX
+            # ons found the optimum and the dives did not (proof 37 s with it, 61 s without).
+            # Without the propagator nothing else gives z3 a first plan (no dives), so on
+            # under both combines there (SmtOptions.warm_start)
+            warm = self.inst.combine is Combine.MAX or not self.uses_propagator
         if warm and self.options.upper_bound is None:
             self.best, self.stats.warm_start = _warm_start(self.inst, self.enc, self.deadline)
         if self.dived is not None:
@@ -976,9 +978,11 @@ class SmtOptions(Options):
         ``None`` (the default): on under ``combine: max``, the paper's
         objective, where ons takes a fraction of the proof's time (it runs
         only when the dives did not prove the optimum; the cheaper plan is
-        kept); off under ``sum``, where ons alone took longer than smt's
-        whole proof on the Figure 5 instances
-        (``bench/results/notes/2026-12-15-proofs.md``).
+        kept); under ``sum`` off with the propagator, where ons alone took
+        longer than smt's whole proof on the Figure 5 instances
+        (``bench/results/notes/2026-12-15-proofs.md``), and on without it
+        (``bounds`` static or none: no dives, so nothing else gives z3 a
+        first plan; ``bench/results/notes/2026-12-24-time-split.md``).
     upper_bound
         The cost of a known plan (from another engine): only plans at most
         this expensive are searched for. With it, ``infeasible`` means no plan

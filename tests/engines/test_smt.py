@@ -176,7 +176,12 @@ def test_warm_start_keeps_the_optimum_and_says_where_the_incumbent_came_from(see
     info = warm.stats["warm_start"]
     assert info["engine"] == "ons" and info["cost"] >= ref.cost - 1e-6
     assert "warm_start" not in cold.stats
-    assert "warm_start" not in solve(inst.with_overrides(combine="sum"), "smt", time_limit=120, **Z3_ONLY).stats
+    summed = inst.with_overrides(combine="sum")
+    assert "warm_start" not in solve(summed, "smt", time_limit=120, **Z3_ONLY).stats
+    # without the propagator (no dives) the warm start is on under sum too, and keeps the optimum
+    static = solve(summed, "smt", time_limit=120, bounds="static", **Z3_ONLY)
+    assert static.stats["warm_start"]["engine"] == "ons" and static.status is Status.OPTIMAL
+    assert static.cost == pytest.approx(solve(summed, "astar", time_limit=120).cost, rel=1e-6)
 
 
 def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest.MonkeyPatch) -> None:
