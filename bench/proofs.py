@@ -323,9 +323,9 @@ def figure(rows: list[dict[str, Any]], path: Path, limit: float) -> None:
 
 
 def _header(path: Path) -> list[str]:
-    """The columns of an existing results file (its first line)."""
+    """The columns of an existing, non-empty results file (its first line)."""
     with open(path, newline="") as fh:
-        return next(csv.reader(fh), FIELDS)
+        return next(csv.reader(fh))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -89,13 +89,13 @@ def _find(name: str) -> str | None:
 
 def _answer(cmd: list[str] | None, path: Path, time_limit: float, lead: str = "") -> str:
     """One solver's answer to one corpus file (a ``.gz`` file is unpacked first; ``lead`` leads its text)."""
-    text = gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz" else None
+    as_is = cmd is not None and not lead and path.suffix != ".gz"  # a command reads the file itself
+    text = "" if as_is else lead + (gzip.decompress(path.read_bytes()).decode() if path.suffix == ".gz"
+                                    else path.read_text())
     if cmd is None:
-        return check_cvc5(lead + (text if text is not None else path.read_text()), time_limit)
-    if lead:
-        text = lead + (text if text is not None else path.read_text())
+        return check_cvc5(text, time_limit)
     try:
-        return check_command(cmd, path, time_limit) if text is None else check_command_text(cmd, text, time_limit)
+        return check_command(cmd, path, time_limit) if as_is else check_command_text(cmd, text, time_limit)
     except OSError as exc:  # a command that cannot run ends the check
         raise SystemExit(f"recheck.py: cannot run {cmd[0]!r}: {exc.strerror}") from None
 

@@ -106,8 +106,7 @@ class _Z3Counters:
 
     def __init__(self) -> None:
         self.offset = dict.fromkeys(_COUNTERS, 0)
-        self.last: dict[str, int] = {}
-        self.seen = False
+        self.last: dict[str, int] = {}  # the latest snapshot; empty until a check searched
 
     def after_check(self, solver: Any) -> None:
         """Take the counters after a check of ``solver``."""
@@ -119,11 +118,11 @@ class _Z3Counters:
         if snap["num checks"] <= self.last.get("num checks", 0):
             for k in _COUNTERS:
                 self.offset[k] += self.last.get(k, 0)
-        self.last, self.seen = snap, True
+        self.last = snap
 
     def total(self, key: str) -> int | None:
         """The sum over the checks (None: no check searched)."""
-        return self.offset[key] + self.last.get(key, 0) if self.seen else None
+        return self.offset[key] + self.last.get(key, 0) if self.last else None
 
 
 def _z3_stats(solver: Any, counters: _Z3Counters, stats: SmtStats) -> None:
