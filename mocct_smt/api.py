@@ -61,7 +61,7 @@ def no_goal_state(inst: Instance) -> bool:
     A proof of ``infeasible`` at any horizon, which every engine then gives
     at once (:func:`solve`) instead of searching to its limit.
     """
-    from .engines.requirements import site_requirements
+    from .bounds import site_requirements
     from .goals import Op
 
     return inst.grounded_goal.op is Op.FALSE or site_requirements(inst).impossible

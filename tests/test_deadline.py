@@ -14,7 +14,7 @@ from mocct_smt import deadline as dl
 from mocct_smt.api import solve
 from mocct_smt.bounds import heuristic
 from mocct_smt.deadline import Deadline, active, current
-from mocct_smt.engines import astar, get_engine
+from mocct_smt.engines import get_engine
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.generate import generate_instance
 from mocct_smt.interrupt import _st, acknowledge, sigint_guard
@@ -87,14 +87,14 @@ def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
     """Tests that api.solve makes a deadline active for the engine (the bounds ask it) and removes it afterwards."""
     seen: list[Deadline] = []
     inst = Instance.from_dict(generate_instance(2, 1, 0))
-    real = astar.astar_heuristic
+    real = heuristic.astar_heuristic
 
     def spy(i: Instance) -> Heuristic:
         seen.append(current())
         return real(i)
 
     mp = pytest.MonkeyPatch()
-    mp.setattr(astar, "astar_heuristic", spy)  # the engine's own name for it
+    mp.setattr(heuristic, "astar_heuristic", spy)  # the catalog's builder, read at every obtain()
     try:
         res = solve(inst, "astar", time_limit=60)
     finally:
@@ -128,8 +128,7 @@ def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[In
 def _child_ctrl_c_in_the_root_heuristic(engine: str) -> object:
     """In a child: ``engine`` with a root heuristic that receives a Ctrl-C and would run on 30 s; the result."""
     wrapped = _sigint_on_first_call(heuristic.astar_heuristic)
-    heuristic.astar_heuristic = wrapped  # type: ignore[assignment]  # smt's
-    astar.astar_heuristic = wrapped  # type: ignore[assignment]  # astar's
+    heuristic.astar_heuristic = wrapped  # type: ignore[assignment]  # every engine's, through the catalog
     inst = Instance.from_dict(generate_instance(4, 2, 0))
     return solve(inst, engine)
 

@@ -48,9 +48,13 @@ from ..deadline import check
 from ..goals import Op
 from ..model import Instance
 from ..steps import State
-from .requirements import euclidean, site_requirements
+from .premises import HULLS_METRIC, Premise
+from .requirements import site_requirements
 
-__all__ = ["CountBound", "count_bound", "last_step_bound"]
+__all__ = ["PREMISES", "CountBound", "count_bound", "count_term", "last_step_bound"]
+
+#: What the arguments above assume (checked by :func:`~.catalog.applies`): ``h_req``'s charges.
+PREMISES: dict[str, tuple[Premise, ...]] = {"count": (HULLS_METRIC,), "last_step": (HULLS_METRIC,)}
 
 INF = math.inf
 
@@ -173,15 +177,14 @@ class CountBound:
 def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: int = 2000) -> CountBound | None:
     """The :class:`CountBound` of ``inst``, or None where it does not apply.
 
-    It applies when hull perimeters and ``dist`` obey the triangle inequality
-    together (as ``h_req``), the count matrices number at most
+    Its premise (as ``h_req``'s: hull perimeters and ``dist`` obey one
+    triangle inequality) is checked by :func:`~.catalog.obtain`, through
+    :func:`count_term` and :func:`last_step_bound`. It applies when the count matrices number at most
     ``max_matrices`` and those satisfying the goal at most
     ``max_goal_matrices`` (each state scans them).
     """
     from itertools import product
 
-    if not euclidean(inst):
-        return None
     named_ids: set[str] = set()
     named_objects: set[str] = set()
     stack = [inst.goal]
@@ -237,6 +240,12 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
             if len(matrices) > max_goal_matrices:
                 return None
     return CountBound(inst, classes, named, matrices)
+
+
+def count_term(inst: Instance) -> Callable[[State], float] | None:
+    """``h_count`` (:meth:`CountBound.h`), or None where the bound does not apply."""
+    counts = count_bound(inst)
+    return None if counts is None else counts.h
 
 
 def last_step_bound(inst: Instance) -> Callable[[State, int, int], float] | None:

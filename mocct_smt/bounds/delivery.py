@@ -118,9 +118,16 @@ from ..deadline import check
 from ..model import Combine, Instance
 from ..partitions import set_partitions
 from ..steps import State
-from .requirements import euclidean, site_requirements
+from .premises import BUNDLES_OF_THREE, HULLS_METRIC, SYMMETRIC_ROADS, Premise
+from .requirements import site_requirements
 
-__all__ = ["MAX_EXACT", "MAX_HUBS", "delivery_bound"]
+__all__ = ["MAX_EXACT", "MAX_HUBS", "PREMISES", "delivery_bound"]
+
+#: What the argument assumes (checked by :func:`~.catalog.applies`): the
+#: charges' ``dist(pos, a) ≥ φ(a) − φ(pos)`` (symmetric, finite roads), the
+#: skim sets' ``g ≥ 2·dist(a, x)`` (hulls metric), groups of at most three
+#: bundles (every mass above a quarter of every capacity).
+PREMISES: dict[str, tuple[Premise, ...]] = {"delivery": (HULLS_METRIC, SYMMETRIC_ROADS, BUNDLES_OF_THREE)}
 
 INF = math.inf
 
@@ -130,11 +137,6 @@ MAX_HUBS = 40
 MAX_EXACT = 12
 #: most groupings kept in memory; the memo starts over when full
 MAX_MEMO = 1_000_000
-
-
-def _symmetric(d: tuple[tuple[float, ...], ...]) -> bool:
-    n = len(d)
-    return all(math.isclose(d[i][j], d[j][i], rel_tol=1e-9, abs_tol=1e-9) for i in range(n) for j in range(i))
 
 
 Leaves = tuple[tuple[int, int], ...]  # (site, mass) of a group's bundles, sorted
@@ -171,18 +173,13 @@ def _setting(inst: Instance) -> _Setting | None:
     if req.impossible or not req.allowed or inst.n_robots == 0:
         return None
     d = inst.dist
-    if not _symmetric(d) or any(math.isinf(v) for row in d for v in row):
-        return None
     pairs_ok = inst.mode.allows_pairs and inst.n_robots >= 2
     solo_ok = inst.mode.allows_solo
-    if pairs_ok and inst.can_skim and not euclidean(inst):
-        return None
     c1 = max(inst.solo_capacity_units) if solo_ok else -1
     c2 = inst.pair_capacity_units if pairs_ok else -1
     cmax = max(c1, c2)
-    masses = inst.mass_units
-    if cmax < 0 or 4 * min(masses) <= cmax:
-        return None
+    if cmax < 0:
+        return None  # nothing can move
     ends = frozenset().union(*req.allowed.values())
     n = inst.n_sites
     check()

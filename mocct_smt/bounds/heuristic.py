@@ -55,8 +55,11 @@ maximum of consistent functions is consistent.
 
 The argument needs the triangle inequality between hull perimeters and
 ``dist``, which holds when ``dist`` is Euclidean or no skim set has two sites
-(no coordinates). With coordinates *and* a travel-cost matrix that is not
-Euclidean, ``h_req`` is switched off.
+(no coordinates, or no pair can form): the premise
+:data:`~.premises.HULLS_METRIC`, stated in :data:`PREMISES` and checked by
+:func:`~.catalog.applies`. Where it fails, ``h_req`` and ``h_pair`` are
+switched off (a pair may skim a site that ``dist`` puts far away for the
+price of a short hull).
 
 *One more step.* While the goal is false at least one step is needed, and
 any step costs at least ``ℓ`` of one of its robots, which is at least
@@ -78,6 +81,10 @@ least ``d₁ + d₂ + 2·dist(x, A_o)``. Consistent as ``h_o``: a step where the
 bundle stays moves each robot by at most ``c`` (order statistics are
 1-Lipschitz), and a hop ``x → y`` costs at least ``d₂ + dist(x, y)``.
 
+*At the root* (:func:`root_bound`, ``lns``'s lower bound): ``h`` at the
+initial state, or, where ``h`` costs too much to build, ``h_req`` there, or
+nothing; its ``kind`` names the one used.
+
 *Dead ends* (``h = inf``). Bundles never split; a bundle heavier than every
 unit's capacity never moves again. If it holds an object that must still
 move, or the goal is false and no bundle can move at all, no plan exists.
@@ -87,19 +94,28 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from ..model import Combine, Instance, Mode
-from ..steps import State
-from .count import count_bound
-from .delivery import delivery_bound
-from .requirements import euclidean, only_at_atoms, site_requirements
-from .walk import walk_bound
+from ..steps import State, initial_state
+from .catalog import applies, obtain
+from .premises import HULLS_METRIC, Premise
+from .requirements import only_at_atoms, site_requirements
 
-__all__ = ["astar_heuristic"]
+__all__ = ["PREMISES", "RootBound", "astar_heuristic", "pair_term", "requirement_term", "root_bound", "step_term"]
 
 INF = math.inf
 #: Most heuristic values kept (about 200 bytes each); the cache starts over when full.
 _H_CACHE_SIZE = 1_000_000
+
+#: What each term's argument above assumes (checked by :func:`~.catalog.applies`).
+PREMISES: dict[str, tuple[Premise, ...]] = {
+    "astar": (),  # each of its terms is gated on its own premises
+    "h_req": (HULLS_METRIC,),
+    "h_pair": (HULLS_METRIC,),
+    "h_step": (),
+    "root": (),  # h at the root, or h_req (gated), or nothing
+}
 
 
 def astar_heuristic(inst: Instance) -> Callable[[State], float]:
@@ -134,84 +150,116 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
     return h
 
 
-def _uncached_heuristic(inst: Instance) -> Callable[[State], float]:
-    """``h`` without its cache: ``max(k · max(h_req, h_step), h_pair, h_walk, h_count, h_del)``, or inf at a dead end."""
+@dataclass(frozen=True)
+class _Setting:
+    """What the per-object terms read, computed once per instance."""
+
+    req_impossible: bool
+    allowed: dict[int, frozenset[int]]
+    to_allowed: dict[int, tuple[float, ...]]
+    k: float
+    max_cap: int
+    max_solo: int
+    two_robots: bool
+    combine_max: bool
+
+
+def _setting(inst: Instance) -> _Setting:
     req = site_requirements(inst)
     d = inst.dist
-    n_sites = inst.n_sites
-    k = 2.0 if (inst.combine is Combine.SUM and inst.mode is Mode.PAIR_ONLY) else 1.0
     # capacities and loads in the instance's exact integer mass units
     caps: list[int] = []
     if inst.mode.allows_solo:
         caps += inst.solo_capacity_units
     if inst.mode.allows_pairs and inst.n_robots >= 2:
         caps.append(inst.pair_capacity_units)
-    max_cap = max(caps) if caps else -1
     # cheapest way from each site to each object's allowed sites
-    to_allowed: dict[int, tuple[float, ...]] = {
-        o: tuple(min(d[x][a] for a in sites) for x in range(n_sites))
-        for o, sites in req.allowed.items()
-    }
-    allowed = {o: req.allowed[o] for o in to_allowed}
-    use_req = euclidean(inst)
-    step_term = _step_term(inst, max_cap)
-    goal_test = inst.goal_test
-    masses = inst.mass_units
-    walk = walk_bound(inst)
-    deliver = delivery_bound(inst)
-    combine_max = inst.combine is Combine.MAX
-    two_robots = inst.mode.allows_pairs and inst.n_robots >= 2
-    # heaviest bundle a solo robot can tow (none in pair-only mode)
-    max_solo = max(inst.solo_capacity_units) if inst.mode.allows_solo else -1
-    h_count = _count_term(inst, use_req)
+    to_allowed = {o: tuple(min(d[x][a] for a in sites) for x in range(inst.n_sites)) for o, sites in req.allowed.items()}
+    return _Setting(
+        req_impossible=req.impossible,
+        allowed={o: req.allowed[o] for o in to_allowed},
+        to_allowed=to_allowed,
+        k=2.0 if (inst.combine is Combine.SUM and inst.mode is Mode.PAIR_ONLY) else 1.0,
+        max_cap=max(caps) if caps else -1,
+        # heaviest bundle a solo robot can tow (none in pair-only mode)
+        max_solo=max(inst.solo_capacity_units) if inst.mode.allows_solo else -1,
+        two_robots=inst.mode.allows_pairs and inst.n_robots >= 2,
+        combine_max=inst.combine is Combine.MAX,
+    )
 
-    def h_uncached(s: State) -> float:
-        """The maximum of every term at ``s`` (``h_req`` and ``h_pair`` computed here)."""
-        if req.impossible:
-            return INF
-        obj_site = s.obj_site
-        if goal_test(obj_site):
-            return 0.0
-        load: dict[int, int] = {}
-        for o, x in enumerate(obj_site):
-            load[x] = load.get(x, 0) + masses[o]
-        best = 0.0
-        pair_best = 0.0
-        robot_pos = s.robot_pos
+
+#: ``(h_req / k, h_pair)`` at a state, or ``None`` at a dead end (a bundle no unit can move holds a required object).
+_ObjectTerms = Callable[[tuple[int, ...], dict[int, int], tuple[int, ...]], "tuple[float, float] | None"]
+
+
+def _object_terms(inst: Instance, st: _Setting, use_req: bool, use_pair: bool) -> _ObjectTerms:
+    """``max_o h_o`` and ``h_pair`` over the objects outside their allowed sites (0 for a term switched off)."""
+    d = inst.dist
+    allowed, to_allowed = st.allowed, st.to_allowed
+    max_cap, max_solo, two_robots, combine_max = st.max_cap, st.max_solo, st.two_robots, st.combine_max
+
+    def terms(obj_site: tuple[int, ...], load: dict[int, int], robot_pos: tuple[int, ...]) -> tuple[float, float] | None:
+        best = pair_best = 0.0
         for o, sites in allowed.items():
             x = obj_site[o]
             if x in sites:
                 continue
             if load[x] > max_cap:
-                return INF
-            if use_req:
-                if two_robots and load[x] > max_solo:
-                    # only a pair can move this bundle, on every hop it makes
-                    d1, d2 = sorted(d[p][x] for p in robot_pos)[:2]
-                    w = to_allowed[o][x]
-                    v = d2 + w if combine_max else d1 + d2 + 2.0 * w
-                    if v > pair_best:
-                        pair_best = v
-                    approach = d1
-                else:
-                    approach = min(d[p][x] for p in robot_pos)
-                v = approach + to_allowed[o][x]
-                if v > best:
-                    best = v
-        step = step_term(load, robot_pos)
+                return None
+            w = to_allowed[o][x]
+            if use_pair and two_robots and load[x] > max_solo:
+                # only a pair can move this bundle, on every hop it makes
+                d1, d2 = sorted(d[p][x] for p in robot_pos)[:2]
+                v = d2 + w if combine_max else d1 + d2 + 2.0 * w
+                if v > pair_best:
+                    pair_best = v
+                approach = d1
+            elif use_req:
+                approach = min(d[p][x] for p in robot_pos)
+            else:
+                continue
+            if use_req and approach + w > best:
+                best = approach + w
+        return best, pair_best
+
+    return terms
+
+
+def _loads(masses: tuple[int, ...], obj_site: tuple[int, ...]) -> dict[int, int]:
+    load: dict[int, int] = {}
+    for o, x in enumerate(obj_site):
+        load[x] = load.get(x, 0) + masses[o]
+    return load
+
+
+def _uncached_heuristic(inst: Instance) -> Callable[[State], float]:
+    """``h`` without its cache: ``max(k · max(h_req, h_step), h_pair, h_walk, h_count, h_del)``, or inf at a dead end."""
+    st = _setting(inst)
+    use_req = applies(inst, "h_req")
+    objects = _object_terms(inst, st, use_req, applies(inst, "h_pair"))
+    step_term = _step_part(inst, st.max_cap)
+    goal_test = inst.goal_test
+    masses = inst.mass_units
+    k = st.k
+    extra = [t for t in (_count_term(inst, use_req), obtain(inst, "walk"), obtain(inst, "delivery")) if t is not None]
+
+    def h_uncached(s: State) -> float:
+        """The maximum of every term at ``s`` (``h_req``, ``h_pair`` and ``h_step`` computed here)."""
+        if st.req_impossible:
+            return INF
+        obj_site = s.obj_site
+        if goal_test(obj_site):
+            return 0.0
+        load = _loads(masses, obj_site)
+        got = objects(obj_site, load, s.robot_pos)
+        if got is None:
+            return INF
+        step = step_term(load, s.robot_pos)
         if step == INF:
             return INF  # nothing can move and the goal is false
-        v = max(k * max(best, step), pair_best)
-        if h_count is not None:
-            w = h_count(s)
-            if w > v:
-                v = w
-        if walk is not None:
-            w = walk(s)
-            if w > v:
-                v = w
-        if deliver is not None:
-            w = deliver(s)
+        v = max(k * max(got[0], step), got[1])
+        for term in extra:
+            w = term(s)
             if w > v:
                 v = w
         return v
@@ -219,7 +267,53 @@ def _uncached_heuristic(inst: Instance) -> Callable[[State], float]:
     return h_uncached
 
 
-def _step_term(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[int, ...]], float]:
+def _single(inst: Instance, part: Callable[[_Setting, State, dict[int, int]], float]) -> Callable[[State], float]:
+    """One term alone as ``f(state)``: 0 at a goal state, inf where the requirements contradict."""
+    st = _setting(inst)
+    goal_test, masses = inst.goal_test, inst.mass_units
+
+    def term(s: State) -> float:
+        if st.req_impossible:
+            return INF
+        if goal_test(s.obj_site):
+            return 0.0
+        return part(st, s, _loads(masses, s.obj_site))
+
+    return term
+
+
+def requirement_term(inst: Instance) -> Callable[[State], float]:
+    """``h_req`` alone (``k · max_o h_o``; inf at a dead end), as argued in the module docstring.
+
+    Obtain it through :func:`~.catalog.obtain` (``"h_req"``): it assumes :data:`~.premises.HULLS_METRIC`.
+    """
+    objects = _object_terms(inst, _setting(inst), True, False)
+
+    def part(st: _Setting, s: State, load: dict[int, int]) -> float:
+        got = objects(s.obj_site, load, s.robot_pos)
+        return INF if got is None else st.k * got[0]
+
+    return _single(inst, part)
+
+
+def pair_term(inst: Instance) -> Callable[[State], float]:
+    """``h_pair`` alone (inf at a dead end), as argued in the module docstring (premise :data:`~.premises.HULLS_METRIC`)."""
+    objects = _object_terms(inst, _setting(inst), False, True)
+
+    def part(st: _Setting, s: State, load: dict[int, int]) -> float:
+        got = objects(s.obj_site, load, s.robot_pos)
+        return INF if got is None else got[1]
+
+    return _single(inst, part)
+
+
+def step_term(inst: Instance) -> Callable[[State], float]:
+    """``h_step`` alone: ``k`` times the cheapest approach and first move of a movable bundle (inf: none moves)."""
+    step = _step_part(inst, _setting(inst).max_cap)
+    return _single(inst, lambda st, s, load: st.k * step(load, s.robot_pos))
+
+
+def _step_part(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[int, ...]], float]:
     """``h_step / k``: the cheapest approach and first move out of a site some unit could move (inf: none)."""
     d = inst.dist
     bundle_sites = inst.bundle_sites
@@ -228,7 +322,7 @@ def _step_term(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[
         min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(inst.n_sites)
     )
 
-    def step_term(load: dict[int, int], robot_pos: tuple[int, ...]) -> float:
+    def step_part(load: dict[int, int], robot_pos: tuple[int, ...]) -> float:
         """The least ``dist(pos(ρ), a) + leave(a)`` over the robots and the movable bundles' sites ``a``."""
         step = INF
         for a, m in load.items():
@@ -241,15 +335,62 @@ def _step_term(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[
                     step = v
         return step
 
-    return step_term
+    return step_part
 
 
 def _count_term(inst: Instance, use_req: bool) -> Callable[[State], float] | None:
     """``h_count``, or None where it does not apply or adds nothing to ``h_req``."""
-    counts = count_bound(inst)
-    h_count = counts.h if counts is not None else None
-    if h_count is not None and use_req and only_at_atoms(inst):
+    if use_req and only_at_atoms(inst):
         # a conjunction of at(o, X): every count bound is an arrival at the
         # object's one allowed site, which h_req already charges
-        h_count = None
-    return h_count
+        return None
+    term: Callable[[State], float] | None = obtain(inst, "count")
+    return term
+
+
+@dataclass(frozen=True)
+class RootBound:
+    """A lower bound on the optimum at the initial state, and which bound gave it.
+
+    Attributes
+    ----------
+    value
+        The bound (``inf``: the goal's requirements contradict).
+    kind
+        Which bound: ``"goal holds"``, ``"astar root heuristic"``,
+        ``"h_req at the root"``, ``"goal requirements contradict"``, or
+        ``"none (...)"`` with the premise that failed.
+    """
+
+    value: float
+    kind: str
+
+
+def root_bound(inst: Instance, h: Callable[[State], float] | None = None) -> RootBound:
+    """A lower bound on the optimum from the initial state (the module docstring's *At the root*).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    h
+        The heuristic of :func:`astar_heuristic`, where the caller could
+        afford to build it; otherwise ``h_req`` alone is used, where its
+        premise holds.
+
+    Returns
+    -------
+    RootBound
+        The value and the name of the bound that gave it.
+    """
+    s0 = initial_state(inst)
+    if inst.goal_test(s0.obj_site):
+        return RootBound(0.0, "goal holds")
+    if h is not None:
+        return RootBound(float(h(s0)), "astar root heuristic")
+    if site_requirements(inst).impossible:
+        return RootBound(INF, "goal requirements contradict")
+    term = obtain(inst, "h_req")
+    if term is None:
+        return RootBound(0.0, "none (h_req's premise hulls-metric fails)")
+    return RootBound(float(term(s0)), "h_req at the root")

@@ -20,7 +20,10 @@ from ..errors import DeadlineReached
 from ..model import Instance
 from ..steps import Operation, State, Step
 
-__all__ = ["StepPrices", "lookahead_bound"]
+__all__ = ["PREMISES", "StepPrices", "lookahead_bound"]
+
+#: Lookaheads assume nothing beyond the heuristic they are given (itself obtained with its premises checked).
+PREMISES: dict[str, tuple[()]] = {"prices": (), "lookahead": ()}
 
 
 class StepPrices:

@@ -1,12 +1,24 @@
-"""Lower bounds of routing on the MOCCT optimum of a pure route view.
+"""Lower bounds of routing on the MOCCT optimum of a routing problem in MOCCT's clothes.
 
-A pure view (:attr:`~mocct_smt.routing.view.RoutingView.pure`) is a routing
-problem in MOCCT's clothes: ``combine: sum``, solo units only, every robot
-solo at the depot, no ``split`` overhead. A plan's cost is then the total
-length of the robots' *walks* (the sequence of sites each robot stands on:
-its start, then for each of its tows the source and the destination) plus
-one ``hook`` per tow. Every bound here is ``hook·n`` plus a lower bound on
-the walks' length, where ``n`` is the number of customers.
+The premises (:data:`PREMISES`, checked by :func:`~.catalog.obtain`):
+
+* every object the goal requires to move (a *customer*) may end at one site
+  only, the same goal site for all, the *depot*
+  (:data:`~.premises.AT_ONE_DEPOT`); an object that may end at two sites
+  could be delivered to the nearer one, which no argument below sees;
+* every robot starts on the depot (:data:`~.premises.ROBOTS_AT_DEPOT`);
+* no pair can form (:data:`~.premises.SOLO_ONLY`);
+* a plan costs its robots' total walk (:data:`~.premises.SUM_OF_WALKS`:
+  ``combine: sum``, or one robot).
+
+A plan's cost is then at least the total length of the robots' *walks* (the
+sequence of sites each robot stands on: its start, then for each of its
+tows the source and the destination) plus one ``hook`` per tow (a ``split``
+overhead, where docked robots split, only adds). Every bound here is
+``hook·n`` plus a lower bound on the walks' length, where ``n`` is the
+number of customers. Objects the goal does not require to move may move
+too; they only add mass to the bundles they join, which the cuts below
+never count, so they cannot lower any bound.
 
 The arguments
 -------------
@@ -82,15 +94,20 @@ from ..model import Instance
 from ..routing.view import RoutingView, routing_view
 from .cuts import violated_capacity_cuts, violated_subtour_cuts
 from .network import RouteNetwork, route_network
+from .premises import AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise, depot
 from .relaxation import Outcome, Relaxation, Shape
 
 __all__ = [
+    "PREMISES",
     "RoutingBound",
     "capacity_cut_bound",
     "farthest_customer_bound",
     "routing_lower_bound",
     "tsp_tour_bound",
 ]
+
+#: What the arguments assume (checked by :func:`~.catalog.obtain`); the module docstring says why.
+PREMISES: dict[str, tuple[Premise, ...]] = {"routing": (AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS)}
 
 #: Relative allowance for HiGHS's tolerances on a solved value.
 _SLACK = 1e-6
@@ -139,7 +156,7 @@ class _Clock:
 def routing_lower_bound(
     inst: Instance, view: RoutingView | None = None, *, deadline: float | None = None, integral: bool = True
 ) -> RoutingBound:
-    """The strongest routing bound on ``inst``'s optimum proven by ``deadline``.
+    """The strongest routing bound on ``inst``'s optimum proven by ``deadline`` (obtain it through :func:`~.catalog.obtain`).
 
     One robot whose capacity holds every customer: the exact TSP
     (:func:`tsp_tour_bound`). Otherwise the rounded capacity cut bound
@@ -161,10 +178,11 @@ def routing_lower_bound(
     Returns
     -------
     RoutingBound
-        ``NO_BOUND`` (value 0, kind ``"none"``) when ``inst`` has no pure route view.
+        ``NO_BOUND`` (value 0, kind ``"none"``) when ``inst`` has no route
+        view, or one whose depot is not the one site every customer must end at.
     """
     view = view if view is not None else routing_view(inst)
-    if view is None or not view.pure:
+    if view is None or view.depot != depot(inst):
         return NO_BOUND
     if view.n == 0:
         return RoutingBound(0.0, "empty", True)

@@ -17,9 +17,15 @@ from collections.abc import Callable
 
 from ..model import Instance
 from ..steps import State
-from .requirements import euclidean, site_requirements
+from .catalog import applies
+from .premises import HULLS_METRIC, Premise
+from .requirements import site_requirements
 
-__all__ = ["steps_lower_bound"]
+__all__ = ["PREMISES", "steps_lower_bound"]
+
+#: What the arguments assume (checked by :func:`~.catalog.applies`): only the
+#: separation by twice the reach needs reach and hulls in one metric.
+PREMISES: dict[str, tuple[Premise, ...]] = {"steps": (), "steps_separation": (HULLS_METRIC,)}
 
 INF = math.inf
 
@@ -45,7 +51,7 @@ def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
         sep = 2.0 * max(
             inst.reach(r, q) for r in range(inst.n_robots) for q in range(r + 1, inst.n_robots)
         )
-        if not euclidean(inst):
+        if not applies(inst, "steps_separation"):
             sep = INF  # reach and dist need not obey one triangle inequality
     allowed = req.allowed
     goal_test = inst.goal_test

@@ -47,9 +47,11 @@ from collections.abc import Callable
 from ..deadline import check, current
 from ..model import Combine, Instance
 from ..steps import State
-from .requirements import euclidean, site_requirements
+from .premises import HULLS_METRIC, SKIMS_ON_HULL, Premise
+from .requirements import site_requirements
 
 __all__ = [
+    "PREMISES",
     "WALK_GROUP",
     "WALK_MAX_GROUPS",
     "WALK_MAX_SUBSETS",
@@ -60,6 +62,11 @@ __all__ = [
 ]
 
 INF = math.inf
+
+#: What the argument assumes (checked by :func:`~.catalog.applies`): a skim set
+#: of at most three sites lies on its hull, so ``g(S)`` is a closed tour
+#: through ``S`` (every mass > C2 / 4), measured in ``dist`` (hulls metric).
+PREMISES: dict[str, tuple[Premise, ...]] = {"walk": (HULLS_METRIC, SKIMS_ON_HULL)}
 #: Most values kept in each memo (about 200 bytes each); a memo starts over when full.
 _H_CACHE_SIZE = 1_000_000
 
@@ -86,12 +93,6 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
     m = inst.n_robots
     if m == 0 or m > 3:
         return None
-    if inst.mode.allows_pairs and inst.can_skim and m >= 2:
-        # a skim set of at most three sites lies on its hull, so g(S) is a
-        # closed tour through S; that needs every site to hold mass > C2 / 4
-        min_mass = min(inst.mass_units)
-        if not (4 * min_mass > inst.pair_capacity_units and euclidean(inst)):
-            return None
     return WalkBound(inst, req.allowed)
 
 

@@ -9,10 +9,8 @@ in the modules it combines), so the first goal popped is optimal within the
 horizon. Nodes that cannot finish within the horizon are dropped by
 :func:`mocct_smt.bounds.steps_needed.steps_lower_bound`, and the
 intermediate nodes of a plan's last step are bounded by
-:func:`mocct_smt.bounds.count.last_step_bound`.
-
-The bounds used to live here; their names are re-exported for one release
-(import them from :mod:`mocct_smt.bounds`).
+:func:`mocct_smt.bounds.count.last_step_bound`. All three are obtained
+through :func:`mocct_smt.bounds.obtain`, which checks their premises.
 """
 
 from __future__ import annotations
@@ -21,19 +19,7 @@ import time
 from dataclasses import dataclass
 from typing import ClassVar
 
-from ..bounds.count import CountBound, count_bound, last_step_bound
-from ..bounds.heuristic import astar_heuristic
-from ..bounds.requirements import SiteRequirements, site_requirements
-from ..bounds.steps_needed import steps_lower_bound
-from ..bounds.walk import (
-    WALK_GROUP,
-    WALK_MAX_GROUPS,
-    WALK_MAX_SUBSETS,
-    WALK_SHARE,
-    WALK_SHARE_CAP,
-    WalkBound,
-    walk_bound,
-)
+from ..bounds import obtain
 from ..deadline import active
 from ..errors import DeadlineReached
 from ..model import Instance
@@ -50,30 +36,13 @@ from .search import (
     stopped_early,
 )
 
-__all__ = [
-    "WALK_GROUP",
-    "WALK_MAX_GROUPS",
-    "WALK_MAX_SUBSETS",
-    "WALK_SHARE",
-    "WALK_SHARE_CAP",
-    "CountBound",
-    "SiteRequirements",
-    "astar_heuristic",
-    "count_bound",
-    "last_step_bound",
-    "run",
-    "site_requirements",
-    "solve_astar",
-    "steps_lower_bound",
-    "walk_bound",
-    "WalkBound",
-]
+__all__ = ["AstarOptions", "run", "solve_astar"]
 
 
 def solve_astar(
     inst: Instance, limits: SearchLimits | None = None, decompose: bool = True, upper_bound: float | None = None
 ) -> SolveResult:
-    """Solve ``inst`` optimally by A* with :func:`astar_heuristic`.
+    """Solve ``inst`` optimally by A* with the heuristic of :mod:`mocct_smt.bounds.heuristic`.
 
     Parameters
     ----------
@@ -97,11 +66,11 @@ def solve_astar(
     # building the heuristic (a metric closure, count matrices) is under the deadline too
     with active(limits.guard()):
         try:
-            succ = decomposed(inst, last_step=last_step_bound(inst)) if decompose else full_successors(
+            succ = decomposed(inst, last_step=obtain(inst, "last_step")) if decompose else full_successors(
                 inst, limits.deadline()
             )
-            h = astar_heuristic(inst)
-            need = steps_lower_bound(inst)
+            h = obtain(inst, "astar")
+            need = obtain(inst, "steps")
         except DeadlineReached as exc:
             return stopped_early(inst, "astar", exc.reason, start)
         except KeyboardInterrupt:

@@ -62,7 +62,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds.routing import routing_lower_bound
+from ..bounds import obtain
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
@@ -338,7 +338,8 @@ def _pure(inst: Instance) -> bool:
 def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None, start: float) -> SolveResult:
     """The first plan with the routing lower bound of a pure routing instance: ``optimal`` when they meet.
 
-    The bound (:func:`~mocct_smt.bounds.routing_lower_bound`) gets
+    The bound (:func:`~mocct_smt.bounds.routing.routing_lower_bound`,
+    obtained with its premises checked) gets
     :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one).
     """
     try:
@@ -350,8 +351,8 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
     seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (time.perf_counter() - start))
     if seconds <= 0:
         return first
-    bound = routing_lower_bound(inst, view, deadline=time.perf_counter() + seconds)
-    if interrupt.requested() or bound.value <= 0:
+    bound = obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
+    if bound is None or interrupt.requested() or bound.value <= 0:
         return first
     stats = {**first.stats, "bound_kind": bound.kind}
     cost = first.cost

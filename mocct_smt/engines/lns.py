@@ -55,10 +55,14 @@ Neighbourhoods (destroy) and repairs
 
 Result
     ``feasible`` with the best plan (``optimal`` if its cost meets the lower
-    bound or astar proved it), and as lower bound the root value of ``astar``'s admissible
-    heuristic (:func:`.astar.astar_heuristic`), so that the gap is visible
-    (with at most three robots and more than :data:`ASTAR_OBJECTS` objects,
-    where that heuristic's walk bound is exponential, its per-object part).
+    bound or astar proved it), and as lower bound the root bound
+    (:func:`mocct_smt.bounds.heuristic.root_bound`, obtained through
+    :func:`mocct_smt.bounds.obtain`): the root value of ``astar``'s
+    admissible heuristic, or, with at most three robots and more than
+    :data:`ASTAR_OBJECTS` objects, where that heuristic's walk bound is
+    exponential, its per-object part ``h_req`` where that part's premise
+    holds (else none); ``stats.lower_bound_kind`` names the bound used.
+    On a routing problem the routing bound, where its premises hold.
 
 Time limit
     ``--time-limit`` seconds; without one, :data:`DEFAULT_TIME_LIMIT` (30 s):
@@ -77,11 +81,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds.count import last_step_bound
-from ..bounds.heuristic import astar_heuristic
-from ..bounds.requirements import goal_named_sites, site_requirements
-from ..bounds.routing import routing_lower_bound
-from ..bounds.steps_needed import steps_lower_bound
+from ..bounds import goal_named_sites, obtain
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -460,33 +460,6 @@ def _astar_affordable(inst: Instance, loose: int) -> bool:
     return inst.n_robots > ASTAR_ROBOTS or loose <= ASTAR_OBJECTS
 
 
-def _root_bound(inst: Instance, h_astar: Any) -> float:
-    """A lower bound on the optimum: astar's heuristic at the initial state, or, where that is too expensive, its per-object part.
-
-    The per-object part (admissible under both combines): an object that the
-    goal requires elsewhere must be reached by some robot and carried to an
-    allowed site, over one or more steps, so the plan costs at least the
-    nearest robot's distance to it plus its distance to the nearest allowed
-    site.
-    """
-    s0 = initial_state(inst)
-    if inst.goal_test(s0.obj_site):
-        return 0.0
-    if _astar_affordable(inst, inst.n_objects):
-        return float(h_astar(s0))
-    req = site_requirements(inst)
-    if req.impossible:
-        return INF
-    d = inst.dist
-    out = 0.0
-    for o, sites in req.allowed.items():
-        x = s0.obj_site[o]
-        if x in sites:
-            continue
-        out = max(out, min(d[p][x] for p in s0.robot_pos) + min(d[x][a] for a in sites))
-    return out
-
-
 @dataclass(frozen=True)
 class _Start:
     """The plan ``lns`` starts from, and where it came from."""
@@ -574,14 +547,14 @@ def _instance_at(inst: Instance, state: State) -> Instance:
 
 
 def _routing_bound(inst: Instance, limit: float) -> Any:
-    """The routing lower bound of a pure routing instance, with :data:`BOUND_SHARE` of the time (else ``None``)."""
+    """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time (else ``None``)."""
     try:
         view = routing_view(inst)
     except DeadlineReached:
         return None
     if view is None or not view.pure:
         return None
-    return routing_lower_bound(inst, view, deadline=time.perf_counter() + BOUND_SHARE * limit)
+    return obtain(inst, "routing", view=view, deadline=time.perf_counter() + BOUND_SHARE * limit)
 
 
 def solve_lns(
@@ -652,13 +625,20 @@ def solve_lns(
 
 
 def _lower_bound(inst: Instance) -> tuple[Any, float, str]:
-    """astar's heuristic, the root lower bound (:func:`_root_bound`) and its kind; none if the deadline comes first."""
+    """astar's heuristic, the root lower bound and the name of the bound that gave it; none if the deadline comes first.
+
+    The root bound (:func:`~mocct_smt.bounds.heuristic.root_bound`) is
+    astar's heuristic at the initial state where that is affordable
+    (:func:`_astar_affordable`), else ``h_req`` there where its premise
+    holds, else nothing; its kind says which.
+    """
     try:
-        h_astar: Any = astar_heuristic(inst)
-        lower = _root_bound(inst, h_astar)
+        h_astar: Any = obtain(inst, "astar")
+        affordable = _astar_affordable(inst, inst.n_objects)
+        root = obtain(inst, "root", h=h_astar if affordable else None)
     except DeadlineReached:
         return None, 0.0, "none (the deadline came first)"
-    return h_astar, lower, "astar root heuristic"
+    return h_astar, root.value, root.kind
 
 
 def _without_start(inst: Instance, start: _Start, lower: float, stats: LnsStats, t0: float) -> SolveResult:
@@ -829,13 +809,13 @@ def _tail_move(
         limit = min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0)
         res = best_first(
             sub,
-            decomposed(sub, last_step=last_step_bound(sub)),
-            astar_heuristic(sub),
+            decomposed(sub, last_step=obtain(sub, "last_step")),
+            obtain(sub, "astar"),
             engine="astar",
             proves_optimality=True,
             limits=SearchLimits(limit),
             key=key,
-            steps_needed=steps_lower_bound(sub),
+            steps_needed=obtain(sub, "steps"),
             start=states[i],
             upper_bound=tail_cost - EPS,
         )

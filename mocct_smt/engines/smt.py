@@ -341,15 +341,13 @@ class SmtRun:
     def _prepare_bounds(self) -> None:
         """The heuristic, the steps bound and the step prices (the propagator's; none without it)."""
         if self.uses_propagator:
-            from ..bounds.heuristic import astar_heuristic
-            from ..bounds.prices import StepPrices
-            from ..bounds.steps_needed import steps_lower_bound
+            from ..bounds import obtain
 
-            self.h = astar_heuristic(self.inst)
-            self.need = steps_lower_bound(self.inst)
+            self.h = obtain(self.inst, "astar")
+            self.need = obtain(self.inst, "steps")
             self.h0 = self.h(initial_state(self.inst))
             if self.options.cut:
-                self.prices = StepPrices(self.inst, self.h, self.need, deadline=self.deadline)
+                self.prices = obtain(self.inst, "prices", h=self.h, steps_needed=self.need, deadline=self.deadline)
         self.proven_lower = self.h0 if self.h0 < inf else 0.0
 
     # -------------------------------------------------- before z3
@@ -436,11 +434,11 @@ class SmtRun:
             solver.set(k, v)
         self.stats.actions = len(self.enc.actions)
         if self.uses_propagator:
-            from ..bounds.prices import lookahead_bound
+            from ..bounds import obtain
             from .smt_bounds import StateBoundPropagator
 
             # the budget's prices give the lookahead bound on every state they price
-            deep = lookahead_bound(inst, self.h, self.need) if o.lookahead and not o.cut else None
+            deep = obtain(inst, "lookahead", h=self.h, steps_needed=self.need) if o.lookahead and not o.cut else None
             self.prop = StateBoundPropagator(
                 solver, inst, self.h, deep, self.need, o.scale, self.enc.rounding_units(1), steer=o.steer,
                 prices=self.prices, step_units=self.enc.scaled_step_cost if o.merge else None,
@@ -808,7 +806,7 @@ def _dive(
 
     Returns the cheapest plan found with its cost (None if none, or none
     cheaper than ``upper_bound``), the proven lower bound (``lower`` raised
-    to the initial state's price, admissible: :class:`~mocct_smt.engines.smt_bounds.StepPrices`),
+    to the initial state's price, admissible: :class:`~mocct_smt.bounds.prices.StepPrices`),
     and the statistics.
     """
     t = time.perf_counter()
@@ -1021,7 +1019,7 @@ class SmtOptions(Options):
     cut
         Branch and bound inside the propagator: price every action by the
         cheapest step containing it, and cut the actions and states the
-        budget excludes (:class:`~mocct_smt.engines.smt_bounds.StepPrices`).
+        budget excludes (:class:`~mocct_smt.bounds.prices.StepPrices`).
     incremental
         Solve the horizons 1, 2, … in turn instead of one check at the
         horizon bound. The options are measured side by side in
@@ -1033,7 +1031,7 @@ class SmtOptions(Options):
     dive_seconds
         With ``cut``: before encoding, for at most this many seconds (and a
         tenth of the limit), dive from the initial state along the cheapest
-        prices (:meth:`~mocct_smt.engines.smt_bounds.StepPrices.dive`, trials
+        prices (:meth:`~mocct_smt.bounds.prices.StepPrices.dive`, trials
         of Learning Real-Time A*) for a first incumbent and a higher bound
         (``stats.dive``); stops at the first dive that meets the bound
         (``close_gap``). The best plan is kept if cheaper than the warm

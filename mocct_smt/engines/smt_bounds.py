@@ -106,19 +106,18 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from math import floor, inf
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import z3
 
-from ..bounds.prices import StepPrices, lookahead_bound
 from ..model import Instance
 from ..steps import Operation, State, Step, initial_state
 from . import z3compat
-from .z3compat import release_propagators
 
-# StepPrices and lookahead_bound live in mocct_smt.bounds.prices (they know nothing of z3);
-# they are re-exported here for one release, as release_propagators (now in z3compat) is.
-__all__ = ["StateBoundPropagator", "StepPrices", "lookahead_bound", "release_propagators"]
+if TYPE_CHECKING:
+    from ..bounds.prices import StepPrices
+
+__all__ = ["StateBoundPropagator"]
 
 #: States kept in the propagator's memo of scaled step costs before it is cleared
 #: (the same cap as the step prices' memo): the propagator asks for states without end.
@@ -160,7 +159,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
         ``bound(s)``: an admissible lower bound on the cost from ``s`` to a goal state.
     deep_bound
         ``deep_bound(s, L)``: a stronger, dearer one for plans of at most ``L``
-        steps (:func:`lookahead_bound`), used from the second time the trail
+        steps (:func:`~mocct_smt.bounds.prices.lookahead_bound`), used from the second time the trail
         fixes the same state: the first bound did not end that branch then.
     steps_needed
         A lower bound on the steps still needed from a state, or None.

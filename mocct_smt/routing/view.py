@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..bounds.premises import depot as one_depot
 from ..bounds.requirements import site_requirements
 from ..model import Combine, Instance, Mode, SiteKind
 
@@ -37,7 +38,8 @@ class RoutingView:
     pure
         The instance is a routing problem in MOCCT's clothes: ``combine:
         sum``, ``mode: single-only`` (or one robot), every robot solo at the
-        depot, no ``split`` overhead. A realised plan then costs its routes'
+        depot, no ``split`` overhead, and every customer may end at the
+        depot only (:func:`~mocct_smt.bounds.premises.depot`). A realised plan then costs its routes'
         length plus one ``hook`` per customer (one tow leaves every customer
         site), so a shorter set of routes is a cheaper plan.
     """
@@ -106,4 +108,5 @@ def _pure(inst: Instance, depot: int) -> bool:
     solo_only = inst.mode is Mode.SINGLE_ONLY or inst.n_robots == 1
     at_depot = all(r.start == depot for r in inst.robots)
     undocked = all(p == r for r, p in enumerate(inst.initial_partner))
-    return inst.combine is Combine.SUM and solo_only and at_depot and undocked and inst.costs.split == 0
+    only_there = one_depot(inst) == depot
+    return inst.combine is Combine.SUM and solo_only and at_depot and undocked and inst.costs.split == 0 and only_there

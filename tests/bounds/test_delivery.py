@@ -9,7 +9,7 @@ from typing import Any
 import pytest
 
 from mocct_smt import Instance, Status, solve
-from mocct_smt.bounds.delivery import delivery_bound
+from mocct_smt.bounds import failing_premises, obtain
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, successors
@@ -47,7 +47,7 @@ def _variant(i: int) -> Instance:
 def test_bound_admissible_and_consistent(i: int) -> None:
     """Tests that h_del(s) <= the optimal cost-to-go (exact) on random states and h_del(s) <= c + h_del(s') on every step."""
     inst = _variant(i)
-    h = delivery_bound(inst)
+    h = obtain(inst, "delivery")
     # every variant weighs more than a quarter of each capacity: the bound must apply
     assert h is not None
     rng = random.Random(i)
@@ -74,7 +74,7 @@ def test_bound_is_tight_on_the_figure5_setting(combine: str) -> None:
     for seed in range(3):
         data = generate_instance(5, 2, seed, combine=combine)
         inst = Instance.from_dict(data)
-        h = delivery_bound(inst)
+        h = obtain(inst, "delivery")
         assert h is not None
         opt = solve(inst, "astar", time_limit=60)
         assert opt.status is Status.OPTIMAL and opt.cost is not None
@@ -87,7 +87,9 @@ def test_bound_does_not_apply_where_four_objects_fit() -> None:
     """Tests that with masses at most a quarter of the pair capacity (the hull argument fails) there is no bound."""
     data = generate_instance(4, 2, 0)
     data["capacity"] = {"solo": 1, "pair": 4}
-    assert delivery_bound(Instance.from_dict(data)) is None
+    inst = Instance.from_dict(data)
+    assert [p.name for p in failing_premises(inst, "delivery")] == ["bundles-of-three"]
+    assert obtain(inst, "delivery") is None
 
 
 def _assert_astar_equals_exact(inst: Instance) -> None:

@@ -10,8 +10,9 @@ from typing import Any
 import pytest
 
 from mocct_smt import Instance, Status, solve
-from mocct_smt.bounds import RoutingBound, routing_lower_bound, tsp_tour_bound
+from mocct_smt.bounds import failing_premises, obtain
 from mocct_smt.bounds.network import route_network
+from mocct_smt.bounds.routing import RoutingBound, routing_lower_bound, tsp_tour_bound
 from mocct_smt.routing import routing_view
 
 
@@ -125,13 +126,16 @@ def test_tsp_bound_of_a_square() -> None:
 
 
 def test_not_pure_or_no_view_gives_no_bound() -> None:
-    """Tests that instances outside the pure routing subclass get value 0 and kind "none"."""
+    """Tests that the catalogue gives no routing bound where a premise fails (each named), and the formula none without a view."""
     inst = _routing(300, 3, 2, 4)
-    assert routing_lower_bound(inst).kind != "none"
-    not_pure = [
-        inst.replace(combine=inst.combine.__class__("max")),
-        inst.replace(mode=inst.mode.__class__("both")),
-    ]
+    assert obtain(inst, "routing").kind != "none"
+    not_pure = {
+        "sum-of-walks": inst.replace(combine=inst.combine.__class__("max")),
+        "solo-only": inst.replace(mode=inst.mode.__class__("both")),
+    }
+    for premise, other in not_pure.items():
+        assert [p.name for p in failing_premises(other, "routing")] == [premise]
+        assert obtain(other, "routing") is None
     data: dict[str, Any] = {
         "goals": [{"id": "G1", "at": [0, 0]}, {"id": "G2", "at": [9, 9]}],
         "robots": [{"id": "r", "at": [5, 5]}],
@@ -140,8 +144,7 @@ def test_not_pure_or_no_view_gives_no_bound() -> None:
     }
     no_view = Instance.from_dict(data, source="<two goals>")
     assert routing_view(no_view) is None
-    for other in [*not_pure, no_view]:
-        assert routing_lower_bound(other) == RoutingBound(0.0, "none", False)
+    assert routing_lower_bound(no_view) == RoutingBound(0.0, "none", False)
 
 
 @pytest.mark.parametrize(("robots", "capacity"), [(1, 20), (1, 4), (2, 4)])

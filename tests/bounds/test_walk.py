@@ -8,9 +8,9 @@ import random
 import pytest
 
 from mocct_smt import Instance, Status, solve
-from mocct_smt.bounds import walk
+from mocct_smt.bounds import obtain, walk
 from mocct_smt.bounds.requirements import site_requirements
-from mocct_smt.bounds.walk import WalkBound, walk_bound
+from mocct_smt.bounds.walk import WalkBound
 from mocct_smt.engines.exact import solve_exact
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, successors
@@ -40,7 +40,7 @@ def _pair(inst: Instance, k: int, monkeypatch: pytest.MonkeyPatch) -> tuple[Walk
 def test_fallback_is_below_the_exact_bound_and_the_optimum(seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that on random states the fallback is at most the exact Held-Karp bound, which is at most the optimal cost-to-go that exact search finds."""
     inst = _small(seed)
-    assert walk_bound(inst) is not None
+    assert obtain(inst, "walk") is not None
     exact, fallback = _pair(inst, 2, monkeypatch)
     rng = random.Random(seed)
     for s, t in _random_states(inst, rng, 4):
@@ -82,7 +82,7 @@ def test_astar_with_the_fallback_is_still_optimal(seed: int, monkeypatch: pytest
 def test_many_sites_use_the_fallback_from_the_first_value() -> None:
     """Tests that on a routing-shaped instance with 20 customers (2^20 subsets) the bound is the fallback before any value is given, and that the root value is positive and quick."""
     inst = routing_instance(20, 1)
-    h = walk_bound(inst)
+    h = obtain(inst, "walk")
     assert isinstance(h, WalkBound) and h.exact is False
     assert h(initial_state(inst)) > 0
 
@@ -90,7 +90,7 @@ def test_many_sites_use_the_fallback_from_the_first_value() -> None:
 def test_a_first_state_over_its_budget_switches_to_the_fallback(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that when the first state's exact computation exceeds its budget, the bound decides for the fallback and returns the fallback's value (never a mix)."""
     inst = routing_instance(9, 1)
-    h = walk_bound(inst)
+    h = obtain(inst, "walk")
     assert isinstance(h, WalkBound) and h.exact is None
     monkeypatch.setattr(walk, "WALK_MAX_SUBSETS", 10)  # the trial's entry budget
     s0 = initial_state(inst)

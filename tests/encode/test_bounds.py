@@ -130,9 +130,10 @@ def test_static_smt_imports_no_heuristic() -> None:
         "assert r.status.value == 'optimal' and r.stats['proof'] == 'search' and r.stats['bounds'] == 'static'\n"
         # the goal's site requirements are read by the API for every engine (a goal with no goal
         # state is infeasible at once): a reading of the goal, not a search heuristic
-        "goal_reading = {'mocct_smt.bounds', 'mocct_smt.bounds.requirements', 'mocct_smt.engines.requirements'}\n"
+        "goal_reading = {'mocct_smt.bounds', 'mocct_smt.bounds.requirements', 'mocct_smt.bounds.premises',\n"
+        "                'mocct_smt.bounds.catalog'}\n"
         "bad = [m for m in sys.modules if m.startswith(('mocct_smt.bounds', 'mocct_smt.engines.astar',\n"
-        "       'mocct_smt.engines.smt_bounds', 'mocct_smt.engines.delivery', 'mocct_smt.engines.requirements'))\n"
+        "       'mocct_smt.engines.smt_bounds'))\n"
         "       and m not in goal_reading]\n"
         "print(r.cost, bad)\n"
         "assert not bad, bad\n"

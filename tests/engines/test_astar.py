@@ -178,12 +178,12 @@ def test_short_horizons_agree_with_exact(i: int, horizon: int) -> None:
 @pytest.mark.parametrize("mode", ["both", "pair-only"])
 def test_walk_and_pair_bounds_admissible_on_figure5_setting(combine: str, mode: str) -> None:
     """Tests that in the Figure 5 setting (where the walk bound applies) h(s) <= the optimal cost-to-go from random states, h(s) <= c + h(s') on every step, and h is tight enough to be positive at the start."""
-    from mocct_smt.bounds.walk import walk_bound
+    from mocct_smt.bounds import obtain
     from mocct_smt.generate import generate_instance
 
     for seed in range(2):
         inst = Instance.from_dict(generate_instance(3, 2, seed, combine=combine, mode=mode))
-        assert walk_bound(inst) is not None
+        assert obtain(inst, "walk") is not None
         h = astar_heuristic(inst)
         assert h(initial_state(inst)) > 0
         rng = random.Random(seed)

@@ -20,7 +20,7 @@ from typing import Any
 import pytest
 
 from mocct_smt import Instance, Status, solve, validate_steps
-from mocct_smt.bounds.count import last_step_bound
+from mocct_smt.bounds import obtain
 from mocct_smt.bounds.heuristic import astar_heuristic
 from mocct_smt.engines.decompose import (
     PartialStep,
@@ -151,7 +151,7 @@ def test_intermediate_nodes_admissible(i: int) -> None:
     h = astar_heuristic(inst)
     combine_max = inst.combine is Combine.MAX
     classes = robot_classes(inst)
-    last = last_step_bound(inst)
+    last = obtain(inst, "last_step")
     memo: dict[tuple[State, int], float] = {}
 
     def optimum_from(s: State, steps_left: int) -> float:
