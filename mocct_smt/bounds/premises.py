@@ -31,7 +31,9 @@ shortest paths; Euclidean distances are one), so no premise states it.
 * :data:`AT_ONE_DEPOT`: every object the goal requires to move may end at
   one site only, the same goal site for all (the *depot*), read by
   :func:`.requirements.site_requirements`, the reading every bound uses.
-* :data:`ROBOTS_AT_DEPOT`: every robot starts on that depot.
+* :data:`ROBOTS_AT_DEPOT`: every robot starts on the first goal site
+  that every object the goal requires to move may end at (with
+  :data:`AT_ONE_DEPOT`, the depot).
 """
 
 from __future__ import annotations
@@ -54,6 +56,7 @@ __all__ = [
     "SUM_OF_WALKS",
     "SYMMETRIC_ROADS",
     "Premise",
+    "common_goal_site",
     "depot",
     "failing",
     "pairs_may_skim",
@@ -164,8 +167,24 @@ def _at_one_depot(inst: Instance) -> bool:
     return depot(inst) is not None
 
 
+def common_goal_site(inst: Instance) -> int | None:
+    """The first goal site (file order) that every object the goal requires to move may end at, if any.
+
+    The routing view's depot (:func:`mocct_smt.routing.view.routing_view`);
+    unlike :func:`depot`, other sites may be allowed too.
+    """
+    req = site_requirements(inst)
+    if req.impossible:
+        return None
+    start = [o.site for o in inst.objects]
+    ends = [sites for o, sites in req.allowed.items() if start[o] not in sites]
+    goals = [g for g in inst.goal_sites if inst.site_kinds[g] is SiteKind.GOAL]
+    return next((g for g in goals if all(g in sites for sites in ends)), None)
+
+
 def _robots_at_depot(inst: Instance) -> bool:
-    site = depot(inst)
+    # stated apart from at-one-depot (the common site, not the only one), so each premise is checked on its own
+    site = common_goal_site(inst)
     return site is not None and all(r.start == site for r in inst.robots)
 
 
@@ -187,7 +206,9 @@ SUM_OF_WALKS = Premise("sum-of-walks", "a plan costs its robots' total walk (com
 AT_ONE_DEPOT = Premise(
     "at-one-depot", "every object the goal requires to move may end at one site only, the same goal site", _at_one_depot
 )
-ROBOTS_AT_DEPOT = Premise("robots-at-depot", "every robot starts on the depot", _robots_at_depot)
+ROBOTS_AT_DEPOT = Premise(
+    "robots-at-depot", "every robot starts on the first goal site every object to move may end at", _robots_at_depot
+)
 
 #: Every premise, by name.
 PREMISES: dict[str, Premise] = {

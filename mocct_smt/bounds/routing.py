@@ -94,7 +94,7 @@ from ..model import Instance
 from ..routing.view import RoutingView, routing_view
 from .cuts import violated_capacity_cuts, violated_subtour_cuts
 from .network import RouteNetwork, route_network
-from .premises import AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise, depot
+from .premises import AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise
 from .relaxation import Outcome, Relaxation, Shape
 
 __all__ = [
@@ -179,10 +179,10 @@ def routing_lower_bound(
     -------
     RoutingBound
         ``NO_BOUND`` (value 0, kind ``"none"``) when ``inst`` has no route
-        view, or one whose depot is not the one site every customer must end at.
+        view.
     """
     view = view if view is not None else routing_view(inst)
-    if view is None or view.depot != depot(inst):
+    if view is None:  # (that its depot is the one ending site is the premise at-one-depot, checked by obtain)
         return NO_BOUND
     if view.n == 0:
         return RoutingBound(0.0, "empty", True)
