@@ -16,11 +16,7 @@ from pathlib import Path
 import pytest
 
 from mocct_smt import Status, solve
-from mocct_smt.bounds import CATALOG, failing_premises, obtain, premises_of
-from mocct_smt.loader import load_instance
-from mocct_smt.plan import PlanOp
-from mocct_smt.validate import validate_plan
-from tests.bounds._premise_cases import (
+from mocct_smt.audit import (
     ENGINES,
     check_bounds,
     check_engines,
@@ -29,6 +25,10 @@ from tests.bounds._premise_cases import (
     premise_dropped,
     shapes,
 )
+from mocct_smt.bounds import CATALOG, failing_premises, obtain, premises_of
+from mocct_smt.loader import load_instance
+from mocct_smt.plan import PlanOp
+from mocct_smt.validate import validate_plan
 
 WITNESSES = Path(__file__).resolve().parents[1] / "data" / "premise_witnesses"
 CASES = range(0, 72)

@@ -1,4 +1,4 @@
-"""The premise fuzz: random instances over the whole goal grammar and every shape, and the checks of every bound.
+"""The bound audit: random instances over the whole goal grammar and every shape, and the checks of every bound.
 
 :func:`fuzz_case` makes the ``i``-th instance: a goal drawn from the goal
 language (``|`` of goal sites and of object sites, ``!at``, ``num``,
@@ -15,30 +15,46 @@ plan against the cost still to pay (a suffix of an optimal plan is optimal
 from its state within the steps left, since step costs add up);
 :func:`check_engines` checks every engine's ``optimal``, its lower bound and
 its plan's cost against ``exact``'s optimum. Both return the violations
-found (an empty list: none). ``tests/bounds/test_premise_fuzz.py`` runs a fast
-subset and the mutation test; ``bench/premise_fuzz.py`` a larger run.
+found (an empty list: none). :func:`premise_dropped` is the mutation: a
+bound's module states its premises without one of them.
+``tests/bounds/test_premise_fuzz.py`` runs a fast subset and the mutation
+test; ``bench/premise_fuzz.py`` a larger run, with its counts.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import math
 import random
 from collections import Counter
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
-from mocct_smt import Instance, Status, solve
-from mocct_smt.bounds import CATALOG, obtain
-from mocct_smt.bounds.requirements import euclidean
-from mocct_smt.engines.exact import solve_exact
-from mocct_smt.engines.search import SearchLimits
-from mocct_smt.generate import fuzz_data
-from mocct_smt.model import Mode
-from mocct_smt.steps import State, apply_step, initial_state, is_goal, step_cost, successors
-from tests.engines.test_astar import _from_state
+from .api import solve
+from .bounds import CATALOG, obtain
+from .bounds.requirements import euclidean
+from .engines.exact import solve_exact
+from .engines.search import SearchLimits
+from .generate import fuzz_data
+from .model import Instance, Mode
+from .plan import Status
+from .steps import State, apply_step, initial_state, is_goal, step_cost, successors
+
+__all__ = [
+    "ENGINES",
+    "Report",
+    "check_bounds",
+    "check_engines",
+    "checked_bound",
+    "fuzz_case",
+    "fuzz_data_case",
+    "instance_from_state",
+    "premise_dropped",
+    "shapes",
+]
 
 TOL = 1e-6
 CMPS = ("==", ">=", "<=", "!=", "<", ">")
@@ -148,6 +164,9 @@ class _Goals:
             if extra:
                 self.forms.add("and")
             return f"(forall o. {self.guard('o')} -> {rule}){extra}"
+        if roll < 0.6:
+            self.forms.add("and")
+            return f"{self.number(None)} & (forall o. {self.guard('o')} -> {self.at('o')})"
         return self.formula(self.rng.choice([1, 2, 2, 3]), None)
 
 
@@ -250,6 +269,15 @@ def shapes(inst: Instance) -> set[str]:
 # ------------------------------------------------------------------ the checks
 
 
+def instance_from_state(inst: Instance, s: State, steps_left: int) -> Instance:
+    """The instance whose initial state is ``s``, with ``steps_left`` steps."""
+    objects = tuple(dataclasses.replace(o, site=x) for o, x in zip(inst.objects, s.obj_site, strict=True))
+    robots = tuple(dataclasses.replace(r, start=p) for r, p in zip(inst.robots, s.robot_pos, strict=True))
+    return inst.replace(
+        objects=objects, robots=robots, initial_partner=s.partner, horizon=steps_left, horizon_auto=False
+    )
+
+
 @dataclass
 class Report:
     """What one instance's checks found."""
@@ -259,10 +287,11 @@ class Report:
     checked: Counter[str] = field(default_factory=Counter)
     violations: list[str] = field(default_factory=list)
 
-    def check(self, name: str, ok: bool, what: Callable[[], str]) -> None:
+    def check(self, name: str, ok: bool, what: str) -> None:
+        """Count one check of ``name``; note ``what`` when it fails (``ok`` false)."""
         self.checked[name] += 1
         if not ok:
-            self.violations.append(f"{name}: {what()}")
+            self.violations.append(f"{name}: {what}")
 
 
 def _plan_states(inst: Instance, steps: tuple[Any, ...]) -> tuple[list[State], list[float]]:
@@ -305,20 +334,14 @@ def _check_one(inst: Instance, name: str, states: list[State], rest: list[float]
         return
     for k, (s, cost) in enumerate(zip(states, rest, strict=True)):
         left = inst.horizon - k
-        if kind == "state":
-            v = built(s)
-            rep.check(name, v <= cost + TOL, lambda v=v, k=k, cost=cost: f"{v} > {cost} at step {k}")
-        elif kind == "steps":
+        if kind == "steps":
             need, have = built(s), len(states) - 1 - k
-            rep.check(name, need <= have, lambda need=need, have=have, k=k: f"needs {need} > {have} at step {k}")
-        elif kind == "lookahead":
-            v = built(s, left)
-            rep.check(name, v <= cost + TOL, lambda v=v, k=k, cost=cost: f"{v} > {cost} at step {k}")
-        elif kind == "prices":
-            v = built.value(s, left)
-            rep.check(name, v <= cost + TOL, lambda v=v, k=k, cost=cost: f"{v} > {cost} at step {k}")
+            rep.check(name, need <= have, f"needs {need} > {have} steps at step {k}")
         elif kind == "last-step":
             _check_last_step(inst, built, s, rep)
+        else:
+            v = built(s) if kind == "state" else built(s, left) if kind == "lookahead" else built.value(s, left)
+            rep.check(name, v <= cost + TOL, f"{v} > {cost} at step {k}")
 
 
 def _built(inst: Instance, name: str) -> Any:
@@ -336,17 +359,17 @@ def _check_last_step(inst: Instance, last: Any, s: State, rep: Report) -> None:
     v = last(s, (1 << inst.n_robots) - 1, 0)
     for nxt, (cost, _) in successors(inst, s).items():
         if is_goal(inst, nxt):
-            rep.check("last_step", v <= cost + TOL, lambda cost=cost: f"{v} > {cost} (a last step)")
+            rep.check("last_step", v <= cost + TOL, f"{v} > {cost} (a last step)")
 
 
 def _check_at_roots(inst: Instance, name: str, states: list[State], rest: list[float], rep: Report) -> None:
     """A bound of a whole instance, at the start and from every state of the plan (as the instance that starts there)."""
     for k, (s, cost) in enumerate(zip(states[:-1], rest, strict=False)):
-        sub = inst if k == 0 else _from_state(inst, s, inst.horizon - k)
+        sub = inst if k == 0 else instance_from_state(inst, s, inst.horizon - k)
         got = obtain(sub, name)
         if got is None:
             continue
-        rep.check(name, got.value <= cost + TOL, lambda got=got, k=k, cost=cost: f"{got} > {cost} at step {k}")
+        rep.check(name, got.value <= cost + TOL, f"{got} > {cost} at step {k}")
 
 
 def check_engines(inst: Instance, optimum: float | None, status: Status, engines: tuple[str, ...] = ENGINES,
@@ -361,18 +384,18 @@ def check_engines(inst: Instance, optimum: float | None, status: Status, engines
 
 def _check_claims(eng: str, r: Any, optimum: float | None, status: Status, rep: Report) -> None:
     if status is Status.INFEASIBLE:
-        rep.check(f"{eng}-status", r.status in (Status.INFEASIBLE, Status.UNKNOWN), lambda: f"{r.status} on infeasible")
+        rep.check(f"{eng}-status", r.status in (Status.INFEASIBLE, Status.UNKNOWN), f"{r.status} on infeasible")
         return
     assert optimum is not None
     if r.status is Status.INFEASIBLE:
-        rep.check(f"{eng}-status", False, lambda: f"infeasible, optimum {optimum}")
+        rep.check(f"{eng}-status", False, f"infeasible, optimum {optimum}")
     if r.status is Status.OPTIMAL:
         rep.check(f"{eng}-optimal", math.isclose(r.cost, optimum, rel_tol=TOL, abs_tol=TOL),
-                  lambda: f"optimal {r.cost} against {optimum}")
+                  f"optimal {r.cost} against {optimum}")
     if r.cost is not None:
-        rep.check(f"{eng}-cost", r.cost >= optimum - TOL, lambda: f"plan {r.cost} below optimum {optimum}")
+        rep.check(f"{eng}-cost", r.cost >= optimum - TOL, f"plan {r.cost} below optimum {optimum}")
     if r.lower_bound is not None:
-        rep.check(f"{eng}-bound", r.lower_bound <= optimum + TOL, lambda: f"lower bound {r.lower_bound} > {optimum}")
+        rep.check(f"{eng}-bound", r.lower_bound <= optimum + TOL, f"lower bound {r.lower_bound} > {optimum}")
 
 
 # ------------------------------------------------------------------ mutations
