@@ -74,6 +74,7 @@ CATALOG: dict[str, BoundEntry] = dict(
         _entry("count", "count", "count_term", "state"),
         _entry("last_step", "count", "last_step_bound", "last-step"),
         _entry("delivery", "delivery", "delivery_bound", "state"),
+        _entry("crossing", "crossing", "crossing_bound", "state"),
         _entry("steps", "steps_needed", "steps_lower_bound", "steps"),
         _entry("steps_separation", "steps_needed", None, "steps"),
         _entry("prices", "prices", "StepPrices", "prices"),

@@ -81,9 +81,11 @@ least ``d₁ + d₂ + 2·dist(x, A_o)``. Consistent as ``h_o``: a step where the
 bundle stays moves each robot by at most ``c`` (order statistics are
 1-Lipschitz), and a hop ``x → y`` costs at least ``d₂ + dist(x, y)``.
 
-*At the root* (:func:`root_bound`, ``lns``'s lower bound): ``h`` at the
-initial state, or, where ``h`` costs too much to build, ``h_req`` there, or
-nothing; its ``kind`` names the one used.
+*At the root* (:func:`root_bound`, ``lns``'s lower bound): the larger of
+``h`` at the initial state (or, where ``h`` costs too much to build,
+``h_req`` there, or nothing) and the crossing bound
+(:mod:`.crossing`, where its premises hold); its ``kind`` names the one
+that gave the value.
 
 *Dead ends* (``h = inf``). Bundles never split; a bundle heavier than every
 unit's capacity never moves again. If it holds an object that must still
@@ -358,7 +360,8 @@ class RootBound:
         The bound (``inf``: the goal's requirements contradict).
     kind
         Which bound: ``"goal holds"``, ``"astar root heuristic"``,
-        ``"h_req at the root"``, ``"goal requirements contradict"``, or
+        ``"h_req at the root"``, ``"crossing bound at the root"``,
+        ``"goal requirements contradict"``, or
         ``"none (...)"`` with the premise that failed.
     """
 
@@ -386,10 +389,19 @@ def root_bound(inst: Instance, h: Callable[[State], float] | None = None) -> Roo
     s0 = initial_state(inst)
     if inst.goal_test(s0.obj_site):
         return RootBound(0.0, "goal holds")
-    if h is not None:
-        return RootBound(float(h(s0)), "astar root heuristic")
     if site_requirements(inst).impossible:
         return RootBound(INF, "goal requirements contradict")
+    found = [_root_heuristic(inst, s0, h)]
+    crossing = obtain(inst, "crossing")
+    if crossing is not None:
+        found.append(RootBound(float(crossing(s0)), "crossing bound at the root"))
+    return max(found, key=lambda b: b.value)
+
+
+def _root_heuristic(inst: Instance, s0: State, h: Callable[[State], float] | None) -> RootBound:
+    """astar's heuristic at ``s0`` where the caller built it, else ``h_req`` where its premise holds."""
+    if h is not None:
+        return RootBound(float(h(s0)), "astar root heuristic")
     term = obtain(inst, "h_req")
     if term is None:
         return RootBound(0.0, "none (h_req's premise hulls-metric fails)")

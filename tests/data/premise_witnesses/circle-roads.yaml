@@ -1,4 +1,4 @@
-# witnesses: h_req/hulls-metric, h_pair/hulls-metric, walk/hulls-metric, count/hulls-metric, last_step/hulls-metric, delivery/hulls-metric
+# witnesses: h_req/hulls-metric, h_pair/hulls-metric, walk/hulls-metric, count/hulls-metric, last_step/hulls-metric, delivery/hulls-metric, crossing/hulls-metric
 # A pair skims three objects on a unit circle for a short hull, while the road matrix puts them
 # 80 apart (only o1's roads exist). Charging each object's road distance (2 x 80) overshoots the
 # one-step plan (85.196). The same instance breaks h_pair, walk, count, last_step and delivery

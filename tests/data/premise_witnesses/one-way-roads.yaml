@@ -1,4 +1,4 @@
-# witnesses: delivery/symmetric-roads
+# witnesses: delivery/symmetric-roads, crossing/symmetric-roads
 # Roads dearer one way (no coordinates, so nobody skims): the delivery bound reads
 # round trips as if each way cost the same, 350 against the optimum 340.
 name: one-way-roads
