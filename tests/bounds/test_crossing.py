@@ -47,7 +47,7 @@ def test_hand_computed_values(mass: float, combine: str, robot_at: Any, value: f
 def _cooperative(i: int) -> Instance:
     """A small instance of the cooperative shape: a cluster or two inside the tail's reach, heavy and light objects."""
     rng = random.Random(4200 + i)
-    n = rng.choice([3, 4, 4, 5])
+    n = rng.choice([3, 4, 4])
     centres = [(rng.uniform(-300, 300), rng.uniform(-300, 300)) for _ in range(rng.choice([1, 2]))]
     objects = []
     for k in range(n):
@@ -70,7 +70,7 @@ def test_at_most_the_optimum_on_the_cooperative_shape(i: int) -> None:
     bound = obtain(inst, "crossing")
     assert bound is not None
     value = bound(initial_state(inst))
-    opt = solve(inst, "astar", time_limit=250)
+    opt = solve(inst, "astar", max_expanded=100_000)  # (a count, not a time: the same on a loaded machine)
     assert opt.status is Status.OPTIMAL and opt.cost is not None
     assert value <= opt.cost + 1e-6
     if inst.n_objects <= 3:

@@ -129,7 +129,7 @@ def test_the_nine_objects_with_two_goals_are_not_proven_by_a_routing_bound() -> 
     inst = load_instance(CLAIMS / "two_goals9.yaml")
     assert obtain(inst, "routing") is None
     auto = solve(inst, "auto", time_limit=120)
-    astar = solve(inst, "astar", time_limit=120)
+    astar = solve(inst, "astar", max_expanded=100_000)  # (110 expansions; a count, not a time)
     assert astar.status is Status.OPTIMAL and astar.cost is not None
     assert math.isclose(astar.cost, 124.712, abs_tol=5e-4)
     assert auto.cost is not None and auto.cost <= 197.88
