@@ -1,7 +1,7 @@
 """Reading input files within a size limit, and writing output files whole, never over what must not be replaced.
 
-Every input file (instance, JSON plan, PDDL plan) is read by
-:func:`read_input`: at most :data:`~mocct_smt.limits.MAX_INPUT_BYTES` plus one
+Every input file (instance, JSON plan, PDDL plan, routing file, results
+file) is read by :func:`read_input` (through :func:`read_text`): at most :data:`~mocct_smt.limits.MAX_INPUT_BYTES` plus one
 byte, so ``/dev/zero``, ``/dev/urandom`` or a huge file is refused at once,
 never read whole (SPEC Section 7).
 
@@ -26,14 +26,14 @@ import contextlib
 import os
 import stat
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import OutputError, UsageError
 from .limits import MAX_INPUT_BYTES
 
-__all__ = ["InputTooLarge", "check_output", "read_input", "write_atomic", "write_atomic_many"]
+__all__ = ["InputTooLarge", "check_output", "read_input", "read_text", "write_atomic", "write_atomic_many"]
 
 PathLike = str | Path
 
@@ -94,6 +94,61 @@ def read_input(path: PathLike, limit: int | None = None) -> bytes:
     if len(data) > top:
         raise InputTooLarge(top)
     return bytes(data)
+
+
+def read_text(
+    path: PathLike,
+    fail: Callable[[str], Exception],
+    *,
+    encoding: str = "utf-8",
+    fallback: str | None = None,
+    limit: int | None = None,
+) -> str:
+    """The text of an input file, read by :func:`read_input`; every failure as one rule.
+
+    The one way every reader of the project (instances, plans, routing
+    files, results files) opens a file: a missing, unreadable, oversized or
+    undecodable file raises ``fail(rule)``, where ``rule`` is one line such
+    as ``no such file`` or ``the file is larger than 256 MiB, ...``, and the
+    caller names the file in its own error class.
+
+    Parameters
+    ----------
+    path
+        The file.
+    fail
+        Makes the caller's exception from the rule.
+    encoding
+        The text's encoding (``utf-8-sig`` skips a byte-order mark).
+    fallback
+        A second encoding for text the first cannot decode (``latin-1``:
+        every byte decodes), or ``None``: such text is refused.
+    limit
+        As in :func:`read_input`.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    Exception
+        What ``fail`` returns.
+    """
+    try:
+        raw = read_input(path, limit)
+    except FileNotFoundError:
+        raise fail("no such file") from None
+    except InputTooLarge as exc:
+        raise fail(exc.rule) from None
+    except OSError as exc:
+        raise fail(f"cannot read the file ({exc.__class__.__name__})") from None
+    try:
+        return raw.decode(encoding)
+    except UnicodeDecodeError as exc:
+        if fallback is not None:
+            return raw.decode(fallback, "replace")
+        raise fail(f"not a text file (byte {exc.start} is not UTF-8)") from None
 
 
 def _umask() -> int:

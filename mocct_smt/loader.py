@@ -29,7 +29,7 @@ import yaml
 
 from .build import _YAML12_FLOAT, _YAML12_INT, OversizedNumber
 from .errors import InstanceError
-from .io import InputTooLarge, read_input
+from .io import read_text
 from .limits import MAX_DIGITS, MAX_NESTING
 from .model import Combine, Instance, Mode
 
@@ -254,14 +254,7 @@ def load_instance(
     """
     p = Path(path)
     source = str(path)
-    try:
-        text = read_input(p).decode("utf-8")
-    except FileNotFoundError:
-        raise InstanceError(source, "", "no such file") from None
-    except InputTooLarge as exc:
-        raise InstanceError(source, "", exc.rule) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InstanceError(source, "", f"cannot read the file ({exc.__class__.__name__})") from None
+    text = read_text(p, lambda rule: InstanceError(source, "", rule))
     data, lines = read_instance_text(text, source)
     overrides: dict[str, Any] = {}
     if isinstance(data, dict):

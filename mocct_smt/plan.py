@@ -323,18 +323,9 @@ def read_plan_text(path: str | Path) -> str:
         The file is missing, unreadable, not UTF-8, or larger than
         :data:`~mocct_smt.limits.MAX_INPUT_BYTES`.
     """
-    from .io import InputTooLarge, read_input
+    from .io import read_text
 
-    try:
-        return read_input(path).decode("utf-8-sig")
-    except FileNotFoundError:
-        raise PlanError(f"{path}: no such file") from None
-    except InputTooLarge as exc:
-        raise PlanError(f"{path}: {exc.rule}") from None
-    except UnicodeDecodeError as exc:
-        raise PlanError(f"{path}: not a text file (byte {exc.start} is not UTF-8)") from None
-    except OSError as exc:
-        raise PlanError(f"{path}: cannot read the file ({exc.__class__.__name__})") from None
+    return read_text(path, lambda rule: PlanError(f"{path}: {rule}"), encoding="utf-8-sig")
 
 
 def plan_from_text(text: str, source: str = "<plan>") -> PlanFile:

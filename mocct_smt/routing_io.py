@@ -30,9 +30,14 @@ the coordinates, or from the explicit section) by the TSPLIB95 formulas:
 * EXPLICIT: vrplib reads FULL_MATRIX (only when every line is one row) and
   LOWER_ROW; it refuses UPPER_ROW, UPPER_DIAG_ROW, LOWER_DIAG_ROW and the
   column formats, and it refuses the whole file before any other section is
-  read. The edge-weight section is therefore cut out of the text before
-  vrplib parses the rest, and read here as one stream of integers in any
-  of the nine TSPLIB formats.
+  read. The edge-weight section is therefore read here, as one stream of
+  integers in any of the nine TSPLIB formats;
+* sections keyed by node id (NODE_COORD_SECTION, DEMAND_SECTION,
+  DISPLAY_DATA_SECTION, DEPOT_SECTION): vrplib drops each line's id and
+  takes the lines by position, so a file listing node 3 before node 2 gets
+  the wrong distances and demands. Every section is therefore cut out of
+  the text and read here, by id; a duplicate, missing or out-of-range id is
+  refused naming its line. vrplib reads the specification lines only.
 
 The loader closes the matrix under shortest paths (SPEC Section 1), so where
 the file's matrix is not metric (E-n13-k4's is not, nor are rounded
@@ -53,11 +58,11 @@ import numpy as np
 import numpy.typing as npt
 
 from .errors import InstanceError, one_line
+from .io import read_text
 from .limits import MAX_LENGTH, MAX_MASS, MAX_ROBOTS, MAX_SITES
 
 __all__ = [
     "DEPOT",
-    "MAX_ROUTING_BYTES",
     "RoutingFile",
     "import_routing",
     "read_routing",
@@ -67,9 +72,6 @@ __all__ = [
 
 #: The site id of the depot in the written instance.
 DEPOT = "depot"
-#: Largest routing file ``import`` reads, in bytes: a FULL_MATRIX of
-#: MAX_SITES nodes with six-digit entries is about 110 MB.
-MAX_ROUTING_BYTES = 128 * 2**20
 #: Largest matrix that is checked for the triangle inequality (the check is
 #: cubic; 1000 nodes take about two seconds). Larger ones are written with
 #: ``metric: not checked``.
@@ -275,54 +277,137 @@ def _is_int(token: str) -> bool:
 
 
 def _read_text(path: str | Path) -> str:
+    """The file's text through the one bounded reader (:func:`mocct_smt.io.read_text`); old
+    TSPLIB comments are Latin-1 ("Städte"), read as such when the text is not UTF-8."""
     source = str(path)
-    p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_ROUTING_BYTES:
-            raise InstanceError(
-                source, "", f"the file has {size} bytes, more than the limit {MAX_ROUTING_BYTES} of import"
-            )
-        raw = p.read_bytes()
-    except FileNotFoundError:
-        raise InstanceError(source, "", "no such file") from None
-    except OSError as exc:
-        raise InstanceError(source, "", f"cannot read the file ({exc.__class__.__name__})") from None
-    try:
-        return raw.decode("utf-8")
-    except UnicodeDecodeError:
-        # old TSPLIB comments are Latin-1 ("Städte")
-        return raw.decode("latin-1")
+    return read_text(path, lambda rule: InstanceError(source, "", rule), fallback="latin-1")
 
 
-def _cut_edge_weights(text: str, source: str) -> tuple[str, list[str] | None]:
-    """The text without its EDGE_WEIGHT_SECTION, and that section's numbers.
+@dataclass(frozen=True)
+class _Section:
+    """A data section: its name as written (``NODE_COORD_SECTION``), its header's line, its rows.
+
+    ``rows`` holds each data line as (line number in the file, its tokens).
+    """
+
+    name: str
+    line: int
+    rows: tuple[tuple[int, tuple[str, ...]], ...]
+
+    def tokens(self) -> list[str]:
+        """Every token of the section, in order (an EDGE_WEIGHT_SECTION is one stream)."""
+        return [t for _, row in self.rows for t in row]
+
+
+def _split_sections(text: str, source: str) -> tuple[str, dict[str, _Section]]:
+    """The specification lines (for vrplib) and every data section, read here with its line numbers.
 
     A section runs, as vrplib reads it, from its ``_SECTION`` line to the next
-    line holding ``_SECTION`` or ``EOF``; ``#`` lines are comments.
+    line holding ``_SECTION`` or ``EOF``; ``#`` lines and blank lines are
+    skipped. vrplib drops the node ids of each section's lines and takes them
+    by position; here they are kept, so that the sections keyed by node id
+    are read by id (:func:`_keyed`).
     """
     lines = text.splitlines()
     kept: list[str] = []
-    tokens: list[str] | None = None
+    sections: dict[str, _Section] = {}
     i = 0
     while i < len(lines):
         line = lines[i].strip()
         if "EOF" in line:
-            kept.extend(lines[i:])
             break
-        if line.startswith("EDGE_WEIGHT_SECTION"):
-            if tokens is not None:
-                raise InstanceError(source, "EDGE_WEIGHT_SECTION", "is given twice")
-            tokens = []
+        if "_SECTION" not in line:
+            kept.append(lines[i])
             i += 1
-            while i < len(lines) and "_SECTION" not in lines[i] and "EOF" not in lines[i]:
-                if not lines[i].strip().startswith("#"):
-                    tokens.extend(lines[i].split())
-                i += 1
             continue
-        kept.append(lines[i])
+        name = line.strip(" :").split()[0].rstrip(":")
+        if name in sections:
+            raise InstanceError(source, name, f"is given twice (first on line {sections[name].line})", i + 1)
+        header = i + 1
+        rows: list[tuple[int, tuple[str, ...]]] = []
         i += 1
-    return "\n".join(kept), tokens
+        while i < len(lines) and "_SECTION" not in lines[i] and "EOF" not in lines[i]:
+            row = lines[i].strip()
+            if row and not row.startswith("#"):
+                if ":" in row:
+                    raise InstanceError(
+                        source, name, f"{row[:40]!r} is a specification inside a section; they come first", i + 1
+                    )
+                rows.append((i + 1, tuple(row.split())))
+            i += 1
+        sections[name] = _Section(name, header, tuple(rows))
+    return "\n".join(kept), sections
+
+
+#: The sections keyed by node id (one line per node: its id, then this many
+#: numbers), TSPLIB95's and CVRPLIB's: read by id, never by position.
+_KEYED = {"NODE_COORD_SECTION": 2, "DEMAND_SECTION": 1, "DISPLAY_DATA_SECTION": 2}
+
+
+def _node_id(token: str, n: int, section: _Section, line: int, source: str) -> int:
+    """A node id of a section (1 to n) as a 0-based index."""
+    try:
+        node = int(token)
+    except ValueError:
+        node = 0
+    if not 1 <= node <= n or not token.lstrip("+").isdigit():
+        raise InstanceError(
+            source, section.name, f"node id {token[:20]!r} is not a node from 1 to {n} (DIMENSION)", line
+        )
+    return node - 1
+
+
+def _keyed(section: _Section, n: int, source: str) -> npt.NDArray[np.float64]:
+    """An id-keyed section as an n × width array, row ``i`` from the line of node ``i + 1``.
+
+    Every node has exactly one line, in any order: a duplicate, missing or
+    out-of-range id, or a line of the wrong width, is refused naming its line.
+    """
+    width = _KEYED[section.name]
+    out = np.zeros((n, width), dtype=np.float64)
+    seen: dict[int, int] = {}
+    for line, row in section.rows:
+        node = _node_id(row[0], n, section, line, source)
+        if node in seen:
+            raise InstanceError(
+                source, section.name, f"node {node + 1} is given twice (first on line {seen[node]})", line
+            )
+        seen[node] = line
+        if len(row) != width + 1:
+            raise InstanceError(
+                source, section.name, f"the line of node {node + 1} must give its id and {width} number(s), "
+                f"got {len(row) - 1}", line
+            )
+        try:
+            out[node] = [float(t) for t in row[1:]]
+        except ValueError:
+            raise InstanceError(source, section.name, f"node {node + 1}: numbers only, got {' '.join(row[1:])[:40]!r}", line) from None
+    missing = [k + 1 for k in range(n) if k not in seen]
+    if missing:
+        more = f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""
+        raise InstanceError(
+            source, section.name, f"node {missing[0]}{more} has no line; every node from 1 to {n} needs one", section.line
+        )
+    if not np.isfinite(out).all():
+        node = int(np.argwhere(~np.isfinite(out))[0][0])
+        raise InstanceError(source, section.name, f"node {node + 1}: must hold finite numbers", seen[node])
+    return out
+
+
+def _depots(section: _Section, n: int, source: str) -> list[int]:
+    """The DEPOT_SECTION's node ids up to its ``-1``, each from 1 to n and given once (0-based)."""
+    depots: dict[int, int] = {}
+    for line, row in section.rows:
+        for token in row:
+            if token == "-1":
+                return list(depots)
+            node = _node_id(token, n, section, line, source)
+            if node in depots:
+                raise InstanceError(
+                    source, section.name, f"node {node + 1} is given twice (first on line {depots[node]})", line
+                )
+            depots[node] = line
+    return list(depots)
 
 
 def _parse(text: str, source: str) -> dict[str, Any]:
@@ -356,20 +441,6 @@ def _whole(data: dict[str, Any], key: str, source: str, least: int, top: int) ->
     return value
 
 
-def _array(data: dict[str, Any], key: str, source: str, shape: tuple[int, ...], what: str) -> npt.NDArray[Any]:
-    field = f"{key.upper()}_SECTION"
-    value = data.get(key)
-    try:
-        arr = np.asarray(value, dtype=np.float64)
-    except (ValueError, TypeError):
-        raise InstanceError(source, field, f"must give {what}, numbers only") from None
-    if arr.shape != shape:
-        raise InstanceError(source, field, f"must give {what} (DIMENSION {shape[0]}), got shape {arr.shape}")
-    if not np.isfinite(arr).all():
-        raise InstanceError(source, field, "must hold finite numbers")
-    return arr
-
-
 def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) -> RoutingFile:
     """Read and check a CVRPLIB (``.vrp``) or TSPLIB (``.tsp``) file.
 
@@ -401,8 +472,11 @@ def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) 
         raise InstanceError(
             source, "DIMENSION", f"{dim.group(1)} nodes are more sites than the loader's limit {MAX_SITES}"
         )
-    rest, tokens = _cut_edge_weights(text, source)
+    rest, sections = _split_sections(text, source)
     data = _parse(rest, source)
+    for name, section in sections.items():
+        if name.removesuffix("_SECTION").lower() in data:
+            raise InstanceError(source, name, "is given both as a specification and as a section", section.line)
 
     type_written = _spec(data, "type")
     if not type_written:
@@ -416,12 +490,17 @@ def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) 
 
     ewt = _spec(data, "edge_weight_type")
     fmt = _spec(data, "edge_weight_format")
-    dist = _distance_matrix(data, tokens, n, type_written, ewt, fmt, source)
+    # every id-keyed section read by id, and checked, whether the reduction uses it or not
+    keyed = {name: _keyed(sec, n, source) for name, sec in sections.items() if name in _KEYED}
+    depots = _depots(sections["DEPOT_SECTION"], n, source) if "DEPOT_SECTION" in sections else None
+    weights = sections.get("EDGE_WEIGHT_SECTION")
+    tokens = None if weights is None else weights.tokens()
+    dist = _distance_matrix(keyed.get("NODE_COORD_SECTION"), tokens, n, type_written, ewt, fmt, source)
 
     name = _spec(data, "name")
     comment = _spec(data, "comment")
     depot, demands, capacity, vehicles, optimum, where = _fleet_and_optimum(
-        data, kind, n, path, name, comment, best_solutions, source
+        data, kind, n, depots, keyed.get("DEMAND_SECTION"), (path, name, comment, best_solutions), source
     )
     return RoutingFile(
         source=source,
@@ -442,7 +521,13 @@ def read_routing(path: str | Path, *, best_solutions: str | Path | None = None) 
 
 
 def _distance_matrix(
-    data: dict[str, Any], tokens: list[str] | None, n: int, type_written: str, ewt: str, fmt: str, source: str
+    coords: npt.NDArray[np.float64] | None,
+    tokens: list[str] | None,
+    n: int,
+    type_written: str,
+    ewt: str,
+    fmt: str,
+    source: str,
 ) -> np.ndarray:
     """The file's distances, explicit or from coordinates: non-negative, within MAX_LENGTH, 0 on the diagonal."""
     if not ewt:
@@ -469,9 +554,8 @@ def _distance_matrix(
                 f"{dist[i, j]} and back {dist[j, i]}",
             )
     else:
-        if "node_coord" not in data:
+        if coords is None:
             raise InstanceError(source, "NODE_COORD_SECTION", f"is required with EDGE_WEIGHT_TYPE {ewt}")
-        coords = _array(data, "node_coord", source, (n, 2), "x and y of every node")
         if (np.abs(coords) > MAX_LENGTH).any():
             raise InstanceError(source, "NODE_COORD_SECTION", f"coordinates must be at most {MAX_LENGTH:.0e}")
         dist = tsplib_distances(ewt, coords)
@@ -488,21 +572,26 @@ def _fleet_and_optimum(
     data: dict[str, Any],
     kind: str,
     n: int,
-    path: str | Path,
-    name: str,
-    comment: str,
-    best_solutions: str | Path | None,
+    depots: list[int] | None,
+    demand: npt.NDArray[np.float64] | None,
+    where_from: tuple[str | Path, str, str, str | Path | None],
     source: str,
 ) -> tuple[int, tuple[int, ...], int, int, int | None, str | None]:
-    """The depot, demands, capacity and vehicles (a TSP: one vehicle for every node), and the published optimum."""
+    """The depot, demands, capacity and vehicles (a TSP: one vehicle for every node), and the published optimum.
+
+    ``depots`` and ``demand`` are the DEPOT_SECTION's and DEMAND_SECTION's
+    nodes, read by id (``None`` where absent); ``where_from`` is the file's
+    path, NAME, COMMENT and the ``best_solutions`` table asked for.
+    """
+    path, name, comment, best_solutions = where_from
     if kind == "TSP":
         depot = 0
         demands = tuple([0] + [1] * (n - 1))
         capacity, vehicles = n - 1, 1
         optimum, where = _best_solution(path, name, best_solutions)
     else:
-        depot = _depot(data, n, source)
-        demands = _demands(data, n, depot, source)
+        depot = _depot(depots, n, source)
+        demands = _demands(demand, depot, source)
         cap = _whole(data, "capacity", source, 1, MAX_MASS)
         if cap is None:
             raise InstanceError(source, "CAPACITY", "is required in a CVRP file (the vehicle capacity)")
@@ -513,23 +602,20 @@ def _fleet_and_optimum(
     return depot, demands, capacity, vehicles, optimum, where
 
 
-def _depot(data: dict[str, Any], n: int, source: str) -> int:
-    if "depot" not in data:
+def _depot(depots: list[int] | None, n: int, source: str) -> int:
+    if depots is None:
         raise InstanceError(source, "DEPOT_SECTION", "is required in a CVRP file (the depot's node, then -1)")
-    depots = [int(v) for v in np.asarray(data["depot"]).ravel()]
     if len(depots) != 1:
         raise InstanceError(
             source, "DEPOT_SECTION", f"gives {len(depots)} depots; import reduces single-depot files only"
         )
-    if not 0 <= depots[0] < n:
-        raise InstanceError(source, "DEPOT_SECTION", f"node {depots[0] + 1} is not a node from 1 to {n}")
     return depots[0]
 
 
-def _demands(data: dict[str, Any], n: int, depot: int, source: str) -> tuple[int, ...]:
-    if "demand" not in data:
+def _demands(demand: npt.NDArray[np.float64] | None, depot: int, source: str) -> tuple[int, ...]:
+    if demand is None:
         raise InstanceError(source, "DEMAND_SECTION", "is required in a CVRP file (node and demand, per line)")
-    arr = _array(data, "demand", source, (n,), "one demand per node")
+    arr = demand[:, 0]
     for i, d in enumerate(arr):
         if i == depot:
             if d != 0:
@@ -557,8 +643,8 @@ def _best_solution(
     """A TSP's optimum from a bestSolutions.txt (``name : value`` lines), by NAME, else the file name."""
     table = Path(best_solutions) if best_solutions is not None else Path(path).parent / "bestSolutions.txt"
     try:
-        text = table.read_text(encoding="utf-8", errors="replace")
-    except OSError:
+        text = read_text(table, lambda rule: InstanceError(str(table), "", rule), fallback="latin-1")
+    except InstanceError:  # no table, or not one: no published optimum
         return None, None
     values: dict[str, int] = {}
     for line in text.splitlines():

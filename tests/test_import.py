@@ -418,8 +418,31 @@ ERRORS = [
      "1000000000000000, got '0'"),
     ("zero-demand.vrp", TINY_VRP.replace("5 3\nDEPOT", "5 0\nDEPOT"),
      "DEMAND_SECTION: node 5 has demand 0; demands must be whole numbers from 1 to 1e+15"),
+    # sections keyed by node id (issue 34, item 2): each error names its line
     ("short-demand.vrp", TINY_VRP.replace("5 3\nDEPOT", "DEPOT"),
-     "DEMAND_SECTION: must give one demand per node (DIMENSION 5), got shape (4,)"),
+     "13: DEMAND_SECTION: node 5 has no line; every node from 1 to 5 needs one"),
+    ("twice-demand.vrp", TINY_VRP.replace("5 3\nDEPOT", "2 3\nDEPOT"),
+     "18: DEMAND_SECTION: node 2 is given twice (first on line 15)"),
+    ("twice-coord.vrp", TINY_VRP.replace("5 12 3\n", "2 12 3\n"),
+     "12: NODE_COORD_SECTION: node 2 is given twice (first on line 9)"),
+    ("range-coord.tsp", TINY_TSP.replace("5 5 -3", "6 5 -3"),
+     "10: NODE_COORD_SECTION: node id '6' is not a node from 1 to 5 (DIMENSION)"),
+    ("zero-coord.tsp", TINY_TSP.replace("1 0 0", "0 0 0"),
+     "6: NODE_COORD_SECTION: node id '0' is not a node from 1 to 5 (DIMENSION)"),
+    ("real-id.tsp", TINY_TSP.replace("3 10 10", "3.0 10 10"),
+     "8: NODE_COORD_SECTION: node id '3.0' is not a node from 1 to 5 (DIMENSION)"),
+    ("wide-coord.tsp", TINY_TSP.replace("3 10 10", "3 10 10 7"),
+     "8: NODE_COORD_SECTION: the line of node 3 must give its id and 2 number(s), got 3"),
+    ("text-coord.tsp", TINY_TSP.replace("3 10 10", "3 ten 10"),
+     "8: NODE_COORD_SECTION: node 3: numbers only, got 'ten 10'"),
+    ("missing-display.tsp", TINY_TSP.replace("EOF", "DISPLAY_DATA_SECTION\n1 0 0\n2 0 1\nEOF"),
+     "11: DISPLAY_DATA_SECTION: node 3 (and 2 more) has no line; every node from 1 to 5 needs one"),
+    ("range-depot.vrp", TINY_VRP.replace("DEPOT_SECTION\n1\n", "DEPOT_SECTION\n9\n"),
+     "20: DEPOT_SECTION: node id '9' is not a node from 1 to 5 (DIMENSION)"),
+    ("twice-depot.vrp", TINY_VRP.replace("DEPOT_SECTION\n1\n", "DEPOT_SECTION\n1\n1\n"),
+     "21: DEPOT_SECTION: node 1 is given twice (first on line 20)"),
+    ("twice-section.tsp", TINY_TSP.replace("EOF", "NODE_COORD_SECTION\n1 0 0\nEOF"),
+     "11: NODE_COORD_SECTION: is given twice (first on line 5)"),
     ("too-big.tsp", TINY_TSP.replace("DIMENSION: 5", f"DIMENSION: {MAX_SITES + 1}"),
      f"DIMENSION: {MAX_SITES + 1} nodes are more sites than the loader's limit {MAX_SITES}"),
     ("no-format.tsp", TSP_EXPLICIT.replace("EDGE_WEIGHT_FORMAT: UPPER_ROW\n", ""),
@@ -442,19 +465,54 @@ ERRORS = [
 def test_import_errors(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], name: str, text: str | None, message: str
 ) -> None:
-    """Tests that each broken file gives its one-line message, exit 1, and writes nothing."""
+    """Tests that each broken file gives its one-line message, exit 1, and writes nothing.
+
+    A message that starts with a line number is printed ``FILE:LINE: ...``.
+    """
     src = tmp_path / name
     if text is not None:
         src.write_text(text)
+    where = f"{src}:" if message[0].isdigit() else f"{src}: "
     out = tmp_path / "out.yaml"
     code, stdout, err = run(["import", str(src), "-o", str(out)], capsys)
     assert (code, stdout) == (1, "")
-    assert err == f"mocct-smt: {src}: {message}\n"
+    assert err == f"mocct-smt: {where}{message}\n"
     assert "Traceback" not in err
     assert not out.exists()
     # and without -o: nothing on stdout either
     code, stdout, err = run(["import", str(src)], capsys)
-    assert (code, stdout, err) == (1, "", f"mocct-smt: {src}: {message}\n")
+    assert (code, stdout, err) == (1, "", f"mocct-smt: {where}{message}\n")
+
+
+def _swap_lines(text: str, a: str, b: str) -> str:
+    """``text`` with its (first) lines starting ``a`` and ``b`` exchanged."""
+    lines = text.splitlines(keepends=True)
+    i = next(k for k, ln in enumerate(lines) if ln.startswith(a))
+    j = next(k for k, ln in enumerate(lines) if ln.startswith(b))
+    lines[i], lines[j] = lines[j], lines[i]
+    return "".join(lines)
+
+
+@pytest.mark.parametrize("section", ["NODE_COORD_SECTION", "DEMAND_SECTION", "both"])
+def test_sections_are_read_by_node_id_not_by_position(tmp_path: Path, section: str) -> None:
+    """Tests that P-n16-k8 with the lines of nodes 2 and 3 swapped (ids kept) imports to the same instance.
+
+    Read by position, the coordinate swap moved the optimum from 450 to 439,
+    and the demand swap gave c2 mass 30 and c3 mass 19 (issue 34, item 2).
+    """
+    original = ROUTING / "cvrp" / "P-n16-k8.vrp"
+    text = original.read_text()
+    head, _, tail = text.partition("DEMAND_SECTION")
+    if section in ("NODE_COORD_SECTION", "both"):
+        head = _swap_lines(head, "2 37 52", "3 49 49")
+    if section in ("DEMAND_SECTION", "both"):
+        tail = _swap_lines(tail, "2 19", "3 30")
+    swapped = tmp_path / original.name
+    swapped.write_text(head + "DEMAND_SECTION" + tail)
+    assert swapped.read_text() != text
+    assert import_routing(swapped) == import_routing(original) == original.with_suffix(".yaml").read_text()
+    inst = load_instance(original.with_suffix(".yaml"))
+    assert [inst.objects[k].mass for k in (0, 1)] == [19, 30]  # c2, c3 as the file says
 
 
 def test_explicit_formats_read_the_same_matrix(tmp_path: Path) -> None:

@@ -10,8 +10,10 @@ reads ``/dev/zero`` at the real limit.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import re
 from pathlib import Path
 
 import pytest
@@ -19,7 +21,7 @@ import pytest
 from mocct_smt import io as mio
 from mocct_smt.batch import batch
 from mocct_smt.cli import main
-from mocct_smt.errors import InstanceError, PlanError
+from mocct_smt.errors import InstanceError, OutputError, PlanError
 from mocct_smt.limits import MAX_INPUT_BYTES, MAX_SITES
 from mocct_smt.loader import load_instance
 from mocct_smt.plan import load_plan
@@ -177,4 +179,114 @@ def test_load_instance_error_names_the_file(small_limit: None, tmp_path: Path) -
     big = _sparse(tmp_path / "big.json", SMALL + 1)
     with pytest.raises(InstanceError) as info:
         load_instance(big)
+    assert str(info.value) == f"{big}: {RULE}"
+
+
+# ---------------------------------------------------------------------- every command, every reader (issue 34, item 1)
+
+def _plan_file(tmp_path: Path) -> Path:
+    """A valid JSON plan of TINY, written by solve."""
+    path = tmp_path / "good-plan.json"
+    assert main(["solve", str(TINY), "--engine", "astar", "-q", "-o", str(path)]) == 0
+    return path
+
+
+#: Every command argument that names an input file: (name, the arguments with ``{bad}`` for it).
+READERS = [
+    ("solve INSTANCE", ["solve", "{bad}"]),
+    ("solve --initial", ["solve", "{tiny}", "--initial", "{bad}"]),
+    ("import FILE", ["import", "{bad}", "-o", "{out}"]),
+    ("verify INSTANCE", ["verify", "{bad}", "{plan}"]),
+    ("verify PLAN", ["verify", "{tiny}", "{bad}"]),
+    ("export-pddl INSTANCE", ["export-pddl", "{bad}", "-o", "{out}"]),
+    ("export-smt INSTANCE", ["export-smt", "{bad}", "-o", "{out}", "--horizon", "1"]),
+    ("plot INSTANCE", ["plot", "{bad}", "-o", "{out}"]),
+    ("plot PLAN", ["plot", "{tiny}", "{bad}", "-o", "{out}"]),
+]
+
+
+def _feed_fifo(path: Path, size: int) -> None:
+    """Make ``path`` a FIFO and start a thread that writes ``size`` bytes into it (stopped by a broken pipe)."""
+    import threading
+
+    os.mkfifo(path)
+
+    def feed() -> None:
+        try:
+            with open(path, "wb", buffering=0) as fh:
+                for _ in range(size // 4096 + 1):
+                    fh.write(b"x" * 4096)
+        except BrokenPipeError:
+            pass
+
+    threading.Thread(target=feed, daemon=True).start()
+
+
+def _unblock(path: Path) -> None:
+    """Open a FIFO for reading and close it, so that a writer still waiting for a reader gives up."""
+    with contextlib.suppress(OSError):
+        os.close(os.open(path, os.O_RDONLY | os.O_NONBLOCK))
+
+
+@needs_devices
+@pytest.mark.parametrize("kind", ["dev-zero", "fifo", "large-file"])
+@pytest.mark.parametrize(("reader", "args"), READERS, ids=[r for r, _ in READERS])
+def test_every_reader_is_bounded(
+    reader: str, args: list[str], kind: str, small_limit: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that every command's every input file, as /dev/zero, a FIFO fed past the limit or a file
+    over the limit, is refused with one line naming it and the limit, exit 1, and nothing written."""
+    plan = _plan_file(tmp_path)
+    capsys.readouterr()
+    if kind == "dev-zero":
+        bad = Path("/dev/zero")
+    elif kind == "fifo":
+        bad = tmp_path / "fifo"
+        _feed_fifo(bad, 2 * SMALL)
+    else:
+        bad = _sparse(tmp_path / "big.input", SMALL + 1)
+    out = tmp_path / "out.file"
+    argv = [a.format(bad=bad, tiny=TINY, plan=plan, out=out) for a in args]
+    try:
+        code, stdout, err = _run(argv, capsys)
+    finally:
+        if kind == "fifo":
+            _unblock(bad)
+    assert (code, err) == (1, f"mocct-smt: {bad}: {RULE}\n"), reader
+    assert "Traceback" not in stdout
+    assert not out.exists()
+
+
+@needs_devices
+@pytest.mark.parametrize("kind", ["dev-zero", "fifo"])
+def test_batch_reads_every_instance_bounded(kind: str, small_limit: None, tmp_path: Path) -> None:
+    """Tests that batch gives an error row (no run) for /dev/zero or a FIFO fed past the limit."""
+    bad = Path("/dev/zero") if kind == "dev-zero" else tmp_path / "fifo"
+    if kind == "fifo":
+        _feed_fifo(bad, 2 * SMALL)
+    out = tmp_path / "out.jsonl"
+    try:
+        summary = batch([str(bad)], ["astar"], out, progress=False)
+    finally:
+        if kind == "fifo":
+            _unblock(bad)
+    assert summary.exit_code == 1
+    (row,) = map(json.loads, out.read_text().splitlines())
+    assert (row["status"], row["message"]) == ("error", f"{bad}: {RULE}")
+
+
+def test_batch_resume_reads_its_results_file_bounded(small_limit: None, tmp_path: Path) -> None:
+    """Tests that a results file over the limit, to be resumed, is refused with one line, not read whole."""
+    out = _sparse(tmp_path / "out.jsonl", SMALL + 1)
+    with pytest.raises(OutputError, match=re.escape(f"cannot resume the results file: {RULE}")):
+        batch([str(TINY)], ["astar"], out, progress=False)
+
+
+def test_import_has_the_one_limit(small_limit: None, tmp_path: Path) -> None:
+    """Tests that import refuses a routing file by the one limit and its message, as every reader (issue 34, item 13)."""
+    from mocct_smt.routing_io import import_routing
+
+    big = _sparse(tmp_path / "big.vrp", SMALL + 1)
+    with pytest.raises(InstanceError) as info:
+        import_routing(big)
     assert str(info.value) == f"{big}: {RULE}"

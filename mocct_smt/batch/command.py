@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import glob
 import json
 import os
@@ -13,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..errors import OutputError, UsageError
+from ..errors import InstanceError, OutputError, UsageError
 from .cluster import dask_client, execute
 from .results import (
     AGAINST_COLUMNS,
@@ -216,7 +217,7 @@ def _runs(
     memory_limit: float | None,
 ) -> tuple[list[Run], list[dict[str, Any]]]:
     """The runs still to do, and an error row for each (instance, engine) whose file cannot be read."""
-    from ..io import InputTooLarge, read_input
+    from ..io import read_text
 
     todo: list[Run] = []
     bad_rows: list[dict[str, Any]] = []
@@ -225,13 +226,9 @@ def _runs(
         if not pending:
             continue
         try:
-            text = read_input(p).decode("utf-8")
-        except (OSError, UnicodeDecodeError, InputTooLarge) as exc:
-            if isinstance(exc, InputTooLarge):
-                msg = f"{p}: {exc.rule}"
-            else:
-                msg = f"{p}: cannot read the file ({getattr(exc, 'strerror', None) or type(exc).__name__})"
-            bad_rows += [{"engine": e, "instance": p, "res": RunResult("error", reason="instance", message=msg)}
+            text = read_text(p, functools.partial(InstanceError, p, ""))
+        except InstanceError as exc:
+            bad_rows += [{"engine": e, "instance": p, "res": RunResult("error", reason="instance", message=str(exc))}
                          for e in pending]
             continue
         for e in pending:

@@ -67,10 +67,14 @@ class ResultsFile:
 
     def read(self) -> list[dict[str, Any]]:
         """The rows already in the file (a torn last line is cut off)."""
+        from ..io import InputTooLarge, read_input
+
         try:
-            data = self.path.read_bytes()
+            data = read_input(self.path)
         except FileNotFoundError:
             return []
+        except InputTooLarge as exc:
+            raise OutputError(f"{self.path}: cannot resume the results file: {exc.rule}") from None
         except OSError as exc:
             raise OutputError(f"{self.path}: cannot read the results file ({exc.strerror})") from None
         if data and not data.endswith(b"\n"):
