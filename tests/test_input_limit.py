@@ -290,3 +290,29 @@ def test_import_has_the_one_limit(small_limit: None, tmp_path: Path) -> None:
     with pytest.raises(InstanceError) as info:
         import_routing(big)
     assert str(info.value) == f"{big}: {RULE}"
+
+
+#: Files the package reads other than through mocct_smt.io, each with its reason: none is a user's input.
+_NOT_USER_INPUT = {
+    ("mocct_smt/pddl/planners.py", "log_path.read_text("): "the planner's own log, in a folder of its run",
+    ("mocct_smt/pddl/planners.py", "f.read_text("): "the planner's own plan files, in a folder of its run",
+    ("mocct_smt/pddl/benchmarks.py", ".read_text()"): "the repository's own scenario files and README",
+    ("mocct_smt/batch/results.py", '.open("r+b")'): "opened to cut a torn last row, after the bounded read",
+}
+
+
+def test_no_reader_bypasses_the_bounded_read() -> None:
+    """Tests the class: no module of the package reads a file except through mocct_smt.io (or a listed own file)."""
+    import re as _re
+
+    root = Path(__file__).resolve().parents[1]
+    reads = _re.compile(r"\.read_text\(|\.read_bytes\(|(?<![\w.])open\([^)]*\"r|\bopen\([^,)]*\)")
+    found = []
+    for path in sorted((root / "mocct_smt").rglob("*.py")):
+        rel = path.relative_to(root).as_posix()
+        if rel == "mocct_smt/io.py":
+            continue
+        for lineno, line in enumerate(path.read_text().splitlines(), 1):
+            if reads.search(line) and not any(rel == f and key in line for f, key in _NOT_USER_INPUT):
+                found.append(f"{rel}:{lineno}: {line.strip()}")
+    assert found == []
