@@ -17,7 +17,7 @@ from collections.abc import Mapping
 from decimal import Decimal
 from enum import Enum
 from fractions import Fraction
-from typing import Any
+from typing import Any, ClassVar
 
 import networkx as nx
 import yaml
@@ -121,6 +121,16 @@ class InstanceBuilder:
     KNOWN_TOP = {
         "name", "mode", "combine", "horizon", "tail_length", "capacity", "skim_radius",
         "costs", "goals", "robots", "pairs", "objects", "distances", "goal", "tags",
+    }
+    #: The fields of every nested mapping (``objects[]``: each item of ``objects``), each checked with
+    #: :meth:`unknown_field`, so that a misspelt field gets "did you mean" at every level.
+    NESTED_FIELDS: ClassVar[Mapping[str, tuple[str, ...]]] = {
+        "capacity": ("solo", "pair"),
+        "costs": ("hook", "dock", "split"),
+        "distances": ("sites", "matrix"),
+        "objects[]": ("at", "id", "mass", "tags"),
+        "goals[]": ("at", "id"),
+        "robots[]": ("at", "id", "solo_capacity", "tail_length"),
     }
 
     def __init__(
@@ -321,9 +331,15 @@ class InstanceBuilder:
             raise self.fail("", "the instance must be a mapping of fields")
         for key in data:
             if key not in self.KNOWN_TOP:
-                close = _closest(str(key), sorted(self.KNOWN_TOP))
-                hint = f"; did you mean '{close}'?" if close else ""
-                raise self.fail(str(key), f"unknown field{hint}")
+                raise self.unknown_field("", key, sorted(self.KNOWN_TOP), listed=False)
+
+    def unknown_field(self, where: str, key: Any, allowed: list[str], *, listed: bool = True) -> InstanceError:
+        """The error for an unknown field ``key`` of the mapping at ``where``: the closest known
+        field as "did you mean", at every level, then (``listed``) every field it may have."""
+        close = _closest(str(key), allowed)
+        hint = f"; did you mean '{close}'?" if close else ""
+        fields = f" ({' | '.join(allowed)})" if listed else ""
+        return self.fail(f"{where}.{key}" if where else str(key), f"unknown field{hint}{fields}")
 
     def _name(self) -> str:
         """The instance's name: non-empty printable text (the file stem by default)."""
@@ -346,8 +362,8 @@ class InstanceBuilder:
         if not isinstance(cap, dict):
             raise self.fail("capacity", "must be a mapping {solo: C1, pair: C2}")
         for key in cap:
-            if key not in ("solo", "pair"):
-                raise self.fail(f"capacity.{key}", "unknown field (solo | pair)")
+            if key not in self.NESTED_FIELDS["capacity"]:
+                raise self.unknown_field("capacity", key, list(self.NESTED_FIELDS["capacity"]))
         solo_cap = self.exact(cap.get("solo", 1), "capacity.solo")
         pair_cap = self.exact(cap.get("pair", 3), "capacity.pair")
         return solo_cap, pair_cap
@@ -358,8 +374,8 @@ class InstanceBuilder:
         if not isinstance(costs_raw, dict):
             raise self.fail("costs", "must be a mapping {hook, dock, split}")
         for key in costs_raw:
-            if key not in ("hook", "dock", "split"):
-                raise self.fail(f"costs.{key}", "unknown field (hook | dock | split)")
+            if key not in self.NESTED_FIELDS["costs"]:
+                raise self.unknown_field("costs", key, list(self.NESTED_FIELDS["costs"]))
         return Costs(
             hook=self.number(costs_raw.get("hook", 0), "costs.hook"),
             dock=self.number(costs_raw.get("dock", 0), "costs.dock"),
@@ -378,17 +394,12 @@ class InstanceBuilder:
                 if ident in seen:
                     raise self.fail(fp, f"duplicate id '{ident}' (already used in {seen[ident]})")
                 seen[ident] = key
-        for key, items, allowed in (
-            ("objects", objects_raw, {"id", "at", "mass", "tags"}),
-            ("goals", goals_raw, {"id", "at"}),
-            ("robots", robots_raw, {"id", "at", "tail_length", "solo_capacity"}),
-        ):
+        for key, items in (("objects", objects_raw), ("goals", goals_raw), ("robots", robots_raw)):
+            allowed = list(self.NESTED_FIELDS[f"{key}[]"])
             for i, item in enumerate(items):
                 for k in item:
                     if k not in allowed:
-                        raise self.fail(
-                            f"{key}[{i}].{k}", f"unknown field ({' | '.join(sorted(allowed))})"
-                        )
+                        raise self.unknown_field(f"{key}[{i}]", k, allowed)
 
     def _sites(
         self, objects_raw: list[Any], goals_raw: list[Any], distances: Any
@@ -548,8 +559,8 @@ class InstanceBuilder:
         if not isinstance(distances, dict):
             raise self.fail("distances", "must be a mapping {sites: [...], matrix: [[...]]}")
         for key in distances:
-            if key not in ("sites", "matrix"):
-                raise self.fail(f"distances.{key}", "unknown field (sites | matrix)")
+            if key not in self.NESTED_FIELDS["distances"]:
+                raise self.unknown_field("distances", key, list(self.NESTED_FIELDS["distances"]))
         listed = distances.get("sites")
         matrix = distances.get("matrix")
         if not isinstance(listed, list):

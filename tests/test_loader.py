@@ -525,3 +525,52 @@ def test_a_robot_starting_at_a_robot_says_so(tmp_path: Path, capsys: pytest.Capt
         f"mocct-smt: {path}:2: robots[0].at: 'r2' is a robot, not a site: a robot starts at [x, y] or at the id "
         "of a goal or object site"
     )
+
+
+def _nested_cases() -> list[tuple[str, str, str]]:
+    """Every field of every nested mapping of an instance file, misspelt: (level, field, the misspelling)."""
+    from mocct_smt.build import InstanceBuilder
+
+    return [(level, f, f[:-1] + ("x" if len(f) < 4 else "")) for level, fields in InstanceBuilder.NESTED_FIELDS.items()
+            for f in fields]
+
+
+@pytest.mark.parametrize(("level", "field", "typo"), _nested_cases(), ids=[f"{a}.{b}" for a, b, _ in _nested_cases()])
+def test_did_you_mean_at_every_level(level: str, field: str, typo: str, tmp_path: Path) -> None:
+    """Tests that a misspelt field of every nested mapping (a robot's tail_lengt:) gets the closest known field, and
+    the list of its fields, as the top level gets its suggestion (issue 34, item 12)."""
+    from mocct_smt.build import InstanceBuilder
+
+    data: dict[str, object] = {
+        "goals": [{"id": "G1", "at": [0, 0]}],
+        "robots": [{"id": "r1", "at": "G1"}],
+        "objects": [{"id": "o1", "at": [1, 1]}],
+        "goal": "at(o1, G1)",
+    }
+    if level == "distances":  # a matrix instead of coordinates
+        data["goals"], data["objects"] = [{"id": "G1"}], [{"id": "o1"}]
+    if level.endswith("[]"):
+        item = data[level[:-2]]
+        assert isinstance(item, list)
+        item[0][typo] = 1
+        where = f"{level[:-2]}[0].{typo}"
+    else:
+        data[level] = {typo: 1}
+        where = f"{level}.{typo}"
+    path = tmp_path / "inst.json"
+    path.write_text(json.dumps(data))
+    with pytest.raises(InstanceError) as info:
+        load_instance(path)
+    fields = " | ".join(InstanceBuilder.NESTED_FIELDS[level])
+    assert (info.value.field, info.value.message) == (where, f"unknown field; did you mean '{field}'? ({fields})")
+
+
+def test_did_you_mean_names_a_robots_tail_length(tmp_path: Path) -> None:
+    """Tests the issue's example: a robot's tail_lengt: is answered with tail_length, on its line."""
+    path = tmp_path / "inst.yaml"
+    path.write_text("goals: [{id: G1, at: [0, 0]}]\nrobots:\n  - {id: r1, at: G1, tail_lengt: 3}\n"
+                    "objects: [{id: o1, at: [1, 1]}]\ngoal: at(o1, G1)\n")
+    with pytest.raises(InstanceError) as info:
+        load_instance(path)
+    assert str(info.value) == (f"{path}:3: robots[0].tail_lengt: unknown field; did you mean 'tail_length'? "
+                               "(at | id | solo_capacity | tail_length)")
