@@ -35,10 +35,37 @@ NOT_YET: tuple[str, ...] = ()
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> Any:  # argparse prints usage and exits 2 itself
-        self.print_usage(sys.stderr)
+    def error(self, message: str) -> Any:
+        """Every usage error argparse finds, as one line naming the option, exit 2 (no usage block:
+        ``mocct-smt COMMAND --help`` prints it)."""
         print(f"mocct-smt: error: {one_line(message)}", file=sys.stderr)
         raise SystemExit(EXIT_USAGE)
+
+
+def _engine_option(flag: str, name: str, *, reference: bool = False) -> None:
+    """Check an engine named by ``flag`` before any input is read: a usage error naming the option.
+
+    ``reference``: the engine measures a gap (``--against``), so it must be
+    one whose capabilities guarantee a proof of optimality.
+    """
+    from .engines import ENGINE_SPECS, engine_spec
+
+    try:
+        spec = engine_spec(name)
+    except EngineUnavailableError as exc:
+        raise EngineUnavailableError(f"{flag}: {exc}") from None
+    if reference and not spec.capabilities.proves_optimality:
+        proving = ", ".join(sorted(n for n, s in ENGINE_SPECS.items() if s.capabilities.proves_optimality))
+        # lns reports 'optimal' where its astar run proves it (tiny instances), but is not guaranteed to
+        what = (
+            "may report an optimum, but is not guaranteed to prove one"
+            if spec.capabilities.reports_optimal
+            else "never proves an optimum"
+        )
+        raise UsageError(
+            f"{flag} {name}: '{name}' {what}, so it cannot measure a gap; use an engine that always "
+            f"proves its optimum ({proving})"
+        )
 
 
 def _whole(value: str, least: int, expected: str) -> int:
@@ -281,6 +308,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
 
     if args.quiet and args.progress:
         raise UsageError("--quiet and --progress do not go together (--quiet hides the progress)")
+    _engine_option("--engine", args.engine)
     if args.output:
         inputs = [args.instance, *([args.initial] if args.initial else [])]
         check_output(args.output, inputs)  # before the solve, not after it
@@ -345,17 +373,14 @@ def cmd_verify(args: argparse.Namespace) -> int:
 
     if args.output:
         check_output(args.output, [args.instance, args.plan])
+    if args.against:
+        # an unknown or non-proving engine is a usage error before anything is read or written
+        _engine_option("--against", args.against, reference=True)
     inst = _load(args)
     if args.against:
-        from .engines import ENGINE_SPECS, engine_spec, get_engine
+        from .engines import get_engine
 
-        get_engine(args.against)  # an unknown engine is a usage error before anything is written
-        if not engine_spec(args.against).capabilities.proves_optimality:
-            proving = ", ".join(sorted(n for n, s in ENGINE_SPECS.items() if s.capabilities.proves_optimality))
-            raise UsageError(
-                f"--against {args.against}: '{args.against}' never proves an optimum, so it cannot measure "
-                f"a gap; use an optimal engine ({proving})"
-            )
+        get_engine(args.against)
     plan, fmt = _read_plan(inst, args.plan, args.numeric)
     if plan.status == "optimal" and _never_optimal(plan.engine):
         # SPEC Section 5: 'optimal' is a proof, which these engines never give
@@ -465,8 +490,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
         goal=args.goal,
         tags=tags,
     )
-    # validate before writing anything
-    Instance.from_dict(data, source=args.output or "<generated>")
+    # validate before writing anything: what breaks a rule here came from the options
+    try:
+        Instance.from_dict(data, source="generate")
+    except InstanceError as exc:
+        raise UsageError(f"{_generate_options(args, exc.field)}: {exc.message}") from None
     text = instance_to_yaml(
         data,
         comment=(
@@ -476,9 +504,35 @@ def cmd_generate(args: argparse.Namespace) -> int:
     )
     if args.output:
         write_atomic(args.output, text)
+        print(f"wrote {args.output} ({args.objects} object(s), {args.robots} robot(s))", file=sys.stderr)
     else:
         sys.stdout.write(text)
     return EXIT_OK
+
+
+#: The options of ``generate`` that give each top-level field of the instance it builds.
+_GENERATE_FIELDS = {
+    "goal": ("--goal", "--tags"),
+    "tags": ("--tags",),
+    "pairs": ("--mode", "--robots"),
+    "mode": ("--mode",),
+    "robots": ("--robots", "--tail-length", "--solo-capacity"),
+    "objects": ("--objects",),
+    "goals": ("--goals", "--goal-at"),
+    "capacity": ("--solo-capacity", "--pair-capacity"),
+    "tail_length": ("--tail-length",),
+    "combine": ("--combine",),
+}
+
+
+def _generate_options(args: argparse.Namespace, field: str) -> str:
+    """The options (with their values) of ``generate`` behind the instance's ``field``, as ``--mode pair-only --robots 1``."""
+    import shlex
+
+    top = field.split(".")[0].split("[")[0]
+    flags = _GENERATE_FIELDS.get(top, ("--objects", "--robots"))
+    given = [(f, getattr(args, f[2:].replace("-", "_"))) for f in flags]
+    return one_line(" ".join(f"{f} {shlex.quote(str(value))}" for f, value in given if value is not None))
 
 
 # ---------------------------------------------------------------------- import
@@ -566,6 +620,11 @@ def cmd_batch(args: argparse.Namespace) -> int:
 
     from .batch import batch
 
+    for name in args.engine.split(","):
+        if name.strip():
+            _engine_option("--engine", name.strip())
+    if args.against:
+        _engine_option("--against", args.against, reference=True)
     check_output(args.output, [p for p in args.instances if os.path.isfile(p)])
     # a job scheduler stops a job with SIGTERM (Slurm's scancel), a closed terminal with SIGHUP:
     # main()'s guard makes both end like Ctrl-C, closing the Dask cluster and keeping every finished row

@@ -169,7 +169,7 @@ def test_against_an_engine_that_proves_nothing_is_refused(
     assert main(["verify", str(SOLO), str(plan), "--against", engine, "-o", str(out)]) == 2
     assert capsys.readouterr().err == (
         f"mocct-smt: --against {engine}: '{engine}' never proves an optimum, so it cannot measure a gap; "
-        "use an optimal engine (astar, auto, exact, pddl:fast-downward-opt, pddl:symk-opt, smt)\n"
+        "use an engine that always proves its optimum (astar, auto, exact, pddl:fast-downward-opt, pddl:symk-opt, smt)\n"
     )
     assert not out.exists()
 
