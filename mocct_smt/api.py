@@ -24,6 +24,9 @@ __all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state"
 #: An engine's import that took longer than this counts against the time limit (a module
 #: already imported takes microseconds, and the limit is then passed on as given).
 IMPORT_SECONDS = 0.05
+#: ``stats.stopped`` of a result without a proof whose engine ran to its own end (a heuristic's search, a
+#: satisficing planner): every result that is neither ``optimal`` nor ``infeasible`` says why it stopped.
+FINISHED = "finished"
 #: The engines that randomise (``--seed`` goes to them): those whose capabilities say so.
 SEEDED_ENGINES = tuple(n for n, s in ENGINE_SPECS.items() if s.capabilities.randomised)
 #: The engines that start from a given plan (``--initial``); the others only compare with it.
@@ -130,13 +133,18 @@ def solve(
     gap
         Stop once (cost − lower bound) / cost ≤ ``gap`` (engines that report
         progress), with status ``feasible`` and ``stats["stopped"] == "gap"``.
+        The incumbent and the lower bound are the best any phase reported
+        (``auto`` races several engines).
     **extra
         Engine-specific options.
 
     Returns
     -------
     SolveResult
-        ``infeasible`` at once, from every engine, with ``stats["proof"] ==
+        With ``stats["stopped"]`` whenever it is neither ``optimal`` nor
+        ``infeasible`` (``time limit``, ``memory limit``, ``interrupted``,
+        ``gap``, ..., or ``finished``: the engine ran to its end without a
+        proof). ``infeasible`` at once, from every engine, with ``stats["proof"] ==
         "no goal state"``, when no state satisfies the goal at all
         (:func:`no_goal_state`).
 
@@ -171,7 +179,9 @@ def solve(
         progress=watch.progress if (gap is not None or progress is not None) else None,
         stop=watch.reached.is_set if gap is not None else None,
     )
+    ran = time.perf_counter()
     result = _run_guarded(instance, engine, fn, options)
+    ran = time.perf_counter() - ran
     if result.stats.get("stopped") == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
         result = dataclasses.replace(result, stats=with_stats(result.stats, signal=received()))
@@ -179,7 +189,25 @@ def solve(
         result = _at_least_the_initial(instance, result, initial)
     if watch.reached.is_set() and result.status is not Status.OPTIMAL:
         result = dataclasses.replace(result, stats=with_stats(result.stats, stopped="gap"))
-    return _validated(instance, engine, result)
+    return _validated(instance, engine, _said_why(result, time_limit, ran))
+
+
+def _said_why(result: SolveResult, time_limit: float | None, ran: float) -> SolveResult:
+    """``result``, saying why it stopped (``stats.stopped``) where it is neither ``optimal`` nor ``infeasible``.
+
+    An engine says so itself; where one did not, the reason is what this
+    solve knows: a signal (``interrupted``), the time limit it ran to
+    (``time limit``), else that the engine ran to its end (:data:`FINISHED`).
+    """
+    if result.status in (Status.OPTIMAL, Status.INFEASIBLE) or result.stats.get("stopped"):
+        return result
+    if received() is not None:
+        why = "interrupted"
+    elif time_limit is not None and ran >= time_limit:
+        why = "time limit"
+    else:
+        why = FINISHED
+    return dataclasses.replace(result, stats=with_stats(result.stats, stopped=why))
 
 
 def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOptions) -> SolveResult:

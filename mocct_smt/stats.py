@@ -37,7 +37,9 @@ class Stats(MutableMapping[str, Any]):
         Seconds the engine ran.
     stopped
         Why it ended before a proof: ``"time limit"``, ``"memory limit"``,
-        ``"interrupted"``, ``"gap"``, ...
+        ``"interrupted"``, ``"gap"``, ..., or ``"finished"`` (it ran to its
+        end without one); :func:`mocct_smt.api.solve` sets it on every
+        result that is neither ``optimal`` nor ``infeasible``.
     signal
         The signal that interrupted it (``"SIGTERM"``, ...), when not Ctrl-C.
     proof

@@ -65,3 +65,64 @@ def test_a_goal_that_holds_somewhere_is_not_refused() -> None:
     assert not no_goal_state(inst)
     short = Instance.from_dict({**generate_instance(3, 2, 0), "horizon": 1, "mode": "single-only"})
     assert not no_goal_state(short)  # infeasible within one step, maybe: the engine proves that, not the core
+
+
+#: Every registered engine, the pddl planners included.
+def _registered() -> tuple[str, ...]:
+    from mocct_smt.engines import engine_names
+
+    return tuple(engine_names())
+
+
+#: (instance, time limit): one whose limit runs out before any search (a microsecond, which always passes), and one
+#: every engine runs to its end on (the heuristic engines and the satisficing planners then end without a proof).
+STOP_CASES = (("paper/fig1.yaml", 1e-6), ("paper/fig1.yaml", 60.0), ("tiny/two-solos-sum.yaml", 60.0))
+
+
+@pytest.mark.parametrize(("path", "limit"), STOP_CASES, ids=[f"{p}@{t:g}s" for p, t in STOP_CASES])
+@pytest.mark.parametrize("engine", _registered())
+def test_every_result_without_a_proof_says_why_it_stopped(engine: str, path: str, limit: float) -> None:
+    """Tests that every engine's result that is neither optimal nor infeasible has stats.stopped (issue 34, item 5):
+    at a limit that ran out before the search (ons, lns and auto once said nothing there) and at its own end."""
+    from mocct_smt.errors import EngineUnavailableError
+    from mocct_smt.loader import load_instance
+
+    from .conftest import DOMAINS
+
+    if engine.startswith("pddl:") and limit > 1:
+        path = "tiny/two-solos-sum.yaml"  # the planners' proofs take minutes on fig1
+    inst = load_instance(DOMAINS / path)
+    try:
+        got = solve(inst, engine, time_limit=limit)
+    except EngineUnavailableError as exc:
+        pytest.skip(str(exc))
+    if got.status not in (Status.OPTIMAL, Status.INFEASIBLE):
+        assert got.stats.get("stopped"), (engine, got.status, dict(got.stats))
+    if limit < 1 and got.status not in (Status.OPTIMAL, Status.INFEASIBLE):
+        assert got.stats["stopped"] == "time limit", (engine, dict(got.stats))
+
+
+@pytest.mark.parametrize(
+    ("status", "stats", "limit", "ran", "why"),
+    [
+        (Status.FEASIBLE, {}, None, 5.0, "finished"),
+        (Status.UNKNOWN, {}, 2.0, 1.0, "finished"),
+        (Status.UNKNOWN, {}, 2.0, 2.0, "time limit"),
+        (Status.FEASIBLE, {"stopped": "memory limit"}, 2.0, 3.0, "memory limit"),
+        (Status.OPTIMAL, {}, 2.0, 3.0, None),
+        (Status.INFEASIBLE, {}, None, 3.0, None),
+    ],
+)
+def test_a_result_says_why_from_what_the_solve_knows(
+    status: Status, stats: dict, limit: float | None, ran: float, why: str | None
+) -> None:
+    """Tests the rule behind item 5 without a clock: an engine's own reason stands; else the time limit it ran to, else
+    'finished'; a proof needs no reason."""
+    from mocct_smt.api import _said_why
+    from mocct_smt.plan import SolveResult
+
+    steps = None if status in (Status.UNKNOWN, Status.INFEASIBLE) else ()
+    cost = None if steps is None else 0.0
+    lower = 0.0 if status is Status.OPTIMAL else None
+    res = SolveResult(status, steps, cost, lower, "toy", 1, stats)
+    assert _said_why(res, limit, ran).stats.get("stopped") == why

@@ -455,7 +455,9 @@ def _no_proof(
     if lower is not None and best.cost is not None:
         lower = min(lower, best.cost)
     status = Status.FEASIBLE if best.steps is not None else Status.UNKNOWN
-    more = {"stopped": "interrupted"} if interrupted else {}
+    # why no proof: the first limit an engine stopped at (a time limit that ran out before astar searched too)
+    why = "interrupted" if interrupted else next((s for _, r in results if (s := _stopped(r))), None)
+    more = {"stopped": why} if why else {}
     return _finish(dataclasses.replace(best, status=status, lower_bound=lower), None, start, engines, **more)
 
 

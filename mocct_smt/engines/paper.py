@@ -761,11 +761,13 @@ def _search_tiers(
         if limits.time_limit is not None:
             remaining = limits.time_limit - (time.perf_counter() - t0)
             if remaining <= 0:
+                stopped = "time limit"
                 break
         max_exp = None
         if limits.max_expanded is not None:
             max_exp = limits.max_expanded - expanded
             if max_exp <= 0:
+                stopped = "node limit"
                 break
         result = best_first(
             inst,

@@ -154,3 +154,16 @@ def test_stop_request_ends_astar_like_a_time_limit() -> None:
     assert len(asked) == 51 and r.stats["expanded"] < full.stats["expanded"] / 3
     if r.steps is not None:
         assert r.cost is not None and math.isclose(validate_steps(inst, r.steps).cost, r.cost, rel_tol=1e-9)
+
+
+@pytest.mark.parametrize("cores", [1, 2])
+def test_a_limit_that_runs_out_before_astar_searched_is_said(cores: int) -> None:
+    """Tests that auto, whose limit ran out after its first plan and before astar searched (a 400-site file, a
+    loaded machine), returns that plan saying stopped: time limit, itself, not 'ran to the end' (issue 34, item 5)."""
+    from mocct_smt.engines import EngineOptions, get_engine
+    from mocct_smt.plan import Status
+
+    inst = Instance.from_dict(generate_instance(20, 2, 3))
+    res = get_engine("auto")(inst, EngineOptions(time_limit=1e-6, extra={"cores": cores}))
+    assert res.status is Status.FEASIBLE and res.steps is not None
+    assert res.stats["stopped"] == "time limit"

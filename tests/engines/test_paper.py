@@ -345,7 +345,7 @@ def test_twenty_objects_six_robots(engine: str) -> None:
     result = solve(inst, engine, time_limit=10)
     assert result.status is Status.FEASIBLE and result.steps is not None
     assert validate_steps(inst, result.steps).cost == pytest.approx(result.cost)
-    assert "stopped" not in result.stats
+    assert result.stats["stopped"] == "finished"  # its search ran to the end, not to the limit
 
 
 @pytest.mark.slow
@@ -357,3 +357,15 @@ def test_fifty_objects_ten_robots(engine: str, seed: int) -> None:
     result = solve(inst, engine, time_limit=10)
     assert result.status is Status.FEASIBLE and result.steps is not None
     assert validate_steps(inst, result.steps).cost == pytest.approx(result.cost)
+
+
+@pytest.mark.parametrize("engine", ["basic", "ons"])
+def test_a_limit_that_runs_out_before_the_first_tier_is_said(engine: str) -> None:
+    """Tests that basic and ons, whose limit ran out before their first tier's search, say stopped: time limit
+    themselves (ons once returned its fallback without a reason; issue 34, item 5)."""
+    from mocct_smt.engines import EngineOptions, get_engine
+
+    inst = Instance.from_dict(generate_instance(20, 2, 3))
+    res = get_engine(engine)(inst, EngineOptions(time_limit=1e-6))
+    assert res.stats["stopped"] == "time limit"
+    assert res.stats["fallback"] == "direct"

@@ -35,6 +35,8 @@ def _check(engine: str, inst: Instance, limit: float) -> None:
     took = res.stats["time_s"]
     assert took <= 3 * limit + 10, f"{engine}: {took:.1f} s for a {limit} s limit"
     assert res.status in (Status.OPTIMAL, Status.FEASIBLE, Status.UNKNOWN), res.status
+    if res.status in (Status.FEASIBLE, Status.UNKNOWN):
+        assert res.stats.get("stopped"), f"{engine}: a {res.status.value} result that does not say why it stopped"
     if res.status is Status.UNKNOWN:
         assert res.steps is None
     else:
