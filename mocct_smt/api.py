@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from .deadline import Deadline, active
@@ -34,14 +34,28 @@ WARM_STARTED_ENGINES = tuple(n for n, s in ENGINE_SPECS.items() if s.capabilitie
 
 
 class _GapWatch:
-    """Passes progress on, and notices when the gap it reports is small enough to stop."""
+    """Passes progress on, and notices when the gap is small enough to stop.
+
+    The gap is that of the best incumbent and the best lower bound of every
+    event so far, not of one event alone: ``auto``'s first plan is one
+    phase's incumbent and astar's f-bound another's lower bound (astar,
+    searching only below the first plan, has no incumbent of its own), and
+    each of them holds for the whole solve.
+    """
 
     def __init__(self, gap: float | None, progress: ProgressFn | None) -> None:
         self.gap, self.inner = gap, progress
         self.reached = threading.Event()
+        self.incumbent: float | None = None
+        self.lower: float | None = None
 
     def progress(self, ev: ProgressEvent) -> None:
-        if self.gap is not None and ev.gap is not None and ev.gap <= self.gap:
+        if ev.incumbent is not None and (self.incumbent is None or ev.incumbent < self.incumbent):
+            self.incumbent = ev.incumbent
+        if ev.lower_bound is not None and (self.lower is None or ev.lower_bound > self.lower):
+            self.lower = ev.lower_bound
+        best = ProgressEvent(ev.engine, self.incumbent, self.lower).gap
+        if self.gap is not None and best is not None and best <= self.gap:
             self.reached.set()
         if self.inner is not None:
             self.inner(ev)
@@ -70,8 +84,11 @@ def no_goal_state(inst: Instance) -> bool:
     return inst.grounded_goal.op is Op.FALSE or site_requirements(inst).impossible
 
 
-def backstop(time_limit: float | None, memory_limit: float | None = None) -> Deadline:
-    """The deadline of a whole solve: the time limit plus a third of the overrun the SPEC allows, and the memory limit.
+def backstop(
+    time_limit: float | None, memory_limit: float | None = None, stop: Callable[[], bool] | None = None
+) -> Deadline:
+    """The deadline of a whole solve: the time limit plus a third of the overrun the SPEC allows, the memory limit,
+    and ``stop`` (``--gap`` reached: every computation that asks the deadline stops, reason ``"stop requested"``).
 
     Engines stop themselves at the time limit; this deadline, active around
     the engine (:func:`mocct_smt.deadline.active`), stops whatever long
@@ -83,7 +100,7 @@ def backstop(time_limit: float | None, memory_limit: float | None = None) -> Dea
 
     memory = default_memory_limit() if memory_limit is None else float(memory_limit)
     seconds = None if time_limit is None else time_limit + max(1.0, 0.05 * time_limit) / 3
-    return Deadline.after(seconds, memory_mb=memory)
+    return Deadline.after(seconds, memory_mb=memory, stop=stop)
 
 
 def solve(
@@ -215,7 +232,7 @@ def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOption
     # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it;
     # the solve's deadline is active for everything the engine runs (mocct_smt.deadline)
     start = time.perf_counter()
-    with sigint_guard(), active(backstop(options.time_limit, options.memory_limit)):
+    with sigint_guard(), active(backstop(options.time_limit, options.memory_limit, options.stop)):
         try:
             try:
                 impossible = no_goal_state(instance)

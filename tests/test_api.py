@@ -126,3 +126,45 @@ def test_a_result_says_why_from_what_the_solve_knows(
     lower = 0.0 if status is Status.OPTIMAL else None
     res = SolveResult(status, steps, cost, lower, "toy", 1, stats)
     assert _said_why(res, limit, ran).stats.get("stopped") == why
+
+
+def test_the_gap_is_of_the_best_numbers_of_every_phase() -> None:
+    """Tests that the gap is measured on the best incumbent and the best lower bound of all events, not of one event
+    alone: auto's first plan (an incumbent) and astar's f-bound (a lower bound) meet the gap together (item 4)."""
+    from mocct_smt.api import _GapWatch
+    from mocct_smt.engines.base import ProgressEvent
+
+    seen: list[ProgressEvent] = []
+    watch = _GapWatch(0.5, seen.append)
+    watch.progress(ProgressEvent("auto", incumbent=433.2))
+    watch.progress(ProgressEvent("astar", None, 200.0))
+    assert not watch.reached.is_set()  # 53.8 %
+    watch.progress(ProgressEvent("astar", None, 219.1))
+    assert watch.reached.is_set()  # 49.4 %
+    assert len(seen) == 3  # every event is passed on
+
+
+#: The engines whose results carry a lower bound (their capabilities): the gap applies to them.
+def _gap_engines() -> tuple[str, ...]:
+    from mocct_smt.engines import ENGINE_SPECS
+
+    return tuple(n for n in _registered() if ENGINE_SPECS[n].capabilities.lower_bounds)
+
+
+GAP_ENGINES = _gap_engines()
+
+
+@pytest.mark.parametrize("engine", GAP_ENGINES)
+def test_every_engine_stops_at_the_gap(engine: str) -> None:
+    """Tests that every engine with lower bounds, auto across its phases, stops once its best plan and bound meet
+    --gap, with stopped: gap (auto went on to prove f3 at 38 s with a 49 % gap at 1.2 s; item 4). exact's first plans
+    come late on f3 (minutes): it runs on fig1."""
+    from mocct_smt.loader import load_instance
+
+    from .conftest import DOMAINS
+
+    inst = load_instance(DOMAINS / "paper" / ("fig1.yaml" if engine == "exact" else "f3.yaml"))
+    got = solve(inst, engine, time_limit=600, gap=0.9)
+    assert got.status is Status.FEASIBLE and got.stats["stopped"] == "gap", (got.status, dict(got.stats))
+    assert got.cost is not None and got.lower_bound is not None
+    assert (got.cost - got.lower_bound) / got.cost <= 0.9

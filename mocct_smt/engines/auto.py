@@ -56,6 +56,7 @@ import math
 import multiprocessing as mp
 import os
 import queue
+import signal
 import threading
 import time
 from dataclasses import dataclass
@@ -248,6 +249,11 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
             return _finish(first, "routing bound", start, engines)
+        if first.lower_bound is not None and opts.progress is not None:
+            opts.progress(ProgressEvent("auto", incumbent=first.cost, lower_bound=first.lower_bound))
+    if first is not None and opts.stop is not None and opts.stop():
+        # a stop request (--gap) met by the first plan and the routing bound: no prover is started
+        return _finish(first, None, start, engines, stopped="stop requested")
     # what the provers get: the limit less the first plan's and the bound's time, and a margin for
     # freeing a large search (astar's open list of millions of states takes seconds to free)
     left = None if limit is None else max(0.0, limit - (time.perf_counter() - start) - _teardown(limit))
@@ -432,6 +438,8 @@ def _race(
         res = _run_engine("astar", inst, limit, sub, ub, sub.progress)
         proof = _is_proof(res) or (first is not None and first.cost is not None and _proves_first(res, first.cost))
         outcome = "proof" if proof else ("interrupted" if _stopped(res) == "interrupted" else "limit")
+        if outcome == "limit" and outer is not None and outer():
+            outcome = "stop"  # a stop request (--gap): the helpers hand over their best plans now
     finally:
         watch.astar_done(outcome)
         thread.join()
@@ -490,7 +498,8 @@ class _Helpers:
         self.results: list[tuple[str, SolveResult]] = []
 
     def astar_done(self, outcome: str) -> None:
-        """astar returned: ``proof`` (kill the helpers), ``limit`` (wait for them) or ``interrupted``."""
+        """astar returned: ``proof`` (kill the helpers), ``limit`` (wait for them), ``interrupted``, or ``stop`` (a
+        stop request: the helpers get Ctrl-C and answer with their best plans)."""
         self._outcome = outcome
         self._done.set()
 
@@ -531,7 +540,12 @@ class _Helpers:
                     if self._outcome == "proof":
                         break
                     if until is None:
-                        if self._outcome == "interrupted":
+                        if self._outcome == "stop":
+                            for name in pending:
+                                with contextlib.suppress(OSError):
+                                    os.kill(procs[name].pid, signal.SIGINT)  # as Ctrl-C: its best plan, now
+                            until = time.time() + 2.0
+                        elif self._outcome == "interrupted":
                             until = time.time() + 2.0  # they got the Ctrl-C too
                         elif self.deadline is not None:
                             until = self.deadline + GRACE_SECONDS

@@ -91,7 +91,7 @@ from ..stats import LnsStats, with_stats
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
 from ..validate import validate_steps
 from . import get_engine
-from .base import EngineOptions
+from .base import EngineOptions, ProgressEvent, ProgressFn
 from .options import Options
 from .search import SearchLimits, best_first, canonical_key, decomposed
 
@@ -565,6 +565,8 @@ def solve_lns(
     max_iterations: int | None = None,
     memory_limit: float | None = None,
     initial: Sequence[Step] | None = None,
+    progress: ProgressFn | None = None,
+    stop: Callable[[], bool] | None = None,
 ) -> SolveResult:
     """Improve ``ons``'s plan by large-neighbourhood search until the time limit.
 
@@ -583,6 +585,10 @@ def solve_lns(
         MB, for ons's start (see :class:`.search.SearchLimits`).
     initial
         A valid plan to start from (one of the candidates for the start).
+    progress
+        Called with the start plan's cost and the lower bound, then at every improvement (``--progress``).
+    stop
+        Asked before every neighbourhood: ``True`` ends the search with the best plan (``--gap``).
 
     Returns
     -------
@@ -610,7 +616,7 @@ def solve_lns(
     if routing is not None and routing.value > lower:
         lower = routing.value
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
-    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0)
+    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0, progress=progress, stop=stop)
     stopped = search.run(max_iterations)
     stats.time_s = round(time.perf_counter() - t0, 6)
     stats.history = search.history
@@ -670,9 +676,13 @@ class _Improvement:
         deadline: float,
         h_astar: Any,
         t0: float,
+        *,
+        progress: ProgressFn | None = None,
+        stop: Callable[[], bool] | None = None,
     ) -> None:
         """The start plan, its states and cost, and ALNS's scores of the neighbourhood kinds."""
         self.inst, self.plan, self.lower, self.stats = inst, plan, lower, stats
+        self.progress, self.stop = progress, stop
         self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
         self.states, self.costs = _replay(inst, plan)
         self.cost = sum(self.costs)
@@ -685,10 +695,13 @@ class _Improvement:
         self.key = canonical_key(inst)
 
     def run(self, max_iterations: int | None) -> str | None:
-        """Iterate; the reason the search was cut short (``"time limit"``, ``"interrupted"``), or None."""
+        """Iterate; the reason the search was cut short (``"time limit"``, ``"interrupted"``, ``"stop requested"``), or None."""
+        self._report()
         while self.cost > self.lower + EPS and self.plan:
             if _interrupted():
                 return "interrupted"
+            if self.stop is not None and self.stop():
+                return "stop requested"
             if time.perf_counter() >= self.deadline:
                 return "time limit"
             if max_iterations is not None and self.iterations >= max_iterations:
@@ -740,7 +753,12 @@ class _Improvement:
             self.history.append([round(time.perf_counter() - self.t0, 4), self.cost])
             self.improvements[kind] += 1
             self.score[kind] += 1.0
+            self._report()
 
+    def _report(self) -> None:
+        """The incumbent and the lower bound, to ``progress``."""
+        if self.progress is not None:
+            self.progress(ProgressEvent("lns", self.cost, min(self.lower, self.cost)))
 
 def _window_move(
     inst: Instance, plan: list[Step], states: list[State], costs: list[float], rng: random.Random, deadline: float
@@ -872,4 +890,6 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         max_iterations=options.max_iterations,
         memory_limit=opts.memory_limit,
         initial=options.initial,
+        progress=opts.progress,
+        stop=opts.stop,
     )

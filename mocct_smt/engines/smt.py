@@ -893,7 +893,8 @@ def _warm_start(
 
 
 def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], guard: Deadline | None = None) -> Any:
-    """``solver.check(lit)`` (``lit`` None: no assumption), interruptible by Ctrl-C and, through ``guard``, by the memory limit.
+    """``solver.check(lit)`` (``lit`` None: no assumption), interruptible by Ctrl-C and, through ``guard``, by the memory
+    limit and a stop request (``--gap``).
 
     Python runs its SIGINT handler only between bytecodes, so a check in the
     main thread would finish before Ctrl-C is seen. The check runs in a
@@ -941,9 +942,11 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], gua
                 interrupt.acknowledge()
                 stop()
                 raise KeyboardInterrupt
-            if guard is not None and guard.reason() == "memory limit":
-                stop()  # the time limit has its watchdog; z3's memory has no other check
-                raise DeadlineReached("memory limit")
+            why = None if guard is None else guard.reason()
+            if why in ("memory limit", "stop requested"):
+                # the time limit has its watchdog; z3's memory and a stop request (--gap) no other check
+                stop()
+                raise DeadlineReached(why)
     except KeyboardInterrupt:
         stop()
         raise

@@ -167,3 +167,18 @@ def test_a_limit_that_runs_out_before_astar_searched_is_said(cores: int) -> None
     res = get_engine("auto")(inst, EngineOptions(time_limit=1e-6, extra={"cores": cores}))
     assert res.status is Status.FEASIBLE and res.steps is not None
     assert res.stats["stopped"] == "time limit"
+
+
+def test_a_gap_reached_through_a_helper_hands_over_its_plan(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that when --gap is reached during the race, astar stops and the helpers are asked for their best plans at
+    once (outcome 'stop'), not awaited until the time limit (issue 34, item 4)."""
+    from mocct_smt.engines import auto
+
+    outcomes: list[str] = []
+    done = auto._Helpers.astar_done
+    monkeypatch.setattr(auto._Helpers, "astar_done", lambda self, outcome: (outcomes.append(outcome), done(self, outcome)))
+    inst = Instance.from_dict(generate_instance(20, 2, 3))
+    res = solve(inst, "auto", time_limit=600, gap=0.95, cores=2, quick=0.0)
+    assert outcomes == ["stop"]
+    assert res.stats["stopped"] == "gap"
+    assert res.lower_bound is not None and res.cost is not None and (res.cost - res.lower_bound) / res.cost <= 0.95

@@ -155,3 +155,22 @@ def test_cli_solve_with_lns_prints_the_history(tmp_path: Path, capsys: pytest.Ca
     assert doc["engine"] == "lns" and doc["status"] in ("feasible", "optimal")
     assert doc["lower_bound"] <= doc["cost"] + 1e-9
     assert doc["stats"]["history"][-1][1] == pytest.approx(doc["cost"])
+
+
+def test_progress_reports_the_start_and_every_improvement() -> None:
+    """Tests that lns reports its progress (--progress printed nothing for it; issue 34, item 7): the start plan's cost
+    and the lower bound first, then one event per accepted plan, the costs of its history in order."""
+    from mocct_smt.engines.base import ProgressEvent
+
+    events: list[ProgressEvent] = []
+    from mocct_smt.loader import load_instance
+
+    from ..conftest import DOMAINS
+
+    inst = load_instance(DOMAINS / "paper" / "f3.yaml")
+    got = solve(inst, "lns", time_limit=600, max_iterations=6, seed=1, progress=events.append)
+    costs = [c for _, c in got.stats["history"]]
+    assert len(costs) > 2  # it improved
+    assert [ev.incumbent for ev in events] == costs
+    assert all(ev.engine == "lns" and ev.lower_bound is not None for ev in events)
+    assert events[0].lower_bound == pytest.approx(min(got.lower_bound or 0.0, costs[0]))
