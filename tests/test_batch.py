@@ -231,7 +231,7 @@ def test_against_adds_the_optimum_and_the_gap(cluster: str, tmp_path: Path, caps
     assert "4 row(s)" in capsys.readouterr().err
     assert main(["batch", *files, "--engine", "astar", "--against", "ons", "-o", str(tmp_path / "x.csv")]) == 2
     err = capsys.readouterr().err
-    assert "--against ons: not an engine that proves optimality" in err
+    assert "--against ons: 'ons' never proves an optimum, so it cannot measure a gap" in err  # as verify says it
     assert not (tmp_path / "x.csv").exists()
     # the results file of a batch without --against is not resumed by one with it
     assert main(["batch", *files, "--engine", "ons", "--scheduler", cluster, "-o", str(out)]) == 2
