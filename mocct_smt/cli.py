@@ -284,22 +284,70 @@ REPORT_SECONDS = 0.1
 _STARTUP_COUNTS = False
 
 
-def _left_of_limit(limit: float | None) -> float | None:
-    """The engines' share of ``--time-limit``: it bounds the whole run (SPEC Section 7), so the
-    seconds this process has lived already (start-up, imports, reading the instance) and a
-    little for the report are taken off.
-    """
-    if limit is None:
-        return None
+def _lived() -> float:
+    """Seconds this process has lived, when it is the command itself (else 0: the limit counts from the call)."""
     if not _STARTUP_COUNTS:
-        return limit
+        return 0.0
     try:
         import psutil
 
-        lived = max(0.0, time.time() - psutil.Process().create_time())
+        return max(0.0, time.time() - psutil.Process().create_time())
     except Exception:  # no process table: count from here
-        lived = 0.0
-    return max(0.01, limit - lived - REPORT_SECONDS)
+        return 0.0
+
+
+def _run_deadline(limit: float | None) -> Any:
+    """The deadline of the whole run: ``--time-limit`` bounds it (SPEC Section 7), counted from the
+    process's start, so start-up, imports and loading the instance are part of it."""
+    from .deadline import Deadline
+
+    return Deadline.after(None if limit is None else limit - _lived())
+
+
+def _left_of_limit(run: Any) -> float | None:
+    """The engines' share of the run's deadline: what is left of it, less a little for the report."""
+    left = run.remaining()
+    return None if left is None else max(0.01, left - (REPORT_SECONDS if _STARTUP_COUNTS else 0.0))
+
+
+def _load_within(args: argparse.Namespace, run: Any) -> tuple[Any, Any]:
+    """The instance and the ``--initial`` plan, read within the run's deadline.
+
+    Loading is part of the time limit: a file whose parse or distance
+    closure does not finish in time is stopped where it is
+    (:func:`mocct_smt.deadline.preempting`), and raises
+    :class:`~mocct_smt.errors.DeadlineReached`.
+    """
+    from .deadline import active, preempting
+
+    with active(run), preempting(run):
+        inst = _load(args)
+        initial = _initial_plan(inst, args.initial) if args.initial is not None else None
+    return inst, initial
+
+
+def _not_loaded(args: argparse.Namespace, took: float) -> int:
+    """The honest end of a solve whose instance did not load within ``--time-limit``: no plan, exit 4.
+
+    The result is the plan document of a solve without a plan (``unknown``,
+    ``stats.stopped: "time limit"``), given as a solve gives it: ``--json``,
+    ``-o``, else a line on stdout.
+    """
+    from pathlib import Path
+
+    name = Path(args.instance).stem
+    stats = {"time_s": round(took, 6), "stopped": "time limit", "phase": "loading the instance"}
+    doc = {"instance": name, "engine": args.engine, "status": "unknown", "cost": None, "lower_bound": None,
+           "horizon": None, "steps": None, "stats": stats}
+    text = json.dumps(doc, indent=1) + "\n"
+    if args.output:
+        write_atomic(args.output, text, [args.instance])
+    if args.json:
+        sys.stdout.write(text)
+    elif not args.quiet:
+        print(f"{one_line(name)}: unknown (engine {args.engine}): the time limit of {args.time_limit:g} s ran out "
+              f"while loading {one_line(args.instance)}; no plan")
+    return EXIT_NO_PLAN
 
 
 def cmd_solve(args: argparse.Namespace) -> int:
@@ -312,11 +360,17 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if args.output:
         inputs = [args.instance, *([args.initial] if args.initial else [])]
         check_output(args.output, inputs)  # before the solve, not after it
-    inst = _load(args)
+    from .errors import DeadlineReached
+
+    run = _run_deadline(args.time_limit)
+    try:
+        inst, initial = _load_within(args, run)
+    except DeadlineReached:
+        return _not_loaded(args, (args.time_limit or 0.0) - (run.remaining() or 0.0))
     extra: dict[str, Any] = {"seed": args.seed, "gap": args.gap}
-    if args.initial is not None:
-        extra["initial"] = _initial_plan(inst, args.initial)
-    limits = {"time_limit": _left_of_limit(args.time_limit), "memory_limit": args.memory_limit}
+    if initial is not None:
+        extra["initial"] = initial
+    limits = {"time_limit": _left_of_limit(run), "memory_limit": args.memory_limit}
     if args.progress or (sys.stderr.isatty() and not args.quiet):
         from .progress import ProgressDisplay
 

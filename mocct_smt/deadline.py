@@ -28,6 +28,13 @@ there on the flag, before a re-raised interrupt arrives, let that interrupt
 land after the solve, outside every handler.) Threads start with no active
 deadline (Python copies no context into a new thread); code run in another
 thread is handed the :class:`Deadline` object itself.
+
+Code that cannot ask — a third-party parser's inner loops (PyYAML scans a
+run of 20 MB of spaces in one call), networkx's shortest paths of a large
+distance matrix — runs under :func:`preempting`, which raises the same
+:class:`~mocct_smt.errors.DeadlineReached` in the main thread at the
+deadline's instant, wherever it is (the command line loads an instance so,
+within its ``--time-limit``).
 """
 
 from __future__ import annotations
@@ -36,6 +43,7 @@ import contextlib
 import contextvars
 import math
 import os
+import signal
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -43,7 +51,7 @@ from collections.abc import Callable, Iterator
 from . import interrupt
 from .errors import DeadlineReached
 
-__all__ = ["Deadline", "active", "check", "current", "rss_mb"]
+__all__ = ["Deadline", "active", "check", "current", "preempting", "rss_mb"]
 
 _MAIN = threading.main_thread()
 
@@ -220,3 +228,33 @@ def exempt() -> Iterator[None]:
         yield
     finally:
         _current.reset(token)
+
+
+@contextlib.contextmanager
+def preempting(deadline: Deadline) -> Iterator[None]:
+    """Raise :class:`~mocct_smt.errors.DeadlineReached` (``"time limit"``) at ``deadline``'s instant, whatever runs.
+
+    A timer (``SIGALRM``) interrupts the main thread at the next bytecode, so
+    that pure-Python code that never asks the deadline (a parser) stops too;
+    a C call in progress finishes first. For a computation whose partial
+    result is thrown away (loading an instance), never for an engine, which
+    stops itself with its best plan. Outside the main thread, without
+    ``setitimer`` or without a time limit it changes nothing.
+    """
+    if deadline.at is None or threading.current_thread() is not _MAIN or not hasattr(signal, "setitimer"):
+        yield
+        return
+
+    def fire(signum: int, frame: object) -> None:
+        raise DeadlineReached("time limit")
+
+    previous = signal.signal(signal.SIGALRM, fire)
+    try:
+        # armed inside the try: a deadline already past fires at once (0 would disarm the timer)
+        signal.setitimer(signal.ITIMER_REAL, max(1e-6, deadline.at - time.perf_counter()))
+        yield
+    finally:
+        try:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+        finally:  # the handler is put back even when the timer fires on the way out (it fires once)
+            signal.signal(signal.SIGALRM, previous)

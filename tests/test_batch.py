@@ -430,3 +430,51 @@ def test_a_run_with_an_option_its_engine_lacks_is_refused_when_made() -> None:
         Run(key="k", engine="astra", source="s", text="")
     run = Run(key="k", engine="lns", source="s", text="", options={"seed": 3, "gap": 0.1, "max_iterations": 5})
     assert run.options["max_iterations"] == 5
+
+
+@pytest.mark.parametrize("engine", ["auto", "lns", "astar", "smt"])
+def test_a_run_killed_at_its_hard_limit_keeps_the_best_plan_it_reported(
+    engine: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that the plans an engine reports while it runs reach the worker (the child's partial lines), so that a run
+    killed at its hard limit is feasible with the best of them, validated, not unknown (issue 34, item 6): the child's
+    writer fed by a real solve, then the worker's reading of what a killed child left (a line cut short last)."""
+    from mocct_smt.batch.child import _Partial
+    from mocct_smt.batch.worker import _Ended, _result_of
+
+    inst = load_instance(F3)
+    writer = _Partial(inst, engine)
+    solve(inst, engine, time_limit=60, gap=0.9, progress=writer.report)
+    out = capsys.readouterr().out
+    partial = [json.loads(line)["partial"] for line in out.splitlines() if line.startswith('{"partial"')]
+    assert partial, "no plan reported"
+    costs = [p["cost"] for p in partial]
+    assert costs == sorted(costs, reverse=True) and len(set(costs)) == len(costs)  # only better plans
+    torn = (out + '{"partial": {"cost": 1').encode()
+    ended = _Ended("time", 12.5, 100.0, -9, torn, b"")
+    got = _result_of(_run(F3, engine, time_limit=5), ended, 1000.0)
+    assert (got.status, got.reason, got.cost) == ("feasible", "killed-time", min(costs))
+    assert got.stats == {"stopped": "killed at the wall-clock limit"}
+    assert got.message == "killed 12.5 s after its start (time limit 5 s); kept the best plan it reported"
+    assert got.plan is not None and got.lower_bound is not None and got.lower_bound <= min(costs)
+    validate_plan(inst, __import__("mocct_smt.plan", fromlist=["plan_from_json"]).plan_from_json(got.plan, "kept"))
+    nothing = _result_of(_run(F3, engine, time_limit=5), _Ended("time", 12.5, 100.0, -9, b"", b""), 1000.0)
+    assert (nothing.status, nothing.plan) == ("unknown", None)
+
+
+def test_a_run_whose_instance_does_not_load_in_time_says_so(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a batch run's time limit includes loading its instance: a load still running at the limit ends the
+    run as unknown, stopped: time limit, with a message, not a run that overshoots into its kill (issue 34, item 3)."""
+    from mocct_smt.batch import child
+
+    def slow(text: str, source: str) -> object:
+        n = 0
+        while n < 10**10:
+            n += 1
+        raise AssertionError("the load was not stopped")
+
+    monkeypatch.setattr(child, "_load_text", slow)
+    spec = {"source": "f3.yaml", "text": F3.read_text(), "engine": "astar", "time_limit": 0.2, "memory_limit": None}
+    rec = child._solve_in_child(spec)
+    assert (rec["status"], rec["reason"], rec["stats"]["stopped"]) == ("unknown", "load-time", "time limit")
+    assert rec["message"] == "the instance did not load within the time limit of 0.2 s"

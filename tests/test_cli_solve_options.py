@@ -11,6 +11,7 @@ from mocct_smt.cli import main
 from mocct_smt.generate import generate_instance
 
 ROUTING = Path(__file__).resolve().parents[1] / "domains" / "routing"
+SOLO = Path(__file__).resolve().parents[1] / "domains" / "tiny" / "one-solo.yaml"
 
 
 def _instance(tmp_path: Path, n: int = 3) -> Path:
@@ -81,3 +82,64 @@ def test_gap_one_stops_at_the_first_plan_with_a_bound(tmp_path: Path, capsys: py
     assert doc["lower_bound"] is not None and doc["lower_bound"] <= doc["cost"]
     if doc["status"] == "feasible":
         assert doc["stats"]["stopped"] == "gap"
+
+
+def _slow_load(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Loading an instance that asks no deadline for longer than any limit below (a 400-site file, 20 MB of spaces)."""
+    import mocct_smt.loader as loader
+
+    real = loader.read_instance_text
+
+    def slow(text: str, source: str) -> object:
+        n = 0
+        while n < 10**10:  # minutes of pure Python: only the time limit ends it
+            n += 1
+        return real(text, source)
+
+    monkeypatch.setattr(loader, "read_instance_text", slow)
+
+
+def test_a_load_that_cannot_finish_in_time_ends_honestly(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that --time-limit includes loading: a load still running at the limit is stopped there, and the solve ends
+    with no plan, status unknown, stopped: time limit, exit 4, as --json and -o give it (issue 34, item 3)."""
+    _slow_load(monkeypatch)
+    out = tmp_path / "plan.json"
+    code = main(["solve", str(SOLO), "--time-limit", "0.2", "--json", "-o", str(out)])
+    std = capsys.readouterr()
+    assert code == 4
+    doc = json.loads(std.out)
+    assert doc == json.loads(out.read_text())
+    assert (doc["instance"], doc["status"], doc["steps"], doc["stats"]["stopped"]) == (
+        "one-solo", "unknown", None, "time limit")
+    code = main(["solve", str(SOLO), "--time-limit", "0.2"])
+    assert code == 4
+    assert capsys.readouterr().out == (
+        f"one-solo: unknown (engine auto): the time limit of 0.2 s ran out while loading {SOLO}; no plan\n")
+
+
+def test_the_time_limit_counts_from_the_start_of_the_process(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that the seconds the process lived before loading count against --time-limit (a fake process age): past
+    the limit, the load is stopped at once; within it, the engines get what is left."""
+    import mocct_smt.api as api
+    import mocct_smt.cli as cli
+
+    monkeypatch.setattr(cli, "_lived", lambda: 100.0)
+    with monkeypatch.context() as m:
+        _slow_load(m)
+        assert main(["solve", str(SOLO), "--time-limit", "50", "--json"]) == 4
+    assert json.loads(capsys.readouterr().out)["stats"]["stopped"] == "time limit"
+    given: list[float] = []
+    real = api.solve
+
+    def spy(inst: object, engine: str, **kw: object) -> object:
+        given.append(float(kw["time_limit"]))  # type: ignore[arg-type]
+        return real(inst, engine, **kw)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(api, "solve", spy)
+    monkeypatch.setattr(cli, "_lived", lambda: 7.0)
+    assert main(["solve", str(SOLO), "--time-limit", "10", "--quiet"]) == 0
+    assert 0 < given[0] <= 3.0

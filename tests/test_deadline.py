@@ -179,3 +179,29 @@ def test_smt_encoding_stops_at_the_memory_limit() -> None:
     res = solve(inst, "smt", memory_limit=dl.rss_mb() + 30, time_limit=120)
     assert res.stats["stopped"] == "memory limit"
     assert res.status in (Status.UNKNOWN, Status.FEASIBLE)
+
+
+def _spin(steps: int = 10**9) -> int:
+    """Pure-Python work that asks no deadline (a parser's inner loop)."""
+    n = 0
+    for _ in range(steps):
+        n += 1
+    return n
+
+
+def test_preempting_stops_code_that_never_asks() -> None:
+    """Tests that preempting raises DeadlineReached inside a loop that never asks the deadline, once its deadline is
+    past (a deadline already past: at once), and puts SIGALRM's handler back (issue 34, item 3)."""
+    before = signal.getsignal(signal.SIGALRM)
+    with pytest.raises(DeadlineReached) as info, dl.preempting(Deadline(time.perf_counter() - 1.0)):
+        _spin()
+    assert info.value.reason == "time limit"
+    assert signal.getsignal(signal.SIGALRM) is before
+    assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+
+
+def test_preempting_without_a_time_limit_changes_nothing() -> None:
+    """Tests that a deadline without a time limit arms no timer."""
+    with dl.preempting(Deadline(None)):
+        assert signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+        assert _spin(1000) == 1000

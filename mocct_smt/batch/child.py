@@ -1,4 +1,12 @@
-"""The child process of a run (``python -m mocct_smt.batch``): its own limits, then load, solve and report."""
+"""The child process of a run (``python -m mocct_smt.batch``): its own limits, then load, solve and report.
+
+What the child writes on stdout, one JSON object a line: each better plan
+the engine reports while it runs (``{"partial": PLAN}``, the plan document
+of SPEC Section 5, validated here), the best lower bound reported since
+(``{"partial_lower_bound": X}``), and at the end its record. A run the
+worker kills at its hard limit keeps the last partial plan
+(:func:`mocct_smt.batch.worker._result_of`).
+"""
 
 from __future__ import annotations
 
@@ -8,12 +16,51 @@ import math
 import os
 import signal
 import sys
+import threading
 import time
 from collections.abc import Mapping
 from typing import Any
 
-from ..errors import InstanceError, MocctError
+from ..errors import DeadlineReached, InstanceError, MocctError
 from .runs import ADDRESS_SPACE_HEADROOM_MB, _load_text, _one_line
+
+
+class _Partial:
+    """Writes each better plan an engine reports, and each better lower bound, as a line on stdout at once."""
+
+    def __init__(self, inst: Any, engine: str) -> None:
+        self.inst, self.engine = inst, engine
+        self.cost: float | None = None
+        self.lower: float | None = None
+        self.lock = threading.Lock()  # auto reports from its helpers' thread too
+
+    def report(self, ev: Any) -> None:
+        from ..errors import PlanError
+        from ..plan import plan_steps_to_ids
+        from ..validate import validate_steps
+
+        with self.lock:
+            if ev.lower_bound is not None and (self.lower is None or ev.lower_bound > self.lower):
+                self.lower = float(ev.lower_bound)
+                self._line({"partial_lower_bound": self.lower})
+            if ev.steps is None:
+                return
+            try:
+                cost = validate_steps(self.inst, ev.steps).cost
+            except PlanError:  # never kept: the worker validates what it keeps again
+                return
+            if self.cost is not None and cost >= self.cost:
+                return
+            self.cost = cost
+            doc = {"instance": self.inst.name, "engine": self.engine, "status": "feasible", "cost": cost,
+                   "lower_bound": None if self.lower is None else min(self.lower, cost),
+                   "horizon": self.inst.horizon, "steps": plan_steps_to_ids(self.inst, tuple(ev.steps)), "stats": {}}
+            self._line({"partial": doc})
+
+    @staticmethod
+    def _line(obj: Mapping[str, Any]) -> None:
+        sys.stdout.write(json.dumps(obj) + "\n")
+        sys.stdout.flush()
 
 
 def _limit_self(memory_mb: float | None, cpu_s: float | None, parent: int) -> None:
@@ -46,15 +93,25 @@ def _limit_self(memory_mb: float | None, cpu_s: float | None, parent: int) -> No
 def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
     """Load, solve and report; every failure becomes a record."""
     from ..api import solve
+    from ..deadline import Deadline, active, preempting
     from ..engines import get_engine
     from ..errors import EngineUnavailableError, InvalidPlanError
     from ..plan import result_to_json
 
     source, engine = str(spec["source"]), str(spec["engine"])
+    limit = spec.get("time_limit")
+    # loading is part of the time limit (SPEC Section 7): a file that does not load in time is stopped there
+    loading = Deadline.after(limit)
     try:
-        inst = _load_text(str(spec["text"]), source)
+        with active(loading), preempting(loading):
+            inst = _load_text(str(spec["text"]), source)
     except InstanceError as exc:
         return {"status": "error", "reason": "instance", "message": _one_line(str(exc))}
+    except DeadlineReached:
+        return {"status": "unknown", "reason": "load-time", "time_s": limit,
+                "stats": {"stopped": "time limit", "phase": "loading the instance"},
+                "message": f"the instance did not load within the time limit of {limit} s"}
+    left = loading.remaining()
     sizes = {"n_objects": inst.n_objects, "n_robots": inst.n_robots, "horizon": inst.horizon}
     try:
         # import the engine (z3, unified-planning, ...) before the clock starts
@@ -64,9 +121,10 @@ def _solve_in_child(spec: Mapping[str, Any]) -> dict[str, Any]:
     kwargs: dict[str, Any] = dict(spec.get("options") or {})
     # the engine's own limit: it stops with its best plan; the worker kills it above
     kwargs["memory_limit"] = spec.get("memory_limit")
+    kwargs["progress"] = _Partial(inst, engine).report
     t0 = time.perf_counter()
     try:
-        result = solve(inst, engine, time_limit=spec.get("time_limit"), **kwargs)
+        result = solve(inst, engine, time_limit=None if left is None else max(0.01, left), **kwargs)
     except InvalidPlanError as exc:
         return {"status": "invalid", "reason": "invalid", "message": _one_line(str(exc)),
                 "time_s": round(time.perf_counter() - t0, 4), **sizes}

@@ -103,7 +103,8 @@ class RunResult:
     ----------
     status
         ``optimal``, ``feasible``, ``infeasible`` or ``unknown`` (the
-        engine's, or ``unknown`` for a run killed at a limit), ``invalid``
+        engine's; for a run killed at a limit, ``feasible`` with the best
+        plan it reported, else ``unknown``), ``invalid``
         (the plan failed validation) or ``error`` (bad instance, missing
         engine, crash).
     cost, lower_bound
@@ -123,7 +124,9 @@ class RunResult:
         One line: what went wrong, or ``""``.
     reason
         A machine-readable cause for a non-engine outcome: ``killed-time``,
-        ``killed-memory``, ``memory``, ``instance``, ``unavailable``,
+        ``killed-memory`` (``feasible`` with the best plan the run had
+        reported, else ``unknown``), ``load-time`` (the instance did not load
+        within the time limit), ``memory``, ``instance``, ``unavailable``,
         ``engine``, ``crash``, ``invalid``, ``worker``; ``""`` otherwise.
     n_objects, n_robots, horizon
         Of the loaded instance (``None`` if it did not load).

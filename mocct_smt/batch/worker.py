@@ -179,22 +179,59 @@ def _poll(pid: int, start: float, kill_at: float | None, memory_mb: float) -> tu
     return killed, peak, wstatus, usage
 
 
+def _lines(stdout: bytes) -> tuple[dict[str, Any] | None, dict[str, Any] | None, float | None]:
+    """The child's record, its last partial plan and its last partial lower bound (each ``None`` if it wrote none).
+
+    A line cut short by a kill, or any other line that is not a JSON object, is skipped.
+    """
+    record = partial = lower = None
+    for line in stdout.decode("utf-8", "replace").splitlines():
+        try:
+            obj = json.loads(line)
+        except ValueError:
+            continue
+        if not isinstance(obj, dict):
+            continue
+        if "partial" in obj:
+            partial = obj["partial"]
+        elif "partial_lower_bound" in obj:
+            lower = obj["partial_lower_bound"]
+        elif "status" in obj:
+            record = obj
+    return record, partial, lower
+
+
+def _killed(run: Run, ended: _Ended, memory_mb: float, partial: dict[str, Any] | None, lower: float | None) -> RunResult:
+    """A run killed at its hard limit: ``unknown``, or ``feasible`` with the best plan it reported (then validated)."""
+    elapsed, peak_mb = ended.elapsed, ended.peak_mb
+    base: dict[str, Any] = {"peak_memory_mb": peak_mb, "memory_limit_mb": memory_mb}
+    if ended.killed == "time":
+        stats = {"stopped": "killed at the wall-clock limit"}
+        message = f"killed {elapsed:.1f} s after its start (time limit {run.time_limit} s)"
+        reason = "killed-time"
+    else:
+        stats = {"stopped": "killed at the memory limit"}
+        message = (f"killed: resident memory {peak_mb:g} MB, over {MEMORY_KILL_FACTOR:g} x "
+                   f"the limit of {memory_mb:g} MB")
+        reason = "killed-memory"
+    if partial is None or not isinstance(partial.get("cost"), int | float):
+        return RunResult("unknown", time_s=round(elapsed, 4), stats=stats, message=message, reason=reason, **base)
+    cost = float(partial["cost"])
+    low = None if lower is None else min(float(lower), cost)
+    plan = {**partial, "lower_bound": low, "stats": stats}
+    result = RunResult("feasible", cost=cost, lower_bound=low, time_s=round(elapsed, 4), stats=stats, plan=plan,
+                       message=f"{message}; kept the best plan it reported", reason=reason, **base)
+    return _checked(run, result)
+
+
 def _result_of(run: Run, ended: _Ended, memory_mb: float) -> RunResult:
     """The run's result from how its child ended: a kill, a crash, or its record (then validated)."""
     elapsed, peak_mb = ended.elapsed, ended.peak_mb
     base: dict[str, Any] = {"peak_memory_mb": peak_mb, "memory_limit_mb": memory_mb}
-    if ended.killed == "time":
-        return RunResult("unknown", time_s=round(elapsed, 4), stats={"stopped": "killed at the wall-clock limit"},
-                         message=f"killed {elapsed:.1f} s after its start (time limit {run.time_limit} s)",
-                         reason="killed-time", **base)
-    if ended.killed == "memory":
-        return RunResult("unknown", time_s=round(elapsed, 4), stats={"stopped": "killed at the memory limit"},
-                         message=f"killed: resident memory {peak_mb:g} MB, over {MEMORY_KILL_FACTOR:g} x "
-                                 f"the limit of {memory_mb:g} MB",
-                         reason="killed-memory", **base)
-    try:
-        rec = json.loads(ended.stdout.decode("utf-8").strip().splitlines()[-1])
-    except (ValueError, IndexError):
+    rec, partial, lower = _lines(ended.stdout)
+    if ended.killed:
+        return _killed(run, ended, memory_mb, partial, lower)
+    if rec is None:
         code = ended.returncode
         try:
             how = f"died with signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"

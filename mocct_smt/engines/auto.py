@@ -235,7 +235,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if first is not None:
         engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
         if opts.progress is not None:
-            opts.progress(ProgressEvent("auto", incumbent=first.cost))
+            opts.progress(ProgressEvent("auto", incumbent=first.cost, steps=first.steps))
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
         if first.stats["kind"] == "routes" and _pure(inst):
             # PyVRP's routes on a routing problem: lns would only run PyVRP again; astar alone
@@ -316,7 +316,8 @@ def _first_plan(
         found.append((direct[1], direct[0], "direct"))
     if found and progress is not None:
         # the first incumbent at once, before PyVRP's routes (which take their share of the time)
-        progress(ProgressEvent("auto", incumbent=min(f[0] for f in found)))
+        best = min(found, key=lambda f: f[0])
+        progress(ProgressEvent("auto", incumbent=best[0], steps=best[1]))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
         seconds = _route_seconds(view, limit)

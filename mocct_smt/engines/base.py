@@ -28,6 +28,11 @@ class ProgressEvent:
         The horizon or the f-bound.
     expanded
         States expanded (search) or conflicts (smt) so far, or ``None``.
+    steps
+        The incumbent's plan (index form), in an event that reports a new
+        incumbent where the engine has it at hand; else ``None``. Not shown:
+        it lets a caller keep the best plan of a run that is then killed
+        (a batch run at its hard limit, :mod:`mocct_smt.batch.child`).
     """
 
     engine: str
@@ -36,6 +41,7 @@ class ProgressEvent:
     bound_kind: Literal["horizon", "f"] = "f"
     bound_value: float | None = None
     expanded: int | None = None
+    steps: tuple[Any, ...] | None = None
 
     @property
     def gap(self) -> float | None:

@@ -758,7 +758,7 @@ class _Improvement:
     def _report(self) -> None:
         """The incumbent and the lower bound, to ``progress``."""
         if self.progress is not None:
-            self.progress(ProgressEvent("lns", self.cost, min(self.lower, self.cost)))
+            self.progress(ProgressEvent("lns", self.cost, min(self.lower, self.cost), steps=tuple(self.plan)))
 
 def _window_move(
     inst: Instance, plan: list[Step], states: list[State], costs: list[float], rng: random.Random, deadline: float

@@ -749,10 +749,14 @@ class _BestFirst:
         """A progress event when the popped ``f`` rises or the incumbent improves."""
         inc = self.incumbent[0] if self.incumbent is not None else INF
         if f > self.shown[0] or inc < self.shown[1]:
+            # the plan itself only with a new incumbent (a batch run keeps it if it is killed)
+            steps = self._plan_of(self.incumbent[1]) if self.incumbent is not None and inc < self.shown[1] else None
             self.shown = (f, inc)
             lb = min(f, inc) if self.proves_optimality else None
             assert self.limits.progress is not None
-            self.limits.progress(ProgressEvent(self.engine, inc if inc < INF else None, lb, "f", f, self.expanded))
+            self.limits.progress(
+                ProgressEvent(self.engine, inc if inc < INF else None, lb, "f", f, self.expanded, steps)
+            )
 
     # --- the result ---------------------------------------------------------------
 

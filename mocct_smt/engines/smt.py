@@ -404,8 +404,8 @@ class SmtRun:
         self.ctx = z3.Context()
         self.terms = Z3Terms(self.ctx)
         if self.progress is not None:
-            incumbent = self.dived[1] if self.dived is not None else None
-            self.progress(ProgressEvent("smt (encoding)", incumbent, self.proven_lower, "horizon", 0))
+            incumbent, steps = (self.dived[1], self.dived[0]) if self.dived is not None else (None, None)
+            self.progress(ProgressEvent("smt (encoding)", incumbent, self.proven_lower, "horizon", 0, steps=steps))
         t_enc = time.perf_counter()
         try:
             # the action enumeration asks the active deadline (time, memory, Ctrl-C)
@@ -480,7 +480,11 @@ class SmtRun:
     def _report(self, T: int) -> None:
         if self.progress is not None:
             self.progress(ProgressEvent("smt", self._incumbent_cost(), self._lower_now(), "horizon", T,
-                                        self.counters.total("conflicts")))
+                                        self.counters.total("conflicts"), steps=self._incumbent_steps()))
+
+    def _incumbent_steps(self) -> tuple[Step, ...] | None:
+        """The incumbent's plan, for progress (a batch run keeps it if it is killed)."""
+        return self.best[1] if self.best is not None else None
 
     def _tighten(self, units: int) -> None:
         """Only plans of scaled cost at most ``units`` from now on."""
@@ -553,7 +557,7 @@ class SmtRun:
             self.phases["encode"] += time.perf_counter() - t_enc
         if self.progress is not None:
             self.progress(ProgressEvent("smt (encoding)", self._incumbent_cost(), self._lower_now(), "horizon",
-                                        self.enc.horizon))
+                                        self.enc.horizon, steps=self._incumbent_steps()))
 
     def _encode_step(self) -> None:
         enc, solver, prop = self.enc, self.solver, self.prop
@@ -834,7 +838,8 @@ def _dive(
                         best = (got[0], cost)
                 if progress is not None and (trials == 1 or shown != (best[1] if best is not None else None, lower)):
                     # the horizon being searched; the incumbent and the bound as they change
-                    progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon))
+                    progress(ProgressEvent("smt", best[1] if best is not None else None, lower, "horizon", inst.horizon,
+                                           steps=best[0] if best is not None else None))
                 if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
                     break
                 if time.perf_counter() >= stop:
