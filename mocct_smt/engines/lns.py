@@ -605,6 +605,9 @@ def solve_lns(
     deadline = t0 + limit
     rng = random.Random(seed)
     # the start first: a plan must not wait for a bound that may not finish in time
+    direct = trivial_plan(inst) if progress is not None else None
+    if progress is not None and direct is not None:
+        progress(ProgressEvent("lns", direct[1], steps=direct[0]))  # a plan at once, before ons's start (batch keeps it)
     start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
     h_astar, lower, bound_kind = _lower_bound(inst)
     stats = LnsStats(

@@ -171,6 +171,20 @@ def test_progress_reports_the_start_and_every_improvement() -> None:
     got = solve(inst, "lns", time_limit=600, max_iterations=6, seed=1, progress=events.append)
     costs = [c for _, c in got.stats["history"]]
     assert len(costs) > 2  # it improved
-    assert [ev.incumbent for ev in events] == costs
-    assert all(ev.engine == "lns" and ev.lower_bound is not None for ev in events)
+    assert [ev.incumbent for ev in events] == costs  # f3 has no direct plan (its goal counts objects)
+    assert all(ev.engine == "lns" and ev.lower_bound is not None and ev.steps is not None for ev in events)
     assert events[0].lower_bound == pytest.approx(min(got.lower_bound or 0.0, costs[0]))
+
+
+def test_the_direct_plan_is_reported_before_the_start_search() -> None:
+    """Tests that lns reports the direct plan, with its steps, before ons's start search takes its share of the time
+    (a batch run killed then keeps it; issue 34, item 6)."""
+    from mocct_smt.engines.base import ProgressEvent
+    from mocct_smt.routing import trivial_plan
+
+    events: list[ProgressEvent] = []
+    inst = Instance.from_dict(generate_instance(20, 2, 3))
+    solve(inst, "lns", time_limit=1.0, max_iterations=1, progress=events.append)
+    direct = trivial_plan(inst)
+    assert direct is not None
+    assert (events[0].incumbent, events[0].lower_bound, events[0].steps) == (direct[1], None, direct[0])
