@@ -225,3 +225,39 @@ def test_the_routing_file_counts_are_the_folders() -> None:
     assert _said(r"`domains/routing/` holds (\d+) CVRPLIB and (\d+) TSPLIB files") == [len(cvrp), len(tsp)]
     sources = (folder / "SOURCES.md").read_text(encoding="utf-8")
     assert [p.stem for p in cvrp + tsp if not p.with_suffix(".yaml").exists() or p.stem not in sources] == []
+
+
+def test_every_exit_code_of_batch_is_in_the_table() -> None:
+    """Tests that the README's exit-code table gives batch's codes: 0, 1 (a failed row) and 4 (interrupted, which
+    cmd_batch returns and test_batch's interrupted batch sees), and its Sweeps section says so too (issue 34, item 13)."""
+    import inspect
+
+    from mocct_smt import cli
+
+    text = README
+    rows = {line.split("|")[1].strip(): line for line in text.splitlines() if re.match(r"^\| [0-4] \|", line)}
+    for code in ("0", "1", "4"):
+        assert "`batch`" in rows[code], code
+    assert "return EXIT_NO_PLAN" in inspect.getsource(cli.cmd_batch)
+    assert "4 if Ctrl-C, SIGTERM or SIGHUP stopped it" in " ".join(text.split())
+
+
+def test_the_pddl_example_runs_and_writes_nothing_in_the_repository() -> None:
+    """Tests that the README's example of running a planner on the export runs as written, from the repository's root,
+    ends with a valid plan, and leaves no file in the repository (it once left out/ and plan.json; issue 34, item 14)."""
+    import subprocess
+
+    block = README.split("```sh\nout=$(mktemp -d)\n", 1)[1].split("```", 1)[0]
+    script = "set -e\nout=$(mktemp -d)\n" + block + 'echo "$out"\n'
+    before = sorted(p.name for p in ROOT.iterdir())
+    proc = subprocess.run(["bash", "-c", script], cwd=ROOT, capture_output=True, text=True, timeout=240)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    out = Path(proc.stdout.strip().splitlines()[-1])
+    try:
+        assert "valid plan: cost 220.000" in proc.stdout
+        assert (out / "plan.json").is_file()
+        assert sorted(p.name for p in ROOT.iterdir()) == before
+    finally:
+        import shutil
+
+        shutil.rmtree(out, ignore_errors=True)
