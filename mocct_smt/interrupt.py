@@ -190,11 +190,34 @@ def acknowledge() -> None:
     _st.event.clear()
 
 
+def _release_semaphores() -> None:
+    """Unlink the named semaphores of this process's multiprocessing queues and locks, as their finalizers would.
+
+    A process ended by a signal runs no finalizer: multiprocessing's resource
+    tracker then unlinks them itself, warning "There appear to be N leaked
+    semaphore objects" on stderr. Each semaphore is registered with a
+    ``multiprocessing.util.Finalize`` whose callback is ``SemLock._cleanup``
+    (CPython 3.11; ``tests/test_interrupt.py`` fails if that changes); only
+    those run here, nothing that could wait.
+    """
+    from multiprocessing import synchronize, util
+
+    registry = getattr(util, "_finalizer_registry", {})
+    cleanup = getattr(synchronize.SemLock, "_cleanup", None)
+    for finalizer in list(registry.values()):
+        if cleanup is not None and getattr(finalizer, "_callback", None) is cleanup:
+            with contextlib.suppress(Exception):
+                finalizer()
+
+
 def _stop_now(signum: int = signal.SIGINT) -> None:
     """End the process as the signal's default action does (the shell sees 'killed by SIGINT'), its children first."""
     with contextlib.suppress(OSError, ValueError):
         print("mocct-smt: interrupted again, stopping at once", file=sys.stderr, flush=True)
     _signal_children(signal.SIGKILL)
+    # not "leaked semaphore objects" from the resource tracker once this process is gone
+    with contextlib.suppress(Exception):
+        _release_semaphores()
     signal.signal(signum, signal.SIG_DFL)
     os.kill(os.getpid(), signum)
     os._exit(128 + signum)  # pragma: no cover - only if the signal did not end the process

@@ -164,6 +164,56 @@ def test_a_second_ctrl_c_ends_the_process() -> None:
     assert err.strip() == "mocct-smt: interrupted again, stopping at once"
 
 
+def test_a_second_ctrl_c_leaks_no_semaphore() -> None:
+    """Tests that a second Ctrl-C, ending a process that holds a multiprocessing queue (auto's helpers' queue), leaves
+    no named semaphore to multiprocessing's resource tracker, which warned "leaked semaphore objects" (issue 34, item 14).
+    """
+    script = textwrap.dedent(
+        """
+        import multiprocessing as mp, time
+        from mocct_smt.interrupt import sigint_guard
+        if __name__ == "__main__":
+            with sigint_guard(hard_exit=True):
+                queue = mp.get_context("spawn").Queue()  # two semaphores and a lock, as auto's race has
+                queue.put(1)
+                end = time.time() + 60
+                ready = False
+                while time.time() < end:
+                    try:
+                        if not ready:
+                            ready = True
+                            print("ready", flush=True)
+                        time.sleep(0.01)
+                    except KeyboardInterrupt:
+                        print("first", flush=True)
+        """
+    )
+    proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            cwd=ROOT, preexec_fn=_sigint_default)
+    assert proc.stdout is not None
+    assert proc.stdout.readline().strip() == "ready"
+    proc.send_signal(signal.SIGINT)
+    assert proc.stdout.readline().strip() == "first"
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=30)  # the resource tracker shares stderr: its warning would be in it
+    assert proc.returncode == -signal.SIGINT
+    assert err == "mocct-smt: interrupted again, stopping at once\n"
+
+
+def test_the_semaphore_cleanup_is_the_one_multiprocessing_registers() -> None:
+    """Tests the one adapter to multiprocessing's internals (interrupt._release_semaphores): a semaphore registers a
+    Finalize whose callback is SemLock._cleanup with its name (fails loudly if CPython changes this; the semaphores of
+    this test process are left alone, the child above shows the release)."""
+    import multiprocessing as mp
+    from multiprocessing import synchronize, util
+
+    lock = mp.get_context("spawn").Lock()
+    name = lock._semlock.name  # type: ignore[attr-defined]
+    mine = [f for f in list(util._finalizer_registry.values())  # type: ignore[attr-defined]
+            if getattr(f, "_callback", None) is synchronize.SemLock._cleanup and getattr(f, "_args", None) == (name,)]
+    assert len(mine) == 1, "no SemLock._cleanup finalizer: interrupt._release_semaphores no longer finds the semaphores"
+
+
 def test_cli_ctrl_c_prints_the_best_plan_so_far(tmp_path: Path) -> None:
     """Tests that Ctrl-C during ``solve`` ends with the result so far, no traceback."""
     inst = tmp_path / "seven.yaml"
