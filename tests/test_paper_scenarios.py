@@ -122,3 +122,13 @@ def test_f3_optimum_is_the_papers_plan() -> None:
         [(2, ("o6",), "G2"), (2, ("o7",), "G3")],
     ]
     assert result.cost == pytest.approx(335.322258, abs=1e-5)
+
+
+def test_what_f3s_comment_and_the_bench_readme_say_of_astar() -> None:
+    """Tests that f3.yaml's comment and bench/README no longer say astar does not finish F3 in minutes: it proves
+    335.322 (measured, cited with its time); only exact does not finish (issue 34, item 13)."""
+    comment = " ".join(line.lstrip("# ") for line in (PAPER / "f3.yaml").read_text().splitlines() if line.startswith("#"))
+    assert "`astar` proves it too" in comment and "do not finish in minutes" not in comment
+    assert "`exact` does not finish in 5 minutes" in comment
+    bench = " ".join((DOMAINS.parent / "bench" / "README.md").read_text().split())
+    assert "astar proves 335.322 in 82 s" in bench

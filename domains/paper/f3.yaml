@@ -12,7 +12,9 @@
 #   long a trip to fit in step 1 with a hook; o7 75 cm from G3, so that two solos from G3
 #   (o7 and o9 in step 2) would cost more than the pair.
 # `smt` proves the paper's plan optimal, cost 335.322 (217 s alone, 352 s in the loaded bench);
-# `exact` and `astar` do not finish in minutes (4 robots make every step a large product).
+# `astar` proves it too: 82 s and 30 204 states alone on a shared 2-core machine at load 4
+# (2026-12-24), and `auto` (proved by astar) in 21 s idle (bench/README.md, proofs.py);
+# `exact` does not finish in 5 minutes (4 robots make every step a large product).
 name: paper-f3
 combine: max
 horizon: 2
