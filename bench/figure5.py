@@ -56,6 +56,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from mocct_smt import Status
+from mocct_smt.api import FINISHED
 from mocct_smt.batch import ResultsFile, Run, RunResult, execute, kill_deadline
 from mocct_smt.engines import NEVER_PROVE, get_engine
 from mocct_smt.errors import MocctError, UsageError
@@ -108,11 +109,12 @@ def stopped_reason(engine: str, res: RunResult) -> str:
     """Why the run stopped short, or ``""`` for a run that finished.
 
     A run stopped by a limit (time, memory, a kill) says so in
-    ``stats["stopped"]``; a proving engine that returns without a proof
-    (``feasible`` or ``unknown``) was stopped too, whatever its stats say.
+    ``stats["stopped"]`` (``finished``: the engine ran to its own end); a
+    proving engine that returns without a proof (``feasible`` or
+    ``unknown``) was stopped too, whatever its stats say.
     """
     reason = res.stats.get("stopped")
-    if reason:
+    if reason and reason != FINISHED:
         return str(reason)
     if proves(engine) and res.status in (Status.FEASIBLE.value, Status.UNKNOWN.value):
         return "no proof within the limit"

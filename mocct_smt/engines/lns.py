@@ -586,7 +586,8 @@ def solve_lns(
     initial
         A valid plan to start from (one of the candidates for the start).
     progress
-        Called with the start plan's cost and the lower bound, then at every improvement (``--progress``).
+        Called with the direct plan at once, then with the start plan's cost and the lower bound, then at every
+        improvement, each with its plan (``--progress``; a batch run keeps the last if it is killed).
     stop
         Asked before every neighbourhood: ``True`` ends the search with the best plan (``--gap``).
 
@@ -762,6 +763,7 @@ class _Improvement:
         """The incumbent and the lower bound, to ``progress``."""
         if self.progress is not None:
             self.progress(ProgressEvent("lns", self.cost, min(self.lower, self.cost), steps=tuple(self.plan)))
+
 
 def _window_move(
     inst: Instance, plan: list[Step], states: list[State], costs: list[float], rng: random.Random, deadline: float
