@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import threading
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from .deadline import Deadline, active
@@ -24,6 +24,9 @@ __all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state"
 #: An engine's import that took longer than this counts against the time limit (a module
 #: already imported takes microseconds, and the limit is then passed on as given).
 IMPORT_SECONDS = 0.05
+#: ``stats.stopped`` of a result without a proof whose engine ran to its own end (a heuristic's search, a
+#: satisficing planner): every result that is neither ``optimal`` nor ``infeasible`` says why it stopped.
+FINISHED = "finished"
 #: The engines that randomise (``--seed`` goes to them): those whose capabilities say so.
 SEEDED_ENGINES = tuple(n for n, s in ENGINE_SPECS.items() if s.capabilities.randomised)
 #: The engines that start from a given plan (``--initial``); the others only compare with it.
@@ -31,14 +34,28 @@ WARM_STARTED_ENGINES = tuple(n for n, s in ENGINE_SPECS.items() if s.capabilitie
 
 
 class _GapWatch:
-    """Passes progress on, and notices when the gap it reports is small enough to stop."""
+    """Passes progress on, and notices when the gap is small enough to stop.
+
+    The gap is that of the best incumbent and the best lower bound of every
+    event so far, not of one event alone: ``auto``'s first plan is one
+    phase's incumbent and astar's f-bound another's lower bound (astar,
+    searching only below the first plan, has no incumbent of its own), and
+    each of them holds for the whole solve.
+    """
 
     def __init__(self, gap: float | None, progress: ProgressFn | None) -> None:
         self.gap, self.inner = gap, progress
         self.reached = threading.Event()
+        self.incumbent: float | None = None
+        self.lower: float | None = None
 
     def progress(self, ev: ProgressEvent) -> None:
-        if self.gap is not None and ev.gap is not None and ev.gap <= self.gap:
+        if ev.incumbent is not None and (self.incumbent is None or ev.incumbent < self.incumbent):
+            self.incumbent = ev.incumbent
+        if ev.lower_bound is not None and (self.lower is None or ev.lower_bound > self.lower):
+            self.lower = ev.lower_bound
+        best = ProgressEvent(ev.engine, self.incumbent, self.lower).gap
+        if self.gap is not None and best is not None and best <= self.gap:
             self.reached.set()
         if self.inner is not None:
             self.inner(ev)
@@ -67,8 +84,11 @@ def no_goal_state(inst: Instance) -> bool:
     return inst.grounded_goal.op is Op.FALSE or site_requirements(inst).impossible
 
 
-def backstop(time_limit: float | None, memory_limit: float | None = None) -> Deadline:
-    """The deadline of a whole solve: the time limit plus a third of the overrun the SPEC allows, and the memory limit.
+def backstop(
+    time_limit: float | None, memory_limit: float | None = None, stop: Callable[[], bool] | None = None
+) -> Deadline:
+    """The deadline of a whole solve: the time limit plus a third of the overrun the SPEC allows, the memory limit,
+    and ``stop`` (``--gap`` reached: every computation that asks the deadline stops, reason ``"stop requested"``).
 
     Engines stop themselves at the time limit; this deadline, active around
     the engine (:func:`mocct_smt.deadline.active`), stops whatever long
@@ -80,7 +100,7 @@ def backstop(time_limit: float | None, memory_limit: float | None = None) -> Dea
 
     memory = default_memory_limit() if memory_limit is None else float(memory_limit)
     seconds = None if time_limit is None else time_limit + max(1.0, 0.05 * time_limit) / 3
-    return Deadline.after(seconds, memory_mb=memory)
+    return Deadline.after(seconds, memory_mb=memory, stop=stop)
 
 
 def solve(
@@ -130,13 +150,18 @@ def solve(
     gap
         Stop once (cost − lower bound) / cost ≤ ``gap`` (engines that report
         progress), with status ``feasible`` and ``stats["stopped"] == "gap"``.
+        The incumbent and the lower bound are the best any phase reported
+        (``auto`` races several engines).
     **extra
         Engine-specific options.
 
     Returns
     -------
     SolveResult
-        ``infeasible`` at once, from every engine, with ``stats["proof"] ==
+        With ``stats["stopped"]`` whenever it is neither ``optimal`` nor
+        ``infeasible`` (``time limit``, ``memory limit``, ``interrupted``,
+        ``gap``, ..., or ``finished``: the engine ran to its end without a
+        proof). ``infeasible`` at once, from every engine, with ``stats["proof"] ==
         "no goal state"``, when no state satisfies the goal at all
         (:func:`no_goal_state`).
 
@@ -171,7 +196,9 @@ def solve(
         progress=watch.progress if (gap is not None or progress is not None) else None,
         stop=watch.reached.is_set if gap is not None else None,
     )
+    ran = time.perf_counter()
     result = _run_guarded(instance, engine, fn, options)
+    ran = time.perf_counter() - ran
     if result.stats.get("stopped") == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
         result = dataclasses.replace(result, stats=with_stats(result.stats, signal=received()))
@@ -179,7 +206,25 @@ def solve(
         result = _at_least_the_initial(instance, result, initial)
     if watch.reached.is_set() and result.status is not Status.OPTIMAL:
         result = dataclasses.replace(result, stats=with_stats(result.stats, stopped="gap"))
-    return _validated(instance, engine, result)
+    return _validated(instance, engine, _said_why(result, time_limit, ran))
+
+
+def _said_why(result: SolveResult, time_limit: float | None, ran: float) -> SolveResult:
+    """``result``, saying why it stopped (``stats.stopped``) where it is neither ``optimal`` nor ``infeasible``.
+
+    An engine says so itself; where one did not, the reason is what this
+    solve knows: a signal (``interrupted``), the time limit it ran to
+    (``time limit``), else that the engine ran to its end (:data:`FINISHED`).
+    """
+    if result.status in (Status.OPTIMAL, Status.INFEASIBLE) or result.stats.get("stopped"):
+        return result
+    if received() is not None:
+        why = "interrupted"
+    elif time_limit is not None and ran >= time_limit:
+        why = "time limit"
+    else:
+        why = FINISHED
+    return dataclasses.replace(result, stats=with_stats(result.stats, stopped=why))
 
 
 def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOptions) -> SolveResult:
@@ -187,7 +232,7 @@ def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOption
     # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it;
     # the solve's deadline is active for everything the engine runs (mocct_smt.deadline)
     start = time.perf_counter()
-    with sigint_guard(), active(backstop(options.time_limit, options.memory_limit)):
+    with sigint_guard(), active(backstop(options.time_limit, options.memory_limit, options.stop)):
         try:
             try:
                 impossible = no_goal_state(instance)

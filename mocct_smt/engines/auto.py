@@ -56,6 +56,7 @@ import math
 import multiprocessing as mp
 import os
 import queue
+import signal
 import threading
 import time
 from dataclasses import dataclass
@@ -234,7 +235,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if first is not None:
         engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
         if opts.progress is not None:
-            opts.progress(ProgressEvent("auto", incumbent=first.cost))
+            opts.progress(ProgressEvent("auto", incumbent=first.cost, steps=first.steps))
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
         if first.stats["kind"] == "routes" and _pure(inst):
             # PyVRP's routes on a routing problem: lns would only run PyVRP again; astar alone
@@ -248,6 +249,11 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
             return _finish(first, "routing bound", start, engines)
+        if first.lower_bound is not None and opts.progress is not None:
+            opts.progress(ProgressEvent("auto", incumbent=first.cost, lower_bound=first.lower_bound))
+    if first is not None and opts.stop is not None and opts.stop():
+        # a stop request (--gap) met by the first plan and the routing bound: no prover is started
+        return _finish(first, None, start, engines, stopped="stop requested")
     # what the provers get: the limit less the first plan's and the bound's time, and a margin for
     # freeing a large search (astar's open list of millions of states takes seconds to free)
     left = None if limit is None else max(0.0, limit - (time.perf_counter() - start) - _teardown(limit))
@@ -310,7 +316,8 @@ def _first_plan(
         found.append((direct[1], direct[0], "direct"))
     if found and progress is not None:
         # the first incumbent at once, before PyVRP's routes (which take their share of the time)
-        progress(ProgressEvent("auto", incumbent=min(f[0] for f in found)))
+        best = min(found, key=lambda f: f[0])
+        progress(ProgressEvent("auto", incumbent=best[0], steps=best[1]))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
         seconds = _route_seconds(view, limit)
@@ -432,6 +439,8 @@ def _race(
         res = _run_engine("astar", inst, limit, sub, ub, sub.progress)
         proof = _is_proof(res) or (first is not None and first.cost is not None and _proves_first(res, first.cost))
         outcome = "proof" if proof else ("interrupted" if _stopped(res) == "interrupted" else "limit")
+        if outcome == "limit" and outer is not None and outer():
+            outcome = "stop"  # a stop request (--gap): the helpers hand over their best plans now
     finally:
         watch.astar_done(outcome)
         thread.join()
@@ -455,7 +464,9 @@ def _no_proof(
     if lower is not None and best.cost is not None:
         lower = min(lower, best.cost)
     status = Status.FEASIBLE if best.steps is not None else Status.UNKNOWN
-    more = {"stopped": "interrupted"} if interrupted else {}
+    # why no proof: the first limit an engine stopped at (a time limit that ran out before astar searched too)
+    why = "interrupted" if interrupted else next((s for _, r in results if (s := _stopped(r))), None)
+    more = {"stopped": why} if why else {}
     return _finish(dataclasses.replace(best, status=status, lower_bound=lower), None, start, engines, **more)
 
 
@@ -488,7 +499,8 @@ class _Helpers:
         self.results: list[tuple[str, SolveResult]] = []
 
     def astar_done(self, outcome: str) -> None:
-        """astar returned: ``proof`` (kill the helpers), ``limit`` (wait for them) or ``interrupted``."""
+        """astar returned: ``proof`` (kill the helpers), ``limit`` (wait for them), ``interrupted``, or ``stop`` (a
+        stop request: the helpers get Ctrl-C and answer with their best plans)."""
         self._outcome = outcome
         self._done.set()
 
@@ -529,7 +541,12 @@ class _Helpers:
                     if self._outcome == "proof":
                         break
                     if until is None:
-                        if self._outcome == "interrupted":
+                        if self._outcome == "stop":
+                            for name in pending:
+                                with contextlib.suppress(OSError):
+                                    os.kill(procs[name].pid, signal.SIGINT)  # as Ctrl-C: its best plan, now
+                            until = time.time() + 2.0
+                        elif self._outcome == "interrupted":
                             until = time.time() + 2.0  # they got the Ctrl-C too
                         elif self.deadline is not None:
                             until = self.deadline + GRACE_SECONDS
