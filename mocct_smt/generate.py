@@ -26,7 +26,7 @@ from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS, MAX_SITES
 if TYPE_CHECKING:
     from .model import Instance
 
-__all__ = ["F1", "F2", "F3", "fuzz_data", "fuzz_instance", "generate_instance", "instance_to_yaml"]
+__all__ = ["F1", "F2", "F3", "cooperative_instance", "fuzz_data", "fuzz_instance", "generate_instance", "instance_to_yaml"]
 
 F1 = "forall o. pink(o) & cylinder(o) -> at(o, G1)"
 F2 = "count(o. pink(o) & at(o, G1)) >= 2 & num(G1) == 4"
@@ -287,3 +287,117 @@ def fuzz_instance(i: int, roads: bool = False) -> Instance:
     from .model import Instance
 
     return Instance.from_dict(fuzz_data(i, roads), source=f"<fuzz {i}{' roads' if roads else ''}>")
+
+
+# ---------------------------------------------------------------------- cooperative
+
+
+def cooperative_instance(
+    objects: int,
+    robots: int = 2,
+    seed: int = 0,
+    *,
+    side: float = 600.0,
+    clusters: int | None = None,
+    radius: float = 45.0,
+    tail_length: float = 100.0,
+    heavy: float = 0.2,
+    light: float = 0.1,
+    robots_at: str = "goal",
+    goals: int = 1,
+    combine: str = "max",
+    decimals: int = 1,
+    name: str | None = None,
+) -> dict[str, Any]:
+    """A lab-scale cooperative instance: clustered objects, some of which only a pair can tow.
+
+    ``clusters`` centres are drawn in a ``side`` × ``side`` arena (at least
+    ``radius`` from its border); the objects are handed to the centres in
+    turn and placed uniformly in the disc of ``radius`` around theirs. A
+    share ``heavy`` of the objects has mass 2 (above C1 = 1: only a docked
+    pair, C2 = 3, moves them), a share ``light`` mass 0.5, the rest mass 1.
+    G1 is the arena's centre, further goals are random; the goal sends every
+    object to a goal site (``forall o. at(o, G1)`` with one goal). Robots
+    start at G1 (``robots_at="goal"``) or at random points
+    (``robots_at="spread"``); mode ``both``.
+
+    Parameters
+    ----------
+    objects, robots
+        Numbers of objects and robots.
+    seed
+        Seed of the layout (numpy's PCG64): the same arguments give the same instance.
+    side
+        Side of the arena.
+    clusters
+        Number of cluster centres (default ``max(1, objects // 5)``).
+    radius
+        Radius of a cluster; against ``tail_length`` it decides how much a pair can skim at once.
+    tail_length
+        Every robot's tail length L (a pair's reach).
+    heavy, light
+        Shares of the objects of mass 2 and of mass 0.5 (rounded to whole objects).
+    robots_at
+        ``"goal"`` or ``"spread"``.
+    goals
+        Number of goal sites.
+    combine
+        ``"max"`` or ``"sum"``.
+    decimals
+        Coordinates are rounded to this many decimals.
+    name
+        Default ``coop-n{objects}-m{robots}-s{seed}-{combine}``.
+
+    Returns
+    -------
+    dict
+        A mapping ready for :meth:`Instance.from_dict`.
+    """
+    k = max(1, objects // 5) if clusters is None else clusters
+    _check_options(objects, robots, goals, side, 1, 3, tail_length, "center")
+    if not 1 <= k <= objects or not 0 <= radius <= side / 2:
+        raise UsageError(f"clusters must be from 1 to {objects} and radius from 0 to {side / 2:g}")
+    if not (0 <= heavy and 0 <= light and heavy + light <= 1):
+        raise UsageError(f"heavy and light are shares with heavy + light <= 1, got {heavy:g} and {light:g}")
+    if robots_at not in ("goal", "spread"):
+        raise UsageError("robots_at must be 'goal' or 'spread'")
+    rng = np.random.default_rng(seed)
+    centres = rng.uniform(radius, side - radius, size=(k, 2))
+    masses: list[float] = [1.0] * objects
+    order = rng.permutation(objects)
+    n_heavy, n_light = round(heavy * objects), round(light * objects)
+    for i in order[:n_heavy]:
+        masses[int(i)] = 2.0
+    for i in order[n_heavy : n_heavy + n_light]:
+        masses[int(i)] = 0.5
+    object_list = []
+    for i in range(objects):
+        angle, rho = rng.uniform(0.0, 2 * np.pi), radius * np.sqrt(rng.uniform(0.0, 1.0))
+        cx, cy = centres[i % k]
+        at = [round(float(cx + rho * np.cos(angle)), decimals), round(float(cy + rho * np.sin(angle)), decimals)]
+        mass: float | int = int(masses[i]) if masses[i].is_integer() else masses[i]
+        object_list.append({"id": f"o{i + 1}", "at": at, "mass": mass})
+    goal_list = [{"id": "G1", "at": [side / 2, side / 2]}]
+    for g in range(1, goals):
+        xy = rng.uniform(0.0, side, size=2)
+        goal_list.append({"id": f"G{g + 1}", "at": [round(float(xy[0]), decimals), round(float(xy[1]), decimals)]})
+    robot_list: list[dict[str, Any]] = []
+    for j in range(robots):
+        if robots_at == "goal":
+            robot_list.append({"id": f"r{j + 1}", "at": "G1"})
+        else:
+            xy = rng.uniform(0.0, side, size=2)
+            robot_list.append({"id": f"r{j + 1}", "at": [round(float(xy[0]), decimals), round(float(xy[1]), decimals)]})
+    goal = " | ".join(f"at(o, {g['id']})" for g in goal_list)
+    return {
+        "name": name or f"coop-n{objects}-m{robots}-s{seed}-{combine}",
+        "mode": "both",
+        "combine": combine,
+        "horizon": "auto",
+        "tail_length": tail_length,
+        "capacity": {"solo": 1, "pair": 3},
+        "goals": goal_list,
+        "robots": robot_list,
+        "objects": object_list,
+        "goal": f"forall o. {goal}" if goals == 1 else f"forall o. ({goal})",
+    }
