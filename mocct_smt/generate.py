@@ -357,7 +357,7 @@ def cooperative_instance(
     _check_options(objects, robots, goals, side, 1, 3, tail_length, "center")
     if not 1 <= k <= objects or not 0 <= radius <= side / 2:
         raise UsageError(f"clusters must be from 1 to {objects} and radius from 0 to {side / 2:g}")
-    if not (0 <= heavy and 0 <= light and heavy + light <= 1):
+    if min(heavy, light) < 0 or heavy + light > 1:
         raise UsageError(f"heavy and light are shares with heavy + light <= 1, got {heavy:g} and {light:g}")
     if robots_at not in ("goal", "spread"):
         raise UsageError("robots_at must be 'goal' or 'spread'")

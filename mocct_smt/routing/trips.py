@@ -43,6 +43,7 @@ Search (:func:`cluster_plan`)
 
 from __future__ import annotations
 
+import contextlib
 import math
 import random
 import time
@@ -109,10 +110,8 @@ def cluster_plan(
     if ctx is None:
         return None
     search = _Search(ctx, random.Random(seed), time.perf_counter() + time_limit)
-    try:
+    with contextlib.suppress(DeadlineReached):
         search.run(max_iterations)
-    except DeadlineReached:
-        pass
     if search.best_steps is None:
         return None
     try:
@@ -494,7 +493,7 @@ class _Scheduler:
                     if solo:
                         over = costs.hook + (costs.split if partner[r] != r else 0.0)
                     else:
-                        over = costs.dock if partner[r] not in op.robots or partner[r] == r else 0.0
+                        over = costs.dock if partner[r] == r else 0.0  # fixed pairs: docked together, or both solo
                     step_lengths.append(d[pos[r]][op.anchor] + g + d[op.anchor][op.dest] + over)
             total += max(step_lengths) if self.max else sum(step_lengths)
             for op in ops:
