@@ -303,6 +303,7 @@ class _Search:
         self.best_steps: tuple[Step, ...] | None = None
         self.best_cost = INF
         self.iterations = 0
+        self.best_at = 0  # the iteration that found the best schedule
 
     def evaluate(self, trips: list[Trip]) -> float:
         """The schedule's cost (``inf`` when it has none within the horizon); the best kept."""
@@ -312,6 +313,7 @@ class _Search:
         steps, cost = got
         if cost < self.best_cost - 1e-9:
             self.best_steps, self.best_cost = steps, cost
+            self.best_at = self.iterations
         return cost
 
     def run(self, max_iterations: int | None) -> None:
