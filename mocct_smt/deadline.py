@@ -43,12 +43,21 @@ from collections.abc import Callable, Iterator
 from . import interrupt
 from .errors import DeadlineReached
 
-__all__ = ["Deadline", "active", "check", "current", "rss_mb"]
+__all__ = ["Deadline", "active", "check", "current", "now", "rss_mb"]
 
 _MAIN = threading.main_thread()
 
 #: Seconds between two readings of the resident memory (psutil costs a few microseconds).
 MEMORY_EVERY_S = 0.05
+
+#: The clock every deadline reads: :func:`time.perf_counter`. A test of a time limit replaces it with a
+#: fake clock (``monkeypatch.setattr(mocct_smt.deadline, "clock", fake)``), so that no test depends on real time.
+clock: Callable[[], float] = time.perf_counter
+
+
+def now() -> float:
+    """The time by the deadlines' clock (:data:`clock`), in seconds."""
+    return clock()
 
 
 def rss_mb() -> float:
@@ -64,7 +73,7 @@ class Deadline:
     Parameters
     ----------
     at
-        A :func:`time.perf_counter` instant, or ``None`` (no time limit).
+        An instant of the deadlines' clock (:func:`now`, :func:`time.perf_counter`), or ``None`` (no time limit).
     memory_mb
         Resident memory limit in MB (``math.inf``: none).
     stop
@@ -104,18 +113,18 @@ class Deadline:
         cls, seconds: float | None, *, memory_mb: float = math.inf, stop: Callable[[], bool] | None = None
     ) -> Deadline:
         """A deadline ``seconds`` from now (``None``: no time limit)."""
-        at = None if seconds is None else time.perf_counter() + max(0.0, seconds)
+        at = None if seconds is None else now() + max(0.0, seconds)
         return cls(at, memory_mb=memory_mb, stop=stop)
 
     def remaining(self) -> float | None:
         """Seconds left (``None``: no time limit; never negative)."""
-        return None if self.at is None else max(0.0, self.at - time.perf_counter())
+        return None if self.at is None else max(0.0, self.at - now())
 
     def within(self, seconds: float | None) -> Deadline:
         """A deadline ending ``seconds`` from now or at this one, whichever is earlier (same other limits)."""
         at = self.at
         if seconds is not None:
-            mine = time.perf_counter() + max(0.0, seconds)
+            mine = now() + max(0.0, seconds)
             at = mine if at is None else min(at, mine)
         return self._with_at(at)
 
@@ -153,13 +162,13 @@ class Deadline:
         """Why the solve must stop now (``"interrupted"``, ``"time limit"``, ``"stop requested"``, ``"memory limit"``), or None."""
         if self.interruptible and interrupt.requested() and threading.current_thread() is not _MAIN:
             return "interrupted"
-        now = time.perf_counter()
-        if self.at is not None and now >= self.at:
+        t = now()
+        if self.at is not None and t >= self.at:
             return "time limit"
         if self.stop is not None and self.stop():
             return "stop requested"
-        if now >= self._next_memory and not math.isinf(self.memory_mb):
-            self._next_memory = now + MEMORY_EVERY_S
+        if t >= self._next_memory and not math.isinf(self.memory_mb):
+            self._next_memory = t + MEMORY_EVERY_S
             mb = rss_mb()
             if mb > self.peak_mb:
                 self.peak_mb = mb

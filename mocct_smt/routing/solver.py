@@ -32,7 +32,7 @@ from ..validate import validate_steps
 from .realise import assign_trips, routes_to_steps
 from .view import RoutingView, routing_view
 
-__all__ = ["direct_trips", "route_plan", "pyvrp_trips"]
+__all__ = ["direct_trips", "distance_scale", "patience", "pyvrp_trips", "route_plan"]
 
 #: Iterations without improvement after which PyVRP stops before its time (at least, and per customer).
 PATIENCE_MIN = 2_000
@@ -99,7 +99,7 @@ def patience(n: int) -> int:
     return max(PATIENCE_MIN, PATIENCE_PER_CUSTOMER * n)
 
 
-def _scale(inst: Instance, sites: Sequence[int]) -> float | None:
+def distance_scale(inst: Instance, sites: Sequence[int]) -> float | None:
     """The factor that makes the distances between ``sites`` integers PyVRP can sum, or ``None``."""
     d = inst.dist
     finite = [d[a][b] for a in sites for b in sites if math.isfinite(d[a][b])]
@@ -125,7 +125,7 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
     away = [r for r, spec in enumerate(inst.robots) if spec.start != view.depot]
     starts = sorted({inst.robots[r].start for r in away})
     sites = [view.depot, *view.customers, *starts]
-    scale = _scale(inst, sites)
+    scale = distance_scale(inst, sites)
     if scale is None:
         return None
     model = Model()

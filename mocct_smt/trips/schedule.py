@@ -1,0 +1,219 @@
+"""Trips as MOCCT steps over the robots, and the plan's exact cost.
+
+Step by step, each trip whose next tow is due offers it (a trip's tows go in
+successive steps, one per step). The trips under way go first (their units
+stand where the next leg starts; a bundle left waiting while its unit serves
+another trip costs the way back). Then, among the offers, the one whose
+cheapest free unit makes the longest leg goes first under ``combine: max``
+(long tows share a step, which costs its longest path), the shortest first
+under ``sum``; each goes to its cheapest free unit, until no free unit can
+take an offer. A solo tow goes to the free robot nearest its anchor whose capacity
+holds the bundle (a docked robot splits from its partner); a pair tow to the
+free pair that reaches the anchor first: two robots docked to each other or
+two solo robots that dock, so pairs form and re-form as the trips need them.
+
+Every step is valid by construction: sources are distinct loose sites, each
+in one trip; destinations are goal sites (never sources) or the trip's own
+next anchor, towed only in a later step. Path lengths and step costs are the
+step model's (:func:`~mocct_smt.steps.unit_lengths`,
+:func:`~mocct_smt.steps.combine_lengths`); the final configuration is checked
+against the goal, and the horizon is kept.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from ..model import Combine
+from ..steps import Operation, State, Step, combine_lengths, initial_state, unit_lengths
+from .context import TripContext
+from .geometry import Trip, TripGeometry
+
+__all__ = ["Schedule", "Scheduler"]
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """A plan of trips as steps.
+
+    Attributes
+    ----------
+    steps
+        The plan.
+    cost
+        Its cost (the step model's, as the validator computes it).
+    """
+
+    steps: tuple[Step, ...]
+    cost: float
+
+
+@dataclass(frozen=True)
+class _Tow:
+    """One tow of a trip: whether a pair tows it, its sources, anchor, destination and the bundle's mass."""
+
+    pair: bool
+    sources: tuple[int, ...]
+    anchor: int
+    dest: int
+    mass: int
+
+
+class Scheduler:
+    """Schedules trips over the robots (module docstring).
+
+    Parameters
+    ----------
+    ctx
+        The context.
+    geometry
+        The trips' geometry (a new one by default).
+    """
+
+    def __init__(self, ctx: TripContext, geometry: TripGeometry | None = None) -> None:
+        self.ctx, self.inst = ctx, ctx.inst
+        self.geo = geometry or TripGeometry(ctx)
+        self.max = ctx.inst.combine is Combine.MAX
+        m = ctx.inst.n_robots
+        self.robot_pairs = [(r, q) for r in range(m) for q in range(r + 1, m)] if ctx.pairs else []
+        self.cap = ctx.inst.solo_capacity_units
+        self.site_objects: dict[int, list[int]] = {}
+        for o, spec in enumerate(ctx.inst.objects):
+            self.site_objects.setdefault(spec.site, []).append(o)
+
+    def tows(self, trips: Sequence[Trip]) -> list[list[_Tow]] | None:
+        """Per trip, its tows; ``None`` when a trip is infeasible."""
+        out = []
+        for trip in trips:
+            dest = self.geo.dest(trip)
+            if dest is None or not self.geo.feasible(trip):
+                return None
+            solo = self.geo.solo_tows(trip)
+            tows, mass = [], 0
+            stops = trip.stops
+            for i, stop in enumerate(stops):
+                mass += sum(self.ctx.mass[x] for x in stop)
+                to = stops[i + 1][0] if i + 1 < len(stops) else dest
+                tows.append(_Tow(not solo[i], tuple(sorted(stop)), stop[0], to, mass))
+            out.append(tows)
+        return out
+
+    def schedule(self, trips: Sequence[Trip]) -> Schedule | None:
+        """The steps of ``trips`` and their cost; ``None`` if a trip is infeasible, past the horizon, or the goal fails.
+
+        Parameters
+        ----------
+        trips
+            Trips that hold every loose site exactly once.
+
+        Returns
+        -------
+        Schedule or None
+        """
+        tows = self.tows(trips)
+        if tows is None or not self._meets_goal(trips):
+            return None
+        run = _Run(self, tows)
+        while run.left:
+            if len(run.steps) >= self.inst.horizon or not run.step():
+                return None
+        return Schedule(tuple(run.steps), run.total)
+
+    def _meets_goal(self, trips: Sequence[Trip]) -> bool:
+        """Whether the goal holds once every trip's objects are at its destination."""
+        final = [o.site for o in self.inst.objects]
+        for trip in trips:
+            g = self.geo.dest(trip)
+            for stop in trip.stops:
+                for x in stop:
+                    for o in self.site_objects.get(x, ()):
+                        final[o] = g if g is not None else final[o]
+        return bool(self.inst.goal_test(tuple(final)))
+
+    def cheapest_unit(
+        self, tow: _Tow, free: set[int], pos: list[int], partner: list[int]
+    ) -> tuple[tuple[int, ...], float] | None:
+        """The free unit that reaches the tow's anchor first, and its way there (``max`` or sum over a pair)."""
+        d, a = self.inst.dist, tow.anchor
+        best: tuple[tuple[int, ...], float] | None = None
+        if tow.pair:
+            for r, q in self.robot_pairs:
+                if r in free and q in free and (partner[r] == q or (partner[r] == r and partner[q] == q)):
+                    way = max(d[pos[r]][a], d[pos[q]][a]) if self.max else d[pos[r]][a] + d[pos[q]][a]
+                    if best is None or way < best[1]:
+                        best = ((r, q), way)
+            return best
+        cap = self.cap
+        for r in sorted(free):
+            if cap[r] >= tow.mass and (best is None or d[pos[r]][a] < best[1]):
+                best = ((r,), d[pos[r]][a])
+        return best
+
+
+class _Run:
+    """One scheduling run: the robots' positions and partners, each trip's next tow, the steps so far."""
+
+    def __init__(self, scheduler: Scheduler, tows: list[list[_Tow]]) -> None:
+        self.s, self.tows = scheduler, tows
+        s0 = initial_state(scheduler.inst)
+        self.pos, self.partner = list(s0.robot_pos), list(s0.partner)
+        self.next = [0] * len(tows)
+        self.left = sum(len(t) for t in tows)
+        self.steps: list[Step] = []
+        self.total = 0.0
+
+    def step(self) -> bool:
+        """Schedule one step; ``False`` when no tow could go (never with a feasible trip and a free unit)."""
+        inst = self.s.inst
+        free = set(range(inst.n_robots))
+        ready = [t for t in range(len(self.tows)) if self.next[t] < len(self.tows[t])]
+        ops: list[Operation] = []
+        while ready:
+            choice = self._choose(ready, free)
+            if choice is None:
+                break
+            t, robots = choice
+            tow = self.tows[t][self.next[t]]
+            ops.append(Operation(robots, tow.sources, tow.anchor, tow.dest))
+            free.difference_update(robots)
+            ready.remove(t)
+            self.next[t] += 1
+            self.left -= 1
+        if not ops:
+            return False
+        state = State((), tuple(self.pos), tuple(self.partner))
+        lengths = [x for op in ops for x in unit_lengths(inst, state, op)]
+        self.total += combine_lengths(inst, lengths)
+        self._move(ops)
+        self.steps.append(tuple(sorted(ops)))
+        return True
+
+    def _choose(self, ready: list[int], free: set[int]) -> tuple[int, tuple[int, ...]] | None:
+        """The offer that goes next (module docstring) and its unit."""
+        s, d = self.s, self.s.inst.dist
+        choice: tuple[tuple[bool, float], int, tuple[int, ...]] | None = None
+        for t in ready:
+            tow = self.tows[t][self.next[t]]
+            unit = s.cheapest_unit(tow, free, self.pos, self.partner)
+            if unit is None:
+                continue
+            leg = unit[1] + s.inst.perimeter(tow.sources) + d[tow.anchor][tow.dest]
+            key = (self.next[t] > 0, leg if s.max else -leg)
+            if choice is None or key > choice[0]:
+                choice = (key, t, unit[0])
+        return None if choice is None else (choice[1], choice[2])
+
+    def _move(self, ops: list[Operation]) -> None:
+        """The robots' positions and partners after the step (as :func:`~mocct_smt.steps.apply_step`)."""
+        pos, partner = self.pos, self.partner
+        for op in ops:
+            if len(op.robots) == 1:
+                (r,) = op.robots
+                p = partner[r]
+                partner[p], partner[r] = p, r
+            else:
+                r, q = op.robots
+                partner[r], partner[q] = q, r
+            for r in op.robots:
+                pos[r] = op.dest

@@ -1,0 +1,207 @@
+"""Where a search over trips starts: the direct trips, PyVRP's routes of a mixed fleet, and plans read back as trips.
+
+PyVRP's routes (:func:`fleet_trips`)
+    A routing problem whose depots are the goal sites every loose object may
+    end at and whose clients are the loose objects (demand: their mass in
+    exact units), with two vehicle types per depot and as many vehicles of
+    each as clients: a *solo* vehicle of capacity C1 and unit distance cost
+    1, and a *pair* vehicle of capacity C2 and cost 2 (a pair's two robots
+    both drive). Objects heavier than C1 thus ride only with pairs, and the
+    light ones with whichever makes the routes shorter. A solo route becomes
+    a chain of solo tows; a pair route becomes a trip whose stops are then
+    merged into skims wherever the pair's reach allows and the price falls
+    (:func:`compact`). PyVRP knows neither skims nor the step structure; the
+    search that starts here does.
+
+Read-back (:func:`trips_of_steps`)
+    Any plan (``ons``'s, a caller's, the search's own best) read as trips:
+    each operation extends the trip whose bundle it moves, or opens one, and
+    its loose sources become a stop (its anchor first). Plans whose
+    operations merge the bundles of two trips have no reading as chains and
+    give ``None``; a reading is only a start, and the search schedules it anew.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Sequence
+
+from ..routing.solver import distance_scale, patience
+from ..steps import Step
+from .context import TripContext
+from .geometry import Stop, Trip, TripGeometry
+
+__all__ = ["FLEET_SCALE", "compact", "direct_trips", "fleet_trips", "trips_of_steps"]
+
+#: Distances are handed to PyVRP times this factor (at most), rounded.
+FLEET_SCALE = 10.0
+
+
+def direct_trips(ctx: TripContext) -> list[Trip]:
+    """One trip per loose site (the direct plan, as trips)."""
+    geo = TripGeometry(ctx)
+    return [geo.new(((x,),)) for x in ctx.loose]
+
+
+def compact(geo: TripGeometry, trip: Trip) -> Trip:
+    """``trip`` with each stop merged into the one before wherever that stays feasible and lowers the price."""
+    if not geo.ctx.skim:
+        return trip
+    i = 0
+    while i + 1 < len(trip.stops):
+        stops = trip.stops
+        merged = geo.best_anchor(trip, i, (*stops[i], *stops[i + 1]))
+        if merged is not None:
+            cand = geo.new((*stops[:i], merged, *stops[i + 2 :]), trip)
+            if geo.price(cand) < geo.price(trip):
+                trip = cand
+                continue
+        i += 1
+    return trip
+
+
+def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] | None:
+    """PyVRP's routes of the mixed fleet (module docstring) as trips, or ``None`` (no common goal, no solution).
+
+    Parameters
+    ----------
+    ctx
+        The context.
+    seconds
+        PyVRP's time (it stops earlier once it stops improving).
+    seed
+        PyVRP's seed.
+
+    Returns
+    -------
+    list of Trip or None
+    """
+    depots = sorted(frozenset.intersection(*(ctx.goals[x] for x in ctx.loose)))
+    if not depots or seconds <= 0:
+        return None
+    inst = ctx.inst
+    sites = [*depots, *ctx.loose]
+    scale = distance_scale(inst, sites)
+    if scale is None:
+        return None
+    # a tenth of a unit is precision enough for a start; PyVRP's capacity penalties
+    # lag behind distances scaled by a thousand (its routes then stay overloaded)
+    scale = min(scale, FLEET_SCALE)
+    from pyvrp import Model
+    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
+
+    model = Model()
+    xy = inst.coords
+    locs = {s: model.add_location(x=xy[s][0] if xy else 0.0, y=xy[s][1] if xy else 0.0) for s in sites}
+    n = len(ctx.loose)
+    kinds: list[bool] = []  # per vehicle type: a pair?
+    for g in depots:
+        depot = model.add_depot(locs[g])
+        for pair, cap, cost in ((False, ctx.cap1, 1), (True, ctx.cap2, 2)):
+            if cap >= min(ctx.mass.values()):
+                model.add_vehicle_type(n, capacity=cap, start_depot=depot, end_depot=depot, unit_distance_cost=cost)
+                kinds.append(pair)
+    if not kinds:
+        return None
+    for x in ctx.loose:
+        model.add_client(locs[x], delivery=ctx.mass[x])
+    d = inst.dist
+    for a in sites:
+        for b in sites:
+            if a != b and math.isfinite(d[a][b]):
+                model.add_edge(locs[a], locs[b], distance=round(d[a][b] * scale))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            stop = MultipleCriteria([MaxRuntime(max(seconds, 0.01)), NoImprovement(patience(n))])
+            result = model.solve(stop=stop, seed=seed, display=False)
+        except KeyboardInterrupt:
+            return None
+    if not result.is_feasible():
+        return None
+    return _routes_as_trips(ctx, result.best.routes(), kinds)
+
+
+def _routes_as_trips(ctx: TripContext, routes: Sequence[object], kinds: list[bool]) -> list[Trip]:
+    """PyVRP's routes as trips: a solo route a chain, a pair route compacted into skims."""
+    from pyvrp import ActivityType
+
+    geo = TripGeometry(ctx)
+    trips: list[Trip] = []
+    for route in routes:
+        stops: list[list[int]] = [[]]
+        for act in route.schedule():  # type: ignore[attr-defined]
+            if act.type == ActivityType.CLIENT:
+                stops[-1].append(ctx.loose[act.idx])
+            elif stops[-1]:
+                stops.append([])
+        pair = kinds[route.vehicle_type()]  # type: ignore[attr-defined]
+        for visits in stops:
+            if visits:
+                trip = geo.new(tuple((x,) for x in visits))
+                trips.append(compact(geo, trip) if pair else trip)
+    return trips
+
+
+def trips_of_steps(ctx: TripContext, steps: Sequence[Step]) -> list[Trip] | None:
+    """A plan read as trips (module docstring), or ``None`` where it has no such reading.
+
+    Parameters
+    ----------
+    ctx
+        The context.
+    steps
+        A valid plan of the instance.
+
+    Returns
+    -------
+    list of Trip or None
+        Trips holding every loose site once, each feasible.
+    """
+    geo = TripGeometry(ctx)
+    fresh = set(ctx.loose)  # loose sites whose own object has not moved yet
+    carried: dict[int, int] = {}  # site -> the trip whose bundle waits there
+    trips: list[list[Stop]] = []
+    for step in steps:
+        arrivals: list[tuple[int, int]] = []
+        for op in step:
+            owners = {carried.pop(x) for x in op.sources if x in carried}
+            if len(owners) > 1:
+                return None
+            stop = [x for x in (op.anchor, *op.sources) if x in fresh and x in op.sources]
+            stop = list(dict.fromkeys(stop))
+            fresh.difference_update(stop)
+            t = owners.pop() if owners else len(trips)
+            if t == len(trips):
+                trips.append([])
+            if stop:
+                trips[t].append((stop[0], *sorted(stop[1:])))
+            arrivals.append((op.dest, t))
+        for dest, t in arrivals:
+            if dest in ctx.mass:
+                if carried.get(dest, t) != t:
+                    return None
+                carried[dest] = t
+    return _checked(geo, ctx, trips, fresh)
+
+
+def _checked(geo: TripGeometry, ctx: TripContext, trips: list[list[Stop]], fresh: set[int]) -> list[Trip] | None:
+    """The trips read back, each re-anchored where needed, if they hold every loose site once and are feasible."""
+    out: list[Trip] = []
+    for raw in trips:
+        if not raw:
+            continue
+        trip = geo.new(tuple(raw))
+        for i, stop in enumerate(trip.stops):
+            fixed = geo.best_anchor(trip, i, stop)
+            if fixed is None:
+                return None
+            trip = geo.new((*trip.stops[:i], fixed, *trip.stops[i + 1 :]), trip)
+        if not geo.feasible(trip):
+            return None
+        out.append(trip)
+    seen = [x for trip in out for stop in trip.stops for x in stop]
+    if fresh or sorted(seen) != list(ctx.loose):
+        return None
+    return out
