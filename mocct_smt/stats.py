@@ -263,7 +263,7 @@ __all__ += ["SmtStats"]
 
 from typing import ClassVar  # noqa: E402  (this block's own import: the blocks above and below stay apart)
 
-__all__ += ["AutoStats", "LnsStats", "PaperStats"]
+__all__ += ["AutoStats", "LnsStats", "PaperStats", "TripsStats"]
 
 
 @dataclass(eq=False, repr=False)
@@ -377,6 +377,37 @@ class LnsStats(_NullsReported):
 
 
 @dataclass(eq=False, repr=False)
+class TripsStats(_NullsReported):
+    """The statistics of ``trips`` (:mod:`mocct_smt.engines.trips`).
+
+    Attributes
+    ----------
+    start_cost
+        The cost of the schedule the search started from (null: none).
+    start_kind
+        Where it came from: ``"direct"``, ``"fleet"`` (PyVRP's routes),
+        ``"insertion"``, ``"initial"`` or ``"ons"`` (a plan read back as trips).
+    starts
+        The cost of every start that had a schedule, by kind.
+    history
+        ``[[seconds, cost], ...]``: the cost of the best plan, each time it fell.
+    iterations
+        Destroy-and-repair rounds.
+    improvements
+        Rounds that improved the best plan, per destroy operator.
+    """
+
+    null_fields: ClassVar[frozenset[str]] = frozenset({"start_cost"})
+
+    start_cost: float | None = None
+    start_kind: str | None = None
+    starts: dict[str, float] | None = None
+    history: list[list[float]] | None = None
+    iterations: int | None = None
+    improvements: dict[str, int] | None = None
+
+
+@dataclass(eq=False, repr=False)
 class AutoStats(_NullsReported):
     """The statistics of ``auto`` (:mod:`mocct_smt.engines.auto`): its own, and those of the result it returns.
 
@@ -415,19 +446,21 @@ class AutoStats(_NullsReported):
     tier
         basic, ons: the search space of the last search run.
     start_cost
-        lns: the cost of the plan it started from.
+        lns, trips: the cost of the plan it started from.
     start_kind
-        lns: where that plan came from.
+        lns, trips: where that plan came from.
+    starts
+        trips: the cost of every start, by kind.
     start_stats
         lns: ``ons``'s statistics for the start.
     history
-        lns: ``[[seconds, cost], ...]`` of its best plan.
+        lns, trips: ``[[seconds, cost], ...]`` of its best plan.
     iterations
-        lns: neighbourhoods destroyed and repaired.
+        lns, trips: neighbourhoods destroyed and repaired.
     tries
         lns: neighbourhoods tried, per kind.
     improvements
-        lns: repairs accepted, per kind.
+        lns: repairs accepted, per kind; trips: rounds that improved the best plan, per destroy operator.
     scale
         smt: the encoding's cost scale.
     bounds
@@ -494,6 +527,7 @@ class AutoStats(_NullsReported):
     start_cost: float | None = None
     start_kind: str | None = None
     start_stats: dict[str, Any] | None = None
+    starts: dict[str, float] | None = None
     history: list[list[float]] | None = None
     iterations: int | None = None
     tries: dict[str, int] | None = None

@@ -1,7 +1,7 @@
 """The engine registry: every way mocct-smt solves an instance.
 
 Engines are looked up by name (``auto``, ``exact``, ``smt``, ``astar``, ``basic``,
-``ons``, ``lns``, ``pddl:PLANNER``). Each entry imports its module on first use, so an
+``ons``, ``lns``, ``trips``, ``pddl:PLANNER``). Each entry imports its module on first use, so an
 engine whose optional dependencies are missing fails only when asked for,
 with a clear :class:`~mocct_smt.errors.EngineUnavailableError`.
 """
@@ -133,6 +133,8 @@ ENGINE_SPECS: dict[str, EngineSpec] = dict(
         _spec("lns", "mocct_smt.engines.lns:run", "mocct_smt.engines.lns:LnsOptions",
               Capabilities(reports_optimal=True, proves_infeasibility=True, lower_bounds=True, anytime=True,
                            randomised=True, warm_start=True)),
+        _spec("trips", "mocct_smt.engines.trips:run", "mocct_smt.engines.trips:TripsOptions",
+              Capabilities(reports_optimal=True, lower_bounds=True, anytime=True, randomised=True, warm_start=True)),
         _spec("pddl:symk-opt", "mocct_smt.engines.pddl:run_symk_opt", _PDDL_OPTIONS, _PLANNER_OPT),
         _spec("pddl:fast-downward", "mocct_smt.engines.pddl:run_fast_downward", _PDDL_OPTIONS, _PLANNER),
         _spec("pddl:fast-downward-opt", "mocct_smt.engines.pddl:run_fast_downward_opt", _PDDL_OPTIONS,

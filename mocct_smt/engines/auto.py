@@ -11,7 +11,11 @@ How it chooses
    incumbent from then on: astar and smt search only below its cost (an
    astar or smt search that ends without a cheaper plan proves it optimal),
    and on instances of more than :data:`SMT_OBJECTS` objects, where smt has
-   no chance, the helper is ``lns`` started from it.
+   no chance, the helper is ``lns``, started from it; on a cooperative
+   instance (pairs may act, and plans of trips reach the goal:
+   :func:`_cooperative`) the ``trips`` search (pair-aware improvement)
+   takes astar's place in this process, started from it, and astar is the
+   helper.
 1. **astar in this process, for the rest of the time limit.** With its
    delivery-group bound it proves most instances of the paper's settings in
    seconds, faster than starting a second process.
@@ -70,6 +74,7 @@ from ..routing import route_plan, routing_view, trivial_plan
 from ..routing.view import RoutingView
 from ..stats import AutoStats
 from ..steps import Step
+from ..trips import trips_apply
 from ..validate import validate_steps
 from .base import EngineOptions, ProgressEvent
 from .options import Options
@@ -236,13 +241,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
         if opts.progress is not None:
             opts.progress(ProgressEvent("auto", incumbent=first.cost))
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
-        if first.stats["kind"] == "routes" and _pure(inst):
-            # PyVRP's routes on a routing problem: lns would only run PyVRP again; astar alone
-            race = tuple(e for e in race if e == "astar")
-        else:
-            # smt has no chance at this size: the helper improves the first plan instead
-            race = tuple("lns" if e == "smt" else e for e in race)
-            quick = 0.0
+        race, quick = _large_race(inst, first, race, quick)
     if first is not None:
         first = _with_routing_bound(inst, first, limit, start)
         if first.status is Status.OPTIMAL:
@@ -257,15 +256,43 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     ub = first.cost if first is not None else None
     helper_extra = _helper_extra(ub, first)
     helper_extra.setdefault("lns", {})["seed"] = seed
+    helper_extra.setdefault("trips", {})["seed"] = seed
     sub = dataclasses.replace(opts, time_limit=left, extra={})
-    helpers = tuple(e for e in race if e != "astar")
+    # the engine in this process: astar, or on a large cooperative instance the improvement search
+    main = "trips" if "trips" in race else "astar"
+    main_extra = helper_extra["trips"] if main == "trips" else ({} if ub is None else {"upper_bound": ub})
+    helpers = tuple(e for e in race if e != main)
     if cores < 2 or not helpers:
-        res = _run_engine("astar", inst, left, sub, {} if ub is None else {"upper_bound": ub}, opts.progress)
-        engines["astar"] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
-        return _settle([("astar", res)], first, res, start, engines, _stopped(res) == "interrupted")
-    if "astar" not in race:
+        res = _run_engine(main, inst, left, sub, main_extra, opts.progress)
+        engines[main] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+        return _settle([(main, res)], first, res, start, engines, _stopped(res) == "interrupted")
+    if main not in race:
         return _quick_then_helpers(inst, helpers, quick, sub, start, engines)
-    return _race(inst, helpers, quick, sub, start, engines, first, helper_extra)
+    helper_extra.setdefault("astar", {} if ub is None else {"upper_bound": ub})
+    return _race(inst, (main, main_extra), helpers, quick, sub, start, engines, first, helper_extra)
+
+
+def _large_race(
+    inst: Instance, first: SolveResult, race: tuple[str, ...], quick: float
+) -> tuple[tuple[str, ...], float]:
+    """The race above :data:`SMT_OBJECTS` objects, where smt has no chance, and its quick phase.
+
+    PyVRP's routes on a routing problem: astar alone (lns would only run
+    PyVRP again). A cooperative instance (:func:`_cooperative`): the
+    ``trips`` search improves the first plan in this process (no child's
+    start-up taken from it), and astar, if raced, is the helper (for a proof
+    or a lower bound). Elsewhere ``lns`` is the helper. The helper starts at once.
+    """
+    if first.stats["kind"] == "routes" and _pure(inst):
+        return tuple(e for e in race if e == "astar"), quick
+    if _cooperative(inst):
+        return ("trips", *(e for e in race if e == "astar")), 0.0
+    return tuple("lns" if e == "smt" else e for e in race), 0.0
+
+
+def _cooperative(inst: Instance) -> bool:
+    """Whether ``inst`` has the cooperative shape: pairs may act, and plans of trips reach its goal."""
+    return inst.mode.allows_pairs and inst.n_robots >= 2 and trips_apply(inst)
 
 
 def _teardown(limit: float) -> float:
@@ -282,7 +309,7 @@ def _helper_extra(ub: float | None, first: SolveResult | None) -> dict[str, dict
     """Each helper's options: smt searches below the first plan, lns starts from it."""
     if ub is None or first is None:
         return {}
-    return {"smt": {"upper_bound": ub}, "lns": {"initial": first.steps}}
+    return {"smt": {"upper_bound": ub}, "lns": {"initial": first.steps}, "trips": {"initial": first.steps}}
 
 
 def _route_seconds(view: RoutingView | None, limit: float | None) -> float:
@@ -399,6 +426,7 @@ def _proves_first(res: SolveResult, cost: float) -> bool:
 
 def _race(
     inst: Instance,
+    main: tuple[str, dict[str, Any]],
     helpers: tuple[str, ...],
     quick: float,
     opts: EngineOptions,
@@ -407,7 +435,8 @@ def _race(
     first: SolveResult | None,
     helper_extra: dict[str, dict[str, Any]],
 ) -> SolveResult:
-    """astar in this process, the helpers in child processes after ``quick`` seconds."""
+    """The main engine (astar, or trips) with its options in this process, the helpers in child processes after ``quick`` seconds."""
+    name, extra = main
     limit = opts.time_limit
     deadline = None if limit is None else time.time() + limit
     lock = threading.Lock()
@@ -421,7 +450,6 @@ def _race(
     thread = threading.Thread(target=watch.run, name="auto-helpers", daemon=True)
     thread.start()
     outcome = "interrupted"
-    ub = {} if first is None or first.cost is None else {"upper_bound": first.cost}
     try:
         outer = opts.stop
 
@@ -429,14 +457,14 @@ def _race(
             return watch.proved.is_set() or (outer is not None and outer())
 
         sub = dataclasses.replace(opts, progress=progress if opts.progress is not None else None, stop=stop)
-        res = _run_engine("astar", inst, limit, sub, ub, sub.progress)
+        res = _run_engine(name, inst, limit, sub, extra, sub.progress)
         proof = _is_proof(res) or (first is not None and first.cost is not None and _proves_first(res, first.cost))
         outcome = "proof" if proof else ("interrupted" if _stopped(res) == "interrupted" else "limit")
     finally:
-        watch.astar_done(outcome)
+        watch.main_done(outcome)
         thread.join()
-    engines["astar"] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
-    results = [("astar", res), *watch.results]
+    engines[name] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+    results = [(name, res), *watch.results]
     return _settle(results, first, res, start, engines, outcome == "interrupted")
 
 
@@ -487,8 +515,8 @@ class _Helpers:
         self.interrupted = False
         self.results: list[tuple[str, SolveResult]] = []
 
-    def astar_done(self, outcome: str) -> None:
-        """astar returned: ``proof`` (kill the helpers), ``limit`` (wait for them) or ``interrupted``."""
+    def main_done(self, outcome: str) -> None:
+        """The engine in this process (astar, or trips) returned: ``proof`` (kill the helpers), ``limit`` (wait for them) or ``interrupted``."""
         self._outcome = outcome
         self._done.set()
 
@@ -589,7 +617,7 @@ def _quick_then_helpers(
     extra = {"smt": {"upper_bound": first.cost}} if first.cost is not None else {}
     deadline = None if left is None else time.time() + left
     watch = _Helpers(inst, helpers, 0.0, deadline, opts, opts.progress or (lambda ev: None), engines, extra)
-    watch.astar_done("limit")  # astar is done: wait for the helpers until the limit
+    watch.main_done("limit")  # astar is done: wait for the helpers until the limit
     watch.run()
     results, interrupted = [*watch.results, ("astar (quick)", first)], watch.interrupted
     for name, res in results:

@@ -59,7 +59,7 @@ Result
     (:func:`mocct_smt.bounds.heuristic.root_bound`, obtained through
     :func:`mocct_smt.bounds.obtain`): the root value of ``astar``'s
     admissible heuristic, or, with at most three robots and more than
-    :data:`ASTAR_OBJECTS` objects, where that heuristic's walk bound is
+    :data:`~.lower.ASTAR_OBJECTS` objects, where that heuristic's walk bound is
     exponential, its per-object part ``h_req`` where that part's premise
     holds (else none); ``stats.lower_bound_kind`` names the bound used.
     On a routing problem the routing bound, where its premises hold.
@@ -92,6 +92,7 @@ from ..steps import Operation, State, Step, apply_step, initial_state, pair_unit
 from ..validate import validate_steps
 from . import get_engine
 from .base import EngineOptions
+from .lower import ASTAR_ROBOTS, astar_affordable, root_lower_bound
 from .options import Options
 from .search import SearchLimits, best_first, canonical_key, decomposed
 
@@ -105,15 +106,9 @@ MAX_FREE = 4
 WINDOW_NODES = 100_000
 #: Most seconds one window repair may take.
 WINDOW_SECONDS = 2.0
-#: Most robots for which the ``tail`` repair always runs astar, and the first
-#: neighbourhood is the whole plan.
-ASTAR_ROBOTS = 3
 #: With more robots, the ``tail`` repair runs astar when at most this many
 #: non-goal sites still hold objects.
 ASTAR_SITES = 3
-#: With at most three robots, astar's heuristic adds a walk bound exponential
-#: in the objects: astar runs (and gives the root bound) only up to this many.
-ASTAR_OBJECTS = 12
 #: Share of the time limit PyVRP gets for the starting routes on a pure routing instance.
 ROUTE_SHARE_PURE = 0.6
 #: Elsewhere (a route view that is not pure): this share, at most ROUTE_SECONDS_MIXED seconds.
@@ -455,11 +450,6 @@ class _WindowRepair:
             self.plan.pop()
 
 
-def _astar_affordable(inst: Instance, loose: int) -> bool:
-    """Whether astar's heuristic is cheap enough here: with at most three robots it adds a walk bound exponential in the objects."""
-    return inst.n_robots > ASTAR_ROBOTS or loose <= ASTAR_OBJECTS
-
-
 @dataclass(frozen=True)
 class _Start:
     """The plan ``lns`` starts from, and where it came from."""
@@ -600,7 +590,7 @@ def solve_lns(
     rng = random.Random(seed)
     # the start first: a plan must not wait for a bound that may not finish in time
     start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
-    h_astar, lower, bound_kind = _lower_bound(inst)
+    h_astar, lower, bound_kind = root_lower_bound(inst)
     stats = LnsStats(
         start_cost=start.cost, start_kind=start.kind, start_stats=start.ons_stats, lower_bound_kind=bound_kind
     )
@@ -622,23 +612,6 @@ def solve_lns(
     cost, lower = search.cost, search.lower
     status = Status.OPTIMAL if cost <= lower + EPS else Status.FEASIBLE
     return SolveResult(status, tuple(search.plan), cost, min(lower, cost), "lns", inst.horizon, stats)
-
-
-def _lower_bound(inst: Instance) -> tuple[Any, float, str]:
-    """astar's heuristic, the root lower bound and the name of the bound that gave it; none if the deadline comes first.
-
-    The root bound (:func:`~mocct_smt.bounds.heuristic.root_bound`) is
-    astar's heuristic at the initial state where that is affordable
-    (:func:`_astar_affordable`), else ``h_req`` there where its premise
-    holds, else nothing; its kind says which.
-    """
-    try:
-        h_astar: Any = obtain(inst, "astar")
-        affordable = _astar_affordable(inst, inst.n_objects)
-        root = obtain(inst, "root", h=h_astar if affordable else None)
-    except DeadlineReached:
-        return None, 0.0, "none (the deadline came first)"
-    return h_astar, root.value, root.kind
 
 
 def _without_start(inst: Instance, start: _Start, lower: float, stats: LnsStats, t0: float) -> SolveResult:
@@ -712,7 +685,7 @@ class _Improvement:
     def _whole_first(self) -> bool:
         """Whether the next tail repair is the whole plan: few robots, not tried yet, and astar affordable."""
         inst = self.inst
-        return inst.n_robots <= ASTAR_ROBOTS and not self.tried_whole and _astar_affordable(inst, inst.n_objects)
+        return inst.n_robots <= ASTAR_ROBOTS and not self.tried_whole and astar_affordable(inst, inst.n_objects)
 
     def _pick_kind(self) -> str:
         """A neighbourhood kind drawn by score (ALNS), or ``tail`` while the whole plan is to be tried first."""
@@ -805,7 +778,7 @@ def _tail_move(
     tail_cost = sum(_step_cost(inst, states[t], plan[t]) for t in range(i, n))
     best_tail: tuple[Step, ...] | None = None
     loose = len({x for x in states[i].obj_site if x not in goal_sites})
-    if (inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES) and _astar_affordable(inst, loose):
+    if (inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES) and astar_affordable(inst, loose):
         limit = min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0)
         res = best_first(
             sub,

@@ -95,7 +95,7 @@ def plan_trips(
     deadline: Deadline,
     *,
     seed: int = 0,
-    initial: Sequence[Sequence[Step]] = (),
+    initial: Sequence[tuple[str, Sequence[Step]]] = (),
     fleet: bool = True,
     max_iterations: int | None = None,
 ) -> TripPlan | None:
@@ -111,7 +111,7 @@ def plan_trips(
     seed
         Seed of the search and of PyVRP.
     initial
-        Valid plans to start from too (read back as trips where they can be).
+        ``(kind, plan)``: valid plans to start from too (read back as trips where they can be).
     fleet
         Whether to start from PyVRP's routes of the mixed fleet as well.
     max_iterations
@@ -126,10 +126,10 @@ def plan_trips(
     if ctx is None:
         return None
     starts: list[tuple[str, Sequence[Trip]]] = [("direct", direct_trips(ctx))]
-    for plan in initial:
+    for kind, plan in initial:
         got = trips_of_steps(ctx, plan)
         if got is not None:
-            starts.append(("initial", got))
+            starts.append((kind, got))
     if fleet:
         left = deadline.remaining()
         seconds = FLEET_SECONDS if left is None else min(FLEET_SECONDS, FLEET_SHARE * left)

@@ -42,7 +42,7 @@ import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from ..deadline import Deadline
+from ..deadline import Deadline, now
 from .context import TripContext
 from .geometry import INF, Trip, TripGeometry, trip_sites
 from .schedule import Schedule, Scheduler
@@ -69,12 +69,14 @@ class SearchOutcome:
         The cheapest schedule (``None``: no start had one).
     start_kind, start_cost
         Which start it came from, and that start's cost.
+    starts
+        The cost of every start that had a schedule, by kind.
     iterations
         Destroy-and-repair rounds.
     improvements
         Per destroy operator, the rounds that improved the best schedule.
     history
-        ``[round, cost]`` at each improvement of the best.
+        ``[seconds, cost]`` at each improvement of the best (seconds by the deadlines' clock, from the run's start).
     stopped
         The deadline's reason, when it ended the search.
     """
@@ -82,6 +84,7 @@ class SearchOutcome:
     best: Schedule | None = None
     start_kind: str = "none"
     start_cost: float | None = None
+    starts: dict[str, float] = field(default_factory=dict)
     iterations: int = 0
     improvements: dict[str, int] = field(default_factory=lambda: dict.fromkeys(DESTROY, 0))
     history: list[list[float]] = field(default_factory=list)
@@ -105,6 +108,7 @@ class TripSearch:
         self.scheduler = Scheduler(ctx, self.geo)
         self.out = SearchOutcome()
         self.best_trips: list[Trip] = []
+        self.t0 = now()
         self.weights = dict.fromkeys(DESTROY, 1.0)
         d = ctx.inst.dist
         self.near = {x: sorted(ctx.loose, key=lambda y: (d[x][y], y)) for x in ctx.loose}
@@ -120,7 +124,7 @@ class TripSearch:
         if best is None or got.cost < best.cost - 1e-9:
             self.out.best = got
             self.best_trips = list(trips)
-            self.out.history.append([self.out.iterations, round(got.cost, 6)])
+            self.out.history.append([round(now() - self.t0, 4), round(got.cost, 6)])
         return got.cost
 
     # ------------------------------------------------------------ the loop
@@ -152,17 +156,22 @@ class TripSearch:
         cost = INF
         for kind, trips in candidates:
             value = self.evaluate(trips)
+            if value < INF:
+                out.starts[kind] = min(value, out.starts.get(kind, INF))
             if value < cost:
                 current, cost, out.start_kind, out.start_cost = list(trips), value, kind, value
         if out.best is None:
             return out
         initial = deadline.remaining()
-        while max_iterations is None or out.iterations < max_iterations:
-            why = deadline.reason()
-            if why is not None:
-                out.stopped = why
-                break
-            current, cost = self.round(current, cost, self._progress(deadline, initial, max_iterations))
+        try:
+            while max_iterations is None or out.iterations < max_iterations:
+                why = deadline.reason()
+                if why is not None:
+                    out.stopped = why
+                    break
+                current, cost = self.round(current, cost, self._progress(deadline, initial, max_iterations))
+        except KeyboardInterrupt:  # Ctrl-C in the main thread: the best schedule so far stands
+            out.stopped = "interrupted"
         return out
 
     def _progress(self, deadline: Deadline, initial: float | None, max_iterations: int | None) -> float:

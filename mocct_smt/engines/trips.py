@@ -1,0 +1,203 @@
+"""The ``trips`` engine: the pair-aware improvement search over trips (:mod:`mocct_smt.trips`), anytime.
+
+For the cooperative instances of a lab: objects in clusters, some that only
+a docked pair can tow, a goal that sends them to goal sites. Where trips do
+not apply (:func:`~mocct_smt.trips.trips_apply`) it returns the direct plan
+(``stats.fallback``), or ``unknown`` without one.
+
+Start
+    The cheapest schedule of the direct trips, PyVRP's routes of a mixed
+    fleet of solo robots and pairs (:func:`~mocct_smt.trips.starts.fleet_trips`),
+    a greedy insertion, the given plan (``initial``) and ``ons``'s plan
+    (through the registry, :data:`ONS_SHARE` of the time, at most
+    :data:`ONS_SECONDS`), the last two read back as trips. Whichever of them
+    is cheapest is the start; the result is never worse than any of them
+    (``ons``'s plan and the given one are candidates as they are).
+
+Search
+    Destroy and repair over trips until the time limit
+    (:mod:`mocct_smt.trips.search`): objects move between solo and pair
+    trips, trips change whether one pair tows every leg, pairs form and
+    re-form in the schedule, bundles merge on the way.
+
+Result
+    ``feasible`` with the best plan (``optimal`` when its cost meets the
+    lower bound), and the root lower bound of :mod:`.lower`
+    (``stats.lower_bound_kind``), computed first within
+    :data:`BOUND_SHARE` of the time.
+
+Time limit
+    ``--time-limit`` seconds (default :data:`DEFAULT_TIME_LIMIT`). Every
+    phase asks one :class:`~mocct_smt.deadline.Deadline`; the search asks it
+    once per round (a few milliseconds).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, ClassVar
+
+from ..deadline import Deadline, active, now
+from ..errors import DeadlineReached
+from ..model import Instance
+from ..plan import SolveResult, Status
+from ..routing import trivial_plan
+from ..stats import TripsStats
+from ..steps import Step
+from ..trips import plan_trips, trips_apply
+from ..validate import validate_steps
+from .base import EngineOptions
+from .lower import root_lower_bound
+from .options import Options
+from .search import search_limits
+
+__all__ = ["BOUND_SHARE", "DEFAULT_TIME_LIMIT", "ONS_SECONDS", "ONS_SHARE", "TripsOptions", "run", "solve_trips"]
+
+#: Seconds of search when no time limit is given.
+DEFAULT_TIME_LIMIT = 30.0
+#: Share of the time ``ons`` gets for a start, and its seconds at most.
+ONS_SHARE = 0.1
+ONS_SECONDS = 3.0
+#: Share of the time the lower bound may take (it is computed first).
+BOUND_SHARE = 0.1
+EPS = 1e-9
+
+
+@dataclass(frozen=True)
+class TripsOptions(Options):
+    """The options of ``trips`` (see :func:`solve_trips`).
+
+    Attributes
+    ----------
+    seed
+        Seed of the search and of PyVRP's routes (``--seed``).
+    max_iterations
+        Stop after this many destroy-and-repair rounds (``None``: at the time limit).
+    initial
+        A valid plan (index form) to start from (``--initial``).
+    ons
+        Whether ``ons``'s plan is a start.
+    fleet
+        Whether PyVRP's routes of the mixed fleet are a start.
+    """
+
+    engine: ClassVar[str] = "trips"
+    seed: int = 0
+    max_iterations: int | None = None
+    initial: Any = None
+    ons: bool = True
+    fleet: bool = True
+
+    def check(self) -> None:
+        """``max_iterations`` is at least 1."""
+        if self.max_iterations is not None and self.max_iterations < 1:
+            self.fail("max_iterations", "a whole number >= 1 or none", self.max_iterations)
+
+
+def run(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Registry entry of ``trips``: :func:`solve_trips` with :class:`TripsOptions`."""
+    options = TripsOptions.parse(opts.extra)
+    limits = search_limits(opts)
+    limit = DEFAULT_TIME_LIMIT if opts.time_limit is None else opts.time_limit
+    deadline = Deadline.after(limit, memory_mb=limits.memory_mb(), stop=opts.stop)
+    return solve_trips(inst, deadline, options)
+
+
+def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None = None) -> SolveResult:
+    """The search of the module docstring, until ``deadline`` (tightened by the active one).
+
+    Parameters
+    ----------
+    inst
+        The instance.
+    deadline
+        When to stop.
+    options
+        The engine's options (default: :class:`TripsOptions`'s defaults).
+
+    Returns
+    -------
+    SolveResult
+        ``feasible`` (``optimal`` when the cost meets the lower bound), with
+        :class:`~mocct_smt.stats.TripsStats`; the direct plan
+        (``stats.fallback``) where trips do not apply.
+    """
+    options = options or TripsOptions()
+    t0 = now()
+    with active(deadline) as dl:
+        if not trips_apply(inst):
+            return _fallback(inst, t0)
+        lower, kind = _lower_bound(inst, dl)
+        starts: list[tuple[str, Sequence[Step]]] = []
+        if options.initial is not None:
+            starts.append(("initial", tuple(options.initial)))
+        ons = _ons_plan(inst, dl) if options.ons else None
+        if ons is not None:
+            starts.append(("ons", ons))
+        found = plan_trips(inst, dl, seed=options.seed, initial=starts, fleet=options.fleet,
+                           max_iterations=options.max_iterations)
+    return _result(inst, found, starts, lower, kind, t0)
+
+
+def _fallback(inst: Instance, t0: float) -> SolveResult:
+    """The direct plan (``stats.fallback``) where trips do not apply, else ``unknown``."""
+    direct = trivial_plan(inst)
+    stats = TripsStats(time_s=round(now() - t0, 6))
+    if direct is None:
+        return SolveResult(Status.UNKNOWN, None, None, None, "trips", inst.horizon, stats)
+    stats.fallback = "direct"
+    return SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "trips", inst.horizon, stats)
+
+
+def _lower_bound(inst: Instance, dl: Deadline) -> tuple[float, str]:
+    """The root lower bound within :data:`BOUND_SHARE` of the time left, and its kind."""
+    with active(dl.share(BOUND_SHARE)):
+        _, value, kind = root_lower_bound(inst)
+    return value, kind
+
+
+def _ons_plan(inst: Instance, dl: Deadline) -> tuple[Step, ...] | None:
+    """``ons``'s own plan (through the registry) within :data:`ONS_SHARE` of the time, or ``None``."""
+    from . import get_engine
+
+    left = dl.remaining()
+    seconds = ONS_SECONDS if left is None else min(ONS_SECONDS, ONS_SHARE * left)
+    if seconds <= 0.05:
+        return None
+    try:
+        res = get_engine("ons")(inst, EngineOptions(time_limit=seconds))
+    except DeadlineReached:
+        return None
+    if res.steps is None or res.stats.get("fallback") is not None:
+        return None
+    return tuple(res.steps)
+
+
+def _result(
+    inst: Instance,
+    found: Any,
+    starts: list[tuple[str, Sequence[Step]]],
+    lower: float,
+    kind: str,
+    t0: float,
+) -> SolveResult:
+    """The cheapest of the search's plan and the plans it started from, with the statistics."""
+    stats = TripsStats(lower_bound_kind=kind)
+    candidates: list[tuple[float, tuple[Step, ...]]] = []
+    if found is not None:
+        out = found.outcome
+        candidates.append((found.cost, found.steps))
+        stats.start_cost, stats.start_kind, stats.starts = out.start_cost, out.start_kind, dict(out.starts)
+        stats.history, stats.iterations, stats.improvements = out.history, out.iterations, dict(out.improvements)
+        if out.stopped is not None:
+            stats.stopped = out.stopped
+    for _, plan in starts:
+        candidates.append((validate_steps(inst, plan).cost, tuple(plan)))
+    stats.time_s = round(now() - t0, 6)
+    if not candidates:
+        stats.stopped = stats.stopped or "time limit"
+        return SolveResult(Status.UNKNOWN, None, None, lower or None, "trips", inst.horizon, stats)
+    cost, steps = min(candidates, key=lambda c: c[0])
+    status = Status.OPTIMAL if cost <= lower + EPS else Status.FEASIBLE
+    return SolveResult(status, steps, cost, min(lower, cost), "trips", inst.horizon, stats)
