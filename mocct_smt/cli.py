@@ -99,6 +99,14 @@ def _positive_number(value: str) -> float:
     return _number(value, positive=True)
 
 
+def _fraction(value: str) -> float:
+    """A share in [0, 1] (generate's ``--heavy``, ``--light``)."""
+    x = _number(value, positive=False)
+    if x > 1:
+        raise argparse.ArgumentTypeError(f"must be a fraction between 0 and 1, got {value!r}")
+    return x
+
+
 def _gap(value: str) -> float:
     """``--gap``: a fraction in [0, 1]."""
     x = _number(value, positive=False)
@@ -423,9 +431,15 @@ def cmd_verify(args: argparse.Namespace) -> int:
 
 
 _GENERATE_FLAGS = (
-    "--side", "--goals", "--goal-at", "--solo-capacity", "--pair-capacity",
+    "--family", "--side", "--goals", "--goal-at", "--solo-capacity", "--pair-capacity",
     "--tail-length", "--mode", "--combine", "--goal", "--tags",
+    "--clusters", "--cluster-radius", "--heavy", "--light", "--robots-at",
 )
+#: The options of each family only (the others are shared).
+_PAPER_ONLY = ("--goal-at", "--solo-capacity", "--pair-capacity", "--mode", "--goal", "--tags")
+_COOPERATIVE_ONLY = ("--clusters", "--cluster-radius", "--heavy", "--light", "--robots-at")
+#: The arena's side by family, when --side is not given.
+_SIDE = {"paper": 300.0, "cooperative": 600.0}
 
 
 def _generate_argv(args: argparse.Namespace) -> list[str]:
@@ -443,18 +457,42 @@ def _generate_argv(args: argparse.Namespace) -> list[str]:
     return out
 
 
-def cmd_generate(args: argparse.Namespace) -> int:
-    from .generate import generate_instance, instance_to_yaml
-    from .model import Instance
+def _family_options(args: argparse.Namespace) -> None:
+    """Refuse the options of the other family (a usage error naming the first one given)."""
+    defaults = build_parser().parse_args(["generate", "--objects", "1"])
+    other = _COOPERATIVE_ONLY if args.family == "paper" else _PAPER_ONLY
+    for flag in other:
+        dest = flag[2:].replace("-", "_")
+        if getattr(args, dest) != getattr(defaults, dest):
+            wanted = "cooperative" if args.family == "paper" else "paper"
+            raise UsageError(f"{flag} applies to --family {wanted} only")
 
-    if args.output:
-        check_output(args.output)
+
+def _generated(args: argparse.Namespace, side: float) -> dict[str, Any]:
+    """The instance mapping of ``generate``'s options."""
+    from .generate import cooperative_instance, generate_instance
+
+    if args.family == "cooperative":
+        return cooperative_instance(
+            args.objects,
+            args.robots,
+            args.seed,
+            side=side,
+            clusters=args.clusters,
+            radius=args.cluster_radius,
+            tail_length=args.tail_length,
+            heavy=args.heavy,
+            light=args.light,
+            robots_at=args.robots_at,
+            goals=args.goals,
+            combine=args.combine,
+        )
     tags = [t.strip() for t in args.tags.split(",") if t.strip()] if args.tags else None
-    data = generate_instance(
+    return generate_instance(
         args.objects,
         args.robots,
         args.seed,
-        side=args.side,
+        side=side,
         goals=args.goals,
         goal_at=args.goal_at,
         solo_capacity=args.solo_capacity,
@@ -465,14 +503,23 @@ def cmd_generate(args: argparse.Namespace) -> int:
         goal=args.goal,
         tags=tags,
     )
+
+
+def cmd_generate(args: argparse.Namespace) -> int:
+    from .generate import instance_to_yaml
+    from .model import Instance
+
+    if args.output:
+        check_output(args.output)
+    _family_options(args)
+    side = args.side if args.side is not None else _SIDE[args.family]
+    data = _generated(args, side)
     # validate before writing anything
     Instance.from_dict(data, source=args.output or "<generated>")
+    setting = "paper Section 6.1 setting" if args.family == "paper" else "cooperative lab setting"
     text = instance_to_yaml(
         data,
-        comment=(
-            "mocct-smt generate " + " ".join(_generate_argv(args))
-            + f" (paper Section 6.1 setting: {args.side:g} x {args.side:g} arena)"
-        ),
+        comment="mocct-smt generate " + " ".join(_generate_argv(args)) + f" ({setting}: {side:g} x {side:g} arena)",
     )
     if args.output:
         write_atomic(args.output, text)
@@ -701,14 +748,19 @@ def _add_verify_parser(sub: Any) -> None:
 
 
 def _add_generate_parser(sub: Any) -> None:
-    """``generate``: a random instance (paper Section 6.1)."""
-    g = sub.add_parser("generate", help="a random instance (paper Section 6.1)")
+    """``generate``: a random instance (paper Section 6.1, or the cooperative lab family)."""
+    g = sub.add_parser("generate", help="a random instance (paper Section 6.1, or --family cooperative)")
     # sizes within mocct_smt.limits: larger ones cannot be built, or their path lengths overflow
     g.add_argument("--objects", type=_count(MAX_OBJECTS), required=True, metavar="N")
     g.add_argument("--robots", type=_count(MAX_ROBOTS), default=2, metavar="M")
     g.add_argument("--seed", type=_nonnegative_int, default=0)
     g.add_argument(
-        "--side", type=_bounded_number(MAX_LENGTH, positive=True), default=300.0, help="arena side in cm (default 300)"
+        "--family", choices=["paper", "cooperative"], default="paper",
+        help="paper: Section 6.1 (objects of mass 1 at random); cooperative: clusters, heavy objects only pairs tow",
+    )
+    g.add_argument(
+        "--side", type=_bounded_number(MAX_LENGTH, positive=True), default=None,
+        help="arena side in cm (default 300, cooperative 600)",
     )
     g.add_argument("--goals", type=_count(MAX_OBJECTS), default=1)
     g.add_argument("--goal-at", choices=["center", "random"], default="center")
@@ -719,6 +771,15 @@ def _add_generate_parser(sub: Any) -> None:
     g.add_argument("--combine", choices=["max", "sum"], default="max")
     g.add_argument("--goal", help="goal formula (default F1)")
     g.add_argument("--tags", help="comma-separated tags to draw from, e.g. pink,yellow")
+    g.add_argument("--clusters", type=_count(MAX_OBJECTS), default=None, metavar="K",
+                   help="cooperative: cluster centres (default objects // 5)")
+    g.add_argument("--cluster-radius", type=_bounded_number(MAX_LENGTH, positive=False), default=45.0,
+                   metavar="R", help="cooperative: objects within R of their centre (default 45; tails are 100)")
+    g.add_argument("--heavy", type=_fraction, default=0.2,
+                   help="cooperative: share of objects of mass 2, which only a pair tows (default 0.2)")
+    g.add_argument("--light", type=_fraction, default=0.1, help="cooperative: share of objects of mass 0.5 (default 0.1)")
+    g.add_argument("--robots-at", choices=["goal", "spread"], default="goal",
+                   help="cooperative: robots start at G1, or at random points of the arena")
     g.add_argument("-o", "--output", type=_output_path, metavar="FILE")
     g.set_defaults(func=cmd_generate)
 

@@ -1,9 +1,11 @@
-"""Random instances in the setting of the paper's Section 6.1.
+"""Random instances in the setting of the paper's Section 6.1, and the cooperative lab family.
 
-A square open arena (default 300 × 300 cm), ``n`` objects of mass 1 placed
-uniformly at random, one goal (by default at the centre), ``m`` robots starting
-at the goal, C1 = 1, C2 = 3, L = 100, and the goal F1. The same seed gives the
-same instance, byte for byte.
+:func:`generate_instance`: a square open arena (default 300 × 300 cm), ``n``
+objects of mass 1 placed uniformly at random, one goal (by default at the
+centre), ``m`` robots starting at the goal, C1 = 1, C2 = 3, L = 100, and the
+goal F1. :func:`cooperative_instance` (``generate --family cooperative``):
+objects in clusters within the tails' reach, some too heavy for one robot.
+The same seed gives the same instance, byte for byte.
 
 :func:`fuzz_data` and :func:`fuzz_instance` give tiny random instances that mix
 every feature (goals with counts and masses, overheads, radii, docked starts,
@@ -355,12 +357,14 @@ def cooperative_instance(
     """
     k = max(1, objects // 5) if clusters is None else clusters
     _check_options(objects, robots, goals, side, 1, 3, tail_length, "center")
-    if not 1 <= k <= objects or not 0 <= radius <= side / 2:
-        raise UsageError(f"clusters must be from 1 to {objects} and radius from 0 to {side / 2:g}")
+    if not 1 <= k <= objects:
+        raise UsageError(f"--clusters must be a whole number from 1 to --objects ({objects}), got {k}")
+    if not 0 <= radius <= side / 2:
+        raise UsageError(f"--cluster-radius must be from 0 to half the arena's side ({side / 2:g}), got {radius:g}")
     if min(heavy, light) < 0 or heavy + light > 1:
-        raise UsageError(f"heavy and light are shares with heavy + light <= 1, got {heavy:g} and {light:g}")
+        raise UsageError(f"--heavy plus --light must be at most 1, got {heavy:g} and {light:g}")
     if robots_at not in ("goal", "spread"):
-        raise UsageError("robots_at must be 'goal' or 'spread'")
+        raise UsageError("--robots-at must be 'goal' or 'spread'")
     rng = np.random.default_rng(seed)
     centres = rng.uniform(radius, side - radius, size=(k, 2))
     masses: list[float] = [1.0] * objects
