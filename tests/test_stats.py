@@ -62,6 +62,7 @@ FAMILY = {
     "basic": "PaperStats",
     "ons": "PaperStats",
     "lns": "LnsStats",
+    "trips": "TripsStats",
     "auto": "AutoStats",
     "smt": "SmtStats",
     "pddl:symk-opt": "PddlStats",

@@ -67,6 +67,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import obtain
+from ..deadline import now
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
@@ -177,7 +178,7 @@ def _finish(
     stats.engines = engines
     for key, value in more.items():
         stats[key] = value
-    stats.time_s = round(time.perf_counter() - start, 6)
+    stats.time_s = round(now() - start, 6)
     return dataclasses.replace(res, engine="auto", stats=stats)
 
 
@@ -225,7 +226,7 @@ class AutoOptions(Options):
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry: the strategy of the module docstring, with :class:`AutoOptions`."""
-    start = time.perf_counter()
+    start = now()
     options = AutoOptions.parse(opts.extra)
     cores = options.cores if options.cores is not None else available_cores()
     quick = options.quick
@@ -249,7 +250,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
             return _finish(first, "routing bound", start, engines)
     # what the provers get: the limit less the first plan's and the bound's time, and a margin for
     # freeing a large search (astar's open list of millions of states takes seconds to free)
-    left = None if limit is None else max(0.0, limit - (time.perf_counter() - start) - _teardown(limit))
+    left = None if limit is None else max(0.0, limit - (now() - start) - _teardown(limit))
     if first is not None and interrupt.requested():
         engines["first plan"]["stopped"] = "interrupted"
         return _finish(first, None, start, engines, stopped="interrupted")
@@ -375,7 +376,7 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
         return first
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
         return first
-    seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (time.perf_counter() - start))
+    seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (now() - start))
     if seconds <= 0:
         return first
     bound = obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
@@ -611,7 +612,7 @@ def _quick_then_helpers(
     engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
     if _is_proof(first) or first.stats.get("stopped") == "interrupted":
         return _finish(first, "astar" if _is_proof(first) else None, start, engines)
-    left = None if limit is None else limit - (time.perf_counter() - start)
+    left = None if limit is None else limit - (now() - start)
     if left is not None and left <= 0:
         return _finish(first, None, start, engines)
     extra = {"smt": {"upper_bound": first.cost}} if first.cost is not None else {}

@@ -82,6 +82,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import goal_named_sites, obtain
+from ..deadline import now
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -339,7 +340,7 @@ class _WindowRepair:
                     for k in range(nxt, len(near)):
                         if m0 + mass[near[k]] <= cap2:
                             stack.append(((*S0, near[k]), m0 + mass[near[k]], k + 1))
-                    if time.perf_counter() > self.deadline:
+                    if now() > self.deadline:
                         raise _TooBig
                     S = tuple(sorted(S0))
                     src = 0
@@ -382,7 +383,7 @@ class _WindowRepair:
                     if src & (srcs | dsts) or dst & srcs:
                         continue
                     nodes[0] += 1
-                    if nodes[0] > WINDOW_NODES or (nodes[0] & 1023 == 0 and time.perf_counter() > deadline):
+                    if nodes[0] > WINDOW_NODES or (nodes[0] & 1023 == 0 and now() > deadline):
                         raise _TooBig
                     c = max(cost, *ls) if combine_max else cost + sum(ls)
                     if c >= cutoff:
@@ -498,7 +499,7 @@ def _start_plan(
         routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
         if routes is not None:
             found.append(_Start(routes[0], routes[1], "routes"))
-    left = deadline - time.perf_counter()
+    left = deadline - now()
     # with PyVRP's routes in hand ons is one more candidate; beside the direct plan alone, the main one
     share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
     ons_seconds = left if not found else min(left, limit * share)
@@ -544,6 +545,7 @@ def _routing_bound(inst: Instance, limit: float) -> Any:
         return None
     if view is None or not view.pure:
         return None
+    # the routing bound reads time.perf_counter(), not the deadlines' clock
     return obtain(inst, "routing", view=view, deadline=time.perf_counter() + BOUND_SHARE * limit)
 
 
@@ -585,7 +587,7 @@ def solve_lns(
         (:class:`~mocct_smt.stats.LnsStats`).
     """
     limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
-    t0 = time.perf_counter()
+    t0 = now()
     deadline = t0 + limit
     rng = random.Random(seed)
     # the start first: a plan must not wait for a bound that may not finish in time
@@ -602,7 +604,7 @@ def solve_lns(
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
     search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0)
     stopped = search.run(max_iterations)
-    stats.time_s = round(time.perf_counter() - t0, 6)
+    stats.time_s = round(now() - t0, 6)
     stats.history = search.history
     stats.iterations = search.iterations
     stats.tries = search.tries
@@ -616,7 +618,7 @@ def solve_lns(
 
 def _without_start(inst: Instance, start: _Start, lower: float, stats: LnsStats, t0: float) -> SolveResult:
     """The result when no start plan was found: ``infeasible`` on ons's proof, else ``unknown`` with the lower bound."""
-    stats.time_s = round(time.perf_counter() - t0, 6)
+    stats.time_s = round(now() - t0, 6)
     stats.history = []
     if start.status is Status.INFEASIBLE:
         return SolveResult(Status.INFEASIBLE, None, None, None, "lns", inst.horizon, stats)
@@ -649,7 +651,7 @@ class _Improvement:
         self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
         self.states, self.costs = _replay(inst, plan)
         self.cost = sum(self.costs)
-        self.history: list[list[float]] = [[round(time.perf_counter() - t0, 4), self.cost]]
+        self.history: list[list[float]] = [[round(now() - t0, 4), self.cost]]
         self.score = {k: 1.0 for k in KINDS}
         self.improvements = {k: 0 for k in KINDS}
         self.tries = {k: 0 for k in KINDS}
@@ -662,7 +664,7 @@ class _Improvement:
         while self.cost > self.lower + EPS and self.plan:
             if _interrupted():
                 return "interrupted"
-            if time.perf_counter() >= self.deadline:
+            if now() >= self.deadline:
                 return "time limit"
             if max_iterations is not None and self.iterations >= max_iterations:
                 return None
@@ -710,7 +712,7 @@ class _Improvement:
         new_cost = sum(new_costs)
         if new_cost < self.cost - EPS and bool(inst.goal_test(new_states[-1].obj_site)) and len(found) <= inst.horizon:
             self.plan, self.states, self.costs, self.cost = found, new_states, new_costs, new_cost
-            self.history.append([round(time.perf_counter() - self.t0, 4), self.cost])
+            self.history.append([round(now() - self.t0, 4), self.cost])
             self.improvements[kind] += 1
             self.score[kind] += 1.0
 
@@ -745,7 +747,7 @@ def _window_move(
             return None
     free, objs = closed
     extra = 1 if len(plan) < inst.horizon and rng.random() < 0.3 else 0
-    got = _solve_window(inst, states, plan, i, j, free, objs, extra, min(deadline, time.perf_counter() + WINDOW_SECONDS))
+    got = _solve_window(inst, states, plan, i, j, free, objs, extra, min(deadline, now() + WINDOW_SECONDS))
     if got is None:
         return None
     return plan[:i] + got[0] + plan[j:]
@@ -770,7 +772,7 @@ def _tail_move(
     n = len(plan)
     i = 0 if whole else rng.randrange(n)
     goal_sites = set(inst.goal_sites)
-    remaining = deadline - time.perf_counter()
+    remaining = deadline - now()
     if remaining <= 0:
         return None, False
     proven = False
@@ -798,7 +800,7 @@ def _tail_move(
         # proof: its first goal is optimal, and with none no plan is cheaper
         # than the current one
         proven = i == 0 and "stopped" not in res.stats
-    remaining = deadline - time.perf_counter()
+    remaining = deadline - now()
     if remaining > 0 and not proven:
         weight = rng.uniform(0.3, 1.0)
         budget = rng.choice([500, 1000, 2000, 4000])

@@ -123,6 +123,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..bounds.requirements import goal_named_sites
+from ..deadline import now
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..stats import PaperStats, with_stats
@@ -306,7 +307,7 @@ def paper_successors(
         How many of the nearest non-empty sites a motion may merge onto
         (``None``: every one; ``0``: no merges).
     deadline
-        A :func:`time.perf_counter` instant; past it, ``succ`` raises
+        An instant of the deadlines' clock (:func:`mocct_smt.deadline.now`); past it, ``succ`` raises
         :class:`.search.DeadlineReached`.
     step_budget
         About how many steps one expansion builds (see the module docstring,
@@ -538,7 +539,7 @@ class _StepBuilder:
         # Hungarian method minimises the sum of the entries, as in the paper
         self.built += 1
         deadline = self.space.deadline
-        if deadline is not None and self.built % 64 == 0 and time.perf_counter() > deadline:
+        if deadline is not None and self.built % 64 == 0 and now() > deadline:
             raise DeadlineReached
         n_solo, motions, units = self.n_solo, self.motions, self.units
         solo_js = [j for j, _ in chosen if j < n_solo]
@@ -696,10 +697,11 @@ def solve_paper(
         raise ValueError(f"step_budget must be a whole number >= 1, not {step_budget!r}")
     limits = limits or SearchLimits()
     t0 = time.perf_counter()
+    t_start = now()
     h = _weighted(paper_heuristic(inst, heuristic), weight)
     key = canonical_key(inst)
     tiers = _tiers(inst, largest_only, merge_sites, limits.deadline(), step_budget)
-    return _search_tiers(inst, engine, tiers, h, key, limits, start, t0)
+    return _search_tiers(inst, engine, tiers, h, key, limits, start, t0, t_start)
 
 
 def _weighted(h: Callable[[State], float], weight: float) -> Callable[[State], float]:
@@ -750,8 +752,12 @@ def _search_tiers(
     limits: SearchLimits,
     start: State | None,
     t0: float,
+    t_start: float,
 ) -> SolveResult:
-    """Best-first search on each tier in turn until one gives a plan or a proof, or a limit ends the run."""
+    """Best-first search on each tier in turn until one gives a plan or a proof, or a limit ends the run.
+
+    ``t0`` is the run's start by :func:`time.perf_counter` (its reported
+    time), ``t_start`` by the deadlines' clock (its time limit)."""
     expanded = generated = stored = 0
     tier_reached: int | None = None
     stopped: str | None = None
@@ -759,7 +765,7 @@ def _search_tiers(
     for tier, (succ, complete) in enumerate(tiers, start=1):
         remaining = None
         if limits.time_limit is not None:
-            remaining = limits.time_limit - (time.perf_counter() - t0)
+            remaining = limits.time_limit - (now() - t_start)
             if remaining <= 0:
                 break
         max_exp = None

@@ -34,7 +34,7 @@ from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from ..deadline import Deadline, active
+from ..deadline import Deadline, active, now
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -150,8 +150,8 @@ class SearchLimits:
     stop: Callable[[], bool] | None = None
 
     def deadline(self) -> float | None:
-        """The :func:`time.perf_counter` instant of the time limit, counted from now."""
-        return None if self.time_limit is None else time.perf_counter() + self.time_limit
+        """The instant of the time limit on the deadlines' clock (:func:`mocct_smt.deadline.now`), counted from now."""
+        return None if self.time_limit is None else now() + self.time_limit
 
     def memory_mb(self) -> float:
         """The memory limit in MB (the default when none was given)."""

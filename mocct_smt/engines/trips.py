@@ -2,8 +2,8 @@
 
 For the cooperative instances of a lab: objects in clusters, some that only
 a docked pair can tow, a goal that sends them to goal sites. Where trips do
-not apply (:func:`~mocct_smt.trips.trips_apply`) it returns the direct plan
-(``stats.fallback``), or ``unknown`` without one.
+not apply (:func:`~mocct_smt.trips.trips_apply`) it returns ``ons``'s result
+(``stats.fallback``: ``"ons"``), found through the registry.
 
 Start
     The cheapest schedule of the direct trips, PyVRP's routes of a mixed
@@ -42,7 +42,6 @@ from ..deadline import Deadline, active, now
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
-from ..routing import trivial_plan
 from ..stats import TripsStats
 from ..steps import Step
 from ..trips import plan_trips, trips_apply
@@ -120,14 +119,14 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
     -------
     SolveResult
         ``feasible`` (``optimal`` when the cost meets the lower bound), with
-        :class:`~mocct_smt.stats.TripsStats`; the direct plan
+        :class:`~mocct_smt.stats.TripsStats`; ``ons``'s result
         (``stats.fallback``) where trips do not apply.
     """
     options = options or TripsOptions()
     t0 = now()
     with active(deadline) as dl:
         if not trips_apply(inst):
-            return _fallback(inst, t0)
+            return _fallback(inst, dl, t0)
         lower, kind = _lower_bound(inst, dl)
         starts: list[tuple[str, Sequence[Step]]] = []
         if options.initial is not None:
@@ -140,14 +139,15 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
     return _result(inst, found, starts, lower, kind, t0)
 
 
-def _fallback(inst: Instance, t0: float) -> SolveResult:
-    """The direct plan (``stats.fallback``) where trips do not apply, else ``unknown``."""
-    direct = trivial_plan(inst)
-    stats = TripsStats(time_s=round(now() - t0, 6))
-    if direct is None:
-        return SolveResult(Status.UNKNOWN, None, None, None, "trips", inst.horizon, stats)
-    stats.fallback = "direct"
-    return SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "trips", inst.horizon, stats)
+def _fallback(inst: Instance, dl: Deadline, t0: float) -> SolveResult:
+    """``ons``'s result (through the registry, for the whole time) where trips do not apply (``stats.fallback``)."""
+    from . import get_engine
+
+    res = get_engine("ons")(inst, EngineOptions(time_limit=dl.remaining()))
+    stats = TripsStats(time_s=round(now() - t0, 6), fallback="ons")
+    if res.stats.get("stopped") is not None:
+        stats.stopped = res.stats["stopped"]
+    return SolveResult(res.status, res.steps, res.cost, None, "trips", inst.horizon, stats)
 
 
 def _lower_bound(inst: Instance, dl: Deadline) -> tuple[float, str]:

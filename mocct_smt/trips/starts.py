@@ -163,6 +163,7 @@ def trips_of_steps(ctx: TripContext, steps: Sequence[Step]) -> list[Trip] | None
     fresh = set(ctx.loose)  # loose sites whose own object has not moved yet
     carried: dict[int, int] = {}  # site -> the trip whose bundle waits there
     trips: list[list[Stop]] = []
+    robots: list[list[int]] = []  # per trip, the robots of each of its tows
     for step in steps:
         arrivals: list[tuple[int, int]] = []
         for op in step:
@@ -175,24 +176,33 @@ def trips_of_steps(ctx: TripContext, steps: Sequence[Step]) -> list[Trip] | None
             t = owners.pop() if owners else len(trips)
             if t == len(trips):
                 trips.append([])
+                robots.append([])
             if stop:
                 trips[t].append((stop[0], *sorted(stop[1:])))
+                robots[t].append(len(op.robots))
             arrivals.append((op.dest, t))
         for dest, t in arrivals:
             if dest in ctx.mass:
                 if carried.get(dest, t) != t:
                     return None
                 carried[dest] = t
-    return _checked(geo, ctx, trips, fresh)
+    return _checked(geo, ctx, trips, robots, fresh)
 
 
-def _checked(geo: TripGeometry, ctx: TripContext, trips: list[list[Stop]], fresh: set[int]) -> list[Trip] | None:
-    """The trips read back, each re-anchored where needed, if they hold every loose site once and are feasible."""
+def _checked(
+    geo: TripGeometry, ctx: TripContext, trips: list[list[Stop]], robots: list[list[int]], fresh: set[int]
+) -> list[Trip] | None:
+    """The trips read back, each re-anchored where needed, if they hold every loose site once and are feasible.
+
+    A trip is paired where a pair towed a leg a solo robot could have."""
     out: list[Trip] = []
-    for raw in trips:
+    for t, raw in enumerate(trips):
         if not raw:
             continue
         trip = geo.new(tuple(raw))
+        if geo.mixed(trip):
+            could = geo.solo_tows(Trip(trip.stops))
+            trip = Trip(trip.stops, any(c and k == 2 for c, k in zip(could, robots[t], strict=True)))
         for i, stop in enumerate(trip.stops):
             fixed = geo.best_anchor(trip, i, stop)
             if fixed is None:
