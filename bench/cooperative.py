@@ -34,7 +34,8 @@ bound, gap, solve time), and the medians.
 Usage::
 
     .venv/bin/python bench/cooperative.py [--limits 10 60] [--engines auto trips lns ons]
-        [--baseline main] [--instances coop-n15-m2-max ...] [--name cooperative] [--fresh] [--report]
+        [--baseline main] [--instances coop-n15-m2-max ...] [--name cooperative] [--out bench/results]
+        [--fresh] [--report]
 """
 
 from __future__ import annotations
@@ -86,12 +87,13 @@ print(json.dumps({"where": mocct_smt.__file__, "solve_s": solve_s, "status": res
 
 
 def instances(names: Sequence[str] | None) -> list[Path]:
-    """The benchmark's instance files (``make.py``'s ``BENCH``), or those named."""
-    sys.path.insert(0, str(DOMAIN))
-    from make import BENCH  # type: ignore[import-not-found]
+    """The benchmark's instance files (``make.py``'s ``BENCH``), or those named (stems under the domain, or paths)."""
+    if not names:
+        sys.path.insert(0, str(DOMAIN))
+        from make import BENCH  # type: ignore[import-not-found]
 
-    stems = list(names) if names else list(BENCH)
-    return [DOMAIN / f"{stem}.yaml" for stem in stems]
+        names = list(BENCH)
+    return [Path(n) if n.endswith((".yaml", ".json")) else DOMAIN / f"{n}.yaml" for n in names]
 
 
 def code_id(ref: str | None = None) -> str:
@@ -277,10 +279,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--baseline", default="main", help="the commit whose auto is the baseline ('' for none)")
     ap.add_argument("--instances", nargs="+", help="stems under domains/cooperative/ (default: make.py's BENCH)")
     ap.add_argument("--name", default="cooperative")
+    ap.add_argument("--out", default=str(RESULTS), help="the folder of NAME.csv and NAME.md")
     ap.add_argument("--fresh", action="store_true")
     ap.add_argument("--report", action="store_true", help="only rewrite the tables from the CSV")
     args = ap.parse_args(argv)
-    csv_path, md_path = RESULTS / f"{args.name}.csv", RESULTS / f"{args.name}.md"
+    csv_path, md_path = Path(args.out) / f"{args.name}.csv", Path(args.out) / f"{args.name}.md"
     if args.fresh and csv_path.exists():
         csv_path.unlink()
     mine = code_id()
@@ -297,7 +300,7 @@ def main(argv: list[str] | None = None) -> int:
 def run_all(args: argparse.Namespace, csv_path: Path, mine: str, base_code: str | None, base_label: str) -> None:
     """Every (instance, limit, engine) run not yet stored with this code, the baseline's first."""
     done = {(r["instance"], r["engine"], float(r["limit_s"]), r["code"], r["instance_sha"]) for r in read_rows(csv_path)}
-    RESULTS.mkdir(parents=True, exist_ok=True)
+    csv_path.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         if base_code is not None:
             export_tree(base_code, Path(tmp))

@@ -135,7 +135,7 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
         if ons is not None:
             starts.append(("ons", ons))
         found = plan_trips(inst, dl, seed=options.seed, initial=starts, fleet=options.fleet,
-                           max_iterations=options.max_iterations)
+                           max_iterations=options.max_iterations, lower_bound=lower)
     return _result(inst, found, starts, lower, kind, t0)
 
 

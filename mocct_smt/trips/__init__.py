@@ -98,6 +98,7 @@ def plan_trips(
     initial: Sequence[tuple[str, Sequence[Step]]] = (),
     fleet: bool = True,
     max_iterations: int | None = None,
+    lower_bound: float = 0.0,
 ) -> TripPlan | None:
     """The cheapest plan of trips the search finds before ``deadline`` (or ``max_iterations`` rounds).
 
@@ -116,6 +117,8 @@ def plan_trips(
         Whether to start from PyVRP's routes of the mixed fleet as well.
     max_iterations
         Stop after this many rounds.
+    lower_bound
+        A proven lower bound: the search stops once its plan meets it.
 
     Returns
     -------
@@ -137,7 +140,7 @@ def plan_trips(
             routes = fleet_trips(ctx, seconds, seed)
             if routes is not None:
                 starts.append(("fleet", routes))
-    outcome = TripSearch(ctx, seed).run(starts, deadline, max_iterations)
+    outcome = TripSearch(ctx, seed).run(starts, deadline, max_iterations, lower_bound)
     if outcome.best is None:
         return None
     try:

@@ -134,6 +134,7 @@ class TripSearch:
         starts: Sequence[tuple[str, Sequence[Trip]]],
         deadline: Deadline,
         max_iterations: int | None = None,
+        lower_bound: float = 0.0,
     ) -> SearchOutcome:
         """Start from the cheapest of ``starts`` and the greedy insertion, then destroy and repair until stopped.
 
@@ -145,6 +146,8 @@ class TripSearch:
             Asked once per round; its reason is ``SearchOutcome.stopped``.
         max_iterations
             Stop after this many rounds (default: only the deadline).
+        lower_bound
+            A proven lower bound: the search stops once its best plan meets it.
 
         Returns
         -------
@@ -165,6 +168,8 @@ class TripSearch:
         initial = deadline.remaining()
         try:
             while max_iterations is None or out.iterations < max_iterations:
+                if out.best.cost <= lower_bound + 1e-9 * max(1.0, lower_bound):
+                    break
                 why = deadline.reason()
                 if why is not None:
                     out.stopped = why
