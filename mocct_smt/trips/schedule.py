@@ -1,7 +1,8 @@
 """Trips as MOCCT steps over the robots, and the plan's exact cost.
 
-Step by step, each trip whose next tow is due offers it (a trip's tows go in
-successive steps, one per step). The trips under way go first (their units
+Step by step, each trip whose next tow is due offers it (a trip's feeders
+first, several in a step if robots are free; then its legs, in successive
+steps, one per step). The trips under way go first (their units
 stand where the next leg starts; a bundle left waiting while its unit serves
 another trip costs the way back). Then, among the offers, the one whose
 cheapest free unit makes the longest leg goes first under ``combine: max``
@@ -28,7 +29,7 @@ from dataclasses import dataclass
 from ..model import Combine
 from ..steps import Operation, State, Step, combine_lengths, initial_state, unit_lengths
 from .context import TripContext
-from .geometry import Trip, TripGeometry
+from .geometry import Trip, TripGeometry, trip_sites
 
 __all__ = ["Schedule", "Scheduler"]
 
@@ -83,17 +84,20 @@ class Scheduler:
             self.site_objects.setdefault(spec.site, []).append(o)
 
     def tows(self, trips: Sequence[Trip]) -> list[list[_Tow]] | None:
-        """Per trip, its tows; ``None`` when a trip is infeasible."""
+        """Per trip, its tows: the feeders' (solo, onto the hub) first, then the legs; ``None`` when a trip is infeasible."""
         out = []
+        mass_of = self.ctx.mass
         for trip in trips:
             dest = self.geo.dest(trip)
             if dest is None or not self.geo.feasible(trip):
                 return None
             solo = self.geo.solo_tows(trip)
-            tows, mass = [], 0
             stops = trip.stops
+            hub = stops[0][0]
+            tows = [_Tow(False, (f,), f, hub, mass_of[f]) for f in trip.feeders]
+            mass = sum(mass_of[f] for f in trip.feeders)
             for i, stop in enumerate(stops):
-                mass += sum(self.ctx.mass[x] for x in stop)
+                mass += sum(mass_of[x] for x in stop)
                 to = stops[i + 1][0] if i + 1 < len(stops) else dest
                 tows.append(_Tow(not solo[i], tuple(sorted(stop)), stop[0], to, mass))
             out.append(tows)
@@ -114,7 +118,7 @@ class Scheduler:
         tows = self.tows(trips)
         if tows is None or not self._meets_goal(trips):
             return None
-        run = _Run(self, tows)
+        run = _Run(self, tows, [len(t.feeders) for t in trips])
         while run.left:
             if len(run.steps) >= self.inst.horizon or not run.step():
                 return None
@@ -125,10 +129,9 @@ class Scheduler:
         final = [o.site for o in self.inst.objects]
         for trip in trips:
             g = self.geo.dest(trip)
-            for stop in trip.stops:
-                for x in stop:
-                    for o in self.site_objects.get(x, ()):
-                        final[o] = g if g is not None else final[o]
+            for x in trip_sites(trip):
+                for o in self.site_objects.get(x, ()):
+                    final[o] = g if g is not None else final[o]
         return bool(self.inst.goal_test(tuple(final)))
 
     def cheapest_unit(
@@ -154,8 +157,8 @@ class Scheduler:
 class _Run:
     """One scheduling run: the robots' positions and partners, each trip's next tow, the steps so far."""
 
-    def __init__(self, scheduler: Scheduler, tows: list[list[_Tow]]) -> None:
-        self.s, self.tows = scheduler, tows
+    def __init__(self, scheduler: Scheduler, tows: list[list[_Tow]], feeders: list[int]) -> None:
+        self.s, self.tows, self.feeders = scheduler, tows, feeders
         s0 = initial_state(scheduler.inst)
         self.pos, self.partner = list(s0.robot_pos), list(s0.partner)
         self.next = [0] * len(tows)
@@ -173,13 +176,15 @@ class _Run:
             choice = self._choose(ready, free)
             if choice is None:
                 break
-            t, robots = choice
-            tow = self.tows[t][self.next[t]]
-            ops.append(Operation(robots, tow.sources, tow.anchor, tow.dest))
-            free.difference_update(robots)
-            ready.remove(t)
-            self.next[t] += 1
-            self.left -= 1
+            t, units = choice
+            for robots in units:
+                tow = self.tows[t][self.next[t]]
+                ops.append(Operation(robots, tow.sources, tow.anchor, tow.dest))
+                free.difference_update(robots)
+                self.next[t] += 1
+                self.left -= 1
+            if self.next[t] >= self.feeders[t]:
+                ready.remove(t)  # a leg, or the last feeder: the trip's next tow waits for the next step
         if not ops:
             return False
         state = State((), tuple(self.pos), tuple(self.partner))
@@ -189,19 +194,41 @@ class _Run:
         self.steps.append(tuple(sorted(ops)))
         return True
 
-    def _choose(self, ready: list[int], free: set[int]) -> tuple[int, tuple[int, ...]] | None:
-        """The offer that goes next (module docstring) and its unit."""
+    def _offer(self, t: int, free: set[int]) -> tuple[float, list[tuple[int, ...]]] | None:
+        """Trip ``t``'s offer: its next leg, or its feeders left (all together, or one at a time where they outnumber
+        the robots), each with its unit, and the longest leg among them."""
         s, d = self.s, self.s.inst.dist
-        choice: tuple[tuple[bool, float], int, tuple[int, ...]] | None = None
-        for t in ready:
-            tow = self.tows[t][self.next[t]]
-            unit = s.cheapest_unit(tow, free, self.pos, self.partner)
+        first, last = self.next[t], (self.feeders[t] if self.next[t] < self.feeders[t] else self.next[t] + 1)
+        units: list[tuple[int, ...]] = []
+        longest = 0.0
+        left = set(free)
+        for tow in self.tows[t][first:last]:
+            unit = s.cheapest_unit(tow, left, self.pos, self.partner)
             if unit is None:
+                break
+            units.append(unit[0])
+            left.difference_update(unit[0])
+            longest = max(longest, unit[1] + s.inst.perimeter(tow.sources) + d[tow.anchor][tow.dest])
+        if not units:
+            return None
+        if len(units) < last - first:
+            if last - first <= self.s.inst.n_robots:
+                return None  # the feeders go together, in a step with robots enough for them all
+            units = units[:1]  # more feeders than robots: one at a time
+        return longest, units
+
+    def _choose(self, ready: list[int], free: set[int]) -> tuple[int, list[tuple[int, ...]]] | None:
+        """The offer that goes next (module docstring) and its units."""
+        s = self.s
+        choice: tuple[tuple[bool, float], int, list[tuple[int, ...]]] | None = None
+        for t in ready:
+            offer = self._offer(t, free)
+            if offer is None:
                 continue
-            leg = unit[1] + s.inst.perimeter(tow.sources) + d[tow.anchor][tow.dest]
+            leg, units = offer
             key = (self.next[t] > 0, leg if s.max else -leg)
             if choice is None or key > choice[0]:
-                choice = (key, t, unit[0])
+                choice = (key, t, units)
         return None if choice is None else (choice[1], choice[2])
 
     def _move(self, ops: list[Operation]) -> None:

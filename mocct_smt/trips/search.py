@@ -237,7 +237,7 @@ class TripSearch:
         mixed = [t for t, trip in enumerate(trips) if self.geo.mixed(trip)]
         out = list(trips)
         for t in self.rng.sample(mixed, min(len(mixed), self.rng.randint(1, 3))):
-            out[t] = Trip(out[t].stops, not out[t].paired)
+            out[t] = out[t]._replace(paired=not out[t].paired)
         return out
 
     def _pick_random(self, trips: list[Trip], k: int) -> set[int]:

@@ -28,12 +28,14 @@ import warnings
 from collections.abc import Sequence
 
 from ..routing.solver import distance_scale, patience
-from ..steps import Step
+from ..steps import Operation, Step
 from .context import TripContext
-from .geometry import Stop, Trip, TripGeometry
+from .geometry import Stop, Trip, TripGeometry, trip_sites
 
 __all__ = ["FLEET_SCALE", "compact", "direct_trips", "fleet_trips", "trips_of_steps"]
 
+#: A mass no unit tows (for sites that hold no loose object).
+INF_MASS = 1 << 62
 #: Distances are handed to PyVRP times this factor (at most), rounded.
 FLEET_SCALE = 10.0
 
@@ -147,6 +149,10 @@ def _routes_as_trips(ctx: TripContext, routes: Sequence[object], kinds: list[boo
 def trips_of_steps(ctx: TripContext, steps: Sequence[Step]) -> list[Trip] | None:
     """A plan read as trips (module docstring), or ``None`` where it has no such reading.
 
+    A solo tow of one light object onto a loose site whose own object has
+    not moved yet, before anything else arrives there, is a feeder of the
+    trip that later starts from that site.
+
     Parameters
     ----------
     ctx
@@ -159,59 +165,90 @@ def trips_of_steps(ctx: TripContext, steps: Sequence[Step]) -> list[Trip] | None
     list of Trip or None
         Trips holding every loose site once, each feasible.
     """
-    geo = TripGeometry(ctx)
-    fresh = set(ctx.loose)  # loose sites whose own object has not moved yet
-    carried: dict[int, int] = {}  # site -> the trip whose bundle waits there
-    trips: list[list[Stop]] = []
-    robots: list[list[int]] = []  # per trip, the robots of each of its tows
+    reading = _Reading(ctx)
     for step in steps:
+        if not reading.step(step):
+            return None
+    return reading.trips()
+
+
+class _Reading:
+    """A plan read as trips, step by step (:func:`trips_of_steps`)."""
+
+    def __init__(self, ctx: TripContext) -> None:
+        self.ctx, self.geo = ctx, TripGeometry(ctx)
+        self.fresh = set(ctx.loose)  # loose sites whose own object has not moved yet
+        self.carried: dict[int, int] = {}  # site -> the trip whose bundle waits there
+        self.feeding: dict[int, list[int]] = {}  # site -> the feeders towed onto it so far
+        self.stops: list[list[Stop]] = []
+        self.feeders: list[tuple[int, ...]] = []
+        self.robots: list[list[int]] = []  # per trip, the robots of each of its legs
+
+    def _feeds(self, op: Operation, owners: set[int]) -> bool:
+        """Whether ``op`` is a feeder's tow (module docstring of :func:`trips_of_steps`)."""
+        (x,) = op.sources if len(op.sources) == 1 else (None,)
+        return (
+            not owners and len(op.robots) == 1 and x in self.fresh and op.dest in self.fresh
+            and op.dest not in self.carried and self.ctx.mass.get(x, INF_MASS) <= self.ctx.cap1
+        )
+
+    def step(self, step: Step) -> bool:
+        """Read one step; ``False`` where it has no reading as trips."""
         arrivals: list[tuple[int, int]] = []
         for op in step:
-            owners = {carried.pop(x) for x in op.sources if x in carried}
+            owners = {self.carried.pop(x) for x in op.sources if x in self.carried}
             if len(owners) > 1:
-                return None
-            stop = [x for x in (op.anchor, *op.sources) if x in fresh and x in op.sources]
-            stop = list(dict.fromkeys(stop))
-            fresh.difference_update(stop)
-            t = owners.pop() if owners else len(trips)
-            if t == len(trips):
-                trips.append([])
-                robots.append([])
+                return False
+            if self._feeds(op, owners):
+                self.fresh.discard(op.sources[0])
+                self.feeding.setdefault(op.dest, []).append(op.sources[0])
+                continue
+            stop = list(dict.fromkeys(x for x in (op.anchor, *op.sources) if x in self.fresh and x in op.sources))
+            self.fresh.difference_update(stop)
+            t = owners.pop() if owners else self._open(stop)
             if stop:
-                trips[t].append((stop[0], *sorted(stop[1:])))
-                robots[t].append(len(op.robots))
+                self.stops[t].append((stop[0], *sorted(stop[1:])))
+                self.robots[t].append(len(op.robots))
             arrivals.append((op.dest, t))
         for dest, t in arrivals:
-            if dest in ctx.mass:
-                if carried.get(dest, t) != t:
+            if dest in self.ctx.mass:
+                if self.carried.get(dest, t) != t or dest in self.feeding:
+                    return False
+                self.carried[dest] = t
+        return True
+
+    def _open(self, stop: list[int]) -> int:
+        """A new trip whose first stop is ``stop``, with the feeders towed onto its sites (they feed its hub)."""
+        fed = [f for x in stop for f in self.feeding.pop(x, [])]
+        self.stops.append([])
+        self.feeders.append(tuple(sorted(fed)))
+        self.robots.append([])
+        return len(self.stops) - 1
+
+    def trips(self) -> list[Trip] | None:
+        """The trips read, re-anchored where needed, if they hold every loose site once and are feasible.
+
+        A trip is paired where a pair towed a leg a solo robot could have.
+        """
+        geo, out = self.geo, []
+        if self.feeding:
+            return None  # feeders left on a site no trip took on
+        for raw, feeders, robots in zip(self.stops, self.feeders, self.robots, strict=True):
+            if not raw:
+                continue
+            trip = geo.new(tuple(raw), feeders=feeders)
+            for i, stop in enumerate(trip.stops):
+                fixed = geo.best_anchor(trip, i, stop)
+                if fixed is None:
                     return None
-                carried[dest] = t
-    return _checked(geo, ctx, trips, robots, fresh)
-
-
-def _checked(
-    geo: TripGeometry, ctx: TripContext, trips: list[list[Stop]], robots: list[list[int]], fresh: set[int]
-) -> list[Trip] | None:
-    """The trips read back, each re-anchored where needed, if they hold every loose site once and are feasible.
-
-    A trip is paired where a pair towed a leg a solo robot could have."""
-    out: list[Trip] = []
-    for t, raw in enumerate(trips):
-        if not raw:
-            continue
-        trip = geo.new(tuple(raw))
-        if geo.mixed(trip):
-            could = geo.solo_tows(Trip(trip.stops))
-            trip = Trip(trip.stops, any(c and k == 2 for c, k in zip(could, robots[t], strict=True)))
-        for i, stop in enumerate(trip.stops):
-            fixed = geo.best_anchor(trip, i, stop)
-            if fixed is None:
+                trip = geo.new((*trip.stops[:i], fixed, *trip.stops[i + 1 :]), trip)
+            if geo.mixed(trip):
+                could = geo.solo_tows(trip._replace(paired=False))
+                trip = trip._replace(paired=any(c and k == 2 for c, k in zip(could, robots, strict=True)))
+            if not geo.feasible(trip):
                 return None
-            trip = geo.new((*trip.stops[:i], fixed, *trip.stops[i + 1 :]), trip)
-        if not geo.feasible(trip):
+            out.append(trip)
+        seen = sorted(x for trip in out for x in trip_sites(trip))
+        if self.fresh or seen != list(self.ctx.loose):
             return None
-        out.append(trip)
-    seen = [x for trip in out for stop in trip.stops for x in stop]
-    if fresh or sorted(seen) != list(ctx.loose):
-        return None
-    return out
+        return out

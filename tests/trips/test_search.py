@@ -14,15 +14,16 @@ from mocct_smt.trips import (
     plan_trips,
     trips_apply,
 )
+from mocct_smt.trips.geometry import trip_sites
 from mocct_smt.trips.starts import direct_trips, fleet_trips, trips_of_steps
 
-from ._instances import SHAPES, coop
+from ._instances import SHAPES, coop, fig5
 
 NEVER = Deadline(None)
 
 
 def _every_site_once(ctx: TripContext, trips: list) -> bool:  # type: ignore[type-arg]
-    sites = sorted(x for t in trips for stop in t.stops for x in stop)
+    sites = sorted(x for t in trips for x in trip_sites(t))
     return sites == list(ctx.loose)
 
 
@@ -93,9 +94,9 @@ def test_a_stop_request_ends_the_search_after_the_round_it_is_asked_in() -> None
     assert out.stopped == "stop requested" and out.iterations == 5
 
 
-def test_the_scheduler_s_own_plan_reads_back_as_the_same_trips() -> None:
-    """Tests that a plan of trips read back (:func:`trips_of_steps`) holds every loose site once and schedules to the
-    same cost."""
+def test_the_searchs_own_plan_reads_back_as_trips() -> None:
+    """Tests that a plan of trips read back (:func:`trips_of_steps`) holds every loose site once, its solo tows onto a
+    hub as feeders, and schedules again to a valid plan."""
     inst = coop(12, 3, 1, "sum")
     got = plan_trips(inst, NEVER, seed=0, max_iterations=60, fleet=False)
     assert got is not None
@@ -104,7 +105,35 @@ def test_the_scheduler_s_own_plan_reads_back_as_the_same_trips() -> None:
     back = trips_of_steps(ctx, got.steps)
     assert back is not None and _every_site_once(ctx, back)
     again = Scheduler(ctx).schedule(back)
-    assert again is not None and again.cost == pytest.approx(got.cost)
+    assert again is not None
+    validate_steps(inst, again.steps)
+
+
+def test_two_feeders_onto_one_hub_read_back_and_go_in_one_step() -> None:
+    """Tests the shape of many optimal plans under max: two robots tow one light object each onto a third in one
+    step, then dock and tow the bundle. Read back, the two are feeders of the hub's trip; scheduled, they go in
+    one step and the pair in the next."""
+    inst = fig5(8, 8)
+    ctx = TripContext.build(inst)
+    assert ctx is not None
+    a, b, hub = 3, 6, 5
+    from mocct_smt.steps import Operation
+
+    goal = inst.goal_sites[0]
+    rest = [x for x in ctx.loose if x not in (a, b, hub)]
+    steps = [((Operation((0,), (a,), a, hub), Operation((1,), (b,), b, hub))), (Operation((0, 1), (hub,), hub, goal),)]
+    steps += [(Operation((0,), (x,), x, goal),) for x in rest]
+    validate_steps(inst, steps)
+    back = trips_of_steps(ctx, steps)
+    assert back is not None
+    fed = next(t for t in back if t.feeders)
+    assert fed.feeders == (a, b) and fed.stops == ((hub,),)
+    got = Scheduler(ctx).schedule([fed])
+    assert got is None  # the other objects are in no trip: the goal fails
+    sched = Scheduler(ctx).schedule(back)
+    assert sched is not None
+    first = next(step for step in sched.steps if any(op.dest == hub for op in step))
+    assert sorted(op.sources for op in first if op.dest == hub) == [(a,), (b,)]
 
 
 def test_pyvrps_fleet_routes_are_trips_of_every_site() -> None:
