@@ -131,8 +131,9 @@ def test_capabilities_say_what_each_engine_promises() -> None:
     provers = {"auto", "exact", "smt", "astar", "pddl:symk-opt", "pddl:fast-downward-opt"}
     assert {n for n, c in caps.items() if c.proves_optimality} == provers
     assert set(NEVER_PROVE) == set(engine_names()) - provers
-    assert set(NEVER_OPTIMAL) == set(NEVER_PROVE) - {"lns"}  # lns says optimal when its plan meets its bound
-    assert {n for n, c in caps.items() if c.randomised} == {"auto", "lns"}
-    assert {n for n, c in caps.items() if c.warm_start} == {"auto", "lns"}
+    # lns and trips say optimal when their plan meets their bound
+    assert set(NEVER_OPTIMAL) == set(NEVER_PROVE) - {"lns", "trips"}
+    assert {n for n, c in caps.items() if c.randomised} == {"auto", "lns", "trips"}
+    assert {n for n, c in caps.items() if c.warm_start} == {"auto", "lns", "trips"}
     for name, c in caps.items():
         assert not c.proves_optimality or (c.reports_optimal and c.proves_infeasibility), name
