@@ -10,7 +10,8 @@ Start
     fleet of solo robots and pairs (:func:`~mocct_smt.trips.starts.fleet_trips`),
     a greedy insertion, the given plan (``initial``) and ``ons``'s plan
     (through the registry, :data:`ONS_SHARE` of the time, at most
-    :data:`ONS_SECONDS`), the last two read back as trips. Whichever of them
+    :data:`ONS_SECONDS`, on at most :data:`ONS_OBJECTS` objects), the last
+    two read back as trips. Whichever of them
     is cheapest is the start; the result is never worse than any of them
     (``ons``'s plan and the given one are candidates as they are).
 
@@ -51,13 +52,17 @@ from .lower import root_lower_bound
 from .options import Options
 from .search import search_limits
 
-__all__ = ["BOUND_SHARE", "DEFAULT_TIME_LIMIT", "ONS_SECONDS", "ONS_SHARE", "TripsOptions", "run", "solve_trips"]
+__all__ = [
+    "BOUND_SHARE", "DEFAULT_TIME_LIMIT", "ONS_OBJECTS", "ONS_SECONDS", "ONS_SHARE", "TripsOptions", "run", "solve_trips",
+]
 
 #: Seconds of search when no time limit is given.
 DEFAULT_TIME_LIMIT = 30.0
-#: Share of the time ``ons`` gets for a start, and its seconds at most.
+#: Share of the time ``ons`` gets for a start, and its seconds at most; and the most objects it is tried on
+#: (above, ons finds no plan of its own in seconds: 15 objects, 5 s, the direct plan as its fallback).
 ONS_SHARE = 0.1
 ONS_SECONDS = 3.0
+ONS_OBJECTS = 12
 #: Share of the time the lower bound may take (it is computed first).
 BOUND_SHARE = 0.1
 EPS = 1e-9
@@ -131,7 +136,7 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
         starts: list[tuple[str, Sequence[Step]]] = []
         if options.initial is not None:
             starts.append(("initial", tuple(options.initial)))
-        ons = _ons_plan(inst, dl) if options.ons else None
+        ons = _ons_plan(inst, dl) if options.ons and inst.n_objects <= ONS_OBJECTS else None
         if ons is not None:
             starts.append(("ons", ons))
         found = plan_trips(inst, dl, seed=options.seed, initial=starts, fleet=options.fleet,
