@@ -59,7 +59,7 @@ Result
     (:func:`mocct_smt.bounds.heuristic.root_bound`, obtained through
     :func:`mocct_smt.bounds.obtain`): the root value of ``astar``'s
     admissible heuristic, or, with at most three robots and more than
-    :data:`ASTAR_OBJECTS` objects, where that heuristic's walk bound is
+    :data:`~.lower.ASTAR_OBJECTS` objects, where that heuristic's walk bound is
     exponential, its per-object part ``h_req`` where that part's premise
     holds (else none); ``stats.lower_bound_kind`` names the bound used.
     On a routing problem the routing bound, where its premises hold.
@@ -82,6 +82,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import goal_named_sites, obtain
+from ..deadline import now
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -92,6 +93,7 @@ from ..steps import Operation, State, Step, apply_step, initial_state, pair_unit
 from ..validate import validate_steps
 from . import get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
+from .lower import ASTAR_ROBOTS, astar_affordable, root_lower_bound
 from .options import Options
 from .search import SearchLimits, best_first, canonical_key, decomposed
 
@@ -105,15 +107,9 @@ MAX_FREE = 4
 WINDOW_NODES = 100_000
 #: Most seconds one window repair may take.
 WINDOW_SECONDS = 2.0
-#: Most robots for which the ``tail`` repair always runs astar, and the first
-#: neighbourhood is the whole plan.
-ASTAR_ROBOTS = 3
 #: With more robots, the ``tail`` repair runs astar when at most this many
 #: non-goal sites still hold objects.
 ASTAR_SITES = 3
-#: With at most three robots, astar's heuristic adds a walk bound exponential
-#: in the objects: astar runs (and gives the root bound) only up to this many.
-ASTAR_OBJECTS = 12
 #: Share of the time limit PyVRP gets for the starting routes on a pure routing instance.
 ROUTE_SHARE_PURE = 0.6
 #: Elsewhere (a route view that is not pure): this share, at most ROUTE_SECONDS_MIXED seconds.
@@ -344,7 +340,7 @@ class _WindowRepair:
                     for k in range(nxt, len(near)):
                         if m0 + mass[near[k]] <= cap2:
                             stack.append(((*S0, near[k]), m0 + mass[near[k]], k + 1))
-                    if time.perf_counter() > self.deadline:
+                    if now() > self.deadline:
                         raise _TooBig
                     S = tuple(sorted(S0))
                     src = 0
@@ -387,7 +383,7 @@ class _WindowRepair:
                     if src & (srcs | dsts) or dst & srcs:
                         continue
                     nodes[0] += 1
-                    if nodes[0] > WINDOW_NODES or (nodes[0] & 1023 == 0 and time.perf_counter() > deadline):
+                    if nodes[0] > WINDOW_NODES or (nodes[0] & 1023 == 0 and now() > deadline):
                         raise _TooBig
                     c = max(cost, *ls) if combine_max else cost + sum(ls)
                     if c >= cutoff:
@@ -455,11 +451,6 @@ class _WindowRepair:
             self.plan.pop()
 
 
-def _astar_affordable(inst: Instance, loose: int) -> bool:
-    """Whether astar's heuristic is cheap enough here: with at most three robots it adds a walk bound exponential in the objects."""
-    return inst.n_robots > ASTAR_ROBOTS or loose <= ASTAR_OBJECTS
-
-
 @dataclass(frozen=True)
 class _Start:
     """The plan ``lns`` starts from, and where it came from."""
@@ -508,7 +499,7 @@ def _start_plan(
         routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
         if routes is not None:
             found.append(_Start(routes[0], routes[1], "routes"))
-    left = deadline - time.perf_counter()
+    left = deadline - now()
     # with PyVRP's routes in hand ons is one more candidate; beside the direct plan alone, the main one
     share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
     ons_seconds = left if not found else min(left, limit * share)
@@ -554,6 +545,7 @@ def _routing_bound(inst: Instance, limit: float) -> Any:
         return None
     if view is None or not view.pure:
         return None
+    # the routing bound reads time.perf_counter(), not the deadlines' clock
     return obtain(inst, "routing", view=view, deadline=time.perf_counter() + BOUND_SHARE * limit)
 
 
@@ -602,7 +594,7 @@ def solve_lns(
         (:class:`~mocct_smt.stats.LnsStats`).
     """
     limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
-    t0 = time.perf_counter()
+    t0 = now()
     deadline = t0 + limit
     rng = random.Random(seed)
     # the start first: a plan must not wait for a bound that may not finish in time
@@ -610,7 +602,7 @@ def solve_lns(
     if progress is not None and direct is not None:
         progress(ProgressEvent("lns", direct[1], steps=direct[0]))  # a plan at once, before ons's start (batch keeps it)
     start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
-    h_astar, lower, bound_kind = _lower_bound(inst)
+    h_astar, lower, bound_kind = root_lower_bound(inst)
     stats = LnsStats(
         start_cost=start.cost, start_kind=start.kind, start_stats=start.ons_stats, lower_bound_kind=bound_kind
     )
@@ -622,7 +614,7 @@ def solve_lns(
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
     search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0, progress=progress, stop=stop)
     stopped = search.run(max_iterations)
-    stats.time_s = round(time.perf_counter() - t0, 6)
+    stats.time_s = round(now() - t0, 6)
     stats.history = search.history
     stats.iterations = search.iterations
     stats.tries = search.tries
@@ -634,26 +626,9 @@ def solve_lns(
     return SolveResult(status, tuple(search.plan), cost, min(lower, cost), "lns", inst.horizon, stats)
 
 
-def _lower_bound(inst: Instance) -> tuple[Any, float, str]:
-    """astar's heuristic, the root lower bound and the name of the bound that gave it; none if the deadline comes first.
-
-    The root bound (:func:`~mocct_smt.bounds.heuristic.root_bound`) is
-    astar's heuristic at the initial state where that is affordable
-    (:func:`_astar_affordable`), else ``h_req`` there where its premise
-    holds, else nothing; its kind says which.
-    """
-    try:
-        h_astar: Any = obtain(inst, "astar")
-        affordable = _astar_affordable(inst, inst.n_objects)
-        root = obtain(inst, "root", h=h_astar if affordable else None)
-    except DeadlineReached:
-        return None, 0.0, "none (the deadline came first)"
-    return h_astar, root.value, root.kind
-
-
 def _without_start(inst: Instance, start: _Start, lower: float, stats: LnsStats, t0: float) -> SolveResult:
     """The result when no start plan was found: ``infeasible`` on ons's proof, else ``unknown`` with the lower bound."""
-    stats.time_s = round(time.perf_counter() - t0, 6)
+    stats.time_s = round(now() - t0, 6)
     stats.history = []
     if start.status is Status.INFEASIBLE:
         return SolveResult(Status.INFEASIBLE, None, None, None, "lns", inst.horizon, stats)
@@ -690,7 +665,7 @@ class _Improvement:
         self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
         self.states, self.costs = _replay(inst, plan)
         self.cost = sum(self.costs)
-        self.history: list[list[float]] = [[round(time.perf_counter() - t0, 4), self.cost]]
+        self.history: list[list[float]] = [[round(now() - t0, 4), self.cost]]
         self.score = {k: 1.0 for k in KINDS}
         self.improvements = {k: 0 for k in KINDS}
         self.tries = {k: 0 for k in KINDS}
@@ -706,7 +681,7 @@ class _Improvement:
                 return "interrupted"
             if self.stop is not None and self.stop():
                 return "stop requested"
-            if time.perf_counter() >= self.deadline:
+            if now() >= self.deadline:
                 return "time limit"
             if max_iterations is not None and self.iterations >= max_iterations:
                 return None
@@ -729,7 +704,7 @@ class _Improvement:
     def _whole_first(self) -> bool:
         """Whether the next tail repair is the whole plan: few robots, not tried yet, and astar affordable."""
         inst = self.inst
-        return inst.n_robots <= ASTAR_ROBOTS and not self.tried_whole and _astar_affordable(inst, inst.n_objects)
+        return inst.n_robots <= ASTAR_ROBOTS and not self.tried_whole and astar_affordable(inst, inst.n_objects)
 
     def _pick_kind(self) -> str:
         """A neighbourhood kind drawn by score (ALNS), or ``tail`` while the whole plan is to be tried first."""
@@ -754,7 +729,7 @@ class _Improvement:
         new_cost = sum(new_costs)
         if new_cost < self.cost - EPS and bool(inst.goal_test(new_states[-1].obj_site)) and len(found) <= inst.horizon:
             self.plan, self.states, self.costs, self.cost = found, new_states, new_costs, new_cost
-            self.history.append([round(time.perf_counter() - self.t0, 4), self.cost])
+            self.history.append([round(now() - self.t0, 4), self.cost])
             self.improvements[kind] += 1
             self.score[kind] += 1.0
             self._report()
@@ -795,7 +770,7 @@ def _window_move(
             return None
     free, objs = closed
     extra = 1 if len(plan) < inst.horizon and rng.random() < 0.3 else 0
-    got = _solve_window(inst, states, plan, i, j, free, objs, extra, min(deadline, time.perf_counter() + WINDOW_SECONDS))
+    got = _solve_window(inst, states, plan, i, j, free, objs, extra, min(deadline, now() + WINDOW_SECONDS))
     if got is None:
         return None
     return plan[:i] + got[0] + plan[j:]
@@ -820,7 +795,7 @@ def _tail_move(
     n = len(plan)
     i = 0 if whole else rng.randrange(n)
     goal_sites = set(inst.goal_sites)
-    remaining = deadline - time.perf_counter()
+    remaining = deadline - now()
     if remaining <= 0:
         return None, False
     proven = False
@@ -828,7 +803,7 @@ def _tail_move(
     tail_cost = sum(_step_cost(inst, states[t], plan[t]) for t in range(i, n))
     best_tail: tuple[Step, ...] | None = None
     loose = len({x for x in states[i].obj_site if x not in goal_sites})
-    if (inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES) and _astar_affordable(inst, loose):
+    if (inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES) and astar_affordable(inst, loose):
         limit = min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0)
         res = best_first(
             sub,
@@ -848,7 +823,7 @@ def _tail_move(
         # proof: its first goal is optimal, and with none no plan is cheaper
         # than the current one
         proven = i == 0 and "stopped" not in res.stats
-    remaining = deadline - time.perf_counter()
+    remaining = deadline - now()
     if remaining > 0 and not proven:
         weight = rng.uniform(0.3, 1.0)
         budget = rng.choice([500, 1000, 2000, 4000])
