@@ -130,9 +130,13 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
     options = options or TripsOptions()
     t0 = now()
     with active(deadline) as dl:
-        if not trips_apply(inst):
-            return _fallback(inst, dl, t0)
-        lower, kind = _lower_bound(inst, dl)
+        try:
+            if not trips_apply(inst):
+                return _fallback(inst, dl, t0)
+            lower, kind = _lower_bound(inst, dl)
+        except DeadlineReached as exc:  # before any plan: say so, with no plan (auto keeps its first one)
+            stats = TripsStats(time_s=round(now() - t0, 6), stopped=str(exc) or "time limit")
+            return SolveResult(Status.UNKNOWN, None, None, None, "trips", inst.horizon, stats)
         starts: list[tuple[str, Sequence[Step]]] = []
         if options.initial is not None:
             starts.append(("initial", tuple(options.initial)))

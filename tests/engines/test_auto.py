@@ -175,8 +175,8 @@ def test_a_gap_reached_through_a_helper_hands_over_its_plan(monkeypatch: pytest.
     from mocct_smt.engines import auto
 
     outcomes: list[str] = []
-    done = auto._Helpers.astar_done
-    monkeypatch.setattr(auto._Helpers, "astar_done", lambda self, outcome: (outcomes.append(outcome), done(self, outcome)))
+    done = auto._Helpers.main_done
+    monkeypatch.setattr(auto._Helpers, "main_done", lambda self, outcome: (outcomes.append(outcome), done(self, outcome)))
     inst = Instance.from_dict(generate_instance(20, 2, 3))
     res = solve(inst, "auto", time_limit=600, gap=0.95, cores=2, quick=0.0)
     assert outcomes == ["stop"]
