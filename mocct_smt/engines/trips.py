@@ -3,7 +3,8 @@
 For the cooperative instances of a lab: objects in clusters, some that only
 a docked pair can tow, a goal that sends them to goal sites. Where trips do
 not apply (:func:`~mocct_smt.trips.trips_apply`) it returns ``ons``'s result
-(``stats.fallback``: ``"ons"``), found through the registry.
+(``stats.fallback``: ``"lns"``, which starts from ``ons`` and reports a
+lower bound), found through the registry.
 
 Start
     The cheapest schedule of the direct trips, PyVRP's routes of a mixed
@@ -35,6 +36,7 @@ Time limit
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -105,10 +107,12 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     limits = search_limits(opts)
     limit = DEFAULT_TIME_LIMIT if opts.time_limit is None else opts.time_limit
     deadline = Deadline.after(limit, memory_mb=limits.memory_mb(), stop=opts.stop)
-    return solve_trips(inst, deadline, options)
+    return solve_trips(inst, deadline, options, fallback_opts=dataclasses.replace(opts, extra={}))
 
 
-def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None = None) -> SolveResult:
+def solve_trips(
+    inst: Instance, deadline: Deadline, options: TripsOptions | None = None, fallback_opts: EngineOptions | None = None
+) -> SolveResult:
     """The search of the module docstring, until ``deadline`` (tightened by the active one).
 
     Parameters
@@ -119,20 +123,23 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
         When to stop.
     options
         The engine's options (default: :class:`TripsOptions`'s defaults).
+    fallback_opts
+        The limits, progress and stop request handed to lns where trips do
+        not apply (default: none but the deadline).
 
     Returns
     -------
     SolveResult
         ``feasible`` (``optimal`` when the cost meets the lower bound), with
         :class:`~mocct_smt.stats.TripsStats`; ``ons``'s result
-        (``stats.fallback``) where trips do not apply.
+        (``stats.fallback``: lns's result) where trips do not apply.
     """
     options = options or TripsOptions()
     t0 = now()
     with active(deadline) as dl:
         try:
             if not trips_apply(inst):
-                return _fallback(inst, dl, t0)
+                return _fallback(inst, dl, t0, fallback_opts or EngineOptions())
             lower, kind = _lower_bound(inst, dl)
         except DeadlineReached as exc:  # before any plan: say so, with no plan (auto keeps its first one)
             stats = TripsStats(time_s=round(now() - t0, 6), stopped=str(exc) or "time limit")
@@ -148,15 +155,21 @@ def solve_trips(inst: Instance, deadline: Deadline, options: TripsOptions | None
     return _result(inst, found, starts, lower, kind, t0)
 
 
-def _fallback(inst: Instance, dl: Deadline, t0: float) -> SolveResult:
-    """``ons``'s result (through the registry, for the whole time) where trips do not apply (``stats.fallback``)."""
+def _fallback(inst: Instance, dl: Deadline, t0: float, opts: EngineOptions) -> SolveResult:
+    """``lns``'s result (through the registry, for the whole time) where trips do not apply (``stats.fallback``).
+
+    lns starts from ons's plan and reports its lower bound, so the gap and
+    the bound hold here as in every engine with lower bounds.
+    """
     from . import get_engine
 
-    res = get_engine("ons")(inst, EngineOptions(time_limit=dl.remaining()))
-    stats = TripsStats(time_s=round(now() - t0, 6), fallback="ons")
+    res = get_engine("lns")(inst, dataclasses.replace(opts, time_limit=dl.remaining()))
+    stats = TripsStats(time_s=round(now() - t0, 6), fallback="lns")
     if res.stats.get("stopped") is not None:
         stats.stopped = res.stats["stopped"]
-    return SolveResult(res.status, res.steps, res.cost, None, "trips", inst.horizon, stats)
+    if res.stats.get("lower_bound_kind") is not None:
+        stats.lower_bound_kind = res.stats["lower_bound_kind"]
+    return SolveResult(res.status, res.steps, res.cost, res.lower_bound, "trips", inst.horizon, stats)
 
 
 def _lower_bound(inst: Instance, dl: Deadline) -> tuple[float, str]:

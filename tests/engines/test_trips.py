@@ -59,11 +59,11 @@ def test_never_worse_than_the_initial_plan() -> None:
     assert got.stats["starts"]["initial"] <= direct[1] + 1e-9
 
 
-def test_ons_where_trips_do_not_apply() -> None:
-    """Tests that on a goal trips cannot plan (a count) the engine returns ons's plan, saying so."""
+def test_lns_where_trips_do_not_apply() -> None:
+    """Tests that on a goal trips cannot plan (a count) the engine returns lns's plan (started from ons), saying so."""
     inst = load_instance(ROOT / "domains" / "tiny" / "two-goals.yaml")
     got = solve(inst, "trips", time_limit=10)
-    assert got.stats.get("fallback") == "ons" and got.steps is not None
+    assert got.stats.get("fallback") == "lns" and got.steps is not None
 
 
 def test_options_are_checked() -> None:
