@@ -40,7 +40,7 @@ search heuristic imported), the ``smt`` independent of astar's heuristic;
 groups' bound, no earliest order: the baseline, rerun beside it);
 ``smt-static-assume`` smt-static with every check assuming the goal literal
 (``goal_asserted=False``, the engine before 2026-12-24); ``smt-static-cold``
-smt-static without the warm start (``warm_start=False``: under ``sum`` the
+smt-static without the warm start (``warm_start="off"``: under ``sum`` the
 engine before the warm start was on there without the propagator); ``smt-plain``
 the same encoding without any bound. ``--static`` also runs ``smt-z3`` (the
 propagator, z3's proof alone) and ``smt-z3-both`` (the propagator with the
@@ -92,7 +92,7 @@ SMT_STATIC: dict[str, Any] = {"bounds": "static", "dive_seconds": 0, "close_gap"
 #: groups' bound and the earliest order (2026-12-24): the baseline rerun beside it
 
 #: the same without any bound: the encoding alone
-SMT_PLAIN: dict[str, Any] = {"bounds": False, "dive_seconds": 0, "close_gap": False}
+SMT_PLAIN: dict[str, Any] = {"bounds": "none", "dive_seconds": 0, "close_gap": False}
 
 #: ``--static``: the static bounds beside no bounds and astar (label -> engine, options)
 STATIC: dict[str, tuple[str, dict[str, Any]]] = {
@@ -101,7 +101,7 @@ STATIC: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-static-0": ("smt", {**SMT_STATIC, "earliest": False, "groups": False}),
     "smt-static": ("smt", SMT_STATIC),
     "smt-static-assume": ("smt", {**SMT_STATIC, "goal_asserted": False}),
-    "smt-static-cold": ("smt", {**SMT_STATIC, "warm_start": False}),
+    "smt-static-cold": ("smt", {**SMT_STATIC, "warm_start": "off"}),
     "smt-z3": ("smt", SMT_Z3),
     "smt-z3-both": ("smt", {**SMT_Z3, "bounds": "both"}),
 }
@@ -112,7 +112,7 @@ VARIANTS: dict[str, tuple[str, dict[str, Any]]] = {
     "smt-s4": ("smt", {"cut": False, "incremental": True}),  # session 4's defaults
     "smt-nocut": ("smt", {"cut": False}),
     "smt-incremental": ("smt", {"incremental": True}),
-    "smt-nowarm": ("smt", {"warm_start": False}),
+    "smt-nowarm": ("smt", {"warm_start": "off"}),
     "smt-nomerge": ("smt", {"merge": False}),
     "smt-nodive": ("smt", {"dive_seconds": 0}),
     "smt-z3": ("smt", SMT_Z3),

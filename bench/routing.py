@@ -36,6 +36,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from mocct_smt.deadline import Deadline  # noqa: E402
 from mocct_smt.model import Instance, load_instance  # noqa: E402
 from mocct_smt.routing import routing_view  # noqa: E402
 from mocct_smt.routing.solver import pyvrp_trips  # noqa: E402
@@ -78,7 +79,7 @@ def run_pyvrp(inst: Instance, limit: float) -> dict[str, Any]:
     view = routing_view(inst)
     assert view is not None and view.pure, "the routing benchmark takes pure routing instances"
     t0 = time.perf_counter()
-    per_robot = pyvrp_trips(inst, view, limit)
+    per_robot = pyvrp_trips(inst, view, Deadline.after(limit))
     wall = time.perf_counter() - t0
     if per_robot is None:
         return {"status": "unknown", "cost": None, "lower_bound": None, "time_s": round(wall, 3), "peak_mb": None}

@@ -9,7 +9,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from .deadline import Deadline, active
-from .engines import ENGINE_SPECS, EngineOptions, engine_spec, get_engine
+from .engines import ENGINE_SPECS, EngineOptions, engine_options, get_engine
 from .engines.base import ProgressEvent, ProgressFn
 from .errors import DeadlineReached, InvalidPlanError, PlanError
 from .interrupt import acknowledge, received, sigint_guard
@@ -19,7 +19,7 @@ from .stats import Stats, with_stats
 from .steps import Step
 from .validate import validate_steps
 
-__all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state", "solve"]
+__all__ = ["SEEDED_ENGINES", "WARM_STARTED_ENGINES", "backstop", "no_goal_state", "solve", "solve_deadline"]
 
 #: An engine's import that took longer than this counts against the time limit (a module
 #: already imported takes microseconds, and the limit is then passed on as given).
@@ -84,23 +84,33 @@ def no_goal_state(inst: Instance) -> bool:
     return inst.grounded_goal.op is Op.FALSE or site_requirements(inst).impossible
 
 
-def backstop(
+def solve_deadline(
     time_limit: float | None, memory_limit: float | None = None, stop: Callable[[], bool] | None = None
 ) -> Deadline:
-    """The deadline of a whole solve: the time limit plus a third of the overrun the SPEC allows, the memory limit,
+    """The one deadline of a solve: the time limit from now, the memory limit (default: half the machine's RAM),
     and ``stop`` (``--gap`` reached: every computation that asks the deadline stops, reason ``"stop requested"``).
 
-    Engines stop themselves at the time limit; this deadline, active around
-    the engine (:func:`mocct_smt.deadline.active`), stops whatever long
-    computation of the shared core (a bound, a successor enumeration) an
-    engine runs past it, so that a solve ends within ``max(1 s, 5 %)`` of
-    its limit (SPEC Section 7) even where the engine does not look at the clock.
+    The engine receives it (:attr:`EngineOptions.deadline`) and stops
+    itself at it with its best plan; every phase and sub-engine it runs
+    takes a share of it (:meth:`~mocct_smt.deadline.Deadline.share`,
+    :meth:`~mocct_smt.deadline.Deadline.within`).
     """
     from .engines.search import default_memory_limit
 
     memory = default_memory_limit() if memory_limit is None else float(memory_limit)
-    seconds = None if time_limit is None else time_limit + max(1.0, 0.05 * time_limit) / 3
-    return Deadline.after(seconds, memory_mb=memory, stop=stop)
+    return Deadline.after(time_limit, memory_mb=memory, stop=stop)
+
+
+def backstop(deadline: Deadline, time_limit: float | None) -> Deadline:
+    """The solve's deadline a third of the overrun the SPEC allows later: active around the engine.
+
+    Engines stop themselves at ``deadline``; this one, active around the
+    engine (:func:`mocct_smt.deadline.active`), stops whatever long
+    computation of the shared core (a bound, a successor enumeration) an
+    engine runs past it, so that a solve ends within ``max(1 s, 5 %)`` of
+    its limit (SPEC Section 7) even where the engine does not look at the clock.
+    """
+    return deadline if time_limit is None else deadline.later(max(1.0, 0.05 * time_limit) / 3)
 
 
 def solve(
@@ -186,18 +196,17 @@ def solve(
         extra["seed"] = int(seed)
     if initial is not None and engine in WARM_STARTED_ENGINES:
         extra["initial"] = tuple(initial)
-    engine_spec(engine).options_class().parse(extra)  # a misspelt option is a usage error before any work
+    # parsed once, here: a misspelt option is a usage error before any work, and the engine gets the typed options
+    parsed = engine_options(engine, extra)
     watch = _GapWatch(gap, progress)
     options = EngineOptions(
-        time_limit,
+        solve_deadline(time_limit, memory_limit, watch.reached.is_set if gap is not None else None),
+        parsed,
         max_expanded,
-        extra,
-        memory_limit=memory_limit,
-        progress=watch.progress if (gap is not None or progress is not None) else None,
-        stop=watch.reached.is_set if gap is not None else None,
+        watch.progress if (gap is not None or progress is not None) else None,
     )
     ran = time.perf_counter()
-    result = _run_guarded(instance, engine, fn, options)
+    result = _run_guarded(instance, engine, fn, options, time_limit)
     ran = time.perf_counter() - ran
     if result.stats.get("stopped") == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
@@ -227,12 +236,14 @@ def _said_why(result: SolveResult, time_limit: float | None, ran: float) -> Solv
     return dataclasses.replace(result, stats=with_stats(result.stats, stopped=why))
 
 
-def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOptions) -> SolveResult:
+def _run_guarded(
+    instance: Instance, engine: str, fn: Any, options: EngineOptions, time_limit: float | None
+) -> SolveResult:
     """The engine's run under the Ctrl-C guard and the solve's deadline; ``infeasible`` at once with no goal state."""
     # Ctrl-C stops the engine like the time limit, even when a finalizer swallows it;
     # the solve's deadline is active for everything the engine runs (mocct_smt.deadline)
     start = time.perf_counter()
-    with sigint_guard(), active(backstop(options.time_limit, options.memory_limit, options.stop)):
+    with sigint_guard(), active(backstop(options.deadline, time_limit)):
         try:
             try:
                 impossible = no_goal_state(instance)

@@ -36,8 +36,8 @@ from typing import Any
 from .api import solve
 from .bounds import CATALOG, obtain
 from .bounds.requirements import euclidean
-from .engines.exact import solve_exact
-from .engines.search import SearchLimits
+from .engines.base import EngineOptions
+from .engines.exact import run as run_exact
 from .generate import fuzz_data
 from .model import Instance, Mode
 from .plan import Status
@@ -312,7 +312,7 @@ def check_bounds(inst: Instance, only: set[str] | None = None, max_expanded: int
     instance is not checked (``status`` is then ``unknown``).
     """
     rep = Report()
-    result = solve_exact(inst, SearchLimits(max_expanded=max_expanded, memory_limit=math.inf))
+    result = run_exact(inst, EngineOptions(max_expanded=max_expanded))
     rep.optimum = result.cost
     rep.status = result.status
     if result.status is not Status.OPTIMAL or result.steps is None:

@@ -142,6 +142,14 @@ class Deadline:
         seconds = cap if left is None else (left * fraction if cap is None else min(cap, left * fraction))
         return self.within(seconds)
 
+    def later(self, seconds: float) -> Deadline:
+        """The same limits, its instant ``seconds`` later (a backstop behind an engine's own stop; none stays none)."""
+        return self._with_at(None if self.at is None else self.at + seconds)
+
+    def with_stop(self, stop: Callable[[], bool]) -> Deadline:
+        """The same limits, also stopping when ``stop()`` says so (reason ``"stop requested"``)."""
+        return self.tighter(Deadline(self.at, memory_mb=self.memory_mb, stop=stop, interruptible=self.interruptible))
+
     def tighter(self, other: Deadline) -> Deadline:
         """The deadline that stops at the first limit of either."""
         if self is NEVER or other is self:
@@ -165,6 +173,10 @@ class Deadline:
         )
         out._next_memory = self._next_memory
         return out
+
+    def stop_requested(self) -> bool:
+        """Whether its stop request says stop (and only that: not its time, memory or Ctrl-C)."""
+        return self.stop is not None and self.stop()
 
     def reason(self) -> str | None:
         """Why the solve must stop now (``"interrupted"``, ``"time limit"``, ``"stop requested"``, ``"memory limit"``), or None."""

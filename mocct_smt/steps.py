@@ -253,19 +253,19 @@ def _combinations_within(
     yield from rec(0, room)
 
 
-def _guard(deadline: float | None) -> Deadline:
-    """The active deadline (:mod:`mocct_smt.deadline`), stopping at ``deadline`` too if one is given."""
+def _guard(deadline: Deadline | None) -> Deadline:
+    """The active deadline (:mod:`mocct_smt.deadline`), tightened by ``deadline`` if one is given."""
     active = current()
-    return active if deadline is None else active.tighter(Deadline(deadline, interruptible=False))
+    return active if deadline is None else active.tighter(deadline)
 
 
 def unit_options(
-    inst: Instance, state: State, deadline: float | None = None
+    inst: Instance, state: State, deadline: Deadline | None = None
 ) -> dict[tuple[int, ...], list[UnitOption]]:
     """Every valid operation of every unit that may act in ``state``.
 
-    ``deadline`` (a :func:`time.perf_counter` instant): past it, or when the
-    active deadline (:mod:`mocct_smt.deadline`) says stop, raise
+    When the active deadline (:mod:`mocct_smt.deadline`), or ``deadline``
+    (for code run in a thread where none is active), says stop, raise
     :class:`~mocct_smt.errors.DeadlineReached`. With tens of objects within a
     pair's reach the skim sets alone number millions, and with hundreds of
     sites the solo moves alone take seconds, so a time limit must reach
@@ -368,7 +368,7 @@ def _apply_unit(op: Operation, moved: Sequence[int], obj: list[int], pos: list[i
 def successors(
     inst: Instance,
     state: State,
-    deadline: float | None = None,
+    deadline: Deadline | None = None,
     every_step: Callable[[State, float, Step], None] | None = None,
 ) -> dict[State, tuple[float, Step]]:
     """Every state one step away, with the cheapest step that reaches it.
@@ -377,7 +377,8 @@ def successors(
     source sets are disjoint and none of whose destinations is a source of the
     step (SPEC Section 3). Steps where no unit acts are not steps.
 
-    ``deadline`` (a :func:`time.perf_counter` instant): past it, raise
+    When the active deadline, or ``deadline`` (for code run in a thread where
+    none is active: smt's propagator), says stop, raise
     :class:`~mocct_smt.errors.DeadlineReached` (with four robots one state
     can have millions of steps).
 

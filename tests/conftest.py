@@ -91,8 +91,8 @@ def _solve_time_limit_backstop(monkeypatch: pytest.MonkeyPatch) -> None:
         engine = real_get_engine(name)
 
         def run(inst, opts):  # type: ignore[no-untyped-def]
-            if opts.time_limit is None:
-                opts = dataclasses.replace(opts, time_limit=SOLVE_BACKSTOP_S)
+            if opts.deadline.at is None:
+                opts = dataclasses.replace(opts, deadline=opts.deadline.within(SOLVE_BACKSTOP_S))
             return engine(inst, opts)
 
         return run

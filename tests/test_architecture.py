@@ -48,11 +48,11 @@ def run_toy(inst: Instance, opts: EngineOptions) -> SolveResult:
     It proves nothing, so a plan is ``feasible``; no plan within the horizon is ``unknown``.
     """
     start = time.perf_counter()
-    weight = ToyOptions.parse(opts.extra).weight
+    weight = opts.of(ToyOptions).weight
     h = astar_heuristic(inst)  # a bound from mocct_smt.bounds, not from another engine
     state, plan, cost = initial_state(inst), [], 0.0
     while not is_goal(inst, state) and len(plan) < inst.horizon:
-        if opts.time_limit is not None and time.perf_counter() - start > opts.time_limit:
+        if opts.deadline.reason() is not None:  # its time, memory, stop request
             break
         options = successors(inst, state)
         if not options:

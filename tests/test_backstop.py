@@ -7,6 +7,8 @@ import sys
 import textwrap
 from pathlib import Path
 
+import pytest
+
 from mocct_smt.api import solve
 from mocct_smt.generate import generate_instance
 from mocct_smt.model import Instance
@@ -24,14 +26,15 @@ def test_a_solve_without_a_time_limit_gets_the_backstop(monkeypatch) -> None:  #
     real = exact.run
 
     def spy(inst, opts):  # type: ignore[no-untyped-def]
-        seen.append(opts.time_limit)
+        seen.append(opts.deadline.remaining())
         return real(inst, opts)
 
     monkeypatch.setattr(exact, "run", spy)
     inst = Instance.from_dict(generate_instance(2, 2, 0))
     solve(inst, "exact")
     solve(inst, "exact", time_limit=7.0)
-    assert seen == [SOLVE_BACKSTOP_S, 7.0]
+    # the seconds left of the deadline the engine gets: the backstop's, or the solve's own limit
+    assert seen == [pytest.approx(SOLVE_BACKSTOP_S, abs=1.0), pytest.approx(7.0, abs=1.0)]
 
 
 def test_a_hanging_test_fails_under_xdist(tmp_path: Path) -> None:

@@ -52,10 +52,8 @@ def test_the_first_plan_fallback_time_is_the_engines() -> None:
 
 
 def test_the_readme_says_the_default_is_one_check_at_the_horizon_bound() -> None:
-    """Tests that the README describes smt's default (one check at the horizon bound), as smt.solve_smt's incremental=False does."""
-    import inspect
-
-    assert inspect.signature(smt.solve_smt).parameters["incremental"].default is False
+    """Tests that the README describes smt's default (one check at the horizon bound), as SmtOptions' incremental=False does."""
+    assert smt.SmtOptions().incremental is False
     assert "checked once there" in README and "grows step by step" not in README
 
 

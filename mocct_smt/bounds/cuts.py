@@ -19,12 +19,13 @@ each customer by the node most strongly joined to them.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 
 import networkx as nx
 import numpy as np
 import numpy.typing as npt
 
+from ..deadline import Deadline
 from .network import RouteNetwork
 
 __all__ = ["violated_capacity_cuts", "violated_subtour_cuts"]
@@ -32,11 +33,9 @@ __all__ = ["violated_capacity_cuts", "violated_subtour_cuts"]
 #: A violation smaller than this is solver noise, not a cut.
 TOLERANCE = 1e-6
 
-Expired = Callable[[], bool]
-
 
 def violated_capacity_cuts(
-    net: RouteNetwork, x: npt.NDArray[np.float64], expired: Expired
+    net: RouteNetwork, x: npt.NDArray[np.float64], deadline: Deadline
 ) -> list[frozenset[int]]:
     """Sets ``U`` (depot excluded) whose rounded capacity inequality ``x`` violates.
 
@@ -46,8 +45,9 @@ def violated_capacity_cuts(
         The network.
     x
         A value per edge.
-    expired
-        Asked between the costly steps; once true, the sets found so far come back.
+    deadline
+        Asked between the costly steps (and inside them, per customer); once
+        it says stop, the sets found so far come back.
 
     Returns
     -------
@@ -65,9 +65,9 @@ def violated_capacity_cuts(
     rest = support.subgraph(range(1, net.n_nodes))
     offer(frozenset(c) for c in nx.connected_components(rest))
     for finder in (_fractional_cut, _customer_cuts, _greedy_sets):
-        if expired():
+        if _expired(deadline):
             break
-        offer(finder(net, support, expired))
+        offer(finder(net, support, deadline))
     return list(found)
 
 
@@ -102,7 +102,11 @@ def _violation(net: RouteNetwork, x: npt.NDArray[np.float64], u: frozenset[int])
     return 2 * net.trips_out(u) - float(x[net.cut_edges(u)].sum())
 
 
-def _fractional_cut(net: RouteNetwork, support: nx.Graph, expired: Expired) -> list[frozenset[int]]:
+def _expired(deadline: Deadline) -> bool:
+    return deadline.reason() is not None
+
+
+def _fractional_cut(net: RouteNetwork, support: nx.Graph, deadline: Deadline) -> list[frozenset[int]]:
     flow = nx.DiGraph()
     for a, b, data in support.edges(data=True):
         flow.add_edge(a, b, capacity=data["capacity"])
@@ -111,16 +115,16 @@ def _fractional_cut(net: RouteNetwork, support: nx.Graph, expired: Expired) -> l
     for v, m in enumerate(net.demand):
         if m:
             flow.add_edge(source, v, capacity=2 * m / net.capacity)
-    if 0 not in flow:
+    if 0 not in flow or _expired(deadline):  # the flow network is built: one more look before the max flow
         return []
     _, (side, _) = nx.minimum_cut(flow, source, 0)
     return [frozenset(side - {source})]
 
 
-def _customer_cuts(net: RouteNetwork, support: nx.Graph, expired: Expired) -> list[frozenset[int]]:
+def _customer_cuts(net: RouteNetwork, support: nx.Graph, deadline: Deadline) -> list[frozenset[int]]:
     sets = []
     for v, m in enumerate(net.demand):
-        if expired():
+        if _expired(deadline):
             break
         if m and nx.has_path(support, v, 0):
             value, (side, _) = nx.minimum_cut(support, v, 0)
@@ -129,10 +133,10 @@ def _customer_cuts(net: RouteNetwork, support: nx.Graph, expired: Expired) -> li
     return sets
 
 
-def _greedy_sets(net: RouteNetwork, support: nx.Graph, expired: Expired) -> list[frozenset[int]]:
+def _greedy_sets(net: RouteNetwork, support: nx.Graph, deadline: Deadline) -> list[frozenset[int]]:
     sets = []
     for seed, m in enumerate(net.demand):
-        if expired():
+        if _expired(deadline):
             break
         if not m:
             continue

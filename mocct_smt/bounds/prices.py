@@ -10,13 +10,11 @@ and bound. Nothing here knows z3. The admissibility argument is in
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from math import inf
 
-from ..deadline import current
-from ..errors import DeadlineReached
+from ..deadline import Deadline, current
 from ..model import Instance
 from ..steps import Operation, State, Step
 
@@ -85,16 +83,15 @@ class StepPrices:
         h: Callable[[State], float],
         steps_needed: Callable[[State], int] | None,
         *,
-        deadline: float | None = None,
+        deadline: Deadline | None = None,
         max_steps: int = 50_000,
         per_operation: bool = True,
     ) -> None:
         self.inst = inst
         self.per_operation = per_operation
-        self.deadline = deadline
-        # the solve's deadline (time, memory, Ctrl-C), held here because the
-        # propagator's callbacks run in z3's thread, where no deadline is active
-        self.guard = current()
+        # the solve's deadline (time, memory, Ctrl-C), tightened by ``deadline``, held here
+        # because the propagator's callbacks run in z3's thread, where no deadline is active
+        self.guard = current() if deadline is None else current().tighter(deadline)
         self.max_steps = max_steps
         self.h = h
         self.steps_needed = steps_needed
@@ -129,21 +126,19 @@ class StepPrices:
         got: _Expansion | None
         try:
             if self.per_operation:
-                best = successors(self.inst, s, self.deadline, every_step=keep)
+                best = successors(self.inst, s, self.guard, every_step=keep)
             else:  # h1 alone: the cheapest step to each next state is enough
-                best = successors(self.inst, s, self.deadline)
+                best = successors(self.inst, s, self.guard)
                 steps = [(c, nxt, step) for nxt, (c, step) in best.items()]
         except _TooManySteps:
             got = None
         else:
             # the heuristic of every next state: with 15 objects and 2 robots, 40,000 of
             # them took 70 s, far more than the steps, so the deadline is checked here too
-            deadline = self.deadline
+            guard = self.guard
             known: dict[State, tuple[float, int]] = {}
             for nxt in best:
-                if deadline is not None and time.perf_counter() >= deadline:
-                    raise DeadlineReached
-                self.guard.check()
+                guard.check()
                 known[nxt] = (self.h(nxt), self._need(nxt))
             got = (best, steps, known)
         self._account(1 + (0 if got is None else 2 * len(got[0]) + len(got[1])))
@@ -151,20 +146,19 @@ class StepPrices:
         return got
 
     @contextmanager
-    def until(self, deadline: float | None) -> Iterator[None]:
+    def until(self, deadline: Deadline) -> Iterator[None]:
         """Within the block, expansions also end (:class:`~mocct_smt.errors.DeadlineReached`) at ``deadline``.
 
         The dives' own time (``dive_seconds``) is far shorter than the solve's:
         one expansion can take longer than all of it. An expansion cut short
         keeps nothing, so no bound is lost or weakened beyond forgetting it.
         """
-        saved = self.deadline
-        if deadline is not None:
-            self.deadline = deadline if saved is None else min(saved, deadline)
+        saved = self.guard
+        self.guard = saved.tighter(deadline)
         try:
             yield
         finally:
-            self.deadline = saved
+            self.guard = saved
 
     def _account(self, entries: int) -> None:
         """Count memo entries about to be added; past the cap, forget everything (sound: bounds only weaken)."""

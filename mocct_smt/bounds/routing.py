@@ -86,10 +86,10 @@ the best bound proven so far comes back, with ``exact`` false.
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from ..deadline import Deadline, current
 from ..model import Instance
 from ..routing.view import RoutingView, routing_view
 from .cuts import violated_capacity_cuts, violated_subtour_cuts
@@ -140,21 +140,20 @@ NO_BOUND = RoutingBound(0.0, "none", False)
 
 
 class _Clock:
-    """Time left before a :func:`time.perf_counter` deadline (``None``: no deadline)."""
+    """Time left of a :class:`~mocct_smt.deadline.Deadline` (``None``: the active one)."""
 
-    def __init__(self, deadline: float | None) -> None:
-        self.deadline = deadline
+    def __init__(self, deadline: Deadline | None) -> None:
+        self.deadline = deadline if deadline is not None else current()
 
     def left(self) -> float | None:
-        return None if self.deadline is None else self.deadline - time.perf_counter()
+        return self.deadline.remaining()
 
     def expired(self) -> bool:
-        left = self.left()
-        return left is not None and left <= 0
+        return self.deadline.reason() is not None
 
 
 def routing_lower_bound(
-    inst: Instance, view: RoutingView | None = None, *, deadline: float | None = None, integral: bool = True
+    inst: Instance, view: RoutingView | None = None, *, deadline: Deadline | None = None, integral: bool = True
 ) -> RoutingBound:
     """The strongest routing bound on ``inst``'s optimum proven by ``deadline`` (obtain it through :func:`~.catalog.obtain`).
 
@@ -171,7 +170,7 @@ def routing_lower_bound(
     view
         Its route view (default: :func:`~mocct_smt.routing.view.routing_view`).
     deadline
-        A :func:`time.perf_counter` instant, or ``None`` for no limit.
+        When to stop (its time, memory, stop request); ``None``: the active deadline.
     integral
         Go on from the LP to the MILP (for the cut bound).
 
@@ -219,7 +218,7 @@ def farthest_customer_bound(inst: Instance, view: RoutingView) -> float:
     return max((d[view.depot][i] + d[i][view.depot] for i in view.customers), default=0.0)
 
 
-def tsp_tour_bound(net: RouteNetwork, *, deadline: float | None = None) -> RoutingBound | None:
+def tsp_tour_bound(net: RouteNetwork, *, deadline: Deadline | None = None) -> RoutingBound | None:
     """The shortest tour through every node of ``net``, by MILP with lazy subtour cuts.
 
     Parameters
@@ -227,7 +226,7 @@ def tsp_tour_bound(net: RouteNetwork, *, deadline: float | None = None) -> Routi
     net
         The depot and the customers (no other sites).
     deadline
-        A :func:`time.perf_counter` instant, or ``None``.
+        When to stop; ``None``: the active deadline.
 
     Returns
     -------
@@ -252,7 +251,7 @@ def tsp_tour_bound(net: RouteNetwork, *, deadline: float | None = None) -> Routi
 
 
 def capacity_cut_bound(
-    net: RouteNetwork, *, deadline: float | None = None, odd_limit: int | None = None
+    net: RouteNetwork, *, deadline: Deadline | None = None, odd_limit: int | None = None
 ) -> RoutingBound | None:
     """The two-index relaxation with rounded capacity cuts: the LP, then optionally the MILP.
 
@@ -261,7 +260,7 @@ def capacity_cut_bound(
     net
         The depot, the customers and the other bundle sites.
     deadline
-        A :func:`time.perf_counter` instant, or ``None``.
+        When to stop; ``None``: the active deadline.
     odd_limit
         ``None``: stop after the LP. Otherwise go on to the MILP of integer
         ``x`` whose degrees are all even (``0``, one robot) or odd at no
@@ -277,11 +276,11 @@ def capacity_cut_bound(
     model = Relaxation(net, Shape.WALKS)
     customers = [frozenset({v}) for v, m in enumerate(net.demand) if m]
     model.add([*customers, frozenset(range(1, net.n_nodes))])
-    lp = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired))
+    lp = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.deadline))
     if lp is None or odd_limit is None or not lp.exact or math.isinf(lp.value):
         return lp
     model.integral, model.odd_limit = True, odd_limit
-    mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired), kind="rci-milp")
+    mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.deadline), kind="rci-milp")
     # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
     return mip if mip is not None and mip.value >= lp.value - _SLACK * max(1.0, abs(lp.value)) else lp
 

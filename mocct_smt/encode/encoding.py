@@ -35,7 +35,6 @@ most ``T`` steps exactly once, and the optimum is monotone in ``T``.
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -43,7 +42,6 @@ from itertools import combinations
 from math import ceil, floor, inf
 
 from ..deadline import check
-from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, apply_step, initial_state
 from .goal import GoalCompiler, required_sites
@@ -354,18 +352,13 @@ class Encoding:
         self._assert(self.t.iff(v, expr))
         return v
 
-    #: a :func:`time.perf_counter` instant: past it, :meth:`add_step` raises
-    #: :class:`~mocct_smt.errors.DeadlineReached` (one step of a large instance
-    #: takes seconds to encode, so a time limit must reach inside it)
-    deadline: float | None = None
     _ticks = 0
 
     def _tick(self) -> None:
+        # one step of a large instance takes seconds to encode, so a time limit must reach inside it
         self._ticks += 1
         if not self._ticks & 63:
-            check()  # the active deadline: its time, memory and Ctrl-C
-            if self.deadline is not None and time.perf_counter() > self.deadline:
-                raise DeadlineReached
+            check()  # the active deadline: its time, memory, stop request and Ctrl-C
 
     def add_step(self) -> None:
         """Encode one more step and the state after it.
@@ -373,7 +366,7 @@ class Encoding:
         Raises
         ------
         DeadlineReached
-            Past :attr:`deadline`; the encoding is then incomplete and must not be used.
+            When the active deadline says stop; the encoding is then incomplete and must not be used.
         """
         inst, T = self.inst, self.t
         t = len(self.steps)

@@ -26,59 +26,9 @@ from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
 from .options import Options
-from .search import (
-    SearchLimits,
-    best_first,
-    canonical_key,
-    decomposed,
-    full_successors,
-    search_limits,
-    stopped_early,
-)
+from .search import best_first, canonical_key, decomposed, full_successors, stopped_early
 
-__all__ = ["AstarOptions", "run", "solve_astar"]
-
-
-def solve_astar(
-    inst: Instance, limits: SearchLimits | None = None, decompose: bool = True, upper_bound: float | None = None
-) -> SolveResult:
-    """Solve ``inst`` optimally by A* with the heuristic of :mod:`mocct_smt.bounds.heuristic`.
-
-    Parameters
-    ----------
-    inst
-        The instance (its horizon bounds the steps).
-    limits
-        Time, node and memory limits.
-    decompose
-        Build steps robot by robot (operator decomposition, with the
-        intermediate-node f of :mod:`.search`); ``False``: the joint product
-        of the units' options.
-
-    Returns
-    -------
-    SolveResult
-        ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``
-        (with the smallest open ``f`` as lower bound).
-    """
-    limits = limits or SearchLimits()
-    start = time.perf_counter()
-    # building the heuristic (a metric closure, count matrices) is under the deadline too
-    with active(limits.guard()):
-        try:
-            succ = decomposed(inst, last_step=obtain(inst, "last_step")) if decompose else full_successors(
-                inst, limits.deadline()
-            )
-            h = obtain(inst, "astar")
-            need = obtain(inst, "steps")
-        except DeadlineReached as exc:
-            return stopped_early(inst, "astar", exc.reason, start)
-        except KeyboardInterrupt:
-            return stopped_early(inst, "astar", "interrupted", start)
-        return best_first(
-            inst, succ, h, engine="astar", proves_optimality=True, limits=limits,
-            key=canonical_key(inst), steps_needed=need, upper_bound=upper_bound,
-        )
+__all__ = ["AstarOptions", "run"]
 
 
 @dataclass(frozen=True)
@@ -101,6 +51,35 @@ class AstarOptions(Options):
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_astar` with :class:`AstarOptions`."""
-    options = AstarOptions.parse(opts.extra)
-    return solve_astar(inst, search_limits(opts), decompose=options.decompose, upper_bound=options.upper_bound)
+    """Solve ``inst`` optimally by A* with the heuristic of :mod:`mocct_smt.bounds.heuristic`.
+
+    Parameters
+    ----------
+    inst
+        The instance (its horizon bounds the steps).
+    opts
+        The deadline, node limit and progress callback, and the
+        :class:`AstarOptions`.
+
+    Returns
+    -------
+    SolveResult
+        ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``
+        (with the smallest open ``f`` as lower bound).
+    """
+    options = opts.of(AstarOptions)
+    start = time.perf_counter()
+    # building the heuristic (a metric closure, count matrices) is under the deadline too
+    with active(opts.deadline):
+        try:
+            succ = decomposed(inst, last_step=obtain(inst, "last_step")) if options.decompose else full_successors(inst)
+            h = obtain(inst, "astar")
+            need = obtain(inst, "steps")
+        except DeadlineReached as exc:
+            return stopped_early(inst, "astar", exc.reason, start)
+        except KeyboardInterrupt:
+            return stopped_early(inst, "astar", "interrupted", start)
+        return best_first(
+            inst, succ, h, engine="astar", proves_optimality=True, limits=opts,
+            key=canonical_key(inst), steps_needed=need, upper_bound=options.upper_bound,
+        )

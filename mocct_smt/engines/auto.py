@@ -24,7 +24,7 @@ How it chooses
    in child processes (``multiprocessing``, *spawn*, so that nothing of this
    process — z3 contexts, threads — is inherited), watched by a thread. The
    first proof wins: a helper's proof stops astar at its next expansion
-   (:attr:`EngineOptions.stop`), and astar's proof kills the helpers. astar
+   (a stop request of its :attr:`EngineOptions.deadline`), and astar's proof kills the helpers. astar
    is never restarted, so the race costs it nothing but the core the helper
    takes (helpers run at a lower priority, :data:`HELPER_NICE`, so that on a
    busy machine they take idle time first). On one core, astar runs alone. With ``race`` not naming astar (a
@@ -68,7 +68,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import obtain
-from ..deadline import now
+from ..deadline import Deadline, now
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
@@ -139,9 +139,11 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
         get_engine(engine)  # its imports (z3, scipy) before the clock is read: they take seconds under load
         # the time limit counts from the race's start, not from this process's start-up
         left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time() - CHILD_MARGIN)
-        common = EngineOptions(max_expanded=opts["max_expanded"], memory_limit=opts["memory_limit"])
+        # a Deadline does not cross processes (its clock, its stop request): the child makes its own
+        child = EngineOptions(Deadline.after(left, memory_mb=opts["memory_mb"]), max_expanded=opts["max_expanded"],
+                              progress=progress if opts["progress"] else None)
         with interrupt.sigint_guard():  # a Ctrl-C that a z3 finalizer swallows still stops the engine
-            res = _run_engine(engine, inst, left, common, dict(opts["extra"]), progress if opts["progress"] else None)
+            res = _run_engine(engine, inst, child, dict(opts["extra"]))
         out.put(("result", engine, res))
     except KeyboardInterrupt:
         out.put(("error", engine, "interrupted"))
@@ -149,21 +151,15 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
         out.put(("error", engine, f"{type(exc).__name__}: {exc}"))
 
 
-def _run_engine(
-    engine: str,
-    inst: Instance,
-    time_limit: float | None,
-    opts: EngineOptions,
-    extra: dict[str, Any],
-    progress: Any,
-) -> SolveResult:
-    """One engine from the registry, with the common limits of ``opts``."""
-    from . import get_engine
+def _run_engine(engine: str, inst: Instance, opts: EngineOptions, values: dict[str, Any]) -> SolveResult:
+    """One engine from the registry, under ``opts`` (its deadline, node limit, progress), with the options ``values``.
 
-    sub = EngineOptions(
-        time_limit, opts.max_expanded, extra, memory_limit=opts.memory_limit, progress=progress
-    )
-    return get_engine(engine)(inst, sub)
+    ``values`` are auto's own choices for the engine (an upper bound, a
+    start plan, a seed), made into the engine's typed options here.
+    """
+    from . import engine_options, get_engine
+
+    return get_engine(engine)(inst, dataclasses.replace(opts, options=engine_options(engine, values)))
 
 
 def _is_proof(res: SolveResult) -> bool:
@@ -228,16 +224,16 @@ class AutoOptions(Options):
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry: the strategy of the module docstring, with :class:`AutoOptions`."""
     start = now()
-    options = AutoOptions.parse(opts.extra)
+    options = opts.of(AutoOptions)
     cores = options.cores if options.cores is not None else available_cores()
     quick = options.quick
     race = options.race
     initial = options.initial
     want_first = options.first_plan
     seed = options.seed
-    limit = opts.time_limit
+    limit = opts.remaining()
     engines: dict[str, Any] = {}
-    first = _first_plan(inst, limit, initial, seed, opts.progress) if want_first else None
+    first = _first_plan(inst, opts, limit, initial, seed) if want_first else None
     if first is not None:
         engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
         if opts.progress is not None:
@@ -245,13 +241,13 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
         race, quick = _large_race(inst, first, race, quick)
     if first is not None:
-        first = _with_routing_bound(inst, first, limit, start)
+        first = _with_routing_bound(inst, first, opts, limit, start)
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
             return _finish(first, "routing bound", start, engines)
         if first.lower_bound is not None and opts.progress is not None:
             opts.progress(ProgressEvent("auto", incumbent=first.cost, lower_bound=first.lower_bound))
-    if first is not None and opts.stop is not None and opts.stop():
+    if first is not None and opts.deadline.stop_requested():
         # a stop request (--gap) met by the first plan and the routing bound: no prover is started
         return _finish(first, None, start, engines, stopped="stop requested")
     # what the provers get: the limit less the first plan's and the bound's time, and a margin for
@@ -264,13 +260,13 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     helper_extra = _helper_extra(ub, first)
     helper_extra.setdefault("lns", {})["seed"] = seed
     helper_extra.setdefault("trips", {})["seed"] = seed
-    sub = dataclasses.replace(opts, time_limit=left, extra={})
+    sub = EngineOptions(opts.deadline.within(left), max_expanded=opts.max_expanded, progress=opts.progress)
     # the engine in this process: astar, or on a large cooperative instance the improvement search
     main = "trips" if "trips" in race else "astar"
     main_extra = helper_extra["trips"] if main == "trips" else ({} if ub is None else {"upper_bound": ub})
     helpers = tuple(e for e in race if e != main)
     if cores < 2 or not helpers:
-        res = _run_engine(main, inst, left, sub, main_extra, opts.progress)
+        res = _run_engine(main, inst, sub, main_extra)
         engines[main] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
         return _settle([(main, res)], first, res, start, engines, _stopped(res) == "interrupted")
     if main not in race:
@@ -329,13 +325,14 @@ def _route_seconds(view: RoutingView | None, limit: float | None) -> float:
 
 
 def _first_plan(
-    inst: Instance, limit: float | None, initial: Any, seed: int = 0, progress: Any = None
+    inst: Instance, opts: EngineOptions, limit: float | None, initial: Any, seed: int = 0
 ) -> SolveResult | None:
     """The cheapest of a given plan, the direct plan and (where the instance has a route view) PyVRP's routes.
 
     ``None`` also when the goal holds at the start (astar proves that at once).
     """
     t0 = time.perf_counter()
+    progress = opts.progress
     found: list[tuple[float, tuple[Step, ...], str]] = []
     if initial is not None:
         found.append((validate_steps(inst, initial).cost, tuple(initial), "initial"))
@@ -350,7 +347,7 @@ def _first_plan(
         view = routing_view(inst)
         seconds = _route_seconds(view, limit)
         if seconds > 0 and not interrupt.requested():
-            routes = route_plan(inst, view, time_limit=seconds, seed=seed)
+            routes = route_plan(inst, view, deadline=opts.deadline.within(seconds), seed=seed)
             if routes is not None:
                 found.append((routes[1], routes[0], "routes"))
     if not found:
@@ -370,7 +367,9 @@ def _pure(inst: Instance) -> bool:
     return view is not None and view.pure
 
 
-def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None, start: float) -> SolveResult:
+def _with_routing_bound(
+    inst: Instance, first: SolveResult, opts: EngineOptions, limit: float | None, start: float
+) -> SolveResult:
     """The first plan with the routing lower bound of a pure routing instance: ``optimal`` when they meet.
 
     The bound (:func:`~mocct_smt.bounds.routing.routing_lower_bound`,
@@ -386,7 +385,7 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
     seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (now() - start))
     if seconds <= 0:
         return first
-    bound = obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
+    bound = obtain(inst, "routing", view=view, deadline=opts.deadline.within(seconds))
     if bound is None or interrupt.requested() or bound.value <= 0:
         return first
     stats = {**first.stats, "bound_kind": bound.kind}
@@ -445,8 +444,8 @@ def _race(
 ) -> SolveResult:
     """The main engine (astar, or trips) with its options in this process, the helpers in child processes after ``quick`` seconds."""
     name, extra = main
-    limit = opts.time_limit
-    deadline = None if limit is None else time.time() + limit
+    left = opts.remaining()
+    deadline = None if left is None else time.time() + left  # the children's clock: wall time
     lock = threading.Lock()
 
     def progress(ev: ProgressEvent) -> None:
@@ -459,16 +458,13 @@ def _race(
     thread.start()
     outcome = "interrupted"
     try:
-        outer = opts.stop
-
-        def stop() -> bool:
-            return watch.proved.is_set() or (outer is not None and outer())
-
-        sub = dataclasses.replace(opts, progress=progress if opts.progress is not None else None, stop=stop)
-        res = _run_engine(name, inst, limit, sub, extra, sub.progress)
+        # a helper's proof stops the engine here as a stop request does
+        sub = EngineOptions(opts.deadline.with_stop(watch.proved.is_set), max_expanded=opts.max_expanded,
+                            progress=progress if opts.progress is not None else None)
+        res = _run_engine(name, inst, sub, extra)
         proof = _is_proof(res) or (first is not None and first.cost is not None and _proves_first(res, first.cost))
         outcome = "proof" if proof else ("interrupted" if _stopped(res) == "interrupted" else "limit")
-        if outcome == "limit" and outer is not None and outer():
+        if outcome == "limit" and opts.deadline.stop_requested():
             outcome = "stop"  # a stop request (--gap): the helpers hand over their best plans now
     finally:
         watch.main_done(outcome)
@@ -546,7 +542,7 @@ class _Helpers:
         common: dict[str, Any] = {
             "deadline": self.deadline,
             "max_expanded": self.opts.max_expanded,
-            "memory_limit": self.opts.memory_limit,
+            "memory_mb": self.opts.deadline.memory_mb,
             "progress": self.opts.progress is not None,
             "nice": HELPER_NICE,
         }
@@ -624,12 +620,11 @@ def _quick_then_helpers(
     inst: Instance, helpers: tuple[str, ...], quick: float, opts: EngineOptions, start: float, engines: dict[str, Any]
 ) -> SolveResult:
     """astar for ``quick`` seconds, then the helpers alone, handed its plan as their upper bound."""
-    limit = opts.time_limit
-    first = _run_engine("astar", inst, quick if limit is None else min(quick, limit), opts, {}, opts.progress)
+    first = _run_engine("astar", inst, dataclasses.replace(opts, deadline=opts.deadline.within(quick)), {})
     engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
     if _is_proof(first) or first.stats.get("stopped") == "interrupted":
         return _finish(first, "astar" if _is_proof(first) else None, start, engines)
-    left = None if limit is None else limit - (now() - start)
+    left = opts.remaining()
     if left is not None and left <= 0:
         return _finish(first, None, start, engines)
     extra = {"smt": {"upper_bound": first.cost}} if first.cost is not None else {}

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any, Literal, TypeVar
+
+from ..deadline import Deadline
+from .options import Options
 
 __all__ = ["EngineOptions", "ProgressEvent", "ProgressFn"]
 
@@ -56,35 +59,56 @@ class ProgressEvent:
 ProgressFn = Callable[[ProgressEvent], None]
 
 
+OptionsT = TypeVar("OptionsT", bound=Options)
+
+
 @dataclass(frozen=True)
 class EngineOptions:
-    """Options every engine accepts (each ignores what does not apply to it).
+    """The one argument object every engine's ``run(inst, opts)`` takes (each ignores what does not apply to it).
+
+    :func:`mocct_smt.api.solve` builds it once: the :class:`~mocct_smt.deadline.Deadline`
+    of the solve (time, memory, stop request, Ctrl-C) and the engine's options
+    parsed once (:meth:`~.options.Options.parse`). An engine that runs another
+    (auto's phases, lns's repairs, smt's warm start) hands it an
+    ``EngineOptions`` of its own, with a sub-budget of its deadline
+    (:meth:`~mocct_smt.deadline.Deadline.share`, :meth:`~mocct_smt.deadline.Deadline.within`).
 
     Attributes
     ----------
-    time_limit
-        Wall-clock seconds; at the limit the best plan so far is returned.
+    deadline
+        When to stop: the time limit's instant, the memory limit, a stop
+        request (``--gap``, auto's proof by another engine) and Ctrl-C; at any
+        of them the best plan so far is returned. Default: no limit.
+    options
+        The engine's typed options (its :class:`~.options.Options` subclass);
+        ``None``: its defaults.
     max_expanded
         For search engines, a limit on expanded states.
-    memory_limit
-        For search engines, a limit on the process's resident memory in MB
-        (``None``: half the machine's RAM; ``math.inf``: none); at the limit
-        the best plan so far is returned.
-    extra
-        Engine-specific options.
     progress
         Called with a :class:`ProgressEvent` whenever the incumbent, the lower
         bound or the horizon/f-bound changes (engines that report: smt, the
         search core's engines, auto). It must return quickly.
-    stop
-        Asked at every expansion by the search core's engines: ``True`` ends
-        the run as a time limit would, with the best plan so far (``auto``
-        uses it to stop ``astar`` when another engine has proven the result).
     """
 
-    time_limit: float | None = None
+    deadline: Deadline = field(default_factory=Deadline)
+    options: Options | None = None
     max_expanded: int | None = None
-    extra: dict[str, Any] = field(default_factory=dict)
-    memory_limit: float | None = None
     progress: ProgressFn | None = None
-    stop: Callable[[], bool] | None = None
+
+    def of(self, cls: type[OptionsT]) -> OptionsT:
+        """The engine's options as ``cls`` (its defaults when none were given).
+
+        Raises
+        ------
+        TypeError
+            The options are another engine's (a caller's bug, not a user's error).
+        """
+        if self.options is None:
+            return cls()
+        if not isinstance(self.options, cls):
+            raise TypeError(f"engine '{cls.engine}' was handed {type(self.options).__name__}, not {cls.__name__}")
+        return self.options
+
+    def remaining(self) -> float | None:
+        """Seconds left of the deadline (``None``: no time limit)."""
+        return self.deadline.remaining()

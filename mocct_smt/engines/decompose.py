@@ -56,6 +56,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
+from ..deadline import current
 from ..model import Combine, Instance
 from ..steps import (
     Operation,
@@ -63,7 +64,6 @@ from ..steps import (
     Step,
     UnitOption,
     _apply_unit,
-    _guard,
     _objects_at,
     _option_masks,
     unit_options,
@@ -211,7 +211,6 @@ class StepDecomposition:
         state: State,
         classes: Sequence[int] | None = None,
         symmetry: bool = True,
-        deadline: float | None = None,
     ) -> None:
         self.inst = inst
         self.state = state
@@ -236,7 +235,7 @@ class StepDecomposition:
         self.slot = tuple(slot)
         combine_max = self.combine_max
 
-        guard = _guard(deadline)
+        guard = current()  # the search's deadline (best_first makes it active)
 
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
@@ -252,7 +251,7 @@ class StepDecomposition:
             guard.check()
             return [row._replace(label=(*kind, i)) for i, row in enumerate(out)]
 
-        options = unit_options(inst, state, deadline)
+        options = unit_options(inst, state)
         self.solo: list[list[UnitRow]] = [rows(options.get((r,), []), (1,)) for r in range(n)]
         # pairs[r]: (q, rows) for every pair unit (r, q), q > r
         self.pairs: list[list[tuple[int, list[UnitRow]]]] = [[] for _ in range(n)]

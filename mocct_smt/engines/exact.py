@@ -18,46 +18,9 @@ from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
 from .options import Options
-from .search import (
-    SearchLimits,
-    best_first,
-    canonical_key,
-    decomposed,
-    full_successors,
-    search_limits,
-)
+from .search import best_first, canonical_key, decomposed, full_successors
 
-__all__ = ["run", "solve_exact"]
-
-
-def solve_exact(inst: Instance, limits: SearchLimits | None = None, decompose: bool = True) -> SolveResult:
-    """Solve ``inst`` optimally by uniform-cost search.
-
-    Parameters
-    ----------
-    inst
-        The instance (its horizon bounds the steps).
-    limits
-        Time, node and memory limits.
-    decompose
-        Build steps robot by robot (operator decomposition); ``False``: the
-        joint product of the units' options.
-
-    Returns
-    -------
-    SolveResult
-        ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``.
-    """
-    limits = limits or SearchLimits()
-    return best_first(
-        inst,
-        decomposed(inst) if decompose else full_successors(inst, limits.deadline()),
-        lambda s: 0.0,
-        engine="exact",
-        proves_optimality=True,
-        limits=limits,
-        key=canonical_key(inst),
-    )
+__all__ = ["ExactOptions", "run"]
 
 
 @dataclass(frozen=True)
@@ -76,5 +39,28 @@ class ExactOptions(Options):
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: :func:`solve_exact` with :class:`ExactOptions`."""
-    return solve_exact(inst, search_limits(opts), decompose=ExactOptions.parse(opts.extra).decompose)
+    """Solve ``inst`` optimally by uniform-cost search.
+
+    Parameters
+    ----------
+    inst
+        The instance (its horizon bounds the steps).
+    opts
+        The deadline, node limit and progress callback, and the
+        :class:`ExactOptions`.
+
+    Returns
+    -------
+    SolveResult
+        ``optimal``, ``infeasible``, or at a limit ``feasible``/``unknown``.
+    """
+    options = opts.of(ExactOptions)
+    return best_first(
+        inst,
+        decomposed(inst) if options.decompose else full_successors(inst),
+        lambda s: 0.0,
+        engine="exact",
+        proves_optimality=True,
+        limits=opts,
+        key=canonical_key(inst),
+    )

@@ -75,14 +75,13 @@ import contextlib
 import dataclasses
 import math
 import random
-import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import goal_named_sites, obtain
-from ..deadline import now
+from ..deadline import Deadline, now
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -91,13 +90,13 @@ from ..routing.view import RoutingView
 from ..stats import LnsStats, with_stats
 from ..steps import Operation, State, Step, apply_step, initial_state, pair_units, unit_lengths
 from ..validate import validate_steps
-from . import get_engine
+from . import engine_options, get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
 from .lower import ASTAR_ROBOTS, astar_affordable, root_lower_bound
 from .options import Options
-from .search import SearchLimits, best_first, canonical_key, decomposed
+from .search import best_first, canonical_key, decomposed
 
-__all__ = ["DEFAULT_TIME_LIMIT", "MAX_FREE", "WINDOW_NODES", "run", "solve_lns"]
+__all__ = ["DEFAULT_TIME_LIMIT", "MAX_FREE", "WINDOW_NODES", "LnsOptions", "run"]
 
 #: Seconds of search when no time limit is given.
 DEFAULT_TIME_LIMIT = 30.0
@@ -192,7 +191,7 @@ def _solve_window(
     free: set[int],
     objs: set[int],
     extra_steps: int,
-    deadline: float,
+    deadline: Deadline,
 ) -> tuple[list[Step], float] | None:
     """The cheapest re-plan of the freed robots in the window, if cheaper than the plan's; see the module docstring."""
     return _WindowRepair(inst, states, steps, i, j, free, objs, extra_steps, deadline).solve()
@@ -211,7 +210,7 @@ class _WindowRepair:
         free: set[int],
         objs: set[int],
         extra_steps: int,
-        deadline: float,
+        deadline: Deadline,
     ) -> None:
         """The fixed units' operations, costs and sites per window step, and what the freed robots may use."""
         self.inst, self.free, self.objs, self.deadline = inst, free, objs, deadline
@@ -340,7 +339,7 @@ class _WindowRepair:
                     for k in range(nxt, len(near)):
                         if m0 + mass[near[k]] <= cap2:
                             stack.append(((*S0, near[k]), m0 + mass[near[k]], k + 1))
-                    if now() > self.deadline:
+                    if self.deadline.reason() is not None:
                         raise _TooBig
                     S = tuple(sorted(S0))
                     src = 0
@@ -383,7 +382,7 @@ class _WindowRepair:
                     if src & (srcs | dsts) or dst & srcs:
                         continue
                     nodes[0] += 1
-                    if nodes[0] > WINDOW_NODES or (nodes[0] & 1023 == 0 and now() > deadline):
+                    if nodes[0] > WINDOW_NODES or (nodes[0] & 1023 == 0 and deadline.reason() is not None):
                         raise _TooBig
                     c = max(cost, *ls) if combine_max else cost + sum(ls)
                     if c >= cutoff:
@@ -476,8 +475,7 @@ def _route_seconds(view: RoutingView | None, limit: float) -> float:
 def _start_plan(
     inst: Instance,
     limit: float,
-    deadline: float,
-    memory_limit: float | None,
+    deadline: Deadline,
     initial: Sequence[Step] | None,
     seed: int,
 ) -> _Start:
@@ -496,10 +494,10 @@ def _start_plan(
         found.append(_Start(direct[0], direct[1], "direct"))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
-        routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
+        routes = route_plan(inst, view, deadline=deadline.within(_route_seconds(view, limit)), seed=seed) if view else None
         if routes is not None:
             found.append(_Start(routes[0], routes[1], "routes"))
-    left = deadline - now()
+    left = _left(deadline)
     # with PyVRP's routes in hand ons is one more candidate; beside the direct plan alone, the main one
     share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
     ons_seconds = left if not found else min(left, limit * share)
@@ -507,7 +505,7 @@ def _start_plan(
     ons_stats: dict[str, Any] | None = None
     if ons_seconds > 0 and not _interrupted():
         try:
-            first = _ons(inst, max(ons_seconds, 0.01), memory_limit=memory_limit)
+            first = _ons(inst, deadline.within(max(ons_seconds, 0.01)))
         except DeadlineReached:
             first = None
         if first is not None:
@@ -521,9 +519,15 @@ def _start_plan(
     return dataclasses.replace(best, ons_stats=ons_stats)
 
 
-def _ons(inst: Instance, time_limit: float, *, memory_limit: float | None = None, **extra: Any) -> SolveResult:
+def _left(deadline: Deadline) -> float:
+    """Seconds left of ``deadline`` (lns always has a time limit: :data:`DEFAULT_TIME_LIMIT` without one)."""
+    left = deadline.remaining()
+    return math.inf if left is None else left
+
+
+def _ons(inst: Instance, deadline: Deadline, **options: Any) -> SolveResult:
     """``ons`` through the registry, without its entry's direct-plan fallback (``lns`` has the direct plan as a start of its own)."""
-    res = get_engine("ons")(inst, EngineOptions(time_limit=time_limit, memory_limit=memory_limit, extra=extra))
+    res = get_engine("ons")(inst, EngineOptions(deadline, engine_options("ons", options)))
     if res.stats.get("fallback") is None:
         return res
     # the search's own result: the entry replaced "unknown, no plan" by the direct plan
@@ -537,7 +541,7 @@ def _instance_at(inst: Instance, state: State) -> Instance:
     return inst.replace(objects=objects, robots=robots, initial_partner=state.partner)
 
 
-def _routing_bound(inst: Instance, limit: float) -> Any:
+def _routing_bound(inst: Instance, limit: float, deadline: Deadline) -> Any:
     """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time (else ``None``)."""
     try:
         view = routing_view(inst)
@@ -545,43 +549,24 @@ def _routing_bound(inst: Instance, limit: float) -> Any:
         return None
     if view is None or not view.pure:
         return None
-    # the routing bound reads time.perf_counter(), not the deadlines' clock
-    return obtain(inst, "routing", view=view, deadline=time.perf_counter() + BOUND_SHARE * limit)
+    return obtain(inst, "routing", view=view, deadline=deadline.within(BOUND_SHARE * limit))
 
 
-def solve_lns(
-    inst: Instance,
-    *,
-    time_limit: float | None = None,
-    seed: int = 0,
-    max_iterations: int | None = None,
-    memory_limit: float | None = None,
-    initial: Sequence[Step] | None = None,
-    progress: ProgressFn | None = None,
-    stop: Callable[[], bool] | None = None,
-) -> SolveResult:
-    """Improve ``ons``'s plan by large-neighbourhood search until the time limit.
+def run(inst: Instance, opts: EngineOptions) -> SolveResult:
+    """Improve ``ons``'s plan by large-neighbourhood search until the deadline.
 
     Parameters
     ----------
     inst
         The instance.
-    time_limit
-        Seconds (default :data:`DEFAULT_TIME_LIMIT`).
-    seed
-        Seed of the neighbourhood choices (the same seed and the same
-        number of iterations give the same plan).
-    max_iterations
-        Stop after this many neighbourhoods (for tests); default: only the time.
-    memory_limit
-        MB, for ons's start (see :class:`.search.SearchLimits`).
-    initial
-        A valid plan to start from (one of the candidates for the start).
-    progress
-        Called with the direct plan at once, then with the start plan's cost and the lower bound, then at every
-        improvement, each with its plan (``--progress``; a batch run keeps the last if it is killed).
-    stop
-        Asked before every neighbourhood: ``True`` ends the search with the best plan (``--gap``).
+    opts
+        The deadline (without a time limit, :data:`DEFAULT_TIME_LIMIT`
+        seconds; a stop request, ``--gap``, ends the search with the best
+        plan), the progress callback (the direct plan at once, then the start
+        plan's cost and the lower bound, then every improvement, each with its
+        plan: a batch run keeps the last if it is killed) and the
+        :class:`LnsOptions` (the same seed and number of iterations give the
+        same plan).
 
     Returns
     -------
@@ -590,30 +575,32 @@ def solve_lns(
         stats ``history``, ``iterations``, ``improvements`` per neighbourhood
         kind, ``start_cost`` and ``start_kind`` (``initial``, ``routes``,
         ``direct`` or ``ons``), ``lower_bound_kind``, and ``stopped``
-        (``time limit`` or ``interrupted``) when the search was cut short
-        (:class:`~mocct_smt.stats.LnsStats`).
+        (``time limit``, ``interrupted``, ``stop requested``, ...) when the
+        search was cut short (:class:`~mocct_smt.stats.LnsStats`).
     """
-    limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
+    options = opts.of(LnsOptions)
+    seed, initial, progress = options.seed, options.initial, opts.progress
     t0 = now()
-    deadline = t0 + limit
+    deadline = opts.deadline if opts.deadline.at is not None else opts.deadline.within(DEFAULT_TIME_LIMIT)
+    limit = _left(deadline)
     rng = random.Random(seed)
     # the start first: a plan must not wait for a bound that may not finish in time
     direct = trivial_plan(inst) if progress is not None else None
     if progress is not None and direct is not None:
         progress(ProgressEvent("lns", direct[1], steps=direct[0]))  # a plan at once, before ons's start (batch keeps it)
-    start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
+    start = _start_plan(inst, limit, deadline, initial, seed)
     h_astar, lower, bound_kind = root_lower_bound(inst)
     stats = LnsStats(
         start_cost=start.cost, start_kind=start.kind, start_stats=start.ons_stats, lower_bound_kind=bound_kind
     )
     if start.steps is None:
         return _without_start(inst, start, lower, stats, t0)
-    routing = _routing_bound(inst, limit)
+    routing = _routing_bound(inst, limit, deadline)
     if routing is not None and routing.value > lower:
         lower = routing.value
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
-    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0, progress=progress, stop=stop)
-    stopped = search.run(max_iterations)
+    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0, progress=progress)
+    stopped = search.run(options.max_iterations)
     stats.time_s = round(now() - t0, 6)
     stats.history = search.history
     stats.iterations = search.iterations
@@ -643,7 +630,7 @@ KINDS = ("window", "tail")
 
 
 class _Improvement:
-    """The anytime loop of :func:`solve_lns`: destroy and repair the best plan until the bound, the limit or ``max_iterations``."""
+    """The anytime loop of :func:`run`: destroy and repair the best plan until the bound, the limit or ``max_iterations``."""
 
     def __init__(
         self,
@@ -652,16 +639,15 @@ class _Improvement:
         lower: float,
         stats: LnsStats,
         rng: random.Random,
-        deadline: float,
+        deadline: Deadline,
         h_astar: Any,
         t0: float,
         *,
         progress: ProgressFn | None = None,
-        stop: Callable[[], bool] | None = None,
     ) -> None:
         """The start plan, its states and cost, and ALNS's scores of the neighbourhood kinds."""
         self.inst, self.plan, self.lower, self.stats = inst, plan, lower, stats
-        self.progress, self.stop = progress, stop
+        self.progress = progress
         self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
         self.states, self.costs = _replay(inst, plan)
         self.cost = sum(self.costs)
@@ -679,10 +665,9 @@ class _Improvement:
         while self.cost > self.lower + EPS and self.plan:
             if _interrupted():
                 return "interrupted"
-            if self.stop is not None and self.stop():
-                return "stop requested"
-            if now() >= self.deadline:
-                return "time limit"
+            why = self.deadline.reason()  # its time, a stop request (--gap), the memory limit
+            if why is not None:
+                return why
             if max_iterations is not None and self.iterations >= max_iterations:
                 return None
             self.iterations += 1
@@ -690,8 +675,8 @@ class _Improvement:
             self.tries[kind] += 1
             try:
                 found, proven = self._repair(kind)
-            except DeadlineReached:
-                return "time limit"
+            except DeadlineReached as exc:
+                return exc.reason
             if found is not None:
                 self._accept(kind, found)
             if proven:
@@ -741,7 +726,7 @@ class _Improvement:
 
 
 def _window_move(
-    inst: Instance, plan: list[Step], states: list[State], costs: list[float], rng: random.Random, deadline: float
+    inst: Instance, plan: list[Step], states: list[State], costs: list[float], rng: random.Random, deadline: Deadline
 ) -> list[Step] | None:
     """Destroy a window of steps and a few robots; repair optimally (see the module docstring)."""
     n = len(plan)
@@ -770,7 +755,7 @@ def _window_move(
             return None
     free, objs = closed
     extra = 1 if len(plan) < inst.horizon and rng.random() < 0.3 else 0
-    got = _solve_window(inst, states, plan, i, j, free, objs, extra, min(deadline, now() + WINDOW_SECONDS))
+    got = _solve_window(inst, states, plan, i, j, free, objs, extra, deadline.within(WINDOW_SECONDS))
     if got is None:
         return None
     return plan[:i] + got[0] + plan[j:]
@@ -781,7 +766,7 @@ def _tail_move(
     plan: list[Step],
     states: list[State],
     rng: random.Random,
-    deadline: float,
+    deadline: Deadline,
     h_astar: Any,
     key: Any,
     whole: bool,
@@ -795,7 +780,7 @@ def _tail_move(
     n = len(plan)
     i = 0 if whole else rng.randrange(n)
     goal_sites = set(inst.goal_sites)
-    remaining = deadline - now()
+    remaining = _left(deadline)
     if remaining <= 0:
         return None, False
     proven = False
@@ -811,7 +796,7 @@ def _tail_move(
             obtain(sub, "astar"),
             engine="astar",
             proves_optimality=True,
-            limits=SearchLimits(limit),
+            limits=EngineOptions(deadline.within(limit)),
             key=key,
             steps_needed=obtain(sub, "steps"),
             start=states[i],
@@ -823,11 +808,11 @@ def _tail_move(
         # proof: its first goal is optimal, and with none no plan is cheaper
         # than the current one
         proven = i == 0 and "stopped" not in res.stats
-    remaining = deadline - now()
+    remaining = _left(deadline)
     if remaining > 0 and not proven:
         weight = rng.uniform(0.3, 1.0)
         budget = rng.choice([500, 1000, 2000, 4000])
-        res = _ons(_instance_at(sub, states[i]), min(remaining, 10.0), weight=weight, step_budget=budget)
+        res = _ons(_instance_at(sub, states[i]), deadline.within(10.0), weight=weight, step_budget=budget)
         if res.steps is not None and res.cost is not None and res.cost < tail_cost - EPS:
             best_tail = res.steps
     if best_tail is None:
@@ -837,7 +822,7 @@ def _tail_move(
 
 @dataclass(frozen=True)
 class LnsOptions(Options):
-    """The options of ``lns`` (see :func:`solve_lns`).
+    """The options of ``lns`` (see :func:`run`).
 
     Attributes
     ----------
@@ -858,18 +843,3 @@ class LnsOptions(Options):
         """``max_iterations`` is at least 1."""
         if self.max_iterations is not None and self.max_iterations < 1:
             self.fail("max_iterations", "a whole number >= 1 or none", self.max_iterations)
-
-
-def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``lns``: :func:`solve_lns` with :class:`LnsOptions`."""
-    options = LnsOptions.parse(opts.extra)
-    return solve_lns(
-        inst,
-        time_limit=opts.time_limit,
-        seed=options.seed,
-        max_iterations=options.max_iterations,
-        memory_limit=opts.memory_limit,
-        initial=options.initial,
-        progress=opts.progress,
-        stop=opts.stop,
-    )

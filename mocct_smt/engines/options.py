@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import enum
 import math
 import types
 import typing
@@ -24,7 +25,7 @@ from typing import Any, ClassVar, TypeVar
 
 from ..errors import EngineOptionError
 
-__all__ = ["Options", "NoOptions"]
+__all__ = ["Options"]
 
 OptionsT = TypeVar("OptionsT", bound="Options")
 
@@ -37,7 +38,8 @@ class Options:
 
     Subclasses are frozen dataclasses whose fields are the options, with
     their defaults. Field types may be ``bool``, ``int``, ``float``, ``str``,
-    ``tuple[str, ...]``, ``Any`` and ``X | None``; checks beyond the type
+    an :class:`enum.Enum` whose values are texts (read from a member or its
+    value), ``tuple[str, ...]``, ``Any`` and ``X | None``; checks beyond the type
     (ranges, names) go in the subclass's :meth:`check`, which raises
     :class:`~mocct_smt.errors.EngineOptionError` through :meth:`fail`.
     """
@@ -98,11 +100,6 @@ class Options:
             ) from None
 
 
-@dataclasses.dataclass(frozen=True)
-class NoOptions(Options):
-    """The options of an engine that takes none (the PDDL planners)."""
-
-
 def _as(hint: Any, value: Any) -> Any:
     """Convert ``value`` to ``hint`` (raises TypeError/ValueError when it is not one)."""
     if hint is Any:
@@ -124,7 +121,20 @@ def _as(hint: Any, value: Any) -> Any:
         if not isinstance(items, list | tuple):
             raise TypeError("not a list")
         return tuple(_as(args[0], v.strip() if isinstance(v, str) else v) for v in items)
+    if isinstance(hint, type) and issubclass(hint, enum.Enum):
+        return _enum(hint, value)
     return _SCALARS[hint](value)
+
+
+def _enum(hint: type[enum.Enum], value: Any) -> enum.Enum:
+    """The member of ``hint`` that ``value`` is or names (its value, any case)."""
+    if isinstance(value, hint):
+        return value
+    if isinstance(value, str):
+        for member in hint:
+            if str(member.value).lower() == value.strip().lower():
+                return member
+    raise ValueError("not one of the choices")
 
 
 def _bool(value: Any) -> bool:
@@ -175,6 +185,8 @@ def _describe(hint: Any) -> str:
     names = {bool: "true or false", int: "a whole number", float: "a number", str: "a text"}
     if hint in names:
         return names[hint]
+    if isinstance(hint, type) and issubclass(hint, enum.Enum):
+        return "one of " + ", ".join(str(m.value) for m in hint)
     args = typing.get_args(hint)
     if typing.get_origin(hint) is tuple:
         return f"a list of {_describe(args[0]).removeprefix('a ')}s"

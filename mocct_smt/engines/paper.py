@@ -123,7 +123,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..bounds.requirements import goal_named_sites
-from ..deadline import now
+from ..deadline import check
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..stats import PaperStats, with_stats
@@ -137,15 +137,7 @@ from ..steps import (
 )
 from .base import EngineOptions
 from .options import Options
-from .search import (
-    DeadlineReached,
-    SearchLimits,
-    Successors,
-    best_first,
-    canonical_key,
-    full_successors,
-    search_limits,
-)
+from .search import Successors, best_first, canonical_key, full_successors
 
 __all__ = [
     "goal_named_sites",
@@ -153,7 +145,6 @@ __all__ = [
     "paper_successors",
     "run_basic",
     "run_ons",
-    "solve_paper",
 ]
 
 INF = math.inf
@@ -288,7 +279,6 @@ def paper_successors(
     largest_only: bool,
     all_dests: bool,
     merge_sites: int | None = MERGE_SITES,
-    deadline: float | None = None,
     step_budget: int = STEP_BUDGET,
 ) -> Callable[[State], Iterator[tuple[State, float, Step]]]:
     """The successor function of Algorithm 1 (``largest_only`` for ONS), built unit by unit.
@@ -306,9 +296,6 @@ def paper_successors(
     merge_sites
         How many of the nearest non-empty sites a motion may merge onto
         (``None``: every one; ``0``: no merges).
-    deadline
-        An instant of the deadlines' clock (:func:`mocct_smt.deadline.now`); past it, ``succ`` raises
-        :class:`.search.DeadlineReached`.
     step_budget
         About how many steps one expansion builds (see the module docstring,
         "Building a step unit by unit"); at least every single-unit step.
@@ -326,7 +313,6 @@ def paper_successors(
         largest_only=largest_only,
         all_dests=all_dests,
         merge_sites=merge_sites,
-        deadline=deadline,
         step_budget=step_budget,
     )
     return space.successors
@@ -342,14 +328,13 @@ class _SuccessorSpace:
         largest_only: bool,
         all_dests: bool,
         merge_sites: int | None,
-        deadline: float | None,
         step_budget: int,
     ) -> None:
         """The destinations, capacities and distances of ``inst`` (arguments as :func:`paper_successors`'s)."""
         d = inst.dist
         self.inst, self.d = inst, d
         self.largest_only, self.all_dests, self.merge_sites = largest_only, all_dests, merge_sites
-        self.deadline, self.step_budget = deadline, step_budget
+        self.step_budget = step_budget
         self.dist = np.array(d, dtype=float)
         self.n_sites = inst.n_sites
         if all_dests:
@@ -538,9 +523,8 @@ class _StepBuilder:
         # rectangular matrix: it also picks which solo robots act); the
         # Hungarian method minimises the sum of the entries, as in the paper
         self.built += 1
-        deadline = self.space.deadline
-        if deadline is not None and self.built % 64 == 0 and now() > deadline:
-            raise DeadlineReached
+        if self.built % 64 == 0:
+            check()  # the search's deadline (best_first makes it active)
         n_solo, motions, units = self.n_solo, self.motions, self.units
         solo_js = [j for j, _ in chosen if j < n_solo]
         pair_js = [j for j, _ in chosen if j >= n_solo]
@@ -651,65 +635,26 @@ class _StepBuilder:
             self.extend(nchosen, self._without(free, j, u), nblocked, nsrc, float(new_cost[j]))
 
 
-def solve_paper(
-    inst: Instance,
-    *,
-    largest_only: bool,
-    limits: SearchLimits | None = None,
-    heuristic: str = "sites",
-    merge_sites: int | None = MERGE_SITES,
-    step_budget: int = STEP_BUDGET,
-    start: State | None = None,
-    weight: float = 1.0,
-) -> SolveResult:
-    """Run ``basic`` (``largest_only=False``) or ``ons`` (``largest_only=True``).
+def _search(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
+    """Run ``basic`` (``largest_only=False``) or ``ons`` (``largest_only=True``): the tiers in turn, under ``opts``.
 
-    Parameters
-    ----------
-    inst
-        The instance.
-    largest_only
-        ONS: per destination, only the largest skim prefix that can go there.
-    limits
-        Time and node limits, shared by the fallback tiers.
-    heuristic
-        How :func:`paper_heuristic` counts: ``"sites"`` or ``"objects"``.
-    merge_sites
-        Merge destinations per motion (see :func:`paper_successors`).
-    step_budget
-        About how many steps one expansion builds (see :func:`paper_successors`).
-    start
-        Plan from this state instead of the initial one.
-    weight
-        Search on ``g + weight · h`` (``lns`` varies it: below 1 the search
-        trades expansions for cheaper plans).
-
-    Returns
-    -------
-    SolveResult
-        ``feasible`` with a plan; ``infeasible`` only when the full step model
-        was exhausted; ``unknown`` at a limit without a plan.
+    ``opts`` carries the deadline and the node limit (shared by the fallback
+    tiers), the progress callback and the :class:`BasicOptions` (checked once
+    by :meth:`BasicOptions.check`).
     """
     engine = "ons" if largest_only else "basic"
-    if merge_sites is not None and (isinstance(merge_sites, bool) or not isinstance(merge_sites, int) or merge_sites < 0):
-        raise ValueError(f"merge_sites must be a whole number >= 0 or None (every site), not {merge_sites!r}")
-    if isinstance(step_budget, bool) or not isinstance(step_budget, int) or step_budget < 1:
-        raise ValueError(f"step_budget must be a whole number >= 1, not {step_budget!r}")
-    limits = limits or SearchLimits()
+    options = opts.of(OnsOptions if largest_only else BasicOptions)
     t0 = time.perf_counter()
-    t_start = now()
-    h = _weighted(paper_heuristic(inst, heuristic), weight)
+    h = _weighted(paper_heuristic(inst, options.heuristic), options.weight)
     key = canonical_key(inst)
-    tiers = _tiers(inst, largest_only, merge_sites, limits.deadline(), step_budget)
-    return _search_tiers(inst, engine, tiers, h, key, limits, start, t0, t_start)
+    tiers = _tiers(inst, largest_only, options.merge_sites, options.step_budget)
+    return _search_tiers(inst, engine, tiers, h, key, opts, t0)
 
 
 def _weighted(h: Callable[[State], float], weight: float) -> Callable[[State], float]:
-    """``h``, or ``weight · h`` (``weight`` a positive number)."""
+    """``h``, or ``weight · h`` (``weight`` a positive number, :meth:`BasicOptions.check`)."""
     if weight == 1.0:
         return h
-    if not (weight > 0 and math.isfinite(weight)):
-        raise ValueError(f"weight must be a positive number, not {weight!r}")
 
     def h_weighted(s: State) -> float:
         return weight * h(s)
@@ -717,9 +662,7 @@ def _weighted(h: Callable[[State], float], weight: float) -> Callable[[State], f
     return h_weighted
 
 
-def _tiers(
-    inst: Instance, largest_only: bool, merge_sites: int | None, deadline: float | None, step_budget: int
-) -> list[tuple[Successors, bool]]:
+def _tiers(inst: Instance, largest_only: bool, merge_sites: int | None, step_budget: int) -> list[tuple[Successors, bool]]:
     """The three search spaces in turn (module docstring, "Destinations"), each with whether its exhaustion is a proof."""
     return [
         (
@@ -728,18 +671,12 @@ def _tiers(
                 largest_only=largest_only,
                 all_dests=False,
                 merge_sites=merge_sites,
-                deadline=deadline,
                 step_budget=step_budget,
             ),
             False,
         ),
-        (
-            paper_successors(
-                inst, largest_only=largest_only, all_dests=True, deadline=deadline, step_budget=step_budget
-            ),
-            False,
-        ),
-        (full_successors(inst, deadline), True),
+        (paper_successors(inst, largest_only=largest_only, all_dests=True, step_budget=step_budget), False),
+        (full_successors(inst), True),
     ]
 
 
@@ -749,29 +686,25 @@ def _search_tiers(
     tiers: list[tuple[Successors, bool]],
     h: Callable[[State], float],
     key: Callable[[State], Hashable],
-    limits: SearchLimits,
-    start: State | None,
+    opts: EngineOptions,
     t0: float,
-    t_start: float,
 ) -> SolveResult:
     """Best-first search on each tier in turn until one gives a plan or a proof, or a limit ends the run.
 
     ``t0`` is the run's start by :func:`time.perf_counter` (its reported
-    time), ``t_start`` by the deadlines' clock (its time limit)."""
+    time); every tier runs under ``opts.deadline`` (its time limit)."""
     expanded = generated = stored = 0
     tier_reached: int | None = None
     stopped: str | None = None
     result: SolveResult | None = None
     for tier, (succ, complete) in enumerate(tiers, start=1):
-        remaining = None
-        if limits.time_limit is not None:
-            remaining = limits.time_limit - (now() - t_start)
-            if remaining <= 0:
-                stopped = "time limit"
-                break
+        remaining = opts.remaining()
+        if remaining is not None and remaining <= 0:
+            stopped = "time limit"
+            break
         max_exp = None
-        if limits.max_expanded is not None:
-            max_exp = limits.max_expanded - expanded
+        if opts.max_expanded is not None:
+            max_exp = opts.max_expanded - expanded
             if max_exp <= 0:
                 stopped = "node limit"
                 break
@@ -781,10 +714,9 @@ def _search_tiers(
             h,
             engine=engine,
             proves_optimality=False,
-            limits=SearchLimits(remaining, max_exp, limits.memory_limit, limits.progress),
+            limits=EngineOptions(opts.deadline, max_expanded=max_exp, progress=opts.progress),
             key=key,
             complete=complete,
-            start=start,
         )
         expanded += int(result.stats.get("expanded", 0))
         generated += int(result.stats.get("generated", 0))
@@ -809,7 +741,7 @@ def _search_tiers(
 
 @dataclass(frozen=True)
 class BasicOptions(Options):
-    """The options of ``basic`` (see :func:`solve_paper`).
+    """The options of ``basic`` (and of ``ons``, :class:`OnsOptions`).
 
     Attributes
     ----------
@@ -830,7 +762,7 @@ class BasicOptions(Options):
     weight: float = 1.0
 
     def check(self) -> None:
-        """The rules of :func:`solve_paper` and :func:`paper_heuristic`, as usage errors."""
+        """The rules of the searches and of :func:`paper_heuristic`, as usage errors (checked once, when parsed)."""
         if self.heuristic not in ("sites", "objects"):
             self.fail("heuristic", "'sites' or 'objects'", self.heuristic)
         if self.merge_sites is not None and self.merge_sites < 0:
@@ -849,18 +781,8 @@ class OnsOptions(BasicOptions):
 
 
 def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
-    """``basic`` or ``ons`` with the registry's options, and the direct plan where the search found none."""
-    options = (OnsOptions if largest_only else BasicOptions).parse(opts.extra)
-    res = solve_paper(
-        inst,
-        largest_only=largest_only,
-        limits=search_limits(opts),
-        heuristic=options.heuristic,
-        merge_sites=options.merge_sites,
-        step_budget=options.step_budget,
-        weight=options.weight,
-    )
-    return _with_direct_fallback(inst, res)
+    """``basic`` or ``ons`` (:func:`_search`), and the direct plan where the search found none."""
+    return _with_direct_fallback(inst, _search(inst, opts, largest_only=largest_only))
 
 
 def _with_direct_fallback(inst: Instance, res: SolveResult) -> SolveResult:
@@ -883,10 +805,10 @@ def _with_direct_fallback(inst: Instance, res: SolveResult) -> SolveResult:
 
 
 def run_basic(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``basic`` (the options of :class:`BasicOptions`, those of :func:`solve_paper`)."""
+    """The ``basic`` engine (:class:`BasicOptions`): the paper's Algorithm 1, with the direct plan as a fallback."""
     return _run(inst, opts, largest_only=False)
 
 
 def run_ons(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``ons`` (the options of :class:`OnsOptions`, those of :func:`solve_paper`)."""
+    """The ``ons`` engine (:class:`OnsOptions`): Opportunistic Neighbourhood Search, with the direct plan as a fallback."""
     return _run(inst, opts, largest_only=True)

@@ -41,7 +41,6 @@ supported with conditional effects), so a plan it finds is optimal.
 from __future__ import annotations
 
 import contextlib
-import math
 import os
 import tempfile
 import time
@@ -55,6 +54,7 @@ from typing import Any, ClassVar
 import unified_planning.io  # noqa: F401
 import unified_planning.model  # noqa: F401
 
+from ..deadline import Deadline
 from ..errors import EngineUnavailableError, MocctError
 from ..model import Combine, Instance
 from ..pddl import planners
@@ -74,7 +74,6 @@ __all__ = [
     "run_fast_downward_opt",
     "run_planner_on_texts",
     "run_symk_opt",
-    "solve_pddl",
     "validate_with_up",
 ]
 
@@ -96,7 +95,7 @@ def run_planner_on_texts(
     if planner not in PLANNERS:
         raise EngineUnavailableError(f"unknown planner '{planner}'")
     t = time.perf_counter()
-    deadline = None if time_limit is None else t + time_limit
+    deadline = Deadline.after(time_limit)
     with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
         (Path(work) / "domain.pddl").write_text(domain)
         (Path(work) / "problem.pddl").write_text(problem)
@@ -121,8 +120,8 @@ def validate_with_up(domain: str, problem: str, plan: str) -> bool:
         return validator.validate(up_problem, up_plan).status is ValidationResultStatus.VALID
 
 
-def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) -> SolveResult:
-    """Solve ``inst`` with an external planner on the lifted export.
+def _solve(inst: Instance, planner: str, deadline: Deadline) -> SolveResult:
+    """Solve ``inst`` with an external planner on the lifted export, until ``deadline``.
 
     Parameters
     ----------
@@ -130,8 +129,8 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         The instance.
     planner
         ``symk-opt``, ``fast-downward``, ``fast-downward-opt`` or ``enhsp``.
-    time_limit
-        Wall-clock seconds for everything (export, planner, checks).
+    deadline
+        When to stop, for everything (export, planner, checks).
 
     Returns
     -------
@@ -155,7 +154,6 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         )
     numeric, optimal_planner = PLANNERS[planner]
     t0 = time.perf_counter()
-    deadline = None if time_limit is None else t0 + time_limit
     stats = PddlStats()
 
     def done(status: Status, steps: Any = None, cost: float | None = None, lb: float | None = None) -> SolveResult:
@@ -173,7 +171,7 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
     stats.cost_scale = task.scale
     if task.warnings:
         stats.warning = task.warnings[0]
-    if deadline is not None and time.perf_counter() >= deadline:
+    if deadline.reason() == "time limit":
         stats.planner_status = "not run (time limit reached during the export)"
         stats.stopped = "time limit"
         return done(Status.UNKNOWN)
@@ -211,7 +209,7 @@ def solve_pddl(inst: Instance, planner: str, time_limit: float | None = None) ->
         steps = read_lifted_plan(task, plan_text, f"{engine} plan")
     except MocctError as exc:
         raise PlannerError(f"engine '{engine}': the planner's plan does not map back: {exc}") from None
-    if deadline is not None and time.perf_counter() >= deadline:
+    if deadline.reason() == "time limit":
         # the planner finished in time; UP's second opinion on the PDDL files would
         # run past the limit (the project's validator still replays the plan in api.solve)
         stats.up_validation = "skipped (time limit reached)"
@@ -240,12 +238,9 @@ class PddlOptions(Options):
 
 
 def run(inst: Instance, opts: EngineOptions, planner: str = "symk-opt") -> SolveResult:
-    """Registry entry shared by the planners (the registry names one per planner)."""
-    PddlOptions.parse(opts.extra)
-    limit = opts.time_limit
-    if limit is not None and not math.isfinite(limit):
-        limit = None
-    return solve_pddl(inst, planner, limit)
+    """The engine ``pddl:PLANNER`` (the registry names one per planner), under ``opts.deadline``."""
+    opts.of(PddlOptions)  # none to read: only that they are this engine's
+    return _solve(inst, planner, opts.deadline)
 
 
 def run_symk_opt(inst: Instance, opts: EngineOptions) -> SolveResult:

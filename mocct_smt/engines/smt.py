@@ -55,6 +55,7 @@ proof). ``stats.phases_s`` says where the time went.
 from __future__ import annotations
 
 import dataclasses
+import enum
 import threading
 import time
 from dataclasses import dataclass
@@ -69,7 +70,7 @@ from .. import interrupt
 from ..deadline import Deadline, active
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..encode.encoding import rounding_units, scaled_plan_cost
-from ..errors import DeadlineReached, MocctError, UsageError
+from ..errors import DeadlineReached, MocctError
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status, plan_cost
 from ..stats import SmtStats
@@ -78,10 +79,9 @@ from ..validate import validate_steps
 from . import get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
 from .options import Options
-from .search import default_memory_limit
 from .z3compat import model_truth
 
-__all__ = ["run", "solve_smt", "SmtOptions", "SmtRun"]
+__all__ = ["Bounds", "SmtOptions", "SmtRun", "WarmStart", "run"]
 
 get_engine("ons")  # the warm start's engine, run through the registry (_warm_start)
 
@@ -141,79 +141,21 @@ def _z3_stats(solver: Any, counters: _Z3Counters, stats: SmtStats) -> None:
     stats.z3_restarts = counters.total("restarts")
 
 
-def solve_smt(
-    inst: Instance,
-    time_limit: float | None = None,
-    *,
-    memory_limit: float | None = None,
-    scale: int = DEFAULT_SCALE,
-    params: dict[str, Any] | None = None,
-    symmetry: bool = True,
-    cost_to_go: bool = False,
-    bounds: bool | str = True,
-    lookahead: bool = True,
-    steer: bool = True,
-    cut: bool = True,
-    incremental: bool = False,
-    warm_start: bool | None = None,
-    merge: bool = True,
-    earliest: bool = True,
-    groups: bool = True,
-    goal_asserted: bool = True,
-    dive_seconds: float = DIVE_SECONDS,
-    close_gap: bool = True,
-    upper_bound: float | None = None,
-    progress: ProgressFn | None = None,
-) -> SolveResult:
-    """Solve ``inst`` optimally within its horizon with z3.
+class Bounds(enum.StrEnum):
+    """What bounds z3 is given (:attr:`SmtOptions.bounds`)."""
 
-    Parameters
-    ----------
-    inst
-        The instance; ``inst.horizon`` bounds the steps.
-    time_limit
-        Wall-clock seconds; at the limit (or on Ctrl-C) the best plan so far
-        is returned as ``feasible`` with a proven lower bound, or ``unknown``.
-    memory_limit
-        Resident memory limit in MB (default: half the machine's RAM,
-        ``math.inf``: none), checked while the encoding is built and while z3
-        runs; at the limit the best plan so far comes back.
-    progress
-        Called with a :class:`~mocct_smt.engines.base.ProgressEvent` at each
-        horizon and each better plan.
-    scale, params, symmetry, cost_to_go, bounds, lookahead, steer, cut, incremental, warm_start, merge, earliest, groups, goal_asserted, dive_seconds, close_gap, upper_bound
-        The engine's options: the fields of :class:`SmtOptions` (``params``
-        is its ``z3_params``), documented there.
-
-    Returns
-    -------
-    SolveResult
-        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``, with
-        :class:`~mocct_smt.stats.SmtStats`. Every phase (the root heuristic,
-        the dives, the encoding, z3) runs under one
-        :class:`~mocct_smt.deadline.Deadline`: at the time or memory limit, or
-        on Ctrl-C, the best plan so far comes back with ``stats["stopped"]``.
-    """
-    options = SmtOptions(
-        scale=scale, z3_params=params, symmetry=symmetry, cost_to_go=cost_to_go, bounds=bounds,
-        lookahead=lookahead, steer=steer, cut=cut, incremental=incremental, warm_start=warm_start,
-        merge=merge, earliest=earliest, groups=groups, goal_asserted=goal_asserted,
-        dive_seconds=dive_seconds, close_gap=close_gap, upper_bound=upper_bound,
-    )
-    return SmtRun(inst, options, time_limit, memory_limit=memory_limit, progress=progress).solve()
+    PROPAGATOR = "propagator"
+    STATIC = "static"
+    BOTH = "both"
+    NONE = "none"
 
 
-#: the values of :func:`solve_smt`'s ``bounds`` (besides ``True``, the propagator, and ``False``, none)
-BOUNDS = ("propagator", "static", "both", "none")
+class WarmStart(enum.StrEnum):
+    """Whether ons's plan is the first incumbent (:attr:`SmtOptions.warm_start`)."""
 
-
-def _bounds_mode(bounds: bool | str) -> str:
-    """``bounds`` as one of :data:`BOUNDS`."""
-    if bounds is True or bounds is False:
-        return "propagator" if bounds else "none"
-    if bounds not in BOUNDS:
-        raise UsageError(f"smt's option bounds must be one of {', '.join(BOUNDS)} (or true/false), got {bounds!r}")
-    return str(bounds)
+    AUTO = "auto"
+    ON = "on"
+    OFF = "off"
 
 
 def _stopped(inst: Instance, start: float, reason: str) -> SolveResult:
@@ -223,7 +165,7 @@ def _stopped(inst: Instance, start: float, reason: str) -> SolveResult:
 
 
 class SmtRun:
-    """One solve of :func:`solve_smt`, phase by phase (the module docstring's order).
+    """One solve of :func:`run`, phase by phase (the module docstring's order).
 
     :meth:`solve` runs the phases under one deadline: the bounds
     (:meth:`_prepare_bounds`), the dives (:meth:`_run_dives`), the encoding and
@@ -239,22 +181,20 @@ class SmtRun:
         self,
         inst: Instance,
         options: SmtOptions,
-        time_limit: float | None = None,
+        deadline: Deadline | None = None,
         *,
-        memory_limit: float | None = None,
         progress: ProgressFn | None = None,
     ) -> None:
         self.inst = inst
         self.options = options
-        self.time_limit = time_limit
-        self.memory_limit = memory_limit
+        self.deadline = deadline if deadline is not None else Deadline()
         self.progress = progress
-        self.mode = _bounds_mode(options.bounds)  # a usage error before any work
+        self.mode = options.bounds
         self.H = inst.horizon
         self.start = 0.0
-        self.deadline: float | None = None
-        self.guard: Deadline | None = None
-        self.stats = SmtStats(scale=options.scale, bounds=self.mode)
+        # the deadline in force (``deadline`` tightened by the one active around the run), set by solve()
+        self.guard = self.deadline
+        self.stats = SmtStats(scale=options.scale, bounds=self.mode.value)
         # wall seconds per phase (stats.phases_s): where a solve's time goes
         self.phases = {"setup": 0.0, "dive": 0.0, "warm_start": 0.0, "encode": 0.0, "check": 0.0, "decode": 0.0,
                        "budget": 0.0}
@@ -293,8 +233,7 @@ class SmtRun:
     def solve(self) -> SolveResult:
         """The result, every phase under the run's deadline; a limit outside z3 gives the best so far."""
         self.start = time.perf_counter()
-        memory = default_memory_limit() if self.memory_limit is None else float(self.memory_limit)
-        with active(Deadline.after(self.time_limit, memory_mb=memory)) as guard:
+        with active(self.deadline) as guard:
             self.guard = guard
             try:
                 return self._run()
@@ -305,7 +244,6 @@ class SmtRun:
 
     def _run(self) -> SolveResult:
         """The phases in turn (a limit outside z3 raises :class:`DeadlineReached`)."""
-        self.deadline = None if self.time_limit is None else self.start + self.time_limit
         if is_goal(self.inst, initial_state(self.inst)):
             return self._goal_at_start()
         self._prepare_bounds()
@@ -331,12 +269,12 @@ class SmtRun:
     @property
     def uses_propagator(self) -> bool:
         """Whether the astar-priced user propagator is attached (``bounds`` propagator or both)."""
-        return self.mode in ("propagator", "both")
+        return self.mode in (Bounds.PROPAGATOR, Bounds.BOTH)
 
     @property
     def states_static(self) -> bool:
         """Whether the encoding states its static bounds and the earliest order (``bounds`` static or both)."""
-        return self.mode in ("static", "both")
+        return self.mode in (Bounds.STATIC, Bounds.BOTH)
 
     def _prepare_bounds(self) -> None:
         """The heuristic, the steps bound and the step prices (the propagator's; none without it)."""
@@ -347,7 +285,7 @@ class SmtRun:
             self.need = obtain(self.inst, "steps")
             self.h0 = self.h(initial_state(self.inst))
             if self.options.cut:
-                self.prices = obtain(self.inst, "prices", h=self.h, steps_needed=self.need, deadline=self.deadline)
+                self.prices = obtain(self.inst, "prices", h=self.h, steps_needed=self.need)
         self.proven_lower = self.h0 if self.h0 < inf else 0.0
 
     # -------------------------------------------------- before z3
@@ -357,7 +295,7 @@ class SmtRun:
         if self.prices is None or o.dive_seconds <= 0 or self.h0 == inf:
             return None
         self.dived, self.proven_lower, info = _dive(
-            self.inst, self.prices, self.proven_lower, o.dive_seconds, self.deadline, o.close_gap,
+            self.inst, self.prices, self.proven_lower, o.dive_seconds, self.guard, o.close_gap,
             o.upper_bound, self.progress,
         )
         self.stats.dive = info
@@ -418,7 +356,6 @@ class SmtRun:
             reason = exc.reason if isinstance(exc, DeadlineReached) else "interrupted"
             return self._before_z3(self._plan_status(self.dived), self.proven_lower, stopped=reason)
         self.phases["encode"] = time.perf_counter() - t_enc
-        self.enc.deadline = self.deadline
         return None
 
     def _build_solver(self) -> None:
@@ -502,8 +439,9 @@ class SmtRun:
         # bounds' Python callbacks run: a watchdog interrupts the context at the
         # deadline, so the time limit holds (the result then says 'time limit')
         watchdog = None
-        if self.deadline is not None:
-            watchdog = threading.Timer(max(0.0, self.deadline - time.perf_counter()), self.ctx.interrupt)
+        left = self.guard.remaining()
+        if left is not None:
+            watchdog = threading.Timer(left, self.ctx.interrupt)
             watchdog.daemon = True
             watchdog.start()
         try:
@@ -512,7 +450,7 @@ class SmtRun:
             for T in range(1, self.H + 1) if self.options.incremental else [self.H]:
                 if self.closed:
                     break
-                if self.deadline is not None and time.perf_counter() >= self.deadline:
+                if self._late():
                     self.stopped = "time limit"  # before building the next horizon's encoding
                     break
                 if self._solve_horizon(T):
@@ -533,15 +471,15 @@ class SmtRun:
 
     def _first_incumbent(self) -> None:
         """The warm start's plan and the dives', the cheaper; the gap closed already, perhaps."""
-        warm = self.options.warm_start
-        if warm is None:
+        warm = self.options.warm_start is WarmStart.ON
+        if self.options.warm_start is WarmStart.AUTO:
             # the cheaper of ons's and the dives' plans is kept: on Figure 5, n = 8, seed 0,
             # ons found the optimum and the dives did not (proof 37 s with it, 61 s without).
             # Without the propagator nothing else gives z3 a first plan (no dives), so on
             # under both combines there (SmtOptions.warm_start)
             warm = self.inst.combine is Combine.MAX or not self.uses_propagator
         if warm and self.options.upper_bound is None:
-            self.best, self.stats.warm_start = _warm_start(self.inst, self.enc, self.deadline)
+            self.best, self.stats.warm_start = _warm_start(self.inst, self.enc, self.guard)
         if self.dived is not None:
             scaled = self.enc.scaled_cost(self.dived[0])
             if self.best is None or scaled < self.best[0]:
@@ -627,15 +565,18 @@ class SmtRun:
         self.solver.add(lit)
         return None
 
+    def _late(self, margin: float = 0.0) -> bool:
+        """Whether the time limit is at most ``margin`` seconds away."""
+        left = self.guard.remaining()
+        return left is not None and left <= margin
+
     def _first_plan_limit(self, T: int) -> float | None:
         """A single check at the bound with no plan yet: seconds to find one before the fallback (else None)."""
         o = self.options
         if T != self.H or o.incremental or self.best is not None or self.ub_units is not None:
             return None
-        limit = FIRST_PLAN_SECONDS
-        if self.deadline is not None:
-            limit = min(limit, (self.deadline - time.perf_counter()) / 4)
-        return limit
+        left = self.guard.remaining()
+        return FIRST_PLAN_SECONDS if left is None else min(FIRST_PLAN_SECONDS, left / 4)
 
     def _minimise(self, T: int, lit: Any) -> tuple[int, bool]:
         """Check (assuming ``lit``, unless None) and tighten until unsat, a limit, or the closed gap.
@@ -649,7 +590,7 @@ class SmtRun:
         first_limit = self._first_plan_limit(T)
         improved = 0
         while True:
-            left = None if self.deadline is None else self.deadline - time.perf_counter()
+            left = self.guard.remaining()
             if left is not None and left <= 0:
                 self.stopped = "time limit"
                 return improved, False
@@ -686,7 +627,7 @@ class SmtRun:
             # as the check ended: z3 cancels the model's evaluation too
             if interrupt.requested():
                 self.stopped = "interrupted"
-            elif self.deadline is not None and time.perf_counter() >= self.deadline - 0.01:
+            elif self._late(0.01):
                 self.stopped = "time limit"
             else:
                 raise
@@ -699,7 +640,7 @@ class SmtRun:
     def _unknown(self, first_limit: float | None) -> bool:
         """z3 said ``unknown``: True to fall back (the first plan's time is up), else ``stopped`` says why."""
         reason = self.solver.reason_unknown()
-        late = self.deadline is not None and time.perf_counter() >= self.deadline - 0.01
+        late = self._late(0.01)
         if first_limit is not None and not late and ("timeout" in reason or "cancel" in reason) \
                 and not interrupt.requested():
             return True
@@ -720,9 +661,8 @@ class SmtRun:
         slower than on a new one (5.4 s against > 60 s).
         """
         spent = time.perf_counter() - self.start
-        options = dataclasses.replace(self.options, incremental=True, warm_start=False, dive_seconds=0.0)
-        limit = None if self.time_limit is None else max(0.0, self.time_limit - spent)
-        again = SmtRun(self.inst, options, limit, memory_limit=self.memory_limit, progress=self.progress).solve()
+        options = dataclasses.replace(self.options, incremental=True, warm_start=WarmStart.OFF, dive_seconds=0.0)
+        again = SmtRun(self.inst, options, self.deadline, progress=self.progress).solve()
         assert isinstance(again.stats, SmtStats)
         # the fresh solve does not dive again: the dives' statistics are this solve's
         merged = again.stats.updated(first_plan_fallback=round(spent, 3), dive=self.stats.dive)
@@ -801,12 +741,12 @@ def _dive(
     prices: Any,
     lower: float,
     seconds: float,
-    deadline: float | None,
+    deadline: Deadline,
     close_gap: bool,
     upper_bound: float | None,
     progress: ProgressFn | None = None,
 ) -> tuple[tuple[tuple[Step, ...], float] | None, float, dict[str, Any]]:
-    """Dives from the initial state (``dive_seconds`` of :func:`solve_smt`).
+    """Dives from the initial state (:attr:`SmtOptions.dive_seconds`).
 
     Returns the cheapest plan found with its cost (None if none, or none
     cheaper than ``upper_bound``), the proven lower bound (``lower`` raised
@@ -814,7 +754,8 @@ def _dive(
     and the statistics.
     """
     t = time.perf_counter()
-    stop = t + seconds if deadline is None else min(t + seconds, t + max(0.0, deadline - t) / 10)
+    # the dives' own time: dive_seconds, at most a tenth of the time left
+    stop = deadline.share(0.1, cap=seconds)
     s0 = initial_state(inst)
     best: tuple[tuple[Step, ...], float] | None = None
     trials = 0
@@ -842,7 +783,7 @@ def _dive(
                                            steps=best[0] if best is not None else None))
                 if root is None or root == inf or (close_gap and best is not None and _meets(best[1], lower)):
                     break
-                if time.perf_counter() >= stop:
+                if stop.reason() is not None:
                     break
     except DeadlineReached:
         pass  # the dives' time is up (at the deadline, the caller stops before z3)
@@ -870,7 +811,7 @@ WARM_SECONDS = 5.0
 
 
 def _warm_start(
-    inst: Instance, enc: Encoding, deadline: float | None
+    inst: Instance, enc: Encoding, deadline: Deadline
 ) -> tuple[tuple[int, tuple[Step, ...]] | None, dict[str, Any]]:
     """A first incumbent from ``ons`` (the paper's heuristic, through the registry), in the encoding's scaled cost.
 
@@ -881,10 +822,9 @@ def _warm_start(
     z3 finds would be.
     """
     t = time.perf_counter()
-    limit = WARM_SECONDS if deadline is None else min(WARM_SECONDS, max(0.0, (deadline - t) / 10))
     info: dict[str, Any] = {"engine": "ons"}
     try:
-        res = get_engine("ons")(inst, EngineOptions(time_limit=limit))
+        res = get_engine("ons")(inst, EngineOptions(deadline.share(0.1, cap=WARM_SECONDS)))
     except (DeadlineReached, MocctError) as exc:
         info.update(status="failed", reason=str(exc), time_s=round(time.perf_counter() - t, 6))
         return None, info
@@ -962,14 +902,14 @@ def _check(solver: Any, ctx: Any, lit: Any, finished: list[threading.Event], gua
 
 @dataclass(frozen=True)
 class SmtOptions(Options):
-    """The options of ``smt`` (:func:`solve_smt`'s keyword arguments, ``z3_params`` its ``params``).
+    """The options of ``smt``.
 
     Attributes
     ----------
     scale
         Scaled integer units per distance unit.
     z3_params
-        Extra z3 solver parameters (:func:`solve_smt`'s ``params``).
+        Extra z3 solver parameters.
     symmetry, cost_to_go
         Encoding refinements (see :class:`~mocct_smt.encode.Encoding`), switchable
         for the benchmark; ``bench/results/notes/2026-12-13-smt-vs-exact.md``
@@ -980,7 +920,7 @@ class SmtOptions(Options):
         of the limit) and take its plan as the first incumbent: z3 then only
         looks for cheaper plans, and a proof that none exists proves that plan
         optimal. Its time is the engine's time (``stats.warm_start``).
-        ``None`` (the default): on under ``combine: max``, the paper's
+        ``on``, ``off``, or ``auto`` (the default): on under ``combine: max``, the paper's
         objective, where ons takes a fraction of the proof's time (it runs
         only when the dives did not prove the optimum; the cheaper plan is
         kept); under ``sum`` off with the propagator, where ons alone took
@@ -994,7 +934,7 @@ class SmtOptions(Options):
         within the horizon costs at most ``upper_bound``, so the caller that
         holds that plan has proven it optimal.
     bounds
-        ``True`` or ``"propagator"`` (the default): give z3 the ``astar``
+        ``propagator`` (the default): give z3 the ``astar``
         engine's admissible bounds on the cost to go of every encoded state,
         through a user propagator (:mod:`mocct_smt.engines.smt_bounds`;
         engine-only, not exported). ``"static"``: no propagator (nor dives,
@@ -1005,7 +945,7 @@ class SmtOptions(Options):
         independent of ``astar``'s. ``"both"``: the propagator and the
         static constraints together (measured: z3 needs a few fewer
         conflicts and takes a little longer than with the propagator alone,
-        ``bench/proofs.py --static``). ``False`` or ``"none"``: no bounds.
+        ``bench/proofs.py --static``). ``"none"``: no bounds.
     earliest
         With ``bounds="static"`` or ``"both"``: keep only the plans whose actions come as
         early as they can (:meth:`~mocct_smt.encode.Encoding._earliest_order`;
@@ -1063,12 +1003,12 @@ class SmtOptions(Options):
     z3_params: Any = None
     symmetry: bool = True
     cost_to_go: bool = False
-    bounds: bool | str = True
+    bounds: Bounds = Bounds.PROPAGATOR
     lookahead: bool = True
     steer: bool = True
     cut: bool = True
     incremental: bool = False
-    warm_start: bool | None = None
+    warm_start: WarmStart = WarmStart.AUTO
     merge: bool = True
     earliest: bool = True
     groups: bool = True
@@ -1078,9 +1018,7 @@ class SmtOptions(Options):
     upper_bound: float | None = None
 
     def check(self) -> None:
-        """``bounds`` names a mode; ``scale`` and ``dive_seconds`` are positive."""
-        if isinstance(self.bounds, str) and self.bounds not in BOUNDS:
-            self.fail("bounds", f"one of {', '.join(BOUNDS)} (or true/false)", self.bounds)
+        """``scale`` and ``dive_seconds`` are positive (``bounds`` and ``warm_start`` are read as their enums)."""
         if self.scale < 1:
             self.fail("scale", "a whole number >= 1", self.scale)
         if self.dive_seconds < 0:
@@ -1090,6 +1028,24 @@ class SmtOptions(Options):
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry: one :class:`SmtRun` with :class:`SmtOptions` (as :func:`solve_smt`)."""
-    options = SmtOptions.parse(opts.extra)
-    return SmtRun(inst, options, opts.time_limit, memory_limit=opts.memory_limit, progress=opts.progress).solve()
+    """Solve ``inst`` optimally within its horizon with z3: one :class:`SmtRun` with :class:`SmtOptions`.
+
+    Parameters
+    ----------
+    inst
+        The instance; ``inst.horizon`` bounds the steps.
+    opts
+        The deadline (at its time or memory limit, a stop request or Ctrl-C
+        the best plan so far comes back as ``feasible`` with a proven lower
+        bound, or ``unknown``), the progress callback (each horizon, each
+        better plan) and the :class:`SmtOptions`.
+
+    Returns
+    -------
+    SolveResult
+        ``optimal``, ``infeasible``, ``feasible`` or ``unknown``, with
+        :class:`~mocct_smt.stats.SmtStats`. Every phase (the root heuristic,
+        the dives, the encoding, z3) runs under the one deadline; at a limit
+        ``stats["stopped"]`` says which.
+    """
+    return SmtRun(inst, opts.of(SmtOptions), opts.deadline, progress=opts.progress).solve()

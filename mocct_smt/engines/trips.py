@@ -36,7 +36,6 @@ Time limit
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar
@@ -52,10 +51,9 @@ from ..validate import validate_steps
 from .base import EngineOptions
 from .lower import root_lower_bound
 from .options import Options
-from .search import search_limits
 
 __all__ = [
-    "BOUND_SHARE", "DEFAULT_TIME_LIMIT", "ONS_OBJECTS", "ONS_SECONDS", "ONS_SHARE", "TripsOptions", "run", "solve_trips",
+    "BOUND_SHARE", "DEFAULT_TIME_LIMIT", "ONS_OBJECTS", "ONS_SECONDS", "ONS_SHARE", "TripsOptions", "run",
 ]
 
 #: Seconds of search when no time limit is given.
@@ -72,7 +70,7 @@ EPS = 1e-9
 
 @dataclass(frozen=True)
 class TripsOptions(Options):
-    """The options of ``trips`` (see :func:`solve_trips`).
+    """The options of ``trips`` (see :func:`run`).
 
     Attributes
     ----------
@@ -102,44 +100,31 @@ class TripsOptions(Options):
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
-    """Registry entry of ``trips``: :func:`solve_trips` with :class:`TripsOptions`."""
-    options = TripsOptions.parse(opts.extra)
-    limits = search_limits(opts)
-    limit = DEFAULT_TIME_LIMIT if opts.time_limit is None else opts.time_limit
-    deadline = Deadline.after(limit, memory_mb=limits.memory_mb(), stop=opts.stop)
-    return solve_trips(inst, deadline, options, fallback_opts=dataclasses.replace(opts, extra={}))
-
-
-def solve_trips(
-    inst: Instance, deadline: Deadline, options: TripsOptions | None = None, fallback_opts: EngineOptions | None = None
-) -> SolveResult:
-    """The search of the module docstring, until ``deadline`` (tightened by the active one).
+    """The search of the module docstring, until ``opts.deadline`` (tightened by the active one).
 
     Parameters
     ----------
     inst
         The instance.
-    deadline
-        When to stop.
-    options
-        The engine's options (default: :class:`TripsOptions`'s defaults).
-    fallback_opts
-        The limits, progress and stop request handed to lns where trips do
-        not apply (default: none but the deadline).
+    opts
+        The deadline (without a time limit, :data:`DEFAULT_TIME_LIMIT`
+        seconds), the progress callback and the :class:`TripsOptions`; where
+        trips do not apply, all of it but the options goes to lns.
 
     Returns
     -------
     SolveResult
         ``feasible`` (``optimal`` when the cost meets the lower bound), with
-        :class:`~mocct_smt.stats.TripsStats`; ``ons``'s result
-        (``stats.fallback``: lns's result) where trips do not apply.
+        :class:`~mocct_smt.stats.TripsStats`; lns's result
+        (``stats.fallback``) where trips do not apply.
     """
-    options = options or TripsOptions()
+    options = opts.of(TripsOptions)
+    deadline = opts.deadline if opts.deadline.at is not None else opts.deadline.within(DEFAULT_TIME_LIMIT)
     t0 = now()
     with active(deadline) as dl:
         try:
             if not trips_apply(inst):
-                return _fallback(inst, dl, t0, fallback_opts or EngineOptions())
+                return _fallback(inst, dl, t0, opts)
             lower, kind = _lower_bound(inst, dl)
         except DeadlineReached as exc:  # before any plan: say so, with no plan (auto keeps its first one)
             stats = TripsStats(time_s=round(now() - t0, 6), stopped=str(exc) or "time limit")
@@ -163,7 +148,7 @@ def _fallback(inst: Instance, dl: Deadline, t0: float, opts: EngineOptions) -> S
     """
     from . import get_engine
 
-    res = get_engine("lns")(inst, dataclasses.replace(opts, time_limit=dl.remaining()))
+    res = get_engine("lns")(inst, EngineOptions(dl, max_expanded=opts.max_expanded, progress=opts.progress))
     stats = TripsStats(time_s=round(now() - t0, 6), fallback="lns")
     if res.stats.get("stopped") is not None:
         stats.stopped = res.stats["stopped"]
@@ -188,7 +173,7 @@ def _ons_plan(inst: Instance, dl: Deadline) -> tuple[Step, ...] | None:
     if seconds <= 0.05:
         return None
     try:
-        res = get_engine("ons")(inst, EngineOptions(time_limit=seconds))
+        res = get_engine("ons")(inst, EngineOptions(dl.within(seconds)))
     except DeadlineReached:
         return None
     if res.steps is None or res.stats.get("fallback") is not None:

@@ -34,10 +34,10 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
+from ..deadline import Deadline
 from ..errors import EngineUnavailableError
 
 __all__ = [
@@ -202,7 +202,22 @@ def kill_group(proc: subprocess.Popen[Any]) -> None:
         proc.wait(timeout=5)
 
 
-def run_planner(cmd: list[str], work: str, deadline: float | None) -> tuple[int | None, str, str]:
+#: Seconds between two looks at the deadline while a planner runs.
+POLL_SECONDS = 0.1
+
+
+def _wait(proc: subprocess.Popen[bytes], deadline: Deadline) -> int | None:
+    """The planner's exit code, or ``None`` once the deadline says stop."""
+    while True:
+        left = deadline.remaining()
+        try:
+            return proc.wait(timeout=POLL_SECONDS if left is None else min(POLL_SECONDS, left))
+        except subprocess.TimeoutExpired:
+            if deadline.reason() is not None:
+                return None
+
+
+def run_planner(cmd: list[str], work: str, deadline: Deadline) -> tuple[int | None, str, str]:
     """Run a planner in its own session until it ends or the deadline.
 
     Parameters
@@ -212,7 +227,8 @@ def run_planner(cmd: list[str], work: str, deadline: float | None) -> tuple[int 
     work
         The working directory (with the PDDL files; the plan is written there).
     deadline
-        A :func:`time.perf_counter` instant, or None.
+        When to kill it: asked every :data:`POLL_SECONDS` (its time, a stop
+        request, Ctrl-C outside the main thread).
 
     Returns
     -------
@@ -228,10 +244,7 @@ def run_planner(cmd: list[str], work: str, deadline: float | None) -> tuple[int 
         )
         code: int | None
         try:
-            remaining = None if deadline is None else max(0.0, deadline - time.perf_counter())
-            code = proc.wait(timeout=remaining)
-        except subprocess.TimeoutExpired:
-            code = None
+            code = _wait(proc, deadline)
         finally:
             # also on Ctrl-C: nothing of the planner outlives the call
             kill_group(proc)

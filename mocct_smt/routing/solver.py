@@ -24,7 +24,9 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Sequence
+from typing import Any
 
+from ..deadline import Deadline, current
 from ..errors import PlanError
 from ..model import Instance
 from ..steps import Step
@@ -32,7 +34,7 @@ from ..validate import validate_steps
 from .realise import assign_trips, routes_to_steps
 from .view import RoutingView, routing_view
 
-__all__ = ["direct_trips", "distance_scale", "patience", "pyvrp_trips", "route_plan"]
+__all__ = ["DeadlineStop", "direct_trips", "distance_scale", "patience", "pyvrp_stop", "pyvrp_trips", "route_plan"]
 
 #: Iterations without improvement after which PyVRP stops before its time (at least, and per customer).
 PATIENCE_MIN = 2_000
@@ -42,12 +44,12 @@ _INT_ROOM = 2**52
 
 
 def route_plan(
-    inst: Instance, view: RoutingView | None = None, *, time_limit: float = 1.0, seed: int = 0
+    inst: Instance, view: RoutingView | None = None, *, deadline: Deadline | None = None, seed: int = 0
 ) -> tuple[tuple[Step, ...], float] | None:
     """A valid plan of solo chains, and its validated cost, or ``None``.
 
-    PyVRP's routes when it finds them within ``time_limit`` seconds, else one
-    trip per customer; either is replayed by the validator.
+    PyVRP's routes when it finds them before ``deadline``, else one trip per
+    customer; either is replayed by the validator.
 
     Parameters
     ----------
@@ -55,8 +57,9 @@ def route_plan(
         The instance.
     view
         Its route view (default: :func:`routing_view`).
-    time_limit
-        Seconds PyVRP may search.
+    deadline
+        When PyVRP must stop (:func:`pyvrp_stop`); default: one second,
+        within the active deadline.
     seed
         PyVRP's seed.
 
@@ -70,7 +73,7 @@ def route_plan(
     if view is None:
         return None
     candidates: list[list[list[list[int]]] | None] = []
-    got = pyvrp_trips(inst, view, time_limit, seed)
+    got = pyvrp_trips(inst, view, deadline if deadline is not None else current().within(1.0), seed)
     if got is not None:
         candidates.append(got)
     candidates.append(direct_trips(inst, view))
@@ -112,14 +115,35 @@ def distance_scale(inst: Instance, sites: Sequence[int]) -> float | None:
     return min(factor, room) if room >= 1e-6 else None
 
 
-def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int = 0) -> list[list[list[int]]] | None:
-    """PyVRP's routes as trips per robot, or ``None`` (no solution, or numbers PyVRP cannot hold)."""
+class DeadlineStop:
+    """PyVRP's stopping criterion (any ``stop(best_cost) -> bool``) of a :class:`~mocct_smt.deadline.Deadline`.
+
+    PyVRP asks it once per iteration; it stops at whatever the deadline stops
+    at: its time, the memory limit, a stop request (``--gap``), Ctrl-C outside
+    the main thread.
+    """
+
+    def __init__(self, deadline: Deadline) -> None:
+        self.deadline = deadline
+
+    def __call__(self, best_cost: float) -> bool:
+        return self.deadline.reason() is not None
+
+
+def pyvrp_stop(deadline: Deadline, patience_iterations: int) -> Any:
+    """PyVRP's stopping criterion: at ``deadline`` (:class:`DeadlineStop`), or after ``patience_iterations`` without improvement."""
+    from pyvrp.stop import MultipleCriteria, NoImprovement
+
+    return MultipleCriteria([DeadlineStop(deadline), NoImprovement(patience_iterations)])
+
+
+def pyvrp_trips(inst: Instance, view: RoutingView, deadline: Deadline, seed: int = 0) -> list[list[list[int]]] | None:
+    """PyVRP's routes as trips per robot, before ``deadline``, or ``None`` (no solution, or numbers PyVRP cannot hold)."""
     if view.n == 0:
         return [[] for _ in inst.robots]
     if max(view.demand) * view.n >= _INT_ROOM or max(view.capacity) >= _INT_ROOM:
         return None
     from pyvrp import Model
-    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
 
     at_depot = [r for r, spec in enumerate(inst.robots) if spec.start == view.depot]
     away = [r for r, spec in enumerate(inst.robots) if spec.start != view.depot]
@@ -160,8 +184,7 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
         # PyVRP warns when its penalties saturate on a hard instance; the result says so too
         warnings.simplefilter("ignore")
         try:
-            stop = MultipleCriteria([MaxRuntime(max(time_limit, 0.01)), NoImprovement(patience(view.n))])
-            result = model.solve(stop=stop, seed=seed, display=False)
+            result = model.solve(stop=pyvrp_stop(deadline, patience(view.n)), seed=seed, display=False)
         except KeyboardInterrupt:
             # Ctrl-C ends the routes' search like its time limit, without routes;
             # the caller sees it through mocct_smt.interrupt.requested()

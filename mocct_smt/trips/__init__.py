@@ -134,10 +134,8 @@ def plan_trips(
         if got is not None:
             starts.append((kind, got))
     if fleet:
-        left = deadline.remaining()
-        seconds = FLEET_SECONDS if left is None else min(FLEET_SECONDS, FLEET_SHARE * left)
         with contextlib.suppress(DeadlineReached):
-            routes = fleet_trips(ctx, seconds, seed)
+            routes = fleet_trips(ctx, deadline.share(FLEET_SHARE, cap=FLEET_SECONDS), seed)
             if routes is not None:
                 starts.append(("fleet", routes))
     outcome = TripSearch(ctx, seed).run(starts, deadline, max_iterations, lower_bound)

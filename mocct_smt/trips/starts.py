@@ -27,7 +27,8 @@ import math
 import warnings
 from collections.abc import Sequence
 
-from ..routing.solver import distance_scale, patience
+from ..deadline import Deadline
+from ..routing.solver import distance_scale, patience, pyvrp_stop
 from ..steps import Operation, Step
 from .context import TripContext
 from .geometry import Stop, Trip, TripGeometry, trip_sites
@@ -63,15 +64,15 @@ def compact(geo: TripGeometry, trip: Trip) -> Trip:
     return trip
 
 
-def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] | None:
+def fleet_trips(ctx: TripContext, deadline: Deadline, seed: int = 0) -> list[Trip] | None:
     """PyVRP's routes of the mixed fleet (module docstring) as trips, or ``None`` (no common goal, no solution).
 
     Parameters
     ----------
     ctx
         The context.
-    seconds
-        PyVRP's time (it stops earlier once it stops improving).
+    deadline
+        When PyVRP must stop (:func:`~mocct_smt.routing.solver.pyvrp_stop`; it stops earlier once it stops improving).
     seed
         PyVRP's seed.
 
@@ -80,7 +81,8 @@ def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] |
     list of Trip or None
     """
     depots = sorted(frozenset.intersection(*(ctx.goals[x] for x in ctx.loose)))
-    if not depots or seconds <= 0:
+    left = deadline.remaining()
+    if not depots or (left is not None and left <= 0):
         return None
     inst = ctx.inst
     sites = [*depots, *ctx.loose]
@@ -91,7 +93,6 @@ def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] |
     # lag behind distances scaled by a thousand (its routes then stay overloaded)
     scale = min(scale, FLEET_SCALE)
     from pyvrp import Model
-    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
 
     model = Model()
     xy = inst.coords
@@ -116,8 +117,7 @@ def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] |
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            stop = MultipleCriteria([MaxRuntime(max(seconds, 0.01)), NoImprovement(patience(n))])
-            result = model.solve(stop=stop, seed=seed, display=False)
+            result = model.solve(stop=pyvrp_stop(deadline, patience(n)), seed=seed, display=False)
         except KeyboardInterrupt:
             return None
     if not result.is_feasible():

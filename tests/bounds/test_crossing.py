@@ -10,7 +10,8 @@ import pytest
 
 from mocct_smt import Instance, Status, solve
 from mocct_smt.bounds import obtain
-from mocct_smt.engines.exact import solve_exact
+from mocct_smt.engines.base import EngineOptions
+from mocct_smt.engines.exact import run as run_exact
 from mocct_smt.steps import initial_state
 
 
@@ -40,7 +41,7 @@ def test_hand_computed_values(mass: float, combine: str, robot_at: Any, value: f
     bound = obtain(inst, "crossing")
     assert bound is not None
     assert math.isclose(bound(initial_state(inst)), value)
-    opt = solve_exact(inst)
+    opt = run_exact(inst, EngineOptions())
     assert opt.status is Status.OPTIMAL and opt.cost is not None and opt.cost >= value - 1e-9
 
 
@@ -74,5 +75,5 @@ def test_at_most_the_optimum_on_the_cooperative_shape(i: int) -> None:
     assert opt.status is Status.OPTIMAL and opt.cost is not None
     assert value <= opt.cost + 1e-6
     if inst.n_objects <= 3:
-        ref = solve_exact(inst)
+        ref = run_exact(inst, EngineOptions())
         assert ref.cost is not None and math.isclose(ref.cost, opt.cost, rel_tol=1e-9)

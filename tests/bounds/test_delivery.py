@@ -10,7 +10,8 @@ import pytest
 
 from mocct_smt import Instance, Status, solve
 from mocct_smt.bounds import failing_premises, obtain
-from mocct_smt.engines.exact import solve_exact
+from mocct_smt.engines.base import EngineOptions
+from mocct_smt.engines.exact import run as run_exact
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, successors
 from tests.engines.test_astar import _from_state, _random_states
@@ -57,7 +58,7 @@ def test_bound_admissible_and_consistent(i: int) -> None:
         if left < 1:
             continue
         hs = h(s)
-        true = solve_exact(_from_state(inst, s, left))
+        true = run_exact(_from_state(inst, s, left), EngineOptions())
         if true.status is Status.OPTIMAL:  # (from an infeasible state any value is admissible)
             assert true.cost is not None
             assert hs <= true.cost + 1e-9

@@ -13,6 +13,7 @@ from mocct_smt import Instance, Status, solve
 from mocct_smt.bounds import failing_premises, obtain
 from mocct_smt.bounds.network import route_network
 from mocct_smt.bounds.routing import RoutingBound, routing_lower_bound, tsp_tour_bound
+from mocct_smt.deadline import Deadline
 from mocct_smt.routing import routing_view
 
 
@@ -151,7 +152,7 @@ def test_not_pure_or_no_view_gives_no_bound() -> None:
 def test_passed_deadline_gives_a_valid_bound(robots: int, capacity: int) -> None:
     """Tests that a deadline in the past still returns a bound below the optimum, and no relaxation's kind."""
     inst = _routing(400 + robots, 4, robots, capacity, hook=2)
-    bound = routing_lower_bound(inst, deadline=time.perf_counter() - 1.0)
+    bound = routing_lower_bound(inst, deadline=Deadline(time.perf_counter() - 1.0))
     assert bound.kind == "farthest" and not bound.exact
     assert 0 < bound.value <= _optimum(inst) + 1e-9
 

@@ -11,7 +11,8 @@ from mocct_smt import Instance, Status, solve
 from mocct_smt.bounds import obtain, walk
 from mocct_smt.bounds.requirements import site_requirements
 from mocct_smt.bounds.walk import WalkBound
-from mocct_smt.engines.exact import solve_exact
+from mocct_smt.engines.base import EngineOptions
+from mocct_smt.engines.exact import run as run_exact
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, successors
 from tests.engines._random import routing_instance
@@ -48,7 +49,7 @@ def test_fallback_is_below_the_exact_bound_and_the_optimum(seed: int, monkeypatc
         left = inst.horizon - t
         if left < 1:
             continue
-        true = solve_exact(_from_state(inst, s, left))
+        true = run_exact(_from_state(inst, s, left), EngineOptions())
         if true.status is Status.OPTIMAL:
             assert true.cost is not None
             assert exact(s) <= true.cost + EPS

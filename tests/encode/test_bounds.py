@@ -50,7 +50,7 @@ def test_same_answers_with_and_without_bounds(i: int) -> None:
     """
     inst = random_instance(i)
     exact = solve(inst, "exact")
-    res = solve(inst, "smt", bounds=False, dive_seconds=0, close_gap=False)
+    res = solve(inst, "smt", bounds="none", dive_seconds=0, close_gap=False)
     assert res.status is exact.status
     if exact.status is Status.INFEASIBLE:
         for bounds in ("static", "none"):

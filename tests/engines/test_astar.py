@@ -12,7 +12,9 @@ from mocct_smt import Instance, Status, load_instance, solve, validate_steps
 from mocct_smt.bounds.heuristic import astar_heuristic
 from mocct_smt.bounds.requirements import site_requirements
 from mocct_smt.bounds.steps_needed import steps_lower_bound
-from mocct_smt.engines.exact import solve_exact
+from mocct_smt.deadline import Deadline
+from mocct_smt.engines.base import EngineOptions
+from mocct_smt.engines.exact import run as run_exact
 from mocct_smt.steps import State, initial_state, successors
 
 from ..conftest import DOMAINS, SPEC_EXAMPLES, spec_example_names, spec_expected
@@ -94,7 +96,7 @@ def test_heuristic_admissible_and_consistent(i: int) -> None:
         left = inst.horizon - t
         if left < 1:
             continue
-        true = solve_exact(_from_state(inst, s, left))
+        true = run_exact(_from_state(inst, s, left), EngineOptions())
         if true.status is Status.OPTIMAL:
             assert true.cost is not None and true.steps is not None
             assert h(s) <= true.cost + 1e-9
@@ -146,7 +148,7 @@ def test_unsatisfiable_goal_is_infeasible_without_search() -> None:
     goal = parse_goal("at(o1, G1) & at(o1, o2)", inst.goal_vocabulary)
     false = inst.replace(goal=goal, goal_text="at(o1, G1) & at(o1, o2)")
     # the engine itself (api.solve answers such a goal before any engine: tests/test_api.py)
-    result = get_engine("astar")(false, EngineOptions(time_limit=60))
+    result = get_engine("astar")(false, EngineOptions(Deadline.after(60)))
     assert result.status is Status.INFEASIBLE
     assert result.stats["expanded"] == 0
     assert solve(false, "astar").stats["proof"] == "no goal state"
@@ -191,7 +193,7 @@ def test_walk_and_pair_bounds_admissible_on_figure5_setting(combine: str, mode: 
             left = inst.horizon - t
             if left < 1:
                 continue
-            true = solve_exact(_from_state(inst, s, left))
+            true = run_exact(_from_state(inst, s, left), EngineOptions())
             if true.status is Status.OPTIMAL:
                 assert true.cost is not None
                 assert h(s) <= true.cost + 1e-9

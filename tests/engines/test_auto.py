@@ -133,7 +133,8 @@ def test_ctrl_c_stops_the_race() -> None:
 
 
 def test_stop_request_ends_astar_like_a_time_limit() -> None:
-    """Tests that EngineOptions.stop, asked at every expansion, ends astar with its best plan and no proof (how auto stops it)."""
+    """Tests that a stop request of EngineOptions.deadline, asked at every expansion, ends astar with its best plan and no proof (how auto stops it)."""
+    from mocct_smt.deadline import Deadline
     from mocct_smt.engines import get_engine
     from mocct_smt.engines.base import EngineOptions
     from mocct_smt.validate import validate_steps
@@ -145,10 +146,10 @@ def test_stop_request_ends_astar_like_a_time_limit() -> None:
         asked.append(1)
         return len(asked) > 50
 
-    r = get_engine("astar")(inst, EngineOptions(time_limit=60, stop=stop))
+    r = get_engine("astar")(inst, EngineOptions(Deadline.after(60, stop=stop)))
     assert r.stats["stopped"] == "stop requested"
     assert r.status.value in ("feasible", "unknown")
-    full = get_engine("astar")(inst, EngineOptions(time_limit=60))
+    full = get_engine("astar")(inst, EngineOptions(Deadline.after(60)))
     assert full.status.value == "optimal"
     # the stop came early: far fewer expansions than the proof needs (the dive for a first plan does not ask)
     assert len(asked) == 51 and r.stats["expanded"] < full.stats["expanded"] / 3
@@ -160,11 +161,12 @@ def test_stop_request_ends_astar_like_a_time_limit() -> None:
 def test_a_limit_that_runs_out_before_astar_searched_is_said(cores: int) -> None:
     """Tests that auto, whose limit ran out after its first plan and before astar searched (a 400-site file, a
     loaded machine), returns that plan saying stopped: time limit, itself, not 'ran to the end' (issue 34, item 5)."""
-    from mocct_smt.engines import EngineOptions, get_engine
+    from mocct_smt.deadline import Deadline
+    from mocct_smt.engines import EngineOptions, engine_options, get_engine
     from mocct_smt.plan import Status
 
     inst = Instance.from_dict(generate_instance(20, 2, 3))
-    res = get_engine("auto")(inst, EngineOptions(time_limit=1e-6, extra={"cores": cores}))
+    res = get_engine("auto")(inst, EngineOptions(Deadline.after(1e-6), engine_options("auto", {"cores": cores})))
     assert res.status is Status.FEASIBLE and res.steps is not None
     assert res.stats["stopped"] == "time limit"
 

@@ -22,6 +22,8 @@ import pytest
 from mocct_smt import Instance, Status, solve, validate_steps
 from mocct_smt.bounds import obtain
 from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.deadline import Deadline
+from mocct_smt.engines.base import EngineOptions
 from mocct_smt.engines.decompose import (
     PartialStep,
     StepDecomposition,
@@ -29,8 +31,8 @@ from mocct_smt.engines.decompose import (
     partial_h,
     robot_classes,
 )
-from mocct_smt.engines.exact import solve_exact
-from mocct_smt.engines.search import SearchLimits, canonical_key
+from mocct_smt.engines.exact import run as run_exact
+from mocct_smt.engines.search import canonical_key
 from mocct_smt.generate import F1, generate_instance
 from mocct_smt.model import Combine
 from mocct_smt.steps import State, initial_state, successors
@@ -162,7 +164,7 @@ def test_intermediate_nodes_admissible(i: int) -> None:
             elif steps_left == 0:
                 memo[k] = math.inf
             else:
-                r = solve_exact(_from_state(inst, s, steps_left), SearchLimits(60))
+                r = run_exact(_from_state(inst, s, steps_left), EngineOptions(Deadline.after(60)))
                 assert r.status in (Status.OPTIMAL, Status.INFEASIBLE)
                 memo[k] = r.cost if r.cost is not None else math.inf
         return memo[k]

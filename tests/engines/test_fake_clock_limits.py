@@ -102,12 +102,12 @@ def test_a_search_that_never_stops_on_its_own_stops_at_the_fake_limit(fake_clock
 def test_every_engine_keeps_its_limit_without_the_solves_backstop(fake_clock: FakeClock, engine: str) -> None:
     """Tests the same of each engine called directly from the registry, without :func:`mocct_smt.solve`'s backstop
     deadline (which stops whatever runs past the limit): the engine's own budgets keep the limit."""
-    from mocct_smt.engines import EngineOptions, get_engine
+    from mocct_smt.engines import EngineOptions, engine_options, get_engine
 
     inst = load_instance(COOP / "coop-n25-m3-max.yaml")
     limit = 10.0
     start = fake_clock.t
-    got = get_engine(engine)(inst, EngineOptions(time_limit=limit, extra=dict(ENGINES[engine])))
+    got = get_engine(engine)(inst, EngineOptions(Deadline.after(limit), engine_options(engine, ENGINES[engine])))
     elapsed = fake_clock.t - start
     assert elapsed <= limit + max(1.0, 0.05 * limit), (engine, elapsed)
     if got.stats.get("stopped") == "time limit":

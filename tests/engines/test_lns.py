@@ -3,16 +3,15 @@
 from __future__ import annotations
 
 import json
-import time
 from pathlib import Path
 
 import pytest
 
 from mocct_smt import Instance, Status, solve, validate_steps
 from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.deadline import Deadline
+from mocct_smt.engines import EngineOptions, get_engine
 from mocct_smt.engines.lns import _free_set, _replay, _solve_window
-from mocct_smt.engines.paper import solve_paper
-from mocct_smt.engines.search import SearchLimits
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import initial_state, unit_lengths
 
@@ -88,7 +87,7 @@ def test_window_repair_keeps_the_rest_of_the_plan_valid(seed: int) -> None:
     if seed % 2:
         data["mode"] = "pair-only"
     inst = Instance.from_dict(data)
-    first = solve_paper(inst, largest_only=True, limits=SearchLimits(20))
+    first = get_engine("ons")(inst, EngineOptions(Deadline.after(20)))
     assert first.steps is not None and first.cost is not None
     plan = list(first.steps)
     states, costs = _replay(inst, plan)
@@ -102,7 +101,7 @@ def test_window_repair_keeps_the_rest_of_the_plan_valid(seed: int) -> None:
                     continue
                 free, objs = closed
                 searched += 1
-                got = _solve_window(inst, states, plan, i, j, free, objs, 0, time.perf_counter() + 1.0)
+                got = _solve_window(inst, states, plan, i, j, free, objs, 0, Deadline.after(1.0))
                 if got is None:
                     continue
                 new = plan[:i] + got[0] + plan[j:]
@@ -115,7 +114,7 @@ def test_window_repair_keeps_the_rest_of_the_plan_valid(seed: int) -> None:
 def test_window_repair_finds_a_cheaper_skim_set() -> None:
     """Tests that freeing the pair that sets step 2's cost (50 objects, 10 robots, seed 0) re-plans its trip cheaper with the other four pairs fixed: the step's cost falls to the next-longest pair's path, the plan stays valid."""
     inst = Instance.from_dict(generate_instance(50, 10, seed=0))
-    first = solve_paper(inst, largest_only=True, limits=SearchLimits(60))
+    first = get_engine("ons")(inst, EngineOptions(Deadline.after(60)))
     assert first.steps is not None
     plan = list(first.steps)
     states, costs = _replay(inst, plan)
@@ -125,7 +124,7 @@ def test_window_repair_finds_a_cheaper_skim_set() -> None:
     assert closed is not None
     free, objs = closed
     assert free == set(longest.robots)
-    got = _solve_window(inst, states, plan, 1, 2, free, objs, 0, time.perf_counter() + 30)
+    got = _solve_window(inst, states, plan, 1, 2, free, objs, 0, Deadline.after(30))
     assert got is not None
     assert got[1] < costs[1] - 1e-6
     others = max(max(unit_lengths(inst, states[1], op)) for op in step if op is not longest)

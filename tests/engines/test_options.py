@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import enum
 import typing
 from pathlib import Path
 
@@ -18,6 +19,7 @@ from mocct_smt.engines import (
     engine_options,
     engine_spec,
 )
+from mocct_smt.engines.smt import Bounds, WarmStart
 from mocct_smt.errors import EngineOptionError, UsageError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -94,8 +96,9 @@ def test_a_value_of_the_wrong_kind_is_a_usage_error_naming_the_option(name: str,
 def test_options_are_read_from_command_line_text() -> None:
     """Tests the text a CSV cell or a command line gives: booleans, numbers, none and comma-separated lists."""
     smt = engine_options("smt", {"symmetry": "false", "scale": "10", "upper_bound": "none", "bounds": "static"})
-    assert (smt.symmetry, smt.scale, smt.upper_bound, smt.bounds) == (False, 10, None, "static")  # type: ignore[attr-defined]
-    assert engine_options("smt", {"bounds": "true"}).bounds is True  # type: ignore[attr-defined]
+    assert (smt.symmetry, smt.scale, smt.upper_bound, smt.bounds) == (False, 10, None, Bounds.STATIC)  # type: ignore[attr-defined]
+    assert engine_options("smt", {"warm_start": "OFF"}).warm_start is WarmStart.OFF  # type: ignore[attr-defined]
+    assert engine_options("smt", {"bounds": Bounds.BOTH}).bounds is Bounds.BOTH  # type: ignore[attr-defined]
     auto = engine_options("auto", {"race": "astar, smt", "quick": "0.5", "cores": 1})
     assert (auto.race, auto.quick, auto.cores) == (("astar", "smt"), 0.5, 1)  # type: ignore[attr-defined]
     assert engine_options("lns", {"max_iterations": 4.0}).max_iterations == 4  # type: ignore[attr-defined]
@@ -106,7 +109,9 @@ def test_options_are_read_from_command_line_text() -> None:
 @pytest.mark.parametrize(
     ("name", "values", "message"),
     [
-        ("smt", {"bounds": "linear"}, "engine 'smt': option bounds must be one of propagator, static, both, none (or true/false), not 'linear'"),
+        ("smt", {"bounds": "linear"}, "engine 'smt': option bounds must be one of propagator, static, both, none, not 'linear'"),
+        ("smt", {"bounds": True}, "engine 'smt': option bounds must be one of propagator, static, both, none, not True"),
+        ("smt", {"warm_start": "maybe"}, "engine 'smt': option warm_start must be one of auto, on, off, not 'maybe'"),
         ("smt", {"scale": 0}, "engine 'smt': option scale must be a whole number >= 1, not 0"),
         ("auto", {"race": "astar,smtt"}, "engine 'auto': option race must be a list of "),
         ("auto", {"cores": 0}, "engine 'auto': option cores must be a whole number >= 1, not 0"),
@@ -137,3 +142,34 @@ def test_capabilities_say_what_each_engine_promises() -> None:
     assert {n for n, c in caps.items() if c.warm_start} == {"auto", "lns", "trips"}
     for name, c in caps.items():
         assert not c.proves_optimality or (c.reports_optimal and c.proves_infeasibility), name
+
+
+def _enum_fields() -> list[tuple[str, str, type[enum.Enum]]]:
+    """Every option of every engine whose type is an enum (or an optional one)."""
+    out = []
+    for name in engine_names():
+        cls = engine_spec(name).options_class()
+        for field, hint in typing.get_type_hints(cls).items():
+            arms = [a for a in (typing.get_args(hint) or (hint,)) if a is not type(None)]
+            for arm in arms:
+                if isinstance(arm, type) and issubclass(arm, enum.Enum):
+                    out.append((name, field, arm))
+    return out
+
+
+def test_some_options_are_enums() -> None:
+    """Tests that the class below is not empty: smt's bounds and warm_start are enums."""
+    assert {(n, f) for n, f, _ in _enum_fields()} >= {("smt", "bounds"), ("smt", "warm_start")}
+
+
+@pytest.mark.parametrize(("name", "field", "kind"), _enum_fields())
+def test_every_enum_option_reads_its_values_and_names_its_choices(name: str, field: str, kind: type[enum.Enum]) -> None:
+    """Tests, for every enum-typed option of every engine, that each member is read from itself and from its text
+    value in any case, and that any other text is one usage error naming the option and listing every choice."""
+    for member in kind:
+        assert getattr(engine_options(name, {field: member}), field) is member
+        assert getattr(engine_options(name, {field: str(member.value).upper()}), field) is member
+    choices = ", ".join(str(m.value) for m in kind)
+    with pytest.raises(EngineOptionError) as info:
+        engine_options(name, {field: "no-such-choice"})
+    assert str(info.value) == f"engine '{name}': option {field} must be one of {choices}, not 'no-such-choice'"

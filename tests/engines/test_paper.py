@@ -363,9 +363,10 @@ def test_fifty_objects_ten_robots(engine: str, seed: int) -> None:
 def test_a_limit_that_runs_out_before_the_first_tier_is_said(engine: str) -> None:
     """Tests that basic and ons, whose limit ran out before their first tier's search, say stopped: time limit
     themselves (ons once returned its fallback without a reason; issue 34, item 5)."""
+    from mocct_smt.deadline import Deadline
     from mocct_smt.engines import EngineOptions, get_engine
 
     inst = Instance.from_dict(generate_instance(20, 2, 3))
-    res = get_engine(engine)(inst, EngineOptions(time_limit=1e-6))
+    res = get_engine(engine)(inst, EngineOptions(Deadline.after(1e-6)))
     assert res.stats["stopped"] == "time limit"
     assert res.stats["fallback"] == "direct"

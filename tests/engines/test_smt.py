@@ -89,8 +89,8 @@ def test_same_optimum_as_exact_by_z3_alone(seed: int) -> None:
 #: last horizon only after the earlier ones were assumed (incremental), with and without the propagator
 GOAL_WAYS: list[dict[str, Any]] = [
     {"bounds": "static", "goal_asserted": False, **Z3_ONLY},
-    {"bounds": "static", "incremental": True, "warm_start": False, **Z3_ONLY},
-    {"incremental": True, "warm_start": False, **Z3_ONLY},
+    {"bounds": "static", "incremental": True, "warm_start": "off", **Z3_ONLY},
+    {"incremental": True, "warm_start": "off", **Z3_ONLY},
     {"goal_asserted": False, **Z3_ONLY},
 ]
 
@@ -107,7 +107,7 @@ def test_incremental_asserts_the_goal_of_the_last_horizon_only(seed: int) -> Non
     data = generate_instance(3, 2, seed, combine=COMBINES[seed % 2])
     exact = solve(Instance.from_dict(data), "exact")
     assert exact.steps is not None and len(exact.steps) >= 2
-    assert_same_optimum(data, incremental=True, warm_start=False, **({"bounds": "static"} if seed < 2 else {}), **Z3_ONLY)
+    assert_same_optimum(data, incremental=True, warm_start="off", **({"bounds": "static"} if seed < 2 else {}), **Z3_ONLY)
 
 
 @pytest.mark.slow
@@ -149,7 +149,7 @@ def test_auto_goes_past_first_satisfiable_horizon() -> None:
     path = SPEC_EXAMPLES / "ex02-merge-then-tow.yaml"
     one = solve(load_instance(path, horizon=1), "smt")
     # z3's own search (no dive, no proof by the bound): what this test is about
-    auto = solve(load_instance(path), "smt", incremental=True, warm_start=False, **Z3_ONLY)
+    auto = solve(load_instance(path), "smt", incremental=True, warm_start="off", **Z3_ONLY)
     direct = solve(load_instance(path), "smt", **Z3_ONLY)
     assert one.status is Status.OPTIMAL and one.cost == pytest.approx(760.0)
     for res in (auto, direct):
@@ -169,7 +169,7 @@ def test_warm_start_keeps_the_optimum_and_says_where_the_incumbent_came_from(see
 
     inst = Instance.from_dict(generate_instance(4, 2, seed))  # combine: max, where it is on by default
     warm = solve(inst, "smt", time_limit=120, **Z3_ONLY)
-    cold = solve(inst, "smt", time_limit=120, warm_start=False, **Z3_ONLY)
+    cold = solve(inst, "smt", time_limit=120, warm_start="off", **Z3_ONLY)
     ref = solve(inst, "astar", time_limit=120)
     assert warm.status is cold.status is ref.status is Status.OPTIMAL
     assert warm.cost == pytest.approx(ref.cost, rel=1e-6) and cold.cost == pytest.approx(ref.cost, rel=1e-6)
@@ -204,7 +204,7 @@ def test_warm_start_plan_longer_than_the_horizon_is_not_used(monkeypatch: pytest
         return (lambda inst, opts: two_steps) if name == "ons" else real(name)
 
     monkeypatch.setattr(smt, "get_engine", lookup)  # smt runs ons through the registry lookup
-    got = solve(load_instance(path, horizon=1), "smt", warm_start=True, **Z3_ONLY)
+    got = solve(load_instance(path, horizon=1), "smt", warm_start="on", **Z3_ONLY)
     assert asked == ["ons"] and "cost" not in got.stats["warm_start"]
     assert got.status is Status.OPTIMAL and got.cost == pytest.approx(760.0)
 
@@ -219,7 +219,7 @@ def test_no_first_plan_at_the_bound_falls_back_to_the_horizons_in_turn(
 
     monkeypatch.setattr(smt, "FIRST_PLAN_SECONDS", 0.001)  # every first check "finds no plan in time"
     inst = Instance.from_dict(generate_instance(4, 2, seed, combine=combine))
-    got = solve(inst, "smt", time_limit=120, warm_start=False, **Z3_ONLY)
+    got = solve(inst, "smt", time_limit=120, warm_start="off", **Z3_ONLY)
     ref = solve(inst, "astar", time_limit=120)
     assert "first_plan_fallback" in got.stats
     assert [h["horizon"] for h in got.stats["horizons"]][:1] == [1]  # a fresh solve from horizon 1
@@ -267,7 +267,7 @@ def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.Mon
     monkeypatch.setattr(Encoding, "decode", late_decode)
     monkeypatch.setattr(smt_engine, "time", Clock())
     inst = Instance.from_dict(generate_instance(5, 2, 1))
-    got = solve(inst, "smt", time_limit=120, warm_start=False, **Z3_ONLY)
+    got = solve(inst, "smt", time_limit=120, warm_start="off", **Z3_ONLY)
     assert calls["n"] == 2
     assert got.stats["stopped"] == "time limit"
     assert got.status is Status.FEASIBLE and got.steps is not None  # the first plan, validated

@@ -12,7 +12,6 @@ from mocct_smt import solve
 from mocct_smt.bounds.heuristic import astar_heuristic
 from mocct_smt.bounds.prices import StepPrices, lookahead_bound
 from mocct_smt.bounds.steps_needed import steps_lower_bound
-from mocct_smt.engines.smt import solve_smt
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import State, initial_state, is_goal, successors
@@ -172,7 +171,7 @@ def test_bound_options_keep_the_optimum(i: int) -> None:
     inst = random_instance(i)
     exact = solve(inst, "exact")
     options = (
-        {"bounds": False}, {"steer": False}, {"lookahead": False, "cut": False}, {"cut": False},
+        {"bounds": "none"}, {"steer": False}, {"lookahead": False, "cut": False}, {"cut": False},
         {"incremental": True}, {"merge": False}, {"dive_seconds": 0}, {"close_gap": False},
         {"dive_seconds": 0, "close_gap": False}, {},
     )
@@ -191,10 +190,10 @@ def test_upper_bound_at_the_optimum_and_below(seed: int, combine: str) -> None:
     inst = Instance.from_dict(generate_instance(3, 2, seed, combine=combine))
     exact = solve(inst, "exact")
     assert exact.cost is not None and exact.cost > 1
-    at = solve_smt(inst, 120, upper_bound=exact.cost)
+    at = solve(inst, "smt", time_limit=120, upper_bound=exact.cost)
     assert at.status.value == "optimal" and at.cost is not None
     assert math.isclose(at.cost, exact.cost, rel_tol=1e-6)
-    below = solve_smt(inst, 120, upper_bound=exact.cost - 1)
+    below = solve(inst, "smt", time_limit=120, upper_bound=exact.cost - 1)
     assert below.status.value == "infeasible"
 
 

@@ -17,6 +17,7 @@ from mocct_smt.bounds import prices as step_prices
 from mocct_smt.bounds.heuristic import astar_heuristic
 from mocct_smt.bounds.prices import StepPrices
 from mocct_smt.bounds.steps_needed import steps_lower_bound
+from mocct_smt.deadline import Deadline
 from mocct_smt.engines import smt_bounds
 from mocct_smt.engines.smt import _dive
 from mocct_smt.errors import DeadlineReached
@@ -52,7 +53,7 @@ def test_an_expansion_stops_at_the_deadline_while_it_prices_the_next_states() ->
     """Tests that StepPrices.expand raises DeadlineReached at its deadline inside the heuristic's loop, not after it."""
     inst = _six_objects()
     calls: list[int] = []
-    prices = StepPrices(inst, _slow(astar_heuristic(inst), calls), steps_lower_bound(inst), deadline=time.perf_counter() + 0.3)
+    prices = StepPrices(inst, _slow(astar_heuristic(inst), calls), steps_lower_bound(inst), deadline=Deadline.after(0.3))
     with pytest.raises(DeadlineReached):
         prices.expand(initial_state(inst))
     assert 0 < len(calls) < NEXT_STATES  # cut short inside the loop, not after pricing every next state
@@ -66,7 +67,7 @@ def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
     calls: list[int] = []
     h = _slow(astar_heuristic(inst), calls)
     prices = StepPrices(inst, h, steps_lower_bound(inst))
-    best, lower, info = _dive(inst, prices, 0.0, 0.3, None, True, None)
+    best, lower, info = _dive(inst, prices, 0.0, 0.3, Deadline(), True, None)
     assert 0 < len(calls) < NEXT_STATES  # the first expansion was cut short at dive_seconds
     assert best is None and info["trials"] == 1
     assert prices.deadline is None  # the dives' time does not outlive them: the propagator has none
@@ -250,7 +251,7 @@ def test_the_fallback_to_the_horizons_in_turn_keeps_the_dives_statistics(monkeyp
     monkeypatch.setattr(smt, "FIRST_PLAN_SECONDS", 0.001)  # every first check "finds no plan in time"
     monkeypatch.setattr(StepPrices, "dive", lambda self, s, left, cutoff=math.inf: None)  # dives find no plan
     inst = Instance.from_dict(generate_instance(4, 2, 0, combine="sum"))
-    got = solve(inst, "smt", time_limit=120, warm_start=False, close_gap=False)
+    got = solve(inst, "smt", time_limit=120, warm_start="off", close_gap=False)
     ref = solve(inst, "exact", time_limit=120)
     assert "first_plan_fallback" in got.stats
     assert got.stats["dive"]["trials"] >= 1 and "cost" not in got.stats["dive"]

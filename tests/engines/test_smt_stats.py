@@ -55,7 +55,7 @@ CASES: list[tuple[str, Any, dict[str, Any], Status, set[str]]] = [
     ("ex02 none", _ex02, {"bounds": "none"}, Status.OPTIMAL, Z3_SEARCH | {"warm_start"}),
     ("ex02 propagator", _ex02, {"bounds": "propagator", "close_gap": False}, Status.OPTIMAL,
      Z3_SEARCH | PROPAGATOR | {"warm_start", "dive"}),
-    ("sum4 z3", _sum4, {"close_gap": False, "warm_start": False}, Status.OPTIMAL, Z3_SEARCH | PROPAGATOR | {"dive"}),
+    ("sum4 z3", _sum4, {"close_gap": False, "warm_start": "off"}, Status.OPTIMAL, Z3_SEARCH | PROPAGATOR | {"dive"}),
     ("sum4 incremental", _sum4, {"incremental": True, "close_gap": False}, Status.OPTIMAL,
      Z3_SEARCH | PROPAGATOR | {"dive"}),
     ("sum4 at the optimum", _sum4, {"upper_bound": SUM4_OPTIMUM}, Status.OPTIMAL, BY_THE_BOUND),
@@ -127,7 +127,7 @@ def test_the_fallback_keeps_smt_stats(dive: float, monkeypatch: pytest.MonkeyPat
     monkeypatch.setattr(smt, "FIRST_PLAN_SECONDS", 0.001)  # every first check "finds no plan in time"
     monkeypatch.setattr(StepPrices, "dive", lambda self, s, left, cutoff=math.inf: None)  # the dives find no plan
     inst = Instance.from_dict(generate_instance(4, 2, 0, combine="sum"))
-    got = solve(inst, "smt", time_limit=120, warm_start=False, close_gap=False, dive_seconds=dive)
+    got = solve(inst, "smt", time_limit=120, warm_start="off", close_gap=False, dive_seconds=dive)
     assert got.status is Status.OPTIMAL and isinstance(got.stats, SmtStats)
     assert got.stats.first_plan_fallback is not None and got.stats.horizons[0]["horizon"] == 1
     written = {k for k in _plan_stats(inst, got.stats, got) if not k.startswith("z3_")}
@@ -184,7 +184,7 @@ def test_z3_counters_are_never_below_one_checks(monkeypatch: pytest.MonkeyPatch)
 
     monkeypatch.setattr(smt._Z3Counters, "after_check", spy)
     inst = Instance.from_dict(generate_instance(2, 2, 1, combine="max"))
-    got = solve(inst, "smt", bounds="static", dive_seconds=0, close_gap=False, warm_start=False)
+    got = solve(inst, "smt", bounds="static", dive_seconds=0, close_gap=False, warm_start="off")
     # the first check is the tactic's, the next one starts the incremental core's counters again
     assert got.status is Status.OPTIMAL and len(seen) >= 2 and seen[1] < seen[0]
     assert got.stats["z3_decisions"] >= seen[0] + seen[-1]

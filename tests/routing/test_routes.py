@@ -11,6 +11,7 @@ import pytest
 
 from mocct_smt import Instance
 from mocct_smt.api import solve
+from mocct_smt.deadline import Deadline
 from mocct_smt.generate import generate_instance
 from mocct_smt.routing import route_plan, routes_to_steps, routing_view, trivial_plan
 from mocct_smt.routing.realise import assign_trips
@@ -105,7 +106,7 @@ def test_route_plan_is_valid_and_no_cheaper_than_the_optimum(seed: int) -> None:
     k = 1 + seed % 3
     cap = 100 if seed % 2 == 0 else 5
     inst = Instance.from_dict(routing_data(4, k, cap, seed, hook=2.0 if seed % 4 == 3 else 0.0))
-    got = route_plan(inst, time_limit=0.2, seed=seed)
+    got = route_plan(inst, deadline=Deadline.after(0.2), seed=seed)
     assert got is not None
     steps, cost = got
     assert validate_steps(inst, steps).cost == pytest.approx(cost)
@@ -126,7 +127,7 @@ def test_route_plan_outside_the_pure_subclass_is_valid(seed: int) -> None:
     data["combine"] = "max" if seed % 3 else "sum"
     data["mode"] = "both"
     inst = Instance.from_dict(data)
-    got = route_plan(inst, time_limit=0.1, seed=seed)
+    got = route_plan(inst, deadline=Deadline.after(0.1), seed=seed)
     assert got is not None
     assert validate_steps(inst, got[0]).cost == pytest.approx(got[1])
     assert len(got[0]) <= inst.horizon

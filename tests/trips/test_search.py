@@ -142,7 +142,7 @@ def test_pyvrps_fleet_routes_are_trips_of_every_site() -> None:
     inst = coop(15, 2, 0, "sum")
     ctx = TripContext.build(inst)
     assert ctx is not None
-    trips = fleet_trips(ctx, 0.5, seed=0)
+    trips = fleet_trips(ctx, Deadline.after(0.5), seed=0)
     assert trips is not None and _every_site_once(ctx, trips)
     geo = TripGeometry(ctx)
     assert all(geo.feasible(t) for t in trips)
