@@ -444,8 +444,6 @@ def _race(
 ) -> SolveResult:
     """The main engine (astar, or trips) with its options in this process, the helpers in child processes after ``quick`` seconds."""
     name, extra = main
-    left = opts.remaining()
-    deadline = None if left is None else time.time() + left  # the children's clock: wall time
     lock = threading.Lock()
 
     def progress(ev: ProgressEvent) -> None:
@@ -453,7 +451,7 @@ def _race(
             with lock:
                 opts.progress(ev)
 
-    watch = _Helpers(inst, helpers, quick, deadline, opts, progress, engines, helper_extra)
+    watch = _Helpers(inst, helpers, quick, opts, progress, engines, helper_extra)
     thread = threading.Thread(target=watch.run, name="auto-helpers", daemon=True)
     thread.start()
     outcome = "interrupted"
@@ -508,13 +506,15 @@ class _Helpers:
         inst: Instance,
         names: tuple[str, ...],
         quick: float,
-        deadline: float | None,
         opts: EngineOptions,
         progress: Any,
         engines: dict[str, Any],
         extra: dict[str, dict[str, Any]] | None = None,
     ) -> None:
-        self.inst, self.names, self.quick, self.deadline = inst, names, quick, deadline
+        self.inst, self.names, self.quick = inst, names, quick
+        # the children's instant of opts.deadline, by the wall clock (a Deadline does not cross processes)
+        left = opts.remaining()
+        self.deadline = None if left is None else time.time() + left
         self.opts, self.progress, self.engines = opts, progress, engines
         self.extra = extra or {}  # per helper: its engine options
         self.proved = threading.Event()  # a helper proved the result: astar stops
@@ -628,8 +628,7 @@ def _quick_then_helpers(
     if left is not None and left <= 0:
         return _finish(first, None, start, engines)
     extra = {"smt": {"upper_bound": first.cost}} if first.cost is not None else {}
-    deadline = None if left is None else time.time() + left
-    watch = _Helpers(inst, helpers, 0.0, deadline, opts, opts.progress or (lambda ev: None), engines, extra)
+    watch = _Helpers(inst, helpers, 0.0, opts, opts.progress or (lambda ev: None), engines, extra)
     watch.main_done("limit")  # astar is done: wait for the helpers until the limit
     watch.run()
     results, interrupted = [*watch.results, ("astar (quick)", first)], watch.interrupted

@@ -12,6 +12,7 @@ import pytest
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
 from mocct_smt.cli import main
+from mocct_smt.deadline import Deadline
 from mocct_smt.engines import pddl as engine
 from mocct_smt.errors import PlanError
 from mocct_smt.generate import generate_instance
@@ -145,10 +146,11 @@ def test_up_validation_is_skipped_past_the_deadline(monkeypatch: pytest.MonkeyPa
     assert in_time.stats["up_validation"] == "valid"
     real = planners.run_planner
 
-    def late(cmd: list[str], work: str, deadline: float | None) -> tuple[int | None, str, str]:
+    def late(cmd: list[str], work: str, deadline: Deadline) -> tuple[int | None, str, str]:
         out = real(cmd, work, deadline)
-        assert deadline is not None
-        time.sleep(max(0.0, deadline - time.perf_counter()) + 0.05)  # the planner "finished" at the limit
+        left = deadline.remaining()
+        assert left is not None
+        time.sleep(left + 0.05)  # the planner "finished" at the limit
         return out
 
     called: list[object] = []
