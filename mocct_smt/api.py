@@ -199,7 +199,7 @@ def solve(
     ran = time.perf_counter()
     result = _run_guarded(instance, engine, fn, options)
     ran = time.perf_counter() - ran
-    if result.stats.get("stopped") == "interrupted" and received() is not None:
+    if result.stats.stopped == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
         result = dataclasses.replace(result, stats=with_stats(result.stats, signal=received()))
     if initial is not None:
@@ -216,7 +216,7 @@ def _said_why(result: SolveResult, time_limit: float | None, ran: float) -> Solv
     solve knows: a signal (``interrupted``), the time limit it ran to
     (``time limit``), else that the engine ran to its end (:data:`FINISHED`).
     """
-    if result.status in (Status.OPTIMAL, Status.INFEASIBLE) or result.stats.get("stopped"):
+    if result.status in (Status.OPTIMAL, Status.INFEASIBLE) or result.stats.stopped:
         return result
     if received() is not None:
         why = "interrupted"

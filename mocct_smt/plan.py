@@ -17,6 +17,7 @@ from typing import Any
 
 from .errors import PlanError
 from .model import Instance
+from .stats import Stats
 from .steps import Operation, State, Step, apply_step, initial_state, step_cost, unit_lengths
 
 __all__ = [
@@ -68,7 +69,13 @@ class SolveResult:
     horizon
         The horizon the search respected.
     stats
-        Engine statistics (times, states expanded, ...).
+        Engine statistics (times, states expanded, ...): one of the typed
+        families of :mod:`mocct_smt.stats`. The fields every engine shares
+        are typed attributes (``stats.stopped``, ``stats.proof``,
+        ``stats.time_s``, ``stats.proved_by``, ...), a family's own through
+        :meth:`~mocct_smt.stats.Stats.of_family`; as a mapping they are the
+        plan file's ``stats`` (SPEC Section 5). A plain mapping given here
+        becomes a :class:`~mocct_smt.stats.Stats`.
     """
 
     status: Status
@@ -77,9 +84,11 @@ class SolveResult:
     lower_bound: float | None
     engine: str
     horizon: int
-    stats: Mapping[str, Any] = field(default_factory=dict)
+    stats: Stats = field(default_factory=Stats)
 
     def __post_init__(self) -> None:
+        if not isinstance(self.stats, Stats):  # a caller's own mapping: typed at the boundary
+            object.__setattr__(self, "stats", Stats.of(self.stats))
         # A result must not contradict its plan (unified-planning once misspelled
         # __post_init__, and its checks never ran: tests/test_plan.py checks these).
         if self.status.has_plan:

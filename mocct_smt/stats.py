@@ -20,7 +20,7 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Iterator, Mapping, MutableMapping
 from dataclasses import dataclass
-from typing import Any, TypeVar
+from typing import Any, TypeVar, overload
 
 __all__ = ["Stats", "StatsT", "with_stats"]
 
@@ -57,6 +57,13 @@ class Stats(MutableMapping[str, Any]):
         Something the user should know about the result.
     note
         A remark on how the result was reached.
+    phase
+        Where the run was when it stopped, when that was before any engine
+        (``"loading the instance"``).
+
+    Every engine reports these; a reader reads them as attributes
+    (``result.stats.stopped``), typed, and the fields of one family through
+    :meth:`of_family`.
     """
 
     time_s: float | None = None
@@ -69,11 +76,52 @@ class Stats(MutableMapping[str, Any]):
     fallback: str | None = None
     warning: str | None = None
     note: str | None = None
+    phase: str | None = None
 
     @classmethod
     def field_names(cls) -> tuple[str, ...]:
         """Every field this family can report, in declaration order."""
         return tuple(f.name for f in dataclasses.fields(cls))
+
+    @classmethod
+    def of(cls: type[StatsT], stats: Mapping[str, Any]) -> StatsT:
+        """``stats`` as this family: the same object if it is one, else a new one with each field of the mapping set.
+
+        Parameters
+        ----------
+        stats
+            Typed statistics, or a plain mapping of field names (a caller's
+            own result, a plan file's ``stats``).
+
+        Raises
+        ------
+        KeyError
+            The mapping names a field this family does not declare.
+        """
+        if isinstance(stats, cls):
+            return stats
+        out = cls()
+        for key, value in stats.items():
+            out[key] = value
+        return out
+
+    def of_family(self, family: type[StatsT]) -> StatsT:
+        """These statistics as ``family``, whose own fields a reader then reads as typed attributes.
+
+        Parameters
+        ----------
+        family
+            The family the engine that made them reports
+            (:class:`SearchStats` for ``astar``'s result, ...).
+
+        Raises
+        ------
+        TypeError
+            They are of another family.
+        """
+        if not isinstance(self, family):
+            raise TypeError(f"{type(self).__name__} statistics are not {family.__name__}")
+        return self
 
     def updated(self: StatsT, **values: Any) -> StatsT:
         """A copy with ``values`` set (the result's stats are shared; copy before changing)."""
@@ -108,6 +156,14 @@ class Stats(MutableMapping[str, Any]):
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({dict(self)!r})"
+
+
+@overload
+def with_stats(stats: StatsT, **values: Any) -> StatsT: ...
+
+
+@overload
+def with_stats(stats: Mapping[str, Any], **values: Any) -> Mapping[str, Any]: ...
 
 
 def with_stats(stats: Mapping[str, Any], **values: Any) -> Mapping[str, Any]:

@@ -239,7 +239,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     engines: dict[str, Any] = {}
     first = _first_plan(inst, limit, initial, seed, opts.progress) if want_first else None
     if first is not None:
-        engines["first plan"] = {"status": "feasible", "kind": first.stats["kind"], "time_s": first.stats["time_s"]}
+        engines["first plan"] = {"status": "feasible", "kind": _kind(first), "time_s": first.stats.time_s}
         if opts.progress is not None:
             opts.progress(ProgressEvent("auto", incumbent=first.cost, steps=first.steps))
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
@@ -247,7 +247,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if first is not None:
         first = _with_routing_bound(inst, first, limit, start)
         if first.status is Status.OPTIMAL:
-            engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
+            engines["routing bound"] = {"status": "optimal", "kind": first.stats.of_family(AutoStats).bound_kind}
             return _finish(first, "routing bound", start, engines)
         if first.lower_bound is not None and opts.progress is not None:
             opts.progress(ProgressEvent("auto", incumbent=first.cost, lower_bound=first.lower_bound))
@@ -271,7 +271,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     helpers = tuple(e for e in race if e != main)
     if cores < 2 or not helpers:
         res = _run_engine(main, inst, left, sub, main_extra, opts.progress)
-        engines[main] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+        engines[main] = {"status": res.status.value, "time_s": res.stats.time_s}
         return _settle([(main, res)], first, res, start, engines, _stopped(res) == "interrupted")
     if main not in race:
         return _quick_then_helpers(inst, helpers, quick, sub, start, engines)
@@ -290,7 +290,7 @@ def _large_race(
     start-up taken from it), and astar, if raced, is the helper (for a proof
     or a lower bound). Elsewhere ``lns`` is the helper. The helper starts at once.
     """
-    if first.stats["kind"] == "routes" and _pure(inst):
+    if _kind(first) == "routes" and _pure(inst):
         return tuple(e for e in race if e == "astar"), quick
     if _cooperative(inst):
         return ("trips", *(e for e in race if e == "astar")), 0.0
@@ -308,8 +308,12 @@ def _teardown(limit: float) -> float:
 
 
 def _stopped(res: SolveResult) -> str | None:
-    stopped = res.stats.get("stopped")
-    return None if stopped is None else str(stopped)
+    return res.stats.stopped
+
+
+def _kind(first: SolveResult) -> str | None:
+    """Where the first plan came from (:func:`_first_plan`'s ``kind``)."""
+    return first.stats.of_family(AutoStats).kind
 
 
 def _helper_extra(ub: float | None, first: SolveResult | None) -> dict[str, dict[str, Any]]:
@@ -358,7 +362,7 @@ def _first_plan(
     cost, steps, kind = min(found, key=lambda f: f[0])
     if not steps:
         return None
-    stats = {"kind": kind, "time_s": round(time.perf_counter() - t0, 6)}
+    stats = AutoStats(kind=kind, time_s=round(time.perf_counter() - t0, 6))
     return SolveResult(Status.FEASIBLE, steps, cost, None, "auto", inst.horizon, stats)
 
 
@@ -389,7 +393,7 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
     bound = obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
     if bound is None or interrupt.requested() or bound.value <= 0:
         return first
-    stats = {**first.stats, "bound_kind": bound.kind}
+    stats = first.stats.updated(bound_kind=bound.kind)
     cost = first.cost
     if bound.value >= cost - 1e-9 * max(1.0, abs(cost)):
         return dataclasses.replace(first, status=Status.OPTIMAL, lower_bound=cost, stats=stats)
@@ -425,7 +429,7 @@ def _settle(
 
 def _proves_first(res: SolveResult, cost: float) -> bool:
     """Whether ``res``, a search below ``cost``, ended without a cheaper plan and unstopped."""
-    if res.steps is not None or "stopped" in res.stats:
+    if res.steps is not None or res.stats.stopped is not None:
         return False
     if res.status is Status.INFEASIBLE:
         return True
@@ -473,7 +477,7 @@ def _race(
     finally:
         watch.main_done(outcome)
         thread.join()
-    engines[name] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+    engines[name] = {"status": res.status.value, "time_s": res.stats.time_s}
     results = [(name, res), *watch.results]
     return _settle(results, first, res, start, engines, outcome == "interrupted")
 
@@ -604,7 +608,7 @@ class _Helpers:
                     self.engines[name] = {"status": "error", "error": payload}
                     continue
                 res: SolveResult = payload
-                self.engines[name] = {"status": res.status.value, "time_s": res.stats.get("time_s")}
+                self.engines[name] = {"status": res.status.value, "time_s": res.stats.time_s}
                 self.results.append((name, res))
                 if _is_proof(res):
                     self.proved.set()
@@ -626,8 +630,8 @@ def _quick_then_helpers(
     """astar for ``quick`` seconds, then the helpers alone, handed its plan as their upper bound."""
     limit = opts.time_limit
     first = _run_engine("astar", inst, quick if limit is None else min(quick, limit), opts, {}, opts.progress)
-    engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.get("time_s")}
-    if _is_proof(first) or first.stats.get("stopped") == "interrupted":
+    engines["astar (quick)"] = {"status": first.status.value, "time_s": first.stats.time_s}
+    if _is_proof(first) or first.stats.stopped == "interrupted":
         return _finish(first, "astar" if _is_proof(first) else None, start, engines)
     left = None if limit is None else limit - (now() - start)
     if left is not None and left <= 0:

@@ -524,7 +524,7 @@ def _start_plan(
 def _ons(inst: Instance, time_limit: float, *, memory_limit: float | None = None, **extra: Any) -> SolveResult:
     """``ons`` through the registry, without its entry's direct-plan fallback (``lns`` has the direct plan as a start of its own)."""
     res = get_engine("ons")(inst, EngineOptions(time_limit=time_limit, memory_limit=memory_limit, extra=extra))
-    if res.stats.get("fallback") is None:
+    if res.stats.fallback is None:
         return res
     # the search's own result: the entry replaced "unknown, no plan" by the direct plan
     return SolveResult(Status.UNKNOWN, None, None, None, res.engine, res.horizon, with_stats(res.stats, fallback=None))

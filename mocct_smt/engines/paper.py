@@ -126,7 +126,7 @@ from ..bounds.requirements import goal_named_sites
 from ..deadline import now
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
-from ..stats import PaperStats, with_stats
+from ..stats import PaperStats, SearchStats, with_stats
 from ..steps import (
     Operation,
     State,
@@ -786,13 +786,14 @@ def _search_tiers(
             complete=complete,
             start=start,
         )
-        expanded += int(result.stats.get("expanded", 0))
-        generated += int(result.stats.get("generated", 0))
-        stored += int(result.stats.get("stored", 0))
+        counts = result.stats.of_family(SearchStats)
+        expanded += counts.expanded or 0
+        generated += counts.generated or 0
+        stored += counts.stored or 0
         tier_reached = tier
-        if "stopped" in result.stats:
-            stopped = result.stats["stopped"]
-        if result.status is not Status.UNKNOWN or "stopped" in result.stats:
+        if counts.stopped is not None:
+            stopped = counts.stopped
+        if result.status is not Status.UNKNOWN or counts.stopped is not None:
             break
     stats = PaperStats(
         expanded=expanded,

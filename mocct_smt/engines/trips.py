@@ -165,10 +165,10 @@ def _fallback(inst: Instance, dl: Deadline, t0: float, opts: EngineOptions) -> S
 
     res = get_engine("lns")(inst, dataclasses.replace(opts, time_limit=dl.remaining()))
     stats = TripsStats(time_s=round(now() - t0, 6), fallback="lns")
-    if res.stats.get("stopped") is not None:
-        stats.stopped = res.stats["stopped"]
-    if res.stats.get("lower_bound_kind") is not None:
-        stats.lower_bound_kind = res.stats["lower_bound_kind"]
+    if res.stats.stopped is not None:
+        stats.stopped = res.stats.stopped
+    if res.stats.lower_bound_kind is not None:
+        stats.lower_bound_kind = res.stats.lower_bound_kind
     return SolveResult(res.status, res.steps, res.cost, res.lower_bound, "trips", inst.horizon, stats)
 
 
@@ -191,7 +191,7 @@ def _ons_plan(inst: Instance, dl: Deadline) -> tuple[Step, ...] | None:
         res = get_engine("ons")(inst, EngineOptions(time_limit=seconds))
     except DeadlineReached:
         return None
-    if res.steps is None or res.stats.get("fallback") is not None:
+    if res.steps is None or res.stats.fallback is not None:
         return None
     return tuple(res.steps)
 
