@@ -1,6 +1,8 @@
 """The ``mocct-smt`` command line (SPEC Section 7).
 
-A thin layer: argparse parses, one library function does the work, and every
+A thin layer: argparse parses, library functions do the work (the solve's
+report is :mod:`mocct_smt.report`, the plan check :mod:`mocct_smt.verify`),
+and this module prints what they return. Every
 :class:`~mocct_smt.errors.MocctError` becomes one line on stderr with exit
 code 1 (2 for usage errors). Exit codes: 0 a plan (or a valid plan), 1 invalid
 input or plan, 2 usage, 3 proven infeasible, 4 no plan within the limits.
@@ -28,10 +30,6 @@ from .io import check_output, write_atomic
 from .limits import MAX_LENGTH, MAX_MASS, MAX_OBJECTS, MAX_ROBOTS
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE, EXIT_INFEASIBLE, EXIT_NO_PLAN = 0, 1, 2, 3, 4
-
-# Commands of the SPEC not built yet: asked for, they say so. Remove a name
-# here when its sub-parser is added in build_parser().
-NOT_YET: tuple[str, ...] = ()
 
 
 class _Parser(argparse.ArgumentParser):
@@ -209,113 +207,38 @@ def version() -> str:
         return __version__
 
 
-def _never_optimal(engine: str) -> bool:
-    """``engine`` is registered and never reports ``optimal`` (its capabilities say so)."""
-    from .engines import ENGINE_SPECS
-
-    spec = ENGINE_SPECS.get(engine)
-    return spec is not None and not spec.capabilities.reports_optimal
-
-
-def _flat_stats(stats: Any, prefix: str = "") -> list[str]:
-    """Every statistic as ``name value``, nested ones as ``engines.astar.time_s 0.05``."""
-    parts: list[str] = []
-    for k, v in stats.items():
-        name = f"{prefix}{k}"
-        if isinstance(v, dict):
-            parts += _flat_stats(v, name + ".")
-        elif isinstance(v, list | tuple):
-            parts.append(f"{name} [{', '.join(map(str, v))}]")
-        else:
-            parts.append(f"{name} {v}")
-    return parts
-
-
-def format_result(inst: Any, result: Any, verbose: bool = False) -> str:
-    """A human-readable plan: a header, then each step as a short table.
-
-    ``verbose`` adds the lower bound of an optimal result and every statistic,
-    nested ones (each engine of ``auto``) included, one per line.
-    """
-    from .plan import plan_steps_to_ids
-    from .steps import apply_step, initial_state, step_cost
-
-    proved_by = result.stats.get("proved_by")
-    engine = f"engine {result.engine}" + (f", proved by {proved_by}" if proved_by else "")
-    lines = [f"{inst.name}: {result.status.value} ({engine})"]
-    if result.status.value == "infeasible":
-        lines[0] += f": no plan of at most {result.horizon} step(s) reaches the goal"
-    if result.cost is not None:
-        head = f"cost {result.cost:.3f} in {len(result.steps)} step(s), horizon {result.horizon}"
-        if result.lower_bound is not None and (verbose or result.status.value != "optimal"):
-            head += f", lower bound {result.lower_bound:.3f}"
-        lines.append(head)
-    elif result.lower_bound is not None:
-        lines.append(f"no plan; lower bound {result.lower_bound:.3f}")
-    if result.steps:
-        state = initial_state(inst)
-        for t, (step, ops) in enumerate(
-            zip(result.steps, plan_steps_to_ids(inst, result.steps), strict=True), start=1
-        ):
-            lines.append(f"step {t}  (cost {step_cost(inst, state, step):.3f})")
-            rows = [("unit", "from", "to", "cost")]
-            for op in ops:
-                unit = "+".join(op["robots"])
-                flags = " dock" if op.get("dock") else (" split" if op.get("split") else "")
-                rows.append(
-                    (
-                        unit + flags,
-                        ",".join(op["from"]),
-                        op["to"],
-                        " / ".join(f"{x:.3f}" for x in op["lengths"].values()),
-                    )
-                )
-            widths = [max(len(r[i]) for r in rows) for i in range(4)]
-            for row in rows:
-                lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
-            state = apply_step(inst, state, step)
-    stats = result.stats
-    if verbose:
-        lines += ["stats:"] + [f"  {part}" for part in _flat_stats(stats)]
-        return "\n".join(lines)
-    parts = [f"{k} {v}" for k, v in stats.items() if isinstance(v, int | float | str)]
-    if parts:
-        lines.append("stats: " + ", ".join(parts))
-    return "\n".join(lines)
-
-
 #: Seconds kept back from ``--time-limit`` for what follows the solve (validation, the report, -o).
 REPORT_SECONDS = 0.1
-#: Whether this process is the command itself (``main()`` without argv): then its start-up
-#: counts against ``--time-limit``; a caller of ``main(argv)`` in a longer-lived process
-#: (a test, a notebook) gets the whole limit for the solve.
-_STARTUP_COUNTS = False
 
 
-def _lived() -> float:
-    """Seconds this process has lived, when it is the command itself (else 0: the limit counts from the call)."""
-    if not _STARTUP_COUNTS:
-        return 0.0
+def _process_start() -> float | None:
+    """When this process started (epoch seconds), or ``None`` without a process table (then the limit counts from the solve)."""
     try:
         import psutil
 
-        return max(0.0, time.time() - psutil.Process().create_time())
-    except Exception:  # no process table: count from here
-        return 0.0
+        return float(psutil.Process().create_time())
+    except Exception:  # no process table
+        return None
 
 
-def _run_deadline(limit: float | None) -> Any:
-    """The deadline of the whole run: ``--time-limit`` bounds it (SPEC Section 7), counted from the
-    process's start, so start-up, imports and loading the instance are part of it."""
+def _lived(started: float | None) -> float:
+    """Seconds since ``started`` (0 for ``None``: the limit counts from the solve's call)."""
+    return 0.0 if started is None else max(0.0, time.time() - started)
+
+
+def _run_deadline(limit: float | None, started: float | None) -> Any:
+    """The deadline of the whole run: ``--time-limit`` bounds it (SPEC Section 7), counted from ``started``
+    (the process's start, for the command itself), so start-up, imports and loading the instance are part of it."""
     from .deadline import Deadline
 
-    return Deadline.after(None if limit is None else limit - _lived())
+    return Deadline.after(None if limit is None else limit - _lived(started))
 
 
-def _left_of_limit(run: Any) -> float | None:
-    """The engines' share of the run's deadline: what is left of it, less a little for the report."""
+def _left_of_limit(run: Any, started: float | None) -> float | None:
+    """The engines' share of the run's deadline: what is left of it, less a little for the report
+    (when the run is the whole process: a caller of ``main(argv)`` prints the report in its own time)."""
     left = run.remaining()
-    return None if left is None else max(0.01, left - (REPORT_SECONDS if _STARTUP_COUNTS else 0.0))
+    return None if left is None else max(0.01, left - (REPORT_SECONDS if started is not None else 0.0))
 
 
 def _load_within(args: argparse.Namespace, run: Any) -> tuple[Any, Any]:
@@ -337,30 +260,25 @@ def _load_within(args: argparse.Namespace, run: Any) -> tuple[Any, Any]:
 def _not_loaded(args: argparse.Namespace, took: float) -> int:
     """The honest end of a solve whose instance did not load within ``--time-limit``: no plan, exit 4.
 
-    The result is the plan document of a solve without a plan (``unknown``,
-    ``stats.stopped: "time limit"``), given as a solve gives it: ``--json``,
-    ``-o``, else a line on stdout.
+    The result is the plan document of a solve without a plan
+    (:func:`~mocct_smt.report.unloaded_plan_text`), given as a solve gives
+    it: ``--json``, ``-o``, else a line on stdout.
     """
-    from pathlib import Path
+    from .report import unloaded_message, unloaded_plan_text
 
-    name = Path(args.instance).stem
-    stats = {"time_s": round(took, 6), "stopped": "time limit", "phase": "loading the instance"}
-    doc = {"instance": name, "engine": args.engine, "status": "unknown", "cost": None, "lower_bound": None,
-           "horizon": None, "steps": None, "stats": stats}
-    text = json.dumps(doc, indent=1) + "\n"
+    text = unloaded_plan_text(args.instance, args.engine, took)
     if args.output:
         write_atomic(args.output, text, [args.instance])
     if args.json:
         sys.stdout.write(text)
     elif not args.quiet:
-        print(f"{one_line(name)}: unknown (engine {args.engine}): the time limit of {args.time_limit:g} s ran out "
-              f"while loading {one_line(args.instance)}; no plan")
+        print(unloaded_message(args.instance, args.engine, args.time_limit))
     return EXIT_NO_PLAN
 
 
 def cmd_solve(args: argparse.Namespace) -> int:
     from .api import solve
-    from .plan import result_to_json
+    from .report import format_result, plan_text
 
     if args.quiet and args.progress:
         raise UsageError("--quiet and --progress do not go together (--quiet hides the progress)")
@@ -370,7 +288,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
         check_output(args.output, inputs)  # before the solve, not after it
     from .errors import DeadlineReached
 
-    run = _run_deadline(args.time_limit)
+    run = _run_deadline(args.time_limit, args.started)
     try:
         inst, initial = _load_within(args, run)
     except DeadlineReached:
@@ -378,7 +296,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     extra: dict[str, Any] = {"seed": args.seed, "gap": args.gap}
     if initial is not None:
         extra["initial"] = initial
-    limits = {"time_limit": _left_of_limit(run), "memory_limit": args.memory_limit}
+    limits = {"time_limit": _left_of_limit(run, args.started), "memory_limit": args.memory_limit}
     if args.progress or (sys.stderr.isatty() and not args.quiet):
         from .progress import ProgressDisplay
 
@@ -386,8 +304,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
             result = solve(inst, args.engine, **limits, progress=display.update, **extra)
     else:
         result = solve(inst, args.engine, **limits, **extra)
-    doc = result_to_json(inst, result)
-    text = json.dumps(doc, indent=1) + "\n"
+    text = plan_text(inst, result)
     if args.output:
         write_atomic(args.output, text, [args.instance])
     # --quiet hides the report, not what was asked for by name: --json's document, -o's file
@@ -402,36 +319,8 @@ def cmd_solve(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------- verify
 
 
-def _read_plan(inst: Any, path: str, numeric: bool) -> tuple[Any, str]:
-    """The plan file as a :class:`~mocct_smt.plan.PlanFile`, and its format (``json`` or ``pddl``).
-
-    A PDDL plan (a planner's ``sas_plan``: ``(action)`` lines) is mapped back
-    to steps through the export of this instance (``numeric``: the
-    ``--numeric`` variant); the steps are then validated like any plan.
-    """
-    from .pddl import looks_like_pddl_plan
-    from .plan import plan_from_json, plan_from_text, plan_steps_to_ids, read_plan_text
-
-    text = read_plan_text(path)
-    head = text.lstrip()
-    if not head:
-        raise PlanError(f"{path}: the plan file is empty")
-    if head[0] in "{[":
-        if numeric:
-            raise UsageError(f"--numeric applies to PDDL plans (a planner's sas_plan) only; {path} is a JSON plan")
-        return plan_from_text(text, path), "json"
-    if not looks_like_pddl_plan(text):
-        lineno, first = next((i, ln.strip()) for i, ln in enumerate(text.splitlines(), 1) if ln.strip())
-        raise PlanError(f"{path}:{lineno}: neither a JSON plan nor a PDDL plan: {first[:60]!r}")
-    from .pddl import read_plan_for_instance
-
-    # a lifted plan (actions with arguments) or a ground one (--ground export)
-    steps = read_plan_for_instance(inst, text, path, numeric=numeric)
-    return plan_from_json({"steps": plan_steps_to_ids(inst, steps)}, path), "pddl"
-
-
 def cmd_verify(args: argparse.Namespace) -> int:
-    from .validate import validate_plan
+    from .verify import verify_plan
 
     if args.output:
         check_output(args.output, [args.instance, args.plan])
@@ -442,67 +331,22 @@ def cmd_verify(args: argparse.Namespace) -> int:
     if args.against:
         from .engines import get_engine
 
-        get_engine(args.against)
-    plan, fmt = _read_plan(inst, args.plan, args.numeric)
-    if plan.status == "optimal" and _never_optimal(plan.engine):
-        # SPEC Section 5: 'optimal' is a proof, which these engines never give
-        raise PlanError(
-            f"{args.plan}: 'status' is 'optimal', but engine '{plan.engine}' never proves an optimum "
-            "(its plans are 'feasible')"
-        )
-    if isinstance(plan.instance, str) and plan.instance != inst.name:
-        print(
-            f"mocct-smt: warning: {args.plan} was written for instance {plan.instance!r}, not {inst.name!r}",
-            file=sys.stderr,
-        )
-    try:
-        checked = validate_plan(inst, plan)
-    except PlanError as exc:
+        get_engine(args.against)  # an engine that cannot run here: said before the plan is read
+    found = verify_plan(inst, args.plan, numeric=args.numeric,
+                        warn=lambda m: print(f"mocct-smt: warning: {m}", file=sys.stderr))
+    if not found.valid:
         if args.json:
-            sys.stdout.write(json.dumps({"valid": False, "error": exc.message}) + "\n")
-        print(f"mocct-smt: {one_line(args.plan)}: invalid plan: {one_line(exc.message)}", file=sys.stderr)
+            sys.stdout.write(json.dumps(found.to_json()) + "\n")
+        print(f"mocct-smt: {one_line(args.plan)}: invalid plan: {one_line(found.error or '')}", file=sys.stderr)
         return EXIT_INVALID
     if args.output:
-        from .plan import plan_steps_to_ids
-
-        out = {
-            "instance": inst.name,
-            "engine": (plan.engine or "unknown") if fmt == "json" else "pddl-plan",
-            "status": "feasible",
-            "cost": round(checked.cost, 9),
-            "horizon": inst.horizon,
-            "steps": plan_steps_to_ids(inst, checked.steps),
-        }
-        write_atomic(args.output, json.dumps(out, indent=2) + "\n", [args.instance, args.plan])
-    doc: dict[str, Any] = {
-        "valid": True,
-        "format": fmt,
-        "cost": round(checked.cost, 9),
-        "steps": len(checked.steps),
-        "step_costs": [round(c, 9) for c in checked.step_costs],
-    }
+        write_atomic(args.output, json.dumps(found.plan_document(), indent=2) + "\n", [args.instance, args.plan])
     if args.against:
-        from .api import solve
-
-        ref = solve(inst, args.against, time_limit=args.time_limit)
-        doc["against"] = args.against
-        doc["reference_status"] = ref.status.value
-        doc["reference_cost"] = None if ref.cost is None else round(ref.cost, 9)
-        doc["lower_bound"] = None if ref.lower_bound is None else round(ref.lower_bound, 9)
-        if ref.status.value == "optimal" and ref.cost is not None:
-            gap = 0.0 if ref.cost == 0 else 100.0 * (checked.cost - ref.cost) / ref.cost
-            doc["gap_percent"] = round(gap, 6)
+        found = found.compared(args.against, time_limit=args.time_limit)
     if args.json:
-        sys.stdout.write(json.dumps(doc) + "\n")
+        sys.stdout.write(json.dumps(found.to_json()) + "\n")
     else:
-        print(f"valid plan: cost {checked.cost:.3f} in {len(checked.steps)} step(s)")
-        if "against" in doc:
-            if "gap_percent" in doc:
-                print(
-                    f"optimum ({args.against}): {doc['reference_cost']:.3f}; gap {doc['gap_percent']:.3f}%"
-                )
-            else:
-                print(f"reference ({args.against}): {doc['reference_status']}, no proven optimum")
+        print(found.text())
     return EXIT_OK
 
 
@@ -773,12 +617,16 @@ def add_batch_parser(sub: Any) -> None:
 # ---------------------------------------------------------------------- parser
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The command line's parser: one subcommand each (SPEC Section 7)."""
+def build_parser(started: float | None = None) -> argparse.ArgumentParser:
+    """The command line's parser: one subcommand each (SPEC Section 7).
+
+    ``started``: when ``solve --time-limit`` counts from (epoch seconds: the
+    process's start, for the command itself); ``None``, from the solve's call.
+    """
     p = _Parser(prog="mocct-smt", description="Plan multi-object collection by cooperative towing.")
     p.add_argument("--version", action="version", version=f"mocct-smt {version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    _add_solve_parser(sub)
+    _add_solve_parser(sub, started)
     _add_verify_parser(sub)
     _add_generate_parser(sub)
     _add_import_parser(sub)
@@ -786,17 +634,6 @@ def build_parser() -> argparse.ArgumentParser:
     _add_export_pddl_parser(sub)
     _add_plot_parser(sub)
     add_batch_parser(sub)
-
-    for name, helptext in (
-        ("export-pddl", "write DIR/domain.pddl and DIR/problem.pddl"),
-        ("export-smt", "write the SMT encoding as SMT-LIB 2"),
-        ("plot", "draw an instance and a plan"),
-    ):
-        if name not in NOT_YET:
-            continue
-        x = sub.add_parser(name, help=helptext + " (not available yet)")
-        x.add_argument("rest", nargs=argparse.REMAINDER)
-        x.set_defaults(func=_not_yet(name))
     return p
 
 
@@ -807,8 +644,8 @@ def _add_overrides(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--mode", choices=["both", "single-only", "pair-only"], help="override the instance's mode")
 
 
-def _add_solve_parser(sub: Any) -> None:
-    """``solve``: an instance, its engine, limits and reports."""
+def _add_solve_parser(sub: Any, started: float | None) -> None:
+    """``solve``: an instance, its engine, limits and reports (``started``: when its time limit counts from)."""
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
     s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|lns|pddl:PLANNER (default auto)")
@@ -841,7 +678,7 @@ def _add_solve_parser(sub: Any) -> None:
         "-v", "--verbose", action="store_true",
         help="report every statistic (each engine of auto too) and the lower bound of an optimal plan",
     )
-    s.set_defaults(func=cmd_solve)
+    s.set_defaults(func=cmd_solve, started=started)
 
 
 def _add_verify_parser(sub: Any) -> None:
@@ -955,26 +792,24 @@ def _add_plot_parser(sub: Any) -> None:
     pl.set_defaults(func=cmd_plot)
 
 
-def _not_yet(name: str) -> Callable[[argparse.Namespace], int]:
-    def run(args: argparse.Namespace) -> int:
-        raise EngineUnavailableError(f"command '{name}' is not available yet")
-
-    return run
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; returns the exit code."""
-    global _STARTUP_COUNTS
-    _STARTUP_COUNTS = argv is None
+    """Run the command line; returns the exit code.
+
+    Without ``argv`` this is the command itself (``sys.argv``), and the
+    process's start-up counts against ``solve --time-limit``; a caller of
+    ``main(argv)`` in a longer-lived process (a test, a notebook) gets the
+    whole limit for the solve.
+    """
     from .interrupt import sigint_guard
 
+    started = _process_start() if argv is None else None
     # the first Ctrl-C (SIGTERM, SIGHUP) stops the engine like the time limit; a second one ends the process
     with sigint_guard(hard_exit=True, terminate=True):
-        return _run(argv)
+        return _run(argv, started)
 
 
-def _run(argv: Sequence[str] | None) -> int:
-    parser = build_parser()
+def _run(argv: Sequence[str] | None, started: float | None) -> int:
+    parser = build_parser(started)
     args = parser.parse_args(argv)
     try:
         code: int = args.func(args)

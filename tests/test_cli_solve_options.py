@@ -127,7 +127,7 @@ def test_the_time_limit_counts_from_the_start_of_the_process(
     import mocct_smt.api as api
     import mocct_smt.cli as cli
 
-    monkeypatch.setattr(cli, "_lived", lambda: 100.0)
+    monkeypatch.setattr(cli, "_lived", lambda started: 100.0)
     with monkeypatch.context() as m:
         _slow_load(m)
         assert main(["solve", str(SOLO), "--time-limit", "50", "--json"]) == 4
@@ -140,6 +140,6 @@ def test_the_time_limit_counts_from_the_start_of_the_process(
         return real(inst, engine, **kw)  # type: ignore[arg-type]
 
     monkeypatch.setattr(api, "solve", spy)
-    monkeypatch.setattr(cli, "_lived", lambda: 7.0)
+    monkeypatch.setattr(cli, "_lived", lambda started: 7.0)
     assert main(["solve", str(SOLO), "--time-limit", "10", "--quiet"]) == 0
     assert 0 < given[0] <= 3.0
