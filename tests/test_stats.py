@@ -87,3 +87,47 @@ def test_every_engine_reports_its_typed_family(engine: str) -> None:
     assert type(got.stats).__name__ == FAMILY[engine]
     assert got.stats.get("time_s") is not None
     assert set(json.loads(json.dumps(result_to_json(inst, got)))["stats"]) == set(got.stats)
+
+
+def _families() -> list[type[Stats]]:
+    """Every statistics class of mocct_smt/stats.py: the base and each family."""
+    import mocct_smt.stats as module
+
+    return [c for c in vars(module).values() if isinstance(c, type) and issubclass(c, Stats) and not c.__name__.startswith("_")]
+
+
+@pytest.mark.parametrize("family", _families(), ids=lambda c: c.__name__)
+def test_of_types_a_plain_mapping_as_it_reads(family: type[Stats]) -> None:
+    """Tests, for every family and every one of its fields, that ``family.of`` of the plain mapping of a typed value
+    reads back the same fields in the same (JSON) order, the attribute typed; a typed value is kept as it is (auto's
+    is copied: auto sets its own fields on the copy of a child's)."""
+    typed = family()
+    for k, name in enumerate(family.field_names()):
+        typed[name] = k + 1  # a distinct value per field, every field set
+    back = family.of(dict(typed))
+    assert list(back.items()) == list(typed.items()) and type(back) is family
+    assert back.time_s == typed.time_s == family.field_names().index("time_s") + 1
+    assert (family.of(typed) is typed) is (family.__name__ != "AutoStats")
+
+
+def test_a_result_types_a_plain_mapping_and_refuses_an_unknown_name() -> None:
+    """Tests that SolveResult's stats given as a plain mapping become Stats (its shared fields typed attributes), and
+    a name no field declares is a KeyError naming it, at the boundary instead of a silent new field."""
+    from mocct_smt.plan import SolveResult, Status
+
+    res = SolveResult(Status.UNKNOWN, None, None, None, "x", 1, {"stopped": "memory limit", "time_s": 2.0})
+    assert isinstance(res.stats, Stats) and res.stats.stopped == "memory limit" and res.stats.time_s == 2.0
+    assert isinstance(SolveResult(Status.UNKNOWN, None, None, None, "x", 1).stats, Stats)
+    with pytest.raises(KeyError, match="Stats has no statistic 'stoped'"):
+        SolveResult(Status.UNKNOWN, None, None, None, "x", 1, {"stoped": "gap"})
+
+
+def test_of_family_narrows_to_the_engines_family_or_says_it_is_another() -> None:
+    """Tests that of_family gives the stats themselves as their family (its fields typed), and a TypeError naming both
+    families for another."""
+    from mocct_smt.stats import PaperStats, SearchStats
+
+    search = SearchStats(expanded=3)
+    assert search.of_family(SearchStats) is search and search.of_family(Stats) is search
+    with pytest.raises(TypeError, match="SearchStats statistics are not PaperStats"):
+        search.of_family(PaperStats)

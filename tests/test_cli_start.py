@@ -1,0 +1,35 @@
+"""Tests of where solve's --time-limit counts from: explicit state carried from main(argv), no module global."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+
+import mocct_smt.cli as cli
+
+SOLO = Path(__file__).resolve().parents[1] / "domains" / "tiny" / "one-solo.yaml"
+
+
+def test_main_with_argv_counts_the_limit_from_the_solve(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a caller of main(argv) (a test, a notebook) gives solve no process start (the limit counts from
+    the call), and main() without argv the process's own start, as the parser's default of solve."""
+    given: list[float | None] = []
+    monkeypatch.setattr(cli, "_lived", lambda started: given.append(started) or 0.0)
+    assert cli.main(["solve", str(SOLO), "--engine", "astar", "--time-limit", "10", "--quiet"]) == 0
+    assert given == [None]
+    monkeypatch.setattr(cli, "_process_start", lambda: 1234.5)
+    monkeypatch.setattr("sys.argv", ["mocct-smt", "solve", str(SOLO), "--engine", "astar", "--time-limit", "10", "-q"])
+    assert cli.main() == 0
+    assert given == [None, 1234.5]
+    assert cli.build_parser(99.0).parse_args(["solve", "x"]).started == 99.0
+    assert cli.build_parser().parse_args(["solve", "x"]).started is None
+
+
+def test_the_seconds_lived_are_those_since_the_start(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests _lived on a fake clock: 0 without a start, the seconds since it (never negative) with one."""
+    monkeypatch.setattr(cli, "time", SimpleNamespace(time=lambda: 1000.0))
+    assert cli._lived(None) == 0.0
+    assert cli._lived(992.5) == 7.5
+    assert cli._lived(1001.0) == 0.0
