@@ -243,7 +243,7 @@ def _run_guarded(instance: Instance, engine: str, fn: Any, options: EngineOption
             # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
             stats = Stats(time_s=round(time.perf_counter() - start, 6), proof="no goal state")
             if engine == "auto":
-                stats["proved_by"] = "no goal state"  # auto's results always name their prover
+                stats.proved_by = "no goal state"  # auto's results always name their prover
             return SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
         except DeadlineReached as exc:
             # an engine that does not catch the deadline itself: no plan it can vouch for

@@ -288,7 +288,9 @@ def cmd_solve(args: argparse.Namespace) -> int:
         check_output(args.output, inputs)  # before the solve, not after it
     from .errors import DeadlineReached
 
-    run = _run_deadline(args.time_limit, args.started)
+    # the command itself (main() without argv): its start-up counts against the limit too
+    started = _process_start() if args.whole_process else None
+    run = _run_deadline(args.time_limit, started)
     try:
         inst, initial = _load_within(args, run)
     except DeadlineReached:
@@ -296,7 +298,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     extra: dict[str, Any] = {"seed": args.seed, "gap": args.gap}
     if initial is not None:
         extra["initial"] = initial
-    limits = {"time_limit": _left_of_limit(run, args.started), "memory_limit": args.memory_limit}
+    limits = {"time_limit": _left_of_limit(run, started), "memory_limit": args.memory_limit}
     if args.progress or (sys.stderr.isatty() and not args.quiet):
         from .progress import ProgressDisplay
 
@@ -617,16 +619,16 @@ def add_batch_parser(sub: Any) -> None:
 # ---------------------------------------------------------------------- parser
 
 
-def build_parser(started: float | None = None) -> argparse.ArgumentParser:
+def build_parser(whole_process: bool = False) -> argparse.ArgumentParser:
     """The command line's parser: one subcommand each (SPEC Section 7).
 
-    ``started``: when ``solve --time-limit`` counts from (epoch seconds: the
-    process's start, for the command itself); ``None``, from the solve's call.
+    ``whole_process``: the run is the command itself, so ``solve
+    --time-limit`` counts from the process's start; else from the solve's call.
     """
     p = _Parser(prog="mocct-smt", description="Plan multi-object collection by cooperative towing.")
     p.add_argument("--version", action="version", version=f"mocct-smt {version()}")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    _add_solve_parser(sub, started)
+    _add_solve_parser(sub, whole_process)
     _add_verify_parser(sub)
     _add_generate_parser(sub)
     _add_import_parser(sub)
@@ -644,8 +646,8 @@ def _add_overrides(sp: argparse.ArgumentParser) -> None:
     sp.add_argument("--mode", choices=["both", "single-only", "pair-only"], help="override the instance's mode")
 
 
-def _add_solve_parser(sub: Any, started: float | None) -> None:
-    """``solve``: an instance, its engine, limits and reports (``started``: when its time limit counts from)."""
+def _add_solve_parser(sub: Any, whole_process: bool) -> None:
+    """``solve``: an instance, its engine, limits and reports (``whole_process``: its limit counts from the process's start)."""
     s = sub.add_parser("solve", help="solve an instance")
     s.add_argument("instance")
     s.add_argument("--engine", default="auto", help="auto|smt|astar|exact|basic|ons|lns|pddl:PLANNER (default auto)")
@@ -678,7 +680,7 @@ def _add_solve_parser(sub: Any, started: float | None) -> None:
         "-v", "--verbose", action="store_true",
         help="report every statistic (each engine of auto too) and the lower bound of an optimal plan",
     )
-    s.set_defaults(func=cmd_solve, started=started)
+    s.set_defaults(func=cmd_solve, whole_process=whole_process)
 
 
 def _add_verify_parser(sub: Any) -> None:
@@ -802,14 +804,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     from .interrupt import sigint_guard
 
-    started = _process_start() if argv is None else None
     # the first Ctrl-C (SIGTERM, SIGHUP) stops the engine like the time limit; a second one ends the process
     with sigint_guard(hard_exit=True, terminate=True):
-        return _run(argv, started)
+        return _run(argv, whole_process=argv is None)
 
 
-def _run(argv: Sequence[str] | None, started: float | None) -> int:
-    parser = build_parser(started)
+def _run(argv: Sequence[str] | None, whole_process: bool) -> int:
+    parser = build_parser(whole_process)
     args = parser.parse_args(argv)
     try:
         code: int = args.func(args)

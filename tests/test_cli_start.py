@@ -14,7 +14,7 @@ SOLO = Path(__file__).resolve().parents[1] / "domains" / "tiny" / "one-solo.yaml
 
 def test_main_with_argv_counts_the_limit_from_the_solve(monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that a caller of main(argv) (a test, a notebook) gives solve no process start (the limit counts from
-    the call), and main() without argv the process's own start, as the parser's default of solve."""
+    the call), and main() without argv the process's own start (the parser's default of solve says which)."""
     given: list[float | None] = []
     monkeypatch.setattr(cli, "_lived", lambda started: given.append(started) or 0.0)
     assert cli.main(["solve", str(SOLO), "--engine", "astar", "--time-limit", "10", "--quiet"]) == 0
@@ -23,8 +23,8 @@ def test_main_with_argv_counts_the_limit_from_the_solve(monkeypatch: pytest.Monk
     monkeypatch.setattr("sys.argv", ["mocct-smt", "solve", str(SOLO), "--engine", "astar", "--time-limit", "10", "-q"])
     assert cli.main() == 0
     assert given == [None, 1234.5]
-    assert cli.build_parser(99.0).parse_args(["solve", "x"]).started == 99.0
-    assert cli.build_parser().parse_args(["solve", "x"]).started is None
+    assert cli.build_parser(whole_process=True).parse_args(["solve", "x"]).whole_process is True
+    assert cli.build_parser().parse_args(["solve", "x"]).whole_process is False
 
 
 def test_the_seconds_lived_are_those_since_the_start(monkeypatch: pytest.MonkeyPatch) -> None:
