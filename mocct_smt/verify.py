@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -111,8 +111,8 @@ class Verification:
         Its result.
     """
 
-    inst: Instance
-    plan: PlanFile
+    inst: Instance = field(repr=False)
+    plan: PlanFile = field(repr=False)
     format: str
     checked: Validation | None
     error: str | None = None
