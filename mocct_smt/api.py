@@ -208,7 +208,7 @@ def solve(
     ran = time.perf_counter()
     result = _run_guarded(instance, engine, fn, options, time_limit)
     ran = time.perf_counter() - ran
-    if result.stats.get("stopped") == "interrupted" and received() is not None:
+    if result.stats.stopped == "interrupted" and received() is not None:
         # which signal: Ctrl-C (SIGINT), SIGTERM (timeout, a job scheduler) or SIGHUP (a closed terminal)
         result = dataclasses.replace(result, stats=with_stats(result.stats, signal=received()))
     if initial is not None:
@@ -225,7 +225,7 @@ def _said_why(result: SolveResult, time_limit: float | None, ran: float) -> Solv
     solve knows: a signal (``interrupted``), the time limit it ran to
     (``time limit``), else that the engine ran to its end (:data:`FINISHED`).
     """
-    if result.status in (Status.OPTIMAL, Status.INFEASIBLE) or result.stats.get("stopped"):
+    if result.status in (Status.OPTIMAL, Status.INFEASIBLE) or result.stats.stopped:
         return result
     if received() is not None:
         why = "interrupted"
@@ -254,7 +254,7 @@ def _run_guarded(
             # no engine need search: no plan of any length reaches the goal (SPEC Section 6: a proof)
             stats = Stats(time_s=round(time.perf_counter() - start, 6), proof="no goal state")
             if engine == "auto":
-                stats["proved_by"] = "no goal state"  # auto's results always name their prover
+                stats.proved_by = "no goal state"  # auto's results always name their prover
             return SolveResult(Status.INFEASIBLE, None, None, None, engine, instance.horizon, stats)
         except DeadlineReached as exc:
             # an engine that does not catch the deadline itself: no plan it can vouch for

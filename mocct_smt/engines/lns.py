@@ -528,7 +528,7 @@ def _left(deadline: Deadline) -> float:
 def _ons(inst: Instance, deadline: Deadline, **options: Any) -> SolveResult:
     """``ons`` through the registry, without its entry's direct-plan fallback (``lns`` has the direct plan as a start of its own)."""
     res = get_engine("ons")(inst, EngineOptions(deadline, engine_options("ons", options)))
-    if res.stats.get("fallback") is None:
+    if res.stats.fallback is None:
         return res
     # the search's own result: the entry replaced "unknown, no plan" by the direct plan
     return SolveResult(Status.UNKNOWN, None, None, None, res.engine, res.horizon, with_stats(res.stats, fallback=None))
