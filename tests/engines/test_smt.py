@@ -236,26 +236,20 @@ def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.Mon
     machine reached the limit before the first plan) and raises as z3 does.
     """
     import time
-    import types
 
     import z3
 
+    from mocct_smt import deadline as deadline_module
     from mocct_smt.encode import Encoding
-    from mocct_smt.engines import smt as smt_engine
     from mocct_smt.generate import generate_instance
 
     real = Encoding.decode
     calls = {"n": 0}
     late = {"by": 0.0}
 
-    class Clock(types.SimpleNamespace):
-        """The engine's ``time`` module, with a clock that jumps past any deadline once asked."""
-
-        def __getattr__(self, name: str) -> Any:
-            return getattr(time, name)
-
-        def perf_counter(self) -> float:
-            return time.perf_counter() + late["by"]
+    def clock() -> float:
+        """The deadlines' clock (every deadline reads it), jumping past any deadline once the second decode asks."""
+        return time.perf_counter() + late["by"]
 
     def late_decode(self: Encoding, is_true: Any) -> Any:
         calls["n"] += 1
@@ -265,7 +259,7 @@ def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.Mon
         raise z3.Z3Exception(b"canceled")
 
     monkeypatch.setattr(Encoding, "decode", late_decode)
-    monkeypatch.setattr(smt_engine, "time", Clock())
+    monkeypatch.setattr(deadline_module, "clock", clock)
     inst = Instance.from_dict(generate_instance(5, 2, 1))
     got = solve(inst, "smt", time_limit=120, warm_start="off", **Z3_ONLY)
     assert calls["n"] == 2

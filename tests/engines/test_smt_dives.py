@@ -67,10 +67,12 @@ def test_the_dives_keep_to_their_own_time_without_a_time_limit() -> None:
     calls: list[int] = []
     h = _slow(astar_heuristic(inst), calls)
     prices = StepPrices(inst, h, steps_lower_bound(inst))
+    before = prices.guard
     best, lower, info = _dive(inst, prices, 0.0, 0.3, Deadline(), True, None)
     assert 0 < len(calls) < NEXT_STATES  # the first expansion was cut short at dive_seconds
     assert best is None and info["trials"] == 1
-    assert prices.deadline is None  # the dives' time does not outlive them: the propagator has none
+    # the dives' time does not outlive them: the propagator keeps the deadline it had, with no time limit
+    assert prices.guard is before and prices.guard.at is None
 
 
 def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: pytest.MonkeyPatch) -> None:
