@@ -168,7 +168,7 @@ def solve(
     Raises
     ------
     EngineUnavailableError
-        The engine is unknown, not built yet, or misses a dependency.
+        The engine is unknown or misses a dependency.
     EngineOptionError
         An option the engine does not have, or a value of the wrong kind
         (:mod:`mocct_smt.engines.options`).

@@ -21,7 +21,6 @@ from .base import EngineOptions, ProgressEvent
 from .options import Options
 
 __all__ = [
-    "ENGINES",
     "ENGINE_SPECS",
     "Capabilities",
     "EngineSpec",
@@ -30,7 +29,6 @@ __all__ = [
     "engine_spec",
     "NEVER_OPTIMAL",
     "NEVER_PROVE",
-    "PLANNED_ENGINES",
     "EngineOptions",
     "ProgressEvent",
     "get_engine",
@@ -144,9 +142,6 @@ ENGINE_SPECS: dict[str, EngineSpec] = dict(
     ]
 )
 
-# name -> "module:function" (kept for readers of the old registry)
-ENGINES: dict[str, str] = {name: spec.target for name, spec in ENGINE_SPECS.items()}
-
 # Engines that do not prove optima (heuristics, satisficing planners): verify
 # --against and batch --against refuse them, a gap to them proves nothing.
 NEVER_PROVE: tuple[str, ...] = tuple(
@@ -154,9 +149,6 @@ NEVER_PROVE: tuple[str, ...] = tuple(
 )
 # Engines whose results are never 'optimal': a plan file claiming 'optimal' from one of these is inconsistent.
 NEVER_OPTIMAL: tuple[str, ...] = tuple(n for n, s in ENGINE_SPECS.items() if not s.capabilities.reports_optimal)
-
-# Engines of the SPEC that are not built yet: asked for, they say so.
-PLANNED_ENGINES: tuple[str, ...] = ()
 
 
 def engine_names() -> list[str]:
@@ -177,8 +169,8 @@ def get_engine(name: str) -> EngineFn:
     Raises
     ------
     EngineUnavailableError
-        For an unknown engine, one not built yet, or one whose optional
-        dependencies are not installed.
+        For an unknown engine, or one whose optional dependencies are not
+        installed.
     """
     return engine_spec(name).load()
 
@@ -189,13 +181,10 @@ def engine_spec(name: str) -> EngineSpec:
     Raises
     ------
     EngineUnavailableError
-        For an unknown engine or one not built yet.
+        For an unknown engine.
     """
     spec = ENGINE_SPECS.get(name)
     if spec is None:
-        planned = name in PLANNED_ENGINES or (name.startswith("pddl:") and "pddl:PLANNER" in PLANNED_ENGINES)
-        if planned:
-            raise EngineUnavailableError(f"engine '{name}' is not available yet")
         raise EngineUnavailableError(
             f"unknown engine '{name}'{_did_you_mean(name)} (choose from {', '.join(engine_names())})"
         )

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
-from mocct_smt.engines import ENGINES, PLANNED_ENGINES
+from mocct_smt.engines import ENGINE_SPECS
 from mocct_smt.errors import EngineUnavailableError
 from mocct_smt.generate import F1, generate_instance
 
@@ -51,7 +51,7 @@ def cross_check_instance(i: int) -> Instance:
 
 
 def _reference_engines() -> list[str]:
-    return [e for e in ("exact", "astar", "smt") if e in ENGINES]
+    return [e for e in ("exact", "astar", "smt") if e in ENGINE_SPECS]
 
 
 def _ground_symk_cost(inst: Instance) -> float | None:
@@ -190,10 +190,9 @@ def test_planner_proven_unsolvable_is_infeasible_and_incomplete_no_plan_unknown(
 
 
 def test_registry_names_the_planners() -> None:
-    """Tests that the four planner engines are registered and pddl:PLANNER is no longer planned."""
+    """Tests that the four planner engines are registered and that another planner's name is unknown."""
     for name in ("pddl:symk-opt", "pddl:fast-downward", "pddl:fast-downward-opt", "pddl:enhsp"):
-        assert name in ENGINES
-    assert "pddl:PLANNER" not in PLANNED_ENGINES
+        assert name in ENGINE_SPECS
     with pytest.raises(EngineUnavailableError, match="unknown engine 'pddl:lama'"):
         solve(load_instance(DOMAINS / "tiny" / "one-solo.yaml"), "pddl:lama")
 
