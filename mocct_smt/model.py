@@ -26,7 +26,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cached_property
-from itertools import combinations
 from typing import Any
 
 from .build import InstanceBuilder
@@ -468,17 +467,3 @@ class Instance:
             f"{self.combine.value}, horizon {self.horizon}"
         )
 
-
-def skim_candidates(inst: Instance, anchor: int, nonempty: Sequence[int], reach: float) -> list[int]:
-    """Non-empty sites (other than ``anchor``) within ``reach`` of ``anchor``."""
-    row = inst.dist[anchor]
-    return [s for s in nonempty if s != anchor and row[s] <= reach]
-
-
-def subsets_with(anchor: int, others: Sequence[int]) -> list[tuple[int, ...]]:
-    """Every subset of ``others`` plus ``anchor``, as sorted tuples (anchor always in)."""
-    out: list[tuple[int, ...]] = []
-    for k in range(len(others) + 1):
-        for combo in combinations(others, k):
-            out.append(tuple(sorted((anchor, *combo))))
-    return out

@@ -178,10 +178,6 @@ class UnitOption(NamedTuple):
     lengths: tuple[float, ...]
 
 
-def _nonempty(state: State) -> list[int]:
-    return sorted(set(state.obj_site))
-
-
 def pair_units(inst: Instance, state: State) -> list[tuple[int, int]]:
     """Robot pairs that may act as a unit: docked to each other, or both solo."""
     if not inst.mode.allows_pairs:
