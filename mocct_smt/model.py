@@ -466,4 +466,3 @@ class Instance:
             f"{len(self.goal_sites)} goals, mode {self.mode.value}, combine "
             f"{self.combine.value}, horizon {self.horizon}"
         )
-

@@ -40,12 +40,9 @@ supported with conditional effects), so a plan it finds is optimal.
 
 from __future__ import annotations
 
-import contextlib
 import math
-import os
 import tempfile
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
@@ -266,14 +263,3 @@ def run_fast_downward_opt(inst: Instance, opts: EngineOptions) -> SolveResult:
 def run_enhsp(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry of ``pddl:enhsp``."""
     return run(inst, opts, "enhsp")
-
-
-@contextlib.contextmanager
-def _chdir(path: str) -> Iterator[None]:
-    """Run in ``path`` (Fast Downward writes ``output.sas`` to the working directory)."""
-    old = os.getcwd()
-    os.chdir(path)
-    try:
-        yield
-    finally:
-        os.chdir(old)
