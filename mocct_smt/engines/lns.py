@@ -602,7 +602,7 @@ def solve_lns(
     if progress is not None and direct is not None:
         progress(ProgressEvent("lns", direct[1], steps=direct[0]))  # a plan at once, before ons's start (batch keeps it)
     start = _start_plan(inst, limit, deadline, memory_limit, initial, seed)
-    h_astar, lower, bound_kind = root_lower_bound(inst)
+    lower, bound_kind = root_lower_bound(inst)
     stats = LnsStats(
         start_cost=start.cost, start_kind=start.kind, start_stats=start.ons_stats, lower_bound_kind=bound_kind
     )
@@ -612,7 +612,7 @@ def solve_lns(
     if routing is not None and routing.value > lower:
         lower = routing.value
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
-    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0, progress=progress, stop=stop)
+    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, t0, progress=progress, stop=stop)
     stopped = search.run(max_iterations)
     stats.time_s = round(now() - t0, 6)
     stats.history = search.history
@@ -653,7 +653,6 @@ class _Improvement:
         stats: LnsStats,
         rng: random.Random,
         deadline: float,
-        h_astar: Any,
         t0: float,
         *,
         progress: ProgressFn | None = None,
@@ -662,7 +661,7 @@ class _Improvement:
         """The start plan, its states and cost, and ALNS's scores of the neighbourhood kinds."""
         self.inst, self.plan, self.lower, self.stats = inst, plan, lower, stats
         self.progress, self.stop = progress, stop
-        self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
+        self.rng, self.deadline, self.t0 = rng, deadline, t0
         self.states, self.costs = _replay(inst, plan)
         self.cost = sum(self.costs)
         self.history: list[list[float]] = [[round(now() - t0, 4), self.cost]]
@@ -720,7 +719,7 @@ class _Improvement:
             return _window_move(self.inst, self.plan, self.states, self.costs, self.rng, self.deadline), False
         whole = self._whole_first()
         self.tried_whole = self.tried_whole or whole
-        return _tail_move(self.inst, self.plan, self.states, self.rng, self.deadline, self.h_astar, self.key, whole)
+        return _tail_move(self.inst, self.plan, self.states, self.rng, self.deadline, self.key, whole)
 
     def _accept(self, kind: str, found: list[Step]) -> None:
         """Keep ``found`` if it is a cheaper plan that reaches the goal within the horizon."""
@@ -782,7 +781,6 @@ def _tail_move(
     states: list[State],
     rng: random.Random,
     deadline: float,
-    h_astar: Any,
     key: Any,
     whole: bool,
 ) -> tuple[list[Step] | None, bool]:

@@ -10,8 +10,6 @@ part's premise holds, else nothing; its kind says which.
 
 from __future__ import annotations
 
-from typing import Any
-
 from ..bounds import obtain
 from ..errors import DeadlineReached
 from ..model import Instance
@@ -41,8 +39,8 @@ def astar_affordable(inst: Instance, loose: int) -> bool:
     return inst.n_robots > ASTAR_ROBOTS or loose <= ASTAR_OBJECTS
 
 
-def root_lower_bound(inst: Instance) -> tuple[Any, float, str]:
-    """astar's heuristic, the root lower bound and the name of the bound that gave it (module docstring).
+def root_lower_bound(inst: Instance) -> tuple[float, str]:
+    """The root lower bound and the name of the bound that gave it (module docstring).
 
     Parameters
     ----------
@@ -52,13 +50,13 @@ def root_lower_bound(inst: Instance) -> tuple[Any, float, str]:
     Returns
     -------
     tuple
-        ``(h, value, kind)``: the heuristic (``None`` when the deadline came
-        first), the bound (0 without one) and its kind.
+        ``(value, kind)``: the bound (0 without one, or when the deadline
+        came first) and its kind.
     """
     try:
-        h_astar: Any = obtain(inst, "astar")
-        affordable = astar_affordable(inst, inst.n_objects)
-        root = obtain(inst, "root", h=h_astar if affordable else None)
+        # astar's heuristic is built only where it is affordable
+        h_astar = obtain(inst, "astar") if astar_affordable(inst, inst.n_objects) else None
+        root = obtain(inst, "root", h=h_astar)
     except DeadlineReached:
-        return None, 0.0, "none (the deadline came first)"
-    return h_astar, root.value, root.kind
+        return 0.0, "none (the deadline came first)"
+    return root.value, root.kind

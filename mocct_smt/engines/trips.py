@@ -175,7 +175,7 @@ def _fallback(inst: Instance, dl: Deadline, t0: float, opts: EngineOptions) -> S
 def _lower_bound(inst: Instance, dl: Deadline) -> tuple[float, str]:
     """The root lower bound within :data:`BOUND_SHARE` of the time left, and its kind."""
     with active(dl.share(BOUND_SHARE)):
-        _, value, kind = root_lower_bound(inst)
+        value, kind = root_lower_bound(inst)
     return value, kind
 
 
