@@ -196,7 +196,7 @@ def routing_lower_bound(
         found = capacity_cut_bound(net, deadline=deadline, odd_limit=parity if integral else None)
     if found is None:
         return start
-    value = _certified(found.value, hooks, integral_costs=_whole(inst, view))
+    value = _certified(found.value, hooks, integral_costs=_whole(inst))
     return RoutingBound(value, found.kind, found.exact) if value >= start.value else start
 
 
@@ -311,7 +311,7 @@ def _bound_or_none(best: float | None, kind: str, exact: bool) -> RoutingBound |
     return None if best is None else RoutingBound(best, kind, exact)
 
 
-def _whole(inst: Instance, view: RoutingView) -> bool:
+def _whole(inst: Instance) -> bool:
     """Every move and every hook costs a whole number, so every plan does too."""
     d, sites = inst.dist, inst.bundle_sites
     moves = all(d[a][b].is_integer() for a in sites for b in sites if math.isfinite(d[a][b]))
