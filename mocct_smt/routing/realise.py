@@ -25,13 +25,11 @@ from .view import RoutingView
 __all__ = ["assign_trips", "routes_to_steps"]
 
 
-def routes_to_steps(inst: Instance, view: RoutingView, trips_by_robot: Sequence[Sequence[Sequence[int]]]) -> tuple[Step, ...]:
+def routes_to_steps(view: RoutingView, trips_by_robot: Sequence[Sequence[Sequence[int]]]) -> tuple[Step, ...]:
     """The plan in which robot ``r`` serves the trips ``trips_by_robot[r]`` in order.
 
     Parameters
     ----------
-    inst
-        The instance.
     view
         Its route view (the depot).
     trips_by_robot

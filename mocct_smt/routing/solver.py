@@ -78,7 +78,7 @@ def route_plan(
     for per_robot in candidates:
         if per_robot is None:
             continue
-        steps = routes_to_steps(inst, view, per_robot)
+        steps = routes_to_steps(view, per_robot)
         try:
             cost = validate_steps(inst, steps).cost
         except PlanError:

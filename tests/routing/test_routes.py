@@ -92,7 +92,7 @@ def test_routes_to_steps_is_a_valid_plan_with_the_routes_cost() -> None:
     c = list(view.customers)
     per_robot = assign_trips(inst, view, [c[:3], c[3:]])
     assert per_robot is not None
-    steps = routes_to_steps(inst, view, per_robot)
+    steps = routes_to_steps(view, per_robot)
     d, g = inst.dist, view.depot
     length = sum(d[a][b] for t in (c[:3], c[3:]) for a, b in itertools.pairwise([g, *t, g]))
     assert validate_steps(inst, steps).cost == pytest.approx(length)
