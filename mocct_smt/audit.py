@@ -299,7 +299,7 @@ def _plan_states(inst: Instance, steps: tuple[Any, ...]) -> tuple[list[State], l
     states, costs = [initial_state(inst)], []
     for step in steps:
         costs.append(step_cost(inst, states[-1], step))
-        states.append(apply_step(inst, states[-1], step))
+        states.append(apply_step(states[-1], step))
     rest = [sum(costs[k:]) for k in range(len(states))]
     return states, rest
 

@@ -273,7 +273,7 @@ def format_result(inst: Any, result: Any, verbose: bool = False) -> str:
             widths = [max(len(r[i]) for r in rows) for i in range(4)]
             for row in rows:
                 lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
-            state = apply_step(inst, state, step)
+            state = apply_step(state, step)
     stats = result.stats
     if verbose:
         lines += ["stats:"] + [f"  {part}" for part in _flat_stats(stats)]

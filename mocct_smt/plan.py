@@ -103,7 +103,7 @@ def plan_cost(inst: Instance, steps: Sequence[Step]) -> float:
     total = 0.0
     for step in steps:
         total += step_cost(inst, state, step)
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     return total
 
 
@@ -130,7 +130,7 @@ def plan_steps_to_ids(inst: Instance, steps: Sequence[Step]) -> list[list[dict[s
             }
             ops.append(item)
         out.append(ops)
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     return out
 
 

@@ -298,7 +298,7 @@ def plot_plan(
                 for op in step
             )
             ax.set_title(f"step {k + 1}: cost {c:.1f}\n({kinds})", fontsize=9.5)
-            state = apply_step(inst, state, step)
+            state = apply_step(state, step)
         else:
             ax.set_title("initial configuration", fontsize=9.5)
         ax.set_xlim(lo[0] - pad, hi[0] + pad)

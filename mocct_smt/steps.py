@@ -147,7 +147,7 @@ def step_cost(inst: Instance, state: State, step: Step) -> float:
     return combine_lengths(inst, [x for ls in step_lengths(inst, state, step) for x in ls])
 
 
-def apply_step(inst: Instance, state: State, step: Step) -> State:
+def apply_step(state: State, step: Step) -> State:
     """The state after ``step``; the step is assumed valid."""
     moved: dict[int, int] = {}
     pos = list(state.robot_pos)
@@ -195,10 +195,8 @@ def pair_units(inst: Instance, state: State) -> list[tuple[int, int]]:
     return out
 
 
-def skim_sets(
-    inst: Instance, state: State, r: int, q: int, masses: dict[int, int]
-) -> Iterator[tuple[int, tuple[int, ...]]]:
-    """Every (anchor, skim set) a pair may gather, within capacity.
+def skim_sets(inst: Instance, r: int, q: int, masses: dict[int, int]) -> Iterator[tuple[int, tuple[int, ...]]]:
+    """Every (anchor, skim set) the pair ``r``, ``q`` may gather from the bundles ``masses`` (site -> units), within capacity.
 
     The skim set holds the anchor and any subset of the non-empty sites within
     the pair's reach of the anchor; singletons only without coordinates.
@@ -299,7 +297,7 @@ def unit_options(
     seen = 0
     for r, q in pair_units(inst, state):
         opts = []
-        for a, S in skim_sets(inst, state, r, q, masses):
+        for a, S in skim_sets(inst, r, q, masses):
             # one skim set has a move to every destination: about 100 per check
             seen += len(dests)
             if seen > 100:

@@ -103,7 +103,7 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
         lengths = [x for op in idx_step for x in unit_lengths(inst, state, op)]
         costs.append(combine_lengths(inst, lengths))
         index_steps.append(idx_step)
-        state = apply_step(inst, state, idx_step)
+        state = apply_step(state, idx_step)
     if not inst.goal_test(state.obj_site):
         raise PlanError(f"the goal is not satisfied after the last step: {inst.goal_text}")
     total = sum(costs)

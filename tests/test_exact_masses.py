@@ -191,7 +191,7 @@ def test_skim_and_solo_feasibility_equal_fraction_arithmetic(
     state = initial_state(inst)
     units = bundle_masses(inst, state.obj_site)
     assert {s: Fraction(u, inst.mass_scale) for s, u in units.items()} == dict(enumerate(exact))
-    got = {S for _, S in skim_sets(inst, state, 0, 1, units)}
+    got = {S for _, S in skim_sets(inst, 0, 1, units)}
     sites = range(len(masses))
     want = {
         S

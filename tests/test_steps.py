@@ -37,7 +37,7 @@ def test_solo_split_pays_split_and_partner_stays() -> None:
     si = inst.site_index
     op = Operation((0,), (si["o1"],), si["o1"], si["G1"])
     assert unit_lengths(inst, s0, op) == (250 + 250 + 20,)
-    s1 = apply_step(inst, s0, (op,))
+    s1 = apply_step(s0, (op,))
     assert s1.partner == (0, 1)
     assert s1.robot_pos[1] == s0.robot_pos[1]
 
@@ -80,7 +80,7 @@ def test_successor_states_match_apply_step() -> None:
             nxt_frontier = []
             for state in frontier[:20]:
                 for nxt, (cost, step) in successors(inst, state).items():
-                    assert apply_step(inst, state, step) == nxt
+                    assert apply_step(state, step) == nxt
                     assert math.isclose(cost, step_cost(inst, state, step))
                     nxt_frontier.append(nxt)
             frontier = nxt_frontier

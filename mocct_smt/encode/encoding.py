@@ -67,7 +67,7 @@ def scaled_plan_cost(inst: Instance, plan: Sequence[Step], scale: int = DEFAULT_
     total = 0
     for step in plan:
         total += _scaled_step_cost(inst, state, step, scale)
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     return total
 
 

@@ -135,7 +135,7 @@ def _replay(inst: Instance, steps: list[Step]) -> tuple[list[State], list[float]
     costs = []
     for step in steps:
         costs.append(_step_cost(inst, s, step))
-        s = apply_step(inst, s, step)
+        s = apply_step(s, step)
         states.append(s)
     return states, costs
 
@@ -443,7 +443,7 @@ class _WindowRepair:
         self.memo[key] = g
         for ch, cost in self.options(s, t, best[0] - g - rest_fixed[t + 1]):
             step = tuple(sorted([*fixed[t], *ch]))
-            nxt = apply_step(self.inst, s, step) if step else s
+            nxt = apply_step(s, step) if step else s
             if self.bound(t + 1, nxt, g + cost) >= best[0]:
                 continue
             self.plan.append(step)

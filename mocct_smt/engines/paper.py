@@ -570,7 +570,7 @@ class _StepBuilder:
                 lengths.append(float(sub[i, j]))
         step = tuple(sorted(ops))
         cost = max(lengths) if self.space.combine_max else sum(lengths)
-        nxt = apply_step(self.inst, self.state, step)
+        nxt = apply_step(self.state, step)
         k = self.space.key(nxt)
         prev = self.best.get(k)
         if prev is None or cost < prev[0]:

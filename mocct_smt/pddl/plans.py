@@ -122,7 +122,7 @@ def sequential_to_ops(inst: Instance, infos: Iterable[ActionInfo]) -> list[tuple
         assert info.dest is not None
         op = Operation(tuple(sorted(info.robots)), tuple(sorted(info.sources)), info.anchor, info.dest)
         ops.append((op, paid, pddl_step))
-        state = apply_step(inst, state, (op,))
+        state = apply_step(state, (op,))
     return ops
 
 
@@ -173,7 +173,7 @@ def group_steps(inst: Instance, ops: Sequence[tuple[Operation, float, int]]) -> 
             start = now
             current = []
         current.append(op)
-        now = apply_step(inst, now, (op,))
+        now = apply_step(now, (op,))
     if current:
         steps.append(tuple(sorted(current)))
     by_planner: dict[int, list[Operation]] = {}
@@ -212,7 +212,7 @@ def _planner_cost(inst: Instance, ops: Sequence[tuple[Operation, float, int]], s
         if k != k_now:
             total, longest, start, k_now = total + longest, 0.0, state, k
         longest = max(longest, *unit_lengths(inst, start, op))
-        state = apply_step(inst, state, (op,))
+        state = apply_step(state, (op,))
     return total + longest
 
 

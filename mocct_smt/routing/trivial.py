@@ -53,7 +53,7 @@ def _trivial_plan(inst: Instance) -> tuple[tuple[Step, ...], float] | None:
         if not step or len(steps) == inst.horizon:
             return None
         steps.append(step)
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     try:
         return tuple(steps), validate_steps(inst, steps).cost
     except PlanError:

@@ -78,7 +78,7 @@ def _plans(inst: Instance, limit: int, seed: int) -> list[tuple[Step, ...]]:
         steps: list[Step] = []
         successors(inst, state, every_step=lambda _s, _c, step: steps.append(step))  # type: ignore[arg-type]
         for step in steps:
-            walk(apply_step(inst, state, step), (*plan, step))  # type: ignore[arg-type]
+            walk(apply_step(state, step), (*plan, step))  # type: ignore[arg-type]
 
     walk(initial_state(inst), ())
     rng = random.Random(seed)

@@ -312,7 +312,7 @@ def test_steps_use_many_robots_at_once() -> None:
     assert most == 10
     for nxt, cost, step in out:
         assert cost == pytest.approx(step_cost(inst, s, step))
-        assert apply_step(inst, s, step) == nxt
+        assert apply_step(s, step) == nxt
 
 
 def test_assignment_without_an_all_finite_matching_is_dropped_not_a_crash() -> None:

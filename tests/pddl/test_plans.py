@@ -20,7 +20,7 @@ def _serialise(inst, steps):  # type: ignore[no-untyped-def]
     for k, step in enumerate(steps, start=1):
         for op in step:
             out.append((op, sum(unit_lengths(inst, state, op)), k))
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     return out
 
 
@@ -58,6 +58,6 @@ def test_chained_units_go_to_separate_steps() -> None:
     paid = []
     for op, _, _ in seq:
         paid.append(sum(unit_lengths(inst, state, op)))
-        state = apply_step(inst, state, (op,))
+        state = apply_step(state, (op,))
     grouped = group_steps(inst, [(op, p, k) for (op, _, _), p, k in zip(seq, paid, (1, 2), strict=True)])
     assert [len(s) for s in grouped] == [1, 1]
