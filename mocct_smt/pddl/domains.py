@@ -132,7 +132,7 @@ class LiftedDomain:
         self.costs: dict[Any, Any] = {}
         for name, build in (_NUMERIC_ACTIONS if numeric else _CLASSICAL_ACTIONS):
             act = _Act(self, name, build[0])
-            build[1](act, self.f, self.em)
+            build[1](act, self.f)
             problem.add_action(act.action)
             if not numeric:
                 self.costs[act.action] = act.cost if act.cost is not None else self.em.Int(0)
@@ -221,7 +221,8 @@ Build = tuple[str, Any]
 
 
 def _c_approach(left: bool) -> Build:
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
+        em = a.dom.em
         lft = f("leftalone", a.r)
         a.pre(f("solo", a.r), f("free", a.r), f("rat", a.r, a.p), f("road", a.p, a.a), lft if left else em.Not(lft))
         a.drive_ok()
@@ -232,7 +233,7 @@ def _c_approach(left: bool) -> Build:
     return "r:robot p:site a:site", build
 
 
-def _c_leave(a: _Act, f: Any, em: Any) -> None:
+def _c_leave(a: _Act, f: Any) -> None:
     a.distinct("r q")
     a.pre(f("docked", a.r, a.q), f("docked", a.q, a.r), f("maysolo", a.r), f("free", a.r), f("free", a.q),
           f("rat", a.r, a.p), f("road", a.p, a.a))
@@ -244,7 +245,7 @@ def _c_leave(a: _Act, f: Any, em: Any) -> None:
     a.cost = f("splitdist", a.p, a.a)
 
 
-def _c_approach_docked(a: _Act, f: Any, em: Any) -> None:
+def _c_approach_docked(a: _Act, f: Any) -> None:
     a.distinct("r q")
     a.pre(f("docked", a.r, a.q), f("free", a.r), f("rat", a.r, a.p), f("road", a.p, a.a))
     a.drive_ok()
@@ -257,7 +258,8 @@ def _c_tow(split: bool) -> Build:
     """A solo robot tows the bundle at a to d; ``tow-split``: the robot left its
     partner q in this step (q becomes solo)."""
 
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
+        em = a.dom.em
         if split:
             a.distinct("r q", "a d")
             a.pre(f("pending", a.r, a.q), f("waiting", a.q))
@@ -304,7 +306,8 @@ def _c_begin(dock: bool) -> Build:
     (``dock-begin``; not if a partner left them this step), start skimming
     the skim set m (anchor a) towards d."""
 
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
+        em = a.dom.em
         a.distinct("r q", "a d")
         a.pre(f("idle"))
         if dock:
@@ -331,8 +334,9 @@ def _c_begin(dock: bool) -> Build:
     return "r:robot q:robot m:skimset a:site d:site la:level lz:level", build
 
 
-def _c_gather(a: _Act, f: Any, em: Any) -> None:
+def _c_gather(a: _Act, f: Any) -> None:
     """The skimming pair gathers the next member t of its skim set."""
+    em = a.dom.em
     a.distinct("r q", "t d", "s t")
     a.pre(*_gathering(a, f, a.s), f("canskim", a.r, a.q, a.m), f("nextmember", a.m, a.s, a.t), f("carry", a.lc),
           f("lev", a.t, a.lt), f("nonzero", a.lt), f("plus", a.lc, a.lt, a.ln), f("pairfits", a.ln), f("zero", a.lz),
@@ -346,7 +350,7 @@ def _c_gather(a: _Act, f: Any, em: Any) -> None:
     a.move(a.t, a.d)
 
 
-def _c_finish(a: _Act, f: Any, em: Any) -> None:
+def _c_finish(a: _Act, f: Any) -> None:
     """The pair has gathered its last member: it arrives at d with the bundle."""
     a.distinct("r q", "a d")
     a.pre(*_gathering(a, f, a.s), f("canskim", a.r, a.q, a.m), f("lastmember", a.m, a.s), f("anchor", a.m, a.a),
@@ -365,9 +369,10 @@ def _next(numeric: bool) -> Build:
     variant writes the resets as conditional effects (ENHSP ignores
     unconditional forall effects) and adds the step's weighted maximum."""
 
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
         from unified_planning.model import Variable
 
+        em = a.dom.em
         a.distinct("k k2")
         a.pre(*([f("running")] if numeric else []), f("idle"), f("step", a.k), f("succ", a.k, a.k2))
         a.delete(f("step", a.k))
@@ -413,7 +418,8 @@ def _n_drive(kind: str) -> Build:
     """``approach``, ``approach-left``, ``leave``, ``approach-docked``: the
     robot's path length in the step starts with the drive."""
 
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
+        em = a.dom.em
         if kind in ("leave", "approach-docked"):
             a.distinct("r q")
         a.pre(f("running"))
@@ -441,7 +447,7 @@ def _n_drive(kind: str) -> Build:
     return f"{robots} p:site a:site", build
 
 
-def _n_take(a: _Act, f: Any, em: Any, src: Any) -> None:
+def _n_take(a: _Act, f: Any, src: Any) -> None:
     """The bundle at ``src`` joins the one at ``d``."""
     a.increase(f("mass", a.d), f("mass", src))
     a.increase(f("num", a.d), f("num", src))
@@ -457,7 +463,8 @@ def _raise_max(a: _Act, f: Any, em: Any, robot: Any, extra: Any, cond: Any = Non
 
 
 def _n_tow(split: bool) -> Build:
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
+        em = a.dom.em
         if split:
             a.distinct("r q", "a d")
             a.pre(f("running"), f("pending", a.r, a.q), f("waiting", a.q))
@@ -472,7 +479,7 @@ def _n_tow(split: bool) -> Build:
             a.add(f("solo", a.r), f("solo", a.q), f("free", a.q), f("leftalone", a.q))
         a.delete(f("committed", a.r, a.a))
         a.add(f("rat", a.r, a.d), f("free", a.r), f("acted", a.r), f("srcused", a.a), f("dstused", a.d))
-        _n_take(a, f, em, a.a)
+        _n_take(a, f, a.a)
         a.move(a.a, a.d)
         _raise_max(a, f, em, a.r, f("solocost", a.a, a.d))
         _cost(a, f, em, "wsum", f("solocost", a.a, a.d))
@@ -481,7 +488,8 @@ def _n_tow(split: bool) -> Build:
 
 
 def _n_begin(dock: bool) -> Build:
-    def build(a: _Act, f: Any, em: Any) -> None:
+    def build(a: _Act, f: Any) -> None:
+        em = a.dom.em
         a.distinct("r q", "a d")
         a.pre(f("running"), f("idle"))
         if dock:
@@ -500,7 +508,7 @@ def _n_begin(dock: bool) -> Build:
             a.delete(f("solo", a.r), f("solo", a.q))
             a.add(f("docked", a.r, a.q), f("docked", a.q, a.r))
         a.assign(f("carried", a.r), f("mass", a.a))
-        _n_take(a, f, em, a.a)
+        _n_take(a, f, a.a)
         a.add(f("gathering", a.r, a.q, a.m, a.a, a.d))
         if dock:
             a.increase(f("plen", a.r), f("dock"))
@@ -512,7 +520,8 @@ def _n_begin(dock: bool) -> Build:
     return "r:robot q:robot m:skimset a:site d:site", build
 
 
-def _n_gather(a: _Act, f: Any, em: Any) -> None:
+def _n_gather(a: _Act, f: Any) -> None:
+    em = a.dom.em
     a.distinct("r q", "t d", "s t")
     a.pre(f("gathering", a.r, a.q, a.m, a.s, a.d), f("nextmember", a.m, a.s, a.t), em.GT(f("num", a.t), 0),
           em.LE(em.Plus(f("carried", a.r), f("mass", a.t)), f("paircap")),
@@ -520,11 +529,12 @@ def _n_gather(a: _Act, f: Any, em: Any) -> None:
     a.delete(f("gathering", a.r, a.q, a.m, a.s, a.d))
     a.add(f("gathering", a.r, a.q, a.m, a.t, a.d), f("srcused", a.t))
     a.increase(f("carried", a.r), f("mass", a.t))
-    _n_take(a, f, em, a.t)
+    _n_take(a, f, a.t)
     a.move(a.t, a.d)
 
 
-def _n_finish(a: _Act, f: Any, em: Any) -> None:
+def _n_finish(a: _Act, f: Any) -> None:
+    em = a.dom.em
     a.distinct("r q", "a d")
     a.pre(f("gathering", a.r, a.q, a.m, a.s, a.d), f("lastmember", a.m, a.s), f("anchor", a.m, a.a),
           f("committed", a.r, a.a), f("committed", a.q, a.a))
@@ -537,7 +547,7 @@ def _n_finish(a: _Act, f: Any, em: Any) -> None:
     _cost(a, f, em, "wsum", em.Times(2, unit))
 
 
-def _n_end(a: _Act, f: Any, em: Any) -> None:
+def _n_end(a: _Act, f: Any) -> None:
     """The plan's last action: adds the last step's maximum."""
     a.pre(f("running"), f("idle"))
     a.delete(f("running"))
