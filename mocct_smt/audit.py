@@ -87,7 +87,7 @@ class _Goals:
         self.forms.add(f"cmp{op}")
         return op
 
-    def number(self, var: str | None) -> str:
+    def number(self) -> str:
         kind = self.rng.choice(["num", "num", "mass", "count"])
         self.forms.add(kind)
         k = self.rng.randrange(0, len(self.objects) + 1)
@@ -109,7 +109,7 @@ class _Goals:
         if roll < 0.75:
             self.forms.add("not-at")
             return f"!at({obj}, {self.site()})"
-        return self.number(var)
+        return self.number()
 
     def at(self, obj: str) -> str:
         if self.rng.random() < 0.4:
@@ -166,7 +166,7 @@ class _Goals:
             return f"(forall o. {self.guard('o')} -> {rule}){extra}"
         if roll < 0.6:
             self.forms.add("and")
-            return f"{self.number(None)} & (forall o. {self.guard('o')} -> {self.at('o')})"
+            return f"{self.number()} & (forall o. {self.guard('o')} -> {self.at('o')})"
         return self.formula(self.rng.choice([1, 2, 2, 3]), None)
 
 

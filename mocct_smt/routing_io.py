@@ -590,7 +590,7 @@ def _fleet_and_optimum(
         capacity, vehicles = n - 1, 1
         optimum, where = _best_solution(path, name, best_solutions)
     else:
-        depot = _depot(depots, n, source)
+        depot = _depot(depots, source)
         demands = _demands(demand, depot, source)
         cap = _whole(data, "capacity", source, 1, MAX_MASS)
         if cap is None:
@@ -602,7 +602,7 @@ def _fleet_and_optimum(
     return depot, demands, capacity, vehicles, optimum, where
 
 
-def _depot(depots: list[int] | None, n: int, source: str) -> int:
+def _depot(depots: list[int] | None, source: str) -> int:
     if depots is None:
         raise InstanceError(source, "DEPOT_SECTION", "is required in a CVRP file (the depot's node, then -1)")
     if len(depots) != 1:

@@ -74,7 +74,7 @@ def dask_client(scheduler: str | None, workers: int | None = None, n_runs: int |
         cluster.close()
 
 
-def _progress(total: int, label: str, enabled: bool) -> Any:
+def _progress(total: int, enabled: bool) -> Any:
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -140,7 +140,7 @@ def execute(
         return
     from distributed import as_completed
 
-    with _progress(len(runs), label, progress) as bar:
+    with _progress(len(runs), progress) as bar:
         task = bar.add_task(label, total=len(runs), failed=0)
         failed = 0
         tag = hashlib.sha1(f"{os.getpid()}-{time.time()}".encode()).hexdigest()[:8]

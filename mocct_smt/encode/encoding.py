@@ -402,7 +402,7 @@ class Encoding:
                 self._earliest_order(acts, active, self._order_info[-1])
             self._order_info.append(info)
         if self.static_bounds:
-            self._step_bounds(acts, src, src_lit, sv.cost)
+            self._step_bounds(src, src_lit, sv.cost)
         self.steps.append(sv)
         self.x.append(x2)
         self.pos.append(pos2)
@@ -711,7 +711,7 @@ class Encoding:
             self._assert(T.implies(active, T.or_(*terms.values())))
 
     # ------------------------------------------------------------ static bounds
-    def _step_bounds(self, acts: dict[int, Term], src: dict[int, list[int]], src_lit: dict[int, Term], cost: Term) -> None:
+    def _step_bounds(self, src: dict[int, list[int]], src_lit: dict[int, Term], cost: Term) -> None:
         """Lower bounds on one step's cost from the sites it moves (``static_bounds``).
 
         Every chosen action ``i`` makes each robot of its unit pay
