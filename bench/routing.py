@@ -36,7 +36,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from mocct_smt.model import Instance, load_instance  # noqa: E402
+from mocct_smt import Instance, load_instance  # noqa: E402
 from mocct_smt.routing import routing_view  # noqa: E402
 from mocct_smt.routing.solver import pyvrp_trips  # noqa: E402
 

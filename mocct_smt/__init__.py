@@ -5,7 +5,6 @@ exact, heuristic, SMT and PDDL engines (:func:`solve`), and checks every plan
 with an independent validator (:func:`validate_plan`).
 """
 
-from . import model as _model
 from .api import solve
 from .errors import InstanceError, MocctError, PlanError
 from .loader import load_instance
@@ -29,7 +28,3 @@ __all__ = [
 ]
 
 __version__ = "0.1.0"
-
-# ``mocct_smt.model.load_instance`` keeps working for one release: set here, where the
-# loader may be imported, since the model may not import it (the loader builds on the model)
-_model.load_instance = load_instance  # type: ignore[attr-defined]
