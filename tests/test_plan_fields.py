@@ -177,7 +177,7 @@ def test_against_an_engine_that_proves_nothing_is_refused(
 def test_never_prove_matches_the_planners() -> None:
     """Tests that the refused pddl engines are exactly the planners that are not optimal."""
     from mocct_smt.engines import engine_names
-    from mocct_smt.engines.pddl import PLANNERS
+    from mocct_smt.pddl.planners import PLANNERS
 
     for name, (*_, optimal) in PLANNERS.items():
         assert (f"pddl:{name}" in NEVER_PROVE) is (not optimal), name

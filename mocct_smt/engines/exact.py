@@ -17,12 +17,12 @@ from typing import ClassVar
 from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
+from .decompose import decomposed
 from .options import Options
 from .search import (
     SearchLimits,
     best_first,
     canonical_key,
-    decomposed,
     full_successors,
     search_limits,
 )

@@ -93,9 +93,10 @@ from ..steps import Operation, State, Step, apply_step, initial_state, pair_unit
 from ..validate import validate_steps
 from . import get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
+from .decompose import decomposed
 from .lower import ASTAR_ROBOTS, astar_affordable, root_lower_bound
 from .options import Options
-from .search import SearchLimits, best_first, canonical_key, decomposed
+from .search import SearchLimits, best_first, canonical_key
 
 __all__ = ["DEFAULT_TIME_LIMIT", "MAX_FREE", "WINDOW_NODES", "run", "solve_lns"]
 

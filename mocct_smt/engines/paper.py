@@ -124,6 +124,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..bounds.requirements import goal_named_sites
 from ..deadline import now
+from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..stats import PaperStats, with_stats
@@ -138,7 +139,6 @@ from ..steps import (
 from .base import EngineOptions
 from .options import Options
 from .search import (
-    DeadlineReached,
     SearchLimits,
     Successors,
     best_first,
@@ -148,7 +148,6 @@ from .search import (
 )
 
 __all__ = [
-    "goal_named_sites",
     "paper_heuristic",
     "paper_successors",
     "run_basic",
@@ -308,7 +307,7 @@ def paper_successors(
         (``None``: every one; ``0``: no merges).
     deadline
         An instant of the deadlines' clock (:func:`mocct_smt.deadline.now`); past it, ``succ`` raises
-        :class:`.search.DeadlineReached`.
+        :class:`~mocct_smt.errors.DeadlineReached`.
     step_budget
         About how many steps one expansion builds (see the module docstring,
         "Building a step unit by unit"); at least every single-unit step.

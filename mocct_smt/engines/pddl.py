@@ -55,16 +55,14 @@ import unified_planning.model  # noqa: F401
 from ..errors import EngineUnavailableError, MocctError
 from ..model import Combine, Instance
 from ..pddl import planners
-from ..pddl.planners import PLANNERS, planner_command
+from ..pddl.planners import PLANNERS
 from ..plan import SolveResult, Status, plan_cost
 from ..stats import PddlStats
 from .base import EngineOptions
 from .options import Options
 
 __all__ = [
-    "PLANNERS",
     "PlannerError",
-    "planner_command",
     "run",
     "run_enhsp",
     "run_fast_downward",

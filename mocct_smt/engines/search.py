@@ -45,22 +45,16 @@ from .decompose import (
     Decomposed,
     PartialStep,
     StepDecomposition,
-    decomposed,
     partial_h,
     robot_classes,
 )
 
 __all__ = [
-    "Decomposed",
-    "DeadlineReached",
     "SearchLimits",
     "best_first",
     "canonical_key",
-    "decomposed",
     "default_memory_limit",
     "full_successors",
-    "partial_h",
-    "robot_classes",
     "search_limits",
     "stopped_early",
 ]

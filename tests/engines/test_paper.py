@@ -6,7 +6,6 @@ import pytest
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
 from mocct_smt.bounds.requirements import goal_named_sites
-from mocct_smt.engines import paper
 from mocct_smt.engines.paper import _prefixes, paper_heuristic, paper_successors
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import apply_step, bundle_masses, initial_state, step_cost, successors
@@ -149,7 +148,6 @@ def test_fallback_to_every_destination() -> None:
     }
     inst = Instance.from_dict(data)
     assert goal_named_sites(inst) == frozenset({inst.site_index["o1"], inst.site_index["G1"]})
-    assert paper.goal_named_sites is goal_named_sites  # the old name still works
     # with merges, tier 1 already moves o1 onto o2
     merged = solve(inst, "ons")
     assert merged.status is Status.FEASIBLE and merged.stats["tier"] == 1

@@ -17,6 +17,7 @@ from mocct_smt.errors import PlanError
 from mocct_smt.generate import generate_instance
 from mocct_smt.pddl import GroundingCapError, build_lifted, planners, read_lifted_plan
 from mocct_smt.pddl.lifted import shared_domain_text
+from mocct_smt.pddl.planners import PLANNERS
 from mocct_smt.pddl.problem import MAX_STEPS
 
 from ..conftest import DOMAINS
@@ -177,7 +178,7 @@ def test_goal_false_after_simplification_is_infeasible(tmp_path: Path, capsys: p
     data.pop("pairs")
     inst = Instance.from_dict(data)
     assert solve(inst, "exact").status is Status.INFEASIBLE
-    for planner in engine.PLANNERS:
+    for planner in PLANNERS:
         assert solve(inst, f"pddl:{planner}", time_limit=30).status is Status.INFEASIBLE
     path = tmp_path / "false.yaml"
     import yaml
@@ -262,18 +263,18 @@ def test_fig1_with_a_one_second_limit_ends_within_about_a_second() -> None:
 
 
 def _planner_plan(inst: Instance, planner: str) -> str:
-    numeric = engine.PLANNERS[planner][0]
+    numeric = PLANNERS[planner][0]
     task = build_lifted(inst, numeric=numeric)
     status, plan, _ = engine.run_planner_on_texts(planner, task.domain, task.problem, time_limit=120)
     assert plan.strip(), status
     return plan
 
 
-@pytest.mark.parametrize("planner", sorted(engine.PLANNERS))
+@pytest.mark.parametrize("planner", sorted(PLANNERS))
 def test_plan_mapping_accepts_every_planners_plan(planner: str) -> None:
     """Tests that each planner's plan for the lifted export maps back to a step plan both validators accept."""
     inst = load_instance(DOMAINS / "tiny" / "two-solos-sum.yaml")
-    numeric = engine.PLANNERS[planner][0]
+    numeric = PLANNERS[planner][0]
     task = build_lifted(inst, numeric=numeric)
     plan = _planner_plan(inst, planner)
     steps = read_lifted_plan(task, plan, "sas_plan")
@@ -281,7 +282,7 @@ def test_plan_mapping_accepts_every_planners_plan(planner: str) -> None:
     assert engine.validate_with_up(task.domain, task.problem, plan)
     ref = solve(inst, "exact")
     assert ref.cost is not None and checked.cost >= ref.cost - 1e-6
-    if engine.PLANNERS[planner][1]:
+    if PLANNERS[planner][1]:
         assert math.isclose(checked.cost, ref.cost, rel_tol=1e-6)
 
 
