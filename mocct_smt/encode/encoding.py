@@ -237,7 +237,7 @@ class Encoding:
 
     def _forced_atoms(self) -> list[tuple[int, int]]:
         """``(object, site)`` of every ``at`` atom the goal requires outright (a top-level conjunct)."""
-        from ..goals.ast import Op
+        from ..goals.ops import Op
 
         inst = self.inst
         if not self._hulls_metric():

@@ -168,7 +168,7 @@ def required_sites(
     (:meth:`~mocct_smt.encode.Encoding.remaining_bounds`) read the goal
     here, on their own, rather than through a search engine's reading.
     """
-    from ..goals.ast import Op
+    from ..goals.ops import Op
 
     Cond = dict[int, frozenset[int]] | None
 

@@ -14,7 +14,7 @@ Formulas are immutable, shared :class:`Node` objects built by a
 subclasses over grounded formulas (:func:`ground`).
 """
 
-from mocct_smt.goals.ast import Node, NodeFactory, Op, Type
+from mocct_smt.goals.ast import Node, NodeFactory, Type, format_goal
 from mocct_smt.goals.errors import (
     GoalError,
     GoalNameError,
@@ -24,8 +24,8 @@ from mocct_smt.goals.errors import (
 )
 from mocct_smt.goals.evaluate import World, compile_goal, evaluate
 from mocct_smt.goals.ground import free_variables, ground
+from mocct_smt.goals.ops import Op
 from mocct_smt.goals.parser import KEYWORDS, parse_goal
-from mocct_smt.goals.printer import format_goal
 from mocct_smt.goals.vocab import GoalVocabulary
 from mocct_smt.goals.walker import Walker
 

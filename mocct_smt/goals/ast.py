@@ -37,18 +37,28 @@ Nodes are built only by a :class:`NodeFactory`, which shares equal nodes (so
 that structural equality is identity, ``is``) and simplifies trivial cases in
 the manner of pysmt's ``FormulaManager``. Nodes compare and hash by identity;
 ``==`` never builds a formula.
+
+A node's text form (:func:`format_goal`, ``str(node)``) is defined here with
+the nodes, so that this module is the bottom of the goal language: the type
+errors of the factory quote the node, and the walkers, the parser and every
+target build on it. :func:`fold` is the one bottom-up, memoised, iterative
+traversal (deep formulas do not hit Python's recursion limit), which both the
+text form and :class:`~mocct_smt.goals.walker.Walker` use.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import Enum
-from typing import Any
+from typing import Any, TypeVar
 
 from mocct_smt.goals.errors import GoalTypeError
 from mocct_smt.goals.ops import Op
 
-__all__ = ["Node", "NodeFactory", "Op", "Type"]
+__all__ = ["Node", "NodeFactory", "Type", "fold", "format_goal"]
+
+T = TypeVar("T")
 
 
 #: The comparison kinds, in the order of the grammar's CMP.
@@ -132,12 +142,149 @@ class Node:
         return self.payload
 
     def __str__(self) -> str:
-        from mocct_smt.goals.printer import format_goal
-
         return format_goal(self)
 
     def __repr__(self) -> str:
         return f"Node({self})"
+
+
+def fold(node: Node, visit: Callable[[Node, list[T]], T], memo: dict[Node, T] | None = None) -> T:
+    """``visit`` applied bottom-up to every node of the DAG under ``node``, once each.
+
+    Parameters
+    ----------
+    node
+        The root.
+    visit
+        Called as ``visit(n, results of n's children, in order)``.
+    memo
+        Results by node, kept across calls (a shared node is visited once
+        per memo); a fresh one by default.
+
+    Returns
+    -------
+    object
+        ``visit``'s result at ``node``.
+    """
+    memo = {} if memo is None else memo
+    if node in memo:
+        return memo[node]
+    stack: list[tuple[Node, bool]] = [(node, False)]
+    while stack:
+        current, expanded = stack.pop()
+        if current in memo:
+            continue
+        if expanded:
+            memo[current] = visit(current, [memo[c] for c in current.args])
+        else:
+            stack.append((current, True))
+            stack.extend((c, False) for c in reversed(current.args) if c not in memo)
+    return memo[node]
+
+
+# ---------------------------------------------------------------- text form
+#
+# Printed so that it parses back: for every node built by a NodeFactory from
+# the surface language, ``parse_goal(format_goal(n), vocab, factory) is n``.
+# Parentheses are written only where the grammar needs them, with one
+# exception for readability: a comparison under ``!`` is parenthesised
+# (``!(num(G1) == 4)``). A comparison chain prints expanded
+# (``0 < num(G2) & num(G2) < num(G1)``); a negative constant prints as
+# ``(0 - 3)``, since the grammar has no negative literals. B2I nodes, which
+# appear only in grounded formulas, print as ``[phi]`` (Iverson's bracket);
+# that notation is for reading only and does not parse.
+
+# Grammar levels, loosest first. A child is wrapped in parentheses when its
+# level is below what its position needs.
+_IMPLIES, _OR, _AND, _UNARY, _COMPARE, _SUM, _TERM = range(1, 8)
+
+# (text, level, open): ``open`` means the text ends in a quantifier body that
+# would swallow whatever followed it, so it must be wrapped unless it is last.
+_Printed = tuple[str, int, bool]
+
+
+def _wrap(child: _Printed, level: int, last: bool = False) -> str:
+    text, child_level, open_ = child
+    if child_level < level or (open_ and not last):
+        return f"({text})"
+    return text
+
+
+def _print_int(node: Node, args: Sequence[_Printed]) -> _Printed:
+    if node.value < 0:
+        return f"0 - {-node.value}", _SUM, False
+    return str(node.value), _TERM, False
+
+
+def _print_not(node: Node, args: Sequence[_Printed]) -> _Printed:
+    text, level, open_ = args[0]
+    if level < _UNARY or level == _COMPARE:
+        return f"!({text})", _UNARY, False
+    return f"!{text}", _UNARY, open_
+
+
+def _print_junction(node: Node, args: Sequence[_Printed]) -> _Printed:
+    level = _AND if node.op is Op.AND else _OR
+    last = len(args) - 1
+    parts = [_wrap(a, level + 1, i == last) for i, a in enumerate(args)]
+    open_ = args[last][2] and args[last][1] >= level + 1
+    return f" {node.op.value} ".join(parts), level, open_
+
+
+def _print_implies(node: Node, args: Sequence[_Printed]) -> _Printed:
+    return f"{_wrap(args[0], _OR)} -> {_wrap(args[1], _IMPLIES, last=True)}", _IMPLIES, args[1][2]
+
+
+def _print_compare(node: Node, args: Sequence[_Printed]) -> _Printed:
+    left, right = (_wrap(a, _SUM) for a in args)
+    return f"{left} {node.op.value} {right}", _COMPARE, False
+
+
+def _print_add(node: Node, args: Sequence[_Printed]) -> _Printed:
+    return " + ".join(_wrap(a, _SUM if i == 0 else _TERM) for i, a in enumerate(args)), _SUM, False
+
+
+_PRINT: dict[Op, Callable[[Node, Sequence[_Printed]], _Printed]] = {
+    Op.TRUE: lambda n, a: ("true", _TERM, False),
+    Op.FALSE: lambda n, a: ("false", _TERM, False),
+    Op.INT: _print_int,
+    Op.OBJ: lambda n, a: (n.name, _TERM, False),
+    Op.VAR: lambda n, a: (n.name, _TERM, False),
+    Op.AT: lambda n, a: (f"at({a[0][0]}, {n.name})", _TERM, False),
+    Op.TAG: lambda n, a: (f"{n.name}({a[0][0]})", _TERM, False),
+    Op.NUM: lambda n, a: (f"num({n.name})", _TERM, False),
+    Op.MASS: lambda n, a: (f"mass({n.name})", _TERM, False),
+    Op.COUNT: lambda n, a: (f"count({n.name}. {a[0][0]})", _TERM, False),
+    Op.B2I: lambda n, a: (f"[{a[0][0]}]", _TERM, False),
+    Op.NOT: _print_not,
+    Op.AND: _print_junction,
+    Op.OR: _print_junction,
+    Op.IMPLIES: _print_implies,
+    Op.FORALL: lambda n, a: (f"{n.op.value} {n.name}. {a[0][0]}", _UNARY, True),
+    Op.EXISTS: lambda n, a: (f"{n.op.value} {n.name}. {a[0][0]}", _UNARY, True),
+    **dict.fromkeys((Op.EQ, Op.NE, Op.LT, Op.LE, Op.GT, Op.GE), _print_compare),
+    Op.ADD: _print_add,
+    Op.SUB: lambda n, a: (f"{_wrap(a[0], _SUM)} - {_wrap(a[1], _TERM)}", _SUM, False),
+    Op.MUL: lambda n, a: (f"{a[0][0]} * {_wrap(a[1], _TERM)}", _TERM, False),
+}
+
+
+def format_goal(node: Node) -> str:
+    """Return ``node`` in the goal language (the text form above).
+
+    Parameters
+    ----------
+    node
+        A formula (or a number) built by a ``NodeFactory``.
+
+    Returns
+    -------
+    str
+        Text that :func:`~mocct_smt.goals.parser.parse_goal` turns back into
+        the identical node (with the same vocabulary and factory), for every
+        formula without B2I nodes.
+    """
+    return fold(node, lambda n, args: _PRINT[n.op](n, args))[0]
 
 
 def describe(node: Node, limit: int = 40) -> str:
@@ -180,7 +327,7 @@ class NodeFactory:
 
     Two calls with the same arguments return the same object, so that
     ``f.And(a, b) is f.And(a, b)``. The simplifications keep every node in a
-    canonical form, which :func:`~mocct_smt.goals.printer.format_goal` and
+    canonical form, which :func:`format_goal` and
     :func:`~mocct_smt.goals.parser.parse_goal` preserve:
 
     - ``And``/``Or`` flatten nested ``And``/``Or``, drop neutral constants and

@@ -22,9 +22,10 @@ from fractions import Fraction
 from math import lcm
 from typing import Any
 
-from mocct_smt.goals.ast import Node, NodeFactory, Op
+from mocct_smt.goals.ast import Node, NodeFactory
 from mocct_smt.goals.errors import GoalError, GoalNameError
 from mocct_smt.goals.ground import ground
+from mocct_smt.goals.ops import Op
 from mocct_smt.goals.walker import Walker
 
 __all__ = ["World", "compile_goal", "evaluate"]

@@ -32,8 +32,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from mocct_smt.goals.ast import BINDERS, Node, NodeFactory, Op
+from mocct_smt.goals.ast import BINDERS, Node, NodeFactory
 from mocct_smt.goals.errors import GoalNameError
+from mocct_smt.goals.ops import Op
 from mocct_smt.goals.walker import Walker
 
 __all__ = ["free_variables", "ground"]

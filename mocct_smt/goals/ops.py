@@ -1,9 +1,8 @@
 """The kinds of goal formula nodes (:class:`Op`), apart from the nodes themselves.
 
-A leaf module: :mod:`.walker` dispatches on these kinds, and :mod:`.ast`
-(whose nodes print through :mod:`.printer`, a walker) imports them too, so
-the kinds live below both and the printer closes no loop through the nodes.
-:class:`Op` is re-exported by :mod:`.ast` and the package.
+A leaf module below :mod:`.ast` (the nodes and their text form) and
+:mod:`.walker` (which dispatches on these kinds). :class:`Op` is exported by
+the package.
 """
 
 from __future__ import annotations

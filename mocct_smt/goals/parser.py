@@ -41,8 +41,9 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from mocct_smt.goals.ast import Node, NodeFactory, Op, describe, need_bool, need_number
+from mocct_smt.goals.ast import Node, NodeFactory, describe, need_bool, need_number
 from mocct_smt.goals.errors import GoalNameError, GoalSyntaxError, GoalTypeError
+from mocct_smt.goals.ops import Op
 from mocct_smt.goals.suggest import closest_name
 from mocct_smt.goals.vocab import GoalVocabulary
 from mocct_smt.limits import MAX_GOAL_DIGITS

@@ -8,9 +8,9 @@ of walking its children, in order. Every kind left alone raises
 :meth:`Walker.walk_error`, so a target states what it does not support
 instead of failing obscurely.
 
-The walk is iterative (deep formulas do not hit Python's recursion limit) and
-memoised by node identity, so a node shared in the DAG is walked once per
-walker. Binders (FORALL, EXISTS, COUNT) are walked like any node: their body
+The walk is :func:`~mocct_smt.goals.ast.fold`: iterative (deep formulas do
+not hit Python's recursion limit) and memoised by node identity, so a node
+shared in the DAG is walked once per walker. Binders (FORALL, EXISTS, COUNT) are walked like any node: their body
 is walked with its variable free. Targets that need bindings walk grounded
 formulas (:func:`~mocct_smt.goals.ground.ground`) instead.
 """
@@ -18,13 +18,11 @@ formulas (:func:`~mocct_smt.goals.ground.ground`) instead.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Generic, NoReturn, TypeVar
+from typing import Generic, NoReturn, TypeVar
 
+from mocct_smt.goals.ast import Node, fold
 from mocct_smt.goals.errors import UnsupportedGoalError
 from mocct_smt.goals.ops import Op
-
-if TYPE_CHECKING:  # the nodes print through a walker (printer.py): no import of ast at run time
-    from mocct_smt.goals.ast import Node
 
 __all__ = ["Walker"]
 
@@ -32,7 +30,7 @@ T = TypeVar("T")
 
 
 class Walker(Generic[T]):
-    """Bottom-up walker with one handler per :class:`~mocct_smt.goals.ast.Op`.
+    """Bottom-up walker with one handler per :class:`~mocct_smt.goals.ops.Op`.
 
     Results are memoised for the lifetime of the walker; create a new walker
     when the context that the handlers depend on changes.
@@ -52,21 +50,8 @@ class Walker(Generic[T]):
         UnsupportedGoalError
             If the formula holds a node kind the walker does not handle.
         """
-        memo = self.memo
-        if node in memo:
-            return memo[node]
-        stack: list[tuple[Node, bool]] = [(node, False)]
-        while stack:
-            current, expanded = stack.pop()
-            if current in memo:
-                continue
-            if expanded:
-                args = [memo[c] for c in current.args]
-                memo[current] = self._handlers[current.op](current, args)
-            else:
-                stack.append((current, True))
-                stack.extend((c, False) for c in reversed(current.args) if c not in memo)
-        return memo[node]
+        handlers = self._handlers
+        return fold(node, lambda n, args: handlers[n.op](n, args), self.memo)
 
     def walk_error(self, node: Node, args: Sequence[T] = ()) -> NoReturn:
         """Raise :class:`UnsupportedGoalError` for ``node``."""

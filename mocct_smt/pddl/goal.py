@@ -30,8 +30,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from ..goals.ast import Node
-from ..goals.printer import format_goal
+from ..goals.ast import Node, format_goal
 from ..goals.walker import Walker
 from .errors import GroundingCapError
 
