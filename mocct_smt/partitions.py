@@ -7,8 +7,9 @@ groups (:mod:`mocct_smt.bounds.delivery`) and the encoding's own
 
 from __future__ import annotations
 
-import itertools
 from typing import TypeVar
+
+from more_itertools import set_partitions as _set_partitions
 
 __all__ = ["set_partitions"]
 
@@ -18,23 +19,22 @@ T = TypeVar("T")
 def set_partitions(items: tuple[T, ...], k: int) -> list[list[tuple[T, ...]]]:
     """The partitions of ``items`` into ``k`` non-empty blocks, each block in the items' order.
 
+    ``more_itertools.set_partitions`` builds each partition once (the
+    Stirling number ``S(n, k)`` of them), where enumerating the ``k ** n``
+    labellings and keeping the canonical ones cost 10 to 5 000 times as much
+    at four to seven items.
+
     Parameters
     ----------
     items
-        The items (few: the enumeration is over ``k ** len(items)`` labellings).
+        The items (few: there are ``S(n, k)`` partitions).
     k
         The number of blocks.
 
     Returns
     -------
     list
-        Each partition once, its blocks ordered by their first item.
+        Each partition once, in ``more_itertools``'s order (the callers take
+        a minimum over them and over every order of the blocks).
     """
-    out: list[list[tuple[T, ...]]] = []
-    for labels in itertools.product(range(k), repeat=len(items)):
-        # canonical labelling: block i first appears before block i + 1
-        firsts = [labels.index(i) if i in labels else -1 for i in range(k)]
-        if -1 in firsts or firsts != sorted(firsts):
-            continue
-        out.append([tuple(x for x, lab in zip(items, labels, strict=True) if lab == i) for i in range(k)])
-    return out
+    return [[tuple(block) for block in part] for part in _set_partitions(items, k)]

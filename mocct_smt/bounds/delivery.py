@@ -319,6 +319,7 @@ def _pair_entry(
         """
         heavy_alone = len(leaves) <= 2
         best_v = INF
+        partitions: dict[int, list[list[Leaves]]] = {}  # by block count: the same at every hub
         for a in hubs:
             check()
             base = a_p * 2.0 * phi[a]
@@ -326,7 +327,9 @@ def _pair_entry(
                 continue
             spots = [a, *near[a]]
             for k in range(1, len(leaves) + 1):
-                parts = set_partitions(leaves, k)
+                if k not in partitions:
+                    partitions[k] = set_partitions(leaves, k)
+                parts = partitions[k]
                 for S in itertools.combinations(spots, k):
                     hull = inst.perimeter(S if a in S else (a, *S)) if k > 1 or S[0] != a else 0.0
                     entry = base + a_p * hull

@@ -10,7 +10,9 @@ solver.
 from __future__ import annotations
 
 import io
+from collections.abc import Iterator
 from math import floor
+from typing import Any
 
 from ..errors import InstanceError
 from ..limits import MAX_SMT_HORIZON, MAX_SMT_SIZE
@@ -56,15 +58,26 @@ BOUNDS = ("static", "none")
 #: tells of a wrong ``sat`` from it, and nothing here shows either way that
 #: a file with one ``check-sat`` is safe from such bugs. The engine keeps the
 #: classic core. cvc5 answers ``unsupported`` to the line and goes on.
-HINTS: dict[str, tuple[str, ...]] = {
-    "cvc5": ("(set-option :decision justification)",),
-    "z3": ("(set-option :sat.smt true)",),
+HINTS: dict[str, tuple[tuple[str, str], ...]] = {
+    "cvc5": ((":decision", "justification"),),
+    "z3": ((":sat.smt", "true"),),
 }
+
+#: the names of the ``let`` terms the export writes (free variables are never renamed: a name taken is skipped)
+LET_NAMES = "t%d"
+
+
+def _option_commands(hints: str | None) -> Iterator[Any]:
+    from pysmt.smtlib import commands
+    from pysmt.smtlib.script import SmtLibCommand
+
+    for option, value in HINTS[hints] if hints is not None else ():
+        yield SmtLibCommand(commands.SET_OPTION, [option, value])
 
 
 def hint_lines(hints: str | None) -> str:
     """The option lines :func:`export_smtlib` writes for ``hints`` (a key of :data:`HINTS`, or None: none)."""
-    return "".join(line + "\n" for line in HINTS[hints]) if hints is not None else ""
+    return "".join(cmd.serialize_to_string() + "\n" for cmd in _option_commands(hints))
 
 
 def export_smtlib(
@@ -107,8 +120,6 @@ def export_smtlib(
         horizon × actions exceeds :data:`~mocct_smt.limits.MAX_SMT_SIZE`: such
         a file cannot be built in memory.
     """
-    from pysmt.smtlib.printers import SmtPrinter
-
     if horizon > MAX_SMT_HORIZON:
         raise InstanceError(
             inst.source, "horizon",
@@ -133,30 +144,70 @@ def export_smtlib(
     goal = terms.lit(enc.goal(horizon))
     if bounds == "static":
         enc.remaining_bounds(True)  # the goal is asserted: the bounds need no literal
-    mgr = terms.mgr
     out = io.StringIO()
-    logic = "QF_LIRA" if inst.goal_uses_mass else "QF_LIA"
-    out.write(f"; mocct-smt encoding of '{inst.name}', horizon {horizon}, scale {scale}\n")
-    if bound is not None:
-        out.write(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?\n")
-    out.write(f"; bounds: {bounds}" + (" (implied lower bounds on step and remaining costs; actions as early as they can be)" if bounds == "static" else "") + "\n")
-    if hints is not None:
-        out.write(f"; hints: {hints}'s own options (other solvers may answer unsupported, or print an error, and go on)\n")
-    out.write(hint_lines(hints))  # before set-logic: some options may only be set in start mode
-    out.write(f"(set-logic {logic})\n")
-    for name, sort in terms.declared:
-        out.write(f"(declare-fun {name} () {sort})\n")
-    printer = SmtPrinter(out)
-
-    def emit(f: object) -> None:
-        out.write("(assert ")
-        printer.printer(f)
-        out.write(")\n")
-
-    for f in enc.assertions:
-        emit(f)
-    emit(goal)
-    if bound is not None:
-        emit(mgr.LE(enc.total(), mgr.Int(bound)))
-    out.write("(check-sat)\n(exit)\n")
+    out.write(_header(inst, horizon, bound, scale, bounds, hints))
+    _serialize(_script(terms, enc.assertions + [goal] + _budget(terms, enc, bound), _logic(inst), hints), terms.env, out)
     return out.getvalue()
+
+
+def _logic(inst: Instance) -> str:
+    return "QF_LIRA" if inst.goal_uses_mass else "QF_LIA"
+
+
+def _budget(terms: PysmtTerms, enc: Encoding, bound: int | None) -> list[Any]:
+    """The question's budget, ``total <= bound`` (none without a bound)."""
+    return [] if bound is None else [terms.mgr.LE(enc.total(), terms.mgr.Int(bound))]
+
+
+def _header(inst: Instance, horizon: int, bound: int | None, scale: int, bounds: str, hints: str | None) -> str:
+    """The comment lines that say what the file asks (SMT-LIB has no command for them)."""
+    lines = [f"; mocct-smt encoding of '{inst.name}', horizon {horizon}, scale {scale}"]
+    if bound is not None:
+        lines.append(f"; question: a plan of scaled cost <= {bound} (= {bound / scale:.6f} distance units)?")
+    implied = " (implied lower bounds on step and remaining costs; actions as early as they can be)"
+    lines.append(f"; bounds: {bounds}" + (implied if bounds == "static" else ""))
+    if hints is not None:
+        lines.append(f"; hints: {hints}'s own options (other solvers may answer unsupported, or print an error, and go on)")
+    return "".join(line + "\n" for line in lines)
+
+
+def _serialize(script: Any, env: Any, out: io.StringIO) -> None:
+    """Write ``script`` with ``let`` terms (:class:`~pysmt.smtlib.printers.SmtDagPrinter`).
+
+    A subterm used twice in one assertion is written once, as a ``let``,
+    where the tree printer wrote it at every use. pysmt's printer asks the
+    *global* environment for each assertion's free variables (to keep the
+    ``let`` names apart from them); the encoding's terms live in the private
+    environment ``env``, which is made the global one while the script is
+    written, so that those memo tables go with the encoding.
+    """
+    from pysmt.environment import pop_env, push_env
+    from pysmt.smtlib.printers import SmtDagPrinter
+
+    push_env(env)
+    try:
+        printer = SmtDagPrinter(out, template=LET_NAMES)
+        for cmd in script:
+            cmd.serialize(printer=printer)
+            out.write("\n")
+    finally:
+        pop_env()
+
+
+def _script(terms: PysmtTerms, assertions: list[Any], logic: str, hints: str | None) -> Any:
+    """The commands: the solver's options (before ``set-logic``: some may be set in start mode only), the logic,
+    the variables in the order they were made, the assertions, ``check-sat`` and ``exit``."""
+    from pysmt.smtlib import commands
+    from pysmt.smtlib.script import SmtLibCommand, SmtLibScript
+
+    script = SmtLibScript()
+    for cmd in _option_commands(hints):
+        script.add_command(cmd)
+    script.add(commands.SET_LOGIC, [logic])
+    for name, _ in terms.declared:
+        script.add(commands.DECLARE_FUN, [terms.mgr.get_symbol(name)])
+    for f in assertions:
+        script.add_command(SmtLibCommand(commands.ASSERT, [f]))
+    script.add(commands.CHECK_SAT, [])
+    script.add(commands.EXIT, [])
+    return script
