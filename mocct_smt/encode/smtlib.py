@@ -5,6 +5,15 @@ the goal, of scaled cost at most ``B``?" (``B`` omitted: of any cost). With
 ``B`` the ``smt`` engine's scaled optimum the answer must be ``sat``; with
 ``B - 1`` it must be ``unsat`` — the optimality proof, checked by a second
 solver.
+
+The commands are a :class:`pysmt.smtlib.script.SmtLibScript` (options, the
+logic, the declarations in the order the encoding made its variables, the
+assertions, ``check-sat``); the comment lines above them, which SMT-LIB has
+no command for, say what the file asks. A subterm an assertion uses more
+than once is written once, as a ``let`` (pysmt's DAG printer): the
+encoding shares its terms (a site's mass, a robot's path), and printed as
+trees they were written at every use (Figure 5 at n = 6: 4.9 MB as trees,
+1.3 MB with ``let``; ``domains/paper/f3.yaml``: 27.7 MB and 3.8 MB).
 """
 
 from __future__ import annotations
@@ -111,7 +120,7 @@ def export_smtlib(
     Returns
     -------
     str
-        The script, ending in ``(check-sat)``.
+        The script, ending in ``(check-sat)`` and ``(exit)``.
 
     Raises
     ------
@@ -175,23 +184,68 @@ def _serialize(script: Any, env: Any, out: io.StringIO) -> None:
     """Write ``script`` with ``let`` terms (:class:`~pysmt.smtlib.printers.SmtDagPrinter`).
 
     A subterm used twice in one assertion is written once, as a ``let``,
-    where the tree printer wrote it at every use. pysmt's printer asks the
-    *global* environment for each assertion's free variables (to keep the
-    ``let`` names apart from them); the encoding's terms live in the private
-    environment ``env``, which is made the global one while the script is
-    written, so that those memo tables go with the encoding.
+    where the tree printer wrote it at every use. pysmt's printer walks
+    through the *global* environment; the encoding's terms live in the
+    private environment ``env``, which is made the global one while the
+    script is written, so that the walkers' memo tables go with the encoding.
     """
     from pysmt.environment import pop_env, push_env
-    from pysmt.smtlib.printers import SmtDagPrinter
+    from pysmt.smtlib.printers import quote
 
     push_env(env)
     try:
-        printer = SmtDagPrinter(out, template=LET_NAMES)
+        printer = _dag_printer(out, {quote(s.symbol_name()) for s in script.get_declared_symbols()})
         for cmd in script:
             cmd.serialize(printer=printer)
             out.write("\n")
     finally:
         pop_env()
+
+
+def _dag_printer(out: io.StringIO, names: set[str]) -> Any:
+    """pysmt's DAG printer, naming only the subterms an assertion uses more than once.
+
+    pysmt's :class:`~pysmt.smtlib.printers.SmtDagPrinter` names every
+    compound subterm by a ``let``, used once or not: on the small files that
+    made the text longer than the tree printer's (a third more on
+    ``ex11-split``). Here a subterm used once is written in place, so the
+    text is never longer than the tree's but by the ``let`` of a shared one.
+    pysmt's ``printer`` also collects each assertion's free variables, so as
+    to give no ``let`` a variable's name: a walk over the assertion that
+    took a sixth of the printing. The script declares every variable its
+    assertions use, so the declared names serve every assertion.
+    """
+    from pysmt.smtlib.printers import SmtDagPrinter
+
+    class DagPrinter(SmtDagPrinter):
+        uses: dict[Any, int]
+
+        def printer(self, f: Any) -> None:
+            # pysmt 0.9.6's SmtDagPrinter.printer, with the declared names and the uses of each subterm
+            self.openings, self.name_seed, self.names, self.uses = 0, 0, names, _uses(f)
+            self.write(self.walk(f))
+            self.write(")" * self.openings)
+
+        def walk_nary(self, formula: Any, args: Any, operator: str) -> str:
+            if self.uses.get(formula, 0) > 1:
+                return str(super().walk_nary(formula, args, operator))
+            return f"({operator} {' '.join(args)})"
+
+    return DagPrinter(out, template=LET_NAMES)
+
+
+def _uses(root: Any) -> dict[Any, int]:
+    """How many times each subterm of ``root`` is an argument of another (over distinct parents)."""
+    uses: dict[Any, int] = {}
+    seen = {root}
+    stack = [root]
+    while stack:
+        for arg in stack.pop().args():
+            uses[arg] = uses.get(arg, 0) + 1
+            if arg not in seen:
+                seen.add(arg)
+                stack.append(arg)
+    return uses
 
 
 def _script(terms: PysmtTerms, assertions: list[Any], logic: str, hints: str | None) -> Any:

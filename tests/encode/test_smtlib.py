@@ -12,7 +12,7 @@ import pytest
 from mocct_smt import solve
 from mocct_smt.cli import main
 from mocct_smt.encode.recheck import check_cvc5
-from mocct_smt.encode.smtlib import HINTS, export_smtlib, scaled_bound
+from mocct_smt.encode.smtlib import HINTS, export_smtlib, hint_lines, scaled_bound
 from mocct_smt.loader import load_instance
 from mocct_smt.plan import Status
 from tests.conftest import DOMAINS, SPEC_EXAMPLES
@@ -159,7 +159,7 @@ def test_hints_change_the_search_not_the_question(path: Path, hints: str) -> Non
         hinted = export_smtlib(inst, inst.horizon, bound, hints=hints)
         added = [line for line in hinted.splitlines() if line not in plain.splitlines()]
         assert added == [f"; hints: {hints}'s own options (other solvers may answer unsupported, or print an error, "
-                         "and go on)", *HINTS[hints]]
+                         "and go on)", *hint_lines(hints).splitlines()]
         assert [line for line in hinted.splitlines() if line not in added] == plain.splitlines()
         assert ask(plain) == (answer, plain_search)
         assert ask(hinted) == (answer, hinted_search)
