@@ -10,6 +10,11 @@ encoding's static bounds (``export-smt``'s default ``--bounds static``;
 encoding alone.
 
     .venv/bin/python encodings/build_corpus.py [--time-limit 60] [--only NAME ...]
+    .venv/bin/python encodings/build_corpus.py --reexport   # the same questions, written again (no solving)
+
+``--reexport`` writes every file of ``expected.json`` again from its instance,
+horizon and bound, without solving: for a change of how the export writes
+its questions (the answers stay the recorded ones).
 """
 
 from __future__ import annotations
@@ -63,12 +68,31 @@ SCENARIOS = [
 ]
 
 
+def reexport() -> None:
+    """Write every file of ``expected.json`` again: its instance, horizon and scaled bound, the export of today."""
+    expected = json.loads((OUT / "expected.json").read_text())
+    written: dict[str, dict[str, object]] = {}
+    for name, entry in sorted(expected.items()):
+        inst = load_instance(ROOT / str(entry["instance"]))
+        bound = entry["bound_scaled"]
+        text = export_smtlib(inst, int(str(entry["horizon"])), None if bound is None else int(str(bound)),
+                             bounds=str(entry["bounds"]))
+        now = _write(name.removesuffix(".gz"), text)  # gzipped or not by its new size
+        written[now] = entry
+        print(f"{now}: {len(text)} bytes")
+    (OUT / "expected.json").write_text(json.dumps(written, indent=1, sort_keys=True) + "\n")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--only", nargs="+", help="rebuild these scenarios (file stems) and keep the others' entries")
+    ap.add_argument("--reexport", action="store_true", help="write the recorded questions again, without solving")
     args = ap.parse_args()
     OUT.mkdir(exist_ok=True)
+    if args.reexport:
+        reexport()
+        return
     expected: dict[str, dict[str, object]] = {}
     if args.only:
         expected = json.loads((OUT / "expected.json").read_text())
