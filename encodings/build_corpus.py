@@ -31,7 +31,7 @@ from mocct_smt.plan import Status
 ROOT = Path(__file__).resolve().parents[1]
 OUT = Path(__file__).resolve().parent / "corpus"
 #: files longer than this are written gzipped (``NAME.smt2.gz``; recheck.py reads both)
-GZIP_ABOVE = 1_000_000
+GZIP_ABOVE = 500_000
 
 
 def _write(name: str, text: str) -> str:
