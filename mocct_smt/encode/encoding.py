@@ -65,7 +65,7 @@ def scaled_plan_cost(inst: Instance, plan: Sequence[Step], scale: int = DEFAULT_
     total = 0
     for step in plan:
         total += _scaled_step_cost(inst, state, step, scale)
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     return total
 
 
@@ -235,7 +235,7 @@ class Encoding:
 
     def _forced_atoms(self) -> list[tuple[int, int]]:
         """``(object, site)`` of every ``at`` atom the goal requires outright (a top-level conjunct)."""
-        from ..goals.ast import Op
+        from ..goals.ops import Op
 
         inst = self.inst
         if not self._hulls_metric():
@@ -395,7 +395,7 @@ class Encoding:
                 self._earliest_order(acts, active, self._order_info[-1])
             self._order_info.append(info)
         if self.static_bounds:
-            self._step_bounds(acts, src, src_lit, sv.cost)
+            self._step_bounds(src, src_lit, sv.cost)
         self.steps.append(sv)
         self.x.append(x2)
         self.pos.append(pos2)
@@ -704,7 +704,7 @@ class Encoding:
             self._assert(T.implies(active, T.or_(*terms.values())))
 
     # ------------------------------------------------------------ static bounds
-    def _step_bounds(self, acts: dict[int, Term], src: dict[int, list[int]], src_lit: dict[int, Term], cost: Term) -> None:
+    def _step_bounds(self, src: dict[int, list[int]], src_lit: dict[int, Term], cost: Term) -> None:
         """Lower bounds on one step's cost from the sites it moves (``static_bounds``).
 
         Every chosen action ``i`` makes each robot of its unit pay

@@ -25,8 +25,9 @@ from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
+from .decompose import decomposed
 from .options import Options
-from .search import best_first, canonical_key, decomposed, full_successors, stopped_early
+from .search import best_first, canonical_key, full_successors, stopped_early
 
 __all__ = ["AstarOptions", "run"]
 

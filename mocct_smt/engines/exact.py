@@ -17,8 +17,9 @@ from typing import ClassVar
 from ..model import Instance
 from ..plan import SolveResult
 from .base import EngineOptions
+from .decompose import decomposed
 from .options import Options
-from .search import best_first, canonical_key, decomposed, full_successors
+from .search import best_first, canonical_key, full_successors
 
 __all__ = ["ExactOptions", "run"]
 

@@ -92,9 +92,10 @@ from ..steps import Operation, State, Step, apply_step, initial_state, pair_unit
 from ..validate import validate_steps
 from . import engine_options, get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
+from .decompose import decomposed
 from .lower import ASTAR_ROBOTS, astar_affordable, root_lower_bound
 from .options import Options
-from .search import best_first, canonical_key, decomposed
+from .search import best_first, canonical_key
 
 __all__ = ["DEFAULT_TIME_LIMIT", "MAX_FREE", "WINDOW_NODES", "LnsOptions", "run"]
 
@@ -134,7 +135,7 @@ def _replay(inst: Instance, steps: list[Step]) -> tuple[list[State], list[float]
     costs = []
     for step in steps:
         costs.append(_step_cost(inst, s, step))
-        s = apply_step(inst, s, step)
+        s = apply_step(s, step)
         states.append(s)
     return states, costs
 
@@ -442,7 +443,7 @@ class _WindowRepair:
         self.memo[key] = g
         for ch, cost in self.options(s, t, best[0] - g - rest_fixed[t + 1]):
             step = tuple(sorted([*fixed[t], *ch]))
-            nxt = apply_step(self.inst, s, step) if step else s
+            nxt = apply_step(s, step) if step else s
             if self.bound(t + 1, nxt, g + cost) >= best[0]:
                 continue
             self.plan.append(step)
@@ -589,7 +590,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if progress is not None and direct is not None:
         progress(ProgressEvent("lns", direct[1], steps=direct[0]))  # a plan at once, before ons's start (batch keeps it)
     start = _start_plan(inst, limit, deadline, initial, seed)
-    h_astar, lower, bound_kind = root_lower_bound(inst)
+    lower, bound_kind = root_lower_bound(inst)
     stats = LnsStats(
         start_cost=start.cost, start_kind=start.kind, start_stats=start.ons_stats, lower_bound_kind=bound_kind
     )
@@ -599,7 +600,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if routing is not None and routing.value > lower:
         lower = routing.value
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
-    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, h_astar, t0, progress=progress)
+    search = _Improvement(inst, list(start.steps), lower, stats, rng, deadline, t0, progress=progress)
     stopped = search.run(options.max_iterations)
     stats.time_s = round(now() - t0, 6)
     stats.history = search.history
@@ -640,7 +641,6 @@ class _Improvement:
         stats: LnsStats,
         rng: random.Random,
         deadline: Deadline,
-        h_astar: Any,
         t0: float,
         *,
         progress: ProgressFn | None = None,
@@ -648,7 +648,7 @@ class _Improvement:
         """The start plan, its states and cost, and ALNS's scores of the neighbourhood kinds."""
         self.inst, self.plan, self.lower, self.stats = inst, plan, lower, stats
         self.progress = progress
-        self.rng, self.deadline, self.h_astar, self.t0 = rng, deadline, h_astar, t0
+        self.rng, self.deadline, self.t0 = rng, deadline, t0
         self.states, self.costs = _replay(inst, plan)
         self.cost = sum(self.costs)
         self.history: list[list[float]] = [[round(now() - t0, 4), self.cost]]
@@ -705,7 +705,7 @@ class _Improvement:
             return _window_move(self.inst, self.plan, self.states, self.costs, self.rng, self.deadline), False
         whole = self._whole_first()
         self.tried_whole = self.tried_whole or whole
-        return _tail_move(self.inst, self.plan, self.states, self.rng, self.deadline, self.h_astar, self.key, whole)
+        return _tail_move(self.inst, self.plan, self.states, self.rng, self.deadline, self.key, whole)
 
     def _accept(self, kind: str, found: list[Step]) -> None:
         """Keep ``found`` if it is a cheaper plan that reaches the goal within the horizon."""
@@ -767,7 +767,6 @@ def _tail_move(
     states: list[State],
     rng: random.Random,
     deadline: Deadline,
-    h_astar: Any,
     key: Any,
     whole: bool,
 ) -> tuple[list[Step] | None, bool]:

@@ -140,7 +140,6 @@ from .options import Options
 from .search import Successors, best_first, canonical_key, full_successors
 
 __all__ = [
-    "goal_named_sites",
     "paper_heuristic",
     "paper_successors",
     "run_basic",
@@ -554,7 +553,7 @@ class _StepBuilder:
                 lengths.append(float(sub[i, j]))
         step = tuple(sorted(ops))
         cost = max(lengths) if self.space.combine_max else sum(lengths)
-        nxt = apply_step(self.inst, self.state, step)
+        nxt = apply_step(self.state, step)
         k = self.space.key(nxt)
         prev = self.best.get(k)
         if prev is None or cost < prev[0]:

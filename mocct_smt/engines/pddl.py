@@ -40,11 +40,9 @@ supported with conditional effects), so a plan it finds is optimal.
 
 from __future__ import annotations
 
-import contextlib
-import os
+import math
 import tempfile
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, ClassVar
@@ -58,16 +56,14 @@ from ..deadline import Deadline
 from ..errors import EngineUnavailableError, MocctError
 from ..model import Combine, Instance
 from ..pddl import planners
-from ..pddl.planners import PLANNERS, planner_command
+from ..pddl.planners import PLANNERS
 from ..plan import SolveResult, Status, plan_cost
 from ..stats import PddlStats
 from .base import EngineOptions
 from .options import Options
 
 __all__ = [
-    "PLANNERS",
     "PlannerError",
-    "planner_command",
     "run",
     "run_enhsp",
     "run_fast_downward",
@@ -261,14 +257,3 @@ def run_fast_downward_opt(inst: Instance, opts: EngineOptions) -> SolveResult:
 def run_enhsp(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry of ``pddl:enhsp``."""
     return run(inst, opts, "enhsp")
-
-
-@contextlib.contextmanager
-def _chdir(path: str) -> Iterator[None]:
-    """Run in ``path`` (Fast Downward writes ``output.sas`` to the working directory)."""
-    old = os.getcwd()
-    os.chdir(path)
-    try:
-        yield
-    finally:
-        os.chdir(old)

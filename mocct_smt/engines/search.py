@@ -44,21 +44,15 @@ from .decompose import (
     Decomposed,
     PartialStep,
     StepDecomposition,
-    decomposed,
     partial_h,
     robot_classes,
 )
 
 __all__ = [
-    "Decomposed",
-    "DeadlineReached",
     "best_first",
     "canonical_key",
-    "decomposed",
     "default_memory_limit",
     "full_successors",
-    "partial_h",
-    "robot_classes",
     "stopped_early",
 ]
 
