@@ -104,7 +104,7 @@ def _step_tables(inst: Instance, steps: tuple[Step, ...]) -> list[str]:
         widths = [max(len(r[i]) for r in rows) for i in range(4)]
         for row in rows:
             lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths, strict=True)).rstrip())
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
     return lines
 
 

@@ -40,7 +40,6 @@ supported with conditional effects), so a plan it finds is optimal.
 
 from __future__ import annotations
 
-import math
 import tempfile
 import time
 from dataclasses import dataclass
