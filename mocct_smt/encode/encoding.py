@@ -618,9 +618,11 @@ class Encoding:
         are disjoint).
         """
         T = self.t
-        key = {
-            opt: k for k, opt in enumerate(sorted({(a.sources, a.anchor, a.dest) for a in self.actions}))
-        }
+        options: set[tuple[tuple[int, ...], int, int]] = set()
+        for a in self.actions:  # millions of actions at scale: asked as it goes
+            self._tick()
+            options.add((a.sources, a.anchor, a.dest))
+        key = {opt: k for k, opt in enumerate(sorted(options))}
         for r, q in self.symmetric:
             of_r = [i for i in self.by_robot[r] if i in acts]
             of_q = [i for i in self.by_robot[q] if i in acts]
@@ -631,9 +633,12 @@ class Encoding:
                 continue
 
             def rank(ids: list[int]) -> Term:
-                return T.add(
-                    [T.b2i(acts[i], key[a.sources, a.anchor, a.dest] + 1) for i in ids for a in (self.actions[i],)]
-                )
+                terms = []
+                for i in ids:  # thousands of solo actions per robot at 75 customers: seconds, so under the deadline
+                    self._tick()
+                    a = self.actions[i]
+                    terms.append(T.b2i(acts[i], key[a.sources, a.anchor, a.dest] + 1))
+                return T.add(terms)
 
             both = T.and_(T.or_(*(acts[i] for i in solo_r)), T.or_(*(acts[i] for i in solo_q)))
             self._assert(T.implies(both, T.cmp("lt", rank(solo_r), rank(solo_q))))

@@ -245,7 +245,11 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
         race, quick = _large_race(inst, first, race, quick)
     if first is not None:
-        first = _with_routing_bound(inst, first, limit, start)
+        try:
+            first = _with_routing_bound(inst, first, limit, start)
+        except DeadlineReached as exc:
+            # the limit reached inside the bound (or the import of its LP solver): the first plan stands
+            return _finish(first, None, start, engines, stopped=exc.reason)
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.get("bound_kind")}
             return _finish(first, "routing bound", start, engines)

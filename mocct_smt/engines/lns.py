@@ -499,6 +499,7 @@ def _start_plan(
         routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
         if routes is not None:
             found.append(_Start(routes[0], routes[1], "routes"))
+    get_engine("ons")  # its first import (scipy: a second on a loaded machine) before ons's share is measured
     left = deadline - now()
     # with PyVRP's routes in hand ons is one more candidate; beside the direct plan alone, the main one
     share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
@@ -537,16 +538,20 @@ def _instance_at(inst: Instance, state: State) -> Instance:
     return inst.replace(objects=objects, robots=robots, initial_partner=state.partner)
 
 
-def _routing_bound(inst: Instance, limit: float) -> Any:
-    """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time (else ``None``)."""
+def _routing_bound(inst: Instance, limit: float, deadline: float) -> Any:
+    """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time, within ``deadline``
+    (an instant of the deadlines' clock), else ``None``."""
+    seconds = min(BOUND_SHARE * limit, deadline - now())
+    if seconds <= 0:
+        return None  # the start plan took the time (PyVRP, ons): the bound would run past the limit
     try:
         view = routing_view(inst)
+        if view is None or not view.pure:
+            return None
+        # the routing bound reads time.perf_counter(), not the deadlines' clock
+        return obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
     except DeadlineReached:
-        return None
-    if view is None or not view.pure:
-        return None
-    # the routing bound reads time.perf_counter(), not the deadlines' clock
-    return obtain(inst, "routing", view=view, deadline=time.perf_counter() + BOUND_SHARE * limit)
+        return None  # the limit came inside the bound (or the import of its LP solver): the start plan stands
 
 
 def solve_lns(
@@ -608,7 +613,7 @@ def solve_lns(
     )
     if start.steps is None:
         return _without_start(inst, start, lower, stats, t0)
-    routing = _routing_bound(inst, limit)
+    routing = _routing_bound(inst, limit, deadline)
     if routing is not None and routing.value > lower:
         lower = routing.value
         stats.lower_bound_kind = f"routing bound ({routing.kind})"
