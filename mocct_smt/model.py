@@ -375,12 +375,16 @@ class Instance:
         """
         return self._mass_grid[0]
 
-    @property
+    @cached_property
     def mass_units(self) -> tuple[int, ...]:
-        """Each object's mass on the grid (``mass * mass_scale``, an exact integer)."""
+        """Each object's mass on the grid (``mass * mass_scale``, an exact integer).
+
+        Cached: a slice of the grid per read made every loop over the objects
+        that reads it quadratic (the validator's step check: 999 objects took
+        seconds per plan)."""
         return self._mass_grid[1][: self.n_objects]
 
-    @property
+    @cached_property
     def solo_capacity_units(self) -> tuple[int, ...]:
         """Each robot's solo capacity C1 on the grid."""
         return self._mass_grid[1][self.n_objects : self.n_objects + self.n_robots]

@@ -21,9 +21,12 @@ The routing problem handed to PyVRP
 
 from __future__ import annotations
 
-import math
+import time
 import warnings
 from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
 
 from ..errors import PlanError
 from ..model import Instance
@@ -32,7 +35,7 @@ from ..validate import validate_steps
 from .realise import assign_trips, routes_to_steps
 from .view import RoutingView, routing_view
 
-__all__ = ["direct_trips", "distance_scale", "patience", "pyvrp_trips", "route_plan"]
+__all__ = ["direct_trips", "distance_scale", "patience", "pyvrp_trips", "route_plan", "solve_model"]
 
 #: Iterations without improvement after which PyVRP stops before its time (at least, and per customer).
 PATIENCE_MIN = 2_000
@@ -99,17 +102,56 @@ def patience(n: int) -> int:
     return max(PATIENCE_MIN, PATIENCE_PER_CUSTOMER * n)
 
 
+def _submatrix(inst: Instance, sites: Sequence[int]) -> np.ndarray:
+    """The distances between ``sites`` as a float array (``inf`` where no path)."""
+    idx = np.asarray(sites, dtype=np.intp)
+    return np.asarray(inst.dist, dtype=float)[np.ix_(idx, idx)]
+
+
 def distance_scale(inst: Instance, sites: Sequence[int]) -> float | None:
     """The factor that makes the distances between ``sites`` integers PyVRP can sum, or ``None``."""
-    d = inst.dist
-    finite = [d[a][b] for a in sites for b in sites if math.isfinite(d[a][b])]
-    top = max(finite, default=0.0)
+    sub = _submatrix(inst, sites)  # in numpy: a million entries at 1 000 sites
+    finite = sub[np.isfinite(sub)]
+    top = float(finite.max()) if finite.size else 0.0
     if top <= 0:
         return 1.0
     room = _INT_ROOM / (top * (len(sites) + 2))
-    integral = all(float(v).is_integer() for v in finite)
+    integral = bool(np.all(finite == np.round(finite)))
     factor = 1.0 if integral else 1000.0
     return min(factor, room) if room >= 1e-6 else None
+
+
+def solve_model(
+    model: Any, inst: Instance, locs: dict[int, Any], scale: float, seconds: float, n: int, seed: int, started: float
+) -> Any:
+    """PyVRP's search on ``model`` (its locations ``locs`` by site, no edges added) with the instance's
+    distances scaled by ``scale``, until ``seconds`` after ``started`` (a :func:`time.perf_counter` instant)
+    or :func:`patience` iterations without improvement.
+
+    The distances go to PyVRP as one matrix: a million ``add_edge`` calls take seconds at 1 000 customers
+    (more than the route plan's share of a short limit). The model's building counts in ``seconds``.
+    """
+    import pyvrp
+    from pyvrp.constants import MAX_VALUE
+    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
+
+    order = {id(loc): i for i, loc in enumerate(model.locations)}
+    idx = np.empty(len(locs), dtype=np.intp)
+    at = np.empty(len(locs), dtype=np.intp)
+    for k, (site, loc) in enumerate(locs.items()):
+        idx[k], at[k] = order[id(loc)], site
+    k = len(model.locations)
+    distance = np.full((k, k), MAX_VALUE, dtype=np.int64)
+    sub = _submatrix(inst, at.tolist())
+    known = np.isfinite(sub)
+    scaled = np.where(known, np.round(np.where(known, sub, 0.0) * scale), MAX_VALUE).astype(np.int64)
+    distance[np.ix_(idx, idx)] = scaled
+    np.fill_diagonal(distance, 0)
+    duration = np.where(distance == MAX_VALUE, MAX_VALUE, 0).astype(np.int64)
+    data = model.data().replace(distance_matrices=[distance], duration_matrices=[duration])
+    left = seconds - (time.perf_counter() - started)
+    stop = MultipleCriteria([MaxRuntime(max(left, 0.01)), NoImprovement(patience(n))])
+    return pyvrp.solve(data, stop=stop, seed=seed, display=False)
 
 
 def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int = 0) -> list[list[list[int]]] | None:
@@ -118,8 +160,8 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
         return [[] for _ in inst.robots]
     if max(view.demand) * view.n >= _INT_ROOM or max(view.capacity) >= _INT_ROOM:
         return None
+    started = time.perf_counter()
     from pyvrp import Model
-    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
 
     at_depot = [r for r, spec in enumerate(inst.robots) if spec.start == view.depot]
     away = [r for r, spec in enumerate(inst.robots) if spec.start != view.depot]
@@ -151,17 +193,11 @@ def pyvrp_trips(inst: Instance, view: RoutingView, time_limit: float, seed: int 
             kinds.append(("robot", r))
     if not kinds:
         return None
-    d = inst.dist
-    for a in sites:
-        for b in sites:
-            if a != b and math.isfinite(d[a][b]):
-                model.add_edge(locs[a], locs[b], distance=round(d[a][b] * scale))
     with warnings.catch_warnings():
         # PyVRP warns when its penalties saturate on a hard instance; the result says so too
         warnings.simplefilter("ignore")
         try:
-            stop = MultipleCriteria([MaxRuntime(max(time_limit, 0.01)), NoImprovement(patience(view.n))])
-            result = model.solve(stop=stop, seed=seed, display=False)
+            result = solve_model(model, inst, locs, scale, time_limit, view.n, seed, started)
         except KeyboardInterrupt:
             # Ctrl-C ends the routes' search like its time limit, without routes;
             # the caller sees it through mocct_smt.interrupt.requested()

@@ -23,11 +23,11 @@ Read-back (:func:`trips_of_steps`)
 
 from __future__ import annotations
 
-import math
+import time
 import warnings
 from collections.abc import Sequence
 
-from ..routing.solver import distance_scale, patience
+from ..routing.solver import distance_scale, solve_model
 from ..steps import Operation, Step
 from .context import TripContext
 from .geometry import Stop, Trip, TripGeometry, trip_sites
@@ -90,8 +90,8 @@ def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] |
     # a tenth of a unit is precision enough for a start; PyVRP's capacity penalties
     # lag behind distances scaled by a thousand (its routes then stay overloaded)
     scale = min(scale, FLEET_SCALE)
+    started = time.perf_counter()
     from pyvrp import Model
-    from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
 
     model = Model()
     xy = inst.coords
@@ -108,16 +108,10 @@ def fleet_trips(ctx: TripContext, seconds: float, seed: int = 0) -> list[Trip] |
         return None
     for x in ctx.loose:
         model.add_client(locs[x], delivery=ctx.mass[x])
-    d = inst.dist
-    for a in sites:
-        for b in sites:
-            if a != b and math.isfinite(d[a][b]):
-                model.add_edge(locs[a], locs[b], distance=round(d[a][b] * scale))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            stop = MultipleCriteria([MaxRuntime(max(seconds, 0.01)), NoImprovement(patience(n))])
-            result = model.solve(stop=stop, seed=seed, display=False)
+            result = solve_model(model, inst, locs, scale, seconds, n, seed, started)
         except KeyboardInterrupt:
             return None
     if not result.is_feasible():
