@@ -162,6 +162,10 @@ class SearchLimits:
         return Deadline.after(self.time_limit, memory_mb=self.memory_mb(), stop=self.stop)
 
 
+#: Children of one expansion between two checks of the deadline (a mask: every 256th).
+_CHILD_CHECK = 255
+
+
 def stopped_early(inst: Instance, engine: str, reason: str, start_time: float) -> SolveResult:
     """The result of a search stopped before its first expansion (in the root heuristic, or building it).
 
@@ -569,7 +573,10 @@ class _BestFirst:
         """Expand full node ``node``: every successor of the successor function."""
         assert self.succ_fn is not None
         push = self._push_full
-        for nxt, cost, step in list(self.succ_fn(s)):
+        guard = self.guard
+        for i, (nxt, cost, step) in enumerate(list(self.succ_fn(s))):
+            if not i & _CHILD_CHECK:
+                guard.check()  # tens of thousands of successors at 75 customers: seconds per expansion
             self.generated += 1
             push(nxt, cost, step, node, t, g)
 
@@ -587,7 +594,10 @@ class _BestFirst:
             base = self.parents[node]
             dec = self.decomps[base]
             hb = self.hs[base]
-        for c in dec.children(part, self._unit_limit(part, g)):
+        guard = self.guard
+        for i, c in enumerate(dec.children(part, self._unit_limit(part, g))):
+            if not i & _CHILD_CHECK:
+                guard.check()  # one decision of 12 robots among 150 objects: a million children, seconds
             self.generated += 1
             if dec.complete(c):
                 self._push_full(c.state, c.cost, c.ops, base, t, g)

@@ -121,6 +121,23 @@ def distance_scale(inst: Instance, sites: Sequence[int]) -> float | None:
     return min(factor, room) if room >= 1e-6 else None
 
 
+def _matrices(model: Any, inst: Instance, locs: dict[int, Any], scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """The distance and duration matrices of ``model``'s locations, as ``add_edge`` for every pair with a path
+    would give them: distances scaled and rounded, PyVRP's missing value where there is no path, durations 0."""
+    from pyvrp.constants import MAX_VALUE
+
+    order = {id(loc): i for i, loc in enumerate(model.locations)}
+    idx = np.array([order[id(loc)] for loc in locs.values()], dtype=np.intp)
+    sub = _submatrix(inst, list(locs))
+    known = np.isfinite(sub)
+    k = len(model.locations)
+    distance = np.full((k, k), MAX_VALUE, dtype=np.int64)
+    distance[np.ix_(idx, idx)] = np.where(known, np.round(np.where(known, sub, 0.0) * scale), MAX_VALUE)
+    np.fill_diagonal(distance, 0)
+    duration = np.where(distance == MAX_VALUE, MAX_VALUE, 0).astype(np.int64)
+    return distance, duration
+
+
 def solve_model(
     model: Any, inst: Instance, locs: dict[int, Any], scale: float, seconds: float, n: int, seed: int, started: float
 ) -> Any:
@@ -132,22 +149,9 @@ def solve_model(
     (more than the route plan's share of a short limit). The model's building counts in ``seconds``.
     """
     import pyvrp
-    from pyvrp.constants import MAX_VALUE
     from pyvrp.stop import MaxRuntime, MultipleCriteria, NoImprovement
 
-    order = {id(loc): i for i, loc in enumerate(model.locations)}
-    idx = np.empty(len(locs), dtype=np.intp)
-    at = np.empty(len(locs), dtype=np.intp)
-    for k, (site, loc) in enumerate(locs.items()):
-        idx[k], at[k] = order[id(loc)], site
-    k = len(model.locations)
-    distance = np.full((k, k), MAX_VALUE, dtype=np.int64)
-    sub = _submatrix(inst, at.tolist())
-    known = np.isfinite(sub)
-    scaled = np.where(known, np.round(np.where(known, sub, 0.0) * scale), MAX_VALUE).astype(np.int64)
-    distance[np.ix_(idx, idx)] = scaled
-    np.fill_diagonal(distance, 0)
-    duration = np.where(distance == MAX_VALUE, MAX_VALUE, 0).astype(np.int64)
+    distance, duration = _matrices(model, inst, locs, scale)
     data = model.data().replace(distance_matrices=[distance], duration_matrices=[duration])
     left = seconds - (time.perf_counter() - started)
     stop = MultipleCriteria([MaxRuntime(max(left, 0.01)), NoImprovement(patience(n))])

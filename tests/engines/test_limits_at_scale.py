@@ -1,0 +1,205 @@
+"""The loops that ran past ``--time-limit`` at 75–1 000 customers ask the deadline, on a fake clock.
+
+Each test replaces the deadlines' clock (:data:`mocct_smt.deadline.clock`)
+and moves it past the limit at one chosen moment — inside one expansion,
+inside the routing bound — so that what is tested is that the loop asks,
+not how fast the machine is. The real times, before and after, are
+``bench/time_limits.py``'s (``bench/results/time_limits_scale.md``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from types import SimpleNamespace
+from typing import Any, cast
+
+import numpy as np
+import pytest
+import z3
+
+from mocct_smt import Status, load_instance, solve, validate_steps
+from mocct_smt import deadline as deadline_module
+from mocct_smt.deadline import Deadline, active, check
+from mocct_smt.encode import Encoding, Z3Terms
+from mocct_smt.engines import decompose as decompose_module
+from mocct_smt.engines import search as search_module
+from mocct_smt.engines.search import SearchLimits, best_first
+from mocct_smt.errors import DeadlineReached
+from mocct_smt.model import Instance
+from mocct_smt.routing.view import routing_view
+from mocct_smt.steps import initial_state
+
+from ..conftest import DOMAINS
+from ._random import routing_instance
+
+CVRP = DOMAINS / "routing" / "cvrp"
+
+
+class JumpClock:
+    """A clock that stands still (at 1000) until :meth:`jump` moves it far past every limit."""
+
+    def __init__(self) -> None:
+        self.t = 1000.0
+
+    def __call__(self) -> float:
+        return self.t
+
+    def jump(self) -> None:
+        self.t += 1e6
+
+
+@pytest.fixture
+def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
+    fake = JumpClock()
+    monkeypatch.setattr(deadline_module, "clock", fake)
+    return fake
+
+
+def test_the_symmetry_breaking_asks_the_deadline(clock: JumpClock) -> None:
+    """Tests that the first step's symmetry breaking (a rank over every solo action of each pair of interchangeable
+    robots: seconds at 75 customers, where a 10 s limit once ran 20 s) stops at a deadline already past."""
+    inst = load_instance(CVRP / "E-n13-k4.yaml")
+    terms = Z3Terms(z3.Context())
+    enc = Encoding(inst, terms, symmetry=True)
+    assert enc.symmetric, "E-n13-k4's robots (all at the depot, one capacity) are interchangeable"
+    acts = {i: terms.bool_var(f"a{i}") for i in range(len(enc.actions))}
+    assert len(acts) > 64  # more than one tick between two checks
+    with active(Deadline(clock.t + 1.0)):
+        clock.jump()
+        with pytest.raises(DeadlineReached):
+            enc._break_symmetry(acts)
+
+
+def test_a_joint_expansion_asks_the_deadline_between_its_successors(clock: JumpClock) -> None:
+    """Tests that one expansion of the joint search stops inside its list of successors at the deadline (75
+    customers give tens of thousands of successors; asked only between expansions, a 10 s limit ran 13 s)."""
+    inst = routing_instance(6, 1)
+    s0 = initial_state(inst)
+    real = list(search_module.full_successors(inst)(s0))
+    many = real * (5000 // len(real) + 1)
+
+    def succ(state: Any) -> Iterator[Any]:
+        clock.jump()  # the limit passes while this state's successors are made
+        yield from many
+
+    res = best_first(inst, succ, lambda s: 0.0, engine="test", proves_optimality=False,
+                     limits=SearchLimits(time_limit=5.0))
+    assert res.stats["stopped"] == "time limit"
+    assert res.stats["generated"] < len(many), "the expansion pushed every successor past the deadline"
+
+
+def test_a_decomposed_expansion_asks_the_deadline_between_its_children(
+    clock: JumpClock, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that one decision of the decomposed search (exact, astar) stops among its children at the deadline:
+    at most one check interval (256 children) is taken after it. On M-n151-k12 one decision has a million children,
+    and a 10 s limit ran 23 s."""
+    inst = load_instance(DOMAINS / "paper" / "f3.yaml")
+    original = decompose_module.StepDecomposition.children
+    after: list[int] = []  # per call: the children taken after the jump
+    available: list[int] = []
+
+    def children(self: Any, part: Any, max_unit_cost: float = math.inf) -> Iterator[Any]:
+        kids = list(original(self, part, max_unit_cost))
+        available.append(len(kids))
+        after.append(0)
+        k = len(after) - 1
+        for i, c in enumerate(kids):
+            if i == 300:
+                clock.jump()
+            if i >= 300:
+                after[k] += 1
+            yield c
+
+    monkeypatch.setattr(search_module, "_DIVE_BUDGET", 0)  # no dive first: the search's own expansion meets the jump
+    monkeypatch.setattr(decompose_module.StepDecomposition, "children", children)
+    res = solve(inst, "exact", time_limit=5.0)
+    assert res.stats["stopped"] == "time limit"
+    assert max(available) > 600, "F3's root decision has thousands of children"
+    assert max(after) <= 256 + 2, after  # one check interval of the loop (search._CHILD_CHECK)
+
+
+def _pure_routing() -> Instance:
+    inst = routing_instance(12, 2)
+    view = routing_view(inst)
+    assert view is not None and view.pure and view.n > 8  # where auto and lns build the routing bound
+    return inst
+
+
+@pytest.mark.parametrize("engine", ["auto", "lns"])
+def test_the_limit_inside_the_routing_bound_keeps_the_first_plan(
+    clock: JumpClock, monkeypatch: pytest.MonkeyPatch, engine: str
+) -> None:
+    """Tests that when the time limit comes inside the routing lower bound (its cut loop, or the first import of its
+    LP solver: a second on a loaded machine), auto and lns return their first plan, valid, stopped at the time
+    limit — not ``unknown`` without a plan, as auto did at 75–200 customers."""
+    inst = _pure_routing()
+    from mocct_smt.bounds import catalog
+
+    real = catalog.obtain
+
+    def obtain(inst: Instance, name: str, **kwargs: Any) -> Any:
+        if name == "routing":
+            clock.jump()
+            check()  # what the bound's loop does at its next check
+        return real(inst, name, **kwargs)
+
+    module = "mocct_smt.engines.auto" if engine == "auto" else "mocct_smt.engines.lns"
+    monkeypatch.setattr(f"{module}.obtain", obtain)
+    extra = {"cores": 1} if engine == "auto" else {}
+    res = solve(inst, engine, time_limit=2.0, **extra)
+    assert res.status is Status.FEASIBLE and res.steps is not None, (res.status, res.stats)
+    assert res.stats["stopped"] == "time limit"
+    validate_steps(inst, res.steps)
+
+
+def test_lns_starts_no_routing_bound_when_its_start_took_the_time(
+    clock: JumpClock, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that lns does not start the routing bound (a share of the limit, counted from its own start) when the
+    start plan has used the time up: the bound would run past the limit."""
+    from mocct_smt.engines import lns
+
+    def obtain(*args: Any, **kwargs: Any) -> Any:
+        raise AssertionError("the routing bound was started with no time left")
+
+    monkeypatch.setattr(lns, "obtain", obtain)
+    assert lns._routing_bound(_pure_routing(), 10.0, clock.t - 1.0) is None
+
+
+def test_pyvrp_gets_the_matrix_add_edge_would_give() -> None:
+    """Tests that the distance matrix handed to PyVRP in one piece is the one ``add_edge`` for every pair with a path
+    built (a million calls at 1 000 customers): scaled, rounded, PyVRP's missing value where there is no path, 0 on
+    the diagonal, the sites in the model's order, a location made twice for one site left unconnected."""
+    from pyvrp import Model
+
+    from mocct_smt.routing.solver import _matrices
+
+    dist = [list(map(float, row)) for row in routing_instance(7, 1).dist]
+    dist[2][5] = math.inf  # no path
+    dist[3][1] = 2.5  # rounds to even, as round() does
+    inst = cast(Instance, SimpleNamespace(dist=dist))
+    sites = [0, 3, 1, 2, 5, 4, 1]
+    scale = 1.0
+    by_edges, by_matrix = Model(), Model()
+    locs_e = {s: by_edges.add_location(x=0.0, y=0.0) for s in sites}
+    locs_m = {s: by_matrix.add_location(x=0.0, y=0.0) for s in sites}
+    for model, locs in ((by_edges, locs_e), (by_matrix, locs_m)):
+        model.add_vehicle_type(capacity=1, start_depot=model.add_depot(locs[0]), end_depot=model.depots[0])
+    for a in locs_e:
+        for b in locs_e:
+            if a != b and math.isfinite(dist[a][b]):
+                by_edges.add_edge(locs_e[a], locs_e[b], distance=round(dist[a][b] * scale))
+    want = by_edges.data()
+    distance, duration = _matrices(by_matrix, inst, locs_m, scale)
+    assert np.array_equal(distance, want.distance_matrix(0))
+    assert np.array_equal(duration, want.duration_matrix(0))
+
+
+def test_the_mass_units_are_read_once() -> None:
+    """Tests that ``Instance.mass_units`` is computed once (a slice per read made the validator's step check,
+    which reads it per object, cubic in the objects: 999 objects took seconds per plan)."""
+    inst = routing_instance(5, 1)
+    assert inst.mass_units is inst.mass_units
+    assert inst.solo_capacity_units is inst.solo_capacity_units
