@@ -19,9 +19,26 @@ Writes ``bench/results/time_limits.csv`` and ``bench/results/time_limits.md``.
 Usage::
 
     .venv/bin/python bench/time_limits.py [--limits 1 5] [--engines exact astar ...] [--sizes 10x1 30x3 r20x1]
+    .venv/bin/python bench/time_limits.py --files P-n76-k5 X-n200-k36 coop-n25-m3-max tsp1000 \
+        --cli --baseline main [--repeat 3] --limits 10 --out bench/results/time_limits_scale
 
 A size ``NxM`` is ``generate --objects N --robots M``; ``rNxM`` is a routing
 instance with ``N`` customers and ``M`` robots.
+
+Files (``--files``, instead of sizes): a CVRPLIB name of
+``bench/instances/cvrp/`` (75–200 customers), a stem of
+``domains/cooperative/``, ``tspN`` (a random TSPLIB file of ``N`` cities,
+seed 0, ``EUC_2D`` on a 10 000 square), or a path (``.yaml``, or ``.vrp`` /
+``.tsp``, which ``mocct-smt import`` turns into an instance first).
+
+``--cli`` times what a user waits for (SPEC Section 7): the whole process
+``python -m mocct_smt solve FILE --engine E --time-limit T --json -q``, from
+its start to its exit, loading included (``process_s``; ``engine_time_s`` is
+the engine's own clock from its JSON). ``--baseline REF`` runs every
+measurement twice, once with the ``mocct_smt`` of commit ``REF`` (``git
+archive`` into a temporary folder, first on the child's ``PYTHONPATH``), one
+right after the other, so both see the same load. ``--repeat K`` runs each
+``K`` times; the Markdown table gives the medians per code, the CSV every run.
 """
 
 from __future__ import annotations
@@ -30,7 +47,9 @@ import argparse
 import csv
 import json
 import math
+import os
 import random
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -42,6 +61,8 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
+CVRP = ROOT / "bench" / "instances" / "cvrp"
+COOPERATIVE = ROOT / "domains" / "cooperative"
 ENGINES = ("exact", "astar", "smt", "basic", "ons", "lns", "auto")
 SIZES = ("10x1", "30x3", "100x6", "100x10", "400x6", "400x10", "r20x1", "r20x2")
 
@@ -77,6 +98,124 @@ def instance_file(size: str, folder: Path) -> Path:
         data = generate_instance(n, m, 0)
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
+
+
+def random_tsp(n: int, seed: int = 0) -> str:
+    """A TSPLIB file (``EUC_2D``) of ``n`` random cities on a 10 000 square."""
+    rng = random.Random(seed)
+    head = [f"NAME : tsp{n}", f"COMMENT : {n} random cities, seed {seed}", "TYPE : TSP", f"DIMENSION : {n}",
+            "EDGE_WEIGHT_TYPE : EUC_2D", "NODE_COORD_SECTION"]
+    rows = [f"{i} {rng.randint(0, 10_000)} {rng.randint(0, 10_000)}" for i in range(1, n + 1)]
+    return "\n".join([*head, *rows, "EOF"]) + "\n"
+
+
+def named_file(name: str, folder: Path) -> Path:
+    """The instance file of ``--files`` entry ``name`` (module docstring), imported into ``folder`` if need be."""
+    if name.startswith("tsp") and name[3:].isdigit():
+        source = folder / f"{name}.tsp"
+        source.write_text(random_tsp(int(name[3:])))
+    elif (CVRP / f"{name}.vrp").exists():
+        source = CVRP / f"{name}.vrp"
+    elif (COOPERATIVE / f"{name}.yaml").exists():
+        return COOPERATIVE / f"{name}.yaml"
+    else:
+        source = Path(name)
+    if source.suffix in (".yaml", ".yml", ".json"):
+        return source
+    target = folder / f"{source.stem}.yaml"
+    subprocess.run([sys.executable, "-m", "mocct_smt", "import", str(source), "-o", str(target)], cwd=ROOT,
+                   check=True, capture_output=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
+    return target
+
+
+def export_tree(ref: str, folder: Path) -> str:
+    """``mocct_smt`` of commit ``ref`` into ``folder``; its commit (short)."""
+    import tarfile
+    from io import BytesIO
+
+    data = subprocess.run(["git", "-C", str(ROOT), "archive", ref, "mocct_smt"], capture_output=True,
+                          check=True).stdout
+    with tarfile.open(fileobj=BytesIO(data)) as tar:
+        tar.extractall(folder, filter="data")
+    return subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", ref], capture_output=True, text=True,
+                          check=True).stdout.strip()
+
+
+def run_cli(path: Path, engine: str, limit: float, tree: Path) -> dict[str, Any]:
+    """One ``mocct-smt solve`` as a user runs it, with the ``mocct_smt`` of ``tree``: the whole process timed."""
+    cmd = [sys.executable, "-m", "mocct_smt", "solve", str(path), "--engine", engine, "--time-limit", f"{limit:g}",
+           "--json", "-q"]
+    env = {**os.environ, "PYTHONPATH": str(tree)}
+    t = time.perf_counter()
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tree, env=env, timeout=limit * 20 + 120)
+        process = time.perf_counter() - t
+        doc = json.loads(proc.stdout) if proc.stdout.strip() else {}
+    except subprocess.TimeoutExpired:
+        process, doc, proc = time.perf_counter() - t, {}, None
+    stats = doc.get("stats") or {}
+    status = doc.get("status") or ("killed" if proc is None else f"exit {proc.returncode}")
+    allowance = max(1.0, 0.05 * limit)
+    return {
+        "instance": path.stem, "engine": engine, "limit_s": limit, "process_s": round(process, 2),
+        "process_ratio": round((process - limit) / allowance, 2), "engine_time_s": stats.get("time_s"),
+        "status": status, "stopped": stats.get("stopped", ""), "phase": stats.get("phase", ""),
+    }
+
+
+def medians(rows: list[dict[str, Any]], codes: list[str]) -> str:
+    """Per instance, engine and limit: each code's median whole-process time and overrun ratio, as Markdown."""
+    keys = list(dict.fromkeys((r["instance"], r["engine"], r["limit_s"]) for r in rows))
+    head = ["instance", "engine", "limit_s"]
+    for c in codes:
+        head += [f"{c} process_s", f"{c} ratio", f"{c} status"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    within = {c: 0 for c in codes}
+    for key in keys:
+        cells = [str(key[0]), str(key[1]), f"{key[2]:g}"]
+        for c in codes:
+            mine = [r for r in rows if (r["instance"], r["engine"], r["limit_s"]) == key and r["code"] == c]
+            med = statistics.median(r["process_s"] for r in mine)
+            ratio = statistics.median(r["process_ratio"] for r in mine)
+            within[c] += ratio <= 1.0
+            cells += [f"{med:.2f}", f"{ratio:.2f}", "/".join(sorted({str(r["status"]) for r in mine}))]
+        lines.append("| " + " | ".join(cells) + " |")
+    runs = max(sum(1 for r in rows if r["code"] == codes[0] and (r["instance"], r["engine"], r["limit_s"]) == k)
+               for k in keys)
+    lines += ["", "Whole processes (`mocct-smt solve`, start-up and loading included), median of "
+              f"{runs} run(s): " + "; ".join(f"{c}: {within[c]} of {len(keys)} within max(1 s, 5 %)" for c in codes)
+              + ". Ratio: (process_s − limit) / max(1 s, 5 % of the limit); at most 1 is within."]
+    return "\n".join(lines) + "\n"
+
+
+def main_files(args: argparse.Namespace) -> None:
+    """``--files``: whole processes (``--cli``) of this checkout and, with ``--baseline``, of another commit."""
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        trees = [("this", ROOT)]
+        if args.baseline:
+            base = folder / "baseline"
+            base.mkdir()
+            trees.insert(0, (export_tree(args.baseline, base), base))
+        paths = [named_file(name, folder) for name in args.files]
+        for path in paths:
+            for limit in args.limits:
+                for engine in args.engines:
+                    for run in range(args.repeat):
+                        for code, tree in trees:
+                            row = {**run_cli(path, engine, limit, tree), "code": code, "run": run}
+                            print(json.dumps(row), flush=True)
+                            rows.append(row)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with out.with_suffix(".csv").open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    text = medians(rows, [c for c, _ in trees])
+    out.with_suffix(".md").write_text(text)
+    print(text.splitlines()[-1])
 
 
 CHILD = """
@@ -136,7 +275,16 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--engines", nargs="+", default=list(ENGINES))
     ap.add_argument("--sizes", nargs="+", default=list(SIZES))
     ap.add_argument("--out", default=str(RESULTS / "time_limits"))
+    ap.add_argument("--files", nargs="+", help="instance files instead of sizes (module docstring)")
+    ap.add_argument("--cli", action="store_true", help="time whole `mocct-smt solve` processes (with --files)")
+    ap.add_argument("--baseline", help="also run the mocct_smt of this commit, side by side (with --files)")
+    ap.add_argument("--repeat", type=int, default=1, help="runs of each measurement (with --files)")
     args = ap.parse_args(argv)
+    if args.files:
+        if not args.cli:
+            ap.error("--files measures whole processes: give --cli")
+        main_files(args)
+        return
     rows: list[dict[str, Any]] = []
     with tempfile.TemporaryDirectory() as tmp:
         for size in args.sizes:

@@ -67,7 +67,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds import obtain
+from ..bounds import applies, obtain
 from ..deadline import now
 from ..errors import DeadlineReached
 from ..model import Instance
@@ -386,6 +386,8 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
     except DeadlineReached:
         return first
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
+        return first
+    if not applies(inst, "routing"):  # its premises: this imports its LP solver (scipy, seconds when loaded) first
         return first
     seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (now() - start))
     if seconds <= 0:

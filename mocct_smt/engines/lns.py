@@ -81,7 +81,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds import goal_named_sites, obtain
+from ..bounds import applies, goal_named_sites, obtain
 from ..deadline import now
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
@@ -541,12 +541,15 @@ def _instance_at(inst: Instance, state: State) -> Instance:
 def _routing_bound(inst: Instance, limit: float, deadline: float) -> Any:
     """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time, within ``deadline``
     (an instant of the deadlines' clock), else ``None``."""
-    seconds = min(BOUND_SHARE * limit, deadline - now())
-    if seconds <= 0:
+    if deadline <= now():
         return None  # the start plan took the time (PyVRP, ons): the bound would run past the limit
     try:
         view = routing_view(inst)
-        if view is None or not view.pure:
+        # its premises first: that imports its LP solver (scipy: seconds on a loaded machine) before its time is set
+        if view is None or not view.pure or not applies(inst, "routing"):
+            return None
+        seconds = min(BOUND_SHARE * limit, deadline - now())
+        if seconds <= 0:
             return None
         # the routing bound reads time.perf_counter(), not the deadlines' clock
         return obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)

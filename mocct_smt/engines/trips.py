@@ -183,12 +183,13 @@ def _ons_plan(inst: Instance, dl: Deadline) -> tuple[Step, ...] | None:
     """``ons``'s own plan (through the registry) within :data:`ONS_SHARE` of the time, or ``None``."""
     from . import get_engine
 
+    run_ons = get_engine("ons")  # its first import (scipy: a second on a loaded machine) before its share is set
     left = dl.remaining()
     seconds = ONS_SECONDS if left is None else min(ONS_SECONDS, ONS_SHARE * left)
     if seconds <= 0.05:
         return None
     try:
-        res = get_engine("ons")(inst, EngineOptions(time_limit=seconds))
+        res = run_ons(inst, EngineOptions(time_limit=seconds))
     except DeadlineReached:
         return None
     if res.steps is None or res.stats.get("fallback") is not None:
