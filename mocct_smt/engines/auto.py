@@ -387,6 +387,8 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
         return first
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
         return first
+    if limit is not None and now() - start >= limit:
+        return first  # the first plan took the time: not even the bound's import
     if not applies(inst, "routing"):  # its premises: this imports its LP solver (scipy, seconds when loaded) first
         return first
     seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (now() - start))
