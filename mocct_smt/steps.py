@@ -167,7 +167,8 @@ def apply_step(inst: Instance, state: State, step: Step) -> State:
         else:
             r, q = op.robots
             partner[r], partner[q] = q, r
-    obj_site = tuple(moved.get(s, s) for s in state.obj_site)
+    # moved.get(s, s) per object, in C: this runs once per step of every plan replayed (n steps of n objects)
+    obj_site = tuple(map(moved.get, state.obj_site, state.obj_site))
     return State(obj_site, tuple(pos), tuple(partner))
 
 

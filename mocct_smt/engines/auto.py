@@ -352,7 +352,10 @@ def _first_plan(
         progress(ProgressEvent("auto", incumbent=best[0], steps=best[1]))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
-        seconds = _route_seconds(view, limit)
+        if view is not None and view.pure and view.n > SMALL_ROUTING:
+            applies(inst, "routing")  # the routing bound's import (scipy: seconds when loaded) before any share
+        # PyVRP's share of what is left: the direct plan takes seconds at 1 000 customers
+        seconds = _route_seconds(view, None if limit is None else max(0.0, limit - (time.perf_counter() - t0)))
         if seconds > 0 and not interrupt.requested():
             routes = route_plan(inst, view, time_limit=seconds, seed=seed)
             if routes is not None:
@@ -379,7 +382,8 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
 
     The bound (:func:`~mocct_smt.bounds.routing.routing_lower_bound`,
     obtained with its premises checked) gets
-    :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one).
+    :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one),
+    and runs only when that much of the limit is left.
     """
     try:
         view = routing_view(inst)
@@ -387,12 +391,12 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
         return first
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
         return first
-    if limit is not None and now() - start >= limit:
-        return first  # the first plan took the time: not even the bound's import
-    if not applies(inst, "routing"):  # its premises: this imports its LP solver (scipy, seconds when loaded) first
+    if not applies(inst, "routing"):  # its premises (the import of its LP solver, if the first plan did not)
         return first
-    seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (now() - start))
-    if seconds <= 0:
+    seconds = BOUND_SECONDS if limit is None else BOUND_SHARE * limit
+    if limit is not None and limit - (now() - start) < seconds:
+        # less than its share left: one LP of a 1 000-city tour cannot be stopped inside, and ran 1.5 s past
+        # a 0.5 s remainder (the provers, which stop where they are, get the rest instead)
         return first
     bound = obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
     if bound is None or interrupt.requested() or bound.value <= 0:

@@ -86,7 +86,10 @@ def _one_step(inst: Instance, state: State, todo: list[int], targets: dict[int, 
     busy: set[int] = set()
     ops: list[Operation] = []
     later: list[int] = []
-    for o in todo:
+    for i, o in enumerate(todo):
+        if len(busy) == inst.n_robots:
+            later.extend(todo[i:])  # no robot left for this step: else one robot and n objects made n² tries
+            break
         robots = _unit_for(inst, state, inst.objects[o].site, inst.mass_units[o], busy)
         if robots is None:
             later.append(o)
