@@ -163,28 +163,32 @@ def run_cli(path: Path, engine: str, limit: float, tree: Path) -> dict[str, Any]
     }
 
 
-def medians(rows: list[dict[str, Any]], codes: list[str]) -> str:
-    """Per instance, engine and limit: each code's median whole-process time and overrun ratio, as Markdown."""
+def medians(rows: list[dict[str, Any]], codes: list[str], cli: bool) -> str:
+    """Per instance, engine and limit: each code's median time (the whole process with ``cli``, else the solve
+    call) and overrun ratio, as Markdown."""
     keys = list(dict.fromkeys((r["instance"], r["engine"], r["limit_s"]) for r in rows))
+    took, ratio_of = ("process_s", "process_ratio") if cli else ("solve_s", "overrun_ratio")
     head = ["instance", "engine", "limit_s"]
     for c in codes:
-        head += [f"{c} process_s", f"{c} ratio", f"{c} status"]
+        head += [f"{c} {took}", f"{c} ratio", f"{c} status"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     within = {c: 0 for c in codes}
     for key in keys:
         cells = [str(key[0]), str(key[1]), f"{key[2]:g}"]
         for c in codes:
             mine = [r for r in rows if (r["instance"], r["engine"], r["limit_s"]) == key and r["code"] == c]
-            med = statistics.median(r["process_s"] for r in mine)
-            ratio = statistics.median(r["process_ratio"] for r in mine)
+            med = statistics.median(r[took] for r in mine)
+            ratio = statistics.median(r[ratio_of] for r in mine)
             within[c] += ratio <= 1.0
             cells += [f"{med:.2f}", f"{ratio:.2f}", "/".join(sorted({str(r["status"]) for r in mine}))]
         lines.append("| " + " | ".join(cells) + " |")
     runs = max(sum(1 for r in rows if r["code"] == codes[0] and (r["instance"], r["engine"], r["limit_s"]) == k)
                for k in keys)
-    lines += ["", "Whole processes (`mocct-smt solve`, start-up and loading included), median of "
-              f"{runs} run(s): " + "; ".join(f"{c}: {within[c]} of {len(keys)} within max(1 s, 5 %)" for c in codes)
-              + ". Ratio: (process_s − limit) / max(1 s, 5 % of the limit); at most 1 is within."]
+    what = ("Whole processes (`mocct-smt solve`, start-up and loading included)" if cli
+            else "Solve calls (`mocct_smt.api.solve`, the instance loaded before the clock starts)")
+    lines += ["", f"{what}, median of {runs} run(s): "
+              + "; ".join(f"{c}: {within[c]} of {len(keys)} within max(1 s, 5 %)" for c in codes)
+              + f". Ratio: ({took} − limit) / max(1 s, 5 % of the limit); at most 1 is within."]
     return "\n".join(lines) + "\n"
 
 
@@ -204,7 +208,8 @@ def main_files(args: argparse.Namespace) -> None:
                 for engine in args.engines:
                     for run in range(args.repeat):
                         for code, tree in trees:
-                            row = {**run_cli(path, engine, limit, tree), "code": code, "run": run}
+                            got = run_cli(path, engine, limit, tree) if args.cli else run_one(path, engine, limit, tree)
+                            row = {**got, "code": code, "run": run}
                             print(json.dumps(row), flush=True)
                             rows.append(row)
     out = Path(args.out)
@@ -213,7 +218,7 @@ def main_files(args: argparse.Namespace) -> None:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    text = medians(rows, [c for c, _ in trees])
+    text = medians(rows, [c for c, _ in trees], args.cli)
     out.with_suffix(".md").write_text(text)
     print(text.splitlines()[-1])
 
@@ -232,12 +237,13 @@ print(json.dumps({{"solve_s": wall, "status": res.status.value, "stats": {{
 """
 
 
-def run_one(path: Path, engine: str, limit: float) -> dict[str, Any]:
-    """One solve in a child process: the solve call and the whole process timed."""
+def run_one(path: Path, engine: str, limit: float, tree: Path = ROOT) -> dict[str, Any]:
+    """One solve in a child process (the ``mocct_smt`` of ``tree``): the solve call and the whole process timed."""
     module = {"basic": "paper", "ons": "paper"}.get(engine, engine)
     cmd = [sys.executable, "-c", CHILD.format(module=module), str(path), engine, str(limit)]
+    env = {**os.environ, "PYTHONPATH": str(tree)}
     t = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, timeout=limit * 20 + 120)
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tree, env=env, timeout=limit * 20 + 120)
     process = time.perf_counter() - t
     try:
         out = json.loads(proc.stdout.strip().splitlines()[-1])
@@ -281,8 +287,6 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--repeat", type=int, default=1, help="runs of each measurement (with --files)")
     args = ap.parse_args(argv)
     if args.files:
-        if not args.cli:
-            ap.error("--files measures whole processes: give --cli")
         main_files(args)
         return
     rows: list[dict[str, Any]] = []

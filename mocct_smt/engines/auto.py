@@ -339,7 +339,7 @@ def _first_plan(
 
     ``None`` also when the goal holds at the start (astar proves that at once).
     """
-    t0 = time.perf_counter()
+    t0, begun = time.perf_counter(), now()
     found: list[tuple[float, tuple[Step, ...], str]] = []
     if initial is not None:
         found.append((validate_steps(inst, initial).cost, tuple(initial), "initial"))
@@ -355,7 +355,7 @@ def _first_plan(
         if view is not None and view.pure and view.n > SMALL_ROUTING:
             applies(inst, "routing")  # the routing bound's import (scipy: seconds when loaded) before any share
         # PyVRP's share of what is left: the direct plan takes seconds at 1 000 customers
-        seconds = _route_seconds(view, None if limit is None else max(0.0, limit - (time.perf_counter() - t0)))
+        seconds = _route_seconds(view, None if limit is None else max(0.0, limit - (now() - begun)))
         if seconds > 0 and not interrupt.requested():
             routes = route_plan(inst, view, time_limit=seconds, seed=seed)
             if routes is not None:
