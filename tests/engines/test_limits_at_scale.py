@@ -203,3 +203,82 @@ def test_the_mass_units_are_read_once() -> None:
     inst = routing_instance(5, 1)
     assert inst.mass_units is inst.mass_units
     assert inst.solo_capacity_units is inst.solo_capacity_units
+
+
+def test_the_direct_plan_asks_for_a_robot_once_per_object(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that the direct plan of a one-robot instance looks for an idle robot once per object, not once per
+    object and step (n² tries: seconds at 1 000 customers, where it is every engine's first plan)."""
+    from mocct_smt.routing import trivial
+
+    inst = routing_instance(40, 1)
+    calls = []
+    real = trivial._unit_for
+
+    def unit_for(*args: Any) -> Any:
+        calls.append(1)
+        return real(*args)
+
+    monkeypatch.setattr(trivial, "_unit_for", unit_for)
+    got = trivial.trivial_plan(inst)
+    assert got is not None and len(got[0]) == 40
+    assert len(calls) == 40
+    validate_steps(inst, got[0])
+
+
+def test_auto_gives_pyvrp_its_share_of_what_is_left(clock: JumpClock, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that PyVRP's share of a pure routing instance is half of the time left after the direct plan (which
+    takes seconds at 1 000 customers), not half of the limit."""
+    from mocct_smt.engines import auto
+    from mocct_smt.routing import trivial_plan
+
+    inst = _pure_routing()
+    asked: list[float] = []
+
+    def slow_direct(inst: Instance) -> Any:
+        clock.t += 4.0  # the direct plan took 4 s of the 10
+        return trivial_plan(inst)
+
+    def routes(inst: Instance, view: Any, *, time_limit: float, seed: int = 0) -> Any:
+        asked.append(time_limit)
+        return None
+
+    monkeypatch.setattr(auto, "trivial_plan", slow_direct)
+    monkeypatch.setattr(auto, "route_plan", routes)
+    auto._first_plan(inst, 10.0, None)
+    assert asked == [pytest.approx(auto.ROUTE_SHARE_PURE * 6.0)]
+
+
+def test_auto_starts_no_routing_bound_with_less_than_its_share_left(
+    clock: JumpClock, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Tests that auto skips the routing bound when less than its share of the limit is left after the first plan
+    (one LP of a 1 000-city tour cannot be stopped inside: it ran 1.5 s past a 0.5 s remainder), and keeps the
+    first plan; with its share left it does build it."""
+    from mocct_smt.bounds import catalog
+    from mocct_smt.engines import auto
+    from mocct_smt.plan import SolveResult
+
+    inst = _pure_routing()
+    built: list[str] = []
+    real = catalog.obtain
+
+    def obtain(inst: Instance, name: str, **kwargs: Any) -> Any:
+        built.append(name)
+        return real(inst, name, **kwargs)
+
+    monkeypatch.setattr(auto, "obtain", obtain)
+    direct = trivial_plan_of(inst)
+    first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, {"kind": "direct"})
+    start = clock.t - 10.0 * (1 - auto.BOUND_SHARE) - 0.01  # a little less than the share is left
+    assert auto._with_routing_bound(inst, first, 10.0, start) is first and built == []
+    start = clock.t - 10.0 * (1 - auto.BOUND_SHARE) + 0.5  # the share and more
+    got = auto._with_routing_bound(inst, first, 10.0, start)
+    assert built == ["routing"] and got.lower_bound is not None
+
+
+def trivial_plan_of(inst: Instance) -> Any:
+    from mocct_smt.routing import trivial_plan
+
+    got = trivial_plan(inst)
+    assert got is not None
+    return got
