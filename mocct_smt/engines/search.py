@@ -162,8 +162,9 @@ class SearchLimits:
         return Deadline.after(self.time_limit, memory_mb=self.memory_mb(), stop=self.stop)
 
 
-#: Children of one expansion between two checks of the deadline (a mask: every 256th).
-_CHILD_CHECK = 255
+#: Children of one expansion between two checks of the deadline (a mask: every 16th). A child costs its
+#: heuristic (milliseconds at 75 customers); a check costs a clock read.
+_CHILD_CHECK = 15
 
 
 def stopped_early(inst: Instance, engine: str, reason: str, start_time: float) -> SolveResult:
@@ -652,7 +653,7 @@ class _BestFirst:
             self.generated += 1
             self._dive_left -= 1
             left = self._dive_left
-            if left < 0 or (not left & 255 and self.guard.reason() is not None):
+            if left < 0 or (not left & _CHILD_CHECK and self.guard.reason() is not None):
                 return False
             done = dec.complete(c)
             if done:

@@ -89,11 +89,13 @@ def test_a_joint_expansion_asks_the_deadline_between_its_successors(clock: JumpC
     assert res.stats["generated"] < len(many), "the expansion pushed every successor past the deadline"
 
 
+@pytest.mark.parametrize("dive", [False, True])
 def test_a_decomposed_expansion_asks_the_deadline_between_its_children(
-    clock: JumpClock, monkeypatch: pytest.MonkeyPatch
+    clock: JumpClock, monkeypatch: pytest.MonkeyPatch, dive: bool
 ) -> None:
-    """Tests that one decision of the decomposed search (exact, astar) stops among its children at the deadline:
-    at most one check interval (256 children) is taken after it. On M-n151-k12 one decision has a million children,
+    """Tests that one decision of the decomposed search (exact, astar), and of its first dive, stops among its
+    children at the deadline:
+    at most one check interval (16 children) is taken after it. On M-n151-k12 one decision has a million children,
     and a 10 s limit ran 23 s."""
     inst = load_instance(DOMAINS / "paper" / "f3.yaml")
     original = decompose_module.StepDecomposition.children
@@ -112,12 +114,13 @@ def test_a_decomposed_expansion_asks_the_deadline_between_its_children(
                 after[k] += 1
             yield c
 
-    monkeypatch.setattr(search_module, "_DIVE_BUDGET", 0)  # no dive first: the search's own expansion meets the jump
+    if not dive:  # no dive first: the search's own expansion meets the jump (else the dive's does)
+        monkeypatch.setattr(search_module, "_DIVE_BUDGET", 0)
     monkeypatch.setattr(decompose_module.StepDecomposition, "children", children)
     res = solve(inst, "exact", time_limit=5.0)
     assert res.stats["stopped"] == "time limit"
     assert max(available) > 600, "F3's root decision has thousands of children"
-    assert max(after) <= 256 + 2, after  # one check interval of the loop (search._CHILD_CHECK)
+    assert max(after) <= 16 + 2, after  # one check interval of the loop (search._CHILD_CHECK)
 
 
 def _pure_routing() -> Instance:
