@@ -97,13 +97,17 @@ def validate_plan(inst: Instance, plan: PlanFile | Sequence[Sequence[PlanOp]]) -
     state = initial_state(inst)
     costs: list[float] = []
     index_steps: list[Step] = []
+    # the mass at each site, in exact integer units, kept step by step (recounted per step, a plan of n steps
+    # of n objects took seconds at 1 000 customers)
+    masses = _site_masses(inst, state)
     for t, step in enumerate(steps, start=1):
-        idx_step = _check_step(inst, state, step, t)
+        idx_step = _check_step(inst, state, step, t, masses)
         _check_lengths(inst, state, step, idx_step, t)
         lengths = [x for op in idx_step for x in unit_lengths(inst, state, op)]
         costs.append(combine_lengths(inst, lengths))
         index_steps.append(idx_step)
         state = apply_step(inst, state, idx_step)
+        _move_masses(masses, idx_step)
     if not inst.goal_test(state.obj_site):
         raise PlanError(f"the goal is not satisfied after the last step: {inst.goal_text}")
     total = sum(costs)
@@ -156,17 +160,32 @@ def validate_steps(inst: Instance, steps: Sequence[Step]) -> Validation:
     return validate_plan(inst, ops)
 
 
-def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int) -> Step:
-    """Every rule of one step of a plan, in ``state``: the step, or a :class:`PlanError` naming the rule."""
+def _site_masses(inst: Instance, state: State) -> dict[int, int]:
+    """The mass at each site holding objects, in exact integer units of the instance's mass grid (SPEC Section 1:
+    compared as written)."""
+    masses: dict[int, int] = {}
+    units = inst.mass_units
+    for o, site in enumerate(state.obj_site):
+        masses[site] = masses.get(site, 0) + units[o]
+    return masses
+
+
+def _move_masses(masses: dict[int, int], step: Step) -> None:
+    """``masses`` after the (valid) ``step``: every source's bundle merged into its unit's destination."""
+    for op in step:
+        moved = sum(masses.pop(s, 0) for s in op.sources)
+        if moved:
+            masses[op.dest] = masses.get(op.dest, 0) + moved
+
+
+def _check_step(inst: Instance, state: State, step: Sequence[PlanOp], t: int, masses: dict[int, int]) -> Step:
+    """Every rule of one step of a plan, in ``state`` (``masses``: its :func:`_site_masses`): the step, or a
+    :class:`PlanError` naming the rule."""
     if not step:
         raise PlanError(f"step {t}: no unit acts (a step needs at least one unit)", t)
     ri = inst.robot_index
     used_by: dict[str, str] = {}
     source_of: dict[str, str] = {}
-    # exact integer units of the instance's mass grid (SPEC Section 1: compared as written)
-    masses: dict[int, int] = {}
-    for o, site in enumerate(state.obj_site):
-        masses[site] = masses.get(site, 0) + inst.mass_units[o]
 
     for op in step:
         unit = "+".join(op.robots) if op.robots else "?"

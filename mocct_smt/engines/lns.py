@@ -496,7 +496,9 @@ def _start_plan(
         found.append(_Start(direct[0], direct[1], "direct"))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
-        routes = route_plan(inst, view, time_limit=_route_seconds(view, limit), seed=seed) if view else None
+        # PyVRP's share of what is left: the direct plan takes seconds at 1 000 customers
+        left = max(0.0, min(limit, deadline - now()))
+        routes = route_plan(inst, view, time_limit=_route_seconds(view, left), seed=seed) if view else None
         if routes is not None:
             found.append(_Start(routes[0], routes[1], "routes"))
     get_engine("ons")  # its first import (scipy: a second on a loaded machine) before ons's share is measured

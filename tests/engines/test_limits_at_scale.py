@@ -285,3 +285,47 @@ def trivial_plan_of(inst: Instance) -> Any:
     got = trivial_plan(inst)
     assert got is not None
     return got
+
+
+def test_lns_gives_pyvrp_its_share_of_what_is_left(clock: JumpClock, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that lns's PyVRP share of a pure routing instance is of the time left after the direct plan, not of
+    the limit (at 1 000 customers the direct plan and PyVRP's share ran 10 s past a 5 s limit)."""
+    from mocct_smt.engines import lns
+    from mocct_smt.routing import trivial_plan
+
+    inst = _pure_routing()
+    asked: list[float] = []
+
+    def slow_direct(inst: Instance) -> Any:
+        clock.t += 4.0
+        return trivial_plan(inst)
+
+    def routes(inst: Instance, view: Any, *, time_limit: float, seed: int = 0) -> Any:
+        asked.append(time_limit)
+        return None
+
+    monkeypatch.setattr(lns, "trivial_plan", slow_direct)
+    monkeypatch.setattr(lns, "route_plan", routes)
+    monkeypatch.setattr(lns, "_ons", lambda *a, **k: None)  # the share asked is all this test reads
+    lns._start_plan(inst, 10.0, clock.t + 10.0, None, None, 0)
+    assert asked == [pytest.approx(lns.ROUTE_SHARE_PURE * 6.0)]
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_validators_masses_kept_step_by_step_are_the_recounted_ones(seed: int) -> None:
+    """Tests that the masses the validator keeps from step to step (instead of recounting every object at every
+    step: quadratic in a plan of 1 000 customers) are, after every step of an engine's plan, the recounted ones."""
+    from mocct_smt.steps import apply_step
+    from mocct_smt.validate import _move_masses, _site_masses
+
+    from ._random import random_instance
+
+    inst = random_instance(seed)
+    res = solve(inst, "astar", time_limit=20.0)
+    assert res.steps is not None
+    state = initial_state(inst)
+    masses = _site_masses(inst, state)
+    for step in res.steps:
+        state = apply_step(inst, state, step)
+        _move_masses(masses, step)
+        assert masses == _site_masses(inst, state)
