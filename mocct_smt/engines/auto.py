@@ -68,7 +68,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import applies, obtain
-from ..deadline import now
+from ..deadline import Deadline, now, preempting
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
@@ -398,7 +398,14 @@ def _with_routing_bound(inst: Instance, first: SolveResult, limit: float | None,
         # less than its share left: one LP of a 1 000-city tour cannot be stopped inside, and ran 1.5 s past
         # a 0.5 s remainder (the provers, which stop where they are, get the rest instead)
         return first
-    bound = obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
+    until = time.perf_counter() + seconds
+    try:
+        # the cut loop's Python (separation, the LP's rows) asks no deadline and ran 8-30 s past an 18 s share
+        # at 150 customers: it is stopped at its share's end, and the bound thrown away (the first plan stands)
+        with preempting(Deadline(until)):
+            bound = obtain(inst, "routing", view=view, deadline=until)
+    except DeadlineReached:
+        return first
     if bound is None or interrupt.requested() or bound.value <= 0:
         return first
     stats = {**first.stats, "bound_kind": bound.kind}

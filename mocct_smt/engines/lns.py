@@ -82,7 +82,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import applies, goal_named_sites, obtain
-from ..deadline import now
+from ..deadline import Deadline, now, preempting
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -553,8 +553,11 @@ def _routing_bound(inst: Instance, limit: float, deadline: float) -> Any:
         seconds = min(BOUND_SHARE * limit, deadline - now())
         if seconds <= 0:
             return None
-        # the routing bound reads time.perf_counter(), not the deadlines' clock
-        return obtain(inst, "routing", view=view, deadline=time.perf_counter() + seconds)
+        # the routing bound reads time.perf_counter(), not the deadlines' clock; its cut loop's Python asks no
+        # deadline (it ran 8-30 s past its share at 150 customers): stopped at the share's end, and thrown away
+        until = time.perf_counter() + seconds
+        with preempting(Deadline(until)):
+            return obtain(inst, "routing", view=view, deadline=until)
     except DeadlineReached:
         return None  # the limit came inside the bound (or the import of its LP solver): the start plan stands
 

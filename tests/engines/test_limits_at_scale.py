@@ -329,3 +329,33 @@ def test_the_validators_masses_kept_step_by_step_are_the_recounted_ones(seed: in
         state = apply_step(inst, state, step)
         _move_masses(masses, step)
         assert masses == _site_masses(inst, state)
+
+
+@pytest.mark.parametrize("engine", ["auto", "lns"])
+def test_a_routing_bound_that_asks_no_deadline_is_stopped_at_its_share(
+    clock: JumpClock, monkeypatch: pytest.MonkeyPatch, engine: str
+) -> None:
+    """Tests that a routing bound whose Python never asks the deadline (the cut loop's separation and LP rows ran
+    8-30 s past an 18 s share at 150 customers) is stopped at the end of its share (0.3 s of a 1 s limit here, by
+    a timer signal), and the engine goes on without it: auto keeps its first plan, lns has no bound."""
+    from mocct_smt.engines import auto, lns
+
+    inst = _pure_routing()
+    spun: list[int] = []
+
+    def obtain(inst: Instance, name: str, **kwargs: Any) -> Any:
+        spun.append(0)
+        while True:  # a computation that never asks
+            spun[-1] += 1
+
+    if engine == "auto":
+        monkeypatch.setattr(auto, "obtain", obtain)
+        direct = trivial_plan_of(inst)
+        from mocct_smt.plan import SolveResult
+
+        first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, {"kind": "direct"})
+        assert auto._with_routing_bound(inst, first, 1.0, clock.t) is first
+    else:
+        monkeypatch.setattr(lns, "obtain", obtain)
+        assert lns._routing_bound(inst, 1.0, clock.t + 1.0) is None
+    assert len(spun) == 1 and spun[0] > 0
