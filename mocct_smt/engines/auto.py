@@ -67,8 +67,8 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds import obtain
-from ..deadline import Deadline, now
+from ..bounds import applies, obtain
+from ..deadline import Deadline, now, preempting
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
@@ -241,7 +241,11 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
         race, quick = _large_race(inst, first, race, quick)
     if first is not None:
-        first = _with_routing_bound(inst, first, opts, limit, start)
+        try:
+            first = _with_routing_bound(inst, first, opts, limit, start)
+        except DeadlineReached as exc:
+            # the limit reached inside the bound (or the import of its LP solver): the first plan stands
+            return _finish(first, None, start, engines, stopped=exc.reason)
         if first.status is Status.OPTIMAL:
             engines["routing bound"] = {"status": "optimal", "kind": first.stats.of_family(AutoStats).bound_kind}
             return _finish(first, "routing bound", start, engines)
@@ -335,7 +339,7 @@ def _first_plan(
 
     ``None`` also when the goal holds at the start (astar proves that at once).
     """
-    t0 = time.perf_counter()
+    t0, begun = time.perf_counter(), now()
     progress = opts.progress
     found: list[tuple[float, tuple[Step, ...], str]] = []
     if initial is not None:
@@ -349,7 +353,10 @@ def _first_plan(
         progress(ProgressEvent("auto", incumbent=best[0], steps=best[1]))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
-        seconds = _route_seconds(view, limit)
+        if view is not None and view.pure and view.n > SMALL_ROUTING:
+            applies(inst, "routing")  # the routing bound's import (scipy: seconds when loaded) before any share
+        # PyVRP's share of what is left: the direct plan takes seconds at 1 000 customers
+        seconds = _route_seconds(view, None if limit is None else max(0.0, limit - (now() - begun)))
         if seconds > 0 and not interrupt.requested():
             routes = route_plan(inst, view, deadline=opts.deadline.within(seconds), seed=seed)
             if routes is not None:
@@ -378,7 +385,8 @@ def _with_routing_bound(
 
     The bound (:func:`~mocct_smt.bounds.routing.routing_lower_bound`,
     obtained with its premises checked) gets
-    :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one).
+    :data:`BOUND_SHARE` of the time limit (:data:`BOUND_SECONDS` without one),
+    and runs only when that much of the limit is left.
     """
     try:
         view = routing_view(inst)
@@ -386,10 +394,21 @@ def _with_routing_bound(
         return first
     if view is None or not view.pure or view.n <= SMALL_ROUTING or first.cost is None:
         return first
-    seconds = BOUND_SECONDS if limit is None else min(BOUND_SHARE * limit, limit - (now() - start))
-    if seconds <= 0:
+    if not applies(inst, "routing"):  # its premises (the import of its LP solver, if the first plan did not)
         return first
-    bound = obtain(inst, "routing", view=view, deadline=opts.deadline.within(seconds))
+    seconds = BOUND_SECONDS if limit is None else BOUND_SHARE * limit
+    if limit is not None and limit - (now() - start) < seconds:
+        # less than its share left: one LP of a 1 000-city tour cannot be stopped inside, and ran 1.5 s past
+        # a 0.5 s remainder (the provers, which stop where they are, get the rest instead)
+        return first
+    until = opts.deadline.within(seconds)
+    try:
+        # the cut loop's Python (separation, the LP's rows) asks no deadline and ran 8-30 s past an 18 s share
+        # at 150 customers: it is stopped at its share's end, and the bound thrown away (the first plan stands)
+        with preempting(until):
+            bound = obtain(inst, "routing", view=view, deadline=until)
+    except DeadlineReached:
+        return first
     if bound is None or interrupt.requested() or bound.value <= 0:
         return first
     stats = first.stats.updated(bound_kind=bound.kind)

@@ -80,8 +80,8 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds import goal_named_sites, obtain
-from ..deadline import Deadline, now
+from ..bounds import applies, goal_named_sites, obtain
+from ..deadline import Deadline, now, preempting
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -495,9 +495,12 @@ def _start_plan(
         found.append(_Start(direct[0], direct[1], "direct"))
     with contextlib.suppress(DeadlineReached):
         view = routing_view(inst)
-        routes = route_plan(inst, view, deadline=deadline.within(_route_seconds(view, limit)), seed=seed) if view else None
+        # PyVRP's share of what is left: the direct plan takes seconds at 1 000 customers
+        left = min(limit, _left(deadline))
+        routes = route_plan(inst, view, deadline=deadline.within(_route_seconds(view, left)), seed=seed) if view else None
         if routes is not None:
             found.append(_Start(routes[0], routes[1], "routes"))
+    get_engine("ons")  # its first import (scipy: a second on a loaded machine) before ons's share is measured
     left = _left(deadline)
     # with PyVRP's routes in hand ons is one more candidate; beside the direct plan alone, the main one
     share = ONS_SHARE if any(st.kind == "routes" for st in found) else ONS_SHARE_NO_ROUTES
@@ -543,14 +546,25 @@ def _instance_at(inst: Instance, state: State) -> Instance:
 
 
 def _routing_bound(inst: Instance, limit: float, deadline: Deadline) -> Any:
-    """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time (else ``None``)."""
+    """The routing lower bound, where its premises hold, with :data:`BOUND_SHARE` of the time, within ``deadline``,
+    else ``None``."""
+    if _left(deadline) <= 0:
+        return None  # the start plan took the time (PyVRP, ons): the bound would run past the limit
     try:
         view = routing_view(inst)
+        # its premises first: that imports its LP solver (scipy: seconds on a loaded machine) before its time is set
+        if view is None or not view.pure or not applies(inst, "routing"):
+            return None
+        seconds = min(BOUND_SHARE * limit, _left(deadline))
+        if seconds <= 0:
+            return None
+        # the routing bound reads time.perf_counter(), not the deadlines' clock; its cut loop's Python asks no
+        # deadline (it ran 8-30 s past its share at 150 customers): stopped at the share's end, and thrown away
+        until = deadline.within(seconds)
+        with preempting(until):
+            return obtain(inst, "routing", view=view, deadline=until)
     except DeadlineReached:
-        return None
-    if view is None or not view.pure:
-        return None
-    return obtain(inst, "routing", view=view, deadline=deadline.within(BOUND_SHARE * limit))
+        return None  # the limit came inside the bound (or the import of its LP solver): the start plan stands
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:

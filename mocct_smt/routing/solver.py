@@ -21,10 +21,11 @@ The routing problem handed to PyVRP
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Sequence
 from typing import Any
+
+import numpy as np
 
 from ..deadline import Deadline, current
 from ..errors import PlanError
@@ -34,7 +35,9 @@ from ..validate import validate_steps
 from .realise import assign_trips, routes_to_steps
 from .view import RoutingView, routing_view
 
-__all__ = ["DeadlineStop", "direct_trips", "distance_scale", "patience", "pyvrp_stop", "pyvrp_trips", "route_plan"]
+__all__ = [
+    "DeadlineStop", "direct_trips", "distance_scale", "patience", "pyvrp_stop", "pyvrp_trips", "route_plan", "solve_model",
+]
 
 #: Iterations without improvement after which PyVRP stops before its time (at least, and per customer).
 PATIENCE_MIN = 2_000
@@ -102,15 +105,21 @@ def patience(n: int) -> int:
     return max(PATIENCE_MIN, PATIENCE_PER_CUSTOMER * n)
 
 
+def _submatrix(inst: Instance, sites: Sequence[int]) -> np.ndarray:
+    """The distances between ``sites`` as a float array (``inf`` where no path)."""
+    idx = np.asarray(sites, dtype=np.intp)
+    return np.asarray(inst.dist, dtype=float)[np.ix_(idx, idx)]
+
+
 def distance_scale(inst: Instance, sites: Sequence[int]) -> float | None:
     """The factor that makes the distances between ``sites`` integers PyVRP can sum, or ``None``."""
-    d = inst.dist
-    finite = [d[a][b] for a in sites for b in sites if math.isfinite(d[a][b])]
-    top = max(finite, default=0.0)
+    sub = _submatrix(inst, sites)  # in numpy: a million entries at 1 000 sites
+    finite = sub[np.isfinite(sub)]
+    top = float(finite.max()) if finite.size else 0.0
     if top <= 0:
         return 1.0
     room = _INT_ROOM / (top * (len(sites) + 2))
-    integral = all(float(v).is_integer() for v in finite)
+    integral = bool(np.all(finite == np.round(finite)))
     factor = 1.0 if integral else 1000.0
     return min(factor, room) if room >= 1e-6 else None
 
@@ -135,6 +144,38 @@ def pyvrp_stop(deadline: Deadline, patience_iterations: int) -> Any:
     from pyvrp.stop import MultipleCriteria, NoImprovement
 
     return MultipleCriteria([DeadlineStop(deadline), NoImprovement(patience_iterations)])
+
+
+def _matrices(model: Any, inst: Instance, locs: dict[int, Any], scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """The distance and duration matrices of ``model``'s locations, as ``add_edge`` for every pair with a path
+    would give them: distances scaled and rounded, PyVRP's missing value where there is no path, durations 0."""
+    from pyvrp.constants import MAX_VALUE
+
+    order = {id(loc): i for i, loc in enumerate(model.locations)}
+    idx = np.array([order[id(loc)] for loc in locs.values()], dtype=np.intp)
+    sub = _submatrix(inst, list(locs))
+    known = np.isfinite(sub)
+    k = len(model.locations)
+    distance = np.full((k, k), MAX_VALUE, dtype=np.int64)
+    distance[np.ix_(idx, idx)] = np.where(known, np.round(np.where(known, sub, 0.0) * scale), MAX_VALUE)
+    np.fill_diagonal(distance, 0)
+    duration = np.where(distance == MAX_VALUE, MAX_VALUE, 0).astype(np.int64)
+    return distance, duration
+
+
+def solve_model(model: Any, inst: Instance, locs: dict[int, Any], scale: float, deadline: Deadline, n: int, seed: int) -> Any:
+    """PyVRP's search on ``model`` (its locations ``locs`` by site, no edges added) with the instance's
+    distances scaled by ``scale``, until ``deadline`` (:class:`DeadlineStop`) or :func:`patience`
+    iterations without improvement.
+
+    The distances go to PyVRP as one matrix: a million ``add_edge`` calls take seconds at 1 000 customers
+    (more than the route plan's share of a short limit). The model's building counts against the deadline.
+    """
+    import pyvrp
+
+    distance, duration = _matrices(model, inst, locs, scale)
+    data = model.data().replace(distance_matrices=[distance], duration_matrices=[duration])
+    return pyvrp.solve(data, stop=pyvrp_stop(deadline, patience(n)), seed=seed, display=False)
 
 
 def pyvrp_trips(inst: Instance, view: RoutingView, deadline: Deadline, seed: int = 0) -> list[list[list[int]]] | None:
@@ -175,16 +216,11 @@ def pyvrp_trips(inst: Instance, view: RoutingView, deadline: Deadline, seed: int
             kinds.append(("robot", r))
     if not kinds:
         return None
-    d = inst.dist
-    for a in sites:
-        for b in sites:
-            if a != b and math.isfinite(d[a][b]):
-                model.add_edge(locs[a], locs[b], distance=round(d[a][b] * scale))
     with warnings.catch_warnings():
         # PyVRP warns when its penalties saturate on a hard instance; the result says so too
         warnings.simplefilter("ignore")
         try:
-            result = model.solve(stop=pyvrp_stop(deadline, patience(view.n)), seed=seed, display=False)
+            result = solve_model(model, inst, locs, scale, deadline, view.n, seed)
         except KeyboardInterrupt:
             # Ctrl-C ends the routes' search like its time limit, without routes;
             # the caller sees it through mocct_smt.interrupt.requested()

@@ -23,12 +23,11 @@ Read-back (:func:`trips_of_steps`)
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Sequence
 
 from ..deadline import Deadline
-from ..routing.solver import distance_scale, patience, pyvrp_stop
+from ..routing.solver import distance_scale, solve_model
 from ..steps import Operation, Step
 from .context import TripContext
 from .geometry import Stop, Trip, TripGeometry, trip_sites
@@ -109,15 +108,10 @@ def fleet_trips(ctx: TripContext, deadline: Deadline, seed: int = 0) -> list[Tri
         return None
     for x in ctx.loose:
         model.add_client(locs[x], delivery=ctx.mass[x])
-    d = inst.dist
-    for a in sites:
-        for b in sites:
-            if a != b and math.isfinite(d[a][b]):
-                model.add_edge(locs[a], locs[b], distance=round(d[a][b] * scale))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            result = model.solve(stop=pyvrp_stop(deadline, patience(n)), seed=seed, display=False)
+            result = solve_model(model, inst, locs, scale, deadline, n, seed)
         except KeyboardInterrupt:
             return None
     if not result.is_feasible():
