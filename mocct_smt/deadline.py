@@ -272,7 +272,7 @@ def preempting(deadline: Deadline) -> Iterator[None]:
     previous = signal.signal(signal.SIGALRM, fire)
     try:
         # armed inside the try: a deadline already past fires at once (0 would disarm the timer)
-        signal.setitimer(signal.ITIMER_REAL, max(1e-6, deadline.at - time.perf_counter()))
+        signal.setitimer(signal.ITIMER_REAL, max(1e-6, deadline.at - now()))
         yield
     finally:
         try:

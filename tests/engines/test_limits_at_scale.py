@@ -24,7 +24,8 @@ from mocct_smt.deadline import Deadline, active, check
 from mocct_smt.encode import Encoding, Z3Terms
 from mocct_smt.engines import decompose as decompose_module
 from mocct_smt.engines import search as search_module
-from mocct_smt.engines.search import SearchLimits, best_first
+from mocct_smt.engines.base import EngineOptions
+from mocct_smt.engines.search import best_first
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.model import Instance
 from mocct_smt.routing.view import routing_view
@@ -84,7 +85,7 @@ def test_a_joint_expansion_asks_the_deadline_between_its_successors(clock: JumpC
         yield from many
 
     res = best_first(inst, succ, lambda s: 0.0, engine="test", proves_optimality=False,
-                     limits=SearchLimits(time_limit=5.0))
+                     limits=EngineOptions(Deadline.after(5.0)))
     assert res.stats["stopped"] == "time limit"
     assert res.stats["generated"] < len(many), "the expansion pushed every successor past the deadline"
 
@@ -241,13 +242,13 @@ def test_auto_gives_pyvrp_its_share_of_what_is_left(clock: JumpClock, monkeypatc
         clock.t += 4.0  # the direct plan took 4 s of the 10
         return trivial_plan(inst)
 
-    def routes(inst: Instance, view: Any, *, time_limit: float, seed: int = 0) -> Any:
-        asked.append(time_limit)
+    def routes(inst: Instance, view: Any, *, deadline: Deadline, seed: int = 0) -> Any:
+        asked.append(deadline.remaining())
         return None
 
     monkeypatch.setattr(auto, "trivial_plan", slow_direct)
     monkeypatch.setattr(auto, "route_plan", routes)
-    auto._first_plan(inst, 10.0, None)
+    auto._first_plan(inst, EngineOptions(Deadline.after(10.0)), 10.0, None)
     assert asked == [pytest.approx(auto.ROUTE_SHARE_PURE * 6.0)]
 
 
@@ -273,9 +274,9 @@ def test_auto_starts_no_routing_bound_with_less_than_its_share_left(
     direct = trivial_plan_of(inst)
     first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, {"kind": "direct"})
     start = clock.t - 10.0 * (1 - auto.BOUND_SHARE) - 0.01  # a little less than the share is left
-    assert auto._with_routing_bound(inst, first, 10.0, start) is first and built == []
+    assert auto._with_routing_bound(inst, first, EngineOptions(Deadline(start + 10.0)), 10.0, start) is first and built == []
     start = clock.t - 10.0 * (1 - auto.BOUND_SHARE) + 0.5  # the share and more
-    got = auto._with_routing_bound(inst, first, 10.0, start)
+    got = auto._with_routing_bound(inst, first, EngineOptions(Deadline(start + 10.0)), 10.0, start)
     assert built == ["routing"] and got.lower_bound is not None
 
 
@@ -300,14 +301,14 @@ def test_lns_gives_pyvrp_its_share_of_what_is_left(clock: JumpClock, monkeypatch
         clock.t += 4.0
         return trivial_plan(inst)
 
-    def routes(inst: Instance, view: Any, *, time_limit: float, seed: int = 0) -> Any:
-        asked.append(time_limit)
+    def routes(inst: Instance, view: Any, *, deadline: Deadline, seed: int = 0) -> Any:
+        asked.append(deadline.remaining())
         return None
 
     monkeypatch.setattr(lns, "trivial_plan", slow_direct)
     monkeypatch.setattr(lns, "route_plan", routes)
     monkeypatch.setattr(lns, "_ons", lambda *a, **k: None)  # the share asked is all this test reads
-    lns._start_plan(inst, 10.0, clock.t + 10.0, None, None, 0)
+    lns._start_plan(inst, 10.0, Deadline(clock.t + 10.0), None, 0)
     assert asked == [pytest.approx(lns.ROUTE_SHARE_PURE * 6.0)]
 
 
@@ -354,8 +355,8 @@ def test_a_routing_bound_that_asks_no_deadline_is_stopped_at_its_share(
         from mocct_smt.plan import SolveResult
 
         first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, {"kind": "direct"})
-        assert auto._with_routing_bound(inst, first, 1.0, clock.t) is first
+        assert auto._with_routing_bound(inst, first, EngineOptions(Deadline(clock.t + 1.0)), 1.0, clock.t) is first
     else:
         monkeypatch.setattr(lns, "obtain", obtain)
-        assert lns._routing_bound(inst, 1.0, clock.t + 1.0) is None
+        assert lns._routing_bound(inst, 1.0, Deadline(clock.t + 1.0)) is None
     assert len(spun) == 1 and spun[0] > 0
