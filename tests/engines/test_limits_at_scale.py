@@ -29,6 +29,7 @@ from mocct_smt.engines.search import best_first
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.model import Instance
 from mocct_smt.routing.view import routing_view
+from mocct_smt.stats import AutoStats
 from mocct_smt.steps import initial_state
 
 from ..conftest import DOMAINS
@@ -169,7 +170,7 @@ def test_lns_starts_no_routing_bound_when_its_start_took_the_time(
         raise AssertionError("the routing bound was started with no time left")
 
     monkeypatch.setattr(lns, "obtain", obtain)
-    assert lns._routing_bound(_pure_routing(), 10.0, clock.t - 1.0) is None
+    assert lns._routing_bound(_pure_routing(), 10.0, Deadline(clock.t - 1.0)) is None
 
 
 def test_pyvrp_gets_the_matrix_add_edge_would_give() -> None:
@@ -272,7 +273,7 @@ def test_auto_starts_no_routing_bound_with_less_than_its_share_left(
 
     monkeypatch.setattr(auto, "obtain", obtain)
     direct = trivial_plan_of(inst)
-    first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, {"kind": "direct"})
+    first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, AutoStats(kind="direct"))
     start = clock.t - 10.0 * (1 - auto.BOUND_SHARE) - 0.01  # a little less than the share is left
     assert auto._with_routing_bound(inst, first, EngineOptions(Deadline(start + 10.0)), 10.0, start) is first and built == []
     start = clock.t - 10.0 * (1 - auto.BOUND_SHARE) + 0.5  # the share and more
@@ -327,7 +328,7 @@ def test_the_validators_masses_kept_step_by_step_are_the_recounted_ones(seed: in
     state = initial_state(inst)
     masses = _site_masses(inst, state)
     for step in res.steps:
-        state = apply_step(inst, state, step)
+        state = apply_step(state, step)
         _move_masses(masses, step)
         assert masses == _site_masses(inst, state)
 
@@ -354,7 +355,7 @@ def test_a_routing_bound_that_asks_no_deadline_is_stopped_at_its_share(
         direct = trivial_plan_of(inst)
         from mocct_smt.plan import SolveResult
 
-        first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, {"kind": "direct"})
+        first = SolveResult(Status.FEASIBLE, direct[0], direct[1], None, "auto", inst.horizon, AutoStats(kind="direct"))
         assert auto._with_routing_bound(inst, first, EngineOptions(Deadline(clock.t + 1.0)), 1.0, clock.t) is first
     else:
         monkeypatch.setattr(lns, "obtain", obtain)
