@@ -6,31 +6,47 @@ inequality is NP-hard): each proposes candidate sets from the support graph
 of a solution ``x`` and keeps those whose inequality ``x`` violates. Every
 set they return gives a valid cut (the argument is in :mod:`.routing`); a
 solution for which they return nothing may still violate some cut, so the
-bound is then the optimum of the relaxation with the cuts found.
+bound is then the optimum of the relaxation with the cuts found. Whether a
+candidate is violated is computed exactly from ``x`` (:func:`violation`),
+whatever heuristic proposed it, so a heuristic may work on rounded numbers.
 
-Candidates: the connected components of the support without the depot; for
-every customer, the side of a minimum cut that separates it from the depot;
-the source side of one maximum flow that finds the most violated
-*fractional* capacity inequality x(δ(U)) ≥ 2m(U)/C exactly (a super-source
-feeds each customer ``i`` with ``2 m_i / C``: a cut with ``U`` on the source
-side costs ``x(δ(U)) − 2m(U)/C + 2m(V)/C``); and sets grown greedily from
-each customer by the node most strongly joined to them.
+Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
+2004):
+
+* the connected components of the support without the depot, and of the
+  support restricted to edges of value above ½ and above 1 (*connected
+  components*);
+* for every customer, the side of a minimum cut that separates it from the
+  depot;
+* the source side of one maximum flow that finds the most violated
+  *fractional* capacity inequality x(δ(U)) ≥ 2m(U)/C exactly (a super-source
+  feeds each customer ``i`` with ``2 m_i / C``: a cut with ``U`` on the
+  source side costs ``x(δ(U)) − 2m(U)/C + 2m(V)/C``);
+* sets grown greedily from every customer, and from every *shrunk*
+  supernode (the components of the edges of value 1 or more, which the
+  relaxation tends to keep together), by the node most strongly joined to
+  the set: each seed gives its most violated set along the way (*greedy
+  growing*, all seeds at once, vectorised).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 
-import networkx as nx
 import numpy as np
 import numpy.typing as npt
+from scipy.sparse import csr_array
+from scipy.sparse.csgraph import breadth_first_order, connected_components, maximum_flow
 
 from .network import RouteNetwork
 
-__all__ = ["violated_capacity_cuts", "violated_subtour_cuts"]
+__all__ = ["TOLERANCE", "node_matrix", "violated_capacity_cuts", "violated_subtour_cuts", "violation"]
 
 #: A violation smaller than this is solver noise, not a cut.
 TOLERANCE = 1e-6
+
+#: Flow capacities are integers for scipy's maximum flow: x scaled by this, rounded (the violation is rechecked exactly).
+_FLOW_SCALE = 1_000_000
 
 Expired = Callable[[], bool]
 
@@ -54,21 +70,39 @@ def violated_capacity_cuts(
     list of frozenset of int
         Distinct violated sets, the components first.
     """
-    support = _support(net, x)
+    w = node_matrix(net, x)
     found: dict[frozenset[int], None] = {}
 
-    def offer(sets: Iterable[frozenset[int]]) -> None:
-        for u in sets:
-            if u and 0 not in u and _violation(net, x, u) > TOLERANCE:
-                found.setdefault(u, None)
+    def offer(sets: list[frozenset[int]]) -> None:
+        sets = [u for u in dict.fromkeys(sets) if u and 0 not in u and u not in found]
+        if not sets:
+            return
+        for u, v in zip(sets, violation(net, w, sets), strict=True):
+            if v > TOLERANCE:
+                found[u] = None
 
-    rest = support.subgraph(range(1, net.n_nodes))
-    offer(frozenset(c) for c in nx.connected_components(rest))
-    for finder in (_fractional_cut, _customer_cuts, _greedy_sets):
+    for threshold in (0.0, 0.5, 1.0 - TOLERANCE):
+        offer(_components(w, threshold))
+    for finder in (_fractional_cut, _greedy_sets, _customer_cuts):
         if expired():
             break
-        offer(finder(net, support, expired))
+        offer(finder(net, w, expired))
     return list(found)
+
+
+def violation(net: RouteNetwork, w: npt.NDArray[np.float64], sets: list[frozenset[int]]) -> npt.NDArray[np.float64]:
+    """2⌈m(U)/C⌉ − x(δ(U)) for each set, from the node-by-node matrix ``w`` of ``x``.
+
+    x(δ(U)) is the sum of the degrees in ``U`` less twice the edges inside:
+    Σ_{u∈U} deg(u) − Σ_{u,v∈U} w[u, v] (``w`` symmetric, zero diagonal).
+    """
+    member = np.zeros((len(sets), net.n_nodes))
+    for k, u in enumerate(sets):
+        member[k, list(u)] = 1.0
+    deg = w.sum(axis=1)
+    inside = np.einsum("kn,kn->k", member @ w, member)
+    need = np.array([2.0 * net.trips_out(u) for u in sets])
+    return np.asarray(need - (member @ deg - inside), dtype=np.float64)
 
 
 def violated_subtour_cuts(net: RouteNetwork, x: npt.NDArray[np.float64]) -> list[frozenset[int]]:
@@ -86,64 +120,100 @@ def violated_subtour_cuts(net: RouteNetwork, x: npt.NDArray[np.float64]) -> list
     list of frozenset of int
         Empty exactly when the support is one tour through every node.
     """
-    support = _support(net, x)
-    return [frozenset(c) for c in nx.connected_components(support) if 0 not in c]
+    _, label = connected_components(_graph(node_matrix(net, x), TOLERANCE), directed=False)
+    return [frozenset(np.flatnonzero(label == c).tolist()) for c in np.unique(label) if label[0] != c]
 
 
-def _support(net: RouteNetwork, x: npt.NDArray[np.float64]) -> nx.Graph:
-    g = nx.Graph()
-    g.add_nodes_from(range(net.n_nodes))
-    for k in np.flatnonzero(x > TOLERANCE):
-        g.add_edge(int(net.tail[k]), int(net.head[k]), capacity=float(x[k]))
-    return g
+def node_matrix(net: RouteNetwork, x: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """The symmetric node-by-node matrix of ``x`` (values at most :data:`TOLERANCE` dropped)."""
+    w = np.zeros((net.n_nodes, net.n_nodes))
+    keep = x > TOLERANCE
+    w[net.tail[keep], net.head[keep]] = x[keep]
+    w[net.head[keep], net.tail[keep]] = x[keep]
+    return w
 
 
-def _violation(net: RouteNetwork, x: npt.NDArray[np.float64], u: frozenset[int]) -> float:
-    return 2 * net.trips_out(u) - float(x[net.cut_edges(u)].sum())
+def _graph(w: npt.NDArray[np.float64], threshold: float) -> csr_array:
+    return csr_array(np.where(w > threshold, 1.0, 0.0))
 
 
-def _fractional_cut(net: RouteNetwork, support: nx.Graph, expired: Expired) -> list[frozenset[int]]:
-    flow = nx.DiGraph()
-    for a, b, data in support.edges(data=True):
-        flow.add_edge(a, b, capacity=data["capacity"])
-        flow.add_edge(b, a, capacity=data["capacity"])
-    source = net.n_nodes
+def _components(w: npt.NDArray[np.float64], threshold: float) -> list[frozenset[int]]:
+    """The components, without the depot, of the edges above ``threshold``."""
+    rest = w[1:, 1:]
+    _, label = connected_components(_graph(rest, threshold), directed=False)
+    return [frozenset((np.flatnonzero(label == c) + 1).tolist()) for c in np.unique(label)]
+
+
+def _source_side(cap: npt.NDArray[np.int64], source: int, sink: int) -> npt.NDArray[np.intp]:
+    """The nodes reachable from ``source`` in the residual graph of a maximum flow (a minimum cut's source side)."""
+    graph = csr_array(cap)
+    flow = maximum_flow(graph, source, sink).flow.toarray()
+    residual = csr_array(np.where(cap - flow > 0, 1, 0))
+    return np.asarray(breadth_first_order(residual, source, directed=True, return_predecessors=False), dtype=np.intp)
+
+
+def _fractional_cut(net: RouteNetwork, w: npt.NDArray[np.float64], expired: Expired) -> list[frozenset[int]]:
+    n = net.n_nodes
+    cap = np.zeros((n + 1, n + 1), dtype=np.int64)
+    cap[:n, :n] = np.rint(w * _FLOW_SCALE).astype(np.int64)
     for v, m in enumerate(net.demand):
         if m:
-            flow.add_edge(source, v, capacity=2 * m / net.capacity)
-    if 0 not in flow:
-        return []
-    _, (side, _) = nx.minimum_cut(flow, source, 0)
-    return [frozenset(side - {source})]
+            cap[n, v] = int(round(2 * m / net.capacity * _FLOW_SCALE))
+    side = _source_side(cap, n, 0)
+    return [frozenset(int(v) for v in side if v != n)]
 
 
-def _customer_cuts(net: RouteNetwork, support: nx.Graph, expired: Expired) -> list[frozenset[int]]:
-    sets = []
+def _customer_cuts(net: RouteNetwork, w: npt.NDArray[np.float64], expired: Expired) -> list[frozenset[int]]:
+    cap = np.rint(w * _FLOW_SCALE).astype(np.int64)
+    sets: list[frozenset[int]] = []
+    seen: set[int] = set()
     for v, m in enumerate(net.demand):
         if expired():
             break
-        if m and nx.has_path(support, v, 0):
-            value, (side, _) = nx.minimum_cut(support, v, 0)
-            if value < 2 * net.trips_out(frozenset(side)):
-                sets.append(frozenset(side))
+        if m and v not in seen:
+            side = frozenset(_source_side(cap, v, 0).tolist())
+            if 0 not in side:
+                # a set found from one customer is the same minimum cut for the others inside it, mostly: skip them
+                seen |= side
+                sets.append(side)
     return sets
 
 
-def _greedy_sets(net: RouteNetwork, support: nx.Graph, expired: Expired) -> list[frozenset[int]]:
-    sets = []
-    for seed, m in enumerate(net.demand):
-        if expired():
+def _greedy_sets(net: RouteNetwork, w: npt.NDArray[np.float64], expired: Expired) -> list[frozenset[int]]:
+    """Grow every seed by its most strongly joined node; each seed's most violated set on the way."""
+    n = net.n_nodes
+    demand = np.array(net.demand, dtype=np.float64)
+    seeds = [frozenset({v}) for v in range(1, n) if net.demand[v]]
+    _, label = connected_components(_graph(w[1:, 1:], 1.0 - TOLERANCE), directed=False)
+    seeds += [frozenset((np.flatnonzero(label == c) + 1).tolist()) for c in np.unique(label)]
+    seeds = list(dict.fromkeys(seeds))
+    k = len(seeds)
+    inside = np.zeros((k, n), dtype=bool)
+    for i, s in enumerate(seeds):
+        inside[i, list(s)] = True
+    deg = w.sum(axis=1)
+    joined = inside.astype(np.float64) @ w  # x(S : v) for every seed S and node v
+    cut = inside @ deg - np.einsum("kn,kn->k", joined, inside)
+    mass = inside @ demand
+    best = np.full(k, TOLERANCE)
+    best_set: list[frozenset[int] | None] = [None] * k
+    alive = np.ones(k, dtype=bool)
+    rows = np.arange(k)
+    for _ in range(n):
+        if not alive.any():
             break
-        if not m:
-            continue
-        grown = {seed}
-        weight = {v: w["capacity"] for v, w in support[seed].items() if v != 0}
-        while weight:
-            best = max(weight, key=lambda v: (weight[v], -v))
-            grown.add(best)
-            del weight[best]
-            for v, w in support[best].items():
-                if v != 0 and v not in grown:
-                    weight[v] = weight.get(v, 0.0) + w["capacity"]
-            sets.append(frozenset(grown))
-    return sets
+        score = np.where(inside, -1.0, joined)
+        score[:, 0] = -1.0
+        pick = np.argmax(score, axis=1)
+        alive &= score[rows, pick] > TOLERANCE
+        grow = np.flatnonzero(alive)
+        p = pick[grow]
+        cut[grow] += deg[p] - 2.0 * joined[grow, p]
+        mass[grow] += demand[p]
+        inside[grow, p] = True
+        joined[grow] += w[p]
+        viol = 2.0 * np.ceil(mass[grow] / net.capacity - 1e-12) - cut[grow]
+        for i, v in zip(grow[viol > best[grow]], viol[viol > best[grow]], strict=True):
+            best[i] = v
+            best_set[i] = frozenset(np.flatnonzero(inside[i]).tolist())
+    return [s for s in best_set if s is not None]

@@ -19,12 +19,13 @@ from enum import Enum
 
 import numpy as np
 import numpy.typing as npt
-from scipy.optimize import Bounds, LinearConstraint, milp
+from scipy.optimize import Bounds, LinearConstraint, linprog, milp
 from scipy.sparse import coo_array, csr_array, vstack
 
+from .cuts import node_matrix, violation
 from .network import RouteNetwork
 
-__all__ = ["Outcome", "Relaxation", "Shape", "Solved"]
+__all__ = ["CutLP", "Outcome", "Priced", "Relaxation", "Shape", "Solved"]
 
 
 class Shape(Enum):
@@ -203,3 +204,142 @@ class Relaxation:
             v.append(-np.ones(n_y))
         rows, cols, vals = np.concatenate(r), np.concatenate(k), np.concatenate(v)
         return csr_array(coo_array((vals, (rows, cols)), shape=(net.n_nodes, n_vars)))
+
+
+@dataclass(frozen=True)
+class Priced:
+    """One solve of a :class:`CutLP`.
+
+    Attributes
+    ----------
+    outcome
+        How HiGHS ended (``OPTIMAL`` also when columns with negative reduced
+        cost are left: the restricted LP was solved).
+    bound
+        The value of the dual solution scaled into feasibility on *every*
+        edge (:meth:`CutLP.solve`): a proven lower bound on the LP over the
+        whole network with the pool's cuts, whatever edges the restricted LP
+        held. ``None`` without an optimal solve.
+    x
+        The restricted LP's solution, a value per edge of the network (0 off
+        the active edges).
+    priced
+        The inactive edges whose reduced cost is negative, most negative first.
+    """
+
+    outcome: Outcome
+    bound: float | None
+    x: npt.NDArray[np.float64] | None
+    priced: npt.NDArray[np.intp]
+
+
+@dataclass
+class CutLP:
+    """The LP of rounded capacity cuts, min c·x with x(δ(U)) ≥ 2⌈m(U)/C⌉ and x ≥ 0, by column generation.
+
+    The restricted LP holds the ``active`` edges only, so its rows stay
+    short on a complete graph (a cut of ``|U|`` nodes crosses
+    ``|U|·(n − |U|)`` edges). Its bound is nevertheless proven for the
+    whole network: for duals ``y ≥ 0`` of the cut rows, every edge ``e``
+    has ``s_e = Σ_{U : e ∈ δ(U)} y_U``, and ``θ·y`` with ``θ = min(1, min_e
+    c_e / s_e)`` is feasible for the dual of the LP on every edge (each
+    dual row ``s_e ≤ c_e`` holds), so by weak duality ``θ·Σ_U y_U·2⌈m(U)/C⌉``
+    is at most that LP's optimum, which is at most the optimum of the
+    integer relaxation, which is at most every plan's walks (:mod:`.routing`).
+    The bound is computed here from ``y`` and the costs, not read from HiGHS.
+
+    Attributes
+    ----------
+    net
+        The network.
+    active
+        Which edges the restricted LP holds.
+    cuts
+        The cut sets (the depot in none), the pool.
+    rows
+        Which of them the restricted LP holds: a cut leaves it when it has
+        no dual and is not tight (the optimum stays optimal without it), and
+        comes back through :meth:`violated`, after which it stays (so that
+        alternative optima cannot cycle a cut in and out).
+    """
+
+    net: RouteNetwork
+    active: npt.NDArray[np.bool_]
+    cuts: list[frozenset[int]] = field(default_factory=list)
+    rows: list[bool] = field(default_factory=list)
+    _sticky: set[int] = field(default_factory=set)
+    _members: list[npt.NDArray[np.bool_]] = field(default_factory=list)
+
+    def add(self, sets: list[frozenset[int]]) -> int:
+        """Add the sets not in the pool yet; return how many were new."""
+        known = set(self.cuts)
+        new = [u for u in dict.fromkeys(sets) if u not in known]
+        for u in new:
+            row = np.zeros(self.net.n_nodes, dtype=bool)
+            row[list(u)] = True
+            self._members.append(row)
+        self.cuts.extend(new)
+        self.rows.extend([True] * len(new))
+        return len(new)
+
+    def violated(self, x: npt.NDArray[np.float64], tolerance: float) -> int:
+        """Put back into the LP the pool's cuts that ``x`` violates; return how many."""
+        out = [k for k, on in enumerate(self.rows) if not on]
+        if not out:
+            return 0
+        short = violation(self.net, node_matrix(self.net, x), [self.cuts[k] for k in out])
+        back = [k for k, v in zip(out, short, strict=True) if v > tolerance]
+        for k in back:
+            self.rows[k] = True
+            self._sticky.add(k)
+        return len(back)
+
+    def solve(self, time_limit: float | None) -> Priced:
+        """Solve the restricted LP, price every edge, and certify a bound from the duals.
+
+        Parameters
+        ----------
+        time_limit
+            Seconds HiGHS may use (``None``: no limit; at most 0: no solve).
+
+        Returns
+        -------
+        Priced
+        """
+        none = np.zeros(0, dtype=np.intp)
+        if not any(self.rows) or (time_limit is not None and time_limit <= 0):
+            return Priced(Outcome.TIMEOUT, None, None, none)
+        net = self.net
+        cols = np.flatnonzero(self.active)
+        held = np.flatnonzero(self.rows)
+        members = np.array([self._members[k] for k in held])
+        crossing = members[:, net.tail[cols]] != members[:, net.head[cols]]
+        need = np.array([2.0 * net.trips_out(self.cuts[k]) for k in held])
+        a = csr_array(crossing.astype(np.float64))
+        limit = np.inf if time_limit is None else max(time_limit, 1e-3)
+        # scipy takes a sparse A_ub (its stubs say arrays only)
+        res = linprog(  # type: ignore[call-overload]
+            net.cost[cols], A_ub=-a, b_ub=-need, bounds=(0, None), method="highs", options={"time_limit": limit}
+        )
+        if res.status == 2:
+            return Priced(Outcome.INFEASIBLE, math.inf, None, none)
+        if res.status != 0 or res.x is None:
+            return Priced(Outcome.TIMEOUT if res.status == 1 else Outcome.FAILED, None, None, none)
+        y = np.maximum(-np.asarray(res.ineqlin.marginals, dtype=np.float64), 0.0)
+        x = np.zeros(net.n_edges)
+        x[cols] = res.x
+        slack = crossing @ res.x - need
+        for k, yk, sk in zip(held, y, slack, strict=True):
+            if yk <= 0 and sk > 1e-6 and k not in self._sticky:
+                self.rows[k] = False
+        used = np.flatnonzero(y > 0)
+        load = np.zeros(net.n_edges)
+        if len(used):
+            sub = members[used]
+            load = y[used] @ (sub[:, net.tail] != sub[:, net.head])
+        reduced = net.cost - load
+        priced = np.flatnonzero((reduced < -1e-9 * np.maximum(1.0, net.cost)) & ~self.active)
+        priced = priced[np.argsort(reduced[priced], kind="stable")]
+        over = load > net.cost
+        theta = 1.0 if not over.any() else float(np.min(net.cost[over] / load[over]))
+        return Priced(Outcome.OPTIMAL, max(theta, 0.0) * float(y @ need), x, priced)

@@ -90,12 +90,16 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import numpy as np
+import numpy.typing as npt
+
+from ..deadline import check
 from ..model import Instance
 from ..routing.view import RoutingView, routing_view
-from .cuts import violated_capacity_cuts, violated_subtour_cuts
+from .cuts import TOLERANCE, violated_capacity_cuts, violated_subtour_cuts
 from .network import RouteNetwork, route_network
 from .premises import AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise
-from .relaxation import Outcome, Relaxation, Shape
+from .relaxation import CutLP, Outcome, Relaxation, Shape
 
 __all__ = [
     "PREMISES",
@@ -274,16 +278,77 @@ def capacity_cut_bound(
         ``"rci-milp"``; ``None`` when no model ended in time.
     """
     clock = _Clock(deadline)
-    model = Relaxation(net, Shape.WALKS)
+
+    def separate(x: npt.NDArray[np.float64]) -> list[frozenset[int]]:
+        return violated_capacity_cuts(net, x, clock.expired)
+
     customers = [frozenset({v}) for v, m in enumerate(net.demand) if m]
-    model.add([*customers, frozenset(range(1, net.n_nodes))])
-    lp = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired))
-    if lp is None or odd_limit is None or not lp.exact or math.isinf(lp.value):
-        return lp
-    model.integral, model.odd_limit = True, odd_limit
-    mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.expired), kind="rci-milp")
+    pool = [*customers, frozenset(range(1, net.n_nodes))]
+    lp = _priced_loop(CutLP(net, _start_edges(net), []), pool, clock, separate)
+    if lp is None:
+        return None
+    bound, cuts = lp
+    if odd_limit is None or not bound.exact or math.isinf(bound.value):
+        return bound
+    model = Relaxation(net, Shape.WALKS, integral=True, odd_limit=odd_limit)
+    model.add(cuts)
+    mip = _cut_loop(model, clock, separate, kind="rci-milp")
     # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
-    return mip if mip is not None and mip.value >= lp.value - _SLACK * max(1.0, abs(lp.value)) else lp
+    return mip if mip is not None and mip.value >= bound.value - _SLACK * max(1.0, abs(bound.value)) else bound
+
+
+#: Edges of each node to its nearest others that the priced LP starts with (the depot keeps all of its own).
+START_NEIGHBOURS = 8
+
+#: Priced edges added to the restricted LP in one round, at most.
+PRICED_PER_ROUND = 200
+
+
+def _start_edges(net: RouteNetwork) -> npt.NDArray[np.bool_]:
+    """The depot's edges and each node's :data:`START_NEIGHBOURS` cheapest: a sparse start for the priced LP."""
+    keep = (net.tail == 0) | (net.head == 0)
+    order = np.argsort(net.cost, kind="stable")
+    seen = np.zeros(net.n_nodes, dtype=np.intp)
+    for k in order:
+        a, b = net.tail[k], net.head[k]
+        if seen[a] < START_NEIGHBOURS or seen[b] < START_NEIGHBOURS:
+            keep[k] = True
+            seen[a] += 1
+            seen[b] += 1
+    return keep
+
+
+def _priced_loop(
+    lp: CutLP,
+    pool: list[frozenset[int]],
+    clock: _Clock,
+    separate: Callable[[npt.NDArray[np.float64]], list[frozenset[int]]],
+) -> tuple[RoutingBound, list[frozenset[int]]] | None:
+    """Price edges in and separate cuts until neither finds anything, or time is up: the LP bound and its cuts.
+
+    Every round's bound is proven (:class:`~.relaxation.CutLP`), so the best of
+    them is kept; ``exact`` when the last round priced no edge and found no cut.
+    """
+    lp.add(pool)
+    best: float | None = None
+    while True:
+        check()  # the active solve's own limit ends the bound too (its caller keeps its plan)
+        solved = lp.solve(clock.left())
+        if solved.bound is not None:
+            best = solved.bound if best is None else max(best, solved.bound)
+        if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
+            found = _bound_or_none(best, "rci-lp", solved.outcome is Outcome.INFEASIBLE)
+            return None if found is None else (found, lp.cuts)
+        if len(solved.priced):
+            lp.active[solved.priced[:PRICED_PER_ROUND]] = True
+            continue
+        if lp.violated(solved.x, TOLERANCE):
+            continue
+        cuts = separate(solved.x)
+        if clock.expired():
+            return RoutingBound(best or 0.0, "rci-lp", False), lp.cuts
+        if not lp.add(cuts):
+            return RoutingBound(best or 0.0, "rci-lp", True), lp.cuts
 
 
 def _cut_loop(
