@@ -48,6 +48,12 @@ TOLERANCE = 1e-6
 #: Flow capacities are integers for scipy's maximum flow: x scaled by this, rounded (the violation is rechecked exactly).
 _FLOW_SCALE = 1_000_000
 
+#: The effective capacities (as shares of C) of the fractional separator's flows.
+FRACTIONAL_SCALES = (1.0, 0.9, 0.8, 0.7)
+
+#: Rounds of single-node moves that :func:`_improved` tries on each candidate set.
+LOCAL_ROUNDS = 3
+
 Expired = Callable[[], bool]
 
 
@@ -83,10 +89,15 @@ def violated_capacity_cuts(
 
     for threshold in (0.0, 0.5, 1.0 - TOLERANCE):
         offer(_components(w, threshold))
+    candidates: list[frozenset[int]] = []
     for finder in (_fractional_cut, _greedy_sets, _customer_cuts):
         if expired():
             break
-        offer(finder(net, w, expired))
+        sets = finder(net, w, expired)
+        offer(sets)
+        candidates += sets
+    if not expired():
+        offer(_improved(net, w, [*candidates, *found]))
     return list(found)
 
 
@@ -153,14 +164,24 @@ def _source_side(cap: npt.NDArray[np.int64], source: int, sink: int) -> npt.NDAr
 
 
 def _fractional_cut(net: RouteNetwork, w: npt.NDArray[np.float64], expired: Expired) -> list[frozenset[int]]:
+    """The most violated fractional inequality's set, and those for smaller effective capacities.
+
+    With ``C' < C`` the same flow finds the set minimising x(δ(U)) − 2m(U)/C',
+    which favours heavier sets, whose rounded requirement is often above
+    their fractional one.
+    """
     n = net.n_nodes
     cap = np.zeros((n + 1, n + 1), dtype=np.int64)
     cap[:n, :n] = np.rint(w * _FLOW_SCALE).astype(np.int64)
-    for v, m in enumerate(net.demand):
-        if m:
-            cap[n, v] = int(round(2 * m / net.capacity * _FLOW_SCALE))
-    side = _source_side(cap, n, 0)
-    return [frozenset(int(v) for v in side if v != n)]
+    sets = []
+    for scale in FRACTIONAL_SCALES:
+        if expired():
+            break
+        for v, m in enumerate(net.demand):
+            if m:
+                cap[n, v] = int(round(2 * m / (scale * net.capacity) * _FLOW_SCALE))
+        sets.append(frozenset(int(v) for v in _source_side(cap, n, 0) if v != n))
+    return sets
 
 
 def _customer_cuts(net: RouteNetwork, w: npt.NDArray[np.float64], expired: Expired) -> list[frozenset[int]]:
@@ -217,3 +238,34 @@ def _greedy_sets(net: RouteNetwork, w: npt.NDArray[np.float64], expired: Expired
             best[i] = v
             best_set[i] = frozenset(np.flatnonzero(inside[i]).tolist())
     return [s for s in best_set if s is not None]
+
+
+def _improved(net: RouteNetwork, w: npt.NDArray[np.float64], sets: list[frozenset[int]]) -> list[frozenset[int]]:
+    """Each set after up to :data:`LOCAL_ROUNDS` best single-node moves (in or out) that raise its rounded violation."""
+    sets = list(dict.fromkeys(u for u in sets if u))
+    if not sets:
+        return []
+    deg = w.sum(axis=1)
+    demand = np.array(net.demand, dtype=np.float64)
+    out = []
+    for u in sets:
+        inside = np.zeros(net.n_nodes, dtype=bool)
+        inside[list(u)] = True
+        for _ in range(LOCAL_ROUNDS):
+            joined = w @ inside
+            cut = float(deg @ inside - joined @ inside)
+            mass = float(demand @ inside)
+            # flipping v changes the cut by deg(v) − 2 x(S : v) when it joins, by −deg(v) + 2 x(S − v : v) when it leaves
+            sign = np.where(inside, -1.0, 1.0)
+            new_cut = cut + sign * (deg - 2.0 * joined)
+            new_mass = mass + sign * demand
+            viol = 2.0 * np.ceil(new_mass / net.capacity - 1e-9) - new_cut
+            viol[0] = -np.inf
+            viol[inside & (inside.sum() == 1)] = -np.inf
+            here = 2.0 * np.ceil(mass / net.capacity - 1e-9) - cut
+            v = int(np.argmax(viol))
+            if viol[v] <= here + TOLERANCE:
+                break
+            inside[v] = not inside[v]
+        out.append(frozenset(np.flatnonzero(inside).tolist()))
+    return out

@@ -23,7 +23,7 @@ import numpy.typing as npt
 from ..model import Instance
 from ..routing.view import RoutingView
 
-__all__ = ["RouteNetwork", "route_network"]
+__all__ = ["RouteNetwork", "bins_needed", "route_network"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -70,9 +70,47 @@ class RouteNetwork:
         return np.flatnonzero(mask[self.tail] != mask[self.head])
 
     def trips_out(self, inside: frozenset[int]) -> int:
-        """⌈m(U)/C⌉: the fewest tows that can carry the customers of ``inside`` out of it."""
-        mass = sum(self.demand[v] for v in inside)
-        return -(-mass // self.capacity)
+        """The fewest tows that can carry the customers of ``inside`` out of it: :func:`bins_needed` of their masses.
+
+        At least ⌈m(U)/C⌉, more where heavy customers cannot share a tow
+        (the argument is in :mod:`.routing`).
+        """
+        return bins_needed([self.demand[v] for v in inside if self.demand[v]], self.capacity)
+
+
+def bins_needed(masses: list[int], capacity: int) -> int:
+    """A lower bound on the bins of size ``capacity`` that hold ``masses``: Martello and Toth's L2.
+
+    For ``0 ≤ α ≤ C/2``: the masses above ``C − α`` each need a bin that no
+    mass of ``α`` or more can share; the other masses above ``C/2`` each need
+    a bin of their own too; and the masses in ``[α, C/2]`` fill at most the
+    room those bins leave, the rest needing whole bins by volume. The bound
+    is the largest over the ``α`` that matter (0 and each small mass), and
+    is never below ⌈Σ masses / C⌉ (``α = 0`` with no mass above ``C/2``).
+
+    Parameters
+    ----------
+    masses
+        Positive integer masses, each at most ``capacity``.
+    capacity
+        The bin size.
+
+    Returns
+    -------
+    int
+    """
+    best = -(-sum(masses) // capacity)
+    big = [m for m in masses if 2 * m > capacity]
+    if not big:
+        return best
+    small = [m for m in masses if 2 * m <= capacity]
+    for alpha in dict.fromkeys([0, *small]):
+        j1 = sum(1 for m in big if m > capacity - alpha)
+        j2 = [m for m in big if m <= capacity - alpha]
+        room = len(j2) * capacity - sum(j2)
+        rest = sum(m for m in small if m >= alpha) - room
+        best = max(best, j1 + len(j2) + max(0, -(-rest // capacity)))
+    return best
 
 
 def route_network(inst: Instance, view: RoutingView, *, other_sites: bool) -> RouteNetwork:
