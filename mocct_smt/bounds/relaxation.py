@@ -206,6 +206,10 @@ class Relaxation:
         return csr_array(coo_array((vals, (rows, cols)), shape=(net.n_nodes, n_vars)))
 
 
+#: A cut leaves the priced LP when it has no dual and x clears it by more than this (see :class:`CutLP`).
+DROP_SLACK = 1.0
+
+
 @dataclass(frozen=True)
 class Priced:
     """One solve of a :class:`CutLP`.
@@ -258,7 +262,7 @@ class CutLP:
         The cut sets (the depot in none), the pool.
     rows
         Which of them the restricted LP holds: a cut leaves it when it has
-        no dual and is not tight (the optimum stays optimal without it), and
+        no dual and ``x`` clears it by more than :data:`DROP_SLACK` (the optimum stays optimal without it), and
         comes back through :meth:`violated`, after which it stays (so that
         alternative optima cannot cycle a cut in and out).
     """
@@ -330,7 +334,7 @@ class CutLP:
         x[cols] = res.x
         slack = crossing @ res.x - need
         for k, yk, sk in zip(held, y, slack, strict=True):
-            if yk <= 0 and sk > 1e-6 and k not in self._sticky:
+            if yk <= 0 and sk > DROP_SLACK and k not in self._sticky:
                 self.rows[k] = False
         used = np.flatnonzero(y > 0)
         load = np.zeros(net.n_edges)

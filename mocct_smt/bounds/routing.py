@@ -298,10 +298,10 @@ def capacity_cut_bound(
 
 
 #: Edges of each node to its nearest others that the priced LP starts with (the depot keeps all of its own).
-START_NEIGHBOURS = 8
+START_NEIGHBOURS = 12
 
 #: Priced edges added to the restricted LP in one round, at most.
-PRICED_PER_ROUND = 200
+PRICED_PER_ROUND = 400
 
 
 def _start_edges(net: RouteNetwork) -> npt.NDArray[np.bool_]:
@@ -339,37 +339,14 @@ def _priced_loop(
         if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
             found = _bound_or_none(best, "rci-lp", solved.outcome is Outcome.INFEASIBLE)
             return None if found is None else (found, lp.cuts)
-        if len(solved.priced):
-            lp.active[solved.priced[:PRICED_PER_ROUND]] = True
-            continue
-        if lp.violated(solved.x, TOLERANCE):
-            continue
+        # edges priced in and cuts found go into the next solve together (every cut is valid whatever x found it)
+        lp.active[solved.priced[:PRICED_PER_ROUND]] = True
+        back = lp.violated(solved.x, TOLERANCE)
         cuts = separate(solved.x)
         if clock.expired():
             return RoutingBound(best or 0.0, "rci-lp", False), lp.cuts
-        if not lp.add(cuts):
+        if not lp.add(cuts) and not back and not len(solved.priced):
             return RoutingBound(best or 0.0, "rci-lp", True), lp.cuts
-
-
-def _cut_loop(
-    model: Relaxation,
-    clock: _Clock,
-    separate: Callable[..., list[frozenset[int]]],
-    kind: str = "rci-lp",
-) -> RoutingBound | None:
-    """Solve, add the violated cuts, solve again, until none is found or time is up."""
-    best: float | None = None
-    while True:
-        solved = model.solve(clock.left())
-        if solved.bound is not None:
-            best = solved.bound if best is None else max(best, solved.bound)
-        if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
-            return _bound_or_none(best, kind, solved.outcome is Outcome.INFEASIBLE)
-        cuts = separate(solved.x)
-        if clock.expired():
-            return _bound_or_none(best, kind, False)
-        if not model.add(cuts):
-            return _bound_or_none(best, kind, True)
 
 
 def _bound_or_none(best: float | None, kind: str, exact: bool) -> RoutingBound | None:
