@@ -93,7 +93,8 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from ..deadline import check
+from ..deadline import check, current
+from ..errors import DeadlineReached
 from ..model import Instance
 from ..routing.view import RoutingView, routing_view
 from .cuts import TOLERANCE, violated_capacity_cuts, violated_subtour_cuts
@@ -144,17 +145,32 @@ NO_BOUND = RoutingBound(0.0, "none", False)
 
 
 class _Clock:
-    """Time left before a :func:`time.perf_counter` deadline (``None``: no deadline)."""
+    """Time left before a :func:`time.perf_counter` deadline (``None``: no deadline), and the active solve's own limit.
+
+    The active :class:`~mocct_smt.deadline.Deadline` (time, memory, Ctrl-C,
+    a stop request) ends the bound too: :meth:`expired` asks it
+    (:func:`~mocct_smt.deadline.check`) and every HiGHS call gets no more
+    than the time it leaves. The bound then comes back with what it proved
+    so far; the solve's next check stops the engine.
+    """
 
     def __init__(self, deadline: float | None) -> None:
         self.deadline = deadline
 
     def left(self) -> float | None:
-        return None if self.deadline is None else self.deadline - time.perf_counter()
+        own = None if self.deadline is None else self.deadline - time.perf_counter()
+        solve = current().remaining()
+        return solve if own is None else own if solve is None else min(own, solve)
 
     def expired(self) -> bool:
         left = self.left()
-        return left is not None and left <= 0
+        if left is not None and left <= 0:
+            return True
+        try:
+            check()
+        except DeadlineReached:
+            return True
+        return False
 
 
 def routing_lower_bound(
@@ -332,7 +348,8 @@ def _priced_loop(
     lp.add(pool)
     best: float | None = None
     while True:
-        check()  # the active solve's own limit ends the bound too (its caller keeps its plan)
+        if clock.expired():
+            return None if best is None else (RoutingBound(best, "rci-lp", False), lp.cuts)
         solved = lp.solve(clock.left())
         if solved.bound is not None:
             best = solved.bound if best is None else max(best, solved.bound)
@@ -347,6 +364,27 @@ def _priced_loop(
             return RoutingBound(best or 0.0, "rci-lp", False), lp.cuts
         if not lp.add(cuts) and not back and not len(solved.priced):
             return RoutingBound(best or 0.0, "rci-lp", True), lp.cuts
+
+
+def _cut_loop(
+    model: Relaxation,
+    clock: _Clock,
+    separate: Callable[..., list[frozenset[int]]],
+    kind: str = "rci-lp",
+) -> RoutingBound | None:
+    """Solve, add the violated cuts, solve again, until none is found or time is up."""
+    best: float | None = None
+    while True:
+        solved = model.solve(clock.left())
+        if solved.bound is not None:
+            best = solved.bound if best is None else max(best, solved.bound)
+        if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
+            return _bound_or_none(best, kind, solved.outcome is Outcome.INFEASIBLE)
+        cuts = separate(solved.x)
+        if clock.expired():
+            return _bound_or_none(best, kind, False)
+        if not model.add(cuts):
+            return _bound_or_none(best, kind, True)
 
 
 def _bound_or_none(best: float | None, kind: str, exact: bool) -> RoutingBound | None:

@@ -1,0 +1,140 @@
+"""The priced cut LP, the bin bound and the separators of the routing bound (bounds/relaxation.py, network.py, cuts.py)."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+
+import numpy as np
+import pytest
+
+import mocct_smt.deadline as deadline_module
+from mocct_smt.bounds import routing as routing_module
+from mocct_smt.bounds.cuts import TOLERANCE, node_matrix, violated_capacity_cuts, violation
+from mocct_smt.bounds.network import RouteNetwork, bins_needed, route_network
+from mocct_smt.bounds.relaxation import CutLP, Outcome, Relaxation, Shape
+from mocct_smt.bounds.routing import routing_lower_bound
+from mocct_smt.deadline import Deadline, active
+from mocct_smt.routing import routing_view
+from tests.bounds.test_routing_bounds import _routing
+
+
+def _network(seed: int, n: int, capacity: int, *, parking: bool = False) -> RouteNetwork:
+    inst = _routing(seed, n, 2, capacity, parking=parking)
+    view = routing_view(inst)
+    assert view is not None
+    return route_network(inst, view, other_sites=True)
+
+
+def _pool(net: RouteNetwork, rng: random.Random, extra: int) -> list[frozenset[int]]:
+    customers = [v for v in range(1, net.n_nodes) if net.demand[v]]
+    pool = [frozenset({v}) for v in customers] + [frozenset(range(1, net.n_nodes))]
+    for _ in range(extra):
+        pool.append(frozenset(rng.sample(range(1, net.n_nodes), rng.randint(2, net.n_nodes - 2))))
+    return pool
+
+
+def _dense_lp(net: RouteNetwork, pool: list[frozenset[int]]) -> float:
+    model = Relaxation(net, Shape.WALKS)
+    model.add(pool)
+    solved = model.solve(None)
+    assert solved.outcome is Outcome.OPTIMAL and solved.bound is not None
+    return solved.bound
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_priced_lp_proves_at_most_and_ends_at_the_dense_lp(seed: int) -> None:
+    """Tests that every round's certified bound is at most the LP on every edge, and equals it once no edge prices in and no cut comes back."""
+    rng = random.Random(seed)
+    net = _network(700 + seed, 6 + seed % 4, 3 + seed % 3, parking=seed % 3 == 0)
+    pool = _pool(net, rng, 8)
+    dense = _dense_lp(net, pool)
+    start = np.zeros(net.n_edges, dtype=bool)
+    start[[k for k in range(net.n_edges) if net.tail[k] == 0]] = True  # the depot's edges only: most must price in
+    lp = CutLP(net, start)
+    lp.add(pool)
+    for _ in range(net.n_edges + 1):
+        solved = lp.solve(None)
+        assert solved.outcome is Outcome.OPTIMAL and solved.bound is not None
+        assert solved.bound <= dense + 1e-6 * max(1.0, dense)
+        assert solved.x is not None
+        back = lp.violated(solved.x, TOLERANCE)  # the pool's cuts that left the LP and are broken again
+        if not len(solved.priced) and not back:
+            break
+        lp.active[solved.priced] = True
+    assert solved.bound == pytest.approx(dense, rel=1e-6, abs=1e-6)
+
+
+def _exact_bins(masses: list[int], capacity: int) -> int:
+    for k in range(1, len(masses) + 1):
+        for assign in itertools.product(range(k), repeat=len(masses)):
+            loads = [0] * k
+            for m, a in zip(masses, assign, strict=True):
+                loads[a] += m
+            if max(loads) <= capacity:
+                return k
+    return 0
+
+
+@pytest.mark.parametrize("seed", range(300))
+def test_bins_needed_is_between_the_volume_and_the_bin_packing_number(seed: int) -> None:
+    """Tests ⌈Σ/C⌉ ≤ bins_needed ≤ the exact bin packing number (brute force) on random masses."""
+    rng = random.Random(seed)
+    capacity = rng.randint(4, 20)
+    masses = [rng.randint(1, capacity) for _ in range(rng.randint(1, 6))]
+    got = bins_needed(masses, capacity)
+    assert math.ceil(sum(masses) / capacity) <= got <= _exact_bins(masses, capacity)
+
+
+def test_bins_needed_sees_heavy_masses_that_cannot_share() -> None:
+    """Tests the case the volume misses: three masses above half the capacity need three bins."""
+    assert bins_needed([6, 6, 6], 10) == 3 > math.ceil(18 / 10)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_separated_sets_are_violated_as_computed_edge_by_edge(seed: int) -> None:
+    """Tests that every set the separators return breaks its inequality, by the cut's own edges, and that ``violation`` agrees."""
+    rng = random.Random(seed)
+    net = _network(800 + seed, 7 + seed % 3, 3 + seed % 2)
+    lp = CutLP(net, np.ones(net.n_edges, dtype=bool))
+    lp.add(_pool(net, rng, 0))
+    solved = lp.solve(None)
+    assert solved.x is not None
+    sets = violated_capacity_cuts(net, solved.x, lambda: False)
+    assert sets, "the singleton and whole-set cuts alone leave capacity cuts violated"
+    direct = [2 * net.trips_out(u) - float(solved.x[net.cut_edges(u)].sum()) for u in sets]
+    assert all(v > TOLERANCE for v in direct)
+    assert violation(net, node_matrix(net, solved.x), sets) == pytest.approx(direct, abs=1e-9)
+
+
+def test_an_expired_solve_deadline_ends_the_bound_before_any_model(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that the active Deadline (a fake clock past its instant) stops the bound: the farthest customer, not exact."""
+    inst = _routing(900, 6, 2, 3)
+    view = routing_view(inst)  # (the view's own reading of the goal asks the deadline too)
+    monkeypatch.setattr(deadline_module, "clock", lambda: 100.0)
+    with active(Deadline(at=50.0)):
+        bound = routing_lower_bound(inst, view)
+    assert bound.kind == "farthest" and not bound.exact
+
+
+def test_a_solve_deadline_mid_loop_keeps_the_rounds_proven(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a Deadline reached after a few rounds (a fake clock ticking once a reading) ends the loop early, below the full bound."""
+    inst = _routing(901, 12, 2, 3)
+    view = routing_view(inst)
+    rounds = {"n": 0}
+    separate = routing_module.violated_capacity_cuts
+
+    def counted(*args: object) -> list[frozenset[int]]:
+        rounds["n"] += 1
+        return separate(*args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(routing_module, "violated_capacity_cuts", counted)
+    full = routing_lower_bound(inst, view, integral=False)
+    full_rounds, rounds["n"] = rounds["n"], 0
+    ticks = itertools.count()
+    monkeypatch.setattr(deadline_module, "clock", lambda: float(next(ticks)))
+    with active(Deadline(at=8.0)):
+        cut = routing_lower_bound(inst, view, integral=False)
+    assert full.exact and rounds["n"] < full_rounds
+    assert cut.value <= full.value and not cut.exact
