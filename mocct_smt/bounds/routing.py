@@ -37,11 +37,17 @@ walks along edge ``e`` (undirected, costed as the cheaper direction, see
 depot and ``m(U)`` its customers' mass. Each of those objects ends at the
 depot, so the last time it leaves ``U`` it rides a tow whose source is in
 ``U`` and whose destination is not. Such a tow carries at most ``C`` (the
-largest solo capacity), so there are at least ``⌈m(U)/C⌉`` of them. Each is
-a move out of ``U``; the robot making it started at the depot, outside
-``U``, so that move is preceded in its walk by a move into ``U`` that is
-matched to no earlier move out. Hence x(δ(U)) ≥ 2⌈m(U)/C⌉: the rounded
-capacity inequality. With ``U`` one customer's site it says x(δ({i})) ≥ 2;
+largest solo capacity), and the customers of ``U`` whose last exit it is
+form part of its bundle, so the last exits split the customers of ``U``
+into sets of mass at most ``C`` each: there are at least ``b(U)`` of them,
+where ``b(U)`` is any lower bound on the bins of size ``C`` that hold their
+masses (:func:`~.network.bins_needed`: Martello and Toth's L2, never below
+``⌈m(U)/C⌉``). Each is a move out of ``U``; the robot making it started at
+the depot, outside ``U``, so that move is preceded in its walk by a move
+into ``U`` that is matched to no earlier move out. Hence x(δ(U)) ≥ 2b(U):
+the rounded capacity inequality (with bin packing in place of the
+rounding where heavy customers cannot share a tow). With ``U`` one
+customer's site it says x(δ({i})) ≥ 2;
 a site may be entered and left many times (several robots, several trips),
 so degrees are bounded below, never fixed. ``U`` may hold empty goal sites
 and sites of objects that stay put: bundles may be parked there, which is
@@ -74,13 +80,35 @@ the depot to customer ``i`` before its object leaves, and that object then
 rides tows whose lengths add up to at least dist(i, depot), in later parts
 of the walks. So the walks are at least max_i dist(depot, i) + dist(i, depot).
 
+**The LP, priced.** The LP of these cuts is solved over a sparse start
+(the depot's edges and each node's nearest ones) with edges priced in, so
+that its rows stay short on a complete graph; each round's bound is the
+value of its dual solution scaled to feasibility on every edge, which weak
+duality makes a bound on the LP over the whole graph whatever edges the
+round held (:class:`~.relaxation.CutLP`). The separators are heuristics
+(:mod:`.cuts`); a set they miss only leaves the bound lower.
+
+**What is not assumed: degrees.** CVRP's two-index formulation fixes
+x(δ({i})) = 2 (every customer is visited once), and with it the
+relaxation is markedly stronger (P-n16-k8: 450 against 440, P-n20-k2: 216
+against 215). It would hold here if "MOCCT ≥ CVRP" held: that every plan's
+walks are at least the CVRP optimum of the same sites, masses and
+capacity, so that the CVRP's bound is the MOCCT's. That is not proven, and
+not assumed: a robot may tow a bundle to a customer's site and leave it for
+another robot to take on (a *transfer*), and the exchange arguments that
+would remove transfers fail where both robots collect more after the
+transfer site than one tow can carry; see docs/ROUTING_BOUNDS.md for the
+statement, the failed arguments and the search for a counterexample.
+
 Numerics: HiGHS's values carry its tolerances, so a solved value ``v`` is
 lowered by 1e-6·max(1, |v|); when every edge costs a whole number, so does
 every plan's walks, and the bound is then rounded up.
 
-Deadline: a :func:`time.perf_counter` instant, as in :mod:`mocct_smt.steps`.
-Every HiGHS call gets the time left as its ``time_limit``; when it runs out,
-the best bound proven so far comes back, with ``exact`` false.
+Deadline: a :func:`time.perf_counter` instant, as in :mod:`mocct_smt.steps`,
+and the active solve's :class:`~mocct_smt.deadline.Deadline`, asked between
+rounds and inside the separators. Every HiGHS call gets the time left (the
+earlier of the two) as its ``time_limit``; when it runs out, the best bound
+proven so far comes back, with ``exact`` false.
 """
 
 from __future__ import annotations
