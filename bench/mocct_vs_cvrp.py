@@ -17,8 +17,9 @@ masses): robot A walks to s and tows it to t, leaves it, then collects u
 from t; robot B collects w into t, takes on what is there, collects y and
 delivers; the plan's cost against the CVRP optimum of the five customers.
 
-Writes ``bench/results/mocct_vs_cvrp.jsonl`` (one line per instance) and
-prints the counts; exits 1 if a counterexample is found.
+Appends to ``bench/results/mocct_vs_cvrp.jsonl`` (one line per instance, and
+one for the template) and prints the counts of this run; exits 1 if a
+counterexample is found.
 """
 
 from __future__ import annotations
@@ -137,7 +138,8 @@ def main(argv: list[str] | None = None) -> int:
         rows.append(template_part(args.template))
         print(json.dumps(rows[-1]), flush=True)
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    with RESULTS.open("a") as fh:  # appended: a part run alone adds to the rows of earlier runs
+        fh.write("".join(json.dumps(r) + "\n" for r in rows))
     cands = [r for r in rows if "mocct" in r]
     bad = [r for r in rows if r.get("counterexample") or r.get("counterexamples")]
     print(f"{len(rows)} rows; {len(cands)} where the relaxation is below the CVRP optimum; "
