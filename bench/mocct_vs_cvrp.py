@@ -17,6 +17,11 @@ masses): robot A walks to s and tows it to t, leaves it, then collects u
 from t; robot B collects w into t, takes on what is there, collects y and
 delivers; the plan's cost against the CVRP optimum of the five customers.
 
+Part 3 (``--cvrp FILES``): the CVRP optimum of each imported file's closed
+matrix, by the two-index MILP (degree 2 at every customer, capacity cuts
+separated exactly at integer points by the support's components, HiGHS):
+the bound the degree equations would give, were "MOCCT ≥ CVRP" proven.
+
 Appends to ``bench/results/mocct_vs_cvrp.jsonl`` (one line per instance, and
 one for the template) and prints the counts of this run; exits 1 if a
 counterexample is found.
@@ -126,16 +131,64 @@ def template_part(trials: int, seed: int = 1) -> dict[str, object]:
     return {"part": "template", "trials": trials, "closest_margin": round(closest, 4), "counterexamples": found}
 
 
+def cvrp_milp(path: Path) -> dict[str, object]:
+    """The exact CVRP optimum of an imported file's closure (two-index MILP, lazily separated capacity cuts)."""
+    import time
+
+    import numpy as np
+    from scipy.optimize import Bounds, LinearConstraint, milp
+    from scipy.sparse import csr_array
+    from scipy.sparse.csgraph import connected_components
+
+    from mocct_smt import load_instance
+    from mocct_smt.bounds.network import route_network
+
+    inst = load_instance(path)
+    view = routing_view(inst)
+    assert view is not None and view.pure
+    net = route_network(inst, view, other_sites=False)
+    n, m = net.n_nodes, net.n_edges
+    degree = np.zeros((n - 1, m))
+    for k in range(m):
+        for v in (net.tail[k], net.head[k]):
+            if v:
+                degree[v - 1, k] = 1.0
+    cuts = [frozenset(range(1, n))]
+    t0 = time.perf_counter()
+    while True:
+        rows = [degree] + [np.isin(np.arange(m), net.cut_edges(u))[None].astype(float) for u in cuts]
+        low = np.concatenate([np.full(n - 1, 2.0), [2.0 * net.trips_out(u) for u in cuts]])
+        high = np.concatenate([np.full(n - 1, 2.0), np.full(len(cuts), np.inf)])
+        res = milp(net.cost, integrality=np.ones(m, dtype=np.int_), bounds=Bounds(0, np.where(net.tail == 0, 2.0, 1.0)),
+                   constraints=LinearConstraint(np.vstack(rows), low, high), options={"mip_rel_gap": 1e-9})
+        assert res.x is not None, res.message
+        x = np.round(res.x)
+        w = np.zeros((n, n))
+        on = x > 0.5
+        w[net.tail[on], net.head[on]] = w[net.head[on], net.tail[on]] = 1.0
+        _, label = connected_components(csr_array(w[1:, 1:]), directed=False)
+        parts = [frozenset((np.flatnonzero(label == c) + 1).tolist()) for c in np.unique(label)]
+        new = [u for u in parts if x[net.cut_edges(u)].sum() < 2 * net.trips_out(u) - 0.5 and u not in cuts]
+        if not new:
+            return {"part": "cvrp", "file": path.name, "cvrp": float(net.cost @ x), "cuts": len(cuts),
+                    "time_s": round(time.perf_counter() - t0, 1)}
+        cuts += new
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", default="0:720", help="first:last seed of the random part (default 0:720)")
     ap.add_argument("--limit", type=float, default=60.0, help="astar's seconds per candidate (default 60)")
     ap.add_argument("--template", type=int, default=200_000, help="trials of the transfer template (0: none)")
+    ap.add_argument("--cvrp", nargs="*", default=[], help="imported files whose CVRP optimum to compute")
     args = ap.parse_args(argv)
     first, last = (int(v) for v in args.seeds.split(":"))
     rows = random_part(range(first, last), args.limit)
     if args.template:
         rows.append(template_part(args.template))
+        print(json.dumps(rows[-1]), flush=True)
+    for f in args.cvrp:
+        rows.append(cvrp_milp(Path(f)))
         print(json.dumps(rows[-1]), flush=True)
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     with RESULTS.open("a") as fh:  # appended: a part run alone adds to the rows of earlier runs

@@ -313,7 +313,8 @@ def capacity_cut_bound(
     odd_limit
         ``None``: stop after the LP. Otherwise go on to the MILP of integer
         ``x`` whose degrees are all even (``0``, one robot) or odd at no
-        more than ``odd_limit`` sites besides the depot.
+        more than ``odd_limit`` sites besides the depot, on networks of at
+        most :data:`MILP_NODES` nodes.
 
     Returns
     -------
@@ -332,7 +333,7 @@ def capacity_cut_bound(
     if lp is None:
         return None
     bound, cuts = lp
-    if odd_limit is None or not bound.exact or math.isinf(bound.value):
+    if odd_limit is None or not bound.exact or math.isinf(bound.value) or net.n_nodes > MILP_NODES:
         return bound
     model = Relaxation(net, Shape.WALKS, integral=True, odd_limit=odd_limit)
     model.add(cuts)
@@ -340,6 +341,10 @@ def capacity_cut_bound(
     # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
     return mip if mip is not None and mip.value >= bound.value - _SLACK * max(1.0, abs(bound.value)) else bound
 
+
+#: The MILP is tried only on networks of at most this many nodes: above, HiGHS proves nothing past
+#: the LP in the seconds a bound gets, and stopping it at its time limit can take seconds on a loaded machine.
+MILP_NODES = 60
 
 #: Edges of each node to its nearest others that the priced LP starts with (the depot keeps all of its own).
 START_NEIGHBOURS = 12

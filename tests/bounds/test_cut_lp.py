@@ -138,3 +138,14 @@ def test_a_solve_deadline_mid_loop_keeps_the_rounds_proven(monkeypatch: pytest.M
         cut = routing_lower_bound(inst, view, integral=False)
     assert full.exact and rounds["n"] < full_rounds
     assert cut.value <= full.value and not cut.exact
+
+
+def test_above_milp_nodes_the_lp_is_the_bound(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a network above MILP_NODES stops at the exact LP, and below it goes on to a MILP at least as high."""
+    inst = _routing(902, 6, 2, 3)
+    view = routing_view(inst)
+    milp = routing_lower_bound(inst, view)
+    monkeypatch.setattr(routing_module, "MILP_NODES", 3)
+    lp = routing_lower_bound(inst, view)
+    assert milp.kind == "rci-milp" and lp.kind == "rci-lp" and lp.exact
+    assert lp.value <= milp.value
