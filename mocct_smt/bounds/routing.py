@@ -37,11 +37,17 @@ walks along edge ``e`` (undirected, costed as the cheaper direction, see
 depot and ``m(U)`` its customers' mass. Each of those objects ends at the
 depot, so the last time it leaves ``U`` it rides a tow whose source is in
 ``U`` and whose destination is not. Such a tow carries at most ``C`` (the
-largest solo capacity), so there are at least ``⌈m(U)/C⌉`` of them. Each is
-a move out of ``U``; the robot making it started at the depot, outside
-``U``, so that move is preceded in its walk by a move into ``U`` that is
-matched to no earlier move out. Hence x(δ(U)) ≥ 2⌈m(U)/C⌉: the rounded
-capacity inequality. With ``U`` one customer's site it says x(δ({i})) ≥ 2;
+largest solo capacity), and the customers of ``U`` whose last exit it is
+form part of its bundle, so the last exits split the customers of ``U``
+into sets of mass at most ``C`` each: there are at least ``b(U)`` of them,
+where ``b(U)`` is any lower bound on the bins of size ``C`` that hold their
+masses (:func:`~.network.bins_needed`: Martello and Toth's L2, never below
+``⌈m(U)/C⌉``). Each is a move out of ``U``; the robot making it started at
+the depot, outside ``U``, so that move is preceded in its walk by a move
+into ``U`` that is matched to no earlier move out. Hence x(δ(U)) ≥ 2b(U):
+the rounded capacity inequality (with bin packing in place of the
+rounding where heavy customers cannot share a tow). With ``U`` one
+customer's site it says x(δ({i})) ≥ 2;
 a site may be entered and left many times (several robots, several trips),
 so degrees are bounded below, never fixed. ``U`` may hold empty goal sites
 and sites of objects that stay put: bundles may be parked there, which is
@@ -74,13 +80,35 @@ the depot to customer ``i`` before its object leaves, and that object then
 rides tows whose lengths add up to at least dist(i, depot), in later parts
 of the walks. So the walks are at least max_i dist(depot, i) + dist(i, depot).
 
+**The LP, priced.** The LP of these cuts is solved over a sparse start
+(the depot's edges and each node's nearest ones) with edges priced in, so
+that its rows stay short on a complete graph; each round's bound is the
+value of its dual solution scaled to feasibility on every edge, which weak
+duality makes a bound on the LP over the whole graph whatever edges the
+round held (:class:`~.relaxation.CutLP`). The separators are heuristics
+(:mod:`.cuts`); a set they miss only leaves the bound lower.
+
+**What is not assumed: degrees.** CVRP's two-index formulation fixes
+x(δ({i})) = 2 (every customer is visited once), and with it the
+relaxation is markedly stronger (P-n16-k8: 450 against 440, P-n20-k2: 216
+against 215). It would hold here if "MOCCT ≥ CVRP" held: that every plan's
+walks are at least the CVRP optimum of the same sites, masses and
+capacity, so that the CVRP's bound is the MOCCT's. That is not proven, and
+not assumed: a robot may tow a bundle to a customer's site and leave it for
+another robot to take on (a *transfer*), and the exchange arguments that
+would remove transfers fail where both robots collect more after the
+transfer site than one tow can carry; see docs/ROUTING_BOUNDS.md for the
+statement, the failed arguments and the search for a counterexample.
+
 Numerics: HiGHS's values carry its tolerances, so a solved value ``v`` is
 lowered by 1e-6·max(1, |v|); when every edge costs a whole number, so does
 every plan's walks, and the bound is then rounded up.
 
-Deadline: a :func:`time.perf_counter` instant, as in :mod:`mocct_smt.steps`.
-Every HiGHS call gets the time left as its ``time_limit``; when it runs out,
-the best bound proven so far comes back, with ``exact`` false.
+Deadline: a :func:`time.perf_counter` instant, as in :mod:`mocct_smt.steps`,
+and the active solve's :class:`~mocct_smt.deadline.Deadline`, asked between
+rounds and inside the separators. Every HiGHS call gets the time left (the
+earlier of the two) as its ``time_limit``; when it runs out, the best bound
+proven so far comes back, with ``exact`` false.
 """
 
 from __future__ import annotations
@@ -89,13 +117,16 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import numpy as np
+import numpy.typing as npt
+
 from ..deadline import Deadline, current
 from ..model import Instance
 from ..routing.view import RoutingView, routing_view
-from .cuts import violated_capacity_cuts, violated_subtour_cuts
+from .cuts import TOLERANCE, violated_capacity_cuts, violated_subtour_cuts
 from .network import RouteNetwork, route_network
 from .premises import AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise
-from .relaxation import Outcome, Relaxation, Shape
+from .relaxation import CutLP, Outcome, Relaxation, Shape
 
 __all__ = [
     "PREMISES",
@@ -140,7 +171,13 @@ NO_BOUND = RoutingBound(0.0, "none", False)
 
 
 class _Clock:
-    """Time left of a :class:`~mocct_smt.deadline.Deadline` (``None``: the active one)."""
+    """Time left of a :class:`~mocct_smt.deadline.Deadline` (``None``: the active one).
+
+    The deadline (time, memory, Ctrl-C, a stop request) ends the bound:
+    :meth:`expired` asks it, and every HiGHS call gets no more than the time
+    it leaves. The bound then comes back with what it proved so far; the
+    solve's next check stops the engine.
+    """
 
     def __init__(self, deadline: Deadline | None) -> None:
         self.deadline = deadline if deadline is not None else current()
@@ -264,7 +301,8 @@ def capacity_cut_bound(
     odd_limit
         ``None``: stop after the LP. Otherwise go on to the MILP of integer
         ``x`` whose degrees are all even (``0``, one robot) or odd at no
-        more than ``odd_limit`` sites besides the depot.
+        more than ``odd_limit`` sites besides the depot, on networks of at
+        most :data:`MILP_NODES` nodes.
 
     Returns
     -------
@@ -273,16 +311,80 @@ def capacity_cut_bound(
         ``"rci-milp"``; ``None`` when no model ended in time.
     """
     clock = _Clock(deadline)
-    model = Relaxation(net, Shape.WALKS)
+
+    def separate(x: npt.NDArray[np.float64]) -> list[frozenset[int]]:
+        return violated_capacity_cuts(net, x, clock.deadline)
+
     customers = [frozenset({v}) for v, m in enumerate(net.demand) if m]
-    model.add([*customers, frozenset(range(1, net.n_nodes))])
-    lp = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.deadline))
-    if lp is None or odd_limit is None or not lp.exact or math.isinf(lp.value):
-        return lp
-    model.integral, model.odd_limit = True, odd_limit
-    mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.deadline), kind="rci-milp")
+    pool = [*customers, frozenset(range(1, net.n_nodes))]
+    lp = _priced_loop(CutLP(net, _start_edges(net), []), pool, clock, separate)
+    if lp is None:
+        return None
+    bound, cuts = lp
+    if odd_limit is None or not bound.exact or math.isinf(bound.value) or net.n_nodes > MILP_NODES:
+        return bound
+    model = Relaxation(net, Shape.WALKS, integral=True, odd_limit=odd_limit)
+    model.add(cuts)
+    mip = _cut_loop(model, clock, separate, kind="rci-milp")
     # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
-    return mip if mip is not None and mip.value >= lp.value - _SLACK * max(1.0, abs(lp.value)) else lp
+    return mip if mip is not None and mip.value >= bound.value - _SLACK * max(1.0, abs(bound.value)) else bound
+
+
+#: The MILP is tried only on networks of at most this many nodes: above, HiGHS proves nothing past
+#: the LP in the seconds a bound gets, and stopping it at its time limit can take seconds on a loaded machine.
+MILP_NODES = 60
+
+#: Edges of each node to its nearest others that the priced LP starts with (the depot keeps all of its own).
+START_NEIGHBOURS = 12
+
+#: Priced edges added to the restricted LP in one round, at most.
+PRICED_PER_ROUND = 400
+
+
+def _start_edges(net: RouteNetwork) -> npt.NDArray[np.bool_]:
+    """The depot's edges and each node's :data:`START_NEIGHBOURS` cheapest: a sparse start for the priced LP."""
+    keep = (net.tail == 0) | (net.head == 0)
+    order = np.argsort(net.cost, kind="stable")
+    seen = np.zeros(net.n_nodes, dtype=np.intp)
+    for k in order:
+        a, b = net.tail[k], net.head[k]
+        if seen[a] < START_NEIGHBOURS or seen[b] < START_NEIGHBOURS:
+            keep[k] = True
+            seen[a] += 1
+            seen[b] += 1
+    return keep
+
+
+def _priced_loop(
+    lp: CutLP,
+    pool: list[frozenset[int]],
+    clock: _Clock,
+    separate: Callable[[npt.NDArray[np.float64]], list[frozenset[int]]],
+) -> tuple[RoutingBound, list[frozenset[int]]] | None:
+    """Price edges in and separate cuts until neither finds anything, or time is up: the LP bound and its cuts.
+
+    Every round's bound is proven (:class:`~.relaxation.CutLP`), so the best of
+    them is kept; ``exact`` when the last round priced no edge and found no cut.
+    """
+    lp.add(pool)
+    best: float | None = None
+    while True:
+        if clock.expired():
+            return None if best is None else (RoutingBound(best, "rci-lp", False), lp.cuts)
+        solved = lp.solve(clock.left())
+        if solved.bound is not None:
+            best = solved.bound if best is None else max(best, solved.bound)
+        if solved.outcome is not Outcome.OPTIMAL or solved.x is None:
+            found = _bound_or_none(best, "rci-lp", solved.outcome is Outcome.INFEASIBLE)
+            return None if found is None else (found, lp.cuts)
+        # edges priced in and cuts found go into the next solve together (every cut is valid whatever x found it)
+        lp.active[solved.priced[:PRICED_PER_ROUND]] = True
+        back = lp.violated(solved.x, TOLERANCE)
+        cuts = separate(solved.x)
+        if clock.expired():
+            return RoutingBound(best or 0.0, "rci-lp", False), lp.cuts
+        if not lp.add(cuts) and not back and not len(solved.priced):
+            return RoutingBound(best or 0.0, "rci-lp", True), lp.cuts
 
 
 def _cut_loop(
