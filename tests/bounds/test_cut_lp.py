@@ -101,7 +101,7 @@ def test_separated_sets_are_violated_as_computed_edge_by_edge(seed: int) -> None
     lp.add(_pool(net, rng, 0))
     solved = lp.solve(None)
     assert solved.x is not None
-    sets = violated_capacity_cuts(net, solved.x, lambda: False)
+    sets = violated_capacity_cuts(net, solved.x, Deadline())
     assert sets, "the singleton and whole-set cuts alone leave capacity cuts violated"
     direct = [2 * net.trips_out(u) - float(solved.x[net.cut_edges(u)].sum()) for u in sets]
     assert all(v > TOLERANCE for v in direct)

@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from mocct_smt import Instance, load_instance, solve
-from mocct_smt.bounds.cuts import violated_capacity_cuts
+from mocct_smt.bounds import cuts as cuts_module
+from mocct_smt.bounds.cuts import FRACTIONAL_SCALES, TOLERANCE, node_matrix, violated_capacity_cuts
 from mocct_smt.bounds.network import route_network
 from mocct_smt.deadline import Deadline
 from mocct_smt.engines import ENGINE_SPECS, EngineOptions, Options, engine_spec, get_engine
@@ -105,7 +106,7 @@ def test_pyvrp_stops_at_the_deadlines_stop_request(monkeypatch: pytest.MonkeyPat
 
 
 def test_the_capacity_cut_separators_ask_the_deadline() -> None:
-    """Tests that the rounded-capacity separators ask the deadline between them, before the max flow and once per
+    """Tests that the rounded-capacity separators ask the deadline between them, before each fractional flow, once per
     node inside the per-customer loops, and that a stop there ends the separation at once."""
     inst = routing_instance(12, 2)
     view = routing_view(inst)
@@ -119,13 +120,17 @@ def test_the_capacity_cut_separators_ask_the_deadline() -> None:
         return False
 
     violated_capacity_cuts(net, x, Deadline(None, stop=never))
-    assert len(asked) == 3 + 1 + 2 * net.n_nodes  # between the three, before the flow, per node in two loops
+    # before each of the three separators and before the local moves, once per effective capacity of the
+    # fractional flow, and once per node in the per-customer minimum cuts
+    assert len(asked) == 3 + 1 + len(FRACTIONAL_SCALES) + net.n_nodes
 
     asked.clear()
 
-    def second() -> bool:
+    def first() -> bool:
         asked.append(1)
-        return len(asked) >= 2
+        return True
 
-    assert violated_capacity_cuts(net, x, Deadline(None, stop=second)) == []
-    assert len(asked) == 3  # before the flow (stop: no max flow), then the loop ends
+    got = violated_capacity_cuts(net, x, Deadline(None, stop=first))
+    assert len(asked) == 2  # the first ask stops it (no flow, no growing); the local moves' guard asks once more
+    components = {u for t in (0.0, 0.5, 1.0 - TOLERANCE) for u in cuts_module._components(node_matrix(net, x), t)}
+    assert set(got) <= components  # only what the components (asked nothing) gave
