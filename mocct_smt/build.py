@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Mapping
+from array import array
+from collections.abc import Mapping, Sequence
 from decimal import Decimal
 from enum import Enum
 from fractions import Fraction
-from typing import Any, ClassVar
+from itertools import repeat
+from typing import TYPE_CHECKING, Any, ClassVar, TypeAlias
 
-import networkx as nx
 import yaml
 
 from .errors import InstanceError, one_line
@@ -29,7 +30,16 @@ from .goals.suggest import closest_name
 from .limits import MAX_LENGTH, MAX_MASS, MAX_MASS_DECIMALS, MAX_SITES
 from .parts import Combine, Costs, Mode, ObjectSpec, RobotSpec, SiteKind, goal_vocabulary
 
-__all__ = ["InstanceBuilder", "OversizedNumber"]
+if TYPE_CHECKING:
+    import numpy as np
+    import numpy.typing as npt
+
+__all__ = ["DistanceTable", "InstanceBuilder", "OversizedNumber", "distance_table"]
+
+#: ``dist[i][j]``, one row per site: each row an ``array('d')``, 8 bytes an entry
+#: (a tuple of floats takes 32), and ``dist[i][j]`` as fast as a tuple's in the
+#: engines' pure-Python loops; ``numpy.asarray(dist)`` views it as a matrix.
+DistanceTable: TypeAlias = "tuple[array[float], ...]"
 
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*\Z")
 INF = math.inf
@@ -494,7 +504,7 @@ class InstanceBuilder:
         coords: list[tuple[float, float] | None],
         has_coords: bool,
         distances: Any,
-    ) -> tuple[tuple[tuple[float, float], ...] | None, tuple[tuple[float, ...], ...]]:
+    ) -> tuple[tuple[tuple[float, float], ...] | None, DistanceTable]:
         """The final coordinates (if every site has them) and the distance table, within MAX_SITES."""
         n_sites = len(site_ids)
         if n_sites > MAX_SITES:
@@ -509,10 +519,7 @@ class InstanceBuilder:
             assert len(final_coords) == n_sites
         if distances is None:
             assert final_coords is not None
-            dist = tuple(
-                tuple(math.dist(final_coords[a], final_coords[b]) for b in range(n_sites))
-                for a in range(n_sites)
-            )
+            dist = tuple(array("d", map(math.dist, repeat(p), final_coords)) for p in final_coords)
         else:
             dist = self.distance_closure(distances, site_ids)
         return final_coords, dist
@@ -555,14 +562,37 @@ class InstanceBuilder:
     def _site_field(self, site: int, n_objects: int) -> str:
         return f"objects[{site}]" if site < n_objects else f"goals[{site - n_objects}]"
 
-    def distance_closure(self, distances: Any, site_ids: list[str]) -> tuple[tuple[float, ...], ...]:
+    def distance_closure(self, distances: Any, site_ids: list[str]) -> DistanceTable:
+        """The travel costs of ``distances`` closed under shortest paths, in the order of ``site_ids``.
+
+        A missing entry (``null``) is no road; roads may be one-way (the matrix
+        need not be symmetric); sites no path joins are ``inf`` apart.
+        """
+        listed = self._listed_sites(distances, site_ids)
+        k = len(listed)
+        matrix = distances.get("matrix")
+        if not isinstance(matrix, list) or len(matrix) != k:
+            raise self.fail("distances.matrix", f"must be a {k} x {k} matrix (one row per listed site)")
+        import numpy as np  # here: files without a matrix never load numpy
+
+        weights = np.full((k, k), INF)
+        for i, row in enumerate(matrix):
+            if not isinstance(row, list) or len(row) != k:
+                raise self.fail(f"distances.matrix[{i}]", f"must have {k} entries")
+            fast = _plain_row(row, i)
+            weights[i] = fast if fast is not None else self._checked_row(row, i)
+        index = {s: i for i, s in enumerate(listed)}
+        order = [index[s] for s in site_ids]
+        return distance_table(_closure(weights)[order][:, order])
+
+    def _listed_sites(self, distances: Any, site_ids: list[str]) -> list[str]:
+        """``distances.sites``: every object and goal site, once."""
         if not isinstance(distances, dict):
             raise self.fail("distances", "must be a mapping {sites: [...], matrix: [[...]]}")
         for key in distances:
             if key not in self.NESTED_FIELDS["distances"]:
                 raise self.unknown_field("distances", key, list(self.NESTED_FIELDS["distances"]))
         listed = distances.get("sites")
-        matrix = distances.get("matrix")
         if not isinstance(listed, list):
             raise self.fail("distances.sites", "must list every object and goal site once")
         known = set(site_ids)
@@ -583,26 +613,19 @@ class InstanceBuilder:
                     f"site '{s}' is unreachable: it is missing from distances.sites, so no "
                     "travel cost reaches it (list every object and goal site once)",
                 )
-        k = len(listed)
-        if not isinstance(matrix, list) or len(matrix) != k:
-            raise self.fail("distances.matrix", f"must be a {k} x {k} matrix (one row per listed site)")
-        graph = nx.DiGraph()
-        graph.add_nodes_from(range(k))
-        for i, row in enumerate(matrix):
-            if not isinstance(row, list) or len(row) != k:
-                raise self.fail(f"distances.matrix[{i}]", f"must have {k} entries")
-            for j, v in enumerate(row):
-                if v is None or i == j:
-                    if i == j and v not in (None, 0, 0.0):
-                        raise self.fail(f"distances.matrix[{i}]", f"the diagonal entry must be 0, got {_shown(v)}")
-                    continue
-                w = self.number(v, f"distances.matrix[{i}]")
-                graph.add_edge(i, j, weight=w)
-        lengths = dict(nx.all_pairs_dijkstra_path_length(graph, weight="weight"))
-        order = [listed.index(s) for s in site_ids]
-        return tuple(
-            tuple(float(lengths[a].get(b, INF)) for b in order) for a in order
-        )
+        return listed
+
+    def _checked_row(self, row: list[Any], i: int) -> list[float]:
+        """Row ``i``'s road lengths (``inf``: no road), every entry checked in turn: the first bad one refused."""
+        out: list[float] = []
+        for j, v in enumerate(row):
+            if v is None or i == j:
+                if i == j and v not in (None, 0, 0.0):
+                    raise self.fail(f"distances.matrix[{i}]", f"the diagonal entry must be 0, got {_shown(v)}")
+                out.append(INF)
+                continue
+            out.append(self.number(v, f"distances.matrix[{i}]"))
+        return out
 
     def initial_pairs(self, robots: tuple[RobotSpec, ...], mode: Mode) -> tuple[int, ...]:
         index = {r.id: i for i, r in enumerate(robots)}
@@ -650,3 +673,114 @@ class InstanceBuilder:
 
 def _closest(name: str, candidates: list[str]) -> str | None:
     return closest_name(name, candidates)
+
+
+# ---------------------------------------------------------------------- the distance table
+
+
+def distance_table(rows: Sequence[Sequence[float]] | npt.NDArray[np.float64]) -> DistanceTable:
+    """``rows`` (any rows of floats, or a float matrix) as a :data:`DistanceTable`."""
+    if isinstance(rows, tuple) and all(type(row) is array and row.typecode == "d" for row in rows):
+        return rows
+    if hasattr(rows, "tobytes"):
+        import numpy as np
+
+        # one copy of each row's bytes, where array('d', row) would box every entry
+        return tuple(array("d", np.ascontiguousarray(row, dtype=np.float64).tobytes()) for row in rows)
+    return tuple(array("d", row) for row in rows)
+
+
+#: The types of entries :func:`_plain_row` reads at once (the others, one by one).
+_PLAIN = frozenset({int, float, Decimal, type(None)})
+
+
+def _plain_row(row: list[Any], i: int) -> npt.NDArray[np.float64] | None:
+    """Row ``i``'s road lengths (``inf``: no road), if every entry is a number within the rules or null.
+
+    ``None`` where an entry needs :meth:`InstanceBuilder._checked_row` (to be
+    refused with its message, or read as only it reads it): a type other than
+    int, float, Decimal and null, a value out of range, a NaN, a diagonal entry
+    other than 0 or null; and, among decimals, a -0 and the limit itself, where
+    the float of a decimal can pass a check the decimal fails.
+    """
+    import numpy as np
+
+    types = set(map(type, row))
+    if not types <= _PLAIN or not (row[i] is None or row[i] == 0):
+        return None
+    try:
+        x = np.array(row, dtype=np.float64)  # null -> nan
+    except (OverflowError, ValueError):  # an int past the floats; a signalling NaN
+        return None
+    road = ~np.isnan(x)
+    road[i] = False
+    if int(road.sum()) + row.count(None) + (row[i] is not None) != len(row):
+        return None  # a NaN written as a number
+    if not bool(((x[road] >= 0) & (x[road] <= MAX_LENGTH)).all()):
+        return None
+    if Decimal in types:
+        y = x[road]
+        if bool(((y == MAX_LENGTH) | ((y == 0) & np.signbit(y))).any()):
+            return None
+    x[~road] = INF
+    return x
+
+
+def _closure(weights: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """All-pairs shortest path lengths over ``weights`` (``inf``: no road; a directed graph).
+
+    Dijkstra's algorithm (scipy's, as networkx's before it) sums each path's
+    roads in order from its start. Where every road length is an integer and
+    every sum of two paths is exact (below 2**53), any order of summing gives
+    the same lengths, and Floyd–Warshall, about 2.5 times faster on a full
+    matrix, is used. Both run in pieces of a few milliseconds, so that a time
+    limit stops a load between two (:func:`mocct_smt.deadline.preempting`).
+    """
+    import numpy as np
+
+    k = len(weights)
+    lengths = weights[np.isfinite(weights)]
+    top = float(lengths.max(initial=0.0))
+    if bool((lengths == np.floor(lengths)).all()) and 2.0 * max(k - 1, 1) * top < 2.0**53:
+        return _floyd_warshall(weights)
+    return _dijkstra(weights)
+
+
+def _floyd_warshall(weights: npt.NDArray[np.float64], rows: int = 0) -> npt.NDArray[np.float64]:
+    """Floyd–Warshall in numpy, ``rows`` rows at a time (0: a block of about 512 KB, which stays in the cache).
+
+    In round ``via`` every length becomes ``min(d[i, j], d[i, via] + d[via, j])``;
+    row ``via`` does not change in its own round, as ``d[via, via]`` is 0. As
+    fast as scipy's (which reads a road of length 0 as no road), and a time
+    limit can stop it between two blocks.
+    """
+    import numpy as np
+
+    k = len(weights)
+    d = weights.copy()
+    np.fill_diagonal(d, 0.0)
+    rows = rows or max(8, 2**16 // max(k, 1))
+    scratch = np.empty((rows, k))
+    for via in range(k):
+        through = d[via]
+        for start in range(0, k, rows):
+            block = d[start : start + rows]
+            tmp = scratch[: len(block)]
+            np.add(block[:, via, None], through, out=tmp)
+            np.minimum(block, tmp, out=block)
+    return d
+
+
+def _dijkstra(weights: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+    """Dijkstra's algorithm from every site, a few sources at a time; a road of length 0 stays a road."""
+    import numpy as np
+    from scipy.sparse.csgraph import csgraph_from_masked, dijkstra
+
+    k = len(weights)
+    graph = csgraph_from_masked(np.ma.masked_invalid(weights))  # explicit zeros are roads
+    out = np.empty((k, k))
+    step = max(1, 2**25 // max(k * k, 1))
+    for start in range(0, k, step):
+        sources = np.arange(start, min(k, start + step))
+        out[sources] = dijkstra(graph, directed=True, indices=sources)
+    return out

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Mapping
+from collections.abc import Callable, Iterator, Mapping
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
 from typing import Any
@@ -38,27 +38,55 @@ __all__ = ["OversizedNumber", "build_instance", "load_instance", "read_instance_
 # ---------------------------------------------------------------------- YAML
 
 
-class _ExactLoader(yaml.SafeLoader):
-    """PyYAML's safe loader, reading numbers exactly (see the module docstring)."""
+def _int_value(text: str) -> Any:
+    """A YAML 1.2 integer's value, or ``None`` for text only an explicit ``!!int`` makes an integer."""
+    if sum(ch.isalnum() for ch in text) > MAX_DIGITS:
+        return OversizedNumber(text)
+    if _YAML12_INT.match(text):
+        base = {"0o": 8, "0x": 16}.get(text[:2], 10)
+        return int(text[2:] if base != 10 else text, base)
+    return None
+
+
+def _float_value(text: str) -> Any:
+    """A YAML 1.2 float's value as a :class:`~decimal.Decimal` of its text, or ``None`` (``.inf``, ``.nan``)."""
+    if sum(ch.isdigit() for ch in text) > MAX_DIGITS:
+        return OversizedNumber(text)
+    try:
+        return Decimal(text)
+    except InvalidOperation:
+        return None
+
+
+class _ExactNumbers:
+    """What both YAML loaders share: numbers read exactly, and the rows :func:`_lift_rows` read.
+
+    ``lifted`` maps the empty flow sequence left where a row was lifted out of
+    the text to the row's values, which its sequence gets when it is built.
+    """
+
+    lifted: dict[yaml.Node, list[Any]] = {}  # noqa: RUF012 - set per loader in _compose_with
 
     def construct_yaml_float(self, node: yaml.ScalarNode) -> Any:
-        text = str(node.value)
-        if sum(ch.isdigit() for ch in text) > MAX_DIGITS:
-            return OversizedNumber(text)
-        try:
-            return Decimal(text)
-        except InvalidOperation:
-            # .inf, .nan (the builder refuses non-finite); an explicit !!float of other text
-            return super().construct_yaml_float(node)
+        value = _float_value(str(node.value))
+        if value is None:  # .inf, .nan (the builder refuses non-finite); an explicit !!float of other text
+            return yaml.constructor.SafeConstructor.construct_yaml_float(self, node)  # type: ignore[arg-type]
+        return value
 
     def construct_yaml_int(self, node: yaml.ScalarNode) -> Any:
-        text = str(node.value)
-        if sum(ch.isalnum() for ch in text) > MAX_DIGITS:
-            return OversizedNumber(text)
-        if _YAML12_INT.match(text):
-            base = {"0o": 8, "0x": 16}.get(text[:2], 10)
-            return int(text[2:] if base != 10 else text, base)
-        return super().construct_yaml_int(node)  # an explicit !!int of YAML 1.1 text
+        value = _int_value(str(node.value))
+        if value is None:  # an explicit !!int of YAML 1.1 text
+            return yaml.constructor.SafeConstructor.construct_yaml_int(self, node)  # type: ignore[arg-type]
+        return value
+
+    def construct_yaml_seq(self, node: yaml.SequenceNode) -> Iterator[list[Any]]:
+        data: list[Any] = []
+        yield data
+        row = self.lifted.get(node)
+        if row is not None:
+            data.extend(row)
+        else:
+            data.extend(yaml.constructor.SafeConstructor.construct_sequence(self, node))  # type: ignore[arg-type]
 
 
 def _yaml12_resolvers() -> dict[Any, list[tuple[str, re.Pattern[str]]]]:
@@ -75,9 +103,137 @@ def _yaml12_resolvers() -> dict[Any, list[tuple[str, re.Pattern[str]]]]:
     return out
 
 
-_ExactLoader.yaml_implicit_resolvers = _yaml12_resolvers()
-_ExactLoader.add_constructor("tag:yaml.org,2002:float", _ExactLoader.construct_yaml_float)
-_ExactLoader.add_constructor("tag:yaml.org,2002:int", _ExactLoader.construct_yaml_int)
+_RESOLVERS = _yaml12_resolvers()
+
+
+def _exact(base: type[Any]) -> type[yaml.SafeLoader]:
+    """``base`` (PyYAML's safe loader, or libyaml's) reading numbers exactly and building lifted rows."""
+    cls: Any = type(f"_Exact{base.__name__}", (_ExactNumbers, base), {})
+    cls.yaml_implicit_resolvers = _RESOLVERS
+    cls.add_constructor("tag:yaml.org,2002:float", _ExactNumbers.construct_yaml_float)
+    cls.add_constructor("tag:yaml.org,2002:int", _ExactNumbers.construct_yaml_int)
+    cls.add_constructor("tag:yaml.org,2002:seq", _ExactNumbers.construct_yaml_seq)
+    return cls
+
+
+#: The pure-Python reader: the reference, whose messages every refusal gives.
+_ExactLoader = _exact(yaml.SafeLoader)
+#: libyaml's reader (about ten times faster), where PyYAML was built with it.
+_FastLoader = _exact(yaml.CSafeLoader) if getattr(yaml, "__with_libyaml__", False) else None
+#: Text libyaml reads otherwise than PyYAML: tabs as separation (PyYAML refuses
+#: some), line breaks other than \n and \r\n (lines could count otherwise), and
+#: characters PyYAML's reader refuses (surrogates too, which libyaml cannot encode).
+_NOT_FOR_LIBYAML = re.compile(r"[\t\x85\u2028\u2029]|\r(?!\n)|" + yaml.reader.Reader.NON_PRINTABLE.pattern)
+#: The ASCII characters both read alike: printable ones, \n and \r (in \r\n).
+_ALIKE_ASCII = bytes([10, 13, *range(32, 127)])
+
+
+def _libyaml_reads_alike(text: str) -> bool:
+    """Whether libyaml reads ``text`` as PyYAML does (no character of :data:`_NOT_FOR_LIBYAML`)."""
+    if not text.isascii():
+        return not _NOT_FOR_LIBYAML.search(text)
+    # the usual file: a byte table is twenty times faster than the regular expression
+    return not text.encode("ascii").translate(None, _ALIKE_ASCII) and text.count("\r") == text.count("\r\n")
+
+
+#: A row of a distances matrix as ``mocct-smt import`` writes it, and as large
+#: files are written: a block-sequence entry holding one flow sequence of plain
+#: numbers (and nulls), alone on its line.
+_ROW = re.compile(r"^( *- \[)([-+.,0-9eE ~nulNUL]+)\] *\r?$", re.MULTILINE)
+#: The tags a lifted row's entries may have, and their values as the loader builds them.
+_ROW_TAGS: dict[str, Callable[[str], Any]] = {
+    "tag:yaml.org,2002:int": _int_value,
+    "tag:yaml.org,2002:float": _float_value,
+    "tag:yaml.org,2002:null": lambda _: None,
+}
+
+
+class _NotARow(Exception):
+    """A token of a candidate row that is not a plain number or null."""
+
+
+class _RowValues(dict[str, Any]):
+    """Token -> the value the loader would build for it (its numbers repeat, so each is built once)."""
+
+    def __missing__(self, entry: str) -> Any:
+        token = entry.strip(" ")  # " 12" after ", ": a key of its own, the value of "12"
+        if token != entry:
+            value = self[token]
+            self._keep(entry, value)
+            return value
+        if not token or " " in token:  # "[1, , 2]" and "[1 2]" are no rows of numbers
+            raise _NotARow(token)
+        tag = next(
+            (tag for tag, rx in _RESOLVERS.get(token[0], []) + _RESOLVERS.get(None, []) if rx.match(token)),
+            None,
+        )
+        build = _ROW_TAGS.get(tag or "")
+        value = build(token) if build else None
+        if build is None or (value is None and tag != "tag:yaml.org,2002:null"):
+            raise _NotARow(token)
+        self._keep(token, value)
+        return value
+
+    def _keep(self, key: str, value: Any) -> None:
+        if len(self) < 100_000:  # a table of distinct decimals would only grow
+            self[key] = value
+
+
+def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any]]]:
+    """``text`` with every row of numbers emptied (``- [1, 2]`` becomes ``- []``), and the rows' values.
+
+    The values are those the loader would build, keyed by the position (line
+    and column, from 0) of the row's ``[``: a row is read with one split and a
+    table look-up per entry, where YAML builds a node and a mark for each.
+    :func:`_lifted_nodes` then checks that every emptied row is a row of
+    ``distances.matrix``; if one is not, the text is read whole.
+    """
+    if "\r" in text and text.count("\r") != text.count("\r\n"):
+        return text, {}  # a lone \r breaks a line for YAML, not for this count of lines
+    values = _RowValues()
+    rows: dict[tuple[int, int], list[Any]] = {}
+    pieces: list[str] = []
+    done = line = counted = 0
+    for m in _ROW.finditer(text):
+        try:
+            row = list(map(values.__getitem__, m[2].split(",")))
+        except _NotARow:
+            continue
+        line += text.count("\n", counted, m.start())
+        counted = m.start()
+        rows[line, len(m[1]) - 1] = row
+        pieces.append(text[done : m.start(2)])
+        done = m.end(2)
+    if not rows:
+        return text, {}
+    pieces.append(text[done:])
+    return "".join(pieces), rows
+
+
+def _lifted_nodes(root: yaml.Node, rows: dict[tuple[int, int], list[Any]]) -> dict[yaml.Node, list[Any]]:
+    """The empty sequences of ``distances.matrix`` where rows were lifted, each with its row's values.
+
+    Raises
+    ------
+    _NotARow
+        An emptied row is not a row of ``distances.matrix`` (it was inside a
+        string, say): the text must be read whole.
+    """
+    found: dict[yaml.Node, list[Any]] = {}
+    for key, value in root.value if isinstance(root, yaml.MappingNode) else ():
+        if not (isinstance(key, yaml.ScalarNode) and key.value == "distances" and isinstance(value, yaml.MappingNode)):
+            continue
+        for key2, matrix in value.value:
+            if not (isinstance(key2, yaml.ScalarNode) and key2.value == "matrix" and isinstance(matrix, yaml.SequenceNode)):
+                continue
+            for item in matrix.value:
+                if isinstance(item, yaml.SequenceNode) and not item.value:
+                    row = rows.get((item.start_mark.line, item.start_mark.column))
+                    if row is not None:
+                        found[item] = row
+    if len(found) != len(rows):
+        raise _NotARow("a row outside distances.matrix")
+    return found
 
 
 def _too_deep(source: str, line: int | None = None, kind: str = "YAML") -> InstanceError:
@@ -130,8 +286,45 @@ def _check_depth(data: Any, source: str) -> None:
 
 
 def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
-    """Parse YAML, remember the line of every field path, and construct the data exactly."""
-    loader: _ExactLoader | None = None
+    """Parse YAML, remember the line of every field path, and construct the data exactly.
+
+    A valid file is read fast: its rows of numbers lifted out of the text
+    (:func:`_lift_rows`), the rest by libyaml where PyYAML has it and reads the
+    text alike. Anything that reading refuses is read again, whole, by
+    PyYAML's pure-Python reader, so that every refusal is the reference's,
+    with its message and line.
+    """
+    fast = _FastLoader if _FastLoader is not None and _libyaml_reads_alike(text) else None
+    lifted, rows = _lift_rows(text)
+    if fast is not None or rows:
+        try:
+            return _read(fast or _ExactLoader, lifted, rows, source)
+        except (yaml.YAMLError, InstanceError, RecursionError, _NotARow, UnicodeError):
+            pass  # the reference below says what is wrong, or reads the rows that are no matrix's
+    return _reference(text, source)
+
+
+def _read(
+    cls: type[yaml.SafeLoader], text: str, rows: dict[tuple[int, int], list[Any]], source: str
+) -> tuple[Any, dict[str, int]]:
+    """``text`` read by ``cls``, the lifted ``rows`` put back; any refusal raised as it comes."""
+    loader: Any = cls(text)
+    try:
+        root = loader.get_single_node()
+        if root is None:
+            if rows:
+                raise _NotARow("rows in an empty document")
+            return None, {}
+        loader.lifted = _lifted_nodes(root, rows) if rows else {}
+        lines = _field_lines(root, source)
+        return loader.construct_document(root), lines
+    finally:
+        loader.dispose()
+
+
+def _reference(text: str, source: str) -> tuple[Any, dict[str, int]]:
+    """``text`` read whole by PyYAML's pure-Python reader: every refusal as a one-line :class:`InstanceError`."""
+    loader: Any = None
     try:
         try:
             loader = _ExactLoader(text)  # its reader refuses control characters at once

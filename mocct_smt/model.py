@@ -29,7 +29,7 @@ from functools import cached_property
 from itertools import combinations
 from typing import Any
 
-from .build import InstanceBuilder
+from .build import DistanceTable, InstanceBuilder, distance_table
 from .errors import InstanceError
 from .exact import format_exact, integer_grid
 from .goals import (
@@ -132,7 +132,8 @@ class Instance:
         when the instance gives travel costs and no coordinates).
     dist
         ``dist[i][j]``: shortest travel cost from site ``i`` to site ``j``
-        (``inf`` where no path joins them).
+        (``inf`` where no path joins them); one ``array('d')`` a row (any rows
+        of floats given are stored so), 8 bytes an entry.
     objects, goal_sites, robots
         Objects with their initial site, goal site indices, robots.
     pair_capacity
@@ -160,7 +161,7 @@ class Instance:
     site_ids: tuple[str, ...]
     site_kinds: tuple[SiteKind, ...]
     coords: tuple[tuple[float, float], ...] | None
-    dist: tuple[tuple[float, ...], ...]
+    dist: DistanceTable = field(hash=False)  # arrays are unhashable; the sites and the rest hash
     objects: tuple[ObjectSpec, ...]
     goal_sites: tuple[int, ...]
     robots: tuple[RobotSpec, ...]
@@ -175,6 +176,7 @@ class Instance:
     exact_pair_capacity: Fraction = field(default=None)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "dist", distance_table(self.dist))
         try:
             exact = _exact_field(self.pair_capacity, self.exact_pair_capacity, "pair_capacity")
         except ValueError as exc:

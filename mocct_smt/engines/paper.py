@@ -120,7 +120,6 @@ from dataclasses import dataclass
 from typing import ClassVar, NamedTuple
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from ..bounds.requirements import goal_named_sites
 from ..deadline import now
@@ -257,6 +256,9 @@ def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
         c = int(np.argmin(cost[0]))
         pairs = [(0, c)]
     else:
+        # imported here: scipy.optimize takes 0.2-0.5 s to import, paid only by an assignment
+        from scipy.optimize import linear_sum_assignment
+
         # scipy refuses a matrix with no all-finite assignment; an entry above
         # the sum of all finite ones is never chosen while one exists
         finite = np.isfinite(cost)
