@@ -1,0 +1,236 @@
+"""Large instance files (issue 33, Scale): a 1 000-site file loads on the fast path, the limit of 4 000 sites is reached.
+
+A random TSPLIB file goes through ``import`` and the loader, as a user's
+does. What is asserted is what the load gives and how it was read, never how
+long it took: the distance table is the closure of the file's matrix (rows
+checked against scipy's Dijkstra, every entry against the triangle
+inequality through sampled sites), each row an ``array('d')``, and the text
+was read without the pure-Python YAML reader (which reads a 1 000-site file
+in tens of seconds). The closure itself is checked against networkx on small
+matrices with one-way roads, roads of length 0, missing roads and unreachable
+sites.
+"""
+
+from __future__ import annotations
+
+import random
+from array import array
+from decimal import Decimal
+from pathlib import Path
+from typing import Any
+
+import networkx as nx
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from scipy.sparse.csgraph import csgraph_from_masked, dijkstra
+
+from mocct_smt import build, loader
+from mocct_smt.build import OversizedNumber
+from mocct_smt.errors import InstanceError
+from mocct_smt.limits import MAX_INPUT_BYTES, MAX_SITES
+from mocct_smt.loader import build_instance, load_instance
+from mocct_smt.model import Instance
+from mocct_smt.routing_io import import_routing
+
+
+def _tsp(path: Path, n: int, seed: int) -> Path:
+    """A random EUC_2D TSPLIB file of ``n`` cities (some share a position: roads of length 0)."""
+    rng = random.Random(seed)
+    points = [(rng.randint(0, 10_000), rng.randint(0, 10_000)) for _ in range(n)]
+    points[n // 2] = points[0]
+    lines = [f"NAME: r{n}", "TYPE: TSP", f"DIMENSION: {n}", "EDGE_WEIGHT_TYPE: EUC_2D", "NODE_COORD_SECTION"]
+    lines += [f"{i + 1} {x} {y}" for i, (x, y) in enumerate(points)]
+    path.write_text("\n".join([*lines, "EOF", ""]))
+    return path
+
+
+def _imported(tmp_path: Path, n: int, seed: int) -> tuple[Path, np.ndarray]:
+    """The imported instance file of a random ``n``-city TSP, and its matrix as written (rows in file order)."""
+    text = import_routing(_tsp(tmp_path / f"r{n}.tsp", n, seed))
+    out = tmp_path / f"r{n}.yaml"
+    out.write_text(text)
+    rows = [line.strip()[3:-1] for line in text.splitlines() if line.startswith("    - [")]
+    return out, np.array([np.array(r.split(","), dtype=float) for r in rows])
+
+
+def _check_closure(inst: Instance, matrix: np.ndarray, sources: list[int], via: list[int]) -> None:
+    """``inst.dist`` is the closure of ``matrix`` (sites in the same order): rows from ``sources`` as
+    scipy's Dijkstra gives them, no entry beaten by a path through a site of ``via``, none above its road."""
+    dist = np.asarray(inst.dist)
+    assert dist.shape == matrix.shape
+    assert all(type(row) is array and row.typecode == "d" for row in inst.dist)
+    graph = csgraph_from_masked(np.ma.masked_array(matrix, mask=np.eye(len(matrix), dtype=bool)))
+    assert np.array_equal(dist[sources], dijkstra(graph, directed=True, indices=sources))
+    assert (dist <= matrix).all()
+    for k in via:
+        assert (dist <= dist[:, k, None] + dist[None, k, :]).all()
+
+
+def _without_the_reference_reader(monkeypatch: pytest.MonkeyPatch) -> None:
+    def refuse(text: str, source: str) -> None:
+        raise AssertionError(f"{source}: read by the pure-Python reader")
+
+    monkeypatch.setattr(loader, "_reference", refuse)
+
+
+def test_a_1000_site_tsplib_file_loads_on_the_fast_path(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a random 1 000-city TSPLIB file imports and loads without the pure-Python YAML reader, its distance table
+    the exact closure of its matrix, stored as array rows."""
+    path, matrix = _imported(tmp_path, 1000, seed=7)
+    _without_the_reference_reader(monkeypatch)
+    inst = load_instance(path)
+    # site order: the objects (customers c2..c1000), then the depot goal (node 1)
+    order = [*range(1, 1000), 0]
+    assert inst.n_sites == 1000 and inst.site_ids[-1] == "depot"
+    _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, 499, 999], via=random.Random(1).sample(range(1000), 40))
+
+
+@pytest.mark.slow
+def test_a_file_at_the_site_limit_loads(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that a random TSPLIB file of MAX_SITES cities imports and loads (within the input size limit), its distance
+    table the closure of its matrix."""
+    path, matrix = _imported(tmp_path, MAX_SITES, seed=8)
+    assert path.stat().st_size < MAX_INPUT_BYTES
+    _without_the_reference_reader(monkeypatch)
+    inst = load_instance(path)
+    order = [*range(1, MAX_SITES), 0]
+    assert inst.n_sites == MAX_SITES
+    _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, MAX_SITES - 1], via=[3, 2000])
+
+
+def _random_roads(rng: random.Random, k: int, integral: bool) -> list[list[float | int | None]]:
+    lengths: list[float | int] = [0, 1, 2, 5, 10, 1000] if integral else [0, 0.1, 0.2, 0.3, 1.7, 2.25, 1e-300]
+    density = rng.choice([0.15, 0.4, 0.9])
+    return [
+        [0 if i == j else (rng.choice(lengths) if rng.random() < density else None) for j in range(k)]
+        for i in range(k)
+    ]
+
+
+def _networkx_closure(matrix: list[list[float | int | None]]) -> list[list[float]]:
+    graph = nx.DiGraph()
+    graph.add_nodes_from(range(len(matrix)))
+    graph.add_weighted_edges_from(
+        (i, j, float(v)) for i, row in enumerate(matrix) for j, v in enumerate(row) if v is not None and i != j
+    )
+    lengths = dict(nx.all_pairs_dijkstra_path_length(graph))
+    return [[float(lengths[a].get(b, np.inf)) for b in range(len(matrix))] for a in range(len(matrix))]
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
+    """Tests that the distance table equals networkx's all-pairs Dijkstra exactly (the closure before scipy and numpy), on
+    one-way roads, roads of length 0, missing roads, unreachable sites, integer and decimal lengths, in a shuffled site order."""
+    rng = random.Random(seed)
+    k = rng.randint(1, 14)
+    matrix = _random_roads(rng, k, integral=seed % 2 == 0)
+    sites = [f"s{i}" for i in range(k)]
+    listed = sites[:]
+    rng.shuffle(listed)  # the matrix's order is its own, not the sites'
+    at = {s: i for i, s in enumerate(sites)}
+    written = [[matrix[at[a]][at[b]] for b in listed] for a in listed]
+    data = {
+        "mode": "single-only",
+        "goals": [{"id": sites[-1]}],
+        "objects": [{"id": s} for s in sites[:-1]],
+        "robots": [{"id": "r1", "at": sites[-1]}],
+        "distances": {"sites": listed, "matrix": written},
+        "goal": "true",
+    }
+    inst = build_instance(data)
+    assert [list(row) for row in inst.dist] == _networkx_closure(matrix)
+
+
+@pytest.mark.parametrize("rows", [1, 2, 3, 7, 0])
+def test_floyd_warshall_by_blocks_is_dijkstra(rows: int) -> None:
+    """Tests that the blocked Floyd–Warshall (integer lengths) equals Dijkstra's lengths for any block height."""
+    rng = random.Random(rows)
+    for _ in range(40):
+        k = rng.randint(1, 25)
+        weights = np.array(_random_roads(rng, k, integral=True), dtype=float)
+        weights[np.isnan(weights)] = np.inf
+        np.fill_diagonal(weights, np.inf)
+        assert np.array_equal(build._floyd_warshall(weights, rows), build._dijkstra(weights))
+
+
+# ---------------------------------------------------------------------- the fast reader reads as the reference
+
+
+_TOKENS = [
+    "0", "12", "-3", "+4", "007", "1.50", ".5", "2.", "1e3", "1E-2", "null", "~", "Null", "NULL", "nul", "0x1F", "0o7",
+    "1_000", "1:30", ".inf", ".nan", "true", "'5'", '"6"', "", " 7 ", "1 2", "1" * 70, "9" * 20, "1." + "0" * 70, "e5",
+    "-", ".", "+", "-0", "-0.0", "1000000000000000", "1000000000000000.5", "[1]", "{a: 1}", "&x 1", "*x", "#c",
+]
+
+
+@st.composite
+def _document(draw: st.DrawFn) -> str:
+    """An instance text with a distances matrix in the shapes files have, or one a little broken."""
+    k = draw(st.integers(1, 4))
+    sites = [f"o{i}" for i in range(1, k)] + ["G1"]
+    sep = draw(st.sampled_from([", ", ",", " , ", ",  "]))
+    eol = draw(st.sampled_from(["\n", "\n", "\r\n"]))
+    rows = []
+    for i in range(k):
+        entries = [
+            "0" if i == j and draw(st.booleans()) else draw(st.sampled_from(_TOKENS)) for j in range(k)
+        ]
+        lead = draw(st.sampled_from(["    - [", "    - [", "  - [", "    -  [", "\t- [", "    - &r ["]))
+        tail = draw(st.sampled_from(["]", "]", "] ", "]  # a comment", "],", "]\t"]))
+        rows.append(lead + sep.join(entries) + tail)
+    lines = [
+        "name: t",
+        "goals:", "  - {id: G1}",
+        "objects:" if k > 1 else "objects: []", *(f"  - {{id: {s}}}" for s in sites[:-1]),
+        "robots:", "  - {id: r1, at: G1}",
+        "distances:", f"  sites: [{', '.join(sites)}]", "  matrix:", *rows,
+        'goal: "true"',
+    ]
+    extra = draw(st.sampled_from(["", "tags: [a]", "x: |\n  - [1, 2]", "goal2: '\n    - [3, 4]'", "other:\n  - [5, 6]"]))
+    if extra:
+        lines.insert(draw(st.integers(0, len(lines))), extra)
+    text = eol.join(lines) + eol
+    if draw(st.booleans()):  # a little broken: a character in, or out
+        at = draw(st.integers(0, len(text)))
+        text = text[:at] + draw(st.sampled_from(["", "[", "]", ",", "\t", ":", "#", "'", "\x85", "\r", "- "])) + text[at + 1 :]
+    return text
+
+
+def _plain(value: Any) -> Any:
+    """``value`` comparable across readers (an OversizedNumber by its digits, a Decimal by its text)."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_plain(v) for v in value]
+    if isinstance(value, OversizedNumber):
+        return ("oversized", value.digits)
+    if isinstance(value, Decimal):
+        return ("decimal", str(value))
+    return (type(value).__name__, value)
+
+
+def _outcome(read: Any, text: str) -> Any:
+    try:
+        return read(text, "t.yaml")
+    except InstanceError as exc:
+        return str(exc)
+
+
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(text=_document())
+def test_the_fast_reader_reads_as_the_pure_python_reader(text: str) -> None:
+    """Tests that the reader (rows lifted out of the text, libyaml where it reads alike) gives what PyYAML's pure-Python
+    reader of the whole text gives: the same refusal, or the same data with the same line for every field."""
+    fast = _outcome(loader.read_instance_text, text)
+    reference = _outcome(loader._reference, text)
+    if isinstance(reference, str) or isinstance(fast, str):
+        assert fast == reference
+        return
+    (data, lines), (ref_data, ref_lines) = fast, reference
+    assert _plain(data) == _plain(ref_data)
+    assert lines.items() <= ref_lines.items()
+    # a field the fast reader gives no line (an entry of a lifted row) falls back to its row's, which is its own line
+    builder = build.InstanceBuilder(data, "t.yaml", lines, None)
+    assert {f: builder.fail(f, "").line for f in ref_lines} == ref_lines
