@@ -56,7 +56,7 @@ MAX_GOAL_DIGITS = 30
 #: Deepest nesting of lists and mappings in an instance file (a valid one nests 4 deep).
 MAX_NESTING = 32
 #: Most sites (objects, goals, robot start sites) an instance may have: the
-#: distance table holds MAX_SITES² entries (16 million, about half a gigabyte).
+#: distance table holds MAX_SITES² entries (16 million: 128 MiB of ``array('d')`` rows).
 MAX_SITES = 4_000
 #: Most objects (and goals) and robots ``generate`` builds (its robots start at G1: no new sites).
 MAX_OBJECTS = 2_000

@@ -14,6 +14,16 @@ and plain scalars are numbers exactly when YAML 1.2's core schema says so:
 are text (numbers to YAML 1.1), and the builder says so in its message. JSON goes through :func:`json.loads` with ``parse_float=Decimal``. The
 builder then checks every number against :mod:`mocct_smt.limits` and keeps
 masses and capacities as exact fractions.
+
+Speed. PyYAML's pure-Python reader builds a node and two marks for every
+scalar: a 1 000-site matrix (a million entries) took 30 s. So a row of a
+matrix written on one line is lifted out of the text and read by a split and
+a table look-up per entry (:func:`_lift_rows`), and the rest is read by
+libyaml where PyYAML has it and the text has nothing libyaml reads otherwise
+(tabs, unusual line breaks, characters PyYAML refuses). Whatever that fast
+reading refuses, or finds not to be a matrix's rows, is read again, whole,
+by the pure-Python reader: every refusal is its own, with its message and
+line, as before.
 """
 
 from __future__ import annotations
@@ -410,6 +420,10 @@ def _field_lines(root: yaml.Node, source: str) -> dict[str, int]:
 
 def read_instance_text(text: str, source: str) -> tuple[Any, dict[str, int]]:
     """The mapping an instance file's text holds, and the line of every field path.
+
+    The entries of a row of ``distances.matrix`` written on one line
+    (``- [0, 12, null]``) have no line of their own: they are on their row's
+    line, which :meth:`~mocct_smt.build.InstanceBuilder.fail` falls back to.
 
     Raises
     ------

@@ -53,10 +53,27 @@ def _sparse(path: Path, size: int) -> Path:
     return path
 
 
-def test_the_limit_fits_a_4000_site_matrix() -> None:
-    """Tests that the limit holds a MAX_SITES distances matrix written with three decimals (about 132 MiB measured)."""
-    entry = len("212.132, ")
-    assert MAX_SITES**2 * entry < MAX_INPUT_BYTES
+@pytest.mark.slow
+def test_the_limit_fits_a_4000_site_matrix(tmp_path: Path) -> None:
+    """Tests that the reader takes a real instance file of MAX_SITES sites whose matrix has three decimals (the Euclidean
+    distances of random points in a 1000 × 1000 square, about 140 MiB); tests/test_large_files.py loads one at the limit."""
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    points = rng.uniform(0, 1000, size=(MAX_SITES, 2))
+    path = tmp_path / "limit.yaml"
+    with path.open("w") as fh:
+        fh.write("goals:\n  - {id: G1}\nobjects:\n")
+        fh.writelines(f"  - {{id: o{i}}}\n" for i in range(1, MAX_SITES))
+        fh.write("robots:\n  - {id: r1, at: G1}\ndistances:\n")
+        fh.write(f"  sites: [{', '.join([*(f'o{i}' for i in range(1, MAX_SITES)), 'G1'])}]\n  matrix:\n")
+        row = "    - [" + ", ".join(["%.3f"] * MAX_SITES) + "]"
+        for p in points:
+            np.savetxt(fh, np.hypot(*(points - p).T)[None], fmt=row)
+        fh.write('goal: "true"\n')
+    size = path.stat().st_size
+    assert 120 * 2**20 < size < MAX_INPUT_BYTES
+    assert len(mio.read_text(path, lambda rule: AssertionError(rule))) == size
     assert MAX_INPUT_BYTES == 256 * 2**20
 
 

@@ -218,12 +218,17 @@ def _outcome(read: Any, text: str) -> Any:
         return str(exc)
 
 
-@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@pytest.mark.parametrize("libyaml", [True, False], ids=["libyaml", "without-libyaml"])
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(text=_document())
-def test_the_fast_reader_reads_as_the_pure_python_reader(text: str) -> None:
-    """Tests that the reader (rows lifted out of the text, libyaml where it reads alike) gives what PyYAML's pure-Python
-    reader of the whole text gives: the same refusal, or the same data with the same line for every field."""
-    fast = _outcome(loader.read_instance_text, text)
+def test_the_fast_reader_reads_as_the_pure_python_reader(libyaml: bool, text: str) -> None:
+    """Tests that the reader (rows lifted out of the text, libyaml where it reads alike, or PyYAML where there is no
+    libyaml) gives what PyYAML's pure-Python reader of the whole text gives: the same refusal, or the same data with the
+    same line for every field."""
+    with pytest.MonkeyPatch.context() as mp:
+        if not libyaml:
+            mp.setattr(loader, "_FastLoader", None)
+        fast = _outcome(loader.read_instance_text, text)
     reference = _outcome(loader._reference, text)
     if isinstance(reference, str) or isinstance(fast, str):
         assert fast == reference
