@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import re
 from array import array
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
 from enum import Enum
 from fractions import Fraction
@@ -34,12 +34,17 @@ if TYPE_CHECKING:
     import numpy as np
     import numpy.typing as npt
 
-__all__ = ["DistanceTable", "InstanceBuilder", "OversizedNumber", "distance_table"]
+__all__ = ["TUPLE_ROWS", "DistanceTable", "InstanceBuilder", "OversizedNumber", "distance_table"]
 
-#: ``dist[i][j]``, one row per site: each row an ``array('d')``, 8 bytes an entry
-#: (a tuple of floats takes 32), and ``dist[i][j]`` as fast as a tuple's in the
-#: engines' pure-Python loops; ``numpy.asarray(dist)`` views it as a matrix.
-DistanceTable: TypeAlias = "tuple[array[float], ...]"
+#: ``dist[i][j]``, one row per site. Beyond :data:`TUPLE_ROWS` sites each row is
+#: an ``array('d')``: 8 bytes an entry, where a tuple of floats takes 32 (a
+#: 4 000-site table: 128 MiB against 512). Up to it, a tuple of floats: the
+#: table is small, and reading an entry of a tuple is about 6 ns faster (an
+#: array boxes a new float), which the search engines' pure-Python loops feel.
+#: ``numpy.asarray(dist)`` reads either as a matrix.
+DistanceTable: TypeAlias = "tuple[tuple[float, ...], ...] | tuple[array[float], ...]"
+#: The most sites whose distance table is kept as tuples (8 MiB at most).
+TUPLE_ROWS = 512
 
 IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*\Z")
 INF = math.inf
@@ -519,7 +524,7 @@ class InstanceBuilder:
             assert len(final_coords) == n_sites
         if distances is None:
             assert final_coords is not None
-            dist = tuple(array("d", map(math.dist, repeat(p), final_coords)) for p in final_coords)
+            dist = distance_table(array("d", map(math.dist, repeat(p), final_coords)) for p in final_coords)
         else:
             dist = self.distance_closure(distances, site_ids)
         return final_coords, dist
@@ -583,7 +588,7 @@ class InstanceBuilder:
             weights[i] = fast if fast is not None else self._checked_row(row, i)
         index = {s: i for i, s in enumerate(listed)}
         order = [index[s] for s in site_ids]
-        return distance_table(_closure(weights)[order][:, order])
+        return _matrix_table(_closure(weights)[np.ix_(order, order)])
 
     def _listed_sites(self, distances: Any, site_ids: list[str]) -> list[str]:
         """``distances.sites``: every object and goal site, once."""
@@ -678,16 +683,22 @@ def _closest(name: str, candidates: list[str]) -> str | None:
 # ---------------------------------------------------------------------- the distance table
 
 
-def distance_table(rows: Sequence[Sequence[float]] | npt.NDArray[np.float64]) -> DistanceTable:
-    """``rows`` (any rows of floats, or a float matrix) as a :data:`DistanceTable`."""
-    if isinstance(rows, tuple) and all(type(row) is array and row.typecode == "d" for row in rows):
+def distance_table(rows: Iterable[Sequence[float]]) -> DistanceTable:
+    """``rows`` (any rows of floats) as a :data:`DistanceTable`."""
+    if isinstance(rows, tuple) and (
+        all(type(row) is tuple for row in rows) if len(rows) <= TUPLE_ROWS
+        else all(type(row) is array and row.typecode == "d" for row in rows)
+    ):
         return rows
-    if hasattr(rows, "tobytes"):
-        import numpy as np
+    listed = [array("d", row) for row in rows]
+    return tuple(tuple(row) for row in listed) if len(listed) <= TUPLE_ROWS else tuple(listed)
 
-        # one copy of each row's bytes, where array('d', row) would box every entry
-        return tuple(array("d", np.ascontiguousarray(row, dtype=np.float64).tobytes()) for row in rows)
-    return tuple(array("d", row) for row in rows)
+
+def _matrix_table(matrix: npt.NDArray[np.float64]) -> DistanceTable:
+    """A float matrix as a :data:`DistanceTable`, a whole row at a time (no float boxed one by one)."""
+    if len(matrix) <= TUPLE_ROWS:
+        return tuple(tuple(row) for row in matrix.tolist())
+    return tuple(array("d", row.tobytes()) for row in matrix.astype("float64", order="C", copy=False))
 
 
 #: The types of entries :func:`_plain_row` reads at once (the others, one by one).
@@ -747,7 +758,7 @@ def _closure(weights: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
 
 
 def _floyd_warshall(weights: npt.NDArray[np.float64], rows: int = 0) -> npt.NDArray[np.float64]:
-    """Floyd–Warshall in numpy, ``rows`` rows at a time (0: a block of about 512 KB, which stays in the cache).
+    """Floyd–Warshall in numpy, in place, ``rows`` rows at a time (0: a block of about 512 KB, which stays in the cache).
 
     In round ``via`` every length becomes ``min(d[i, j], d[i, via] + d[via, j])``;
     row ``via`` does not change in its own round, as ``d[via, via]`` is 0. As
@@ -757,7 +768,7 @@ def _floyd_warshall(weights: npt.NDArray[np.float64], rows: int = 0) -> npt.NDAr
     import numpy as np
 
     k = len(weights)
-    d = weights.copy()
+    d = weights  # in place: the caller's matrix is its own (a 4 000-site copy is 128 MiB)
     np.fill_diagonal(d, 0.0)
     rows = rows or max(8, 2**16 // max(k, 1))
     scratch = np.empty((rows, k))

@@ -132,8 +132,9 @@ class Instance:
         when the instance gives travel costs and no coordinates).
     dist
         ``dist[i][j]``: shortest travel cost from site ``i`` to site ``j``
-        (``inf`` where no path joins them); one ``array('d')`` a row (any rows
-        of floats given are stored so), 8 bytes an entry.
+        (``inf`` where no path joins them); a :data:`~mocct_smt.build.DistanceTable`
+        (``array('d')`` rows, 8 bytes an entry, beyond 512 sites; tuples up
+        to them; any rows of floats given are stored so).
     objects, goal_sites, robots
         Objects with their initial site, goal site indices, robots.
     pair_capacity

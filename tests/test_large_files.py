@@ -60,7 +60,7 @@ def _check_closure(inst: Instance, matrix: np.ndarray, sources: list[int], via: 
     scipy's Dijkstra gives them, no entry beaten by a path through a site of ``via``, none above its road."""
     dist = np.asarray(inst.dist)
     assert dist.shape == matrix.shape
-    assert all(type(row) is array and row.typecode == "d" for row in inst.dist)
+    assert len(inst.dist) > build.TUPLE_ROWS and all(type(row) is array and row.typecode == "d" for row in inst.dist)
     graph = csgraph_from_masked(np.ma.masked_array(matrix, mask=np.eye(len(matrix), dtype=bool)))
     assert np.array_equal(dist[sources], dijkstra(graph, directed=True, indices=sources))
     assert (dist <= matrix).all()
@@ -152,7 +152,7 @@ def test_floyd_warshall_by_blocks_is_dijkstra(rows: int) -> None:
         weights = np.array(_random_roads(rng, k, integral=True), dtype=float)
         weights[np.isnan(weights)] = np.inf
         np.fill_diagonal(weights, np.inf)
-        assert np.array_equal(build._floyd_warshall(weights, rows), build._dijkstra(weights))
+        assert np.array_equal(build._floyd_warshall(weights.copy(), rows), build._dijkstra(weights))
 
 
 # ---------------------------------------------------------------------- the fast reader reads as the reference
