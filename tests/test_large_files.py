@@ -100,9 +100,11 @@ def test_a_file_at_the_site_limit_loads(tmp_path: Path, monkeypatch: pytest.Monk
     _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, MAX_SITES - 1], via=[3, 2000])
 
 
-def _random_roads(rng: random.Random, k: int, integral: bool) -> list[list[float | int | None]]:
+def _random_roads(
+    rng: random.Random, k: int, integral: bool, density: float = 0.0
+) -> list[list[float | int | None]]:
     lengths: list[float | int] = [0, 1, 2, 5, 10, 1000] if integral else [0, 0.1, 0.2, 0.3, 1.7, 2.25, 1e-300]
-    density = rng.choice([0.15, 0.4, 0.9])
+    density = density or rng.choice([0.15, 0.4, 0.9])
     return [
         [0 if i == j else (rng.choice(lengths) if rng.random() < density else None) for j in range(k)]
         for i in range(k)
@@ -119,13 +121,14 @@ def _networkx_closure(matrix: list[list[float | int | None]]) -> list[list[float
     return [[float(lengths[a].get(b, np.inf)) for b in range(len(matrix))] for a in range(len(matrix))]
 
 
-@pytest.mark.parametrize("seed", range(60))
+@pytest.mark.parametrize("seed", range(40))
 def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
     """Tests that the distance table equals networkx's all-pairs Dijkstra exactly (the closure before scipy and numpy), on
     one-way roads, roads of length 0, missing roads, unreachable sites, integer and decimal lengths, in a shuffled site order."""
     rng = random.Random(seed)
-    k = rng.randint(1, 14)
-    matrix = _random_roads(rng, k, integral=seed % 2 == 0)
+    # the last few: about TUPLE_ROWS sites, where the table's rows turn from tuples to arrays (few roads: networkx is slow)
+    k = rng.randint(1, 14) if seed < 36 else build.TUPLE_ROWS - 1 + seed % 3
+    matrix = _random_roads(rng, k, integral=seed % 2 == 0, density=0.0 if seed < 36 else 3 / k)
     sites = [f"s{i}" for i in range(k)]
     listed = sites[:]
     rng.shuffle(listed)  # the matrix's order is its own, not the sites'
@@ -141,6 +144,7 @@ def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
     }
     inst = build_instance(data)
     assert [list(row) for row in inst.dist] == _networkx_closure(matrix)
+    assert {type(row) for row in inst.dist} == {tuple if k <= build.TUPLE_ROWS else array}
 
 
 @pytest.mark.parametrize("rows", [1, 2, 3, 7, 0])
