@@ -127,9 +127,9 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
 
     runs = [
         _run(F3, "exact", time_limit=60, kill_after=1.5),  # its own limit is far: only the kill stops it
-        # Python is resident above 1.2 x 20 MB within its imports: killed before the engine
-        # could watch its own limit
-        _run(F3, "exact", time_limit=60, memory_limit=20),
+        # Python is resident above 1.2 x 10 MB within its imports: killed before the engine
+        # could watch its own limit (at 20 MB, the imports without networkx fit, just)
+        _run(F3, "exact", time_limit=60, memory_limit=10),
         _run(TINY / "two-goals.yaml", "astar", time_limit=30),
     ]
     got: dict[str, RunResult] = {}
@@ -141,7 +141,7 @@ def test_a_run_past_its_limit_is_killed_and_the_batch_goes_on(cluster: str) -> N
     assert timed.stats["stopped"] == "killed at the wall-clock limit"
     assert timed.time_s is not None and 1.5 <= timed.time_s < 30  # killed, not run to its 60 s
     assert (mem.status, mem.reason) == ("unknown", "killed-memory")
-    assert mem.peak_memory_mb is not None and mem.peak_memory_mb > 1.2 * 20
+    assert mem.peak_memory_mb is not None and mem.peak_memory_mb > 1.2 * 10
     assert mem.message.startswith("killed: resident memory ")
     assert ok.status == "optimal" and ok.plan is not None
     with Client(cluster) as client:
