@@ -28,7 +28,7 @@ from fractions import Fraction
 from functools import cached_property
 from typing import Any
 
-from .build import InstanceBuilder
+from .build import DistanceTable, InstanceBuilder, distance_table
 from .errors import InstanceError
 from .exact import format_exact, integer_grid
 from .goals import (
@@ -131,7 +131,9 @@ class Instance:
         when the instance gives travel costs and no coordinates).
     dist
         ``dist[i][j]``: shortest travel cost from site ``i`` to site ``j``
-        (``inf`` where no path joins them).
+        (``inf`` where no path joins them); a :data:`~mocct_smt.build.DistanceTable`
+        (``array('d')`` rows, 8 bytes an entry, beyond 512 sites; tuples up
+        to them; any rows of floats given are stored so).
     objects, goal_sites, robots
         Objects with their initial site, goal site indices, robots.
     pair_capacity
@@ -159,7 +161,7 @@ class Instance:
     site_ids: tuple[str, ...]
     site_kinds: tuple[SiteKind, ...]
     coords: tuple[tuple[float, float], ...] | None
-    dist: tuple[tuple[float, ...], ...]
+    dist: DistanceTable = field(hash=False)  # arrays are unhashable; the sites and the rest hash
     objects: tuple[ObjectSpec, ...]
     goal_sites: tuple[int, ...]
     robots: tuple[RobotSpec, ...]
@@ -174,6 +176,7 @@ class Instance:
     exact_pair_capacity: Fraction = field(default=None)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "dist", distance_table(self.dist))
         try:
             exact = _exact_field(self.pair_capacity, self.exact_pair_capacity, "pair_capacity")
         except ValueError as exc:
