@@ -156,6 +156,9 @@ class SearchStats(Stats):
     peak_rss_mb
         The largest resident memory the memory limit's checks saw, in MB
         (absent when none was taken).
+    core
+        Operator decomposition only: which step builder ran, ``"compiled"``
+        (:mod:`mocct_smt.core`) or ``"python"``.
     """
 
     expanded: int | None = None
@@ -164,6 +167,7 @@ class SearchStats(Stats):
     intermediate: int | None = None
     dive_expanded: int | None = None
     peak_rss_mb: float | None = None
+    core: str | None = None
 
     @classmethod
     def field_names(cls) -> tuple[str, ...]:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from ..bounds import obtain
+from ..core import CORES
 from ..deadline import active
 from ..errors import DeadlineReached
 from ..model import Instance
@@ -40,7 +41,11 @@ __all__ = ["AstarOptions", "run", "solve_astar"]
 
 
 def solve_astar(
-    inst: Instance, limits: SearchLimits | None = None, decompose: bool = True, upper_bound: float | None = None
+    inst: Instance,
+    limits: SearchLimits | None = None,
+    decompose: bool = True,
+    upper_bound: float | None = None,
+    core: str = "compiled",
 ) -> SolveResult:
     """Solve ``inst`` optimally by A* with the heuristic of :mod:`mocct_smt.bounds.heuristic`.
 
@@ -54,6 +59,13 @@ def solve_astar(
         Build steps robot by robot (operator decomposition, with the
         intermediate-node f of :mod:`.search`); ``False``: the joint product
         of the units' options.
+    upper_bound
+        Search only for plans cheaper than this.
+    core
+        ``"compiled"``: the compiled step builder of :mod:`mocct_smt.core`
+        where it is built (else, silently, the Python one; the stats' ``core``
+        says which ran); ``"python"``: the pure-Python reference. Both make
+        the same expansions.
 
     Returns
     -------
@@ -66,7 +78,7 @@ def solve_astar(
     # building the heuristic (a metric closure, count matrices) is under the deadline too
     with active(limits.guard()):
         try:
-            succ = decomposed(inst, last_step=obtain(inst, "last_step")) if decompose else full_successors(
+            succ = decomposed(inst, last_step=obtain(inst, "last_step"), core=core) if decompose else full_successors(
                 inst, limits.deadline()
             )
             h = obtain(inst, "astar")
@@ -93,14 +105,26 @@ class AstarOptions(Options):
     upper_bound
         Search only for plans cheaper than this (``auto`` passes its first
         plan's cost); ending without one proves that cost optimal.
+    core
+        ``compiled`` (the default: the compiled search core where it is
+        built) or ``python`` (the pure-Python reference).
     """
 
     engine: ClassVar[str] = "astar"
     decompose: bool = True
     upper_bound: float | None = None
+    core: str = "compiled"
+
+    def check(self) -> None:
+        """``core`` names a core."""
+        if self.core not in CORES:
+            self.fail("core", " or ".join(repr(c) for c in CORES), self.core)
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     """Registry entry: :func:`solve_astar` with :class:`AstarOptions`."""
     options = AstarOptions.parse(opts.extra)
-    return solve_astar(inst, search_limits(opts), decompose=options.decompose, upper_bound=options.upper_bound)
+    return solve_astar(
+        inst, search_limits(opts), decompose=options.decompose, upper_bound=options.upper_bound,
+        core=options.core,
+    )

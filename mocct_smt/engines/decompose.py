@@ -56,6 +56,7 @@ from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
+from ..core import PartialStep, step_builder
 from ..model import Combine, Instance
 from ..steps import (
     Operation,
@@ -121,40 +122,6 @@ class UnitRow(NamedTuple):
     dst: int
     moved: tuple[int, ...]
     label: tuple[int, ...]
-
-
-class PartialStep(NamedTuple):
-    """A step under construction: the operations of the robots decided so far.
-
-    Attributes
-    ----------
-    decided
-        Bitmask of the robots decided so far (idle, or in a unit).
-    src
-        Bitmask of the step's source sites so far.
-    dst
-        Bitmask of the step's destination sites so far.
-    cost
-        The step cost so far: the maximum of the committed units' costs under
-        ``combine: max`` (a lower bound of the final step cost), their sum
-        under ``sum``; 0 when nobody acts yet.
-    ops
-        The committed operations, in the order they were decided.
-    labels
-        Per group of twin robots (:class:`StepDecomposition`), the label of its
-        last decision taken by one of its own members.
-    state
-        The state with the committed operations applied (the undecided robots
-        idle); the successor state itself once every robot is decided.
-    """
-
-    decided: int
-    src: int
-    dst: int
-    cost: float
-    ops: Step
-    labels: tuple[tuple[int, ...], ...]
-    state: State
 
 
 class StepDecomposition:
@@ -383,16 +350,32 @@ class Decomposed:
     classes
         Each robot's interchangeability class, for the twin rule of
         :class:`StepDecomposition`; ``None`` turns it off.
+    last_step
+        The last step's bound (see :func:`decomposed`).
+    core
+        ``"compiled"``: build steps with the compiled builder of
+        :mod:`mocct_smt.core` where it is built and applies; ``"python"``:
+        with :class:`StepDecomposition` (the reference).
     """
 
     classes: tuple[int, ...] | None
     last_step: Callable[[State, int, int], float] | None = None
+    core: str = "python"
+
+    def build(self, inst: Instance, state: State, deadline: float | None = None) -> StepDecomposition:
+        """The step builder of ``state``: the compiled one (:mod:`mocct_smt.core`) when ``core`` asks
+        for it and it applies, else :class:`StepDecomposition`; both give the same children in the same order."""
+        compiled = step_builder(self.core, inst.n_sites, inst.n_robots)
+        cls = StepDecomposition if compiled is None else compiled
+        out: StepDecomposition = cls(inst, state, self.classes, self.classes is not None, deadline)
+        return out
 
 
 def decomposed(
     inst: Instance,
     symmetry: bool = True,
     last_step: Callable[[State, int, int], float] | None = None,
+    core: str = "python",
 ) -> Decomposed:
     """The operator-decomposition successors of ``inst`` for :func:`mocct_smt.engines.search.best_first`.
 
@@ -411,9 +394,12 @@ def decomposed(
         when no completion reaches the goal; ``undecided`` is the bitmask of
         undecided robots, ``blocked`` of the step's destinations so far. Not
         used with a ``goal`` other than the instance's.
+    core
+        ``"compiled"`` or ``"python"``: which step builder (:class:`Decomposed`).
     """
     cls = robot_classes(inst)
-    return Decomposed(cls if symmetry and len(set(cls)) < inst.n_robots else None, last_step)
+    step_builder(core, inst.n_sites, inst.n_robots)  # an unknown core fails here, not mid-search
+    return Decomposed(cls if symmetry and len(set(cls)) < inst.n_robots else None, last_step, core)
 
 
 def partial_h(combine_max: bool, cost: float, h_applied: float, h_base: float) -> float:

@@ -34,6 +34,7 @@ from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from ..core import step_builder
 from ..deadline import Deadline, active, now
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
@@ -580,7 +581,7 @@ class _BestFirst:
             if dec is None:
                 od = self.od
                 assert od is not None
-                dec = StepDecomposition(self.inst, s, od.classes, od.classes is not None, self.deadline)
+                dec = od.build(self.inst, s, self.deadline)
                 self.decomps[node] = dec
             base, part, hb = node, dec.root(), self.hs[node]
         else:
@@ -628,7 +629,7 @@ class _BestFirst:
             return True
         od = self.od
         assert od is not None
-        dec = StepDecomposition(self.inst, s, od.classes, od.classes is not None, self.deadline)
+        dec = od.build(self.inst, s, self.deadline)
         return self._dive_partial(s, t, g, dec, dec.root(), self._h(s))
 
     def _dive_partial(self, s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
@@ -771,6 +772,8 @@ class _BestFirst:
         if self.od is not None:
             out.intermediate = self.intermediate
             out.dive_expanded = self.dive_expanded
+            built = step_builder(self.od.core, self.inst.n_sites, self.inst.n_robots)
+            out.core = "python" if built is None else "compiled"
         if self.guard.peak_mb:
             out.peak_rss_mb = round(self.guard.peak_mb, 1)
         if self.stopped:

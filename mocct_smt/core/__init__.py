@@ -1,0 +1,63 @@
+"""The compiled search core, and whether this installation has it.
+
+The hot loops of the search are compiled with Cython where the machine had a
+C compiler when the package was installed (setup.py; the extension is
+optional). :data:`COMPILED` says whether it was; :func:`status` says it in
+one line (``mocct-smt --version``, and ``solve --verbose`` through the
+engines' stats). The pure-Python code stays the reference: every compiled
+part has a Python twin, selected by the engines' ``core`` option
+(tests/core/test_compiled.py requires equal results from both).
+
+Compiled so far: the robot-by-robot step construction of operator
+decomposition (:class:`~mocct_smt.engines.decompose.StepDecomposition`,
+compiled as ``CStepDecomposition`` in ``_decompose.pyx``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .partial import PartialStep
+
+__all__ = ["COMPILED", "CORES", "PartialStep", "compiled_applies", "status", "step_builder"]
+
+#: The values of the engines' ``core`` option.
+CORES = ("compiled", "python")
+
+try:
+    from ._decompose import CStepDecomposition
+except ImportError as _exc:  # built without a compiler, or a source tree never built
+    CStepDecomposition = None
+    _WHY = str(_exc)
+    COMPILED = False
+else:
+    _WHY = ""
+    COMPILED = True
+
+#: The bitmasks of the compiled builder are 64-bit words.
+_MAX_WORD = 64
+
+
+def status() -> str:
+    """One line: whether the compiled core is in use, and why not."""
+    if COMPILED:
+        return "compiled core: on (Cython extension mocct_smt.core._decompose)"
+    return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
+
+
+def compiled_applies(n_sites: int, n_robots: int) -> bool:
+    """Whether the compiled builder can take an instance of this size (its masks are 64-bit words)."""
+    return COMPILED and n_sites <= _MAX_WORD and n_robots <= _MAX_WORD
+
+
+def step_builder(core: str, n_sites: int, n_robots: int) -> Any | None:
+    """The compiled step builder for ``core``, or ``None`` where the Python one must run.
+
+    ``None`` when ``core`` is ``"python"``, when the extension is not built,
+    or when the instance is too large for its 64-bit masks.
+    """
+    if core not in CORES:
+        raise ValueError(f"core must be one of {', '.join(CORES)}, not {core!r}")
+    if core == "python" or not compiled_applies(n_sites, n_robots):
+        return None
+    return CStepDecomposition
