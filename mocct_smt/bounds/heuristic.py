@@ -104,7 +104,7 @@ from .catalog import applies, obtain
 from .premises import HULLS_METRIC, Premise
 from .requirements import only_at_atoms, site_requirements
 
-__all__ = ["PREMISES", "RootBound", "astar_heuristic", "pair_term", "requirement_term", "root_bound", "step_term"]
+__all__ = ["PREMISES", "AstarHeuristic", "RootBound", "astar_heuristic", "pair_term", "requirement_term", "root_bound", "step_term"]
 
 INF = math.inf
 #: Most heuristic values kept (about 200 bytes each); the cache starts over when full.
@@ -120,7 +120,7 @@ PREMISES: dict[str, tuple[Premise, ...]] = {
 }
 
 
-def astar_heuristic(inst: Instance) -> Callable[[State], float]:
+def astar_heuristic(inst: Instance) -> AstarHeuristic:
     """The admissible, consistent heuristic of the module docstring (the one ``astar`` searches with).
 
     Parameters
@@ -130,26 +130,96 @@ def astar_heuristic(inst: Instance) -> Callable[[State], float]:
 
     Returns
     -------
-    Callable
+    AstarHeuristic
         ``h(state)``: a lower bound on the optimal cost from ``state`` to a
-        goal (``inf`` when no plan exists from it).
+        goal (``inf`` when no plan exists from it); ``h.at_least(state,
+        stop)`` evaluates its terms lazily.
     """
-    h_uncached = _uncached_heuristic(inst)
-    # h reads the robots' positions only as a multiset (every term takes a
-    # minimum, a sorted order or a sum over them), and never their partners
-    cache: dict[tuple[tuple[int, ...], tuple[int, ...]], float] = {}
+    return AstarHeuristic(inst)
 
-    def h(s: State) -> float:
-        """``h(s)``, cached on the objects' sites and the multiset of the robots' positions."""
-        key = (s.obj_site, tuple(sorted(s.robot_pos)))
-        v = cache.get(key)
+
+#: The key ``h`` is cached on: the objects' sites and the sorted robots' positions.
+_HKey = tuple[tuple[int, ...], tuple[int, ...]]
+
+
+class AstarHeuristic:
+    """``h`` of the module docstring, cached, with a lazy evaluation for searches that prune.
+
+    ``h`` reads the robots' positions only as a multiset (every term takes a
+    minimum, a sorted order or a sum over them), and never their partners;
+    so it is cached on the objects' sites and the sorted positions.
+
+    *Lazy evaluation* (:meth:`at_least`). A search drops most children whose
+    ``h`` it computes, because ``f`` reaches its cutoff. ``at_least(s,
+    stop)`` evaluates the terms cheapest first (``h_req``, ``h_step``,
+    ``h_pair``; then ``h_del``, ``h_walk``, ``h_count``) and returns as soon
+    as their maximum ``v`` so far satisfies ``stop(v)``. Every term is a
+    lower bound of ``h``, so is ``v``; when ``stop`` is the search's own
+    pruning test evaluated on ``v`` (``f`` is monotone in ``h``), it prunes
+    the node exactly when the full ``h`` would, and any value it returns
+    without stopping is ``h`` itself. Partial values are kept apart from the
+    exact ones (a later ``stop`` may ask for more).
+    """
+
+    def __init__(self, inst: Instance) -> None:
+        self._cheap, self._terms = _heuristic_parts(inst)
+        self._exact: dict[_HKey, float] = {}
+        self._low: dict[_HKey, float] = {}
+
+    def _key(self, s: State) -> _HKey:
+        return (s.obj_site, tuple(sorted(s.robot_pos)))
+
+    def _store(self, table: dict[_HKey, float], key: _HKey, v: float) -> None:
+        if len(table) >= _H_CACHE_SIZE:
+            table.clear()  # bounded: smt's propagator asks for states without end
+        table[key] = v
+
+    def __call__(self, s: State) -> float:
+        """``h(s)``, every term evaluated (cached)."""
+        key = self._key(s)
+        v = self._exact.get(key)
         if v is None:
-            if len(cache) >= _H_CACHE_SIZE:
-                cache.clear()  # bounded: smt's propagator asks for states without end
-            v = cache[key] = h_uncached(s)
+            v, done = self._cheap(s)
+            if not done:
+                for term in self._terms:
+                    w = term(s)
+                    if w > v:
+                        v = w
+            self._store(self._exact, key, v)
         return v
 
-    return h
+    def at_least(self, s: State, stop: Callable[[float], bool]) -> float:
+        """A lower bound ``v`` of ``h(s)``: ``h(s)`` itself, unless ``stop(v)`` holds for a partial maximum.
+
+        Parameters
+        ----------
+        s
+            The state.
+        stop
+            Whether a value this large already decides the caller's
+            question (the search: the node is pruned); it must be monotone
+            (true at ``v``, true at every larger value).
+        """
+        key = self._key(s)
+        v = self._exact.get(key)
+        if v is not None:
+            return v
+        low = self._low.get(key)
+        if low is not None and stop(low):
+            return low
+        v, done = self._cheap(s)
+        if not done:
+            for term in self._terms:
+                if v == INF:
+                    break
+                if stop(v):
+                    self._store(self._low, key, v)
+                    return v
+                w = term(s)
+                if w > v:
+                    v = w
+        self._store(self._exact, key, v)
+        return v
 
 
 @dataclass(frozen=True)
@@ -234,8 +304,14 @@ def _loads(masses: tuple[int, ...], obj_site: tuple[int, ...]) -> dict[int, int]
     return load
 
 
-def _uncached_heuristic(inst: Instance) -> Callable[[State], float]:
-    """``h`` without its cache: ``max(k · max(h_req, h_step), h_pair, h_walk, h_count, h_del)``, or inf at a dead end."""
+def _heuristic_parts(inst: Instance) -> tuple[Callable[[State], tuple[float, bool]], list[Callable[[State], float]]]:
+    """``h``'s cheap part and the other terms that apply, in the order a lazy evaluation asks them.
+
+    The cheap part is ``(max(k · max(h_req, h_step), h_pair), False)``, or
+    ``(0, True)`` at a goal state and ``(inf, True)`` at a dead end (where
+    ``h`` is that value, the other terms unasked); the other terms are
+    ``h_del``, ``h_walk``, ``h_count``.
+    """
     st = _setting(inst)
     use_req = applies(inst, "h_req")
     objects = _object_terms(inst, st, use_req, applies(inst, "h_pair"))
@@ -243,30 +319,26 @@ def _uncached_heuristic(inst: Instance) -> Callable[[State], float]:
     goal_test = inst.goal_test
     masses = inst.mass_units
     k = st.k
-    extra = [t for t in (_count_term(inst, use_req), obtain(inst, "walk"), obtain(inst, "delivery")) if t is not None]
+    # the delivery bound first: on Figure 5 it prunes most of what the cheap part leaves
+    extra = [t for t in (obtain(inst, "delivery"), obtain(inst, "walk"), _count_term(inst, use_req)) if t is not None]
 
-    def h_uncached(s: State) -> float:
-        """The maximum of every term at ``s`` (``h_req``, ``h_pair`` and ``h_step`` computed here)."""
+    def cheap(s: State) -> tuple[float, bool]:
+        """``h_req``, ``h_pair`` and ``h_step`` at ``s``, and whether that is ``h`` (a goal, a dead end)."""
         if st.req_impossible:
-            return INF
+            return INF, True
         obj_site = s.obj_site
         if goal_test(obj_site):
-            return 0.0
+            return 0.0, True
         load = _loads(masses, obj_site)
         got = objects(obj_site, load, s.robot_pos)
         if got is None:
-            return INF
+            return INF, True
         step = step_term(load, s.robot_pos)
         if step == INF:
-            return INF  # nothing can move and the goal is false
-        v = max(k * max(got[0], step), got[1])
-        for term in extra:
-            w = term(s)
-            if w > v:
-                v = w
-        return v
+            return INF, True  # nothing can move and the goal is false
+        return max(k * max(got[0], step), got[1]), False
 
-    return h_uncached
+    return cheap, extra
 
 
 def _single(inst: Instance, part: Callable[[_Setting, State, dict[int, int]], float]) -> Callable[[State], float]:

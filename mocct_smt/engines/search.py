@@ -353,6 +353,11 @@ class _BestFirst:
         self.partials: list[PartialStep | None] = []
         self.hs: list[float] = []
         self.hcache: dict[State, float] = {}
+        # the compiled core's lazy heuristic (AstarHeuristic.at_least): only the terms a pruning test needs
+        lazy = self.od is not None and self.od.core == "compiled"
+        self.at_least: Callable[[State, Callable[[float], bool]], float] | None = (
+            getattr(heuristic, "at_least", None) if lazy else None
+        )
         # the duplicate tables (class docstring) and, per intermediate node's
         # (base, decided robots, twin labels, state), the least partial cost
         self.best_t: dict[Hashable, int] = {}
@@ -408,6 +413,26 @@ class _BestFirst:
             if len(self.hcache) > 2_000_000:
                 self.hcache.clear()
             v = self.hcache[s] = self.heuristic(s)
+        return v
+
+    def _h_unless(self, s: State, pruned: Callable[[float], bool]) -> float:
+        """``h(s)``; with the lazy heuristic, possibly a lower bound ``v`` of it with ``pruned(v)``.
+
+        ``pruned`` is the caller's own test of the node (``f`` computed from
+        ``v``, against the cutoff), and ``f`` is monotone in ``h``: so a value
+        it accepts prunes the node exactly as ``h(s)`` would, and any other
+        value returned is ``h(s)`` itself (the same search either way).
+        """
+        v = self.hcache.get(s)
+        if v is not None:
+            return v
+        if self.at_least is None:
+            return self._h(s)
+        v = self.at_least(s, pruned)
+        if not pruned(v):
+            if len(self.hcache) > 2_000_000:
+                self.hcache.clear()
+            self.hcache[s] = v
         return v
 
     def _release(self, base: int) -> None:
@@ -522,7 +547,8 @@ class _BestFirst:
             or self._no_step_left(t2, nxt)  # only a goal state is of use
         ):
             return
-        h2 = self._h(nxt)
+        cutoff = self.cutoff
+        h2 = self._h(nxt) if self.at_least is None else self._h_unless(nxt, lambda v: g2 + v >= cutoff)
         if self._hopeless(g2 + h2) or self._cannot_finish(t2, nxt):
             return
         self.best_g[(k2, t2)] = g2
@@ -547,8 +573,11 @@ class _BestFirst:
             # on the remaining units replaces h(s_p) (both bound their cost, as
             # the goal state at the end has h = 0)
             hp = self.last_step(c.state, self.full_mask & ~c.decided, c.dst)
-        else:
+        elif self.at_least is None:
             hp = self._h(c.state)
+        else:
+            cm, cp, cutoff = self.combine_max, c.cost, self.cutoff
+            hp = self._h_unless(c.state, lambda v: g + partial_h(cm, cp, v, hb) >= cutoff)
         if hp == INF:
             return INF
         return g + partial_h(self.combine_max, c.cost, hp, hb)
