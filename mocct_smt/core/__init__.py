@@ -24,13 +24,15 @@ __all__ = ["COMPILED", "CORES", "PartialStep", "compiled_applies", "status", "st
 #: The values of the engines' ``core`` option.
 CORES = ("compiled", "python")
 
+#: The compiled step builder's class (None without the extension).
+CStepDecomposition: Any = None
 try:
-    from ._decompose import CStepDecomposition
+    from . import _decompose
 except ImportError as _exc:  # built without a compiler, or a source tree never built
-    CStepDecomposition = None
     _WHY = str(_exc)
     COMPILED = False
 else:
+    CStepDecomposition = _decompose.CStepDecomposition
     _WHY = ""
     COMPILED = True
 

@@ -6,7 +6,7 @@ It lives below :mod:`mocct_smt.engines` so that the compiled builder
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from ..steps import State, Step
 
@@ -45,5 +45,5 @@ class PartialStep(NamedTuple):
     dst: int
     cost: float
     ops: Step
-    labels: tuple[tuple[int, ...], ...] | tuple[int, ...]
+    labels: tuple[Any, ...]
     state: State

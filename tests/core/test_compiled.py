@@ -1,0 +1,178 @@
+"""Tests of the compiled search core (mocct_smt/core): it makes the Python core's search, state for state.
+
+The compiled step builder must yield the Python builder's children in the
+same order (the labels of twin groups aside, which are codes of the same
+order), and astar with either core must reach the same status and cost with
+the same expansion and generation counts. Without the extension the package
+still imports and runs the Python core, and says so.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from mocct_smt import Instance, Status, load_instance
+from mocct_smt.bounds.heuristic import astar_heuristic
+from mocct_smt.core import COMPILED, status, step_builder
+from mocct_smt.core.partial import PartialStep
+from mocct_smt.engines.astar import AstarOptions, solve_astar
+from mocct_smt.engines.decompose import StepDecomposition, robot_classes
+from mocct_smt.engines.search import SearchLimits
+from mocct_smt.errors import EngineOptionError
+from mocct_smt.generate import generate_instance
+from mocct_smt.steps import State, initial_state, successors
+
+from ..engines._random import random_instance
+
+ROOT = Path(__file__).resolve().parents[2]
+needs_compiled = pytest.mark.skipif(not COMPILED, reason="the compiled core is not built here")
+INF = math.inf
+
+
+def _instances() -> list[Instance]:
+    """Small instances of every mode, combine and goal form, and three-robot ones (twin groups)."""
+    out = [random_instance(i) for i in range(0, 36, 3)]
+    for seed in range(3):
+        for combine in ("max", "sum"):
+            data = generate_instance(4, 3, seed, side=200, combine=combine)
+            out.append(Instance.from_dict(data, source=f"<three robots {seed} {combine}>"))
+    return out
+
+
+def _random_states(inst: Instance, rng: random.Random, walks: int = 3, depth: int = 3) -> list[State]:
+    """The initial state and the states of a few random walks from it."""
+    out = [initial_state(inst)]
+    for _ in range(walks):
+        s = out[0]
+        for _ in range(depth):
+            nxt = sorted(successors(inst, s))
+            if not nxt:
+                break
+            s = rng.choice(nxt)
+            out.append(s)
+    return out
+
+
+def _same_children(py: StepDecomposition, c: object, p: PartialStep, q: PartialStep, limit: float, left: list[int]) -> None:
+    """Assert equal children (all but the labels' representation) below ``p`` and ``q``, recursively."""
+    a = list(py.children(p, limit))
+    b = list(c.children(q, limit))  # type: ignore[attr-defined]
+    assert [x[:5] + x[6:] for x in a] == [y[:5] + y[6:] for y in b]
+    assert [py.complete(x) for x in a] == [c.complete(y) for y in b]  # type: ignore[attr-defined]
+    for x, y in zip(a, b, strict=True):
+        left[0] -= 1
+        if left[0] <= 0:
+            return
+        if not py.complete(x):
+            _same_children(py, c, x, y, limit, left)
+
+
+@needs_compiled
+@pytest.mark.parametrize("k", range(len(_instances())))
+def test_the_compiled_builder_yields_the_python_builders_children(k: int) -> None:
+    """Tests, on random states of small instances (twins included), equal children in equal order at every depth, with and without a cost limit."""
+    inst = _instances()[k]
+    compiled = step_builder("compiled", inst.n_sites, inst.n_robots)
+    assert compiled is not None
+    classes = robot_classes(inst)
+    rng = random.Random(k)
+    for s in _random_states(inst, rng):
+        for symmetry in (False, True):
+            py = StepDecomposition(inst, s, classes, symmetry)
+            c = compiled(inst, s, classes, symmetry)
+            assert c.n_groups == py.n_groups
+            for limit in (INF, rng.uniform(50.0, 400.0)):
+                _same_children(py, c, py.root(), c.root(), limit, [5000])
+
+
+def _cross_check() -> list[tuple[str, Instance]]:
+    """The instances both cores must agree on: seeded random ones, the tiny domains and Figure 5 at n = 6."""
+    out = [(f"random-{i}", random_instance(i)) for i in range(0, 60, 4)]
+    out += [(p.stem, load_instance(p)) for p in sorted((ROOT / "domains" / "tiny").glob("*.yaml"))]
+    out += [(p.stem, load_instance(p)) for p in sorted((ROOT / "domains" / "figure5").glob("*.yaml"))]
+    for seed in range(2):
+        out.append((f"three-robots-{seed}", Instance.from_dict(generate_instance(4, 3, seed, side=200))))
+    return out
+
+
+CROSS = _cross_check()
+
+
+@needs_compiled
+@pytest.mark.parametrize("name", [n for n, _ in CROSS])
+def test_both_cores_make_the_same_search(name: str) -> None:
+    """Tests that astar with the compiled core reaches the Python core's status and cost with equal expansion, generation and queue counts."""
+    inst = dict(CROSS)[name]
+    limits = SearchLimits(max_expanded=4000)
+    ref = solve_astar(inst, limits, core="python")
+    got = solve_astar(inst, limits, core="compiled")
+    assert ref.stats["core"] == "python" and got.stats["core"] == "compiled"
+    assert got.status is ref.status
+    assert got.cost == ref.cost
+    assert got.lower_bound == ref.lower_bound
+    for field in ("expanded", "generated", "stored", "intermediate", "dive_expanded"):
+        assert got.stats[field] == ref.stats[field], field
+    assert got.steps == ref.steps
+
+
+def test_at_least_is_the_heuristic_unless_the_stop_holds() -> None:
+    """Tests the lazy heuristic on random states and thresholds: a lower bound of h, equal to h whenever h itself does not satisfy the stop test."""
+    rng = random.Random(7)
+    for k, inst in enumerate(_instances()):
+        h = astar_heuristic(inst)
+        lazy = astar_heuristic(inst)
+        for s in _random_states(inst, random.Random(k), walks=4):
+            exact = h(s)
+            for _ in range(3):
+                bound = rng.uniform(0.0, 2.0 * exact) if exact < INF else rng.uniform(0.0, 500.0)
+                v = lazy.at_least(s, lambda x, b=bound: x >= b)
+                assert v <= exact
+                if exact < bound:
+                    assert v == exact
+                else:
+                    assert v >= bound
+            assert lazy(s) == exact  # the partial values never leak into h itself
+
+
+def test_an_unknown_core_is_an_option_error() -> None:
+    """Tests the one-line error of astar's core option."""
+    with pytest.raises(EngineOptionError, match=r"^engine 'astar': option core must be 'compiled' or 'python', not 'fast'$"):
+        AstarOptions.parse({"core": "fast"})
+    assert AstarOptions.parse({"core": "python"}).core == "python"
+
+
+def test_without_the_extension_the_python_core_runs_and_says_so() -> None:
+    """Tests, in a fresh interpreter where the extension cannot be imported, the flag, the one-line status and an astar solve on the Python core."""
+    code = (
+        "import sys; sys.modules['mocct_smt.core._decompose'] = None\n"
+        "from mocct_smt import core, load_instance\n"
+        "from mocct_smt.engines.astar import solve_astar\n"
+        "print(core.COMPILED); print(core.status())\n"
+        f"r = solve_astar(load_instance({str(ROOT / 'domains/tiny/two-solos-max.yaml')!r}), core='compiled')\n"
+        "print(r.status.value, r.stats['core'])\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
+    flag, line, solved = out.strip().splitlines()
+    assert flag == "False"
+    assert line.startswith("compiled core: off, the Python core runs (the extension is not built: ")
+    assert solved == "optimal python"
+
+
+def test_the_status_line_names_the_core_in_use() -> None:
+    """Tests that the one-line status says on exactly when the extension imported."""
+    assert status().startswith("compiled core: on" if COMPILED else "compiled core: off")
+
+
+def test_a_python_core_search_reports_it() -> None:
+    """Tests that the stats name the core that ran, and that an unknown core fails before any search."""
+    inst = load_instance(ROOT / "domains" / "tiny" / "two-solos-max.yaml")
+    got = solve_astar(inst, core="python")
+    assert got.status is Status.OPTIMAL and got.stats["core"] == "python"
+    with pytest.raises(ValueError, match="core must be one of compiled, python, not 'fast'"):
+        solve_astar(inst, core="fast")
