@@ -1,4 +1,4 @@
-"""The compiled search core (mocct_smt/core/_decompose.pyx), built by pip with the machine's compiler.
+"""The compiled search core (mocct_smt/core/*.pyx), built by pip with the machine's compiler.
 
 Everything else about the package is in pyproject.toml. The extension is
 optional: where Cython's output cannot be compiled (no C compiler, no Python
@@ -41,8 +41,11 @@ def extensions() -> list[Extension]:
     except ImportError:
         print("mocct-smt: Cython is missing; the Python core will run", file=sys.stderr)
         return []
-    ext = Extension("mocct_smt.core._decompose", ["mocct_smt/core/_decompose.pyx"], extra_compile_args=["-O2"])
-    return cythonize([ext], language_level=3, quiet=True)
+    exts = [
+        Extension(f"mocct_smt.core.{name}", [f"mocct_smt/core/{name}.pyx"], extra_compile_args=["-O2"])
+        for name in ("_decompose", "_heuristic")
+    ]
+    return cythonize(exts, language_level=3, quiet=True)
 
 
 setup(ext_modules=extensions(), cmdclass={"build_ext": OptionalBuildExt})

@@ -120,13 +120,17 @@ PREMISES: dict[str, tuple[Premise, ...]] = {
 }
 
 
-def astar_heuristic(inst: Instance) -> AstarHeuristic:
+def astar_heuristic(inst: Instance, core: str = "python") -> AstarHeuristic:
     """The admissible, consistent heuristic of the module docstring (the one ``astar`` searches with).
 
     Parameters
     ----------
     inst
         The instance.
+    core
+        ``"compiled"``: its cheap terms by the compiled core
+        (:mod:`mocct_smt.core`, equal values) where it is built and applies;
+        ``"python"``: all in Python.
 
     Returns
     -------
@@ -135,7 +139,7 @@ def astar_heuristic(inst: Instance) -> AstarHeuristic:
         goal (``inf`` when no plan exists from it); ``h.at_least(state,
         stop)`` evaluates its terms lazily.
     """
-    return AstarHeuristic(inst)
+    return AstarHeuristic(inst, core)
 
 
 #: The key ``h`` is cached on: the objects' sites and the sorted robots' positions.
@@ -161,8 +165,8 @@ class AstarHeuristic:
     exact ones (a later ``stop`` may ask for more).
     """
 
-    def __init__(self, inst: Instance) -> None:
-        self._cheap, self._terms = _heuristic_parts(inst)
+    def __init__(self, inst: Instance, core: str = "python") -> None:
+        self._cheap, self._terms = _heuristic_parts(inst, core)
         self._exact: dict[_HKey, float] = {}
         self._low: dict[_HKey, float] = {}
 
@@ -304,7 +308,7 @@ def _loads(masses: tuple[int, ...], obj_site: tuple[int, ...]) -> dict[int, int]
     return load
 
 
-def _heuristic_parts(inst: Instance) -> tuple[Callable[[State], tuple[float, bool]], list[Callable[[State], float]]]:
+def _heuristic_parts(inst: Instance, core: str = "python") -> tuple[Callable[[State], tuple[float, bool]], list[Callable[[State], float]]]:
     """``h``'s cheap part and the other terms that apply, in the order a lazy evaluation asks them.
 
     The cheap part is ``(max(k · max(h_req, h_step), h_pair), False)``, or
@@ -321,6 +325,9 @@ def _heuristic_parts(inst: Instance) -> tuple[Callable[[State], tuple[float, boo
     k = st.k
     # the delivery bound first: on Figure 5 it prunes most of what the cheap part leaves
     extra = [t for t in (obtain(inst, "delivery"), obtain(inst, "walk"), _count_term(inst, use_req)) if t is not None]
+    compiled = _compiled_cheap(inst, st, use_req, applies(inst, "h_pair")) if core == "compiled" else None
+    if compiled is not None:
+        return compiled, extra
 
     def cheap(s: State) -> tuple[float, bool]:
         """``h_req``, ``h_pair`` and ``h_step`` at ``s``, and whether that is ``h`` (a goal, a dead end)."""
@@ -339,6 +346,27 @@ def _heuristic_parts(inst: Instance) -> tuple[Callable[[State], tuple[float, boo
         return max(k * max(got[0], step), got[1]), False
 
     return cheap, extra
+
+
+#: The compiled cheap terms hold masses and capacities as 64-bit integers.
+_INT64_ROOM = 2**62
+
+
+def _compiled_cheap(
+    inst: Instance, st: _Setting, use_req: bool, use_pair: bool
+) -> Callable[[State], tuple[float, bool]] | None:
+    """The cheap part compiled (:class:`mocct_smt.core.CheapTerms`, the same values), or None where it does not apply."""
+    from ..core import COMPILED, CheapTerms, compiled_applies
+
+    masses = inst.mass_units
+    if not (COMPILED and compiled_applies(inst.n_sites, inst.n_robots)) or sum(masses) + abs(st.max_cap) >= _INT64_ROOM:
+        return None
+    term: Callable[[State], tuple[float, bool]] = CheapTerms(
+        inst.n_sites, inst.n_objects, len(st.allowed), inst.dist, sorted(st.allowed.items()), st.to_allowed,
+        _leave(inst), masses, st.max_cap, st.max_solo, st.two_robots, st.combine_max, use_req, use_pair,
+        st.req_impossible, st.k, inst.goal_test,
+    )
+    return term
 
 
 def _single(inst: Instance, part: Callable[[_Setting, State, dict[int, int]], float]) -> Callable[[State], float]:
@@ -390,11 +418,7 @@ def step_term(inst: Instance) -> Callable[[State], float]:
 def _step_part(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[int, ...]], float]:
     """``h_step / k``: the cheapest approach and first move out of a site some unit could move (inf: none)."""
     d = inst.dist
-    bundle_sites = inst.bundle_sites
-    # cheapest first move out of each site
-    leave = tuple(
-        min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(inst.n_sites)
-    )
+    leave = _leave(inst)
 
     def step_part(load: dict[int, int], robot_pos: tuple[int, ...]) -> float:
         """The least ``dist(pos(ρ), a) + leave(a)`` over the robots and the movable bundles' sites ``a``."""
@@ -410,6 +434,12 @@ def _step_part(inst: Instance, max_cap: int) -> Callable[[dict[int, int], tuple[
         return step
 
     return step_part
+
+
+def _leave(inst: Instance) -> tuple[float, ...]:
+    """The cheapest first move out of each site: to the nearest other bundle site."""
+    d, bundle_sites = inst.dist, inst.bundle_sites
+    return tuple(min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(inst.n_sites))
 
 
 def _count_term(inst: Instance, use_req: bool) -> Callable[[State], float] | None:

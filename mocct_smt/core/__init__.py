@@ -10,7 +10,9 @@ part has a Python twin, selected by the engines' ``core`` option
 
 Compiled so far: the robot-by-robot step construction of operator
 decomposition (:class:`~mocct_smt.engines.decompose.StepDecomposition`,
-compiled as ``CStepDecomposition`` in ``_decompose.pyx``).
+compiled as ``CStepDecomposition`` in ``_decompose.pyx``) and the cheap
+terms of astar's heuristic (``h_req``, ``h_pair``, ``h_step`` of
+:mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``).
 """
 
 from __future__ import annotations
@@ -19,20 +21,22 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["COMPILED", "CORES", "PartialStep", "compiled_applies", "status", "step_builder"]
+__all__ = ["COMPILED", "CORES", "CheapTerms", "PartialStep", "compiled_applies", "status", "step_builder"]
 
 #: The values of the engines' ``core`` option.
 CORES = ("compiled", "python")
 
-#: The compiled step builder's class (None without the extension).
+#: The compiled step builder's class and the heuristic's cheap terms' (None without the extension).
 CStepDecomposition: Any = None
+CheapTerms: Any = None
 try:
-    from . import _decompose
+    from . import _decompose, _heuristic
 except ImportError as _exc:  # built without a compiler, or a source tree never built
     _WHY = str(_exc)
     COMPILED = False
 else:
     CStepDecomposition = _decompose.CStepDecomposition
+    CheapTerms = _heuristic.CheapTerms
     _WHY = ""
     COMPILED = True
 
@@ -43,7 +47,7 @@ _MAX_WORD = 64
 def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
-        return "compiled core: on (Cython extension mocct_smt.core._decompose)"
+        return "compiled core: on (Cython extensions mocct_smt.core._decompose, mocct_smt.core._heuristic)"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
 
 

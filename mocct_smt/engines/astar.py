@@ -81,7 +81,7 @@ def solve_astar(
             succ = decomposed(inst, last_step=obtain(inst, "last_step"), core=core) if decompose else full_successors(
                 inst, limits.deadline()
             )
-            h = obtain(inst, "astar")
+            h = obtain(inst, "astar", core=core)
             need = obtain(inst, "steps")
         except DeadlineReached as exc:
             return stopped_early(inst, "astar", exc.reason, start)

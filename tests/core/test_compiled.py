@@ -176,3 +176,19 @@ def test_a_python_core_search_reports_it() -> None:
     assert got.status is Status.OPTIMAL and got.stats["core"] == "python"
     with pytest.raises(ValueError, match="core must be one of compiled, python, not 'fast'"):
         solve_astar(inst, core="fast")
+
+
+@needs_compiled
+def test_the_compiled_cheap_terms_equal_the_python_ones() -> None:
+    """Tests h_req, h_pair and h_step compiled against Python on random states of every mode and combine: equal to the last bit."""
+    from mocct_smt.bounds.heuristic import _heuristic_parts
+
+    checked = 0
+    for k, inst in enumerate(_instances()):
+        py, _ = _heuristic_parts(inst, "python")
+        c, _ = _heuristic_parts(inst, "compiled")
+        assert type(c).__name__ == "CheapTerms"
+        for s in _random_states(inst, random.Random(k), walks=5):
+            assert c(s) == py(s)
+            checked += 1
+    assert checked > 100

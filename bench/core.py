@@ -1,0 +1,179 @@
+"""The compiled search core against the pure-Python one: astar expansions per CPU-second, side by side in one run.
+
+Both cores (astar option ``core``: ``compiled``, ``python``) search the same
+instances in the same process, alternating run by run, each bounded by a node
+limit (``--max-expanded``, so a run's work does not depend on the clock):
+Figure 5's setting at n = 8 (seeds 0..2, ``combine: max`` and ``sum``), the
+paper's F3 and its three physical scenarios. A run's rate is its expansions
+over its process CPU time (other processes on the machine do not count);
+the table gives per instance the median over ``--repeats`` runs of each core,
+the ratio, and the time per expansion. Both cores must make the same search:
+the script exits 1 if their status, cost or expansion and generation counts
+differ on any instance.
+
+Then one more run of each core on Figure 5 n = 8 (seed 0, max) under
+cProfile says where the time goes: the heuristic, building each state's
+unit options and step builder, generating children, the other bounds
+(steps needed, the last step), and the rest (the search's own bookkeeping).
+
+Writes ``bench/results/NAME.csv`` (one row per run) and ``NAME.md``.
+
+Usage::
+
+    .venv/bin/python bench/core.py [--repeats 2] [--max-expanded 3000] [--name core]
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import csv
+import pstats
+import statistics
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from mocct_smt import Instance, load_instance
+from mocct_smt.core import COMPILED, status
+from mocct_smt.engines.astar import solve_astar
+from mocct_smt.engines.search import SearchLimits
+from mocct_smt.generate import generate_instance
+from mocct_smt.io import write_atomic
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = Path(__file__).resolve().parent / "results"
+CORES = ("python", "compiled")
+COLUMNS = ("instance", "core", "repeat", "status", "cost", "expanded", "generated", "cpu_s", "expanded_per_cpu_s")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One benchmark instance."""
+
+    name: str
+    inst: Instance
+
+
+def cases() -> list[Case]:
+    """Figure 5 n = 8 (seeds 0..2, max and sum), F3 and the physical scenarios."""
+    out = []
+    for combine in ("max", "sum"):
+        for seed in range(3):
+            data = generate_instance(8, 2, seed, combine=combine)
+            out.append(Case(f"fig5-n8-s{seed}-{combine}", Instance.from_dict(data, source=f"<fig5 n8 s{seed}>")))
+    for name in ("f3", "physical-both", "physical-pair-only", "physical-single-only"):
+        out.append(Case(name, load_instance(ROOT / "domains" / "paper" / f"{name}.yaml")))
+    return out
+
+
+def run_once(case: Case, core: str, max_expanded: int) -> dict[str, object]:
+    """One bounded astar run: its result and its process CPU time."""
+    t0 = time.process_time()
+    r = solve_astar(case.inst, SearchLimits(max_expanded=max_expanded, memory_limit=float("inf")), core=core)
+    cpu = time.process_time() - t0
+    expanded = int(r.stats["expanded"] or 0)
+    return {
+        "instance": case.name, "core": core, "status": r.status.value,
+        "cost": "" if r.cost is None else f"{r.cost:.6f}", "expanded": expanded,
+        "generated": int(r.stats["generated"] or 0), "cpu_s": round(cpu, 4),
+        "expanded_per_cpu_s": round(expanded / cpu, 1) if cpu > 0 else "",
+    }
+
+
+def profile_summary(case: Case, core: str, max_expanded: int) -> dict[str, float]:
+    """Shares of the CPU time of one profiled run, by part of the search (fractions of the total)."""
+    prof = cProfile.Profile()
+    prof.enable()
+    solve_astar(case.inst, SearchLimits(max_expanded=max_expanded, memory_limit=float("inf")), core=core)
+    prof.disable()
+    stats = pstats.Stats(prof).stats  # type: ignore[attr-defined]
+    total = sum(tt for (_, _, tt, _, _) in stats.values())
+    parts = {"heuristic": 0.0, "unit options and step builder": 0.0, "children": 0.0, "other bounds": 0.0}
+    for (path, _, func), (_, _, _, cum, _) in stats.items():
+        if path.endswith("bounds/heuristic.py") and func in ("__call__", "at_least"):
+            parts["heuristic"] += cum
+        elif path.endswith("engines/decompose.py") and func == "build":
+            parts["unit options and step builder"] += cum
+        elif "children" in func and ("decompose" in path or "CStepDecomposition" in func):
+            parts["children"] += cum
+        elif (path.endswith("bounds/steps_needed.py") and func == "need") or (
+            path.endswith("bounds/count.py") and "last" in func
+        ):
+            parts["other bounds"] += cum
+    parts["search bookkeeping and the rest"] = max(0.0, total - sum(parts.values()))
+    return {k: v / total for k, v in parts.items()}
+
+
+def table(rows: list[dict[str, object]], profiles: dict[str, dict[str, float]], args: argparse.Namespace) -> str:
+    """The markdown report: medians per instance and core, the ratio, and the profile shares."""
+    out = [
+        "# The compiled core against the Python core (astar)",
+        "",
+        f"`{' '.join(sys.argv)}` — {status()}; node limit {args.max_expanded}, "
+        f"{args.repeats} runs per core and instance, alternating; rates are expansions per process CPU-second.",
+        "",
+        "| instance | expanded | python exp/CPU-s | compiled exp/CPU-s | ratio | python µs/exp | compiled µs/exp | same search |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |",
+    ]
+    ratios = []
+    for name in dict.fromkeys(str(r["instance"]) for r in rows):
+        med = {}
+        for core in CORES:
+            mine = [r for r in rows if r["instance"] == name and r["core"] == core]
+            med[core] = statistics.median(float(r["expanded_per_cpu_s"]) for r in mine)  # type: ignore[arg-type]
+        ratio = med["compiled"] / med["python"]
+        ratios.append(ratio)
+        first = next(r for r in rows if r["instance"] == name)
+        out.append(
+            f"| {name} | {first['expanded']} | {med['python']:.0f} | {med['compiled']:.0f} | {ratio:.2f}× "
+            f"| {1e6 / med['python']:.0f} | {1e6 / med['compiled']:.0f} | yes |"
+        )
+    out += ["", f"Median ratio over the instances: **{statistics.median(ratios):.2f}×** (the issue's target: 30×).", ""]
+    out += ["## Where the time goes (cProfile, Figure 5 n = 8, seed 0, max; shares of the profiled CPU time)", ""]
+    out += ["| part | " + " | ".join(profiles) + " |", "| --- |" + " ---: |" * len(profiles)]
+    for part in next(iter(profiles.values())):
+        out.append(f"| {part} | " + " | ".join(f"{100 * p[part]:.0f} %" for p in profiles.values()) + " |")
+    return "\n".join(out) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run both cores on every case; write the CSV and the table; exit 1 if the searches differ."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--max-expanded", type=int, default=3000)
+    ap.add_argument("--name", default="core")
+    args = ap.parse_args(argv)
+    if not COMPILED:
+        print(status(), file=sys.stderr)
+        return 1
+    rows: list[dict[str, object]] = []
+    bad = []
+    for case in cases():
+        for rep in range(args.repeats):
+            order = CORES if rep % 2 == 0 else CORES[::-1]
+            got = {core: run_once(case, core, args.max_expanded) for core in order}
+            for core in CORES:
+                rows.append({**got[core], "repeat": rep})
+                print(rows[-1], flush=True)
+            keys = ("status", "cost", "expanded", "generated")
+            if any(got["python"][k] != got["compiled"][k] for k in keys):
+                bad.append(case.name)
+    if bad:
+        print(f"the cores' searches differ on: {', '.join(sorted(set(bad)))}", file=sys.stderr)
+        return 1
+    fig5 = cases()[0]
+    profiles = {core: profile_summary(fig5, core, args.max_expanded) for core in CORES}
+    RESULTS.mkdir(exist_ok=True)
+    with (RESULTS / f"{args.name}.csv").open("w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    write_atomic(RESULTS / f"{args.name}.md", table(rows, profiles, args))
+    print((RESULTS / f"{args.name}.md").read_text())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
