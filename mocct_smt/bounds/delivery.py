@@ -199,13 +199,17 @@ def _setting(inst: Instance) -> _Setting | None:
     return _Setting(inst, phi, w, hubs, hub_index, near, c1, c2, cmax, ends, req.allowed, mean, pairs_ok)
 
 
-def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
+def delivery_bound(inst: Instance, core: str = "python") -> Callable[[State], float] | None:
     """The delivery-group bound ``h_del`` of the module docstring, or None where it does not apply.
 
     Parameters
     ----------
     inst
         The instance.
+    core
+        ``"compiled"``: the per-state part (``h_del`` and the grouping
+        ``F``) by the compiled core (:mod:`mocct_smt.core`, equal values)
+        where it is built and applies; ``"python"``: all in Python.
 
     Returns
     -------
@@ -221,11 +225,19 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
     n_obj = len(masses)
     phi, ends, mean = st.phi, st.ends, st.mean
 
-    by_mean = _grouping(st, mean, 2.0 * mean)
+    compiled = core == "compiled" and _compiled_applies(inst, st)
+    by_mean = _grouping(st, mean, 2.0 * mean, compiled)
     # combine max with two robots: a step costs at least either robot's path,
     # so weight one robot 1 and the other 0 (solo moves of the other are free)
     two = inst.combine is Combine.MAX and inst.n_robots == 2 and st.pairs_ok
-    by_one = _grouping(st, 0.0, 1.0) if two else None
+    by_one = _grouping(st, 0.0, 1.0, compiled) if two else None
+    if compiled:
+        from ..core import CDeliveryBound
+
+        term: Callable[[State], float] = CDeliveryBound(
+            n_obj, inst.n_sites, masses, allowed, ends, phi, mean, by_mean, by_one
+        )
+        return term
 
     def h_del(s: State) -> float:
         """``h_del(s)``: the larger of the two weightings of the robots, at least 0."""
@@ -254,10 +266,26 @@ def delivery_bound(inst: Instance) -> Callable[[State], float] | None:
     return h_del
 
 
-def _grouping(st: _Setting, a_s: float, a_p: float) -> Callable[[Leaves], float]:
-    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables)."""
+#: The compiled part holds masses and capacities as 64-bit integers.
+_INT64_ROOM = 2**62
+
+
+def _compiled_applies(inst: Instance, st: _Setting) -> bool:
+    """Whether the compiled per-state part is built and the instance fits it."""
+    from ..core import COMPILED
+
+    return COMPILED and sum(inst.mass_units) + abs(st.cmax) < _INT64_ROOM
+
+
+def _grouping(st: _Setting, a_s: float, a_p: float, compiled: bool = False) -> Callable[[Leaves], float]:
+    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables; compiled or Python)."""
     tree = _tree_costs(st, a_s, a_p)
     price = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))
+    if compiled:
+        from ..core import CPartition
+
+        partition: Callable[[Leaves], float] = CPartition(price, st.cmax, MAX_MEMO, check)
+        return partition
     return _partition(st, price)
 
 

@@ -12,7 +12,10 @@ Compiled so far: the robot-by-robot step construction of operator
 decomposition (:class:`~mocct_smt.engines.decompose.StepDecomposition`,
 compiled as ``CStepDecomposition`` in ``_decompose.pyx``) and the cheap
 terms of astar's heuristic (``h_req``, ``h_pair``, ``h_step`` of
-:mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``).
+:mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``),
+and the per-state part of the delivery bound (``h_del`` and its grouping
+``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``; the group
+prices under it stay Python).
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["COMPILED", "CORES", "CheapTerms", "PartialStep", "compiled_applies", "status", "step_builder"]
+__all__ = ["CDeliveryBound", "COMPILED", "CORES", "CPartition", "CheapTerms", "PartialStep", "compiled_applies", "status", "step_builder"]
 
 #: The values of the engines' ``core`` option.
 CORES = ("compiled", "python")
@@ -29,14 +32,18 @@ CORES = ("compiled", "python")
 #: The compiled step builder's class and the heuristic's cheap terms' (None without the extension).
 CStepDecomposition: Any = None
 CheapTerms: Any = None
+CPartition: Any = None
+CDeliveryBound: Any = None
 try:
-    from . import _decompose, _heuristic
+    from . import _decompose, _delivery, _heuristic
 except ImportError as _exc:  # built without a compiler, or a source tree never built
     _WHY = str(_exc)
     COMPILED = False
 else:
     CStepDecomposition = _decompose.CStepDecomposition
     CheapTerms = _heuristic.CheapTerms
+    CPartition = _delivery.CPartition
+    CDeliveryBound = _delivery.CDeliveryBound
     _WHY = ""
     COMPILED = True
 
@@ -47,7 +54,7 @@ _MAX_WORD = 64
 def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
-        return "compiled core: on (Cython extensions mocct_smt.core._decompose, mocct_smt.core._heuristic)"
+        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery)"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
 
 

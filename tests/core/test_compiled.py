@@ -192,3 +192,24 @@ def test_the_compiled_cheap_terms_equal_the_python_ones() -> None:
             assert c(s) == py(s)
             checked += 1
     assert checked > 100
+
+
+@needs_compiled
+def test_the_compiled_delivery_bound_equals_the_python_one() -> None:
+    """Tests h_del compiled (its per-state part and grouping) against Python on random states wherever the bound applies: equal values."""
+    from mocct_smt.bounds import obtain
+
+    insts = _instances() + [inst for name, inst in CROSS if name.startswith("fig5")]
+    insts += [Instance.from_dict(generate_instance(6, 2, seed, combine=c)) for seed in range(2) for c in ("max", "sum")]
+    checked = 0
+    for k, inst in enumerate(insts):
+        py = obtain(inst, "delivery")
+        c = obtain(inst, "delivery", core="compiled")
+        if py is None:
+            assert c is None
+            continue
+        assert type(c).__name__ == "CDeliveryBound"
+        for s in _random_states(inst, random.Random(k), walks=6, depth=4):
+            assert c(s) == py(s)
+            checked += 1
+    assert checked > 100

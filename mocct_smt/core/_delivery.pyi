@@ -1,0 +1,24 @@
+from collections.abc import Callable, Collection, Sequence
+
+from ..steps import State
+
+Leaves = tuple[tuple[int, int], ...]
+
+class CPartition:
+    def __init__(self, price: Callable[[Leaves], float], cmax: int, max_memo: int, check: Callable[[], None]) -> None: ...
+    def __call__(self, bundles: Leaves) -> float: ...
+
+class CDeliveryBound:
+    def __init__(
+        self,
+        n_obj: int,
+        n_sites: int,
+        masses: Sequence[int],
+        allowed: Collection[int],
+        ends: Collection[int],
+        phi: Sequence[float],
+        mean: float,
+        by_mean: Callable[[Leaves], float],
+        by_one: Callable[[Leaves], float] | None,
+    ) -> None: ...
+    def __call__(self, s: State) -> float: ...
