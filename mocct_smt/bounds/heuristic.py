@@ -324,7 +324,7 @@ def _heuristic_parts(inst: Instance, core: str = "python") -> tuple[Callable[[St
     masses = inst.mass_units
     k = st.k
     # the delivery bound first: on Figure 5 it prunes most of what the cheap part leaves
-    terms = (obtain(inst, "delivery", core=core), obtain(inst, "walk"), _count_term(inst, use_req))
+    terms = (obtain(inst, "delivery", core=core), obtain(inst, "walk", core=core), _count_term(inst, use_req))
     extra = [t for t in terms if t is not None]
     compiled = _compiled_cheap(inst, st, use_req, applies(inst, "h_pair")) if core == "compiled" else None
     if compiled is not None:

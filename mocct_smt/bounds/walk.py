@@ -43,6 +43,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from typing import Any
 
 from ..deadline import check, current
 from ..model import Combine, Instance
@@ -71,13 +72,17 @@ PREMISES: dict[str, tuple[Premise, ...]] = {"walk": (HULLS_METRIC, SKIMS_ON_HULL
 _H_CACHE_SIZE = 1_000_000
 
 
-def walk_bound(inst: Instance) -> Callable[[State], float] | None:
+def walk_bound(inst: Instance, core: str = "python") -> Callable[[State], float] | None:
     """The robots' walks bound ``h_walk`` of the module docstring, or None where it does not apply.
 
     Parameters
     ----------
     inst
         The instance.
+    core
+        ``"compiled"``: the walks and splits by the compiled core
+        (:mod:`mocct_smt.core`, equal values) once the exact bound's trial
+        is decided, where it is built and applies; ``"python"``: all in Python.
 
     Returns
     -------
@@ -93,7 +98,7 @@ def walk_bound(inst: Instance) -> Callable[[State], float] | None:
     m = inst.n_robots
     if m == 0 or m > 3:
         return None
-    return WalkBound(inst, req.allowed)
+    return WalkBound(inst, req.allowed, core=core)
 
 
 #: The exact walk bound is used only if a state's walks through ``q`` sites
@@ -108,6 +113,15 @@ WALK_SHARE_CAP = 5.0
 WALK_GROUP = {1: 10, 2: 8, 3: 5}
 #: Most groups of the fallback (the farthest clusters first).
 WALK_MAX_GROUPS = 16
+
+
+def _compiled_walks(inst: Instance, to_end: tuple[float, ...] | None, combine_max: bool) -> Any:
+    """The compiled walks (:class:`mocct_smt.core.CWalks`) where built and the sites fit its table, else None."""
+    from ..core import COMPILED, WALK_MAX_SITES, CWalks
+
+    if not COMPILED or inst.n_sites > WALK_MAX_SITES:
+        return None
+    return CWalks(inst.n_sites, inst.dist, to_end, combine_max, check)
 
 
 class _OverBudget(Exception):
@@ -153,7 +167,9 @@ class WalkBound:
     and consistency on every step, on random small instances.
     """
 
-    def __init__(self, inst: Instance, allowed: dict[int, frozenset[int]], *, exact: bool | None = None) -> None:
+    def __init__(
+        self, inst: Instance, allowed: dict[int, frozenset[int]], *, exact: bool | None = None, core: str = "python"
+    ) -> None:
         self.allowed = allowed
         m = inst.n_robots
         q = len(allowed)
@@ -179,6 +195,8 @@ class WalkBound:
         self.memo: dict[tuple[int, int, tuple[int, ...]], float] = {}
         self._budget: tuple[int, float] | None = None  # (entries left, perf_counter instant) on trial
         self._ticks = 0
+        # the compiled walks (same values), used once the trial is decided
+        self._compiled: Any = _compiled_walks(inst, self.to_end, self.combine_max) if core == "compiled" else None
 
     def _groups(self, inst: Instance, k: int) -> tuple[int, ...]:
         """The fallback's fixed family: farthest-first clusters of ``k`` bundle sites, as bitmasks."""
@@ -259,6 +277,8 @@ class WalkBound:
         """The exact bound with ``mask`` the sites to visit, ``shared`` those both robots visit."""
         if mask == 0:
             return 0.0
+        if self._compiled is not None and self.exact is not None:
+            return float(self._compiled.walks(mask, shared, pos))
         return self.split(pos, 0, mask & ~shared, self.to_end is not None, shared)
 
     def value(self, mask: int, shared: int, pos: tuple[int, ...]) -> float:

@@ -15,7 +15,9 @@ terms of astar's heuristic (``h_req``, ``h_pair``, ``h_step`` of
 :mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``),
 and the per-state part of the delivery bound (``h_del`` and its grouping
 ``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``; the group
-prices under it stay Python).
+prices under it stay Python), and the robots' walks bound's walks and
+splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
+:data:`WALK_MAX_SITES` sites).
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["CDeliveryBound", "COMPILED", "CORES", "CPartition", "CheapTerms", "PartialStep", "compiled_applies", "status", "step_builder"]
+__all__ = ["CDeliveryBound", "COMPILED", "CORES", "CPartition", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
 
 #: The values of the engines' ``core`` option.
 CORES = ("compiled", "python")
@@ -34,8 +36,11 @@ CStepDecomposition: Any = None
 CheapTerms: Any = None
 CPartition: Any = None
 CDeliveryBound: Any = None
+CWalks: Any = None
+#: The most sites of the compiled walks bound (its dense memo table).
+WALK_MAX_SITES = 16
 try:
-    from . import _decompose, _delivery, _heuristic
+    from . import _decompose, _delivery, _heuristic, _walk
 except ImportError as _exc:  # built without a compiler, or a source tree never built
     _WHY = str(_exc)
     COMPILED = False
@@ -44,6 +49,7 @@ else:
     CheapTerms = _heuristic.CheapTerms
     CPartition = _delivery.CPartition
     CDeliveryBound = _delivery.CDeliveryBound
+    CWalks = _walk.CWalks
     _WHY = ""
     COMPILED = True
 
@@ -54,7 +60,7 @@ _MAX_WORD = 64
 def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
-        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery)"
+        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk)"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
 
 

@@ -213,3 +213,25 @@ def test_the_compiled_delivery_bound_equals_the_python_one() -> None:
             assert c(s) == py(s)
             checked += 1
     assert checked > 100
+
+
+@needs_compiled
+def test_the_compiled_walks_bound_equals_the_python_one() -> None:
+    """Tests h_walk with the compiled walks against Python on random states wherever it applies (exact and fallback): equal values."""
+    from mocct_smt.bounds.requirements import site_requirements
+    from mocct_smt.bounds.walk import WalkBound
+
+    insts = _instances() + [Instance.from_dict(generate_instance(6, 2, seed, combine=c)) for seed in range(2) for c in ("max", "sum")]
+    checked = 0
+    for k, inst in enumerate(insts):
+        req = site_requirements(inst)
+        if req.impossible or not req.allowed or inst.n_robots > 3:
+            continue
+        for exact in (True, False):
+            py = WalkBound(inst, req.allowed, exact=exact)
+            c = WalkBound(inst, req.allowed, exact=exact, core="compiled")
+            assert c._compiled is not None
+            for s in _random_states(inst, random.Random(k), walks=5, depth=4):
+                assert c(s) == py(s)
+                checked += 1
+    assert checked > 100
