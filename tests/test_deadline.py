@@ -7,6 +7,7 @@ import signal
 import threading
 import time
 from collections.abc import Callable
+from typing import Any
 
 import pytest
 
@@ -89,9 +90,9 @@ def test_the_deadline_is_active_inside_an_engine_and_gone_after() -> None:
     inst = Instance.from_dict(generate_instance(2, 1, 0))
     real = heuristic.astar_heuristic
 
-    def spy(i: Instance) -> Heuristic:
+    def spy(i: Instance, **kwargs: Any) -> Heuristic:
         seen.append(current())
-        return real(i)
+        return real(i, **kwargs)
 
     mp = pytest.MonkeyPatch()
     mp.setattr(heuristic, "astar_heuristic", spy)  # the catalog's builder, read at every obtain()
@@ -108,8 +109,8 @@ def _sigint_on_first_call(real: Callable[[Instance], Heuristic]) -> Callable[[In
     """``real``'s heuristic, except that its first call (the root) receives a Ctrl-C and keeps computing."""
     calls = [0]
 
-    def wrap(inst: Instance) -> Heuristic:
-        h = real(inst)
+    def wrap(inst: Instance, **kwargs: Any) -> Heuristic:
+        h = real(inst, **kwargs)
 
         def h2(s: State) -> float:
             calls[0] += 1

@@ -85,6 +85,7 @@ class CountBound:
         classes: list[int],
         named: list[int],
         matrices: list[tuple[int, ...]],
+        core: str = "python",
     ) -> None:
         self.inst = inst
         self.cls = tuple(classes)
@@ -98,9 +99,26 @@ class CountBound:
         # per site y: its column offset and distance to each named site
         self.to_named = tuple(tuple(d[y][x] for x in named) for y in range(inst.n_sites))
         self.named_col = tuple(named.index(y) if y in named else -1 for y in range(inst.n_sites))
+        # the compiled _cost (mocct_smt.core, the same values) where asked for, built and applicable
+        self._compiled: Any = self._compile() if core == "compiled" else None
+
+    def _compile(self) -> Any:
+        """The compiled :meth:`_cost` (:class:`mocct_smt.core.CCountCost`), or None where it does not apply."""
+        from ..core import COMPILED, CCountCost, compiled_applies
+
+        inst = self.inst
+        if not (COMPILED and compiled_applies(inst.n_sites, inst.n_robots)):
+            return None
+        ncol = self.n_classes * len(self.named)
+        return CCountCost(
+            inst.n_sites, inst.n_objects, len(self.named), ncol, len(self.V), self.d, self.cls, self.to_named,
+            self.named_col, self.leave, self.V, check,
+        )
 
     def _cost(self, s: State, robots: list[int], blocked: int) -> float:
         """``min_v cost(s, v)``, the approaching robots being ``robots``; objects at ``blocked`` sites cannot move."""
+        if self._compiled is not None:
+            return float(self._compiled.cost(s, robots, blocked))
         check()
         d = self.d
         pos = [s.robot_pos[r] for r in robots]
@@ -174,14 +192,18 @@ class CountBound:
         return self._cost(s, robots, blocked)
 
 
-def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: int = 2000) -> CountBound | None:
+def count_bound(
+    inst: Instance, max_matrices: int = 20000, max_goal_matrices: int = 2000, core: str = "python"
+) -> CountBound | None:
     """The :class:`CountBound` of ``inst``, or None where it does not apply.
 
     Its premise (as ``h_req``'s: hull perimeters and ``dist`` obey one
     triangle inequality) is checked by :func:`~.catalog.obtain`, through
     :func:`count_term` and :func:`last_step_bound`. It applies when the count matrices number at most
     ``max_matrices`` and those satisfying the goal at most
-    ``max_goal_matrices`` (each state scans them).
+    ``max_goal_matrices`` (each state scans them). ``core="compiled"``: its
+    per-state cost by the compiled core (:mod:`mocct_smt.core`, equal
+    values) where it is built and applies.
     """
     from itertools import product
 
@@ -239,18 +261,18 @@ def count_bound(inst: Instance, max_matrices: int = 20000, max_goal_matrices: in
             matrices.append(tuple(c for combo in choice for c in combo))
             if len(matrices) > max_goal_matrices:
                 return None
-    return CountBound(inst, classes, named, matrices)
+    return CountBound(inst, classes, named, matrices, core)
 
 
-def count_term(inst: Instance) -> Callable[[State], float] | None:
-    """``h_count`` (:meth:`CountBound.h`), or None where the bound does not apply."""
-    counts = count_bound(inst)
+def count_term(inst: Instance, core: str = "python") -> Callable[[State], float] | None:
+    """``h_count`` (:meth:`CountBound.h`), or None where the bound does not apply (``core``: :func:`count_bound`)."""
+    counts = count_bound(inst, core=core)
     return None if counts is None else counts.h
 
 
-def last_step_bound(inst: Instance) -> Callable[[State, int, int], float] | None:
-    """The bound on intermediate nodes of a plan's last step (:meth:`CountBound.last_step`), if it applies."""
-    counts = count_bound(inst)
+def last_step_bound(inst: Instance, core: str = "python") -> Callable[[State, int, int], float] | None:
+    """The bound on intermediate nodes of a plan's last step (:meth:`CountBound.last_step`), if it applies (``core``: :func:`count_bound`)."""
+    counts = count_bound(inst, core=core)
     if counts is None or site_requirements(inst).impossible:
         return None
     return counts.last_step

@@ -324,7 +324,7 @@ def _heuristic_parts(inst: Instance, core: str = "python") -> tuple[Callable[[St
     masses = inst.mass_units
     k = st.k
     # the delivery bound first: on Figure 5 it prunes most of what the cheap part leaves
-    terms = (obtain(inst, "delivery", core=core), obtain(inst, "walk", core=core), _count_term(inst, use_req))
+    terms = (obtain(inst, "delivery", core=core), obtain(inst, "walk", core=core), _count_term(inst, use_req, core))
     extra = [t for t in terms if t is not None]
     compiled = _compiled_cheap(inst, st, use_req, applies(inst, "h_pair")) if core == "compiled" else None
     if compiled is not None:
@@ -443,13 +443,13 @@ def _leave(inst: Instance) -> tuple[float, ...]:
     return tuple(min((d[a][b] for b in bundle_sites if b != a), default=INF) for a in range(inst.n_sites))
 
 
-def _count_term(inst: Instance, use_req: bool) -> Callable[[State], float] | None:
+def _count_term(inst: Instance, use_req: bool, core: str = "python") -> Callable[[State], float] | None:
     """``h_count``, or None where it does not apply or adds nothing to ``h_req``."""
     if use_req and only_at_atoms(inst):
         # a conjunction of at(o, X): every count bound is an arrival at the
         # object's one allowed site, which h_req already charges
         return None
-    term: Callable[[State], float] | None = obtain(inst, "count")
+    term: Callable[[State], float] | None = obtain(inst, "count", core=core)
     return term
 
 

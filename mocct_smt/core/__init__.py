@@ -17,7 +17,9 @@ and the per-state part of the delivery bound (``h_del`` and its grouping
 ``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``; the group
 prices under it stay Python), and the robots' walks bound's walks and
 splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
-:data:`WALK_MAX_SITES` sites).
+:data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
+(:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
+``_count.pyx``).
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["CDeliveryBound", "COMPILED", "CORES", "CPartition", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
+__all__ = ["CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
 
 #: The values of the engines' ``core`` option.
 CORES = ("compiled", "python")
@@ -37,10 +39,11 @@ CheapTerms: Any = None
 CPartition: Any = None
 CDeliveryBound: Any = None
 CWalks: Any = None
+CCountCost: Any = None
 #: The most sites of the compiled walks bound (its dense memo table).
 WALK_MAX_SITES = 16
 try:
-    from . import _decompose, _delivery, _heuristic, _walk
+    from . import _count, _decompose, _delivery, _heuristic, _walk
 except ImportError as _exc:  # built without a compiler, or a source tree never built
     _WHY = str(_exc)
     COMPILED = False
@@ -50,6 +53,7 @@ else:
     CPartition = _delivery.CPartition
     CDeliveryBound = _delivery.CDeliveryBound
     CWalks = _walk.CWalks
+    CCountCost = _count.CCountCost
     _WHY = ""
     COMPILED = True
 
@@ -60,7 +64,7 @@ _MAX_WORD = 64
 def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
-        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk)"
+        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count)"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
 
 

@@ -78,7 +78,7 @@ def solve_astar(
     # building the heuristic (a metric closure, count matrices) is under the deadline too
     with active(limits.guard()):
         try:
-            succ = decomposed(inst, last_step=obtain(inst, "last_step"), core=core) if decompose else full_successors(
+            succ = decomposed(inst, last_step=obtain(inst, "last_step", core=core), core=core) if decompose else full_successors(
                 inst, limits.deadline()
             )
             h = obtain(inst, "astar", core=core)

@@ -235,3 +235,31 @@ def test_the_compiled_walks_bound_equals_the_python_one() -> None:
                 assert c(s) == py(s)
                 checked += 1
     assert checked > 100
+
+
+@needs_compiled
+def test_the_compiled_count_bound_equals_the_python_one() -> None:
+    """Tests h_count and the last-step bound with the compiled cost against Python on random states, robot sets and blocked sites: equal values."""
+    from mocct_smt.bounds.count import count_bound
+
+    f3 = load_instance(ROOT / "domains" / "paper" / "f3.yaml")
+    # F3's states by astar's own steps (four robots: the joint successors number millions)
+    f3_states = [c.state for c in StepDecomposition(f3, initial_state(f3)).children(StepDecomposition(f3, initial_state(f3)).root())]
+    cases = [(inst, _random_states(inst, random.Random(k), walks=4, depth=3)) for k, inst in enumerate(_instances())]
+    cases.append((f3, [initial_state(f3), *f3_states[:60]]))
+    rng = random.Random(3)
+    checked = 0
+    for inst, states in cases:
+        py = count_bound(inst)
+        c = count_bound(inst, core="compiled")
+        if py is None:
+            assert c is None
+            continue
+        assert c is not None and c._compiled is not None
+        for s in states:
+            assert c.h(s) == py.h(s)
+            undecided = rng.randrange(1 << inst.n_robots)
+            blocked = rng.randrange(1 << inst.n_sites)
+            assert c.last_step(s, undecided, blocked) == py.last_step(s, undecided, blocked)
+            checked += 1
+    assert checked > 30
