@@ -45,6 +45,12 @@ from mocct_smt.io import write_atomic
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = Path(__file__).resolve().parent / "results"
 CORES = ("python", "compiled")
+NOTE = (
+    "\ncProfile does not see inside the compiled code: the compiled children are counted in their caller "
+    "(the search's expansion, so under \"search bookkeeping and the rest\"), and the compiled heuristic terms "
+    "inside `AstarHeuristic.at_least` (so under \"heuristic\"). Finished runs (the `sum` rows, "
+    "physical-single-only) include building the heuristic, so their rates are lower."
+)
 COLUMNS = ("instance", "core", "repeat", "status", "cost", "expanded", "generated", "cpu_s", "expanded_per_cpu_s")
 
 
@@ -135,6 +141,7 @@ def table(rows: list[dict[str, object]], profiles: dict[str, dict[str, float]], 
     out += ["| part | " + " | ".join(profiles) + " |", "| --- |" + " ---: |" * len(profiles)]
     for part in next(iter(profiles.values())):
         out.append(f"| {part} | " + " | ".join(f"{100 * p[part]:.0f} %" for p in profiles.values()) + " |")
+    out.append(NOTE)
     return "\n".join(out) + "\n"
 
 
