@@ -156,6 +156,7 @@ LAYERS: tuple[Layer, ...] = (
     Layer("trips", ("trips",)),
     Layer("bounds · routing", ("bounds", "routing")),
     Layer("validate", ("validate",)),
+    Layer("core", ("core",)),
     Layer("plan · pddl · encode", ("plan", "pddl", "encode"), isolated=True),
     Layer("steps", ("steps",)),
     Layer("loader", ("loader",)),

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from ..bounds import obtain
+from ..core import Core
 from ..deadline import active
 from ..errors import DeadlineReached
 from ..model import Instance
@@ -44,11 +45,15 @@ class AstarOptions(Options):
     upper_bound
         Search only for plans cheaper than this (``auto`` passes its first
         plan's cost); ending without one proves that cost optimal.
+    core
+        ``compiled`` (the default: the compiled search core where it is
+        built) or ``python`` (the pure-Python reference).
     """
 
     engine: ClassVar[str] = "astar"
     decompose: bool = True
     upper_bound: float | None = None
+    core: Core = Core.COMPILED
 
 
 def run(inst: Instance, opts: EngineOptions) -> SolveResult:
@@ -73,8 +78,10 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     # building the heuristic (a metric closure, count matrices) is under the deadline too
     with active(opts.deadline):
         try:
-            succ = decomposed(inst, last_step=obtain(inst, "last_step")) if options.decompose else full_successors(inst)
-            h = obtain(inst, "astar")
+            core = options.core
+            last = obtain(inst, "last_step", core=core) if options.decompose else None
+            succ = decomposed(inst, last_step=last, core=core) if options.decompose else full_successors(inst)
+            h = obtain(inst, "astar", core=core)
             need = obtain(inst, "steps")
         except DeadlineReached as exc:
             return stopped_early(inst, "astar", exc.reason, start)

@@ -33,6 +33,7 @@ import time
 from collections.abc import Callable, Hashable, Iterable, Mapping
 from typing import Any
 
+from ..core import step_builder
 from ..deadline import Deadline, active
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
@@ -304,6 +305,11 @@ class _BestFirst:
         self.partials: list[PartialStep | None] = []
         self.hs: list[float] = []
         self.hcache: dict[State, float] = {}
+        # the compiled core's lazy heuristic (AstarHeuristic.at_least): only the terms a pruning test needs
+        lazy = self.od is not None and self.od.core == "compiled"
+        self.at_least: Callable[[State, Callable[[float], bool]], float] | None = (
+            getattr(heuristic, "at_least", None) if lazy else None
+        )
         # the duplicate tables (class docstring) and, per intermediate node's
         # (base, decided robots, twin labels, state), the least partial cost
         self.best_t: dict[Hashable, int] = {}
@@ -359,6 +365,26 @@ class _BestFirst:
             if len(self.hcache) > 2_000_000:
                 self.hcache.clear()
             v = self.hcache[s] = self.heuristic(s)
+        return v
+
+    def _h_unless(self, s: State, pruned: Callable[[float], bool]) -> float:
+        """``h(s)``; with the lazy heuristic, possibly a lower bound ``v`` of it with ``pruned(v)``.
+
+        ``pruned`` is the caller's own test of the node (``f`` computed from
+        ``v``, against the cutoff), and ``f`` is monotone in ``h``: so a value
+        it accepts prunes the node exactly as ``h(s)`` would, and any other
+        value returned is ``h(s)`` itself (the same search either way).
+        """
+        v = self.hcache.get(s)
+        if v is not None:
+            return v
+        if self.at_least is None:
+            return self._h(s)
+        v = self.at_least(s, pruned)
+        if not pruned(v):
+            if len(self.hcache) > 2_000_000:
+                self.hcache.clear()
+            self.hcache[s] = v
         return v
 
     def _release(self, base: int) -> None:
@@ -473,7 +499,8 @@ class _BestFirst:
             or self._no_step_left(t2, nxt)  # only a goal state is of use
         ):
             return
-        h2 = self._h(nxt)
+        cutoff = self.cutoff
+        h2 = self._h(nxt) if self.at_least is None else self._h_unless(nxt, lambda v: g2 + v >= cutoff)
         if self._hopeless(g2 + h2) or self._cannot_finish(t2, nxt):
             return
         self.best_g[(k2, t2)] = g2
@@ -498,8 +525,11 @@ class _BestFirst:
             # on the remaining units replaces h(s_p) (both bound their cost, as
             # the goal state at the end has h = 0)
             hp = self.last_step(c.state, self.full_mask & ~c.decided, c.dst)
-        else:
+        elif self.at_least is None:
             hp = self._h(c.state)
+        else:
+            cm, cp, cutoff = self.combine_max, c.cost, self.cutoff
+            hp = self._h_unless(c.state, lambda v: g + partial_h(cm, cp, v, hb) >= cutoff)
         if hp == INF:
             return INF
         return g + partial_h(self.combine_max, c.cost, hp, hb)
@@ -535,7 +565,7 @@ class _BestFirst:
             if dec is None:
                 od = self.od
                 assert od is not None
-                dec = StepDecomposition(self.inst, s, od.classes, od.classes is not None)
+                dec = od.build(self.inst, s)
                 self.decomps[node] = dec
             base, part, hb = node, dec.root(), self.hs[node]
         else:
@@ -586,7 +616,7 @@ class _BestFirst:
             return True
         od = self.od
         assert od is not None
-        dec = StepDecomposition(self.inst, s, od.classes, od.classes is not None)
+        dec = od.build(self.inst, s)
         return self._dive_partial(s, t, g, dec, dec.root(), self._h(s))
 
     def _dive_partial(self, s: State, t: int, g: float, dec: StepDecomposition, part: PartialStep, hb: float) -> bool:
@@ -729,6 +759,8 @@ class _BestFirst:
         if self.od is not None:
             out.intermediate = self.intermediate
             out.dive_expanded = self.dive_expanded
+            built = step_builder(self.od.core, self.inst.n_sites, self.inst.n_robots)
+            out.core = "python" if built is None else "compiled"
         if self.guard.peak_mb:
             out.peak_rss_mb = round(self.guard.peak_mb, 1)
         if self.stopped:

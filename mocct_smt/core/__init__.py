@@ -1,0 +1,96 @@
+"""The compiled search core, and whether this installation has it.
+
+The hot loops of the search are compiled with Cython where the machine had a
+C compiler when the package was installed (setup.py; the extension is
+optional). :data:`COMPILED` says whether it was; :func:`status` says it in
+one line (``mocct-smt --version``, and ``solve --verbose`` through the
+engines' stats). The pure-Python code stays the reference: every compiled
+part has a Python twin, selected by the engines' ``core`` option
+(tests/core/test_compiled.py requires equal results from both).
+
+Compiled so far: the robot-by-robot step construction of operator
+decomposition (:class:`~mocct_smt.engines.decompose.StepDecomposition`,
+compiled as ``CStepDecomposition`` in ``_decompose.pyx``) and the cheap
+terms of astar's heuristic (``h_req``, ``h_pair``, ``h_step`` of
+:mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``),
+and the per-state part of the delivery bound (``h_del`` and its grouping
+``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``; the group
+prices under it stay Python), and the robots' walks bound's walks and
+splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
+:data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
+(:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
+``_count.pyx``).
+"""
+
+from __future__ import annotations
+
+import enum
+from typing import Any
+
+from .partial import PartialStep
+
+__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
+
+#: The values of the engines' ``core`` option.
+
+
+class Core(enum.StrEnum):
+    """Which search core runs: the compiled one (where it is built) or the pure-Python reference."""
+
+    COMPILED = "compiled"
+    PYTHON = "python"
+
+
+CORES = tuple(c.value for c in Core)
+
+#: The compiled step builder's class and the heuristic's cheap terms' (None without the extension).
+CStepDecomposition: Any = None
+CheapTerms: Any = None
+CPartition: Any = None
+CDeliveryBound: Any = None
+CWalks: Any = None
+CCountCost: Any = None
+#: The most sites of the compiled walks bound (its dense memo table).
+WALK_MAX_SITES = 16
+try:
+    from . import _count, _decompose, _delivery, _heuristic, _walk
+except ImportError as _exc:  # built without a compiler, or a source tree never built
+    _WHY = str(_exc)
+    COMPILED = False
+else:
+    CStepDecomposition = _decompose.CStepDecomposition
+    CheapTerms = _heuristic.CheapTerms
+    CPartition = _delivery.CPartition
+    CDeliveryBound = _delivery.CDeliveryBound
+    CWalks = _walk.CWalks
+    CCountCost = _count.CCountCost
+    _WHY = ""
+    COMPILED = True
+
+#: The bitmasks of the compiled builder are 64-bit words.
+_MAX_WORD = 64
+
+
+def status() -> str:
+    """One line: whether the compiled core is in use, and why not."""
+    if COMPILED:
+        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count)"
+    return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
+
+
+def compiled_applies(n_sites: int, n_robots: int) -> bool:
+    """Whether the compiled builder can take an instance of this size (its masks are 64-bit words)."""
+    return COMPILED and n_sites <= _MAX_WORD and n_robots <= _MAX_WORD
+
+
+def step_builder(core: str, n_sites: int, n_robots: int) -> Any | None:
+    """The compiled step builder for ``core``, or ``None`` where the Python one must run.
+
+    ``None`` when ``core`` is ``"python"``, when the extension is not built,
+    or when the instance is too large for its 64-bit masks.
+    """
+    if core not in CORES:
+        raise ValueError(f"core must be one of {', '.join(CORES)}, not {core!r}")
+    if core == "python" or not compiled_applies(n_sites, n_robots):
+        return None
+    return CStepDecomposition
