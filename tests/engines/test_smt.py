@@ -54,10 +54,11 @@ def random_case(seed: int, large: bool = False) -> dict[str, Any]:
     )
 
 
-def assert_same_optimum(data: dict[str, Any], **options: Any) -> None:
+def assert_same_optimum(data: dict[str, Any], reference: str = "exact", **options: Any) -> Any:
+    """smt with ``options`` proves the optimum (or infeasibility) of ``reference``; smt's result."""
     inst = Instance.from_dict(data)
     smt = solve(inst, "smt", **options)
-    exact = solve(inst, "exact")
+    exact = solve(inst, reference)
     assert smt.status == exact.status
     assert smt.status in (Status.OPTIMAL, Status.INFEASIBLE)
     if smt.status is Status.OPTIMAL:
@@ -71,6 +72,7 @@ def assert_same_optimum(data: dict[str, Any], **options: Any) -> None:
         assert smt.lower_bound is not None
         slack = smt.stats["rounding_slack"] if smt.stats["proof"] == "search" else CLOSE_TOLERANCE * max(1.0, smt.cost)
         assert smt.cost - slack <= smt.lower_bound <= smt.cost
+    return smt
 
 
 @pytest.mark.parametrize("seed", range(60))
@@ -110,11 +112,33 @@ def test_incremental_asserts_the_goal_of_the_last_horizon_only(seed: int) -> Non
     assert_same_optimum(data, incremental=True, warm_start=False, **({"bounds": "static"} if seed < 2 else {}), **Z3_ONLY)
 
 
+#: exact's expansions on the five-object cases: a count, not a time. exact does not finish most of them in
+#: its 240 s backstop on a 2-core machine (seed 63: 20 000 expansions, 12 s of CPU, no plan yet; it cannot
+#: prove the infeasible F3 ones), so the optimum is astar's, and exact is held to what it has proven by then.
+EXACT_EXPANSIONS = 5_000
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(60, 78))
-def test_same_optimum_as_exact_larger(seed: int) -> None:
-    """Tests that smt and exact agree on five-object cases with up to three robots."""
-    assert_same_optimum(random_case(seed, large=True))
+def test_same_optimum_as_astar_larger_and_exact_never_contradicts_it(seed: int) -> None:
+    """Tests that smt and astar (equal to exact on every smaller case of this suite) agree on five-object cases
+    with up to three robots, and that exact, cut at a count of expansions, agrees where it finished and
+    otherwise claims no less than its search proved: a plan no cheaper, a lower bound no higher."""
+    data = random_case(seed, large=True)
+    smt = assert_same_optimum(data, reference="astar")
+    inst = Instance.from_dict(data)
+    exact = solve(inst, "exact", max_expanded=EXACT_EXPANSIONS)
+    if exact.status in (Status.OPTIMAL, Status.INFEASIBLE):
+        assert exact.status is smt.status
+        if smt.cost is not None:
+            assert exact.cost is not None and math.isclose(exact.cost, smt.cost, rel_tol=1e-6, abs_tol=1e-9)
+        return
+    assert exact.status in (Status.FEASIBLE, Status.UNKNOWN) and exact.stats["stopped"] in ("node limit", "time limit")
+    if exact.steps is not None:
+        assert smt.cost is not None and exact.cost is not None and exact.cost >= smt.cost * (1 - 1e-9)
+        assert validate_steps(inst, exact.steps).cost == pytest.approx(exact.cost, rel=1e-9)
+    if exact.lower_bound is not None and smt.cost is not None:
+        assert exact.lower_bound <= smt.cost * (1 + 1e-9) + 1e-9
 
 
 SLOW_SPEC = ("ex08-f2", "ex09-f3")
