@@ -92,9 +92,14 @@ def test_bound_does_not_apply_where_four_objects_fit() -> None:
     assert obtain(inst, "delivery") is None
 
 
+#: exact's expansions: a count, not a time. The widest variant needs 44 715 (5 s of CPU; 72 s of wall time
+#: on a loaded machine, where a 60 s limit once cut it); exact has the suite's 240 s backstop besides.
+EXACT_EXPANSIONS = 400_000
+
+
 def _assert_astar_equals_exact(inst: Instance) -> None:
     a = solve(inst, "astar", time_limit=60)
-    e = solve(inst, "exact", time_limit=60)
+    e = solve(inst, "exact", max_expanded=EXACT_EXPANSIONS)
     assert a.status is e.status
     if e.cost is not None:
         assert a.cost is not None and math.isclose(a.cost, e.cost, rel_tol=1e-9, abs_tol=1e-9)

@@ -21,13 +21,13 @@ TINY = sorted(p.stem for p in (DOMAINS / "tiny").glob("*.yaml"))
 # few objects (tests/pddl/_helpers.py, PAPER_CUTS).
 FAST = ("one-solo", "pink-only", "skim-line", "two-goals")
 PAPER = sorted(p.stem for p in (DOMAINS / "paper").glob("*.yaml"))
-CASES = [f"tiny/{n}" if n in FAST else pytest.param(f"tiny/{n}", marks=pytest.mark.slow) for n in TINY] + [
-    pytest.param(f"paper-cut/{n}", marks=pytest.mark.slow) for n in PAPER
-] + ["paper/f3"]
-
-
 #: The shipped instances whose goal the classical export cannot state within its cap (README: use --numeric).
 CLASSICAL_PAST_THE_CAP = ("paper/f3",)
+CASES = (
+    [f"tiny/{n}" if n in FAST else pytest.param(f"tiny/{n}", marks=pytest.mark.slow) for n in TINY]
+    + [pytest.param(f"paper-cut/{n}", marks=pytest.mark.slow) for n in PAPER if f"paper/{n}" not in CLASSICAL_PAST_THE_CAP]
+    + list(CLASSICAL_PAST_THE_CAP)
+)
 
 
 def _instance(path: str) -> Instance:
