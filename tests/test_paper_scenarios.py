@@ -105,16 +105,17 @@ def test_f3_papers_plan_is_valid() -> None:
     ]
     checked = validate_plan(inst, plan)
     assert len(checked.steps) == 2
-    # the optimum smt proves (tests/test_paper_scenarios.py::test_f3_optimum_is_the_papers_plan)
+    # the optimum astar proves (tests/test_paper_scenarios.py::test_f3_optimum_is_the_papers_plan), and smt (bench/paper.py)
     assert checked.cost == pytest.approx(335.322258, abs=1e-5)
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(1200)  # its own 900 s limit, beyond the suite's per-test 300 s
 def test_f3_optimum_is_the_papers_plan() -> None:
-    """Tests that smt proves the paper's F3 plan optimal (same cost and shape); takes minutes."""
+    """Tests that astar proves the paper's F3 plan optimal (same cost and shape): 35 s of CPU. smt's proof of
+    it takes minutes (352 s in bench/README's Section 6.3 table), past the suite's 300 s per test on a
+    2-core machine: bench/paper.py runs it."""
     inst = load_instance(PAPER / "f3.yaml")
-    result = solve(inst, "smt", time_limit=900)
+    result = solve(inst, "astar")
     assert result.status is Status.OPTIMAL and result.steps is not None
     validate_steps(inst, result.steps)
     assert _shape(inst, result.steps) == [
