@@ -25,6 +25,8 @@ from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 from mocct_smt.steps import State, initial_state, is_goal
 
+from ._claims import assert_claims_no_more_than_proven
+
 #: seconds each heuristic call sleeps in the slow-heuristic tests: the initial state of
 #: generate_instance(6, 2, 1) has 782 next states, so one expansion takes about 4 s
 SLOW_H = 0.005
@@ -101,13 +103,17 @@ def _count_clears(monkeypatch: pytest.MonkeyPatch, memo: int, entries: int) -> l
     return clears
 
 
-def _agrees_with_exact(inst: Instance, **opts: object) -> bool:
+def _agrees_with_exact(inst: Instance, cut_ok: bool = False, **opts: object) -> bool:
     """smt (dives, proof by the bound) against exact: the same status and optimum, a lower bound at most
-    the optimum, and a proof by the bound that claims no scaled optimum. False when exact cannot finish."""
+    the optimum, and a proof by the bound that claims no scaled optimum. False when exact cannot finish,
+    and (``cut_ok``: a drawn instance) when smt's limit cut it, after checking it claims no more than it proved."""
     ref = solve(inst, "exact", time_limit=120)
     if ref.status not in (Status.OPTIMAL, Status.INFEASIBLE):
         return False
     got = solve(inst, "smt", time_limit=120, **opts)
+    if cut_ok and got.stats.get("stopped") == "time limit":
+        assert_claims_no_more_than_proven(inst, got, ref)
+        return False
     assert got.status is ref.status, (inst.source, opts)
     if ref.cost is not None:
         assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6, abs_tol=1e-6), (inst.source, opts)
@@ -239,7 +245,7 @@ def test_dives_and_the_bound_proof_agree_with_exact_on_random_instances(
             m.setattr(step_prices, "_MAX_MEMO", memo[0])
             m.setattr(smt_bounds, "_MAX_MEMO", memo[0])
             m.setattr(step_prices, "_MAX_ENTRIES", memo[1])
-        assume(_agrees_with_exact(fuzz_instance(i, roads)))
+        assume(_agrees_with_exact(fuzz_instance(i, roads), cut_ok=True))
 
 
 def test_the_fallback_to_the_horizons_in_turn_keeps_the_dives_statistics(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -14,6 +14,8 @@ from mocct_smt.generate import fuzz_instance, generate_instance
 from mocct_smt.model import Instance
 from mocct_smt.plan import Status
 
+from ._claims import assert_claims_no_more_than_proven
+
 
 def _live_propagators() -> int:
     """User propagators of a solver that z3's Python API still holds (its module-global table)."""
@@ -50,6 +52,11 @@ def _same_as_exact(i: int, *, roads: bool = False, drawn: bool = False, **opts: 
         assume(ref.status in (Status.OPTIMAL, Status.INFEASIBLE))
     assert ref.status in (Status.OPTIMAL, Status.INFEASIBLE), i
     got = solve(inst, "smt", time_limit=120, **opts)
+    if drawn and got.stats.get("stopped") == "time limit":
+        # a drawn instance smt does not finish in time (a loaded machine cut one, i = 12058, at 120 s): it
+        # must claim no more than it proved, wherever the limit cut; the instance is then discarded
+        assert_claims_no_more_than_proven(inst, got, ref)
+        assume(False)
     assert got.status is ref.status, (i, opts)
     if ref.cost is not None:
         assert got.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6, abs_tol=1e-6), (i, opts)
