@@ -1,7 +1,7 @@
 """The external planners on the paper scenarios: SymK through files and UP's reader, ENHSP on the numeric export.
 
 What the slow suite once asserted on ``domains/paper/*.yaml`` and could not
-finish on its own 2-core machine (issue 33): the round trip of the ground
+finish on its own 2-core machine: the round trip of the ground
 export through files, unified-planning's ``PDDLReader`` and SymK (a plan
 the validator accepts, ``SOLVED_OPTIMALLY``), and ``pddl:enhsp`` on the
 numeric export (a valid ``SOLVED_SATISFICING`` plan). The suite keeps both

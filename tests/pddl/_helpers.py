@@ -15,7 +15,7 @@ from mocct_smt.steps import Step
 
 PAPER = Path(__file__).resolve().parents[2] / "domains" / "paper"
 
-#: The paper scenarios cut to a few of their objects, for the planners' slow tests (issue 33): the full
+#: The paper scenarios cut to a few of their objects, for the planners' slow tests: the full
 #: scenarios are past what SymK (through UP's reader: 2.3 MB of ground export for fig1) and ENHSP finish
 #: in the suite's 300 s per test on a 2-core machine; bench/pddl_paper.py reports those. Each cut keeps its
 #: scenario's robots, capacities, tail, overheads, horizon and mode, and the kind of goal: a count of tagged
