@@ -122,7 +122,7 @@ def enhsp(inst: Instance, limit: float) -> dict[str, Any]:
 def astar(inst: Instance, limit: float) -> dict[str, Any]:
     got = solve(inst, "astar", time_limit=limit)
     return {"astar_status": got.status.value, "astar_cost": None if got.cost is None else round(got.cost, 3),
-            "astar_s": got.stats.get("time_s")}
+            "astar_s": round(float(got.stats.get("time_s", 0.0)), 2)}
 
 
 FIELDS = ["scenario", "objects", "robots", "combine", "ground_bytes", "read_s", "rt_status", "symk_s", "rt_cost",
