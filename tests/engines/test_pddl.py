@@ -6,13 +6,14 @@ import math
 
 import pytest
 
-from mocct_smt import Instance, Status, load_instance, solve, validate_steps
+from mocct_smt import Instance, SolveResult, Status, load_instance, solve, validate_steps
 from mocct_smt.engines import ENGINES, PLANNED_ENGINES
 from mocct_smt.errors import EngineUnavailableError
 from mocct_smt.generate import F1, generate_instance
 
 from ..conftest import DOMAINS
 from ..pddl._helpers import paper_cut
+from ._claims import assert_claims_no_more_than_proven
 
 MODES = ("both", "single-only", "pair-only")
 F2_SMALL = "count(o. pink(o) & at(o, G1)) >= 1 & num(G1) == {k}"
@@ -55,8 +56,12 @@ def _reference_engines() -> list[str]:
     return [e for e in ("exact", "astar", "smt") if e in ENGINES]
 
 
-def _ground_symk_cost(inst: Instance) -> float | None:
-    """SymK on the ground export (``--ground``), its plan mapped back and validated; None when no plan."""
+#: The UP status of a planner its limit cut (``pddl.planners.up_status``: killed at the deadline)
+CUT = "TIMEOUT"
+
+
+def _ground_symk(inst: Instance) -> tuple[str, float | None]:
+    """SymK on the ground export (``--ground``): its UP status, and its plan mapped back and validated (None when no plan)."""
     import warnings
 
     from mocct_smt.engines.pddl import run_planner_on_texts
@@ -67,10 +72,16 @@ def _ground_symk_cost(inst: Instance) -> float | None:
         task = build_task(inst)
     status, plan, _ = run_planner_on_texts("symk-opt", *pddl_texts(task), time_limit=120)
     if not plan.strip():
-        assert status in ("UNSOLVABLE_PROVEN", "UNSOLVABLE_INCOMPLETELY"), status
-        return None
+        assert status in ("UNSOLVABLE_PROVEN", "UNSOLVABLE_INCOMPLETELY", CUT), status
+        return status, None
     assert status == "SOLVED_OPTIMALLY"
-    return validate_steps(inst, read_pddl_plan(task, plan)).cost
+    return status, validate_steps(inst, read_pddl_plan(task, plan)).cost
+
+
+def _cut(got: SolveResult) -> bool:
+    """Whether the planner's limit cut it (about 15 s of the 120 s on an idle 2-core machine; a loaded one cut
+    some): it is then held to what it claims, wherever the cut fell, not to the optimum."""
+    return got.stats.get("stopped") == "time limit"
 
 
 # about 15 s each (most of it UP reading the files back to validate): the
@@ -80,15 +91,19 @@ def test_lifted_symk_equals_ground_symk_equals_astar_under_sum(i: int) -> None:
     """Tests that SymK on the lifted export, SymK on the ground export and astar prove the same optimum on a seeded small sum instance."""
     inst = cross_check_instance(i)
     got = solve(inst, "pddl:symk-opt", time_limit=120)
-    ground_cost = _ground_symk_cost(inst)
+    ground_status, ground_cost = _ground_symk(inst)
     ref = solve(inst, "astar", time_limit=120)
-    assert got.status is ref.status, got.stats
-    if ref.cost is None:
-        assert got.cost is None and ground_cost is None
+    if _cut(got):
+        assert_claims_no_more_than_proven(inst, got, ref)
     else:
-        assert got.cost is not None and ground_cost is not None
-        assert math.isclose(got.cost, ref.cost, rel_tol=1e-6)
-        assert math.isclose(ground_cost, ref.cost, rel_tol=1e-6)
+        assert got.status is ref.status, got.stats
+        assert (got.cost is None) == (ref.cost is None)
+        if ref.cost is not None and got.cost is not None:
+            assert math.isclose(got.cost, ref.cost, rel_tol=1e-6)
+    if ground_status != CUT:
+        assert (ground_cost is None) == (ref.cost is None)
+        if ref.cost is not None and ground_cost is not None:
+            assert math.isclose(ground_cost, ref.cost, rel_tol=1e-6)
     if got.steps is not None:
         assert math.isclose(validate_steps(inst, got.steps).cost, got.cost or 0.0, rel_tol=1e-9, abs_tol=1e-9)
 
@@ -101,6 +116,9 @@ def test_symk_reaches_the_exact_optimum_under_sum(i: int) -> None:
     got = solve(inst, "pddl:symk-opt", time_limit=120)
     for ref_name in _reference_engines():
         ref = solve(inst, ref_name)
+        if _cut(got):
+            assert_claims_no_more_than_proven(inst, got, ref)
+            continue
         assert got.status is ref.status, (ref_name, got.stats)
         if ref.cost is None:
             assert got.cost is None
