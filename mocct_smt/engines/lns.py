@@ -81,7 +81,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import applies, goal_named_sites, obtain
-from ..deadline import Deadline, now, preempting
+from ..deadline import Deadline, active, now, preempting
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
@@ -802,25 +802,22 @@ def _tail_move(
     best_tail: tuple[Step, ...] | None = None
     loose = len({x for x in states[i].obj_site if x not in goal_sites})
     if (inst.n_robots <= ASTAR_ROBOTS or loose <= ASTAR_SITES) and astar_affordable(inst, loose):
-        limit = min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0)
+        repair = deadline.within(min(remaining, 5.0 if inst.n_robots <= ASTAR_ROBOTS else 1.0))
+        try:
+            with active(repair):  # building the heuristic of the tail (a metric closure, count tables) is timed too
+                succ, h, need = decomposed(sub, last_step=obtain(sub, "last_step")), obtain(sub, "astar"), obtain(sub, "steps")
+        except DeadlineReached:
+            return None, False
         res = best_first(
-            sub,
-            decomposed(sub, last_step=obtain(sub, "last_step")),
-            obtain(sub, "astar"),
-            engine="astar",
-            proves_optimality=True,
-            limits=EngineOptions(deadline.within(limit)),
-            key=key,
-            steps_needed=obtain(sub, "steps"),
-            start=states[i],
-            upper_bound=tail_cost - EPS,
+            sub, succ, h, engine="astar", proves_optimality=True, limits=EngineOptions(repair), key=key,
+            steps_needed=need, start=states[i], upper_bound=tail_cost - EPS,
         )
         if res.steps is not None and res.cost is not None and res.cost < tail_cost - EPS:
             best_tail, tail_cost = res.steps, res.cost
         # from the initial state, an A* search that was not stopped is a
         # proof: its first goal is optimal, and with none no plan is cheaper
         # than the current one
-        proven = i == 0 and "stopped" not in res.stats
+        proven = i == 0 and res.stats.stopped is None
     remaining = _left(deadline)
     if remaining > 0 and not proven:
         weight = rng.uniform(0.3, 1.0)

@@ -110,6 +110,9 @@ def test_both_cores_make_the_same_search(name: str) -> None:
     inst = dict(CROSS)[name]
     ref = solve(inst, "astar", max_expanded=4000, core="python")
     got = solve(inst, "astar", max_expanded=4000, core="compiled")
+    if ref.stats.proof == "no goal state":  # solve proves it before any search: no core ran
+        assert got.status is ref.status is Status.INFEASIBLE and got.stats.proof == "no goal state"
+        return
     assert ref.stats["core"] == "python" and got.stats["core"] == "compiled"
     assert got.status is ref.status
     assert got.cost == ref.cost
