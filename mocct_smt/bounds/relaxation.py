@@ -339,11 +339,24 @@ class CutLP:
         used = np.flatnonzero(y > 0)
         load = np.zeros(net.n_edges)
         if len(used):
-            sub = members[used]
-            load = y[used] @ (sub[:, net.tail] != sub[:, net.head])
+            load = _cut_load(members[used].astype(np.float64), y[used], net.tail, net.head)
         reduced = net.cost - load
         priced = np.flatnonzero((reduced < -1e-9 * np.maximum(1.0, net.cost)) & ~self.active)
         priced = priced[np.argsort(reduced[priced], kind="stable")]
         over = load > net.cost
         theta = 1.0 if not over.any() else float(np.min(net.cost[over] / load[over]))
         return Priced(Outcome.OPTIMAL, max(theta, 0.0) * float(y @ need), x, priced)
+
+
+def _cut_load(inside: npt.NDArray[np.float64], y: npt.NDArray[np.float64], tail: npt.NDArray[np.intp],
+              head: npt.NDArray[np.intp]) -> npt.NDArray[np.float64]:
+    """Every edge's dual load: the sum of ``y[k]`` over the cuts ``k`` whose set (row ``k`` of ``inside``, 0/1)
+    it crosses.
+
+    An edge (a, b) crosses set k when exactly one end is inside: ``m_a + m_b − 2 m_a m_b``. Summed with the
+    weights, ``w[a] + w[b] − 2 Q[a, b]`` with ``w = y M`` and ``Q = Mᵀ diag(y) M``: matrix products over the
+    nodes, not a cuts × edges table (at 1 000 nodes, 1 000 cuts × 500 000 edges took 17 s and 500 MB).
+    """
+    w = y @ inside
+    q = inside.T @ (y[:, None] * inside)
+    return np.maximum(w[tail] + w[head] - 2.0 * q[tail, head], 0.0)

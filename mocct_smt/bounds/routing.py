@@ -194,8 +194,9 @@ def routing_lower_bound(
 ) -> RoutingBound:
     """The strongest routing bound on ``inst``'s optimum proven by ``deadline`` (obtain it through :func:`~.catalog.obtain`).
 
-    One robot whose capacity holds every customer: the exact TSP
-    (:func:`tsp_tour_bound`). Otherwise the rounded capacity cut bound
+    One robot whose capacity holds every customer, with fewer than
+    :data:`TSP_MILP_NODES` customers: the exact TSP (:func:`tsp_tour_bound`).
+    Otherwise the rounded capacity cut bound
     (:func:`capacity_cut_bound`): its LP, then (with ``integral``) its MILP
     with parity (closed walk for one robot, at most one odd site per robot
     for several).
@@ -224,7 +225,7 @@ def routing_lower_bound(
         return RoutingBound(0.0, "empty", True)
     hooks = inst.costs.hook * view.n
     start = RoutingBound(hooks + farthest_customer_bound(inst, view), "farthest", False)
-    if inst.n_robots == 1 and sum(view.demand) <= view.capacity[0]:
+    if inst.n_robots == 1 and sum(view.demand) <= view.capacity[0] and view.n < TSP_MILP_NODES:
         found = tsp_tour_bound(route_network(inst, view, other_sites=False), deadline=deadline)
     else:
         net = route_network(inst, view, other_sites=True)
@@ -253,6 +254,13 @@ def farthest_customer_bound(inst: Instance, view: RoutingView) -> float:
     """
     d = inst.dist
     return max((d[view.depot][i] + d[i][view.depot] for i in view.customers), default=0.0)
+
+
+#: The tour MILP (every edge a binary variable) is tried only below this many customers. HiGHS does not stop
+#: inside it at its time limit: at 1 000 cities one call ran 32 s past a 3 s share. Above, one robot gets the
+#: capacity-cut bound (:func:`capacity_cut_bound`: a priced, sparse LP that asks the deadline between its
+#: rounds), which is a relaxation of the same tours (one robot that carries everything is one route).
+TSP_MILP_NODES = 100
 
 
 def tsp_tour_bound(net: RouteNetwork, *, deadline: Deadline | None = None) -> RoutingBound | None:

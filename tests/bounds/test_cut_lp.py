@@ -149,3 +149,20 @@ def test_above_milp_nodes_the_lp_is_the_bound(monkeypatch: pytest.MonkeyPatch) -
     lp = routing_lower_bound(inst, view)
     assert milp.kind == "rci-milp" and lp.kind == "rci-lp" and lp.exact
     assert lp.value <= milp.value
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_cut_load_by_matrix_products_is_the_crossing_sum(seed: int) -> None:
+    """Tests that each edge's dual load computed through node-by-node products equals the sum, over the cuts the
+    edge crosses (one end inside, one outside), of their duals, on random sets and duals."""
+    from mocct_smt.bounds.relaxation import _cut_load
+
+    rng = np.random.default_rng(seed)
+    n, k = 12, 9
+    inside = (rng.random((k, n)) < 0.4).astype(np.float64)
+    y = rng.random(k) * (rng.random(k) < 0.7)
+    tail, head = np.array([a for a in range(n) for b in range(a + 1, n)]), np.array(
+        [b for a in range(n) for b in range(a + 1, n)]
+    )
+    crossing = inside[:, tail] != inside[:, head]
+    np.testing.assert_allclose(_cut_load(inside, y, tail, head), y @ crossing, rtol=0, atol=1e-12)
