@@ -215,8 +215,12 @@ class StepDecomposition:
             # cheapest first, so that children() stops at its cost limit; the
             # label is the rank (twins have the same list in the same order)
             out.sort(key=lambda row: row.cost)
-            guard.check()
-            return [row._replace(label=(*kind, i)) for i, row in enumerate(out)]
+            labelled = []
+            for i, row in enumerate(out):
+                if not i & 1023:  # a unit of 1 000 customers has a million rows: seconds to label
+                    guard.check()
+                labelled.append(UnitRow(row.op, row.cost, row.src, row.dst, row.moved, (*kind, i)))
+            return labelled
 
         options = unit_options(inst, state)
         self.solo: list[list[UnitRow]] = [rows(options.get((r,), []), (1,)) for r in range(n)]
