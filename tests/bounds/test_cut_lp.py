@@ -165,4 +165,4 @@ def test_the_cut_load_by_matrix_products_is_the_crossing_sum(seed: int) -> None:
         [b for a in range(n) for b in range(a + 1, n)]
     )
     crossing = inside[:, tail] != inside[:, head]
-    np.testing.assert_allclose(_cut_load(inside, y, tail, head), y @ crossing, rtol=0, atol=1e-12)
+    assert np.allclose(_cut_load(inside, y, tail, head), y @ crossing, rtol=0, atol=1e-12)
