@@ -98,6 +98,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from ..deadline import check
 from ..model import Combine, Instance, Mode
 from ..steps import State, initial_state
 from .catalog import applies, obtain
@@ -249,8 +250,14 @@ def _setting(inst: Instance) -> _Setting:
         caps += inst.solo_capacity_units
     if inst.mode.allows_pairs and inst.n_robots >= 2:
         caps.append(inst.pair_capacity_units)
-    # cheapest way from each site to each object's allowed sites
-    to_allowed = {o: tuple(min(d[x][a] for a in sites) for x in range(inst.n_sites)) for o, sites in req.allowed.items()}
+    # cheapest way from each site to each object's allowed sites: one table per distinct set of
+    # allowed sites (999 customers of one depot share one; per object it took seconds at 1 000 sites)
+    by_sites: dict[frozenset[int], tuple[float, ...]] = {}
+    for sites in req.allowed.values():
+        if sites not in by_sites:
+            check()
+            by_sites[sites] = tuple(min(d[x][a] for a in sites) for x in range(inst.n_sites))
+    to_allowed = {o: by_sites[sites] for o, sites in req.allowed.items()}
     return _Setting(
         req_impossible=req.impossible,
         allowed={o: req.allowed[o] for o in to_allowed},

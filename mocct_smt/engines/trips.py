@@ -14,7 +14,9 @@ Start
     :data:`ONS_SECONDS`, on at most :data:`ONS_OBJECTS` objects), the last
     two read back as trips. Whichever of them
     is cheapest is the start; the result is never worse than any of them
-    (``ons``'s plan and the given one are candidates as they are).
+    (``ons``'s plan and the given one are candidates as they are), nor than
+    the direct plan (:func:`~mocct_smt.routing.trivial_plan`), the safety net
+    where the limit comes before the search's first schedule (1 000 objects).
 
 Search
     Destroy and repair over trips until the time limit
@@ -44,6 +46,7 @@ from ..deadline import Deadline, active, now
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
+from ..routing import trivial_plan
 from ..stats import TripsStats
 from ..steps import Step
 from ..trips import plan_trips, trips_apply
@@ -121,14 +124,17 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     options = opts.of(TripsOptions)
     deadline = opts.deadline if opts.deadline.at is not None else opts.deadline.within(DEFAULT_TIME_LIMIT)
     t0 = now()
+    direct: tuple[tuple[Step, ...], float] | None = None
     with active(deadline) as dl:
         try:
             if not trips_apply(inst):
                 return _fallback(inst, dl, t0, opts)
+            # the direct plan first, the safety net at the limit: at 1 000 objects the search's first
+            # schedule (seconds) may not end before it; this one needs no search (a fifth of a second there)
+            direct = trivial_plan(inst)
             lower, kind = _lower_bound(inst, dl)
-        except DeadlineReached as exc:  # before any plan: say so, with no plan (auto keeps its first one)
-            stats = TripsStats(time_s=round(now() - t0, 6), stopped=str(exc) or "time limit")
-            return SolveResult(Status.UNKNOWN, None, None, None, "trips", inst.horizon, stats)
+        except DeadlineReached as exc:  # before the search: the direct plan if there is one (auto keeps its first one)
+            return _result(inst, None, [], direct, 0.0, "none (the deadline came first)", t0, str(exc) or "time limit")
         starts: list[tuple[str, Sequence[Step]]] = []
         if options.initial is not None:
             starts.append(("initial", tuple(options.initial)))
@@ -137,7 +143,7 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
             starts.append(("ons", ons))
         found = plan_trips(inst, dl, seed=options.seed, initial=starts, fleet=options.fleet,
                            max_iterations=options.max_iterations, lower_bound=lower)
-    return _result(inst, found, starts, lower, kind, t0)
+    return _result(inst, found, starts, direct, lower, kind, t0, None if found is not None else dl.reason())
 
 
 def _fallback(inst: Instance, dl: Deadline, t0: float, opts: EngineOptions) -> SolveResult:
@@ -186,12 +192,15 @@ def _result(
     inst: Instance,
     found: Any,
     starts: list[tuple[str, Sequence[Step]]],
+    direct: tuple[tuple[Step, ...], float] | None,
     lower: float,
     kind: str,
     t0: float,
+    stopped: str | None = None,
 ) -> SolveResult:
-    """The cheapest of the search's plan and the plans it started from, with the statistics."""
-    stats = TripsStats(lower_bound_kind=kind)
+    """The cheapest of the search's plan, the plans it started from and the direct plan (validated, with its cost),
+    with the statistics (``stopped``: why the search has no plan, if the deadline says)."""
+    stats = TripsStats(lower_bound_kind=kind, stopped=stopped)
     candidates: list[tuple[float, tuple[Step, ...]]] = []
     if found is not None:
         out = found.outcome
@@ -202,6 +211,8 @@ def _result(
             stats.stopped = out.stopped
     for _, plan in starts:
         candidates.append((validate_steps(inst, plan).cost, tuple(plan)))
+    if direct is not None:
+        candidates.append((direct[1], direct[0]))
     stats.time_s = round(now() - t0, 6)
     if not candidates:
         stats.stopped = stats.stopped or "time limit"

@@ -36,7 +36,8 @@ from .realise import assign_trips, routes_to_steps
 from .view import RoutingView, routing_view
 
 __all__ = [
-    "DeadlineStop", "direct_trips", "distance_scale", "patience", "pyvrp_stop", "pyvrp_trips", "route_plan", "solve_model",
+    "DeadlineStop", "affordable", "direct_trips", "distance_scale", "patience", "pyvrp_stop", "pyvrp_trips", "route_plan",
+    "setup_seconds", "solve_model",
 ]
 
 #: Iterations without improvement after which PyVRP stops before its time (at least, and per customer).
@@ -44,6 +45,10 @@ PATIENCE_MIN = 2_000
 PATIENCE_PER_CUSTOMER = 200
 #: Largest integer PyVRP's sums may reach safely (its costs are 64-bit integers).
 _INT_ROOM = 2**52
+#: PyVRP's set-up before it first asks its stopping criterion, in seconds per (1 000 clients)²: its
+#: neighbour lists and an exhaustive local search of a random solution, in C++, which no deadline
+#: interrupts (0.5-1.3 s at 1 000 clients on an idle machine of 2 cores, 3 s on a loaded one; 0.04 s at 200).
+SETUP_SECONDS_PER_MEGA = 2.0
 
 
 def route_plan(
@@ -97,6 +102,22 @@ def route_plan(
 def direct_trips(inst: Instance, view: RoutingView) -> list[list[list[int]]] | None:
     """One trip per customer, handed out to the robots (a plan that exists whenever the view does)."""
     return assign_trips(inst, view, [[c] for c in view.customers])
+
+
+def setup_seconds(n: int) -> float:
+    """The seconds PyVRP takes at ``n`` clients before it first asks its stopping criterion (an estimate, :data:`SETUP_SECONDS_PER_MEGA`)."""
+    return SETUP_SECONDS_PER_MEGA * (n / 1000) ** 2
+
+
+def affordable(deadline: Deadline, n: int) -> bool:
+    """Whether PyVRP's set-up at ``n`` clients (:func:`setup_seconds`) fits the time ``deadline`` leaves.
+
+    Where it does not, PyVRP would run past the deadline before it could be
+    stopped (a tenth of a 10 s limit given to 1 000 clients ran 7 s): its
+    callers then do without its routes.
+    """
+    left = deadline.remaining()
+    return left is None or left >= setup_seconds(n)
 
 
 def patience(n: int) -> int:
@@ -179,9 +200,12 @@ def solve_model(model: Any, inst: Instance, locs: dict[int, Any], scale: float, 
 
 
 def pyvrp_trips(inst: Instance, view: RoutingView, deadline: Deadline, seed: int = 0) -> list[list[list[int]]] | None:
-    """PyVRP's routes as trips per robot, before ``deadline``, or ``None`` (no solution, or numbers PyVRP cannot hold)."""
+    """PyVRP's routes as trips per robot, before ``deadline``, or ``None`` (no solution, numbers PyVRP cannot hold,
+    or a set-up longer than the time left: :func:`affordable`)."""
     if view.n == 0:
         return [[] for _ in inst.robots]
+    if not affordable(deadline, view.n):
+        return None
     if max(view.demand) * view.n >= _INT_ROOM or max(view.capacity) >= _INT_ROOM:
         return None
     from pyvrp import Model

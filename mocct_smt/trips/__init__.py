@@ -25,7 +25,7 @@ import contextlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from ..deadline import Deadline
+from ..deadline import Deadline, active
 from ..errors import DeadlineReached, PlanError
 from ..model import Instance
 from ..steps import Step
@@ -107,7 +107,8 @@ def plan_trips(
     inst
         The instance.
     deadline
-        When to stop (asked once per round; PyVRP's start gets
+        When to stop (active throughout: asked once per round and inside
+        every part whose work grows with the objects; PyVRP's start gets
         :data:`FLEET_SHARE` of its time left, at most :data:`FLEET_SECONDS`).
     seed
         Seed of the search and of PyVRP.
@@ -129,16 +130,18 @@ def plan_trips(
     if ctx is None:
         return None
     starts: list[tuple[str, Sequence[Trip]]] = [("direct", direct_trips(ctx))]
-    for kind, plan in initial:
-        got = trips_of_steps(ctx, plan)
-        if got is not None:
-            starts.append((kind, got))
-    if fleet:
-        with contextlib.suppress(DeadlineReached):
-            routes = fleet_trips(ctx, deadline.share(FLEET_SHARE, cap=FLEET_SECONDS), seed)
-            if routes is not None:
-                starts.append(("fleet", routes))
-    outcome = TripSearch(ctx, seed).run(starts, deadline, max_iterations, lower_bound)
+    with active(deadline) as dl:
+        for kind, plan in initial:
+            with contextlib.suppress(DeadlineReached):  # a reading cut short is no start
+                got = trips_of_steps(ctx, plan)
+                if got is not None:
+                    starts.append((kind, got))
+        if fleet:
+            with contextlib.suppress(DeadlineReached):
+                routes = fleet_trips(ctx, dl.share(FLEET_SHARE, cap=FLEET_SECONDS), seed)
+                if routes is not None:
+                    starts.append(("fleet", routes))
+        outcome = TripSearch(ctx, seed).run(starts, dl, max_iterations, lower_bound)
     if outcome.best is None:
         return None
     try:

@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple
 
+from ..deadline import current
 from ..model import Combine
 from .context import TripContext
 
@@ -217,17 +218,24 @@ class TripGeometry:
         return best
 
     def insertions(self, trip: Trip, x: int) -> list[Trip]:
-        """Every trip made by adding site ``x`` to ``trip``: into a stop (re-anchored), as a new stop, or as a feeder."""
+        """Every trip made by adding site ``x`` to ``trip``: into a stop (re-anchored), as a new stop, or as a feeder.
+
+        Each of a trip's ``n + 1`` places is a trip of ``n`` stops to build
+        and price: it asks the active deadline at each one.
+        """
         out: list[Trip] = []
         ctx, d, reach, stops = self.ctx, self.d, self.ctx.reach, trip.stops
+        guard = current()
         if ctx.skim:
             for i, stop in enumerate(stops):
                 if d[stop[0]][x] > 2 * reach:
                     continue
+                guard.check()
                 new = self.best_anchor(trip, i, (*stop, x))
                 if new is not None:
                     out.append(self.new((*stops[:i], new, *stops[i + 1 :]), trip))
         for i in range(len(stops) + 1):
+            guard.check()
             out.append(self.new((*stops[:i], (x,), *stops[i:]), trip))
         if stops and ctx.solo and ctx.mass[x] <= ctx.cap1 and d[stops[0][0]][x] <= FEED_RADIUS * max(reach, 1.0):
             out.append(self.new(stops, trip, tuple(sorted((*trip.feeders, x)))))

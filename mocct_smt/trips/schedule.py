@@ -19,6 +19,11 @@ next anchor, towed only in a later step. Path lengths and step costs are the
 step model's (:func:`~mocct_smt.steps.unit_lengths`,
 :func:`~mocct_smt.steps.combine_lengths`); the final configuration is checked
 against the goal, and the horizon is kept.
+
+A step weighs every trip still under way against the free units, so a
+schedule of ``n`` trips is ``n`` times its steps (999 one-site trips of one
+robot: seconds); it asks the active deadline once per step
+(:class:`~mocct_smt.errors.DeadlineReached`).
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from ..deadline import current
 from ..model import Combine
 from ..steps import Operation, State, Step, combine_lengths, initial_state, unit_lengths
 from .context import TripContext
@@ -114,12 +120,19 @@ class Scheduler:
         Returns
         -------
         Schedule or None
+
+        Raises
+        ------
+        DeadlineReached
+            The active deadline stops it (asked once per step).
         """
         tows = self.tows(trips)
         if tows is None or not self._meets_goal(trips):
             return None
         run = _Run(self, tows, [len(t.feeders) for t in trips])
+        guard = current()
         while run.left:
+            guard.check()
             if len(run.steps) >= self.inst.horizon or not run.step():
                 return None
         return Schedule(tuple(run.steps), run.total)
@@ -172,7 +185,7 @@ class _Run:
         free = set(range(inst.n_robots))
         ready = [t for t in range(len(self.tows)) if self.next[t] < len(self.tows[t])]
         ops: list[Operation] = []
-        while ready:
+        while ready and free:  # no free unit: no offer (one robot and 999 trips: half the offers asked in vain)
             choice = self._choose(ready, free)
             if choice is None:
                 break

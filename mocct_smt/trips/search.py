@@ -33,7 +33,11 @@ Accept
 
 Stopping
     The :class:`~mocct_smt.deadline.Deadline` given (time, memory, Ctrl-C, a
-    stop request), asked once per round; or ``max_iterations`` rounds.
+    stop request), asked once per round; or ``max_iterations`` rounds. It is
+    also asked inside every part whose work grows with the objects (each
+    start's schedule, step by step; each insertion of the repair; the worst
+    removal's pricing), so that a round of 1 000 objects, which takes
+    seconds, stops at the limit too: the best schedule so far stands.
 """
 
 from __future__ import annotations
@@ -42,7 +46,9 @@ import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from ..deadline import Deadline, now
+from ..deadline import Deadline, active, now
+from ..deadline import current as current_deadline
+from ..errors import DeadlineReached
 from .context import TripContext
 from .geometry import INF, Trip, TripGeometry, trip_sites
 from .schedule import Schedule, Scheduler
@@ -110,8 +116,7 @@ class TripSearch:
         self.best_trips: list[Trip] = []
         self.t0 = now()
         self.weights = dict.fromkeys(DESTROY, 1.0)
-        d = ctx.inst.dist
-        self.near = {x: sorted(ctx.loose, key=lambda y: (d[x][y], y)) for x in ctx.loose}
+        self.near = _Nearest(ctx)
 
     # ------------------------------------------------------------ evaluation
 
@@ -154,30 +159,46 @@ class TripSearch:
         SearchOutcome
         """
         out = self.out
-        candidates = [*starts, ("insertion", self.repair([], list(self.ctx.loose), 0.0, "heaviest"))]
+        with active(deadline) as dl:
+            try:
+                current, cost = self._start(starts)
+                if out.best is None:
+                    return out
+                initial = dl.remaining()
+                while max_iterations is None or out.iterations < max_iterations:
+                    if out.best.cost <= lower_bound + 1e-9 * max(1.0, lower_bound):
+                        break
+                    why = dl.reason()
+                    if why is not None:
+                        out.stopped = why
+                        break
+                    current, cost = self.round(current, cost, self._progress(dl, initial, max_iterations))
+            except DeadlineReached as exc:  # inside a start or a round: the best schedule so far stands
+                out.stopped = str(exc) or "time limit"
+            except KeyboardInterrupt:  # Ctrl-C in the main thread: the best schedule so far stands
+                out.stopped = "interrupted"
+        return out
+
+    def _start(self, starts: Sequence[tuple[str, Sequence[Trip]]]) -> tuple[list[Trip], float]:
+        """The cheapest of ``starts`` and the greedy insertion, as the current trips and cost.
+
+        The starts with fewest trips are scheduled first (a schedule's work
+        grows with its trips times its steps: 999 one-site trips take seconds,
+        one route of 999 stops a tenth), and the insertion, the costliest to
+        build, last: at a limit that comes among them the best so far stands.
+        """
+        out = self.out
         current: list[Trip] = []
         cost = INF
-        for kind, trips in candidates:
+        ordered: list[tuple[str, Sequence[Trip] | None]] = sorted(starts, key=lambda s: len(s[1]))
+        for kind, given in [*ordered, ("insertion", None)]:
+            trips = given if given is not None else self.repair([], list(self.ctx.loose), 0.0, "heaviest")
             value = self.evaluate(trips)
             if value < INF:
                 out.starts[kind] = min(value, out.starts.get(kind, INF))
             if value < cost:
                 current, cost, out.start_kind, out.start_cost = list(trips), value, kind, value
-        if out.best is None:
-            return out
-        initial = deadline.remaining()
-        try:
-            while max_iterations is None or out.iterations < max_iterations:
-                if out.best.cost <= lower_bound + 1e-9 * max(1.0, lower_bound):
-                    break
-                why = deadline.reason()
-                if why is not None:
-                    out.stopped = why
-                    break
-                current, cost = self.round(current, cost, self._progress(deadline, initial, max_iterations))
-        except KeyboardInterrupt:  # Ctrl-C in the main thread: the best schedule so far stands
-            out.stopped = "interrupted"
-        return out
+        return current, cost
 
     def _progress(self, deadline: Deadline, initial: float | None, max_iterations: int | None) -> float:
         """How far the run is, from 0 to 1 (by the time left, else by the rounds)."""
@@ -222,7 +243,9 @@ class TripSearch:
         chosen = pick(trips, k)
         kept: list[Trip] = []
         removed = set(chosen)
+        guard = current_deadline()
         for trip in trips:
+            guard.check()  # a removal re-anchors and prices its trip: a trip of 999 stops, a millisecond each
             t = trip
             for x in trip_sites(trip):
                 if x in chosen and x in trip_sites(t):
@@ -253,11 +276,12 @@ class TripSearch:
         return {y for t in near[: self.rng.randint(1, 3)] for y in trip_sites(trips[t])}
 
     def _pick_worst(self, trips: list[Trip], k: int) -> set[int]:
-        geo, rng = self.geo, self.rng
+        geo, rng, guard = self.geo, self.rng, current_deadline()
         saving: list[tuple[float, int]] = []
         for trip in trips:
             price = geo.price(trip)
             for x in trip_sites(trip):
+                guard.check()  # every site of a trip of n stops priced anew: n² per trip
                 rest, spilled = geo.remove(trip, x)
                 gain = price - geo.price(rest) - sum(geo.price(geo.new(((y,),))) for y in spilled)
                 saving.append((gain * (1.0 + 0.3 * rng.random()), x))
@@ -329,10 +353,12 @@ class _Repair:
         best_t, best_trip = -1, geo.new(((x,),))
         best_delta = self._noisy(geo.price(best_trip))
         near = sorted(range(len(out)), key=lambda t: min(d[x][stop[0]] for stop in out[t].stops))
+        guard = current_deadline()
         for t in near[:NEAREST_TRIPS]:
             if geo.mass(out[t]) + self.ctx.mass[x] > self.ctx.max_unit:
                 continue
             for cand in geo.insertions(out[t], x):
+                guard.check()  # a trip of n stops has n + 1 insertions, each priced in n
                 delta = self._noisy(geo.price(cand) - self.prices[t])
                 if delta < best_delta:
                     best_t, best_trip, best_delta = t, cand, delta
@@ -360,3 +386,20 @@ class _Repair:
             if gain > 1e-9 and (best is None or gain > best[0]):
                 best = (gain, trip, members)
         return None if best is None else (best[1], best[2])
+
+
+class _Nearest(dict[int, list[int]]):
+    """Each loose site's loose sites, nearest first, sorted when first asked for.
+
+    Sorted for every site up front, 1 000 objects took seconds before the
+    search began (and before it asked the deadline); a round asks a few.
+    """
+
+    def __init__(self, ctx: TripContext) -> None:
+        super().__init__()
+        self.ctx = ctx
+
+    def __missing__(self, x: int) -> list[int]:
+        d = self.ctx.inst.dist[x]
+        got = self[x] = sorted(self.ctx.loose, key=lambda y: (d[y], y))
+        return got

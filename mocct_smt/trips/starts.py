@@ -26,8 +26,8 @@ from __future__ import annotations
 import warnings
 from collections.abc import Sequence
 
-from ..deadline import Deadline
-from ..routing.solver import distance_scale, solve_model
+from ..deadline import Deadline, current
+from ..routing.solver import affordable, distance_scale, solve_model
 from ..steps import Operation, Step
 from .context import TripContext
 from .geometry import Stop, Trip, TripGeometry, trip_sites
@@ -50,8 +50,10 @@ def compact(geo: TripGeometry, trip: Trip) -> Trip:
     """``trip`` with each stop merged into the one before wherever that stays feasible and lowers the price."""
     if not geo.ctx.skim:
         return trip
+    guard = current()
     i = 0
     while i + 1 < len(trip.stops):
+        guard.check()  # each merge prices the trip anew: a route of n stops is n² (seconds at 1 000)
         stops = trip.stops
         merged = geo.best_anchor(trip, i, (*stops[i], *stops[i + 1]))
         if merged is not None:
@@ -78,10 +80,17 @@ def fleet_trips(ctx: TripContext, deadline: Deadline, seed: int = 0) -> list[Tri
     Returns
     -------
     list of Trip or None
+        ``None`` also where PyVRP's set-up would outlast ``deadline``
+        (:func:`~mocct_smt.routing.solver.affordable`).
+
+    Raises
+    ------
+    DeadlineReached
+        The active deadline stops the routes' reading into trips.
     """
     depots = sorted(frozenset.intersection(*(ctx.goals[x] for x in ctx.loose)))
     left = deadline.remaining()
-    if not depots or (left is not None and left <= 0):
+    if not depots or (left is not None and left <= 0) or not affordable(deadline, len(ctx.loose)):
         return None
     inst = ctx.inst
     sites = [*depots, *ctx.loose]
@@ -125,7 +134,9 @@ def _routes_as_trips(ctx: TripContext, routes: Sequence[object], kinds: list[boo
 
     geo = TripGeometry(ctx)
     trips: list[Trip] = []
+    guard = current()
     for route in routes:
+        guard.check()
         stops: list[list[int]] = [[]]
         for act in route.schedule():  # type: ignore[attr-defined]
             if act.type == ActivityType.CLIENT:
@@ -227,11 +238,13 @@ class _Reading:
         geo, out = self.geo, []
         if self.feeding:
             return None  # feeders left on a site no trip took on
+        guard = current()
         for raw, feeders, robots in zip(self.stops, self.feeders, self.robots, strict=True):
             if not raw:
                 continue
             trip = geo.new(tuple(raw), feeders=feeders)
             for i, stop in enumerate(trip.stops):
+                guard.check()  # each stop re-anchored prices its trip: a trip of n stops is n²
                 fixed = geo.best_anchor(trip, i, stop)
                 if fixed is None:
                     return None

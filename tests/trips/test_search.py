@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from mocct_smt import solve, validate_steps
@@ -78,20 +80,31 @@ def test_the_search_beats_the_direct_plan_on_the_lab_family() -> None:
     assert any(len(op.robots) == 2 for op in into_goal)
 
 
-def test_a_stop_request_ends_the_search_after_the_round_it_is_asked_in() -> None:
-    """Tests that the search asks its deadline once per round: a stop request that answers yes at its k-th question
-    ends the search after k - 1 rounds, with the reason."""
+def test_a_stop_request_ends_the_search_at_the_question_it_answers_yes_to() -> None:
+    """Tests that the search stops at the first question its deadline answers yes to, and asks none after it: inside
+    the starts' schedules (it asks there too, step by step: 999 one-site trips took seconds to schedule) and between
+    rounds, where a yes right after the fifth round leaves five rounds and the best schedule so far."""
     inst = coop(10, 2, 0, "max")
     ctx = TripContext.build(inst)
     assert ctx is not None
-    asked = {"n": 0}
 
-    def stop() -> bool:
-        asked["n"] += 1
-        return asked["n"] >= 6
+    def counting(yes_at: float) -> tuple[dict[str, int], Deadline]:
+        asked = {"n": 0}
 
-    out = TripSearch(ctx, 0).run([("direct", direct_trips(ctx))], Deadline(None, stop=stop))
-    assert out.stopped == "stop requested" and out.iterations == 5
+        def stop() -> bool:
+            asked["n"] += 1
+            return asked["n"] >= yes_at
+
+        return asked, Deadline(None, stop=stop)
+
+    asked, never = counting(math.inf)
+    TripSearch(ctx, 0).run([("direct", direct_trips(ctx))], never, max_iterations=5)
+    five_rounds = asked["n"]
+    for yes_at, rounds in ((1, 0), (3, 0), (five_rounds + 1, 5)):
+        asked, dl = counting(yes_at)
+        out = TripSearch(ctx, 0).run([("direct", direct_trips(ctx))], dl)
+        assert out.stopped == "stop requested" and asked["n"] == yes_at and out.iterations == rounds
+        assert (out.best is not None) == (rounds > 0)
 
 
 def test_the_searchs_own_plan_reads_back_as_trips() -> None:
