@@ -1,7 +1,5 @@
 """``python -m mocct_smt``: the command line, as ``mocct-smt``."""
 
-import sys
+from .cli import console
 
-from .cli import main
-
-sys.exit(main())
+console()

@@ -11,11 +11,14 @@ input or plan, 2 usage, 3 proven infeasible, 4 no plan within the limits.
 from __future__ import annotations
 
 import argparse
+import atexit
+import contextlib
 import json
+import os
 import sys
 import time
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, NoReturn
 
 from .errors import (
     EngineUnavailableError,
@@ -807,6 +810,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     # the first Ctrl-C (SIGTERM, SIGHUP) stops the engine like the time limit; a second one ends the process
     with sigint_guard(hard_exit=True, terminate=True):
         return _run(argv, whole_process=argv is None)
+
+
+def console() -> NoReturn:
+    """The command itself (``mocct-smt``, ``python -m mocct_smt``): :func:`main`, then the process ends at once.
+
+    Ending it so skips the interpreter's teardown, which frees every object
+    left (exact's unit rows at 1 000 sites: a second past ``--time-limit``,
+    after the report is out). The output is flushed and the ``atexit``
+    handlers run first; the threads left are daemons (a helper's watch).
+    """
+    code = main()
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(OSError, ValueError):  # a closed pipe: nothing more to say
+            stream.flush()
+    os._exit(code)
 
 
 def _run(argv: Sequence[str] | None, whole_process: bool) -> int:

@@ -38,10 +38,9 @@ shortest paths; Euclidean distances are one), so no premise states it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
-
-import numpy as np
 
 from ..model import Combine, Instance, SiteKind
 from .requirements import euclidean, site_requirements
@@ -122,14 +121,25 @@ def _bundles_of_three(inst: Instance) -> bool:
     return not caps or 4 * min(inst.mass_units, default=1) > max(caps)
 
 
+#: Sites from which the symmetric-roads premise is tested in numpy (below, numpy's import would cost more than the test).
+NUMPY_SITES = 200
+
+
 def _symmetric_roads(inst: Instance) -> bool:
+    d = inst.dist
+    n = len(d)
+    if n < NUMPY_SITES:
+        finite = all(math.isfinite(v) for row in d for v in row)
+        return finite and all(math.isclose(d[i][j], d[j][i], rel_tol=1e-9, abs_tol=1e-9) for i in range(n) for j in range(i))
     # in numpy: a million entries at 1 000 sites took seconds in Python, past the bound's share of the time
-    d = np.asarray(inst.dist, dtype=float)
-    if d.size and not np.isfinite(d).all():
+    import numpy as np
+
+    a = np.asarray(d, dtype=float)
+    if not np.isfinite(a).all():
         return False
-    # math.isclose(a, b, rel_tol=1e-9, abs_tol=1e-9) entry by entry, without numpy's asymmetric isclose
-    tol = np.maximum(1e-9 * np.maximum(np.abs(d), np.abs(d.T)), 1e-9)
-    return bool((np.abs(d - d.T) <= tol).all())
+    # math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9) entry by entry (numpy's own isclose is not symmetric)
+    tol = np.maximum(1e-9 * np.maximum(np.abs(a), np.abs(a.T)), 1e-9)
+    return bool((np.abs(a - a.T) <= tol).all())
 
 
 def _solo_only(inst: Instance) -> bool:

@@ -124,6 +124,22 @@ class UnitRow(NamedTuple):
     label: tuple[int, ...]
 
 
+#: Rows above which a unit's rows are ranked by numpy (Python's sort of a million rows by cost: a second that no
+#: deadline interrupts, past a 10 s limit on a 1 000-city tour; numpy's stable argsort: a few hundredths).
+_NUMPY_SORT_ROWS = 50_000
+
+
+def _cheapest_first(rows: Sequence[UnitRow]) -> list[int]:
+    """The indices of ``rows`` by cost, ties in their order (the order of Python's stable sort)."""
+    if len(rows) < _NUMPY_SORT_ROWS:
+        return sorted(range(len(rows)), key=lambda i: rows[i].cost)
+    import numpy as np
+
+    costs = np.fromiter((row.cost for row in rows), dtype=float, count=len(rows))
+    order: list[int] = np.argsort(costs, kind="stable").tolist()
+    return order
+
+
 class StepDecomposition:
     """The steps leaving one state, generated robot by robot (operator decomposition).
 
@@ -214,11 +230,12 @@ class StepDecomposition:
                 out.append(UnitRow(opt.op, cost, src, dst, moved, kind))
             # cheapest first, so that children() stops at its cost limit; the
             # label is the rank (twins have the same list in the same order)
-            out.sort(key=lambda row: row.cost)
+            guard.check()
             labelled = []
-            for i, row in enumerate(out):
+            for i, k in enumerate(_cheapest_first(out)):
                 if not i & 1023:  # a unit of 1 000 customers has a million rows: seconds to label
                     guard.check()
+                row = out[k]
                 labelled.append(UnitRow(row.op, row.cost, row.src, row.dst, row.moved, (*kind, i)))
             return labelled
 

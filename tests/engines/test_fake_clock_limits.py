@@ -89,12 +89,13 @@ def test_every_engine_stops_within_the_allowance_of_its_limit(fake_clock: FakeCl
 
 def test_a_search_that_never_stops_on_its_own_stops_at_the_fake_limit(fake_clock: FakeClock) -> None:
     """Tests that the trips search, with no round limit, ends when the fake clock passes its time limit (and not
-    before): its rounds are the only thing that moves the clock."""
+    before): its rounds, and their schedules and insertions, which ask it inside, are what moves the clock (20 s:
+    a thousand readings, enough for the starts and some rounds)."""
     inst = load_instance(COOP / "coop-n15-m2-sum.yaml")
     start = fake_clock.t
-    got = solve(inst, "trips", time_limit=2.0, ons=False, fleet=False)
+    got = solve(inst, "trips", time_limit=20.0, ons=False, fleet=False)
     elapsed = fake_clock.t - start
-    assert 2.0 <= elapsed <= 3.0
+    assert 20.0 <= elapsed <= 21.0
     assert got.stats["stopped"] == "time limit" and got.stats["iterations"] > 0
 
 

@@ -1,0 +1,147 @@
+"""The step builders of the decomposed search (exact, astar) ask the deadline while they cost and rank a unit's rows.
+
+A unit of a 1 000-city tour has a million rows (every source to every
+destination): costing, sorting and labelling them took seconds, and a 10 s
+limit of ``exact`` ran 4 s over before the labelling asked (commit 199df63),
+then 1.2 s over in Python's sort of the million rows. Each test moves the
+deadlines' clock (:data:`mocct_smt.deadline.clock`) past the limit at a
+chosen row and counts the rows read after it: at most one check interval
+(1 024 rows). Both builders are tested where both have the loop: the Python
+one (:class:`~mocct_smt.engines.decompose.StepDecomposition`) and the
+compiled one (:mod:`mocct_smt.core`, where it is built).
+"""
+
+from __future__ import annotations
+
+import random
+import sys
+from collections.abc import Iterator, Sequence
+from typing import Any
+
+import pytest
+
+from mocct_smt import core
+from mocct_smt import deadline as deadline_module
+from mocct_smt.deadline import Deadline, active
+from mocct_smt.engines import decompose as decompose_module
+from mocct_smt.errors import DeadlineReached
+from mocct_smt.steps import UnitOption, initial_state, unit_options
+
+from ._random import routing_instance
+
+#: Rows read before the clock jumps, and the most the loop may read after it (its check interval).
+JUMP_AT = 1100
+INTERVAL = 1024
+
+
+class JumpClock:
+    """A clock that stands still (at 1000) until :meth:`jump` moves it far past every limit."""
+
+    def __init__(self) -> None:
+        self.t = 1000.0
+
+    def __call__(self) -> float:
+        return self.t
+
+    def jump(self) -> None:
+        self.t += 1e6
+
+
+@pytest.fixture
+def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
+    fake = JumpClock()
+    monkeypatch.setattr(deadline_module, "clock", fake)
+    return fake
+
+
+class _Option:
+    """A unit option whose path lengths, when read, count the read and move the clock at the :data:`JUMP_AT`-th."""
+
+    __slots__ = ("_clock", "_lengths", "op", "reads")
+
+    def __init__(self, opt: UnitOption, reads: list[int], clock: JumpClock) -> None:
+        self.op, self._lengths, self.reads = opt.op, opt.lengths, reads
+        self._clock = clock
+
+    @property
+    def lengths(self) -> tuple[float, ...]:
+        self.reads[0] += 1
+        if self.reads[0] == JUMP_AT:
+            self._clock.jump()
+        return self._lengths
+
+
+def _builders() -> list[Any]:
+    out: list[Any] = [pytest.param(decompose_module.StepDecomposition, id="python")]
+    compiled = core.step_builder("compiled", 60, 1)
+    out.append(pytest.param(compiled, id="compiled", marks=pytest.mark.skipif(compiled is None, reason=core.status())))
+    return out
+
+
+def _unit_of_thousands() -> tuple[Any, Any, int]:
+    """A tour of 50 customers (51 sites, within the compiled builder's 64): its robot has 2 500 options."""
+    inst = routing_instance(50, 1)
+    state = initial_state(inst)
+    n = len(unit_options(inst, state)[(0,)])
+    assert n > JUMP_AT + INTERVAL
+    return inst, state, n
+
+
+@pytest.mark.parametrize("builder", _builders())
+def test_costing_a_units_rows_asks_the_deadline(clock: JumpClock, monkeypatch: pytest.MonkeyPatch, builder: Any) -> None:
+    """Tests that the step builder stops while it costs a unit's rows, at most one check interval after the limit."""
+    inst, state, n = _unit_of_thousands()
+    reads = [0]
+
+    def spied(inst: Any, state: Any, deadline: Any = None) -> dict[tuple[int, ...], list[Any]]:
+        return {u: [_Option(o, reads, clock) for o in opts] for u, opts in unit_options(inst, state).items()}
+
+    module = decompose_module if builder is decompose_module.StepDecomposition else sys.modules[builder.__module__]
+    monkeypatch.setattr(module, "unit_options", spied)
+    with active(Deadline(clock.t + 1.0)), pytest.raises(DeadlineReached):
+        builder(inst, state)
+    assert JUMP_AT <= reads[0] <= JUMP_AT + INTERVAL < n
+
+
+def test_labelling_a_units_rows_asks_the_deadline(clock: JumpClock, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that the Python builder stops while it labels a unit's ranked rows (the loop of commit 199df63), at most
+    one check interval after the limit: the compiled one labels in C, with no Python object per row to build."""
+    inst, state, n = _unit_of_thousands()
+    real = decompose_module._cheapest_first
+    taken = [0]
+
+    def ranked(rows: Sequence[Any]) -> Iterator[int]:
+        for k in real(rows):
+            taken[0] += 1
+            if taken[0] == JUMP_AT:
+                clock.jump()
+            yield k
+
+    monkeypatch.setattr(decompose_module, "_cheapest_first", ranked)
+    with active(Deadline(clock.t + 1.0)), pytest.raises(DeadlineReached):
+        decompose_module.StepDecomposition(inst, state)
+    assert JUMP_AT <= taken[0] <= JUMP_AT + INTERVAL + 1 < n
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_numpys_ranking_of_many_rows_is_pythons_stable_sort(monkeypatch: pytest.MonkeyPatch, seed: int) -> None:
+    """Tests that above :data:`~mocct_smt.engines.decompose._NUMPY_SORT_ROWS` rows (numpy's argsort: Python's sort of a
+    million rows took a second no deadline interrupts) the rows are ranked exactly as Python's stable sort by cost,
+    ties in their order, infinite costs last."""
+    rng = random.Random(seed)
+    monkeypatch.setattr(decompose_module, "_NUMPY_SORT_ROWS", 16)
+    for n in (0, 1, 15, 16, 17, 400):
+        costs = [rng.choice([float(rng.randint(0, 5)), rng.uniform(0, 5), float("inf")]) for _ in range(n)]
+        rows = [decompose_module.UnitRow(None, c, 0, 0, (), (1,)) for c in costs]  # type: ignore[arg-type]
+        assert list(decompose_module._cheapest_first(rows)) == sorted(range(n), key=lambda i: costs[i])
+
+
+def test_a_ranked_builder_gives_the_children_of_the_sorted_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that the builder whose rows numpy ranks gives the same children, in the same order, as Python's sort."""
+    inst = routing_instance(8, 2)
+    state = initial_state(inst)
+    plain = decompose_module.StepDecomposition(inst, state)
+    monkeypatch.setattr(decompose_module, "_NUMPY_SORT_ROWS", 1)
+    ranked = decompose_module.StepDecomposition(inst, state)
+    assert [r.label for r in ranked.solo[0]] == [r.label for r in plain.solo[0]]
+    assert [c.ops for c in ranked.children(ranked.root())] == [c.ops for c in plain.children(plain.root())]
