@@ -190,8 +190,8 @@ class TripSearch:
         out = self.out
         current: list[Trip] = []
         cost = INF
-        ordered: list[tuple[str, Sequence[Trip] | None]] = sorted(starts, key=lambda s: len(s[1]))
-        for kind, given in [*ordered, ("insertion", None)]:
+        ordered: list[tuple[str, Sequence[Trip] | None]] = [*sorted(starts, key=lambda s: len(s[1])), ("insertion", None)]
+        for kind, given in ordered:
             trips = given if given is not None else self.repair([], list(self.ctx.loose), 0.0, "heaviest")
             value = self.evaluate(trips)
             if value < INF:
