@@ -33,7 +33,9 @@ Result
 Time limit
     ``--time-limit`` seconds (default :data:`DEFAULT_TIME_LIMIT`). Every
     phase asks one :class:`~mocct_smt.deadline.Deadline`; the search asks it
-    once per round (a few milliseconds).
+    once per round (a few milliseconds at 25 objects) and inside the parts
+    whose work grows with the objects (the schedules, step by step; the
+    insertions, place by place), which at 1 000 objects take seconds.
 """
 
 from __future__ import annotations

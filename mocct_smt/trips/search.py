@@ -148,7 +148,8 @@ class TripSearch:
         starts
             ``(kind, trips)`` pairs; each holds every loose site once.
         deadline
-            Asked once per round; its reason is ``SearchOutcome.stopped``.
+            Asked once per round and inside the starts' schedules and the rounds (made active here); its
+            reason is ``SearchOutcome.stopped``.
         max_iterations
             Stop after this many rounds (default: only the deadline).
         lower_bound
