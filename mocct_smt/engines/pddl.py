@@ -12,7 +12,10 @@ Deadline. The time limit covers everything the engine does: the export, the
 planner's own translation and grounding, its search, and the checks. The
 planner runs with ``start_new_session``; at the deadline (or on Ctrl-C) its
 whole process group is killed, so no translator or search process outlives
-the call.
+the call. The export and UP's check run inside unified-planning, which asks
+no deadline (the export of a 100-customer CVRP took 16 s of a 10 s limit):
+both run under :func:`~mocct_smt.deadline.preempting`, in an environment of
+their own that is thrown away when the deadline cuts them short.
 
 Statuses (the planner's exit code as unified-planning names it, then ours):
 
@@ -51,8 +54,8 @@ from typing import Any, ClassVar
 import unified_planning.io  # noqa: F401
 import unified_planning.model  # noqa: F401
 
-from ..deadline import Deadline
-from ..errors import EngineUnavailableError, MocctError
+from ..deadline import Deadline, preempting
+from ..errors import DeadlineReached, EngineUnavailableError, MocctError
 from ..model import Combine, Instance
 from ..pddl import planners
 from ..pddl.planners import PLANNERS
@@ -156,11 +159,17 @@ def _solve(inst: Instance, planner: str, deadline: Deadline) -> SolveResult:
         return SolveResult(status, steps, cost, lb, engine, inst.horizon, stats)
 
     try:
-        task = build_lifted(inst, numeric=numeric)
+        with preempting(deadline):  # unified-planning's writer asks no deadline
+            task = build_lifted(inst, numeric=numeric)
     except GoalFalseError:
         # no state satisfies the goal: a proof, nothing for a planner to search
         stats.planner_status = "not run (the goal simplifies to false)"
         return done(Status.INFEASIBLE)
+    except DeadlineReached:
+        stats.export_s = round(time.perf_counter() - t0, 3)
+        stats.planner_status = "not run (time limit reached during the export)"
+        stats.stopped = "time limit"
+        return done(Status.UNKNOWN)
     stats.export_s = round(time.perf_counter() - t0, 3)
     stats.problem_bytes = len(task.problem)
     stats.cost_scale = task.scale
@@ -204,14 +213,11 @@ def _solve(inst: Instance, planner: str, deadline: Deadline) -> SolveResult:
         steps = read_lifted_plan(task, plan_text, f"{engine} plan")
     except MocctError as exc:
         raise PlannerError(f"engine '{engine}': the planner's plan does not map back: {exc}") from None
-    if deadline.reason() == "time limit":
-        # the planner finished in time; UP's second opinion on the PDDL files would
-        # run past the limit (the project's validator still replays the plan in api.solve)
-        stats.up_validation = "skipped (time limit reached)"
-    elif not validate_with_up(task.domain, task.problem, plan_text):
+    # UP's second opinion on the PDDL files, where it ends in time (parsing a problem of megabytes takes
+    # seconds); the project's validator still replays the plan in api.solve
+    stats.up_validation = _up_check(task.domain, task.problem, plan_text, deadline)
+    if stats.up_validation == "invalid":
         raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
-    else:
-        stats.up_validation = "valid"
     stats.validate_s = round(time.perf_counter() - t2, 3)
     stats.plan_steps = len(steps)
     if len(steps) > inst.horizon:
@@ -223,6 +229,17 @@ def _solve(inst: Instance, planner: str, deadline: Deadline) -> SolveResult:
         # the optimum of the rounded costs: the plan is within the rounding of every plan
         return done(Status.OPTIMAL, steps, cost, cost)
     return done(Status.FEASIBLE, steps, cost)
+
+
+def _up_check(domain: str, problem: str, plan: str, deadline: Deadline) -> str:
+    """UP's verdict on the plan (``"valid"``, ``"invalid"``), or why there is none before ``deadline``."""
+    if deadline.reason() == "time limit":
+        return "skipped (time limit reached)"
+    try:
+        with preempting(deadline):
+            return "valid" if validate_with_up(domain, problem, plan) else "invalid"
+    except DeadlineReached:
+        return "skipped (time limit reached during the check)"
 
 
 @dataclass(frozen=True)

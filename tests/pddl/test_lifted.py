@@ -353,3 +353,36 @@ def test_translator_finds_one_variable_per_gathering_role(seed: int, tmp_path: P
     begun = {tuple(op.split()[1:3]) for op in operators if op.split()[0] in ("pair-begin", "dock-begin")}
     rest = {tuple(op.split()[1:3]) for op in operators if op.split()[0] in ("gather", "pair-finish")}
     assert begun and rest <= begun, sorted(rest - begun)
+
+
+def _spin_until_preempted(*args: object, **kwargs: object) -> object:
+    """Pure-Python work that asks no deadline, as unified-planning's writer and reader: only a preemption ends it."""
+    for _ in range(50_000_000):
+        pass
+    raise AssertionError("not preempted")
+
+
+def test_the_export_is_preempted_at_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that the export, inside unified-planning (which asks no deadline: 16 s of a 10 s limit on a
+    100-customer CVRP), stops at the deadline, and the engine says so with ``unknown``, no planner run."""
+    import mocct_smt.pddl as pddl_package
+    from mocct_smt.engines.base import EngineOptions
+
+    inst = load_instance(DOMAINS / "tiny" / "one-solo.yaml")
+    monkeypatch.setattr(pddl_package, "build_lifted", _spin_until_preempted)
+    monkeypatch.setattr(planners, "run_planner", lambda *a: pytest.fail("the planner ran"))
+    got = engine.run(inst, EngineOptions(Deadline(0.0)), "fast-downward")  # a deadline long past: it fires at once
+    assert got.status is Status.UNKNOWN and got.stats["stopped"] == "time limit"
+    assert got.stats["planner_status"] == "not run (time limit reached during the export)"
+
+
+def test_ups_check_is_preempted_at_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that UP's check of the planner's plan (parsing a problem of megabytes: seconds) stops at the deadline
+    when it starts before it, and the plan stands (the project's validator replays it in api.solve)."""
+    from mocct_smt.deadline import now
+
+    monkeypatch.setattr(engine, "validate_with_up", _spin_until_preempted)
+    assert engine._up_check("d", "p", "plan", Deadline(now() + 0.01)) == "skipped (time limit reached during the check)"
+    assert engine._up_check("d", "p", "plan", Deadline(0.0)) == "skipped (time limit reached)"
+    monkeypatch.setattr(engine, "validate_with_up", lambda *a: False)
+    assert engine._up_check("d", "p", "plan", Deadline(None)) == "invalid"
