@@ -783,24 +783,29 @@ class OnsOptions(BasicOptions):
 
 
 def _run(inst: Instance, opts: EngineOptions, *, largest_only: bool) -> SolveResult:
-    """``basic`` or ``ons`` (:func:`_search`), and the direct plan where the search found none."""
-    return _with_direct_fallback(inst, _search(inst, opts, largest_only=largest_only))
+    """``basic`` or ``ons`` (:func:`_search`), and the direct plan where the search found none.
+
+    The direct plan is made first, within the time: made after a search that
+    ran to its limit, it ran past it (at 1 000 objects, with its validation,
+    up to a second on a loaded machine).
+    """
+    from ..routing import trivial_plan
+
+    direct = trivial_plan(inst)
+    return _with_direct_fallback(inst, _search(inst, opts, largest_only=largest_only), direct)
 
 
-def _with_direct_fallback(inst: Instance, res: SolveResult) -> SolveResult:
-    """The search's result, or, when it ended at a limit without a plan, the direct plan (if one exists).
+def _with_direct_fallback(
+    inst: Instance, res: SolveResult, direct: tuple[tuple[Step, ...], float] | None
+) -> SolveResult:
+    """The search's result, or, when it ended at a limit without a plan, the direct plan ``direct`` (if one exists).
 
     The paper's searches can spend their whole limit without a plan where
     many robots multiply the steps; the direct plan (every loose object towed
     straight to a goal site) needs no search, so a user still gets a valid
     plan (``stats["fallback"] == "direct"``).
     """
-    if res.steps is not None or res.status is not Status.UNKNOWN:
-        return res
-    from ..routing import trivial_plan
-
-    direct = trivial_plan(inst)
-    if direct is None:
+    if res.steps is not None or res.status is not Status.UNKNOWN or direct is None:
         return res
     stats = with_stats(res.stats, fallback="direct")
     return SolveResult(Status.FEASIBLE, direct[0], direct[1], None, res.engine, inst.horizon, stats)
