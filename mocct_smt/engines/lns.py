@@ -80,7 +80,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from .. import interrupt
-from ..bounds import applies, goal_named_sites, obtain
+from ..bounds import applies, goal_named_sites, obtain, premises_of
 from ..deadline import Deadline, active, now, preempting
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
@@ -599,6 +599,10 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     deadline = opts.deadline if opts.deadline.at is not None else opts.deadline.within(DEFAULT_TIME_LIMIT)
     limit = _left(deadline)
     rng = random.Random(seed)
+    if inst.combine is Combine.SUM:  # where the routing bound may apply (its view is pure only under sum)
+        # its LP solver's first import (scipy: two seconds on a loaded machine) now, within the time the start
+        # plan's share is cut from; made at the end, before the bound's own share, it ran past the limit
+        premises_of("routing")
     # the start first: a plan must not wait for a bound that may not finish in time
     direct = trivial_plan(inst) if progress is not None else None
     if progress is not None and direct is not None:

@@ -313,6 +313,34 @@ def test_lns_gives_pyvrp_its_share_of_what_is_left(clock: JumpClock, monkeypatch
     assert asked == [pytest.approx(lns.ROUTE_SHARE_PURE * 6.0)]
 
 
+def test_lns_imports_the_routing_bounds_solver_before_its_start_plan(clock: JumpClock, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that lns imports the routing bound's LP solver (scipy: two seconds on a loaded machine) before its start
+    plan, so that PyVRP's share is cut from what that import leaves, and the bound's end of the run imports nothing
+    (made there, the import ran a second past a 10 s limit on X-n200-k36). The limit ends the run at the start plan."""
+    from mocct_smt.engines import lns
+
+    inst = _pure_routing()
+    events: list[tuple[str, Any]] = []
+    real_premises = lns.premises_of
+
+    def premises_of(name: str) -> Any:
+        events.append(("import", name))
+        clock.t += 4.0  # the import's time
+        return real_premises(name)
+
+    def routes(inst: Instance, view: Any, *, deadline: Deadline, seed: int = 0) -> Any:
+        events.append(("routes", deadline.remaining()))
+        clock.jump()  # the limit passes in the start plan: nothing after it may start a bound
+        return None
+
+    monkeypatch.setattr(lns, "premises_of", premises_of)
+    monkeypatch.setattr(lns, "route_plan", routes)
+    res = solve(inst, "lns", time_limit=10.0)
+    assert events[:2] == [("import", "routing"), ("routes", pytest.approx(lns.ROUTE_SHARE_PURE * 6.0, abs=0.5))]
+    assert res.stats["stopped"] == "time limit" and res.steps is not None
+    validate_steps(inst, res.steps)
+
+
 @pytest.mark.parametrize("seed", range(8))
 def test_the_validators_masses_kept_step_by_step_are_the_recounted_ones(seed: int) -> None:
     """Tests that the masses the validator keeps from step to step (instead of recounting every object at every
