@@ -129,14 +129,13 @@ class UnitRow(NamedTuple):
 _NUMPY_SORT_ROWS = 50_000
 
 
-def _cheapest_first(rows: Sequence[UnitRow]) -> list[int]:
-    """The indices of ``rows`` by cost, ties in their order (the order of Python's stable sort)."""
-    if len(rows) < _NUMPY_SORT_ROWS:
-        return sorted(range(len(rows)), key=lambda i: rows[i].cost)
+def _cheapest_first(costs: Sequence[float]) -> list[int]:
+    """The indices of ``costs`` cheapest first, ties in their order (the order of Python's stable sort)."""
+    if len(costs) < _NUMPY_SORT_ROWS:
+        return sorted(range(len(costs)), key=costs.__getitem__)
     import numpy as np
 
-    costs = np.fromiter((row.cost for row in rows), dtype=float, count=len(rows))
-    order: list[int] = np.argsort(costs, kind="stable").tolist()
+    order: list[int] = np.argsort(np.asarray(costs, dtype=float), kind="stable").tolist()
     return order
 
 
@@ -222,17 +221,19 @@ class StepDecomposition:
 
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
+            costs = []  # beside the rows: ranked in numpy without a pass over the rows that asks no deadline
             for i, opt in enumerate(opts):
                 if not i & 1023:
                     guard.check()
                 src, dst, moved = _option_masks(opt, objs_at)
                 cost = max(opt.lengths) if combine_max else sum(opt.lengths)
                 out.append(UnitRow(opt.op, cost, src, dst, moved, kind))
+                costs.append(cost)
             # cheapest first, so that children() stops at its cost limit; the
             # label is the rank (twins have the same list in the same order)
             guard.check()
             labelled = []
-            for i, k in enumerate(_cheapest_first(out)):
+            for i, k in enumerate(_cheapest_first(costs)):
                 if not i & 1023:  # a unit of 1 000 customers has a million rows: seconds to label
                     guard.check()
                 row = out[k]

@@ -110,8 +110,8 @@ def test_labelling_a_units_rows_asks_the_deadline(clock: JumpClock, monkeypatch:
     real = decompose_module._cheapest_first
     taken = [0]
 
-    def ranked(rows: Sequence[Any]) -> Iterator[int]:
-        for k in real(rows):
+    def ranked(costs: Sequence[float]) -> Iterator[int]:
+        for k in real(costs):
             taken[0] += 1
             if taken[0] == JUMP_AT:
                 clock.jump()
@@ -133,7 +133,8 @@ def test_numpys_ranking_of_many_rows_is_pythons_stable_sort(monkeypatch: pytest.
     for n in (0, 1, 15, 16, 17, 400):
         costs = [rng.choice([float(rng.randint(0, 5)), rng.uniform(0, 5), float("inf")]) for _ in range(n)]
         rows = [decompose_module.UnitRow(None, c, 0, 0, (), (1,)) for c in costs]  # type: ignore[arg-type]
-        assert list(decompose_module._cheapest_first(rows)) == sorted(range(n), key=lambda i: costs[i])
+        ranked = [rows[k] for k in decompose_module._cheapest_first(costs)]
+        assert ranked == sorted(rows, key=lambda row: row.cost)  # Python's stable sort of the rows themselves
 
 
 def test_a_ranked_builder_gives_the_children_of_the_sorted_one(monkeypatch: pytest.MonkeyPatch) -> None:
