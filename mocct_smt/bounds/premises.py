@@ -121,11 +121,25 @@ def _bundles_of_three(inst: Instance) -> bool:
     return not caps or 4 * min(inst.mass_units, default=1) > max(caps)
 
 
+#: Sites from which the symmetric-roads premise is tested in numpy (below, numpy's import would cost more than the test).
+NUMPY_SITES = 200
+
+
 def _symmetric_roads(inst: Instance) -> bool:
     d = inst.dist
     n = len(d)
-    finite = all(math.isfinite(v) for row in d for v in row)
-    return finite and all(math.isclose(d[i][j], d[j][i], rel_tol=1e-9, abs_tol=1e-9) for i in range(n) for j in range(i))
+    if n < NUMPY_SITES:
+        finite = all(math.isfinite(v) for row in d for v in row)
+        return finite and all(math.isclose(d[i][j], d[j][i], rel_tol=1e-9, abs_tol=1e-9) for i in range(n) for j in range(i))
+    # in numpy: a million entries at 1 000 sites took seconds in Python, past the bound's share of the time
+    import numpy as np
+
+    a = np.asarray(d, dtype=float)
+    if not np.isfinite(a).all():
+        return False
+    # math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9) entry by entry (numpy's own isclose is not symmetric)
+    tol = np.maximum(1e-9 * np.maximum(np.abs(a), np.abs(a.T)), 1e-9)
+    return bool((np.abs(a - a.T) <= tol).all())
 
 
 def _solo_only(inst: Instance) -> bool:
