@@ -13,12 +13,18 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from math import inf
+from typing import Any
 
 from ..deadline import Deadline, current
 from ..model import Instance
 from ..steps import Operation, State, Step
+from .threshold import Answer, Budget, UnitTable
 
-__all__ = ["PREMISES", "StepPrices", "lookahead_bound"]
+__all__ = ["PREMISES", "PRICINGS", "StepPrices", "lookahead_bound"]
+
+#: How :meth:`StepPrices.threshold` answers: robot by robot (:mod:`.threshold`), or from
+#: every step's price (:meth:`StepPrices.prices`, the reference).
+PRICINGS = ("threshold", "enumerate")
 
 #: Lookaheads assume nothing beyond the heuristic they are given (itself obtained with its premises checked).
 PREMISES: dict[str, tuple[()]] = {"prices": (), "lookahead": ()}
@@ -86,9 +92,18 @@ class StepPrices:
         deadline: Deadline | None = None,
         max_steps: int = 50_000,
         per_operation: bool = True,
+        pricing: str = "threshold",
+        core: str = "python",
     ) -> None:
+        if pricing not in PRICINGS:
+            raise ValueError(f"pricing must be one of {', '.join(PRICINGS)}, not {pricing!r}")
         self.inst = inst
         self.per_operation = per_operation
+        self.pricing = pricing
+        # the unit tables of the threshold question: the compiled ones where built and applicable
+        from ..core import unit_table
+
+        self._table_class: Any = unit_table(core, inst.n_sites, inst.n_robots) or UnitTable
         # the solve's deadline (time, memory, Ctrl-C), tightened by ``deadline``, held here
         # because the propagator's callbacks run in z3's thread, where no deadline is active
         self.guard = current() if deadline is None else current().tighter(deadline)
@@ -107,6 +122,10 @@ class StepPrices:
         self._learned: dict[tuple[State, int], float] = {}
         self._parents: dict[tuple[State, int], set[tuple[State, int]]] = {}
         self._entries = 0  # steps, next states, parent links and step counts held (_account)
+        # per state: its unit options for the threshold question
+        self._tables: dict[State, Any] = {}
+        # the heuristic's lazy form, where it has one (AstarHeuristic.at_least)
+        self._at_least: Any = getattr(h, "at_least", None)
 
     def expand(self, s: State) -> _Expansion | None:
         """Every step out of ``s`` (see ``_Expansion``); None when there are more than ``max_steps``."""
@@ -165,6 +184,7 @@ class StepPrices:
         self._entries += entries
         if len(self._expanded) >= _MAX_MEMO or self._entries > _MAX_ENTRIES:
             self._expanded.clear()
+            self._tables.clear()
             self._prices.clear()
             self._needs.clear()
             self._learned.clear()
@@ -197,11 +217,81 @@ class StepPrices:
         """The cheapest step from ``s`` to ``nxt`` (0 for ``nxt == s``); None if there is none."""
         if nxt == s:
             return 0.0
-        got = self.expand(s)
-        if got is None:
+        if s in self._expanded or self.pricing == "enumerate":
+            got = self.expand(s)
+            if got is None:
+                return None
+            cheapest = got[0].get(nxt)
+            return None if cheapest is None else cheapest[0]
+        steps = self._steps_to(s, nxt)
+        return None if not steps else min(c for c, _ in steps)
+
+    def steps_between(self, s: State, nxt: State) -> list[Step] | None:
+        """Every step from ``s`` to ``nxt`` (None: there is none, or ``s`` has more than ``max_steps``)."""
+        if s in self._expanded or self.pricing == "enumerate":
+            got = self.expand(s)
+            if got is None or nxt not in got[0]:
+                return None
+            return [step for _, to, step in got[1] if to == nxt]
+        steps = self._steps_to(s, nxt)
+        return [step for _, step in steps] if steps else None
+
+    def _steps_to(self, s: State, nxt: State) -> list[tuple[float, Step]] | None:
+        """The steps from ``s`` to ``nxt`` with their costs, by ``s``'s unit table (None: too many steps)."""
+        table = self._table(s)
+        if table.count_steps(self.max_steps) > self.max_steps:
             return None
-        cheapest = got[0].get(nxt)
-        return None if cheapest is None else cheapest[0]
+        out: list[tuple[float, Step]] = table.steps_to(nxt)
+        return out
+
+    def _table(self, s: State) -> Any:
+        """``s``'s unit table (:mod:`.threshold`), built once."""
+        got = self._tables.get(s)
+        if got is None:
+            got = self._tables[s] = self._table_class(self.inst, s, self.guard)
+            self._account(1 + 2 * len(got.rows))  # its rows, and the states of its units alone
+        return got
+
+    def threshold(self, s: State, left: int, g: float, budget: int, scale: int, slack: int) -> Answer | None:
+        """Which operations of ``s`` are over the budget, for plans of at most ``left`` steps from ``s``.
+
+        ``g`` is the path cost to ``s``, ``budget`` the scaled budget of the
+        whole plan, ``scale`` the scaled units per distance unit and ``slack``
+        the rounding units allowed for (the tests of :class:`.threshold.Budget`).
+        With ``pricing="threshold"`` the unit table answers robot by robot
+        (:mod:`.threshold`); with ``"enumerate"`` every step's price
+        (:meth:`prices`) does. Both give the same ``alive``, ``kept`` and
+        ``cut``, and the same ``h1`` when ``alive``. The ``h1`` is learned as
+        :meth:`prices` learns it. None when ``s`` has more than ``max_steps``
+        steps (not priced, as :meth:`prices`).
+        """
+        tests = Budget(g, budget, scale, slack)
+        if self.pricing == "enumerate":
+            return self._enumerated(s, left, tests)
+        from ..steps import is_goal
+
+        if is_goal(self.inst, s):
+            return Answer(not tests.over(0.0), 0.0, {}, [], 0)
+        if left <= 0:
+            return Answer(False, inf, {}, [], 0)
+        table = self._table(s)
+        if table.count_steps(self.max_steps) > self.max_steps:
+            return None
+        got: Answer = table.query(left - 1, tests, self._learned, self.h, self._at_least, self._need)
+        self._learn(s, left, got.h1)
+        return got
+
+    def _enumerated(self, s: State, left: int, tests: Budget) -> Answer | None:
+        """:meth:`threshold` from every step's price (the reference)."""
+        priced = self.prices(s, left)
+        if priced is None:
+            return None
+        h1, per_op = priced
+        over, cut = tests.over, tests.cut
+        kept = {op: w for op, w in per_op.items() if not cut(w)}
+        rows = self._expanded.get(s)
+        count = 0 if rows is None else len(rows[1])
+        return Answer(not over(h1), h1, kept, [op for op in per_op if op not in kept], count)
 
     def prices(self, s: State, left: int) -> tuple[float, dict[Operation, float]] | None:
         """``(h1(s, left), {op: price})`` of the class docstring (``inf``: no plan).

@@ -19,7 +19,9 @@ prices under it stay Python), and the robots' walks bound's walks and
 splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
 :data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
 (:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
-``_count.pyx``).
+``_count.pyx``), and the unit table of the ``smt`` propagator's threshold
+question (:mod:`mocct_smt.bounds.threshold`, ``CUnitTable`` in
+``_threshold.pyx``).
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
+__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder", "unit_table"]
 
 #: The values of the engines' ``core`` option.
 
@@ -67,6 +69,15 @@ else:
     _WHY = ""
     COMPILED = True
 
+#: The compiled unit table of smt's threshold question (None without its extension).
+CUnitTable: Any = None
+try:
+    from . import _threshold
+except ImportError:  # an extension built before _threshold existed, or none at all
+    pass
+else:
+    CUnitTable = _threshold.CUnitTable
+
 #: The bitmasks of the compiled builder are 64-bit words.
 _MAX_WORD = 64
 
@@ -74,8 +85,20 @@ _MAX_WORD = 64
 def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
-        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count)"
+        extra = ", _threshold" if CUnitTable is not None else ""
+        return f"compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count{extra})"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
+
+
+def unit_table(core: str, n_sites: int, n_robots: int) -> Any | None:
+    """The compiled unit table of smt's threshold question for ``core``, or ``None`` where the Python one must run.
+
+    The Python one is :class:`mocct_smt.bounds.threshold.UnitTable`; the
+    compiled one (``_threshold.pyx``) answers the same, on 64-bit masks.
+    """
+    if step_builder(core, n_sites, n_robots) is None:
+        return None
+    return CUnitTable
 
 
 def compiled_applies(n_sites: int, n_robots: int) -> bool:

@@ -67,6 +67,7 @@ from typing import Any, ClassVar
 import z3
 
 from .. import interrupt
+from ..core import Core
 from ..deadline import Deadline, active
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..encode.encoding import rounding_units, scaled_plan_cost
@@ -81,7 +82,7 @@ from .base import EngineOptions, ProgressEvent, ProgressFn
 from .options import Options
 from .z3compat import model_truth
 
-__all__ = ["Bounds", "SmtOptions", "SmtRun", "WarmStart", "run"]
+__all__ = ["Bounds", "Pricing", "SmtOptions", "SmtRun", "WarmStart", "run"]
 
 get_engine("ons")  # the warm start's engine, run through the registry (_warm_start)
 
@@ -148,6 +149,13 @@ class Bounds(enum.StrEnum):
     STATIC = "static"
     BOTH = "both"
     NONE = "none"
+
+
+class Pricing(enum.StrEnum):
+    """How the propagator asks which actions are over the budget (:attr:`SmtOptions.pricing`)."""
+
+    THRESHOLD = "threshold"
+    ENUMERATE = "enumerate"
 
 
 class WarmStart(enum.StrEnum):
@@ -281,11 +289,13 @@ class SmtRun:
         if self.uses_propagator:
             from ..bounds import obtain
 
-            self.h = obtain(self.inst, "astar")
+            core = Core(self.options.core).value
+            self.h = obtain(self.inst, "astar", core=core)
             self.need = obtain(self.inst, "steps")
             self.h0 = self.h(initial_state(self.inst))
             if self.options.cut:
-                self.prices = obtain(self.inst, "prices", h=self.h, steps_needed=self.need)
+                self.prices = obtain(self.inst, "prices", h=self.h, steps_needed=self.need,
+                                     pricing=Pricing(self.options.pricing).value, core=core)
         self.proven_lower = self.h0 if self.h0 < inf else 0.0
 
     # -------------------------------------------------- before z3
@@ -996,6 +1006,18 @@ class SmtOptions(Options):
         When the dives price the initial state ``inf`` (no plan
         within the horizon), the result is ``infeasible`` with proof
         ``"bound"``. Off, every proof is z3's ``unsat``.
+    pricing
+        With ``cut``: how the propagator asks which actions of a fixed state
+        are over the budget. ``threshold`` (the default): robot by robot
+        (:mod:`mocct_smt.bounds.threshold`: each unit alone bounds every step
+        containing it, and only the steps of units within the budget are
+        priced). ``enumerate``: every step out of the state is priced (the
+        reference; the same cuts, ranks and refutations, and the same bound
+        on every state it does not refute).
+    core
+        ``compiled`` (the default): the heuristic's compiled terms and the
+        compiled unit table (:mod:`mocct_smt.core`) where they are built and
+        apply; ``python``: the pure-Python reference (the same values).
     """
 
     engine: ClassVar[str] = "smt"
@@ -1016,6 +1038,8 @@ class SmtOptions(Options):
     dive_seconds: float = DIVE_SECONDS
     close_gap: bool = True
     upper_bound: float | None = None
+    pricing: Pricing = Pricing.THRESHOLD
+    core: Core = Core.COMPILED
 
     def check(self) -> None:
         """``scale`` and ``dive_seconds`` are positive (``bounds`` and ``warm_start`` are read as their enums)."""

@@ -221,7 +221,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
         self.horizon = 0
         self.memo: dict[State, tuple[float, int]] = {}
         # steering: each step's action literals, cheapest first, and which are fixed
-        self.step_acts: list[list[Any]] = []
+        self.step_acts: list[list[tuple[int, Any]]] = []  # (ast key, literal), keyed once
         self.act_step: dict[int, int] = {}
         self.act_fixed: dict[int, bool] = {}  # fixed action literals (ast key) and their values
         # branch and bound, per step: operation -> (ast key, literal, its negation)
@@ -237,6 +237,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
         self.pruned = 0
         self.cuts = 0
         self.merges = 0
+        self.priced_steps = 0  # steps priced by the threshold question (a measure of its work)
         self.error: BaseException | None = None  # raised inside a callback
         if steer:
             self.add_decide(self._decide)
@@ -281,7 +282,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
             if isinstance(v, bool):
                 continue
             key = z3compat.ast_key(v)
-            self.step_acts[t].append(v)
+            self.step_acts[t].append((key, v))
             self.act_step[key] = t
             self.exprs[key] = v
             self.add(v)
@@ -397,6 +398,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
     # -------------------------------------------------- steering
     def _steer(self, e: Any) -> None:
         """Split on the first unfixed action literal of the first step whose next state is open."""
+        fixed = self.act_fixed
         for t, acts in enumerate(self.step_acts):
             nxt = t + 1
             if nxt < len(self.states) and self.states[nxt].complete():
@@ -404,28 +406,38 @@ class StateBoundPropagator(z3.UserPropagateBase):
             order = self.order[t] if t < len(self.order) else None
             if order is not None:
                 for key, v in order:
-                    if key not in self.act_fixed:
+                    if key not in fixed:
                         if not v.eq(e):
                             self.next_split(v, 0, 1)
                         return
-            for v in acts:
-                if z3compat.ast_key(v) not in self.act_fixed:
+            for key, v in acts:
+                if key not in fixed:
                     if not v.eq(e):
                         self.next_split(v, 0, 1)
                     return
             return
 
-    def _rank(self, t: int, per_op: dict[Operation, float]) -> None:
-        """Steer step ``t`` by the prices: its cheapest actions first (best-first children)."""
+    def _rank(self, t: int, per_op: dict[Operation, float], over: list[Operation] | None = None) -> None:
+        """Steer step ``t`` by the prices: its cheapest actions first (best-first children).
+
+        ``over``: the operations over the budget (their prices unknown, all
+        above those of ``per_op``), ranked last in step order; the budget cuts
+        them before z3 decides again.
+        """
         if not self.steer or t >= len(self.step_ops):
             return
+        ops = self.step_ops[t]
         ranked = sorted(
-            (w, key, v) for op, (key, v, _) in self.step_ops[t].items()
+            (w, key, v) for op, (key, v, _) in ops.items()
             if (w := per_op.get(op)) is not None and w < inf
         )
+        order = [(key, v) for _, key, v in ranked]
+        if over:
+            last = set(over)
+            order.extend((key, v) for op, (key, v, _) in ops.items() if op in last)
         while len(self.order) <= t:
             self.order.append(None)
-        self.order[t] = [(key, v) for _, key, v in ranked]
+        self.order[t] = order
 
     # -------------------------------------------------- the bound
     def _bound(self, t: int, st: _PartialState) -> None:
@@ -473,47 +485,58 @@ class StateBoundPropagator(z3.UserPropagateBase):
 
         ``h`` is the heuristic of ``state``. Returns None when ``state`` is
         refuted, else ``h1(state)`` (the state is expanded only when
-        ``h`` does not refute it, as a forward search would).
+        ``h`` does not refute it, as a forward search would). With the path
+        cost and the budget known, the prices answer the threshold question
+        alone (:meth:`~mocct_smt.bounds.prices.StepPrices.threshold`: which
+        actions are over the budget, robot by robot); without them, every
+        action is priced.
         """
         assert self.prices is not None
         g = self._path_cost(t, state) if self.budget is not None and self.goal_fixed else None
         if g is not None and self._over_budget(g + h):
             self._refute(t)
             return None
+        if g is not None and self.budget is not None:
+            return self._cut_by_threshold(t, state, h, g)
         priced = self.prices.prices(state, self.horizon - t)
         if priced is None:
             return h  # too many steps to price: the heuristic alone
         h1, per_op = priced
         self._rank(t, per_op)
-        if g is None or self.budget is None:
-            return h1
-        if h1 == inf or self._over_budget(g + h1):
+        return h1
+
+    def _cut_by_threshold(self, t: int, state: State, h: float, g: float) -> float | None:
+        """:meth:`_cut` with the path cost ``g`` known: rank the actions within the budget, cut the others."""
+        assert self.prices is not None and self.budget is not None
+        got = self.prices.threshold(state, self.horizon - t, g, self.budget, self.scale, self._slack())
+        if got is None:
+            return h  # too many steps to price: the heuristic alone
+        self.priced_steps += got.priced
+        self._rank(t, got.kept, got.cut)
+        if not got.alive:
             self._refute(t)
             return None
-        if t < len(self.step_ops):
-            self._cut_actions(t, g, per_op)
-        return h1
+        if t < len(self.step_ops) and got.cut:
+            self._cut_actions(t, got.cut)
+        return got.h1
 
     def _over_budget(self, cost: float) -> bool:
         """A true cost of ``cost`` is above the budget in scaled units, rounding allowed for."""
         assert self.budget is not None
         return floor(cost * self.scale) - self._slack() > self.budget
 
-    def _cut_actions(self, t: int, g: float, per_op: dict[Operation, float]) -> None:
-        """Propagate false every action of step ``t`` whose price exceeds the budget left after ``g``."""
-        assert self.budget is not None
+    def _cut_actions(self, t: int, cut: list[Operation]) -> None:
+        """Propagate false every action of step ``t`` whose price exceeds the budget left (the operations ``cut``)."""
         fixed = self.act_fixed
-        limit = (self.budget + self._slack() + 1) / self.scale - g  # a price at or above it is cut
+        over = set(cut)
         why: z3compat.Justification | None = None
         for op, (key, _, neg) in self.step_ops[t].items():
-            w = per_op.get(op)
-            if w is None or fixed.get(key) is False:
-                continue  # no step from here contains it (the encoding refutes it), or refuted
-            if w >= limit and (w == inf or self._over_budget(g + w)):
-                if why is None:
-                    why = z3compat.Justification(self, self._path_reasons(t))
-                self.cuts += 1
-                why.propagate(neg)
+            if op not in over or fixed.get(key) is False:
+                continue  # within the budget, unknown from here (the encoding refutes it), or refuted
+            if why is None:
+                why = z3compat.Justification(self, self._path_reasons(t))
+            self.cuts += 1
+            why.propagate(neg)
 
     def _merge_cut(self, t: int, state: State) -> bool:
         """Refute states ``t−2, t−1, t`` when one step from ``t−2`` to ``t`` costs no more than the two."""
@@ -549,11 +572,11 @@ class StateBoundPropagator(z3.UserPropagateBase):
         if key in self.scaled_memo:
             return self.scaled_memo[key]
         assert self.prices is not None and self.step_units is not None
-        expanded = self.prices.expand(a)
+        steps = self.prices.steps_between(a, c)
         got: int | None = None
-        if expanded is not None and c in expanded[0]:
+        if steps:
             step_units = self.step_units
-            got = min(step_units(a, step) for _, nxt, step in expanded[1] if nxt == c)
+            got = min(step_units(a, step) for step in steps)
         if len(self.scaled_memo) >= _MAX_MEMO:
             self.scaled_memo.clear()
         self.scaled_memo[key] = got

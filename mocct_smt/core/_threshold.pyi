@@ -1,0 +1,22 @@
+from collections.abc import Callable
+
+from ..bounds.threshold import Answer, Budget
+from ..deadline import Deadline
+from ..model import Instance
+from ..steps import Operation, State, Step
+
+class CUnitTable:
+    state: State
+    rows: list[Operation]
+    def __init__(self, inst: Instance, state: State, deadline: Deadline) -> None: ...
+    def count_steps(self, cap: int) -> int: ...
+    def steps_to(self, target: State) -> list[tuple[float, Step]]: ...
+    def query(
+        self,
+        below: int,
+        budget: Budget,
+        learned: dict[tuple[State, int], float],
+        h: Callable[[State], float],
+        at_least: Callable[[State, Callable[[float], bool]], float] | None,
+        need: Callable[[State], int],
+    ) -> Answer: ...

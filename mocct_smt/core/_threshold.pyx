@@ -1,0 +1,537 @@
+# cython: language_level=3, boundscheck=False, wraparound=False, initializedcheck=False, cdivision=True
+"""The compiled unit table of the ``smt`` propagator's threshold question: the loops of
+:class:`mocct_smt.bounds.threshold.UnitTable` on C arrays.
+
+Its reference is the Python class (tests/bounds/test_threshold.py requires
+the same answers, step counts and steps between states, value for value):
+the same units in the same order, the same steps walked robot by robot in
+the order of :func:`mocct_smt.steps.successors`, each step's cost summed in
+the same order, and the same budget tests, so every float is the Python
+one's. What differs is the representation: each unit option is a row of C
+arrays (its cost, its source and destination site bitmasks as ``uint64``,
+its robots, destination and moved objects), and a step's next state is built
+on C arrays before it becomes a :class:`~mocct_smt.steps.State`. The heuristic, the
+steps needed and the learned bounds stay Python callables and dicts. Like
+the compiled step builder it needs at most 64 sites and 64 robots
+(:func:`mocct_smt.core.unit_table`).
+"""
+
+from cpython.ref cimport Py_INCREF
+from cpython.tuple cimport PyTuple_New, PyTuple_SET_ITEM
+from libc.math cimport floor
+from libc.stdint cimport uint64_t
+from libc.stdlib cimport free, malloc
+
+from ..steps import State, unit_options
+
+cdef double INF = float("inf")
+cdef double MARGIN = 1e-9
+cdef object _tuple_new = tuple.__new__
+cdef object _Answer = None
+
+# what the walk does at each step it reaches
+cdef enum:
+    COUNT = 0
+    TARGET = 1
+    PRICE = 2
+
+# which test a lazy heuristic stops at: a unit's bound, or a step's price
+cdef enum:
+    UNIT = 0
+    STEP = 1
+
+
+cdef object _answer_class():
+    """:class:`mocct_smt.bounds.threshold.Answer`, imported on first use (bounds imports core)."""
+    global _Answer
+    if _Answer is None:
+        from ..bounds.threshold import Answer
+        _Answer = Answer
+    return _Answer
+
+
+cdef class CUnitTable
+
+
+cdef class _Stop:
+    """The stop test handed to the heuristic's lazy form: the value already fails the cut test."""
+
+    cdef CUnitTable table
+    cdef int kind
+    cdef double c
+
+    def __cinit__(self, CUnitTable table):
+        self.table = table
+
+    def __call__(self, double v):
+        if self.kind == UNIT:
+            return self.table._cut(self.table._unit_bound(self.c, v))
+        return self.table._cut(self.c + v)
+
+
+cdef class CUnitTable:
+    """The unit options of one state, for the threshold question: the compiled
+    :class:`~mocct_smt.bounds.threshold.UnitTable` (same arguments, same answers).
+    """
+
+    cdef readonly object state
+    cdef readonly list rows      # the Operation of each row, in the table's order
+    cdef list lengths            # each row's robots' path lengths (a tuple)
+    cdef object guard
+    cdef int n, n_obj, nrows, n_units
+    cdef bint combine_max
+    cdef double* cost
+    cdef uint64_t* src
+    cdef uint64_t* dst
+    cdef int* r0
+    cdef int* r1
+    cdef int* dest
+    cdef int* mstart         # row j moves the objects moved[mstart[j] .. mstart[j + 1])
+    cdef int* moved
+    cdef int* ustart         # unit u has the rows ustart[u] .. ustart[u + 1]
+    cdef int* ufirst         # the first robot of unit u (units grouped by it, in order)
+    cdef int* usecond        # its second robot, or -1
+    cdef int* rstart         # robot r comes first in the units rstart[r] .. rstart[r + 1]
+    cdef int* base_obj
+    cdef int* base_pos
+    cdef int* base_partner
+    cdef int* w_obj          # the next state under construction
+    cdef int* w_pos
+    cdef int* w_partner
+    cdef int* chosen         # the rows of the step under construction
+    cdef char* allowed       # per row: whether the walk may use it
+    cdef list ints           # ints[i] is the int i (the next states' items)
+    cdef dict counts
+    cdef dict alone
+    # the walk's current task
+    cdef int mode
+    cdef long long count, cap
+    cdef object target
+    cdef list found
+    cdef int below
+    cdef double g, limit, slack, budget, scale
+    cdef dict learned, kept
+    cdef object h, at_least, need
+    cdef _Stop stop
+    cdef double best_alive, best_any
+    cdef long long priced
+
+    def __cinit__(self):
+        self.cost = NULL
+        self.src = NULL
+        self.dst = NULL
+        self.r0 = NULL
+        self.r1 = NULL
+        self.dest = NULL
+        self.mstart = NULL
+        self.moved = NULL
+        self.ustart = NULL
+        self.ufirst = NULL
+        self.usecond = NULL
+        self.rstart = NULL
+        self.base_obj = NULL
+        self.base_pos = NULL
+        self.base_partner = NULL
+        self.w_obj = NULL
+        self.w_pos = NULL
+        self.w_partner = NULL
+        self.chosen = NULL
+        self.allowed = NULL
+
+    def __dealloc__(self):
+        free(self.cost)
+        free(self.src)
+        free(self.dst)
+        free(self.r0)
+        free(self.r1)
+        free(self.dest)
+        free(self.mstart)
+        free(self.moved)
+        free(self.ustart)
+        free(self.ufirst)
+        free(self.usecond)
+        free(self.rstart)
+        free(self.base_obj)
+        free(self.base_pos)
+        free(self.base_partner)
+        free(self.w_obj)
+        free(self.w_pos)
+        free(self.w_partner)
+        free(self.chosen)
+        free(self.allowed)
+
+    def __init__(self, inst, state, deadline):
+        cdef int n = inst.n_robots
+        if n > 64 or inst.n_sites > 64:
+            raise ValueError("the compiled unit table takes at most 64 sites and 64 robots")
+        self.state = state
+        self.n = n
+        self.n_obj = len(state.obj_site)
+        self.combine_max = inst.combine.value == "max"
+        self.guard = deadline
+        self.counts = {}
+        self.alone = {}
+        self.ints = list(range(max(inst.n_sites, n) + 1))
+        options = unit_options(inst, state, deadline)
+        objs_at = {}
+        for o, site in enumerate(state.obj_site):
+            objs_at.setdefault(site, []).append(o)
+        units = sorted(options, key=lambda u: (u[0], len(u)))
+        self._allocate(sum(len(options[u]) for u in units), len(units), sum(
+            len(objs_at.get(x, ())) for u in units for opt in options[u] for x in opt.op.sources))
+        self._fill(units, options, objs_at)
+        self._copy_base(state)
+
+    cdef _allocate(self, int nrows, int n_units, int n_moved):
+        cdef int k = nrows if nrows > 0 else 1
+        cdef int n = self.n
+        self.nrows = nrows
+        self.n_units = n_units
+        self.cost = <double*> malloc(k * sizeof(double))
+        self.src = <uint64_t*> malloc(k * sizeof(uint64_t))
+        self.dst = <uint64_t*> malloc(k * sizeof(uint64_t))
+        self.r0 = <int*> malloc(k * sizeof(int))
+        self.r1 = <int*> malloc(k * sizeof(int))
+        self.dest = <int*> malloc(k * sizeof(int))
+        self.mstart = <int*> malloc((k + 1) * sizeof(int))
+        self.moved = <int*> malloc((n_moved + 1) * sizeof(int))
+        self.ustart = <int*> malloc((n_units + 1) * sizeof(int))
+        self.ufirst = <int*> malloc((n_units + 1) * sizeof(int))
+        self.usecond = <int*> malloc((n_units + 1) * sizeof(int))
+        self.rstart = <int*> malloc((n + 1) * sizeof(int))
+        self.base_obj = <int*> malloc((self.n_obj + 1) * sizeof(int))
+        self.w_obj = <int*> malloc((self.n_obj + 1) * sizeof(int))
+        self.base_pos = <int*> malloc((n + 1) * sizeof(int))
+        self.base_partner = <int*> malloc((n + 1) * sizeof(int))
+        self.w_pos = <int*> malloc((n + 1) * sizeof(int))
+        self.w_partner = <int*> malloc((n + 1) * sizeof(int))
+        self.chosen = <int*> malloc((n + 1) * sizeof(int))
+        self.allowed = <char*> malloc(k * sizeof(char))
+        if (not self.cost or not self.src or not self.dst or not self.r0 or not self.r1 or not self.dest
+                or not self.mstart or not self.moved or not self.ustart or not self.ufirst or not self.usecond
+                or not self.rstart or not self.base_obj or not self.w_obj or not self.base_pos
+                or not self.base_partner or not self.w_pos or not self.w_partner or not self.chosen
+                or not self.allowed):
+            raise MemoryError()
+
+    cdef _fill(self, list units, dict options, dict objs_at):
+        """The rows of every unit, in the Python table's order."""
+        cdef int j = 0, m = 0, u = 0, r
+        cdef double c, x
+        cdef uint64_t src
+        self.rows = []
+        self.lengths = []
+        for r in range(self.n + 1):
+            self.rstart[r] = 0
+        for unit in units:
+            self.ustart[u] = j
+            self.ufirst[u] = unit[0]
+            self.usecond[u] = unit[1] if len(unit) == 2 else -1
+            self.rstart[unit[0] + 1] = u + 1
+            for opt in options[unit]:
+                op = opt.op
+                lengths = opt.lengths
+                if self.combine_max:
+                    c = -INF
+                    for x in lengths:
+                        if x > c:
+                            c = x
+                else:
+                    c = sum(lengths)
+                src = 0
+                self.mstart[j] = m
+                for site in op.sources:
+                    src |= <uint64_t> 1 << <int> site
+                    for o in objs_at[site]:
+                        self.moved[m] = o
+                        m += 1
+                self.cost[j] = c
+                self.src[j] = src
+                self.dst[j] = <uint64_t> 1 << <int> op.dest
+                self.dest[j] = op.dest
+                self.r0[j] = op.robots[0]
+                self.r1[j] = op.robots[1] if len(op.robots) == 2 else -1
+                self.rows.append(op)
+                self.lengths.append(lengths)
+                j += 1
+            u += 1
+        self.ustart[u] = j
+        self.mstart[j] = m
+        # rstart[r + 1] holds one past the last unit of robot r (or 0): make it a prefix
+        for r in range(1, self.n + 1):
+            if self.rstart[r] < self.rstart[r - 1]:
+                self.rstart[r] = self.rstart[r - 1]
+
+    cdef _copy_base(self, state):
+        cdef int i
+        for i in range(self.n_obj):
+            self.base_obj[i] = state.obj_site[i]
+        for i in range(self.n):
+            self.base_pos[i] = state.robot_pos[i]
+            self.base_partner[i] = state.partner[i]
+
+    # -------------------------------------------------- the walk
+    cdef int _rec(self, int r, uint64_t used, uint64_t sources, uint64_t dests, int depth) except -1:
+        """successors()' walk over the allowed rows; 1 when the task says stop."""
+        cdef int u, j, q, end
+        cdef uint64_t mask, blocked
+        while r < self.n and (used >> r) & 1:
+            r += 1
+        if r == self.n:
+            if depth:
+                return self._emit(depth)
+            return 0
+        if self._rec(r + 1, used, sources, dests, depth):
+            return 1
+        blocked = sources | dests
+        for u in range(self.rstart[r], self.rstart[r + 1]):
+            q = self.usecond[u]
+            if q >= 0 and (used >> q) & 1:
+                continue
+            mask = used | (<uint64_t> 1 << r)
+            if q >= 0:
+                mask |= <uint64_t> 1 << q
+            end = self.ustart[u + 1]
+            for j in range(self.ustart[u], end):
+                if self.dst[j] & sources or self.src[j] & blocked or not self.allowed[j]:
+                    continue
+                self.chosen[depth] = j
+                if self._rec(r + 1, mask, sources | self.src[j], dests | self.dst[j], depth + 1):
+                    return 1
+        return 0
+
+    cdef double _build(self, int depth):
+        """The step of the chosen rows: its cost (as successors() sums it) into the w_ arrays."""
+        cdef int i, j, k, o, r, q, d
+        cdef double c = -INF
+        for i in range(self.n_obj):
+            self.w_obj[i] = self.base_obj[i]
+        for i in range(self.n):
+            self.w_pos[i] = self.base_pos[i]
+            self.w_partner[i] = self.base_partner[i]
+        cdef list flat
+        if self.combine_max:
+            for k in range(depth):
+                j = self.chosen[k]
+                if self.cost[j] > c:
+                    c = self.cost[j]
+        elif depth == 1:
+            c = self.cost[self.chosen[0]]
+        else:
+            # successors() sums the step's lengths as one list (Python's sum, in its order)
+            flat = []
+            for k in range(depth):
+                flat.extend(<tuple> self.lengths[self.chosen[k]])
+            c = sum(flat)
+        for k in range(depth):
+            j = self.chosen[k]
+            d = self.dest[j]
+            for i in range(self.mstart[j], self.mstart[j + 1]):
+                self.w_obj[self.moved[i]] = d
+            r = self.r0[j]
+            q = self.r1[j]
+            self.w_pos[r] = d
+            if q < 0:
+                o = self.w_partner[r]
+                if o != r:
+                    # the pair splits; the partner stays where it is, solo
+                    self.w_partner[o] = o
+                    self.w_partner[r] = r
+            else:
+                self.w_pos[q] = d
+                self.w_partner[r] = q
+                self.w_partner[q] = r
+        return c
+
+    cdef tuple _ints(self, int* values, int count):
+        cdef tuple t = PyTuple_New(count)
+        cdef int i
+        cdef object v
+        for i in range(count):
+            v = self.ints[values[i]]
+            Py_INCREF(v)
+            PyTuple_SET_ITEM(t, i, v)
+        return t
+
+    cdef object _state(self):
+        return _tuple_new(State, (self._ints(self.w_obj, self.n_obj), self._ints(self.w_pos, self.n),
+                                  self._ints(self.w_partner, self.n)))
+
+    cdef tuple _ops(self, int depth):
+        cdef tuple t = PyTuple_New(depth)
+        cdef int k
+        cdef object op
+        for k in range(depth):
+            op = self.rows[self.chosen[k]]
+            Py_INCREF(op)
+            PyTuple_SET_ITEM(t, k, op)
+        return t
+
+    cdef int _emit(self, int depth) except -1:
+        cdef double c
+        if self.mode == COUNT:
+            self.count += 1
+            return 1 if self.count > self.cap else 0
+        c = self._build(depth)
+        nxt = self._state()
+        if self.mode == TARGET:
+            if nxt == self.target:
+                self.found.append((c, self._ops(depth)))
+            return 0
+        self._price(depth, c, nxt)
+        return 0
+
+    cdef bint _over(self, double w):
+        return w == INF or floor((self.g + w) * self.scale) - self.slack > self.budget
+
+    cdef bint _cut(self, double w):
+        return w >= self.limit and self._over(w)
+
+    cdef double _h_until(self, nxt, int kind, double c) except? -1:
+        """``h(nxt)``, or the heuristic's partial value once the test of ``kind`` fails (_Stop)."""
+        if self.at_least is None:
+            return self.h(nxt)
+        self.stop.kind = kind
+        self.stop.c = c
+        return self.at_least(nxt, self.stop)
+
+    cdef double _value(self, double c, nxt) except? -1:
+        """The step's price ``c + V(nxt, below)``, or a lower bound of it that already fails the cut test."""
+        cdef double hn, v
+        bound = self.learned.get((nxt, self.below))
+        if bound is not None and self._cut(c + <double> bound):
+            return c + <double> bound
+        hn = self._h_until(nxt, STEP, c)
+        v = hn if bound is None or bound < hn else bound
+        if self._cut(c + v):
+            return c + v
+        if self.need(nxt) > self.below:
+            return INF
+        return c + v
+
+    cdef _price(self, int depth, double c, nxt):
+        cdef double w
+        cdef int k
+        self.priced += 1
+        if not self.priced & 255:
+            self.guard.check()
+        w = self._value(c, nxt)
+        if w < self.best_any:
+            self.best_any = w
+        if self._cut(w):
+            return
+        if not self._over(w) and w < self.best_alive:
+            self.best_alive = w
+        for k in range(depth):
+            op = self.rows[self.chosen[k]]
+            old = self.kept.get(op)
+            if old is None or w < old:
+                self.kept[op] = w
+
+    # -------------------------------------------------- the tasks
+    def count_steps(self, long long cap):
+        """The number of steps out of the state, or ``cap + 1`` if there are more than ``cap``."""
+        got = self.counts.get(cap)
+        if got is None:
+            self.mode = COUNT
+            self.count = 0
+            self.cap = cap
+            for j in range(self.nrows):
+                self.allowed[j] = 1
+            self._rec(0, 0, 0, 0, 0)
+            got = self.count
+            self.counts[cap] = got
+        return got
+
+    def steps_to(self, target):
+        """Every step from the state to ``target``, with its cost (successors()' costs)."""
+        cdef int j, d, i
+        cdef bint ok
+        obj, pos, partner = target
+        for j in range(self.nrows):
+            d = self.dest[j]
+            ok = pos[self.r0[j]] == d and (self.r1[j] < 0 or pos[self.r1[j]] == d)
+            if ok:
+                for i in range(self.mstart[j], self.mstart[j + 1]):
+                    if obj[self.moved[i]] != d:
+                        ok = False
+                        break
+            if ok:
+                ok = partner[self.r0[j]] == (self.r1[j] if self.r1[j] >= 0 else self.r0[j])
+            self.allowed[j] = ok
+        self.mode = TARGET
+        self.target = target
+        self.found = []
+        self._rec(0, 0, 0, 0, 0)
+        out = self.found
+        self.found = None
+        self.target = None
+        return out
+
+    def query(self, int below, object budget, dict learned, h, at_least, need):
+        """Answer the threshold question (:meth:`mocct_smt.bounds.threshold.UnitTable.query`)."""
+        cdef int j
+        cdef double low, c
+        cdef double floor_bound = INF
+        self._set_budget(budget)
+        self.learned, self.h, self.at_least, self.need, self.below = learned, h, at_least, need, below
+        self.stop = _Stop(self)
+        try:
+            for j in range(self.nrows):
+                if not j & 63:
+                    self.guard.check()
+                c = self.cost[j]
+                low = c - MARGIN * (c if c > 1.0 else 1.0)
+                self.allowed[j] = 1
+                if not self._cut(low):
+                    op = self.rows[j]
+                    alone = self.alone.get(op)
+                    if alone is None:
+                        self.chosen[0] = j
+                        self._build(1)
+                        alone = self._state()
+                        self.alone[op] = alone
+                    low = self._unit_bound(c, self._h_until(alone, UNIT, c))
+                    if not self._cut(low):
+                        continue
+                self.allowed[j] = 0
+                if low < floor_bound:
+                    floor_bound = low
+            self.kept = {}
+            self.best_alive = INF
+            self.best_any = INF
+            self.priced = 0
+            self.mode = PRICE
+            self._rec(0, 0, 0, 0, 0)
+        finally:
+            self.learned = None
+            self.h = self.at_least = self.need = None
+            self.stop = None
+        kept = self.kept
+        self.kept = None
+        alive = self.best_alive < INF
+        h1 = self.best_alive if alive else (self.best_any if self.best_any < floor_bound else floor_bound)
+        cut = [op for op in self.rows if op not in kept]
+        return _answer_class()(alive, h1, kept, cut, self.priced)
+
+    cdef double _unit_bound(self, double c, double v):
+        """A unit's bound on every step containing it, less the margin (the module docstring's f(u))."""
+        cdef double f, af
+        if self.combine_max:
+            f = c if c > v else v
+        else:
+            f = c + v
+        if f == INF:
+            return INF
+        af = f if f >= 0 else -f
+        return f - MARGIN * (af if af > 1.0 else 1.0)
+
+    cdef _set_budget(self, object b):
+        """The numbers of a :class:`mocct_smt.bounds.threshold.Budget` (g, budget, scale, slack)."""
+        g, budget, scale, slack = b
+        self.g = g
+        self.budget = budget
+        self.scale = scale
+        self.slack = slack
+        # as Budget.limit computes it: Python's int / int, then the float g
+        self.limit = (budget + slack + 1) / scale - g
