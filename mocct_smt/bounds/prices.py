@@ -126,6 +126,7 @@ class StepPrices:
         self._tables: dict[State, Any] = {}
         # the heuristic's lazy form, where it has one (AstarHeuristic.at_least)
         self._at_least: Any = getattr(h, "at_least", None)
+        self._exact_h: dict[State, float] = {}  # the full heuristic of the states the tables met
 
     def expand(self, s: State) -> _Expansion | None:
         """Every step out of ``s`` (see ``_Expansion``); None when there are more than ``max_steps``."""
@@ -277,7 +278,7 @@ class StepPrices:
         table = self._table(s)
         if table.count_steps(self.max_steps) > self.max_steps:
             return None
-        got: Answer = table.query(left - 1, tests, self._learned, self.h, self._at_least, self._need)
+        got: Answer = table.query(left - 1, tests, self._learned, self.h, self._at_least, self._need, self._exact_h)
         self._learn(s, left, got.h1)
         return got
 

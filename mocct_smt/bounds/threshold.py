@@ -66,6 +66,8 @@ __all__ = ["Answer", "Budget", "UnitTable"]
 
 #: A unit is dropped only when the budget test holds of its bound less this relative margin.
 MARGIN = 1e-9
+#: States whose full heuristic :meth:`UnitTable.query` keeps before it forgets them all.
+MAX_EXACT = 200_000
 
 
 class Answer(NamedTuple):
@@ -136,6 +138,27 @@ class _Row(NamedTuple):
     src: int
     dst: int
     moved: tuple[int, ...]
+
+
+def _max_step_bound(chosen: list[_Row], h_alone: dict[Operation, float]) -> float:
+    """Under ``max``, a lower bound (less the margin) on the price of the step of ``chosen`` (two units or more).
+
+    For each unit ``u`` of the step ``σ``: the rest ``ρ`` is a step from
+    ``s_u`` of cost at most ``c(ρ)`` (the largest cost of the other units),
+    so consistency gives ``h(s') ≥ h(s_u) − c(ρ)``, and the price is at least
+    ``c(σ) + h(s_u) − c(ρ)``: doing the dearest unit leaves ``h(s_u)`` to pay,
+    and a cheaper unit beside it can take off no more than its own cost.
+    """
+    costs = [row.cost for row in chosen]
+    c = max(costs)
+    gain = -inf
+    for k, row in enumerate(chosen):
+        rest = max(costs[:k] + costs[k + 1:])
+        g = h_alone[row.op] - rest
+        if g > gain:
+            gain = g
+    lb = c + gain if gain > 0 else c
+    return lb - MARGIN * max(1.0, abs(lb))
 
 
 class _Enough(Exception):
@@ -263,6 +286,7 @@ class UnitTable:
         h: Any,
         at_least: Any,
         need: Any,
+        exact: dict[State, float],
     ) -> Answer:
         """Answer the threshold question for plans of at most ``below + 1`` steps.
 
@@ -270,7 +294,9 @@ class UnitTable:
         :class:`~mocct_smt.bounds.prices.StepPrices`; ``h`` and ``need`` give
         a state's heuristic and steps needed; ``at_least(s, stop)`` (or None)
         is the heuristic's lazy form
-        (:meth:`~mocct_smt.bounds.heuristic.AstarHeuristic.at_least`). A step
+        (:meth:`~mocct_smt.bounds.heuristic.AstarHeuristic.at_least`);
+        ``exact`` caches the full heuristic of the states met (filled here,
+        at most :data:`MAX_EXACT` of them). A step
         is priced lazily, cheapest facts first: its learned bound, then its
         heuristic, stopped as soon as the step fails the operation test
         (``cut``), then the steps it needs. A failed step only lowers the
@@ -283,10 +309,19 @@ class UnitTable:
         combine_max = self.combine_max
 
         def h_until(s: State, stop: Any) -> float:
-            return h(s) if at_least is None else float(at_least(s, stop))
+            v = exact.get(s)
+            if v is not None:
+                return v
+            v = h(s) if at_least is None else float(at_least(s, stop))
+            if at_least is None or not stop(v):  # a value that did not stop the lazy form is the full one
+                if len(exact) >= MAX_EXACT:
+                    exact.clear()
+                exact[s] = v
+            return v
 
         floor_bound = inf  # the least bound of a dropped unit
         dropped: set[Operation] = set()
+        h_alone: dict[Operation, float] = {}  # h(s_u) of every unit kept
         for k, row in enumerate(self.rows):
             if not k & 63:
                 guard.check()
@@ -301,8 +336,10 @@ class UnitTable:
                     f = (c if c > v else v) if combine_max else c + v
                     return f - MARGIN * max(1.0, abs(f)) if f < inf else inf
 
-                low = bound(h_until(alone, lambda v, b=bound: cut(b(v))))
+                hu = h_until(alone, lambda v, b=bound: cut(b(v)))
+                low = bound(hu)
                 if not cut(low):
+                    h_alone[row.op] = hu
                     continue
             dropped.add(row.op)
             floor_bound = min(floor_bound, low)
@@ -311,6 +348,11 @@ class UnitTable:
         priced = [0]
 
         def emit(chosen: list[_Row]) -> None:
+            if combine_max and len(chosen) > 1:
+                low = _max_step_bound(chosen, h_alone)
+                if cut(low):
+                    best[1] = min(best[1], low)
+                    return
             priced[0] += 1
             if not priced[0] & 255:
                 guard.check()

@@ -19,4 +19,5 @@ class CUnitTable:
         h: Callable[[State], float],
         at_least: Callable[[State, Callable[[float], bool]], float] | None,
         need: Callable[[State], int],
+        exact: dict[State, float],
     ) -> Answer: ...

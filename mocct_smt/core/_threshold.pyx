@@ -26,6 +26,7 @@ from ..steps import State, unit_options
 
 cdef double INF = float("inf")
 cdef double MARGIN = 1e-9
+cdef Py_ssize_t MAX_EXACT = 200_000
 cdef object _tuple_new = tuple.__new__
 cdef object _Answer = None
 
@@ -100,6 +101,7 @@ cdef class CUnitTable:
     cdef int* w_partner
     cdef int* chosen         # the rows of the step under construction
     cdef char* allowed       # per row: whether the walk may use it
+    cdef double* hu          # per row kept by a query: h of its unit's state alone
     cdef list ints           # ints[i] is the int i (the next states' items)
     cdef dict counts
     cdef dict alone
@@ -110,7 +112,7 @@ cdef class CUnitTable:
     cdef list found
     cdef int below
     cdef double g, limit, slack, budget, scale
-    cdef dict learned, kept
+    cdef dict learned, kept, exact
     cdef object h, at_least, need
     cdef _Stop stop
     cdef double best_alive, best_any
@@ -137,6 +139,7 @@ cdef class CUnitTable:
         self.w_partner = NULL
         self.chosen = NULL
         self.allowed = NULL
+        self.hu = NULL
 
     def __dealloc__(self):
         free(self.cost)
@@ -159,6 +162,7 @@ cdef class CUnitTable:
         free(self.w_partner)
         free(self.chosen)
         free(self.allowed)
+        free(self.hu)
 
     def __init__(self, inst, state, deadline):
         cdef int n = inst.n_robots
@@ -207,11 +211,12 @@ cdef class CUnitTable:
         self.w_partner = <int*> malloc((n + 1) * sizeof(int))
         self.chosen = <int*> malloc((n + 1) * sizeof(int))
         self.allowed = <char*> malloc(k * sizeof(char))
+        self.hu = <double*> malloc(k * sizeof(double))
         if (not self.cost or not self.src or not self.dst or not self.r0 or not self.r1 or not self.dest
                 or not self.mstart or not self.moved or not self.ustart or not self.ufirst or not self.usecond
                 or not self.rstart or not self.base_obj or not self.w_obj or not self.base_pos
                 or not self.base_partner or not self.w_pos or not self.w_partner or not self.chosen
-                or not self.allowed):
+                or not self.allowed or not self.hu):
             raise MemoryError()
 
     cdef _fill(self, list units, dict options, dict objs_at):
@@ -368,10 +373,16 @@ cdef class CUnitTable:
         return t
 
     cdef int _emit(self, int depth) except -1:
-        cdef double c
+        cdef double c, low
         if self.mode == COUNT:
             self.count += 1
             return 1 if self.count > self.cap else 0
+        if self.mode == PRICE and self.combine_max and depth > 1:
+            low = self._max_step_bound(depth)
+            if self._cut(low):
+                if low < self.best_any:
+                    self.best_any = low
+                return 0
         c = self._build(depth)
         nxt = self._state()
         if self.mode == TARGET:
@@ -381,6 +392,25 @@ cdef class CUnitTable:
         self._price(depth, c, nxt)
         return 0
 
+    cdef double _max_step_bound(self, int depth):
+        """:func:`mocct_smt.bounds.threshold._max_step_bound` of the chosen rows."""
+        cdef int k, i
+        cdef double c = -INF, gain = -INF, rest, g, lb, alb
+        for k in range(depth):
+            if self.cost[self.chosen[k]] > c:
+                c = self.cost[self.chosen[k]]
+        for k in range(depth):
+            rest = -INF
+            for i in range(depth):
+                if i != k and self.cost[self.chosen[i]] > rest:
+                    rest = self.cost[self.chosen[i]]
+            g = self.hu[self.chosen[k]] - rest
+            if g > gain:
+                gain = g
+        lb = c + gain if gain > 0 else c
+        alb = lb if lb >= 0 else -lb
+        return lb - MARGIN * (alb if alb > 1.0 else 1.0)
+
     cdef bint _over(self, double w):
         return w == INF or floor((self.g + w) * self.scale) - self.slack > self.budget
 
@@ -389,11 +419,22 @@ cdef class CUnitTable:
 
     cdef double _h_until(self, nxt, int kind, double c) except? -1:
         """``h(nxt)``, or the heuristic's partial value once the test of ``kind`` fails (_Stop)."""
+        cdef double v
+        got = self.exact.get(nxt)
+        if got is not None:
+            return got
         if self.at_least is None:
-            return self.h(nxt)
-        self.stop.kind = kind
-        self.stop.c = c
-        return self.at_least(nxt, self.stop)
+            v = self.h(nxt)
+        else:
+            self.stop.kind = kind
+            self.stop.c = c
+            v = self.at_least(nxt, self.stop)
+            if self.stop(v):
+                return v  # perhaps a partial value: not kept
+        if len(self.exact) >= MAX_EXACT:
+            self.exact.clear()
+        self.exact[nxt] = v
+        return v
 
     cdef double _value(self, double c, nxt) except? -1:
         """The step's price ``c + V(nxt, below)``, or a lower bound of it that already fails the cut test."""
@@ -468,13 +509,14 @@ cdef class CUnitTable:
         self.target = None
         return out
 
-    def query(self, int below, object budget, dict learned, h, at_least, need):
+    def query(self, int below, object budget, dict learned, h, at_least, need, dict exact):
         """Answer the threshold question (:meth:`mocct_smt.bounds.threshold.UnitTable.query`)."""
         cdef int j
         cdef double low, c
         cdef double floor_bound = INF
         self._set_budget(budget)
         self.learned, self.h, self.at_least, self.need, self.below = learned, h, at_least, need, below
+        self.exact = exact
         self.stop = _Stop(self)
         try:
             for j in range(self.nrows):
@@ -491,7 +533,8 @@ cdef class CUnitTable:
                         self._build(1)
                         alone = self._state()
                         self.alone[op] = alone
-                    low = self._unit_bound(c, self._h_until(alone, UNIT, c))
+                    self.hu[j] = self._h_until(alone, UNIT, c)
+                    low = self._unit_bound(c, self.hu[j])
                     if not self._cut(low):
                         continue
                 self.allowed[j] = 0
@@ -504,7 +547,7 @@ cdef class CUnitTable:
             self.mode = PRICE
             self._rec(0, 0, 0, 0, 0)
         finally:
-            self.learned = None
+            self.learned = self.exact = None
             self.h = self.at_least = self.need = None
             self.stop = None
         kept = self.kept

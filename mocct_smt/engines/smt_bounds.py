@@ -421,20 +421,22 @@ class StateBoundPropagator(z3.UserPropagateBase):
         """Steer step ``t`` by the prices: its cheapest actions first (best-first children).
 
         ``over``: the operations over the budget (their prices unknown, all
-        above those of ``per_op``), ranked last in step order; the budget cuts
-        them before z3 decides again.
+        above those of ``per_op``, which then holds the others only), ranked
+        last; the budget cuts them before z3 decides again.
         """
         if not self.steer or t >= len(self.step_ops):
             return
         ops = self.step_ops[t]
-        ranked = sorted(
-            (w, key, v) for op, (key, v, _) in ops.items()
-            if (w := per_op.get(op)) is not None and w < inf
-        )
+        if over is None:
+            ranked = sorted(
+                (w, key, v) for op, (key, v, _) in ops.items()
+                if (w := per_op.get(op)) is not None and w < inf
+            )
+        else:  # the few within the budget: look them up rather than scan the step's actions
+            ranked = sorted((w, got[0], got[1]) for op, w in per_op.items() if (got := ops.get(op)) is not None)
         order = [(key, v) for _, key, v in ranked]
         if over:
-            last = set(over)
-            order.extend((key, v) for op, (key, v, _) in ops.items() if op in last)
+            order.extend((got[0], got[1]) for op in over if (got := ops.get(op)) is not None)
         while len(self.order) <= t:
             self.order.append(None)
         self.order[t] = order
@@ -528,11 +530,15 @@ class StateBoundPropagator(z3.UserPropagateBase):
     def _cut_actions(self, t: int, cut: list[Operation]) -> None:
         """Propagate false every action of step ``t`` whose price exceeds the budget left (the operations ``cut``)."""
         fixed = self.act_fixed
-        over = set(cut)
+        ops = self.step_ops[t]
         why: z3compat.Justification | None = None
-        for op, (key, _, neg) in self.step_ops[t].items():
-            if op not in over or fixed.get(key) is False:
-                continue  # within the budget, unknown from here (the encoding refutes it), or refuted
+        for op in cut:
+            got = ops.get(op)
+            if got is None:
+                continue  # not encoded (its twin is, by the symmetry breaking)
+            key, _, neg = got
+            if fixed.get(key) is False:
+                continue  # refuted already
             if why is None:
                 why = z3compat.Justification(self, self._path_reasons(t))
             self.cuts += 1

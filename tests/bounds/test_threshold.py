@@ -161,10 +161,10 @@ def test_the_compiled_unit_table_answers_as_the_python_one(i: int, seed: int, sl
     hp, hc = astar_heuristic(inst), astar_heuristic(inst)
     for g, budget in _budgets(rng, [priced[0], *priced[1].values()], slack):
         tests = Budget(g, budget, SCALE, slack)
-        x = py.query(left - 1, tests, b._learned, hp, hp.at_least, need)
-        y = cy.query(left - 1, tests, b._learned, hc, hc.at_least, need)
+        x = py.query(left - 1, tests, b._learned, hp, hp.at_least, need, {})
+        y = cy.query(left - 1, tests, b._learned, hc, hc.at_least, need, {})
         assert (x.alive, x.h1, x.kept, x.cut, x.priced) == (y.alive, y.h1, y.kept, y.cut, y.priced)
-        z = py.query(left - 1, tests, b._learned, h, None, need)  # the heuristic in full: the same answers
+        z = py.query(left - 1, tests, b._learned, h, None, need, {})  # the heuristic in full: the same answers
         assert (x.alive, x.kept, x.cut) == (z.alive, z.kept, z.cut) and (not x.alive or x.h1 == z.h1)
 
 
