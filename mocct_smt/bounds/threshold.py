@@ -35,12 +35,24 @@ whose partner split away is solo, which only removes an overhead), of cost
 the test holds of ``f(u)`` less a relative ``1e-9`` (the floats of ``h``),
 so a unit at the border is kept and its steps are priced exactly.
 
+*Under max, a step of several units* is also bounded before its next
+state is built: for each of its units ``u`` the rest costs at most the
+largest cost ``c(ρ)`` of the other units, so consistency gives
+``h(s') ≥ h(s_u) − c(ρ)`` and the price is at least
+``c(σ) + h(s_u) − c(ρ)`` (the dearest unit leaves ``h(s_u)`` to pay, and a
+cheaper one beside it takes off at most its own cost); a step whose bound,
+less the margin, fails the test is not priced.
+
 *Why the answers are the enumeration's.* An operation's enumerated price
 that passes the budget test comes from a step none of whose units is
 dropped (each unit's bound is at most that price), so that step is priced
 here, exactly: the operation's price here is the enumeration's. An
 operation whose price fails the test has only steps that fail it: it is cut
-by both. The state's ``h1`` is the enumeration's whenever some step passes;
+by both. The heuristic of a step's next state is evaluated lazily
+(:meth:`~mocct_smt.bounds.heuristic.AstarHeuristic.at_least`, stopped once
+the step fails the operation test, which every larger value fails too), and
+its steps needed only for a step that passes so far: a partial value only
+ever decides a step that fails. The state's ``h1`` is the enumeration's whenever some step passes;
 when none does, the state is refuted by both, and the bound returned (to be
 learned) is the least of the priced steps and the dropped units' bounds: a
 lower bound on ``h1``, so admissible, though it may be below the

@@ -59,6 +59,16 @@ propagator uses that budget as a branch and bound does:
 * the prices also steer: step ``t``'s actions are decided cheapest price
   first, so the first plans z3 finds are the greedy ones.
 
+With ``g`` and the budget known, the propagator asks the prices only the
+threshold question (:meth:`~mocct_smt.bounds.prices.StepPrices.threshold`):
+which operations are over ``B − g``, whether the state is, and the price of
+each operation within it (for the ranking; those over it are ranked last, and
+cut). :mod:`mocct_smt.bounds.threshold` answers it robot by robot, pricing
+only the steps made of units each within the budget alone, with the answers
+of pricing every step (``pricing="enumerate"``, the reference); a refuted
+state's learned bound is then a lower bound on its ``h1`` rather than ``h1``
+itself (admissible all the same).
+
 Sound: in a model with those literals, the plan's true cost is at least ``g``
 plus the true cost of the rest, which is at least the price (the proof of
 :class:`StepPrices`); its encoded cost is at least the true cost times the

@@ -81,7 +81,7 @@ def test_a_solve_keeps_its_time_limit_when_one_expansion_is_slow(monkeypatch: py
     """Tests solve(..., 'smt', time_limit) through the dives with a slow heuristic: it ends on time, honestly."""
     fast = heuristic.astar_heuristic
     calls: list[int] = []
-    monkeypatch.setattr(heuristic, "astar_heuristic", lambda inst: _slow(fast(inst), calls))
+    monkeypatch.setattr(heuristic, "astar_heuristic", lambda inst, core="python": _slow(fast(inst, core), calls))
     r = solve(_six_objects(), "smt", time_limit=1.5)
     assert len(calls) < 2 * NEXT_STATES  # not two whole expansions: each stopped at the limit
     assert r.stats["time_s"] < 30
