@@ -197,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run every column on every instance; write the CSV and the table; exit 1 if proven optima disagree."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--base", type=Path, required=True, help="a directory holding the baseline mocct_smt package")
-    ap.add_argument("--n", type=int, nargs="+", default=[6, 8])
+    ap.add_argument("--n", type=int, nargs="*", default=[6, 8])
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--no-scenarios", action="store_true")

@@ -508,13 +508,21 @@ class StateBoundPropagator(z3.UserPropagateBase):
         if g is not None and self._over_budget(g + h):
             self._refute(t)
             return None
-        if g is not None and self.budget is not None:
+        if g is not None and self.budget is not None and self.prices.pricing == "threshold":
             return self._cut_by_threshold(t, state, h, g)
         priced = self.prices.prices(state, self.horizon - t)
         if priced is None:
             return h  # too many steps to price: the heuristic alone
         h1, per_op = priced
         self._rank(t, per_op)
+        if g is None or self.budget is None:
+            return h1
+        # pricing="enumerate": the engine as it was, every step priced (the reference)
+        if h1 == inf or self._over_budget(g + h1):
+            self._refute(t)
+            return None
+        if t < len(self.step_ops):
+            self._cut_priced(t, g, per_op)
         return h1
 
     def _cut_by_threshold(self, t: int, state: State, h: float, g: float) -> float | None:
@@ -553,6 +561,22 @@ class StateBoundPropagator(z3.UserPropagateBase):
                 why = z3compat.Justification(self, self._path_reasons(t))
             self.cuts += 1
             why.propagate(neg)
+
+    def _cut_priced(self, t: int, g: float, per_op: dict[Operation, float]) -> None:
+        """Propagate false every action of step ``t`` whose price exceeds the budget left after ``g`` (every price known)."""
+        assert self.budget is not None
+        fixed = self.act_fixed
+        limit = (self.budget + self._slack() + 1) / self.scale - g  # a price at or above it is cut
+        why: z3compat.Justification | None = None
+        for op, (key, _, neg) in self.step_ops[t].items():
+            w = per_op.get(op)
+            if w is None or fixed.get(key) is False:
+                continue  # no step from here contains it (the encoding refutes it), or refuted
+            if w >= limit and (w == inf or self._over_budget(g + w)):
+                if why is None:
+                    why = z3compat.Justification(self, self._path_reasons(t))
+                self.cuts += 1
+                why.propagate(neg)
 
     def _merge_cut(self, t: int, state: State) -> bool:
         """Refute states ``t−2, t−1, t`` when one step from ``t−2`` to ``t`` costs no more than the two."""
