@@ -251,6 +251,7 @@ class StepPrices:
         if got is None:
             got = self._tables[s] = self._table_class(self.inst, s, self.guard)
             self._account(1 + 2 * len(got.rows))  # its rows, and the states of its units alone
+        got.guard = self.guard  # the deadline in force now (a dive's is tighter than the solve's)
         return got
 
     def threshold(self, s: State, left: int, g: float, budget: int, scale: int, slack: int) -> Answer | None:

@@ -194,7 +194,7 @@ class UnitTable:
         self.state = state
         self.n = inst.n_robots
         self.combine_max = inst.combine is Combine.MAX
-        self.guard = deadline
+        self.guard = deadline  # asked while it works; the caller may set the one in force
         options = unit_options(inst, state, deadline)
         objs_at = _objects_at(state)
         # per robot, the units it comes first in, in successors()' order, with their rows

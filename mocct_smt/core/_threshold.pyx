@@ -78,7 +78,7 @@ cdef class CUnitTable:
     cdef readonly object state
     cdef readonly list rows      # the Operation of each row, in the table's order
     cdef list lengths            # each row's robots' path lengths (a tuple)
-    cdef object guard
+    cdef public object guard  # the deadline asked while it works (StepPrices sets the one in force)
     cdef int n, n_obj, nrows, n_units
     cdef bint combine_max
     cdef double* cost

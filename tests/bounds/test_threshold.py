@@ -29,6 +29,7 @@ from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.bounds.threshold import Budget, UnitTable
 from mocct_smt.core import CUnitTable
 from mocct_smt.deadline import Deadline
+from mocct_smt.generate import generate_instance
 from mocct_smt.model import Instance
 from mocct_smt.steps import State, initial_state, is_goal, successors
 
@@ -179,3 +180,21 @@ def test_both_pricings_prove_the_same_optimum(i: int) -> None:
     if ref.status is Status.OPTIMAL:
         assert got.stats["scaled_cost"] == ref.stats["scaled_cost"]
         assert got.cost == pytest.approx(ref.cost, rel=1e-9)
+
+
+@pytest.mark.parametrize("core", ["python", "compiled"])
+def test_a_passed_deadline_stops_the_threshold_question(core: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that the deadline in force when the propagator asks (a fake clock past its instant) ends the query with DeadlineReached."""
+    from mocct_smt import deadline as deadline_module
+    from mocct_smt.errors import DeadlineReached
+
+    inst = Instance.from_dict(generate_instance(4, 2, 0), source="<fig5 n4>")
+    h = astar_heuristic(inst)
+    prices = StepPrices(inst, h, steps_lower_bound(inst), pricing="threshold", core=core)
+    s0 = initial_state(inst)
+    first = prices.threshold(s0, inst.horizon, 0.0, 10**9, SCALE, 1)  # the table is built in time
+    assert first is not None and first.alive and first.kept
+    monkeypatch.setattr(deadline_module, "clock", lambda: 100.0)
+    prices.guard = Deadline(at=50.0)  # as StepPrices.until installs a dive's deadline
+    with pytest.raises(DeadlineReached):
+        prices.threshold(s0, inst.horizon, 0.0, 10**9, SCALE, 1)
