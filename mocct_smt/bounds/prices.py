@@ -124,6 +124,7 @@ class StepPrices:
         self._entries = 0  # steps, next states, parent links and step counts held (_account)
         # per state: its unit options for the threshold question
         self._tables: dict[State, Any] = {}
+        self._step_costs: dict[tuple[State, State], float | None] = {}  # step_cost() by the tables
         # the heuristic's lazy form, where it has one (AstarHeuristic.at_least)
         self._at_least: Any = getattr(h, "at_least", None)
         self._exact_h: dict[State, float] = {}  # the full heuristic of the states the tables met
@@ -186,6 +187,7 @@ class StepPrices:
         if len(self._expanded) >= _MAX_MEMO or self._entries > _MAX_ENTRIES:
             self._expanded.clear()
             self._tables.clear()
+            self._step_costs.clear()
             self._prices.clear()
             self._needs.clear()
             self._learned.clear()
@@ -224,8 +226,14 @@ class StepPrices:
                 return None
             cheapest = got[0].get(nxt)
             return None if cheapest is None else cheapest[0]
+        key = (s, nxt)
+        if key in self._step_costs:
+            return self._step_costs[key]
         steps = self._steps_to(s, nxt)
-        return None if not steps else min(c for c, _ in steps)
+        least = None if not steps else min(c for c, _ in steps)
+        self._account(1)
+        self._step_costs[key] = least  # the propagator asks it for every state of every path
+        return least
 
     def steps_between(self, s: State, nxt: State) -> list[Step] | None:
         """Every step from ``s`` to ``nxt`` (None: there is none, or ``s`` has more than ``max_steps``)."""
