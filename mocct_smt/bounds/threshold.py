@@ -70,6 +70,7 @@ from contextlib import suppress
 from math import floor, inf
 from typing import Any, NamedTuple
 
+from ..core.answer import Answer
 from ..deadline import Deadline
 from ..model import Combine, Instance
 from ..steps import Operation, State, Step, _apply_unit, _objects_at, _option_masks, unit_options
@@ -80,30 +81,6 @@ __all__ = ["Answer", "Budget", "UnitTable"]
 MARGIN = 1e-9
 #: States whose full heuristic :meth:`UnitTable.query` keeps before it forgets them all.
 MAX_EXACT = 200_000
-
-
-class Answer(NamedTuple):
-    """What :meth:`UnitTable.query` answers.
-
-    Attributes
-    ----------
-    alive
-        Whether some step out of the state passes the budget (else the state is refuted).
-    h1
-        ``h1(s, L)`` when ``alive`` (the enumeration's value); otherwise a lower bound on it.
-    kept
-        Every operation some step of which passes the operation test, with its exact price.
-    cut
-        The operations of the state's units that fail it (the ones to cut).
-    priced
-        The steps priced (a measure of the work).
-    """
-
-    alive: bool
-    h1: float
-    kept: dict[Operation, float]
-    cut: list[Operation]
-    priced: int
 
 
 class Budget(NamedTuple):

@@ -1,9 +1,10 @@
 from collections.abc import Callable
 
-from ..bounds.threshold import Answer, Budget
+from ..bounds.threshold import Budget
 from ..deadline import Deadline
 from ..model import Instance
 from ..steps import Operation, State, Step
+from .answer import Answer
 
 class CUnitTable:
     state: State

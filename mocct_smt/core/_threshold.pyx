@@ -23,12 +23,12 @@ from libc.stdint cimport uint64_t
 from libc.stdlib cimport free, malloc
 
 from ..steps import State, unit_options
+from .answer import Answer
 
 cdef double INF = float("inf")
 cdef double MARGIN = 1e-9
 cdef Py_ssize_t MAX_EXACT = 200_000
 cdef object _tuple_new = tuple.__new__
-cdef object _Answer = None
 
 # what the walk does at each step it reaches
 cdef enum:
@@ -40,15 +40,6 @@ cdef enum:
 cdef enum:
     UNIT = 0
     STEP = 1
-
-
-cdef object _answer_class():
-    """:class:`mocct_smt.bounds.threshold.Answer`, imported on first use (bounds imports core)."""
-    global _Answer
-    if _Answer is None:
-        from ..bounds.threshold import Answer
-        _Answer = Answer
-    return _Answer
 
 
 cdef class CUnitTable
@@ -555,7 +546,7 @@ cdef class CUnitTable:
         alive = self.best_alive < INF
         h1 = self.best_alive if alive else (self.best_any if self.best_any < floor_bound else floor_bound)
         cut = [op for op in self.rows if op not in kept]
-        return _answer_class()(alive, h1, kept, cut, self.priced)
+        return Answer(alive, h1, kept, cut, self.priced)
 
     cdef double _unit_bound(self, double c, double v):
         """A unit's bound on every step containing it, less the margin (the module docstring's f(u))."""
