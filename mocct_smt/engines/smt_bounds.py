@@ -59,6 +59,16 @@ propagator uses that budget as a branch and bound does:
 * the prices also steer: step ``t``'s actions are decided cheapest price
   first, so the first plans z3 finds are the greedy ones.
 
+With ``g`` and the budget known, the propagator asks the prices only the
+threshold question (:meth:`~mocct_smt.bounds.prices.StepPrices.threshold`):
+which operations are over ``B − g``, whether the state is, and the price of
+each operation within it (for the ranking; those over it are ranked last, and
+cut). :mod:`mocct_smt.bounds.threshold` answers it robot by robot, pricing
+only the steps made of units each within the budget alone, with the answers
+of pricing every step (``pricing="enumerate"``, the reference); a refuted
+state's learned bound is then a lower bound on its ``h1`` rather than ``h1``
+itself (admissible all the same).
+
 Sound: in a model with those literals, the plan's true cost is at least ``g``
 plus the true cost of the rest, which is at least the price (the proof of
 :class:`StepPrices`); its encoded cost is at least the true cost times the
@@ -221,7 +231,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
         self.horizon = 0
         self.memo: dict[State, tuple[float, int]] = {}
         # steering: each step's action literals, cheapest first, and which are fixed
-        self.step_acts: list[list[Any]] = []
+        self.step_acts: list[list[tuple[int, Any]]] = []  # (ast key, literal), keyed once
         self.act_step: dict[int, int] = {}
         self.act_fixed: dict[int, bool] = {}  # fixed action literals (ast key) and their values
         # branch and bound, per step: operation -> (ast key, literal, its negation)
@@ -237,6 +247,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
         self.pruned = 0
         self.cuts = 0
         self.merges = 0
+        self.priced_steps = 0  # steps priced by the threshold question (a measure of its work)
         self.error: BaseException | None = None  # raised inside a callback
         if steer:
             self.add_decide(self._decide)
@@ -281,7 +292,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
             if isinstance(v, bool):
                 continue
             key = z3compat.ast_key(v)
-            self.step_acts[t].append(v)
+            self.step_acts[t].append((key, v))
             self.act_step[key] = t
             self.exprs[key] = v
             self.add(v)
@@ -397,6 +408,7 @@ class StateBoundPropagator(z3.UserPropagateBase):
     # -------------------------------------------------- steering
     def _steer(self, e: Any) -> None:
         """Split on the first unfixed action literal of the first step whose next state is open."""
+        fixed = self.act_fixed
         for t, acts in enumerate(self.step_acts):
             nxt = t + 1
             if nxt < len(self.states) and self.states[nxt].complete():
@@ -404,28 +416,40 @@ class StateBoundPropagator(z3.UserPropagateBase):
             order = self.order[t] if t < len(self.order) else None
             if order is not None:
                 for key, v in order:
-                    if key not in self.act_fixed:
+                    if key not in fixed:
                         if not v.eq(e):
                             self.next_split(v, 0, 1)
                         return
-            for v in acts:
-                if z3compat.ast_key(v) not in self.act_fixed:
+            for key, v in acts:
+                if key not in fixed:
                     if not v.eq(e):
                         self.next_split(v, 0, 1)
                     return
             return
 
-    def _rank(self, t: int, per_op: dict[Operation, float]) -> None:
-        """Steer step ``t`` by the prices: its cheapest actions first (best-first children)."""
+    def _rank(self, t: int, per_op: dict[Operation, float], over: list[Operation] | None = None) -> None:
+        """Steer step ``t`` by the prices: its cheapest actions first (best-first children).
+
+        ``over``: the operations over the budget (their prices unknown, all
+        above those of ``per_op``, which then holds the others only), ranked
+        last; the budget cuts them before z3 decides again.
+        """
         if not self.steer or t >= len(self.step_ops):
             return
-        ranked = sorted(
-            (w, key, v) for op, (key, v, _) in self.step_ops[t].items()
-            if (w := per_op.get(op)) is not None and w < inf
-        )
+        ops = self.step_ops[t]
+        if over is None:
+            ranked = sorted(
+                (w, key, v) for op, (key, v, _) in ops.items()
+                if (w := per_op.get(op)) is not None and w < inf
+            )
+        else:  # the few within the budget: look them up rather than scan the step's actions
+            ranked = sorted((w, got[0], got[1]) for op, w in per_op.items() if (got := ops.get(op)) is not None)
+        order = [(key, v) for _, key, v in ranked]
+        if over:
+            order.extend((got[0], got[1]) for op in over if (got := ops.get(op)) is not None)
         while len(self.order) <= t:
             self.order.append(None)
-        self.order[t] = [(key, v) for _, key, v in ranked]
+        self.order[t] = order
 
     # -------------------------------------------------- the bound
     def _bound(self, t: int, st: _PartialState) -> None:
@@ -473,13 +497,19 @@ class StateBoundPropagator(z3.UserPropagateBase):
 
         ``h`` is the heuristic of ``state``. Returns None when ``state`` is
         refuted, else ``h1(state)`` (the state is expanded only when
-        ``h`` does not refute it, as a forward search would).
+        ``h`` does not refute it, as a forward search would). With the path
+        cost and the budget known, the prices answer the threshold question
+        alone (:meth:`~mocct_smt.bounds.prices.StepPrices.threshold`: which
+        actions are over the budget, robot by robot); without them, every
+        action is priced.
         """
         assert self.prices is not None
         g = self._path_cost(t, state) if self.budget is not None and self.goal_fixed else None
         if g is not None and self._over_budget(g + h):
             self._refute(t)
             return None
+        if g is not None and self.budget is not None and self.prices.pricing == "threshold":
+            return self._cut_by_threshold(t, state, h, g)
         priced = self.prices.prices(state, self.horizon - t)
         if priced is None:
             return h  # too many steps to price: the heuristic alone
@@ -487,20 +517,53 @@ class StateBoundPropagator(z3.UserPropagateBase):
         self._rank(t, per_op)
         if g is None or self.budget is None:
             return h1
+        # pricing="enumerate": the engine as it was, every step priced (the reference)
         if h1 == inf or self._over_budget(g + h1):
             self._refute(t)
             return None
         if t < len(self.step_ops):
-            self._cut_actions(t, g, per_op)
+            self._cut_priced(t, g, per_op)
         return h1
+
+    def _cut_by_threshold(self, t: int, state: State, h: float, g: float) -> float | None:
+        """:meth:`_cut` with the path cost ``g`` known: rank the actions within the budget, cut the others."""
+        assert self.prices is not None and self.budget is not None
+        got = self.prices.threshold(state, self.horizon - t, g, self.budget, self.scale, self._slack())
+        if got is None:
+            return h  # too many steps to price: the heuristic alone
+        self.priced_steps += got.priced
+        self._rank(t, got.kept, got.cut)
+        if not got.alive:
+            self._refute(t)
+            return None
+        if t < len(self.step_ops) and got.cut:
+            self._cut_actions(t, got.cut)
+        return got.h1
 
     def _over_budget(self, cost: float) -> bool:
         """A true cost of ``cost`` is above the budget in scaled units, rounding allowed for."""
         assert self.budget is not None
         return floor(cost * self.scale) - self._slack() > self.budget
 
-    def _cut_actions(self, t: int, g: float, per_op: dict[Operation, float]) -> None:
-        """Propagate false every action of step ``t`` whose price exceeds the budget left after ``g``."""
+    def _cut_actions(self, t: int, cut: list[Operation]) -> None:
+        """Propagate false every action of step ``t`` whose price exceeds the budget left (the operations ``cut``)."""
+        fixed = self.act_fixed
+        ops = self.step_ops[t]
+        why: z3compat.Justification | None = None
+        for op in cut:
+            got = ops.get(op)
+            if got is None:
+                continue  # not encoded (its twin is, by the symmetry breaking)
+            key, _, neg = got
+            if fixed.get(key) is False:
+                continue  # refuted already
+            if why is None:
+                why = z3compat.Justification(self, self._path_reasons(t))
+            self.cuts += 1
+            why.propagate(neg)
+
+    def _cut_priced(self, t: int, g: float, per_op: dict[Operation, float]) -> None:
+        """Propagate false every action of step ``t`` whose price exceeds the budget left after ``g`` (every price known)."""
         assert self.budget is not None
         fixed = self.act_fixed
         limit = (self.budget + self._slack() + 1) / self.scale - g  # a price at or above it is cut
@@ -549,11 +612,11 @@ class StateBoundPropagator(z3.UserPropagateBase):
         if key in self.scaled_memo:
             return self.scaled_memo[key]
         assert self.prices is not None and self.step_units is not None
-        expanded = self.prices.expand(a)
+        steps = self.prices.steps_between(a, c)
         got: int | None = None
-        if expanded is not None and c in expanded[0]:
+        if steps:
             step_units = self.step_units
-            got = min(step_units(a, step) for _, nxt, step in expanded[1] if nxt == c)
+            got = min(step_units(a, step) for step in steps)
         if len(self.scaled_memo) >= _MAX_MEMO:
             self.scaled_memo.clear()
         self.scaled_memo[key] = got
