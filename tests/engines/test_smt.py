@@ -7,6 +7,7 @@ from typing import Any
 
 import pytest
 
+from mocct_smt import deadline as deadline_module
 from mocct_smt import solve
 from mocct_smt.cli import main
 from mocct_smt.engines.smt import CLOSE_TOLERANCE
@@ -264,7 +265,6 @@ def test_model_cancelled_at_the_deadline_is_a_time_limit(monkeypatch: pytest.Mon
 
     import z3
 
-    from mocct_smt import deadline as deadline_module
     from mocct_smt.encode import Encoding
     from mocct_smt.generate import generate_instance
 
@@ -418,6 +418,9 @@ def test_ctrl_c_during_the_dives_returns_the_best_plan_so_far(monkeypatch: pytes
         return real(self, *args, **kwargs)
 
     monkeypatch.setattr(StepPrices, "dive", interrupted)
+    # a frozen clock: the dives' own time (a share of the limit) never runs out before the second dive, however
+    # slow the machine (on the real clock, a first dive past that share left no second one to interrupt)
+    monkeypatch.setattr(deadline_module, "clock", lambda: 0.0)
     inst = Instance.from_dict(generate_instance(6, 2, 0))  # combine max: the first dive finds a plan, not the optimum
     got = solve(inst, "smt", time_limit=120)
     ref = solve(inst, "astar", time_limit=120)
