@@ -34,6 +34,12 @@ shortest paths; Euclidean distances are one), so no premise states it.
 * :data:`ROBOTS_AT_DEPOT`: every robot starts on the first goal site
   that every object the goal requires to move may end at (with
   :data:`AT_ONE_DEPOT`, the depot).
+* :data:`ONE_TOUR`: one robot, whose solo capacity holds every object
+  the goal requires to move at once. The only premise under which the
+  routing bound fixes every customer's degree at 2 (its TSP branch): with
+  several robots, or a capacity that forces several trips, a plan can
+  beat every plan that visits each customer once (the counterexample in
+  docs/ROUTING_BOUNDS.md, ``tests/data/routing/transfer-beats-cvrp.yaml``).
 """
 
 from __future__ import annotations
@@ -49,6 +55,7 @@ __all__ = [
     "AT_ONE_DEPOT",
     "BUNDLES_OF_THREE",
     "HULLS_METRIC",
+    "ONE_TOUR",
     "PREMISES",
     "ROBOTS_AT_DEPOT",
     "SKIMS_ON_HULL",
@@ -188,6 +195,18 @@ def _robots_at_depot(inst: Instance) -> bool:
     return site is not None and all(r.start == site for r in inst.robots)
 
 
+def _one_tour(inst: Instance) -> bool:
+    if inst.n_robots != 1 or not inst.mode.allows_solo:
+        return False
+    req = site_requirements(inst)
+    if req.impossible:
+        return False
+    start = [o.site for o in inst.objects]
+    units = inst.mass_units
+    moving = sum(units[o] for o, sites in req.allowed.items() if start[o] not in sites)
+    return moving <= inst.solo_capacity_units[0]
+
+
 HULLS_METRIC = Premise(
     "hulls-metric",
     "hull perimeters and dist obey one triangle inequality wherever a pair may skim two sites",
@@ -209,6 +228,9 @@ AT_ONE_DEPOT = Premise(
 ROBOTS_AT_DEPOT = Premise(
     "robots-at-depot", "every robot starts on the first goal site every object to move may end at", _robots_at_depot
 )
+ONE_TOUR = Premise(
+    "one-tour", "one robot, whose solo capacity holds every object the goal requires to move at once", _one_tour
+)
 
 #: Every premise, by name.
 PREMISES: dict[str, Premise] = {
@@ -222,6 +244,7 @@ PREMISES: dict[str, Premise] = {
         SUM_OF_WALKS,
         AT_ONE_DEPOT,
         ROBOTS_AT_DEPOT,
+        ONE_TOUR,
     )
 }
 

@@ -64,7 +64,8 @@ the walk's end have odd degree. In the union of ``k`` robots' walks, at most
 **One robot.** Its last tow of customers ends at the depot (after it every
 customer is where it stays), so its truncated walk is closed: every degree
 is even and the support is connected through the depot (which the cuts
-already imply). When its capacity holds every customer at once, the cuts
+already imply). When its capacity holds every customer at once
+(:data:`~.premises.ONE_TOUR`), the cuts
 say only x(δ(U)) ≥ 2, and a closed walk through the depot and the customers
 in a metric can be shortcut (skipping repeated sites and other sites) to a
 Hamiltonian cycle on them of no greater length. So the walk is at least the
@@ -91,14 +92,16 @@ round held (:class:`~.relaxation.CutLP`). The separators are heuristics
 **What is not assumed: degrees.** CVRP's two-index formulation fixes
 x(δ({i})) = 2 (every customer is visited once), and with it the
 relaxation is markedly stronger (P-n16-k8: 450 against 440, P-n20-k2: 216
-against 215). It would hold here if "MOCCT ≥ CVRP" held: that every plan's
-walks are at least the CVRP optimum of the same sites, masses and
-capacity, so that the CVRP's bound is the MOCCT's. That is not proven, and
-not assumed: a robot may tow a bundle to a customer's site and leave it for
-another robot to take on (a *transfer*), and the exchange arguments that
-would remove transfers fail where both robots collect more after the
-transfer site than one tow can carry; see docs/ROUTING_BOUNDS.md for the
-statement, the failed arguments and the search for a counterexample.
+against 214). It would hold if "MOCCT ≥ CVRP" held (every plan's walks at
+least the CVRP optimum of the same sites, masses and capacity), and that is
+false, even with one robot: a robot may tow a bundle to a customer's site on
+its way elsewhere and leave it there for a later tow to take on (a *drop*),
+so that the customer rides in a tow whose route never visits its site
+(``tests/data/routing/transfer-beats-cvrp.yaml``: exact's optimum 63.32,
+the CVRP optimum 64.37). Drops are the only way to beat the CVRP (a plan
+without one is a set of CVRP routes), and the degree equations are imposed
+only where no drop can pay: one robot whose capacity holds every customer
+(:data:`~.premises.ONE_TOUR`, the TSP above). See docs/ROUTING_BOUNDS.md.
 
 Numerics: HiGHS's values carry its tolerances, so a solved value ``v`` is
 lowered by 1e-6·max(1, |v|); when every edge costs a whole number, so does
@@ -125,7 +128,7 @@ from ..model import Instance
 from ..routing.view import RoutingView, routing_view
 from .cuts import TOLERANCE, violated_capacity_cuts, violated_subtour_cuts
 from .network import RouteNetwork, route_network
-from .premises import AT_ONE_DEPOT, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise
+from .premises import AT_ONE_DEPOT, ONE_TOUR, ROBOTS_AT_DEPOT, SOLO_ONLY, SUM_OF_WALKS, Premise
 from .relaxation import CutLP, Outcome, Relaxation, Shape
 
 __all__ = [
@@ -225,7 +228,7 @@ def routing_lower_bound(
         return RoutingBound(0.0, "empty", True)
     hooks = inst.costs.hook * view.n
     start = RoutingBound(hooks + farthest_customer_bound(inst, view), "farthest", False)
-    if inst.n_robots == 1 and sum(view.demand) <= view.capacity[0] and view.n < TSP_MILP_NODES:
+    if ONE_TOUR.holds(inst) and view.n < TSP_MILP_NODES:  # the only premise that fixes degrees at 2
         found = tsp_tour_bound(route_network(inst, view, other_sites=False), deadline=deadline)
     else:
         net = route_network(inst, view, other_sites=True)

@@ -2,16 +2,20 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import random
 import time
+from pathlib import Path
 from typing import Any
 
 import pytest
+from more_itertools import set_partitions
 
-from mocct_smt import Instance, Status, solve
+from mocct_smt import Instance, Status, load_instance, solve
 from mocct_smt.bounds import failing_premises, obtain
 from mocct_smt.bounds.network import route_network
+from mocct_smt.bounds.premises import ONE_TOUR
 from mocct_smt.bounds.routing import RoutingBound, routing_lower_bound, tsp_tour_bound
 from mocct_smt.deadline import Deadline
 from mocct_smt.routing import routing_view
@@ -163,3 +167,55 @@ def test_lp_bound_is_below_the_optimum_too() -> None:
     lp = routing_lower_bound(inst, integral=False)
     assert lp.kind == "rci-lp" and lp.exact
     assert lp.value <= routing_lower_bound(inst).value <= _optimum(inst) + 1e-9
+
+
+TRANSFER = Path(__file__).resolve().parents[1] / "data" / "routing" / "transfer-beats-cvrp.yaml"
+
+
+def _cvrp_optimum(inst: Instance) -> float:
+    """The CVRP optimum of a pure view by brute force: every partition into groups that fit, every tour of each."""
+    view = routing_view(inst)
+    assert view is not None
+    d, cap = inst.dist, max(view.capacity)
+
+    def tour(group: tuple[int, ...]) -> float:
+        return min(sum(d[a][b] for a, b in itertools.pairwise([view.depot, *p, view.depot])) for p in itertools.permutations(group))
+
+    best = math.inf
+    for part in set_partitions(range(view.n)):
+        if all(sum(view.demand[i] for i in g) <= cap for g in part):
+            best = min(best, sum(tour(tuple(view.customers[i] for i in g)) for g in part))
+    return best
+
+
+def test_a_drop_beats_the_cvrp_and_no_degree_equation_is_imposed() -> None:
+    """Tests the counterexample to "MOCCT ≥ CVRP": exact's optimum is below the CVRP optimum, the bound below exact's.
+
+    The optimum drops customer ``s`` at ``t`` (a tow into ``t`` whose robot then
+    leaves empty), so the tow that takes ``s`` to the depot starts from ``t``;
+    the premise one-tour fails, so the degree-2 tour model is not used.
+    """
+    inst = load_instance(TRANSFER)
+    result = solve(inst, "exact")
+    assert result.status is Status.OPTIMAL and result.cost is not None and result.steps is not None
+    tows = [(op.sources[0], op.dest) for step in result.steps for op in step]
+    index = inst.site_index
+    s, t, depot = index["s"], index["t"], index["depot"]
+    assert tows[0] == (s, t) and tows[1][0] != t  # the drop
+    assert _cvrp_optimum(inst) == pytest.approx(64.3737, abs=1e-3)
+    assert result.cost == pytest.approx(63.3238, abs=1e-3)
+    assert [p.name for p in failing_premises(inst, "routing")] == []
+    assert not ONE_TOUR.holds(inst) and tows[-1][1] == depot
+    bound = routing_lower_bound(inst)
+    assert bound.kind != "tsp-milp" and bound.value <= result.cost + 1e-9
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_one_tour_premise_is_the_tsp_branch(seed: int) -> None:
+    """Tests that the degree-2 tour model runs exactly where one-tour holds: one robot, capacity for all."""
+    n = 3 + seed % 3
+    robots, capacity = (1, 3 * n) if seed % 2 == 0 else (1 + seed % 3 // 2, 3)
+    inst = _routing(600 + seed, n, robots, capacity)
+    holds = ONE_TOUR.holds(inst)
+    assert holds == (robots == 1 and capacity >= 3 * n)
+    assert (routing_lower_bound(inst).kind == "tsp-milp") == holds
