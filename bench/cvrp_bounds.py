@@ -47,9 +47,10 @@ _CHILD = """
 import json, sys, time
 from mocct_smt.bounds.catalog import obtain
 from mocct_smt import load_instance
+from mocct_smt.deadline import Deadline, clock
 inst = load_instance(sys.argv[1])
 t0 = time.perf_counter()
-b = obtain(inst, "routing", deadline=t0 + float(sys.argv[2]))
+b = obtain(inst, "routing", deadline=Deadline(clock() + float(sys.argv[2])))
 t = time.perf_counter() - t0
 print(json.dumps({"customers": inst.n_objects, "bound": None if b is None else b.value, "kind": None if b is None else b.kind,
                   "exact": None if b is None else b.exact, "time_s": round(t, 3)}))

@@ -26,7 +26,12 @@ Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
   supernode (the components of the edges of value 1 or more, which the
   relaxation tends to keep together), by the node most strongly joined to
   the set: each seed gives its most violated set along the way (*greedy
-  growing*, all seeds at once, vectorised).
+  growing*, all seeds at once, vectorised);
+* *large* sets: the rest of the graph beside a set grown greedily around
+  the depot, and beside every candidate above. With degrees not fixed
+  (:mod:`.routing` says why they cannot be) the cut of a set is not the
+  cut of its complement, and at the LP's fixed point the most violated
+  sets (found by an exact separation MILP on E-n101-k8) hold most customers.
 """
 
 from __future__ import annotations
@@ -52,6 +57,9 @@ FRACTIONAL_SCALES = (1.0, 0.9, 0.8, 0.7)
 
 #: Rounds of single-node moves that :func:`_improved` tries on each candidate set.
 LOCAL_ROUNDS = 3
+
+#: :func:`_depot_sets` seeds the depot with each of this many customers most strongly joined to it (and alone).
+DEPOT_SEEDS = 16
 
 
 def violated_capacity_cuts(
@@ -88,12 +96,14 @@ def violated_capacity_cuts(
     for threshold in (0.0, 0.5, 1.0 - TOLERANCE):
         offer(_components(w, threshold))
     candidates: list[frozenset[int]] = []
-    for finder in (_fractional_cut, _greedy_sets, _customer_cuts):
+    for finder in (_fractional_cut, _greedy_sets, _depot_sets, _customer_cuts):
         if _expired(deadline):
             break
         sets = finder(net, w, deadline)
         offer(sets)
         candidates += sets
+    if not _expired(deadline):
+        offer(_complements(net, [*candidates, *found]))
     if not _expired(deadline):
         offer(_improved(net, w, [*candidates, *found]))
     return list(found)
@@ -240,6 +250,56 @@ def _greedy_sets(net: RouteNetwork, w: npt.NDArray[np.float64], deadline: Deadli
             best[i] = v
             best_set[i] = frozenset(np.flatnonzero(inside[i]).tolist())
     return [s for s in best_set if s is not None]
+
+
+def _depot_sets(net: RouteNetwork, w: npt.NDArray[np.float64], deadline: Deadline) -> list[frozenset[int]]:
+    """Large sets: grow a set ``T`` around the depot greedily; each seed's most violated rest ``U = V − T``.
+
+    Without degree equations the cut of a large ``U`` (most customers) is not
+    the cut of its small complement, and at the LP's fixed point the most
+    violated sets are often large (the rest of the graph once a few
+    customers near the depot are taken out). x(δ(U)) = x(δ(T ∪ {0})) and
+    m(U) = M − m(T), so growing ``T`` by the node most strongly joined to
+    ``T ∪ {0}`` scores every such ``U`` on the way. Seeds: the depot alone
+    and with each of its :data:`DEPOT_SEEDS` most strongly joined customers.
+    """
+    n = net.n_nodes
+    demand = np.array(net.demand, dtype=np.float64)
+    total = float(demand.sum())
+    near = [int(v) for v in np.argsort(-w[0], kind="stable")[:DEPOT_SEEDS] if v and w[0, v] > TOLERANCE]
+    seeds = [[0], *([0, v] for v in near)]
+    k = len(seeds)
+    inside = np.zeros((k, n), dtype=bool)
+    for i, seed in enumerate(seeds):
+        inside[i, seed] = True
+    deg = w.sum(axis=1)
+    joined = inside.astype(np.float64) @ w
+    cut = inside @ deg - np.einsum("kn,kn->k", joined, inside)
+    mass = inside @ demand
+    best = np.full(k, TOLERANCE)
+    best_set: list[frozenset[int] | None] = [None] * k
+    rows = np.arange(k)
+    for step in range(n - 1):
+        if step:  # the seeds themselves are scored first
+            if _expired(deadline) or inside.all(axis=1).any():
+                break
+            pick = np.argmax(np.where(inside, -np.inf, joined), axis=1)
+            cut += deg[pick] - 2.0 * joined[rows, pick]
+            mass += demand[pick]
+            inside[rows, pick] = True
+            joined += w[pick]
+        left = total - mass
+        viol = np.where(left > 0, 2.0 * np.ceil(left / net.capacity - 1e-12), 0.0) - cut
+        for i in np.flatnonzero(viol > best):
+            best[i] = viol[i]
+            best_set[i] = frozenset(np.flatnonzero(~inside[i]).tolist())
+    return [u for u in best_set if u]
+
+
+def _complements(net: RouteNetwork, sets: list[frozenset[int]]) -> list[frozenset[int]]:
+    """The rest of the graph (depot excluded) beside each set: a different cut when degrees are not fixed."""
+    every = frozenset(range(1, net.n_nodes))
+    return [every - u for u in dict.fromkeys(sets) if u and len(u) < net.n_nodes - 1]
 
 
 def _improved(net: RouteNetwork, w: npt.NDArray[np.float64], sets: list[frozenset[int]]) -> list[frozenset[int]]:

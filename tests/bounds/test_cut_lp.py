@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import mocct_smt.deadline as deadline_module
+from mocct_smt.bounds import cuts as cuts_module
 from mocct_smt.bounds import routing as routing_module
 from mocct_smt.bounds.cuts import TOLERANCE, node_matrix, violated_capacity_cuts, violation
 from mocct_smt.bounds.network import RouteNetwork, bins_needed, route_network
@@ -166,3 +167,22 @@ def test_the_cut_load_by_matrix_products_is_the_crossing_sum(seed: int) -> None:
     )
     crossing = inside[:, tail] != inside[:, head]
     assert np.allclose(_cut_load(inside, y, tail, head), y @ crossing, rtol=0, atol=1e-12)
+
+
+def test_large_sets_beside_the_depot_are_separated() -> None:
+    """Tests that the large-set separator finds U = V − {1} when customer 1 takes four depot moves.
+
+    Four customers of mass 1, capacity 2; x: depot–1 four times, 1–2, 2–3,
+    3–4, 4–1 once. Every set holding customer 1 has its cut (at least 4
+    crossings for at most 2 trips), but U = {2, 3, 4} (mass 3: 2 trips) is
+    crossed twice: violated by 2, the rest beside T = {depot, 1}.
+    """
+    net = RouteNetwork(sites=(0, 1, 2, 3, 4), demand=(0, 1, 1, 1, 1), capacity=2,
+                       tail=np.array([0, 1, 2, 3, 1]), head=np.array([1, 2, 3, 4, 4]),
+                       cost=np.ones(5))
+    x = np.array([4.0, 1.0, 1.0, 1.0, 1.0])
+    w = node_matrix(net, x)
+    found = cuts_module._depot_sets(net, w, Deadline())
+    assert frozenset({2, 3, 4}) in found
+    assert violation(net, w, [frozenset({2, 3, 4})])[0] == pytest.approx(2.0)
+    assert frozenset({2, 3, 4}) in cuts_module._complements(net, [frozenset({1})])
