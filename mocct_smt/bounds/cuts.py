@@ -27,8 +27,9 @@ Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
   relaxation tends to keep together), by the node most strongly joined to
   the set: each seed gives its most violated set along the way (*greedy
   growing*, all seeds at once, vectorised);
-* *large* sets: the rest of the graph beside a set grown greedily around
-  the depot, and beside every candidate above. With degrees not fixed
+* *large* sets, once the families above find fewer than
+  :data:`LARGE_BELOW`: the rest of the graph beside a set grown greedily
+  around the depot, and beside every candidate above. With degrees not fixed
   (:mod:`.routing` says why they cannot be) the cut of a set is not the
   cut of its complement, and at the LP's fixed point the most violated
   sets (found by an exact separation MILP on E-n101-k8) hold most customers.
@@ -57,6 +58,9 @@ FRACTIONAL_SCALES = (1.0, 0.9, 0.8, 0.7)
 
 #: Rounds of single-node moves that :func:`_improved` tries on each candidate set.
 LOCAL_ROUNDS = 3
+
+#: The large sets are separated only when the other families find fewer violated sets than this.
+LARGE_BELOW = 8
 
 #: :func:`_depot_sets` seeds the depot with each of this many customers most strongly joined to it (and alone).
 DEPOT_SEEDS = 16
@@ -96,16 +100,20 @@ def violated_capacity_cuts(
     for threshold in (0.0, 0.5, 1.0 - TOLERANCE):
         offer(_components(w, threshold))
     candidates: list[frozenset[int]] = []
-    for finder in (_fractional_cut, _greedy_sets, _depot_sets, _customer_cuts):
+    for finder in (_fractional_cut, _greedy_sets, _customer_cuts):
         if _expired(deadline):
             break
         sets = finder(net, w, deadline)
         offer(sets)
         candidates += sets
     if not _expired(deadline):
-        offer(_complements(net, [*candidates, *found]))
-    if not _expired(deadline):
         offer(_improved(net, w, [*candidates, *found]))
+    if len(found) < LARGE_BELOW and not _expired(deadline):
+        # the large sets cost a growth per depot seed and a complement per candidate: asked once the rest run dry
+        large = [*_depot_sets(net, w, deadline), *_complements(net, [*candidates, *found])]
+        offer(large)
+        if not _expired(deadline):
+            offer(_improved(net, w, large))
     return list(found)
 
 
