@@ -2,7 +2,7 @@
 
 Usage::
 
-    .venv/bin/python bench/mocct_flows.py FILE.yaml [--integer-flows] [--limit 200] [--cut-seconds 60]
+    .venv/bin/python bench/mocct_flows.py FILE.yaml [--integer-flows | --lazy] [--limit 200] [--cut-seconds 60]
 
 The relaxation (docs/ROUTING_BOUNDS.md, "P-n16-k8 and P-n20-k2"): integer
 directed move counts ``x_ij`` between the depot and the customers; each
@@ -15,7 +15,10 @@ rounded capacity cuts that the routing bound's LP separates in
 ``--cut-seconds``, in both directions (at least ``b(U)`` moves out of and
 into every set ``U``). Every plan gives a feasible point of equal cost, so
 its optimum (or HiGHS's dual bound at the limit) is a lower bound on the
-MOCCT optimum. Prints one JSON line: the cut LP, HiGHS's status, its dual
+MOCCT optimum. With ``--lazy`` the customers whose flow HiGHS splits get
+integer flows and the MILP is solved again, until no flow splits (an
+integer point: then the bound is the relaxation's integer optimum). Prints a
+JSON line per solve and one at the end: the cut LP, HiGHS's status, its dual
 bound and incumbent, seconds. Not part of the package: too slow for the
 bound's share of a solve (30-110 s with real flows on P-n16-k8 and
 P-n20-k2 on the shared machine; with integer flows HiGHS does not close in
@@ -80,7 +83,7 @@ def cut_pool(net: RouteNetwork, seconds: float) -> tuple[float, list[frozenset[i
     return got[0].value, got[1]
 
 
-def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float) -> dict[str, object]:
+def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float, lazy: bool = False) -> dict[str, object]:
     inst = load_instance(path)
     view = routing_view(inst)
     assert view is not None and view.pure
@@ -114,23 +117,37 @@ def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float
         rows.add([(a, 1.0) for a, (i, j) in enumerate(arcs) if i in u and j not in u], need, np.inf)
         rows.add([(a, 1.0) for a, (i, j) in enumerate(arcs) if j in u and i not in u], need, np.inf)
     cost = np.concatenate([[d[net.sites[i]][net.sites[j]] for i, j in arcs], np.zeros(n_vars - a_n)])
-    integrality = np.concatenate([np.ones(a_n), np.full(n_vars - a_n, 1.0 if integer_flows else 0.0)])
+    whole = set(range(len(objs))) if integer_flows else set()
     t0 = time.perf_counter()
-    res = milp(cost, integrality=integrality, bounds=Bounds(0, np.inf), constraints=rows.constraint(n_vars),
-               options={"time_limit": limit, "mip_rel_gap": 1e-9})
-    return {"file": path.name, "integer_flows": integer_flows, "cut_lp": lp, "cuts": len(cuts), "status": int(res.status),
-            "dual_bound": getattr(res, "mip_dual_bound", None), "incumbent": res.fun,
-            "hooks": inst.costs.hook * view.n, "time_s": round(time.perf_counter() - t0, 1)}
+    constraint = rows.constraint(n_vars)
+    while True:
+        integrality = np.ones(n_vars)
+        integrality[a_n:] = [1.0 if o in whole else 0.0 for o in range(len(objs)) for _ in range(a_n)]
+        res = milp(cost, integrality=integrality, bounds=Bounds(0, np.inf), constraints=constraint,
+                   options={"time_limit": limit, "mip_rel_gap": 1e-9})
+        split = set()
+        if res.x is not None:
+            flows = res.x[a_n:].reshape(len(objs), a_n)
+            split = {o for o in range(len(objs)) if np.any(np.abs(flows[o] - np.round(flows[o])) > 1e-6)}
+        print(json.dumps({"whole": len(whole), "status": int(res.status), "dual_bound": getattr(res, "mip_dual_bound", None),
+                          "split": sorted(objs[o] for o in split), "time_s": round(time.perf_counter() - t0, 1)}), flush=True)
+        if not lazy or res.status != 0 or not split:
+            break
+        whole |= split  # (a MILP with more integer flows is a tighter relaxation, still valid)
+    return {"file": path.name, "integer_flows": integer_flows, "lazy": lazy, "whole": len(whole), "cut_lp": lp,
+            "cuts": len(cuts), "status": int(res.status), "dual_bound": getattr(res, "mip_dual_bound", None),
+            "incumbent": res.fun, "hooks": inst.costs.hook * view.n, "time_s": round(time.perf_counter() - t0, 1)}
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("file")
-    ap.add_argument("--integer-flows", action="store_true")
+    ap.add_argument("--integer-flows", action="store_true", help="every customer's flow integer")
+    ap.add_argument("--lazy", action="store_true", help="make the flows HiGHS splits integer, and solve again, until none splits")
     ap.add_argument("--limit", type=float, default=200.0)
     ap.add_argument("--cut-seconds", type=float, default=60.0)
     args = ap.parse_args(argv)
-    print(json.dumps(flow_bound(Path(args.file), args.integer_flows, args.limit, args.cut_seconds)), flush=True)
+    print(json.dumps(flow_bound(Path(args.file), args.integer_flows, args.limit, args.cut_seconds, args.lazy)), flush=True)
     return 0
 
 
