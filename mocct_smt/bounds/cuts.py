@@ -298,9 +298,9 @@ def _depot_sets(net: RouteNetwork, w: npt.NDArray[np.float64], deadline: Deadlin
             joined += w[pick]
         left = total - mass
         viol = np.where(left > 0, 2.0 * np.ceil(left / net.capacity - 1e-12), 0.0) - cut
-        for i in np.flatnonzero(viol > best):
-            best[i] = viol[i]
-            best_set[i] = frozenset(np.flatnonzero(~inside[i]).tolist())
+        for j in np.flatnonzero(viol > best):
+            best[j] = viol[j]
+            best_set[j] = frozenset(np.flatnonzero(~inside[j]).tolist())
     return [u for u in best_set if u]
 
 
