@@ -2,7 +2,8 @@
 
 Usage::
 
-    .venv/bin/python bench/mocct_flows.py FILE.yaml [--integer-flows | --lazy] [--limit 200] [--cut-seconds 60]
+    .venv/bin/python bench/mocct_flows.py FILE.yaml [--integer-flows | --lazy] [--whole SITE...] [--dump OUT.json]
+                                         [--limit 200] [--cut-seconds 60]
 
 The relaxation (docs/ROUTING_BOUNDS.md, "P-n16-k8 and P-n20-k2"): integer
 directed move counts ``x_ij`` between the depot and the customers; each
@@ -83,7 +84,8 @@ def cut_pool(net: RouteNetwork, seconds: float) -> tuple[float, list[frozenset[i
     return got[0].value, got[1]
 
 
-def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float, lazy: bool = False) -> dict[str, object]:
+def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float, lazy: bool = False,
+               whole_sites: tuple[str, ...] = (), dump: Path | None = None) -> dict[str, object]:
     inst = load_instance(path)
     view = routing_view(inst)
     assert view is not None and view.pure
@@ -117,7 +119,8 @@ def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float
         rows.add([(a, 1.0) for a, (i, j) in enumerate(arcs) if i in u and j not in u], need, np.inf)
         rows.add([(a, 1.0) for a, (i, j) in enumerate(arcs) if j in u and i not in u], need, np.inf)
     cost = np.concatenate([[d[net.sites[i]][net.sites[j]] for i, j in arcs], np.zeros(n_vars - a_n)])
-    whole = set(range(len(objs))) if integer_flows else set()
+    ids = inst.site_ids
+    whole = set(range(len(objs))) if integer_flows else {o for o, v in enumerate(objs) if ids[net.sites[v]] in whole_sites}
     t0 = time.perf_counter()
     constraint = rows.constraint(n_vars)
     while True:
@@ -134,6 +137,11 @@ def flow_bound(path: Path, integer_flows: bool, limit: float, cut_seconds: float
         if not lazy or res.status != 0 or not split:
             break
         whole |= split  # (a MILP with more integer flows is a tighter relaxation, still valid)
+    if dump is not None and res.x is not None:
+        moves = {f"{ids[net.sites[i]]}>{ids[net.sites[j]]}": int(round(res.x[a])) for a, (i, j) in enumerate(arcs) if res.x[a] > 0.5}
+        paths = {ids[net.sites[v]]: {f"{ids[net.sites[i]]}>{ids[net.sites[j]]}": round(float(res.x[f(o, a)]), 6)
+                                     for a, (i, j) in enumerate(arcs) if res.x[f(o, a)] > 1e-6} for o, v in enumerate(objs)}
+        dump.write_text(json.dumps({"moves": moves, "flows": paths}, indent=1))
     return {"file": path.name, "integer_flows": integer_flows, "lazy": lazy, "whole": len(whole), "cut_lp": lp,
             "cuts": len(cuts), "status": int(res.status), "dual_bound": getattr(res, "mip_dual_bound", None),
             "incumbent": res.fun, "hooks": inst.costs.hook * view.n, "time_s": round(time.perf_counter() - t0, 1)}
@@ -143,11 +151,14 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("file")
     ap.add_argument("--integer-flows", action="store_true", help="every customer's flow integer")
+    ap.add_argument("--whole", nargs="*", default=[], help="site ids whose flows start integer")
+    ap.add_argument("--dump", type=Path, help="write the last solution's moves and flows (JSON)")
     ap.add_argument("--lazy", action="store_true", help="make the flows HiGHS splits integer, and solve again, until none splits")
     ap.add_argument("--limit", type=float, default=200.0)
     ap.add_argument("--cut-seconds", type=float, default=60.0)
     args = ap.parse_args(argv)
-    print(json.dumps(flow_bound(Path(args.file), args.integer_flows, args.limit, args.cut_seconds, args.lazy)), flush=True)
+    print(json.dumps(flow_bound(Path(args.file), args.integer_flows, args.limit, args.cut_seconds, args.lazy,
+                                  tuple(args.whole), args.dump)), flush=True)
     return 0
 
 
