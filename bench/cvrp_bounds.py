@@ -19,6 +19,11 @@ The plan is PyVRP's cost at ``--plan-seconds`` on the same closed matrix
 the published optimum where that is lower (the closure can only lower it).
 The gap is (plan − bound) / plan.
 
+``--cpu-marks`` measures the LP loop by CPU seconds instead (a loaded
+machine moves wall-clock bounds by per cents): the bound after 5, 10, 20 and
+40 CPU seconds and at the separators' fixed point, ``--limit`` being then a
+wall-clock cap.
+
 Output: ``bench/results/cvrp_bounds.csv`` (one row per file and tree) and
 ``cvrp_bounds.md`` (the table); ``--out NAME`` renames them.
 """
@@ -39,7 +44,7 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
-FIELDS = ["instance", "customers", "tree", "limit", "bound", "kind", "exact", "time_s", "plan", "gap"]
+FIELDS = ["instance", "customers", "tree", "limit", "bound", "kind", "exact", "time_s", "plan", "gap", "rounds"]
 PLAN_FIELDS = ["instance", "plan_seconds", "pyvrp", "published"]
 
 #: Run in a child process with the chosen tree first on the path: one bound, as JSON.
@@ -54,6 +59,40 @@ b = obtain(inst, "routing", deadline=Deadline(clock() + float(sys.argv[2])))
 t = time.perf_counter() - t0
 print(json.dumps({"customers": inst.n_objects, "bound": None if b is None else b.value, "kind": None if b is None else b.kind,
                   "exact": None if b is None else b.exact, "time_s": round(t, 3)}))
+"""
+
+#: With ``--cpu-marks``: the priced LP loop by CPU seconds, the bound after each mark and at the fixed point.
+_CPU_CHILD = """
+import json, sys, time
+from mocct_smt import load_instance
+from mocct_smt.bounds import routing as rb
+from mocct_smt.bounds.cuts import TOLERANCE, violated_capacity_cuts
+from mocct_smt.bounds.network import route_network
+from mocct_smt.bounds.relaxation import CutLP
+from mocct_smt.deadline import Deadline, clock
+from mocct_smt.routing import routing_view
+inst = load_instance(sys.argv[1])
+net = route_network(inst, routing_view(inst), other_sites=True)
+deadline = Deadline(clock() + float(sys.argv[2]))
+lp = CutLP(net, rb._start_edges(net), [])
+lp.add([*(frozenset({v}) for v, m in enumerate(net.demand) if m), frozenset(range(1, net.n_nodes))])
+c0, best, marks, fixed, rounds = time.process_time(), 0.0, {}, False, 0
+while deadline.reason() is None:
+    got = lp.solve(deadline.remaining())
+    if got.x is None:
+        break
+    rounds += 1
+    best = max(best, got.bound or 0.0)
+    for m in (5, 10, 20, 40):
+        if time.process_time() - c0 <= m:
+            marks[m] = round(best, 1)
+    lp.active[got.priced[:rb.PRICED_PER_ROUND]] = True
+    back = lp.violated(got.x, TOLERANCE)
+    if not lp.add(violated_capacity_cuts(net, got.x, deadline)) and not back and not len(got.priced):
+        fixed = True
+        break
+print(json.dumps({"customers": inst.n_objects, "bound": round(best, 1), "kind": "cpu " + str(marks), "exact": fixed,
+                  "time_s": round(time.process_time() - c0, 1), "rounds": rounds}))
 """
 
 
@@ -105,11 +144,12 @@ def best_plan(row: dict[str, Any]) -> float | None:
     return min(got) if got else None
 
 
-def run_bound(tree: Path, path: Path, limit: float) -> dict[str, Any]:
+def run_bound(tree: Path, path: Path, limit: float, cpu_marks: bool = False) -> dict[str, Any]:
     """One bound in its own process, ``tree`` first on the path."""
     env = {**os.environ, "PYTHONPATH": str(tree)}
     t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-c", _CHILD, str(path), str(limit)], capture_output=True, text=True,
+    child = _CPU_CHILD if cpu_marks else _CHILD
+    proc = subprocess.run([sys.executable, "-c", child, str(path), str(limit)], capture_output=True, text=True,
                           env=env, timeout=limit * 4 + 120, cwd=tree)
     if proc.returncode != 0:
         return {"customers": 0, "bound": None, "kind": f"error {proc.returncode}", "exact": None, "time_s": round(time.perf_counter() - t0, 3)}
@@ -145,6 +185,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--plan-seconds", type=float, default=30.0, help="PyVRP's seconds for the plan (default 30)")
     ap.add_argument("--trees", default=f"new={ROOT}", help="comma-separated label=path (default: this tree, as 'new')")
     ap.add_argument("--out", default="cvrp_bounds")
+    ap.add_argument("--cpu-marks", action="store_true",
+                    help="run the LP loop alone, by CPU seconds: the bound at 5, 10, 20, 40 s (kind) and at the fixed point "
+                         "(exact: reached within --limit wall seconds; time_s: CPU seconds)")
     args = ap.parse_args(argv)
     files = [Path(f).resolve() for f in args.files] or [Path(f) for f in sorted(glob.glob(str(ROOT / "domains/routing/cvrp/*.yaml")))]
     trees = [(t.split("=", 1)[0], Path(t.split("=", 1)[1]).resolve()) for t in args.trees.split(",") if t]
@@ -157,7 +200,7 @@ def main(argv: list[str] | None = None) -> int:
         for f in files:
             ub = best_plan(plan[f.stem])
             for label, tree in trees:
-                got = run_bound(tree, f, args.limit)
+                got = run_bound(tree, f, args.limit, args.cpu_marks)
                 gap = None if ub is None or got["bound"] is None else round((ub - got["bound"]) / ub, 5)
                 row = {"instance": f.stem, "tree": label, "limit": args.limit, **got, "plan": ub, "gap": gap}
                 print(json.dumps(row), flush=True)
