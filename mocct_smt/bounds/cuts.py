@@ -17,7 +17,7 @@ Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
   support restricted to edges of value above ½ and above 1 (*connected
   components*);
 * for every customer, the side of a minimum cut that separates it from the
-  depot (only once the cheaper families find fewer than :data:`DEAR_BELOW` sets);
+  depot;
 * the source side of one maximum flow that finds the most violated
   *fractional* capacity inequality x(δ(U)) ≥ 2m(U)/C exactly (a super-source
   feeds each customer ``i`` with ``2 m_i / C``: a cut with ``U`` on the
@@ -27,9 +27,10 @@ Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
   relaxation tends to keep together), by the node most strongly joined to
   the set: each seed gives its most violated set along the way (*greedy
   growing*, all seeds at once, vectorised);
-* *large* sets, once the families above find fewer than
-  :data:`DEAR_BELOW`: the rest of the graph beside a set grown greedily
-  around the depot, and beside every candidate above. With degrees not fixed
+* *large* sets, when asked for and the families above find fewer than
+  :data:`LARGE_BELOW`: the rest of the graph beside a set grown greedily
+  around the depot, and beside every candidate above. :mod:`.routing` asks
+  for them only once the other families have run dry at some LP point. With degrees not fixed
   (:mod:`.routing` says why they cannot be) the cut of a set is not the
   cut of its complement, and at the LP's fixed point the most violated
   sets (found by an exact separation MILP on E-n101-k8) hold most customers.
@@ -59,16 +60,15 @@ FRACTIONAL_SCALES = (1.0, 0.9, 0.8, 0.7)
 #: Rounds of single-node moves that :func:`_improved` tries on each candidate set.
 LOCAL_ROUNDS = 3
 
-#: The dear families (a minimum cut per customer, then the large sets) are asked only when the families
-#: before them have found fewer violated sets than this: at the LP's fixed point every family runs.
-DEAR_BELOW = 8
+#: With ``large``, the large sets are tried when the other families find fewer violated sets than this.
+LARGE_BELOW = 8
 
 #: :func:`_depot_sets` seeds the depot with each of this many customers most strongly joined to it (and alone).
 DEPOT_SEEDS = 16
 
 
 def violated_capacity_cuts(
-    net: RouteNetwork, x: npt.NDArray[np.float64], deadline: Deadline
+    net: RouteNetwork, x: npt.NDArray[np.float64], deadline: Deadline, *, large: bool = True
 ) -> list[frozenset[int]]:
     """Sets ``U`` (depot excluded) whose rounded capacity inequality ``x`` violates.
 
@@ -81,6 +81,9 @@ def violated_capacity_cuts(
     deadline
         Asked between the costly steps (and inside them, per customer); once
         it says stop, the sets found so far come back.
+    large
+        Try the large sets too (when the other families find fewer than
+        :data:`LARGE_BELOW`).
 
     Returns
     -------
@@ -102,19 +105,18 @@ def violated_capacity_cuts(
         offer(_components(w, threshold))
     candidates: list[frozenset[int]] = []
     for finder in (_fractional_cut, _greedy_sets, _customer_cuts):
-        if _expired(deadline) or (finder is _customer_cuts and len(found) >= DEAR_BELOW):
-            break  # a flow per customer is the dearest family: asked only once the cheap ones run dry
+        if _expired(deadline):
+            break
         sets = finder(net, w, deadline)
         offer(sets)
         candidates += sets
     if not _expired(deadline):
         offer(_improved(net, w, [*candidates, *found]))
-    if len(found) < DEAR_BELOW and not _expired(deadline):
-        # the large sets cost a growth per depot seed and a complement per candidate: asked once the rest run dry
-        large = [*_depot_sets(net, w, deadline), *_complements(net, [*candidates, *found])]
-        offer(large)
+    if large and len(found) < LARGE_BELOW and not _expired(deadline):
+        big = [*_depot_sets(net, w, deadline), *_complements(net, [*candidates, *found])]
+        offer(big)
         if not _expired(deadline):
-            offer(_improved(net, w, large))
+            offer(_improved(net, w, big))
     return list(found)
 
 

@@ -322,9 +322,17 @@ def capacity_cut_bound(
         ``"rci-milp"``; ``None`` when no model ended in time.
     """
     clock = _Clock(deadline)
+    dry = [False]
 
     def separate(x: npt.NDArray[np.float64]) -> list[frozenset[int]]:
-        return violated_capacity_cuts(net, x, clock.deadline)
+        # The large sets join once the other families first find nothing: until then the LP takes the path it
+        # takes without them, so it never ends below that path's end (more cuts only raise an LP). Asked from
+        # the start they changed the path and ended lower on P-n22-k8 (580.6 against 582.75).
+        found = violated_capacity_cuts(net, x, clock.deadline, large=dry[0])
+        if not found and not dry[0]:
+            dry[0] = True
+            found = violated_capacity_cuts(net, x, clock.deadline, large=True)
+        return found
 
     customers = [frozenset({v}) for v, m in enumerate(net.demand) if m]
     pool = [*customers, frozenset(range(1, net.n_nodes))]
@@ -336,7 +344,8 @@ def capacity_cut_bound(
         return bound
     model = Relaxation(net, Shape.WALKS, integral=True, odd_limit=odd_limit)
     model.add(cuts)
-    mip = _cut_loop(model, clock, separate, kind="rci-milp")
+    # at the MILP's integer points the components find the violated sets; the large sets only crowd its rows
+    mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.deadline, large=False), kind="rci-milp")
     # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
     return mip if mip is not None and mip.value >= bound.value - _SLACK * max(1.0, abs(bound.value)) else bound
 

@@ -126,9 +126,9 @@ def test_a_solve_deadline_mid_loop_keeps_the_rounds_proven(monkeypatch: pytest.M
     rounds = {"n": 0}
     separate = routing_module.violated_capacity_cuts
 
-    def counted(*args: object) -> list[frozenset[int]]:
+    def counted(*args: object, **kwargs: bool) -> list[frozenset[int]]:
         rounds["n"] += 1
-        return separate(*args)  # type: ignore[arg-type]
+        return separate(*args, **kwargs)  # type: ignore[arg-type]
 
     monkeypatch.setattr(routing_module, "violated_capacity_cuts", counted)
     full = routing_lower_bound(inst, view, integral=False)
@@ -186,3 +186,20 @@ def test_large_sets_beside_the_depot_are_separated() -> None:
     assert frozenset({2, 3, 4}) in found
     assert violation(net, w, [frozenset({2, 3, 4})])[0] == pytest.approx(2.0)
     assert frozenset({2, 3, 4}) in cuts_module._complements(net, [frozenset({1})])
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_large_sets_never_end_the_lp_lower(monkeypatch: pytest.MonkeyPatch, seed: int) -> None:
+    """Tests that the LP with the large sets ends at least where it ends without them (they join once the rest run dry)."""
+    inst = _routing(950 + seed, 7 + seed % 4, 2, 3 + seed % 2)
+    view = routing_view(inst)
+    with_large = routing_lower_bound(inst, view, integral=False)
+    separate = routing_module.violated_capacity_cuts
+
+    def without(net: RouteNetwork, x: np.ndarray, deadline: Deadline, *, large: bool = True) -> list[frozenset[int]]:
+        return separate(net, x, deadline, large=False)
+
+    monkeypatch.setattr(routing_module, "violated_capacity_cuts", without)
+    plain = routing_lower_bound(inst, view, integral=False)
+    assert with_large.exact and plain.exact
+    assert with_large.value >= plain.value - 1e-6 * max(1.0, plain.value)
