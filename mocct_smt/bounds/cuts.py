@@ -29,11 +29,12 @@ Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
   growing*, all seeds at once, vectorised);
 * *large* sets, when asked for and the families above find fewer than
   :data:`LARGE_BELOW`: the rest of the graph beside a set grown greedily
-  around the depot, and beside every candidate above. :mod:`.routing` asks
-  for them only once the other families have run dry at some LP point. With degrees not fixed
-  (:mod:`.routing` says why they cannot be) the cut of a set is not the
-  cut of its complement, and at the LP's fixed point the most violated
-  sets (found by an exact separation MILP on E-n101-k8) hold most customers.
+  around the depot, and beside every candidate above (:mod:`.routing`
+  asks for them once the other families have run dry at some LP point).
+  With degrees not fixed (:mod:`.routing` says why they cannot be) the cut
+  of a set is not the cut of its complement, and at the LP's fixed point
+  the most violated sets (found by an exact separation MILP on E-n101-k8)
+  hold most customers.
 """
 
 from __future__ import annotations
