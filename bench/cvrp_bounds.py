@@ -76,6 +76,8 @@ net = route_network(inst, routing_view(inst), other_sites=True)
 deadline = Deadline(clock() + float(sys.argv[2]))
 lp = CutLP(net, rb._start_edges(net), [])
 lp.add([*(frozenset({v}) for v, m in enumerate(net.demand) if m), frozenset(range(1, net.n_nodes))])
+# the tree's own LP separation (a tree without lp_separator separates with violated_capacity_cuts alone)
+separate = rb.lp_separator(net, deadline) if hasattr(rb, "lp_separator") else lambda x: violated_capacity_cuts(net, x, deadline)
 c0, best, marks, fixed, rounds = time.process_time(), 0.0, {}, False, 0
 while deadline.reason() is None:
     got = lp.solve(deadline.remaining())
@@ -88,7 +90,7 @@ while deadline.reason() is None:
             marks[m] = round(best, 1)
     lp.active[got.priced[:rb.PRICED_PER_ROUND]] = True
     back = lp.violated(got.x, TOLERANCE)
-    if not lp.add(violated_capacity_cuts(net, got.x, deadline)) and not back and not len(got.priced):
+    if not lp.add(separate(got.x)) and not back and not len(got.priced):
         fixed = True
         break
 print(json.dumps({"customers": inst.n_objects, "bound": round(best, 1), "kind": "cpu " + str(marks), "exact": fixed,

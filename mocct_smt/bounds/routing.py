@@ -322,17 +322,7 @@ def capacity_cut_bound(
         ``"rci-milp"``; ``None`` when no model ended in time.
     """
     clock = _Clock(deadline)
-    dry = [False]
-
-    def separate(x: npt.NDArray[np.float64]) -> list[frozenset[int]]:
-        # The large sets join once the other families first find nothing: until then the LP takes the path it
-        # takes without them, so it never ends below that path's end (more cuts only raise an LP). Asked from
-        # the start they changed the path and ended lower on P-n22-k8 (580.6 against 582.75).
-        found = violated_capacity_cuts(net, x, clock.deadline, large=dry[0])
-        if not found and not dry[0]:
-            dry[0] = True
-            found = violated_capacity_cuts(net, x, clock.deadline, large=True)
-        return found
+    separate = lp_separator(net, clock.deadline)
 
     customers = [frozenset({v}) for v, m in enumerate(net.demand) if m]
     pool = [*customers, frozenset(range(1, net.n_nodes))]
@@ -348,6 +338,26 @@ def capacity_cut_bound(
     mip = _cut_loop(model, clock, lambda x: violated_capacity_cuts(net, x, clock.deadline, large=False), kind="rci-milp")
     # The MILP holds the LP's cuts, so it is never weaker; the slack only absorbs HiGHS's tolerances.
     return mip if mip is not None and mip.value >= bound.value - _SLACK * max(1.0, abs(bound.value)) else bound
+
+
+def lp_separator(net: RouteNetwork, deadline: Deadline) -> Callable[[npt.NDArray[np.float64]], list[frozenset[int]]]:
+    """The LP rounds' separation: :func:`~.cuts.violated_capacity_cuts`, the large sets once the rest run dry.
+
+    Until the other families first find nothing the LP takes the path it
+    takes without the large sets, so it never ends below that path's end
+    (more cuts only raise an LP); asked from the start they changed the path
+    and ended it lower on P-n22-k8 (580.6 against 582.75).
+    """
+    dry = [False]
+
+    def separate(x: npt.NDArray[np.float64]) -> list[frozenset[int]]:
+        found = violated_capacity_cuts(net, x, deadline, large=dry[0])
+        if not found and not dry[0]:
+            dry[0] = True
+            found = violated_capacity_cuts(net, x, deadline, large=True)
+        return found
+
+    return separate
 
 
 #: The MILP is tried only on networks of at most this many nodes: above, HiGHS proves nothing past
