@@ -92,7 +92,7 @@ round held (:class:`~.relaxation.CutLP`). The separators are heuristics
 **What is not assumed: degrees.** CVRP's two-index formulation fixes
 x(δ({i})) = 2 (every customer is visited once), and with it the
 relaxation is markedly stronger (P-n16-k8: 450 against 440, P-n20-k2: 216
-against 214). It would hold if "MOCCT ≥ CVRP" held (every plan's walks at
+against 215). It would hold if "MOCCT ≥ CVRP" held (every plan's walks at
 least the CVRP optimum of the same sites, masses and capacity), and that is
 false, even with one robot: a robot may tow a bundle to a customer's site on
 its way elsewhere and leave it there for a later tow to take on (a *drop*),
