@@ -11,6 +11,8 @@ from types import ModuleType
 
 import pytest
 
+from tests.fake_clock import JumpClock
+
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / "data"
 SPEC_EXAMPLES = DATA / "spec_examples"
@@ -98,3 +100,13 @@ def _solve_time_limit_backstop(monkeypatch: pytest.MonkeyPatch) -> None:
         return run
 
     monkeypatch.setattr(api, "get_engine", get_engine_with_backstop)
+
+
+@pytest.fixture
+def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
+    """The deadlines' clock replaced by a :class:`~tests.fake_clock.JumpClock` (still until the test jumps it)."""
+    from mocct_smt import deadline as deadline_module
+
+    fake = JumpClock()
+    monkeypatch.setattr(deadline_module, "clock", fake)
+    return fake

@@ -21,37 +21,17 @@ from typing import Any
 import pytest
 
 from mocct_smt import core
-from mocct_smt import deadline as deadline_module
 from mocct_smt.deadline import Deadline, active
 from mocct_smt.engines import decompose as decompose_module
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.steps import UnitOption, initial_state, unit_options
+from tests.fake_clock import JumpClock
 
 from ._random import routing_instance
 
 #: Rows read before the clock jumps, and the most the loop may read after it (its check interval).
 JUMP_AT = 1100
 INTERVAL = 1024
-
-
-class JumpClock:
-    """A clock that stands still (at 1000) until :meth:`jump` moves it far past every limit."""
-
-    def __init__(self) -> None:
-        self.t = 1000.0
-
-    def __call__(self) -> float:
-        return self.t
-
-    def jump(self) -> None:
-        self.t += 1e6
-
-
-@pytest.fixture
-def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
-    fake = JumpClock()
-    monkeypatch.setattr(deadline_module, "clock", fake)
-    return fake
 
 
 class _Option:

@@ -19,7 +19,6 @@ import pytest
 import z3
 
 from mocct_smt import Status, load_instance, solve, validate_steps
-from mocct_smt import deadline as deadline_module
 from mocct_smt.deadline import Deadline, active, check
 from mocct_smt.encode import Encoding, Z3Terms
 from mocct_smt.engines import decompose as decompose_module
@@ -31,31 +30,12 @@ from mocct_smt.model import Instance
 from mocct_smt.routing.view import routing_view
 from mocct_smt.stats import AutoStats
 from mocct_smt.steps import initial_state
+from tests.fake_clock import JumpClock
 
 from ..conftest import DOMAINS
 from ._random import routing_instance
 
 CVRP = DOMAINS / "routing" / "cvrp"
-
-
-class JumpClock:
-    """A clock that stands still (at 1000) until :meth:`jump` moves it far past every limit."""
-
-    def __init__(self) -> None:
-        self.t = 1000.0
-
-    def __call__(self) -> float:
-        return self.t
-
-    def jump(self) -> None:
-        self.t += 1e6
-
-
-@pytest.fixture
-def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
-    fake = JumpClock()
-    monkeypatch.setattr(deadline_module, "clock", fake)
-    return fake
 
 
 def test_the_symmetry_breaking_asks_the_deadline(clock: JumpClock) -> None:

@@ -20,7 +20,6 @@ import numpy as np
 import pytest
 
 from mocct_smt import Status, solve, validate_steps
-from mocct_smt import deadline as deadline_module
 from mocct_smt.bounds import heuristic, premises
 from mocct_smt.deadline import Deadline, active
 from mocct_smt.errors import DeadlineReached
@@ -30,6 +29,7 @@ from mocct_smt.routing.view import routing_view
 from mocct_smt.trips import Scheduler, TripContext, TripGeometry, TripSearch, fleet_trips
 from mocct_smt.trips import schedule as schedule_module
 from mocct_smt.trips.starts import direct_trips
+from tests.fake_clock import JumpClock
 
 from ..engines._random import routing_instance
 from ._instances import coop
@@ -47,26 +47,6 @@ class Asks:
 
     def deadline(self) -> Deadline:
         return Deadline(None, stop=self)
-
-
-class JumpClock:
-    """A clock that stands still (at 1000) until :meth:`jump` moves it far past every limit."""
-
-    def __init__(self) -> None:
-        self.t = 1000.0
-
-    def __call__(self) -> float:
-        return self.t
-
-    def jump(self) -> None:
-        self.t += 1e6
-
-
-@pytest.fixture
-def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
-    fake = JumpClock()
-    monkeypatch.setattr(deadline_module, "clock", fake)
-    return fake
 
 
 def _ctx(inst: Instance) -> TripContext:
