@@ -34,7 +34,7 @@ if TYPE_CHECKING:
     import numpy as np
     import numpy.typing as npt
 
-__all__ = ["TUPLE_ROWS", "DistanceTable", "InstanceBuilder", "OversizedNumber", "distance_table"]
+__all__ = ["TUPLE_ROWS", "DistanceTable", "InstanceBuilder", "NumberRow", "OversizedNumber", "distance_table"]
 
 #: ``dist[i][j]``, one row per site. Beyond :data:`TUPLE_ROWS` sites each row is
 #: an ``array('d')``: 8 bytes an entry, where a tuple of floats takes 32 (a
@@ -74,6 +74,73 @@ class OversizedNumber:
         return f"<a number of {self.digits} digits>"
 
 
+class NumberRow(Sequence[Any]):
+    """A row of ``distances.matrix`` that the loader found written on one line in the plainest form.
+
+    Every entry is an unsigned integer or decimal of at most 30 + 29 digits
+    (no exponent) or a null (``null``, ``Null``, ``NULL``, ``~``); the row
+    keeps its span of the file's text, not a value an entry: :meth:`floats`
+    reads the whole row at once (an entry's float is the correctly rounded
+    float of its decimal, as ``float(Decimal(text))``), and an entry is built
+    only when asked (``int``, :class:`~decimal.Decimal` or ``None``, what the
+    YAML reader builds for it), for a message or the checks of a row that
+    breaks a rule.
+    """
+
+    __slots__ = ("_end", "_start", "_text", "_values")
+
+    def __init__(self, text: str, start: int, end: int) -> None:
+        self._text, self._start, self._end = text, start, end
+        self._values: list[Any] | None = None
+
+    def _tokens(self) -> list[str]:
+        return self._text[self._start : self._end].split(",")
+
+    def floats(self) -> npt.NDArray[np.float64]:
+        """The entries as floats, a null as NaN."""
+        import numpy as np
+
+        text = self._text[self._start : self._end]
+        if any(text.find(ch) >= 0 for ch in "nN~"):
+            text = _NULLS.sub("nan", text)
+        return np.array(text.split(","), dtype=np.float64)
+
+    def values(self) -> list[Any]:
+        """The entries as the YAML reader builds them: ``int``, :class:`~decimal.Decimal` or ``None``."""
+        if self._values is None:
+            self._values = [_plain_value(t.strip(" ")) for t in self._tokens()]
+        return self._values
+
+    def __len__(self) -> int:
+        return self._text.count(",", self._start, self._end) + 1
+
+    def __getitem__(self, index: Any) -> Any:
+        return self.values()[index]
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, NumberRow | list):
+            return self.values() == list(other)
+        return NotImplemented
+
+    # a list's equality, so unhashable as a list is
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        return repr(self.values())
+
+
+#: The nulls of a :class:`NumberRow`.
+_NULL_TOKENS = frozenset({"null", "Null", "NULL", "~"})
+_NULLS = re.compile(r"null|Null|NULL|~")
+
+
+def _plain_value(token: str) -> Any:
+    """A token of a :class:`NumberRow` as YAML 1.2 reads it."""
+    if token in _NULL_TOKENS:
+        return None
+    return Decimal(token) if "." in token else int(token)
+
+
 def _shown(value: Any, width: int = 60) -> str:
     """``value`` for a message: decimals as written, long texts cut to ``width``."""
 
@@ -82,8 +149,8 @@ def _shown(value: Any, width: int = 60) -> str:
             return ...
         if isinstance(v, Decimal | Fraction):
             return _Text(str(v))
-        if isinstance(v, list):
-            return [plain(x, depth + 1) for x in v[:10]]
+        if isinstance(v, list | NumberRow):
+            return [plain(x, depth + 1) for x in list(v)[:10]]
         if isinstance(v, dict):
             return {k: plain(x, depth + 1) for k, x in list(v.items())[:10]}
         return v
@@ -582,10 +649,10 @@ class InstanceBuilder:
 
         weights = np.full((k, k), INF)
         for i, row in enumerate(matrix):
-            if not isinstance(row, list) or len(row) != k:
+            if not isinstance(row, list | NumberRow) or len(row) != k:
                 raise self.fail(f"distances.matrix[{i}]", f"must have {k} entries")
-            fast = _plain_row(row, i)
-            weights[i] = fast if fast is not None else self._checked_row(row, i)
+            fast = _number_row(row, i) if isinstance(row, NumberRow) else _plain_row(row, i)
+            weights[i] = fast if fast is not None else self._checked_row(list(row), i)
         index = {s: i for i, s in enumerate(listed)}
         order = [index[s] for s in site_ids]
         return _matrix_table(_closure(weights)[np.ix_(order, order)])
@@ -737,41 +804,111 @@ def _plain_row(row: list[Any], i: int) -> npt.NDArray[np.float64] | None:
     return x
 
 
+def _number_row(row: NumberRow, i: int) -> npt.NDArray[np.float64] | None:
+    """Row ``i``'s road lengths (``inf``: no road) from its floats, or ``None`` where :func:`_plain_row` says so.
+
+    A :class:`NumberRow` has no sign, no NaN and no other type, so what is
+    left to check is the diagonal and the limit (an entry whose float is the
+    limit or more goes the exact way: a decimal just past it can round to it).
+    """
+    import numpy as np
+
+    x = row.floats()
+    road = ~np.isnan(x)
+    if road[i] and x[i] != 0:
+        return None
+    road[i] = False
+    if not bool((x[road] < MAX_LENGTH).all()):
+        return None
+    x[~road] = INF
+    return x
+
+
 def _closure(weights: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """All-pairs shortest path lengths over ``weights`` (``inf``: no road; a directed graph).
 
-    Dijkstra's algorithm (scipy's, as networkx's before it) sums each path's
-    roads in order from its start. Where every road length is an integer and
-    every sum of two paths is exact (below 2**53), any order of summing gives
-    the same lengths, and Floyd–Warshall, about 2.5 times faster on a full
-    matrix, is used. Both run in pieces of a few milliseconds, so that a time
-    limit stops a load between two (:func:`mocct_smt.deadline.preempting`).
+    Where every road length is a decimal of at most :data:`EXACT_PLACES`
+    places (a float taken as its shortest ``repr``, as a mass is) and every
+    sum of two paths, counted in units of the last place, is below 2**53, the
+    lengths are exact: Floyd–Warshall over those integers (in the narrowest
+    integer type that holds them: 16-bit ones are four times faster than
+    floats), each length then rounded once to the nearest float, so ``0.1 +
+    0.2`` is the float of 0.3. Otherwise Dijkstra's algorithm (scipy's, as
+    networkx's before it) sums each path's roads in floats from its start.
+    Both run in pieces of a few milliseconds, so that a time limit stops a
+    load between two (:func:`mocct_smt.deadline.preempting`).
+    """
+    import numpy as np
+
+    scaled = _scaled(weights)
+    if scaled is None:
+        return _dijkstra(weights)
+    units, places, unreached = scaled
+    out = _floyd_warshall(units).astype(np.float64)
+    out[out >= unreached] = INF
+    return out / 10.0**places if places else out
+
+
+#: The most decimal places of a road length that the exact closure counts in.
+EXACT_PLACES = 15
+
+
+def _scaled(weights: npt.NDArray[np.float64]) -> tuple[npt.NDArray[Any], int, int] | None:
+    """``weights`` as integers in units of ``10**-p``, ``p``, and the length given a missing road; or ``None``.
+
+    ``p`` is the fewest places that give every road length exactly: ``N =
+    rint(x · 10**p)`` with ``N / 10**p == x`` in floats. Below 2**52 the
+    decimals of ``p`` places are further apart than the floats, so ``N /
+    10**p`` is the one such decimal that rounds to ``x``: its shortest
+    ``repr``, and the decimal the file wrote if that had at most ``p`` places.
+    A missing road (``inf``) is one unit longer than any path can be, so no
+    sum of two entries overflows the integer type. ``None`` if no ``p`` up to
+    :data:`EXACT_PLACES` does, or a sum of two paths could reach 2**53.
     """
     import numpy as np
 
     k = len(weights)
-    lengths = weights[np.isfinite(weights)]
+    road = np.isfinite(weights)
+    lengths = weights[road]
     top = float(lengths.max(initial=0.0))
-    if bool((lengths == np.floor(lengths)).all()) and 2.0 * max(k - 1, 1) * top < 2.0**53:
-        return _floyd_warshall(weights)
-    return _dijkstra(weights)
+    for places in range(EXACT_PLACES + 1):
+        scale = 10.0**places
+        if 2.0 * max(k - 1, 1) * top * scale >= 2.0**53:
+            return None  # and for more places too
+        sample = lengths[:4096]  # a wrong number of places shows in the first entries
+        if not (np.rint(sample * scale) / scale == sample).all():
+            continue
+        units = np.rint(lengths * scale)
+        if (units / scale == lengths).all():
+            break
+    else:
+        return None
+    # the longest shortest path: at most its own road where every road is given, else k - 1 roads
+    most = int(units.max(initial=0.0))
+    every_road = int(road.sum()) - int(np.trace(road)) == k * (k - 1)
+    unreached = (most if every_road else max(k - 1, 1) * most) + 1
+    dtype = next(t for t in (np.int16, np.int32, np.int64) if 2 * unreached <= np.iinfo(t).max)
+    out = np.full((k, k), unreached, dtype=dtype)
+    out[road] = units
+    return out, places, unreached
 
 
-def _floyd_warshall(weights: npt.NDArray[np.float64], rows: int = 0) -> npt.NDArray[np.float64]:
+def _floyd_warshall(weights: npt.NDArray[Any], rows: int = 0) -> npt.NDArray[Any]:
     """Floyd–Warshall in numpy, in place, ``rows`` rows at a time (0: a block of about 512 KB, which stays in the cache).
 
     In round ``via`` every length becomes ``min(d[i, j], d[i, via] + d[via, j])``;
     row ``via`` does not change in its own round, as ``d[via, via]`` is 0. As
     fast as scipy's (which reads a road of length 0 as no road), and a time
-    limit can stop it between two blocks.
+    limit can stop it between two blocks. ``weights`` may be integers (no
+    sum may overflow their type) or floats.
     """
     import numpy as np
 
     k = len(weights)
     d = weights  # in place: the caller's matrix is its own (a 4 000-site copy is 128 MiB)
-    np.fill_diagonal(d, 0.0)
-    rows = rows or max(8, 2**16 // max(k, 1))
-    scratch = np.empty((rows, k))
+    np.fill_diagonal(d, 0)
+    rows = rows or max(8, 2**19 // max(k * d.itemsize, 1))
+    scratch = np.empty((rows, k), dtype=d.dtype)
     for via in range(k):
         through = d[via]
         for start in range(0, k, rows):

@@ -37,7 +37,7 @@ from typing import Any
 
 import yaml
 
-from .build import _YAML12_FLOAT, _YAML12_INT, OversizedNumber
+from .build import _YAML12_FLOAT, _YAML12_INT, NumberRow, OversizedNumber
 from .errors import InstanceError
 from .io import read_text
 from .limits import MAX_DIGITS, MAX_NESTING
@@ -75,7 +75,7 @@ class _ExactNumbers:
     the text to the row's values, which its sequence gets when it is built.
     """
 
-    lifted: dict[yaml.Node, list[Any]] = {}  # noqa: RUF012 - set per loader in _compose_with
+    lifted: dict[yaml.Node, list[Any] | NumberRow] = {}  # noqa: RUF012 - set per loader in _compose_with
 
     def construct_yaml_float(self, node: yaml.ScalarNode) -> Any:
         value = _float_value(str(node.value))
@@ -89,10 +89,15 @@ class _ExactNumbers:
             return yaml.constructor.SafeConstructor.construct_yaml_int(self, node)  # type: ignore[arg-type]
         return value
 
-    def construct_yaml_seq(self, node: yaml.SequenceNode) -> Iterator[list[Any]]:
+    def construct_yaml_seq(self, node: yaml.SequenceNode) -> NumberRow | Iterator[list[Any]]:
+        row = self.lifted.get(node)
+        if isinstance(row, NumberRow):
+            return row  # a value, not a generator: PyYAML takes either
+        return self._sequence(node, row)
+
+    def _sequence(self, node: yaml.SequenceNode, row: list[Any] | None) -> Iterator[list[Any]]:
         data: list[Any] = []
         yield data
-        row = self.lifted.get(node)
         if row is not None:
             data.extend(row)
         else:
@@ -158,6 +163,12 @@ _ROW_TAGS: dict[str, Callable[[str], Any]] = {
 }
 
 
+#: A row's text that is a :class:`~mocct_smt.build.NumberRow`: unsigned integers and
+#: decimals without exponent (at most 30 + 29 digits: never an OversizedNumber) and nulls.
+_NUMBER = r"(?:[0-9]{1,30}(?:\.[0-9]{0,29})?|\.[0-9]{1,29}|null|Null|NULL|~)"
+_NUMBER_ROW = re.compile(rf" *{_NUMBER} *(?:, *{_NUMBER} *)*")
+
+
 class _NotARow(Exception):
     """A token of a candidate row that is not a plain number or null."""
 
@@ -189,7 +200,7 @@ class _RowValues(dict[str, Any]):
             self[key] = value
 
 
-def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any]]]:
+def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any] | NumberRow]]:
     """``text`` with every row of numbers emptied (``- [1, 2]`` becomes ``- []``), and the rows' values.
 
     The values are those the loader would build, keyed by the position (line
@@ -201,14 +212,18 @@ def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any]]]:
     if "\r" in text and text.count("\r") != text.count("\r\n"):
         return text, {}  # a lone \r breaks a line for YAML, not for this count of lines
     values = _RowValues()
-    rows: dict[tuple[int, int], list[Any]] = {}
+    rows: dict[tuple[int, int], list[Any] | NumberRow] = {}
     pieces: list[str] = []
     done = line = counted = 0
     for m in _ROW.finditer(text):
-        try:
-            row = list(map(values.__getitem__, m[2].split(",")))
-        except _NotARow:
-            continue
+        row: list[Any] | NumberRow
+        if _NUMBER_ROW.fullmatch(m[2]):
+            row = NumberRow(text, m.start(2), m.end(2))  # read whole by the builder, not entry by entry here
+        else:
+            try:
+                row = list(map(values.__getitem__, m[2].split(",")))
+            except _NotARow:
+                continue
         line += text.count("\n", counted, m.start())
         counted = m.start()
         rows[line, len(m[1]) - 1] = row
@@ -220,7 +235,9 @@ def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any]]]:
     return "".join(pieces), rows
 
 
-def _lifted_nodes(root: yaml.Node, rows: dict[tuple[int, int], list[Any]]) -> dict[yaml.Node, list[Any]]:
+def _lifted_nodes(
+    root: yaml.Node, rows: dict[tuple[int, int], list[Any] | NumberRow]
+) -> dict[yaml.Node, list[Any] | NumberRow]:
     """The empty sequences of ``distances.matrix`` where rows were lifted, each with its row's values.
 
     Raises
@@ -229,7 +246,7 @@ def _lifted_nodes(root: yaml.Node, rows: dict[tuple[int, int], list[Any]]) -> di
         An emptied row is not a row of ``distances.matrix`` (it was inside a
         string, say): the text must be read whole.
     """
-    found: dict[yaml.Node, list[Any]] = {}
+    found: dict[yaml.Node, list[Any] | NumberRow] = {}
     for key, value in root.value if isinstance(root, yaml.MappingNode) else ():
         if not (isinstance(key, yaml.ScalarNode) and key.value == "distances" and isinstance(value, yaml.MappingNode)):
             continue
@@ -315,7 +332,7 @@ def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
 
 
 def _read(
-    cls: type[yaml.SafeLoader], text: str, rows: dict[tuple[int, int], list[Any]], source: str
+    cls: type[yaml.SafeLoader], text: str, rows: dict[tuple[int, int], list[Any] | NumberRow], source: str
 ) -> tuple[Any, dict[str, int]]:
     """``text`` read by ``cls``, the lifted ``rows`` put back; any refusal raised as it comes."""
     loader: Any = cls(text)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import random
 from array import array
 from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +28,7 @@ from hypothesis import strategies as st
 from scipy.sparse.csgraph import csgraph_from_masked, dijkstra
 
 from mocct_smt import build, loader
-from mocct_smt.build import OversizedNumber
+from mocct_smt.build import NumberRow, OversizedNumber
 from mocct_smt.errors import InstanceError
 from mocct_smt.limits import MAX_INPUT_BYTES, MAX_SITES
 from mocct_smt.loader import build_instance, load_instance
@@ -111,20 +112,33 @@ def _random_roads(
     ]
 
 
-def _networkx_closure(matrix: list[list[float | int | None]]) -> list[list[float]]:
+def _networkx_closure(matrix: list[list[float | int | None]], exact: bool) -> list[list[float]]:
+    """networkx's all-pairs Dijkstra: over floats, or (``exact``) over each length's shortest decimal as a Fraction,
+    each sum then rounded once."""
     graph = nx.DiGraph()
     graph.add_nodes_from(range(len(matrix)))
+    weight = (lambda v: Fraction(repr(float(v)))) if exact else float
     graph.add_weighted_edges_from(
-        (i, j, float(v)) for i, row in enumerate(matrix) for j, v in enumerate(row) if v is not None and i != j
+        (i, j, weight(v)) for i, row in enumerate(matrix) for j, v in enumerate(row) if v is not None and i != j
     )
     lengths = dict(nx.all_pairs_dijkstra_path_length(graph))
     return [[float(lengths[a].get(b, np.inf)) for b in range(len(matrix))] for a in range(len(matrix))]
 
 
+def _exact_closure_applies(matrix: list[list[float | int | None]]) -> bool:
+    """The rule of ``build._closure``: every length a decimal of at most 15 places (its shortest ``repr``), every sum of
+    two paths in units of the last place below 2**53."""
+    lengths = [Decimal(repr(float(v))) for row in matrix for v in row if v is not None]
+    places = max((max(0, -v.normalize().as_tuple().exponent) for v in lengths if v), default=0)  # type: ignore[operator]
+    top = max(lengths, default=Decimal(0)) * 10**places
+    return places <= build.EXACT_PLACES and 2 * max(len(matrix) - 1, 1) * top < 2**53
+
+
 @pytest.mark.parametrize("seed", range(40))
-def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
-    """Tests that the distance table equals networkx's all-pairs Dijkstra exactly (the closure before scipy and numpy), on
-    one-way roads, roads of length 0, missing roads, unreachable sites, integer and decimal lengths, in a shuffled site order."""
+def test_the_closure_is_exact_or_networkx_s_to_the_last_bit(seed: int) -> None:
+    """Tests that the distance table is the exact closure (networkx over fractions, each length rounded once) where every
+    length is a decimal of at most 15 places, and networkx's float Dijkstra to the last bit where not (1e-300): on one-way
+    roads, roads of length 0, missing roads, unreachable sites, integer and decimal lengths, in a shuffled site order."""
     rng = random.Random(seed)
     # the last few: about TUPLE_ROWS sites, where the table's rows turn from tuples to arrays (few roads: networkx is slow)
     k = rng.randint(1, 14) if seed < 36 else build.TUPLE_ROWS - 1 + seed % 3
@@ -143,8 +157,41 @@ def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
         "goal": "true",
     }
     inst = build_instance(data)
-    assert [list(row) for row in inst.dist] == _networkx_closure(matrix)
+    assert [list(row) for row in inst.dist] == _networkx_closure(matrix, exact=_exact_closure_applies(matrix))
     assert {type(row) for row in inst.dist} == {tuple if k <= build.TUPLE_ROWS else array}
+
+
+def test_the_exact_closure_sums_decimals_exactly() -> None:
+    """Tests that 0.1 then 0.2 is as long as a road of 0.3 (floats: 0.30000000000000004), and that a length of 1e-300
+    (300 places) takes the float closure."""
+    roads: list[list[float | int | None]] = [[0, 0.1, None], [None, 0, 0.2], [None, None, 0]]
+    data = {
+        "mode": "single-only", "goals": [{"id": "c"}], "objects": [{"id": "a"}, {"id": "b"}],
+        "robots": [{"id": "r1", "at": "c"}], "distances": {"sites": ["a", "b", "c"], "matrix": roads}, "goal": "true",
+    }
+    assert build_instance(data).dist[0][2] == 0.3
+    roads[1][0] = 1e-300
+    assert build_instance(data).dist[0][2] == 0.1 + 0.2
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    k=st.integers(1, 7),
+    places=st.integers(0, 4),
+    data=st.data(),
+)
+def test_the_exact_closure_is_the_fractions_closure(k: int, places: int, data: st.DataObject) -> None:
+    """Tests that on random decimal matrices (up to 4 places, missing roads, roads of 0) the distance table is the
+    closure over exact fractions, each length rounded once to the nearest float."""
+    entry = st.one_of(st.none(), st.integers(0, 10**7).map(lambda n: Decimal(n).scaleb(-places)))
+    matrix = [[0 if i == j else data.draw(entry) for j in range(k)] for i in range(k)]
+    sites = [f"s{i}" for i in range(k)]
+    inst = build_instance({
+        "mode": "single-only", "goals": [{"id": sites[-1]}], "objects": [{"id": s} for s in sites[:-1]],
+        "robots": [{"id": "r1", "at": sites[-1]}], "distances": {"sites": sites, "matrix": matrix}, "goal": "true",
+    })
+    floats = [[None if v is None else float(v) for v in row] for row in matrix]
+    assert [list(row) for row in inst.dist] == _networkx_closure(floats, exact=True)
 
 
 @pytest.mark.parametrize("rows", [1, 2, 3, 7, 0])
@@ -206,7 +253,7 @@ def _plain(value: Any) -> Any:
     """``value`` comparable across readers (an OversizedNumber by its digits, a Decimal by its text)."""
     if isinstance(value, dict):
         return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, list):
+    if isinstance(value, list | NumberRow):  # a NumberRow reads as the list of its values
         return [_plain(v) for v in value]
     if isinstance(value, OversizedNumber):
         return ("oversized", value.digits)
@@ -243,3 +290,47 @@ def test_the_fast_reader_reads_as_the_pure_python_reader(libyaml: bool, text: st
     # a field the fast reader gives no line (an entry of a lifted row) falls back to its row's, which is its own line
     builder = build.InstanceBuilder(data, "t.yaml", lines, None)
     assert {f: builder.fail(f, "").line for f in ref_lines} == ref_lines
+
+
+# ---------------------------------------------------------------------- rows read whole give what entries read one by one give
+
+#: The first 23 are what a NumberRow holds (the limit, 1e15, and decimals about it first: the ones a check must catch).
+_ROW_TOKENS = [
+    "1000000000000000.4", "1000000000000000.01", "1000000000000000", "1000000000000000.0", "999999999999999.9", "1" + "0" * 20,
+    "12345678901234567890.5", "0", "12", "007", "1.50", ".5", "2.", "0.000", "0.1", "0.2", "0.3", "2.25", "14142.136",
+    "null", "~", "Null", "NULL", "-3", "-0.0", "+4", "1e3", "1E-2", "0x1F", ".inf", "'5'", "1 2",
+]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(k=st.integers(1, 5), plain=st.booleans(), data=st.data())
+def test_a_row_read_whole_is_the_row_read_entry_by_entry(k: int, plain: bool, data: st.DataObject) -> None:
+    """Tests that loading a file whose matrix rows are read whole (a NumberRow: one parse of the row's text) gives the
+    distance table, or the one-line refusal with its field and line, that the pure-Python reader's entries (ints,
+    Decimals, nulls checked one by one) give; ``plain`` draws only tokens a NumberRow holds."""
+    tokens = _ROW_TOKENS[:23] if plain else _ROW_TOKENS
+    diagonal = st.sampled_from(["0", "null", "0.0", *tokens])
+    rows = [[data.draw(diagonal if i == j else st.sampled_from(tokens)) for j in range(k)] for i in range(k)]
+    sites = [f"o{i}" for i in range(1, k)] + ["G1"]
+    text = "\n".join([
+        "mode: single-only", "goals:", "  - {id: G1}", "objects:" if k > 1 else "objects: []",
+        *(f"  - {{id: {s}}}" for s in sites[:-1]), "robots:", "  - {id: r1, at: G1}", "distances:",
+        f"  sites: [{', '.join(sites)}]", "  matrix:", *("    - [" + ", ".join(row) + "]" for row in rows),
+        'goal: "true"', "",
+    ])
+    source = "m.yaml"
+    read, _ = loader.read_instance_text(text, source)
+    if plain:
+        assert all(isinstance(row, NumberRow) for row in read["distances"]["matrix"])
+
+    def outcome(build: Any) -> Any:
+        try:
+            return np.asarray(build().dist).tolist()
+        except InstanceError as exc:
+            return str(exc)
+
+    fast = outcome(lambda: build_instance(read, source=source, lines=loader.read_instance_text(text, source)[1], name="m"))
+    ref_data, ref_lines = loader._reference(text, source)
+    assert not any(isinstance(row, NumberRow) for row in ref_data["distances"]["matrix"])
+    slow = outcome(lambda: build_instance(ref_data, source=source, lines=ref_lines, name="m"))
+    assert fast == slow
