@@ -792,7 +792,8 @@ def _plain_row(row: list[Any], i: int) -> npt.NDArray[np.float64] | None:
         return None
     road = ~np.isnan(x)
     road[i] = False
-    if int(road.sum()) + row.count(None) + (row[i] is not None) != len(row):
+    nulls = row.count(None) if type(None) in types else 0  # a Decimal's == None is slow
+    if int(road.sum()) + nulls + (row[i] is not None) != len(row):
         return None  # a NaN written as a number
     if not bool(((x[road] >= 0) & (x[road] <= MAX_LENGTH)).all()):
         return None
@@ -835,8 +836,10 @@ def _closure(weights: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     floats), each length then rounded once to the nearest float, so ``0.1 +
     0.2`` is the float of 0.3. Otherwise Dijkstra's algorithm (scipy's, as
     networkx's before it) sums each path's roads in floats from its start.
-    Both run in pieces of a few milliseconds, so that a time limit stops a
-    load between two (:func:`mocct_smt.deadline.preempting`).
+    Where under one pair in 16 has a road, the exact lengths are summed by
+    Dijkstra instead (fewer operations, each exact below 2**53). Both run in
+    pieces of a few milliseconds, so that a time limit stops a load between
+    two (:func:`mocct_smt.deadline.preempting`).
     """
     import numpy as np
 
@@ -844,9 +847,18 @@ def _closure(weights: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     if scaled is None:
         return _dijkstra(weights)
     units, places, unreached = scaled
-    out = _floyd_warshall(units).astype(np.float64)
-    out[out >= unreached] = INF
+    if _sparse(units, unreached):
+        # few roads: Dijkstra's sums of integers below 2**53 are exact too
+        out = _dijkstra(np.where(units < unreached, units, INF).astype(np.float64))
+    else:
+        out = _floyd_warshall(units).astype(np.float64)
+        out[out >= unreached] = INF
     return out / 10.0**places if places else out
+
+
+def _sparse(units: npt.NDArray[Any], unreached: int) -> bool:
+    """Whether the roads are few enough (under one in 16 pairs) that Dijkstra, ``k (m + k log k)``, beats Floyd–Warshall."""
+    return int((units < unreached).sum()) * 16 < units.size
 
 
 #: The most decimal places of a road length that the exact closure counts in.

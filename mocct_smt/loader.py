@@ -309,7 +309,10 @@ def _check_depth(data: Any, source: str) -> None:
         if isinstance(value, dict):
             stack.extend((v, depth + 1) for v in value.values())
         elif isinstance(value, list):
-            stack.extend((v, depth + 1) for v in value)
+            if value and depth >= MAX_NESTING:
+                raise _too_deep(source, kind="JSON")
+            # only the containers: a matrix's million numbers are one level deeper, and no more
+            stack.extend((v, depth + 1) for v in value if type(v) is dict or type(v) is list)
 
 
 def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
@@ -479,7 +482,26 @@ def load_instance(
     p = Path(path)
     source = str(path)
     text = read_text(p, lambda rule: InstanceError(source, "", rule))
+    data = _plain_json(text)
+    if data is not None:
+        try:
+            return _instance(data, {}, source, p.stem, mode, combine, horizon)
+        except InstanceError:
+            pass  # read again below, as YAML: the refusal with its line
     data, lines = read_instance_text(text, source)
+    return _instance(data, lines, source, p.stem, mode, combine, horizon)
+
+
+def _instance(
+    data: Any,
+    lines: Mapping[str, int],
+    source: str,
+    stem: str,
+    mode: Mode | str | None,
+    combine: Combine | str | None,
+    horizon: int | str | None,
+) -> Instance:
+    """The instance of a file's ``data``, with the command line's overrides (:func:`load_instance`)."""
     overrides: dict[str, Any] = {}
     if isinstance(data, dict):
         data = dict(data)
@@ -490,7 +512,7 @@ def load_instance(
         if horizon is not None:
             overrides["horizon"] = horizon
     try:
-        inst = build_instance(data, source=source, lines=lines, name=p.stem)
+        inst = build_instance(data, source=source, lines=lines, name=stem)
     except InstanceError as exc:
         given = [f"--mode {Mode(mode).value}"] if mode is not None else []
         given += [f"--combine {Combine(combine).value}"] if combine is not None else []
@@ -501,6 +523,48 @@ def load_instance(
             exc.source, exc.field, f"{exc.message} (with {' '.join(given)})", exc.line, exc.detail
         ) from None
     return inst.with_overrides(**overrides) if overrides else inst
+
+
+class _NotPlain(Exception):
+    """A JSON text that YAML might read otherwise (``NaN``, a key given twice)."""
+
+
+def _plain_json(text: str) -> Any:
+    """``text`` read by :func:`json.loads` (C, fast), if it is JSON that the YAML reader reads to the same data.
+
+    That is JSON of printable ASCII without an escape (YAML's double-quoted
+    strings and JSON's differ in their escapes), without ``NaN`` or
+    ``Infinity`` (text to YAML) and without a key given twice, its numbers
+    built as the YAML reader builds them. ``None`` otherwise: the caller
+    reads the text as YAML. Parsed this way the data has no line numbers, so
+    a file that breaks a rule is read again as YAML for its message.
+    """
+    plain = text.isascii() and not text.encode("ascii").translate(None, _ALIKE_ASCII + b"\t")
+    if not (plain and text.lstrip().startswith("{")) or "\\" in text:
+        return None
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out = dict(items)
+        if len(out) != len(items):
+            raise _NotPlain("a key given twice")
+        return out
+
+    def constant(name: str) -> Any:
+        raise _NotPlain(name)
+
+    def integer(token: str) -> Any:
+        return int(token) if len(token) <= MAX_DIGITS else _int_value(token)
+
+    def decimal(token: str) -> Any:
+        return Decimal(token) if len(token) <= MAX_DIGITS else _float_value(token)
+
+    try:
+        data = json.loads(text, object_pairs_hook=pairs, parse_float=decimal, parse_int=integer,
+                          parse_constant=constant)
+        _check_depth(data, "")
+    except (ValueError, _NotPlain, RecursionError, InstanceError):
+        return None
+    return data
 
 
 def build_instance(

@@ -29,6 +29,7 @@ from scipy.sparse.csgraph import csgraph_from_masked, dijkstra
 
 from mocct_smt import build, loader
 from mocct_smt.build import NumberRow, OversizedNumber
+from mocct_smt.cli import main
 from mocct_smt.errors import InstanceError
 from mocct_smt.limits import MAX_INPUT_BYTES, MAX_SITES
 from mocct_smt.loader import build_instance, load_instance
@@ -88,17 +89,50 @@ def test_a_1000_site_tsplib_file_loads_on_the_fast_path(tmp_path: Path, monkeypa
     _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, 499, 999], via=random.Random(1).sample(range(1000), 40))
 
 
-@pytest.mark.slow
 def test_a_file_at_the_site_limit_loads(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that a random TSPLIB file of MAX_SITES cities imports and loads (within the input size limit), its distance
-    table the closure of its matrix."""
+    table the closure of its matrix, held in 8 bytes an entry."""
     path, matrix = _imported(tmp_path, MAX_SITES, seed=8)
     assert path.stat().st_size < MAX_INPUT_BYTES
     _without_the_reference_reader(monkeypatch)
     inst = load_instance(path)
     order = [*range(1, MAX_SITES), 0]
     assert inst.n_sites == MAX_SITES
-    _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, MAX_SITES - 1], via=[3, 2000])
+    assert sum(row.itemsize * len(row) for row in inst.dist) == 8 * MAX_SITES**2  # type: ignore[union-attr]
+    _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, 1234, MAX_SITES - 1], via=[3, 2000])
+
+
+def test_a_file_past_the_site_limit_is_refused_before_its_matrix(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that a real file of MAX_SITES + 1 sites with their full distances matrix is refused with one line naming the
+    file, the field, its line and the limit, exit 1, before any closure is computed."""
+    n = MAX_SITES + 1
+    ids = [f"c{i}" for i in range(1, n)] + ["depot"]
+    path = tmp_path / "past.yaml"
+    with path.open("w") as fh:
+        fh.write("mode: single-only\ngoals:\n  - {id: depot}\nrobots:\n  - {id: r1, at: depot}\nobjects:\n")
+        fh.writelines(f"  - {{id: {s}}}\n" for s in ids[:-1])
+        fh.write(f"distances:\n  sites: [{', '.join(ids)}]\n  matrix:\n")
+        ones = ["7"] * n
+        for i in range(n):
+            ones[i] = "0"
+            fh.write("    - [" + ", ".join(ones) + "]\n")
+            ones[i] = "7"
+        fh.write('goal: "forall o. at(o, depot)"\n')
+    assert path.stat().st_size < MAX_INPUT_BYTES
+
+    def no_closure(weights: np.ndarray) -> np.ndarray:
+        raise AssertionError("the closure of a matrix past the limit was computed")
+
+    monkeypatch.setattr(build, "_closure", no_closure)
+    code = main(["solve", str(path), "--engine", "ons"])
+    out, err = capsys.readouterr()
+    assert (code, out) == (1, "")
+    assert err == (
+        f"mocct-smt: {path}:6: objects: the instance has {n} sites (objects, goals, robot starts), more than the limit "
+        f"{MAX_SITES}: its distance table of {n}² entries cannot be built\n"
+    )
 
 
 def _random_roads(
@@ -333,4 +367,52 @@ def test_a_row_read_whole_is_the_row_read_entry_by_entry(k: int, plain: bool, da
     ref_data, ref_lines = loader._reference(text, source)
     assert not any(isinstance(row, NumberRow) for row in ref_data["distances"]["matrix"])
     slow = outcome(lambda: build_instance(ref_data, source=source, lines=ref_lines, name="m"))
+    assert fast == slow
+
+
+# ---------------------------------------------------------------------- JSON read by json.loads gives what the YAML reader gives
+
+_JSON_VALUES = [
+    "1." + "0" * 62, "1" + "0" * 59, "1" + "0" * 61, "0." + "0" * 40 + "1", "-" + "1" * 60, "0", "1", "2.5", "0.1", "-0",
+    "-1", "1e3", "1E-2", "NaN", "Infinity", "-Infinity", "true", "null", '"3"', "[1, 2]",
+]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data())
+def test_json_read_by_json_loads_is_json_read_as_yaml(tmp_path_factory: pytest.TempPathFactory, data: st.DataObject) -> None:
+    """Tests that a JSON instance loads (through json.loads, without line numbers) to the instance the YAML reader's data
+    gives, or is refused with the YAML reader's message and line: numbers of every length and form, NaN and Infinity
+    (text to YAML), escapes, non-ASCII text, a key given twice, tabs."""
+    value = st.one_of(st.just("1"), st.sampled_from(_JSON_VALUES))  # half of them valid: one rule broken at a time
+    names = ['"caf\u00e9"', '"a\\u00e9"', '"\\ud83d\\ude00"', '"x\\\\y"', "3"]
+    fields = {
+        "name": data.draw(st.one_of(st.just('"j"'), st.sampled_from(names))),
+        "capacity": f'{{"solo": {data.draw(value)}, "pair": 3}}',
+        "goals": '[{"id": "G1"}]',
+        "robots": '[{"id": "r1", "at": "G1"}]',
+        "objects": f'[{{"id": "o1", "mass": {data.draw(value)}}}]',
+        "distances": f'{{"sites": ["o1", "G1"], "matrix": [[0, {data.draw(value)}], [{data.draw(value)}, 0]]}}',
+        "goal": '"at(o1, G1)"',
+    }
+    items = [f'"{k}": {v}' for k, v in fields.items()]
+    if data.draw(st.booleans()):
+        items.insert(data.draw(st.integers(0, len(items))), f'"horizon": {data.draw(value)}')
+    if data.draw(st.integers(0, 9)) == 0:
+        items.append('"goal": "true"')  # a key given twice
+    sep = data.draw(st.sampled_from([",\n", ", ", ",\n\t"]))
+    text = "{" + sep.join(items) + "}\n"
+    path = tmp_path_factory.mktemp("json") / "j.json"
+    path.write_text(text)
+
+    def outcome(read: Any) -> Any:
+        try:
+            return read()
+        except InstanceError as exc:
+            return str(exc)
+
+    fast = outcome(lambda: load_instance(path))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(loader, "_plain_json", lambda text: None)
+        slow = outcome(lambda: load_instance(path))
     assert fast == slow
