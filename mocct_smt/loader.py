@@ -17,8 +17,9 @@ masses and capacities as exact fractions.
 
 Speed. PyYAML's pure-Python reader builds a node and two marks for every
 scalar: a 1 000-site matrix (a million entries) took 30 s. So a row of a
-matrix written on one line is lifted out of the text and read by a split and
-a table look-up per entry (:func:`_lift_rows`), and the rest is read by
+matrix written on one line is lifted out of the text and read whole
+(:func:`_lift_rows`: a :class:`~mocct_smt.build.NumberRow`, or a split and a
+table look-up per entry), and the rest is read by
 libyaml where PyYAML has it and the text has nothing libyaml reads otherwise
 (tabs, unusual line breaks, characters PyYAML refuses). Whatever that fast
 reading refuses, or finds not to be a matrix's rows, is read again, whole,
@@ -151,10 +152,10 @@ def _libyaml_reads_alike(text: str) -> bool:
     return not text.encode("ascii").translate(None, _ALIKE_ASCII) and text.count("\r") == text.count("\r\n")
 
 
-#: A row of a distances matrix as ``mocct-smt import`` writes it, and as large
-#: files are written: a block-sequence entry holding one flow sequence of plain
-#: numbers (and nulls), alone on its line.
-_ROW = re.compile(r"^( *- \[)([-+.,0-9eE ~nulNUL]+)\] *\r?$", re.MULTILINE)
+#: A row of a distances matrix: a flow sequence of plain numbers (and nulls) on
+#: one line, wherever it is (``- [0, 12]`` as ``mocct-smt import`` writes it,
+#: ``[[0, 12], [12, 0]]`` as the SPEC's example, a JSON file's ``[0, 12],``).
+_ROW = re.compile(r"\[([-+.,0-9eE ~nulNUL]+)\]")
 #: The tags a lifted row's entries may have, and their values as the loader builds them.
 _ROW_TAGS: dict[str, Callable[[str], Any]] = {
     "tag:yaml.org,2002:int": _int_value,
@@ -201,7 +202,7 @@ class _RowValues(dict[str, Any]):
 
 
 def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any] | NumberRow]]:
-    """``text`` with every row of numbers emptied (``- [1, 2]`` becomes ``- []``), and the rows' values.
+    """``text`` with every row of numbers emptied (``[1, 2]`` becomes ``[]``), and the rows' values.
 
     The values are those the loader would build, keyed by the position (line
     and column, from 0) of the row's ``[``: a row is read with one split and a
@@ -214,21 +215,23 @@ def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any] | Number
     values = _RowValues()
     rows: dict[tuple[int, int], list[Any] | NumberRow] = {}
     pieces: list[str] = []
-    done = line = counted = 0
+    done = line = counted = shift = 0
     for m in _ROW.finditer(text):
         row: list[Any] | NumberRow
-        if _NUMBER_ROW.fullmatch(m[2]):
-            row = NumberRow(text, m.start(2), m.end(2))  # read whole by the builder, not entry by entry here
+        if _NUMBER_ROW.fullmatch(m[1]):
+            row = NumberRow(text, m.start(1), m.end(1))  # read whole by the builder, not entry by entry here
         else:
             try:
-                row = list(map(values.__getitem__, m[2].split(",")))
+                row = list(map(values.__getitem__, m[1].split(",")))
             except _NotARow:
                 continue
-        line += text.count("\n", counted, m.start())
-        counted = m.start()
-        rows[line, len(m[1]) - 1] = row
-        pieces.append(text[done : m.start(2)])
-        done = m.end(2)
+        newlines = text.count("\n", counted, m.start())
+        line, counted = line + newlines, m.start()
+        shift = shift if not newlines else 0  # what rows lifted before this one on its line took out of it
+        rows[line, m.start() - text.rfind("\n", 0, m.start()) - 1 - shift] = row  # its column in the lifted text
+        shift += len(m[1])
+        pieces.append(text[done : m.start(1)])
+        done = m.end(1)
     if not rows:
         return text, {}
     pieces.append(text[done:])

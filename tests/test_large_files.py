@@ -13,6 +13,7 @@ sites.
 
 from __future__ import annotations
 
+import json
 import random
 from array import array
 from decimal import Decimal
@@ -270,7 +271,7 @@ def _document(draw: st.DrawFn) -> str:
         "goals:", "  - {id: G1}",
         "objects:" if k > 1 else "objects: []", *(f"  - {{id: {s}}}" for s in sites[:-1]),
         "robots:", "  - {id: r1, at: G1}",
-        "distances:", f"  sites: [{', '.join(sites)}]", "  matrix:", *rows,
+        "distances:", f"  sites: [{', '.join(sites)}]", *_matrix_lines(rows, draw(st.sampled_from(["block", "flow", "lines"]))),
         'goal: "true"',
     ]
     extra = draw(st.sampled_from(["", "tags: [a]", "x: |\n  - [1, 2]", "goal2: '\n    - [3, 4]'", "other:\n  - [5, 6]"]))
@@ -281,6 +282,17 @@ def _document(draw: st.DrawFn) -> str:
         at = draw(st.integers(0, len(text)))
         text = text[:at] + draw(st.sampled_from(["", "[", "]", ",", "\t", ":", "#", "'", "\x85", "\r", "- "])) + text[at + 1 :]
     return text
+
+
+def _matrix_lines(rows: list[str], style: str) -> list[str]:
+    """``matrix:`` with ``rows`` (each ``- [..]`` after its indent) as a block sequence, a flow sequence on one line, or
+    a flow sequence a row a line (as JSON is written)."""
+    if style == "block":
+        return ["  matrix:", *rows]
+    flows = [row.split("- ", 1)[-1].rstrip(",") if "- " in row else row.strip() for row in rows]
+    if style == "flow":
+        return ["  matrix: [" + ", ".join(flows) + "]"]
+    return ["  matrix: [", *(f"    {flow}," for flow in flows[:-1]), f"    {flows[-1]}", "  ]"]
 
 
 def _plain(value: Any) -> Any:
@@ -416,3 +428,33 @@ def test_json_read_by_json_loads_is_json_read_as_yaml(tmp_path_factory: pytest.T
         mp.setattr(loader, "_plain_json", lambda text: None)
         slow = outcome(lambda: load_instance(path))
     assert fast == slow
+
+
+@pytest.mark.parametrize("style", ["block", "flow", "lines", "json"])
+def test_every_layout_of_a_matrix_is_read_whole(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, style: str) -> None:
+    """Tests that a 60-site decimal matrix written as a block sequence of rows, as one flow sequence on one line (the
+    SPEC's example), as a flow sequence a row a line, or as JSON, loads without the pure-Python reader and without
+    building an entry of its rows one by one, to the same distance table."""
+    rng = random.Random(4)
+    k = 60
+    rows = [", ".join("0" if i == j else f"{rng.uniform(0, 1000):.3f}" for j in range(k)) for i in range(k)]
+    sites = [f"o{i}" for i in range(1, k)] + ["G1"]
+    head = ["mode: single-only", "goals:", "  - {id: G1}", "objects:", *(f"  - {{id: {s}}}" for s in sites[:-1]),
+            "robots:", "  - {id: r1, at: G1}", "distances:", f"  sites: [{', '.join(sites)}]"]
+    if style == "json":
+        objects = ", ".join(f'{{"id": "{s}"}}' for s in sites[:-1])
+        text = (f'{{"mode": "single-only", "goals": [{{"id": "G1"}}], "objects": [{objects}], "robots": [{{"id": "r1", '
+                f'"at": "G1"}}], "distances": {{"sites": {json.dumps(sites)}, "matrix": [\n'
+                + ",\n".join(f"[{row}]" for row in rows) + ']}, "goal": "true"}\n')
+    else:
+        text = "\n".join([*head, *_matrix_lines([f"    - [{row}]" for row in rows], style), 'goal: "true"', ""])
+    path = tmp_path / f"m.{'json' if style == 'json' else 'yaml'}"
+    path.write_text(text)
+    _without_the_reference_reader(monkeypatch)
+    if style != "json":
+        monkeypatch.setattr(loader._RowValues, "__missing__", lambda self, token: pytest.fail(f"{token} read alone"))
+        read, _ = loader.read_instance_text(text, str(path))
+        assert all(isinstance(row, NumberRow) for row in read["distances"]["matrix"])
+    inst = load_instance(path)
+    expected = [[0.0 if i == j else float(v) for j, v in enumerate(row.split(", "))] for i, row in enumerate(rows)]
+    assert np.array_equal(np.asarray(inst.dist), build._closure(np.where(np.eye(k, dtype=bool), np.inf, expected)))
