@@ -8,6 +8,8 @@ Euclidean distance), each at every size of ``--sizes``:
 * ``dec``: the same cities' Euclidean distances with three decimals;
 * ``dec-sparse``: three decimals, each site's road to its 8 nearest only,
   the rest ``null`` (a road map: paths of many roads);
+* ``flow``: the ``dec`` matrix as one flow sequence on one line, as the
+  SPEC's example writes it (``matrix: [[0, 12], [12, 0]]``);
 * ``coords``: the cities' coordinates alone (three decimals), Euclidean distance;
 * ``json-int``, ``json-dec``: the ``int`` and ``dec`` instances written as JSON.
 
@@ -17,8 +19,9 @@ folder), timing :func:`mocct_smt.loader.load_instance` alone, in CPU seconds
 of the child (the other sessions on the machine count less than in wall
 time, which is given too); the two codes alternate run by run, so both see
 the same load. ``--cli`` times the whole ``mocct-smt solve FILE --engine ons
---time-limit 1 -q`` process as well (start-up, loading, solving, report),
-wall time. ``--profile FORM`` runs one load of this checkout under cProfile
+--time-limit T --json`` process as well (``--cli-limit T``, 30 s; the limit
+counts the loading, SPEC Section 7), wall time, and that time less the
+solve's own ``stats.time_s``: start-up, loading and the report. ``--profile FORM`` runs one load of this checkout under cProfile
 and prints where its time goes. A run past ``--timeout`` seconds (wall) is
 stopped and counted as that.
 
@@ -27,7 +30,7 @@ Writes ``bench/results/NAME.{csv,md}``.
 Usage::
 
     .venv/bin/python bench/load.py [--sizes 1000 4000] [--forms int dec ...] [--repeat 3]
-        [--baseline main] [--cli] [--timeout 900] [--profile dec] [--name load]
+        [--baseline main] [--cli] [--cli-limit 30] [--timeout 900] [--profile dec] [--name load]
 """
 
 from __future__ import annotations
@@ -50,8 +53,8 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = Path(__file__).resolve().parent / "results"
-FORMS = ("int", "dec", "dec-sparse", "coords", "json-int", "json-dec")
-COLUMNS = ("form", "sites", "bytes", "code", "repeat", "cpu_s", "wall_s", "cli_wall_s", "status")
+FORMS = ("int", "dec", "dec-sparse", "flow", "coords", "json-int", "json-dec")
+COLUMNS = ("form", "sites", "bytes", "code", "repeat", "cpu_s", "wall_s", "cli_wall_s", "cli_unsolved_s", "status")
 #: The child: load one file, print the CPU and wall seconds of the load alone.
 CHILD = """
 import json, sys, time
@@ -115,8 +118,8 @@ def _instance(n: int, rows: list[list[str]] | None, coords: bool) -> dict[str, A
     return data
 
 
-def _yaml(data: dict[str, Any]) -> str:
-    """``data`` (numbers as text) as YAML: one object a line, one matrix row a line."""
+def _yaml(data: dict[str, Any], flow: bool = False) -> str:
+    """``data`` (numbers as text) as YAML: one object a line, one matrix row a line (``flow``: the matrix on one line)."""
 
     def flow(item: dict[str, Any]) -> str:
         return "{" + ", ".join(f"{k}: [{', '.join(v)}]" if isinstance(v, list) else f"{k}: {v}"
@@ -126,8 +129,9 @@ def _yaml(data: dict[str, Any]) -> str:
     for key in ("goals", "robots", "objects"):
         lines += [f"{key}:", *(f"  - {flow(item)}" for item in data[key])]
     if "distances" in data:
-        lines += ["distances:", f"  sites: [{', '.join(data['distances']['sites'])}]", "  matrix:"]
-        lines += ["    - [" + ", ".join(row) + "]" for row in data["distances"]["matrix"]]
+        lines += ["distances:", f"  sites: [{', '.join(data['distances']['sites'])}]"]
+        rows = ["[" + ", ".join(row) + "]" for row in data["distances"]["matrix"]]
+        lines += [f"  matrix: [{', '.join(rows)}]"] if flow else ["  matrix:", *(f"    - {row}" for row in rows)]
     lines.append(f'goal: "{data["goal"]}"')
     return "\n".join(lines) + "\n"
 
@@ -159,9 +163,9 @@ def write_file(form: str, n: int, folder: Path) -> Path:
         rows = [[rows[i][j] for j in order] for i in order]
         path.write_text(_json(_instance(n, rows, coords=False)))
         return path
-    rows = None if form == "coords" else _decimal_rows(n, sparse=form == "dec-sparse")
+    rows = None if form == "coords" else _decimal_rows(n, sparse=form == "dec-sparse")  # flow: dec's matrix
     data = _instance(n, rows, coords=form == "coords")
-    path.write_text(_json(data) if suffix == ".json" else _yaml(data))
+    path.write_text(_json(data) if suffix == ".json" else _yaml(data, flow=form == "flow"))
     return path
 
 
@@ -190,16 +194,24 @@ def run_load(path: Path, tree: Path, timeout: float) -> dict[str, Any]:
     return {**json.loads(proc.stdout.splitlines()[-1]), "status": "ok"}
 
 
-def run_cli(path: Path, tree: Path, timeout: float) -> float:
-    """Wall seconds of the whole ``mocct-smt solve FILE --engine ons --time-limit 1 -q`` process."""
+def run_cli(path: Path, tree: Path, timeout: float, limit: float) -> tuple[float, float]:
+    """Wall seconds of the whole ``mocct-smt solve FILE --engine ons --time-limit LIMIT --json`` process, and of it
+    without the solve (``stats.time_s``: start-up, loading, the report). The limit counts the loading too (SPEC
+    Section 7): a load it stops gives no plan and NaN."""
     env = {**os.environ, "PYTHONPATH": str(tree)}
-    cmd = [sys.executable, "-m", "mocct_smt", "solve", str(path), "--engine", "ons", "--time-limit", "1", "-q"]
+    cmd = [sys.executable, "-m", "mocct_smt", "solve", str(path), "--engine", "ons", "--time-limit", str(limit),
+           "--json"]
     start = time.perf_counter()
     try:
-        subprocess.run(cmd, capture_output=True, cwd=tree, env=env, timeout=timeout, check=False)
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tree, env=env, timeout=timeout, check=False)
     except subprocess.TimeoutExpired:
-        return timeout
-    return time.perf_counter() - start
+        return timeout, math.nan
+    wall = time.perf_counter() - start
+    try:
+        solve_s = float(json.loads(proc.stdout)["stats"]["time_s"])
+    except (ValueError, KeyError, TypeError):
+        return wall, math.nan
+    return wall, wall - solve_s
 
 
 def profile(path: Path, top: int = 12) -> None:
@@ -231,7 +243,7 @@ def table(rows: list[dict[str, Any]], codes: list[str]) -> str:
     if len(codes) == 2:
         head.append(f"{codes[1]} / {codes[0]} (CPU)")
     if any(r["cli_wall_s"] != "" for r in rows):
-        head += [f"{c}: whole solve, wall s" for c in codes]
+        head += [f"{c}: whole solve process (without the solve), wall s" for c in codes]
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     keys = list(dict.fromkeys((r["form"], int(r["sites"])) for r in rows))
     for form, n in keys:
@@ -245,7 +257,8 @@ def table(rows: list[dict[str, Any]], codes: list[str]) -> str:
         if len(codes) == 2:
             cells.append(f"{cpu[codes[1]] / cpu[codes[0]]:.3f}" if cpu[codes[0]] > 0 else "–")
         if len(head) > len(cells):
-            cells += [f"{_median([r for r in mine if r['code'] == c], 'cli_wall_s'):.1f}" for c in codes]
+            cells += [f"{_median([r for r in mine if r['code'] == c], 'cli_wall_s'):.1f} "
+                      f"({_median([r for r in mine if r['code'] == c], 'cli_unsolved_s'):.1f})" for c in codes]
         out.append("| " + " | ".join(cells) + " |")
     return "\n".join(out) + "\n"
 
@@ -258,6 +271,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--baseline", default="main", help="a commit, or 'none'")
     ap.add_argument("--cli", action="store_true", help="also time the whole solve process")
+    ap.add_argument("--cli-limit", type=float, default=30.0, help="its --time-limit (which counts the loading)")
     ap.add_argument("--timeout", type=float, default=900.0)
     ap.add_argument("--profile", choices=FORMS, help="cProfile one load of this form at the first size")
     ap.add_argument("--files", type=Path, help="where the files are kept (default: a temporary folder)")
@@ -279,10 +293,10 @@ def main(argv: list[str] | None = None) -> int:
                 for k in range(args.repeat):
                     for code, tree in trees.items():
                         got = run_load(path, tree, args.timeout)
-                        cli = run_cli(path, tree, args.timeout) if args.cli else ""
+                        cli = run_cli(path, tree, args.timeout, args.cli_limit) if args.cli else ("", "")
                         rows.append({"form": form, "sites": n, "bytes": path.stat().st_size, "code": code,
                                      "repeat": k, "cpu_s": got["cpu_s"], "wall_s": got["wall_s"],
-                                     "cli_wall_s": cli, "status": got["status"]})
+                                     "cli_wall_s": cli[0], "cli_unsolved_s": cli[1], "status": got["status"]})
                         print(json.dumps(rows[-1]), flush=True)
     RESULTS.mkdir(exist_ok=True)
     with open(RESULTS / f"{args.name}.csv", "w", newline="") as f:

@@ -207,8 +207,8 @@ def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any] | Number
     The values are those the loader would build, keyed by the position (line
     and column, from 0) of the row's ``[``: a row is read with one split and a
     table look-up per entry, where YAML builds a node and a mark for each.
-    :func:`_lifted_nodes` then checks that every emptied row is a row of
-    ``distances.matrix``; if one is not, the text is read whole.
+    :func:`_lifted_nodes` then checks that every emptied row is a node (a row
+    of ``distances.matrix``, or coordinates); if one is not, the text is read whole.
     """
     if "\r" in text and text.count("\r") != text.count("\r\n"):
         return text, {}  # a lone \r breaks a line for YAML, not for this count of lines
@@ -241,29 +241,52 @@ def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any] | Number
 def _lifted_nodes(
     root: yaml.Node, rows: dict[tuple[int, int], list[Any] | NumberRow]
 ) -> dict[yaml.Node, list[Any] | NumberRow]:
-    """The empty sequences of ``distances.matrix`` where rows were lifted, each with its row's values.
+    """The empty sequences where rows were lifted, each with its row's values.
+
+    A row of ``distances.matrix`` keeps its :class:`~mocct_smt.build.NumberRow`;
+    any other (coordinates ``[10, 20]``) gets the list of its values, as the
+    YAML reader builds them. Every node is visited once (aliases share them).
 
     Raises
     ------
     _NotARow
-        An emptied row is not a row of ``distances.matrix`` (it was inside a
-        string, say): the text must be read whole.
+        An emptied row is no node (it was inside a string or a comment, say):
+        the text must be read whole.
     """
+    matrix = _matrix_rows(root)
     found: dict[yaml.Node, list[Any] | NumberRow] = {}
+    seen: set[int] = set()
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            row = found.get(node)
+            if isinstance(row, NumberRow):  # an alias of a matrix row: a list, as where else it is used
+                found[node] = row.values()
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            stack.extend(part for pair in node.value for part in pair)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
+            row = None if node.value else rows.get((node.start_mark.line, node.start_mark.column))
+            if row is not None:
+                found[node] = row.values() if isinstance(row, NumberRow) and id(node) not in matrix else row
+    if len(found) != len(rows):
+        raise _NotARow("a lifted row that is no node")
+    return found
+
+
+def _matrix_rows(root: yaml.Node) -> set[int]:
+    """The ids of the nodes that are rows of ``distances.matrix``."""
+    out: set[int] = set()
     for key, value in root.value if isinstance(root, yaml.MappingNode) else ():
         if not (isinstance(key, yaml.ScalarNode) and key.value == "distances" and isinstance(value, yaml.MappingNode)):
             continue
         for key2, matrix in value.value:
-            if not (isinstance(key2, yaml.ScalarNode) and key2.value == "matrix" and isinstance(matrix, yaml.SequenceNode)):
-                continue
-            for item in matrix.value:
-                if isinstance(item, yaml.SequenceNode) and not item.value:
-                    row = rows.get((item.start_mark.line, item.start_mark.column))
-                    if row is not None:
-                        found[item] = row
-    if len(found) != len(rows):
-        raise _NotARow("a row outside distances.matrix")
-    return found
+            if isinstance(key2, yaml.ScalarNode) and key2.value == "matrix" and isinstance(matrix, yaml.SequenceNode):
+                out.update(id(item) for item in matrix.value)
+    return out
 
 
 def _too_deep(source: str, line: int | None = None, kind: str = "YAML") -> InstanceError:

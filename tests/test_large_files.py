@@ -430,16 +430,19 @@ def test_json_read_by_json_loads_is_json_read_as_yaml(tmp_path_factory: pytest.T
     assert fast == slow
 
 
-@pytest.mark.parametrize("style", ["block", "flow", "lines", "json"])
+@pytest.mark.parametrize("style", ["block", "flow", "lines", "json", "coordinates"])
 def test_every_layout_of_a_matrix_is_read_whole(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, style: str) -> None:
     """Tests that a 60-site decimal matrix written as a block sequence of rows, as one flow sequence on one line (the
-    SPEC's example), as a flow sequence a row a line, or as JSON, loads without the pure-Python reader and without
-    building an entry of its rows one by one, to the same distance table."""
+    SPEC's example), as a flow sequence a row a line, as JSON, or as a block sequence beside every site's coordinates
+    (rows lifted that are no matrix's), loads without the pure-Python reader and without building an entry of its rows
+    one by one, to the same distance table."""
     rng = random.Random(4)
     k = 60
     rows = [", ".join("0" if i == j else f"{rng.uniform(0, 1000):.3f}" for j in range(k)) for i in range(k)]
     sites = [f"o{i}" for i in range(1, k)] + ["G1"]
-    head = ["mode: single-only", "goals:", "  - {id: G1}", "objects:", *(f"  - {{id: {s}}}" for s in sites[:-1]),
+    at = (lambda i: f", at: [{i}, {i / 2}]") if style == "coordinates" else (lambda i: "")
+    head = ["mode: single-only", "goals:", f"  - {{id: G1{at(0)}}}", "objects:",
+            *(f"  - {{id: {s}{at(i)}}}" for i, s in enumerate(sites[:-1], 1)),
             "robots:", "  - {id: r1, at: G1}", "distances:", f"  sites: [{', '.join(sites)}]"]
     if style == "json":
         objects = ", ".join(f'{{"id": "{s}"}}' for s in sites[:-1])
@@ -447,7 +450,8 @@ def test_every_layout_of_a_matrix_is_read_whole(tmp_path: Path, monkeypatch: pyt
                 f'"at": "G1"}}], "distances": {{"sites": {json.dumps(sites)}, "matrix": [\n'
                 + ",\n".join(f"[{row}]" for row in rows) + ']}, "goal": "true"}\n')
     else:
-        text = "\n".join([*head, *_matrix_lines([f"    - [{row}]" for row in rows], style), 'goal: "true"', ""])
+        layout = "block" if style == "coordinates" else style
+        text = "\n".join([*head, *_matrix_lines([f"    - [{row}]" for row in rows], layout), 'goal: "true"', ""])
     path = tmp_path / f"m.{'json' if style == 'json' else 'yaml'}"
     path.write_text(text)
     _without_the_reference_reader(monkeypatch)
@@ -456,5 +460,6 @@ def test_every_layout_of_a_matrix_is_read_whole(tmp_path: Path, monkeypatch: pyt
         read, _ = loader.read_instance_text(text, str(path))
         assert all(isinstance(row, NumberRow) for row in read["distances"]["matrix"])
     inst = load_instance(path)
+    assert (inst.coords is not None) == (style == "coordinates")
     expected = [[0.0 if i == j else float(v) for j, v in enumerate(row.split(", "))] for i, row in enumerate(rows)]
     assert np.array_equal(np.asarray(inst.dist), build._closure(np.where(np.eye(k, dtype=bool), np.inf, expected)))
