@@ -56,8 +56,10 @@ def _sparse(path: Path, size: int) -> Path:
 @pytest.mark.slow
 def test_the_limit_fits_a_4000_site_matrix(tmp_path: Path) -> None:
     """Tests that the reader takes a real instance file of MAX_SITES sites whose matrix has three decimals (the Euclidean
-    distances of random points in a 1000 × 1000 square, about 140 MiB); tests/test_large_files.py loads one at the limit."""
+    distances of random points in a 1000 × 1000 square, about 140 MiB), and that it loads: its distance table 8 bytes an
+    entry, sampled rows the exact closure (scipy's Dijkstra over the matrix in thousandths, where every sum is exact)."""
     import numpy as np
+    from scipy.sparse.csgraph import dijkstra
 
     rng = np.random.default_rng(0)
     points = rng.uniform(0, 1000, size=(MAX_SITES, 2))
@@ -75,6 +77,14 @@ def test_the_limit_fits_a_4000_site_matrix(tmp_path: Path) -> None:
     assert 120 * 2**20 < size < MAX_INPUT_BYTES
     assert len(mio.read_text(path, lambda rule: AssertionError(rule))) == size
     assert MAX_INPUT_BYTES == 256 * 2**20
+    inst = load_instance(path)
+    assert sum(row.itemsize * len(row) for row in inst.dist) == 8 * MAX_SITES**2  # type: ignore[union-attr]
+    text = path.read_text()
+    rows = [line[7:-1] for line in text.splitlines() if line.startswith("    - [")]
+    picked = [MAX_SITES - 1, 0, 1234]  # G1 is the last site of both the matrix and the instance
+    thousandths = np.array([np.array(rows[i].split(","), dtype=float) for i in range(MAX_SITES)]) * 1000
+    sources = dijkstra(np.rint(thousandths), directed=True, indices=picked) / 1000
+    assert np.array_equal(np.asarray([inst.dist[i] for i in picked]), sources)
 
 
 @needs_devices
