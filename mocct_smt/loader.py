@@ -17,8 +17,9 @@ masses and capacities as exact fractions.
 
 Speed. PyYAML's pure-Python reader builds a node and two marks for every
 scalar: a 1 000-site matrix (a million entries) took 30 s. So a row of a
-matrix written on one line is lifted out of the text and read by a split and
-a table look-up per entry (:func:`_lift_rows`), and the rest is read by
+matrix written on one line is lifted out of the text and read whole
+(:func:`_lift_rows`: a :class:`~mocct_smt.build.NumberRow`, or a split and a
+table look-up per entry), and the rest is read by
 libyaml where PyYAML has it and the text has nothing libyaml reads otherwise
 (tabs, unusual line breaks, characters PyYAML refuses). Whatever that fast
 reading refuses, or finds not to be a matrix's rows, is read again, whole,
@@ -37,7 +38,7 @@ from typing import Any
 
 import yaml
 
-from .build import _YAML12_FLOAT, _YAML12_INT, OversizedNumber
+from .build import _YAML12_FLOAT, _YAML12_INT, NumberRow, OversizedNumber
 from .errors import InstanceError
 from .io import read_text
 from .limits import MAX_DIGITS, MAX_NESTING
@@ -75,7 +76,7 @@ class _ExactNumbers:
     the text to the row's values, which its sequence gets when it is built.
     """
 
-    lifted: dict[yaml.Node, list[Any]] = {}  # noqa: RUF012 - set per loader in _compose_with
+    lifted: dict[yaml.Node, list[Any] | NumberRow] = {}  # noqa: RUF012 - set per loader in _compose_with
 
     def construct_yaml_float(self, node: yaml.ScalarNode) -> Any:
         value = _float_value(str(node.value))
@@ -89,10 +90,15 @@ class _ExactNumbers:
             return yaml.constructor.SafeConstructor.construct_yaml_int(self, node)  # type: ignore[arg-type]
         return value
 
-    def construct_yaml_seq(self, node: yaml.SequenceNode) -> Iterator[list[Any]]:
+    def construct_yaml_seq(self, node: yaml.SequenceNode) -> NumberRow | Iterator[list[Any]]:
+        row = self.lifted.get(node)
+        if isinstance(row, NumberRow):
+            return row  # a value, not a generator: PyYAML takes either
+        return self._sequence(node, row)
+
+    def _sequence(self, node: yaml.SequenceNode, row: list[Any] | None) -> Iterator[list[Any]]:
         data: list[Any] = []
         yield data
-        row = self.lifted.get(node)
         if row is not None:
             data.extend(row)
         else:
@@ -146,16 +152,22 @@ def _libyaml_reads_alike(text: str) -> bool:
     return not text.encode("ascii").translate(None, _ALIKE_ASCII) and text.count("\r") == text.count("\r\n")
 
 
-#: A row of a distances matrix as ``mocct-smt import`` writes it, and as large
-#: files are written: a block-sequence entry holding one flow sequence of plain
-#: numbers (and nulls), alone on its line.
-_ROW = re.compile(r"^( *- \[)([-+.,0-9eE ~nulNUL]+)\] *\r?$", re.MULTILINE)
+#: A row of a distances matrix: a flow sequence of plain numbers (and nulls) on
+#: one line, wherever it is (``- [0, 12]`` as ``mocct-smt import`` writes it,
+#: ``[[0, 12], [12, 0]]`` as the SPEC's example, a JSON file's ``[0, 12],``).
+_ROW = re.compile(r"\[([-+.,0-9eE ~nulNUL]+)\]")
 #: The tags a lifted row's entries may have, and their values as the loader builds them.
 _ROW_TAGS: dict[str, Callable[[str], Any]] = {
     "tag:yaml.org,2002:int": _int_value,
     "tag:yaml.org,2002:float": _float_value,
     "tag:yaml.org,2002:null": lambda _: None,
 }
+
+
+#: A row's text that is a :class:`~mocct_smt.build.NumberRow`: unsigned integers and
+#: decimals without exponent (at most 30 + 29 digits: never an OversizedNumber) and nulls.
+_NUMBER = r"(?:[0-9]{1,30}(?:\.[0-9]{0,29})?|\.[0-9]{1,29}|null|Null|NULL|~)"
+_NUMBER_ROW = re.compile(rf" *{_NUMBER} *(?:, *{_NUMBER} *)*")
 
 
 class _NotARow(Exception):
@@ -189,61 +201,92 @@ class _RowValues(dict[str, Any]):
             self[key] = value
 
 
-def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any]]]:
-    """``text`` with every row of numbers emptied (``- [1, 2]`` becomes ``- []``), and the rows' values.
+def _lift_rows(text: str) -> tuple[str, dict[tuple[int, int], list[Any] | NumberRow]]:
+    """``text`` with every row of numbers emptied (``[1, 2]`` becomes ``[]``), and the rows' values.
 
     The values are those the loader would build, keyed by the position (line
     and column, from 0) of the row's ``[``: a row is read with one split and a
     table look-up per entry, where YAML builds a node and a mark for each.
-    :func:`_lifted_nodes` then checks that every emptied row is a row of
-    ``distances.matrix``; if one is not, the text is read whole.
+    :func:`_lifted_nodes` then checks that every emptied row is a node (a row
+    of ``distances.matrix``, or coordinates); if one is not, the text is read whole.
     """
     if "\r" in text and text.count("\r") != text.count("\r\n"):
         return text, {}  # a lone \r breaks a line for YAML, not for this count of lines
     values = _RowValues()
-    rows: dict[tuple[int, int], list[Any]] = {}
+    rows: dict[tuple[int, int], list[Any] | NumberRow] = {}
     pieces: list[str] = []
-    done = line = counted = 0
+    done = line = counted = shift = 0
     for m in _ROW.finditer(text):
-        try:
-            row = list(map(values.__getitem__, m[2].split(",")))
-        except _NotARow:
-            continue
-        line += text.count("\n", counted, m.start())
-        counted = m.start()
-        rows[line, len(m[1]) - 1] = row
-        pieces.append(text[done : m.start(2)])
-        done = m.end(2)
+        row: list[Any] | NumberRow
+        if _NUMBER_ROW.fullmatch(m[1]):
+            row = NumberRow(text, m.start(1), m.end(1))  # read whole by the builder, not entry by entry here
+        else:
+            try:
+                row = list(map(values.__getitem__, m[1].split(",")))
+            except _NotARow:
+                continue
+        newlines = text.count("\n", counted, m.start())
+        line, counted = line + newlines, m.start()
+        shift = shift if not newlines else 0  # what rows lifted before this one on its line took out of it
+        rows[line, m.start() - text.rfind("\n", 0, m.start()) - 1 - shift] = row  # its column in the lifted text
+        shift += len(m[1])
+        pieces.append(text[done : m.start(1)])
+        done = m.end(1)
     if not rows:
         return text, {}
     pieces.append(text[done:])
     return "".join(pieces), rows
 
 
-def _lifted_nodes(root: yaml.Node, rows: dict[tuple[int, int], list[Any]]) -> dict[yaml.Node, list[Any]]:
-    """The empty sequences of ``distances.matrix`` where rows were lifted, each with its row's values.
+def _lifted_nodes(
+    root: yaml.Node, rows: dict[tuple[int, int], list[Any] | NumberRow]
+) -> dict[yaml.Node, list[Any] | NumberRow]:
+    """The empty sequences where rows were lifted, each with its row's values.
+
+    A row of ``distances.matrix`` keeps its :class:`~mocct_smt.build.NumberRow`;
+    any other (coordinates ``[10, 20]``) gets the list of its values, as the
+    YAML reader builds them. Every node is visited once (aliases share them).
 
     Raises
     ------
     _NotARow
-        An emptied row is not a row of ``distances.matrix`` (it was inside a
-        string, say): the text must be read whole.
+        An emptied row is no node (it was inside a string or a comment, say):
+        the text must be read whole.
     """
-    found: dict[yaml.Node, list[Any]] = {}
+    matrix = _matrix_rows(root)
+    found: dict[yaml.Node, list[Any] | NumberRow] = {}
+    seen: set[int] = set()
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            row = found.get(node)
+            if isinstance(row, NumberRow):  # an alias of a matrix row: a list, as where else it is used
+                found[node] = row.values()
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            stack.extend(part for pair in node.value for part in pair)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
+            row = None if node.value else rows.get((node.start_mark.line, node.start_mark.column))
+            if row is not None:
+                found[node] = row.values() if isinstance(row, NumberRow) and id(node) not in matrix else row
+    if len(found) != len(rows):
+        raise _NotARow("a lifted row that is no node")
+    return found
+
+
+def _matrix_rows(root: yaml.Node) -> set[int]:
+    """The ids of the nodes that are rows of ``distances.matrix``."""
+    out: set[int] = set()
     for key, value in root.value if isinstance(root, yaml.MappingNode) else ():
         if not (isinstance(key, yaml.ScalarNode) and key.value == "distances" and isinstance(value, yaml.MappingNode)):
             continue
         for key2, matrix in value.value:
-            if not (isinstance(key2, yaml.ScalarNode) and key2.value == "matrix" and isinstance(matrix, yaml.SequenceNode)):
-                continue
-            for item in matrix.value:
-                if isinstance(item, yaml.SequenceNode) and not item.value:
-                    row = rows.get((item.start_mark.line, item.start_mark.column))
-                    if row is not None:
-                        found[item] = row
-    if len(found) != len(rows):
-        raise _NotARow("a row outside distances.matrix")
-    return found
+            if isinstance(key2, yaml.ScalarNode) and key2.value == "matrix" and isinstance(matrix, yaml.SequenceNode):
+                out.update(id(item) for item in matrix.value)
+    return out
 
 
 def _too_deep(source: str, line: int | None = None, kind: str = "YAML") -> InstanceError:
@@ -292,7 +335,10 @@ def _check_depth(data: Any, source: str) -> None:
         if isinstance(value, dict):
             stack.extend((v, depth + 1) for v in value.values())
         elif isinstance(value, list):
-            stack.extend((v, depth + 1) for v in value)
+            if value and depth >= MAX_NESTING:
+                raise _too_deep(source, kind="JSON")
+            # only the containers: a matrix's million numbers are one level deeper, and no more
+            stack.extend((v, depth + 1) for v in value if type(v) is dict or type(v) is list)
 
 
 def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
@@ -315,7 +361,7 @@ def _compose(text: str, source: str) -> tuple[Any, dict[str, int]]:
 
 
 def _read(
-    cls: type[yaml.SafeLoader], text: str, rows: dict[tuple[int, int], list[Any]], source: str
+    cls: type[yaml.SafeLoader], text: str, rows: dict[tuple[int, int], list[Any] | NumberRow], source: str
 ) -> tuple[Any, dict[str, int]]:
     """``text`` read by ``cls``, the lifted ``rows`` put back; any refusal raised as it comes."""
     loader: Any = cls(text)
@@ -462,7 +508,26 @@ def load_instance(
     p = Path(path)
     source = str(path)
     text = read_text(p, lambda rule: InstanceError(source, "", rule))
+    data = _plain_json(text)
+    if data is not None:
+        try:
+            return _instance(data, {}, source, p.stem, mode, combine, horizon)
+        except InstanceError:
+            pass  # read again below, as YAML: the refusal with its line
     data, lines = read_instance_text(text, source)
+    return _instance(data, lines, source, p.stem, mode, combine, horizon)
+
+
+def _instance(
+    data: Any,
+    lines: Mapping[str, int],
+    source: str,
+    stem: str,
+    mode: Mode | str | None,
+    combine: Combine | str | None,
+    horizon: int | str | None,
+) -> Instance:
+    """The instance of a file's ``data``, with the command line's overrides (:func:`load_instance`)."""
     overrides: dict[str, Any] = {}
     if isinstance(data, dict):
         data = dict(data)
@@ -473,7 +538,7 @@ def load_instance(
         if horizon is not None:
             overrides["horizon"] = horizon
     try:
-        inst = build_instance(data, source=source, lines=lines, name=p.stem)
+        inst = build_instance(data, source=source, lines=lines, name=stem)
     except InstanceError as exc:
         given = [f"--mode {Mode(mode).value}"] if mode is not None else []
         given += [f"--combine {Combine(combine).value}"] if combine is not None else []
@@ -484,6 +549,48 @@ def load_instance(
             exc.source, exc.field, f"{exc.message} (with {' '.join(given)})", exc.line, exc.detail
         ) from None
     return inst.with_overrides(**overrides) if overrides else inst
+
+
+class _NotPlain(Exception):
+    """A JSON text that YAML might read otherwise (``NaN``, a key given twice)."""
+
+
+def _plain_json(text: str) -> Any:
+    """``text`` read by :func:`json.loads` (C, fast), if it is JSON that the YAML reader reads to the same data.
+
+    That is JSON of printable ASCII without an escape (YAML's double-quoted
+    strings and JSON's differ in their escapes), without ``NaN`` or
+    ``Infinity`` (text to YAML) and without a key given twice, its numbers
+    built as the YAML reader builds them. ``None`` otherwise: the caller
+    reads the text as YAML. Parsed this way the data has no line numbers, so
+    a file that breaks a rule is read again as YAML for its message.
+    """
+    plain = text.isascii() and not text.encode("ascii").translate(None, _ALIKE_ASCII + b"\t")
+    if not (plain and text.lstrip().startswith("{")) or "\\" in text:
+        return None
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out = dict(items)
+        if len(out) != len(items):
+            raise _NotPlain("a key given twice")
+        return out
+
+    def constant(name: str) -> Any:
+        raise _NotPlain(name)
+
+    def integer(token: str) -> Any:
+        return int(token) if len(token) <= MAX_DIGITS else _int_value(token)
+
+    def decimal(token: str) -> Any:
+        return Decimal(token) if len(token) <= MAX_DIGITS else _float_value(token)
+
+    try:
+        data = json.loads(text, object_pairs_hook=pairs, parse_float=decimal, parse_int=integer,
+                          parse_constant=constant)
+        _check_depth(data, "")
+    except (ValueError, _NotPlain, RecursionError, InstanceError):
+        return None
+    return data
 
 
 def build_instance(
