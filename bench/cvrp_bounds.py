@@ -35,7 +35,6 @@ import csv
 import glob
 import json
 import os
-import re
 import subprocess
 import sys
 import time
@@ -43,6 +42,10 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from mocct_smt.routing_io import published_optimum  # noqa: E402
+
 RESULTS = ROOT / "bench" / "results"
 FIELDS = ["instance", "customers", "tree", "limit", "bound", "kind", "exact", "time_s", "plan", "gap", "rounds"]
 PLAN_FIELDS = ["instance", "plan_seconds", "pyvrp", "published"]
@@ -96,15 +99,6 @@ while deadline.reason() is None:
 print(json.dumps({"customers": inst.n_objects, "bound": round(best, 1), "kind": "cpu " + str(marks), "exact": fixed,
                   "time_s": round(time.process_time() - c0, 1), "rounds": rounds}))
 """
-
-
-def published_optimum(path: Path) -> float | None:
-    """The ``# published optimum: N`` comment of an imported instance."""
-    for line in path.read_text().splitlines()[:40]:
-        m = re.match(r"#\s*published optimum:\s*([0-9.]+)", line)
-        if m:
-            return float(m.group(1))
-    return None
 
 
 def pyvrp_cost(path: Path, seconds: float) -> float | None:

@@ -40,18 +40,10 @@ from mocct_smt import Instance, load_instance  # noqa: E402
 from mocct_smt.deadline import Deadline  # noqa: E402
 from mocct_smt.routing import routing_view  # noqa: E402
 from mocct_smt.routing.solver import pyvrp_trips  # noqa: E402
+from mocct_smt.routing_io import published_optimum  # noqa: E402
 
 RESULTS = ROOT / "bench" / "results"
 FIELDS = ["instance", "customers", "robots", "published", "solver", "limit", "status", "cost", "lower_bound", "time_s", "peak_mb"]
-
-
-def published_optimum(path: Path) -> float | None:
-    """The ``# published optimum: N`` comment of an imported instance."""
-    for line in path.read_text().splitlines()[:40]:
-        m = re.match(r"#\s*published optimum:\s*([0-9.]+)", line)
-        if m:
-            return float(m.group(1))
-    return None
 
 
 def run_engine(path: Path, engine: str, limit: float) -> dict[str, Any]:

@@ -212,13 +212,16 @@ def main_files(args: argparse.Namespace) -> None:
                             row = {**got, "code": code, "run": run}
                             print(json.dumps(row), flush=True)
                             rows.append(row)
-    out = Path(args.out)
+    write_results(Path(args.out), rows, medians(rows, [c for c, _ in trees], args.cli))
+
+
+def write_results(out: Path, rows: list[dict[str, Any]], text: str) -> None:
+    """Every run as ``out.csv``, the table ``text`` as ``out.md``; the table's last line (its summary) printed."""
     out.parent.mkdir(parents=True, exist_ok=True)
     with out.with_suffix(".csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    text = medians(rows, [c for c, _ in trees], args.cli)
     out.with_suffix(".md").write_text(text)
     print(text.splitlines()[-1])
 
@@ -298,14 +301,7 @@ def main(argv: list[str] | None = None) -> None:
                     row = run_one(path, engine, limit)
                     print(json.dumps(row), flush=True)
                     rows.append(row)
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with out.with_suffix(".csv").open("w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    out.with_suffix(".md").write_text(table(rows))
-    print(table(rows).splitlines()[-1])
+    write_results(Path(args.out), rows, table(rows))
 
 
 if __name__ == "__main__":

@@ -65,6 +65,7 @@ __all__ = [
     "DEPOT",
     "RoutingFile",
     "import_routing",
+    "published_optimum",
     "read_routing",
     "routing_to_yaml",
     "tsplib_distances",
@@ -76,6 +77,10 @@ DEPOT = "depot"
 #: cubic; 1000 nodes take about two seconds). Larger ones are written with
 #: ``metric: not checked``.
 METRIC_CHECK_NODES = 1000
+#: The header line of an imported instance that gives the published optimum (:func:`routing_to_yaml` writes it).
+PUBLISHED_LINE = re.compile(r"#\s*published optimum:\s*([0-9.]+)")
+#: Header lines of an imported instance read for :func:`published_optimum` (the header is shorter).
+HEADER_LINES = 40
 
 COORDINATE_TYPES = ("EUC_2D", "CEIL_2D", "ATT", "GEO")
 EDGE_WEIGHT_TYPES = (*COORDINATE_TYPES, "EXPLICIT")
@@ -784,3 +789,25 @@ def import_routing(
         As :func:`read_routing`.
     """
     return routing_to_yaml(read_routing(path, best_solutions=best_solutions), warn=warn)
+
+
+def published_optimum(path: str | Path) -> float | None:
+    """The published optimum an imported instance file states in its header, if any.
+
+    Parameters
+    ----------
+    path
+        An instance written by :func:`routing_to_yaml` (``mocct-smt import``).
+
+    Returns
+    -------
+    float or None
+        The number of its ``# published optimum: N`` line; ``None`` where the
+        line says ``unknown`` or is missing (a file not written by ``import``).
+    """
+    with open(path, encoding="utf-8") as fh:
+        for _, line in zip(range(HEADER_LINES), fh, strict=False):
+            m = PUBLISHED_LINE.match(line)
+            if m:
+                return float(m.group(1))
+    return None

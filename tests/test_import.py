@@ -22,7 +22,7 @@ from mocct_smt.cli import main
 from mocct_smt.limits import MAX_SITES
 from mocct_smt.loader import load_instance
 from mocct_smt.plan import PlanOp
-from mocct_smt.routing_io import import_routing
+from mocct_smt.routing_io import import_routing, published_optimum
 from mocct_smt.validate import validate_plan, validate_steps
 
 from .conftest import DOMAINS
@@ -160,7 +160,7 @@ def test_round_trip(path: Path) -> None:
 
 
 @pytest.mark.parametrize("path", FILES, ids=IDS)
-def test_published_optimum_in_the_header(path: Path) -> None:
+def test_published_optimum_in_the_header(path: Path, tmp_path: Path) -> None:
     """Tests the header: the file's name, NAME, TYPE, COMMENT and a readable published optimum (optima.csv)."""
     text = import_routing(path)
     specs, _ = read_plain(path)
@@ -173,6 +173,10 @@ def test_published_optimum_in_the_header(path: Path) -> None:
     assert row["kind"] == ("tsp" if specs["TYPE"] == "TSP" else "cvrp")
     found = PUBLISHED_RE.findall(text)
     assert found == [row["published_optimum"]]
+    written = tmp_path / "imported.yaml"
+    written.write_text(text)
+    expected = None if row["published_optimum"] == "unknown" else float(row["published_optimum"])
+    assert published_optimum(written) == expected  # the header read back, as the benchmarks read it
     if specs["TYPE"] == "CVRP":
         assert f"Optimal value: {found[0]})" in specs["COMMENT"]
 
