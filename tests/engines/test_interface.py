@@ -107,7 +107,8 @@ def test_pyvrp_stops_at_the_deadlines_stop_request(monkeypatch: pytest.MonkeyPat
 
 def test_the_capacity_cut_separators_ask_the_deadline() -> None:
     """Tests that the rounded-capacity separators ask the deadline between them, before each fractional flow, once per
-    node inside the per-customer loops, and that a stop there ends the separation at once."""
+    node inside the per-customer loops, and inside the large-set family, and that a stop anywhere ends the separation
+    at once: after it, only the guards of the steps left ask (at most three), and no step runs."""
     inst = routing_instance(12, 2)
     view = routing_view(inst)
     assert view is not None
@@ -119,10 +120,26 @@ def test_the_capacity_cut_separators_ask_the_deadline() -> None:
         asked.append(1)
         return False
 
-    violated_capacity_cuts(net, x, Deadline(None, stop=never))
+    violated_capacity_cuts(net, x, Deadline(None, stop=never), large=False)
     # before each of the three separators and before the local moves, once per effective capacity of the
     # fractional flow, and once per node in the per-customer minimum cuts
     assert len(asked) == 3 + 1 + len(FRACTIONAL_SCALES) + net.n_nodes
+    small = len(asked)
+    asked.clear()
+    violated_capacity_cuts(net, x, Deadline(None, stop=never))
+    assert len(asked) > small + 2  # the large sets (found < LARGE_BELOW here) ask before, inside and after them
+    total = len(asked)
+
+    for large in (False, True):
+        for k in range(1, total + 1):
+            asked.clear()
+
+            def at_k(k: int = k) -> bool:
+                asked.append(1)
+                return len(asked) >= k
+
+            violated_capacity_cuts(net, x, Deadline(None, stop=at_k), large=large)
+            assert len(asked) <= k + 3, (large, k)
 
     asked.clear()
 
@@ -130,7 +147,7 @@ def test_the_capacity_cut_separators_ask_the_deadline() -> None:
         asked.append(1)
         return True
 
-    got = violated_capacity_cuts(net, x, Deadline(None, stop=first))
+    got = violated_capacity_cuts(net, x, Deadline(None, stop=first), large=False)
     assert len(asked) == 2  # the first ask stops it (no flow, no growing); the local moves' guard asks once more
     components = {u for t in (0.0, 0.5, 1.0 - TOLERANCE) for u in cuts_module._components(node_matrix(net, x), t)}
     assert set(got) <= components  # only what the components (asked nothing) gave
