@@ -19,7 +19,9 @@ prices under it stay Python), and the robots' walks bound's walks and
 splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
 :data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
 (:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
-``_count.pyx``).
+``_count.pyx``), and the search loop itself on packed states, C arrays and
+a C heap (:class:`~mocct_smt.engines.search._BestFirst` with operator
+decomposition, compiled as ``CBestFirst`` in ``_search.pyx``).
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
+__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CBestFirst", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder"]
 
 #: The values of the engines' ``core`` option.
 
@@ -50,10 +52,11 @@ CPartition: Any = None
 CDeliveryBound: Any = None
 CWalks: Any = None
 CCountCost: Any = None
+CBestFirst: Any = None
 #: The most sites of the compiled walks bound (its dense memo table).
 WALK_MAX_SITES = 16
 try:
-    from . import _count, _decompose, _delivery, _heuristic, _walk
+    from . import _count, _decompose, _delivery, _heuristic, _search, _walk
 except ImportError as _exc:  # built without a compiler, or a source tree never built
     _WHY = str(_exc)
     COMPILED = False
@@ -64,6 +67,7 @@ else:
     CDeliveryBound = _delivery.CDeliveryBound
     CWalks = _walk.CWalks
     CCountCost = _count.CCountCost
+    CBestFirst = _search.CBestFirst
     _WHY = ""
     COMPILED = True
 
@@ -74,7 +78,7 @@ _MAX_WORD = 64
 def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
-        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count)"
+        return "compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count, _search)"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
 
 

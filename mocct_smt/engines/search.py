@@ -28,12 +28,13 @@ and why it is admissible) is :mod:`.decompose`; this module searches with it.
 from __future__ import annotations
 
 import contextlib
+import gc
 import heapq
 import time
-from collections.abc import Callable, Hashable, Iterable, Mapping
+from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
 from typing import Any
 
-from ..core import step_builder
+from ..core import CBestFirst, step_builder
 from ..deadline import Deadline, active
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
@@ -50,6 +51,7 @@ from .decompose import (
 )
 
 __all__ = [
+    "CanonicalKey",
     "best_first",
     "canonical_key",
     "default_memory_limit",
@@ -81,17 +83,32 @@ def canonical_key(inst: Instance) -> KeyFn:
     -------
     Callable
         ``key(state)``, hashable; equal keys mean states equivalent under a
-        class-preserving permutation of the robots.
+        class-preserving permutation of the robots (a :class:`CanonicalKey`,
+        which the compiled search reads as its own packed key).
     """
     cls = robot_classes(inst)
-    if len(set(cls)) == inst.n_robots:
-        return lambda s: s
-    m = inst.n_robots
+    return CanonicalKey(cls if len(set(cls)) < inst.n_robots else None)
 
-    def key(s: State) -> Hashable:
+
+class CanonicalKey:
+    """The key of :func:`canonical_key`; ``classes`` is ``None`` when no two robots are interchangeable.
+
+    The compiled search (:mod:`mocct_smt.core`) computes the same key as a
+    packed ``bytes`` from ``classes``; this is the Python reference.
+    """
+
+    __slots__ = ("classes",)
+
+    def __init__(self, classes: tuple[int, ...] | None) -> None:
+        self.classes = classes
+
+    def __call__(self, s: State) -> Hashable:
+        cls = self.classes
+        if cls is None:
+            return s
         pos, partner = s.robot_pos, s.partner
         units = []
-        for r in range(m):
+        for r in range(len(cls)):
             p = partner[r]
             if p == r:
                 units.append((cls[r], pos[r], -1, -1))
@@ -102,8 +119,6 @@ def canonical_key(inst: Instance) -> KeyFn:
                 units.append((a[0], a[1], b[0], b[1]))
         units.sort()
         return (s.obj_site, tuple(units))
-
-    return key
 
 
 def default_memory_limit() -> float:
@@ -226,17 +241,63 @@ def best_first(
     """
     limits = limits or EngineOptions()
     start_time = time.perf_counter()
-    with active(limits.deadline) as guard:
+    with active(limits.deadline) as guard, _no_cyclic_gc():
         try:
-            return _BestFirst(
-                inst, successors, heuristic, guard, engine=engine, proves_optimality=proves_optimality,
-                limits=limits, extra_stats=extra_stats, key=key, complete=complete,
-                steps_needed=steps_needed, start=start, goal=goal, upper_bound=upper_bound,
-            ).run()
+            if _compiled_loop_applies(inst, successors, key):
+                assert isinstance(successors, Decomposed)
+                loop: Any = CBestFirst(
+                    inst, successors.classes, key.classes if isinstance(key, CanonicalKey) else None,
+                    successors.last_step, heuristic, guard, engine=engine, proves_optimality=proves_optimality,
+                    limits=limits, extra_stats=extra_stats, complete=complete, steps_needed=steps_needed,
+                    start=start if start is not None else initial_state(inst), goal=goal,
+                    upper_bound=upper_bound, event=ProgressEvent,
+                )
+            else:
+                loop = _BestFirst(
+                    inst, successors, heuristic, guard, engine=engine, proves_optimality=proves_optimality,
+                    limits=limits, extra_stats=extra_stats, key=key, complete=complete,
+                    steps_needed=steps_needed, start=start, goal=goal, upper_bound=upper_bound,
+                )
+            result: SolveResult = loop.run()
+            return result
         except DeadlineReached as exc:
             return stopped_early(inst, engine, exc.reason, start_time)
         except KeyboardInterrupt:
             return stopped_early(inst, engine, "interrupted", start_time)
+
+
+def _compiled_loop_applies(inst: Instance, successors: Successors | Decomposed, key: KeyFn | None) -> bool:
+    """Whether the compiled search loop (:mod:`mocct_smt.core`, ``CBestFirst``) runs this search.
+
+    It does for operator decomposition with the compiled core where its step
+    builder applies (at most 64 sites and 64 robots), with the default key
+    or :func:`canonical_key`'s (which it computes itself, packed).
+    """
+    return (
+        CBestFirst is not None
+        and isinstance(successors, Decomposed)
+        and step_builder(successors.core, inst.n_sites, inst.n_robots) is not None
+        and (key is None or isinstance(key, CanonicalKey))
+    )
+
+
+@contextlib.contextmanager
+def _no_cyclic_gc() -> Iterator[None]:
+    """The block without Python's cyclic garbage collector (restored after).
+
+    A search allocates millions of small tuples and keeps most of them: each
+    full collection walks every one, 8-14 % of a search's CPU time at a few
+    thousand expansions, more as the tables grow. The search makes no
+    reference cycles of its own (its tables are flat), so nothing is lost
+    by collecting them after it.
+    """
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def _same(s: State) -> Hashable:

@@ -264,3 +264,51 @@ def test_the_compiled_count_bound_equals_the_python_one() -> None:
             assert c.last_step(s, undecided, blocked) == py.last_step(s, undecided, blocked)
             checked += 1
     assert checked > 30
+
+
+@needs_compiled
+@pytest.mark.parametrize("k", range(len(_instances())))
+def test_the_packed_key_collapses_exactly_the_python_keys_states(k: int) -> None:
+    """Tests, on random states (twins included) and their robot permutations, that two states share the compiled loop's packed key exactly when they share the Python canonical key, and that packing a state round-trips."""
+    from mocct_smt.core import CBestFirst
+    from mocct_smt.deadline import NEVER
+    from mocct_smt.engines.base import EngineOptions, ProgressEvent
+    from mocct_smt.engines.search import canonical_key
+
+    inst = _instances()[k]
+    key = canonical_key(inst)
+    loop = CBestFirst(
+        inst, None, key.classes, None, astar_heuristic(inst), NEVER, engine="astar", proves_optimality=True,  # type: ignore[attr-defined]
+        limits=EngineOptions(), extra_stats=None, complete=True, steps_needed=None, start=initial_state(inst),
+        goal=None, upper_bound=None, event=ProgressEvent,
+    )
+    rng = random.Random(k)
+    states = _random_states(inst, rng, walks=6)
+    m = inst.n_robots
+    for s in list(states):
+        # the same state with its robots renamed (partners renamed too): the Python key may or may not collapse it
+        perm = list(range(m))
+        rng.shuffle(perm)
+        inv = {p: i for i, p in enumerate(perm)}
+        states.append(State(s.obj_site, tuple(s.robot_pos[perm[i]] for i in range(m)),
+                            tuple(inv[s.partner[perm[i]]] for i in range(m))))
+    for a in states:
+        packed, back = loop.packed(a)
+        assert back == a and isinstance(packed, bytes)
+        for b in states:
+            assert (loop.key_of(a) == loop.key_of(b)) == (key(a) == key(b))
+
+
+@needs_compiled
+@pytest.mark.parametrize("limit", [1, 7, 60])
+def test_both_loops_stop_alike_at_a_node_limit_with_progress(limit: int) -> None:
+    """Tests that at a node limit the compiled loop returns the Python loop's status, plan, cost and lower bound, after the same progress events."""
+    inst = Instance.from_dict(generate_instance(5, 2, 1, combine="max"), source="<five>")
+    out = {}
+    for core in ("python", "compiled"):
+        events: list[tuple[object, ...]] = []
+        r = solve(inst, "astar", max_expanded=limit, core=core,
+                  progress=lambda e, ev=events: ev.append((e.incumbent, e.lower_bound, e.bound_value, e.expanded, e.steps)))
+        out[core] = (r.status, r.cost, r.lower_bound, r.steps, r.stats["expanded"], r.stats["stored"], events)
+    assert out["compiled"] == out["python"]
+    assert out["python"][-1]  # progress was reported
