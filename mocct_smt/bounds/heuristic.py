@@ -178,6 +178,14 @@ class AstarHeuristic:
             table.clear()  # bounded: smt's propagator asks for states without end
         table[key] = v
 
+    def parts(self) -> tuple[Callable[[State], tuple[float, bool]], list[Callable[[State], float]]]:
+        """The cheap part and the other terms, in the order :meth:`at_least` asks them.
+
+        The compiled search (:mod:`mocct_smt.core`) evaluates them itself,
+        lazily as :meth:`at_least` does, with tables on packed keys.
+        """
+        return self._cheap, list(self._terms)
+
     def __call__(self, s: State) -> float:
         """``h(s)``, every term evaluated (cached)."""
         key = self._key(s)

@@ -156,6 +156,9 @@ cdef class _Stop:
     cdef double cutoff
 
     def __call__(self, double v):
+        return self.prunes(v)
+
+    cdef inline bint prunes(self, double v) noexcept:
         if not self.partial:
             return self.g + v >= self.cutoff
         return self.g + _partial_h(self.combine_max, self.cost, v, self.hb) >= self.cutoff
@@ -258,6 +261,13 @@ cdef class CBestFirst:
     cdef int dive_max
     cdef list dive_path
     cdef _Stop stop_full
+    # the lazy heuristic evaluated here (AstarHeuristic.parts): its cheap part, its other terms, its tables
+    cdef bint own_h
+    cdef object h_cheap
+    cdef list h_terms
+    cdef Py_ssize_t n_terms
+    cdef dict h_exact
+    cdef dict h_low
     cdef _Stop stop_partial
     cdef unsigned char* buf
 
@@ -286,6 +296,14 @@ cdef class CBestFirst:
         self.inst = inst
         self.heuristic = heuristic
         self.at_least = getattr(heuristic, "at_least", None)
+        parts = getattr(heuristic, "parts", None)
+        self.own_h = parts is not None
+        if self.own_h:
+            self.h_cheap, terms = parts()
+            self.h_terms = list(terms)
+            self.n_terms = len(self.h_terms)
+        self.h_exact = {}
+        self.h_low = {}
         self.guard = guard
         self.engine = engine
         self.proves_optimality = proves_optimality
@@ -485,16 +503,70 @@ cdef class CBestFirst:
         return tuple(reversed(out))
 
     cdef double _h(self, object s) except? -1:
-        """``h(s)`` (the heuristic caches it)."""
+        """``h(s)``, every term evaluated (cached)."""
+        if self.own_h:
+            return self._lazy(s, None)
         return self.heuristic(s)
 
     cdef double _h_full(self, object s, double g2) except? -1:
         """``h(s)`` of a full child at cost ``g2``; with the lazy heuristic, possibly a lower bound that prunes it."""
-        if self.at_least is None:
-            return self.heuristic(s)
         self.stop_full.g = g2
         self.stop_full.cutoff = self.cutoff
+        if self.own_h:
+            return self._lazy(s, self.stop_full)
+        if self.at_least is None:
+            return self.heuristic(s)
         return self.at_least(s, self.stop_full)
+
+    cdef bytes _h_key(self, object st):
+        """The heuristic's cache key of ``s``, packed: the objects' sites and the sorted robots' positions."""
+        cdef tuple s = <tuple> st
+        cdef tuple obj = <tuple> s[0]
+        cdef tuple pos = <tuple> s[1]
+        cdef unsigned char* b = self.buf
+        cdef int i, j, no = self.n_obj, m = self.n_rob
+        cdef unsigned char x
+        for i in range(no):
+            b[i] = <unsigned char> <int> obj[i]
+        for i in range(m):
+            x = <unsigned char> <int> pos[i]
+            j = no + i - 1
+            while j >= no and b[j] > x:
+                b[j + 1] = b[j]
+                j -= 1
+            b[j + 1] = x
+        return PyBytes_FromStringAndSize(<char*> b, no + m)
+
+    cdef double _lazy(self, object s, _Stop stop) except? -1:
+        """:meth:`mocct_smt.bounds.heuristic.AstarHeuristic.at_least` (``stop`` None: ``__call__``), on packed keys.
+
+        The same terms in the same order, so the same values: ``h(s)``, or a
+        partial maximum ``v`` with ``stop(v)`` (the node is pruned either way).
+        """
+        cdef bytes key = self._h_key(s)
+        cdef object got = self.h_exact.get(key)
+        if got is not None:
+            return <double> got
+        cdef double v, w
+        cdef Py_ssize_t i
+        if stop is not None:
+            got = self.h_low.get(key)
+            if got is not None and stop.prunes(<double> got):
+                return <double> got
+        cheap = self.h_cheap(s)
+        v = (<tuple> cheap)[0]
+        if not (<tuple> cheap)[1]:
+            for i in range(self.n_terms):
+                if v == INF:
+                    break
+                if stop is not None and stop.prunes(v):
+                    _store(self.h_low, key, v)
+                    return v
+                w = self.h_terms[i](s)
+                if w > v:
+                    v = w
+        _store(self.h_exact, key, v)
+        return v
 
     cdef void _release(self, int base):
         """One intermediate node of ``base`` left the open list: free its decomposition after the last."""
@@ -572,14 +644,14 @@ cdef class CBestFirst:
             return INF
         if self.last_step is not None and t == self.horizon - 1:
             hp = self.last_step(c[6], self.full_mask & ~(<uint64_t> c[0]), c[2])
-        elif self.at_least is None:
+        elif self.at_least is None and not self.own_h:
             hp = self.heuristic(c[6])
         else:
             self.stop_partial.g = g
             self.stop_partial.cost = cp
             self.stop_partial.hb = hb
             self.stop_partial.cutoff = self.cutoff
-            hp = self.at_least(c[6], self.stop_partial)
+            hp = self._lazy(c[6], self.stop_partial) if self.own_h else self.at_least(c[6], self.stop_partial)
         if hp == INF:
             return INF
         return g + _partial_h(self.combine_max, cp, hp, hb)
@@ -899,6 +971,16 @@ cdef class CBestFirst:
                 lower = min(lower, self.inc_cost)
             return self._result(Status.FEASIBLE, self.inc_node, self.inc_cost, lower)
         return self._result(Status.UNKNOWN, None, None, lower)
+
+
+#: Most heuristic values kept per table (bounds/heuristic.py's _H_CACHE_SIZE); a table starts over when full.
+cdef Py_ssize_t H_CACHE_SIZE = 1_000_000
+
+
+cdef inline void _store(dict table, bytes key, double v) except *:
+    if len(table) >= H_CACHE_SIZE:
+        table.clear()
+    table[key] = v
 
 
 def _frames():
