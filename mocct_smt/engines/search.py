@@ -128,6 +128,9 @@ def default_memory_limit() -> float:
     return float(psutil.virtual_memory().total) / 2.0 / (1024 * 1024)
 
 
+#: Expansions between two collections of the young generation during a search (a mask; _no_cyclic_gc).
+GC_EVERY = 4095
+
 #: Children of one expansion between two checks of the deadline (a mask: every 16th). A child costs its
 #: heuristic (milliseconds at 75 customers); a check costs a clock read.
 _CHILD_CHECK = 15
@@ -259,6 +262,8 @@ def best_first(
                     steps_needed=steps_needed, start=start, goal=goal, upper_bound=upper_bound,
                 )
             result: SolveResult = loop.run()
+            # freed here, with the collector still off: the first collection after it would walk the whole table
+            del loop
             return result
         except DeadlineReached as exc:
             return stopped_early(inst, engine, exc.reason, start_time)
@@ -287,12 +292,14 @@ def _no_cyclic_gc() -> Iterator[None]:
 
     A search allocates millions of small tuples and keeps most of them: each
     full collection walks every one, 8-14 % of a search's CPU time at a few
-    thousand expansions, more as the tables grow. The search makes no
-    reference cycles of its own (its tables are flat), so nothing is lost
-    by collecting them after it.
+    thousand expansions, more as the tables grow. The search's own tables
+    hold no reference cycles; the few made while building a state's unit
+    options (recursive closures) are young when they die, so the loops
+    collect only the young generation, every :data:`GC_EVERY` expansions
+    (:meth:`_BestFirst._limit_reached`).
     """
     enabled = gc.isenabled()
-    gc.disable()
+    gc.disable()  # the search loops collect the young generation every GC_EVERY expansions
     try:
         yield
     finally:
@@ -784,6 +791,8 @@ class _BestFirst:
         ``--time-limit`` by seconds; inside an expansion the successors and
         the heuristic ask the guard too.
         """
+        if not self.expanded & GC_EVERY:
+            gc.collect(0)  # the young generation only (_no_cyclic_gc)
         self.stopped = self.guard.reason()
         max_expanded = self.limits.max_expanded
         if self.stopped is None and max_expanded is not None and self.expanded > max_expanded:
