@@ -11,10 +11,12 @@ the ratio, and the time per expansion. Both cores must make the same search:
 the script exits 1 if their status, cost or expansion and generation counts
 differ on any instance.
 
-Then one more run of each core on Figure 5 n = 8 (seed 0, max) under
-cProfile says where the time goes: the heuristic, building each state's
-unit options and step builder, generating children, the other bounds
-(steps needed, the last step), and the rest (the search's own bookkeeping).
+Then one more run of each core on Figure 5 n = 8 (seed 0, max) says where
+the time goes: the heuristic, building each state's unit options and step
+builder, generating children, the other bounds (steps needed, the last
+step), and the rest (the search's own bookkeeping): the Python core under
+cProfile, the compiled one with timers around the Python callables its
+compiled loop calls (cProfile cannot see inside it).
 
 Writes ``bench/results/NAME.csv`` (one row per run) and ``NAME.md``.
 
@@ -34,6 +36,7 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from mocct_smt import Instance, load_instance
 from mocct_smt.api import solve
@@ -45,10 +48,11 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = Path(__file__).resolve().parent / "results"
 CORES = ("python", "compiled")
 NOTE = (
-    "\ncProfile does not see inside the compiled code: the compiled children are counted in their caller "
-    "(the search's expansion, so under \"search bookkeeping and the rest\"), and the compiled heuristic terms "
-    "inside `AstarHeuristic.at_least` (so under \"heuristic\"). Finished runs (the `sum` rows, "
-    "physical-single-only) include building the heuristic, so their rates are lower."
+    "\ncProfile does not see inside the compiled code, so the compiled column times the Python callables "
+    "the compiled loop calls (the heuristic's terms, the step builder and its children, the other bounds) "
+    "with timers around each call; the rest is the compiled loop itself (packed keys, C hash tables, the "
+    "heap, the node table) and the calls' overhead. Finished runs (the `sum` rows, physical-single-only) "
+    "include building the heuristic, so their rates are lower."
 )
 COLUMNS = ("instance", "core", "repeat", "status", "cost", "expanded", "generated", "cpu_s", "expanded_per_cpu_s")
 
@@ -111,6 +115,79 @@ def profile_summary(case: Case, core: str, max_expanded: int) -> dict[str, float
     return {k: v / total for k, v in parts.items()}
 
 
+def timed_summary(case: Case, max_expanded: int) -> dict[str, float]:
+    """Shares of the wall time of one compiled-core run, by part, from timers around what the compiled loop calls.
+
+    cProfile sees none of the compiled loop's work, so the Python callables it
+    calls are wrapped with timers instead (a fraction of a microsecond each):
+    the heuristic's terms (``AstarHeuristic.parts``), the step builder's
+    construction and its children (``_search.CStepDecomposition``), and the
+    other bounds; the rest is the compiled loop itself (keys, tables, heap,
+    nodes) and the calls' own overhead.
+    """
+    from collections import defaultdict
+
+    from mocct_smt.bounds import catalog
+    from mocct_smt.bounds.heuristic import AstarHeuristic
+    from mocct_smt.core import _search
+    from mocct_smt.engines import astar
+
+    spent: dict[str, float] = defaultdict(float)
+    clock = time.perf_counter
+
+    def timed(part: str, fn: Any) -> Any:
+        def call(*args: Any) -> Any:
+            t = clock()
+            try:
+                return fn(*args)
+            finally:
+                spent[part] += clock() - t
+        return call
+
+    builder = _search.CStepDecomposition
+
+    class Builder:
+        def __init__(self, *args: Any) -> None:
+            t = clock()
+            self.dec = builder(*args)
+            spent["unit options and step builder"] += clock() - t
+
+        def root(self) -> Any:
+            return self.dec.root()
+
+        def children(self, p: Any, limit: float) -> Any:
+            t = clock()
+            out = self.dec.children(p, limit)
+            spent["children"] += clock() - t
+            return out
+
+    parts = AstarHeuristic.parts
+
+    def timed_parts(self: AstarHeuristic) -> Any:
+        cheap, terms = parts(self)
+        return timed("heuristic", cheap), [timed("heuristic", t) for t in terms]
+
+    obtain = catalog.obtain
+
+    def timed_obtain(inst: Instance, name: str, **kw: Any) -> Any:
+        got = obtain(inst, name, **kw)
+        return timed("other bounds", got) if name in ("steps", "last_step") and got is not None else got
+
+    saved = (_search.CStepDecomposition, AstarHeuristic.parts, astar.obtain)
+    _search.CStepDecomposition = Builder
+    AstarHeuristic.parts = timed_parts  # type: ignore[method-assign]
+    astar.obtain = timed_obtain
+    try:
+        t0 = clock()
+        solve(case.inst, "astar", max_expanded=max_expanded, memory_limit=float("inf"), core="compiled")
+        total = clock() - t0
+    finally:
+        _search.CStepDecomposition, AstarHeuristic.parts, astar.obtain = saved  # type: ignore[method-assign]
+    out = {k: spent[k] / total for k in ("heuristic", "unit options and step builder", "children", "other bounds")}
+    out["search bookkeeping and the rest"] = max(0.0, 1.0 - sum(out.values()))
+    return out
+
+
 def table(rows: list[dict[str, object]], profiles: dict[str, dict[str, float]], args: argparse.Namespace) -> str:
     """The markdown report: medians per instance and core, the ratio, and the profile shares."""
     out = [
@@ -136,7 +213,7 @@ def table(rows: list[dict[str, object]], profiles: dict[str, dict[str, float]], 
             f"| {1e6 / med['python']:.0f} | {1e6 / med['compiled']:.0f} | yes |"
         )
     out += ["", f"Median ratio over the instances: **{statistics.median(ratios):.2f}×** (the issue's target: 30×).", ""]
-    out += ["## Where the time goes (cProfile, Figure 5 n = 8, seed 0, max; shares of the profiled CPU time)", ""]
+    out += ["## Where the time goes (Figure 5 n = 8, seed 0, max; shares of the time)", ""]
     out += ["| part | " + " | ".join(profiles) + " |", "| --- |" + " ---: |" * len(profiles)]
     for part in next(iter(profiles.values())):
         out.append(f"| {part} | " + " | ".join(f"{100 * p[part]:.0f} %" for p in profiles.values()) + " |")
@@ -170,7 +247,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"the cores' searches differ on: {', '.join(sorted(set(bad)))}", file=sys.stderr)
         return 1
     fig5 = cases()[0]
-    profiles = {core: profile_summary(fig5, core, args.max_expanded) for core in CORES}
+    profiles = {"python (cProfile)": profile_summary(fig5, "python", args.max_expanded),
+                "compiled (timers)": timed_summary(fig5, args.max_expanded)}
     RESULTS.mkdir(exist_ok=True)
     with (RESULTS / f"{args.name}.csv").open("w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=COLUMNS)
