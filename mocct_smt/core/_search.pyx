@@ -26,6 +26,12 @@ the same order. What differs is the representation:
 
 The heuristic, the steps-needed bound, the last-step bound and the goal test
 stay Python callables (most of them compiled in their own modules).
+
+One difference is of depth only: the Python dive (an early incumbent) ends
+at the interpreter's recursion limit, which depends on the caller's stack;
+this one ends at that limit counted from the frames on the stack when it
+starts (and at 4 000 levels at most), so on a dive that deep the two may
+stop a few levels apart (and then expand differently; both stay correct).
 """
 
 from cpython.bytes cimport PyBytes_AS_STRING, PyBytes_FromStringAndSize
@@ -57,6 +63,8 @@ cdef int DIVE_WIDTH = 3
 cdef Py_ssize_t GC_EVERY = 4095
 #: frames below the deepest dive frame in the Python dive (the heuristic's calls at a leaf)
 cdef int _DIVE_SLACK = 8
+#: the deepest dive whatever the recursion limit (each level is a C frame: the C stack bounds it)
+cdef int _DIVE_MAX_DEPTH = 4000
 
 
 cdef struct Entry:
@@ -967,7 +975,7 @@ cdef class CBestFirst:
         # the Python dive recurses a frame per decision and ends at the interpreter's recursion limit:
         # this one ends at that depth too (counted from the caller's frames), never on the C stack
         self.dive_depth = 0
-        self.dive_max = sys.getrecursionlimit() - _frames() - _DIVE_SLACK
+        self.dive_max = min(sys.getrecursionlimit() - _frames() - _DIVE_SLACK, _DIVE_MAX_DEPTH)
         try:
             self._dive_full(self._unpack(self.states[0]), 0, 0.0)
         except (RecursionError, DeadlineReached):
