@@ -13,9 +13,11 @@ sites.
 
 from __future__ import annotations
 
+import json
 import random
 from array import array
 from decimal import Decimal
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +29,8 @@ from hypothesis import strategies as st
 from scipy.sparse.csgraph import csgraph_from_masked, dijkstra
 
 from mocct_smt import build, loader
-from mocct_smt.build import OversizedNumber
+from mocct_smt.build import NumberRow, OversizedNumber
+from mocct_smt.cli import main
 from mocct_smt.errors import InstanceError
 from mocct_smt.limits import MAX_INPUT_BYTES, MAX_SITES
 from mocct_smt.loader import build_instance, load_instance
@@ -87,17 +90,50 @@ def test_a_1000_site_tsplib_file_loads_on_the_fast_path(tmp_path: Path, monkeypa
     _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, 499, 999], via=random.Random(1).sample(range(1000), 40))
 
 
-@pytest.mark.slow
 def test_a_file_at_the_site_limit_loads(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """Tests that a random TSPLIB file of MAX_SITES cities imports and loads (within the input size limit), its distance
-    table the closure of its matrix."""
+    table the closure of its matrix, held in 8 bytes an entry."""
     path, matrix = _imported(tmp_path, MAX_SITES, seed=8)
     assert path.stat().st_size < MAX_INPUT_BYTES
     _without_the_reference_reader(monkeypatch)
     inst = load_instance(path)
     order = [*range(1, MAX_SITES), 0]
     assert inst.n_sites == MAX_SITES
-    _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, MAX_SITES - 1], via=[3, 2000])
+    assert sum(row.itemsize * len(row) for row in inst.dist) == 8 * MAX_SITES**2  # type: ignore[union-attr]
+    _check_closure(inst, matrix[np.ix_(order, order)], sources=[0, 1234, MAX_SITES - 1], via=[3, 2000])
+
+
+def test_a_file_past_the_site_limit_is_refused_before_its_matrix(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Tests that a real file of MAX_SITES + 1 sites with their full distances matrix is refused with one line naming the
+    file, the field, its line and the limit, exit 1, before any closure is computed."""
+    n = MAX_SITES + 1
+    ids = [f"c{i}" for i in range(1, n)] + ["depot"]
+    path = tmp_path / "past.yaml"
+    with path.open("w") as fh:
+        fh.write("mode: single-only\ngoals:\n  - {id: depot}\nrobots:\n  - {id: r1, at: depot}\nobjects:\n")
+        fh.writelines(f"  - {{id: {s}}}\n" for s in ids[:-1])
+        fh.write(f"distances:\n  sites: [{', '.join(ids)}]\n  matrix:\n")
+        ones = ["7"] * n
+        for i in range(n):
+            ones[i] = "0"
+            fh.write("    - [" + ", ".join(ones) + "]\n")
+            ones[i] = "7"
+        fh.write('goal: "forall o. at(o, depot)"\n')
+    assert path.stat().st_size < MAX_INPUT_BYTES
+
+    def no_closure(weights: np.ndarray) -> np.ndarray:
+        raise AssertionError("the closure of a matrix past the limit was computed")
+
+    monkeypatch.setattr(build, "_closure", no_closure)
+    code = main(["solve", str(path), "--engine", "ons"])
+    out, err = capsys.readouterr()
+    assert (code, out) == (1, "")
+    assert err == (
+        f"mocct-smt: {path}:6: objects: the instance has {n} sites (objects, goals, robot starts), more than the limit "
+        f"{MAX_SITES}: its distance table of {n}² entries cannot be built\n"
+    )
 
 
 def _random_roads(
@@ -111,20 +147,33 @@ def _random_roads(
     ]
 
 
-def _networkx_closure(matrix: list[list[float | int | None]]) -> list[list[float]]:
+def _networkx_closure(matrix: list[list[float | int | None]], exact: bool) -> list[list[float]]:
+    """networkx's all-pairs Dijkstra: over floats, or (``exact``) over each length's shortest decimal as a Fraction,
+    each sum then rounded once."""
     graph = nx.DiGraph()
     graph.add_nodes_from(range(len(matrix)))
+    weight = (lambda v: Fraction(repr(float(v)))) if exact else float
     graph.add_weighted_edges_from(
-        (i, j, float(v)) for i, row in enumerate(matrix) for j, v in enumerate(row) if v is not None and i != j
+        (i, j, weight(v)) for i, row in enumerate(matrix) for j, v in enumerate(row) if v is not None and i != j
     )
     lengths = dict(nx.all_pairs_dijkstra_path_length(graph))
     return [[float(lengths[a].get(b, np.inf)) for b in range(len(matrix))] for a in range(len(matrix))]
 
 
+def _exact_closure_applies(matrix: list[list[float | int | None]]) -> bool:
+    """The rule of ``build._closure``: every length a decimal of at most 15 places (its shortest ``repr``), every sum of
+    two paths in units of the last place below 2**53."""
+    lengths = [Decimal(repr(float(v))) for row in matrix for v in row if v is not None]
+    places = max((max(0, -v.normalize().as_tuple().exponent) for v in lengths if v), default=0)  # type: ignore[operator]
+    top = max(lengths, default=Decimal(0)) * 10**places
+    return places <= build.EXACT_PLACES and 2 * max(len(matrix) - 1, 1) * top < 2**53
+
+
 @pytest.mark.parametrize("seed", range(40))
-def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
-    """Tests that the distance table equals networkx's all-pairs Dijkstra exactly (the closure before scipy and numpy), on
-    one-way roads, roads of length 0, missing roads, unreachable sites, integer and decimal lengths, in a shuffled site order."""
+def test_the_closure_is_exact_or_networkx_s_to_the_last_bit(seed: int) -> None:
+    """Tests that the distance table is the exact closure (networkx over fractions, each length rounded once) where every
+    length is a decimal of at most 15 places, and networkx's float Dijkstra to the last bit where not (1e-300): on one-way
+    roads, roads of length 0, missing roads, unreachable sites, integer and decimal lengths, in a shuffled site order."""
     rng = random.Random(seed)
     # the last few: about TUPLE_ROWS sites, where the table's rows turn from tuples to arrays (few roads: networkx is slow)
     k = rng.randint(1, 14) if seed < 36 else build.TUPLE_ROWS - 1 + seed % 3
@@ -143,8 +192,41 @@ def test_the_closure_is_networkx_s_to_the_last_bit(seed: int) -> None:
         "goal": "true",
     }
     inst = build_instance(data)
-    assert [list(row) for row in inst.dist] == _networkx_closure(matrix)
+    assert [list(row) for row in inst.dist] == _networkx_closure(matrix, exact=_exact_closure_applies(matrix))
     assert {type(row) for row in inst.dist} == {tuple if k <= build.TUPLE_ROWS else array}
+
+
+def test_the_exact_closure_sums_decimals_exactly() -> None:
+    """Tests that 0.1 then 0.2 is as long as a road of 0.3 (floats: 0.30000000000000004), and that a length of 1e-300
+    (300 places) takes the float closure."""
+    roads: list[list[float | int | None]] = [[0, 0.1, None], [None, 0, 0.2], [None, None, 0]]
+    data = {
+        "mode": "single-only", "goals": [{"id": "c"}], "objects": [{"id": "a"}, {"id": "b"}],
+        "robots": [{"id": "r1", "at": "c"}], "distances": {"sites": ["a", "b", "c"], "matrix": roads}, "goal": "true",
+    }
+    assert build_instance(data).dist[0][2] == 0.3
+    roads[1][0] = 1e-300
+    assert build_instance(data).dist[0][2] == 0.1 + 0.2
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    k=st.integers(1, 7),
+    places=st.integers(0, 4),
+    data=st.data(),
+)
+def test_the_exact_closure_is_the_fractions_closure(k: int, places: int, data: st.DataObject) -> None:
+    """Tests that on random decimal matrices (up to 4 places, missing roads, roads of 0) the distance table is the
+    closure over exact fractions, each length rounded once to the nearest float."""
+    entry = st.one_of(st.none(), st.integers(0, 10**7).map(lambda n: Decimal(n).scaleb(-places)))
+    matrix = [[0 if i == j else data.draw(entry) for j in range(k)] for i in range(k)]
+    sites = [f"s{i}" for i in range(k)]
+    inst = build_instance({
+        "mode": "single-only", "goals": [{"id": sites[-1]}], "objects": [{"id": s} for s in sites[:-1]],
+        "robots": [{"id": "r1", "at": sites[-1]}], "distances": {"sites": sites, "matrix": matrix}, "goal": "true",
+    })
+    floats = [[None if v is None else float(v) for v in row] for row in matrix]
+    assert [list(row) for row in inst.dist] == _networkx_closure(floats, exact=True)
 
 
 @pytest.mark.parametrize("rows", [1, 2, 3, 7, 0])
@@ -189,7 +271,7 @@ def _document(draw: st.DrawFn) -> str:
         "goals:", "  - {id: G1}",
         "objects:" if k > 1 else "objects: []", *(f"  - {{id: {s}}}" for s in sites[:-1]),
         "robots:", "  - {id: r1, at: G1}",
-        "distances:", f"  sites: [{', '.join(sites)}]", "  matrix:", *rows,
+        "distances:", f"  sites: [{', '.join(sites)}]", *_matrix_lines(rows, draw(st.sampled_from(["block", "flow", "lines"]))),
         'goal: "true"',
     ]
     extra = draw(st.sampled_from(["", "tags: [a]", "x: |\n  - [1, 2]", "goal2: '\n    - [3, 4]'", "other:\n  - [5, 6]"]))
@@ -202,11 +284,22 @@ def _document(draw: st.DrawFn) -> str:
     return text
 
 
+def _matrix_lines(rows: list[str], style: str) -> list[str]:
+    """``matrix:`` with ``rows`` (each ``- [..]`` after its indent) as a block sequence, a flow sequence on one line, or
+    a flow sequence a row a line (as JSON is written)."""
+    if style == "block":
+        return ["  matrix:", *rows]
+    flows = [row.split("- ", 1)[-1].rstrip(",") if "- " in row else row.strip() for row in rows]
+    if style == "flow":
+        return ["  matrix: [" + ", ".join(flows) + "]"]
+    return ["  matrix: [", *(f"    {flow}," for flow in flows[:-1]), f"    {flows[-1]}", "  ]"]
+
+
 def _plain(value: Any) -> Any:
     """``value`` comparable across readers (an OversizedNumber by its digits, a Decimal by its text)."""
     if isinstance(value, dict):
         return {k: _plain(v) for k, v in value.items()}
-    if isinstance(value, list):
+    if isinstance(value, list | NumberRow):  # a NumberRow reads as the list of its values
         return [_plain(v) for v in value]
     if isinstance(value, OversizedNumber):
         return ("oversized", value.digits)
@@ -243,3 +336,130 @@ def test_the_fast_reader_reads_as_the_pure_python_reader(libyaml: bool, text: st
     # a field the fast reader gives no line (an entry of a lifted row) falls back to its row's, which is its own line
     builder = build.InstanceBuilder(data, "t.yaml", lines, None)
     assert {f: builder.fail(f, "").line for f in ref_lines} == ref_lines
+
+
+# ---------------------------------------------------------------------- rows read whole give what entries read one by one give
+
+#: The first 23 are what a NumberRow holds (the limit, 1e15, and decimals about it first: the ones a check must catch).
+_ROW_TOKENS = [
+    "1000000000000000.4", "1000000000000000.01", "1000000000000000", "1000000000000000.0", "999999999999999.9", "1" + "0" * 20,
+    "12345678901234567890.5", "0", "12", "007", "1.50", ".5", "2.", "0.000", "0.1", "0.2", "0.3", "2.25", "14142.136",
+    "null", "~", "Null", "NULL", "-3", "-0.0", "+4", "1e3", "1E-2", "0x1F", ".inf", "'5'", "1 2",
+]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(k=st.integers(1, 5), plain=st.booleans(), data=st.data())
+def test_a_row_read_whole_is_the_row_read_entry_by_entry(k: int, plain: bool, data: st.DataObject) -> None:
+    """Tests that loading a file whose matrix rows are read whole (a NumberRow: one parse of the row's text) gives the
+    distance table, or the one-line refusal with its field and line, that the pure-Python reader's entries (ints,
+    Decimals, nulls checked one by one) give; ``plain`` draws only tokens a NumberRow holds."""
+    tokens = _ROW_TOKENS[:23] if plain else _ROW_TOKENS
+    diagonal = st.sampled_from(["0", "null", "0.0", *tokens])
+    rows = [[data.draw(diagonal if i == j else st.sampled_from(tokens)) for j in range(k)] for i in range(k)]
+    sites = [f"o{i}" for i in range(1, k)] + ["G1"]
+    text = "\n".join([
+        "mode: single-only", "goals:", "  - {id: G1}", "objects:" if k > 1 else "objects: []",
+        *(f"  - {{id: {s}}}" for s in sites[:-1]), "robots:", "  - {id: r1, at: G1}", "distances:",
+        f"  sites: [{', '.join(sites)}]", "  matrix:", *("    - [" + ", ".join(row) + "]" for row in rows),
+        'goal: "true"', "",
+    ])
+    source = "m.yaml"
+    read, _ = loader.read_instance_text(text, source)
+    if plain:
+        assert all(isinstance(row, NumberRow) for row in read["distances"]["matrix"])
+
+    def outcome(build: Any) -> Any:
+        try:
+            return np.asarray(build().dist).tolist()
+        except InstanceError as exc:
+            return str(exc)
+
+    fast = outcome(lambda: build_instance(read, source=source, lines=loader.read_instance_text(text, source)[1], name="m"))
+    ref_data, ref_lines = loader._reference(text, source)
+    assert not any(isinstance(row, NumberRow) for row in ref_data["distances"]["matrix"])
+    slow = outcome(lambda: build_instance(ref_data, source=source, lines=ref_lines, name="m"))
+    assert fast == slow
+
+
+# ---------------------------------------------------------------------- JSON read by json.loads gives what the YAML reader gives
+
+_JSON_VALUES = [
+    "1." + "0" * 62, "1" + "0" * 59, "1" + "0" * 61, "0." + "0" * 40 + "1", "-" + "1" * 60, "0", "1", "2.5", "0.1", "-0",
+    "-1", "1e3", "1E-2", "NaN", "Infinity", "-Infinity", "true", "null", '"3"', "[1, 2]",
+]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(data=st.data())
+def test_json_read_by_json_loads_is_json_read_as_yaml(tmp_path_factory: pytest.TempPathFactory, data: st.DataObject) -> None:
+    """Tests that a JSON instance loads (through json.loads, without line numbers) to the instance the YAML reader's data
+    gives, or is refused with the YAML reader's message and line: numbers of every length and form, NaN and Infinity
+    (text to YAML), escapes, non-ASCII text, a key given twice, tabs."""
+    value = st.one_of(st.just("1"), st.sampled_from(_JSON_VALUES))  # half of them valid: one rule broken at a time
+    names = ['"caf\u00e9"', '"a\\u00e9"', '"\\ud83d\\ude00"', '"x\\\\y"', "3"]
+    fields = {
+        "name": data.draw(st.one_of(st.just('"j"'), st.sampled_from(names))),
+        "capacity": f'{{"solo": {data.draw(value)}, "pair": 3}}',
+        "goals": '[{"id": "G1"}]',
+        "robots": '[{"id": "r1", "at": "G1"}]',
+        "objects": f'[{{"id": "o1", "mass": {data.draw(value)}}}]',
+        "distances": f'{{"sites": ["o1", "G1"], "matrix": [[0, {data.draw(value)}], [{data.draw(value)}, 0]]}}',
+        "goal": '"at(o1, G1)"',
+    }
+    items = [f'"{k}": {v}' for k, v in fields.items()]
+    if data.draw(st.booleans()):
+        items.insert(data.draw(st.integers(0, len(items))), f'"horizon": {data.draw(value)}')
+    if data.draw(st.integers(0, 9)) == 0:
+        items.append('"goal": "true"')  # a key given twice
+    sep = data.draw(st.sampled_from([",\n", ", ", ",\n\t"]))
+    text = "{" + sep.join(items) + "}\n"
+    path = tmp_path_factory.mktemp("json") / "j.json"
+    path.write_text(text)
+
+    def outcome(read: Any) -> Any:
+        try:
+            return read()
+        except InstanceError as exc:
+            return str(exc)
+
+    fast = outcome(lambda: load_instance(path))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(loader, "_plain_json", lambda text: None)
+        slow = outcome(lambda: load_instance(path))
+    assert fast == slow
+
+
+@pytest.mark.parametrize("style", ["block", "flow", "lines", "json", "coordinates"])
+def test_every_layout_of_a_matrix_is_read_whole(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, style: str) -> None:
+    """Tests that a 60-site decimal matrix written as a block sequence of rows, as one flow sequence on one line (the
+    SPEC's example), as a flow sequence a row a line, as JSON, or as a block sequence beside every site's coordinates
+    (rows lifted that are no matrix's), loads without the pure-Python reader and without building an entry of its rows
+    one by one, to the same distance table."""
+    rng = random.Random(4)
+    k = 60
+    rows = [", ".join("0" if i == j else f"{rng.uniform(0, 1000):.3f}" for j in range(k)) for i in range(k)]
+    sites = [f"o{i}" for i in range(1, k)] + ["G1"]
+    at = (lambda i: f", at: [{i}, {i / 2}]") if style == "coordinates" else (lambda i: "")
+    head = ["mode: single-only", "goals:", f"  - {{id: G1{at(0)}}}", "objects:",
+            *(f"  - {{id: {s}{at(i)}}}" for i, s in enumerate(sites[:-1], 1)),
+            "robots:", "  - {id: r1, at: G1}", "distances:", f"  sites: [{', '.join(sites)}]"]
+    if style == "json":
+        objects = ", ".join(f'{{"id": "{s}"}}' for s in sites[:-1])
+        text = (f'{{"mode": "single-only", "goals": [{{"id": "G1"}}], "objects": [{objects}], "robots": [{{"id": "r1", '
+                f'"at": "G1"}}], "distances": {{"sites": {json.dumps(sites)}, "matrix": [\n'
+                + ",\n".join(f"[{row}]" for row in rows) + ']}, "goal": "true"}\n')
+    else:
+        layout = "block" if style == "coordinates" else style
+        text = "\n".join([*head, *_matrix_lines([f"    - [{row}]" for row in rows], layout), 'goal: "true"', ""])
+    path = tmp_path / f"m.{'json' if style == 'json' else 'yaml'}"
+    path.write_text(text)
+    _without_the_reference_reader(monkeypatch)
+    if style != "json":
+        monkeypatch.setattr(loader._RowValues, "__missing__", lambda self, token: pytest.fail(f"{token} read alone"))
+        read, _ = loader.read_instance_text(text, str(path))
+        assert all(isinstance(row, NumberRow) for row in read["distances"]["matrix"])
+    inst = load_instance(path)
+    assert (inst.coords is not None) == (style == "coordinates")
+    expected = [[0.0 if i == j else float(v) for j, v in enumerate(row.split(", "))] for i, row in enumerate(rows)]
+    assert np.array_equal(np.asarray(inst.dist), build._closure(np.where(np.eye(k, dtype=bool), np.inf, expected)))

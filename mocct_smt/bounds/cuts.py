@@ -26,7 +26,15 @@ Candidates, after the families of CVRPSEP (Lysgaard, Letchford and Eglese
   supernode (the components of the edges of value 1 or more, which the
   relaxation tends to keep together), by the node most strongly joined to
   the set: each seed gives its most violated set along the way (*greedy
-  growing*, all seeds at once, vectorised).
+  growing*, all seeds at once, vectorised);
+* *large* sets, when asked for and the families above find fewer than
+  :data:`LARGE_BELOW`: the rest of the graph beside a set grown greedily
+  around the depot, and beside every candidate above (:mod:`.routing`
+  asks for them once the other families have run dry at some LP point).
+  With degrees not fixed (:mod:`.routing` says why they cannot be) the cut
+  of a set is not the cut of its complement, and at the LP's fixed point
+  the most violated sets (found by an exact separation MILP on E-n101-k8)
+  hold most customers.
 """
 
 from __future__ import annotations
@@ -53,9 +61,15 @@ FRACTIONAL_SCALES = (1.0, 0.9, 0.8, 0.7)
 #: Rounds of single-node moves that :func:`_improved` tries on each candidate set.
 LOCAL_ROUNDS = 3
 
+#: With ``large``, the large sets are tried when the other families find fewer violated sets than this.
+LARGE_BELOW = 8
+
+#: :func:`_depot_sets` seeds the depot with each of this many customers most strongly joined to it (and alone).
+DEPOT_SEEDS = 16
+
 
 def violated_capacity_cuts(
-    net: RouteNetwork, x: npt.NDArray[np.float64], deadline: Deadline
+    net: RouteNetwork, x: npt.NDArray[np.float64], deadline: Deadline, *, large: bool = True
 ) -> list[frozenset[int]]:
     """Sets ``U`` (depot excluded) whose rounded capacity inequality ``x`` violates.
 
@@ -68,6 +82,9 @@ def violated_capacity_cuts(
     deadline
         Asked between the costly steps (and inside them, per customer); once
         it says stop, the sets found so far come back.
+    large
+        Try the large sets too (when the other families find fewer than
+        :data:`LARGE_BELOW`).
 
     Returns
     -------
@@ -96,6 +113,11 @@ def violated_capacity_cuts(
         candidates += sets
     if not _expired(deadline):
         offer(_improved(net, w, [*candidates, *found]))
+    if large and len(found) < LARGE_BELOW and not _expired(deadline):
+        big = [*_depot_sets(net, w, deadline), *_complements(net, [*candidates, *found])]
+        offer(big)
+        if not _expired(deadline):
+            offer(_improved(net, w, big))
     return list(found)
 
 
@@ -240,6 +262,56 @@ def _greedy_sets(net: RouteNetwork, w: npt.NDArray[np.float64], deadline: Deadli
             best[i] = v
             best_set[i] = frozenset(np.flatnonzero(inside[i]).tolist())
     return [s for s in best_set if s is not None]
+
+
+def _depot_sets(net: RouteNetwork, w: npt.NDArray[np.float64], deadline: Deadline) -> list[frozenset[int]]:
+    """Large sets: grow a set ``T`` around the depot greedily; each seed's most violated rest ``U = V − T``.
+
+    Without degree equations the cut of a large ``U`` (most customers) is not
+    the cut of its small complement, and at the LP's fixed point the most
+    violated sets are often large (the rest of the graph once a few
+    customers near the depot are taken out). x(δ(U)) = x(δ(T ∪ {0})) and
+    m(U) = M − m(T), so growing ``T`` by the node most strongly joined to
+    ``T ∪ {0}`` scores every such ``U`` on the way. Seeds: the depot alone
+    and with each of its :data:`DEPOT_SEEDS` most strongly joined customers.
+    """
+    n = net.n_nodes
+    demand = np.array(net.demand, dtype=np.float64)
+    total = float(demand.sum())
+    near = [int(v) for v in np.argsort(-w[0], kind="stable")[:DEPOT_SEEDS] if v and w[0, v] > TOLERANCE]
+    seeds = [[0], *([0, v] for v in near)]
+    k = len(seeds)
+    inside = np.zeros((k, n), dtype=bool)
+    for i, seed in enumerate(seeds):
+        inside[i, seed] = True
+    deg = w.sum(axis=1)
+    joined = inside.astype(np.float64) @ w
+    cut = inside @ deg - np.einsum("kn,kn->k", joined, inside)
+    mass = inside @ demand
+    best = np.full(k, TOLERANCE)
+    best_set: list[frozenset[int] | None] = [None] * k
+    rows = np.arange(k)
+    for step in range(n - 1):
+        if step:  # the seeds themselves are scored first
+            if _expired(deadline) or inside.all(axis=1).any():
+                break
+            pick = np.argmax(np.where(inside, -np.inf, joined), axis=1)
+            cut += deg[pick] - 2.0 * joined[rows, pick]
+            mass += demand[pick]
+            inside[rows, pick] = True
+            joined += w[pick]
+        left = total - mass
+        viol = np.where(left > 0, 2.0 * np.ceil(left / net.capacity - 1e-12), 0.0) - cut
+        for j in np.flatnonzero(viol > best):
+            best[j] = viol[j]
+            best_set[j] = frozenset(np.flatnonzero(~inside[j]).tolist())
+    return [u for u in best_set if u]
+
+
+def _complements(net: RouteNetwork, sets: list[frozenset[int]]) -> list[frozenset[int]]:
+    """The rest of the graph (depot excluded) beside each set: a different cut when degrees are not fixed."""
+    every = frozenset(range(1, net.n_nodes))
+    return [every - u for u in dict.fromkeys(sets) if u and len(u) < net.n_nodes - 1]
 
 
 def _improved(net: RouteNetwork, w: npt.NDArray[np.float64], sets: list[frozenset[int]]) -> list[frozenset[int]]:

@@ -124,6 +124,21 @@ class UnitRow(NamedTuple):
     label: tuple[int, ...]
 
 
+#: Rows above which a unit's rows are ranked by numpy (Python's sort of a million rows by cost: a second that no
+#: deadline interrupts, past a 10 s limit on a 1 000-city tour; numpy's stable argsort: a few hundredths).
+_NUMPY_SORT_ROWS = 50_000
+
+
+def _cheapest_first(costs: Sequence[float]) -> list[int]:
+    """The indices of ``costs`` cheapest first, ties in their order (the order of Python's stable sort)."""
+    if len(costs) < _NUMPY_SORT_ROWS:
+        return sorted(range(len(costs)), key=costs.__getitem__)
+    import numpy as np
+
+    order: list[int] = np.argsort(np.asarray(costs, dtype=float), kind="stable").tolist()
+    return order
+
+
 class StepDecomposition:
     """The steps leaving one state, generated robot by robot (operator decomposition).
 
@@ -206,19 +221,22 @@ class StepDecomposition:
 
         def rows(opts: list[UnitOption], kind: tuple[int, ...]) -> list[UnitRow]:
             out = []
+            costs = []  # beside the rows: ranked in numpy without a pass over the rows that asks no deadline
             for i, opt in enumerate(opts):
                 if not i & 1023:
                     guard.check()
                 src, dst, moved = _option_masks(opt, objs_at)
                 cost = max(opt.lengths) if combine_max else sum(opt.lengths)
                 out.append(UnitRow(opt.op, cost, src, dst, moved, kind))
+                costs.append(cost)
             # cheapest first, so that children() stops at its cost limit; the
             # label is the rank (twins have the same list in the same order)
-            out.sort(key=lambda row: row.cost)
+            guard.check()
             labelled = []
-            for i, row in enumerate(out):
+            for i, k in enumerate(_cheapest_first(costs)):
                 if not i & 1023:  # a unit of 1 000 customers has a million rows: seconds to label
                     guard.check()
+                row = out[k]
                 labelled.append(UnitRow(row.op, row.cost, row.src, row.dst, row.moved, (*kind, i)))
             return labelled
 

@@ -19,7 +19,6 @@ import pytest
 import z3
 
 from mocct_smt import Status, load_instance, solve, validate_steps
-from mocct_smt import deadline as deadline_module
 from mocct_smt.deadline import Deadline, active, check
 from mocct_smt.encode import Encoding, Z3Terms
 from mocct_smt.engines import decompose as decompose_module
@@ -31,31 +30,12 @@ from mocct_smt.model import Instance
 from mocct_smt.routing.view import routing_view
 from mocct_smt.stats import AutoStats
 from mocct_smt.steps import initial_state
+from tests.fake_clock import JumpClock
 
 from ..conftest import DOMAINS
 from ._random import routing_instance
 
 CVRP = DOMAINS / "routing" / "cvrp"
-
-
-class JumpClock:
-    """A clock that stands still (at 1000) until :meth:`jump` moves it far past every limit."""
-
-    def __init__(self) -> None:
-        self.t = 1000.0
-
-    def __call__(self) -> float:
-        return self.t
-
-    def jump(self) -> None:
-        self.t += 1e6
-
-
-@pytest.fixture
-def clock(monkeypatch: pytest.MonkeyPatch) -> JumpClock:
-    fake = JumpClock()
-    monkeypatch.setattr(deadline_module, "clock", fake)
-    return fake
 
 
 def test_the_symmetry_breaking_asks_the_deadline(clock: JumpClock) -> None:
@@ -311,6 +291,34 @@ def test_lns_gives_pyvrp_its_share_of_what_is_left(clock: JumpClock, monkeypatch
     monkeypatch.setattr(lns, "_ons", lambda *a, **k: None)  # the share asked is all this test reads
     lns._start_plan(inst, 10.0, Deadline(clock.t + 10.0), None, 0)
     assert asked == [pytest.approx(lns.ROUTE_SHARE_PURE * 6.0)]
+
+
+def test_lns_imports_the_routing_bounds_solver_before_its_start_plan(clock: JumpClock, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that lns imports the routing bound's LP solver (scipy: two seconds on a loaded machine) before its start
+    plan, so that PyVRP's share is cut from what that import leaves, and the bound's end of the run imports nothing
+    (made there, the import ran a second past a 10 s limit on X-n200-k36). The limit ends the run at the start plan."""
+    from mocct_smt.engines import lns
+
+    inst = _pure_routing()
+    events: list[tuple[str, Any]] = []
+    real_premises = lns.premises_of
+
+    def premises_of(name: str) -> Any:
+        events.append(("import", name))
+        clock.t += 4.0  # the import's time
+        return real_premises(name)
+
+    def routes(inst: Instance, view: Any, *, deadline: Deadline, seed: int = 0) -> Any:
+        events.append(("routes", deadline.remaining()))
+        clock.jump()  # the limit passes in the start plan: nothing after it may start a bound
+        return None
+
+    monkeypatch.setattr(lns, "premises_of", premises_of)
+    monkeypatch.setattr(lns, "route_plan", routes)
+    res = solve(inst, "lns", time_limit=10.0)
+    assert events[:2] == [("import", "routing"), ("routes", pytest.approx(lns.ROUTE_SHARE_PURE * 6.0, abs=0.5))]
+    assert res.stats["stopped"] == "time limit" and res.steps is not None
+    validate_steps(inst, res.steps)
 
 
 @pytest.mark.parametrize("seed", range(8))
