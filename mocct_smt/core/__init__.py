@@ -19,9 +19,11 @@ prices under it stay Python), and the robots' walks bound's walks and
 splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
 :data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
 (:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
-``_count.pyx``), and the unit table of the ``smt`` propagator's threshold
-question (:mod:`mocct_smt.bounds.threshold`, ``CUnitTable`` in
-``_threshold.pyx``).
+``_count.pyx``), the search loop itself on packed states, C arrays and
+a C heap (:class:`~mocct_smt.engines.search._BestFirst` with operator
+decomposition, compiled as ``CBestFirst`` in ``_search.pyx``), and the unit
+table of the ``smt`` propagator's threshold question
+(:mod:`mocct_smt.bounds.threshold`, ``CUnitTable`` in ``_threshold.pyx``).
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder", "unit_table"]
+__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CBestFirst", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "status", "step_builder", "unit_table"]
 
 #: The values of the engines' ``core`` option.
 
@@ -52,10 +54,11 @@ CPartition: Any = None
 CDeliveryBound: Any = None
 CWalks: Any = None
 CCountCost: Any = None
+CBestFirst: Any = None
 #: The most sites of the compiled walks bound (its dense memo table).
 WALK_MAX_SITES = 16
 try:
-    from . import _count, _decompose, _delivery, _heuristic, _walk
+    from . import _count, _decompose, _delivery, _heuristic, _search, _walk
 except ImportError as _exc:  # built without a compiler, or a source tree never built
     _WHY = str(_exc)
     COMPILED = False
@@ -66,6 +69,7 @@ else:
     CDeliveryBound = _delivery.CDeliveryBound
     CWalks = _walk.CWalks
     CCountCost = _count.CCountCost
+    CBestFirst = _search.CBestFirst
     _WHY = ""
     COMPILED = True
 
@@ -86,7 +90,7 @@ def status() -> str:
     """One line: whether the compiled core is in use, and why not."""
     if COMPILED:
         extra = ", _threshold" if CUnitTable is not None else ""
-        return f"compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count{extra})"
+        return f"compiled core: on (Cython extensions mocct_smt.core._decompose, _heuristic, _delivery, _walk, _count, _search{extra})"
     return f"compiled core: off, the Python core runs (the extension is not built: {_WHY})"
 
 
