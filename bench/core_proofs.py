@@ -3,7 +3,7 @@
 Two subcommands, each one run in this process, printing one JSON line (run
 it once per tree to compare, e.g. ``PYTHONPATH=/path/to/other/tree``):
 
-``prove NAME [--engine astar] [--time-limit 100]``
+``prove NAME [--engine astar] [--time-limit 100] [--core compiled]``
     solve ``NAME`` (``f3``, ``physical-*`` from domains/paper, or
     ``fig5-N-SEED``: Figure 5's generator, 2 robots, ``combine: max``) and
     print its status, cost, lower bound, wall and process CPU seconds and
@@ -45,13 +45,14 @@ def instance(name: str) -> Instance:
     return load_instance(ROOT / "domains" / "paper" / f"{name}.yaml")
 
 
-def prove(name: str, engine: str, time_limit: float) -> dict[str, object]:
-    """One solve: its result, wall and CPU seconds."""
+def prove(name: str, engine: str, time_limit: float, core: str | None) -> dict[str, object]:
+    """One solve (with astar's ``core``, where given): its result, wall and CPU seconds."""
     inst = instance(name)
+    options = {} if core is None else {"core": core}
     wall, cpu = time.perf_counter(), time.process_time()
-    r = solve(inst, engine, time_limit=time_limit)
+    r = solve(inst, engine, time_limit=time_limit, **options)
     return {
-        "instance": name, "engine": engine, "status": r.status.value, "cost": r.cost, "lower_bound": r.lower_bound,
+        "instance": name, "engine": engine, "core": core, "status": r.status.value, "cost": r.cost, "lower_bound": r.lower_bound,
         "wall_s": round(time.perf_counter() - wall, 2), "cpu_s": round(time.process_time() - cpu, 2),
         "expanded": r.stats.get("expanded"),
     }
@@ -83,13 +84,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("name")
     p.add_argument("--engine", default="astar")
     p.add_argument("--time-limit", type=float, default=100.0)
+    p.add_argument("--core", choices=["compiled", "python"], help="astar's core (default: the engine's own)")
     m = sub.add_parser("memory")
     m.add_argument("--core", default="compiled")
     m.add_argument("--max-expanded", type=int, default=30000)
     m.add_argument("--rss", action="store_true")
     args = ap.parse_args(argv)
     if args.cmd == "prove":
-        out = prove(args.name, args.engine, args.time_limit)
+        out = prove(args.name, args.engine, args.time_limit, args.core)
     else:
         out = memory(args.core, args.max_expanded, args.rss)
     print(json.dumps(out))
