@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sized
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
 from typing import Any
@@ -372,7 +372,7 @@ def _read(
                 raise _NotARow("rows in an empty document")
             return None, {}
         loader.lifted = _lifted_nodes(root, rows) if rows else {}
-        lines = _field_lines(root, source)
+        lines = _field_lines(root, source, loader.lifted)
         return loader.construct_document(root), lines
     finally:
         loader.dispose()
@@ -419,12 +419,19 @@ def _reference(text: str, source: str) -> tuple[Any, dict[str, int]]:
             loader.dispose()
 
 
-def _field_lines(root: yaml.Node, source: str) -> dict[str, int]:
+def _field_lines(
+    root: yaml.Node, source: str, lifted: Mapping[yaml.Node, Sized] | None = None
+) -> dict[str, int]:
     """The line of every field path (``objects[2].mass``); refuses duplicate keys and deep nesting.
 
     Iterative, and each node is walked once even when aliases share it (an
     alias bomb stays linear), so no input can exhaust the stack or the clock.
-    An alias inside its own anchor (``&a [*a]``) is refused.
+    An alias inside its own anchor (``&a [*a]``) is refused. The entries of a
+    row lifted out of the text (``lifted``: :func:`_lift_rows`) have no nodes:
+    they fall back to their row's line, which is the line of the row's key
+    unless the row starts on a later line (``at:`` then ``[10, 20]`` below
+    it); only there are the entries' lines written, as the whole reading
+    gives them.
     """
     lines: dict[str, int] = {}
     visited: set[int] = set()
@@ -455,6 +462,10 @@ def _field_lines(root: yaml.Node, source: str) -> dict[str, int]:
                     )
                 seen[k] = key.start_mark.line + 1
                 lines.setdefault(here, key.start_mark.line + 1)
+                row = lifted.get(value) if lifted else None
+                if row is not None and value.start_mark.line != key.start_mark.line:
+                    for i in range(len(row)):
+                        lines.setdefault(f"{here}[{i}]", value.start_mark.line + 1)
                 children.append((value, here, inner))
             stack.extend(reversed(children))
         elif isinstance(node, yaml.SequenceNode):

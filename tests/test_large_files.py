@@ -24,7 +24,7 @@ from typing import Any
 import networkx as nx
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from scipy.sparse.csgraph import csgraph_from_masked, dijkstra
 
@@ -318,6 +318,9 @@ def _outcome(read: Any, text: str) -> Any:
 @pytest.mark.parametrize("libyaml", [True, False], ids=["libyaml", "without-libyaml"])
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(text=_document())
+# a row that starts on a line below its key: its entries are on the row's line, not the key's
+@example(text='at:\n   [5, 6]\nname: t\ngoals:\n  - {id: G1}\nobjects: []\nrobots:\n  - {id: r1, at: G1}\n'
+              'distances:\n  sites: [G1]\n  matrix:\n    - [0]\ngoal: "true"\n')
 def test_the_fast_reader_reads_as_the_pure_python_reader(libyaml: bool, text: str) -> None:
     """Tests that the reader (rows lifted out of the text, libyaml where it reads alike, or PyYAML where there is no
     libyaml) gives what PyYAML's pure-Python reader of the whole text gives: the same refusal, or the same data with the
