@@ -223,6 +223,28 @@ cdef class CStepDecomposition:
             (<tuple> p[4]) + (rows.ops[j],), labels, nxt,
         ))
 
+    cdef void _extend(self, list out, tuple pt, uint64_t decided, _Rows rows, double max_unit_cost,
+                      int g, int64_t last):
+        """Append to ``out`` the partial steps of ``pt`` through each row of ``rows`` (one unit's options,
+        cheapest first) that fits: under ``max_unit_cost``, no site clash, and, for a twin in group ``g``, a
+        label no smaller than the group's ``last``."""
+        cdef uint64_t src = pt[1]
+        cdef uint64_t blocked = src | <uint64_t> pt[2]
+        cdef tuple plabels = pt[5]
+        cdef tuple labels
+        cdef int64_t lab
+        cdef Py_ssize_t j
+        for j in range(rows.count):
+            if rows.cost[j] >= max_unit_cost:
+                break
+            if rows.dst[j] & src or rows.src[j] & blocked:
+                continue
+            lab = rows.label[j]
+            if g >= 0 and lab < last:
+                continue
+            labels = plabels if g < 0 else plabels[:g] + (lab,) + plabels[g + 1:]
+            out.append(self._join(pt, decided, rows, j, labels))
+
     def children(self, p, double max_unit_cost=INF):
         """The partial steps one decision after ``p``, in the Python builder's order (a list).
 
@@ -234,14 +256,11 @@ cdef class CStepDecomposition:
         cdef uint64_t decided = pt[0]
         cdef uint64_t src = pt[1]
         cdef uint64_t dst = pt[2]
-        cdef uint64_t blocked = src | dst
-        cdef uint64_t mine, both, picked
+        cdef uint64_t mine, picked
         cdef tuple plabels = pt[5]
-        cdef tuple labels
         cdef int r = 0, g, gq, q
-        cdef int64_t last, lab
-        cdef Py_ssize_t j, u
-        cdef _Rows rows
+        cdef int64_t last
+        cdef Py_ssize_t u
         cdef list qs, prs
         while r < n:
             if decided >> r & 1:
@@ -250,17 +269,7 @@ cdef class CStepDecomposition:
             g = self.slot[r]
             last = plabels[g] if g >= 0 else IDLE_CODE
             mine = decided | (<uint64_t> 1 << r)
-            rows = self.solo[r]
-            for j in range(rows.count):
-                if rows.cost[j] >= max_unit_cost:
-                    break
-                if rows.dst[j] & src or rows.src[j] & blocked:
-                    continue
-                lab = rows.label[j]
-                if g >= 0 and lab < last:
-                    continue
-                labels = plabels if g < 0 else plabels[:g] + (lab,) + plabels[g + 1:]
-                out.append(self._join(pt, mine, rows, j, labels))
+            self._extend(out, pt, mine, self.solo[r], max_unit_cost, g, last)
             picked = 0
             qs = self.pair_q[r]
             prs = self.pair_rows[r]
@@ -274,18 +283,7 @@ cdef class CStepDecomposition:
                     if picked >> gq & 1:
                         continue
                     picked |= <uint64_t> 1 << gq
-                both = mine | (<uint64_t> 1 << q)
-                rows = prs[u]
-                for j in range(rows.count):
-                    if rows.cost[j] >= max_unit_cost:
-                        break
-                    if rows.dst[j] & src or rows.src[j] & blocked:
-                        continue
-                    lab = rows.label[j]
-                    if g >= 0 and lab < last:
-                        continue
-                    labels = plabels if g < 0 else plabels[:g] + (lab,) + plabels[g + 1:]
-                    out.append(self._join(pt, both, rows, j, labels))
+                self._extend(out, pt, mine | (<uint64_t> 1 << q), prs[u], max_unit_cost, g, last)
             if last != IDLE_CODE:
                 return out  # a twin idles only before its group's first operation
             decided = mine  # r idles
