@@ -246,18 +246,120 @@ def _assign(cost: np.ndarray) -> list[tuple[int, int]] | None:
         c = int(np.argmin(cost[0]))
         pairs = [(0, c)]
     else:
-        # imported here: scipy.optimize takes 0.2-0.5 s to import, paid only by an assignment
-        from scipy.optimize import linear_sum_assignment
-
-        # scipy refuses a matrix with no all-finite assignment; an entry above
-        # the sum of all finite ones is never chosen while one exists
-        finite = np.isfinite(cost)
-        big = float(cost[finite].sum()) + 1.0 if finite.any() else 1.0
-        rows, cols = linear_sum_assignment(np.where(finite, cost, big))
-        pairs = [(int(r), int(c)) for r, c in zip(rows, cols, strict=True)]
+        got = _assign_small(cost)
+        pairs = got if got is not None else _assign_scipy(cost)
     if any(not math.isfinite(cost[r, c]) for r, c in pairs):
         return None
     return pairs
+
+
+#: Matrices of at most this many entries are assigned in Python (:func:`_assign_small`), larger ones by scipy.
+SMALL_ENTRIES = 64
+
+
+def _assign_small(cost: np.ndarray) -> list[tuple[int, int]] | None:
+    """scipy's ``linear_sum_assignment`` of a small matrix, without scipy (None: too large, ask scipy).
+
+    A line-for-line port of scipy's ``rectangular_lsap.cpp`` (Crouse's
+    shortest augmenting paths, the same scans in the same order, the same
+    float operations), so its choice among equally cheap assignments is
+    scipy's too: robots starting at one site tie on every assignment, and a
+    different choice would change ons's plans. Infinite entries as
+    :func:`_assign_scipy` treats them. What it saves is scipy.optimize's
+    import, 0.3–0.7 CPU seconds paid by the first assignment of a process
+    (under ``smt``'s warm start on Figure 5 n = 8, about half of ons's time).
+    ``tests/engines/test_paper.py`` checks it against scipy on random
+    matrices, ties and infinite entries among them.
+    """
+    n_rows, n_cols = cost.shape
+    if n_rows * n_cols > SMALL_ENTRIES:
+        return None
+    finite = np.isfinite(cost)
+    big = float(cost[finite].sum()) + 1.0 if finite.any() else 1.0
+    c = np.where(finite, cost, big).tolist()
+    transpose = n_cols < n_rows
+    if transpose:  # scipy assigns the shorter side
+        c = [list(col) for col in zip(*c, strict=True)]
+    col4row = _lsap(c)
+    if transpose:
+        return sorted((j, i) for i, j in enumerate(col4row))
+    return [(i, j) for i, j in enumerate(col4row)]
+
+
+def _lsap(c: list[list[float]]) -> list[int]:
+    """The column of each row (rows at most columns, every entry finite): scipy's ``solve`` of ``rectangular_lsap``."""
+    nr, nc = len(c), len(c[0])
+    u, v = [0.0] * nr, [0.0] * nc
+    path, col4row, row4col = [-1] * nc, [-1] * nr, [-1] * nc
+    for cur in range(nr):
+        sink, low, spc, sr, sc = _augmenting_path(c, u, v, path, row4col, cur)
+        # the dual variables
+        u[cur] += low
+        for i in range(nr):
+            if sr[i] and i != cur:
+                u[i] += low - spc[col4row[i]]
+        for j in range(nc):
+            if sc[j]:
+                v[j] -= low - spc[j]
+        # the previous solution augmented along the path
+        j = sink
+        while True:
+            i = path[j]
+            row4col[j] = i
+            col4row[i], j = j, col4row[i]
+            if i == cur:
+                break
+    return col4row
+
+
+def _augmenting_path(
+    c: list[list[float]], u: list[float], v: list[float], path: list[int], row4col: list[int], i: int
+) -> tuple[int, float, list[float], list[bool], list[bool]]:
+    """scipy's ``augmenting_path``: the sink, the path's cost, the shortest path costs and the rows and columns scanned."""
+    nr, nc = len(c), len(c[0])
+    min_val = 0.0
+    remaining = [nc - k - 1 for k in range(nc)]  # in reverse: a constant matrix gives the identity, as scipy's
+    n_left = nc
+    sr, sc = [False] * nr, [False] * nc
+    spc = [math.inf] * nc
+    sink = -1
+    while sink == -1:
+        index, lowest = -1, math.inf
+        sr[i] = True
+        row = c[i]
+        for k in range(n_left):
+            j = remaining[k]
+            r = min_val + row[j] - u[i] - v[j]
+            if r < spc[j]:
+                path[j] = i
+                spc[j] = r
+            # among equal costs, one that ends the path (a free column)
+            if spc[j] < lowest or (spc[j] == lowest and row4col[j] == -1):
+                lowest = spc[j]
+                index = k
+        min_val = lowest
+        j = remaining[index]
+        if row4col[j] == -1:
+            sink = j
+        else:
+            i = row4col[j]
+        sc[j] = True
+        n_left -= 1
+        remaining[index] = remaining[n_left]
+    return sink, min_val, spc, sr, sc
+
+
+def _assign_scipy(cost: np.ndarray) -> list[tuple[int, int]]:
+    """scipy's ``linear_sum_assignment`` of ``cost`` (infinite entries allowed: then one is chosen, or none)."""
+    # imported here: scipy.optimize takes 0.2-0.5 s to import, paid only by an assignment
+    from scipy.optimize import linear_sum_assignment
+
+    # scipy refuses a matrix with no all-finite assignment; an entry above
+    # the sum of all finite ones is never chosen while one exists
+    finite = np.isfinite(cost)
+    big = float(cost[finite].sum()) + 1.0 if finite.any() else 1.0
+    rows, cols = linear_sum_assignment(np.where(finite, cost, big))
+    return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True)]
 
 
 def _branching(budget: int, n_seeds: int, levels: int) -> int:

@@ -69,7 +69,7 @@ import z3
 
 from .. import interrupt
 from ..core import Core, smt_trail
-from ..deadline import Deadline, active
+from ..deadline import Deadline, active, now
 from ..encode import DEFAULT_SCALE, Encoding, Z3Terms
 from ..encode.encoding import rounding_units, scaled_plan_cost
 from ..errors import DeadlineReached, MocctError
@@ -312,7 +312,7 @@ class SmtRun:
             return None
         self.dived, self.proven_lower, info = _dive(
             self.inst, self.prices, self.proven_lower, o.dive_seconds, self.guard, o.close_gap,
-            o.upper_bound, self.progress,
+            o.upper_bound, self.progress, stall=self._warm_wanted() or o.upper_bound is not None,
         )
         self.stats.dive = info
         self.phases["dive"] = info["time_s"]
@@ -486,16 +486,21 @@ class SmtRun:
 
                 release_propagators(self.solver)
 
-    def _first_incumbent(self) -> None:
-        """The warm start's plan and the dives', the cheaper; the gap closed already, perhaps."""
-        warm = self.options.warm_start is WarmStart.ON
+    def _warm_wanted(self) -> bool:
+        """Whether ons's warm start runs (:attr:`SmtOptions.warm_start`; never with the caller's upper bound)."""
+        if self.options.upper_bound is not None:
+            return False
         if self.options.warm_start is WarmStart.AUTO:
             # the cheaper of ons's and the dives' plans is kept: on Figure 5, n = 8, seed 0,
             # ons found the optimum and the dives did not (proof 37 s with it, 61 s without).
             # Without the propagator nothing else gives z3 a first plan (no dives), so on
             # under both combines there (SmtOptions.warm_start)
-            warm = self.inst.combine is Combine.MAX or not self.uses_propagator
-        if warm and self.options.upper_bound is None:
+            return self.inst.combine is Combine.MAX or not self.uses_propagator
+        return self.options.warm_start is WarmStart.ON
+
+    def _first_incumbent(self) -> None:
+        """The warm start's plan and the dives', the cheaper; the gap closed already, perhaps."""
+        if self._warm_wanted():
             self.best, self.stats.warm_start = _warm_start(self.inst, self.enc, self.guard)
         if self.dived is not None:
             scaled = self.enc.scaled_cost(self.dived[0])
@@ -762,6 +767,8 @@ def _dive(
     close_gap: bool,
     upper_bound: float | None,
     progress: ProgressFn | None = None,
+    *,
+    stall: bool = False,
 ) -> tuple[tuple[tuple[Step, ...], float] | None, float, dict[str, Any]]:
     """Dives from the initial state (:attr:`SmtOptions.dive_seconds`).
 
@@ -769,14 +776,22 @@ def _dive(
     cheaper than ``upper_bound``), the proven lower bound (``lower`` raised
     to the initial state's price, admissible: :class:`~mocct_smt.bounds.prices.StepPrices`),
     and the statistics.
+
+    With ``stall`` (another source gives z3 its first plan: ons's warm start,
+    or the caller's ``upper_bound``), the dives end once they stop paying
+    (:func:`_stalled`: ``info["stalled"]``): their bound, rising at its mean
+    rate so far, would not meet the incumbent in the time left, so the time
+    left could not prove it (the bound only decides when it closes the gap).
     """
     t = time.perf_counter()
+    t_clock = now()  # the deadlines' clock (a test's fake one), for the rate of the bound
     # the dives' own time: dive_seconds, at most a tenth of the time left
     stop = deadline.share(0.1, cap=seconds)
     s0 = initial_state(inst)
     best: tuple[tuple[Step, ...], float] | None = None
     trials = 0
     stopped: str | None = None
+    start_lower, stalled = lower, False
     # with the caller's plan, only plans up to its cost are of use (one at its cost too)
     ceiling = inf if upper_bound is None else upper_bound + CLOSE_TOLERANCE * max(1.0, abs(upper_bound))
     try:
@@ -803,6 +818,11 @@ def _dive(
                     break
                 if stop.reason() is not None:
                     break
+                if stall and close_gap and trials >= 2 and _stalled(
+                        start_lower, lower, best[1] if best is not None else upper_bound, now() - t_clock,
+                        stop.remaining()):
+                    stalled = True
+                    break
     except DeadlineReached:
         pass  # the dives' time is up (at the deadline, the caller stops before z3)
     except KeyboardInterrupt:
@@ -810,9 +830,31 @@ def _dive(
     info: dict[str, Any] = {"time_s": round(time.perf_counter() - t, 6), "trials": trials, "lower_bound": lower}
     if stopped is not None:
         info["stopped"] = stopped
+    if stalled:
+        info["stalled"] = True
     if best is not None:
         info["cost"] = best[1]
     return best, lower, info
+
+
+def _stalled(start: float, lower: float, incumbent: float | None, elapsed: float, left: float | None) -> bool:
+    """Whether the dives' bound, risen from ``start`` to ``lower`` in ``elapsed`` seconds, stops paying.
+
+    It does when, rising on at its mean rate so far for the ``left`` seconds
+    of the dives' time, it would still not meet ``incumbent``. Learning
+    Real-Time A*'s bound rises fastest in its first trials (each learns the
+    cheapest corrections first), so the mean rate overestimates what the
+    time left would add: the dives that would have closed the gap are not
+    stopped. Without an incumbent, or with no time limit on the dives, they
+    go on. Measured on Figure 5 n = 8 under ``max``: the bound rose 30–60
+    units a second against a gap of about 100 (the dives never closed it in
+    their second, and z3 then needed 1–4 % fewer conflicts); under ``sum``
+    the first trials close it.
+    """
+    if incumbent is None or left is None or elapsed <= 0 or _meets(incumbent, lower):
+        return False
+    rate = max(0.0, lower - start) / elapsed
+    return not _meets(incumbent, lower + rate * left)
 
 
 def _meets(cost: float, lower: float) -> bool:

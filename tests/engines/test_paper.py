@@ -2,11 +2,23 @@
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mocct_smt import Instance, Status, load_instance, solve, validate_steps
 from mocct_smt.bounds.requirements import goal_named_sites
-from mocct_smt.engines.paper import _prefixes, paper_heuristic, paper_successors
+from mocct_smt.engines.paper import (
+    _assign,
+    _assign_scipy,
+    _assign_small,
+    _prefixes,
+    paper_heuristic,
+    paper_successors,
+)
 from mocct_smt.generate import generate_instance
 from mocct_smt.steps import apply_step, bundle_masses, initial_state, step_cost, successors
 
@@ -368,3 +380,21 @@ def test_a_limit_that_runs_out_before_the_first_tier_is_said(engine: str) -> Non
     res = get_engine(engine)(inst, EngineOptions(Deadline.after(1e-6)))
     assert res.stats["stopped"] == "time limit"
     assert res.stats["fallback"] == "direct"
+
+
+@settings(max_examples=500, deadline=None)
+@given(
+    rows=st.integers(2, 4), cols=st.integers(2, 4),
+    entries=st.lists(st.one_of(st.integers(0, 6).map(float), st.floats(0, 100, allow_nan=False), st.just(math.inf)),
+                     min_size=16, max_size=16),
+)
+def test_the_small_assignment_is_scipys_whenever_it_answers(rows: int, cols: int, entries: list[float]) -> None:
+    """Tests that ons's assignment without scipy (_assign_small, a port of scipy's) gives scipy's pairs on
+    small matrices, tall and wide: small whole entries make ties (robots at one site tie on every
+    assignment), where another choice of equally cheap pairs would change ons's plans; infinite entries
+    follow the rule of the test above."""
+    cost = np.array(entries[: rows * cols]).reshape(rows, cols)
+    want = _assign_scipy(cost)
+    assert _assign_small(cost) == want
+    finite = all(math.isfinite(cost[r, c]) for r, c in want)
+    assert _assign(cost) == (want if finite else None)

@@ -19,7 +19,7 @@ from mocct_smt.bounds.prices import StepPrices
 from mocct_smt.bounds.steps_needed import steps_lower_bound
 from mocct_smt.deadline import Deadline
 from mocct_smt.engines import smt_bounds
-from mocct_smt.engines.smt import _dive
+from mocct_smt.engines.smt import _dive, _stalled
 from mocct_smt.errors import DeadlineReached
 from mocct_smt.generate import fuzz_instance, generate_instance
 from mocct_smt.model import Instance
@@ -271,3 +271,44 @@ def test_the_fallback_to_the_horizons_in_turn_keeps_the_dives_statistics(monkeyp
     assert got.stats["dive"]["trials"] >= 1 and "cost" not in got.stats["dive"]
     assert got.status is ref.status is Status.OPTIMAL
     assert got.cost is not None and ref.cost is not None and math.isclose(got.cost, ref.cost, rel_tol=1e-6)
+
+
+def test_the_dives_stall_when_their_bound_would_not_meet_the_incumbent_in_the_time_left() -> None:
+    """Tests _stalled's rule: the bound's mean rate so far, over the time left, must reach the incumbent."""
+    # risen 10 in 0.1 s (100 a second): 0.5 s left reach 950 + 50 = 1000, short of 1001, not of 999
+    assert _stalled(940.0, 950.0, 1001.0, 0.1, 0.5)
+    assert not _stalled(940.0, 950.0, 999.0, 0.1, 0.5)
+    assert not _stalled(940.0, 950.0, 1001.0, 0.1, None)  # no time limit on the dives
+    assert not _stalled(940.0, 950.0, None, 0.1, 0.5)  # no incumbent: the dives are its source
+    assert not _stalled(940.0, 950.0, 1001.0, 0.0, 0.5)  # no time measured yet
+    assert _stalled(950.0, 950.0, 951.0, 0.1, 10.0)  # a bound that has not risen never meets it
+    assert not _stalled(950.0, 1001.0, 1001.0, 0.1, 0.0)  # met already (the dives stop for the proof)
+
+
+@pytest.mark.parametrize(("n", "stalls"), [(6, False), (8, True)])
+def test_stalled_dives_end_early_and_closing_dives_do_not(n: int, stalls: bool, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests the dives with stall (another source gives the incumbent) on Figure 5's setting under max, on a fake
+    clock (each reading 10 µs later): at n = 6 they close the gap to the optimum and are not stopped; at n = 8
+    the bound's rise would not reach it in their second, and they end after fewer trials, their bound still
+    admissible (at most astar's optimum)."""
+    from mocct_smt import deadline
+    from mocct_smt.bounds import obtain
+
+    tick = iter(range(10**9))
+    monkeypatch.setattr(deadline, "clock", lambda: next(tick) * 1e-5)
+    inst = Instance.from_dict(generate_instance(n, 2, 0, combine="max"))
+    opt = solve(inst, "astar", time_limit=120).cost
+    assert opt is not None
+    runs = {}
+    for stall in (False, True):
+        h = obtain(inst, "astar", core="compiled")
+        prices = obtain(inst, "prices", h=h, steps_needed=obtain(inst, "steps"), pricing="threshold", core="compiled")
+        runs[stall] = _dive(inst, prices, h(initial_state(inst)), 1.0, Deadline(), True, opt, stall=stall)
+    for _, lower, _ in runs.values():
+        assert lower <= opt * (1 + 1e-9)
+    (_, lower_off, off), (_, lower_on, on) = runs[False], runs[True]
+    assert on.get("stalled", False) is stalls
+    if stalls:
+        assert on["trials"] < off["trials"] and lower_on <= lower_off
+    else:
+        assert on["trials"] == off["trials"] and lower_on == lower_off == pytest.approx(opt)
