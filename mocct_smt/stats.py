@@ -247,7 +247,8 @@ class SmtStats(Stats):
     bounds
         The bounds used: ``"propagator"``, ``"static"``, ``"both"`` or ``"none"``.
     dive
-        The dives before z3: ``time_s``, ``trials``, ``lower_bound``, and ``cost`` (a plan found) or ``stopped``.
+        The dives before z3: ``time_s``, ``trials``, ``lower_bound``, and ``cost`` (a plan found) or ``stopped``;
+        ``stalled`` (true) when they ended because their bound stopped paying (``SmtOptions.dive_seconds``).
     actions
         Actions of the encoding (per step).
     warm_start

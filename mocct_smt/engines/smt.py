@@ -63,10 +63,6 @@ from dataclasses import dataclass
 from math import floor, inf
 from typing import Any, ClassVar
 
-# z3 and ons are loaded with the engine (the registry imports it on first use),
-# as astar's modules are, so that their imports are not the solve's time
-import z3
-
 from .. import interrupt
 from ..core import Core, smt_trail
 from ..deadline import Deadline, active, now
@@ -82,11 +78,13 @@ from . import get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn
 from .options import Options
 from .search import _no_cyclic_gc
-from .z3compat import model_truth
 
 __all__ = ["Bounds", "Pricing", "SmtOptions", "SmtRun", "WarmStart", "run"]
 
-get_engine("ons")  # the warm start's engine, run through the registry (_warm_start)
+# z3 (and ons, the warm start's engine) are imported when first needed, not with the engine: a
+# solve the dives prove by the bound (most under combine: sum) asks neither, and their imports
+# were a fifth of its CPU time (Figure 5 n = 8, sum: 0.05 of 0.18 CPU-s). api.solve counts an
+# engine's imports as part of the run either way.
 
 #: At most this many seconds (and a tenth of the time limit) of dives before z3 is asked.
 DIVE_SECONDS = 1.0
@@ -354,6 +352,8 @@ class SmtRun:
 
     def _build_encoding(self) -> SolveResult | None:
         """The encoding (its actions; no step yet); the result when a limit stops it."""
+        import z3
+
         o = self.options
         self.ctx = z3.Context()
         self.terms = Z3Terms(self.ctx)
@@ -376,6 +376,8 @@ class SmtRun:
 
     def _build_solver(self) -> None:
         """The z3 solver, and the propagator with the bounds (``bounds="propagator"``)."""
+        import z3
+
         o, inst = self.options, self.inst
         ctx = self.ctx
         self.solver = solver = z3.SolverFor("QF_LIA", ctx=ctx) if not inst.goal_uses_mass else z3.Solver(ctx=ctx)
@@ -520,6 +522,8 @@ class SmtRun:
                                         self.enc.horizon, steps=self._incumbent_steps()))
 
     def _encode_step(self) -> None:
+        import z3
+
         enc, solver, prop = self.enc, self.solver, self.prop
         assert self.guard is not None
         enc.add_step()
@@ -609,6 +613,8 @@ class SmtRun:
         back to the horizons in turn, which find plans early
         (``stats.first_plan_fallback``).
         """
+        import z3
+
         first_limit = self._first_plan_limit(T)
         improved = 0
         while True:
@@ -641,6 +647,10 @@ class SmtRun:
 
     def _take_model(self) -> bool:
         """The model's plan as the incumbent; False when z3 cancelled its evaluation (``stopped`` says why)."""
+        import z3
+
+        from .z3compat import model_truth
+
         t_decode = time.perf_counter()
         try:
             plan = self.enc.decode(model_truth(self.solver.model()))
@@ -1042,7 +1052,10 @@ class SmtOptions(Options):
         prices (:meth:`~mocct_smt.bounds.prices.StepPrices.dive`, trials
         of Learning Real-Time A*) for a first incumbent and a higher bound
         (``stats.dive``); stops at the first dive that meets the bound
-        (``close_gap``). The best plan is kept if cheaper than the warm
+        (``close_gap``), and, when ons's warm start or ``upper_bound`` gives
+        the incumbent, once the bound stops paying: rising at its mean rate
+        so far it would not meet the incumbent in the time left
+        (``stats.dive["stalled"]``; :func:`_stalled`). The best plan is kept if cheaper than the warm
         start's; the learned bounds stay with the propagator. 0: no dive.
     close_gap
         Stop, ``optimal``, as soon as the incumbent's true cost meets the

@@ -312,3 +312,26 @@ def test_stalled_dives_end_early_and_closing_dives_do_not(n: int, stalls: bool, 
         assert on["trials"] < off["trials"] and lower_on <= lower_off
     else:
         assert on["trials"] == off["trials"] and lower_on == lower_off == pytest.approx(opt)
+
+
+def test_a_proof_by_the_bound_loads_neither_z3_nor_ons() -> None:
+    """Tests that smt imports z3 and its warm start's engine only when it needs them: a solve the dives prove
+    by the bound (Figure 5's setting under sum) never loads them (their imports were a fifth of its CPU time)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from mocct_smt import Instance, solve\n"
+        "from mocct_smt.generate import generate_instance\n"
+        "inst = Instance.from_dict(generate_instance(6, 2, 0, combine='sum'))\n"
+        "r = solve(inst, 'smt', time_limit=120, dive_seconds=60)\n"  # ample: the dives end when they prove it
+        "print(r.status.value, r.stats['proof'], r.cost)\n"
+        "print(sorted(m for m in ('z3', 'mocct_smt.engines.paper', 'mocct_smt.engines.smt_bounds') if m in sys.modules))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True)
+    status, proof, cost = out.stdout.splitlines()[0].split()
+    assert (status, proof) == ("optimal", "bound")
+    inst = Instance.from_dict(generate_instance(6, 2, 0, combine="sum"))
+    assert float(cost) == pytest.approx(solve(inst, "astar", time_limit=120).cost)
+    assert out.stdout.splitlines()[1] == "[]"
