@@ -136,7 +136,9 @@ def _child(engine: str, inst: Instance, opts: dict[str, Any], out: Any) -> None:
         interrupt.unblock_sigint()  # blocked while this process imported its modules (_Helpers.run)
         from . import get_engine
 
-        get_engine(engine)  # its imports (z3, scipy) before the clock is read: they take seconds under load
+        # its imports before the clock is read: they take seconds under load (smt imports z3 only when a
+        # proof needs it, inside its run: a few hundredths of a second at rest)
+        get_engine(engine)
         # the time limit counts from the race's start, not from this process's start-up
         left = None if opts["deadline"] is None else max(0.01, opts["deadline"] - time.time() - CHILD_MARGIN)
         # a Deadline does not cross processes (its clock, its stop request): the child makes its own
