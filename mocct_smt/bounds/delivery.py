@@ -279,14 +279,24 @@ def _compiled_applies(inst: Instance, st: _Setting) -> bool:
 
 def _grouping(st: _Setting, a_s: float, a_p: float, compiled: bool = False) -> Callable[[Leaves], float]:
     """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables; compiled or Python)."""
+    if compiled:
+        from ..core import CGroupPrice, CPartition
+
+        # the group prices in C too: the same enumeration as _group_price's (equal values)
+        c_price = CGroupPrice(
+            st.hubs, st.w, st.phi, st.near, st.c1, st.c2, a_s, a_p, st.inst.perimeter, check, _PARTITIONS, _PERMUTATIONS
+        )
+        partition: Callable[[Leaves], float] = CPartition(c_price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects)
+        return partition
     tree = _tree_costs(st, a_s, a_p)
     price = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))
-    if compiled:
-        from ..core import CPartition
-
-        partition: Callable[[Leaves], float] = CPartition(price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects)
-        return partition
     return _partition(st, price)
+
+
+#: what the compiled group prices enumerate, in the reference's order: ``set_partitions(range(n), k)`` of a
+#: group's ``n`` (at most three) leaves into ``k`` blocks, and the orders of ``k`` skim sites
+_PARTITIONS = {n: {k: set_partitions(tuple(range(n)), k) for k in range(1, n + 1)} for n in range(1, 4)}
+_PERMUTATIONS = {k: list(itertools.permutations(range(k))) for k in range(1, 4)}
 
 
 def _tree_costs(st: _Setting, a_s: float, a_p: float) -> Callable[[Leaves, bool], list[float]]:

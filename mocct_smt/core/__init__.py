@@ -39,7 +39,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CBestFirst", "CTrail", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "smt_trail", "status", "step_builder", "unit_table"]
+__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CGroupPrice", "CPartition", "CBestFirst", "CTrail", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "smt_trail", "status", "step_builder", "unit_table"]
 
 #: The values of the engines' ``core`` option.
 
@@ -56,6 +56,7 @@ CORES = tuple(c.value for c in Core)
 #: The compiled step builder's class and the heuristic's cheap terms' (None without the extension).
 CStepDecomposition: Any = None
 CheapTerms: Any = None
+CGroupPrice: Any = None
 CPartition: Any = None
 CDeliveryBound: Any = None
 CWalks: Any = None
@@ -71,6 +72,7 @@ except ImportError as _exc:  # built without a compiler, or a source tree never 
 else:
     CStepDecomposition = _decompose.CStepDecomposition
     CheapTerms = _heuristic.CheapTerms
+    CGroupPrice = _delivery.CGroupPrice
     CPartition = _delivery.CPartition
     CDeliveryBound = _delivery.CDeliveryBound
     CWalks = _walk.CWalks

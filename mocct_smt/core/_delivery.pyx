@@ -5,9 +5,10 @@ The same computation, in the same order and with the same memo table, as
 ``delivery_bound``'s ``h_del`` and ``_partition`` in
 :mod:`mocct_smt.bounds.delivery` (its reference, argued there;
 tests/core/test_compiled.py compares the values on random states). The group
-prices (``price``, with the trees and the pair entries under it) stay the
-Python functions: they are memoised per group and cost little once warm.
-Masses are the instance's exact integer units, summed as ``int64`` (the
+prices ``LB(G)`` (``_group_price``, with ``_tree_costs`` and ``_pair_entry``
+under it) are :class:`CGroupPrice`, the same enumeration in the same order:
+in Python they were most of a search's set-up (the root's groupings meet
+every group of up to three required bundles). Masses are the instance's exact integer units, summed as ``int64`` (the
 caller keeps the Python bound where they do not fit).
 """
 
@@ -15,10 +16,338 @@ from libc.stdint cimport int64_t, uint64_t
 from libc.string cimport memcpy, memset
 
 from ._table cimport Table
-from libc.stdlib cimport free, malloc
+from libc.stdlib cimport free, malloc, realloc
 
 cdef double INF = float("inf")
 cdef double NAN = float("nan")
+
+
+cdef enum:
+    HUB_ROOM = 64  # most sites outside ``E`` (``MAX_HUBS`` of the reference, with room)
+
+
+cdef class CGroupPrice:
+    """``LB(G)`` of a group of at most three bundles ((site, mass), sorted by site), made monotone.
+
+    The reference is ``_group_price`` of :mod:`mocct_smt.bounds.delivery`
+    (with ``_tree_costs`` and ``_pair_entry``); its module docstring argues
+    the bound. Here the same candidates are enumerated in the same order (the
+    set partitions and the permutations are read off the reference's own
+    helpers once), and every sum is formed in the same order, so the values
+    are equal to the last bit. The forests' costs per hub live in one C
+    arena indexed from a :class:`Table`; hull perimeters come from
+    ``perimeter`` (the instance's) once per skim set.
+    """
+
+    def __cinit__(self, *args, **kwargs):
+        self.hubs = NULL
+        self.hub_of = NULL
+        self.w = NULL
+        self.phi = NULL
+        self.near = NULL
+        self.near_n = NULL
+        self.arena = NULL
+
+    def __dealloc__(self):
+        free(self.hubs)
+        free(self.hub_of)
+        free(self.w)
+        free(self.phi)
+        free(self.near)
+        free(self.near_n)
+        free(self.arena)
+
+    def __init__(self, hubs, w, phi, near, c1, c2, double a_s, double a_p, perimeter, check, partitions, permutations):
+        """``partitions[n][k]``: ``set_partitions(range(n), k)`` for ``n`` ≤ 3; ``permutations[k]``: those of ``range(k)``."""
+        cdef int i, j, n = len(phi), nh = len(hubs)
+        if nh > HUB_ROOM or nh == 0:
+            raise ValueError(f"CGroupPrice: {nh} hubs (at most {HUB_ROOM}, at least 1)")
+        self.n_sites, self.n_hubs = n, nh
+        self.c1, self.c2, self.a_s, self.a_p = c1, c2, a_s, a_p
+        self.perimeter, self.check = perimeter, check
+        self.hubs = <int*> malloc(nh * sizeof(int))
+        self.hub_of = <int*> malloc(n * sizeof(int))
+        self.w = <double*> malloc(n * n * sizeof(double))
+        self.phi = <double*> malloc(n * sizeof(double))
+        self.near = <int*> malloc(nh * nh * sizeof(int))
+        self.near_n = <int*> malloc(nh * sizeof(int))
+        if not (self.hubs and self.hub_of and self.w and self.phi and self.near and self.near_n):
+            raise MemoryError()
+        for i in range(n):
+            self.phi[i] = phi[i]
+            self.hub_of[i] = -1
+            for j in range(n):
+                self.w[i * n + j] = w[i][j]
+        for i in range(nh):
+            self.hubs[i] = hubs[i]
+            self.hub_of[<int> hubs[i]] = i
+        for i in range(nh):
+            row = near[hubs[i]]
+            self.near_n[i] = len(row)
+            for j in range(len(row)):
+                self.near[i * nh + j] = self.hub_of[<int> row[j]]
+        self._tables(partitions, permutations)
+        self.prices = Table(36)
+        self.tree_at = Table(37)
+        self.hulls = Table(16)
+        self.n_trees = 0
+        self.cap_trees = 0
+
+    cdef int _tables(self, partitions, permutations) except -1:
+        """The set partitions of 1..3 leaves into k blocks and the permutations of k spots, as C tables."""
+        cdef int n, k, p, b, i
+        memset(self.n_parts, 0, sizeof(self.n_parts))
+        for n in range(1, 4):
+            for k in range(1, n + 1):
+                parts = partitions[n][k]
+                self.n_parts[n][k] = len(parts)
+                for p in range(len(parts)):
+                    for b in range(k):
+                        block = parts[p][b]
+                        self.block_len[n][k][p][b] = len(block)
+                        for i in range(len(block)):
+                            self.block_at[n][k][p][b][i] = block[i]
+        for k in range(1, 4):
+            perms = permutations[k]
+            self.n_perms[k] = len(perms)
+            for p in range(len(perms)):
+                for i in range(k):
+                    self.perm[k][p][i] = perms[p][i]
+        return 0
+
+    def __call__(self, tuple leaves):
+        cdef int sites[3]
+        cdef int64_t masses[3]
+        cdef Py_ssize_t i, n = len(leaves)
+        if not 1 <= n <= 3:
+            raise ValueError(f"CGroupPrice: a group of {n} bundles (1 to 3)")
+        for i in range(n):
+            sites[i] = (<tuple> leaves[i])[0]
+            masses[i] = (<tuple> leaves[i])[1]
+        return self.price_c(sites, masses, <int> n)
+
+    cdef double price_c(self, const int* sites, const int64_t* masses, int n) except? -1.0:
+        """``price`` (the reference's): the cheapest solo or pair entry, at least every sub-group's price."""
+        cdef unsigned char key[36]
+        cdef int i, j, r, nh = self.n_hubs
+        cdef int sub_s[3]
+        cdef int64_t sub_m[3]
+        cdef int64_t mass = 0
+        cdef double got, v, sub
+        cdef double* t
+        _leaves_key(key, sites, masses, n)
+        if self.prices.get(key, &got):
+            return got
+        for i in range(n):
+            mass += masses[i]
+        got = INF
+        if mass <= self.c1:
+            # a solo robot can tow the group, merged into one bundle at a hub
+            t = self.arena + self.tree_c(sites, masses, n, n <= 2) * nh
+            got = t[0] + self.a_s * 2.0 * self.phi[self.hubs[0]]
+            for i in range(1, nh):
+                v = t[i] + self.a_s * 2.0 * self.phi[self.hubs[i]]
+                if v < got:
+                    got = v
+        if mass <= self.c2:
+            if n == 1 and mass > self.c1:
+                # every move of this bundle is a pair's, charged a_p w
+                got = self.a_p * 2.0 * self.phi[sites[0]]
+            else:
+                v = self.pair_entry_c(sites, masses, n)
+                if v < got:
+                    got = v
+        if n > 1 and got < INF:
+            for j in range(n):
+                r = 0
+                for i in range(n):
+                    if i != j:
+                        sub_s[r] = sites[i]
+                        sub_m[r] = masses[i]
+                        r += 1
+                sub = self.price_c(sub_s, sub_m, r)
+                if sub > got:
+                    got = sub
+        self.prices.put(key, got)  # the groups are few (at most three bundles): unbounded, as the reference's
+        return got
+
+    cdef Py_ssize_t tree_c(self, const int* sites, const int64_t* masses, int n, bint heavy_alone) except -1:
+        """``tree`` (the reference's): the row of the arena holding the charged cost of the cheapest
+        arborescence from the leaves to each hub."""
+        cdef unsigned char key[37]
+        cdef double at
+        cdef int i, j, u, x, r, k = n - 1, nh = self.n_hubs, ns = self.n_sites
+        cdef unsigned int part, full = (1u << k) - 1
+        cdef int ls[3]
+        cdef int rs[3]
+        cdef int64_t lm[3]
+        cdef int64_t rm[3]
+        cdef int64_t mass = 0
+        cdef Py_ssize_t li, ri, row
+        cdef double merge[HUB_ROOM]
+        cdef double coef, v, m
+        cdef double* lt
+        cdef double* rt
+        cdef double* out
+        _leaves_key(key, sites, masses, n)
+        key[36] = 1 if heavy_alone else 0
+        if self.tree_at.get(key, &at):
+            return <Py_ssize_t> at
+        if n == 1:
+            row = self._new_tree()
+            out = self.arena + row * nh
+            coef = self.a_p if (heavy_alone and masses[0] > self.c1) else self.a_s
+            x = sites[0]
+            for i in range(nh):
+                out[i] = coef * self.w[x * ns + self.hubs[i]]
+        else:
+            # merge[u]: the leaves split in two subtrees meeting at hub u (every split with the first leaf left)
+            for i in range(nh):
+                merge[i] = INF
+            for part in range(full):
+                ls[0], lm[0] = sites[0], masses[0]
+                u = 1
+                r = 0
+                for j in range(k):
+                    if part >> j & 1:
+                        ls[u], lm[u] = sites[1 + j], masses[1 + j]
+                        u += 1
+                    else:
+                        rs[r], rm[r] = sites[1 + j], masses[1 + j]
+                        r += 1
+                li = self.tree_c(ls, lm, u, heavy_alone)
+                ri = self.tree_c(rs, rm, r, heavy_alone)
+                lt = self.arena + li * nh  # after both calls: the arena may have moved
+                rt = self.arena + ri * nh
+                for i in range(nh):
+                    v = lt[i] + rt[i]
+                    if v < merge[i]:
+                        merge[i] = v
+            for i in range(n):
+                mass += masses[i]
+            coef = self.a_s if mass <= self.c1 else self.a_p
+            row = self._new_tree()
+            out = self.arena + row * nh
+            for j in range(nh):
+                m = merge[0] + coef * self.w[self.hubs[0] * ns + self.hubs[j]]
+                for i in range(1, nh):
+                    v = merge[i] + coef * self.w[self.hubs[i] * ns + self.hubs[j]]
+                    if v < m:
+                        m = v
+                out[j] = m
+        self.tree_at.put(key, <double> row)
+        return row
+
+    cdef Py_ssize_t _new_tree(self) except -1:
+        """A fresh row of the arena (it doubles when full)."""
+        cdef Py_ssize_t cap
+        cdef double* grown
+        if self.n_trees == self.cap_trees:
+            cap = 2 * self.cap_trees if self.cap_trees else 64
+            grown = <double*> realloc(self.arena, cap * self.n_hubs * sizeof(double))
+            if not grown:
+                raise MemoryError()
+            self.arena, self.cap_trees = grown, cap
+        self.n_trees += 1
+        return self.n_trees - 1
+
+    cdef double hull_c(self, const int* spots, int k, int a) except? -1.0:
+        """``g(S ∪ {a})`` of the sites ``spots``, from ``perimeter`` once per set (keyed on the sorted sites)."""
+        cdef int s[4]
+        cdef int i, j, n = k, t
+        cdef double v
+        for i in range(k):
+            s[i] = spots[i]
+        if spots[0] != a:
+            s[n] = a
+            n += 1
+        for i in range(1, n):  # insertion sort: at most four sites
+            t = s[i]
+            j = i - 1
+            while j >= 0 and s[j] > t:
+                s[j + 1] = s[j]
+                j -= 1
+            s[j + 1] = t
+        for i in range(n, 4):
+            s[i] = -1
+        if self.hulls.get(<unsigned char*> s, &v):
+            return v
+        v = self.perimeter(tuple([s[i] for i in range(n)]))
+        self.hulls.put(<unsigned char*> s, v)
+        return v
+
+    cdef double pair_entry_c(self, const int* sites, const int64_t* masses, int n) except? -1.0:
+        """``pair_entry`` (the reference's): the cheapest forest into a pair entry's skim set plus its charge,
+        over every anchor, skim set (in ``combinations`` order), partition and order of the blocks."""
+        cdef bint heavy = n <= 2
+        cdef double best_v = INF, base, hull, entry, v
+        cdef int ai, a, k, i0, i1, i2, n_spots, nh = self.n_hubs
+        cdef int spots[HUB_ROOM + 1]
+        cdef int S[3]
+        self.check()  # a Python call: once per group (the reference checks once per anchor)
+        for ai in range(nh):
+            a = self.hubs[ai]
+            base = self.a_p * 2.0 * self.phi[a]
+            if base >= best_v:
+                continue
+            spots[0] = a
+            n_spots = 1 + self.near_n[ai]
+            for i0 in range(1, n_spots):
+                spots[i0] = self.hubs[self.near[ai * nh + i0 - 1]]
+            for k in range(1, n + 1):
+                for i0 in range(n_spots):
+                    S[0] = spots[i0]
+                    if k == 1:
+                        hull = self.hull_c(S, 1, a) if S[0] != a else 0.0
+                        best_v = self._entries(sites, masses, n, S, 1, heavy, base + self.a_p * hull, best_v)
+                        continue
+                    for i1 in range(i0 + 1, n_spots):
+                        S[1] = spots[i1]
+                        if k == 2:
+                            hull = self.hull_c(S, 2, a)
+                            best_v = self._entries(sites, masses, n, S, 2, heavy, base + self.a_p * hull, best_v)
+                            continue
+                        for i2 in range(i1 + 1, n_spots):
+                            S[2] = spots[i2]
+                            hull = self.hull_c(S, 3, a)
+                            best_v = self._entries(sites, masses, n, S, 3, heavy, base + self.a_p * hull, best_v)
+        return best_v
+
+    cdef double _entries(self, const int* sites, const int64_t* masses, int n, const int* S, int k, bint heavy,
+                         double entry, double best_v) except? -1.0:
+        """The least of ``best_v`` and the entry ``entry`` into the skim set ``S`` plus the forests of every
+        partition of the leaves into ``k`` blocks, each block sent to a site of ``S`` in every order."""
+        cdef int p, b, i, o
+        cdef int bs[3]
+        cdef int64_t bm[3]
+        cdef Py_ssize_t rows[3]
+        cdef double v, total
+        if entry >= best_v:
+            return best_v
+        for p in range(self.n_parts[n][k]):
+            for b in range(k):
+                for i in range(self.block_len[n][k][p][b]):
+                    o = self.block_at[n][k][p][b][i]
+                    bs[i], bm[i] = sites[o], masses[o]
+                rows[b] = self.tree_c(bs, bm, self.block_len[n][k][p][b], heavy)
+            for o in range(self.n_perms[k]):
+                total = 0.0
+                for b in range(k):
+                    total += self.arena[rows[b] * self.n_hubs + self.hub_of[S[self.perm[k][o][b]]]]
+                v = entry + total
+                if v < best_v:
+                    best_v = v
+        return best_v
+
+
+cdef inline void _leaves_key(unsigned char* key, const int* sites, const int64_t* masses, int n) noexcept:
+    """The 36-byte key of up to three leaves: (site + 1, mass) each, zero-padded (no leaf is 0)."""
+    cdef int i, s1
+    memset(key, 0, 36)
+    for i in range(n):
+        s1 = sites[i] + 1
+        memcpy(key + 12 * i, &s1, 4)
+        memcpy(key + 12 * i + 4, &masses[i], 8)
 
 
 cdef class CPartition:
@@ -29,6 +358,7 @@ cdef class CPartition:
 
     def __init__(self, price, cmax, Py_ssize_t max_memo, check, int n_sites=65, int n_obj=0):
         self.price = price
+        self.c_price = price if isinstance(price, CGroupPrice) else None
         self.cmax = cmax
         self.max_memo = max_memo
         self.check = check
@@ -62,6 +392,8 @@ cdef class CPartition:
             s1 = sites[i] + 1  # no leaf is 0: a shorter group's padding differs from every leaf
             memcpy(key + 12 * i, &s1, 4)
             memcpy(key + 12 * i + 4, &masses[i], 8)
+        if self.c_price is not None:
+            return self.c_price.price_c(sites, masses, n)  # memoised there
         if self.prices.get(key, &v):
             return v
         v = self.price(tuple([(sites[i], masses[i]) for i in range(n)]))

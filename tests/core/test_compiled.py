@@ -217,6 +217,36 @@ def test_the_compiled_delivery_bound_equals_the_python_one() -> None:
 
 
 @needs_compiled
+def test_the_compiled_group_prices_equal_the_python_ones() -> None:
+    """Tests the compiled LB(G) against the Python one on every group of up to three hubs, masses drawn at random: equal to the last bit."""
+    import itertools
+
+    from mocct_smt.bounds.delivery import _PARTITIONS, _PERMUTATIONS, _group_price, _pair_entry, _setting, _tree_costs
+    from mocct_smt.core import CGroupPrice
+    from mocct_smt.deadline import check
+
+    insts = _instances() + [inst for name, inst in CROSS if name.startswith("fig5")]
+    insts += [Instance.from_dict(generate_instance(6, 2, seed, combine=c)) for seed in range(2) for c in ("max", "sum")]
+    checked = 0
+    for k, inst in enumerate(insts):
+        st = _setting(inst)
+        if st is None:
+            continue
+        rng = random.Random(k)
+        masses = sorted(set(inst.mass_units)) + [st.c1, st.c1 + 1, st.c2, st.c2 + 1]
+        for a_s, a_p in ((st.mean, 2.0 * st.mean), (0.0, 1.0)):
+            tree = _tree_costs(st, a_s, a_p)
+            py = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))
+            c = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, a_s, a_p, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
+            for n in (1, 2, 3):
+                for sites in itertools.islice(itertools.combinations(st.hubs, n), 40):
+                    leaves = tuple((x, rng.choice(masses)) for x in sites)
+                    assert c(leaves) == py(leaves), (k, leaves)
+                    checked += 1
+    assert checked > 300
+
+
+@needs_compiled
 def test_the_compiled_walks_bound_equals_the_python_one() -> None:
     """Tests h_walk with the compiled walks against Python on random states wherever it applies (exact and fallback): equal values."""
     from mocct_smt.bounds.requirements import site_requirements
