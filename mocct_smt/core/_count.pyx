@@ -7,10 +7,15 @@ random states): per (class, named site) column the sorted arrival and
 leaving costs, then the least over the goal's count matrices of the largest
 cost a matrix asks. Sorting is an insertion sort of a few values (the sorted
 values are the same whatever the algorithm), the matrices are one C array.
+Of the arrival costs only the ``keep`` smallest of a column are kept, sorted as
+they come, ``keep`` being the most arrivals any matrix asks there: the ``d``-th
+smallest for ``d <= keep`` is the same value, and most objects are dropped
+after one comparison (the costs were most of an f3 search's time).
 """
 
 from libc.stdint cimport uint64_t
 from libc.stdlib cimport free, malloc
+from libc.string cimport memset
 
 from ._sorting cimport insertion_sort
 
@@ -38,7 +43,8 @@ cdef class CCountCost:
         self.n_leave = <int*> malloc(c * sizeof(int))
         self.cur = <int*> malloc(c * sizeof(int))
         self.approach = <double*> malloc(s * sizeof(double))
-        if (not self.d or not self.cls or not self.to_named or not self.named_col or not self.leave or not self.V
+        self.keep = <int*> malloc(c * sizeof(int))
+        if (not self.keep or not self.d or not self.cls or not self.to_named or not self.named_col or not self.leave or not self.V
                 or not self.arrive or not self.leave_c or not self.n_arrive or not self.n_leave or not self.cur
                 or not self.approach):
             raise MemoryError()
@@ -57,10 +63,14 @@ cdef class CCountCost:
             self.leave[x] = float(leave[x])
         for i in range(n_obj):
             self.cls[i] = cls[i]
+        for j in range(ncol):
+            self.keep[j] = 0
         for i in range(n_v):
             v = matrices[i]
             for j in range(ncol):
                 self.V[i * ncol + j] = v[j]
+                if v[j] > self.keep[j]:
+                    self.keep[j] = min(<int> v[j], n_obj)  # an arrival count is at most the matrix's entry
         self.check = check
 
     def __dealloc__(self):
@@ -76,6 +86,7 @@ cdef class CCountCost:
         free(self.n_leave)
         free(self.cur)
         free(self.approach)
+        free(self.keep)
 
     def cost(self, s, robots, blocked_mask):
         """``min_v cost(s, v)``, the approaching robots being ``robots``; objects at ``blocked`` sites cannot move."""
@@ -134,10 +145,8 @@ cdef class CCountCost:
                     self.leave_c[c * n_obj + self.n_leave[c]] = a + self.leave[y]
                     self.n_leave[c] += 1
                 else:
-                    self.arrive[c * n_obj + self.n_arrive[c]] = a + self.to_named[y * nn + j]
-                    self.n_arrive[c] += 1
+                    self._arrival(c, a + self.to_named[y * nn + j])
         for c in range(ncol):
-            insertion_sort(&self.arrive[c * n_obj], self.n_arrive[c])
             insertion_sort(&self.leave_c[c * n_obj], self.n_leave[c])
         cdef double best = INF, worst, val
         cdef int i
@@ -160,3 +169,34 @@ cdef class CCountCost:
                 if best == 0.0:
                     break
         return best
+
+    cdef inline void _arrival(self, int c, double val) noexcept:
+        """Count an arrival cost ``val`` in column ``c``, kept among the column's ``keep`` smallest (ascending)."""
+        cdef int k = self.keep[c], n = self.n_arrive[c], j
+        cdef double* a = &self.arrive[c * self.n_obj]
+        self.n_arrive[c] = n + 1
+        if n < k:
+            j = n
+        elif k > 0 and val < a[k - 1]:
+            j = k - 1  # the largest kept one drops out
+        else:
+            return
+        while j > 0 and a[j - 1] > val:
+            a[j] = a[j - 1]
+            j -= 1
+        a[j] = val
+
+    cdef void count_key(self, const unsigned char* obj_b, unsigned char* key) noexcept:
+        """The count matrix at the objects' sites ``obj_b`` (a byte each): ``ncol`` bytes, class by named site.
+
+        The goal is a function of it (:mod:`mocct_smt.bounds.count`'s
+        docstring: objects of a class, and the sites the goal never names, are
+        interchangeable for it), so the compiled search memoises the goal test
+        on it: far fewer keys than objects' placements.
+        """
+        cdef int o, col
+        memset(key, 0, self.ncol)
+        for o in range(self.n_obj):
+            col = self.named_col[obj_b[o]]
+            if col >= 0:
+                key[self.cls[o] * self.nn + col] += 1

@@ -316,6 +316,9 @@ cdef class CBestFirst:
     # the goal test and the steps still needed, memoised on the objects' sites where they read nothing else
     cdef bint goal_objs
     cdef object goal_test
+    cdef CCountCost goal_cc   # the count bound whose count matrix keys the goal memo (None: no such memo)
+    cdef _Table goal_memo     # the count matrix -> the goal's value
+    cdef unsigned char* gbuf
     cdef _Table obj_memo   # the objects' sites -> (flags: 1 goal known, 2 delivery part known; goal; F; F by weight 1)
     cdef bint need_objs
     cdef _Table need_memo
@@ -374,6 +377,7 @@ cdef class CBestFirst:
         self.wbuf = NULL
         self.del_phi = NULL
         self.dist = NULL
+        self.gbuf = NULL
 
     def __dealloc__(self):
         PyMem_Free(self.parents)
@@ -393,6 +397,7 @@ cdef class CBestFirst:
         PyMem_Free(self.wbuf)
         PyMem_Free(self.del_phi)
         PyMem_Free(self.dist)
+        PyMem_Free(self.gbuf)
 
     def __init__(self, inst, classes, key_classes, last_step, heuristic, guard, *, engine, bint proves_optimality,
                  limits, extra_stats, bint complete, steps_needed, start, goal, upper_bound, event):
@@ -479,6 +484,7 @@ cdef class CBestFirst:
             self._count_setup()
             if isinstance(self.h_cheap, CheapTerms) and (<CheapTerms> self.h_cheap).goal_test is inst.goal_test:
                 self.cheap_c = <CheapTerms> self.h_cheap
+        self._goal_setup()
         self.inst_sites = inst.n_sites
         self._need_setup(inst)
         self.obj_memo = _Table(self.n_obj, 4)
@@ -605,6 +611,31 @@ cdef class CBestFirst:
             return bool(self.is_goal_state(self._state_b(st)))
         return self._inst_goal_b(st)
 
+    cdef int _goal_setup(self) except -1:
+        """The goal memo on the count matrix, where a compiled count bound of this instance's goal is built."""
+        self.goal_cc = self.count_c if self.count_c is not None else self.last_c
+        if self.goal_cc is None or self.goal_cc.ncol == 0 or self.n_obj > 255:
+            self.goal_cc = None  # a count must fit a byte
+            return 0
+        self.goal_memo = _Table(self.goal_cc.ncol)
+        self.gbuf = <unsigned char*> PyMem_Malloc(self.goal_cc.ncol)
+        if not self.gbuf:
+            raise MemoryError()
+        return 0
+
+    cdef bint _goal_of(self, const unsigned char* st) except -1:
+        """The instance's goal at packed state ``st``, memoised on its count matrix where there is one."""
+        cdef double v
+        cdef bint ok
+        if self.goal_cc is None:
+            return bool(self.goal_test(_ints(st, 0, self.n_obj)))
+        self.goal_cc.count_key(st, self.gbuf)
+        if self.goal_memo.get(self.gbuf, &v):
+            return v != 0.0
+        ok = bool(self.goal_test(_ints(st, 0, self.n_obj)))
+        self.goal_memo.put(self.gbuf, 1.0 if ok else 0.0)  # at most the count matrices: bounded
+        return ok
+
     cdef bint _inst_goal_b(self, const unsigned char* st) except -1:
         """Whether the instance's goal holds at packed state ``st`` (it reads the objects' sites only: memoised on them)."""
         cdef double v
@@ -613,7 +644,7 @@ cdef class CBestFirst:
         cdef double* e = self._entry(self.obj_memo, st)
         if <int> e[0] & 1:
             return e[1] != 0.0
-        cdef bint ok = bool(self.goal_test(_ints(st, 0, self.n_obj)))
+        cdef bint ok = self._goal_of(st)
         e[1] = 1.0 if ok else 0.0
         e[0] = <double> (<int> e[0] | 1)
         return ok
@@ -1164,8 +1195,8 @@ cdef class CBestFirst:
         if nk:
             self._prefetch(kids.data, base, t)
         for i in range(nk):
-            if not i & CHILD_CHECK:
-                guard.check()
+            if i and not i & CHILD_CHECK:
+                guard.check()  # not at the first: _limit_reached asked the deadline just before
             self.generated += 1
             c = kids.data + i * width
             if i + 1 < nk:

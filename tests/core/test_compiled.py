@@ -246,6 +246,30 @@ def test_the_compiled_group_prices_equal_the_python_ones() -> None:
     assert checked > 300
 
 
+def test_the_goal_is_a_function_of_the_count_matrix() -> None:
+    """Tests the premise of the compiled search's goal memo (keyed on the count bound's count matrix): placements of
+    the objects with one count matrix agree on the goal, on random instances and goals."""
+    from mocct_smt.bounds.count import count_bound
+
+    checked = 0
+    for k, inst in enumerate(_instances() + [random_instance(i) for i in range(1, 60, 2)] + [load_instance(ROOT / "domains" / "paper" / "f3.yaml")]):
+        cb = count_bound(inst)
+        if cb is None:
+            continue
+        rng = random.Random(k)
+        seen: dict[tuple[int, ...], bool] = {}
+        for _ in range(300):
+            sites = tuple(rng.randrange(inst.n_sites) for _ in range(inst.n_objects))
+            counts = [0] * (cb.n_classes * len(cb.named))
+            for o, x in enumerate(sites):
+                if cb.named_col[x] >= 0:
+                    counts[cb.cls[o] * len(cb.named) + cb.named_col[x]] += 1
+            ok = bool(inst.goal_test(sites))
+            assert seen.setdefault(tuple(counts), ok) == ok, (k, sites)
+            checked += 1
+    assert checked > 1000
+
+
 @needs_compiled
 def test_the_compiled_walks_bound_equals_the_python_one() -> None:
     """Tests h_walk with the compiled walks against Python on random states wherever it applies (exact and fallback): equal values."""
