@@ -281,13 +281,21 @@ class WalkBound:
             return float(self._compiled.walks(mask, shared, pos))
         return self.split(pos, 0, mask & ~shared, self.to_end is not None, shared)
 
+    def _trial(self, mask: int, shared: int, pos: tuple[int, ...]) -> float:
+        """The exact bound on trial (budget ``_budget``): by the compiled walks where built (the same entries
+        spent in the same order, so the same decision on the entry budget), else :meth:`_walks`."""
+        if self._compiled is None or mask == 0 or self._budget is None:
+            return self._walks(mask, shared, pos)
+        n, until = self._budget
+        return float(self._compiled.trial(mask, shared, pos, n, until, time.perf_counter, _OverBudget))
+
     def value(self, mask: int, shared: int, pos: tuple[int, ...]) -> float:
         """``h_walk`` of the sites ``mask`` (exact or fallback, as decided)."""
         if self.exact is None:
             share = current().share(WALK_SHARE, WALK_SHARE_CAP).at
             self._budget = (WALK_MAX_SUBSETS, INF if share is None else share)
             try:
-                v = self._walks(mask, shared, pos)
+                v = self._trial(mask, shared, pos)
             except _OverBudget:
                 self.exact = False
                 self.paths.clear()

@@ -12,3 +12,13 @@ class CWalks:
         check: Callable[[], None],
     ) -> None: ...
     def walks(self, mask: int, shared: int, pos: tuple[int, ...]) -> float: ...
+    def trial(
+        self,
+        mask: int,
+        shared: int,
+        pos: tuple[int, ...],
+        budget: int,
+        until: float,
+        clock: Callable[[], float],
+        over: type[Exception],
+    ) -> float: ...

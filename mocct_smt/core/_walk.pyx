@@ -6,9 +6,10 @@ The same recursion, in the same order, as ``WalkBound.path``, ``split`` and
 tests/core/test_compiled.py compares the values on random states), with the
 walks memoised in a dense C table over (site, subset, end) instead of a
 dict: so it takes at most :data:`MAX_SITES` sites. The exact bound's trial
-at its first state (a budget of entries and time) stays in Python; this
-runs once that is decided, and asks the deadline every 1024 entries as the
-Python code does.
+at its first state runs here too (:meth:`CWalks.trial`): the same entries
+are spent in the same order, so the budget of entries runs out at the same
+point as ``WalkBound._spend``'s. It asks the deadline every 1024 entries as
+the Python code does.
 """
 
 from libc.stdint cimport uint64_t
@@ -45,14 +46,36 @@ cdef class CWalks:
         self.combine_max = combine_max
         self.check = check
         self.ticks = 0
+        self.on_trial = False
         for i in range(self.size):
             self.memo[i] = -1.0
 
     cdef int spend(self) except -1:
+        """One unit of work (``WalkBound._spend``): the deadline now and then; on trial, the budget."""
+        cdef Py_ssize_t n
         self.ticks += 1
         if not self.ticks & 1023:
             self.check()
+        if self.on_trial:
+            n = self.left
+            self.left = n - 1
+            if n <= 0 or (not n & 255 and self.clock() > self.until):
+                raise self.over
         return 0
+
+    def trial(self, mask, shared, tuple pos, Py_ssize_t budget, double until, clock, over):
+        """:meth:`walks` on trial: raise ``over`` once ``budget`` entries are spent or, every 256, past
+        ``until`` on ``clock`` (the rule of ``WalkBound._spend``; the walks computed stay memoised, exact)."""
+        self.on_trial = True
+        self.left = budget
+        self.until = until
+        self.clock = clock
+        self.over = over
+        try:
+            return self.walks(mask, shared, pos)
+        finally:
+            self.on_trial = False
+            self.clock = self.over = None
 
     cdef double path(self, int cur, uint64_t mask, bint end) except? -2.0:
         """Shortest walk from ``cur`` through the sites of ``mask`` (then to an end site)."""

@@ -271,6 +271,37 @@ def test_the_goal_is_a_function_of_the_count_matrix() -> None:
 
 
 @needs_compiled
+def test_the_compiled_walks_trial_decides_as_the_python_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests the exact walks bound's first-state trial compiled against Python at entry budgets just below, at and
+    above the entries the trial spends: the same decision (exact or fallback) and the same value."""
+    from mocct_smt.bounds import walk
+    from mocct_smt.bounds.requirements import site_requirements
+    from mocct_smt.bounds.walk import WalkBound
+
+    insts = _instances() + [Instance.from_dict(generate_instance(6, 2, seed, combine=c)) for seed in range(2) for c in ("max", "sum")]
+    decided = {True: 0, False: 0}
+    for inst in insts:
+        req = site_requirements(inst)
+        if req.impossible or not req.allowed or inst.n_robots > 3:
+            continue
+        s0 = initial_state(inst)
+        probe = WalkBound(inst, req.allowed)
+        if probe.exact is not None:
+            continue
+        probe(s0)
+        spent = probe._ticks  # the entries the whole trial takes
+        for budget in (spent - 2, spent - 1, spent, spent + 1):
+            monkeypatch.setattr(walk, "WALK_MAX_SUBSETS", budget)
+            py = WalkBound(inst, req.allowed)
+            c = WalkBound(inst, req.allowed, core="compiled")
+            assert c._compiled is not None
+            assert c(s0) == py(s0)
+            assert c.exact is py.exact
+            decided[bool(py.exact)] += 1
+    assert decided[True] > 5 and decided[False] > 5
+
+
+@needs_compiled
 def test_the_compiled_walks_bound_equals_the_python_one() -> None:
     """Tests h_walk with the compiled walks against Python on random states wherever it applies (exact and fallback): equal values."""
     from mocct_smt.bounds.requirements import site_requirements
