@@ -692,9 +692,9 @@ cdef class CBestFirst:
             x = st[self.need_obj[k]]
             if not (self.need_ok[k] >> x & 1):
                 sites |= <uint64_t> 1 << x
-        for x in range(64):
-            if not (sites >> x & 1):
-                continue
+        while sites:
+            x = _lowest(sites)  # the sites in ascending order, as the loop over 64 did
+            sites &= sites - 1
             ok = True
             for i in range(n_picked):
                 y = picked[i]
@@ -768,11 +768,13 @@ cdef class CBestFirst:
         if mask == 0:
             return 0.0
         if self.walk_heavy:
-            for x in range(64):
-                load[x] = 0
+            # the loads of the objects' sites only (three passes over the objects, not two over 64 sites)
+            for o in range(self.n_obj):
+                load[st[o]] = 0
             for o in range(self.n_obj):
                 load[st[o]] += self.walk_mass[o]
-            for x in range(64):
+            for o in range(self.n_obj):
+                x = st[o]
                 if load[x] > self.walk_max_solo and mask >> x & 1:
                     shared |= <uint64_t> 1 << x
         memcpy(self.wbuf, &mask, 8)
@@ -1474,6 +1476,13 @@ def _frames():
 def _dive_order(x):
     """The dive's order of children: greedy on the cost still to go (progress), then on f."""
     return (x[0], x[1])
+
+
+cdef extern from *:
+    """
+    static inline int mocct_lowest(unsigned long long x) { return __builtin_ctzll(x); }
+    """
+    int _lowest "mocct_lowest"(uint64_t x) noexcept nogil
 
 
 cdef tuple _ints(const unsigned char* b, Py_ssize_t start, Py_ssize_t n):

@@ -7,7 +7,7 @@ delivery bound's partition memo (``_delivery.pyx``) are this table.
 
 from libc.stdlib cimport free
 from libc.stdint cimport uint64_t
-from libc.string cimport memcmp, memcpy, memset
+from libc.string cimport memcpy, memset
 
 
 cdef extern from *:
@@ -40,7 +40,7 @@ cdef uint64_t _hash(const unsigned char* key, Py_ssize_t width) noexcept nogil:
     fmix64; never 0 (0 marks an empty slot). Byte by byte (FNV-1a), a 90-byte key took some 300 cycles."""
     cdef uint64_t h = 0x9E3779B97F4A7C15ULL ^ <uint64_t> width
     cdef uint64_t w
-    cdef Py_ssize_t i = 0
+    cdef Py_ssize_t i = 0, j
     while i + 8 <= width:
         memcpy(&w, key + i, 8)
         h = (h ^ w) * 0xBF58476D1CE4E5B9ULL
@@ -48,7 +48,8 @@ cdef uint64_t _hash(const unsigned char* key, Py_ssize_t width) noexcept nogil:
         i += 8
     if i < width:
         w = 0
-        memcpy(&w, key + i, width - i)
+        for j in range(width - i):  # the tail byte by byte: a memcpy of a variable length is a libc call
+            w |= <uint64_t> key[i + j] << (8 * j)
         h = (h ^ w) * 0xBF58476D1CE4E5B9ULL
         h ^= h >> 31
     h ^= h >> 33
@@ -57,6 +58,23 @@ cdef uint64_t _hash(const unsigned char* key, Py_ssize_t width) noexcept nogil:
     h *= 0xC4CEB9FE1A85EC53ULL
     h ^= h >> 33
     return h if h else 1
+
+
+cdef inline bint _same(const unsigned char* a, const unsigned char* b, Py_ssize_t width) noexcept nogil:
+    """Whether the keys ``a`` and ``b`` are equal: eight bytes a compare, inline (memcmp is a libc call)."""
+    cdef uint64_t x, y
+    cdef Py_ssize_t i = 0
+    while i + 8 <= width:
+        memcpy(&x, a + i, 8)
+        memcpy(&y, b + i, 8)
+        if x != y:
+            return False
+        i += 8
+    while i < width:
+        if a[i] != b[i]:
+            return False
+        i += 1
+    return True
 
 
 cdef class Table:
@@ -100,7 +118,7 @@ cdef class Table:
         while True:
             p = self.slots + i * self.stride
             x = (<uint64_t*> p)[0]
-            if x == 0 or (x == h and memcmp(p + self.koff, key, self.width) == 0):
+            if x == 0 or (x == h and _same(p + self.koff, key, self.width)):
                 return i
             i = (i + 1) & mask
 
