@@ -286,7 +286,9 @@ def _grouping(st: _Setting, a_s: float, a_p: float, compiled: bool = False) -> C
         c_price = CGroupPrice(
             st.hubs, st.w, st.phi, st.near, st.c1, st.c2, a_s, a_p, st.inst.perimeter, check, _PARTITIONS, _PERMUTATIONS
         )
-        partition: Callable[[Leaves], float] = CPartition(c_price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects)
+        partition: Callable[[Leaves], float] = CPartition(
+            c_price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects, sum(st.inst.mass_units)
+        )
         return partition
     tree = _tree_costs(st, a_s, a_p)
     price = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))

@@ -46,6 +46,7 @@ cdef class CPartition:
     cdef dict best
     cdef bint c_ok
     cdef int nb_max
+    cdef int mass_bytes      # a bundle's mass in the memo keys: 2 or 8 bytes
     cdef unsigned int misses
     cdef Table memo
     cdef Table prices

@@ -1,4 +1,4 @@
-from collections.abc import Callable, Collection, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 
 from ..steps import State
 
@@ -13,8 +13,27 @@ class CPartition:
         check: Callable[[], None],
         n_sites: int = ...,
         n_obj: int = ...,
+        total_mass: int = ...,
     ) -> None: ...
     def __call__(self, bundles: Leaves) -> float: ...
+
+class CGroupPrice:
+    def __init__(
+        self,
+        hubs: Sequence[int],
+        w: Sequence[Sequence[float]],
+        phi: Sequence[float],
+        near: Mapping[int, Sequence[int]],
+        c1: int,
+        c2: int,
+        a_s: float,
+        a_p: float,
+        perimeter: Callable[[Sequence[int]], float],
+        check: Callable[[], None],
+        partitions: Mapping[int, Mapping[int, Sequence[Sequence[tuple[int, ...]]]]],
+        permutations: Mapping[int, Sequence[tuple[int, ...]]],
+    ) -> None: ...
+    def __call__(self, leaves: Leaves) -> float: ...
 
 class CDeliveryBound:
     def __init__(

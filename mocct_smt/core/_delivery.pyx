@@ -12,7 +12,7 @@ every group of up to three required bundles). Masses are the instance's exact in
 caller keeps the Python bound where they do not fit).
 """
 
-from libc.stdint cimport int64_t, uint64_t
+from libc.stdint cimport int64_t, uint16_t, uint64_t
 from libc.string cimport memcpy, memset
 
 from ._table cimport Table
@@ -356,7 +356,9 @@ cdef class CPartition:
     def __cinit__(self, *args, **kwargs):
         self.c_ok = False
 
-    def __init__(self, price, cmax, Py_ssize_t max_memo, check, int n_sites=65, int n_obj=0):
+    def __init__(self, price, cmax, Py_ssize_t max_memo, check, int n_sites=65, int n_obj=0, total_mass=-1):
+        """``total_mass``: the objects' total mass where known (a bundle's mass is at most that): below 2**16,
+        the memo keys hold each bundle's mass in two bytes, not eight (a narrower key hashes and probes faster)."""
         self.price = price
         self.c_price = price if isinstance(price, CGroupPrice) else None
         self.cmax = cmax
@@ -368,7 +370,8 @@ cdef class CPartition:
         self.misses = 0
         if self.c_ok:
             self.nb_max = n_obj  # a bundle holds an object at least
-            self.memo = Table(8 + 8 * self.nb_max)
+            self.mass_bytes = 2 if 0 <= total_mass < 1 << 16 else 8
+            self.memo = Table(8 + self.mass_bytes * self.nb_max)
             self.prices = Table(36)
 
     def __call__(self, tuple bundles):
@@ -380,6 +383,8 @@ cdef class CPartition:
         for i in range(n):
             sites[i] = (<tuple> bundles[i])[0]
             masses[i] = (<tuple> bundles[i])[1]
+            if self.mass_bytes == 2 and not 0 <= masses[i] < 1 << 16:
+                return self.partition(bundles)  # heavier than the objects: not a bundle of a state
         return self.part_c(sites, masses, <int> n)
 
     cdef double _price_c(self, const int* sites, const int64_t* masses, int n) except? -1.0:
@@ -407,7 +412,8 @@ cdef class CPartition:
             return 0.0
         cdef unsigned char key[520]
         cdef uint64_t mask = 0
-        cdef int i, j, r, x, k = n - 1, w = 8 + 8 * self.nb_max
+        cdef int i, j, r, x, k = n - 1, w = 8 + self.mass_bytes * self.nb_max
+        cdef uint16_t m16
         cdef double got = INF, p, v
         cdef int64_t mass, m0 = masses[0]
         cdef int gs[3]
@@ -418,7 +424,12 @@ cdef class CPartition:
             mask |= <uint64_t> 1 << sites[i]
         memset(key, 0, w)
         memcpy(key, &mask, 8)
-        memcpy(key + 8, masses, 8 * n)
+        if self.mass_bytes == 2:
+            for i in range(n):
+                m16 = <uint16_t> masses[i]
+                memcpy(key + 8 + 2 * i, &m16, 2)
+        else:
+            memcpy(key + 8, masses, 8 * n)
         if self.memo.get(key, &v):
             return v
         self.misses += 1

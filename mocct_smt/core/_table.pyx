@@ -13,22 +13,25 @@ from libc.string cimport memcpy, memset
 cdef extern from *:
     """
     #include <stdlib.h>
+    #include <string.h>
     #if defined(__linux__)
     #include <sys/mman.h>
     #endif
     /* A table of megabytes is read at random: on 4 KiB pages nearly every lookup also misses the TLB (a page
        walk, dearer still in a virtual machine). Where the kernel gives transparent huge pages on request,
-       ask for them (2 MiB pages, aligned); elsewhere plain malloc. Freed with free() either way. */
+       ask for them (2 MiB pages, aligned); elsewhere calloc. Zeroed either way (calloc's fresh pages from the
+       kernel are zero already: no pass over them), freed with free() either way. */
     static void* mocct_table_alloc(size_t n) {
     #if defined(__linux__) && defined(MADV_HUGEPAGE)
         if (n >= ((size_t) 4 << 20)) {
             void* p = NULL;
             if (posix_memalign(&p, (size_t) 2 << 20, n) != 0) return NULL;
             madvise(p, n, MADV_HUGEPAGE);
+            memset(p, 0, n);
             return p;
         }
     #endif
-        return malloc(n);
+        return calloc(n, 1);
     }
     """
     void* mocct_table_alloc(size_t n) nogil
@@ -104,7 +107,6 @@ cdef class Table:
         self.slots = <unsigned char*> mocct_table_alloc(cap * self.stride)
         if not self.slots:
             raise MemoryError()
-        memset(self.slots, 0, cap * self.stride)
         self.cap = cap
         self.size = 0
         return 0
