@@ -28,6 +28,8 @@ The units' options themselves still come from
 :func:`mocct_smt.steps.unit_options` (Python), once per expanded state.
 """
 
+from cpython.ref cimport Py_INCREF
+from cpython.tuple cimport PyTuple_New, PyTuple_SET_ITEM
 from libc.stdint cimport int32_t, int64_t, uint64_t
 from libc.stdlib cimport free, malloc, qsort, realloc
 from libc.string cimport memcpy, memset
@@ -590,7 +592,12 @@ cdef class CStepDecomposition:
         """The operations of record ``rec`` (a tuple of :class:`~mocct_smt.steps.Operation`)."""
         cdef int nops = (<const int32_t*> (rec + 32))[0]
         cdef const int32_t* rows = <const int32_t*> (rec + self.lay.o_ops)
-        cdef tuple out = tuple([self._op(rows[i]) for i in range(nops)])
+        cdef tuple out = PyTuple_New(nops)  # filled in place: no list per child
+        cdef int i
+        for i in range(nops):
+            op = self._op(rows[i])
+            Py_INCREF(op)
+            PyTuple_SET_ITEM(out, i, op)
         return out
 
     cdef object _op(self, int j):

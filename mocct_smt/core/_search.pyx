@@ -638,10 +638,12 @@ cdef class CBestFirst:
 
     cdef bint _inst_goal_b(self, const unsigned char* st) except -1:
         """Whether the instance's goal holds at packed state ``st`` (it reads the objects' sites only: memoised on them)."""
-        cdef double v
         if self.n_obj == 0:
             return bool(self.goal_test(()))
-        cdef double* e = self._entry(self.obj_memo, st)
+        return self._goal_e(st, self._entry(self.obj_memo, st))
+
+    cdef bint _goal_e(self, const unsigned char* st, double* e) except -1:
+        """:meth:`_inst_goal_b` with ``st``'s entry ``e`` of the objects' memo in hand."""
         if <int> e[0] & 1:
             return e[1] != 0.0
         cdef bint ok = self._goal_of(st)
@@ -839,12 +841,13 @@ cdef class CBestFirst:
             return 0
         return 0
 
-    cdef double _del_b(self, const unsigned char* st) except? -1:
+    cdef double _del_b(self, const unsigned char* st, double* e) except? -1:
         """The delivery bound at packed state ``st`` (CDeliveryBound.__call__, the same operations in the same
-        order), its objects part memoised on the objects' sites."""
+        order), its objects part memoised on the objects' sites (``e``: ``st``'s entry there, or NULL)."""
         cdef double f, u, total = 0.0, least = INF, ph, v, w
         cdef int r
-        cdef double* e = self._entry(self.obj_memo, st)
+        if e == NULL:
+            e = self._entry(self.obj_memo, st)
         if <int> e[0] & 2:
             f = e[2]
             u = e[3]
@@ -986,11 +989,15 @@ cdef class CBestFirst:
                 return e[2]
         cdef bint done
         cdef object s = None
+        cdef double* obj_e = NULL
         if self.cheap_c is not None:
             if self.cheap_c.req_impossible:
                 v = INF
                 done = True
-            elif self._inst_goal_b(st):
+            elif self.n_obj > 0 and self._goal_e(st, self._obj_e(st, &obj_e)):
+                v = 0.0
+                done = True
+            elif self.n_obj == 0 and self._inst_goal_b(st):
                 v = 0.0
                 done = True
             else:
@@ -1012,7 +1019,7 @@ cdef class CBestFirst:
                 if i == self.walk_at:
                     w = self._walk_b(st)
                 elif i == self.del_at:
-                    w = self._del_b(st)
+                    w = self._del_b(st, obj_e)  # obj_e still valid: nothing since inserted into the objects' memo
                 elif i == self.count_at:
                     w = self._count_b(self.count_c, st, self.full_mask, 0)
                 else:
@@ -1025,6 +1032,11 @@ cdef class CBestFirst:
         e[1] = v
         e[0] = <double> (<int> e[0] | 1)
         return v
+
+    cdef double* _obj_e(self, const unsigned char* st, double** out) except NULL:
+        """``st``'s entry of the objects' memo, kept in ``out`` too (the heuristic reads it twice)."""
+        out[0] = self._entry(self.obj_memo, st)
+        return out[0]
 
     cdef double* _entry(self, _Table table, const unsigned char* key) except NULL:
         """The values of ``key`` in ``table`` (a new entry, all 0, when absent; the table emptied first when full)."""
