@@ -20,6 +20,5 @@ cdef class CCountCost:
     cdef int* keep          # per column: the most arrivals a matrix asks (the arrival costs kept)
     cdef object check
     cdef void count_key(self, const unsigned char* obj_b, unsigned char* key) noexcept
-    cdef void _arrival(self, int c, double val) noexcept
     cdef double cost_c(self, const int* obj_i, const unsigned char* obj_b, const int* pos, int m,
                        uint64_t blocked) noexcept

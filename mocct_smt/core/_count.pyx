@@ -145,7 +145,8 @@ cdef class CCountCost:
                     self.leave_c[c * n_obj + self.n_leave[c]] = a + self.leave[y]
                     self.n_leave[c] += 1
                 else:
-                    self._arrival(c, a + self.to_named[y * nn + j])
+                    _keep_smallest(&self.arrive[c * n_obj], self.n_arrive[c], self.keep[c], a + self.to_named[y * nn + j])
+                    self.n_arrive[c] += 1
         for c in range(ncol):
             insertion_sort(&self.leave_c[c * n_obj], self.n_leave[c])
         cdef double best = INF, worst, val
@@ -170,22 +171,6 @@ cdef class CCountCost:
                     break
         return best
 
-    cdef inline void _arrival(self, int c, double val) noexcept:
-        """Count an arrival cost ``val`` in column ``c``, kept among the column's ``keep`` smallest (ascending)."""
-        cdef int k = self.keep[c], n = self.n_arrive[c], j
-        cdef double* a = &self.arrive[c * self.n_obj]
-        self.n_arrive[c] = n + 1
-        if n < k:
-            j = n
-        elif k > 0 and val < a[k - 1]:
-            j = k - 1  # the largest kept one drops out
-        else:
-            return
-        while j > 0 and a[j - 1] > val:
-            a[j] = a[j - 1]
-            j -= 1
-        a[j] = val
-
     cdef void count_key(self, const unsigned char* obj_b, unsigned char* key) noexcept:
         """The count matrix at the objects' sites ``obj_b`` (a byte each): ``ncol`` bytes, class by named site.
 
@@ -200,3 +185,19 @@ cdef class CCountCost:
             col = self.named_col[obj_b[o]]
             if col >= 0:
                 key[self.cls[o] * self.nn + col] += 1
+
+
+cdef inline void _keep_smallest(double* a, int n, int k, double val) noexcept nogil:
+    """Count a value ``val`` into ``a``, the ``k`` smallest of the ``n`` counted so far (ascending): a plain
+    function, so the compiler inlines it into the objects' loop."""
+    cdef int j
+    if n < k:
+        j = n
+    elif k > 0 and val < a[k - 1]:
+        j = k - 1  # the largest kept one drops out
+    else:
+        return
+    while j > 0 and a[j - 1] > val:
+        a[j] = a[j - 1]
+        j -= 1
+    a[j] = val
