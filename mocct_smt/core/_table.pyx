@@ -187,8 +187,8 @@ cdef class Table:
         return 0
 
     cdef int clear(self) except -1:
-        """Empty the table (back to its first size)."""
-        free(self.slots)
-        self.slots = NULL
-        self._alloc(64)
+        """Empty the table, keeping its size: a bounded memo is emptied when full and fills up again, and
+        regrowing it from 64 slots asked the kernel for fresh pages (zeroed, faulted in) at every doubling."""
+        memset(self.slots, 0, self.cap * self.stride)
+        self.size = 0
         return 0

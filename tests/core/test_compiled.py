@@ -246,6 +246,31 @@ def test_the_compiled_group_prices_equal_the_python_ones() -> None:
     assert checked > 300
 
 
+@needs_compiled
+def test_a_compiled_partition_emptied_when_full_keeps_the_values() -> None:
+    """Tests the compiled grouping F with a memo of two entries (emptied again and again, its table kept) against Python's: equal values."""
+    from mocct_smt.bounds.delivery import _PARTITIONS, _PERMUTATIONS, _grouping, _setting
+    from mocct_smt.core import CGroupPrice, CPartition
+    from mocct_smt.deadline import check
+
+    checked = 0
+    for seed in range(3):
+        inst = Instance.from_dict(generate_instance(8, 2, seed, combine="max"))
+        st = _setting(inst)
+        assert st is not None
+        py = _grouping(st, st.mean, 2.0 * st.mean)
+        c = _grouping(st, st.mean, 2.0 * st.mean, compiled=True)
+        price = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, st.mean, 2.0 * st.mean, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
+        small = CPartition(price, st.cmax, 2, check, inst.n_sites, inst.n_objects, sum(inst.mass_units))
+        rng = random.Random(seed)
+        for _ in range(60):
+            sites = sorted(rng.sample(st.hubs, rng.randint(1, min(5, len(st.hubs)))))
+            bundles = tuple((x, rng.choice(inst.mass_units)) for x in sites)
+            assert small(bundles) == py(bundles) == c(bundles)
+            checked += 1
+    assert checked == 180
+
+
 def test_the_goal_is_a_function_of_the_count_matrix() -> None:
     """Tests the premise of the compiled search's goal memo (keyed on the count bound's count matrix): placements of
     the objects with one count matrix agree on the goal, on random instances and goals."""
