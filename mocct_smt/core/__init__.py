@@ -15,9 +15,9 @@ unit options enumerated in C) and the cheap
 terms of astar's heuristic (``h_req``, ``h_pair``, ``h_step`` of
 :mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``),
 and the per-state part of the delivery bound (``h_del`` and its grouping
-``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``; the group
-prices under it stay Python), and the robots' walks bound's walks and
-splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
+``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``, with the
+group prices under it, ``CGroupPrice``), and the robots' walks bound's walks,
+splits and first-state trial (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
 :data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
 (:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
 ``_count.pyx``), the search loop itself on packed states, C arrays and

@@ -73,6 +73,9 @@ cdef object _tuple_new = tuple.__new__
 #: children of one expansion between two checks of the deadline: 64 (search.py's _CHILD_CHECK is 16; a child
 #: costs about a microsecond here, so a check, a few microseconds of Python, came every 16 µs; now every ~60 µs)
 cdef int CHILD_CHECK = 63
+#: expansions between two checks of the deadline, less one: 4 (search.py checks at each; an expansion takes
+#: some 25 µs here, a check about 1 µs of Python), the first expansion checked
+cdef Py_ssize_t LIMIT_CHECK = 3
 #: children whose tables' slots are asked for ahead of their turn (a child dropped early by the duplicate
 #: tables takes less than the memory's latency: one ahead left its slots still on the way)
 cdef int PREFETCH_AHEAD = 2
@@ -1399,7 +1402,8 @@ cdef class CBestFirst:
     cdef int _limit_reached(self) except -1:
         if not self.expanded & GC_EVERY:
             gc.collect(0)  # the young generation only (search.py's _no_cyclic_gc)
-        self.stopped = self.guard.reason()
+        if self.expanded & LIMIT_CHECK == 1:
+            self.stopped = self.guard.reason()
         if self.stopped is None and self.max_expanded is not None and self.expanded > self.max_expanded:
             self.stopped = "node limit"
         return self.stopped is not None
