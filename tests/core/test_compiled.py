@@ -221,7 +221,14 @@ def test_the_compiled_group_prices_equal_the_python_ones() -> None:
     """Tests the compiled LB(G) against the Python one on every group of up to three hubs, masses drawn at random: equal to the last bit."""
     import itertools
 
-    from mocct_smt.bounds.delivery import _PARTITIONS, _PERMUTATIONS, _group_price, _pair_entry, _setting, _tree_costs
+    from mocct_smt.bounds.delivery import (
+        _PARTITIONS,
+        _PERMUTATIONS,
+        _group_price,
+        _pair_entry,
+        _setting,
+        _tree_costs,
+    )
     from mocct_smt.core import CGroupPrice
     from mocct_smt.deadline import check
 
