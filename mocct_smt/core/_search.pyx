@@ -271,6 +271,7 @@ cdef class CBestFirst:
     cdef double* gs
     cdef double* hs
     cdef char* is_partial
+    cdef int32_t* live_n  # per full node: its intermediate nodes still queued (its decomposition kept while > 0)
     cdef list states   # packed full states; an intermediate node's partial-step record (None once expanded)
     cdef list objs     # a full node's step (None at the root and at intermediate nodes)
     # the tables
@@ -278,7 +279,6 @@ cdef class CBestFirst:
     cdef _Table best_g
     cdef _Table best_partial
     cdef dict decomps
-    cdef dict live
     cdef _Heap heap
     cdef bint has_inc
     cdef double inc_cost
@@ -371,6 +371,7 @@ cdef class CBestFirst:
         self.gs = NULL
         self.hs = NULL
         self.is_partial = NULL
+        self.live_n = NULL
         self.buf = NULL
         self.kbuf = NULL
         self.hbuf = NULL
@@ -391,6 +392,7 @@ cdef class CBestFirst:
         PyMem_Free(self.gs)
         PyMem_Free(self.hs)
         PyMem_Free(self.is_partial)
+        PyMem_Free(self.live_n)
         PyMem_Free(self.buf)
         PyMem_Free(self.kbuf)
         PyMem_Free(self.hbuf)
@@ -504,7 +506,6 @@ cdef class CBestFirst:
         self.best_g = _Table(self.kw + 4)
         self.best_partial = _Table(self.pw)
         self.decomps = {}
-        self.live = {}
         self.heap = _Heap()
         self.has_inc = False
         self.inc_cost = INF
@@ -906,6 +907,10 @@ cdef class CBestFirst:
         if not p:
             raise MemoryError()
         self.is_partial = <char*> p
+        p = PyMem_Realloc(self.live_n, cap * sizeof(int32_t))
+        if not p:
+            raise MemoryError()
+        self.live_n = <int32_t*> p
         self.node_cap = cap
         return 0
 
@@ -923,6 +928,7 @@ cdef class CBestFirst:
         self.gs[i] = g
         self.hs[i] = h
         self.is_partial[i] = partial
+        self.live_n[i] = 0
         self.n_nodes = i + 1
         return <int> i
 
@@ -1062,13 +1068,13 @@ cdef class CBestFirst:
         return 0
 
     cdef void _release(self, int base):
-        """One intermediate node of ``base`` left the open list: free its decomposition after the last."""
-        cdef object left = self.live.get(base)
-        cdef Py_ssize_t n = (0 if left is None else <Py_ssize_t> left) - 1
+        """One intermediate node of ``base`` left the open list: free its decomposition after the last
+        (the counts on a C array: a dict of them cost two Python calls an intermediate child)."""
+        cdef int32_t n = self.live_n[base] - 1
         if n > 0:
-            self.live[base] = n
+            self.live_n[base] = n
         else:
-            self.live.pop(base, None)
+            self.live_n[base] = 0
             self.decomps.pop(base, None)
 
     cdef int _push_root(self, object s0) except -1:
@@ -1175,8 +1181,7 @@ cdef class CBestFirst:
         self.intermediate += 1
         cdef int child = self._new_node(PyBytes_FromStringAndSize(<const char*> c, self.lay.width), base, None,
                                         t, g, f - g, True)
-        cdef object left = self.live.get(base)
-        self.live[base] = 1 if left is None else <Py_ssize_t> left + 1
+        self.live_n[base] += 1
         self.counter += 1
         self.heap.push(f, t, self.counter, child)
         return 0
@@ -1231,7 +1236,7 @@ cdef class CBestFirst:
         if partial:
             self.states[node] = None
             self._release(base)
-        elif base not in self.live:
+        elif self.live_n[base] == 0:
             self.decomps.pop(base, None)
         return 0
 
