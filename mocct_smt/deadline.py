@@ -51,7 +51,7 @@ from collections.abc import Callable, Iterator
 from . import interrupt
 from .errors import DeadlineReached
 
-__all__ = ["Deadline", "active", "check", "current", "now", "preempting", "rss_mb"]
+__all__ = ["STOPS", "Deadline", "active", "check", "current", "now", "preempting", "rss_mb", "stop_reason"]
 
 _MAIN = threading.main_thread()
 
@@ -207,6 +207,26 @@ class Deadline:
 NEVER = Deadline(interruptible=False)
 
 _current: contextvars.ContextVar[Deadline] = contextvars.ContextVar("mocct_smt_deadline", default=NEVER)
+
+
+#: What a long loop catches to stop with its best so far (:func:`stop_reason` names why).
+STOPS = (DeadlineReached, KeyboardInterrupt, MemoryError)
+
+
+def stop_reason(exc: BaseException) -> str:
+    """The stop reason an engine reports for one of :data:`STOPS`.
+
+    A deadline says its own reason; Ctrl-C in the main thread is
+    ``"interrupted"``; a :class:`MemoryError` (an allocation refused before
+    the memory limit's next reading) is ``"memory limit"``.
+    """
+    if isinstance(exc, DeadlineReached):
+        return exc.reason
+    if isinstance(exc, KeyboardInterrupt):
+        return "interrupted"
+    if isinstance(exc, MemoryError):
+        return "memory limit"
+    raise TypeError(f"not a stop: {exc!r}")
 
 
 def current() -> Deadline:

@@ -104,6 +104,8 @@ class StepPrices:
         from ..core import unit_table
 
         self._table_class: Any = unit_table(core, inst.n_sites, inst.n_robots) or UnitTable
+        # the compiled unit table walks the same steps as successors() in the same order, on C arrays
+        self._tables_walk_steps = pricing == "threshold" and hasattr(self._table_class, "every_step")
         # the solve's deadline (time, memory, Ctrl-C), tightened by ``deadline``, held here
         # because the propagator's callbacks run in z3's thread, where no deadline is active
         self.guard = current() if deadline is None else current().tighter(deadline)
@@ -149,8 +151,7 @@ class StepPrices:
 
         got: _Expansion | None
         try:
-            if self.pricing == "threshold" and hasattr(self._table_class, "every_step"):
-                # the compiled unit table walks the same steps in the same order, on C arrays
+            if self._tables_walk_steps:
                 walked = self._table(s).every_step(self.max_steps)
                 if walked is None:
                     raise _TooManySteps

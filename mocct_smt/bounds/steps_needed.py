@@ -13,7 +13,6 @@ robots; ``m // 2`` in ``pair-only`` mode). Hence at least
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 
 from ..model import Instance
 from ..steps import State
@@ -21,7 +20,7 @@ from .catalog import applies
 from .premises import HULLS_METRIC, Premise
 from .requirements import site_requirements
 
-__all__ = ["PREMISES", "steps_lower_bound"]
+__all__ = ["PREMISES", "StepsNeeded", "steps_lower_bound"]
 
 #: What the arguments assume (checked by :func:`~.catalog.applies`): only the
 #: separation by twice the reach needs reach and hulls in one metric.
@@ -30,7 +29,46 @@ PREMISES: dict[str, tuple[Premise, ...]] = {"steps": (), "steps_separation": (HU
 INF = math.inf
 
 
-def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
+class StepsNeeded:
+    """``need(state)``: at least this many steps remain before a goal state (module docstring).
+
+    Attributes
+    ----------
+    reads_objects_only
+        True: the value depends on the objects' sites alone, so the compiled
+        search memoises it on them.
+    need_form
+        What the compiled search needs to compute the same value itself, with
+        the same operations: (the allowed sites per object, sorted; the
+        separation; the units per step; the horizon).
+    """
+
+    reads_objects_only = True
+
+    def __init__(self, inst: Instance, allowed: dict[int, frozenset[int]], sep: float, units: int) -> None:
+        self._goal_test = inst.goal_test
+        self._dist = inst.dist
+        self._allowed = allowed
+        self._sep = sep
+        self._units = units
+        self._horizon = inst.horizon
+        self.need_form = (sorted(allowed.items()), sep, units, inst.horizon)
+
+    def __call__(self, s: State) -> int:
+        if self._goal_test(s.obj_site):
+            return 0
+        d, sep = self._dist, self._sep
+        sites = sorted({s.obj_site[o] for o, ok in self._allowed.items() if s.obj_site[o] not in ok})
+        picked: list[int] = []
+        for x in sites:
+            if all(d[x][y] > sep and d[y][x] > sep for y in picked):
+                picked.append(x)
+        if self._units == 0:
+            return 0 if not picked else self._horizon + 1
+        return max(1, -(-len(picked) // self._units))
+
+
+def steps_lower_bound(inst: Instance) -> StepsNeeded:
     """A lower bound on the steps any plan from a state takes (module docstring).
 
     Parameters
@@ -40,11 +78,10 @@ def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
 
     Returns
     -------
-    Callable
+    StepsNeeded
         ``need(state)``: at least this many steps remain before a goal state.
     """
     req = site_requirements(inst)
-    d = inst.dist
     units = inst.n_robots if inst.mode.allows_solo else inst.n_robots // 2
     sep = 0.0
     if inst.mode.allows_pairs and inst.can_skim and inst.n_robots >= 2:
@@ -53,23 +90,4 @@ def steps_lower_bound(inst: Instance) -> Callable[[State], int]:
         )
         if not applies(inst, "steps_separation"):
             sep = INF  # reach and dist need not obey one triangle inequality
-    allowed = req.allowed
-    goal_test = inst.goal_test
-
-    def need(s: State) -> int:
-        if goal_test(s.obj_site):
-            return 0
-        sites = sorted({s.obj_site[o] for o, ok in allowed.items() if s.obj_site[o] not in ok})
-        picked: list[int] = []
-        for x in sites:
-            if all(d[x][y] > sep and d[y][x] > sep for y in picked):
-                picked.append(x)
-        if units == 0:
-            return 0 if not picked else inst.horizon + 1
-        return max(1, -(-len(picked) // units))
-
-    # it reads the objects' sites only: the compiled search memoises it on them, and computes it itself
-    # from what need_form gives (the same operations)
-    need.reads_objects_only = True  # type: ignore[attr-defined]
-    need.need_form = (sorted(allowed.items()), sep, units, inst.horizon)  # type: ignore[attr-defined]
-    return need
+    return StepsNeeded(inst, req.allowed, sep, units)

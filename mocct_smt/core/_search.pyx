@@ -56,6 +56,7 @@ import sys
 import time
 
 from ..errors import DeadlineReached
+from ..deadline import STOPS, stop_reason
 from ..plan import SolveResult, Status
 from ..stats import SearchStats
 from ..steps import State
@@ -1289,12 +1290,8 @@ cdef class CBestFirst:
             found = self._loop()
             if found is not None:
                 return found
-        except DeadlineReached as exc:
-            self.stopped = exc.reason
-        except KeyboardInterrupt:
-            self.stopped = "interrupted"
-        except MemoryError:
-            self.stopped = "memory limit"
+        except STOPS as exc:
+            self.stopped = stop_reason(exc)
         if self.stopped is not None and self.has_expanding:
             # stopped inside an expansion: the node back keeps the smallest open f a lower bound
             self.heap.push(self.expanding.f, self.expanding.t, self.expanding.counter, self.expanding.node)
@@ -1349,7 +1346,7 @@ cdef class CBestFirst:
 
     cdef int _limit_reached(self) except -1:
         if not self.expanded & GC_EVERY:
-            gc.collect(0)  # the young generation only (search.py's _no_cyclic_gc)
+            gc.collect(0)  # the young generation only (engines.base.no_cyclic_gc)
         self.stopped = self.guard.reason()
         if self.stopped is None and self.max_expanded is not None and self.expanded > self.max_expanded:
             self.stopped = "node limit"

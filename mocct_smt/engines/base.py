@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import contextlib
+import gc
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any, Literal, TypeVar
 
 from ..deadline import Deadline
 from .options import Options
 
-__all__ = ["EngineOptions", "ProgressEvent", "ProgressFn"]
+__all__ = ["EngineOptions", "ProgressEvent", "ProgressFn", "no_cyclic_gc"]
 
 
 @dataclass(frozen=True)
@@ -112,3 +114,25 @@ class EngineOptions:
     def remaining(self) -> float | None:
         """Seconds left of the deadline (``None``: no time limit)."""
         return self.deadline.remaining()
+
+
+@contextlib.contextmanager
+def no_cyclic_gc() -> Iterator[None]:
+    """The block without Python's cyclic garbage collector (restored after).
+
+    A search allocates millions of small tuples and keeps most of them: each
+    full collection walks every one, 8-14 % of a search's CPU time at a few
+    thousand expansions, more as the tables grow. The search's own tables
+    hold no reference cycles; the few made while building a state's unit
+    options (recursive closures) are young when they die, so the loops
+    collect only the young generation, every ``GC_EVERY`` expansions
+    (:meth:`mocct_smt.engines.search._BestFirst._limit_reached`; smt's
+    propagator and dives likewise: :mod:`mocct_smt.engines.smt_bounds`).
+    """
+    enabled = gc.isenabled()
+    gc.disable()  # the search loops collect the young generation every GC_EVERY expansions
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()

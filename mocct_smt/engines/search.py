@@ -31,17 +31,17 @@ import contextlib
 import gc
 import heapq
 import time
-from collections.abc import Callable, Hashable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Hashable, Iterable, Mapping
 from typing import Any
 
 from ..core import CBestFirst, step_builder
-from ..deadline import Deadline, active
+from ..deadline import STOPS, Deadline, active, stop_reason
 from ..errors import DeadlineReached
 from ..model import Combine, Instance
 from ..plan import SolveResult, Status
 from ..stats import SearchStats
 from ..steps import State, Step, initial_state, is_goal, successors
-from .base import EngineOptions, ProgressEvent
+from .base import EngineOptions, ProgressEvent, no_cyclic_gc
 from .decompose import (
     Decomposed,
     PartialStep,
@@ -128,7 +128,7 @@ def default_memory_limit() -> float:
     return float(psutil.virtual_memory().total) / 2.0 / (1024 * 1024)
 
 
-#: Expansions between two collections of the young generation during a search (a mask; _no_cyclic_gc).
+#: Expansions between two collections of the young generation during a search (a mask; base.no_cyclic_gc).
 GC_EVERY = 4095
 
 #: Children of one expansion between two checks of the deadline (a mask: every 16th). A child costs its
@@ -244,7 +244,7 @@ def best_first(
     """
     limits = limits or EngineOptions()
     start_time = time.perf_counter()
-    with active(limits.deadline) as guard, _no_cyclic_gc():
+    with active(limits.deadline) as guard, no_cyclic_gc():
         try:
             if _compiled_loop_applies(inst, successors, key):
                 assert isinstance(successors, Decomposed)
@@ -284,27 +284,6 @@ def _compiled_loop_applies(inst: Instance, successors: Successors | Decomposed, 
         and step_builder(successors.core, inst.n_sites, inst.n_robots) is not None
         and (key is None or isinstance(key, CanonicalKey))
     )
-
-
-@contextlib.contextmanager
-def _no_cyclic_gc() -> Iterator[None]:
-    """The block without Python's cyclic garbage collector (restored after).
-
-    A search allocates millions of small tuples and keeps most of them: each
-    full collection walks every one, 8-14 % of a search's CPU time at a few
-    thousand expansions, more as the tables grow. The search's own tables
-    hold no reference cycles; the few made while building a state's unit
-    options (recursive closures) are young when they die, so the loops
-    collect only the young generation, every :data:`GC_EVERY` expansions
-    (:meth:`_BestFirst._limit_reached`).
-    """
-    enabled = gc.isenabled()
-    gc.disable()  # the search loops collect the young generation every GC_EVERY expansions
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
 
 
 def _same(s: State) -> Hashable:
@@ -735,12 +714,8 @@ class _BestFirst:
             found = self._loop()
             if found is not None:
                 return found
-        except DeadlineReached as exc:
-            self.stopped = exc.reason
-        except KeyboardInterrupt:
-            self.stopped = "interrupted"
-        except MemoryError:
-            self.stopped = "memory limit"
+        except STOPS as exc:
+            self.stopped = stop_reason(exc)
         if self.stopped is not None and self.expanding is not None:
             # stopped inside an expansion: its children queued so far have f at least
             # the node's, so with the node back the smallest open f is still a lower bound
@@ -792,7 +767,7 @@ class _BestFirst:
         the heuristic ask the guard too.
         """
         if not self.expanded & GC_EVERY:
-            gc.collect(0)  # the young generation only (_no_cyclic_gc)
+            gc.collect(0)  # the young generation only (base.no_cyclic_gc)
         self.stopped = self.guard.reason()
         max_expanded = self.limits.max_expanded
         if self.stopped is None and max_expanded is not None and self.expanded > max_expanded:

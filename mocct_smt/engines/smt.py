@@ -79,9 +79,8 @@ from ..stats import SmtStats
 from ..steps import Step, initial_state, is_goal
 from ..validate import validate_steps
 from . import get_engine
-from .base import EngineOptions, ProgressEvent, ProgressFn
+from .base import EngineOptions, ProgressEvent, ProgressFn, no_cyclic_gc
 from .options import Options
-from .search import _no_cyclic_gc
 from .z3compat import model_truth
 
 __all__ = ["Bounds", "Pricing", "SmtOptions", "SmtRun", "WarmStart", "run"]
@@ -247,7 +246,7 @@ class SmtRun:
         # propagator and the heuristic hold millions of tuples, and each full collection walked
         # them all (10 % of a proof on Figure 5 n = 8, py-spy); the young generation is collected
         # after each dive and, rarely, by the propagator (smt_bounds.GC_EVERY)
-        with active(self.deadline) as guard, _no_cyclic_gc():
+        with active(self.deadline) as guard, no_cyclic_gc():
             self.guard = guard
             try:
                 return self._run()
