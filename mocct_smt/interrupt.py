@@ -18,6 +18,9 @@ on when garbage collection runs.
   :data:`sys.unraisablehook`, which has it raised again, from a helper
   thread via :func:`_thread.interrupt_main`, once the finalizer has returned;
   this repeats until an engine (or the command line) gets it;
+* an interrupt an engine has handled (:func:`acknowledge`) does not end the
+  process by SIGINT at exit, even where it passed through a string ``exec``
+  (CPython records it there as the script's own: :func:`_forget_caught_interrupt`);
 * with ``hard_exit`` (the command line), a second Ctrl-C ends the process at
   once, killed by SIGINT as if no handler were installed;
 * with ``terminate`` (the command line), SIGTERM and SIGHUP (what ``timeout``,
@@ -188,6 +191,24 @@ def acknowledge() -> None:
     _st.pending = False
     _st.redelivery = False
     _st.event.clear()
+    _forget_caught_interrupt()
+
+
+def _forget_caught_interrupt() -> None:
+    """Clear CPython's record of a :class:`KeyboardInterrupt` that left a string ``exec()``, once it is handled.
+
+    ``exec`` of a string (a module imported lazily that runs ``exec("from
+    numpy import *")``, every ``namedtuple`` and ``dataclass`` being made) runs
+    through the code path of a top-level script, which records an interrupt
+    leaving it as the script's own unhandled one. An engine that then catches
+    it and returns its best plan does not clear that record, and the
+    interpreter, at exit, ends the process by SIGINT whatever it returns (a
+    child killed by SIGINT, not the command line's exit code). That same code
+    path clears the record when it starts, so a string ``exec`` of nothing
+    clears it. A real unhandled interrupt of the script is recorded only when
+    the script ends, after this.
+    """
+    exec("pass")  # noqa: S102 - a constant string: only the interpreter's bookkeeping runs
 
 
 def _release_semaphores() -> None:

@@ -214,6 +214,55 @@ def test_the_semaphore_cleanup_is_the_one_multiprocessing_registers() -> None:
     assert len(mine) == 1, "no SemLock._cleanup finalizer: interrupt._release_semaphores no longer finds the semaphores"
 
 
+#: Code run by a string ``exec`` that is interrupted inside it (the interrupt lands in the sleep).
+_INTERRUPTED_EXEC = "import os, signal, time\nos.kill(os.getpid(), signal.SIGINT)\ntime.sleep(10)"
+
+
+def test_an_interrupt_caught_after_a_string_exec_ends_the_process_by_sigint() -> None:
+    """Tests the premise of the fix below: CPython ends a process by SIGINT if a caught interrupt left a string exec."""
+    script = textwrap.dedent(f"""
+        import signal
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        try:
+            exec({_INTERRUPTED_EXEC!r})
+        except KeyboardInterrupt:
+            print("caught", flush=True)
+    """)
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    assert (proc.stdout, proc.returncode) == ("caught\n", -signal.SIGINT)
+
+
+def _child_ctrl_c_inside_a_string_exec(engine: str) -> object:
+    """In a child: ``engine``'s Ctrl-C lands in a string ``exec`` (as in a lazy import or a new namedtuple); the result."""
+    from mocct_smt.deadline import Deadline
+
+    reason = Deadline.reason
+    calls = [0]
+
+    def reason_interrupted_once(self: Deadline) -> str | None:
+        calls[0] += 1
+        if calls[0] == 50:
+            exec(_INTERRUPTED_EXEC)
+        return reason(self)
+
+    Deadline.reason = reason_interrupted_once  # type: ignore[method-assign]
+    return solve(Instance.from_dict(generate_instance(12, 2, 3)), engine, time_limit=60)
+
+
+@pytest.mark.parametrize("engine", ["astar", "exact"])
+def test_ctrl_c_inside_a_string_exec_leaves_a_normal_exit(engine: str) -> None:
+    """Tests that a solve stopped by a Ctrl-C that landed in a string exec returns, and its process exits normally.
+
+    Before, the interpreter ended the child by SIGINT after the solve had
+    returned its plan (``run_in_child`` fails on that exit).
+    """
+    result = run_in_child(_child_ctrl_c_inside_a_string_exec, engine)
+    assert result.stats["stopped"] == "interrupted"
+    assert result.status in (Status.FEASIBLE, Status.UNKNOWN)
+    if result.steps is not None:
+        validate_steps(Instance.from_dict(generate_instance(12, 2, 3)), result.steps)
+
+
 def test_cli_ctrl_c_prints_the_best_plan_so_far(tmp_path: Path) -> None:
     """Tests that Ctrl-C during ``solve`` ends with the result so far, no traceback."""
     inst = tmp_path / "seven.yaml"

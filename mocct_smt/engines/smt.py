@@ -81,7 +81,7 @@ from ..validate import validate_steps
 from . import get_engine
 from .base import EngineOptions, ProgressEvent, ProgressFn, no_cyclic_gc
 from .options import Options
-from .z3compat import model_truth
+from .z3compat import Context, model_truth
 
 __all__ = ["Bounds", "Pricing", "SmtOptions", "SmtRun", "WarmStart", "run"]
 
@@ -354,7 +354,7 @@ class SmtRun:
     def _build_encoding(self) -> SolveResult | None:
         """The encoding (its actions; no step yet); the result when a limit stops it."""
         o = self.options
-        self.ctx = z3.Context()
+        self.ctx = Context()  # z3compat: a Ctrl-C inside its constructor is quiet
         self.terms = Z3Terms(self.ctx)
         if self.progress is not None:
             incumbent, steps = (self.dived[1], self.dived[0]) if self.dived is not None else (None, None)

@@ -16,6 +16,8 @@ here relies on something z3's Python API does not promise:
   ``Z3_solver_propagate_fixed``, ``Z3_solver_propagate_consequence``,
   ``Z3_mk_not``, ``Z3_model_eval`` and ``Z3_interrupt``, and a term's
   address (``as_ast().value``) as its identity (z3 hash-conses terms);
+* ``Context.__del__`` reading the attribute ``owner``, which ``__init__``
+  sets only after it made the context (:class:`Context`);
 * the addresses of ``Z3_solver_propagate_fixed``, ``Z3_solver_propagate_decide``,
   ``Z3_solver_next_split`` and ``Z3_solver_propagate_consequence`` (the ctypes functions ``z3.z3core``'s wrappers
   keep as the ``f`` of their ``_elems`` default argument), for the
@@ -38,6 +40,7 @@ import z3
 
 __all__ = [
     "WRITTEN_FOR",
+    "Context",
     "Justification",
     "add_raw_fixed",
     "ast_key",
@@ -67,6 +70,21 @@ _C_FUNCTIONS = (
 )
 
 
+class Context(z3.Context):
+    """z3's context, whose construction a Ctrl-C may cut short without noise.
+
+    ``z3.Context.__init__`` sets ``owner`` only after it made the C context;
+    a :class:`KeyboardInterrupt` landing before that leaves an object whose
+    ``__del__`` then fails on the missing attribute, and Python prints
+    "Exception ignored in: <function Context.__del__ ...>" on the solve's
+    stderr. Here ``owner`` is ``False`` until ``__init__`` says otherwise:
+    such a half-made context is dropped quietly (a C context made just before
+    the interrupt leaks, once).
+    """
+
+    owner = False
+
+
 def missing() -> list[str]:
     """What this module relies on that the installed z3 no longer has (empty: all there).
 
@@ -93,6 +111,8 @@ def missing() -> list[str]:
             gone.append("UserPropagateBase.id as the key of z3.z3._prop_closures.bases")
         elif probe.id != len(bases) + 2:
             gone.append("the numbering of z3.z3._prop_closures (len(bases) + 3 on insertion)")
+    if "owner" not in z3.Context.__del__.__code__.co_names:
+        gone.append("z3.Context.__del__ reading self.owner")
     if "cb" not in vars(probe):
         gone.append("UserPropagateBase.cb")
     if not hasattr(probe, "solver"):

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import gc
 import re
+import sys
 import tomllib
 from pathlib import Path
 
+import pytest
 import z3
 
 from mocct_smt.engines import z3compat
+from mocct_smt.engines.z3compat import Context
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -61,3 +65,31 @@ def test_model_truth_reads_a_model_as_model_eval_does() -> None:
     assert (holds(a), holds(b), holds(c)) == (True, False, False)
     assert z3compat.ast_key(a) == z3compat.ast_key(z3.Bool("a", ctx=ctx))  # hash-consed: one term
     assert z3.simplify(z3compat.negation(a)).eq(z3.Not(a))
+
+
+def _cut_short(context_class: type[z3.Context], monkeypatch: pytest.MonkeyPatch) -> list[str]:
+    """A context whose construction a Ctrl-C cuts short before it is made; what Python then reports as ignored."""
+    ignored: list[str] = []
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: ignored.append(f"{u.exc_type.__name__} in {u.object}"))
+
+    def interrupted(conf: object) -> object:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(z3.z3, "Z3_mk_context_rc", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        context_class()
+    gc.collect()
+    return ignored
+
+
+def test_a_context_cut_short_by_ctrl_c_fails_in_del_in_plain_z3(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests the premise of Context: plain z3's half-made context fails in ``__del__`` (reported as ignored)."""
+    ignored = _cut_short(z3.Context, monkeypatch)
+    assert len(ignored) == 1 and ignored[0].startswith("AttributeError in <function Context.__del__")
+
+
+def test_a_context_cut_short_by_ctrl_c_is_dropped_quietly(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests that z3compat.Context, cut short by a Ctrl-C, is dropped with nothing printed."""
+    assert _cut_short(Context, monkeypatch) == []
+    monkeypatch.undo()
+    assert Context().owner is True  # made in full, it owns (and deletes) its C context
