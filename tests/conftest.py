@@ -4,16 +4,14 @@ from __future__ import annotations
 
 import importlib.util
 import json
-import os
 import signal
 import sys
-import time
 from pathlib import Path
 from types import ModuleType
 
 import pytest
 
-from tests.fake_clock import JumpClock
+from tests.fake_clock import CLOCK_SPEED, JumpClock, sped_up
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = Path(__file__).resolve().parent / "data"
@@ -106,21 +104,14 @@ def _solve_time_limit_backstop(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(api, "get_engine", get_engine_with_backstop)
 
 
-#: ``MOCCT_CLOCK_SPEED=K`` runs the deadlines' clock K times faster than real
-#: time in every test of this process, as on a machine K times slower. A test
-#: that passes only when its solve finishes within some wall-time limit fails
-#: then: the audit of "no test may depend on the clock" (``make test-slow-clock``).
-CLOCK_SPEED = float(os.environ.get("MOCCT_CLOCK_SPEED", "1"))
-
-
 @pytest.fixture(autouse=True)
 def _clock_speed(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The deadlines' clock at ``MOCCT_CLOCK_SPEED`` (:data:`tests.fake_clock.CLOCK_SPEED`), if it is not 1."""
     if CLOCK_SPEED == 1:
         return
     from mocct_smt import deadline as deadline_module
 
-    start = time.perf_counter()
-    monkeypatch.setattr(deadline_module, "clock", lambda: start + (time.perf_counter() - start) * CLOCK_SPEED)
+    monkeypatch.setattr(deadline_module, "clock", sped_up(CLOCK_SPEED))
 
 
 @pytest.fixture

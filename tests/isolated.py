@@ -34,6 +34,8 @@ CHILD_TIMEOUT_S = 240.0
 _SCRIPT = """
 import importlib, pickle, signal, sys
 signal.signal(signal.SIGINT, signal.default_int_handler)  # a background job inherits SIGINT ignored
+from tests.fake_clock import speed_up_deadlines
+speed_up_deadlines()  # make test-slow-clock reaches the children too
 with open(sys.argv[1], "rb") as fh:
     module, name, args = pickle.load(fh)
 result = getattr(importlib.import_module(module), name)(*args)
