@@ -143,92 +143,130 @@ def _solve(inst: Instance, planner: str, deadline: Deadline) -> SolveResult:
     GroundingCapError
         When the instance is past a size cap of the export.
     """
-    from ..pddl import GoalFalseError, build_lifted, read_lifted_plan
-
-    engine = f"pddl:{planner}"
     if planner not in PLANNERS:
         raise EngineUnavailableError(
             f"unknown planner '{planner}' (choose from {', '.join('pddl:' + p for p in PLANNERS)})"
         )
-    numeric, optimal_planner = PLANNERS[planner]
-    t0 = time.perf_counter()
-    stats = PddlStats()
+    run = _PlannerRun(inst, planner, deadline)
+    task = run.export()
+    if isinstance(task, SolveResult):
+        return task
+    ran = run.plan(task)
+    if isinstance(ran, SolveResult):
+        return ran
+    return run.read_back(task, *ran)
 
-    def done(status: Status, steps: Any = None, cost: float | None = None, lb: float | None = None) -> SolveResult:
-        stats.time_s = round(time.perf_counter() - t0, 3)
-        return SolveResult(status, steps, cost, lb, engine, inst.horizon, stats)
 
-    try:
-        with preempting(deadline):  # unified-planning's writer asks no deadline
-            task = build_lifted(inst, numeric=numeric)
-    except GoalFalseError:
-        # no state satisfies the goal: a proof, nothing for a planner to search
-        stats.planner_status = "not run (the goal simplifies to false)"
-        return done(Status.INFEASIBLE)
-    except DeadlineReached:
-        stats.export_s = round(time.perf_counter() - t0, 3)
-        stats.planner_status = "not run (time limit reached during the export)"
-        stats.stopped = "time limit"
-        return done(Status.UNKNOWN)
-    stats.export_s = round(time.perf_counter() - t0, 3)
-    stats.problem_bytes = len(task.problem)
-    stats.cost_scale = task.scale
-    if task.warnings:
-        stats.warning = task.warnings[0]
-    if deadline.reason() == "time limit":
-        stats.planner_status = "not run (time limit reached during the export)"
-        stats.stopped = "time limit"
-        return done(Status.UNKNOWN)
-    with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
-        (Path(work) / "domain.pddl").write_text(task.domain)
-        (Path(work) / "problem.pddl").write_text(task.problem)
-        cmd = planners.planner_command(planner, "domain.pddl", "problem.pddl", "plan")
-        t1 = time.perf_counter()
+class _PlannerRun:
+    """One solve by an external planner, phase by phase: the export, the planner, its plan read back."""
+
+    def __init__(self, inst: Instance, planner: str, deadline: Deadline) -> None:
+        self.inst, self.planner, self.deadline = inst, planner, deadline
+        self.engine = f"pddl:{planner}"
+        self.numeric, self.optimal_planner = PLANNERS[planner]
+        self.stats = PddlStats()
+        self.t0 = time.perf_counter()
+
+    def done(self, status: Status, steps: Any = None, cost: float | None = None, lb: float | None = None) -> SolveResult:
+        """The result, with the time since the run began."""
+        self.stats.time_s = round(time.perf_counter() - self.t0, 3)
+        return SolveResult(status, steps, cost, lb, self.engine, self.inst.horizon, self.stats)
+
+    def _not_run(self, why: str, stopped: str | None = None) -> SolveResult:
+        """The planner was not started: ``unknown`` at a limit, ``infeasible`` when the goal is false."""
+        self.stats.planner_status = f"not run ({why})"
+        if stopped is None:
+            return self.done(Status.INFEASIBLE)
+        self.stats.stopped = stopped
+        return self.done(Status.UNKNOWN)
+
+    def export(self) -> Any:
+        """The lifted task, or the result when no planner need (or can) run."""
+        from ..pddl import GoalFalseError, build_lifted
+
+        stats = self.stats
         try:
-            code, log, plan_text = planners.run_planner(cmd, work, deadline)
-        except KeyboardInterrupt:
-            # Ctrl-C behaves like the time limit (the planner's group is killed)
-            stats.planner_status = "interrupted"
-            stats.stopped = "interrupted"
-            return done(Status.UNKNOWN)
-        except FileNotFoundError as exc:
-            raise EngineUnavailableError(f"engine '{engine}' cannot start its planner: {exc}") from None
-    stats.planner_s = round(time.perf_counter() - t1, 3)
-    stats.planner_exit = code
-    if code is None:
-        stats.report_null("planner_exit")  # killed at the limit: no exit code (JSON null, as ever)
-    up_status = planners.up_status(planner, code, bool(plan_text.strip()), optimal_planner)
-    stats.planner_status = up_status
-    if code is None:
-        stats.stopped = "time limit"
-    if up_status == "UNSOLVABLE_PROVEN":
-        return done(Status.INFEASIBLE)
-    if up_status == "INTERNAL_ERROR":
-        last = " ".join(log.split())[-300:]  # one line
-        raise PlannerError(f"engine '{engine}': planner exit code {code}: ...{last}")
-    if up_status not in ("SOLVED_OPTIMALLY", "SOLVED_SATISFICING"):
-        return done(Status.UNKNOWN)
-    t2 = time.perf_counter()
-    try:
-        steps = read_lifted_plan(task, plan_text, f"{engine} plan")
-    except MocctError as exc:
-        raise PlannerError(f"engine '{engine}': the planner's plan does not map back: {exc}") from None
-    # UP's second opinion on the PDDL files, where it ends in time (parsing a problem of megabytes takes
-    # seconds); the project's validator still replays the plan in api.solve
-    stats.up_validation = _up_check(task.domain, task.problem, plan_text, deadline)
-    if stats.up_validation == "invalid":
-        raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
-    stats.validate_s = round(time.perf_counter() - t2, 3)
-    stats.plan_steps = len(steps)
-    if len(steps) > inst.horizon:
-        stats.note = f"the planner's plan groups into {len(steps)} steps, more than the horizon {inst.horizon}"
-        return done(Status.UNKNOWN)
-    cost = plan_cost(inst, steps)
-    max_ok = numeric or inst.combine is Combine.SUM
-    if up_status == "SOLVED_OPTIMALLY" and max_ok:
-        # the optimum of the rounded costs: the plan is within the rounding of every plan
-        return done(Status.OPTIMAL, steps, cost, cost)
-    return done(Status.FEASIBLE, steps, cost)
+            with preempting(self.deadline):  # unified-planning's writer asks no deadline
+                task = build_lifted(self.inst, numeric=self.numeric)
+        except GoalFalseError:
+            # no state satisfies the goal: a proof, nothing for a planner to search
+            return self._not_run("the goal simplifies to false")
+        except DeadlineReached:
+            stats.export_s = round(time.perf_counter() - self.t0, 3)
+            return self._not_run("time limit reached during the export", "time limit")
+        stats.export_s = round(time.perf_counter() - self.t0, 3)
+        stats.problem_bytes = len(task.problem)
+        stats.cost_scale = task.scale
+        if task.warnings:
+            stats.warning = task.warnings[0]
+        if self.deadline.reason() == "time limit":
+            return self._not_run("time limit reached during the export", "time limit")
+        return task
+
+    def plan(self, task: Any) -> tuple[int | None, str, str] | SolveResult:
+        """The planner's exit code, log and plan text, or the result of a Ctrl-C."""
+        with tempfile.TemporaryDirectory(prefix="mocct-pddl-") as work:
+            (Path(work) / "domain.pddl").write_text(task.domain)
+            (Path(work) / "problem.pddl").write_text(task.problem)
+            cmd = planners.planner_command(self.planner, "domain.pddl", "problem.pddl", "plan")
+            t1 = time.perf_counter()
+            try:
+                code, log, plan_text = planners.run_planner(cmd, work, self.deadline)
+            except KeyboardInterrupt:
+                # Ctrl-C behaves like the time limit (the planner's group is killed)
+                self.stats.planner_status = "interrupted"
+                self.stats.stopped = "interrupted"
+                return self.done(Status.UNKNOWN)
+            except FileNotFoundError as exc:
+                raise EngineUnavailableError(f"engine '{self.engine}' cannot start its planner: {exc}") from None
+        self.stats.planner_s = round(time.perf_counter() - t1, 3)
+        return code, log, plan_text
+
+    def read_back(self, task: Any, code: int | None, log: str, plan_text: str) -> SolveResult:
+        """The result from the planner's answer: its status in UP's terms, its plan mapped back and checked."""
+        stats, engine = self.stats, self.engine
+        stats.planner_exit = code
+        if code is None:
+            stats.report_null("planner_exit")  # killed at the limit: no exit code (JSON null, as ever)
+        up_status = planners.up_status(self.planner, code, bool(plan_text.strip()), self.optimal_planner)
+        stats.planner_status = up_status
+        if code is None:
+            stats.stopped = "time limit"
+        if up_status == "UNSOLVABLE_PROVEN":
+            return self.done(Status.INFEASIBLE)
+        if up_status == "INTERNAL_ERROR":
+            last = " ".join(log.split())[-300:]  # one line
+            raise PlannerError(f"engine '{engine}': planner exit code {code}: ...{last}")
+        if up_status not in ("SOLVED_OPTIMALLY", "SOLVED_SATISFICING"):
+            return self.done(Status.UNKNOWN)
+        steps = self._checked_plan(task, plan_text)
+        if len(steps) > self.inst.horizon:
+            stats.note = f"the planner's plan groups into {len(steps)} steps, more than the horizon {self.inst.horizon}"
+            return self.done(Status.UNKNOWN)
+        cost = plan_cost(self.inst, steps)
+        if up_status == "SOLVED_OPTIMALLY" and (self.numeric or self.inst.combine is Combine.SUM):
+            # the optimum of the rounded costs: the plan is within the rounding of every plan
+            return self.done(Status.OPTIMAL, steps, cost, cost)
+        return self.done(Status.FEASIBLE, steps, cost)
+
+    def _checked_plan(self, task: Any, plan_text: str) -> Any:
+        """The planner's plan in index form, once UP's validator (where it ends in time) has not rejected it."""
+        from ..pddl import read_lifted_plan
+
+        engine = self.engine
+        t2 = time.perf_counter()
+        try:
+            steps = read_lifted_plan(task, plan_text, f"{engine} plan")
+        except MocctError as exc:
+            raise PlannerError(f"engine '{engine}': the planner's plan does not map back: {exc}") from None
+        # UP's second opinion on the PDDL files, where it ends in time (parsing a problem of megabytes takes
+        # seconds); the project's validator still replays the plan in api.solve
+        self.stats.up_validation = _up_check(task.domain, task.problem, plan_text, self.deadline)
+        if self.stats.up_validation == "invalid":
+            raise PlannerError(f"engine '{engine}': UP's plan validator rejects the planner's plan")
+        self.stats.validate_s = round(time.perf_counter() - t2, 3)
+        self.stats.plan_steps = len(steps)
+        return steps
 
 
 def _up_check(domain: str, problem: str, plan: str, deadline: Deadline) -> str:
