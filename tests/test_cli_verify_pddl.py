@@ -158,6 +158,45 @@ def _repeat_line(text: str, n: int) -> str:
     return "\n".join(lines[:n] + [lines[n - 1]] + lines[n:]) + "\n"
 
 
+def _drop_lines(text: str, *numbers: int) -> str:
+    """``text`` without its lines ``numbers`` (from 1)."""
+    return "\n".join(line for i, line in enumerate(text.splitlines(), 1) if i not in numbers) + "\n"
+
+
+#: The reader's refusals of a lifted plan, one per rule: (name, the plan, the message after "action N: ").
+_EXPORT_TAIL = " in the lifted classical PDDL export of this instance (a plan for another instance or variant?)"
+MISREAD_LIFTED_PLANS = [
+    ("too few arguments", FIG1_LIFTED_PLAN.replace("(next k1 k2)", "(next k1)"),
+     "action 5: action 'next' has 1 arguments, fewer than"),
+    ("argument of the wrong kind", FIG1_LIFTED_PLAN.replace("(approach r0-r1 s7-r1", "(approach s7-r1 r0-r1"),
+     "action 1: argument 1 of 'approach' (s7-r1) is a site, not a robot,"),
+    ("unknown object", FIG1_LIFTED_PLAN.replace("(approach r0-r1 s7-r1 s0-o1)", "(approach r0-r1 s7-r1 s99-o1)"),
+     "action 1: object 's99-o1' is not"),
+    ("gather without its begin", _drop_lines(FIG1_LIFTED_PLAN, 8),
+     "action 8: 'gather' of r0-r1 r1-r2 without its begin is not valid"),
+    ("finish without its begin", _drop_lines(FIG1_LIFTED_PLAN, 8, 9),
+     "action 8: 'pair-finish' of r0-r1 r1-r2 without its begin is not valid"),
+    ("begin off the anchor", FIG1_LIFTED_PLAN.replace("m2-1-2 s1-o2 s6-g1 l1-1", "m2-1-2 s2-o3 s6-g1 l1-1"),
+     "action 8: site s2-o3 is not the anchor of m2-1-2"),
+    ("gathered sites not the members", FIG1_LIFTED_PLAN.replace("m2-1-2 s1-o2 s2-o3", "m2-1-2 s1-o2 s6-g1"),
+     "action 10: the gathered sites of m2-1-2 are not its members"),
+    ("finish in the classical export", FIG1_LIFTED_PLAN.replace("; cost", "(finish)\n; cost"),
+     "action 11: action 'finish' is not"),
+]
+
+
+@pytest.mark.parametrize(("text", "message"), [c[1:] for c in MISREAD_LIFTED_PLANS],
+                         ids=[c[0] for c in MISREAD_LIFTED_PLANS])
+def test_a_lifted_plan_that_breaks_a_reading_rule_is_refused_in_one_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str, message: str
+) -> None:
+    """Tests each rule of reading a lifted plan back: one line naming the action and the rule, exit 1."""
+    plan = tmp_path / "sas_plan"
+    plan.write_text(text)
+    assert main(["verify", str(FIG1), str(plan)]) == 1
+    assert capsys.readouterr().err == f"mocct-smt: {plan}: {message}{_EXPORT_TAIL}\n"
+
+
 def test_the_lifted_fig1_plan_verifies(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """Tests the premise of the tampered plans below: Fast Downward's plan for Figure 1 verifies, cost comment included."""
     plan = tmp_path / "sas_plan"

@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any
@@ -524,97 +525,132 @@ def lifted_plan_infos(task: LiftedTask, actions: list[tuple[str, list[str]]], so
         For an action or object this export does not have, or arguments that
         do not fit (a plan for another problem).
     """
-    inst = task.inst
-    d = inst.dist
-    costs = inst.costs
-    names = task.names
-    out: list[ActionInfo] = []
-    open_units: dict[tuple[int, int], dict[str, Any]] = {}
-    variant = "numeric" if task.numeric else "classical"
+    return _LiftedPlanReader(task, source).read(actions)
 
-    def fail(i: int, what: str) -> PlanError:
+
+#: Each action's arguments: at least this many (the numeric variant's may carry more).
+_ARITY = {
+    "approach": 3, "approach-left": 3, "leave": 4, "approach-docked": 4, "tow": 3, "tow-split": 4,
+    "pair-begin": 5, "dock-begin": 5, "gather": 6, "pair-finish": 6, "next": 2, "finish": 0,
+}
+
+
+class _Action:
+    """One plan line: its position, name and arguments, each argument's kind checked where it is read."""
+
+    def __init__(self, reader: _LiftedPlanReader, i: int, name: str, args: list[str]) -> None:
+        self.reader, self.i, self.name, self.args = reader, i, name, args
+        self.kinds: list[tuple[str, int]] = []
+        for arg in args:
+            try:
+                self.kinds.append(reader.task.names.element(arg))
+            except KeyError:
+                raise reader.fail(i, f"object '{arg}' is not") from None
+
+    def idx(self, k: int, kind: str) -> int:
+        """Argument ``k``'s index, which must name a ``kind`` (robot, site, skim set, step)."""
+        got_kind, index = self.kinds[k]
+        if got_kind != kind:
+            raise self.fail(f"argument {k + 1} of '{self.name}' ({self.args[k]}) is a {got_kind}, not a {kind},")
+        return index
+
+    def fail(self, what: str) -> PlanError:
+        return self.reader.fail(self.i, what)
+
+
+class _LiftedPlanReader:
+    """Reads a lifted plan's actions into :class:`ActionInfo` (see :func:`lifted_plan_infos`).
+
+    A pair's or a dock's unit spans several actions (its begin, one
+    ``gather`` per further member, its finish): ``open_units`` holds the
+    begun ones by their two robots.
+    """
+
+    def __init__(self, task: LiftedTask, source: str) -> None:
+        self.task, self.source = task, source
+        self.inst = task.inst
+        self.variant = "numeric" if task.numeric else "classical"
+        self.out: list[ActionInfo] = []
+        self.open_units: dict[tuple[int, int], dict[str, Any]] = {}
+        self.handlers: dict[str, Callable[[_Action], None]] = {
+            "approach": self._approach, "approach-left": self._approach, "leave": self._leave,
+            "approach-docked": self._approach_docked, "tow": self._tow, "tow-split": self._tow,
+            "pair-begin": self._begin, "dock-begin": self._begin, "gather": self._gather,
+            "pair-finish": self._finish, "next": self._next, "finish": lambda a: None,
+        }
+
+    def fail(self, i: int, what: str) -> PlanError:
         return PlanError(
-            f"{source}: action {i + 1}: {what} in the lifted {variant} PDDL export of this instance"
+            f"{self.source}: action {i + 1}: {what} in the lifted {self.variant} PDDL export of this instance"
             " (a plan for another instance or variant?)"
         )
 
-    arity = {
-        "approach": 3, "approach-left": 3, "leave": 4, "approach-docked": 4, "tow": 3, "tow-split": 4,
-        "pair-begin": 5, "dock-begin": 5, "gather": 6, "pair-finish": 6, "next": 2, "finish": 0,
-    }
-    for i, (name, args) in enumerate(actions):
-        if name not in arity or (name == "finish" and not task.numeric):
-            raise fail(i, f"action '{name}' is not")
-        if len(args) < arity[name]:
-            raise fail(i, f"action '{name}' has {len(args)} arguments, fewer than")
-        kinds = []
-        for arg in args:
-            try:
-                kinds.append(names.element(arg))
-            except KeyError:
-                raise fail(i, f"object '{arg}' is not") from None
+    def read(self, actions: list[tuple[str, list[str]]]) -> list[ActionInfo]:
+        for i, (name, args) in enumerate(actions):
+            if name not in _ARITY or (name == "finish" and not self.task.numeric):
+                raise self.fail(i, f"action '{name}' is not")
+            if len(args) < _ARITY[name]:
+                raise self.fail(i, f"action '{name}' has {len(args)} arguments, fewer than")
+            self.handlers[name](_Action(self, i, name, args))
+        return self.out
 
-        def idx(
-            k: int, kind: str, kinds: list[tuple[str, int]] = kinds, i: int = i, name: str = name,
-            args: list[str] = args,
-        ) -> int:
-            got_kind, index = kinds[k]
-            if got_kind != kind:
-                raise fail(i, f"argument {k + 1} of '{name}' ({args[k]}) is a {got_kind}, not a {kind},")
-            return index
+    def _approach(self, a: _Action) -> None:
+        r, p, at = a.idx(0, "robot"), a.idx(1, "site"), a.idx(2, "site")
+        left = a.name == "approach-left"
+        length = self.inst.dist[p][at] + (self.inst.costs.split if left else 0.0)
+        self.out.append(ActionInfo("approachleft" if left else "approach", (r,), p, at, length=length))
 
-        if name in ("approach", "approach-left"):
-            r, p, a = idx(0, "robot"), idx(1, "site"), idx(2, "site")
-            left = name == "approach-left"
-            out.append(ActionInfo("approachleft" if left else "approach", (r,), p, a,
-                                  length=d[p][a] + (costs.split if left else 0.0)))
-        elif name == "leave":
-            r, p, a = idx(0, "robot"), idx(2, "site"), idx(3, "site")
-            idx(1, "robot")
-            out.append(ActionInfo("leave", (r,), p, a, length=d[p][a] + costs.split))
-        elif name == "approach-docked":
-            r, p, a = idx(0, "robot"), idx(2, "site"), idx(3, "site")
-            idx(1, "robot")
-            out.append(ActionInfo("approachpair", (r,), p, a, length=d[p][a]))
-        elif name in ("tow", "tow-split"):
-            r = idx(0, "robot")
-            off = 1 if name == "tow" else 2
-            a, dst = idx(off, "site"), idx(off + 1, "site")
-            kind = "solo" if name == "tow" else "solosplit"
-            out.append(ActionInfo(kind, (r,), None, a, (a,), dst, d[a][dst] + costs.hook))
-        elif name in ("pair-begin", "dock-begin"):
-            r, q, m = idx(0, "robot"), idx(1, "robot"), idx(2, "skim")
-            a, dst = idx(3, "site"), idx(4, "site")
-            if task.skim_sets[m][0] != a:
-                raise fail(i, f"site {args[3]} is not the anchor of {args[2]}")
-            if (r, q) in open_units:
-                raise PlanError(
-                    f"{source}: action {i + 1}: '{name}' of {args[0]} {args[1]} again before their "
-                    "'pair-finish' (a repeated action)"
-                )
-            open_units[(r, q)] = {"kind": "pair" if name == "pair-begin" else "dock", "m": m,
-                                  "a": a, "d": dst, "got": [a]}
-        elif name == "gather":
-            r, q = idx(0, "robot"), idx(1, "robot")
-            unit = open_units.get((r, q))
-            if unit is None:
-                raise fail(i, f"'gather' of {args[0]} {args[1]} without its begin is not valid")
-            unit["got"].append(idx(4, "site"))
-        elif name == "pair-finish":
-            r, q, m = idx(0, "robot"), idx(1, "robot"), idx(2, "skim")
-            unit = open_units.pop((r, q), None)
-            if unit is None or unit["m"] != m:
-                raise fail(i, f"'pair-finish' of {args[0]} {args[1]} without its begin is not valid")
-            members = task.skim_sets[m][1]
-            if tuple(unit["got"]) != members:
-                raise fail(i, f"the gathered sites of {args[2]} are not its members")
-            a, dst = unit["a"], unit["d"]
-            g = inst.perimeter(members) if len(members) > 1 else 0.0
-            length = 2 * (g + d[a][dst]) + (2 * costs.dock if unit["kind"] == "dock" else 0.0)
-            out.append(ActionInfo(unit["kind"], (r, q), None, a, tuple(sorted(members)), dst, length))
-        elif name == "next":
-            k, k2 = idx(0, "step"), idx(1, "step")
-            if k2 != k + 1:
-                raise fail(i, f"'next {args[0]} {args[1]}' does not go to the following step, which is not valid")
-            out.append(ActionInfo("next", (), None, -1, step=k))
-    return out
+    def _leave(self, a: _Action) -> None:
+        r, p, at = a.idx(0, "robot"), a.idx(2, "site"), a.idx(3, "site")
+        a.idx(1, "robot")
+        self.out.append(ActionInfo("leave", (r,), p, at, length=self.inst.dist[p][at] + self.inst.costs.split))
+
+    def _approach_docked(self, a: _Action) -> None:
+        r, p, at = a.idx(0, "robot"), a.idx(2, "site"), a.idx(3, "site")
+        a.idx(1, "robot")
+        self.out.append(ActionInfo("approachpair", (r,), p, at, length=self.inst.dist[p][at]))
+
+    def _tow(self, a: _Action) -> None:
+        r = a.idx(0, "robot")
+        off = 1 if a.name == "tow" else 2
+        at, dst = a.idx(off, "site"), a.idx(off + 1, "site")
+        kind = "solo" if a.name == "tow" else "solosplit"
+        self.out.append(ActionInfo(kind, (r,), None, at, (at,), dst, self.inst.dist[at][dst] + self.inst.costs.hook))
+
+    def _begin(self, a: _Action) -> None:
+        r, q, m = a.idx(0, "robot"), a.idx(1, "robot"), a.idx(2, "skim")
+        at, dst = a.idx(3, "site"), a.idx(4, "site")
+        if self.task.skim_sets[m][0] != at:
+            raise a.fail(f"site {a.args[3]} is not the anchor of {a.args[2]}")
+        if (r, q) in self.open_units:
+            raise PlanError(
+                f"{self.source}: action {a.i + 1}: '{a.name}' of {a.args[0]} {a.args[1]} again before their "
+                "'pair-finish' (a repeated action)"
+            )
+        kind = "pair" if a.name == "pair-begin" else "dock"
+        self.open_units[(r, q)] = {"kind": kind, "m": m, "a": at, "d": dst, "got": [at]}
+
+    def _gather(self, a: _Action) -> None:
+        unit = self.open_units.get((a.idx(0, "robot"), a.idx(1, "robot")))
+        if unit is None:
+            raise a.fail(f"'gather' of {a.args[0]} {a.args[1]} without its begin is not valid")
+        unit["got"].append(a.idx(4, "site"))
+
+    def _finish(self, a: _Action) -> None:
+        r, q, m = a.idx(0, "robot"), a.idx(1, "robot"), a.idx(2, "skim")
+        unit = self.open_units.pop((r, q), None)
+        if unit is None or unit["m"] != m:
+            raise a.fail(f"'pair-finish' of {a.args[0]} {a.args[1]} without its begin is not valid")
+        members = self.task.skim_sets[m][1]
+        if tuple(unit["got"]) != members:
+            raise a.fail(f"the gathered sites of {a.args[2]} are not its members")
+        inst, at, dst = self.inst, unit["a"], unit["d"]
+        g = inst.perimeter(members) if len(members) > 1 else 0.0
+        length = 2 * (g + inst.dist[at][dst]) + (2 * inst.costs.dock if unit["kind"] == "dock" else 0.0)
+        self.out.append(ActionInfo(unit["kind"], (r, q), None, at, tuple(sorted(members)), dst, length))
+
+    def _next(self, a: _Action) -> None:
+        k, k2 = a.idx(0, "step"), a.idx(1, "step")
+        if k2 != k + 1:
+            raise a.fail(f"'next {a.args[0]} {a.args[1]}' does not go to the following step, which is not valid")
+        self.out.append(ActionInfo("next", (), None, -1, step=k))
