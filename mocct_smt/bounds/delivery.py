@@ -230,7 +230,7 @@ def delivery_bound(inst: Instance, core: str = "python") -> Callable[[State], fl
     # combine max with two robots: a step costs at least either robot's path,
     # so weight one robot 1 and the other 0 (solo moves of the other are free)
     two = inst.combine is Combine.MAX and inst.n_robots == 2 and st.pairs_ok
-    by_one = _grouping(st, 0.0, 1.0, compiled) if two else None
+    by_one = _grouping(st, 0.0, 1.0, compiled, share=by_mean) if two else None
     if compiled:
         from ..core import CDeliveryBound
 
@@ -277,8 +277,11 @@ def _compiled_applies(inst: Instance, st: _Setting) -> bool:
     return COMPILED and sum(inst.mass_units) + abs(st.cmax) < _INT64_ROOM
 
 
-def _grouping(st: _Setting, a_s: float, a_p: float, compiled: bool = False) -> Callable[[Leaves], float]:
-    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables; compiled or Python)."""
+def _grouping(
+    st: _Setting, a_s: float, a_p: float, compiled: bool = False, share: Callable[[Leaves], float] | None = None
+) -> Callable[[Leaves], float]:
+    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables; compiled or Python;
+    compiled, its memo table shared with the compiled grouping ``share``, if given)."""
     if compiled:
         from ..core import CGroupPrice, CPartition
 
@@ -287,7 +290,7 @@ def _grouping(st: _Setting, a_s: float, a_p: float, compiled: bool = False) -> C
             st.hubs, st.w, st.phi, st.near, st.c1, st.c2, a_s, a_p, st.inst.perimeter, check, _PARTITIONS, _PERMUTATIONS
         )
         partition: Callable[[Leaves], float] = CPartition(
-            c_price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects, sum(st.inst.mass_units)
+            c_price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects, sum(st.inst.mass_units), share
         )
         return partition
     tree = _tree_costs(st, a_s, a_p)

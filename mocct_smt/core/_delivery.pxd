@@ -47,6 +47,7 @@ cdef class CPartition:
     cdef bint c_ok
     cdef int nb_max
     cdef int mass_bytes      # a bundle's mass in the memo keys: 2 or 8 bytes
+    cdef int slot            # this grouping's value in the memo's slots (1 or 2; the flag bit too)
     cdef unsigned int misses
     cdef Table memo
     cdef Table prices

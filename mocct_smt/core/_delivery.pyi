@@ -14,6 +14,7 @@ class CPartition:
         n_sites: int = ...,
         n_obj: int = ...,
         total_mass: int = ...,
+        share: CPartition | None = ...,
     ) -> None: ...
     def __call__(self, bundles: Leaves) -> float: ...
 

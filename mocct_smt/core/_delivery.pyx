@@ -356,9 +356,13 @@ cdef class CPartition:
     def __cinit__(self, *args, **kwargs):
         self.c_ok = False
 
-    def __init__(self, price, cmax, Py_ssize_t max_memo, check, int n_sites=65, int n_obj=0, total_mass=-1):
+    def __init__(self, price, cmax, Py_ssize_t max_memo, check, int n_sites=65, int n_obj=0, total_mass=-1,
+                 share=None):
         """``total_mass``: the objects' total mass where known (a bundle's mass is at most that): below 2**16,
-        the memo keys hold each bundle's mass in two bytes, not eight (a narrower key hashes and probes faster)."""
+        the memo keys hold each bundle's mass in two bytes, not eight (a narrower key hashes and probes faster).
+        ``share``: another grouping of the same instance (the other weighting of the robots) whose memo table
+        this one shares, its values beside the other's in one slot: the delivery bound asks both for the
+        same bundles, and the second lookup then finds the slot in the cache."""
         self.price = price
         self.c_price = price if isinstance(price, CGroupPrice) else None
         self.cmax = cmax
@@ -371,8 +375,15 @@ cdef class CPartition:
         if self.c_ok:
             self.nb_max = n_obj  # a bundle holds an object at least
             self.mass_bytes = 2 if 0 <= total_mass < 1 << 16 else 8
-            self.memo = Table(8 + self.mass_bytes * self.nb_max)
             self.prices = Table(36)
+            if isinstance(share, CPartition) and (<CPartition> share).c_ok and (<CPartition> share).slot == 1:
+                if (<CPartition> share).nb_max != self.nb_max or (<CPartition> share).mass_bytes != self.mass_bytes:
+                    raise ValueError("CPartition: a shared memo needs the same instance")
+                self.memo = (<CPartition> share).memo
+                self.slot = 2
+            else:
+                self.memo = Table(8 + self.mass_bytes * self.nb_max, 3)  # flags (1: slot 1 known, 2: slot 2), two values
+                self.slot = 1
 
     def __call__(self, tuple bundles):
         cdef int sites[64]
@@ -430,8 +441,9 @@ cdef class CPartition:
                 memcpy(key + 8 + 2 * i, &m16, 2)
         else:
             memcpy(key + 8, masses, 8 * n)
-        if self.memo.get(key, &v):
-            return v
+        cdef double* e = self.memo.find(key)
+        if e != NULL and <int> e[0] & self.slot:
+            return e[self.slot]
         self.misses += 1
         if not self.misses & 63:
             self.check()  # a Python call: every 64 misses (a miss costs a few microseconds here)
@@ -485,7 +497,9 @@ cdef class CPartition:
                     got = v
         if self.memo.size >= self.max_memo:
             self.memo.clear()  # bounded: a long solve meets configurations without end
-        self.memo.put(key, got)
+        e = self.memo.entry(key)  # again: the recursion above may have moved the table
+        e[self.slot] = got
+        e[0] = <double> (<int> e[0] | self.slot)
         return got
 
     cdef double partition(self, tuple bundles) except? -1.0:

@@ -255,7 +255,7 @@ def test_the_compiled_group_prices_equal_the_python_ones() -> None:
 
 @needs_compiled
 def test_a_compiled_partition_emptied_when_full_keeps_the_values() -> None:
-    """Tests the compiled grouping F with a memo of two entries (emptied again and again, its table kept) against Python's: equal values."""
+    """Tests the compiled groupings F (both weightings, one shared memo of two entries, emptied again and again, its table kept) against Python's: equal values."""
     from mocct_smt.bounds.delivery import _PARTITIONS, _PERMUTATIONS, _grouping, _setting
     from mocct_smt.core import CGroupPrice, CPartition
     from mocct_smt.deadline import check
@@ -267,13 +267,19 @@ def test_a_compiled_partition_emptied_when_full_keeps_the_values() -> None:
         assert st is not None
         py = _grouping(st, st.mean, 2.0 * st.mean)
         c = _grouping(st, st.mean, 2.0 * st.mean, compiled=True)
+        py_one = _grouping(st, 0.0, 1.0)
         price = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, st.mean, 2.0 * st.mean, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
-        small = CPartition(price, st.cmax, 2, check, inst.n_sites, inst.n_objects, sum(inst.mass_units))
+        price_one = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, 0.0, 1.0, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
+        total = sum(inst.mass_units)
+        small = CPartition(price, st.cmax, 2, check, inst.n_sites, inst.n_objects, total)
+        # the weight-1 grouping on the same table, two values a slot (as delivery_bound builds them)
+        small_one = CPartition(price_one, st.cmax, 2, check, inst.n_sites, inst.n_objects, total, small)
         rng = random.Random(seed)
         for _ in range(60):
             sites = sorted(rng.sample(st.hubs, rng.randint(1, min(5, len(st.hubs)))))
             bundles = tuple((x, rng.choice(inst.mass_units)) for x in sites)
             assert small(bundles) == py(bundles) == c(bundles)
+            assert small_one(bundles) == py_one(bundles)
             checked += 1
     assert checked == 180
 
