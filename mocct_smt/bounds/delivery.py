@@ -230,7 +230,7 @@ def delivery_bound(inst: Instance, core: str = "python") -> Callable[[State], fl
     # combine max with two robots: a step costs at least either robot's path,
     # so weight one robot 1 and the other 0 (solo moves of the other are free)
     two = inst.combine is Combine.MAX and inst.n_robots == 2 and st.pairs_ok
-    by_one = _grouping(st, 0.0, 1.0, compiled) if two else None
+    by_one = _grouping(st, 0.0, 1.0, compiled, share=by_mean) if two else None
     if compiled:
         from ..core import CDeliveryBound
 
@@ -277,16 +277,31 @@ def _compiled_applies(inst: Instance, st: _Setting) -> bool:
     return COMPILED and sum(inst.mass_units) + abs(st.cmax) < _INT64_ROOM
 
 
-def _grouping(st: _Setting, a_s: float, a_p: float, compiled: bool = False) -> Callable[[Leaves], float]:
-    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables; compiled or Python)."""
+def _grouping(
+    st: _Setting, a_s: float, a_p: float, compiled: bool = False, share: Callable[[Leaves], float] | None = None
+) -> Callable[[Leaves], float]:
+    """``F`` with solo moves charged ``a_s w`` and pair moves ``a_p κ`` (fresh memo tables; compiled or Python;
+    compiled, its memo table shared with the compiled grouping ``share``, if given)."""
+    if compiled:
+        from ..core import CGroupPrice, CPartition
+
+        # the group prices in C too: the same enumeration as _group_price's (equal values)
+        c_price = CGroupPrice(
+            st.hubs, st.w, st.phi, st.near, st.c1, st.c2, a_s, a_p, st.inst.perimeter, check, _PARTITIONS, _PERMUTATIONS
+        )
+        partition: Callable[[Leaves], float] = CPartition(
+            c_price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects, sum(st.inst.mass_units), share
+        )
+        return partition
     tree = _tree_costs(st, a_s, a_p)
     price = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))
-    if compiled:
-        from ..core import CPartition
-
-        partition: Callable[[Leaves], float] = CPartition(price, st.cmax, MAX_MEMO, check, st.inst.n_sites, st.inst.n_objects)
-        return partition
     return _partition(st, price)
+
+
+#: what the compiled group prices enumerate, in the reference's order: ``set_partitions(range(n), k)`` of a
+#: group's ``n`` (at most three) leaves into ``k`` blocks, and the orders of ``k`` skim sites
+_PARTITIONS = {n: {k: set_partitions(tuple(range(n)), k) for k in range(1, n + 1)} for n in range(1, 4)}
+_PERMUTATIONS = {k: list(itertools.permutations(range(k))) for k in range(1, 4)}
 
 
 def _tree_costs(st: _Setting, a_s: float, a_p: float) -> Callable[[Leaves, bool], list[float]]:

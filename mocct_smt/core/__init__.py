@@ -15,9 +15,9 @@ unit options enumerated in C) and the cheap
 terms of astar's heuristic (``h_req``, ``h_pair``, ``h_step`` of
 :mod:`mocct_smt.bounds.heuristic`, as ``CheapTerms`` in ``_heuristic.pyx``),
 and the per-state part of the delivery bound (``h_del`` and its grouping
-``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``; the group
-prices under it stay Python), and the robots' walks bound's walks and
-splits (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
+``F`` of :mod:`mocct_smt.bounds.delivery`, in ``_delivery.pyx``, with the
+group prices under it, ``CGroupPrice``), and the robots' walks bound's walks,
+splits and first-state trial (:mod:`mocct_smt.bounds.walk`, in ``_walk.pyx``, up to
 :data:`WALK_MAX_SITES` sites), and the goal-count bound's per-state cost
 (:mod:`mocct_smt.bounds.count`, ``h_count`` and the last-step bound, in
 ``_count.pyx``), the search loop itself on packed states, C arrays and
@@ -39,7 +39,7 @@ from typing import Any
 
 from .partial import PartialStep
 
-__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CPartition", "CBestFirst", "CTrail", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "smt_trail", "status", "step_builder", "unit_table"]
+__all__ = ["Core", "CCountCost", "CDeliveryBound", "COMPILED", "CORES", "CGroupPrice", "CPartition", "CBestFirst", "CTrail", "CUnitTable", "CWalks", "CheapTerms", "WALK_MAX_SITES", "PartialStep", "compiled_applies", "smt_trail", "status", "step_builder", "unit_table"]
 
 #: The values of the engines' ``core`` option.
 
@@ -56,6 +56,7 @@ CORES = tuple(c.value for c in Core)
 #: The compiled step builder's class and the heuristic's cheap terms' (None without the extension).
 CStepDecomposition: Any = None
 CheapTerms: Any = None
+CGroupPrice: Any = None
 CPartition: Any = None
 CDeliveryBound: Any = None
 CWalks: Any = None
@@ -71,6 +72,7 @@ except ImportError as _exc:  # built without a compiler, or a source tree never 
 else:
     CStepDecomposition = _decompose.CStepDecomposition
     CheapTerms = _heuristic.CheapTerms
+    CGroupPrice = _delivery.CGroupPrice
     CPartition = _delivery.CPartition
     CDeliveryBound = _delivery.CDeliveryBound
     CWalks = _walk.CWalks

@@ -75,9 +75,8 @@ from ..stats import SmtStats
 from ..steps import Step, initial_state, is_goal
 from ..validate import validate_steps
 from . import get_engine
-from .base import EngineOptions, ProgressEvent, ProgressFn
+from .base import EngineOptions, ProgressEvent, ProgressFn, no_cyclic_gc
 from .options import Options
-from .search import _no_cyclic_gc
 
 __all__ = ["Bounds", "Pricing", "SmtOptions", "SmtRun", "WarmStart", "run"]
 
@@ -245,7 +244,7 @@ class SmtRun:
         # propagator and the heuristic hold millions of tuples, and each full collection walked
         # them all (10 % of a proof on Figure 5 n = 8, py-spy); the young generation is collected
         # after each dive and, rarely, by the propagator (smt_bounds.GC_EVERY)
-        with active(self.deadline) as guard, _no_cyclic_gc():
+        with active(self.deadline) as guard, no_cyclic_gc():
             self.guard = guard
             try:
                 return self._run()
@@ -352,10 +351,10 @@ class SmtRun:
 
     def _build_encoding(self) -> SolveResult | None:
         """The encoding (its actions; no step yet); the result when a limit stops it."""
-        import z3
+        from .z3compat import Context
 
         o = self.options
-        self.ctx = z3.Context()
+        self.ctx = Context()  # z3compat: a Ctrl-C inside its constructor is quiet
         self.terms = Z3Terms(self.ctx)
         if self.progress is not None:
             incumbent, steps = (self.dived[1], self.dived[0]) if self.dived is not None else (None, None)

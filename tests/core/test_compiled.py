@@ -217,6 +217,129 @@ def test_the_compiled_delivery_bound_equals_the_python_one() -> None:
 
 
 @needs_compiled
+def test_the_compiled_group_prices_equal_the_python_ones() -> None:
+    """Tests the compiled LB(G) against the Python one on every group of up to three hubs, masses drawn at random: equal to the last bit."""
+    import itertools
+
+    from mocct_smt.bounds.delivery import (
+        _PARTITIONS,
+        _PERMUTATIONS,
+        _group_price,
+        _pair_entry,
+        _setting,
+        _tree_costs,
+    )
+    from mocct_smt.core import CGroupPrice
+    from mocct_smt.deadline import check
+
+    insts = _instances() + [inst for name, inst in CROSS if name.startswith("fig5")]
+    insts += [Instance.from_dict(generate_instance(6, 2, seed, combine=c)) for seed in range(2) for c in ("max", "sum")]
+    checked = 0
+    for k, inst in enumerate(insts):
+        st = _setting(inst)
+        if st is None:
+            continue
+        rng = random.Random(k)
+        masses = sorted(set(inst.mass_units)) + [st.c1, st.c1 + 1, st.c2, st.c2 + 1]
+        for a_s, a_p in ((st.mean, 2.0 * st.mean), (0.0, 1.0)):
+            tree = _tree_costs(st, a_s, a_p)
+            py = _group_price(st, a_s, a_p, tree, _pair_entry(st, a_p, tree))
+            c = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, a_s, a_p, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
+            for n in (1, 2, 3):
+                for sites in itertools.islice(itertools.combinations(st.hubs, n), 40):
+                    leaves = tuple((x, rng.choice(masses)) for x in sites)
+                    assert c(leaves) == py(leaves), (k, leaves)
+                    checked += 1
+    assert checked > 300
+
+
+@needs_compiled
+def test_a_compiled_partition_emptied_when_full_keeps_the_values() -> None:
+    """Tests the compiled groupings F (both weightings, one shared memo of two entries, emptied again and again, its table kept) against Python's: equal values."""
+    from mocct_smt.bounds.delivery import _PARTITIONS, _PERMUTATIONS, _grouping, _setting
+    from mocct_smt.core import CGroupPrice, CPartition
+    from mocct_smt.deadline import check
+
+    checked = 0
+    for seed in range(3):
+        inst = Instance.from_dict(generate_instance(8, 2, seed, combine="max"))
+        st = _setting(inst)
+        assert st is not None
+        py = _grouping(st, st.mean, 2.0 * st.mean)
+        c = _grouping(st, st.mean, 2.0 * st.mean, compiled=True)
+        py_one = _grouping(st, 0.0, 1.0)
+        price = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, st.mean, 2.0 * st.mean, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
+        price_one = CGroupPrice(st.hubs, st.w, st.phi, st.near, st.c1, st.c2, 0.0, 1.0, inst.perimeter, check, _PARTITIONS, _PERMUTATIONS)
+        total = sum(inst.mass_units)
+        small = CPartition(price, st.cmax, 2, check, inst.n_sites, inst.n_objects, total)
+        # the weight-1 grouping on the same table, two values a slot (as delivery_bound builds them)
+        small_one = CPartition(price_one, st.cmax, 2, check, inst.n_sites, inst.n_objects, total, small)
+        rng = random.Random(seed)
+        for _ in range(60):
+            sites = sorted(rng.sample(st.hubs, rng.randint(1, min(5, len(st.hubs)))))
+            bundles = tuple((x, rng.choice(inst.mass_units)) for x in sites)
+            assert small(bundles) == py(bundles) == c(bundles)
+            assert small_one(bundles) == py_one(bundles)
+            checked += 1
+    assert checked == 180
+
+
+def test_the_goal_is_a_function_of_the_count_matrix() -> None:
+    """Tests the premise of the compiled search's goal memo (keyed on the count bound's count matrix): placements of
+    the objects with one count matrix agree on the goal, on random instances and goals."""
+    from mocct_smt.bounds.count import count_bound
+
+    checked = 0
+    for k, inst in enumerate(_instances() + [random_instance(i) for i in range(1, 60, 2)] + [load_instance(ROOT / "domains" / "paper" / "f3.yaml")]):
+        cb = count_bound(inst)
+        if cb is None:
+            continue
+        rng = random.Random(k)
+        seen: dict[tuple[int, ...], bool] = {}
+        for _ in range(300):
+            sites = tuple(rng.randrange(inst.n_sites) for _ in range(inst.n_objects))
+            counts = [0] * (cb.n_classes * len(cb.named))
+            for o, x in enumerate(sites):
+                if cb.named_col[x] >= 0:
+                    counts[cb.cls[o] * len(cb.named) + cb.named_col[x]] += 1
+            ok = bool(inst.goal_test(sites))
+            assert seen.setdefault(tuple(counts), ok) == ok, (k, sites)
+            checked += 1
+    assert checked > 1000
+
+
+@needs_compiled
+def test_the_compiled_walks_trial_decides_as_the_python_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Tests the exact walks bound's first-state trial compiled against Python at entry budgets just below, at and
+    above the entries the trial spends: the same decision (exact or fallback) and the same value."""
+    from mocct_smt.bounds import walk
+    from mocct_smt.bounds.requirements import site_requirements
+    from mocct_smt.bounds.walk import WalkBound
+
+    insts = _instances() + [Instance.from_dict(generate_instance(6, 2, seed, combine=c)) for seed in range(2) for c in ("max", "sum")]
+    decided = {True: 0, False: 0}
+    for inst in insts:
+        req = site_requirements(inst)
+        if req.impossible or not req.allowed or inst.n_robots > 3:
+            continue
+        s0 = initial_state(inst)
+        probe = WalkBound(inst, req.allowed)
+        if probe.exact is not None:
+            continue
+        probe(s0)
+        spent = probe._ticks  # the entries the whole trial takes
+        for budget in (spent - 2, spent - 1, spent, spent + 1):
+            monkeypatch.setattr(walk, "WALK_MAX_SUBSETS", budget)
+            py = WalkBound(inst, req.allowed)
+            c = WalkBound(inst, req.allowed, core="compiled")
+            assert c._compiled is not None
+            assert c(s0) == py(s0)
+            assert c.exact is py.exact
+            decided[bool(py.exact)] += 1
+    assert decided[True] > 5 and decided[False] > 5
+
+
+@needs_compiled
 def test_the_compiled_walks_bound_equals_the_python_one() -> None:
     """Tests h_walk with the compiled walks against Python on random states wherever it applies (exact and fallback): equal values."""
     from mocct_smt.bounds.requirements import site_requirements
