@@ -380,6 +380,7 @@ cdef class CStepDecomposition:
         for r in range(n):
             pos[r] = pos_t[r]
             partner[r] = par_t[r]
+        self.seen = 0
         for r in range(n):
             self.solo_lo[r] = <int> self.n_rows
             if ctx.solo:
@@ -389,7 +390,11 @@ cdef class CStepDecomposition:
                     s = ne[i]
                     if load[s] > cap:
                         continue
-                    guard.check()
+                    # a move to every destination: the deadline about every 100 (a Python call each)
+                    self.seen += nd
+                    if self.seen > 100:
+                        self.seen = 0
+                        guard.check()
                     for j in range(nd):
                         t = ctx.dests[j]
                         if t == s or d[s * ns + t] == INF:
