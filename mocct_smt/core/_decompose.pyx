@@ -390,12 +390,12 @@ cdef class CStepDecomposition:
                     s = ne[i]
                     if load[s] > cap:
                         continue
-                    # a move to every destination: the deadline about every 100 (a Python call each)
-                    self.seen += nd
-                    if self.seen > 100:
-                        self.seen = 0
-                        guard.check()
                     for j in range(nd):
+                        # the deadline every 64 rows (a Python call each), not every object
+                        self.seen += 1
+                        if self.seen >= 64:
+                            self.seen = 0
+                            guard.check()
                         t = ctx.dests[j]
                         if t == s or d[s * ns + t] == INF:
                             continue
