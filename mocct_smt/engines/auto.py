@@ -68,7 +68,7 @@ from typing import Any, ClassVar
 
 from .. import interrupt
 from ..bounds import applies, obtain
-from ..deadline import Deadline, now, preempting
+from ..deadline import STOPS, Deadline, now, preempting, stop_reason
 from ..errors import DeadlineReached
 from ..model import Instance
 from ..plan import SolveResult, Status
@@ -228,18 +228,29 @@ def run(inst: Instance, opts: EngineOptions) -> SolveResult:
     start = now()
     options = opts.of(AutoOptions)
     cores = options.cores if options.cores is not None else available_cores()
-    quick = options.quick
-    race = options.race
-    initial = options.initial
-    want_first = options.first_plan
-    seed = options.seed
     limit = opts.remaining()
     engines: dict[str, Any] = {}
-    first = _first_plan(inst, opts, limit, initial, seed) if want_first else None
+    first = _first_plan(inst, opts, limit, options.initial, options.seed) if options.first_plan else None
     if first is not None:
         engines["first plan"] = {"status": "feasible", "kind": _kind(first), "time_s": first.stats.time_s}
         if opts.progress is not None:
             opts.progress(ProgressEvent("auto", incumbent=first.cost, steps=first.steps))
+    try:
+        return _after_the_first_plan(inst, opts, options, first, start, engines, cores, limit)
+    except STOPS as exc:
+        if first is None:
+            raise
+        # a limit or Ctrl-C in auto's own work after the first plan (choosing the race, the provers'
+        # set-up) that no engine caught: the first plan it reported stands
+        return _finish(first, None, start, engines, stopped=stop_reason(exc))
+
+
+def _after_the_first_plan(
+    inst: Instance, opts: EngineOptions, options: AutoOptions, first: SolveResult | None, start: float,
+    engines: dict[str, Any], cores: int, limit: float | None,
+) -> SolveResult:
+    """The routing bound on the first plan, then the race of the provers (the module docstring)."""
+    race, quick, seed = options.race, options.quick, options.seed
     if first is not None and inst.n_objects > SMT_OBJECTS and "lns" not in race:
         race, quick = _large_race(inst, first, race, quick)
     if first is not None:

@@ -9,9 +9,11 @@ import pytest
 
 from mocct_smt import Instance
 from mocct_smt.api import solve
+from mocct_smt.engines.base import ProgressEvent
 from mocct_smt.generate import generate_instance
 from mocct_smt.routing import routing_view
 from mocct_smt.validate import validate_steps
+from tests.fake_clock import JumpClock
 
 from .test_routes import routing_data
 
@@ -49,13 +51,23 @@ def test_auto_proves_a_tsp_by_the_routing_bound(seed: int) -> None:
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_auto_and_lns_always_have_a_plan_with_many_objects(seed: int) -> None:
-    """Tests that auto and lns return a valid plan on 10-30 objects with 3-4 robots, even at a short limit."""
+def test_auto_and_lns_always_have_a_plan_with_many_objects(seed: int, clock: JumpClock) -> None:
+    """Tests that auto and lns return a valid plan on 10-30 objects with 3-4 robots when the limit passes at once.
+
+    The clock stands still until the engine reports its first plan and then
+    jumps past the limit: the limit passes while the engine works on it (on
+    a real clock, "within 2 s" was a guess at this machine's speed).
+    """
     rng = random.Random(seed)
     data = generate_instance(rng.randint(10, 30), rng.choice((3, 4)), seed, combine=("max", "sum")[seed % 2])
     inst = Instance.from_dict(data)
+
+    def limit_passes_at_the_first_plan(event: ProgressEvent) -> None:
+        if event.incumbent is not None:
+            clock.jump()
+
     for engine in ("auto", "lns"):
-        res = solve(inst, engine, time_limit=2)
+        res = solve(inst, engine, time_limit=2, progress=limit_passes_at_the_first_plan)
         assert res.status.value in ("feasible", "optimal"), (engine, res.status, res.stats)
         assert res.steps is not None
         validate_steps(inst, res.steps)
