@@ -188,10 +188,12 @@ def acknowledge() -> None:
     Called by :func:`mocct_smt.api.solve` once an engine has returned, and by
     an engine that acts on :func:`requested` instead of the exception.
     """
+    handled = _st.pending or _st.event.is_set()
     _st.pending = False
     _st.redelivery = False
     _st.event.clear()
-    _forget_caught_interrupt()
+    if handled:
+        _forget_caught_interrupt()
 
 
 def _forget_caught_interrupt() -> None:

@@ -1222,7 +1222,7 @@ cdef class CBestFirst:
             self._prefetch(kids.data + i * width, base, t)
         for i in range(nk):
             if i and not i & CHILD_CHECK:
-                guard.check()  # not at the first: _limit_reached asked the deadline just before
+                guard.check()  # every 64 children (the loop asks the deadline every 4 expansions too)
             self.generated += 1
             c = kids.data + i * width
             if i + PREFETCH_AHEAD < nk:

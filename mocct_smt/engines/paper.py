@@ -276,6 +276,8 @@ def _assign_small(cost: np.ndarray) -> list[tuple[int, int]] | None:
         return None
     finite = np.isfinite(cost)
     big = float(cost[finite].sum()) + 1.0 if finite.any() else 1.0
+    if not math.isfinite(big):
+        return None  # finite entries whose sum overflows: scipy's own checks decide
     c = np.where(finite, cost, big).tolist()
     transpose = n_cols < n_rows
     if transpose:  # scipy assigns the shorter side

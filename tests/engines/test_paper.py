@@ -384,9 +384,9 @@ def test_a_limit_that_runs_out_before_the_first_tier_is_said(engine: str) -> Non
 
 @settings(max_examples=500, deadline=None)
 @given(
-    rows=st.integers(2, 4), cols=st.integers(2, 4),
+    rows=st.integers(1, 8), cols=st.integers(1, 8),
     entries=st.lists(st.one_of(st.integers(0, 6).map(float), st.floats(0, 100, allow_nan=False), st.just(math.inf)),
-                     min_size=16, max_size=16),
+                     min_size=64, max_size=64),
 )
 def test_the_small_assignment_is_scipys_whenever_it_answers(rows: int, cols: int, entries: list[float]) -> None:
     """Tests that ons's assignment without scipy (_assign_small, a port of scipy's) gives scipy's pairs on
@@ -398,3 +398,10 @@ def test_the_small_assignment_is_scipys_whenever_it_answers(rows: int, cols: int
     assert _assign_small(cost) == want
     finite = all(math.isfinite(cost[r, c]) for r, c in want)
     assert _assign(cost) == (want if finite else None)
+
+
+def test_the_small_assignment_leaves_an_overflowing_matrix_to_scipy() -> None:
+    """Tests that finite entries whose sum overflows (no finite stand-in for the infinite ones) go to scipy."""
+    cost = np.array([[1e308, 1e308], [1e308, math.inf]])
+    assert _assign_small(cost) is None
+    assert _assign_small(np.array([[1.0, 2.0], [3.0, math.inf]])) == _assign_scipy(np.array([[1.0, 2.0], [3.0, math.inf]]))
