@@ -15,6 +15,7 @@ caller keeps the Python bound where they do not fit).
 from libc.stdint cimport int64_t, uint16_t, uint64_t
 from libc.string cimport memcpy, memset
 
+from ._sorting cimport insertion_sort
 from ._table cimport Table
 from libc.stdlib cimport free, malloc, realloc
 
@@ -254,20 +255,14 @@ cdef class CGroupPrice:
     cdef double hull_c(self, const int* spots, int k, int a) except? -1.0:
         """``g(S ∪ {a})`` of the sites ``spots``, from ``perimeter`` once per set (keyed on the sorted sites)."""
         cdef int s[4]
-        cdef int i, j, n = k, t
+        cdef int i, n = k
         cdef double v
         for i in range(k):
             s[i] = spots[i]
         if spots[0] != a:
             s[n] = a
             n += 1
-        for i in range(1, n):  # insertion sort: at most four sites
-            t = s[i]
-            j = i - 1
-            while j >= 0 and s[j] > t:
-                s[j + 1] = s[j]
-                j -= 1
-            s[j + 1] = t
+        insertion_sort(s, n)  # at most four sites
         for i in range(n, 4):
             s[i] = -1
         if self.hulls.get(<unsigned char*> s, &v):

@@ -4,6 +4,7 @@ from libc.stdint cimport int64_t, uint32_t
 
 ctypedef fused Sortable:
     double
+    int
     int64_t
     uint32_t
     unsigned char

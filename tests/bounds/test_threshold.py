@@ -167,7 +167,11 @@ def test_the_compiled_unit_table_answers_as_the_python_one(i: int, seed: int, sl
         y = cy.query(left - 1, tests, b._learned, hc, hc.at_least, need, {})
         assert (x.alive, x.h1, x.kept, x.cut, x.priced) == (y.alive, y.h1, y.kept, y.cut, y.priced)
         z = py.query(left - 1, tests, b._learned, h, None, need, {})  # the heuristic in full: the same answers
-        assert (x.alive, x.kept, x.cut) == (z.alive, z.kept, z.cut) and (not x.alive or x.h1 == z.h1)
+        # the same decisions; the kept prices to the rounding (the lazy and the full heuristic add the same
+        # terms in another order: 174.23333333333335 against ...32 on i=5, seed=288)
+        assert (x.alive, x.cut) == (z.alive, z.cut) and (not x.alive or x.h1 == pytest.approx(z.h1, rel=1e-12))
+        assert x.kept.keys() == z.kept.keys()
+        assert all(x.kept[op] == pytest.approx(z.kept[op], rel=1e-12) for op in x.kept)
 
 
 @pytest.mark.skipif(CUnitTable is None, reason="the compiled unit table is not built here")
