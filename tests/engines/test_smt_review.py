@@ -95,7 +95,9 @@ def _child_ctrl_c_then_checks(delay: float) -> tuple[list[str], Any]:
     import signal
     import threading
 
-    inst = Instance.from_dict(generate_instance(7, 3, 2))
+    # Figure 5 n = 8, seed 0 (max): z3's proof runs from about the first second to the fifth or later (an
+    # instance smt proves before the Ctrl-C would test nothing: n = 7, 3 robots, seed 2 came to that)
+    inst = Instance.from_dict(generate_instance(8, 2, 0))
     timer = threading.Timer(delay, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     try:
